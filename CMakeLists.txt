@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(illum VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Debian's tinyobjloader exports only a "NONE" configuration.
+set(CMAKE_MAP_IMPORTED_CONFIG_RELEASE Release RelWithDebInfo NONE "")
+set(CMAKE_MAP_IMPORTED_CONFIG_DEBUG Debug RelWithDebInfo NONE "")
+set(CMAKE_MAP_IMPORTED_CONFIG_RELWITHDEBINFO RelWithDebInfo Release NONE "")
+
+option(ILLUM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ILLUM_BUILD_APPS "Build the illum command" ON)
+option(ILLUM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(ILLUM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+add_library(illum_warnings INTERFACE)
+target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic
+    $<$<BOOL:${ILLUM_WARNINGS_AS_ERRORS}>:-Werror>)
+
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian bookworm's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
+# headers are not installed; drop include paths that do not exist.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing_includes "")
+foreach(_dir IN LISTS _oiio_includes)
+    if(EXISTS "${_dir}")
+        list(APPEND _oiio_existing_includes "${_dir}")
+    endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing_includes}")
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_subdirectory(engine)
+if(ILLUM_BUILD_APPS)
+    find_package(CLI11 REQUIRED)
+    add_subdirectory(apps)
+endif()
+if(ILLUM_BUILD_TESTS)
+    find_package(GTest REQUIRED)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(ILLUM_BUILD_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,141 @@
+#include "engine/image/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <system_error>
+
+#include "engine/core/error.h"
+
+namespace illum {
+
+namespace {
+
+enum class FileKind { Quantized, QuantizedEightBitOnly, LinearFloat };
+
+FileKind fileKind(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (extension == ".png" || extension == ".tif" || extension == ".tiff")
+        return FileKind::Quantized;
+    if (extension == ".jpg" || extension == ".jpeg") return FileKind::QuantizedEightBitOnly;
+    if (extension == ".exr") return FileKind::LinearFloat;
+    throw Error(path + ": unknown output format '" + extension +
+                "'; expected .png, .tif, .tiff, .jpg, .jpeg or .exr");
+}
+
+// A sibling of `path` with the same extension, so OIIO picks the same format.
+std::filesystem::path temporarySibling(const std::string& path) {
+    std::filesystem::path target(path);
+    std::string name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
+    name += target.stem().string();
+    name += ".partial-" + std::to_string(::getpid());
+    name += target.extension().string();
+    return target.parent_path() / name;
+}
+
+template <typename T>
+std::vector<T> quantize(const Image& image, float maxCode) {
+    std::vector<T> codes;
+    codes.reserve(image.pixels().size() * 3);
+    for (const Color& pixel : image.pixels()) {
+        for (int c = 0; c < 3; ++c) {
+            codes.push_back(T(std::lround(linearToSrgb(pixel[c]) * maxCode)));
+        }
+    }
+    return codes;
+}
+
+void writeFile(const std::filesystem::path& path, const Image& image,
+               const WriteOptions& options, FileKind kind) {
+    using OIIO::TypeDesc;
+    TypeDesc type = kind == FileKind::LinearFloat ? TypeDesc::FLOAT
+                    : options.bitsPerChannel == 16 ? TypeDesc::UINT16
+                                                   : TypeDesc::UINT8;
+    OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
+    spec.attribute("oiio:ColorSpace", kind == FileKind::LinearFloat ? "Linear" : "sRGB");
+    spec.attribute("Software", "illum");
+    for (const auto& [key, value] : options.metadata) spec.attribute(key, value);
+
+    std::string name = path.string();
+    auto output = OIIO::ImageOutput::create(name);
+    if (!output) throw Error(name + ": cannot create image writer: " + OIIO::geterror());
+    if (!output->open(name, spec)) throw Error(name + ": " + output->geterror());
+    bool written;
+    if (type == TypeDesc::FLOAT) {
+        written = output->write_image(TypeDesc::FLOAT, image.pixels().data());
+    } else if (type == TypeDesc::UINT16) {
+        written = output->write_image(type, quantize<uint16_t>(image, 65535.0f).data());
+    } else {
+        written = output->write_image(type, quantize<uint8_t>(image, 255.0f).data());
+    }
+    if (!written || !output->close()) throw Error(name + ": " + output->geterror());
+}
+
+}  // namespace
+
+float linearToSrgb(float linear) {
+    float v = std::clamp(linear, 0.0f, 1.0f);
+    if (!(v == v)) v = 0.0f;  // NaN never reaches a file
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgbToLinear(float encoded) {
+    float v = std::clamp(encoded, 0.0f, 1.0f);
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+void checkOutputPath(const std::string& path, int bitsPerChannel) {
+    FileKind kind = fileKind(path);
+    if (bitsPerChannel != 8 && bitsPerChannel != 16)
+        throw Error("--bit-depth: expected 8 or 16, got " + std::to_string(bitsPerChannel));
+    if (kind == FileKind::QuantizedEightBitOnly && bitsPerChannel != 8)
+        throw Error(path + ": JPEG stores 8 bits per channel only");
+}
+
+void writeImage(const std::string& path, const Image& image, const WriteOptions& options) {
+    checkOutputPath(path, options.bitsPerChannel);
+    FileKind kind = fileKind(path);
+    std::filesystem::path temporary = temporarySibling(path);
+    try {
+        writeFile(temporary, image, options, kind);
+        std::filesystem::rename(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error(std::string("writing ") + path + " failed: " + e.what());
+    }
+}
+
+Image readImage(const std::string& path) {
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = input->spec();
+    std::vector<float> values(size_t(spec.width) * spec.height * spec.nchannels);
+    if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
+        throw Error(path + ": " + input->geterror());
+    Image image(spec.width, spec.height);
+    for (int y = 0; y < spec.height; ++y) {
+        for (int x = 0; x < spec.width; ++x) {
+            const float* p = &values[(size_t(y) * spec.width + x) * spec.nchannels];
+            for (int c = 0; c < 3; ++c) image.at(x, y)[c] = p[std::min(c, spec.nchannels - 1)];
+        }
+    }
+    return image;
+}
+
+ImageMetadata readImageMetadata(const std::string& path) {
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
+    ImageMetadata metadata;
+    for (const OIIO::ParamValue& param : input->spec().extra_attribs) {
+        metadata.emplace_back(param.name().string(), param.get_string());
+    }
+    return metadata;
+}
+
+}  // namespace illum

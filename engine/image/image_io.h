@@ -1,0 +1,35 @@
+#pragma once
+// Image files through OpenImageIO, chosen by extension: .png .tif .tiff .jpg .jpeg are
+// sRGB-encoded from linear and quantized to 8 or 16 bits (JPEG: 8 only); .exr keeps
+// linear 32-bit float. Files are written to a temporary beside the target, then renamed,
+// so an output is never left truncated.
+
+#include <string>
+
+#include "engine/image/image.h"
+
+namespace illum {
+
+struct WriteOptions {
+    int bitsPerChannel = 8;  // 8 or 16, for the quantized formats
+    ImageMetadata metadata;
+};
+
+// Throws Error naming the path if the extension is unknown or writing fails.
+void writeImage(const std::string& path, const Image& image, const WriteOptions& options);
+
+// Reads any format OIIO knows, first three channels, values as stored (integer formats
+// normalized to [0, 1], so PNGs stay sRGB-encoded). Throws Error if unreadable.
+Image readImage(const std::string& path);
+
+// Reads metadata strings (for tests and `illum`'s own checks).
+ImageMetadata readImageMetadata(const std::string& path);
+
+// Checks that `path`'s extension is writable and the bit depth fits; throws Error if not.
+void checkOutputPath(const std::string& path, int bitsPerChannel);
+
+// sRGB transfer function (IEC 61966-2-1) for a linear value clamped to [0, 1].
+float linearToSrgb(float linear);
+float srgbToLinear(float encoded);
+
+}  // namespace illum

@@ -1,0 +1,33 @@
+#pragma once
+// The scene's geometry as one Embree scene, behind a pimpl so that no Embree type
+// leaves raycast/*.cpp. Meshes get geomIDs 0..M-1 in Scene order; analytic spheres,
+// if any, form geometry M with primID = index into Scene::spheres.
+
+#include <cstdint>
+#include <memory>
+
+#include "engine/scene/scene.h"
+
+namespace illum {
+
+enum class BuildQuality { Low, Medium, High };  // Embree's RTC_BUILD_QUALITY_*
+
+class EmbreeScene {
+public:
+    // Builds the BVH; throws Error with Embree's message on failure.
+    explicit EmbreeScene(const Scene& scene, BuildQuality quality = BuildQuality::Medium);
+    ~EmbreeScene();
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    double buildSeconds() const;
+    uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
+
+    struct Impl;
+    Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace illum

@@ -1,0 +1,44 @@
+#pragma once
+// Lecture 07 §II: point, directional (infinitely distant) and spot lights.
+// Directions are unit vectors in world space; intensities are linear RGB.
+
+#include <variant>
+
+#include "engine/math/types.h"
+
+namespace illum {
+
+// Lecture 07 §II.D: f_rad(d) = 1 / (a0 + a1 d + a2 d^2); a0, a1, a2 >= 0, not all zero.
+struct Attenuation {
+    float a0 = 1.0f;
+    float a1 = 0.0f;
+    float a2 = 0.0f;
+
+    bool isNone() const { return a0 == 1.0f && a1 == 0.0f && a2 == 0.0f; }
+};
+
+struct PointLight {
+    Color intensity{1.0f};  // I_i
+    Vec3 position{0.0f};
+    Attenuation attenuation;
+};
+
+struct DirectionalLight {
+    Color intensity{1.0f};                 // I_i
+    Vec3 direction{0.0f, -1.0f, 0.0f};     // unit, the way the light travels
+};
+
+// Lecture 07 §II.E-F: lit where V_obj . V_light = cos(alpha) >= cos(theta_e),
+// scaled by (V_obj . V_light)^a_e.
+struct SpotLight {
+    Color intensity{1.0f};           // I_i
+    Vec3 position{0.0f};
+    Vec3 axis{0.0f, -1.0f, 0.0f};    // V_light, unit, the way the light points
+    float cosCutoff = 0.0f;          // cos(theta_e), theta_e in (0, 90] degrees in the file
+    float angularExponent = 0.0f;    // a_e >= 0
+    Attenuation attenuation;
+};
+
+using Light = std::variant<PointLight, DirectionalLight, SpotLight>;
+
+}  // namespace illum

@@ -1,0 +1,26 @@
+#pragma once
+// Surface coefficients of Lecture 07 §IV-V. Colours are linear RGB.
+
+#include <string>
+
+#include "engine/math/types.h"
+
+namespace illum {
+
+// Lecture 07 §IV.C: Phong (V.R)^n_s, or the halfway approximation (N.H)^n_s.
+enum class SpecularForm { Phong, Halfway };
+
+struct Material {
+    std::string name;
+    Color ambient{0.1f};            // k_a, per surface (the notes' k_d I_a is a slip)
+    Color diffuse{0.8f};            // k_d
+    Color specular{0.0f};           // k_s
+    float shininess = 1.0f;         // n_s >= 1
+    Color emission{0.0f};           // I_emiss
+    SpecularForm specularForm = SpecularForm::Phong;
+    float transparency = 0.0f;      // K_t in [0, 1]; 0 is opaque
+    Color transmissionFilter{1.0f}; // MTL Tf: tints light passing through, in [0, 1]
+    float refractiveIndex = 1.0f;   // n of the material's inside; > 0
+};
+
+}  // namespace illum

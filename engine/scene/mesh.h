@@ -1,0 +1,42 @@
+#pragma once
+// Triangle meshes in world space (object transforms are applied at load) and the
+// built-in primitives. Analytic spheres stay analytic for the ray-cast path.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/math/types.h"
+
+namespace illum {
+
+struct TriangleMesh {
+    std::string name;                     // for messages and statistics
+    std::vector<Vec3> positions;          // world space
+    std::vector<Vec3> normals;            // unit, one per position (computed if missing)
+    std::vector<glm::uvec3> triangles;    // indices into positions/normals
+    std::vector<uint32_t> materialIds;    // one per triangle, into Scene::materials
+
+    size_t triangleCount() const { return triangles.size(); }
+};
+
+struct AnalyticSphere {
+    std::string name;
+    Vec3 center{0.0f};
+    float radius = 1.0f;
+    uint32_t materialId = 0;
+};
+
+// Builders for the built-in primitives, in object space (the caller transforms).
+// A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.
+TriangleMesh tessellateSphere(Vec3 center, float radius, int segments, uint32_t materialId);
+// A unit square in the xz-plane, normal +y, centered at the origin, side `size`.
+TriangleMesh makeQuad(Vec2 size, uint32_t materialId);
+// An axis-aligned box centered at the origin with the given full extents; flat faces.
+TriangleMesh makeBox(Vec3 size, uint32_t materialId);
+
+// Replaces the normals by area-weighted vertex normals of the triangles; a vertex used by
+// only degenerate triangles gets (0, 0, 1).
+void computeVertexNormals(TriangleMesh& mesh);
+
+}  // namespace illum

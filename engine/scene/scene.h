@@ -1,0 +1,64 @@
+#pragma once
+// A parsed, checked scene: plain data shared by the ray-cast and raster paths.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/math/types.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/light.h"
+#include "engine/scene/material.h"
+#include "engine/scene/mesh.h"
+
+namespace illum {
+
+// Lecture 07 §IX: how a mesh's intensities are spread over its triangles.
+enum class ShadingMode { Flat, Gouraud, Phong };
+
+// Lecture 07 §V.B-vi: refraction through T, or the basic blend that ignores refraction.
+enum class TransparencyModel { Refract, Blend };
+
+// Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no fog.
+struct Fog {
+    float density = 0.0f;  // rho >= 0, per scene unit; larger is denser
+    Color color{0.5f};     // I_atmo
+    bool background = true;  // fog rays that hit nothing, as if at infinity (I_atmo)
+
+    bool enabled() const { return density > 0.0f; }
+};
+
+// Settings a scene file chooses and the command line may override.
+struct RenderSettings {
+    int samplesPerPixel = 1;              // n * n stratified samples
+    ShadingMode shading = ShadingMode::Phong;
+    // When set, every material uses this specular form instead of its own.
+    bool overrideSpecular = false;
+    SpecularForm specular = SpecularForm::Phong;
+    TransparencyModel transparency = TransparencyModel::Refract;
+    int maxDepth = 8;
+};
+
+struct Scene {
+    std::string sourcePath;    // the scene file, as given
+    std::string sourceHash;    // "fnv1a64:<16 hex digits>" of the file's bytes
+
+    CameraSettings camera;
+    Color ambientIntensity{0.0f};  // I_a
+    Color background{0.0f};
+    std::vector<Light> lights;
+    std::vector<Material> materials;
+    std::vector<TriangleMesh> meshes;
+    std::vector<AnalyticSphere> spheres;
+    Fog fog;
+    RenderSettings settings;
+    std::vector<std::string> warnings;  // e.g. "usemtl 'light' is not in the MTL"; printed by the CLI
+
+    size_t triangleCount() const {
+        size_t count = 0;
+        for (const TriangleMesh& mesh : meshes) count += mesh.triangleCount();
+        return count;
+    }
+};
+
+}  // namespace illum
