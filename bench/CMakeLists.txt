@@ -1,1 +1,6 @@
-# benchmarks added below
+add_executable(illum_bench bench_render.cpp)
+target_link_libraries(illum_bench PRIVATE illum::engine benchmark::benchmark TBB::tbb
+    illum_warnings)
+target_compile_definitions(illum_bench PRIVATE
+    ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+set_target_properties(illum_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

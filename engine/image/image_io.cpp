@@ -59,7 +59,14 @@ void writeFile(const std::filesystem::path& path, const Image& image,
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
     spec.attribute("oiio:ColorSpace", kind == FileKind::LinearFloat ? "Linear" : "sRGB");
     spec.attribute("Software", "illum");
-    for (const auto& [key, value] : options.metadata) spec.attribute(key, value);
+    // Named attributes, and the same in ImageDescription for formats (TIFF) that keep
+    // only the standard tags.
+    std::string description;
+    for (const auto& [key, value] : options.metadata) {
+        spec.attribute(key, value);
+        description += (description.empty() ? "" : "; ") + key + "=" + value;
+    }
+    if (!description.empty()) spec.attribute("ImageDescription", description);
 
     std::string name = path.string();
     auto output = OIIO::ImageOutput::create(name);

@@ -49,7 +49,7 @@ struct TileRenderer {
                 valid[lane] = x < x1 && y < y1 ? -1 : 0;
                 Vec2 offset = stratifiedOffset(x, y, sample, samplesPerAxis);
                 rays[lane] = camera.primaryRay(float(x) + offset.x, float(y) + offset.y);
-                setLane(packet, lane, rays[lane]);
+                setPacketLane(packet, lane, rays[lane]);
             }
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
@@ -73,22 +73,6 @@ struct TileRenderer {
         }
     }
 
-    static void setLane(RTCRayHit16& packet, int lane, const Ray& ray) {
-        packet.ray.org_x[lane] = ray.origin.x;
-        packet.ray.org_y[lane] = ray.origin.y;
-        packet.ray.org_z[lane] = ray.origin.z;
-        packet.ray.dir_x[lane] = ray.direction.x;
-        packet.ray.dir_y[lane] = ray.direction.y;
-        packet.ray.dir_z[lane] = ray.direction.z;
-        packet.ray.tnear[lane] = ray.tMin;
-        packet.ray.tfar[lane] = ray.tMax;
-        packet.ray.time[lane] = 0.0f;
-        packet.ray.mask[lane] = ~0u;
-        packet.ray.id[lane] = unsigned(lane);
-        packet.ray.flags[lane] = 0;
-        packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-    }
-
     Color shadeLane(const RTCRayHit16& packet, int lane, const Ray& ray) const {
         if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) return scene.background;
         SurfaceHit hit{packet.hit.geomID[lane], packet.hit.primID[lane], packet.hit.u[lane],
@@ -102,52 +86,71 @@ int samplesPerAxis(int samplesPerPixel) {
     return std::max(n, 1);
 }
 
+void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
+                 const RenderOptions& options, RenderResult& result) {
+    int width = scene.camera.width, height = scene.camera.height;
+    RenderStats& stats = result.stats;
+    Camera camera(scene.camera, width, height);
+    std::atomic<uint64_t> nonFinite{0};
+    int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
+    stats.samplesPerPixel = perAxis * perAxis;
+    TileRenderer renderer{scene, camera, embreeScene.impl().scene,
+                          makeSurfaceContext(scene, embreeScene.sphereGeometryId()), perAxis,
+                          nonFinite};
+
+    int tilesX = (width + kTileSize - 1) / kTileSize;
+    int tilesY = (height + kTileSize - 1) / kTileSize;
+    std::atomic<int> tilesDone{0};
+    auto start = std::chrono::steady_clock::now();
+    tbb::parallel_for(
+        tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+        [&](const tbb::blocked_range2d<int>& range) {
+            for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty) {
+                for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
+                    int x0 = tx * kTileSize, y0 = ty * kTileSize;
+                    renderer.renderTile(x0, y0, std::min(x0 + kTileSize, width),
+                                        std::min(y0 + kTileSize, height), result.image);
+                    int done = tilesDone.fetch_add(1) + 1;
+                    if (options.progress) options.progress(done, tilesX * tilesY);
+                }
+            }
+        });
+    stats.renderSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.primaryRays = uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
+    stats.nonFinitePixels = nonFinite.load();
+}
+
+RenderResult emptyResult(const Scene& scene) {
+    RenderResult result{Image(scene.camera.width, scene.camera.height), RenderStats{}};
+    result.stats.width = scene.camera.width;
+    result.stats.height = scene.camera.height;
+    result.stats.triangles = scene.triangleCount();
+    result.stats.spheres = scene.spheres.size();
+    return result;
+}
+
+tbb::task_arena makeArena(int threads) {
+    return tbb::task_arena(threads > 0 ? threads : tbb::task_arena::automatic);
+}
+
 }  // namespace
 
 RenderResult renderRaycast(const Scene& scene, const RenderOptions& options) {
-    int width = scene.camera.width, height = scene.camera.height;
-    RenderResult result{Image(width, height), RenderStats{}};
-    RenderStats& stats = result.stats;
-    stats.width = width;
-    stats.height = height;
-    stats.triangles = scene.triangleCount();
-    stats.spheres = scene.spheres.size();
-
-    tbb::task_arena arena(options.threads > 0 ? options.threads
-                                              : tbb::task_arena::automatic);
-    arena.execute([&] {
+    RenderResult result = emptyResult(scene);
+    makeArena(options.threads).execute([&] {
         EmbreeScene embreeScene(scene);
-        stats.buildSeconds = embreeScene.buildSeconds();
-        Camera camera(scene.camera, width, height);
-        std::atomic<uint64_t> nonFinite{0};
-        int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
-        stats.samplesPerPixel = perAxis * perAxis;
-        TileRenderer renderer{scene, camera, embreeScene.impl().scene,
-                              makeSurfaceContext(scene, embreeScene.sphereGeometryId()),
-                              perAxis, nonFinite};
-
-        int tilesX = (width + kTileSize - 1) / kTileSize;
-        int tilesY = (height + kTileSize - 1) / kTileSize;
-        std::atomic<int> tilesDone{0};
-        auto start = std::chrono::steady_clock::now();
-        tbb::parallel_for(
-            tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-            [&](const tbb::blocked_range2d<int>& range) {
-                for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty) {
-                    for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
-                        int x0 = tx * kTileSize, y0 = ty * kTileSize;
-                        renderer.renderTile(x0, y0, std::min(x0 + kTileSize, width),
-                                            std::min(y0 + kTileSize, height), result.image);
-                        int done = tilesDone.fetch_add(1) + 1;
-                        if (options.progress) options.progress(done, tilesX * tilesY);
-                    }
-                }
-            });
-        stats.renderSeconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        stats.primaryRays = uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
-        stats.nonFinitePixels = nonFinite.load();
+        result.stats.buildSeconds = embreeScene.buildSeconds();
+        renderTiles(scene, embreeScene, options, result);
     });
+    return result;
+}
+
+RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
+                           const RenderOptions& options) {
+    RenderResult result = emptyResult(scene);
+    result.stats.buildSeconds = embreeScene.buildSeconds();
+    makeArena(options.threads).execute([&] { renderTiles(scene, embreeScene, options, result); });
     return result;
 }
 

@@ -11,4 +11,9 @@ namespace illum {
 // overrides to the Scene first). Deterministic: the same bytes at any thread count.
 RenderResult renderRaycast(const Scene& scene, const RenderOptions& options = {});
 
+class EmbreeScene;
+// The same with a BVH built beforehand from the same `scene` (benchmarks, sweeps).
+RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
+                           const RenderOptions& options = {});
+
 }  // namespace illum

@@ -1,0 +1,255 @@
+// Shaded ray-cast render against Embree alone on the same primary rays, measured side by
+// side in one run (docs/performance.md). Usage:
+//   illum_bench [--models DIR] [--width W --height H] [--threads N] [google benchmark flags]
+// DIR defaults to ../shared/models beside the repository.
+
+#include <benchmark/benchmark.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/raycast/embree_scene.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/raycast/trace_only.h"
+#include "engine/scene/scene_file.h"
+
+namespace {
+
+using namespace illum;
+
+struct Options {
+    std::string modelsDir = ILLUM_DEFAULT_MODELS_DIR;
+    int width = 1920, height = 1080, threads = 0;
+};
+
+struct BenchScene {
+    std::string name;
+    Scene scene;
+    std::unique_ptr<EmbreeScene> embree;
+};
+
+struct Bounds {
+    Vec3 lower{1e30f}, upper{-1e30f};
+    Vec3 center() const { return 0.5f * (lower + upper); }
+    Vec3 extent() const { return upper - lower; }
+};
+
+Bounds meshBounds(const Scene& scene) {
+    Bounds bounds;
+    for (const TriangleMesh& mesh : scene.meshes) {
+        for (const Vec3& p : mesh.positions) {
+            bounds.lower = glm::min(bounds.lower, p);
+            bounds.upper = glm::max(bounds.upper, p);
+        }
+    }
+    return bounds;
+}
+
+// An object seen from the front (+z), its bounds filling the frame's height.
+void frameFromOutside(Scene& scene, const Options& options) {
+    Bounds bounds = meshBounds(scene);
+    Vec3 extent = bounds.extent();
+    float halfFov = radians(scene.camera.fovYDegrees) * 0.5f;
+    float aspect = float(options.width) / float(options.height);
+    float halfSize = std::max(0.5f * extent.y, 0.5f * extent.x / aspect);
+    float distance = 0.5f * extent.z + halfSize / std::tan(halfFov);
+    scene.camera.lookAt = bounds.center();
+    scene.camera.eye = bounds.center() + Vec3(0.0f, 0.0f, distance);
+    float r = glm::length(extent);
+    scene.lights = {PointLight{Color(0.8f), bounds.center() + Vec3(r, r, r), Attenuation{}},
+                    PointLight{Color(0.5f), bounds.center() + Vec3(-r, 0.2f * r, r),
+                               Attenuation{}}};
+}
+
+// A room seen from inside, looking along its longest horizontal axis.
+void frameFromInside(Scene& scene) {
+    Bounds bounds = meshBounds(scene);
+    Vec3 center = bounds.center(), extent = bounds.extent();
+    bool alongX = extent.x >= extent.z;
+    Vec3 axis = alongX ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
+    float length = alongX ? extent.x : extent.z;
+    scene.camera.eye = center - 0.4f * length * axis + Vec3(0, 0.1f * extent.y, 0);
+    scene.camera.lookAt = center + 0.5f * length * axis;
+    scene.camera.up = Vec3(0, 1, 0);
+    scene.camera.fovYDegrees = 60.0f;
+    scene.lights = {
+        PointLight{Color(0.7f), center + Vec3(0, 0.4f * extent.y, 0), Attenuation{}},
+        PointLight{Color(0.4f), scene.camera.eye + Vec3(0, 0.3f * extent.y, 0), Attenuation{}}};
+}
+
+BenchScene loadBenchScene(const std::string& name, const std::string& objPath, bool inside,
+                          const Options& options) {
+    BenchScene bench{name, Scene{}, nullptr};
+    Scene& scene = bench.scene;
+    Material material;
+    material.name = "default";
+    material.ambient = Color(0.1f);
+    material.diffuse = Color(0.7f);
+    material.specular = Color(0.3f);
+    material.shininess = 32.0f;
+    scene.materials = {material};
+    scene.ambientIntensity = Color(0.2f);
+    scene.camera.width = options.width;
+    scene.camera.height = options.height;
+    scene.camera.fovYDegrees = 40.0f;
+    scene.settings.shading = ShadingMode::Phong;
+    loadObjMesh(objPath, Mat4(1.0f), "bench", scene);
+    if (inside) {
+        frameFromInside(scene);
+    } else {
+        frameFromOutside(scene, options);
+    }
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] { bench.embree = std::make_unique<EmbreeScene>(scene); });
+    return bench;
+}
+
+double seconds(std::chrono::steady_clock::duration d) {
+    return std::chrono::duration<double>(d).count();
+}
+
+void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options) {
+    for (BenchScene& bench : scenes) {
+        BenchScene* b = &bench;
+        int threads = options.threads;
+        auto tune = [](benchmark::internal::Benchmark* registered) {
+            registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)
+                ->ReportAggregatesOnly(true)->Iterations(2);
+        };
+        tune(benchmark::RegisterBenchmark(("build/" + b->name).c_str(),
+                                          [b, threads](benchmark::State& state) {
+            for (auto _ : state) {
+                tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+                double built = 0.0;
+                arena.execute([&] { built = EmbreeScene(b->scene).buildSeconds(); });
+                state.SetIterationTime(built);
+            }
+        }));
+        for (auto [methodName, method] :
+             {std::pair{"single", TraceMethod::Single}, {"packet16", TraceMethod::Packet16},
+              {"stream", TraceMethod::Stream}}) {
+            tune(benchmark::RegisterBenchmark(
+                ("trace/" + b->name + "/" + methodName).c_str(),
+                [b, threads, method = method](benchmark::State& state) {
+                    Camera camera(b->scene.camera, b->scene.camera.width, b->scene.camera.height);
+                    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+                    uint64_t hits = 0;
+                    for (auto _ : state) {
+                        auto start = std::chrono::steady_clock::now();
+                        arena.execute([&] { hits = tracePrimaryRays(*b->embree, camera, method); });
+                        state.SetIterationTime(seconds(std::chrono::steady_clock::now() - start));
+                    }
+                    state.counters["hit_fraction"] =
+                        double(hits) / (double(camera.width()) * camera.height());
+                    state.counters["Mrays/s"] = benchmark::Counter(
+                        double(camera.width()) * camera.height() * 1e-6,
+                        benchmark::Counter::kIsIterationInvariantRate);
+                }));
+        }
+        tune(benchmark::RegisterBenchmark(("shaded/" + b->name + "/phong").c_str(),
+                                          [b, threads](benchmark::State& state) {
+            RenderOptions renderOptions;
+            renderOptions.threads = threads;
+            RenderStats stats;
+            for (auto _ : state) {
+                stats = renderRaycast(b->scene, *b->embree, renderOptions).stats;
+                state.SetIterationTime(stats.renderSeconds);
+            }
+            state.counters["Mrays/s"] = benchmark::Counter(
+                double(stats.primaryRays) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+        }));
+    }
+}
+
+// Keeps each benchmark's median so the summary can print ratios measured in this run.
+class MedianCollector : public benchmark::ConsoleReporter {
+public:
+    std::map<std::string, double> medianMilliseconds;
+
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& run : runs) {
+            if (run.aggregate_name == "median") {
+                medianMilliseconds[run.run_name.function_name] =
+                    run.GetAdjustedRealTime();  // in the benchmark's unit: ms
+            }
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+};
+
+void printSummary(const std::vector<BenchScene>& scenes, const MedianCollector& collector,
+                  const Options& options) {
+    auto median = [&](const std::string& key) {
+        auto found = collector.medianMilliseconds.find(key);
+        return found == collector.medianMilliseconds.end() ? 0.0 : found->second;
+    };
+    std::printf("\nSummary (median of 5, ms; %dx%d, 1 spp, %s threads)\n", options.width,
+                options.height,
+                options.threads > 0 ? std::to_string(options.threads).c_str() : "all");
+    std::printf("| scene | triangles | BVH build | trace single | trace packet16 | "
+                "trace stream | shaded Phong | shaded Mrays/s | shaded / fastest trace |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    for (const BenchScene& b : scenes) {
+        double single = median("trace/" + b.name + "/single");
+        double packet = median("trace/" + b.name + "/packet16");
+        double stream = median("trace/" + b.name + "/stream");
+        double shaded = median("shaded/" + b.name + "/phong");
+        double fastest = std::min(packet, std::min(stream, single));
+        double rays = double(options.width) * options.height;
+        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
+                    b.name.c_str(), b.scene.triangleCount(), median("build/" + b.name), single,
+                    packet, stream, shaded, rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
+    }
+}
+
+Options parseOptions(int& argc, char** argv) {
+    Options options;
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        auto value = [&](const char* flag) -> const char* {
+            return std::strcmp(argv[i], flag) == 0 && i + 1 < argc ? argv[++i] : nullptr;
+        };
+        if (const char* v = value("--models")) {
+            options.modelsDir = v;
+        } else if (const char* v = value("--width")) {
+            options.width = std::atoi(v);
+        } else if (const char* v = value("--height")) {
+            options.height = std::atoi(v);
+        } else if (const char* v = value("--threads")) {
+            options.threads = std::atoi(v);
+        } else {
+            argv[kept++] = argv[i];
+        }
+    }
+    argc = kept;
+    return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options options = parseOptions(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    std::vector<BenchScene> scenes;
+    try {
+        scenes.push_back(loadBenchScene(
+            "conference", options.modelsDir + "/conference/conference.obj.gz", true, options));
+        scenes.push_back(loadBenchScene(
+            "armadillo", options.modelsDir + "/armadillo/armadillo.obj.gz", false, options));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
+        return 1;
+    }
+    registerBenchmarks(scenes, options);
+    MedianCollector collector;
+    benchmark::RunSpecifiedBenchmarks(&collector);
+    printSummary(scenes, collector, options);
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,120 @@
+#include "engine/raycast/trace_only.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <vector>
+
+#include "engine/raycast/embree_scene_impl.h"
+#include "engine/render/render.h"
+
+namespace illum {
+
+namespace {
+
+RTCRay embreeRay(const Ray& ray) {
+    RTCRay r{};
+    r.org_x = ray.origin.x;
+    r.org_y = ray.origin.y;
+    r.org_z = ray.origin.z;
+    r.dir_x = ray.direction.x;
+    r.dir_y = ray.direction.y;
+    r.dir_z = ray.direction.z;
+    r.tnear = 0.0f;
+    r.tfar = ray.tMax;
+    r.mask = ~0u;
+    return r;
+}
+
+uint64_t traceTileSingle(RTCScene scene, const Camera& camera, int x0, int y0, int x1, int y1) {
+    uint64_t hits = 0;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            RTCRayHit rayHit{};
+            rayHit.ray = embreeRay(camera.primaryRay(x + 0.5f, y + 0.5f));
+            rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene, &context, &rayHit);
+            hits += rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
+    }
+    return hits;
+}
+
+uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, int x1,
+                          int y1) {
+    uint64_t hits = 0;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int py = y0; py < y1; py += 4) {
+        for (int px = x0; px < x1; px += 4) {
+            alignas(64) RTCRayHit16 packet;
+            alignas(64) int valid[16];
+            for (int lane = 0; lane < 16; ++lane) {
+                int x = px + lane % 4, y = py + lane / 4;
+                valid[lane] = x < x1 && y < y1 ? -1 : 0;
+                setPacketLane(packet, lane, camera.primaryRay(x + 0.5f, y + 0.5f));
+            }
+            rtcIntersect16(valid, scene, &context, &packet);
+            for (int lane = 0; lane < 16; ++lane) {
+                hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+            }
+        }
+    }
+    return hits;
+}
+
+uint64_t traceTileStream(RTCScene scene, const Camera& camera, int x0, int y0, int x1,
+                         int y1) {
+    thread_local std::vector<RTCRayHit> rays;
+    rays.clear();
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            RTCRayHit rayHit{};
+            rayHit.ray = embreeRay(camera.primaryRay(x + 0.5f, y + 0.5f));
+            rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rays.push_back(rayHit);
+        }
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect1M(scene, &context, rays.data(), unsigned(rays.size()), sizeof(RTCRayHit));
+    uint64_t hits = 0;
+    for (const RTCRayHit& rayHit : rays) hits += rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    return hits;
+}
+
+}  // namespace
+
+uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method) {
+    RTCScene rtcScene = scene.impl().scene;
+    int width = camera.width(), height = camera.height();
+    int tilesX = (width + kTileSize - 1) / kTileSize;
+    int tilesY = (height + kTileSize - 1) / kTileSize;
+    tbb::combinable<uint64_t> hits([] { return uint64_t(0); });
+    tbb::parallel_for(
+        tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
+        [&](const tbb::blocked_range2d<int>& range) {
+            for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty) {
+                for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
+                    int x0 = tx * kTileSize, y0 = ty * kTileSize;
+                    int x1 = std::min(x0 + kTileSize, width);
+                    int y1 = std::min(y0 + kTileSize, height);
+                    uint64_t tileHits =
+                        method == TraceMethod::Single
+                            ? traceTileSingle(rtcScene, camera, x0, y0, x1, y1)
+                        : method == TraceMethod::Packet16
+                            ? traceTilePackets(rtcScene, camera, x0, y0, x1, y1)
+                            : traceTileStream(rtcScene, camera, x0, y0, x1, y1);
+                    hits.local() += tileHits;
+                }
+            }
+        });
+    return hits.combine(std::plus<>());
+}
+
+}  // namespace illum

@@ -1,0 +1,23 @@
+#pragma once
+// Primary rays traced with no shading, for measuring what Embree alone costs on the
+// same rays and tiles as renderRaycast (bench/ compares the two).
+
+#include <cstdint>
+
+#include "engine/raycast/embree_scene.h"
+#include "engine/scene/camera.h"
+
+namespace illum {
+
+enum class TraceMethod {
+    Single,    // rtcIntersect1, one ray at a time
+    Packet16,  // rtcIntersect16 over 4x4 pixel blocks
+    Stream,    // rtcIntersect1M over each 16x16 tile, coherent
+};
+
+// Traces one ray through each pixel centre in 16x16 tiles under tbb::parallel_for and
+// returns how many hit (so the work cannot be optimized away). Call inside the task
+// arena whose thread count is to be measured.
+uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method);
+
+}  // namespace illum

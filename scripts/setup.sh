@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian bookworm packages, as root or with sudo), then
+# configures and builds illum in Release into build/. Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(make pkg-config libembree-dev libopenimageio-dev libglm-dev libtbb-dev
+          nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
+          libgtest-dev libbenchmark-dev)
+missing=()
+for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+        missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    echo "setup: installing ${missing[*]}"
+    $sudo apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$(nproc)"
