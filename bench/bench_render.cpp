@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/image/image_io.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/raycast/trace_only.h"
@@ -25,7 +26,8 @@ using namespace illum;
 
 struct Options {
     std::string modelsDir = ILLUM_DEFAULT_MODELS_DIR;
-    int width = 1920, height = 1080, threads = 0;
+    int width = 1920, height = 1080, threads = 0, repetitions = 5;
+    std::string writeDir;  // when set, each scene's shaded render is saved there as PNG
 };
 
 struct BenchScene {
@@ -51,36 +53,28 @@ Bounds meshBounds(const Scene& scene) {
     return bounds;
 }
 
-// An object seen from the front (+z), its bounds filling the frame's height.
-void frameFromOutside(Scene& scene, const Options& options) {
+// An object seen from -z (the armadillo's front), zoomed in so that it covers most of
+// the frame.
+void frameFromOutside(Scene& scene) {
     Bounds bounds = meshBounds(scene);
-    Vec3 extent = bounds.extent();
+    Vec3 extent = bounds.extent(), center = bounds.center();
     float halfFov = radians(scene.camera.fovYDegrees) * 0.5f;
-    float aspect = float(options.width) / float(options.height);
-    float halfSize = std::max(0.5f * extent.y, 0.5f * extent.x / aspect);
-    float distance = 0.5f * extent.z + halfSize / std::tan(halfFov);
-    scene.camera.lookAt = bounds.center();
-    scene.camera.eye = bounds.center() + Vec3(0.0f, 0.0f, distance);
+    float distance = 0.5f * extent.z + 0.14f * extent.y / std::tan(halfFov);
+    center.y += 0.12f * extent.y;  // the chest
+    scene.camera.lookAt = center;
+    scene.camera.eye = center - Vec3(0.0f, 0.0f, distance);
     float r = glm::length(extent);
-    scene.lights = {PointLight{Color(0.8f), bounds.center() + Vec3(r, r, r), Attenuation{}},
-                    PointLight{Color(0.5f), bounds.center() + Vec3(-r, 0.2f * r, r),
-                               Attenuation{}}};
+    scene.lights = {PointLight{Color(0.8f), center + Vec3(r, r, -r), Attenuation{}},
+                    PointLight{Color(0.5f), center + Vec3(-r, 0.2f * r, -r), Attenuation{}}};
 }
 
-// A room seen from inside, looking along its longest horizontal axis.
+// The conference room from inside, from one corner across the table.
 void frameFromInside(Scene& scene) {
-    Bounds bounds = meshBounds(scene);
-    Vec3 center = bounds.center(), extent = bounds.extent();
-    bool alongX = extent.x >= extent.z;
-    Vec3 axis = alongX ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
-    float length = alongX ? extent.x : extent.z;
-    scene.camera.eye = center - 0.4f * length * axis + Vec3(0, 0.1f * extent.y, 0);
-    scene.camera.lookAt = center + 0.5f * length * axis;
-    scene.camera.up = Vec3(0, 1, 0);
+    scene.camera.eye = Vec3(1500, 500, -900);
+    scene.camera.lookAt = Vec3(0, 150, 0);
     scene.camera.fovYDegrees = 60.0f;
-    scene.lights = {
-        PointLight{Color(0.7f), center + Vec3(0, 0.4f * extent.y, 0), Attenuation{}},
-        PointLight{Color(0.4f), scene.camera.eye + Vec3(0, 0.3f * extent.y, 0), Attenuation{}}};
+    scene.lights = {PointLight{Color(0.7f), Vec3(333, 550, -193), Attenuation{}},
+                    PointLight{Color(0.4f), Vec3(1200, 550, -700), Attenuation{}}};
 }
 
 BenchScene loadBenchScene(const std::string& name, const std::string& objPath, bool inside,
@@ -103,7 +97,7 @@ BenchScene loadBenchScene(const std::string& name, const std::string& objPath, b
     if (inside) {
         frameFromInside(scene);
     } else {
-        frameFromOutside(scene, options);
+        frameFromOutside(scene);
     }
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] { bench.embree = std::make_unique<EmbreeScene>(scene); });
@@ -118,8 +112,9 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options)
     for (BenchScene& bench : scenes) {
         BenchScene* b = &bench;
         int threads = options.threads;
-        auto tune = [](benchmark::internal::Benchmark* registered) {
-            registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)
+        int repetitions = options.repetitions;
+        auto tune = [repetitions](benchmark::internal::Benchmark* registered) {
+            registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(repetitions)
                 ->ReportAggregatesOnly(true)->Iterations(2);
         };
         tune(benchmark::RegisterBenchmark(("build/" + b->name).c_str(),
@@ -140,29 +135,31 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options)
                     Camera camera(b->scene.camera, b->scene.camera.width, b->scene.camera.height);
                     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
                     uint64_t hits = 0;
+                    double rays = double(camera.width()) * camera.height(), megaRays = 0.0;
                     for (auto _ : state) {
                         auto start = std::chrono::steady_clock::now();
                         arena.execute([&] { hits = tracePrimaryRays(*b->embree, camera, method); });
-                        state.SetIterationTime(seconds(std::chrono::steady_clock::now() - start));
+                        double elapsed = seconds(std::chrono::steady_clock::now() - start);
+                        state.SetIterationTime(elapsed);
+                        megaRays += rays / elapsed * 1e-6;
                     }
-                    state.counters["hit_fraction"] =
-                        double(hits) / (double(camera.width()) * camera.height());
-                    state.counters["Mrays/s"] = benchmark::Counter(
-                        double(camera.width()) * camera.height() * 1e-6,
-                        benchmark::Counter::kIsIterationInvariantRate);
+                    state.counters["hit_fraction"] = double(hits) / rays;
+                    state.counters["Mrays/s"] =
+                        benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
                 }));
         }
         tune(benchmark::RegisterBenchmark(("shaded/" + b->name + "/phong").c_str(),
                                           [b, threads](benchmark::State& state) {
             RenderOptions renderOptions;
             renderOptions.threads = threads;
-            RenderStats stats;
+            double megaRays = 0.0;
             for (auto _ : state) {
-                stats = renderRaycast(b->scene, *b->embree, renderOptions).stats;
+                RenderStats stats = renderRaycast(b->scene, *b->embree, renderOptions).stats;
                 state.SetIterationTime(stats.renderSeconds);
+                megaRays += stats.megaRaysPerSecond();
             }
-            state.counters["Mrays/s"] = benchmark::Counter(
-                double(stats.primaryRays) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+            state.counters["Mrays/s"] =
+                benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
         }));
     }
 }
@@ -189,8 +186,8 @@ void printSummary(const std::vector<BenchScene>& scenes, const MedianCollector& 
         auto found = collector.medianMilliseconds.find(key);
         return found == collector.medianMilliseconds.end() ? 0.0 : found->second;
     };
-    std::printf("\nSummary (median of 5, ms; %dx%d, 1 spp, %s threads)\n", options.width,
-                options.height,
+    std::printf("\nSummary (median of %d, ms; %dx%d, 1 spp, %s threads)\n",
+                options.repetitions, options.width, options.height,
                 options.threads > 0 ? std::to_string(options.threads).c_str() : "all");
     std::printf("| scene | triangles | BVH build | trace single | trace packet16 | "
                 "trace stream | shaded Phong | shaded Mrays/s | shaded / fastest trace |\n");
@@ -223,6 +220,10 @@ Options parseOptions(int& argc, char** argv) {
             options.height = std::atoi(v);
         } else if (const char* v = value("--threads")) {
             options.threads = std::atoi(v);
+        } else if (const char* v = value("--write")) {
+            options.writeDir = v;
+        } else if (const char* v = value("--repetitions")) {
+            options.repetitions = std::max(1, std::atoi(v));
         } else {
             argv[kept++] = argv[i];
         }
@@ -245,6 +246,12 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
         return 1;
+    }
+    for (const BenchScene& b : scenes) {
+        if (options.writeDir.empty()) break;
+        std::string path = options.writeDir + "/bench-" + b.name + ".png";
+        writeImage(path, renderRaycast(b.scene, *b.embree).image, {});
+        std::printf("wrote %s\n", path.c_str());
     }
     registerBenchmarks(scenes, options);
     MedianCollector collector;

@@ -43,13 +43,12 @@ struct TileRenderer {
         for (int sample = 0; sample < samples; ++sample) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
-            Ray rays[kPacketSize];
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 int x = x0 + lane % kPacketSide, y = y0 + lane / kPacketSide;
                 valid[lane] = x < x1 && y < y1 ? -1 : 0;
                 Vec2 offset = stratifiedOffset(x, y, sample, samplesPerAxis);
-                rays[lane] = camera.primaryRay(float(x) + offset.x, float(y) + offset.y);
-                setPacketLane(packet, lane, rays[lane]);
+                setPacketLane(packet, lane, camera.eye(),
+                              camera.primaryDirection(float(x) + offset.x, float(y) + offset.y));
             }
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
@@ -57,7 +56,7 @@ struct TileRenderer {
             rtcIntersect16(valid, rtcScene, &context, &packet);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!valid[lane]) continue;
-                sums[lane] += shadeLane(packet, lane, rays[lane]);
+                sums[lane] += shadeLane(packet, lane);
             }
         }
         float weight = 1.0f / float(samples);
@@ -73,11 +72,12 @@ struct TileRenderer {
         }
     }
 
-    Color shadeLane(const RTCRayHit16& packet, int lane, const Ray& ray) const {
+    Color shadeLane(const RTCRayHit16& packet, int lane) const {
         if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) return scene.background;
         SurfaceHit hit{packet.hit.geomID[lane], packet.hit.primID[lane], packet.hit.u[lane],
-                       packet.hit.v[lane], packet.ray.tfar[lane]};
-        return shadeSurface(hit, ray, surface);
+                       packet.hit.v[lane], packet.ray.tfar[lane],
+                       Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
+        return shadeSurface(hit, packetLaneRay(packet, lane), surface);
     }
 };
 

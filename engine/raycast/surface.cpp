@@ -22,18 +22,17 @@ Color shadeVertexPoint(const Vec3& position, const Vec3& normal, const Material&
 Color shadeTriangle(const TriangleMesh& mesh, const SurfaceHit& hit, const Ray& ray,
                     const SurfaceContext& context) {
     const glm::uvec3& triangle = mesh.triangles[hit.primitiveId];
-    const Vec3& p0 = mesh.positions[triangle[0]];
-    const Vec3& p1 = mesh.positions[triangle[1]];
-    const Vec3& p2 = mesh.positions[triangle[2]];
     const Material& material = context.scene->materials[mesh.materialIds[hit.primitiveId]];
-    Vec3 faceNormal = normalizeOr(glm::cross(p1 - p0, p2 - p0), -ray.direction);
+    Vec3 faceNormal = normalizeOr(hit.geometricNormal, -ray.direction);
     float side = glm::dot(faceNormal, ray.direction) > 0.0f ? -1.0f : 1.0f;
     float w0 = 1.0f - hit.u - hit.v;
 
     switch (context.shading) {
-        case ShadingMode::Flat:
-            return shadeVertexPoint((p0 + p1 + p2) / 3.0f, side * faceNormal, material,
-                                    context);
+        case ShadingMode::Flat: {
+            Vec3 centroid = (mesh.positions[triangle[0]] + mesh.positions[triangle[1]] +
+                             mesh.positions[triangle[2]]) / 3.0f;
+            return shadeVertexPoint(centroid, side * faceNormal, material, context);
+        }
         case ShadingMode::Gouraud: {
             Color intensity(0.0f);
             for (int corner = 0; corner < 3; ++corner) {

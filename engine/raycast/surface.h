@@ -16,6 +16,7 @@ struct SurfaceHit {
     uint32_t primitiveId;
     float u, v;  // barycentrics of vertices 1 and 2 (Embree's convention)
     float t;     // distance along the unit-direction ray
+    Vec3 geometricNormal;  // unnormalized, either side (Embree's Ng)
 };
 
 // Everything per render that shading a hit reads.

@@ -56,7 +56,7 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
             for (int lane = 0; lane < 16; ++lane) {
                 int x = px + lane % 4, y = py + lane / 4;
                 valid[lane] = x < x1 && y < y1 ? -1 : 0;
-                setPacketLane(packet, lane, camera.primaryRay(x + 0.5f, y + 0.5f));
+                setPacketLane(packet, lane, camera.eye(), camera.primaryDirection(x + 0.5f, y + 0.5f));
             }
             rtcIntersect16(valid, scene, &context, &packet);
             for (int lane = 0; lane < 16; ++lane) {

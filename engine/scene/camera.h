@@ -22,8 +22,11 @@ public:
 
     // Unit-direction ray through film position (filmX, filmY) in pixels.
     Ray primaryRay(float filmX, float filmY) const {
-        Vec3 direction = topLeft_ + filmX * pixelRight_ + filmY * pixelDown_;
-        return Ray{eye_, glm::normalize(direction)};
+        return Ray{eye_, primaryDirection(filmX, filmY)};
+    }
+    // Its unit direction alone (the origin is always the eye).
+    Vec3 primaryDirection(float filmX, float filmY) const {
+        return glm::normalize(topLeft_ + filmX * pixelRight_ + filmY * pixelDown_);
     }
 
     const Vec3& eye() const { return eye_; }
