@@ -32,7 +32,8 @@ RTCBuildQuality embreeQuality(BuildQuality quality) {
     return RTC_BUILD_QUALITY_MEDIUM;
 }
 
-void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh) {
+void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
+                const ShadingMesh& shading) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // New buffers are allocated by Embree with the padding its SIMD loads need.
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -43,7 +44,11 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh) {
         mesh.triangles.size()));
     if (vertices && indices) {
         std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
-        std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * sizeof(glm::uvec3));
+        for (size_t i = 0; i < shading.records.size(); ++i) {
+            for (int corner = 0; corner < 3; ++corner) {
+                indices[3 * i + corner] = shading.records[i].vertices[corner];
+            }
+        }
     }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
@@ -79,22 +84,33 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
     if (!impl_->device) throw Error("Embree: cannot create a device");
     rtcSetDeviceErrorFunction(impl_->device, recordError, &firstError);
 
-    auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    auto start = Clock::now();
+    for (const TriangleMesh& mesh : scene.meshes) {
+        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh)));
+    }
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneBuildQuality(impl_->scene, embreeQuality(quality));
-    for (const TriangleMesh& mesh : scene.meshes) attachMesh(impl_->device, impl_->scene, mesh);
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        attachMesh(impl_->device, impl_->scene, scene.meshes[i], impl_->shadingMeshes[i]);
+    }
     if (!scene.spheres.empty()) {
         impl_->sphereGeometryId = attachSpheres(impl_->device, impl_->scene, scene.spheres);
     }
+    auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
-    impl_->buildSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    impl_->prepareSeconds = std::chrono::duration<double>(attached - start).count();
+    impl_->buildSeconds = std::chrono::duration<double>(Clock::now() - attached).count();
     checkDevice(impl_->device, firstError, "building the scene");
 }
 
 EmbreeScene::~EmbreeScene() = default;
 
 double EmbreeScene::buildSeconds() const { return impl_->buildSeconds; }
+double EmbreeScene::prepareSeconds() const { return impl_->prepareSeconds; }
+const std::vector<ShadingMesh>& EmbreeScene::shadingMeshes() const {
+    return impl_->shadingMeshes;
+}
 uint32_t EmbreeScene::sphereGeometryId() const { return impl_->sphereGeometryId; }
 
 }  // namespace illum

@@ -1,11 +1,14 @@
 #pragma once
 // The scene's geometry as one Embree scene, behind a pimpl so that no Embree type
-// leaves raycast/*.cpp. Meshes get geomIDs 0..M-1 in Scene order; analytic spheres,
-// if any, form geometry M with primID = index into Scene::spheres.
+// leaves raycast/*.cpp. Meshes get geomIDs 0..M-1 in Scene order, their triangles in
+// the order of shadingMeshes()[geomID].records (primID); analytic spheres, if any, form
+// geometry M with primID = index into Scene::spheres.
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
+#include "engine/raycast/triangle_records.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
@@ -20,7 +23,9 @@ public:
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    double buildSeconds() const;
+    double buildSeconds() const;    // Embree's BVH build (rtcCommitScene)
+    double prepareSeconds() const;  // ordering triangles and writing their records
+    const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
 
     struct Impl;

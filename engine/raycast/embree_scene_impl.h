@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "engine/math/ray.h"
 #include "engine/raycast/embree_scene.h"
@@ -16,6 +17,8 @@ struct EmbreeScene::Impl {
     RTCScene scene = nullptr;
     uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
     double buildSeconds = 0.0;
+    double prepareSeconds = 0.0;
+    std::vector<ShadingMesh> shadingMeshes;
     std::string firstError;  // written by Embree's error callback
 
     ~Impl() {

@@ -12,6 +12,7 @@
 #include "engine/raycast/embree_scene_impl.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/sampling.h"
+#include "engine/shading/phong_lanes.h"
 
 namespace illum {
 
@@ -54,10 +55,7 @@ struct TileRenderer {
             rtcInitIntersectContext(&context);
             context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
             rtcIntersect16(valid, rtcScene, &context, &packet);
-            for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (!valid[lane]) continue;
-                sums[lane] += shadeLane(packet, lane);
-            }
+            shadePacket(packet, valid, sums);
         }
         float weight = 1.0f / float(samples);
         for (int lane = 0; lane < kPacketSize; ++lane) {
@@ -72,12 +70,34 @@ struct TileRenderer {
         }
     }
 
-    Color shadeLane(const RTCRayHit16& packet, int lane) const {
-        if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) return scene.background;
-        SurfaceHit hit{packet.hit.geomID[lane], packet.hit.primID[lane], packet.hit.u[lane],
-                       packet.hit.v[lane], packet.ray.tfar[lane],
-                       Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
-        return shadeSurface(hit, packetLaneRay(packet, lane), surface);
+    // Adds each valid lane's intensity to sums: hits shaded at the hit point go through
+    // the vectorized shadeLanes together; flat and Gouraud hits one by one.
+    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums) const {
+        ShadingLanes lanes;
+        ColorLanes intensity;
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            lanes.clear(lane);
+            if (!valid[lane]) continue;
+            if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+                sums[lane] += scene.background;
+                continue;
+            }
+            SurfaceHit hit{packet.hit.geomID[lane], packet.hit.primID[lane],
+                           packet.hit.u[lane], packet.hit.v[lane], packet.ray.tfar[lane],
+                           Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                                packet.hit.Ng_z[lane])};
+            Ray ray = packetLaneRay(packet, lane);
+            ShadingPoint point;
+            if (shadingPointAtHit(hit, ray, surface, point)) {
+                lanes.set(lane, point, surface.lighting);
+            } else {
+                sums[lane] += shadeSurface(hit, ray, surface);
+            }
+        }
+        shadeLanes(lanes, surface.lighting, intensity);
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            sums[lane] += Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+        }
     }
 };
 
@@ -95,7 +115,8 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
     stats.samplesPerPixel = perAxis * perAxis;
     TileRenderer renderer{scene, camera, embreeScene.impl().scene,
-                          makeSurfaceContext(scene, embreeScene.sphereGeometryId()), perAxis,
+                          makeSurfaceContext(scene, embreeScene.shadingMeshes(),
+                                             embreeScene.sphereGeometryId()), perAxis,
                           nonFinite};
 
     int tilesX = (width + kTileSize - 1) / kTileSize;

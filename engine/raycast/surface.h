@@ -2,10 +2,12 @@
 // Turning a ray's hit into an intensity: the surface rendering methods of Lecture 07 §IX
 // applied to a hit triangle, or an analytic sphere. No Embree types.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "engine/math/ray.h"
+#include "engine/raycast/triangle_records.h"
 #include "engine/scene/scene.h"
 #include "engine/shading/phong.h"
 
@@ -22,13 +24,56 @@ struct SurfaceHit {
 // Everything per render that shading a hit reads.
 struct SurfaceContext {
     const Scene* scene;
+    const ShadingMesh* meshes;  // by geometry id, from EmbreeScene::shadingMeshes()
     LightingEnvironment lighting;
     ShadingMode shading;
     Vec3 eye;
     uint32_t sphereGeometryId;  // geometry id of Scene::spheres
 };
 
-SurfaceContext makeSurfaceContext(const Scene& scene, uint32_t sphereGeometryId);
+SurfaceContext makeSurfaceContext(const Scene& scene, const std::vector<ShadingMesh>& meshes,
+                                  uint32_t sphereGeometryId);
+
+// v / |v|, or `fallback` where v has no usable length.
+inline Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
+    float length = glm::length(v);
+    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+}
+
+// The face normal turned towards where the ray comes from.
+inline Vec3 facingNormal(const SurfaceHit& hit, const Ray& ray) {
+    Vec3 faceNormal = normalizeOr(hit.geometricNormal, -ray.direction);
+    return glm::dot(faceNormal, ray.direction) > 0.0f ? -faceNormal : faceNormal;
+}
+
+// Hits shaded at the hit point itself (Phong meshes, analytic spheres): fills `point`
+// and returns true. Flat and Gouraud meshes return false: shadeSurface shades those.
+// Inline: the caller's freshly written hit and ray then stay in registers.
+inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
+                       ShadingPoint& point) {
+    const Scene& scene = *context.scene;
+    point.position = ray.at(hit.t);
+    point.toViewer = -ray.direction;
+    if (hit.geometryId == context.sphereGeometryId) {
+        const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
+        Vec3 normal = normalizeOr(point.position - sphere.center, -ray.direction);
+        point.normal = glm::dot(normal, ray.direction) > 0.0f ? -normal : normal;  // inside
+        point.material = &scene.materials[sphere.materialId];
+        return true;
+    }
+    if (context.shading != ShadingMode::Phong) return false;
+    const TriangleRecord& record = context.meshes[hit.geometryId].records[hit.primitiveId];
+    Vec3 faceNormal = facingNormal(hit, ray);
+    Vec3 interpolated = (1.0f - hit.u - hit.v) * record.normals[0] +
+                        hit.u * record.normals[1] + hit.v * record.normals[2];
+    Vec3 normal = normalizeOr(interpolated, faceNormal);
+    // Vertex normals on the face's far side are turned with the face.
+    point.normal = glm::dot(normal, faceNormal) < 0.0f ? -normal : normal;
+    point.material = &scene.materials[record.materialId];
+    return true;
+}
+
+
 
 // Meshes: flat shades the centroid with the face normal; Gouraud interpolates the
 // intensities shaded at the three vertices; Phong shades the hit with the interpolated

@@ -1,0 +1,32 @@
+#pragma once
+// Per-triangle shading data laid out for the ray-cast path: one 64-byte record per
+// triangle (its vertex indices, material and vertex normals), in the order Embree sees
+// the triangles. That order sorts the triangles along a Morton curve of their centroids,
+// so that neighbouring rays read neighbouring records: a hit costs one cache line instead
+// of five scattered loads.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/math/types.h"
+#include "engine/scene/mesh.h"
+
+namespace illum {
+
+struct alignas(64) TriangleRecord {
+    glm::uvec3 vertices;  // into the mesh's positions and normals
+    uint32_t materialId;
+    Vec3 normals[3];      // unit vertex normals, copied from the mesh
+};
+
+struct ShadingMesh {
+    const TriangleMesh* mesh = nullptr;
+    std::vector<TriangleRecord> records;  // indexed by Embree's primID
+};
+
+// The mesh's triangle indices sorted by the Morton code of their centroids.
+std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh);
+
+ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order);
+
+}  // namespace illum

@@ -1,0 +1,143 @@
+#include "engine/shading/phong_lanes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include "engine/math/fast_pow.h"
+
+// Each light's loop is compiled for AVX-512, AVX2 and the x86-64 baseline; the loader
+// picks the best the CPU has.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ILLUM_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define ILLUM_VECTOR_CLONES
+#endif
+
+namespace illum {
+
+void ShadingLanes::set(int lane, const ShadingPoint& point,
+                       const LightingEnvironment& environment) {
+    const Material& m = *point.material;
+    positionX[lane] = point.position.x;
+    positionY[lane] = point.position.y;
+    positionZ[lane] = point.position.z;
+    normalX[lane] = point.normal.x;
+    normalY[lane] = point.normal.y;
+    normalZ[lane] = point.normal.z;
+    toViewerX[lane] = point.toViewer.x;
+    toViewerY[lane] = point.toViewer.y;
+    toViewerZ[lane] = point.toViewer.z;
+    ambientR[lane] = m.ambient.r * environment.ambientIntensity.r + m.emission.r;
+    ambientG[lane] = m.ambient.g * environment.ambientIntensity.g + m.emission.g;
+    ambientB[lane] = m.ambient.b * environment.ambientIntensity.b + m.emission.b;
+    diffuseR[lane] = m.diffuse.r;
+    diffuseG[lane] = m.diffuse.g;
+    diffuseB[lane] = m.diffuse.b;
+    specularR[lane] = m.specular.r;
+    specularG[lane] = m.specular.g;
+    specularB[lane] = m.specular.b;
+    shininess[lane] = m.shininess;
+    SpecularForm form = environment.overrideSpecular ? environment.specular : m.specularForm;
+    halfway[lane] = form == SpecularForm::Halfway;
+}
+
+void ShadingLanes::clear(int lane) {
+    positionX[lane] = positionY[lane] = positionZ[lane] = 0.0f;
+    normalX[lane] = normalY[lane] = normalZ[lane] = 0.0f;  // N.L = 0: unlit
+    toViewerX[lane] = toViewerY[lane] = 0.0f;
+    toViewerZ[lane] = 1.0f;
+    ambientR[lane] = ambientG[lane] = ambientB[lane] = 0.0f;
+    diffuseR[lane] = diffuseG[lane] = diffuseB[lane] = 0.0f;
+    specularR[lane] = specularG[lane] = specularB[lane] = 0.0f;
+    shininess[lane] = 1.0f;
+    halfway[lane] = 0;
+}
+
+namespace {
+
+// The light-independent part of one lane's light: where the light is and how strong.
+struct LightSample {
+    float toLightX, toLightY, toLightZ;  // unit
+    float attenuation;                   // f_rad * f_ang; 0 when unlit
+};
+
+inline LightSample sampleLight(const PointLight& light, const ShadingLanes& s, int i) {
+    float x = light.position.x - s.positionX[i];
+    float y = light.position.y - s.positionY[i];
+    float z = light.position.z - s.positionZ[i];
+    float distanceSquared = x * x + y * y + z * z;
+    float distance = std::sqrt(distanceSquared);
+    // A light on the surface (d = 0) gives L = 0, so N.L = 0: unlit, as in shade().
+    float inverse = 1.0f / std::max(distance, 1e-30f);
+    const Attenuation& a = light.attenuation;
+    float radial = 1.0f / (a.a0 + distance * (a.a1 + distance * a.a2));  // §II.D
+    return {x * inverse, y * inverse, z * inverse, radial};
+}
+
+inline LightSample sampleLight(const DirectionalLight& light, const ShadingLanes&, int) {
+    return {-light.direction.x, -light.direction.y, -light.direction.z, 1.0f};
+}
+
+inline LightSample sampleLight(const SpotLight& light, const ShadingLanes& s, int i) {
+    LightSample sample = sampleLight(PointLight{light.intensity, light.position,
+                                                light.attenuation}, s, i);
+    // §II.F with V_obj = -toLight, the direction from the light to the point.
+    float cosAlpha = -(sample.toLightX * light.axis.x + sample.toLightY * light.axis.y +
+                       sample.toLightZ * light.axis.z);
+    // (V_obj . V_light)^a_e; a_e = 0 gives 1 even where the cosine is 0.
+    float angular = powUnit(std::clamp(cosAlpha, 0.0f, 1.0f), light.angularExponent);
+    angular = std::max(angular, light.angularExponent == 0.0f ? 1.0f : 0.0f);
+    sample.attenuation *= cosAlpha >= light.cosCutoff ? angular : 0.0f;
+    return sample;
+}
+
+// __restrict and the local copy of the light tell the compiler that `out` overlaps
+// neither input, so that the loop vectorizes.
+template <typename LightType>
+ILLUM_VECTOR_CLONES void addLight(const LightType& lightIn, const ShadingLanes& __restrict s,
+                                  ColorLanes& __restrict out) {
+    const LightType light = lightIn;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        LightSample l = sampleLight(light, s, i);
+        float nx = s.normalX[i], ny = s.normalY[i], nz = s.normalZ[i];
+        float vx = s.toViewerX[i], vy = s.toViewerY[i], vz = s.toViewerZ[i];
+        float cosIncidence = nx * l.toLightX + ny * l.toLightY + nz * l.toLightZ;  // N.L
+        // Phong: V.R with R = 2 (N.L) N - L (§IV.C-iv).
+        float twoCos = 2.0f * cosIncidence;
+        float viewDotMirror = vx * (twoCos * nx - l.toLightX) +
+                              vy * (twoCos * ny - l.toLightY) +
+                              vz * (twoCos * nz - l.toLightZ);
+        // Halfway: N.H with H = (L + V) / |L + V|.
+        float hx = l.toLightX + vx, hy = l.toLightY + vy, hz = l.toLightZ + vz;
+        float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
+        float normalDotHalf = halfLength > 0.0f
+                                  ? (nx * hx + ny * hy + nz * hz) / halfLength
+                                  : 0.0f;
+        float cosine = s.halfway[i] ? normalDotHalf : viewDotMirror;
+        float specular = cosine > 0.0f ? powUnit(std::min(cosine, 1.0f), s.shininess[i])
+                                       : 0.0f;
+        bool lit = cosIncidence > 0.0f && l.attenuation > 0.0f;
+        float scale = lit ? l.attenuation : 0.0f;
+        float diffuse = lit ? cosIncidence : 0.0f;
+        out.r[i] += scale * light.intensity.r * (s.diffuseR[i] * diffuse + s.specularR[i] * specular);
+        out.g[i] += scale * light.intensity.g * (s.diffuseG[i] * diffuse + s.specularG[i] * specular);
+        out.b[i] += scale * light.intensity.b * (s.diffuseB[i] * diffuse + s.specularB[i] * specular);
+    }
+}
+
+}  // namespace
+
+void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
+                ColorLanes& intensity) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        intensity.r[i] = lanes.ambientR[i];  // k_a I_a + I_emiss, folded in by set()
+        intensity.g[i] = lanes.ambientG[i];
+        intensity.b[i] = lanes.ambientB[i];
+    }
+    for (const Light& light : environment.lights) {
+        std::visit([&](const auto& l) { addLight(l, lanes, intensity); }, light);
+    }
+}
+
+}  // namespace illum

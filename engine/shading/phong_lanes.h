@@ -1,0 +1,42 @@
+#pragma once
+// The shading core of phong.h over up to 16 points at once, stored as structure of
+// arrays so that the compiler vectorizes each light's loop. Same model, same cases as
+// shade(); pow is powUnit (fast_pow.h). The ray-cast path shades each 16-ray packet's
+// Phong hits through here; a test checks it against shade().
+
+#include "engine/math/types.h"
+#include "engine/scene/material.h"
+#include "engine/shading/phong.h"
+
+namespace illum {
+
+inline constexpr int kShadingLanes = 16;
+
+struct ShadingLanes {
+    template <typename T>
+    using Lanes = T[kShadingLanes];
+    alignas(64) Lanes<float> positionX, positionY, positionZ;  // world space
+    alignas(64) Lanes<float> normalX, normalY, normalZ;        // N, unit; 0 for none
+    alignas(64) Lanes<float> toViewerX, toViewerY, toViewerZ;  // V, unit
+    alignas(64) Lanes<float> ambientR, ambientG, ambientB;     // k_a I_a + I_emiss
+    alignas(64) Lanes<float> diffuseR, diffuseG, diffuseB;     // k_d
+    alignas(64) Lanes<float> specularR, specularG, specularB;  // k_s
+    alignas(64) Lanes<float> shininess;                        // n_s
+    alignas(64) Lanes<int> halfway;                            // 1: (N.H)^n_s, 0: (V.R)^n_s
+
+    // Lane `lane` gets `point`; the environment's specular override applies here.
+    void set(int lane, const ShadingPoint& point, const LightingEnvironment& environment);
+    // An inactive lane: shadeLanes gives it 0.
+    void clear(int lane);
+};
+
+struct ColorLanes {
+    alignas(64) float r[kShadingLanes], g[kShadingLanes], b[kShadingLanes];
+};
+
+// Lecture 07 §IV.F, per lane:
+// I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
+void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
+                ColorLanes& intensity);
+
+}  // namespace illum
