@@ -9,3 +9,8 @@ target_compile_definitions(illum_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(illum_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
+
+if(TARGET illum_cli)
+    add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
+             $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
+endif()

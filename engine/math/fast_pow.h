@@ -5,6 +5,7 @@
 // about 2e-7 * (1 + |y log2 x|), measured against double precision in fast_pow_test.
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace illum {

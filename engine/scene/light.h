@@ -34,7 +34,7 @@ struct SpotLight {
     Color intensity{1.0f};           // I_i
     Vec3 position{0.0f};
     Vec3 axis{0.0f, -1.0f, 0.0f};    // V_light, unit, the way the light points
-    float cosCutoff = 0.0f;          // cos(theta_e), theta_e in (0, 90] degrees in the file
+    float cosCutoff = 0.0f;          // cos(theta_e), theta_e in [0, 180] degrees in the file
     float angularExponent = 0.0f;    // a_e >= 0
     Attenuation attenuation;
 };

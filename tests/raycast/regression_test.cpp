@@ -1,14 +1,16 @@
 // Regression renders: scenes/<name>.json rendered small against tests/reference/<name>.png.
-// Tolerance (OIIO testsuite style, on sRGB-encoded values in [0, 1]): at most 2% of the
-// channel values may differ by more than 0.004 (one 8-bit step), and the RMSE must stay
-// under 0.01. Silhouette pixels may flip between hit and miss under another CPU's
-// floating point, hence no per-value hard limit. `illum_tests --update-references`
+// Tolerance (OIIO testsuite style, on sRGB-encoded values in [0, 1]): at most 0.1% of
+// the channel values may differ by more than 0.004 (one 8-bit step), and the RMSE must
+// stay under 0.004. Silhouette pixels may flip between hit and miss under another CPU's
+// floating point, hence no per-value hard limit; 0.1% still catches a 5% change of one
+// light on a scene whose objects cover a tenth of the image. `illum_tests --update-references`
 // rewrites the references.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <ostream>
 
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
@@ -23,6 +25,8 @@ struct RegressionCase {
     const char* scene;
     int width;
 };
+
+void PrintTo(const RegressionCase& c, std::ostream* out) { *out << c.scene << " at width " << c.width; }
 
 class Regression : public ::testing::TestWithParam<RegressionCase> {};
 
@@ -51,7 +55,8 @@ TEST_P(Regression, MatchesReferenceImage) {
     Image actual = readImage(actualPath), expected = readImage(referencePath);
     CompareThresholds thresholds;
     thresholds.hardFail = 1.0f;
-    thresholds.maxRmse = 0.01f;
+    thresholds.failFraction = 0.001f;
+    thresholds.maxRmse = 0.004f;
     CompareResult comparison = compareImages(actual, expected, thresholds);
     if (!comparison.passed) {
         writeImage(testing::outputPath(std::string(c.scene) + ".diff.png"),

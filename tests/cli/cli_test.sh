@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The illum command end to end: exit codes, messages, output files, determinism.
+# Usage: cli_test.sh ILLUM SOURCE_DIR WORK_DIR
+set -u
+illum=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+failures=0 passes=0
+check() {  # check NAME CONDITION...
+    local name=$1; shift
+    if "$@"; then passes=$((passes + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
+}
+
+# A small good render: the file exists, carries its metadata, and is the same at any
+# thread count.
+scene="$source/scenes/default.json"
+"$illum" render "$scene" -o "$work/one.png" --width 96 --height 54 --spp 4 --threads 1 2> "$work/one.log"
+check "good render exits 0" test $? -eq 0
+check "summary line" grep -q "96x54, 4 spp, .* triangles, .* Mrays/s" "$work/one.log"
+"$illum" render "$scene" -o "$work/two.png" --width 96 --height 54 --spp 4 --threads 2 -q
+check "same bytes at 1 and 2 threads" cmp -s "$work/one.png" "$work/two.png"
+if command -v oiiotool > /dev/null; then
+    check "metadata names the scene" sh -c "oiiotool --info -v '$work/one.png' | grep -q 'illum:sceneHash: \"fnv1a64:'"
+fi
+"$illum" render "$scene" -o "$work/out.exr" --width 8 --height 8 -q
+check "exr written" test -s "$work/out.exr"
+"$illum" render "$scene" -o "$work/out16.tif" --width 8 --height 8 --bit-depth 16 -q
+check "16-bit tiff written" test -s "$work/out16.tif"
+
+# Bad input: exit 1, a message naming file and field, and no output file.
+bad="$source/tests/bad_scenes/negative_shininess.json"
+"$illum" render "$bad" -o "$work/bad.png" 2> "$work/bad.log"
+check "bad scene exits 1" test $? -eq 1
+check "bad scene message names the file" grep -q "negative_shininess.json" "$work/bad.log"
+check "bad scene message names the field" grep -q "shininess" "$work/bad.log"
+check "bad scene writes nothing" test ! -e "$work/bad.png"
+"$illum" render "$source/no/such/scene.json" -o "$work/missing.png" 2> "$work/missing.log"
+check "missing scene exits 1" test $? -eq 1
+"$illum" render "$scene" -o "$work/x.bmpx" 2> "$work/ext.log"
+check "unknown extension exits 1" test $? -eq 1
+check "unknown extension explained" grep -q "unknown output format" "$work/ext.log"
+"$illum" render "$scene" -o "$work/x.png" --spp 3 2> "$work/spp.log"
+check "non-square spp exits 1" test $? -eq 1
+check "non-square spp explained" grep -q "square" "$work/spp.log"
+"$illum" render "$scene" -o "$work/x.png" --shading smooth 2> /dev/null
+check "unknown shading rejected" test $? -ne 0
+check "no partial files left" sh -c "! ls -A '$work' | grep -q partial"
+
+# Help explains every flag.
+"$illum" --help > "$work/help.txt"
+check "illum --help" grep -q "render" "$work/help.txt"
+"$illum" render --help > "$work/render-help.txt"
+for flag in --width --height --spp --threads --shading --specular --bit-depth --output; do
+    check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
+done
+
+echo "cli: $passes passed, $failures failed"
+test "$failures" -eq 0

@@ -1,0 +1,787 @@
+#include "engine/scene/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/math/transform.h"
+
+namespace illum {
+namespace {
+
+std::string sourcePath(const std::string& relative) {
+    return std::string(ILLUM_SOURCE_DIR) + "/" + relative;
+}
+
+std::string dataPath(const std::string& name) {
+    return sourcePath("tests/scene/data/" + name);
+}
+
+// Inline scenes are named as if they were in tests/scene/data, so meshes resolve there.
+Scene parse(const std::string& text) {
+    return parseSceneText(text, dataPath("inline.json"));
+}
+
+std::string withCamera(const std::string& members) {
+    std::string camera = R"("camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]})";
+    return "{" + camera + (members.empty() ? "" : ", " + members) + "}";
+}
+
+Scene parseWith(const std::string& members) { return parse(withCamera(members)); }
+
+SceneError parseError(const std::string& text) {
+    try {
+        parse(text);
+    } catch (const SceneError& error) {
+        return error;
+    }
+    ADD_FAILURE() << "no SceneError for: " << text;
+    return SceneError("", "", "");
+}
+
+void expectNear(Vec3 actual, Vec3 expected, float tolerance = 1e-5f) {
+    EXPECT_NEAR(actual.x, expected.x, tolerance);
+    EXPECT_NEAR(actual.y, expected.y, tolerance);
+    EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
+const Material& materialNamed(const Scene& scene, const std::string& name) {
+    for (const Material& material : scene.materials) {
+        if (material.name == name) return material;
+    }
+    ADD_FAILURE() << "no material " << name;
+    return scene.materials.front();
+}
+
+bool hasWarningContaining(const Scene& scene, const std::string& text) {
+    for (const std::string& warning : scene.warnings) {
+        if (warning.find(text) != std::string::npos) return true;
+    }
+    return false;
+}
+
+// --- defaults and each documented field ---
+
+TEST(SceneFile, OnlyACameraGivesTheDocumentedDefaults) {
+    Scene scene = parse(withCamera(""));
+    EXPECT_EQ(scene.camera.up, Vec3(0, 1, 0));
+    EXPECT_FLOAT_EQ(scene.camera.fovYDegrees, 45.0f);
+    EXPECT_EQ(scene.camera.width, 640);
+    EXPECT_EQ(scene.camera.height, 480);
+    EXPECT_EQ(scene.ambientIntensity, Color(0.0f));
+    EXPECT_EQ(scene.background, Color(0.0f));
+    EXPECT_EQ(scene.settings.samplesPerPixel, 1);
+    EXPECT_EQ(scene.settings.shading, ShadingMode::Phong);
+    EXPECT_FALSE(scene.settings.overrideSpecular);
+    EXPECT_EQ(scene.settings.transparency, TransparencyModel::Refract);
+    EXPECT_EQ(scene.settings.maxDepth, 8);
+    EXPECT_TRUE(scene.lights.empty());
+    EXPECT_TRUE(scene.meshes.empty());
+    EXPECT_TRUE(scene.spheres.empty());
+    EXPECT_FALSE(scene.fog.enabled());
+    EXPECT_EQ(scene.fog.color, Color(0.5f));
+    EXPECT_TRUE(scene.fog.background);
+    ASSERT_EQ(scene.materials.size(), 1u);
+    const Material& builtIn = scene.materials[0];
+    EXPECT_EQ(builtIn.name, "default");
+    EXPECT_EQ(builtIn.ambient, Color(0.1f));
+    EXPECT_EQ(builtIn.diffuse, Color(0.8f));
+    EXPECT_EQ(builtIn.specular, Color(0.0f));
+    EXPECT_FLOAT_EQ(builtIn.shininess, 1.0f);
+    EXPECT_EQ(builtIn.emission, Color(0.0f));
+    EXPECT_EQ(builtIn.specularForm, SpecularForm::Phong);
+    EXPECT_FLOAT_EQ(builtIn.transparency, 0.0f);
+    EXPECT_FLOAT_EQ(builtIn.refractiveIndex, 1.0f);
+    EXPECT_EQ(builtIn.transmissionFilter, Color(1.0f));
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(SceneFile, Camera) {
+    Scene scene =
+        parse(R"({"camera": {"eye": [1, 2, 3], "lookAt": [4, 5, 6], "up": [0, 0, 1],
+                                       "fovY": 60, "width": 320, "height": 200}})");
+    EXPECT_EQ(scene.camera.eye, Vec3(1, 2, 3));
+    EXPECT_EQ(scene.camera.lookAt, Vec3(4, 5, 6));
+    EXPECT_EQ(scene.camera.up, Vec3(0, 0, 1));
+    EXPECT_FLOAT_EQ(scene.camera.fovYDegrees, 60.0f);
+    EXPECT_EQ(scene.camera.width, 320);
+    EXPECT_EQ(scene.camera.height, 200);
+}
+
+TEST(SceneFile, LargestImageIsAccepted) {
+    Scene scene = parse(R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0],
+                                       "width": 16384, "height": 4096}})");
+    EXPECT_EQ(scene.camera.width * scene.camera.height, 67108864);
+}
+
+TEST(SceneFile, AmbientAndBackgroundColours) {
+    Scene grey = parseWith(R"("ambient": 0.25, "background": 2)");
+    EXPECT_EQ(grey.ambientIntensity, Color(0.25f));
+    EXPECT_EQ(grey.background, Color(2.0f));
+    Scene rgb = parseWith(R"("ambient": [0.1, 0.2, 0.3], "background": [1, 0.5, 0])");
+    EXPECT_EQ(rgb.ambientIntensity, Color(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(rgb.background, Color(1.0f, 0.5f, 0.0f));
+}
+
+TEST(SceneFile, RenderSettings) {
+    Scene scene =
+        parseWith(R"("render": {"spp": 16, "shading": "gouraud", "specular": "halfway",
+                                          "transparency": "blend", "maxDepth": 0})");
+    EXPECT_EQ(scene.settings.samplesPerPixel, 16);
+    EXPECT_EQ(scene.settings.shading, ShadingMode::Gouraud);
+    EXPECT_TRUE(scene.settings.overrideSpecular);
+    EXPECT_EQ(scene.settings.specular, SpecularForm::Halfway);
+    EXPECT_EQ(scene.settings.transparency, TransparencyModel::Blend);
+    EXPECT_EQ(scene.settings.maxDepth, 0);
+
+    Scene flat =
+        parseWith(R"("render": {"shading": "flat", "specular": "phong", "spp": 1024})");
+    EXPECT_EQ(flat.settings.shading, ShadingMode::Flat);
+    EXPECT_TRUE(flat.settings.overrideSpecular);
+    EXPECT_EQ(flat.settings.specular, SpecularForm::Phong);
+    EXPECT_EQ(flat.settings.samplesPerPixel, 1024);
+}
+
+TEST(SceneFile, PointLight) {
+    Scene scene = parseWith(R"("lights": [
+        {"type": "point", "position": [1, 2, 3]},
+        {"type": "point", "position": [0, 0, 0], "intensity": [1, 0.5, 0.25],
+         "attenuation": [0, 0.5, 2]}])");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    const auto& plain = std::get<PointLight>(scene.lights[0]);
+    EXPECT_EQ(plain.position, Vec3(1, 2, 3));
+    EXPECT_EQ(plain.intensity, Color(1.0f));
+    EXPECT_TRUE(plain.attenuation.isNone());
+    const auto& attenuated = std::get<PointLight>(scene.lights[1]);
+    EXPECT_EQ(attenuated.intensity, Color(1.0f, 0.5f, 0.25f));
+    EXPECT_FLOAT_EQ(attenuated.attenuation.a0, 0.0f);
+    EXPECT_FLOAT_EQ(attenuated.attenuation.a1, 0.5f);
+    EXPECT_FLOAT_EQ(attenuated.attenuation.a2, 2.0f);
+}
+
+TEST(SceneFile, DirectionalLightIsNormalized) {
+    Scene scene = parseWith(R"("lights": [{"type": "directional", "direction": [0, -3, 4],
+                                           "intensity": 0.5}])");
+    const auto& light = std::get<DirectionalLight>(scene.lights.at(0));
+    expectNear(light.direction, Vec3(0, -0.6f, 0.8f));
+    EXPECT_EQ(light.intensity, Color(0.5f));
+}
+
+TEST(SceneFile, SpotLightStoresCosCutoff) {
+    Scene scene = parseWith(R"("lights": [{"type": "spot", "position": [0, 4, 0],
+        "axis": [0, -2, 0], "cutoff": 60, "exponent": 8, "attenuation": [1, 0, 0.1],
+        "intensity": 3}])");
+    const auto& spot = std::get<SpotLight>(scene.lights.at(0));
+    EXPECT_EQ(spot.position, Vec3(0, 4, 0));
+    expectNear(spot.axis, Vec3(0, -1, 0));
+    EXPECT_NEAR(spot.cosCutoff, 0.5f, 1e-6f);
+    EXPECT_FLOAT_EQ(spot.angularExponent, 8.0f);
+    EXPECT_FLOAT_EQ(spot.attenuation.a2, 0.1f);
+    EXPECT_EQ(spot.intensity, Color(3.0f));
+
+    Scene defaults = parseWith(R"("lights": [{"type": "spot", "position": [0, 4, 0],
+        "axis": [0, -1, 0], "cutoff": 180}])");
+    const auto& wide = std::get<SpotLight>(defaults.lights.at(0));
+    EXPECT_NEAR(wide.cosCutoff, -1.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(wide.angularExponent, 0.0f);
+    EXPECT_TRUE(wide.attenuation.isNone());
+}
+
+TEST(SceneFile, MaterialFieldsInFileOrder) {
+    Scene scene = parseWith(R"("materials": {
+        "zinc": {"ambient": 0.2, "diffuse": [0.1, 0.2, 0.3], "specular": [2, 2, 2],
+                 "shininess": 80, "emission": [0, 0, 1], "specularForm": "halfway",
+                 "transparency": 0.75, "refractiveIndex": 1.5,
+                 "transmissionFilter": [1, 0.5, 0]},
+        "apple": {}})");
+    ASSERT_EQ(scene.materials.size(), 3u);
+    EXPECT_EQ(scene.materials[0].name, "default");
+    EXPECT_EQ(scene.materials[1].name, "zinc");  // file order, not alphabetical
+    EXPECT_EQ(scene.materials[2].name, "apple");
+    const Material& zinc = scene.materials[1];
+    EXPECT_EQ(zinc.ambient, Color(0.2f));
+    EXPECT_EQ(zinc.diffuse, Color(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(zinc.specular, Color(2.0f));  // above 1 is allowed
+    EXPECT_FLOAT_EQ(zinc.shininess, 80.0f);
+    EXPECT_EQ(zinc.emission, Color(0, 0, 1));
+    EXPECT_EQ(zinc.specularForm, SpecularForm::Halfway);
+    EXPECT_FLOAT_EQ(zinc.transparency, 0.75f);
+    EXPECT_FLOAT_EQ(zinc.refractiveIndex, 1.5f);
+    EXPECT_EQ(zinc.transmissionFilter, Color(1.0f, 0.5f, 0.0f));
+    const Material& apple = scene.materials[2];
+    EXPECT_EQ(apple.diffuse, Color(0.8f));
+    EXPECT_FLOAT_EQ(apple.shininess, 1.0f);
+}
+
+TEST(SceneFile, DefaultMaterialCanBeReplaced) {
+    Scene scene = parseWith(R"("materials": {"red": {"diffuse": [1, 0, 0]},
+                                              "default": {"diffuse": 0.5}},
+                               "objects": [{"type": "sphere"}])");
+    ASSERT_EQ(scene.materials.size(), 2u);
+    EXPECT_EQ(scene.materials[0].name, "default");
+    EXPECT_EQ(scene.materials[0].diffuse, Color(0.5f));
+    EXPECT_EQ(scene.materials[0].ambient, Color(0.1f));
+    EXPECT_EQ(scene.materials[1].name, "red");
+    EXPECT_EQ(scene.spheres.at(0).materialId, 0u);
+}
+
+TEST(SceneFile, AnalyticSphereWithTransform) {
+    Scene scene = parseWith(R"("materials": {"red": {}, "blue": {}}, "objects": [
+        {"type": "sphere", "name": "ball", "material": "blue", "center": [1, 0, 0],
+         "radius": 0.5, "transform": {"translate": [0, 0, -2], "rotate": [0, 0, 90],
+                                      "scale": 2}},
+        {"type": "sphere", "transform": {"scale": [-3, 3, 3]}}])");
+    ASSERT_EQ(scene.spheres.size(), 2u);
+    const AnalyticSphere& ball = scene.spheres[0];
+    EXPECT_EQ(ball.name, "ball");
+    EXPECT_EQ(ball.materialId, 2u);
+    expectNear(ball.center, Vec3(0, 2, -2));  // scaled, rotated about z, then moved
+    EXPECT_FLOAT_EQ(ball.radius, 1.0f);
+    EXPECT_EQ(scene.spheres[1].center, Vec3(0.0f));
+    EXPECT_FLOAT_EQ(scene.spheres[1].radius, 3.0f);
+    EXPECT_EQ(scene.spheres[1].materialId, 0u);
+    EXPECT_TRUE(scene.meshes.empty());
+}
+
+TEST(SceneFile, TessellatedSphere) {
+    Scene scene =
+        parseWith(R"("objects": [{"type": "tessellatedSphere", "center": [0, 1, 0],
+        "radius": 2, "segments": 8, "transform": {"translate": [5, 0, 0]}}])");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const TriangleMesh& mesh = scene.meshes[0];
+    EXPECT_EQ(mesh.triangleCount(), size_t(2 * 8 * 3));
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        Vec3 offset = mesh.positions[i] - Vec3(5, 1, 0);
+        EXPECT_NEAR(glm::length(offset), 2.0f, 1e-5f);
+        expectNear(mesh.normals[i], offset / 2.0f);
+    }
+    EXPECT_TRUE(scene.spheres.empty());
+}
+
+TEST(SceneFile, NonUniformScaleTransformsNormalsByTheInverseTranspose) {
+    Scene scene = parseWith(R"("objects": [{"type": "tessellatedSphere", "segments": 16,
+        "transform": {"scale": [2, 1, 0.5]}}])");
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    const Vec3 axes(2, 1, 0.5f);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        // The ellipsoid's normal is the gradient of sum (p_k / axes_k)^2.
+        Vec3 gradient = glm::normalize(mesh.positions[i] / (axes * axes));
+        expectNear(mesh.normals[i], gradient, 1e-5f);
+    }
+}
+
+TEST(SceneFile, QuadAndPlane) {
+    Scene scene = parseWith(R"("objects": [
+        {"type": "quad", "size": [2, 4], "transform": {"translate": [0, -1, 0]}},
+        {"type": "plane", "transform": {"rotate": [90, 0, 0]}}])");
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    for (const Vec3& p : scene.meshes[0].positions) {
+        EXPECT_FLOAT_EQ(p.y, -1.0f);
+        EXPECT_FLOAT_EQ(std::abs(p.x), 1.0f);
+        EXPECT_FLOAT_EQ(std::abs(p.z), 2.0f);
+    }
+    for (const Vec3& n : scene.meshes[0].normals) expectNear(n, Vec3(0, 1, 0));
+    for (const Vec3& n : scene.meshes[1].normals)
+        expectNear(n, Vec3(0, 0, 1));  // +y about x
+}
+
+TEST(SceneFile, BoxSizeAndMirroredBoxStaysOutward) {
+    Scene scene = parseWith(R"("materials": {"red": {}}, "objects": [
+        {"type": "box", "size": [1, 2, 3], "material": "red"},
+        {"type": "box", "transform": {"scale": [-1, 1, 1]}}])");
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    for (const Vec3& p : scene.meshes[0].positions)
+        EXPECT_EQ(glm::abs(p), Vec3(0.5f, 1, 1.5f));
+    for (uint32_t id : scene.meshes[0].materialIds) EXPECT_EQ(id, 1u);
+    for (const TriangleMesh& mesh : scene.meshes) {
+        for (const glm::uvec3& t : mesh.triangles) {
+            Vec3 a = mesh.positions[t.x], b = mesh.positions[t.y],
+                 c = mesh.positions[t.z];
+            Vec3 faceNormal = glm::cross(b - a, c - a);
+            EXPECT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f), 0.0f);
+            EXPECT_GT(glm::dot(faceNormal, mesh.normals[t.x]), 0.0f);
+        }
+    }
+}
+
+TEST(SceneFile, Fog) {
+    Scene scene = parseWith(R"("fog": {"density": 0.5, "color": [0.1, 0.2, 0.3],
+                                       "background": false})");
+    EXPECT_FLOAT_EQ(scene.fog.density, 0.5f);
+    EXPECT_TRUE(scene.fog.enabled());
+    EXPECT_EQ(scene.fog.color, Color(0.1f, 0.2f, 0.3f));
+    EXPECT_FALSE(scene.fog.background);
+}
+
+TEST(SceneFile, CommentsAreAllowedInEveryObject) {
+    Scene scene = parse(R"({"comment": "top",
+        "camera": {"comment": "c", "eye": [0, 0, 5], "lookAt": [0, 0, 0]},
+        "render": {"comment": "r"}, "fog": {"comment": "f"},
+        "lights": [{"comment": "l", "type": "point", "position": [0, 1, 0]}],
+        "materials": {"comment": "not a material", "m": {"comment": "m"}},
+        "objects": [{"comment": "o", "type": "box", "material": "m",
+                     "transform": {"comment": "t"}}]})");
+    EXPECT_EQ(scene.materials.size(), 2u);
+    EXPECT_EQ(scene.meshes.size(), 1u);
+}
+
+TEST(SceneFile, SourcePathAndHash) {
+    const std::string text = R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]}})";
+    Scene scene = parseSceneText(text, "some/where.json");
+    EXPECT_EQ(scene.sourcePath, "some/where.json");
+    EXPECT_EQ(scene.sourceHash, "fnv1a64:85d75322cb9725f2");  // computed independently
+    EXPECT_EQ(parseSceneText(text, "other.json").sourceHash, scene.sourceHash);
+    Scene changed = parseSceneText(text + " ", "some/where.json");
+    EXPECT_NE(changed.sourceHash, scene.sourceHash);
+    EXPECT_TRUE(std::regex_match(changed.sourceHash, std::regex("fnv1a64:[0-9a-f]{16}")));
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    EXPECT_TRUE(in) << path;
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+TEST(SceneFile, ParseSceneFileHashesTheFileBytes) {
+    const std::string file = dataPath("example.json");
+    Scene fromFile = parseSceneFile(file);
+    EXPECT_EQ(fromFile.sourcePath, file);
+    EXPECT_EQ(fromFile.sourceHash, parseSceneText(readText(file), file).sourceHash);
+}
+
+// The first ```json block of docs/scene-format.md is tests/scene/data/example.json.
+TEST(SceneFile, TheDocumentedExampleIsTheExampleFile) {
+    const std::string doc = readText(sourcePath("docs/scene-format.md"));
+    size_t start = doc.find("```json\n");
+    ASSERT_NE(start, std::string::npos);
+    start += 8;
+    size_t end = doc.find("```", start);
+    EXPECT_EQ(doc.substr(start, end - start), readText(dataPath("example.json")));
+    Scene scene = parseSceneFile(dataPath("example.json"));
+    EXPECT_EQ(scene.lights.size(), 3u);
+    EXPECT_EQ(scene.materials.size(), 4u);
+    EXPECT_EQ(scene.meshes.size(), 3u);
+    EXPECT_EQ(scene.spheres.size(), 1u);
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+// --- meshes from OBJ files ---
+
+TEST(ObjMesh, WithoutNormalsComputesOutwardVertexNormals) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "tetra.obj"}])");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const TriangleMesh& mesh = scene.meshes[0];
+    EXPECT_EQ(mesh.name, "tetra.obj");
+    EXPECT_EQ(mesh.positions.size(), 4u);
+    EXPECT_EQ(mesh.triangleCount(), 4u);
+    ASSERT_EQ(mesh.normals.size(), 4u);
+    for (uint32_t id : mesh.materialIds) EXPECT_EQ(id, 0u);
+    const Vec3 centroid(0.25f);
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0f, 1e-5f);
+        EXPECT_GT(glm::dot(mesh.normals[i], mesh.positions[i] - centroid), 0.0f);
+    }
+    expectNear(mesh.normals[0], -glm::normalize(Vec3(1.0f)));  // the corner at the origin
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(ObjMesh, GzipMatchesThePlainFile) {
+    Scene plain = parseWith(R"("objects": [{"type": "mesh", "file": "tetra.obj"}])");
+    Scene gz = parseWith(R"("objects": [{"type": "mesh", "file": "tetra.obj.gz"}])");
+    ASSERT_EQ(gz.meshes.size(), 1u);
+    EXPECT_EQ(gz.meshes[0].name, "tetra.obj.gz");
+    EXPECT_EQ(gz.meshes[0].positions, plain.meshes[0].positions);
+    EXPECT_EQ(gz.meshes[0].triangles, plain.meshes[0].triangles);
+    EXPECT_EQ(gz.meshes[0].normals, plain.meshes[0].normals);
+}
+
+TEST(ObjMesh, WithNormalsMergesEqualCornersAndNormalizes) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "normals.obj",
+                                           "name": "square"}])");
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    EXPECT_EQ(mesh.name, "square");
+    EXPECT_EQ(mesh.triangleCount(), 3u);   // the quad is split in two
+    EXPECT_EQ(mesh.positions.size(), 7u);  // 4 with normal 1, 3 more with normal 2
+    for (size_t i = 0; i < 4; ++i) expectNear(mesh.normals[i], Vec3(0, 0, 1));
+    for (size_t i = 4; i < 7; ++i) expectNear(mesh.normals[i], Vec3(0, 1, 0));
+}
+
+TEST(ObjMesh, TransformAppliesToPositionsAndNormals) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "normals.obj",
+        "transform": {"translate": [1, 2, 3], "rotate": [90, 0, 0],
+                      "scale": [2, 2, 1]}}])");
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    // Scaled by (2, 2, 1), rotated 90 degrees about x (y -> z), moved by (1, 2, 3).
+    const std::vector<Vec3> corners = {Vec3(1, 2, 3), Vec3(3, 2, 3), Vec3(3, 2, 5),
+                                       Vec3(1, 2, 5)};
+    for (const Vec3& p : mesh.positions) {
+        bool found = false;
+        for (const Vec3& corner : corners)
+            found = found || glm::distance(p, corner) < 1e-5f;
+        EXPECT_TRUE(found) << p.x << " " << p.y << " " << p.z;
+    }
+    expectNear(mesh.positions[0], Vec3(1, 2, 3));
+    expectNear(mesh.normals[0], Vec3(0, -1, 0));  // +z about x by 90 degrees
+    expectNear(mesh.normals[4], Vec3(0, 0, 1));   // +y about x by 90 degrees
+}
+
+TEST(ObjMesh, NegativeIndicesAreRelative) {
+    Scene scene =
+        parseWith(R"("objects": [{"type": "mesh", "file": "negative_index.obj"}])");
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    ASSERT_EQ(mesh.triangleCount(), 2u);
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].z], Vec3(0, 0, 1));
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].x], Vec3(0, 0, 0));
+}
+
+TEST(ObjMesh, ZeroOrMissingNormalsAreComputedWithAWarning) {
+    Scene zero =
+        parseWith(R"("objects": [{"type": "mesh", "file": "zero_normals.obj"}])");
+    EXPECT_TRUE(hasWarningContaining(zero, "zero_normals.obj: some normals are zero"));
+    for (const Vec3& n : zero.meshes.at(0).normals) expectNear(n, Vec3(0, 0, 1));
+    Scene partial =
+        parseWith(R"("objects": [{"type": "mesh", "file": "partial_normals.obj"}])");
+    EXPECT_TRUE(
+        hasWarningContaining(partial, "partial_normals.obj: some faces have no normals"));
+    for (const Vec3& n : partial.meshes.at(0).normals) expectNear(n, Vec3(0, 0, 1));
+}
+
+// Material of the triangle after the `usemtl` of the given number in materials.obj.
+const Material& faceMaterial(const Scene& scene, size_t face) {
+    return scene.materials.at(scene.meshes.at(0).materialIds.at(face));
+}
+
+TEST(ObjMesh, MtlMaterialsMapToTheLectureCoefficients) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "materials.obj"}])");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    ASSERT_EQ(scene.materials.size(), 14u);  // default + 13 from the MTL
+    EXPECT_EQ(scene.materials[1].name, "materials.obj:unlit");
+    EXPECT_EQ(faceMaterial(scene, 0).name, "default");  // before any usemtl
+    EXPECT_EQ(faceMaterial(scene, 1).name, "materials.obj:unlit");
+    EXPECT_EQ(faceMaterial(scene, 13).name, "materials.obj:clamped");
+    EXPECT_EQ(faceMaterial(scene, 14).name, "default");  // usemtl not in the MTL
+
+    const Material& unlit = materialNamed(scene, "materials.obj:unlit");  // illum 0
+    expectNear(unlit.emission, Color(0.2f, 0.4f, 0.6f) + Color(0.1f));
+    expectNear(unlit.ambient, Color(0.0f));
+    expectNear(unlit.diffuse, Color(0.0f));
+    expectNear(unlit.specular, Color(0.0f));
+
+    const Material& matte = materialNamed(scene, "materials.obj:matte");  // illum 1
+    expectNear(matte.ambient, Color(0.1f, 0.2f, 0.3f));
+    expectNear(matte.diffuse, Color(0.4f, 0.5f, 0.6f));
+    expectNear(matte.specular, Color(0.0f));
+
+    const Material& phong = materialNamed(scene, "materials.obj:phong");  // illum 2
+    expectNear(phong.ambient, Color(0.1f));
+    expectNear(phong.diffuse, Color(0.5f, 0.25f, 0.125f));
+    expectNear(phong.specular, Color(0.5f));
+    EXPECT_FLOAT_EQ(phong.shininess, 1.0f);  // Ns 0 is raised to 1
+    expectNear(phong.emission, Color(1, 2, 3));
+    EXPECT_FLOAT_EQ(phong.transparency, 0.0f);
+    EXPECT_FLOAT_EQ(phong.refractiveIndex, 1.0f);  // opaque: Ni not used
+
+    const Material& shiny = materialNamed(scene, "materials.obj:shiny");  // illum 3
+    expectNear(shiny.diffuse, Color(0.25f));                              // ".25" parses
+    expectNear(shiny.specular, Color(0.8f));
+    EXPECT_FLOAT_EQ(shiny.shininess, 64.0f);
+    expectNear(shiny.ambient, Color(0.0f));  // tinyobj's Ka default
+}
+
+TEST(ObjMesh, MtlTransparencyModels) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "materials.obj"}])");
+    const Material& glass4 = materialNamed(scene, "materials.obj:glass4");  // d 0.25, Tf
+    EXPECT_FLOAT_EQ(glass4.transparency, 0.75f);
+    expectNear(glass4.transmissionFilter, Color(0.5f, 1.0f, 0.5f));
+    EXPECT_FLOAT_EQ(glass4.refractiveIndex, 1.5f);
+
+    const Material& glass6 = materialNamed(scene, "materials.obj:glass6");  // Tf only
+    EXPECT_NEAR(glass6.transparency, 0.6f, 1e-6f);  // 1 - mean(Tf)
+    expectNear(glass6.transmissionFilter, Color(1.0f / 3.0f, 2.0f / 3.0f, 1.0f));
+    EXPECT_FLOAT_EQ(glass6.refractiveIndex, 1.33f);
+
+    const Material& glass7 =
+        materialNamed(scene, "materials.obj:glass7");  // Tr 0.75, Ni 0
+    EXPECT_FLOAT_EQ(glass7.transparency, 0.75f);
+    expectNear(glass7.transmissionFilter, Color(1.0f));
+    EXPECT_FLOAT_EQ(glass7.refractiveIndex, 1.0f);
+
+    const Material& glass9 =
+        materialNamed(scene, "materials.obj:glass9");  // no refraction
+    EXPECT_FLOAT_EQ(glass9.transparency, 0.5f);
+    EXPECT_FLOAT_EQ(glass9.refractiveIndex, 1.0f);
+
+    const Material& opaque =
+        materialNamed(scene, "materials.obj:opaque_d");  // d, illum 2
+    EXPECT_FLOAT_EQ(opaque.transparency, 0.0f);
+    EXPECT_TRUE(hasWarningContaining(scene, "'opaque_d' has d 0.5 but illum 2"));
+
+    const Material& clamped = materialNamed(scene, "materials.obj:clamped");
+    expectNear(clamped.ambient, Color(0.0f, 0.5f, 2.0f));  // negative to 0, above 1 kept
+    EXPECT_FLOAT_EQ(clamped.shininess, 1.0f);
+    EXPECT_FLOAT_EQ(clamped.transparency, 0.5f);
+    expectNear(clamped.transmissionFilter, Color(1.0f));  // Tf 2 clamped
+    EXPECT_FLOAT_EQ(clamped.refractiveIndex, 100.0f);
+}
+
+TEST(ObjMesh, MtlMissingIllumTexturesAndUndefinedNames) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "materials.obj"}])");
+    const Material& noIllum =
+        materialNamed(scene, "materials.obj:noillum");  // as illum 2
+    expectNear(noIllum.diffuse, Color(1.0f));
+    expectNear(noIllum.emission, Color(0.0f));
+    const Material& textured = materialNamed(scene, "materials.obj:textured");
+    // tinyobj rc10 gives 0.6 for map_Kd without Kd only in an MTL where no earlier
+    // material had a Kd (its flag is not reset by newmtl); here earlier ones do.
+    expectNear(textured.diffuse, Color(0.0f));
+    const Material& badIllum = materialNamed(scene, "materials.obj:bad_illum");
+    expectNear(badIllum.diffuse, Color(0.3f));
+    EXPECT_TRUE(hasWarningContaining(scene, "'bad_illum' has illum 12"));
+    EXPECT_TRUE(
+        hasWarningContaining(scene, "texture maps are ignored: wood.png, wood_bump.png"));
+    EXPECT_TRUE(hasWarningContaining(scene, "usemtl 'not_in_the_mtl' is not defined"));
+    EXPECT_EQ(scene.warnings.size(), 4u);
+}
+
+TEST(ObjMesh, MaterialOverrideReplacesTheMtl) {
+    Scene scene = parseWith(R"("materials": {"red": {"diffuse": [1, 0, 0]}},
+        "objects": [{"type": "mesh", "file": "materials.obj", "material": "red"}])");
+    EXPECT_EQ(scene.materials.size(), 2u);
+    for (uint32_t id : scene.meshes.at(0).materialIds) EXPECT_EQ(id, 1u);
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(ObjMesh, MissingMtlIsAWarning) {
+    Scene scene =
+        parseWith(R"("objects": [{"type": "mesh", "file": "missing_mtl.obj"}])");
+    EXPECT_EQ(scene.materials.size(), 1u);
+    EXPECT_EQ(scene.meshes.at(0).materialIds, std::vector<uint32_t>{0});
+    EXPECT_TRUE(hasWarningContaining(scene, "cannot open MTL file 'does_not_exist.mtl'"));
+}
+
+TEST(ObjMesh, CrlfLineEndings) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "crlf.obj"}])");
+    EXPECT_EQ(faceMaterial(scene, 0).name, "crlf.obj:red");
+    EXPECT_EQ(faceMaterial(scene, 1).name, "crlf.obj:white");
+    EXPECT_EQ(faceMaterial(scene, 1).diffuse, Color(1.0f));
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(ObjMesh, TwoObjectsFromOneFileKeepSeparateMaterialIds) {
+    Scene scene = parseWith(R"("objects": [{"type": "mesh", "file": "crlf.obj"},
+                                           {"type": "mesh", "file": "crlf.obj"}])");
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    EXPECT_EQ(scene.materials.size(), 5u);
+    EXPECT_EQ(scene.materials.at(scene.meshes[1].materialIds[0]).name, "crlf.obj:red");
+}
+
+TEST(LoadObjMesh, AppendsToTheSceneAndNamesTheKeyInErrors) {
+    Scene scene;
+    scene.materials.push_back(Material{"default"});
+    loadObjMesh(dataPath("crlf.obj"), Mat4(1.0f), "objects[4]", scene);
+    EXPECT_EQ(scene.meshes.size(), 1u);
+    EXPECT_EQ(scene.materials.size(), 3u);
+    EXPECT_EQ(scene.meshes[0].materialIds, (std::vector<uint32_t>{1, 2}));
+    try {
+        loadObjMesh(dataPath("bad_index.obj"), Mat4(1.0f), "objects[4]", scene);
+        FAIL() << "no error";
+    } catch (const SceneError& error) {
+        EXPECT_EQ(error.file(), dataPath("bad_index.obj"));
+        EXPECT_EQ(error.key(), "objects[4].file");
+        EXPECT_EQ(error.message(),
+                  "face 3 refers to vertex 99 but the file has 4 vertices");
+    }
+    EXPECT_EQ(scene.meshes.size(), 1u);  // nothing added by the failed load
+}
+
+// Optional: the shared models next to the repository, when present.
+TEST(ObjMesh, SharedCornellBoxIfPresent) {
+    const std::string path =
+        sourcePath("../shared/models/cornell-box-embree/cornell_box.obj");
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not present";
+    Scene scene;
+    scene.materials.push_back(Material{"default"});
+    loadObjMesh(path, Mat4(1.0f), "objects[0]", scene);
+    EXPECT_EQ(scene.triangleCount(), 34u);
+    EXPECT_EQ(materialNamed(scene, "cornell_box.obj:light").ambient, Color(20.0f));
+}
+
+// --- bad input ---
+
+TEST(SceneFile, ErrorsAreAllOrNothingAndNameTheFile) {
+    const std::string objects =
+        R"("objects": [{"type": "box"}, {"type": "box", "size": 0}])";
+    SceneError error = parseError(withCamera(objects));
+    EXPECT_EQ(error.file(), dataPath("inline.json"));
+    EXPECT_EQ(error.key(), "objects[1].size");
+    EXPECT_EQ(std::string(error.what()),
+              dataPath("inline.json") + ": objects[1].size: " + error.message());
+}
+
+TEST(SceneFile, MissingSceneFile) {
+    try {
+        parseSceneFile(dataPath("no_such_scene.json"));
+        FAIL() << "no error";
+    } catch (const SceneError& error) {
+        EXPECT_EQ(error.key(), "");
+        EXPECT_NE(error.message().find("cannot open the scene file"), std::string::npos);
+    }
+}
+
+struct BadScene {
+    const char* name;     // tests/bad_scenes/<name>.json
+    const char* file;     // the file the error names, relative to tests/
+    const char* key;      // the JSON path
+    const char* message;  // a substring of the message
+};
+
+std::ostream& operator<<(std::ostream& out, const BadScene& bad) {
+    return out << bad.name;
+}
+
+const BadScene kBadScenes[] = {
+    {"missing_camera", "", "camera", "missing required field"},
+    {"missing_eye", "", "camera.eye", "missing required field"},
+    {"mistyped_fovy", "", "camera.fovY", "expected a number, got a string"},
+    {"fovy_out_of_range", "", "camera.fovY", "expected a number in (0, 180), got 180"},
+    {"width_huge", "", "camera.width", "expected an integer in 1..16384, got 1e+30"},
+    {"width_fraction", "", "camera.width", "expected an integer in 1..16384, got 640.5"},
+    {"too_many_pixels", "", "camera", "width * height must be at most 67108864"},
+    {"eye_equals_lookat", "", "camera.lookAt", "must differ from eye"},
+    {"up_parallel", "", "camera.up", "not parallel to lookAt - eye"},
+    {"eye_too_large", "", "camera.eye", "expected [x, y, z] of finite numbers"},
+    {"eye_two_numbers", "", "camera.eye",
+     "expected [x, y, z] of finite numbers, got [1,2]"},
+    {"unknown_top_key", "", "foo", "unknown key 'foo'; expected one of: camera, ambient"},
+    {"unknown_camera_key", "", "camera.fov",
+     "unknown key 'fov'; expected one of: eye, lookAt"},
+    {"comment_not_string", "", "camera.comment", "expected a string, got a number"},
+    {"negative_ambient", "", "ambient", "each >= 0; got [-1,0,0]"},
+    {"background_two_numbers", "", "background",
+     "expected a colour: [r, g, b] or one number"},
+    {"spp_not_square", "", "render.spp", "expected a perfect square n*n in 1..1024"},
+    {"unknown_shading", "", "render.shading",
+     "unknown shading mode 'smooth'; expected one of: flat, gouraud, phong"},
+    {"max_depth_out_of_range", "", "render.maxDepth",
+     "expected an integer in 0..100, got 101"},
+    {"lights_not_array", "", "lights", "expected an array of lights, got an object"},
+    {"unknown_light_type", "", "lights[0].type",
+     "unknown light type 'area'; expected one of: point, directional, spot"},
+    {"light_missing_type", "", "lights[0].type", "missing required field"},
+    {"point_missing_position", "", "lights[0].position", "missing required field"},
+    {"directional_with_position", "", "lights[0].position",
+     "unknown key 'position'; expected one of: type, intensity, direction, comment"},
+    {"zero_direction", "", "lights[0].direction", "expected a non-zero direction"},
+    {"zero_attenuation", "", "lights[2].attenuation", "a0 = a1 = a2 = 0"},
+    {"negative_attenuation", "", "lights[0].attenuation",
+     "expected [a0, a1, a2] with a0, a1, a2 >= 0, not all zero; got [1,-1,0]"},
+    {"cutoff_out_of_range", "", "lights[0].cutoff",
+     "expected a number in [0, 180], got 200"},
+    {"spot_missing_cutoff", "", "lights[0].cutoff", "missing required field"},
+    {"negative_exponent", "", "lights[0].exponent", "expected a number >= 0, got -1"},
+    {"negative_shininess", "", "materials.glass.shininess",
+     "expected a number >= 1, got -5"},
+    {"shininess_below_one", "", "materials.glass.shininess",
+     "expected a number >= 1, got 0.5"},
+    {"unknown_material_key", "", "materials.glass.color", "unknown key 'color'"},
+    {"transparency_out_of_range", "", "materials.glass.transparency",
+     "expected a number in [0, 1], got 1.5"},
+    {"refractive_index_zero", "", "materials.glass.refractiveIndex",
+     "expected a number in (0, 100], got 0"},
+    {"filter_above_one", "", "materials.glass.transmissionFilter", "each in [0, 1]"},
+    {"unknown_specular_form", "", "materials.glass.specularForm",
+     "unknown specular form 'blinn'; expected one of: phong, halfway"},
+    {"empty_material_name", "", "materials", "a material name must not be empty"},
+    {"unknown_material_name", "", "objects[0].material",
+     "unknown material 'glas'; known materials: default, glass"},
+    {"unknown_object_type", "", "objects[0].type", "unknown object type 'cone'"},
+    {"object_missing_type", "", "objects[0].type", "missing required field"},
+    {"sphere_nonuniform_scale", "", "objects[0].transform.scale", "uniform scale"},
+    {"zero_scale", "", "objects[0].transform.scale", "expected a non-zero number"},
+    {"zero_radius", "", "objects[0].radius", "expected a number > 0, got 0"},
+    {"segments_huge", "", "objects[0].segments", "expected an integer in 3..4096"},
+    {"quad_negative_size", "", "objects[0].size",
+     "expected [width, depth] of numbers > 0"},
+    {"box_unknown_key", "", "objects[0].radius", "unknown key 'radius'"},
+    {"fog_negative_density", "", "fog.density", "expected a number >= 0, got -0.1"},
+    {"fog_background_not_bool", "", "fog.background", "expected a boolean, got a string"},
+    {"missing_obj", "", "objects[0].file", "cannot open mesh file"},
+    {"obj_wrong_extension", "", "objects[0].file", "expected a .obj or .obj.gz file"},
+    {"obj_missing_file_key", "", "objects[0].file", "missing required field"},
+    {"obj_bad_index", "scene/data/bad_index.obj", "objects[1].file",
+     "face 3 refers to vertex 99 but the file has 4 vertices"},
+    {"obj_bad_quad_index", "scene/data/bad_quad_index.obj", "objects[0].file",
+     "a face refers to a vertex the file does not have; it has 4 vertices"},
+    {"obj_bad_polygon_index", "scene/data/bad_polygon_index.obj", "objects[0].file",
+     "refers to vertex 1000000 but the file has 5 vertices"},
+    {"obj_bad_relative_index", "scene/data/bad_relative_index.obj", "objects[0].file",
+     "face 1 refers to a vertex before the first one"},
+    {"obj_bad_normal_index", "scene/data/bad_normal_index.obj", "objects[0].file",
+     "face 1 refers to normal 5 but the file has 1 normals"},
+    {"obj_zero_index", "scene/data/zero_index.obj", "objects[0].file",
+     "cannot parse the OBJ"},
+    {"obj_no_faces", "scene/data/no_faces.obj", "objects[0].file",
+     "the OBJ has no triangles"},
+    {"obj_infinite_vertex", "scene/data/infinite_vertex.obj", "objects[0].file",
+     "not a finite number"},
+    {"obj_truncated_gzip", "scene/data/truncated.obj.gz", "objects[0].file",
+     "cannot decompress mesh file"},
+    {"json_syntax_error", "", "", "parse error at line 3, column 38"},
+    {"duplicate_key", "", "camera.fovY", "duplicate key 'fovY'"},
+    {"duplicate_key_in_array", "", "objects[1].radius", "duplicate key 'radius'"},
+    {"number_overflow", "", "", "number overflow parsing '1e400'"},
+    {"empty_file", "", "", "unexpected end of input"},
+    {"top_level_array", "", "", "expected an object, got an array"},
+};
+
+class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadSceneTest, GivesItsDocumentedError) {
+    const BadScene& bad = GetParam();
+    const std::string scenePath =
+        sourcePath(std::string("tests/bad_scenes/") + bad.name + ".json");
+    try {
+        parseSceneFile(scenePath);
+        FAIL() << "no error for " << scenePath;
+    } catch (const SceneError& error) {
+        std::string file = *bad.file ? std::string(bad.file) : "";
+        if (file.empty()) {
+            EXPECT_EQ(error.file(), scenePath);
+        } else {
+            EXPECT_EQ(
+                std::filesystem::weakly_canonical(error.file()).string(),
+                std::filesystem::weakly_canonical(sourcePath("tests/" + file)).string());
+        }
+        EXPECT_EQ(error.key(), bad.key);
+        EXPECT_NE(error.message().find(bad.message), std::string::npos)
+            << "message: " << error.message();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(BadScenes, BadSceneTest, ::testing::ValuesIn(kBadScenes),
+                         [](const ::testing::TestParamInfo<BadScene>& info) {
+                             return std::string(info.param.name);
+                         });
+
+TEST(BadScenes, EveryFileHasAnExpectation) {
+    std::set<std::string> expected;
+    for (const BadScene& bad : kBadScenes) expected.insert(bad.name);
+    for (const auto& entry :
+         std::filesystem::directory_iterator(sourcePath("tests/bad_scenes"))) {
+        if (entry.path().extension() != ".json") continue;
+        EXPECT_TRUE(expected.count(entry.path().stem().string())) << entry.path();
+    }
+}
+
+}  // namespace
+}  // namespace illum
