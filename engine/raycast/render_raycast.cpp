@@ -1,7 +1,5 @@
 #include "engine/raycast/render_raycast.h"
 
-#include <tbb/blocked_range2d.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <atomic>
@@ -12,6 +10,7 @@
 #include "engine/raycast/embree_scene_impl.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/sampling.h"
+#include "engine/render/tiles.h"
 #include "engine/shading/phong_lanes.h"
 
 namespace illum {
@@ -119,23 +118,14 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                                              embreeScene.sphereGeometryId()), perAxis,
                           nonFinite};
 
-    int tilesX = (width + kTileSize - 1) / kTileSize;
-    int tilesY = (height + kTileSize - 1) / kTileSize;
+    int tiles = tileCount(width, height, kTileSize);
     std::atomic<int> tilesDone{0};
     auto start = std::chrono::steady_clock::now();
-    tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-        [&](const tbb::blocked_range2d<int>& range) {
-            for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty) {
-                for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
-                    int x0 = tx * kTileSize, y0 = ty * kTileSize;
-                    renderer.renderTile(x0, y0, std::min(x0 + kTileSize, width),
-                                        std::min(y0 + kTileSize, height), result.image);
-                    int done = tilesDone.fetch_add(1) + 1;
-                    if (options.progress) options.progress(done, tilesX * tilesY);
-                }
-            }
-        });
+    forEachTileInParallel(width, height, [&](const Tile& tile) {
+        renderer.renderTile(tile.x0, tile.y0, tile.x1, tile.y1, result.image);
+        int done = tilesDone.fetch_add(1) + 1;
+        if (options.progress) options.progress(done, tiles);
+    });
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.primaryRays = uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);

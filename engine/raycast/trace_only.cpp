@@ -1,13 +1,11 @@
 #include "engine/raycast/trace_only.h"
 
-#include <tbb/blocked_range2d.h>
 #include <tbb/combinable.h>
-#include <tbb/parallel_for.h>
 
 #include <vector>
 
 #include "engine/raycast/embree_scene_impl.h"
-#include "engine/render/render.h"
+#include "engine/render/tiles.h"
 
 namespace illum {
 
@@ -93,27 +91,14 @@ uint64_t traceTileStream(RTCScene scene, const Camera& camera, int x0, int y0, i
 uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method) {
     RTCScene rtcScene = scene.impl().scene;
     int width = camera.width(), height = camera.height();
-    int tilesX = (width + kTileSize - 1) / kTileSize;
-    int tilesY = (height + kTileSize - 1) / kTileSize;
     tbb::combinable<uint64_t> hits([] { return uint64_t(0); });
-    tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, tilesY, 1, 0, tilesX, 1),
-        [&](const tbb::blocked_range2d<int>& range) {
-            for (int ty = range.rows().begin(); ty < range.rows().end(); ++ty) {
-                for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
-                    int x0 = tx * kTileSize, y0 = ty * kTileSize;
-                    int x1 = std::min(x0 + kTileSize, width);
-                    int y1 = std::min(y0 + kTileSize, height);
-                    uint64_t tileHits =
-                        method == TraceMethod::Single
-                            ? traceTileSingle(rtcScene, camera, x0, y0, x1, y1)
+    forEachTileInParallel(width, height, [&](const Tile& t) {
+        hits.local() += method == TraceMethod::Single
+                            ? traceTileSingle(rtcScene, camera, t.x0, t.y0, t.x1, t.y1)
                         : method == TraceMethod::Packet16
-                            ? traceTilePackets(rtcScene, camera, x0, y0, x1, y1)
-                            : traceTileStream(rtcScene, camera, x0, y0, x1, y1);
-                    hits.local() += tileHits;
-                }
-            }
-        });
+                            ? traceTilePackets(rtcScene, camera, t.x0, t.y0, t.x1, t.y1)
+                            : traceTileStream(rtcScene, camera, t.x0, t.y0, t.x1, t.y1);
+    });
     return hits.combine(std::plus<>());
 }
 

@@ -33,7 +33,4 @@ struct RenderResult {
     RenderStats stats;
 };
 
-// Pixels per side of the unit of parallel work; tiles are independent of one another.
-inline constexpr int kTileSize = 16;
-
 }  // namespace illum
