@@ -8,6 +8,7 @@
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/embree_scene_impl.h"
+#include "engine/raycast/packet_surface.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/sampling.h"
 #include "engine/render/tiles.h"
@@ -25,6 +26,7 @@ struct TileRenderer {
     const Camera& camera;
     RTCScene rtcScene;
     SurfaceContext surface;
+    MaterialTable materials;
     int samplesPerAxis;
     std::atomic<uint64_t>& nonFinitePixels;
 
@@ -43,13 +45,7 @@ struct TileRenderer {
         for (int sample = 0; sample < samples; ++sample) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
-            for (int lane = 0; lane < kPacketSize; ++lane) {
-                int x = x0 + lane % kPacketSide, y = y0 + lane / kPacketSide;
-                valid[lane] = x < x1 && y < y1 ? -1 : 0;
-                Vec2 offset = stratifiedOffset(x, y, sample, samplesPerAxis);
-                setPacketLane(packet, lane, camera.eye(),
-                              camera.primaryDirection(float(x) + offset.x, float(y) + offset.y));
-            }
+            setPrimaryRays(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet, valid);
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
             context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -69,32 +65,40 @@ struct TileRenderer {
         }
     }
 
-    // Adds each valid lane's intensity to sums: hits shaded at the hit point go through
-    // the vectorized shadeLanes together; flat and Gouraud hits one by one.
+    // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
+    // meshes, spheres) gather their record into lanes and go through the vectorized
+    // core together; flat and Gouraud hits are shaded one by one.
     void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums) const {
-        ShadingLanes lanes;
-        ColorLanes intensity;
+        alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
+        bool anyPerPoint = false;
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            lanes.clear(lane);
             if (!valid[lane]) continue;
-            if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+            uint32_t geometry = packet.hit.geomID[lane];
+            if (geometry == RTC_INVALID_GEOMETRY_ID) {
                 sums[lane] += scene.background;
-                continue;
-            }
-            SurfaceHit hit{packet.hit.geomID[lane], packet.hit.primID[lane],
-                           packet.hit.u[lane], packet.hit.v[lane], packet.ray.tfar[lane],
-                           Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                                packet.hit.Ng_z[lane])};
-            Ray ray = packetLaneRay(packet, lane);
-            ShadingPoint point;
-            if (shadingPointAtHit(hit, ray, surface, point)) {
-                lanes.set(lane, point, surface.lighting);
+            } else if (geometry == surface.sphereGeometryId) {
+                corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
+                anyPerPoint = true;
+            } else if (surface.shading == ShadingMode::Phong) {
+                corners.setTriangle(lane, packet,
+                                    surface.meshes[geometry].records[packet.hit.primID[lane]]);
+                anyPerPoint = true;
             } else {
-                sums[lane] += shadeSurface(hit, ray, surface);
+                SurfaceHit hit{geometry, packet.hit.primID[lane], packet.hit.u[lane],
+                               packet.hit.v[lane], packet.ray.tfar[lane],
+                               Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                                    packet.hit.Ng_z[lane])};
+                sums[lane] += shadeSurface(hit, packetLaneRay(packet, lane), surface);
             }
         }
+        if (!anyPerPoint) return;
+        ShadingLanes lanes;
+        ColorLanes intensity;
+        setShadingPoints(packet, corners, lanes);
+        lanes.setMaterials(materials, corners.materialId);
         shadeLanes(lanes, surface.lighting, intensity);
         for (int lane = 0; lane < kPacketSize; ++lane) {
+            if (!corners.active[lane]) continue;
             sums[lane] += Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
         }
     }
@@ -113,9 +117,10 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     std::atomic<uint64_t> nonFinite{0};
     int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
     stats.samplesPerPixel = perAxis * perAxis;
+    SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
+                                                embreeScene.sphereGeometryId());
     TileRenderer renderer{scene, camera, embreeScene.impl().scene,
-                          makeSurfaceContext(scene, embreeScene.shadingMeshes(),
-                                             embreeScene.sphereGeometryId()), perAxis,
+                          surface, MaterialTable(scene.materials, surface.lighting), perAxis,
                           nonFinite};
 
     int tiles = tileCount(width, height, kTileSize);

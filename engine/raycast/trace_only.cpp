@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/raycast/embree_scene_impl.h"
+#include "engine/raycast/packet_surface.h"
 #include "engine/render/tiles.h"
 
 namespace illum {
@@ -51,11 +52,7 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
         for (int px = x0; px < x1; px += 4) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[16];
-            for (int lane = 0; lane < 16; ++lane) {
-                int x = px + lane % 4, y = py + lane / 4;
-                valid[lane] = x < x1 && y < y1 ? -1 : 0;
-                setPacketLane(packet, lane, camera.eye(), camera.primaryDirection(x + 0.5f, y + 0.5f));
-            }
+            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet, valid);  // as the renderer
             rtcIntersect16(valid, scene, &context, &packet);
             for (int lane = 0; lane < 16; ++lane) {
                 hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;

@@ -18,17 +18,25 @@ inline uint32_t hashBits(uint32_t x) {
     return x;
 }
 
-// Offset in [0, 1)^2 of sample `index` of pixel (x, y), jittered within its stratum;
-// one sample per pixel is the pixel's centre.
-inline Vec2 stratifiedOffset(int x, int y, int index, int samplesPerAxis) {
-    if (samplesPerAxis == 1) return Vec2(0.5f);
+// Which stratum of the n x n grid sample `index` falls in.
+struct Stratum {
+    int column, row, samplesPerAxis;
+    Stratum(int index, int samplesPerAxis)
+        : column(index % samplesPerAxis), row(index / samplesPerAxis),
+          samplesPerAxis(samplesPerAxis) {}
+};
+
+// Offset in [0, 1)^2 of sample `index` (in `stratum`) of pixel (x, y), jittered within
+// its stratum; one sample per pixel is the pixel's centre.
+inline Vec2 stratifiedOffset(int x, int y, int index, const Stratum& stratum) {
     uint32_t seed = hashBits(uint32_t(x) * 73856093u ^ uint32_t(y) * 19349663u ^
                              uint32_t(index) * 83492791u);
-    float jitterX = float(seed & 0xffffu) / 65536.0f;
-    float jitterY = float(seed >> 16) / 65536.0f;
-    int column = index % samplesPerAxis, row = index / samplesPerAxis;
-    return Vec2((float(column) + jitterX) / float(samplesPerAxis),
-                (float(row) + jitterY) / float(samplesPerAxis));
+    float jitterX = float(seed & 0xffffu) * (1.0f / 65536.0f);
+    float jitterY = float(seed >> 16) * (1.0f / 65536.0f);
+    bool centre = stratum.samplesPerAxis == 1;
+    float scale = 1.0f / float(stratum.samplesPerAxis);
+    return Vec2(centre ? 0.5f : (float(stratum.column) + jitterX) * scale,
+                centre ? 0.5f : (float(stratum.row) + jitterY) * scale);
 }
 
 }  // namespace illum

@@ -30,6 +30,11 @@ public:
     }
 
     const Vec3& eye() const { return eye_; }
+    // Direction through film position (x, y) before normalizing:
+    // filmOrigin() + x * filmRight() + y * filmDown().
+    const Vec3& filmOrigin() const { return topLeft_; }
+    const Vec3& filmRight() const { return pixelRight_; }
+    const Vec3& filmDown() const { return pixelDown_; }
     int width() const { return width_; }
     int height() const { return height_; }
 

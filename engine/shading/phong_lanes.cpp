@@ -4,15 +4,9 @@
 #include <cmath>
 #include <variant>
 
+#include "engine/core/vectorize.h"
 #include "engine/math/fast_pow.h"
 
-// Each light's loop is compiled for AVX-512, AVX2 and the x86-64 baseline; the loader
-// picks the best the CPU has.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define ILLUM_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define ILLUM_VECTOR_CLONES
-#endif
 
 namespace illum {
 
@@ -40,6 +34,45 @@ void ShadingLanes::set(int lane, const ShadingPoint& point,
     shininess[lane] = m.shininess;
     SpecularForm form = environment.overrideSpecular ? environment.specular : m.specularForm;
     halfway[lane] = form == SpecularForm::Halfway;
+}
+
+MaterialTable::MaterialTable(const std::vector<Material>& materials,
+                             const LightingEnvironment& environment) {
+    std::vector<Material> placeholder(materials.empty() ? 1 : 0);  // id 0 always exists
+    for (const Material& m : materials.empty() ? placeholder : materials) {
+        Color ambient = m.ambient * environment.ambientIntensity + m.emission;
+        ambientR.push_back(ambient.r);
+        ambientG.push_back(ambient.g);
+        ambientB.push_back(ambient.b);
+        diffuseR.push_back(m.diffuse.r);
+        diffuseG.push_back(m.diffuse.g);
+        diffuseB.push_back(m.diffuse.b);
+        specularR.push_back(m.specular.r);
+        specularG.push_back(m.specular.g);
+        specularB.push_back(m.specular.b);
+        shininess.push_back(m.shininess);
+        SpecularForm form =
+            environment.overrideSpecular ? environment.specular : m.specularForm;
+        halfway.push_back(form == SpecularForm::Halfway);
+    }
+}
+
+ILLUM_VECTOR_CLONES void ShadingLanes::setMaterials(const MaterialTable& table,
+                                                    const uint32_t* materialIds) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        uint32_t id = materialIds[i];
+        ambientR[i] = table.ambientR[id];
+        ambientG[i] = table.ambientG[id];
+        ambientB[i] = table.ambientB[id];
+        diffuseR[i] = table.diffuseR[id];
+        diffuseG[i] = table.diffuseG[id];
+        diffuseB[i] = table.diffuseB[id];
+        specularR[i] = table.specularR[id];
+        specularG[i] = table.specularG[id];
+        specularB[i] = table.specularB[id];
+        shininess[i] = table.shininess[id];
+        halfway[i] = table.halfway[id];
+    }
 }
 
 void ShadingLanes::clear(int lane) {

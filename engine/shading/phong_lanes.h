@@ -4,6 +4,9 @@
 // shade(); pow is powUnit (fast_pow.h). The ray-cast path shades each 16-ray packet's
 // Phong hits through here; a test checks it against shade().
 
+#include <cstdint>
+#include <vector>
+
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
 #include "engine/shading/phong.h"
@@ -11,6 +14,15 @@
 namespace illum {
 
 inline constexpr int kShadingLanes = 16;
+
+// Scene::materials as structure of arrays, with k_a I_a + I_emiss folded together and
+// the environment's specular override applied; built once per render.
+struct MaterialTable {
+    MaterialTable(const std::vector<Material>& materials, const LightingEnvironment& environment);
+    std::vector<float> ambientR, ambientG, ambientB, diffuseR, diffuseG, diffuseB;
+    std::vector<float> specularR, specularG, specularB, shininess;
+    std::vector<int> halfway;
+};
 
 struct ShadingLanes {
     template <typename T>
@@ -26,6 +38,8 @@ struct ShadingLanes {
 
     // Lane `lane` gets `point`; the environment's specular override applies here.
     void set(int lane, const ShadingPoint& point, const LightingEnvironment& environment);
+    // Every lane's material coefficients from the table; points are set separately.
+    void setMaterials(const MaterialTable& table, const uint32_t* materialIds);
     // An inactive lane: shadeLanes gives it 0.
     void clear(int lane);
 };

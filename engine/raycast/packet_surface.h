@@ -1,0 +1,61 @@
+#pragma once
+// Private to raycast/*.cpp: filling 16-ray packets, and turning their per-point hits
+// into ShadingLanes, each with one vectorized pass over the packet's own arrays.
+
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+
+#include "engine/raycast/triangle_records.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/mesh.h"
+#include "engine/shading/phong_lanes.h"
+
+namespace illum {
+
+// What each lane's hit contributes besides the packet: its three corner normals (the
+// same normal thrice for a sphere), barycentrics and material.
+struct alignas(64) PacketCorners {
+    float normal[9][kShadingLanes];  // corner c, axis a at [3 c + a]
+    float u[kShadingLanes], v[kShadingLanes];
+    uint32_t materialId[kShadingLanes];
+    int active[kShadingLanes];
+
+    void setTriangle(int lane, const RTCRayHit16& packet, const TriangleRecord& record) {
+        for (int corner = 0; corner < 3; ++corner) {
+            for (int axis = 0; axis < 3; ++axis) {
+                normal[3 * corner + axis][lane] = record.normals[corner][axis];
+            }
+        }
+        u[lane] = packet.hit.u[lane];
+        v[lane] = packet.hit.v[lane];
+        materialId[lane] = record.materialId;
+        active[lane] = 1;
+    }
+
+    // Embree's Ng for a sphere is the outward radius: the exact normal, unnormalized.
+    void setSphere(int lane, const RTCRayHit16& packet, const AnalyticSphere& sphere) {
+        for (int corner = 0; corner < 3; ++corner) {
+            normal[3 * corner + 0][lane] = packet.hit.Ng_x[lane];
+            normal[3 * corner + 1][lane] = packet.hit.Ng_y[lane];
+            normal[3 * corner + 2][lane] = packet.hit.Ng_z[lane];
+        }
+        u[lane] = v[lane] = 0.0f;
+        materialId[lane] = sphere.materialId;
+        active[lane] = 1;
+    }
+};
+
+// Primary rays for the 4x4 pixel block at (x0, y0), sample `sample` of n x n (as
+// stratifiedOffset), one vectorized pass; valid[lane] is -1 for pixels inside
+// [x0, x1) x [y0, y1), else 0.
+void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
+                    int samplesPerAxis, RTCRayHit16& packet, int* valid);
+
+// Position, N and V of every active lane: N interpolated from the corners and
+// normalized, turned to the side of the face the ray comes from (the face normal where
+// the interpolated one vanishes); V = -direction. Inactive lanes get harmless values.
+void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
+                      ShadingLanes& lanes);
+
+}  // namespace illum
