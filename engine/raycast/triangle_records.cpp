@@ -1,8 +1,10 @@
 #include "engine/raycast/triangle_records.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <limits>
-#include <utility>
 
 namespace illum {
 
@@ -27,29 +29,30 @@ std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
         upper = glm::max(upper, p);
     }
     Vec3 extent = glm::max(upper - lower, Vec3(1e-30f));
-    std::vector<std::pair<uint32_t, uint32_t>> keyed(mesh.triangles.size());
-    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    // (code << 32 | index): unique keys, so any sort gives the same order.
+    std::vector<uint64_t> keyed(mesh.triangles.size());
+    tbb::parallel_for(size_t(0), keyed.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[i];
         Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
         Vec3 cell = glm::clamp((centroid - lower) / extent, 0.0f, 1.0f) * 1023.0f;
-        uint32_t code = spreadBits(uint32_t(cell.x)) | spreadBits(uint32_t(cell.y)) << 1 |
+        uint64_t code = spreadBits(uint32_t(cell.x)) | spreadBits(uint32_t(cell.y)) << 1 |
                         spreadBits(uint32_t(cell.z)) << 2;
-        keyed[i] = {code, uint32_t(i)};
-    }
-    std::sort(keyed.begin(), keyed.end());  // ties by index: deterministic
+        keyed[i] = code << 32 | uint64_t(i);
+    });
+    tbb::parallel_sort(keyed.begin(), keyed.end());
     std::vector<uint32_t> order(keyed.size());
-    for (size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+    for (size_t i = 0; i < keyed.size(); ++i) order[i] = uint32_t(keyed[i]);
     return order;
 }
 
 ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order) {
     ShadingMesh shading{&mesh, std::vector<TriangleRecord>(order.size())};
-    for (size_t i = 0; i < order.size(); ++i) {
+    tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[order[i]];
         shading.records[i] = TriangleRecord{
             t, mesh.materialIds[order[i]],
             {mesh.normals[t[0]], mesh.normals[t[1]], mesh.normals[t[2]]}};
-    }
+    });
     return shading;
 }
 
