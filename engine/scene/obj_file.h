@@ -1,0 +1,36 @@
+#pragma once
+// Wavefront OBJ/MTL meshes (obj_file.cpp): what the scene file reader needs. The public
+// loadObjMesh(objPath, worldFromObject, key, scene) is declared in scene_file.h.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "engine/math/types.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene.h"
+
+namespace illum {
+
+// Where an OBJ's errors point: the OBJ file and the JSON key that named it. `fileName`
+// starts its warnings and names its mesh and materials.
+struct ObjSource {
+    std::string path;
+    std::string key;
+    std::string fileName;
+
+    [[noreturn]] void fail(const std::string& message) const;  // throws SceneError
+};
+
+// Appends the OBJ's triangles and MTL materials to `scene`, as the public loadObjMesh
+// does. With `overrideMaterial` every face uses it and no MTL material is added;
+// `meshName` replaces the file name as the mesh's name.
+void loadObjMesh(const ObjSource& source, const Mat4& worldFromObject,
+                 std::optional<uint32_t> overrideMaterial,
+                 const std::optional<std::string>& meshName, Scene& scene);
+
+// Positions by worldFromObject, normals by its inverse transpose (renormalized). A mirror
+// transform reverses the winding, so the triangles are flipped to stay counter-clockwise.
+void transformMesh(TriangleMesh& mesh, const Mat4& worldFromObject);
+
+}  // namespace illum

@@ -1,0 +1,51 @@
+#pragma once
+// Private to scene/scene_file.cpp and scene/obj_file.cpp: the path and string helpers
+// both use.
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace illum {
+
+namespace fs = std::filesystem;
+
+// "camera" + "eye" -> "camera.eye"; the JSON path of a member.
+inline std::string childPath(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+inline bool endsWith(std::string_view text, std::string_view suffix) {
+    return text.size() >= suffix.size() &&
+           text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+inline std::string lowerCase(std::string text) {
+    for (char& c : text) c = char(std::tolower((unsigned char)c));
+    return text;
+}
+
+// Why `path` cannot be read as a file, or "" if it can.
+inline std::string fileProblem(const std::string& path) {
+    std::error_code error;
+    fs::file_status status = fs::status(path, error);
+    if (status.type() == fs::file_type::not_found) return "no such file";
+    if (error) return error.message();
+    return fs::is_regular_file(status) ? "" : "not a regular file";
+}
+
+inline std::string listWithLimit(const std::vector<std::string>& items, size_t limit) {
+    std::string text;
+    for (size_t i = 0; i < std::min(items.size(), limit); ++i) {
+        text += (i ? ", " : "") + items[i];
+    }
+    if (items.size() > limit)
+        text += " and " + std::to_string(items.size() - limit) + " more";
+    return text;
+}
+
+}  // namespace illum
