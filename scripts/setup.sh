@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(make pkg-config libembree-dev libopenimageio-dev libglm-dev libtbb-dev
           nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
-          libgtest-dev libbenchmark-dev)
+          libgtest-dev libbenchmark-dev fonts-dejavu-core)
 missing=()
 for package in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||

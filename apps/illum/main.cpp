@@ -1,4 +1,5 @@
-// illum: render a scene file to an image (see `illum render --help`).
+// illum: render a scene file to an image (`illum render --help`), or compare its two
+// transparency models (`illum compare-transparency --help`).
 
 #include <unistd.h>
 
@@ -13,6 +14,8 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/image/compare.h"
+#include "engine/image/compose.h"
 #include "engine/image/image_io.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/names.h"
@@ -28,7 +31,9 @@ struct RenderCommand {
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 8;
-    std::optional<std::string> shading, specular;
+    std::optional<std::string> shading, specular, transparency;
+    std::optional<int> maxDepth;
+    std::string diagnosticsPath;
     bool quiet = false;
 };
 
@@ -58,6 +63,29 @@ void applyOverrides(const RenderCommand& command, Scene& scene) {
         scene.settings.overrideSpecular = true;
         scene.settings.specular = *parseSpecularForm(*command.specular);
     }
+    if (command.transparency) {
+        scene.settings.transparency = *parseTransparencyModel(*command.transparency);
+    }
+    if (command.maxDepth) {
+        checkRange("--max-depth", *command.maxDepth, 0, 100);
+        scene.settings.maxDepth = *command.maxDepth;
+    }
+}
+
+// Per pixel: secondary rays, total internal reflections, depth cut-offs (see
+// docs/scene-format.md), summed over the pixel's samples.
+void writeDiagnostics(const std::string& path, const RenderResult& result,
+                      const ImageMetadata& metadata) {
+    std::vector<float> values;
+    values.reserve(result.diagnostics.size() * 3);
+    for (const PathCounters& counters : result.diagnostics) {
+        values.push_back(float(counters.secondaryRays));
+        values.push_back(float(counters.totalInternalReflections));
+        values.push_back(float(counters.depthCutoffs));
+    }
+    writeNamedChannels(path, result.image.width(), result.image.height(),
+                       {"secondaryRays", "totalInternalReflections", "depthCutoffs"}, values,
+                       metadata);
 }
 
 std::string settingsSummary(const Scene& scene, int bitDepth) {
@@ -66,6 +94,8 @@ std::string settingsSummary(const Scene& scene, int bitDepth) {
          << " height=" << scene.camera.height << " spp=" << scene.settings.samplesPerPixel
          << " shading=" << name(scene.settings.shading) << " specular="
          << (scene.settings.overrideSpecular ? name(scene.settings.specular) : "per-material")
+         << " transparency=" << name(scene.settings.transparency)
+         << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
     return text.str();
 }
@@ -101,6 +131,7 @@ private:
 
 int runRender(const RenderCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
+    if (!command.diagnosticsPath.empty()) checkOutputPath(command.diagnosticsPath, 8);
     Scene scene = parseSceneFile(command.scenePath);
     applyOverrides(command, scene);
     for (const std::string& warning : scene.warnings) {
@@ -110,6 +141,7 @@ int runRender(const RenderCommand& command) {
     ProgressBar progressBar;
     RenderOptions options;
     options.threads = command.threads;
+    options.diagnostics = !command.diagnosticsPath.empty();
     options.progress = [&](int done, int total) { progressBar.update(done, total); };
     RenderResult result = renderRaycast(scene, options);
     progressBar.finish();
@@ -120,15 +152,18 @@ int runRender(const RenderCommand& command) {
                              {"illum:sceneHash", scene.sourceHash},
                              {"illum:settings", settingsSummary(scene, command.bitDepth)}};
     writeImage(command.outputPath, result.image, writeOptions);
+    if (options.diagnostics) writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
 
     const RenderStats& stats = result.stats;
     if (!command.quiet) {
         std::fprintf(stderr,
                      "illum: %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, "
-                     "render %.1f ms, %.1f Mrays/s -> %s\n",
+                     "render %.1f ms, %.1f Mrays/s (primary), %llu secondary rays -> %s\n",
                      stats.width, stats.height, stats.samplesPerPixel, stats.triangles,
                      stats.spheres, stats.buildSeconds * 1e3, stats.renderSeconds * 1e3,
-                     stats.megaRaysPerSecond(), command.outputPath.c_str());
+                     stats.megaRaysPerSecond(),
+                     static_cast<unsigned long long>(stats.secondaryRays),
+                     command.outputPath.c_str());
     }
     if (stats.nonFinitePixels > 0) {
         std::fprintf(stderr, "illum: warning: %llu non-finite pixels were set to 0\n",
@@ -137,38 +172,130 @@ int runRender(const RenderCommand& command) {
     return 0;
 }
 
+// Options both commands take: the scene, the output and the overrides of render.*.
+void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outputHelp) {
+    command->add_option("scene", values.scenePath, "Scene file (JSON; docs/scene-format.md)")
+        ->required();
+    command->add_option("-o,--output", values.outputPath, outputHelp)->required();
+    command->add_option("--width", values.width, "Image width in pixels (overrides camera.width)");
+    command->add_option("--height", values.height,
+                        "Image height in pixels (overrides camera.height)");
+    command->add_option("--spp", values.samplesPerPixel,
+                        "Samples per pixel, a square n*n for n x n stratified supersampling "
+                        "(overrides render.spp)");
+    command->add_option("--threads", values.threads,
+                        "Worker threads; 0 uses every core. The image is the same for any count")
+        ->check(CLI::Range(0, 1024));
+    command->add_option("--shading", values.shading,
+                        "Surface rendering method for meshes: flat (face normal), gouraud "
+                        "(vertex intensities interpolated), phong (normals interpolated)")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    command->add_option("--specular", values.specular,
+                        "Specular form for every material: phong (V.R)^n_s or halfway "
+                        "(N.H)^n_s (default: each material's own)")
+        ->check(CLI::IsMember({"phong", "halfway"}));
+    command->add_option("--max-depth", values.maxDepth,
+                        "Most transmission rays along one path, 0..100; at the limit a "
+                        "transparent surface is shaded opaque (overrides render.maxDepth)");
+    command->add_option("--bit-depth", values.bitDepth,
+                        "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
+        ->check(CLI::IsMember({8, 16}));
+    command->add_flag("-q,--quiet", values.quiet, "Do not print the summary line");
+}
+
 CLI::App* addRenderCommand(CLI::App& app, RenderCommand& command) {
     CLI::App* render = app.add_subcommand(
-        "render", "Render a scene file to an image (ray-cast path: Embree primary rays, "
-                  "Lecture 07 lighting).");
-    render->add_option("scene", command.scenePath, "Scene file (JSON; docs/scene-format.md)")
-        ->required();
-    render->add_option("-o,--output", command.outputPath,
-                       "Output image: .png .tif .tiff .jpg (sRGB-encoded) or .exr "
-                       "(linear float); written to a temporary, then renamed")
-        ->required();
-    render->add_option("--width", command.width, "Image width in pixels (overrides camera.width)");
-    render->add_option("--height", command.height,
-                       "Image height in pixels (overrides camera.height)");
-    render->add_option("--spp", command.samplesPerPixel,
-                       "Samples per pixel, a square n*n for n x n stratified supersampling "
-                       "(overrides render.spp)");
-    render->add_option("--threads", command.threads,
-                       "Worker threads; 0 uses every core. The image is the same for any count")
-        ->check(CLI::Range(0, 1024));
-    render->add_option("--shading", command.shading,
-                       "Surface rendering method for meshes: flat (face normal), gouraud "
-                       "(vertex intensities interpolated), phong (normals interpolated)")
-        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-    render->add_option("--specular", command.specular,
-                       "Specular form for every material: phong (V.R)^n_s or halfway "
-                       "(N.H)^n_s (default: each material's own)")
-        ->check(CLI::IsMember({"phong", "halfway"}));
-    render->add_option("--bit-depth", command.bitDepth,
-                       "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
-        ->check(CLI::IsMember({8, 16}));
-    render->add_flag("-q,--quiet", command.quiet, "Do not print the summary line");
+        "render", "Render a scene file to an image (ray-cast path: Embree primary and "
+                  "transmission rays, Lecture 07 lighting, transparency and fog).");
+    addSceneOptions(render, command,
+                    "Output image: .png .tif .tiff .jpg (sRGB-encoded) or .exr "
+                    "(linear float); written to a temporary, then renamed");
+    render->add_option("--transparency", command.transparency,
+                       "Transparency model: refract (Snell's law through T, total internal "
+                       "reflection) or blend (the basic K_t blend, rays straight on); "
+                       "overrides render.transparency")
+        ->check(CLI::IsMember({"refract", "blend"}));
+    render->add_option("--diagnostics", command.diagnosticsPath,
+                       "Also write an .exr whose channels count, per pixel, secondary rays, "
+                       "total internal reflections and depth cut-offs");
     return render;
+}
+
+CLI::App* addCompareCommand(CLI::App& app, RenderCommand& command) {
+    CLI::App* compare = app.add_subcommand(
+        "compare-transparency",
+        "Render a scene with refraction and with the basic blend; write both side by side "
+        "with an amplified difference, and print each render time and the RMSE/PSNR "
+        "between them.");
+    addSceneOptions(compare, command,
+                    "Output image (.png .tif .jpg .exr): refract | blend | difference x8");
+    return compare;
+}
+
+// Display values: sRGB-encoded, clamped to [0, 1], as the PNG shows them.
+Image encoded(const Image& linear) {
+    Image out(linear.width(), linear.height());
+    for (int y = 0; y < linear.height(); ++y) {
+        for (int x = 0; x < linear.width(); ++x) {
+            const Color& c = linear.at(x, y);
+            out.at(x, y) = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
+        }
+    }
+    return out;
+}
+
+Image decoded(const Image& display) {
+    Image out(display.width(), display.height());
+    for (int y = 0; y < display.height(); ++y) {
+        for (int x = 0; x < display.width(); ++x) {
+            const Color& c = display.at(x, y);
+            out.at(x, y) = Color(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b));
+        }
+    }
+    return out;
+}
+
+int runCompareTransparency(const RenderCommand& command) {
+    checkOutputPath(command.outputPath, command.bitDepth);
+    Scene scene = parseSceneFile(command.scenePath);
+    applyOverrides(command, scene);
+    for (const std::string& warning : scene.warnings) {
+        std::cerr << "illum: warning: " << warning << "\n";
+    }
+    RenderOptions options;
+    options.threads = command.threads;
+    std::vector<LabelledPanel> panels;
+    std::vector<RenderStats> stats;
+    for (TransparencyModel model : {TransparencyModel::Refract, TransparencyModel::Blend}) {
+        scene.settings.transparency = model;
+        RenderResult result = renderRaycast(scene, options);
+        stats.push_back(result.stats);
+        panels.push_back({std::move(result.image), std::string(name(model))});
+    }
+    panels[0].label = "refract (Snell's law)";
+    panels[1].label = "blend (rays straight on)";
+    Image refractShown = encoded(panels[0].image), blendShown = encoded(panels[1].image);
+    CompareResult comparison = compareImages(refractShown, blendShown);
+    constexpr float kGain = 8.0f;
+    panels.push_back({decoded(differenceImage(refractShown, blendShown, kGain)),
+                      "|refract - blend| x8"});
+    bool labelled = true;
+    WriteOptions writeOptions;
+    writeOptions.bitsPerChannel = command.bitDepth;
+    writeOptions.metadata = {{"illum:scene", scene.sourcePath},
+                             {"illum:sceneHash", scene.sourceHash},
+                             {"illum:settings", "compare-transparency " +
+                                                    settingsSummary(scene, command.bitDepth)}};
+    writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
+    if (!labelled) std::cerr << "illum: warning: no font found; the panels are unlabelled\n";
+    std::printf("refract: %.1f ms (%llu secondary rays)\nblend:   %.1f ms (%llu secondary rays)\n"
+                "difference (sRGB-encoded values in [0, 1]): RMSE %.5f, PSNR %.2f dB, max %.4f\n",
+                stats[0].renderSeconds * 1e3,
+                static_cast<unsigned long long>(stats[0].secondaryRays),
+                stats[1].renderSeconds * 1e3,
+                static_cast<unsigned long long>(stats[1].secondaryRays), comparison.rmse,
+                comparison.psnr, comparison.maxError);
+    return 0;
 }
 
 }  // namespace
@@ -176,10 +303,12 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommand& command) {
 int main(int argc, char** argv) {
     CLI::App app{"illum: a ray-cast illumination engine for the lighting model of "
                  "Lecture 07 (point, directional and spot lights; ambient, diffuse, "
-                 "Phong and halfway specular; emission)."};
+                 "Phong and halfway specular; emission; refraction and the K_t blend; "
+                 "fog)."};
     app.require_subcommand(1);
-    RenderCommand renderCommand;
+    RenderCommand renderCommand, compareCommand;
     CLI::App* render = addRenderCommand(app, renderCommand);
+    CLI::App* compare = addCompareCommand(app, compareCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -187,6 +316,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (render->parsed()) return runRender(renderCommand);
+        if (compare->parsed()) return runCompareTransparency(compareCommand);
     } catch (const std::exception& e) {
         std::cerr << "illum: error: " << e.what() << "\n";
         return 1;

@@ -118,6 +118,31 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
     }
 }
 
+void writeNamedChannels(const std::string& path, int width, int height,
+                        const std::vector<std::string>& names, const std::vector<float>& values,
+                        const ImageMetadata& metadata) {
+    if (fileKind(path) != FileKind::LinearFloat) {
+        throw Error(path + ": named channels need an .exr file");
+    }
+    std::filesystem::path temporary = temporarySibling(path);
+    try {
+        OIIO::ImageSpec spec(width, height, int(names.size()), OIIO::TypeDesc::FLOAT);
+        spec.channelnames = names;
+        for (const auto& [key, value] : metadata) spec.attribute(key, value);
+        std::string name = temporary.string();
+        auto output = OIIO::ImageOutput::create(name);
+        if (!output || !output->open(name, spec) ||
+            !output->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !output->close()) {
+            throw Error(output ? output->geterror() : OIIO::geterror());
+        }
+        std::filesystem::rename(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error(std::string("writing ") + path + " failed: " + e.what());
+    }
+}
+
 Image readImage(const std::string& path) {
     auto input = OIIO::ImageInput::open(path);
     if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());

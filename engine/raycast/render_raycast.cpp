@@ -10,6 +10,7 @@
 #include "engine/raycast/embree_scene_impl.h"
 #include "engine/raycast/packet_surface.h"
 #include "engine/raycast/surface.h"
+#include "engine/raycast/transmission.h"
 #include "engine/render/sampling.h"
 #include "engine/render/tiles.h"
 #include "engine/shading/phong_lanes.h"
@@ -27,20 +28,25 @@ struct TileRenderer {
     RTCScene rtcScene;
     SurfaceContext surface;
     MaterialTable materials;
+    TransmissionContext transmission;
     int samplesPerAxis;
     std::atomic<uint64_t>& nonFinitePixels;
 
-    void renderTile(int x0, int y0, int x1, int y1, Image& image) const {
-        for (int py = y0; py < y1; py += kPacketSide) {
-            for (int px = x0; px < x1; px += kPacketSide) {
-                renderPacket(px, py, std::min(px + kPacketSide, x1),
-                             std::min(py + kPacketSide, y1), image);
+    // Renders the tile; returns its path counters' totals.
+    PathCounters renderTile(const Tile& tile, RenderResult& result) const {
+        PathCounters totals;
+        for (int py = tile.y0; py < tile.y1; py += kPacketSide) {
+            for (int px = tile.x0; px < tile.x1; px += kPacketSide) {
+                totals += renderPacket(px, py, std::min(px + kPacketSide, tile.x1),
+                                       std::min(py + kPacketSide, tile.y1), result);
             }
         }
+        return totals;
     }
 
-    void renderPacket(int x0, int y0, int x1, int y1, Image& image) const {
+    PathCounters renderPacket(int x0, int y0, int x1, int y1, RenderResult& result) const {
         Color sums[kPacketSize] = {};
+        PathCounters counters[kPacketSize];
         int samples = samplesPerAxis * samplesPerAxis;
         for (int sample = 0; sample < samples; ++sample) {
             alignas(64) RTCRayHit16 packet;
@@ -50,9 +56,10 @@ struct TileRenderer {
             rtcInitIntersectContext(&context);
             context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
             rtcIntersect16(valid, rtcScene, &context, &packet);
-            shadePacket(packet, valid, sums);
+            shadePacket(packet, valid, sums, counters);
         }
         float weight = 1.0f / float(samples);
+        PathCounters totals;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             int x = x0 + lane % kPacketSide, y = y0 + lane / kPacketSide;
             if (x >= x1 || y >= y1) continue;
@@ -61,21 +68,31 @@ struct TileRenderer {
                 pixel = Color(0.0f);
                 nonFinitePixels.fetch_add(1, std::memory_order_relaxed);
             }
-            image.at(x, y) = pixel;
+            result.image.at(x, y) = pixel;
+            totals += counters[lane];
+            if (!result.diagnostics.empty()) {
+                result.diagnostics[size_t(y) * size_t(result.image.width()) + size_t(x)] =
+                    counters[lane];
+            }
         }
+        return totals;
     }
 
     // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
     // meshes, spheres) gather their record into lanes and go through the vectorized
-    // core together; flat and Gouraud hits are shaded one by one.
-    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums) const {
+    // core together; flat and Gouraud hits are shaded one by one. Then, only where the
+    // scene has transparent materials or fog, the transmission and fog passes.
+    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums,
+                     PathCounters* counters) const {
+        Color reflected[kPacketSize];
         alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
         bool anyPerPoint = false;
         for (int lane = 0; lane < kPacketSize; ++lane) {
+            reflected[lane] = Color(0.0f);
             if (!valid[lane]) continue;
             uint32_t geometry = packet.hit.geomID[lane];
             if (geometry == RTC_INVALID_GEOMETRY_ID) {
-                sums[lane] += scene.background;
+                reflected[lane] = scene.background;
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
@@ -84,23 +101,40 @@ struct TileRenderer {
                                     surface.meshes[geometry].records[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             } else {
-                SurfaceHit hit{geometry, packet.hit.primID[lane], packet.hit.u[lane],
-                               packet.hit.v[lane], packet.ray.tfar[lane],
-                               Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                                    packet.hit.Ng_z[lane])};
-                sums[lane] += shadeSurface(hit, packetLaneRay(packet, lane), surface);
+                reflected[lane] = shadeSurface(laneHit(packet, lane),
+                                               packetLaneRay(packet, lane), surface);
             }
         }
-        if (!anyPerPoint) return;
-        ShadingLanes lanes;
-        ColorLanes intensity;
-        setShadingPoints(packet, corners, lanes);
-        lanes.setMaterials(materials, corners.materialId);
-        shadeLanes(lanes, surface.lighting, intensity);
-        for (int lane = 0; lane < kPacketSize; ++lane) {
-            if (!corners.active[lane]) continue;
-            sums[lane] += Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+        if (anyPerPoint) {
+            ShadingLanes lanes;
+            ColorLanes intensity;
+            setShadingPoints(packet, corners, lanes);
+            lanes.setMaterials(materials, corners.materialId);
+            shadeLanes(lanes, surface.lighting, intensity);
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if (!corners.active[lane]) continue;
+                reflected[lane] = Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+            }
         }
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            if (!valid[lane]) continue;
+            if (!transmission.anyWork()) {
+                sums[lane] += reflected[lane];
+            } else if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+                sums[lane] += missColor(transmission, MediumStack{});
+            } else {
+                sums[lane] += finishHit(transmission, packetLaneRay(packet, lane),
+                                        laneHit(packet, lane), reflected[lane], MediumStack{},
+                                        0, counters[lane]);
+            }
+        }
+    }
+
+    static SurfaceHit laneHit(const RTCRayHit16& packet, int lane) {
+        return SurfaceHit{packet.hit.geomID[lane], packet.hit.primID[lane],
+                          packet.hit.u[lane], packet.hit.v[lane], packet.ray.tfar[lane],
+                          Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                               packet.hit.Ng_z[lane])};
     }
 };
 
@@ -120,17 +154,26 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId());
     TileRenderer renderer{scene, camera, embreeScene.impl().scene,
-                          surface, MaterialTable(scene.materials, surface.lighting), perAxis,
+                          surface, MaterialTable(scene.materials, surface.lighting),
+                          makeTransmissionContext(scene, embreeScene, surface), perAxis,
                           nonFinite};
 
+    if (options.diagnostics) result.diagnostics.assign(size_t(width) * size_t(height), {});
     int tiles = tileCount(width, height, kTileSize);
     std::atomic<int> tilesDone{0};
+    std::atomic<uint64_t> secondary{0}, reflections{0}, cutoffs{0};
     auto start = std::chrono::steady_clock::now();
     forEachTileInParallel(width, height, [&](const Tile& tile) {
-        renderer.renderTile(tile.x0, tile.y0, tile.x1, tile.y1, result.image);
+        PathCounters totals = renderer.renderTile(tile, result);
+        secondary.fetch_add(totals.secondaryRays, std::memory_order_relaxed);
+        reflections.fetch_add(totals.totalInternalReflections, std::memory_order_relaxed);
+        cutoffs.fetch_add(totals.depthCutoffs, std::memory_order_relaxed);
         int done = tilesDone.fetch_add(1) + 1;
         if (options.progress) options.progress(done, tiles);
     });
+    stats.secondaryRays = secondary.load();
+    stats.totalInternalReflections = reflections.load();
+    stats.depthCutoffs = cutoffs.load();
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.primaryRays = uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
@@ -138,7 +181,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
 }
 
 RenderResult emptyResult(const Scene& scene) {
-    RenderResult result{Image(scene.camera.width, scene.camera.height), RenderStats{}};
+    RenderResult result{Image(scene.camera.width, scene.camera.height), RenderStats{}, {}};
     result.stats.width = scene.camera.width;
     result.stats.height = scene.camera.height;
     result.stats.triangles = scene.triangleCount();

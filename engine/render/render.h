@@ -3,14 +3,30 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "engine/image/image.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
 
+// Per pixel: where the transmission budget went, summed over the pixel's samples.
+struct PathCounters {
+    uint32_t secondaryRays = 0;
+    uint32_t totalInternalReflections = 0;
+    uint32_t depthCutoffs = 0;  // transparent surfaces shaded opaque at the depth limit
+
+    PathCounters& operator+=(const PathCounters& o) {
+        secondaryRays += o.secondaryRays;
+        totalInternalReflections += o.totalInternalReflections;
+        depthCutoffs += o.depthCutoffs;
+        return *this;
+    }
+};
+
 struct RenderOptions {
     int threads = 0;  // 0: all cores. The image does not depend on it.
+    bool diagnostics = false;  // fill RenderResult::diagnostics
     // Called after each finished tile with (tiles done, tiles in all), from any thread.
     std::function<void(int, int)> progress;
 };
@@ -21,6 +37,9 @@ struct RenderStats {
     double buildSeconds = 0.0;   // BVH build
     double renderSeconds = 0.0;  // tracing and shading, without the build
     uint64_t primaryRays = 0;
+    uint64_t secondaryRays = 0;             // totals of PathCounters over the image
+    uint64_t totalInternalReflections = 0;
+    uint64_t depthCutoffs = 0;
     uint64_t nonFinitePixels = 0;  // replaced by 0; a test asserts none
 
     double megaRaysPerSecond() const {
@@ -31,6 +50,7 @@ struct RenderStats {
 struct RenderResult {
     Image image;
     RenderStats stats;
+    std::vector<PathCounters> diagnostics;  // row-major, when RenderOptions::diagnostics
 };
 
 }  // namespace illum

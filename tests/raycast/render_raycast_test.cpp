@@ -114,9 +114,14 @@ TEST(RaycastRender, SameBytesAtAnyThreadCount) {
     scene.camera.height = 45;
     scene.settings.samplesPerPixel = 9;
     scene.lights = {PointLight{Color(3.0f), Vec3(2, 3, 4), Attenuation{}}};
-    Image one = renderRaycast(scene, RenderOptions{1, {}}).image;
-    Image two = renderRaycast(scene, RenderOptions{2, {}}).image;
-    Image many = renderRaycast(scene, RenderOptions{7, {}}).image;
+    auto withThreads = [](int threads) {
+        RenderOptions options;
+        options.threads = threads;
+        return options;
+    };
+    Image one = renderRaycast(scene, withThreads(1)).image;
+    Image two = renderRaycast(scene, withThreads(2)).image;
+    Image many = renderRaycast(scene, withThreads(7)).image;
     ASSERT_EQ(one.pixels().size(), two.pixels().size());
     EXPECT_EQ(0, std::memcmp(one.pixels().data(), two.pixels().data(),
                              one.pixels().size() * sizeof(Color)));

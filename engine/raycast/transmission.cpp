@@ -1,0 +1,154 @@
+#include "engine/raycast/transmission.h"
+
+#include <algorithm>
+
+#include "engine/math/robust.h"
+#include "engine/raycast/embree_scene_impl.h"
+#include "engine/shading/fog.h"
+#include "engine/shading/optics.h"
+
+namespace illum {
+
+void MediumStack::enter(uint32_t objectId, float index) {
+    if (size_ == kCapacity) {  // keep the innermost
+        std::copy(entries_ + 1, entries_ + kCapacity, entries_);
+        --size_;
+    }
+    entries_[size_++] = Entry{objectId, index};
+}
+
+void MediumStack::leave(uint32_t objectId) {
+    for (int i = size_ - 1; i >= 0; --i) {
+        if (entries_[i].objectId == objectId) {
+            std::copy(entries_ + i + 1, entries_ + size_, entries_ + i);
+            --size_;
+            return;
+        }
+    }
+}
+
+TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
+                                            const SurfaceContext& surface) {
+    TransmissionContext context{&embree, &surface, scene.settings.transparency,
+                                scene.settings.maxDepth, scene.fog, scene.background};
+    context.transparency = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                       [](const Material& m) { return m.transparency > 0.0f; });
+    return context;
+}
+
+Color missColor(const TransmissionContext& context, const MediumStack& media) {
+    if (context.fog.enabled() && context.fog.background && media.inAir()) return context.fog.color;
+    return context.background;
+}
+
+namespace {
+
+struct HitFacts {
+    const Material* material;
+    uint32_t objectId;  // meshes: geometry id; spheres: mesh count + sphere index
+};
+
+HitFacts hitFacts(const SurfaceContext& surface, const SurfaceHit& hit) {
+    const Scene& scene = *surface.scene;
+    if (hit.geometryId == surface.sphereGeometryId) {
+        const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
+        return {&scene.materials[sphere.materialId],
+                uint32_t(scene.meshes.size()) + hit.primitiveId};
+    }
+    const TriangleRecord& record = surface.meshes[hit.geometryId].records[hit.primitiveId];
+    return {&scene.materials[record.materialId], hit.geometryId};
+}
+
+// N on the incoming side, as the surface is shaded: the interpolated normal for Phong
+// meshes and spheres, the face normal for flat and Gouraud meshes.
+Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& surface) {
+    ShadingPoint point;
+    if (shadingPointAtHit(hit, ray, surface, point)) return point.normal;
+    return facingNormal(hit, ray);
+}
+
+Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
+               int depth, PathCounters& counters) {
+    RTCIntersectContext intersect;
+    rtcInitIntersectContext(&intersect);
+    RTCRayHit rayHit{};
+    rayHit.ray.org_x = ray.origin.x;
+    rayHit.ray.org_y = ray.origin.y;
+    rayHit.ray.org_z = ray.origin.z;
+    rayHit.ray.dir_x = ray.direction.x;
+    rayHit.ray.dir_y = ray.direction.y;
+    rayHit.ray.dir_z = ray.direction.z;
+    rayHit.ray.tnear = 0.0f;
+    rayHit.ray.tfar = ray.tMax;
+    rayHit.ray.mask = ~0u;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(context.embree->impl().scene, &intersect, &rayHit);
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return missColor(context, media);
+    SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                   rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+    Color reflected = shadeSurface(hit, ray, *context.surface);
+    return finishHit(context, ray, hit, reflected, media, depth, counters);
+}
+
+// The transmitted intensity I_trans at a transparent hit.
+Color transmitted(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
+                  const HitFacts& facts, const MediumStack& media, int depth,
+                  PathCounters& counters) {
+    Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
+    bool entering = glm::dot(geometric, ray.direction) < 0.0f;
+    MediumStack next = media;
+    float nIncident, nRefracted;
+    if (entering) {
+        nIncident = media.refractiveIndex();
+        nRefracted = facts.material->refractiveIndex;
+        next.enter(facts.objectId, nRefracted);
+    } else {
+        nIncident = facts.material->refractiveIndex;
+        next.leave(facts.objectId);
+        nRefracted = next.refractiveIndex();
+    }
+    Vec3 direction = ray.direction;  // the basic model: straight on (§V.B-vi)
+    if (context.model == TransparencyModel::Refract) {
+        Vec3 toIncident = -ray.direction;
+        Vec3 normal = refractionNormal(hit, ray, *context.surface);
+        if (std::optional<Vec3> refracted = refract(toIncident, normal, nIncident, nRefracted)) {
+            direction = *refracted;
+        } else {  // total internal reflection: back into the same medium
+            direction = glm::normalize(mirrorDirection(toIncident, normal));
+            next = media;
+            ++counters.totalInternalReflections;
+        }
+    }
+    Vec3 position = ray.at(hit.t);
+    Vec3 origin = offsetRayOrigin(position, geometric, direction,
+                                  rayEpsilon(position, ray.origin));
+    ++counters.secondaryRays;
+    return traceRay(context, Ray{origin, direction}, next, depth + 1, counters);
+}
+
+}  // namespace
+
+Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
+                const Color& reflected, const MediumStack& media, int depth,
+                PathCounters& counters) {
+    Color intensity = reflected;
+    if (context.transparency) {
+        HitFacts facts = hitFacts(*context.surface, hit);
+        float kt = facts.material->transparency;  // K_t
+        if (kt > 0.0f && depth >= context.maxDepth) {
+            ++counters.depthCutoffs;
+        } else if (kt > 0.0f) {
+            Color through = transmitted(context, ray, hit, facts, media, depth, counters);
+            // Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t I_trans, I_trans tinted by Tf.
+            intensity = (1.0f - kt) * reflected +
+                        kt * facts.material->transmissionFilter * through;
+        }
+    }
+    if (context.fog.enabled() && media.inAir()) {
+        // Lecture 07 §VI: I = f I_obj + (1 - f) I_atmo over this segment.
+        intensity = applyFog(intensity, fogFactor(context.fog.density, hit.t), context.fog.color);
+    }
+    return intensity;
+}
+
+}  // namespace illum

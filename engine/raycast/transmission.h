@@ -1,0 +1,71 @@
+#pragma once
+// Lecture 07 §V-VI in the ray-cast path: the K_t blend I = (1 - K_t) I_refl + K_t I_trans
+// with the transmission ray refracted by Snell's law or sent straight on (the basic
+// model), and exponential fog on every segment that runs through air.
+//
+// Media: a ray carries the stack of objects it is inside. Entering an object (its face's
+// winding normal points against the ray) goes from the index on top of the stack (air,
+// 1, when empty) into the object's; leaving removes the object and goes into what is then
+// on top. So a bubble of air (n = 1) in water goes 1.33 -> 1 and back, and a liquid
+// touching the inside of its glass crosses glass -> air -> liquid through a layer of no
+// thickness, which by Snell's law bends the ray as glass -> liquid would.
+
+#include <cstdint>
+
+#include "engine/math/ray.h"
+#include "engine/raycast/surface.h"
+#include "engine/render/render.h"
+
+namespace illum {
+
+// The objects a ray is inside, innermost last.
+class MediumStack {
+public:
+    static constexpr int kCapacity = 16;  // deeper nesting: the innermost are kept
+
+    bool inAir() const { return size_ == 0; }
+    float refractiveIndex() const { return size_ ? entries_[size_ - 1].index : 1.0f; }
+    void enter(uint32_t objectId, float index);
+    void leave(uint32_t objectId);  // removes its innermost entry, if any
+
+private:
+    struct Entry {
+        uint32_t objectId;
+        float index;
+    };
+    Entry entries_[kCapacity];
+    int size_ = 0;
+};
+
+class EmbreeScene;
+
+// What the passes after the first hit read, per render.
+struct TransmissionContext {
+    const EmbreeScene* embree;
+    const SurfaceContext* surface;
+    TransparencyModel model;
+    int maxDepth;
+    Fog fog;
+    Color background;
+
+    // Whether any of it applies: some material has K_t > 0 (and maxDepth > 0), or fog.
+    bool transparency = false;
+    bool anyWork() const { return transparency || fog.enabled(); }
+};
+
+TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
+                                            const SurfaceContext& surface);
+
+// The intensity seen along `ray` (travelling through `media`) at its hit, given the hit
+// surface's own shading I_refl: the K_t blend with the transmitted ray (traced to
+// maxDepth; at the limit a transparent surface is shaded opaque, never black), then fog
+// over the segment if it ran through air.
+Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
+                const Color& reflected, const MediumStack& media, int depth,
+                PathCounters& counters);
+
+// What a ray that hits nothing sees: the background, or I_atmo through fog when
+// fog.background is set and the ray is in air.
+Color missColor(const TransmissionContext& context, const MediumStack& media);
+
+}  // namespace illum

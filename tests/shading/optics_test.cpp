@@ -1,0 +1,109 @@
+// Lecture 07 §V.B: the transmission vector against Snell's law.
+
+#include "engine/shading/optics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/shading/fog.h"
+
+namespace illum {
+namespace {
+
+Vec3 randomUnit(std::mt19937& random) {
+    std::normal_distribution<float> normal;
+    return glm::normalize(Vec3(normal(random), normal(random), normal(random)));
+}
+
+TEST(Refract, TransmissionVectorObeysSnellsLaw) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    int refracted = 0, reflected = 0;
+    for (int i = 0; i < 100000; ++i) {
+        Vec3 normal = randomUnit(random);
+        Vec3 toIncident = randomUnit(random);
+        if (glm::dot(normal, toIncident) < 0.0f) toIncident = -toIncident;
+        if (i % 10 == 0) {  // grazing: cos(theta_i) towards 0
+            toIncident = glm::normalize(toIncident - glm::dot(toIncident, normal) * normal +
+                                        1e-6f * float(i % 7) * normal);
+        }
+        float eta = 0.05f * std::pow(400.0f, unit(random));  // 0.05 .. 20
+        float nIncident = eta, nRefracted = 1.0f;
+        std::optional<Vec3> t = refract(toIncident, normal, nIncident, nRefracted);
+        double sinI = glm::length(glm::dvec3(glm::cross(normal, toIncident)));
+        if (!t) {
+            EXPECT_GT(eta * sinI, 1.0 - 1e-5) << "TIR below the critical angle";
+            ++reflected;
+            continue;
+        }
+        ++refracted;
+        ASSERT_NEAR(glm::length(*t), 1.0f, 1e-5f);
+        EXPECT_LT(glm::dot(*t, normal), 1e-6f) << "T must cross the surface";
+        double sinR = glm::length(glm::dvec3(glm::cross(normal, *t)));
+        EXPECT_NEAR(sinR, eta * sinI, 2e-4 * std::max(1.0, double(eta))) << "eta " << eta;
+        // Coplanar with N and L.
+        EXPECT_NEAR(glm::dot(*t, glm::normalize(glm::cross(normal, toIncident))), 0.0f, 1e-4f);
+    }
+    EXPECT_GT(refracted, 1000);
+    EXPECT_GT(reflected, 1000);
+}
+
+TEST(Refract, EtaOneBendsNothing) {
+    std::mt19937 random(5);
+    for (int i = 0; i < 1000; ++i) {
+        Vec3 normal = randomUnit(random), toIncident = randomUnit(random);
+        if (glm::dot(normal, toIncident) < 0.0f) toIncident = -toIncident;
+        std::optional<Vec3> t = refract(toIncident, normal, 1.5f, 1.5f);
+        ASSERT_TRUE(t);
+        EXPECT_NEAR(glm::length(*t + toIncident), 0.0f, 1e-5f);
+    }
+}
+
+TEST(Refract, AirToGlassAtFortyFiveDegrees) {
+    Vec3 normal(0, 0, 1), toIncident(std::sin(radians(45.0f)), 0, std::cos(radians(45.0f)));
+    Vec3 t = *refract(toIncident, normal, 1.0f, 1.5f);
+    EXPECT_NEAR(std::asin(-t.x) * 180.0 / kPi, 28.1255, 1e-3);  // sin r = sin 45 / 1.5
+}
+
+TEST(Refract, TotalInternalReflectionStartsAtTheCriticalAngle) {
+    for (float n : {1.33f, 1.5f, 2.4f, 20.0f}) {
+        double critical = std::asin(1.0 / n);
+        Vec3 normal(0, 0, 1);
+        auto at = [&](double angle) {
+            return Vec3(float(std::sin(angle)), 0.0f, float(std::cos(angle)));
+        };
+        EXPECT_TRUE(refract(at(critical - 1e-6), normal, n, 1.0f)) << n;
+        EXPECT_FALSE(refract(at(critical + 1e-6), normal, n, 1.0f)) << n;
+    }
+}
+
+TEST(Refract, SlabDisplacesTheRayParallel) {
+    // Through a slab of thickness t: out parallel to in, shifted by t sin(i - r) / cos r.
+    float thickness = 0.7f, n = 1.5f;
+    for (float degrees : {0.0f, 20.0f, 45.0f, 70.0f, 85.0f}) {
+        double i = radians(degrees);
+        Vec3 direction(float(std::sin(i)), 0.0f, -float(std::cos(i)));  // down onto z = 0
+        Vec3 inside = *refract(-direction, Vec3(0, 0, 1), 1.0f, n);
+        // Leaving through z = -thickness, normal +z on the inside's incoming side is... -(-z)
+        Vec3 out = *refract(-inside, Vec3(0, 0, 1), n, 1.0f);
+        EXPECT_NEAR(glm::length(out - direction), 0.0f, 1e-5f) << degrees;
+        Vec3 exit = inside * (thickness / -inside.z);  // from the entry point at the origin
+        Vec3 straight = direction * (thickness / -direction.z);
+        double shift = glm::length(glm::cross(exit - straight, direction));
+        double r = std::asin(std::sin(i) / n);
+        EXPECT_NEAR(shift, thickness * std::sin(i - r) / std::cos(r), 1e-5) << degrees;
+    }
+}
+
+TEST(Fog, FactorIsExponentialInDistance) {
+    EXPECT_FLOAT_EQ(fogFactor(0.0f, 1e6f), 1.0f);  // rho = 0: no fog
+    EXPECT_NEAR(fogFactor(0.25f, 4.0f), std::exp(-1.0f), 1e-7f);  // d = 1 / rho: e^-1
+    EXPECT_EQ(fogFactor(1e6f, 1.0f), 0.0f);                      // dense: all fog
+    Color fogged = applyFog(Color(1, 0, 0), 0.25f, Color(0, 0, 1));
+    EXPECT_NEAR(glm::length(fogged - Color(0.25f, 0, 0.75f)), 0.0f, 1e-7f);
+}
+
+}  // namespace
+}  // namespace illum
