@@ -100,6 +100,38 @@ TriangleMesh makeBox(Vec3 size, uint32_t materialId) {
     return mesh;
 }
 
+TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t materialA,
+                              uint32_t materialB) {
+    TriangleMesh mesh;
+    mesh.name = "checkerboard";
+    const int nx = std::max(divisions.x, 1), nz = std::max(divisions.y, 1);
+    // Cell edge j of n; neighbours compute their shared edge identically, so no cracks.
+    auto edge = [](float side, int j, int n) {
+        return float(double(side) * (double(j) / double(n) - 0.5));
+    };
+    const Vec3 up(0, 1, 0);
+    const size_t cells = size_t(nx) * size_t(nz);
+    mesh.positions.reserve(4 * cells);
+    mesh.normals.reserve(4 * cells);
+    mesh.triangles.reserve(2 * cells);
+    mesh.materialIds.reserve(2 * cells);
+    for (int k = 0; k < nz; ++k) {
+        const float z0 = edge(size.y, k, nz), z1 = edge(size.y, k + 1, nz);
+        for (int i = 0; i < nx; ++i) {
+            const float x0 = edge(size.x, i, nx), x1 = edge(size.x, i + 1, nx);
+            const uint32_t material = (i + k) % 2 == 0 ? materialA : materialB;
+            // (x0, z0) -> (x0, z1) -> (x1, z1): counter-clockwise seen from +y.
+            uint32_t first = addVertex(mesh, Vec3(x0, 0, z0), up);
+            addVertex(mesh, Vec3(x0, 0, z1), up);
+            addVertex(mesh, Vec3(x1, 0, z1), up);
+            addVertex(mesh, Vec3(x1, 0, z0), up);
+            addTriangle(mesh, first, first + 1, first + 2, material);
+            addTriangle(mesh, first, first + 2, first + 3, material);
+        }
+    }
+    return mesh;
+}
+
 void computeVertexNormals(TriangleMesh& mesh) {
     std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
     for (const glm::uvec3& triangle : mesh.triangles) {

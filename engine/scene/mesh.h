@@ -1,6 +1,7 @@
 #pragma once
-// Triangle meshes in world space (object transforms are applied at load) and the
-// built-in primitives. Analytic spheres stay analytic for the ray-cast path.
+// Triangle meshes in scene space (object transforms are applied at load) and the
+// built-in primitives. Analytic spheres stay analytic for the ray-cast path. Scene space
+// is world space shifted so that Scene::worldOrigin (the camera eye) is at (0, 0, 0).
 
 #include <cstdint>
 #include <string>
@@ -12,7 +13,7 @@ namespace illum {
 
 struct TriangleMesh {
     std::string name;                     // for messages and statistics
-    std::vector<Vec3> positions;          // world space
+    std::vector<Vec3> positions;          // scene space (relative to Scene::worldOrigin)
     std::vector<Vec3> normals;            // unit, one per position (computed if missing)
     std::vector<glm::uvec3> triangles;    // indices into positions/normals
     std::vector<uint32_t> materialIds;    // one per triangle, into Scene::materials
@@ -22,7 +23,7 @@ struct TriangleMesh {
 
 struct AnalyticSphere {
     std::string name;
-    Vec3 center{0.0f};
+    Vec3 center{0.0f};  // scene space (relative to Scene::worldOrigin)
     float radius = 1.0f;
     uint32_t materialId = 0;
 };
@@ -34,6 +35,11 @@ TriangleMesh tessellateSphere(Vec3 center, float radius, int segments, uint32_t 
 TriangleMesh makeQuad(Vec2 size, uint32_t materialId);
 // An axis-aligned box centered at the origin with the given full extents; flat faces.
 TriangleMesh makeBox(Vec3 size, uint32_t materialId);
+// makeQuad's rectangle cut into divisions.x * divisions.y cells (along x, along z), each
+// with its own 4 vertices and 2 triangles. Cell (i, k) counts from the -x, -z corner and
+// uses materialA when i + k is even, else materialB.
+TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t materialA,
+                              uint32_t materialB);
 
 // Replaces the normals by area-weighted vertex normals of the triangles; a vertex used by
 // only degenerate triangles gets (0, 0, 1).

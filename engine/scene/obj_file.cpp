@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -20,7 +21,6 @@
 #include <vector>
 
 #include "engine/core/error.h"
-#include "engine/math/transform.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/scene_file_internal.h"
 
@@ -30,16 +30,22 @@ void ObjSource::fail(const std::string& message) const {
     throw SceneError(path, key, message);
 }
 
-void transformMesh(TriangleMesh& mesh, const Mat4& worldFromObject) {
-    const Mat3 normalFromObject = glm::inverseTranspose(Mat3(worldFromObject));
-    for (Vec3& position : mesh.positions)
-        position = transformPoint(worldFromObject, position);
-    for (Vec3& normal : mesh.normals) {
-        normal = glm::normalize(transformNormal(normalFromObject, normal));
+bool transformMesh(TriangleMesh& mesh, const glm::dmat4& sceneFromObject) {
+    constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+    for (Vec3& position : mesh.positions) {
+        glm::dvec3 p(sceneFromObject * glm::dvec4(glm::dvec3(position), 1.0));
+        if (!(glm::all(glm::lessThanEqual(glm::abs(p), glm::dvec3(kFloatMax)))))
+            return false;  // also NaN
+        position = Vec3(p);
     }
-    if (glm::determinant(Mat3(worldFromObject)) < 0.0f) {
+    const glm::dmat3 normalFromObject =
+        glm::inverseTranspose(glm::dmat3(sceneFromObject));
+    for (Vec3& normal : mesh.normals)
+        normal = Vec3(glm::normalize(normalFromObject * glm::dvec3(normal)));
+    if (glm::determinant(glm::dmat3(sceneFromObject)) < 0.0) {
         for (glm::uvec3& triangle : mesh.triangles) std::swap(triangle.y, triangle.z);
     }
+    return true;
 }
 
 namespace {
@@ -492,7 +498,7 @@ bool normalsUsable(const TriangleMesh& mesh) {
     });
 }
 
-ObjResult loadObj(const ObjSource& source, const Mat4& worldFromObject,
+ObjResult loadObj(const ObjSource& source, const glm::dmat4& sceneFromObject,
                   uint32_t firstMaterialId, std::optional<uint32_t> overrideMaterial) {
     ObjData obj = readObj(source);
     bool withNormals = checkIndices(obj, source);
@@ -517,7 +523,11 @@ ObjResult loadObj(const ObjSource& source, const Mat4& worldFromObject,
         withNormals = false;
         result.mesh.normals.clear();
     }
-    transformMesh(result.mesh, worldFromObject);
+    if (!transformMesh(result.mesh, sceneFromObject)) {
+        source.fail(
+            "a transformed vertex position does not fit in a float (about 3.4e38), "
+            "measured from the camera eye");
+    }
     if (!withNormals) computeVertexNormals(result.mesh);
     return result;
 }
@@ -532,10 +542,10 @@ void appendObj(ObjResult&& result, Scene& scene) {
 
 }  // namespace
 
-void loadObjMesh(const ObjSource& source, const Mat4& worldFromObject,
+void loadObjMesh(const ObjSource& source, const glm::dmat4& sceneFromObject,
                  std::optional<uint32_t> overrideMaterial,
                  const std::optional<std::string>& meshName, Scene& scene) {
-    ObjResult result = loadObj(source, worldFromObject, uint32_t(scene.materials.size()),
+    ObjResult result = loadObj(source, sceneFromObject, uint32_t(scene.materials.size()),
                                overrideMaterial);
     if (meshName) result.mesh.name = *meshName;
     appendObj(std::move(result), scene);
@@ -545,7 +555,10 @@ void loadObjMesh(const std::string& objPath, const Mat4& worldFromObject,
                  const std::string& key, Scene& scene) {
     ObjSource source{objPath, childPath(key, "file"),
                      fs::path(objPath).filename().string()};
-    loadObjMesh(source, worldFromObject, std::nullopt, std::nullopt, scene);
+    // A hand-built Scene has worldOrigin 0, so this is worldFromObject itself.
+    const glm::dmat4 sceneFromWorld = glm::translate(glm::dmat4(1.0), -scene.worldOrigin);
+    loadObjMesh(source, sceneFromWorld * glm::dmat4(worldFromObject), std::nullopt,
+                std::nullopt, scene);
 }
 
 }  // namespace illum

@@ -23,14 +23,17 @@ struct ObjSource {
 };
 
 // Appends the OBJ's triangles and MTL materials to `scene`, as the public loadObjMesh
-// does. With `overrideMaterial` every face uses it and no MTL material is added;
-// `meshName` replaces the file name as the mesh's name.
-void loadObjMesh(const ObjSource& source, const Mat4& worldFromObject,
+// does, but placed by `sceneFromObject` (object space to scene space, i.e. already
+// relative to scene.worldOrigin), in double. With `overrideMaterial` every face uses it
+// and no MTL material is added; `meshName` replaces the file name as the mesh's name.
+void loadObjMesh(const ObjSource& source, const glm::dmat4& sceneFromObject,
                  std::optional<uint32_t> overrideMaterial,
                  const std::optional<std::string>& meshName, Scene& scene);
 
-// Positions by worldFromObject, normals by its inverse transpose (renormalized). A mirror
-// transform reverses the winding, so the triangles are flipped to stay counter-clockwise.
-void transformMesh(TriangleMesh& mesh, const Mat4& worldFromObject);
+// Positions by sceneFromObject, normals by its inverse transpose (renormalized), both in
+// double and rounded to float at the end. A mirror transform reverses the winding, so
+// the triangles are flipped to stay counter-clockwise. Returns false, leaving the mesh
+// half transformed, if a position does not fit in a float.
+[[nodiscard]] bool transformMesh(TriangleMesh& mesh, const glm::dmat4& sceneFromObject);
 
 }  // namespace illum

@@ -43,6 +43,7 @@ struct Scene {
     std::string sourcePath;    // the scene file, as given
     std::string sourceHash;    // "fnv1a64:<16 hex digits>" of the file's bytes
 
+    glm::dvec3 worldOrigin{0.0};  // world position of the Scene's (0,0,0): the camera eye; all positions are stored relative to it
     CameraSettings camera;
     Color ambientIntensity{0.0f};  // I_a
     Color background{0.0f};

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -19,7 +20,6 @@
 #include <vector>
 
 #include "engine/core/error.h"
-#include "engine/math/transform.h"
 #include "engine/scene/obj_file.h"
 #include "engine/scene/scene_file_internal.h"
 
@@ -220,12 +220,27 @@ Vec3 toVec3(const Json& json) {
     return {json[0].get<float>(), json[1].get<float>(), json[2].get<float>()};
 }
 
-Vec3 readVec3(const Value& value) {
+glm::dvec3 readDVec3(const Value& value) {
     if (!isNumberArray(value.json(), 3, kAnyFinite)) {
         value.fail("expected [x, y, z] of finite numbers, got " +
                    shortText(value.json()));
     }
-    return toVec3(value.json());
+    const Json& json = value.json();
+    return {json[0].get<double>(), json[1].get<double>(), json[2].get<double>()};
+}
+
+Vec3 readVec3(const Value& value) { return Vec3(readDVec3(value)); }
+
+// A position in the file (world space), stored relative to `worldOrigin` (scene space):
+// subtracted in double, rounded to float once.
+Vec3 readPosition(const Value& value, const glm::dvec3& worldOrigin) {
+    glm::dvec3 relative = readDVec3(value) - worldOrigin;
+    if (!isFiniteFloat(relative.x) || !isFiniteFloat(relative.y) ||
+        !isFiniteFloat(relative.z)) {
+        value.fail("expected a position within about 3.4e38 of the camera eye, got " +
+                   shortText(value.json()));
+    }
+    return Vec3(relative);
 }
 
 Vec3 readDirection(const Value& value) {
@@ -281,11 +296,13 @@ void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
     }
 }
 
-CameraSettings readCamera(const Value& value) {
+// The camera in scene space (eye at the origin); `worldEye` gets the eye as written.
+CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
     ObjectReader object(value, {"eye", "lookAt", "up", "fovY", "width", "height"});
     CameraSettings camera;
-    camera.eye = readVec3(object.require("eye"));
-    camera.lookAt = readVec3(object.require("lookAt"));
+    worldEye = readDVec3(object.require("eye"));
+    camera.eye = Vec3(0.0f);
+    camera.lookAt = readPosition(object.require("lookAt"), worldEye);
     if (auto up = object.find("up")) camera.up = readVec3(*up);
     if (auto fovY = object.find("fovY")) {
         camera.fovYDegrees = readNumber(*fovY, Interval{0.0, 180.0, true, true});
@@ -385,16 +402,16 @@ Attenuation readOptionalAttenuation(const ObjectReader& object) {
     return attenuation ? readAttenuation(*attenuation) : Attenuation{};
 }
 
-Light readPointLight(const Value& value) {
+Light readPointLight(const Value& value, const glm::dvec3& worldOrigin) {
     ObjectReader object(value, {"type", "intensity", "position", "attenuation"});
     PointLight light;
     light.intensity = readIntensity(object);
-    light.position = readVec3(object.require("position"));
+    light.position = readPosition(object.require("position"), worldOrigin);
     light.attenuation = readOptionalAttenuation(object);
     return light;
 }
 
-Light readDirectionalLight(const Value& value) {
+Light readDirectionalLight(const Value& value, const glm::dvec3& /*worldOrigin*/) {
     ObjectReader object(value, {"type", "intensity", "direction"});
     DirectionalLight light;
     light.intensity = readIntensity(object);
@@ -403,12 +420,12 @@ Light readDirectionalLight(const Value& value) {
 }
 
 // Lecture 07 §II.E-F: lit where V_obj . V_light >= cos(theta_e), scaled by (...)^a_e.
-Light readSpotLight(const Value& value) {
+Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
     ObjectReader object(value, {"type", "intensity", "position", "axis", "cutoff",
                                 "exponent", "attenuation"});
     SpotLight light;
     light.intensity = readIntensity(object);
-    light.position = readVec3(object.require("position"));
+    light.position = readPosition(object.require("position"), worldOrigin);
     light.axis = readDirection(object.require("axis"));
     float cutoffDegrees = readNumber(object.require("cutoff"), Interval{0.0, 180.0});
     light.cosCutoff = std::cos(radians(cutoffDegrees));
@@ -419,25 +436,26 @@ Light readSpotLight(const Value& value) {
     return light;
 }
 
-Light readLight(const Value& value) {
+Light readLight(const Value& value, const glm::dvec3& worldOrigin) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type = ObjectReader(value, {"type", "intensity", "position", "direction",
                                       "axis", "cutoff", "exponent", "attenuation"})
                      .require("type");
-    using Reader = Light (*)(const Value&);
+    using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
         readChoice(type, "light type",
                    {std::pair{std::string_view("point"), Reader(readPointLight)},
                     {"directional", Reader(readDirectionalLight)},
                     {"spot", Reader(readSpotLight)}});
-    return reader(value);
+    return reader(value, worldOrigin);
 }
 
-std::vector<Light> readLights(const Value& value) {
+// Positions relative to `worldOrigin`; directions as written.
+std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin) {
     if (!value.json().is_array()) failType(value, "an array of lights");
     std::vector<Light> lights;
     for (size_t i = 0; i < value.json().size(); ++i)
-        lights.push_back(readLight(value.element(i)));
+        lights.push_back(readLight(value.element(i), worldOrigin));
     return lights;
 }
 
@@ -494,24 +512,43 @@ std::vector<Material> readMaterials(const std::optional<Value>& value) {
 // ---------------------------------------------------------------------------------------
 // transforms
 
-Vec3 readScale(const Value& value) {
+// A `transform` as written, in double (math/transform.h's Transform is float): a
+// translation far from the origin then cancels against the camera eye almost exactly.
+struct ObjectTransform {
+    glm::dvec3 translate{0.0};
+    glm::dvec3 rotateDegrees{0.0};  // about x, then y, then z
+    glm::dvec3 scale{1.0};
+};
+
+// worldFromObject = T * Rz * Ry * Rx * S, as math/transform.cpp, in double.
+glm::dmat4 worldFromObject(const ObjectTransform& transform) {
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), transform.translate);
+    const glm::dvec3 angles = glm::radians(transform.rotateDegrees);
+    m = glm::rotate(m, angles.z, glm::dvec3(0, 0, 1));
+    m = glm::rotate(m, angles.y, glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, angles.x, glm::dvec3(1, 0, 0));
+    return glm::scale(m, transform.scale);
+}
+
+glm::dvec3 readScale(const Value& value) {
     const Json& json = value.json();
     auto nonZero = [](const Json& x) { return x.is_number() && x.get<double>() != 0.0; };
-    if (isNumberIn(json, kAnyFinite) && nonZero(json)) return Vec3(json.get<float>());
+    if (isNumberIn(json, kAnyFinite) && nonZero(json))
+        return glm::dvec3(json.get<double>());
     if (isNumberArray(json, 3, kAnyFinite) &&
         std::all_of(json.begin(), json.end(), nonZero)) {
-        return toVec3(json);
+        return readDVec3(value);
     }
     value.fail(
         "expected a non-zero number or [x, y, z] of non-zero finite numbers, got " +
         shortText(json));
 }
 
-Transform readTransform(const Value& value) {
+ObjectTransform readTransform(const Value& value) {
     ObjectReader object(value, {"translate", "rotate", "scale"});
-    Transform transform;
-    if (auto v = object.find("translate")) transform.translate = readVec3(*v);
-    if (auto v = object.find("rotate")) transform.rotateDegrees = readVec3(*v);
+    ObjectTransform transform;
+    if (auto v = object.find("translate")) transform.translate = readDVec3(*v);
+    if (auto v = object.find("rotate")) transform.rotateDegrees = readDVec3(*v);
     if (auto v = object.find("scale")) transform.scale = readScale(*v);
     return transform;
 }
@@ -522,6 +559,7 @@ Transform readTransform(const Value& value) {
 struct SceneContext {
     fs::path directory;                           // mesh paths are relative to it
     std::map<std::string, uint32_t> materialIds;  // the scene file's own materials
+    glm::dvec3 worldOrigin{0.0};                  // Scene::worldOrigin, the camera eye
 };
 
 uint32_t readMaterialId(const Value& value, const SceneContext& context) {
@@ -534,11 +572,14 @@ uint32_t readMaterialId(const Value& value, const SceneContext& context) {
                "'; known materials: " + listWithLimit(known, 20));
 }
 
-const std::vector<std::string_view> kCommonObjectKeys = {"type", "material", "name",
-                                                         "transform"};
+// Whether an object type takes "material" (one name) or not (the checkerboard's two).
+enum class MaterialKey { One, None };
 
-std::vector<std::string_view> objectKeys(std::initializer_list<std::string_view> extra) {
-    std::vector<std::string_view> keys = kCommonObjectKeys;
+std::vector<std::string_view> objectKeys(MaterialKey material,
+                                         std::initializer_list<std::string_view> extra) {
+    std::vector<std::string_view> keys = {"type"};
+    if (material == MaterialKey::One) keys.push_back("material");
+    keys.insert(keys.end(), {"name", "transform"});
     keys.insert(keys.end(), extra);
     return keys;
 }
@@ -546,23 +587,35 @@ std::vector<std::string_view> objectKeys(std::initializer_list<std::string_view>
 // Reads the keys every object has; `extra` are the type's own.
 struct ObjectCommon {
     ObjectCommon(const Value& value, const SceneContext& context,
-                 std::initializer_list<std::string_view> extra)
-        : object(value, objectKeys(extra)) {
+                 std::initializer_list<std::string_view> extra,
+                 MaterialKey material = MaterialKey::One)
+        : value(value), object(value, objectKeys(material, extra)) {
         if (auto v = object.find("material")) materialId = readMaterialId(*v, context);
         if (auto v = object.find("name")) name = readString(*v);
         if (auto v = object.find("transform")) transform = readTransform(*v);
+        sceneFromObject = glm::translate(glm::dmat4(1.0), -context.worldOrigin) *
+                          worldFromObject(transform);
     }
 
+    Value value;
     ObjectReader object;
     std::optional<uint32_t> materialId;
     std::optional<std::string> name;
-    Transform transform;
+    ObjectTransform transform;
+    // Object space to scene space (world space minus Scene::worldOrigin), in double.
+    glm::dmat4 sceneFromObject{1.0};
 };
 
+// `mesh` is in object space; `objectFromMesh` places it there (a primitive's centre).
 void addMesh(TriangleMesh mesh, const ObjectCommon& common,
-             const std::string& defaultName, Scene& scene) {
+             const std::string& defaultName, Scene& scene,
+             const glm::dmat4& objectFromMesh = glm::dmat4(1.0)) {
     mesh.name = common.name.value_or(defaultName);
-    transformMesh(mesh, worldFromObject(common.transform));
+    if (!transformMesh(mesh, common.sceneFromObject * objectFromMesh)) {
+        common.value.fail(
+            "a transformed vertex position does not fit in a float (about 3.4e38), "
+            "measured from the camera eye");
+    }
     scene.meshes.push_back(std::move(mesh));
 }
 
@@ -585,18 +638,17 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
     Value file = common.object.require("file");
     ObjSource source{resolveMeshPath(file, context), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string()};
-    loadObjMesh(source, worldFromObject(common.transform), common.materialId, common.name,
-                scene);
+    loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
 }
 
 struct SphereShape {
-    Vec3 center{0.0f};
+    glm::dvec3 center{0.0};  // object space
     float radius = 1.0f;
 };
 
 SphereShape readSphereShape(const ObjectCommon& common) {
     SphereShape sphere;
-    if (auto v = common.object.find("center")) sphere.center = readVec3(*v);
+    if (auto v = common.object.find("center")) sphere.center = readDVec3(*v);
     if (auto v = common.object.find("radius")) sphere.radius = readNumber(*v, kPositive);
     return sphere;
 }
@@ -604,9 +656,9 @@ SphereShape readSphereShape(const ObjectCommon& common) {
 void readSphereObject(const Value& value, const SceneContext& context, Scene& scene) {
     ObjectCommon common(value, context, {"center", "radius"});
     SphereShape shape = readSphereShape(common);
-    Vec3 scale = glm::abs(common.transform.scale);
-    float largest = std::max({scale.x, scale.y, scale.z});
-    if (largest - std::min({scale.x, scale.y, scale.z}) > 1e-6f * largest) {
+    glm::dvec3 scale = glm::abs(common.transform.scale);
+    double largest = std::max({scale.x, scale.y, scale.z});
+    if (largest - std::min({scale.x, scale.y, scale.z}) > 1e-6 * largest) {
         Value scaleValue = common.object.require("transform").member("scale");
         scaleValue.fail(
             "a sphere needs a uniform scale (one number or three equal ones), got " +
@@ -614,8 +666,15 @@ void readSphereObject(const Value& value, const SceneContext& context, Scene& sc
     }
     AnalyticSphere sphere;
     sphere.name = common.name.value_or("sphere " + value.path());
-    sphere.center = transformPoint(worldFromObject(common.transform), shape.center);
-    sphere.radius = shape.radius * scale.x;
+    glm::dvec3 center(common.sceneFromObject * glm::dvec4(shape.center, 1.0));
+    if (!isFiniteFloat(center.x) || !isFiniteFloat(center.y) ||
+        !isFiniteFloat(center.z) || !isFiniteFloat(shape.radius * scale.x)) {
+        value.fail(
+            "the transformed sphere does not fit in a float (about 3.4e38), measured "
+            "from the camera eye");
+    }
+    sphere.center = Vec3(center);
+    sphere.radius = float(shape.radius * scale.x);
     sphere.materialId = common.materialId.value_or(0);
     scene.spheres.push_back(sphere);
 }
@@ -627,9 +686,11 @@ void readTessellatedSphereObject(const Value& value, const SceneContext& context
     int segments = 32;
     if (auto v = common.object.find("segments"))
         segments = readInteger(*v, 3, kMaxSegments);
-    addMesh(tessellateSphere(shape.center, shape.radius, segments,
+    // Tessellated around the object's origin; the centre goes into the double transform.
+    addMesh(tessellateSphere(Vec3(0.0f), shape.radius, segments,
                              common.materialId.value_or(0)),
-            common, "tessellatedSphere " + value.path(), scene);
+            common, "tessellatedSphere " + value.path(), scene,
+            glm::translate(glm::dmat4(1.0), shape.center));
 }
 
 Vec2 readSize2(const Value& value) {
@@ -661,6 +722,48 @@ void readBoxObject(const Value& value, const SceneContext& context, Scene& scene
             scene);
 }
 
+glm::ivec2 readDivisions(const Value& value) {
+    const Json& json = value.json();
+    auto isDivision = [](const Json& x) {
+        return isNumberIn(x, Interval{1.0, 1024.0}) &&
+               x.get<double>() == std::floor(x.get<double>());
+    };
+    if (!json.is_array() || json.size() != 2 || !isDivision(json[0]) ||
+        !isDivision(json[1])) {
+        value.fail("expected [nx, nz] of integers in 1..1024, got " + shortText(json));
+    }
+    return {int(json[0].get<double>()), int(json[1].get<double>())};
+}
+
+// Two names from `materials`: cells with i + k even, then odd.
+std::pair<uint32_t, uint32_t> readMaterialPair(const Value& value,
+                                               const SceneContext& context) {
+    if (!value.json().is_array() || value.json().size() != 2) {
+        value.fail("expected [nameA, nameB]: two material names, got " +
+                   shortText(value.json()));
+    }
+    return {readMaterialId(value.element(0), context),
+            readMaterialId(value.element(1), context)};
+}
+
+void readCheckerboardObject(const Value& value, const SceneContext& context,
+                            Scene& scene) {
+    if (value.json().contains("material")) {
+        value.member("material")
+            .fail("a checkerboard has two materials: use \"materials\": [nameA, nameB]");
+    }
+    ObjectCommon common(value, context, {"size", "divisions", "materials"},
+                        MaterialKey::None);
+    Vec2 size(1.0f);
+    if (auto v = common.object.find("size")) size = readSize2(*v);
+    glm::ivec2 divisions(8);
+    if (auto v = common.object.find("divisions")) divisions = readDivisions(*v);
+    auto [materialA, materialB] =
+        readMaterialPair(common.object.require("materials"), context);
+    addMesh(makeCheckerboard(size, divisions, materialA, materialB), common,
+            "checkerboard " + value.path(), scene);
+}
+
 void readObject(const Value& value, const SceneContext& context, Scene& scene) {
     if (!value.json().is_object()) failType(value, "an object");
     if (!value.json().contains("type")) {
@@ -675,7 +778,8 @@ void readObject(const Value& value, const SceneContext& context, Scene& scene) {
                     {"tessellatedSphere", Reader(readTessellatedSphereObject)},
                     {"quad", Reader(readQuadObject)},
                     {"plane", Reader(readQuadObject)},
-                    {"box", Reader(readBoxObject)}});
+                    {"box", Reader(readBoxObject)},
+                    {"checkerboard", Reader(readCheckerboardObject)}});
     reader(value, context, scene);
 }
 
@@ -767,14 +871,15 @@ Scene readScene(const Value& root, const fs::path& directory) {
     ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                             "materials", "objects", "fog"});
     Scene scene;
-    scene.camera = readCamera(top.require("camera"));
+    scene.camera = readCamera(top.require("camera"), scene.worldOrigin);
     if (auto v = top.find("ambient")) scene.ambientIntensity = readColor(*v);
     if (auto v = top.find("background")) scene.background = readColor(*v);
     if (auto v = top.find("render")) scene.settings = readRender(*v);
-    if (auto v = top.find("lights")) scene.lights = readLights(*v);
+    if (auto v = top.find("lights")) scene.lights = readLights(*v, scene.worldOrigin);
     scene.materials = readMaterials(top.find("materials"));
     if (auto v = top.find("fog")) scene.fog = readFog(*v);
-    SceneContext context{directory, materialIdsByName(scene.materials)};
+    SceneContext context{directory, materialIdsByName(scene.materials),
+                         scene.worldOrigin};
     if (auto v = top.find("objects")) readObjects(*v, context, scene);
     return scene;
 }

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace illum {
 namespace {
@@ -110,6 +112,70 @@ TEST(MakeBox, HasFlatOutwardFaces) {
         }
     }
     for (const Vec3& p : mesh.positions) EXPECT_EQ(glm::abs(p), 0.5f * size);
+}
+
+TEST(MakeCheckerboard, CellsAlternateFromTheMinusXMinusZCorner) {
+    const Vec2 size(4.0f, 3.0f);
+    const int nx = 5, nz = 4;
+    TriangleMesh mesh = makeCheckerboard(size, glm::ivec2(nx, nz), 7, 9);
+    ASSERT_EQ(mesh.triangleCount(), size_t(2 * nx * nz));
+    ASSERT_EQ(mesh.positions.size(), size_t(4 * nx * nz));  // no vertex shared by cells
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    ASSERT_EQ(mesh.materialIds.size(), mesh.triangles.size());
+    const Vec2 cellSize = size / Vec2(nx, nz);
+    double area = 0.0;
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const glm::uvec3& triangle = mesh.triangles[t];
+        const int cell = int(t / 2), i = cell % nx, k = cell / nx;
+        EXPECT_EQ(mesh.materialIds[t], (i + k) % 2 == 0 ? 7u : 9u)
+            << "cell " << i << ", " << k;
+        for (int corner = 0; corner < 3; ++corner) {
+            EXPECT_GE(triangle[corner], uint32_t(4 * cell));
+            EXPECT_LT(triangle[corner], uint32_t(4 * cell + 4));
+        }
+        // The triangle lies in cell (i, k), counted from the -x, -z corner.
+        Vec3 centroid = faceCentroid(mesh, triangle);
+        EXPECT_GT(centroid.x, -0.5f * size.x + float(i) * cellSize.x);
+        EXPECT_LT(centroid.x, -0.5f * size.x + float(i + 1) * cellSize.x);
+        EXPECT_GT(centroid.z, -0.5f * size.y + float(k) * cellSize.y);
+        EXPECT_LT(centroid.z, -0.5f * size.y + float(k + 1) * cellSize.y);
+        // Counter-clockwise seen from +y.
+        Vec3 cross = faceCross(mesh, triangle);
+        EXPECT_NEAR(glm::dot(glm::normalize(cross), Vec3(0, 1, 0)), 1.0f, 1e-6f);
+        area += 0.5 * glm::length(cross);
+    }
+    EXPECT_NEAR(area, double(size.x * size.y), 1e-5);
+    for (const Vec3& n : mesh.normals) EXPECT_EQ(n, Vec3(0, 1, 0));
+    Vec3 lowest(1e30f), highest(-1e30f);
+    for (const Vec3& p : mesh.positions) {
+        lowest = glm::min(lowest, p);
+        highest = glm::max(highest, p);
+    }
+    EXPECT_EQ(lowest, Vec3(-2.0f, 0.0f, -1.5f));  // bounds = size, centred
+    EXPECT_EQ(highest, Vec3(2.0f, 0.0f, 1.5f));
+}
+
+TEST(MakeCheckerboard, OneCellIsTheQuad) {
+    const Vec2 size(3.0f, 0.5f);
+    TriangleMesh board = makeCheckerboard(size, glm::ivec2(1, 1), 4, 5);
+    TriangleMesh quad = makeQuad(size, 4);
+    EXPECT_EQ(board.positions, quad.positions);
+    EXPECT_EQ(board.normals, quad.normals);
+    EXPECT_EQ(board.triangles, quad.triangles);
+    EXPECT_EQ(board.materialIds, quad.materialIds);
+}
+
+TEST(MakeCheckerboard, NeighbouringCellsShareTheirEdgesExactly) {
+    TriangleMesh mesh = makeCheckerboard(Vec2(0.7f, 1.3f), glm::ivec2(7, 3), 0, 1);
+    // Every corner of every cell is also a corner of each cell touching it: the set of
+    // distinct x (and z) values is exactly nx + 1 (nz + 1), so there are no cracks.
+    std::vector<float> xs, zs;
+    for (const Vec3& p : mesh.positions) {
+        if (std::find(xs.begin(), xs.end(), p.x) == xs.end()) xs.push_back(p.x);
+        if (std::find(zs.begin(), zs.end(), p.z) == zs.end()) zs.push_back(p.z);
+    }
+    EXPECT_EQ(xs.size(), 8u);
+    EXPECT_EQ(zs.size(), 4u);
 }
 
 TEST(ComputeVertexNormals, AveragesTheFacesAroundAVertex) {

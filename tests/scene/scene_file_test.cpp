@@ -2,13 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -29,6 +33,10 @@ std::string dataPath(const std::string& name) {
 Scene parse(const std::string& text) {
     return parseSceneText(text, dataPath("inline.json"));
 }
+
+// withCamera's eye: the Scene stores positions relative to it (Scene::worldOrigin), so a
+// world position p in these scenes is stored as p - kEye.
+const Vec3 kEye(0, 0, 5);
 
 std::string withCamera(const std::string& members) {
     std::string camera = R"("camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]})";
@@ -72,6 +80,9 @@ bool hasWarningContaining(const Scene& scene, const std::string& text) {
 
 TEST(SceneFile, OnlyACameraGivesTheDocumentedDefaults) {
     Scene scene = parse(withCamera(""));
+    EXPECT_EQ(scene.worldOrigin, glm::dvec3(kEye));
+    EXPECT_EQ(scene.camera.eye, Vec3(0.0f));
+    EXPECT_EQ(scene.camera.lookAt, Vec3(0.0f) - kEye);
     EXPECT_EQ(scene.camera.up, Vec3(0, 1, 0));
     EXPECT_FLOAT_EQ(scene.camera.fovYDegrees, 45.0f);
     EXPECT_EQ(scene.camera.width, 640);
@@ -108,8 +119,9 @@ TEST(SceneFile, Camera) {
     Scene scene =
         parse(R"({"camera": {"eye": [1, 2, 3], "lookAt": [4, 5, 6], "up": [0, 0, 1],
                                        "fovY": 60, "width": 320, "height": 200}})");
-    EXPECT_EQ(scene.camera.eye, Vec3(1, 2, 3));
-    EXPECT_EQ(scene.camera.lookAt, Vec3(4, 5, 6));
+    EXPECT_EQ(scene.worldOrigin, glm::dvec3(1, 2, 3));  // the eye as written
+    EXPECT_EQ(scene.camera.eye, Vec3(0.0f));
+    EXPECT_EQ(scene.camera.lookAt, Vec3(4, 5, 6) - Vec3(1, 2, 3));
     EXPECT_EQ(scene.camera.up, Vec3(0, 0, 1));
     EXPECT_FLOAT_EQ(scene.camera.fovYDegrees, 60.0f);
     EXPECT_EQ(scene.camera.width, 320);
@@ -157,7 +169,7 @@ TEST(SceneFile, PointLight) {
          "attenuation": [0, 0.5, 2]}])");
     ASSERT_EQ(scene.lights.size(), 2u);
     const auto& plain = std::get<PointLight>(scene.lights[0]);
-    EXPECT_EQ(plain.position, Vec3(1, 2, 3));
+    EXPECT_EQ(plain.position, Vec3(1, 2, 3) - kEye);
     EXPECT_EQ(plain.intensity, Color(1.0f));
     EXPECT_TRUE(plain.attenuation.isNone());
     const auto& attenuated = std::get<PointLight>(scene.lights[1]);
@@ -180,7 +192,7 @@ TEST(SceneFile, SpotLightStoresCosCutoff) {
         "axis": [0, -2, 0], "cutoff": 60, "exponent": 8, "attenuation": [1, 0, 0.1],
         "intensity": 3}])");
     const auto& spot = std::get<SpotLight>(scene.lights.at(0));
-    EXPECT_EQ(spot.position, Vec3(0, 4, 0));
+    EXPECT_EQ(spot.position, Vec3(0, 4, 0) - kEye);
     expectNear(spot.axis, Vec3(0, -1, 0));
     EXPECT_NEAR(spot.cosCutoff, 0.5f, 1e-6f);
     EXPECT_FLOAT_EQ(spot.angularExponent, 8.0f);
@@ -243,9 +255,10 @@ TEST(SceneFile, AnalyticSphereWithTransform) {
     const AnalyticSphere& ball = scene.spheres[0];
     EXPECT_EQ(ball.name, "ball");
     EXPECT_EQ(ball.materialId, 2u);
-    expectNear(ball.center, Vec3(0, 2, -2));  // scaled, rotated about z, then moved
+    // scaled, rotated about z, then moved
+    expectNear(ball.center, Vec3(0, 2, -2) - kEye);
     EXPECT_FLOAT_EQ(ball.radius, 1.0f);
-    EXPECT_EQ(scene.spheres[1].center, Vec3(0.0f));
+    EXPECT_EQ(scene.spheres[1].center, Vec3(0.0f) - kEye);
     EXPECT_FLOAT_EQ(scene.spheres[1].radius, 3.0f);
     EXPECT_EQ(scene.spheres[1].materialId, 0u);
     EXPECT_TRUE(scene.meshes.empty());
@@ -259,7 +272,7 @@ TEST(SceneFile, TessellatedSphere) {
     const TriangleMesh& mesh = scene.meshes[0];
     EXPECT_EQ(mesh.triangleCount(), size_t(2 * 8 * 3));
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        Vec3 offset = mesh.positions[i] - Vec3(5, 1, 0);
+        Vec3 offset = mesh.positions[i] - (Vec3(5, 1, 0) - kEye);
         EXPECT_NEAR(glm::length(offset), 2.0f, 1e-5f);
         expectNear(mesh.normals[i], offset / 2.0f);
     }
@@ -273,7 +286,8 @@ TEST(SceneFile, NonUniformScaleTransformsNormalsByTheInverseTranspose) {
     const Vec3 axes(2, 1, 0.5f);
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
         // The ellipsoid's normal is the gradient of sum (p_k / axes_k)^2.
-        Vec3 gradient = glm::normalize(mesh.positions[i] / (axes * axes));
+        Vec3 fromCenter = mesh.positions[i] - (Vec3(0.0f) - kEye);
+        Vec3 gradient = glm::normalize(fromCenter / (axes * axes));
         expectNear(mesh.normals[i], gradient, 1e-5f);
     }
 }
@@ -283,7 +297,8 @@ TEST(SceneFile, QuadAndPlane) {
         {"type": "quad", "size": [2, 4], "transform": {"translate": [0, -1, 0]}},
         {"type": "plane", "transform": {"rotate": [90, 0, 0]}}])");
     ASSERT_EQ(scene.meshes.size(), 2u);
-    for (const Vec3& p : scene.meshes[0].positions) {
+    for (const Vec3& stored : scene.meshes[0].positions) {
+        Vec3 p = stored + kEye;  // exact: small integers
         EXPECT_FLOAT_EQ(p.y, -1.0f);
         EXPECT_FLOAT_EQ(std::abs(p.x), 1.0f);
         EXPECT_FLOAT_EQ(std::abs(p.z), 2.0f);
@@ -299,17 +314,44 @@ TEST(SceneFile, BoxSizeAndMirroredBoxStaysOutward) {
         {"type": "box", "transform": {"scale": [-1, 1, 1]}}])");
     ASSERT_EQ(scene.meshes.size(), 2u);
     for (const Vec3& p : scene.meshes[0].positions)
-        EXPECT_EQ(glm::abs(p), Vec3(0.5f, 1, 1.5f));
+        EXPECT_EQ(glm::abs(p + kEye), Vec3(0.5f, 1, 1.5f));
     for (uint32_t id : scene.meshes[0].materialIds) EXPECT_EQ(id, 1u);
     for (const TriangleMesh& mesh : scene.meshes) {
         for (const glm::uvec3& t : mesh.triangles) {
             Vec3 a = mesh.positions[t.x], b = mesh.positions[t.y],
                  c = mesh.positions[t.z];
             Vec3 faceNormal = glm::cross(b - a, c - a);
-            EXPECT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f), 0.0f);
+            Vec3 boxCenter = Vec3(0.0f) - kEye;
+            EXPECT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f - boxCenter), 0.0f);
             EXPECT_GT(glm::dot(faceNormal, mesh.normals[t.x]), 0.0f);
         }
     }
+}
+
+TEST(SceneFile, Checkerboard) {
+    Scene scene = parseWith(R"("materials": {"red": {}, "black": {}}, "objects": [
+        {"type": "checkerboard", "materials": ["red", "black"]},
+        {"type": "checkerboard", "name": "floor", "size": [6, 2], "divisions": [3, 1],
+         "materials": ["black", "red"], "transform": {"translate": [0, -1, 0]},
+         "comment": "A is black"}])");
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    const TriangleMesh& byDefault = scene.meshes[0];
+    EXPECT_EQ(byDefault.name, "checkerboard objects[0]");
+    EXPECT_EQ(byDefault.triangleCount(), size_t(2 * 8 * 8));  // divisions [8, 8]
+    EXPECT_EQ(byDefault.materialIds[0], 1u);                  // cell (0, 0): red
+    EXPECT_EQ(byDefault.materialIds[2], 2u);                  // cell (1, 0): black
+    EXPECT_EQ(byDefault.materialIds[2 * 8], 2u);              // cell (0, 1): black
+    for (const Vec3& stored : byDefault.positions) {
+        Vec3 p = stored + kEye;  // size [1, 1]
+        EXPECT_FLOAT_EQ(p.y, 0.0f);
+        EXPECT_LE(std::abs(p.x), 0.5f);
+        EXPECT_LE(std::abs(p.z), 0.5f);
+    }
+    const TriangleMesh& floor = scene.meshes[1];
+    EXPECT_EQ(floor.name, "floor");
+    EXPECT_EQ(floor.materialIds, (std::vector<uint32_t>{2, 2, 1, 1, 2, 2}));
+    EXPECT_EQ(floor.positions.front() + kEye, Vec3(-3, -1, -1));  // the -x, -z corner
+    for (const Vec3& n : floor.normals) expectNear(n, Vec3(0, 1, 0));
 }
 
 TEST(SceneFile, Fog) {
@@ -375,6 +417,172 @@ TEST(SceneFile, TheDocumentedExampleIsTheExampleFile) {
     EXPECT_TRUE(scene.warnings.empty());
 }
 
+// --- camera-relative coordinates (Scene::worldOrigin) ---
+
+// Every stored position of two scenes of the same layout: the eye, lookAt, light
+// positions, sphere centres and mesh vertices, in one list.
+std::vector<Vec3> storedPositions(const Scene& scene) {
+    std::vector<Vec3> positions = {scene.camera.eye, scene.camera.lookAt};
+    for (const Light& light : scene.lights) {
+        if (auto* point = std::get_if<PointLight>(&light))
+            positions.push_back(point->position);
+        if (auto* spot = std::get_if<SpotLight>(&light))
+            positions.push_back(spot->position);
+    }
+    for (const AnalyticSphere& sphere : scene.spheres) positions.push_back(sphere.center);
+    for (const TriangleMesh& mesh : scene.meshes) {
+        positions.insert(positions.end(), mesh.positions.begin(), mesh.positions.end());
+    }
+    return positions;
+}
+
+double boundingDiagonal(const std::vector<Vec3>& positions) {
+    glm::dvec3 lowest(1e300), highest(-1e300);
+    for (const Vec3& p : positions) {
+        lowest = glm::min(lowest, glm::dvec3(p));
+        highest = glm::max(highest, glm::dvec3(p));
+    }
+    return glm::length(highest - lowest);
+}
+
+// `moved` is `near` with the whole world moved: what is stored must be the same, up to
+// 1e-6 of the scene's size; directions, normals and topology must match too.
+void expectSameStoredScene(const Scene& near, const Scene& moved) {
+    std::vector<Vec3> a = storedPositions(near), b = storedPositions(moved);
+    ASSERT_EQ(a.size(), b.size());
+    const double size = boundingDiagonal(a);
+    ASSERT_GT(size, 1.0);
+    double largest = 0.0;
+    for (size_t i = 0; i < a.size(); ++i)
+        largest = std::max(largest, glm::distance(glm::dvec3(a[i]), glm::dvec3(b[i])));
+    EXPECT_LT(largest, 1e-6 * size) << "scene size " << size;
+    EXPECT_EQ(moved.camera.eye, Vec3(0.0f));
+    EXPECT_EQ(moved.camera.up, near.camera.up);
+    ASSERT_EQ(near.spheres.size(), moved.spheres.size());
+    for (size_t i = 0; i < near.spheres.size(); ++i)
+        EXPECT_NEAR(moved.spheres[i].radius, near.spheres[i].radius, 1e-6f);
+    ASSERT_EQ(near.lights.size(), moved.lights.size());
+    for (size_t i = 0; i < near.lights.size(); ++i) {
+        if (auto* d = std::get_if<DirectionalLight>(&near.lights[i])) {
+            EXPECT_EQ(std::get<DirectionalLight>(moved.lights[i]).direction,
+                      d->direction);
+        }
+        if (auto* spot = std::get_if<SpotLight>(&near.lights[i])) {
+            EXPECT_EQ(std::get<SpotLight>(moved.lights[i]).axis, spot->axis);
+        }
+    }
+    ASSERT_EQ(near.meshes.size(), moved.meshes.size());
+    for (size_t m = 0; m < near.meshes.size(); ++m) {
+        const TriangleMesh &x = near.meshes[m], &y = moved.meshes[m];
+        EXPECT_EQ(x.triangles, y.triangles);
+        EXPECT_EQ(x.materialIds, y.materialIds);
+        ASSERT_EQ(x.normals.size(), y.normals.size());
+        for (size_t i = 0; i < x.normals.size(); ++i)
+            expectNear(y.normals[i], x.normals[i], 1e-6f);
+    }
+}
+
+TEST(WorldOrigin, MovingTheExampleFarAwayCancelsAgainstTheEye) {
+    // example_far.json is example.json moved by (1e5, -2e5, 3e5), where a float has a
+    // step of 0.0078 to 0.031: transformed in float and then shifted, the box's rotated
+    // corners would be off by up to 0.0056, 4e-4 of the scene's size.
+    Scene near = parseSceneFile(dataPath("example.json"));
+    Scene moved = parseSceneFile(dataPath("example_far.json"));
+    EXPECT_EQ(near.worldOrigin, glm::dvec3(0, 2, 6));
+    EXPECT_EQ(moved.worldOrigin - near.worldOrigin, glm::dvec3(1e5, -2e5, 3e5));  // exact
+    expectSameStoredScene(near, moved);
+    EXPECT_TRUE(moved.warnings.empty());
+}
+
+// Every object type, with every position, centre and translation moved by `shift`
+// (rotations, scales, sizes and directions are not). Numbers are written so that they
+// read back as the same doubles.
+std::string everyObjectMovedBy(glm::dvec3 shift) {
+    auto at = [&](double x, double y, double z) {
+        char text[128];
+        std::snprintf(text, sizeof text, "[%.17g, %.17g, %.17g]", x + shift.x,
+                      y + shift.y, z + shift.z);
+        return std::string(text);
+    };
+    return R"({"camera": {"eye": )" + at(0.3, 1.7, 6.1) + R"(, "lookAt": )" +
+           at(0, 0.5, 0) + R"(},
+      "materials": {"red": {}, "black": {}},
+      "lights": [{"type": "point", "position": )" +
+           at(2, 4, 3) + R"(},
+                 {"type": "spot", "position": )" +
+           at(-1, 5, 0.5) + R"(,
+                  "axis": [0.2, -1, 0], "cutoff": 30},
+                 {"type": "directional", "direction": [1, -2, 0.5]}],
+      "objects": [
+        {"type": "quad", "size": [10, 10], "transform": {"translate": )" +
+           at(0, 0, 0) + R"(}},
+        {"type": "checkerboard", "size": [4, 3], "divisions": [5, 4],
+         "materials": ["red", "black"],
+         "transform": {"translate": )" +
+           at(0, 0.01, 0) + R"(, "rotate": [0, 20, 0]}},
+        {"type": "sphere", "center": )" +
+           at(0.5, 1, 0) + R"(, "radius": 0.75},
+        {"type": "sphere", "center": [0.25, 0, 0], "radius": 0.5,
+         "transform": {"translate": )" +
+           at(-1, 1, 1) + R"(, "rotate": [0, 0, 45], "scale": 2}},
+        {"type": "tessellatedSphere", "center": )" +
+           at(1.5, 0.8, -0.5) + R"(,
+         "radius": 0.6, "segments": 12},
+        {"type": "tessellatedSphere", "center": [0.1, 0.2, 0.3], "segments": 8,
+         "transform": {"translate": )" +
+           at(-2, 1, -1) + R"(, "scale": [1, 2, 0.5]}},
+        {"type": "box", "size": [1, 2, 0.5],
+         "transform": {"translate": )" +
+           at(-2, 0.5, 0) + R"(, "rotate": [10, 30, -5]}},
+        {"type": "mesh", "file": "tetra.obj",
+         "transform": {"translate": )" +
+           at(2, 0, 0) + R"(, "rotate": [0, 45, 0], "scale": 1.5}},
+        {"type": "mesh", "file": "normals.obj", "material": "red",
+         "transform": {"translate": )" +
+           at(0, 2, -2) + R"(, "rotate": [90, 0, 0],
+                       "scale": [2, 2, -1]}}]})";
+}
+
+TEST(WorldOrigin, EveryObjectTypeMovedFarAwayCancelsAgainstTheEye) {
+    Scene near = parse(everyObjectMovedBy(glm::dvec3(0.0)));
+    EXPECT_EQ(near.meshes.size(), 7u);
+    EXPECT_EQ(near.spheres.size(), 2u);
+    for (glm::dvec3 shift : {glm::dvec3(1e5, -2e5, 3e5), glm::dvec3(-3e6, 1.5e6, 7e5)}) {
+        SCOPED_TRACE(::testing::Message()
+                     << "shift " << shift.x << " " << shift.y << " " << shift.z);
+        Scene moved = parse(everyObjectMovedBy(shift));
+        EXPECT_EQ(moved.worldOrigin, glm::dvec3(0.3, 1.7, 6.1) + shift);  // as written
+        expectSameStoredScene(near, moved);
+    }
+}
+
+TEST(WorldOrigin, ATinySphereFarFromTheOriginKeepsItsShape) {
+    // Radius 0.01 at 1e5, where a float's step is 0.0078: only a double transform keeps
+    // the vertices on the sphere.
+    Scene scene = parse(R"({"camera": {"eye": [100000, 100000, 100005],
+                                       "lookAt": [100000, 100000, 100000]},
+        "objects": [{"type": "tessellatedSphere", "center": [100000, 100000, 100000],
+                     "radius": 0.01, "segments": 16}]})");
+    EXPECT_EQ(scene.worldOrigin, glm::dvec3(1e5, 1e5, 1e5 + 5));
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    const glm::dvec3 center(0, 0, -5);  // stored: relative to the eye
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        glm::dvec3 offset = glm::dvec3(mesh.positions[i]) - center;
+        EXPECT_NEAR(glm::length(offset), 0.01, 1e-6);
+        expectNear(mesh.normals[i], Vec3(offset / 0.01), 1e-3f);
+    }
+}
+
+TEST(LoadObjMesh, OnAParsedSceneTakesWorldSpaceAndStoresItRelativeToTheEye) {
+    Scene scene =
+        parse(R"({"camera": {"eye": [100000, 0, 5], "lookAt": [100000, 0, 0]}})");
+    loadObjMesh(dataPath("negative_index.obj"),
+                glm::translate(Mat4(1.0f), Vec3(100000, 0, 0)), "objects[0]", scene);
+    const TriangleMesh& mesh = scene.meshes.at(0);
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].z], Vec3(0, 0, 1) - Vec3(0, 0, 5));
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].x], Vec3(0, 0, 0) - Vec3(0, 0, 5));
+}
+
 // --- meshes from OBJ files ---
 
 TEST(ObjMesh, WithoutNormalsComputesOutwardVertexNormals) {
@@ -386,7 +594,7 @@ TEST(ObjMesh, WithoutNormalsComputesOutwardVertexNormals) {
     EXPECT_EQ(mesh.triangleCount(), 4u);
     ASSERT_EQ(mesh.normals.size(), 4u);
     for (uint32_t id : mesh.materialIds) EXPECT_EQ(id, 0u);
-    const Vec3 centroid(0.25f);
+    const Vec3 centroid = Vec3(0.25f) - kEye;
     for (size_t i = 0; i < 4; ++i) {
         EXPECT_NEAR(glm::length(mesh.normals[i]), 1.0f, 1e-5f);
         EXPECT_GT(glm::dot(mesh.normals[i], mesh.positions[i] - centroid), 0.0f);
@@ -422,15 +630,15 @@ TEST(ObjMesh, TransformAppliesToPositionsAndNormals) {
                       "scale": [2, 2, 1]}}])");
     const TriangleMesh& mesh = scene.meshes.at(0);
     // Scaled by (2, 2, 1), rotated 90 degrees about x (y -> z), moved by (1, 2, 3).
-    const std::vector<Vec3> corners = {Vec3(1, 2, 3), Vec3(3, 2, 3), Vec3(3, 2, 5),
-                                       Vec3(1, 2, 5)};
+    const std::vector<Vec3> corners = {Vec3(1, 2, 3) - kEye, Vec3(3, 2, 3) - kEye,
+                                       Vec3(3, 2, 5) - kEye, Vec3(1, 2, 5) - kEye};
     for (const Vec3& p : mesh.positions) {
         bool found = false;
         for (const Vec3& corner : corners)
             found = found || glm::distance(p, corner) < 1e-5f;
         EXPECT_TRUE(found) << p.x << " " << p.y << " " << p.z;
     }
-    expectNear(mesh.positions[0], Vec3(1, 2, 3));
+    expectNear(mesh.positions[0], Vec3(1, 2, 3) - kEye);
     expectNear(mesh.normals[0], Vec3(0, -1, 0));  // +z about x by 90 degrees
     expectNear(mesh.normals[4], Vec3(0, 0, 1));   // +y about x by 90 degrees
 }
@@ -440,8 +648,8 @@ TEST(ObjMesh, NegativeIndicesAreRelative) {
         parseWith(R"("objects": [{"type": "mesh", "file": "negative_index.obj"}])");
     const TriangleMesh& mesh = scene.meshes.at(0);
     ASSERT_EQ(mesh.triangleCount(), 2u);
-    EXPECT_EQ(mesh.positions[mesh.triangles[1].z], Vec3(0, 0, 1));
-    EXPECT_EQ(mesh.positions[mesh.triangles[1].x], Vec3(0, 0, 0));
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].z], Vec3(0, 0, 1) - kEye);
+    EXPECT_EQ(mesh.positions[mesh.triangles[1].x], Vec3(0, 0, 0) - kEye);
 }
 
 TEST(ObjMesh, ZeroOrMissingNormalsAreComputedWithAWarning) {
@@ -713,6 +921,24 @@ const BadScene kBadScenes[] = {
     {"quad_negative_size", "", "objects[0].size",
      "expected [width, depth] of numbers > 0"},
     {"box_unknown_key", "", "objects[0].radius", "unknown key 'radius'"},
+    {"box_transform_overflow", "", "objects[0]",
+     "a transformed vertex position does not fit in a float"},
+    {"light_far_from_eye", "", "lights[0].position",
+     "expected a position within about 3.4e38 of the camera eye, got [3e+38,0,0]"},
+    {"checkerboard_zero_divisions", "", "objects[0].divisions",
+     "expected [nx, nz] of integers in 1..1024, got [0,8]"},
+    {"checkerboard_huge_divisions", "", "objects[0].divisions",
+     "expected [nx, nz] of integers in 1..1024, got [8,2000]"},
+    {"checkerboard_fraction_divisions", "", "objects[0].divisions",
+     "expected [nx, nz] of integers in 1..1024, got [8.5,8]"},
+    {"checkerboard_one_material", "", "objects[0].materials",
+     "expected [nameA, nameB]: two material names, got [\"red\"]"},
+    {"checkerboard_material_key", "", "objects[0].material",
+     "a checkerboard has two materials: use \"materials\": [nameA, nameB]"},
+    {"checkerboard_unknown_material", "", "objects[0].materials[1]",
+     "unknown material 'blak'; known materials: black, default, red"},
+    {"checkerboard_missing_materials", "", "objects[0].materials",
+     "missing required field"},
     {"fog_negative_density", "", "fog.density", "expected a number >= 0, got -0.1"},
     {"fog_background_not_bool", "", "fog.background", "expected a boolean, got a string"},
     {"missing_obj", "", "objects[0].file", "cannot open mesh file"},
