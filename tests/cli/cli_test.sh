@@ -45,11 +45,45 @@ check "non-square spp explained" grep -q "square" "$work/spp.log"
 check "unknown shading rejected" test $? -ne 0
 check "no partial files left" sh -c "! ls -A '$work' | grep -q partial"
 
+# Transparency: both models, diagnostics channels, the comparison command.
+glass="$work/glass.json"
+cat > "$glass" <<'JSON'
+{ "camera": {"eye": [0, 1, 5], "lookAt": [0, 0.5, 0], "width": 64, "height": 48},
+  "ambient": 0.3, "lights": [{"type": "point", "position": [2, 4, 3]}],
+  "materials": {"glass": {"transparency": 0.9, "refractiveIndex": 1.5, "specular": 0.5,
+                          "shininess": 50},
+                "floor": {"diffuse": 0.7}},
+  "objects": [{"type": "checkerboard", "size": [8, 8], "materials": ["floor", "default"]},
+              {"type": "sphere", "center": [0, 0.8, 0], "radius": 0.8, "material": "glass"}],
+  "fog": {"density": 0.05} }
+JSON
+"$illum" render "$glass" -o "$work/glass.png" --diagnostics "$work/paths.exr" 2> "$work/glass.log"
+check "glass render exits 0" test $? -eq 0
+check "glass render counts secondary rays" grep -qE "[1-9][0-9]* secondary rays" "$work/glass.log"
+if command -v oiiotool > /dev/null; then
+    oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
+    for channel in secondaryRays totalInternalReflections depthCutoffs; do
+        check "diagnostics channel $channel" grep -q "channel list: .*$channel" "$work/paths.info"
+    done
+fi
+"$illum" render "$glass" -o "$work/blend.png" --transparency blend -q
+check "blend render written" test -s "$work/blend.png"
+check "blend differs from refract" sh -c "! cmp -s '$work/glass.png' '$work/blend.png'"
+"$illum" render "$glass" -o "$work/x.png" --max-depth 101 2> "$work/depth.log"
+check "max-depth out of range exits 1" test $? -eq 1
+check "max-depth out of range explained" grep -q "max-depth" "$work/depth.log"
+"$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log"
+check "compare-transparency exits 0" test $? -eq 0
+check "compare prints both times" sh -c "grep -q '^refract: .* ms' '$work/compare.log' && grep -q '^blend: .* ms' '$work/compare.log'"
+check "compare prints RMSE and PSNR" grep -q "RMSE .* PSNR .* dB" "$work/compare.log"
+check "compare image written" test -s "$work/compare.png"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
 "$illum" render --help > "$work/render-help.txt"
-for flag in --width --height --spp --threads --shading --specular --bit-depth --output; do
+for flag in --width --height --spp --threads --shading --specular --transparency \
+            --max-depth --diagnostics --bit-depth --output; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 
