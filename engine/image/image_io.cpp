@@ -160,6 +160,12 @@ Image readImage(const std::string& path) {
     return image;
 }
 
+std::vector<std::string> readChannelNames(const std::string& path) {
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
+    return input->spec().channelnames;
+}
+
 ImageMetadata readImageMetadata(const std::string& path) {
     auto input = OIIO::ImageInput::open(path);
     if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());

@@ -29,6 +29,9 @@ void writeNamedChannels(const std::string& path, int width, int height,
 // normalized to [0, 1], so PNGs stay sRGB-encoded). Throws Error if unreadable.
 Image readImage(const std::string& path);
 
+// The channel names of an image file, in the order stored (EXR sorts them by name).
+std::vector<std::string> readChannelNames(const std::string& path);
+
 // Reads metadata strings (for tests and `illum`'s own checks).
 ImageMetadata readImageMetadata(const std::string& path);
 

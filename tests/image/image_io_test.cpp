@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -127,6 +128,16 @@ TEST(ImageIo, NonFiniteValuesNeverReachAFile) {
     Image stored = readImage(path);
     EXPECT_EQ(stored.at(0, 0), Color(0.0f, 1.0f, 0.0f));
     EXPECT_EQ(stored.at(1, 0), Color(1.0f));
+}
+
+TEST(ImageIo, NamedChannelsRoundTrip) {
+    std::string path = freshOutput("channels.exr");
+    writeNamedChannels(path, 2, 1, {"secondaryRays", "depthCutoffs"}, {1, 2, 3, 4},
+                       {{"illum:scene", "a.json"}});
+    std::vector<std::string> names = readChannelNames(path);
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"depthCutoffs", "secondaryRays"}));
+    EXPECT_THROW(writeNamedChannels(freshOutput("channels.png"), 1, 1, {"a"}, {0}, {}), Error);
 }
 
 TEST(Compare, IdenticalPassesAndDifferentFails) {
