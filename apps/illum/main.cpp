@@ -188,8 +188,10 @@ void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outpu
         ->check(CLI::Range(0, 1024));
     command->add_option("--shading", values.shading,
                         "Surface rendering method for meshes: flat (face normal), gouraud "
-                        "(vertex intensities interpolated), phong (normals interpolated)")
-        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+                        "(vertex intensities interpolated), fast-phong (N, V and each "
+                        "light's L interpolated from the vertices), phong (normals and "
+                        "positions interpolated, the model per pixel)")
+        ->check(CLI::IsMember({"flat", "gouraud", "fast-phong", "phong"}));
     command->add_option("--specular", values.specular,
                         "Specular form for every material: phong (V.R)^n_s or halfway "
                         "(N.H)^n_s (default: each material's own)")

@@ -1,6 +1,7 @@
 #include "engine/raycast/surface.h"
 
 #include <cmath>
+#include <vector>
 
 namespace illum {
 
@@ -13,7 +14,30 @@ Color shadeVertexPoint(const Vec3& position, const Vec3& normal, const Material&
     return shade(point, context.lighting);
 }
 
-// Flat and Gouraud: intensities shaded at the centroid or at the vertices.
+// Lecture 07 §IX.C-ii: N, V and each light's L_i and attenuation computed at the three
+// vertices and interpolated with the hit's barycentrics.
+Color shadeFastPhong(const TriangleMesh& mesh, const TriangleRecord& record,
+                     const float* weights, const Vec3& faceNormal, const Material& material,
+                     const SurfaceContext& context) {
+    size_t lightCount = context.lighting.lights.size();
+    std::vector<LightVectors> corner(lightCount), interpolated(lightCount);
+    Vec3 normal(0.0f), toViewer(0.0f);
+    for (int c = 0; c < 3; ++c) {
+        const Vec3& position = mesh.positions[record.vertices[c]];
+        Vec3 n = record.normals[c];
+        normal += weights[c] * (glm::dot(n, faceNormal) < 0.0f ? -n : n);
+        toViewer += weights[c] * normalizeOr(context.eye - position, faceNormal);
+        lightVectorsAt(context.lighting, position, corner);
+        for (size_t i = 0; i < lightCount; ++i) {
+            interpolated[i].toLight += weights[c] * corner[i].toLight;
+            interpolated[i].attenuation += weights[c] * corner[i].attenuation;
+        }
+    }
+    return shadeWithLightVectors(material, context.lighting, normalizeOr(normal, faceNormal),
+                                 normalizeOr(toViewer, faceNormal), interpolated);
+}
+
+// Flat, Gouraud and fast Phong: from what is computed at the centroid or the vertices.
 Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hit,
                                 const Vec3& faceNormal, const SurfaceContext& context) {
     const TriangleMesh& mesh = *shading.mesh;
@@ -26,6 +50,9 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
         return shadeVertexPoint(centroid, faceNormal, material, context);
     }
     float weights[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
+    if (context.shading == ShadingMode::FastPhong) {
+        return shadeFastPhong(mesh, record, weights, faceNormal, material, context);
+    }
     Color intensity(0.0f);
     for (int corner = 0; corner < 3; ++corner) {
         const Vec3& normal = record.normals[corner];

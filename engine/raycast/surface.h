@@ -47,7 +47,7 @@ inline Vec3 facingNormal(const SurfaceHit& hit, const Ray& ray) {
 }
 
 // Hits shaded at the hit point itself (Phong meshes, analytic spheres): fills `point`
-// and returns true. Flat and Gouraud meshes return false: shadeSurface shades those.
+// and returns true. Flat, Gouraud and fast-Phong meshes return false: shadeSurface shades those.
 // Inline: the caller's freshly written hit and ray then stay in registers.
 inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
                        ShadingPoint& point) {

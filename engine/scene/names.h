@@ -12,6 +12,7 @@ inline std::string_view name(ShadingMode mode) {
     switch (mode) {
         case ShadingMode::Flat: return "flat";
         case ShadingMode::Gouraud: return "gouraud";
+        case ShadingMode::FastPhong: return "fast-phong";
         case ShadingMode::Phong: return "phong";
     }
     return "phong";
@@ -28,6 +29,7 @@ inline std::string_view name(TransparencyModel model) {
 inline std::optional<ShadingMode> parseShadingMode(std::string_view text) {
     if (text == "flat") return ShadingMode::Flat;
     if (text == "gouraud") return ShadingMode::Gouraud;
+    if (text == "fast-phong") return ShadingMode::FastPhong;
     if (text == "phong") return ShadingMode::Phong;
     return std::nullopt;
 }

@@ -14,7 +14,9 @@
 namespace illum {
 
 // Lecture 07 §IX: how a mesh's intensities are spread over its triangles.
-enum class ShadingMode { Flat, Gouraud, Phong };
+// Fast Phong interpolates N, V and each light's L and attenuation from the vertices
+// instead of recomputing them from the interpolated position (§IX.C-ii).
+enum class ShadingMode { Flat, Gouraud, FastPhong, Phong };
 
 // Lecture 07 §V.B-vi: refraction through T, or the basic blend that ignores refraction.
 enum class TransparencyModel { Refract, Blend };

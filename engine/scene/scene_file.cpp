@@ -348,6 +348,7 @@ RenderSettings readRender(const Value& value) {
             readChoice(*shading, "shading mode",
                        {std::pair{std::string_view("flat"), ShadingMode::Flat},
                         {"gouraud", ShadingMode::Gouraud},
+                        {"fast-phong", ShadingMode::FastPhong},
                         {"phong", ShadingMode::Phong}});
     }
     if (auto specular = object.find("specular")) {

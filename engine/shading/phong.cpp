@@ -54,31 +54,64 @@ Incidence incidence(const SpotLight& light, const Vec3& position) {
     return {toLight, angular * radialAttenuation(light.attenuation, distance)};
 }
 
+Incidence incidenceOf(const Light& light, const Vec3& position) {
+    return std::visit([&](const auto& l) { return incidence(l, position); }, light);
+}
+
+Color intensityOf(const Light& light) {
+    return std::visit([](const auto& l) { return l.intensity; }, light);
+}
+
+// One light's term, f I [k_d (N.L) + k_s spec^n_s], 0 where N.L <= 0 (§IV.B-C).
+Color lightTerm(const Material& material, SpecularForm form, const Vec3& normal,
+                const Vec3& toViewer, const Vec3& toLight, float attenuation,
+                const Color& lightIntensity) {
+    float cosIncidence = glm::dot(normal, toLight);  // N.L
+    if (attenuation == 0.0f || cosIncidence <= 0.0f) return Color(0.0f);
+    Color reflected = material.diffuse * cosIncidence;
+    if (material.specular != Color(0.0f)) {
+        reflected += material.specular *
+                     specularFactor(form, normal, toLight, toViewer, material.shininess);
+    }
+    return attenuation * lightIntensity * reflected;
+}
+
+SpecularForm formOf(const Material& material, const LightingEnvironment& environment) {
+    return environment.overrideSpecular ? environment.specular : material.specularForm;
+}
+
 }  // namespace
 
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment) {
     const Material& material = *point.material;
-    SpecularForm form =
-        environment.overrideSpecular ? environment.specular : material.specularForm;
-    bool hasSpecular = material.specular != Color(0.0f);
-
+    SpecularForm form = formOf(material, environment);
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
     for (const Light& light : environment.lights) {
-        auto [toLight, attenuation, lightIntensity] = std::visit(
-            [&](const auto& l) {
-                Incidence in = incidence(l, point.position);
-                return std::tuple{in.toLight, in.attenuation, l.intensity};
-            },
-            light);
-        float cosIncidence = glm::dot(point.normal, toLight);  // N.L
-        if (attenuation == 0.0f || cosIncidence <= 0.0f) continue;
-        Color reflected = material.diffuse * cosIncidence;
-        if (hasSpecular) {
-            reflected += material.specular * specularFactor(form, point.normal, toLight,
-                                                            point.toViewer,
-                                                            material.shininess);
-        }
-        intensity += attenuation * lightIntensity * reflected;
+        Incidence in = incidenceOf(light, point.position);
+        intensity += lightTerm(material, form, point.normal, point.toViewer, in.toLight,
+                               in.attenuation, intensityOf(light));
+    }
+    return intensity;
+}
+
+void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
+                    std::span<LightVectors> out) {
+    for (size_t i = 0; i < environment.lights.size() && i < out.size(); ++i) {
+        Incidence in = incidenceOf(environment.lights[i], position);
+        out[i] = LightVectors{in.toLight, in.attenuation};
+    }
+}
+
+Color shadeWithLightVectors(const Material& material, const LightingEnvironment& environment,
+                            const Vec3& normal, const Vec3& toViewer,
+                            std::span<const LightVectors> lights) {
+    SpecularForm form = formOf(material, environment);
+    Color intensity = material.ambient * environment.ambientIntensity + material.emission;
+    for (size_t i = 0; i < environment.lights.size() && i < lights.size(); ++i) {
+        float length = glm::length(lights[i].toLight);
+        if (!(length > 0.0f)) continue;
+        intensity += lightTerm(material, form, normal, toViewer, lights[i].toLight / length,
+                               lights[i].attenuation, intensityOf(environment.lights[i]));
     }
     return intensity;
 }

@@ -40,4 +40,22 @@ float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
 // No shadows: the chapter leaves them out of scope.
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment);
 
+// Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
+// interpolated across the triangle instead of being recomputed per pixel.
+struct LightVectors {
+    Vec3 toLight{0.0f};    // L_i, unit at the vertex (renormalized after interpolating)
+    float attenuation = 0.0f;  // f_rad,i f_ang,i at the vertex
+};
+
+// L_i and f_rad,i f_ang,i at `position` for every light, in environment.lights order.
+void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
+                    std::span<LightVectors> out);
+
+// The model of shade() from given vectors: N and V unit, `lights` holding interpolated
+// L_i (renormalized here) and attenuations. H_i = (L_i + V) / |L_i + V| and R_i follow
+// from them, so interpolating L_i, V and N is interpolating H_i too.
+Color shadeWithLightVectors(const Material& material, const LightingEnvironment& environment,
+                            const Vec3& normal, const Vec3& toViewer,
+                            std::span<const LightVectors> lights);
+
 }  // namespace illum

@@ -122,6 +122,41 @@ TEST(SurfaceMethods, GouraudInterpolatesTheVertexIntensities) {
     });
 }
 
+TEST(SurfaceMethods, FastPhongInterpolatesNormalViewAndLightVectors) {
+    Scene scene = triangleScene(ShadingMode::FastPhong);
+    const TriangleMesh& mesh = scene.meshes[0];
+    const Material& m = scene.materials[0];
+    expectEveryCoveredPixel(scene, [&](const Hit& h) {
+        float w[3] = {h.w0, h.u, h.v};
+        Vec3 n(0.0f), v(0.0f), l(0.0f);
+        float attenuation = 0.0f;
+        for (int i = 0; i < 3; ++i) {
+            Vec3 p = mesh.positions[i];
+            Vec3 toLight = kLight.position - p;
+            float d = glm::length(toLight);
+            n += w[i] * mesh.normals[i];
+            v += w[i] * glm::normalize(scene.camera.eye - p);
+            l += w[i] * toLight / d;
+            attenuation += w[i] / (1.0f + 0.05f * d + 0.01f * d * d);
+        }
+        n = glm::normalize(n);
+        v = glm::normalize(v);
+        l = glm::normalize(l);
+        Color intensity = m.ambient * scene.ambientIntensity;
+        float nDotL = glm::dot(n, l);
+        if (nDotL <= 0.0f) return intensity;
+        float vDotR = std::max(glm::dot(v, 2.0f * nDotL * n - l), 0.0f);
+        return intensity + attenuation * kLight.intensity *
+                               (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
+    });
+    // Not the same as Phong: positions are not re-evaluated per pixel.
+    Scene phong = triangleScene(ShadingMode::Phong);
+    Image a = renderRaycast(scene).image, b = renderRaycast(phong).image;
+    double difference = 0.0;
+    for (size_t i = 0; i < a.pixels().size(); ++i) difference += glm::length(a.pixels()[i] - b.pixels()[i]);
+    EXPECT_GT(difference, 1e-3);
+}
+
 TEST(SurfaceMethods, PhongEvaluatesTheModelWithTheInterpolatedNormal) {
     Scene scene = triangleScene(ShadingMode::Phong);
     const TriangleMesh& mesh = scene.meshes[0];
