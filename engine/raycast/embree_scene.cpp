@@ -86,8 +86,10 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
 
     using Clock = std::chrono::steady_clock;
     auto start = Clock::now();
+    uint32_t firstTriangleId = 0;
     for (const TriangleMesh& mesh : scene.meshes) {
-        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh)));
+        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId));
+        firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneBuildQuality(impl_->scene, embreeQuality(quality));

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/embree_scene_impl.h"
@@ -57,6 +58,19 @@ struct TileRenderer {
             context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
             rtcIntersect16(valid, rtcScene, &context, &packet);
             shadePacket(packet, valid, sums, counters);
+            if (sample == 0 && samplesPerAxis == 1 && !result.primitiveIds.empty()) {
+                recordIds(packet, valid, x0, y0, result);
+            }
+        }
+        if (samplesPerAxis > 1 && !result.primitiveIds.empty()) {  // the centres, apart
+            alignas(64) RTCRayHit16 packet;
+            alignas(64) int valid[kPacketSize];
+            setPrimaryRays(camera, x0, y0, x1, y1, 0, 1, packet, valid);
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            rtcIntersect16(valid, rtcScene, &context, &packet);
+            recordIds(packet, valid, x0, y0, result);
         }
         float weight = 1.0f / float(samples);
         PathCounters totals;
@@ -130,6 +144,25 @@ struct TileRenderer {
         }
     }
 
+    // Each valid lane's visible triangle id and eye distance (unit directions: t).
+    void recordIds(const RTCRayHit16& packet, const int* valid, int x0, int y0,
+                   RenderResult& result) const {
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            if (!valid[lane]) continue;
+            size_t pixel = size_t(y0 + lane / kPacketSide) * size_t(result.image.width()) +
+                           size_t(x0 + lane % kPacketSide);
+            uint32_t geometry = packet.hit.geomID[lane], primitive = packet.hit.primID[lane];
+            bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
+            result.primitiveIds[pixel] =
+                !hit ? kNoPrimitive
+                : geometry == surface.sphereGeometryId
+                    ? uint32_t(scene.triangleCount()) + primitive
+                    : surface.meshes[geometry].records[primitive].triangleId;
+            result.depth[pixel] = hit ? packet.ray.tfar[lane]
+                                      : std::numeric_limits<float>::infinity();
+        }
+    }
+
     static SurfaceHit laneHit(const RTCRayHit16& packet, int lane) {
         return SurfaceHit{packet.hit.geomID[lane], packet.hit.primID[lane],
                           packet.hit.u[lane], packet.hit.v[lane], packet.ray.tfar[lane],
@@ -158,7 +191,12 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                           makeTransmissionContext(scene, embreeScene, surface), perAxis,
                           nonFinite};
 
-    if (options.diagnostics) result.diagnostics.assign(size_t(width) * size_t(height), {});
+    size_t pixels = size_t(width) * size_t(height);
+    if (options.diagnostics) result.diagnostics.assign(pixels, {});
+    if (options.ids) {
+        result.primitiveIds.assign(pixels, kNoPrimitive);
+        result.depth.assign(pixels, std::numeric_limits<float>::infinity());
+    }
     int tiles = tileCount(width, height, kTileSize);
     std::atomic<int> tilesDone{0};
     std::atomic<uint64_t> secondary{0}, reflections{0}, cutoffs{0};
@@ -181,7 +219,8 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
 }
 
 RenderResult emptyResult(const Scene& scene) {
-    RenderResult result{Image(scene.camera.width, scene.camera.height), RenderStats{}, {}};
+    RenderResult result;
+    result.image = Image(scene.camera.width, scene.camera.height);
     result.stats.width = scene.camera.width;
     result.stats.height = scene.camera.height;
     result.stats.triangles = scene.triangleCount();

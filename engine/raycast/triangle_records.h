@@ -17,6 +17,7 @@ struct alignas(64) TriangleRecord {
     glm::uvec3 vertices;  // into the mesh's positions and normals
     uint32_t materialId;
     Vec3 normals[3];      // unit vertex normals, copied from the mesh
+    uint32_t triangleId;  // RenderResult::primitiveIds numbering: first id + mesh index
 };
 
 struct ShadingMesh {
@@ -27,6 +28,8 @@ struct ShadingMesh {
 // The mesh's triangle indices sorted by the Morton code of their centroids.
 std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh);
 
-ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order);
+// Records in `order`; triangle i of the mesh gets id firstTriangleId + i.
+ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order,
+                            uint32_t firstTriangleId = 0);
 
 }  // namespace illum

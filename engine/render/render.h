@@ -27,6 +27,7 @@ struct PathCounters {
 struct RenderOptions {
     int threads = 0;  // 0: all cores. The image does not depend on it.
     bool diagnostics = false;  // fill RenderResult::diagnostics
+    bool ids = false;          // fill RenderResult::primitiveIds and depth
     // Called after each finished tile with (tiles done, tiles in all), from any thread.
     std::function<void(int, int)> progress;
 };
@@ -51,6 +52,14 @@ struct RenderResult {
     Image image;
     RenderStats stats;
     std::vector<PathCounters> diagnostics;  // row-major, when RenderOptions::diagnostics
+    // Row-major, when RenderOptions::ids, for the ray through each pixel's centre: the
+    // visible triangle's id (kNoPrimitive for background) and its eye distance (+inf for
+    // background). Triangle id: the triangle counts of the meshes before it in
+    // Scene::meshes plus its index in its mesh; analytic sphere k: all mesh triangles + k.
+    std::vector<uint32_t> primitiveIds;
+    std::vector<float> depth;
 };
+
+inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
 
 }  // namespace illum

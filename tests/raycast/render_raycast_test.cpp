@@ -149,5 +149,38 @@ TEST(RaycastRender, SupersamplingAveragesInsideThePixel) {
     EXPECT_TRUE(mixed);
 }
 
+TEST(RaycastRender, PrimitiveIdsAndDepthForEachPixelCentre) {
+    Scene scene = oneSphereScene();
+    scene.lights = {DirectionalLight{Color(1.0f), Vec3(0, 0, -1)}};
+    TriangleMesh wall = makeQuad(Vec2(20, 20), 0);  // y = 0 plane; turn it to face +z at z = -3
+    for (Vec3& p : wall.positions) p = Vec3(p.x, p.z, -3.0f);
+    for (Vec3& n : wall.normals) n = Vec3(0, 0, 1);
+    TriangleMesh first = tessellateSphere(Vec3(30, 0, 0), 1.0f, 8, 0);  // out of view
+    scene.meshes = {first, wall};
+    for (int spp : {1, 4}) {
+        scene.settings.samplesPerPixel = spp;
+        RenderOptions options;
+        options.ids = true;
+        RenderResult result = renderRaycast(scene, options);
+        ASSERT_EQ(result.primitiveIds.size(), size_t(kSize * kSize));
+        uint32_t sphereId = uint32_t(first.triangleCount() + wall.triangleCount());
+        size_t centre = size_t(kSize / 2) * kSize + kSize / 2;
+        EXPECT_EQ(result.primitiveIds[centre], sphereId);  // the analytic sphere
+        EXPECT_NEAR(result.depth[centre], 4.0f, 1e-5f);     // eye at z = 5, sphere front z = 1
+        uint32_t corner = result.primitiveIds[0];
+        EXPECT_GE(corner, uint32_t(first.triangleCount()));  // the wall's two triangles
+        EXPECT_LT(corner, sphereId);
+        Camera camera(scene.camera, kSize, kSize);
+        Ray ray = camera.primaryRay(0.5f, 0.5f);
+        EXPECT_NEAR(result.depth[0], -8.0f / ray.direction.z, 1e-4f);  // plane z = -3
+    }
+    scene.meshes.clear();
+    RenderOptions options;
+    options.ids = true;
+    RenderResult empty = renderRaycast(scene, options);
+    EXPECT_EQ(empty.primitiveIds[0], kNoPrimitive);
+    EXPECT_TRUE(std::isinf(empty.depth[0]));
+}
+
 }  // namespace
 }  // namespace illum

@@ -879,7 +879,7 @@ const BadScene kBadScenes[] = {
      "expected a colour: [r, g, b] or one number"},
     {"spp_not_square", "", "render.spp", "expected a perfect square n*n in 1..1024"},
     {"unknown_shading", "", "render.shading",
-     "unknown shading mode 'smooth'; expected one of: flat, gouraud, phong"},
+     "unknown shading mode 'smooth'; expected one of: flat, gouraud, fast-phong, phong"},
     {"max_depth_out_of_range", "", "render.maxDepth",
      "expected an integer in 0..100, got 101"},
     {"lights_not_array", "", "lights", "expected an array of lights, got an object"},
