@@ -198,7 +198,8 @@ void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outpu
         ->check(CLI::IsMember({"phong", "halfway"}));
     command->add_option("--max-depth", values.maxDepth,
                         "Most transmission rays along one path, 0..100; at the limit a "
-                        "transparent surface is shaded opaque (overrides render.maxDepth)");
+                        "transparent surface blends with what a ray leaving the scene "
+                        "sees, the background or the fog (overrides render.maxDepth)");
     command->add_option("--bit-depth", values.bitDepth,
                         "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
         ->check(CLI::IsMember({8, 16}));

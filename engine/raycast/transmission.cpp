@@ -135,10 +135,14 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
     if (context.transparency) {
         HitFacts facts = hitFacts(*context.surface, hit);
         float kt = facts.material->transparency;  // K_t
-        if (kt > 0.0f && depth >= context.maxDepth) {
-            ++counters.depthCutoffs;
-        } else if (kt > 0.0f) {
-            Color through = transmitted(context, ray, hit, facts, media, depth, counters);
+        if (kt > 0.0f) {
+            Color through;
+            if (depth >= context.maxDepth) {  // the path ends: as if it left the scene
+                ++counters.depthCutoffs;
+                through = missColor(context, media);
+            } else {
+                through = transmitted(context, ray, hit, facts, media, depth, counters);
+            }
             // Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t I_trans, I_trans tinted by Tf.
             intensity = (1.0f - kt) * reflected +
                         kt * facts.material->transmissionFilter * through;

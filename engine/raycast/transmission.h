@@ -57,9 +57,10 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
                                             const SurfaceContext& surface);
 
 // The intensity seen along `ray` (travelling through `media`) at its hit, given the hit
-// surface's own shading I_refl: the K_t blend with the transmitted ray (traced to
-// maxDepth; at the limit a transparent surface is shaded opaque, never black), then fog
-// over the segment if it ran through air.
+// surface's own shading I_refl: the K_t blend with the transmitted ray, then fog over the
+// segment if it ran through air. At maxDepth no further ray is traced: I_trans is what a
+// ray leaving the scene would see (missColor: the background, or I_atmo in fog), so a
+// path cut off is never black unless the background is.
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, int depth,
                 PathCounters& counters);

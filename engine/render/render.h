@@ -14,7 +14,7 @@ namespace illum {
 struct PathCounters {
     uint32_t secondaryRays = 0;
     uint32_t totalInternalReflections = 0;
-    uint32_t depthCutoffs = 0;  // transparent surfaces shaded opaque at the depth limit
+    uint32_t depthCutoffs = 0;  // transparent hits at the depth limit (no ray traced)
 
     PathCounters& operator+=(const PathCounters& o) {
         secondaryRays += o.secondaryRays;

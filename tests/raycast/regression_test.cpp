@@ -73,10 +73,20 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Regression,
                          ::testing::Values(RegressionCase{"default", 240},
                                            RegressionCase{"cornell-box", 128},
                                            RegressionCase{"spotlight-stage", 200},
-                                           RegressionCase{"attenuation-row", 240}),
+                                           RegressionCase{"attenuation-row", 240},
+                                           RegressionCase{"glass-sphere-fog", 200},
+                                           RegressionCase{"glass-slab", 200},
+                                           RegressionCase{"water-tank", 240},
+                                           RegressionCase{"glass-block-tir", 200},
+                                           RegressionCase{"fog-density-0", 192},
+                                           RegressionCase{"fog-density-0.05", 192},
+                                           RegressionCase{"fog-density-0.2", 192},
+                                           RegressionCase{"fog-density-1", 192}),
                          [](const auto& info) {
                              std::string name = info.param.scene;
+                             // Test names take letters, digits and '_' only.
                              std::replace(name.begin(), name.end(), '-', '_');
+                             std::replace(name.begin(), name.end(), '.', '_');
                              return name;
                          });
 

@@ -107,18 +107,32 @@ TEST(Transmission, ClearSlabWithEtaOneIsInvisible) {
     EXPECT_LT(rmse(seen.image, renderRaycast(without).image), 1e-4);
 }
 
-TEST(Transmission, DepthLimitShadesTransparentSurfacesOpaque) {
+TEST(Transmission, DepthLimitSeesTheBackgroundNeverBlack) {
     Scene scene = glassScene(0.9f, 1.5f);
     scene.settings.maxDepth = 0;
-    RenderResult limited = renderRaycast(scene);
+    RenderOptions options;
+    options.ids = true;
+    RenderResult limited = renderRaycast(scene, options);
     EXPECT_EQ(limited.stats.secondaryRays, 0u);
     EXPECT_GT(limited.stats.depthCutoffs, 0u);
+    // Where glass is seen: (1 - K_t) I_refl + K_t Tf background, I_refl the opaque shading.
     Scene opaque = scene;
     opaque.materials[2].transparency = 0.0f;
-    Image expected = renderRaycast(opaque).image;
-    EXPECT_EQ(0, std::memcmp(limited.image.pixels().data(), expected.pixels().data(),
-                             expected.pixels().size() * sizeof(Color)));
-    // Deep limits stay finite and count their cut-offs.
+    Image reflected = renderRaycast(opaque).image;
+    uint32_t glassFirst = uint32_t(scene.triangleCount() - scene.meshes.back().triangleCount());
+    int glassPixels = 0;
+    for (size_t i = 0; i < limited.primitiveIds.size(); ++i) {
+        uint32_t id = limited.primitiveIds[i];
+        if (id == kNoPrimitive || id < glassFirst) {
+            EXPECT_EQ(limited.image.pixels()[i], reflected.pixels()[i]);  // opaque: untouched
+            continue;
+        }
+        Color expected = 0.1f * reflected.pixels()[i] + 0.9f * scene.background;
+        EXPECT_NEAR(glm::length(limited.image.pixels()[i] - expected), 0.0f, 1e-5f);
+        ++glassPixels;
+    }
+    EXPECT_GT(glassPixels, 100);
+    // Deep limits stay finite and trace more.
     scene.settings.maxDepth = 100;
     RenderResult deep = renderRaycast(scene);
     EXPECT_EQ(deep.stats.nonFinitePixels, 0u);
