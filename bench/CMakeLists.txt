@@ -4,3 +4,10 @@ target_link_libraries(illum_bench PRIVATE illum::engine benchmark::benchmark TBB
 target_compile_definitions(illum_bench PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(illum_bench_raster bench_raster.cpp)
+target_link_libraries(illum_bench_raster PRIVATE illum::engine benchmark::benchmark illum_warnings)
+target_compile_definitions(illum_bench_raster PRIVATE
+    ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
+    ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(illum_bench_raster PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "engine/image/compare.h"
 #include "engine/image/compose.h"
 #include "engine/image/image_io.h"
+#include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/names.h"
 #include "engine/scene/scene_file.h"
@@ -34,6 +36,9 @@ struct RenderCommand {
     std::optional<std::string> shading, specular, transparency;
     std::optional<int> maxDepth;
     std::string diagnosticsPath;
+    std::string idsPath;
+    std::string renderer = "raycast";
+    std::string interpolation = "perspective";
     bool quiet = false;
 };
 
@@ -72,6 +77,21 @@ void applyOverrides(const RenderCommand& command, Scene& scene) {
     }
 }
 
+// Per pixel: the visible triangle's id (-1 for background; exact up to 2^24 triangles in
+// a float channel) and its eye distance along the pixel-centre ray (+inf for background).
+void writeIds(const std::string& path, const RenderResult& result,
+              const ImageMetadata& metadata) {
+    std::vector<float> values;
+    values.reserve(result.primitiveIds.size() * 2);
+    for (size_t i = 0; i < result.primitiveIds.size(); ++i) {
+        uint32_t id = result.primitiveIds[i];
+        values.push_back(id == kNoPrimitive ? -1.0f : float(id));
+        values.push_back(result.depth[i]);
+    }
+    writeNamedChannels(path, result.image.width(), result.image.height(),
+                       {"primitiveId", "depth"}, values, metadata);
+}
+
 // Per pixel: secondary rays, total internal reflections, depth cut-offs (see
 // docs/scene-format.md), summed over the pixel's samples.
 void writeDiagnostics(const std::string& path, const RenderResult& result,
@@ -88,9 +108,9 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
                        metadata);
 }
 
-std::string settingsSummary(const Scene& scene, int bitDepth) {
+std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer) {
     std::ostringstream text;
-    text << "renderer=raycast width=" << scene.camera.width
+    text << "renderer=" << renderer << " width=" << scene.camera.width
          << " height=" << scene.camera.height << " spp=" << scene.settings.samplesPerPixel
          << " shading=" << name(scene.settings.shading) << " specular="
          << (scene.settings.overrideSpecular ? name(scene.settings.specular) : "per-material")
@@ -132,6 +152,8 @@ private:
 int runRender(const RenderCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
     if (!command.diagnosticsPath.empty()) checkOutputPath(command.diagnosticsPath, 8);
+    if (!command.idsPath.empty()) checkOutputPath(command.idsPath, 8);
+    bool raster = command.renderer == "raster";
     Scene scene = parseSceneFile(command.scenePath);
     applyOverrides(command, scene);
     for (const std::string& warning : scene.warnings) {
@@ -141,25 +163,46 @@ int runRender(const RenderCommand& command) {
     ProgressBar progressBar;
     RenderOptions options;
     options.threads = command.threads;
-    options.diagnostics = !command.diagnosticsPath.empty();
+    options.diagnostics = !command.diagnosticsPath.empty() && !raster;
+    options.ids = !command.idsPath.empty();
     options.progress = [&](int done, int total) { progressBar.update(done, total); };
-    RenderResult result = renderRaycast(scene, options);
+    if (raster && scene.settings.transparency == TransparencyModel::Refract &&
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.transparency > 0.0f; })) {
+        std::cerr << "illum: warning: the raster path draws transparency with the basic "
+                     "blend; refraction is the ray-cast path's\n";
+    }
+    RenderResult result =
+        raster ? renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
+                                                                ? Interpolation::Screen
+                                                                : Interpolation::Perspective})
+               : renderRaycast(scene, options);
     progressBar.finish();
 
     WriteOptions writeOptions;
     writeOptions.bitsPerChannel = command.bitDepth;
     writeOptions.metadata = {{"illum:scene", scene.sourcePath},
                              {"illum:sceneHash", scene.sourceHash},
-                             {"illum:settings", settingsSummary(scene, command.bitDepth)}};
+                             {"illum:settings",
+                              settingsSummary(scene, command.bitDepth,
+                                              raster ? "raster interpolation=" +
+                                                           command.interpolation
+                                                     : "raycast")}};
     writeImage(command.outputPath, result.image, writeOptions);
     if (options.diagnostics) writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
+    if (raster && !command.diagnosticsPath.empty()) {
+        std::cerr << "illum: warning: --diagnostics counts ray-cast secondary rays; the raster "
+                     "path traces none, so none was written\n";
+    }
+    if (options.ids) writeIds(command.idsPath, result, writeOptions.metadata);
 
     const RenderStats& stats = result.stats;
     if (!command.quiet) {
         std::fprintf(stderr,
-                     "illum: %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, "
+                     "illum: %s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, "
                      "render %.1f ms, %.1f Mrays/s (primary), %llu secondary rays -> %s\n",
-                     stats.width, stats.height, stats.samplesPerPixel, stats.triangles,
+                     raster ? "raster" : "raycast", stats.width, stats.height,
+                     stats.samplesPerPixel, stats.triangles,
                      stats.spheres, stats.buildSeconds * 1e3, stats.renderSeconds * 1e3,
                      stats.megaRaysPerSecond(),
                      static_cast<unsigned long long>(stats.secondaryRays),
@@ -218,6 +261,18 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommand& command) {
                        "reflection) or blend (the basic K_t blend, rays straight on); "
                        "overrides render.transparency")
         ->check(CLI::IsMember({"refract", "blend"}));
+    render->add_option("--renderer", command.renderer,
+                       "raycast (Embree rays: refraction, fog per segment) or raster (the "
+                       "scanline rasterizer of Lecture 07 section IX, same shading core; "
+                       "transparency as the basic blend)")
+        ->check(CLI::IsMember({"raycast", "raster"}));
+    render->add_option("--interpolation", command.interpolation,
+                       "Raster path only: perspective (perspective-correct) or screen (the "
+                       "chapter's linear interpolation in screen space)")
+        ->check(CLI::IsMember({"perspective", "screen"}));
+    render->add_option("--ids", command.idsPath,
+                       "Also write an .exr with, per pixel centre, the visible triangle's id "
+                       "(primitiveId, -1 for none) and its eye distance (depth)");
     render->add_option("--diagnostics", command.diagnosticsPath,
                        "Also write an .exr whose channels count, per pixel, secondary rays, "
                        "total internal reflections and depth cut-offs");
@@ -288,7 +343,8 @@ int runCompareTransparency(const RenderCommand& command) {
     writeOptions.metadata = {{"illum:scene", scene.sourcePath},
                              {"illum:sceneHash", scene.sourceHash},
                              {"illum:settings", "compare-transparency " +
-                                                    settingsSummary(scene, command.bitDepth)}};
+                                                    settingsSummary(scene, command.bitDepth,
+                                                                    "raycast")}};
     writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
     if (!labelled) std::cerr << "illum: warning: no font found; the panels are unlabelled\n";
     std::printf("refract: %.1f ms (%llu secondary rays)\nblend:   %.1f ms (%llu secondary rays)\n"

@@ -78,12 +78,26 @@ check "compare prints both times" sh -c "grep -q '^refract: .* ms' '$work/compar
 check "compare prints RMSE and PSNR" grep -q "RMSE .* PSNR .* dB" "$work/compare.log"
 check "compare image written" test -s "$work/compare.png"
 
+# The raster path, and the id/depth images of both paths.
+for renderer in raycast raster; do
+    "$illum" render "$scene" -o "$work/$renderer.png" --width 96 --height 54 --renderer $renderer \
+        --ids "$work/$renderer-ids.exr" 2> "$work/$renderer.log"
+    check "$renderer render exits 0" test $? -eq 0
+    check "$renderer summary names the path" grep -q "^illum: $renderer," "$work/$renderer.log"
+    check "$renderer ids written" test -s "$work/$renderer-ids.exr"
+done
+"$illum" render "$scene" -o "$work/screen.png" --width 96 --height 54 --renderer raster \
+    --interpolation screen -q
+check "screen interpolation render written" test -s "$work/screen.png"
+"$illum" render "$glass" -o "$work/raster-glass.png" --renderer raster 2> "$work/raster-glass.log"
+check "raster warns that it blends" grep -q "basic blend" "$work/raster-glass.log"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
 "$illum" render --help > "$work/render-help.txt"
 for flag in --width --height --spp --threads --shading --specular --transparency \
-            --max-depth --diagnostics --bit-depth --output; do
+            --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --output; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 

@@ -1,0 +1,334 @@
+// The chapter's cost claims measured (Lecture 07 §IX.C-iii: fast Phong about 2x and Phong
+// about 7x Gouraud): the rasterizer's four surface rendering methods on the same scenes,
+// each method's time as a ratio to Gouraud, measured side by side in one run, and each
+// method's error against ray-cast Phong with 8x8 supersampling. Usage:
+//   illum_bench_raster [--models DIR] [--width W --height H] [--threads N]
+//                      [--repetitions R] [--plot FILE.svg] [google benchmark flags]
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/image/compare.h"
+#include "engine/image/image_io.h"
+#include "engine/raster/render_raster.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/scene/names.h"
+#include "engine/scene/scene_file.h"
+
+namespace {
+
+using namespace illum;
+
+struct Options {
+    std::string modelsDir = ILLUM_DEFAULT_MODELS_DIR;
+    std::string sourceDir = ILLUM_SOURCE_DIR;
+    std::string plotPath;
+    int width = 1280, height = 720, threads = 0, repetitions = 5;
+};
+
+constexpr ShadingMode kMethods[] = {ShadingMode::Flat, ShadingMode::Gouraud,
+                                    ShadingMode::FastPhong, ShadingMode::Phong};
+
+struct BenchScene {
+    std::string name;
+    Scene scene;
+    Image reference;  // ray-cast Phong, 8 x 8 samples, display values
+};
+
+Material plastic(Color diffuse) {
+    Material m;
+    m.ambient = 0.3f * diffuse;
+    m.diffuse = diffuse;
+    m.specular = Color(0.4f);
+    m.shininess = 30.0f;
+    return m;
+}
+
+Image displayValues(const Image& linear) {
+    Image out(linear.width(), linear.height());
+    for (int y = 0; y < linear.height(); ++y) {
+        for (int x = 0; x < linear.width(); ++x) {
+            const Color& c = linear.at(x, y);
+            out.at(x, y) = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
+        }
+    }
+    return out;
+}
+
+void addReference(BenchScene& bench, const Options& options) {
+    Scene reference = bench.scene;
+    reference.settings.shading = ShadingMode::Phong;
+    reference.settings.samplesPerPixel = 64;
+    RenderOptions renderOptions;
+    renderOptions.threads = options.threads;
+    bench.reference = displayValues(renderRaycast(reference, renderOptions).image);
+}
+
+std::vector<BenchScene> loadScenes(const Options& options) {
+    std::vector<BenchScene> scenes;
+    auto sized = [&](Scene scene) {
+        scene.camera.height = options.height;
+        scene.camera.width = options.width;
+        scene.settings.samplesPerPixel = 1;
+        return scene;
+    };
+    {  // a smooth, finely tessellated sphere
+        Scene scene;
+        scene.camera = CameraSettings{Vec3(0.5f, 1.0f, 3.2f), Vec3(0.0f), Vec3(0, 1, 0), 40.0f};
+        scene.ambientIntensity = Color(0.2f);
+        scene.materials = {plastic(Color(0.7f, 0.4f, 0.3f))};
+        scene.lights = {PointLight{Color(0.9f), Vec3(3, 4, 5), Attenuation{}},
+                        PointLight{Color(0.4f), Vec3(-4, 1, 3), Attenuation{}}};
+        scene.meshes = {tessellateSphere(Vec3(0.0f), 1.0f, 256, 0)};
+        scenes.push_back({"sphere", sized(scene), {}});
+    }
+    scenes.push_back({"cornell-box",
+                      sized(parseSceneFile(options.sourceDir + "/scenes/cornell-box.json")), {}});
+    {
+        Scene scene;
+        scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
+        loadObjMesh(options.modelsDir + "/bunny/stanford-bunny.obj", Mat4(1.0f), "bunny", scene);
+        scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.3f), Vec3(-0.017f, 0.11f, 0.0f),
+                                      Vec3(0, 1, 0), 36.0f};
+        scene.ambientIntensity = Color(0.2f);
+        scene.lights = {PointLight{Color(0.8f), Vec3(0.3f, 0.5f, 0.5f), Attenuation{}},
+                        PointLight{Color(0.3f), Vec3(-0.4f, 0.2f, 0.3f), Attenuation{}}};
+        scenes.push_back({"bunny", sized(scene), {}});
+    }
+    for (BenchScene& bench : scenes) addReference(bench, options);
+    return scenes;
+}
+
+std::string key(const std::string& scene, ShadingMode method) {
+    return scene + "/" + std::string(name(method));
+}
+
+struct Measured {
+    double rmse = 0.0, psnr = 0.0;
+    double interiorRmse = 0.0;  // only pixels whose 3x3 neighbourhood is all covered
+};
+
+// RMSE over pixels away from silhouettes, where 1 spp against 64 spp is not aliasing.
+double interiorRmse(const Image& actual, const Image& reference,
+                    const std::vector<uint32_t>& ids) {
+    double sum = 0.0;
+    size_t count = 0;
+    int w = actual.width(), h = actual.height();
+    for (int y = 1; y + 1 < h; ++y) {
+        for (int x = 1; x + 1 < w; ++x) {
+            bool covered = true;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    covered = covered && ids[size_t(y + dy) * w + size_t(x + dx)] != kNoPrimitive;
+            if (!covered) continue;
+            Vec3 d = actual.at(x, y) - reference.at(x, y);
+            sum += glm::dot(d, d) / 3.0;
+            ++count;
+        }
+    }
+    return count ? std::sqrt(sum / double(count)) : 0.0;
+}
+
+void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, Measured>& errors,
+                        const Options& options) {
+    for (BenchScene& bench : scenes) {
+        for (ShadingMode method : kMethods) {
+            BenchScene* b = &bench;
+            Measured* measured = &errors[key(bench.name, method)];
+            int threads = options.threads;
+            benchmark::RegisterBenchmark(
+                ("raster/" + key(bench.name, method)).c_str(),
+                [b, measured, method, threads](benchmark::State& state) {
+                    Scene scene = b->scene;
+                    scene.settings.shading = method;
+                    RasterOptions rasterOptions;
+                    rasterOptions.render.threads = threads;
+                    rasterOptions.render.ids = true;
+                    RenderResult result;
+                    for (auto _ : state) {
+                        result = renderRaster(scene, rasterOptions);
+                        state.SetIterationTime(result.stats.renderSeconds);
+                    }
+                    Image shown = displayValues(result.image);
+                    CompareResult c = compareImages(shown, b->reference);
+                    *measured = Measured{c.rmse, c.psnr,
+                                         interiorRmse(shown, b->reference, result.primitiveIds)};
+                    state.counters["RMSE"] = c.rmse;
+                    state.counters["PSNR"] = c.psnr;
+                })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond)
+                ->Repetitions(options.repetitions)
+                ->ReportAggregatesOnly(true)
+                ->Iterations(1);
+        }
+    }
+}
+
+class MedianCollector : public benchmark::ConsoleReporter {
+public:
+    std::map<std::string, double> medianMilliseconds;
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& run : runs) {
+            if (run.aggregate_name == "median") {
+                medianMilliseconds[run.run_name.function_name] = run.GetAdjustedRealTime();
+            }
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+};
+
+struct Point {
+    std::string scene;
+    ShadingMode method;
+    double milliseconds, ratio, rmse, psnr, interiorRmse;
+};
+
+// A scatter plot of time (as a ratio to Gouraud) against error, one colour per method,
+// one marker per scene: plain SVG, no plotting library.
+void writePlot(const std::string& path, const std::vector<Point>& points) {
+    const double width = 640, height = 420, left = 70, right = 20, top = 30, bottom = 50;
+    double maxRatio = 0, maxRmse = 0;
+    for (const Point& p : points) {
+        maxRatio = std::max(maxRatio, p.ratio);
+        maxRmse = std::max(maxRmse, p.interiorRmse);
+    }
+    maxRatio = std::ceil(maxRatio + 0.5);
+    maxRmse *= 1.15;
+    auto x = [&](double ratio) { return left + ratio / maxRatio * (width - left - right); };
+    auto y = [&](double rmse) { return height - bottom - rmse / maxRmse * (height - top - bottom); };
+    const char* colours[] = {"#888888", "#1f77b4", "#2ca02c", "#d62728"};
+    std::ofstream svg(path);
+    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+        << "' font-family='sans-serif' font-size='12'>\n"
+        << "<rect width='100%' height='100%' fill='white'/>\n"
+        << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right
+        << "' y2='" << height - bottom << "' stroke='black'/>\n"
+        << "<line x1='" << left << "' y1='" << top << "' x2='" << left << "' y2='"
+        << height - bottom << "' stroke='black'/>\n"
+        << "<text x='" << (left + width - right) / 2 << "' y='" << height - 12
+        << "' text-anchor='middle'>render time / Gouraud's (same scene)</text>\n"
+        << "<text x='16' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 16 "
+        << (top + height - bottom) / 2
+        << ")' text-anchor='middle'>RMSE vs ray-cast Phong 64 spp, away from silhouettes</text>\n"
+        << "<text x='" << left << "' y='18'>Raster surface rendering methods: time against error</text>\n";
+    for (int tick = 0; tick <= int(maxRatio); ++tick) {
+        svg << "<text x='" << x(tick) << "' y='" << height - bottom + 16
+            << "' text-anchor='middle'>" << tick << "</text>\n";
+    }
+    for (int tick = 0; tick <= 4; ++tick) {
+        double value = maxRmse * tick / 4;
+        char label[32];
+        std::snprintf(label, sizeof label, "%.3f", value);
+        svg << "<text x='" << left - 6 << "' y='" << y(value) + 4 << "' text-anchor='end'>"
+            << label << "</text>\n";
+    }
+    std::vector<std::string> sceneNames;
+    for (const Point& p : points) {
+        if (std::find(sceneNames.begin(), sceneNames.end(), p.scene) == sceneNames.end())
+            sceneNames.push_back(p.scene);
+    }
+    for (const Point& p : points) {
+        size_t shape = std::find(sceneNames.begin(), sceneNames.end(), p.scene) - sceneNames.begin();
+        const char* colour = colours[int(p.method)];
+        double cx = x(p.ratio), cy = y(p.interiorRmse);
+        if (shape % 3 == 0) {
+            svg << "<circle cx='" << cx << "' cy='" << cy << "' r='5' fill='" << colour << "'/>\n";
+        } else if (shape % 3 == 1) {
+            svg << "<rect x='" << cx - 5 << "' y='" << cy - 5 << "' width='10' height='10' fill='"
+                << colour << "'/>\n";
+        } else {
+            svg << "<polygon points='" << cx << "," << cy - 6 << " " << cx + 6 << "," << cy << " "
+                << cx << "," << cy + 6 << " " << cx - 6 << "," << cy << "' fill='" << colour
+                << "'/>\n";
+        }
+    }
+    double legendY = top + 10;
+    for (ShadingMode method : kMethods) {
+        svg << "<rect x='" << width - 170 << "' y='" << legendY - 9 << "' width='10' height='10' fill='"
+            << colours[int(method)] << "'/><text x='" << width - 155 << "' y='" << legendY << "'>"
+            << name(method) << "</text>\n";
+        legendY += 16;
+    }
+    for (size_t i = 0; i < sceneNames.size(); ++i) {
+        svg << "<text x='" << width - 170 << "' y='" << legendY << "'>"
+            << (i % 3 == 0 ? "&#9679; " : i % 3 == 1 ? "&#9632; " : "&#9670; ") << sceneNames[i]
+            << "</text>\n";
+        legendY += 16;
+    }
+    svg << "</svg>\n";
+}
+
+Options parseOptions(int& argc, char** argv) {
+    Options options;
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        auto value = [&](const char* flag) -> const char* {
+            return std::strcmp(argv[i], flag) == 0 && i + 1 < argc ? argv[++i] : nullptr;
+        };
+        if (const char* v = value("--models")) options.modelsDir = v;
+        else if (const char* v = value("--width")) options.width = std::atoi(v);
+        else if (const char* v = value("--height")) options.height = std::atoi(v);
+        else if (const char* v = value("--threads")) options.threads = std::atoi(v);
+        else if (const char* v = value("--repetitions")) options.repetitions = std::max(1, std::atoi(v));
+        else if (const char* v = value("--plot")) options.plotPath = v;
+        else argv[kept++] = argv[i];
+    }
+    argc = kept;
+    return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options options = parseOptions(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    std::vector<BenchScene> scenes;
+    try {
+        scenes = loadScenes(options);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "illum_bench_raster: %s\n(pass --models DIR with the models)\n", e.what());
+        return 1;
+    }
+    std::map<std::string, Measured> errors;
+    registerBenchmarks(scenes, errors, options);
+    MedianCollector collector;
+    benchmark::RunSpecifiedBenchmarks(&collector);
+
+    std::vector<Point> points;
+    std::printf("\nSummary (median of %d, %dx%d, 1 spp; error against ray-cast Phong at 64 spp, "
+                "sRGB-encoded values)\n", options.repetitions, options.width, options.height);
+    std::printf("| scene | method | ms | time / Gouraud | chapter's claim | RMSE | PSNR dB | "
+                "RMSE away from silhouettes |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const BenchScene& b : scenes) {
+        double gouraud = collector.medianMilliseconds["raster/" + key(b.name, ShadingMode::Gouraud)];
+        for (ShadingMode method : kMethods) {
+            double ms = collector.medianMilliseconds["raster/" + key(b.name, method)];
+            const Measured& m = errors[key(b.name, method)];
+            const char* claim = method == ShadingMode::FastPhong ? "about 2"
+                                : method == ShadingMode::Phong   ? "about 7"
+                                : method == ShadingMode::Gouraud ? "1"
+                                                                 : "";
+            double ratio = gouraud > 0 ? ms / gouraud : 0.0;
+            std::printf("| %s | %s | %.1f | %.2f | %s | %.4f | %.1f | %.4f |\n", b.name.c_str(),
+                        std::string(name(method)).c_str(), ms, ratio, claim, m.rmse, m.psnr,
+                        m.interiorRmse);
+            points.push_back({b.name, method, ms, ratio, m.rmse, m.psnr, m.interiorRmse});
+        }
+    }
+    if (!options.plotPath.empty()) {
+        writePlot(options.plotPath, points);
+        std::printf("wrote %s\n", options.plotPath.c_str());
+    }
+    benchmark::Shutdown();
+    return 0;
+}

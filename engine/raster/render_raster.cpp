@@ -1,0 +1,535 @@
+#include "engine/raster/render_raster.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/render/tiles.h"
+#include "engine/shading/fog.h"
+#include "engine/shading/phong.h"
+
+namespace illum {
+
+namespace {
+
+constexpr double kNearFraction = 1e-5;  // near plane: this fraction of the scene's radius
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// v / |v|, or `fallback` where v has no usable length (as engine/raycast/surface.h).
+Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
+    float length = glm::length(v);
+    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+}
+
+// A triangle of the scene: mesh triangles, then the tessellated analytic spheres.
+struct TriangleRef {
+    const TriangleMesh* mesh;
+    uint32_t index;       // in mesh->triangles
+    ShadingMode shading;  // the scene's method; Phong for the spheres
+};
+
+// Per-corner attributes, in 3D (interpolated on clipping, then by the scan converter):
+// Gouraud: I; fast Phong: N, V, then per light L_i, attenuation_i; Phong: N, position.
+size_t attributeCount(ShadingMode shading, size_t lights) {
+    switch (shading) {
+        case ShadingMode::Flat:
+            return 0;
+        case ShadingMode::Gouraud:
+            return 3;
+        case ShadingMode::FastPhong:
+            return 6 + 4 * lights;
+        case ShadingMode::Phong:
+            return 6;
+    }
+    return 0;
+}
+
+// A triangle ready to scan: its part in front of the near plane as 0-2 triangles.
+struct PreparedTriangle {
+    int parts = 0;
+    ScanVertex corners[2][3];
+    Vec3 weights[2][3];  // each part corner's barycentric weights on the source corners
+    const Material* material = nullptr;
+    ShadingMode shading = ShadingMode::Phong;
+    Vec3 faceNormal{0.0f};  // unit, on the eye's side
+    bool leaving = false;   // the winding normal points away from the eye
+    Color flat{0.0f};       // flat shading's one intensity
+    float centroidDistance = 0.0f;
+    int rowBegin = 0, rowEnd = 0;  // the pixel rows it may cover
+};
+
+// Everything a band reads.
+struct RasterContext {
+    const Scene& scene;
+    const FilmProjection& projection;
+    LightingEnvironment lighting;
+    Interpolation interpolation;
+    int width, height, perAxis;
+    size_t stride;  // floats per corner in cornerAttributes
+    std::vector<PreparedTriangle> triangles;
+    std::vector<float> cornerAttributes;  // [triangle][corner][stride]
+    std::vector<std::vector<uint32_t>> opaqueBins, transparentBins;  // per band
+    uint32_t meshTriangles = 0;       // ids below this are mesh triangles
+    uint32_t sphereTriangles = 1;     // triangles per tessellated analytic sphere
+
+    // RenderResult::primitiveIds numbering: mesh triangles as they are, analytic sphere
+    // k (whatever its triangle) meshTriangles + k, as the ray-cast path reports it.
+    uint32_t publicId(uint32_t id) const {
+        if (id == kNoPrimitive || id < meshTriangles) return id;
+        return meshTriangles + (id - meshTriangles) / sphereTriangles;
+    }
+};
+
+void setVec3(float* out, const Vec3& v) {
+    out[0] = v.x;
+    out[1] = v.y;
+    out[2] = v.z;
+}
+
+// Lecture 07 §IX: what each method computes once per face or per vertex.
+void shadeCorners(const RasterContext& context, const Vec3 (&p)[3], const Vec3 (&n)[3],
+                  PreparedTriangle& t, float* attributes) {
+    const Vec3& eye = context.scene.camera.eye;
+    const Vec3& face = t.faceNormal;
+    if (t.shading == ShadingMode::Flat) {  // the centroid, with the face normal
+        Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
+        t.flat = shade(
+            ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
+            context.lighting);
+        return;
+    }
+    std::vector<LightVectors> lights(context.lighting.lights.size());
+    for (int c = 0; c < 3; ++c) {
+        float* out = attributes + size_t(c) * context.stride;
+        Vec3 turned = glm::dot(n[c], face) < 0.0f ? -n[c] : n[c];
+        if (t.shading == ShadingMode::Gouraud) {
+            ShadingPoint point{p[c], turned, normalizeOr(eye - p[c], turned), t.material};
+            setVec3(out, shade(point, context.lighting));
+        } else if (t.shading == ShadingMode::FastPhong) {
+            setVec3(out, turned);
+            setVec3(out + 3, normalizeOr(eye - p[c], face));
+            lightVectorsAt(context.lighting, p[c], lights);
+            for (size_t i = 0; i < lights.size(); ++i) {
+                setVec3(out + 6 + 4 * i, lights[i].toLight);
+                out[9 + 4 * i] = lights[i].attenuation;
+            }
+        } else {  // Phong: turned after interpolating, as the ray-cast path does
+            setVec3(out, n[c]);
+            setVec3(out + 3, p[c]);
+        }
+    }
+}
+
+// Clips and projects the triangle; the film rows it may cover.
+void projectTriangle(const RasterContext& context, const Vec3 (&p)[3], double nearDepth,
+                     PreparedTriangle& t) {
+    Homogeneous projected[3];
+    for (int c = 0; c < 3; ++c) projected[c] = context.projection.project(p[c]);
+    ClipVertex polygon[4];
+    int count = clipToNearPlane(projected, p, nearDepth, polygon);
+    if (count < 3) return;
+    t.parts = count - 2;
+    double top = std::numeric_limits<double>::infinity(), bottom = -top;
+    double left = top, right = bottom;
+    for (int part = 0; part < t.parts; ++part) {
+        int fan[3] = {0, part + 1, part + 2};  // (0, 1, 2) and (0, 2, 3)
+        for (int c = 0; c < 3; ++c) {
+            const ClipVertex& v = polygon[fan[c]];
+            ScanVertex& s = t.corners[part][c];
+            s = ScanVertex{v.position.xw / v.position.w, v.position.yw / v.position.w,
+                           1.0 / v.position.w};
+            t.weights[part][c] = Vec3(v.weights);
+            top = std::min(top, s.y);
+            bottom = std::max(bottom, s.y);
+            left = std::min(left, s.x);
+            right = std::max(right, s.x);
+        }
+    }
+    if (!(right >= 0.0 && left <= double(context.width))) return;  // beside the film
+    t.rowBegin = int(std::clamp(std::floor(top), 0.0, double(context.height)));
+    t.rowEnd = int(std::clamp(std::floor(bottom) + 1.0, 0.0, double(context.height)));
+}
+
+void prepareTriangle(RasterContext& context, const TriangleRef& ref, size_t id,
+                     double nearDepth) {
+    const TriangleMesh& mesh = *ref.mesh;
+    const glm::uvec3& corners = mesh.triangles[ref.index];
+    Vec3 p[3], n[3];
+    for (int c = 0; c < 3; ++c) {
+        p[c] = mesh.positions[corners[c]];
+        n[c] = mesh.normals[corners[c]];
+    }
+    PreparedTriangle& t = context.triangles[id];
+    t.material = &context.scene.materials[mesh.materialIds[ref.index]];
+    t.shading = ref.shading;
+    const Vec3& eye = context.scene.camera.eye;
+    Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
+    Vec3 winding = normalizeOr(glm::cross(p[1] - p[0], p[2] - p[0]), Vec3(0, 0, 1));
+    t.leaving = glm::dot(winding, centroid - eye) > 0.0f;
+    t.faceNormal = t.leaving ? -winding : winding;
+    t.centroidDistance = glm::length(centroid - eye);
+    projectTriangle(context, p, nearDepth, t);
+    if (t.rowBegin < t.rowEnd) {
+        shadeCorners(context, p, n, t,
+                     context.cornerAttributes.data() + id * 3 * context.stride);
+    }
+}
+
+double sceneRadius(const Scene& scene) {
+    double radius = 0.0;
+    glm::dvec3 eye(scene.camera.eye);
+    for (const TriangleMesh& mesh : scene.meshes) {
+        for (const Vec3& p : mesh.positions) {
+            radius = std::max(radius, glm::length(glm::dvec3(p) - eye));
+        }
+    }
+    for (const AnalyticSphere& sphere : scene.spheres) {
+        radius = std::max(radius,
+                          glm::length(glm::dvec3(sphere.center) - eye) + sphere.radius);
+    }
+    return radius;
+}
+
+// Bins per band: opaque triangles by id, transparent ones back to front.
+void binTriangles(RasterContext& context) {
+    int bands = (context.height + kTileSize - 1) / kTileSize;
+    context.opaqueBins.assign(size_t(bands), {});
+    context.transparentBins.assign(size_t(bands), {});
+    std::vector<uint32_t> transparent;
+    auto addTo = [&](std::vector<std::vector<uint32_t>>& bins, uint32_t id) {
+        const PreparedTriangle& t = context.triangles[id];
+        if (t.rowBegin >= t.rowEnd) return;
+        int last = (t.rowEnd - 1) / kTileSize;
+        for (int band = t.rowBegin / kTileSize; band <= last; ++band) {
+            bins[size_t(band)].push_back(id);
+        }
+    };
+    for (uint32_t id = 0; id < context.triangles.size(); ++id) {
+        if (context.triangles[id].material->transparency > 0.0f) {
+            transparent.push_back(id);
+        } else {
+            addTo(context.opaqueBins, id);
+        }
+    }
+    std::sort(transparent.begin(), transparent.end(), [&](uint32_t a, uint32_t b) {
+        float da = context.triangles[a].centroidDistance;
+        float db = context.triangles[b].centroidDistance;
+        return da != db ? da > db : a < b;
+    });
+    for (uint32_t id : transparent) addTo(context.transparentBins, id);
+}
+
+// Lecture 07 §VI over a stretch of air of length d (infinite: a ray that hits nothing).
+Color fogSegment(const Fog& fog, const Color& intensity, float distance) {
+    if (!fog.enabled()) return intensity;
+    if (std::isinf(distance)) return fog.background ? fog.color : intensity;
+    return applyFog(intensity, fogFactor(fog.density, distance), fog.color);
+}
+
+// One band of kTileSize pixel rows: its own sample buffers, all triangles that overlap
+// it.
+class BandRenderer {
+public:
+    BandRenderer(const RasterContext& context, int band)
+        : context_(context),
+          band_(band),
+          scale_(context.perAxis),
+          sampleWidth_(context.width * context.perAxis),
+          pixelRow0_(band * kTileSize),
+          pixelRow1_(std::min(pixelRow0_ + kTileSize, context.height)),
+          lights_(context.lighting.lights.size()) {}
+
+    void render(RenderResult& result, std::atomic<uint64_t>& nonFinite) {
+        int rows = (pixelRow1_ - pixelRow0_) * scale_;
+        size_t samples = size_t(rows) * size_t(sampleWidth_);
+        depth_.assign(samples, kInfinity);
+        ids_.assign(samples, kNoPrimitive);
+        const auto& opaque = context_.opaqueBins[size_t(band_)];
+        const auto& transparent = context_.transparentBins[size_t(band_)];
+        visibility(opaque, scale_, depth_, ids_);
+        color_.assign(samples, context_.scene.background);
+        distance_.assign(samples, kInfinity);
+        for (uint32_t id : opaque) shadeOpaque(id);
+        for (uint32_t id : transparent) blendTransparent(id);
+        resolve(result, nonFinite);
+        if (!result.primitiveIds.empty()) recordIds(opaque, transparent, result);
+    }
+
+private:
+    // Calls fragment(sample index, film x, film y, walker) for each covered sample of
+    // triangle `id` in this band, with its attributes when `attributes` is set.
+    template <typename Fragment>
+    void rasterize(uint32_t id, int scale, bool attributes, Fragment&& fragment) {
+        const PreparedTriangle& t = context_.triangles[id];
+        size_t count = attributes ? attributeCount(t.shading, lights_.size()) : 0;
+        const float* source =
+            context_.cornerAttributes.data() + size_t(id) * 3 * context_.stride;
+        int rowBegin = pixelRow0_ * scale, rowEnd = pixelRow1_ * scale;
+        int width = context_.width * scale;
+        for (int part = 0; part < t.parts; ++part) {
+            const float* corners[3];
+            for (int c = 0; c < 3; ++c) {
+                mixed_[c].resize(count);
+                for (size_t k = 0; k < count; ++k) {
+                    const Vec3& w = t.weights[part][c];
+                    mixed_[c][k] = w[0] * source[k] + w[1] * source[context_.stride + k] +
+                                   w[2] * source[2 * context_.stride + k];
+                }
+                corners[c] = mixed_[c].data();
+            }
+            converter_.scan(
+                t.corners[part], corners, count, context_.interpolation, double(scale),
+                rowBegin, rowEnd, width, [&](const Span& span) {
+                    SpanWalker walker(span);
+                    size_t row = size_t(span.y - rowBegin) * size_t(width);
+                    double filmY = (span.y + 0.5) / scale;
+                    for (int x = span.xBegin; x < span.xEnd; ++x) {
+                        fragment(row + size_t(x), (x + 0.5) / scale, filmY, walker);
+                        walker.advance();
+                    }
+                });
+        }
+    }
+
+    // The z-buffer pass: nearest (w, id) per sample.
+    void visibility(const std::vector<uint32_t>& bin, int scale,
+                    std::vector<float>& depth, std::vector<uint32_t>& ids) {
+        for (uint32_t id : bin) {
+            rasterize(id, scale, false,
+                      [&](size_t s, double, double, const SpanWalker& walker) {
+                          float w = float(walker.w());
+                          if (w < depth[s] || (w == depth[s] && id < ids[s])) {
+                              depth[s] = w;
+                              ids[s] = id;
+                          }
+                      });
+        }
+    }
+
+    bool inFront(size_t s, float w, uint32_t id) const {
+        return w < depth_[s] || (w == depth_[s] && id < ids_[s]);
+    }
+
+    // Each sample the z-buffer gave to triangle `id`: its intensity and eye distance.
+    void shadeOpaque(uint32_t id) {
+        const PreparedTriangle& t = context_.triangles[id];
+        rasterize(id, scale_, true,
+                  [&](size_t s, double x, double y, const SpanWalker& walker) {
+                      if (ids_[s] != id) return;
+                      color_[s] = shadeFragment(t, walker);
+                      distance_[s] =
+                          float(context_.projection.eyeDistance(x, y, walker.w()));
+                  });
+    }
+
+    // Lecture 07 §V.B-vi, the basic model: I = (1 - K_t) I_refl + K_t Tf I_behind.
+    void blendTransparent(uint32_t id) {
+        const PreparedTriangle& t = context_.triangles[id];
+        const Material& m = *t.material;
+        rasterize(id, scale_, true,
+                  [&](size_t s, double x, double y, const SpanWalker& walker) {
+                      if (!inFront(s, float(walker.w()), id)) return;
+                      float d = float(context_.projection.eyeDistance(x, y, walker.w()));
+                      Color behind = color_[s];
+                      if (t.leaving) {  // the stretch behind runs through air
+                          behind = fogSegment(context_.scene.fog, behind,
+                                              std::max(distance_[s] - d, 0.0f));
+                      }
+                      color_[s] = (1.0f - m.transparency) * shadeFragment(t, walker) +
+                                  m.transparency * m.transmissionFilter * behind;
+                      distance_[s] = d;
+                  });
+    }
+
+    Vec3 vec3At(const SpanWalker& walker, size_t k) const {
+        return Vec3(walker.attribute(k), walker.attribute(k + 1),
+                    walker.attribute(k + 2));
+    }
+
+    // Lecture 07 §IX: the method's intensity from the interpolated attributes.
+    Color shadeFragment(const PreparedTriangle& t, const SpanWalker& walker) {
+        const Vec3& face = t.faceNormal;
+        switch (t.shading) {
+            case ShadingMode::Flat:
+                return t.flat;
+            case ShadingMode::Gouraud:
+                return vec3At(walker, 0);
+            case ShadingMode::FastPhong: {
+                for (size_t i = 0; i < lights_.size(); ++i) {
+                    lights_[i].toLight = vec3At(walker, 6 + 4 * i);
+                    lights_[i].attenuation = walker.attribute(9 + 4 * i);
+                }
+                return shadeWithLightVectors(
+                    *t.material, context_.lighting, normalizeOr(vec3At(walker, 0), face),
+                    normalizeOr(vec3At(walker, 3), face), lights_);
+            }
+            case ShadingMode::Phong:
+                break;
+        }
+        Vec3 normal = normalizeOr(vec3At(walker, 0), face);
+        if (glm::dot(normal, face) < 0.0f) normal = -normal;
+        Vec3 position = vec3At(walker, 3);
+        Vec3 toViewer = normalizeOr(context_.scene.camera.eye - position, face);
+        return shade(ShadingPoint{position, normal, toViewer, t.material},
+                     context_.lighting);
+    }
+
+    // Fog over the stretch from the eye, then the average of each pixel's samples.
+    void resolve(RenderResult& result, std::atomic<uint64_t>& nonFinite) const {
+        float weight = 1.0f / float(scale_ * scale_);
+        for (int y = pixelRow0_; y < pixelRow1_; ++y) {
+            for (int x = 0; x < context_.width; ++x) {
+                Color sum(0.0f);
+                for (int j = 0; j < scale_; ++j) {
+                    size_t row =
+                        size_t((y - pixelRow0_) * scale_ + j) * size_t(sampleWidth_);
+                    for (int i = 0; i < scale_; ++i) {
+                        size_t s = row + size_t(x * scale_ + i);
+                        sum += fogSegment(context_.scene.fog, color_[s], distance_[s]);
+                    }
+                }
+                Color pixel = sum * weight;
+                if (!std::isfinite(pixel.r + pixel.g + pixel.b)) {
+                    pixel = Color(0.0f);
+                    nonFinite.fetch_add(1, std::memory_order_relaxed);
+                }
+                result.image.at(x, y) = pixel;
+            }
+        }
+    }
+
+    // The nearest surface, transparent or not, at each pixel centre.
+    void recordIds(const std::vector<uint32_t>& opaque,
+                   const std::vector<uint32_t>& transparent, RenderResult& result) {
+        size_t pixels = size_t(pixelRow1_ - pixelRow0_) * size_t(context_.width);
+        std::vector<float> depth(pixels, kInfinity);
+        std::vector<uint32_t> ids(pixels, kNoPrimitive);
+        visibility(opaque, 1, depth, ids);
+        visibility(transparent, 1, depth, ids);
+        size_t first = size_t(pixelRow0_) * size_t(context_.width);
+        for (size_t i = 0; i < pixels; ++i) {
+            result.primitiveIds[first + i] = context_.publicId(ids[i]);
+            if (ids[i] == kNoPrimitive) continue;
+            double x = double(i % size_t(context_.width)) + 0.5;
+            double y = double(pixelRow0_ + int(i / size_t(context_.width))) + 0.5;
+            result.depth[first + i] =
+                float(context_.projection.eyeDistance(x, y, depth[i]));
+        }
+    }
+
+    const RasterContext& context_;
+    int band_, scale_, sampleWidth_, pixelRow0_, pixelRow1_;
+    std::vector<LightVectors> lights_;
+    ScanConverter converter_;
+    std::vector<float> mixed_[3];
+    std::vector<float> depth_;     // w of the nearest opaque surface
+    std::vector<uint32_t> ids_;    // its triangle id
+    std::vector<Color> color_;     // intensity arriving at distance_ from behind
+    std::vector<float> distance_;  // eye distance it is seen at (+inf: background)
+};
+
+int samplesPerAxis(int samplesPerPixel) {
+    int n = int(std::lround(std::sqrt(double(samplesPerPixel))));
+    return std::max(n, 1);
+}
+
+// Mesh triangles in Scene::meshes order, then the tessellated spheres.
+std::vector<TriangleRef> gatherTriangles(const Scene& scene,
+                                         const std::vector<TriangleMesh>& spheres) {
+    std::vector<TriangleRef> refs;
+    refs.reserve(scene.triangleCount());
+    auto add = [&](const TriangleMesh& mesh, ShadingMode shading) {
+        for (uint32_t i = 0; i < mesh.triangleCount(); ++i)
+            refs.push_back({&mesh, i, shading});
+    };
+    for (const TriangleMesh& mesh : scene.meshes) add(mesh, scene.settings.shading);
+    for (const TriangleMesh& mesh : spheres) add(mesh, ShadingMode::Phong);
+    return refs;
+}
+
+void render(const Scene& scene, const RasterOptions& options, RenderResult& result) {
+    const RenderOptions& renderOptions = options.render;
+    int width = scene.camera.width, height = scene.camera.height;
+    Camera camera(scene.camera, width, height);
+    FilmProjection projection(camera.eye(), camera.filmOrigin(), camera.filmRight(),
+                              camera.filmDown());
+    std::vector<TriangleMesh> spheres;
+    for (const AnalyticSphere& s : scene.spheres) {
+        spheres.push_back(
+            tessellateSphere(s.center, s.radius, options.sphereSegments, s.materialId));
+    }
+    std::vector<TriangleRef> refs = gatherTriangles(scene, spheres);
+    RasterContext context{
+        scene,
+        projection,
+        LightingEnvironment{scene.lights, scene.ambientIntensity,
+                            scene.settings.overrideSpecular, scene.settings.specular},
+        options.interpolation,
+        width,
+        height,
+        samplesPerAxis(scene.settings.samplesPerPixel),
+        0,
+        {},
+        {},
+        {},
+        {}};
+    context.meshTriangles = uint32_t(scene.triangleCount());
+    if (!spheres.empty()) context.sphereTriangles = uint32_t(spheres[0].triangleCount());
+    for (const TriangleRef& ref : refs) {
+        context.stride =
+            std::max(context.stride, attributeCount(ref.shading, scene.lights.size()));
+    }
+    context.triangles.resize(refs.size());
+    context.cornerAttributes.resize(refs.size() * 3 * context.stride);
+    double nearDepth = std::max(kNearFraction * sceneRadius(scene),
+                                double(std::numeric_limits<float>::min()));
+    tbb::parallel_for(size_t(0), refs.size(), [&](size_t id) {
+        prepareTriangle(context, refs[id], id, nearDepth);
+    });
+    binTriangles(context);
+
+    RenderStats& stats = result.stats;
+    stats.samplesPerPixel = context.perAxis * context.perAxis;
+    stats.triangles = refs.size();
+    size_t pixels = size_t(width) * size_t(height);
+    if (renderOptions.ids) {
+        result.primitiveIds.assign(pixels, kNoPrimitive);
+        result.depth.assign(pixels, kInfinity);
+    }
+    if (renderOptions.diagnostics) result.diagnostics.assign(pixels, {});
+    int bands = int(context.opaqueBins.size());
+    std::atomic<uint64_t> nonFinite{0};
+    std::atomic<int> bandsDone{0};
+    tbb::parallel_for(0, bands, [&](int band) {
+        BandRenderer(context, band).render(result, nonFinite);
+        int done = bandsDone.fetch_add(1) + 1;
+        if (renderOptions.progress) renderOptions.progress(done, bands);
+    });
+    stats.primaryRays = uint64_t(pixels) * uint64_t(stats.samplesPerPixel);
+    stats.nonFinitePixels = nonFinite.load();
+}
+
+}  // namespace
+
+RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
+    RenderResult result;
+    result.image = Image(scene.camera.width, scene.camera.height);
+    result.stats.width = scene.camera.width;
+    result.stats.height = scene.camera.height;
+    result.stats.spheres = scene.spheres.size();
+    if (scene.camera.width <= 0 || scene.camera.height <= 0) return result;
+    auto start = std::chrono::steady_clock::now();
+    int threads = options.render.threads;
+    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    arena.execute([&] { render(scene, options, result); });
+    result.stats.renderSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace illum
