@@ -22,6 +22,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/names.h"
 #include "engine/scene/scene_file.h"
+#include "bench/bench_support.h"
 
 namespace {
 
@@ -52,24 +53,13 @@ Material plastic(Color diffuse) {
     return m;
 }
 
-Image displayValues(const Image& linear) {
-    Image out(linear.width(), linear.height());
-    for (int y = 0; y < linear.height(); ++y) {
-        for (int x = 0; x < linear.width(); ++x) {
-            const Color& c = linear.at(x, y);
-            out.at(x, y) = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
-        }
-    }
-    return out;
-}
-
 void addReference(BenchScene& bench, const Options& options) {
     Scene reference = bench.scene;
     reference.settings.shading = ShadingMode::Phong;
     reference.settings.samplesPerPixel = 64;
     RenderOptions renderOptions;
     renderOptions.threads = options.threads;
-    bench.reference = displayValues(renderRaycast(reference, renderOptions).image);
+    bench.reference = encodeSrgb(renderRaycast(reference, renderOptions).image);
 }
 
 std::vector<BenchScene> loadScenes(const Options& options) {
@@ -157,7 +147,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, M
                         result = renderRaster(scene, rasterOptions);
                         state.SetIterationTime(result.stats.renderSeconds);
                     }
-                    Image shown = displayValues(result.image);
+                    Image shown = encodeSrgb(result.image);
                     CompareResult c = compareImages(shown, b->reference);
                     *measured = Measured{c.rmse, c.psnr,
                                          interiorRmse(shown, b->reference, result.primitiveIds)};
@@ -172,19 +162,6 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, M
         }
     }
 }
-
-class MedianCollector : public benchmark::ConsoleReporter {
-public:
-    std::map<std::string, double> medianMilliseconds;
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& run : runs) {
-            if (run.aggregate_name == "median") {
-                medianMilliseconds[run.run_name.function_name] = run.GetAdjustedRealTime();
-            }
-        }
-        ConsoleReporter::ReportRuns(runs);
-    }
-};
 
 struct Point {
     std::string scene;
@@ -269,20 +246,19 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 
 Options parseOptions(int& argc, char** argv) {
     Options options;
-    int kept = 1;
-    for (int i = 1; i < argc; ++i) {
-        auto value = [&](const char* flag) -> const char* {
-            return std::strcmp(argv[i], flag) == 0 && i + 1 < argc ? argv[++i] : nullptr;
-        };
-        if (const char* v = value("--models")) options.modelsDir = v;
-        else if (const char* v = value("--width")) options.width = std::atoi(v);
-        else if (const char* v = value("--height")) options.height = std::atoi(v);
-        else if (const char* v = value("--threads")) options.threads = std::atoi(v);
-        else if (const char* v = value("--repetitions")) options.repetitions = std::max(1, std::atoi(v));
-        else if (const char* v = value("--plot")) options.plotPath = v;
-        else argv[kept++] = argv[i];
-    }
-    argc = kept;
+    bench::CommonOptions common{options.modelsDir, options.width, options.height,
+                                options.threads, options.repetitions};
+    bench::parseCommonOptions(argc, argv, common, [&](const std::string& flag,
+                                                      const std::string& value) {
+        if (flag != "--plot") return false;
+        options.plotPath = value;
+        return true;
+    });
+    options.modelsDir = common.modelsDir;
+    options.width = common.width;
+    options.height = common.height;
+    options.threads = common.threads;
+    options.repetitions = common.repetitions;
     return options;
 }
 
@@ -300,7 +276,7 @@ int main(int argc, char** argv) {
     }
     std::map<std::string, Measured> errors;
     registerBenchmarks(scenes, errors, options);
-    MedianCollector collector;
+    bench::MedianCollector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
 
     std::vector<Point> points;

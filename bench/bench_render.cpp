@@ -19,6 +19,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/raycast/trace_only.h"
 #include "engine/scene/scene_file.h"
+#include "bench/bench_support.h"
 
 namespace {
 
@@ -164,23 +165,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options)
     }
 }
 
-// Keeps each benchmark's median so the summary can print ratios measured in this run.
-class MedianCollector : public benchmark::ConsoleReporter {
-public:
-    std::map<std::string, double> medianMilliseconds;
-
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& run : runs) {
-            if (run.aggregate_name == "median") {
-                medianMilliseconds[run.run_name.function_name] =
-                    run.GetAdjustedRealTime();  // in the benchmark's unit: ms
-            }
-        }
-        ConsoleReporter::ReportRuns(runs);
-    }
-};
-
-void printSummary(const std::vector<BenchScene>& scenes, const MedianCollector& collector,
+void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianCollector& collector,
                   const Options& options) {
     auto median = [&](const std::string& key) {
         auto found = collector.medianMilliseconds.find(key);
@@ -207,28 +192,19 @@ void printSummary(const std::vector<BenchScene>& scenes, const MedianCollector& 
 
 Options parseOptions(int& argc, char** argv) {
     Options options;
-    int kept = 1;
-    for (int i = 1; i < argc; ++i) {
-        auto value = [&](const char* flag) -> const char* {
-            return std::strcmp(argv[i], flag) == 0 && i + 1 < argc ? argv[++i] : nullptr;
-        };
-        if (const char* v = value("--models")) {
-            options.modelsDir = v;
-        } else if (const char* v = value("--width")) {
-            options.width = std::atoi(v);
-        } else if (const char* v = value("--height")) {
-            options.height = std::atoi(v);
-        } else if (const char* v = value("--threads")) {
-            options.threads = std::atoi(v);
-        } else if (const char* v = value("--write")) {
-            options.writeDir = v;
-        } else if (const char* v = value("--repetitions")) {
-            options.repetitions = std::max(1, std::atoi(v));
-        } else {
-            argv[kept++] = argv[i];
-        }
-    }
-    argc = kept;
+    bench::CommonOptions common{options.modelsDir, options.width, options.height,
+                                options.threads, options.repetitions};
+    bench::parseCommonOptions(argc, argv, common, [&](const std::string& flag,
+                                                      const std::string& value) {
+        if (flag != "--write") return false;
+        options.writeDir = value;
+        return true;
+    });
+    options.modelsDir = common.modelsDir;
+    options.width = common.width;
+    options.height = common.height;
+    options.threads = common.threads;
+    options.repetitions = common.repetitions;
     return options;
 }
 
@@ -254,7 +230,7 @@ int main(int argc, char** argv) {
         std::printf("wrote %s\n", path.c_str());
     }
     registerBenchmarks(scenes, options);
-    MedianCollector collector;
+    bench::MedianCollector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
     printSummary(scenes, collector, options);
     benchmark::Shutdown();

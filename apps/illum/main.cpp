@@ -290,29 +290,6 @@ CLI::App* addCompareCommand(CLI::App& app, RenderCommand& command) {
     return compare;
 }
 
-// Display values: sRGB-encoded, clamped to [0, 1], as the PNG shows them.
-Image encoded(const Image& linear) {
-    Image out(linear.width(), linear.height());
-    for (int y = 0; y < linear.height(); ++y) {
-        for (int x = 0; x < linear.width(); ++x) {
-            const Color& c = linear.at(x, y);
-            out.at(x, y) = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
-        }
-    }
-    return out;
-}
-
-Image decoded(const Image& display) {
-    Image out(display.width(), display.height());
-    for (int y = 0; y < display.height(); ++y) {
-        for (int x = 0; x < display.width(); ++x) {
-            const Color& c = display.at(x, y);
-            out.at(x, y) = Color(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b));
-        }
-    }
-    return out;
-}
-
 int runCompareTransparency(const RenderCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
     Scene scene = parseSceneFile(command.scenePath);
@@ -332,10 +309,10 @@ int runCompareTransparency(const RenderCommand& command) {
     }
     panels[0].label = "refract (Snell's law)";
     panels[1].label = "blend (rays straight on)";
-    Image refractShown = encoded(panels[0].image), blendShown = encoded(panels[1].image);
+    Image refractShown = encodeSrgb(panels[0].image), blendShown = encodeSrgb(panels[1].image);
     CompareResult comparison = compareImages(refractShown, blendShown);
     constexpr float kGain = 8.0f;
-    panels.push_back({decoded(differenceImage(refractShown, blendShown, kGain)),
+    panels.push_back({decodeSrgb(differenceImage(refractShown, blendShown, kGain)),
                       "|refract - blend| x8"});
     bool labelled = true;
     WriteOptions writeOptions;

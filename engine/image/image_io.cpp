@@ -96,6 +96,25 @@ float srgbToLinear(float encoded) {
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
+namespace {
+
+template <typename Transfer>
+Image mapChannels(const Image& image, Transfer transfer) {
+    Image out(image.width(), image.height());
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const Color& c = image.at(x, y);
+            out.at(x, y) = Color(transfer(c.r), transfer(c.g), transfer(c.b));
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+Image encodeSrgb(const Image& linear) { return mapChannels(linear, linearToSrgb); }
+Image decodeSrgb(const Image& encoded) { return mapChannels(encoded, srgbToLinear); }
+
 void checkOutputPath(const std::string& path, int bitsPerChannel) {
     FileKind kind = fileKind(path);
     if (bitsPerChannel != 8 && bitsPerChannel != 16)

@@ -38,6 +38,11 @@ ImageMetadata readImageMetadata(const std::string& path);
 // Checks that `path`'s extension is writable and the bit depth fits; throws Error if not.
 void checkOutputPath(const std::string& path, int bitsPerChannel);
 
+// Display values: every channel clamped to [0, 1] and sRGB-encoded, as a PNG stores
+// them (before quantizing); and back.
+Image encodeSrgb(const Image& linear);
+Image decodeSrgb(const Image& encoded);
+
 // sRGB transfer function (IEC 61966-2-1) for a linear value clamped to [0, 1].
 float linearToSrgb(float linear);
 float srgbToLinear(float encoded);

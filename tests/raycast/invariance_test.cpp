@@ -29,7 +29,7 @@ std::string sceneText(const Placement& at) {
         return std::string(text);
     };
     auto length = [&](double v) { return std::to_string(v * at.scale); };
-    std::string size2 = "[" + length(12) + ", " + length(12) + "]";
+    std::string size2 = std::string("[").append(length(12)).append(", ").append(length(12)) + "]";
     return R"({
       "camera": {"eye": )" + point(0, 2, 7) + R"(, "lookAt": )" + point(0, 0.7, 0) + R"(,
                  "fovY": 40, "width": 160, "height": 120},
@@ -60,14 +60,7 @@ Image displayValues(const Placement& at) {
     RenderResult result = renderRaycast(scene);
     EXPECT_GT(result.stats.secondaryRays, 0u);
     EXPECT_EQ(result.stats.nonFinitePixels, 0u);
-    Image& image = result.image;
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            Color& c = image.at(x, y);
-            c = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
-        }
-    }
-    return image;
+    return encodeSrgb(result.image);
 }
 
 class Invariance : public ::testing::TestWithParam<Placement> {};

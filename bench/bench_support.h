@@ -1,0 +1,69 @@
+#pragma once
+// What both benchmarks share: the median reporter and the common flags.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace illum::bench {
+
+// Keeps each benchmark's median (in its unit) so a summary can print ratios measured in
+// the same run.
+class MedianCollector : public benchmark::ConsoleReporter {
+public:
+    std::map<std::string, double> medianMilliseconds;
+
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& run : runs) {
+            if (run.aggregate_name == "median") {
+                medianMilliseconds[run.run_name.function_name] = run.GetAdjustedRealTime();
+            }
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+};
+
+struct CommonOptions {
+    std::string modelsDir;
+    int width = 0, height = 0, threads = 0, repetitions = 5;
+};
+
+// Takes --models --width --height --threads --repetitions out of argv, and whatever
+// `extra(flag, value)` accepts (returning true); leaves the rest for Google Benchmark.
+template <typename Extra>
+void parseCommonOptions(int& argc, char** argv, CommonOptions& options, Extra extra) {
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        const char* flag = argv[i];
+        const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
+        bool taken = value != nullptr;
+        if (!value) {
+            taken = false;
+        } else if (std::strcmp(flag, "--models") == 0) {
+            options.modelsDir = value;
+        } else if (std::strcmp(flag, "--width") == 0) {
+            options.width = std::atoi(value);
+        } else if (std::strcmp(flag, "--height") == 0) {
+            options.height = std::atoi(value);
+        } else if (std::strcmp(flag, "--threads") == 0) {
+            options.threads = std::atoi(value);
+        } else if (std::strcmp(flag, "--repetitions") == 0) {
+            options.repetitions = std::max(1, std::atoi(value));
+        } else {
+            taken = extra(std::string(flag), std::string(value));
+        }
+        if (taken) {
+            ++i;
+        } else {
+            argv[kept++] = argv[i];
+        }
+    }
+    argc = kept;
+}
+
+}  // namespace illum::bench
