@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "engine/image/compare.h"
@@ -61,6 +62,11 @@ Image displayValues(const Placement& at) {
     EXPECT_GT(result.stats.secondaryRays, 0u);
     EXPECT_EQ(result.stats.nonFinitePixels, 0u);
     return encodeSrgb(result.image);
+}
+
+void PrintTo(const Placement& p, std::ostream* out) {
+    *out << "scale " << p.scale << " offset (" << p.offsetX << ", " << p.offsetY << ", "
+         << p.offsetZ << ")";
 }
 
 class Invariance : public ::testing::TestWithParam<Placement> {};

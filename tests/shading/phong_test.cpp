@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 #include "engine/shading/attenuation.h"
@@ -162,6 +163,10 @@ struct AttenuationCase {
     float a0, a1, a2, distance;
 };
 
+void PrintTo(const AttenuationCase& c, std::ostream* out) {
+    *out << "a=(" << c.a0 << ", " << c.a1 << ", " << c.a2 << ") d=" << c.distance;
+}
+
 class RadialAttenuation : public ::testing::TestWithParam<AttenuationCase> {};
 
 TEST_P(RadialAttenuation, PointLightAlongTheNormalIsScaledByInverseQuadratic) {
@@ -199,6 +204,10 @@ TEST(RadialAttenuation, DirectionalLightsAreNotAttenuated) {
 struct SpotCase {
     float cutoffDegrees, alphaDegrees, exponent;
 };
+
+void PrintTo(const SpotCase& c, std::ostream* out) {
+    *out << "cutoff " << c.cutoffDegrees << " alpha " << c.alphaDegrees << " a_e " << c.exponent;
+}
 
 class SpotLightCone : public ::testing::TestWithParam<SpotCase> {};
 
