@@ -19,6 +19,7 @@
 #include "engine/image/compose.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
+#include "engine/render/scene_features.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/names.h"
 #include "engine/scene/scene_file.h"
@@ -279,6 +280,69 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommand& command) {
     return render;
 }
 
+CLI::App* addInfoCommand(CLI::App& app, RenderCommand& command) {
+    CLI::App* info = app.add_subcommand(
+        "info", "Print what a scene uses (features, lights by kind, triangles), and what the "
+                "chosen settings will cost: rays per pixel and time, measured on a small "
+                "probe render.");
+    info->add_option("scene", command.scenePath, "Scene file (JSON; docs/scene-format.md)")
+        ->required();
+    info->add_option("--width", command.width, "Image width in pixels (overrides camera.width)");
+    info->add_option("--height", command.height, "Image height (overrides camera.height)");
+    info->add_option("--spp", command.samplesPerPixel, "Samples per pixel (overrides render.spp)");
+    info->add_option("--shading", command.shading, "flat, gouraud, fast-phong or phong")
+        ->check(CLI::IsMember({"flat", "gouraud", "fast-phong", "phong"}));
+    info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
+    info->add_option("--renderer", command.renderer, "raycast or raster")
+        ->check(CLI::IsMember({"raycast", "raster"}));
+    return info;
+}
+
+// Two probe renders, a quarter and half the width (at most 160 and 320 pixels wide),
+// give the secondary rays per sample and a time of the form a + b * samples (a: per
+// triangle and per render, b: per sample), from which the full render's cost follows.
+int runInfo(const RenderCommand& command) {
+    Scene scene = parseSceneFile(command.scenePath);
+    applyOverrides(command, scene);
+    for (const std::string& warning : scene.warnings) {
+        std::cerr << "illum: warning: " << warning << "\n";
+    }
+    SceneFeatures features = sceneFeatures(scene);
+    bool raster = command.renderer == "raster";
+    std::printf("scene: %s (%s)\n", scene.sourcePath.c_str(), scene.sourceHash.c_str());
+    std::printf("geometry: %zu triangles in %zu meshes, %zu analytic spheres, %zu materials\n",
+                features.triangles, features.meshes, features.spheres, features.materials);
+    for (const std::string& line : features.describe()) std::printf("%s\n", line.c_str());
+    std::printf("settings: %s\n", settingsSummary(scene, 8, raster ? "raster" : "raycast").c_str());
+
+    auto probe = [&](int width) {
+        Scene small = scene;
+        small.camera.width = std::max(1, width);
+        small.camera.height = std::max(1, scene.camera.height * small.camera.width /
+                                              scene.camera.width);
+        RenderOptions options;
+        return raster ? renderRaster(small, RasterOptions{options}).stats
+                      : renderRaycast(small, options).stats;
+    };
+    int quarter = std::max(1, std::min(160, scene.camera.width / 4));
+    RenderStats first = probe(quarter), second = probe(2 * quarter);
+    double s1 = double(first.primaryRays), s2 = double(second.primaryRays);
+    double perSample = s2 > s1 ? std::max(0.0, (second.renderSeconds - first.renderSeconds) / (s2 - s1))
+                               : second.renderSeconds / std::max(s2, 1.0);
+    double fixed = std::max(0.0, second.renderSeconds - perSample * s2);
+    double fullSamples = double(scene.camera.width) * scene.camera.height *
+                         double(second.samplesPerPixel);
+    double secondaryPerSample = s2 > 0 ? double(second.secondaryRays) / s2 : 0.0;
+    std::printf("rays per pixel: %d primary, %.2f secondary (measured on a %d-wide probe)\n",
+                second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel,
+                2 * quarter);
+    std::printf("expected cost at %dx%d: about %.0f ms for %.3g rays%s\n", scene.camera.width,
+                scene.camera.height, (fixed + perSample * fullSamples) * 1e3,
+                fullSamples * (1.0 + secondaryPerSample),
+                raster ? "" : ", plus the BVH build");
+    return 0;
+}
+
 CLI::App* addCompareCommand(CLI::App& app, RenderCommand& command) {
     CLI::App* compare = app.add_subcommand(
         "compare-transparency",
@@ -342,9 +406,10 @@ int main(int argc, char** argv) {
                  "Phong and halfway specular; emission; refraction and the K_t blend; "
                  "fog)."};
     app.require_subcommand(1);
-    RenderCommand renderCommand, compareCommand;
+    RenderCommand renderCommand, compareCommand, infoCommand;
     CLI::App* render = addRenderCommand(app, renderCommand);
     CLI::App* compare = addCompareCommand(app, compareCommand);
+    CLI::App* info = addInfoCommand(app, infoCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -353,6 +418,7 @@ int main(int argc, char** argv) {
     try {
         if (render->parsed()) return runRender(renderCommand);
         if (compare->parsed()) return runCompareTransparency(compareCommand);
+        if (info->parsed()) return runInfo(infoCommand);
     } catch (const std::exception& e) {
         std::cerr << "illum: error: " << e.what() << "\n";
         return 1;

@@ -92,6 +92,15 @@ check "screen interpolation render written" test -s "$work/screen.png"
 "$illum" render "$glass" -o "$work/raster-glass.png" --renderer raster 2> "$work/raster-glass.log"
 check "raster warns that it blends" grep -q "basic blend" "$work/raster-glass.log"
 
+# What a scene needs and what it will cost.
+"$illum" info "$glass" > "$work/info.txt"
+check "info exits 0" test $? -eq 0
+check "info lists transparency" grep -q "^transparency: 1 material (1 refracting)" "$work/info.txt"
+check "info lists fog" grep -q "^fog: on" "$work/info.txt"
+check "info estimates the cost" grep -q "^expected cost at 64x48: about .* ms" "$work/info.txt"
+"$illum" info "$scene" > "$work/info-default.txt"
+check "info says no secondary rays for opaque scenes" grep -q "no secondary ray is traced" "$work/info-default.txt"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"

@@ -1,0 +1,71 @@
+#include "engine/render/scene_features.h"
+
+#include <variant>
+
+namespace illum {
+
+namespace {
+
+// "1 light", "2 lights": `what` is the plural; its final s goes for one.
+std::string count(size_t n, const std::string& what) {
+    bool one = n == 1 && !what.empty() && what.back() == 's';
+    return std::to_string(n) + " " + (one ? what.substr(0, what.size() - 1) : what);
+}
+
+}  // namespace
+
+SceneFeatures sceneFeatures(const Scene& scene) {
+    SceneFeatures f;
+    for (const Light& light : scene.lights) {
+        if (const auto* point = std::get_if<PointLight>(&light)) {
+            ++f.pointLights;
+            f.attenuatedLights += !point->attenuation.isNone();
+        } else if (const auto* spot = std::get_if<SpotLight>(&light)) {
+            ++f.spotLights;
+            f.attenuatedLights += !spot->attenuation.isNone();
+            f.angularExponents += spot->angularExponent > 0.0f;
+        } else {
+            ++f.directionalLights;
+        }
+    }
+    for (const Material& m : scene.materials) {
+        bool specular = m.specular != Color(0.0f);
+        f.specularMaterials += specular;
+        SpecularForm form = scene.settings.overrideSpecular ? scene.settings.specular
+                                                            : m.specularForm;
+        f.halfwayMaterials += specular && form == SpecularForm::Halfway;
+        f.emissiveMaterials += m.emission != Color(0.0f);
+        f.transparentMaterials += m.transparency > 0.0f;
+        f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
+    }
+    f.fog = scene.fog.enabled();
+    f.triangles = scene.triangleCount();
+    f.spheres = scene.spheres.size();
+    f.materials = scene.materials.size();
+    f.meshes = scene.meshes.size();
+    return f;
+}
+
+std::vector<std::string> SceneFeatures::describe() const {
+    std::vector<std::string> lines;
+    lines.push_back("lights: " + std::to_string(pointLights) + " point, " +
+                    std::to_string(directionalLights) + " directional, " +
+                    std::to_string(spotLights) + " spot");
+    lines.push_back(attenuatedLights ? "radial attenuation: " + count(attenuatedLights, "lights")
+                                     : "radial attenuation: none (a0 = 1, a1 = a2 = 0 everywhere)");
+    lines.push_back(spotLights ? "spot cones: " + count(spotLights, "lights") + ", " +
+                                     std::to_string(angularExponents) + " with a_e > 0"
+                               : "spot cones: none");
+    lines.push_back("specular: " + count(specularMaterials, "materials") + " (" +
+                    std::to_string(halfwayMaterials) + " halfway" + ")");
+    lines.push_back("emission: " + count(emissiveMaterials, "materials"));
+    lines.push_back(transparentMaterials
+                        ? "transparency: " + count(transparentMaterials, "materials") + " (" +
+                              std::to_string(refractiveMaterials) + " refracting" +
+                              "); transmission rays only from these"
+                        : "transparency: none; no secondary ray is traced");
+    lines.push_back(fog ? "fog: on" : "fog: none");
+    return lines;
+}
+
+}  // namespace illum

@@ -1,0 +1,30 @@
+#pragma once
+// What a scene uses of the model, for `illum info` and for rendering only what is needed.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "engine/scene/scene.h"
+
+namespace illum {
+
+struct SceneFeatures {
+    size_t pointLights = 0, directionalLights = 0, spotLights = 0;
+    size_t attenuatedLights = 0;   // point and spot lights with a0, a1, a2 other than 1, 0, 0
+    size_t angularExponents = 0;   // spot lights with a_e > 0
+    size_t specularMaterials = 0;  // k_s > 0
+    size_t halfwayMaterials = 0;   // (N.H)^n_s, after the render's override
+    size_t emissiveMaterials = 0;
+    size_t transparentMaterials = 0;  // K_t > 0: transmission rays from these only
+    size_t refractiveMaterials = 0;   // K_t > 0 and n != 1
+    bool fog = false;
+    size_t triangles = 0, spheres = 0, materials = 0, meshes = 0;
+
+    // One line per feature in use and per one left out, for people.
+    std::vector<std::string> describe() const;
+};
+
+SceneFeatures sceneFeatures(const Scene& scene);
+
+}  // namespace illum
