@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "apps/illum/sweep.h"
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "engine/image/compose.h"
@@ -407,9 +408,11 @@ int main(int argc, char** argv) {
                  "fog)."};
     app.require_subcommand(1);
     RenderCommand renderCommand, compareCommand, infoCommand;
+    SweepCommand sweepCommand;
     CLI::App* render = addRenderCommand(app, renderCommand);
     CLI::App* compare = addCompareCommand(app, compareCommand);
     CLI::App* info = addInfoCommand(app, infoCommand);
+    CLI::App* sweep = addSweepCommand(app, sweepCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -419,6 +422,7 @@ int main(int argc, char** argv) {
         if (render->parsed()) return runRender(renderCommand);
         if (compare->parsed()) return runCompareTransparency(compareCommand);
         if (info->parsed()) return runInfo(infoCommand);
+        if (sweep->parsed()) return runSweep(sweepCommand);
     } catch (const std::exception& e) {
         std::cerr << "illum: error: " << e.what() << "\n";
         return 1;

@@ -20,18 +20,26 @@ inline Vec3 mirrorDirection(const Vec3& toIncident, const Vec3& normal) {
 // Lecture 07 §V.B-v: T = (eta cos(theta_i) - cos(theta_r)) N - eta L, eta = n_i / n_r,
 // cos(theta_r) = sqrt(1 - eta^2 (1 - cos^2(theta_i))). Empty when the radicand is
 // negative: total internal reflection, and the caller reflects.
+//
+// Evaluated in double from the float inputs, rounded to float once at the end. Near the
+// critical angle cos(theta_r) = sqrt(radicand) amplifies the radicand's absolute rounding
+// error d to sqrt(d): in float (d ~ 2^-24, from N.L and eta) T was off by up to ~3e-4 rad
+// and TIR was decided wrongly within ~1e-7 of the critical cosine; in double the error is
+// the final rounding (~1e-7 rad) everywhere. It runs once per secondary ray, next to an
+// Embree traversal, so the cost is nil (docs/stability.md, ExtremeFloatVsDouble.Refraction).
 inline std::optional<Vec3> refract(const Vec3& toIncident, const Vec3& normal,
                                    float nIncident, float nRefracted) {
-    float eta = nIncident / nRefracted;
-    float cosIncident = std::clamp(glm::dot(normal, toIncident), 0.0f, 1.0f);
+    glm::dvec3 l(toIncident), n(normal);
+    double eta = double(nIncident) / double(nRefracted);
+    double cosIncident = std::clamp(glm::dot(n, l), 0.0, 1.0);
     // 1 - eta^2 (1 - cos^2) written as (1 - eta)(1 + eta) + eta^2 cos^2: exact for eta = 1
     // (cos(theta_r) = cos(theta_i), T = -L) and no cancellation in 1 - cos^2 at grazing.
-    float cos2Refracted =
-        std::fma(eta * cosIncident, eta * cosIncident, (1.0f - eta) * (1.0f + eta));
-    if (cos2Refracted < 0.0f) return std::nullopt;
-    float cosRefracted = std::sqrt(cos2Refracted);
-    Vec3 transmitted = (eta * cosIncident - cosRefracted) * normal - eta * toIncident;
-    return glm::normalize(transmitted);  // unit already up to rounding
+    double cos2Refracted =
+        std::fma(eta * cosIncident, eta * cosIncident, (1.0 - eta) * (1.0 + eta));
+    if (cos2Refracted < 0.0) return std::nullopt;
+    double cosRefracted = std::sqrt(cos2Refracted);
+    glm::dvec3 transmitted = (eta * cosIncident - cosRefracted) * n - eta * l;
+    return Vec3(glm::normalize(transmitted));  // unit already up to rounding
 }
 
 }  // namespace illum

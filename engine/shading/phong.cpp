@@ -11,7 +11,7 @@ namespace illum {
 
 float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
                      const Vec3& toViewer, float shininess) {
-    if (glm::dot(normal, toLight) <= 0.0f) return 0.0f;
+    if (!(glm::dot(normal, toLight) > 0.0f)) return 0.0f;  // also NaN
     float cosine;
     if (form == SpecularForm::Phong) {
         cosine = glm::dot(toViewer, reflect(toLight, normal));  // V.R
@@ -21,7 +21,7 @@ float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
         if (!(length > 0.0f)) return 0.0f;  // L = -V: no halfway direction
         cosine = glm::dot(normal, sum / length);  // N.H
     }
-    if (cosine <= 0.0f) return 0.0f;
+    if (!(cosine > 0.0f)) return 0.0f;
     return std::pow(std::min(cosine, 1.0f), shininess);
 }
 
@@ -34,10 +34,10 @@ struct Incidence {
 };
 
 Incidence incidence(const PointLight& light, const Vec3& position) {
-    Vec3 offset = light.position - position;
-    float distance = glm::length(offset);
-    if (!(distance > 0.0f)) return {Vec3(0.0f), 0.0f};  // light on the surface: no direction
-    return {offset / distance, radialAttenuation(light.attenuation, distance)};
+    // Scale-safe |offset| (attenuation.h): a light 1e20 away is still found above.
+    LightOffset offset = lightOffset(light.position - position);
+    if (!offset.present) return {Vec3(0.0f), 0.0f};  // light on the surface: no direction
+    return {offset.direction, radialAttenuation(light.attenuation, offset.distance)};
 }
 
 Incidence incidence(const DirectionalLight& light, const Vec3&) {
@@ -45,13 +45,12 @@ Incidence incidence(const DirectionalLight& light, const Vec3&) {
 }
 
 Incidence incidence(const SpotLight& light, const Vec3& position) {
-    Vec3 offset = light.position - position;
-    float distance = glm::length(offset);
-    if (!(distance > 0.0f)) return {Vec3(0.0f), 0.0f};
-    Vec3 toLight = offset / distance;
+    LightOffset offset = lightOffset(light.position - position);  // scale-safe
+    if (!offset.present) return {Vec3(0.0f), 0.0f};
+    Vec3 toLight = offset.direction;
     float angular = angularAttenuation(light, -toLight);  // V_obj: light to point
     if (angular == 0.0f) return {toLight, 0.0f};
-    return {toLight, angular * radialAttenuation(light.attenuation, distance)};
+    return {toLight, angular * radialAttenuation(light.attenuation, offset.distance)};
 }
 
 Incidence incidenceOf(const Light& light, const Vec3& position) {
@@ -67,7 +66,9 @@ Color lightTerm(const Material& material, SpecularForm form, const Vec3& normal,
                 const Vec3& toViewer, const Vec3& toLight, float attenuation,
                 const Color& lightIntensity) {
     float cosIncidence = glm::dot(normal, toLight);  // N.L
-    if (attenuation == 0.0f || cosIncidence <= 0.0f) return Color(0.0f);
+    // Written !(> 0) so that a NaN N.L (a NaN vertex normal in a mesh built in code,
+    // shaded at the vertex by Gouraud) is unlit like a zero normal, not a NaN pixel.
+    if (attenuation == 0.0f || !(cosIncidence > 0.0f)) return Color(0.0f);
     Color reflected = material.diffuse * cosIncidence;
     if (material.specular != Color(0.0f)) {
         reflected += material.specular *

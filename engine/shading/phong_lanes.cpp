@@ -6,6 +6,7 @@
 
 #include "engine/core/vectorize.h"
 #include "engine/math/fast_pow.h"
+#include "engine/shading/attenuation.h"
 
 
 namespace illum {
@@ -99,13 +100,20 @@ inline LightSample sampleLight(const PointLight& light, const ShadingLanes& s, i
     float x = light.position.x - s.positionX[i];
     float y = light.position.y - s.positionY[i];
     float z = light.position.z - s.positionZ[i];
-    float distanceSquared = x * x + y * y + z * z;
-    float distance = std::sqrt(distanceSquared);
-    // A light on the surface (d = 0) gives L = 0, so N.L = 0: unlit, as in shade().
-    float inverse = 1.0f / std::max(distance, 1e-30f);
-    const Attenuation& a = light.attenuation;
-    float radial = 1.0f / (a.a0 + distance * (a.a1 + distance * a.a2));  // §II.D
-    return {x * inverse, y * inverse, z * inverse, radial};
+    // As lightOffset() (attenuation.h): scaled by the largest component so that
+    // x^2 + y^2 + z^2 neither overflows (a light 1e20 away) nor underflows. A light on
+    // the surface (largest < FLT_MIN) is unlit, as in shade().
+    float largest = std::max(std::max(std::abs(x), std::abs(y)), std::abs(z));
+    bool present = largest >= 1.17549435e-38f;
+    float scale = 1.0f / (present ? largest : 1.0f);
+    x *= scale;
+    y *= scale;
+    z *= scale;
+    float scaledLength = std::sqrt(x * x + y * y + z * z);  // in [1, sqrt 3]
+    float distance = std::min(largest * scaledLength, 3.40282347e38f);
+    float inverse = 1.0f / (present ? scaledLength : 1.0f);  // L = 0 when absent
+    float radial = radialAttenuation(light.attenuation, distance);  // §II.D, clamped
+    return {x * inverse, y * inverse, z * inverse, present ? radial : 0.0f};
 }
 
 inline LightSample sampleLight(const DirectionalLight& light, const ShadingLanes&, int) {

@@ -1,0 +1,282 @@
+#include "apps/illum/sweep.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/core/error.h"
+#include "engine/image/compare.h"
+#include "engine/image/compose.h"
+#include "engine/image/image_io.h"
+#include "engine/raster/render_raster.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/render/plot.h"
+#include "engine/scene/names.h"
+#include "engine/scene/scene_file.h"
+
+namespace illum {
+
+namespace {
+
+// One point of the sweep: a scene with its settings, and how to render it.
+struct Configuration {
+    Scene scene;
+    bool raster = false;
+    Interpolation interpolation = Interpolation::Perspective;
+    int sphereSegments = 0;  // 0: analytic spheres (ray-cast), 256 tessellated (raster)
+};
+
+using Setting = std::pair<std::string, std::string>;
+
+const std::vector<std::string> kKeys = {"renderer", "shading", "interpolation", "specular",
+                                        "transparency", "spp", "max-depth", "sphere-segments"};
+
+int integer(const std::string& key, const std::string& value, int low, int high) {
+    size_t used = 0;
+    int parsed = 0;
+    try {
+        parsed = std::stoi(value, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != value.size() || parsed < low || parsed > high) {
+        throw Error(key + ": expected an integer in " + std::to_string(low) + ".." +
+                    std::to_string(high) + ", got '" + value + "'");
+    }
+    return parsed;
+}
+
+template <typename T>
+T choice(const std::string& key, const std::string& value, std::optional<T> parsed,
+         const char* expected) {
+    if (!parsed) throw Error(key + ": unknown value '" + value + "'; expected " + expected);
+    return *parsed;
+}
+
+void applySetting(Configuration& c, const Setting& setting) {
+    const auto& [key, value] = setting;
+    RenderSettings& s = c.scene.settings;
+    if (key == "renderer") {
+        if (value != "raycast" && value != "raster")
+            throw Error("renderer: unknown value '" + value + "'; expected raycast, raster");
+        c.raster = value == "raster";
+    } else if (key == "shading") {
+        s.shading = choice(key, value, parseShadingMode(value), "flat, gouraud, fast-phong, phong");
+    } else if (key == "interpolation") {
+        if (value != "perspective" && value != "screen")
+            throw Error("interpolation: unknown value '" + value + "'; expected perspective, screen");
+        c.interpolation = value == "screen" ? Interpolation::Screen : Interpolation::Perspective;
+    } else if (key == "specular") {
+        s.overrideSpecular = true;
+        s.specular = choice(key, value, parseSpecularForm(value), "phong, halfway");
+    } else if (key == "transparency") {
+        s.transparency = choice(key, value, parseTransparencyModel(value), "refract, blend");
+    } else if (key == "spp") {
+        int spp = integer(key, value, 1, 1024);
+        int root = int(std::lround(std::sqrt(double(spp))));
+        if (root * root != spp) throw Error("spp: expected a square number, got " + value);
+        s.samplesPerPixel = spp;
+    } else if (key == "max-depth") {
+        s.maxDepth = integer(key, value, 0, 100);
+    } else if (key == "sphere-segments") {
+        c.sphereSegments = integer(key, value, 0, 4096);
+    } else {
+        std::string known;
+        for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
+        throw Error("unknown sweep key '" + key + "'; expected one of: " + known);
+    }
+}
+
+Setting parseSetting(const std::string& text) {
+    size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
+        throw Error("expected KEY=VALUE, got '" + text + "'");
+    return {text.substr(0, equals), text.substr(equals + 1)};
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts;
+    std::stringstream stream(text);
+    for (std::string part; std::getline(stream, part, separator);) parts.push_back(part);
+    return parts;
+}
+
+// Every combination of the --vary lists, the first key varying slowest.
+std::vector<std::vector<Setting>> combinations(const std::vector<std::string>& vary) {
+    std::vector<std::vector<Setting>> all{{}};
+    for (const std::string& item : vary) {
+        Setting setting = parseSetting(item);
+        std::vector<std::vector<Setting>> next;
+        for (const auto& partial : all) {
+            for (const std::string& value : split(setting.second, ',')) {
+                auto extended = partial;
+                extended.emplace_back(setting.first, value);
+                next.push_back(extended);
+            }
+        }
+        all = next;
+    }
+    return all;
+}
+
+std::string label(const std::vector<Setting>& settings) {
+    std::string text;
+    for (const auto& [key, value] : settings) text += (text.empty() ? "" : " ") + key + "=" + value;
+    return text.empty() ? "scene settings" : text;
+}
+
+RenderResult render(const Configuration& c, int threads) {
+    if (c.raster) {
+        RasterOptions options;
+        options.render.threads = threads;
+        options.interpolation = c.interpolation;
+        if (c.sphereSegments > 0) options.sphereSegments = c.sphereSegments;
+        return renderRaster(c.scene, options);
+    }
+    RenderOptions options;
+    options.threads = threads;
+    if (c.sphereSegments == 0) return renderRaycast(c.scene, options);
+    Scene tessellated = c.scene;  // the built-in spheres as meshes of that many segments
+    for (const AnalyticSphere& s : tessellated.spheres) {
+        tessellated.meshes.push_back(tessellateSphere(s.center, s.radius, c.sphereSegments, s.materialId));
+    }
+    tessellated.spheres.clear();
+    return renderRaycast(tessellated, options);
+}
+
+struct Row {
+    std::string label;
+    double milliseconds = 0, megaRays = 0, rmse = 0, psnr = 0, maxError = 0;
+    Image image;
+};
+
+Row measure(const Configuration& c, const std::string& name, int runs, int threads,
+            const Image* reference) {
+    std::vector<double> times;
+    RenderResult result;
+    for (int run = 0; run < runs; ++run) {
+        result = render(c, threads);
+        times.push_back(result.stats.renderSeconds);
+    }
+    std::sort(times.begin(), times.end());
+    Row row;
+    row.label = name;
+    row.milliseconds = times[times.size() / 2] * 1e3;
+    double rays = double(result.stats.primaryRays + result.stats.secondaryRays);
+    row.megaRays = row.milliseconds > 0 ? rays / (row.milliseconds * 1e-3) * 1e-6 : 0.0;
+    row.image = encodeSrgb(result.image);
+    if (reference) {
+        CompareResult comparison = compareImages(row.image, *reference);
+        row.rmse = comparison.rmse;
+        row.psnr = comparison.psnr;
+        row.maxError = comparison.maxError;
+    }
+    return row;
+}
+
+void writeReports(const SweepCommand& command, const Row& reference, const std::vector<Row>& rows) {
+    std::filesystem::path dir(command.outputDir);
+    std::ofstream md(dir / "sweep.md"), csv(dir / "sweep.csv");
+    if (!md || !csv) throw Error(command.outputDir + ": cannot write the sweep's reports");
+    md << "# Sweep of " << command.scenePath << "\n\nReference: " << reference.label << " ("
+       << std::lround(reference.milliseconds) << " ms). Median of " << command.runs
+       << " renders each; errors on sRGB-encoded values in [0, 1].\n\n"
+       << "| settings | ms | Mrays/s | RMSE | PSNR dB | max error |\n|---|---|---|---|---|---|\n";
+    csv << "settings,milliseconds,mrays_per_second,rmse,psnr_db,max_error\n";
+    for (const Row& r : rows) {
+        char line[512];
+        std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.5f | %.2f | %.4f |\n",
+                      r.label.c_str(), r.milliseconds, r.megaRays, r.rmse, r.psnr, r.maxError);
+        md << line;
+        std::snprintf(line, sizeof line, "\"%s\",%.3f,%.3f,%.6f,%.3f,%.5f\n", r.label.c_str(),
+                      r.milliseconds, r.megaRays, r.rmse, r.psnr, r.maxError);
+        csv << line;
+    }
+    md << "\n![contact sheet](contact.png)\n\n![time against error](plot.svg)\n";
+
+    auto lines = [](std::string text) {  // one setting a line
+        std::replace(text.begin(), text.end(), ' ', '\n');
+        return text;
+    };
+    std::vector<LabelledPanel> panels{
+        {decodeSrgb(thumbnail(reference.image, 200)), "reference\n" + lines(reference.label)}};
+    for (const Row& r : rows) {
+        char errors[64];
+        std::snprintf(errors, sizeof errors, "\n%.0f ms, %.1f dB", r.milliseconds, r.psnr);
+        panels.push_back({decodeSrgb(thumbnail(r.image, 200)), lines(r.label) + errors});
+    }
+    writeImage((dir / "contact.png").string(), composeGrid(panels, 4, 8, nullptr, 12), {});
+
+    std::vector<PlotPoint> points;
+    for (const Row& r : rows) points.push_back({r.milliseconds, r.rmse, "", 0, 0, false});
+    for (size_t i : paretoFront(points)) {  // name the front only: the table has the rest
+        points[i].highlighted = true;
+        points[i].label = rows[i].label;
+    }
+    writeScatterSvg((dir / "plot.svg").string(), points,
+                    PlotAxes{"Sweep of " + command.scenePath, "render time (ms)",
+                             "RMSE against the reference", {}, {}, false});
+}
+
+}  // namespace
+
+CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
+    CLI::App* sweep = app.add_subcommand(
+        "sweep", "Render every combination of --vary settings; report each one's time (median "
+                 "of --runs), Mrays/s and RMSE/PSNR/max error against the --reference render, "
+                 "as sweep.md, sweep.csv, contact.png and plot.svg (Pareto front marked).");
+    sweep->add_option("scene", command.scenePath, "Scene file (JSON)")->required();
+    sweep->add_option("--vary", command.vary,
+                      "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
+                      "specular, transparency, spp, max-depth, sphere-segments")
+        ->required();
+    sweep->add_option("--reference", command.reference,
+                      "KEY=V,KEY=V,... the reference render's settings (others: the scene's)")
+        ->required();
+    sweep->add_option("-o,--output", command.outputDir, "Folder for the reports (created)");
+    sweep->add_option("--runs", command.runs, "Timed renders per combination, median kept")
+        ->check(CLI::Range(1, 100));
+    sweep->add_option("--width", command.width, "Image width (0: the scene's)");
+    sweep->add_option("--height", command.height, "Image height (0: the scene's)");
+    sweep->add_option("--threads", command.threads, "Worker threads; 0 uses every core");
+    return sweep;
+}
+
+int runSweep(const SweepCommand& command) {
+    Scene scene = parseSceneFile(command.scenePath);
+    if (command.width > 0) scene.camera.width = command.width;
+    if (command.height > 0) scene.camera.height = command.height;
+    Configuration base{scene};
+    std::vector<std::vector<Setting>> all = combinations(command.vary);
+    std::vector<Configuration> configurations;
+    for (const auto& settings : all) {  // all checked before anything renders
+        Configuration c = base;
+        for (const Setting& s : settings) applySetting(c, s);
+        configurations.push_back(std::move(c));
+    }
+    Configuration referenceConfiguration = base;
+    std::vector<Setting> referenceSettings;
+    for (const std::string& item : split(command.reference, ',')) {
+        referenceSettings.push_back(parseSetting(item));
+        applySetting(referenceConfiguration, referenceSettings.back());
+    }
+    std::filesystem::create_directories(command.outputDir);
+    Row reference = measure(referenceConfiguration, label(referenceSettings), 1, command.threads, nullptr);
+    std::vector<Row> rows;
+    for (size_t i = 0; i < configurations.size(); ++i) {
+        rows.push_back(measure(configurations[i], label(all[i]), command.runs, command.threads,
+                               &reference.image));
+        std::fprintf(stderr, "illum sweep: %zu/%zu %s: %.1f ms, RMSE %.5f\n", i + 1,
+                     configurations.size(), rows.back().label.c_str(), rows.back().milliseconds,
+                     rows.back().rmse);
+    }
+    writeReports(command, reference, rows);
+    std::printf("wrote %s/{sweep.md,sweep.csv,contact.png,plot.svg}\n", command.outputDir.c_str());
+    return 0;
+}
+
+}  // namespace illum

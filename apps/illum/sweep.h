@@ -1,0 +1,27 @@
+#pragma once
+// `illum sweep`: render every combination of the varied settings, and report each one's
+// time and error against a reference render (table, CSV, contact sheet, plot).
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace illum {
+
+struct SweepCommand {
+    std::string scenePath;
+    std::string outputDir = "sweep";
+    std::vector<std::string> vary;   // "KEY=V1,V2,..."
+    std::string reference;           // "KEY=V,KEY=V,..."
+    int runs = 3;                    // timed renders per combination; the median is kept
+    int width = 0, height = 0;       // 0: the scene's
+    int threads = 0;
+};
+
+CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command);
+int runSweep(const SweepCommand& command);
+
+}  // namespace illum
