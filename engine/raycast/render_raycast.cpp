@@ -135,10 +135,11 @@ struct TileRenderer {
             if (!transmission.anyWork()) {
                 sums[lane] += reflected[lane];
             } else if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
-                sums[lane] += missColor(transmission, MediumStack{});
+                sums[lane] += missColor(transmission, transmission.eyeMedia);
             } else {
                 sums[lane] += finishHit(transmission, packetLaneRay(packet, lane),
-                                        laneHit(packet, lane), reflected[lane], MediumStack{},
+                                        laneHit(packet, lane), reflected[lane],
+                                        transmission.eyeMedia,
                                         0, counters[lane]);
             }
         }

@@ -1,6 +1,7 @@
 #include "engine/raycast/transmission.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "engine/math/robust.h"
 #include "engine/raycast/embree_scene_impl.h"
@@ -30,9 +31,13 @@ void MediumStack::leave(uint32_t objectId) {
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface) {
     TransmissionContext context{&embree, &surface, scene.settings.transparency,
-                                scene.settings.maxDepth, scene.fog, scene.background};
+                                scene.settings.maxDepth, scene.fog, scene.background,
+                                false, MediumStack{}};
     context.transparency = std::any_of(scene.materials.begin(), scene.materials.end(),
                                        [](const Material& m) { return m.transparency > 0.0f; });
+    if (context.anyWork()) {
+        context.eyeMedia = mediaAroundEye(scene, embree, surface, scene.camera.eye);
+    }
     return context;
 }
 
@@ -67,11 +72,10 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray, const SurfaceContex
     return facingNormal(hit, ray);
 }
 
-Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
-               int depth, PathCounters& counters) {
+bool intersect(const EmbreeScene& embree, const Ray& ray, RTCRayHit& rayHit) {
     RTCIntersectContext intersect;
     rtcInitIntersectContext(&intersect);
-    RTCRayHit rayHit{};
+    rayHit = RTCRayHit{};
     rayHit.ray.org_x = ray.origin.x;
     rayHit.ray.org_y = ray.origin.y;
     rayHit.ray.org_z = ray.origin.z;
@@ -82,8 +86,14 @@ Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumS
     rayHit.ray.tfar = ray.tMax;
     rayHit.ray.mask = ~0u;
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(context.embree->impl().scene, &intersect, &rayHit);
-    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return missColor(context, media);
+    rtcIntersect1(embree.impl().scene, &intersect, &rayHit);
+    return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
+               int depth, PathCounters& counters) {
+    RTCRayHit rayHit;
+    if (!intersect(*context.embree, ray, rayHit)) return missColor(context, media);
     SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
                    rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
     Color reflected = shadeSurface(hit, ray, *context.surface);
@@ -127,6 +137,36 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
 }
 
 }  // namespace
+
+MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
+                           const SurfaceContext& surface, const Vec3& eye) {
+    // An oblique direction, unlikely to graze an axis-aligned face.
+    Ray ray{eye, glm::normalize(Vec3(0.5773f, 0.6213f, 0.5299f))};
+    std::vector<uint32_t> seen, containing;  // objects met; those first met leaving
+    std::vector<float> indices;
+    RTCRayHit rayHit;
+    for (int crossing = 0; crossing < 1024 && intersect(embree, ray, rayHit); ++crossing) {
+        SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                       rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+        HitFacts facts = hitFacts(surface, hit);
+        Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
+        if (std::find(seen.begin(), seen.end(), facts.objectId) == seen.end()) {
+            seen.push_back(facts.objectId);
+            bool leaving = glm::dot(geometric, ray.direction) > 0.0f;
+            if (leaving && facts.material->transparency > 0.0f) {
+                containing.push_back(facts.objectId);
+                indices.push_back(facts.material->refractiveIndex);
+            }
+        }
+        Vec3 position = ray.at(hit.t);
+        ray.origin = offsetRayOrigin(position, geometric, ray.direction,
+                                     rayEpsilon(position, ray.origin));
+    }
+    (void)scene;
+    MediumStack media;  // outermost first: the last left is the outermost
+    for (size_t i = containing.size(); i-- > 0;) media.enter(containing[i], indices[i]);
+    return media;
+}
 
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, int depth,

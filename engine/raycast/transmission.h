@@ -51,10 +51,21 @@ struct TransmissionContext {
     // Whether any of it applies: some material has K_t > 0 (and maxDepth > 0), or fog.
     bool transparency = false;
     bool anyWork() const { return transparency || fog.enabled(); }
+
+    // The objects the eye is inside (a camera in a glass or under water): where every
+    // primary ray starts.
+    MediumStack eyeMedia;
 };
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface);
+
+// The transparent objects that contain `eye`, innermost last: found once per render by
+// following a ray from the eye out of the scene; an object whose first crossing is a
+// face seen from behind (leaving it) holds the eye. Meshes must be closed for this to
+// mean anything, as for the media themselves.
+MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
+                           const SurfaceContext& surface, const Vec3& eye);
 
 // The intensity seen along `ray` (travelling through `media`) at its hit, given the hit
 // surface's own shading I_refl: the K_t blend with the transmitted ray, then fog over the

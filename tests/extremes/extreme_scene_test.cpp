@@ -213,20 +213,20 @@ Scene floorBehindSphere(bool withSphere, float fogDensity) {
 }
 
 TEST(ExtremeInside, CameraAtTheCentreOfAGlassSphere) {
-    // The medium stack starts empty (the camera is taken to be in air). The sphere's
-    // surface met from inside has its normal along the ray, so it is crossed as *leaving*
-    // glass -> air, which is the right refraction: from the centre every ray crosses at
-    // normal incidence and goes straight on, and with K_t = 1 the picture is the one
-    // without the sphere. Only fog is wrong: the segment inside the glass is fogged as
-    // air, so the total is e^(-rho d) over the whole path, where glass would give
-    // e^(-rho (d - 1)). Both facts are checked.
+    // The medium stack starts with the objects around the eye (mediaAroundEye), so the
+    // sphere's surface is crossed leaving glass for air, and the stretch inside the glass
+    // is not fogged. From the centre every ray crosses at normal incidence and goes
+    // straight on, so with K_t = 1 the picture is the one without the sphere, except
+    // that fog acts over d - R instead of d: I - I_atmo = e^(rho R) (I_without - I_atmo).
     for (float rho : {0.0f, 0.1f}) {
         RenderResult inside = raycastChecked(floorBehindSphere(true, rho));
         RenderResult without = raycastChecked(floorBehindSphere(false, rho));
         EXPECT_GT(inside.stats.secondaryRays, 0u);
+        const Color atmo(0.6f);
+        float gain = std::exp(rho * 1.0f);  // R = 1
         double worst = 0.0;
         for (size_t i = 0; i < inside.image.pixels().size(); ++i) {
-            Vec3 d = inside.image.pixels()[i] - without.image.pixels()[i];
+            Vec3 d = (inside.image.pixels()[i] - atmo) - gain * (without.image.pixels()[i] - atmo);
             worst = std::max({worst, double(std::abs(d.x)), double(std::abs(d.y)), double(std::abs(d.z))});
         }
         EXPECT_LT(worst, 1e-4) << "rho " << rho;
