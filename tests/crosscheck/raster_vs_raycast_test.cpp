@@ -47,7 +47,7 @@ Scene cornellScene() {
 Scene bunnyScene() {
     Scene scene;
     scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
-    loadObjMesh(testing::sourcePath("tests/data/bunny/stanford-bunny.obj.gz"), Mat4(1.0f),
+    loadObjMesh(testing::sourcePath("scenes/meshes/bunny/stanford-bunny.obj.gz"), Mat4(1.0f),
                 "bunny", scene);
     // The bunny spans about x -0.095..0.061, y 0.033..0.187 (metres).
     scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.32f), Vec3(-0.017f, 0.11f, 0.0f),
