@@ -20,6 +20,7 @@
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/render/plot.h"
 #include "engine/scene/names.h"
 #include "engine/scene/scene_file.h"
 #include "bench/bench_support.h"
@@ -169,79 +170,24 @@ struct Point {
     double milliseconds, ratio, rmse, psnr, interiorRmse;
 };
 
-// A scatter plot of time (as a ratio to Gouraud) against error, one colour per method,
-// one marker per scene: plain SVG, no plotting library.
-void writePlot(const std::string& path, const std::vector<Point>& points) {
-    const double width = 640, height = 420, left = 70, right = 20, top = 30, bottom = 50;
-    double maxRatio = 0, maxRmse = 0;
-    for (const Point& p : points) {
-        maxRatio = std::max(maxRatio, p.ratio);
-        maxRmse = std::max(maxRmse, p.interiorRmse);
-    }
-    maxRatio = std::ceil(maxRatio + 0.5);
-    maxRmse *= 1.15;
-    auto x = [&](double ratio) { return left + ratio / maxRatio * (width - left - right); };
-    auto y = [&](double rmse) { return height - bottom - rmse / maxRmse * (height - top - bottom); };
-    const char* colours[] = {"#888888", "#1f77b4", "#2ca02c", "#d62728"};
-    std::ofstream svg(path);
-    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
-        << "' font-family='sans-serif' font-size='12'>\n"
-        << "<rect width='100%' height='100%' fill='white'/>\n"
-        << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right
-        << "' y2='" << height - bottom << "' stroke='black'/>\n"
-        << "<line x1='" << left << "' y1='" << top << "' x2='" << left << "' y2='"
-        << height - bottom << "' stroke='black'/>\n"
-        << "<text x='" << (left + width - right) / 2 << "' y='" << height - 12
-        << "' text-anchor='middle'>render time / Gouraud's (same scene)</text>\n"
-        << "<text x='16' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 16 "
-        << (top + height - bottom) / 2
-        << ")' text-anchor='middle'>RMSE vs ray-cast Phong 64 spp, away from silhouettes</text>\n"
-        << "<text x='" << left << "' y='18'>Raster surface rendering methods: time against error</text>\n";
-    for (int tick = 0; tick <= int(maxRatio); ++tick) {
-        svg << "<text x='" << x(tick) << "' y='" << height - bottom + 16
-            << "' text-anchor='middle'>" << tick << "</text>\n";
-    }
-    for (int tick = 0; tick <= 4; ++tick) {
-        double value = maxRmse * tick / 4;
-        char label[32];
-        std::snprintf(label, sizeof label, "%.3f", value);
-        svg << "<text x='" << left - 6 << "' y='" << y(value) + 4 << "' text-anchor='end'>"
-            << label << "</text>\n";
-    }
+// Time (as a ratio to Gouraud) against error away from silhouettes: a colour per
+// method, a marker per scene.
+void writePlot(const std::string& path, const std::vector<Point>& points,
+               const std::vector<BenchScene>& scenes) {
+    std::vector<PlotPoint> plotted;
     std::vector<std::string> sceneNames;
+    for (const BenchScene& b : scenes) sceneNames.push_back(b.name);
     for (const Point& p : points) {
-        if (std::find(sceneNames.begin(), sceneNames.end(), p.scene) == sceneNames.end())
-            sceneNames.push_back(p.scene);
+        int marker = int(std::find(sceneNames.begin(), sceneNames.end(), p.scene) - sceneNames.begin());
+        plotted.push_back({p.ratio, p.interiorRmse, "", int(p.method), marker, false});
     }
-    for (const Point& p : points) {
-        size_t shape = std::find(sceneNames.begin(), sceneNames.end(), p.scene) - sceneNames.begin();
-        const char* colour = colours[int(p.method)];
-        double cx = x(p.ratio), cy = y(p.interiorRmse);
-        if (shape % 3 == 0) {
-            svg << "<circle cx='" << cx << "' cy='" << cy << "' r='5' fill='" << colour << "'/>\n";
-        } else if (shape % 3 == 1) {
-            svg << "<rect x='" << cx - 5 << "' y='" << cy - 5 << "' width='10' height='10' fill='"
-                << colour << "'/>\n";
-        } else {
-            svg << "<polygon points='" << cx << "," << cy - 6 << " " << cx + 6 << "," << cy << " "
-                << cx << "," << cy + 6 << " " << cx - 6 << "," << cy << "' fill='" << colour
-                << "'/>\n";
-        }
-    }
-    double legendY = top + 10;
-    for (ShadingMode method : kMethods) {
-        svg << "<rect x='" << width - 170 << "' y='" << legendY - 9 << "' width='10' height='10' fill='"
-            << colours[int(method)] << "'/><text x='" << width - 155 << "' y='" << legendY << "'>"
-            << name(method) << "</text>\n";
-        legendY += 16;
-    }
-    for (size_t i = 0; i < sceneNames.size(); ++i) {
-        svg << "<text x='" << width - 170 << "' y='" << legendY << "'>"
-            << (i % 3 == 0 ? "&#9679; " : i % 3 == 1 ? "&#9632; " : "&#9670; ") << sceneNames[i]
-            << "</text>\n";
-        legendY += 16;
-    }
-    svg << "</svg>\n";
+    std::vector<std::string> methods;
+    for (ShadingMode method : kMethods) methods.emplace_back(name(method));
+    writeScatterSvg(path, plotted,
+                    PlotAxes{"Raster surface rendering methods: time against error",
+                             "render time / Gouraud's (same scene)",
+                             "RMSE vs ray-cast Phong 64 spp, away from silhouettes", methods,
+                             sceneNames, false, false});
 }
 
 Options parseOptions(int& argc, char** argv) {
@@ -302,7 +248,7 @@ int main(int argc, char** argv) {
         }
     }
     if (!options.plotPath.empty()) {
-        writePlot(options.plotPath, points);
+        writePlot(options.plotPath, points, scenes);
         std::printf("wrote %s\n", options.plotPath.c_str());
     }
     benchmark::Shutdown();

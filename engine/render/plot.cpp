@@ -104,7 +104,7 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
     for (size_t i : front) frontPoints.push_back(&points[i]);
     std::sort(frontPoints.begin(), frontPoints.end(),
               [](const PlotPoint* a, const PlotPoint* b) { return a->x < b->x; });
-    if (frontPoints.size() > 1) {
+    if (axes.showFront && frontPoints.size() > 1) {
         svg << "<polyline fill='none' stroke='#999' stroke-dasharray='4 3' points='";
         for (const PlotPoint* p : frontPoints) svg << sx(p->x) << "," << sy(p->y) << " ";
         svg << "'/>\n";
@@ -132,8 +132,11 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
         svg << "<text x='" << legendX + 15 << "' y='" << legendY << "'>"
             << escaped(axes.markerNames[i]) << "</text>\n";
     }
-    svg << "<text x='" << legendX << "' y='" << legendY + 4
-        << "' font-size='10'>ringed, dashed: Pareto front</text>\n</svg>\n";
+    if (axes.showFront) {
+        svg << "<text x='" << legendX << "' y='" << legendY + 4
+            << "' font-size='10'>ringed, dashed: Pareto front</text>\n";
+    }
+    svg << "</svg>\n";
 }
 
 }  // namespace illum

@@ -19,6 +19,7 @@ struct PlotAxes {
     std::string title, xLabel, yLabel;
     std::vector<std::string> seriesNames, markerNames;  // legend entries
     bool logX = false;
+    bool showFront = true;  // join the Pareto front's points and say so in the legend
 };
 
 // Writes the plot; throws Error naming the path if it cannot be written.
