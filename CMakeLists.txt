@@ -16,6 +16,26 @@ option(ILLUM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ILLUM_BUILD_APPS "Build the illum command" ON)
 option(ILLUM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(ILLUM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ILLUM_SANITIZE "Build every target with AddressSanitizer + UBSan" OFF)
+option(ILLUM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+
+# Sanitizers apply to every target of the project (engine, apps, tests, benchmarks);
+# system libraries (Embree, TBB, OpenImageIO) stay uninstrumented.
+# tests/sanitizers/ holds the runtime options CI uses.
+set(ILLUM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+if(ILLUM_SANITIZE OR ILLUM_BUILD_FUZZERS)
+    add_compile_options(${ILLUM_SANITIZER_FLAGS})
+    add_link_options(${ILLUM_SANITIZER_FLAGS})
+endif()
+if(ILLUM_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "ILLUM_BUILD_FUZZERS needs clang (libFuzzer), e.g. "
+                "-DCMAKE_CXX_COMPILER=clang++-14; got ${CMAKE_CXX_COMPILER_ID}")
+    endif()
+    # Coverage instrumentation everywhere; only the fuzzer executables link libFuzzer.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_library(illum_warnings INTERFACE)
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -53,4 +73,7 @@ endif()
 if(ILLUM_BUILD_BENCHMARKS)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
+endif()
+if(ILLUM_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()

@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(make pkg-config libembree-dev libopenimageio-dev libglm-dev libtbb-dev
           nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
-          libgtest-dev libbenchmark-dev fonts-dejavu-core)
+          libgtest-dev libbenchmark-dev fonts-dejavu-core
+          clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
 missing=()
 for package in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||

@@ -1,6 +1,7 @@
 #include "engine/scene/scene_file.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +32,9 @@ using Json = nlohmann::ordered_json;  // keeps "materials" in file order
 constexpr int kMaxImageSide = 16384;
 constexpr long long kMaxImagePixels = 67108864;  // 8192 x 8192
 constexpr int kMaxSegments = 4096;
+// All the triangles of a scene together (meshes, tessellated spheres, quads, boxes,
+// checkerboards): without it a few hundred bytes of scene could ask for gigabytes.
+constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 25;  // 33,554,432
 
 // ---------------------------------------------------------------------------------------
 // JSON values with their place in the file, and the errors that name it.
@@ -607,11 +611,21 @@ struct ObjectCommon {
     glm::dmat4 sceneFromObject{1.0};
 };
 
+// Refuses, before they are made, `adding` more triangles than the scene has room for.
+void checkTriangleBudget(const Value& value, const Scene& scene, uint64_t adding) {
+    const uint64_t total = uint64_t(scene.triangleCount()) + adding;
+    if (total > kMaxSceneTriangles) {
+        value.fail("the scene would have " + std::to_string(total) +
+                   " triangles; the limit is " + std::to_string(kMaxSceneTriangles));
+    }
+}
+
 // `mesh` is in object space; `objectFromMesh` places it there (a primitive's centre).
 void addMesh(TriangleMesh mesh, const ObjectCommon& common,
              const std::string& defaultName, Scene& scene,
              const glm::dmat4& objectFromMesh = glm::dmat4(1.0)) {
     mesh.name = common.name.value_or(defaultName);
+    checkTriangleBudget(common.value, scene, mesh.triangleCount());
     if (!transformMesh(mesh, common.sceneFromObject * objectFromMesh)) {
         common.value.fail(
             "a transformed vertex position does not fit in a float (about 3.4e38), "
@@ -640,6 +654,7 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
     ObjSource source{resolveMeshPath(file, context), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string()};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
+    checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
 }
 
 struct SphereShape {
@@ -687,6 +702,8 @@ void readTessellatedSphereObject(const Value& value, const SceneContext& context
     int segments = 32;
     if (auto v = common.object.find("segments"))
         segments = readInteger(*v, 3, kMaxSegments);
+    const uint64_t rings = uint64_t(std::max(segments / 2, 2));  // as tessellateSphere
+    checkTriangleBudget(value, scene, 2 * uint64_t(segments) * (rings - 1));
     // Tessellated around the object's origin; the centre goes into the double transform.
     addMesh(tessellateSphere(Vec3(0.0f), shape.radius, segments,
                              common.materialId.value_or(0)),
@@ -759,6 +776,7 @@ void readCheckerboardObject(const Value& value, const SceneContext& context,
     if (auto v = common.object.find("size")) size = readSize2(*v);
     glm::ivec2 divisions(8);
     if (auto v = common.object.find("divisions")) divisions = readDivisions(*v);
+    checkTriangleBudget(value, scene, 2 * uint64_t(divisions.x) * uint64_t(divisions.y));
     auto [materialA, materialB] =
         readMaterialPair(common.object.require("materials"), context);
     addMesh(makeCheckerboard(size, divisions, materialA, materialB), common,
