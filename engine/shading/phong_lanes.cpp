@@ -100,20 +100,19 @@ inline LightSample sampleLight(const PointLight& light, const ShadingLanes& s, i
     float x = light.position.x - s.positionX[i];
     float y = light.position.y - s.positionY[i];
     float z = light.position.z - s.positionZ[i];
-    // As lightOffset() (attenuation.h): scaled by the largest component so that
-    // x^2 + y^2 + z^2 neither overflows (a light 1e20 away) nor underflows. A light on
-    // the surface (largest < FLT_MIN) is unlit, as in shade().
-    float largest = std::max(std::max(std::abs(x), std::abs(y)), std::abs(z));
-    bool present = largest >= 1.17549435e-38f;
-    float scale = 1.0f / (present ? largest : 1.0f);
-    x *= scale;
-    y *= scale;
-    z *= scale;
-    float scaledLength = std::sqrt(x * x + y * y + z * z);  // in [1, sqrt 3]
-    float distance = std::min(largest * scaledLength, 3.40282347e38f);
-    float inverse = 1.0f / (present ? scaledLength : 1.0f);  // L = 0 when absent
-    float radial = radialAttenuation(light.attenuation, distance);  // §II.D, clamped
-    return {x * inverse, y * inverse, z * inverse, present ? radial : 0.0f};
+    // |offset|^2 in double: it neither overflows (a light 1e20 away: 1e40 > FLT_MAX) nor
+    // underflows for any float offset, and, unlike scaling by the largest component
+    // (lightOffset() in attenuation.h, the scalar path's way), it keeps the loop
+    // vectorized. A light on the surface (offset 0) gives L = 0: N.L = 0, unlit.
+    double distanceSquared = double(x) * x + double(y) * y + double(z) * z;
+    double length = std::sqrt(distanceSquared);
+    double inverse = 1.0 / std::max(length, 1e-300);
+    float distance = float(std::min(length, 3.4028234663852886e38));
+    // §II.D. Unclamped here (radialAttenuation()'s clamp stops GCC vectorizing this
+    // loop): f_rad overflows only for a0 ~ 0 with the light on the surface.
+    const Attenuation& a = light.attenuation;
+    float radial = 1.0f / (a.a0 + distance * (a.a1 + distance * a.a2));
+    return {float(x * inverse), float(y * inverse), float(z * inverse), radial};
 }
 
 inline LightSample sampleLight(const DirectionalLight& light, const ShadingLanes&, int) {
