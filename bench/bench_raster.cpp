@@ -30,10 +30,9 @@ namespace {
 using namespace illum;
 
 struct Options {
-    std::string modelsDir = ILLUM_DEFAULT_MODELS_DIR;
+    bench::CommonOptions common{ILLUM_DEFAULT_MODELS_DIR, 1280, 720, 0, 5};
     std::string sourceDir = ILLUM_SOURCE_DIR;
     std::string plotPath;
-    int width = 1280, height = 720, threads = 0, repetitions = 5;
 };
 
 constexpr ShadingMode kMethods[] = {ShadingMode::Flat, ShadingMode::Gouraud,
@@ -59,15 +58,15 @@ void addReference(BenchScene& bench, const Options& options) {
     reference.settings.shading = ShadingMode::Phong;
     reference.settings.samplesPerPixel = 64;
     RenderOptions renderOptions;
-    renderOptions.threads = options.threads;
+    renderOptions.threads = options.common.threads;
     bench.reference = encodeSrgb(renderRaycast(reference, renderOptions).image);
 }
 
 std::vector<BenchScene> loadScenes(const Options& options) {
     std::vector<BenchScene> scenes;
     auto sized = [&](Scene scene) {
-        scene.camera.height = options.height;
-        scene.camera.width = options.width;
+        scene.camera.height = options.common.height;
+        scene.camera.width = options.common.width;
         scene.settings.samplesPerPixel = 1;
         return scene;
     };
@@ -86,7 +85,7 @@ std::vector<BenchScene> loadScenes(const Options& options) {
     {
         Scene scene;
         scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
-        loadObjMesh(options.modelsDir + "/bunny/stanford-bunny.obj", Mat4(1.0f), "bunny", scene);
+        loadObjMesh(options.common.modelsDir + "/bunny/stanford-bunny.obj", Mat4(1.0f), "bunny", scene);
         scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.3f), Vec3(-0.017f, 0.11f, 0.0f),
                                       Vec3(0, 1, 0), 36.0f};
         scene.ambientIntensity = Color(0.2f);
@@ -134,7 +133,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, M
         for (ShadingMode method : kMethods) {
             BenchScene* b = &bench;
             Measured* measured = &errors[key(bench.name, method)];
-            int threads = options.threads;
+            int threads = options.common.threads;
             benchmark::RegisterBenchmark(
                 ("raster/" + key(bench.name, method)).c_str(),
                 [b, measured, method, threads](benchmark::State& state) {
@@ -157,7 +156,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, M
                 })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond)
-                ->Repetitions(options.repetitions)
+                ->Repetitions(options.common.repetitions)
                 ->ReportAggregatesOnly(true)
                 ->Iterations(1);
         }
@@ -192,19 +191,12 @@ void writePlot(const std::string& path, const std::vector<Point>& points,
 
 Options parseOptions(int& argc, char** argv) {
     Options options;
-    bench::CommonOptions common{options.modelsDir, options.width, options.height,
-                                options.threads, options.repetitions};
-    bench::parseCommonOptions(argc, argv, common, [&](const std::string& flag,
+    bench::parseCommonOptions(argc, argv, options.common, [&](const std::string& flag,
                                                       const std::string& value) {
         if (flag != "--plot") return false;
         options.plotPath = value;
         return true;
     });
-    options.modelsDir = common.modelsDir;
-    options.width = common.width;
-    options.height = common.height;
-    options.threads = common.threads;
-    options.repetitions = common.repetitions;
     return options;
 }
 
@@ -227,7 +219,7 @@ int main(int argc, char** argv) {
 
     std::vector<Point> points;
     std::printf("\nSummary (median of %d, %dx%d, 1 spp; error against ray-cast Phong at 64 spp, "
-                "sRGB-encoded values)\n", options.repetitions, options.width, options.height);
+                "sRGB-encoded values)\n", options.common.repetitions, options.common.width, options.common.height);
     std::printf("| scene | method | ms | time / Gouraud | chapter's claim | RMSE | PSNR dB | "
                 "RMSE away from silhouettes |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");

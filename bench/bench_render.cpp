@@ -1,6 +1,11 @@
-// Shaded ray-cast render against Embree alone on the same primary rays, measured side by
-// side in one run (docs/performance.md). Usage:
-//   illum_bench [--models DIR] [--width W --height H] [--threads N] [google benchmark flags]
+// Throughput (docs/performance.md): the shaded ray-cast render against Embree alone on
+// the same primary rays, the BVH build against Embree's default build, 1 thread against
+// all, and the render time at three image sizes, all measured side by side in one run.
+// Usage:
+//   illum_bench [--models DIR] [--width W --height H] [--threads N] [--repetitions R]
+//               [--write DIR] [--bvh fast|compact] [google benchmark flags]
+//   illum_bench --memory [--models DIR] [--bvh fast|compact]
+//                                  peak memory per triangle for the armadillo
 // DIR defaults to ../shared/models beside the repository.
 
 #include <benchmark/benchmark.h>
@@ -9,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,112 +24,100 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/raycast/trace_only.h"
-#include "engine/scene/scene_file.h"
+#include "engine/scene/names.h"
+#include "bench/bench_scenes.h"
 #include "bench/bench_support.h"
 
 namespace {
 
 using namespace illum;
+using bench::BenchScene;
 
 struct Options {
-    std::string modelsDir = ILLUM_DEFAULT_MODELS_DIR;
-    int width = 1920, height = 1080, threads = 0, repetitions = 5;
+    bench::CommonOptions common{ILLUM_DEFAULT_MODELS_DIR, 1920, 1080, 0, 5};
     std::string writeDir;  // when set, each scene's shaded render is saved there as PNG
+    bool memory = false;   // measure peak memory instead of time
+    BvhLayout bvh = BvhLayout::Fast;
 };
 
-struct BenchScene {
-    std::string name;
-    Scene scene;
-    std::unique_ptr<EmbreeScene> embree;
-};
-
-struct Bounds {
-    Vec3 lower{1e30f}, upper{-1e30f};
-    Vec3 center() const { return 0.5f * (lower + upper); }
-    Vec3 extent() const { return upper - lower; }
-};
-
-Bounds meshBounds(const Scene& scene) {
-    Bounds bounds;
-    for (const TriangleMesh& mesh : scene.meshes) {
-        for (const Vec3& p : mesh.positions) {
-            bounds.lower = glm::min(bounds.lower, p);
-            bounds.upper = glm::max(bounds.upper, p);
-        }
-    }
-    return bounds;
-}
-
-// An object seen from -z (the armadillo's front), zoomed in so that it covers most of
-// the frame.
-void frameFromOutside(Scene& scene) {
-    Bounds bounds = meshBounds(scene);
-    Vec3 extent = bounds.extent(), center = bounds.center();
-    float halfFov = radians(scene.camera.fovYDegrees) * 0.5f;
-    float distance = 0.5f * extent.z + 0.14f * extent.y / std::tan(halfFov);
-    center.y += 0.12f * extent.y;  // the chest
-    scene.camera.lookAt = center;
-    scene.camera.eye = center - Vec3(0.0f, 0.0f, distance);
-    float r = glm::length(extent);
-    scene.lights = {PointLight{Color(0.8f), center + Vec3(r, r, -r), Attenuation{}},
-                    PointLight{Color(0.5f), center + Vec3(-r, 0.2f * r, -r), Attenuation{}}};
-}
-
-// The conference room from inside, from one corner across the table.
-void frameFromInside(Scene& scene) {
-    scene.camera.eye = Vec3(1500, 500, -900);
-    scene.camera.lookAt = Vec3(0, 150, 0);
-    scene.camera.fovYDegrees = 60.0f;
-    scene.lights = {PointLight{Color(0.7f), Vec3(333, 550, -193), Attenuation{}},
-                    PointLight{Color(0.4f), Vec3(1200, 550, -700), Attenuation{}}};
-}
-
-BenchScene loadBenchScene(const std::string& name, const std::string& objPath, bool inside,
-                          const Options& options) {
-    BenchScene bench{name, Scene{}, nullptr};
-    Scene& scene = bench.scene;
-    Material material;
-    material.name = "default";
-    material.ambient = Color(0.1f);
-    material.diffuse = Color(0.7f);
-    material.specular = Color(0.3f);
-    material.shininess = 32.0f;
-    scene.materials = {material};
-    scene.ambientIntensity = Color(0.2f);
-    scene.camera.width = options.width;
-    scene.camera.height = options.height;
-    scene.camera.fovYDegrees = 40.0f;
-    scene.settings.shading = ShadingMode::Phong;
-    loadObjMesh(objPath, Mat4(1.0f), "bench", scene);
-    if (inside) {
-        frameFromInside(scene);
-    } else {
-        frameFromOutside(scene);
-    }
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] { bench.embree = std::make_unique<EmbreeScene>(scene); });
-    return bench;
-}
+// Image sizes for the pixel-count series, as multiples of the main size's sides.
+constexpr double kSideScales[] = {0.5, 1.0, 2.0};
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
 }
 
-void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options) {
+std::vector<BenchScene> loadScenes(const Options& options) {
+    const bench::CommonOptions& o = options.common;
+    std::vector<BenchScene> scenes;
+    struct Source {
+        const char* name;
+        const char* path;
+        bench::Framing framing;
+    };
+    for (const Source& source :
+         {Source{"conference", "/conference/conference.obj.gz", bench::Framing::ConferenceCorner},
+          Source{"armadillo", "/armadillo/armadillo.obj.gz", bench::Framing::ObjectFront},
+          Source{"sponza", "/sponza-dabrovic/sponza.obj", bench::Framing::SponzaAtrium}}) {
+        scenes.push_back(bench::loadBenchScene(source.name, o.modelsDir + source.path,
+                                               source.framing, o.width, o.height, o.threads,
+                                               options.bvh));
+    }
+    return scenes;
+}
+
+Scene resized(const Scene& scene, double sideScale) {
+    Scene copy = scene;
+    copy.camera.width = std::max(1, int(std::lround(scene.camera.width * sideScale)));
+    copy.camera.height = std::max(1, int(std::lround(scene.camera.height * sideScale)));
+    return copy;
+}
+
+std::string sizeName(const Scene& scene) {
+    return std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height);
+}
+
+void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& sizedScenes,
+                        const Options& options) {
+    int threads = options.common.threads;
+    int repetitions = options.common.repetitions;
+    auto tune = [repetitions](benchmark::internal::Benchmark* registered) {
+        registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(repetitions)
+            ->ReportAggregatesOnly(true)->Iterations(2);
+    };
+    auto shaded = [&](const std::string& name, const Scene* scene, const EmbreeScene* embree,
+                      int renderThreads) {
+        tune(benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+            RenderOptions renderOptions;
+            renderOptions.threads = renderThreads;
+            double megaRays = 0.0;
+            for (auto _ : state) {
+                RenderStats stats = renderRaycast(*scene, *embree, renderOptions).stats;
+                state.SetIterationTime(stats.renderSeconds);
+                megaRays += stats.megaRaysPerSecond();
+            }
+            state.counters["Mrays/s"] =
+                benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
+        }));
+    };
+    sizedScenes.reserve(scenes.size() * std::size(kSideScales));  // no reallocation below
     for (BenchScene& bench : scenes) {
         BenchScene* b = &bench;
-        int threads = options.threads;
-        int repetitions = options.repetitions;
-        auto tune = [repetitions](benchmark::internal::Benchmark* registered) {
-            registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(repetitions)
-                ->ReportAggregatesOnly(true)->Iterations(2);
-        };
         tune(benchmark::RegisterBenchmark(("build/" + b->name).c_str(),
                                           [b, threads](benchmark::State& state) {
             for (auto _ : state) {
                 tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
                 double built = 0.0;
                 arena.execute([&] { built = EmbreeScene(b->scene).buildSeconds(); });
+                state.SetIterationTime(built);
+            }
+        }));
+        tune(benchmark::RegisterBenchmark(("build/" + b->name + "/embree-default").c_str(),
+                                          [b, threads](benchmark::State& state) {
+            for (auto _ : state) {
+                tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+                double built = 0.0;
+                arena.execute([&] { built = embreeDefaultBuildSeconds(b->scene); });
                 state.SetIterationTime(built);
             }
         }));
@@ -149,62 +143,158 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, const Options& options)
                         benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
                 }));
         }
-        tune(benchmark::RegisterBenchmark(("shaded/" + b->name + "/phong").c_str(),
-                                          [b, threads](benchmark::State& state) {
-            RenderOptions renderOptions;
-            renderOptions.threads = threads;
-            double megaRays = 0.0;
-            for (auto _ : state) {
-                RenderStats stats = renderRaycast(b->scene, *b->embree, renderOptions).stats;
-                state.SetIterationTime(stats.renderSeconds);
-                megaRays += stats.megaRaysPerSecond();
-            }
-            state.counters["Mrays/s"] =
-                benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
-        }));
+        shaded("shaded/" + b->name + "/phong", &b->scene, b->embree.get(), threads);
+        shaded("shaded/" + b->name + "/phong/1-thread", &b->scene, b->embree.get(), 1);
+        for (double scale : kSideScales) {
+            if (scale == 1.0) continue;
+            const Scene& sized = sizedScenes.emplace_back(resized(b->scene, scale));
+            shaded("shaded/" + b->name + "/phong/" + sizeName(sized), &sized, b->embree.get(),
+                   threads);
+        }
     }
 }
 
 void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianCollector& collector,
                   const Options& options) {
+    const bench::CommonOptions& o = options.common;
     auto median = [&](const std::string& key) {
         auto found = collector.medianMilliseconds.find(key);
         return found == collector.medianMilliseconds.end() ? 0.0 : found->second;
     };
-    std::printf("\nSummary (median of %d, ms; %dx%d, 1 spp, %s threads)\n",
-                options.repetitions, options.width, options.height,
-                options.threads > 0 ? std::to_string(options.threads).c_str() : "all");
-    std::printf("| scene | triangles | BVH build | trace single | trace packet16 | "
-                "trace stream | shaded Phong | shaded Mrays/s | shaded / fastest trace |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\nSummary (median of %d, ms; %dx%d, 1 spp, %s threads)\n", o.repetitions,
+                o.width, o.height, o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
+    std::printf("| scene | triangles | BVH build (illum, medium) | Embree default build | "
+                "trace single | trace packet16 | trace stream | shaded Phong | shaded Mrays/s | "
+                "shaded / fastest trace |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
         double single = median("trace/" + b.name + "/single");
         double packet = median("trace/" + b.name + "/packet16");
         double stream = median("trace/" + b.name + "/stream");
         double shaded = median("shaded/" + b.name + "/phong");
         double fastest = std::min(packet, std::min(stream, single));
-        double rays = double(options.width) * options.height;
-        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
-                    b.name.c_str(), b.scene.triangleCount(), median("build/" + b.name), single,
-                    packet, stream, shaded, rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
+        double rays = double(o.width) * o.height;
+        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
+                    b.name.c_str(), b.scene.triangleCount(), median("build/" + b.name),
+                    median("build/" + b.name + "/embree-default"), single, packet, stream,
+                    shaded, rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
     }
+    std::printf("\nThreads: shaded Phong at %dx%d\n", o.width, o.height);
+    std::printf("| scene | 1 thread ms | %s threads ms | speed-up |\n|---|---|---|---|\n",
+                o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
+    for (const BenchScene& b : scenes) {
+        double one = median("shaded/" + b.name + "/phong/1-thread");
+        double all = median("shaded/" + b.name + "/phong");
+        std::printf("| %s | %.1f | %.1f | %.2f |\n", b.name.c_str(), one, all, one / all);
+    }
+    std::printf("\nPixel count: shaded Phong, ns per pixel per image size (same view)\n");
+    std::printf("| scene |");
+    for (double scale : kSideScales) std::printf(" %s |", sizeName(resized(scenes[0].scene, scale)).c_str());
+    std::printf(" largest / smallest |\n|---|");
+    for (size_t i = 0; i < std::size(kSideScales); ++i) std::printf("---|");
+    std::printf("---|\n");
+    for (const BenchScene& b : scenes) {
+        std::printf("| %s |", b.name.c_str());
+        double first = 0.0, last = 0.0;
+        for (double scale : kSideScales) {
+            Scene sized = resized(b.scene, scale);
+            std::string key = "shaded/" + b.name + "/phong" +
+                              (scale == 1.0 ? std::string() : "/" + sizeName(sized));
+            double nsPerPixel = median(key) * 1e6 /
+                                (double(sized.camera.width) * sized.camera.height);
+            std::printf(" %.2f ms, %.1f ns |", median(key), nsPerPixel);
+            if (first == 0.0) first = nsPerPixel;
+            last = nsPerPixel;
+        }
+        std::printf(" %.2f |\n", last / first);
+    }
+}
+
+// /proc/self/status fields in bytes ("VmRSS", "VmHWM").
+size_t statusBytes(const char* field) {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    size_t length = std::strlen(field);
+    while (std::getline(status, line)) {
+        if (line.compare(0, length, field) == 0 && line.size() > length && line[length] == ':') {
+            return size_t(std::stoull(line.substr(length + 1))) * 1024;  // kB
+        }
+    }
+    return 0;
+}
+
+// Peak memory of loading, building and rendering the armadillo in this process: the
+// high-water mark of its resident set above where it stood before loading (the peak is
+// reset first through /proc/self/clear_refs), with what the large parts take.
+int measureMemory(const Options& options) {
+    const bench::CommonOptions& o = options.common;
+    bool peakReset = static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5");
+    size_t before = statusBytes("VmRSS");
+    BenchScene b = bench::loadBenchScene("armadillo",
+                                         o.modelsDir + "/armadillo/armadillo.obj.gz",
+                                         bench::Framing::ObjectFront, o.width, o.height, o.threads,
+                                         options.bvh);
+    size_t afterBuild = statusBytes("VmHWM");
+    size_t residentAfterBuild = statusBytes("VmRSS");
+    RenderOptions renderOptions;
+    renderOptions.threads = o.threads;
+    RenderResult result = renderRaycast(b.scene, *b.embree, renderOptions);
+    size_t peak = statusBytes("VmHWM");
+    double triangles = double(b.scene.triangleCount());
+    size_t meshBytes = 0;
+    for (const TriangleMesh& mesh : b.scene.meshes) {
+        meshBytes += mesh.positions.capacity() * sizeof(Vec3) +
+                     mesh.normals.capacity() * sizeof(Vec3) +
+                     mesh.triangles.capacity() * sizeof(glm::uvec3) +
+                     mesh.materialIds.capacity() * sizeof(uint32_t);
+    }
+    size_t imageBytes = result.image.pixels().capacity() * sizeof(Color);
+    auto perTriangle = [&](double bytes) { return bytes / triangles; };
+    std::printf("Peak memory, armadillo (%zu triangles), %dx%d, %s BVH, %s threads%s\n",
+                b.scene.triangleCount(), o.width, o.height,
+                std::string(name(options.bvh)).c_str(),
+                o.threads > 0 ? std::to_string(o.threads).c_str() : "all",
+                peakReset ? "" : " (peak not reset: it includes start-up)");
+    std::printf("| what | MB | bytes per triangle |\n|---|---|---|\n");
+    auto row = [&](const char* what, double bytes) {
+        std::printf("| %s | %.1f | %.1f |\n", what, bytes * 1e-6, perTriangle(bytes));
+    };
+    row("peak resident set above the start, load + build + render", double(peak - before));
+    row("of which: peak after load + build (before the render)", double(afterBuild - before));
+    row("the mesh (positions, normals, indices, materials)", double(meshBytes));
+    row("the triangle records", double(b.embree->recordBytes()));
+    row("Embree at most (BVH and buffers, by its memory monitor)",
+        double(b.embree->peakEmbreeBytes()));
+    row("resident after load + build", double(residentAfterBuild - before));
+    row("Embree after the build", double(b.embree->embreeBytes()));
+    row("the float image", double(imageBytes));
+    row("peak less the image", double(peak - before) - double(imageBytes));
+    return 0;
 }
 
 Options parseOptions(int& argc, char** argv) {
     Options options;
-    bench::CommonOptions common{options.modelsDir, options.width, options.height,
-                                options.threads, options.repetitions};
-    bench::parseCommonOptions(argc, argv, common, [&](const std::string& flag,
-                                                      const std::string& value) {
-        if (flag != "--write") return false;
-        options.writeDir = value;
-        return true;
+    int kept = 1;  // --memory takes no value: out before the common flags
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--memory") == 0) {
+            options.memory = true;
+        } else {
+            argv[kept++] = argv[i];
+        }
+    }
+    argc = kept;
+    bench::parseCommonOptions(argc, argv, options.common, [&](const std::string& flag,
+                                                              const std::string& value) {
+        if (flag == "--write") {
+            options.writeDir = value;
+            return true;
+        }
+        if (flag == "--bvh" && parseBvhLayout(value)) {
+            options.bvh = *parseBvhLayout(value);
+            return true;
+        }
+        return false;
     });
-    options.modelsDir = common.modelsDir;
-    options.width = common.width;
-    options.height = common.height;
-    options.threads = common.threads;
-    options.repetitions = common.repetitions;
     return options;
 }
 
@@ -212,13 +302,16 @@ Options parseOptions(int& argc, char** argv) {
 
 int main(int argc, char** argv) {
     Options options = parseOptions(argc, argv);
+    try {
+        if (options.memory) return measureMemory(options);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
+        return 1;
+    }
     benchmark::Initialize(&argc, argv);
     std::vector<BenchScene> scenes;
     try {
-        scenes.push_back(loadBenchScene(
-            "conference", options.modelsDir + "/conference/conference.obj.gz", true, options));
-        scenes.push_back(loadBenchScene(
-            "armadillo", options.modelsDir + "/armadillo/armadillo.obj.gz", false, options));
+        scenes = loadScenes(options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
         return 1;
@@ -229,7 +322,8 @@ int main(int argc, char** argv) {
         writeImage(path, renderRaycast(b.scene, *b.embree).image, {});
         std::printf("wrote %s\n", path.c_str());
     }
-    registerBenchmarks(scenes, options);
+    std::vector<Scene> sizedScenes;
+    registerBenchmarks(scenes, sizedScenes, options);
     bench::MedianCollector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
     printSummary(scenes, collector, options);

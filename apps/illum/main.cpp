@@ -35,7 +35,7 @@ struct RenderCommand {
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 8;
-    std::optional<std::string> shading, specular, transparency;
+    std::optional<std::string> shading, specular, transparency, bvh;
     std::optional<int> maxDepth;
     std::string diagnosticsPath;
     std::string idsPath;
@@ -77,6 +77,7 @@ void applyOverrides(const RenderCommand& command, Scene& scene) {
         checkRange("--max-depth", *command.maxDepth, 0, 100);
         scene.settings.maxDepth = *command.maxDepth;
     }
+    if (command.bvh) scene.settings.bvh = *parseBvhLayout(*command.bvh);
 }
 
 // Per pixel: the visible triangle's id (-1 for background; exact up to 2^24 triangles in
@@ -119,6 +120,7 @@ std::string settingsSummary(const Scene& scene, int bitDepth, const std::string&
          << " transparency=" << name(scene.settings.transparency)
          << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
+    if (renderer == "raycast") text << " bvh=" << name(scene.settings.bvh);
     return text.str();
 }
 
@@ -245,6 +247,11 @@ void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outpu
                         "Most transmission rays along one path, 0..100; at the limit a "
                         "transparent surface blends with what a ray leaving the scene "
                         "sees, the background or the fog (overrides render.maxDepth)");
+    command->add_option("--bvh", values.bvh,
+                        "Ray-cast path: fast (Embree's BVH with vertices in its leaves) or "
+                        "compact (indices only: about 35 bytes less per triangle, a slower "
+                        "trace); overrides render.bvh")
+        ->check(CLI::IsMember({"fast", "compact"}));
     command->add_option("--bit-depth", values.bitDepth,
                         "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
         ->check(CLI::IsMember({8, 16}));
@@ -294,6 +301,8 @@ CLI::App* addInfoCommand(CLI::App& app, RenderCommand& command) {
     info->add_option("--shading", command.shading, "flat, gouraud, fast-phong or phong")
         ->check(CLI::IsMember({"flat", "gouraud", "fast-phong", "phong"}));
     info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
+    info->add_option("--bvh", command.bvh, "fast or compact (ray-cast BVH layout)")
+        ->check(CLI::IsMember({"fast", "compact"}));
     info->add_option("--renderer", command.renderer, "raycast or raster")
         ->check(CLI::IsMember({"raycast", "raster"}));
     return info;

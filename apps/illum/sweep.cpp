@@ -33,7 +33,8 @@ struct Configuration {
 using Setting = std::pair<std::string, std::string>;
 
 const std::vector<std::string> kKeys = {"renderer", "shading", "interpolation", "specular",
-                                        "transparency", "spp", "max-depth", "sphere-segments"};
+                                        "transparency", "spp", "max-depth", "sphere-segments",
+                                        "bvh"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -82,6 +83,8 @@ void applySetting(Configuration& c, const Setting& setting) {
         s.samplesPerPixel = spp;
     } else if (key == "max-depth") {
         s.maxDepth = integer(key, value, 0, 100);
+    } else if (key == "bvh") {
+        s.bvh = choice(key, value, parseBvhLayout(value), "fast, compact");
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
@@ -232,7 +235,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
     sweep->add_option("scene", command.scenePath, "Scene file (JSON)")->required();
     sweep->add_option("--vary", command.vary,
                       "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
-                      "specular, transparency, spp, max-depth, sphere-segments")
+                      "specular, transparency, spp, max-depth, sphere-segments, bvh")
         ->required();
     sweep->add_option("--reference", command.reference,
                       "KEY=V,KEY=V,... the reference render's settings (others: the scene's)")

@@ -1,6 +1,11 @@
 #include "engine/raycast/embree_scene.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <chrono>
+#include <cstddef>
 #include <cstring>
 #include <string>
 
@@ -23,6 +28,16 @@ void checkDevice(RTCDevice device, const std::string& firstError, const char* st
     }
 }
 
+// Embree's memory monitor: bytes > 0 for an allocation, < 0 for a free (any thread).
+bool countBytes(void* userPtr, ssize_t bytes, bool /*post*/) {
+    auto* impl = static_cast<EmbreeScene::Impl*>(userPtr);
+    int64_t now = impl->embreeBytes.fetch_add(bytes) + bytes;
+    int64_t peak = impl->peakEmbreeBytes.load();
+    while (now > peak && !impl->peakEmbreeBytes.compare_exchange_weak(peak, now)) {
+    }
+    return true;  // never refuse
+}
+
 RTCBuildQuality embreeQuality(BuildQuality quality) {
     switch (quality) {
         case BuildQuality::Low: return RTC_BUILD_QUALITY_LOW;
@@ -35,21 +50,19 @@ RTCBuildQuality embreeQuality(BuildQuality quality) {
 void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
                 const ShadingMesh& shading) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // New buffers are allocated by Embree with the padding its SIMD loads need.
+    // A new vertex buffer: Embree allocates it with the padding its SIMD loads need.
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
         mesh.positions.size()));
-    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-        mesh.triangles.size()));
-    if (vertices && indices) {
+    if (vertices) {
         std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
-        for (size_t i = 0; i < shading.records.size(); ++i) {
-            for (int corner = 0; corner < 3; ++corner) {
-                indices[3 * i + corner] = shading.records[i].vertices[corner];
-            }
-        }
     }
+    // The indices are read in place from the records (their first field), which saves a
+    // copy of 12 bytes per triangle; index reads need no padding.
+    static_assert(offsetof(TriangleRecord, vertices) == 0);
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               shading.records.data(), 0, sizeof(TriangleRecord),
+                               shading.records.size());
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -83,6 +96,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
     impl_->device = rtcNewDevice(nullptr);
     if (!impl_->device) throw Error("Embree: cannot create a device");
     rtcSetDeviceErrorFunction(impl_->device, recordError, &firstError);
+    rtcSetDeviceMemoryMonitorFunction(impl_->device, countBytes, impl_.get());
 
     using Clock = std::chrono::steady_clock;
     auto start = Clock::now();
@@ -93,6 +107,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
     }
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneBuildQuality(impl_->scene, embreeQuality(quality));
+    if (scene.settings.bvh == BvhLayout::Compact) {
+        rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_COMPACT);
+    }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         attachMesh(impl_->device, impl_->scene, scene.meshes[i], impl_->shadingMeshes[i]);
     }
@@ -104,12 +121,27 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
     impl_->prepareSeconds = std::chrono::duration<double>(attached - start).count();
     impl_->buildSeconds = std::chrono::duration<double>(Clock::now() - attached).count();
     checkDevice(impl_->device, firstError, "building the scene");
+#if defined(__GLIBC__)
+    // The build's temporaries (about 50 bytes per triangle) are freed by now, but glibc
+    // keeps freed heap pages resident; handing them back keeps them out of the render's
+    // peak (docs/performance.md, Memory). It takes well under a millisecond.
+    malloc_trim(0);
+#endif
 }
 
 EmbreeScene::~EmbreeScene() = default;
 
 double EmbreeScene::buildSeconds() const { return impl_->buildSeconds; }
 double EmbreeScene::prepareSeconds() const { return impl_->prepareSeconds; }
+size_t EmbreeScene::peakEmbreeBytes() const { return size_t(impl_->peakEmbreeBytes.load()); }
+size_t EmbreeScene::embreeBytes() const { return size_t(impl_->embreeBytes.load()); }
+size_t EmbreeScene::recordBytes() const {
+    size_t bytes = 0;
+    for (const ShadingMesh& mesh : impl_->shadingMeshes) {
+        bytes += mesh.records.capacity() * sizeof(TriangleRecord);
+    }
+    return bytes;
+}
 const std::vector<ShadingMesh>& EmbreeScene::shadingMeshes() const {
     return impl_->shadingMeshes;
 }

@@ -25,6 +25,11 @@ public:
 
     double buildSeconds() const;    // Embree's BVH build (rtcCommitScene)
     double prepareSeconds() const;  // ordering triangles and writing their records
+    // Memory: what Embree allocated (BVH and geometry buffers) at most so far, by its
+    // memory monitor; and the triangle records' bytes.
+    size_t peakEmbreeBytes() const;
+    size_t embreeBytes() const;  // now
+    size_t recordBytes() const;
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
 

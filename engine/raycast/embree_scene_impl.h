@@ -3,6 +3,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct EmbreeScene::Impl {
     double prepareSeconds = 0.0;
     std::vector<ShadingMesh> shadingMeshes;
     std::string firstError;  // written by Embree's error callback
+    // Bytes Embree holds now and at most (its memory monitor callback, any thread).
+    std::atomic<int64_t> embreeBytes{0}, peakEmbreeBytes{0};
 
     ~Impl() {
         if (scene) rtcReleaseScene(scene);

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/embree_scene_impl.h"
@@ -23,6 +25,7 @@ namespace {
 constexpr int kPacketSide = 4;  // 4x4 pixels: one RTCRayHit16
 constexpr int kPacketSize = kPacketSide * kPacketSide;
 
+template <uint32_t Features>
 struct TileRenderer {
     const Scene& scene;
     const Camera& camera;
@@ -114,7 +117,7 @@ struct TileRenderer {
                 corners.setTriangle(lane, packet,
                                     surface.meshes[geometry].records[packet.hit.primID[lane]]);
                 anyPerPoint = true;
-            } else {
+            } else if constexpr (compiledWith(Features, kVertexShading)) {
                 reflected[lane] = shadeSurface(laneHit(packet, lane),
                                                packetLaneRay(packet, lane), surface);
             }
@@ -124,7 +127,7 @@ struct TileRenderer {
             ColorLanes intensity;
             setShadingPoints(packet, corners, lanes);
             lanes.setMaterials(materials, corners.materialId);
-            shadeLanes(lanes, surface.lighting, intensity);
+            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
                 reflected[lane] = Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
@@ -140,17 +143,17 @@ struct TileRenderer {
                 }
             }
         }
+        constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
-            if (!transmission.anyWork()) {
+            if (kPasses == 0 || !transmission.anyWork()) {
                 sums[lane] += reflected[lane];
             } else if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
                 sums[lane] += missColor(transmission, transmission.eyeMedia);
             } else {
-                sums[lane] += finishHit(transmission, packetLaneRay(packet, lane),
-                                        laneHit(packet, lane), reflected[lane],
-                                        transmission.eyeMedia,
-                                        0, counters[lane]);
+                sums[lane] += finishHit<kPasses>(transmission, packetLaneRay(packet, lane),
+                                                 laneHit(packet, lane), reflected[lane],
+                                                 transmission.eyeMedia, 0, counters[lane]);
             }
         }
     }
@@ -187,6 +190,7 @@ int samplesPerAxis(int samplesPerPixel) {
     return std::max(n, 1);
 }
 
+template <uint32_t Features>
 void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                  const RenderOptions& options, RenderResult& result) {
     int width = scene.camera.width, height = scene.camera.height;
@@ -197,7 +201,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.samplesPerPixel = perAxis * perAxis;
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId());
-    TileRenderer renderer{scene, camera, embreeScene.impl().scene,
+    TileRenderer<Features> renderer{scene, camera, embreeScene.impl().scene,
                           surface, MaterialTable(scene.materials, surface.lighting),
                           makeTransmissionContext(scene, embreeScene, surface), perAxis,
                           nonFinite};
@@ -229,6 +233,29 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.nonFinitePixels = nonFinite.load();
 }
 
+// The paths compiled: all features, each with one left out, and none (model_features.h).
+void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
+                     const RenderOptions& options, RenderResult& result) {
+    constexpr uint32_t kAll = kAllModelFeatures;
+    switch (options.modelFeatures) {
+        case kAll: return renderTiles<kAll>(scene, embreeScene, options, result);
+        case kAll & ~kSpotCones:
+            return renderTiles<kAll & ~kSpotCones>(scene, embreeScene, options, result);
+        case kAll & ~kRadialAttenuation:
+            return renderTiles<kAll & ~kRadialAttenuation>(scene, embreeScene, options, result);
+        case kAll & ~kFog: return renderTiles<kAll & ~kFog>(scene, embreeScene, options, result);
+        case kAll & ~kTransmission:
+            return renderTiles<kAll & ~kTransmission>(scene, embreeScene, options, result);
+        case kAll & ~kVertexShading:
+            return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options, result);
+        case 0: return renderTiles<0>(scene, embreeScene, options, result);
+        default:
+            throw std::invalid_argument("RenderOptions::modelFeatures: no path is compiled "
+                                        "with features " +
+                                        std::to_string(options.modelFeatures));
+    }
+}
+
 RenderResult emptyResult(const Scene& scene) {
     RenderResult result;
     result.image = Image(scene.camera.width, scene.camera.height);
@@ -250,7 +277,7 @@ RenderResult renderRaycast(const Scene& scene, const RenderOptions& options) {
     makeArena(options.threads).execute([&] {
         EmbreeScene embreeScene(scene);
         result.stats.buildSeconds = embreeScene.buildSeconds();
-        renderTiles(scene, embreeScene, options, result);
+        renderTilesWith(scene, embreeScene, options, result);
     });
     return result;
 }
@@ -259,7 +286,7 @@ RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
                            const RenderOptions& options) {
     RenderResult result = emptyResult(scene);
     result.stats.buildSeconds = embreeScene.buildSeconds();
-    makeArena(options.threads).execute([&] { renderTiles(scene, embreeScene, options, result); });
+    makeArena(options.threads).execute([&] { renderTilesWith(scene, embreeScene, options, result); });
     return result;
 }
 

@@ -2,7 +2,11 @@
 
 #include <tbb/combinable.h>
 
+#include <chrono>
+#include <cstring>
 #include <vector>
+
+#include "engine/core/error.h"
 
 #include "engine/raycast/embree_scene_impl.h"
 #include "engine/raycast/packet_surface.h"
@@ -97,6 +101,36 @@ uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceM
                             : traceTileStream(rtcScene, camera, t.x0, t.y0, t.x1, t.y1);
     });
     return hits.combine(std::plus<>());
+}
+
+double embreeDefaultBuildSeconds(const Scene& scene) {
+    RTCDevice device = rtcNewDevice(nullptr);
+    if (!device) throw Error("Embree: cannot create a device");
+    RTCScene rtcScene = rtcNewScene(device);
+    // Embree reads vertex buffers with 16-byte loads: the last vertex needs padding.
+    std::vector<std::vector<float>> paddedVertices;
+    for (const TriangleMesh& mesh : scene.meshes) {
+        std::vector<float>& vertices = paddedVertices.emplace_back(3 * mesh.positions.size() + 1);
+        std::memcpy(vertices.data(), mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
+        RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   vertices.data(), 0, sizeof(Vec3), mesh.positions.size());
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh.triangles.data(), 0, sizeof(glm::uvec3),
+                                   mesh.triangles.size());
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(rtcScene, geometry);
+        rtcReleaseGeometry(geometry);
+    }
+    auto start = std::chrono::steady_clock::now();
+    rtcCommitScene(rtcScene);
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bool failed = rtcGetDeviceError(device) != RTC_ERROR_NONE;
+    rtcReleaseScene(rtcScene);
+    rtcReleaseDevice(device);
+    if (failed) throw Error("Embree: the default build failed");
+    return seconds;
 }
 
 }  // namespace illum

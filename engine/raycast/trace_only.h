@@ -20,4 +20,10 @@ enum class TraceMethod {
 // arena whose thread count is to be measured.
 uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method);
 
+// Embree's default build of the scene's meshes, as its tutorials make it: a new device
+// and scene with default flags and quality, the meshes' own arrays shared as buffers in
+// their own order. Returns the seconds rtcCommitScene takes, for comparing with
+// EmbreeScene::buildSeconds().
+double embreeDefaultBuildSeconds(const Scene& scene);
+
 }  // namespace illum

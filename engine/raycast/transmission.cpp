@@ -90,6 +90,7 @@ bool intersect(const EmbreeScene& embree, const Ray& ray, RTCRayHit& rayHit) {
     return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
 }
 
+template <uint32_t Features>
 Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
                int depth, PathCounters& counters) {
     RTCRayHit rayHit;
@@ -97,10 +98,11 @@ Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumS
     SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
                    rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
     Color reflected = shadeSurface(hit, ray, *context.surface);
-    return finishHit(context, ray, hit, reflected, media, depth, counters);
+    return finishHit<Features>(context, ray, hit, reflected, media, depth, counters);
 }
 
 // The transmitted intensity I_trans at a transparent hit.
+template <uint32_t Features>
 Color transmitted(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                   const HitFacts& facts, const MediumStack& media, int depth,
                   PathCounters& counters) {
@@ -133,7 +135,7 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
     Vec3 origin = offsetRayOrigin(position, geometric, direction,
                                   rayEpsilon(position, ray.origin));
     ++counters.secondaryRays;
-    return traceRay(context, Ray{origin, direction}, next, depth + 1, counters);
+    return traceRay<Features>(context, Ray{origin, direction}, next, depth + 1, counters);
 }
 
 }  // namespace
@@ -168,11 +170,12 @@ MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
     return media;
 }
 
+template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, int depth,
                 PathCounters& counters) {
     Color intensity = reflected;
-    if (context.transparency) {
+    if (compiledWith(Features, kTransmission) && context.transparency) {
         HitFacts facts = hitFacts(*context.surface, hit);
         float kt = facts.material->transparency;  // K_t
         if (kt > 0.0f) {
@@ -181,18 +184,30 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 ++counters.depthCutoffs;
                 through = missColor(context, media);
             } else {
-                through = transmitted(context, ray, hit, facts, media, depth, counters);
+                through = transmitted<Features>(context, ray, hit, facts, media, depth,
+                                                counters);
             }
             // Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t I_trans, I_trans tinted by Tf.
             intensity = (1.0f - kt) * reflected +
                         kt * facts.material->transmissionFilter * through;
         }
     }
-    if (context.fog.enabled() && media.inAir()) {
+    if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {
         // Lecture 07 §VI: I = f I_obj + (1 - f) I_atmo over this segment.
         intensity = applyFog(intensity, fogFactor(context.fog.density, hit.t), context.fog.color);
     }
     return intensity;
 }
+
+template Color finishHit<0>(const TransmissionContext&, const Ray&, const SurfaceHit&,
+                            const Color&, const MediumStack&, int, PathCounters&);
+template Color finishHit<kFog>(const TransmissionContext&, const Ray&, const SurfaceHit&,
+                               const Color&, const MediumStack&, int, PathCounters&);
+template Color finishHit<kTransmission>(const TransmissionContext&, const Ray&,
+                                        const SurfaceHit&, const Color&, const MediumStack&,
+                                        int, PathCounters&);
+template Color finishHit<kTransmissionModelFeatures>(const TransmissionContext&, const Ray&,
+                                                     const SurfaceHit&, const Color&,
+                                                     const MediumStack&, int, PathCounters&);
 
 }  // namespace illum

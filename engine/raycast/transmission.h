@@ -12,6 +12,7 @@
 
 #include <cstdint>
 
+#include "engine/core/model_features.h"
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/render.h"
@@ -71,10 +72,22 @@ MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
 // surface's own shading I_refl: the K_t blend with the transmitted ray, then fog over the
 // segment if it ran through air. At maxDepth no further ray is traced: I_trans is what a
 // ray leaving the scene would see (missColor: the background, or I_atmo in fog), so a
-// path cut off is never black unless the background is.
+// path cut off is never black unless the background is. `Features`: which of kFog and
+// kTransmission the code has at all (model_features.h; left out only by the feature
+// benchmark).
+inline constexpr uint32_t kTransmissionModelFeatures = kFog | kTransmission;
+
+template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, int depth,
                 PathCounters& counters);
+
+inline Color finishHit(const TransmissionContext& context, const Ray& ray,
+                       const SurfaceHit& hit, const Color& reflected, const MediumStack& media,
+                       int depth, PathCounters& counters) {
+    return finishHit<kTransmissionModelFeatures>(context, ray, hit, reflected, media, depth,
+                                                 counters);
+}
 
 // What a ray that hits nothing sees: the background, or I_atmo through fog when
 // fog.background is set and the ray is in air.

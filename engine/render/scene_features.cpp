@@ -39,11 +39,18 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
     }
     f.fog = scene.fog.enabled();
+    f.vertexShading = scene.settings.shading != ShadingMode::Phong && scene.triangleCount() > 0;
     f.triangles = scene.triangleCount();
     f.spheres = scene.spheres.size();
     f.materials = scene.materials.size();
     f.meshes = scene.meshes.size();
     return f;
+}
+
+uint32_t SceneFeatures::usedModelFeatures() const {
+    return (spotLights ? kSpotCones : 0u) | (attenuatedLights ? kRadialAttenuation : 0u) |
+           (fog ? kFog : 0u) | (transparentMaterials ? kTransmission : 0u) |
+           (vertexShading ? kVertexShading : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {

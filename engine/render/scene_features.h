@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/model_features.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
@@ -19,7 +20,11 @@ struct SceneFeatures {
     size_t transparentMaterials = 0;  // K_t > 0: transmission rays from these only
     size_t refractiveMaterials = 0;   // K_t > 0 and n != 1
     bool fog = false;
+    bool vertexShading = false;  // flat, Gouraud or fast Phong on some mesh
     size_t triangles = 0, spheres = 0, materials = 0, meshes = 0;
+
+    // The model features (model_features.h) the render needs; the rest it skips.
+    uint32_t usedModelFeatures() const;
 
     // One line per feature in use and per one left out, for people.
     std::vector<std::string> describe() const;

@@ -26,6 +26,10 @@ inline std::string_view name(TransparencyModel model) {
     return model == TransparencyModel::Blend ? "blend" : "refract";
 }
 
+inline std::string_view name(BvhLayout layout) {
+    return layout == BvhLayout::Compact ? "compact" : "fast";
+}
+
 inline std::optional<ShadingMode> parseShadingMode(std::string_view text) {
     if (text == "flat") return ShadingMode::Flat;
     if (text == "gouraud") return ShadingMode::Gouraud;
@@ -43,6 +47,12 @@ inline std::optional<SpecularForm> parseSpecularForm(std::string_view text) {
 inline std::optional<TransparencyModel> parseTransparencyModel(std::string_view text) {
     if (text == "refract") return TransparencyModel::Refract;
     if (text == "blend") return TransparencyModel::Blend;
+    return std::nullopt;
+}
+
+inline std::optional<BvhLayout> parseBvhLayout(std::string_view text) {
+    if (text == "fast") return BvhLayout::Fast;
+    if (text == "compact") return BvhLayout::Compact;
     return std::nullopt;
 }
 

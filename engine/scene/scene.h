@@ -21,6 +21,11 @@ enum class ShadingMode { Flat, Gouraud, FastPhong, Phong };
 // Lecture 07 §V.B-vi: refraction through T, or the basic blend that ignores refraction.
 enum class TransparencyModel { Refract, Blend };
 
+// How Embree stores its BVH (ray-cast path): Fast copies each triangle's vertices into
+// the leaves; Compact keeps indices only, about 35 bytes less per triangle for a slower
+// trace (docs/performance.md, "Memory").
+enum class BvhLayout { Fast, Compact };
+
 // Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no fog.
 struct Fog {
     float density = 0.0f;  // rho >= 0, per scene unit; larger is denser
@@ -39,6 +44,7 @@ struct RenderSettings {
     SpecularForm specular = SpecularForm::Phong;
     TransparencyModel transparency = TransparencyModel::Refract;
     int maxDepth = 8;
+    BvhLayout bvh = BvhLayout::Fast;
 };
 
 struct Scene {

@@ -343,7 +343,7 @@ SpecularForm readSpecularForm(const Value& value) {
 
 RenderSettings readRender(const Value& value) {
     ObjectReader object(value,
-                        {"spp", "shading", "specular", "transparency", "maxDepth"});
+                        {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
     RenderSettings settings;
     if (auto spp = object.find("spp"))
         settings.samplesPerPixel = readSamplesPerPixel(*spp);
@@ -367,6 +367,11 @@ RenderSettings readRender(const Value& value) {
     }
     if (auto maxDepth = object.find("maxDepth"))
         settings.maxDepth = readInteger(*maxDepth, 0, 100);
+    if (auto bvh = object.find("bvh")) {
+        settings.bvh = readChoice(*bvh, "BVH layout",
+                                  {std::pair{std::string_view("fast"), BvhLayout::Fast},
+                                   {"compact", BvhLayout::Compact}});
+    }
     return settings;
 }
 

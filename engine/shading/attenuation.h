@@ -19,7 +19,9 @@ inline constexpr float kMaxRadialAttenuation = 0x1p100f;
 // Point and spot lights only; directional lights are not attenuated (f_rad = 1).
 // Horner's form a0 + d (a1 + d a2) does not overflow d^2 when d a2 is small (d = 1e20
 // with a2 = 1e-30); a denominator that overflows gives 0, below FLT_MIN anyway.
+// No arithmetic where there is no attenuation (a0 = 1, a1 = a2 = 0): the same 1.
 inline float radialAttenuation(const Attenuation& attenuation, float distance) {
+    if (attenuation.isNone()) return 1.0f;
     float denominator =
         attenuation.a0 + distance * (attenuation.a1 + distance * attenuation.a2);
     return 1.0f / std::max(denominator, 1.0f / kMaxRadialAttenuation);

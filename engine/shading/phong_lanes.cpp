@@ -96,7 +96,16 @@ struct LightSample {
     float attenuation;                   // f_rad * f_ang; 0 when unlit
 };
 
-inline LightSample sampleLight(const PointLight& light, const ShadingLanes& s, int i) {
+// A point or spot light's position and attenuation, for the loops below.
+struct PositionedLight {
+    Vec3 position;
+    Attenuation attenuation;
+};
+
+// `Attenuated` false: f_rad is 1 without arithmetic (a0 = 1, a1 = a2 = 0), and the
+// direction is the same as with it, so the two give the same bytes.
+template <bool Attenuated>
+inline LightSample sampleLight(const PositionedLight& light, const ShadingLanes& s, int i) {
     float x = light.position.x - s.positionX[i];
     float y = light.position.y - s.positionY[i];
     float z = light.position.z - s.positionZ[i];
@@ -107,39 +116,57 @@ inline LightSample sampleLight(const PointLight& light, const ShadingLanes& s, i
     double distanceSquared = double(x) * x + double(y) * y + double(z) * z;
     double length = std::sqrt(distanceSquared);
     double inverse = 1.0 / std::max(length, 1e-300);
-    float distance = float(std::min(length, 3.4028234663852886e38));
-    // §II.D. Unclamped here (radialAttenuation()'s clamp stops GCC vectorizing this
-    // loop): f_rad overflows only for a0 ~ 0 with the light on the surface.
-    const Attenuation& a = light.attenuation;
-    float radial = 1.0f / (a.a0 + distance * (a.a1 + distance * a.a2));
+    float radial = 1.0f;
+    if constexpr (Attenuated) {
+        float distance = float(std::min(length, 3.4028234663852886e38));
+        // §II.D. Unclamped here (radialAttenuation()'s clamp stops GCC vectorizing this
+        // loop): f_rad overflows only for a0 ~ 0 with the light on the surface.
+        const Attenuation& a = light.attenuation;
+        radial = 1.0f / (a.a0 + distance * (a.a1 + distance * a.a2));
+    }
     return {float(x * inverse), float(y * inverse), float(z * inverse), radial};
 }
 
-inline LightSample sampleLight(const DirectionalLight& light, const ShadingLanes&, int) {
+struct Directional {
+    Vec3 direction;
+};
+
+template <bool>
+inline LightSample sampleLight(const Directional& light, const ShadingLanes&, int) {
     return {-light.direction.x, -light.direction.y, -light.direction.z, 1.0f};
 }
 
-inline LightSample sampleLight(const SpotLight& light, const ShadingLanes& s, int i) {
-    LightSample sample = sampleLight(PointLight{light.intensity, light.position,
-                                                light.attenuation}, s, i);
+struct Spot {
+    PositionedLight positioned;
+    Vec3 axis;
+    float cosCutoff, angularExponent;
+};
+
+template <bool Attenuated>
+inline LightSample sampleLight(const Spot& light, const ShadingLanes& s, int i) {
+    LightSample sample = sampleLight<Attenuated>(light.positioned, s, i);
     // §II.F with V_obj = -toLight, the direction from the light to the point.
     float cosAlpha = -(sample.toLightX * light.axis.x + sample.toLightY * light.axis.y +
                        sample.toLightZ * light.axis.z);
     // (V_obj . V_light)^a_e; a_e = 0 gives 1 even where the cosine is 0.
     float angular = powUnit(std::clamp(cosAlpha, 0.0f, 1.0f), light.angularExponent);
     angular = std::max(angular, light.angularExponent == 0.0f ? 1.0f : 0.0f);
-    sample.attenuation *= cosAlpha >= light.cosCutoff ? angular : 0.0f;
+    // A product with 0 or 1, not a select: with f_rad = 1 constant, GCC does not
+    // vectorize `cone ? angular : 0`.
+    float inside = cosAlpha >= light.cosCutoff ? 1.0f : 0.0f;
+    sample.attenuation *= angular * inside;
     return sample;
 }
 
 // __restrict and the local copy of the light tell the compiler that `out` overlaps
 // neither input, so that the loop vectorizes.
-template <typename LightType>
-ILLUM_VECTOR_CLONES void addLight(const LightType& lightIn, const ShadingLanes& __restrict s,
-                                  ColorLanes& __restrict out) {
+template <typename LightType, bool Attenuated>
+ILLUM_VECTOR_CLONES void addLight(const LightType& lightIn, const Color& intensity,
+                                  const ShadingLanes& __restrict s, ColorLanes& __restrict out) {
     const LightType light = lightIn;
+    const Color lightIntensity = intensity;
     for (int i = 0; i < kShadingLanes; ++i) {
-        LightSample l = sampleLight(light, s, i);
+        LightSample l = sampleLight<Attenuated>(light, s, i);
         float nx = s.normalX[i], ny = s.normalY[i], nz = s.normalZ[i];
         float vx = s.toViewerX[i], vy = s.toViewerY[i], vz = s.toViewerZ[i];
         float cosIncidence = nx * l.toLightX + ny * l.toLightY + nz * l.toLightZ;  // N.L
@@ -160,14 +187,27 @@ ILLUM_VECTOR_CLONES void addLight(const LightType& lightIn, const ShadingLanes& 
         bool lit = cosIncidence > 0.0f && l.attenuation > 0.0f;
         float scale = lit ? l.attenuation : 0.0f;
         float diffuse = lit ? cosIncidence : 0.0f;
-        out.r[i] += scale * light.intensity.r * (s.diffuseR[i] * diffuse + s.specularR[i] * specular);
-        out.g[i] += scale * light.intensity.g * (s.diffuseG[i] * diffuse + s.specularG[i] * specular);
-        out.b[i] += scale * light.intensity.b * (s.diffuseB[i] * diffuse + s.specularB[i] * specular);
+        out.r[i] += scale * lightIntensity.r * (s.diffuseR[i] * diffuse + s.specularR[i] * specular);
+        out.g[i] += scale * lightIntensity.g * (s.diffuseG[i] * diffuse + s.specularG[i] * specular);
+        out.b[i] += scale * lightIntensity.b * (s.diffuseB[i] * diffuse + s.specularB[i] * specular);
+    }
+}
+
+// A point or spot light's loop: without the attenuation arithmetic where the light has
+// none, or where the path is compiled without it.
+template <uint32_t Features, typename LightType>
+void addPositionedLight(const LightType& light, const Attenuation& attenuation,
+                        const Color& intensity, const ShadingLanes& s, ColorLanes& out) {
+    if (compiledWith(Features, kRadialAttenuation) && !attenuation.isNone()) {
+        addLight<LightType, true>(light, intensity, s, out);
+    } else {
+        addLight<LightType, false>(light, intensity, s, out);
     }
 }
 
 }  // namespace
 
+template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
                 ColorLanes& intensity) {
     for (int i = 0; i < kShadingLanes; ++i) {
@@ -176,8 +216,33 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
         intensity.b[i] = lanes.ambientB[i];
     }
     for (const Light& light : environment.lights) {
-        std::visit([&](const auto& l) { addLight(l, lanes, intensity); }, light);
+        if (const auto* point = std::get_if<PointLight>(&light)) {
+            addPositionedLight<Features>(PositionedLight{point->position, point->attenuation},
+                                         point->attenuation, point->intensity, lanes, intensity);
+        } else if (const auto* spot = std::get_if<SpotLight>(&light)) {
+            PositionedLight positioned{spot->position, spot->attenuation};
+            if constexpr (compiledWith(Features, kSpotCones)) {
+                addPositionedLight<Features>(
+                    Spot{positioned, spot->axis, spot->cosCutoff, spot->angularExponent},
+                    spot->attenuation, spot->intensity, lanes, intensity);
+            } else {  // the cone left out: lit as a point light
+                addPositionedLight<Features>(positioned, spot->attenuation, spot->intensity,
+                                             lanes, intensity);
+            }
+        } else {
+            const auto& directional = std::get<DirectionalLight>(light);
+            addLight<Directional, false>(Directional{directional.direction},
+                                         directional.intensity, lanes, intensity);
+        }
     }
 }
+
+template void shadeLanes<0>(const ShadingLanes&, const LightingEnvironment&, ColorLanes&);
+template void shadeLanes<kSpotCones>(const ShadingLanes&, const LightingEnvironment&,
+                                     ColorLanes&);
+template void shadeLanes<kRadialAttenuation>(const ShadingLanes&, const LightingEnvironment&,
+                                             ColorLanes&);
+template void shadeLanes<kLightModelFeatures>(const ShadingLanes&, const LightingEnvironment&,
+                                              ColorLanes&);
 
 }  // namespace illum

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/core/model_features.h"
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
 #include "engine/shading/phong.h"
@@ -50,7 +51,18 @@ struct ColorLanes {
 
 // Lecture 07 §IV.F, per lane:
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
+// A point or spot light with a0 = 1, a1 = a2 = 0 takes a loop without f_rad; spot cones
+// are only in spot lights' loop. `Features`: which of kSpotCones and kRadialAttenuation
+// the code has at all (model_features.h; only the feature benchmark leaves them out).
+inline constexpr uint32_t kLightModelFeatures = kSpotCones | kRadialAttenuation;
+
+template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
                 ColorLanes& intensity);
+
+inline void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
+                       ColorLanes& intensity) {
+    shadeLanes<kLightModelFeatures>(lanes, environment, intensity);
+}
 
 }  // namespace illum

@@ -72,6 +72,11 @@ check "blend differs from refract" sh -c "! cmp -s '$work/glass.png' '$work/blen
 "$illum" render "$glass" -o "$work/x.png" --max-depth 101 2> "$work/depth.log"
 check "max-depth out of range exits 1" test $? -eq 1
 check "max-depth out of range explained" grep -q "max-depth" "$work/depth.log"
+"$illum" render "$glass" -o "$work/compact.exr" --bvh compact -q
+check "compact BVH render written" test -s "$work/compact.exr"
+"$illum" render "$glass" -o "$work/x.png" --bvh small 2> "$work/bvh.log"
+check "unknown --bvh exits non-zero" test $? -ne 0
+check "unknown --bvh explained" grep -q "bvh" "$work/bvh.log"
 "$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log"
 check "compare-transparency exits 0" test $? -eq 0
 check "compare prints both times" sh -c "grep -q '^refract: .* ms' '$work/compare.log' && grep -q '^blend: .* ms' '$work/compare.log'"
@@ -106,7 +111,8 @@ check "info says no secondary rays for opaque scenes" grep -q "no secondary ray 
 check "illum --help" grep -q "render" "$work/help.txt"
 "$illum" render --help > "$work/render-help.txt"
 for flag in --width --height --spp --threads --shading --specular --transparency \
-            --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --output; do
+            --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
+            --output; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 

@@ -94,6 +94,7 @@ TEST(SceneFile, OnlyACameraGivesTheDocumentedDefaults) {
     EXPECT_FALSE(scene.settings.overrideSpecular);
     EXPECT_EQ(scene.settings.transparency, TransparencyModel::Refract);
     EXPECT_EQ(scene.settings.maxDepth, 8);
+    EXPECT_EQ(scene.settings.bvh, BvhLayout::Fast);
     EXPECT_TRUE(scene.lights.empty());
     EXPECT_TRUE(scene.meshes.empty());
     EXPECT_TRUE(scene.spheres.empty());
@@ -146,13 +147,15 @@ TEST(SceneFile, AmbientAndBackgroundColours) {
 TEST(SceneFile, RenderSettings) {
     Scene scene =
         parseWith(R"("render": {"spp": 16, "shading": "gouraud", "specular": "halfway",
-                                          "transparency": "blend", "maxDepth": 0})");
+                                          "transparency": "blend", "maxDepth": 0,
+                                          "bvh": "compact"})");
     EXPECT_EQ(scene.settings.samplesPerPixel, 16);
     EXPECT_EQ(scene.settings.shading, ShadingMode::Gouraud);
     EXPECT_TRUE(scene.settings.overrideSpecular);
     EXPECT_EQ(scene.settings.specular, SpecularForm::Halfway);
     EXPECT_EQ(scene.settings.transparency, TransparencyModel::Blend);
     EXPECT_EQ(scene.settings.maxDepth, 0);
+    EXPECT_EQ(scene.settings.bvh, BvhLayout::Compact);
 
     Scene flat =
         parseWith(R"("render": {"shading": "flat", "specular": "phong", "spp": 1024})");
@@ -880,6 +883,8 @@ const BadScene kBadScenes[] = {
     {"spp_not_square", "", "render.spp", "expected a perfect square n*n in 1..1024"},
     {"unknown_shading", "", "render.shading",
      "unknown shading mode 'smooth'; expected one of: flat, gouraud, fast-phong, phong"},
+    {"unknown_bvh", "", "render.bvh",
+     "unknown BVH layout 'small'; expected one of: fast, compact"},
     {"max_depth_out_of_range", "", "render.maxDepth",
      "expected an integer in 0..100, got 101"},
     {"lights_not_array", "", "lights", "expected an array of lights, got an object"},
