@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
                 everything = withGouraud(withSpotLights(withAttenuation(transparentFogged)));
 
     std::vector<Measurement> measurements;
-    auto measure = [&](const Scene& scene, uint32_t features) {
-        for (size_t i = 0; i < measurements.size(); ++i) {
+    auto measure = [&](const Scene& scene, uint32_t features, bool again = false) {
+        for (size_t i = 0; i < measurements.size() && !again; ++i) {
             if (measurements[i].scene == &scene && measurements[i].features == features) return i;
         }
         measurements.push_back({&scene, features, {}, {}});
@@ -146,6 +146,9 @@ int main(int argc, char** argv) {
          measure(opaque, all), measure(opaque, all & ~kVertexShading), measure(gouraud, all)},
         {"all five", "none of them", "all five", measure(opaque, all), measure(opaque, 0),
          measure(everything, all)},
+        // The noise floor: the same path timed as two separate series.
+        {"(control: the full path against itself)", "none of them", "all five",
+         measure(opaque, all), measure(opaque, all, true), measure(everything, all)},
     };
 
     RenderOptions renderOptions;

@@ -204,7 +204,8 @@ Options parseOptions(int& argc, char** argv) {
 
 int main(int argc, char** argv) {
     Options options = parseOptions(argc, argv);
-    benchmark::Initialize(&argc, argv);
+    bench::initializeInterleaved(argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     std::vector<BenchScene> scenes;
     try {
         scenes = loadScenes(options);

@@ -11,6 +11,10 @@
 #include <benchmark/benchmark.h>
 #include <tbb/task_arena.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -45,6 +49,15 @@ constexpr double kSideScales[] = {0.5, 1.0, 2.0};
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
+}
+
+// Both builds start from the heap a fresh `illum render` has: EmbreeScene hands its freed
+// temporaries back to the system (malloc_trim), so, without this, its builds would page
+// in fresh memory while the default build reused the pages freed before it.
+void coldHeap() {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
 }
 
 std::vector<BenchScene> loadScenes(const Options& options) {
@@ -100,6 +113,26 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
                 benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
         }));
     };
+    auto traced = [&](const std::string& name, const Scene* scene, const BenchScene* b,
+                      TraceMethod method, int traceThreads) {
+        tune(benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+            Camera camera(scene->camera, scene->camera.width, scene->camera.height);
+            tbb::task_arena arena(traceThreads > 0 ? traceThreads
+                                                   : tbb::task_arena::automatic);
+            uint64_t hits = 0;
+            double rays = double(camera.width()) * camera.height(), megaRays = 0.0;
+            for (auto _ : state) {
+                auto start = std::chrono::steady_clock::now();
+                arena.execute([&] { hits = tracePrimaryRays(*b->embree, camera, method); });
+                double elapsed = seconds(std::chrono::steady_clock::now() - start);
+                state.SetIterationTime(elapsed);
+                megaRays += rays / elapsed * 1e-6;
+            }
+            state.counters["hit_fraction"] = double(hits) / rays;
+            state.counters["Mrays/s"] =
+                benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
+        }));
+    };
     sizedScenes.reserve(scenes.size() * std::size(kSideScales));  // no reallocation below
     for (BenchScene& bench : scenes) {
         BenchScene* b = &bench;
@@ -108,6 +141,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
             for (auto _ : state) {
                 tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
                 double built = 0.0;
+                coldHeap();
                 arena.execute([&] { built = EmbreeScene(b->scene).buildSeconds(); });
                 state.SetIterationTime(built);
             }
@@ -117,6 +151,7 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
             for (auto _ : state) {
                 tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
                 double built = 0.0;
+                coldHeap();
                 arena.execute([&] { built = embreeDefaultBuildSeconds(b->scene); });
                 state.SetIterationTime(built);
             }
@@ -124,25 +159,9 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
         for (auto [methodName, method] :
              {std::pair{"single", TraceMethod::Single}, {"packet16", TraceMethod::Packet16},
               {"stream", TraceMethod::Stream}}) {
-            tune(benchmark::RegisterBenchmark(
-                ("trace/" + b->name + "/" + methodName).c_str(),
-                [b, threads, method = method](benchmark::State& state) {
-                    Camera camera(b->scene.camera, b->scene.camera.width, b->scene.camera.height);
-                    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-                    uint64_t hits = 0;
-                    double rays = double(camera.width()) * camera.height(), megaRays = 0.0;
-                    for (auto _ : state) {
-                        auto start = std::chrono::steady_clock::now();
-                        arena.execute([&] { hits = tracePrimaryRays(*b->embree, camera, method); });
-                        double elapsed = seconds(std::chrono::steady_clock::now() - start);
-                        state.SetIterationTime(elapsed);
-                        megaRays += rays / elapsed * 1e-6;
-                    }
-                    state.counters["hit_fraction"] = double(hits) / rays;
-                    state.counters["Mrays/s"] =
-                        benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
-                }));
+            traced("trace/" + b->name + "/" + methodName, &b->scene, b, method, threads);
         }
+        traced("trace/" + b->name + "/packet16/1-thread", &b->scene, b, TraceMethod::Packet16, 1);
         shaded("shaded/" + b->name + "/phong", &b->scene, b->embree.get(), threads);
         shaded("shaded/" + b->name + "/phong/1-thread", &b->scene, b->embree.get(), 1);
         for (double scale : kSideScales) {
@@ -150,6 +169,8 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
             const Scene& sized = sizedScenes.emplace_back(resized(b->scene, scale));
             shaded("shaded/" + b->name + "/phong/" + sizeName(sized), &sized, b->embree.get(),
                    threads);
+            traced("trace/" + b->name + "/packet16/" + sizeName(sized), &sized, b,
+                   TraceMethod::Packet16, threads);
         }
     }
 }
@@ -168,6 +189,7 @@ void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianColl
                 "shaded / fastest trace |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
+        if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
         double single = median("trace/" + b.name + "/single");
         double packet = median("trace/" + b.name + "/packet16");
         double stream = median("trace/" + b.name + "/stream");
@@ -180,33 +202,34 @@ void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianColl
                     shaded, rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
     }
     std::printf("\nThreads: shaded Phong at %dx%d\n", o.width, o.height);
-    std::printf("| scene | 1 thread ms | %s threads ms | speed-up |\n|---|---|---|---|\n",
+    std::printf("| scene | shaded, 1 thread ms | shaded, %s threads ms | shaded speed-up | "
+                "trace packet16 speed-up |\n|---|---|---|---|---|\n",
                 o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
     for (const BenchScene& b : scenes) {
+        if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
         double one = median("shaded/" + b.name + "/phong/1-thread");
         double all = median("shaded/" + b.name + "/phong");
-        std::printf("| %s | %.1f | %.1f | %.2f |\n", b.name.c_str(), one, all, one / all);
+        double traceOne = median("trace/" + b.name + "/packet16/1-thread");
+        double traceAll = median("trace/" + b.name + "/packet16");
+        std::printf("| %s | %.1f | %.1f | %.2f | %.2f |\n", b.name.c_str(), one, all,
+                    one / all, traceOne / traceAll);
     }
-    std::printf("\nPixel count: shaded Phong, ns per pixel per image size (same view)\n");
-    std::printf("| scene |");
-    for (double scale : kSideScales) std::printf(" %s |", sizeName(resized(scenes[0].scene, scale)).c_str());
-    std::printf(" largest / smallest |\n|---|");
-    for (size_t i = 0; i < std::size(kSideScales); ++i) std::printf("---|");
-    std::printf("---|\n");
+    std::printf("\nPixel count: shaded Phong and trace packet16 per image size (same view); "
+                "ns per pixel\n| scene | size | shaded ms | shaded ns/pixel | trace ms | "
+                "trace ns/pixel | shaded / trace |\n|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
-        std::printf("| %s |", b.name.c_str());
-        double first = 0.0, last = 0.0;
+        if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
         for (double scale : kSideScales) {
             Scene sized = resized(b.scene, scale);
-            std::string key = "shaded/" + b.name + "/phong" +
-                              (scale == 1.0 ? std::string() : "/" + sizeName(sized));
-            double nsPerPixel = median(key) * 1e6 /
-                                (double(sized.camera.width) * sized.camera.height);
-            std::printf(" %.2f ms, %.1f ns |", median(key), nsPerPixel);
-            if (first == 0.0) first = nsPerPixel;
-            last = nsPerPixel;
+            std::string suffix;
+            if (scale != 1.0) suffix.append("/").append(sizeName(sized));
+            double shaded = median("shaded/" + b.name + "/phong" + suffix);
+            double traced = median("trace/" + b.name + "/packet16" + suffix);
+            double pixels = double(sized.camera.width) * sized.camera.height;
+            std::printf("| %s | %s | %.2f | %.1f | %.2f | %.1f | %.2f |\n", b.name.c_str(),
+                        sizeName(sized).c_str(), shaded, shaded * 1e6 / pixels, traced,
+                        traced * 1e6 / pixels, shaded / traced);
         }
-        std::printf(" %.2f |\n", last / first);
     }
 }
 
@@ -308,7 +331,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
         return 1;
     }
-    benchmark::Initialize(&argc, argv);
+    bench::initializeInterleaved(argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     std::vector<BenchScene> scenes;
     try {
         scenes = loadScenes(options);

@@ -66,4 +66,23 @@ void parseCommonOptions(int& argc, char** argv, CommonOptions& options, Extra ex
     argc = kept;
 }
 
+// benchmark::Initialize with the repetitions of all benchmarks interleaved in random
+// order (unless the command line says otherwise), so that a ratio between two of them is
+// not skewed by the machine's speed drifting between their runs.
+inline void initializeInterleaved(int& argc, char** argv) {
+    static std::vector<char*> arguments;
+    static char interleave[] = "--benchmark_enable_random_interleaving=true";
+    arguments.assign(argv, argv + argc);
+    bool given = false;
+    for (int i = 1; i < argc; ++i) {
+        given = given || std::strncmp(argv[i], "--benchmark_enable_random_interleaving", 38) == 0;
+    }
+    if (!given) arguments.insert(arguments.begin() + 1, interleave);
+    int count = int(arguments.size());
+    arguments.push_back(nullptr);
+    benchmark::Initialize(&count, arguments.data());
+    argc = 1;  // what Google Benchmark leaves is reported by ReportUnrecognizedArguments
+    for (int i = 1; i < count; ++i) argv[argc++] = arguments[size_t(i)];
+}
+
 }  // namespace illum::bench

@@ -57,8 +57,8 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
     if (vertices) {
         std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
     }
-    // The indices are read in place from the records (their first field), which saves a
-    // copy of 12 bytes per triangle; index reads need no padding.
+    // The indices are read in place from the records (their first field): 12 bytes per
+    // triangle less than a copy. Index reads need no padding.
     static_assert(offsetof(TriangleRecord, vertices) == 0);
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                shading.records.data(), 0, sizeof(TriangleRecord),

@@ -35,6 +35,11 @@ struct TileRenderer {
     TransmissionContext transmission;
     int samplesPerAxis;
     std::atomic<uint64_t>& nonFinitePixels;
+    // Decided once per render: whether meshes are shaded per hit point (Phong), and
+    // whether any transmission or fog pass runs.
+    bool phongMeshes = surface.shading == ShadingMode::Phong;
+    bool transmissionPasses = (Features & kTransmissionModelFeatures) != 0 &&
+                              transmission.anyWork();
 
     // Renders the tile; returns its path counters' totals.
     PathCounters renderTile(const Tile& tile, RenderResult& result) const {
@@ -95,14 +100,14 @@ struct TileRenderer {
         return totals;
     }
 
-    // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
-    // meshes, spheres) gather their record into lanes and go through the vectorized
-    // core together; flat and Gouraud hits are shaded one by one. Then, only where the
-    // scene has transparent materials or fog, the transmission and fog passes.
-    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums,
-                     PathCounters* counters) const {
-        Color reflected[kPacketSize];
-        alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
+    // Sorts the packet's lanes: background, per-point hits (spheres; meshes unless
+    // `VertexShaded`) into `corners`, and, when `VertexShaded`, mesh hits shaded from
+    // their vertices at once into `reflected`. Returns whether any lane is per-point. The
+    // mesh case is a template parameter so that a Phong render's loop holds no call to
+    // the per-vertex code.
+    template <bool VertexShaded>
+    bool classifyLanes(const RTCRayHit16& packet, const int* valid, PacketCorners& corners,
+                       Color* reflected) const {
         bool anyPerPoint = false;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             reflected[lane] = Color(0.0f);
@@ -113,14 +118,35 @@ struct TileRenderer {
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
-            } else if (surface.shading == ShadingMode::Phong) {
+            } else if constexpr (VertexShaded) {
+                reflected[lane] = shadeSurface(laneHit(packet, lane),
+                                               packetLaneRay(packet, lane), surface);
+            } else {
                 corners.setTriangle(lane, packet,
                                     surface.meshes[geometry].records[packet.hit.primID[lane]]);
                 anyPerPoint = true;
-            } else if constexpr (compiledWith(Features, kVertexShading)) {
-                reflected[lane] = shadeSurface(laneHit(packet, lane),
-                                               packetLaneRay(packet, lane), surface);
             }
+        }
+        return anyPerPoint;
+    }
+
+    // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
+    // meshes, spheres) gather their record into lanes and go through the vectorized
+    // core together; flat and Gouraud hits are shaded one by one. Then, only where the
+    // scene has transparent materials or fog, the transmission and fog passes.
+    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums,
+                     PathCounters* counters) const {
+        Color reflected[kPacketSize];
+        alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
+        bool anyPerPoint = false;
+        if constexpr (compiledWith(Features, kVertexShading)) {
+            if (!phongMeshes) {
+                anyPerPoint = classifyLanes<true>(packet, valid, corners, reflected);
+            } else {
+                anyPerPoint = classifyLanes<false>(packet, valid, corners, reflected);
+            }
+        } else {
+            anyPerPoint = classifyLanes<false>(packet, valid, corners, reflected);
         }
         if (anyPerPoint) {
             ShadingLanes lanes;
@@ -144,11 +170,15 @@ struct TileRenderer {
             }
         }
         constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
+        if (kPasses == 0 || !transmissionPasses) {
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if (valid[lane]) sums[lane] += reflected[lane];
+            }
+            return;
+        }
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
-            if (kPasses == 0 || !transmission.anyWork()) {
-                sums[lane] += reflected[lane];
-            } else if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+            if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
                 sums[lane] += missColor(transmission, transmission.eyeMedia);
             } else {
                 sums[lane] += finishHit<kPasses>(transmission, packetLaneRay(packet, lane),

@@ -22,8 +22,8 @@ enum class ShadingMode { Flat, Gouraud, FastPhong, Phong };
 enum class TransparencyModel { Refract, Blend };
 
 // How Embree stores its BVH (ray-cast path): Fast copies each triangle's vertices into
-// the leaves; Compact keeps indices only, about 35 bytes less per triangle for a slower
-// trace (docs/performance.md, "Memory").
+// the leaves; Compact keeps indices only (read from the triangle records), about 35 bytes
+// less per triangle for a slower trace (docs/performance.md, Memory).
 enum class BvhLayout { Fast, Compact };
 
 // Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no fog.
