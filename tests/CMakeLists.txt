@@ -14,3 +14,15 @@ if(TARGET illum_cli)
     add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
 endif()
+
+# The light loops' AVX-512 and AVX2 clones stay vectorized (GCC's target_clones, an
+# optimized build without sanitizers: what the benchmarks measure).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ILLUM_SANITIZE AND NOT ILLUM_BUILD_FUZZERS)
+    find_program(ILLUM_OBJDUMP objdump)
+    if(ILLUM_OBJDUMP)
+        add_test(NAME vectorized
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectorization/check_vectorized.sh
+                         "$<TARGET_OBJECTS:illum>")
+    endif()
+endif()
