@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(make pkg-config libembree-dev libopenimageio-dev libglm-dev libtbb-dev
+packages=(cmake g++ make binutils pkg-config
+          libembree-dev libopenimageio-dev libglm-dev libtbb-dev
           nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
           libgtest-dev libbenchmark-dev fonts-dejavu-core
           clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
