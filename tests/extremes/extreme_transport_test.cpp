@@ -15,6 +15,7 @@
 #include "engine/shading/fog.h"
 #include "engine/shading/optics.h"
 #include "tests/extremes/extremes_support.h"
+#include "tests/test_scenes.h"
 
 namespace illum::extremes {
 namespace {
@@ -169,24 +170,14 @@ TEST(ExtremeFloatVsDouble, Refraction) {
 
 // ---- K_t 0 and 1, maxDepth 0 and 100 ----------------------------------------------------
 
-Material glassMaterial(float kt, float index) {
-    Material m;
-    m.ambient = Color(0.0f);
-    m.diffuse = Color(0.05f);
-    m.specular = Color(0.8f);
-    m.shininess = 100.0f;
-    m.transparency = kt;
-    m.refractiveIndex = index;
-    return m;
-}
-
 // A checkered floor with a glass sphere and a glass box over it, 48 x 32.
 Scene glassScene(float kt, float index) {
     Scene scene;
     scene.camera = CameraSettings{Vec3(0, 1.5f, 5), Vec3(0, 0.7f, 0), Vec3(0, 1, 0), 45.0f, 48, 32};
     scene.ambientIntensity = Color(0.3f);
     scene.background = Color(0.2f, 0.3f, 0.5f);
-    scene.materials = {plainMaterial(Color(0.8f)), plainMaterial(Color(0.1f)), glassMaterial(kt, index)};
+    scene.materials = {plainMaterial(Color(0.8f)), plainMaterial(Color(0.1f)),
+                       testing::glassMaterial(kt, index)};
     scene.lights = {PointLight{Color(0.9f), Vec3(3, 5, 4), Attenuation{}}};
     scene.meshes.push_back(makeCheckerboard(Vec2(8, 8), glm::ivec2(8, 8), 0, 1));
     scene.spheres = {AnalyticSphere{"ball", Vec3(-0.7f, 0.8f, 0), 0.8f, 2}};
@@ -208,7 +199,7 @@ TEST(ExtremeTransparency, ZeroIsOpaqueAndOneShowsOnlyWhatIsBehind) {
     one.camera = CameraSettings{Vec3(0, 0, 3), Vec3(0, 0, 0), Vec3(0, 1, 0), 30.0f, 16, 16};
     one.background = Color(0.25f, 0.5f, 0.75f);
     one.ambientIntensity = Color(1.0f);
-    one.materials = {glassMaterial(1.0f, 1.0f)};
+    one.materials = {testing::glassMaterial(1.0f, 1.0f)};
     one.materials[0].ambient = Color(1.0f);
     one.lights = {PointLight{Color(1.0f), Vec3(0, 0, 3), Attenuation{}}};
     one.spheres = {AnalyticSphere{"glass", Vec3(0.0f), 1.0f, 0}};

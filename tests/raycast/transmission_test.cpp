@@ -8,6 +8,7 @@
 
 #include "engine/math/transform.h"
 #include "engine/raycast/render_raycast.h"
+#include "tests/test_scenes.h"
 
 namespace illum {
 namespace {
@@ -16,17 +17,6 @@ Material matte(Color diffuse) {
     Material m;
     m.ambient = diffuse;
     m.diffuse = diffuse;
-    return m;
-}
-
-Material glass(float kt, float index) {
-    Material m;
-    m.ambient = Color(0.0f);
-    m.diffuse = Color(0.05f);
-    m.specular = Color(0.8f);
-    m.shininess = 100.0f;
-    m.transparency = kt;
-    m.refractiveIndex = index;
     return m;
 }
 
@@ -44,7 +34,8 @@ Scene glassScene(float kt, float index) {
     scene.camera = CameraSettings{Vec3(0, 1.5f, 6), Vec3(0, 0.8f, 0), Vec3(0, 1, 0), 40.0f, 96, 64};
     scene.ambientIntensity = Color(0.3f);
     scene.background = Color(0.2f, 0.3f, 0.5f);
-    scene.materials = {matte(Color(0.8f)), matte(Color(0.8f, 0.1f, 0.1f)), glass(kt, index)};
+    scene.materials = {matte(Color(0.8f)), matte(Color(0.8f, 0.1f, 0.1f)),
+                       testing::glassMaterial(kt, index)};
     scene.lights = {PointLight{Color(0.8f), Vec3(3, 5, 4), Attenuation{}}};
     scene.meshes.push_back(placed(makeQuad(Vec2(10, 10), 0), Transform{}));
     for (int i = -3; i <= 3; ++i) {
