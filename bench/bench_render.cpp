@@ -265,12 +265,7 @@ int measureMemory(const Options& options) {
     size_t peak = statusBytes("VmHWM");
     double triangles = double(b.scene.triangleCount());
     size_t meshBytes = 0;
-    for (const TriangleMesh& mesh : b.scene.meshes) {
-        meshBytes += mesh.positions.capacity() * sizeof(Vec3) +
-                     mesh.normals.capacity() * sizeof(Vec3) +
-                     mesh.triangles.capacity() * sizeof(glm::uvec3) +
-                     mesh.materialIds.capacity() * sizeof(uint32_t);
-    }
+    for (const TriangleMesh& mesh : b.scene.meshes) meshBytes += mesh.bytes();
     size_t imageBytes = result.image.pixels().capacity() * sizeof(Color);
     auto perTriangle = [&](double bytes) { return bytes / triangles; };
     std::printf("Peak memory, armadillo (%zu triangles), %dx%d, %s BVH, %s threads%s\n",

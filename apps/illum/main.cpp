@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "engine/image/compose.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
+#include "engine/raycast/embree_scene.h"
 #include "engine/render/scene_features.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/names.h"
@@ -325,6 +327,8 @@ int runInfo(const RenderCommand& command) {
     for (const std::string& line : features.describe()) std::printf("%s\n", line.c_str());
     std::printf("settings: %s\n", settingsSummary(scene, 8, raster ? "raster" : "raycast").c_str());
 
+    std::unique_ptr<EmbreeScene> embree;  // one BVH for the probes and the figures below
+    if (!raster) embree = std::make_unique<EmbreeScene>(scene);
     auto probe = [&](int width) {
         Scene small = scene;
         small.camera.width = std::max(1, width);
@@ -332,7 +336,7 @@ int runInfo(const RenderCommand& command) {
                                               scene.camera.width);
         RenderOptions options;
         return raster ? renderRaster(small, RasterOptions{options}).stats
-                      : renderRaycast(small, options).stats;
+                      : renderRaycast(small, *embree, options).stats;
     };
     int quarter = std::max(1, std::min(160, scene.camera.width / 4));
     RenderStats first = probe(quarter), second = probe(2 * quarter);
@@ -350,6 +354,22 @@ int runInfo(const RenderCommand& command) {
                 scene.camera.height, (fixed + perSample * fullSamples) * 1e3,
                 fullSamples * (1.0 + secondaryPerSample),
                 raster ? "" : ", plus the BVH build");
+    if (embree) {
+        size_t meshBytes = 0;
+        for (const TriangleMesh& mesh : scene.meshes) meshBytes += mesh.bytes();
+        double imageBytes = double(scene.camera.width) * scene.camera.height * sizeof(Color);
+        double total = double(meshBytes + embree->recordBytes() + embree->embreeBytes()) +
+                       imageBytes;
+        std::printf("BVH build: %.0f ms (Embree, medium quality, %s layout)\n",
+                    embree->buildSeconds() * 1e3, std::string(name(scene.settings.bvh)).c_str());
+        std::printf("memory: about %.1f MB: meshes %.1f, triangle records %.1f, Embree "
+                    "(BVH, vertices) %.1f, the image %.1f%s\n",
+                    total * 1e-6, double(meshBytes) * 1e-6, double(embree->recordBytes()) * 1e-6,
+                    double(embree->embreeBytes()) * 1e-6, imageBytes * 1e-6,
+                    scene.settings.bvh == BvhLayout::Fast && features.triangles > 0
+                        ? "; --bvh compact would save about 35 bytes per triangle"
+                        : "");
+    }
     return 0;
 }
 

@@ -19,6 +19,12 @@ struct TriangleMesh {
     std::vector<uint32_t> materialIds;    // one per triangle, into Scene::materials
 
     size_t triangleCount() const { return triangles.size(); }
+    // What its arrays hold in memory.
+    size_t bytes() const {
+        return positions.capacity() * sizeof(Vec3) + normals.capacity() * sizeof(Vec3) +
+               triangles.capacity() * sizeof(glm::uvec3) +
+               materialIds.capacity() * sizeof(uint32_t);
+    }
 };
 
 struct AnalyticSphere {

@@ -103,6 +103,8 @@ check "info exits 0" test $? -eq 0
 check "info lists transparency" grep -q "^transparency: 1 material (1 refracting)" "$work/info.txt"
 check "info lists fog" grep -q "^fog: on" "$work/info.txt"
 check "info estimates the cost" grep -q "^expected cost at 64x48: about .* ms" "$work/info.txt"
+check "info measures the BVH build" grep -q "^BVH build: [0-9]* ms" "$work/info.txt"
+check "info estimates the memory" grep -q "^memory: about [0-9.]* MB" "$work/info.txt"
 "$illum" info "$scene" > "$work/info-default.txt"
 check "info says no secondary rays for opaque scenes" grep -q "no secondary ray is traced" "$work/info-default.txt"
 
