@@ -38,8 +38,7 @@ struct TileRenderer {
     // Decided once per render: whether meshes are shaded per hit point (Phong), and
     // whether any transmission or fog pass runs.
     bool phongMeshes = surface.shading == ShadingMode::Phong;
-    bool transmissionPasses = (Features & kTransmissionModelFeatures) != 0 &&
-                              transmission.anyWork();
+    bool transmissionPasses = transmission.anyWork();
 
     // Renders the tile; returns its path counters' totals.
     PathCounters renderTile(const Tile& tile, RenderResult& result) const {

@@ -20,7 +20,10 @@ Color shadeFastPhong(const TriangleMesh& mesh, const TriangleRecord& record,
                      const float* weights, const Vec3& faceNormal, const Material& material,
                      const SurfaceContext& context) {
     size_t lightCount = context.lighting.lights.size();
-    std::vector<LightVectors> corner(lightCount), interpolated(lightCount);
+    // Per thread, reused from hit to hit: no allocation per pixel.
+    thread_local std::vector<LightVectors> corner, interpolated;
+    corner.resize(lightCount);
+    interpolated.assign(lightCount, LightVectors{});
     Vec3 normal(0.0f), toViewer(0.0f);
     for (int c = 0; c < 3; ++c) {
         const Vec3& position = mesh.positions[record.vertices[c]];

@@ -12,6 +12,7 @@
 
 #include "engine/scene/camera.h"
 #include "engine/shading/phong.h"
+#include "tests/test_scenes.h"
 
 namespace illum {
 namespace {
@@ -110,14 +111,7 @@ std::optional<Hit> hitTriangle(const Scene& scene, const Vec3 (&p)[3], int x, in
                                float margin) {
     Camera camera(scene.camera, scene.camera.width, scene.camera.height);
     Ray ray = camera.primaryRay(x + 0.5f, y + 0.5f);
-    Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
-    Vec3 q = glm::cross(ray.direction, e2);
-    float det = glm::dot(e1, q);
-    Vec3 s = ray.origin - p[0];
-    float u = glm::dot(s, q) / det;
-    Vec3 r = glm::cross(s, e1);
-    float v = glm::dot(ray.direction, r) / det;
-    float t = glm::dot(e2, r) / det;
+    auto [t, u, v] = testing::crossTriangle(ray, p[0], p[1], p[2]);
     if (t <= 0.0f || u < margin || v < margin || u + v > 1.0f - margin)
         return std::nullopt;
     return Hit{ray.at(t), 1.0f - u - v, u, v, t};

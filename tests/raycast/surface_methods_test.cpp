@@ -8,6 +8,7 @@
 
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/camera.h"
+#include "tests/test_scenes.h"
 
 namespace illum {
 namespace {
@@ -68,14 +69,7 @@ std::optional<Hit> hitTriangle(const Scene& scene, int x, int y) {
     Camera camera(scene.camera, kSize, kSize);
     Ray ray = camera.primaryRay(x + 0.5f, y + 0.5f);
     const std::vector<Vec3>& p = scene.meshes[0].positions;
-    Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
-    Vec3 q = glm::cross(ray.direction, e2);
-    float det = glm::dot(e1, q);
-    Vec3 s = ray.origin - p[0];
-    float u = glm::dot(s, q) / det;
-    Vec3 r = glm::cross(s, e1);
-    float v = glm::dot(ray.direction, r) / det;
-    float t = glm::dot(e2, r) / det;
+    auto [t, u, v] = testing::crossTriangle(ray, p[0], p[1], p[2]);
     // Keep away from the edges, where the two intersectors may disagree.
     if (u < 0.02f || v < 0.02f || u + v > 0.98f) return std::nullopt;
     return Hit{ray.at(t), 1.0f - u - v, u, v};

@@ -8,14 +8,12 @@
 #include <random>
 
 #include "engine/shading/fog.h"
+#include "tests/test_scenes.h"
 
 namespace illum {
 namespace {
 
-Vec3 randomUnit(std::mt19937& random) {
-    std::normal_distribution<float> normal;
-    return glm::normalize(Vec3(normal(random), normal(random), normal(random)));
-}
+using testing::randomUnit;
 
 TEST(Refract, TransmissionVectorObeysSnellsLaw) {
     std::mt19937 random(11);

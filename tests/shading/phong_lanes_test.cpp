@@ -7,13 +7,12 @@
 #include <random>
 #include <vector>
 
+#include "tests/test_scenes.h"
+
 namespace illum {
 namespace {
 
-Vec3 randomUnit(std::mt19937& random) {
-    std::normal_distribution<float> normal;
-    return glm::normalize(Vec3(normal(random), normal(random), normal(random)));
-}
+using testing::randomUnit;
 
 TEST(ShadeLanes, AgreesWithScalarShadeForEveryLightKind) {
     std::mt19937 random(3);
