@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make binutils pkg-config
-          libembree-dev libopenimageio-dev libglm-dev libtbb-dev
+          libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtbb-dev
           nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
           libgtest-dev libbenchmark-dev fonts-dejavu-core
           clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
