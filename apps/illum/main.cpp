@@ -126,6 +126,41 @@ std::string settingsSummary(const Scene& scene, int bitDepth, const std::string&
     return text.str();
 }
 
+// A count for people: 950, 12.3 k, 4.12 M.
+std::string count(uint64_t n) {
+    char text[32];
+    if (n < 10000) {
+        std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
+    } else if (n < 1000000) {
+        std::snprintf(text, sizeof text, "%.1f k", double(n) * 1e-3);
+    } else {
+        std::snprintf(text, sizeof text, "%.2f M", double(n) * 1e-6);
+    }
+    return text;
+}
+
+// The render's one summary line. Ray-cast: every ray traced, primary and secondary
+// apart, and their rate over the render; raster: the pixel samples shaded.
+std::string summaryLine(const RenderStats& stats, bool raster) {
+    char head[256];
+    std::snprintf(head, sizeof head,
+                  "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
+                  raster ? "raster" : "raycast", stats.width, stats.height,
+                  stats.samplesPerPixel, stats.triangles, stats.spheres,
+                  stats.buildSeconds * 1e3, stats.renderSeconds * 1e3);
+    std::string line = head;
+    if (raster) return line + ", " + count(stats.primaryRays) + " samples";
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.1f Mrays/s", stats.megaRaysPerSecond());
+    line += ", " + count(stats.totalRays()) + " rays (" + count(stats.primaryRays) +
+            " primary, " + count(stats.secondaryRays) + " secondary";
+    if (stats.totalInternalReflections > 0) {
+        line += ", of which " + count(stats.totalInternalReflections) +
+                " totally reflected";
+    }
+    return line + "), " + rate;
+}
+
 // A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
 class ProgressBar {
 public:
@@ -157,8 +192,8 @@ private:
 
 int runRender(const RenderCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
-    if (!command.diagnosticsPath.empty()) checkOutputPath(command.diagnosticsPath, 8);
-    if (!command.idsPath.empty()) checkOutputPath(command.idsPath, 8);
+    if (!command.diagnosticsPath.empty()) checkNamedChannelsPath(command.diagnosticsPath);
+    if (!command.idsPath.empty()) checkNamedChannelsPath(command.idsPath);
     bool raster = command.renderer == "raster";
     Scene scene = parseSceneFile(command.scenePath);
     applyOverrides(command, scene);
@@ -202,18 +237,11 @@ int runRender(const RenderCommand& command) {
     }
     if (options.ids) writeIds(command.idsPath, result, writeOptions.metadata);
 
-    const RenderStats& stats = result.stats;
     if (!command.quiet) {
-        std::fprintf(stderr,
-                     "illum: %s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, "
-                     "render %.1f ms, %.1f Mrays/s (primary), %llu secondary rays -> %s\n",
-                     raster ? "raster" : "raycast", stats.width, stats.height,
-                     stats.samplesPerPixel, stats.triangles,
-                     stats.spheres, stats.buildSeconds * 1e3, stats.renderSeconds * 1e3,
-                     stats.megaRaysPerSecond(),
-                     static_cast<unsigned long long>(stats.secondaryRays),
+        std::fprintf(stderr, "illum: %s -> %s\n", summaryLine(result.stats, raster).c_str(),
                      command.outputPath.c_str());
     }
+    const RenderStats& stats = result.stats;
     if (stats.nonFinitePixels > 0) {
         std::fprintf(stderr, "illum: warning: %llu non-finite pixels were set to 0\n",
                      static_cast<unsigned long long>(stats.nonFinitePixels));

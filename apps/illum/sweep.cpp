@@ -250,6 +250,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
 }
 
 int runSweep(const SweepCommand& command) {
+    checkOutputFolder(command.outputDir);
     Scene scene = parseSceneFile(command.scenePath);
     if (command.width > 0) scene.camera.width = command.width;
     if (command.height > 0) scene.camera.height = command.height;

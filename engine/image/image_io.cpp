@@ -38,6 +38,23 @@ std::filesystem::path temporarySibling(const std::string& path) {
     return target.parent_path() / name;
 }
 
+// An OIIO message with the temporary's name replaced by the path the user gave.
+std::string withShownPath(std::string message, const std::string& temporary,
+                          const std::string& shownPath) {
+    for (size_t at = message.find(temporary); at != std::string::npos;
+         at = message.find(temporary, at + shownPath.size())) {
+        message.replace(at, temporary.size(), shownPath);
+    }
+    return message.empty() ? "the image writer failed" : message;
+}
+
+// The finished temporary becomes `path`; a failure names `path`.
+void renameInto(const std::filesystem::path& temporary, const std::string& path) {
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) throw Error("cannot rename into place: " + error.message());
+}
+
 template <typename T>
 std::vector<T> quantize(const Image& image, float maxCode) {
     std::vector<T> codes;
@@ -50,8 +67,9 @@ std::vector<T> quantize(const Image& image, float maxCode) {
     return codes;
 }
 
-void writeFile(const std::filesystem::path& path, const Image& image,
-               const WriteOptions& options, FileKind kind) {
+// Writes `image` to `path` (a temporary); errors name `shownPath`, the user's.
+void writeFile(const std::filesystem::path& path, const std::string& shownPath,
+               const Image& image, const WriteOptions& options, FileKind kind) {
     using OIIO::TypeDesc;
     TypeDesc type = kind == FileKind::LinearFloat ? TypeDesc::FLOAT
                     : options.bitsPerChannel == 16 ? TypeDesc::UINT16
@@ -70,8 +88,8 @@ void writeFile(const std::filesystem::path& path, const Image& image,
 
     std::string name = path.string();
     auto output = OIIO::ImageOutput::create(name);
-    if (!output) throw Error(name + ": cannot create image writer: " + OIIO::geterror());
-    if (!output->open(name, spec)) throw Error(name + ": " + output->geterror());
+    if (!output) throw Error(withShownPath(OIIO::geterror(), name, shownPath));
+    if (!output->open(name, spec)) throw Error(withShownPath(output->geterror(), name, shownPath));
     bool written;
     if (type == TypeDesc::FLOAT) {
         written = output->write_image(TypeDesc::FLOAT, image.pixels().data());
@@ -80,7 +98,9 @@ void writeFile(const std::filesystem::path& path, const Image& image,
     } else {
         written = output->write_image(type, quantize<uint8_t>(image, 255.0f).data());
     }
-    if (!written || !output->close()) throw Error(name + ": " + output->geterror());
+    if (!written || !output->close()) {
+        throw Error(withShownPath(output->geterror(), name, shownPath));
+    }
 }
 
 }  // namespace
@@ -115,7 +135,34 @@ Image mapChannels(const Image& image, Transfer transfer) {
 Image encodeSrgb(const Image& linear) { return mapChannels(linear, linearToSrgb); }
 Image decodeSrgb(const Image& encoded) { return mapChannels(encoded, srgbToLinear); }
 
+namespace {
+
+// The folder `path` would be written into exists, is a folder and takes new files.
+void checkWritableFolder(const std::string& path) {
+    std::filesystem::path target(path);
+    std::filesystem::path folder = target.parent_path();
+    std::string shown = folder.empty() ? std::string(".") : folder.string();
+    if (folder.empty()) folder = ".";
+    std::error_code error;
+    std::filesystem::file_status status = std::filesystem::status(folder, error);
+    if (!std::filesystem::exists(status)) {
+        throw Error(path + ": cannot write: the folder '" + shown + "' does not exist");
+    }
+    if (!std::filesystem::is_directory(status)) {
+        throw Error(path + ": cannot write: '" + shown + "' is not a folder");
+    }
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+        throw Error(path + ": cannot write: the folder '" + shown + "' is not writable");
+    }
+    if (std::filesystem::is_directory(std::filesystem::status(target, error))) {
+        throw Error(path + ": cannot write: it is a folder");
+    }
+}
+
+}  // namespace
+
 void checkOutputPath(const std::string& path, int bitsPerChannel) {
+    checkWritableFolder(path);
     FileKind kind = fileKind(path);
     if (bitsPerChannel != 8 && bitsPerChannel != 16)
         throw Error("--bit-depth: expected 8 or 16, got " + std::to_string(bitsPerChannel));
@@ -123,13 +170,35 @@ void checkOutputPath(const std::string& path, int bitsPerChannel) {
         throw Error(path + ": JPEG stores 8 bits per channel only");
 }
 
+void checkNamedChannelsPath(const std::string& path) {
+    checkWritableFolder(path);
+    if (fileKind(path) != FileKind::LinearFloat) {
+        throw Error(path + ": named channels need an .exr file");
+    }
+}
+
+void checkOutputFolder(const std::string& folder) {
+    std::error_code error;
+    std::filesystem::path existing = std::filesystem::absolute(folder, error);
+    while (!std::filesystem::exists(existing, error) && existing.has_relative_path()) {
+        existing = existing.parent_path();  // the nearest folder that exists
+    }
+    if (!std::filesystem::is_directory(existing, error)) {
+        throw Error(folder + ": cannot write: '" + existing.string() + "' is not a folder");
+    }
+    if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+        throw Error(folder + ": cannot write: the folder '" + existing.string() +
+                    "' is not writable");
+    }
+}
+
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options) {
     checkOutputPath(path, options.bitsPerChannel);
     FileKind kind = fileKind(path);
     std::filesystem::path temporary = temporarySibling(path);
     try {
-        writeFile(temporary, image, options, kind);
-        std::filesystem::rename(temporary, path);
+        writeFile(temporary, path, image, options, kind);
+        renameInto(temporary, path);
     } catch (const std::exception& e) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
@@ -140,9 +209,7 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
 void writeNamedChannels(const std::string& path, int width, int height,
                         const std::vector<std::string>& names, const std::vector<float>& values,
                         const ImageMetadata& metadata) {
-    if (fileKind(path) != FileKind::LinearFloat) {
-        throw Error(path + ": named channels need an .exr file");
-    }
+    checkNamedChannelsPath(path);
     std::filesystem::path temporary = temporarySibling(path);
     try {
         OIIO::ImageSpec spec(width, height, int(names.size()), OIIO::TypeDesc::FLOAT);
@@ -152,9 +219,10 @@ void writeNamedChannels(const std::string& path, int width, int height,
         auto output = OIIO::ImageOutput::create(name);
         if (!output || !output->open(name, spec) ||
             !output->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !output->close()) {
-            throw Error(output ? output->geterror() : OIIO::geterror());
+            throw Error(withShownPath(output ? output->geterror() : OIIO::geterror(), name,
+                                      path));
         }
-        std::filesystem::rename(temporary, path);
+        renameInto(temporary, path);
     } catch (const std::exception& e) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);

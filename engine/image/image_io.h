@@ -35,8 +35,15 @@ std::vector<std::string> readChannelNames(const std::string& path);
 // Reads metadata strings (for tests and `illum`'s own checks).
 ImageMetadata readImageMetadata(const std::string& path);
 
-// Checks that `path`'s extension is writable and the bit depth fits; throws Error if not.
+// Before any work: checks that writeImage can write `path` (a known extension, a bit
+// depth the format stores, an existing writable folder, not itself a folder); throws
+// Error naming `path` as given if not.
 void checkOutputPath(const std::string& path, int bitsPerChannel);
+// The same for writeNamedChannels: an .exr in an existing writable folder.
+void checkNamedChannelsPath(const std::string& path);
+// Checks that `folder` exists as a writable folder or can be created (its nearest
+// existing ancestor is a writable folder).
+void checkOutputFolder(const std::string& folder);
 
 // Display values: every channel clamped to [0, 1] and sRGB-encoded, as a PNG stores
 // them (before quantizing); and back.

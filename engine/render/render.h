@@ -42,14 +42,19 @@ struct RenderStats {
     size_t triangles = 0, spheres = 0;
     double buildSeconds = 0.0;   // BVH build
     double renderSeconds = 0.0;  // tracing and shading, without the build
+    // Rays (docs/scene-format.md, "What the counters count"): primary, one per sample
+    // (the raster path: one fragment sample per pixel sample, no ray); secondary, every
+    // transmission ray traced after a hit, refracted, straight on or totally reflected.
     uint64_t primaryRays = 0;
     uint64_t secondaryRays = 0;             // totals of PathCounters over the image
-    uint64_t totalInternalReflections = 0;
-    uint64_t depthCutoffs = 0;
+    uint64_t totalInternalReflections = 0;  // of the secondary rays, those reflected
+    uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
     uint64_t nonFinitePixels = 0;  // replaced by 0; a test asserts none
 
+    uint64_t totalRays() const { return primaryRays + secondaryRays; }
+    // Every ray traced, primary and secondary, per second of render (without the build).
     double megaRaysPerSecond() const {
-        return renderSeconds > 0.0 ? double(primaryRays) / renderSeconds * 1e-6 : 0.0;
+        return renderSeconds > 0.0 ? double(totalRays()) / renderSeconds * 1e-6 : 0.0;
     }
 };
 

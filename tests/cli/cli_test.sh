@@ -45,6 +45,40 @@ check "non-square spp explained" grep -q "square" "$work/spp.log"
 check "unknown shading rejected" test $? -ne 0
 check "no partial files left" sh -c "! ls -A '$work' | grep -q partial"
 
+# Outputs that cannot be written fail before any work, naming the path as given: the
+# output is checked before the scene is even read (a bad scene is not reported).
+expect_early() {  # expect_early NAME TEXT COMMAND...: exit 1, TEXT in the message
+    local name=$1 text=$2; shift 2
+    "$@" 2> "$work/early.log"
+    check "$name exits 1" test $? -eq 1
+    check "$name explained" grep -qF -- "$text" "$work/early.log"
+    check "$name before the scene is read" sh -c "! grep -q negative_shininess '$work/early.log'"
+}
+expect_early "missing output folder" "$work/no-such-dir/out.png: cannot write: the folder '$work/no-such-dir' does not exist" \
+    "$illum" render "$bad" -o "$work/no-such-dir/out.png"
+mkdir -p "$work/a-folder"
+expect_early "output is a folder" "$work/a-folder: cannot write: it is a folder" \
+    "$illum" render "$bad" -o "$work/a-folder"
+touch "$work/a-file"
+expect_early "output folder is a file" "is not a folder" \
+    "$illum" render "$bad" -o "$work/a-file/out.png"
+expect_early "missing --ids folder" "$work/nowhere/ids.exr: cannot write" \
+    "$illum" render "$bad" -o "$work/x.png" --ids "$work/nowhere/ids.exr"
+expect_early "--diagnostics not exr" "$work/paths.png: named channels need an .exr file" \
+    "$illum" render "$bad" -o "$work/x.png" --diagnostics "$work/paths.png"
+expect_early "missing --diagnostics folder" "$work/nowhere/paths.exr: cannot write" \
+    "$illum" render "$bad" -o "$work/x.png" --diagnostics "$work/nowhere/paths.exr"
+expect_early "compare-transparency output folder" "$work/nowhere/cmp.png: cannot write" \
+    "$illum" compare-transparency "$bad" -o "$work/nowhere/cmp.png"
+expect_early "sweep output under a file" "$work/a-file/sweep: cannot write" \
+    "$illum" sweep "$bad" --vary spp=1 --reference spp=1 -o "$work/a-file/sweep"
+if [ "$(id -u)" -ne 0 ]; then  # root writes anywhere
+    mkdir -p "$work/read-only" && chmod 555 "$work/read-only"
+    expect_early "read-only folder" "is not writable" \
+        "$illum" render "$bad" -o "$work/read-only/out.png"
+fi
+check "early failures leave no file" sh -c "! ls -A '$work' | grep -qE 'partial|^x.png$'"
+
 # Transparency: both models, diagnostics channels, the comparison command.
 glass="$work/glass.json"
 cat > "$glass" <<'JSON'
@@ -59,7 +93,15 @@ cat > "$glass" <<'JSON'
 JSON
 "$illum" render "$glass" -o "$work/glass.png" --diagnostics "$work/paths.exr" 2> "$work/glass.log"
 check "glass render exits 0" test $? -eq 0
-check "glass render counts secondary rays" grep -qE "[1-9][0-9]* secondary rays" "$work/glass.log"
+check "glass render counts secondary rays" grep -qE ", [1-9][0-9.]*( k| M)? secondary" "$work/glass.log"
+# Every ray counted: the total is primary plus secondary, and the rate is of the total.
+"$illum" render "$glass" -o "$work/small.png" --width 32 --height 24 2> "$work/small.log"
+counts=$(sed -nE 's/.*, ([0-9]+) rays \(([0-9]+) primary, ([0-9]+) secondary.*/\1 \2 \3/p' "$work/small.log")
+read -r total primary secondary <<< "$counts"
+check "summary counts 768 primary rays" test "${primary:-0}" -eq 768
+check "summary counts secondary rays" test "${secondary:-0}" -gt 0
+check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primary:-0} + ${secondary:-0} ))
+check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s -> " "$work/small.log"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
     for channel in secondaryRays totalInternalReflections depthCutoffs; do
