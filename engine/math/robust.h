@@ -22,12 +22,27 @@ inline float rayEpsilon(const Vec3& point, const Vec3& rayOrigin) {
     return kRelativeOffset * std::max(magnitude, 1e-30f);
 }
 
-// `point` moved along the unit geometric normal to the side of `direction`, by
-// rayEpsilon; the new ray then starts at t = 0.
+// Below this |cos| between the new direction and the normal, a ray grazes the surface:
+// offsetRayOrigin then stops moving along the ray (it would move far) and tops the
+// clearance up along the normal.
+inline constexpr float kGrazingCosine = 0.25f;
+
+// `point` moved off the surface to the side of `direction` until it clears the surface
+// by `epsilon` along the unit geometric normal; the new ray then starts at t = 0. The
+// move is along `direction` itself, so the new ray lies on the line through the hit
+// point: a mirror or refracted ray keeps the exact geometry of its bounce (a moved
+// origin along the normal would shrink sin(theta) inside a sphere by epsilon / radius at
+// every bounce, and let rays just past the critical angle escape). Only for directions
+// within acos(kGrazingCosine) of the tangent plane does part of the move go along the
+// normal.
 inline Vec3 offsetRayOrigin(const Vec3& point, const Vec3& geometricNormal,
                             const Vec3& direction, float epsilon) {
-    float side = glm::dot(geometricNormal, direction) >= 0.0f ? 1.0f : -1.0f;
-    return point + (side * epsilon) * geometricNormal;
+    float cosine = glm::dot(geometricNormal, direction);
+    float along = std::abs(cosine);
+    if (along >= kGrazingCosine) return point + (epsilon / along) * direction;
+    float side = cosine >= 0.0f ? 1.0f : -1.0f;
+    float normalPart = epsilon * (1.0f - along / kGrazingCosine);
+    return point + (epsilon / kGrazingCosine) * direction + (side * normalPart) * geometricNormal;
 }
 
 }  // namespace illum

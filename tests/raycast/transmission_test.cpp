@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <algorithm>
 
 #include "engine/math/transform.h"
 #include "engine/raycast/render_raycast.h"
@@ -225,6 +227,40 @@ TEST(Fog, SegmentsInsideGlassAreNotFogged) {
     float f = std::exp(-density * (distance - thickness));
     Color expected = f * scene.materials[0].emission + (1.0f - f) * scene.fog.color;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(16, 16)[c], expected[c], 2e-4f);
+}
+
+// Lecture 07 §V.B: inside a glass sphere a ray just past the critical angle meets the
+// surface at the same angle at every bounce, so it stays totally reflected until the
+// depth limit. The eye sits inside, at distance b from the centre, looking across: the
+// one pixel's ray has sin(theta_i) = b / R at every hit. (Rays far from the eye carry
+// the float rounding of their coordinates, a few ulps of the distance, into b.)
+TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
+    const float index = 1.5f;
+    const int maxDepth = 100;
+    // The eye at the origin, as parsed scenes put it (Scene::worldOrigin).
+    for (float radius : {1e-3f, 1.0f, 1e3f}) {
+        for (double margin : {1e-5, 1e-4, 1e-3, -1e-4}) {
+            double sinTheta = (1.0 / index) * (1.0 + margin);  // past the critical angle
+            Scene scene;
+            scene.camera = CameraSettings{Vec3(0.0f), Vec3(1, 0, 0), Vec3(0, 1, 0), 10.0f, 1, 1};
+            scene.materials = {testing::glassMaterial(0.9f, index)};
+            Vec3 centre(0.0f, -float(sinTheta * radius), 0.0f);
+            scene.spheres = {AnalyticSphere{"glass", centre, radius, 0}};
+            scene.settings.maxDepth = maxDepth;
+            RenderOptions options;
+            options.diagnostics = true;
+            PathCounters path = renderRaycast(scene, options).diagnostics.at(0);
+            SCOPED_TRACE(::testing::Message() << "radius " << radius << " margin " << margin);
+            if (margin > 0) {
+                EXPECT_EQ(path.totalInternalReflections, uint32_t(maxDepth));
+                EXPECT_EQ(path.secondaryRays, uint32_t(maxDepth));
+                EXPECT_EQ(path.depthCutoffs, 1u);
+            } else {  // short of it: out through the first surface, into empty space
+                EXPECT_EQ(path.totalInternalReflections, 0u);
+                EXPECT_EQ(path.secondaryRays, 1u);
+            }
+        }
+    }
 }
 
 }  // namespace
