@@ -35,10 +35,48 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
                                 false, MediumStack{}};
     context.transparency = std::any_of(scene.materials.begin(), scene.materials.end(),
                                        [](const Material& m) { return m.transparency > 0.0f; });
+    if (context.transparency) {
+        const std::vector<ShadingMesh>& shading = embree.shadingMeshes();
+        uint32_t firstTriangleId = 0;
+        for (size_t m = 0; m < scene.meshes.size(); ++m) {
+            context.thinTriangles.push_back(thinSheetRecords(scene.meshes[m], shading[m],
+                                                             firstTriangleId, scene.materials));
+            firstTriangleId += uint32_t(scene.meshes[m].triangleCount());
+        }
+        for (const AnalyticSphere& sphere : scene.spheres) {  // closed unless told
+            bool thin = sphere.thin.value_or(
+                scene.materials[sphere.materialId].thin.value_or(false));
+            context.thinSpheres.push_back(thin ? 1 : 0);
+        }
+    }
     if (context.anyWork()) {
-        context.eyeMedia = mediaAroundEye(scene, embree, surface, scene.camera.eye);
+        context.eyeMedia = mediaAroundEye(context, scene.camera.eye);
     }
     return context;
+}
+
+std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
+                                      uint32_t firstTriangleId,
+                                      const std::vector<Material>& materials) {
+    auto transparent = [&](uint32_t materialId) {
+        return materials[materialId].transparency > 0.0f;
+    };
+    if (std::none_of(mesh.materialIds.begin(), mesh.materialIds.end(), transparent)) {
+        return {};
+    }
+    std::vector<uint8_t> closed;  // computed only where no override decides
+    std::vector<uint8_t> thin(shading.records.size(), 0);
+    for (size_t i = 0; i < shading.records.size(); ++i) {
+        const TriangleRecord& record = shading.records[i];
+        if (!transparent(record.materialId)) continue;
+        std::optional<bool> told = mesh.thin ? mesh.thin : materials[record.materialId].thin;
+        if (!told) {
+            if (closed.empty()) closed = closedSurfaces(mesh);
+            told = !closed[record.triangleId - firstTriangleId];
+        }
+        thin[i] = *told ? 1 : 0;
+    }
+    return thin;
 }
 
 Color missColor(const TransmissionContext& context, const MediumStack& media) {
@@ -51,17 +89,25 @@ namespace {
 struct HitFacts {
     const Material* material;
     uint32_t objectId;  // meshes: geometry id; spheres: mesh count + sphere index
+    bool thin;          // a transparent thin sheet: no medium
 };
 
-HitFacts hitFacts(const SurfaceContext& surface, const SurfaceHit& hit) {
+HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
+    const SurfaceContext& surface = *context.surface;
     const Scene& scene = *surface.scene;
     if (hit.geometryId == surface.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
+        bool thin = !context.thinSpheres.empty() && context.thinSpheres[hit.primitiveId];
         return {&scene.materials[sphere.materialId],
-                uint32_t(scene.meshes.size()) + hit.primitiveId};
+                uint32_t(scene.meshes.size()) + hit.primitiveId, thin};
     }
     const TriangleRecord& record = surface.meshes[hit.geometryId].records[hit.primitiveId];
-    return {&scene.materials[record.materialId], hit.geometryId};
+    bool thin = false;
+    if (hit.geometryId < context.thinTriangles.size()) {
+        const std::vector<uint8_t>& sheets = context.thinTriangles[hit.geometryId];
+        thin = !sheets.empty() && sheets[hit.primitiveId];
+    }
+    return {&scene.materials[record.materialId], hit.geometryId, thin};
 }
 
 // N on the incoming side, as the surface is shaded: the interpolated normal for Phong
@@ -110,7 +156,10 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
     bool entering = glm::dot(geometric, ray.direction) < 0.0f;
     MediumStack next = media;
     float nIncident, nRefracted;
-    if (entering) {
+    Vec3 direction = ray.direction;  // the basic model (§V.B-vi), and thin sheets
+    if (facts.thin) {
+        // Nothing entered or left; two parallel interfaces of no thickness bend nothing.
+    } else if (entering) {
         nIncident = media.refractiveIndex();
         nRefracted = facts.material->refractiveIndex;
         next.enter(facts.objectId, nRefracted);
@@ -119,8 +168,7 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
         next.leave(facts.objectId);
         nRefracted = next.refractiveIndex();
     }
-    Vec3 direction = ray.direction;  // the basic model: straight on (§V.B-vi)
-    if (context.model == TransparencyModel::Refract) {
+    if (!facts.thin && context.model == TransparencyModel::Refract) {
         Vec3 toIncident = -ray.direction;
         Vec3 normal = refractionNormal(hit, ray, *context.surface);
         if (std::optional<Vec3> refracted = refract(toIncident, normal, nIncident, nRefracted)) {
@@ -140,19 +188,20 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
 
 }  // namespace
 
-MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
-                           const SurfaceContext& surface, const Vec3& eye) {
+MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) {
     // An oblique direction, unlikely to graze an axis-aligned face.
     Ray ray{eye, glm::normalize(Vec3(0.5773f, 0.6213f, 0.5299f))};
     std::vector<uint32_t> seen, containing;  // objects met; those first met leaving
     std::vector<float> indices;
     RTCRayHit rayHit;
-    for (int crossing = 0; crossing < 1024 && intersect(embree, ray, rayHit); ++crossing) {
+    for (int crossing = 0; crossing < 1024 && intersect(*context.embree, ray, rayHit);
+         ++crossing) {
         SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
                        rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
-        HitFacts facts = hitFacts(surface, hit);
+        HitFacts facts = hitFacts(context, hit);
         Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
-        if (std::find(seen.begin(), seen.end(), facts.objectId) == seen.end()) {
+        if (!facts.thin &&
+            std::find(seen.begin(), seen.end(), facts.objectId) == seen.end()) {
             seen.push_back(facts.objectId);
             bool leaving = glm::dot(geometric, ray.direction) > 0.0f;
             if (leaving && facts.material->transparency > 0.0f) {
@@ -164,7 +213,6 @@ MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
         ray.origin = offsetRayOrigin(position, geometric, ray.direction,
                                      rayEpsilon(position, ray.origin));
     }
-    (void)scene;
     MediumStack media;  // outermost first: the last left is the outermost
     for (size_t i = containing.size(); i-- > 0;) media.enter(containing[i], indices[i]);
     return media;
@@ -176,7 +224,7 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 PathCounters& counters) {
     Color intensity = reflected;
     if (compiledWith(Features, kTransmission) && context.transparency) {
-        HitFacts facts = hitFacts(*context.surface, hit);
+        HitFacts facts = hitFacts(context, hit);
         float kt = facts.material->transparency;  // K_t
         if (kt > 0.0f) {
             Color through;

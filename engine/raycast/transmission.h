@@ -9,8 +9,14 @@
 // on top. So a bubble of air (n = 1) in water goes 1.33 -> 1 and back, and a liquid
 // touching the inside of its glass crosses glass -> air -> liquid through a layer of no
 // thickness, which by Snell's law bends the ray as glass -> liquid would.
+//
+// Thin sheets: a transparent surface with no inside (an open mesh, a quad, a window, or
+// any surface with "thin": true) blends and tints like any other, but its ray goes
+// straight on in the medium it was in: it enters nothing, bends nothing and leaves the
+// fog on.
 
 #include <cstdint>
+#include <vector>
 
 #include "engine/core/model_features.h"
 #include "engine/math/ray.h"
@@ -56,17 +62,27 @@ struct TransmissionContext {
     // The objects the eye is inside (a camera in a glass or under water): where every
     // primary ray starts.
     MediumStack eyeMedia;
+
+    // Which transparent surfaces are thin sheets, by Embree's ids: [geometryId][primID]
+    // for meshes (empty for a mesh with no transparent triangle), [primID] for spheres.
+    std::vector<std::vector<uint8_t>> thinTriangles{};
+    std::vector<uint8_t> thinSpheres{};
 };
+
+// Per record of `shading` (Embree's primID order), 1 where the triangle is transparent
+// and a thin sheet: by the object's "thin", else its material's, else by whether its
+// surface is open (closedSurfaces()). Empty when the mesh has no transparent triangle.
+std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
+                                      uint32_t firstTriangleId,
+                                      const std::vector<Material>& materials);
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface);
 
 // The transparent objects that contain `eye`, innermost last: found once per render by
 // following a ray from the eye out of the scene; an object whose first crossing is a
-// face seen from behind (leaving it) holds the eye. Meshes must be closed for this to
-// mean anything, as for the media themselves.
-MediumStack mediaAroundEye(const Scene& scene, const EmbreeScene& embree,
-                           const SurfaceContext& surface, const Vec3& eye);
+// face seen from behind (leaving it) holds the eye. Thin sheets hold nothing.
+MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye);
 
 // The intensity seen along `ray` (travelling through `media`) at its hit, given the hit
 // surface's own shading I_refl: the K_t blend with the transmitted ray, then fog over the

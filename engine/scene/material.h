@@ -1,6 +1,7 @@
 #pragma once
 // Surface coefficients of Lecture 07 §IV-V. Colours are linear RGB.
 
+#include <optional>
 #include <string>
 
 #include "engine/math/types.h"
@@ -21,6 +22,10 @@ struct Material {
     float transparency = 0.0f;      // K_t in [0, 1]; 0 is opaque
     Color transmissionFilter{1.0f}; // MTL Tf: tints light passing through, in [0, 1]
     float refractiveIndex = 1.0f;   // n of the material's inside; > 0
+    // Transparent surfaces: true makes them thin sheets (blend and tint, no medium, no
+    // bending), false media; unset: decided by the surface's shape (closedSurfaces()).
+    // An object's own "thin" comes first.
+    std::optional<bool> thin{};
 };
 
 }  // namespace illum

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
 
 namespace illum {
 namespace {
@@ -147,6 +150,96 @@ void computeVertexNormals(TriangleMesh& mesh) {
         bool usable = std::isfinite(length) && length > 0.0;
         mesh.normals[i] = usable ? Vec3(sums[i] / length) : Vec3(0, 0, 1);
     }
+}
+
+namespace {
+
+// Vertex indices with one index per distinct position (-0 and +0 alike).
+std::vector<uint32_t> weldByPosition(const TriangleMesh& mesh) {
+    struct Hash {
+        size_t operator()(const glm::uvec3& k) const {
+            return size_t(k.x) * 0x9E3779B97F4A7C15ull ^ size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^
+                   size_t(k.z) * 0x165667B19E3779F9ull;
+        }
+    };
+    std::unordered_map<glm::uvec3, uint32_t, Hash> ids;
+    ids.reserve(mesh.positions.size());
+    std::vector<uint32_t> welded(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        Vec3 p = mesh.positions[i] + Vec3(0.0f);  // -0 becomes +0
+        glm::uvec3 bits;
+        std::memcpy(&bits, &p, sizeof bits);
+        welded[i] = ids.emplace(bits, uint32_t(ids.size())).first->second;
+    }
+    return welded;
+}
+
+uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+}  // namespace
+
+std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
+    std::vector<uint32_t> welded = weldByPosition(mesh);
+    struct Edge {
+        uint64_t key;       // lower vertex << 32 | higher vertex
+        bool forward;       // lower -> higher in the triangle's winding
+        uint32_t triangle;
+    };
+    std::vector<Edge> edges;
+    edges.reserve(mesh.triangles.size() * 3);
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3& tri = mesh.triangles[t];
+        uint32_t v[3] = {welded[tri[0]], welded[tri[1]], welded[tri[2]]};
+        if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;  // degenerate
+        for (int k = 0; k < 3; ++k) {
+            uint32_t a = v[k], b = v[(k + 1) % 3];
+            edges.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), a < b, t});
+        }
+    }
+    std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+        return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+    });
+    std::vector<uint32_t> parent(mesh.triangles.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    std::vector<uint8_t> open(mesh.triangles.size(), 0);
+    for (size_t first = 0; first < edges.size();) {
+        size_t last = first;
+        while (last < edges.size() && edges[last].key == edges[first].key) ++last;
+        // Closed and consistently wound here: two uses, one each way.
+        bool manifold = last - first == 2 && edges[first].forward != edges[first + 1].forward;
+        for (size_t i = first; i < last; ++i) {
+            if (!manifold) open[edges[i].triangle] = 1;
+            parent[findRoot(parent, edges[i].triangle)] = findRoot(parent, edges[first].triangle);
+        }
+        first = last;
+    }
+    // A closed surface must enclose a volume: a sheet modelled with two sides is closed
+    // edge by edge but has no inside. Volume and area per surface, in double.
+    std::vector<double> volume(mesh.triangles.size(), 0.0), area(mesh.triangles.size(), 0.0);
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3& tri = mesh.triangles[t];
+        uint32_t root = findRoot(parent, t);
+        glm::dvec3 o(mesh.positions[mesh.triangles[root][0]]);  // near: little cancellation
+        glm::dvec3 a = glm::dvec3(mesh.positions[tri[0]]) - o,
+                   b = glm::dvec3(mesh.positions[tri[1]]) - o,
+                   c = glm::dvec3(mesh.positions[tri[2]]) - o;
+        volume[root] += glm::dot(a, glm::cross(b, c)) / 6.0;
+        area[root] += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    std::vector<uint8_t> openComponent(mesh.triangles.size(), 0);
+    for (uint32_t t = 0; t < open.size(); ++t) {
+        uint32_t root = findRoot(parent, t);
+        // A sphere encloses 0.094 A^1.5; a flat sheet nothing but rounding.
+        if (open[t] || std::abs(volume[root]) <= 1e-9 * std::pow(area[root], 1.5)) {
+            openComponent[root] = 1;
+        }
+    }
+    std::vector<uint8_t> closed(mesh.triangles.size());
+    for (uint32_t t = 0; t < closed.size(); ++t) closed[t] = !openComponent[findRoot(parent, t)];
+    return closed;
 }
 
 }  // namespace illum

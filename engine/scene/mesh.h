@@ -4,6 +4,7 @@
 // is world space shifted so that Scene::worldOrigin (the camera eye) is at (0, 0, 0).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct TriangleMesh {
     std::vector<Vec3> normals;            // unit, one per position (computed if missing)
     std::vector<glm::uvec3> triangles;    // indices into positions/normals
     std::vector<uint32_t> materialIds;    // one per triangle, into Scene::materials
+    // The scene file's "thin" for this object: a transparent surface that blends and
+    // tints but is no medium (docs/scene-format.md, Thin sheets). Unset: decided per
+    // triangle by its material's "thin", else by closedSurfaces().
+    std::optional<bool> thin{};
 
     size_t triangleCount() const { return triangles.size(); }
     // What its arrays hold in memory.
@@ -32,7 +37,16 @@ struct AnalyticSphere {
     Vec3 center{0.0f};  // scene space (relative to Scene::worldOrigin)
     float radius = 1.0f;
     uint32_t materialId = 0;
+    std::optional<bool> thin{};  // as TriangleMesh::thin; unset: closed, a medium
 };
+
+// Per triangle, 1 where the triangle's surface is closed: the triangles joined to it
+// through shared edges (vertices matched by position, so split normals do not open a
+// mesh) use every edge exactly twice, once in each direction (consistent winding). A
+// closed surface has an inside and can be a medium; an open one (a quad, a window, a
+// mesh with holes) is a thin sheet, and so is a surface that encloses no volume (a
+// sheet modelled with two sides, back to back).
+std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh);
 
 // Builders for the built-in primitives, in object space (the caller transforms).
 // A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.

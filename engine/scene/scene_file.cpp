@@ -475,7 +475,7 @@ std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin)
 Material readMaterial(const Value& value, const std::string& name) {
     ObjectReader object(
         value, {"ambient", "diffuse", "specular", "shininess", "emission", "specularForm",
-                "transparency", "refractiveIndex", "transmissionFilter"});
+                "transparency", "refractiveIndex", "transmissionFilter", "thin"});
     Material material;
     material.name = name;
     if (auto v = object.find("ambient")) material.ambient = readColor(*v);
@@ -494,6 +494,7 @@ Material readMaterial(const Value& value, const std::string& name) {
     if (auto v = object.find("transmissionFilter")) {
         material.transmissionFilter = readColor(*v, kUnit);
     }
+    if (auto v = object.find("thin")) material.thin = readBool(*v);
     return material;
 }
 
@@ -589,7 +590,7 @@ std::vector<std::string_view> objectKeys(MaterialKey material,
                                          std::initializer_list<std::string_view> extra) {
     std::vector<std::string_view> keys = {"type"};
     if (material == MaterialKey::One) keys.push_back("material");
-    keys.insert(keys.end(), {"name", "transform"});
+    keys.insert(keys.end(), {"name", "transform", "thin"});
     keys.insert(keys.end(), extra);
     return keys;
 }
@@ -603,6 +604,7 @@ struct ObjectCommon {
         if (auto v = object.find("material")) materialId = readMaterialId(*v, context);
         if (auto v = object.find("name")) name = readString(*v);
         if (auto v = object.find("transform")) transform = readTransform(*v);
+        if (auto v = object.find("thin")) thin = readBool(*v);
         sceneFromObject = glm::translate(glm::dmat4(1.0), -context.worldOrigin) *
                           worldFromObject(transform);
     }
@@ -612,6 +614,7 @@ struct ObjectCommon {
     std::optional<uint32_t> materialId;
     std::optional<std::string> name;
     ObjectTransform transform;
+    std::optional<bool> thin;  // TriangleMesh::thin, AnalyticSphere::thin
     // Object space to scene space (world space minus Scene::worldOrigin), in double.
     glm::dmat4 sceneFromObject{1.0};
 };
@@ -630,6 +633,7 @@ void addMesh(TriangleMesh mesh, const ObjectCommon& common,
              const std::string& defaultName, Scene& scene,
              const glm::dmat4& objectFromMesh = glm::dmat4(1.0)) {
     mesh.name = common.name.value_or(defaultName);
+    mesh.thin = common.thin;
     checkTriangleBudget(common.value, scene, mesh.triangleCount());
     if (!transformMesh(mesh, common.sceneFromObject * objectFromMesh)) {
         common.value.fail(
@@ -659,6 +663,7 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
     ObjSource source{resolveMeshPath(file, context), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string()};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
+    scene.meshes.back().thin = common.thin;  // loadObjMesh adds one mesh
     checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
 }
 
@@ -697,6 +702,7 @@ void readSphereObject(const Value& value, const SceneContext& context, Scene& sc
     sphere.center = Vec3(center);
     sphere.radius = float(shape.radius * scale.x);
     sphere.materialId = common.materialId.value_or(0);
+    sphere.thin = common.thin;
     scene.spheres.push_back(sphere);
 }
 

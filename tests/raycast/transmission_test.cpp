@@ -263,5 +263,84 @@ TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
     }
 }
 
+// Thin sheets: a transparent quad standing in fog between the camera and a lit wall.
+// The pane is open, so it is no medium: what is seen through it is fogged as if the
+// pane were not there, and it bends nothing whatever its refractive index.
+Scene paneInFog(std::optional<float> paneKt) {
+    Scene scene;
+    scene.camera = CameraSettings{Vec3(0, 1, 6), Vec3(0, 1, 0), Vec3(0, 1, 0), 50.0f, 64, 48};
+    scene.ambientIntensity = Color(0.2f);
+    scene.background = Color(0.1f, 0.1f, 0.3f);
+    scene.lights = {PointLight{Color(0.9f), Vec3(2, 4, 5), Attenuation{}}};
+    Material pane = testing::glassMaterial(paneKt.value_or(0.0f), 1.5f);
+    pane.ambient = Color(0.3f, 0.1f, 0.1f);
+    pane.diffuse = Color(0.4f, 0.2f, 0.2f);
+    scene.materials = {matte(Color(0.7f)), matte(Color(0.2f, 0.6f, 0.2f)), pane};
+    scene.meshes.push_back(placed(makeCheckerboard(Vec2(12, 12), glm::ivec2(6, 6), 0, 1),
+                                  Transform{}));
+    scene.meshes.push_back(placed(makeBox(Vec3(6, 3, 0.2f), 1),
+                                  Transform{Vec3(0, 1.5f, -3), Vec3(0.0f), Vec3(1.0f)}));
+    if (paneKt) {  // upright, facing the camera, covering part of the view
+        scene.meshes.push_back(placed(makeQuad(Vec2(2.5f, 1.6f), 2),
+                                      Transform{Vec3(0.4f, 1.2f, 2), Vec3(80, 10, 0),
+                                                Vec3(1.0f)}));
+    }
+    scene.fog = Fog{0.15f, Color(0.6f, 0.6f, 0.65f), true};
+    return scene;
+}
+
+float maxDifference(const Image& a, const Image& b) {
+    float worst = 0.0f;
+    for (size_t i = 0; i < a.pixels().size(); ++i) {
+        Vec3 d = glm::abs(a.pixels()[i] - b.pixels()[i]);
+        worst = std::max({worst, d.x, d.y, d.z});
+    }
+    return worst;
+}
+
+TEST(ThinSheets, AClearPaneInFogIsInvisible) {
+    Image without = renderRaycast(paneInFog(std::nullopt)).image;
+    RenderResult clear = renderRaycast(paneInFog(1.0f));
+    EXPECT_GT(clear.stats.secondaryRays, 500u);  // the pane covers part of the view
+    EXPECT_LT(maxDifference(clear.image, without), 1e-4f);
+}
+
+TEST(ThinSheets, APaneBlendsItsOwnShadingWithTheFoggedViewBehindIt) {
+    // Per pixel, fog over the two segments composes to fog over their sum, so a pane
+    // with K_t = 1/2 shows exactly the mean of an opaque pane and no pane.
+    Image without = renderRaycast(paneInFog(std::nullopt)).image;
+    Image opaque = renderRaycast(paneInFog(0.0f)).image;
+    Image half = renderRaycast(paneInFog(0.5f)).image;
+    Image mean(half.width(), half.height());
+    for (int y = 0; y < mean.height(); ++y) {
+        for (int x = 0; x < mean.width(); ++x) {
+            mean.at(x, y) = 0.5f * (opaque.at(x, y) + without.at(x, y));
+        }
+    }
+    EXPECT_LT(maxDifference(half, mean), 1e-4f);
+    EXPECT_GT(maxDifference(half, without), 0.05f);  // the pane is seen
+}
+
+TEST(ThinSheets, ThinFalseMakesThePaneAMediumAgain) {
+    Image without = renderRaycast(paneInFog(std::nullopt)).image;
+    Scene medium = paneInFog(1.0f);
+    medium.meshes.back().thin = false;  // the object's override
+    // Seen through a "medium" that is never left, the wall is unfogged: far off.
+    EXPECT_GT(maxDifference(renderRaycast(medium).image, without), 0.05f);
+}
+
+TEST(ThinSheets, AMaterialMakesAClosedSlabThin) {
+    Scene slab = paneInFog(std::nullopt);
+    Material glass = testing::glassMaterial(1.0f, 1.5f);
+    slab.materials.push_back(glass);
+    slab.meshes.push_back(placed(makeBox(Vec3(2.5f, 1.6f, 0.3f), 3),
+                                 Transform{Vec3(0.4f, 1.2f, 2), Vec3(0, 10, 0), Vec3(1.0f)}));
+    Image without = renderRaycast(paneInFog(std::nullopt)).image;
+    // A closed slab is a medium: it refracts, and its inside is unfogged.
+    EXPECT_GT(maxDifference(renderRaycast(slab).image, without), 0.01f);
+    slab.materials.back().thin = true;
+    EXPECT_LT(maxDifference(renderRaycast(slab).image, without), 1e-4f);
+}
+
 }  // namespace
 }  // namespace illum

@@ -223,5 +223,66 @@ TEST(ComputeVertexNormals, DegenerateAndUnusedVerticesGetPlusZ) {
     for (const Vec3& n : mesh.normals) EXPECT_EQ(n, Vec3(0, 0, 1));
 }
 
+// A mesh that is all one value of closedSurfaces().
+bool allClosed(const TriangleMesh& mesh) {
+    std::vector<uint8_t> closed = closedSurfaces(mesh);
+    return std::all_of(closed.begin(), closed.end(), [](uint8_t c) { return c == 1; });
+}
+bool allOpen(const TriangleMesh& mesh) {
+    std::vector<uint8_t> closed = closedSurfaces(mesh);
+    return std::all_of(closed.begin(), closed.end(), [](uint8_t c) { return c == 0; });
+}
+
+// Two meshes as one, as an OBJ file with several objects is.
+TriangleMesh merged(TriangleMesh a, const TriangleMesh& b) {
+    uint32_t offset = uint32_t(a.positions.size());
+    a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+    a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
+    for (glm::uvec3 t : b.triangles) a.triangles.push_back(t + glm::uvec3(offset));
+    a.materialIds.insert(a.materialIds.end(), b.materialIds.begin(), b.materialIds.end());
+    return a;
+}
+
+TEST(ClosedSurfaces, BoxesAndSpheresAreClosedQuadsAndCheckerboardsOpen) {
+    // The box's faces have vertices of their own (split normals): matched by position.
+    EXPECT_TRUE(allClosed(makeBox(Vec3(1, 2, 3), 0)));
+    EXPECT_TRUE(allClosed(tessellateSphere(Vec3(0.0f), 1.0f, 24, 0)));
+    EXPECT_TRUE(allOpen(makeQuad(Vec2(1, 1), 0)));
+    EXPECT_TRUE(allOpen(makeCheckerboard(Vec2(2, 2), glm::ivec2(4, 3), 0, 1)));
+}
+
+TEST(ClosedSurfaces, AFlippedFaceOrAMissingFaceOpensTheBox) {
+    TriangleMesh flipped = makeBox(Vec3(1.0f), 0);
+    std::swap(flipped.triangles[0].y, flipped.triangles[0].z);  // inconsistent winding
+    EXPECT_TRUE(allOpen(flipped));
+    TriangleMesh holed = makeBox(Vec3(1.0f), 0);
+    holed.triangles.pop_back();
+    holed.materialIds.pop_back();
+    EXPECT_TRUE(allOpen(holed));
+}
+
+TEST(ClosedSurfaces, DecidesPerConnectedSurface) {
+    TriangleMesh box = makeBox(Vec3(1.0f), 0), quad = makeQuad(Vec2(4, 4), 1);
+    for (Vec3& p : quad.positions) p.y -= 2.0f;  // apart from the box
+    TriangleMesh both = merged(box, quad);
+    std::vector<uint8_t> closed = closedSurfaces(both);
+    for (size_t t = 0; t < both.triangles.size(); ++t) {
+        EXPECT_EQ(closed[t], t < box.triangles.size() ? 1 : 0) << "triangle " << t;
+    }
+}
+
+TEST(ClosedSurfaces, ADoubleSidedSheetOrAFinIsNotClosed) {
+    // A quad and its reverse use each edge once each way, but enclose nothing: a sheet
+    // modelled with two sides, which must not become a medium of no thickness.
+    TriangleMesh sheet = makeQuad(Vec2(1, 1), 0);
+    TriangleMesh back = sheet;
+    for (glm::uvec3& t : back.triangles) std::swap(t.y, t.z);
+    EXPECT_TRUE(allOpen(merged(sheet, back)));
+    // Three faces on one edge.
+    EXPECT_TRUE(allOpen(merged(merged(sheet, back), sheet)));
+    // A box squashed to a tenth of a millimetre per metre still has an inside.
+    EXPECT_TRUE(allClosed(makeBox(Vec3(1.0f, 1e-4f, 1.0f), 0)));
+}
+
 }  // namespace
 }  // namespace illum

@@ -311,6 +311,27 @@ TEST(SceneFile, QuadAndPlane) {
         expectNear(n, Vec3(0, 0, 1));  // +y about x
 }
 
+TEST(SceneFile, ThinOnMaterialsAndObjects) {
+    Scene scene = parseWith(R"("materials": {"pane": {"transparency": 0.5, "thin": true},
+                                             "slab": {"transparency": 0.5, "thin": false},
+                                             "glass": {"transparency": 0.5}},
+        "objects": [{"type": "quad", "material": "glass", "thin": false},
+                    {"type": "box", "material": "glass", "thin": true},
+                    {"type": "sphere", "material": "glass", "thin": true},
+                    {"type": "quad", "material": "pane"},
+                    {"type": "mesh", "file": "tetra.obj", "thin": true}])");
+    EXPECT_EQ(materialNamed(scene, "pane").thin, std::optional<bool>(true));
+    EXPECT_EQ(materialNamed(scene, "slab").thin, std::optional<bool>(false));
+    EXPECT_EQ(materialNamed(scene, "glass").thin, std::nullopt);  // decided by the shape
+    ASSERT_EQ(scene.meshes.size(), 4u);
+    EXPECT_EQ(scene.meshes[0].thin, std::optional<bool>(false));
+    EXPECT_EQ(scene.meshes[1].thin, std::optional<bool>(true));
+    EXPECT_EQ(scene.meshes[2].thin, std::nullopt);
+    EXPECT_EQ(scene.meshes[3].thin, std::optional<bool>(true));  // an OBJ file
+    ASSERT_EQ(scene.spheres.size(), 1u);
+    EXPECT_EQ(scene.spheres[0].thin, std::optional<bool>(true));
+}
+
 TEST(SceneFile, BoxSizeAndMirroredBoxStaysOutward) {
     Scene scene = parseWith(R"("materials": {"red": {}}, "objects": [
         {"type": "box", "size": [1, 2, 3], "material": "red"},
@@ -946,6 +967,8 @@ const BadScene kBadScenes[] = {
      "missing required field"},
     {"fog_negative_density", "", "fog.density", "expected a number >= 0, got -0.1"},
     {"fog_background_not_bool", "", "fog.background", "expected a boolean, got a string"},
+    {"thin_not_bool", "", "materials.pane.thin", "expected a boolean, got a string"},
+    {"object_thin_not_bool", "", "objects[1].thin", "expected a boolean, got a number"},
     {"missing_obj", "", "objects[0].file", "cannot open mesh file"},
     {"obj_wrong_extension", "", "objects[0].file", "expected a .obj or .obj.gz file"},
     {"obj_missing_file_key", "", "objects[0].file", "missing required field"},
