@@ -19,3 +19,12 @@ target_compile_definitions(illum_bench_features PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench_features PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Without the models (a user's clone has no ../shared), each benchmark says so in one line.
+if(ILLUM_BUILD_TESTS)
+    add_test(NAME bench_missing_models
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench/missing_models_test.sh
+                     ${CMAKE_CURRENT_BINARY_DIR}/missing-models
+                     $<TARGET_FILE:illum_bench> $<TARGET_FILE:illum_bench_features>
+                     $<TARGET_FILE:illum_bench_raster>)
+endif()

@@ -99,15 +99,15 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "illum_bench_features: unknown argument '%s'\n", argv[1]);
         return 2;
     }
+    const char* conference = "/conference/conference.obj.gz";
+    if (!bench::modelsPresent("illum_bench_features", options, {conference})) return 1;
     bench::BenchScene base;
     try {
-        base = bench::loadBenchScene("conference",
-                                     options.modelsDir + "/conference/conference.obj.gz",
+        base = bench::loadBenchScene("conference", options.modelsDir + conference,
                                      bench::Framing::ConferenceCorner, options.width,
                                      options.height, options.threads);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_bench_features: %s\n(pass --models DIR with the models)\n",
-                     e.what());
+        std::fprintf(stderr, "illum_bench_features: %s\n", e.what());
         return 1;
     }
     const Scene& opaque = base.scene;

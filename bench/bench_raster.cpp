@@ -62,6 +62,8 @@ void addReference(BenchScene& bench, const Options& options) {
     bench.reference = encodeSrgb(renderRaycast(reference, renderOptions).image);
 }
 
+constexpr const char* kBunny = "/bunny/stanford-bunny.obj";  // under --models
+
 std::vector<BenchScene> loadScenes(const Options& options) {
     std::vector<BenchScene> scenes;
     auto sized = [&](Scene scene) {
@@ -85,7 +87,7 @@ std::vector<BenchScene> loadScenes(const Options& options) {
     {
         Scene scene;
         scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
-        loadObjMesh(options.common.modelsDir + "/bunny/stanford-bunny.obj", Mat4(1.0f), "bunny", scene);
+        loadObjMesh(options.common.modelsDir + kBunny, Mat4(1.0f), "bunny", scene);
         scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.3f), Vec3(-0.017f, 0.11f, 0.0f),
                                       Vec3(0, 1, 0), 36.0f};
         scene.ambientIntensity = Color(0.2f);
@@ -204,13 +206,14 @@ Options parseOptions(int& argc, char** argv) {
 
 int main(int argc, char** argv) {
     Options options = parseOptions(argc, argv);
+    if (!bench::modelsPresent("illum_bench_raster", options.common, {kBunny})) return 1;
     bench::initializeInterleaved(argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     std::vector<BenchScene> scenes;
     try {
         scenes = loadScenes(options);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_bench_raster: %s\n(pass --models DIR with the models)\n", e.what());
+        std::fprintf(stderr, "illum_bench_raster: %s\n", e.what());
         return 1;
     }
     std::map<std::string, Measured> errors;

@@ -60,6 +60,11 @@ void coldHeap() {
 #endif
 }
 
+// The models, under --models.
+constexpr const char* kConference = "/conference/conference.obj.gz";
+constexpr const char* kArmadillo = "/armadillo/armadillo.obj.gz";
+constexpr const char* kSponza = "/sponza-dabrovic/sponza.obj";
+
 std::vector<BenchScene> loadScenes(const Options& options) {
     const bench::CommonOptions& o = options.common;
     std::vector<BenchScene> scenes;
@@ -69,9 +74,9 @@ std::vector<BenchScene> loadScenes(const Options& options) {
         bench::Framing framing;
     };
     for (const Source& source :
-         {Source{"conference", "/conference/conference.obj.gz", bench::Framing::ConferenceCorner},
-          Source{"armadillo", "/armadillo/armadillo.obj.gz", bench::Framing::ObjectFront},
-          Source{"sponza", "/sponza-dabrovic/sponza.obj", bench::Framing::SponzaAtrium}}) {
+         {Source{"conference", kConference, bench::Framing::ConferenceCorner},
+          Source{"armadillo", kArmadillo, bench::Framing::ObjectFront},
+          Source{"sponza", kSponza, bench::Framing::SponzaAtrium}}) {
         scenes.push_back(bench::loadBenchScene(source.name, o.modelsDir + source.path,
                                                source.framing, o.width, o.height, o.threads,
                                                options.bvh));
@@ -254,7 +259,7 @@ int measureMemory(const Options& options) {
     bool peakReset = static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5");
     size_t before = statusBytes("VmRSS");
     BenchScene b = bench::loadBenchScene("armadillo",
-                                         o.modelsDir + "/armadillo/armadillo.obj.gz",
+                                         o.modelsDir + kArmadillo,
                                          bench::Framing::ObjectFront, o.width, o.height, o.threads,
                                          options.bvh);
     size_t afterBuild = statusBytes("VmHWM");
@@ -320,10 +325,17 @@ Options parseOptions(int& argc, char** argv) {
 
 int main(int argc, char** argv) {
     Options options = parseOptions(argc, argv);
-    try {
-        if (options.memory) return measureMemory(options);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
+    if (options.memory) {
+        if (!bench::modelsPresent("illum_bench", options.common, {kArmadillo})) return 1;
+        try {
+            return measureMemory(options);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "illum_bench: %s\n", e.what());
+            return 1;
+        }
+    }
+    if (!bench::modelsPresent("illum_bench", options.common,
+                              {kConference, kArmadillo, kSponza})) {
         return 1;
     }
     bench::initializeInterleaved(argc, argv);
@@ -332,7 +344,7 @@ int main(int argc, char** argv) {
     try {
         scenes = loadScenes(options);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_bench: %s\n(pass --models DIR with the models)\n", e.what());
+        std::fprintf(stderr, "illum_bench: %s\n", e.what());
         return 1;
     }
     for (const BenchScene& b : scenes) {

@@ -4,8 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -64,6 +67,26 @@ void parseCommonOptions(int& argc, char** argv, CommonOptions& options, Extra ex
         }
     }
     argc = kept;
+}
+
+// Before any work: whether every model the benchmark reads (paths relative to
+// --models) is there. If one is not, prints one line naming it and --models, and
+// returns false; the caller exits non-zero. The models are not in the repository
+// (README.md, Benchmarks, says where they come from).
+inline bool modelsPresent(const char* program, const CommonOptions& options,
+                          std::initializer_list<const char*> relativePaths) {
+    for (const char* relative : relativePaths) {
+        std::string path = options.modelsDir + relative;
+        std::error_code error;
+        if (!std::filesystem::is_regular_file(path, error)) {
+            std::fprintf(stderr,
+                         "%s: model %s not found; pass --models DIR, the folder of the "
+                         "benchmark models (README.md, Benchmarks)\n",
+                         program, path.c_str());
+            return false;
+        }
+    }
+    return true;
 }
 
 // benchmark::Initialize with the repetitions of all benchmarks interleaved in random
