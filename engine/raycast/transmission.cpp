@@ -43,10 +43,8 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
                                                              firstTriangleId, scene.materials));
             firstTriangleId += uint32_t(scene.meshes[m].triangleCount());
         }
-        for (const AnalyticSphere& sphere : scene.spheres) {  // closed unless told
-            bool thin = sphere.thin.value_or(
-                scene.materials[sphere.materialId].thin.value_or(false));
-            context.thinSpheres.push_back(thin ? 1 : 0);
+        for (const AnalyticSphere& sphere : scene.spheres) {
+            context.thinSpheres.push_back(isThinSheet(sphere, scene.materials) ? 1 : 0);
         }
     }
     if (context.anyWork()) {
@@ -58,25 +56,13 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
 std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
                                       uint32_t firstTriangleId,
                                       const std::vector<Material>& materials) {
-    auto transparent = [&](uint32_t materialId) {
-        return materials[materialId].transparency > 0.0f;
-    };
-    if (std::none_of(mesh.materialIds.begin(), mesh.materialIds.end(), transparent)) {
-        return {};
+    std::vector<uint8_t> byTriangle = thinSheetTriangles(mesh, materials);
+    if (byTriangle.empty()) return {};
+    std::vector<uint8_t> byRecord(shading.records.size());
+    for (size_t i = 0; i < byRecord.size(); ++i) {
+        byRecord[i] = byTriangle[shading.records[i].triangleId - firstTriangleId];
     }
-    std::vector<uint8_t> closed;  // computed only where no override decides
-    std::vector<uint8_t> thin(shading.records.size(), 0);
-    for (size_t i = 0; i < shading.records.size(); ++i) {
-        const TriangleRecord& record = shading.records[i];
-        if (!transparent(record.materialId)) continue;
-        std::optional<bool> told = mesh.thin ? mesh.thin : materials[record.materialId].thin;
-        if (!told) {
-            if (closed.empty()) closed = closedSurfaces(mesh);
-            told = !closed[record.triangleId - firstTriangleId];
-        }
-        thin[i] = *told ? 1 : 0;
-    }
-    return thin;
+    return byRecord;
 }
 
 Color missColor(const TransmissionContext& context, const MediumStack& media) {

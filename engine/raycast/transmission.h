@@ -69,9 +69,7 @@ struct TransmissionContext {
     std::vector<uint8_t> thinSpheres{};
 };
 
-// Per record of `shading` (Embree's primID order), 1 where the triangle is transparent
-// and a thin sheet: by the object's "thin", else its material's, else by whether its
-// surface is open (closedSurfaces()). Empty when the mesh has no transparent triangle.
+// thinSheetTriangles() (mesh.h) per record of `shading`, in Embree's primID order.
 std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
                                       uint32_t firstTriangleId,
                                       const std::vector<Material>& materials);

@@ -38,6 +38,16 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         f.transparentMaterials += m.transparency > 0.0f;
         f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
     }
+    if (f.transparentMaterials > 0) {
+        for (const TriangleMesh& mesh : scene.meshes) {
+            for (uint8_t thin : thinSheetTriangles(mesh, scene.materials)) {
+                f.thinSheetTriangles += thin;
+            }
+        }
+        for (const AnalyticSphere& sphere : scene.spheres) {
+            f.thinSpheres += isThinSheet(sphere, scene.materials);
+        }
+    }
     f.fog = scene.fog.enabled();
     f.vertexShading = scene.settings.shading != ShadingMode::Phong && scene.triangleCount() > 0;
     f.triangles = scene.triangleCount();
@@ -71,6 +81,13 @@ std::vector<std::string> SceneFeatures::describe() const {
                               std::to_string(refractiveMaterials) + " refracting" +
                               "); transmission rays only from these"
                         : "transparency: none; no secondary ray is traced");
+    if (transparentMaterials > 0) {
+        lines.push_back(thinSheetTriangles + thinSpheres > 0
+                            ? "thin sheets: " + count(thinSheetTriangles, "triangles") + ", " +
+                                  count(thinSpheres, "spheres") +
+                                  " (open or \"thin\": they blend and tint, no medium)"
+                            : "thin sheets: none; every transparent surface is a medium");
+    }
     lines.push_back(fog ? "fog: on" : "fog: none");
     return lines;
 }

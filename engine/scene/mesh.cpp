@@ -242,4 +242,32 @@ std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
     return closed;
 }
 
+std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
+                                        const std::vector<Material>& materials) {
+    auto transparent = [&](uint32_t materialId) {
+        return materials[materialId].transparency > 0.0f;
+    };
+    if (std::none_of(mesh.materialIds.begin(), mesh.materialIds.end(), transparent)) {
+        return {};
+    }
+    std::vector<uint8_t> closed;  // computed only where no override decides
+    std::vector<uint8_t> thin(mesh.triangles.size(), 0);
+    for (size_t t = 0; t < thin.size(); ++t) {
+        uint32_t materialId = mesh.materialIds[t];
+        if (!transparent(materialId)) continue;
+        std::optional<bool> told = mesh.thin ? mesh.thin : materials[materialId].thin;
+        if (!told) {
+            if (closed.empty()) closed = closedSurfaces(mesh);
+            told = !closed[t];
+        }
+        thin[t] = *told ? 1 : 0;
+    }
+    return thin;
+}
+
+bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& materials) {
+    const Material& material = materials[sphere.materialId];
+    return material.transparency > 0.0f && sphere.thin.value_or(material.thin.value_or(false));
+}
+
 }  // namespace illum

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/math/types.h"
+#include "engine/scene/material.h"
 
 namespace illum {
 
@@ -47,6 +48,14 @@ struct AnalyticSphere {
 // mesh with holes) is a thin sheet, and so is a surface that encloses no volume (a
 // sheet modelled with two sides, back to back).
 std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh);
+
+// Per triangle, 1 where it is transparent and a thin sheet: by the mesh's "thin", else
+// its material's, else by closedSurfaces() (computed only when needed). Empty when the
+// mesh has no transparent triangle.
+std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
+                                        const std::vector<Material>& materials);
+// The same for an analytic sphere, which is closed: thin only when told.
+bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& materials);
 
 // Builders for the built-in primitives, in object space (the caller transforms).
 // A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.

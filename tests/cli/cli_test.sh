@@ -147,6 +147,16 @@ check "info lists fog" grep -q "^fog: on" "$work/info.txt"
 check "info estimates the cost" grep -q "^expected cost at 64x48: about .* ms" "$work/info.txt"
 check "info measures the BVH build" grep -q "^BVH build: [0-9]* ms" "$work/info.txt"
 check "info estimates the memory" grep -q "^memory: about [0-9.]* MB" "$work/info.txt"
+check "info says the glass ball is a medium" grep -q "^thin sheets: none" "$work/info.txt"
+cat > "$work/pane.json" <<'JSON'
+{ "camera": {"eye": [0, 1, 5], "lookAt": [0, 0.5, 0], "width": 32, "height": 24},
+  "materials": {"pane": {"transparency": 0.7, "refractiveIndex": 1.5}},
+  "objects": [{"type": "quad", "material": "pane", "transform": {"rotate": [90, 0, 0]}},
+              {"type": "box", "material": "pane", "transform": {"translate": [2, 0, 0]}}],
+  "fog": {"density": 0.05} }
+JSON
+"$illum" info "$work/pane.json" > "$work/info-pane.txt"
+check "info counts the open pane as a thin sheet" grep -q "^thin sheets: 2 triangles, 0 spheres" "$work/info-pane.txt"
 "$illum" info "$scene" > "$work/info-default.txt"
 check "info says no secondary rays for opaque scenes" grep -q "no secondary ray is traced" "$work/info-default.txt"
 
