@@ -34,9 +34,37 @@ fi
 work="$(mktemp -d "${ILLUM_FRESH_DIR:-/var/tmp}/illum-fresh.XXXXXX")"
 mounts=()  # mounted points, innermost last
 
+child=""   # the step running now (mmdebstrap or the chroot), in the background
+
+# Every process whose root is one of ours (apt and dpkg ignore SIGINT; the chroot's shell
+# would go on to the build), then the step itself.
+stop_processes() {
+    local proc root
+    for proc in /proc/[0-9]*; do
+        root=$(readlink "$proc/root" 2>/dev/null) || continue
+        case "$root" in "$work"/*) kill -KILL "${proc#/proc/}" 2>/dev/null || true ;; esac
+    done
+    if [ -n "$child" ]; then
+        kill -TERM "$child" 2>/dev/null || true
+        wait "$child" 2>/dev/null || true
+    fi
+}
+
+# Runs "$@" so that a signal interrupts it at once: `wait` returns to the traps, where a
+# foreground command would make bash wait for it to end.
+run_step() {
+    "$@" &
+    child=$!
+    local rc=0
+    wait "$child" || rc=$?
+    child=""
+    return "$rc"
+}
+
 cleanup() {
     local status=$?
     trap - EXIT INT TERM
+    stop_processes
     for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
         umount -l "${mounts[i]}" 2>/dev/null || true
     done
@@ -64,7 +92,7 @@ mount_in() {  # mount_in ROOT POINT ARGS...: mount ARGS on ROOT/POINT, remembere
 make_root() {
     root="$work/$1"
     local start=$SECONDS
-    mmdebstrap --quiet --variant=minbase bookworm "$root"
+    run_step mmdebstrap --quiet --variant=minbase bookworm "$root"
     mount_in "$root" /proc -t proc proc
     mount_in "$root" /sys -t sysfs sysfs
     mount_in "$root" /dev --bind /dev
@@ -81,11 +109,9 @@ for i in 0 1; do
     echo "== check-fresh-machine: ${names[i]}: ${commands[i]}"
     make_root "${names[i]}"
     start=$SECONDS
-    set +e
-    chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
-        LANG=C.UTF-8 /bin/bash -c "cd /root/illum && ${commands[i]}"
-    rc=$?
-    set -e
+    rc=0
+    run_step chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin \
+        LANG=C.UTF-8 /bin/bash -c "cd /root/illum && ${commands[i]}" || rc=$?
     echo "== check-fresh-machine: ${names[i]}: exit status $rc in $((SECONDS - start)) s"
     [ "$rc" -eq 0 ] || status=1
     if [ "$rc" -eq 0 ] && [ "$i" -eq 0 ] && [ ! -s "$root/root/illum/default.png" ]; then
