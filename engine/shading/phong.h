@@ -1,5 +1,6 @@
 #pragma once
-// The shading core: Lecture 07 §IV, with the slips DEVELOPERS.md corrects.
+// The shading core: Lecture 07 §IV, with the notes' slips corrected: ambient is
+// k_a I_a (not k_d I_a), the halfway term is (N.H)^n_s with H = (L + V) / |L + V|.
 // Plain functions of plain values, called by the ray-cast and raster paths alike.
 
 #include <algorithm>
