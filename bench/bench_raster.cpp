@@ -21,7 +21,7 @@
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/render/plot.h"
-#include "engine/scene/names.h"
+#include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
 #include "bench/bench_support.h"
 

@@ -28,7 +28,7 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/raycast/trace_only.h"
-#include "engine/scene/names.h"
+#include "engine/scene/settings.h"
 #include "bench/bench_scenes.h"
 #include "bench/bench_support.h"
 
@@ -312,8 +312,8 @@ Options parseOptions(int& argc, char** argv) {
             options.writeDir = value;
             return true;
         }
-        if (flag == "--bvh" && parseBvhLayout(value)) {
-            options.bvh = *parseBvhLayout(value);
+        if (flag == "--bvh" && parseName<BvhLayout>(value)) {
+            options.bvh = *parseName<BvhLayout>(value);
             return true;
         }
         return false;

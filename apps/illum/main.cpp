@@ -24,7 +24,7 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/render/scene_features.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/scene/names.h"
+#include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
 
 namespace {
@@ -46,40 +46,33 @@ struct RenderCommand {
     bool quiet = false;
 };
 
-// Command-line values replace the scene's; they are checked like the scene's own.
+// Command-line values replace the scene's; they are checked like the scene's own
+// (settings.h's validate()), after all are set.
 void applyOverrides(const RenderCommand& command, Scene& scene) {
-    auto checkRange = [](const char* flag, int value, int low, int high) {
-        if (value < low || value > high) {
-            throw Error(std::string(flag) + ": expected " + std::to_string(low) + ".." +
-                        std::to_string(high) + ", got " + std::to_string(value));
-        }
-    };
-    if (command.width) checkRange("--width", *command.width, 1, 16384);
-    if (command.height) checkRange("--height", *command.height, 1, 16384);
     if (command.width) scene.camera.width = *command.width;
     if (command.height) scene.camera.height = *command.height;
-    if (command.samplesPerPixel) {
-        int spp = *command.samplesPerPixel;
-        int root = int(std::lround(std::sqrt(double(std::max(spp, 0)))));
-        if (spp < 1 || spp > 1024 || root * root != spp) {
-            throw Error("--spp: expected a square number n*n in 1..1024 (1, 4, 9, 16, ...), got " +
-                        std::to_string(spp));
-        }
-        scene.settings.samplesPerPixel = spp;
-    }
-    if (command.shading) scene.settings.shading = *parseShadingMode(*command.shading);
+    if (command.samplesPerPixel) scene.settings.samplesPerPixel = *command.samplesPerPixel;
+    if (command.shading) scene.settings.shading = *parseName<ShadingMode>(*command.shading);
     if (command.specular) {
         scene.settings.overrideSpecular = true;
-        scene.settings.specular = *parseSpecularForm(*command.specular);
+        scene.settings.specular = *parseName<SpecularForm>(*command.specular);
     }
     if (command.transparency) {
-        scene.settings.transparency = *parseTransparencyModel(*command.transparency);
+        scene.settings.transparency = *parseName<TransparencyModel>(*command.transparency);
     }
-    if (command.maxDepth) {
-        checkRange("--max-depth", *command.maxDepth, 0, 100);
-        scene.settings.maxDepth = *command.maxDepth;
+    if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
+    if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
+    if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
+        const char* flag = "--width/--height";
+        switch (problem->field) {
+            case SettingsField::Width: flag = "--width"; break;
+            case SettingsField::Height: flag = "--height"; break;
+            case SettingsField::Pixels: break;
+            case SettingsField::SamplesPerPixel: flag = "--spp"; break;
+            case SettingsField::MaxDepth: flag = "--max-depth"; break;
+        }
+        throw Error(std::string(flag) + ": " + problem->message);
     }
-    if (command.bvh) scene.settings.bvh = *parseBvhLayout(*command.bvh);
 }
 
 // Per pixel: the visible triangle's id (-1 for background; exact up to 2^24 triangles in
@@ -268,11 +261,11 @@ void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outpu
                         "(vertex intensities interpolated), fast-phong (N, V and each "
                         "light's L interpolated from the vertices), phong (normals and "
                         "positions interpolated, the model per pixel)")
-        ->check(CLI::IsMember({"flat", "gouraud", "fast-phong", "phong"}));
+        ->check(CLI::IsMember(names<ShadingMode>()));
     command->add_option("--specular", values.specular,
                         "Specular form for every material: phong (V.R)^n_s or halfway "
                         "(N.H)^n_s (default: each material's own)")
-        ->check(CLI::IsMember({"phong", "halfway"}));
+        ->check(CLI::IsMember(names<SpecularForm>()));
     command->add_option("--max-depth", values.maxDepth,
                         "Most transmission rays along one path, 0..100; at the limit a "
                         "transparent surface blends with what a ray leaving the scene "
@@ -281,7 +274,7 @@ void addSceneOptions(CLI::App* command, RenderCommand& values, const char* outpu
                         "Ray-cast path: fast (Embree's BVH with vertices in its leaves) or "
                         "compact (indices only: about 35 bytes less per triangle, a slower "
                         "trace); overrides render.bvh")
-        ->check(CLI::IsMember({"fast", "compact"}));
+        ->check(CLI::IsMember(names<BvhLayout>()));
     command->add_option("--bit-depth", values.bitDepth,
                         "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
         ->check(CLI::IsMember({8, 16}));
@@ -299,7 +292,7 @@ CLI::App* addRenderCommand(CLI::App& app, RenderCommand& command) {
                        "Transparency model: refract (Snell's law through T, total internal "
                        "reflection) or blend (the basic K_t blend, rays straight on); "
                        "overrides render.transparency")
-        ->check(CLI::IsMember({"refract", "blend"}));
+        ->check(CLI::IsMember(names<TransparencyModel>()));
     render->add_option("--renderer", command.renderer,
                        "raycast (Embree rays: refraction, fog per segment) or raster (the "
                        "scanline rasterizer of Lecture 07 section IX, same shading core; "
@@ -328,11 +321,11 @@ CLI::App* addInfoCommand(CLI::App& app, RenderCommand& command) {
     info->add_option("--width", command.width, "Image width in pixels (overrides camera.width)");
     info->add_option("--height", command.height, "Image height (overrides camera.height)");
     info->add_option("--spp", command.samplesPerPixel, "Samples per pixel (overrides render.spp)");
-    info->add_option("--shading", command.shading, "flat, gouraud, fast-phong or phong")
-        ->check(CLI::IsMember({"flat", "gouraud", "fast-phong", "phong"}));
+    info->add_option("--shading", command.shading, nameList<ShadingMode>())
+        ->check(CLI::IsMember(names<ShadingMode>()));
     info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
     info->add_option("--bvh", command.bvh, "fast or compact (ray-cast BVH layout)")
-        ->check(CLI::IsMember({"fast", "compact"}));
+        ->check(CLI::IsMember(names<BvhLayout>()));
     info->add_option("--renderer", command.renderer, "raycast or raster")
         ->check(CLI::IsMember({"raycast", "raster"}));
     return info;

@@ -15,7 +15,7 @@
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/render/plot.h"
-#include "engine/scene/names.h"
+#include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
 
 namespace illum {
@@ -51,10 +51,12 @@ int integer(const std::string& key, const std::string& value, int low, int high)
     return parsed;
 }
 
-template <typename T>
-T choice(const std::string& key, const std::string& value, std::optional<T> parsed,
-         const char* expected) {
-    if (!parsed) throw Error(key + ": unknown value '" + value + "'; expected " + expected);
+template <typename Enum>
+Enum choice(const std::string& key, const std::string& value) {
+    std::optional<Enum> parsed = parseName<Enum>(value);
+    if (!parsed) {
+        throw Error(key + ": unknown value '" + value + "'; expected " + nameList<Enum>());
+    }
     return *parsed;
 }
 
@@ -66,25 +68,22 @@ void applySetting(Configuration& c, const Setting& setting) {
             throw Error("renderer: unknown value '" + value + "'; expected raycast, raster");
         c.raster = value == "raster";
     } else if (key == "shading") {
-        s.shading = choice(key, value, parseShadingMode(value), "flat, gouraud, fast-phong, phong");
+        s.shading = choice<ShadingMode>(key, value);
     } else if (key == "interpolation") {
         if (value != "perspective" && value != "screen")
             throw Error("interpolation: unknown value '" + value + "'; expected perspective, screen");
         c.interpolation = value == "screen" ? Interpolation::Screen : Interpolation::Perspective;
     } else if (key == "specular") {
         s.overrideSpecular = true;
-        s.specular = choice(key, value, parseSpecularForm(value), "phong, halfway");
+        s.specular = choice<SpecularForm>(key, value);
     } else if (key == "transparency") {
-        s.transparency = choice(key, value, parseTransparencyModel(value), "refract, blend");
+        s.transparency = choice<TransparencyModel>(key, value);
     } else if (key == "spp") {
-        int spp = integer(key, value, 1, 1024);
-        int root = int(std::lround(std::sqrt(double(spp))));
-        if (root * root != spp) throw Error("spp: expected a square number, got " + value);
-        s.samplesPerPixel = spp;
+        s.samplesPerPixel = integer(key, value, 1, kMaxSamplesPerPixel);
     } else if (key == "max-depth") {
-        s.maxDepth = integer(key, value, 0, 100);
+        s.maxDepth = integer(key, value, 0, kMaxDepthLimit);
     } else if (key == "bvh") {
-        s.bvh = choice(key, value, parseBvhLayout(value), "fast, compact");
+        s.bvh = choice<BvhLayout>(key, value);
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
@@ -92,6 +91,22 @@ void applySetting(Configuration& c, const Setting& setting) {
         for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
         throw Error("unknown sweep key '" + key + "'; expected one of: " + known);
     }
+}
+
+// settings.h's validate() on a configuration, in the sweep's own terms.
+void checkConfiguration(const Configuration& c, const std::string& label) {
+    std::optional<SettingsProblem> problem = validate(c.scene.camera, c.scene.settings);
+    if (!problem) return;
+    const char* key = "--width/--height";
+    switch (problem->field) {
+        case SettingsField::Width: key = "--width"; break;
+        case SettingsField::Height: key = "--height"; break;
+        case SettingsField::Pixels: break;
+        case SettingsField::SamplesPerPixel: key = "spp"; break;
+        case SettingsField::MaxDepth: key = "max-depth"; break;
+    }
+    throw Error(std::string(key) + " (" + (label.empty() ? "the scene's" : label) +
+                "): " + problem->message);
 }
 
 Setting parseSetting(const std::string& text) {
@@ -260,6 +275,7 @@ int runSweep(const SweepCommand& command) {
     for (const auto& settings : all) {  // all checked before anything renders
         Configuration c = base;
         for (const Setting& s : settings) applySetting(c, s);
+        checkConfiguration(c, label(settings));
         configurations.push_back(std::move(c));
     }
     Configuration referenceConfiguration = base;
@@ -268,6 +284,7 @@ int runSweep(const SweepCommand& command) {
         referenceSettings.push_back(parseSetting(item));
         applySetting(referenceConfiguration, referenceSettings.back());
     }
+    checkConfiguration(referenceConfiguration, label(referenceSettings));
     std::filesystem::create_directories(command.outputDir);
     Row reference = measure(referenceConfiguration, label(referenceSettings), 1, command.threads, nullptr);
     std::vector<Row> rows;

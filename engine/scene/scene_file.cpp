@@ -23,14 +23,13 @@
 #include "engine/core/error.h"
 #include "engine/scene/obj_file.h"
 #include "engine/scene/scene_file_internal.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
 namespace {
 
 using Json = nlohmann::ordered_json;  // keeps "materials" in file order
 
-constexpr int kMaxImageSide = 16384;
-constexpr long long kMaxImagePixels = 67108864;  // 8192 x 8192
 constexpr int kMaxSegments = 4096;
 // All the triangles of a scene together (meshes, tessellated spheres, quads, boxes,
 // checkerboards): without it a few hundred bytes of scene could ask for gigabytes.
@@ -279,6 +278,32 @@ Enum readChoice(const Value& value, const char* what,
                "'; expected one of: " + joinNames(names));
 }
 
+// A name from settings.h's table for Enum.
+template <typename Enum>
+Enum readNamed(const Value& value) {
+    std::string text = readString(value);
+    if (std::optional<Enum> parsed = parseName<Enum>(text)) return *parsed;
+    value.fail("unknown " + std::string(EnumNames<Enum>::kWhat) + " '" + text +
+               "'; expected one of: " + nameList<Enum>());
+}
+
+// settings.h's validate() on what was read, failing at the field it names.
+void failIfInvalid(const Value& value, const CameraSettings& camera,
+                   const RenderSettings& settings) {
+    std::optional<SettingsProblem> problem = validate(camera, settings);
+    if (!problem) return;
+    const char* key = nullptr;
+    switch (problem->field) {
+        case SettingsField::Width: key = "width"; break;
+        case SettingsField::Height: key = "height"; break;
+        case SettingsField::Pixels: break;  // the camera as a whole
+        case SettingsField::SamplesPerPixel: key = "spp"; break;
+        case SettingsField::MaxDepth: key = "maxDepth"; break;
+    }
+    if (key && value.json().contains(key)) value.member(key).fail(problem->message);
+    value.fail(problem->message);
+}
+
 // ---------------------------------------------------------------------------------------
 // camera, render, fog
 
@@ -316,62 +341,30 @@ CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
     if (auto height = object.find("height")) {
         camera.height = readInteger(*height, 1, kMaxImageSide);
     }
-    if ((long long)camera.width * camera.height > kMaxImagePixels) {
-        value.fail("width * height must be at most " + std::to_string(kMaxImagePixels) +
-                   " pixels, got " + std::to_string(camera.width) + " x " +
-                   std::to_string(camera.height));
-    }
+    failIfInvalid(value, camera, RenderSettings{});
     checkCameraGeometry(value, camera);
     return camera;
-}
-
-int readSamplesPerPixel(const Value& value) {
-    int spp = readInteger(value, 1, 1024);
-    int root = int(std::lround(std::sqrt(double(spp))));
-    if (root * root != spp) {
-        value.fail("expected a perfect square n*n in 1..1024 (1, 4, 9, 16, ...), got " +
-                   std::to_string(spp));
-    }
-    return spp;
-}
-
-SpecularForm readSpecularForm(const Value& value) {
-    return readChoice(value, "specular form",
-                      {std::pair{std::string_view("phong"), SpecularForm::Phong},
-                       {"halfway", SpecularForm::Halfway}});
 }
 
 RenderSettings readRender(const Value& value) {
     ObjectReader object(value,
                         {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
     RenderSettings settings;
-    if (auto spp = object.find("spp"))
-        settings.samplesPerPixel = readSamplesPerPixel(*spp);
-    if (auto shading = object.find("shading")) {
-        settings.shading =
-            readChoice(*shading, "shading mode",
-                       {std::pair{std::string_view("flat"), ShadingMode::Flat},
-                        {"gouraud", ShadingMode::Gouraud},
-                        {"fast-phong", ShadingMode::FastPhong},
-                        {"phong", ShadingMode::Phong}});
+    if (auto spp = object.find("spp")) {
+        settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
     }
+    if (auto shading = object.find("shading")) settings.shading = readNamed<ShadingMode>(*shading);
     if (auto specular = object.find("specular")) {
         settings.overrideSpecular = true;
-        settings.specular = readSpecularForm(*specular);
+        settings.specular = readNamed<SpecularForm>(*specular);
     }
     if (auto transparency = object.find("transparency")) {
-        settings.transparency = readChoice(
-            *transparency, "transparency model",
-            {std::pair{std::string_view("refract"), TransparencyModel::Refract},
-             {"blend", TransparencyModel::Blend}});
+        settings.transparency = readNamed<TransparencyModel>(*transparency);
     }
     if (auto maxDepth = object.find("maxDepth"))
-        settings.maxDepth = readInteger(*maxDepth, 0, 100);
-    if (auto bvh = object.find("bvh")) {
-        settings.bvh = readChoice(*bvh, "BVH layout",
-                                  {std::pair{std::string_view("fast"), BvhLayout::Fast},
-                                   {"compact", BvhLayout::Compact}});
-    }
+        settings.maxDepth = readInteger(*maxDepth, 0, kMaxDepthLimit);
+    if (auto bvh = object.find("bvh")) settings.bvh = readNamed<BvhLayout>(*bvh);
+    failIfInvalid(value, CameraSettings{}, settings);
     return settings;
 }
 
@@ -485,7 +478,7 @@ Material readMaterial(const Value& value, const std::string& name) {
         material.shininess = readNumber(*v, Interval{1.0});
     if (auto v = object.find("emission")) material.emission = readColor(*v);
     if (auto v = object.find("specularForm"))
-        material.specularForm = readSpecularForm(*v);
+        material.specularForm = readNamed<SpecularForm>(*v);
     if (auto v = object.find("transparency"))
         material.transparency = readNumber(*v, kUnit);
     if (auto v = object.find("refractiveIndex")) {

@@ -1,0 +1,40 @@
+#include "engine/scene/settings.h"
+
+#include <cmath>
+
+namespace illum {
+
+namespace {
+
+std::optional<SettingsProblem> outOfRange(SettingsField field, long long value, long long low,
+                                          long long high) {
+    if (value >= low && value <= high) return std::nullopt;
+    return SettingsProblem{field, "expected an integer in " + std::to_string(low) + ".." +
+                                      std::to_string(high) + ", got " + std::to_string(value)};
+}
+
+}  // namespace
+
+std::optional<SettingsProblem> validate(const CameraSettings& camera,
+                                        const RenderSettings& settings) {
+    if (auto p = outOfRange(SettingsField::Width, camera.width, 1, kMaxImageSide)) return p;
+    if (auto p = outOfRange(SettingsField::Height, camera.height, 1, kMaxImageSide)) return p;
+    if ((long long)camera.width * camera.height > kMaxImagePixels) {
+        return SettingsProblem{SettingsField::Pixels,
+                               "width * height must be at most " +
+                                   std::to_string(kMaxImagePixels) + " pixels, got " +
+                                   std::to_string(camera.width) + " x " +
+                                   std::to_string(camera.height)};
+    }
+    int spp = settings.samplesPerPixel;
+    int root = int(std::lround(std::sqrt(double(std::max(spp, 0)))));
+    if (spp < 1 || spp > kMaxSamplesPerPixel || root * root != spp) {
+        return SettingsProblem{SettingsField::SamplesPerPixel,
+                               "expected a perfect square n*n in 1.." +
+                                   std::to_string(kMaxSamplesPerPixel) +
+                                   " (1, 4, 9, 16, ...), got " + std::to_string(spp)};
+    }
+    return outOfRange(SettingsField::MaxDepth, settings.maxDepth, 0, kMaxDepthLimit);
+}
+
+}  // namespace illum

@@ -1,0 +1,58 @@
+// The settings' names and limits (settings.h): one table per enumeration, one validate()
+// for the parser, the command line and the sweep.
+
+#include "engine/scene/settings.h"
+
+#include <gtest/gtest.h>
+
+namespace illum {
+namespace {
+
+template <typename Enum>
+void expectRoundTrip() {
+    for (const auto& [spelling, value] : EnumNames<Enum>::kTable) {
+        EXPECT_EQ(name(value), spelling);
+        EXPECT_EQ(parseName<Enum>(spelling), value);
+    }
+    EXPECT_EQ(parseName<Enum>("no such name"), std::nullopt);
+    EXPECT_EQ(names<Enum>().size(), EnumNames<Enum>::kTable.size());
+}
+
+TEST(SettingsNames, EveryNameParsesBackToItsValue) {
+    expectRoundTrip<ShadingMode>();
+    expectRoundTrip<SpecularForm>();
+    expectRoundTrip<TransparencyModel>();
+    expectRoundTrip<BvhLayout>();
+    EXPECT_EQ(nameList<ShadingMode>(), "flat, gouraud, fast-phong, phong");
+}
+
+std::optional<SettingsField> problemWith(int width, int height, int spp, int maxDepth) {
+    CameraSettings camera;
+    camera.width = width;
+    camera.height = height;
+    RenderSettings settings;
+    settings.samplesPerPixel = spp;
+    settings.maxDepth = maxDepth;
+    std::optional<SettingsProblem> problem = validate(camera, settings);
+    if (problem) return problem->field;
+    return std::nullopt;
+}
+
+TEST(SettingsValidate, TheLimitsHoldWhoeverSetsTheValues) {
+    EXPECT_EQ(problemWith(640, 480, 1, 8), std::nullopt);
+    EXPECT_EQ(problemWith(kMaxImageSide, 4096, kMaxSamplesPerPixel, kMaxDepthLimit),
+              std::nullopt);  // 16384 x 4096 = 2^26 pixels, the most
+    EXPECT_EQ(problemWith(0, 480, 1, 8), SettingsField::Width);
+    EXPECT_EQ(problemWith(kMaxImageSide + 1, 1, 1, 8), SettingsField::Width);
+    EXPECT_EQ(problemWith(640, -1, 1, 8), SettingsField::Height);
+    // Each side allowed, the two together too many: what --width --height once bypassed.
+    EXPECT_EQ(problemWith(kMaxImageSide, kMaxImageSide, 1, 8), SettingsField::Pixels);
+    EXPECT_EQ(problemWith(640, 480, 3, 8), SettingsField::SamplesPerPixel);
+    EXPECT_EQ(problemWith(640, 480, 0, 8), SettingsField::SamplesPerPixel);
+    EXPECT_EQ(problemWith(640, 480, 33 * 33, 8), SettingsField::SamplesPerPixel);
+    EXPECT_EQ(problemWith(640, 480, 1, -1), SettingsField::MaxDepth);
+    EXPECT_EQ(problemWith(640, 480, 1, kMaxDepthLimit + 1), SettingsField::MaxDepth);
+}
+
+}  // namespace
+}  // namespace illum
