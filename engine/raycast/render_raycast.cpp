@@ -156,16 +156,6 @@ struct TileRenderer {
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
                 reflected[lane] = Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
-                if (!std::isfinite(reflected[lane].r + reflected[lane].g + reflected[lane].b)) {
-                    // The vectorized core leaves f_rad unclamped (a light on the surface
-                    // with a0 ~ 0): the scalar core, which clamps it, shades this lane.
-                    ShadingPoint point{
-                        Vec3(lanes.positionX[lane], lanes.positionY[lane], lanes.positionZ[lane]),
-                        Vec3(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]),
-                        Vec3(lanes.toViewerX[lane], lanes.toViewerY[lane], lanes.toViewerZ[lane]),
-                        &scene.materials[corners.materialId[lane]]};
-                    reflected[lane] = shade(point, surface.lighting);
-                }
             }
         }
         constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;

@@ -2,6 +2,8 @@
 
 #include <variant>
 
+#include "engine/core/overloaded.h"
+
 namespace illum {
 
 namespace {
@@ -16,17 +18,18 @@ std::string count(size_t n, const std::string& what) {
 
 SceneFeatures sceneFeatures(const Scene& scene) {
     SceneFeatures f;
-    for (const Light& light : scene.lights) {
-        if (const auto* point = std::get_if<PointLight>(&light)) {
-            ++f.pointLights;
-            f.attenuatedLights += !point->attenuation.isNone();
-        } else if (const auto* spot = std::get_if<SpotLight>(&light)) {
-            ++f.spotLights;
-            f.attenuatedLights += !spot->attenuation.isNone();
-            f.angularExponents += spot->angularExponent > 0.0f;
-        } else {
-            ++f.directionalLights;
-        }
+    for (const Light& light : scene.lights) {  // one case per kind: a new kind must come here
+        std::visit(Overloaded{[&](const PointLight& point) {
+                                          ++f.pointLights;
+                                          f.attenuatedLights += !point.attenuation.isNone();
+                                      },
+                                      [&](const DirectionalLight&) { ++f.directionalLights; },
+                                      [&](const SpotLight& spot) {
+                                          ++f.spotLights;
+                                          f.attenuatedLights += !spot.attenuation.isNone();
+                                          f.angularExponents += spot.angularExponent > 0.0f;
+                                      }},
+                   light);
     }
     for (const Material& m : scene.materials) {
         bool specular = m.specular != Color(0.0f);

@@ -1,14 +1,18 @@
 #pragma once
 // The shading core: Lecture 07 §IV, with the notes' slips corrected: ambient is
 // k_a I_a (not k_d I_a), the halfway term is (N.H)^n_s with H = (L + V) / |L + V|.
-// Plain functions of plain values, called by the ray-cast and raster paths alike.
+// Plain functions of plain values, called by the ray-cast and raster paths alike. The
+// scalar shade() here and shadeLanes() (phong_lanes.h) share lights.h for each light and
+// addLightTerm() below for what it adds, so they compute the same numbers.
 
 #include <algorithm>
 #include <span>
 
+#include "engine/math/fast_pow.h"
 #include "engine/math/types.h"
 #include "engine/scene/light.h"
 #include "engine/scene/material.h"
+#include "engine/shading/lights.h"
 #include "engine/shading/shading_point.h"
 
 namespace illum {
@@ -19,6 +23,10 @@ struct LightingEnvironment {
     Color ambientIntensity{0.0f};   // I_a
     bool overrideSpecular = false;  // use `specular` instead of each material's form
     SpecularForm specular = SpecularForm::Phong;
+
+    SpecularForm formOf(const Material& material) const {
+        return overrideSpecular ? specular : material.specularForm;
+    }
 };
 
 // Lecture 07 §IV.C-iv: R = 2 (N.L) N - L, the mirror direction of L about N.
@@ -31,15 +39,53 @@ inline float lambert(const Vec3& normal, const Vec3& toLight) {
     return std::max(glm::dot(normal, toLight), 0.0f);
 }
 
-// Lecture 07 §IV.C: the specular factor, (V.R)^n_s (Phong) or (N.H)^n_s with
-// H = (L + V) / |L + V| (halfway); 0 where N.L <= 0 or the cosine is <= 0.
+// Lecture 07 §IV.C: the cosine of the specular term, V.R with R = 2 (N.L) N - L (Phong),
+// or N.H with H = (L + V) / |L + V| (halfway; 0 where L = -V). Unit N, L, V.
+inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx, float ly,
+                            float lz, float vx, float vy, float vz) {
+    float twoCos = 2.0f * (nx * lx + ny * ly + nz * lz);
+    float viewDotMirror =
+        vx * (twoCos * nx - lx) + vy * (twoCos * ny - ly) + vz * (twoCos * nz - lz);
+    float hx = lx + vx, hy = ly + vy, hz = lz + vz;
+    float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
+    float normalDotHalf = halfLength > 0.0f ? (nx * hx + ny * hy + nz * hz) / halfLength : 0.0f;
+    return halfway ? normalDotHalf : viewDotMirror;
+}
+
+// Lecture 07 §IV.B-C, one light: adds f V I_i [k_d (N.L) + k_s cos^n_s] to (r, g, b),
+// nothing where N.L <= 0 (a NaN N.L too: unlit) or f = 0. `arriving` is I_i times the
+// light's visibility at the point (1 today: the chapter has no shadows), the one place a
+// light's arrival is scaled. Plain floats, so that the lane core's loops inline it.
+inline void addLightTerm(float nx, float ny, float nz, float vx, float vy, float vz,
+                         const LightSample& l, float kdR, float kdG, float kdB, float ksR,
+                         float ksG, float ksB, float shininess, bool halfway,
+                         float arrivingR, float arrivingG, float arrivingB, float& r,
+                         float& g, float& b) {
+    float cosIncidence = nx * l.toLightX + ny * l.toLightY + nz * l.toLightZ;  // N.L
+    float cosine = specularCosine(halfway, nx, ny, nz, l.toLightX, l.toLightY, l.toLightZ,
+                                  vx, vy, vz);
+    float specular = cosine > 0.0f ? powUnit(std::min(cosine, 1.0f), shininess) : 0.0f;
+    bool lit = cosIncidence > 0.0f && l.attenuation > 0.0f;
+    float scale = lit ? l.attenuation : 0.0f;
+    float diffuse = lit ? cosIncidence : 0.0f;
+    r += scale * arrivingR * (kdR * diffuse + ksR * specular);
+    g += scale * arrivingG * (kdG * diffuse + ksG * specular);
+    b += scale * arrivingB * (kdB * diffuse + ksB * specular);
+}
+
+// Lecture 07 §IV.C: the specular factor, (V.R)^n_s (Phong) or (N.H)^n_s (halfway); 0
+// where N.L <= 0 or the cosine is <= 0. As addLightTerm computes it.
 float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
                      const Vec3& toViewer, float shininess);
 
+// Per light, in LightingEnvironment::lights order, the weight its arrival at a point is
+// multiplied by: an RGB visibility (shadows, later). Empty: every light fully visible.
+using LightVisibility = std::span<const Color>;
+
 // Lecture 07 §IV.F with colour (§IV.G):
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
-// No shadows: the chapter leaves them out of scope.
-Color shade(const ShadingPoint& point, const LightingEnvironment& environment);
+Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
+            LightVisibility visibility = {});
 
 // Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
 // interpolated across the triangle instead of being recomputed per pixel.
@@ -57,6 +103,7 @@ void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position
 // from them, so interpolating L_i, V and N is interpolating H_i too.
 Color shadeWithLightVectors(const Material& material, const LightingEnvironment& environment,
                             const Vec3& normal, const Vec3& toViewer,
-                            std::span<const LightVectors> lights);
+                            std::span<const LightVectors> lights,
+                            LightVisibility visibility = {});
 
 }  // namespace illum

@@ -1,10 +1,12 @@
 #pragma once
 // The shading core of phong.h over up to 16 points at once, stored as structure of
-// arrays so that the compiler vectorizes each light's loop. Same model, same cases as
-// shade(); pow is powUnit (fast_pow.h). The ray-cast path shades each 16-ray packet's
+// arrays so that the compiler vectorizes each light's loop. The same functions as
+// shade() (lights.h for each light, addLightTerm for its term), so the same numbers;
+// pow is powUnit (fast_pow.h) in both. The ray-cast path shades each 16-ray packet's
 // Phong hits through here; a test checks it against shade().
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "engine/core/model_features.h"
@@ -56,13 +58,18 @@ struct ColorLanes {
 // the code has at all (model_features.h; only the feature benchmark leaves them out).
 inline constexpr uint32_t kLightModelFeatures = kSpotCones | kRadialAttenuation;
 
+//
+// Per light, in environment.lights order, the weight its arrival at each lane is
+// multiplied by (shadows, later); empty: every light fully visible, at no cost.
+using LaneVisibility = std::span<const ColorLanes>;
+
 template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                ColorLanes& intensity);
+                ColorLanes& intensity, LaneVisibility visibility = {});
 
 inline void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                       ColorLanes& intensity) {
-    shadeLanes<kLightModelFeatures>(lanes, environment, intensity);
+                       ColorLanes& intensity, LaneVisibility visibility = {}) {
+    shadeLanes<kLightModelFeatures>(lanes, environment, intensity, visibility);
 }
 
 }  // namespace illum

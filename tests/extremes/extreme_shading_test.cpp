@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/math/fast_pow.h"
-#include "engine/shading/attenuation.h"
+#include "engine/shading/lights.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/phong_lanes.h"
 #include "tests/extremes/extremes_support.h"
@@ -178,12 +178,9 @@ TEST(ExtremeAttenuation, LightOnTheSurfaceIsFiniteAndNeverBlackensThePixel) {
     BothPaths at0 = shadeBoth(point, environment);
     EXPECT_EQ(at0.scalar, Color(0.1f));
     EXPECT_EQ(at0.lanes, Color(0.1f));
-    // d -> 0 with f_rad = 1/d^2: the true value passes FLT_MAX; the scalar core clamps
-    // f_rad to kMaxRadialAttenuation, so the pixel is very bright (white once displayed),
-    // not Inf. The vectorized core leaves f_rad unclamped (the clamp stops GCC
-    // vectorizing its loop); where it gives a non-finite lane, the ray-cast renderer
-    // shades that lane with the scalar core again (render_raycast.cpp), which the
-    // renders below check. Where the lane is finite, the two agree.
+    // d -> 0 with f_rad = 1/d^2: the true value passes FLT_MAX; both cores clamp f_rad
+    // to kMaxRadialAttenuation (lights.h, the same function in both), so the pixel is very
+    // bright (white once displayed), not Inf, and the two give the same bytes.
     for (float d : {1e-3f, 1e-10f, 1e-19f, 1e-25f, 1e-37f}) {
         lights[0] = PointLight{Color(1.0f), Vec3(0, 0, d), Attenuation{0, 0, 1}};
         BothPaths near = shadeBoth(point, environment);
@@ -191,9 +188,7 @@ TEST(ExtremeAttenuation, LightOnTheSurfaceIsFiniteAndNeverBlackensThePixel) {
             EXPECT_TRUE(std::isfinite(near.scalar[c])) << d;
             EXPECT_GT(near.scalar[c], 1.0f) << d;
         }
-        if (std::isfinite(near.lanes.r) && near.scalar.r < 0.5f * kMaxRadialAttenuation) {
-            EXPECT_NEAR(near.lanes.r, near.scalar.r, 1e-5 * near.scalar.r) << d;
-        }
+        EXPECT_EQ(near.lanes, near.scalar) << d;
     }
     EXPECT_EQ(radialAttenuation(Attenuation{0, 0, 1}, 0.0f), kMaxRadialAttenuation);
     EXPECT_EQ(radialAttenuation(Attenuation{1e-40f, 0, 0}, 1.0f), kMaxRadialAttenuation);

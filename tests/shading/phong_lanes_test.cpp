@@ -50,10 +50,9 @@ TEST(ShadeLanes, AgreesWithScalarShadeForEveryLightKind) {
             for (int lane = 0; lane < kShadingLanes; ++lane) {
                 Color expected = shade(points[lane], environment);
                 Color actual(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
-                for (int c = 0; c < 3; ++c) {
-                    EXPECT_NEAR(actual[c], expected[c], 2e-5f * std::max(1.0f, expected[c]))
-                        << "round " << round << " lane " << lane;
-                }
+                // The same functions (lights.h, addLightTerm) in the same order, with
+                // no contraction into FMAs (ISO C++ mode): the same bits.
+                EXPECT_EQ(actual, expected) << "round " << round << " lane " << lane;
             }
         }
     }
@@ -72,4 +71,42 @@ TEST(ShadeLanes, ClearedLanesAreBlack) {
 }
 
 }  // namespace
+TEST(ShadeLanes, VisibilityWeighsEachLightInBothCores) {
+    std::vector<Light> lights{
+        PointLight{Color(1.0f, 0.5f, 0.25f), Vec3(2, 3, 4), Attenuation{1, 0.1f, 0.01f}},
+        DirectionalLight{Color(0.3f, 0.6f, 0.9f), glm::normalize(Vec3(-1, -2, -1))}};
+    LightingEnvironment environment{lights, Color(0.2f)};
+    Material m;
+    m.specular = Color(0.5f);
+    m.shininess = 20.0f;
+    ShadingPoint point{Vec3(0.1f, 0.2f, 0.3f), glm::normalize(Vec3(0.2f, 1, 0.1f)),
+                       glm::normalize(Vec3(0.3f, 1, 0.8f)), &m};
+    ShadingLanes lanes;
+    for (int lane = 0; lane < kShadingLanes; ++lane) lanes.set(lane, point, environment);
+    std::vector<Color> weights{Color(0.0f), Color(0.25f, 0.5f, 1.0f)};
+    std::vector<ColorLanes> laneWeights(2);
+    for (int i = 0; i < 2; ++i) {
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            laneWeights[size_t(i)].r[lane] = weights[size_t(i)].r;
+            laneWeights[size_t(i)].g[lane] = weights[size_t(i)].g;
+            laneWeights[size_t(i)].b[lane] = weights[size_t(i)].b;
+        }
+    }
+    ColorLanes weighed;
+    shadeLanes(lanes, environment, weighed, laneWeights);
+    Color scalar = shade(point, environment, weights);
+    EXPECT_EQ(Color(weighed.r[5], weighed.g[5], weighed.b[5]), scalar);
+    // The first light hidden, the second scaled: the second light alone, scaled.
+    std::vector<Light> second{lights[1]};
+    LightingEnvironment alone{second, Color(0.2f)};
+    Color ambient = m.ambient * Color(0.2f);
+    Color secondTerm = shade(point, alone) - ambient;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(scalar[c], ambient[c] + weights[1][c] * secondTerm[c], 1e-6f);
+    }
+    // Weights of 1 are no weights at all.
+    std::vector<Color> ones(2, Color(1.0f));
+    EXPECT_EQ(shade(point, environment, ones), shade(point, environment));
+}
+
 }  // namespace illum

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <vector>
 
-#include "engine/shading/attenuation.h"
+#include "engine/shading/lights.h"
 
 namespace illum {
 namespace {

@@ -1,0 +1,160 @@
+#pragma once
+// Lecture 07 §II: what each kind of light gives a surface point, in one place: the unit
+// direction L towards the light and the attenuation f_rad f_ang. The scalar core
+// (phong.cpp) and the lane core (phong_lanes.cpp) call the same inline functions, the
+// lane core in loops the compiler vectorizes, so the two have the same numerics by
+// construction. A light kind added to the Light variant does not compile until
+// forEachSource() below, and so every evaluation, handles it.
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <variant>
+
+#include "engine/core/overloaded.h"
+#include "engine/math/fast_pow.h"
+#include "engine/math/types.h"
+#include "engine/scene/light.h"
+
+namespace illum {
+
+// The largest f_rad returned: 2^100 (about 1.27e30). Where 1 / (a0 + a1 d + a2 d^2) is
+// larger (d -> 0 with a0 = 0, or a tiny a0) the true value can pass FLT_MAX, and an Inf
+// f_rad would make an Inf (or, times a zero k, NaN) pixel. Clamped, the pixel is merely
+// very bright, as it should look. docs/stability.md.
+inline constexpr float kMaxRadialAttenuation = 0x1p100f;
+
+// Lecture 07 §II.D: f_rad(d) = 1 / (a0 + a1 d + a2 d^2), d the light-to-point distance.
+// Point and spot lights only; directional lights are not attenuated (f_rad = 1). Horner's
+// form a0 + d (a1 + d a2) does not overflow d^2 when d a2 is small (d = 1e20 with
+// a2 = 1e-30); a denominator that overflows gives 0, below FLT_MIN anyway. Branch-free,
+// so that it vectorizes; a light without attenuation (a0 = 1, a1 = a2 = 0) gives 1.
+inline float radialAttenuation(const Attenuation& a, float distance) {
+    float denominator = a.a0 + distance * (a.a1 + distance * a.a2);
+    return 1.0f / std::max(denominator, 1.0f / kMaxRadialAttenuation);
+}
+
+// What a light gives one point: L, unit (0 where the light is on the point: unlit), and
+// f_rad f_ang (0: unlit).
+struct LightSample {
+    float toLightX, toLightY, toLightZ;
+    float attenuation;
+};
+
+// Lights prepared for evaluation, one struct per kind, with what the loops read.
+struct PointSource {
+    Vec3 position;
+    Attenuation attenuation;
+};
+
+struct DirectionalSource {
+    Vec3 toLight;  // -direction: the way to the light
+};
+
+struct SpotSource {
+    Vec3 position;
+    Attenuation attenuation;
+    Vec3 axis;  // V_light, unit
+    float cosCutoff, angularExponent;
+};
+
+// The direction and distance to a light at `position` from (x, y, z), with f_rad
+// (`Attenuated`; else 1 without arithmetic). |offset|^2 is taken in double: it neither
+// overflows (a light 1e20 away: 1e40 > FLT_MAX) nor underflows for any float offset,
+// and the loop stays vectorized. A light on the point (offset 0) gives L = 0: unlit.
+template <bool Attenuated>
+inline LightSample sampleFrom(const Vec3& position, const Attenuation& attenuation, float x,
+                              float y, float z) {
+    float dx = position.x - x, dy = position.y - y, dz = position.z - z;
+    double distanceSquared = double(dx) * dx + double(dy) * dy + double(dz) * dz;
+    double length = std::sqrt(distanceSquared);
+    double inverse = 1.0 / std::max(length, 1e-300);
+    float radial = 1.0f;
+    if constexpr (Attenuated) {
+        radial = radialAttenuation(attenuation, float(std::min(length, 3.4028234663852886e38)));
+    }
+    float present = length > 0.0 ? 1.0f : 0.0f;  // a product, as in the spot's cone
+    return {float(dx * inverse), float(dy * inverse), float(dz * inverse), present * radial};
+}
+
+template <bool Attenuated>
+inline LightSample sampleLight(const PointSource& light, float x, float y, float z) {
+    return sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
+}
+
+template <bool>
+inline LightSample sampleLight(const DirectionalSource& light, float, float, float) {
+    return {light.toLight.x, light.toLight.y, light.toLight.z, 1.0f};
+}
+
+// Lecture 07 §II.E-F: lit where V_obj . V_light = cos(alpha) >= cos(theta_e), V_obj = -L
+// the direction from the light to the point; scaled by (V_obj . V_light)^a_e, which is 1
+// for a_e = 0 even where the cosine is 0.
+inline float angularAttenuation(const SpotSource& light, float cosAlpha) {
+    float angular = powUnit(std::clamp(cosAlpha, 0.0f, 1.0f), light.angularExponent);
+    angular = std::max(angular, light.angularExponent == 0.0f ? 1.0f : 0.0f);
+    // A product with 0 or 1, not a select: GCC does not vectorize `inside ? angular : 0`.
+    float inside = cosAlpha >= light.cosCutoff ? 1.0f : 0.0f;
+    return angular * inside;
+}
+
+template <bool Attenuated>
+inline LightSample sampleLight(const SpotSource& light, float x, float y, float z) {
+    LightSample sample = sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
+    float cosAlpha = -(sample.toLightX * light.axis.x + sample.toLightY * light.axis.y +
+                       sample.toLightZ * light.axis.z);
+    sample.attenuation *= angularAttenuation(light, cosAlpha);
+    return sample;
+}
+
+// f_ang for V_obj = `fromLight` (unit, from the light to the point).
+inline float angularAttenuation(const SpotLight& spot, const Vec3& fromLight) {
+    SpotSource source{spot.position, spot.attenuation, spot.axis, spot.cosCutoff,
+                      spot.angularExponent};
+    return angularAttenuation(source, glm::dot(fromLight, spot.axis));
+}
+
+// Calls visitor(source, attenuated) with the light's source and, as a
+// std::bool_constant, whether it has radial attenuation to compute (a point or spot
+// light with a0 = 1, a1 = a2 = 0 has none: the loops leave the arithmetic out, and give
+// the same bytes). `Radial` false leaves it out for every light (the feature benchmark).
+// One overload per kind, no generic case: a new kind is a compile error here.
+template <bool Radial = true, typename Visitor>
+void forEachSource(const Light& light, Visitor&& visitor) {
+    auto positioned = [&](const auto& source, const Attenuation& attenuation) {
+        if (Radial && !attenuation.isNone()) {
+            visitor(source, std::true_type{});
+        } else {
+            visitor(source, std::false_type{});
+        }
+    };
+    std::visit(Overloaded{
+                   [&](const PointLight& l) {
+                       positioned(PointSource{l.position, l.attenuation}, l.attenuation);
+                   },
+                   [&](const DirectionalLight& l) {
+                       visitor(DirectionalSource{-l.direction}, std::false_type{});
+                   },
+                   [&](const SpotLight& l) {
+                       positioned(SpotSource{l.position, l.attenuation, l.axis, l.cosCutoff,
+                                             l.angularExponent},
+                                  l.attenuation);
+                   }},
+               light);
+}
+
+// What one light gives the point (x, y, z): the scalar form of the lane loops.
+inline LightSample sampleLight(const Light& light, const Vec3& point) {
+    LightSample sample{};
+    forEachSource(light, [&](const auto& source, auto attenuated) {
+        sample = sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
+    });
+    return sample;
+}
+
+// I_i, the light's intensity.
+inline Color lightIntensity(const Light& light) {
+    return std::visit([](const auto& l) { return l.intensity; }, light);
+}
+
+}  // namespace illum
