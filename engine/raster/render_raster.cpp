@@ -12,6 +12,7 @@
 #include "engine/render/tiles.h"
 #include "engine/shading/fog.h"
 #include "engine/shading/phong.h"
+#include "engine/shading/surface_methods.h"
 
 namespace illum {
 
@@ -20,34 +21,12 @@ namespace {
 constexpr double kNearFraction = 1e-5;  // near plane: this fraction of the scene's radius
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// v / |v|, or `fallback` where v has no usable length (as engine/raycast/surface.h).
-Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
-    float length = glm::length(v);
-    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
-}
-
 // A triangle of the scene: mesh triangles, then the tessellated analytic spheres.
 struct TriangleRef {
     const TriangleMesh* mesh;
     uint32_t index;       // in mesh->triangles
     ShadingMode shading;  // the scene's method; Phong for the spheres
 };
-
-// Per-corner attributes, in 3D (interpolated on clipping, then by the scan converter):
-// Gouraud: I; fast Phong: N, V, then per light L_i, attenuation_i; Phong: N, position.
-size_t attributeCount(ShadingMode shading, size_t lights) {
-    switch (shading) {
-        case ShadingMode::Flat:
-            return 0;
-        case ShadingMode::Gouraud:
-            return 3;
-        case ShadingMode::FastPhong:
-            return 6 + 4 * lights;
-        case ShadingMode::Phong:
-            return 6;
-    }
-    return 0;
-}
 
 // A triangle ready to scan: its part in front of the near plane as 0-2 triangles.
 struct PreparedTriangle {
@@ -85,44 +64,14 @@ struct RasterContext {
     }
 };
 
-void setVec3(float* out, const Vec3& v) {
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-}
-
-// Lecture 07 §IX: what each method computes once per face or per vertex.
+// Lecture 07 §IX: what each method computes once per face or per vertex
+// (shading/surface_methods.h), before clipping; the clipper and the scan converter
+// interpolate it.
 void shadeCorners(const RasterContext& context, const Vec3 (&p)[3], const Vec3 (&n)[3],
                   PreparedTriangle& t, float* attributes) {
-    const Vec3& eye = context.scene.camera.eye;
-    const Vec3& face = t.faceNormal;
-    if (t.shading == ShadingMode::Flat) {  // the centroid, with the face normal
-        Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
-        t.flat = shade(
-            ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
-            context.lighting);
-        return;
-    }
-    std::vector<LightVectors> lights(context.lighting.lights.size());
-    for (int c = 0; c < 3; ++c) {
-        float* out = attributes + size_t(c) * context.stride;
-        Vec3 turned = glm::dot(n[c], face) < 0.0f ? -n[c] : n[c];
-        if (t.shading == ShadingMode::Gouraud) {
-            ShadingPoint point{p[c], turned, normalizeOr(eye - p[c], turned), t.material};
-            setVec3(out, shade(point, context.lighting));
-        } else if (t.shading == ShadingMode::FastPhong) {
-            setVec3(out, turned);
-            setVec3(out + 3, normalizeOr(eye - p[c], face));
-            lightVectorsAt(context.lighting, p[c], lights);
-            for (size_t i = 0; i < lights.size(); ++i) {
-                setVec3(out + 6 + 4 * i, lights[i].toLight);
-                out[9 + 4 * i] = lights[i].attenuation;
-            }
-        } else {  // Phong: turned after interpolating, as the ray-cast path does
-            setVec3(out, n[c]);
-            setVec3(out + 3, p[c]);
-        }
-    }
+    TriangleCorners triangle{{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, t.faceNormal, t.material};
+    t.flat = illum::shadeCorners(t.shading, triangle, context.lighting,
+                                 context.scene.camera.eye, attributes, context.stride);
 }
 
 // Clips and projects the triangle; the film rows it may cover.
@@ -266,7 +215,7 @@ private:
     template <typename Fragment>
     void rasterize(uint32_t id, int scale, bool attributes, Fragment&& fragment) {
         const PreparedTriangle& t = context_.triangles[id];
-        size_t count = attributes ? attributeCount(t.shading, lights_.size()) : 0;
+        size_t count = attributes ? cornerValueCount(t.shading, lights_.size()) : 0;
         const float* source =
             context_.cornerAttributes.data() + size_t(id) * 3 * context_.stride;
         int rowBegin = pixelRow0_ * scale, rowEnd = pixelRow1_ * scale;
@@ -340,42 +289,25 @@ private:
                           behind = fogSegment(context_.scene.fog, behind,
                                               std::max(distance_[s] - d, 0.0f));
                       }
-                      color_[s] = (1.0f - m.transparency) * shadeFragment(t, walker) +
-                                  m.transparency * m.transmissionFilter * behind;
+                      color_[s] = blendTransmitted(m, shadeFragment(t, walker), behind);
                       distance_[s] = d;
                   });
     }
 
-    Vec3 vec3At(const SpanWalker& walker, size_t k) const {
-        return Vec3(walker.attribute(k), walker.attribute(k + 1),
-                    walker.attribute(k + 2));
-    }
-
     // Lecture 07 §IX: the method's intensity from the interpolated attributes.
     Color shadeFragment(const PreparedTriangle& t, const SpanWalker& walker) {
-        const Vec3& face = t.faceNormal;
-        switch (t.shading) {
-            case ShadingMode::Flat:
-                return t.flat;
-            case ShadingMode::Gouraud:
-                return vec3At(walker, 0);
-            case ShadingMode::FastPhong: {
-                for (size_t i = 0; i < lights_.size(); ++i) {
-                    lights_[i].toLight = vec3At(walker, 6 + 4 * i);
-                    lights_[i].attenuation = walker.attribute(9 + 4 * i);
-                }
-                return shadeWithLightVectors(
-                    *t.material, context_.lighting, normalizeOr(vec3At(walker, 0), face),
-                    normalizeOr(vec3At(walker, 3), face), lights_);
-            }
-            case ShadingMode::Phong:
-                break;
+        if (t.shading == ShadingMode::Flat) return t.flat;
+        size_t count = cornerValueCount(t.shading, lights_.size());
+        interpolated_.resize(count);
+        for (size_t k = 0; k < count; ++k) interpolated_[k] = walker.attribute(k);
+        if (t.shading != ShadingMode::Phong) {
+            return shadeInterpolated(t.shading, interpolated_.data(), t.faceNormal,
+                                     *t.material, context_.lighting, lights_);
         }
-        Vec3 normal = normalizeOr(vec3At(walker, 0), face);
-        if (glm::dot(normal, face) < 0.0f) normal = -normal;
-        Vec3 position = vec3At(walker, 3);
-        Vec3 toViewer = normalizeOr(context_.scene.camera.eye - position, face);
-        return shade(ShadingPoint{position, normal, toViewer, t.material},
+        Vec3 normal(interpolated_[0], interpolated_[1], interpolated_[2]);
+        Vec3 position(interpolated_[3], interpolated_[4], interpolated_[5]);
+        Vec3 toViewer = normalizeOr(context_.scene.camera.eye - position, t.faceNormal);
+        return shade(phongPoint(normal, t.faceNormal, position, toViewer, *t.material),
                      context_.lighting);
     }
 
@@ -425,6 +357,7 @@ private:
     const RasterContext& context_;
     int band_, scale_, sampleWidth_, pixelRow0_, pixelRow1_;
     std::vector<LightVectors> lights_;
+    std::vector<float> interpolated_;
     ScanConverter converter_;
     std::vector<float> mixed_[3];
     std::vector<float> depth_;     // w of the nearest opaque surface
@@ -467,8 +400,7 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
     RasterContext context{
         scene,
         projection,
-        LightingEnvironment{scene.lights, scene.ambientIntensity,
-                            scene.settings.overrideSpecular, scene.settings.specular},
+        lightingOf(scene),
         options.interpolation,
         width,
         height,
@@ -482,7 +414,7 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
     if (!spheres.empty()) context.sphereTriangles = uint32_t(spheres[0].triangleCount());
     for (const TriangleRef& ref : refs) {
         context.stride =
-            std::max(context.stride, attributeCount(ref.shading, scene.lights.size()));
+            std::max(context.stride, cornerValueCount(ref.shading, scene.lights.size()));
     }
     context.triangles.resize(refs.size());
     context.cornerAttributes.resize(refs.size() * 3 * context.stride);

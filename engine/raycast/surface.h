@@ -1,6 +1,7 @@
 #pragma once
 // Turning a ray's hit into an intensity: the surface rendering methods of Lecture 07 §IX
-// applied to a hit triangle, or an analytic sphere. No Embree types.
+// (shading/surface_methods.h) applied to a hit triangle with its barycentrics, or to an
+// analytic sphere. No Embree types.
 
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include "engine/raycast/triangle_records.h"
 #include "engine/scene/scene.h"
 #include "engine/shading/phong.h"
+#include "engine/shading/surface_methods.h"
 
 namespace illum {
 
@@ -34,12 +36,6 @@ struct SurfaceContext {
 SurfaceContext makeSurfaceContext(const Scene& scene, const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId);
 
-// v / |v|, or `fallback` where v has no usable length.
-inline Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
-    float length = glm::length(v);
-    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
-}
-
 // The face normal turned towards where the ray comes from.
 inline Vec3 facingNormal(const SurfaceHit& hit, const Ray& ray) {
     Vec3 faceNormal = normalizeOr(hit.geometricNormal, -ray.direction);
@@ -63,13 +59,11 @@ inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray, const Surfa
     }
     if (context.shading != ShadingMode::Phong) return false;
     const TriangleRecord& record = context.meshes[hit.geometryId].records[hit.primitiveId];
-    Vec3 faceNormal = facingNormal(hit, ray);
     Vec3 interpolated = (1.0f - hit.u - hit.v) * record.normals[0] +
                         hit.u * record.normals[1] + hit.v * record.normals[2];
-    Vec3 normal = normalizeOr(interpolated, faceNormal);
-    // Vertex normals on the face's far side are turned with the face.
-    point.normal = glm::dot(normal, faceNormal) < 0.0f ? -normal : normal;
-    point.material = &scene.materials[record.materialId];
+    // The hit point itself, exact, for the interpolated position of §IX.C.
+    point = phongPoint(interpolated, facingNormal(hit, ray), point.position, point.toViewer,
+                       scene.materials[record.materialId]);
     return true;
 }
 

@@ -221,9 +221,7 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 through = transmitted<Features>(context, ray, hit, facts, media, depth,
                                                 counters);
             }
-            // Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t I_trans, I_trans tinted by Tf.
-            intensity = (1.0f - kt) * reflected +
-                        kt * facts.material->transmissionFilter * through;
+            intensity = blendTransmitted(*facts.material, reflected, through);  // §V.B-vi
         }
     }
     if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {

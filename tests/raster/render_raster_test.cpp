@@ -2,6 +2,7 @@
 // path (tests/crosscheck compares the two).
 
 #include "engine/raster/render_raster.h"
+#include "engine/scene/settings.h"
 
 #include <gtest/gtest.h>
 
@@ -493,6 +494,29 @@ TEST(RasterRender, AnalyticSpheresAreTessellatedPhongMeshes) {
     }
     size_t centre = size_t(kSize / 2) * kSize + kSize / 2;
     EXPECT_EQ(a.primitiveIds[centre], 2u);
+}
+
+TEST(RasterRender, AMeshsMethodIsUnchangedBesideTheSpheresPhong) {
+    // The spheres' Phong carries more per corner than Gouraud or fast Phong with one
+    // light; the mesh beside them must read its own corner values all the same.
+    for (ShadingMode shading : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::FastPhong}) {
+        Scene alone = emptyScene();
+        alone.materials = {plastic()};
+        alone.meshes = {rectangle(-3, 3, -3, 3, -2.0f, 0)};
+        alone.settings.shading = shading;
+        Scene beside = alone;
+        beside.spheres = {AnalyticSphere{"ball", Vec3(0.2f, 0.1f, 0.0f), 1.0f, 0}};
+        RasterOptions options;
+        options.render.ids = true;
+        RenderResult a = renderRaster(alone, options), b = renderRaster(beside, options);
+        int compared = 0;
+        for (size_t i = 0; i < b.primitiveIds.size(); ++i) {
+            if (b.primitiveIds[i] >= 2) continue;  // the sphere or the background
+            ASSERT_EQ(a.image.pixels()[i], b.image.pixels()[i]) << name(shading) << " " << i;
+            ++compared;
+        }
+        EXPECT_GT(compared, kSize * kSize / 4);
+    }
 }
 
 TEST(RasterRender, SameBytesAtAnyThreadCount) {

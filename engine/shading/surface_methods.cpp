@@ -1,0 +1,102 @@
+#include "engine/shading/surface_methods.h"
+
+namespace illum {
+
+namespace {
+
+void setVec3(float* out, const Vec3& v) {
+    out[0] = v.x;
+    out[1] = v.y;
+    out[2] = v.z;
+}
+
+Vec3 vec3At(const float* values, size_t k) {
+    return Vec3(values[k], values[k + 1], values[k + 2]);
+}
+
+}  // namespace
+
+LightingEnvironment lightingOf(const Scene& scene) {
+    return LightingEnvironment{scene.lights, scene.ambientIntensity,
+                               scene.settings.overrideSpecular, scene.settings.specular};
+}
+
+size_t cornerValueCount(ShadingMode mode, size_t lights) {
+    switch (mode) {
+        case ShadingMode::Flat: return 0;
+        case ShadingMode::Gouraud: return 3;
+        case ShadingMode::FastPhong: return 6 + 4 * lights;
+        case ShadingMode::Phong: return 6;
+    }
+    return 0;
+}
+
+Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
+                   const LightingEnvironment& lighting, const Vec3& eye, float* values,
+                   size_t stride) {
+    const Vec3& face = t.faceNormal;
+    if (mode == ShadingMode::Flat) {  // §IX.A: the centroid, with the face normal
+        Vec3 centroid = (t.position[0] + t.position[1] + t.position[2]) / 3.0f;
+        return shade(ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
+                     lighting);
+    }
+    if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
+    thread_local std::vector<LightVectors> lights;  // reused: no allocation per triangle
+    lights.resize(lighting.lights.size());
+    for (int c = 0; c < 3; ++c) {
+        float* out = values + size_t(c) * stride;
+        const Vec3& p = t.position[c];
+        Vec3 turned = glm::dot(t.normal[c], face) < 0.0f ? -t.normal[c] : t.normal[c];
+        switch (mode) {
+            case ShadingMode::Gouraud: {  // §IX.B: the intensity at each vertex
+                ShadingPoint point{p, turned, normalizeOr(eye - p, turned), t.material};
+                setVec3(out, shade(point, lighting));
+                break;
+            }
+            case ShadingMode::FastPhong:  // §IX.C-ii: N, V and each light's L and f
+                setVec3(out, turned);
+                setVec3(out + 3, normalizeOr(eye - p, face));
+                lightVectorsAt(lighting, p, lights);
+                for (size_t i = 0; i < lights.size(); ++i) {
+                    setVec3(out + 6 + 4 * i, lights[i].toLight);
+                    out[9 + 4 * i] = lights[i].attenuation;
+                }
+                break;
+            case ShadingMode::Phong:  // §IX.C: N (turned after interpolating) and P
+                setVec3(out, t.normal[c]);
+                setVec3(out + 3, p);
+                break;
+            case ShadingMode::Flat: break;
+        }
+    }
+    return Color(0.0f);
+}
+
+void interpolateCorners(const float* values, size_t count, const float (&weights)[3],
+                        float* out) {
+    for (size_t k = 0; k < count; ++k) {
+        out[k] = weights[0] * values[k] + weights[1] * values[count + k] +
+                 weights[2] * values[2 * count + k];
+    }
+}
+
+Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3& faceNormal,
+                        const Material& material, const LightingEnvironment& lighting,
+                        std::span<LightVectors> lights) {
+    if (mode == ShadingMode::Gouraud) return vec3At(interpolated, 0);
+    for (size_t i = 0; i < lights.size(); ++i) {  // fast Phong
+        lights[i].toLight = vec3At(interpolated, 6 + 4 * i);
+        lights[i].attenuation = interpolated[9 + 4 * i];
+    }
+    return shadeWithLightVectors(material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
+                                 normalizeOr(vec3At(interpolated, 3), faceNormal), lights);
+}
+
+ShadingPoint phongPoint(const Vec3& interpolatedNormal, const Vec3& faceNormal,
+                        const Vec3& position, const Vec3& toViewer, const Material& material) {
+    Vec3 normal = normalizeOr(interpolatedNormal, faceNormal);
+    if (glm::dot(normal, faceNormal) < 0.0f) normal = -normal;  // turned with the face
+    return ShadingPoint{position, normal, toViewer, &material};
+}
+
+}  // namespace illum

@@ -1,0 +1,71 @@
+#pragma once
+// Lecture 07 §IX, written once for both renderers: what flat, Gouraud, fast Phong and
+// Phong compute at a triangle's corners, and the intensity at a point from those corner
+// values interpolated with the point's weights (barycentrics in the ray-cast path, the
+// scan converter's edge and span steps in the raster path). The K_t blend of §V.B-vi is
+// here too. No ray-cast or raster types.
+
+#include <cstddef>
+#include <span>
+
+#include "engine/math/types.h"
+#include "engine/scene/material.h"
+#include "engine/scene/scene.h"
+#include "engine/shading/phong.h"
+
+namespace illum {
+
+// The scene's lights, I_a and specular override, as both renderers shade with them.
+LightingEnvironment lightingOf(const Scene& scene);
+
+// v / |v|, or `fallback` where v has no usable length.
+inline Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
+    float length = glm::length(v);
+    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+}
+
+// A triangle as the surface methods see it.
+struct TriangleCorners {
+    Vec3 position[3];
+    Vec3 normal[3];    // vertex normals as stored (on either side of the face)
+    Vec3 faceNormal;   // unit, on the side the viewer sees
+    const Material* material;
+};
+
+// Floats per corner that `mode` carries to the points inside: flat none (one intensity
+// for the face), Gouraud I, fast Phong N and V then L_i and f_i per light, Phong N and
+// the position.
+size_t cornerValueCount(ShadingMode mode, size_t lights);
+
+// What the method computes at the corners, written to `values`: cornerValueCount floats
+// per corner, corner c at values + c * stride (stride 0: the count itself); `eye` is
+// where V points to. Flat shades the centroid with the face normal and returns that
+// intensity (nothing written); the others return 0.
+Color shadeCorners(ShadingMode mode, const TriangleCorners& triangle,
+                   const LightingEnvironment& lighting, const Vec3& eye, float* values,
+                   size_t stride = 0);
+
+// `count` floats of the three corners' `values`, weighted (w0 v0 + w1 v1 + w2 v2).
+void interpolateCorners(const float* values, size_t count, const float (&weights)[3],
+                        float* out);
+
+// Gouraud and fast Phong at a point, from its interpolated corner values. `lights`:
+// scratch for fast Phong's light vectors, one per light.
+Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3& faceNormal,
+                        const Material& material, const LightingEnvironment& lighting,
+                        std::span<LightVectors> lights);
+
+// Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to
+// the face's side (the face normal where it vanishes), and the model shaded there.
+ShadingPoint phongPoint(const Vec3& interpolatedNormal, const Vec3& faceNormal,
+                        const Vec3& position, const Vec3& toViewer, const Material& material);
+
+// Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t Tf I_trans, I_trans tinted by the
+// material's transmission filter Tf.
+inline Color blendTransmitted(const Material& material, const Color& reflected,
+                              const Color& transmitted) {
+    float kt = material.transparency;
+    return (1.0f - kt) * reflected + kt * material.transmissionFilter * transmitted;
+}
+
+}  // namespace illum
