@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/math/ray.h"
 #include "engine/math/types.h"
 
 namespace illum {
@@ -43,6 +44,15 @@ inline Vec3 offsetRayOrigin(const Vec3& point, const Vec3& geometricNormal,
     float side = cosine >= 0.0f ? 1.0f : -1.0f;
     float normalPart = epsilon * (1.0f - along / kGrazingCosine);
     return point + (epsilon / kGrazingCosine) * direction + (side * normalPart) * geometricNormal;
+}
+
+// The one place a secondary ray is made: from a hit `point` on a surface with unit
+// geometric normal `geometricNormal`, reached by a ray from `previousOrigin`, a ray along
+// unit `direction` that starts off the surface (offsetRayOrigin, by rayEpsilon).
+inline Ray spawnRay(const Vec3& point, const Vec3& geometricNormal, const Vec3& direction,
+                    const Vec3& previousOrigin) {
+    float epsilon = rayEpsilon(point, previousOrigin);
+    return Ray{offsetRayOrigin(point, geometricNormal, direction, epsilon), direction};
 }
 
 }  // namespace illum

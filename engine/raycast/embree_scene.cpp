@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/core/error.h"
-#include "engine/raycast/embree_scene_impl.h"
+#include "engine/raycast/detail/embree_scene_impl.h"
 
 namespace illum {
 
@@ -90,7 +90,10 @@ uint32_t attachSpheres(RTCDevice device, RTCScene scene,
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
+EmbreeScene::EmbreeScene(const Scene& scene)
+    : EmbreeScene(scene, BvhOptions{scene.settings.bvh, BuildQuality::Medium}) {}
+
+EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     : impl_(std::make_unique<Impl>()) {
     std::string& firstError = impl_->firstError;
     impl_->device = rtcNewDevice(nullptr);
@@ -106,8 +109,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, BuildQuality quality)
         firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);
-    rtcSetSceneBuildQuality(impl_->scene, embreeQuality(quality));
-    if (scene.settings.bvh == BvhLayout::Compact) {
+    rtcSetSceneBuildQuality(impl_->scene, embreeQuality(options.quality));
+    if (options.layout == BvhLayout::Compact) {
         rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_COMPACT);
     }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {

@@ -15,10 +15,18 @@ namespace illum {
 
 enum class BuildQuality { Low, Medium, High };  // Embree's RTC_BUILD_QUALITY_*
 
+// How the BVH is built: its layout (the scene's render.bvh) and Embree's build quality.
+struct BvhOptions {
+    BvhLayout layout = BvhLayout::Fast;
+    BuildQuality quality = BuildQuality::Medium;
+};
+
 class EmbreeScene {
 public:
-    // Builds the BVH; throws Error with Embree's message on failure.
-    explicit EmbreeScene(const Scene& scene, BuildQuality quality = BuildQuality::Medium);
+    // Builds the BVH (the scene's layout, medium quality, or `options`); throws Error
+    // with Embree's message on failure.
+    explicit EmbreeScene(const Scene& scene);
+    EmbreeScene(const Scene& scene, const BvhOptions& options);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -33,8 +41,8 @@ public:
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
 
-    struct Impl;
-    Impl& impl() const { return *impl_; }
+    struct Impl;  // raycast/detail/embree_scene_impl.h
+    const Impl& impl() const { return *impl_; }
 
 private:
     std::unique_ptr<Impl> impl_;

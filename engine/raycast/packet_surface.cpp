@@ -1,4 +1,4 @@
-#include "engine/raycast/packet_surface.h"
+#include "engine/raycast/detail/packet_surface.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,9 @@
 #include <string>
 
 #include "engine/raycast/embree_scene.h"
-#include "engine/raycast/embree_scene_impl.h"
-#include "engine/raycast/packet_surface.h"
+#include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/raycast/detail/trace.h"
+#include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/surface.h"
 #include "engine/raycast/transmission.h"
 #include "engine/render/sampling.h"
@@ -60,10 +61,7 @@ struct TileRenderer {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet, valid);
-            RTCIntersectContext context;
-            rtcInitIntersectContext(&context);
-            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            rtcIntersect16(valid, rtcScene, &context, &packet);
+            intersectPacket(rtcScene, valid, packet);
             shadePacket(packet, valid, sums, counters);
             if (sample == 0 && samplesPerAxis == 1 && !result.primitiveIds.empty()) {
                 recordIds(packet, valid, x0, y0, result);
@@ -73,10 +71,7 @@ struct TileRenderer {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, 0, 1, packet, valid);
-            RTCIntersectContext context;
-            rtcInitIntersectContext(&context);
-            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            rtcIntersect16(valid, rtcScene, &context, &packet);
+            intersectPacket(rtcScene, valid, packet);
             recordIds(packet, valid, x0, y0, result);
         }
         float weight = 1.0f / float(samples);
@@ -118,7 +113,7 @@ struct TileRenderer {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             } else if constexpr (VertexShaded) {
-                reflected[lane] = shadeSurface(laneHit(packet, lane),
+                reflected[lane] = shadeSurface(surfaceHit(packet, lane),
                                                packetLaneRay(packet, lane), surface);
             } else {
                 corners.setTriangle(lane, packet,
@@ -171,7 +166,7 @@ struct TileRenderer {
                 sums[lane] += missColor(transmission, transmission.eyeMedia);
             } else {
                 sums[lane] += finishHit<kPasses>(transmission, packetLaneRay(packet, lane),
-                                                 laneHit(packet, lane), reflected[lane],
+                                                 surfaceHit(packet, lane), reflected[lane],
                                                  transmission.eyeMedia, 0, counters[lane]);
             }
         }
@@ -194,13 +189,6 @@ struct TileRenderer {
             result.depth[pixel] = hit ? packet.ray.tfar[lane]
                                       : std::numeric_limits<float>::infinity();
         }
-    }
-
-    static SurfaceHit laneHit(const RTCRayHit16& packet, int lane) {
-        return SurfaceHit{packet.hit.geomID[lane], packet.hit.primID[lane],
-                          packet.hit.u[lane], packet.hit.v[lane], packet.ray.tfar[lane],
-                          Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                               packet.hit.Ng_z[lane])};
     }
 };
 

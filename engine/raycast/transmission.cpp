@@ -4,7 +4,8 @@
 #include <vector>
 
 #include "engine/math/robust.h"
-#include "engine/raycast/embree_scene_impl.h"
+#include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/raycast/detail/trace.h"
 #include "engine/shading/fog.h"
 #include "engine/shading/optics.h"
 
@@ -105,21 +106,7 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray, const SurfaceContex
 }
 
 bool intersect(const EmbreeScene& embree, const Ray& ray, RTCRayHit& rayHit) {
-    RTCIntersectContext intersect;
-    rtcInitIntersectContext(&intersect);
-    rayHit = RTCRayHit{};
-    rayHit.ray.org_x = ray.origin.x;
-    rayHit.ray.org_y = ray.origin.y;
-    rayHit.ray.org_z = ray.origin.z;
-    rayHit.ray.dir_x = ray.direction.x;
-    rayHit.ray.dir_y = ray.direction.y;
-    rayHit.ray.dir_z = ray.direction.z;
-    rayHit.ray.tnear = 0.0f;
-    rayHit.ray.tfar = ray.tMax;
-    rayHit.ray.mask = ~0u;
-    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(embree.impl().scene, &intersect, &rayHit);
-    return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    return intersectRay(embree.impl().scene, ray, rayHit);
 }
 
 template <uint32_t Features>
@@ -127,8 +114,7 @@ Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumS
                int depth, PathCounters& counters) {
     RTCRayHit rayHit;
     if (!intersect(*context.embree, ray, rayHit)) return missColor(context, media);
-    SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                   rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+    SurfaceHit hit = surfaceHit(rayHit);
     Color reflected = shadeSurface(hit, ray, *context.surface);
     return finishHit<Features>(context, ray, hit, reflected, media, depth, counters);
 }
@@ -165,11 +151,9 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
             ++counters.totalInternalReflections;
         }
     }
-    Vec3 position = ray.at(hit.t);
-    Vec3 origin = offsetRayOrigin(position, geometric, direction,
-                                  rayEpsilon(position, ray.origin));
     ++counters.secondaryRays;
-    return traceRay<Features>(context, Ray{origin, direction}, next, depth + 1, counters);
+    return traceRay<Features>(context, spawnRay(ray.at(hit.t), geometric, direction, ray.origin),
+                              next, depth + 1, counters);
 }
 
 }  // namespace
@@ -182,8 +166,7 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
     RTCRayHit rayHit;
     for (int crossing = 0; crossing < 1024 && intersect(*context.embree, ray, rayHit);
          ++crossing) {
-        SurfaceHit hit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                       rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+        SurfaceHit hit = surfaceHit(rayHit);
         HitFacts facts = hitFacts(context, hit);
         Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
         if (!facts.thin &&
@@ -195,9 +178,7 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
                 indices.push_back(facts.material->refractiveIndex);
             }
         }
-        Vec3 position = ray.at(hit.t);
-        ray.origin = offsetRayOrigin(position, geometric, ray.direction,
-                                     rayEpsilon(position, ray.origin));
+        ray = spawnRay(ray.at(hit.t), geometric, ray.direction, ray.origin);
     }
     MediumStack media;  // outermost first: the last left is the outermost
     for (size_t i = containing.size(); i-- > 0;) media.enter(containing[i], indices[i]);

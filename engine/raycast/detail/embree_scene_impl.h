@@ -29,9 +29,5 @@ struct EmbreeScene::Impl {
     }
 };
 
-inline Ray packetLaneRay(const RTCRayHit16& packet, int lane) {
-    return Ray{Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
-               Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
-}
 
 }  // namespace illum

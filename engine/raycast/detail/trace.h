@@ -1,0 +1,62 @@
+#pragma once
+// Private to raycast/*.cpp: the one seam between Ray / SurfaceHit and Embree's structs.
+// A ray or a packet is filled here, traced here, and its hit turned into a SurfaceHit
+// here; no other file writes an RTCRay's fields or reads an RTCHit's.
+
+#include <embree3/rtcore.h>
+
+#include "engine/math/ray.h"
+#include "engine/raycast/surface.h"
+
+namespace illum {
+
+// `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
+inline RTCRayHit embreeRayHit(const Ray& ray) {
+    RTCRayHit rayHit{};
+    rayHit.ray.org_x = ray.origin.x;
+    rayHit.ray.org_y = ray.origin.y;
+    rayHit.ray.org_z = ray.origin.z;
+    rayHit.ray.dir_x = ray.direction.x;
+    rayHit.ray.dir_y = ray.direction.y;
+    rayHit.ray.dir_z = ray.direction.z;
+    rayHit.ray.tnear = 0.0f;
+    rayHit.ray.tfar = ray.tMax;
+    rayHit.ray.mask = ~0u;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    return rayHit;
+}
+
+// The closest hit along `ray` into `rayHit`; whether there is one.
+inline bool intersectRay(RTCScene scene, const Ray& ray, RTCRayHit& rayHit) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rayHit = embreeRayHit(ray);
+    rtcIntersect1(scene, &context, &rayHit);
+    return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+// A packet of coherent rays (primary rays through neighbouring pixels).
+inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packet) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, scene, &context, &packet);
+}
+
+inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
+    return SurfaceHit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                      rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+}
+
+inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
+    return SurfaceHit{packet.hit.geomID[lane], packet.hit.primID[lane], packet.hit.u[lane],
+                      packet.hit.v[lane], packet.ray.tfar[lane],
+                      Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
+}
+
+inline Ray packetLaneRay(const RTCRayHit16& packet, int lane) {
+    return Ray{Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
+               Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
+}
+
+}  // namespace illum
