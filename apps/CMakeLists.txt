@@ -2,4 +2,4 @@ add_executable(illum_cli illum/main.cpp illum/sweep.cpp)
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(illum_cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(illum_cli PRIVATE illum::engine CLI11::CLI11 TBB::tbb illum_warnings)
+target_link_libraries(illum_cli PRIVATE illum::engine illum::tools CLI11::CLI11 TBB::tbb illum_warnings)

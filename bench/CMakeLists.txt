@@ -1,20 +1,23 @@
-add_executable(illum_bench bench_render.cpp)
-target_link_libraries(illum_bench PRIVATE illum::engine benchmark::benchmark TBB::tbb
-    illum_warnings)
+# trace_only.cpp: Embree's trace alone, for the shaded-against-trace figures; it reads
+# the engine's private Embree headers (engine/raycast/detail/).
+add_executable(illum_bench bench_render.cpp trace_only.cpp)
+target_link_libraries(illum_bench PRIVATE illum::engine illum::tools benchmark::benchmark
+    TBB::tbb embree illum_warnings)
 target_compile_definitions(illum_bench PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_executable(illum_bench_raster bench_raster.cpp)
-target_link_libraries(illum_bench_raster PRIVATE illum::engine benchmark::benchmark illum_warnings)
+target_link_libraries(illum_bench_raster PRIVATE illum::engine illum::tools benchmark::benchmark
+    illum_warnings)
 target_compile_definitions(illum_bench_raster PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models"
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(illum_bench_raster PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_executable(illum_bench_features bench_features.cpp)
-target_link_libraries(illum_bench_features PRIVATE illum::engine benchmark::benchmark TBB::tbb
-    illum_warnings)
+target_link_libraries(illum_bench_features PRIVATE illum::engine illum::tools
+    benchmark::benchmark TBB::tbb illum_warnings)
 target_compile_definitions(illum_bench_features PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench_features PROPERTIES

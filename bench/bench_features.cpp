@@ -17,7 +17,7 @@
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/render/scene_features.h"
+#include "tools/scene_features.h"
 #include "bench/bench_scenes.h"
 #include "bench/bench_support.h"
 

@@ -20,7 +20,7 @@
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/render/plot.h"
+#include "tools/plot.h"
 #include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
 #include "bench/bench_support.h"

@@ -27,7 +27,7 @@
 #include "engine/image/image_io.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/raycast/trace_only.h"
+#include "bench/trace_only.h"
 #include "engine/scene/settings.h"
 #include "bench/bench_scenes.h"
 #include "bench/bench_support.h"

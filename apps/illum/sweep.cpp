@@ -10,11 +10,11 @@
 
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
-#include "engine/image/compose.h"
+#include "tools/compose.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/render/plot.h"
+#include "tools/plot.h"
 #include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
 

@@ -11,7 +11,7 @@
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
-#include "engine/render/scene_features.h"
+#include "tools/scene_features.h"
 #include "engine/scene/scene_file.h"
 #include "tests/test_support.h"
 

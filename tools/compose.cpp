@@ -1,4 +1,4 @@
-#include "engine/image/compose.h"
+#include "tools/compose.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

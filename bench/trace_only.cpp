@@ -1,4 +1,4 @@
-#include "engine/raycast/trace_only.h"
+#include "bench/trace_only.h"
 
 #include <tbb/combinable.h>
 

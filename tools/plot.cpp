@@ -1,4 +1,4 @@
-#include "engine/render/plot.h"
+#include "tools/plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "engine/render/scene_features.h"
+#include "tools/scene_features.h"
 
 #include <variant>
 
