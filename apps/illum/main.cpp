@@ -63,15 +63,9 @@ void applyOverrides(const RenderCommand& command, Scene& scene) {
     if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
     if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
     if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
-        const char* flag = "--width/--height";
-        switch (problem->field) {
-            case SettingsField::Width: flag = "--width"; break;
-            case SettingsField::Height: flag = "--height"; break;
-            case SettingsField::Pixels: break;
-            case SettingsField::SamplesPerPixel: flag = "--spp"; break;
-            case SettingsField::MaxDepth: flag = "--max-depth"; break;
-        }
-        throw Error(std::string(flag) + ": " + problem->message);
+        constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height", "--spp",
+                                            "--max-depth"};
+        throw Error(std::string(fieldName(problem->field, kFlags)) + ": " + problem->message);
     }
 }
 

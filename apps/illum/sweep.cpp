@@ -97,16 +97,10 @@ void applySetting(Configuration& c, const Setting& setting) {
 void checkConfiguration(const Configuration& c, const std::string& label) {
     std::optional<SettingsProblem> problem = validate(c.scene.camera, c.scene.settings);
     if (!problem) return;
-    const char* key = "--width/--height";
-    switch (problem->field) {
-        case SettingsField::Width: key = "--width"; break;
-        case SettingsField::Height: key = "--height"; break;
-        case SettingsField::Pixels: break;
-        case SettingsField::SamplesPerPixel: key = "spp"; break;
-        case SettingsField::MaxDepth: key = "max-depth"; break;
-    }
-    throw Error(std::string(key) + " (" + (label.empty() ? "the scene's" : label) +
-                "): " + problem->message);
+    constexpr SettingsFieldNames kSpellings{"--width", "--height", "--width/--height", "spp",
+                                            "max-depth"};
+    throw Error(std::string(fieldName(problem->field, kSpellings)) + " (" +
+                (label.empty() ? "the scene's" : label) + "): " + problem->message);
 }
 
 Setting parseSetting(const std::string& text) {

@@ -292,15 +292,10 @@ void failIfInvalid(const Value& value, const CameraSettings& camera,
                    const RenderSettings& settings) {
     std::optional<SettingsProblem> problem = validate(camera, settings);
     if (!problem) return;
-    const char* key = nullptr;
-    switch (problem->field) {
-        case SettingsField::Width: key = "width"; break;
-        case SettingsField::Height: key = "height"; break;
-        case SettingsField::Pixels: break;  // the camera as a whole
-        case SettingsField::SamplesPerPixel: key = "spp"; break;
-        case SettingsField::MaxDepth: key = "maxDepth"; break;
-    }
-    if (key && value.json().contains(key)) value.member(key).fail(problem->message);
+    // The key in the object at `value`; the camera as a whole for the pixel count.
+    constexpr SettingsFieldNames kKeys{"width", "height", "", "spp", "maxDepth"};
+    const char* key = fieldName(problem->field, kKeys);
+    if (*key && value.json().contains(key)) value.member(key).fail(problem->message);
     value.fail(problem->message);
 }
 

@@ -97,6 +97,13 @@ struct SettingsProblem {
     std::string message;  // "expected ..., got ..."
 };
 
+// How one caller spells the fields, in SettingsField's order.
+using SettingsFieldNames = std::array<const char*, 5>;
+
+inline const char* fieldName(SettingsField field, const SettingsFieldNames& names) {
+    return names[static_cast<size_t>(field)];
+}
+
 // The first value out of its limits, if any: image sides 1..kMaxImageSide and at most
 // kMaxImagePixels in all; spp a square n*n in 1..kMaxSamplesPerPixel; maxDepth in
 // 0..kMaxDepthLimit.
