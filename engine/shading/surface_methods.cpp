@@ -92,11 +92,4 @@ Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3&
                                  normalizeOr(vec3At(interpolated, 3), faceNormal), lights);
 }
 
-ShadingPoint phongPoint(const Vec3& interpolatedNormal, const Vec3& faceNormal,
-                        const Vec3& position, const Vec3& toViewer, const Material& material) {
-    Vec3 normal = normalizeOr(interpolatedNormal, faceNormal);
-    if (glm::dot(normal, faceNormal) < 0.0f) normal = -normal;  // turned with the face
-    return ShadingPoint{position, normal, toViewer, &material};
-}
-
 }  // namespace illum

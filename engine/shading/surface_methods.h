@@ -57,8 +57,14 @@ Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3&
 
 // Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to
 // the face's side (the face normal where it vanishes), and the model shaded there.
-ShadingPoint phongPoint(const Vec3& interpolatedNormal, const Vec3& faceNormal,
-                        const Vec3& position, const Vec3& toViewer, const Material& material);
+// Inline: the ray-cast path calls it per hit.
+inline ShadingPoint phongPoint(const Vec3& interpolatedNormal, const Vec3& faceNormal,
+                               const Vec3& position, const Vec3& toViewer,
+                               const Material& material) {
+    Vec3 normal = normalizeOr(interpolatedNormal, faceNormal);
+    if (glm::dot(normal, faceNormal) < 0.0f) normal = -normal;  // turned with the face
+    return ShadingPoint{position, normal, toViewer, &material};
+}
 
 // Lecture 07 §V.B-vi: I = (1 - K_t) I_refl + K_t Tf I_trans, I_trans tinted by the
 // material's transmission filter Tf.
