@@ -18,6 +18,9 @@ option(ILLUM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(ILLUM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ILLUM_SANITIZE "Build every target with AddressSanitizer + UBSan" OFF)
 option(ILLUM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+# Render paths compiled with parts of the model left out, for illum_bench_features and its
+# tests only (engine/raycast/feature_paths.h); on with the benchmarks.
+option(ILLUM_FEATURE_PATHS "Compile the feature benchmark's render paths" ${ILLUM_BUILD_BENCHMARKS})
 
 # Sanitizers apply to every target of the project (engine, apps, tests, benchmarks);
 # system libraries (Embree, TBB, OpenImageIO) stay uninstrumented.
@@ -38,8 +41,11 @@ if(ILLUM_BUILD_FUZZERS)
 endif()
 
 add_library(illum_warnings INTERFACE)
+# Under the sanitizers GCC 12 reports maybe-uninitialized falsely inside libstdc++ (its
+# <regex> NFA states, seen in the tests), so that one warning is off there.
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic
-    $<$<BOOL:${ILLUM_WARNINGS_AS_ERRORS}>:-Werror>)
+    $<$<BOOL:${ILLUM_WARNINGS_AS_ERRORS}>:-Werror>
+    $<$<AND:$<BOOL:${ILLUM_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 
 find_package(embree 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)

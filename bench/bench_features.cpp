@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/raycast/embree_scene.h"
+#include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
 #include "tools/scene_features.h"
 #include "bench/bench_scenes.h"
@@ -154,14 +155,13 @@ int main(int argc, char** argv) {
     RenderOptions renderOptions;
     renderOptions.threads = options.threads;
     for (Measurement& m : measurements) {  // a warm-up render each, kept for the byte check
-        renderOptions.modelFeatures = m.features;
-        m.image = renderRaycast(*m.scene, *base.embree, renderOptions).image;
+        m.image = renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features).image;
     }
     for (int round = 0; round < options.repetitions; ++round) {
         for (size_t k = 0; k < measurements.size(); ++k) {  // a new starting point each round
             Measurement& m = measurements[(k + size_t(round)) % measurements.size()];
-            renderOptions.modelFeatures = m.features;
-            RenderStats stats = renderRaycast(*m.scene, *base.embree, renderOptions).stats;
+            RenderStats stats =
+                renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features).stats;
             m.milliseconds.push_back(stats.renderSeconds * 1e3);
         }
     }

@@ -13,6 +13,7 @@ target_include_directories(illum PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(illum PRIVATE -fno-math-errno -fno-trapping-math)
 # PUBLIC: the inline shading functions of the headers round alike wherever they are used.
 target_compile_options(illum PUBLIC -ffp-contract=off)
+target_compile_definitions(illum PUBLIC ILLUM_FEATURE_PATHS=$<BOOL:${ILLUM_FEATURE_PATHS}>)
 target_link_libraries(illum
     PUBLIC glm::glm
     PRIVATE embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json

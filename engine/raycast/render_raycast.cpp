@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/raycast/embree_scene.h"
+#include "engine/raycast/feature_paths.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/raycast/detail/packet_surface.h"
@@ -240,12 +241,14 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.nonFinitePixels = nonFinite.load();
 }
 
-// The paths compiled: all features, each with one left out, and none (model_features.h).
+// The paths compiled: all features and, with ILLUM_FEATURE_PATHS (for the feature
+// benchmark, model_features.h), each with one left out, and none.
 void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
-                     const RenderOptions& options, RenderResult& result) {
+                     const RenderOptions& options, uint32_t features, RenderResult& result) {
     constexpr uint32_t kAll = kAllModelFeatures;
-    switch (options.modelFeatures) {
+    switch (features) {
         case kAll: return renderTiles<kAll>(scene, embreeScene, options, result);
+#if ILLUM_FEATURE_PATHS
         case kAll & ~kSpotCones:
             return renderTiles<kAll & ~kSpotCones>(scene, embreeScene, options, result);
         case kAll & ~kRadialAttenuation:
@@ -256,10 +259,10 @@ void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
         case kAll & ~kVertexShading:
             return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options, result);
         case 0: return renderTiles<0>(scene, embreeScene, options, result);
+#endif
         default:
-            throw std::invalid_argument("RenderOptions::modelFeatures: no path is compiled "
-                                        "with features " +
-                                        std::to_string(options.modelFeatures));
+            throw std::invalid_argument("no render path is compiled with model features " +
+                                        std::to_string(features));
     }
 }
 
@@ -284,7 +287,7 @@ RenderResult renderRaycast(const Scene& scene, const RenderOptions& options) {
     makeArena(options.threads).execute([&] {
         EmbreeScene embreeScene(scene);
         result.stats.buildSeconds = embreeScene.buildSeconds();
-        renderTilesWith(scene, embreeScene, options, result);
+        renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result);
     });
     return result;
 }
@@ -293,8 +296,20 @@ RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
                            const RenderOptions& options) {
     RenderResult result = emptyResult(scene);
     result.stats.buildSeconds = embreeScene.buildSeconds();
-    makeArena(options.threads).execute([&] { renderTilesWith(scene, embreeScene, options, result); });
+    makeArena(options.threads).execute(
+        [&] { renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result); });
     return result;
 }
+
+#if ILLUM_FEATURE_PATHS
+RenderResult renderRaycastWithFeatures(const Scene& scene, const EmbreeScene& embreeScene,
+                                       const RenderOptions& options, uint32_t features) {
+    RenderResult result = emptyResult(scene);
+    result.stats.buildSeconds = embreeScene.buildSeconds();
+    makeArena(options.threads).execute(
+        [&] { renderTilesWith(scene, embreeScene, options, features, result); });
+    return result;
+}
+#endif
 
 }  // namespace illum

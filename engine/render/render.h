@@ -29,10 +29,6 @@ struct RenderOptions {
     int threads = 0;  // 0: all cores. The image does not depend on it.
     bool diagnostics = false;  // fill RenderResult::diagnostics
     bool ids = false;          // fill RenderResult::primitiveIds and depth
-    // Ray-cast path: render through a path compiled with only these (model_features.h;
-    // kAllModelFeatures, or all but one, or 0). For the feature benchmark: any other
-    // value renders a scene that uses what was left out wrongly.
-    uint32_t modelFeatures = kAllModelFeatures;
     // Called after each finished tile with (tiles done, tiles in all), from any thread.
     std::function<void(int, int)> progress;
 };

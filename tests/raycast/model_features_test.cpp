@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/raycast/embree_scene.h"
+#include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
 #include "tools/scene_features.h"
 #include "engine/scene/scene_file.h"
@@ -44,6 +45,7 @@ Scene smallScene(const std::string& name, ShadingMode shading) {
     return scene;
 }
 
+#if ILLUM_FEATURE_PATHS  // the paths without a feature: built with the benchmarks
 class ModelFeaturePaths : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
@@ -53,9 +55,8 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
         EmbreeScene embree(scene);
         Image full = renderRaycast(scene, embree).image;
         for (const FeatureCase& c : kFeatures) {
-            RenderOptions options;
-            options.modelFeatures = kAllModelFeatures & ~c.feature;
-            Image without = renderRaycast(scene, embree, options).image;
+            Image without = renderRaycastWithFeatures(scene, embree, {},
+                                                      kAllModelFeatures & ~c.feature).image;
             bool uses = (used & c.feature) != 0;
             EXPECT_EQ(sameBytes(full, without), !uses)
                 << GetParam() << ", shading " << int(shading) << ": " << c.name
@@ -63,9 +64,7 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
                          : " is not used, yet leaving it out changed the image");
         }
         if (used == 0) {
-            RenderOptions none;
-            none.modelFeatures = 0;
-            EXPECT_TRUE(sameBytes(full, renderRaycast(scene, embree, none).image));
+            EXPECT_TRUE(sameBytes(full, renderRaycastWithFeatures(scene, embree, {}, 0).image));
         }
     }
 }
@@ -75,6 +74,8 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, ModelFeaturePaths,
                          ::testing::Values("bunny", "attenuation-row", "spotlight-stage",
                                            "glass-sphere-fog", "fog-density-0.2",
                                            "water-tank", "default"));
+
+#endif
 
 TEST(ModelFeaturePaths, ExampleScenesCoverEveryFeatureBothWays) {
     uint32_t usedSomewhere = 0, unusedSomewhere = 0;
@@ -90,12 +91,14 @@ TEST(ModelFeaturePaths, ExampleScenesCoverEveryFeatureBothWays) {
     EXPECT_EQ(unusedSomewhere, kAllModelFeatures);
 }
 
+#if ILLUM_FEATURE_PATHS
 TEST(ModelFeaturePaths, AnUncompiledCombinationIsRefused) {
     Scene scene = smallScene("bunny", ShadingMode::Phong);
-    RenderOptions options;
-    options.modelFeatures = kFog;  // only fog: not one of the compiled paths
-    EXPECT_THROW(renderRaycast(scene, options), std::invalid_argument);
+    EmbreeScene embree(scene);
+    // Only fog: not one of the compiled paths.
+    EXPECT_THROW(renderRaycastWithFeatures(scene, embree, {}, kFog), std::invalid_argument);
 }
+#endif
 
 // A light with a0 = 1, a1 = a2 = 0 skips f_rad. The arithmetic would give exactly 1, so
 // skipping it changes nothing: a2 = 1e-30 takes the attenuated loop, and its f_rad
