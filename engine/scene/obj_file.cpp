@@ -22,7 +22,7 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/scene_file.h"
-#include "engine/scene/scene_file_internal.h"
+#include "engine/scene/detail/text.h"
 
 namespace illum {
 

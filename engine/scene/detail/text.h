@@ -1,6 +1,6 @@
 #pragma once
-// Private to scene/scene_file.cpp and scene/obj_file.cpp: the path and string helpers
-// both use.
+// Private to engine/scene/: the path and string helpers the scene file and OBJ readers
+// share.
 
 #include <algorithm>
 #include <cctype>

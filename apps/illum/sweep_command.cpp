@@ -1,4 +1,4 @@
-#include "apps/illum/sweep.h"
+#include "apps/illum/sweep_command.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "apps/illum/scene_command.h"
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "tools/compose.h"
@@ -261,6 +262,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
 int runSweep(const SweepCommand& command) {
     checkOutputFolder(command.outputDir);
     Scene scene = parseSceneFile(command.scenePath);
+    printWarnings(scene);
     if (command.width > 0) scene.camera.width = command.width;
     if (command.height > 0) scene.camera.height = command.height;
     Configuration base{scene};

@@ -1,0 +1,205 @@
+// `illum render`: one scene to one image, with optional ids and diagnostics images.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "apps/illum/commands.h"
+#include "engine/image/image_io.h"
+#include "engine/raster/render_raster.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/scene/settings.h"
+
+namespace illum {
+namespace {
+
+// Per pixel: the visible triangle's id (-1 for background; exact up to 2^24 triangles in
+// a float channel) and its eye distance along the pixel-centre ray (+inf for background).
+void writeIds(const std::string& path, const RenderResult& result,
+              const ImageMetadata& metadata) {
+    std::vector<float> values;
+    values.reserve(result.primitiveIds.size() * 2);
+    for (size_t i = 0; i < result.primitiveIds.size(); ++i) {
+        uint32_t id = result.primitiveIds[i];
+        values.push_back(id == kNoPrimitive ? -1.0f : float(id));
+        values.push_back(result.depth[i]);
+    }
+    writeNamedChannels(path, result.image.width(), result.image.height(),
+                       {"primitiveId", "depth"}, values, metadata);
+}
+
+// Per pixel: secondary rays, total internal reflections, depth cut-offs (see
+// docs/scene-format.md), summed over the pixel's samples.
+void writeDiagnostics(const std::string& path, const RenderResult& result,
+                      const ImageMetadata& metadata) {
+    std::vector<float> values;
+    values.reserve(result.diagnostics.size() * 3);
+    for (const PathCounters& counters : result.diagnostics) {
+        values.push_back(float(counters.secondaryRays));
+        values.push_back(float(counters.totalInternalReflections));
+        values.push_back(float(counters.depthCutoffs));
+    }
+    writeNamedChannels(path, result.image.width(), result.image.height(),
+                       {"secondaryRays", "totalInternalReflections", "depthCutoffs"}, values,
+                       metadata);
+}
+
+// A count for people: 950, 12.3 k, 4.12 M.
+std::string count(uint64_t n) {
+    char text[32];
+    if (n < 10000) {
+        std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
+    } else if (n < 1000000) {
+        std::snprintf(text, sizeof text, "%.1f k", double(n) * 1e-3);
+    } else {
+        std::snprintf(text, sizeof text, "%.2f M", double(n) * 1e-6);
+    }
+    return text;
+}
+
+// The render's one summary line. Ray-cast: every ray traced, primary and secondary
+// apart, and their rate over the render; raster: the pixel samples shaded.
+std::string summaryLine(const RenderStats& stats, bool raster) {
+    char head[256];
+    std::snprintf(head, sizeof head,
+                  "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
+                  raster ? "raster" : "raycast", stats.width, stats.height,
+                  stats.samplesPerPixel, stats.triangles, stats.spheres,
+                  stats.buildSeconds * 1e3, stats.renderSeconds * 1e3);
+    std::string line = head;
+    if (raster) return line + ", " + count(stats.primaryRays) + " samples";
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.1f Mrays/s", stats.megaRaysPerSecond());
+    line += ", " + count(stats.totalRays()) + " rays (" + count(stats.primaryRays) +
+            " primary, " + count(stats.secondaryRays) + " secondary";
+    if (stats.totalInternalReflections > 0) {
+        line += ", of which " + count(stats.totalInternalReflections) +
+                " totally reflected";
+    }
+    return line + "), " + rate;
+}
+
+// A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
+class ProgressBar {
+public:
+    ProgressBar() : enabled_(::isatty(STDERR_FILENO)), start_(Clock::now()) {}
+
+    void update(int done, int total) {
+        if (!enabled_) return;
+        std::lock_guard lock(mutex_);
+        auto now = Clock::now();
+        if (now - start_ < std::chrono::seconds(1) || now - lastDrawn_ < kInterval) return;
+        lastDrawn_ = now;
+        drawn_ = true;
+        int filled = 40 * done / total;
+        std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(filled, '#').c_str(),
+                     std::string(40 - filled, ' ').c_str(), 100 * done / total);
+    }
+
+    void finish() {
+        if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    static constexpr auto kInterval = std::chrono::milliseconds(100);
+    bool enabled_, drawn_ = false;
+    Clock::time_point start_, lastDrawn_{};
+    std::mutex mutex_;
+};
+
+}  // namespace
+
+int runRender(const SceneCommand& command) {
+    checkOutputPath(command.outputPath, command.bitDepth);
+    if (!command.diagnosticsPath.empty()) checkNamedChannelsPath(command.diagnosticsPath);
+    if (!command.idsPath.empty()) checkNamedChannelsPath(command.idsPath);
+    bool raster = command.renderer == "raster";
+    Scene scene = loadScene(command);
+
+    ProgressBar progressBar;
+    RenderOptions options;
+    options.threads = command.threads;
+    options.diagnostics = !command.diagnosticsPath.empty() && !raster;
+    options.ids = !command.idsPath.empty();
+    options.progress = [&](int done, int total) { progressBar.update(done, total); };
+    if (raster && scene.settings.transparency == TransparencyModel::Refract &&
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.transparency > 0.0f; })) {
+        std::cerr << "illum: warning: the raster path draws transparency with the basic "
+                     "blend; refraction is the ray-cast path's\n";
+    }
+    RenderResult result =
+        raster ? renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
+                                                                ? Interpolation::Screen
+                                                                : Interpolation::Perspective})
+               : renderRaycast(scene, options);
+    progressBar.finish();
+
+    WriteOptions writeOptions;
+    writeOptions.bitsPerChannel = command.bitDepth;
+    writeOptions.metadata = {{"illum:scene", scene.sourcePath},
+                             {"illum:sceneHash", scene.sourceHash},
+                             {"illum:settings",
+                              settingsSummary(scene, command.bitDepth,
+                                              raster ? "raster interpolation=" +
+                                                           command.interpolation
+                                                     : "raycast")}};
+    writeImage(command.outputPath, result.image, writeOptions);
+    if (options.diagnostics) writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
+    if (raster && !command.diagnosticsPath.empty()) {
+        std::cerr << "illum: warning: --diagnostics counts ray-cast secondary rays; the raster "
+                     "path traces none, so none was written\n";
+    }
+    if (options.ids) writeIds(command.idsPath, result, writeOptions.metadata);
+
+    if (!command.quiet) {
+        std::fprintf(stderr, "illum: %s -> %s\n", summaryLine(result.stats, raster).c_str(),
+                     command.outputPath.c_str());
+    }
+    const RenderStats& stats = result.stats;
+    if (stats.nonFinitePixels > 0) {
+        std::fprintf(stderr, "illum: warning: %llu non-finite pixels were set to 0\n",
+                     static_cast<unsigned long long>(stats.nonFinitePixels));
+    }
+    return 0;
+}
+
+CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
+    CLI::App* render = app.add_subcommand(
+        "render", "Render a scene file to an image (ray-cast path: Embree primary and "
+                  "transmission rays, Lecture 07 lighting, transparency and fog).");
+    addSceneOptions(render, command,
+                    "Output image: .png .tif .tiff .jpg (sRGB-encoded) or .exr "
+                    "(linear float); written to a temporary, then renamed");
+    render->add_option("--transparency", command.transparency,
+                       "Transparency model: refract (Snell's law through T, total internal "
+                       "reflection) or blend (the basic K_t blend, rays straight on); "
+                       "overrides render.transparency")
+        ->check(CLI::IsMember(names<TransparencyModel>()));
+    render->add_option("--renderer", command.renderer,
+                       "raycast (Embree rays: refraction, fog per segment) or raster (the "
+                       "scanline rasterizer of Lecture 07 section IX, same shading core; "
+                       "transparency as the basic blend)")
+        ->check(CLI::IsMember({"raycast", "raster"}));
+    render->add_option("--interpolation", command.interpolation,
+                       "Raster path only: perspective (perspective-correct) or screen (the "
+                       "chapter's linear interpolation in screen space)")
+        ->check(CLI::IsMember({"perspective", "screen"}));
+    render->add_option("--ids", command.idsPath,
+                       "Also write an .exr with, per pixel centre, the visible triangle's id "
+                       "(primitiveId, -1 for none) and its eye distance (depth)");
+    render->add_option("--diagnostics", command.diagnosticsPath,
+                       "Also write an .exr whose channels count, per pixel, secondary rays, "
+                       "total internal reflections and depth cut-offs");
+    return render;
+}
+
+}  // namespace illum

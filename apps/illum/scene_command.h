@@ -1,0 +1,45 @@
+#pragma once
+// What the commands that take one scene (render, info, compare-transparency) share: their
+// options, the overrides of the scene's settings, and the scene's warnings.
+
+#include <optional>
+#include <string>
+
+#include "engine/scene/scene.h"
+
+namespace CLI {
+class App;
+}
+
+namespace illum {
+
+struct SceneCommand {
+    std::string scenePath;
+    std::string outputPath;
+    std::optional<int> width, height, samplesPerPixel;
+    int threads = 0;
+    int bitDepth = 8;
+    std::optional<std::string> shading, specular, transparency, bvh;
+    std::optional<int> maxDepth;
+    std::string diagnosticsPath;
+    std::string idsPath;
+    std::string renderer = "raycast";
+    std::string interpolation = "perspective";
+    bool quiet = false;
+};
+
+// Reads the scene file, applies the command line's overrides and prints the scene's
+// warnings. Overrides are checked like the scene's own values (settings.h's validate()).
+Scene loadScene(const SceneCommand& command);
+
+// Prints "illum: warning: ..." for each of the scene's warnings.
+void printWarnings(const Scene& scene);
+
+// The settings a render used, for the image's metadata and `illum info`.
+std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer);
+
+// Options both render and compare-transparency take: the scene, the output and the
+// overrides of render.*.
+void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp);
+
+}  // namespace illum

@@ -1,0 +1,22 @@
+#pragma once
+// Private to engine/scene/: the scene file's top-level sections other than "objects"
+// (Lecture 07 §II lights, §IV-V materials, §VIII fog). See docs/scene-format.md.
+
+#include <optional>
+#include <vector>
+
+#include "engine/scene/detail/json_value.h"
+#include "engine/scene/scene.h"
+
+namespace illum::detail {
+
+// The camera in scene space (eye at the origin); `worldEye` gets the eye as written.
+CameraSettings readCamera(const Value& value, glm::dvec3& worldEye);
+RenderSettings readRender(const Value& value);
+Fog readFog(const Value& value);
+// Positions relative to `worldOrigin`; directions as written.
+std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin);
+// materials[0] is the built-in "default"; a file's "default" replaces its values.
+std::vector<Material> readMaterials(const std::optional<Value>& value);
+
+}  // namespace illum::detail

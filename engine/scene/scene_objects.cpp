@@ -1,0 +1,315 @@
+#include "engine/scene/detail/scene_objects.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <glm/gtc/matrix_transform.hpp>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "engine/scene/obj_file.h"
+
+namespace illum::detail {
+namespace {
+
+constexpr int kMaxSegments = 4096;
+// All the triangles of a scene together (meshes, tessellated spheres, quads, boxes,
+// checkerboards): without it a few hundred bytes of scene could ask for gigabytes.
+constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 25;  // 33,554,432
+
+// ---------------------------------------------------------------------------------------
+// transforms
+
+// A `transform` as written, in double (math/transform.h's Transform is float): a
+// translation far from the origin then cancels against the camera eye almost exactly.
+struct ObjectTransform {
+    glm::dvec3 translate{0.0};
+    glm::dvec3 rotateDegrees{0.0};  // about x, then y, then z
+    glm::dvec3 scale{1.0};
+};
+
+// worldFromObject = T * Rz * Ry * Rx * S, as math/transform.cpp, in double.
+glm::dmat4 worldFromObject(const ObjectTransform& transform) {
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), transform.translate);
+    const glm::dvec3 angles = glm::radians(transform.rotateDegrees);
+    m = glm::rotate(m, angles.z, glm::dvec3(0, 0, 1));
+    m = glm::rotate(m, angles.y, glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, angles.x, glm::dvec3(1, 0, 0));
+    return glm::scale(m, transform.scale);
+}
+
+glm::dvec3 readScale(const Value& value) {
+    const Json& json = value.json();
+    auto nonZero = [](const Json& x) { return x.is_number() && x.get<double>() != 0.0; };
+    if (isNumberIn(json, kAnyFinite) && nonZero(json))
+        return glm::dvec3(json.get<double>());
+    if (isNumberArray(json, 3, kAnyFinite) &&
+        std::all_of(json.begin(), json.end(), nonZero)) {
+        return readDVec3(value);
+    }
+    value.fail(
+        "expected a non-zero number or [x, y, z] of non-zero finite numbers, got " +
+        shortText(json));
+}
+
+ObjectTransform readTransform(const Value& value) {
+    ObjectReader object(value, {"translate", "rotate", "scale"});
+    ObjectTransform transform;
+    if (auto v = object.find("translate")) transform.translate = readDVec3(*v);
+    if (auto v = object.find("rotate")) transform.rotateDegrees = readDVec3(*v);
+    if (auto v = object.find("scale")) transform.scale = readScale(*v);
+    return transform;
+}
+
+// ---------------------------------------------------------------------------------------
+// objects
+
+uint32_t readMaterialId(const Value& value, const SceneContext& context) {
+    std::string name = readString(value);
+    auto found = context.materialIds.find(name);
+    if (found != context.materialIds.end()) return found->second;
+    std::vector<std::string> known;
+    for (const auto& [knownName, id] : context.materialIds) known.push_back(knownName);
+    value.fail("unknown material '" + name +
+               "'; known materials: " + listWithLimit(known, 20));
+}
+
+// Whether an object type takes "material" (one name) or not (the checkerboard's two).
+enum class MaterialKey { One, None };
+
+std::vector<std::string_view> objectKeys(MaterialKey material,
+                                         std::initializer_list<std::string_view> extra) {
+    std::vector<std::string_view> keys = {"type"};
+    if (material == MaterialKey::One) keys.push_back("material");
+    keys.insert(keys.end(), {"name", "transform", "thin"});
+    keys.insert(keys.end(), extra);
+    return keys;
+}
+
+// Reads the keys every object has; `extra` are the type's own.
+struct ObjectCommon {
+    ObjectCommon(const Value& value, const SceneContext& context,
+                 std::initializer_list<std::string_view> extra,
+                 MaterialKey material = MaterialKey::One)
+        : value(value), object(value, objectKeys(material, extra)) {
+        if (auto v = object.find("material")) materialId = readMaterialId(*v, context);
+        if (auto v = object.find("name")) name = readString(*v);
+        if (auto v = object.find("transform")) transform = readTransform(*v);
+        if (auto v = object.find("thin")) thin = readBool(*v);
+        sceneFromObject = glm::translate(glm::dmat4(1.0), -context.worldOrigin) *
+                          worldFromObject(transform);
+    }
+
+    Value value;
+    ObjectReader object;
+    std::optional<uint32_t> materialId;
+    std::optional<std::string> name;
+    ObjectTransform transform;
+    std::optional<bool> thin;  // TriangleMesh::thin, AnalyticSphere::thin
+    // Object space to scene space (world space minus Scene::worldOrigin), in double.
+    glm::dmat4 sceneFromObject{1.0};
+};
+
+// Refuses, before they are made, `adding` more triangles than the scene has room for.
+void checkTriangleBudget(const Value& value, const Scene& scene, uint64_t adding) {
+    const uint64_t total = uint64_t(scene.triangleCount()) + adding;
+    if (total > kMaxSceneTriangles) {
+        value.fail("the scene would have " + std::to_string(total) +
+                   " triangles; the limit is " + std::to_string(kMaxSceneTriangles));
+    }
+}
+
+// `mesh` is in object space; `objectFromMesh` places it there (a primitive's centre).
+void addMesh(TriangleMesh mesh, const ObjectCommon& common,
+             const std::string& defaultName, Scene& scene,
+             const glm::dmat4& objectFromMesh = glm::dmat4(1.0)) {
+    mesh.name = common.name.value_or(defaultName);
+    mesh.thin = common.thin;
+    checkTriangleBudget(common.value, scene, mesh.triangleCount());
+    if (!transformMesh(mesh, common.sceneFromObject * objectFromMesh)) {
+        common.value.fail(
+            "a transformed vertex position does not fit in a float (about 3.4e38), "
+            "measured from the camera eye");
+    }
+    scene.meshes.push_back(std::move(mesh));
+}
+
+std::string resolveMeshPath(const Value& file, const SceneContext& context) {
+    std::string name = readString(file);
+    std::string lower = lowerCase(name);
+    if (!endsWith(lower, ".obj") && !endsWith(lower, ".obj.gz")) {
+        file.fail("expected a .obj or .obj.gz file, got '" + name + "'");
+    }
+    fs::path path =
+        fs::path(name).is_absolute() ? fs::path(name) : context.directory / name;
+    if (std::string problem = fileProblem(path.string()); !problem.empty()) {
+        file.fail("cannot open mesh file '" + path.string() + "': " + problem);
+    }
+    return path.string();
+}
+
+void readMeshObject(const Value& value, const SceneContext& context, Scene& scene) {
+    ObjectCommon common(value, context, {"file"});
+    Value file = common.object.require("file");
+    ObjSource source{resolveMeshPath(file, context), file.path(),
+                     fs::path(file.json().get<std::string>()).filename().string()};
+    loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
+    scene.meshes.back().thin = common.thin;  // loadObjMesh adds one mesh
+    checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
+}
+
+struct SphereShape {
+    glm::dvec3 center{0.0};  // object space
+    float radius = 1.0f;
+};
+
+SphereShape readSphereShape(const ObjectCommon& common) {
+    SphereShape sphere;
+    if (auto v = common.object.find("center")) sphere.center = readDVec3(*v);
+    if (auto v = common.object.find("radius")) sphere.radius = readNumber(*v, kPositive);
+    return sphere;
+}
+
+void readSphereObject(const Value& value, const SceneContext& context, Scene& scene) {
+    ObjectCommon common(value, context, {"center", "radius"});
+    SphereShape shape = readSphereShape(common);
+    glm::dvec3 scale = glm::abs(common.transform.scale);
+    double largest = std::max({scale.x, scale.y, scale.z});
+    if (largest - std::min({scale.x, scale.y, scale.z}) > 1e-6 * largest) {
+        Value scaleValue = common.object.require("transform").member("scale");
+        scaleValue.fail(
+            "a sphere needs a uniform scale (one number or three equal ones), got " +
+            shortText(scaleValue.json()));
+    }
+    AnalyticSphere sphere;
+    sphere.name = common.name.value_or("sphere " + value.path());
+    glm::dvec3 center(common.sceneFromObject * glm::dvec4(shape.center, 1.0));
+    if (!isFiniteFloat(center.x) || !isFiniteFloat(center.y) ||
+        !isFiniteFloat(center.z) || !isFiniteFloat(shape.radius * scale.x)) {
+        value.fail(
+            "the transformed sphere does not fit in a float (about 3.4e38), measured "
+            "from the camera eye");
+    }
+    sphere.center = Vec3(center);
+    sphere.radius = float(shape.radius * scale.x);
+    sphere.materialId = common.materialId.value_or(0);
+    sphere.thin = common.thin;
+    scene.spheres.push_back(sphere);
+}
+
+void readTessellatedSphereObject(const Value& value, const SceneContext& context,
+                                 Scene& scene) {
+    ObjectCommon common(value, context, {"center", "radius", "segments"});
+    SphereShape shape = readSphereShape(common);
+    int segments = 32;
+    if (auto v = common.object.find("segments"))
+        segments = readInteger(*v, 3, kMaxSegments);
+    const uint64_t rings = uint64_t(std::max(segments / 2, 2));  // as tessellateSphere
+    checkTriangleBudget(value, scene, 2 * uint64_t(segments) * (rings - 1));
+    // Tessellated around the object's origin; the centre goes into the double transform.
+    addMesh(tessellateSphere(Vec3(0.0f), shape.radius, segments,
+                             common.materialId.value_or(0)),
+            common, "tessellatedSphere " + value.path(), scene,
+            glm::translate(glm::dmat4(1.0), shape.center));
+}
+
+Vec2 readSize2(const Value& value) {
+    if (!isNumberArray(value.json(), 2, kPositive)) {
+        value.fail("expected [width, depth] of numbers > 0, got " +
+                   shortText(value.json()));
+    }
+    return {value.json()[0].get<float>(), value.json()[1].get<float>()};
+}
+
+void readQuadObject(const Value& value, const SceneContext& context, Scene& scene) {
+    ObjectCommon common(value, context, {"size"});
+    Vec2 size(1.0f);
+    if (auto v = common.object.find("size")) size = readSize2(*v);
+    addMesh(makeQuad(size, common.materialId.value_or(0)), common, "quad " + value.path(),
+            scene);
+}
+
+void readBoxObject(const Value& value, const SceneContext& context, Scene& scene) {
+    ObjectCommon common(value, context, {"size"});
+    Vec3 size(1.0f);
+    if (auto v = common.object.find("size")) {
+        if (!isNumberArray(v->json(), 3, kPositive)) {
+            v->fail("expected [x, y, z] of numbers > 0, got " + shortText(v->json()));
+        }
+        size = toVec3(v->json());
+    }
+    addMesh(makeBox(size, common.materialId.value_or(0)), common, "box " + value.path(),
+            scene);
+}
+
+glm::ivec2 readDivisions(const Value& value) {
+    const Json& json = value.json();
+    auto isDivision = [](const Json& x) {
+        return isNumberIn(x, Interval{1.0, 1024.0}) &&
+               x.get<double>() == std::floor(x.get<double>());
+    };
+    if (!json.is_array() || json.size() != 2 || !isDivision(json[0]) ||
+        !isDivision(json[1])) {
+        value.fail("expected [nx, nz] of integers in 1..1024, got " + shortText(json));
+    }
+    return {int(json[0].get<double>()), int(json[1].get<double>())};
+}
+
+// Two names from `materials`: cells with i + k even, then odd.
+std::pair<uint32_t, uint32_t> readMaterialPair(const Value& value,
+                                               const SceneContext& context) {
+    if (!value.json().is_array() || value.json().size() != 2) {
+        value.fail("expected [nameA, nameB]: two material names, got " +
+                   shortText(value.json()));
+    }
+    return {readMaterialId(value.element(0), context),
+            readMaterialId(value.element(1), context)};
+}
+
+void readCheckerboardObject(const Value& value, const SceneContext& context,
+                            Scene& scene) {
+    if (value.json().contains("material")) {
+        value.member("material")
+            .fail("a checkerboard has two materials: use \"materials\": [nameA, nameB]");
+    }
+    ObjectCommon common(value, context, {"size", "divisions", "materials"},
+                        MaterialKey::None);
+    Vec2 size(1.0f);
+    if (auto v = common.object.find("size")) size = readSize2(*v);
+    glm::ivec2 divisions(8);
+    if (auto v = common.object.find("divisions")) divisions = readDivisions(*v);
+    checkTriangleBudget(value, scene, 2 * uint64_t(divisions.x) * uint64_t(divisions.y));
+    auto [materialA, materialB] =
+        readMaterialPair(common.object.require("materials"), context);
+    addMesh(makeCheckerboard(size, divisions, materialA, materialB), common,
+            "checkerboard " + value.path(), scene);
+}
+
+void readObject(const Value& value, const SceneContext& context, Scene& scene) {
+    if (!value.json().is_object()) failType(value, "an object");
+    if (!value.json().contains("type")) {
+        throw SceneError(value.file(), childPath(value.path(), "type"),
+                         "missing required field");
+    }
+    using Reader = void (*)(const Value&, const SceneContext&, Scene&);
+    Reader reader =
+        readChoice(value.member("type"), "object type",
+                   {std::pair{std::string_view("mesh"), Reader(readMeshObject)},
+                    {"sphere", Reader(readSphereObject)},
+                    {"tessellatedSphere", Reader(readTessellatedSphereObject)},
+                    {"quad", Reader(readQuadObject)},
+                    {"plane", Reader(readQuadObject)},
+                    {"box", Reader(readBoxObject)},
+                    {"checkerboard", Reader(readCheckerboardObject)}});
+    reader(value, context, scene);
+}
+
+}  // namespace
+
+void readObjects(const Value& value, const SceneContext& context, Scene& scene) {
+    if (!value.json().is_array()) failType(value, "an array of objects");
+    for (size_t i = 0; i < value.json().size(); ++i)
+        readObject(value.element(i), context, scene);
+}
+
+}  // namespace illum::detail

@@ -1,0 +1,238 @@
+#include "engine/scene/detail/scene_sections.h"
+
+#include <cmath>
+#include <string>
+
+namespace illum::detail {
+
+// ---------------------------------------------------------------------------------------
+// camera, render, fog
+
+namespace {
+
+// settings.h's validate() on what was read, failing at the field it names.
+void failIfInvalid(const Value& value, const CameraSettings& camera,
+                   const RenderSettings& settings) {
+    std::optional<SettingsProblem> problem = validate(camera, settings);
+    if (!problem) return;
+    // The key in the object at `value`; the camera as a whole for the pixel count.
+    constexpr SettingsFieldNames kKeys{"width", "height", "", "spp", "maxDepth"};
+    const char* key = fieldName(problem->field, kKeys);
+    if (*key && value.json().contains(key)) value.member(key).fail(problem->message);
+    value.fail(problem->message);
+}
+
+void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
+    Vec3 forward = camera.lookAt - camera.eye;
+    if (!(glm::length(forward) > 0.0f)) {
+        throw SceneError(
+            value.file(), childPath(value.path(), "lookAt"),
+            "must differ from eye, got " + shortText(value.json()["lookAt"]));
+    }
+    float upLength = glm::length(camera.up);
+    float sine = glm::length(glm::cross(glm::normalize(forward), camera.up)) / upLength;
+    if (!(upLength > 0.0f) || !(sine > 1e-6f)) {
+        std::string given = value.json().contains("up") ? shortText(value.json()["up"])
+                                                        : "the default [0, 1, 0]";
+        throw SceneError(
+            value.file(), childPath(value.path(), "up"),
+            "expected a non-zero vector not parallel to lookAt - eye, got " + given);
+    }
+}
+
+}  // namespace
+
+CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
+    ObjectReader object(value, {"eye", "lookAt", "up", "fovY", "width", "height"});
+    CameraSettings camera;
+    worldEye = readDVec3(object.require("eye"));
+    camera.eye = Vec3(0.0f);
+    camera.lookAt = readPosition(object.require("lookAt"), worldEye);
+    if (auto up = object.find("up")) camera.up = readVec3(*up);
+    if (auto fovY = object.find("fovY")) {
+        camera.fovYDegrees = readNumber(*fovY, Interval{0.0, 180.0, true, true});
+    }
+    if (auto width = object.find("width"))
+        camera.width = readInteger(*width, 1, kMaxImageSide);
+    if (auto height = object.find("height")) {
+        camera.height = readInteger(*height, 1, kMaxImageSide);
+    }
+    failIfInvalid(value, camera, RenderSettings{});
+    checkCameraGeometry(value, camera);
+    return camera;
+}
+
+RenderSettings readRender(const Value& value) {
+    ObjectReader object(value,
+                        {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
+    RenderSettings settings;
+    if (auto spp = object.find("spp")) {
+        settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
+    }
+    if (auto shading = object.find("shading")) settings.shading = readNamed<ShadingMode>(*shading);
+    if (auto specular = object.find("specular")) {
+        settings.overrideSpecular = true;
+        settings.specular = readNamed<SpecularForm>(*specular);
+    }
+    if (auto transparency = object.find("transparency")) {
+        settings.transparency = readNamed<TransparencyModel>(*transparency);
+    }
+    if (auto maxDepth = object.find("maxDepth"))
+        settings.maxDepth = readInteger(*maxDepth, 0, kMaxDepthLimit);
+    if (auto bvh = object.find("bvh")) settings.bvh = readNamed<BvhLayout>(*bvh);
+    failIfInvalid(value, CameraSettings{}, settings);
+    return settings;
+}
+
+Fog readFog(const Value& value) {
+    ObjectReader object(value, {"density", "color", "background"});
+    Fog fog;
+    if (auto density = object.find("density"))
+        fog.density = readNumber(*density, kNonNegative);
+    if (auto color = object.find("color")) fog.color = readColor(*color);
+    if (auto background = object.find("background"))
+        fog.background = readBool(*background);
+    return fog;
+}
+
+// ---------------------------------------------------------------------------------------
+// lights (Lecture 07 §II)
+
+namespace {
+
+// Lecture 07 §II.D: f_rad(d) = 1 / (a0 + a1 d + a2 d^2).
+Attenuation readAttenuation(const Value& value) {
+    const Json& json = value.json();
+    bool valid = isNumberArray(json, 3, kNonNegative);
+    if (!valid || (json[0] == 0 && json[1] == 0 && json[2] == 0)) {
+        std::string zero = valid ? " (a0 = a1 = a2 = 0 would make f_rad = 1/0)" : "";
+        value.fail("expected [a0, a1, a2] with a0, a1, a2 >= 0, not all zero" + zero +
+                   "; got " + shortText(json));
+    }
+    Vec3 a = toVec3(json);
+    return Attenuation{a.x, a.y, a.z};
+}
+
+Color readIntensity(const ObjectReader& object) {
+    auto intensity = object.find("intensity");
+    return intensity ? readColor(*intensity) : Color(1.0f);
+}
+
+Attenuation readOptionalAttenuation(const ObjectReader& object) {
+    auto attenuation = object.find("attenuation");
+    return attenuation ? readAttenuation(*attenuation) : Attenuation{};
+}
+
+Light readPointLight(const Value& value, const glm::dvec3& worldOrigin) {
+    ObjectReader object(value, {"type", "intensity", "position", "attenuation"});
+    PointLight light;
+    light.intensity = readIntensity(object);
+    light.position = readPosition(object.require("position"), worldOrigin);
+    light.attenuation = readOptionalAttenuation(object);
+    return light;
+}
+
+Light readDirectionalLight(const Value& value, const glm::dvec3& /*worldOrigin*/) {
+    ObjectReader object(value, {"type", "intensity", "direction"});
+    DirectionalLight light;
+    light.intensity = readIntensity(object);
+    light.direction = readDirection(object.require("direction"));
+    return light;
+}
+
+// Lecture 07 §II.E-F: lit where V_obj . V_light >= cos(theta_e), scaled by (...)^a_e.
+Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
+    ObjectReader object(value, {"type", "intensity", "position", "axis", "cutoff",
+                                "exponent", "attenuation"});
+    SpotLight light;
+    light.intensity = readIntensity(object);
+    light.position = readPosition(object.require("position"), worldOrigin);
+    light.axis = readDirection(object.require("axis"));
+    float cutoffDegrees = readNumber(object.require("cutoff"), Interval{0.0, 180.0});
+    light.cosCutoff = std::cos(radians(cutoffDegrees));
+    if (auto exponent = object.find("exponent")) {
+        light.angularExponent = readNumber(*exponent, kNonNegative);
+    }
+    light.attenuation = readOptionalAttenuation(object);
+    return light;
+}
+
+Light readLight(const Value& value, const glm::dvec3& worldOrigin) {
+    if (!value.json().is_object()) failType(value, "an object");
+    Value type = ObjectReader(value, {"type", "intensity", "position", "direction",
+                                      "axis", "cutoff", "exponent", "attenuation"})
+                     .require("type");
+    using Reader = Light (*)(const Value&, const glm::dvec3&);
+    Reader reader =
+        readChoice(type, "light type",
+                   {std::pair{std::string_view("point"), Reader(readPointLight)},
+                    {"directional", Reader(readDirectionalLight)},
+                    {"spot", Reader(readSpotLight)}});
+    return reader(value, worldOrigin);
+}
+
+}  // namespace
+
+std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin) {
+    if (!value.json().is_array()) failType(value, "an array of lights");
+    std::vector<Light> lights;
+    for (size_t i = 0; i < value.json().size(); ++i)
+        lights.push_back(readLight(value.element(i), worldOrigin));
+    return lights;
+}
+
+// ---------------------------------------------------------------------------------------
+// materials (Lecture 07 §IV-V)
+
+namespace {
+
+Material readMaterial(const Value& value, const std::string& name) {
+    ObjectReader object(
+        value, {"ambient", "diffuse", "specular", "shininess", "emission", "specularForm",
+                "transparency", "refractiveIndex", "transmissionFilter", "thin"});
+    Material material;
+    material.name = name;
+    if (auto v = object.find("ambient")) material.ambient = readColor(*v);
+    if (auto v = object.find("diffuse")) material.diffuse = readColor(*v);
+    if (auto v = object.find("specular")) material.specular = readColor(*v);
+    if (auto v = object.find("shininess"))
+        material.shininess = readNumber(*v, Interval{1.0});
+    if (auto v = object.find("emission")) material.emission = readColor(*v);
+    if (auto v = object.find("specularForm"))
+        material.specularForm = readNamed<SpecularForm>(*v);
+    if (auto v = object.find("transparency"))
+        material.transparency = readNumber(*v, kUnit);
+    if (auto v = object.find("refractiveIndex")) {
+        material.refractiveIndex = readNumber(*v, Interval{0.0, 100.0, true, false});
+    }
+    if (auto v = object.find("transmissionFilter")) {
+        material.transmissionFilter = readColor(*v, kUnit);
+    }
+    if (auto v = object.find("thin")) material.thin = readBool(*v);
+    return material;
+}
+
+}  // namespace
+
+std::vector<Material> readMaterials(const std::optional<Value>& value) {
+    std::vector<Material> materials{Material{"default"}};
+    if (!value) return materials;
+    if (!value->json().is_object())
+        failType(*value, "an object mapping names to materials");
+    for (const auto& item : value->json().items()) {
+        const std::string& name = item.key();
+        Value member = value->member(name);
+        if (name == "comment") {
+            if (!member.json().is_string()) failType(member, "a string");
+        } else if (name.empty()) {
+            value->fail("a material name must not be empty, got \"\"");
+        } else if (name == "default") {
+            materials[0] = readMaterial(member, name);
+        } else {
+            materials.push_back(readMaterial(member, name));
+        }
+    }
+    return materials;
+}
+
+}  // namespace illum::detail
