@@ -105,7 +105,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     auto start = Clock::now();
     uint32_t firstTriangleId = 0;
     for (const TriangleMesh& mesh : scene.meshes) {
-        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId));
+        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId,
+                                                       thinSheetTriangles(mesh, scene.materials)));
         firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);

@@ -36,34 +36,10 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
                                 false, MediumStack{}};
     context.transparency = std::any_of(scene.materials.begin(), scene.materials.end(),
                                        [](const Material& m) { return m.transparency > 0.0f; });
-    if (context.transparency) {
-        const std::vector<ShadingMesh>& shading = embree.shadingMeshes();
-        uint32_t firstTriangleId = 0;
-        for (size_t m = 0; m < scene.meshes.size(); ++m) {
-            context.thinTriangles.push_back(thinSheetRecords(scene.meshes[m], shading[m],
-                                                             firstTriangleId, scene.materials));
-            firstTriangleId += uint32_t(scene.meshes[m].triangleCount());
-        }
-        for (const AnalyticSphere& sphere : scene.spheres) {
-            context.thinSpheres.push_back(isThinSheet(sphere, scene.materials) ? 1 : 0);
-        }
-    }
     if (context.anyWork()) {
         context.eyeMedia = mediaAroundEye(context, scene.camera.eye);
     }
     return context;
-}
-
-std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
-                                      uint32_t firstTriangleId,
-                                      const std::vector<Material>& materials) {
-    std::vector<uint8_t> byTriangle = thinSheetTriangles(mesh, materials);
-    if (byTriangle.empty()) return {};
-    std::vector<uint8_t> byRecord(shading.records.size());
-    for (size_t i = 0; i < byRecord.size(); ++i) {
-        byRecord[i] = byTriangle[shading.records[i].triangleId - firstTriangleId];
-    }
-    return byRecord;
 }
 
 Color missColor(const TransmissionContext& context, const MediumStack& media) {
@@ -84,17 +60,12 @@ HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
     const Scene& scene = *surface.scene;
     if (hit.geometryId == surface.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
-        bool thin = !context.thinSpheres.empty() && context.thinSpheres[hit.primitiveId];
         return {&scene.materials[sphere.materialId],
-                uint32_t(scene.meshes.size()) + hit.primitiveId, thin};
+                uint32_t(scene.meshes.size()) + hit.primitiveId,
+                isThinSheet(sphere, scene.materials)};
     }
     const TriangleRecord& record = surface.meshes[hit.geometryId].records[hit.primitiveId];
-    bool thin = false;
-    if (hit.geometryId < context.thinTriangles.size()) {
-        const std::vector<uint8_t>& sheets = context.thinTriangles[hit.geometryId];
-        thin = !sheets.empty() && sheets[hit.primitiveId];
-    }
-    return {&scene.materials[record.materialId], hit.geometryId, thin};
+    return {&scene.materials[record.materialId], hit.geometryId, record.thinSheet != 0};
 }
 
 // N on the incoming side, as the surface is shaded: the interpolated normal for Phong
@@ -105,16 +76,12 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray, const SurfaceContex
     return facingNormal(hit, ray);
 }
 
-bool intersect(const EmbreeScene& embree, const Ray& ray, RTCRayHit& rayHit) {
-    return intersectRay(embree.impl().scene, ray, rayHit);
-}
-
 template <uint32_t Features>
 Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
                int depth, PathCounters& counters) {
-    RTCRayHit rayHit;
-    if (!intersect(*context.embree, ray, rayHit)) return missColor(context, media);
-    SurfaceHit hit = surfaceHit(rayHit);
+    std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
+    if (!found) return missColor(context, media);
+    const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface);
     return finishHit<Features>(context, ray, hit, reflected, media, depth, counters);
 }
@@ -127,7 +94,7 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
     Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
     bool entering = glm::dot(geometric, ray.direction) < 0.0f;
     MediumStack next = media;
-    float nIncident, nRefracted;
+    float nIncident = 1.0f, nRefracted = 1.0f;  // set below unless a thin sheet
     Vec3 direction = ray.direction;  // the basic model (§V.B-vi), and thin sheets
     if (facts.thin) {
         // Nothing entered or left; two parallel interfaces of no thickness bend nothing.
@@ -163,10 +130,10 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
     Ray ray{eye, glm::normalize(Vec3(0.5773f, 0.6213f, 0.5299f))};
     std::vector<uint32_t> seen, containing;  // objects met; those first met leaving
     std::vector<float> indices;
-    RTCRayHit rayHit;
-    for (int crossing = 0; crossing < 1024 && intersect(*context.embree, ray, rayHit);
-         ++crossing) {
-        SurfaceHit hit = surfaceHit(rayHit);
+    for (int crossing = 0; crossing < 1024; ++crossing) {
+        std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
+        if (!found) break;
+        const SurfaceHit& hit = *found;
         HitFacts facts = hitFacts(context, hit);
         Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
         if (!facts.thin &&

@@ -62,17 +62,7 @@ struct TransmissionContext {
     // The objects the eye is inside (a camera in a glass or under water): where every
     // primary ray starts.
     MediumStack eyeMedia;
-
-    // Which transparent surfaces are thin sheets, by Embree's ids: [geometryId][primID]
-    // for meshes (empty for a mesh with no transparent triangle), [primID] for spheres.
-    std::vector<std::vector<uint8_t>> thinTriangles{};
-    std::vector<uint8_t> thinSpheres{};
 };
-
-// thinSheetTriangles() (mesh.h) per record of `shading`, in Embree's primID order.
-std::vector<uint8_t> thinSheetRecords(const TriangleMesh& mesh, const ShadingMesh& shading,
-                                      uint32_t firstTriangleId,
-                                      const std::vector<Material>& materials);
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface);

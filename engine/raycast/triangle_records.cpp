@@ -46,14 +46,15 @@ std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
 }
 
 ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order,
-                            uint32_t firstTriangleId) {
+                            uint32_t firstTriangleId,
+                            const std::vector<uint8_t>& thinSheets) {
     ShadingMesh shading{&mesh, std::vector<TriangleRecord>(order.size())};
     tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[order[i]];
         shading.records[i] = TriangleRecord{
             t, mesh.materialIds[order[i]],
             {mesh.normals[t[0]], mesh.normals[t[1]], mesh.normals[t[2]]},
-            firstTriangleId + order[i]};
+            firstTriangleId + order[i], thinSheets.empty() ? 0u : thinSheets[order[i]]};
     });
     return shading;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Per-triangle shading data laid out for the ray-cast path: one 64-byte record per
-// triangle (its vertex indices, material and vertex normals), in the order Embree sees
+// triangle (its vertex indices, material, vertex normals, id and whether it is a thin
+// sheet), in the order Embree sees
 // the triangles. That order sorts the triangles along a Morton curve of their centroids,
 // so that neighbouring rays read neighbouring records: a hit costs one cache line instead
 // of five scattered loads.
@@ -18,7 +19,9 @@ struct alignas(64) TriangleRecord {
     uint32_t materialId;
     Vec3 normals[3];      // unit vertex normals, copied from the mesh
     uint32_t triangleId;  // RenderResult::primitiveIds numbering: first id + mesh index
+    uint32_t thinSheet;   // 1: a transparent thin sheet (mesh.h's thinSheetTriangles)
 };
+static_assert(sizeof(TriangleRecord) == 64, "one cache line per triangle");
 
 struct ShadingMesh {
     const TriangleMesh* mesh = nullptr;
@@ -28,8 +31,10 @@ struct ShadingMesh {
 // The mesh's triangle indices sorted by the Morton code of their centroids.
 std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh);
 
-// Records in `order`; triangle i of the mesh gets id firstTriangleId + i.
+// Records in `order`; triangle i of the mesh gets id firstTriangleId + i, and is a thin
+// sheet where thinSheets[i] is 1 (empty: none is).
 ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order,
-                            uint32_t firstTriangleId = 0);
+                            uint32_t firstTriangleId = 0,
+                            const std::vector<uint8_t>& thinSheets = {});
 
 }  // namespace illum

@@ -5,6 +5,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <optional>
+
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
 
@@ -26,13 +28,19 @@ inline RTCRayHit embreeRayHit(const Ray& ray) {
     return rayHit;
 }
 
-// The closest hit along `ray` into `rayHit`; whether there is one.
-inline bool intersectRay(RTCScene scene, const Ray& ray, RTCRayHit& rayHit) {
+inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
+    return SurfaceHit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                      rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+}
+
+// The closest hit along `ray`, if any (one ray at a time: secondary rays).
+inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    rayHit = embreeRayHit(ray);
+    RTCRayHit rayHit = embreeRayHit(ray);
     rtcIntersect1(scene, &context, &rayHit);
-    return rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return surfaceHit(rayHit);
 }
 
 // A packet of coherent rays (primary rays through neighbouring pixels).
@@ -41,11 +49,6 @@ inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packe
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, scene, &context, &packet);
-}
-
-inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
-    return SurfaceHit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                      rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
