@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_scenes.h"
+#include "bench/bench_support.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
 #include "tools/scene_features.h"
-#include "bench/bench_scenes.h"
-#include "bench/bench_support.h"
 
 namespace {
 
@@ -36,8 +36,8 @@ struct Measurement {
 
 struct Row {
     std::string feature;
-    std::string without;  // what the scene without the feature is
-    std::string with;     // and the scene with it
+    std::string without;                   // what the scene without the feature is
+    std::string with;                      // and the scene with it
     size_t skipped, leftOut, withFeature;  // indices into the measurements
 };
 
@@ -49,7 +49,8 @@ double median(std::vector<double> values) {
 
 bool sameBytes(const Image& a, const Image& b) {
     return a.pixels().size() == b.pixels().size() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(), a.pixels().size() * sizeof(Color)) == 0;
+           std::memcmp(a.pixels().data(), b.pixels().data(),
+                       a.pixels().size() * sizeof(Color)) == 0;
 }
 
 // The variants of the base scene that add one feature (or two).
@@ -57,8 +58,8 @@ Scene withSpotLights(Scene scene) {
     for (Light& light : scene.lights) {
         const PointLight point = std::get<PointLight>(light);
         Vec3 axis = glm::normalize(scene.camera.lookAt - point.position);
-        light = SpotLight{point.intensity, point.position, axis, std::cos(radians(70.0f)),
-                          4.0f, point.attenuation};
+        light = SpotLight{point.intensity,          point.position, axis,
+                          std::cos(radians(70.0f)), 4.0f,           point.attenuation};
     }
     return scene;
 }
@@ -94,8 +95,9 @@ Scene withGouraud(Scene scene) {
 
 int main(int argc, char** argv) {
     bench::CommonOptions options{ILLUM_DEFAULT_MODELS_DIR, 1920, 1080, 0, 5};
-    bench::parseCommonOptions(argc, argv, options,
-                              [](const std::string&, const std::string&) { return false; });
+    bench::parseCommonOptions(
+        argc, argv, options,
+        [](const std::string&, const std::string&) { return false; });
     if (argc > 1) {
         std::fprintf(stderr, "illum_bench_features: unknown argument '%s'\n", argv[1]);
         return 2;
@@ -115,12 +117,14 @@ int main(int argc, char** argv) {
     const Scene spots = withSpotLights(opaque), attenuated = withAttenuation(opaque),
                 fogged = withFog(opaque), transparent = withTransparency(opaque),
                 gouraud = withGouraud(opaque), transparentFogged = withFog(transparent),
-                everything = withGouraud(withSpotLights(withAttenuation(transparentFogged)));
+                everything =
+                    withGouraud(withSpotLights(withAttenuation(transparentFogged)));
 
     std::vector<Measurement> measurements;
     auto measure = [&](const Scene& scene, uint32_t features, bool again = false) {
         for (size_t i = 0; i < measurements.size() && !again; ++i) {
-            if (measurements[i].scene == &scene && measurements[i].features == features) return i;
+            if (measurements[i].scene == &scene && measurements[i].features == features)
+                return i;
         }
         measurements.push_back({&scene, features, {}, {}});
         return measurements.size() - 1;
@@ -137,14 +141,15 @@ int main(int argc, char** argv) {
          measure(opaque, all & ~kFog), measure(fogged, all)},
         {"fog", "transparent, no fog", "transparent, fog 1e-4", measure(transparent, all),
          measure(transparent, all & ~kFog), measure(transparentFogged, all)},
-        {"transmission (K_t blend, secondary rays, media)", "opaque, no fog", kTransparent,
-         measure(opaque, all), measure(opaque, all & ~kTransmission),
+        {"transmission (K_t blend, secondary rays, media)", "opaque, no fog",
+         kTransparent, measure(opaque, all), measure(opaque, all & ~kTransmission),
          measure(transparent, all)},
         {"transmission (K_t blend, secondary rays, media)", "opaque, fog",
-         "transparent, fog 1e-4", measure(fogged, all), measure(fogged, all & ~kTransmission),
-         measure(transparentFogged, all)},
+         "transparent, fog 1e-4", measure(fogged, all),
+         measure(fogged, all & ~kTransmission), measure(transparentFogged, all)},
         {"vertex shading (flat, Gouraud, fast Phong)", "Phong shading", "Gouraud shading",
-         measure(opaque, all), measure(opaque, all & ~kVertexShading), measure(gouraud, all)},
+         measure(opaque, all), measure(opaque, all & ~kVertexShading),
+         measure(gouraud, all)},
         {"all five", "none of them", "all five", measure(opaque, all), measure(opaque, 0),
          measure(everything, all)},
         // The noise floor: the same path timed as two separate series.
@@ -154,26 +159,33 @@ int main(int argc, char** argv) {
 
     RenderOptions renderOptions;
     renderOptions.threads = options.threads;
-    for (Measurement& m : measurements) {  // a warm-up render each, kept for the byte check
-        m.image = renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features).image;
+    for (Measurement& m :
+         measurements) {  // a warm-up render each, kept for the byte check
+        m.image =
+            renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features)
+                .image;
     }
     for (int round = 0; round < options.repetitions; ++round) {
-        for (size_t k = 0; k < measurements.size(); ++k) {  // a new starting point each round
+        for (size_t k = 0; k < measurements.size();
+             ++k) {  // a new starting point each round
             Measurement& m = measurements[(k + size_t(round)) % measurements.size()];
-            RenderStats stats =
-                renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features).stats;
+            RenderStats stats = renderRaycastWithFeatures(*m.scene, *base.embree,
+                                                          renderOptions, m.features)
+                                    .stats;
             m.milliseconds.push_back(stats.renderSeconds * 1e3);
         }
     }
 
-    std::printf("Model features: conference room, %zu triangles, %dx%d, 1 spp, %s threads; "
-                "render time in ms, median of %d interleaved rounds\n\n",
-                opaque.triangleCount(), options.width, options.height,
-                options.threads > 0 ? std::to_string(options.threads).c_str() : "all",
-                options.repetitions);
-    std::printf("| feature | scene without it | illum (skips it) ms | path compiled without it "
-                "ms | illum / compiled without | within 3%% | same bytes | scene with it | "
-                "with it ms |\n|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "Model features: conference room, %zu triangles, %dx%d, 1 spp, %s threads; "
+        "render time in ms, median of %d interleaved rounds\n\n",
+        opaque.triangleCount(), options.width, options.height,
+        options.threads > 0 ? std::to_string(options.threads).c_str() : "all",
+        options.repetitions);
+    std::printf(
+        "| feature | scene without it | illum (skips it) ms | path compiled without it "
+        "ms | illum / compiled without | within 3%% | same bytes | scene with it | "
+        "with it ms |\n|---|---|---|---|---|---|---|---|---|\n");
     bool allWithin = true;
     for (const Row& row : rows) {
         double skipped = median(measurements[row.skipped].milliseconds);
@@ -182,7 +194,8 @@ int main(int argc, char** argv) {
         double ratio = skipped / leftOut;
         bool within = ratio <= 1.03;
         allWithin = allWithin && within;
-        bool same = sameBytes(measurements[row.skipped].image, measurements[row.leftOut].image);
+        bool same =
+            sameBytes(measurements[row.skipped].image, measurements[row.leftOut].image);
         std::printf("| %s | %s | %.1f | %.1f | %.3f | %s | %s | %s | %.1f |\n",
                     row.feature.c_str(), row.without.c_str(), skipped, leftOut, ratio,
                     within ? "yes" : "no", same ? "yes" : "NO", row.with.c_str(), with);

@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_support.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
-#include "tools/plot.h"
-#include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
-#include "bench/bench_support.h"
+#include "engine/scene/settings.h"
+#include "tools/plot.h"
 
 namespace {
 
@@ -74,7 +74,8 @@ std::vector<BenchScene> loadScenes(const Options& options) {
     };
     {  // a smooth, finely tessellated sphere
         Scene scene;
-        scene.camera = CameraSettings{Vec3(0.5f, 1.0f, 3.2f), Vec3(0.0f), Vec3(0, 1, 0), 40.0f};
+        scene.camera =
+            CameraSettings{Vec3(0.5f, 1.0f, 3.2f), Vec3(0.0f), Vec3(0, 1, 0), 40.0f};
         scene.ambientIntensity = Color(0.2f);
         scene.materials = {plastic(Color(0.7f, 0.4f, 0.3f))};
         scene.lights = {PointLight{Color(0.9f), Vec3(3, 4, 5), Attenuation{}},
@@ -82,14 +83,16 @@ std::vector<BenchScene> loadScenes(const Options& options) {
         scene.meshes = {tessellateSphere(Vec3(0.0f), 1.0f, 256, 0)};
         scenes.push_back({"sphere", sized(scene), {}});
     }
-    scenes.push_back({"cornell-box",
-                      sized(parseSceneFile(options.sourceDir + "/scenes/cornell-box.json")), {}});
+    scenes.push_back(
+        {"cornell-box",
+         sized(parseSceneFile(options.sourceDir + "/scenes/cornell-box.json")),
+         {}});
     {
         Scene scene;
         scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
         loadObjMesh(options.common.modelsDir + kBunny, Mat4(1.0f), "bunny", scene);
-        scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.3f), Vec3(-0.017f, 0.11f, 0.0f),
-                                      Vec3(0, 1, 0), 36.0f};
+        scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.3f),
+                                      Vec3(-0.017f, 0.11f, 0.0f), Vec3(0, 1, 0), 36.0f};
         scene.ambientIntensity = Color(0.2f);
         scene.lights = {PointLight{Color(0.8f), Vec3(0.3f, 0.5f, 0.5f), Attenuation{}},
                         PointLight{Color(0.3f), Vec3(-0.4f, 0.2f, 0.3f), Attenuation{}}};
@@ -119,7 +122,8 @@ double interiorRmse(const Image& actual, const Image& reference,
             bool covered = true;
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
-                    covered = covered && ids[size_t(y + dy) * w + size_t(x + dx)] != kNoPrimitive;
+                    covered = covered &&
+                              ids[size_t(y + dy) * w + size_t(x + dx)] != kNoPrimitive;
             if (!covered) continue;
             Vec3 d = actual.at(x, y) - reference.at(x, y);
             sum += glm::dot(d, d) / 3.0;
@@ -129,8 +133,8 @@ double interiorRmse(const Image& actual, const Image& reference,
     return count ? std::sqrt(sum / double(count)) : 0.0;
 }
 
-void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, Measured>& errors,
-                        const Options& options) {
+void registerBenchmarks(std::vector<BenchScene>& scenes,
+                        std::map<std::string, Measured>& errors, const Options& options) {
     for (BenchScene& bench : scenes) {
         for (ShadingMode method : kMethods) {
             BenchScene* b = &bench;
@@ -151,8 +155,9 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::map<std::string, M
                     }
                     Image shown = encodeSrgb(result.image);
                     CompareResult c = compareImages(shown, b->reference);
-                    *measured = Measured{c.rmse, c.psnr,
-                                         interiorRmse(shown, b->reference, result.primitiveIds)};
+                    *measured =
+                        Measured{c.rmse, c.psnr,
+                                 interiorRmse(shown, b->reference, result.primitiveIds)};
                     state.counters["RMSE"] = c.rmse;
                     state.counters["PSNR"] = c.psnr;
                 })
@@ -179,7 +184,8 @@ void writePlot(const std::string& path, const std::vector<Point>& points,
     std::vector<std::string> sceneNames;
     for (const BenchScene& b : scenes) sceneNames.push_back(b.name);
     for (const Point& p : points) {
-        int marker = int(std::find(sceneNames.begin(), sceneNames.end(), p.scene) - sceneNames.begin());
+        int marker = int(std::find(sceneNames.begin(), sceneNames.end(), p.scene) -
+                         sceneNames.begin());
         plotted.push_back({p.ratio, p.interiorRmse, "", int(p.method), marker, false});
     }
     std::vector<std::string> methods;
@@ -187,18 +193,18 @@ void writePlot(const std::string& path, const std::vector<Point>& points,
     writeScatterSvg(path, plotted,
                     PlotAxes{"Raster surface rendering methods: time against error",
                              "render time / Gouraud's (same scene)",
-                             "RMSE vs ray-cast Phong 64 spp, away from silhouettes", methods,
-                             sceneNames, false, false});
+                             "RMSE vs ray-cast Phong 64 spp, away from silhouettes",
+                             methods, sceneNames, false, false});
 }
 
 Options parseOptions(int& argc, char** argv) {
     Options options;
-    bench::parseCommonOptions(argc, argv, options.common, [&](const std::string& flag,
-                                                      const std::string& value) {
-        if (flag != "--plot") return false;
-        options.plotPath = value;
-        return true;
-    });
+    bench::parseCommonOptions(argc, argv, options.common,
+                              [&](const std::string& flag, const std::string& value) {
+                                  if (flag != "--plot") return false;
+                                  options.plotPath = value;
+                                  return true;
+                              });
     return options;
 }
 
@@ -222,13 +228,17 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&collector);
 
     std::vector<Point> points;
-    std::printf("\nSummary (median of %d, %dx%d, 1 spp; error against ray-cast Phong at 64 spp, "
-                "sRGB-encoded values)\n", options.common.repetitions, options.common.width, options.common.height);
-    std::printf("| scene | method | ms | time / Gouraud | chapter's claim | RMSE | PSNR dB | "
-                "RMSE away from silhouettes |\n");
+    std::printf(
+        "\nSummary (median of %d, %dx%d, 1 spp; error against ray-cast Phong at 64 spp, "
+        "sRGB-encoded values)\n",
+        options.common.repetitions, options.common.width, options.common.height);
+    std::printf(
+        "| scene | method | ms | time / Gouraud | chapter's claim | RMSE | PSNR dB | "
+        "RMSE away from silhouettes |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
-        double gouraud = collector.medianMilliseconds["raster/" + key(b.name, ShadingMode::Gouraud)];
+        double gouraud =
+            collector.medianMilliseconds["raster/" + key(b.name, ShadingMode::Gouraud)];
         for (ShadingMode method : kMethods) {
             double ms = collector.medianMilliseconds["raster/" + key(b.name, method)];
             const Measured& m = errors[key(b.name, method)];
@@ -237,9 +247,9 @@ int main(int argc, char** argv) {
                                 : method == ShadingMode::Gouraud ? "1"
                                                                  : "";
             double ratio = gouraud > 0 ? ms / gouraud : 0.0;
-            std::printf("| %s | %s | %.1f | %.2f | %s | %.4f | %.1f | %.4f |\n", b.name.c_str(),
-                        std::string(name(method)).c_str(), ms, ratio, claim, m.rmse, m.psnr,
-                        m.interiorRmse);
+            std::printf("| %s | %s | %.1f | %.2f | %s | %.4f | %.1f | %.4f |\n",
+                        b.name.c_str(), std::string(name(method)).c_str(), ms, ratio,
+                        claim, m.rmse, m.psnr, m.interiorRmse);
             points.push_back({b.name, method, ms, ratio, m.rmse, m.psnr, m.interiorRmse});
         }
     }

@@ -24,13 +24,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_scenes.h"
+#include "bench/bench_support.h"
+#include "bench/trace_only.h"
 #include "engine/image/image_io.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
-#include "bench/trace_only.h"
 #include "engine/scene/settings.h"
-#include "bench/bench_scenes.h"
-#include "bench/bench_support.h"
 
 namespace {
 
@@ -78,8 +78,8 @@ std::vector<BenchScene> loadScenes(const Options& options) {
           Source{"armadillo", kArmadillo, bench::Framing::ObjectFront},
           Source{"sponza", kSponza, bench::Framing::SponzaAtrium}}) {
         scenes.push_back(bench::loadBenchScene(source.name, o.modelsDir + source.path,
-                                               source.framing, o.width, o.height, o.threads,
-                                               options.bvh));
+                                               source.framing, o.width, o.height,
+                                               o.threads, options.bvh));
     }
     return scenes;
 }
@@ -100,11 +100,14 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
     int threads = options.common.threads;
     int repetitions = options.common.repetitions;
     auto tune = [repetitions](benchmark::internal::Benchmark* registered) {
-        registered->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(repetitions)
-            ->ReportAggregatesOnly(true)->Iterations(2);
+        registered->UseManualTime()
+            ->Unit(benchmark::kMillisecond)
+            ->Repetitions(repetitions)
+            ->ReportAggregatesOnly(true)
+            ->Iterations(2);
     };
-    auto shaded = [&](const std::string& name, const Scene* scene, const EmbreeScene* embree,
-                      int renderThreads) {
+    auto shaded = [&](const std::string& name, const Scene* scene,
+                      const EmbreeScene* embree, int renderThreads) {
         tune(benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
             RenderOptions renderOptions;
             renderOptions.threads = renderThreads;
@@ -128,7 +131,8 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
             double rays = double(camera.width()) * camera.height(), megaRays = 0.0;
             for (auto _ : state) {
                 auto start = std::chrono::steady_clock::now();
-                arena.execute([&] { hits = tracePrimaryRays(*b->embree, camera, method); });
+                arena.execute(
+                    [&] { hits = tracePrimaryRays(*b->embree, camera, method); });
                 double elapsed = seconds(std::chrono::steady_clock::now() - start);
                 state.SetIterationTime(elapsed);
                 megaRays += rays / elapsed * 1e-6;
@@ -141,57 +145,63 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
     sizedScenes.reserve(scenes.size() * std::size(kSideScales));  // no reallocation below
     for (BenchScene& bench : scenes) {
         BenchScene* b = &bench;
-        tune(benchmark::RegisterBenchmark(("build/" + b->name).c_str(),
-                                          [b, threads](benchmark::State& state) {
-            for (auto _ : state) {
-                tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-                double built = 0.0;
-                coldHeap();
-                arena.execute([&] { built = EmbreeScene(b->scene).buildSeconds(); });
-                state.SetIterationTime(built);
-            }
-        }));
-        tune(benchmark::RegisterBenchmark(("build/" + b->name + "/embree-default").c_str(),
-                                          [b, threads](benchmark::State& state) {
-            for (auto _ : state) {
-                tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-                double built = 0.0;
-                coldHeap();
-                arena.execute([&] { built = embreeDefaultBuildSeconds(b->scene); });
-                state.SetIterationTime(built);
-            }
-        }));
-        for (auto [methodName, method] :
-             {std::pair{"single", TraceMethod::Single}, {"packet16", TraceMethod::Packet16},
-              {"stream", TraceMethod::Stream}}) {
+        tune(benchmark::RegisterBenchmark(
+            ("build/" + b->name).c_str(), [b, threads](benchmark::State& state) {
+                for (auto _ : state) {
+                    tbb::task_arena arena(threads > 0 ? threads
+                                                      : tbb::task_arena::automatic);
+                    double built = 0.0;
+                    coldHeap();
+                    arena.execute([&] { built = EmbreeScene(b->scene).buildSeconds(); });
+                    state.SetIterationTime(built);
+                }
+            }));
+        tune(benchmark::RegisterBenchmark(
+            ("build/" + b->name + "/embree-default").c_str(),
+            [b, threads](benchmark::State& state) {
+                for (auto _ : state) {
+                    tbb::task_arena arena(threads > 0 ? threads
+                                                      : tbb::task_arena::automatic);
+                    double built = 0.0;
+                    coldHeap();
+                    arena.execute([&] { built = embreeDefaultBuildSeconds(b->scene); });
+                    state.SetIterationTime(built);
+                }
+            }));
+        for (auto [methodName, method] : {std::pair{"single", TraceMethod::Single},
+                                          {"packet16", TraceMethod::Packet16},
+                                          {"stream", TraceMethod::Stream}}) {
             traced("trace/" + b->name + "/" + methodName, &b->scene, b, method, threads);
         }
-        traced("trace/" + b->name + "/packet16/1-thread", &b->scene, b, TraceMethod::Packet16, 1);
+        traced("trace/" + b->name + "/packet16/1-thread", &b->scene, b,
+               TraceMethod::Packet16, 1);
         shaded("shaded/" + b->name + "/phong", &b->scene, b->embree.get(), threads);
         shaded("shaded/" + b->name + "/phong/1-thread", &b->scene, b->embree.get(), 1);
         for (double scale : kSideScales) {
             if (scale == 1.0) continue;
             const Scene& sized = sizedScenes.emplace_back(resized(b->scene, scale));
-            shaded("shaded/" + b->name + "/phong/" + sizeName(sized), &sized, b->embree.get(),
-                   threads);
+            shaded("shaded/" + b->name + "/phong/" + sizeName(sized), &sized,
+                   b->embree.get(), threads);
             traced("trace/" + b->name + "/packet16/" + sizeName(sized), &sized, b,
                    TraceMethod::Packet16, threads);
         }
     }
 }
 
-void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianCollector& collector,
-                  const Options& options) {
+void printSummary(const std::vector<BenchScene>& scenes,
+                  const bench::MedianCollector& collector, const Options& options) {
     const bench::CommonOptions& o = options.common;
     auto median = [&](const std::string& key) {
         auto found = collector.medianMilliseconds.find(key);
         return found == collector.medianMilliseconds.end() ? 0.0 : found->second;
     };
     std::printf("\nSummary (median of %d, ms; %dx%d, 1 spp, %s threads)\n", o.repetitions,
-                o.width, o.height, o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
-    std::printf("| scene | triangles | BVH build (illum, medium) | Embree default build | "
-                "trace single | trace packet16 | trace stream | shaded Phong | shaded Mrays/s | "
-                "shaded / fastest trace |\n");
+                o.width, o.height,
+                o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
+    std::printf(
+        "| scene | triangles | BVH build (illum, medium) | Embree default build | "
+        "trace single | trace packet16 | trace stream | shaded Phong | shaded Mrays/s | "
+        "shaded / fastest trace |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
         if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
@@ -201,15 +211,17 @@ void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianColl
         double shaded = median("shaded/" + b.name + "/phong");
         double fastest = std::min(packet, std::min(stream, single));
         double rays = double(o.width) * o.height;
-        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
-                    b.name.c_str(), b.scene.triangleCount(), median("build/" + b.name),
-                    median("build/" + b.name + "/embree-default"), single, packet, stream,
-                    shaded, rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
+        std::printf(
+            "| %s | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n",
+            b.name.c_str(), b.scene.triangleCount(), median("build/" + b.name),
+            median("build/" + b.name + "/embree-default"), single, packet, stream, shaded,
+            rays / (shaded * 1e-3) * 1e-6, shaded / fastest);
     }
     std::printf("\nThreads: shaded Phong at %dx%d\n", o.width, o.height);
-    std::printf("| scene | shaded, 1 thread ms | shaded, %s threads ms | shaded speed-up | "
-                "trace packet16 speed-up |\n|---|---|---|---|---|\n",
-                o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
+    std::printf(
+        "| scene | shaded, 1 thread ms | shaded, %s threads ms | shaded speed-up | "
+        "trace packet16 speed-up |\n|---|---|---|---|---|\n",
+        o.threads > 0 ? std::to_string(o.threads).c_str() : "all");
     for (const BenchScene& b : scenes) {
         if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
         double one = median("shaded/" + b.name + "/phong/1-thread");
@@ -219,9 +231,10 @@ void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianColl
         std::printf("| %s | %.1f | %.1f | %.2f | %.2f |\n", b.name.c_str(), one, all,
                     one / all, traceOne / traceAll);
     }
-    std::printf("\nPixel count: shaded Phong and trace packet16 per image size (same view); "
-                "ns per pixel\n| scene | size | shaded ms | shaded ns/pixel | trace ms | "
-                "trace ns/pixel | shaded / trace |\n|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "\nPixel count: shaded Phong and trace packet16 per image size (same view); "
+        "ns per pixel\n| scene | size | shaded ms | shaded ns/pixel | trace ms | "
+        "trace ns/pixel | shaded / trace |\n|---|---|---|---|---|---|---|\n");
     for (const BenchScene& b : scenes) {
         if (median("shaded/" + b.name + "/phong") == 0.0) continue;  // filtered out
         for (double scale : kSideScales) {
@@ -231,9 +244,10 @@ void printSummary(const std::vector<BenchScene>& scenes, const bench::MedianColl
             double shaded = median("shaded/" + b.name + "/phong" + suffix);
             double traced = median("trace/" + b.name + "/packet16" + suffix);
             double pixels = double(sized.camera.width) * sized.camera.height;
-            std::printf("| %s | %s | %.2f | %.1f | %.2f | %.1f | %.2f |\n", b.name.c_str(),
-                        sizeName(sized).c_str(), shaded, shaded * 1e6 / pixels, traced,
-                        traced * 1e6 / pixels, shaded / traced);
+            std::printf("| %s | %s | %.2f | %.1f | %.2f | %.1f | %.2f |\n",
+                        b.name.c_str(), sizeName(sized).c_str(), shaded,
+                        shaded * 1e6 / pixels, traced, traced * 1e6 / pixels,
+                        shaded / traced);
         }
     }
 }
@@ -244,7 +258,8 @@ size_t statusBytes(const char* field) {
     std::string line;
     size_t length = std::strlen(field);
     while (std::getline(status, line)) {
-        if (line.compare(0, length, field) == 0 && line.size() > length && line[length] == ':') {
+        if (line.compare(0, length, field) == 0 && line.size() > length &&
+            line[length] == ':') {
             return size_t(std::stoull(line.substr(length + 1))) * 1024;  // kB
         }
     }
@@ -258,10 +273,9 @@ int measureMemory(const Options& options) {
     const bench::CommonOptions& o = options.common;
     bool peakReset = static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5");
     size_t before = statusBytes("VmRSS");
-    BenchScene b = bench::loadBenchScene("armadillo",
-                                         o.modelsDir + kArmadillo,
-                                         bench::Framing::ObjectFront, o.width, o.height, o.threads,
-                                         options.bvh);
+    BenchScene b = bench::loadBenchScene("armadillo", o.modelsDir + kArmadillo,
+                                         bench::Framing::ObjectFront, o.width, o.height,
+                                         o.threads, options.bvh);
     size_t afterBuild = statusBytes("VmHWM");
     size_t residentAfterBuild = statusBytes("VmRSS");
     RenderOptions renderOptions;
@@ -282,8 +296,10 @@ int measureMemory(const Options& options) {
     auto row = [&](const char* what, double bytes) {
         std::printf("| %s | %.1f | %.1f |\n", what, bytes * 1e-6, perTriangle(bytes));
     };
-    row("peak resident set above the start, load + build + render", double(peak - before));
-    row("of which: peak after load + build (before the render)", double(afterBuild - before));
+    row("peak resident set above the start, load + build + render",
+        double(peak - before));
+    row("of which: peak after load + build (before the render)",
+        double(afterBuild - before));
     row("the mesh (positions, normals, indices, materials)", double(meshBytes));
     row("the triangle records", double(b.embree->recordBytes()));
     row("Embree at most (BVH and buffers, by its memory monitor)",
@@ -306,18 +322,18 @@ Options parseOptions(int& argc, char** argv) {
         }
     }
     argc = kept;
-    bench::parseCommonOptions(argc, argv, options.common, [&](const std::string& flag,
-                                                              const std::string& value) {
-        if (flag == "--write") {
-            options.writeDir = value;
-            return true;
-        }
-        if (flag == "--bvh" && parseName<BvhLayout>(value)) {
-            options.bvh = *parseName<BvhLayout>(value);
-            return true;
-        }
-        return false;
-    });
+    bench::parseCommonOptions(argc, argv, options.common,
+                              [&](const std::string& flag, const std::string& value) {
+                                  if (flag == "--write") {
+                                      options.writeDir = value;
+                                      return true;
+                                  }
+                                  if (flag == "--bvh" && parseName<BvhLayout>(value)) {
+                                      options.bvh = *parseName<BvhLayout>(value);
+                                      return true;
+                                  }
+                                  return false;
+                              });
     return options;
 }
 

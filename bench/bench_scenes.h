@@ -17,8 +17,8 @@ namespace illum::bench {
 
 enum class Framing {
     ConferenceCorner,  // the conference room from inside, from a corner across the table
-    ObjectFront,       // an object seen from -z (the armadillo's front), zoomed on the chest
-    SponzaAtrium,      // the Sponza atrium from one end of the nave, up at the arcades
+    ObjectFront,   // an object seen from -z (the armadillo's front), zoomed on the chest
+    SponzaAtrium,  // the Sponza atrium from one end of the nave, up at the arcades
 };
 
 struct BenchScene {
@@ -50,15 +50,17 @@ inline void frame(Scene& scene, Framing framing) {
             scene.camera.eye = Vec3(1500, 500, -900);
             scene.camera.lookAt = Vec3(0, 150, 0);
             scene.camera.fovYDegrees = 60.0f;
-            scene.lights = {PointLight{Color(0.7f), Vec3(333, 550, -193), Attenuation{}},
-                            PointLight{Color(0.4f), Vec3(1200, 550, -700), Attenuation{}}};
+            scene.lights = {
+                PointLight{Color(0.7f), Vec3(333, 550, -193), Attenuation{}},
+                PointLight{Color(0.4f), Vec3(1200, 550, -700), Attenuation{}}};
             return;
         case Framing::SponzaAtrium:
             scene.camera.eye = Vec3(-14.0f, 2.0f, 0.5f);
             scene.camera.lookAt = Vec3(6.0f, 4.5f, -0.5f);
             scene.camera.fovYDegrees = 60.0f;
-            scene.lights = {PointLight{Color(0.7f), Vec3(0.0f, 12.0f, 0.0f), Attenuation{}},
-                            PointLight{Color(0.4f), Vec3(-9.0f, 4.0f, 2.5f), Attenuation{}}};
+            scene.lights = {
+                PointLight{Color(0.7f), Vec3(0.0f, 12.0f, 0.0f), Attenuation{}},
+                PointLight{Color(0.4f), Vec3(-9.0f, 4.0f, 2.5f), Attenuation{}}};
             return;
         case Framing::ObjectFront: {
             MeshBounds bounds = meshBounds(scene);

@@ -18,13 +18,14 @@ namespace illum::bench {
 // Keeps each benchmark's median (in its unit) so a summary can print ratios measured in
 // the same run.
 class MedianCollector : public benchmark::ConsoleReporter {
-public:
+  public:
     std::map<std::string, double> medianMilliseconds;
 
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
             if (run.aggregate_name == "median") {
-                medianMilliseconds[run.run_name.function_name] = run.GetAdjustedRealTime();
+                medianMilliseconds[run.run_name.function_name] =
+                    run.GetAdjustedRealTime();
             }
         }
         ConsoleReporter::ReportRuns(runs);
@@ -98,7 +99,8 @@ inline void initializeInterleaved(int& argc, char** argv) {
     arguments.assign(argv, argv + argc);
     bool given = false;
     for (int i = 1; i < argc; ++i) {
-        given = given || std::strncmp(argv[i], "--benchmark_enable_random_interleaving", 38) == 0;
+        given = given ||
+                std::strncmp(argv[i], "--benchmark_enable_random_interleaving", 38) == 0;
     }
     if (!given) arguments.insert(arguments.begin() + 1, interleave);
     int count = int(arguments.size());

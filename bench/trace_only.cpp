@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "engine/core/error.h"
-
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/detail/trace.h"
@@ -17,7 +16,8 @@ namespace illum {
 
 namespace {
 
-uint64_t traceTileSingle(RTCScene scene, const Camera& camera, int x0, int y0, int x1, int y1) {
+uint64_t traceTileSingle(RTCScene scene, const Camera& camera, int x0, int y0, int x1,
+                         int y1) {
     uint64_t hits = 0;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -38,7 +38,8 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
         for (int px = x0; px < x1; px += 4) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[16];
-            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet, valid);  // as the renderer
+            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet,
+                           valid);  // as the renderer
             intersectPacket(scene, valid, packet);
             for (int lane = 0; lane < 16; ++lane) {
                 hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
@@ -61,15 +62,18 @@ uint64_t traceTileStream(RTCScene scene, const Camera& camera, int x0, int y0, i
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect1M(scene, &context, rays.data(), unsigned(rays.size()), sizeof(RTCRayHit));
+    rtcIntersect1M(scene, &context, rays.data(), unsigned(rays.size()),
+                   sizeof(RTCRayHit));
     uint64_t hits = 0;
-    for (const RTCRayHit& rayHit : rays) hits += rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    for (const RTCRayHit& rayHit : rays)
+        hits += rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
     return hits;
 }
 
 }  // namespace
 
-uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method) {
+uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera,
+                          TraceMethod method) {
     RTCScene rtcScene = scene.impl().scene;
     int width = camera.width(), height = camera.height();
     tbb::combinable<uint64_t> hits([] { return uint64_t(0); });
@@ -90,11 +94,14 @@ double embreeDefaultBuildSeconds(const Scene& scene) {
     // Embree reads vertex buffers with 16-byte loads: the last vertex needs padding.
     std::vector<std::vector<float>> paddedVertices;
     for (const TriangleMesh& mesh : scene.meshes) {
-        std::vector<float>& vertices = paddedVertices.emplace_back(3 * mesh.positions.size() + 1);
-        std::memcpy(vertices.data(), mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
+        std::vector<float>& vertices =
+            paddedVertices.emplace_back(3 * mesh.positions.size() + 1);
+        std::memcpy(vertices.data(), mesh.positions.data(),
+                    mesh.positions.size() * sizeof(Vec3));
         RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                   vertices.data(), 0, sizeof(Vec3), mesh.positions.size());
+                                   vertices.data(), 0, sizeof(Vec3),
+                                   mesh.positions.size());
         rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                    mesh.triangles.data(), 0, sizeof(glm::uvec3),
                                    mesh.triangles.size());

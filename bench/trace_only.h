@@ -18,7 +18,8 @@ enum class TraceMethod {
 // Traces one ray through each pixel centre in 16x16 tiles under tbb::parallel_for and
 // returns how many hit (so the work cannot be optimized away). Call inside the task
 // arena whose thread count is to be measured.
-uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera, TraceMethod method);
+uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera,
+                          TraceMethod method);
 
 // Embree's default build of the scene's meshes, as its tutorials make it: a new device
 // and scene with default flags and quality, the meshes' own arrays shared as buffers in

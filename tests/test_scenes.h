@@ -40,7 +40,8 @@ inline TriangleCrossing crossTriangle(const Ray& ray, const Vec3& p0, const Vec3
     float det = glm::dot(e1, q);
     Vec3 s = ray.origin - p0;
     Vec3 r = glm::cross(s, e1);
-    return {glm::dot(e2, r) / det, glm::dot(s, q) / det, glm::dot(ray.direction, r) / det};
+    return {glm::dot(e2, r) / det, glm::dot(s, q) / det,
+            glm::dot(ray.direction, r) / det};
 }
 
 }  // namespace illum::testing

@@ -21,11 +21,13 @@ Image composePanels(const std::vector<LabelledPanel>& panels, int gap, bool* lab
     for (const LabelledPanel& panel : panels) {
         width += panel.image.width() + (width > 0 ? gap : 0);
         height = std::max(height, panel.image.height());
-        lines = std::max(lines, 1 + int(std::count(panel.label.begin(), panel.label.end(), '\n')));
+        lines = std::max(
+            lines, 1 + int(std::count(panel.label.begin(), panel.label.end(), '\n')));
     }
     const int kLabelHeight = lines * (fontSize + 4) + 6;
     Image sheet(std::max(width, 1), height + kLabelHeight, Color(0.02f));
-    OIIO::ImageBuf strip(OIIO::ImageSpec(std::max(width, 1), kLabelHeight, 3, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf strip(
+        OIIO::ImageSpec(std::max(width, 1), kLabelHeight, 3, OIIO::TypeDesc::FLOAT));
     OIIO::ImageBufAlgo::fill(strip, {0.02f, 0.02f, 0.02f});
     bool drawn = true;
     int left = 0;
@@ -36,8 +38,9 @@ Image composePanels(const std::vector<LabelledPanel>& panels, int gap, bool* lab
             }
         }
         float white[3] = {1.0f, 1.0f, 1.0f};
-        drawn = OIIO::ImageBufAlgo::render_text(strip, left + 6, fontSize + 2, panel.label,
-                                                fontSize, kFont, white) && drawn;
+        drawn = OIIO::ImageBufAlgo::render_text(strip, left + 6, fontSize + 2,
+                                                panel.label, fontSize, kFont, white) &&
+                drawn;
         left += panel.image.width() + gap;
     }
     for (int y = 0; y < kLabelHeight; ++y) {
@@ -56,8 +59,9 @@ Image composeGrid(const std::vector<LabelledPanel>& panels, int columns, int gap
     std::vector<Image> rows;
     bool drawn = true;
     for (size_t first = 0; first < panels.size(); first += size_t(columns)) {
-        std::vector<LabelledPanel> row(panels.begin() + first,
-                                       panels.begin() + std::min(panels.size(), first + columns));
+        std::vector<LabelledPanel> row(
+            panels.begin() + first,
+            panels.begin() + std::min(panels.size(), first + columns));
         bool rowDrawn = true;
         rows.push_back(composePanels(row, gap, &rowDrawn, fontSize));
         drawn = drawn && rowDrawn;
@@ -83,9 +87,11 @@ Image thumbnail(const Image& image, int width) {
     int height = std::max(1, image.height() * width / std::max(image.width(), 1));
     Image small(width, height);
     for (int y = 0; y < height; ++y) {
-        int y0 = y * image.height() / height, y1 = std::max(y0 + 1, (y + 1) * image.height() / height);
+        int y0 = y * image.height() / height,
+            y1 = std::max(y0 + 1, (y + 1) * image.height() / height);
         for (int x = 0; x < width; ++x) {
-            int x0 = x * image.width() / width, x1 = std::max(x0 + 1, (x + 1) * image.width() / width);
+            int x0 = x * image.width() / width,
+                x1 = std::max(x0 + 1, (x + 1) * image.width() / width);
             Color sum(0.0f);
             for (int v = y0; v < y1; ++v)
                 for (int u = x0; u < x1; ++u) sum += image.at(u, v);

@@ -17,10 +17,14 @@ const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
 std::string escaped(const std::string& text) {
     std::string out;
     for (char c : text) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else
+            out += c;
     }
     return out;
 }
@@ -33,13 +37,15 @@ std::string number(double value) {
 
 void marker(std::ofstream& svg, int kind, double cx, double cy, const char* colour) {
     if (kind % 3 == 0) {
-        svg << "<circle cx='" << cx << "' cy='" << cy << "' r='5' fill='" << colour << "'/>\n";
+        svg << "<circle cx='" << cx << "' cy='" << cy << "' r='5' fill='" << colour
+            << "'/>\n";
     } else if (kind % 3 == 1) {
-        svg << "<rect x='" << cx - 5 << "' y='" << cy - 5 << "' width='10' height='10' fill='"
-            << colour << "'/>\n";
+        svg << "<rect x='" << cx - 5 << "' y='" << cy - 5
+            << "' width='10' height='10' fill='" << colour << "'/>\n";
     } else {
-        svg << "<polygon points='" << cx << "," << cy - 6 << " " << cx + 6 << "," << cy << " "
-            << cx << "," << cy + 6 << " " << cx - 6 << "," << cy << "' fill='" << colour << "'/>\n";
+        svg << "<polygon points='" << cx << "," << cy - 6 << " " << cx + 6 << "," << cy
+            << " " << cx << "," << cy + 6 << " " << cx - 6 << "," << cy << "' fill='"
+            << colour << "'/>\n";
     }
 }
 
@@ -50,7 +56,8 @@ std::vector<size_t> paretoFront(const std::vector<PlotPoint>& points) {
     for (size_t i = 0; i < points.size(); ++i) {
         bool dominated = false;
         for (size_t j = 0; j < points.size() && !dominated; ++j) {
-            dominated = j != i && points[j].x <= points[i].x && points[j].y <= points[i].y &&
+            dominated = j != i && points[j].x <= points[i].x &&
+                        points[j].y <= points[i].y &&
                         (points[j].x < points[i].x || points[j].y < points[i].y);
         }
         if (!dominated) front.push_back(i);
@@ -61,7 +68,9 @@ std::vector<size_t> paretoFront(const std::vector<PlotPoint>& points) {
 void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& points,
                      const PlotAxes& axes) {
     const double width = 720, height = 460, left = 80, right = 190, top = 36, bottom = 56;
-    auto xValue = [&](double x) { return axes.logX ? std::log10(std::max(x, 1e-12)) : x; };
+    auto xValue = [&](double x) {
+        return axes.logX ? std::log10(std::max(x, 1e-12)) : x;
+    };
     double xMin = 1e300, xMax = -1e300, yMax = 0.0;
     for (const PlotPoint& p : points) {
         xMin = std::min(xMin, xValue(p.x));
@@ -75,27 +84,36 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
     xMin -= axes.logX ? xPad : 0.0;
     xMax += xPad;
     yMax = yMax > 0.0 ? 1.1 * yMax : 1.0;
-    auto sx = [&](double x) { return left + (xValue(x) - xMin) / (xMax - xMin) * (width - left - right); };
-    auto sy = [&](double y) { return height - bottom - y / yMax * (height - top - bottom); };
+    auto sx = [&](double x) {
+        return left + (xValue(x) - xMin) / (xMax - xMin) * (width - left - right);
+    };
+    auto sy = [&](double y) {
+        return height - bottom - y / yMax * (height - top - bottom);
+    };
 
     std::ofstream svg(path);
     if (!svg) throw Error(path + ": cannot write the plot");
-    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
-        << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
-        << "<text x='" << left << "' y='20' font-size='14'>" << escaped(axes.title) << "</text>\n"
-        << "<line x1='" << left << "' y1='" << height - bottom << "' x2='" << width - right
-        << "' y2='" << height - bottom << "' stroke='black'/>\n<line x1='" << left << "' y1='" << top
-        << "' x2='" << left << "' y2='" << height - bottom << "' stroke='black'/>\n"
+    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='"
+        << height
+        << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+           "fill='white'/>\n"
+        << "<text x='" << left << "' y='20' font-size='14'>" << escaped(axes.title)
+        << "</text>\n"
+        << "<line x1='" << left << "' y1='" << height - bottom << "' x2='"
+        << width - right << "' y2='" << height - bottom
+        << "' stroke='black'/>\n<line x1='" << left << "' y1='" << top << "' x2='" << left
+        << "' y2='" << height - bottom << "' stroke='black'/>\n"
         << "<text x='" << (left + width - right) / 2 << "' y='" << height - 14
         << "' text-anchor='middle'>" << escaped(axes.xLabel) << "</text>\n"
-        << "<text x='18' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 18 "
-        << (top + height - bottom) / 2 << ")' text-anchor='middle'>" << escaped(axes.yLabel)
-        << "</text>\n";
+        << "<text x='18' y='" << (top + height - bottom) / 2
+        << "' transform='rotate(-90 18 " << (top + height - bottom) / 2
+        << ")' text-anchor='middle'>" << escaped(axes.yLabel) << "</text>\n";
     for (int tick = 0; tick <= 4; ++tick) {
         double xv = xMin + (xMax - xMin) * tick / 4, yv = yMax * tick / 4;
         double tx = left + (width - left - right) * tick / 4;
-        svg << "<text x='" << tx << "' y='" << height - bottom + 16 << "' text-anchor='middle'>"
-            << number(axes.logX ? std::pow(10.0, xv) : xv) << "</text>\n"
+        svg << "<text x='" << tx << "' y='" << height - bottom + 16
+            << "' text-anchor='middle'>" << number(axes.logX ? std::pow(10.0, xv) : xv)
+            << "</text>\n"
             << "<text x='" << left - 6 << "' y='" << sy(yv) + 4 << "' text-anchor='end'>"
             << number(yv) << "</text>\n";
     }
@@ -113,7 +131,8 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
         const char* colour = kColours[size_t(p.series) % 10];
         double cx = sx(p.x), cy = sy(p.y);
         if (p.highlighted) {
-            svg << "<circle cx='" << cx << "' cy='" << cy << "' r='9' fill='none' stroke='black'/>\n";
+            svg << "<circle cx='" << cx << "' cy='" << cy
+                << "' r='9' fill='none' stroke='black'/>\n";
         }
         marker(svg, p.marker, cx, cy, colour);
         if (!p.label.empty()) {
@@ -123,9 +142,10 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
     }
     double legendY = top + 10, legendX = width - right + 16;
     for (size_t i = 0; i < axes.seriesNames.size(); ++i, legendY += 16) {
-        svg << "<rect x='" << legendX << "' y='" << legendY - 9 << "' width='10' height='10' fill='"
-            << kColours[i % 10] << "'/><text x='" << legendX + 15 << "' y='" << legendY << "'>"
-            << escaped(axes.seriesNames[i]) << "</text>\n";
+        svg << "<rect x='" << legendX << "' y='" << legendY - 9
+            << "' width='10' height='10' fill='" << kColours[i % 10] << "'/><text x='"
+            << legendX + 15 << "' y='" << legendY << "'>" << escaped(axes.seriesNames[i])
+            << "</text>\n";
     }
     for (size_t i = 0; i < axes.markerNames.size(); ++i, legendY += 16) {
         marker(svg, int(i), legendX + 5, legendY - 4, "#444");

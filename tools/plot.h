@@ -9,9 +9,9 @@ namespace illum {
 
 struct PlotPoint {
     double x, y;
-    std::string label;  // drawn beside the point when non-empty
-    int series = 0;     // colour
-    int marker = 0;     // 0 circle, 1 square, 2 diamond
+    std::string label;         // drawn beside the point when non-empty
+    int series = 0;            // colour
+    int marker = 0;            // 0 circle, 1 square, 2 diamond
     bool highlighted = false;  // drawn with a ring (e.g. on the Pareto front)
 };
 

@@ -18,24 +18,25 @@ std::string count(size_t n, const std::string& what) {
 
 SceneFeatures sceneFeatures(const Scene& scene) {
     SceneFeatures f;
-    for (const Light& light : scene.lights) {  // one case per kind: a new kind must come here
+    for (const Light& light :
+         scene.lights) {  // one case per kind: a new kind must come here
         std::visit(Overloaded{[&](const PointLight& point) {
-                                          ++f.pointLights;
-                                          f.attenuatedLights += !point.attenuation.isNone();
-                                      },
-                                      [&](const DirectionalLight&) { ++f.directionalLights; },
-                                      [&](const SpotLight& spot) {
-                                          ++f.spotLights;
-                                          f.attenuatedLights += !spot.attenuation.isNone();
-                                          f.angularExponents += spot.angularExponent > 0.0f;
-                                      }},
+                                  ++f.pointLights;
+                                  f.attenuatedLights += !point.attenuation.isNone();
+                              },
+                              [&](const DirectionalLight&) { ++f.directionalLights; },
+                              [&](const SpotLight& spot) {
+                                  ++f.spotLights;
+                                  f.attenuatedLights += !spot.attenuation.isNone();
+                                  f.angularExponents += spot.angularExponent > 0.0f;
+                              }},
                    light);
     }
     for (const Material& m : scene.materials) {
         bool specular = m.specular != Color(0.0f);
         f.specularMaterials += specular;
-        SpecularForm form = scene.settings.overrideSpecular ? scene.settings.specular
-                                                            : m.specularForm;
+        SpecularForm form =
+            scene.settings.overrideSpecular ? scene.settings.specular : m.specularForm;
         f.halfwayMaterials += specular && form == SpecularForm::Halfway;
         f.emissiveMaterials += m.emission != Color(0.0f);
         f.transparentMaterials += m.transparency > 0.0f;
@@ -52,7 +53,8 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         }
     }
     f.fog = scene.fog.enabled();
-    f.vertexShading = scene.settings.shading != ShadingMode::Phong && scene.triangleCount() > 0;
+    f.vertexShading =
+        scene.settings.shading != ShadingMode::Phong && scene.triangleCount() > 0;
     f.triangles = scene.triangleCount();
     f.spheres = scene.spheres.size();
     f.materials = scene.materials.size();
@@ -71,8 +73,9 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back("lights: " + std::to_string(pointLights) + " point, " +
                     std::to_string(directionalLights) + " directional, " +
                     std::to_string(spotLights) + " spot");
-    lines.push_back(attenuatedLights ? "radial attenuation: " + count(attenuatedLights, "lights")
-                                     : "radial attenuation: none (a0 = 1, a1 = a2 = 0 everywhere)");
+    lines.push_back(attenuatedLights
+                        ? "radial attenuation: " + count(attenuatedLights, "lights")
+                        : "radial attenuation: none (a0 = 1, a1 = a2 = 0 everywhere)");
     lines.push_back(spotLights ? "spot cones: " + count(spotLights, "lights") + ", " +
                                      std::to_string(angularExponents) + " with a_e > 0"
                                : "spot cones: none");
@@ -80,14 +83,14 @@ std::vector<std::string> SceneFeatures::describe() const {
                     std::to_string(halfwayMaterials) + " halfway" + ")");
     lines.push_back("emission: " + count(emissiveMaterials, "materials"));
     lines.push_back(transparentMaterials
-                        ? "transparency: " + count(transparentMaterials, "materials") + " (" +
-                              std::to_string(refractiveMaterials) + " refracting" +
+                        ? "transparency: " + count(transparentMaterials, "materials") +
+                              " (" + std::to_string(refractiveMaterials) + " refracting" +
                               "); transmission rays only from these"
                         : "transparency: none; no secondary ray is traced");
     if (transparentMaterials > 0) {
         lines.push_back(thinSheetTriangles + thinSpheres > 0
-                            ? "thin sheets: " + count(thinSheetTriangles, "triangles") + ", " +
-                                  count(thinSpheres, "spheres") +
+                            ? "thin sheets: " + count(thinSheetTriangles, "triangles") +
+                                  ", " + count(thinSpheres, "spheres") +
                                   " (open or \"thin\": they blend and tint, no medium)"
                             : "thin sheets: none; every transparent surface is a medium");
     }

@@ -12,7 +12,8 @@ namespace illum {
 
 struct SceneFeatures {
     size_t pointLights = 0, directionalLights = 0, spotLights = 0;
-    size_t attenuatedLights = 0;   // point and spot lights with a0, a1, a2 other than 1, 0, 0
+    size_t attenuatedLights =
+        0;  // point and spot lights with a0, a1, a2 other than 1, 0, 0
     size_t angularExponents = 0;   // spot lights with a_e > 0
     size_t specularMaterials = 0;  // k_s > 0
     size_t halfwayMaterials = 0;   // (N.H)^n_s, after the render's override

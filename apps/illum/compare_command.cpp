@@ -18,11 +18,12 @@ namespace illum {
 CLI::App* addCompareCommand(CLI::App& app, SceneCommand& command) {
     CLI::App* compare = app.add_subcommand(
         "compare-transparency",
-        "Render a scene with refraction and with the basic blend; write both side by side "
-        "with an amplified difference, and print each render time and the RMSE/PSNR "
-        "between them.");
-    addSceneOptions(compare, command,
-                    "Output image (.png .tif .jpg .exr): refract | blend | difference x8");
+        "Render a scene with refraction and with the basic blend; write both side by "
+        "side with an amplified difference, and print each render time and the "
+        "RMSE/PSNR between them.");
+    addSceneOptions(
+        compare, command,
+        "Output image (.png .tif .jpg .exr): refract | blend | difference x8");
     return compare;
 }
 
@@ -33,7 +34,8 @@ int runCompareTransparency(const SceneCommand& command) {
     options.threads = command.threads;
     std::vector<LabelledPanel> panels;
     std::vector<RenderStats> stats;
-    for (TransparencyModel model : {TransparencyModel::Refract, TransparencyModel::Blend}) {
+    for (TransparencyModel model :
+         {TransparencyModel::Refract, TransparencyModel::Blend}) {
         scene.settings.transparency = model;
         RenderResult result = renderRaycast(scene, options);
         stats.push_back(result.stats);
@@ -41,7 +43,8 @@ int runCompareTransparency(const SceneCommand& command) {
     }
     panels[0].label = "refract (Snell's law)";
     panels[1].label = "blend (rays straight on)";
-    Image refractShown = encodeSrgb(panels[0].image), blendShown = encodeSrgb(panels[1].image);
+    Image refractShown = encodeSrgb(panels[0].image),
+          blendShown = encodeSrgb(panels[1].image);
     CompareResult comparison = compareImages(refractShown, blendShown);
     constexpr float kGain = 8.0f;
     panels.push_back({decodeSrgb(differenceImage(refractShown, blendShown, kGain)),
@@ -49,20 +52,22 @@ int runCompareTransparency(const SceneCommand& command) {
     bool labelled = true;
     WriteOptions writeOptions;
     writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata = {{"illum:scene", scene.sourcePath},
-                             {"illum:sceneHash", scene.sourceHash},
-                             {"illum:settings", "compare-transparency " +
-                                                    settingsSummary(scene, command.bitDepth,
-                                                                    "raycast")}};
+    writeOptions.metadata = {
+        {"illum:scene", scene.sourcePath},
+        {"illum:sceneHash", scene.sourceHash},
+        {"illum:settings",
+         "compare-transparency " + settingsSummary(scene, command.bitDepth, "raycast")}};
     writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
-    if (!labelled) std::cerr << "illum: warning: no font found; the panels are unlabelled\n";
-    std::printf("refract: %.1f ms (%llu secondary rays)\nblend:   %.1f ms (%llu secondary rays)\n"
-                "difference (sRGB-encoded values in [0, 1]): RMSE %.5f, PSNR %.2f dB, max %.4f\n",
-                stats[0].renderSeconds * 1e3,
-                static_cast<unsigned long long>(stats[0].secondaryRays),
-                stats[1].renderSeconds * 1e3,
-                static_cast<unsigned long long>(stats[1].secondaryRays), comparison.rmse,
-                comparison.psnr, comparison.maxError);
+    if (!labelled)
+        std::cerr << "illum: warning: no font found; the panels are unlabelled\n";
+    std::printf(
+        "refract: %.1f ms (%llu secondary rays)\nblend:   %.1f ms (%llu secondary rays)\n"
+        "difference (sRGB-encoded values in [0, 1]): RMSE %.5f, PSNR %.2f dB, max %.4f\n",
+        stats[0].renderSeconds * 1e3,
+        static_cast<unsigned long long>(stats[0].secondaryRays),
+        stats[1].renderSeconds * 1e3,
+        static_cast<unsigned long long>(stats[1].secondaryRays), comparison.rmse,
+        comparison.psnr, comparison.maxError);
     return 0;
 }
 

@@ -17,14 +17,19 @@ namespace illum {
 
 CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command) {
     CLI::App* info = app.add_subcommand(
-        "info", "Print what a scene uses (features, lights by kind, triangles), and what the "
-                "chosen settings will cost: rays per pixel and time, measured on a small "
-                "probe render.");
-    info->add_option("scene", command.scenePath, "Scene file (JSON; docs/scene-format.md)")
+        "info",
+        "Print what a scene uses (features, lights by kind, triangles), and what the "
+        "chosen settings will cost: rays per pixel and time, measured on a small "
+        "probe render.");
+    info->add_option("scene", command.scenePath,
+                     "Scene file (JSON; docs/scene-format.md)")
         ->required();
-    info->add_option("--width", command.width, "Image width in pixels (overrides camera.width)");
-    info->add_option("--height", command.height, "Image height (overrides camera.height)");
-    info->add_option("--spp", command.samplesPerPixel, "Samples per pixel (overrides render.spp)");
+    info->add_option("--width", command.width,
+                     "Image width in pixels (overrides camera.width)");
+    info->add_option("--height", command.height,
+                     "Image height (overrides camera.height)");
+    info->add_option("--spp", command.samplesPerPixel,
+                     "Samples per pixel (overrides render.spp)");
     info->add_option("--shading", command.shading, nameList<ShadingMode>())
         ->check(CLI::IsMember(names<ShadingMode>()));
     info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
@@ -43,18 +48,20 @@ int runInfo(const SceneCommand& command) {
     SceneFeatures features = sceneFeatures(scene);
     bool raster = command.renderer == "raster";
     std::printf("scene: %s (%s)\n", scene.sourcePath.c_str(), scene.sourceHash.c_str());
-    std::printf("geometry: %zu triangles in %zu meshes, %zu analytic spheres, %zu materials\n",
-                features.triangles, features.meshes, features.spheres, features.materials);
+    std::printf(
+        "geometry: %zu triangles in %zu meshes, %zu analytic spheres, %zu materials\n",
+        features.triangles, features.meshes, features.spheres, features.materials);
     for (const std::string& line : features.describe()) std::printf("%s\n", line.c_str());
-    std::printf("settings: %s\n", settingsSummary(scene, 8, raster ? "raster" : "raycast").c_str());
+    std::printf("settings: %s\n",
+                settingsSummary(scene, 8, raster ? "raster" : "raycast").c_str());
 
     std::unique_ptr<EmbreeScene> embree;  // one BVH for the probes and the figures below
     if (!raster) embree = std::make_unique<EmbreeScene>(scene);
     auto probe = [&](int width) {
         Scene small = scene;
         small.camera.width = std::max(1, width);
-        small.camera.height = std::max(1, scene.camera.height * small.camera.width /
-                                              scene.camera.width);
+        small.camera.height =
+            std::max(1, scene.camera.height * small.camera.width / scene.camera.width);
         RenderOptions options;
         return raster ? renderRaster(small, RasterOptions{options}).stats
                       : renderRaycast(small, *embree, options).stats;
@@ -62,34 +69,38 @@ int runInfo(const SceneCommand& command) {
     int quarter = std::max(1, std::min(160, scene.camera.width / 4));
     RenderStats first = probe(quarter), second = probe(2 * quarter);
     double s1 = double(first.primaryRays), s2 = double(second.primaryRays);
-    double perSample = s2 > s1 ? std::max(0.0, (second.renderSeconds - first.renderSeconds) / (s2 - s1))
-                               : second.renderSeconds / std::max(s2, 1.0);
+    double perSample =
+        s2 > s1 ? std::max(0.0, (second.renderSeconds - first.renderSeconds) / (s2 - s1))
+                : second.renderSeconds / std::max(s2, 1.0);
     double fixed = std::max(0.0, second.renderSeconds - perSample * s2);
-    double fullSamples = double(scene.camera.width) * scene.camera.height *
-                         double(second.samplesPerPixel);
+    double fullSamples =
+        double(scene.camera.width) * scene.camera.height * double(second.samplesPerPixel);
     double secondaryPerSample = s2 > 0 ? double(second.secondaryRays) / s2 : 0.0;
-    std::printf("rays per pixel: %d primary, %.2f secondary (measured on a %d-wide probe)\n",
-                second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel,
-                2 * quarter);
-    std::printf("expected cost at %dx%d: about %.0f ms for %.3g rays%s\n", scene.camera.width,
-                scene.camera.height, (fixed + perSample * fullSamples) * 1e3,
-                fullSamples * (1.0 + secondaryPerSample),
-                raster ? "" : ", plus the BVH build");
+    std::printf(
+        "rays per pixel: %d primary, %.2f secondary (measured on a %d-wide probe)\n",
+        second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel, 2 * quarter);
+    std::printf(
+        "expected cost at %dx%d: about %.0f ms for %.3g rays%s\n", scene.camera.width,
+        scene.camera.height, (fixed + perSample * fullSamples) * 1e3,
+        fullSamples * (1.0 + secondaryPerSample), raster ? "" : ", plus the BVH build");
     if (embree) {
         size_t meshBytes = 0;
         for (const TriangleMesh& mesh : scene.meshes) meshBytes += mesh.bytes();
-        double imageBytes = double(scene.camera.width) * scene.camera.height * sizeof(Color);
+        double imageBytes =
+            double(scene.camera.width) * scene.camera.height * sizeof(Color);
         double total = double(meshBytes + embree->recordBytes() + embree->embreeBytes()) +
                        imageBytes;
         std::printf("BVH build: %.0f ms (Embree, medium quality, %s layout)\n",
-                    embree->buildSeconds() * 1e3, std::string(name(scene.settings.bvh)).c_str());
-        std::printf("memory: about %.1f MB: meshes %.1f, triangle records %.1f, Embree "
-                    "(BVH, vertices) %.1f, the image %.1f%s\n",
-                    total * 1e-6, double(meshBytes) * 1e-6, double(embree->recordBytes()) * 1e-6,
-                    double(embree->embreeBytes()) * 1e-6, imageBytes * 1e-6,
-                    scene.settings.bvh == BvhLayout::Fast && features.triangles > 0
-                        ? "; --bvh compact would save about 35 bytes per triangle"
-                        : "");
+                    embree->buildSeconds() * 1e3,
+                    std::string(name(scene.settings.bvh)).c_str());
+        std::printf(
+            "memory: about %.1f MB: meshes %.1f, triangle records %.1f, Embree "
+            "(BVH, vertices) %.1f, the image %.1f%s\n",
+            total * 1e-6, double(meshBytes) * 1e-6, double(embree->recordBytes()) * 1e-6,
+            double(embree->embreeBytes()) * 1e-6, imageBytes * 1e-6,
+            scene.settings.bvh == BvhLayout::Fast && features.triangles > 0
+                ? "; --bvh compact would save about 35 bytes per triangle"
+                : "");
     }
     return 0;
 }

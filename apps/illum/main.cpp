@@ -10,10 +10,11 @@
 
 int main(int argc, char** argv) {
     using namespace illum;
-    CLI::App app{"illum: a ray-cast illumination engine for the lighting model of "
-                 "Lecture 07 (point, directional and spot lights; ambient, diffuse, "
-                 "Phong and halfway specular; emission; refraction and the K_t blend; "
-                 "fog)."};
+    CLI::App app{
+        "illum: a ray-cast illumination engine for the lighting model of "
+        "Lecture 07 (point, directional and spot lights; ambient, diffuse, "
+        "Phong and halfway specular; emission; refraction and the K_t blend; "
+        "fog)."};
     app.require_subcommand(1);
     SceneCommand renderCommand, compareCommand, infoCommand;
     SweepCommand sweepCommand;

@@ -47,8 +47,8 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
         values.push_back(float(counters.depthCutoffs));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
-                       {"secondaryRays", "totalInternalReflections", "depthCutoffs"}, values,
-                       metadata);
+                       {"secondaryRays", "totalInternalReflections", "depthCutoffs"},
+                       values, metadata);
 }
 
 // A count for people: 950, 12.3 k, 4.12 M.
@@ -68,11 +68,12 @@ std::string count(uint64_t n) {
 // apart, and their rate over the render; raster: the pixel samples shaded.
 std::string summaryLine(const RenderStats& stats, bool raster) {
     char head[256];
-    std::snprintf(head, sizeof head,
-                  "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
-                  raster ? "raster" : "raycast", stats.width, stats.height,
-                  stats.samplesPerPixel, stats.triangles, stats.spheres,
-                  stats.buildSeconds * 1e3, stats.renderSeconds * 1e3);
+    std::snprintf(
+        head, sizeof head,
+        "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
+        raster ? "raster" : "raycast", stats.width, stats.height, stats.samplesPerPixel,
+        stats.triangles, stats.spheres, stats.buildSeconds * 1e3,
+        stats.renderSeconds * 1e3);
     std::string line = head;
     if (raster) return line + ", " + count(stats.primaryRays) + " samples";
     char rate[64];
@@ -80,22 +81,23 @@ std::string summaryLine(const RenderStats& stats, bool raster) {
     line += ", " + count(stats.totalRays()) + " rays (" + count(stats.primaryRays) +
             " primary, " + count(stats.secondaryRays) + " secondary";
     if (stats.totalInternalReflections > 0) {
-        line += ", of which " + count(stats.totalInternalReflections) +
-                " totally reflected";
+        line +=
+            ", of which " + count(stats.totalInternalReflections) + " totally reflected";
     }
     return line + "), " + rate;
 }
 
 // A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
 class ProgressBar {
-public:
+  public:
     ProgressBar() : enabled_(::isatty(STDERR_FILENO)), start_(Clock::now()) {}
 
     void update(int done, int total) {
         if (!enabled_) return;
         std::lock_guard lock(mutex_);
         auto now = Clock::now();
-        if (now - start_ < std::chrono::seconds(1) || now - lastDrawn_ < kInterval) return;
+        if (now - start_ < std::chrono::seconds(1) || now - lastDrawn_ < kInterval)
+            return;
         lastDrawn_ = now;
         drawn_ = true;
         int filled = 40 * done / total;
@@ -107,7 +109,7 @@ public:
         if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
     }
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     static constexpr auto kInterval = std::chrono::milliseconds(100);
     bool enabled_, drawn_ = false;
@@ -137,31 +139,35 @@ int runRender(const SceneCommand& command) {
                      "blend; refraction is the ray-cast path's\n";
     }
     RenderResult result =
-        raster ? renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
-                                                                ? Interpolation::Screen
-                                                                : Interpolation::Perspective})
+        raster ? renderRaster(scene,
+                              RasterOptions{options, command.interpolation == "screen"
+                                                         ? Interpolation::Screen
+                                                         : Interpolation::Perspective})
                : renderRaycast(scene, options);
     progressBar.finish();
 
     WriteOptions writeOptions;
     writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata = {{"illum:scene", scene.sourcePath},
-                             {"illum:sceneHash", scene.sourceHash},
-                             {"illum:settings",
-                              settingsSummary(scene, command.bitDepth,
-                                              raster ? "raster interpolation=" +
-                                                           command.interpolation
-                                                     : "raycast")}};
+    writeOptions.metadata = {
+        {"illum:scene", scene.sourcePath},
+        {"illum:sceneHash", scene.sourceHash},
+        {"illum:settings",
+         settingsSummary(
+             scene, command.bitDepth,
+             raster ? "raster interpolation=" + command.interpolation : "raycast")}};
     writeImage(command.outputPath, result.image, writeOptions);
-    if (options.diagnostics) writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
+    if (options.diagnostics)
+        writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
     if (raster && !command.diagnosticsPath.empty()) {
-        std::cerr << "illum: warning: --diagnostics counts ray-cast secondary rays; the raster "
-                     "path traces none, so none was written\n";
+        std::cerr
+            << "illum: warning: --diagnostics counts ray-cast secondary rays; the raster "
+               "path traces none, so none was written\n";
     }
     if (options.ids) writeIds(command.idsPath, result, writeOptions.metadata);
 
     if (!command.quiet) {
-        std::fprintf(stderr, "illum: %s -> %s\n", summaryLine(result.stats, raster).c_str(),
+        std::fprintf(stderr, "illum: %s -> %s\n",
+                     summaryLine(result.stats, raster).c_str(),
                      command.outputPath.c_str());
     }
     const RenderStats& stats = result.stats;
@@ -174,31 +180,37 @@ int runRender(const SceneCommand& command) {
 
 CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
     CLI::App* render = app.add_subcommand(
-        "render", "Render a scene file to an image (ray-cast path: Embree primary and "
-                  "transmission rays, Lecture 07 lighting, transparency and fog).");
+        "render",
+        "Render a scene file to an image (ray-cast path: Embree primary and "
+        "transmission rays, Lecture 07 lighting, transparency and fog).");
     addSceneOptions(render, command,
                     "Output image: .png .tif .tiff .jpg (sRGB-encoded) or .exr "
                     "(linear float); written to a temporary, then renamed");
-    render->add_option("--transparency", command.transparency,
-                       "Transparency model: refract (Snell's law through T, total internal "
-                       "reflection) or blend (the basic K_t blend, rays straight on); "
-                       "overrides render.transparency")
+    render
+        ->add_option("--transparency", command.transparency,
+                     "Transparency model: refract (Snell's law through T, total internal "
+                     "reflection) or blend (the basic K_t blend, rays straight on); "
+                     "overrides render.transparency")
         ->check(CLI::IsMember(names<TransparencyModel>()));
-    render->add_option("--renderer", command.renderer,
-                       "raycast (Embree rays: refraction, fog per segment) or raster (the "
-                       "scanline rasterizer of Lecture 07 section IX, same shading core; "
-                       "transparency as the basic blend)")
+    render
+        ->add_option("--renderer", command.renderer,
+                     "raycast (Embree rays: refraction, fog per segment) or raster (the "
+                     "scanline rasterizer of Lecture 07 section IX, same shading core; "
+                     "transparency as the basic blend)")
         ->check(CLI::IsMember({"raycast", "raster"}));
-    render->add_option("--interpolation", command.interpolation,
-                       "Raster path only: perspective (perspective-correct) or screen (the "
-                       "chapter's linear interpolation in screen space)")
+    render
+        ->add_option("--interpolation", command.interpolation,
+                     "Raster path only: perspective (perspective-correct) or screen (the "
+                     "chapter's linear interpolation in screen space)")
         ->check(CLI::IsMember({"perspective", "screen"}));
-    render->add_option("--ids", command.idsPath,
-                       "Also write an .exr with, per pixel centre, the visible triangle's id "
-                       "(primitiveId, -1 for none) and its eye distance (depth)");
-    render->add_option("--diagnostics", command.diagnosticsPath,
-                       "Also write an .exr whose channels count, per pixel, secondary rays, "
-                       "total internal reflections and depth cut-offs");
+    render->add_option(
+        "--ids", command.idsPath,
+        "Also write an .exr with, per pixel centre, the visible triangle's id "
+        "(primitiveId, -1 for none) and its eye distance (depth)");
+    render->add_option(
+        "--diagnostics", command.diagnosticsPath,
+        "Also write an .exr whose channels count, per pixel, secondary rays, "
+        "total internal reflections and depth cut-offs");
     return render;
 }
 

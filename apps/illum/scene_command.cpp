@@ -15,21 +15,25 @@ namespace {
 void applyOverrides(const SceneCommand& command, Scene& scene) {
     if (command.width) scene.camera.width = *command.width;
     if (command.height) scene.camera.height = *command.height;
-    if (command.samplesPerPixel) scene.settings.samplesPerPixel = *command.samplesPerPixel;
-    if (command.shading) scene.settings.shading = *parseName<ShadingMode>(*command.shading);
+    if (command.samplesPerPixel)
+        scene.settings.samplesPerPixel = *command.samplesPerPixel;
+    if (command.shading)
+        scene.settings.shading = *parseName<ShadingMode>(*command.shading);
     if (command.specular) {
         scene.settings.overrideSpecular = true;
         scene.settings.specular = *parseName<SpecularForm>(*command.specular);
     }
     if (command.transparency) {
-        scene.settings.transparency = *parseName<TransparencyModel>(*command.transparency);
+        scene.settings.transparency =
+            *parseName<TransparencyModel>(*command.transparency);
     }
     if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
     if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
     if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
-        constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height", "--spp",
-                                            "--max-depth"};
-        throw Error(std::string(fieldName(problem->field, kFlags)) + ": " + problem->message);
+        constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height",
+                                            "--spp", "--max-depth"};
+        throw Error(std::string(fieldName(problem->field, kFlags)) + ": " +
+                    problem->message);
     }
 }
 
@@ -48,12 +52,14 @@ void printWarnings(const Scene& scene) {
     }
 }
 
-std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer) {
+std::string settingsSummary(const Scene& scene, int bitDepth,
+                            const std::string& renderer) {
     std::ostringstream text;
     text << "renderer=" << renderer << " width=" << scene.camera.width
          << " height=" << scene.camera.height << " spp=" << scene.settings.samplesPerPixel
          << " shading=" << name(scene.settings.shading) << " specular="
-         << (scene.settings.overrideSpecular ? name(scene.settings.specular) : "per-material")
+         << (scene.settings.overrideSpecular ? name(scene.settings.specular)
+                                             : "per-material")
          << " transparency=" << name(scene.settings.transparency)
          << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
@@ -62,39 +68,48 @@ std::string settingsSummary(const Scene& scene, int bitDepth, const std::string&
 }
 
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp) {
-    command->add_option("scene", values.scenePath, "Scene file (JSON; docs/scene-format.md)")
+    command
+        ->add_option("scene", values.scenePath, "Scene file (JSON; docs/scene-format.md)")
         ->required();
     command->add_option("-o,--output", values.outputPath, outputHelp)->required();
-    command->add_option("--width", values.width, "Image width in pixels (overrides camera.width)");
+    command->add_option("--width", values.width,
+                        "Image width in pixels (overrides camera.width)");
     command->add_option("--height", values.height,
                         "Image height in pixels (overrides camera.height)");
-    command->add_option("--spp", values.samplesPerPixel,
-                        "Samples per pixel, a square n*n for n x n stratified supersampling "
-                        "(overrides render.spp)");
-    command->add_option("--threads", values.threads,
-                        "Worker threads; 0 uses every core. The image is the same for any count")
+    command->add_option(
+        "--spp", values.samplesPerPixel,
+        "Samples per pixel, a square n*n for n x n stratified supersampling "
+        "(overrides render.spp)");
+    command
+        ->add_option(
+            "--threads", values.threads,
+            "Worker threads; 0 uses every core. The image is the same for any count")
         ->check(CLI::Range(0, 1024));
-    command->add_option("--shading", values.shading,
-                        "Surface rendering method for meshes: flat (face normal), gouraud "
-                        "(vertex intensities interpolated), fast-phong (N, V and each "
-                        "light's L interpolated from the vertices), phong (normals and "
-                        "positions interpolated, the model per pixel)")
+    command
+        ->add_option("--shading", values.shading,
+                     "Surface rendering method for meshes: flat (face normal), gouraud "
+                     "(vertex intensities interpolated), fast-phong (N, V and each "
+                     "light's L interpolated from the vertices), phong (normals and "
+                     "positions interpolated, the model per pixel)")
         ->check(CLI::IsMember(names<ShadingMode>()));
-    command->add_option("--specular", values.specular,
-                        "Specular form for every material: phong (V.R)^n_s or halfway "
-                        "(N.H)^n_s (default: each material's own)")
+    command
+        ->add_option("--specular", values.specular,
+                     "Specular form for every material: phong (V.R)^n_s or halfway "
+                     "(N.H)^n_s (default: each material's own)")
         ->check(CLI::IsMember(names<SpecularForm>()));
     command->add_option("--max-depth", values.maxDepth,
                         "Most transmission rays along one path, 0..100; at the limit a "
                         "transparent surface blends with what a ray leaving the scene "
                         "sees, the background or the fog (overrides render.maxDepth)");
-    command->add_option("--bvh", values.bvh,
-                        "Ray-cast path: fast (Embree's BVH with vertices in its leaves) or "
-                        "compact (indices only: about 35 bytes less per triangle, a slower "
-                        "trace); overrides render.bvh")
+    command
+        ->add_option("--bvh", values.bvh,
+                     "Ray-cast path: fast (Embree's BVH with vertices in its leaves) or "
+                     "compact (indices only: about 35 bytes less per triangle, a slower "
+                     "trace); overrides render.bvh")
         ->check(CLI::IsMember(names<BvhLayout>()));
-    command->add_option("--bit-depth", values.bitDepth,
-                        "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
+    command
+        ->add_option("--bit-depth", values.bitDepth,
+                     "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
         ->check(CLI::IsMember({8, 16}));
     command->add_flag("-q,--quiet", values.quiet, "Do not print the summary line");
 }

@@ -36,7 +36,8 @@ Scene loadScene(const SceneCommand& command);
 void printWarnings(const Scene& scene);
 
 // The settings a render used, for the image's metadata and `illum info`.
-std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer);
+std::string settingsSummary(const Scene& scene, int bitDepth,
+                            const std::string& renderer);
 
 // Options both render and compare-transparency take: the scene, the output and the
 // overrides of render.*.

@@ -11,13 +11,13 @@
 #include "apps/illum/scene_command.h"
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
-#include "tools/compose.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
-#include "tools/plot.h"
-#include "engine/scene/settings.h"
 #include "engine/scene/scene_file.h"
+#include "engine/scene/settings.h"
+#include "tools/compose.h"
+#include "tools/plot.h"
 
 namespace illum {
 
@@ -33,9 +33,9 @@ struct Configuration {
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {"renderer", "shading", "interpolation", "specular",
-                                        "transparency", "spp", "max-depth", "sphere-segments",
-                                        "bvh"};
+const std::vector<std::string> kKeys = {"renderer",  "shading",         "interpolation",
+                                        "specular",  "transparency",    "spp",
+                                        "max-depth", "sphere-segments", "bvh"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -56,7 +56,8 @@ template <typename Enum>
 Enum choice(const std::string& key, const std::string& value) {
     std::optional<Enum> parsed = parseName<Enum>(value);
     if (!parsed) {
-        throw Error(key + ": unknown value '" + value + "'; expected " + nameList<Enum>());
+        throw Error(key + ": unknown value '" + value + "'; expected " +
+                    nameList<Enum>());
     }
     return *parsed;
 }
@@ -66,14 +67,17 @@ void applySetting(Configuration& c, const Setting& setting) {
     RenderSettings& s = c.scene.settings;
     if (key == "renderer") {
         if (value != "raycast" && value != "raster")
-            throw Error("renderer: unknown value '" + value + "'; expected raycast, raster");
+            throw Error("renderer: unknown value '" + value +
+                        "'; expected raycast, raster");
         c.raster = value == "raster";
     } else if (key == "shading") {
         s.shading = choice<ShadingMode>(key, value);
     } else if (key == "interpolation") {
         if (value != "perspective" && value != "screen")
-            throw Error("interpolation: unknown value '" + value + "'; expected perspective, screen");
-        c.interpolation = value == "screen" ? Interpolation::Screen : Interpolation::Perspective;
+            throw Error("interpolation: unknown value '" + value +
+                        "'; expected perspective, screen");
+        c.interpolation =
+            value == "screen" ? Interpolation::Screen : Interpolation::Perspective;
     } else if (key == "specular") {
         s.overrideSpecular = true;
         s.specular = choice<SpecularForm>(key, value);
@@ -98,8 +102,8 @@ void applySetting(Configuration& c, const Setting& setting) {
 void checkConfiguration(const Configuration& c, const std::string& label) {
     std::optional<SettingsProblem> problem = validate(c.scene.camera, c.scene.settings);
     if (!problem) return;
-    constexpr SettingsFieldNames kSpellings{"--width", "--height", "--width/--height", "spp",
-                                            "max-depth"};
+    constexpr SettingsFieldNames kSpellings{"--width", "--height", "--width/--height",
+                                            "spp", "max-depth"};
     throw Error(std::string(fieldName(problem->field, kSpellings)) + " (" +
                 (label.empty() ? "the scene's" : label) + "): " + problem->message);
 }
@@ -138,7 +142,8 @@ std::vector<std::vector<Setting>> combinations(const std::vector<std::string>& v
 
 std::string label(const std::vector<Setting>& settings) {
     std::string text;
-    for (const auto& [key, value] : settings) text += (text.empty() ? "" : " ") + key + "=" + value;
+    for (const auto& [key, value] : settings)
+        text += (text.empty() ? "" : " ") + key + "=" + value;
     return text.empty() ? "scene settings" : text;
 }
 
@@ -155,7 +160,8 @@ RenderResult render(const Configuration& c, int threads) {
     if (c.sphereSegments == 0) return renderRaycast(c.scene, options);
     Scene tessellated = c.scene;  // the built-in spheres as meshes of that many segments
     for (const AnalyticSphere& s : tessellated.spheres) {
-        tessellated.meshes.push_back(tessellateSphere(s.center, s.radius, c.sphereSegments, s.materialId));
+        tessellated.meshes.push_back(
+            tessellateSphere(s.center, s.radius, c.sphereSegments, s.materialId));
     }
     tessellated.spheres.clear();
     return renderRaycast(tessellated, options);
@@ -191,22 +197,27 @@ Row measure(const Configuration& c, const std::string& name, int runs, int threa
     return row;
 }
 
-void writeReports(const SweepCommand& command, const Row& reference, const std::vector<Row>& rows) {
+void writeReports(const SweepCommand& command, const Row& reference,
+                  const std::vector<Row>& rows) {
     std::filesystem::path dir(command.outputDir);
     std::ofstream md(dir / "sweep.md"), csv(dir / "sweep.csv");
-    if (!md || !csv) throw Error(command.outputDir + ": cannot write the sweep's reports");
-    md << "# Sweep of " << command.scenePath << "\n\nReference: " << reference.label << " ("
-       << std::lround(reference.milliseconds) << " ms). Median of " << command.runs
-       << " renders each; errors on sRGB-encoded values in [0, 1].\n\n"
-       << "| settings | ms | Mrays/s | RMSE | PSNR dB | max error |\n|---|---|---|---|---|---|\n";
+    if (!md || !csv)
+        throw Error(command.outputDir + ": cannot write the sweep's reports");
+    md << "# Sweep of " << command.scenePath << "\n\nReference: " << reference.label
+       << " (" << std::lround(reference.milliseconds) << " ms). Median of "
+       << command.runs << " renders each; errors on sRGB-encoded values in [0, 1].\n\n"
+       << "| settings | ms | Mrays/s | RMSE | PSNR dB | max error "
+          "|\n|---|---|---|---|---|---|\n";
     csv << "settings,milliseconds,mrays_per_second,rmse,psnr_db,max_error\n";
     for (const Row& r : rows) {
         char line[512];
         std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.5f | %.2f | %.4f |\n",
-                      r.label.c_str(), r.milliseconds, r.megaRays, r.rmse, r.psnr, r.maxError);
+                      r.label.c_str(), r.milliseconds, r.megaRays, r.rmse, r.psnr,
+                      r.maxError);
         md << line;
-        std::snprintf(line, sizeof line, "\"%s\",%.3f,%.3f,%.6f,%.3f,%.5f\n", r.label.c_str(),
-                      r.milliseconds, r.megaRays, r.rmse, r.psnr, r.maxError);
+        std::snprintf(line, sizeof line, "\"%s\",%.3f,%.3f,%.6f,%.3f,%.5f\n",
+                      r.label.c_str(), r.milliseconds, r.megaRays, r.rmse, r.psnr,
+                      r.maxError);
         csv << line;
     }
     md << "\n![contact sheet](contact.png)\n\n![time against error](plot.svg)\n";
@@ -215,14 +226,16 @@ void writeReports(const SweepCommand& command, const Row& reference, const std::
         std::replace(text.begin(), text.end(), ' ', '\n');
         return text;
     };
-    std::vector<LabelledPanel> panels{
-        {decodeSrgb(thumbnail(reference.image, 200)), "reference\n" + lines(reference.label)}};
+    std::vector<LabelledPanel> panels{{decodeSrgb(thumbnail(reference.image, 200)),
+                                       "reference\n" + lines(reference.label)}};
     for (const Row& r : rows) {
         char errors[64];
-        std::snprintf(errors, sizeof errors, "\n%.0f ms, %.1f dB", r.milliseconds, r.psnr);
+        std::snprintf(errors, sizeof errors, "\n%.0f ms, %.1f dB", r.milliseconds,
+                      r.psnr);
         panels.push_back({decodeSrgb(thumbnail(r.image, 200)), lines(r.label) + errors});
     }
-    writeImage((dir / "contact.png").string(), composeGrid(panels, 4, 8, nullptr, 12), {});
+    writeImage((dir / "contact.png").string(), composeGrid(panels, 4, 8, nullptr, 12),
+               {});
 
     std::vector<PlotPoint> points;
     for (const Row& r : rows) points.push_back({r.milliseconds, r.rmse, "", 0, 0, false});
@@ -231,27 +244,38 @@ void writeReports(const SweepCommand& command, const Row& reference, const std::
         points[i].label = rows[i].label;
     }
     writeScatterSvg((dir / "plot.svg").string(), points,
-                    PlotAxes{"Sweep of " + command.scenePath, "render time (ms)",
-                             "RMSE against the reference", {}, {}, false});
+                    PlotAxes{"Sweep of " + command.scenePath,
+                             "render time (ms)",
+                             "RMSE against the reference",
+                             {},
+                             {},
+                             false});
 }
 
 }  // namespace
 
 CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
     CLI::App* sweep = app.add_subcommand(
-        "sweep", "Render every combination of --vary settings; report each one's time (median "
-                 "of --runs), Mrays/s and RMSE/PSNR/max error against the --reference render, "
-                 "as sweep.md, sweep.csv, contact.png and plot.svg (Pareto front marked).");
+        "sweep",
+        "Render every combination of --vary settings; report each one's time (median "
+        "of --runs), Mrays/s and RMSE/PSNR/max error against the --reference render, "
+        "as sweep.md, sweep.csv, contact.png and plot.svg (Pareto front marked).");
     sweep->add_option("scene", command.scenePath, "Scene file (JSON)")->required();
-    sweep->add_option("--vary", command.vary,
-                      "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
-                      "specular, transparency, spp, max-depth, sphere-segments, bvh")
+    sweep
+        ->add_option(
+            "--vary", command.vary,
+            "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
+            "specular, transparency, spp, max-depth, sphere-segments, bvh")
         ->required();
-    sweep->add_option("--reference", command.reference,
-                      "KEY=V,KEY=V,... the reference render's settings (others: the scene's)")
+    sweep
+        ->add_option(
+            "--reference", command.reference,
+            "KEY=V,KEY=V,... the reference render's settings (others: the scene's)")
         ->required();
-    sweep->add_option("-o,--output", command.outputDir, "Folder for the reports (created)");
-    sweep->add_option("--runs", command.runs, "Timed renders per combination, median kept")
+    sweep->add_option("-o,--output", command.outputDir,
+                      "Folder for the reports (created)");
+    sweep
+        ->add_option("--runs", command.runs, "Timed renders per combination, median kept")
         ->check(CLI::Range(1, 100));
     sweep->add_option("--width", command.width, "Image width (0: the scene's)");
     sweep->add_option("--height", command.height, "Image height (0: the scene's)");
@@ -282,17 +306,19 @@ int runSweep(const SweepCommand& command) {
     }
     checkConfiguration(referenceConfiguration, label(referenceSettings));
     std::filesystem::create_directories(command.outputDir);
-    Row reference = measure(referenceConfiguration, label(referenceSettings), 1, command.threads, nullptr);
+    Row reference = measure(referenceConfiguration, label(referenceSettings), 1,
+                            command.threads, nullptr);
     std::vector<Row> rows;
     for (size_t i = 0; i < configurations.size(); ++i) {
-        rows.push_back(measure(configurations[i], label(all[i]), command.runs, command.threads,
-                               &reference.image));
+        rows.push_back(measure(configurations[i], label(all[i]), command.runs,
+                               command.threads, &reference.image));
         std::fprintf(stderr, "illum sweep: %zu/%zu %s: %.1f ms, RMSE %.5f\n", i + 1,
-                     configurations.size(), rows.back().label.c_str(), rows.back().milliseconds,
-                     rows.back().rmse);
+                     configurations.size(), rows.back().label.c_str(),
+                     rows.back().milliseconds, rows.back().rmse);
     }
     writeReports(command, reference, rows);
-    std::printf("wrote %s/{sweep.md,sweep.csv,contact.png,plot.svg}\n", command.outputDir.c_str());
+    std::printf("wrote %s/{sweep.md,sweep.csv,contact.png,plot.svg}\n",
+                command.outputDir.c_str());
     return 0;
 }
 

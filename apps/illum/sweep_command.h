@@ -14,10 +14,10 @@ namespace illum {
 struct SweepCommand {
     std::string scenePath;
     std::string outputDir = "sweep";
-    std::vector<std::string> vary;   // "KEY=V1,V2,..."
-    std::string reference;           // "KEY=V,KEY=V,..."
-    int runs = 3;                    // timed renders per combination; the median is kept
-    int width = 0, height = 0;       // 0: the scene's
+    std::vector<std::string> vary;  // "KEY=V1,V2,..."
+    std::string reference;          // "KEY=V,KEY=V,..."
+    int runs = 3;                   // timed renders per combination; the median is kept
+    int width = 0, height = 0;      // 0: the scene's
     int threads = 0;
 };
 

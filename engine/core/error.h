@@ -8,14 +8,14 @@ namespace illum {
 
 // Any failure that is not a scene-input error (I/O, Embree, OIIO).
 class Error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 // Bad scene input: what() reads "file: key: message", e.g.
 // "room.json: lights[1].cutoff: must be in (0, 90], got 120".
 class SceneError : public Error {
-public:
+  public:
     SceneError(std::string file, std::string key, std::string message)
         : Error(format(file, key, message)),
           file_(std::move(file)),
@@ -23,10 +23,12 @@ public:
           message_(std::move(message)) {}
 
     const std::string& file() const { return file_; }
-    const std::string& key() const { return key_; }      // JSON path, or "" for the whole file
+    const std::string& key() const {
+        return key_;
+    }  // JSON path, or "" for the whole file
     const std::string& message() const { return message_; }
 
-private:
+  private:
     static std::string format(const std::string& file, const std::string& key,
                               const std::string& message) {
         std::string text = file;

@@ -16,8 +16,10 @@ CompareResult compareImages(const Image& actual, const Image& expected,
     size_t overThreshold = 0, count = 0;
     for (size_t i = 0; i < actual.pixels().size(); ++i) {
         for (int c = 0; c < 3; ++c) {
-            double difference = std::abs(double(actual.pixels()[i][c]) - expected.pixels()[i][c]);
-            if (!std::isfinite(difference)) difference = std::numeric_limits<double>::max();
+            double difference =
+                std::abs(double(actual.pixels()[i][c]) - expected.pixels()[i][c]);
+            if (!std::isfinite(difference))
+                difference = std::numeric_limits<double>::max();
             sumSquares += difference * difference;
             result.maxError = std::max(result.maxError, difference);
             overThreshold += difference > thresholds.failThreshold;

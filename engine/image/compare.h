@@ -17,7 +17,7 @@ struct CompareThresholds {
 struct CompareResult {
     double rmse = 0.0;
     double maxError = 0.0;
-    double psnr = 0.0;              // dB, for values in [0, 1]; infinite if identical
+    double psnr = 0.0;  // dB, for values in [0, 1]; infinite if identical
     double fractionOverThreshold = 0.0;
     bool sameSize = true;
     bool passed = false;

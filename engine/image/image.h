@@ -11,7 +11,7 @@
 namespace illum {
 
 class Image {
-public:
+  public:
     Image() = default;
     Image(int width, int height, Color fill = Color(0.0f))
         : width_(width), height_(height), pixels_(size_t(width) * size_t(height), fill) {}
@@ -24,7 +24,7 @@ public:
     }
     const std::vector<Color>& pixels() const { return pixels_; }
 
-private:
+  private:
     int width_ = 0, height_ = 0;
     std::vector<Color> pixels_;
 };

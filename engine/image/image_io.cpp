@@ -22,7 +22,8 @@ FileKind fileKind(const std::string& path) {
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
     if (extension == ".png" || extension == ".tif" || extension == ".tiff")
         return FileKind::Quantized;
-    if (extension == ".jpg" || extension == ".jpeg") return FileKind::QuantizedEightBitOnly;
+    if (extension == ".jpg" || extension == ".jpeg")
+        return FileKind::QuantizedEightBitOnly;
     if (extension == ".exr") return FileKind::LinearFloat;
     throw Error(path + ": unknown output format '" + extension +
                 "'; expected .png, .tif, .tiff, .jpg, .jpeg or .exr");
@@ -71,7 +72,7 @@ std::vector<T> quantize(const Image& image, float maxCode) {
 void writeFile(const std::filesystem::path& path, const std::string& shownPath,
                const Image& image, const WriteOptions& options, FileKind kind) {
     using OIIO::TypeDesc;
-    TypeDesc type = kind == FileKind::LinearFloat ? TypeDesc::FLOAT
+    TypeDesc type = kind == FileKind::LinearFloat  ? TypeDesc::FLOAT
                     : options.bitsPerChannel == 16 ? TypeDesc::UINT16
                                                    : TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
@@ -89,7 +90,8 @@ void writeFile(const std::filesystem::path& path, const std::string& shownPath,
     std::string name = path.string();
     auto output = OIIO::ImageOutput::create(name);
     if (!output) throw Error(withShownPath(OIIO::geterror(), name, shownPath));
-    if (!output->open(name, spec)) throw Error(withShownPath(output->geterror(), name, shownPath));
+    if (!output->open(name, spec))
+        throw Error(withShownPath(output->geterror(), name, shownPath));
     bool written;
     if (type == TypeDesc::FLOAT) {
         written = output->write_image(TypeDesc::FLOAT, image.pixels().data());
@@ -165,7 +167,8 @@ void checkOutputPath(const std::string& path, int bitsPerChannel) {
     checkWritableFolder(path);
     FileKind kind = fileKind(path);
     if (bitsPerChannel != 8 && bitsPerChannel != 16)
-        throw Error("--bit-depth: expected 8 or 16, got " + std::to_string(bitsPerChannel));
+        throw Error("--bit-depth: expected 8 or 16, got " +
+                    std::to_string(bitsPerChannel));
     if (kind == FileKind::QuantizedEightBitOnly && bitsPerChannel != 8)
         throw Error(path + ": JPEG stores 8 bits per channel only");
 }
@@ -184,7 +187,8 @@ void checkOutputFolder(const std::string& folder) {
         existing = existing.parent_path();  // the nearest folder that exists
     }
     if (!std::filesystem::is_directory(existing, error)) {
-        throw Error(folder + ": cannot write: '" + existing.string() + "' is not a folder");
+        throw Error(folder + ": cannot write: '" + existing.string() +
+                    "' is not a folder");
     }
     if (::access(existing.c_str(), W_OK | X_OK) != 0) {
         throw Error(folder + ": cannot write: the folder '" + existing.string() +
@@ -192,7 +196,8 @@ void checkOutputFolder(const std::string& folder) {
     }
 }
 
-void writeImage(const std::string& path, const Image& image, const WriteOptions& options) {
+void writeImage(const std::string& path, const Image& image,
+                const WriteOptions& options) {
     checkOutputPath(path, options.bitsPerChannel);
     FileKind kind = fileKind(path);
     std::filesystem::path temporary = temporarySibling(path);
@@ -207,8 +212,8 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
 }
 
 void writeNamedChannels(const std::string& path, int width, int height,
-                        const std::vector<std::string>& names, const std::vector<float>& values,
-                        const ImageMetadata& metadata) {
+                        const std::vector<std::string>& names,
+                        const std::vector<float>& values, const ImageMetadata& metadata) {
     checkNamedChannelsPath(path);
     std::filesystem::path temporary = temporarySibling(path);
     try {
@@ -218,9 +223,10 @@ void writeNamedChannels(const std::string& path, int width, int height,
         std::string name = temporary.string();
         auto output = OIIO::ImageOutput::create(name);
         if (!output || !output->open(name, spec) ||
-            !output->write_image(OIIO::TypeDesc::FLOAT, values.data()) || !output->close()) {
-            throw Error(withShownPath(output ? output->geterror() : OIIO::geterror(), name,
-                                      path));
+            !output->write_image(OIIO::TypeDesc::FLOAT, values.data()) ||
+            !output->close()) {
+            throw Error(withShownPath(output ? output->geterror() : OIIO::geterror(),
+                                      name, path));
         }
         renameInto(temporary, path);
     } catch (const std::exception& e) {
@@ -241,7 +247,8 @@ Image readImage(const std::string& path) {
     for (int y = 0; y < spec.height; ++y) {
         for (int x = 0; x < spec.width; ++x) {
             const float* p = &values[(size_t(y) * spec.width + x) * spec.nchannels];
-            for (int c = 0; c < 3; ++c) image.at(x, y)[c] = p[std::min(c, spec.nchannels - 1)];
+            for (int c = 0; c < 3; ++c)
+                image.at(x, y)[c] = p[std::min(c, spec.nchannels - 1)];
         }
     }
     return image;

@@ -22,8 +22,8 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
 // A 32-bit float EXR with named channels, values interleaved per pixel (names.size()
 // per pixel, rows from the top); written to a temporary and renamed like writeImage.
 void writeNamedChannels(const std::string& path, int width, int height,
-                        const std::vector<std::string>& names, const std::vector<float>& values,
-                        const ImageMetadata& metadata);
+                        const std::vector<std::string>& names,
+                        const std::vector<float>& values, const ImageMetadata& metadata);
 
 // Reads any format OIIO knows, first three channels, values as stored (integer formats
 // normalized to [0, 1], so PNGs stay sRGB-encoded). Throws Error if unreadable.

@@ -20,17 +20,22 @@ inline float log2Unit(float x) {  // x > 0, finite
     float t = (mantissa - 1.0f) / (mantissa + 1.0f);  // |t| <= 0.1716
     float t2 = t * t;
     // ln(m) = 2 atanh(t) = 2 (t + t^3/3 + t^5/5 + t^7/7 + t^9/9)
-    float series = t * (2.0f + t2 * (2.0f / 3.0f + t2 * (0.4f + t2 * (2.0f / 7.0f + t2 * (2.0f / 9.0f)))));
+    float series =
+        t * (2.0f +
+             t2 * (2.0f / 3.0f + t2 * (0.4f + t2 * (2.0f / 7.0f + t2 * (2.0f / 9.0f)))));
     return e + series * 1.44269504f;  // / ln 2
 }
 
 inline float exp2NonPositive(float y) {  // y <= 0; 0 below 2^-126
     float clamped = y < -126.0f ? -126.0f : y;
     float whole = std::floor(clamped + 0.5f);
-    float f = clamped - whole;                     // [-0.5, 0.5]
-    float g = f * 0.693147181f;                    // 2^f = e^g
-    float p = 1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f +
-                  g * (1.0f / 120.0f + g * (1.0f / 720.0f))))));
+    float f = clamped - whole;   // [-0.5, 0.5]
+    float g = f * 0.693147181f;  // 2^f = e^g
+    float p =
+        1.0f +
+        g * (1.0f + g * (0.5f + g * (1.0f / 6.0f +
+                                     g * (1.0f / 24.0f +
+                                          g * (1.0f / 120.0f + g * (1.0f / 720.0f))))));
     float scale = std::bit_cast<float>((int32_t(whole) + 127) << 23);
     return y < -126.0f ? 0.0f : p * scale;
 }

@@ -17,9 +17,9 @@ namespace illum {
 inline constexpr float kRelativeOffset = 1.0f / 131072.0f;  // 2^-17
 
 inline float rayEpsilon(const Vec3& point, const Vec3& rayOrigin) {
-    float magnitude = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z),
-                                std::abs(rayOrigin.x), std::abs(rayOrigin.y),
-                                std::abs(rayOrigin.z)});
+    float magnitude =
+        std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z),
+                  std::abs(rayOrigin.x), std::abs(rayOrigin.y), std::abs(rayOrigin.z)});
     return kRelativeOffset * std::max(magnitude, 1e-30f);
 }
 
@@ -43,7 +43,8 @@ inline Vec3 offsetRayOrigin(const Vec3& point, const Vec3& geometricNormal,
     if (along >= kGrazingCosine) return point + (epsilon / along) * direction;
     float side = cosine >= 0.0f ? 1.0f : -1.0f;
     float normalPart = epsilon * (1.0f - along / kGrazingCosine);
-    return point + (epsilon / kGrazingCosine) * direction + (side * normalPart) * geometricNormal;
+    return point + (epsilon / kGrazingCosine) * direction +
+           (side * normalPart) * geometricNormal;
 }
 
 // The one place a secondary ray is made: from a hit `point` on a surface with unit

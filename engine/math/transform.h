@@ -13,8 +13,12 @@ struct Transform {
 
 Mat4 worldFromObject(const Transform& transform);
 
-inline Vec3 transformPoint(const Mat4& m, const Vec3& p) { return Vec3(m * Vec4(p, 1.0f)); }
-inline Vec3 transformVector(const Mat4& m, const Vec3& v) { return Vec3(m * Vec4(v, 0.0f)); }
+inline Vec3 transformPoint(const Mat4& m, const Vec3& p) {
+    return Vec3(m * Vec4(p, 1.0f));
+}
+inline Vec3 transformVector(const Mat4& m, const Vec3& v) {
+    return Vec3(m * Vec4(v, 0.0f));
+}
 // Normals transform by the inverse transpose; pass normalFromObject = inverse transpose.
 inline Vec3 transformNormal(const Mat3& normalFromObject, const Vec3& n) {
     return normalFromObject * n;

@@ -39,7 +39,7 @@ struct Homogeneous {
 
 // The projection that inverts Camera::primaryDirection (computed in double).
 class FilmProjection {
-public:
+  public:
     FilmProjection(const Vec3& eye, const Vec3& filmOrigin, const Vec3& filmRight,
                    const Vec3& filmDown);
 
@@ -53,7 +53,7 @@ public:
         return w * glm::length(rayDirection(filmX, filmY));
     }
 
-private:
+  private:
     glm::dvec3 eye_, origin_, right_, down_;
     glm::dmat3 eyeFromFilm_;  // columns: origin, right, down; project() inverts it
 };
@@ -90,7 +90,7 @@ struct Span {
 
 // Walks a span sample by sample, adding the steps (ΔI/Δx per pixel).
 class SpanWalker {
-public:
+  public:
     explicit SpanWalker(const Span& span)
         : values_(span.values.begin(), span.values.end()),
           steps_(span.steps),
@@ -106,7 +106,7 @@ public:
         for (size_t k = 0; k < values_.size(); ++k) values_[k] += steps_[k];
     }
 
-private:
+  private:
     std::vector<double> values_;
     std::span<const double> steps_;
     bool perspective_;
@@ -117,13 +117,13 @@ private:
 // `attributeCount` attribute values of corner c. Calls `emit` once per non-empty span,
 // top to bottom. Keeps its buffers between calls; one converter per thread.
 class ScanConverter {
-public:
+  public:
     void scan(const ScanVertex (&corners)[3], const float* const (&attributes)[3],
               size_t attributeCount, Interpolation interpolation, double scale,
               int rowBegin, int rowEnd, int width,
               const std::function<void(const Span&)>& emit);
 
-private:
+  private:
     // One edge walked down the scanlines: x and the values at the current row's centre,
     // and their change per row (ΔI/Δy).
     struct Edge {

@@ -53,8 +53,8 @@ struct RasterContext {
     std::vector<PreparedTriangle> triangles;
     std::vector<float> cornerAttributes;  // [triangle][corner][stride]
     std::vector<std::vector<uint32_t>> opaqueBins, transparentBins;  // per band
-    uint32_t meshTriangles = 0;       // ids below this are mesh triangles
-    uint32_t sphereTriangles = 1;     // triangles per tessellated analytic sphere
+    uint32_t meshTriangles = 0;    // ids below this are mesh triangles
+    uint32_t sphereTriangles = 1;  // triangles per tessellated analytic sphere
 
     // RenderResult::primitiveIds numbering: mesh triangles as they are, analytic sphere
     // k (whatever its triangle) meshTriangles + k, as the ray-cast path reports it.
@@ -69,7 +69,8 @@ struct RasterContext {
 // interpolate it.
 void shadeCorners(const RasterContext& context, const Vec3 (&p)[3], const Vec3 (&n)[3],
                   PreparedTriangle& t, float* attributes) {
-    TriangleCorners triangle{{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, t.faceNormal, t.material};
+    TriangleCorners triangle{
+        {p[0], p[1], p[2]}, {n[0], n[1], n[2]}, t.faceNormal, t.material};
     t.flat = illum::shadeCorners(t.shading, triangle, context.lighting,
                                  context.scene.camera.eye, attributes, context.stride);
 }
@@ -183,7 +184,7 @@ Color fogSegment(const Fog& fog, const Color& intensity, float distance) {
 // One band of kTileSize pixel rows: its own sample buffers, all triangles that overlap
 // it.
 class BandRenderer {
-public:
+  public:
     BandRenderer(const RasterContext& context, int band)
         : context_(context),
           band_(band),
@@ -209,7 +210,7 @@ public:
         if (!result.primitiveIds.empty()) recordIds(opaque, transparent, result);
     }
 
-private:
+  private:
     // Calls fragment(sample index, film x, film y, walker) for each covered sample of
     // triangle `id` in this band, with its attributes when `attributes` is set.
     template <typename Fragment>
@@ -397,19 +398,18 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
             tessellateSphere(s.center, s.radius, options.sphereSegments, s.materialId));
     }
     std::vector<TriangleRef> refs = gatherTriangles(scene, spheres);
-    RasterContext context{
-        scene,
-        projection,
-        lightingOf(scene),
-        options.interpolation,
-        width,
-        height,
-        samplesPerAxis(scene.settings.samplesPerPixel),
-        0,
-        {},
-        {},
-        {},
-        {}};
+    RasterContext context{scene,
+                          projection,
+                          lightingOf(scene),
+                          options.interpolation,
+                          width,
+                          height,
+                          samplesPerAxis(scene.settings.samplesPerPixel),
+                          0,
+                          {},
+                          {},
+                          {},
+                          {}};
     context.meshTriangles = uint32_t(scene.triangleCount());
     if (!spheres.empty()) context.sphereTriangles = uint32_t(spheres[0].triangleCount());
     for (const TriangleRef& ref : refs) {

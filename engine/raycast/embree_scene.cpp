@@ -40,9 +40,12 @@ bool countBytes(void* userPtr, ssize_t bytes, bool /*post*/) {
 
 RTCBuildQuality embreeQuality(BuildQuality quality) {
     switch (quality) {
-        case BuildQuality::Low: return RTC_BUILD_QUALITY_LOW;
-        case BuildQuality::High: return RTC_BUILD_QUALITY_HIGH;
-        case BuildQuality::Medium: break;
+        case BuildQuality::Low:
+            return RTC_BUILD_QUALITY_LOW;
+        case BuildQuality::High:
+            return RTC_BUILD_QUALITY_HIGH;
+        case BuildQuality::Medium:
+            break;
     }
     return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -51,11 +54,12 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
                 const ShadingMesh& shading) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // A new vertex buffer: Embree allocates it with the padding its SIMD loads need.
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        mesh.positions.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
     if (vertices) {
-        std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
+        std::memcpy(vertices, mesh.positions.data(),
+                    mesh.positions.size() * sizeof(Vec3));
     }
     // The indices are read in place from the records (their first field): 12 bytes per
     // triangle less than a copy. Index reads need no padding.
@@ -71,9 +75,9 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
 uint32_t attachSpheres(RTCDevice device, RTCScene scene,
                        const std::vector<AnalyticSphere>& spheres) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-        spheres.size()));
+    auto* points = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                4 * sizeof(float), spheres.size()));
     if (points) {
         for (size_t i = 0; i < spheres.size(); ++i) {
             points[4 * i + 0] = spheres[i].center.x;
@@ -105,8 +109,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     auto start = Clock::now();
     uint32_t firstTriangleId = 0;
     for (const TriangleMesh& mesh : scene.meshes) {
-        impl_->shadingMeshes.push_back(makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId,
-                                                       thinSheetTriangles(mesh, scene.materials)));
+        impl_->shadingMeshes.push_back(
+            makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId,
+                            thinSheetTriangles(mesh, scene.materials)));
         firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);
@@ -118,7 +123,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         attachMesh(impl_->device, impl_->scene, scene.meshes[i], impl_->shadingMeshes[i]);
     }
     if (!scene.spheres.empty()) {
-        impl_->sphereGeometryId = attachSpheres(impl_->device, impl_->scene, scene.spheres);
+        impl_->sphereGeometryId =
+            attachSpheres(impl_->device, impl_->scene, scene.spheres);
     }
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
@@ -137,7 +143,9 @@ EmbreeScene::~EmbreeScene() = default;
 
 double EmbreeScene::buildSeconds() const { return impl_->buildSeconds; }
 double EmbreeScene::prepareSeconds() const { return impl_->prepareSeconds; }
-size_t EmbreeScene::peakEmbreeBytes() const { return size_t(impl_->peakEmbreeBytes.load()); }
+size_t EmbreeScene::peakEmbreeBytes() const {
+    return size_t(impl_->peakEmbreeBytes.load());
+}
 size_t EmbreeScene::embreeBytes() const { return size_t(impl_->embreeBytes.load()); }
 size_t EmbreeScene::recordBytes() const {
     size_t bytes = 0;

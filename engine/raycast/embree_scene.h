@@ -22,7 +22,7 @@ struct BvhOptions {
 };
 
 class EmbreeScene {
-public:
+  public:
     // Builds the BVH (the scene's layout, medium quality, or `options`); throws Error
     // with Embree's message on failure.
     explicit EmbreeScene(const Scene& scene);
@@ -44,7 +44,7 @@ public:
     struct Impl;  // raycast/detail/embree_scene_impl.h
     const Impl& impl() const { return *impl_; }
 
-private:
+  private:
     std::unique_ptr<Impl> impl_;
 };
 

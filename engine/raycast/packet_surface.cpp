@@ -9,10 +9,12 @@
 
 namespace illum {
 
-ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1,
-                                        int sample, int samplesPerAxis,
-                                        RTCRayHit16& __restrict packet, int* __restrict valid) {
-    const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(), down = camera.filmDown();
+ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, int x1,
+                                        int y1, int sample, int samplesPerAxis,
+                                        RTCRayHit16& __restrict packet,
+                                        int* __restrict valid) {
+    const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(),
+               down = camera.filmDown();
     const Vec3 eye = camera.eye();
     const Stratum stratum(sample, samplesPerAxis);
     for (int i = 0; i < kShadingLanes; ++i) {
@@ -46,7 +48,8 @@ ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
     constexpr float kTiny = 1e-30f;
     for (int i = 0; i < kShadingLanes; ++i) {
         bool active = corners.active[i] != 0;
-        float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
+        float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i],
+              dz = packet.ray.dir_z[i];
         float t = active ? packet.ray.tfar[i] : 0.0f;
         lanes.positionX[i] = packet.ray.org_x[i] + t * dx;
         lanes.positionY[i] = packet.ray.org_y[i] + t * dy;

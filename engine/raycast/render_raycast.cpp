@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/raycast/detail/packet_surface.h"
+#include "engine/raycast/detail/trace.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/feature_paths.h"
-#include "engine/raycast/detail/embree_scene_impl.h"
-#include "engine/raycast/detail/trace.h"
-#include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/surface.h"
 #include "engine/raycast/transmission.h"
 #include "engine/render/sampling.h"
@@ -54,7 +54,8 @@ struct TileRenderer {
         return totals;
     }
 
-    PathCounters renderPacket(int x0, int y0, int x1, int y1, RenderResult& result) const {
+    PathCounters renderPacket(int x0, int y0, int x1, int y1,
+                              RenderResult& result) const {
         Color sums[kPacketSize] = {};
         PathCounters counters[kPacketSize];
         int samples = samplesPerAxis * samplesPerAxis;
@@ -101,8 +102,8 @@ struct TileRenderer {
     // mesh case is a template parameter so that a Phong render's loop holds no call to
     // the per-vertex code.
     template <bool VertexShaded>
-    bool classifyLanes(const RTCRayHit16& packet, const int* valid, PacketCorners& corners,
-                       Color* reflected) const {
+    bool classifyLanes(const RTCRayHit16& packet, const int* valid,
+                       PacketCorners& corners, Color* reflected) const {
         bool anyPerPoint = false;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             reflected[lane] = Color(0.0f);
@@ -117,8 +118,9 @@ struct TileRenderer {
                 reflected[lane] = shadeSurface(surfaceHit(packet, lane),
                                                packetLaneRay(packet, lane), surface);
             } else {
-                corners.setTriangle(lane, packet,
-                                    surface.meshes[geometry].records[packet.hit.primID[lane]]);
+                corners.setTriangle(
+                    lane, packet,
+                    surface.meshes[geometry].records[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             }
         }
@@ -148,10 +150,12 @@ struct TileRenderer {
             ColorLanes intensity;
             setShadingPoints(packet, corners, lanes);
             lanes.setMaterials(materials, corners.materialId);
-            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity);
+            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting,
+                                                       intensity);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
-                reflected[lane] = Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+                reflected[lane] =
+                    Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
             }
         }
         constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
@@ -166,9 +170,9 @@ struct TileRenderer {
             if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
                 sums[lane] += missColor(transmission, transmission.eyeMedia);
             } else {
-                sums[lane] += finishHit<kPasses>(transmission, packetLaneRay(packet, lane),
-                                                 surfaceHit(packet, lane), reflected[lane],
-                                                 transmission.eyeMedia, 0, counters[lane]);
+                sums[lane] += finishHit<kPasses>(
+                    transmission, packetLaneRay(packet, lane), surfaceHit(packet, lane),
+                    reflected[lane], transmission.eyeMedia, 0, counters[lane]);
             }
         }
     }
@@ -178,17 +182,19 @@ struct TileRenderer {
                    RenderResult& result) const {
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
-            size_t pixel = size_t(y0 + lane / kPacketSide) * size_t(result.image.width()) +
-                           size_t(x0 + lane % kPacketSide);
-            uint32_t geometry = packet.hit.geomID[lane], primitive = packet.hit.primID[lane];
+            size_t pixel =
+                size_t(y0 + lane / kPacketSide) * size_t(result.image.width()) +
+                size_t(x0 + lane % kPacketSide);
+            uint32_t geometry = packet.hit.geomID[lane],
+                     primitive = packet.hit.primID[lane];
             bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
             result.primitiveIds[pixel] =
                 !hit ? kNoPrimitive
                 : geometry == surface.sphereGeometryId
                     ? uint32_t(scene.triangleCount()) + primitive
                     : surface.meshes[geometry].records[primitive].triangleId;
-            result.depth[pixel] = hit ? packet.ray.tfar[lane]
-                                      : std::numeric_limits<float>::infinity();
+            result.depth[pixel] =
+                hit ? packet.ray.tfar[lane] : std::numeric_limits<float>::infinity();
         }
     }
 };
@@ -209,10 +215,14 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.samplesPerPixel = perAxis * perAxis;
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId());
-    TileRenderer<Features> renderer{scene, camera, embreeScene.impl().scene,
-                          surface, MaterialTable(scene.materials, surface.lighting),
-                          makeTransmissionContext(scene, embreeScene, surface), perAxis,
-                          nonFinite};
+    TileRenderer<Features> renderer{scene,
+                                    camera,
+                                    embreeScene.impl().scene,
+                                    surface,
+                                    MaterialTable(scene.materials, surface.lighting),
+                                    makeTransmissionContext(scene, embreeScene, surface),
+                                    perAxis,
+                                    nonFinite};
 
     size_t pixels = size_t(width) * size_t(height);
     if (options.diagnostics) result.diagnostics.assign(pixels, {});
@@ -237,32 +247,41 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.depthCutoffs = cutoffs.load();
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stats.primaryRays = uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
+    stats.primaryRays =
+        uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
     stats.nonFinitePixels = nonFinite.load();
 }
 
 // The paths compiled: all features and, with ILLUM_FEATURE_PATHS (for the feature
 // benchmark, model_features.h), each with one left out, and none.
 void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
-                     const RenderOptions& options, uint32_t features, RenderResult& result) {
+                     const RenderOptions& options, uint32_t features,
+                     RenderResult& result) {
     constexpr uint32_t kAll = kAllModelFeatures;
     switch (features) {
-        case kAll: return renderTiles<kAll>(scene, embreeScene, options, result);
+        case kAll:
+            return renderTiles<kAll>(scene, embreeScene, options, result);
 #if ILLUM_FEATURE_PATHS
         case kAll & ~kSpotCones:
             return renderTiles<kAll & ~kSpotCones>(scene, embreeScene, options, result);
         case kAll & ~kRadialAttenuation:
-            return renderTiles<kAll & ~kRadialAttenuation>(scene, embreeScene, options, result);
-        case kAll & ~kFog: return renderTiles<kAll & ~kFog>(scene, embreeScene, options, result);
+            return renderTiles<kAll & ~kRadialAttenuation>(scene, embreeScene, options,
+                                                           result);
+        case kAll & ~kFog:
+            return renderTiles<kAll & ~kFog>(scene, embreeScene, options, result);
         case kAll & ~kTransmission:
-            return renderTiles<kAll & ~kTransmission>(scene, embreeScene, options, result);
+            return renderTiles<kAll & ~kTransmission>(scene, embreeScene, options,
+                                                      result);
         case kAll & ~kVertexShading:
-            return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options, result);
-        case 0: return renderTiles<0>(scene, embreeScene, options, result);
+            return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options,
+                                                       result);
+        case 0:
+            return renderTiles<0>(scene, embreeScene, options, result);
 #endif
         default:
-            throw std::invalid_argument("no render path is compiled with model features " +
-                                        std::to_string(features));
+            throw std::invalid_argument(
+                "no render path is compiled with model features " +
+                std::to_string(features));
     }
 }
 
@@ -296,8 +315,9 @@ RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
                            const RenderOptions& options) {
     RenderResult result = emptyResult(scene);
     result.stats.buildSeconds = embreeScene.buildSeconds();
-    makeArena(options.threads).execute(
-        [&] { renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result); });
+    makeArena(options.threads).execute([&] {
+        renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result);
+    });
     return result;
 }
 
@@ -306,8 +326,9 @@ RenderResult renderRaycastWithFeatures(const Scene& scene, const EmbreeScene& em
                                        const RenderOptions& options, uint32_t features) {
     RenderResult result = emptyResult(scene);
     result.stats.buildSeconds = embreeScene.buildSeconds();
-    makeArena(options.threads).execute(
-        [&] { renderTilesWith(scene, embreeScene, options, features, result); });
+    makeArena(options.threads).execute([&] {
+        renderTilesWith(scene, embreeScene, options, features, result);
+    });
     return result;
 }
 #endif

@@ -13,7 +13,8 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
                                 const Vec3& faceNormal, const SurfaceContext& context) {
     const TriangleMesh& mesh = *shading.mesh;
     const TriangleRecord& record = shading.records[hit.primitiveId];
-    TriangleCorners triangle{{}, {}, faceNormal, &context.scene->materials[record.materialId]};
+    TriangleCorners triangle{
+        {}, {}, faceNormal, &context.scene->materials[record.materialId]};
     for (int c = 0; c < 3; ++c) {
         triangle.position[c] = mesh.positions[record.vertices[c]];
         triangle.normal[c] = record.normals[c];
@@ -35,15 +36,18 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
 
 }  // namespace
 
-SurfaceContext makeSurfaceContext(const Scene& scene, const std::vector<ShadingMesh>& meshes,
+SurfaceContext makeSurfaceContext(const Scene& scene,
+                                  const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId) {
-    return SurfaceContext{&scene, meshes.data(), lightingOf(scene), scene.settings.shading,
-                          scene.camera.eye, sphereGeometryId};
+    return SurfaceContext{
+        &scene,           meshes.data(),   lightingOf(scene), scene.settings.shading,
+        scene.camera.eye, sphereGeometryId};
 }
 
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context) {
     ShadingPoint point;
-    if (shadingPointAtHit(hit, ray, context, point)) return shade(point, context.lighting);
+    if (shadingPointAtHit(hit, ray, context, point))
+        return shade(point, context.lighting);
     return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit,
                                      facingNormal(hit, ray), context);
 }

@@ -18,8 +18,8 @@ namespace illum {
 struct SurfaceHit {
     uint32_t geometryId;
     uint32_t primitiveId;
-    float u, v;  // barycentrics of vertices 1 and 2 (Embree's convention)
-    float t;     // distance along the unit-direction ray
+    float u, v;            // barycentrics of vertices 1 and 2 (Embree's convention)
+    float t;               // distance along the unit-direction ray
     Vec3 geometricNormal;  // unnormalized, either side (Embree's Ng)
 };
 
@@ -33,7 +33,8 @@ struct SurfaceContext {
     uint32_t sphereGeometryId;  // geometry id of Scene::spheres
 };
 
-SurfaceContext makeSurfaceContext(const Scene& scene, const std::vector<ShadingMesh>& meshes,
+SurfaceContext makeSurfaceContext(const Scene& scene,
+                                  const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId);
 
 // The face normal turned towards where the ray comes from.
@@ -43,31 +44,31 @@ inline Vec3 facingNormal(const SurfaceHit& hit, const Ray& ray) {
 }
 
 // Hits shaded at the hit point itself (Phong meshes, analytic spheres): fills `point`
-// and returns true. Flat, Gouraud and fast-Phong meshes return false: shadeSurface shades those.
-// Inline: the caller's freshly written hit and ray then stay in registers.
-inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
-                       ShadingPoint& point) {
+// and returns true. Flat, Gouraud and fast-Phong meshes return false: shadeSurface shades
+// those. Inline: the caller's freshly written hit and ray then stay in registers.
+inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray,
+                              const SurfaceContext& context, ShadingPoint& point) {
     const Scene& scene = *context.scene;
     point.position = ray.at(hit.t);
     point.toViewer = -ray.direction;
     if (hit.geometryId == context.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
         Vec3 normal = normalizeOr(point.position - sphere.center, -ray.direction);
-        point.normal = glm::dot(normal, ray.direction) > 0.0f ? -normal : normal;  // inside
+        point.normal =
+            glm::dot(normal, ray.direction) > 0.0f ? -normal : normal;  // inside
         point.material = &scene.materials[sphere.materialId];
         return true;
     }
     if (context.shading != ShadingMode::Phong) return false;
-    const TriangleRecord& record = context.meshes[hit.geometryId].records[hit.primitiveId];
+    const TriangleRecord& record =
+        context.meshes[hit.geometryId].records[hit.primitiveId];
     Vec3 interpolated = (1.0f - hit.u - hit.v) * record.normals[0] +
                         hit.u * record.normals[1] + hit.v * record.normals[2];
     // The hit point itself, exact, for the interpolated position of §IX.C.
-    point = phongPoint(interpolated, facingNormal(hit, ray), point.position, point.toViewer,
-                       scene.materials[record.materialId]);
+    point = phongPoint(interpolated, facingNormal(hit, ray), point.position,
+                       point.toViewer, scene.materials[record.materialId]);
     return true;
 }
-
-
 
 // Meshes: flat shades the centroid with the face normal; Gouraud interpolates the
 // intensities shaded at the three vertices; Phong shades the hit with the interpolated

@@ -31,11 +31,17 @@ void MediumStack::leave(uint32_t objectId) {
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface) {
-    TransmissionContext context{&embree, &surface, scene.settings.transparency,
-                                scene.settings.maxDepth, scene.fog, scene.background,
-                                false, MediumStack{}};
-    context.transparency = std::any_of(scene.materials.begin(), scene.materials.end(),
-                                       [](const Material& m) { return m.transparency > 0.0f; });
+    TransmissionContext context{&embree,
+                                &surface,
+                                scene.settings.transparency,
+                                scene.settings.maxDepth,
+                                scene.fog,
+                                scene.background,
+                                false,
+                                MediumStack{}};
+    context.transparency =
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.transparency > 0.0f; });
     if (context.anyWork()) {
         context.eyeMedia = mediaAroundEye(context, scene.camera.eye);
     }
@@ -43,7 +49,8 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
 }
 
 Color missColor(const TransmissionContext& context, const MediumStack& media) {
-    if (context.fog.enabled() && context.fog.background && media.inAir()) return context.fog.color;
+    if (context.fog.enabled() && context.fog.background && media.inAir())
+        return context.fog.color;
     return context.background;
 }
 
@@ -64,21 +71,23 @@ HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
                 uint32_t(scene.meshes.size()) + hit.primitiveId,
                 isThinSheet(sphere, scene.materials)};
     }
-    const TriangleRecord& record = surface.meshes[hit.geometryId].records[hit.primitiveId];
+    const TriangleRecord& record =
+        surface.meshes[hit.geometryId].records[hit.primitiveId];
     return {&scene.materials[record.materialId], hit.geometryId, record.thinSheet != 0};
 }
 
 // N on the incoming side, as the surface is shaded: the interpolated normal for Phong
 // meshes and spheres, the face normal for flat and Gouraud meshes.
-Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& surface) {
+Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
+                      const SurfaceContext& surface) {
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, surface, point)) return point.normal;
     return facingNormal(hit, ray);
 }
 
 template <uint32_t Features>
-Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumStack& media,
-               int depth, PathCounters& counters) {
+Color traceRay(const TransmissionContext& context, const Ray& ray,
+               const MediumStack& media, int depth, PathCounters& counters) {
     std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
@@ -88,9 +97,9 @@ Color traceRay(const TransmissionContext& context, const Ray& ray, const MediumS
 
 // The transmitted intensity I_trans at a transparent hit.
 template <uint32_t Features>
-Color transmitted(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
-                  const HitFacts& facts, const MediumStack& media, int depth,
-                  PathCounters& counters) {
+Color transmitted(const TransmissionContext& context, const Ray& ray,
+                  const SurfaceHit& hit, const HitFacts& facts, const MediumStack& media,
+                  int depth, PathCounters& counters) {
     Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
     bool entering = glm::dot(geometric, ray.direction) < 0.0f;
     MediumStack next = media;
@@ -110,7 +119,8 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
     if (!facts.thin && context.model == TransparencyModel::Refract) {
         Vec3 toIncident = -ray.direction;
         Vec3 normal = refractionNormal(hit, ray, *context.surface);
-        if (std::optional<Vec3> refracted = refract(toIncident, normal, nIncident, nRefracted)) {
+        if (std::optional<Vec3> refracted =
+                refract(toIncident, normal, nIncident, nRefracted)) {
             direction = *refracted;
         } else {  // total internal reflection: back into the same medium
             direction = glm::normalize(mirrorDirection(toIncident, normal));
@@ -119,7 +129,8 @@ Color transmitted(const TransmissionContext& context, const Ray& ray, const Surf
         }
     }
     ++counters.secondaryRays;
-    return traceRay<Features>(context, spawnRay(ray.at(hit.t), geometric, direction, ray.origin),
+    return traceRay<Features>(context,
+                              spawnRay(ray.at(hit.t), geometric, direction, ray.origin),
                               next, depth + 1, counters);
 }
 
@@ -174,7 +185,8 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
     }
     if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {
         // Lecture 07 §VI: I = f I_obj + (1 - f) I_atmo over this segment.
-        intensity = applyFog(intensity, fogFactor(context.fog.density, hit.t), context.fog.color);
+        intensity =
+            applyFog(intensity, fogFactor(context.fog.density, hit.t), context.fog.color);
     }
     return intensity;
 }
@@ -184,10 +196,11 @@ template Color finishHit<0>(const TransmissionContext&, const Ray&, const Surfac
 template Color finishHit<kFog>(const TransmissionContext&, const Ray&, const SurfaceHit&,
                                const Color&, const MediumStack&, int, PathCounters&);
 template Color finishHit<kTransmission>(const TransmissionContext&, const Ray&,
-                                        const SurfaceHit&, const Color&, const MediumStack&,
-                                        int, PathCounters&);
-template Color finishHit<kTransmissionModelFeatures>(const TransmissionContext&, const Ray&,
-                                                     const SurfaceHit&, const Color&,
-                                                     const MediumStack&, int, PathCounters&);
+                                        const SurfaceHit&, const Color&,
+                                        const MediumStack&, int, PathCounters&);
+template Color finishHit<kTransmissionModelFeatures>(const TransmissionContext&,
+                                                     const Ray&, const SurfaceHit&,
+                                                     const Color&, const MediumStack&,
+                                                     int, PathCounters&);
 
 }  // namespace illum

@@ -27,7 +27,7 @@ namespace illum {
 
 // The objects a ray is inside, innermost last.
 class MediumStack {
-public:
+  public:
     static constexpr int kCapacity = 16;  // deeper nesting: the innermost are kept
 
     bool inAir() const { return size_ == 0; }
@@ -35,7 +35,7 @@ public:
     void enter(uint32_t objectId, float index);
     void leave(uint32_t objectId);  // removes its innermost entry, if any
 
-private:
+  private:
     struct Entry {
         uint32_t objectId;
         float index;
@@ -87,10 +87,10 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 PathCounters& counters);
 
 inline Color finishHit(const TransmissionContext& context, const Ray& ray,
-                       const SurfaceHit& hit, const Color& reflected, const MediumStack& media,
-                       int depth, PathCounters& counters) {
-    return finishHit<kTransmissionModelFeatures>(context, ray, hit, reflected, media, depth,
-                                                 counters);
+                       const SurfaceHit& hit, const Color& reflected,
+                       const MediumStack& media, int depth, PathCounters& counters) {
+    return finishHit<kTransmissionModelFeatures>(context, ray, hit, reflected, media,
+                                                 depth, counters);
 }
 
 // What a ray that hits nothing sees: the background, or I_atmo through fog when

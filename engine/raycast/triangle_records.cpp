@@ -23,7 +23,8 @@ uint32_t spreadBits(uint32_t v) {
 }  // namespace
 
 std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
-    Vec3 lower(std::numeric_limits<float>::max()), upper(-std::numeric_limits<float>::max());
+    Vec3 lower(std::numeric_limits<float>::max()),
+        upper(-std::numeric_limits<float>::max());
     for (const Vec3& p : mesh.positions) {
         lower = glm::min(lower, p);
         upper = glm::max(upper, p);
@@ -33,7 +34,8 @@ std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
     std::vector<uint64_t> keyed(mesh.triangles.size());
     tbb::parallel_for(size_t(0), keyed.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[i];
-        Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
+        Vec3 centroid =
+            (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
         Vec3 cell = glm::clamp((centroid - lower) / extent, 0.0f, 1.0f) * 1023.0f;
         uint64_t code = spreadBits(uint32_t(cell.x)) | spreadBits(uint32_t(cell.y)) << 1 |
                         spreadBits(uint32_t(cell.z)) << 2;
@@ -51,10 +53,12 @@ ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t
     ShadingMesh shading{&mesh, std::vector<TriangleRecord>(order.size())};
     tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[order[i]];
-        shading.records[i] = TriangleRecord{
-            t, mesh.materialIds[order[i]],
-            {mesh.normals[t[0]], mesh.normals[t[1]], mesh.normals[t[2]]},
-            firstTriangleId + order[i], thinSheets.empty() ? 0u : thinSheets[order[i]]};
+        shading.records[i] =
+            TriangleRecord{t,
+                           mesh.materialIds[order[i]],
+                           {mesh.normals[t[0]], mesh.normals[t[1]], mesh.normals[t[2]]},
+                           firstTriangleId + order[i],
+                           thinSheets.empty() ? 0u : thinSheets[order[i]]};
     });
     return shading;
 }

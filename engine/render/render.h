@@ -26,7 +26,7 @@ struct PathCounters {
 };
 
 struct RenderOptions {
-    int threads = 0;  // 0: all cores. The image does not depend on it.
+    int threads = 0;           // 0: all cores. The image does not depend on it.
     bool diagnostics = false;  // fill RenderResult::diagnostics
     bool ids = false;          // fill RenderResult::primitiveIds and depth
     // Called after each finished tile with (tiles done, tiles in all), from any thread.
@@ -45,7 +45,7 @@ struct RenderStats {
     uint64_t secondaryRays = 0;             // totals of PathCounters over the image
     uint64_t totalInternalReflections = 0;  // of the secondary rays, those reflected
     uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
-    uint64_t nonFinitePixels = 0;  // replaced by 0; a test asserts none
+    uint64_t nonFinitePixels = 0;           // replaced by 0; a test asserts none
 
     uint64_t totalRays() const { return primaryRays + secondaryRays; }
     // Every ray traced, primary and secondary, per second of render (without the build).
@@ -61,7 +61,8 @@ struct RenderResult {
     // Row-major, when RenderOptions::ids, for the ray through each pixel's centre: the
     // visible triangle's id (kNoPrimitive for background) and its eye distance (+inf for
     // background). Triangle id: the triangle counts of the meshes before it in
-    // Scene::meshes plus its index in its mesh; analytic sphere k: all mesh triangles + k.
+    // Scene::meshes plus its index in its mesh; analytic sphere k: all mesh triangles +
+    // k.
     std::vector<uint32_t> primitiveIds;
     std::vector<float> depth;
 };

@@ -22,7 +22,8 @@ inline uint32_t hashBits(uint32_t x) {
 struct Stratum {
     int column, row, samplesPerAxis;
     Stratum(int index, int samplesPerAxis)
-        : column(index % samplesPerAxis), row(index / samplesPerAxis),
+        : column(index % samplesPerAxis),
+          row(index / samplesPerAxis),
           samplesPerAxis(samplesPerAxis) {}
 };
 

@@ -20,6 +20,7 @@ inline int tileCount(int width, int height, int tileSize) {
 
 // Calls renderTile once for each tile of a width x height image, from TBB's workers in
 // the calling task arena.
-void forEachTileInParallel(int width, int height, const std::function<void(const Tile&)>& renderTile);
+void forEachTileInParallel(int width, int height,
+                           const std::function<void(const Tile&)>& renderTile);
 
 }  // namespace illum

@@ -17,7 +17,7 @@ struct CameraSettings {
 };
 
 class Camera {
-public:
+  public:
     Camera(const CameraSettings& settings, int width, int height);
 
     // Unit-direction ray through film position (filmX, filmY) in pixels.
@@ -38,7 +38,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     Vec3 eye_;
     Vec3 topLeft_;     // direction through film position (0, 0), unnormalized
     Vec3 pixelRight_;  // change of direction per pixel to the right

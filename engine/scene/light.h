@@ -24,18 +24,18 @@ struct PointLight {
 };
 
 struct DirectionalLight {
-    Color intensity{1.0f};                 // I_i
-    Vec3 direction{0.0f, -1.0f, 0.0f};     // unit, the way the light travels
+    Color intensity{1.0f};              // I_i
+    Vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the way the light travels
 };
 
 // Lecture 07 §II.E-F: lit where V_obj . V_light = cos(alpha) >= cos(theta_e),
 // scaled by (V_obj . V_light)^a_e.
 struct SpotLight {
-    Color intensity{1.0f};           // I_i
+    Color intensity{1.0f};  // I_i
     Vec3 position{0.0f};
-    Vec3 axis{0.0f, -1.0f, 0.0f};    // V_light, unit, the way the light points
-    float cosCutoff = 0.0f;          // cos(theta_e), theta_e in [0, 180] degrees in the file
-    float angularExponent = 0.0f;    // a_e >= 0
+    Vec3 axis{0.0f, -1.0f, 0.0f};  // V_light, unit, the way the light points
+    float cosCutoff = 0.0f;  // cos(theta_e), theta_e in [0, 180] degrees in the file
+    float angularExponent = 0.0f;  // a_e >= 0
     Attenuation attenuation;
 };
 

@@ -13,15 +13,15 @@ enum class SpecularForm { Phong, Halfway };
 
 struct Material {
     std::string name;
-    Color ambient{0.1f};            // k_a, per surface (the notes' k_d I_a is a slip)
-    Color diffuse{0.8f};            // k_d
-    Color specular{0.0f};           // k_s
-    float shininess = 1.0f;         // n_s >= 1
-    Color emission{0.0f};           // I_emiss
+    Color ambient{0.1f};     // k_a, per surface (the notes' k_d I_a is a slip)
+    Color diffuse{0.8f};     // k_d
+    Color specular{0.0f};    // k_s
+    float shininess = 1.0f;  // n_s >= 1
+    Color emission{0.0f};    // I_emiss
     SpecularForm specularForm = SpecularForm::Phong;
-    float transparency = 0.0f;      // K_t in [0, 1]; 0 is opaque
-    Color transmissionFilter{1.0f}; // MTL Tf: tints light passing through, in [0, 1]
-    float refractiveIndex = 1.0f;   // n of the material's inside; > 0
+    float transparency = 0.0f;       // K_t in [0, 1]; 0 is opaque
+    Color transmissionFilter{1.0f};  // MTL Tf: tints light passing through, in [0, 1]
+    float refractiveIndex = 1.0f;    // n of the material's inside; > 0
     // Transparent surfaces: true makes them thin sheets (blend and tint, no medium, no
     // bending), false media; unset: decided by the surface's shape (closedSurfaces()).
     // An object's own "thin" comes first.

@@ -158,7 +158,8 @@ namespace {
 std::vector<uint32_t> weldByPosition(const TriangleMesh& mesh) {
     struct Hash {
         size_t operator()(const glm::uvec3& k) const {
-            return size_t(k.x) * 0x9E3779B97F4A7C15ull ^ size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^
+            return size_t(k.x) * 0x9E3779B97F4A7C15ull ^
+                   size_t(k.y) * 0xC2B2AE3D27D4EB4Full ^
                    size_t(k.z) * 0x165667B19E3779F9ull;
         }
     };
@@ -184,8 +185,8 @@ uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t i) {
 std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
     std::vector<uint32_t> welded = weldByPosition(mesh);
     struct Edge {
-        uint64_t key;       // lower vertex << 32 | higher vertex
-        bool forward;       // lower -> higher in the triangle's winding
+        uint64_t key;  // lower vertex << 32 | higher vertex
+        bool forward;  // lower -> higher in the triangle's winding
         uint32_t triangle;
     };
     std::vector<Edge> edges;
@@ -209,20 +210,24 @@ std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
         size_t last = first;
         while (last < edges.size() && edges[last].key == edges[first].key) ++last;
         // Closed and consistently wound here: two uses, one each way.
-        bool manifold = last - first == 2 && edges[first].forward != edges[first + 1].forward;
+        bool manifold =
+            last - first == 2 && edges[first].forward != edges[first + 1].forward;
         for (size_t i = first; i < last; ++i) {
             if (!manifold) open[edges[i].triangle] = 1;
-            parent[findRoot(parent, edges[i].triangle)] = findRoot(parent, edges[first].triangle);
+            parent[findRoot(parent, edges[i].triangle)] =
+                findRoot(parent, edges[first].triangle);
         }
         first = last;
     }
     // A closed surface must enclose a volume: a sheet modelled with two sides is closed
     // edge by edge but has no inside. Volume and area per surface, in double.
-    std::vector<double> volume(mesh.triangles.size(), 0.0), area(mesh.triangles.size(), 0.0);
+    std::vector<double> volume(mesh.triangles.size(), 0.0),
+        area(mesh.triangles.size(), 0.0);
     for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3& tri = mesh.triangles[t];
         uint32_t root = findRoot(parent, t);
-        glm::dvec3 o(mesh.positions[mesh.triangles[root][0]]);  // near: little cancellation
+        glm::dvec3 o(
+            mesh.positions[mesh.triangles[root][0]]);  // near: little cancellation
         glm::dvec3 a = glm::dvec3(mesh.positions[tri[0]]) - o,
                    b = glm::dvec3(mesh.positions[tri[1]]) - o,
                    c = glm::dvec3(mesh.positions[tri[2]]) - o;
@@ -238,7 +243,8 @@ std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
         }
     }
     std::vector<uint8_t> closed(mesh.triangles.size());
-    for (uint32_t t = 0; t < closed.size(); ++t) closed[t] = !openComponent[findRoot(parent, t)];
+    for (uint32_t t = 0; t < closed.size(); ++t)
+        closed[t] = !openComponent[findRoot(parent, t)];
     return closed;
 }
 
@@ -267,7 +273,8 @@ std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
 
 bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& materials) {
     const Material& material = materials[sphere.materialId];
-    return material.transparency > 0.0f && sphere.thin.value_or(material.thin.value_or(false));
+    return material.transparency > 0.0f &&
+           sphere.thin.value_or(material.thin.value_or(false));
 }
 
 }  // namespace illum

@@ -14,11 +14,11 @@
 namespace illum {
 
 struct TriangleMesh {
-    std::string name;                     // for messages and statistics
-    std::vector<Vec3> positions;          // scene space (relative to Scene::worldOrigin)
-    std::vector<Vec3> normals;            // unit, one per position (computed if missing)
-    std::vector<glm::uvec3> triangles;    // indices into positions/normals
-    std::vector<uint32_t> materialIds;    // one per triangle, into Scene::materials
+    std::string name;                   // for messages and statistics
+    std::vector<Vec3> positions;        // scene space (relative to Scene::worldOrigin)
+    std::vector<Vec3> normals;          // unit, one per position (computed if missing)
+    std::vector<glm::uvec3> triangles;  // indices into positions/normals
+    std::vector<uint32_t> materialIds;  // one per triangle, into Scene::materials
     // The scene file's "thin" for this object: a transparent surface that blends and
     // tints but is no medium (docs/scene-format.md, Thin sheets). Unset: decided per
     // triangle by its material's "thin", else by closedSurfaces().
@@ -59,7 +59,8 @@ bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& mate
 
 // Builders for the built-in primitives, in object space (the caller transforms).
 // A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.
-TriangleMesh tessellateSphere(Vec3 center, float radius, int segments, uint32_t materialId);
+TriangleMesh tessellateSphere(Vec3 center, float radius, int segments,
+                              uint32_t materialId);
 // A unit square in the xz-plane, normal +y, centered at the origin, side `size`.
 TriangleMesh makeQuad(Vec2 size, uint32_t materialId);
 // An axis-aligned box centered at the origin with the given full extents; flat faces.

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "engine/core/error.h"
-#include "engine/scene/scene_file.h"
 #include "engine/scene/detail/text.h"
+#include "engine/scene/scene_file.h"
 
 namespace illum {
 

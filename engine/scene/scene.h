@@ -26,10 +26,11 @@ enum class TransparencyModel { Refract, Blend };
 // less per triangle for a slower trace (docs/performance.md, Memory).
 enum class BvhLayout { Fast, Compact };
 
-// Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no fog.
+// Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no
+// fog.
 struct Fog {
-    float density = 0.0f;  // rho >= 0, per scene unit; larger is denser
-    Color color{0.5f};     // I_atmo
+    float density = 0.0f;    // rho >= 0, per scene unit; larger is denser
+    Color color{0.5f};       // I_atmo
     bool background = true;  // fog rays that hit nothing, as if at infinity (I_atmo)
 
     bool enabled() const { return density > 0.0f; }
@@ -37,7 +38,7 @@ struct Fog {
 
 // Settings a scene file chooses and the command line may override.
 struct RenderSettings {
-    int samplesPerPixel = 1;              // n * n stratified samples
+    int samplesPerPixel = 1;  // n * n stratified samples
     ShadingMode shading = ShadingMode::Phong;
     // When set, every material uses this specular form instead of its own.
     bool overrideSpecular = false;
@@ -48,10 +49,11 @@ struct RenderSettings {
 };
 
 struct Scene {
-    std::string sourcePath;    // the scene file, as given
-    std::string sourceHash;    // "fnv1a64:<16 hex digits>" of the file's bytes
+    std::string sourcePath;  // the scene file, as given
+    std::string sourceHash;  // "fnv1a64:<16 hex digits>" of the file's bytes
 
-    glm::dvec3 worldOrigin{0.0};  // world position of the Scene's (0,0,0): the camera eye; all positions are stored relative to it
+    glm::dvec3 worldOrigin{0.0};  // world position of the Scene's (0,0,0): the camera
+                                  // eye; all positions are stored relative to it
     CameraSettings camera;
     Color ambientIntensity{0.0f};  // I_a
     Color background{0.0f};
@@ -61,7 +63,8 @@ struct Scene {
     std::vector<AnalyticSphere> spheres;
     Fog fog;
     RenderSettings settings;
-    std::vector<std::string> warnings;  // e.g. "usemtl 'light' is not in the MTL"; printed by the CLI
+    std::vector<std::string>
+        warnings;  // e.g. "usemtl 'light' is not in the MTL"; printed by the CLI
 
     size_t triangleCount() const {
         size_t count = 0;

@@ -154,7 +154,7 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
     ObjSource source{resolveMeshPath(file, context), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string()};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
-    scene.meshes.back().thin = common.thin;  // loadObjMesh adds one mesh
+    scene.meshes.back().thin = common.thin;       // loadObjMesh adds one mesh
     checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
 }
 

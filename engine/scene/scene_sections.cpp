@@ -63,13 +63,14 @@ CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
 }
 
 RenderSettings readRender(const Value& value) {
-    ObjectReader object(value,
-                        {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
+    ObjectReader object(
+        value, {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
     RenderSettings settings;
     if (auto spp = object.find("spp")) {
         settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
     }
-    if (auto shading = object.find("shading")) settings.shading = readNamed<ShadingMode>(*shading);
+    if (auto shading = object.find("shading"))
+        settings.shading = readNamed<ShadingMode>(*shading);
     if (auto specular = object.find("specular")) {
         settings.overrideSpecular = true;
         settings.specular = readNamed<SpecularForm>(*specular);

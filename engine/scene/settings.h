@@ -84,7 +84,8 @@ std::string nameList(std::string_view separator = ", ") {
 template <typename Enum>
 std::vector<std::string> names() {
     std::vector<std::string> all;
-    for (const auto& [spelling, entry] : EnumNames<Enum>::kTable) all.emplace_back(spelling);
+    for (const auto& [spelling, entry] : EnumNames<Enum>::kTable)
+        all.emplace_back(spelling);
     return all;
 }
 

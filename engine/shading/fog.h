@@ -8,7 +8,9 @@
 namespace illum {
 
 // f_atmo(d) = e^(-rho d); a larger density rho is denser fog. d may be infinite (0).
-inline float fogFactor(float density, float distance) { return std::exp(-density * distance); }
+inline float fogFactor(float density, float distance) {
+    return std::exp(-density * distance);
+}
 
 // I = f I_obj + (1 - f) I_atmo.
 inline Color applyFog(const Color& seen, float fog, const Color& fogColor) {

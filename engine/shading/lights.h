@@ -63,18 +63,20 @@ struct SpotSource {
 // overflows (a light 1e20 away: 1e40 > FLT_MAX) nor underflows for any float offset,
 // and the loop stays vectorized. A light on the point (offset 0) gives L = 0: unlit.
 template <bool Attenuated>
-inline LightSample sampleFrom(const Vec3& position, const Attenuation& attenuation, float x,
-                              float y, float z) {
+inline LightSample sampleFrom(const Vec3& position, const Attenuation& attenuation,
+                              float x, float y, float z) {
     float dx = position.x - x, dy = position.y - y, dz = position.z - z;
     double distanceSquared = double(dx) * dx + double(dy) * dy + double(dz) * dz;
     double length = std::sqrt(distanceSquared);
     double inverse = 1.0 / std::max(length, 1e-300);
     float radial = 1.0f;
     if constexpr (Attenuated) {
-        radial = radialAttenuation(attenuation, float(std::min(length, 3.4028234663852886e38)));
+        radial = radialAttenuation(attenuation,
+                                   float(std::min(length, 3.4028234663852886e38)));
     }
     float present = length > 0.0 ? 1.0f : 0.0f;  // a product, as in the spot's cone
-    return {float(dx * inverse), float(dy * inverse), float(dz * inverse), present * radial};
+    return {float(dx * inverse), float(dy * inverse), float(dz * inverse),
+            present * radial};
 }
 
 template <bool Attenuated>
@@ -100,7 +102,8 @@ inline float angularAttenuation(const SpotSource& light, float cosAlpha) {
 
 template <bool Attenuated>
 inline LightSample sampleLight(const SpotSource& light, float x, float y, float z) {
-    LightSample sample = sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
+    LightSample sample =
+        sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
     float cosAlpha = -(sample.toLightX * light.axis.x + sample.toLightY * light.axis.y +
                        sample.toLightZ * light.axis.z);
     sample.attenuation *= angularAttenuation(light, cosAlpha);
@@ -128,26 +131,27 @@ void forEachSource(const Light& light, Visitor&& visitor) {
             visitor(source, std::false_type{});
         }
     };
-    std::visit(Overloaded{
-                   [&](const PointLight& l) {
+    std::visit(
+        Overloaded{[&](const PointLight& l) {
                        positioned(PointSource{l.position, l.attenuation}, l.attenuation);
                    },
                    [&](const DirectionalLight& l) {
                        visitor(DirectionalSource{-l.direction}, std::false_type{});
                    },
                    [&](const SpotLight& l) {
-                       positioned(SpotSource{l.position, l.attenuation, l.axis, l.cosCutoff,
-                                             l.angularExponent},
+                       positioned(SpotSource{l.position, l.attenuation, l.axis,
+                                             l.cosCutoff, l.angularExponent},
                                   l.attenuation);
                    }},
-               light);
+        light);
 }
 
 // What one light gives the point (x, y, z): the scalar form of the lane loops.
 inline LightSample sampleLight(const Light& light, const Vec3& point) {
     LightSample sample{};
     forEachSource(light, [&](const auto& source, auto attenuated) {
-        sample = sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
+        sample =
+            sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
     });
     return sample;
 }

@@ -26,14 +26,16 @@ inline Vec3 mirrorDirection(const Vec3& toIncident, const Vec3& normal) {
 // error d to sqrt(d): in float (d ~ 2^-24, from N.L and eta) T was off by up to ~3e-4 rad
 // and TIR was decided wrongly within ~1e-7 of the critical cosine; in double the error is
 // the final rounding (~1e-7 rad) everywhere. It runs once per secondary ray, next to an
-// Embree traversal, so the cost is nil (docs/stability.md, ExtremeFloatVsDouble.Refraction).
+// Embree traversal, so the cost is nil (docs/stability.md,
+// ExtremeFloatVsDouble.Refraction).
 inline std::optional<Vec3> refract(const Vec3& toIncident, const Vec3& normal,
                                    float nIncident, float nRefracted) {
     glm::dvec3 l(toIncident), n(normal);
     double eta = double(nIncident) / double(nRefracted);
     double cosIncident = std::clamp(glm::dot(n, l), 0.0, 1.0);
-    // 1 - eta^2 (1 - cos^2) written as (1 - eta)(1 + eta) + eta^2 cos^2: exact for eta = 1
-    // (cos(theta_r) = cos(theta_i), T = -L) and no cancellation in 1 - cos^2 at grazing.
+    // 1 - eta^2 (1 - cos^2) written as (1 - eta)(1 + eta) + eta^2 cos^2: exact for eta =
+    // 1 (cos(theta_r) = cos(theta_i), T = -L) and no cancellation in 1 - cos^2 at
+    // grazing.
     double cos2Refracted =
         std::fma(eta * cosIncident, eta * cosIncident, (1.0 - eta) * (1.0 + eta));
     if (cos2Refracted < 0.0) return std::nullopt;

@@ -7,17 +7,18 @@ namespace illum {
 float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
                      const Vec3& toViewer, float shininess) {
     if (!(glm::dot(normal, toLight) > 0.0f)) return 0.0f;  // also NaN
-    float cosine = specularCosine(form == SpecularForm::Halfway, normal.x, normal.y, normal.z,
-                                  toLight.x, toLight.y, toLight.z, toViewer.x, toViewer.y,
-                                  toViewer.z);
+    float cosine = specularCosine(form == SpecularForm::Halfway, normal.x, normal.y,
+                                  normal.z, toLight.x, toLight.y, toLight.z, toViewer.x,
+                                  toViewer.y, toViewer.z);
     return cosine > 0.0f ? powUnit(std::min(cosine, 1.0f), shininess) : 0.0f;
 }
 
 namespace {
 
 // One light's term at a point with `material`, added to `intensity`.
-void addTerm(const Material& material, bool halfway, const Vec3& normal, const Vec3& toViewer,
-             const LightSample& sample, const Color& arriving, Color& intensity) {
+void addTerm(const Material& material, bool halfway, const Vec3& normal,
+             const Vec3& toViewer, const LightSample& sample, const Color& arriving,
+             Color& intensity) {
     addLightTerm(normal.x, normal.y, normal.z, toViewer.x, toViewer.y, toViewer.z, sample,
                  material.diffuse.r, material.diffuse.g, material.diffuse.b,
                  material.specular.r, material.specular.g, material.specular.b,
@@ -25,7 +26,8 @@ void addTerm(const Material& material, bool halfway, const Vec3& normal, const V
                  intensity.r, intensity.g, intensity.b);
 }
 
-Color arriving(const LightingEnvironment& environment, LightVisibility visibility, size_t i) {
+Color arriving(const LightingEnvironment& environment, LightVisibility visibility,
+               size_t i) {
     Color intensity = lightIntensity(environment.lights[i]);
     return visibility.empty() ? intensity : intensity * visibility[i];
 }
@@ -54,9 +56,9 @@ void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position
     }
 }
 
-Color shadeWithLightVectors(const Material& material, const LightingEnvironment& environment,
-                            const Vec3& normal, const Vec3& toViewer,
-                            std::span<const LightVectors> lights,
+Color shadeWithLightVectors(const Material& material,
+                            const LightingEnvironment& environment, const Vec3& normal,
+                            const Vec3& toViewer, std::span<const LightVectors> lights,
                             LightVisibility visibility) {
     bool halfway = environment.formOf(material) == SpecularForm::Halfway;
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;

@@ -41,14 +41,15 @@ inline float lambert(const Vec3& normal, const Vec3& toLight) {
 
 // Lecture 07 §IV.C: the cosine of the specular term, V.R with R = 2 (N.L) N - L (Phong),
 // or N.H with H = (L + V) / |L + V| (halfway; 0 where L = -V). Unit N, L, V.
-inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx, float ly,
-                            float lz, float vx, float vy, float vz) {
+inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx,
+                            float ly, float lz, float vx, float vy, float vz) {
     float twoCos = 2.0f * (nx * lx + ny * ly + nz * lz);
     float viewDotMirror =
         vx * (twoCos * nx - lx) + vy * (twoCos * ny - ly) + vz * (twoCos * nz - lz);
     float hx = lx + vx, hy = ly + vy, hz = lz + vz;
     float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
-    float normalDotHalf = halfLength > 0.0f ? (nx * hx + ny * hy + nz * hz) / halfLength : 0.0f;
+    float normalDotHalf =
+        halfLength > 0.0f ? (nx * hx + ny * hy + nz * hz) / halfLength : 0.0f;
     return halfway ? normalDotHalf : viewDotMirror;
 }
 
@@ -90,7 +91,7 @@ Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
 // Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
 // interpolated across the triangle instead of being recomputed per pixel.
 struct LightVectors {
-    Vec3 toLight{0.0f};    // L_i, unit at the vertex (renormalized after interpolating)
+    Vec3 toLight{0.0f};  // L_i, unit at the vertex (renormalized after interpolating)
     float attenuation = 0.0f;  // f_rad,i f_ang,i at the vertex
 };
 
@@ -101,9 +102,9 @@ void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position
 // The model of shade() from given vectors: N and V unit, `lights` holding interpolated
 // L_i (renormalized here) and attenuations. H_i = (L_i + V) / |L_i + V| and R_i follow
 // from them, so interpolating L_i, V and N is interpolating H_i too.
-Color shadeWithLightVectors(const Material& material, const LightingEnvironment& environment,
-                            const Vec3& normal, const Vec3& toViewer,
-                            std::span<const LightVectors> lights,
+Color shadeWithLightVectors(const Material& material,
+                            const LightingEnvironment& environment, const Vec3& normal,
+                            const Vec3& toViewer, std::span<const LightVectors> lights,
                             LightVisibility visibility = {});
 
 }  // namespace illum

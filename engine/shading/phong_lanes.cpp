@@ -7,7 +7,6 @@
 #include "engine/core/vectorize.h"
 #include "engine/math/fast_pow.h"
 
-
 namespace illum {
 
 void ShadingLanes::set(int lane, const ShadingPoint& point,
@@ -32,7 +31,8 @@ void ShadingLanes::set(int lane, const ShadingPoint& point,
     specularG[lane] = m.specular.g;
     specularB[lane] = m.specular.b;
     shininess[lane] = m.shininess;
-    SpecularForm form = environment.overrideSpecular ? environment.specular : m.specularForm;
+    SpecularForm form =
+        environment.overrideSpecular ? environment.specular : m.specularForm;
     halfway[lane] = form == SpecularForm::Halfway;
 }
 
@@ -96,7 +96,8 @@ namespace {
 template <typename Source, bool Attenuated, bool Visible>
 ILLUM_VECTOR_CLONES void addLight(const Source& sourceIn, const Color& intensity,
                                   const ColorLanes* __restrict visibility,
-                                  const ShadingLanes& __restrict s, ColorLanes& __restrict out) {
+                                  const ShadingLanes& __restrict s,
+                                  ColorLanes& __restrict out) {
     const Source source = sourceIn;
     const Color lightIntensity = intensity;
     for (int i = 0; i < kShadingLanes; ++i) {
@@ -109,17 +110,18 @@ ILLUM_VECTOR_CLONES void addLight(const Source& sourceIn, const Color& intensity
             arrivingG *= visibility->g[i];
             arrivingB *= visibility->b[i];
         }
-        addLightTerm(s.normalX[i], s.normalY[i], s.normalZ[i], s.toViewerX[i], s.toViewerY[i],
-                     s.toViewerZ[i], l, s.diffuseR[i], s.diffuseG[i], s.diffuseB[i],
-                     s.specularR[i], s.specularG[i], s.specularB[i], s.shininess[i],
-                     s.halfway[i] != 0, arrivingR, arrivingG, arrivingB, out.r[i], out.g[i],
-                     out.b[i]);
+        addLightTerm(s.normalX[i], s.normalY[i], s.normalZ[i], s.toViewerX[i],
+                     s.toViewerY[i], s.toViewerZ[i], l, s.diffuseR[i], s.diffuseG[i],
+                     s.diffuseB[i], s.specularR[i], s.specularG[i], s.specularB[i],
+                     s.shininess[i], s.halfway[i] != 0, arrivingR, arrivingG, arrivingB,
+                     out.r[i], out.g[i], out.b[i]);
     }
 }
 
 template <typename Source, bool Attenuated>
-void addLightVisible(const Source& source, const Color& intensity, const ColorLanes* visibility,
-                     const ShadingLanes& s, ColorLanes& out) {
+void addLightVisible(const Source& source, const Color& intensity,
+                     const ColorLanes* visibility, const ShadingLanes& s,
+                     ColorLanes& out) {
     if (visibility) {
         addLight<Source, Attenuated, true>(source, intensity, visibility, s, out);
     } else {
@@ -163,9 +165,11 @@ template void shadeLanes<0>(const ShadingLanes&, const LightingEnvironment&, Col
                             LaneVisibility);
 template void shadeLanes<kSpotCones>(const ShadingLanes&, const LightingEnvironment&,
                                      ColorLanes&, LaneVisibility);
-template void shadeLanes<kRadialAttenuation>(const ShadingLanes&, const LightingEnvironment&,
-                                             ColorLanes&, LaneVisibility);
-template void shadeLanes<kLightModelFeatures>(const ShadingLanes&, const LightingEnvironment&,
-                                              ColorLanes&, LaneVisibility);
+template void shadeLanes<kRadialAttenuation>(const ShadingLanes&,
+                                             const LightingEnvironment&, ColorLanes&,
+                                             LaneVisibility);
+template void shadeLanes<kLightModelFeatures>(const ShadingLanes&,
+                                              const LightingEnvironment&, ColorLanes&,
+                                              LaneVisibility);
 
 }  // namespace illum

@@ -21,7 +21,8 @@ inline constexpr int kShadingLanes = 16;
 // Scene::materials as structure of arrays, with k_a I_a + I_emiss folded together and
 // the environment's specular override applied; built once per render.
 struct MaterialTable {
-    MaterialTable(const std::vector<Material>& materials, const LightingEnvironment& environment);
+    MaterialTable(const std::vector<Material>& materials,
+                  const LightingEnvironment& environment);
     std::vector<float> ambientR, ambientG, ambientB, diffuseR, diffuseG, diffuseB;
     std::vector<float> specularR, specularG, specularB, shininess;
     std::vector<int> halfway;
@@ -37,7 +38,7 @@ struct ShadingLanes {
     alignas(64) Lanes<float> diffuseR, diffuseG, diffuseB;     // k_d
     alignas(64) Lanes<float> specularR, specularG, specularB;  // k_s
     alignas(64) Lanes<float> shininess;                        // n_s
-    alignas(64) Lanes<int> halfway;                            // 1: (N.H)^n_s, 0: (V.R)^n_s
+    alignas(64) Lanes<int> halfway;  // 1: (N.H)^n_s, 0: (V.R)^n_s
 
     // Lane `lane` gets `point`; the environment's specular override applies here.
     void set(int lane, const ShadingPoint& point, const LightingEnvironment& environment);

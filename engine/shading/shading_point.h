@@ -8,8 +8,8 @@
 namespace illum {
 
 struct ShadingPoint {
-    Vec3 position{0.0f};   // world space
-    Vec3 normal{0.0f, 0.0f, 1.0f};  // N: unit shading normal, on the viewer's side
+    Vec3 position{0.0f};              // world space
+    Vec3 normal{0.0f, 0.0f, 1.0f};    // N: unit shading normal, on the viewer's side
     Vec3 toViewer{0.0f, 0.0f, 1.0f};  // V: unit, from the point towards the eye
     const Material* material = nullptr;
 };

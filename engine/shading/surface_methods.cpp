@@ -23,10 +23,14 @@ LightingEnvironment lightingOf(const Scene& scene) {
 
 size_t cornerValueCount(ShadingMode mode, size_t lights) {
     switch (mode) {
-        case ShadingMode::Flat: return 0;
-        case ShadingMode::Gouraud: return 3;
-        case ShadingMode::FastPhong: return 6 + 4 * lights;
-        case ShadingMode::Phong: return 6;
+        case ShadingMode::Flat:
+            return 0;
+        case ShadingMode::Gouraud:
+            return 3;
+        case ShadingMode::FastPhong:
+            return 6 + 4 * lights;
+        case ShadingMode::Phong:
+            return 6;
     }
     return 0;
 }
@@ -37,8 +41,9 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
     const Vec3& face = t.faceNormal;
     if (mode == ShadingMode::Flat) {  // §IX.A: the centroid, with the face normal
         Vec3 centroid = (t.position[0] + t.position[1] + t.position[2]) / 3.0f;
-        return shade(ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
-                     lighting);
+        return shade(
+            ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
+            lighting);
     }
     if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
     thread_local std::vector<LightVectors> lights;  // reused: no allocation per triangle
@@ -66,7 +71,8 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
                 setVec3(out, t.normal[c]);
                 setVec3(out + 3, p);
                 break;
-            case ShadingMode::Flat: break;
+            case ShadingMode::Flat:
+                break;
         }
     }
     return Color(0.0f);
@@ -80,16 +86,18 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
     }
 }
 
-Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3& faceNormal,
-                        const Material& material, const LightingEnvironment& lighting,
+Color shadeInterpolated(ShadingMode mode, const float* interpolated,
+                        const Vec3& faceNormal, const Material& material,
+                        const LightingEnvironment& lighting,
                         std::span<LightVectors> lights) {
     if (mode == ShadingMode::Gouraud) return vec3At(interpolated, 0);
     for (size_t i = 0; i < lights.size(); ++i) {  // fast Phong
         lights[i].toLight = vec3At(interpolated, 6 + 4 * i);
         lights[i].attenuation = interpolated[9 + 4 * i];
     }
-    return shadeWithLightVectors(material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
-                                 normalizeOr(vec3At(interpolated, 3), faceNormal), lights);
+    return shadeWithLightVectors(
+        material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
+        normalizeOr(vec3At(interpolated, 3), faceNormal), lights);
 }
 
 }  // namespace illum

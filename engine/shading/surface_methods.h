@@ -27,8 +27,8 @@ inline Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
 // A triangle as the surface methods see it.
 struct TriangleCorners {
     Vec3 position[3];
-    Vec3 normal[3];    // vertex normals as stored (on either side of the face)
-    Vec3 faceNormal;   // unit, on the side the viewer sees
+    Vec3 normal[3];   // vertex normals as stored (on either side of the face)
+    Vec3 faceNormal;  // unit, on the side the viewer sees
     const Material* material;
 };
 
@@ -51,8 +51,9 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
 
 // Gouraud and fast Phong at a point, from its interpolated corner values. `lights`:
 // scratch for fast Phong's light vectors, one per light.
-Color shadeInterpolated(ShadingMode mode, const float* interpolated, const Vec3& faceNormal,
-                        const Material& material, const LightingEnvironment& lighting,
+Color shadeInterpolated(ShadingMode mode, const float* interpolated,
+                        const Vec3& faceNormal, const Material& material,
+                        const LightingEnvironment& lighting,
                         std::span<LightVectors> lights);
 
 // Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to

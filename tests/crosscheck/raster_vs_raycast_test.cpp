@@ -28,11 +28,13 @@ Material plastic(Color diffuse) {
 
 Scene sphereScene() {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0.5f, 1.0f, 4.0f), Vec3(0.0f), Vec3(0, 1, 0), 35.0f, 160, 120};
+    scene.camera = CameraSettings{
+        Vec3(0.5f, 1.0f, 4.0f), Vec3(0.0f), Vec3(0, 1, 0), 35.0f, 160, 120};
     scene.ambientIntensity = Color(0.2f);
     scene.materials = {plastic(Color(0.7f, 0.4f, 0.3f))};
-    scene.lights = {PointLight{Color(0.9f), Vec3(3, 4, 5), Attenuation{1, 0.02f, 0.01f}},
-                    DirectionalLight{Color(0.3f, 0.3f, 0.4f), glm::normalize(Vec3(1, -1, -0.5f))}};
+    scene.lights = {
+        PointLight{Color(0.9f), Vec3(3, 4, 5), Attenuation{1, 0.02f, 0.01f}},
+        DirectionalLight{Color(0.3f, 0.3f, 0.4f), glm::normalize(Vec3(1, -1, -0.5f))}};
     scene.meshes = {tessellateSphere(Vec3(0.0f), 1.0f, 256, 0)};
     return scene;
 }
@@ -47,11 +49,15 @@ Scene cornellScene() {
 Scene bunnyScene() {
     Scene scene;
     scene.materials = {plastic(Color(0.8f, 0.75f, 0.7f))};
-    loadObjMesh(testing::sourcePath("scenes/meshes/bunny/stanford-bunny.obj.gz"), Mat4(1.0f),
-                "bunny", scene);
+    loadObjMesh(testing::sourcePath("scenes/meshes/bunny/stanford-bunny.obj.gz"),
+                Mat4(1.0f), "bunny", scene);
     // The bunny spans about x -0.095..0.061, y 0.033..0.187 (metres).
-    scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.32f), Vec3(-0.017f, 0.11f, 0.0f),
-                                  Vec3(0, 1, 0), 38.0f, 160, 160};
+    scene.camera = CameraSettings{Vec3(-0.02f, 0.12f, 0.32f),
+                                  Vec3(-0.017f, 0.11f, 0.0f),
+                                  Vec3(0, 1, 0),
+                                  38.0f,
+                                  160,
+                                  160};
     scene.ambientIntensity = Color(0.2f);
     scene.lights = {PointLight{Color(0.8f), Vec3(0.3f, 0.5f, 0.5f), Attenuation{}},
                     PointLight{Color(0.3f), Vec3(-0.4f, 0.2f, 0.3f), Attenuation{}}};
@@ -69,7 +75,8 @@ Agreement compare(const RenderResult& a, const RenderResult& b) {
     int same = 0;
     double sumSquares = 0.0;
     for (size_t i = 0; i < a.primitiveIds.size(); ++i) {
-        if (a.primitiveIds[i] == kNoPrimitive && b.primitiveIds[i] == kNoPrimitive) continue;
+        if (a.primitiveIds[i] == kNoPrimitive && b.primitiveIds[i] == kNoPrimitive)
+            continue;
         ++agreement.covered;
         if (a.primitiveIds[i] != b.primitiveIds[i]) continue;
         ++same;
@@ -132,8 +139,8 @@ TEST_P(CrossCheck, SamePrimitivesAndIntensities) {
     Agreement agreement = compare(a, b);
     RecordProperty("samePrimitive", std::to_string(agreement.samePrimitive));
     RecordProperty("rmse", std::to_string(agreement.rmse));
-    std::printf("%s shading %d: %.4f%% same primitive, RMSE %.3g over %d pixels\n", c.scene,
-                int(c.shading), 100.0 * agreement.samePrimitive, agreement.rmse,
+    std::printf("%s shading %d: %.4f%% same primitive, RMSE %.3g over %d pixels\n",
+                c.scene, int(c.shading), 100.0 * agreement.samePrimitive, agreement.rmse,
                 agreement.covered);
     ASSERT_GT(agreement.covered, 1000);
     EXPECT_GE(agreement.samePrimitive, 0.99);
@@ -187,12 +194,15 @@ TEST(CrossCheck, ScreenSpaceInterpolationErrorGrowsWithPerspective) {
         scene.meshes = {floor};
         scene.settings.shading = ShadingMode::Gouraud;
         return compare(raster(scene, Interpolation::Perspective),
-                       raster(scene, Interpolation::Screen)).rmse;
+                       raster(scene, Interpolation::Screen))
+            .rmse;
     };
-    double mild = error(Vec3(0, 12, 20), 15.0f), strong = error(Vec3(0, 0.6f, 1.0f), 70.0f);
+    double mild = error(Vec3(0, 12, 20), 15.0f),
+           strong = error(Vec3(0, 0.6f, 1.0f), 70.0f);
     RecordProperty("screenRmseMild", std::to_string(mild));
     RecordProperty("screenRmseStrong", std::to_string(strong));
-    std::printf("screen-space Gouraud error: RMSE %.3g (mild), %.3g (strong)\n", mild, strong);
+    std::printf("screen-space Gouraud error: RMSE %.3g (mild), %.3g (strong)\n", mild,
+                strong);
     EXPECT_GT(mild, 0.0);
     EXPECT_GT(strong, 2.0 * mild);
 }
@@ -216,8 +226,8 @@ TEST(CrossCheck, BlendAgreesOnNonOverlappingConvexObjects) {
     scene.settings.transparency = TransparencyModel::Blend;
     RenderResult a = raycast(scene), b = raster(scene, Interpolation::Perspective);
     Agreement agreement = compare(a, b);
-    std::printf("blend: %.4f%% same primitive, RMSE %.3g\n", 100.0 * agreement.samePrimitive,
-                agreement.rmse);
+    std::printf("blend: %.4f%% same primitive, RMSE %.3g\n",
+                100.0 * agreement.samePrimitive, agreement.rmse);
     EXPECT_GE(agreement.samePrimitive, 0.99);
     // Interpolated positions of the surfaces behind, as above, plus their own silhouettes
     // seen through the front surface: a little looser.

@@ -19,18 +19,21 @@
 namespace illum::extremes {
 namespace {
 
-// ---- scale and offset ---------------------------------------------------------------------
+// ---- scale and offset
+// ---------------------------------------------------------------------
 
 struct Placement {
     double scale, offset;
 };
 
-// The invariance test's scene (glass sphere and slab over a checkerboard, in fog), 80 x 60.
+// The invariance test's scene (glass sphere and slab over a checkerboard, in fog), 80
+// x 60.
 std::string placedScene(const Placement& at) {
     auto point = [&](double x, double y, double z) {
         char text[160];
-        std::snprintf(text, sizeof text, "[%.17g, %.17g, %.17g]", x * at.scale + at.offset,
-                      y * at.scale + at.offset, z * at.scale - at.offset);
+        std::snprintf(text, sizeof text, "[%.17g, %.17g, %.17g]",
+                      x * at.scale + at.offset, y * at.scale + at.offset,
+                      z * at.scale - at.offset);
         return std::string(text);
     };
     auto length = [&](double v) {
@@ -39,10 +42,12 @@ std::string placedScene(const Placement& at) {
         return std::string(text);
     };
     return R"({
-      "camera": {"eye": )" + point(0, 2, 7) + R"(, "lookAt": )" + point(0, 0.7, 0) + R"(,
+      "camera": {"eye": )" +
+           point(0, 2, 7) + R"(, "lookAt": )" + point(0, 0.7, 0) + R"(,
                  "fovY": 40, "width": 80, "height": 60},
       "ambient": 0.25, "background": [0.2, 0.3, 0.5],
-      "lights": [{"type": "point", "intensity": 0.9, "position": )" + point(3, 6, 4) + R"(}],
+      "lights": [{"type": "point", "intensity": 0.9, "position": )" +
+           point(3, 6, 4) + R"(}],
       "materials": {
         "dark": {"ambient": 0.1, "diffuse": 0.15},
         "light": {"ambient": 0.9, "diffuse": 0.8, "specular": 0.3, "shininess": 30},
@@ -50,23 +55,29 @@ std::string placedScene(const Placement& at) {
                   "transparency": 0.9, "refractiveIndex": 1.5}
       },
       "objects": [
-        {"type": "checkerboard", "size": [)" + length(12) + ", " + length(12) + R"(], "divisions": [12, 12],
-         "materials": ["dark", "light"], "transform": {"translate": )" + point(0, 0, 0) + R"(}},
-        {"type": "sphere", "center": )" + point(-1, 1, 0) + R"(, "radius": )" + length(1) + R"(,
+        {"type": "checkerboard", "size": [)" +
+           length(12) + ", " + length(12) + R"(], "divisions": [12, 12],
+         "materials": ["dark", "light"], "transform": {"translate": )" +
+           point(0, 0, 0) + R"(}},
+        {"type": "sphere", "center": )" +
+           point(-1, 1, 0) + R"(, "radius": )" + length(1) + R"(,
          "material": "glass"},
-        {"type": "box", "size": [)" + length(1.2) + ", " + length(1.8) + ", " + length(0.5) + R"(],
+        {"type": "box", "size": [)" +
+           length(1.2) + ", " + length(1.8) + ", " + length(0.5) + R"(],
          "material": "glass",
-         "transform": {"rotate": [0, 35, 0], "translate": )" + point(1.4, 0.9, 0.4) + R"(}}
+         "transform": {"rotate": [0, 35, 0], "translate": )" +
+           point(1.4, 0.9, 0.4) + R"(}}
       ],
-      "fog": {"density": )" + length(0.04 / (at.scale * at.scale)) + R"(, "color": 0.7}
+      "fog": {"density": )" +
+           length(0.04 / (at.scale * at.scale)) + R"(, "color": 0.7}
     })";
 }
 
 class ExtremePlacement : public ::testing::TestWithParam<Placement> {};
 
 // Threshold: PSNR >= 40 dB on sRGB display values against the unit-scale render, for the
-// ray-cast path (as tests/raycast/invariance_test.cpp for 1e-3..1e3 and 1e5), and >= 35 dB
-// for the raster path (its near plane and z-buffer depend on the scene's radius).
+// ray-cast path (as tests/raycast/invariance_test.cpp for 1e-3..1e3 and 1e5), and >= 35
+// dB for the raster path (its near plane and z-buffer depend on the scene's radius).
 TEST_P(ExtremePlacement, RendersTheUnitScalePicture) {
     Scene unit = parseSceneText(placedScene(Placement{1.0, 0.0}), "unit.json");
     Scene placed = parseSceneText(placedScene(GetParam()), "placed.json");
@@ -85,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(ExtremeScale, ExtremePlacement,
                          ::testing::Values(Placement{1e-4, 0.0}, Placement{1e6, 0.0},
                                            Placement{1.0, 1e6}, Placement{1e-4, 1e6}));
 
-// ---- degenerate input -------------------------------------------------------------------
+// ---- degenerate input
+// -------------------------------------------------------------------
 
 std::string writeFile(const std::string& name, const std::string& text) {
     std::filesystem::create_directories(illum::testing::outputPath("extremes"));
@@ -97,34 +109,40 @@ std::string writeFile(const std::string& name, const std::string& text) {
 std::string meshScene(const std::string& objPath, const std::string& shading) {
     return R"({"camera": {"eye": [0.5, 0.5, 3], "lookAt": [0.5, 0.5, 0], "width": 24, "height": 24},
                "ambient": 0.2,
-               "render": {"shading": ")" + shading + R"("},
+               "render": {"shading": ")" +
+           shading + R"("},
                "lights": [{"type": "point", "position": [1, 2, 3]}],
                "materials": {"m": {"diffuse": 0.8, "specular": 0.5, "shininess": 40}},
-               "objects": [{"type": "mesh", "file": ")" + objPath + R"(", "material": "m"}]})";
+               "objects": [{"type": "mesh", "file": ")" +
+           objPath + R"(", "material": "m"}]})";
 }
 
 TEST(ExtremeDegenerate, ObjWithZeroAreaTrianglesAndZeroOrNanNormals) {
-    std::string path = writeFile("degenerate.obj",
-                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 1 1 0\n"
-                                 "vn 0 0 0\nvn nan nan nan\nvn 0 0 1\n"
-                                 "f 1//3 2//3 3//3\n"   // a good triangle
-                                 "f 1//1 2//1 4//1\n"   // zero area (collinear), zero normal
-                                 "f 2//2 2//2 2//2\n"   // a point, NaN (or unreadable) normal
-                                 "f 2//3 5//3 3//3\n");
+    std::string path =
+        writeFile("degenerate.obj",
+                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 1 1 0\n"
+                  "vn 0 0 0\nvn nan nan nan\nvn 0 0 1\n"
+                  "f 1//3 2//3 3//3\n"  // a good triangle
+                  "f 1//1 2//1 4//1\n"  // zero area (collinear), zero normal
+                  "f 2//2 2//2 2//2\n"  // a point, NaN (or unreadable) normal
+                  "f 2//3 5//3 3//3\n");
     for (const char* shading : {"flat", "gouraud", "fast-phong", "phong"}) {
         Scene scene = parseSceneText(meshScene(path, shading), "degenerate.json");
         ASSERT_EQ(scene.meshes.size(), 1u);
         EXPECT_EQ(scene.meshes[0].triangleCount(), 4u);
-        // A zero or non-finite normal makes the loader recompute all normals, with a warning.
+        // A zero or non-finite normal makes the loader recompute all normals, with a
+        // warning.
         bool warned = false;
-        for (const std::string& w : scene.warnings) warned |= w.find("normal") != std::string::npos;
+        for (const std::string& w : scene.warnings)
+            warned |= w.find("normal") != std::string::npos;
         EXPECT_TRUE(warned) << shading;
         for (const Vec3& n : scene.meshes[0].normals) {
             EXPECT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
             EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
         }
         RenderResult result = raycastChecked(scene);
-        EXPECT_GT(maxChannel(result.image), 0.3) << shading;  // the good triangles are lit
+        EXPECT_GT(maxChannel(result.image), 0.3)
+            << shading;  // the good triangles are lit
         rasterChecked(scene);
     }
 }
@@ -144,8 +162,8 @@ TEST(ExtremeDegenerate, MeshBuiltInCodeWithZeroAndNanNormalsAndZeroAreaTriangles
     mesh.triangles.push_back(glm::uvec3(0, 0, 1));           // a segment
     mesh.materialIds.push_back(0);
     mesh.materialIds.push_back(0);
-    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::FastPhong,
-                             ShadingMode::Phong}) {
+    for (ShadingMode mode : {ShadingMode::Flat, ShadingMode::Gouraud,
+                             ShadingMode::FastPhong, ShadingMode::Phong}) {
         scene.settings.shading = mode;
         SCOPED_TRACE("mode " + std::to_string(int(mode)) + " ray-cast");
         raycastChecked(scene);
@@ -190,11 +208,13 @@ TEST(ExtremeDegenerate, DuplicateCoplanarFacesAreDeterministicZFighting) {
     }
 }
 
-// ---- camera inside a glass object, light inside an object --------------------------------
+// ---- camera inside a glass object, light inside an object
+// --------------------------------
 
 Scene floorBehindSphere(bool withSphere, float fogDensity) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 0, 0), Vec3(0, -0.5f, -1), Vec3(0, 1, 0), 60.0f, 32, 24};
+    scene.camera =
+        CameraSettings{Vec3(0, 0, 0), Vec3(0, -0.5f, -1), Vec3(0, 1, 0), 60.0f, 32, 24};
     scene.ambientIntensity = Color(0.2f);
     scene.background = Color(0.1f, 0.2f, 0.3f);
     Material glass;
@@ -226,8 +246,10 @@ TEST(ExtremeInside, CameraAtTheCentreOfAGlassSphere) {
         float gain = std::exp(rho * 1.0f);  // R = 1
         double worst = 0.0;
         for (size_t i = 0; i < inside.image.pixels().size(); ++i) {
-            Vec3 d = (inside.image.pixels()[i] - atmo) - gain * (without.image.pixels()[i] - atmo);
-            worst = std::max({worst, double(std::abs(d.x)), double(std::abs(d.y)), double(std::abs(d.z))});
+            Vec3 d = (inside.image.pixels()[i] - atmo) -
+                     gain * (without.image.pixels()[i] - atmo);
+            worst = std::max({worst, double(std::abs(d.x)), double(std::abs(d.y)),
+                              double(std::abs(d.z))});
         }
         EXPECT_LT(worst, 1e-4) << "rho " << rho;
         rasterChecked(floorBehindSphere(true, rho));
@@ -244,7 +266,8 @@ TEST(ExtremeInside, LightInsideAnOpaqueSphere) {
     // No shadows (the chapter leaves them out): the floor is lit through the sphere, and
     // the sphere's outside faces away from the light inside it (N.L < 0), so it shows
     // k_a I_a only.
-    Scene scene = floorScene(PointLight{Color(1.0f), Vec3(0, 1, 0), Attenuation{0, 0, 1}});
+    Scene scene =
+        floorScene(PointLight{Color(1.0f), Vec3(0, 1, 0), Attenuation{0, 0, 1}});
     scene.camera.width = scene.camera.height = 33;  // pixel (16, 16) on the axis
     scene.camera.lookAt = Vec3(0, 1, 0);
     scene.spheres = {AnalyticSphere{"shell", Vec3(0, 1, 0), 0.5f, 0}};
@@ -256,7 +279,8 @@ TEST(ExtremeInside, LightInsideAnOpaqueSphere) {
     }
 }
 
-// ---- a 1x1 image --------------------------------------------------------------------------
+// ---- a 1x1 image
+// --------------------------------------------------------------------------
 
 TEST(ExtremeImage, OneByOnePixel) {
     Scene scene = floorScene(PointLight{Color(1.0f), Vec3(0, 2, 0), Attenuation{}});

@@ -21,8 +21,8 @@ namespace illum::extremes {
 namespace {
 
 // The refract() of before docs/stability.md's fix, all in float: kept here to measure it.
-std::optional<Vec3> refractInFloat(const Vec3& toIncident, const Vec3& normal, float nIncident,
-                                   float nRefracted) {
+std::optional<Vec3> refractInFloat(const Vec3& toIncident, const Vec3& normal,
+                                   float nIncident, float nRefracted) {
     float eta = nIncident / nRefracted;
     float cosIncident = std::clamp(glm::dot(normal, toIncident), 0.0f, 1.0f);
     float cos2Refracted =
@@ -68,10 +68,12 @@ TEST(ExtremeRefraction, EtaAndIncidenceLimitsGiveUnitVectorsObeyingSnell) {
             std::optional<glm::dvec3> reference = refractReference(l, n, eta, 1.0f);
             ASSERT_EQ(bool(t), bool(reference)) << "eta " << eta << " cos " << c;
             if (!t) continue;
-            ASSERT_TRUE(std::isfinite(t->x) && std::isfinite(t->y) && std::isfinite(t->z));
+            ASSERT_TRUE(std::isfinite(t->x) && std::isfinite(t->y) &&
+                        std::isfinite(t->z));
             EXPECT_NEAR(glm::length(*t), 1.0f, 1e-6f);
             EXPECT_LE(t->z, 0.0f);  // crosses the surface (or grazes it)
-            EXPECT_LT(angleBetween(glm::dvec3(*t), *reference), 1e-6) << "eta " << eta << " cos " << c;
+            EXPECT_LT(angleBetween(glm::dvec3(*t), *reference), 1e-6)
+                << "eta " << eta << " cos " << c;
             if (c == 1.0) {
                 EXPECT_EQ(*t, Vec3(0, 0, -1));  // normal incidence goes straight on
             }
@@ -94,7 +96,8 @@ TEST(ExtremeRefraction, AtTheCriticalAngleTheDecisionMatchesExactArithmetic) {
         float c = float(critical);
         for (int step = -8; step <= 8; ++step) {
             float cs = c;
-            for (int k = 0; k < std::abs(step); ++k) cs = std::nextafter(cs, step > 0 ? 2.0f : -1.0f);
+            for (int k = 0; k < std::abs(step); ++k)
+                cs = std::nextafter(cs, step > 0 ? 2.0f : -1.0f);
             Vec3 l(std::sqrt(std::max(0.0f, std::fma(-cs, cs, 1.0f))), 0.0f, cs);
             std::optional<Vec3> t = refract(l, n, eta, 1.0f);
             std::optional<glm::dvec3> reference = refractReference(l, n, eta, 1.0f);
@@ -141,9 +144,11 @@ TEST(ExtremeFloatVsDouble, Refraction) {
                 wrongDouble += bool(viaDouble) != bool(reference);
                 wrongFloat += bool(viaFloat) != bool(reference);
                 if (reference && viaDouble)
-                    worstDouble = std::max(worstDouble, angleBetween(glm::dvec3(*viaDouble), *reference));
+                    worstDouble = std::max(
+                        worstDouble, angleBetween(glm::dvec3(*viaDouble), *reference));
                 if (reference && viaFloat)
-                    worstFloat = std::max(worstFloat, angleBetween(glm::dvec3(*viaFloat), *reference));
+                    worstFloat = std::max(
+                        worstFloat, angleBetween(glm::dvec3(*viaFloat), *reference));
             }
         }
     }
@@ -154,26 +159,32 @@ TEST(ExtremeFloatVsDouble, Refraction) {
         for (int round = 0; round < 2000; ++round)
             for (size_t i = 0; i < inputs.size(); ++i)
                 if (auto t = f(inputs[i], n, etas[i], 1.0f)) sink += t->x;
-        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                .count();
         volatile float keep = sink;
         (void)keep;
         return seconds * 1e9 / (2000.0 * double(inputs.size()));
     };
     double nsDouble = timeIt([](auto&&... a) { return refract(a...); });
     double nsFloat = timeIt([](auto&&... a) { return refractInFloat(a...); });
-    std::printf("refraction near the critical angle, %d cases: double form worst %.3g rad, %d "
-                "wrong TIR decisions, %.1f ns/call; float form worst %.3g rad, %d wrong, %.1f ns/call\n",
-                cases, worstDouble, wrongDouble, nsDouble, worstFloat, wrongFloat, nsFloat);
+    std::printf(
+        "refraction near the critical angle, %d cases: double form worst %.3g rad, %d "
+        "wrong TIR decisions, %.1f ns/call; float form worst %.3g rad, %d wrong, %.1f "
+        "ns/call\n",
+        cases, worstDouble, wrongDouble, nsDouble, worstFloat, wrongFloat, nsFloat);
     EXPECT_EQ(wrongDouble, 0);
     EXPECT_LE(worstDouble, 1e-6);
 }
 
-// ---- K_t 0 and 1, maxDepth 0 and 100 ----------------------------------------------------
+// ---- K_t 0 and 1, maxDepth 0 and 100
+// ----------------------------------------------------
 
 // A checkered floor with a glass sphere and a glass box over it, 48 x 32.
 Scene glassScene(float kt, float index) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 1.5f, 5), Vec3(0, 0.7f, 0), Vec3(0, 1, 0), 45.0f, 48, 32};
+    scene.camera =
+        CameraSettings{Vec3(0, 1.5f, 5), Vec3(0, 0.7f, 0), Vec3(0, 1, 0), 45.0f, 48, 32};
     scene.ambientIntensity = Color(0.3f);
     scene.background = Color(0.2f, 0.3f, 0.5f);
     scene.materials = {plainMaterial(Color(0.8f)), plainMaterial(Color(0.1f)),
@@ -196,14 +207,16 @@ TEST(ExtremeTransparency, ZeroIsOpaqueAndOneShowsOnlyWhatIsBehind) {
     // K_t = 1, eta = 1, Tf = 1, no fog: I = I_trans exactly, so a pixel seeing only the
     // glass shows what is behind it; with only the background behind, the background.
     Scene one;
-    one.camera = CameraSettings{Vec3(0, 0, 3), Vec3(0, 0, 0), Vec3(0, 1, 0), 30.0f, 16, 16};
+    one.camera =
+        CameraSettings{Vec3(0, 0, 3), Vec3(0, 0, 0), Vec3(0, 1, 0), 30.0f, 16, 16};
     one.background = Color(0.25f, 0.5f, 0.75f);
     one.ambientIntensity = Color(1.0f);
     one.materials = {testing::glassMaterial(1.0f, 1.0f)};
     one.materials[0].ambient = Color(1.0f);
     one.lights = {PointLight{Color(1.0f), Vec3(0, 0, 3), Attenuation{}}};
     one.spheres = {AnalyticSphere{"glass", Vec3(0.0f), 1.0f, 0}};
-    for (TransparencyModel model : {TransparencyModel::Refract, TransparencyModel::Blend}) {
+    for (TransparencyModel model :
+         {TransparencyModel::Refract, TransparencyModel::Blend}) {
         one.settings.transparency = model;
         RenderResult result = raycastChecked(one);
         EXPECT_GT(result.stats.secondaryRays, 0u);
@@ -227,8 +240,8 @@ TEST(ExtremeTransparency, MaxDepthZeroShowsTheBackgroundAndOneHundredIsBounded) 
     EXPECT_GT(none.stats.depthCutoffs, 0u);
     // The camera inside a glass sphere (index 2), off its centre: a ray meeting the
     // surface beyond 30 degrees is totally reflected, and inside a sphere every bounce
-    // meets it at the same angle, so those paths run to the limit: each pixel's path stays
-    // at most 100 secondary rays, and the cut-off is counted.
+    // meets it at the same angle, so those paths run to the limit: each pixel's path
+    // stays at most 100 secondary rays, and the cut-off is counted.
     Scene deep = glassScene(0.9f, 2.0f);
     deep.spheres[0] = AnalyticSphere{"around", Vec3(0.5f, 1.2f, 4.6f), 1.0f, 2};
     deep.settings.maxDepth = 100;
@@ -236,14 +249,16 @@ TEST(ExtremeTransparency, MaxDepthZeroShowsTheBackgroundAndOneHundredIsBounded) 
     EXPECT_GT(hundred.stats.totalInternalReflections, 0u);
     EXPECT_GT(hundred.stats.depthCutoffs, 0u);
     uint32_t longest = 0;
-    for (const PathCounters& p : hundred.diagnostics) longest = std::max(longest, p.secondaryRays);
+    for (const PathCounters& p : hundred.diagnostics)
+        longest = std::max(longest, p.secondaryRays);
     EXPECT_LE(longest, 100u);
     EXPECT_EQ(longest, 100u);
     RenderResult again = raycastChecked(deep);
     EXPECT_EQ(again.image.pixels(), hundred.image.pixels());  // deterministic
 }
 
-// ---- eta limits and the critical angle rendered -------------------------------------------
+// ---- eta limits and the critical angle rendered
+// -------------------------------------------
 
 TEST(ExtremeRefraction, RendersWithEtaFromOneHundredthToOneHundred) {
     for (float index : {0.01f, 0.5f, 1.0f, 2.0f, 100.0f}) {
@@ -254,13 +269,15 @@ TEST(ExtremeRefraction, RendersWithEtaFromOneHundredthToOneHundred) {
     }
 }
 
-// ---- fog: rho 0..1e6, surfaces at 1e-6..1e12 ----------------------------------------------
+// ---- fog: rho 0..1e6, surfaces at 1e-6..1e12
+// ----------------------------------------------
 
 TEST(ExtremeFog, DensityAndDistanceLimits) {
     Color seen(0.9f, 0.2f, 0.1f), atmosphere(0.5f);
     for (float rho : {0.0f, 1e-12f, 1e-6f, 1.0f, 1e6f}) {
         for (float d : {0.0f, 1e-6f, 1.0f, 1e6f, 1e12f, INFINITY}) {
-            if (rho == 0.0f && std::isinf(d)) continue;  // rho = 0 is no fog: never applied
+            if (rho == 0.0f && std::isinf(d))
+                continue;  // rho = 0 is no fog: never applied
             float f = fogFactor(rho, d);
             ASSERT_TRUE(std::isfinite(f)) << rho << " " << d;
             EXPECT_GE(f, 0.0f);
@@ -281,7 +298,9 @@ TEST(ExtremeFog, DensityAndDistanceLimits) {
     for (float distance : {1e-6f, 1.0f, 1e12f}) {
         for (float rho : {0.0f, 1e-6f, 1.0f, 1e6f}) {
             Scene scene;
-            scene.camera = CameraSettings{Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 60.0f, 17, 13};  // odd: pixel (8, 6) on the axis
+            scene.camera =
+                CameraSettings{Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 60.0f, 17,
+                               13};  // odd: pixel (8, 6) on the axis
             scene.materials = {plainMaterial(Color(0.8f))};
             scene.lights = {DirectionalLight{Color(1.0f), Vec3(0, 0, -1)}};
             scene.ambientIntensity = Color(0.2f);
@@ -294,7 +313,8 @@ TEST(ExtremeFog, DensityAndDistanceLimits) {
             rasterChecked(scene);
             const Color& centre = result.image.at(8, 6);
             double f = std::exp(-double(rho) * double(distance));
-            double expected = f * 0.82 + (1.0 - f) * 0.5;  // k_a I_a + k_d N.L = 0.02 + 0.8
+            double expected =
+                f * 0.82 + (1.0 - f) * 0.5;  // k_a I_a + k_d N.L = 0.02 + 0.8
             EXPECT_NEAR(centre.g, expected, 1e-5 * std::max(1.0, double(rho) * distance))
                 << "rho " << rho << " d " << distance;
         }
@@ -310,7 +330,8 @@ TEST(ExtremeFloatVsDouble, Fog) {
     double worstFactor = 0.0, worstBlend = 0.0;
     for (int i = -12 * 4; i <= 6 * 4; ++i) {
         for (int j = -6 * 4; j <= 12 * 4; ++j) {
-            float rho = float(std::pow(10.0, i / 4.0)), d = float(std::pow(10.0, j / 4.0));
+            float rho = float(std::pow(10.0, i / 4.0)),
+                  d = float(std::pow(10.0, j / 4.0));
             double x = double(rho) * double(d);
             double exact = std::exp(-x);
             float f = fogFactor(rho, d);
@@ -325,14 +346,18 @@ TEST(ExtremeFloatVsDouble, Fog) {
                 float atmosphere = 0.5f;
                 float blended = applyFog(Color(seen), f, Color(atmosphere)).r;
                 double exactBlend = exact * seen + (1.0 - exact) * atmosphere;
-                double error = std::abs(blended - exactBlend) / std::max(seen, atmosphere);
+                double error =
+                    std::abs(blended - exactBlend) / std::max(seen, atmosphere);
                 worstBlend = std::max(worstBlend, error);
-                EXPECT_LE(error, 4.8e-7 + 1.5e-7 * x * exact) << rho << " " << d << " " << seen;
+                EXPECT_LE(error, 4.8e-7 + 1.5e-7 * x * exact)
+                    << rho << " " << d << " " << seen;
             }
         }
     }
-    std::printf("fog: factor worst relative / (1 + rho d) %.3g; blend worst %.3g of max(I, I_atmo)\n",
-                worstFactor, worstBlend);
+    std::printf(
+        "fog: factor worst relative / (1 + rho d) %.3g; blend worst %.3g of max(I, "
+        "I_atmo)\n",
+        worstFactor, worstBlend);
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ inline void expectAllFinite(const Image& image) {
             }
         }
     }
-    EXPECT_EQ(bad, 0) << "non-finite pixels; first at (" << firstX << ", " << firstY << ")";
+    EXPECT_EQ(bad, 0) << "non-finite pixels; first at (" << firstX << ", " << firstY
+                      << ")";
 }
 
 // The render's own count of non-finite pixels (it replaces them by 0) and the scan.
@@ -44,7 +45,8 @@ inline RenderOptions diagnosticOptions(bool ids = false) {
     return options;
 }
 
-inline RenderResult raycastChecked(const Scene& scene, const RenderOptions& options = {}) {
+inline RenderResult raycastChecked(const Scene& scene,
+                                   const RenderOptions& options = {}) {
     RenderResult result = renderRaycast(scene, options);
     expectFiniteRender(result);
     return result;
@@ -58,7 +60,8 @@ inline RenderResult rasterChecked(const Scene& scene, int sphereSegments = 32) {
     return result;
 }
 
-inline Material plainMaterial(Color diffuse, Color specular = Color(0.0f), float shininess = 1.0f) {
+inline Material plainMaterial(Color diffuse, Color specular = Color(0.0f),
+                              float shininess = 1.0f) {
     Material m;
     m.ambient = Color(0.1f);
     m.diffuse = diffuse;
@@ -68,9 +71,11 @@ inline Material plainMaterial(Color diffuse, Color specular = Color(0.0f), float
 }
 
 // A floor quad (y = 0, side 4) seen from above at 32 x 24, lit by `light`.
-inline Scene floorScene(const Light& light, const Material& material = plainMaterial(Color(0.8f))) {
+inline Scene floorScene(const Light& light,
+                        const Material& material = plainMaterial(Color(0.8f))) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 3, 3), Vec3(0, 0, 0), Vec3(0, 1, 0), 50.0f, 32, 24};
+    scene.camera =
+        CameraSettings{Vec3(0, 3, 3), Vec3(0, 0, 0), Vec3(0, 1, 0), 50.0f, 32, 24};
     scene.ambientIntensity = Color(0.2f);
     scene.background = Color(0.1f, 0.2f, 0.3f);
     scene.materials = {material};
@@ -91,7 +96,8 @@ inline std::string sceneErrorOf(const std::string& text) {
 
 inline double maxChannel(const Image& image) {
     double m = 0.0;
-    for (const Color& c : image.pixels()) m = std::max({m, double(c.r), double(c.g), double(c.b)});
+    for (const Color& c : image.pixels())
+        m = std::max({m, double(c.r), double(c.g), double(c.b)});
     return m;
 }
 

@@ -9,14 +9,14 @@
 // Expected: a mesh, or an illum::SceneError / illum::Error. Anything else (another
 // exception, a crash, UB, a leak, a hang, a huge allocation) is a finding.
 
+#include <zlib.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
-
-#include <zlib.h>
 
 #include "engine/core/error.h"
 #include "engine/scene/material.h"

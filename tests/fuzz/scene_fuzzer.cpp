@@ -10,17 +10,16 @@
 // file outside that directory; and so are scenes with very large spheres and
 // checkerboards (see skipInput).
 
-#include <cstddef>
+#include <zlib.h>
+
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <zlib.h>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
 #include "engine/scene/scene_file.h"
@@ -37,7 +36,8 @@ constexpr double kMaxFuzzTriangles = 1 << 20;
 
 bool skipInput(const nlohmann::json& root) {
     double triangles = 0;
-    // A size over the parser's limit is refused before anything is made: it costs nothing.
+    // A size over the parser's limit is refused before anything is made: it costs
+    // nothing.
     auto size = [](const nlohmann::json& json, double limit) {
         double x = json.is_number() ? std::abs(json.get<double>()) : 0.0;
         return x <= limit ? x : 0.0;
@@ -93,7 +93,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);
     // Text that is not JSON fails in parseSceneText's own parse before any file is
     // named; JSON that names a path with a separator is not run.
-    nlohmann::json json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    nlohmann::json json =
+        nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (!json.is_discarded() && skipInput(json)) return -1;  // not added to corpus
     try {
         illum::Scene scene = illum::parseSceneText(text, scenePath);

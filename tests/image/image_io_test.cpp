@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 
@@ -19,7 +19,8 @@ Image gradient(int width, int height) {
     Image image(width, height);
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
-            image.at(x, y) = Color(float(x) / (width - 1), float(y) / (height - 1), 0.25f);
+            image.at(x, y) =
+                Color(float(x) / (width - 1), float(y) / (height - 1), 0.25f);
         }
     }
     return image;
@@ -38,7 +39,8 @@ TEST(Srgb, TransferFunctionRoundTripsAndHitsKnownValues) {
     EXPECT_NEAR(linearToSrgb(0.5f), 0.735357f, 1e-5f);  // IEC 61966-2-1
     EXPECT_NEAR(linearToSrgb(0.002f), 0.002f * 12.92f, 1e-7f);
     EXPECT_FLOAT_EQ(linearToSrgb(7.0f), 1.0f);  // clamped
-    for (float v : {0.001f, 0.02f, 0.2f, 0.7f}) EXPECT_NEAR(srgbToLinear(linearToSrgb(v)), v, 1e-5f);
+    for (float v : {0.001f, 0.02f, 0.2f, 0.7f})
+        EXPECT_NEAR(srgbToLinear(linearToSrgb(v)), v, 1e-5f);
 }
 
 TEST(ImageIo, PngIsSrgbEncodedEightBit) {
@@ -54,7 +56,8 @@ TEST(ImageIo, PngIsSrgbEncodedEightBit) {
 }
 
 TEST(ImageIo, SixteenBitPngKeepsFinerSteps) {
-    std::string path8 = freshOutput("gradient8b.png"), path16 = freshOutput("gradient16.tif");
+    std::string path8 = freshOutput("gradient8b.png"),
+                path16 = freshOutput("gradient16.tif");
     Image image = gradient(64, 4);
     writeImage(path8, image, WriteOptions{8, {}});
     writeImage(path16, image, WriteOptions{16, {}});
@@ -62,7 +65,8 @@ TEST(ImageIo, SixteenBitPngKeepsFinerSteps) {
     for (int x = 0; x < 64; ++x) {
         for (int y = 0; y < 4; ++y) {
             Color c = image.at(x, y);
-            encoded.at(x, y) = Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
+            encoded.at(x, y) =
+                Color(linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b));
         }
     }
     double error8 = compareImages(readImage(path8), encoded).rmse;
@@ -85,8 +89,9 @@ TEST(ImageIo, MetadataIsStored) {
     for (const char* name : {"meta.png", "meta.exr"}) {
         std::string path = freshOutput(name);
         writeImage(path, gradient(4, 4),
-                   WriteOptions{8, {{"illum:scene", "scenes/x.json"},
-                                    {"illum:sceneHash", "fnv1a64:0123456789abcdef"}}});
+                   WriteOptions{8,
+                                {{"illum:scene", "scenes/x.json"},
+                                 {"illum:sceneHash", "fnv1a64:0123456789abcdef"}}});
         std::map<std::string, std::string> metadata;
         for (const auto& [key, value] : readImageMetadata(path)) metadata[key] = value;
         EXPECT_EQ(metadata["illum:scene"], "scenes/x.json") << name;
@@ -137,7 +142,8 @@ TEST(ImageIo, NamedChannelsRoundTrip) {
     std::vector<std::string> names = readChannelNames(path);
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"depthCutoffs", "secondaryRays"}));
-    EXPECT_THROW(writeNamedChannels(freshOutput("channels.png"), 1, 1, {"a"}, {0}, {}), Error);
+    EXPECT_THROW(writeNamedChannels(freshOutput("channels.png"), 1, 1, {"a"}, {0}, {}),
+                 Error);
 }
 
 TEST(Compare, IdenticalPassesAndDifferentFails) {

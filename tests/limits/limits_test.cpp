@@ -24,9 +24,10 @@ constexpr uintmax_t k100GB = uintmax_t(100) * 1000 * 1000 * 1000;
 
 // A private directory under the system temporary directory, removed at the end.
 class TempDir {
-public:
+  public:
     TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "illum-limits-XXXXXX").string();
+        std::string pattern =
+            (fs::temp_directory_path() / "illum-limits-XXXXXX").string();
         if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
         path_ = pattern;
     }
@@ -36,7 +37,7 @@ public:
     }
     const fs::path& path() const { return path_; }
 
-private:
+  private:
     fs::path path_;
 };
 
@@ -60,7 +61,8 @@ SceneError sceneError(const std::string& text, const std::string& path = "limits
 std::string withObject(const std::string& object) {
     return R"({"camera": {"eye": [0, 1, 5], "lookAt": [0, 0, 0]},
                "materials": {"a": {}, "b": {"diffuse": 0.1}},
-               "objects": [)" + object + "]}";
+               "objects": [)" +
+           object + "]}";
 }
 
 TEST(Limits, AMillionByAMillionImageIsRefused) {
@@ -90,19 +92,21 @@ TEST(Limits, ABillionSegmentSphereIsRefused) {
 TEST(Limits, HugeCheckerboardDivisionsAreRefused) {
     for (const char* divisions : {"[1e9, 1e9]", "[1025, 1]", "[1, 1e300]"}) {
         SceneError error = sceneError(withObject(
-            std::string(R"({"type": "checkerboard", "materials": ["a", "b"], "divisions": )") +
+            std::string(
+                R"({"type": "checkerboard", "materials": ["a", "b"], "divisions": )") +
             divisions + "}"));
         EXPECT_EQ(error.key(), "objects[0].divisions") << divisions;
-        EXPECT_EQ(error.message().rfind("expected [nx, nz] of integers in 1..1024", 0), 0u)
+        EXPECT_EQ(error.message().rfind("expected [nx, nz] of integers in 1..1024", 0),
+                  0u)
             << error.message();
     }
 }
 
 TEST(Limits, TheLargestCheckerboardLoads) {
-    Scene scene = parseSceneText(
-        withObject(R"({"type": "checkerboard", "materials": ["a", "b"],
+    Scene scene =
+        parseSceneText(withObject(R"({"type": "checkerboard", "materials": ["a", "b"],
                        "divisions": [1024, 1024]})"),
-        "limits.json");
+                       "limits.json");
     EXPECT_EQ(scene.triangleCount(), 2u * 1024 * 1024);
 }
 
@@ -139,7 +143,8 @@ TEST(Limits, A100GBMeshNamedByASceneIsRefused) {
 
 TEST(Limits, AMeshOneByteOverTwoGiBIsRefused) {
     TempDir dir;
-    fs::path mesh = sparseFile(dir.path() / "over.obj", "v 0 0 0\n", (uintmax_t(2) << 30) + 1);
+    fs::path mesh =
+        sparseFile(dir.path() / "over.obj", "v 0 0 0\n", (uintmax_t(2) << 30) + 1);
     Scene scene;
     try {
         loadObjMesh(mesh.string(), Mat4(1.0f), "objects[0]", scene);

@@ -2,7 +2,6 @@
 // path (tests/crosscheck compares the two).
 
 #include "engine/raster/render_raster.h"
-#include "engine/scene/settings.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include <utility>
 
 #include "engine/scene/camera.h"
+#include "engine/scene/settings.h"
 #include "engine/shading/phong.h"
 #include "tests/test_scenes.h"
 
@@ -485,7 +485,8 @@ TEST(RasterRender, AnalyticSpheresAreTessellatedPhongMeshes) {
     EXPECT_EQ(a.stats.triangles, b.stats.triangles);
     for (size_t i = 0; i < a.primitiveIds.size(); ++i) {
         uint32_t expected = b.primitiveIds[i] >= 2 && b.primitiveIds[i] != kNoPrimitive
-                                ? 2u : b.primitiveIds[i];
+                                ? 2u
+                                : b.primitiveIds[i];
         ASSERT_EQ(a.primitiveIds[i], expected) << i;
     }
     for (size_t i = 0; i < a.image.pixels().size(); ++i) {
@@ -499,7 +500,8 @@ TEST(RasterRender, AnalyticSpheresAreTessellatedPhongMeshes) {
 TEST(RasterRender, AMeshsMethodIsUnchangedBesideTheSpheresPhong) {
     // The spheres' Phong carries more per corner than Gouraud or fast Phong with one
     // light; the mesh beside them must read its own corner values all the same.
-    for (ShadingMode shading : {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::FastPhong}) {
+    for (ShadingMode shading :
+         {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::FastPhong}) {
         Scene alone = emptyScene();
         alone.materials = {plastic()};
         alone.meshes = {rectangle(-3, 3, -3, 3, -2.0f, 0)};
@@ -512,7 +514,8 @@ TEST(RasterRender, AMeshsMethodIsUnchangedBesideTheSpheresPhong) {
         int compared = 0;
         for (size_t i = 0; i < b.primitiveIds.size(); ++i) {
             if (b.primitiveIds[i] >= 2) continue;  // the sphere or the background
-            ASSERT_EQ(a.image.pixels()[i], b.image.pixels()[i]) << name(shading) << " " << i;
+            ASSERT_EQ(a.image.pixels()[i], b.image.pixels()[i])
+                << name(shading) << " " << i;
             ++compared;
         }
         EXPECT_GT(compared, kSize * kSize / 4);

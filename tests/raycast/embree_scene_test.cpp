@@ -27,8 +27,8 @@ TEST(EmbreeScene, CountsWhatEmbreeAndTheRecordsHold) {
     EmbreeScene embree(scene);
     size_t triangles = scene.triangleCount();
     EXPECT_EQ(embree.recordBytes(), triangles * sizeof(TriangleRecord));
-    // At least the vertex buffer Embree was given and a node per 4 triangles; at most what
-    // docs/performance.md would call absurd.
+    // At least the vertex buffer Embree was given and a node per 4 triangles; at most
+    // what docs/performance.md would call absurd.
     size_t vertices = 0;
     for (const TriangleMesh& mesh : scene.meshes) vertices += mesh.positions.size();
     EXPECT_GT(embree.embreeBytes(), vertices * 12 + triangles / 4 * 64);
@@ -41,10 +41,12 @@ TEST(EmbreeScene, CompactLayoutIsSmallerAndRendersTheSameImage) {
     Scene fast = bunnyScene(BvhLayout::Fast), compact = bunnyScene(BvhLayout::Compact);
     EmbreeScene fastBvh(fast), compactBvh(compact);
     EXPECT_LT(compactBvh.embreeBytes(), fastBvh.embreeBytes());
-    Image a = renderRaycast(fast, fastBvh).image, b = renderRaycast(compact, compactBvh).image;
+    Image a = renderRaycast(fast, fastBvh).image,
+          b = renderRaycast(compact, compactBvh).image;
     ASSERT_EQ(a.pixels().size(), b.pixels().size());
     EXPECT_EQ(std::memcmp(a.pixels().data(), b.pixels().data(),
-                          a.pixels().size() * sizeof(Color)), 0);
+                          a.pixels().size() * sizeof(Color)),
+              0);
 }
 
 }  // namespace

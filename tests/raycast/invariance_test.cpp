@@ -25,18 +25,22 @@ struct Placement {
 std::string sceneText(const Placement& at) {
     auto point = [&](double x, double y, double z) {
         char text[160];
-        std::snprintf(text, sizeof text, "[%.17g, %.17g, %.17g]", x * at.scale + at.offsetX,
-                      y * at.scale + at.offsetY, z * at.scale + at.offsetZ);
+        std::snprintf(text, sizeof text, "[%.17g, %.17g, %.17g]",
+                      x * at.scale + at.offsetX, y * at.scale + at.offsetY,
+                      z * at.scale + at.offsetZ);
         return std::string(text);
     };
     auto length = [&](double v) { return std::to_string(v * at.scale); };
-    std::string size2 = std::string("[").append(length(12)).append(", ").append(length(12)) + "]";
+    std::string size2 =
+        std::string("[").append(length(12)).append(", ").append(length(12)) + "]";
     return R"({
-      "camera": {"eye": )" + point(0, 2, 7) + R"(, "lookAt": )" + point(0, 0.7, 0) + R"(,
+      "camera": {"eye": )" +
+           point(0, 2, 7) + R"(, "lookAt": )" + point(0, 0.7, 0) + R"(,
                  "fovY": 40, "width": 160, "height": 120},
       "ambient": 0.25, "background": [0.2, 0.3, 0.5],
       "render": {"spp": 1, "maxDepth": 8},
-      "lights": [{"type": "point", "intensity": 0.9, "position": )" + point(3, 6, 4) + R"(}],
+      "lights": [{"type": "point", "intensity": 0.9, "position": )" +
+           point(3, 6, 4) + R"(}],
       "materials": {
         "dark": {"ambient": 0.1, "diffuse": 0.15},
         "light": {"ambient": 0.9, "diffuse": 0.8},
@@ -44,15 +48,21 @@ std::string sceneText(const Placement& at) {
                   "transparency": 0.9, "refractiveIndex": 1.5}
       },
       "objects": [
-        {"type": "checkerboard", "size": )" + size2 + R"(, "divisions": [12, 12],
-         "materials": ["dark", "light"], "transform": {"translate": )" + point(0, 0, 0) + R"(}},
-        {"type": "sphere", "center": )" + point(-1, 1, 0) + R"(, "radius": )" + length(1) + R"(,
+        {"type": "checkerboard", "size": )" +
+           size2 + R"(, "divisions": [12, 12],
+         "materials": ["dark", "light"], "transform": {"translate": )" +
+           point(0, 0, 0) + R"(}},
+        {"type": "sphere", "center": )" +
+           point(-1, 1, 0) + R"(, "radius": )" + length(1) + R"(,
          "material": "glass"},
-        {"type": "box", "size": [)" + length(1.2) + ", " + length(1.8) + ", " + length(0.5) + R"(],
+        {"type": "box", "size": [)" +
+           length(1.2) + ", " + length(1.8) + ", " + length(0.5) + R"(],
          "material": "glass",
-         "transform": {"rotate": [0, 35, 0], "translate": )" + point(1.4, 0.9, 0.4) + R"(}}
+         "transform": {"rotate": [0, 35, 0], "translate": )" +
+           point(1.4, 0.9, 0.4) + R"(}}
       ],
-      "fog": {"density": )" + std::to_string(0.04 / at.scale) + R"(, "color": 0.7}
+      "fog": {"density": )" +
+           std::to_string(0.04 / at.scale) + R"(, "color": 0.7}
     })";
 }
 
@@ -79,11 +89,12 @@ TEST_P(Invariance, RendersTheSamePictureAsAtUnitScaleAndOrigin) {
     EXPECT_GE(comparison.psnr, 40.0) << "RMSE " << comparison.rmse;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    MovedAndScaled, Invariance,
-    ::testing::Values(Placement{1.0, 1e5, 0.0, 0.0}, Placement{1.0, 1e5, -1e5, 1e5},
-                      Placement{1e-3, 0.0, 0.0, 0.0}, Placement{1e3, 0.0, 0.0, 0.0},
-                      Placement{1e-3, 1e5, 0.0, 1e5}));
+INSTANTIATE_TEST_SUITE_P(MovedAndScaled, Invariance,
+                         ::testing::Values(Placement{1.0, 1e5, 0.0, 0.0},
+                                           Placement{1.0, 1e5, -1e5, 1e5},
+                                           Placement{1e-3, 0.0, 0.0, 0.0},
+                                           Placement{1e3, 0.0, 0.0, 0.0},
+                                           Placement{1e-3, 1e5, 0.0, 1e5}));
 
 }  // namespace
 }  // namespace illum

@@ -12,9 +12,9 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
-#include "tools/scene_features.h"
 #include "engine/scene/scene_file.h"
 #include "tests/test_support.h"
+#include "tools/scene_features.h"
 
 namespace illum {
 namespace {
@@ -56,7 +56,8 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
         Image full = renderRaycast(scene, embree).image;
         for (const FeatureCase& c : kFeatures) {
             Image without = renderRaycastWithFeatures(scene, embree, {},
-                                                      kAllModelFeatures & ~c.feature).image;
+                                                      kAllModelFeatures & ~c.feature)
+                                .image;
             bool uses = (used & c.feature) != 0;
             EXPECT_EQ(sameBytes(full, without), !uses)
                 << GetParam() << ", shading " << int(shading) << ": " << c.name
@@ -64,7 +65,8 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
                          : " is not used, yet leaving it out changed the image");
         }
         if (used == 0) {
-            EXPECT_TRUE(sameBytes(full, renderRaycastWithFeatures(scene, embree, {}, 0).image));
+            EXPECT_TRUE(
+                sameBytes(full, renderRaycastWithFeatures(scene, embree, {}, 0).image));
         }
     }
 }
@@ -79,8 +81,9 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, ModelFeaturePaths,
 
 TEST(ModelFeaturePaths, ExampleScenesCoverEveryFeatureBothWays) {
     uint32_t usedSomewhere = 0, unusedSomewhere = 0;
-    for (const char* name : {"bunny", "attenuation-row", "spotlight-stage",
-                             "glass-sphere-fog", "fog-density-0.2", "water-tank", "default"}) {
+    for (const char* name :
+         {"bunny", "attenuation-row", "spotlight-stage", "glass-sphere-fog",
+          "fog-density-0.2", "water-tank", "default"}) {
         for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::Gouraud}) {
             uint32_t used = sceneFeatures(smallScene(name, shading)).usedModelFeatures();
             usedSomewhere |= used;
@@ -96,7 +99,8 @@ TEST(ModelFeaturePaths, AnUncompiledCombinationIsRefused) {
     Scene scene = smallScene("bunny", ShadingMode::Phong);
     EmbreeScene embree(scene);
     // Only fog: not one of the compiled paths.
-    EXPECT_THROW(renderRaycastWithFeatures(scene, embree, {}, kFog), std::invalid_argument);
+    EXPECT_THROW(renderRaycastWithFeatures(scene, embree, {}, kFog),
+                 std::invalid_argument);
 }
 #endif
 
@@ -106,7 +110,8 @@ TEST(ModelFeaturePaths, AnUncompiledCombinationIsRefused) {
 TEST(ModelFeaturePaths, SkippedAttenuationIsExactlyUnitAttenuation) {
     Scene scene = smallScene("bunny", ShadingMode::Phong);
     auto attenuateAll = [&](Attenuation attenuation) {
-        for (Light& light : scene.lights) std::get<PointLight>(light).attenuation = attenuation;
+        for (Light& light : scene.lights)
+            std::get<PointLight>(light).attenuation = attenuation;
         ASSERT_EQ(sceneFeatures(scene).attenuatedLights,
                   attenuation.isNone() ? 0u : scene.lights.size());
     };

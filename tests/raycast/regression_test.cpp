@@ -1,10 +1,10 @@
-// Regression renders: scenes/<name>.json rendered small against tests/reference/<name>.png.
-// Tolerance (OIIO testsuite style, on sRGB-encoded values in [0, 1]): at most 0.1% of
-// the channel values may differ by more than 0.004 (one 8-bit step), and the RMSE must
-// stay under 0.004. Silhouette pixels may flip between hit and miss under another CPU's
-// floating point, hence no per-value hard limit; 0.1% still catches a 5% change of one
-// light on a scene whose objects cover a tenth of the image. `illum_tests --update-references`
-// rewrites the references.
+// Regression renders: scenes/<name>.json rendered small against
+// tests/reference/<name>.png. Tolerance (OIIO testsuite style, on sRGB-encoded values in
+// [0, 1]): at most 0.1% of the channel values may differ by more than 0.004 (one 8-bit
+// step), and the RMSE must stay under 0.004. Silhouette pixels may flip between hit and
+// miss under another CPU's floating point, hence no per-value hard limit; 0.1% still
+// catches a 5% change of one light on a scene whose objects cover a tenth of the image.
+// `illum_tests --update-references` rewrites the references.
 
 #include <gtest/gtest.h>
 
@@ -26,13 +26,16 @@ struct RegressionCase {
     int width;
 };
 
-void PrintTo(const RegressionCase& c, std::ostream* out) { *out << c.scene << " at width " << c.width; }
+void PrintTo(const RegressionCase& c, std::ostream* out) {
+    *out << c.scene << " at width " << c.width;
+}
 
 class Regression : public ::testing::TestWithParam<RegressionCase> {};
 
 TEST_P(Regression, MatchesReferenceImage) {
     const RegressionCase& c = GetParam();
-    Scene scene = parseSceneFile(testing::sourcePath(std::string("scenes/") + c.scene + ".json"));
+    Scene scene =
+        parseSceneFile(testing::sourcePath(std::string("scenes/") + c.scene + ".json"));
     int height = std::max(1, scene.camera.height * c.width / scene.camera.width);
     scene.camera.width = c.width;
     scene.camera.height = height;
@@ -41,16 +44,19 @@ TEST_P(Regression, MatchesReferenceImage) {
 
     std::filesystem::create_directories(ILLUM_TEST_OUTPUT_DIR);
     std::string actualPath = testing::outputPath(std::string(c.scene) + ".actual.png");
-    std::string referencePath = testing::sourcePath(std::string("tests/reference/") + c.scene + ".png");
+    std::string referencePath =
+        testing::sourcePath(std::string("tests/reference/") + c.scene + ".png");
     writeImage(actualPath, result.image, {});
     if (testing::updateReferences()) {
-        std::filesystem::create_directories(std::filesystem::path(referencePath).parent_path());
+        std::filesystem::create_directories(
+            std::filesystem::path(referencePath).parent_path());
         std::filesystem::copy_file(actualPath, referencePath,
                                    std::filesystem::copy_options::overwrite_existing);
         GTEST_SKIP() << "reference rewritten: " << referencePath;
     }
     ASSERT_TRUE(std::filesystem::exists(referencePath))
-        << "no reference image " << referencePath << "; run illum_tests --update-references";
+        << "no reference image " << referencePath
+        << "; run illum_tests --update-references";
 
     Image actual = readImage(actualPath), expected = readImage(referencePath);
     CompareThresholds thresholds;
@@ -69,26 +75,22 @@ TEST_P(Regression, MatchesReferenceImage) {
         << "% of values over 0.004; see " << actualPath << " and the .diff.png beside it";
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Regression,
-                         ::testing::Values(RegressionCase{"default", 240},
-                                           RegressionCase{"cornell-box", 128},
-                                           RegressionCase{"spotlight-stage", 200},
-                                           RegressionCase{"attenuation-row", 240},
-                                           RegressionCase{"glass-sphere-fog", 200},
-                                           RegressionCase{"glass-slab", 200},
-                                           RegressionCase{"water-tank", 240},
-                                           RegressionCase{"glass-block-tir", 200},
-                                           RegressionCase{"fog-density-0", 192},
-                                           RegressionCase{"fog-density-0.05", 192},
-                                           RegressionCase{"fog-density-0.2", 192},
-                                           RegressionCase{"fog-density-1", 192}),
-                         [](const auto& info) {
-                             std::string name = info.param.scene;
-                             // Test names take letters, digits and '_' only.
-                             std::replace(name.begin(), name.end(), '-', '_');
-                             std::replace(name.begin(), name.end(), '.', '_');
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, Regression,
+    ::testing::Values(
+        RegressionCase{"default", 240}, RegressionCase{"cornell-box", 128},
+        RegressionCase{"spotlight-stage", 200}, RegressionCase{"attenuation-row", 240},
+        RegressionCase{"glass-sphere-fog", 200}, RegressionCase{"glass-slab", 200},
+        RegressionCase{"water-tank", 240}, RegressionCase{"glass-block-tir", 200},
+        RegressionCase{"fog-density-0", 192}, RegressionCase{"fog-density-0.05", 192},
+        RegressionCase{"fog-density-0.2", 192}, RegressionCase{"fog-density-1", 192}),
+    [](const auto& info) {
+        std::string name = info.param.scene;
+        // Test names take letters, digits and '_' only.
+        std::replace(name.begin(), name.end(), '-', '_');
+        std::replace(name.begin(), name.end(), '.', '_');
+        return name;
+    });
 
 }  // namespace
 }  // namespace illum

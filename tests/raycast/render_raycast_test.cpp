@@ -18,7 +18,8 @@ constexpr int kSize = 65;  // odd: the centre pixel's ray runs along the view ax
 
 Scene oneSphereScene() {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 0, 5), Vec3(0.0f), Vec3(0, 1, 0), 30.0f, kSize, kSize};
+    scene.camera =
+        CameraSettings{Vec3(0, 0, 5), Vec3(0.0f), Vec3(0, 1, 0), 30.0f, kSize, kSize};
     scene.ambientIntensity = Color(0.2f, 0.3f, 0.4f);
     scene.background = Color(0.05f, 0.1f, 0.15f);
     Material material;
@@ -52,7 +53,8 @@ void expectNear(const Color& actual, const Color& expected, float relative = 2e-
 
 TEST(RaycastRender, PixelWhereNormalPointsAtThePointLight) {
     Scene scene = oneSphereScene();
-    PointLight light{Color(4.0f, 3.0f, 2.0f), Vec3(0, 0, 10), Attenuation{1.0f, 0.1f, 0.01f}};
+    PointLight light{Color(4.0f, 3.0f, 2.0f), Vec3(0, 0, 10),
+                     Attenuation{1.0f, 0.1f, 0.01f}};
     scene.lights = {light};
     RenderResult result = renderRaycast(scene);
     // The centre ray meets (0, 0, 1): N = L = V = +z, R = +z, distance 9.
@@ -67,8 +69,9 @@ TEST(RaycastRender, PixelWhereNormalPointsAtThePointLight) {
 
 TEST(RaycastRender, PixelInsideASpotConeNearItsEdge) {
     Scene scene = oneSphereScene();
-    SpotLight spot{Color(2.0f), Vec3(0, 0, 6), Vec3(0, 0, -1), std::cos(radians(8.0f)), 3.0f,
-                   Attenuation{1.0f, 0.0f, 0.02f}};
+    SpotLight spot{Color(2.0f),    Vec3(0, 0, 6),
+                   Vec3(0, 0, -1), std::cos(radians(8.0f)),
+                   3.0f,           Attenuation{1.0f, 0.0f, 0.02f}};
     scene.lights = {spot};
     RenderResult result = renderRaycast(scene);
     const Material& m = scene.materials[0];
@@ -86,7 +89,8 @@ TEST(RaycastRender, PixelInsideASpotConeNearItsEdge) {
             float nDotL = glm::dot(normal, toLight);
             Vec3 mirror = 2.0f * nDotL * normal - toLight;
             float vDotR = std::max(glm::dot(toViewer, mirror), 0.0f);
-            expected += std::pow(cosAlpha, 3.0f) / (1.0f + 0.02f * d * d) * spot.intensity *
+            expected += std::pow(cosAlpha, 3.0f) / (1.0f + 0.02f * d * d) *
+                        spot.intensity *
                         (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
             // Near the edge: within one degree of theta_e.
             if (std::acos(cosAlpha) > radians(7.0f)) ++litInside;
@@ -152,7 +156,8 @@ TEST(RaycastRender, SupersamplingAveragesInsideThePixel) {
 TEST(RaycastRender, PrimitiveIdsAndDepthForEachPixelCentre) {
     Scene scene = oneSphereScene();
     scene.lights = {DirectionalLight{Color(1.0f), Vec3(0, 0, -1)}};
-    TriangleMesh wall = makeQuad(Vec2(20, 20), 0);  // y = 0 plane; turn it to face +z at z = -3
+    TriangleMesh wall =
+        makeQuad(Vec2(20, 20), 0);  // y = 0 plane; turn it to face +z at z = -3
     for (Vec3& p : wall.positions) p = Vec3(p.x, p.z, -3.0f);
     for (Vec3& n : wall.normals) n = Vec3(0, 0, 1);
     TriangleMesh first = tessellateSphere(Vec3(30, 0, 0), 1.0f, 8, 0);  // out of view
@@ -166,7 +171,8 @@ TEST(RaycastRender, PrimitiveIdsAndDepthForEachPixelCentre) {
         uint32_t sphereId = uint32_t(first.triangleCount() + wall.triangleCount());
         size_t centre = size_t(kSize / 2) * kSize + kSize / 2;
         EXPECT_EQ(result.primitiveIds[centre], sphereId);  // the analytic sphere
-        EXPECT_NEAR(result.depth[centre], 4.0f, 1e-5f);     // eye at z = 5, sphere front z = 1
+        EXPECT_NEAR(result.depth[centre], 4.0f,
+                    1e-5f);  // eye at z = 5, sphere front z = 1
         uint32_t corner = result.primitiveIds[0];
         EXPECT_GE(corner, uint32_t(first.triangleCount()));  // the wall's two triangles
         EXPECT_LT(corner, sphereId);

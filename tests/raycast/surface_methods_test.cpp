@@ -1,5 +1,5 @@
-// Lecture 07 §IX in the ray-cast path: flat, Gouraud and Phong on one triangle, each pixel
-// against the method's definition evaluated here with the model written out again.
+// Lecture 07 §IX in the ray-cast path: flat, Gouraud and Phong on one triangle, each
+// pixel against the method's definition evaluated here with the model written out again.
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,8 @@ namespace illum {
 namespace {
 
 constexpr int kSize = 48;
-const PointLight kLight{Color(1.5f, 1.2f, 1.0f), Vec3(-1, 2, 3), Attenuation{1, 0.05f, 0.01f}};
+const PointLight kLight{Color(1.5f, 1.2f, 1.0f), Vec3(-1, 2, 3),
+                        Attenuation{1, 0.05f, 0.01f}};
 
 Material plastic() {
     Material m;
@@ -28,12 +29,14 @@ Material plastic() {
 // One triangle facing the camera, its vertex normals tilted apart so the methods differ.
 Scene triangleScene(ShadingMode shading) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 0, 4), Vec3(0.0f), Vec3(0, 1, 0), 40.0f, kSize, kSize};
+    scene.camera =
+        CameraSettings{Vec3(0, 0, 4), Vec3(0.0f), Vec3(0, 1, 0), 40.0f, kSize, kSize};
     scene.ambientIntensity = Color(0.3f);
     scene.materials = {plastic()};
     TriangleMesh mesh;
     mesh.positions = {Vec3(-1.2f, -1, 0), Vec3(1.2f, -1, -0.3f), Vec3(0, 1.2f, 0.2f)};
-    mesh.normals = {glm::normalize(Vec3(-0.5f, -0.3f, 1)), glm::normalize(Vec3(0.6f, -0.2f, 1)),
+    mesh.normals = {glm::normalize(Vec3(-0.5f, -0.3f, 1)),
+                    glm::normalize(Vec3(0.6f, -0.2f, 1)),
                     glm::normalize(Vec3(0, 0.7f, 1))};
     mesh.triangles = {glm::uvec3(0, 1, 2)};
     mesh.materialIds = {0};
@@ -56,7 +59,8 @@ Color modelAt(const Scene& scene, Vec3 p, Vec3 n, Vec3 v) {
     float vDotR = std::max(glm::dot(v, mirror), 0.0f);
     float fRad = 1.0f / (1.0f + 0.05f * d + 0.01f * d * d);
     return intensity +
-           fRad * kLight.intensity * (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
+           fRad * kLight.intensity *
+               (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
 }
 
 struct Hit {
@@ -99,7 +103,8 @@ TEST(SurfaceMethods, FlatShadesTheCentroidWithTheFaceNormal) {
     const std::vector<Vec3>& p = scene.meshes[0].positions;
     Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
     Vec3 faceNormal = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
-    Color flat = modelAt(scene, centroid, faceNormal, glm::normalize(scene.camera.eye - centroid));
+    Color flat =
+        modelAt(scene, centroid, faceNormal, glm::normalize(scene.camera.eye - centroid));
     expectEveryCoveredPixel(scene, [&](const Hit&) { return flat; });
 }
 
@@ -140,14 +145,16 @@ TEST(SurfaceMethods, FastPhongInterpolatesNormalViewAndLightVectors) {
         float nDotL = glm::dot(n, l);
         if (nDotL <= 0.0f) return intensity;
         float vDotR = std::max(glm::dot(v, 2.0f * nDotL * n - l), 0.0f);
-        return intensity + attenuation * kLight.intensity *
-                               (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
+        return intensity +
+               attenuation * kLight.intensity *
+                   (m.diffuse * nDotL + m.specular * std::pow(vDotR, m.shininess));
     });
     // Not the same as Phong: positions are not re-evaluated per pixel.
     Scene phong = triangleScene(ShadingMode::Phong);
     Image a = renderRaycast(scene).image, b = renderRaycast(phong).image;
     double difference = 0.0;
-    for (size_t i = 0; i < a.pixels().size(); ++i) difference += glm::length(a.pixels()[i] - b.pixels()[i]);
+    for (size_t i = 0; i < a.pixels().size(); ++i)
+        difference += glm::length(a.pixels()[i] - b.pixels()[i]);
     EXPECT_GT(difference, 1e-3);
 }
 
@@ -157,7 +164,8 @@ TEST(SurfaceMethods, PhongEvaluatesTheModelWithTheInterpolatedNormal) {
     expectEveryCoveredPixel(scene, [&](const Hit& h) {
         Vec3 n = glm::normalize(h.w0 * mesh.normals[0] + h.u * mesh.normals[1] +
                                 h.v * mesh.normals[2]);
-        return modelAt(scene, h.position, n, glm::normalize(scene.camera.eye - h.position));
+        return modelAt(scene, h.position, n,
+                       glm::normalize(scene.camera.eye - h.position));
     });
 }
 
@@ -177,7 +185,8 @@ TEST(SurfaceMethods, BackFacesAreShadedFromTheViewersSide) {
 
 TEST(SurfaceMethods, FineTessellatedSphereMatchesTheAnalyticOne) {
     Scene analytic;
-    analytic.camera = CameraSettings{Vec3(0, 0, 4), Vec3(0.0f), Vec3(0, 1, 0), 35.0f, 64, 64};
+    analytic.camera =
+        CameraSettings{Vec3(0, 0, 4), Vec3(0.0f), Vec3(0, 1, 0), 35.0f, 64, 64};
     analytic.ambientIntensity = Color(0.2f);
     analytic.materials = {plastic()};
     analytic.lights = {kLight};

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
-#include <algorithm>
 
 #include "engine/math/transform.h"
 #include "engine/raycast/render_raycast.h"
@@ -33,7 +33,8 @@ TriangleMesh placed(TriangleMesh mesh, const Transform& transform) {
 // A striped back wall and floor behind a glass sphere and a tilted glass slab.
 Scene glassScene(float kt, float index) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 1.5f, 6), Vec3(0, 0.8f, 0), Vec3(0, 1, 0), 40.0f, 96, 64};
+    scene.camera =
+        CameraSettings{Vec3(0, 1.5f, 6), Vec3(0, 0.8f, 0), Vec3(0, 1, 0), 40.0f, 96, 64};
     scene.ambientIntensity = Color(0.3f);
     scene.background = Color(0.2f, 0.3f, 0.5f);
     scene.materials = {matte(Color(0.8f)), matte(Color(0.8f, 0.1f, 0.1f)),
@@ -41,12 +42,14 @@ Scene glassScene(float kt, float index) {
     scene.lights = {PointLight{Color(0.8f), Vec3(3, 5, 4), Attenuation{}}};
     scene.meshes.push_back(placed(makeQuad(Vec2(10, 10), 0), Transform{}));
     for (int i = -3; i <= 3; ++i) {
-        scene.meshes.push_back(placed(makeBox(Vec3(0.3f, 3, 0.1f), 1),
-                                      Transform{Vec3(0.8f * float(i), 1.5f, -2), Vec3(0.0f), Vec3(1.0f)}));
+        scene.meshes.push_back(
+            placed(makeBox(Vec3(0.3f, 3, 0.1f), 1),
+                   Transform{Vec3(0.8f * float(i), 1.5f, -2), Vec3(0.0f), Vec3(1.0f)}));
     }
     scene.spheres = {AnalyticSphere{"ball", Vec3(-0.8f, 1, 0), 0.9f, 2}};
-    scene.meshes.push_back(placed(makeBox(Vec3(1.2f, 1.6f, 0.4f), 2),
-                                  Transform{Vec3(1.3f, 0.9f, 0.5f), Vec3(0, 35, 0), Vec3(1.0f)}));
+    scene.meshes.push_back(
+        placed(makeBox(Vec3(1.2f, 1.6f, 0.4f), 2),
+               Transform{Vec3(1.3f, 0.9f, 0.5f), Vec3(0, 35, 0), Vec3(1.0f)}));
     return scene;
 }
 
@@ -108,16 +111,19 @@ TEST(Transmission, DepthLimitSeesTheBackgroundNeverBlack) {
     RenderResult limited = renderRaycast(scene, options);
     EXPECT_EQ(limited.stats.secondaryRays, 0u);
     EXPECT_GT(limited.stats.depthCutoffs, 0u);
-    // Where glass is seen: (1 - K_t) I_refl + K_t Tf background, I_refl the opaque shading.
+    // Where glass is seen: (1 - K_t) I_refl + K_t Tf background, I_refl the opaque
+    // shading.
     Scene opaque = scene;
     opaque.materials[2].transparency = 0.0f;
     Image reflected = renderRaycast(opaque).image;
-    uint32_t glassFirst = uint32_t(scene.triangleCount() - scene.meshes.back().triangleCount());
+    uint32_t glassFirst =
+        uint32_t(scene.triangleCount() - scene.meshes.back().triangleCount());
     int glassPixels = 0;
     for (size_t i = 0; i < limited.primitiveIds.size(); ++i) {
         uint32_t id = limited.primitiveIds[i];
         if (id == kNoPrimitive || id < glassFirst) {
-            EXPECT_EQ(limited.image.pixels()[i], reflected.pixels()[i]);  // opaque: untouched
+            EXPECT_EQ(limited.image.pixels()[i],
+                      reflected.pixels()[i]);  // opaque: untouched
             continue;
         }
         Color expected = 0.1f * reflected.pixels()[i] + 0.9f * scene.background;
@@ -156,13 +162,15 @@ TEST(Transmission, SameBytesAtAnyThreadCount) {
     one.threads = 1;
     two.threads = 2;
     Image a = renderRaycast(scene, one).image, b = renderRaycast(scene, two).image;
-    EXPECT_EQ(0, std::memcmp(a.pixels().data(), b.pixels().data(), a.pixels().size() * sizeof(Color)));
+    EXPECT_EQ(0, std::memcmp(a.pixels().data(), b.pixels().data(),
+                             a.pixels().size() * sizeof(Color)));
 }
 
 // An emissive wall facing the camera at distance d: only the fog formula is left.
 Scene wallScene(float distance) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 30.0f, 33, 33};
+    scene.camera =
+        CameraSettings{Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 30.0f, 33, 33};
     Material glow;
     glow.ambient = glow.diffuse = glow.specular = Color(0.0f);
     glow.emission = Color(0.9f, 0.5f, 0.1f);
@@ -192,7 +200,8 @@ TEST(Fog, WallAtKnownDistanceHasTheFormulasValue) {
     Color centre = image.at(16, 16);  // the ray along the axis: d exactly
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], expected[c], 1e-5f);
     // Off-axis pixels are farther, so foggier.
-    EXPECT_LT(glm::length(image.at(0, 0) - scene.fog.color), glm::length(centre - scene.fog.color));
+    EXPECT_LT(glm::length(image.at(0, 0) - scene.fog.color),
+              glm::length(centre - scene.fog.color));
 }
 
 TEST(Fog, VeryDenseFogIsTheFogColour) {
@@ -242,7 +251,8 @@ TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
         for (double margin : {1e-5, 1e-4, 1e-3, -1e-4}) {
             double sinTheta = (1.0 / index) * (1.0 + margin);  // past the critical angle
             Scene scene;
-            scene.camera = CameraSettings{Vec3(0.0f), Vec3(1, 0, 0), Vec3(0, 1, 0), 10.0f, 1, 1};
+            scene.camera =
+                CameraSettings{Vec3(0.0f), Vec3(1, 0, 0), Vec3(0, 1, 0), 10.0f, 1, 1};
             scene.materials = {testing::glassMaterial(0.9f, index)};
             Vec3 centre(0.0f, -float(sinTheta * radius), 0.0f);
             scene.spheres = {AnalyticSphere{"glass", centre, radius, 0}};
@@ -250,7 +260,8 @@ TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
             RenderOptions options;
             options.diagnostics = true;
             PathCounters path = renderRaycast(scene, options).diagnostics.at(0);
-            SCOPED_TRACE(::testing::Message() << "radius " << radius << " margin " << margin);
+            SCOPED_TRACE(::testing::Message()
+                         << "radius " << radius << " margin " << margin);
             if (margin > 0) {
                 EXPECT_EQ(path.totalInternalReflections, uint32_t(maxDepth));
                 EXPECT_EQ(path.secondaryRays, uint32_t(maxDepth));
@@ -268,7 +279,8 @@ TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
 // pane were not there, and it bends nothing whatever its refractive index.
 Scene paneInFog(std::optional<float> paneKt) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 1, 6), Vec3(0, 1, 0), Vec3(0, 1, 0), 50.0f, 64, 48};
+    scene.camera =
+        CameraSettings{Vec3(0, 1, 6), Vec3(0, 1, 0), Vec3(0, 1, 0), 50.0f, 64, 48};
     scene.ambientIntensity = Color(0.2f);
     scene.background = Color(0.1f, 0.1f, 0.3f);
     scene.lights = {PointLight{Color(0.9f), Vec3(2, 4, 5), Attenuation{}}};
@@ -276,14 +288,14 @@ Scene paneInFog(std::optional<float> paneKt) {
     pane.ambient = Color(0.3f, 0.1f, 0.1f);
     pane.diffuse = Color(0.4f, 0.2f, 0.2f);
     scene.materials = {matte(Color(0.7f)), matte(Color(0.2f, 0.6f, 0.2f)), pane};
-    scene.meshes.push_back(placed(makeCheckerboard(Vec2(12, 12), glm::ivec2(6, 6), 0, 1),
-                                  Transform{}));
+    scene.meshes.push_back(
+        placed(makeCheckerboard(Vec2(12, 12), glm::ivec2(6, 6), 0, 1), Transform{}));
     scene.meshes.push_back(placed(makeBox(Vec3(6, 3, 0.2f), 1),
                                   Transform{Vec3(0, 1.5f, -3), Vec3(0.0f), Vec3(1.0f)}));
     if (paneKt) {  // upright, facing the camera, covering part of the view
-        scene.meshes.push_back(placed(makeQuad(Vec2(2.5f, 1.6f), 2),
-                                      Transform{Vec3(0.4f, 1.2f, 2), Vec3(80, 10, 0),
-                                                Vec3(1.0f)}));
+        scene.meshes.push_back(
+            placed(makeQuad(Vec2(2.5f, 1.6f), 2),
+                   Transform{Vec3(0.4f, 1.2f, 2), Vec3(80, 10, 0), Vec3(1.0f)}));
     }
     scene.fog = Fog{0.15f, Color(0.6f, 0.6f, 0.65f), true};
     return scene;
@@ -333,8 +345,9 @@ TEST(ThinSheets, AMaterialMakesAClosedSlabThin) {
     Scene slab = paneInFog(std::nullopt);
     Material glass = testing::glassMaterial(1.0f, 1.5f);
     slab.materials.push_back(glass);
-    slab.meshes.push_back(placed(makeBox(Vec3(2.5f, 1.6f, 0.3f), 3),
-                                 Transform{Vec3(0.4f, 1.2f, 2), Vec3(0, 10, 0), Vec3(1.0f)}));
+    slab.meshes.push_back(
+        placed(makeBox(Vec3(2.5f, 1.6f, 0.3f), 3),
+               Transform{Vec3(0.4f, 1.2f, 2), Vec3(0, 10, 0), Vec3(1.0f)}));
     Image without = renderRaycast(paneInFog(std::nullopt)).image;
     // A closed slab is a medium: it refracts, and its inside is unfogged.
     EXPECT_GT(maxDifference(renderRaycast(slab).image, without), 0.01f);

@@ -24,8 +24,9 @@ TEST(Refract, TransmissionVectorObeysSnellsLaw) {
         Vec3 toIncident = randomUnit(random);
         if (glm::dot(normal, toIncident) < 0.0f) toIncident = -toIncident;
         if (i % 10 == 0) {  // grazing: cos(theta_i) towards 0
-            toIncident = glm::normalize(toIncident - glm::dot(toIncident, normal) * normal +
-                                        1e-6f * float(i % 7) * normal);
+            toIncident =
+                glm::normalize(toIncident - glm::dot(toIncident, normal) * normal +
+                               1e-6f * float(i % 7) * normal);
         }
         float eta = 0.05f * std::pow(400.0f, unit(random));  // 0.05 .. 20
         float nIncident = eta, nRefracted = 1.0f;
@@ -42,7 +43,8 @@ TEST(Refract, TransmissionVectorObeysSnellsLaw) {
         double sinR = glm::length(glm::dvec3(glm::cross(normal, *t)));
         EXPECT_NEAR(sinR, eta * sinI, 2e-4 * std::max(1.0, double(eta))) << "eta " << eta;
         // Coplanar with N and L.
-        EXPECT_NEAR(glm::dot(*t, glm::normalize(glm::cross(normal, toIncident))), 0.0f, 1e-4f);
+        EXPECT_NEAR(glm::dot(*t, glm::normalize(glm::cross(normal, toIncident))), 0.0f,
+                    1e-4f);
     }
     EXPECT_GT(refracted, 1000);
     EXPECT_GT(reflected, 1000);
@@ -60,7 +62,8 @@ TEST(Refract, EtaOneBendsNothing) {
 }
 
 TEST(Refract, AirToGlassAtFortyFiveDegrees) {
-    Vec3 normal(0, 0, 1), toIncident(std::sin(radians(45.0f)), 0, std::cos(radians(45.0f)));
+    Vec3 normal(0, 0, 1),
+        toIncident(std::sin(radians(45.0f)), 0, std::cos(radians(45.0f)));
     Vec3 t = *refract(toIncident, normal, 1.0f, 1.5f);
     EXPECT_NEAR(std::asin(-t.x) * 180.0 / kPi, 28.1255, 1e-3);  // sin r = sin 45 / 1.5
 }
@@ -84,10 +87,12 @@ TEST(Refract, SlabDisplacesTheRayParallel) {
         double i = radians(degrees);
         Vec3 direction(float(std::sin(i)), 0.0f, -float(std::cos(i)));  // down onto z = 0
         Vec3 inside = *refract(-direction, Vec3(0, 0, 1), 1.0f, n);
-        // Leaving through z = -thickness, normal +z on the inside's incoming side is... -(-z)
+        // Leaving through z = -thickness, normal +z on the inside's incoming side is...
+        // -(-z)
         Vec3 out = *refract(-inside, Vec3(0, 0, 1), n, 1.0f);
         EXPECT_NEAR(glm::length(out - direction), 0.0f, 1e-5f) << degrees;
-        Vec3 exit = inside * (thickness / -inside.z);  // from the entry point at the origin
+        Vec3 exit =
+            inside * (thickness / -inside.z);  // from the entry point at the origin
         Vec3 straight = direction * (thickness / -direction.z);
         double shift = glm::length(glm::cross(exit - straight, direction));
         double r = std::asin(std::sin(i) / n);
@@ -96,9 +101,9 @@ TEST(Refract, SlabDisplacesTheRayParallel) {
 }
 
 TEST(Fog, FactorIsExponentialInDistance) {
-    EXPECT_FLOAT_EQ(fogFactor(0.0f, 1e6f), 1.0f);  // rho = 0: no fog
+    EXPECT_FLOAT_EQ(fogFactor(0.0f, 1e6f), 1.0f);                 // rho = 0: no fog
     EXPECT_NEAR(fogFactor(0.25f, 4.0f), std::exp(-1.0f), 1e-7f);  // d = 1 / rho: e^-1
-    EXPECT_EQ(fogFactor(1e6f, 1.0f), 0.0f);                      // dense: all fog
+    EXPECT_EQ(fogFactor(1e6f, 1.0f), 0.0f);                       // dense: all fog
     Color fogged = applyFog(Color(1, 0, 0), 0.25f, Color(0, 0, 1));
     EXPECT_NEAR(glm::length(fogged - Color(0.25f, 0, 0.75f)), 0.0f, 1e-7f);
 }

@@ -1,4 +1,5 @@
-// The vectorized core against the scalar one: same model, pow differs by its stated error.
+// The vectorized core against the scalar one: same model, pow differs by its stated
+// error.
 
 #include "engine/shading/phong_lanes.h"
 
@@ -21,13 +22,14 @@ TEST(ShadeLanes, AgreesWithScalarShadeForEveryLightKind) {
     std::vector<Light> lights{
         PointLight{Color(1.0f, 0.5f, 0.25f), Vec3(2, 3, 4), Attenuation{1, 0.1f, 0.01f}},
         DirectionalLight{Color(0.3f, 0.6f, 0.9f), glm::normalize(Vec3(-1, -2, -1))},
-        SpotLight{Color(2.0f), Vec3(0, 5, 0), Vec3(0, -1, 0), std::cos(radians(40.0f)), 5.0f,
-                  Attenuation{0.5f, 0, 0.02f}},
+        SpotLight{Color(2.0f), Vec3(0, 5, 0), Vec3(0, -1, 0), std::cos(radians(40.0f)),
+                  5.0f, Attenuation{0.5f, 0, 0.02f}},
         SpotLight{Color(1.0f), Vec3(1, 4, 1), glm::normalize(Vec3(-0.2f, -1, 0)),
                   std::cos(radians(60.0f)), 0.0f, Attenuation{}}};
     for (int round = 0; round < 200; ++round) {
         for (SpecularForm form : {SpecularForm::Phong, SpecularForm::Halfway}) {
-            LightingEnvironment environment{lights, Color(0.2f, 0.3f, 0.1f), round % 3 == 0, form};
+            LightingEnvironment environment{lights, Color(0.2f, 0.3f, 0.1f),
+                                            round % 3 == 0, form};
             ShadingLanes lanes;
             std::vector<ShadingPoint> points(kShadingLanes);
             for (int lane = 0; lane < kShadingLanes; ++lane) {
@@ -38,7 +40,8 @@ TEST(ShadeLanes, AgreesWithScalarShadeForEveryLightKind) {
                 m.shininess = 1.0f + 200.0f * unit(random);
                 m.emission = Color(lane == 3 ? 0.5f : 0.0f);
                 m.specularForm = lane % 2 ? SpecularForm::Halfway : SpecularForm::Phong;
-                Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1, 4 * unit(random) - 2);
+                Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1,
+                              4 * unit(random) - 2);
                 Vec3 normal = randomUnit(random);
                 Vec3 toViewer = randomUnit(random);
                 if (glm::dot(normal, toViewer) < 0.0f) toViewer = -toViewer;

@@ -15,9 +15,11 @@ namespace {
 
 constexpr float kTolerance = 1e-5f;
 
-void expectColorNear(const Color& actual, const Color& expected, float tolerance = kTolerance) {
+void expectColorNear(const Color& actual, const Color& expected,
+                     float tolerance = kTolerance) {
     for (int c = 0; c < 3; ++c) {
-        EXPECT_NEAR(actual[c], expected[c], tolerance * std::max(1.0f, std::abs(expected[c])))
+        EXPECT_NEAR(actual[c], expected[c],
+                    tolerance * std::max(1.0f, std::abs(expected[c])))
             << "channel " << c;
     }
 }
@@ -49,7 +51,8 @@ DirectionalLight directionalFrom(Vec3 toLight, Color intensity) {
 TEST(Ambient, AloneIsKaTimesIa) {
     Material material = matte(Color(0.2f, 0.4f, 0.6f), Color(0.9f));
     material.emission = Color(0.0f);
-    expectColorNear(shadeAt(material, {}, Color(0.5f, 1.0f, 2.0f)), Color(0.1f, 0.4f, 1.2f));
+    expectColorNear(shadeAt(material, {}, Color(0.5f, 1.0f, 2.0f)),
+                    Color(0.1f, 0.4f, 1.2f));
 }
 
 TEST(Ambient, EmissionAdds) {
@@ -89,9 +92,9 @@ TEST(PhongSpecular, HighlightFollowsCosinePowerOfViewAngleFromR) {
         Vec3 toViewer = tilted(-30.0f + phi);
         for (float shininess : {1.0f, 8.0f, 100.0f}) {
             float expected = std::pow(std::cos(radians(phi)), shininess);
-            EXPECT_NEAR(specularFactor(SpecularForm::Phong, normal, toLight, toViewer,
-                                       shininess),
-                        expected, 1e-5f)
+            EXPECT_NEAR(
+                specularFactor(SpecularForm::Phong, normal, toLight, toViewer, shininess),
+                expected, 1e-5f)
                 << "phi " << phi << " n_s " << shininess;
         }
     }
@@ -115,7 +118,8 @@ TEST(PhongSpecular, ZeroWhenLightIsBehindTheSurface) {
 // Halfway: L at 40 and V at -20 degrees: H at 10 degrees from N.
 TEST(HalfwaySpecular, HighlightIsCosinePowerOfHalfwayAngle) {
     Vec3 normal(0, 0, 1);
-    for (auto [light, viewer] : {std::pair{40.0f, -20.0f}, {30.0f, 30.0f}, {60.0f, 0.0f}}) {
+    for (auto [light, viewer] :
+         {std::pair{40.0f, -20.0f}, {30.0f, 30.0f}, {60.0f, 0.0f}}) {
         float halfwayAngle = 0.5f * (light + viewer);
         for (float shininess : {1.0f, 20.0f}) {
             EXPECT_NEAR(specularFactor(SpecularForm::Halfway, normal, tilted(light),
@@ -141,8 +145,9 @@ TEST(Specular, ShadeAddsKsTimesFactorTimesLight) {
     Vec3 toLight = tilted(30.0f), toViewer = tilted(-10.0f);  // phi = 20 degrees
     Color light(2.0f);
     float cosIncidence = std::cos(radians(30.0f));
-    Color expected = light * (material.diffuse * cosIncidence +
-                              material.specular * std::pow(std::cos(radians(20.0f)), 10.0f));
+    Color expected =
+        light * (material.diffuse * cosIncidence +
+                 material.specular * std::pow(std::cos(radians(20.0f)), 10.0f));
     expectColorNear(shadeAt(material, {directionalFrom(toLight, light)}, Color(0.0f),
                             Vec3(0, 0, 1), Vec3(0.0f), toViewer),
                     expected);
@@ -154,8 +159,8 @@ TEST(Specular, MaterialFormIsOverriddenByTheEnvironment) {
     material.specularForm = SpecularForm::Phong;
     std::vector<Light> lights{directionalFrom(tilted(40.0f), Color(1.0f))};
     LightingEnvironment environment{lights, Color(0.0f), true, SpecularForm::Halfway};
-    Color intensity = shade(ShadingPoint{Vec3(0.0f), Vec3(0, 0, 1), Vec3(0, 0, 1), &material},
-                            environment);
+    Color intensity = shade(
+        ShadingPoint{Vec3(0.0f), Vec3(0, 0, 1), Vec3(0, 0, 1), &material}, environment);
     EXPECT_NEAR(intensity.r, std::cos(radians(20.0f)), 1e-6f);
 }
 
@@ -192,9 +197,10 @@ INSTANTIATE_TEST_SUITE_P(Coefficients, RadialAttenuation,
 TEST(RadialAttenuation, DirectionalLightsAreNotAttenuated) {
     Material material = matte(Color(0.0f), Color(1.0f));
     // Far along the light's direction makes no difference.
-    Color near = shadeAt(material, {directionalFrom(Vec3(0, 0, 1), Color(1.0f))}, Color(0.0f));
-    Color far = shadeAt(material, {directionalFrom(Vec3(0, 0, 1), Color(1.0f))}, Color(0.0f),
-                        Vec3(0, 0, 1), Vec3(0, 0, -1e6f));
+    Color near =
+        shadeAt(material, {directionalFrom(Vec3(0, 0, 1), Color(1.0f))}, Color(0.0f));
+    Color far = shadeAt(material, {directionalFrom(Vec3(0, 0, 1), Color(1.0f))},
+                        Color(0.0f), Vec3(0, 0, 1), Vec3(0, 0, -1e6f));
     expectColorNear(near, Color(1.0f));
     expectColorNear(far, Color(1.0f));
 }
@@ -206,15 +212,17 @@ struct SpotCase {
 };
 
 void PrintTo(const SpotCase& c, std::ostream* out) {
-    *out << "cutoff " << c.cutoffDegrees << " alpha " << c.alphaDegrees << " a_e " << c.exponent;
+    *out << "cutoff " << c.cutoffDegrees << " alpha " << c.alphaDegrees << " a_e "
+         << c.exponent;
 }
 
 class SpotLightCone : public ::testing::TestWithParam<SpotCase> {};
 
 TEST_P(SpotLightCone, InsideIsCosinePowerOutsideIsZero) {
     auto [cutoff, alpha, exponent] = GetParam();
-    SpotLight spot{Color(1.0f), Vec3(0, 0, 10), Vec3(0, 0, -1), std::cos(radians(cutoff)),
-                   exponent, Attenuation{1, 0, 0}};
+    SpotLight spot{Color(1.0f),    Vec3(0, 0, 10),
+                   Vec3(0, 0, -1), std::cos(radians(cutoff)),
+                   exponent,       Attenuation{1, 0, 0}};
     Vec3 position(10.0f * std::tan(radians(alpha)), 0.0f, 0.0f);
     Vec3 fromLight = glm::normalize(position - spot.position);
     float cosAlpha = std::cos(radians(alpha));
@@ -227,13 +235,14 @@ TEST_P(SpotLightCone, InsideIsCosinePowerOutsideIsZero) {
     expectColorNear(intensity, Color(0.1f + expected * cosAlpha), 1e-4f);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    InsideOnOutside, SpotLightCone,
-    ::testing::Values(SpotCase{30, 0, 0}, SpotCase{30, 20, 0}, SpotCase{30, 29.9f, 0},
-                      SpotCase{30, 30.1f, 0}, SpotCase{30, 45, 0}, SpotCase{30, 0, 1},
-                      SpotCase{30, 20, 1}, SpotCase{30, 29.9f, 1}, SpotCase{30, 31, 1},
-                      SpotCase{30, 0, 50}, SpotCase{30, 10, 50}, SpotCase{30, 29.9f, 50},
-                      SpotCase{30, 31, 50}));
+INSTANTIATE_TEST_SUITE_P(InsideOnOutside, SpotLightCone,
+                         ::testing::Values(SpotCase{30, 0, 0}, SpotCase{30, 20, 0},
+                                           SpotCase{30, 29.9f, 0}, SpotCase{30, 30.1f, 0},
+                                           SpotCase{30, 45, 0}, SpotCase{30, 0, 1},
+                                           SpotCase{30, 20, 1}, SpotCase{30, 29.9f, 1},
+                                           SpotCase{30, 31, 1}, SpotCase{30, 0, 50},
+                                           SpotCase{30, 10, 50}, SpotCase{30, 29.9f, 50},
+                                           SpotCase{30, 31, 50}));
 
 TEST(SpotLightCone, OnTheConeEdgeIsLit) {
     // cos(alpha) == cos(theta_e) exactly: inside by the chapter's >=.
@@ -244,7 +253,7 @@ TEST(SpotLightCone, OnTheConeEdgeIsLit) {
 
 TEST(SpotLightCone, OutsideTheConeLeavesAmbientOnly) {
     SpotLight spot{Color(5.0f), Vec3(0, 0, 10), Vec3(0, 0, -1), std::cos(radians(10.0f)),
-                   0.0f, Attenuation{}};
+                   0.0f,        Attenuation{}};
     Material material = matte(Color(0.3f), Color(1.0f));
     expectColorNear(shadeAt(material, {spot}, Color(0.5f), Vec3(0, 0, 1), Vec3(5, 0, 0)),
                     Color(0.15f));
@@ -255,11 +264,13 @@ TEST(MultipleLights, ColouredLightsSum) {
     std::vector<Light> lights{
         directionalFrom(Vec3(0, 0, 1), Color(1, 0, 0)),
         PointLight{Color(0, 2, 0), Vec3(0, 0, 2), Attenuation{0, 0, 1}},  // f = 1/4
-        SpotLight{Color(0, 0, 3), Vec3(0, 0, 1), Vec3(0, 0, -1), 0.5f, 2.0f, Attenuation{}},
+        SpotLight{Color(0, 0, 3), Vec3(0, 0, 1), Vec3(0, 0, -1), 0.5f, 2.0f,
+                  Attenuation{}},
     };
     Color ambient(0.2f, 0.4f, 0.6f);
-    Color expected = material.ambient * ambient +
-                     material.diffuse * (Color(1, 0, 0) + Color(0, 2, 0) * 0.25f + Color(0, 0, 3));
+    Color expected =
+        material.ambient * ambient +
+        material.diffuse * (Color(1, 0, 0) + Color(0, 2, 0) * 0.25f + Color(0, 0, 3));
     expectColorNear(shadeAt(material, lights, ambient), expected);
     // The sum is the sum of each light alone (minus the repeated ambient).
     Color sumOfSingles(0.0f);

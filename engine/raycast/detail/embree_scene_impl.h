@@ -29,5 +29,4 @@ struct EmbreeScene::Impl {
     }
 };
 
-
 }  // namespace illum

@@ -29,8 +29,10 @@ inline RTCRayHit embreeRayHit(const Ray& ray) {
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
-    return SurfaceHit{rayHit.hit.geomID, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                      rayHit.ray.tfar, Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
+    return SurfaceHit{
+        rayHit.hit.geomID, rayHit.hit.primID,
+        rayHit.hit.u,      rayHit.hit.v,
+        rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
 // The closest hit along `ray`, if any (one ray at a time: secondary rays).
@@ -52,14 +54,19 @@ inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packe
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
-    return SurfaceHit{packet.hit.geomID[lane], packet.hit.primID[lane], packet.hit.u[lane],
-                      packet.hit.v[lane], packet.ray.tfar[lane],
-                      Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
+    return SurfaceHit{
+        packet.hit.geomID[lane],
+        packet.hit.primID[lane],
+        packet.hit.u[lane],
+        packet.hit.v[lane],
+        packet.ray.tfar[lane],
+        Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
 }
 
 inline Ray packetLaneRay(const RTCRayHit16& packet, int lane) {
-    return Ray{Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
-               Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
+    return Ray{
+        Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
+        Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
 }
 
 }  // namespace illum
