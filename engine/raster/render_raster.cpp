@@ -192,7 +192,9 @@ class BandRenderer {
           sampleWidth_(context.width * context.perAxis),
           pixelRow0_(band * kTileSize),
           pixelRow1_(std::min(pixelRow0_ + kTileSize, context.height)),
-          lights_(context.lighting.lights.size()) {}
+          interpolated_(std::max(
+              cornerValueCount(ShadingMode::FastPhong, context.lighting.lights.size()),
+              cornerValueCount(ShadingMode::Phong, 0))) {}
 
     void render(RenderResult& result, std::atomic<uint64_t>& nonFinite) {
         int rows = (pixelRow1_ - pixelRow0_) * scale_;
@@ -216,7 +218,8 @@ class BandRenderer {
     template <typename Fragment>
     void rasterize(uint32_t id, int scale, bool attributes, Fragment&& fragment) {
         const PreparedTriangle& t = context_.triangles[id];
-        size_t count = attributes ? cornerValueCount(t.shading, lights_.size()) : 0;
+        size_t count =
+            attributes ? cornerValueCount(t.shading, context_.lighting.lights.size()) : 0;
         const float* source =
             context_.cornerAttributes.data() + size_t(id) * 3 * context_.stride;
         int rowBegin = pixelRow0_ * scale, rowEnd = pixelRow1_ * scale;
@@ -298,12 +301,12 @@ class BandRenderer {
     // Lecture 07 §IX: the method's intensity from the interpolated attributes.
     Color shadeFragment(const PreparedTriangle& t, const SpanWalker& walker) {
         if (t.shading == ShadingMode::Flat) return t.flat;
-        size_t count = cornerValueCount(t.shading, lights_.size());
-        interpolated_.resize(count);
+        // At most the scratch's size (the constructor's).
+        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
         for (size_t k = 0; k < count; ++k) interpolated_[k] = walker.attribute(k);
         if (t.shading != ShadingMode::Phong) {
             return shadeInterpolated(t.shading, interpolated_.data(), t.faceNormal,
-                                     *t.material, context_.lighting, lights_);
+                                     *t.material, context_.lighting);
         }
         Vec3 normal(interpolated_[0], interpolated_[1], interpolated_[2]);
         Vec3 position(interpolated_[3], interpolated_[4], interpolated_[5]);
@@ -357,7 +360,6 @@ class BandRenderer {
 
     const RasterContext& context_;
     int band_, scale_, sampleWidth_, pixelRow0_, pixelRow1_;
-    std::vector<LightVectors> lights_;
     std::vector<float> interpolated_;
     ScanConverter converter_;
     std::vector<float> mixed_[3];

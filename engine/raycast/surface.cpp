@@ -21,17 +21,15 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     }
     size_t count = cornerValueCount(context.shading, context.lighting.lights.size());
     thread_local std::vector<float> corners, interpolated;
-    thread_local std::vector<LightVectors> lights;
     corners.resize(3 * count);
     interpolated.resize(count);
-    lights.resize(context.lighting.lights.size());
     Color flat = shadeCorners(context.shading, triangle, context.lighting, context.eye,
                               corners.data());
     if (context.shading == ShadingMode::Flat) return flat;
     float weights[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
     interpolateCorners(corners.data(), count, weights, interpolated.data());
     return shadeInterpolated(context.shading, interpolated.data(), faceNormal,
-                             *triangle.material, context.lighting, lights);
+                             *triangle.material, context.lighting);
 }
 
 }  // namespace

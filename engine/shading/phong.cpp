@@ -15,21 +15,30 @@ float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
 
 namespace {
 
-// One light's term at a point with `material`, added to `intensity`.
-void addTerm(const Material& material, bool halfway, const Vec3& normal,
-             const Vec3& toViewer, const LightSample& sample, const Color& arriving,
-             Color& intensity) {
+// I_i times light i's visibility at the point.
+Color arrivingIntensity(const LightingEnvironment& environment,
+                        LightVisibility visibility, size_t i) {
+    Color intensity = lightIntensity(environment.lights[i]);
+    return visibility.empty() ? intensity : intensity * visibility[i];
+}
+
+// Light i's term at a point with `material`, added to `intensity`. An unlit light adds
+// exactly 0 in addLightTerm, so the scalar core skips it (and its pow) here.
+[[gnu::always_inline]] inline void addTerm(const Material& material, bool halfway,
+                                           const Vec3& normal, const Vec3& toViewer,
+                                           const LightSample& sample,
+                                           const LightingEnvironment& environment,
+                                           LightVisibility visibility, size_t i,
+                                           Color& intensity) {
+    float cosIncidence = normal.x * sample.toLightX + normal.y * sample.toLightY +
+                         normal.z * sample.toLightZ;
+    if (!(cosIncidence > 0.0f && sample.attenuation > 0.0f)) return;
+    Color arriving = arrivingIntensity(environment, visibility, i);
     addLightTerm(normal.x, normal.y, normal.z, toViewer.x, toViewer.y, toViewer.z, sample,
                  material.diffuse.r, material.diffuse.g, material.diffuse.b,
                  material.specular.r, material.specular.g, material.specular.b,
                  material.shininess, halfway, arriving.r, arriving.g, arriving.b,
-                 intensity.r, intensity.g, intensity.b);
-}
-
-Color arriving(const LightingEnvironment& environment, LightVisibility visibility,
-               size_t i) {
-    Color intensity = lightIntensity(environment.lights[i]);
-    return visibility.empty() ? intensity : intensity * visibility[i];
+                 intensity.r, intensity.g, intensity.b, material.specular != Color(0.0f));
 }
 
 }  // namespace
@@ -41,34 +50,39 @@ Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
     for (size_t i = 0; i < environment.lights.size(); ++i) {
         LightSample sample = sampleLight(environment.lights[i], point.position);
-        addTerm(material, halfway, point.normal, point.toViewer, sample,
-                arriving(environment, visibility, i), intensity);
+        addTerm(material, halfway, point.normal, point.toViewer, sample, environment,
+                visibility, i, intensity);
     }
     return intensity;
 }
 
 void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
-                    std::span<LightVectors> out) {
-    for (size_t i = 0; i < environment.lights.size() && i < out.size(); ++i) {
+                    float* out) {
+    for (size_t i = 0; i < environment.lights.size(); ++i) {
         LightSample sample = sampleLight(environment.lights[i], position);
-        out[i] = LightVectors{Vec3(sample.toLightX, sample.toLightY, sample.toLightZ),
-                              sample.attenuation};
+        float* light = out + kLightVectorFloats * i;
+        light[0] = sample.toLightX;
+        light[1] = sample.toLightY;
+        light[2] = sample.toLightZ;
+        light[3] = sample.attenuation;
     }
 }
 
 Color shadeWithLightVectors(const Material& material,
                             const LightingEnvironment& environment, const Vec3& normal,
-                            const Vec3& toViewer, std::span<const LightVectors> lights,
+                            const Vec3& toViewer, const float* lightVectors,
                             LightVisibility visibility) {
     bool halfway = environment.formOf(material) == SpecularForm::Halfway;
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
-    for (size_t i = 0; i < environment.lights.size() && i < lights.size(); ++i) {
-        float length = glm::length(lights[i].toLight);
+    for (size_t i = 0; i < environment.lights.size(); ++i) {
+        const float* light = lightVectors + kLightVectorFloats * i;
+        Vec3 interpolated(light[0], light[1], light[2]);
+        float length = glm::length(interpolated);
         if (!(length > 0.0f)) continue;
-        Vec3 toLight = lights[i].toLight / length;
-        LightSample sample{toLight.x, toLight.y, toLight.z, lights[i].attenuation};
-        addTerm(material, halfway, normal, toViewer, sample,
-                arriving(environment, visibility, i), intensity);
+        Vec3 toLight = interpolated / length;
+        LightSample sample{toLight.x, toLight.y, toLight.z, light[3]};
+        addTerm(material, halfway, normal, toViewer, sample, environment, visibility, i,
+                intensity);
     }
     return intensity;
 }

@@ -43,29 +43,33 @@ inline float lambert(const Vec3& normal, const Vec3& toLight) {
 // or N.H with H = (L + V) / |L + V| (halfway; 0 where L = -V). Unit N, L, V.
 inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx,
                             float ly, float lz, float vx, float vy, float vz) {
+    if (halfway) {
+        float hx = lx + vx, hy = ly + vy, hz = lz + vz;
+        float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
+        return halfLength > 0.0f ? (nx * hx + ny * hy + nz * hz) / halfLength : 0.0f;
+    }
     float twoCos = 2.0f * (nx * lx + ny * ly + nz * lz);
-    float viewDotMirror =
-        vx * (twoCos * nx - lx) + vy * (twoCos * ny - ly) + vz * (twoCos * nz - lz);
-    float hx = lx + vx, hy = ly + vy, hz = lz + vz;
-    float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
-    float normalDotHalf =
-        halfLength > 0.0f ? (nx * hx + ny * hy + nz * hz) / halfLength : 0.0f;
-    return halfway ? normalDotHalf : viewDotMirror;
+    return vx * (twoCos * nx - lx) + vy * (twoCos * ny - ly) + vz * (twoCos * nz - lz);
 }
 
 // Lecture 07 §IV.B-C, one light: adds f V I_i [k_d (N.L) + k_s cos^n_s] to (r, g, b),
 // nothing where N.L <= 0 (a NaN N.L too: unlit) or f = 0. `arriving` is I_i times the
 // light's visibility at the point (1 today: the chapter has no shadows), the one place a
-// light's arrival is scaled. Plain floats, so that the lane core's loops inline it.
+// light's arrival is scaled. `withSpecular` false (only where k_s = 0) leaves out the
+// specular cosine and its pow, which would add exactly 0. Plain floats, so that the
+// lane core's loops inline it.
 inline void addLightTerm(float nx, float ny, float nz, float vx, float vy, float vz,
                          const LightSample& l, float kdR, float kdG, float kdB, float ksR,
                          float ksG, float ksB, float shininess, bool halfway,
                          float arrivingR, float arrivingG, float arrivingB, float& r,
-                         float& g, float& b) {
+                         float& g, float& b, bool withSpecular = true) {
     float cosIncidence = nx * l.toLightX + ny * l.toLightY + nz * l.toLightZ;  // N.L
-    float cosine = specularCosine(halfway, nx, ny, nz, l.toLightX, l.toLightY, l.toLightZ,
-                                  vx, vy, vz);
-    float specular = cosine > 0.0f ? powUnit(std::min(cosine, 1.0f), shininess) : 0.0f;
+    float specular = 0.0f;
+    if (withSpecular) {
+        float cosine = specularCosine(halfway, nx, ny, nz, l.toLightX, l.toLightY,
+                                      l.toLightZ, vx, vy, vz);
+        specular = cosine > 0.0f ? powUnit(std::min(cosine, 1.0f), shininess) : 0.0f;
+    }
     bool lit = cosIncidence > 0.0f && l.attenuation > 0.0f;
     float scale = lit ? l.attenuation : 0.0f;
     float diffuse = lit ? cosIncidence : 0.0f;
@@ -89,22 +93,23 @@ Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
             LightVisibility visibility = {});
 
 // Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
-// interpolated across the triangle instead of being recomputed per pixel.
-struct LightVectors {
-    Vec3 toLight{0.0f};  // L_i, unit at the vertex (renormalized after interpolating)
-    float attenuation = 0.0f;  // f_rad,i f_ang,i at the vertex
-};
+// interpolated across the triangle instead of being recomputed per pixel: L_i (unit at
+// the vertex, renormalized after interpolating) then f_rad,i f_ang,i, as plain floats so
+// that they are interpolated with the other corner values and read where they lie.
+inline constexpr size_t kLightVectorFloats = 4;
 
-// L_i and f_rad,i f_ang,i at `position` for every light, in environment.lights order.
+// L_i and f_rad,i f_ang,i at `position` for every light, in environment.lights order:
+// kLightVectorFloats floats per light at `out`.
 void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
-                    std::span<LightVectors> out);
+                    float* out);
 
-// The model of shade() from given vectors: N and V unit, `lights` holding interpolated
-// L_i (renormalized here) and attenuations. H_i = (L_i + V) / |L_i + V| and R_i follow
-// from them, so interpolating L_i, V and N is interpolating H_i too.
+// The model of shade() from given vectors: N and V unit, `lightVectors` holding each
+// light's interpolated L_i (renormalized here) and attenuation, laid out as
+// lightVectorsAt() writes them. H_i = (L_i + V) / |L_i + V| and R_i follow from them,
+// so interpolating L_i, V and N is interpolating H_i too.
 Color shadeWithLightVectors(const Material& material,
                             const LightingEnvironment& environment, const Vec3& normal,
-                            const Vec3& toViewer, std::span<const LightVectors> lights,
+                            const Vec3& toViewer, const float* lightVectors,
                             LightVisibility visibility = {});
 
 }  // namespace illum

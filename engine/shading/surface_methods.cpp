@@ -21,20 +21,6 @@ LightingEnvironment lightingOf(const Scene& scene) {
                                scene.settings.overrideSpecular, scene.settings.specular};
 }
 
-size_t cornerValueCount(ShadingMode mode, size_t lights) {
-    switch (mode) {
-        case ShadingMode::Flat:
-            return 0;
-        case ShadingMode::Gouraud:
-            return 3;
-        case ShadingMode::FastPhong:
-            return 6 + 4 * lights;
-        case ShadingMode::Phong:
-            return 6;
-    }
-    return 0;
-}
-
 Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
                    const LightingEnvironment& lighting, const Vec3& eye, float* values,
                    size_t stride) {
@@ -46,8 +32,6 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
             lighting);
     }
     if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
-    thread_local std::vector<LightVectors> lights;  // reused: no allocation per triangle
-    lights.resize(lighting.lights.size());
     for (int c = 0; c < 3; ++c) {
         float* out = values + size_t(c) * stride;
         const Vec3& p = t.position[c];
@@ -61,11 +45,7 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
             case ShadingMode::FastPhong:  // §IX.C-ii: N, V and each light's L and f
                 setVec3(out, turned);
                 setVec3(out + 3, normalizeOr(eye - p, face));
-                lightVectorsAt(lighting, p, lights);
-                for (size_t i = 0; i < lights.size(); ++i) {
-                    setVec3(out + 6 + 4 * i, lights[i].toLight);
-                    out[9 + 4 * i] = lights[i].attenuation;
-                }
+                lightVectorsAt(lighting, p, out + 6);
                 break;
             case ShadingMode::Phong:  // §IX.C: N (turned after interpolating) and P
                 setVec3(out, t.normal[c]);
@@ -86,18 +66,11 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
     }
 }
 
-Color shadeInterpolated(ShadingMode mode, const float* interpolated,
-                        const Vec3& faceNormal, const Material& material,
-                        const LightingEnvironment& lighting,
-                        std::span<LightVectors> lights) {
-    if (mode == ShadingMode::Gouraud) return vec3At(interpolated, 0);
-    for (size_t i = 0; i < lights.size(); ++i) {  // fast Phong
-        lights[i].toLight = vec3At(interpolated, 6 + 4 * i);
-        lights[i].attenuation = interpolated[9 + 4 * i];
-    }
+Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
+                     const Material& material, const LightingEnvironment& lighting) {
     return shadeWithLightVectors(
         material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
-        normalizeOr(vec3At(interpolated, 3), faceNormal), lights);
+        normalizeOr(vec3At(interpolated, 3), faceNormal), interpolated + 6);
 }
 
 }  // namespace illum

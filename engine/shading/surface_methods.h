@@ -34,8 +34,20 @@ struct TriangleCorners {
 
 // Floats per corner that `mode` carries to the points inside: flat none (one intensity
 // for the face), Gouraud I, fast Phong N and V then L_i and f_i per light, Phong N and
-// the position.
-size_t cornerValueCount(ShadingMode mode, size_t lights);
+// the position. Inline: the raster path asks per pixel.
+inline size_t cornerValueCount(ShadingMode mode, size_t lights) {
+    switch (mode) {
+        case ShadingMode::Flat:
+            return 0;
+        case ShadingMode::Gouraud:
+            return 3;
+        case ShadingMode::FastPhong:
+            return 6 + kLightVectorFloats * lights;
+        case ShadingMode::Phong:
+            return 6;
+    }
+    return 0;
+}
 
 // What the method computes at the corners, written to `values`: cornerValueCount floats
 // per corner, corner c at values + c * stride (stride 0: the count itself); `eye` is
@@ -49,12 +61,20 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& triangle,
 void interpolateCorners(const float* values, size_t count, const float (&weights)[3],
                         float* out);
 
-// Gouraud and fast Phong at a point, from its interpolated corner values. `lights`:
-// scratch for fast Phong's light vectors, one per light.
-Color shadeInterpolated(ShadingMode mode, const float* interpolated,
-                        const Vec3& faceNormal, const Material& material,
-                        const LightingEnvironment& lighting,
-                        std::span<LightVectors> lights);
+// Lecture 07 §IX.C-ii: fast Phong at a point, from its interpolated corner values (N,
+// V, then L_i and f_i per light).
+Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
+                     const Material& material, const LightingEnvironment& lighting);
+
+// Gouraud and fast Phong at a point, from its interpolated corner values. Inline: both
+// renderers call it per pixel (per hit), and Gouraud's intensity is the values.
+inline Color shadeInterpolated(ShadingMode mode, const float* interpolated,
+                               const Vec3& faceNormal, const Material& material,
+                               const LightingEnvironment& lighting) {
+    if (mode == ShadingMode::Gouraud)
+        return Color(interpolated[0], interpolated[1], interpolated[2]);
+    return shadeFastPhong(interpolated, faceNormal, material, lighting);
+}
 
 // Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to
 // the face's side (the face normal where it vanishes), and the model shaded there.
