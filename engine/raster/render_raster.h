@@ -15,12 +15,12 @@
 //   either Interpolation); equal depths go to the lower triangle id. Horizontal bands of
 //   kTileSize pixel rows run in parallel, each rasterizing every triangle that overlaps
 //   it: the same bytes at any thread count.
-// - Shading, as engine/raycast/surface.cpp does per hit, with normals turned to the side
-//   of the face the eye sees: flat shades the centroid with the face normal; Gouraud
-//   interpolates the intensities shade() gives at the vertices; fast Phong interpolates
-//   N, V and each light's L_i and attenuation from the vertices into
-//   shadeWithLightVectors(); Phong interpolates the vertex normals and the position and
-//   calls shade() with V = normalize(eye - position). Analytic spheres are tessellated
+// - Shading by shading/surface_methods.h, which the ray-cast path calls per hit, with
+//   normals turned to the side of the face the eye sees: flat shades the centroid with
+//   the face normal; Gouraud interpolates the intensities shade() gives at the vertices;
+//   fast Phong interpolates N, V and each light's L_i and attenuation from the vertices
+//   into shadeWithLightVectors(); Phong interpolates the vertex normals and the position
+//   and calls shade() with V = normalize(eye - position). Analytic spheres are tessellated
 //   (tessellateSphere with RasterOptions::sphereSegments) and shaded as Phong meshes.
 // - Fog: per sample over d = |P - eye| of the visible surface (from the exact depth w),
 //   I = f I + (1 - f) I_atmo; background rays give I_atmo when fog.background is set.
