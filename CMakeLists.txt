@@ -42,8 +42,11 @@ endif()
 
 add_library(illum_warnings INTERFACE)
 # Under the sanitizers GCC 12 reports maybe-uninitialized falsely inside libstdc++ (its
-# <regex> NFA states, seen in the tests), so that one warning is off there.
+# <regex> NFA states, seen in the tests), so that one warning is off there. Every member
+# of the plain scene structs has a default, so an aggregate initializer that leaves the
+# last ones out means those defaults: missing-field-initializers is off.
 target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic
+    -Wno-missing-field-initializers
     $<$<BOOL:${ILLUM_WARNINGS_AS_ERRORS}>:-Werror>
     $<$<AND:$<BOOL:${ILLUM_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 

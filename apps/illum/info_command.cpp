@@ -35,6 +35,7 @@ CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command) {
     info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
     info->add_option("--bvh", command.bvh, "fast or compact (ray-cast BVH layout)")
         ->check(CLI::IsMember(names<BvhLayout>()));
+    addShadowsOption(info, command);
     info->add_option("--renderer", command.renderer, "raycast or raster")
         ->check(CLI::IsMember({"raycast", "raster"}));
     return info;

@@ -84,6 +84,7 @@ std::string summaryLine(const RenderStats& stats, bool raster) {
         line +=
             ", of which " + count(stats.totalInternalReflections) + " totally reflected";
     }
+    if (stats.shadowRays > 0) line += ", " + count(stats.shadowRays) + " shadow";
     return line + "), " + rate;
 }
 

@@ -29,6 +29,7 @@ void applyOverrides(const SceneCommand& command, Scene& scene) {
     }
     if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
     if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
+    if (command.shadows) scene.settings.shadows = *command.shadows == "on";
     if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
         constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height",
                                             "--spp", "--max-depth"};
@@ -64,7 +65,17 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
          << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
     if (renderer == "raycast") text << " bvh=" << name(scene.settings.bvh);
+    if (scene.settings.shadows) text << " shadows=on";  // absent before shadows existed
     return text.str();
+}
+
+void addShadowsOption(CLI::App* command, SceneCommand& values) {
+    command
+        ->add_option("--shadows", values.shadows,
+                     "Ray-cast path: trace shadow rays to every light (on) or to none "
+                     "(off); overrides render.shadows, and each light's castShadows "
+                     "still decides for that light")
+        ->check(CLI::IsMember({"on", "off"}));
 }
 
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp) {
@@ -107,6 +118,7 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
                      "compact (indices only: about 35 bytes less per triangle, a slower "
                      "trace); overrides render.bvh")
         ->check(CLI::IsMember(names<BvhLayout>()));
+    addShadowsOption(command, values);
     command
         ->add_option("--bit-depth", values.bitDepth,
                      "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")

@@ -19,7 +19,7 @@ struct SceneCommand {
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 8;
-    std::optional<std::string> shading, specular, transparency, bvh;
+    std::optional<std::string> shading, specular, transparency, bvh, shadows;
     std::optional<int> maxDepth;
     std::string diagnosticsPath;
     std::string idsPath;
@@ -42,5 +42,8 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
 // Options both render and compare-transparency take: the scene, the output and the
 // overrides of render.*.
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp);
+
+// --shadows on|off (render.shadows), which `illum info` takes too.
+void addShadowsOption(CLI::App* command, SceneCommand& values);
 
 }  // namespace illum

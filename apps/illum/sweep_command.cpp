@@ -33,9 +33,9 @@ struct Configuration {
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {"renderer",  "shading",         "interpolation",
-                                        "specular",  "transparency",    "spp",
-                                        "max-depth", "sphere-segments", "bvh"};
+const std::vector<std::string> kKeys = {
+    "renderer", "shading",   "interpolation",   "specular", "transparency",
+    "spp",      "max-depth", "sphere-segments", "bvh",      "shadows"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -89,6 +89,10 @@ void applySetting(Configuration& c, const Setting& setting) {
         s.maxDepth = integer(key, value, 0, kMaxDepthLimit);
     } else if (key == "bvh") {
         s.bvh = choice<BvhLayout>(key, value);
+    } else if (key == "shadows") {
+        if (value != "on" && value != "off")
+            throw Error("shadows: unknown value '" + value + "'; expected on, off");
+        s.shadows = value == "on";
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
@@ -265,7 +269,8 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
         ->add_option(
             "--vary", command.vary,
             "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
-            "specular, transparency, spp, max-depth, sphere-segments, bvh")
+            "specular, transparency, spp, max-depth, sphere-segments, bvh, shadows (on, "
+            "off)")
         ->required();
     sweep
         ->add_option(

@@ -9,8 +9,10 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/error.h"
 #include "engine/render/tiles.h"
 #include "engine/shading/fog.h"
+#include "engine/shading/lights.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/surface_methods.h"
 
@@ -451,6 +453,14 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
 }  // namespace
 
 RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        if (castsShadows(scene.lights[i], scene.settings.shadows)) {
+            throw Error("lights[" + std::to_string(i) +
+                        "] casts shadows (render.shadows or its castShadows), and the "
+                        "raster path draws none; render it with the ray-cast path, or "
+                        "turn shadows off (--shadows off)");
+        }
+    }
     RenderResult result;
     result.image = Image(scene.camera.width, scene.camera.height);
     result.stats.width = scene.camera.width;

@@ -20,10 +20,15 @@
 //   the face normal; Gouraud interpolates the intensities shade() gives at the vertices;
 //   fast Phong interpolates N, V and each light's L_i and attenuation from the vertices
 //   into shadeWithLightVectors(); Phong interpolates the vertex normals and the position
-//   and calls shade() with V = normalize(eye - position). Analytic spheres are tessellated
-//   (tessellateSphere with RasterOptions::sphereSegments) and shaded as Phong meshes.
+//   and calls shade() with V = normalize(eye - position). Analytic spheres are
+//   tessellated (tessellateSphere with RasterOptions::sphereSegments) and shaded as Phong
+//   meshes.
 // - Fog: per sample over d = |P - eye| of the visible surface (from the exact depth w),
 //   I = f I + (1 - f) I_atmo; background rays give I_atmo when fog.background is set.
+// - Shadows: none. A scene where any light casts shadows (render.shadows or the light's
+//   castShadows) is refused with an Error: shadow maps would be a second shadow
+//   algorithm with its own bias and resolution artifacts, and the raster path exists to
+//   check the ray-cast path's shading, which it does with shadows off.
 // - Transparency (K_t > 0): the basic blend only, whatever scene.settings.transparency
 //   says, and without a depth limit (maxDepth). Opaque triangles first; then every
 //   transparent triangle, back to front by its centroid's eye distance (ties: lower id

@@ -11,6 +11,7 @@
 
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
+#include "engine/raycast/detail/shadows.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/feature_paths.h"
@@ -150,8 +151,15 @@ struct TileRenderer {
             ColorLanes intensity;
             setShadingPoints(packet, corners, lanes);
             lanes.setMaterials(materials, corners.materialId);
-            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting,
-                                                       intensity);
+            LaneVisibility visibility;
+            if (surface.shadows) {
+                thread_local std::vector<ColorLanes> seen;  // per light
+                seen.resize(scene.lights.size());
+                laneVisibility(*surface.shadows, packet, lanes, corners.active, seen);
+                visibility = seen;
+            }
+            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
+                                                       visibility);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
                 reflected[lane] =
@@ -215,6 +223,9 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.samplesPerPixel = perAxis * perAxis;
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId());
+    ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
+                          surface.sphereGeometryId);
+    if (shadows.any) surface.shadows = &shadows;
     TileRenderer<Features> renderer{scene,
                                     camera,
                                     embreeScene.impl().scene,
@@ -245,6 +256,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.secondaryRays = secondary.load();
     stats.totalInternalReflections = reflections.load();
     stats.depthCutoffs = cutoffs.load();
+    stats.shadowRays = shadows.rays.load();
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.primaryRays =

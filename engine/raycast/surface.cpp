@@ -3,14 +3,19 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/raycast/detail/shadows.h"
+
 namespace illum {
 
 namespace {
 
+Vec3 vec3Of(const float* values) { return Vec3(values[0], values[1], values[2]); }
+
 // Flat, Gouraud and fast Phong (§IX): the method's corner values, weighted with the hit's
 // barycentrics. Per thread, reused from hit to hit: no allocation per pixel.
 Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hit,
-                                const Vec3& faceNormal, const SurfaceContext& context) {
+                                const Ray& ray, const Vec3& faceNormal,
+                                const SurfaceContext& context) {
     const TriangleMesh& mesh = *shading.mesh;
     const TriangleRecord& record = shading.records[hit.primitiveId];
     TriangleCorners triangle{
@@ -23,13 +28,28 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     thread_local std::vector<float> corners, interpolated;
     corners.resize(3 * count);
     interpolated.resize(count);
+    VisibilityAt visibility;  // flat and Gouraud: where they evaluate the lights
+    if (context.shadows) {
+        visibility = [&](const Vec3& point, const Vec3& normal, std::span<Color> out) {
+            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin, out);
+        };
+    }
     Color flat = shadeCorners(context.shading, triangle, context.lighting, context.eye,
-                              corners.data());
+                              corners.data(), 0, visibility);
     if (context.shading == ShadingMode::Flat) return flat;
     float weights[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
     interpolateCorners(corners.data(), count, weights, interpolated.data());
+    LightVisibility atHit;  // fast Phong evaluates the lights at the hit
+    if (context.shadows && context.shading == ShadingMode::FastPhong) {
+        thread_local std::vector<Color> seen;
+        seen.resize(context.lighting.lights.size());
+        Vec3 normal = normalizeOr(vec3Of(interpolated.data()), faceNormal);
+        lightVisibility(*context.shadows, ray.at(hit.t), faceNormal, normal, ray.origin,
+                        seen);
+        atHit = seen;
+    }
     return shadeInterpolated(context.shading, interpolated.data(), faceNormal,
-                             *triangle.material, context.lighting);
+                             *triangle.material, context.lighting, atHit);
 }
 
 }  // namespace
@@ -44,9 +64,15 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
 
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context) {
     ShadingPoint point;
-    if (shadingPointAtHit(hit, ray, context, point))
-        return shade(point, context.lighting);
-    return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit,
+    if (shadingPointAtHit(hit, ray, context, point)) {
+        if (!context.shadows) return shade(point, context.lighting);
+        thread_local std::vector<Color> seen;
+        seen.resize(context.lighting.lights.size());
+        lightVisibility(*context.shadows, point.position, facingNormal(hit, ray),
+                        point.normal, ray.origin, seen);
+        return shade(point, context.lighting, seen);
+    }
+    return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit, ray,
                                      facingNormal(hit, ray), context);
 }
 

@@ -23,6 +23,8 @@ struct SurfaceHit {
     Vec3 geometricNormal;  // unnormalized, either side (Embree's Ng)
 };
 
+struct ShadowContext;  // raycast/detail/shadows.h
+
 // Everything per render that shading a hit reads.
 struct SurfaceContext {
     const Scene* scene;
@@ -30,7 +32,8 @@ struct SurfaceContext {
     LightingEnvironment lighting;
     ShadingMode shading;
     Vec3 eye;
-    uint32_t sphereGeometryId;  // geometry id of Scene::spheres
+    uint32_t sphereGeometryId;               // geometry id of Scene::spheres
+    const ShadowContext* shadows = nullptr;  // none: every light fully visible
 };
 
 SurfaceContext makeSurfaceContext(const Scene& scene,
@@ -73,7 +76,9 @@ inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray,
 // Meshes: flat shades the centroid with the face normal; Gouraud interpolates the
 // intensities shaded at the three vertices; Phong shades the hit with the interpolated
 // normal. Normals are turned to the side of the face that the ray arrives from.
-// Analytic spheres are always shaded per hit with their exact normal.
+// Analytic spheres are always shaded per hit with their exact normal. With shadows, each
+// method tests the lights where it evaluates them: the centroid (flat), the vertices
+// (Gouraud), the hit (fast Phong, Phong, spheres).
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context);
 
 }  // namespace illum

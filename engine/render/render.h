@@ -45,10 +45,12 @@ struct RenderStats {
     uint64_t secondaryRays = 0;             // totals of PathCounters over the image
     uint64_t totalInternalReflections = 0;  // of the secondary rays, those reflected
     uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
+    uint64_t shadowRays = 0;                // towards lights (render.shadows)
     uint64_t nonFinitePixels = 0;           // replaced by 0; a test asserts none
 
-    uint64_t totalRays() const { return primaryRays + secondaryRays; }
-    // Every ray traced, primary and secondary, per second of render (without the build).
+    uint64_t totalRays() const { return primaryRays + secondaryRays + shadowRays; }
+    // Every ray traced, primary, secondary and shadow, per second of render (without the
+    // build).
     double megaRaysPerSecond() const {
         return renderSeconds > 0.0 ? double(totalRays()) / renderSeconds * 1e-6 : 0.0;
     }

@@ -2,6 +2,7 @@
 // Lecture 07 §II: point, directional (infinitely distant) and spot lights.
 // Directions are unit vectors in world space; intensities are linear RGB.
 
+#include <optional>
 #include <variant>
 
 #include "engine/math/types.h"
@@ -17,15 +18,19 @@ struct Attenuation {
     bool isNone() const { return a0 == 1.0f && a1 == 0.0f && a2 == 0.0f; }
 };
 
+// castShadows: whether the light's shadow rays are traced; unset follows
+// RenderSettings::shadows.
 struct PointLight {
     Color intensity{1.0f};  // I_i
     Vec3 position{0.0f};
     Attenuation attenuation;
+    std::optional<bool> castShadows;
 };
 
 struct DirectionalLight {
     Color intensity{1.0f};              // I_i
     Vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the way the light travels
+    std::optional<bool> castShadows;
 };
 
 // Lecture 07 §II.E-F: lit where V_obj . V_light = cos(alpha) >= cos(theta_e),
@@ -37,6 +42,7 @@ struct SpotLight {
     float cosCutoff = 0.0f;  // cos(theta_e), theta_e in [0, 180] degrees in the file
     float angularExponent = 0.0f;  // a_e >= 0
     Attenuation attenuation;
+    std::optional<bool> castShadows;
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SpotLight>;

@@ -46,6 +46,9 @@ struct RenderSettings {
     TransparencyModel transparency = TransparencyModel::Refract;
     int maxDepth = 8;
     BvhLayout bvh = BvhLayout::Fast;
+    // Shadow rays from each lit point to each light (beyond the chapter, §III: off keeps
+    // its model); a light's castShadows overrides it.
+    bool shadows = false;
 };
 
 struct Scene {

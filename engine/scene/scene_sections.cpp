@@ -63,8 +63,8 @@ CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
 }
 
 RenderSettings readRender(const Value& value) {
-    ObjectReader object(
-        value, {"spp", "shading", "specular", "transparency", "maxDepth", "bvh"});
+    ObjectReader object(value, {"spp", "shading", "specular", "transparency", "maxDepth",
+                                "bvh", "shadows"});
     RenderSettings settings;
     if (auto spp = object.find("spp")) {
         settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
@@ -81,6 +81,7 @@ RenderSettings readRender(const Value& value) {
     if (auto maxDepth = object.find("maxDepth"))
         settings.maxDepth = readInteger(*maxDepth, 0, kMaxDepthLimit);
     if (auto bvh = object.find("bvh")) settings.bvh = readNamed<BvhLayout>(*bvh);
+    if (auto shadows = object.find("shadows")) settings.shadows = readBool(*shadows);
     failIfInvalid(value, CameraSettings{}, settings);
     return settings;
 }
@@ -119,24 +120,32 @@ Color readIntensity(const ObjectReader& object) {
     return intensity ? readColor(*intensity) : Color(1.0f);
 }
 
+std::optional<bool> readCastShadows(const ObjectReader& object) {
+    auto castShadows = object.find("castShadows");
+    return castShadows ? std::optional<bool>(readBool(*castShadows)) : std::nullopt;
+}
+
 Attenuation readOptionalAttenuation(const ObjectReader& object) {
     auto attenuation = object.find("attenuation");
     return attenuation ? readAttenuation(*attenuation) : Attenuation{};
 }
 
 Light readPointLight(const Value& value, const glm::dvec3& worldOrigin) {
-    ObjectReader object(value, {"type", "intensity", "position", "attenuation"});
+    ObjectReader object(value,
+                        {"type", "intensity", "position", "attenuation", "castShadows"});
     PointLight light;
     light.intensity = readIntensity(object);
+    light.castShadows = readCastShadows(object);
     light.position = readPosition(object.require("position"), worldOrigin);
     light.attenuation = readOptionalAttenuation(object);
     return light;
 }
 
 Light readDirectionalLight(const Value& value, const glm::dvec3& /*worldOrigin*/) {
-    ObjectReader object(value, {"type", "intensity", "direction"});
+    ObjectReader object(value, {"type", "intensity", "direction", "castShadows"});
     DirectionalLight light;
     light.intensity = readIntensity(object);
+    light.castShadows = readCastShadows(object);
     light.direction = readDirection(object.require("direction"));
     return light;
 }
@@ -144,9 +153,10 @@ Light readDirectionalLight(const Value& value, const glm::dvec3& /*worldOrigin*/
 // Lecture 07 §II.E-F: lit where V_obj . V_light >= cos(theta_e), scaled by (...)^a_e.
 Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
     ObjectReader object(value, {"type", "intensity", "position", "axis", "cutoff",
-                                "exponent", "attenuation"});
+                                "exponent", "attenuation", "castShadows"});
     SpotLight light;
     light.intensity = readIntensity(object);
+    light.castShadows = readCastShadows(object);
     light.position = readPosition(object.require("position"), worldOrigin);
     light.axis = readDirection(object.require("axis"));
     float cutoffDegrees = readNumber(object.require("cutoff"), Interval{0.0, 180.0});
@@ -160,9 +170,10 @@ Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
 
 Light readLight(const Value& value, const glm::dvec3& worldOrigin) {
     if (!value.json().is_object()) failType(value, "an object");
-    Value type = ObjectReader(value, {"type", "intensity", "position", "direction",
-                                      "axis", "cutoff", "exponent", "attenuation"})
-                     .require("type");
+    Value type =
+        ObjectReader(value, {"type", "intensity", "position", "direction", "axis",
+                             "cutoff", "exponent", "attenuation", "castShadows"})
+            .require("type");
     using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
         readChoice(type, "light type",

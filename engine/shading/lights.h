@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <type_traits>
 #include <variant>
 
@@ -154,6 +155,23 @@ inline LightSample sampleLight(const Light& light, const Vec3& point) {
             sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
     });
     return sample;
+}
+
+// Where the light is, for a shadow ray's end: point and spot lights' position; none
+// for a directional light (infinitely far).
+inline std::optional<Vec3> lightPosition(const Light& light) {
+    return std::visit(
+        Overloaded{[](const PointLight& l) { return std::optional(l.position); },
+                   [](const DirectionalLight&) { return std::optional<Vec3>(); },
+                   [](const SpotLight& l) { return std::optional(l.position); }},
+        light);
+}
+
+// Whether the light's shadow rays are traced: its castShadows, else `shadows`
+// (RenderSettings::shadows).
+inline bool castsShadows(const Light& light, bool shadows) {
+    return std::visit([&](const auto& l) { return l.castShadows.value_or(shadows); },
+                      light);
 }
 
 // I_i, the light's intensity.

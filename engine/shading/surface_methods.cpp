@@ -1,5 +1,7 @@
 #include "engine/shading/surface_methods.h"
 
+#include <vector>
+
 namespace illum {
 
 namespace {
@@ -23,13 +25,20 @@ LightingEnvironment lightingOf(const Scene& scene) {
 
 Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
                    const LightingEnvironment& lighting, const Vec3& eye, float* values,
-                   size_t stride) {
+                   size_t stride, const VisibilityAt& visibility) {
+    thread_local std::vector<Color> seen;  // per light; reused: no allocation per call
+    auto visibleAt = [&](const Vec3& point, const Vec3& normal) -> LightVisibility {
+        if (!visibility) return {};
+        seen.resize(lighting.lights.size());
+        visibility(point, normal, seen);
+        return seen;
+    };
     const Vec3& face = t.faceNormal;
     if (mode == ShadingMode::Flat) {  // §IX.A: the centroid, with the face normal
         Vec3 centroid = (t.position[0] + t.position[1] + t.position[2]) / 3.0f;
         return shade(
             ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
-            lighting);
+            lighting, visibleAt(centroid, face));
     }
     if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
     for (int c = 0; c < 3; ++c) {
@@ -39,7 +48,7 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
         switch (mode) {
             case ShadingMode::Gouraud: {  // §IX.B: the intensity at each vertex
                 ShadingPoint point{p, turned, normalizeOr(eye - p, turned), t.material};
-                setVec3(out, shade(point, lighting));
+                setVec3(out, shade(point, lighting, visibleAt(p, turned)));
                 break;
             }
             case ShadingMode::FastPhong:  // §IX.C-ii: N, V and each light's L and f
@@ -67,10 +76,11 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
 }
 
 Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
-                     const Material& material, const LightingEnvironment& lighting) {
+                     const Material& material, const LightingEnvironment& lighting,
+                     LightVisibility visibility) {
     return shadeWithLightVectors(
         material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
-        normalizeOr(vec3At(interpolated, 3), faceNormal), interpolated + 6);
+        normalizeOr(vec3At(interpolated, 3), faceNormal), interpolated + 6, visibility);
 }
 
 }  // namespace illum

@@ -6,6 +6,7 @@
 // here too. No ray-cast or raster types.
 
 #include <cstddef>
+#include <functional>
 #include <span>
 
 #include "engine/math/types.h"
@@ -49,13 +50,19 @@ inline size_t cornerValueCount(ShadingMode mode, size_t lights) {
     return 0;
 }
 
+// Shadows: writes each light's visibility at `point` (N = `normal`, unit, on the lit
+// side) to out[i], one per light. Unset: every light fully visible.
+using VisibilityAt =
+    std::function<void(const Vec3& point, const Vec3& normal, std::span<Color> out)>;
+
 // What the method computes at the corners, written to `values`: cornerValueCount floats
 // per corner, corner c at values + c * stride (stride 0: the count itself); `eye` is
 // where V points to. Flat shades the centroid with the face normal and returns that
-// intensity (nothing written); the others return 0.
+// intensity (nothing written); the others return 0. `visibility`, if set, is asked
+// where flat and Gouraud evaluate the lights.
 Color shadeCorners(ShadingMode mode, const TriangleCorners& triangle,
                    const LightingEnvironment& lighting, const Vec3& eye, float* values,
-                   size_t stride = 0);
+                   size_t stride = 0, const VisibilityAt& visibility = {});
 
 // `count` floats of the three corners' `values`, weighted (w0 v0 + w1 v1 + w2 v2).
 void interpolateCorners(const float* values, size_t count, const float (&weights)[3],
@@ -64,16 +71,19 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
 // Lecture 07 §IX.C-ii: fast Phong at a point, from its interpolated corner values (N,
 // V, then L_i and f_i per light).
 Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
-                     const Material& material, const LightingEnvironment& lighting);
+                     const Material& material, const LightingEnvironment& lighting,
+                     LightVisibility visibility = {});
 
 // Gouraud and fast Phong at a point, from its interpolated corner values. Inline: both
 // renderers call it per pixel (per hit), and Gouraud's intensity is the values.
+// `visibility`: fast Phong's per light at the point (Gouraud's is in its corners).
 inline Color shadeInterpolated(ShadingMode mode, const float* interpolated,
                                const Vec3& faceNormal, const Material& material,
-                               const LightingEnvironment& lighting) {
+                               const LightingEnvironment& lighting,
+                               LightVisibility visibility = {}) {
     if (mode == ShadingMode::Gouraud)
         return Color(interpolated[0], interpolated[1], interpolated[2]);
-    return shadeFastPhong(interpolated, faceNormal, material, lighting);
+    return shadeFastPhong(interpolated, faceNormal, material, lighting, visibility);
 }
 
 // Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to

@@ -83,7 +83,9 @@ INSTANTIATE_TEST_SUITE_P(
         RegressionCase{"glass-sphere-fog", 200}, RegressionCase{"glass-slab", 200},
         RegressionCase{"water-tank", 240}, RegressionCase{"glass-block-tir", 200},
         RegressionCase{"fog-density-0", 192}, RegressionCase{"fog-density-0.05", 192},
-        RegressionCase{"fog-density-0.2", 192}, RegressionCase{"fog-density-1", 192}),
+        RegressionCase{"fog-density-0.2", 192}, RegressionCase{"fog-density-1", 192},
+        RegressionCase{"default-shadows", 240},
+        RegressionCase{"glass-sphere-fog-shadows", 200}),
     [](const auto& info) {
         std::string name = info.param.scene;
         // Test names take letters, digits and '_' only.

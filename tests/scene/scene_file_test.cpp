@@ -914,7 +914,8 @@ const BadScene kBadScenes[] = {
     {"light_missing_type", "", "lights[0].type", "missing required field"},
     {"point_missing_position", "", "lights[0].position", "missing required field"},
     {"directional_with_position", "", "lights[0].position",
-     "unknown key 'position'; expected one of: type, intensity, direction, comment"},
+     "unknown key 'position'; expected one of: type, intensity, direction, castShadows, "
+     "comment"},
     {"zero_direction", "", "lights[0].direction", "expected a non-zero direction"},
     {"zero_attenuation", "", "lights[2].attenuation", "a0 = a1 = a2 = 0"},
     {"negative_attenuation", "", "lights[0].attenuation",

@@ -45,6 +45,45 @@ inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
     return surfaceHit(rayHit);
 }
 
+// Whether anything lies along `ray` before its tMax (a shadow ray; any hit, not the
+// closest).
+inline bool occluded(RTCScene scene, const Ray& ray) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay embreeRay = embreeRayHit(ray).ray;
+    rtcOccluded1(scene, &context, &embreeRay);
+    return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
+}
+
+// Lane `lane` of a shadow packet: `ray`, or no ray (valid 0) when `ray` is empty.
+inline void setShadowLane(RTCRay16& packet, int* valid, int lane, const Ray* ray) {
+    valid[lane] = ray ? -1 : 0;
+    if (!ray) return;
+    packet.org_x[lane] = ray->origin.x;
+    packet.org_y[lane] = ray->origin.y;
+    packet.org_z[lane] = ray->origin.z;
+    packet.dir_x[lane] = ray->direction.x;
+    packet.dir_y[lane] = ray->direction.y;
+    packet.dir_z[lane] = ray->direction.z;
+    packet.tnear[lane] = 0.0f;
+    packet.tfar[lane] = ray->tMax;
+    packet.time[lane] = 0.0f;
+    packet.mask[lane] = ~0u;
+    packet.id[lane] = 0;
+    packet.flags[lane] = 0;
+}
+
+// Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
+inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcOccluded16(valid, scene, &context, &packet);
+}
+
+inline bool occludedLane(const RTCRay16& packet, int lane) {
+    return packet.tfar[lane] < 0.0f;
+}
+
 // A packet of coherent rays (primary rays through neighbouring pixels).
 inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packet) {
     RTCIntersectContext context;

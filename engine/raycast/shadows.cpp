@@ -1,0 +1,160 @@
+#include "engine/raycast/detail/shadows.h"
+
+#include <algorithm>
+#include <optional>
+
+#include "engine/math/robust.h"
+#include "engine/raycast/detail/trace.h"
+#include "engine/shading/lights.h"
+
+namespace illum {
+
+namespace {
+
+// Crossings a shadow ray follows through transparent occluders before it gives up and
+// keeps what it has: a bound on the work, not on the picture of any real scene.
+constexpr int kMaxShadowCrossings = 64;
+
+const Material& materialAt(const ShadowContext& context, const SurfaceHit& hit) {
+    const Scene& scene = *context.scene;
+    if (hit.geometryId == context.sphereGeometryId)
+        return scene.materials[scene.spheres[hit.primitiveId].materialId];
+    return scene
+        .materials[context.meshes[hit.geometryId].records[hit.primitiveId].materialId];
+}
+
+// The ray from `origin` (already off the surface) towards the light: to its position,
+// or without end.
+Ray towards(const Vec3& origin, const Vec3& toLight, const std::optional<Vec3>& target) {
+    Ray ray{origin, toLight};
+    if (target) ray.tMax = glm::length(*target - origin);
+    return ray;
+}
+
+// The shadow ray for light `light` at `point`, if it casts one.
+std::optional<Ray> shadowRay(const Light& light, const Vec3& point,
+                             const Vec3& geometricNormal, const Vec3& normal,
+                             const Vec3& previousOrigin) {
+    LightSample sample = sampleLight(light, point);
+    Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
+    if (!(sample.attenuation > 0.0f) || !(glm::dot(normal, toLight) > 0.0f))
+        return std::nullopt;
+    Ray spawned = spawnRay(point, geometricNormal, toLight, previousOrigin);
+    return towards(spawned.origin, toLight, lightPosition(light));
+}
+
+// What of the light gets through along `ray`: K_t Tf at each transparent crossing, 0 at
+// an opaque one.
+Color transmittance(const ShadowContext& context, Ray ray,
+                    const std::optional<Vec3>& target) {
+    Color weight(1.0f);
+    for (int crossing = 0; crossing < kMaxShadowCrossings; ++crossing) {
+        std::optional<SurfaceHit> hit = closestHit(context.rtcScene, ray);
+        if (!hit) return weight;
+        const Material& material = materialAt(context, *hit);
+        if (!(material.transparency > 0.0f)) return Color(0.0f);
+        weight *= material.transparency * material.transmissionFilter;
+        Vec3 at = ray.at(hit->t);
+        Vec3 geometric = normalizeOr(hit->geometricNormal, -ray.direction);
+        ray = towards(spawnRay(at, geometric, ray.direction, ray.origin).origin,
+                      ray.direction, target);
+    }
+    return weight;
+}
+
+Color visibilityAlong(const ShadowContext& context, const Ray& ray,
+                      const std::optional<Vec3>& target) {
+    if (context.transparentOccluders) return transmittance(context, ray, target);
+    return occluded(context.rtcScene, ray) ? Color(0.0f) : Color(1.0f);
+}
+
+}  // namespace
+
+ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
+                             const ShadingMesh* meshes, uint32_t sphereGeometryId)
+    : scene(&scene),
+      rtcScene(rtcScene),
+      meshes(meshes),
+      sphereGeometryId(sphereGeometryId) {
+    for (const Light& light : scene.lights) {
+        casting.push_back(castsShadows(light, scene.settings.shadows) ? 1 : 0);
+        any = any || casting.back();
+    }
+    transparentOccluders =
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.transparency > 0.0f; });
+}
+
+void lightVisibility(const ShadowContext& context, const Vec3& point,
+                     const Vec3& geometricNormal, const Vec3& normal,
+                     const Vec3& previousOrigin, std::span<Color> out) {
+    const std::vector<Light>& lights = context.scene->lights;
+    uint64_t traced = 0;
+    for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
+        out[i] = Color(1.0f);
+        if (!context.casting[i]) continue;
+        std::optional<Ray> ray =
+            shadowRay(lights[i], point, geometricNormal, normal, previousOrigin);
+        if (!ray) continue;
+        out[i] = visibilityAlong(context, *ray, lightPosition(lights[i]));
+        ++traced;
+    }
+    context.rays.fetch_add(traced, std::memory_order_relaxed);
+}
+
+void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+                    const ShadingLanes& lanes, const int* active,
+                    std::span<ColorLanes> out) {
+    const std::vector<Light>& lights = context.scene->lights;
+    uint64_t traced = 0;
+    for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
+        ColorLanes& seen = out[i];
+        std::fill(seen.r, seen.r + kShadingLanes, 1.0f);
+        std::fill(seen.g, seen.g + kShadingLanes, 1.0f);
+        std::fill(seen.b, seen.b + kShadingLanes, 1.0f);
+        if (!context.casting[i]) continue;
+        std::optional<Vec3> target = lightPosition(lights[i]);
+        alignas(64) RTCRay16 shadows;
+        alignas(64) int valid[kShadingLanes];
+        bool anyRay = false;
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            std::optional<Ray> ray;
+            if (active[lane]) {
+                Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
+                           lanes.positionZ[lane]);
+                Vec3 normal(lanes.normalX[lane], lanes.normalY[lane],
+                            lanes.normalZ[lane]);
+                Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
+                              lanes.toViewerZ[lane]);
+                Vec3 geometric =
+                    normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                                     packet.hit.Ng_z[lane]),
+                                toViewer);
+                Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
+                         packet.ray.org_z[lane]);
+                ray = shadowRay(lights[i], point, geometric, normal, eye);
+            }
+            if (ray && context.transparentOccluders) {
+                Color weight = transmittance(context, *ray, target);
+                seen.r[lane] = weight.r;
+                seen.g[lane] = weight.g;
+                seen.b[lane] = weight.b;
+                ++traced;
+                ray.reset();
+            }
+            setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
+            anyRay = anyRay || ray.has_value();
+        }
+        if (!anyRay) continue;
+        occludedPacket(context.rtcScene, valid, shadows);
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            if (!valid[lane]) continue;
+            ++traced;
+            float through = occludedLane(shadows, lane) ? 0.0f : 1.0f;
+            seen.r[lane] = seen.g[lane] = seen.b[lane] = through;
+        }
+    }
+    context.rays.fetch_add(traced, std::memory_order_relaxed);
+}
+
+}  // namespace illum
