@@ -142,7 +142,33 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
                 benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
         }));
     };
-    sizedScenes.reserve(scenes.size() * std::size(kSideScales));  // no reallocation below
+    auto tracedWithShadows = [&](const std::string& name, const Scene* scene,
+                                 const BenchScene* b, int traceThreads) {
+        tune(benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+            Camera camera(scene->camera, scene->camera.width, scene->camera.height);
+            tbb::task_arena arena(traceThreads > 0 ? traceThreads
+                                                   : tbb::task_arena::automatic);
+            uint64_t hits = 0, shadowRays = 0;
+            double megaRays = 0.0;
+            for (auto _ : state) {
+                auto start = std::chrono::steady_clock::now();
+                arena.execute([&] {
+                    shadowRays = tracePrimaryAndShadowRays(*b->embree, camera,
+                                                           scene->lights, hits);
+                });
+                double elapsed = seconds(std::chrono::steady_clock::now() - start);
+                state.SetIterationTime(elapsed);
+                double rays =
+                    double(camera.width()) * camera.height() + double(shadowRays);
+                megaRays += rays / elapsed * 1e-6;
+            }
+            state.counters["shadow_rays"] = double(shadowRays);
+            state.counters["Mrays/s"] =
+                benchmark::Counter(megaRays, benchmark::Counter::kAvgIterations);
+        }));
+    };
+    // No reallocation below: the benchmarks keep pointers into it.
+    sizedScenes.reserve(scenes.size() * (std::size(kSideScales) + 1));
     for (BenchScene& bench : scenes) {
         BenchScene* b = &bench;
         tune(benchmark::RegisterBenchmark(
@@ -177,6 +203,10 @@ void registerBenchmarks(std::vector<BenchScene>& scenes, std::vector<Scene>& siz
                TraceMethod::Packet16, 1);
         shaded("shaded/" + b->name + "/phong", &b->scene, b->embree.get(), threads);
         shaded("shaded/" + b->name + "/phong/1-thread", &b->scene, b->embree.get(), 1);
+        Scene& withShadows = sizedScenes.emplace_back(b->scene);
+        withShadows.settings.shadows = true;
+        shaded("shadows/" + b->name + "/shaded", &withShadows, b->embree.get(), threads);
+        tracedWithShadows("shadows/" + b->name + "/trace", &withShadows, b, threads);
         for (double scale : kSideScales) {
             if (scale == 1.0) continue;
             const Scene& sized = sizedScenes.emplace_back(resized(b->scene, scale));
@@ -230,6 +260,23 @@ void printSummary(const std::vector<BenchScene>& scenes,
         double traceAll = median("trace/" + b.name + "/packet16");
         std::printf("| %s | %.1f | %.1f | %.2f | %.2f |\n", b.name.c_str(), one, all,
                     one / all, traceOne / traceAll);
+    }
+    std::printf(
+        "\nShadows (render.shadows): shaded Phong with a shadow ray per lit pixel and "
+        "light, against Embree tracing the same primary and shadow rays alone\n"
+        "| scene | lights | shaded, no shadows ms | shaded with shadows ms | trace "
+        "primary + "
+        "shadow rays ms | with shadows / trace | cost per light ms |\n"
+        "|---|---|---|---|---|---|---|\n");
+    for (const BenchScene& b : scenes) {
+        double with = median("shadows/" + b.name + "/shaded");
+        if (with == 0.0) continue;  // filtered out
+        double without = median("shaded/" + b.name + "/phong");
+        double traced = median("shadows/" + b.name + "/trace");
+        size_t lights = b.scene.lights.size();
+        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.2f | %.1f |\n", b.name.c_str(),
+                    lights, without, with, traced, traced > 0.0 ? with / traced : 0.0,
+                    lights > 0 ? (with - without) / double(lights) : 0.0);
     }
     std::printf(
         "\nPixel count: shaded Phong and trace packet16 per image size (same view); "

@@ -4,13 +4,16 @@
 
 #include <chrono>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/math/robust.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/render/tiles.h"
+#include "engine/shading/lights.h"
 
 namespace illum {
 
@@ -49,6 +52,51 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
     return hits;
 }
 
+// Primary packets, then a shadow packet per light; returns the shadow rays.
+uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
+                          const std::vector<Light>& lights, int x0, int y0, int x1,
+                          int y1, uint64_t& hits) {
+    uint64_t shadowRays = 0;
+    for (int py = y0; py < y1; py += 4) {
+        for (int px = x0; px < x1; px += 4) {
+            alignas(64) RTCRayHit16 packet;
+            alignas(64) int valid[16];
+            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet, valid);
+            intersectPacket(scene, valid, packet);
+            for (const Light& light : lights) {
+                std::optional<Vec3> target = lightPosition(light);
+                alignas(64) RTCRay16 shadows;
+                alignas(64) int shadowValid[16];
+                for (int lane = 0; lane < 16; ++lane) {
+                    bool hit =
+                        valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+                    std::optional<Ray> ray;
+                    if (hit) {
+                        Ray primary = packetLaneRay(packet, lane);
+                        Vec3 point = primary.at(packet.ray.tfar[lane]);
+                        Vec3 face = glm::normalize(Vec3(packet.hit.Ng_x[lane],
+                                                        packet.hit.Ng_y[lane],
+                                                        packet.hit.Ng_z[lane]));
+                        if (glm::dot(face, primary.direction) > 0.0f) face = -face;
+                        LightSample sample = sampleLight(light, point);
+                        Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
+                        if (glm::dot(face, toLight) > 0.0f) {
+                            ray = spawnRay(point, face, toLight, primary.origin);
+                            if (target) ray->tMax = glm::length(*target - ray->origin);
+                        }
+                    }
+                    setShadowLane(shadows, shadowValid, lane, ray ? &*ray : nullptr);
+                    shadowRays += ray.has_value();
+                }
+                occludedPacket(scene, shadowValid, shadows);
+            }
+            for (int lane = 0; lane < 16; ++lane)
+                hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+        }
+    }
+    return shadowRays;
+}
+
 uint64_t traceTileStream(RTCScene scene, const Camera& camera, int x0, int y0, int x1,
                          int y1) {
     thread_local std::vector<RTCRayHit> rays;
@@ -85,6 +133,19 @@ uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera,
                             : traceTileStream(rtcScene, camera, t.x0, t.y0, t.x1, t.y1);
     });
     return hits.combine(std::plus<>());
+}
+
+uint64_t tracePrimaryAndShadowRays(const EmbreeScene& scene, const Camera& camera,
+                                   const std::vector<Light>& lights, uint64_t& hits) {
+    RTCScene rtcScene = scene.impl().scene;
+    tbb::combinable<uint64_t> primaryHits([] { return uint64_t(0); });
+    tbb::combinable<uint64_t> shadowRays([] { return uint64_t(0); });
+    forEachTileInParallel(camera.width(), camera.height(), [&](const Tile& t) {
+        shadowRays.local() += traceTileShadows(rtcScene, camera, lights, t.x0, t.y0, t.x1,
+                                               t.y1, primaryHits.local());
+    });
+    hits = primaryHits.combine(std::plus<>());
+    return shadowRays.combine(std::plus<>());
 }
 
 double embreeDefaultBuildSeconds(const Scene& scene) {

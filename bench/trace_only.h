@@ -3,9 +3,11 @@
 // same rays and tiles as renderRaycast (bench/ compares the two).
 
 #include <cstdint>
+#include <vector>
 
 #include "engine/raycast/embree_scene.h"
 #include "engine/scene/camera.h"
+#include "engine/scene/light.h"
 
 namespace illum {
 
@@ -20,6 +22,13 @@ enum class TraceMethod {
 // arena whose thread count is to be measured.
 uint64_t tracePrimaryRays(const EmbreeScene& scene, const Camera& camera,
                           TraceMethod method);
+
+// The rays a shaded render with shadows traces, without the shading: primary packets as
+// tracePrimaryRays, then from each hit one rtcOccluded16 packet per light towards it
+// (lanes whose face looks away from the light cast none, as in the renderer). Returns
+// the shadow rays traced; `hits` gets the primary hits.
+uint64_t tracePrimaryAndShadowRays(const EmbreeScene& scene, const Camera& camera,
+                                   const std::vector<Light>& lights, uint64_t& hits);
 
 // Embree's default build of the scene's meshes, as its tutorials make it: a new device
 // and scene with default flags and quality, the meshes' own arrays shared as buffers in

@@ -3,6 +3,7 @@
 #include <variant>
 
 #include "engine/core/overloaded.h"
+#include "engine/shading/lights.h"
 
 namespace illum {
 
@@ -32,6 +33,8 @@ SceneFeatures sceneFeatures(const Scene& scene) {
                               }},
                    light);
     }
+    for (const Light& light : scene.lights)
+        f.shadowCastingLights += castsShadows(light, scene.settings.shadows);
     for (const Material& m : scene.materials) {
         bool specular = m.specular != Color(0.0f);
         f.specularMaterials += specular;
@@ -79,6 +82,10 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back(spotLights ? "spot cones: " + count(spotLights, "lights") + ", " +
                                      std::to_string(angularExponents) + " with a_e > 0"
                                : "spot cones: none");
+    lines.push_back(shadowCastingLights
+                        ? "shadows: " + count(shadowCastingLights, "lights") +
+                              " cast them (a shadow ray per lit point and light)"
+                        : "shadows: none (render.shadows off, no light's castShadows)");
     lines.push_back("specular: " + count(specularMaterials, "materials") + " (" +
                     std::to_string(halfwayMaterials) + " halfway" + ")");
     lines.push_back("emission: " + count(emissiveMaterials, "materials"));

@@ -22,6 +22,7 @@ struct SceneFeatures {
     size_t refractiveMaterials = 0;   // K_t > 0 and n != 1
     size_t thinSheetTriangles = 0;    // transparent, and no medium (thinSheetTriangles())
     size_t thinSpheres = 0;
+    size_t shadowCastingLights = 0;  // castsShadows() under render.shadows
     bool fog = false;
     bool vertexShading = false;  // flat, Gouraud or fast Phong on some mesh
     size_t triangles = 0, spheres = 0, materials = 0, meshes = 0;

@@ -77,13 +77,23 @@ int runInfo(const SceneCommand& command) {
     double fullSamples =
         double(scene.camera.width) * scene.camera.height * double(second.samplesPerPixel);
     double secondaryPerSample = s2 > 0 ? double(second.secondaryRays) / s2 : 0.0;
+    double shadowPerSample = s2 > 0 ? double(second.shadowRays) / s2 : 0.0;
+    std::string shadowRays;
+    if (shadowPerSample > 0.0) {
+        char text[64];
+        std::snprintf(text, sizeof text, ", %.2f shadow",
+                      shadowPerSample * second.samplesPerPixel);
+        shadowRays = text;
+    }
     std::printf(
-        "rays per pixel: %d primary, %.2f secondary (measured on a %d-wide probe)\n",
-        second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel, 2 * quarter);
-    std::printf(
-        "expected cost at %dx%d: about %.0f ms for %.3g rays%s\n", scene.camera.width,
-        scene.camera.height, (fixed + perSample * fullSamples) * 1e3,
-        fullSamples * (1.0 + secondaryPerSample), raster ? "" : ", plus the BVH build");
+        "rays per pixel: %d primary, %.2f secondary%s (measured on a %d-wide probe)\n",
+        second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel,
+        shadowRays.c_str(), 2 * quarter);
+    std::printf("expected cost at %dx%d: about %.0f ms for %.3g rays%s\n",
+                scene.camera.width, scene.camera.height,
+                (fixed + perSample * fullSamples) * 1e3,
+                fullSamples * (1.0 + secondaryPerSample + shadowPerSample),
+                raster ? "" : ", plus the BVH build");
     if (embree) {
         size_t meshBytes = 0;
         for (const TriangleMesh& mesh : scene.meshes) meshBytes += mesh.bytes();

@@ -44,4 +44,54 @@ inline std::optional<Vec3> refract(const Vec3& toIncident, const Vec3& normal,
     return Vec3(glm::normalize(transmitted));  // unit already up to rounding
 }
 
+// Fresnel reflectance of an unpolarized wave at a smooth dielectric interface (Lecture
+// 07 §IV.C-iii names Fresnel's law as the source of w(phi)): the mean of the s and p
+// reflectances, from cos(theta_i) = N.L and the two indices; 1 under total internal
+// reflection. The transmitted share is 1 - F (no absorption at the interface).
+struct FresnelTerms {
+    double s, p;  // perpendicular and parallel polarizations
+    double unpolarized() const { return 0.5 * (s + p); }
+};
+
+inline FresnelTerms fresnelDielectric(float cosIncident, float nIncident,
+                                      float nRefracted) {
+    if (nIncident == nRefracted) return {0.0, 0.0};  // no interface
+    double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
+    double eta = double(nIncident) / double(nRefracted);
+    double cos2T = std::fma(eta * cosI, eta * cosI, (1.0 - eta) * (1.0 + eta));
+    if (cos2T < 0.0) return {1.0, 1.0};  // total internal reflection
+    double cosT = std::sqrt(cos2T);
+    double ni = nIncident, nt = nRefracted;
+    double rs = (ni * cosI - nt * cosT) / (ni * cosI + nt * cosT);
+    double rp = (nt * cosI - ni * cosT) / (nt * cosI + ni * cosT);
+    return {rs * rs, rp * rp};
+}
+
+inline float fresnelExact(float cosIncident, float nIncident, float nRefracted) {
+    return float(fresnelDielectric(cosIncident, nIncident, nRefracted).unpolarized());
+}
+
+// Schlick's approximation F0 + (1 - F0)(1 - cos)^5, with F0 the reflectance at normal
+// incidence: ((n_i - n_r) / (n_i + n_r))^2 for an interface, or a metal's colour k_r.
+// Leaving a denser medium it takes the transmitted angle's cosine (1 under total internal
+// reflection), as Schlick's paper does.
+inline float schlick(float f0, float cosine) {
+    float m = 1.0f - std::clamp(cosine, 0.0f, 1.0f);
+    float m2 = m * m;
+    return f0 + (1.0f - f0) * m2 * m2 * m;
+}
+
+inline float fresnelSchlick(float cosIncident, float nIncident, float nRefracted) {
+    if (nIncident == nRefracted) return 0.0f;  // no interface, not even at grazing
+    float r = (nIncident - nRefracted) / (nIncident + nRefracted);
+    float cosine = std::clamp(cosIncident, 0.0f, 1.0f);
+    if (nIncident > nRefracted) {
+        float eta = nIncident / nRefracted;
+        float cos2T = 1.0f - eta * eta * (1.0f - cosine * cosine);
+        if (cos2T <= 0.0f) return 1.0f;
+        cosine = std::sqrt(cos2T);
+    }
+    return schlick(r * r, cosine);
+}
+
 }  // namespace illum

@@ -154,6 +154,21 @@ check "info estimates the cost" grep -q "^expected cost at 64x48: about .* ms" "
 check "info measures the BVH build" grep -q "^BVH build: [0-9]* ms" "$work/info.txt"
 check "info estimates the memory" grep -q "^memory: about [0-9.]* MB" "$work/info.txt"
 check "info says the glass ball is a medium" grep -q "^thin sheets: none" "$work/info.txt"
+check "info: no shadows by default" grep -q "^shadows: none" "$work/info.txt"
+
+# Shadows: --shadows on counts shadow rays; the raster path refuses them by name.
+"$illum" info "$scene" --shadows on > "$work/info-shadows.txt"
+check "info lists the lights casting shadows" grep -q "^shadows: 3 lights cast them" "$work/info-shadows.txt"
+check "info counts shadow rays per pixel" grep -q "^rays per pixel: .* shadow" "$work/info-shadows.txt"
+"$illum" render "$scene" -o "$work/shadows.png" --width 96 --height 54 --shadows on 2> "$work/shadows.log"
+check "shadowed render exits 0" test $? -eq 0
+check "summary counts shadow rays" grep -q "secondary, .* shadow)" "$work/shadows.log"
+check "shadows change the picture" sh -c "! cmp -s '$work/shadows.png' '$work/one.png'"
+"$illum" render "$scene" -o "$work/raster-shadows.png" --width 96 --height 54 \
+    --renderer raster --shadows on 2> "$work/raster-shadows.log"
+check "raster refuses shadows" test $? -eq 1
+check "raster names the light" grep -q "lights\[0\] casts shadows" "$work/raster-shadows.log"
+check "raster writes nothing then" test ! -e "$work/raster-shadows.png"
 cat > "$work/pane.json" <<'JSON'
 { "camera": {"eye": [0, 1, 5], "lookAt": [0, 0.5, 0], "width": 32, "height": 24},
   "materials": {"pane": {"transparency": 0.7, "refractiveIndex": 1.5}},

@@ -108,5 +108,71 @@ TEST(Fog, FactorIsExponentialInDistance) {
     EXPECT_NEAR(glm::length(fogged - Color(0.25f, 0, 0.75f)), 0.0f, 1e-7f);
 }
 
+// Fresnel: closed forms at normal incidence, Brewster's angle and past the critical
+// angle; R + T = 1 holds by construction, so the transmitted share is checked against
+// Snell's law's energy balance instead (the flux transmission of the s wave).
+TEST(Fresnel, NormalIncidenceIsTheSquaredIndexRatio) {
+    for (float n : {1.33f, 1.5f, 2.0f, 2.42f}) {
+        double expected = std::pow((n - 1.0) / (n + 1.0), 2.0);
+        EXPECT_NEAR(fresnelExact(1.0f, 1.0f, n), expected, 1e-7) << n;
+        EXPECT_NEAR(fresnelExact(1.0f, n, 1.0f), expected, 1e-7) << n;  // either way
+        EXPECT_NEAR(fresnelSchlick(1.0f, 1.0f, n), expected, 1e-7) << n;
+    }
+    EXPECT_NEAR(fresnelExact(1.0f, 1.0f, 1.5f), 0.04, 1e-7);
+}
+
+TEST(Fresnel, EqualIndicesReflectNothing) {
+    for (float cosine : {0.0f, 0.3f, 1.0f}) {
+        EXPECT_EQ(fresnelExact(cosine, 1.5f, 1.5f), 0.0f);
+        EXPECT_EQ(fresnelSchlick(cosine, 1.5f, 1.5f), 0.0f);
+    }
+}
+
+TEST(Fresnel, AtBrewstersAngleThePWaveIsNotReflected) {
+    for (float n : {1.33f, 1.5f, 2.0f}) {
+        double brewster = std::atan(double(n));  // tan(theta_B) = n_r / n_i
+        FresnelTerms terms = fresnelDielectric(float(std::cos(brewster)), 1.0f, n);
+        EXPECT_NEAR(terms.p, 0.0, 1e-12) << n;
+        EXPECT_GT(terms.s, 0.01) << n;
+    }
+}
+
+TEST(Fresnel, TotalInternalReflectionIsOne) {
+    float critical = std::sqrt(1.0f - 1.0f / (1.5f * 1.5f));  // cos(41.8 degrees)
+    EXPECT_EQ(fresnelExact(critical * 0.99f, 1.5f, 1.0f), 1.0f);
+    EXPECT_EQ(fresnelSchlick(critical * 0.99f, 1.5f, 1.0f), 1.0f);
+    EXPECT_LT(fresnelExact(critical * 1.01f, 1.5f, 1.0f), 1.0f);
+}
+
+TEST(Fresnel, GrazingIncidenceReflectsEverything) {
+    EXPECT_NEAR(fresnelExact(0.0f, 1.0f, 1.5f), 1.0f, 1e-6);
+    EXPECT_NEAR(fresnelSchlick(0.0f, 1.0f, 1.5f), 1.0f, 1e-6);
+}
+
+TEST(Fresnel, TheTransmittedShareCarriesTheTransmittedFlux) {
+    // Energy: 1 - R_s = (n_t cos t / n_i cos i) t_s^2 with t_s = 2 n_i cos i /
+    // (n_i cos i + n_t cos t), the Fresnel amplitude transmission of the s wave.
+    float ni = 1.0f, nt = 1.5f;
+    for (float degrees : {0.0f, 30.0f, 60.0f, 85.0f}) {
+        double cosI = std::cos(radians(degrees));
+        double sinT = ni / nt * std::sin(radians(degrees));
+        double cosT = std::sqrt(1.0 - sinT * sinT);
+        double ts = 2.0 * ni * cosI / (ni * cosI + nt * cosT);
+        double transmitted = nt * cosT / (ni * cosI) * ts * ts;
+        FresnelTerms terms = fresnelDielectric(float(cosI), ni, nt);
+        EXPECT_NEAR(terms.s + transmitted, 1.0, 1e-6) << degrees;
+    }
+}
+
+// Schlick's largest error for n = 1.5 is about 0.036, near 85 degrees.
+TEST(Fresnel, SchlickStaysCloseToTheExactCurve) {
+    for (float degrees = 0.0f; degrees <= 89.0f; degrees += 1.0f) {
+        float cosine = float(std::cos(radians(degrees)));
+        EXPECT_NEAR(fresnelSchlick(cosine, 1.0f, 1.5f), fresnelExact(cosine, 1.0f, 1.5f),
+                    0.04)
+            << degrees;
+    }
+}
+
 }  // namespace
 }  // namespace illum
