@@ -80,11 +80,17 @@ std::string summaryLine(const RenderStats& stats, bool raster) {
     std::snprintf(rate, sizeof rate, "%.1f Mrays/s", stats.megaRaysPerSecond());
     line += ", " + count(stats.totalRays()) + " rays (" + count(stats.primaryRays) +
             " primary, " + count(stats.secondaryRays) + " secondary";
-    if (stats.totalInternalReflections > 0) {
-        line +=
-            ", of which " + count(stats.totalInternalReflections) + " totally reflected";
+    if (stats.totalInternalReflections > 0 || stats.mirrorRays > 0) {
+        std::string parts;
+        if (stats.totalInternalReflections > 0)
+            parts = count(stats.totalInternalReflections) + " totally reflected";
+        if (stats.mirrorRays > 0)
+            parts += (parts.empty() ? "" : ", ") + count(stats.mirrorRays) + " mirror";
+        line += ", of which " + parts;
     }
     if (stats.shadowRays > 0) line += ", " + count(stats.shadowRays) + " shadow";
+    if (stats.bailouts > 0)
+        line += "; " + count(stats.bailouts) + " left out by the adc bailout";
     return line + "), " + rate;
 }
 
@@ -138,6 +144,12 @@ int runRender(const SceneCommand& command) {
                     [](const Material& m) { return m.transparency > 0.0f; })) {
         std::cerr << "illum: warning: the raster path draws transparency with the basic "
                      "blend; refraction is the ray-cast path's\n";
+    }
+    if (raster &&
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.reflectance != Color(0.0f); })) {
+        std::cerr << "illum: warning: the raster path draws no mirror reflection "
+                     "(reflectance); it is the ray-cast path's\n";
     }
     RenderResult result =
         raster ? renderRaster(scene,

@@ -30,6 +30,9 @@ void applyOverrides(const SceneCommand& command, Scene& scene) {
     if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
     if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
     if (command.shadows) scene.settings.shadows = *command.shadows == "on";
+    if (command.fresnel)
+        scene.settings.fresnel = *parseName<FresnelMode>(*command.fresnel);
+    if (command.adcBailout) scene.settings.adcBailout = *command.adcBailout;
     if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
         constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height",
                                             "--spp", "--max-depth"};
@@ -66,6 +69,9 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
          << " bitDepth=" << bitDepth;
     if (renderer == "raycast") text << " bvh=" << name(scene.settings.bvh);
     if (scene.settings.shadows) text << " shadows=on";  // absent before shadows existed
+    if (scene.settings.fresnel) text << " fresnel=" << name(*scene.settings.fresnel);
+    if (scene.settings.adcBailout > 0.0f)
+        text << " adcBailout=" << scene.settings.adcBailout;
     return text.str();
 }
 
@@ -119,6 +125,20 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
                      "trace); overrides render.bvh")
         ->check(CLI::IsMember(names<BvhLayout>()));
     addShadowsOption(command, values);
+    command
+        ->add_option("--fresnel", values.fresnel,
+                     "Ray-cast path, for every material: off (the chapter's constant "
+                     "K_t and k_r), schlick or exact (Fresnel's reflectance splits K_t "
+                     "between the mirror and the transmitted ray; k_r follows Schlick's "
+                     "curve); overrides each material's fresnel")
+        ->check(CLI::IsMember(names<FresnelMode>()));
+    command
+        ->add_option("--adc-bailout", values.adcBailout,
+                     "Ray-cast path: leave out secondary rays whose weight in the pixel "
+                     "(the product of K_t, Tf, F and k_r along the path) is below this, "
+                     "in [0, 1) (POV-Ray's adc_bailout; 0 traces all up to the depth "
+                     "limit); overrides render.adcBailout")
+        ->check(CLI::Range(0.0f, 0.999999f));
     command
         ->add_option("--bit-depth", values.bitDepth,
                      "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")

@@ -19,8 +19,9 @@ struct SceneCommand {
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 8;
-    std::optional<std::string> shading, specular, transparency, bvh, shadows;
+    std::optional<std::string> shading, specular, transparency, bvh, shadows, fresnel;
     std::optional<int> maxDepth;
+    std::optional<float> adcBailout;
     std::string diagnosticsPath;
     std::string idsPath;
     std::string renderer = "raycast";

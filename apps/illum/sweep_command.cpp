@@ -33,9 +33,10 @@ struct Configuration {
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {
-    "renderer", "shading",   "interpolation",   "specular", "transparency",
-    "spp",      "max-depth", "sphere-segments", "bvh",      "shadows"};
+const std::vector<std::string> kKeys = {"renderer",  "shading",         "interpolation",
+                                        "specular",  "transparency",    "spp",
+                                        "max-depth", "sphere-segments", "bvh",
+                                        "shadows",   "fresnel",         "adc-bailout"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -89,6 +90,19 @@ void applySetting(Configuration& c, const Setting& setting) {
         s.maxDepth = integer(key, value, 0, kMaxDepthLimit);
     } else if (key == "bvh") {
         s.bvh = choice<BvhLayout>(key, value);
+    } else if (key == "adc-bailout") {
+        size_t used = 0;
+        float parsed = -1.0f;
+        try {
+            parsed = std::stof(value, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != value.size() || !(parsed >= 0.0f && parsed < 1.0f))
+            throw Error("adc-bailout: expected a number in [0, 1), got '" + value + "'");
+        s.adcBailout = parsed;
+    } else if (key == "fresnel") {
+        s.fresnel = choice<FresnelMode>(key, value);
     } else if (key == "shadows") {
         if (value != "on" && value != "off")
             throw Error("shadows: unknown value '" + value + "'; expected on, off");
@@ -270,7 +284,7 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
             "--vary", command.vary,
             "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
             "specular, transparency, spp, max-depth, sphere-segments, bvh, shadows (on, "
-            "off)")
+            "off), fresnel (off, schlick, exact), adc-bailout (in [0, 1))")
         ->required();
     sweep
         ->add_option(

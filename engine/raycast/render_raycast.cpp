@@ -180,7 +180,7 @@ struct TileRenderer {
             } else {
                 sums[lane] += finishHit<kPasses>(
                     transmission, packetLaneRay(packet, lane), surfaceHit(packet, lane),
-                    reflected[lane], transmission.eyeMedia, 0, counters[lane]);
+                    reflected[lane], transmission.eyeMedia, PathState{}, counters[lane]);
             }
         }
     }
@@ -243,19 +243,24 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     }
     int tiles = tileCount(width, height, kTileSize);
     std::atomic<int> tilesDone{0};
-    std::atomic<uint64_t> secondary{0}, reflections{0}, cutoffs{0};
+    std::atomic<uint64_t> secondary{0}, reflections{0}, cutoffs{0}, mirrors{0},
+        bailouts{0};
     auto start = std::chrono::steady_clock::now();
     forEachTileInParallel(width, height, [&](const Tile& tile) {
         PathCounters totals = renderer.renderTile(tile, result);
         secondary.fetch_add(totals.secondaryRays, std::memory_order_relaxed);
         reflections.fetch_add(totals.totalInternalReflections, std::memory_order_relaxed);
         cutoffs.fetch_add(totals.depthCutoffs, std::memory_order_relaxed);
+        mirrors.fetch_add(totals.mirrorRays, std::memory_order_relaxed);
+        bailouts.fetch_add(totals.bailouts, std::memory_order_relaxed);
         int done = tilesDone.fetch_add(1) + 1;
         if (options.progress) options.progress(done, tiles);
     });
     stats.secondaryRays = secondary.load();
     stats.totalInternalReflections = reflections.load();
     stats.depthCutoffs = cutoffs.load();
+    stats.mirrorRays = mirrors.load();
+    stats.bailouts = bailouts.load();
     stats.shadowRays = shadows.rays.load();
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -31,17 +31,17 @@ void MediumStack::leave(uint32_t objectId) {
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface) {
-    TransmissionContext context{&embree,
-                                &surface,
-                                scene.settings.transparency,
-                                scene.settings.maxDepth,
-                                scene.fog,
-                                scene.background,
-                                false,
-                                MediumStack{}};
+    TransmissionContext context{
+        &embree,   &surface,        scene.settings.transparency, scene.settings.maxDepth,
+        scene.fog, scene.background};
     context.transparency =
         std::any_of(scene.materials.begin(), scene.materials.end(),
                     [](const Material& m) { return m.transparency > 0.0f; });
+    context.mirrors =
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.reflectance != Color(0.0f); });
+    context.fresnel = scene.settings.fresnel;
+    context.adcBailout = scene.settings.adcBailout;
     if (context.anyWork()) {
         context.eyeMedia = mediaAroundEye(context, scene.camera.eye);
     }
@@ -87,51 +87,160 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
 
 template <uint32_t Features>
 Color traceRay(const TransmissionContext& context, const Ray& ray,
-               const MediumStack& media, int depth, PathCounters& counters) {
+               const MediumStack& media, PathState path, PathCounters& counters) {
     std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface);
-    return finishHit<Features>(context, ray, hit, reflected, media, depth, counters);
+    return finishHit<Features>(context, ray, hit, reflected, media, path, counters);
+}
+
+// The interface a ray meets at a hit: the media on both sides and the normals.
+struct Interface {
+    Vec3 geometric;    // the face normal, unit, either side
+    Vec3 normal;       // N on the incoming side, as the surface is shaded
+    MediumStack next;  // the media past the surface, for a transmitted ray
+    float nIncident = 1.0f, nRefracted = 1.0f;  // 1 and 1 for a thin sheet
+};
+
+Interface interfaceAt(const TransmissionContext& context, const Ray& ray,
+                      const SurfaceHit& hit, const HitFacts& facts,
+                      const MediumStack& media) {
+    Interface side{normalizeOr(hit.geometricNormal, -ray.direction),
+                   refractionNormal(hit, ray, *context.surface), media};
+    bool entering = glm::dot(side.geometric, ray.direction) < 0.0f;
+    if (facts.thin) {
+        // Nothing entered or left; two parallel interfaces of no thickness bend nothing.
+    } else if (entering) {
+        side.nIncident = media.refractiveIndex();
+        side.nRefracted = facts.material->refractiveIndex;
+        side.next.enter(facts.objectId, side.nRefracted);
+    } else {
+        side.nIncident = facts.material->refractiveIndex;
+        side.next.leave(facts.objectId);
+        side.nRefracted = side.next.refractiveIndex();
+    }
+    return side;
 }
 
 // The transmitted intensity I_trans at a transparent hit.
 template <uint32_t Features>
 Color transmitted(const TransmissionContext& context, const Ray& ray,
-                  const SurfaceHit& hit, const HitFacts& facts, const MediumStack& media,
-                  int depth, PathCounters& counters) {
-    Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
-    bool entering = glm::dot(geometric, ray.direction) < 0.0f;
-    MediumStack next = media;
-    float nIncident = 1.0f, nRefracted = 1.0f;  // set below unless a thin sheet
+                  const SurfaceHit& hit, const HitFacts& facts, const Interface& side,
+                  const MediumStack& media, PathState path, PathCounters& counters) {
+    MediumStack next = side.next;
     Vec3 direction = ray.direction;  // the basic model (§V.B-vi), and thin sheets
-    if (facts.thin) {
-        // Nothing entered or left; two parallel interfaces of no thickness bend nothing.
-    } else if (entering) {
-        nIncident = media.refractiveIndex();
-        nRefracted = facts.material->refractiveIndex;
-        next.enter(facts.objectId, nRefracted);
-    } else {
-        nIncident = facts.material->refractiveIndex;
-        next.leave(facts.objectId);
-        nRefracted = next.refractiveIndex();
-    }
     if (!facts.thin && context.model == TransparencyModel::Refract) {
         Vec3 toIncident = -ray.direction;
-        Vec3 normal = refractionNormal(hit, ray, *context.surface);
         if (std::optional<Vec3> refracted =
-                refract(toIncident, normal, nIncident, nRefracted)) {
+                refract(toIncident, side.normal, side.nIncident, side.nRefracted)) {
             direction = *refracted;
         } else {  // total internal reflection: back into the same medium
-            direction = glm::normalize(mirrorDirection(toIncident, normal));
+            direction = glm::normalize(mirrorDirection(toIncident, side.normal));
             next = media;
             ++counters.totalInternalReflections;
         }
     }
     ++counters.secondaryRays;
-    return traceRay<Features>(context,
-                              spawnRay(ray.at(hit.t), geometric, direction, ray.origin),
-                              next, depth + 1, counters);
+    return traceRay<Features>(
+        context, spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), next,
+        path, counters);
+}
+
+// What the mirror ray R = 2 (N.L) N - L sees (Lecture 07 §IV.C-iv, L = -direction),
+// in the medium the ray came through. Where an interpolated normal would send R under
+// the face, the face normal reflects it.
+template <uint32_t Features>
+Color mirrored(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
+               const Interface& side, const MediumStack& media, PathState path,
+               PathCounters& counters) {
+    Vec3 toIncident = -ray.direction;
+    Vec3 direction = glm::normalize(mirrorDirection(toIncident, side.normal));
+    Vec3 facing =
+        glm::dot(side.geometric, toIncident) < 0.0f ? -side.geometric : side.geometric;
+    if (!(glm::dot(direction, facing) > 0.0f))
+        direction = glm::normalize(mirrorDirection(toIncident, facing));
+    ++counters.secondaryRays;
+    ++counters.mirrorRays;
+    return traceRay<Features>(
+        context, spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), media,
+        path, counters);
+}
+
+// The Fresnel reflectance at the interface for `mode` (not Off).
+float fresnelAt(FresnelMode mode, const Ray& ray, const Interface& side) {
+    float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
+    return mode == FresnelMode::Exact
+               ? fresnelExact(cosine, side.nIncident, side.nRefracted)
+               : fresnelSchlick(cosine, side.nIncident, side.nRefracted);
+}
+
+// The K_t blend and the mirror reflection at a hit (Lecture 07 §V.B-vi, and k_r and
+// Fresnel beyond it): the surface's own shading `local` with what the transmitted and
+// mirror rays see.
+template <uint32_t Features>
+Color withSecondaryRays(const TransmissionContext& context, const Ray& ray,
+                        const SurfaceHit& hit, const Color& local,
+                        const MediumStack& media, PathState path,
+                        PathCounters& counters) {
+    Color intensity = local;
+    HitFacts facts = hitFacts(context, hit);
+    const Material& material = *facts.material;
+    float kt = material.transparency;  // K_t
+    bool mirror = material.reflectance != Color(0.0f);
+    FresnelMode fresnel = context.fresnel.value_or(material.fresnel);
+    if (kt > 0.0f || mirror) {
+        Interface side = interfaceAt(context, ray, hit, facts, media);
+        bool ends = path.depth >= context.maxDepth;  // as if the path left the scene
+        if (ends) ++counters.depthCutoffs;
+        // A ray whose weight in the pixel would fall below render.adcBailout is not
+        // traced either (POV-Ray's adc_bailout); 0, the default, traces every one.
+        auto cutOff = [&](float factor) {
+            bool below = path.weight * factor < context.adcBailout;
+            if (below && !ends) ++counters.bailouts;
+            return ends || below;
+        };
+        auto seenMirrored = [&](float factor) {
+            return cutOff(factor) ? missColor(context, media)
+                                  : mirrored<Features>(context, ray, hit, side, media,
+                                                       path.next(factor), counters);
+        };
+        auto seenThrough = [&](float factor) {
+            return cutOff(factor)
+                       ? missColor(context, media)
+                       : transmitted<Features>(context, ray, hit, facts, side, media,
+                                               path.next(factor), counters);
+        };
+        auto largest = [](const Color& c) { return std::max({c.r, c.g, c.b}); };
+        if (kt > 0.0f && fresnel != FresnelMode::Off) {
+            // K_t split by Fresnel: I = (1 - K_t) I_local + K_t [F I_mirror +
+            // (1 - F) Tf I_trans]; total internal reflection is F = 1.
+            float f = facts.thin ? 0.0f : fresnelAt(fresnel, ray, side);
+            Color inner(0.0f);
+            if (f > 0.0f) inner += f * seenMirrored(kt * f);
+            if (f < 1.0f) {
+                Color filter = (1.0f - f) * material.transmissionFilter;
+                inner += filter * seenThrough(kt * largest(filter));
+            }
+            intensity = (1.0f - kt) * local + kt * inner;
+        } else {
+            if (kt > 0.0f) {
+                float factor = kt * largest(material.transmissionFilter);
+                intensity = blendTransmitted(material, local, seenThrough(factor));
+            }
+            if (mirror) {
+                // I += k_r I_mirror; with Fresnel, Schlick's curve from F0 = k_r.
+                Color weight = material.reflectance;
+                if (fresnel != FresnelMode::Off) {
+                    float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
+                    weight = Color(schlick(weight.r, cosine), schlick(weight.g, cosine),
+                                   schlick(weight.b, cosine));
+                }
+                intensity += weight * seenMirrored(largest(weight));
+            }
+        }
+    }
+    return intensity;
 }
 
 }  // namespace
@@ -165,24 +274,13 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
 
 template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
-                const Color& reflected, const MediumStack& media, int depth,
+                const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters) {
     Color intensity = reflected;
-    if (compiledWith(Features, kTransmission) && context.transparency) {
-        HitFacts facts = hitFacts(context, hit);
-        float kt = facts.material->transparency;  // K_t
-        if (kt > 0.0f) {
-            Color through;
-            if (depth >= context.maxDepth) {  // the path ends: as if it left the scene
-                ++counters.depthCutoffs;
-                through = missColor(context, media);
-            } else {
-                through = transmitted<Features>(context, ray, hit, facts, media, depth,
+    if (compiledWith(Features, kTransmission) &&
+        (context.transparency || context.mirrors))
+        intensity = withSecondaryRays<Features>(context, ray, hit, reflected, media, path,
                                                 counters);
-            }
-            intensity = blendTransmitted(*facts.material, reflected, through);  // §V.B-vi
-        }
-    }
     if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {
         // Lecture 07 §VI: I = f I_obj + (1 - f) I_atmo over this segment.
         intensity =
@@ -192,15 +290,16 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
 }
 
 template Color finishHit<0>(const TransmissionContext&, const Ray&, const SurfaceHit&,
-                            const Color&, const MediumStack&, int, PathCounters&);
+                            const Color&, const MediumStack&, PathState, PathCounters&);
 template Color finishHit<kFog>(const TransmissionContext&, const Ray&, const SurfaceHit&,
-                               const Color&, const MediumStack&, int, PathCounters&);
+                               const Color&, const MediumStack&, PathState,
+                               PathCounters&);
 template Color finishHit<kTransmission>(const TransmissionContext&, const Ray&,
                                         const SurfaceHit&, const Color&,
-                                        const MediumStack&, int, PathCounters&);
+                                        const MediumStack&, PathState, PathCounters&);
 template Color finishHit<kTransmissionModelFeatures>(const TransmissionContext&,
                                                      const Ray&, const SurfaceHit&,
                                                      const Color&, const MediumStack&,
-                                                     int, PathCounters&);
+                                                     PathState, PathCounters&);
 
 }  // namespace illum

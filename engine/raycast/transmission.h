@@ -46,6 +46,16 @@ class MediumStack {
 
 class EmbreeScene;
 
+// Where a ray is on its path: how many secondary rays led to it, and the weight its
+// intensity gets in the pixel (the product of the K_t, Tf, F and k_r factors on the way),
+// which render.adcBailout compares with.
+struct PathState {
+    int depth = 0;
+    float weight = 1.0f;
+
+    PathState next(float factor) const { return {depth + 1, weight * factor}; }
+};
+
 // What the passes after the first hit read, per render.
 struct TransmissionContext {
     const EmbreeScene* embree;
@@ -55,9 +65,12 @@ struct TransmissionContext {
     Fog fog;
     Color background;
 
-    // Whether any of it applies: some material has K_t > 0 (and maxDepth > 0), or fog.
+    // Whether any of it applies: some material has K_t > 0 or k_r > 0, or fog.
     bool transparency = false;
-    bool anyWork() const { return transparency || fog.enabled(); }
+    bool mirrors = false;
+    bool anyWork() const { return transparency || mirrors || fog.enabled(); }
+    std::optional<FresnelMode> fresnel;  // render.fresnel: every material's, when set
+    float adcBailout = 0.0f;  // render.adcBailout: rays whose path weight is below it end
 
     // The objects the eye is inside (a camera in a glass or under water): where every
     // primary ray starts.
@@ -83,14 +96,14 @@ inline constexpr uint32_t kTransmissionModelFeatures = kFog | kTransmission;
 
 template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
-                const Color& reflected, const MediumStack& media, int depth,
+                const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters);
 
 inline Color finishHit(const TransmissionContext& context, const Ray& ray,
                        const SurfaceHit& hit, const Color& reflected,
-                       const MediumStack& media, int depth, PathCounters& counters) {
+                       const MediumStack& media, PathState path, PathCounters& counters) {
     return finishHit<kTransmissionModelFeatures>(context, ray, hit, reflected, media,
-                                                 depth, counters);
+                                                 path, counters);
 }
 
 // What a ray that hits nothing sees: the background, or I_atmo through fog when

@@ -16,11 +16,15 @@ struct PathCounters {
     uint32_t secondaryRays = 0;
     uint32_t totalInternalReflections = 0;
     uint32_t depthCutoffs = 0;  // transparent hits at the depth limit (no ray traced)
+    uint32_t mirrorRays = 0;  // of the secondary rays, mirror reflections (k_r, Fresnel)
+    uint32_t bailouts = 0;    // rays not traced: path weight below render.adcBailout
 
     PathCounters& operator+=(const PathCounters& o) {
         secondaryRays += o.secondaryRays;
         totalInternalReflections += o.totalInternalReflections;
         depthCutoffs += o.depthCutoffs;
+        mirrorRays += o.mirrorRays;
+        bailouts += o.bailouts;
         return *this;
     }
 };
@@ -44,6 +48,8 @@ struct RenderStats {
     uint64_t primaryRays = 0;
     uint64_t secondaryRays = 0;             // totals of PathCounters over the image
     uint64_t totalInternalReflections = 0;  // of the secondary rays, those reflected
+    uint64_t mirrorRays = 0;                // of the secondary rays, mirror rays
+    uint64_t bailouts = 0;                  // rays left out by render.adcBailout
     uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
     uint64_t shadowRays = 0;                // towards lights (render.shadows)
     uint64_t nonFinitePixels = 0;           // replaced by 0; a test asserts none

@@ -11,6 +11,12 @@ namespace illum {
 // Lecture 07 §IV.C: Phong (V.R)^n_s, or the halfway approximation (N.H)^n_s.
 enum class SpecularForm { Phong, Halfway };
 
+// How much a surface reflects into its mirror ray, and a transparent one splits K_t
+// between the mirror and the transmitted ray: Off is the chapter's constant weights
+// (w(phi) = k_s, a constant K_t); Schlick's approximation or the exact unpolarized
+// dielectric Fresnel equations (shading/optics.h).
+enum class FresnelMode { Off, Schlick, Exact };
+
 struct Material {
     std::string name;
     Color ambient{0.1f};     // k_a, per surface (the notes' k_d I_a is a slip)
@@ -26,6 +32,10 @@ struct Material {
     // bending), false media; unset: decided by the surface's shape (closedSurfaces()).
     // An object's own "thin" comes first.
     std::optional<bool> thin{};
+    // Mirror reflection, beyond the chapter: I += k_r I_mirror, the mirror ray traced
+    // with the transmission rays' depth budget. 0 is none.
+    Color reflectance{0.0f};  // k_r in [0, 1]
+    FresnelMode fresnel = FresnelMode::Off;
 };
 
 }  // namespace illum

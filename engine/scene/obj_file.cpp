@@ -222,7 +222,8 @@ void applyMtlTransparency(Material& material, const tinyobj::material_t& mtl, in
     material.refractiveIndex = refracts && ior > 0.0f ? std::min(ior, 100.0f) : 1.0f;
 }
 
-// The MTL illum models, mapped to what Lecture 07 has (no mirror reflection, no Fresnel).
+// The MTL illum models, mapped to Lecture 07's model with mirror reflection and Fresnel
+// (docs/scene-format.md, illum models): the reflecting ones mirror with k_r = Ks.
 void applyIllumModel(Material& material, const tinyobj::material_t& mtl, int illum) {
     switch (illum) {
         case 0:  // constant colour Kd, no lighting
@@ -232,8 +233,12 @@ void applyIllumModel(Material& material, const tinyobj::material_t& mtl, int ill
         case 1:  // ambient + diffuse
             material.specular = Color(0.0f);
             break;
-        default:  // 2 and 10 Phong; 3, 5, 8 Phong with the reflection dropped
+        default:  // 2 and 10 Phong; the others reflect, refract or both
             if (isTransparentIllum(illum)) applyMtlTransparency(material, mtl, illum);
+            if (illum == 3 || illum == 4 || illum == 5 || illum == 6 || illum == 8) {
+                material.reflectance = glm::clamp(material.specular, 0.0f, 1.0f);
+            }
+            if (illum == 5 || illum == 7) material.fresnel = FresnelMode::Schlick;
             break;
     }
 }

@@ -49,6 +49,12 @@ struct RenderSettings {
     // Shadow rays from each lit point to each light (beyond the chapter, §III: off keeps
     // its model); a light's castShadows overrides it.
     bool shadows = false;
+    // When set, every material uses this Fresnel mode instead of its own.
+    std::optional<FresnelMode> fresnel;
+    // A secondary ray whose weight in the pixel (the product of the K_t, Tf, F and k_r
+    // factors along its path) is below this is not traced: POV-Ray's adc_bailout. 0
+    // traces every ray up to maxDepth.
+    float adcBailout = 0.0f;
 };
 
 struct Scene {

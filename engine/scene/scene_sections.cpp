@@ -64,7 +64,7 @@ CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
 
 RenderSettings readRender(const Value& value) {
     ObjectReader object(value, {"spp", "shading", "specular", "transparency", "maxDepth",
-                                "bvh", "shadows"});
+                                "bvh", "shadows", "fresnel", "adcBailout"});
     RenderSettings settings;
     if (auto spp = object.find("spp")) {
         settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
@@ -82,6 +82,10 @@ RenderSettings readRender(const Value& value) {
         settings.maxDepth = readInteger(*maxDepth, 0, kMaxDepthLimit);
     if (auto bvh = object.find("bvh")) settings.bvh = readNamed<BvhLayout>(*bvh);
     if (auto shadows = object.find("shadows")) settings.shadows = readBool(*shadows);
+    if (auto fresnel = object.find("fresnel"))
+        settings.fresnel = readNamed<FresnelMode>(*fresnel);
+    if (auto bailout = object.find("adcBailout"))
+        settings.adcBailout = readNumber(*bailout, Interval{0.0, 1.0, false, true});
     failIfInvalid(value, CameraSettings{}, settings);
     return settings;
 }
@@ -199,9 +203,9 @@ std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin)
 namespace {
 
 Material readMaterial(const Value& value, const std::string& name) {
-    ObjectReader object(
-        value, {"ambient", "diffuse", "specular", "shininess", "emission", "specularForm",
-                "transparency", "refractiveIndex", "transmissionFilter", "thin"});
+    ObjectReader object(value, {"ambient", "diffuse", "specular", "shininess", "emission",
+                                "specularForm", "transparency", "refractiveIndex",
+                                "transmissionFilter", "thin", "reflectance", "fresnel"});
     Material material;
     material.name = name;
     if (auto v = object.find("ambient")) material.ambient = readColor(*v);
@@ -221,6 +225,8 @@ Material readMaterial(const Value& value, const std::string& name) {
         material.transmissionFilter = readColor(*v, kUnit);
     }
     if (auto v = object.find("thin")) material.thin = readBool(*v);
+    if (auto v = object.find("reflectance")) material.reflectance = readColor(*v, kUnit);
+    if (auto v = object.find("fresnel")) material.fresnel = readNamed<FresnelMode>(*v);
     return material;
 }
 

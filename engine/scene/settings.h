@@ -48,6 +48,15 @@ struct EnumNames<TransparencyModel> {
 };
 
 template <>
+struct EnumNames<FresnelMode> {
+    static constexpr std::string_view kWhat = "Fresnel mode";
+    static constexpr std::array<std::pair<std::string_view, FresnelMode>, 3> kTable{
+        {{"off", FresnelMode::Off},
+         {"schlick", FresnelMode::Schlick},
+         {"exact", FresnelMode::Exact}}};
+};
+
+template <>
 struct EnumNames<BvhLayout> {
     static constexpr std::string_view kWhat = "BVH layout";
     static constexpr std::array<std::pair<std::string_view, BvhLayout>, 2> kTable{

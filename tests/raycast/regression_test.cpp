@@ -85,7 +85,8 @@ INSTANTIATE_TEST_SUITE_P(
         RegressionCase{"fog-density-0", 192}, RegressionCase{"fog-density-0.05", 192},
         RegressionCase{"fog-density-0.2", 192}, RegressionCase{"fog-density-1", 192},
         RegressionCase{"default-shadows", 240},
-        RegressionCase{"glass-sphere-fog-shadows", 200}),
+        RegressionCase{"glass-sphere-fog-shadows", 200},
+        RegressionCase{"cornell-sphere", 128}, RegressionCase{"cornell-water", 128}),
     [](const auto& info) {
         std::string name = info.param.scene;
         // Test names take letters, digits and '_' only.

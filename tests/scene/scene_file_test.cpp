@@ -727,7 +727,13 @@ TEST(ObjMesh, MtlMaterialsMapToTheLectureCoefficients) {
     expectNear(shiny.diffuse, Color(0.25f));                              // ".25" parses
     expectNear(shiny.specular, Color(0.8f));
     EXPECT_FLOAT_EQ(shiny.shininess, 64.0f);
-    expectNear(shiny.ambient, Color(0.0f));  // tinyobj's Ka default
+    expectNear(shiny.ambient, Color(0.0f));      // tinyobj's Ka default
+    expectNear(shiny.reflectance, Color(0.8f));  // illum 3 mirrors with k_r = Ks
+    EXPECT_EQ(shiny.fresnel, FresnelMode::Off);
+    expectNear(phong.reflectance, Color(0.0f));  // illum 2 does not
+    const Material& glass7 = materialNamed(scene, "materials.obj:glass7");
+    EXPECT_EQ(glass7.fresnel, FresnelMode::Schlick);  // illum 7: Fresnel
+    expectNear(glass7.reflectance, Color(0.0f));
 }
 
 TEST(ObjMesh, MtlTransparencyModels) {
