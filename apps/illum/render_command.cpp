@@ -35,19 +35,23 @@ void writeIds(const std::string& path, const RenderResult& result,
                        {"primitiveId", "depth"}, values, metadata);
 }
 
-// Per pixel: secondary rays, total internal reflections, depth cut-offs (see
-// docs/scene-format.md), summed over the pixel's samples.
+// Per pixel: secondary rays, total internal reflections, depth cut-offs, mirror rays,
+// shadow rays and adc bailouts (see docs/scene-format.md), summed over its samples.
 void writeDiagnostics(const std::string& path, const RenderResult& result,
                       const ImageMetadata& metadata) {
     std::vector<float> values;
-    values.reserve(result.diagnostics.size() * 3);
+    values.reserve(result.diagnostics.size() * 6);
     for (const PathCounters& counters : result.diagnostics) {
         values.push_back(float(counters.secondaryRays));
         values.push_back(float(counters.totalInternalReflections));
         values.push_back(float(counters.depthCutoffs));
+        values.push_back(float(counters.mirrorRays));
+        values.push_back(float(counters.shadowRays));
+        values.push_back(float(counters.bailouts));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
-                       {"secondaryRays", "totalInternalReflections", "depthCutoffs"},
+                       {"secondaryRays", "totalInternalReflections", "depthCutoffs",
+                        "mirrorRays", "shadowRays", "bailouts"},
                        values, metadata);
 }
 

@@ -104,7 +104,8 @@ struct TileRenderer {
     // the per-vertex code.
     template <bool VertexShaded>
     bool classifyLanes(const RTCRayHit16& packet, const int* valid,
-                       PacketCorners& corners, Color* reflected) const {
+                       PacketCorners& corners, Color* reflected,
+                       PathCounters* counters) const {
         bool anyPerPoint = false;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             reflected[lane] = Color(0.0f);
@@ -116,8 +117,9 @@ struct TileRenderer {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             } else if constexpr (VertexShaded) {
-                reflected[lane] = shadeSurface(surfaceHit(packet, lane),
-                                               packetLaneRay(packet, lane), surface);
+                reflected[lane] =
+                    shadeSurface(surfaceHit(packet, lane), packetLaneRay(packet, lane),
+                                 surface, counters[lane]);
             } else {
                 corners.setTriangle(
                     lane, packet,
@@ -139,12 +141,15 @@ struct TileRenderer {
         bool anyPerPoint = false;
         if constexpr (compiledWith(Features, kVertexShading)) {
             if (!phongMeshes) {
-                anyPerPoint = classifyLanes<true>(packet, valid, corners, reflected);
+                anyPerPoint =
+                    classifyLanes<true>(packet, valid, corners, reflected, counters);
             } else {
-                anyPerPoint = classifyLanes<false>(packet, valid, corners, reflected);
+                anyPerPoint =
+                    classifyLanes<false>(packet, valid, corners, reflected, counters);
             }
         } else {
-            anyPerPoint = classifyLanes<false>(packet, valid, corners, reflected);
+            anyPerPoint =
+                classifyLanes<false>(packet, valid, corners, reflected, counters);
         }
         if (anyPerPoint) {
             ShadingLanes lanes;
@@ -155,7 +160,8 @@ struct TileRenderer {
             if (surface.shadows) {
                 thread_local std::vector<ColorLanes> seen;  // per light
                 seen.resize(scene.lights.size());
-                laneVisibility(*surface.shadows, packet, lanes, corners.active, seen);
+                laneVisibility(*surface.shadows, packet, lanes, corners.active, seen,
+                               counters);
                 visibility = seen;
             }
             shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
@@ -244,7 +250,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     int tiles = tileCount(width, height, kTileSize);
     std::atomic<int> tilesDone{0};
     std::atomic<uint64_t> secondary{0}, reflections{0}, cutoffs{0}, mirrors{0},
-        bailouts{0};
+        bailouts{0}, shadowRays{0};
     auto start = std::chrono::steady_clock::now();
     forEachTileInParallel(width, height, [&](const Tile& tile) {
         PathCounters totals = renderer.renderTile(tile, result);
@@ -253,6 +259,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
         cutoffs.fetch_add(totals.depthCutoffs, std::memory_order_relaxed);
         mirrors.fetch_add(totals.mirrorRays, std::memory_order_relaxed);
         bailouts.fetch_add(totals.bailouts, std::memory_order_relaxed);
+        shadowRays.fetch_add(totals.shadowRays, std::memory_order_relaxed);
         int done = tilesDone.fetch_add(1) + 1;
         if (options.progress) options.progress(done, tiles);
     });
@@ -261,7 +268,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.depthCutoffs = cutoffs.load();
     stats.mirrorRays = mirrors.load();
     stats.bailouts = bailouts.load();
-    stats.shadowRays = shadows.rays.load();
+    stats.shadowRays = shadowRays.load();
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.primaryRays =

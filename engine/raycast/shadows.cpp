@@ -87,9 +87,9 @@ ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
 
 void lightVisibility(const ShadowContext& context, const Vec3& point,
                      const Vec3& geometricNormal, const Vec3& normal,
-                     const Vec3& previousOrigin, std::span<Color> out) {
+                     const Vec3& previousOrigin, std::span<Color> out,
+                     PathCounters& counters) {
     const std::vector<Light>& lights = context.scene->lights;
-    uint64_t traced = 0;
     for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
         out[i] = Color(1.0f);
         if (!context.casting[i]) continue;
@@ -97,16 +97,14 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
             shadowRay(lights[i], point, geometricNormal, normal, previousOrigin);
         if (!ray) continue;
         out[i] = visibilityAlong(context, *ray, lightPosition(lights[i]));
-        ++traced;
+        ++counters.shadowRays;
     }
-    context.rays.fetch_add(traced, std::memory_order_relaxed);
 }
 
 void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
                     const ShadingLanes& lanes, const int* active,
-                    std::span<ColorLanes> out) {
+                    std::span<ColorLanes> out, PathCounters* laneCounters) {
     const std::vector<Light>& lights = context.scene->lights;
-    uint64_t traced = 0;
     for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
         ColorLanes& seen = out[i];
         std::fill(seen.r, seen.r + kShadingLanes, 1.0f);
@@ -139,7 +137,7 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
                 seen.r[lane] = weight.r;
                 seen.g[lane] = weight.g;
                 seen.b[lane] = weight.b;
-                ++traced;
+                ++laneCounters[lane].shadowRays;
                 ray.reset();
             }
             setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
@@ -149,12 +147,11 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         occludedPacket(context.rtcScene, valid, shadows);
         for (int lane = 0; lane < kShadingLanes; ++lane) {
             if (!valid[lane]) continue;
-            ++traced;
+            ++laneCounters[lane].shadowRays;
             float through = occludedLane(shadows, lane) ? 0.0f : 1.0f;
             seen.r[lane] = seen.g[lane] = seen.b[lane] = through;
         }
     }
-    context.rays.fetch_add(traced, std::memory_order_relaxed);
 }
 
 }  // namespace illum

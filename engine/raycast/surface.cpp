@@ -15,7 +15,7 @@ Vec3 vec3Of(const float* values) { return Vec3(values[0], values[1], values[2]);
 // barycentrics. Per thread, reused from hit to hit: no allocation per pixel.
 Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hit,
                                 const Ray& ray, const Vec3& faceNormal,
-                                const SurfaceContext& context) {
+                                const SurfaceContext& context, PathCounters& counters) {
     const TriangleMesh& mesh = *shading.mesh;
     const TriangleRecord& record = shading.records[hit.primitiveId];
     TriangleCorners triangle{
@@ -31,7 +31,8 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     VisibilityAt visibility;  // flat and Gouraud: where they evaluate the lights
     if (context.shadows) {
         visibility = [&](const Vec3& point, const Vec3& normal, std::span<Color> out) {
-            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin, out);
+            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin, out,
+                            counters);
         };
     }
     Color flat = shadeCorners(context.shading, triangle, context.lighting, context.eye,
@@ -45,7 +46,7 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
         seen.resize(context.lighting.lights.size());
         Vec3 normal = normalizeOr(vec3Of(interpolated.data()), faceNormal);
         lightVisibility(*context.shadows, ray.at(hit.t), faceNormal, normal, ray.origin,
-                        seen);
+                        seen, counters);
         atHit = seen;
     }
     return shadeInterpolated(context.shading, interpolated.data(), faceNormal,
@@ -62,18 +63,19 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
         scene.camera.eye, sphereGeometryId};
 }
 
-Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context) {
+Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
+                   PathCounters& counters) {
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
         if (!context.shadows) return shade(point, context.lighting);
         thread_local std::vector<Color> seen;
         seen.resize(context.lighting.lights.size());
         lightVisibility(*context.shadows, point.position, facingNormal(hit, ray),
-                        point.normal, ray.origin, seen);
+                        point.normal, ray.origin, seen, counters);
         return shade(point, context.lighting, seen);
     }
     return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit, ray,
-                                     facingNormal(hit, ray), context);
+                                     facingNormal(hit, ray), context, counters);
 }
 
 }  // namespace illum

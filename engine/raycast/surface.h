@@ -9,6 +9,7 @@
 
 #include "engine/math/ray.h"
 #include "engine/raycast/triangle_records.h"
+#include "engine/render/render.h"
 #include "engine/scene/scene.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/surface_methods.h"
@@ -79,6 +80,8 @@ inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray,
 // Analytic spheres are always shaded per hit with their exact normal. With shadows, each
 // method tests the lights where it evaluates them: the centroid (flat), the vertices
 // (Gouraud), the hit (fast Phong, Phong, spheres).
-Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context);
+// Shadow rays it traces are counted in `counters`.
+Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
+                   PathCounters& counters);
 
 }  // namespace illum

@@ -91,7 +91,7 @@ Color traceRay(const TransmissionContext& context, const Ray& ray,
     std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
-    Color reflected = shadeSurface(hit, ray, *context.surface);
+    Color reflected = shadeSurface(hit, ray, *context.surface, counters);
     return finishHit<Features>(context, ray, hit, reflected, media, path, counters);
 }
 

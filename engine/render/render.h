@@ -18,6 +18,7 @@ struct PathCounters {
     uint32_t depthCutoffs = 0;  // transparent hits at the depth limit (no ray traced)
     uint32_t mirrorRays = 0;  // of the secondary rays, mirror reflections (k_r, Fresnel)
     uint32_t bailouts = 0;    // rays not traced: path weight below render.adcBailout
+    uint32_t shadowRays = 0;  // towards lights (render.shadows), not secondary rays
 
     PathCounters& operator+=(const PathCounters& o) {
         secondaryRays += o.secondaryRays;
@@ -25,6 +26,7 @@ struct PathCounters {
         depthCutoffs += o.depthCutoffs;
         mirrorRays += o.mirrorRays;
         bailouts += o.bailouts;
+        shadowRays += o.shadowRays;
         return *this;
     }
 };

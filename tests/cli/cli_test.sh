@@ -110,7 +110,7 @@ check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primar
 check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s -> " "$work/small.log"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
-    for channel in secondaryRays totalInternalReflections depthCutoffs; do
+    for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts; do
         check "diagnostics channel $channel" grep -q "channel list: .*$channel" "$work/paths.info"
     done
 fi

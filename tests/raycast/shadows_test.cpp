@@ -132,8 +132,10 @@ Color lightThroughSheets(int sheets, float kt, Color filter) {
     ShadowContext context(scene, embree.impl().scene, embree.shadingMeshes().data(),
                           embree.sphereGeometryId());
     Color seen[1];
+    PathCounters counters;
     lightVisibility(context, Vec3(0.0f), Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(0, 5, 5),
-                    seen);
+                    seen, counters);
+    EXPECT_EQ(counters.shadowRays, 1u);  // one ray, however many crossings
     return seen[0];
 }
 

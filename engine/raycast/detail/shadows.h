@@ -9,7 +9,6 @@
 
 #include <embree3/rtcore.h>
 
-#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,21 +29,21 @@ struct ShadowContext {
     std::vector<uint8_t> casting;       // per light: castsShadows()
     bool any = false;                   // some light casts
     bool transparentOccluders = false;  // some material has K_t > 0
-    mutable std::atomic<uint64_t> rays{0};
 };
 
 // Per light, the RGB fraction of its light that reaches `point` (1: nothing in the way,
 // or the light casts no shadow) into out[i]. `normal`: N, unit, on the side being lit;
 // `geometricNormal`: the face's, unit, either side; `previousOrigin`: where the ray
-// that found the point started (spawnRay's epsilon).
+// that found the point started (spawnRay's epsilon). Counts its rays in `counters`.
 void lightVisibility(const ShadowContext& context, const Vec3& point,
                      const Vec3& geometricNormal, const Vec3& normal,
-                     const Vec3& previousOrigin, std::span<Color> out);
+                     const Vec3& previousOrigin, std::span<Color> out,
+                     PathCounters& counters);
 
 // The same for the active lanes of a primary packet's per-point hits: one rtcOccluded16
 // per light, or (with transparent occluders) each lane's ray followed through them.
 void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
                     const ShadingLanes& lanes, const int* active,
-                    std::span<ColorLanes> out);
+                    std::span<ColorLanes> out, PathCounters* laneCounters);
 
 }  // namespace illum
