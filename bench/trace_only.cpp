@@ -67,27 +67,32 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                 std::optional<Vec3> target = lightPosition(light);
                 alignas(64) RTCRay16 shadows;
                 alignas(64) int shadowValid[16];
-                for (int lane = 0; lane < 16; ++lane) {
-                    bool hit =
-                        valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-                    std::optional<Ray> ray;
-                    if (hit) {
-                        Ray primary = packetLaneRay(packet, lane);
-                        Vec3 point = primary.at(packet.ray.tfar[lane]);
-                        Vec3 face = glm::normalize(Vec3(packet.hit.Ng_x[lane],
-                                                        packet.hit.Ng_y[lane],
-                                                        packet.hit.Ng_z[lane]));
-                        if (glm::dot(face, primary.direction) > 0.0f) face = -face;
-                        LightSample sample = sampleLight(light, point);
-                        Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
-                        if (glm::dot(face, toLight) > 0.0f) {
-                            ray = spawnRay(point, face, toLight, primary.origin);
-                            if (target) ray->tMax = glm::length(*target - ray->origin);
+                forEachSource(light, [&](const auto& source, auto attenuated) {
+                    for (int lane = 0; lane < 16; ++lane) {
+                        bool hit = valid[lane] &&
+                                   packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+                        std::optional<Ray> ray;
+                        if (hit) {
+                            Ray primary = packetLaneRay(packet, lane);
+                            Vec3 point = primary.at(packet.ray.tfar[lane]);
+                            Vec3 face = glm::normalize(Vec3(packet.hit.Ng_x[lane],
+                                                            packet.hit.Ng_y[lane],
+                                                            packet.hit.Ng_z[lane]));
+                            if (glm::dot(face, primary.direction) > 0.0f) face = -face;
+                            LightSample sample = sampleLight<decltype(attenuated)::value>(
+                                source, point.x, point.y, point.z);
+                            Vec3 toLight(sample.toLightX, sample.toLightY,
+                                         sample.toLightZ);
+                            if (glm::dot(face, toLight) > 0.0f) {
+                                ray = spawnRay(point, face, toLight, primary.origin);
+                                if (target)
+                                    ray->tMax = glm::length(*target - ray->origin);
+                            }
                         }
+                        setShadowLane(shadows, shadowValid, lane, ray ? &*ray : nullptr);
+                        shadowRays += ray.has_value();
                     }
-                    setShadowLane(shadows, shadowValid, lane, ray ? &*ray : nullptr);
-                    shadowRays += ray.has_value();
-                }
+                });
                 occludedPacket(scene, shadowValid, shadows);
             }
             for (int lane = 0; lane < 16; ++lane)

@@ -44,6 +44,11 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         f.emissiveMaterials += m.emission != Color(0.0f);
         f.transparentMaterials += m.transparency > 0.0f;
         f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
+        bool mirror = m.reflectance != Color(0.0f);
+        f.mirrorMaterials += mirror;
+        FresnelMode fresnel = scene.settings.fresnel.value_or(m.fresnel);
+        f.fresnelMaterials +=
+            fresnel != FresnelMode::Off && (mirror || m.transparency > 0.0f);
     }
     if (f.transparentMaterials > 0) {
         for (const TriangleMesh& mesh : scene.meshes) {
@@ -84,7 +89,8 @@ std::vector<std::string> SceneFeatures::describe() const {
                                : "spot cones: none");
     lines.push_back(shadowCastingLights
                         ? "shadows: " + count(shadowCastingLights, "lights") +
-                              " cast them (a shadow ray per lit point and light)"
+                              (shadowCastingLights == 1 ? " casts" : " cast") +
+                              " them (a shadow ray per lit point and light)"
                         : "shadows: none (render.shadows off, no light's castShadows)");
     lines.push_back("specular: " + count(specularMaterials, "materials") + " (" +
                     std::to_string(halfwayMaterials) + " halfway" + ")");
@@ -101,6 +107,11 @@ std::vector<std::string> SceneFeatures::describe() const {
                                   " (open or \"thin\": they blend and tint, no medium)"
                             : "thin sheets: none; every transparent surface is a medium");
     }
+    lines.push_back(mirrorMaterials + fresnelMaterials > 0
+                        ? "mirror reflection: " + count(mirrorMaterials, "materials") +
+                              " with k_r > 0, " + count(fresnelMaterials, "materials") +
+                              " with Fresnel; mirror rays from these only"
+                        : "mirror reflection: none");
     lines.push_back(fog ? "fog: on" : "fog: none");
     return lines;
 }

@@ -31,16 +31,18 @@ Ray towards(const Vec3& origin, const Vec3& toLight, const std::optional<Vec3>& 
     return ray;
 }
 
-// The shadow ray for light `light` at `point`, if it casts one.
-std::optional<Ray> shadowRay(const Light& light, const Vec3& point,
-                             const Vec3& geometricNormal, const Vec3& normal,
-                             const Vec3& previousOrigin) {
-    LightSample sample = sampleLight(light, point);
+// The shadow ray from `point` to a light (its source, lights.h, and position), if it
+// casts one: none where the light is attenuated to 0 or behind N.
+template <bool Attenuated, typename Source>
+std::optional<Ray> shadowRay(const Source& source, const std::optional<Vec3>& target,
+                             const Vec3& point, const Vec3& geometricNormal,
+                             const Vec3& normal, const Vec3& previousOrigin) {
+    LightSample sample = sampleLight<Attenuated>(source, point.x, point.y, point.z);
     Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
     if (!(sample.attenuation > 0.0f) || !(glm::dot(normal, toLight) > 0.0f))
         return std::nullopt;
     Ray spawned = spawnRay(point, geometricNormal, toLight, previousOrigin);
-    return towards(spawned.origin, toLight, lightPosition(light));
+    return towards(spawned.origin, toLight, target);
 }
 
 // What of the light gets through along `ray`: K_t Tf at each transparent crossing, 0 at
@@ -93,10 +95,14 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
     for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
         out[i] = Color(1.0f);
         if (!context.casting[i]) continue;
-        std::optional<Ray> ray =
-            shadowRay(lights[i], point, geometricNormal, normal, previousOrigin);
+        std::optional<Vec3> target = lightPosition(lights[i]);
+        std::optional<Ray> ray;
+        forEachSource(lights[i], [&](const auto& source, auto attenuated) {
+            ray = shadowRay<decltype(attenuated)::value>(
+                source, target, point, geometricNormal, normal, previousOrigin);
+        });
         if (!ray) continue;
-        out[i] = visibilityAlong(context, *ray, lightPosition(lights[i]));
+        out[i] = visibilityAlong(context, *ray, target);
         ++counters.shadowRays;
     }
 }
@@ -115,34 +121,37 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         alignas(64) RTCRay16 shadows;
         alignas(64) int valid[kShadingLanes];
         bool anyRay = false;
-        for (int lane = 0; lane < kShadingLanes; ++lane) {
-            std::optional<Ray> ray;
-            if (active[lane]) {
-                Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
-                           lanes.positionZ[lane]);
-                Vec3 normal(lanes.normalX[lane], lanes.normalY[lane],
-                            lanes.normalZ[lane]);
-                Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
-                              lanes.toViewerZ[lane]);
-                Vec3 geometric =
-                    normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                                     packet.hit.Ng_z[lane]),
-                                toViewer);
-                Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
-                         packet.ray.org_z[lane]);
-                ray = shadowRay(lights[i], point, geometric, normal, eye);
+        forEachSource(lights[i], [&](const auto& source, auto attenuated) {
+            for (int lane = 0; lane < kShadingLanes; ++lane) {
+                std::optional<Ray> ray;
+                if (active[lane]) {
+                    Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
+                               lanes.positionZ[lane]);
+                    Vec3 normal(lanes.normalX[lane], lanes.normalY[lane],
+                                lanes.normalZ[lane]);
+                    Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
+                                  lanes.toViewerZ[lane]);
+                    Vec3 geometric =
+                        normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                                         packet.hit.Ng_z[lane]),
+                                    toViewer);
+                    Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
+                             packet.ray.org_z[lane]);
+                    ray = shadowRay<decltype(attenuated)::value>(source, target, point,
+                                                                 geometric, normal, eye);
+                }
+                if (ray && context.transparentOccluders) {
+                    Color weight = transmittance(context, *ray, target);
+                    seen.r[lane] = weight.r;
+                    seen.g[lane] = weight.g;
+                    seen.b[lane] = weight.b;
+                    ++laneCounters[lane].shadowRays;
+                    ray.reset();
+                }
+                setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
+                anyRay = anyRay || ray.has_value();
             }
-            if (ray && context.transparentOccluders) {
-                Color weight = transmittance(context, *ray, target);
-                seen.r[lane] = weight.r;
-                seen.g[lane] = weight.g;
-                seen.b[lane] = weight.b;
-                ++laneCounters[lane].shadowRays;
-                ray.reset();
-            }
-            setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
-            anyRay = anyRay || ray.has_value();
-        }
+        });
         if (!anyRay) continue;
         occludedPacket(context.rtcScene, valid, shadows);
         for (int lane = 0; lane < kShadingLanes; ++lane) {
