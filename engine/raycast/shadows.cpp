@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "engine/core/vectorize.h"
 #include "engine/math/robust.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/shading/lights.h"
@@ -43,6 +44,28 @@ std::optional<Ray> shadowRay(const Source& source, const std::optional<Vec3>& ta
         return std::nullopt;
     Ray spawned = spawnRay(point, geometricNormal, toLight, previousOrigin);
     return towards(spawned.origin, toLight, target);
+}
+
+// L and f_rad f_ang for every lane of a packet at once: lights.h's sample in a loop the
+// compiler vectorizes, as the lane core's.
+struct LaneSamples {
+    alignas(64) float toLightX[kShadingLanes], toLightY[kShadingLanes],
+        toLightZ[kShadingLanes], attenuation[kShadingLanes];
+};
+
+template <bool Attenuated, typename Source>
+ILLUM_VECTOR_CLONES void sampleLanes(const Source& sourceIn,
+                                     const ShadingLanes& __restrict lanes,
+                                     LaneSamples& __restrict out) {
+    const Source source = sourceIn;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        LightSample s = sampleLight<Attenuated>(source, lanes.positionX[i],
+                                                lanes.positionY[i], lanes.positionZ[i]);
+        out.toLightX[i] = s.toLightX;
+        out.toLightY[i] = s.toLightY;
+        out.toLightZ[i] = s.toLightZ;
+        out.attenuation[i] = s.attenuation;
+    }
 }
 
 // What of the light gets through along `ray`: K_t Tf at each transparent crossing, 0 at
@@ -121,37 +144,41 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         alignas(64) RTCRay16 shadows;
         alignas(64) int valid[kShadingLanes];
         bool anyRay = false;
+        LaneSamples samples;
         forEachSource(lights[i], [&](const auto& source, auto attenuated) {
-            for (int lane = 0; lane < kShadingLanes; ++lane) {
-                std::optional<Ray> ray;
-                if (active[lane]) {
-                    Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
-                               lanes.positionZ[lane]);
-                    Vec3 normal(lanes.normalX[lane], lanes.normalY[lane],
-                                lanes.normalZ[lane]);
-                    Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
-                                  lanes.toViewerZ[lane]);
-                    Vec3 geometric =
-                        normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                                         packet.hit.Ng_z[lane]),
-                                    toViewer);
-                    Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
-                             packet.ray.org_z[lane]);
-                    ray = shadowRay<decltype(attenuated)::value>(source, target, point,
-                                                                 geometric, normal, eye);
-                }
-                if (ray && context.transparentOccluders) {
-                    Color weight = transmittance(context, *ray, target);
-                    seen.r[lane] = weight.r;
-                    seen.g[lane] = weight.g;
-                    seen.b[lane] = weight.b;
-                    ++laneCounters[lane].shadowRays;
-                    ray.reset();
-                }
-                setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
-                anyRay = anyRay || ray.has_value();
-            }
+            sampleLanes<decltype(attenuated)::value>(source, lanes, samples);
         });
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            std::optional<Ray> ray;
+            Vec3 toLight(samples.toLightX[lane], samples.toLightY[lane],
+                         samples.toLightZ[lane]);
+            Vec3 normal(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
+            if (active[lane] && samples.attenuation[lane] > 0.0f &&
+                glm::dot(normal, toLight) > 0.0f) {
+                Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
+                           lanes.positionZ[lane]);
+                Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
+                              lanes.toViewerZ[lane]);
+                Vec3 geometric =
+                    normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
+                                     packet.hit.Ng_z[lane]),
+                                toViewer);
+                Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
+                         packet.ray.org_z[lane]);
+                ray = towards(spawnRay(point, geometric, toLight, eye).origin, toLight,
+                              target);
+            }
+            if (ray && context.transparentOccluders) {
+                Color weight = transmittance(context, *ray, target);
+                seen.r[lane] = weight.r;
+                seen.g[lane] = weight.g;
+                seen.b[lane] = weight.b;
+                ++laneCounters[lane].shadowRays;
+                ray.reset();
+            }
+            setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
+            anyRay = anyRay || ray.has_value();
+        }
         if (!anyRay) continue;
         occludedPacket(context.rtcScene, valid, shadows);
         for (int lane = 0; lane < kShadingLanes; ++lane) {

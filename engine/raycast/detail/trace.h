@@ -77,6 +77,8 @@ inline void setShadowLane(RTCRay16& packet, int* valid, int lane, const Ray* ray
 inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    // Neighbouring pixels towards one light.
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcOccluded16(valid, scene, &context, &packet);
 }
 
