@@ -52,11 +52,9 @@ int runCompareTransparency(const SceneCommand& command) {
     bool labelled = true;
     WriteOptions writeOptions;
     writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata = {
-        {"illum:scene", scene.sourcePath},
-        {"illum:sceneHash", scene.sourceHash},
-        {"illum:settings",
-         "compare-transparency " + settingsSummary(scene, command.bitDepth, "raycast")}};
+    writeOptions.metadata =
+        imageMetadata(scene, "compare-transparency " +
+                                 settingsSummary(scene, command.bitDepth, "raycast"));
     writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
     if (!labelled)
         std::cerr << "illum: warning: no font found; the panels are unlabelled\n";

@@ -165,13 +165,10 @@ int runRender(const SceneCommand& command) {
 
     WriteOptions writeOptions;
     writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata = {
-        {"illum:scene", scene.sourcePath},
-        {"illum:sceneHash", scene.sourceHash},
-        {"illum:settings",
-         settingsSummary(
-             scene, command.bitDepth,
-             raster ? "raster interpolation=" + command.interpolation : "raycast")}};
+    writeOptions.metadata = imageMetadata(
+        scene, settingsSummary(
+                   scene, command.bitDepth,
+                   raster ? "raster interpolation=" + command.interpolation : "raycast"));
     writeImage(command.outputPath, result.image, writeOptions);
     if (options.diagnostics)
         writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);

@@ -56,6 +56,12 @@ void printWarnings(const Scene& scene) {
     }
 }
 
+ImageMetadata imageMetadata(const Scene& scene, const std::string& settings) {
+    return {{"illum:scene", scene.sourcePath},
+            {"illum:sceneHash", scene.sourceHash},
+            {"illum:settings", settings}};
+}
+
 std::string settingsSummary(const Scene& scene, int bitDepth,
                             const std::string& renderer) {
     std::ostringstream text;

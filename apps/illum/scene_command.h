@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/image/image.h"
 #include "engine/scene/scene.h"
 
 namespace CLI {
@@ -39,6 +40,9 @@ void printWarnings(const Scene& scene);
 // The settings a render used, for the image's metadata and `illum info`.
 std::string settingsSummary(const Scene& scene, int bitDepth,
                             const std::string& renderer);
+
+// What every image illum writes carries: the scene's path and hash, and `settings`.
+ImageMetadata imageMetadata(const Scene& scene, const std::string& settings);
 
 // Options both render and compare-transparency take: the scene, the output and the
 // overrides of render.*.

@@ -73,12 +73,18 @@ inline void setShadowLane(RTCRay16& packet, int* valid, int lane, const Ray* ray
     packet.flags[lane] = 0;
 }
 
-// Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
-inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
+// For packets of coherent rays: primary rays through neighbouring pixels, or their
+// shadow rays towards one light.
+inline RTCIntersectContext coherentContext() {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    // Neighbouring pixels towards one light.
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    return context;
+}
+
+// Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
+inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
+    RTCIntersectContext context = coherentContext();
     rtcOccluded16(valid, scene, &context, &packet);
 }
 
@@ -86,11 +92,9 @@ inline bool occludedLane(const RTCRay16& packet, int lane) {
     return packet.tfar[lane] < 0.0f;
 }
 
-// A packet of coherent rays (primary rays through neighbouring pixels).
+// A packet of primary rays through neighbouring pixels.
 inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packet) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext context = coherentContext();
     rtcIntersect16(valid, scene, &context, &packet);
 }
 
