@@ -18,7 +18,7 @@ void forEachTileInParallel(int width, int height,
                 for (int tx = range.cols().begin(); tx < range.cols().end(); ++tx) {
                     int x0 = tx * kTileSize, y0 = ty * kTileSize;
                     renderTile(Tile{x0, y0, std::min(x0 + kTileSize, width),
-                                    std::min(y0 + kTileSize, height)});
+                                    std::min(y0 + kTileSize, height), ty * tilesX + tx});
                 }
             }
         });

@@ -12,6 +12,7 @@ inline constexpr int kTileSize = 16;
 
 struct Tile {
     int x0, y0, x1, y1;  // pixels [x0, x1) x [y0, y1)
+    int index;           // row-major, in [0, tileCount)
 };
 
 inline int tileCount(int width, int height, int tileSize) {
