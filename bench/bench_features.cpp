@@ -7,7 +7,8 @@
 //   illum_bench_features [--models DIR] [--width W --height H] [--threads N]
 //                        [--repetitions R]
 // The scene is the conference room of illum_bench (docs/performance.md): 331,179
-// triangles, two point lights without attenuation, opaque, no fog, Phong shading.
+// triangles, two point lights without attenuation, opaque, no fog, no shadows or
+// mirrors, Phong shading.
 
 #include <algorithm>
 #include <cstdio>
@@ -86,6 +87,22 @@ Scene withTransparency(Scene scene) {
     return scene;
 }
 
+Scene withShadows(Scene scene) {
+    scene.settings.shadows = true;
+    return scene;
+}
+
+Scene withMirrors(Scene scene) {
+    for (Material& m : scene.materials) m.reflectance = Color(0.2f);
+    scene.settings.maxDepth = 1;
+    return scene;
+}
+
+Scene withFresnel(Scene scene) {
+    scene.settings.fresnel = FresnelMode::Exact;
+    return scene;
+}
+
 Scene withGouraud(Scene scene) {
     scene.settings.shading = ShadingMode::Gouraud;
     return scene;
@@ -117,8 +134,10 @@ int main(int argc, char** argv) {
     const Scene spots = withSpotLights(opaque), attenuated = withAttenuation(opaque),
                 fogged = withFog(opaque), transparent = withTransparency(opaque),
                 gouraud = withGouraud(opaque), transparentFogged = withFog(transparent),
-                everything =
-                    withGouraud(withSpotLights(withAttenuation(transparentFogged)));
+                shadowed = withShadows(opaque), mirrored = withMirrors(opaque),
+                transparentFresnel = withFresnel(transparent),
+                everything = withFresnel(withMirrors(withShadows(
+                    withGouraud(withSpotLights(withAttenuation(transparentFogged))))));
 
     std::vector<Measurement> measurements;
     auto measure = [&](const Scene& scene, uint32_t features, bool again = false) {
@@ -150,10 +169,19 @@ int main(int argc, char** argv) {
         {"vertex shading (flat, Gouraud, fast Phong)", "Phong shading", "Gouraud shading",
          measure(opaque, all), measure(opaque, all & ~kVertexShading),
          measure(gouraud, all)},
-        {"all five", "none of them", "all five", measure(opaque, all), measure(opaque, 0),
-         measure(everything, all)},
+        {"shadows", "no shadows", "shadows from both lights", measure(opaque, all),
+         measure(opaque, all & ~kShadows), measure(shadowed, all)},
+        {"mirror reflection and Fresnel", "opaque, no fog",
+         "k_r 0.2 everywhere, maxDepth 1", measure(opaque, all),
+         measure(opaque, all & ~kMirrorReflection), measure(mirrored, all)},
+        {"mirror reflection and Fresnel", "transparent, Fresnel off",
+         "transparent, exact Fresnel", measure(transparent, all),
+         measure(transparent, all & ~kMirrorReflection),
+         measure(transparentFresnel, all)},
+        {"all seven", "none of them", "all seven", measure(opaque, all),
+         measure(opaque, 0), measure(everything, all)},
         // The noise floor: the same path timed as two separate series.
-        {"(control: the full path against itself)", "none of them", "all five",
+        {"(control: the full path against itself)", "none of them", "all seven",
          measure(opaque, all), measure(opaque, all, true), measure(everything, all)},
     };
 

@@ -73,7 +73,8 @@ SceneFeatures sceneFeatures(const Scene& scene) {
 uint32_t SceneFeatures::usedModelFeatures() const {
     return (spotLights ? kSpotCones : 0u) | (attenuatedLights ? kRadialAttenuation : 0u) |
            (fog ? kFog : 0u) | (transparentMaterials ? kTransmission : 0u) |
-           (vertexShading ? kVertexShading : 0u);
+           (vertexShading ? kVertexShading : 0u) | (shadowCastingLights ? kShadows : 0u) |
+           (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {

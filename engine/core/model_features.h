@@ -19,10 +19,14 @@ enum ModelFeature : uint32_t {
     kFog = 1u << 2,                // §VI: exponential fog per segment
     kTransmission = 1u << 3,       // §V: the K_t blend, secondary rays, the medium stack
     kVertexShading = 1u << 4,      // §IX: flat, Gouraud and fast Phong from the vertices
+    // Beyond the chapter:
+    kShadows = 1u << 5,           // shadow rays towards the lights (render.shadows)
+    kMirrorReflection = 1u << 6,  // mirror rays (k_r) and Fresnel's split of K_t
 };
 
-inline constexpr uint32_t kAllModelFeatures =
-    kSpotCones | kRadialAttenuation | kFog | kTransmission | kVertexShading;
+inline constexpr uint32_t kAllModelFeatures = kSpotCones | kRadialAttenuation | kFog |
+                                              kTransmission | kVertexShading | kShadows |
+                                              kMirrorReflection;
 
 constexpr bool compiledWith(uint32_t features, ModelFeature feature) {
     return (features & feature) != 0;

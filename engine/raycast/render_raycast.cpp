@@ -158,7 +158,7 @@ struct TileRenderer {
             setShadingPoints(packet, corners, lanes);
             lanes.setMaterials(materials, corners.materialId);
             LaneVisibility visibility;
-            if (surface.shadows) {
+            if (compiledWith(Features, kShadows) && surface.shadows) {
                 thread_local std::vector<ColorLanes> seen;  // per light
                 seen.resize(scene.lights.size());
                 laneVisibility(*surface.shadows, packet, lanes, corners.active, seen,
@@ -232,7 +232,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                                                 embreeScene.sphereGeometryId());
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
-    if (shadows.any) surface.shadows = &shadows;
+    if (compiledWith(Features, kShadows) && shadows.any) surface.shadows = &shadows;
     TileRenderer<Features> renderer{scene,
                                     camera,
                                     embreeScene.impl().scene,
@@ -296,6 +296,11 @@ void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
         case kAll & ~kVertexShading:
             return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options,
                                                        result);
+        case kAll & ~kShadows:
+            return renderTiles<kAll & ~kShadows>(scene, embreeScene, options, result);
+        case kAll & ~kMirrorReflection:
+            return renderTiles<kAll & ~kMirrorReflection>(scene, embreeScene, options,
+                                                          result);
         case 0:
             return renderTiles<0>(scene, embreeScene, options, result);
 #endif

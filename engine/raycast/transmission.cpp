@@ -85,9 +85,13 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
     return facingNormal(hit, ray);
 }
 
+// Inlined, with transmitted(), into the K_t blend: called from two places, GCC kept them
+// apart and a transparent scene ran 6-9% slower than without mirror code
+// (illum_bench_features).
 template <uint32_t Features>
-Color traceRay(const TransmissionContext& context, const Ray& ray,
-               const MediumStack& media, PathState path, PathCounters& counters) {
+[[gnu::always_inline]] inline Color traceRay(const TransmissionContext& context,
+                                             const Ray& ray, const MediumStack& media,
+                                             PathState path, PathCounters& counters) {
     std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
@@ -125,9 +129,12 @@ Interface interfaceAt(const TransmissionContext& context, const Ray& ray,
 
 // The transmitted intensity I_trans at a transparent hit.
 template <uint32_t Features>
-Color transmitted(const TransmissionContext& context, const Ray& ray,
-                  const SurfaceHit& hit, const HitFacts& facts, const Interface& side,
-                  const MediumStack& media, PathState path, PathCounters& counters) {
+[[gnu::always_inline]] inline Color transmitted(const TransmissionContext& context,
+                                                const Ray& ray, const SurfaceHit& hit,
+                                                const HitFacts& facts,
+                                                const Interface& side,
+                                                const MediumStack& media, PathState path,
+                                                PathCounters& counters) {
     MediumStack next = side.next;
     Vec3 direction = ray.direction;  // the basic model (§V.B-vi), and thin sheets
     if (!facts.thin && context.model == TransparencyModel::Refract) {
@@ -175,6 +182,89 @@ float fresnelAt(FresnelMode mode, const Ray& ray, const Interface& side) {
                : fresnelSchlick(cosine, side.nIncident, side.nRefracted);
 }
 
+float largest(const Color& c) { return std::max({c.r, c.g, c.b}); }
+
+// The rays a hit spawns, the transmitted and the mirror ray, each at most once, within
+// the depth budget and render.adcBailout.
+template <uint32_t Features>
+struct SecondaryRays {
+    const TransmissionContext& context;
+    const Ray& ray;
+    const SurfaceHit& hit;
+    const HitFacts& facts;
+    const MediumStack& media;
+    PathState path;
+    PathCounters& counters;
+    Interface side = interfaceAt(context, ray, hit, facts, media);
+    bool ends = path.depth >= context.maxDepth;  // as if the path left the scene
+
+    // A ray whose weight in the pixel would fall below render.adcBailout is not traced
+    // either (POV-Ray's adc_bailout); 0, the default, traces every one.
+    bool cutOff(float factor) const {
+        bool below = path.weight * factor < context.adcBailout;
+        if (below && !ends) ++counters.bailouts;
+        return ends || below;
+    }
+
+    // What the transmitted ray sees; `factor`: its weight relative to this ray's.
+    Color throughSurface(float factor) const {
+        if (cutOff(factor)) return missColor(context, media);
+        return transmitted<Features>(context, ray, hit, facts, side, media,
+                                     path.next(factor), counters);
+    }
+
+    // What the mirror ray sees; `totallyReflected`: counted as total internal reflection.
+    Color inMirror(float factor, bool totallyReflected) const {
+        if (cutOff(factor)) return missColor(context, media);
+        if (totallyReflected) ++counters.totalInternalReflections;
+        return mirrored<Features>(context, ray, hit, side, media, path.next(factor),
+                                  counters);
+    }
+};
+
+// Beyond the chapter: mirror reflection I += k_r I_mirror (with Fresnel, Schlick's curve
+// from F0 = k_r), and a transparent surface's K_t split by Fresnel. Apart from the
+// chapter's K_t blend and not inlined, so that a scene without mirrors or Fresnel runs
+// the code a path compiled without them runs.
+template <uint32_t Features>
+[[gnu::noinline]] Color withMirrorRay(const SecondaryRays<Features>& rays,
+                                      const Material& material, float kt, bool mirror,
+                                      FresnelMode fresnel, const Color& local) {
+    const Ray& ray = rays.ray;
+    const Interface& side = rays.side;
+    float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
+    if (kt > 0.0f && fresnel != FresnelMode::Off) {
+        // I = (1 - K_t) I_local + K_t [F I_mirror + (1 - F) Tf I_trans]; total internal
+        // reflection is F = 1.
+        float f = rays.facts.thin ? 0.0f : fresnelAt(fresnel, ray, side);
+        Color inner(0.0f);
+        if (f > 0.0f) {
+            bool total = totalInternalReflection(cosine, side.nIncident, side.nRefracted);
+            inner += f * rays.inMirror(kt * f, total);
+        }
+        if (f < 1.0f) {
+            Color filter = (1.0f - f) * material.transmissionFilter;
+            inner += filter * rays.throughSurface(kt * largest(filter));
+        }
+        return (1.0f - kt) * local + kt * inner;
+    }
+    Color intensity = local;
+    if (kt > 0.0f) {
+        intensity = blendTransmitted(
+            material, local,
+            rays.throughSurface(kt * largest(material.transmissionFilter)));
+    }
+    if (mirror) {
+        Color weight = material.reflectance;
+        if (fresnel != FresnelMode::Off) {
+            weight = Color(schlick(weight.r, cosine), schlick(weight.g, cosine),
+                           schlick(weight.b, cosine));
+        }
+        intensity += weight * rays.inMirror(largest(weight), false);
+    }
+    return intensity;
+}
+
 // The K_t blend and the mirror reflection at a hit (Lecture 07 §V.B-vi, and k_r and
 // Fresnel beyond it): the surface's own shading `local` with what the transmitted and
 // mirror rays see.
@@ -183,64 +273,23 @@ Color withSecondaryRays(const TransmissionContext& context, const Ray& ray,
                         const SurfaceHit& hit, const Color& local,
                         const MediumStack& media, PathState path,
                         PathCounters& counters) {
-    Color intensity = local;
     HitFacts facts = hitFacts(context, hit);
     const Material& material = *facts.material;
-    float kt = material.transparency;  // K_t
-    bool mirror = material.reflectance != Color(0.0f);
-    FresnelMode fresnel = context.fresnel.value_or(material.fresnel);
-    if (kt > 0.0f || mirror) {
-        Interface side = interfaceAt(context, ray, hit, facts, media);
-        bool ends = path.depth >= context.maxDepth;  // as if the path left the scene
-        if (ends) ++counters.depthCutoffs;
-        // A ray whose weight in the pixel would fall below render.adcBailout is not
-        // traced either (POV-Ray's adc_bailout); 0, the default, traces every one.
-        auto cutOff = [&](float factor) {
-            bool below = path.weight * factor < context.adcBailout;
-            if (below && !ends) ++counters.bailouts;
-            return ends || below;
-        };
-        auto seenMirrored = [&](float factor) {
-            return cutOff(factor) ? missColor(context, media)
-                                  : mirrored<Features>(context, ray, hit, side, media,
-                                                       path.next(factor), counters);
-        };
-        auto seenThrough = [&](float factor) {
-            return cutOff(factor)
-                       ? missColor(context, media)
-                       : transmitted<Features>(context, ray, hit, facts, side, media,
-                                               path.next(factor), counters);
-        };
-        auto largest = [](const Color& c) { return std::max({c.r, c.g, c.b}); };
-        if (kt > 0.0f && fresnel != FresnelMode::Off) {
-            // K_t split by Fresnel: I = (1 - K_t) I_local + K_t [F I_mirror +
-            // (1 - F) Tf I_trans]; total internal reflection is F = 1.
-            float f = facts.thin ? 0.0f : fresnelAt(fresnel, ray, side);
-            Color inner(0.0f);
-            if (f > 0.0f) inner += f * seenMirrored(kt * f);
-            if (f < 1.0f) {
-                Color filter = (1.0f - f) * material.transmissionFilter;
-                inner += filter * seenThrough(kt * largest(filter));
-            }
-            intensity = (1.0f - kt) * local + kt * inner;
-        } else {
-            if (kt > 0.0f) {
-                float factor = kt * largest(material.transmissionFilter);
-                intensity = blendTransmitted(material, local, seenThrough(factor));
-            }
-            if (mirror) {
-                // I += k_r I_mirror; with Fresnel, Schlick's curve from F0 = k_r.
-                Color weight = material.reflectance;
-                if (fresnel != FresnelMode::Off) {
-                    float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
-                    weight = Color(schlick(weight.r, cosine), schlick(weight.g, cosine),
-                                   schlick(weight.b, cosine));
-                }
-                intensity += weight * seenMirrored(largest(weight));
-            }
-        }
-    }
-    return intensity;
+    float kt =
+        compiledWith(Features, kTransmission) ? material.transparency : 0.0f;  // K_t
+    bool mirror =
+        compiledWith(Features, kMirrorReflection) && material.reflectance != Color(0.0f);
+    FresnelMode fresnel = compiledWith(Features, kMirrorReflection)
+                              ? context.fresnel.value_or(material.fresnel)
+                              : FresnelMode::Off;
+    if (!(kt > 0.0f || mirror)) return local;
+    SecondaryRays<Features> rays{context, ray, hit, facts, media, path, counters};
+    if (rays.ends) ++counters.depthCutoffs;
+    if (mirror || fresnel != FresnelMode::Off)
+        return withMirrorRay(rays, material, kt, mirror, fresnel, local);
+    // The chapter's K_t blend (§V.B-vi).
+    float factor = kt * largest(material.transmissionFilter);
+    return blendTransmitted(material, local, rays.throughSurface(factor));
 }
 
 }  // namespace
@@ -277,8 +326,8 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters) {
     Color intensity = reflected;
-    if (compiledWith(Features, kTransmission) &&
-        (context.transparency || context.mirrors))
+    if ((compiledWith(Features, kTransmission) && context.transparency) ||
+        (compiledWith(Features, kMirrorReflection) && context.mirrors))
         intensity = withSecondaryRays<Features>(context, ray, hit, reflected, media, path,
                                                 counters);
     if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {
@@ -289,17 +338,17 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
     return intensity;
 }
 
-template Color finishHit<0>(const TransmissionContext&, const Ray&, const SurfaceHit&,
-                            const Color&, const MediumStack&, PathState, PathCounters&);
-template Color finishHit<kFog>(const TransmissionContext&, const Ray&, const SurfaceHit&,
-                               const Color&, const MediumStack&, PathState,
-                               PathCounters&);
-template Color finishHit<kTransmission>(const TransmissionContext&, const Ray&,
-                                        const SurfaceHit&, const Color&,
-                                        const MediumStack&, PathState, PathCounters&);
-template Color finishHit<kTransmissionModelFeatures>(const TransmissionContext&,
-                                                     const Ray&, const SurfaceHit&,
-                                                     const Color&, const MediumStack&,
-                                                     PathState, PathCounters&);
+// The renderer's combination, and those of the paths that leave one out or all
+// (feature_paths.h).
+#define ILLUM_FINISH_HIT(features)                                             \
+    template Color finishHit<features>(const TransmissionContext&, const Ray&, \
+                                       const SurfaceHit&, const Color&,        \
+                                       const MediumStack&, PathState, PathCounters&);
+ILLUM_FINISH_HIT(kTransmissionModelFeatures)
+ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kFog)
+ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kTransmission)
+ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kMirrorReflection)
+ILLUM_FINISH_HIT(0)
+#undef ILLUM_FINISH_HIT
 
 }  // namespace illum

@@ -86,13 +86,14 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
 MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye);
 
 // The intensity seen along `ray` (travelling through `media`) at its hit, given the hit
-// surface's own shading I_refl: the K_t blend with the transmitted ray, then fog over the
-// segment if it ran through air. At maxDepth no further ray is traced: I_trans is what a
-// ray leaving the scene would see (missColor: the background, or I_atmo in fog), so a
-// path cut off is never black unless the background is. `Features`: which of kFog and
-// kTransmission the code has at all (model_features.h; left out only by the feature
-// benchmark).
-inline constexpr uint32_t kTransmissionModelFeatures = kFog | kTransmission;
+// surface's own shading I_refl: the K_t blend with the transmitted ray and the mirror
+// reflection, then fog over the segment if it ran through air. At maxDepth no further
+// ray is traced: I_trans is what a ray leaving the scene would see (missColor: the
+// background, or I_atmo in fog), so a path cut off is never black unless the background
+// is. `Features`: which of kFog, kTransmission and kMirrorReflection the code has at all
+// (model_features.h; left out only by the feature benchmark).
+inline constexpr uint32_t kTransmissionModelFeatures =
+    kFog | kTransmission | kMirrorReflection;
 
 template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,

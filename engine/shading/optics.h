@@ -17,6 +17,19 @@ inline Vec3 mirrorDirection(const Vec3& toIncident, const Vec3& normal) {
     return 2.0f * glm::dot(normal, toIncident) * normal - toIncident;
 }
 
+// cos^2(theta_r) = 1 - eta^2 (1 - cos^2(theta_i)), eta = n_i / n_r, written as
+// (1 - eta)(1 + eta) + eta^2 cos^2: exact for eta = 1 (cos(theta_r) = cos(theta_i)) and
+// no cancellation in 1 - cos^2 at grazing. Negative: total internal reflection.
+inline double cos2Refracted(double cosIncident, double eta) {
+    return std::fma(eta * cosIncident, eta * cosIncident, (1.0 - eta) * (1.0 + eta));
+}
+
+inline bool totalInternalReflection(float cosIncident, float nIncident,
+                                    float nRefracted) {
+    double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
+    return cos2Refracted(cosI, double(nIncident) / double(nRefracted)) < 0.0;
+}
+
 // Lecture 07 §V.B-v: T = (eta cos(theta_i) - cos(theta_r)) N - eta L, eta = n_i / n_r,
 // cos(theta_r) = sqrt(1 - eta^2 (1 - cos^2(theta_i))). Empty when the radicand is
 // negative: total internal reflection, and the caller reflects.
@@ -33,13 +46,9 @@ inline std::optional<Vec3> refract(const Vec3& toIncident, const Vec3& normal,
     glm::dvec3 l(toIncident), n(normal);
     double eta = double(nIncident) / double(nRefracted);
     double cosIncident = std::clamp(glm::dot(n, l), 0.0, 1.0);
-    // 1 - eta^2 (1 - cos^2) written as (1 - eta)(1 + eta) + eta^2 cos^2: exact for eta =
-    // 1 (cos(theta_r) = cos(theta_i), T = -L) and no cancellation in 1 - cos^2 at
-    // grazing.
-    double cos2Refracted =
-        std::fma(eta * cosIncident, eta * cosIncident, (1.0 - eta) * (1.0 + eta));
-    if (cos2Refracted < 0.0) return std::nullopt;
-    double cosRefracted = std::sqrt(cos2Refracted);
+    double cos2 = cos2Refracted(cosIncident, eta);  // eta = 1: T = -L exactly
+    if (cos2 < 0.0) return std::nullopt;
+    double cosRefracted = std::sqrt(cos2);
     glm::dvec3 transmitted = (eta * cosIncident - cosRefracted) * n - eta * l;
     return Vec3(glm::normalize(transmitted));  // unit already up to rounding
 }
@@ -58,7 +67,7 @@ inline FresnelTerms fresnelDielectric(float cosIncident, float nIncident,
     if (nIncident == nRefracted) return {0.0, 0.0};  // no interface
     double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
     double eta = double(nIncident) / double(nRefracted);
-    double cos2T = std::fma(eta * cosI, eta * cosI, (1.0 - eta) * (1.0 + eta));
+    double cos2T = cos2Refracted(cosI, eta);
     if (cos2T < 0.0) return {1.0, 1.0};  // total internal reflection
     double cosT = std::sqrt(cos2T);
     double ni = nIncident, nt = nRefracted;

@@ -13,6 +13,7 @@
 #include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "engine/shading/phong_lanes.h"
 #include "tests/test_support.h"
 #include "tools/scene_features.h"
 
@@ -28,7 +29,9 @@ const FeatureCase kFeatures[] = {{kSpotCones, "spot cones"},
                                  {kRadialAttenuation, "radial attenuation"},
                                  {kFog, "fog"},
                                  {kTransmission, "transmission"},
-                                 {kVertexShading, "vertex shading"}};
+                                 {kVertexShading, "vertex shading"},
+                                 {kShadows, "shadows"},
+                                 {kMirrorReflection, "mirror reflection and Fresnel"}};
 
 bool sameBytes(const Image& a, const Image& b) {
     return a.width() == b.width() && a.height() == b.height() &&
@@ -59,10 +62,19 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
                                                       kAllModelFeatures & ~c.feature)
                                 .image;
             bool uses = (used & c.feature) != 0;
-            EXPECT_EQ(sameBytes(full, without), !uses)
-                << GetParam() << ", shading " << int(shading) << ": " << c.name
-                << (uses ? " is used, yet leaving it out changed nothing"
-                         : " is not used, yet leaving it out changed the image");
+            // Spot cones and attenuation are left out of the lane core only: a scene
+            // shaded without it (vertex-shaded meshes, no spheres) keeps them.
+            bool inLaneCoreOnly = (c.feature & kLightModelFeatures) != 0;
+            bool laneShaded = shading == ShadingMode::Phong || !scene.spheres.empty();
+            if (!uses) {
+                EXPECT_TRUE(sameBytes(full, without))
+                    << GetParam() << ", shading " << int(shading) << ": " << c.name
+                    << " is not used, yet leaving it out changed the image";
+            } else if (laneShaded || !inLaneCoreOnly) {
+                EXPECT_FALSE(sameBytes(full, without))
+                    << GetParam() << ", shading " << int(shading) << ": " << c.name
+                    << " is used, yet leaving it out changed nothing";
+            }
         }
         if (used == 0) {
             EXPECT_TRUE(
@@ -75,7 +87,7 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
 INSTANTIATE_TEST_SUITE_P(ExampleScenes, ModelFeaturePaths,
                          ::testing::Values("bunny", "attenuation-row", "spotlight-stage",
                                            "glass-sphere-fog", "fog-density-0.2",
-                                           "water-tank", "default"));
+                                           "water-tank", "default", "cornell-sphere"));
 
 #endif
 
@@ -83,7 +95,7 @@ TEST(ModelFeaturePaths, ExampleScenesCoverEveryFeatureBothWays) {
     uint32_t usedSomewhere = 0, unusedSomewhere = 0;
     for (const char* name :
          {"bunny", "attenuation-row", "spotlight-stage", "glass-sphere-fog",
-          "fog-density-0.2", "water-tank", "default"}) {
+          "fog-density-0.2", "water-tank", "default", "cornell-sphere"}) {
         for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::Gouraud}) {
             uint32_t used = sceneFeatures(smallScene(name, shading)).usedModelFeatures();
             usedSomewhere |= used;

@@ -274,6 +274,33 @@ TEST(TotalInternalReflection, ARayJustPastTheCriticalAngleStaysTrapped) {
     }
 }
 
+// With Fresnel on, total internal reflection is F = 1: each bounce traces the mirror ray
+// alone, and is counted as a total internal reflection as without Fresnel.
+TEST(TotalInternalReflection, WithFresnelOnlyTheMirrorRayIsTracedAndCounted) {
+    const float index = 1.5f;
+    const int maxDepth = 50;
+    for (FresnelMode fresnel : {FresnelMode::Schlick, FresnelMode::Exact}) {
+        double sinTheta = (1.0 / index) * (1.0 + 1e-3);
+        Scene scene;
+        scene.camera =
+            CameraSettings{Vec3(0.0f), Vec3(1, 0, 0), Vec3(0, 1, 0), 10.0f, 1, 1};
+        scene.materials = {testing::glassMaterial(0.9f, index)};
+        scene.materials[0].fresnel = fresnel;
+        scene.spheres = {
+            AnalyticSphere{"glass", Vec3(0.0f, -float(sinTheta), 0.0f), 1.0f, 0}};
+        scene.settings.maxDepth = maxDepth;
+        RenderOptions options;
+        options.diagnostics = true;
+        RenderResult result = renderRaycast(scene, options);
+        PathCounters path = result.diagnostics.at(0);
+        SCOPED_TRACE(::testing::Message() << "fresnel " << int(fresnel));
+        EXPECT_EQ(path.totalInternalReflections, uint32_t(maxDepth));
+        EXPECT_EQ(path.mirrorRays, uint32_t(maxDepth));
+        EXPECT_EQ(path.secondaryRays, uint32_t(maxDepth));
+        EXPECT_EQ(result.stats.totalInternalReflections, uint64_t(maxDepth));
+    }
+}
+
 // Thin sheets: a transparent quad standing in fog between the camera and a lit wall.
 // The pane is open, so it is no medium: what is seen through it is fogged as if the
 // pane were not there, and it bends nothing whatever its refractive index.
