@@ -274,9 +274,19 @@ void printSummary(const std::vector<BenchScene>& scenes,
         double without = median("shaded/" + b.name + "/phong");
         double traced = median("shadows/" + b.name + "/trace");
         size_t lights = b.scene.lights.size();
-        std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.2f | %.1f |\n", b.name.c_str(),
-                    lights, without, with, traced, traced > 0.0 ? with / traced : 0.0,
-                    lights > 0 ? (with - without) / double(lights) : 0.0);
+        // A figure filtered out of the run shows as "-", and so does what needs it.
+        auto cell = [](bool known, double value, const char* format) {
+            char text[32] = "-";
+            if (known) std::snprintf(text, sizeof text, format, value);
+            return std::string(text);
+        };
+        std::printf("| %s | %zu | %s | %.1f | %s | %s | %s |\n", b.name.c_str(), lights,
+                    cell(without > 0.0, without, "%.1f").c_str(), with,
+                    cell(traced > 0.0, traced, "%.1f").c_str(),
+                    cell(traced > 0.0, with / traced, "%.2f").c_str(),
+                    cell(without > 0.0 && lights > 0,
+                         (with - without) / double(std::max<size_t>(lights, 1)), "%.1f")
+                        .c_str());
     }
     std::printf(
         "\nPixel count: shaded Phong and trace packet16 per image size (same view); "
