@@ -102,16 +102,20 @@ template <uint32_t Features>
 // The interface a ray meets at a hit: the media on both sides and the normals.
 struct Interface {
     Vec3 geometric;    // the face normal, unit, either side
-    Vec3 normal;       // N on the incoming side, as the surface is shaded
+    Vec3 normal;       // N on the incoming side, as shaded; unneeded: the face normal
     MediumStack next;  // the media past the surface, for a transmitted ray
     float nIncident = 1.0f, nRefracted = 1.0f;  // 1 and 1 for a thin sheet
 };
 
+// `shaded`: whether N is needed (refraction, mirror rays, Fresnel); else it is the face
+// normal, and the shading point is not interpolated.
 Interface interfaceAt(const TransmissionContext& context, const Ray& ray,
                       const SurfaceHit& hit, const HitFacts& facts,
-                      const MediumStack& media) {
-    Interface side{normalizeOr(hit.geometricNormal, -ray.direction),
-                   refractionNormal(hit, ray, *context.surface), media};
+                      const MediumStack& media, bool shaded) {
+    Vec3 geometric = normalizeOr(hit.geometricNormal, -ray.direction);
+    Interface side{geometric,
+                   shaded ? refractionNormal(hit, ray, *context.surface) : geometric,
+                   media};
     bool entering = glm::dot(side.geometric, ray.direction) < 0.0f;
     if (facts.thin) {
         // Nothing entered or left; two parallel interfaces of no thickness bend nothing.
@@ -195,7 +199,8 @@ struct SecondaryRays {
     const MediumStack& media;
     PathState path;
     PathCounters& counters;
-    Interface side = interfaceAt(context, ray, hit, facts, media);
+    bool shadedNormal;  // see interfaceAt
+    Interface side = interfaceAt(context, ray, hit, facts, media, shadedNormal);
     bool ends = path.depth >= context.maxDepth;  // as if the path left the scene
 
     // A ray whose weight in the pixel would fall below render.adcBailout is not traced
@@ -283,7 +288,10 @@ Color withSecondaryRays(const TransmissionContext& context, const Ray& ray,
                               ? context.fresnel.value_or(material.fresnel)
                               : FresnelMode::Off;
     if (!(kt > 0.0f || mirror)) return local;
-    SecondaryRays<Features> rays{context, ray, hit, facts, media, path, counters};
+    bool refracts = context.model == TransparencyModel::Refract && !facts.thin;
+    bool shadedNormal = mirror || fresnel != FresnelMode::Off || (kt > 0.0f && refracts);
+    SecondaryRays<Features> rays{context, ray,  hit,      facts,
+                                 media,   path, counters, shadedNormal};
     if (rays.ends) ++counters.depthCutoffs;
     if (mirror || fresnel != FresnelMode::Off)
         return withMirrorRay(rays, material, kt, mirror, fresnel, local);
