@@ -6,6 +6,10 @@ target_link_libraries(illum_bench PRIVATE illum::engine illum::tools benchmark::
 target_compile_definitions(illum_bench PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# As the engine (engine/CMakeLists.txt): the trace-only shadow rays are made in a loop
+# that vectorizes only without errno from sqrt and without assumed FP traps.
+set_source_files_properties(trace_only.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 add_executable(illum_bench_raster bench_raster.cpp)
 target_link_libraries(illum_bench_raster PRIVATE illum::engine illum::tools benchmark::benchmark

@@ -4,16 +4,19 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/vectorize.h"
 #include "engine/math/robust.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/render/tiles.h"
 #include "engine/shading/lights.h"
+#include "engine/shading/surface_methods.h"
 
 namespace illum {
 
@@ -52,6 +55,39 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
     return hits;
 }
 
+// The shadow rays towards one light from a packet's hits, made as the renderer makes
+// them (raycast/shadows.cpp) but from the face normal, without shading: one loop the
+// compiler vectorizes.
+template <bool Attenuated, bool ToTarget, typename Source>
+ILLUM_VECTOR_CLONES void setShadowRaysFromHits(const Source& sourceIn, Vec3 target,
+                                               const RTCRayHit16& __restrict packet,
+                                               const int* __restrict valid,
+                                               RTCRay16& __restrict rays,
+                                               int* __restrict shadowValid) {
+    const Source source = sourceIn;
+    for (int lane = 0; lane < 16; ++lane) {
+        Vec3 origin(packet.ray.org_x[lane], packet.ray.org_y[lane],
+                    packet.ray.org_z[lane]);
+        Vec3 direction(packet.ray.dir_x[lane], packet.ray.dir_y[lane],
+                       packet.ray.dir_z[lane]);
+        Vec3 point = origin + packet.ray.tfar[lane] * direction;
+        Vec3 face = normalizeOr(
+            Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]),
+            -direction);
+        face *= glm::dot(face, direction) > 0.0f ? -1.0f : 1.0f;  // towards the eye
+        LightSample sample = sampleLight<Attenuated>(source, point.x, point.y, point.z);
+        Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
+        bool cast = (valid[lane] != 0) &
+                    (packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) &
+                    (sample.attenuation > 0.0f) & (glm::dot(face, toLight) > 0.0f);
+        Vec3 start = spawnRay(point, face, toLight, origin).origin;
+        float tMax = std::numeric_limits<float>::infinity();
+        if constexpr (ToTarget) tMax = glm::length(target - start);
+        setShadowLane(rays, lane, start, toLight, tMax);
+        shadowValid[lane] = cast ? -1 : 0;
+    }
+}
+
 // Primary packets, then a shadow packet per light; returns the shadow rays.
 uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                           const std::vector<Light>& lights, int x0, int y0, int x1,
@@ -68,31 +104,17 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                 alignas(64) RTCRay16 shadows;
                 alignas(64) int shadowValid[16];
                 forEachSource(light, [&](const auto& source, auto attenuated) {
-                    for (int lane = 0; lane < 16; ++lane) {
-                        bool hit = valid[lane] &&
-                                   packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-                        std::optional<Ray> ray;
-                        if (hit) {
-                            Ray primary = packetLaneRay(packet, lane);
-                            Vec3 point = primary.at(packet.ray.tfar[lane]);
-                            Vec3 face = glm::normalize(Vec3(packet.hit.Ng_x[lane],
-                                                            packet.hit.Ng_y[lane],
-                                                            packet.hit.Ng_z[lane]));
-                            if (glm::dot(face, primary.direction) > 0.0f) face = -face;
-                            LightSample sample = sampleLight<decltype(attenuated)::value>(
-                                source, point.x, point.y, point.z);
-                            Vec3 toLight(sample.toLightX, sample.toLightY,
-                                         sample.toLightZ);
-                            if (glm::dot(face, toLight) > 0.0f) {
-                                ray = spawnRay(point, face, toLight, primary.origin);
-                                if (target)
-                                    ray->tMax = glm::length(*target - ray->origin);
-                            }
-                        }
-                        setShadowLane(shadows, shadowValid, lane, ray ? &*ray : nullptr);
-                        shadowRays += ray.has_value();
+                    constexpr bool kAttenuated = decltype(attenuated)::value;
+                    if (target) {
+                        setShadowRaysFromHits<kAttenuated, true>(
+                            source, *target, packet, valid, shadows, shadowValid);
+                    } else {
+                        setShadowRaysFromHits<kAttenuated, false>(
+                            source, Vec3(0.0f), packet, valid, shadows, shadowValid);
                     }
                 });
+                for (int lane = 0; lane < 16; ++lane)
+                    shadowRays += shadowValid[lane] != 0;
                 occludedPacket(scene, shadowValid, shadows);
             }
             for (int lane = 0; lane < 16; ++lane)

@@ -16,11 +16,15 @@ namespace illum {
 // (a few ulps of the ray origin and of t * direction), well below any feature size.
 inline constexpr float kRelativeOffset = 1.0f / 131072.0f;  // 2^-17
 
+// A left fold of std::max, as std::max({...}) takes it, written out so that a loop of
+// spawnRay() calls vectorizes (setShadowRays()).
 inline float rayEpsilon(const Vec3& point, const Vec3& rayOrigin) {
+    using std::abs, std::max;
     float magnitude =
-        std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z),
-                  std::abs(rayOrigin.x), std::abs(rayOrigin.y), std::abs(rayOrigin.z)});
-    return kRelativeOffset * std::max(magnitude, 1e-30f);
+        max(max(max(max(max(abs(point.x), abs(point.y)), abs(point.z)), abs(rayOrigin.x)),
+                abs(rayOrigin.y)),
+            abs(rayOrigin.z));
+    return kRelativeOffset * max(magnitude, 1e-30f);
 }
 
 // Below this |cos| between the new direction and the normal, a ray grazes the surface:
@@ -40,11 +44,15 @@ inline Vec3 offsetRayOrigin(const Vec3& point, const Vec3& geometricNormal,
                             const Vec3& direction, float epsilon) {
     float cosine = glm::dot(geometricNormal, direction);
     float along = std::abs(cosine);
-    if (along >= kGrazingCosine) return point + (epsilon / along) * direction;
+    Vec3 alongRay = point + (epsilon / along) * direction;
     float side = cosine >= 0.0f ? 1.0f : -1.0f;
     float normalPart = epsilon * (1.0f - along / kGrazingCosine);
-    return point + (epsilon / kGrazingCosine) * direction +
-           (side * normalPart) * geometricNormal;
+    Vec3 grazing = point + (epsilon / kGrazingCosine) * direction +
+                   (side * normalPart) * geometricNormal;
+    // Both made, and chosen per component: it vectorizes.
+    bool steep = along >= kGrazingCosine;
+    return Vec3(steep ? alongRay.x : grazing.x, steep ? alongRay.y : grazing.y,
+                steep ? alongRay.z : grazing.z);
 }
 
 // The one place a secondary ray is made: from a hit `point` on a surface with unit

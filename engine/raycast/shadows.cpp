@@ -1,6 +1,7 @@
 #include "engine/raycast/detail/shadows.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 #include "engine/core/vectorize.h"
@@ -65,6 +66,35 @@ ILLUM_VECTOR_CLONES void sampleLanes(const Source& sourceIn,
         out.toLightY[i] = s.toLightY;
         out.toLightZ[i] = s.toLightZ;
         out.attenuation[i] = s.attenuation;
+    }
+}
+
+// Each lane's shadow ray towards one light, in one loop the compiler vectorizes: where
+// the lane is active, lit (f > 0) and the light is in front of N, spawnRay's ray along
+// L, ending at `target`, the light's position (`ToTarget`; a select would keep the loop
+// from vectorizing) or without end, and valid[lane] -1; elsewhere valid[lane] 0. The
+// same numbers as spawnRay() and towards() per lane.
+template <bool ToTarget>
+ILLUM_VECTOR_CLONES void setShadowRays(const RTCRayHit16& __restrict packet,
+                                       const ShadingLanes& __restrict lanes,
+                                       const LaneSamples& __restrict samples,
+                                       const int* __restrict active, Vec3 target,
+                                       RTCRay16& __restrict rays, int* __restrict valid) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        Vec3 toLight(samples.toLightX[i], samples.toLightY[i], samples.toLightZ[i]);
+        Vec3 normal(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i]);
+        bool cast = (active[i] != 0) & (samples.attenuation[i] > 0.0f) &
+                    (glm::dot(normal, toLight) > 0.0f);
+        Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
+        Vec3 toViewer(lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i]);
+        Vec3 geometric = normalizeOr(
+            Vec3(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]), toViewer);
+        Vec3 eye(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
+        Vec3 origin = spawnRay(point, geometric, toLight, eye).origin;
+        float tMax = std::numeric_limits<float>::infinity();
+        if constexpr (ToTarget) tMax = glm::length(target - origin);
+        setShadowLane(rays, i, origin, toLight, tMax);
+        valid[i] = cast ? -1 : 0;
     }
 }
 
@@ -143,41 +173,30 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         std::optional<Vec3> target = lightPosition(lights[i]);
         alignas(64) RTCRay16 shadows;
         alignas(64) int valid[kShadingLanes];
-        bool anyRay = false;
         LaneSamples samples;
         forEachSource(lights[i], [&](const auto& source, auto attenuated) {
             sampleLanes<decltype(attenuated)::value>(source, lanes, samples);
         });
+        if (target) {
+            setShadowRays<true>(packet, lanes, samples, active, *target, shadows, valid);
+        } else {
+            setShadowRays<false>(packet, lanes, samples, active, Vec3(0.0f), shadows,
+                                 valid);
+        }
+        bool anyRay = false;
         for (int lane = 0; lane < kShadingLanes; ++lane) {
-            std::optional<Ray> ray;
-            Vec3 toLight(samples.toLightX[lane], samples.toLightY[lane],
-                         samples.toLightZ[lane]);
-            Vec3 normal(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
-            if (active[lane] && samples.attenuation[lane] > 0.0f &&
-                glm::dot(normal, toLight) > 0.0f) {
-                Vec3 point(lanes.positionX[lane], lanes.positionY[lane],
-                           lanes.positionZ[lane]);
-                Vec3 toViewer(lanes.toViewerX[lane], lanes.toViewerY[lane],
-                              lanes.toViewerZ[lane]);
-                Vec3 geometric =
-                    normalizeOr(Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane],
-                                     packet.hit.Ng_z[lane]),
-                                toViewer);
-                Vec3 eye(packet.ray.org_x[lane], packet.ray.org_y[lane],
-                         packet.ray.org_z[lane]);
-                ray = towards(spawnRay(point, geometric, toLight, eye).origin, toLight,
-                              target);
+            if (!valid[lane]) continue;
+            if (!context.transparentOccluders) {
+                anyRay = true;
+                continue;
             }
-            if (ray && context.transparentOccluders) {
-                Color weight = transmittance(context, *ray, target);
-                seen.r[lane] = weight.r;
-                seen.g[lane] = weight.g;
-                seen.b[lane] = weight.b;
-                ++laneCounters[lane].shadowRays;
-                ray.reset();
-            }
-            setShadowLane(shadows, valid, lane, ray ? &*ray : nullptr);
-            anyRay = anyRay || ray.has_value();
+            // Through transparent occluders, one crossing at a time.
+            Color weight = transmittance(context, shadowLaneRay(shadows, lane), target);
+            seen.r[lane] = weight.r;
+            seen.g[lane] = weight.g;
+            seen.b[lane] = weight.b;
+            ++laneCounters[lane].shadowRays;
+            valid[lane] = 0;
         }
         if (!anyRay) continue;
         occludedPacket(context.rtcScene, valid, shadows);

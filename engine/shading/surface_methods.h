@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <span>
 
 #include "engine/math/types.h"
@@ -22,7 +23,11 @@ LightingEnvironment lightingOf(const Scene& scene);
 // v / |v|, or `fallback` where v has no usable length.
 inline Vec3 normalizeOr(const Vec3& v, const Vec3& fallback) {
     float length = glm::length(v);
-    return length > 0.0f && std::isfinite(length) ? v / length : fallback;
+    // > 0 and finite (NaN fails both), chosen per component: it vectorizes.
+    bool usable = (length > 0.0f) & (length <= std::numeric_limits<float>::max());
+    Vec3 unit = v / length;
+    return Vec3(usable ? unit.x : fallback.x, usable ? unit.y : fallback.y,
+                usable ? unit.z : fallback.z);
 }
 
 // A triangle as the surface methods see it.

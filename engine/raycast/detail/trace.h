@@ -55,18 +55,19 @@ inline bool occluded(RTCScene scene, const Ray& ray) {
     return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
 }
 
-// Lane `lane` of a shadow packet: `ray`, or no ray (valid 0) when `ray` is empty.
-inline void setShadowLane(RTCRay16& packet, int* valid, int lane, const Ray* ray) {
-    valid[lane] = ray ? -1 : 0;
-    if (!ray) return;
-    packet.org_x[lane] = ray->origin.x;
-    packet.org_y[lane] = ray->origin.y;
-    packet.org_z[lane] = ray->origin.z;
-    packet.dir_x[lane] = ray->direction.x;
-    packet.dir_y[lane] = ray->direction.y;
-    packet.dir_z[lane] = ray->direction.z;
+// Lane `lane` of a shadow packet: the ray from `origin` along `direction` to `tMax`
+// (tnear 0: spawnRay has moved the origin off the surface). Plain stores, so that a loop
+// over the lanes vectorizes.
+inline void setShadowLane(RTCRay16& packet, int lane, const Vec3& origin,
+                          const Vec3& direction, float tMax) {
+    packet.org_x[lane] = origin.x;
+    packet.org_y[lane] = origin.y;
+    packet.org_z[lane] = origin.z;
+    packet.dir_x[lane] = direction.x;
+    packet.dir_y[lane] = direction.y;
+    packet.dir_z[lane] = direction.z;
     packet.tnear[lane] = 0.0f;
-    packet.tfar[lane] = ray->tMax;
+    packet.tfar[lane] = tMax;
     packet.time[lane] = 0.0f;
     packet.mask[lane] = ~0u;
     packet.id[lane] = 0;
@@ -112,6 +113,14 @@ inline Ray packetLaneRay(const RTCRayHit16& packet, int lane) {
     return Ray{
         Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
         Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
+}
+
+// Lane `lane` of a shadow packet as a Ray, with its tfar.
+inline Ray shadowLaneRay(const RTCRay16& packet, int lane) {
+    Ray ray{Vec3(packet.org_x[lane], packet.org_y[lane], packet.org_z[lane]),
+            Vec3(packet.dir_x[lane], packet.dir_y[lane], packet.dir_z[lane])};
+    ray.tMax = packet.tfar[lane];
+    return ray;
 }
 
 }  // namespace illum
