@@ -178,9 +178,8 @@ Color mirrored(const TransmissionContext& context, const Ray& ray, const Surface
         path, counters);
 }
 
-// The Fresnel reflectance at the interface for `mode` (not Off).
-float fresnelAt(FresnelMode mode, const Ray& ray, const Interface& side) {
-    float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
+// The Fresnel reflectance at the interface for `mode` (not Off), `cosine` = N.L.
+float fresnelAt(FresnelMode mode, float cosine, const Interface& side) {
     return mode == FresnelMode::Exact
                ? fresnelExact(cosine, side.nIncident, side.nRefracted)
                : fresnelSchlick(cosine, side.nIncident, side.nRefracted);
@@ -241,7 +240,7 @@ template <uint32_t Features>
     if (kt > 0.0f && fresnel != FresnelMode::Off) {
         // I = (1 - K_t) I_local + K_t [F I_mirror + (1 - F) Tf I_trans]; total internal
         // reflection is F = 1.
-        float f = rays.facts.thin ? 0.0f : fresnelAt(fresnel, ray, side);
+        float f = rays.facts.thin ? 0.0f : fresnelAt(fresnel, cosine, side);
         Color inner(0.0f);
         if (f > 0.0f) {
             bool total = totalInternalReflection(cosine, side.nIncident, side.nRefracted);
