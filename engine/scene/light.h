@@ -4,8 +4,10 @@
 
 #include <optional>
 #include <variant>
+#include <vector>
 
 #include "engine/math/types.h"
+#include "engine/scene/strip_path.h"
 
 namespace illum {
 
@@ -46,5 +48,20 @@ struct SpotLight {
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SpotLight>;
+
+// Beyond the chapter's three kinds, §II.A's open question: a strip (neon) light, a tube
+// of `radius` along the path through `points` (scene/strip_path.h), emitting
+// `intensity` per unit length equally in all directions from its length. Radial
+// attenuation applies to the distance from each point of the strip.
+struct StripLight {
+    std::vector<Vec3> points;  // at least 2, not all equal
+    StripCurve curve = StripCurve::Polyline;
+    float radius = 0.005f;                      // > 0
+    std::vector<Color> intensity{Color(1.0f)};  // one, or one per point
+    Attenuation attenuation;
+    int samples = 16;           // per shading point, stratified by arc length; 0: auto
+    float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
+    std::optional<bool> castShadows;
+};
 
 }  // namespace illum

@@ -67,6 +67,7 @@ struct Scene {
     Color ambientIntensity{0.0f};  // I_a
     Color background{0.0f};
     std::vector<Light> lights;
+    std::vector<StripLight> strips;  // the "strip" entries of the file's lights, in order
     std::vector<Material> materials;
     std::vector<TriangleMesh> meshes;
     std::vector<AnalyticSphere> spheres;

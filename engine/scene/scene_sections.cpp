@@ -172,29 +172,103 @@ Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
     return light;
 }
 
-Light readLight(const Value& value, const glm::dvec3& worldOrigin) {
+// Beyond the chapter: a strip light (light.h). Its points are positions; its intensity
+// one colour or one per point.
+StripLight readStripLight(const Value& value, const glm::dvec3& worldOrigin) {
+    ObjectReader object(value, {"type", "points", "curve", "radius", "intensity",
+                                "attenuation", "samples", "errorTarget", "castShadows"});
+    StripLight strip;
+    Value points = object.require("points");
+    if (!points.json().is_array() || points.json().size() < 2) {
+        points.fail("expected an array of at least 2 points [x, y, z], got " +
+                    shortText(points.json()));
+    }
+    for (size_t i = 0; i < points.json().size(); ++i)
+        strip.points.push_back(readPosition(points.element(i), worldOrigin));
+    bool anyLength = false;
+    for (const Vec3& p : strip.points) anyLength = anyLength || p != strip.points[0];
+    if (!anyLength) points.fail("the strip has zero length: every point is the same");
+    if (auto curve = object.find("curve")) {
+        strip.curve =
+            readChoice(*curve, "curve",
+                       {std::pair{std::string_view("polyline"), StripCurve::Polyline},
+                        {"smooth", StripCurve::Smooth}});
+    }
+    if (auto radius = object.find("radius"))
+        strip.radius = readNumber(*radius, kPositive);
+    if (auto intensity = object.find("intensity")) {
+        const Json& json = intensity->json();
+        bool perPoint = json.is_array() && !json.empty() && json[0].is_array();
+        if (perPoint) {
+            if (json.size() != strip.points.size()) {
+                intensity->fail("expected one colour, or one per point (" +
+                                std::to_string(strip.points.size()) + "), got " +
+                                std::to_string(json.size()) + " colours");
+            }
+            strip.intensity.clear();
+            for (size_t i = 0; i < json.size(); ++i)
+                strip.intensity.push_back(readColor(intensity->element(i)));
+        } else {
+            strip.intensity = {readColor(*intensity)};
+        }
+    }
+    strip.attenuation = readOptionalAttenuation(object);
+    if (auto samples = object.find("samples")) {
+        if (samples->json().is_string()) {
+            if (samples->json() != "auto")
+                samples->fail("expected a sample count in 1..4096 or \"auto\", got " +
+                              shortText(samples->json()));
+            strip.samples = 0;
+        } else {
+            strip.samples = readInteger(*samples, 1, 4096);
+        }
+    }
+    if (auto target = object.find("errorTarget")) {
+        strip.errorTarget = readNumber(*target, Interval{0.0, 1.0, true, true});
+    }
+    strip.castShadows = readCastShadows(object);
+    return strip;
+}
+
+// `strip`: whether the entry is a strip light, read into `stripOut` instead.
+Light readLight(const Value& value, const glm::dvec3& worldOrigin, bool& strip,
+                StripLight& stripOut) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
         ObjectReader(value, {"type", "intensity", "position", "direction", "axis",
-                             "cutoff", "exponent", "attenuation", "castShadows"})
+                             "cutoff", "exponent", "attenuation", "castShadows", "points",
+                             "curve", "radius", "samples", "errorTarget"})
             .require("type");
     using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
         readChoice(type, "light type",
                    {std::pair{std::string_view("point"), Reader(readPointLight)},
                     {"directional", Reader(readDirectionalLight)},
-                    {"spot", Reader(readSpotLight)}});
+                    {"spot", Reader(readSpotLight)},
+                    {"strip", Reader(nullptr)}});
+    strip = reader == nullptr;
+    if (strip) {
+        stripOut = readStripLight(value, worldOrigin);
+        return PointLight{};
+    }
     return reader(value, worldOrigin);
 }
 
 }  // namespace
 
-std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin) {
+void readLights(const Value& value, const glm::dvec3& worldOrigin,
+                std::vector<Light>& lights, std::vector<StripLight>& strips) {
     if (!value.json().is_array()) failType(value, "an array of lights");
-    std::vector<Light> lights;
-    for (size_t i = 0; i < value.json().size(); ++i)
-        lights.push_back(readLight(value.element(i), worldOrigin));
-    return lights;
+    for (size_t i = 0; i < value.json().size(); ++i) {
+        bool strip = false;
+        StripLight stripLight;
+        Light light = readLight(value.element(i), worldOrigin, strip, stripLight);
+        if (strip) {
+            strips.push_back(std::move(stripLight));
+        } else {
+            lights.push_back(light);
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------

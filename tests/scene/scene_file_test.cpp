@@ -182,6 +182,34 @@ TEST(SceneFile, PointLight) {
     EXPECT_FLOAT_EQ(attenuated.attenuation.a2, 2.0f);
 }
 
+// Beyond the chapter: strip lights go into Scene::strips, apart from the other lights.
+TEST(SceneFile, StripLight) {
+    Scene scene = parseWith(R"("lights": [
+        {"type": "point", "position": [1, 2, 3]},
+        {"type": "strip", "points": [[0, 1, 0], [1, 1, 0], [1, 2, 0]], "curve": "smooth",
+         "radius": 0.02, "intensity": [[1, 0, 0], [0, 1, 0], 0.5],
+         "attenuation": [0, 0, 1], "samples": 32, "castShadows": true},
+        {"type": "strip", "points": [[0, 0, 0], [0, 0, 1]], "samples": "auto",
+         "errorTarget": 0.001}])");
+    ASSERT_EQ(scene.lights.size(), 1u);
+    ASSERT_EQ(scene.strips.size(), 2u);
+    const StripLight& sign = scene.strips[0];
+    ASSERT_EQ(sign.points.size(), 3u);
+    EXPECT_EQ(sign.points[2], Vec3(1, 2, 0) - kEye);
+    EXPECT_EQ(sign.curve, StripCurve::Smooth);
+    EXPECT_FLOAT_EQ(sign.radius, 0.02f);
+    ASSERT_EQ(sign.intensity.size(), 3u);
+    EXPECT_EQ(sign.intensity[2], Color(0.5f));
+    EXPECT_FLOAT_EQ(sign.attenuation.a2, 1.0f);
+    EXPECT_EQ(sign.samples, 32);
+    EXPECT_EQ(sign.castShadows, std::optional<bool>(true));
+    const StripLight& plain = scene.strips[1];
+    EXPECT_EQ(plain.curve, StripCurve::Polyline);
+    EXPECT_EQ(plain.intensity, std::vector<Color>{Color(1.0f)});
+    EXPECT_EQ(plain.samples, 0);  // auto
+    EXPECT_FLOAT_EQ(plain.errorTarget, 0.001f);
+}
+
 TEST(SceneFile, DirectionalLightIsNormalized) {
     Scene scene = parseWith(R"("lights": [{"type": "directional", "direction": [0, -3, 4],
                                            "intensity": 0.5}])");
@@ -916,9 +944,17 @@ const BadScene kBadScenes[] = {
      "expected an integer in 0..100, got 101"},
     {"lights_not_array", "", "lights", "expected an array of lights, got an object"},
     {"unknown_light_type", "", "lights[0].type",
-     "unknown light type 'area'; expected one of: point, directional, spot"},
+     "unknown light type 'area'; expected one of: point, directional, spot, strip"},
     {"light_missing_type", "", "lights[0].type", "missing required field"},
     {"point_missing_position", "", "lights[0].position", "missing required field"},
+    {"strip_one_point", "", "lights[0].points",
+     "expected an array of at least 2 points [x, y, z], got [[0,1,0]]"},
+    {"strip_zero_length", "", "lights[0].points", "the strip has zero length"},
+    {"strip_negative_radius", "", "lights[0].radius", "expected a number > 0, got -0.1"},
+    {"strip_zero_samples", "", "lights[0].samples",
+     "expected an integer in 1..4096, got 0"},
+    {"strip_intensity_count", "", "lights[0].intensity",
+     "expected one colour, or one per point (3), got 2 colours"},
     {"directional_with_position", "", "lights[0].position",
      "unknown key 'position'; expected one of: type, intensity, direction, castShadows, "
      "comment"},

@@ -15,7 +15,10 @@ CameraSettings readCamera(const Value& value, glm::dvec3& worldEye);
 RenderSettings readRender(const Value& value);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
-std::vector<Light> readLights(const Value& value, const glm::dvec3& worldOrigin);
+// The file's lights: point, directional and spot lights into `lights`, strips into
+// `strips`.
+void readLights(const Value& value, const glm::dvec3& worldOrigin,
+                std::vector<Light>& lights, std::vector<StripLight>& strips);
 // materials[0] is the built-in "default"; a file's "default" replaces its values.
 std::vector<Material> readMaterials(const std::optional<Value>& value);
 
