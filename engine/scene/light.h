@@ -2,6 +2,7 @@
 // Lecture 07 §II: point, directional (infinitely distant) and spot lights.
 // Directions are unit vectors in world space; intensities are linear RGB.
 
+#include <memory>
 #include <optional>
 #include <variant>
 #include <vector>
@@ -62,6 +63,13 @@ struct StripLight {
     int samples = 16;           // per shading point, stratified by arc length; 0: auto
     float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
     std::optional<bool> castShadows;
+    // Prepared from points, curve and intensity (makeStripPath): shared, immutable.
+    std::shared_ptr<const StripPath> path;
 };
+
+// The strip's path, prepared for sampling.
+inline std::shared_ptr<const StripPath> makeStripPath(const StripLight& strip) {
+    return std::make_shared<const StripPath>(strip.points, strip.curve, strip.intensity);
+}
 
 }  // namespace illum

@@ -227,6 +227,7 @@ StripLight readStripLight(const Value& value, const glm::dvec3& worldOrigin) {
         strip.errorTarget = readNumber(*target, Interval{0.0, 1.0, true, true});
     }
     strip.castShadows = readCastShadows(object);
+    strip.path = makeStripPath(strip);
     return strip;
 }
 

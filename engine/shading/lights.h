@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 #include <type_traits>
 #include <variant>
@@ -155,6 +157,49 @@ inline LightSample sampleLight(const Light& light, const Vec3& point) {
             sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
     });
     return sample;
+}
+
+// Beyond the chapter: a strip light (light.h) is integrated over its length, as the sum
+// of `count` point sources, one per stratum of equal arc length. Sample k lies at arc
+// length (k + u) l / count, with the offset u in [0, 1) hashed from the shading point's
+// coordinates: deterministic at any thread count, and different from point to point, so
+// that few samples give noise rather than bands. Each carries the intensity there times
+// its stratum's length, I(s) l / count.
+struct StripSample {
+    Vec3 position;
+    Color weight;
+};
+
+// A hash of the point's coordinate bits and k to [0, 1) (splitmix64's finalizer).
+inline float stripOffset(const Vec3& point, uint32_t k) {
+    auto bits = [](float f) {
+        uint32_t u;
+        std::memcpy(&u, &f, sizeof u);
+        return uint64_t(u);
+    };
+    uint64_t h = bits(point.x) ^ (bits(point.y) << 21) ^ (bits(point.z) << 42) ^
+                 (uint64_t(k) * 0x9E3779B97F4A7C15ull);
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBull;
+    h ^= h >> 31;
+    return float(h >> 40) * 0x1p-24f;  // 24 bits: below 1
+}
+
+inline StripSample stripSample(const StripLight& strip, int k, int count,
+                               const Vec3& point) {
+    const StripPath& path = *strip.path;
+    double stratum = path.length() / double(count);
+    StripPoint at =
+        path.at((double(k) + double(stripOffset(point, uint32_t(k)))) * stratum);
+    return {at.position, at.intensity * float(stratum)};
+}
+
+// The samples a strip takes at each shading point: its `samples`, or, for "auto" (0),
+// 16 for now.
+inline int stripSampleCount(const StripLight& strip) {
+    return strip.samples > 0 ? strip.samples : 16;
 }
 
 // Where the light is, for a shadow ray's end: point and spot lights' position; none

@@ -22,23 +22,36 @@ Color arrivingIntensity(const LightingEnvironment& environment,
     return visibility.empty() ? intensity : intensity * visibility[i];
 }
 
-// Light i's term at a point with `material`, added to `intensity`. An unlit light adds
-// exactly 0 in addLightTerm, so the scalar core skips it (and its pow) here.
+// A light's term at a point with `material`, added to `intensity`; `arriving` is what
+// arrives of it (I_i times its visibility). An unlit light adds exactly 0 in
+// addLightTerm, so the scalar core skips it (and its pow) here.
 [[gnu::always_inline]] inline void addTerm(const Material& material, bool halfway,
                                            const Vec3& normal, const Vec3& toViewer,
                                            const LightSample& sample,
-                                           const LightingEnvironment& environment,
-                                           LightVisibility visibility, size_t i,
-                                           Color& intensity) {
+                                           const Color& arriving, Color& intensity) {
     float cosIncidence = normal.x * sample.toLightX + normal.y * sample.toLightY +
                          normal.z * sample.toLightZ;
     if (!(cosIncidence > 0.0f && sample.attenuation > 0.0f)) return;
-    Color arriving = arrivingIntensity(environment, visibility, i);
     addLightTerm(normal.x, normal.y, normal.z, toViewer.x, toViewer.y, toViewer.z, sample,
                  material.diffuse.r, material.diffuse.g, material.diffuse.b,
                  material.specular.r, material.specular.g, material.specular.b,
                  material.shininess, halfway, arriving.r, arriving.g, arriving.b,
                  intensity.r, intensity.g, intensity.b, material.specular != Color(0.0f));
+}
+
+// Every strip's samples at `position` (lights.h), each as a point source.
+void addStrips(const Material& material, bool halfway, const Vec3& position,
+               const Vec3& normal, const Vec3& toViewer,
+               const LightingEnvironment& environment, Color& intensity) {
+    for (const StripLight& strip : environment.strips) {
+        int count = stripSampleCount(strip);
+        for (int k = 0; k < count; ++k) {
+            StripSample s = stripSample(strip, k, count, position);
+            LightSample sample = sampleFrom<true>(s.position, strip.attenuation,
+                                                  position.x, position.y, position.z);
+            addTerm(material, halfway, normal, toViewer, sample, s.weight, intensity);
+        }
+    }
 }
 
 }  // namespace
@@ -50,9 +63,11 @@ Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
     for (size_t i = 0; i < environment.lights.size(); ++i) {
         LightSample sample = sampleLight(environment.lights[i], point.position);
-        addTerm(material, halfway, point.normal, point.toViewer, sample, environment,
-                visibility, i, intensity);
+        addTerm(material, halfway, point.normal, point.toViewer, sample,
+                arrivingIntensity(environment, visibility, i), intensity);
     }
+    addStrips(material, halfway, point.position, point.normal, point.toViewer,
+              environment, intensity);
     return intensity;
 }
 
@@ -81,8 +96,8 @@ Color shadeWithLightVectors(const Material& material,
         if (!(length > 0.0f)) continue;
         Vec3 toLight = interpolated / length;
         LightSample sample{toLight.x, toLight.y, toLight.z, light[3]};
-        addTerm(material, halfway, normal, toViewer, sample, environment, visibility, i,
-                intensity);
+        addTerm(material, halfway, normal, toViewer, sample,
+                arrivingIntensity(environment, visibility, i), intensity);
     }
     return intensity;
 }

@@ -23,6 +23,7 @@ struct LightingEnvironment {
     Color ambientIntensity{0.0f};   // I_a
     bool overrideSpecular = false;  // use `specular` instead of each material's form
     SpecularForm specular = SpecularForm::Phong;
+    std::span<const StripLight> strips;  // beyond the chapter, evaluated after `lights`
 
     SpecularForm formOf(const Material& material) const {
         return overrideSpecular ? specular : material.specularForm;

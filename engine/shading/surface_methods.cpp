@@ -20,7 +20,8 @@ Vec3 vec3At(const float* values, size_t k) {
 
 LightingEnvironment lightingOf(const Scene& scene) {
     return LightingEnvironment{scene.lights, scene.ambientIntensity,
-                               scene.settings.overrideSpecular, scene.settings.specular};
+                               scene.settings.overrideSpecular, scene.settings.specular,
+                               scene.strips};
 }
 
 Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
