@@ -159,6 +159,26 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
                 }
             });
     }
+    // Beyond the chapter: each strip's samples (lights.h), one lane at a time: a
+    // sample's place depends on the lane's point, and finding it on the path is a search.
+    for (const StripLight& strip : environment.strips) {
+        int count = stripSampleCount(strip);
+        for (int k = 0; k < count; ++k) {
+            for (int i = 0; i < kShadingLanes; ++i) {
+                Vec3 position(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
+                StripSample sample = stripSample(strip, k, count, position);
+                LightSample l = sampleFrom<true>(sample.position, strip.attenuation,
+                                                 position.x, position.y, position.z);
+                addLightTerm(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i],
+                             lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i],
+                             l, lanes.diffuseR[i], lanes.diffuseG[i], lanes.diffuseB[i],
+                             lanes.specularR[i], lanes.specularG[i], lanes.specularB[i],
+                             lanes.shininess[i], lanes.halfway[i] != 0, sample.weight.r,
+                             sample.weight.g, sample.weight.b, intensity.r[i],
+                             intensity.g[i], intensity.b[i]);
+            }
+        }
+    }
 }
 
 template void shadeLanes<0>(const ShadingLanes&, const LightingEnvironment&, ColorLanes&,

@@ -61,6 +61,44 @@ TEST(ShadeLanes, AgreesWithScalarShadeForEveryLightKind) {
     }
 }
 
+// Beyond the chapter: a strip light, smooth, coloured per point, attenuated, beside a
+// point light, in both cores.
+TEST(ShadeLanes, AgreesWithScalarShadeForStripLights) {
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    StripLight strip;
+    strip.points = {Vec3(-2, 3, 0), Vec3(0, 3.5f, 1), Vec3(2, 3, 0)};
+    strip.curve = StripCurve::Smooth;
+    strip.intensity = {Color(1, 0, 0), Color(0, 1, 0), Color(0, 0, 1)};
+    strip.attenuation = Attenuation{0.2f, 0.1f, 0.5f};
+    strip.samples = 7;
+    strip.path = makeStripPath(strip);
+    std::vector<Light> lights{PointLight{Color(0.5f), Vec3(1, 4, 2), Attenuation{}}};
+    LightingEnvironment environment{lights, Color(0.1f)};
+    environment.strips = std::span(&strip, 1);
+    std::vector<Material> materials(kShadingLanes);
+    ShadingLanes lanes;
+    std::vector<ShadingPoint> points(kShadingLanes);
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        Material& m = materials[lane];
+        m.diffuse = Color(unit(random), unit(random), unit(random));
+        m.specular = Color(unit(random));
+        m.shininess = 1.0f + 100.0f * unit(random);
+        m.specularForm = lane % 2 ? SpecularForm::Halfway : SpecularForm::Phong;
+        Vec3 position(4 * unit(random) - 2, 0.0f, 4 * unit(random) - 2);
+        points[lane] = ShadingPoint{position, Vec3(0, 1, 0), randomUnit(random), &m};
+        if (points[lane].toViewer.y < 0.0f) points[lane].toViewer.y *= -1.0f;
+        lanes.set(lane, points[lane], environment);
+    }
+    ColorLanes intensity;
+    shadeLanes(lanes, environment, intensity);
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        Color actual(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+        EXPECT_EQ(actual, shade(points[lane], environment)) << "lane " << lane;
+        EXPECT_GT(actual.r + actual.g + actual.b, 0.1f);  // the strip lights it
+    }
+}
+
 TEST(ShadeLanes, ClearedLanesAreBlack) {
     std::vector<Light> lights{DirectionalLight{Color(1.0f), Vec3(0, 0, -1)}};
     LightingEnvironment environment{lights, Color(1.0f)};
