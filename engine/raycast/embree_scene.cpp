@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/raycast/detail/trace.h"
 
 namespace illum {
 
@@ -67,6 +68,7 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                shading.records.data(), 0, sizeof(TriangleRecord),
                                shading.records.size());
+    rtcSetGeometryMask(geometry, kSurfaceMask);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -86,6 +88,34 @@ uint32_t attachSpheres(RTCDevice device, RTCScene scene,
             points[4 * i + 3] = spheres[i].radius;
         }
     }
+    rtcSetGeometryMask(geometry, kSurfaceMask);
+    rtcCommitGeometry(geometry);
+    uint32_t id = rtcAttachGeometry(scene, geometry);
+    rtcReleaseGeometry(geometry);
+    return id;
+}
+
+// A strip light's tube: Embree's round linear curve along its path's chords (each a cone
+// with round ends, here of one radius), seen but not occluding (kSeenMask).
+uint32_t attachStripTube(RTCDevice device, RTCScene scene, const StripLight& strip) {
+    std::span<const glm::dvec3> centre = strip.path->vertices();
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+    auto* points = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                4 * sizeof(float), centre.size()));
+    auto* segments = static_cast<uint32_t*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
+                                sizeof(uint32_t), centre.size() - 1));
+    if (points && segments) {
+        for (size_t i = 0; i < centre.size(); ++i) {
+            points[4 * i + 0] = float(centre[i].x);
+            points[4 * i + 1] = float(centre[i].y);
+            points[4 * i + 2] = float(centre[i].z);
+            points[4 * i + 3] = strip.radius;
+        }
+        for (size_t i = 0; i + 1 < centre.size(); ++i) segments[i] = uint32_t(i);
+    }
+    rtcSetGeometryMask(geometry, kSeenMask);
     rtcCommitGeometry(geometry);
     uint32_t id = rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -126,6 +156,10 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         impl_->sphereGeometryId =
             attachSpheres(impl_->device, impl_->scene, scene.spheres);
     }
+    for (size_t k = 0; k < scene.strips.size(); ++k) {
+        uint32_t id = attachStripTube(impl_->device, impl_->scene, scene.strips[k]);
+        if (k == 0) impl_->firstStripGeometryId = id;
+    }
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     impl_->prepareSeconds = std::chrono::duration<double>(attached - start).count();
@@ -158,5 +192,6 @@ const std::vector<ShadingMesh>& EmbreeScene::shadingMeshes() const {
     return impl_->shadingMeshes;
 }
 uint32_t EmbreeScene::sphereGeometryId() const { return impl_->sphereGeometryId; }
+uint32_t EmbreeScene::firstStripGeometryId() const { return impl_->firstStripGeometryId; }
 
 }  // namespace illum

@@ -2,7 +2,7 @@
 // The scene's geometry as one Embree scene, behind a pimpl so that no Embree type
 // leaves raycast/*.cpp. Meshes get geomIDs 0..M-1 in Scene order, their triangles in
 // the order of shadingMeshes()[geomID].records (primID); analytic spheres, if any, form
-// geometry M with primID = index into Scene::spheres.
+// geometry M with primID = index into Scene::spheres; strip lights' tubes follow.
 
 #include <cstdint>
 #include <memory>
@@ -40,6 +40,9 @@ class EmbreeScene {
     size_t recordBytes() const;
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
+    // Strip light k's tube is geometry firstStripGeometryId() + k, chord i of its path
+    // primitive i; 0xffffffff without strips.
+    uint32_t firstStripGeometryId() const;
 
     struct Impl;  // raycast/detail/embree_scene_impl.h
     const Impl& impl() const { return *impl_; }

@@ -117,6 +117,8 @@ struct TileRenderer {
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
+            } else if (surface.isStripTube(geometry)) {
+                reflected[lane] = tubeEmission(surface, surfaceHit(packet, lane));
             } else if constexpr (VertexShaded) {
                 reflected[lane] =
                     shadeSurface(surfaceHit(packet, lane), packetLaneRay(packet, lane),
@@ -204,7 +206,7 @@ struct TileRenderer {
                      primitive = packet.hit.primID[lane];
             bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
             result.primitiveIds[pixel] =
-                !hit ? kNoPrimitive
+                !hit || surface.isStripTube(geometry) ? kNoPrimitive
                 : geometry == surface.sphereGeometryId
                     ? uint32_t(scene.triangleCount()) + primitive
                     : surface.meshes[geometry].records[primitive].triangleId;
@@ -229,7 +231,8 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
     stats.samplesPerPixel = perAxis * perAxis;
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
-                                                embreeScene.sphereGeometryId());
+                                                embreeScene.sphereGeometryId(),
+                                                embreeScene.firstStripGeometryId());
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
     if (compiledWith(Features, kShadows) && shadows.any) surface.shadows = &shadows;

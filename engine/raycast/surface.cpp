@@ -57,14 +57,18 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
 
 SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
-                                  uint32_t sphereGeometryId) {
-    return SurfaceContext{
+                                  uint32_t sphereGeometryId,
+                                  uint32_t firstStripGeometryId) {
+    SurfaceContext context{
         &scene,           meshes.data(),   lightingOf(scene), scene.settings.shading,
         scene.camera.eye, sphereGeometryId};
+    context.firstStripGeometryId = firstStripGeometryId;
+    return context;
 }
 
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
                    PathCounters& counters) {
+    if (context.isStripTube(hit.geometryId)) return tubeEmission(context, hit);
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
         if (!context.shadows) return shade(point, context.lighting);

@@ -3,6 +3,7 @@
 // (shading/surface_methods.h) applied to a hit triangle with its barycentrics, or to an
 // analytic sphere. No Embree types.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -35,11 +36,31 @@ struct SurfaceContext {
     Vec3 eye;
     uint32_t sphereGeometryId;               // geometry id of Scene::spheres
     const ShadowContext* shadows = nullptr;  // none: every light fully visible
+    // Strip k's tube is geometry firstStripGeometryId + k (EmbreeScene); all ids from
+    // here up are tubes, so 0xffffffff (no strips) matches no valid hit.
+    uint32_t firstStripGeometryId = 0xffffffffu;
+
+    bool isStripTube(uint32_t geometryId) const {
+        return geometryId >= firstStripGeometryId;
+    }
 };
 
 SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
-                                  uint32_t sphereGeometryId);
+                                  uint32_t sphereGeometryId,
+                                  uint32_t firstStripGeometryId = 0xffffffffu);
+
+// What a strip light's tube shows where `hit` meets it: emission in the strip's colour
+// there, I(s) / (the largest component of I along the strip), lit by nothing. Fog,
+// mirrors and glass treat it as any opaque surface.
+inline Color tubeEmission(const SurfaceContext& context, const SurfaceHit& hit) {
+    const StripLight& strip =
+        context.scene->strips[hit.geometryId - context.firstStripGeometryId];
+    float peak = strip.path->peakIntensity();
+    if (!(peak > 0.0f)) return Color(0.0f);
+    return strip.path->intensityOnChord(hit.primitiveId, std::clamp(hit.u, 0.0f, 1.0f)) /
+           peak;
+}
 
 // The face normal turned towards where the ray comes from.
 inline Vec3 facingNormal(const SurfaceHit& hit, const Ray& ray) {

@@ -62,9 +62,13 @@ struct HitFacts {
     bool thin;          // a transparent thin sheet: no medium
 };
 
+// A strip light's tube: opaque, no mirror, no medium (it only emits: tubeEmission).
+const Material kTubeSurface{.ambient = Color(0.0f), .diffuse = Color(0.0f)};
+
 HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
     const SurfaceContext& surface = *context.surface;
     const Scene& scene = *surface.scene;
+    if (surface.isStripTube(hit.geometryId)) return {&kTubeSurface, hit.geometryId, true};
     if (hit.geometryId == surface.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
         return {&scene.materials[sphere.materialId],

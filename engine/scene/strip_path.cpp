@@ -84,9 +84,13 @@ StripPoint StripPath::at(double s) const {
     double chord = arcLength_[k + 1] - arcLength_[k];
     double f = chord > 0.0 ? (s - arcLength_[k]) / chord : 0.0;
     glm::dvec3 position = vertices_[k] + f * (vertices_[k + 1] - vertices_[k]);
-    Color intensity =
-        intensities_[k] + float(f) * (intensities_[k + 1] - intensities_[k]);
-    return {Vec3(position), intensity};
+    return {Vec3(position), intensityOnChord(k, float(f))};
+}
+
+float StripPath::peakIntensity() const {
+    float peak = 0.0f;
+    for (const Color& c : intensities_) peak = std::max({peak, c.r, c.g, c.b});
+    return peak;
 }
 
 }  // namespace illum

@@ -47,6 +47,18 @@ class StripPath {
     // The point at arc length `s`, clamped to [0, length()].
     StripPoint at(double s) const;
 
+    // The chords' ends, in order (chordCount() + 1): the tube's centre line.
+    std::span<const glm::dvec3> vertices() const { return vertices_; }
+
+    // The intensity per unit length a fraction `f` along chord `chord`.
+    Color intensityOnChord(size_t chord, float f) const {
+        return intensities_[chord] + f * (intensities_[chord + 1] - intensities_[chord]);
+    }
+
+    // The largest component of the intensity anywhere along the path (> 0 unless the
+    // strip is black).
+    float peakIntensity() const;
+
   private:
     std::vector<glm::dvec3> vertices_;  // chord ends, in order
     std::vector<Color> intensities_;    // at each vertex

@@ -16,6 +16,7 @@ struct EmbreeScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
     uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
+    uint32_t firstStripGeometryId = RTC_INVALID_GEOMETRY_ID;
     double buildSeconds = 0.0;
     double prepareSeconds = 0.0;
     std::vector<ShadingMesh> shadingMeshes;

@@ -12,8 +12,14 @@
 
 namespace illum {
 
+// Geometry and ray masks: a strip light's tube is seen by camera, mirror and glass rays
+// but occludes no light (docs/scene-format.md), so shadow rays carry kOccluderMask only.
+inline constexpr unsigned kSeenMask = 0x1u, kOccluderMask = 0x2u;
+inline constexpr unsigned kSurfaceMask = kSeenMask | kOccluderMask;  // meshes, spheres
+inline constexpr unsigned kEveryMask = ~0u;                          // camera rays
+
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
-inline RTCRayHit embreeRayHit(const Ray& ray) {
+inline RTCRayHit embreeRayHit(const Ray& ray, unsigned mask = kEveryMask) {
     RTCRayHit rayHit{};
     rayHit.ray.org_x = ray.origin.x;
     rayHit.ray.org_y = ray.origin.y;
@@ -23,7 +29,7 @@ inline RTCRayHit embreeRayHit(const Ray& ray) {
     rayHit.ray.dir_z = ray.direction.z;
     rayHit.ray.tnear = 0.0f;
     rayHit.ray.tfar = ray.tMax;
-    rayHit.ray.mask = ~0u;
+    rayHit.ray.mask = mask;
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     return rayHit;
 }
@@ -35,11 +41,13 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
         rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
-// The closest hit along `ray`, if any (one ray at a time: secondary rays).
-inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
+// The closest hit along `ray`, if any (one ray at a time: secondary rays; a shadow ray
+// through transparent occluders with kOccluderMask).
+inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray,
+                                            unsigned mask = kEveryMask) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRayHit rayHit = embreeRayHit(ray);
+    RTCRayHit rayHit = embreeRayHit(ray, mask);
     rtcIntersect1(scene, &context, &rayHit);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     return surfaceHit(rayHit);
@@ -50,7 +58,7 @@ inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
 inline bool occluded(RTCScene scene, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay embreeRay = embreeRayHit(ray).ray;
+    RTCRay embreeRay = embreeRayHit(ray, kOccluderMask).ray;
     rtcOccluded1(scene, &context, &embreeRay);
     return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
 }
@@ -69,7 +77,7 @@ inline void setShadowLane(RTCRay16& packet, int lane, const Vec3& origin,
     packet.tnear[lane] = 0.0f;
     packet.tfar[lane] = tMax;
     packet.time[lane] = 0.0f;
-    packet.mask[lane] = ~0u;
+    packet.mask[lane] = kOccluderMask;
     packet.id[lane] = 0;
     packet.flags[lane] = 0;
 }
