@@ -159,16 +159,22 @@ struct TileRenderer {
             ColorLanes intensity;
             setShadingPoints(packet, corners, lanes);
             lanes.setMaterials(materials, corners.materialId);
-            LaneVisibility visibility;
+            LaneVisibility visibility, stripVisibility;
             if (compiledWith(Features, kShadows) && surface.shadows) {
-                thread_local std::vector<ColorLanes> seen;  // per light
+                thread_local std::vector<ColorLanes> seen,
+                    stripSeen;  // per light, sample
                 seen.resize(scene.lights.size());
                 laneVisibility(*surface.shadows, packet, lanes, corners.active, seen,
                                counters);
                 visibility = seen;
+                if (surface.shadows->anyStrip) {
+                    laneStripVisibility(*surface.shadows, packet, lanes, corners.active,
+                                        stripSeen, counters);
+                    stripVisibility = stripSeen;
+                }
             }
             shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
-                                                       visibility);
+                                                       visibility, stripVisibility);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
                 reflected[lane] =

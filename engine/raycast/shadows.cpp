@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "engine/core/vectorize.h"
 #include "engine/math/robust.h"
@@ -69,16 +70,28 @@ ILLUM_VECTOR_CLONES void sampleLanes(const Source& sourceIn,
     }
 }
 
+// Where shadow rays end: without end (a directional light), at one point (a point or
+// spot light's position) or at each lane's own (its strip sample). A type, not a
+// select, so that the loop below vectorizes.
+struct NoTarget {};
+struct OneTarget {
+    Vec3 position;
+    Vec3 at(int) const { return position; }
+};
+struct LaneTargets {
+    alignas(64) float x[kShadingLanes], y[kShadingLanes], z[kShadingLanes];
+    Vec3 at(int lane) const { return Vec3(x[lane], y[lane], z[lane]); }
+};
+
 // Each lane's shadow ray towards one light, in one loop the compiler vectorizes: where
 // the lane is active, lit (f > 0) and the light is in front of N, spawnRay's ray along
-// L, ending at `target`, the light's position (`ToTarget`; a select would keep the loop
-// from vectorizing) or without end, and valid[lane] -1; elsewhere valid[lane] 0. The
-// same numbers as spawnRay() and towards() per lane.
-template <bool ToTarget>
+// L, ending at the target or without end, and valid[lane] -1; elsewhere valid[lane] 0.
+// The same numbers as spawnRay() and towards() per lane.
+template <typename Target>
 ILLUM_VECTOR_CLONES void setShadowRays(const RTCRayHit16& __restrict packet,
                                        const ShadingLanes& __restrict lanes,
                                        const LaneSamples& __restrict samples,
-                                       const int* __restrict active, Vec3 target,
+                                       const int* __restrict active, const Target& target,
                                        RTCRay16& __restrict rays, int* __restrict valid) {
     for (int i = 0; i < kShadingLanes; ++i) {
         Vec3 toLight(samples.toLightX[i], samples.toLightY[i], samples.toLightZ[i]);
@@ -92,7 +105,8 @@ ILLUM_VECTOR_CLONES void setShadowRays(const RTCRayHit16& __restrict packet,
         Vec3 eye(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
         Vec3 origin = spawnRay(point, geometric, toLight, eye).origin;
         float tMax = std::numeric_limits<float>::infinity();
-        if constexpr (ToTarget) tMax = glm::length(target - origin);
+        if constexpr (!std::is_same_v<Target, NoTarget>)
+            tMax = glm::length(target.at(i) - origin);
         setShadowLane(rays, i, origin, toLight, tMax);
         valid[i] = cast ? -1 : 0;
     }
@@ -135,6 +149,12 @@ ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
         casting.push_back(castsShadows(light, scene.settings.shadows) ? 1 : 0);
         any = any || casting.back();
     }
+    for (const StripLight& strip : scene.strips) {
+        stripCasting.push_back(strip.castShadows.value_or(scene.settings.shadows) ? 1
+                                                                                  : 0);
+        anyStrip = anyStrip || stripCasting.back();
+    }
+    any = any || anyStrip;
     transparentOccluders =
         std::any_of(scene.materials.begin(), scene.materials.end(),
                     [](const Material& m) { return m.transparency > 0.0f; });
@@ -160,15 +180,56 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
     }
 }
 
+namespace {
+
+// Traces the valid lanes of `rays` into `seen`: one rtcOccluded16, or with transparent
+// occluders each lane's ray followed through them (to target.at(lane), if any).
+template <typename Target>
+void traceShadowLanes(const ShadowContext& context, RTCRay16& rays, int* valid,
+                      const Target& target, ColorLanes& seen,
+                      PathCounters* laneCounters) {
+    bool anyRay = false;
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        if (!valid[lane]) continue;
+        if (!context.transparentOccluders) {
+            anyRay = true;
+            continue;
+        }
+        // Through transparent occluders, one crossing at a time.
+        std::optional<Vec3> end;
+        if constexpr (!std::is_same_v<Target, NoTarget>) end = target.at(lane);
+        Color weight = transmittance(context, shadowLaneRay(rays, lane), end);
+        seen.r[lane] = weight.r;
+        seen.g[lane] = weight.g;
+        seen.b[lane] = weight.b;
+        ++laneCounters[lane].shadowRays;
+        valid[lane] = 0;
+    }
+    if (!anyRay) return;
+    occludedPacket(context.rtcScene, valid, rays);
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        if (!valid[lane]) continue;
+        ++laneCounters[lane].shadowRays;
+        float through = occludedLane(rays, lane) ? 0.0f : 1.0f;
+        seen.r[lane] = seen.g[lane] = seen.b[lane] = through;
+    }
+}
+
+void fillOnes(ColorLanes& seen) {
+    std::fill(seen.r, seen.r + kShadingLanes, 1.0f);
+    std::fill(seen.g, seen.g + kShadingLanes, 1.0f);
+    std::fill(seen.b, seen.b + kShadingLanes, 1.0f);
+}
+
+}  // namespace
+
 void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
                     const ShadingLanes& lanes, const int* active,
                     std::span<ColorLanes> out, PathCounters* laneCounters) {
     const std::vector<Light>& lights = context.scene->lights;
     for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
         ColorLanes& seen = out[i];
-        std::fill(seen.r, seen.r + kShadingLanes, 1.0f);
-        std::fill(seen.g, seen.g + kShadingLanes, 1.0f);
-        std::fill(seen.b, seen.b + kShadingLanes, 1.0f);
+        fillOnes(seen);
         if (!context.casting[i]) continue;
         std::optional<Vec3> target = lightPosition(lights[i]);
         alignas(64) RTCRay16 shadows;
@@ -178,33 +239,75 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
             sampleLanes<decltype(attenuated)::value>(source, lanes, samples);
         });
         if (target) {
-            setShadowRays<true>(packet, lanes, samples, active, *target, shadows, valid);
+            OneTarget at{*target};
+            setShadowRays(packet, lanes, samples, active, at, shadows, valid);
+            traceShadowLanes(context, shadows, valid, at, seen, laneCounters);
         } else {
-            setShadowRays<false>(packet, lanes, samples, active, Vec3(0.0f), shadows,
-                                 valid);
+            setShadowRays(packet, lanes, samples, active, NoTarget{}, shadows, valid);
+            traceShadowLanes(context, shadows, valid, NoTarget{}, seen, laneCounters);
         }
-        bool anyRay = false;
-        for (int lane = 0; lane < kShadingLanes; ++lane) {
-            if (!valid[lane]) continue;
-            if (!context.transparentOccluders) {
-                anyRay = true;
+    }
+}
+
+void stripVisibility(const ShadowContext& context, const Vec3& point,
+                     const Vec3& geometricNormal, const Vec3& normal,
+                     const Vec3& previousOrigin, std::vector<Color>& out,
+                     PathCounters& counters) {
+    out.clear();
+    const std::vector<StripLight>& strips = context.scene->strips;
+    for (size_t j = 0; j < strips.size(); ++j) {
+        int count = stripSampleCount(strips[j], point);
+        for (int k = 0; k < count; ++k) {
+            if (!context.stripCasting[j]) {
+                out.push_back(Color(1.0f));
                 continue;
             }
-            // Through transparent occluders, one crossing at a time.
-            Color weight = transmittance(context, shadowLaneRay(shadows, lane), target);
-            seen.r[lane] = weight.r;
-            seen.g[lane] = weight.g;
-            seen.b[lane] = weight.b;
-            ++laneCounters[lane].shadowRays;
-            valid[lane] = 0;
+            Vec3 target = stripSample(strips[j], k, count, point).position;
+            std::optional<Ray> ray =
+                shadowRay<false>(PointSource{target, Attenuation{}}, target, point,
+                                 geometricNormal, normal, previousOrigin);
+            out.push_back(ray ? visibilityAlong(context, *ray, target) : Color(1.0f));
+            if (ray) ++counters.shadowRays;
         }
-        if (!anyRay) continue;
-        occludedPacket(context.rtcScene, valid, shadows);
-        for (int lane = 0; lane < kShadingLanes; ++lane) {
-            if (!valid[lane]) continue;
-            ++laneCounters[lane].shadowRays;
-            float through = occludedLane(shadows, lane) ? 0.0f : 1.0f;
-            seen.r[lane] = seen.g[lane] = seen.b[lane] = through;
+    }
+}
+
+void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+                         const ShadingLanes& lanes, const int* active,
+                         std::vector<ColorLanes>& out, PathCounters* laneCounters) {
+    out.clear();
+    for (size_t j = 0; j < context.scene->strips.size(); ++j) {
+        const StripLight& strip = context.scene->strips[j];
+        int counts[kShadingLanes];
+        int most = stripLaneSamples(strip, lanes, counts);
+        size_t block = out.size();
+        out.resize(block + size_t(most));
+        for (int k = 0; k < most; ++k) {
+            ColorLanes& seen = out[block + size_t(k)];
+            fillOnes(seen);
+            if (!context.stripCasting[j]) continue;
+            LaneTargets targets;
+            LaneSamples samples;
+            alignas(64) int sampled[kShadingLanes];
+            for (int i = 0; i < kShadingLanes; ++i) {
+                Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
+                sampled[i] = active[i] != 0 && k < counts[i];
+                Vec3 at = sampled[i] ? stripSample(strip, k, counts[i], point).position
+                                     : point + Vec3(0.0f, 1.0f, 0.0f);
+                targets.x[i] = at.x;
+                targets.y[i] = at.y;
+                targets.z[i] = at.z;
+                LightSample s =
+                    sampleFrom<false>(at, Attenuation{}, point.x, point.y, point.z);
+                samples.toLightX[i] = s.toLightX;
+                samples.toLightY[i] = s.toLightY;
+                samples.toLightZ[i] = s.toLightZ;
+                samples.attenuation[i] = s.attenuation;
+            }
+            alignas(64) RTCRay16 shadows;
+            alignas(64) int valid[kShadingLanes];
+            setShadowRays(packet, lanes, samples, sampled, targets, shadows, valid);
+            traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
         }
     }
 }

@@ -49,8 +49,23 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
                         seen, counters);
         atHit = seen;
     }
-    return shadeInterpolated(context.shading, interpolated.data(), faceNormal,
-                             *triangle.material, context.lighting, atHit);
+    Color shaded = shadeInterpolated(context.shading, interpolated.data(), faceNormal,
+                                     *triangle.material, context.lighting, atHit);
+    if (context.shading == ShadingMode::FastPhong && !context.lighting.strips.empty()) {
+        // Strips have no vertex vectors to interpolate: their samples at the hit itself.
+        ShadingPoint point{ray.at(hit.t),
+                           normalizeOr(vec3Of(interpolated.data()), faceNormal),
+                           -ray.direction, triangle.material};
+        thread_local std::vector<Color> stripSeen;
+        StripVisibility seen;
+        if (context.shadows && context.shadows->anyStrip) {
+            stripVisibility(*context.shadows, point.position, faceNormal, point.normal,
+                            ray.origin, stripSeen, counters);
+            seen = stripSeen;
+        }
+        addStripTerms(point, context.lighting, seen, shaded);
+    }
+    return shaded;
 }
 
 }  // namespace
@@ -72,11 +87,15 @@ Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& 
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
         if (!context.shadows) return shade(point, context.lighting);
-        thread_local std::vector<Color> seen;
+        thread_local std::vector<Color> seen, stripSeen;  // per light, per strip sample
         seen.resize(context.lighting.lights.size());
-        lightVisibility(*context.shadows, point.position, facingNormal(hit, ray),
-                        point.normal, ray.origin, seen, counters);
-        return shade(point, context.lighting, seen);
+        Vec3 faceNormal = facingNormal(hit, ray);
+        lightVisibility(*context.shadows, point.position, faceNormal, point.normal,
+                        ray.origin, seen, counters);
+        if (!context.shadows->anyStrip) return shade(point, context.lighting, seen);
+        stripVisibility(*context.shadows, point.position, faceNormal, point.normal,
+                        ray.origin, stripSeen, counters);
+        return shade(point, context.lighting, seen, stripSeen);
     }
     return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit, ray,
                                      facingNormal(hit, ray), context, counters);

@@ -1,6 +1,7 @@
 #include "engine/scene/strip_path.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace illum {
@@ -35,6 +36,20 @@ void flatten(const Curve& curve, double t0, const glm::dvec3& from, double t1,
     }
     flatten(curve, t0, from, middle, onCurve, depth + 1, emit);
     flatten(curve, middle, onCurve, t1, to, depth + 1, emit);
+}
+
+double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+    glm::dvec3 ab = b - a;
+    double squared = glm::dot(ab, ab);
+    double f = squared > 0.0 ? std::clamp(glm::dot(p - a, ab) / squared, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + f * ab));
+}
+
+double distanceToPolyline(const glm::dvec3& p, std::span<const glm::dvec3> polyline) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < polyline.size(); ++i)
+        nearest = std::min(nearest, distanceToSegment(p, polyline[i], polyline[i + 1]));
+    return nearest;
 }
 
 }  // namespace
@@ -73,6 +88,25 @@ StripPath::StripPath(std::span<const Vec3> points, StripCurve curve,
     for (size_t k = 1; k < vertices_.size(); ++k)
         arcLength_.push_back(arcLength_.back() +
                              glm::length(vertices_[k] - vertices_[k - 1]));
+    if (chordCount() <= kOutlineChords) {
+        outline_ = vertices_;
+        return;
+    }
+    for (size_t i = 0; i <= kOutlineChords; ++i)
+        outline_.push_back(
+            glm::dvec3(at(length() * double(i) / kOutlineChords).position));
+    // d(P, path) >= d(P, outline) - max over the path's points q of d(q, outline) (the
+    // triangle inequality), and a point of a chord is within half the chord of an end.
+    double longestChord = 0.0;
+    for (size_t k = 1; k < vertices_.size(); ++k)
+        longestChord = std::max(longestChord, arcLength_[k] - arcLength_[k - 1]);
+    for (const glm::dvec3& v : vertices_)
+        outlineSlack_ = std::max(outlineSlack_, distanceToPolyline(v, outline_));
+    outlineSlack_ += 0.5 * longestChord;
+}
+
+double StripPath::distanceBound(const Vec3& point) const {
+    return std::max(distanceToPolyline(glm::dvec3(point), outline_) - outlineSlack_, 0.0);
 }
 
 StripPoint StripPath::at(double s) const {

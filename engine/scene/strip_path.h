@@ -59,10 +59,20 @@ class StripPath {
     // strip is black).
     float peakIntensity() const;
 
+    // A lower bound on the distance from `point` to the path, from its outline (at most
+    // kOutlineChords chords through points of the path, equally spaced by arc length)
+    // less the outline's largest distance from the path: O(kOutlineChords) per call,
+    // whatever the strip's chord count. 0 on or near the tube's axis.
+    double distanceBound(const Vec3& point) const;
+
+    static constexpr size_t kOutlineChords = 16;
+
   private:
     std::vector<glm::dvec3> vertices_;  // chord ends, in order
     std::vector<Color> intensities_;    // at each vertex
     std::vector<double> arcLength_;     // from the start to each vertex
+    std::vector<glm::dvec3> outline_;   // distanceBound's chords' ends
+    double outlineSlack_ = 0.0;         // the outline's distance from the path, at most
 };
 
 }  // namespace illum

@@ -196,10 +196,26 @@ inline StripSample stripSample(const StripLight& strip, int k, int count,
     return {at.position, at.intensity * float(stratum)};
 }
 
-// The samples a strip takes at each shading point: its `samples`, or, for "auto" (0),
-// 16 for now.
-inline int stripSampleCount(const StripLight& strip) {
-    return strip.samples > 0 ? strip.samples : 16;
+inline constexpr int kMaxStripSamples = 4096;
+
+// "auto": the angle one stratum of the strip may subtend from the point for a relative
+// error of about `errorTarget`, Delta(e) = 0.08 (e / 0.01)^0.6 radians: the stratified
+// error falls as Delta^1.6 to Delta^2 where the integrand is smooth (calibrated on the
+// closed form, tests/shading/strip_light_test.cpp, with a margin).
+inline double stripStratumAngle(float errorTarget) {
+    return 0.08 * std::pow(double(errorTarget) / 0.01, 0.6);
+}
+
+// The samples a strip takes at `point`: its `samples`, or, for "auto" (0), enough that
+// no stratum subtends more than Delta(e) from it, n = l / (d Delta(e)) with d a lower
+// bound on the distance to the strip: near points take more, far ones fewer; in
+// [1, kMaxStripSamples].
+inline int stripSampleCount(const StripLight& strip, const Vec3& point) {
+    if (strip.samples > 0) return strip.samples;
+    double distance = std::max(strip.path->distanceBound(point), 1e-30);
+    double count =
+        strip.path->length() / (distance * stripStratumAngle(strip.errorTarget));
+    return int(std::clamp(std::ceil(count), 1.0, double(kMaxStripSamples)));
 }
 
 // Where the light is, for a shadow ray's end: point and spot lights' position; none

@@ -39,25 +39,29 @@ Color arrivingIntensity(const LightingEnvironment& environment,
                  intensity.r, intensity.g, intensity.b, material.specular != Color(0.0f));
 }
 
-// Every strip's samples at `position` (lights.h), each as a point source.
-void addStrips(const Material& material, bool halfway, const Vec3& position,
-               const Vec3& normal, const Vec3& toViewer,
-               const LightingEnvironment& environment, Color& intensity) {
+}  // namespace
+
+void addStripTerms(const ShadingPoint& point, const LightingEnvironment& environment,
+                   StripVisibility visibility, Color& intensity) {
+    const Material& material = *point.material;
+    bool halfway = environment.formOf(material) == SpecularForm::Halfway;
+    const Vec3& p = point.position;
+    size_t seen = 0;
     for (const StripLight& strip : environment.strips) {
-        int count = stripSampleCount(strip);
-        for (int k = 0; k < count; ++k) {
-            StripSample s = stripSample(strip, k, count, position);
-            LightSample sample = sampleFrom<true>(s.position, strip.attenuation,
-                                                  position.x, position.y, position.z);
-            addTerm(material, halfway, normal, toViewer, sample, s.weight, intensity);
+        int count = stripSampleCount(strip, p);
+        for (int k = 0; k < count; ++k, ++seen) {
+            StripSample s = stripSample(strip, k, count, p);
+            LightSample sample =
+                sampleFrom<true>(s.position, strip.attenuation, p.x, p.y, p.z);
+            Color arriving = visibility.empty() ? s.weight : s.weight * visibility[seen];
+            addTerm(material, halfway, point.normal, point.toViewer, sample, arriving,
+                    intensity);
         }
     }
 }
 
-}  // namespace
-
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
-            LightVisibility visibility) {
+            LightVisibility visibility, StripVisibility stripVisibility) {
     const Material& material = *point.material;
     bool halfway = environment.formOf(material) == SpecularForm::Halfway;
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
@@ -66,8 +70,8 @@ Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
         addTerm(material, halfway, point.normal, point.toViewer, sample,
                 arrivingIntensity(environment, visibility, i), intensity);
     }
-    addStrips(material, halfway, point.position, point.normal, point.toViewer,
-              environment, intensity);
+    if (!environment.strips.empty())
+        addStripTerms(point, environment, stripVisibility, intensity);
     return intensity;
 }
 

@@ -88,10 +88,23 @@ float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
 // multiplied by: an RGB visibility (shadows, later). Empty: every light fully visible.
 using LightVisibility = std::span<const Color>;
 
+// Per strip sample at a point, in LightingEnvironment::strips order and each strip's
+// stripSampleCount(strip, point) samples in order, the weight its arrival is
+// multiplied by (shadows: one ray per sample). Empty: every sample fully visible.
+using StripVisibility = std::span<const Color>;
+
 // Lecture 07 §IV.F with colour (§IV.G):
-// I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
+// I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s],
+// then every strip light's samples (addStripTerms).
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
-            LightVisibility visibility = {});
+            LightVisibility visibility = {}, StripVisibility stripVisibility = {});
+
+// Beyond the chapter: adds every strip's samples at the point (lights.h's stripSample),
+// each as a point source of intensity I(s) l / n under the strip's attenuation, times
+// its visibility. shade() calls it; so does fast Phong, whose strips have no vertex
+// vectors to interpolate (each sample's place depends on the point).
+void addStripTerms(const ShadingPoint& point, const LightingEnvironment& environment,
+                   StripVisibility visibility, Color& intensity);
 
 // Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
 // interpolated across the triangle instead of being recomputed per pixel: L_i (unit at

@@ -133,7 +133,8 @@ void addLightVisible(const Source& source, const Color& intensity,
 
 template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                ColorLanes& intensity, LaneVisibility visibility) {
+                ColorLanes& intensity, LaneVisibility visibility,
+                LaneVisibility stripVisibility) {
     for (int i = 0; i < kShadingLanes; ++i) {
         intensity.r[i] = lanes.ambientR[i];  // k_a I_a + I_emiss, folded in by set()
         intensity.g[i] = lanes.ambientG[i];
@@ -161,12 +162,19 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
     }
     // Beyond the chapter: each strip's samples (lights.h), one lane at a time: a
     // sample's place depends on the lane's point, and finding it on the path is a search.
+    size_t block = 0;
     for (const StripLight& strip : environment.strips) {
-        int count = stripSampleCount(strip);
-        for (int k = 0; k < count; ++k) {
+        int counts[kShadingLanes];
+        int most = stripLaneSamples(strip, lanes, counts);
+        for (int k = 0; k < most; ++k) {
             for (int i = 0; i < kShadingLanes; ++i) {
+                if (k >= counts[i]) continue;
                 Vec3 position(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
-                StripSample sample = stripSample(strip, k, count, position);
+                StripSample sample = stripSample(strip, k, counts[i], position);
+                if (!stripVisibility.empty()) {
+                    const ColorLanes& seen = stripVisibility[block + size_t(k)];
+                    sample.weight *= Color(seen.r[i], seen.g[i], seen.b[i]);
+                }
                 LightSample l = sampleFrom<true>(sample.position, strip.attenuation,
                                                  position.x, position.y, position.z);
                 addLightTerm(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i],
@@ -178,18 +186,30 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
                              intensity.g[i], intensity.b[i]);
             }
         }
+        block += size_t(most);
     }
 }
 
+int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
+                     int (&counts)[kShadingLanes]) {
+    int most = 0;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        counts[i] = stripSampleCount(
+            strip, Vec3(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]));
+        most = std::max(most, counts[i]);
+    }
+    return most;
+}
+
 template void shadeLanes<0>(const ShadingLanes&, const LightingEnvironment&, ColorLanes&,
-                            LaneVisibility);
+                            LaneVisibility, LaneVisibility);
 template void shadeLanes<kSpotCones>(const ShadingLanes&, const LightingEnvironment&,
-                                     ColorLanes&, LaneVisibility);
+                                     ColorLanes&, LaneVisibility, LaneVisibility);
 template void shadeLanes<kRadialAttenuation>(const ShadingLanes&,
                                              const LightingEnvironment&, ColorLanes&,
-                                             LaneVisibility);
+                                             LaneVisibility, LaneVisibility);
 template void shadeLanes<kLightModelFeatures>(const ShadingLanes&,
                                               const LightingEnvironment&, ColorLanes&,
-                                              LaneVisibility);
+                                              LaneVisibility, LaneVisibility);
 
 }  // namespace illum

@@ -64,13 +64,25 @@ inline constexpr uint32_t kLightModelFeatures = kSpotCones | kRadialAttenuation;
 // multiplied by (shadows, later); empty: every light fully visible, at no cost.
 using LaneVisibility = std::span<const ColorLanes>;
 
+// Strip lights' samples, one lane at a time (a sample's place depends on the lane's
+// point): strip j's samples take a block of stripLaneSamples(strip, lanes) entries of
+// `stripVisibility`, after the blocks of strips 0..j-1; lane i reads its first
+// stripSampleCount(strip, point i) of them. Empty: every sample fully visible.
 template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                ColorLanes& intensity, LaneVisibility visibility = {});
+                ColorLanes& intensity, LaneVisibility visibility = {},
+                LaneVisibility stripVisibility = {});
 
 inline void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                       ColorLanes& intensity, LaneVisibility visibility = {}) {
-    shadeLanes<kLightModelFeatures>(lanes, environment, intensity, visibility);
+                       ColorLanes& intensity, LaneVisibility visibility = {},
+                       LaneVisibility stripVisibility = {}) {
+    shadeLanes<kLightModelFeatures>(lanes, environment, intensity, visibility,
+                                    stripVisibility);
 }
+
+// The most samples any of the 16 lanes' points takes of `strip` (stripSampleCount),
+// with each lane's count in counts[lane].
+int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
+                     int (&counts)[kShadingLanes]);
 
 }  // namespace illum

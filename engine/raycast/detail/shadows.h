@@ -5,7 +5,8 @@
 // light), starting off the surface through spawnRay. Opaque occluders block the light;
 // transparent ones filter it by K_t Tf at each crossing, the ray going on straight (no
 // refraction, so no caustics: the approximation POV-Ray makes too). A light behind the
-// point's normal (N.L <= 0) or attenuated to 0 casts no ray: its term is 0 anyway.
+// point's normal (N.L <= 0) or attenuated to 0 casts no ray: its term is 0 anyway. A
+// strip light casts one ray per sample, to the sample's point on its axis: soft shadows.
 
 #include <embree3/rtcore.h>
 
@@ -27,7 +28,9 @@ struct ShadowContext {
     const ShadingMesh* meshes;
     uint32_t sphereGeometryId;
     std::vector<uint8_t> casting;       // per light: castsShadows()
-    bool any = false;                   // some light casts
+    std::vector<uint8_t> stripCasting;  // per strip light: castsShadows()
+    bool any = false;                   // some light or strip casts
+    bool anyStrip = false;              // some strip casts
     bool transparentOccluders = false;  // some material has K_t > 0
 };
 
@@ -45,5 +48,18 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
 void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
                     const ShadingLanes& lanes, const int* active,
                     std::span<ColorLanes> out, PathCounters* laneCounters);
+
+// Per strip sample at `point` (StripVisibility's order), the fraction of it that
+// reaches the point, into `out` (resized); 1 for strips that cast no shadow.
+void stripVisibility(const ShadowContext& context, const Vec3& point,
+                     const Vec3& geometricNormal, const Vec3& normal,
+                     const Vec3& previousOrigin, std::vector<Color>& out,
+                     PathCounters& counters);
+
+// The same per lane (shadeLanes' strip layout, stripLaneSamples): one rtcOccluded16 per
+// sample index k, each lane's ray to its own k-th sample.
+void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+                         const ShadingLanes& lanes, const int* active,
+                         std::vector<ColorLanes>& out, PathCounters* laneCounters);
 
 }  // namespace illum
