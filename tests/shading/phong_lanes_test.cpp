@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -96,6 +97,41 @@ TEST(ShadeLanes, AgreesWithScalarShadeForStripLights) {
         Color actual(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
         EXPECT_EQ(actual, shade(points[lane], environment)) << "lane " << lane;
         EXPECT_GT(actual.r + actual.g + actual.b, 0.1f);  // the strip lights it
+    }
+
+    // "auto" counts differ from lane to lane; each sample's visibility (shadows) reaches
+    // the same sample in both cores.
+    strip.samples = 0;
+    strip.errorTarget = 0.05f;
+    int counts[kShadingLanes];
+    int most = stripLaneSamples(strip, lanes, counts);
+    EXPECT_GT(*std::max_element(counts, counts + kShadingLanes),
+              *std::min_element(counts, counts + kShadingLanes));
+    std::vector<ColorLanes> seen(static_cast<size_t>(most));
+    for (ColorLanes& s : seen) {
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            s.r[lane] = unit(random);
+            s.g[lane] = unit(random);
+            s.b[lane] = unit(random);
+        }
+    }
+    std::vector<Color> noLights(lights.size(), Color(1.0f));
+    std::vector<ColorLanes> allSeen(lights.size());
+    for (ColorLanes& s : allSeen) {
+        std::fill(s.r, s.r + kShadingLanes, 1.0f);
+        std::fill(s.g, s.g + kShadingLanes, 1.0f);
+        std::fill(s.b, s.b + kShadingLanes, 1.0f);
+    }
+    shadeLanes(lanes, environment, intensity, allSeen, seen);
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        std::vector<Color> laneSeen;
+        for (int k = 0; k < counts[lane]; ++k)
+            laneSeen.push_back(Color(seen[size_t(k)].r[lane], seen[size_t(k)].g[lane],
+                                     seen[size_t(k)].b[lane]));
+        Color actual(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+        EXPECT_EQ(actual, shade(points[lane], environment, noLights, laneSeen))
+            << "lane " << lane;
+        EXPECT_NE(actual, shade(points[lane], environment)) << "lane " << lane;
     }
 }
 
