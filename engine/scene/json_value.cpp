@@ -200,14 +200,23 @@ glm::dvec3 readDVec3(const Value& value) {
 
 Vec3 readVec3(const Value& value) { return Vec3(readDVec3(value)); }
 
-Vec3 readPosition(const Value& value, const glm::dvec3& worldOrigin) {
-    glm::dvec3 relative = readDVec3(value) - worldOrigin;
+std::optional<Vec3> scenePosition(const glm::dvec3& world,
+                                  const glm::dvec3& worldOrigin) {
+    glm::dvec3 relative = world - worldOrigin;
     if (!isFiniteFloat(relative.x) || !isFiniteFloat(relative.y) ||
         !isFiniteFloat(relative.z)) {
+        return std::nullopt;
+    }
+    return Vec3(relative);
+}
+
+Vec3 readPosition(const Value& value, const glm::dvec3& worldOrigin) {
+    std::optional<Vec3> position = scenePosition(readDVec3(value), worldOrigin);
+    if (!position) {
         value.fail("expected a position within about 3.4e38 of the camera eye, got " +
                    shortText(value.json()));
     }
-    return Vec3(relative);
+    return *position;
 }
 
 Vec3 readDirection(const Value& value) {

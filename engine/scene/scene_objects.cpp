@@ -134,24 +134,10 @@ void addMesh(TriangleMesh mesh, const ObjectCommon& common,
     scene.meshes.push_back(std::move(mesh));
 }
 
-std::string resolveMeshPath(const Value& file, const SceneContext& context) {
-    std::string name = readString(file);
-    std::string lower = lowerCase(name);
-    if (!endsWith(lower, ".obj") && !endsWith(lower, ".obj.gz")) {
-        file.fail("expected a .obj or .obj.gz file, got '" + name + "'");
-    }
-    fs::path path =
-        fs::path(name).is_absolute() ? fs::path(name) : context.directory / name;
-    if (std::string problem = fileProblem(path.string()); !problem.empty()) {
-        file.fail("cannot open mesh file '" + path.string() + "': " + problem);
-    }
-    return path.string();
-}
-
 void readMeshObject(const Value& value, const SceneContext& context, Scene& scene) {
     ObjectCommon common(value, context, {"file"});
     Value file = common.object.require("file");
-    ObjSource source{resolveMeshPath(file, context), file.path(),
+    ObjSource source{resolveObjPath(file, context.directory), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string()};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
     scene.meshes.back().thin = common.thin;       // loadObjMesh adds one mesh
@@ -305,6 +291,19 @@ void readObject(const Value& value, const SceneContext& context, Scene& scene) {
 }
 
 }  // namespace
+
+std::string resolveObjPath(const Value& file, const fs::path& directory) {
+    std::string name = readString(file);
+    std::string lower = lowerCase(name);
+    if (!endsWith(lower, ".obj") && !endsWith(lower, ".obj.gz")) {
+        file.fail("expected a .obj or .obj.gz file, got '" + name + "'");
+    }
+    fs::path path = fs::path(name).is_absolute() ? fs::path(name) : directory / name;
+    if (std::string problem = fileProblem(path.string()); !problem.empty()) {
+        file.fail("cannot open mesh file '" + path.string() + "': " + problem);
+    }
+    return path.string();
+}
 
 void readObjects(const Value& value, const SceneContext& context, Scene& scene) {
     if (!value.json().is_array()) failType(value, "an array of objects");

@@ -103,6 +103,9 @@ Vec3 readVec3(const Value& value);
 // A position in the file (world space), stored relative to `worldOrigin` (scene space):
 // subtracted in double, rounded to float once.
 Vec3 readPosition(const Value& value, const glm::dvec3& worldOrigin);
+// The same for a world position read elsewhere (an OBJ's line elements); empty when the
+// result does not fit in a float.
+std::optional<Vec3> scenePosition(const glm::dvec3& world, const glm::dvec3& worldOrigin);
 Vec3 readDirection(const Value& value);  // normalized; zero is refused
 // A colour is [r, g, b] or one number (grey), each component in `interval`.
 Color readColor(const Value& value, const Interval& interval = kNonNegative);

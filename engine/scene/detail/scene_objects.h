@@ -17,6 +17,10 @@ struct SceneContext {
     glm::dvec3 worldOrigin{0.0};                  // Scene::worldOrigin, the camera eye
 };
 
+// The OBJ file named at `file` (a mesh's, a strip light's points): a .obj or .obj.gz,
+// relative to `directory` unless absolute; fails at `file` if it cannot be opened.
+std::string resolveObjPath(const Value& file, const std::filesystem::path& directory);
+
 // Appends every object of the array at `value` to `scene`, in scene space.
 void readObjects(const Value& value, const SceneContext& context, Scene& scene);
 
