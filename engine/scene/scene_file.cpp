@@ -49,7 +49,7 @@ Scene readScene(const Value& root, const fs::path& directory) {
     if (auto v = top.find("background")) scene.background = detail::readColor(*v);
     if (auto v = top.find("render")) scene.settings = detail::readRender(*v);
     if (auto v = top.find("lights"))
-        detail::readLights(*v, scene.worldOrigin, scene.lights, scene.strips);
+        detail::readLights(*v, directory, scene.worldOrigin, scene.lights, scene.strips);
     scene.materials = detail::readMaterials(top.find("materials"));
     if (auto v = top.find("fog")) scene.fog = detail::readFog(*v);
     detail::SceneContext context{directory, materialIdsByName(scene.materials),

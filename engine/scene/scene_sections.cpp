@@ -1,7 +1,12 @@
 #include "engine/scene/detail/scene_sections.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "engine/scene/detail/scene_objects.h"
+#include "engine/scene/obj_file.h"
 
 namespace illum::detail {
 
@@ -172,22 +177,78 @@ Light readSpotLight(const Value& value, const glm::dvec3& worldOrigin) {
     return light;
 }
 
-// Beyond the chapter: a strip light (light.h). Its points are positions; its intensity
-// one colour or one per point.
-StripLight readStripLight(const Value& value, const glm::dvec3& worldOrigin) {
+// A strip's points and where their errors point: the scene file and `points`, or, for
+// points from an OBJ, the OBJ file and the key that chose its object.
+struct StripPoints {
+    std::vector<Vec3> points;
+    std::string file;
+    std::string key;
+
+    [[noreturn]] void fail(const std::string& message) const {
+        throw SceneError(file, key, message);
+    }
+};
+
+// {"file", "object"}: the path along an OBJ's line elements (obj_file.h), the file
+// resolved as a mesh's and the points placed as inline ones.
+StripPoints readObjStripPoints(const Value& points, const fs::path& directory,
+                               const glm::dvec3& worldOrigin) {
+    ObjectReader reference(points, {"file", "object"});
+    Value file = reference.require("file");
+    ObjSource source{resolveObjPath(file, directory), file.path(),
+                     fs::path(file.json().get<std::string>()).filename().string()};
+    std::optional<Value> object = reference.find("object");
+    std::optional<std::string> objectName;
+    if (object) objectName = readString(*object);
+    StripPoints result{{}, source.path, object ? object->path() : points.path()};
+    for (const glm::dvec3& p : readObjLinePath(source, objectName, result.key)) {
+        std::optional<Vec3> position = scenePosition(p, worldOrigin);
+        if (!position) {
+            source.fail(
+                "a vertex position does not fit in a float (about 3.4e38), "
+                "measured from the camera eye");
+        }
+        result.points.push_back(*position);
+    }
+    if (result.points.size() < 2) {
+        result.fail("expected line elements giving at least 2 points, got " +
+                    std::to_string(result.points.size()));
+    }
+    return result;
+}
+
+// The points of a strip: positions [x, y, z], inline or from an OBJ; not all the same.
+StripPoints readStripPoints(const Value& points, const fs::path& directory,
+                            const glm::dvec3& worldOrigin) {
+    StripPoints result{{}, points.file(), points.path()};
+    if (points.json().is_object()) {
+        result = readObjStripPoints(points, directory, worldOrigin);
+    } else {
+        if (!points.json().is_array() || points.json().size() < 2) {
+            std::string objForm = points.json().is_array()
+                                      ? ""
+                                      : R"(, or {"file": "x.obj", "object": "name"})";
+            points.fail("expected an array of at least 2 points [x, y, z]" + objForm +
+                        ", got " + shortText(points.json()));
+        }
+        for (size_t i = 0; i < points.json().size(); ++i)
+            result.points.push_back(readPosition(points.element(i), worldOrigin));
+    }
+    bool anyLength = false;
+    for (const Vec3& p : result.points) anyLength = anyLength || p != result.points[0];
+    if (!anyLength) result.fail("the strip has zero length: every point is the same");
+    return result;
+}
+
+// Beyond the chapter: a strip light (light.h). Its points are positions, inline or an
+// OBJ's line elements; its intensity one colour or one per point.
+StripLight readStripLight(const Value& value, const fs::path& directory,
+                          const glm::dvec3& worldOrigin) {
     ObjectReader object(value, {"type", "points", "curve", "radius", "intensity",
                                 "attenuation", "samples", "errorTarget", "castShadows"});
     StripLight strip;
-    Value points = object.require("points");
-    if (!points.json().is_array() || points.json().size() < 2) {
-        points.fail("expected an array of at least 2 points [x, y, z], got " +
-                    shortText(points.json()));
-    }
-    for (size_t i = 0; i < points.json().size(); ++i)
-        strip.points.push_back(readPosition(points.element(i), worldOrigin));
-    bool anyLength = false;
-    for (const Vec3& p : strip.points) anyLength = anyLength || p != strip.points[0];
-    if (!anyLength) points.fail("the strip has zero length: every point is the same");
+    strip.points =
+        readStripPoints(object.require("points"), directory, worldOrigin).points;
     if (auto curve = object.find("curve")) {
         strip.curve =
             readChoice(*curve, "curve",
@@ -232,8 +293,8 @@ StripLight readStripLight(const Value& value, const glm::dvec3& worldOrigin) {
 }
 
 // `strip`: whether the entry is a strip light, read into `stripOut` instead.
-Light readLight(const Value& value, const glm::dvec3& worldOrigin, bool& strip,
-                StripLight& stripOut) {
+Light readLight(const Value& value, const fs::path& directory,
+                const glm::dvec3& worldOrigin, bool& strip, StripLight& stripOut) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
         ObjectReader(value, {"type", "intensity", "position", "direction", "axis",
@@ -249,7 +310,7 @@ Light readLight(const Value& value, const glm::dvec3& worldOrigin, bool& strip,
                     {"strip", Reader(nullptr)}});
     strip = reader == nullptr;
     if (strip) {
-        stripOut = readStripLight(value, worldOrigin);
+        stripOut = readStripLight(value, directory, worldOrigin);
         return PointLight{};
     }
     return reader(value, worldOrigin);
@@ -257,13 +318,15 @@ Light readLight(const Value& value, const glm::dvec3& worldOrigin, bool& strip,
 
 }  // namespace
 
-void readLights(const Value& value, const glm::dvec3& worldOrigin,
-                std::vector<Light>& lights, std::vector<StripLight>& strips) {
+void readLights(const Value& value, const fs::path& directory,
+                const glm::dvec3& worldOrigin, std::vector<Light>& lights,
+                std::vector<StripLight>& strips) {
     if (!value.json().is_array()) failType(value, "an array of lights");
     for (size_t i = 0; i < value.json().size(); ++i) {
         bool strip = false;
         StripLight stripLight;
-        Light light = readLight(value.element(i), worldOrigin, strip, stripLight);
+        Light light =
+            readLight(value.element(i), directory, worldOrigin, strip, stripLight);
         if (strip) {
             strips.push_back(std::move(stripLight));
         } else {

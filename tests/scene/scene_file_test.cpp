@@ -955,6 +955,10 @@ const BadScene kBadScenes[] = {
      "expected an integer in 1..4096, got 0"},
     {"strip_intensity_count", "", "lights[0].intensity",
      "expected one colour, or one per point (3), got 2 colours"},
+    {"strip_obj_not_a_chain", "scene/data/strip_curves.obj", "lights[1].points.object",
+     "the l on line 13 starts at vertex 2 and the one before (line 12) ends at vertex 3"},
+    {"strip_obj_unknown_object", "scene/data/strip_curves.obj", "lights[0].points.object",
+     "got 'letter-x'; objects with line elements (l): letter-i, branch"},
     {"directional_with_position", "", "lights[0].position",
      "unknown key 'position'; expected one of: type, intensity, direction, castShadows, "
      "comment"},

@@ -2,6 +2,7 @@
 // Private to engine/scene/: the scene file's top-level sections other than "objects"
 // (Lecture 07 §II lights, §IV-V materials, §VIII fog). See docs/scene-format.md.
 
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -16,9 +17,10 @@ RenderSettings readRender(const Value& value);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
 // The file's lights: point, directional and spot lights into `lights`, strips into
-// `strips`.
-void readLights(const Value& value, const glm::dvec3& worldOrigin,
-                std::vector<Light>& lights, std::vector<StripLight>& strips);
+// `strips`. A strip's OBJ file is relative to `directory`, as a mesh's.
+void readLights(const Value& value, const std::filesystem::path& directory,
+                const glm::dvec3& worldOrigin, std::vector<Light>& lights,
+                std::vector<StripLight>& strips);
 // materials[0] is the built-in "default"; a file's "default" replaces its values.
 std::vector<Material> readMaterials(const std::optional<Value>& value);
 
