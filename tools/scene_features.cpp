@@ -1,5 +1,7 @@
 #include "tools/scene_features.h"
 
+#include <cstdio>
+#include <string>
 #include <variant>
 
 #include "engine/core/overloaded.h"
@@ -35,6 +37,16 @@ SceneFeatures sceneFeatures(const Scene& scene) {
     }
     for (const Light& light : scene.lights)
         f.shadowCastingLights += castsShadows(light, scene.settings.shadows);
+    for (const StripLight& strip : scene.strips) {
+        ++f.stripLights;
+        f.shadowCastingStrips += strip.castShadows.value_or(scene.settings.shadows);
+        if (!f.stripSamples.empty()) f.stripSamples += ", ";
+        char target[32];
+        std::snprintf(target, sizeof target, "%g", double(strip.errorTarget));
+        f.stripSamples += strip.samples > 0
+                              ? std::to_string(strip.samples)
+                              : std::string("auto (error target ") + target + ")";
+    }
     for (const Material& m : scene.materials) {
         bool specular = m.specular != Color(0.0f);
         f.specularMaterials += specular;
@@ -73,8 +85,10 @@ SceneFeatures sceneFeatures(const Scene& scene) {
 uint32_t SceneFeatures::usedModelFeatures() const {
     return (spotLights ? kSpotCones : 0u) | (attenuatedLights ? kRadialAttenuation : 0u) |
            (fog ? kFog : 0u) | (transparentMaterials ? kTransmission : 0u) |
-           (vertexShading ? kVertexShading : 0u) | (shadowCastingLights ? kShadows : 0u) |
-           (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u);
+           (vertexShading ? kVertexShading : 0u) |
+           (shadowCastingLights + shadowCastingStrips ? kShadows : 0u) |
+           (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u) |
+           (stripLights ? kStripLights : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {
@@ -82,6 +96,13 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back("lights: " + std::to_string(pointLights) + " point, " +
                     std::to_string(directionalLights) + " directional, " +
                     std::to_string(spotLights) + " spot");
+    lines.push_back(stripLights
+                        ? "strip lights: " + std::to_string(stripLights) +
+                              ", samples per shaded "
+                              "point " +
+                              stripSamples + "; " + std::to_string(shadowCastingStrips) +
+                              " cast shadows (a ray per sample); tubes seen as emission"
+                        : "strip lights: none");
     lines.push_back(attenuatedLights
                         ? "radial attenuation: " + count(attenuatedLights, "lights")
                         : "radial attenuation: none (a0 = 1, a1 = a2 = 0 everywhere)");

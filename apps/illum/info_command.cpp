@@ -89,6 +89,12 @@ int runInfo(const SceneCommand& command) {
         "rays per pixel: %d primary, %.2f secondary%s (measured on a %d-wide probe)\n",
         second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel,
         shadowRays.c_str(), 2 * quarter);
+    if (!scene.strips.empty()) {
+        double perPixel =
+            s2 > 0 ? double(second.stripSamples) / s2 * second.samplesPerPixel : 0.0;
+        std::printf("strip samples per pixel: %.2f (measured on the same probe)\n",
+                    perPixel);
+    }
     std::printf("expected cost at %dx%d: about %.0f ms for %.3g rays%s\n",
                 scene.camera.width, scene.camera.height,
                 (fixed + perSample * fullSamples) * 1e3,

@@ -22,11 +22,12 @@ enum ModelFeature : uint32_t {
     // Beyond the chapter:
     kShadows = 1u << 5,           // shadow rays towards the lights (render.shadows)
     kMirrorReflection = 1u << 6,  // mirror rays (k_r) and Fresnel's split of K_t
+    kStripLights = 1u << 7,       // strip lights' samples and tubes (§II.A's question)
 };
 
 inline constexpr uint32_t kAllModelFeatures = kSpotCones | kRadialAttenuation | kFog |
                                               kTransmission | kVertexShading | kShadows |
-                                              kMirrorReflection;
+                                              kMirrorReflection | kStripLights;
 
 constexpr bool compiledWith(uint32_t features, ModelFeature feature) {
     return (features & feature) != 0;

@@ -461,6 +461,12 @@ RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
                         "turn shadows off (--shadows off)");
         }
     }
+    if (!scene.strips.empty()) {
+        throw Error("lights[" + std::to_string(scene.strips[0].fileIndex) +
+                    "] is a strip light, and the raster path draws none (its samples "
+                    "depend on each shaded point, and its tube is a curve); render it "
+                    "with the ray-cast path");
+    }
     RenderResult result;
     result.image = Image(scene.camera.width, scene.camera.height);
     result.stats.width = scene.camera.width;

@@ -117,7 +117,8 @@ struct TileRenderer {
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
-            } else if (surface.isStripTube(geometry)) {
+            } else if (compiledWith(Features, kStripLights) &&
+                       surface.isStripTube(geometry)) {
                 reflected[lane] = tubeEmission(surface, surfaceHit(packet, lane));
             } else if constexpr (VertexShaded) {
                 reflected[lane] =
@@ -167,7 +168,7 @@ struct TileRenderer {
                 laneVisibility(*surface.shadows, packet, lanes, corners.active, seen,
                                counters);
                 visibility = seen;
-                if (surface.shadows->anyStrip) {
+                if (compiledWith(Features, kStripLights) && surface.shadows->anyStrip) {
                     laneStripVisibility(*surface.shadows, packet, lanes, corners.active,
                                         stripSeen, counters);
                     stripVisibility = stripSeen;
@@ -175,6 +176,8 @@ struct TileRenderer {
             }
             shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
                                                        visibility, stripVisibility);
+            if (compiledWith(Features, kStripLights))
+                countStripSamples(lanes, corners, counters);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!corners.active[lane]) continue;
                 reflected[lane] =
@@ -196,6 +199,19 @@ struct TileRenderer {
                 sums[lane] += finishHit<kPasses>(
                     transmission, packetLaneRay(packet, lane), surfaceHit(packet, lane),
                     reflected[lane], transmission.eyeMedia, PathState{}, counters[lane]);
+            }
+        }
+    }
+
+    // Each active lane's strip samples, into its counters (illum info).
+    void countStripSamples(const ShadingLanes& lanes, const PacketCorners& corners,
+                           PathCounters* counters) const {
+        for (const StripLight& strip : scene.strips) {
+            int counts[kShadingLanes];
+            stripLaneSamples(strip, lanes, counts);
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if (corners.active[lane])
+                    counters[lane].stripSamples += uint32_t(counts[lane]);
             }
         }
     }
@@ -274,6 +290,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
         stats.mirrorRays += counters.mirrorRays;
         stats.bailouts += counters.bailouts;
         stats.shadowRays += counters.shadowRays;
+        stats.stripSamples += counters.stripSamples;
     }
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -310,6 +327,8 @@ void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
         case kAll & ~kMirrorReflection:
             return renderTiles<kAll & ~kMirrorReflection>(scene, embreeScene, options,
                                                           result);
+        case kAll & ~kStripLights:
+            return renderTiles<kAll & ~kStripLights>(scene, embreeScene, options, result);
         case 0:
             return renderTiles<0>(scene, embreeScene, options, result);
 #endif

@@ -86,6 +86,8 @@ Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& 
     if (context.isStripTube(hit.geometryId)) return tubeEmission(context, hit);
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
+        for (const StripLight& strip : context.lighting.strips)
+            counters.stripSamples += uint32_t(stripSampleCount(strip, point.position));
         if (!context.shadows) return shade(point, context.lighting);
         thread_local std::vector<Color> seen, stripSeen;  // per light, per strip sample
         seen.resize(context.lighting.lights.size());

@@ -19,6 +19,7 @@ struct PathCounters {
     uint32_t mirrorRays = 0;  // of the secondary rays, mirror reflections (k_r, Fresnel)
     uint32_t bailouts = 0;    // rays not traced: path weight below render.adcBailout
     uint32_t shadowRays = 0;  // towards lights (render.shadows), not secondary rays
+    uint32_t stripSamples = 0;  // strip lights' samples at shaded points (ray cast)
 
     PathCounters& operator+=(const PathCounters& o) {
         secondaryRays += o.secondaryRays;
@@ -27,6 +28,7 @@ struct PathCounters {
         mirrorRays += o.mirrorRays;
         bailouts += o.bailouts;
         shadowRays += o.shadowRays;
+        stripSamples += o.stripSamples;
         return *this;
     }
 };
@@ -54,6 +56,7 @@ struct RenderStats {
     uint64_t bailouts = 0;                  // rays left out by render.adcBailout
     uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
     uint64_t shadowRays = 0;                // towards lights (render.shadows)
+    uint64_t stripSamples = 0;              // strip samples at per-point shaded hits
     uint64_t nonFinitePixels = 0;           // replaced by 0; a test asserts none
 
     uint64_t totalRays() const { return primaryRays + secondaryRays + shadowRays; }

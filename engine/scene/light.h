@@ -63,6 +63,7 @@ struct StripLight {
     int samples = 16;           // per shading point, stratified by arc length; 0: auto
     float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
     std::optional<bool> castShadows;
+    size_t fileIndex = 0;  // its index in the scene file's lights[], for messages
     // Prepared from points, curve and intensity (makeStripPath): shared, immutable.
     std::shared_ptr<const StripPath> path;
 };

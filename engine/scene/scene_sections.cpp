@@ -328,6 +328,7 @@ void readLights(const Value& value, const fs::path& directory,
         Light light =
             readLight(value.element(i), directory, worldOrigin, strip, stripLight);
         if (strip) {
+            stripLight.fileIndex = i;
             strips.push_back(std::move(stripLight));
         } else {
             lights.push_back(light);

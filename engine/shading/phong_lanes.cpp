@@ -162,6 +162,7 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
     }
     // Beyond the chapter: each strip's samples (lights.h), one lane at a time: a
     // sample's place depends on the lane's point, and finding it on the path is a search.
+    if constexpr (!compiledWith(Features, kStripLights)) return;
     size_t block = 0;
     for (const StripLight& strip : environment.strips) {
         int counts[kShadingLanes];
@@ -201,15 +202,14 @@ int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
     return most;
 }
 
-template void shadeLanes<0>(const ShadingLanes&, const LightingEnvironment&, ColorLanes&,
-                            LaneVisibility, LaneVisibility);
-template void shadeLanes<kSpotCones>(const ShadingLanes&, const LightingEnvironment&,
-                                     ColorLanes&, LaneVisibility, LaneVisibility);
-template void shadeLanes<kRadialAttenuation>(const ShadingLanes&,
-                                             const LightingEnvironment&, ColorLanes&,
-                                             LaneVisibility, LaneVisibility);
-template void shadeLanes<kLightModelFeatures>(const ShadingLanes&,
-                                              const LightingEnvironment&, ColorLanes&,
-                                              LaneVisibility, LaneVisibility);
+#define ILLUM_SHADE_LANES(features)                                                     \
+    template void shadeLanes<features>(const ShadingLanes&, const LightingEnvironment&, \
+                                       ColorLanes&, LaneVisibility, LaneVisibility);
+ILLUM_SHADE_LANES(kLightModelFeatures)
+ILLUM_SHADE_LANES(kLightModelFeatures & ~kSpotCones)
+ILLUM_SHADE_LANES(kLightModelFeatures & ~kRadialAttenuation)
+ILLUM_SHADE_LANES(kLightModelFeatures & ~kStripLights)
+ILLUM_SHADE_LANES(0)
+#undef ILLUM_SHADE_LANES
 
 }  // namespace illum

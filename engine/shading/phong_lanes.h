@@ -56,8 +56,10 @@ struct ColorLanes {
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
 // A point or spot light with a0 = 1, a1 = a2 = 0 takes a loop without f_rad; spot cones
 // are only in spot lights' loop. `Features`: which of kSpotCones and kRadialAttenuation
-// the code has at all (model_features.h; only the feature benchmark leaves them out).
-inline constexpr uint32_t kLightModelFeatures = kSpotCones | kRadialAttenuation;
+// the code has at all, and kStripLights whether strips' samples are added
+// (model_features.h; only the feature benchmark leaves them out).
+inline constexpr uint32_t kLightModelFeatures =
+    kSpotCones | kRadialAttenuation | kStripLights;
 
 //
 // Per light, in environment.lights order, the weight its arrival at each lane is

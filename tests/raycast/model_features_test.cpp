@@ -31,7 +31,8 @@ const FeatureCase kFeatures[] = {{kSpotCones, "spot cones"},
                                  {kTransmission, "transmission"},
                                  {kVertexShading, "vertex shading"},
                                  {kShadows, "shadows"},
-                                 {kMirrorReflection, "mirror reflection and Fresnel"}};
+                                 {kMirrorReflection, "mirror reflection and Fresnel"},
+                                 {kStripLights, "strip lights"}};
 
 bool sameBytes(const Image& a, const Image& b) {
     return a.width() == b.width() && a.height() == b.height() &&
