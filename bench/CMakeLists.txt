@@ -35,3 +35,10 @@ if(ILLUM_BUILD_TESTS)
                      $<TARGET_FILE:illum_bench> $<TARGET_FILE:illum_bench_features>
                      $<TARGET_FILE:illum_bench_raster>)
 endif()
+
+# Strip lights' error against the closed form and time (docs/strip-lights.md); no models.
+add_executable(illum_bench_strips bench_strips.cpp)
+target_link_libraries(illum_bench_strips PRIVATE illum::engine illum::tools benchmark::benchmark
+    illum_warnings)
+set_target_properties(illum_bench_strips PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

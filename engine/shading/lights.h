@@ -199,12 +199,13 @@ inline StripSample stripSample(const StripLight& strip, int k, int count,
 inline constexpr int kMaxStripSamples = 4096;
 
 // "auto": the angle one stratum of the strip may subtend from the point for a relative
-// error of at most about `errorTarget`, Delta(e) = 0.03 (e / 0.01)^(2/3) radians. The
-// worst error falls as Delta^1.5: 0.095, 0.033, 0.012, 0.0034 at Delta = 0.16, 0.08,
-// 0.04, 0.02, over points 0.01 to 30 from a straight strip, beside it and past its ends
-// (the closed form; tests/shading/strip_light_test.cpp checks the targets).
+// error of at most about `errorTarget`, Delta(e) = 0.02 (e / 0.01)^(2/3) radians. The
+// worst error falls as Delta^1.5 (0.095, 0.033, 0.012, 0.0034 at Delta = 0.16, 0.08,
+// 0.04, 0.02 over points 0.01 to 30 from a straight strip, beside it and past its
+// ends); the constant leaves a margin of 1.5 in Delta for the floor of
+// bench/bench_strips.cpp. tests/shading/strip_light_test.cpp checks the targets.
 inline double stripStratumAngle(float errorTarget) {
-    return 0.03 * std::cbrt(std::pow(double(errorTarget) / 0.01, 2.0));
+    return 0.02 * std::cbrt(std::pow(double(errorTarget) / 0.01, 2.0));
 }
 
 // The samples a strip takes at `point`: its `samples`, or, for "auto" (0), enough that

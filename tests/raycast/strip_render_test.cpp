@@ -51,7 +51,8 @@ TEST(StripRender, TheTubeIsSeenInItsColour) {
 
 TEST(StripRender, TheTubeIsFoggedLikeAnySurface) {
     Scene clear = sceneFrom(withTail(kTubeAlone, ""));
-    Scene foggy = sceneFrom(withTail(kTubeAlone, R"(, "fog": {"density": 0.2, "color": 0.5})"));
+    Scene foggy =
+        sceneFrom(withTail(kTubeAlone, R"(, "fog": {"density": 0.2, "color": 0.5})"));
     Color seen = renderRaycast(clear).image.at(40, 20);
     Color fogged = renderRaycast(foggy).image.at(40, 20);
     float f = std::exp(-0.2f * 4.9f);  // Lecture 07 §VI, over the 4.9 to the tube's front
@@ -80,14 +81,16 @@ TEST(StripRender, AMirrorShowsTheTube) {
 Scene floorUnderStrip(bool shadows, bool occluder) {
     std::string text = R"({
         "camera": {"eye": [0, 6, 6], "lookAt": [0, 0, 0], "fovY": 45, "width": 96, "height": 72},
-        "render": {"shadows": )" + std::string(shadows ? "true" : "false") + R"(},
+        "render": {"shadows": )" +
+                       std::string(shadows ? "true" : "false") + R"(},
         "lights": [{"type": "strip", "points": [[-2, 2, 0], [2, 2, 0]], "radius": 0.3,
                     "intensity": 1, "attenuation": [0, 0, 1], "samples": 32},
                    {"type": "point", "position": [0, 4, 0], "intensity": 0.5}],
         "materials": {"matte": {"ambient": 0, "diffuse": 1}},
         "objects": [{"type": "quad", "size": [12, 12], "material": "matte"})";
     if (occluder)
-        text += R"(, {"type": "sphere", "center": [0.3, 1, 0.2], "radius": 0.35, "material": "matte"})";
+        text +=
+            R"(, {"type": "sphere", "center": [0.3, 1, 0.2], "radius": 0.35, "material": "matte"})";
     return sceneFrom(text + "]}");
 }
 
@@ -125,7 +128,8 @@ TEST(StripRender, TheSameBytesAtAnyThreadCount) {
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
-    EXPECT_TRUE(sameBytes(renderRaycast(scene, one).image, renderRaycast(scene, two).image));
+    EXPECT_TRUE(
+        sameBytes(renderRaycast(scene, one).image, renderRaycast(scene, two).image));
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tests/strip_reference.h"
+#include "tools/strip_reference.h"
 
 namespace illum {
 namespace {
@@ -68,7 +68,7 @@ TEST(StripPath, TheSmoothCurvesLengthMatchesQuadrature) {
         auto speed = [&](double t) {
             return glm::length(0.5 * (b + t * (2.0 * c + t * 3.0 * d)));
         };
-        reference += testing::adaptiveSimpson(speed, 0.0, 1.0, 1e-11);
+        reference += references::adaptiveSimpson(speed, 0.0, 1.0, 1e-11);
     }
     EXPECT_NEAR(path.length() / reference, 1.0, 3e-6);
     EXPECT_GT(path.chordCount(), 8u);
@@ -92,7 +92,7 @@ TEST(StripPath, ExtremeLengthsAndSegmentCountsStayFinite) {
     }
 }
 
-// The closed form (tests/strip_reference.h) against quadrature of its integrand, for a
+// The closed form (tools/strip_reference.h) against quadrature of its integrand, for a
 // point beside the segment, one below its end and one far away.
 TEST(StripReference, TheClosedFormMatchesQuadrature) {
     glm::dvec3 a(0, 1, 0), b(2, 1, 0), up(0, 1, 0);
@@ -104,9 +104,10 @@ TEST(StripReference, TheClosedFormMatchesQuadrature) {
             double d = glm::length(r);
             return glm::dot(up, r / d) / (d * d);
         };
-        double quadrature = testing::adaptiveSimpson(integrand, 0.0, 2.0, 1e-13);
-        EXPECT_NEAR(testing::straightStripIrradiance(a, b, point, up, 1.0) / quadrature,
-                    1.0, 1e-9);
+        double quadrature = references::adaptiveSimpson(integrand, 0.0, 2.0, 1e-13);
+        EXPECT_NEAR(
+            references::straightStripIrradiance(a, b, point, up, 1.0) / quadrature, 1.0,
+            1e-9);
     }
 }
 

@@ -1,6 +1,6 @@
 // Strip lights through the scalar core (shading/lights.h, phong.cpp): a straight uniform
 // strip under 1/d^2 over a Lambert receiver converges to the closed form
-// (tests/strip_reference.h) as the sample count grows.
+// (tools/strip_reference.h) as the sample count grows.
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/shading/phong.h"
-#include "tests/strip_reference.h"
+#include "tools/strip_reference.h"
 
 namespace illum {
 namespace {
@@ -43,7 +43,7 @@ TEST(StripLight, AStraightStripConvergesToTheClosedForm) {
              {Vec3(0.0f), Vec3(0.3f, 0.0f, -0.2f), Vec3(-2.0f, 0.0f, 1.0f)}) {
             ShadingPoint point{position, Vec3(0, 1, 0), Vec3(0, 1, 0), &material};
             double engine = shade(point, environment).r;
-            double exact = testing::straightStripIrradiance(
+            double exact = references::straightStripIrradiance(
                 glm::dvec3(strip.points[0]), glm::dvec3(strip.points[1]),
                 glm::dvec3(position), glm::dvec3(0, 1, 0), 1.0);
             worst = std::max(worst, std::abs(engine / exact - 1.0));
@@ -77,7 +77,7 @@ double relativeError(const StripLight& strip, const Vec3& position) {
     LightingEnvironment environment;
     environment.strips = std::span(&strip, 1);
     ShadingPoint point{position, Vec3(0, 1, 0), Vec3(0, 1, 0), &material};
-    double exact = testing::straightStripIrradiance(
+    double exact = references::straightStripIrradiance(
         glm::dvec3(strip.points[0]), glm::dvec3(strip.points[1]), glm::dvec3(position),
         glm::dvec3(0, 1, 0), 1.0);
     return std::abs(shade(point, environment).r / exact - 1.0);
@@ -133,7 +133,7 @@ double curvedStripReference(const StripLight& strip, const glm::dvec3& point,
             return (from + t * (to - from)) * cosine / (a.a0 + d * (a.a1 + d * a.a2)) *
                    speed;
         };
-        total += testing::adaptiveSimpson(integrand, 0.0, 1.0, 1e-10);
+        total += references::adaptiveSimpson(integrand, 0.0, 1.0, 1e-10);
     }
     return total;
 }
@@ -184,7 +184,7 @@ TEST(StripLight, TheSamplePatternIsNoiseNotBands) {
         for (int x = 0; x < kSide; ++x) {
             Vec3 position(-0.8f + 0.005f * x, 0.0f, -0.2f + 0.005f * y);
             ShadingPoint point{position, Vec3(0, 1, 0), Vec3(0, 1, 0), &material};
-            double exact = testing::straightStripIrradiance(
+            double exact = references::straightStripIrradiance(
                 glm::dvec3(strip.points[0]), glm::dvec3(strip.points[1]),
                 glm::dvec3(position), glm::dvec3(0, 1, 0), 1.0);
             errors.push_back(shade(point, environment).r / exact - 1.0);

@@ -1,12 +1,13 @@
 #pragma once
-// References for strip lights, written for the tests: adaptive Simpson quadrature in
-// double, and the closed form of a straight uniform strip's irradiance.
+// References for strip lights, for the tests and bench/strip_convergence.cpp: adaptive
+// Simpson quadrature in double, and the closed form of a straight uniform strip's
+// irradiance.
 
 #include <cmath>
 
 #include "engine/math/types.h"
 
-namespace illum::testing {
+namespace illum::references {
 
 // The integral of f over [a, b] to about `tolerance`, by adaptive Simpson's rule.
 template <typename F>
@@ -59,4 +60,4 @@ inline double straightStripIrradiance(const glm::dvec3& a, const glm::dvec3& b,
     return intensity * (antiderivative(c + length) - antiderivative(c));
 }
 
-}  // namespace illum::testing
+}  // namespace illum::references
