@@ -62,9 +62,10 @@ Result measure(Scene scene, const EmbreeScene& embree, const Case& c, int repeti
     size_t pixels = 0;
     for (int y = 0; y < scene.camera.height; ++y) {
         for (int x = 0; x < scene.camera.width; ++x) {
-            glm::dvec3 direction = glm::normalize(
-                glm::dvec3(camera.filmOrigin()) + (x + 0.5) * glm::dvec3(camera.filmRight()) +
-                (y + 0.5) * glm::dvec3(camera.filmDown()));
+            glm::dvec3 direction =
+                glm::normalize(glm::dvec3(camera.filmOrigin()) +
+                               (x + 0.5) * glm::dvec3(camera.filmRight()) +
+                               (y + 0.5) * glm::dvec3(camera.filmDown()));
             double t = floorPoint.y / direction.y;
             size_t i = size_t(y) * size_t(scene.camera.width) + size_t(x);
             // The floor, not the tube or the background.
@@ -80,7 +81,8 @@ Result measure(Scene scene, const EmbreeScene& embree, const Case& c, int repeti
         }
     }
     r.meanError /= double(std::max<size_t>(pixels, 1));
-    r.samplesPerPixel = double(first.stats.stripSamples) / double(std::max<size_t>(pixels, 1));
+    r.samplesPerPixel =
+        double(first.stats.stripSamples) / double(std::max<size_t>(pixels, 1));
     std::vector<double> times;
     options.ids = false;
     for (int k = 0; k < repetitions; ++k)
@@ -120,13 +122,14 @@ int main(int argc, char** argv) {
         options.width, options.height,
         options.threads > 0 ? std::to_string(options.threads).c_str() : "all",
         options.repetitions);
-    std::printf("| samples | per floor pixel | mean error | worst error | render ms |\n"
-                "|---|---|---|---|---|\n");
+    std::printf(
+        "| samples | per floor pixel | mean error | worst error | render ms |\n"
+        "|---|---|---|---|---|\n");
     std::vector<PlotPoint> points;
     for (const Case& c : cases) {
         Result r = measure(scene, embree, c, options.repetitions, options.threads);
-        std::printf("| %s | %.1f | %.2e | %.2e | %.1f |\n", c.label.c_str(), r.samplesPerPixel,
-                    r.meanError, r.worstError, r.milliseconds);
+        std::printf("| %s | %.1f | %.2e | %.2e | %.1f |\n", c.label.c_str(),
+                    r.samplesPerPixel, r.meanError, r.worstError, r.milliseconds);
         points.push_back({r.milliseconds, std::max(r.worstError, 1e-9), c.label,
                           c.samples > 0 ? 0 : 1, c.samples > 0 ? 0 : 1, false});
     }

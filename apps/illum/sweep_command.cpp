@@ -16,6 +16,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
+#include "engine/shading/lights.h"
 #include "tools/compose.h"
 #include "tools/plot.h"
 
@@ -33,10 +34,12 @@ struct Configuration {
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {"renderer",  "shading",         "interpolation",
-                                        "specular",  "transparency",    "spp",
-                                        "max-depth", "sphere-segments", "bvh",
-                                        "shadows",   "fresnel",         "adc-bailout"};
+const std::vector<std::string> kKeys = {
+    "renderer",      "shading",           "interpolation",
+    "specular",      "transparency",      "spp",
+    "max-depth",     "sphere-segments",   "bvh",
+    "shadows",       "fresnel",           "adc-bailout",
+    "strip-samples", "strip-error-target"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -107,6 +110,22 @@ void applySetting(Configuration& c, const Setting& setting) {
         if (value != "on" && value != "off")
             throw Error("shadows: unknown value '" + value + "'; expected on, off");
         s.shadows = value == "on";
+    } else if (key == "strip-samples" || key == "stripSamples") {
+        // Every strip light's samples per shaded point, or "auto" (0).
+        int samples = value == "auto" ? 0 : integer(key, value, 1, kMaxStripSamples);
+        for (StripLight& strip : c.scene.strips) strip.samples = samples;
+    } else if (key == "strip-error-target") {
+        size_t used = 0;
+        float parsed = -1.0f;
+        try {
+            parsed = std::stof(value, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != value.size() || !(parsed > 0.0f && parsed < 1.0f))
+            throw Error("strip-error-target: expected a number in (0, 1), got '" + value +
+                        "'");
+        for (StripLight& strip : c.scene.strips) strip.errorTarget = parsed;
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
@@ -284,7 +303,8 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
             "--vary", command.vary,
             "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
             "specular, transparency, spp, max-depth, sphere-segments, bvh, shadows (on, "
-            "off), fresnel (off, schlick, exact), adc-bailout (in [0, 1))")
+            "off), fresnel (off, schlick, exact), adc-bailout (in [0, 1)), strip-samples "
+            "(1..4096 or auto, every strip light), strip-error-target (in (0, 1))")
         ->required();
     sweep
         ->add_option(
