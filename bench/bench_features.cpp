@@ -21,6 +21,7 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/shading/lights.h"
 #include "tools/scene_features.h"
 
 namespace {
@@ -103,6 +104,19 @@ Scene withFresnel(Scene scene) {
     return scene;
 }
 
+// A strip light from the first point light to the second, 16 samples, 1/d^2 in
+// metres-as-centimetres (a2 = 1e-4).
+Scene withStrip(Scene scene) {
+    StripLight strip;
+    strip.points = {*lightPosition(scene.lights[0]), *lightPosition(scene.lights[1])};
+    strip.radius = 2.0f;
+    strip.intensity = {Color(0.01f)};
+    strip.attenuation = Attenuation{1.0f, 0.0f, 1e-4f};
+    strip.path = makeStripPath(strip);
+    scene.strips.push_back(strip);
+    return scene;
+}
+
 Scene withGouraud(Scene scene) {
     scene.settings.shading = ShadingMode::Gouraud;
     return scene;
@@ -135,9 +149,10 @@ int main(int argc, char** argv) {
                 fogged = withFog(opaque), transparent = withTransparency(opaque),
                 gouraud = withGouraud(opaque), transparentFogged = withFog(transparent),
                 shadowed = withShadows(opaque), mirrored = withMirrors(opaque),
+                stripped = withStrip(opaque),
                 transparentFresnel = withFresnel(transparent),
-                everything = withFresnel(withMirrors(withShadows(
-                    withGouraud(withSpotLights(withAttenuation(transparentFogged))))));
+                everything = withStrip(withFresnel(withMirrors(withShadows(
+                    withGouraud(withSpotLights(withAttenuation(transparentFogged)))))));
 
     std::vector<Measurement> measurements;
     auto measure = [&](const Scene& scene, uint32_t features, bool again = false) {
@@ -178,10 +193,13 @@ int main(int argc, char** argv) {
          "transparent, exact Fresnel", measure(transparent, all),
          measure(transparent, all & ~kMirrorReflection),
          measure(transparentFresnel, all)},
-        {"all seven", "none of them", "all seven", measure(opaque, all),
+        {"strip lights", "no strips", "a strip between the lights, 16 samples",
+         measure(opaque, all), measure(opaque, all & ~kStripLights),
+         measure(stripped, all)},
+        {"all eight", "none of them", "all eight", measure(opaque, all),
          measure(opaque, 0), measure(everything, all)},
         // The noise floor: the same path timed as two separate series.
-        {"(control: the full path against itself)", "none of them", "all seven",
+        {"(control: the full path against itself)", "none of them", "all eight",
          measure(opaque, all), measure(opaque, all, true), measure(everything, all)},
     };
 
