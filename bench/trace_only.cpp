@@ -46,7 +46,7 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
             alignas(64) int valid[16];
             setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet,
                            valid);  // as the renderer
-            intersectPacket(scene, valid, packet);
+            intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (int lane = 0; lane < 16; ++lane) {
                 hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
             }
@@ -98,7 +98,7 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[16];
             setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet, valid);
-            intersectPacket(scene, valid, packet);
+            intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (const Light& light : lights) {
                 std::optional<Vec3> target = lightPosition(light);
                 alignas(64) RTCRay16 shadows;

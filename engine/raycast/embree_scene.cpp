@@ -11,7 +11,6 @@
 
 #include "engine/core/error.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
-#include "engine/raycast/detail/trace.h"
 
 namespace illum {
 
@@ -68,7 +67,6 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                shading.records.data(), 0, sizeof(TriangleRecord),
                                shading.records.size());
-    rtcSetGeometryMask(geometry, kSurfaceMask);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -88,7 +86,6 @@ uint32_t attachSpheres(RTCDevice device, RTCScene scene,
             points[4 * i + 3] = spheres[i].radius;
         }
     }
-    rtcSetGeometryMask(geometry, kSurfaceMask);
     rtcCommitGeometry(geometry);
     uint32_t id = rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -96,8 +93,9 @@ uint32_t attachSpheres(RTCDevice device, RTCScene scene,
 }
 
 // A strip light's tube: Embree's round linear curve along its path's chords (each a cone
-// with round ends, here of one radius), seen but not occluding (kSeenMask).
-uint32_t attachStripTube(RTCDevice device, RTCScene scene, const StripLight& strip) {
+// with round ends, here of one radius), as geometry `id` of the tubes' own scene.
+void attachStripTube(RTCDevice device, RTCScene scene, const StripLight& strip,
+                     uint32_t id) {
     std::span<const glm::dvec3> centre = strip.path->vertices();
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     auto* points = static_cast<float*>(
@@ -115,11 +113,9 @@ uint32_t attachStripTube(RTCDevice device, RTCScene scene, const StripLight& str
         }
         for (size_t i = 0; i + 1 < centre.size(); ++i) segments[i] = uint32_t(i);
     }
-    rtcSetGeometryMask(geometry, kSeenMask);
     rtcCommitGeometry(geometry);
-    uint32_t id = rtcAttachGeometry(scene, geometry);
+    rtcAttachGeometryByID(scene, geometry, id);
     rtcReleaseGeometry(geometry);
-    return id;
 }
 
 }  // namespace
@@ -156,12 +152,21 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         impl_->sphereGeometryId =
             attachSpheres(impl_->device, impl_->scene, scene.spheres);
     }
-    for (size_t k = 0; k < scene.strips.size(); ++k) {
-        uint32_t id = attachStripTube(impl_->device, impl_->scene, scene.strips[k]);
-        if (k == 0) impl_->firstStripGeometryId = id;
+    // Strip lights' tubes in a scene of their own, with the ids after the surfaces': only
+    // rays that see (camera, mirror, glass) trace it, so no shadow ray meets a tube.
+    if (!scene.strips.empty()) {
+        impl_->tubes = rtcNewScene(impl_->device);
+        rtcSetSceneBuildQuality(impl_->tubes, embreeQuality(options.quality));
+        impl_->firstStripGeometryId =
+            uint32_t(scene.meshes.size()) + (scene.spheres.empty() ? 0u : 1u);
+        for (size_t k = 0; k < scene.strips.size(); ++k) {
+            attachStripTube(impl_->device, impl_->tubes, scene.strips[k],
+                            impl_->firstStripGeometryId + uint32_t(k));
+        }
     }
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
+    if (impl_->tubes) rtcCommitScene(impl_->tubes);
     impl_->prepareSeconds = std::chrono::duration<double>(attached - start).count();
     impl_->buildSeconds = std::chrono::duration<double>(Clock::now() - attached).count();
     checkDevice(impl_->device, firstError, "building the scene");

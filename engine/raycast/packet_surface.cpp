@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "engine/core/vectorize.h"
-#include "engine/raycast/detail/trace.h"
 #include "engine/render/sampling.h"
 
 namespace illum {
@@ -36,7 +35,7 @@ ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, in
         packet.ray.tnear[i] = 0.0f;
         packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
         packet.ray.time[i] = 0.0f;
-        packet.ray.mask[i] = kEveryMask;
+        packet.ray.mask[i] = ~0u;
         packet.ray.id[i] = unsigned(i);
         packet.ray.flags[i] = 0;
         packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;

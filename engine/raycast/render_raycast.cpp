@@ -33,7 +33,7 @@ template <uint32_t Features>
 struct TileRenderer {
     const Scene& scene;
     const Camera& camera;
-    RTCScene rtcScene;
+    SeenScenes seen;
     SurfaceContext surface;
     MaterialTable materials;
     TransmissionContext transmission;
@@ -65,7 +65,7 @@ struct TileRenderer {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet, valid);
-            intersectPacket(rtcScene, valid, packet);
+            intersectPacket(seen, valid, packet);
             shadePacket(packet, valid, sums, counters);
             if (sample == 0 && samplesPerAxis == 1 && !result.primitiveIds.empty()) {
                 recordIds(packet, valid, x0, y0, result);
@@ -75,7 +75,7 @@ struct TileRenderer {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, 0, 1, packet, valid);
-            intersectPacket(rtcScene, valid, packet);
+            intersectPacket(seen, valid, packet);
             recordIds(packet, valid, x0, y0, result);
         }
         float weight = 1.0f / float(samples);
@@ -260,7 +260,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     if (compiledWith(Features, kShadows) && shadows.any) surface.shadows = &shadows;
     TileRenderer<Features> renderer{scene,
                                     camera,
-                                    embreeScene.impl().scene,
+                                    embreeScene.impl().seen(),
                                     surface,
                                     MaterialTable(scene.materials, surface.lighting),
                                     makeTransmissionContext(scene, embreeScene, surface),

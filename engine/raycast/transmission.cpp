@@ -96,7 +96,7 @@ template <uint32_t Features>
 [[gnu::always_inline]] inline Color traceRay(const TransmissionContext& context,
                                              const Ray& ray, const MediumStack& media,
                                              PathState path, PathCounters& counters) {
-    std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
+    std::optional<SurfaceHit> found = closestHit(context.embree->impl().seen(), ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface, counters);

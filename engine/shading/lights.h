@@ -170,12 +170,15 @@ struct StripSample {
     Color weight;
 };
 
-// A hash of the point's coordinate bits and k to [0, 1) (splitmix64's finalizer).
+// A hash of the point's coordinates and k to [0, 1) (splitmix64's finalizer). The
+// coordinates' lowest 8 mantissa bits are left out, so that a point moved by a few ulps
+// (another CPU's rounding of the same hit) almost always keeps its offsets; 15 bits
+// are still far finer than neighbouring pixels' points.
 inline float stripOffset(const Vec3& point, uint32_t k) {
     auto bits = [](float f) {
         uint32_t u;
         std::memcpy(&u, &f, sizeof u);
-        return uint64_t(u);
+        return uint64_t(u >> 8);
     };
     uint64_t h = bits(point.x) ^ (bits(point.y) << 21) ^ (bits(point.z) << 42) ^
                  (uint64_t(k) * 0x9E3779B97F4A7C15ull);

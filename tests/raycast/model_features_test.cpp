@@ -88,15 +88,16 @@ TEST_P(ModelFeaturePaths, LeavingOutAnUnusedFeatureChangesNoByte) {
 INSTANTIATE_TEST_SUITE_P(ExampleScenes, ModelFeaturePaths,
                          ::testing::Values("bunny", "attenuation-row", "spotlight-stage",
                                            "glass-sphere-fog", "fog-density-0.2",
-                                           "water-tank", "default", "cornell-sphere"));
+                                           "water-tank", "default", "cornell-sphere",
+                                           "strip-soft-shadow"));
 
 #endif
 
 TEST(ModelFeaturePaths, ExampleScenesCoverEveryFeatureBothWays) {
     uint32_t usedSomewhere = 0, unusedSomewhere = 0;
-    for (const char* name :
-         {"bunny", "attenuation-row", "spotlight-stage", "glass-sphere-fog",
-          "fog-density-0.2", "water-tank", "default", "cornell-sphere"}) {
+    for (const char* name : {"bunny", "attenuation-row", "spotlight-stage",
+                             "glass-sphere-fog", "fog-density-0.2", "water-tank",
+                             "default", "cornell-sphere", "strip-soft-shadow"}) {
         for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::Gouraud}) {
             uint32_t used = sceneFeatures(smallScene(name, shading)).usedModelFeatures();
             usedSomewhere |= used;

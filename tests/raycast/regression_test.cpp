@@ -86,7 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
         RegressionCase{"fog-density-0.2", 192}, RegressionCase{"fog-density-1", 192},
         RegressionCase{"default-shadows", 240},
         RegressionCase{"glass-sphere-fog-shadows", 200},
-        RegressionCase{"cornell-sphere", 128}, RegressionCase{"cornell-water", 128}),
+        RegressionCase{"cornell-sphere", 128}, RegressionCase{"cornell-water", 128},
+        RegressionCase{"neon-sign", 240}, RegressionCase{"strip-soft-shadow", 240}),
     [](const auto& info) {
         std::string name = info.param.scene;
         // Test names take letters, digits and '_' only.

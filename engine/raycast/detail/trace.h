@@ -12,14 +12,8 @@
 
 namespace illum {
 
-// Geometry and ray masks: a strip light's tube is seen by camera, mirror and glass rays
-// but occludes no light (docs/scene-format.md), so shadow rays carry kOccluderMask only.
-inline constexpr unsigned kSeenMask = 0x1u, kOccluderMask = 0x2u;
-inline constexpr unsigned kSurfaceMask = kSeenMask | kOccluderMask;  // meshes, spheres
-inline constexpr unsigned kEveryMask = ~0u;                          // camera rays
-
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
-inline RTCRayHit embreeRayHit(const Ray& ray, unsigned mask = kEveryMask) {
+inline RTCRayHit embreeRayHit(const Ray& ray) {
     RTCRayHit rayHit{};
     rayHit.ray.org_x = ray.origin.x;
     rayHit.ray.org_y = ray.origin.y;
@@ -29,7 +23,7 @@ inline RTCRayHit embreeRayHit(const Ray& ray, unsigned mask = kEveryMask) {
     rayHit.ray.dir_z = ray.direction.z;
     rayHit.ray.tnear = 0.0f;
     rayHit.ray.tfar = ray.tMax;
-    rayHit.ray.mask = mask;
+    rayHit.ray.mask = ~0u;
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     return rayHit;
 }
@@ -41,14 +35,30 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
         rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
-// The closest hit along `ray`, if any (one ray at a time: secondary rays; a shadow ray
-// through transparent occluders with kOccluderMask).
-inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray,
-                                            unsigned mask = kEveryMask) {
+// The closest hit along `ray`, if any (one ray at a time: secondary rays).
+inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRayHit rayHit = embreeRayHit(ray, mask);
+    RTCRayHit rayHit = embreeRayHit(ray);
     rtcIntersect1(scene, &context, &rayHit);
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return surfaceHit(rayHit);
+}
+
+// What camera, mirror and glass rays see: the surfaces, then strip lights' tubes (null
+// without strips), kept apart so that shadow rays, which trace `surfaces` only, never
+// meet a tube. Their geometry ids do not overlap (EmbreeScene).
+struct SeenScenes {
+    RTCScene surfaces;
+    RTCScene tubes;
+};
+
+inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray& ray) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rayHit = embreeRayHit(ray);
+    rtcIntersect1(scenes.surfaces, &context, &rayHit);
+    if (scenes.tubes) rtcIntersect1(scenes.tubes, &context, &rayHit);  // only nearer
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     return surfaceHit(rayHit);
 }
@@ -58,7 +68,7 @@ inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray,
 inline bool occluded(RTCScene scene, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay embreeRay = embreeRayHit(ray, kOccluderMask).ray;
+    RTCRay embreeRay = embreeRayHit(ray).ray;
     rtcOccluded1(scene, &context, &embreeRay);
     return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
 }
@@ -77,7 +87,7 @@ inline void setShadowLane(RTCRay16& packet, int lane, const Vec3& origin,
     packet.tnear[lane] = 0.0f;
     packet.tfar[lane] = tMax;
     packet.time[lane] = 0.0f;
-    packet.mask[lane] = kOccluderMask;
+    packet.mask[lane] = ~0u;
     packet.id[lane] = 0;
     packet.flags[lane] = 0;
 }
@@ -101,10 +111,13 @@ inline bool occludedLane(const RTCRay16& packet, int lane) {
     return packet.tfar[lane] < 0.0f;
 }
 
-// A packet of primary rays through neighbouring pixels.
-inline void intersectPacket(RTCScene scene, const int* valid, RTCRayHit16& packet) {
+// A packet of primary rays through neighbouring pixels: the surfaces, then any tube
+// nearer than their hits.
+inline void intersectPacket(const SeenScenes& scenes, const int* valid,
+                            RTCRayHit16& packet) {
     RTCIntersectContext context = coherentContext();
-    rtcIntersect16(valid, scene, &context, &packet);
+    rtcIntersect16(valid, scenes.surfaces, &context, &packet);
+    if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
