@@ -103,17 +103,29 @@ std::vector<std::string> SceneFeatures::describe() const {
                               stripSamples + "; " + std::to_string(shadowCastingStrips) +
                               " cast shadows (a ray per sample); tubes seen as emission"
                         : "strip lights: none");
-    lines.push_back(attenuatedLights
-                        ? "radial attenuation: " + count(attenuatedLights, "lights")
-                        : "radial attenuation: none (a0 = 1, a1 = a2 = 0 everywhere)");
+    lines.push_back(
+        attenuatedLights
+            ? "radial attenuation: " + count(attenuatedLights, "lights")
+            : "radial attenuation: none (a0 = 1, a1 = a2 = 0 on every point and spot "
+              "light)");
     lines.push_back(spotLights ? "spot cones: " + count(spotLights, "lights") + ", " +
                                      std::to_string(angularExponents) + " with a_e > 0"
                                : "spot cones: none");
-    lines.push_back(shadowCastingLights
-                        ? "shadows: " + count(shadowCastingLights, "lights") +
-                              (shadowCastingLights == 1 ? " casts" : " cast") +
-                              " them (a shadow ray per lit point and light)"
-                        : "shadows: none (render.shadows off, no light's castShadows)");
+    if (shadowCastingLights > 0) {
+        lines.push_back(
+            "shadows: " + count(shadowCastingLights, "lights") +
+            (shadowCastingLights == 1 ? " casts" : " cast") +
+            " them (a shadow ray per lit point and light)" +
+            (shadowCastingStrips
+                 ? ", and " + count(shadowCastingStrips, "strips") + " (a ray per sample)"
+                 : ""));
+    } else if (shadowCastingStrips > 0) {
+        lines.push_back("shadows: " + count(shadowCastingStrips, "strips") +
+                        (shadowCastingStrips == 1 ? " casts" : " cast") +
+                        " them (a ray per sample), no other light");
+    } else {
+        lines.push_back("shadows: none (render.shadows off, no light's castShadows)");
+    }
     lines.push_back("specular: " + count(specularMaterials, "materials") + " (" +
                     std::to_string(halfwayMaterials) + " halfway" + ")");
     lines.push_back("emission: " + count(emissiveMaterials, "materials"));

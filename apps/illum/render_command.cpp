@@ -40,7 +40,7 @@ void writeIds(const std::string& path, const RenderResult& result,
 void writeDiagnostics(const std::string& path, const RenderResult& result,
                       const ImageMetadata& metadata) {
     std::vector<float> values;
-    values.reserve(result.diagnostics.size() * 6);
+    values.reserve(result.diagnostics.size() * 7);
     for (const PathCounters& counters : result.diagnostics) {
         values.push_back(float(counters.secondaryRays));
         values.push_back(float(counters.totalInternalReflections));
@@ -48,10 +48,11 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
         values.push_back(float(counters.mirrorRays));
         values.push_back(float(counters.shadowRays));
         values.push_back(float(counters.bailouts));
+        values.push_back(float(counters.stripSamples));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
                        {"secondaryRays", "totalInternalReflections", "depthCutoffs",
-                        "mirrorRays", "shadowRays", "bailouts"},
+                        "mirrorRays", "shadowRays", "bailouts", "stripSamples"},
                        values, metadata);
 }
 

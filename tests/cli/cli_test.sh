@@ -110,10 +110,24 @@ check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primar
 check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s -> " "$work/small.log"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
-    for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts; do
+    for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples; do
         check "diagnostics channel $channel" grep -q "channel list: .*$channel" "$work/paths.info"
     done
 fi
+# Strip lights: info counts them and their samples; the raster path refuses them; the
+# sweep varies their samples.
+strips="$source/scenes/strip-soft-shadow.json"
+"$illum" info "$strips" --width 64 --height 36 > "$work/strips-info.log"
+check "info counts strips" grep -q "^strip lights: 1, samples per shaded point 32; 1 cast shadows" "$work/strips-info.log"
+check "info measures strip samples" grep -qE "^strip samples per pixel: [1-9]" "$work/strips-info.log"
+check "info counts strip shadows" grep -q "^shadows: 1 strip casts them" "$work/strips-info.log"
+"$illum" render "$strips" -o "$work/x.png" --renderer raster 2> "$work/strips-raster.log"
+check "raster refuses strips" test $? -eq 1
+check "raster refusal names the light" grep -qF "lights[0] is a strip light, and the raster path draws none" "$work/strips-raster.log"
+"$illum" sweep "$strips" --vary strip-samples=1,auto --reference strip-samples=64 \
+    --width 48 --height 27 --runs 1 -o "$work/strip-sweep" > /dev/null 2>&1
+check "strip-samples sweep exits 0" test $? -eq 0
+check "strip-samples sweep table" grep -q "strip-samples=auto" "$work/strip-sweep/sweep.md"
 "$illum" render "$glass" -o "$work/blend.png" --transparency blend -q
 check "blend render written" test -s "$work/blend.png"
 check "blend differs from refract" sh -c "! cmp -s '$work/glass.png' '$work/blend.png'"
