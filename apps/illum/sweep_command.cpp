@@ -56,6 +56,23 @@ int integer(const std::string& key, const std::string& value, int low, int high)
     return parsed;
 }
 
+// A number below 1 that `low` accepts (its lower end), written as the whole value;
+// `range` names the interval in the message.
+template <typename Low>
+float fraction(const std::string& key, const std::string& value, const char* range,
+               Low low) {
+    size_t used = 0;
+    float parsed = -1.0f;
+    try {
+        parsed = std::stof(value, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != value.size() || !(low(parsed) && parsed < 1.0f))
+        throw Error(key + ": expected a number in " + range + ", got '" + value + "'");
+    return parsed;
+}
+
 template <typename Enum>
 Enum choice(const std::string& key, const std::string& value) {
     std::optional<Enum> parsed = parseName<Enum>(value);
@@ -94,16 +111,7 @@ void applySetting(Configuration& c, const Setting& setting) {
     } else if (key == "bvh") {
         s.bvh = choice<BvhLayout>(key, value);
     } else if (key == "adc-bailout") {
-        size_t used = 0;
-        float parsed = -1.0f;
-        try {
-            parsed = std::stof(value, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != value.size() || !(parsed >= 0.0f && parsed < 1.0f))
-            throw Error("adc-bailout: expected a number in [0, 1), got '" + value + "'");
-        s.adcBailout = parsed;
+        s.adcBailout = fraction(key, value, "[0, 1)", [](float f) { return f >= 0.0f; });
     } else if (key == "fresnel") {
         s.fresnel = choice<FresnelMode>(key, value);
     } else if (key == "shadows") {
@@ -115,17 +123,8 @@ void applySetting(Configuration& c, const Setting& setting) {
         int samples = value == "auto" ? 0 : integer(key, value, 1, kMaxStripSamples);
         for (StripLight& strip : c.scene.strips) strip.samples = samples;
     } else if (key == "strip-error-target") {
-        size_t used = 0;
-        float parsed = -1.0f;
-        try {
-            parsed = std::stof(value, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != value.size() || !(parsed > 0.0f && parsed < 1.0f))
-            throw Error("strip-error-target: expected a number in (0, 1), got '" + value +
-                        "'");
-        for (StripLight& strip : c.scene.strips) strip.errorTarget = parsed;
+        float target = fraction(key, value, "(0, 1)", [](float f) { return f > 0.0f; });
+        for (StripLight& strip : c.scene.strips) strip.errorTarget = target;
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
