@@ -88,6 +88,15 @@ StripPath::StripPath(std::span<const Vec3> points, StripCurve curve,
     for (size_t k = 1; k < vertices_.size(); ++k)
         arcLength_.push_back(arcLength_.back() +
                              glm::length(vertices_[k] - vertices_[k - 1]));
+    size_t buckets = chordCount();
+    for (size_t b = 0, k = 0; b < buckets; ++b) {
+        // Chord k + 1 starts in an earlier bucket, so before any s in bucket b (the
+        // bucket of x, computed as at() does, grows with x): at() never walks back.
+        while (k + 1 < chordCount() &&
+               size_t(arcLength_[k + 1] / length() * double(buckets)) < b)
+            ++k;
+        firstChord_.push_back(uint32_t(k));
+    }
     if (chordCount() <= kOutlineChords) {
         outline_ = vertices_;
         return;
@@ -111,10 +120,12 @@ double StripPath::distanceBound(const Vec3& point) const {
 
 StripPoint StripPath::at(double s) const {
     s = std::clamp(s, 0.0, length());
-    // The chord [k, k + 1] that holds s.
-    size_t k = size_t(std::upper_bound(arcLength_.begin(), arcLength_.end(), s) -
-                      arcLength_.begin());
-    k = std::clamp<size_t>(k, 1, vertices_.size() - 1) - 1;
+    // The chord [k, k + 1] that holds s: the last k <= chordCount() - 1 with
+    // arcLength_[k] <= s, from its bucket's first chord on.
+    size_t buckets = firstChord_.size();
+    size_t bucket = std::min(buckets - 1, size_t(s / length() * double(buckets)));
+    size_t k = firstChord_[bucket];
+    while (k + 1 < chordCount() && arcLength_[k + 1] <= s) ++k;
     double chord = arcLength_[k + 1] - arcLength_[k];
     double f = chord > 0.0 ? (s - arcLength_[k]) / chord : 0.0;
     glm::dvec3 position = vertices_[k] + f * (vertices_[k + 1] - vertices_[k]);

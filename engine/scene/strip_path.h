@@ -6,6 +6,7 @@
 // curve. Along the path, the intensity per unit length goes linearly between the points
 // (in the curve's parameter on a smooth path). The path is sampled by arc length.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -71,8 +72,11 @@ class StripPath {
     std::vector<glm::dvec3> vertices_;  // chord ends, in order
     std::vector<Color> intensities_;    // at each vertex
     std::vector<double> arcLength_;     // from the start to each vertex
-    std::vector<glm::dvec3> outline_;   // distanceBound's chords' ends
-    double outlineSlack_ = 0.0;         // the outline's distance from the path, at most
+    // at()'s search: bucket b of chordCount() equal stretches of the length starts in
+    // chord firstChord_[b], so a lookup walks a chord or two instead of bisecting.
+    std::vector<uint32_t> firstChord_;
+    std::vector<glm::dvec3> outline_;  // distanceBound's chords' ends
+    double outlineSlack_ = 0.0;        // the outline's distance from the path, at most
 };
 
 }  // namespace illum

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "tools/strip_reference.h"
@@ -89,6 +91,32 @@ TEST(StripPath, ExtremeLengthsAndSegmentCountsStayFinite) {
         StripPath path(tiny, curve, std::span(&kWhite, 1));
         EXPECT_GT(path.length(), 0.0);
         EXPECT_TRUE(std::isfinite(path.at(0.5 * path.length()).position.x));
+    }
+}
+
+// at()'s bucketed search finds the chord a bisection finds: the last vertex at or before
+// s, on chords of very uneven length (a polyline whose points bunch and spread).
+TEST(StripPath, TheBucketedSearchFindsTheBisectedChord) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<Vec3> points{Vec3(0.0f)};
+    for (int i = 0; i < 2000; ++i) {
+        float step = unit(random) < 0.1f ? 1.0f : 1e-4f * unit(random) + 1e-6f;
+        points.push_back(points.back() + Vec3(step, 0.0f, 0.0f));
+    }
+    StripPath path(points, StripCurve::Polyline, std::span(&kWhite, 1));
+    std::vector<double> starts{0.0};
+    for (size_t i = 1; i < points.size(); ++i)
+        starts.push_back(starts.back() + double(points[i].x) - double(points[i - 1].x));
+    for (int trial = 0; trial < 20000; ++trial) {
+        double s = trial < 2000 ? starts[size_t(trial)] : path.length() * unit(random);
+        size_t k =
+            size_t(std::upper_bound(starts.begin(), starts.end(), s) - starts.begin());
+        k = std::clamp<size_t>(k, 1, points.size() - 1) - 1;
+        double f = (s - starts[k]) / (starts[k + 1] - starts[k]);
+        float expected = float(double(points[k].x) +
+                               f * (double(points[k + 1].x) - double(points[k].x)));
+        ASSERT_NEAR(path.at(s).position.x, expected, 1e-6f * (1.0f + expected)) << s;
     }
 }
 
