@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
         axes.seriesNames = {"fixed samples", "auto (error target)"};
         axes.markerNames = {"fixed", "auto"};
         axes.logX = true;
+        axes.logY = true;
         axes.showFront = false;
         writeScatterSvg(out + "/plot.svg", points, axes);
         std::printf("\nplot: %s/plot.svg\n", out.c_str());

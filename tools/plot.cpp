@@ -71,11 +71,15 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
     auto xValue = [&](double x) {
         return axes.logX ? std::log10(std::max(x, 1e-12)) : x;
     };
-    double xMin = 1e300, xMax = -1e300, yMax = 0.0;
+    auto yValue = [&](double y) {
+        return axes.logY ? std::log10(std::max(y, 1e-12)) : y;
+    };
+    double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = axes.logY ? -1e300 : 0.0;
     for (const PlotPoint& p : points) {
         xMin = std::min(xMin, xValue(p.x));
         xMax = std::max(xMax, xValue(p.x));
-        yMax = std::max(yMax, p.y);
+        yMin = std::min(yMin, yValue(p.y));
+        yMax = std::max(yMax, yValue(p.y));
     }
     if (points.empty()) xMin = 0, xMax = 1;
     if (!axes.logX) xMin = 0.0;
@@ -83,12 +87,21 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
     double xPad = 0.05 * (xMax - xMin);
     xMin -= axes.logX ? xPad : 0.0;
     xMax += xPad;
-    yMax = yMax > 0.0 ? 1.1 * yMax : 1.0;
+    if (axes.logY) {  // a decade's margin is too much: a twentieth of the range
+        if (points.empty() || yMax <= yMin) yMin = yMax - 1.0;
+        double yPad = 0.05 * (yMax - yMin);
+        yMin -= yPad;
+        yMax += yPad;
+    } else {
+        yMin = 0.0;
+        yMax = yMax > 0.0 ? 1.1 * yMax : 1.0;
+    }
     auto sx = [&](double x) {
         return left + (xValue(x) - xMin) / (xMax - xMin) * (width - left - right);
     };
     auto sy = [&](double y) {
-        return height - bottom - y / yMax * (height - top - bottom);
+        return height - bottom -
+               (yValue(y) - yMin) / (yMax - yMin) * (height - top - bottom);
     };
 
     std::ofstream svg(path);
@@ -109,7 +122,8 @@ void writeScatterSvg(const std::string& path, const std::vector<PlotPoint>& poin
         << "' transform='rotate(-90 18 " << (top + height - bottom) / 2
         << ")' text-anchor='middle'>" << escaped(axes.yLabel) << "</text>\n";
     for (int tick = 0; tick <= 4; ++tick) {
-        double xv = xMin + (xMax - xMin) * tick / 4, yv = yMax * tick / 4;
+        double xv = xMin + (xMax - xMin) * tick / 4, yv = yMin + (yMax - yMin) * tick / 4;
+        if (axes.logY) yv = std::pow(10.0, yv);
         double tx = left + (width - left - right) * tick / 4;
         svg << "<text x='" << tx << "' y='" << height - bottom + 16
             << "' text-anchor='middle'>" << number(axes.logX ? std::pow(10.0, xv) : xv)

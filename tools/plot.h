@@ -20,6 +20,7 @@ struct PlotAxes {
     std::vector<std::string> seriesNames, markerNames;  // legend entries
     bool logX = false;
     bool showFront = true;  // join the Pareto front's points and say so in the legend
+    bool logY = false;
 };
 
 // Writes the plot; throws Error naming the path if it cannot be written.
