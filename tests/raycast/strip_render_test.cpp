@@ -132,5 +132,56 @@ TEST(StripRender, TheSameBytesAtAnyThreadCount) {
         sameBytes(renderRaycast(scene, one).image, renderRaycast(scene, two).image));
 }
 
+TEST(StripRender, FastPhongAddsStripsAtTheHitAsPhongDoes) {
+    // A flat floor lit by the strip alone: fast Phong's interpolated N is the face's, and
+    // strips are evaluated at the hit in both, so the two agree (only the lights'
+    // interpolated vectors set them apart).
+    Scene phong = floorUnderStrip(false, false);
+    phong.lights.clear();
+    Scene fast = phong;
+    phong.settings.shading = ShadingMode::Phong;
+    fast.settings.shading = ShadingMode::FastPhong;
+    Image a = renderRaycast(phong).image, b = renderRaycast(fast).image;
+    float largest = 0.0f, brightest = 0.0f;
+    for (size_t i = 0; i < a.pixels().size(); ++i) {
+        largest = std::max(largest, std::abs(a.pixels()[i].r - b.pixels()[i].r));
+        brightest = std::max(brightest, a.pixels()[i].r);
+    }
+    EXPECT_GT(brightest, 0.1f);
+    EXPECT_LT(largest, 1e-5f * brightest);
+}
+
+// Extremes in a render: a strip of 10^5 segments running through the floor and one
+// 10^-6 long on it, auto counts, shadows, glass: every pixel finite.
+TEST(StripRender, ExtremeStripsLeaveEveryPixelFinite) {
+    std::string points;
+    for (int i = 0; i <= 100000; ++i) {
+        char p[64];
+        std::snprintf(p, sizeof p, "%s[%g, %g, 0]", i ? ", " : "", -2.0 + 4e-5 * i,
+                      0.3 * std::sin(i * 1e-3));
+        points += p;
+    }
+    Scene scene = sceneFrom(R"({
+        "camera": {"eye": [0, 4, 5], "lookAt": [0, 0, 0], "width": 64, "height": 48},
+        "render": {"shadows": true},
+        "lights": [{"type": "strip", "points": [)" +
+                            points + R"(], "samples": "auto",
+                    "attenuation": [0, 0, 1]},
+                   {"type": "strip", "points": [[0.5, 0, 0.5], [0.500001, 0, 0.5]],
+                    "samples": "auto", "attenuation": [0, 0, 1], "radius": 1e-7}],
+        "materials": {"matte": {"ambient": 0.1, "diffuse": 1, "specular": 0.5,
+                                "shininess": 40},
+                      "glass": {"transparency": 0.9, "refractiveIndex": 1.5}},
+        "objects": [{"type": "quad", "size": [12, 12], "material": "matte"},
+                    {"type": "sphere", "center": [1, 0.5, 0], "radius": 0.5,
+                     "material": "glass"}]})");
+    EXPECT_EQ(scene.strips[0].path->chordCount(), 100000u);
+    RenderResult result = renderRaycast(scene);
+    EXPECT_EQ(result.stats.nonFinitePixels, 0u);
+    for (const Color& c : result.image.pixels())
+        ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+    EXPECT_GT(result.stats.stripSamples, 0u);
+}
+
 }  // namespace
 }  // namespace illum
