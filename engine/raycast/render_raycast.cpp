@@ -117,9 +117,10 @@ struct TileRenderer {
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
-            } else if (compiledWith(Features, kStripLights) &&
-                       surface.isStripTube(geometry)) {
-                reflected[lane] = tubeEmission(surface, surfaceHit(packet, lane));
+            } else if (surface.isStripTube(geometry)) {
+                // Black in a path compiled without strips (the feature benchmark's).
+                if constexpr (compiledWith(Features, kStripLights))
+                    reflected[lane] = tubeEmission(surface, surfaceHit(packet, lane));
             } else if constexpr (VertexShaded) {
                 reflected[lane] =
                     shadeSurface(surfaceHit(packet, lane), packetLaneRay(packet, lane),

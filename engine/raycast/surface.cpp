@@ -30,9 +30,15 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     interpolated.resize(count);
     VisibilityAt visibility;  // flat and Gouraud: where they evaluate the lights
     if (context.shadows) {
-        visibility = [&](const Vec3& point, const Vec3& normal, std::span<Color> out) {
-            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin, out,
-                            counters);
+        visibility = [&](const Vec3& point, const Vec3& normal, std::span<Color> lights,
+                         std::vector<Color>& strips) {
+            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin,
+                            lights, counters);
+            strips.clear();
+            if (context.shadows->anyStrip) {
+                stripVisibility(*context.shadows, point, faceNormal, normal, ray.origin,
+                                strips, counters);
+            }
         };
     }
     Color flat = shadeCorners(context.shading, triangle, context.lighting, context.eye,

@@ -220,7 +220,8 @@ inline int stripSampleCount(const StripLight& strip, const Vec3& point) {
     double distance = std::max(strip.path->distanceBound(point), 1e-30);
     double count =
         strip.path->length() / (distance * stripStratumAngle(strip.errorTarget));
-    return int(std::clamp(std::ceil(count), 1.0, double(kMaxStripSamples)));
+    if (!(count < double(kMaxStripSamples))) return kMaxStripSamples;  // NaN too
+    return std::max(1, int(std::ceil(count)));
 }
 
 // Where the light is, for a shadow ray's end: point and spot lights' position; none

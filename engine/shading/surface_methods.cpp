@@ -27,19 +27,19 @@ LightingEnvironment lightingOf(const Scene& scene) {
 Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
                    const LightingEnvironment& lighting, const Vec3& eye, float* values,
                    size_t stride, const VisibilityAt& visibility) {
-    thread_local std::vector<Color> seen;  // per light; reused: no allocation per call
-    auto visibleAt = [&](const Vec3& point, const Vec3& normal) -> LightVisibility {
-        if (!visibility) return {};
+    // Per light and per strip sample; reused: no allocation per call.
+    thread_local std::vector<Color> seen, stripSeen;
+    auto shadeVisible = [&](const ShadingPoint& point) {
+        if (!visibility) return shade(point, lighting);
         seen.resize(lighting.lights.size());
-        visibility(point, normal, seen);
-        return seen;
+        visibility(point.position, point.normal, seen, stripSeen);
+        return shade(point, lighting, seen, stripSeen);
     };
     const Vec3& face = t.faceNormal;
     if (mode == ShadingMode::Flat) {  // §IX.A: the centroid, with the face normal
         Vec3 centroid = (t.position[0] + t.position[1] + t.position[2]) / 3.0f;
-        return shade(
-            ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material},
-            lighting, visibleAt(centroid, face));
+        return shadeVisible(
+            ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material});
     }
     if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
     for (int c = 0; c < 3; ++c) {
@@ -49,7 +49,7 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
         switch (mode) {
             case ShadingMode::Gouraud: {  // §IX.B: the intensity at each vertex
                 ShadingPoint point{p, turned, normalizeOr(eye - p, turned), t.material};
-                setVec3(out, shade(point, lighting, visibleAt(p, turned)));
+                setVec3(out, shadeVisible(point));
                 break;
             }
             case ShadingMode::FastPhong:  // §IX.C-ii: N, V and each light's L and f

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <span>
+#include <vector>
 
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
@@ -56,9 +57,11 @@ inline size_t cornerValueCount(ShadingMode mode, size_t lights) {
 }
 
 // Shadows: writes each light's visibility at `point` (N = `normal`, unit, on the lit
-// side) to out[i], one per light. Unset: every light fully visible.
+// side) to lights[i], one per light, and each strip-light sample's to `strips`
+// (StripVisibility's order; left empty without strips). Unset: everything visible.
 using VisibilityAt =
-    std::function<void(const Vec3& point, const Vec3& normal, std::span<Color> out)>;
+    std::function<void(const Vec3& point, const Vec3& normal, std::span<Color> lights,
+                       std::vector<Color>& strips)>;
 
 // What the method computes at the corners, written to `values`: cornerValueCount floats
 // per corner, corner c at values + c * stride (stride 0: the count itself); `eye` is
