@@ -53,7 +53,7 @@ TEST(StripLight, AStraightStripConvergesToTheClosedForm) {
             EXPECT_LT(worst, previous);  // stratified: it falls
         }
         if (samples == 256) {
-            EXPECT_LT(worst, 5e-4);  // 2.0e-4 measured
+            EXPECT_LT(worst, 5e-4);  // 2.1e-4 measured
         }
         previous = worst;
     }
