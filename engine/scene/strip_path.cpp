@@ -84,6 +84,8 @@ StripPath::StripPath(std::span<const Vec3> points, StripCurve curve,
             intensities_.push_back(from + float(t) * (to - from));
         });
     }
+    for (const Color& c : intensities_)
+        peakIntensity_ = std::max({peakIntensity_, c.r, c.g, c.b});
     arcLength_.push_back(0.0);
     for (size_t k = 1; k < vertices_.size(); ++k)
         arcLength_.push_back(arcLength_.back() +
@@ -130,12 +132,6 @@ StripPoint StripPath::at(double s) const {
     double f = chord > 0.0 ? (s - arcLength_[k]) / chord : 0.0;
     glm::dvec3 position = vertices_[k] + f * (vertices_[k + 1] - vertices_[k]);
     return {Vec3(position), intensityOnChord(k, float(f))};
-}
-
-float StripPath::peakIntensity() const {
-    float peak = 0.0f;
-    for (const Color& c : intensities_) peak = std::max({peak, c.r, c.g, c.b});
-    return peak;
 }
 
 }  // namespace illum

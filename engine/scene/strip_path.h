@@ -57,8 +57,8 @@ class StripPath {
     }
 
     // The largest component of the intensity anywhere along the path (> 0 unless the
-    // strip is black).
-    float peakIntensity() const;
+    // strip is black): what a tube hit is divided by, so found once here.
+    float peakIntensity() const { return peakIntensity_; }
 
     // A lower bound on the distance from `point` to the path, from its outline (at most
     // kOutlineChords chords through points of the path, equally spaced by arc length)
@@ -77,6 +77,7 @@ class StripPath {
     std::vector<uint32_t> firstChord_;
     std::vector<glm::dvec3> outline_;  // distanceBound's chords' ends
     double outlineSlack_ = 0.0;        // the outline's distance from the path, at most
+    float peakIntensity_ = 0.0f;
 };
 
 }  // namespace illum
