@@ -51,18 +51,13 @@ target_compile_options(illum_warnings INTERFACE -Wall -Wextra -Wpedantic
     $<$<AND:$<BOOL:${ILLUM_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 
 find_package(embree 3 REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian bookworm's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
-# headers are not installed; drop include paths that do not exist.
-get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_existing_includes "")
-foreach(_dir IN LISTS _oiio_includes)
-    if(EXISTS "${_dir}")
-        list(APPEND _oiio_existing_includes "${_dir}")
-    endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing_includes}")
+# Images through each format's own library (engine/image): a process that links
+# OpenImageIO loads some 250 shared libraries at start, which took longer than many
+# renders (docs/performance.md, "Start-up").
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 CONFIG REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -16,5 +16,5 @@ target_compile_options(illum PUBLIC -ffp-contract=off)
 target_compile_definitions(illum PUBLIC ILLUM_FEATURE_PATHS=$<BOOL:${ILLUM_FEATURE_PATHS}>)
 target_link_libraries(illum
     PUBLIC glm::glm
-    PRIVATE embree OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json
+    PRIVATE embree PNG::PNG OpenEXR::OpenEXR TIFF::TIFF JPEG::JPEG TBB::tbb nlohmann_json::nlohmann_json
             tinyobjloader::tinyobjloader ZLIB::ZLIB illum_warnings)

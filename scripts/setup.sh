@@ -5,9 +5,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make binutils pkg-config
-          libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtbb-dev
-          nlohmann-json3-dev libtinyobjloader-dev libcli11-dev zlib1g-dev
-          libgtest-dev libbenchmark-dev fonts-dejavu-core
+          libembree-dev libglm-dev libtbb-dev nlohmann-json3-dev libtinyobjloader-dev
+          libcli11-dev zlib1g-dev
+          libpng-dev libopenexr-dev libtiff-dev libjpeg-dev  # engine/image, one per format
+          libfreetype-dev libfontconfig-dev fonts-dejavu-core  # contact sheets' labels
+          libopenimageio-dev openimageio-tools  # the tests' independent image reader
+          povray  # the tests' and bench/povray_compare.py's peer renderer
+          libgtest-dev libbenchmark-dev
           clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
 missing=()
 for package in "${packages[@]}"; do

@@ -1,8 +1,23 @@
 file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 
+# OpenImageIO only here: an independent reader of what illum's own writers store.
+find_package(OpenImageIO REQUIRED)
+# Debian bookworm's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
+# headers are not installed; drop include paths that do not exist.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing_includes "")
+foreach(_dir IN LISTS _oiio_includes)
+    if(EXISTS "${_dir}")
+        list(APPEND _oiio_existing_includes "${_dir}")
+    endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing_includes}")
+
 add_executable(illum_tests ${ILLUM_TEST_SOURCES} test_main.cpp)
-target_link_libraries(illum_tests PRIVATE illum::engine illum::tools GTest::gtest illum_warnings)
+target_link_libraries(illum_tests PRIVATE illum::engine illum::tools GTest::gtest
+    OpenImageIO::OpenImageIO illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ILLUM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

@@ -1,17 +1,86 @@
 #include "tools/compose.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include <fontconfig/fontconfig.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 
 namespace illum {
 
 namespace {
 
-// Debian's fonts-dejavu-core (installed by scripts/setup.sh); OIIO finds it by name
-// under /usr/share/fonts.
-constexpr const char* kFont = "DejaVuSans";
+// Debian's fonts-dejavu-core (installed by scripts/setup.sh), found through fontconfig.
+constexpr const char* kFont = "DejaVu Sans";
+
+// The font file fontconfig matches for kFont, if it is DejaVu Sans itself (a fallback
+// to another family would change the sheets from machine to machine); empty if absent.
+std::string fontFile() {
+    static std::once_flag once;
+    static std::string found;
+    std::call_once(once, [] {
+        FcConfig* config = FcInitLoadConfigAndFonts();
+        if (!config) return;
+        FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(kFont));
+        FcConfigSubstitute(config, pattern, FcMatchPattern);
+        FcDefaultSubstitute(pattern);
+        FcResult result;
+        FcPattern* match = FcFontMatch(config, pattern, &result);
+        FcChar8* file = nullptr;
+        FcChar8* family = nullptr;
+        if (match && FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch &&
+            FcPatternGetString(match, FC_FAMILY, 0, &family) == FcResultMatch &&
+            std::string(reinterpret_cast<const char*>(family)) == kFont) {
+            found = reinterpret_cast<const char*>(file);
+        }
+        if (match) FcPatternDestroy(match);
+        FcPatternDestroy(pattern);
+        FcConfigDestroy(config);
+    });
+    return found;
+}
+
+// White text drawn over `strip`'s pixels (x, y) of `width` columns: line k's baseline
+// at top + fontSize + 2 + k (fontSize + 4), each glyph's coverage as its opacity.
+// Returns false, drawing nothing, when the font cannot be loaded.
+bool drawText(Image& strip, int left, const std::string& text, int fontSize) {
+    std::string file = fontFile();
+    if (file.empty()) return false;
+    FT_Library library;
+    if (FT_Init_FreeType(&library) != 0) return false;
+    std::unique_ptr<FT_LibraryRec_, FT_Error (*)(FT_Library)> libraryOwner(
+        library, FT_Done_FreeType);
+    FT_Face face;
+    if (FT_New_Face(library, file.c_str(), 0, &face) != 0) return false;
+    std::unique_ptr<FT_FaceRec_, FT_Error (*)(FT_Face)> faceOwner(face, FT_Done_Face);
+    if (FT_Set_Pixel_Sizes(face, 0, FT_UInt(fontSize)) != 0) return false;
+    int penX = left, baseline = fontSize + 2;
+    for (unsigned char character : text) {
+        if (character == '\n') {
+            penX = left;
+            baseline += fontSize + 4;
+            continue;
+        }
+        if (FT_Load_Char(face, character, FT_LOAD_RENDER) != 0) continue;
+        const FT_GlyphSlot glyph = face->glyph;
+        const FT_Bitmap& bitmap = glyph->bitmap;
+        for (int row = 0; row < int(bitmap.rows); ++row) {
+            int y = baseline - glyph->bitmap_top + row;
+            if (y < 0 || y >= strip.height()) continue;
+            for (int column = 0; column < int(bitmap.width); ++column) {
+                int x = penX + glyph->bitmap_left + column;
+                if (x < 0 || x >= strip.width()) continue;
+                float coverage = bitmap.buffer[row * bitmap.pitch + column] / 255.0f;
+                Color& pixel = strip.at(x, y);
+                pixel = pixel * (1.0f - coverage) + Color(coverage);
+            }
+        }
+        penX += int(glyph->advance.x >> 6);
+    }
+    return true;
+}
 
 }  // namespace
 
@@ -26,9 +95,7 @@ Image composePanels(const std::vector<LabelledPanel>& panels, int gap, bool* lab
     }
     const int kLabelHeight = lines * (fontSize + 4) + 6;
     Image sheet(std::max(width, 1), height + kLabelHeight, Color(0.02f));
-    OIIO::ImageBuf strip(
-        OIIO::ImageSpec(std::max(width, 1), kLabelHeight, 3, OIIO::TypeDesc::FLOAT));
-    OIIO::ImageBufAlgo::fill(strip, {0.02f, 0.02f, 0.02f});
+    Image strip(std::max(width, 1), kLabelHeight, Color(0.02f));
     bool drawn = true;
     int left = 0;
     for (const LabelledPanel& panel : panels) {
@@ -37,18 +104,11 @@ Image composePanels(const std::vector<LabelledPanel>& panels, int gap, bool* lab
                 sheet.at(left + x, kLabelHeight + y) = panel.image.at(x, y);
             }
         }
-        float white[3] = {1.0f, 1.0f, 1.0f};
-        drawn = OIIO::ImageBufAlgo::render_text(strip, left + 6, fontSize + 2,
-                                                panel.label, fontSize, kFont, white) &&
-                drawn;
+        drawn = drawText(strip, left + 6, panel.label, fontSize) && drawn;
         left += panel.image.width() + gap;
     }
     for (int y = 0; y < kLabelHeight; ++y) {
-        for (int x = 0; x < sheet.width(); ++x) {
-            float rgb[3];
-            strip.getpixel(x, y, rgb, 3);
-            sheet.at(x, y) = Color(rgb[0], rgb[1], rgb[2]);
-        }
+        for (int x = 0; x < sheet.width(); ++x) sheet.at(x, y) = strip.at(x, y);
     }
     if (labelsDrawn) *labelsDrawn = drawn;
     return sheet;

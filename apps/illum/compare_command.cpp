@@ -50,11 +50,10 @@ int runCompareTransparency(const SceneCommand& command) {
     panels.push_back({decodeSrgb(differenceImage(refractShown, blendShown, kGain)),
                       "|refract - blend| x8"});
     bool labelled = true;
-    WriteOptions writeOptions;
-    writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata =
-        imageMetadata(scene, "compare-transparency " +
-                                 settingsSummary(scene, command.bitDepth, "raycast"));
+    WriteOptions writeOptions = outputWriteOptions(
+        command, imageMetadata(scene, "compare-transparency " +
+                                          settingsSummary(scene, outputBitDepth(command),
+                                                          "raycast")));
     writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
     if (!labelled)
         std::cerr << "illum: warning: no font found; the panels are unlabelled\n";

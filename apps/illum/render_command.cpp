@@ -164,12 +164,11 @@ int runRender(const SceneCommand& command) {
                : renderRaycast(scene, options);
     progressBar.finish();
 
-    WriteOptions writeOptions;
-    writeOptions.bitsPerChannel = command.bitDepth;
-    writeOptions.metadata = imageMetadata(
-        scene, settingsSummary(
-                   scene, command.bitDepth,
-                   raster ? "raster interpolation=" + command.interpolation : "raycast"));
+    WriteOptions writeOptions = outputWriteOptions(
+        command, imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
+                                                      raster ? "raster interpolation=" +
+                                                                   command.interpolation
+                                                             : "raycast")));
     writeImage(command.outputPath, result.image, writeOptions);
     if (options.diagnostics)
         writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);

@@ -62,6 +62,20 @@ ImageMetadata imageMetadata(const Scene& scene, const std::string& settings) {
             {"illum:settings", settings}};
 }
 
+int outputBitDepth(const SceneCommand& command) {
+    return bitsPerChannelFor(command.outputPath, command.bitDepth);
+}
+
+WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata) {
+    WriteOptions options;
+    options.bitsPerChannel = command.bitDepth;
+    options.metadata = std::move(metadata);
+    options.exrCompression = *parseName<ExrCompression>(command.exrCompression);
+    options.pngLevel = command.pngLevel;
+    options.threads = command.threads;
+    return options;
+}
+
 std::string settingsSummary(const Scene& scene, int bitDepth,
                             const std::string& renderer) {
     std::ostringstream text;
@@ -147,8 +161,20 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
         ->check(CLI::Range(0.0f, 0.999999f));
     command
         ->add_option("--bit-depth", values.bitDepth,
-                     "Bits per channel for PNG and TIFF: 8 or 16 (JPEG: 8; EXR is float)")
-        ->check(CLI::IsMember({8, 16}));
+                     "Bits per channel: 8 (default) or 16 for PNG and TIFF, 8 for JPEG; "
+                     "32 (float, default) or 16 (half) for EXR")
+        ->check(CLI::IsMember({8, 16, 32}));
+    command
+        ->add_option("--exr-compression", values.exrCompression,
+                     "EXR compression: none (default: the fastest to write), rle, zips, "
+                     "zip or piz (lossless and smaller, slower to write), dwaa or dwab "
+                     "(lossy); docs/performance.md measures each")
+        ->check(CLI::IsMember(names<ExrCompression>()));
+    command
+        ->add_option("--png-level", values.pngLevel,
+                     "PNG's zlib compression level, 0 (none) to 9 (smallest, slowest); "
+                     "default 2")
+        ->check(CLI::Range(0, 9));
     command->add_flag("-q,--quiet", values.quiet, "Do not print the summary line");
 }
 

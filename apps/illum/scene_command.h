@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/image/image.h"
+#include "engine/image/image_io.h"
 #include "engine/scene/scene.h"
 
 namespace CLI {
@@ -19,7 +19,9 @@ struct SceneCommand {
     std::string outputPath;
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
-    int bitDepth = 8;
+    int bitDepth = 0;  // 0: the output format's default
+    std::string exrCompression = "none";
+    int pngLevel = 2;
     std::optional<std::string> shading, specular, transparency, bvh, shadows, fresnel;
     std::optional<int> maxDepth;
     std::optional<float> adcBailout;
@@ -43,6 +45,13 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
 
 // What every image illum writes carries: the scene's path and hash, and `settings`.
 ImageMetadata imageMetadata(const Scene& scene, const std::string& settings);
+
+// The bits per channel the output gets (the format's default when none was asked for).
+int outputBitDepth(const SceneCommand& command);
+
+// How to write the command's output image: its bit depth, compression and threads,
+// with `metadata`.
+WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata);
 
 // Options both render and compare-transparency take: the scene, the output and the
 // overrides of render.*.

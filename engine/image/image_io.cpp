@@ -1,35 +1,46 @@
 #include "engine/image/image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <system_error>
 
 #include "engine/core/error.h"
+#include "engine/image/image_files.h"
 
 namespace illum {
 
 namespace {
 
-enum class FileKind { Quantized, QuantizedEightBitOnly, LinearFloat };
+constexpr int kJpegQuality = 98;  // near-lossless: compare renders in PNG or EXR
 
-FileKind fileKind(const std::string& path) {
+enum class FileKind { Png, Tiff, Jpeg, Exr };
+
+std::string lowerExtension(const std::string& path) {
     std::string extension = std::filesystem::path(path).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    if (extension == ".png" || extension == ".tif" || extension == ".tiff")
-        return FileKind::Quantized;
-    if (extension == ".jpg" || extension == ".jpeg")
-        return FileKind::QuantizedEightBitOnly;
-    if (extension == ".exr") return FileKind::LinearFloat;
+    return extension;
+}
+
+FileKind fileKind(const std::string& path) {
+    std::string extension = lowerExtension(path);
+    if (extension == ".png") return FileKind::Png;
+    if (extension == ".tif" || extension == ".tiff") return FileKind::Tiff;
+    if (extension == ".jpg" || extension == ".jpeg") return FileKind::Jpeg;
+    if (extension == ".exr") return FileKind::Exr;
     throw Error(path + ": unknown output format '" + extension +
                 "'; expected .png, .tif, .tiff, .jpg, .jpeg or .exr");
 }
 
-// A sibling of `path` with the same extension, so OIIO picks the same format.
+// A sibling of `path` with the same extension.
 std::filesystem::path temporarySibling(const std::string& path) {
     std::filesystem::path target(path);
     std::string name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
@@ -39,7 +50,7 @@ std::filesystem::path temporarySibling(const std::string& path) {
     return target.parent_path() / name;
 }
 
-// An OIIO message with the temporary's name replaced by the path the user gave.
+// A message with the temporary's name replaced by the path the user gave.
 std::string withShownPath(std::string message, const std::string& temporary,
                           const std::string& shownPath) {
     for (size_t at = message.find(temporary); at != std::string::npos;
@@ -56,56 +67,108 @@ void renameInto(const std::filesystem::path& temporary, const std::string& path)
     if (error) throw Error("cannot rename into place: " + error.message());
 }
 
-template <typename T>
-std::vector<T> quantize(const Image& image, float maxCode) {
-    std::vector<T> codes;
-    codes.reserve(image.pixels().size() * 3);
-    for (const Color& pixel : image.pixels()) {
-        for (int c = 0; c < 3; ++c) {
-            codes.push_back(T(std::lround(linearToSrgb(pixel[c]) * maxCode)));
+// Writes into a temporary beside `path` with `write(temporaryName)`, then renames it
+// into place; on failure removes the temporary and throws naming `path`.
+template <typename Write>
+void writeAtomically(const std::string& path, Write write) {
+    std::filesystem::path temporary = temporarySibling(path);
+    std::string name = temporary.string();
+    try {
+        try {
+            write(name);
+        } catch (const std::exception& e) {
+            throw Error(withShownPath(e.what(), name, path));
         }
+        renameInto(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error(std::string("writing ") + path + " failed: " + e.what());
     }
+}
+
+// Runs body(rows) over the image's rows on at most `threads` threads (0: all).
+template <typename Body>
+void forRows(int height, int threads, Body body) {
+    auto run = [&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, height, 16),
+                          [&](const tbb::blocked_range<int>& rows) { body(rows); });
+    };
+    if (threads <= 0) {
+        run();
+    } else {
+        tbb::task_arena arena(threads);
+        arena.execute(run);
+    }
+}
+
+template <typename Code>
+std::vector<Code> quantize(const Image& image, int threads) {
+    std::vector<Code> codes(image.pixels().size() * 3);
+    int width = image.width();
+    forRows(image.height(), threads, [&](const tbb::blocked_range<int>& rows) {
+        for (int y = rows.begin(); y < rows.end(); ++y) {
+            const Color* pixel = &image.pixels()[size_t(y) * size_t(width)];
+            Code* out = &codes[size_t(y) * size_t(width) * 3];
+            for (int i = 0; i < width * 3; ++i) {
+                float value = pixel[i / 3][i % 3];
+                if constexpr (sizeof(Code) == 1) {
+                    out[i] = srgbCode8(value);
+                } else {
+                    out[i] = Code(std::lround(linearToSrgb(value) * 65535.0f));
+                }
+            }
+        }
+    });
     return codes;
 }
 
-// Writes `image` to `path` (a temporary); errors name `shownPath`, the user's.
-void writeFile(const std::filesystem::path& path, const std::string& shownPath,
-               const Image& image, const WriteOptions& options, FileKind kind) {
-    using OIIO::TypeDesc;
-    TypeDesc type = kind == FileKind::LinearFloat  ? TypeDesc::FLOAT
-                    : options.bitsPerChannel == 16 ? TypeDesc::UINT16
-                                                   : TypeDesc::UINT8;
-    OIIO::ImageSpec spec(image.width(), image.height(), 3, type);
-    spec.attribute("oiio:ColorSpace", kind == FileKind::LinearFloat ? "Linear" : "sRGB");
-    spec.attribute("Software", "illum");
-    // Named attributes, and the same in ImageDescription for formats (TIFF) that keep
-    // only the standard tags.
-    std::string description;
-    for (const auto& [key, value] : options.metadata) {
-        spec.attribute(key, value);
-        description += (description.empty() ? "" : "; ") + key + "=" + value;
-    }
-    if (!description.empty()) spec.attribute("ImageDescription", description);
+// The 8-bit sRGB codes by table: code k starts at the linear value kStarts[k], the
+// smallest float whose formula code is k (found by bisection over float bit patterns);
+// kBuckets[b] holds the code at the bottom of the bucket of floats whose bits >> 16
+// are b. Within a bucket (1/128 of an octave) the code rises by at most one, so one
+// comparison finishes the lookup; the loop keeps it exact regardless.
+struct Srgb8Table {
+    static constexpr uint32_t kOne = 0x3F800000u;  // the bits of 1.0f
+    std::array<float, 257> starts{};
+    std::vector<uint8_t> buckets;
 
-    std::string name = path.string();
-    auto output = OIIO::ImageOutput::create(name);
-    if (!output) throw Error(withShownPath(OIIO::geterror(), name, shownPath));
-    if (!output->open(name, spec))
-        throw Error(withShownPath(output->geterror(), name, shownPath));
-    bool written;
-    if (type == TypeDesc::FLOAT) {
-        written = output->write_image(TypeDesc::FLOAT, image.pixels().data());
-    } else if (type == TypeDesc::UINT16) {
-        written = output->write_image(type, quantize<uint16_t>(image, 65535.0f).data());
-    } else {
-        written = output->write_image(type, quantize<uint8_t>(image, 255.0f).data());
+    static int formulaCode(float linear) {
+        return int(std::lround(linearToSrgb(linear) * 255.0f));
     }
-    if (!written || !output->close()) {
-        throw Error(withShownPath(output->geterror(), name, shownPath));
+
+    Srgb8Table() {
+        starts[0] = 0.0f;
+        for (int code = 1; code <= 255; ++code) {
+            uint32_t low = 0,
+                     high = kOne;  // formulaCode(low) < code <= formulaCode(high)
+            while (high - low > 1) {
+                uint32_t middle = low + (high - low) / 2;
+                (formulaCode(std::bit_cast<float>(middle)) >= code ? high : low) = middle;
+            }
+            starts[size_t(code)] = std::bit_cast<float>(high);
+        }
+        starts[256] = 2.0f;  // above every clamped value
+        buckets.resize((kOne >> 16) + 1);
+        int code = 0;
+        for (uint32_t bucket = 0; bucket < buckets.size(); ++bucket) {
+            float bottom = std::bit_cast<float>(bucket << 16);
+            while (bottom >= starts[size_t(code) + 1]) ++code;
+            buckets[bucket] = uint8_t(code);
+        }
     }
-}
+};
 
 }  // namespace
+
+uint8_t srgbCode8(float linear) {
+    static const Srgb8Table table;
+    float v = std::clamp(linear, 0.0f, 1.0f);
+    if (!(v == v)) v = 0.0f;  // NaN never reaches a file
+    int code = table.buckets[std::bit_cast<uint32_t>(v) >> 16];
+    while (v >= table.starts[size_t(code) + 1]) ++code;
+    return uint8_t(code);
+}
 
 float linearToSrgb(float linear) {
     float v = std::clamp(linear, 0.0f, 1.0f);
@@ -166,16 +229,24 @@ void checkWritableFolder(const std::string& path) {
 void checkOutputPath(const std::string& path, int bitsPerChannel) {
     checkWritableFolder(path);
     FileKind kind = fileKind(path);
-    if (bitsPerChannel != 8 && bitsPerChannel != 16)
-        throw Error("--bit-depth: expected 8 or 16, got " +
-                    std::to_string(bitsPerChannel));
-    if (kind == FileKind::QuantizedEightBitOnly && bitsPerChannel != 8)
+    int bits = bitsPerChannelFor(path, bitsPerChannel);
+    if (kind == FileKind::Exr) {
+        if (bits != 16 && bits != 32)
+            throw Error(path +
+                        ": EXR stores 32-bit float or 16-bit half channels; --bit-depth "
+                        "expected 32 or 16, got " +
+                        std::to_string(bits));
+    } else if (bits != 8 && bits != 16) {
+        throw Error(path + ": --bit-depth: expected 8 or 16, got " +
+                    std::to_string(bits));
+    } else if (kind == FileKind::Jpeg && bits != 8) {
         throw Error(path + ": JPEG stores 8 bits per channel only");
+    }
 }
 
 void checkNamedChannelsPath(const std::string& path) {
     checkWritableFolder(path);
-    if (fileKind(path) != FileKind::LinearFloat) {
+    if (fileKind(path) != FileKind::Exr) {
         throw Error(path + ": named channels need an .exr file");
     }
 }
@@ -196,78 +267,108 @@ void checkOutputFolder(const std::string& folder) {
     }
 }
 
+int bitsPerChannelFor(const std::string& path, int requested) {
+    if (requested != 0) return requested;
+    return fileKind(path) == FileKind::Exr ? 32 : 8;
+}
+
 void writeImage(const std::string& path, const Image& image,
                 const WriteOptions& options) {
     checkOutputPath(path, options.bitsPerChannel);
     FileKind kind = fileKind(path);
-    std::filesystem::path temporary = temporarySibling(path);
-    try {
-        writeFile(temporary, path, image, options, kind);
-        renameInto(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(std::string("writing ") + path + " failed: " + e.what());
-    }
+    int bits = bitsPerChannelFor(path, options.bitsPerChannel);
+    writeAtomically(path, [&](const std::string& file) {
+        if (kind == FileKind::Exr) {
+            FloatChannels channels{image.width(),
+                                   image.height(),
+                                   {"R", "G", "B"},
+                                   &image.pixels().data()->r};
+            writeExr(file, channels, options.metadata,
+                     ExrSettings{options.exrCompression, bits == 16, options.threads});
+            return;
+        }
+        std::vector<uint8_t> codes8;
+        std::vector<uint16_t> codes16;
+        QuantizedPixels pixels{image.width(), image.height(), 3, bits, nullptr};
+        if (bits == 16) {
+            codes16 = quantize<uint16_t>(image, options.threads);
+            pixels.codes = codes16.data();
+        } else {
+            codes8 = quantize<uint8_t>(image, options.threads);
+            pixels.codes = codes8.data();
+        }
+        if (kind == FileKind::Png)
+            writePng(file, pixels, options.metadata, options.pngLevel);
+        if (kind == FileKind::Tiff) writeTiff(file, pixels, options.metadata);
+        if (kind == FileKind::Jpeg)
+            writeJpeg(file, pixels, options.metadata, kJpegQuality);
+    });
 }
 
 void writeNamedChannels(const std::string& path, int width, int height,
                         const std::vector<std::string>& names,
                         const std::vector<float>& values, const ImageMetadata& metadata) {
     checkNamedChannelsPath(path);
-    std::filesystem::path temporary = temporarySibling(path);
-    try {
-        OIIO::ImageSpec spec(width, height, int(names.size()), OIIO::TypeDesc::FLOAT);
-        spec.channelnames = names;
-        for (const auto& [key, value] : metadata) spec.attribute(key, value);
-        std::string name = temporary.string();
-        auto output = OIIO::ImageOutput::create(name);
-        if (!output || !output->open(name, spec) ||
-            !output->write_image(OIIO::TypeDesc::FLOAT, values.data()) ||
-            !output->close()) {
-            throw Error(withShownPath(output ? output->geterror() : OIIO::geterror(),
-                                      name, path));
-        }
-        renameInto(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(std::string("writing ") + path + " failed: " + e.what());
-    }
+    writeAtomically(path, [&](const std::string& file) {
+        writeExr(file, FloatChannels{width, height, names, values.data()}, metadata,
+                 ExrSettings{ExrCompression::Zip, false, 0});
+    });
 }
 
+namespace {
+
+StoredImage readStored(const std::string& path) {
+    std::string extension = lowerExtension(path);
+    if (extension == ".png") return readPng(path);
+    if (extension == ".exr") return readExr(path);
+    if (extension == ".tif" || extension == ".tiff") return readTiff(path);
+    if (extension == ".jpg" || extension == ".jpeg") return readJpeg(path);
+    throw Error(path + ": cannot read '" + extension +
+                "' images; expected .png, .exr, .tif, .tiff, .jpg or .jpeg");
+}
+
+}  // namespace
+
 Image readImage(const std::string& path) {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = input->spec();
-    std::vector<float> values(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, values.data()))
-        throw Error(path + ": " + input->geterror());
-    Image image(spec.width, spec.height);
-    for (int y = 0; y < spec.height; ++y) {
-        for (int x = 0; x < spec.width; ++x) {
-            const float* p = &values[(size_t(y) * spec.width + x) * spec.nchannels];
-            for (int c = 0; c < 3; ++c)
-                image.at(x, y)[c] = p[std::min(c, spec.nchannels - 1)];
+    StoredImage stored = readStored(path);
+    int count = int(stored.channelNames.size());
+    if (count == 0) throw Error(path + ": the image has no channels");
+    // R, G and B by name where the file has them, else the first three (the last
+    // repeated when there are fewer).
+    std::array<int, 3> source{};
+    for (int c = 0; c < 3; ++c) {
+        const char* wanted[3] = {"R", "G", "B"};
+        auto named =
+            std::find(stored.channelNames.begin(), stored.channelNames.end(), wanted[c]);
+        source[size_t(c)] = named != stored.channelNames.end()
+                                ? int(named - stored.channelNames.begin())
+                                : std::min(c, count - 1);
+    }
+    Image image(stored.width, stored.height);
+    for (int y = 0; y < stored.height; ++y) {
+        for (int x = 0; x < stored.width; ++x) {
+            const float* p =
+                &stored.values[(size_t(y) * size_t(stored.width) + size_t(x)) *
+                               size_t(count)];
+            for (int c = 0; c < 3; ++c) image.at(x, y)[c] = p[source[size_t(c)]];
         }
     }
     return image;
 }
 
 std::vector<std::string> readChannelNames(const std::string& path) {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
-    return input->spec().channelnames;
+    return readStored(path).channelNames;
 }
 
 ImageMetadata readImageMetadata(const std::string& path) {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) throw Error(path + ": cannot read image: " + OIIO::geterror());
-    ImageMetadata metadata;
-    for (const OIIO::ParamValue& param : input->spec().extra_attribs) {
-        metadata.emplace_back(param.name().string(), param.get_string());
-    }
-    return metadata;
+    return readStored(path).metadata;
+}
+
+std::string describeMetadata(const ImageMetadata& metadata) {
+    std::string description;
+    for (const auto& [key, value] : metadata)
+        description += (description.empty() ? "" : "; ") + key + "=" + value;
+    return description;
 }
 
 }  // namespace illum

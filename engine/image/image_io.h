@@ -1,9 +1,10 @@
 #pragma once
-// Image files through OpenImageIO, chosen by extension: .png .tif .tiff .jpg .jpeg are
-// sRGB-encoded from linear and quantized to 8 or 16 bits (JPEG: 8 only); .exr keeps
-// linear 32-bit float. Files are written to a temporary beside the target, then renamed,
-// so an output is never left truncated.
+// Image files by extension, each through its format's own library (image_files.h):
+// .png .tif .tiff .jpg .jpeg are sRGB-encoded from linear and quantized to 8 or 16 bits
+// (JPEG: 8 only); .exr keeps linear float, 32-bit or half. Files are written to a
+// temporary beside the target, then renamed, so an output is never left truncated.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,33 +12,47 @@
 
 namespace illum {
 
+// OpenEXR's compressions: the first five lossless, the DWA two lossy.
+enum class ExrCompression { None, Rle, Zips, Zip, Piz, Dwaa, Dwab };
+
 struct WriteOptions {
-    int bitsPerChannel = 8;  // 8 or 16, for the quantized formats
+    // 8 or 16 for PNG and TIFF, 8 for JPEG, 32 (float) or 16 (half) for EXR; 0 takes
+    // the format's default: 8, or 32 for EXR.
+    int bitsPerChannel = 0;
     ImageMetadata metadata;
+    ExrCompression exrCompression = ExrCompression::None;
+    int pngLevel = 2;  // zlib's level, 0 (stored) to 9
+    int threads = 0;   // for quantizing and EXR compression; 0: every core
 };
+
+// `requested` (0 for the default) resolved for `path`'s format: 8, 16 or 32.
+int bitsPerChannelFor(const std::string& path, int requested);
 
 // Throws Error naming the path if the extension is unknown or writing fails.
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options);
 
 // A 32-bit float EXR with named channels, values interleaved per pixel (names.size()
-// per pixel, rows from the top); written to a temporary and renamed like writeImage.
+// per pixel, rows from the top), zip-compressed (ids and counts compress well); written
+// to a temporary and renamed like writeImage.
 void writeNamedChannels(const std::string& path, int width, int height,
                         const std::vector<std::string>& names,
                         const std::vector<float>& values, const ImageMetadata& metadata);
 
-// Reads any format OIIO knows, first three channels, values as stored (integer formats
-// normalized to [0, 1], so PNGs stay sRGB-encoded). Throws Error if unreadable.
+// Reads .png, .exr, .tif/.tiff (8- or 16-bit RGB scanlines) and .jpg/.jpeg: the R, G
+// and B channels (or the first three), values as stored (integer formats normalized to
+// [0, 1], so PNGs stay sRGB-encoded). Throws Error naming `path` if unreadable.
 Image readImage(const std::string& path);
 
 // The channel names of an image file, in the order stored (EXR sorts them by name).
 std::vector<std::string> readChannelNames(const std::string& path);
 
-// Reads metadata strings (for tests and `illum`'s own checks).
+// Reads metadata strings: PNG text chunks, EXR string attributes, and the TIFF and JPEG
+// description (as "ImageDescription").
 ImageMetadata readImageMetadata(const std::string& path);
 
 // Before any work: checks that writeImage can write `path` (a known extension, a bit
-// depth the format stores, an existing writable folder, not itself a folder); throws
-// Error naming `path` as given if not.
+// depth the format stores (0: its default), an existing writable folder, not itself a
+// folder); throws Error naming `path` as given if not.
 void checkOutputPath(const std::string& path, int bitsPerChannel);
 // The same for writeNamedChannels: an .exr in an existing writable folder.
 void checkNamedChannelsPath(const std::string& path);
@@ -53,5 +68,8 @@ Image decodeSrgb(const Image& encoded);
 // sRGB transfer function (IEC 61966-2-1) for a linear value clamped to [0, 1].
 float linearToSrgb(float linear);
 float srgbToLinear(float encoded);
+
+// The 8-bit code of a linear value, lround(255 linearToSrgb(v)), read from a table.
+uint8_t srgbCode8(float linear);
 
 }  // namespace illum

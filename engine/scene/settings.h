@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/image/image_io.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
@@ -61,6 +62,19 @@ struct EnumNames<BvhLayout> {
     static constexpr std::string_view kWhat = "BVH layout";
     static constexpr std::array<std::pair<std::string_view, BvhLayout>, 2> kTable{
         {{"fast", BvhLayout::Fast}, {"compact", BvhLayout::Compact}}};
+};
+
+template <>
+struct EnumNames<ExrCompression> {
+    static constexpr std::string_view kWhat = "EXR compression";
+    static constexpr std::array<std::pair<std::string_view, ExrCompression>, 7> kTable{
+        {{"none", ExrCompression::None},
+         {"rle", ExrCompression::Rle},
+         {"zips", ExrCompression::Zips},
+         {"zip", ExrCompression::Zip},
+         {"piz", ExrCompression::Piz},
+         {"dwaa", ExrCompression::Dwaa},
+         {"dwab", ExrCompression::Dwab}}};
 };
 
 template <typename Enum>

@@ -89,7 +89,7 @@ TEST(ImageIo, MetadataIsStored) {
     for (const char* name : {"meta.png", "meta.exr"}) {
         std::string path = freshOutput(name);
         writeImage(path, gradient(4, 4),
-                   WriteOptions{8,
+                   WriteOptions{0,
                                 {{"illum:scene", "scenes/x.json"},
                                  {"illum:sceneHash", "fnv1a64:0123456789abcdef"}}});
         std::map<std::string, std::string> metadata;

@@ -1,0 +1,69 @@
+#pragma once
+// One image format each, through the format's own library (libpng, OpenEXR, libtiff,
+// libjpeg), for image_io.cpp. Writers take values already encoded for the file and
+// write `file` in place; image_io.cpp picks the format, writes to a temporary and
+// renames. Failures throw Error naming `file`.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/image/image.h"
+#include "engine/image/image_io.h"
+
+namespace illum {
+
+// 8- or 16-bit codes, `channels` per pixel interleaved, rows from the top; 16-bit
+// codes as native uint16_t.
+struct QuantizedPixels {
+    int width = 0, height = 0, channels = 3, bitsPerChannel = 8;
+    const void* codes = nullptr;
+};
+
+// Float values, `names.size()` per pixel interleaved, rows from the top.
+struct FloatChannels {
+    int width = 0, height = 0;
+    std::vector<std::string> names;
+    const float* values = nullptr;
+};
+
+// What a reader returns: values interleaved per pixel, integer formats normalized to
+// [0, 1] (still encoded as stored: PNGs stay sRGB).
+struct StoredImage {
+    int width = 0, height = 0;
+    std::vector<std::string> channelNames;
+    std::vector<float> values;
+    ImageMetadata metadata;
+};
+
+struct ExrSettings {
+    ExrCompression compression = ExrCompression::None;
+    bool half = false;  // 16-bit half floats, magnitudes clamped to half's largest
+    int threads = 0;    // OpenEXR's worker threads for compression; 0: one per core
+};
+
+// PNG: 8 or 16 bits, an sRGB chunk, metadata as tEXt chunks; `zlibLevel` 0..9.
+void writePng(const std::string& file, const QuantizedPixels& pixels,
+              const ImageMetadata& metadata, int zlibLevel);
+StoredImage readPng(const std::string& file);
+
+// OpenEXR scanline file; metadata as string attributes.
+void writeExr(const std::string& file, const FloatChannels& channels,
+              const ImageMetadata& metadata, const ExrSettings& settings);
+StoredImage readExr(const std::string& file);
+
+// TIFF: 8 or 16 bits, Deflate with the horizontal predictor; metadata in
+// ImageDescription ("key=value; key=value").
+void writeTiff(const std::string& file, const QuantizedPixels& pixels,
+               const ImageMetadata& metadata);
+StoredImage readTiff(const std::string& file);
+
+// JPEG: 8 bits, baseline; metadata in a comment ("key=value; key=value").
+void writeJpeg(const std::string& file, const QuantizedPixels& pixels,
+               const ImageMetadata& metadata, int quality);
+StoredImage readJpeg(const std::string& file);
+
+// "key=value; key=value", for the formats that keep one description string.
+std::string describeMetadata(const ImageMetadata& metadata);
+
+}  // namespace illum
