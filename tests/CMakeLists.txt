@@ -15,6 +15,23 @@ if(TARGET illum_cli)
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
 endif()
 
+# bench/povray_compare.py: one scene converted to POV-Ray SDL, rendered by both at 32x18
+# and matched (exit 77, skipped, without povray or idiff); a scene it cannot map is
+# refused with the field's name.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET illum_cli AND Python3_Interpreter_FOUND)
+    add_test(NAME povray_compare
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/povray_compare.py
+                     --illum $<TARGET_FILE:illum_cli> --size 32x18 --runs 0
+                     ${PROJECT_SOURCE_DIR}/bench/povray/glass-spheres-fog.json)
+    set_tests_properties(povray_compare PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+    add_test(NAME povray_convert_refuses
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/povray_compare.py
+                     --convert-only ${PROJECT_SOURCE_DIR}/scenes/glass-sphere-fog.json)
+    set_tests_properties(povray_convert_refuses PROPERTIES
+        PASS_REGULAR_EXPRESSION "render\\.spp: only 1 is mapped")
+endif()
+
 # The light loops' AVX-512 and AVX2 clones stay vectorized (GCC's target_clones, an
 # optimized build without sanitizers: what the benchmarks measure).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
