@@ -72,6 +72,23 @@ anything but a sphere (illum weights a totally reflected ray by K_t, POV-Ray by 
 from outside a lone sphere is never totally reflected), radial attenuation with both a1
 and a2 (POV-Ray has one power), a0 = 0, spot cutoffs of 90 degrees or more, fog with
 background false, shading methods other than phong, and any key the converter does not know.
+Ignored, as they do not change the image: render.bvh, camera.width/height (--size wins),
+names and comments.
+
+What is left of the difference (bench/povray/ at 1920x1080: RMSE 1.4e-4 to 4.8e-4):
+- POV-Ray writes EXR as half floats: rounding alone gives an RMSE of 1.2e-4 to 1.4e-4
+  on these scenes (illum's own image rounded to half, against itself);
+- a pixel whose ray passes within float rounding of an edge (a spot's cone, a checker
+  cell, also through glass) can fall on either side: illum shades in float, POV-Ray in
+  double. One such pixel in each of three scenes, up to 0.7 in one channel; the 2e-3
+  threshold allows about 30.
+Not exercised by these scenes, and so not refused: at render.maxDepth illum blends what
+a ray leaving the scene sees where POV-Ray returns black, and a transmitted ray with
+ior 1 counts a level in illum but not in POV-Ray; paths that deep differ.
+
+Every illum process first loads Debian's OpenImageIO with its ~250 dependent libraries
+(GDAL, OpenCV, gdcm, ...): about 0.4 s of CPU before main(), the same for `illum --help`.
+The script times `illum --help` too, so that this fixed cost can be read off the ratio.
 """
 
 import argparse
