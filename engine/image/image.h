@@ -1,11 +1,12 @@
 #pragma once
 // A float RGB image in linear intensity, row 0 at the top. Clamping and quantizing
-// happen only when writing (image_io.cpp).
+// happen only when writing (image_io.cpp). Large images live on huge pages.
 
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "engine/core/huge_pages.h"
 #include "engine/math/types.h"
 
 namespace illum {
@@ -22,11 +23,12 @@ class Image {
     const Color& at(int x, int y) const {
         return pixels_[size_t(y) * size_t(width_) + size_t(x)];
     }
-    const std::vector<Color>& pixels() const { return pixels_; }
+    using Pixels = std::vector<Color, HugePageAllocator<Color>>;
+    const Pixels& pixels() const { return pixels_; }
 
   private:
     int width_ = 0, height_ = 0;
-    std::vector<Color> pixels_;
+    Pixels pixels_;
 };
 
 // Key-value strings stored in the output file's metadata ("illum:scene", ...).

@@ -103,8 +103,11 @@ void forRows(int height, int threads, Body body) {
 }
 
 template <typename Code>
-std::vector<Code> quantize(const Image& image, int threads) {
-    std::vector<Code> codes(image.pixels().size() * 3);
+using Codes = std::vector<Code, HugePageAllocator<Code>>;
+
+template <typename Code>
+Codes<Code> quantize(const Image& image, int threads) {
+    Codes<Code> codes(image.pixels().size() * 3);
     int width = image.width();
     forRows(image.height(), threads, [&](const tbb::blocked_range<int>& rows) {
         for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -287,8 +290,8 @@ void writeImage(const std::string& path, const Image& image,
                      ExrSettings{options.exrCompression, bits == 16, options.threads});
             return;
         }
-        std::vector<uint8_t> codes8;
-        std::vector<uint16_t> codes16;
+        Codes<uint8_t> codes8;
+        Codes<uint16_t> codes16;
         QuantizedPixels pixels{image.width(), image.height(), 3, bits, nullptr};
         if (bits == 16) {
             codes16 = quantize<uint16_t>(image, options.threads);
