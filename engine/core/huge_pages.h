@@ -29,8 +29,8 @@ struct HugePageAllocator {
 
     T* allocate(size_t count) {
         if (!isLarge(count)) return std::allocator<T>().allocate(count);
-        size_t bytes = (count * sizeof(T) + kHugePageBytes - 1) / kHugePageBytes *
-                       kHugePageBytes;
+        size_t bytes =
+            (count * sizeof(T) + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
         void* memory = std::aligned_alloc(kHugePageBytes, bytes);
         if (!memory) throw std::bad_alloc();
         ::madvise(memory, bytes, MADV_HUGEPAGE);

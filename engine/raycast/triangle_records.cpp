@@ -50,7 +50,8 @@ std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
 ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t>& order,
                             uint32_t firstTriangleId,
                             const std::vector<uint8_t>& thinSheets) {
-    ShadingMesh shading{&mesh, std::vector<TriangleRecord>(order.size())};
+    ShadingMesh shading{&mesh, {}};
+    shading.records.resize(order.size());
     tbb::parallel_for(size_t(0), order.size(), [&](size_t i) {
         const glm::uvec3& t = mesh.triangles[order[i]];
         shading.records[i] =

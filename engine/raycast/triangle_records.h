@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/core/huge_pages.h"
 #include "engine/math/types.h"
 #include "engine/scene/mesh.h"
 
@@ -25,7 +26,8 @@ static_assert(sizeof(TriangleRecord) == 64, "one cache line per triangle");
 
 struct ShadingMesh {
     const TriangleMesh* mesh = nullptr;
-    std::vector<TriangleRecord> records;  // indexed by Embree's primID
+    // Indexed by Embree's primID; 22 MB for the conference room, hence huge pages.
+    std::vector<TriangleRecord, HugePageAllocator<TriangleRecord>> records;
 };
 
 // The mesh's triangle indices sorted by the Morton code of their centroids.

@@ -72,18 +72,39 @@ uintmax_t checkedFileSize(const ObjSource& source) {
     return size;
 }
 
-std::string readGzipText(const ObjSource& source) {
+// The uncompressed size a gzip file states in its last four bytes (modulo 2^32; only a
+// hint for reserving).
+size_t statedGzipSize(const std::string& path, uintmax_t compressedSize) {
+    if (compressedSize < 18) return 0;
+    std::ifstream in(path, std::ios::binary);
+    unsigned char trailer[4] = {};
+    in.seekg(std::streamoff(compressedSize - 4));
+    if (!in.read(reinterpret_cast<char*>(trailer), 4)) return 0;
+    return size_t(trailer[0]) | size_t(trailer[1]) << 8 | size_t(trailer[2]) << 16 |
+           size_t(trailer[3]) << 24;
+}
+
+std::string readGzipText(const ObjSource& source, uintmax_t compressedSize) {
     gzFile file = gzopen(source.path.c_str(), "rb");
     if (!file) source.fail("cannot open mesh file '" + source.path + "'");
+    gzbuffer(file, 1 << 18);
     std::string text;
-    std::vector<char> chunk(1 << 20);
+    // Read in place, into room reserved for the stated size and one chunk more (the last
+    // read asks for a whole chunk): no copies.
+    constexpr size_t kChunk = size_t(1) << 20;
+    text.reserve(std::min<size_t>(statedGzipSize(source.path, compressedSize) + kChunk,
+                                  size_t(kMaxObjBytes)));
     int count = 0;
-    while ((count = gzread(file, chunk.data(), unsigned(chunk.size()))) > 0) {
-        if (text.size() + size_t(count) > kMaxObjBytes) {
+    for (;;) {
+        size_t used = text.size();
+        text.resize(used + kChunk);
+        count = gzread(file, text.data() + used, unsigned(kChunk));
+        text.resize(used + size_t(std::max(count, 0)));
+        if (count <= 0) break;
+        if (text.size() > kMaxObjBytes) {
             gzclose(file);
             source.fail("mesh file decompresses to more than 2 GiB");
         }
-        text.append(chunk.data(), size_t(count));
     }
     int status = Z_OK;
     std::string message = gzerror(file, &status);
@@ -96,7 +117,7 @@ std::string readGzipText(const ObjSource& source) {
 
 std::string readObjText(const ObjSource& source) {
     uintmax_t size = checkedFileSize(source);
-    if (isGzip(source.path)) return readGzipText(source);
+    if (isGzip(source.path)) return readGzipText(source, size);
     std::ifstream in(source.path, std::ios::binary);
     std::string text(size_t(size), '\0');
     if (!in.read(text.data(), std::streamsize(size))) {
@@ -167,9 +188,19 @@ std::string trimmed(std::string text) {
 }
 
 // tinyobj on `text`, with `mtlReader` for `mtllib` (nullptr: mtllib is skipped).
+// A read-only stream over text held elsewhere (std::istringstream would copy it).
+class TextViewBuffer : public std::streambuf {
+  public:
+    explicit TextViewBuffer(const std::string& text) {
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
+
 void parseObjText(const ObjSource& source, const std::string& text,
                   tinyobj::MaterialReader* mtlReader, ObjData& obj) {
-    std::istringstream stream(text);
+    TextViewBuffer buffer(text);
+    std::istream stream(&buffer);
     std::string error;
     bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &obj.warnings,
                                &error, &stream, mtlReader, /*triangulate=*/true,
