@@ -23,8 +23,8 @@ void* allocate(std::size_t bytes) {
         if (void* memory = std::malloc(bytes ? bytes : 1)) return memory;
         throw std::bad_alloc();
     }
-    std::size_t rounded =
-        (bytes + illum::kHugePageBytes - 1) / illum::kHugePageBytes * illum::kHugePageBytes;
+    std::size_t rounded = (bytes + illum::kHugePageBytes - 1) / illum::kHugePageBytes *
+                          illum::kHugePageBytes;
     void* memory = std::aligned_alloc(illum::kHugePageBytes, rounded);
     if (!memory) throw std::bad_alloc();
     ::madvise(memory, rounded, MADV_HUGEPAGE);
@@ -50,6 +50,8 @@ void operator delete[](void* memory) noexcept { std::free(memory); }
 void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
 void operator delete[](void* memory, std::size_t) noexcept { std::free(memory); }
 void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
-void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete[](void* memory, const std::nothrow_t&) noexcept {
+    std::free(memory);
+}
 
 #endif

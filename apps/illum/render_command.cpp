@@ -99,6 +99,20 @@ std::string summaryLine(const RenderStats& stats, bool raster) {
     return line + "), " + rate;
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+// The rest of the process's work, for the summary: reading the scene and its meshes,
+// and writing the image.
+std::string wholeProcessPart(double loadSeconds, double writeSeconds) {
+    char text[96];
+    std::snprintf(text, sizeof text, "; scene %.1f ms, image %.1f ms", loadSeconds * 1e3,
+                  writeSeconds * 1e3);
+    return text;
+}
+
 // A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
 class ProgressBar {
   public:
@@ -136,7 +150,9 @@ int runRender(const SceneCommand& command) {
     if (!command.diagnosticsPath.empty()) checkNamedChannelsPath(command.diagnosticsPath);
     if (!command.idsPath.empty()) checkNamedChannelsPath(command.idsPath);
     bool raster = command.renderer == "raster";
+    auto loadStart = std::chrono::steady_clock::now();
     Scene scene = loadScene(command);
+    double loadSeconds = secondsSince(loadStart);
 
     ProgressBar progressBar;
     RenderOptions options;
@@ -169,7 +185,9 @@ int runRender(const SceneCommand& command) {
                                                       raster ? "raster interpolation=" +
                                                                    command.interpolation
                                                              : "raycast")));
+    auto writeStart = std::chrono::steady_clock::now();
     writeImage(command.outputPath, result.image, writeOptions);
+    double writeSeconds = secondsSince(writeStart);
     if (options.diagnostics)
         writeDiagnostics(command.diagnosticsPath, result, writeOptions.metadata);
     if (raster && !command.diagnosticsPath.empty()) {
@@ -181,7 +199,9 @@ int runRender(const SceneCommand& command) {
 
     if (!command.quiet) {
         std::fprintf(stderr, "illum: %s -> %s\n",
-                     summaryLine(result.stats, raster).c_str(),
+                     (summaryLine(result.stats, raster) +
+                      wholeProcessPart(loadSeconds, writeSeconds))
+                         .c_str(),
                      command.outputPath.c_str());
     }
     const RenderStats& stats = result.stats;

@@ -26,6 +26,32 @@ check "exr written" test -s "$work/out.exr"
 "$illum" render "$scene" -o "$work/out16.tif" --width 8 --height 8 --bit-depth 16 -q
 check "16-bit tiff written" test -s "$work/out16.tif"
 
+# Output encodings: EXR compression and half, PNG's level; same pixels where lossless.
+"$illum" render "$scene" -o "$work/none.exr" --width 64 --height 36 -q
+"$illum" render "$scene" -o "$work/zip.exr" --width 64 --height 36 --exr-compression zip -q
+check "zip exr written" test -s "$work/zip.exr"
+check "zip exr smaller than none" test "$(stat -c %s "$work/zip.exr")" -lt "$(stat -c %s "$work/none.exr")"
+"$illum" render "$scene" -o "$work/half.exr" --width 64 --height 36 --bit-depth 16 -q
+check "half exr smaller than float" test "$(stat -c %s "$work/half.exr")" -lt "$(stat -c %s "$work/none.exr")"
+if command -v idiff > /dev/null; then
+    check "zip exr holds the same floats" idiff -q -fail 0 -warn 0 "$work/none.exr" "$work/zip.exr"
+    check "half exr within half precision" idiff -q -fail 0.002 -warn 0.002 "$work/none.exr" "$work/half.exr"
+    check "half exr is stored as half" sh -c "oiiotool --info '$work/half.exr' | grep -q half"
+fi
+"$illum" render "$scene" -o "$work/level0.png" --width 64 --height 36 --png-level 0 -q
+"$illum" render "$scene" -o "$work/level9.png" --width 64 --height 36 --png-level 9 -q
+check "png level 9 smaller than 0" test "$(stat -c %s "$work/level9.png")" -lt "$(stat -c %s "$work/level0.png")"
+if command -v idiff > /dev/null; then
+    check "png levels hold the same codes" idiff -q -fail 0 -warn 0 "$work/level0.png" "$work/level9.png"
+fi
+"$illum" render "$scene" -o "$work/deep.png" --bit-depth 32 2> "$work/deep.log"
+check "32-bit png refused" test $? -eq 1
+check "32-bit png explained" grep -q "deep.png: --bit-depth: expected 8 or 16, got 32" "$work/deep.log"
+check "32-bit png writes nothing" test ! -e "$work/deep.png"
+"$illum" render "$scene" -o "$work/x.exr" --exr-compression lzma 2> "$work/lzma.log"
+check "unknown exr compression refused" test $? -ne 0
+check "unknown exr compression explained" grep -q "exr-compression" "$work/lzma.log"
+
 # Bad input: exit 1, a message naming file and field, and no output file.
 bad="$source/tests/bad_scenes/negative_shininess.json"
 "$illum" render "$bad" -o "$work/bad.png" 2> "$work/bad.log"
@@ -107,7 +133,9 @@ read -r total primary secondary <<< "$counts"
 check "summary counts 768 primary rays" test "${primary:-0}" -eq 768
 check "summary counts secondary rays" test "${secondary:-0}" -gt 0
 check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primary:-0} + ${secondary:-0} ))
-check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s -> " "$work/small.log"
+check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s; " "$work/small.log"
+check "summary times the scene and the image" \
+    grep -qE "Mrays/s; scene [0-9.]+ ms, image [0-9.]+ ms -> " "$work/small.log"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
     for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples; do
