@@ -5,6 +5,8 @@
 // renames. Failures throw Error naming `file`.
 
 #include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,16 @@ StoredImage readTiff(const std::string& file);
 void writeJpeg(const std::string& file, const QuantizedPixels& pixels,
                const ImageMetadata& metadata, int quality);
 StoredImage readJpeg(const std::string& file);
+
+// A C FILE for the C libraries, closed when dropped; openFile throws Error naming `file`
+// if it cannot be opened. closeWritten closes a written file and throws if any write
+// or the close failed.
+struct FileCloser {
+    void operator()(std::FILE* file) const { std::fclose(file); }
+};
+using FilePointer = std::unique_ptr<std::FILE, FileCloser>;
+FilePointer openFile(const std::string& file, const char* mode);
+void closeWritten(FilePointer handle, const std::string& file);
 
 // "key=value; key=value", for the formats that keep one description string.
 std::string describeMetadata(const ImageMetadata& metadata);

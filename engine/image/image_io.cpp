@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -365,6 +367,19 @@ std::vector<std::string> readChannelNames(const std::string& path) {
 
 ImageMetadata readImageMetadata(const std::string& path) {
     return readStored(path).metadata;
+}
+
+FilePointer openFile(const std::string& file, const char* mode) {
+    FilePointer handle(std::fopen(file.c_str(), mode));
+    if (!handle) throw Error(file + ": cannot open: " + std::strerror(errno));
+    return handle;
+}
+
+void closeWritten(FilePointer handle, const std::string& file) {
+    std::FILE* raw = handle.release();
+    bool failed = std::ferror(raw) != 0;
+    if (std::fclose(raw) != 0 || failed)
+        throw Error(file + ": write failed: " + std::strerror(errno));
 }
 
 std::string describeMetadata(const ImageMetadata& metadata) {

@@ -40,17 +40,6 @@ void keepJpegWarning(j_common_ptr info, int level) {
         errors->manager.format_message(info, errors->message);
 }
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using FilePointer = std::unique_ptr<std::FILE, FileCloser>;
-
-FilePointer openFile(const std::string& file, const char* mode) {
-    FilePointer handle(std::fopen(file.c_str(), mode));
-    if (!handle) throw Error(file + ": cannot open: " + std::strerror(errno));
-    return handle;
-}
-
 bool writeJpegStream(std::FILE* file, const QuantizedPixels& pixels, const char* comment,
                      int quality, JpegErrors& errors) {
     jpeg_compress_struct info;
@@ -134,9 +123,7 @@ void writeJpeg(const std::string& file, const QuantizedPixels& pixels,
     JpegErrors errors{};
     if (!writeJpegStream(handle.get(), pixels, comment.c_str(), quality, errors))
         throw Error(file + ": " + errors.message);
-    std::FILE* raw = handle.release();
-    if (std::ferror(raw) || std::fclose(raw) != 0)
-        throw Error(file + ": write failed: " + std::strerror(errno));
+    closeWritten(std::move(handle), file);
 }
 
 StoredImage readJpeg(const std::string& file) {

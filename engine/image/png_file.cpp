@@ -17,11 +17,6 @@ namespace illum {
 
 namespace {
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using FilePointer = std::unique_ptr<std::FILE, FileCloser>;
-
 // libpng's error callback: keeps the message, then returns to the setjmp.
 void keepErrorAndJump(png_structp png, png_const_charp message) {
     auto* kept = static_cast<char*>(png_get_error_ptr(png));
@@ -120,14 +115,6 @@ bool readPngStream(const PngRead& read, char* message) {
     return true;
 }
 
-FilePointer openFile(const std::string& file, const char* mode) {
-    FilePointer handle(std::fopen(file.c_str(), mode));
-    if (!handle) {
-        throw Error(file + ": cannot open: " + std::strerror(errno));
-    }
-    return handle;
-}
-
 }  // namespace
 
 void writePng(const std::string& file, const QuantizedPixels& pixels,
@@ -161,10 +148,7 @@ void writePng(const std::string& file, const QuantizedPixels& pixels,
                         message)) {
         throw Error(file + ": " + (*message ? message : "libpng failed"));
     }
-    std::FILE* raw = handle.release();
-    if (std::ferror(raw) || std::fclose(raw) != 0) {
-        throw Error(file + ": write failed: " + std::strerror(errno));
-    }
+    closeWritten(std::move(handle), file);
 }
 
 StoredImage readPng(const std::string& file) {

@@ -34,13 +34,6 @@ Image testImage(int width, int height) {
     return image;
 }
 
-std::string freshOutput(const std::string& name) {
-    std::filesystem::create_directories(ILLUM_TEST_OUTPUT_DIR);
-    std::string path = testing::outputPath(name);
-    std::filesystem::remove(path);
-    return path;
-}
-
 struct OiioImage {
     int width = 0, height = 0, channels = 0;
     std::vector<float> values;
@@ -108,7 +101,7 @@ TEST(ImageFiles, QuantizedFormatsReadTheSameByOpenImageIO) {
     for (Case c :
          {Case{"q8.png", 8, 0.0}, Case{"q16.png", 16, 0.0}, Case{"q8.tif", 8, 0.0},
           Case{"q16.tif", 16, 0.0}, Case{"q8.jpg", 8, 0.0}}) {
-        std::string path = freshOutput(c.name);
+        std::string path = testing::freshOutputPath(c.name);
         bool lossy = std::string(c.name).ends_with(".jpg");
         // JPEG halves the chroma resolution: a smooth card for it.
         const Image& image = lossy ? smooth : busy;
@@ -137,7 +130,7 @@ TEST(ImageFiles, QuantizedFormatsReadTheSameByOpenImageIO) {
         }
         if (lossy) {
             // No worse than OpenImageIO's own JPEG of the same codes.
-            std::string theirsPath = freshOutput("oiio.jpg");
+            std::string theirsPath = testing::freshOutputPath("oiio.jpg");
             auto output = OIIO::ImageOutput::create(theirsPath);
             ASSERT_TRUE(output);
             ASSERT_TRUE(output->open(theirsPath,
@@ -161,7 +154,7 @@ TEST(ImageFiles, QuantizedFormatsReadTheSameByOpenImageIO) {
 }
 
 TEST(ImageFiles, PngSaysItIsSrgbAndKeepsItsText) {
-    std::string path = freshOutput("srgb.png");
+    std::string path = testing::freshOutputPath("srgb.png");
     writeImage(path, testImage(4, 4), WriteOptions{0, {{"illum:settings", "spp=4 a=b"}}});
     OiioImage theirs = readWithOiio(path);
     EXPECT_EQ(theirs.metadata["oiio:ColorSpace"], "sRGB");
@@ -177,7 +170,7 @@ TEST(ImageFiles, ExrCompressionsAreLosslessExceptDwa) {
           ExrCompression::Zip, ExrCompression::Piz, ExrCompression::Dwaa,
           ExrCompression::Dwab}) {
         std::string name = "c" + std::to_string(int(compression)) + ".exr";
-        std::string path = freshOutput(name);
+        std::string path = testing::freshOutputPath(name);
         WriteOptions options{0, {{"illum:scene", "x.json"}}};
         options.exrCompression = compression;
         writeImage(path, image, options);
@@ -212,7 +205,7 @@ TEST(ImageFiles, ExrCompressionsAreLosslessExceptDwa) {
 
 TEST(ImageFiles, HalfExrIsWithinHalfPrecisionAndFinite) {
     Image image = testImage(16, 8);
-    std::string path = freshOutput("half.exr");
+    std::string path = testing::freshOutputPath("half.exr");
     writeImage(path, image, WriteOptions{16, {}});
     Image stored = readImage(path);
     for (int y = 0; y < 8; ++y) {
@@ -242,7 +235,7 @@ TEST(ImageFiles, ReadsWhatOthersWrite) {
     std::vector<float> grey(6 * 4);
     for (size_t i = 0; i < grey.size(); ++i) grey[i] = float(i) / float(grey.size() - 1);
     {
-        std::string path = freshOutput("grey.png");
+        std::string path = testing::freshOutputPath("grey.png");
         auto output = OIIO::ImageOutput::create(path);
         ASSERT_TRUE(output);
         OIIO::ImageSpec spec(6, 4, 1, OIIO::TypeDesc::UINT8);
@@ -256,7 +249,7 @@ TEST(ImageFiles, ReadsWhatOthersWrite) {
         EXPECT_NEAR(image.at(2, 1).r, grey[8], 0.5f / 255.0f);
     }
     {
-        std::string path = freshOutput("rgba.png");
+        std::string path = testing::freshOutputPath("rgba.png");
         auto output = OIIO::ImageOutput::create(path);
         OIIO::ImageSpec spec(2, 1, 4, OIIO::TypeDesc::UINT16);
         ASSERT_TRUE(output->open(path, spec));
@@ -272,7 +265,7 @@ TEST(ImageFiles, ReadsWhatOthersWrite) {
         EXPECT_EQ(names.size(), 4u);
     }
     {
-        std::string path = freshOutput("extra.exr");
+        std::string path = testing::freshOutputPath("extra.exr");
         auto output = OIIO::ImageOutput::create(path);
         OIIO::ImageSpec spec(2, 1, 4, OIIO::TypeDesc::FLOAT);
         spec.channelnames = {"A", "B", "G", "R"};
@@ -289,7 +282,7 @@ TEST(ImageFiles, ReadsWhatOthersWrite) {
 TEST(ImageFiles, CorruptOrMissingFilesAreErrorsNamingTheFile) {
     Image image = testImage(32, 32);
     for (const char* name : {"cut.png", "cut.exr", "cut.tif", "cut.jpg"}) {
-        std::string path = freshOutput(name);
+        std::string path = testing::freshOutputPath(name);
         writeImage(path, image, {});
         uintmax_t size = std::filesystem::file_size(path);
         std::filesystem::resize_file(path, size / 2);
@@ -304,15 +297,15 @@ TEST(ImageFiles, CorruptOrMissingFilesAreErrorsNamingTheFile) {
         std::filesystem::remove(path);
         EXPECT_THROW(readImage(path), Error) << name;
     }
-    EXPECT_THROW(readImage(freshOutput("x.bmp")), Error);
+    EXPECT_THROW(readImage(testing::freshOutputPath("x.bmp")), Error);
 }
 
 TEST(ImageFiles, ExrBitDepthsAreFloatOrHalf) {
     EXPECT_EQ(bitsPerChannelFor("a.exr", 0), 32);
     EXPECT_EQ(bitsPerChannelFor("a.png", 0), 8);
-    EXPECT_THROW(checkOutputPath(freshOutput("x.exr"), 8), Error);
-    EXPECT_THROW(checkOutputPath(freshOutput("x.png"), 32), Error);
-    EXPECT_NO_THROW(checkOutputPath(freshOutput("x.exr"), 16));
+    EXPECT_THROW(checkOutputPath(testing::freshOutputPath("x.exr"), 8), Error);
+    EXPECT_THROW(checkOutputPath(testing::freshOutputPath("x.png"), 32), Error);
+    EXPECT_NO_THROW(checkOutputPath(testing::freshOutputPath("x.exr"), 16));
 }
 
 TEST(Compose, LabelsAreDrawnOverTheStripAndPanelsCopied) {

@@ -26,13 +26,6 @@ Image gradient(int width, int height) {
     return image;
 }
 
-std::string freshOutput(const std::string& name) {
-    std::filesystem::create_directories(ILLUM_TEST_OUTPUT_DIR);
-    std::string path = testing::outputPath(name);
-    std::filesystem::remove(path);
-    return path;
-}
-
 TEST(Srgb, TransferFunctionRoundTripsAndHitsKnownValues) {
     EXPECT_FLOAT_EQ(linearToSrgb(0.0f), 0.0f);
     EXPECT_FLOAT_EQ(linearToSrgb(1.0f), 1.0f);
@@ -44,7 +37,7 @@ TEST(Srgb, TransferFunctionRoundTripsAndHitsKnownValues) {
 }
 
 TEST(ImageIo, PngIsSrgbEncodedEightBit) {
-    std::string path = freshOutput("gradient8.png");
+    std::string path = testing::freshOutputPath("gradient8.png");
     Image image = gradient(16, 8);
     writeImage(path, image, {});
     Image stored = readImage(path);
@@ -56,8 +49,8 @@ TEST(ImageIo, PngIsSrgbEncodedEightBit) {
 }
 
 TEST(ImageIo, SixteenBitPngKeepsFinerSteps) {
-    std::string path8 = freshOutput("gradient8b.png"),
-                path16 = freshOutput("gradient16.tif");
+    std::string path8 = testing::freshOutputPath("gradient8b.png"),
+                path16 = testing::freshOutputPath("gradient16.tif");
     Image image = gradient(64, 4);
     writeImage(path8, image, WriteOptions{8, {}});
     writeImage(path16, image, WriteOptions{16, {}});
@@ -76,7 +69,7 @@ TEST(ImageIo, SixteenBitPngKeepsFinerSteps) {
 }
 
 TEST(ImageIo, ExrKeepsLinearFloat) {
-    std::string path = freshOutput("linear.exr");
+    std::string path = testing::freshOutputPath("linear.exr");
     Image image = gradient(8, 8);
     image.at(3, 3) = Color(12.5f, 0.001f, 100.0f);  // beyond display range
     writeImage(path, image, {});
@@ -87,7 +80,7 @@ TEST(ImageIo, ExrKeepsLinearFloat) {
 
 TEST(ImageIo, MetadataIsStored) {
     for (const char* name : {"meta.png", "meta.exr"}) {
-        std::string path = freshOutput(name);
+        std::string path = testing::freshOutputPath(name);
         writeImage(path, gradient(4, 4),
                    WriteOptions{0,
                                 {{"illum:scene", "scenes/x.json"},
@@ -100,7 +93,7 @@ TEST(ImageIo, MetadataIsStored) {
 }
 
 TEST(ImageIo, TiffKeepsMetadataInItsDescription) {
-    std::string path = freshOutput("meta.tif");
+    std::string path = testing::freshOutputPath("meta.tif");
     writeImage(path, gradient(4, 4), WriteOptions{16, {{"illum:scene", "a.json"}}});
     std::string description;
     for (const auto& [key, value] : readImageMetadata(path)) {
@@ -110,22 +103,22 @@ TEST(ImageIo, TiffKeepsMetadataInItsDescription) {
 }
 
 TEST(ImageIo, UnknownExtensionIsAnErrorAndWritesNothing) {
-    std::string path = freshOutput("picture.bmpx");
+    std::string path = testing::freshOutputPath("picture.bmpx");
     EXPECT_THROW(writeImage(path, gradient(4, 4), {}), Error);
     EXPECT_FALSE(std::filesystem::exists(path));
-    EXPECT_THROW(checkOutputPath(freshOutput("x.jpg"), 16), Error);
-    EXPECT_THROW(checkOutputPath(freshOutput("x.png"), 12), Error);
+    EXPECT_THROW(checkOutputPath(testing::freshOutputPath("x.jpg"), 16), Error);
+    EXPECT_THROW(checkOutputPath(testing::freshOutputPath("x.png"), 12), Error);
 }
 
 TEST(ImageIo, FailedWriteLeavesNoFileOrTemporary) {
-    std::string directory = freshOutput("no-such-dir");
+    std::string directory = testing::freshOutputPath("no-such-dir");
     std::string path = directory + "/out.png";
     EXPECT_THROW(writeImage(path, gradient(4, 4), {}), Error);
     EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST(ImageIo, NonFiniteValuesNeverReachAFile) {
-    std::string path = freshOutput("nan.png");
+    std::string path = testing::freshOutputPath("nan.png");
     Image image(2, 1);
     image.at(0, 0) = Color(std::numeric_limits<float>::quiet_NaN(), 1.0f, -1.0f);
     image.at(1, 0) = Color(std::numeric_limits<float>::infinity());
@@ -136,13 +129,14 @@ TEST(ImageIo, NonFiniteValuesNeverReachAFile) {
 }
 
 TEST(ImageIo, NamedChannelsRoundTrip) {
-    std::string path = freshOutput("channels.exr");
+    std::string path = testing::freshOutputPath("channels.exr");
     writeNamedChannels(path, 2, 1, {"secondaryRays", "depthCutoffs"}, {1, 2, 3, 4},
                        {{"illum:scene", "a.json"}});
     std::vector<std::string> names = readChannelNames(path);
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"depthCutoffs", "secondaryRays"}));
-    EXPECT_THROW(writeNamedChannels(freshOutput("channels.png"), 1, 1, {"a"}, {0}, {}),
+    EXPECT_THROW(writeNamedChannels(testing::freshOutputPath("channels.png"), 1, 1, {"a"},
+                                    {0}, {}),
                  Error);
 }
 
