@@ -28,6 +28,8 @@ gtest_discover_tests(illum_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 if(TARGET illum_cli)
     add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
+    add_test(NAME installed_copy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed_test.sh
+             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
 # bench/povray_compare.py: one scene converted to POV-Ray SDL, rendered by both at 32x18
