@@ -20,6 +20,9 @@
 
 namespace illum {
 
+// Pixels are read as packed floats, three per pixel.
+static_assert(sizeof(Color) == 3 * sizeof(float));
+
 namespace {
 
 constexpr int kJpegQuality = 98;  // near-lossless: compare renders in PNG or EXR
@@ -107,27 +110,6 @@ void forRows(int height, int threads, Body body) {
 template <typename Code>
 using Codes = std::vector<Code, HugePageAllocator<Code>>;
 
-template <typename Code>
-Codes<Code> quantize(const Image& image, int threads) {
-    Codes<Code> codes(image.pixels().size() * 3);
-    int width = image.width();
-    forRows(image.height(), threads, [&](const tbb::blocked_range<int>& rows) {
-        for (int y = rows.begin(); y < rows.end(); ++y) {
-            const Color* pixel = &image.pixels()[size_t(y) * size_t(width)];
-            Code* out = &codes[size_t(y) * size_t(width) * 3];
-            for (int i = 0; i < width * 3; ++i) {
-                float value = pixel[i / 3][i % 3];
-                if constexpr (sizeof(Code) == 1) {
-                    out[i] = srgbCode8(value);
-                } else {
-                    out[i] = Code(std::lround(linearToSrgb(value) * 65535.0f));
-                }
-            }
-        }
-    });
-    return codes;
-}
-
 // The 8-bit sRGB codes by table: code k starts at the linear value kStarts[k], the
 // smallest float whose formula code is k (found by bisection over float bit patterns);
 // kBuckets[b] holds the code at the bottom of the bucket of floats whose bits >> 16
@@ -162,18 +144,45 @@ struct Srgb8Table {
             buckets[bucket] = uint8_t(code);
         }
     }
+
+    uint8_t code(float linear) const {
+        float v = std::clamp(linear, 0.0f, 1.0f);
+        if (!(v == v)) v = 0.0f;  // NaN never reaches a file
+        int code = buckets[std::bit_cast<uint32_t>(v) >> 16];
+        while (v >= starts[size_t(code) + 1]) ++code;
+        return uint8_t(code);
+    }
 };
+
+const Srgb8Table& srgb8Table() {
+    static const Srgb8Table table;
+    return table;
+}
+
+template <typename Code>
+Codes<Code> quantize(const Image& image, int threads) {
+    Codes<Code> codes(image.pixels().size() * 3);
+    int width = image.width();
+    const Srgb8Table& table = srgb8Table();
+    forRows(image.height(), threads, [&](const tbb::blocked_range<int>& rows) {
+        for (int y = rows.begin(); y < rows.end(); ++y) {
+            const float* value = &image.pixels()[size_t(y) * size_t(width)].r;
+            Code* out = &codes[size_t(y) * size_t(width) * 3];
+            for (int i = 0; i < width * 3; ++i) {
+                if constexpr (sizeof(Code) == 1) {
+                    out[i] = table.code(value[i]);
+                } else {
+                    out[i] = Code(std::lround(linearToSrgb(value[i]) * 65535.0f));
+                }
+            }
+        }
+    });
+    return codes;
+}
 
 }  // namespace
 
-uint8_t srgbCode8(float linear) {
-    static const Srgb8Table table;
-    float v = std::clamp(linear, 0.0f, 1.0f);
-    if (!(v == v)) v = 0.0f;  // NaN never reaches a file
-    int code = table.buckets[std::bit_cast<uint32_t>(v) >> 16];
-    while (v >= table.starts[size_t(code) + 1]) ++code;
-    return uint8_t(code);
-}
+uint8_t srgbCode8(float linear) { return srgb8Table().code(linear); }
 
 float linearToSrgb(float linear) {
     float v = std::clamp(linear, 0.0f, 1.0f);
