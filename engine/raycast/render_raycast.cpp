@@ -2,6 +2,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -29,6 +30,24 @@ namespace {
 constexpr int kPacketSide = 4;  // 4x4 pixels: one RTCRayHit16
 constexpr int kPacketSize = kPacketSide * kPacketSide;
 
+// Colours per lane as structure of arrays: a Color written as three floats and read
+// back as 8 + 4 bytes stalls store-to-load forwarding.
+void setLane(ColorLanes& lanes, int lane, const Color& color) {
+    lanes.r[lane] = color.r;
+    lanes.g[lane] = color.g;
+    lanes.b[lane] = color.b;
+}
+
+void addLane(ColorLanes& lanes, int lane, const Color& color) {
+    lanes.r[lane] += color.r;
+    lanes.g[lane] += color.g;
+    lanes.b[lane] += color.b;
+}
+
+Color laneColor(const ColorLanes& lanes, int lane) {
+    return Color(lanes.r[lane], lanes.g[lane], lanes.b[lane]);
+}
+
 template <uint32_t Features>
 struct TileRenderer {
     const Scene& scene;
@@ -43,23 +62,35 @@ struct TileRenderer {
     // whether any transmission or fog pass runs.
     bool phongMeshes = surface.shading == ShadingMode::Phong;
     bool transmissionPasses = transmission.anyWork();
+    // Whether anything counts per lane: flat or Gouraud hits, shadow rays, strip samples,
+    // transmission passes. Else the lanes' counters stay 0 and are not reset per packet.
+    bool countsPaths = !phongMeshes || surface.shadows != nullptr ||
+                       !scene.strips.empty() || transmissionPasses;
 
     // Renders the tile; returns its path counters' totals.
     PathCounters renderTile(const Tile& tile, RenderResult& result) const {
         PathCounters totals;
+        PathCounters counters[kPacketSize];
         for (int py = tile.y0; py < tile.y1; py += kPacketSide) {
             for (int px = tile.x0; px < tile.x1; px += kPacketSide) {
-                totals += renderPacket(px, py, std::min(px + kPacketSide, tile.x1),
-                                       std::min(py + kPacketSide, tile.y1), result);
+                if (countsPaths)
+                    std::fill(counters, counters + kPacketSize, PathCounters{});
+                renderPacket(px, py, std::min(px + kPacketSide, tile.x1),
+                             std::min(py + kPacketSide, tile.y1), counters, result);
+                // Lanes outside the image count nothing.
+                if (countsPaths) {
+                    for (const PathCounters& lane : counters) totals += lane;
+                }
             }
         }
         return totals;
     }
 
-    PathCounters renderPacket(int x0, int y0, int x1, int y1,
-                              RenderResult& result) const {
-        Color sums[kPacketSize] = {};
-        PathCounters counters[kPacketSize];
+    // Renders the 4x4 block at (x0, y0) clipped to (x1, y1), adding each lane's path
+    // counts to `counters`.
+    void renderPacket(int x0, int y0, int x1, int y1, PathCounters* counters,
+                      RenderResult& result) const {
+        ColorLanes sums{};
         int samples = samplesPerAxis * samplesPerAxis;
         for (int sample = 0; sample < samples; ++sample) {
             alignas(64) RTCRayHit16 packet;
@@ -79,23 +110,27 @@ struct TileRenderer {
             recordIds(packet, valid, x0, y0, result);
         }
         float weight = 1.0f / float(samples);
-        PathCounters totals;
-        for (int lane = 0; lane < kPacketSize; ++lane) {
-            int x = x0 + lane % kPacketSide, y = y0 + lane / kPacketSide;
-            if (x >= x1 || y >= y1) continue;
-            Color pixel = sums[lane] * weight;
-            if (!std::isfinite(pixel.r + pixel.g + pixel.b)) {
-                pixel = Color(0.0f);
-                nonFinitePixels.fetch_add(1, std::memory_order_relaxed);
-            }
-            result.image.at(x, y) = pixel;
-            totals += counters[lane];
-            if (!result.diagnostics.empty()) {
-                result.diagnostics[size_t(y) * size_t(result.image.width()) + size_t(x)] =
-                    counters[lane];
+        for (int y = y0; y < y1; ++y) {
+            Color* row = &result.image.at(x0, y);
+            for (int x = x0; x < x1; ++x) {
+                int lane = (y - y0) * kPacketSide + (x - x0);
+                Color pixel = laneColor(sums, lane) * weight;
+                if (!std::isfinite(pixel.r + pixel.g + pixel.b)) {
+                    pixel = Color(0.0f);
+                    nonFinitePixels.fetch_add(1, std::memory_order_relaxed);
+                }
+                row[x - x0] = pixel;
             }
         }
-        return totals;
+        if (!result.diagnostics.empty()) {
+            for (int y = y0; y < y1; ++y) {
+                for (int x = x0; x < x1; ++x) {
+                    result.diagnostics[size_t(y) * size_t(result.image.width()) +
+                                       size_t(x)] =
+                        counters[(y - y0) * kPacketSide + (x - x0)];
+                }
+            }
+        }
     }
 
     // Sorts the packet's lanes: background, per-point hits (spheres; meshes unless
@@ -105,26 +140,28 @@ struct TileRenderer {
     // the per-vertex code.
     template <bool VertexShaded>
     bool classifyLanes(const RTCRayHit16& packet, const int* valid,
-                       PacketCorners& corners, Color* reflected,
+                       PacketCorners& corners, ColorLanes& reflected,
                        PathCounters* counters) const {
         bool anyPerPoint = false;
+        reflected = ColorLanes{};
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            reflected[lane] = Color(0.0f);
             if (!valid[lane]) continue;
             uint32_t geometry = packet.hit.geomID[lane];
             if (geometry == RTC_INVALID_GEOMETRY_ID) {
-                reflected[lane] = scene.background;
+                setLane(reflected, lane, scene.background);
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             } else if (surface.isStripTube(geometry)) {
                 // Black in a path compiled without strips (the feature benchmark's).
                 if constexpr (compiledWith(Features, kStripLights))
-                    reflected[lane] = tubeEmission(surface, surfaceHit(packet, lane));
+                    setLane(reflected, lane,
+                            tubeEmission(surface, surfaceHit(packet, lane)));
             } else if constexpr (VertexShaded) {
-                reflected[lane] =
+                setLane(
+                    reflected, lane,
                     shadeSurface(surfaceHit(packet, lane), packetLaneRay(packet, lane),
-                                 surface, counters[lane]);
+                                 surface, counters[lane]));
             } else {
                 corners.setTriangle(
                     lane, packet,
@@ -139,9 +176,9 @@ struct TileRenderer {
     // meshes, spheres) gather their record into lanes and go through the vectorized
     // core together; flat and Gouraud hits are shaded one by one. Then, only where the
     // scene has transparent materials or fog, the transmission and fog passes.
-    void shadePacket(const RTCRayHit16& packet, const int* valid, Color* sums,
+    void shadePacket(const RTCRayHit16& packet, const int* valid, ColorLanes& sums,
                      PathCounters* counters) const {
-        Color reflected[kPacketSize];
+        ColorLanes reflected;
         alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
         bool anyPerPoint = false;
         if constexpr (compiledWith(Features, kVertexShading)) {
@@ -180,26 +217,32 @@ struct TileRenderer {
             if (compiledWith(Features, kStripLights))
                 countStripSamples(lanes, corners, counters);
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (!corners.active[lane]) continue;
-                reflected[lane] =
-                    Color(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
+                bool active = corners.active[lane] != 0;
+                reflected.r[lane] = active ? intensity.r[lane] : reflected.r[lane];
+                reflected.g[lane] = active ? intensity.g[lane] : reflected.g[lane];
+                reflected.b[lane] = active ? intensity.b[lane] : reflected.b[lane];
             }
         }
         constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
         if (kPasses == 0 || !transmissionPasses) {
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (valid[lane]) sums[lane] += reflected[lane];
+                bool inside = valid[lane] != 0;
+                sums.r[lane] += inside ? reflected.r[lane] : 0.0f;
+                sums.g[lane] += inside ? reflected.g[lane] : 0.0f;
+                sums.b[lane] += inside ? reflected.b[lane] : 0.0f;
             }
             return;
         }
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
             if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
-                sums[lane] += missColor(transmission, transmission.eyeMedia);
+                addLane(sums, lane, missColor(transmission, transmission.eyeMedia));
             } else {
-                sums[lane] += finishHit<kPasses>(
-                    transmission, packetLaneRay(packet, lane), surfaceHit(packet, lane),
-                    reflected[lane], transmission.eyeMedia, PathState{}, counters[lane]);
+                addLane(sums, lane,
+                        finishHit<kPasses>(
+                            transmission, packetLaneRay(packet, lane),
+                            surfaceHit(packet, lane), laneColor(reflected, lane),
+                            transmission.eyeMedia, PathState{}, counters[lane]));
             }
         }
     }
