@@ -42,49 +42,81 @@ ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, in
     }
 }
 
+namespace {
+
+// Lane i's position, N and V from the packet, its barycentrics and corner normals (c, a
+// at n[3 c + a]); inactive lanes get harmless values. Inline, for the vectorized loops.
+inline void setShadingPoint(const RTCRayHit16& packet, int i, bool active, float u,
+                            float v, const float (&n)[9], ShadingLanes& lanes) {
+    constexpr float kTiny = 1e-30f;
+    float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
+    float t = active ? packet.ray.tfar[i] : 0.0f;
+    lanes.positionX[i] = packet.ray.org_x[i] + t * dx;
+    lanes.positionY[i] = packet.ray.org_y[i] + t * dy;
+    lanes.positionZ[i] = packet.ray.org_z[i] + t * dz;
+    lanes.toViewerX[i] = -dx;
+    lanes.toViewerY[i] = -dy;
+    lanes.toViewerZ[i] = -dz;
+
+    // The face normal, towards the ray's origin.
+    float gx = active ? packet.hit.Ng_x[i] : 0.0f;
+    float gy = active ? packet.hit.Ng_y[i] : 0.0f;
+    float gz = active ? packet.hit.Ng_z[i] : 0.0f;
+    float faceLength = std::sqrt(gx * gx + gy * gy + gz * gz);
+    float faceScale =
+        (gx * dx + gy * dy + gz * dz > 0.0f ? -1.0f : 1.0f) / std::max(faceLength, kTiny);
+    gx *= faceScale;
+    gy *= faceScale;
+    gz *= faceScale;
+
+    // Lecture 07 §IX.C: the normal interpolated across the triangle.
+    float w = 1.0f - u - v;
+    float nx = w * n[0] + u * n[3] + v * n[6];
+    float ny = w * n[1] + u * n[4] + v * n[7];
+    float nz = w * n[2] + u * n[5] + v * n[8];
+    float length = std::sqrt(nx * nx + ny * ny + nz * nz);
+    bool usable = length > kTiny;
+    float scale = 1.0f / std::max(length, kTiny);
+    nx = usable ? nx * scale : gx;
+    ny = usable ? ny * scale : gy;
+    nz = usable ? nz * scale : gz;
+    float side = nx * gx + ny * gy + nz * gz < 0.0f ? -1.0f : 1.0f;
+    lanes.normalX[i] = active ? side * nx : 0.0f;
+    lanes.normalY[i] = active ? side * ny : 0.0f;
+    lanes.normalZ[i] = active ? side * nz : 0.0f;
+}
+
+}  // namespace
+
 ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
                                           const PacketCorners& __restrict corners,
                                           ShadingLanes& __restrict lanes) {
-    constexpr float kTiny = 1e-30f;
     for (int i = 0; i < kShadingLanes; ++i) {
-        bool active = corners.active[i] != 0;
-        float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i],
-              dz = packet.ray.dir_z[i];
-        float t = active ? packet.ray.tfar[i] : 0.0f;
-        lanes.positionX[i] = packet.ray.org_x[i] + t * dx;
-        lanes.positionY[i] = packet.ray.org_y[i] + t * dy;
-        lanes.positionZ[i] = packet.ray.org_z[i] + t * dz;
-        lanes.toViewerX[i] = -dx;
-        lanes.toViewerY[i] = -dy;
-        lanes.toViewerZ[i] = -dz;
+        const float n[9] = {
+            corners.normal[0][i], corners.normal[1][i], corners.normal[2][i],
+            corners.normal[3][i], corners.normal[4][i], corners.normal[5][i],
+            corners.normal[6][i], corners.normal[7][i], corners.normal[8][i]};
+        setShadingPoint(packet, i, corners.active[i] != 0, corners.u[i], corners.v[i], n,
+                        lanes);
+    }
+}
 
-        // The face normal, towards the ray's origin.
-        float gx = active ? packet.hit.Ng_x[i] : 0.0f;
-        float gy = active ? packet.hit.Ng_y[i] : 0.0f;
-        float gz = active ? packet.hit.Ng_z[i] : 0.0f;
-        float faceLength = std::sqrt(gx * gx + gy * gy + gz * gz);
-        float faceScale = (gx * dx + gy * dy + gz * dz > 0.0f ? -1.0f : 1.0f) /
-                          std::max(faceLength, kTiny);
-        gx *= faceScale;
-        gy *= faceScale;
-        gz *= faceScale;
-
-        // Lecture 07 §IX.C: the normal interpolated across the triangle.
-        float u = corners.u[i], v = corners.v[i], w = 1.0f - u - v;
-        const auto& n = corners.normal;
-        float nx = w * n[0][i] + u * n[3][i] + v * n[6][i];
-        float ny = w * n[1][i] + u * n[4][i] + v * n[7][i];
-        float nz = w * n[2][i] + u * n[5][i] + v * n[8][i];
-        float length = std::sqrt(nx * nx + ny * ny + nz * nz);
-        bool usable = length > kTiny;
-        float scale = 1.0f / std::max(length, kTiny);
-        nx = usable ? nx * scale : gx;
-        ny = usable ? ny * scale : gy;
-        nz = usable ? nz * scale : gz;
-        float side = nx * gx + ny * gy + nz * gz < 0.0f ? -1.0f : 1.0f;
-        lanes.normalX[i] = active ? side * nx : 0.0f;
-        lanes.normalY[i] = active ? side * ny : 0.0f;
-        lanes.normalZ[i] = active ? side * nz : 0.0f;
+ILLUM_VECTOR_CLONES void setMeshShadingPoints(
+    const RTCRayHit16& __restrict packet, const int* __restrict valid, uint32_t geometry,
+    const TriangleRecord* __restrict records, ShadingLanes& __restrict lanes,
+    uint32_t* __restrict materialIds, int* __restrict active) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        bool hit = (valid[i] != 0) & (packet.hit.geomID[i] == geometry);  // no branch
+        // A product, not a select: record 0 stands in for the misses, read unmasked.
+        const TriangleRecord& record = records[packet.hit.primID[i] * uint32_t(hit)];
+        const float n[9] = {
+            record.normals[0].x, record.normals[0].y, record.normals[0].z,
+            record.normals[1].x, record.normals[1].y, record.normals[1].z,
+            record.normals[2].x, record.normals[2].y, record.normals[2].z};
+        setShadingPoint(packet, i, hit, hit ? packet.hit.u[i] : 0.0f,
+                        hit ? packet.hit.v[i] : 0.0f, n, lanes);
+        materialIds[i] = record.materialId;  // a miss's is record 0's: unused
+        active[i] = hit ? 1 : 0;
     }
 }
 

@@ -172,6 +172,23 @@ struct TileRenderer {
         return anyPerPoint;
     }
 
+    // The mesh that every valid lane either hits or misses, if some lane hits one, so
+    // that the packet takes the fused pass (setMeshShadingPoints); else
+    // RTC_INVALID_GEOMETRY_ID.
+    uint32_t soleMesh(const RTCRayHit16& packet, const int* valid) const {
+        uint32_t mesh = RTC_INVALID_GEOMETRY_ID;
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            uint32_t geometry = packet.hit.geomID[lane];
+            if (!valid[lane] || geometry == RTC_INVALID_GEOMETRY_ID) continue;
+            if (mesh == RTC_INVALID_GEOMETRY_ID) {
+                mesh = geometry;
+            } else if (geometry != mesh) {
+                return RTC_INVALID_GEOMETRY_ID;
+            }
+        }
+        return mesh < surface.meshCount ? mesh : RTC_INVALID_GEOMETRY_ID;
+    }
+
     // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
     // meshes, spheres) gather their record into lanes and go through the vectorized
     // core together; flat and Gouraud hits are shaded one by one. Then, only where the
@@ -179,35 +196,51 @@ struct TileRenderer {
     void shadePacket(const RTCRayHit16& packet, const int* valid, ColorLanes& sums,
                      PathCounters* counters) const {
         ColorLanes reflected;
-        alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
-        bool anyPerPoint = false;
-        if constexpr (compiledWith(Features, kVertexShading)) {
-            if (!phongMeshes) {
-                anyPerPoint =
-                    classifyLanes<true>(packet, valid, corners, reflected, counters);
+        ShadingLanes lanes;
+        alignas(64) int active[kPacketSize];  // per-point hits
+        uint32_t mesh = phongMeshes ? soleMesh(packet, valid) : RTC_INVALID_GEOMETRY_ID;
+        bool anyPerPoint = mesh != RTC_INVALID_GEOMETRY_ID;
+        if (anyPerPoint) {  // the common case: one mesh's hits, and misses
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                bool background = valid[lane] != 0 &&
+                                  packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID;
+                setLane(reflected, lane, background ? scene.background : Color(0.0f));
+            }
+            alignas(64) uint32_t materialIds[kPacketSize];
+            setMeshShadingPoints(packet, valid, mesh, surface.meshes[mesh].records.data(),
+                                 lanes, materialIds, active);
+            lanes.setMaterials(materials, materialIds);
+        } else {
+            alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
+            if constexpr (compiledWith(Features, kVertexShading)) {
+                if (!phongMeshes) {
+                    anyPerPoint =
+                        classifyLanes<true>(packet, valid, corners, reflected, counters);
+                } else {
+                    anyPerPoint =
+                        classifyLanes<false>(packet, valid, corners, reflected, counters);
+                }
             } else {
                 anyPerPoint =
                     classifyLanes<false>(packet, valid, corners, reflected, counters);
             }
-        } else {
-            anyPerPoint =
-                classifyLanes<false>(packet, valid, corners, reflected, counters);
+            if (anyPerPoint) {
+                setShadingPoints(packet, corners, lanes);
+                lanes.setMaterials(materials, corners.materialId);
+            }
+            std::copy(corners.active, corners.active + kPacketSize, active);
         }
         if (anyPerPoint) {
-            ShadingLanes lanes;
             ColorLanes intensity;
-            setShadingPoints(packet, corners, lanes);
-            lanes.setMaterials(materials, corners.materialId);
             LaneVisibility visibility, stripVisibility;
             if (compiledWith(Features, kShadows) && surface.shadows) {
                 thread_local std::vector<ColorLanes> seen,
                     stripSeen;  // per light, sample
                 seen.resize(scene.lights.size());
-                laneVisibility(*surface.shadows, packet, lanes, corners.active, seen,
-                               counters);
+                laneVisibility(*surface.shadows, packet, lanes, active, seen, counters);
                 visibility = seen;
                 if (compiledWith(Features, kStripLights) && surface.shadows->anyStrip) {
-                    laneStripVisibility(*surface.shadows, packet, lanes, corners.active,
+                    laneStripVisibility(*surface.shadows, packet, lanes, active,
                                         stripSeen, counters);
                     stripVisibility = stripSeen;
                 }
@@ -215,12 +248,12 @@ struct TileRenderer {
             shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
                                                        visibility, stripVisibility);
             if (compiledWith(Features, kStripLights))
-                countStripSamples(lanes, corners, counters);
+                countStripSamples(lanes, active, counters);
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                bool active = corners.active[lane] != 0;
-                reflected.r[lane] = active ? intensity.r[lane] : reflected.r[lane];
-                reflected.g[lane] = active ? intensity.g[lane] : reflected.g[lane];
-                reflected.b[lane] = active ? intensity.b[lane] : reflected.b[lane];
+                bool shaded = active[lane] != 0;
+                reflected.r[lane] = shaded ? intensity.r[lane] : reflected.r[lane];
+                reflected.g[lane] = shaded ? intensity.g[lane] : reflected.g[lane];
+                reflected.b[lane] = shaded ? intensity.b[lane] : reflected.b[lane];
             }
         }
         constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
@@ -248,14 +281,13 @@ struct TileRenderer {
     }
 
     // Each active lane's strip samples, into its counters (illum info).
-    void countStripSamples(const ShadingLanes& lanes, const PacketCorners& corners,
+    void countStripSamples(const ShadingLanes& lanes, const int* active,
                            PathCounters* counters) const {
         for (const StripLight& strip : scene.strips) {
             int counts[kShadingLanes];
             stripLaneSamples(strip, lanes, counts);
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (corners.active[lane])
-                    counters[lane].stripSamples += uint32_t(counts[lane]);
+                if (active[lane]) counters[lane].stripSamples += uint32_t(counts[lane]);
             }
         }
     }

@@ -80,9 +80,13 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId,
                                   uint32_t firstStripGeometryId) {
-    SurfaceContext context{
-        &scene,           meshes.data(),   lightingOf(scene), scene.settings.shading,
-        scene.camera.eye, sphereGeometryId};
+    SurfaceContext context{&scene,
+                           meshes.data(),
+                           uint32_t(meshes.size()),
+                           lightingOf(scene),
+                           scene.settings.shading,
+                           scene.camera.eye,
+                           sphereGeometryId};
     context.firstStripGeometryId = firstStripGeometryId;
     return context;
 }

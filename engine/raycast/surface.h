@@ -31,6 +31,7 @@ struct ShadowContext;  // raycast/detail/shadows.h
 struct SurfaceContext {
     const Scene* scene;
     const ShadingMesh* meshes;  // by geometry id, from EmbreeScene::shadingMeshes()
+    uint32_t meshCount;         // geometry ids below it are meshes
     LightingEnvironment lighting;
     ShadingMode shading;
     Vec3 eye;
