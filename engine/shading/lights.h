@@ -7,6 +7,7 @@
 // forEachSource() below, and so every evaluation, handles it.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -62,24 +63,33 @@ struct SpotSource {
 };
 
 // The direction and distance to a light at `position` from (x, y, z), with f_rad
-// (`Attenuated`; else 1 without arithmetic). |offset|^2 is taken in double: it neither
+// (`Attenuated`; else 1 without arithmetic). The offset is first scaled by a power of
+// two (exact) that brings its largest component into [1, 4), so that |offset|^2 neither
 // overflows (a light 1e20 away: 1e40 > FLT_MAX) nor underflows for any float offset,
-// and the loop stays vectorized. A light on the point (offset 0) gives L = 0: unlit.
+// all in float so that the loop keeps its full vector width. L = offset / |offset| by
+// division: an axis-aligned offset gives exactly 1. A light on the point (offset 0)
+// gives L = 0: unlit.
 template <bool Attenuated>
 inline LightSample sampleFrom(const Vec3& position, const Attenuation& attenuation,
                               float x, float y, float z) {
     float dx = position.x - x, dy = position.y - y, dz = position.z - z;
-    double distanceSquared = double(dx) * dx + double(dy) * dy + double(dz) * dz;
-    double length = std::sqrt(distanceSquared);
-    double inverse = 1.0 / std::max(length, 1e-300);
+    float largest = std::max(std::max(std::fabs(dx), std::fabs(dy)), std::fabs(dz));
+    // largest's biased exponent e in [0, 255); scale = 2^(127 - e), kept a normal float.
+    int32_t exponent = std::bit_cast<int32_t>(largest) >> 23;
+    int32_t scaleExponent = std::clamp(254 - exponent, 1, 254);
+    float scale = std::bit_cast<float>(scaleExponent << 23);
+    float sx = dx * scale, sy = dy * scale, sz = dz * scale;
+    float scaledLength = std::sqrt(sx * sx + sy * sy + sz * sz);
+    float divisor = std::max(scaledLength, 1e-30f);
     float radial = 1.0f;
     if constexpr (Attenuated) {
-        radial = radialAttenuation(attenuation,
-                                   float(std::min(length, 3.4028234663852886e38)));
+        float unscale = std::bit_cast<float>((254 - scaleExponent) << 23);  // 1 / scale
+        float length = std::min(scaledLength * unscale, 3.40282347e38f);
+        radial = radialAttenuation(attenuation, length);
     }
-    float present = length > 0.0 ? 1.0f : 0.0f;  // a product, as in the spot's cone
-    return {float(dx * inverse), float(dy * inverse), float(dz * inverse),
-            present * radial};
+    float present =
+        scaledLength > 0.0f ? 1.0f : 0.0f;  // a product, as in the spot's cone
+    return {sx / divisor, sy / divisor, sz / divisor, present * radial};
 }
 
 template <bool Attenuated>
