@@ -101,22 +101,30 @@ ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
-ILLUM_VECTOR_CLONES void setMeshShadingPoints(
-    const RTCRayHit16& __restrict packet, const int* __restrict valid, uint32_t geometry,
-    const TriangleRecord* __restrict records, ShadingLanes& __restrict lanes,
-    uint32_t* __restrict materialIds, int* __restrict active) {
+ILLUM_VECTOR_CLONES void setMeshShadingPoints(const RTCRayHit16& __restrict packet,
+                                              const int* __restrict valid,
+                                              uint32_t geometry, uint32_t standIn,
+                                              const TriangleRecord* __restrict records,
+                                              ShadingLanes& __restrict lanes,
+                                              uint32_t* __restrict materialIds,
+                                              int* __restrict active) {
+    // Misses read the stand-in's record, in cache already and of a hit's material; apart
+    // from the main loop, so that its record loads stay unmasked.
+    alignas(64) uint32_t index[kShadingLanes];
     for (int i = 0; i < kShadingLanes; ++i) {
-        bool hit = (valid[i] != 0) & (packet.hit.geomID[i] == geometry);  // no branch
-        // A product, not a select: record 0 stands in for the misses, read unmasked.
-        const TriangleRecord& record = records[packet.hit.primID[i] * uint32_t(hit)];
+        active[i] = (valid[i] != 0) & (packet.hit.geomID[i] == geometry);  // no branch
+        index[i] = active[i] ? packet.hit.primID[i] : standIn;
+    }
+    for (int i = 0; i < kShadingLanes; ++i) {
+        bool hit = active[i] != 0;
+        const TriangleRecord& record = records[index[i]];
         const float n[9] = {
             record.normals[0].x, record.normals[0].y, record.normals[0].z,
             record.normals[1].x, record.normals[1].y, record.normals[1].z,
             record.normals[2].x, record.normals[2].y, record.normals[2].z};
         setShadingPoint(packet, i, hit, hit ? packet.hit.u[i] : 0.0f,
                         hit ? packet.hit.v[i] : 0.0f, n, lanes);
-        materialIds[i] = record.materialId;  // a miss's is record 0's: unused
-        active[i] = hit ? 1 : 0;
+        materialIds[i] = record.materialId;
     }
 }
 

@@ -173,15 +173,17 @@ struct TileRenderer {
     }
 
     // The mesh that every valid lane either hits or misses, if some lane hits one, so
-    // that the packet takes the fused pass (setMeshShadingPoints); else
-    // RTC_INVALID_GEOMETRY_ID.
-    uint32_t soleMesh(const RTCRayHit16& packet, const int* valid) const {
+    // that the packet takes the fused pass (setMeshShadingPoints), with one of its
+    // primIDs hit in `standIn`; else RTC_INVALID_GEOMETRY_ID.
+    uint32_t soleMesh(const RTCRayHit16& packet, const int* valid,
+                      uint32_t& standIn) const {
         uint32_t mesh = RTC_INVALID_GEOMETRY_ID;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             uint32_t geometry = packet.hit.geomID[lane];
             if (!valid[lane] || geometry == RTC_INVALID_GEOMETRY_ID) continue;
             if (mesh == RTC_INVALID_GEOMETRY_ID) {
                 mesh = geometry;
+                standIn = packet.hit.primID[lane];
             } else if (geometry != mesh) {
                 return RTC_INVALID_GEOMETRY_ID;
             }
@@ -198,7 +200,9 @@ struct TileRenderer {
         ColorLanes reflected;
         ShadingLanes lanes;
         alignas(64) int active[kPacketSize];  // per-point hits
-        uint32_t mesh = phongMeshes ? soleMesh(packet, valid) : RTC_INVALID_GEOMETRY_ID;
+        uint32_t standIn = 0;                 // a primID hit in the packet
+        uint32_t mesh =
+            phongMeshes ? soleMesh(packet, valid, standIn) : RTC_INVALID_GEOMETRY_ID;
         bool anyPerPoint = mesh != RTC_INVALID_GEOMETRY_ID;
         if (anyPerPoint) {  // the common case: one mesh's hits, and misses
             for (int lane = 0; lane < kPacketSize; ++lane) {
@@ -207,8 +211,9 @@ struct TileRenderer {
                 setLane(reflected, lane, background ? scene.background : Color(0.0f));
             }
             alignas(64) uint32_t materialIds[kPacketSize];
-            setMeshShadingPoints(packet, valid, mesh, surface.meshes[mesh].records.data(),
-                                 lanes, materialIds, active);
+            setMeshShadingPoints(packet, valid, mesh, standIn,
+                                 surface.meshes[mesh].records.data(), lanes, materialIds,
+                                 active);
             lanes.setMaterials(materials, materialIds);
         } else {
             alignas(64) PacketCorners corners{};  // all lanes inactive, material 0

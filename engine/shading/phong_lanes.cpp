@@ -59,6 +59,32 @@ MaterialTable::MaterialTable(const std::vector<Material>& materials,
 
 ILLUM_VECTOR_CLONES void ShadingLanes::setMaterials(const MaterialTable& table,
                                                     const uint32_t* materialIds) {
+    bool oneMaterial = true;
+    for (int i = 1; i < kShadingLanes; ++i)
+        oneMaterial &= materialIds[i] == materialIds[0];
+    if (oneMaterial) {  // most packets: each coefficient broadcast, 11 loads in all
+        uint32_t id = materialIds[0];
+        const float ar = table.ambientR[id], ag = table.ambientG[id],
+                    ab = table.ambientB[id], dr = table.diffuseR[id],
+                    dg = table.diffuseG[id], db = table.diffuseB[id],
+                    sr = table.specularR[id], sg = table.specularG[id],
+                    sb = table.specularB[id], n = table.shininess[id];
+        const int h = table.halfway[id];
+        for (int i = 0; i < kShadingLanes; ++i) {
+            ambientR[i] = ar;
+            ambientG[i] = ag;
+            ambientB[i] = ab;
+            diffuseR[i] = dr;
+            diffuseG[i] = dg;
+            diffuseB[i] = db;
+            specularR[i] = sr;
+            specularG[i] = sg;
+            specularB[i] = sb;
+            shininess[i] = n;
+            halfway[i] = h;
+        }
+        return;
+    }
     for (int i = 0; i < kShadingLanes; ++i) {
         uint32_t id = materialIds[i];
         ambientR[i] = table.ambientR[id];

@@ -61,10 +61,10 @@ void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
 // For a packet whose valid lanes all miss or hit the one triangle mesh `geometry`: each
 // hit's record read straight from `records` by its primID and its point set as
 // setShadingPoints sets it, in one vectorized pass without PacketCorners.
-// materialIds[lane] gets the hit's material (a valid id for the rest), active[lane] 1
-// for the hits, else 0.
+// materialIds[lane] gets the hit's material (the misses that of `standIn`, a primID hit
+// in the packet), active[lane] 1 for the hits, else 0.
 void setMeshShadingPoints(const RTCRayHit16& packet, const int* valid, uint32_t geometry,
-                          const TriangleRecord* records, ShadingLanes& lanes,
-                          uint32_t* materialIds, int* active);
+                          uint32_t standIn, const TriangleRecord* records,
+                          ShadingLanes& lanes, uint32_t* materialIds, int* active);
 
 }  // namespace illum
