@@ -10,7 +10,7 @@ packages=(cmake g++ make binutils pkg-config
           libpng-dev libopenexr-dev libtiff-dev libjpeg-dev  # engine/image, one per format
           libfreetype-dev libfontconfig-dev fonts-dejavu-core  # contact sheets' labels
           libopenimageio-dev openimageio-tools  # the tests' independent image reader
-          povray  # the tests' and bench/povray_compare.py's peer renderer
+          povray python3  # the peer renderer and bench/povray_compare.py, for its tests
           libgtest-dev libbenchmark-dev
           clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
 missing=()
