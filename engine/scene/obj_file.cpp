@@ -90,10 +90,14 @@ std::string readGzipText(const ObjSource& source, uintmax_t compressedSize) {
     gzbuffer(file, 1 << 18);
     std::string text;
     // Read in place, into room reserved for the stated size and one chunk more (the last
-    // read asks for a whole chunk): no copies.
+    // read asks for a whole chunk): no copies. The trailer is the file's word only: the
+    // room is capped at 64 times the compressed size (OBJ text compresses 4-10 times);
+    // beyond, the string grows as it reads.
     constexpr size_t kChunk = size_t(1) << 20;
-    text.reserve(std::min<size_t>(statedGzipSize(source.path, compressedSize) + kChunk,
-                                  size_t(kMaxObjBytes)));
+    constexpr uintmax_t kMostReserved = 64;
+    size_t stated = std::min<uintmax_t>(statedGzipSize(source.path, compressedSize),
+                                        kMostReserved * compressedSize);
+    text.reserve(std::min<size_t>(stated + kChunk, size_t(kMaxObjBytes)));
     int count = 0;
     for (;;) {
         size_t used = text.size();
