@@ -13,26 +13,43 @@ CompareResult compareImages(const Image& actual, const Image& expected,
         return result;
     }
     double sumSquares = 0.0;
-    size_t overThreshold = 0, count = 0;
-    for (size_t i = 0; i < actual.pixels().size(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-            double difference =
-                std::abs(double(actual.pixels()[i][c]) - expected.pixels()[i][c]);
-            if (!std::isfinite(difference))
-                difference = std::numeric_limits<double>::max();
-            sumSquares += difference * difference;
-            result.maxError = std::max(result.maxError, difference);
-            overThreshold += difference > thresholds.failThreshold;
-            ++count;
+    size_t overFail = 0, overWarn = 0, count = 0;
+    for (int y = 0; y < actual.height(); ++y) {
+        for (int x = 0; x < actual.width(); ++x) {
+            for (int c = 0; c < 3; ++c) {
+                double difference =
+                    std::abs(double(actual.at(x, y)[c]) - expected.at(x, y)[c]);
+                if (!std::isfinite(difference))
+                    difference = std::numeric_limits<double>::max();
+                sumSquares += difference * difference;
+                if (difference > result.maxError) {
+                    result.maxError = difference;
+                    result.maxErrorX = x;
+                    result.maxErrorY = y;
+                }
+                overFail += difference > thresholds.fail;
+                overWarn += difference > thresholds.warn;
+                ++count;
+            }
         }
     }
     result.rmse = count ? std::sqrt(sumSquares / double(count)) : 0.0;
     result.psnr = result.rmse > 0.0 ? -20.0 * std::log10(result.rmse)
                                     : std::numeric_limits<double>::infinity();
-    result.fractionOverThreshold = count ? double(overThreshold) / double(count) : 0.0;
-    result.passed = result.fractionOverThreshold <= thresholds.failFraction &&
-                    result.maxError <= thresholds.hardFail &&
-                    result.rmse <= thresholds.maxRmse;
+    result.fractionOverFail = count ? double(overFail) / double(count) : 0.0;
+    result.fractionOverWarn = count ? double(overWarn) / double(count) : 0.0;
+    auto exceeds = [&](double fraction, float percent, float hard, float rmse) {
+        return 100.0 * fraction > percent || result.maxError > hard || result.rmse > rmse;
+    };
+    if (exceeds(result.fractionOverFail, thresholds.failPercent, thresholds.hardFail,
+                thresholds.failRmse)) {
+        result.verdict = CompareVerdict::Fail;
+    } else if (exceeds(result.fractionOverWarn, thresholds.warnPercent,
+                       thresholds.hardWarn, thresholds.warnRmse)) {
+        result.verdict = CompareVerdict::Warn;
+    } else {
+        result.verdict = CompareVerdict::Pass;
+    }
     return result;
 }
 

@@ -1,29 +1,45 @@
 #pragma once
-// Image comparison for regression renders, after OIIO's testsuite rule: a test fails
-// if more than `failFraction` of channel values differ by more than `failThreshold`,
-// or any differs by more than `hardFail`, or the RMSE exceeds `maxRmse`.
+// Image comparison for regression renders, with idiff's thresholds (OpenImageIO): a
+// comparison fails if more than `failPercent` percent of the channel values differ by
+// more than `fail`, or any differs by more than `hardFail`, or the RMSE exceeds
+// `failRmse`; it warns on the same tests with the warn levels. idiff counts pixels;
+// these count channel values, as the project's regression renders always have.
+
+#include <limits>
 
 #include "engine/image/image.h"
 
 namespace illum {
 
+enum class CompareVerdict { Pass, Warn, Fail };
+
 struct CompareThresholds {
-    float failThreshold = 0.004f;  // about one 8-bit step, in encoded [0, 1] values
-    float failFraction = 0.02f;
-    float hardFail = 0.012f;
-    float maxRmse = 0.002f;
+    static constexpr float kNone = std::numeric_limits<float>::infinity();
+    float fail = 0.004f;  // about one 8-bit step, in encoded [0, 1] values
+    float failPercent = 2.0f;
+    float hardFail = kNone;
+    float failRmse = 0.01f;
+    float warn = 0.004f;
+    float warnPercent = 0.0f;
+    float hardWarn = kNone;
+    float warnRmse = kNone;
 };
 
 struct CompareResult {
     double rmse = 0.0;
     double maxError = 0.0;
-    double psnr = 0.0;  // dB, for values in [0, 1]; infinite if identical
-    double fractionOverThreshold = 0.0;
+    int maxErrorX = 0, maxErrorY = 0;  // where maxError is
+    double psnr = 0.0;                 // dB, for values in [0, 1]; infinite if identical
+    double fractionOverFail = 0.0;  // of the channel values, differing by more than fail
+    double fractionOverWarn = 0.0;
     bool sameSize = true;
-    bool passed = false;
+    CompareVerdict verdict = CompareVerdict::Fail;
+
+    bool passed() const { return verdict != CompareVerdict::Fail; }
 };
 
-// Compares two images channel by channel (values as stored: encoded for PNG).
+// Compares two images channel by channel (values as stored: encoded for PNG). A size
+// mismatch fails with sameSize false; a non-finite difference counts as the largest.
 CompareResult compareImages(const Image& actual, const Image& expected,
                             const CompareThresholds& thresholds = {});
 

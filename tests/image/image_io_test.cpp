@@ -143,13 +143,14 @@ TEST(ImageIo, NamedChannelsRoundTrip) {
 TEST(Compare, IdenticalPassesAndDifferentFails) {
     Image a = gradient(10, 10), b = gradient(10, 10);
     CompareResult same = compareImages(a, b);
-    EXPECT_TRUE(same.passed);
+    EXPECT_TRUE(same.passed());
+    EXPECT_EQ(same.verdict, CompareVerdict::Pass);
     EXPECT_EQ(same.rmse, 0.0);
     for (int x = 0; x < 10; ++x) b.at(x, 0) += Color(0.1f);
     CompareResult different = compareImages(a, b);
-    EXPECT_FALSE(different.passed);
+    EXPECT_FALSE(different.passed());
     EXPECT_NEAR(different.maxError, 0.1, 1e-6);
-    EXPECT_NEAR(different.fractionOverThreshold, 0.1, 1e-9);
+    EXPECT_NEAR(different.fractionOverFail, 0.1, 1e-9);
     EXPECT_FALSE(compareImages(a, gradient(10, 9)).sameSize);
 }
 

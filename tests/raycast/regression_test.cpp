@@ -60,19 +60,18 @@ TEST_P(Regression, MatchesReferenceImage) {
 
     Image actual = readImage(actualPath), expected = readImage(referencePath);
     CompareThresholds thresholds;
-    thresholds.hardFail = 1.0f;
-    thresholds.failFraction = 0.001f;
-    thresholds.maxRmse = 0.004f;
+    thresholds.failPercent = 0.1f;
+    thresholds.failRmse = 0.004f;
     CompareResult comparison = compareImages(actual, expected, thresholds);
-    if (!comparison.passed) {
+    if (!comparison.passed()) {
         writeImage(testing::outputPath(std::string(c.scene) + ".diff.png"),
                    differenceImage(actual, expected), {});
     }
     EXPECT_TRUE(comparison.sameSize);
-    EXPECT_TRUE(comparison.passed)
+    EXPECT_TRUE(comparison.passed())
         << c.scene << ": RMSE " << comparison.rmse << ", max " << comparison.maxError
-        << ", " << 100.0 * comparison.fractionOverThreshold
-        << "% of values over 0.004; see " << actualPath << " and the .diff.png beside it";
+        << ", " << 100.0 * comparison.fractionOverFail << "% of values over 0.004; see "
+        << actualPath << " and the .diff.png beside it";
 }
 
 INSTANTIATE_TEST_SUITE_P(
