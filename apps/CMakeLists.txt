@@ -1,4 +1,4 @@
-add_executable(illum_cli illum/main.cpp illum/scene_command.cpp illum/render_command.cpp
+add_executable(illum_cli illum/main.cpp illum/scene_command.cpp illum/render_command.cpp illum/check_command.cpp
     illum/info_command.cpp illum/compare_command.cpp illum/sweep_command.cpp
     illum/large_allocations.cpp)
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum

@@ -2,7 +2,8 @@
 # sheets and the report of what a scene uses (illum info).
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
-add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp)
+add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp
+    regression_check.cpp)
 add_library(illum::tools ALIAS illum_tools)
-target_link_libraries(illum_tools PUBLIC illum::engine PRIVATE Freetype::Freetype
+target_link_libraries(illum_tools PUBLIC illum::engine PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json
     Fontconfig::Fontconfig illum_warnings)
