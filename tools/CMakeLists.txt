@@ -2,7 +2,7 @@
 # sheets and the report of what a scene uses (illum info).
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
-add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp)
+add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp check_status.cpp)
 add_library(illum::tools ALIAS illum_tools)
 target_link_libraries(illum_tools PUBLIC illum::engine PRIVATE Freetype::Freetype
     Fontconfig::Fontconfig illum_warnings)
