@@ -1,8 +1,9 @@
 # What no render needs, for the command, the benchmarks and the tests: SVG plots, contact
-# sheets and the report of what a scene uses (illum info).
+# sheets, the report of what a scene uses (illum info) and illum check's reports.
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
-add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp check_status.cpp)
+add_library(illum_tools STATIC plot.cpp compose.cpp scene_features.cpp check_report.cpp
+    check_status.cpp)
 add_library(illum::tools ALIAS illum_tools)
 target_link_libraries(illum_tools PUBLIC illum::engine PRIVATE Freetype::Freetype
     Fontconfig::Fontconfig illum_warnings)
