@@ -36,6 +36,10 @@ endif()
 # and matched (exit 77, skipped, without povray or idiff); a scene it cannot map is
 # refused with the field's name.
 find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    # tests/tools/check_report_test.cpp reads its JUnit XML back with junit_check.py.
+    target_compile_definitions(illum_tests PRIVATE ILLUM_PYTHON3="${Python3_EXECUTABLE}")
+endif()
 if(TARGET illum_cli AND Python3_Interpreter_FOUND)
     add_test(NAME povray_compare
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/povray_compare.py
