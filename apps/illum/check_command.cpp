@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -115,7 +116,11 @@ int runCheckCommand(CheckCommand command) {
     auto start = std::chrono::steady_clock::now();
     command.options.newReferenceExtension = "." + command.referenceFormat;
     if (!command.reportDir.empty()) checkOutputFolder(command.reportDir);
-    if (!command.junitPath.empty()) checkOutputPath(command.junitPath, 0);
+    if (!command.junitPath.empty()) {
+        std::string folder =
+            std::filesystem::path(command.junitPath).parent_path().string();
+        checkOutputFolder(folder.empty() ? "." : folder);
+    }
     std::vector<std::string> scenes = collectScenes(command.scenes);
     std::vector<SceneCheck> checks = runCheck(scenes, command.options);
     double seconds =
@@ -137,6 +142,15 @@ int runCheckCommand(CheckCommand command) {
                    std::string(name(status));
     std::printf("illum check: %zu scene%s: %s (%.1f s)\n", checks.size(),
                 checks.size() == 1 ? "" : "s", summary.c_str(), seconds);
+    CheckReportInfo info;
+    info.referenceDir = command.options.referenceDir;
+    info.seconds = seconds;
+    if (!command.reportDir.empty()) {
+        writeHtmlReport(command.reportDir, checks, info);
+        std::printf("report: %s\n",
+                    (std::filesystem::path(command.reportDir) / "index.html").c_str());
+    }
+    if (!command.junitPath.empty()) writeJunitReport(command.junitPath, checks, info);
     return failures > 0 ? 1 : 0;
 }
 

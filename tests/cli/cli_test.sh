@@ -223,10 +223,61 @@ check "info counts the open pane as a thin sheet" grep -q "^thin sheets: 2 trian
 "$illum" info "$scene" > "$work/info-default.txt"
 check "info says no secondary rays for opaque scenes" grep -q "no secondary ray is traced" "$work/info-default.txt"
 
+# illum check: missing references, then --update once, then passing; a reference of
+# another picture fails with exit 1 and its own line; JUnit parsed back; the report.
+checkdir="$work/check"
+mkdir -p "$checkdir/scenes" "$checkdir/refs"
+cp "$source/scenes/default.json" "$source/scenes/cornell-box.json" "$checkdir/scenes/"
+ln -s "$source/scenes/meshes" "$checkdir/scenes/meshes"
+echo '{"scenes": {"default": {"width": 48}, "cornell-box": {"width": 32}}}' > "$checkdir/refs/check.json"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" > "$checkdir/missing.log"
+check "check without references exits 1" test $? -eq 1
+check "check names the missing reference" grep -q "^missing reference *default .*--update" "$checkdir/missing.log"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --update > "$checkdir/update.log"
+check "check --update exits 0" test $? -eq 0
+check "check --update adds both" test "$(grep -c '^added' "$checkdir/update.log")" -eq 2
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --update > "$checkdir/update2.log"
+check "a second --update changes nothing" test "$(grep -c '^unchanged' "$checkdir/update2.log")" -eq 2
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" -j 2 \
+    --report "$checkdir/report" --junit "$checkdir/pass.xml" > "$checkdir/pass.log"
+check "check passes after --update" test $? -eq 0
+check "check prints the numbers" grep -q "^pass *default *RMSE 0.00000" "$checkdir/pass.log"
+check "check writes the report" test -s "$checkdir/report/index.html"
+"$illum" render "$checkdir/scenes/cornell-box.json" --width 48 --height 27 -q -o "$checkdir/refs/default.png"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --junit "$checkdir/fail.xml" > "$checkdir/fail.log"
+check "check of another picture exits 1" test $? -eq 1
+check "check says FAIL" grep -q "^FAIL *default" "$checkdir/fail.log"
+check "check still checks the other scene" grep -q "^pass *cornell-box" "$checkdir/fail.log"
+if command -v python3 > /dev/null; then
+    junit_counts() {  # tests failures errors, then the test case names
+        python3 -c 'import sys, xml.etree.ElementTree as E
+s = E.parse(sys.argv[1]).getroot().find("testsuite")
+print(s.get("tests"), s.get("failures"), s.get("errors"), " ".join(sorted(c.get("name") for c in s.iter("testcase"))))' "$1"
+    }
+    check "JUnit of a pass parses back" test "$(junit_counts "$checkdir/pass.xml")" = "2 0 0 cornell-box default"
+    check "JUnit of a failure parses back" test "$(junit_counts "$checkdir/fail.xml")" = "2 1 0 cornell-box default"
+fi
+"$illum" render "$checkdir/scenes/cornell-box.json" --width 20 --height 20 -q -o "$checkdir/refs/cornell-box.png"
+printf 'not an image' > "$checkdir/refs/default.png"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" > "$checkdir/bad.log"
+check "size mismatch and corrupt reference exit 1" test $? -eq 1
+check "size mismatch has its line" grep -q "^size mismatch *cornell-box .*32x32, reference 20x20" "$checkdir/bad.log"
+check "corrupt reference has its line" grep -q "^bad reference *default .*default.png" "$checkdir/bad.log"
+"$illum" check "$checkdir/nothing.json" --references "$checkdir/refs" 2> "$checkdir/nothing.log"
+check "check of a missing scene file exits 1" test $? -eq 1
+check "check names the missing scene file" grep -q "nothing.json: no such scene file" "$checkdir/nothing.log"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --failpercent 200 2> "$checkdir/percent.log"
+check "check refuses a percentage over 100" grep -q "failpercent: expected a percentage" "$checkdir/percent.log"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
 "$illum" render --help > "$work/render-help.txt"
+"$illum" check --help > "$work/check-help.txt"
+for flag in --references --update --report --junit --fail --failpercent --hardfail --failrmse \
+            --warn --warnpercent --hardwarn --jobs --threads --reference-format; do
+    check "check --help lists $flag" grep -q -- "$flag" "$work/check-help.txt"
+done
 for flag in --width --height --spp --threads --shading --specular --transparency \
             --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
             --output; do

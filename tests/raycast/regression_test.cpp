@@ -31,9 +31,13 @@ TEST_P(Regression, MatchesReferenceImage) {
     if (check.status == CheckStatus::Added || check.status == CheckStatus::Replaced)
         GTEST_SKIP() << check.referencePath << " " << name(check.status) << ": "
                      << check.message;
-    if (isFailure(check.status))
-        ADD_FAILURE() << check.name << ": " << name(check.status) << ": "
-                      << check.message;
+    if (isFailure(check.status)) {
+        std::filesystem::path report =
+            std::filesystem::path(testing::outputPath("regression-report")) / check.name;
+        writeHtmlReport(report.string(), checks, {});
+        ADD_FAILURE() << check.name << ": " << name(check.status) << ": " << check.message
+                      << "; see " << (report / "index.html").string();
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Regression, ::testing::ValuesIn(sceneFiles()),

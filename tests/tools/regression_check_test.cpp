@@ -1,0 +1,297 @@
+// illum check's library: references made to differ by known amounts pass, warn or fail
+// as the thresholds say; a missing, corrupt or wrongly sized reference and a bad scene
+// each get their own status without stopping the others; --update is idempotent.
+
+#include "tools/regression_check.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/core/error.h"
+#include "engine/image/image_io.h"
+#include "tests/test_support.h"
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// A folder of two scenes (copies of scenes/default.json and glass-slab.json, their
+// meshes linked) and a
+// reference folder whose manifest renders them 48 pixels wide.
+class Check : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        root_ = testing::outputPath(
+            std::string("check-") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(root_);
+        fs::create_directories(root_ / "scenes");
+        fs::create_directories(root_ / "refs");
+        for (const char* scene : {"default", "glass-slab"}) {
+            fs::copy_file(testing::sourcePath(std::string("scenes/") + scene + ".json"),
+                          root_ / "scenes" / (std::string(scene) + ".json"));
+        }
+        fs::create_directory_symlink(testing::sourcePath("scenes/meshes"),
+                                     root_ / "scenes" / "meshes");
+        writeManifest("");
+        options_.referenceDir = (root_ / "refs").string();
+    }
+
+    void writeManifest(const std::string& extra, int defaultWidth = 48) {
+        writeText(root_ / "refs" / "check.json",
+                  R"({"scenes": {"default": {"width": )" + std::to_string(defaultWidth) +
+                      extra + R"(}, "glass-slab": {"width": 40}}})");
+    }
+
+    std::vector<std::string> scenes() const {
+        return collectScenes({(root_ / "scenes").string()});
+    }
+
+    std::vector<SceneCheck> update() {
+        CheckOptions options = options_;
+        options.update = true;
+        return runCheck(scenes(), options);
+    }
+
+    // Moves `fraction` of the default reference's channel values by `codes` 8-bit steps
+    // (away from the nearer end, so nothing clips), and sets one value off by
+    // `hardCodes` if non-zero.
+    void perturbReference(double fraction, int codes, int hardCodes = 0) {
+        std::string path = (root_ / "refs" / "default.png").string();
+        Image stored = readImage(path);
+        Image linear(stored.width(), stored.height());
+        size_t count = 3 * size_t(stored.width()) * size_t(stored.height());
+        size_t changed = size_t(fraction * double(count) + 0.5), done = 0;
+        for (int y = 0; y < stored.height(); ++y) {
+            for (int x = 0; x < stored.width(); ++x) {
+                Color c = stored.at(x, y);
+                for (int k = 0; k < 3; ++k) {
+                    int code = int(std::lround(c[k] * 255.0f));
+                    int step = done < changed ? codes : 0;
+                    if (x == 0 && y == 0 && k == 0 && hardCodes) step = hardCodes;
+                    if (step) {
+                        code += code < 128 ? step : -step;
+                        ++done;
+                    }
+                    linear.at(x, y)[k] = srgbToLinear(float(code) / 255.0f);
+                }
+            }
+        }
+        writeImage(path, linear, {});
+        // The codes written are the ones meant.
+        Image check = readImage(path);
+        ASSERT_EQ(check.width(), stored.width());
+        for (int k = 0; k < 3; ++k)
+            ASSERT_EQ(std::lround(check.at(0, 0)[k] * 255.0f),
+                      std::lround(linearToSrgb(linear.at(0, 0)[k]) * 255.0f));
+    }
+
+    SceneCheck checkDefault(const CheckOptions& options) {
+        std::vector<SceneCheck> checks =
+            runCheck({(root_ / "scenes" / "default.json").string()}, options);
+        EXPECT_EQ(checks.size(), 1u);
+        return checks.at(0);
+    }
+
+    fs::path root_;
+    CheckOptions options_;
+};
+
+TEST_F(Check, UpdateAddsThenPassesThenChangesNothing) {
+    std::vector<SceneCheck> added = update();
+    ASSERT_EQ(added.size(), 2u);
+    for (const SceneCheck& check : added) EXPECT_EQ(check.status, CheckStatus::Added);
+    EXPECT_EQ(readImage((root_ / "refs" / "default.png").string()).width(), 48);
+    EXPECT_EQ(readImage((root_ / "refs" / "glass-slab.png").string()).width(), 40);
+
+    for (const SceneCheck& check : runCheck(scenes(), options_)) {
+        EXPECT_EQ(check.status, CheckStatus::Pass) << check.name;
+        EXPECT_EQ(check.comparison.rmse, 0.0);
+    }
+
+    std::string before = readBytes(root_ / "refs" / "default.png");
+    auto stamp = fs::last_write_time(root_ / "refs" / "default.png");
+    for (const SceneCheck& check : update())
+        EXPECT_EQ(check.status, CheckStatus::Unchanged) << check.name;
+    EXPECT_EQ(readBytes(root_ / "refs" / "default.png"), before);
+    EXPECT_EQ(fs::last_write_time(root_ / "refs" / "default.png"), stamp);
+}
+
+TEST_F(Check, KnownDifferencesPassWarnOrFail) {
+    update();
+    // 1% of values off by 3 steps (0.0118 > 0.004): under failpercent 2, over warnpercent
+    // 0.
+    perturbReference(0.01, 3);
+    SceneCheck warned = checkDefault(options_);
+    EXPECT_EQ(warned.status, CheckStatus::Warn);
+    EXPECT_NEAR(warned.comparison.fractionOverFail, 0.01, 1e-3);
+    EXPECT_NEAR(warned.comparison.maxError, 3.0 / 255.0, 1e-5);
+
+    CheckOptions lenient = options_;
+    lenient.thresholds.warnPercent = 1.5f;
+    lenient.thresholdsSet.warnPercent = true;
+    EXPECT_EQ(checkDefault(lenient).status, CheckStatus::Pass);
+
+    // One 8-bit step (0.0039) anywhere is within fail 0.004 and warn 0.004.
+    update();
+    perturbReference(0.5, 1);
+    EXPECT_EQ(checkDefault(options_).status, CheckStatus::Pass);
+
+    // 5% of values off by 3 steps: more than 2% fail.
+    update();
+    perturbReference(0.05, 3);
+    SceneCheck failed = checkDefault(options_);
+    EXPECT_EQ(failed.status, CheckStatus::Fail);
+    EXPECT_NEAR(failed.comparison.fractionOverFail, 0.05, 1e-3);
+    EXPECT_FALSE(failed.message.empty());
+}
+
+TEST_F(Check, HardFailAndRmseLimits) {
+    update();
+    perturbReference(0.0, 0, 100);  // one value off by 100 steps
+    SceneCheck one = checkDefault(options_);
+    EXPECT_EQ(one.status, CheckStatus::Warn);  // no hard limit by default
+    EXPECT_EQ(one.comparison.maxErrorX, 0);
+    EXPECT_EQ(one.comparison.maxErrorY, 0);
+    CheckOptions hard = options_;
+    hard.thresholds.hardFail = 0.2f;
+    hard.thresholdsSet.hardFail = true;
+    EXPECT_EQ(checkDefault(hard).status, CheckStatus::Fail);
+
+    // Every value off by 2 steps: RMSE 2/255 = 0.0078.
+    update();
+    perturbReference(1.0, 2);
+    CheckOptions rmse = options_;
+    rmse.thresholds.fail = 1.0f;
+    rmse.thresholdsSet.fail = true;
+    rmse.thresholds.failRmse = 0.007f;
+    rmse.thresholdsSet.failRmse = true;
+    SceneCheck overRmse = checkDefault(rmse);
+    EXPECT_NEAR(overRmse.comparison.rmse, 2.0 / 255.0, 1e-5);
+    EXPECT_EQ(overRmse.status, CheckStatus::Fail);
+    rmse.thresholds.failRmse = 0.008f;
+    EXPECT_EQ(checkDefault(rmse).status, CheckStatus::Warn);
+}
+
+TEST_F(Check, ManifestPerSceneThresholdsOverrideTheCommandLine) {
+    update();
+    perturbReference(0.05, 3);
+    writeManifest(R"(, "thresholds": {"failpercent": 10})");
+    CheckOptions strict = options_;
+    strict.thresholds.failPercent = 0.0f;
+    strict.thresholdsSet.failPercent = true;
+    SceneCheck check = checkDefault(strict);
+    EXPECT_EQ(check.thresholds.failPercent, 10.0f);
+    EXPECT_EQ(check.status, CheckStatus::Warn);
+}
+
+TEST_F(Check, EachProblemHasItsOwnStatusAndTheRestAreChecked) {
+    update();
+    fs::copy_file(root_ / "scenes" / "default.json", root_ / "scenes" / "extra.json");
+    writeText(root_ / "scenes" / "broken.json", "{ not json");
+    writeText(root_ / "refs" / "glass-slab.png", "\x89PNG but not really");
+    writeManifest("", 50);
+    std::vector<SceneCheck> checks = runCheck(scenes(), options_);
+    ASSERT_EQ(checks.size(), 4u);  // broken, default, extra, glass-slab: sorted
+    EXPECT_EQ(checks[0].name, "broken");
+    EXPECT_EQ(checks[0].status, CheckStatus::BadScene);
+    EXPECT_NE(checks[0].message.find("broken.json"), std::string::npos)
+        << checks[0].message;
+    EXPECT_EQ(checks[1].status, CheckStatus::SizeMismatch);
+    EXPECT_NE(checks[1].message.find("50x"), std::string::npos) << checks[1].message;
+    EXPECT_EQ(checks[2].status, CheckStatus::MissingReference);
+    EXPECT_EQ(checks[3].status, CheckStatus::BadReference);
+    EXPECT_NE(checks[3].message.find("glass-slab.png"), std::string::npos)
+        << checks[3].message;
+    for (const SceneCheck& check : checks) EXPECT_TRUE(isFailure(check.status));
+
+    // --update replaces the wrong-sized and the corrupt reference, adds the missing one.
+    std::vector<SceneCheck> updated = update();
+    EXPECT_EQ(updated[0].status, CheckStatus::BadScene);
+    EXPECT_EQ(updated[1].status, CheckStatus::Replaced);
+    EXPECT_EQ(updated[2].status, CheckStatus::Added);
+    EXPECT_EQ(updated[3].status, CheckStatus::Replaced);
+    EXPECT_NE(updated[3].message.find("unreadable"), std::string::npos);
+}
+
+TEST_F(Check, BothFormatsOfOneReferenceAreRefused) {
+    update();
+    writeImage((root_ / "refs" / "default.exr").string(), Image(48, 30), {});
+    SceneCheck check = checkDefault(options_);
+    EXPECT_EQ(check.status, CheckStatus::BadReference);
+    EXPECT_NE(check.message.find("keep one"), std::string::npos) << check.message;
+}
+
+TEST_F(Check, ExrReferencesCompareLinearValues) {
+    CheckOptions exr = options_;
+    exr.update = true;
+    exr.newReferenceExtension = ".exr";
+    for (const SceneCheck& check : runCheck(scenes(), exr))
+        EXPECT_EQ(check.status, CheckStatus::Added);
+    SceneCheck check = checkDefault(options_);
+    EXPECT_EQ(check.status, CheckStatus::Pass);
+    EXPECT_TRUE(check.linear);
+    EXPECT_EQ(check.comparison.maxError, 0.0);
+    // The stored values are the render's floats: some exceed what 8 bits could hold.
+    bool between = false;
+    for (const Color& c : check.render.pixels())
+        between = between || std::abs(c.r * 255.0f - std::round(c.r * 255.0f)) > 0.01f;
+    EXPECT_TRUE(between);
+}
+
+TEST_F(Check, JobsDoNotChangeResults) {
+    update();
+    perturbReference(0.01, 3);
+    CheckOptions two = options_;
+    two.jobs = 2;
+    two.threads = 2;
+    std::vector<SceneCheck> a = runCheck(scenes(), options_), b = runCheck(scenes(), two);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].name, b[i].name);
+        EXPECT_EQ(a[i].status, b[i].status);
+        EXPECT_EQ(a[i].comparison.rmse, b[i].comparison.rmse);
+    }
+}
+
+TEST_F(Check, BadManifestAndFoldersAreErrorsNamingThem) {
+    writeText(root_ / "refs" / "check.json", R"({"scenes": {"default": {"widht": 4}}})");
+    try {
+        runCheck(scenes(), options_);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("check.json: scenes.default.widht"),
+                  std::string::npos)
+            << e.what();
+    }
+    writeText(root_ / "refs" / "check.json", R"({"thresholds": {"fail": -1}})");
+    EXPECT_THROW(runCheck(scenes(), options_), Error);
+    CheckOptions nowhere = options_;
+    nowhere.referenceDir = (root_ / "no-such-folder").string();
+    EXPECT_THROW(runCheck(scenes(), nowhere), Error);
+    EXPECT_THROW(collectScenes({(root_ / "nothing.json").string()}), Error);
+    // Two scenes with one stem would share a reference.
+    fs::create_directories(root_ / "other");
+    fs::copy_file(root_ / "scenes" / "default.json", root_ / "other" / "default.json");
+    EXPECT_THROW(collectScenes({(root_ / "scenes").string(), (root_ / "other").string()}),
+                 Error);
+}
+
+}  // namespace
+}  // namespace illum
