@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "engine/core/isa.h"
 
 namespace illum::testing {
 
@@ -26,6 +29,27 @@ inline std::string freshOutputPath(const std::string& name) {
     std::string path = outputPath(name);
     std::filesystem::remove(path);
     return path;
+}
+
+// Restores the active instruction set (core/isa.h) when it goes out of scope.
+class ActiveIsa {
+  public:
+    ActiveIsa() : saved_(activeIsa()) {}
+    ~ActiveIsa() { setIsa(saved_); }
+    ActiveIsa(const ActiveIsa&) = delete;
+    ActiveIsa& operator=(const ActiveIsa&) = delete;
+
+  private:
+    Isa saved_;
+};
+
+// The instruction sets this CPU supports, best first.
+inline std::vector<Isa> supportedIsas() {
+    std::vector<Isa> isas;
+    for (Isa isa : {Isa::Avx512, Isa::Avx2, Isa::Sse4}) {
+        if (supported(isa)) isas.push_back(isa);
+    }
+    return isas;
 }
 
 }  // namespace illum::testing

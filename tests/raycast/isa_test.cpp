@@ -1,0 +1,133 @@
+// Renders under each instruction set this CPU has (core/isa.h): Embree's device follows
+// activeIsa(), 16-ray packets work on devices without native 16-wide kernels, and the
+// vectorized ray and shading-point loops give the same bits in every variant.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/core/isa.h"
+#include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/raycast/detail/packet_surface.h"
+#include "engine/raycast/embree_scene.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/scene_file.h"
+#include "tests/test_support.h"
+
+namespace illum {
+namespace {
+
+Scene smallScene(const char* name, int width) {
+    Scene scene = parseSceneFile(testing::sourcePath(std::string("scenes/") + name));
+    scene.camera.height = std::max(1, scene.camera.height * width / scene.camera.width);
+    scene.camera.width = width;
+    return scene;
+}
+
+bool finite(const Image& image) {
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            Color c = image.at(x, y);
+            if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b))
+                return false;
+        }
+    }
+    return true;
+}
+
+TEST(IsaRender, EveryInstructionSetRendersFiniteImages) {
+    testing::ActiveIsa restore;
+    for (Isa isa : testing::supportedIsas()) {
+        setIsa(isa);
+        for (const char* file : {"default.json", "glass-sphere-fog.json",
+                                 "default-shadows.json", "strip-soft-shadow.json"}) {
+            Scene scene = smallScene(file, 61);  // edge tiles: lanes outside the image
+            EmbreeScene embree(scene);
+            EXPECT_EQ(embree.isa(), isa);
+            RenderResult result = renderRaycast(scene, embree);
+            EXPECT_EQ(result.stats.nonFinitePixels, 0u) << file << " " << name(isa);
+            EXPECT_TRUE(finite(result.image)) << file << " " << name(isa);
+            EXPECT_GT(result.stats.primaryRays, 0u);
+        }
+    }
+}
+
+// A device without native 16-wide packets (avx2, sse4.2) traces rtcIntersect16 through
+// Embree's ray streams, which ignore `valid`: invalid lanes must still come back
+// untouched, with no hit.
+TEST(IsaRender, InvalidLanesOfAPacketAreNotTracedOnAnyDevice) {
+    testing::ActiveIsa restore;
+    Scene scene = smallScene("default.json", 64);
+    Camera camera(scene.camera, scene.camera.width, scene.camera.height);
+    for (Isa isa : testing::supportedIsas()) {
+        setIsa(isa);
+        EmbreeScene embree(scene);
+        // The block at the image's centre, every ray a hit, half the lanes invalid.
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        int cx = scene.camera.width / 2, cy = scene.camera.height / 2;
+        setPrimaryRays(camera, cx, cy, cx + 4, cy + 4, 0, 1, packet, valid);
+        for (int lane = 0; lane < 16; lane += 2) valid[lane] = 0;
+        intersectPacket(embree.impl().seen(), valid, packet);
+        for (int lane = 0; lane < 16; ++lane) {
+            if (valid[lane]) {
+                EXPECT_NE(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID) << lane;
+            } else {
+                EXPECT_EQ(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID)
+                    << name(isa) << " lane " << lane << " was traced";
+            }
+        }
+    }
+}
+
+// The ray and shading-point loops (raycast/packet_surface.cpp) in every variant on the
+// same packet: the same bits.
+TEST(IsaRender, PrimaryRaysAndShadingPointsAreTheSameBitsOnEveryInstructionSet) {
+    testing::ActiveIsa restore;
+    Scene scene = smallScene("default.json", 64);
+    Camera camera(scene.camera, scene.camera.width, scene.camera.height);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    alignas(64) RTCRayHit16 hits;
+    alignas(64) int hitValid[16];
+    setPrimaryRays(camera, 30, 17, 64, 36, 0, 1, hits, hitValid);
+    PacketCorners corners;
+    for (int lane = 0; lane < 16; ++lane) {
+        hits.ray.tfar[lane] = 1.0f + 10.0f * unit(random);
+        hits.hit.Ng_x[lane] = unit(random) - 0.5f;
+        hits.hit.Ng_y[lane] = unit(random) - 0.5f;
+        hits.hit.Ng_z[lane] = unit(random) - 0.5f;
+        hits.hit.geomID[lane] = 0;
+        hits.hit.primID[lane] = 0;
+        corners.active[lane] = lane % 5 != 0;
+        corners.u[lane] = unit(random) * 0.5f;
+        corners.v[lane] = unit(random) * 0.5f;
+        for (float* normal : corners.normal) normal[lane] = unit(random) - 0.5f;
+    }
+    std::vector<ShadingLanes> points;
+    std::vector<RTCRayHit16> rays;
+    for (Isa isa : testing::supportedIsas()) {
+        setIsa(isa);
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[16];
+        setPrimaryRays(camera, 60, 32, 64, 36, 3, 3, packet, valid);
+        rays.push_back(packet);
+        ShadingLanes lanes{};
+        setShadingPoints(hits, corners, lanes);
+        points.push_back(lanes);
+    }
+    for (size_t i = 1; i < points.size(); ++i) {
+        Isa isa = testing::supportedIsas()[i];
+        EXPECT_EQ(std::memcmp(&rays[i].ray, &rays[0].ray, sizeof(RTCRay16)), 0) << name(isa);
+        EXPECT_EQ(std::memcmp(&points[i], &points[0], sizeof(ShadingLanes)), 0) << name(isa);
+    }
+}
+
+}  // namespace
+}  // namespace illum
