@@ -126,7 +126,8 @@ EmbreeScene::EmbreeScene(const Scene& scene)
 EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     : impl_(std::make_unique<Impl>()) {
     std::string& firstError = impl_->firstError;
-    impl_->device = rtcNewDevice(nullptr);
+    impl_->isa = activeIsa();  // throws for a bad ILLUM_ISA, before any work
+    impl_->device = rtcNewDevice(embreeDeviceConfig(impl_->isa).c_str());
     if (!impl_->device) throw Error("Embree: cannot create a device");
     rtcSetDeviceErrorFunction(impl_->device, recordError, &firstError);
     rtcSetDeviceMemoryMonitorFunction(impl_->device, countBytes, impl_.get());
@@ -180,6 +181,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
 
 EmbreeScene::~EmbreeScene() = default;
 
+Isa EmbreeScene::isa() const { return impl_->isa; }
 double EmbreeScene::buildSeconds() const { return impl_->buildSeconds; }
 double EmbreeScene::prepareSeconds() const { return impl_->prepareSeconds; }
 size_t EmbreeScene::peakEmbreeBytes() const {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/core/isa.h"
 #include "engine/raycast/triangle_records.h"
 #include "engine/scene/scene.h"
 
@@ -23,14 +24,16 @@ struct BvhOptions {
 
 class EmbreeScene {
   public:
-    // Builds the BVH (the scene's layout, medium quality, or `options`); throws Error
-    // with Embree's message on failure.
+    // Builds the BVH (the scene's layout, medium quality, or `options`) on a device
+    // fixed to activeIsa(); throws Error with Embree's message on failure.
     explicit EmbreeScene(const Scene& scene);
     EmbreeScene(const Scene& scene, const BvhOptions& options);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
+    // The instruction set of Embree's kernels: activeIsa() when the scene was built.
+    Isa isa() const;
     double buildSeconds() const;    // Embree's BVH build (rtcCommitScene)
     double prepareSeconds() const;  // ordering triangles and writing their records
     // Memory: what Embree allocated (BVH and geometry buffers) at most so far, by its

@@ -2,6 +2,8 @@
 // activeIsa(), 16-ray packets work on devices without native 16-wide kernels, and the
 // vectorized ray and shading-point loops give the same bits in every variant.
 
+#include "engine/core/isa.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/isa.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/embree_scene.h"
@@ -124,8 +125,10 @@ TEST(IsaRender, PrimaryRaysAndShadingPointsAreTheSameBitsOnEveryInstructionSet) 
     }
     for (size_t i = 1; i < points.size(); ++i) {
         Isa isa = testing::supportedIsas()[i];
-        EXPECT_EQ(std::memcmp(&rays[i].ray, &rays[0].ray, sizeof(RTCRay16)), 0) << name(isa);
-        EXPECT_EQ(std::memcmp(&points[i], &points[0], sizeof(ShadingLanes)), 0) << name(isa);
+        EXPECT_EQ(std::memcmp(&rays[i].ray, &rays[0].ray, sizeof(RTCRay16)), 0)
+            << name(isa);
+        EXPECT_EQ(std::memcmp(&points[i], &points[0], sizeof(ShadingLanes)), 0)
+            << name(isa);
     }
 }
 

@@ -7,16 +7,39 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/isa.h"
 #include "engine/math/ray.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/raycast/embree_scene.h"
 
 namespace illum {
 
+// Embree's device configuration (rtcNewDevice(3)) that fixes its kernels to `isa`, as
+// the vectorized loops are (core/isa.h). Embree's own names: "sse4.2" for Isa::Sse4
+// (its "sse4", like any name it does not know, silently selects SSE2). Empty off
+// x86-64: Embree picks.
+inline std::string embreeDeviceConfig(Isa isa) {
+#if defined(__x86_64__)
+    switch (isa) {
+        case Isa::Avx512:
+            return "isa=avx512";
+        case Isa::Avx2:
+            return "isa=avx2";
+        case Isa::Sse4:
+            break;
+    }
+    return "isa=sse4.2";
+#else
+    (void)isa;
+    return "";
+#endif
+}
+
 struct EmbreeScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;  // meshes and spheres: what every ray, shadows too, meets
     RTCScene tubes = nullptr;  // strip lights' tubes, if any: seen, never in a shadow
+    Isa isa = Isa::Sse4;       // the device's kernels
     uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
     uint32_t firstStripGeometryId = RTC_INVALID_GEOMETRY_ID;
     double buildSeconds = 0.0;

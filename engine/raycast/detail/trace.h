@@ -5,6 +5,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <limits>
 #include <optional>
 
 #include "engine/math/ray.h"
@@ -101,9 +102,25 @@ inline RTCIntersectContext coherentContext() {
     return context;
 }
 
+// Embree traces a 16-ray packet natively only with its AVX-512 kernels. On a device
+// fixed to avx2 or sse4.2 (core/isa.h) rtcIntersect16 and rtcOccluded16 hand it to its
+// ray-stream code, which ignores `valid` and takes a lane as active where tnear <= tfar
+// (rtcIntersectNp(3)): it would trace the invalid lanes too (pixels outside the image,
+// points that cast no shadow ray) and write their hits. So invalid lanes get
+// tnear > tfar, on every device alike; no one reads an invalid lane's ray or hit.
+inline void deactivateInvalidLanes(const int* __restrict valid, float* __restrict tnear,
+                                   float* __restrict tfar) {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < 16; ++i) {
+        tnear[i] = valid[i] ? tnear[i] : kInfinity;
+        tfar[i] = valid[i] ? tfar[i] : -kInfinity;
+    }
+}
+
 // Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
 inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
     RTCIntersectContext context = coherentContext();
+    deactivateInvalidLanes(valid, packet.tnear, packet.tfar);
     rtcOccluded16(valid, scene, &context, &packet);
 }
 
@@ -116,6 +133,7 @@ inline bool occludedLane(const RTCRay16& packet, int lane) {
 inline void intersectPacket(const SeenScenes& scenes, const int* valid,
                             RTCRayHit16& packet) {
     RTCIntersectContext context = coherentContext();
+    deactivateInvalidLanes(valid, packet.ray.tnear, packet.ray.tfar);
     rtcIntersect16(valid, scenes.surfaces, &context, &packet);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
 }
