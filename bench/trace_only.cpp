@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -59,11 +60,11 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
 // them (raycast/shadows.cpp) but from the face normal, without shading: one loop the
 // compiler vectorizes.
 template <bool Attenuated, bool ToTarget, typename Source>
-ILLUM_VECTOR_CLONES void setShadowRaysFromHits(const Source& sourceIn, Vec3 target,
-                                               const RTCRayHit16& __restrict packet,
-                                               const int* __restrict valid,
-                                               RTCRay16& __restrict rays,
-                                               int* __restrict shadowValid) {
+ILLUM_VECTOR_BODY void setShadowRaysFromHits(const Source& sourceIn, Vec3 target,
+                                             const RTCRayHit16& __restrict packet,
+                                             const int* __restrict valid,
+                                             RTCRay16& __restrict rays,
+                                             int* __restrict shadowValid) {
     const Source source = sourceIn;
     for (int lane = 0; lane < 16; ++lane) {
         Vec3 origin(packet.ray.org_x[lane], packet.ray.org_y[lane],
@@ -106,10 +107,12 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                 forEachSource(light, [&](const auto& source, auto attenuated) {
                     constexpr bool kAttenuated = decltype(attenuated)::value;
                     if (target) {
-                        setShadowRaysFromHits<kAttenuated, true>(
+                        using Source = std::decay_t<decltype(source)>;
+                        vectorized<&setShadowRaysFromHits<kAttenuated, true, Source>>(
                             source, *target, packet, valid, shadows, shadowValid);
                     } else {
-                        setShadowRaysFromHits<kAttenuated, false>(
+                        using Source = std::decay_t<decltype(source)>;
+                        vectorized<&setShadowRaysFromHits<kAttenuated, false, Source>>(
                             source, Vec3(0.0f), packet, valid, shadows, shadowValid);
                     }
                 });
@@ -176,7 +179,7 @@ uint64_t tracePrimaryAndShadowRays(const EmbreeScene& scene, const Camera& camer
 }
 
 double embreeDefaultBuildSeconds(const Scene& scene) {
-    RTCDevice device = rtcNewDevice(nullptr);
+    RTCDevice device = rtcNewDevice(embreeDeviceConfig(activeIsa()).c_str());
     if (!device) throw Error("Embree: cannot create a device");
     RTCScene rtcScene = rtcNewScene(device);
     // Embree reads vertex buffers with 16-byte loads: the last vertex needs padding.

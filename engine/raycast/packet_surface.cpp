@@ -9,10 +9,12 @@
 
 namespace illum {
 
-ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, int x1,
-                                        int y1, int sample, int samplesPerAxis,
-                                        RTCRayHit16& __restrict packet,
-                                        int* __restrict valid) {
+namespace {
+
+ILLUM_VECTOR_BODY void primaryRays(const Camera& camera, int x0, int y0, int x1, int y1,
+                                   int sample, int samplesPerAxis,
+                                   RTCRayHit16& __restrict packet,
+                                   int* __restrict valid) {
     const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(),
                down = camera.filmDown();
     const Vec3 eye = camera.eye();
@@ -41,8 +43,6 @@ ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, in
         packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     }
 }
-
-namespace {
 
 // Lane i's position, N and V from the packet, its barycentrics and corner normals (c, a
 // at n[3 c + a]); inactive lanes get harmless values. Inline, for the vectorized loops.
@@ -86,11 +86,9 @@ inline void setShadingPoint(const RTCRayHit16& packet, int i, bool active, float
     lanes.normalZ[i] = active ? side * nz : 0.0f;
 }
 
-}  // namespace
-
-ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
-                                          const PacketCorners& __restrict corners,
-                                          ShadingLanes& __restrict lanes) {
+ILLUM_VECTOR_BODY void shadingPoints(const RTCRayHit16& __restrict packet,
+                                     const PacketCorners& __restrict corners,
+                                     ShadingLanes& __restrict lanes) {
     for (int i = 0; i < kShadingLanes; ++i) {
         const float n[9] = {
             corners.normal[0][i], corners.normal[1][i], corners.normal[2][i],
@@ -101,13 +99,13 @@ ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
-ILLUM_VECTOR_CLONES void setMeshShadingPoints(const RTCRayHit16& __restrict packet,
-                                              const int* __restrict valid,
-                                              uint32_t geometry, uint32_t standIn,
-                                              const TriangleRecord* __restrict records,
-                                              ShadingLanes& __restrict lanes,
-                                              uint32_t* __restrict materialIds,
-                                              int* __restrict active) {
+ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
+                                         const int* __restrict valid, uint32_t geometry,
+                                         uint32_t standIn,
+                                         const TriangleRecord* __restrict records,
+                                         ShadingLanes& __restrict lanes,
+                                         uint32_t* __restrict materialIds,
+                                         int* __restrict active) {
     // Misses read the stand-in's record, in cache already and of a hit's material; apart
     // from the main loop, so that its record loads stay unmasked.
     alignas(64) uint32_t index[kShadingLanes];
@@ -126,6 +124,26 @@ ILLUM_VECTOR_CLONES void setMeshShadingPoints(const RTCRayHit16& __restrict pack
                         hit ? packet.hit.v[i] : 0.0f, n, lanes);
         materialIds[i] = record.materialId;
     }
+}
+
+}  // namespace
+
+void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
+                    int samplesPerAxis, RTCRayHit16& packet, int* valid) {
+    vectorized<&primaryRays>(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet,
+                             valid);
+}
+
+void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
+                      ShadingLanes& lanes) {
+    vectorized<&shadingPoints>(packet, corners, lanes);
+}
+
+void setMeshShadingPoints(const RTCRayHit16& packet, const int* valid, uint32_t geometry,
+                          uint32_t standIn, const TriangleRecord* records,
+                          ShadingLanes& lanes, uint32_t* materialIds, int* active) {
+    vectorized<&meshShadingPoints>(packet, valid, geometry, standIn, records, lanes,
+                                   materialIds, active);
 }
 
 }  // namespace illum

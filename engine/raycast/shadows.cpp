@@ -56,9 +56,9 @@ struct LaneSamples {
 };
 
 template <bool Attenuated, typename Source>
-ILLUM_VECTOR_CLONES void sampleLanes(const Source& sourceIn,
-                                     const ShadingLanes& __restrict lanes,
-                                     LaneSamples& __restrict out) {
+ILLUM_VECTOR_BODY void sampleLanes(const Source& sourceIn,
+                                   const ShadingLanes& __restrict lanes,
+                                   LaneSamples& __restrict out) {
     const Source source = sourceIn;
     for (int i = 0; i < kShadingLanes; ++i) {
         LightSample s = sampleLight<Attenuated>(source, lanes.positionX[i],
@@ -88,11 +88,11 @@ struct LaneTargets {
 // L, ending at the target or without end, and valid[lane] -1; elsewhere valid[lane] 0.
 // The same numbers as spawnRay() and towards() per lane.
 template <typename Target>
-ILLUM_VECTOR_CLONES void setShadowRays(const RTCRayHit16& __restrict packet,
-                                       const ShadingLanes& __restrict lanes,
-                                       const LaneSamples& __restrict samples,
-                                       const int* __restrict active, const Target& target,
-                                       RTCRay16& __restrict rays, int* __restrict valid) {
+ILLUM_VECTOR_BODY void setShadowRays(const RTCRayHit16& __restrict packet,
+                                     const ShadingLanes& __restrict lanes,
+                                     const LaneSamples& __restrict samples,
+                                     const int* __restrict active, const Target& target,
+                                     RTCRay16& __restrict rays, int* __restrict valid) {
     for (int i = 0; i < kShadingLanes; ++i) {
         Vec3 toLight(samples.toLightX[i], samples.toLightY[i], samples.toLightZ[i]);
         Vec3 normal(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i]);
@@ -236,14 +236,18 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         alignas(64) int valid[kShadingLanes];
         LaneSamples samples;
         forEachSource(lights[i], [&](const auto& source, auto attenuated) {
-            sampleLanes<decltype(attenuated)::value>(source, lanes, samples);
+            using Source = std::decay_t<decltype(source)>;
+            vectorized<&sampleLanes<decltype(attenuated)::value, Source>>(source, lanes,
+                                                                          samples);
         });
         if (target) {
             OneTarget at{*target};
-            setShadowRays(packet, lanes, samples, active, at, shadows, valid);
+            vectorized<&setShadowRays<OneTarget>>(packet, lanes, samples, active, at,
+                                                  shadows, valid);
             traceShadowLanes(context, shadows, valid, at, seen, laneCounters);
         } else {
-            setShadowRays(packet, lanes, samples, active, NoTarget{}, shadows, valid);
+            vectorized<&setShadowRays<NoTarget>>(packet, lanes, samples, active,
+                                                 NoTarget{}, shadows, valid);
             traceShadowLanes(context, shadows, valid, NoTarget{}, seen, laneCounters);
         }
     }
@@ -306,7 +310,8 @@ void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet
             }
             alignas(64) RTCRay16 shadows;
             alignas(64) int valid[kShadingLanes];
-            setShadowRays(packet, lanes, samples, sampled, targets, shadows, valid);
+            vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled,
+                                                    targets, shadows, valid);
             traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
         }
     }

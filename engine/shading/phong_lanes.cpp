@@ -57,8 +57,10 @@ MaterialTable::MaterialTable(const std::vector<Material>& materials,
     }
 }
 
-ILLUM_VECTOR_CLONES void ShadingLanes::setMaterials(const MaterialTable& table,
-                                                    const uint32_t* materialIds) {
+namespace {
+
+ILLUM_VECTOR_BODY void setMaterialsLoop(ShadingLanes& lanes, const MaterialTable& table,
+                                        const uint32_t* materialIds) {
     bool oneMaterial = true;
     for (int i = 1; i < kShadingLanes; ++i)
         oneMaterial &= materialIds[i] == materialIds[0];
@@ -71,34 +73,40 @@ ILLUM_VECTOR_CLONES void ShadingLanes::setMaterials(const MaterialTable& table,
                     sb = table.specularB[id], n = table.shininess[id];
         const int h = table.halfway[id];
         for (int i = 0; i < kShadingLanes; ++i) {
-            ambientR[i] = ar;
-            ambientG[i] = ag;
-            ambientB[i] = ab;
-            diffuseR[i] = dr;
-            diffuseG[i] = dg;
-            diffuseB[i] = db;
-            specularR[i] = sr;
-            specularG[i] = sg;
-            specularB[i] = sb;
-            shininess[i] = n;
-            halfway[i] = h;
+            lanes.ambientR[i] = ar;
+            lanes.ambientG[i] = ag;
+            lanes.ambientB[i] = ab;
+            lanes.diffuseR[i] = dr;
+            lanes.diffuseG[i] = dg;
+            lanes.diffuseB[i] = db;
+            lanes.specularR[i] = sr;
+            lanes.specularG[i] = sg;
+            lanes.specularB[i] = sb;
+            lanes.shininess[i] = n;
+            lanes.halfway[i] = h;
         }
         return;
     }
     for (int i = 0; i < kShadingLanes; ++i) {
         uint32_t id = materialIds[i];
-        ambientR[i] = table.ambientR[id];
-        ambientG[i] = table.ambientG[id];
-        ambientB[i] = table.ambientB[id];
-        diffuseR[i] = table.diffuseR[id];
-        diffuseG[i] = table.diffuseG[id];
-        diffuseB[i] = table.diffuseB[id];
-        specularR[i] = table.specularR[id];
-        specularG[i] = table.specularG[id];
-        specularB[i] = table.specularB[id];
-        shininess[i] = table.shininess[id];
-        halfway[i] = table.halfway[id];
+        lanes.ambientR[i] = table.ambientR[id];
+        lanes.ambientG[i] = table.ambientG[id];
+        lanes.ambientB[i] = table.ambientB[id];
+        lanes.diffuseR[i] = table.diffuseR[id];
+        lanes.diffuseG[i] = table.diffuseG[id];
+        lanes.diffuseB[i] = table.diffuseB[id];
+        lanes.specularR[i] = table.specularR[id];
+        lanes.specularG[i] = table.specularG[id];
+        lanes.specularB[i] = table.specularB[id];
+        lanes.shininess[i] = table.shininess[id];
+        lanes.halfway[i] = table.halfway[id];
     }
+}
+
+}  // namespace
+
+void ShadingLanes::setMaterials(const MaterialTable& table, const uint32_t* materialIds) {
+    vectorized<&setMaterialsLoop>(*this, table, materialIds);
 }
 
 void ShadingLanes::clear(int lane) {
@@ -120,10 +128,10 @@ namespace {
 // overlaps no input. `Visible`: the light's arrival weighed per lane by `visibility`
 // (else 1, without the multiplies).
 template <typename Source, bool Attenuated, bool Visible>
-ILLUM_VECTOR_CLONES void addLight(const Source& sourceIn, const Color& intensity,
-                                  const ColorLanes* __restrict visibility,
-                                  const ShadingLanes& __restrict s,
-                                  ColorLanes& __restrict out) {
+ILLUM_VECTOR_BODY void addLight(const Source& sourceIn, const Color& intensity,
+                                const ColorLanes* __restrict visibility,
+                                const ShadingLanes& __restrict s,
+                                ColorLanes& __restrict out) {
     const Source source = sourceIn;
     const Color lightIntensity = intensity;
     for (int i = 0; i < kShadingLanes; ++i) {
@@ -149,9 +157,11 @@ void addLightVisible(const Source& source, const Color& intensity,
                      const ColorLanes* visibility, const ShadingLanes& s,
                      ColorLanes& out) {
     if (visibility) {
-        addLight<Source, Attenuated, true>(source, intensity, visibility, s, out);
+        vectorized<&addLight<Source, Attenuated, true>>(source, intensity, visibility, s,
+                                                        out);
     } else {
-        addLight<Source, Attenuated, false>(source, intensity, nullptr, s, out);
+        vectorized<&addLight<Source, Attenuated, false>>(source, intensity, nullptr, s,
+                                                         out);
     }
 }
 

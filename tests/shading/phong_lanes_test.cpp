@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <vector>
 
+#include "engine/core/isa.h"
 #include "tests/test_scenes.h"
+#include "tests/test_support.h"
 
 namespace illum {
 namespace {
@@ -186,4 +189,77 @@ TEST(ShadeLanes, VisibilityWeighsEachLightInBothCores) {
     EXPECT_EQ(shade(point, environment, ones), shade(point, environment));
 }
 
+namespace {
+
+// Every instruction set's variant of the lane core (core/vectorize.h: AVX-512, AVX2, the
+// baseline for sse4) on the same lanes: the same bits, as -ffp-contract=off leaves no
+// FMA in any of them. Materials through the table (setMaterials), lights of every kind,
+// attenuated or not, weighed by visibility or not.
+TEST(ShadeLanes, SameBitsOnEveryInstructionSet) {
+    testing::ActiveIsa restore;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<Material> materials(5);
+    for (Material& m : materials) {
+        m.ambient = Color(unit(random));
+        m.diffuse = Color(unit(random), unit(random), unit(random));
+        m.specular = Color(unit(random));
+        m.shininess = 1.0f + 300.0f * unit(random);
+        m.emission = Color(0.1f * unit(random));
+        m.specularForm =
+            unit(random) < 0.5f ? SpecularForm::Halfway : SpecularForm::Phong;
+    }
+    std::vector<Light> lights{
+        PointLight{Color(1.0f, 0.5f, 0.25f), Vec3(2, 3, 4), Attenuation{1, 0.1f, 0.01f}},
+        PointLight{Color(0.7f), Vec3(-3, 2, 1), Attenuation{}},
+        DirectionalLight{Color(0.3f, 0.6f, 0.9f), glm::normalize(Vec3(-1, -2, -1))},
+        SpotLight{Color(2.0f), Vec3(0, 5, 0), Vec3(0, -1, 0), std::cos(radians(40.0f)),
+                  5.0f, Attenuation{0.5f, 0, 0.02f}},
+        SpotLight{Color(1.0f), Vec3(1, 4, 1), glm::normalize(Vec3(-0.2f, -1, 0)),
+                  std::cos(radians(60.0f)), 0.0f, Attenuation{}}};
+    LightingEnvironment environment{lights, Color(0.2f, 0.3f, 0.1f)};
+    MaterialTable table(materials, environment);
+    std::vector<ColorLanes> visibility(lights.size());
+    for (ColorLanes& seen : visibility) {
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            seen.r[lane] = seen.g[lane] = seen.b[lane] =
+                unit(random) < 0.3f ? 0.0f : 1.0f;
+        }
+    }
+    for (int round = 0; round < 100; ++round) {
+        ShadingLanes lanes{};
+        uint32_t ids[kShadingLanes];
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            Vec3 normal = randomUnit(random), toViewer = randomUnit(random);
+            if (glm::dot(normal, toViewer) < 0.0f) toViewer = -toViewer;
+            lanes.positionX[lane] = 4 * unit(random) - 2;
+            lanes.positionY[lane] = 2 * unit(random) - 1;
+            lanes.positionZ[lane] = 4 * unit(random) - 2;
+            lanes.normalX[lane] = normal.x;
+            lanes.normalY[lane] = normal.y;
+            lanes.normalZ[lane] = normal.z;
+            lanes.toViewerX[lane] = toViewer.x;
+            lanes.toViewerY[lane] = toViewer.y;
+            lanes.toViewerZ[lane] = toViewer.z;
+            ids[lane] = round % 4 == 0 ? 2u : uint32_t(random() % materials.size());
+        }
+        std::vector<ColorLanes> results;
+        for (Isa isa : testing::supportedIsas()) {
+            setIsa(isa);
+            lanes.setMaterials(table, ids);
+            ColorLanes lit, seen;
+            shadeLanes(lanes, environment, lit);
+            shadeLanes(lanes, environment, seen, visibility);
+            results.push_back(lit);
+            results.push_back(seen);
+        }
+        for (size_t i = 2; i < results.size(); ++i) {
+            EXPECT_EQ(std::memcmp(&results[i], &results[i % 2], sizeof(ColorLanes)), 0)
+                << "round " << round << ": " << name(testing::supportedIsas()[i / 2])
+                << " against " << name(testing::supportedIsas()[0]);
+        }
+    }
+}
+
+}  // namespace
 }  // namespace illum

@@ -1,47 +1,77 @@
 #!/usr/bin/env bash
-# The shading core's light loops must stay vectorized: a change that GCC can no longer
-# if-convert (a clamp, a select between computed values) silently halves the shaded
-# render's speed (docs/performance.md). Checks, in the engine's object files, that the
-# AVX-512 and AVX2 clones of every addLight (engine/shading/phong_lanes.cpp) work on
-# zmm and ymm registers. Usage: check_vectorized.sh OBJECT...  (the engine's objects)
+# The vectorized loops must stay vectorized: a change that GCC can no longer if-convert
+# (a clamp, a select between computed values) silently halves the shaded render's speed
+# (docs/performance.md). Each loop is one body compiled into three variants
+# (engine/core/vectorize.h: VectorVariants<&body>::avx512, ::avx2, ::baseline). Checks, in
+# the engine's object files, that every addLight's (engine/shading/phong_lanes.cpp)
+# avx512 and avx2 variants work on zmm and ymm registers (64 instructions at least), that
+# every other variant in phong_lanes, shadows and packet_surface names its width at all,
+# and that no baseline variant names ymm or zmm (it must run on any x86-64 CPU).
+# Usage: check_vectorized.sh OBJECT...  (the engine's objects)
 set -u
-object=""
+objects=()
 for argument in "$@"; do  # CMake may pass the list as one ;-separated argument
     IFS=';' read -ra candidates <<< "$argument"
     for candidate in "${candidates[@]}"; do
-        case "$candidate" in *phong_lanes.cpp.o) object="$candidate" ;; esac
+        case "$candidate" in
+            *phong_lanes.cpp.o | *shadows.cpp.o | *packet_surface.cpp.o) objects+=("$candidate") ;;
+        esac
     done
 done
-if [ -z "$object" ]; then
-    echo "check_vectorized: phong_lanes.cpp.o is not among the objects given" >&2
+if [ "${#objects[@]}" -ne 3 ]; then
+    echo "check_vectorized: phong_lanes, shadows and packet_surface .cpp.o are not all among the objects given" >&2
     exit 1
 fi
-listing=$(objdump -d --no-show-raw-insn -C "$object") || exit 1
 failures=0
-for pair in avx512f:zmm avx2:ymm; do
-    clone=${pair%%:*} register=${pair##*:}
-    # Per function: how many of its instructions name a register of that width.
-    counts=$(printf '%s\n' "$listing" | awk -v reg="$register" '
-        /^[0-9a-f]+ <.*>:$/ { name = $0; next }
-        $0 ~ reg { count[name]++ }
-        END { for (n in count) print count[n] "\t" n }')
-    functions=$(printf '%s\n' "$listing" |
-                grep -E "^[0-9a-f]+ <.*addLight<.*\\[clone \\.$clone\\]>:\$" || true)
-    if [ -z "$functions" ]; then
-        echo "check_vectorized: no $clone clone of addLight in $object" >&2
+for object in "${objects[@]}"; do
+    listing=$(objdump -d --no-show-raw-insn -C "$object") || exit 1
+    # Per variant: its instruction count naming zmm, ymm; and its body's short name.
+    counts=$(printf '%s\n' "$listing" | awk '
+        /^[0-9a-f]+ <.*>:$/ {
+            name = ""
+            if ($0 ~ /VectorVariants<.*>::(avx512|avx2|baseline)\(/) {
+                name = $0
+                sub(/^[0-9a-f]+ </, "", name)
+                gsub(/illum::\(anonymous namespace\)::|illum::/, "", name)
+            }
+            if (name != "") { zmm[name] = 0; ymm[name] = 0 }
+            next
+        }
+        name != "" && /zmm/ { zmm[name]++ }
+        name != "" && /ymm/ { ymm[name]++ }
+        END { for (n in zmm) print zmm[n] "\t" ymm[n] "\t" n }')
+    if [ -z "$counts" ]; then
+        echo "check_vectorized: no VectorVariants in $object" >&2
         exit 1
     fi
-    while IFS= read -r function; do
-        n=$(printf '%s\n' "$counts" | awk -F'\t' -v name="$function" '$2 == name { print $1 }')
-        n=${n:-0}
-        short=$(printf '%s' "$function" | sed 's/illum::(anonymous namespace):://g' |
-                grep -o 'addLight<[^(]*')
-        if [ "$n" -lt 64 ]; then
-            echo "NOT vectorized: $short [$clone]: $n $register instructions"
+    while IFS=$'\t' read -r zmm ymm function; do
+        variant=$(printf '%s' "$function" | grep -oE '::(avx512|avx2|baseline)\(' | tr -d ':(')
+        body=$(printf '%s' "$function" | sed -E 's/^VectorVariants<&\(?(void )?//' |
+               grep -oE '^[A-Za-z]+(<[^(]*>)?')
+        case "$variant" in
+            avx512) n=$zmm register=zmm ;;
+            avx2) n=$ymm register=ymm ;;
+            baseline) n=$((zmm + ymm)) register="ymm or zmm" ;;
+        esac
+        least=1
+        case "$body" in addLight*) least=64 ;; esac
+        if [ "$variant" = baseline ]; then
+            if [ "$n" -ne 0 ]; then
+                echo "NOT baseline: $body [$variant]: $n $register instructions"
+                failures=$((failures + 1))
+            fi
+        elif [ "$n" -lt "$least" ]; then
+            echo "NOT vectorized: $body [$variant]: $n $register instructions"
             failures=$((failures + 1))
         else
-            echo "vectorized: $short [$clone]: $n $register instructions"
+            echo "vectorized: $body [$variant]: $n $register instructions"
         fi
-    done <<< "$functions"
+    done <<< "$counts"
 done
+addLights=$(for object in "${objects[@]}"; do objdump -d --no-show-raw-insn -C "$object"; done |
+            grep -cE "^[0-9a-f]+ <illum::VectorVariants<.*addLight<.*>::avx512\(")
+if [ "$addLights" -lt 10 ]; then
+    echo "check_vectorized: $addLights avx512 variants of addLight, expected 10 (directional lights are never attenuated)" >&2
+    failures=$((failures + 1))
+fi
 exit $((failures > 0))
