@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/core/isa.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
 
@@ -87,7 +88,9 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
          << " transparency=" << name(scene.settings.transparency)
          << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
-    if (renderer == "raycast") text << " bvh=" << name(scene.settings.bvh);
+    if (renderer == "raycast") {
+        text << " bvh=" << name(scene.settings.bvh) << " isa=" << name(activeIsa());
+    }
     if (scene.settings.shadows) text << " shadows=on";  // absent before shadows existed
     if (scene.settings.fresnel) text << " fresnel=" << name(*scene.settings.fresnel);
     if (scene.settings.adcBailout > 0.0f)

@@ -223,9 +223,36 @@ check "info counts the open pane as a thin sheet" grep -q "^thin sheets: 2 trian
 "$illum" info "$scene" > "$work/info-default.txt"
 check "info says no secondary rays for opaque scenes" grep -q "no secondary ray is traced" "$work/info-default.txt"
 
+# Instruction sets (engine/core/isa.h): --isa before or after the subcommand, for every
+# command, over ILLUM_ISA; the images record it; bad names, from either, exit 1 naming
+# the allowed ones. (An ISA the CPU lacks is refused the same way; untested on a CPU that
+# has them all.)
+"$illum" --isa sse4 render "$scene" -o "$work/sse4.png" --width 64 --height 36 2> "$work/sse4.log"
+check "--isa sse4 renders" test $? -eq 0
+check "--isa sse4 writes the image" test -s "$work/sse4.png"
+"$illum" render "$scene" -o "$work/avx2.png" --width 64 --height 36 --isa avx2 -q
+check "--isa after the subcommand" test $? -eq 0
+if command -v oiiotool > /dev/null; then
+    check "metadata records the ISA" sh -c "oiiotool --info -v '$work/sse4.png' | grep -q 'isa=sse4'"
+fi
+ILLUM_ISA=sse4 "$illum" --isa avx2 info "$scene" --width 32 --height 18 > "$work/isa-info.txt"
+check "--isa overrides ILLUM_ISA" grep -q "^settings: .* isa=avx2" "$work/isa-info.txt"
+ILLUM_ISA=sse4 "$illum" info "$scene" --width 32 --height 18 > "$work/env-info.txt"
+check "ILLUM_ISA sets it" grep -q "^settings: .* isa=sse4" "$work/env-info.txt"
+"$illum" --isa avx3 render "$scene" -o "$work/avx3.png" --width 8 --height 8 2> "$work/avx3.log"
+check "unknown --isa exits 1" test $? -eq 1
+check "unknown --isa explained" grep -q -- '--isa: unknown instruction set "avx3": expected avx512, avx2 or sse4' "$work/avx3.log"
+check "unknown --isa writes nothing" test ! -e "$work/avx3.png"
+ILLUM_ISA=sse42 "$illum" render "$scene" -o "$work/sse42.png" --width 8 --height 8 2> "$work/sse42.log"
+check "unknown ILLUM_ISA exits 1" test $? -eq 1
+check "unknown ILLUM_ISA explained" grep -q "ILLUM_ISA=sse42: unknown instruction set; expected avx512, avx2 or sse4" "$work/sse42.log"
+ILLUM_ISA=sse42 "$illum" --isa sse4 render "$scene" -o "$work/sse42.png" --width 8 --height 8 -q
+check "--isa overrides a bad ILLUM_ISA" test $? -eq 0
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
+check "illum --help lists --isa" grep -q -- "--isa" "$work/help.txt"
 "$illum" render --help > "$work/render-help.txt"
 for flag in --width --height --spp --threads --shading --specular --transparency \
             --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
