@@ -165,6 +165,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
                             impl_->firstStripGeometryId + uint32_t(k));
         }
     }
+    impl_->hitGeometry =
+        HitGeometry{impl_->shadingMeshes.data(), uint32_t(impl_->shadingMeshes.size()),
+                    scene.spheres.data(), impl_->sphereGeometryId};
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     if (impl_->tubes) rtcCommitScene(impl_->tubes);

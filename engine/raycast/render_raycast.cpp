@@ -338,6 +338,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                                                 embreeScene.firstStripGeometryId());
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
+    shadows.geometry = &embreeScene.impl().hitGeometry;
     if (compiledWith(Features, kShadows) && shadows.any) surface.shadows = &shadows;
     TileRenderer<Features> renderer{scene,
                                     camera,

@@ -118,7 +118,8 @@ Color transmittance(const ShadowContext& context, Ray ray,
                     const std::optional<Vec3>& target) {
     Color weight(1.0f);
     for (int crossing = 0; crossing < kMaxShadowCrossings; ++crossing) {
-        std::optional<SurfaceHit> hit = closestHit(context.rtcScene, ray);
+        std::optional<SurfaceHit> hit =
+            closestHit(SeenScenes{context.rtcScene, nullptr, context.geometry}, ray);
         if (!hit) return weight;
         const Material& material = materialAt(context, *hit);
         if (!(material.transparency > 0.0f)) return Color(0.0f);

@@ -311,7 +311,8 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
     std::vector<uint32_t> seen, containing;  // objects met; those first met leaving
     std::vector<float> indices;
     for (int crossing = 0; crossing < 1024; ++crossing) {
-        std::optional<SurfaceHit> found = closestHit(context.embree->impl().scene, ray);
+        std::optional<SurfaceHit> found =
+            closestHit(context.embree->impl().surfaces(), ray);
         if (!found) break;
         const SurfaceHit& hit = *found;
         HitFacts facts = hitFacts(context, hit);

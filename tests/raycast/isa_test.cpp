@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -83,6 +84,68 @@ TEST(IsaRender, InvalidLanesOfAPacketAreNotTracedOnAnyDevice) {
                 EXPECT_EQ(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID)
                     << name(isa) << " lane " << lane << " was traced";
             }
+        }
+    }
+}
+
+// Embree decides what a ray hits; its t, u, v and Ng are recomputed by illum's own
+// arithmetic (trace.h's recomputeHit) and must agree with Embree's to rounding: t and
+// the barycentrics to 1e-4, Ng the same direction (its sign says entering or leaving).
+TEST(IsaRender, RecomputedHitsAgreeWithEmbreesOwn) {
+    Scene scene = smallScene("default.json", 160);  // triangles and a sphere
+    EmbreeScene embree(scene);
+    Camera camera(scene.camera, scene.camera.width, scene.camera.height);
+    SeenScenes embreeOnly{embree.impl().scene, nullptr, nullptr};
+    int triangles = 0, spheres = 0;
+    for (int y = 0; y < scene.camera.height; y += 3) {
+        for (int x = 0; x < scene.camera.width; x += 3) {
+            Ray ray = camera.primaryRay(float(x) + 0.5f, float(y) + 0.5f);
+            std::optional<SurfaceHit> theirs = closestHit(embreeOnly, ray);
+            std::optional<SurfaceHit> ours = closestHit(embree.impl().surfaces(), ray);
+            ASSERT_EQ(theirs.has_value(), ours.has_value());
+            if (!ours) continue;
+            ASSERT_EQ(ours->geometryId, theirs->geometryId);
+            ASSERT_EQ(ours->primitiveId, theirs->primitiveId);
+            EXPECT_NEAR(ours->t, theirs->t, 1e-4f * theirs->t) << x << ", " << y;
+            Vec3 a = glm::normalize(ours->geometricNormal),
+                 b = glm::normalize(theirs->geometricNormal);
+            EXPECT_GT(glm::dot(a, b), 0.9999f) << x << ", " << y;
+            if (ours->geometryId == embree.sphereGeometryId()) {
+                ++spheres;
+                continue;
+            }
+            ++triangles;
+            EXPECT_NEAR(ours->u, theirs->u, 1e-4f) << x << ", " << y;
+            EXPECT_NEAR(ours->v, theirs->v, 1e-4f) << x << ", " << y;
+        }
+    }
+    EXPECT_GT(triangles, 100);
+    EXPECT_GT(spheres, 10);
+}
+
+// With the hits recomputed, what remains of Embree's per-ISA arithmetic is which
+// primitive a ray meets (and shadow rays' verdicts): scenes without strip lights' tubes
+// come out the same floats under every ISA (docs/stability.md, "Across instruction
+// sets"). A difference here means an edge or silhouette went another way.
+TEST(IsaRender, ImagesAreTheSameFloatsOnEveryInstructionSet) {
+    testing::ActiveIsa restore;
+    for (const char* file : {"default-shadows.json", "glass-sphere-fog.json",
+                             "cornell-sphere.json", "water-tank.json"}) {
+        Scene scene = smallScene(file, 120);
+        std::vector<Image> images;
+        for (Isa isa : testing::supportedIsas()) {
+            setIsa(isa);
+            images.push_back(renderRaycast(scene).image);
+        }
+        for (size_t i = 1; i < images.size(); ++i) {
+            int differing = 0;
+            for (int y = 0; y < scene.camera.height; ++y) {
+                for (int x = 0; x < scene.camera.width; ++x) {
+                    differing += images[i].at(x, y) != images[0].at(x, y);
+                }
+            }
+            EXPECT_EQ(differing, 0) << file << ": " << name(testing::supportedIsas()[i])
+                                    << " against " << name(testing::supportedIsas()[0]);
         }
     }
 }

@@ -49,7 +49,10 @@ struct EmbreeScene::Impl {
     // Bytes Embree holds now and at most (its memory monitor callback, any thread).
     std::atomic<int64_t> embreeBytes{0}, peakEmbreeBytes{0};
 
-    SeenScenes seen() const { return {scene, tubes}; }
+    HitGeometry hitGeometry;  // what hits are recomputed from (trace.h)
+
+    SeenScenes seen() const { return {scene, tubes, &hitGeometry}; }
+    SeenScenes surfaces() const { return {scene, nullptr, &hitGeometry}; }
 
     ~Impl() {
         if (tubes) rtcReleaseScene(tubes);

@@ -5,13 +5,82 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <limits>
 #include <optional>
 
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
+#include "engine/raycast/triangle_records.h"
+#include "engine/scene/mesh.h"
 
 namespace illum {
+
+// What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
+// geometries 0..meshCount-1 are meshes, `sphereGeometryId` the analytic spheres.
+struct HitGeometry {
+    const ShadingMesh* meshes = nullptr;
+    uint32_t meshCount = 0;
+    const AnalyticSphere* spheres = nullptr;
+    uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
+};
+
+// Embree computes a hit's t, u, v and Ng in kernels of its ISA (core/isa.h): its avx2
+// and avx512 kernels with FMA, its sse4.2 ones without, and each in its own order. They
+// agree to a few ulps, but a few ulps of a hit point can change a strip light's sample
+// offsets (lights.h's stripOffset hashes the point), so images made on one ISA had
+// speckles on another. Embree decides which primitive a ray hits; its t, u, v and Ng
+// are then recomputed here, the same on every ISA: a triangle's by Moller-Trumbore in
+// float from its vertices (u, v of vertices 1 and 2, Ng = (p1 - p0) x (p2 - p0), as
+// Embree's), a sphere's from the quadratic in double (the root nearer Embree's t; Ng =
+// the outward radius, as Embree's). Where that fails (a degenerate triangle), Embree's
+// values stay. Strip lights' tubes keep Embree's.
+inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
+                         const Vec3& direction, uint32_t geomID, uint32_t primID,
+                         float& t, float& u, float& v, float& ngX, float& ngY,
+                         float& ngZ) {
+    if (geomID < geometry.meshCount) {
+        const ShadingMesh& mesh = geometry.meshes[geomID];
+        const glm::uvec3& corners = mesh.records[primID].vertices;
+        const std::vector<Vec3>& positions = mesh.mesh->positions;
+        Vec3 p0 = positions[corners.x], p1 = positions[corners.y],
+             p2 = positions[corners.z];
+        Vec3 e1 = p1 - p0, e2 = p2 - p0;
+        Vec3 across = glm::cross(direction, e2);
+        float inverse = 1.0f / glm::dot(e1, across);
+        Vec3 offset = origin - p0;
+        Vec3 up = glm::cross(offset, e1);
+        float hitT = glm::dot(e2, up) * inverse;
+        float hitU = glm::dot(offset, across) * inverse;
+        float hitV = glm::dot(direction, up) * inverse;
+        if (!std::isfinite(hitT + hitU + hitV)) return;
+        Vec3 normal = glm::cross(e1, e2);
+        t = hitT;
+        u = hitU;
+        v = hitV;
+        ngX = normal.x;
+        ngY = normal.y;
+        ngZ = normal.z;
+    } else if (geomID == geometry.sphereGeometryId) {
+        const AnalyticSphere& sphere = geometry.spheres[primID];
+        glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
+        double a = glm::dot(d, d), b = glm::dot(offset, d);
+        double c = glm::dot(offset, offset) - double(sphere.radius) * sphere.radius;
+        double discriminant = b * b - a * c;
+        if (!(discriminant >= 0.0) || !(a > 0.0)) return;
+        // The roots without cancellation: q = -(b + sign(b) sqrt), t = q / a, c / q.
+        double q = -(b + std::copysign(std::sqrt(discriminant), b));
+        double near = q / a, far = q != 0.0 ? c / q : near;
+        double hitT =
+            std::abs(near - double(t)) <= std::abs(far - double(t)) ? near : far;
+        if (!std::isfinite(hitT)) return;
+        t = float(hitT);
+        Vec3 normal = origin + t * direction - sphere.center;
+        ngX = normal.x;
+        ngY = normal.y;
+        ngZ = normal.z;
+    }
+}
 
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
 inline RTCRayHit embreeRayHit(const Ray& ray) {
@@ -36,24 +105,17 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
         rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
-// The closest hit along `ray`, if any (one ray at a time: secondary rays).
-inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rayHit = embreeRayHit(ray);
-    rtcIntersect1(scene, &context, &rayHit);
-    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return surfaceHit(rayHit);
-}
-
 // What camera, mirror and glass rays see: the surfaces, then strip lights' tubes (null
 // without strips), kept apart so that shadow rays, which trace `surfaces` only, never
 // meet a tube. Their geometry ids do not overlap (EmbreeScene).
+// `geometry`: what hits are recomputed from (null: Embree's stay; benchmarks only).
 struct SeenScenes {
     RTCScene surfaces;
     RTCScene tubes;
+    const HitGeometry* geometry = nullptr;
 };
 
+// The closest hit along `ray`, if any (one ray at a time: secondary rays).
 inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -61,6 +123,11 @@ inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray&
     rtcIntersect1(scenes.surfaces, &context, &rayHit);
     if (scenes.tubes) rtcIntersect1(scenes.tubes, &context, &rayHit);  // only nearer
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    if (scenes.geometry) {
+        recomputeHit(*scenes.geometry, ray.origin, ray.direction, rayHit.hit.geomID,
+                     rayHit.hit.primID, rayHit.ray.tfar, rayHit.hit.u, rayHit.hit.v,
+                     rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z);
+    }
     return surfaceHit(rayHit);
 }
 
@@ -136,6 +203,16 @@ inline void intersectPacket(const SeenScenes& scenes, const int* valid,
     deactivateInvalidLanes(valid, packet.ray.tnear, packet.ray.tfar);
     rtcIntersect16(valid, scenes.surfaces, &context, &packet);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
+    if (!scenes.geometry) return;
+    for (int i = 0; i < 16; ++i) {
+        if (!valid[i] || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+        recomputeHit(*scenes.geometry,
+                     Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
+                     Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),
+                     packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
+                     packet.hit.u[i], packet.hit.v[i], packet.hit.Ng_x[i],
+                     packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
+    }
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
