@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/core/vectorize.h"
+#include "engine/raycast/detail/trace.h"
 #include "engine/render/sampling.h"
 
 namespace illum {
@@ -126,7 +127,90 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
+// Each active lane's hit on one mesh recomputed as recomputeHit does, in one pass, into
+// `hits` (t, u, v, Ng) and `use`: inactive lanes read the stand-in's triangle (a hit's)
+// and get use 0, as do degenerate triangles.
+struct LaneHits {
+    alignas(64) float t[kShadingLanes], u[kShadingLanes], v[kShadingLanes];
+    alignas(64) float ngX[kShadingLanes], ngY[kShadingLanes], ngZ[kShadingLanes];
+    alignas(64) int use[kShadingLanes];
+};
+
+ILLUM_VECTOR_BODY void meshHits(const RTCRayHit16& __restrict packet,
+                                const TriangleRecord* __restrict records,
+                                const float* __restrict positions,
+                                const int* __restrict active, uint32_t standIn,
+                                LaneHits& __restrict hits) {
+    alignas(64) uint32_t index[kShadingLanes];  // apart: the loads below stay unmasked
+    for (int i = 0; i < kShadingLanes; ++i)
+        index[i] = active[i] ? packet.hit.primID[i] : standIn;
+    // Each corner's coordinates as floats: gathers by 3 * index.
+    auto corner = [&](uint32_t vertex) {
+        return Vec3(positions[3 * vertex], positions[3 * vertex + 1],
+                    positions[3 * vertex + 2]);
+    };
+    for (int i = 0; i < kShadingLanes; ++i) {
+        const TriangleRecord& record = records[index[i]];
+        Vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
+        Vec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
+        TriangleCrossing c =
+            crossTriangle(origin, direction, corner(record.vertices.x),
+                          corner(record.vertices.y), corner(record.vertices.z));
+        hits.t[i] = c.t;
+        hits.u[i] = c.u;
+        hits.v[i] = c.v;
+        hits.ngX[i] = c.normal.x;
+        hits.ngY[i] = c.normal.y;
+        hits.ngZ[i] = c.normal.z;
+        hits.use[i] = (active[i] != 0) & finiteCrossing(c);
+    }
+}
+
 }  // namespace
+
+void recomputePacketHits(const HitGeometry& geometry, const int* valid,
+                         RTCRayHit16& packet) {
+    alignas(64) int active[kShadingLanes];
+    uint32_t mesh = RTC_INVALID_GEOMETRY_ID, standIn = 0;
+    bool oneMesh = true;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        uint32_t hit = packet.hit.geomID[i];
+        active[i] = valid[i] != 0 && hit != RTC_INVALID_GEOMETRY_ID;
+        if (!active[i]) continue;
+        if (mesh == RTC_INVALID_GEOMETRY_ID) {
+            mesh = hit;
+            standIn = packet.hit.primID[i];
+        }
+        oneMesh &= hit == mesh;
+    }
+    if (mesh == RTC_INVALID_GEOMETRY_ID) return;  // no hit
+    if (oneMesh && mesh < geometry.meshCount) {
+        const ShadingMesh& shading = geometry.meshes[mesh];
+        LaneHits hits;
+        static_assert(sizeof(Vec3) == 3 * sizeof(float));
+        vectorized<&meshHits>(packet, shading.records.data(),
+                              &shading.mesh->positions.data()->x, active, standIn, hits);
+        for (int i = 0; i < kShadingLanes; ++i) {
+            bool use = hits.use[i] != 0;
+            packet.ray.tfar[i] = use ? hits.t[i] : packet.ray.tfar[i];
+            packet.hit.u[i] = use ? hits.u[i] : packet.hit.u[i];
+            packet.hit.v[i] = use ? hits.v[i] : packet.hit.v[i];
+            packet.hit.Ng_x[i] = use ? hits.ngX[i] : packet.hit.Ng_x[i];
+            packet.hit.Ng_y[i] = use ? hits.ngY[i] : packet.hit.Ng_y[i];
+            packet.hit.Ng_z[i] = use ? hits.ngZ[i] : packet.hit.Ng_z[i];
+        }
+        return;
+    }
+    for (int i = 0; i < kShadingLanes; ++i) {
+        if (!active[i]) continue;
+        recomputeHit(geometry,
+                     Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
+                     Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),
+                     packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
+                     packet.hit.u[i], packet.hit.v[i], packet.hit.Ng_x[i],
+                     packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
+    }
+}
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
                     int samplesPerAxis, RTCRayHit16& packet, int* valid) {

@@ -35,6 +35,29 @@ struct HitGeometry {
 // Embree's), a sphere's from the quadratic in double (the root nearer Embree's t; Ng =
 // the outward radius, as Embree's). Where that fails (a degenerate triangle), Embree's
 // values stay. Strip lights' tubes keep Embree's.
+// Moller-Trumbore: where the ray crosses the plane of p0 p1 p2, its barycentrics and
+// the plane's normal; not finite for a degenerate triangle or a parallel ray. Inline,
+// for recomputeHit and the vectorized packet pass (packet_surface.cpp): the same bits.
+struct TriangleCrossing {
+    float t, u, v;
+    Vec3 normal;  // (p1 - p0) x (p2 - p0), unnormalized
+};
+
+inline TriangleCrossing crossTriangle(const Vec3& origin, const Vec3& direction,
+                                      const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+    Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    Vec3 across = glm::cross(direction, e2);
+    float inverse = 1.0f / glm::dot(e1, across);
+    Vec3 offset = origin - p0;
+    Vec3 up = glm::cross(offset, e1);
+    return {glm::dot(e2, up) * inverse, glm::dot(offset, across) * inverse,
+            glm::dot(direction, up) * inverse, glm::cross(e1, e2)};
+}
+
+inline bool finiteCrossing(const TriangleCrossing& c) {
+    return std::abs(c.t + c.u + c.v) <= std::numeric_limits<float>::max();  // NaN: no
+}
+
 inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
                          const Vec3& direction, uint32_t geomID, uint32_t primID,
                          float& t, float& u, float& v, float& ngX, float& ngY,
@@ -43,24 +66,15 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         const ShadingMesh& mesh = geometry.meshes[geomID];
         const glm::uvec3& corners = mesh.records[primID].vertices;
         const std::vector<Vec3>& positions = mesh.mesh->positions;
-        Vec3 p0 = positions[corners.x], p1 = positions[corners.y],
-             p2 = positions[corners.z];
-        Vec3 e1 = p1 - p0, e2 = p2 - p0;
-        Vec3 across = glm::cross(direction, e2);
-        float inverse = 1.0f / glm::dot(e1, across);
-        Vec3 offset = origin - p0;
-        Vec3 up = glm::cross(offset, e1);
-        float hitT = glm::dot(e2, up) * inverse;
-        float hitU = glm::dot(offset, across) * inverse;
-        float hitV = glm::dot(direction, up) * inverse;
-        if (!std::isfinite(hitT + hitU + hitV)) return;
-        Vec3 normal = glm::cross(e1, e2);
-        t = hitT;
-        u = hitU;
-        v = hitV;
-        ngX = normal.x;
-        ngY = normal.y;
-        ngZ = normal.z;
+        TriangleCrossing c = crossTriangle(origin, direction, positions[corners.x],
+                                           positions[corners.y], positions[corners.z]);
+        if (!finiteCrossing(c)) return;
+        t = c.t;
+        u = c.u;
+        v = c.v;
+        ngX = c.normal.x;
+        ngY = c.normal.y;
+        ngZ = c.normal.z;
     } else if (geomID == geometry.sphereGeometryId) {
         const AnalyticSphere& sphere = geometry.spheres[primID];
         glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
@@ -81,6 +95,11 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         ngZ = normal.z;
     }
 }
+
+// recomputeHit for every valid lane with a hit; a packet whose hits all lie on one mesh
+// (most) in one vectorized pass (packet_surface.cpp), the same numbers.
+void recomputePacketHits(const HitGeometry& geometry, const int* valid,
+                         RTCRayHit16& packet);
 
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
 inline RTCRayHit embreeRayHit(const Ray& ray) {
@@ -203,16 +222,7 @@ inline void intersectPacket(const SeenScenes& scenes, const int* valid,
     deactivateInvalidLanes(valid, packet.ray.tnear, packet.ray.tfar);
     rtcIntersect16(valid, scenes.surfaces, &context, &packet);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
-    if (!scenes.geometry) return;
-    for (int i = 0; i < 16; ++i) {
-        if (!valid[i] || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-        recomputeHit(*scenes.geometry,
-                     Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
-                     Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),
-                     packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
-                     packet.hit.u[i], packet.hit.v[i], packet.hit.Ng_x[i],
-                     packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
-    }
+    if (scenes.geometry) recomputePacketHits(*scenes.geometry, valid, packet);
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
