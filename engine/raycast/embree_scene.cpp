@@ -165,9 +165,14 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
                             impl_->firstStripGeometryId + uint32_t(k));
         }
     }
-    impl_->hitGeometry =
-        HitGeometry{impl_->shadingMeshes.data(), uint32_t(impl_->shadingMeshes.size()),
-                    scene.spheres.data(), impl_->sphereGeometryId};
+    impl_->edges.reserve(firstTriangleId);  // every mesh's triangles
+    for (const ShadingMesh& mesh : impl_->shadingMeshes) {
+        impl_->firstEdges.push_back(uint32_t(impl_->edges.size()));
+        appendTriangleEdges(mesh, impl_->edges);
+    }
+    impl_->hitGeometry = HitGeometry{uint32_t(impl_->shadingMeshes.size()),
+                                     impl_->edges.data(), impl_->firstEdges.data(),
+                                     scene.spheres.data(), impl_->sphereGeometryId};
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     if (impl_->tubes) rtcCommitScene(impl_->tubes);
@@ -192,7 +197,7 @@ size_t EmbreeScene::peakEmbreeBytes() const {
 }
 size_t EmbreeScene::embreeBytes() const { return size_t(impl_->embreeBytes.load()); }
 size_t EmbreeScene::recordBytes() const {
-    size_t bytes = 0;
+    size_t bytes = impl_->edges.capacity() * sizeof(TriangleEdges);
     for (const ShadingMesh& mesh : impl_->shadingMeshes) {
         bytes += mesh.records.capacity() * sizeof(TriangleRecord);
     }

@@ -40,7 +40,7 @@ class EmbreeScene {
     // memory monitor; and the triangle records' bytes.
     size_t peakEmbreeBytes() const;
     size_t embreeBytes() const;  // now
-    size_t recordBytes() const;
+    size_t recordBytes() const;  // and their edges (triangle_records.h)
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
     // Strip light k's tube is geometry firstStripGeometryId() + k, chord i of its path

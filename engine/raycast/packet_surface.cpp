@@ -127,42 +127,38 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
-// Each active lane's hit on one mesh recomputed as recomputeHit does, in one pass, into
-// `hits` (t, u, v, Ng) and `use`: inactive lanes read the stand-in's triangle (a hit's)
-// and get use 0, as do degenerate triangles.
-struct LaneHits {
-    alignas(64) float t[kShadingLanes], u[kShadingLanes], v[kShadingLanes];
-    alignas(64) float ngX[kShadingLanes], ngY[kShadingLanes], ngZ[kShadingLanes];
-    alignas(64) int use[kShadingLanes];
-};
-
-ILLUM_VECTOR_BODY void meshHits(const RTCRayHit16& __restrict packet,
-                                const TriangleRecord* __restrict records,
-                                const float* __restrict positions,
-                                const int* __restrict active, uint32_t standIn,
-                                LaneHits& __restrict hits) {
+// Each valid lane's triangle hit recomputed as recomputeHit does, in one pass; other
+// lanes read the first triangle's edges (edges[0]) and keep their values.
+ILLUM_VECTOR_BODY void triangleHits(RTCRayHit16& __restrict packet,
+                                    const int* __restrict valid,
+                                    const float* __restrict edges,
+                                    const uint32_t* __restrict firstEdges,
+                                    uint32_t meshCount) {
     alignas(64) uint32_t index[kShadingLanes];  // apart: the loads below stay unmasked
-    for (int i = 0; i < kShadingLanes; ++i)
-        index[i] = active[i] ? packet.hit.primID[i] : standIn;
-    // Each corner's coordinates as floats: gathers by 3 * index.
-    auto corner = [&](uint32_t vertex) {
-        return Vec3(positions[3 * vertex], positions[3 * vertex + 1],
-                    positions[3 * vertex + 2]);
-    };
+    alignas(64) int triangle[kShadingLanes];
     for (int i = 0; i < kShadingLanes; ++i) {
-        const TriangleRecord& record = records[index[i]];
+        uint32_t geometry = packet.hit.geomID[i];
+        triangle[i] = (valid[i] != 0) & (geometry < meshCount);
+        uint32_t mesh = triangle[i] ? geometry : 0u;  // an unmasked load
+        index[i] = triangle[i] ? firstEdges[mesh] + packet.hit.primID[i] : 0u;
+    }
+    for (int i = 0; i < kShadingLanes; ++i) {
+        // TriangleEdges as 9 floats: gathers by 9 * index, in 32 bits (at most 2^25
+        // triangles) so that they vectorize.
+        uint32_t at = 9 * index[i];
         Vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
         Vec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
-        TriangleCrossing c =
-            crossTriangle(origin, direction, corner(record.vertices.x),
-                          corner(record.vertices.y), corner(record.vertices.z));
-        hits.t[i] = c.t;
-        hits.u[i] = c.u;
-        hits.v[i] = c.v;
-        hits.ngX[i] = c.normal.x;
-        hits.ngY[i] = c.normal.y;
-        hits.ngZ[i] = c.normal.z;
-        hits.use[i] = (active[i] != 0) & finiteCrossing(c);
+        TriangleCrossing c = crossTriangle(
+            origin, direction, Vec3(edges[at], edges[at + 1], edges[at + 2]),
+            Vec3(edges[at + 3], edges[at + 4], edges[at + 5]),
+            Vec3(edges[at + 6], edges[at + 7], edges[at + 8]));
+        bool use = (triangle[i] != 0) & finiteCrossing(c);
+        packet.ray.tfar[i] = use ? c.t : packet.ray.tfar[i];
+        packet.hit.u[i] = use ? c.u : packet.hit.u[i];
+        packet.hit.v[i] = use ? c.v : packet.hit.v[i];
+        packet.hit.Ng_x[i] = use ? c.normal.x : packet.hit.Ng_x[i];
+        packet.hit.Ng_y[i] = use ? c.normal.y : packet.hit.Ng_y[i];
+        packet.hit.Ng_z[i] = use ? c.normal.z : packet.hit.Ng_z[i];
     }
 }
 
@@ -170,39 +166,13 @@ ILLUM_VECTOR_BODY void meshHits(const RTCRayHit16& __restrict packet,
 
 void recomputePacketHits(const HitGeometry& geometry, const int* valid,
                          RTCRayHit16& packet) {
-    alignas(64) int active[kShadingLanes];
-    uint32_t mesh = RTC_INVALID_GEOMETRY_ID, standIn = 0;
-    bool oneMesh = true;
-    for (int i = 0; i < kShadingLanes; ++i) {
-        uint32_t hit = packet.hit.geomID[i];
-        active[i] = valid[i] != 0 && hit != RTC_INVALID_GEOMETRY_ID;
-        if (!active[i]) continue;
-        if (mesh == RTC_INVALID_GEOMETRY_ID) {
-            mesh = hit;
-            standIn = packet.hit.primID[i];
-        }
-        oneMesh &= hit == mesh;
+    if (geometry.meshCount > 0) {
+        vectorized<&triangleHits>(packet, valid, &geometry.edges->p0.x,
+                                  geometry.firstEdges, geometry.meshCount);
     }
-    if (mesh == RTC_INVALID_GEOMETRY_ID) return;  // no hit
-    if (oneMesh && mesh < geometry.meshCount) {
-        const ShadingMesh& shading = geometry.meshes[mesh];
-        LaneHits hits;
-        static_assert(sizeof(Vec3) == 3 * sizeof(float));
-        vectorized<&meshHits>(packet, shading.records.data(),
-                              &shading.mesh->positions.data()->x, active, standIn, hits);
-        for (int i = 0; i < kShadingLanes; ++i) {
-            bool use = hits.use[i] != 0;
-            packet.ray.tfar[i] = use ? hits.t[i] : packet.ray.tfar[i];
-            packet.hit.u[i] = use ? hits.u[i] : packet.hit.u[i];
-            packet.hit.v[i] = use ? hits.v[i] : packet.hit.v[i];
-            packet.hit.Ng_x[i] = use ? hits.ngX[i] : packet.hit.Ng_x[i];
-            packet.hit.Ng_y[i] = use ? hits.ngY[i] : packet.hit.Ng_y[i];
-            packet.hit.Ng_z[i] = use ? hits.ngZ[i] : packet.hit.Ng_z[i];
-        }
-        return;
-    }
+    if (geometry.sphereGeometryId == RTC_INVALID_GEOMETRY_ID) return;
     for (int i = 0; i < kShadingLanes; ++i) {
-        if (!active[i]) continue;
+        if (!valid[i] || packet.hit.geomID[i] != geometry.sphereGeometryId) continue;
         recomputeHit(geometry,
                      Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
                      Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),

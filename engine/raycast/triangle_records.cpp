@@ -64,4 +64,15 @@ ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t
     return shading;
 }
 
+void appendTriangleEdges(const ShadingMesh& shading, EdgeArray& edges) {
+    size_t first = edges.size();
+    edges.resize(first + shading.records.size());
+    const std::vector<Vec3>& positions = shading.mesh->positions;
+    tbb::parallel_for(size_t(0), shading.records.size(), [&](size_t i) {
+        const glm::uvec3& t = shading.records[i].vertices;
+        const Vec3& p0 = positions[t[0]];
+        edges[first + i] = TriangleEdges{p0, positions[t[1]] - p0, positions[t[2]] - p0};
+    });
+}
+
 }  // namespace illum

@@ -30,6 +30,18 @@ struct ShadingMesh {
     std::vector<TriangleRecord, HugePageAllocator<TriangleRecord>> records;
 };
 
+// A triangle's corner p0 and edges p1 - p0, p2 - p0: what its hits are recomputed from
+// (raycast/detail/trace.h's recomputeHit), read in one place instead of three scattered
+// vertices. 36 bytes per triangle, 12 MB for the conference room.
+struct TriangleEdges {
+    Vec3 p0, e1, e2;
+};
+static_assert(sizeof(TriangleEdges) == 9 * sizeof(float));
+using EdgeArray = std::vector<TriangleEdges, HugePageAllocator<TriangleEdges>>;
+
+// Appends `shading`'s triangles' edges to `edges`, in the order of its records.
+void appendTriangleEdges(const ShadingMesh& shading, EdgeArray& edges);
+
 // The mesh's triangle indices sorted by the Morton code of their centroids.
 std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh);
 

@@ -26,7 +26,8 @@ TEST(EmbreeScene, CountsWhatEmbreeAndTheRecordsHold) {
     Scene scene = bunnyScene(BvhLayout::Fast);
     EmbreeScene embree(scene);
     size_t triangles = scene.triangleCount();
-    EXPECT_EQ(embree.recordBytes(), triangles * sizeof(TriangleRecord));
+    EXPECT_EQ(embree.recordBytes(),
+              triangles * (sizeof(TriangleRecord) + sizeof(TriangleEdges)));
     // At least the vertex buffer Embree was given and a node per 4 triangles; at most
     // what docs/performance.md would call absurd.
     size_t vertices = 0;

@@ -3,9 +3,10 @@
 # (a clamp, a select between computed values) silently halves the shaded render's speed
 # (docs/performance.md). Each loop is one body compiled into three variants
 # (engine/core/vectorize.h: VectorVariants<&body>::avx512, ::avx2, ::baseline). Checks, in
-# the engine's object files, that every addLight's (engine/shading/phong_lanes.cpp)
-# avx512 and avx2 variants work on zmm and ymm registers (64 instructions at least), that
-# every other variant in phong_lanes, shadows and packet_surface names its width at all,
+# the engine's object files, that the avx512 and avx2 variants of the big loops (every
+# addLight of engine/shading/phong_lanes.cpp, the shadow rays, primary rays, shading
+# points and recomputed hits) work on zmm and ymm registers (64 instructions at least),
+# that every other variant in phong_lanes, shadows and packet_surface names its width,
 # and that no baseline variant names ymm or zmm (it must run on any x86-64 CPU).
 # Usage: check_vectorized.sh OBJECT...  (the engine's objects)
 set -u
@@ -53,8 +54,11 @@ for object in "${objects[@]}"; do
             avx2) n=$ymm register=ymm ;;
             baseline) n=$((zmm + ymm)) register="ymm or zmm" ;;
         esac
-        least=1
-        case "$body" in addLight*) least=64 ;; esac
+        least=1  # the small loops (sampleLanes, setMaterialsLoop)
+        case "$body" in
+            addLight* | triangleHits | meshShadingPoints | shadingPoints | primaryRays | setShadowRays*)
+                least=64 ;;
+        esac
         if [ "$variant" = baseline ]; then
             if [ "$n" -ne 0 ]; then
                 echo "NOT baseline: $body [$variant]: $n $register instructions"

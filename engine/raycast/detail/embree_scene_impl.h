@@ -49,7 +49,9 @@ struct EmbreeScene::Impl {
     // Bytes Embree holds now and at most (its memory monitor callback, any thread).
     std::atomic<int64_t> embreeBytes{0}, peakEmbreeBytes{0};
 
-    HitGeometry hitGeometry;  // what hits are recomputed from (trace.h)
+    EdgeArray edges;                   // every mesh's, in geomID and then primID order
+    std::vector<uint32_t> firstEdges;  // per mesh, its first in `edges`
+    HitGeometry hitGeometry;           // what hits are recomputed from (trace.h)
 
     SeenScenes seen() const { return {scene, tubes, &hitGeometry}; }
     SeenScenes surfaces() const { return {scene, nullptr, &hitGeometry}; }

@@ -17,10 +17,12 @@
 namespace illum {
 
 // What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
-// geometries 0..meshCount-1 are meshes, `sphereGeometryId` the analytic spheres.
+// geometries 0..meshCount-1 are meshes, triangle primID of mesh g at
+// edges[firstEdges[g] + primID]; `sphereGeometryId` the analytic spheres.
 struct HitGeometry {
-    const ShadingMesh* meshes = nullptr;
     uint32_t meshCount = 0;
+    const TriangleEdges* edges = nullptr;
+    const uint32_t* firstEdges = nullptr;
     const AnalyticSphere* spheres = nullptr;
     uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
 };
@@ -31,21 +33,21 @@ struct HitGeometry {
 // offsets (lights.h's stripOffset hashes the point), so images made on one ISA had
 // speckles on another. Embree decides which primitive a ray hits; its t, u, v and Ng
 // are then recomputed here, the same on every ISA: a triangle's by Moller-Trumbore in
-// float from its vertices (u, v of vertices 1 and 2, Ng = (p1 - p0) x (p2 - p0), as
-// Embree's), a sphere's from the quadratic in double (the root nearer Embree's t; Ng =
-// the outward radius, as Embree's). Where that fails (a degenerate triangle), Embree's
-// values stay. Strip lights' tubes keep Embree's.
-// Moller-Trumbore: where the ray crosses the plane of p0 p1 p2, its barycentrics and
-// the plane's normal; not finite for a degenerate triangle or a parallel ray. Inline,
-// for recomputeHit and the vectorized packet pass (packet_surface.cpp): the same bits.
+// float from its corner and edges (TriangleEdges; u, v of vertices 1 and 2, Ng = (p1 -
+// p0) x (p2 - p0), as Embree's), a sphere's from the quadratic in double (the root nearer
+// Embree's t; Ng = the outward radius, as Embree's). Where that fails (a degenerate
+// triangle), Embree's values stay. Strip lights' tubes keep Embree's. Moller-Trumbore:
+// where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0, e2 = p2 - p0,
+// TriangleEdges), its barycentrics and the plane's normal; not finite for a degenerate
+// triangle or a parallel ray. Inline, for recomputeHit and the vectorized packet pass
+// (packet_surface.cpp): the same bits.
 struct TriangleCrossing {
     float t, u, v;
     Vec3 normal;  // (p1 - p0) x (p2 - p0), unnormalized
 };
 
 inline TriangleCrossing crossTriangle(const Vec3& origin, const Vec3& direction,
-                                      const Vec3& p0, const Vec3& p1, const Vec3& p2) {
-    Vec3 e1 = p1 - p0, e2 = p2 - p0;
+                                      const Vec3& p0, const Vec3& e1, const Vec3& e2) {
     Vec3 across = glm::cross(direction, e2);
     float inverse = 1.0f / glm::dot(e1, across);
     Vec3 offset = origin - p0;
@@ -63,11 +65,9 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
                          float& t, float& u, float& v, float& ngX, float& ngY,
                          float& ngZ) {
     if (geomID < geometry.meshCount) {
-        const ShadingMesh& mesh = geometry.meshes[geomID];
-        const glm::uvec3& corners = mesh.records[primID].vertices;
-        const std::vector<Vec3>& positions = mesh.mesh->positions;
-        TriangleCrossing c = crossTriangle(origin, direction, positions[corners.x],
-                                           positions[corners.y], positions[corners.z]);
+        const TriangleEdges& edges = geometry.edges[geometry.firstEdges[geomID] + primID];
+        TriangleCrossing c =
+            crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
         if (!finiteCrossing(c)) return;
         t = c.t;
         u = c.u;
@@ -96,8 +96,8 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
     }
 }
 
-// recomputeHit for every valid lane with a hit; a packet whose hits all lie on one mesh
-// (most) in one vectorized pass (packet_surface.cpp), the same numbers.
+// recomputeHit for every valid lane with a hit: the triangles' in one vectorized pass
+// (packet_surface.cpp), the same numbers, the spheres' one by one.
 void recomputePacketHits(const HitGeometry& geometry, const int* valid,
                          RTCRayHit16& packet);
 
