@@ -49,7 +49,7 @@ if(TARGET illum_cli AND Python3_Interpreter_FOUND)
         PASS_REGULAR_EXPRESSION "render\\.spp: only 1 is mapped")
 endif()
 
-# The light loops' AVX-512 and AVX2 clones stay vectorized (GCC's target_clones, an
+# The vectorized loops' AVX-512 and AVX2 variants stay vectorized (core/vectorize.h, an
 # optimized build without sanitizers: what the benchmarks measure).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ILLUM_SANITIZE AND NOT ILLUM_BUILD_FUZZERS)
