@@ -8,6 +8,10 @@
 
 #include "engine/core/error.h"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <cpuid.h>
+#endif
+
 namespace illum {
 
 namespace {
@@ -34,6 +38,15 @@ void requireSupported(Isa isa, const std::string& what) {
     throw Error(what + ": this CPU lacks " + requirement(isa) + "; the best it has is " +
                 std::string(name(hostIsa())));
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// F16C and LZCNT by cpuid: clang's __builtin_cpu_supports knows neither name.
+bool hasF16cAndLzcnt() {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 29))) return false;  // F16C
+    return __get_cpuid(0x80000001, &a, &b, &c, &d) && (c & (1u << 5));       // LZCNT
+}
+#endif
 
 constexpr int kUnset = -1;
 std::atomic<int> active{kUnset};
@@ -67,8 +80,8 @@ bool supported(Isa isa) {
                    __builtin_cpu_supports("avx512vl");
         case Isa::Avx2:
             return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-                   __builtin_cpu_supports("f16c") && __builtin_cpu_supports("bmi") &&
-                   __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("lzcnt");
+                   __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") &&
+                   hasF16cAndLzcnt();
         case Isa::Sse4:
             return __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt");
     }
