@@ -1,11 +1,11 @@
 #pragma once
 // The loop-heavy functions (the lane core's light loops, shadow and primary rays,
-// shading points) are each written once, as an ILLUM_VECTOR_BODY function, and called
-// through vectorized<&body>(arguments...): GCC compiles the body into three variants,
-// for AVX-512 (target "avx512f", as the target_clones before), AVX2 and the x86-64
-// baseline, and each call runs the one activeIsa() names (core/isa.h), so that --isa
-// and ILLUM_ISA fix it. Isa::Sse4 runs the baseline (SSE2) variant: the loops gain
-// nothing from SSE4. The body is always inlined, and GCC inlines a default-target
+// shading points, recomputed hits) are each written once, as an ILLUM_VECTOR_BODY
+// function, and called through vectorized<&body>(arguments...): GCC compiles the body
+// into three variants, for AVX-512 (target "avx512f", as the target_clones before), AVX2
+// and the x86-64 baseline, and each call runs the one activeIsa() names (core/isa.h), so
+// that --isa and ILLUM_ISA fix it. Isa::Sse4 runs the baseline (SSE2) variant: the loops
+// gain nothing from SSE4. The body is always inlined, and GCC inlines a default-target
 // callee into a target-specific caller and vectorizes it with the caller's ISA
 // (tests/vectorization/check_vectorized.sh checks zmm and ymm). With -ffp-contract=off
 // (engine/CMakeLists.txt) the variants round alike: no FMA in any of them.

@@ -27,20 +27,10 @@ struct HitGeometry {
     uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
 };
 
-// Embree computes a hit's t, u, v and Ng in kernels of its ISA (core/isa.h): its avx2
-// and avx512 kernels with FMA, its sse4.2 ones without, and each in its own order. They
-// agree to a few ulps, but a few ulps of a hit point can change a strip light's sample
-// offsets (lights.h's stripOffset hashes the point), so images made on one ISA had
-// speckles on another. Embree decides which primitive a ray hits; its t, u, v and Ng
-// are then recomputed here, the same on every ISA: a triangle's by Moller-Trumbore in
-// float from its corner and edges (TriangleEdges; u, v of vertices 1 and 2, Ng = (p1 -
-// p0) x (p2 - p0), as Embree's), a sphere's from the quadratic in double (the root nearer
-// Embree's t; Ng = the outward radius, as Embree's). Where that fails (a degenerate
-// triangle), Embree's values stay. Strip lights' tubes keep Embree's. Moller-Trumbore:
-// where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0, e2 = p2 - p0,
-// TriangleEdges), its barycentrics and the plane's normal; not finite for a degenerate
-// triangle or a parallel ray. Inline, for recomputeHit and the vectorized packet pass
-// (packet_surface.cpp): the same bits.
+// Moller-Trumbore: where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0,
+// e2 = p2 - p0, TriangleEdges), its barycentrics and the plane's normal; not finite for a
+// degenerate triangle or a parallel ray. Inline, for recomputeHit and the vectorized
+// packet pass (packet_surface.cpp): the same bits.
 struct TriangleCrossing {
     float t, u, v;
     Vec3 normal;  // (p1 - p0) x (p2 - p0), unnormalized
@@ -60,6 +50,16 @@ inline bool finiteCrossing(const TriangleCrossing& c) {
     return std::abs(c.t + c.u + c.v) <= std::numeric_limits<float>::max();  // NaN: no
 }
 
+// Embree computes a hit's t, u, v and Ng in kernels of its ISA (core/isa.h): its avx2
+// and avx512 kernels with FMA, its sse4.2 ones without, and each in its own order. They
+// agree to a few ulps, but a few ulps of a hit point can change a strip light's sample
+// offsets (lights.h's stripOffset hashes the point), so images made on one ISA had
+// speckles on another. Embree decides which primitive a ray hits; its t, u, v and Ng
+// are then recomputed here, the same on every ISA: a triangle's by crossTriangle from its
+// TriangleEdges (u, v of vertices 1 and 2, Ng = (p1 - p0) x (p2 - p0), as Embree's), a
+// sphere's from the quadratic in double (the root nearer Embree's t; Ng = the outward
+// radius, as Embree's). Where that fails (a degenerate triangle), Embree's values stay.
+// Strip lights' tubes keep Embree's.
 inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
                          const Vec3& direction, uint32_t geomID, uint32_t primID,
                          float& t, float& u, float& v, float& ngX, float& ngY,
