@@ -126,7 +126,8 @@ EmbreeScene::EmbreeScene(const Scene& scene)
 EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     : impl_(std::make_unique<Impl>()) {
     std::string& firstError = impl_->firstError;
-    impl_->device = rtcNewDevice(nullptr);
+    impl_->isa = activeIsa();  // throws for a bad ILLUM_ISA, before any work
+    impl_->device = rtcNewDevice(embreeDeviceConfig(impl_->isa).c_str());
     if (!impl_->device) throw Error("Embree: cannot create a device");
     rtcSetDeviceErrorFunction(impl_->device, recordError, &firstError);
     rtcSetDeviceMemoryMonitorFunction(impl_->device, countBytes, impl_.get());
@@ -164,6 +165,14 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
                             impl_->firstStripGeometryId + uint32_t(k));
         }
     }
+    impl_->edges.reserve(firstTriangleId);  // every mesh's triangles
+    for (const ShadingMesh& mesh : impl_->shadingMeshes) {
+        impl_->firstEdges.push_back(uint32_t(impl_->edges.size()));
+        appendTriangleEdges(mesh, impl_->edges);
+    }
+    impl_->hitGeometry = HitGeometry{uint32_t(impl_->shadingMeshes.size()),
+                                     impl_->edges.data(), impl_->firstEdges.data(),
+                                     scene.spheres.data(), impl_->sphereGeometryId};
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     if (impl_->tubes) rtcCommitScene(impl_->tubes);
@@ -180,6 +189,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
 
 EmbreeScene::~EmbreeScene() = default;
 
+Isa EmbreeScene::isa() const { return impl_->isa; }
 double EmbreeScene::buildSeconds() const { return impl_->buildSeconds; }
 double EmbreeScene::prepareSeconds() const { return impl_->prepareSeconds; }
 size_t EmbreeScene::peakEmbreeBytes() const {
@@ -187,7 +197,7 @@ size_t EmbreeScene::peakEmbreeBytes() const {
 }
 size_t EmbreeScene::embreeBytes() const { return size_t(impl_->embreeBytes.load()); }
 size_t EmbreeScene::recordBytes() const {
-    size_t bytes = 0;
+    size_t bytes = impl_->edges.capacity() * sizeof(TriangleEdges);
     for (const ShadingMesh& mesh : impl_->shadingMeshes) {
         bytes += mesh.records.capacity() * sizeof(TriangleRecord);
     }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/core/isa.h"
 #include "engine/raycast/triangle_records.h"
 #include "engine/scene/scene.h"
 
@@ -23,21 +24,23 @@ struct BvhOptions {
 
 class EmbreeScene {
   public:
-    // Builds the BVH (the scene's layout, medium quality, or `options`); throws Error
-    // with Embree's message on failure.
+    // Builds the BVH (the scene's layout, medium quality, or `options`) on a device
+    // fixed to activeIsa(); throws Error with Embree's message on failure.
     explicit EmbreeScene(const Scene& scene);
     EmbreeScene(const Scene& scene, const BvhOptions& options);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
+    // The instruction set of Embree's kernels: activeIsa() when the scene was built.
+    Isa isa() const;
     double buildSeconds() const;    // Embree's BVH build (rtcCommitScene)
     double prepareSeconds() const;  // ordering triangles and writing their records
     // Memory: what Embree allocated (BVH and geometry buffers) at most so far, by its
     // memory monitor; and the triangle records' bytes.
     size_t peakEmbreeBytes() const;
     size_t embreeBytes() const;  // now
-    size_t recordBytes() const;
+    size_t recordBytes() const;  // and their edges (triangle_records.h)
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
     // Strip light k's tube is geometry firstStripGeometryId() + k, chord i of its path

@@ -5,14 +5,17 @@
 #include <limits>
 
 #include "engine/core/vectorize.h"
+#include "engine/raycast/detail/trace.h"
 #include "engine/render/sampling.h"
 
 namespace illum {
 
-ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, int x1,
-                                        int y1, int sample, int samplesPerAxis,
-                                        RTCRayHit16& __restrict packet,
-                                        int* __restrict valid) {
+namespace {
+
+ILLUM_VECTOR_BODY void primaryRays(const Camera& camera, int x0, int y0, int x1, int y1,
+                                   int sample, int samplesPerAxis,
+                                   RTCRayHit16& __restrict packet,
+                                   int* __restrict valid) {
     const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(),
                down = camera.filmDown();
     const Vec3 eye = camera.eye();
@@ -41,8 +44,6 @@ ILLUM_VECTOR_CLONES void setPrimaryRays(const Camera& camera, int x0, int y0, in
         packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     }
 }
-
-namespace {
 
 // Lane i's position, N and V from the packet, its barycentrics and corner normals (c, a
 // at n[3 c + a]); inactive lanes get harmless values. Inline, for the vectorized loops.
@@ -86,11 +87,9 @@ inline void setShadingPoint(const RTCRayHit16& packet, int i, bool active, float
     lanes.normalZ[i] = active ? side * nz : 0.0f;
 }
 
-}  // namespace
-
-ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
-                                          const PacketCorners& __restrict corners,
-                                          ShadingLanes& __restrict lanes) {
+ILLUM_VECTOR_BODY void shadingPoints(const RTCRayHit16& __restrict packet,
+                                     const PacketCorners& __restrict corners,
+                                     ShadingLanes& __restrict lanes) {
     for (int i = 0; i < kShadingLanes; ++i) {
         const float n[9] = {
             corners.normal[0][i], corners.normal[1][i], corners.normal[2][i],
@@ -101,13 +100,13 @@ ILLUM_VECTOR_CLONES void setShadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
-ILLUM_VECTOR_CLONES void setMeshShadingPoints(const RTCRayHit16& __restrict packet,
-                                              const int* __restrict valid,
-                                              uint32_t geometry, uint32_t standIn,
-                                              const TriangleRecord* __restrict records,
-                                              ShadingLanes& __restrict lanes,
-                                              uint32_t* __restrict materialIds,
-                                              int* __restrict active) {
+ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
+                                         const int* __restrict valid, uint32_t geometry,
+                                         uint32_t standIn,
+                                         const TriangleRecord* __restrict records,
+                                         ShadingLanes& __restrict lanes,
+                                         uint32_t* __restrict materialIds,
+                                         int* __restrict active) {
     // Misses read the stand-in's record, in cache already and of a hit's material; apart
     // from the main loop, so that its record loads stay unmasked.
     alignas(64) uint32_t index[kShadingLanes];
@@ -126,6 +125,79 @@ ILLUM_VECTOR_CLONES void setMeshShadingPoints(const RTCRayHit16& __restrict pack
                         hit ? packet.hit.v[i] : 0.0f, n, lanes);
         materialIds[i] = record.materialId;
     }
+}
+
+// Each valid lane's triangle hit recomputed as recomputeHit does, in one pass; other
+// lanes read the first triangle's edges (edges[0]) and keep their values.
+ILLUM_VECTOR_BODY void triangleHits(RTCRayHit16& __restrict packet,
+                                    const int* __restrict valid,
+                                    const float* __restrict edges,
+                                    const uint32_t* __restrict firstEdges,
+                                    uint32_t meshCount) {
+    alignas(64) uint32_t index[kShadingLanes];  // apart: the loads below stay unmasked
+    alignas(64) int triangle[kShadingLanes];
+    for (int i = 0; i < kShadingLanes; ++i) {
+        uint32_t geometry = packet.hit.geomID[i];
+        triangle[i] = (valid[i] != 0) & (geometry < meshCount);
+        uint32_t mesh = triangle[i] ? geometry : 0u;  // an unmasked load
+        index[i] = triangle[i] ? firstEdges[mesh] + packet.hit.primID[i] : 0u;
+    }
+    for (int i = 0; i < kShadingLanes; ++i) {
+        // TriangleEdges as 9 floats: gathers by 9 * index, in 32 bits (at most 2^25
+        // triangles) so that they vectorize.
+        uint32_t at = 9 * index[i];
+        Vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
+        Vec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
+        TriangleCrossing c = crossTriangle(
+            origin, direction, Vec3(edges[at], edges[at + 1], edges[at + 2]),
+            Vec3(edges[at + 3], edges[at + 4], edges[at + 5]),
+            Vec3(edges[at + 6], edges[at + 7], edges[at + 8]));
+        bool use = (triangle[i] != 0) & finiteCrossing(c);
+        packet.ray.tfar[i] = use ? c.t : packet.ray.tfar[i];
+        packet.hit.u[i] = use ? c.u : packet.hit.u[i];
+        packet.hit.v[i] = use ? c.v : packet.hit.v[i];
+        packet.hit.Ng_x[i] = use ? c.normal.x : packet.hit.Ng_x[i];
+        packet.hit.Ng_y[i] = use ? c.normal.y : packet.hit.Ng_y[i];
+        packet.hit.Ng_z[i] = use ? c.normal.z : packet.hit.Ng_z[i];
+    }
+}
+
+}  // namespace
+
+void recomputePacketHits(const HitGeometry& geometry, const int* valid,
+                         RTCRayHit16& packet) {
+    if (geometry.meshCount > 0) {
+        vectorized<&triangleHits>(packet, valid, &geometry.edges->p0.x,
+                                  geometry.firstEdges, geometry.meshCount);
+    }
+    if (geometry.sphereGeometryId == RTC_INVALID_GEOMETRY_ID) return;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        if (!valid[i] || packet.hit.geomID[i] != geometry.sphereGeometryId) continue;
+        recomputeHit(geometry,
+                     Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
+                     Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),
+                     packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
+                     packet.hit.u[i], packet.hit.v[i], packet.hit.Ng_x[i],
+                     packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
+    }
+}
+
+void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
+                    int samplesPerAxis, RTCRayHit16& packet, int* valid) {
+    vectorized<&primaryRays>(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet,
+                             valid);
+}
+
+void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
+                      ShadingLanes& lanes) {
+    vectorized<&shadingPoints>(packet, corners, lanes);
+}
+
+void setMeshShadingPoints(const RTCRayHit16& packet, const int* valid, uint32_t geometry,
+                          uint32_t standIn, const TriangleRecord* records,
+                          ShadingLanes& lanes, uint32_t* materialIds, int* active) {
+    vectorized<&meshShadingPoints>(packet, valid, geometry, standIn, records, lanes,
+                                   materialIds, active);
 }
 
 }  // namespace illum

@@ -5,12 +5,101 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
+#include "engine/raycast/triangle_records.h"
+#include "engine/scene/mesh.h"
 
 namespace illum {
+
+// What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
+// geometries 0..meshCount-1 are meshes, triangle primID of mesh g at
+// edges[firstEdges[g] + primID]; `sphereGeometryId` the analytic spheres.
+struct HitGeometry {
+    uint32_t meshCount = 0;
+    const TriangleEdges* edges = nullptr;
+    const uint32_t* firstEdges = nullptr;
+    const AnalyticSphere* spheres = nullptr;
+    uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
+};
+
+// Moller-Trumbore: where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0,
+// e2 = p2 - p0, TriangleEdges), its barycentrics and the plane's normal; not finite for a
+// degenerate triangle or a parallel ray. Inline, for recomputeHit and the vectorized
+// packet pass (packet_surface.cpp): the same bits.
+struct TriangleCrossing {
+    float t, u, v;
+    Vec3 normal;  // (p1 - p0) x (p2 - p0), unnormalized
+};
+
+inline TriangleCrossing crossTriangle(const Vec3& origin, const Vec3& direction,
+                                      const Vec3& p0, const Vec3& e1, const Vec3& e2) {
+    Vec3 across = glm::cross(direction, e2);
+    float inverse = 1.0f / glm::dot(e1, across);
+    Vec3 offset = origin - p0;
+    Vec3 up = glm::cross(offset, e1);
+    return {glm::dot(e2, up) * inverse, glm::dot(offset, across) * inverse,
+            glm::dot(direction, up) * inverse, glm::cross(e1, e2)};
+}
+
+inline bool finiteCrossing(const TriangleCrossing& c) {
+    return std::abs(c.t + c.u + c.v) <= std::numeric_limits<float>::max();  // NaN: no
+}
+
+// Embree computes a hit's t, u, v and Ng in kernels of its ISA (core/isa.h): its avx2
+// and avx512 kernels with FMA, its sse4.2 ones without, and each in its own order. They
+// agree to a few ulps, but a few ulps of a hit point can change a strip light's sample
+// offsets (lights.h's stripOffset hashes the point), so images made on one ISA had
+// speckles on another. Embree decides which primitive a ray hits; its t, u, v and Ng
+// are then recomputed here, the same on every ISA: a triangle's by crossTriangle from its
+// TriangleEdges (u, v of vertices 1 and 2, Ng = (p1 - p0) x (p2 - p0), as Embree's), a
+// sphere's from the quadratic in double (the root nearer Embree's t; Ng = the outward
+// radius, as Embree's). Where that fails (a degenerate triangle), Embree's values stay.
+// Strip lights' tubes keep Embree's.
+inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
+                         const Vec3& direction, uint32_t geomID, uint32_t primID,
+                         float& t, float& u, float& v, float& ngX, float& ngY,
+                         float& ngZ) {
+    if (geomID < geometry.meshCount) {
+        const TriangleEdges& edges = geometry.edges[geometry.firstEdges[geomID] + primID];
+        TriangleCrossing c =
+            crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
+        if (!finiteCrossing(c)) return;
+        t = c.t;
+        u = c.u;
+        v = c.v;
+        ngX = c.normal.x;
+        ngY = c.normal.y;
+        ngZ = c.normal.z;
+    } else if (geomID == geometry.sphereGeometryId) {
+        const AnalyticSphere& sphere = geometry.spheres[primID];
+        glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
+        double a = glm::dot(d, d), b = glm::dot(offset, d);
+        double c = glm::dot(offset, offset) - double(sphere.radius) * sphere.radius;
+        double discriminant = b * b - a * c;
+        if (!(discriminant >= 0.0) || !(a > 0.0)) return;
+        // The roots without cancellation: q = -(b + sign(b) sqrt), t = q / a, c / q.
+        double q = -(b + std::copysign(std::sqrt(discriminant), b));
+        double near = q / a, far = q != 0.0 ? c / q : near;
+        double hitT =
+            std::abs(near - double(t)) <= std::abs(far - double(t)) ? near : far;
+        if (!std::isfinite(hitT)) return;
+        t = float(hitT);
+        Vec3 normal = origin + t * direction - sphere.center;
+        ngX = normal.x;
+        ngY = normal.y;
+        ngZ = normal.z;
+    }
+}
+
+// recomputeHit for every valid lane with a hit: the triangles' in one vectorized pass
+// (packet_surface.cpp), the same numbers, the spheres' one by one.
+void recomputePacketHits(const HitGeometry& geometry, const int* valid,
+                         RTCRayHit16& packet);
 
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
 inline RTCRayHit embreeRayHit(const Ray& ray) {
@@ -35,24 +124,17 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
         rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
-// The closest hit along `ray`, if any (one ray at a time: secondary rays).
-inline std::optional<SurfaceHit> closestHit(RTCScene scene, const Ray& ray) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rayHit = embreeRayHit(ray);
-    rtcIntersect1(scene, &context, &rayHit);
-    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return surfaceHit(rayHit);
-}
-
 // What camera, mirror and glass rays see: the surfaces, then strip lights' tubes (null
 // without strips), kept apart so that shadow rays, which trace `surfaces` only, never
 // meet a tube. Their geometry ids do not overlap (EmbreeScene).
+// `geometry`: what hits are recomputed from (null: Embree's stay; benchmarks only).
 struct SeenScenes {
     RTCScene surfaces;
     RTCScene tubes;
+    const HitGeometry* geometry = nullptr;
 };
 
+// The closest hit along `ray`, if any (one ray at a time: secondary rays).
 inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray& ray) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -60,6 +142,11 @@ inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray&
     rtcIntersect1(scenes.surfaces, &context, &rayHit);
     if (scenes.tubes) rtcIntersect1(scenes.tubes, &context, &rayHit);  // only nearer
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    if (scenes.geometry) {
+        recomputeHit(*scenes.geometry, ray.origin, ray.direction, rayHit.hit.geomID,
+                     rayHit.hit.primID, rayHit.ray.tfar, rayHit.hit.u, rayHit.hit.v,
+                     rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z);
+    }
     return surfaceHit(rayHit);
 }
 
@@ -101,9 +188,25 @@ inline RTCIntersectContext coherentContext() {
     return context;
 }
 
+// Embree traces a 16-ray packet natively only with its AVX-512 kernels. On a device
+// fixed to avx2 or sse4.2 (core/isa.h) rtcIntersect16 and rtcOccluded16 hand it to its
+// ray-stream code, which ignores `valid` and takes a lane as active where tnear <= tfar
+// (rtcIntersectNp(3)): it would trace the invalid lanes too (pixels outside the image,
+// points that cast no shadow ray) and write their hits. So invalid lanes get
+// tnear > tfar, on every device alike; no one reads an invalid lane's ray or hit.
+inline void deactivateInvalidLanes(const int* __restrict valid, float* __restrict tnear,
+                                   float* __restrict tfar) {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < 16; ++i) {
+        tnear[i] = valid[i] ? tnear[i] : kInfinity;
+        tfar[i] = valid[i] ? tfar[i] : -kInfinity;
+    }
+}
+
 // Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
 inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
     RTCIntersectContext context = coherentContext();
+    deactivateInvalidLanes(valid, packet.tnear, packet.tfar);
     rtcOccluded16(valid, scene, &context, &packet);
 }
 
@@ -116,8 +219,10 @@ inline bool occludedLane(const RTCRay16& packet, int lane) {
 inline void intersectPacket(const SeenScenes& scenes, const int* valid,
                             RTCRayHit16& packet) {
     RTCIntersectContext context = coherentContext();
+    deactivateInvalidLanes(valid, packet.ray.tnear, packet.ray.tfar);
     rtcIntersect16(valid, scenes.surfaces, &context, &packet);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
+    if (scenes.geometry) recomputePacketHits(*scenes.geometry, valid, packet);
 }
 
 inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
