@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apps/illum/commands.h"
+#include "engine/core/isa.h"
 #include "engine/image/image_io.h"
 
 namespace illum {
@@ -140,10 +141,12 @@ int runCheckCommand(CheckCommand command) {
     for (const auto& [status, n] : counts)
         summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " +
                    std::string(name(status));
-    std::printf("illum check: %zu scene%s: %s (%.1f s)\n", checks.size(),
-                checks.size() == 1 ? "" : "s", summary.c_str(), seconds);
+    std::printf("illum check: %zu scene%s: %s (%.1f s, %s)\n", checks.size(),
+                checks.size() == 1 ? "" : "s", summary.c_str(), seconds,
+                std::string(name(activeIsa())).c_str());
     CheckReportInfo info;
     info.referenceDir = command.options.referenceDir;
+    info.isa = std::string(name(activeIsa()));
     info.seconds = seconds;
     if (!command.reportDir.empty()) {
         writeHtmlReport(command.reportDir, checks, info);

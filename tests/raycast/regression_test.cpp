@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "engine/core/isa.h"
 #include "tests/test_support.h"
 #include "tools/regression_check.h"
 
@@ -34,7 +35,10 @@ TEST_P(Regression, MatchesReferenceImage) {
     if (isFailure(check.status)) {
         std::filesystem::path report =
             std::filesystem::path(testing::outputPath("regression-report")) / check.name;
-        writeHtmlReport(report.string(), checks, {});
+        CheckReportInfo info;
+        info.referenceDir = options.referenceDir;
+        info.isa = std::string(name(activeIsa()));
+        writeHtmlReport(report.string(), checks, info);
         ADD_FAILURE() << check.name << ": " << name(check.status) << ": " << check.message
                       << "; see " << (report / "index.html").string();
     }
