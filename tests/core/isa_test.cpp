@@ -36,7 +36,9 @@ TEST(Isa, UnknownNamesAreRefusedWithTheAllowedOnes) {
 
 TEST(Isa, HostIsSupportedAndSupportIsOrdered) {
     EXPECT_TRUE(supported(hostIsa()));
-    if (supported(Isa::Avx512)) EXPECT_TRUE(supported(Isa::Avx2));
+    if (supported(Isa::Avx512)) {
+        EXPECT_TRUE(supported(Isa::Avx2));
+    }
 #if defined(__x86_64__)
     EXPECT_TRUE(supported(Isa::Sse4));
 #endif
