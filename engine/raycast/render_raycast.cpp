@@ -360,11 +360,19 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     int tiles = tileCount(width, height, kTileSize);
     std::vector<PathCounters> tileCounters(static_cast<size_t>(tiles));
     std::atomic<int> tilesDone{0};
+    std::vector<uint32_t> tilePixels;  // with a tile source: which tiles were rendered
+    if (options.tiles) tilePixels.assign(size_t(tiles), 0);
     auto start = std::chrono::steady_clock::now();
-    forEachTileInParallel(width, height, [&](const Tile& tile) {
-        tileCounters[size_t(tile.index)] = renderer.renderTile(tile, result);
-        if (options.progress) options.progress(tilesDone.fetch_add(1) + 1, tiles);
-    });
+    forEachTileInParallel(
+        width, height,
+        [&](const Tile& tile) {
+            tileCounters[size_t(tile.index)] = renderer.renderTile(tile, result);
+            if (options.tiles)
+                tilePixels[size_t(tile.index)] =
+                    uint32_t((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
+            if (options.progress) options.progress(tilesDone.fetch_add(1) + 1, tiles);
+        },
+        options.tiles);
     for (const PathCounters& counters : tileCounters) {  // in 64 bits
         stats.secondaryRays += counters.secondaryRays;
         stats.totalInternalReflections += counters.totalInternalReflections;
@@ -376,8 +384,12 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     }
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stats.primaryRays =
-        uint64_t(width) * uint64_t(height) * uint64_t(stats.samplesPerPixel);
+    uint64_t pixelsRendered = uint64_t(width) * uint64_t(height);
+    if (options.tiles) {
+        pixelsRendered = 0;
+        for (uint32_t count : tilePixels) pixelsRendered += count;
+    }
+    stats.primaryRays = pixelsRendered * uint64_t(stats.samplesPerPixel);
     stats.nonFinitePixels = nonFinite.load();
 }
 

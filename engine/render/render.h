@@ -7,6 +7,7 @@
 
 #include "engine/core/model_features.h"
 #include "engine/image/image.h"
+#include "engine/render/tiles.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
@@ -39,6 +40,9 @@ struct RenderOptions {
     bool ids = false;          // fill RenderResult::primitiveIds and depth
     // Called after each finished tile with (tiles done, tiles in all), from any thread.
     std::function<void(int, int)> progress;
+    // Only the tiles it hands out (tiles.h), the rest of the image left black: a rank's
+    // share of a distributed render. nullptr: every tile. Ray-cast path only.
+    TileSource* tiles = nullptr;
 };
 
 struct RenderStats {
@@ -47,6 +51,7 @@ struct RenderStats {
     double buildSeconds = 0.0;   // BVH build
     double renderSeconds = 0.0;  // tracing and shading, without the build
     // Rays (docs/scene-format.md, "What the counters count"): primary, one per sample
+    // of the pixels rendered
     // (the raster path: one fragment sample per pixel sample, no ray); secondary, every
     // transmission ray traced after a hit, refracted, straight on or totally reflected.
     uint64_t primaryRays = 0;

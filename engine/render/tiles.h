@@ -19,9 +19,25 @@ inline int tileCount(int width, int height, int tileSize) {
     return ((width + tileSize - 1) / tileSize) * ((height + tileSize - 1) / tileSize);
 }
 
+// The tile with index `index` of a width x height image.
+Tile tileAt(int width, int height, int index);
+
+// Where a render takes its tiles from when it renders only some of them, handed out
+// while it runs: a distributed render's share (cluster/).
+class TileSource {
+  public:
+    virtual ~TileSource() = default;
+    // The next tile's index, or -1 once there are no more for this render. Called from
+    // any of the render's threads; may wait until the next tile is known.
+    virtual int next() = 0;
+    // Called once a tile's pixels are all written, from the thread that rendered it.
+    virtual void finished(int /*index*/) {}
+};
+
 // Calls renderTile once for each tile of a width x height image, from TBB's workers in
-// the calling task arena.
+// the calling task arena; with `source`, once for each tile it hands out instead.
 void forEachTileInParallel(int width, int height,
-                           const std::function<void(const Tile&)>& renderTile);
+                           const std::function<void(const Tile&)>& renderTile,
+                           TileSource* source = nullptr);
 
 }  // namespace illum
