@@ -63,6 +63,14 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(ZLIB REQUIRED)
+# Distributed renders under mpirun (engine/cluster/, docs/scaling.md): on when Open MPI is
+# installed (libopenmpi-dev); without it everything else builds and runs alike.
+find_package(MPI COMPONENTS CXX QUIET)
+option(ILLUM_MPI "Build the MPI plugin for distributed renders" ${MPI_CXX_FOUND})
+if(ILLUM_MPI AND NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "ILLUM_MPI is on but no MPI was found (apt-get install "
+            "libopenmpi-dev openmpi-bin)")
+endif()
 
 add_subdirectory(engine)
 if(ILLUM_BUILD_APPS OR ILLUM_BUILD_TESTS OR ILLUM_BUILD_BENCHMARKS)

@@ -1,5 +1,7 @@
 file(GLOB_RECURSE ILLUM_ENGINE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# cluster/mpi/ is the MPI plugin, a library of its own (below).
+list(FILTER ILLUM_ENGINE_SOURCES EXCLUDE REGEX "/cluster/mpi/")
 
 add_library(illum STATIC ${ILLUM_ENGINE_SOURCES})
 add_library(illum::engine ALIAS illum)
@@ -19,3 +21,16 @@ target_link_libraries(illum
     PUBLIC glm::glm
     PRIVATE embree PNG::PNG OpenEXR::OpenEXR TIFF::TIFF JPEG::JPEG TBB::tbb nlohmann_json::nlohmann_json
             tinyobjloader::tinyobjloader ZLIB::ZLIB illum_warnings)
+
+# The MPI transport (cluster/mpi/), a plugin the illum command loads only under mpirun, so
+# that no other run links or loads MPI. It goes where the command finds it: the build
+# tree mirrors the install's bin/ and lib/illum/.
+if(ILLUM_MPI)
+    include(GNUInstallDirs)
+    add_library(illum_mpi MODULE cluster/mpi/mpi_transport.cpp)
+    target_include_directories(illum_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(illum_mpi PRIVATE MPI::MPI_CXX illum_warnings)
+    set_target_properties(illum_mpi PROPERTIES
+        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/illum)
+    install(TARGETS illum_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/illum)
+endif()

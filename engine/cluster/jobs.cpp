@@ -1,0 +1,343 @@
+#include "engine/cluster/jobs.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <thread>
+#include <utility>
+
+namespace illum {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr size_t kPieceBytes = size_t(256) << 20;
+
+// The binomial tree of shareBytes: rank r's parent clears r's lowest set bit; its
+// children are r + 2^k for each 2^k below that bit (every 2^k < size for rank 0).
+int lowestBit(int rank) { return rank & -rank; }
+
+std::vector<int> treeChildren(int rank, int size) {
+    std::vector<int> children;
+    int limit = rank == 0 ? size : lowestBit(rank);
+    for (int step = 1; step < limit && rank + step < size; step *= 2)
+        children.push_back(rank + step);
+    std::reverse(children.begin(), children.end());  // farthest subtree first
+    return children;
+}
+
+// The next message, waiting as long as it takes (Link bounds the wait by its timeout).
+Message awaitMessage(Link& link) {
+    for (;;) {
+        if (std::optional<Message> message = link.receive(10ms))
+            return std::move(*message);
+    }
+}
+
+// A job's work on its own thread: its report, or its error's text.
+class WorkThread {
+  public:
+    WorkThread(const std::function<std::string(JobQueue&)>& work, JobQueue& queue)
+        : thread_([this, &work, &queue] {
+              try {
+                  report_ = work(queue);
+              } catch (const std::exception& e) {
+                  error_ = e.what();
+              } catch (...) {
+                  error_ = "unknown error";
+              }
+              done_.store(true, std::memory_order_release);
+          }) {}
+    ~WorkThread() {
+        if (thread_.joinable()) thread_.join();
+    }
+    bool done() const { return done_.load(std::memory_order_acquire); }
+    void join() {
+        if (thread_.joinable()) thread_.join();
+    }
+    const std::optional<std::string>& error() const { return error_; }
+    std::string& report() { return report_; }
+
+  private:
+    std::string report_;
+    std::optional<std::string> error_;
+    std::atomic<bool> done_{false};
+    std::thread thread_;
+};
+
+// A rank's request: its results since the last one, how many jobs it wants, and, in its
+// last request, its report.
+std::string requestBytes(std::vector<std::pair<int, std::string>> results, int wanted,
+                         const std::string* report) {
+    ByteWriter writer;
+    writer.put(int32_t(wanted));
+    writer.put(uint8_t(report != nullptr));
+    if (report) writer.putString(*report);
+    writer.put(uint64_t(results.size()));
+    for (auto& [job, bytes] : results) {
+        writer.put(int32_t(job));
+        writer.putString(bytes);
+    }
+    return writer.take();
+}
+
+std::string jobsBytes(const std::vector<int>& jobs) {
+    ByteWriter writer;
+    writer.putVector(jobs);
+    return writer.take();
+}
+
+[[noreturn]] void stopOthers(Link& link, int failed, const std::string& message) {
+    for (int rank = 1; rank < link.size(); ++rank) {
+        link.send(rank, Tag::Abort);
+        if (rank == failed) link.release(rank);
+    }
+    throw ClusterError(message);
+}
+
+JobRun dealJobs(Link& link, const JobPlan& plan,
+                const std::function<std::string(JobQueue&)>& work,
+                const std::function<void(int, std::string_view)>& collect) {
+    JobRun run;
+    run.jobsPerRank.assign(size_t(link.size()), 0);
+    run.reports.assign(size_t(link.size()), {});
+    int nextJob = 0;
+    // Guided handouts: a share of what is left, smaller as the end nears.
+    auto deal = [&](int rank, int wanted) {
+        int left = plan.count - nextJob;
+        int share = std::max(1, left / (2 * link.size()));
+        int count = std::min({wanted, plan.mostPerHandout, share, left});
+        std::vector<int> jobs;
+        for (int i = 0; i < count; ++i) jobs.push_back(nextJob++);
+        run.jobsPerRank[size_t(rank)] += count;
+        return jobs;
+    };
+    JobQueue queue;
+    auto topUp = [&] {
+        if (queue.closed()) return;
+        if (nextJob == plan.count) {
+            queue.close();
+        } else if (queue.inHand() < plan.inHand) {
+            queue.add(deal(0, plan.inHand - queue.inHand()));
+        }
+    };
+    topUp();
+    WorkThread own(work, queue);
+    int othersDone = 0;
+    bool ownDone = false;
+    while (!ownDone || othersDone < link.size() - 1) {
+        topUp();
+        for (auto& [job, bytes] : queue.takeResults()) collect(job, bytes);
+        if (!ownDone && own.done()) {
+            own.join();
+            ownDone = true;
+            if (own.error()) stopOthers(link, -1, "rank 0: " + *own.error());
+            run.reports[0] = std::move(own.report());
+            for (auto& [job, bytes] : queue.takeResults()) collect(job, bytes);
+        }
+        std::optional<Message> message;
+        try {
+            message = link.receive(ownDone ? 10ms : 200us);
+        } catch (...) {
+            queue.stop();
+            own.join();
+            throw;
+        }
+        if (!message) continue;
+        int from = message->from;
+        if (message->tag == int(Tag::Failed)) {
+            queue.stop();
+            own.join();
+            stopOthers(link, from,
+                       "rank " + std::to_string(from) + ": " + message->bytes);
+        }
+        if (message->tag != int(Tag::Request)) continue;
+        ByteReader reader(message->bytes);
+        int wanted = reader.get<int32_t>();
+        bool last = reader.get<uint8_t>() != 0;
+        if (last) run.reports[size_t(from)] = reader.getString();
+        uint64_t results = reader.get<uint64_t>();
+        auto start = std::chrono::steady_clock::now();
+        for (uint64_t i = 0; i < results; ++i) {
+            int job = reader.get<int32_t>();
+            uint64_t size = reader.get<uint64_t>();
+            if (job < 0 || job >= plan.count) throw ClusterError("a result for no job");
+            collect(job, std::string_view(reader.take(size), size_t(size)));
+            run.collectedBytes += size;
+        }
+        run.collectSeconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                .count();
+        if (last) {
+            ++othersDone;
+            link.release(from);
+        } else {
+            link.send(from, Tag::Jobs, jobsBytes(deal(from, wanted)));
+        }
+    }
+    for (int rank = 1; rank < link.size(); ++rank) link.send(rank, Tag::Finished);
+    return run;
+}
+
+JobRun takeJobs(Link& link, const JobPlan& plan,
+                const std::function<std::string(JobQueue&)>& work) {
+    JobQueue queue;
+    WorkThread own(work, queue);
+    bool asked = false;
+    auto stopWork = [&] {
+        queue.stop();
+        own.join();
+    };
+    for (;;) {
+        if (own.done()) {
+            own.join();
+            if (own.error()) {
+                link.send(0, Tag::Failed, *own.error());
+            } else {
+                link.send(0, Tag::Request,
+                          requestBytes(queue.takeResults(), 0, &own.report()));
+            }
+            for (;;) {  // rank 0's word: finished, or stop
+                Message message = awaitMessage(link);
+                if (message.tag == int(Tag::Finished) && !own.error()) return {};
+                if (message.tag == int(Tag::Abort) || message.tag == int(Tag::Finished))
+                    throw RunStopped();
+            }
+        }
+        if (!asked && !queue.closed() && queue.inHand() < plan.inHand) {
+            link.send(
+                0, Tag::Request,
+                requestBytes(queue.takeResults(), plan.inHand - queue.inHand(), nullptr));
+            asked = true;
+        }
+        std::optional<Message> message;
+        try {
+            message = link.receive(200us);
+        } catch (...) {
+            stopWork();
+            throw;
+        }
+        if (!message) continue;
+        if (message->tag == int(Tag::Abort)) {
+            stopWork();
+            throw RunStopped();
+        }
+        if (message->tag == int(Tag::Jobs)) {
+            asked = false;
+            std::vector<int> jobs = ByteReader(message->bytes).getVector<int>();
+            if (jobs.empty()) {
+                queue.close();
+            } else {
+                queue.add(jobs);
+            }
+        }
+    }
+}
+
+}  // namespace
+
+std::string shareBytes(Link& link, std::optional<std::string> bytes) {
+    std::vector<int> children = treeChildren(link.rank(), link.size());
+    auto forward = [&](const std::string& piece) {
+        for (int child : children) link.send(child, Tag::Bytes, piece);
+    };
+    if (link.rank() == 0) {
+        ByteWriter header;
+        header.put(uint8_t(bytes.has_value()));
+        header.put(uint64_t(bytes ? bytes->size() : 0));
+        forward(header.take());
+        if (!bytes) {
+            for (int rank = 1; rank < link.size(); ++rank) link.release(rank);
+            return {};
+        }
+        for (size_t at = 0; at < bytes->size(); at += kPieceBytes)
+            forward(bytes->substr(at, kPieceBytes));
+        return std::move(*bytes);
+    }
+    auto nextPiece = [&] {
+        for (;;) {
+            Message message = awaitMessage(link);
+            if (message.tag == int(Tag::Abort)) throw RunStopped();
+            if (message.tag == int(Tag::Bytes)) return std::move(message.bytes);
+        }
+    };
+    std::string header = nextPiece();
+    forward(header);
+    ByteReader reader(header);
+    bool ok = reader.get<uint8_t>() != 0;
+    uint64_t size = reader.get<uint64_t>();
+    if (!ok) throw RunStopped();
+    std::string shared;
+    shared.reserve(size_t(size));
+    while (shared.size() < size) {
+        std::string piece = nextPiece();
+        forward(piece);
+        shared += piece;
+    }
+    return shared;
+}
+
+int JobQueue::next() {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return stopped_ || closed_ || !jobs_.empty(); });
+    if (stopped_ || jobs_.empty()) return -1;
+    int job = jobs_.front();
+    jobs_.pop_front();
+    ++running_;
+    return job;
+}
+
+void JobQueue::finish(int job, std::string result) {
+    std::lock_guard lock(mutex_);
+    --running_;
+    results_.emplace_back(job, std::move(result));
+}
+
+void JobQueue::add(const std::vector<int>& jobs) {
+    {
+        std::lock_guard lock(mutex_);
+        jobs_.insert(jobs_.end(), jobs.begin(), jobs.end());
+    }
+    ready_.notify_all();
+}
+
+void JobQueue::close() {
+    {
+        std::lock_guard lock(mutex_);
+        closed_ = true;
+    }
+    ready_.notify_all();
+}
+
+void JobQueue::stop() {
+    {
+        std::lock_guard lock(mutex_);
+        stopped_ = true;
+    }
+    ready_.notify_all();
+}
+
+bool JobQueue::closed() const {
+    std::lock_guard lock(mutex_);
+    return closed_;
+}
+
+int JobQueue::inHand() const {
+    std::lock_guard lock(mutex_);
+    return int(jobs_.size()) + running_;
+}
+
+std::vector<std::pair<int, std::string>> JobQueue::takeResults() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(results_, {});
+}
+
+JobRun runJobs(Link& link, const JobPlan& plan,
+               const std::function<std::string(JobQueue&)>& work,
+               const std::function<void(int, std::string_view)>& collect) {
+    if (link.rank() == 0) return dealJobs(link, plan, work, collect);
+    return takeJobs(link, plan, work);
+}
+
+}  // namespace illum

@@ -1,0 +1,18 @@
+#pragma once
+// Faults for the tests of distributed runs, set by ILLUM_TEST_FAULT=KIND@RANK: one rank
+// cannot read the shared scene (unreadable-scene), cannot build its BVH (no-bvh), is
+// killed (kill) or stops dead (stall) after its first tile. Unset: none.
+
+#include <string>
+
+namespace illum {
+
+struct TestFault {
+    std::string kind;
+    int rank = -1;
+
+    bool is(const char* what, int atRank) const { return kind == what && rank == atRank; }
+    static TestFault fromEnvironment();
+};
+
+}  // namespace illum
