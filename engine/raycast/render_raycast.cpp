@@ -367,9 +367,11 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
         width, height,
         [&](const Tile& tile) {
             tileCounters[size_t(tile.index)] = renderer.renderTile(tile, result);
-            if (options.tiles)
+            if (options.tiles) {
                 tilePixels[size_t(tile.index)] =
                     uint32_t((tile.x1 - tile.x0) * (tile.y1 - tile.y0));
+                options.tiles->finished(tile, result);
+            }
             if (options.progress) options.progress(tilesDone.fetch_add(1) + 1, tiles);
         },
         options.tiles);

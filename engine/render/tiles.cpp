@@ -28,7 +28,6 @@ void forEachTileInParallel(int width, int height,
                     if (index >= count)
                         throw std::out_of_range("tile index out of range");
                     renderTile(tileAt(width, height, index));
-                source->finished(index);
                 }
             },
             tbb::simple_partitioner());

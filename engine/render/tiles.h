@@ -7,6 +7,8 @@
 
 namespace illum {
 
+struct RenderResult;
+
 // Pixels per side of a tile.
 inline constexpr int kTileSize = 16;
 
@@ -30,8 +32,9 @@ class TileSource {
     // The next tile's index, or -1 once there are no more for this render. Called from
     // any of the render's threads; may wait until the next tile is known.
     virtual int next() = 0;
-    // Called once a tile's pixels are all written, from the thread that rendered it.
-    virtual void finished(int /*index*/) {}
+    // Called once `tile`'s pixels are all written in `result` (which holds the whole
+    // image), from the thread that rendered it.
+    virtual void finished(const Tile& tile, const RenderResult& result) = 0;
 };
 
 // Calls renderTile once for each tile of a width x height image, from TBB's workers in
