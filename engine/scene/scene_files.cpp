@@ -1,0 +1,173 @@
+#include "engine/scene/scene_files.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+#include <system_error>
+
+#include "engine/core/error.h"
+
+namespace illum {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kNoSuchFile = "no such file";
+
+// Why `path` cannot be read as a file, or "" if it can.
+std::string fileProblem(const std::string& path) {
+    std::error_code error;
+    fs::file_status status = fs::status(path, error);
+    if (status.type() == fs::file_type::not_found) return kNoSuchFile;
+    if (error) return error.message();
+    return fs::is_regular_file(status) ? "" : "not a regular file";
+}
+
+// The whole file; or nullopt, `problem` saying why.
+std::optional<std::string> readFromDisk(const std::string& path, std::string& problem) {
+    if (problem = fileProblem(path); !problem.empty()) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        problem = std::strerror(errno);
+        return std::nullopt;
+    }
+    // In place, into room for the stated size; then whatever follows it (a file that
+    // grew, or one whose size is not known).
+    std::string bytes;
+    std::error_code error;
+    if (uintmax_t size = fs::file_size(path, error); !error) {
+        bytes.resize(size_t(size));
+        in.read(bytes.data(), std::streamsize(size));
+        bytes.resize(size_t(in.gcount()));
+    }
+    if (in)
+        bytes.append(std::istreambuf_iterator<char>(in),
+                     std::istreambuf_iterator<char>());
+    if (in.bad()) {
+        problem = std::strerror(errno);
+        return std::nullopt;
+    }
+    return bytes;
+}
+
+void appendLength(std::string& packed, uint64_t length) {
+    for (int i = 0; i < 8; ++i) packed += char(uint8_t(length >> (8 * i)));
+}
+
+// Reads packed files front to back; each read checks that its bytes are there.
+class PackedReader {
+  public:
+    explicit PackedReader(std::string_view packed) : rest_(packed) {}
+
+    uint64_t length(const std::string& what) {
+        std::string_view bytes = take(8, what);
+        uint64_t length = 0;
+        for (int i = 7; i >= 0; --i) length = length << 8 | uint8_t(bytes[size_t(i)]);
+        return length;
+    }
+
+    std::string_view take(uint64_t count, const std::string& what) {
+        if (count > rest_.size()) {
+            throw Error("cannot unpack scene files: " + what + " needs " +
+                        std::to_string(count) + " bytes, but only " +
+                        std::to_string(rest_.size()) + " remain");
+        }
+        std::string_view bytes = rest_.substr(0, size_t(count));
+        rest_.remove_prefix(size_t(count));
+        return bytes;
+    }
+
+    size_t remaining() const { return rest_.size(); }
+
+  private:
+    std::string_view rest_;
+};
+
+}  // namespace
+
+SceneFiles::SceneFiles() = default;
+
+SceneFiles SceneFiles::keepingCopies() { return SceneFiles(Source::DiskKeepingCopies); }
+
+SceneFiles::SceneFiles(std::map<std::string, std::string> bytes)
+    : source_(Source::Given), files_(std::move(bytes)) {}
+
+std::string SceneFiles::problem(const std::string& path) const {
+    if (source_ != Source::Disk && files_.count(path)) return "";
+    return source_ == Source::Given ? kNoSuchFile : fileProblem(path);
+}
+
+std::optional<uintmax_t> SceneFiles::size(const std::string& path,
+                                          std::string& problem) const {
+    if (source_ != Source::Disk) {
+        if (auto it = files_.find(path); it != files_.end()) return it->second.size();
+    }
+    if (source_ == Source::Given) {
+        problem = kNoSuchFile;
+        return std::nullopt;
+    }
+    std::error_code error;
+    uintmax_t size = fs::file_size(path, error);
+    if (error) {
+        problem = error.message();
+        return std::nullopt;
+    }
+    return size;
+}
+
+std::optional<FileBytes> SceneFiles::read(const std::string& path,
+                                          std::string& problem) const {
+    if (source_ != Source::Disk) {
+        if (auto it = files_.find(path); it != files_.end())
+            return FileBytes(&it->second);
+    }
+    if (source_ == Source::Given) {
+        problem = kNoSuchFile;
+        return std::nullopt;
+    }
+    std::optional<std::string> bytes = readFromDisk(path, problem);
+    if (!bytes) return std::nullopt;
+    if (source_ == Source::Disk) return FileBytes(std::move(*bytes));
+    return FileBytes(&files_.emplace(path, std::move(*bytes)).first->second);
+}
+
+std::string SceneFiles::pack(const std::map<std::string, std::string>& files) {
+    size_t total = 8;
+    for (const auto& [path, bytes] : files) total += 16 + path.size() + bytes.size();
+    std::string packed;
+    packed.reserve(total);
+    appendLength(packed, files.size());
+    for (const auto& [path, bytes] : files) {
+        appendLength(packed, path.size());
+        packed += path;
+        appendLength(packed, bytes.size());
+        packed += bytes;
+    }
+    return packed;
+}
+
+std::map<std::string, std::string> SceneFiles::unpack(const std::string& packed) {
+    PackedReader reader(packed);
+    const uint64_t count = reader.length("the file count");
+    std::map<std::string, std::string> files;
+    for (uint64_t i = 1; i <= count; ++i) {
+        const std::string file =
+            "file " + std::to_string(i) + " of " + std::to_string(count);
+        std::string path(
+            reader.take(reader.length(file + "'s path length"), file + "'s path"));
+        const std::string named = file + " ('" + path + "')";
+        std::string_view bytes = reader.take(reader.length(named + "'s length"), named);
+        if (!files.emplace(path, bytes).second)
+            throw Error("cannot unpack scene files: " + named + " is named twice");
+    }
+    if (reader.remaining() != 0) {
+        throw Error("cannot unpack scene files: " + std::to_string(reader.remaining()) +
+                    " bytes follow the last file");
+    }
+    return files;
+}
+
+}  // namespace illum
