@@ -7,7 +7,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
@@ -57,99 +56,144 @@ constexpr uintmax_t kMaxObjBytes = uintmax_t(2) << 30;  // 2 GiB, compressed or 
 
 bool isGzip(const std::string& path) { return endsWith(lowerCase(path), ".gz"); }
 
-uintmax_t checkedFileSize(const ObjSource& source) {
-    if (std::string problem = fileProblem(source.path); !problem.empty()) {
-        source.fail("cannot open mesh file '" + source.path + "': " + problem);
-    }
-    std::error_code error;
-    uintmax_t size = fs::file_size(source.path, error);
-    if (error)
-        source.fail("cannot read mesh file '" + source.path + "': " + error.message());
+void checkSize(const ObjSource& source, uintmax_t size) {
     if (size > kMaxObjBytes) {
         source.fail("mesh file is " + std::to_string(size) +
                     " bytes; the limit is 2 GiB");
     }
-    return size;
+}
+
+// Before the file is read: a 100 GB file costs nothing.
+void checkFileSize(const ObjSource& source) {
+    if (std::string problem = source.files.problem(source.path); !problem.empty()) {
+        source.fail("cannot open mesh file '" + source.path + "': " + problem);
+    }
+    std::string problem;
+    std::optional<uintmax_t> size = source.files.size(source.path, problem);
+    if (!size) source.fail("cannot read mesh file '" + source.path + "': " + problem);
+    checkSize(source, *size);
+}
+
+// Whether `bytes` start a gzip member: its two magic bytes, as zlib's gzread decides.
+bool startsGzipMember(std::string_view bytes) {
+    return bytes.size() > 1 && (unsigned char)bytes[0] == 0x1f &&
+           (unsigned char)bytes[1] == 0x8b;
 }
 
 // The uncompressed size a gzip file states in its last four bytes (modulo 2^32; only a
 // hint for reserving).
-size_t statedGzipSize(const std::string& path, uintmax_t compressedSize) {
-    if (compressedSize < 18) return 0;
-    std::ifstream in(path, std::ios::binary);
-    unsigned char trailer[4] = {};
-    in.seekg(std::streamoff(compressedSize - 4));
-    if (!in.read(reinterpret_cast<char*>(trailer), 4)) return 0;
+size_t statedGzipSize(std::string_view compressed) {
+    if (compressed.size() < 18) return 0;
+    const auto* trailer =
+        reinterpret_cast<const unsigned char*>(compressed.data() + compressed.size() - 4);
     return size_t(trailer[0]) | size_t(trailer[1]) << 8 | size_t(trailer[2]) << 16 |
            size_t(trailer[3]) << 24;
 }
 
-std::string readGzipText(const ObjSource& source, uintmax_t compressedSize) {
-    gzFile file = gzopen(source.path.c_str(), "rb");
-    if (!file) source.fail("cannot open mesh file '" + source.path + "'");
-    gzbuffer(file, 1 << 18);
+// The gzip file's text, inflated in memory as zlib's gzread reads the file: member after
+// member, ignoring bytes after a member that start no other one; zlib's messages, after
+// the path as gzerror names it.
+std::string gunzip(const ObjSource& source, std::string_view compressed) {
+    auto fail = [&](const char* message) {
+        source.fail("cannot decompress mesh file: " + source.path + ": " + message);
+    };
+    z_stream stream{};
+    if (inflateInit2(&stream, 16 + MAX_WBITS) != Z_OK) fail("out of memory");
+    struct End {
+        z_stream& stream;
+        ~End() { inflateEnd(&stream); }
+    } end{stream};
+    // zlib reads its input through a non-const pointer but does not write it.
+    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+    stream.avail_in = uInt(compressed.size());  // at most 2 GiB, checked
     std::string text;
-    // Read in place, into room reserved for the stated size and one chunk more (the last
-    // read asks for a whole chunk): no copies. The trailer is the file's word only: the
-    // room is capped at 64 times the compressed size (OBJ text compresses 4-10 times);
-    // beyond, the string grows as it reads.
+    // Inflate in place, into room reserved for the stated size and one chunk more: no
+    // copies. The trailer is the file's word only: the room is capped at 64 times the
+    // compressed size (OBJ text compresses 4-10 times); beyond, the string grows.
     constexpr size_t kChunk = size_t(1) << 20;
     constexpr uintmax_t kMostReserved = 64;
-    size_t stated = std::min<uintmax_t>(statedGzipSize(source.path, compressedSize),
-                                        kMostReserved * compressedSize);
+    size_t stated = std::min<uintmax_t>(statedGzipSize(compressed),
+                                        kMostReserved * compressed.size());
     text.reserve(std::min<size_t>(stated + kChunk, size_t(kMaxObjBytes)));
-    int count = 0;
     for (;;) {
         size_t used = text.size();
         text.resize(used + kChunk);
-        count = gzread(file, text.data() + used, unsigned(kChunk));
-        text.resize(used + size_t(std::max(count, 0)));
-        if (count <= 0) break;
-        if (text.size() > kMaxObjBytes) {
-            gzclose(file);
+        stream.next_out = reinterpret_cast<Bytef*>(text.data() + used);
+        stream.avail_out = uInt(kChunk);
+        int status = inflate(&stream, Z_NO_FLUSH);
+        text.resize(used + kChunk - stream.avail_out);
+        if (text.size() > kMaxObjBytes)
             source.fail("mesh file decompresses to more than 2 GiB");
+        if (status == Z_STREAM_END) {
+            std::string_view rest(reinterpret_cast<const char*>(stream.next_in),
+                                  stream.avail_in);
+            if (!startsGzipMember(rest)) break;
+            inflateReset(&stream);
+        } else if (status == Z_BUF_ERROR) {
+            fail("unexpected end of file");  // the input ended inside a member
+        } else if (status == Z_DATA_ERROR) {
+            fail(stream.msg ? stream.msg : "compressed data error");
+        } else if (status == Z_MEM_ERROR) {
+            fail("out of memory");
+        } else if (status != Z_OK) {
+            fail("internal error: inflate stream corrupt");
         }
     }
-    int status = Z_OK;
-    std::string message = gzerror(file, &status);
-    gzclose(file);
-    if (count < 0 || (status != Z_OK && status != Z_STREAM_END)) {
-        source.fail("cannot decompress mesh file: " + message);
-    }
     return text;
 }
 
-std::string readObjText(const ObjSource& source) {
-    uintmax_t size = checkedFileSize(source);
-    if (isGzip(source.path)) return readGzipText(source, size);
-    std::ifstream in(source.path, std::ios::binary);
-    std::string text(size_t(size), '\0');
-    if (!in.read(text.data(), std::streamsize(size))) {
-        source.fail("cannot read mesh file '" + source.path + "'");
+// The OBJ's text: its bytes, inflated when it is a .gz. A .gz whose bytes do not start as
+// gzip is read as it is, as gzread reads it.
+FileBytes readObjText(const ObjSource& source) {
+    checkFileSize(source);
+    std::string problem;
+    std::optional<FileBytes> file = source.files.read(source.path, problem);
+    if (!file) {
+        source.fail(std::string(isGzip(source.path) ? "cannot open" : "cannot read") +
+                    " mesh file '" + source.path + "'");
     }
-    return text;
+    checkSize(source, file->bytes().size());  // in case the file grew
+    if (!isGzip(source.path) || !startsGzipMember(file->bytes())) return std::move(*file);
+    return FileBytes(gunzip(source, file->bytes()));
 }
 
-// tinyobj's MTL reader, plus what tinyobj does not report: the MTL files it could not
-// open and which materials state an illum model (tinyobj's default, 0, would mean
-// "unlit").
-class MtlReader : public tinyobj::MaterialFileReader {
+// A read-only stream over text held elsewhere (std::istringstream would copy it).
+class TextViewBuffer : public std::streambuf {
   public:
-    explicit MtlReader(std::string directory)
-        : MaterialFileReader(directory + "/"), directory_(std::move(directory)) {}
+    explicit TextViewBuffer(const std::string& text) {
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
+
+// tinyobj's MTL reader on the MTL files of `files`, each found as
+// tinyobj::MaterialFileReader finds it on disk (`directory`/name); plus what tinyobj does
+// not report: the MTL files it could not read and which materials state an illum model
+// (tinyobj's default, 0, would mean "unlit").
+class MtlReader : public tinyobj::MaterialReader {
+  public:
+    MtlReader(const SceneFiles& files, std::string directory)
+        : files_(files), directory_(std::move(directory)) {}
 
     bool operator()(const std::string& mtlName,
                     std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* nameToIndex, std::string* warning,
                     std::string* error) override {
-        bool found = MaterialFileReader::operator()(mtlName, materials, nameToIndex,
-                                                    warning, error);
-        if (found) {
-            scanIllum(directory_ + "/" + mtlName);
-        } else {
+        std::string problem;
+        std::optional<FileBytes> file = files_.read(directory_ + "/" + mtlName, problem);
+        if (!file) {
+            if (warning) {
+                *warning += "Material file [ " + mtlName +
+                            " ] not found in a path : " + directory_ + "/\n";
+            }
             missingFiles.push_back(mtlName);
+            return false;
         }
-        return found;
+        TextViewBuffer buffer(file->bytes());
+        std::istream stream(&buffer);
+        tinyobj::LoadMtl(nameToIndex, materials, &stream, warning, error);
+        scanIllum(file->bytes());
+        return true;
     }
 
     std::vector<std::string> missingFiles;
@@ -157,8 +201,9 @@ class MtlReader : public tinyobj::MaterialFileReader {
 
   private:
     // Reads the lines as tinyobj's LoadMtl does: trailing blanks, then '\r', are dropped.
-    void scanIllum(const std::string& path) {
-        std::ifstream in(path);
+    void scanIllum(const std::string& text) {
+        TextViewBuffer buffer(text);
+        std::istream in(&buffer);
         std::string line, name;
         while (std::getline(in, line)) {
             line.erase(line.find_last_not_of(" \t") + 1);
@@ -174,6 +219,7 @@ class MtlReader : public tinyobj::MaterialFileReader {
         }
     }
 
+    const SceneFiles& files_;
     std::string directory_;
 };
 
@@ -192,15 +238,6 @@ std::string trimmed(std::string text) {
 }
 
 // tinyobj on `text`, with `mtlReader` for `mtllib` (nullptr: mtllib is skipped).
-// A read-only stream over text held elsewhere (std::istringstream would copy it).
-class TextViewBuffer : public std::streambuf {
-  public:
-    explicit TextViewBuffer(const std::string& text) {
-        char* begin = const_cast<char*>(text.data());
-        setg(begin, begin, begin + text.size());
-    }
-};
-
 void parseObjText(const ObjSource& source, const std::string& text,
                   tinyobj::MaterialReader* mtlReader, ObjData& obj) {
     TextViewBuffer buffer(text);
@@ -216,11 +253,11 @@ void parseObjText(const ObjSource& source, const std::string& text,
 }
 
 ObjData readObj(const ObjSource& source) {
-    std::string text = readObjText(source);
+    FileBytes text = readObjText(source);
     fs::path directory = fs::path(source.path).parent_path();
-    MtlReader mtlReader(directory.empty() ? "." : directory.string());
+    MtlReader mtlReader(source.files, directory.empty() ? "." : directory.string());
     ObjData obj;
-    parseObjText(source, text, &mtlReader, obj);
+    parseObjText(source, text.bytes(), &mtlReader, obj);
     obj.missingMtlFiles = std::move(mtlReader.missingFiles);
     obj.namesWithIllum = std::move(mtlReader.namesWithIllum);
     return obj;
@@ -759,9 +796,9 @@ void loadObjMesh(const ObjSource& source, const glm::dmat4& sceneFromObject,
 }
 
 void loadObjMesh(const std::string& objPath, const Mat4& worldFromObject,
-                 const std::string& key, Scene& scene) {
+                 const std::string& key, Scene& scene, const SceneFiles& files) {
     ObjSource source{objPath, childPath(key, "file"),
-                     fs::path(objPath).filename().string()};
+                     fs::path(objPath).filename().string(), files};
     // A hand-built Scene has worldOrigin 0, so this is worldFromObject itself.
     const glm::dmat4 sceneFromWorld = glm::translate(glm::dmat4(1.0), -scene.worldOrigin);
     loadObjMesh(source, sceneFromWorld * glm::dmat4(worldFromObject), std::nullopt,
@@ -771,10 +808,10 @@ void loadObjMesh(const std::string& objPath, const Mat4& worldFromObject,
 std::vector<glm::dvec3> readObjLinePath(const ObjSource& source,
                                         const std::optional<std::string>& objectName,
                                         const std::string& objectKey) {
-    const LineStatements statements = lineStatements(readObjText(source));
+    const LineStatements statements = lineStatements(readObjText(source).bytes());
     ObjData obj;
     parseObjText(source, statements.text, nullptr, obj);
-    const ObjSource objectSource{source.path, objectKey, source.fileName};
+    const ObjSource objectSource{source.path, objectKey, source.fileName, source.files};
     const std::string name =
         pathObject(obj.shapes, statements.names, objectName, objectSource);
     std::vector<LineElement> elements = lineElements(obj, statements, name, source);

@@ -1,7 +1,7 @@
 #pragma once
 // Wavefront OBJ/MTL meshes, and strip light paths from OBJ line elements (obj_file.cpp):
 // what the scene file reader needs. The public loadObjMesh(objPath, worldFromObject, key,
-// scene) is declared in scene_file.h.
+// scene, files) is declared in scene_file.h.
 
 #include <cstdint>
 #include <optional>
@@ -11,15 +11,18 @@
 #include "engine/math/types.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
 
 namespace illum {
 
 // Where an OBJ's errors point: the OBJ file and the JSON key that named it. `fileName`
-// starts its warnings and names its mesh and materials.
+// starts its warnings and names its mesh and materials. The OBJ and its MTL files are
+// read through `files`.
 struct ObjSource {
     std::string path;
     std::string key;
     std::string fileName;
+    const SceneFiles& files;
 
     [[noreturn]] void fail(const std::string& message) const;  // throws SceneError
 };

@@ -1,13 +1,10 @@
 #include "engine/scene/scene_file.h"
 
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <optional>
 #include <string_view>
 
 #include "engine/core/error.h"
@@ -40,7 +37,7 @@ std::map<std::string, uint32_t> materialIdsByName(
     return ids;
 }
 
-Scene readScene(const Value& root, const fs::path& directory) {
+Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& files) {
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
     Scene scene;
@@ -49,10 +46,11 @@ Scene readScene(const Value& root, const fs::path& directory) {
     if (auto v = top.find("background")) scene.background = detail::readColor(*v);
     if (auto v = top.find("render")) scene.settings = detail::readRender(*v);
     if (auto v = top.find("lights"))
-        detail::readLights(*v, directory, scene.worldOrigin, scene.lights, scene.strips);
+        detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
+                           scene.strips);
     scene.materials = detail::readMaterials(top.find("materials"));
     if (auto v = top.find("fog")) scene.fog = detail::readFog(*v);
-    detail::SceneContext context{directory, materialIdsByName(scene.materials),
+    detail::SceneContext context{directory, files, materialIdsByName(scene.materials),
                                  scene.worldOrigin};
     if (auto v = top.find("objects")) detail::readObjects(*v, context, scene);
     return scene;
@@ -60,10 +58,12 @@ Scene readScene(const Value& root, const fs::path& directory) {
 
 }  // namespace
 
-Scene parseSceneText(const std::string& text, const std::string& path) {
+Scene parseSceneText(const std::string& text, const std::string& path,
+                     const SceneFiles& files) {
     Json json = detail::parseJson(text, path);
     try {
-        Scene scene = readScene(Value(json, "", path), fs::path(path).parent_path());
+        Scene scene =
+            readScene(Value(json, "", path), fs::path(path).parent_path(), files);
         scene.sourcePath = path;
         scene.sourceHash = fnv1a64(text);
         return scene;
@@ -73,18 +73,14 @@ Scene parseSceneText(const std::string& text, const std::string& path) {
     }
 }
 
-Scene parseSceneFile(const std::string& path) {
-    if (std::string problem = fileProblem(path); !problem.empty()) {
+Scene parseSceneFile(const std::string& path, const SceneFiles& files) {
+    if (std::string problem = files.problem(path); !problem.empty()) {
         throw SceneError(path, "", "cannot open the scene file: " + problem);
     }
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (!in && !in.eof()) {
-        throw SceneError(
-            path, "", std::string("cannot read the scene file: ") + std::strerror(errno));
-    }
-    return parseSceneText(bytes.str(), path);
+    std::string problem;
+    std::optional<FileBytes> bytes = files.read(path, problem);
+    if (!bytes) throw SceneError(path, "", "cannot read the scene file: " + problem);
+    return parseSceneText(bytes->bytes(), path, files);
 }
 
 }  // namespace illum

@@ -137,8 +137,9 @@ void addMesh(TriangleMesh mesh, const ObjectCommon& common,
 void readMeshObject(const Value& value, const SceneContext& context, Scene& scene) {
     ObjectCommon common(value, context, {"file"});
     Value file = common.object.require("file");
-    ObjSource source{resolveObjPath(file, context.directory), file.path(),
-                     fs::path(file.json().get<std::string>()).filename().string()};
+    ObjSource source{resolveObjPath(file, context.directory, context.files), file.path(),
+                     fs::path(file.json().get<std::string>()).filename().string(),
+                     context.files};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
     scene.meshes.back().thin = common.thin;       // loadObjMesh adds one mesh
     checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
@@ -292,14 +293,15 @@ void readObject(const Value& value, const SceneContext& context, Scene& scene) {
 
 }  // namespace
 
-std::string resolveObjPath(const Value& file, const fs::path& directory) {
+std::string resolveObjPath(const Value& file, const fs::path& directory,
+                           const SceneFiles& files) {
     std::string name = readString(file);
     std::string lower = lowerCase(name);
     if (!endsWith(lower, ".obj") && !endsWith(lower, ".obj.gz")) {
         file.fail("expected a .obj or .obj.gz file, got '" + name + "'");
     }
     fs::path path = fs::path(name).is_absolute() ? fs::path(name) : directory / name;
-    if (std::string problem = fileProblem(path.string()); !problem.empty()) {
+    if (std::string problem = files.problem(path.string()); !problem.empty()) {
         file.fail("cannot open mesh file '" + path.string() + "': " + problem);
     }
     return path.string();

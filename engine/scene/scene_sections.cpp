@@ -192,11 +192,11 @@ struct StripPoints {
 // {"file", "object"}: the path along an OBJ's line elements (obj_file.h), the file
 // resolved as a mesh's and the points placed as inline ones.
 StripPoints readObjStripPoints(const Value& points, const fs::path& directory,
-                               const glm::dvec3& worldOrigin) {
+                               const SceneFiles& files, const glm::dvec3& worldOrigin) {
     ObjectReader reference(points, {"file", "object"});
     Value file = reference.require("file");
-    ObjSource source{resolveObjPath(file, directory), file.path(),
-                     fs::path(file.json().get<std::string>()).filename().string()};
+    ObjSource source{resolveObjPath(file, directory, files), file.path(),
+                     fs::path(file.json().get<std::string>()).filename().string(), files};
     std::optional<Value> object = reference.find("object");
     std::optional<std::string> objectName;
     if (object) objectName = readString(*object);
@@ -219,10 +219,10 @@ StripPoints readObjStripPoints(const Value& points, const fs::path& directory,
 
 // The points of a strip: positions [x, y, z], inline or from an OBJ; not all the same.
 StripPoints readStripPoints(const Value& points, const fs::path& directory,
-                            const glm::dvec3& worldOrigin) {
+                            const SceneFiles& files, const glm::dvec3& worldOrigin) {
     StripPoints result{{}, points.file(), points.path()};
     if (points.json().is_object()) {
-        result = readObjStripPoints(points, directory, worldOrigin);
+        result = readObjStripPoints(points, directory, files, worldOrigin);
     } else {
         if (!points.json().is_array() || points.json().size() < 2) {
             std::string objForm = points.json().is_array()
@@ -243,12 +243,12 @@ StripPoints readStripPoints(const Value& points, const fs::path& directory,
 // Beyond the chapter: a strip light (light.h). Its points are positions, inline or an
 // OBJ's line elements; its intensity one colour or one per point.
 StripLight readStripLight(const Value& value, const fs::path& directory,
-                          const glm::dvec3& worldOrigin) {
+                          const SceneFiles& files, const glm::dvec3& worldOrigin) {
     ObjectReader object(value, {"type", "points", "curve", "radius", "intensity",
                                 "attenuation", "samples", "errorTarget", "castShadows"});
     StripLight strip;
     strip.points =
-        readStripPoints(object.require("points"), directory, worldOrigin).points;
+        readStripPoints(object.require("points"), directory, files, worldOrigin).points;
     if (auto curve = object.find("curve")) {
         strip.curve =
             readChoice(*curve, "curve",
@@ -293,7 +293,7 @@ StripLight readStripLight(const Value& value, const fs::path& directory,
 }
 
 // `strip`: whether the entry is a strip light, read into `stripOut` instead.
-Light readLight(const Value& value, const fs::path& directory,
+Light readLight(const Value& value, const fs::path& directory, const SceneFiles& files,
                 const glm::dvec3& worldOrigin, bool& strip, StripLight& stripOut) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
@@ -310,7 +310,7 @@ Light readLight(const Value& value, const fs::path& directory,
                     {"strip", Reader(nullptr)}});
     strip = reader == nullptr;
     if (strip) {
-        stripOut = readStripLight(value, directory, worldOrigin);
+        stripOut = readStripLight(value, directory, files, worldOrigin);
         return PointLight{};
     }
     return reader(value, worldOrigin);
@@ -318,7 +318,7 @@ Light readLight(const Value& value, const fs::path& directory,
 
 }  // namespace
 
-void readLights(const Value& value, const fs::path& directory,
+void readLights(const Value& value, const fs::path& directory, const SceneFiles& files,
                 const glm::dvec3& worldOrigin, std::vector<Light>& lights,
                 std::vector<StripLight>& strips) {
     if (!value.json().is_array()) failType(value, "an array of lights");
@@ -326,7 +326,7 @@ void readLights(const Value& value, const fs::path& directory,
         bool strip = false;
         StripLight stripLight;
         Light light =
-            readLight(value.element(i), directory, worldOrigin, strip, stripLight);
+            readLight(value.element(i), directory, files, worldOrigin, strip, stripLight);
         if (strip) {
             stripLight.fileIndex = i;
             strips.push_back(std::move(stripLight));

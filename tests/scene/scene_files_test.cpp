@@ -1,21 +1,30 @@
-// SceneFiles (scene/scene_files.h): the file system and given bytes, each file's
-// problem, size and bytes; pack and unpack round-trip, and unpack refuses every truncated
-// or malformed input.
+// SceneFiles (scene/scene_files.h): a scene parsed from the file system keeps exactly the
+// files it read; parsed again from those copies, and from their packed form, it is the
+// same scene; a file missing from the copies, or damaged in them, fails as it would on
+// disk; the file system and given bytes, each file's problem, size and bytes; pack and
+// unpack round-trip, and unpack refuses every truncated or malformed input.
 
 #include "engine/scene/scene_files.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "engine/core/error.h"
+#include "engine/scene/material.h"
+#include "engine/scene/scene_file.h"
 
 namespace illum {
 namespace {
@@ -28,6 +37,12 @@ std::string sourcePath(const std::string& relative) {
 
 std::string dataPath(const std::string& name) {
     return sourcePath("tests/scene/data/" + name);
+}
+
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in),
+                       std::istreambuf_iterator<char>());
 }
 
 void writeBytes(const std::string& path, const std::string& bytes) {
@@ -55,7 +70,200 @@ class TempDir {
     fs::path path_;
 };
 
-// --- the file system and given files ---
+// tests/scene/data/scene_files.json: materials.obj with materials.mtl, tetra.obj.gz and
+// the strip's strip_curves.obj.
+const char* const kSceneFiles[] = {"scene_files.json", "materials.obj", "materials.mtl",
+                                   "tetra.obj.gz", "strip_curves.obj"};
+
+// The paths as the parser names them: the OBJs joined to the scene's directory, the MTL
+// to the OBJ's.
+std::set<std::string> expectedPaths(const std::string& directory) {
+    std::set<std::string> paths;
+    for (const char* name : kSceneFiles) paths.insert(directory + "/" + name);
+    return paths;
+}
+
+std::set<std::string> keys(const std::map<std::string, std::string>& files) {
+    std::set<std::string> names;
+    for (const auto& [path, bytes] : files) names.insert(path);
+    return names;
+}
+
+// --- comparing scenes ---
+
+std::string hex(float x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%a", double(x));
+    return text;
+}
+
+std::string hex(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%a", x);
+    return text;
+}
+
+template <typename Vector>
+std::string hexVector(const Vector& v) {
+    std::string text = "(";
+    for (int i = 0; i < Vector::length(); ++i) {
+        if (i) text += " ";
+        text += hex(v[i]);
+    }
+    return text + ")";
+}
+
+std::string optionalText(const std::optional<bool>& value) {
+    return value ? (*value ? "true" : "false") : "unset";
+}
+
+std::string attenuationText(const Attenuation& a) {
+    return hex(a.a0) + " " + hex(a.a1) + " " + hex(a.a2);
+}
+
+std::string lightText(const Light& light) {
+    std::ostringstream out;
+    out << "kind " << light.index() << ": ";
+    if (const auto* point = std::get_if<PointLight>(&light)) {
+        out << hexVector(point->intensity) << hexVector(point->position)
+            << attenuationText(point->attenuation) << optionalText(point->castShadows);
+    } else if (const auto* directional = std::get_if<DirectionalLight>(&light)) {
+        out << hexVector(directional->intensity) << hexVector(directional->direction)
+            << optionalText(directional->castShadows);
+    } else if (const auto* spot = std::get_if<SpotLight>(&light)) {
+        out << hexVector(spot->intensity) << hexVector(spot->position)
+            << hexVector(spot->axis) << hex(spot->cosCutoff) << hex(spot->angularExponent)
+            << attenuationText(spot->attenuation) << optionalText(spot->castShadows);
+    }
+    return out.str();
+}
+
+std::string stripText(const StripLight& strip) {
+    std::ostringstream out;
+    for (const Vec3& p : strip.points) out << hexVector(p);
+    out << " curve " << int(strip.curve) << " radius " << hex(strip.radius);
+    for (const Color& c : strip.intensity) out << hexVector(c);
+    out << attenuationText(strip.attenuation) << " samples " << strip.samples << " "
+        << hex(strip.errorTarget) << optionalText(strip.castShadows) << " index "
+        << strip.fileIndex;
+    return out.str();
+}
+
+std::string materialText(const Material& m) {
+    std::ostringstream out;
+    out << m.name << ": " << hexVector(m.ambient) << hexVector(m.diffuse)
+        << hexVector(m.specular) << hex(m.shininess) << hexVector(m.emission)
+        << int(m.specularForm) << hex(m.transparency) << hexVector(m.transmissionFilter)
+        << hex(m.refractiveIndex) << optionalText(m.thin) << hexVector(m.reflectance)
+        << int(m.fresnel);
+    return out.str();
+}
+
+// Everything but the meshes' arrays, exactly (floats in hex).
+std::string sceneText(const Scene& scene) {
+    std::ostringstream out;
+    out << scene.sourcePath << "\n" << scene.sourceHash << "\n";
+    out << "origin " << hexVector(scene.worldOrigin) << "\n";
+    const CameraSettings& camera = scene.camera;
+    out << "camera " << hexVector(camera.eye) << hexVector(camera.lookAt)
+        << hexVector(camera.up) << hex(camera.fovYDegrees) << " " << camera.width << "x"
+        << camera.height << "\n";
+    out << "ambient " << hexVector(scene.ambientIntensity) << " background "
+        << hexVector(scene.background) << "\n";
+    for (const Light& light : scene.lights) out << "light " << lightText(light) << "\n";
+    for (const StripLight& strip : scene.strips)
+        out << "strip " << stripText(strip) << "\n";
+    for (const Material& m : scene.materials)
+        out << "material " << materialText(m) << "\n";
+    for (const TriangleMesh& mesh : scene.meshes) {
+        out << "mesh " << mesh.name << " " << mesh.positions.size() << " positions, "
+            << mesh.triangles.size() << " triangles, thin " << optionalText(mesh.thin)
+            << "\n";
+    }
+    for (const AnalyticSphere& s : scene.spheres) {
+        out << "sphere " << s.name << hexVector(s.center) << hex(s.radius) << " "
+            << s.materialId << "\n";
+    }
+    const RenderSettings& render = scene.settings;
+    out << "render " << render.samplesPerPixel << " " << int(render.shading) << " "
+        << render.overrideSpecular << int(render.specular) << " "
+        << int(render.transparency) << " " << render.maxDepth << " " << int(render.bvh)
+        << " " << render.shadows << " " << (render.fresnel ? int(*render.fresnel) : -1)
+        << " " << hex(render.adcBailout) << "\n";
+    out << "fog " << hex(scene.fog.density) << hexVector(scene.fog.color)
+        << scene.fog.background << "\n";
+    for (const std::string& warning : scene.warnings)
+        out << "warning " << warning << "\n";
+    return out.str();
+}
+
+void expectSameScene(const Scene& actual, const Scene& expected) {
+    EXPECT_EQ(sceneText(actual), sceneText(expected));
+    ASSERT_EQ(actual.meshes.size(), expected.meshes.size());
+    for (size_t i = 0; i < actual.meshes.size(); ++i) {
+        const TriangleMesh& a = actual.meshes[i];
+        const TriangleMesh& b = expected.meshes[i];
+        EXPECT_TRUE(a.positions == b.positions) << "mesh " << i;
+        EXPECT_TRUE(a.normals == b.normals) << "mesh " << i;
+        EXPECT_TRUE(a.triangles == b.triangles) << "mesh " << i;
+        EXPECT_TRUE(a.materialIds == b.materialIds) << "mesh " << i;
+    }
+}
+
+// What parsing gives: the scene's text, or the error's what().
+std::string outcome(const std::string& scenePath, const SceneFiles& files) {
+    try {
+        return sceneText(parseSceneFile(scenePath, files));
+    } catch (const SceneError& error) {
+        return std::string("SceneError: ") + error.what();
+    }
+}
+
+// --- the scene's files ---
+
+TEST(SceneFiles, KeepingCopiesKeepsExactlyTheFilesRead) {
+    const std::string scenePath = dataPath("scene_files.json");
+    SceneFiles files = SceneFiles::keepingCopies();
+    Scene scene = parseSceneFile(scenePath, files);
+    EXPECT_EQ(scene.meshes.size(), 2u);
+    EXPECT_EQ(scene.strips.size(), 1u);
+    EXPECT_EQ(keys(files.copies()), expectedPaths(sourcePath("tests/scene/data")));
+    // The bytes as they are on disk: the .gz compressed.
+    for (const auto& [path, bytes] : files.copies())
+        EXPECT_TRUE(bytes == fileBytes(path)) << path;
+}
+
+TEST(SceneFiles, TheFileSystemKeepsNothing) {
+    SceneFiles files;
+    parseSceneFile(dataPath("scene_files.json"), files);
+    EXPECT_TRUE(files.copies().empty());
+}
+
+TEST(SceneFiles, CopiesAndTheirPackedFormParseToTheSameScene) {
+    const std::string scenePath = dataPath("scene_files.json");
+    SceneFiles kept = SceneFiles::keepingCopies();
+    const Scene fromDisk = parseSceneFile(scenePath, kept);
+    const Scene fromCopies = parseSceneFile(scenePath, SceneFiles(kept.copies()));
+    expectSameScene(fromCopies, fromDisk);
+    const Scene fromPacked = parseSceneFile(
+        scenePath, SceneFiles(SceneFiles::unpack(SceneFiles::pack(kept.copies()))));
+    expectSameScene(fromPacked, fromDisk);
+    // And the same as a parse that keeps nothing.
+    expectSameScene(fromDisk, parseSceneFile(scenePath));
+}
+
+TEST(SceneFiles, TheExampleScenesParseAlikeFromTheirCopies) {
+    for (const char* name : {"scenes/cornell-box.json", "scenes/bunny.json"}) {
+        SCOPED_TRACE(name);
+        const std::string scenePath = sourcePath(name);
+        SceneFiles kept = SceneFiles::keepingCopies();
+        const Scene fromDisk = parseSceneFile(scenePath, kept);
+        EXPECT_GE(kept.copies().size(), 2u);
+        const std::string packed = SceneFiles::pack(kept.copies());
+        expectSameScene(parseSceneFile(scenePath, SceneFiles(SceneFiles::unpack(packed))),
+                        fromDisk);
+    }
+}
 
 TEST(SceneFiles, AFileReadTwiceIsKeptOnceAndServedFromItsCopy) {
     TempDir dir;
@@ -102,6 +310,80 @@ TEST(SceneFiles, ProblemsOfTheFileSystemAndOfGivenFiles) {
     EXPECT_EQ(given.problem(dataPath("tetra.obj")), "no such file");
 }
 
+// loadObjMesh reads through SceneFiles too. The MTL is the OBJ's directory joined to its
+// name, also when the directory's name has a ':' (which tinyobj::MaterialFileReader took
+// for a list separator).
+TEST(SceneFiles, LoadObjMeshFindsTheMtlInADirectoryNamedWithAColon) {
+    TempDir dir;
+    fs::create_directory(dir.path("a:b"));
+    for (const char* name : {"materials.obj", "materials.mtl"})
+        fs::copy_file(dataPath(name), dir.path(std::string("a:b/") + name));
+    Scene scene;
+    scene.materials.push_back(Material{"default"});
+    SceneFiles files = SceneFiles::keepingCopies();
+    loadObjMesh(dir.path("a:b/materials.obj"), Mat4(1.0f), "objects[0]", scene, files);
+    EXPECT_EQ(scene.materials.size(), 14u);
+    EXPECT_EQ(keys(files.copies()),
+              (std::set<std::string>{dir.path("a:b/materials.obj"),
+                                     dir.path("a:b/materials.mtl")}));
+}
+
+// Each file of the scene left out of the copies fails, or warns for the MTL, as the file
+// missing from disk does; so does the scene file itself.
+TEST(SceneFiles, AFileMissingFromTheCopiesIsAsMissingOnDisk) {
+    TempDir dir;
+    for (const char* name : kSceneFiles) fs::copy_file(dataPath(name), dir.path(name));
+    const std::string scenePath = dir.path("scene_files.json");
+    SceneFiles kept = SceneFiles::keepingCopies();
+    const std::string complete = outcome(scenePath, kept);
+    ASSERT_EQ(kept.copies().size(), std::size(kSceneFiles));
+    for (const char* name : kSceneFiles) {
+        SCOPED_TRACE(name);
+        std::map<std::string, std::string> copies = kept.copies();
+        ASSERT_EQ(copies.erase(dir.path(name)), 1u);
+        const std::string fromCopies = outcome(scenePath, SceneFiles(copies));
+        fs::rename(dir.path(name), dir.path("moved"));
+        const std::string fromDisk = outcome(scenePath, SceneFiles());
+        fs::rename(dir.path("moved"), dir.path(name));
+        EXPECT_EQ(fromCopies, fromDisk);
+        EXPECT_NE(fromCopies, complete);
+    }
+    const std::string noScene =
+        outcome(scenePath, SceneFiles(std::map<std::string, std::string>()));
+    EXPECT_EQ(noScene,
+              "SceneError: " + scenePath + ": cannot open the scene file: no such file");
+}
+
+// Damaged gzip bytes in the copies fail as the same bytes on disk do: a SceneError at the
+// mesh, with zlib's message.
+TEST(SceneFiles, DamagedGzipCopiesFailAsOnDisk) {
+    TempDir dir;
+    for (const char* name : kSceneFiles) fs::copy_file(dataPath(name), dir.path(name));
+    const std::string scenePath = dir.path("scene_files.json");
+    const std::string gzPath = dir.path("tetra.obj.gz");
+    const std::string good = fileBytes(gzPath);
+    SceneFiles kept = SceneFiles::keepingCopies();
+    parseSceneFile(scenePath, kept);
+    std::string flipped = good;
+    flipped[flipped.size() / 2] = char(flipped[flipped.size() / 2] ^ 0x55);
+    std::string badCrc = good;
+    badCrc[badCrc.size() - 8] = char(badCrc[badCrc.size() - 8] ^ 1);
+    for (const std::string& damaged :
+         {good.substr(0, good.size() / 2), good.substr(0, 2), flipped, badCrc}) {
+        std::map<std::string, std::string> copies = kept.copies();
+        copies[gzPath] = damaged;
+        const std::string fromCopies = outcome(scenePath, SceneFiles(copies));
+        writeBytes(gzPath, damaged);
+        const std::string fromDisk = outcome(scenePath, SceneFiles());
+        EXPECT_EQ(fromCopies, fromDisk);
+        EXPECT_NE(fromCopies.find(
+                      ": objects[1].file: cannot decompress mesh file: " + gzPath + ": "),
+                  std::string::npos)
+            << fromCopies;
+    }
+    writeBytes(gzPath, good);
+}
+
 // --- pack and unpack ---
 
 TEST(SceneFilesPack, StatesCountsAndLengthsAsLittleEndian64BitIntegers) {
@@ -121,6 +403,9 @@ TEST(SceneFilesPack, RoundTrips) {
         {"big.obj", std::string(100000, 'v')}};
     EXPECT_EQ(SceneFiles::unpack(SceneFiles::pack(files)), files);
     EXPECT_TRUE(SceneFiles::unpack(SceneFiles::pack({})).empty());
+    SceneFiles kept = SceneFiles::keepingCopies();
+    parseSceneFile(dataPath("scene_files.json"), kept);
+    EXPECT_EQ(SceneFiles::unpack(SceneFiles::pack(kept.copies())), kept.copies());
 }
 
 TEST(SceneFilesPack, EveryTruncatedPrefixIsAnError) {

@@ -8,6 +8,7 @@
 
 #include "engine/scene/detail/json_value.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
 
 namespace illum::detail {
 
@@ -17,10 +18,11 @@ RenderSettings readRender(const Value& value);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
 // The file's lights: point, directional and spot lights into `lights`, strips into
-// `strips`. A strip's OBJ file is relative to `directory`, as a mesh's.
+// `strips`. A strip's OBJ file is relative to `directory`, as a mesh's, and read through
+// `files`.
 void readLights(const Value& value, const std::filesystem::path& directory,
-                const glm::dvec3& worldOrigin, std::vector<Light>& lights,
-                std::vector<StripLight>& strips);
+                const SceneFiles& files, const glm::dvec3& worldOrigin,
+                std::vector<Light>& lights, std::vector<StripLight>& strips);
 // materials[0] is the built-in "default"; a file's "default" replaces its values.
 std::vector<Material> readMaterials(const std::optional<Value>& value);
 

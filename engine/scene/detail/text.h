@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 namespace illum {
@@ -27,15 +26,6 @@ inline bool endsWith(std::string_view text, std::string_view suffix) {
 inline std::string lowerCase(std::string text) {
     for (char& c : text) c = char(std::tolower((unsigned char)c));
     return text;
-}
-
-// Why `path` cannot be read as a file, or "" if it can.
-inline std::string fileProblem(const std::string& path) {
-    std::error_code error;
-    fs::file_status status = fs::status(path, error);
-    if (status.type() == fs::file_type::not_found) return "no such file";
-    if (error) return error.message();
-    return fs::is_regular_file(status) ? "" : "not a regular file";
 }
 
 inline std::string listWithLimit(const std::vector<std::string>& items, size_t limit) {
