@@ -12,6 +12,7 @@ packages=(cmake g++ make binutils pkg-config
           libopenimageio-dev openimageio-tools  # the tests' independent image reader
           povray python3  # the peer renderer and bench/povray_compare.py, for its tests
           chromium  # headless, the tests open illum check's HTML report in it
+          libopenmpi-dev openmpi-bin  # distributed renders under mpirun (engine/cluster)
           libgtest-dev libbenchmark-dev
           clang-14 libclang-rt-14-dev)  # clang/libFuzzer for the fuzzers in tests/fuzz
 missing=()

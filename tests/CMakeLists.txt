@@ -32,6 +32,15 @@ if(TARGET illum_cli)
              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
+# Distributed runs under mpirun (engine/cluster/, docs/scaling.md): byte identity, sweeps,
+# frames and faults, when the MPI plugin is built and mpirun is installed.
+find_program(ILLUM_MPIRUN mpirun)
+if(TARGET illum_cli AND TARGET illum_mpi AND ILLUM_MPIRUN)
+    add_test(NAME mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_test.sh
+             $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi-output)
+    set_tests_properties(mpi PROPERTIES TIMEOUT 900)
+endif()
+
 # bench/povray_compare.py: one scene converted to POV-Ray SDL, rendered by both at 32x18
 # and matched (exit 77, skipped, without povray or idiff); a scene it cannot map is
 # refused with the field's name.

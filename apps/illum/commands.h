@@ -3,14 +3,28 @@
 // parsed. One file per command: render_command.cpp, info_command.cpp,
 // compare_command.cpp, sweep_command.cpp, check_command.cpp.
 
+#include "apps/illum/cluster_session.h"
 #include "apps/illum/scene_command.h"
 #include "apps/illum/sweep_command.h"  // addSweepCommand, runSweep
+#include "engine/cluster/distributed_render.h"
 #include "tools/regression_check.h"
 
 namespace illum {
 
 CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command);
-int runRender(const SceneCommand& command);
+// With `cluster`, one rank of a run under mpirun (distributed_command.cpp).
+int runRender(const SceneCommand& command, ClusterSession* cluster = nullptr,
+              double mpiTimeout = 60.0);
+
+// Under mpirun, rank 0: reads the scene and shares its files' bytes with every rank
+// (telling them to stop if it cannot); then renders across the ranks, ending every rank
+// at once if one is lost.
+Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds);
+RenderResult renderAcrossRanks(Link& link, const Scene& scene,
+                               const RenderOptions& options, double shareSeconds,
+                               DistributedStats& stats, ClusterSession& session);
+// Every other rank: parses the shared bytes and renders the tiles rank 0 deals it.
+int renderAsRank(const SceneCommand& command, ClusterSession& session, double mpiTimeout);
 
 CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command);
 int runInfo(const SceneCommand& command);

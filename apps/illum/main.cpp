@@ -6,9 +6,12 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
+#include "apps/illum/cluster_session.h"
 #include "apps/illum/commands.h"
 #include "engine/core/error.h"
 #include "engine/core/isa.h"
@@ -35,6 +38,16 @@ void applyIsa(const std::optional<std::string>& isa) {
 
 int main(int argc, char** argv) {
     using namespace illum;
+    // Under mpirun every rank runs this; only rank 0 speaks about the command line.
+    std::unique_ptr<ClusterSession> cluster;
+    try {
+        cluster = ClusterSession::join(argc, argv);
+    } catch (const std::exception& e) {
+        if (ClusterSession::rankFromEnvironment() == 0)
+            std::cerr << "illum: error: " << e.what() << "\n";
+        return 1;
+    }
+    bool speaks = !cluster || cluster->rank() == 0;
     CLI::App app{
         "illum: a ray-cast illumination engine for the lighting model of "
         "Lecture 07 (point, directional and spot lights; ambient, diffuse, "
@@ -47,6 +60,12 @@ int main(int argc, char** argv) {
                    "Instruction set of Embree's kernels and of the shading loops, for "
                    "images alike across CPUs: avx512, avx2 or sse4 (overrides ILLUM_ISA; "
                    "default: the best this CPU has)");
+    double mpiTimeout = 60.0;
+    app.add_option(
+           "--mpi-timeout", mpiTimeout,
+           "Under mpirun: seconds of silence after which a rank counts as lost and "
+           "the run ends with an error (docs/scaling.md)")
+        ->check(CLI::Range(0.1, 86400.0));
     SceneCommand renderCommand, compareCommand, infoCommand;
     SweepCommand sweepCommand;
     CheckCommand checkCommand;
@@ -58,17 +77,21 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        if (speaks) return app.exit(e);
+        std::ostringstream quiet;
+        return app.exit(e, quiet, quiet);
     }
     try {
         applyIsa(isa);
-        if (render->parsed()) return runRender(renderCommand);
+        if (render->parsed()) return runRender(renderCommand, cluster.get(), mpiTimeout);
+        if (sweep->parsed()) return runSweep(sweepCommand, cluster.get(), mpiTimeout);
+        if (!speaks) return 0;  // the other commands run on rank 0 alone
         if (compare->parsed()) return runCompareTransparency(compareCommand);
         if (info->parsed()) return runInfo(infoCommand);
         if (sweep->parsed()) return runSweep(sweepCommand);
         if (check->parsed()) return runCheckCommand(checkCommand);
     } catch (const std::exception& e) {
-        std::cerr << "illum: error: " << e.what() << "\n";
+        if (speaks) std::cerr << "illum: error: " << e.what() << "\n";
         return 1;
     }
     return 0;

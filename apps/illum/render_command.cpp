@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "apps/illum/commands.h"
+#include "engine/cluster/distributed_render.h"
+#include "engine/cluster/jobs.h"
+#include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
@@ -145,13 +148,29 @@ class ProgressBar {
 
 }  // namespace
 
-int runRender(const SceneCommand& command) {
-    checkOutputPath(command.outputPath, command.bitDepth);
-    if (!command.diagnosticsPath.empty()) checkNamedChannelsPath(command.diagnosticsPath);
-    if (!command.idsPath.empty()) checkNamedChannelsPath(command.idsPath);
+int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTimeout) {
+    if (cluster && cluster->rank() != 0)
+        return renderAsRank(command, *cluster, mpiTimeout);
+    std::optional<Link> link;
+    if (cluster) link.emplace(cluster->link(mpiTimeout));
     bool raster = command.renderer == "raster";
     auto loadStart = std::chrono::steady_clock::now();
-    Scene scene = loadScene(command);
+    Scene scene;
+    double shareSeconds = 0.0;
+    try {
+        checkOutputPath(command.outputPath, command.bitDepth);
+        if (!command.diagnosticsPath.empty())
+            checkNamedChannelsPath(command.diagnosticsPath);
+        if (!command.idsPath.empty()) checkNamedChannelsPath(command.idsPath);
+        if (cluster && raster)
+            throw Error(
+                "--renderer raster does not run across ranks; run it without mpirun");
+    } catch (...) {
+        if (link)
+            shareBytes(*link, std::nullopt);  // the other ranks stop; rank 0 reports
+        throw;
+    }
+    scene = link ? shareScene(command, *link, shareSeconds) : loadScene(command);
     double loadSeconds = secondsSince(loadStart);
 
     ProgressBar progressBar;
@@ -172,12 +191,19 @@ int runRender(const SceneCommand& command) {
         std::cerr << "illum: warning: the raster path draws no mirror reflection "
                      "(reflectance); it is the ray-cast path's\n";
     }
-    RenderResult result =
-        raster ? renderRaster(scene,
-                              RasterOptions{options, command.interpolation == "screen"
-                                                         ? Interpolation::Screen
-                                                         : Interpolation::Perspective})
-               : renderRaycast(scene, options);
+    DistributedStats distributed;
+    RenderResult result;
+    if (raster) {
+        result =
+            renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
+                                                           ? Interpolation::Screen
+                                                           : Interpolation::Perspective});
+    } else if (link) {
+        result =
+            renderAcrossRanks(*link, scene, options, shareSeconds, distributed, *cluster);
+    } else {
+        result = renderRaycast(scene, options);
+    }
     progressBar.finish();
 
     WriteOptions writeOptions = outputWriteOptions(
@@ -198,10 +224,10 @@ int runRender(const SceneCommand& command) {
     if (options.ids) writeIds(command.idsPath, result, writeOptions.metadata);
 
     if (!command.quiet) {
-        std::fprintf(stderr, "illum: %s -> %s\n",
-                     (summaryLine(result.stats, raster) +
-                      wholeProcessPart(loadSeconds, writeSeconds))
-                         .c_str(),
+        std::string line = summaryLine(result.stats, raster) +
+                           wholeProcessPart(loadSeconds, writeSeconds);
+        if (link) line += "; " + distributedSummary(distributed);
+        std::fprintf(stderr, "illum: %s -> %s\n", line.c_str(),
                      command.outputPath.c_str());
     }
     const RenderStats& stats = result.stats;

@@ -44,10 +44,11 @@ void applyOverrides(const SceneCommand& command, Scene& scene) {
 
 }  // namespace
 
-Scene loadScene(const SceneCommand& command) {
-    Scene scene = parseSceneFile(command.scenePath);
+Scene loadScene(const SceneCommand& command, const SceneFiles& files,
+                bool printSceneWarnings) {
+    Scene scene = parseSceneFile(command.scenePath, files);
     applyOverrides(command, scene);
-    printWarnings(scene);
+    if (printSceneWarnings) printWarnings(scene);
     return scene;
 }
 

@@ -7,6 +7,7 @@
 
 #include "engine/image/image_io.h"
 #include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
 
 namespace CLI {
 class App;
@@ -34,7 +35,9 @@ struct SceneCommand {
 
 // Reads the scene file, applies the command line's overrides and prints the scene's
 // warnings. Overrides are checked like the scene's own values (settings.h's validate()).
-Scene loadScene(const SceneCommand& command);
+// The files come from `files` (scene_files.h): the disk, or bytes shared by MPI rank 0.
+Scene loadScene(const SceneCommand& command, const SceneFiles& files = SceneFiles(),
+                bool printSceneWarnings = true);
 
 // Prints "illum: warning: ..." for each of the scene's warnings.
 void printWarnings(const Scene& scene);

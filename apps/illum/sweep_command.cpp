@@ -3,18 +3,24 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "apps/illum/cluster_session.h"
 #include "apps/illum/scene_command.h"
+#include "engine/cluster/jobs.h"
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "engine/scene/scene_files.h"
 #include "engine/scene/settings.h"
 #include "engine/shading/lights.h"
 #include "tools/compose.h"
@@ -209,8 +215,9 @@ struct Row {
     Image image;
 };
 
-Row measure(const Configuration& c, const std::string& name, int runs, int threads,
-            const Image* reference) {
+// The timing of one configuration (median of `runs` renders) and its image; the errors
+// are measured once every row is in.
+Row measure(const Configuration& c, const std::string& name, int runs, int threads) {
     std::vector<double> times;
     RenderResult result;
     for (int run = 0; run < runs; ++run) {
@@ -224,17 +231,93 @@ Row measure(const Configuration& c, const std::string& name, int runs, int threa
     double rays = double(result.stats.primaryRays + result.stats.secondaryRays);
     row.megaRays = row.milliseconds > 0 ? rays / (row.milliseconds * 1e-3) * 1e-6 : 0.0;
     row.image = encodeSrgb(result.image);
-    if (reference) {
-        CompareResult comparison = compareImages(row.image, *reference);
-        row.rmse = comparison.rmse;
-        row.psnr = comparison.psnr;
-        row.maxError = comparison.maxError;
-    }
     return row;
 }
 
+void compareWithReference(Row& row, const Image& reference) {
+    CompareResult comparison = compareImages(row.image, reference);
+    row.rmse = comparison.rmse;
+    row.psnr = comparison.psnr;
+    row.maxError = comparison.maxError;
+}
+
+// A row as bytes, from the rank that measured it to rank 0.
+std::string rowBytes(const Row& row) {
+    ByteWriter writer;
+    writer.putString(row.label);
+    writer.put(row.milliseconds);
+    writer.put(row.megaRays);
+    writer.put(int32_t(row.image.width()));
+    writer.put(int32_t(row.image.height()));
+    writer.append(&row.image.at(0, 0),
+                  sizeof(Color) * size_t(row.image.width()) * size_t(row.image.height()));
+    return writer.take();
+}
+
+Row rowFromBytes(std::string_view bytes) {
+    ByteReader reader(bytes);
+    Row row;
+    row.label = reader.getString();
+    row.milliseconds = reader.get<double>();
+    row.megaRays = reader.get<double>();
+    int width = reader.get<int32_t>(), height = reader.get<int32_t>();
+    if (width <= 0 || height <= 0) throw ClusterError("a sweep row with no image");
+    row.image = Image(width, height);
+    size_t size = sizeof(Color) * size_t(width) * size_t(height);
+    std::memcpy(&row.image.at(0, 0), reader.take(size), size);
+    return row;
+}
+
+// Every configuration of the sweep, checked, with the reference's: job 0 is the
+// reference (one render), job i the i-th combination.
+struct SweepPlan {
+    std::vector<Configuration> configurations;
+    std::vector<std::string> labels;
+
+    int jobs() const { return int(configurations.size()); }
+    Row run(int job, const SweepCommand& command) const {
+        return measure(configurations[size_t(job)], labels[size_t(job)],
+                       job == 0 ? 1 : command.runs, command.threads);
+    }
+};
+
+SweepPlan planSweep(const SweepCommand& command, const SceneFiles& files,
+                    bool printSceneWarnings) {
+    Scene scene = parseSceneFile(command.scenePath, files);
+    if (printSceneWarnings) printWarnings(scene);
+    if (command.width > 0) scene.camera.width = command.width;
+    if (command.height > 0) scene.camera.height = command.height;
+    Configuration base{scene};
+    SweepPlan plan;
+    Configuration referenceConfiguration = base;
+    std::vector<Setting> referenceSettings;
+    for (const std::string& item : split(command.reference, ',')) {
+        referenceSettings.push_back(parseSetting(item));
+        applySetting(referenceConfiguration, referenceSettings.back());
+    }
+    std::vector<std::vector<Setting>> all = combinations(command.vary);
+    for (const auto& settings : all) {  // all checked before anything renders
+        Configuration c = base;
+        for (const Setting& s : settings) applySetting(c, s);
+        checkConfiguration(c, label(settings));
+        plan.configurations.push_back(std::move(c));
+        plan.labels.push_back(label(settings));
+    }
+    checkConfiguration(referenceConfiguration, label(referenceSettings));
+    plan.configurations.insert(plan.configurations.begin(),
+                               std::move(referenceConfiguration));
+    plan.labels.insert(plan.labels.begin(), label(referenceSettings));
+    return plan;
+}
+
+void reportProgress(int job, int jobs, const Row& row) {
+    if (job == 0) return;
+    std::fprintf(stderr, "illum sweep: %d/%d %s: %.1f ms\n", job, jobs - 1,
+                 row.label.c_str(), row.milliseconds);
+}
+
 void writeReports(const SweepCommand& command, const Row& reference,
-                  const std::vector<Row>& rows) {
+                  const std::vector<Row>& rows, int ranks) {
     std::filesystem::path dir(command.outputDir);
     std::ofstream md(dir / "sweep.md"), csv(dir / "sweep.csv");
     if (!md || !csv)
@@ -242,6 +325,11 @@ void writeReports(const SweepCommand& command, const Row& reference,
     md << "# Sweep of " << command.scenePath << "\n\nReference: " << reference.label
        << " (" << std::lround(reference.milliseconds) << " ms). Median of "
        << command.runs << " renders each; errors on sRGB-encoded values in [0, 1].\n\n"
+       << (ranks > 1
+               ? "Rendered by " + std::to_string(ranks) +
+                     " MPI ranks side by side: each figure is timed on one rank, "
+                     "and ranks that share a machine share its cores and memory.\n\n"
+               : std::string())
        << "| settings | ms | Mrays/s | RMSE | PSNR dB | max error "
           "|\n|---|---|---|---|---|---|\n";
     csv << "settings,milliseconds,mrays_per_second,rmse,psnr_db,max_error\n";
@@ -321,40 +409,64 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
     return sweep;
 }
 
-int runSweep(const SweepCommand& command) {
-    checkOutputFolder(command.outputDir);
-    Scene scene = parseSceneFile(command.scenePath);
-    printWarnings(scene);
-    if (command.width > 0) scene.camera.width = command.width;
-    if (command.height > 0) scene.camera.height = command.height;
-    Configuration base{scene};
-    std::vector<std::vector<Setting>> all = combinations(command.vary);
-    std::vector<Configuration> configurations;
-    for (const auto& settings : all) {  // all checked before anything renders
-        Configuration c = base;
-        for (const Setting& s : settings) applySetting(c, s);
-        checkConfiguration(c, label(settings));
-        configurations.push_back(std::move(c));
+int runSweep(const SweepCommand& command, ClusterSession* cluster, double mpiTimeout) {
+    std::optional<Link> link;
+    if (cluster) link.emplace(cluster->link(mpiTimeout));
+    SweepPlan plan;
+    std::string shared;
+    if (!link || link->rank() == 0) {
+        SceneFiles files = link ? SceneFiles::keepingCopies() : SceneFiles();
+        try {
+            checkOutputFolder(command.outputDir);
+            plan = planSweep(command, files, true);
+            std::filesystem::create_directories(command.outputDir);
+        } catch (...) {
+            if (link) shareBytes(*link, std::nullopt);  // the other ranks stop
+            throw;
+        }
+        if (link) shareBytes(*link, SceneFiles::pack(files.copies()));
     }
-    Configuration referenceConfiguration = base;
-    std::vector<Setting> referenceSettings;
-    for (const std::string& item : split(command.reference, ',')) {
-        referenceSettings.push_back(parseSetting(item));
-        applySetting(referenceConfiguration, referenceSettings.back());
-    }
-    checkConfiguration(referenceConfiguration, label(referenceSettings));
-    std::filesystem::create_directories(command.outputDir);
-    Row reference = measure(referenceConfiguration, label(referenceSettings), 1,
-                            command.threads, nullptr);
     std::vector<Row> rows;
-    for (size_t i = 0; i < configurations.size(); ++i) {
-        rows.push_back(measure(configurations[i], label(all[i]), command.runs,
-                               command.threads, &reference.image));
-        std::fprintf(stderr, "illum sweep: %zu/%zu %s: %.1f ms, RMSE %.5f\n", i + 1,
-                     configurations.size(), rows.back().label.c_str(),
-                     rows.back().milliseconds, rows.back().rmse);
+    if (!link) {
+        for (int job = 0; job < plan.jobs(); ++job) {
+            rows.push_back(plan.run(job, command));
+            reportProgress(job, plan.jobs(), rows.back());
+        }
+    } else {
+        try {
+            if (link->rank() != 0) shared = shareBytes(*link, std::nullopt);
+            rows.resize(size_t(plan.jobs()));
+            auto work = [&](JobQueue& queue) {
+                SweepPlan ownPlan;  // the other ranks parse rank 0's bytes
+                const SweepPlan* rankPlan = &plan;
+                if (link->rank() != 0) {
+                    ownPlan =
+                        planSweep(command, SceneFiles(SceneFiles::unpack(shared)), false);
+                    rankPlan = &ownPlan;
+                }
+                for (int job = queue.next(); job >= 0; job = queue.next())
+                    queue.finish(job, rowBytes(rankPlan->run(job, command)));
+                return std::string();
+            };
+            // One job in hand: a rank renders one configuration at a time.
+            runJobs(*link, JobPlan{plan.jobs(), 1, 1}, work,
+                    [&](int job, std::string_view bytes) {
+                        rows[size_t(job)] = rowFromBytes(bytes);
+                        reportProgress(job, plan.jobs(), rows[size_t(job)]);
+                    });
+        } catch (const RunStopped&) {
+            return 1;  // rank 0 says why
+        } catch (const LostRank& e) {
+            std::cerr << "illum: error: rank " << link->rank() << ": " << e.what()
+                      << "\n";
+            cluster->transport().abort(1);
+        }
+        if (link->rank() != 0) return 0;
     }
-    writeReports(command, reference, rows);
+    Row reference = std::move(rows.front());
+    rows.erase(rows.begin());
+    for (Row& row : rows) compareWithReference(row, reference.image);
+    writeReports(command, reference, rows, link ? link->size() : 1);
     std::printf("wrote %s/{sweep.md,sweep.csv,contact.png,plot.svg}\n",
                 command.outputDir.c_str());
     return 0;

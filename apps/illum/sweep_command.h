@@ -22,6 +22,10 @@ struct SweepCommand {
 };
 
 CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command);
-int runSweep(const SweepCommand& command);
+class ClusterSession;
+// With `cluster`, one rank of a sweep under mpirun: rank 0 deals the combinations, one at
+// a time, and writes the reports.
+int runSweep(const SweepCommand& command, ClusterSession* cluster = nullptr,
+             double mpiTimeout = 60.0);
 
 }  // namespace illum

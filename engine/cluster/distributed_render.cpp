@@ -1,6 +1,7 @@
 #include "engine/cluster/distributed_render.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -81,7 +82,9 @@ class DealtTiles : public TileSource {
             queue_.finish(tile.index, packTile(tile, result));
         }
         if (fault_.is("kill", rank_)) std::raise(SIGKILL);
-        if (fault_.is("stall", rank_)) std::raise(SIGSTOP);
+        if (fault_.is("stall", rank_) && stalled_.exchange(true) == false) {
+            for (;;) std::this_thread::sleep_for(std::chrono::hours(1));  // a hung render
+        }
     }
 
   private:
@@ -89,6 +92,7 @@ class DealtTiles : public TileSource {
     RenderResult* gathered_;
     const TestFault& fault_;
     int rank_;
+    std::atomic<bool> stalled_{false};
 };
 
 // What each rank tells rank 0 at the end: its counters and times.
@@ -139,7 +143,8 @@ RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& 
     int tiles = tileCount(width, height, kTileSize);
     int threads =
         options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-    JobPlan plan{tiles, 16, 2 * std::max(threads, 1)};
+    // Tiles take milliseconds: one that takes the whole timeout means a hung render.
+    JobPlan plan{tiles, 16, 2 * std::max(threads, 1), link.timeoutSeconds(), "tiles"};
     auto start = std::chrono::steady_clock::now();
     JobRun run = runJobs(link, plan, work, [&](int job, std::string_view bytes) {
         if (!bytes.empty()) unpackTile(tileAt(width, height, job), bytes, gathered);

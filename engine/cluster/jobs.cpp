@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <thread>
 #include <utility>
@@ -11,6 +12,7 @@ namespace illum {
 namespace {
 
 using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
 
 constexpr size_t kPieceBytes = size_t(256) << 20;
 
@@ -49,8 +51,17 @@ class WorkThread {
               }
               done_.store(true, std::memory_order_release);
           }) {}
+    // A work that does not end soon after its queue is stopped hangs: it is left behind,
+    // as the run is ending (LostRank).
     ~WorkThread() {
-        if (thread_.joinable()) thread_.join();
+        if (!thread_.joinable()) return;
+        for (int wait = 0; wait < 1000 && !done(); ++wait)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        if (done()) {
+            thread_.join();
+        } else {
+            thread_.detach();
+        }
     }
     bool done() const { return done_.load(std::memory_order_acquire); }
     void join() {
@@ -126,9 +137,35 @@ JobRun dealJobs(Link& link, const JobPlan& plan,
     WorkThread own(work, queue);
     int othersDone = 0;
     bool ownDone = false;
+    // Each rank's jobs dealt and not handed in, and when it last handed one in: a rank
+    // whose work hangs still sends heartbeats, so it is lost when it holds jobs and hands
+    // none in for plan.jobTimeoutSeconds.
+    std::vector<int> held(size_t(link.size()), 0);
+    std::vector<Clock::time_point> handedIn(size_t(link.size()), Clock::now());
+    auto checkProgress = [&](int ownHeld) {
+        if (plan.jobTimeoutSeconds <= 0.0) return;
+        held[0] = ownHeld;
+        auto now = Clock::now();
+        for (int rank = 0; rank < link.size(); ++rank) {
+            double idle =
+                std::chrono::duration<double>(now - handedIn[size_t(rank)]).count();
+            if (held[size_t(rank)] > 0 && idle > plan.jobTimeoutSeconds) {
+                queue.stop();
+                char text[200];
+                std::snprintf(text, sizeof text,
+                              "rank %d has handed in none of its %d %s for %.0f s (the "
+                              "--mpi-timeout): its work hangs",
+                              rank, held[size_t(rank)], plan.jobName, idle);
+                throw LostRank(text);
+            }
+        }
+    };
     while (!ownDone || othersDone < link.size() - 1) {
         topUp();
-        for (auto& [job, bytes] : queue.takeResults()) collect(job, bytes);
+        for (auto& [job, bytes] : queue.takeResults()) {
+            collect(job, bytes);
+            handedIn[0] = Clock::now();
+        }
         if (!ownDone && own.done()) {
             own.join();
             ownDone = true;
@@ -141,14 +178,13 @@ JobRun dealJobs(Link& link, const JobPlan& plan,
             message = link.receive(ownDone ? 10ms : 200us);
         } catch (...) {
             queue.stop();
-            own.join();
             throw;
         }
+        checkProgress(queue.inHand());
         if (!message) continue;
         int from = message->from;
         if (message->tag == int(Tag::Failed)) {
             queue.stop();
-            own.join();
             stopOthers(link, from,
                        "rank " + std::to_string(from) + ": " + message->bytes);
         }
@@ -169,11 +205,16 @@ JobRun dealJobs(Link& link, const JobPlan& plan,
         run.collectSeconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                 .count();
+        held[size_t(from)] -= int(results);
+        if (results > 0) handedIn[size_t(from)] = Clock::now();
         if (last) {
             ++othersDone;
             link.release(from);
         } else {
-            link.send(from, Tag::Jobs, jobsBytes(deal(from, wanted)));
+            std::vector<int> jobs = deal(from, wanted);
+            if (held[size_t(from)] == 0) handedIn[size_t(from)] = Clock::now();
+            held[size_t(from)] += int(jobs.size());
+            link.send(from, Tag::Jobs, jobsBytes(jobs));
         }
     }
     for (int rank = 1; rank < link.size(); ++rank) link.send(rank, Tag::Finished);

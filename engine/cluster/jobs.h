@@ -58,6 +58,10 @@ struct JobPlan {
     int count = 0;            // jobs 0 .. count-1
     int mostPerHandout = 16;  // jobs in one answer at most
     int inHand = 2;           // a rank asks for more when it holds fewer
+    // A rank that holds jobs and hands none in for this long is lost (LostRank): its
+    // work hangs. 0: no limit (jobs that may take long, such as whole renders).
+    double jobTimeoutSeconds = 0.0;
+    const char* jobName = "jobs";  // for that message
 };
 
 struct JobRun {

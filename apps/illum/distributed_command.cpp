@@ -1,0 +1,89 @@
+// Renders under mpirun (cluster_session.h, docs/scaling.md): rank 0 reads the scene and
+// shares its files' bytes, every rank parses the same bytes and renders the tiles rank 0
+// deals it; rank 0 writes the image (render_command.cpp).
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "apps/illum/commands.h"
+#include "engine/cluster/distributed_render.h"
+#include "engine/cluster/jobs.h"
+#include "engine/cluster/test_fault.h"
+#include "engine/core/error.h"
+#include "engine/scene/scene_file.h"
+#include "engine/scene/scene_files.h"
+
+namespace illum {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+}  // namespace
+
+Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds) {
+    SceneFiles files = SceneFiles::keepingCopies();
+    Scene scene;
+    try {
+        scene = loadScene(command, files);
+    } catch (...) {
+        shareBytes(link, std::nullopt);  // the other ranks stop; this one reports
+        throw;
+    }
+    auto start = std::chrono::steady_clock::now();
+    shareBytes(link, SceneFiles::pack(files.copies()));
+    shareSeconds = secondsSince(start);
+    return scene;
+}
+
+RenderResult renderAcrossRanks(Link& link, const Scene& scene,
+                               const RenderOptions& options, double shareSeconds,
+                               DistributedStats& stats, ClusterSession& session) {
+    RenderOptions shared = options;
+    shared.progress = nullptr;
+    try {
+        return renderDistributed(
+            link, [&]() -> const Scene& { return scene; }, shared, shareSeconds, &stats);
+    } catch (const LostRank& e) {
+        // A rank that does not answer cannot be stopped in order: end every rank.
+        std::cerr << "illum: error: " << e.what() << "\n";
+        session.transport().abort(1);
+    }
+    return {};  // not reached: abort ends the process
+}
+
+int renderAsRank(const SceneCommand& command, ClusterSession& session, double timeout) {
+    Link link = session.link(timeout);
+    try {
+        auto start = std::chrono::steady_clock::now();
+        std::string bytes = shareBytes(link, std::nullopt);
+        double shareSeconds = secondsSince(start);
+        Scene scene;
+        auto load = [&]() -> const Scene& {
+            if (TestFault::fromEnvironment().is("unreadable-scene", link.rank()))
+                throw Error(command.scenePath +
+                            ": cannot read the scene (simulated by ILLUM_TEST_FAULT)");
+            SceneFiles files(SceneFiles::unpack(bytes));
+            scene = loadScene(command, files, /*printSceneWarnings=*/false);
+            return scene;
+        };
+        RenderOptions options;
+        options.threads = command.threads;
+        options.diagnostics = !command.diagnosticsPath.empty();
+        options.ids = !command.idsPath.empty();
+        renderDistributed(link, load, options, shareSeconds);
+        return 0;
+    } catch (const RunStopped&) {
+        return 1;  // rank 0 says why
+    } catch (const LostRank& e) {
+        std::cerr << "illum: error: rank " << link.rank() << ": " << e.what() << "\n";
+        session.transport().abort(1);
+    }
+    return 1;  // not reached: abort ends the process
+}
+
+}  // namespace illum

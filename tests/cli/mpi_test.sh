@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Distributed runs under mpirun (docs/scaling.md): the same bytes as one process on 2 and
+# 3 ranks, the summary's shares, a sweep over ranks, frames, and faults that end the run
+# non-zero within a bound, with one message and no output file.
+# Usage: mpi_test.sh ILLUM SOURCE_DIR WORK_DIR [MODELS_DIR]
+set -u
+illum=$1 source=$2 work=$3 models=${4:-$source/../shared/models}
+rm -rf "$work" && mkdir -p "$work"
+failures=0 passes=0
+check() {  # check NAME CONDITION...
+    local name=$1; shift
+    if "$@"; then passes=$((passes + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
+}
+# As root in CI, and more ranks than cores; every run bounded by `timeout`.
+mpi() {  # mpi SECONDS NP ARGS...
+    local seconds=$1 np=$2; shift 2
+    timeout "$seconds" mpirun --allow-run-as-root --oversubscribe -np "$np" "$@"
+}
+errors() { grep -c "^illum: error:" "$1"; }
+
+# --- The same bytes as one process, on 2 and 3 ranks, at 1 and 2 threads a rank.
+fog="$source/scenes/glass-sphere-fog.json"
+"$illum" render "$fog" --width 320 --height 180 -o "$work/fog-1.exr" -q
+"$illum" render "$fog" --width 320 --height 180 -o "$work/fog-1.png" -q
+for np in 2 3; do
+    for threads in 1 2; do
+        mpi 120 $np "$illum" render "$fog" --width 320 --height 180 --threads $threads \
+            -o "$work/fog-$np.exr" 2> "$work/fog-$np.log"
+        check "fog on $np ranks x $threads threads exits 0" test $? -eq 0
+        check "fog on $np ranks x $threads threads: same EXR bytes" cmp -s "$work/fog-1.exr" "$work/fog-$np.exr"
+    done
+    check "summary names $np ranks and their shares" \
+        grep -Eq "$np ranks: [0-9]+%(/[0-9]+%){$((np - 1))} of 240 tiles" "$work/fog-$np.log"
+done
+mpi 120 3 "$illum" render "$fog" --width 320 --height 180 -o "$work/fog-3.png" -q
+check "fog on 3 ranks: same PNG bytes" cmp -s "$work/fog-1.png" "$work/fog-3.png"
+
+# The conference room (331,179 triangles, its MTL shared too), when the models are here.
+conference="$models/conference/conference.obj.gz"
+if [ -f "$conference" ]; then
+    cat > "$work/conference.json" <<JSON
+{"camera": {"eye": [1500, 500, -900], "lookAt": [0, 150, 0], "up": [0, 1, 0], "fovY": 60,
+            "width": 480, "height": 270},
+ "ambient": 0.2, "render": {"shading": "phong"},
+ "lights": [{"type": "point", "intensity": 0.7, "position": [333, 550, -193]},
+            {"type": "point", "intensity": 0.4, "position": [1200, 550, -700]}],
+ "objects": [{"type": "mesh", "name": "conference", "file": "$conference"}]}
+JSON
+    "$illum" render "$work/conference.json" -o "$work/conference-1.exr" -q
+    for np in 2 3; do
+        mpi 180 $np "$illum" render "$work/conference.json" -o "$work/conference-$np.exr" -q
+        check "conference on $np ranks exits 0" test $? -eq 0
+        check "conference on $np ranks: same bytes" cmp -s "$work/conference-1.exr" "$work/conference-$np.exr"
+    done
+else
+    echo "note: $conference not found; the conference room's part is left out"
+fi
+
+# --- A sweep over ranks: the same rows apart from the times.
+sweep_args=(sweep "$fog" --width 96 --height 54 --runs 1 --threads 1
+            --vary shading=flat,gouraud,phong --vary transparency=blend,refract
+            --reference shading=phong,transparency=refract)
+"$illum" "${sweep_args[@]}" -o "$work/sweep-1" > /dev/null 2>&1
+mpi 180 2 "$illum" "${sweep_args[@]}" -o "$work/sweep-2" > /dev/null 2> "$work/sweep-2.log"
+check "sweep on 2 ranks exits 0" test $? -eq 0
+rows() { cut -d, -f1,4,5,6 "$1"; }  # settings, rmse, psnr, max error: not the times
+check "sweep on 2 ranks: same rows but the times" \
+    cmp -s <(rows "$work/sweep-1/sweep.csv") <(rows "$work/sweep-2/sweep.csv")
+check "sweep report says 2 ranks ran side by side" grep -q "Rendered by 2 MPI ranks side by side" "$work/sweep-2/sweep.md"
+
+# --- Faults: non-zero within the bound, one message naming the rank, no output file.
+fault() {  # fault NAME FAULT EXPECTED_MESSAGE [ARGS...]
+    local name=$1 kind=$2 expected=$3; shift 3
+    local out="$work/fault-$name"
+    mkdir -p "$out"
+    local start=$SECONDS
+    mpi 60 2 -x ILLUM_TEST_FAULT="$kind" "$illum" --mpi-timeout 3 render "$fog" \
+        --width 320 --height 180 -o "$out/image.exr" "$@" > "$out.log" 2>&1
+    local status=$?
+    check "$name: exits non-zero" test $status -ne 0
+    check "$name: not by the test's timeout" test $status -ne 124
+    check "$name: ends within 30 s" test $((SECONDS - start)) -lt 30
+    check "$name: leaves no file" test -z "$(ls -A "$out")"
+    check "$name: says why" grep -q "$expected" "$out.log"
+    check "$name: at most one illum error" test "$(errors "$out.log")" -le 1
+}
+fault unreadable unreadable-scene@1 "illum: error: rank 1: .*cannot read the scene"
+check "unreadable: exactly one message" test "$(errors "$work/fault-unreadable.log")" -eq 1
+fault no-bvh no-bvh@1 "illum: error: rank 1: cannot build its BVH"
+check "no-bvh: exactly one message" test "$(errors "$work/fault-no-bvh.log")" -eq 1
+fault killed kill@1 "process rank 1 .* exited on signal 9"
+fault stalled stall@1 "illum: error: rank 1 has handed in none of its [0-9]* tiles for 3 s"
+check "stalled: exactly one message" test "$(errors "$work/fault-stalled.log")" -eq 1
+# A wrong scene, found by rank 0, is reported once.
+mkdir -p "$work/fault-wrong"
+mpi 60 3 "$illum" render "$source/tests/bad_scenes/negative_shininess.json" \
+    -o "$work/fault-wrong/image.png" > "$work/fault-wrong.log" 2>&1
+check "wrong scene: exits non-zero" test $? -ne 0
+check "wrong scene: one message" test "$(errors "$work/fault-wrong.log")" -eq 1
+check "wrong scene: names the file and field" grep -q "negative_shininess.json.*shininess" "$work/fault-wrong.log"
+check "wrong scene: leaves no file" test -z "$(ls -A "$work/fault-wrong")"
+
+echo "mpi_test: $passes passed, $failures failed"
+test $failures -eq 0
