@@ -42,3 +42,13 @@ target_link_libraries(illum_bench_strips PRIVATE illum::engine illum::tools benc
     illum_warnings)
 set_target_properties(illum_bench_strips PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Each tile's cost, the BVH build and the gather size, for the distributed render's
+# scaling model (bench/mpi_model.py, docs/scaling-model.md).
+add_executable(illum_tile_costs tile_costs.cpp)
+target_link_libraries(illum_tile_costs PRIVATE illum::engine benchmark::benchmark TBB::tbb
+    illum_warnings)
+target_compile_definitions(illum_tile_costs PRIVATE
+    ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+set_target_properties(illum_tile_costs PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -80,13 +80,10 @@ inline void frame(Scene& scene, Framing framing) {
 }
 
 // The mesh at `objPath` with its MTL materials (grey Phong where a face has none), at
-// width x height, 1 spp, Phong shading; its BVH (`bvh` layout) built with `threads`
-// threads.
-inline BenchScene loadBenchScene(const std::string& name, const std::string& objPath,
-                                 Framing framing, int width, int height, int threads,
-                                 BvhLayout bvh = BvhLayout::Fast) {
-    BenchScene bench{name, Scene{}, nullptr};
-    Scene& scene = bench.scene;
+// width x height, 1 spp, Phong shading, `bvh` layout; no BVH yet.
+inline Scene benchScene(const std::string& objPath, Framing framing, int width,
+                        int height, BvhLayout bvh = BvhLayout::Fast) {
+    Scene scene;
     Material material;
     material.name = "default";
     material.ambient = Color(0.1f);
@@ -102,8 +99,16 @@ inline BenchScene loadBenchScene(const std::string& name, const std::string& obj
     scene.settings.bvh = bvh;
     loadObjMesh(objPath, Mat4(1.0f), "bench", scene);
     frame(scene, framing);
+    return scene;
+}
+
+// benchScene() with its BVH built with `threads` threads.
+inline BenchScene loadBenchScene(const std::string& name, const std::string& objPath,
+                                 Framing framing, int width, int height, int threads,
+                                 BvhLayout bvh = BvhLayout::Fast) {
+    BenchScene bench{name, benchScene(objPath, framing, width, height, bvh), nullptr};
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-    arena.execute([&] { bench.embree = std::make_unique<EmbreeScene>(scene); });
+    arena.execute([&] { bench.embree = std::make_unique<EmbreeScene>(bench.scene); });
     return bench;
 }
 

@@ -40,6 +40,12 @@ if(Python3_Interpreter_FOUND)
     # tests/tools/check_report_test.cpp reads its JUnit XML back with junit_check.py.
     target_compile_definitions(illum_tests PRIVATE ILLUM_PYTHON3="${Python3_EXECUTABLE}")
 endif()
+# bench/mpi_model.py's closed forms: equal tiles scale by P, one expensive tile caps the
+# speed-up, an empty broadcast costs its tree levels' latency (docs/scaling-model.md).
+if(Python3_Interpreter_FOUND)
+    add_test(NAME mpi_model
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/mpi_model_test.py)
+endif()
 if(TARGET illum_cli AND Python3_Interpreter_FOUND)
     add_test(NAME povray_compare
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/povray_compare.py
