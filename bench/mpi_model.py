@@ -3,15 +3,16 @@
 
 Usage (from the repository root, after building illum_tile_costs in Release):
 
-    build/bin/illum_tile_costs scenes/glass-sphere-fog.json --runs 5 --csv fog.csv
-    python3 bench/mpi_model.py fog.csv --bvh-seconds 0.012 --parse-seconds 0.004 \\
-        --scene-bytes 3254 --threads 2 --bandwidth 1.25e9,1.25e10 --frames 240 \\
-        --svg fog.svg
+    build/bin/illum_tile_costs scenes/glass-sphere-fog.json --build-threads 2 \\
+        --csv fog.csv
+    python3 bench/mpi_model.py fog.csv --bvh-seconds 0.0196 --parse-seconds 0.0041 \\
+        --render-setup-seconds 0.0556 --scene-bytes 2315 --threads 2 \\
+        --bandwidth 1.25e9,1.25e10 --frames 240 --svg fog.svg
 
-illum_tile_costs prints the --bvh-seconds, --parse-seconds and --scene-bytes of its run.
+illum_tile_costs prints these four parameters of its run on its last line.
 For each rank count P (--ranks) and each --bandwidth it prints one row: the predicted
 seconds of each part of a distributed render of one image, their total, the speed-up
-against P = 1 and the efficiency (speed-up / P), and which part is the largest. With
+against P = 1 and the efficiency (speed-up / P), and what limits it most. With
 --frames F, a second table: F frames, each rendered whole by one rank, dealt one at a
 time. With --svg, the speed-ups against P on log axes.
 
@@ -20,8 +21,9 @@ The model (docs/scaling-model.md states it with its results):
              costing (latency per piece of <= --piece-bytes + bytes / bandwidth). Pieces
              are not pipelined through the tree: in a binomial tree rank 0 itself sends
              the whole bytes once per level, so its last child cannot have them sooner.
-  setup      --parse-seconds + --bvh-seconds, the same on every rank (they do not shrink
-             with P); every rank starts rendering when the last one is ready.
+  setup      --parse-seconds + --bvh-seconds + --render-setup-seconds (a render's time
+             outside its tiles), the same on every rank: they do not shrink with P.
+             Every rank starts rendering when the last one is ready.
   render     an event simulation of the dealing: P ranks of --threads workers; a worker
              takes its rank's next tile and is busy for the tile's measured cost (the
              same per thread as measured on 1 thread). A rank holding (queued + running)
@@ -41,10 +43,15 @@ The model (docs/scaling-model.md states it with its results):
   gather     rank 0's link busy with the other ranks' pixels (at least their share of
              w h 12 / bandwidth); it overlaps the render, only the tail is added.
   total      broadcast + setup + render (+ --write-seconds, the same for every P).
-Frames (--frames F): jobs of one frame each (--frame-seconds, or the image rendered on
-one rank: its tiles in index order on --threads threads, no dealing), one worker per
-rank, a rank asking when it holds none, w h 12 bytes per frame back to rank 0; the scene
-is shared and its BVH built once per rank for all frames.
+  limit      the largest of broadcast, setup, work, imbalance, rank 0's dealing (its
+             requests x --service), rank 0's link busy and the longest job. The render
+             is no shorter than the work, the dealing, the link's busy time or the
+             longest job (tile or frame), so the largest of them bounds the speed-up.
+Frames (--frames F): jobs of one frame each, one worker per rank, a rank asking when it
+holds none, w h 12 bytes per frame back to rank 0. A frame takes --frame-seconds, or the
+image on one rank: its tiles in index order on --threads threads (no dealing) plus the
+render setup. The scene is shared and read, and its BVH built, once per rank for all
+frames (a camera path, not moving geometry).
 """
 
 import argparse
@@ -53,6 +60,7 @@ import csv
 import heapq
 import itertools
 import math
+import os
 import sys
 
 GBIT = 1e9 / 8  # bytes/s in 1 Gbit/s
@@ -172,66 +180,64 @@ def simulate(costs, job_bytes, ranks, workers, in_hand, most, latency, bandwidth
 
 
 Row = collections.namedtuple(
-    "Row", "ranks broadcast setup work idle imbalance tail gather dealer total")
+    "Row", "ranks broadcast setup work idle imbalance tail gather dealer longest total")
 
 
-def predict(costs, job_bytes, ranks, workers, in_hand, args, bandwidth):
-    """One row of a table: a run on `ranks` ranks."""
+def predict(costs, job_bytes, ranks, workers, in_hand, setup, args, bandwidth):
+    """One row of a table: a run on `ranks` ranks, `setup` seconds on each first."""
     dealing = simulate(costs, job_bytes, ranks, workers, in_hand, args.most, args.latency,
                        bandwidth, args.service)
     mean = sum(dealing.finishes) / ranks
     last = max(dealing.finishes)
     broadcast = broadcast_seconds(ranks, args.scene_bytes, bandwidth, args.latency,
                                   args.piece_bytes)
-    setup = args.parse_seconds + args.bvh_seconds
     return Row(ranks, broadcast, setup, dealing.work, mean - dealing.work, last - mean,
                dealing.makespan - last, dealing.link_seconds,
-               dealing.requests * args.service,
+               dealing.requests * args.service, max(costs),
                broadcast + setup + dealing.makespan + args.write_seconds)
 
 
-PARTS = ["broadcast", "setup", "work", "idle", "imbalance", "tail"]
-NAMES = {"broadcast": "broadcast", "setup": "parse + BVH", "work": "work",
-         "idle": "idle", "imbalance": "imbalance", "tail": "gather tail"}
-
-
-def dominant(row):
-    """The largest part of a row's total; for idle workers, what they waited on."""
-    part = max(PARTS, key=lambda name: getattr(row, name))
-    if part != "idle":
-        return NAMES[part]
-    render = row.work + row.idle + row.imbalance + row.tail
-    busiest, busy = max(("dealer", row.dealer), ("link", row.gather), key=lambda b: b[1])
-    return f"idle (rank 0's {busiest} {busy / render:.0%} busy)"
+def limit(row):
+    """What limits the total most (the module's docstring, "limit")."""
+    candidates = [("broadcast", row.broadcast), ("setup (read, BVH)", row.setup),
+                  ("work", row.work), ("imbalance", row.imbalance),
+                  ("dealing (rank 0 busy)", row.dealer),
+                  ("gather (rank 0's link busy)", row.gather),
+                  ("longest job", row.longest)]
+    return max(candidates, key=lambda c: c[1])[0]
 
 
 def table(title, rows):
     base = next(r for r in rows if r.ranks == 1).total
     print(f"\n{title}\n")
-    print("| ranks | broadcast s | parse + BVH s | work s | idle s | imbalance s | "
-          "gather tail s | link busy s | dealer busy s | total s | speed-up | "
-          "efficiency | largest |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| ranks | broadcast s | setup s | render s | = work s | + idle s | "
+          "+ imbalance s | + gather tail s | link busy s | dealer busy s | total s | "
+          "speed-up | efficiency | limit |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r.ranks} | {r.broadcast:.4f} | {r.setup:.4f} | {r.work:.4f} | "
-              f"{r.idle:.4f} | {r.imbalance:.4f} | {r.tail:.4f} | {r.gather:.4f} | "
-              f"{r.dealer:.4f} | {r.total:.4f} | {base / r.total:.1f} | "
-              f"{base / r.total / r.ranks:.2f} | {dominant(r)} |")
+        render = r.work + r.idle + r.imbalance + r.tail
+        print(f"| {r.ranks} | {r.broadcast:.4f} | {r.setup:.4f} | {render:.4f} | "
+              f"{r.work:.4f} | {r.idle:.4f} | {r.imbalance:.4f} | {r.tail:.4f} | "
+              f"{r.gather:.4f} | {r.dealer:.4f} | {r.total:.4f} | {base / r.total:.1f} | "
+              f"{base / r.total / r.ranks:.2f} | {limit(r)} |")
 
 
 def write_svg(path, series, title):
-    """speed-up against ranks on log2 axes, one polyline per (label, [(P, S)])."""
+    """Speed-up against ranks on log2 axes, one polyline with markers per (label,
+    [(P, S)], colour, dash)."""
     width, height, left, right, top, bottom = 720, 460, 70, 220, 40, 60
-    most = max(p for _, points in series for p, _ in points)
+    most = max(p for _, points, _, _ in series for p, _ in points)
+    least = min(s for _, points, _, _ in series for _, s in points)
     top_exp = max(1, math.ceil(math.log2(most)))
+    low_exp = min(0, math.floor(math.log2(least)))  # below 1 when a speed-up is
 
     def x(p):
         return left + (width - left - right) * math.log2(p) / top_exp
 
     def y(s):
-        return height - bottom - (height - top - bottom) * math.log2(max(s, 1)) / top_exp
+        fraction = (math.log2(s) - low_exp) / (top_exp - low_exp)
+        return height - bottom - (height - top - bottom) * fraction
 
-    colours = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
            f'font-family="sans-serif" font-size="12">',
            f'<rect width="{width}" height="{height}" fill="white"/>',
@@ -240,12 +246,14 @@ def write_svg(path, series, title):
         v = 2 ** e
         out.append(f'<line x1="{x(v):.1f}" y1="{top}" x2="{x(v):.1f}" '
                    f'y2="{height - bottom}" stroke="#ddd"/>')
-        out.append(f'<line x1="{left}" y1="{y(v):.1f}" x2="{width - right}" '
-                   f'y2="{y(v):.1f}" stroke="#ddd"/>')
         out.append(f'<text x="{x(v):.1f}" y="{height - bottom + 16}" '
                    f'text-anchor="middle">{v}</text>')
+    for e in range(low_exp, top_exp + 1):
+        v = 2.0 ** e
+        out.append(f'<line x1="{left}" y1="{y(v):.1f}" x2="{width - right}" '
+                   f'y2="{y(v):.1f}" stroke="#ddd"/>')
         out.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" '
-                   f'text-anchor="end">{v}</text>')
+                   f'text-anchor="end">{v:g}</text>')
     out.append(f'<text x="{(left + width - right) / 2}" y="{height - 20}" '
                f'text-anchor="middle">ranks P</text>')
     out.append(f'<text x="18" y="{(top + height - bottom) / 2}" text-anchor="middle" '
@@ -254,12 +262,13 @@ def write_svg(path, series, title):
     out.append(f'<line x1="{x(1):.1f}" y1="{y(1):.1f}" x2="{x(2 ** top_exp):.1f}" '
                f'y2="{y(2 ** top_exp):.1f}" stroke="#888" stroke-dasharray="4 4"/>')
     legend = [("ideal (speed-up P)", "#888", "4 4")]
-    for k, (label, points) in enumerate(series):
-        colour = colours[k % len(colours)]
+    for label, points, colour, dash in series:
         line = " ".join(f"{x(p):.1f},{y(s):.1f}" for p, s in points)
         out.append(f'<polyline points="{line}" fill="none" stroke="{colour}" '
-                   f'stroke-width="2"/>')
-        legend.append((label, colour, "none"))
+                   f'stroke-width="2" stroke-dasharray="{dash}"/>')
+        out.extend(f'<circle cx="{x(p):.1f}" cy="{y(s):.1f}" r="3" fill="{colour}"/>'
+                   for p, s in points)
+        legend.append((label, colour, dash))
     for k, (label, colour, dash) in enumerate(legend):
         ly = top + 10 + 20 * k
         out.append(f'<line x1="{width - right + 12}" y1="{ly}" x2="{width - right + 36}" '
@@ -281,6 +290,8 @@ def main(argv=None):
     parser.add_argument("--bvh-seconds", type=float, default=0.0)
     parser.add_argument("--parse-seconds", type=float, default=0.0,
                         help="reading the scene from the shared bytes, per rank")
+    parser.add_argument("--render-setup-seconds", type=float, default=0.0,
+                        help="a render's time outside its tiles, per rank")
     parser.add_argument("--write-seconds", type=float, default=0.0,
                         help="rank 0 writing the image (the same for every P)")
     parser.add_argument("--scene-bytes", type=float, default=0.0)
@@ -309,34 +320,43 @@ def main(argv=None):
     tile_bytes = [t.pixels * args.pixel_bytes for t in tiles]
     ranks = sorted(set([1] + number_list(args.ranks, int)))
     local = local_render_seconds(costs, args.threads)
-    frame_seconds = args.frame_seconds if args.frame_seconds is not None else local
+    frame_seconds = args.frame_seconds
+    if frame_seconds is None:
+        frame_seconds = local + args.render_setup_seconds
+    setup = args.parse_seconds + args.bvh_seconds  # and, for one image, its render's
     image_bytes = width * height * args.pixel_bytes
     print(f"{args.csv}: {len(tiles)} tiles, {width}x{height}, {sum(costs):.4f} tile "
           f"seconds; one rank of {args.threads} threads without dealing {local:.4f} s")
-    print(f"parse {args.parse_seconds} s, BVH {args.bvh_seconds} s, scene "
+    print(f"parse {args.parse_seconds} s, BVH {args.bvh_seconds} s, render setup "
+          f"{args.render_setup_seconds} s, scene "
           f"{args.scene_bytes:.0f} bytes; latency {args.latency} s, rank 0 "
           f"{args.service} s a request; a rank holds {args.in_hand} x {args.threads} "
           f"tiles, at most {args.most} an answer; {args.pixel_bytes} bytes a pixel, "
           f"image {image_bytes} bytes")
-    series = []
-    for bandwidth in number_list(args.bandwidth, float):
+    series = []  # the image in blue, frames in red; a dash pattern per bandwidth
+    dashes = ["none", "7 4", "2 3", "9 3 2 3"]
+    for k, bandwidth in enumerate(number_list(args.bandwidth, float)):
+        dash = dashes[k % len(dashes)]
         gbit = f"{bandwidth / GBIT:g} Gbit/s"
         rows = [predict(costs, tile_bytes, p, args.threads, args.in_hand * args.threads,
-                        args, bandwidth) for p in ranks]
+                        setup + args.render_setup_seconds, args, bandwidth)
+                for p in ranks]
         table(f"One image, {gbit} (image over one link: {image_bytes / bandwidth:.4f} s)",
               rows)
         series.append((f"image, {gbit}", [(r.ranks, rows[0].total / r.total)
-                                          for r in rows]))
+                                          for r in rows], "#1f5fb4", dash))
         if args.frames:
             frames = [frame_seconds] * args.frames
-            rows = [predict(frames, [image_bytes] * args.frames, p, 1, 1, args, bandwidth)
-                    for p in ranks]
+            rows = [predict(frames, [image_bytes] * args.frames, p, 1, 1, setup, args,
+                            bandwidth) for p in ranks]
             table(f"{args.frames} frames of {frame_seconds:.4f} s, each on one rank, "
                   f"{gbit}", rows)
             series.append((f"{args.frames} frames, {gbit}",
-                           [(r.ranks, rows[0].total / r.total) for r in rows]))
+                           [(r.ranks, rows[0].total / r.total) for r in rows],
+                           "#c62828", dash))
     if args.svg:
-        write_svg(args.svg, series, f"{args.csv}: predicted speed-up, "
+        name = os.path.basename(args.csv)
+        write_svg(args.svg, series, f"{name}: predicted speed-up, "
                   f"{args.threads} threads a rank")
         print(f"\nplot: {args.svg}")
 

@@ -181,9 +181,11 @@ int run(const Options& options) {
         options.scenePath.c_str(), width, height, scene.settings.samplesPerPixel,
         scene.triangleCount(), o.threads > 0 ? std::to_string(o.threads).c_str() : "all",
         o.repetitions);
+    double wall = median(renderSeconds);
     std::printf(
-        "  tiles %d (%dx%d px), total tile seconds %.6f (render wall, median %.6f)\n",
-        count, kTileSize, kTileSize, total, median(renderSeconds));
+        "  tiles %d (%dx%d px), total tile seconds %.6f; render wall, median %.6f: "
+        "%.4f s outside the tiles\n",
+        count, kTileSize, kTileSize, total, wall, wall - total);
     std::printf(
         "  per tile: mean %.3e  median %.3e  p90 %.3e  p99 %.3e  max %.3e s (max/mean "
         "%.1f)  coefficient of variation %.3f\n",
@@ -204,8 +206,9 @@ int run(const Options& options) {
     if (!options.csvPath.empty()) {
         std::printf(
             "model: python3 bench/mpi_model.py %s --bvh-seconds %.4f --parse-seconds "
-            "%.4f --scene-bytes %.0f\n",
-            options.csvPath.c_str(), bvhSeconds, parseSeconds, sceneBytes);
+            "%.4f --render-setup-seconds %.4f --scene-bytes %.0f\n",
+            options.csvPath.c_str(), bvhSeconds, parseSeconds,
+            std::max(0.0, wall - total), sceneBytes);
     }
     return 0;
 }

@@ -108,9 +108,12 @@ class CommandLine(unittest.TestCase):
                 mpi_model.main([path, "--threads", "1", "--ranks", "2,4,8", "--latency",
                                 "0", "--service", "0", "--bandwidth", "inf",
                                 "--frames", "4", "--svg", os.path.join(folder, "s.svg")])
-            rows = [line.split(" | ") for line in printed.getvalue().splitlines()
-                    if line.startswith("| 8 |")]
-            self.assertEqual([row[10] for row in rows], ["8.0", "4.0"])  # image, frames
+            lines = printed.getvalue().splitlines()
+            column = next(line for line in lines
+                          if line.startswith("| ranks")).split(" | ").index("speed-up")
+            rows = [line.split(" | ") for line in lines if line.startswith("| 8 |")]
+            # The image, then the frames.
+            self.assertEqual([row[column] for row in rows], ["8.0", "4.0"])
             with open(os.path.join(folder, "s.svg")) as svg:
                 self.assertIn("<polyline", svg.read())
 
