@@ -5,8 +5,8 @@ Usage (from the repository root, after building illum_tile_costs in Release):
 
     build/bin/illum_tile_costs scenes/glass-sphere-fog.json --build-threads 2 \\
         --csv fog.csv
-    python3 bench/mpi_model.py fog.csv --bvh-seconds 0.0196 --parse-seconds 0.0041 \\
-        --render-setup-seconds 0.0556 --scene-bytes 2315 --threads 2 \\
+    python3 bench/mpi_model.py fog.csv --bvh-seconds 0.0165 --parse-seconds 0.0038 \\
+        --render-setup-seconds 0.0287 --scene-bytes 2315 --threads 2 \\
         --bandwidth 1.25e9,1.25e10 --frames 240 --svg fog.svg
 
 illum_tile_costs prints these four parameters of its run on its last line.

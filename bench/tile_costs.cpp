@@ -191,11 +191,13 @@ int run(const Options& options) {
         "%.1f)  coefficient of variation %.3f\n",
         mean, percentile(sorted, 50), percentile(sorted, 90), percentile(sorted, 99),
         sorted.back(), sorted.back() / mean, deviation / mean);
+    double meshBytes = 0.0;  // what sharing the parsed scene instead would send
+    for (const TriangleMesh& mesh : scene.meshes) meshBytes += double(mesh.bytes());
     std::printf(
-        "  scene read %.4f s (%.0f bytes to share), BVH build %.4f s on %s thread(s) "
-        "(Embree's commit %.4f s); peak RSS %.1f MB after the read, %.1f MB after the "
-        "build; Embree peak %.1f MB\n",
-        parseSeconds, sceneBytes, bvhSeconds,
+        "  scene read %.4f s (%.0f bytes to share; its meshes' arrays %.1f MB), BVH "
+        "build %.4f s on %s thread(s) (Embree's commit %.4f s); peak RSS %.1f MB after "
+        "the read, %.1f MB after the build; Embree peak %.1f MB\n",
+        parseSeconds, sceneBytes, meshBytes / 1e6, bvhSeconds,
         buildThreads > 0 ? std::to_string(buildThreads).c_str() : "all",
         embree->buildSeconds(), parseRss / 1e6, bvhRss / 1e6,
         double(embree->peakEmbreeBytes()) / 1e6);
