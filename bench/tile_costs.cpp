@@ -60,8 +60,9 @@ class TimedTiles : public TileSource {
         started_[size_t(index)] = Clock::now();
         return index;
     }
-    void finished(int index) override {
-        seconds_[size_t(index)] = seconds(Clock::now() - started_[size_t(index)]);
+    void finished(const Tile& tile, const RenderResult&) override {
+        seconds_[size_t(tile.index)] =
+            seconds(Clock::now() - started_[size_t(tile.index)]);
     }
     const std::vector<double>& tileSeconds() const { return seconds_; }
 
