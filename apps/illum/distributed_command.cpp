@@ -59,9 +59,8 @@ RenderResult renderAcrossRanks(Link& link, const Scene& scene,
 int renderAsRank(const SceneCommand& command, ClusterSession& session, double timeout) {
     Link link = session.link(timeout);
     try {
-        auto start = std::chrono::steady_clock::now();
-        std::string bytes = shareBytes(link, std::nullopt);
-        double shareSeconds = secondsSince(start);
+        double shareSeconds = 0.0;  // from the first piece's arrival to the last
+        std::string bytes = shareBytes(link, std::nullopt, &shareSeconds);
         Scene scene;
         auto load = [&]() -> const Scene& {
             if (TestFault::fromEnvironment().is("unreadable-scene", link.rank()))

@@ -144,7 +144,7 @@ RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& 
     int threads =
         options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
     // Tiles take milliseconds: one that takes the whole timeout means a hung render.
-    JobPlan plan{tiles, 16, 2 * std::max(threads, 1), link.timeoutSeconds(), "tiles"};
+    JobPlan plan{tiles, 16, 4 * std::max(threads, 1), link.timeoutSeconds(), "tiles"};
     auto start = std::chrono::steady_clock::now();
     JobRun run = runJobs(link, plan, work, [&](int job, std::string_view bytes) {
         if (!bytes.empty()) unpackTile(tileAt(width, height, job), bytes, gathered);
@@ -205,8 +205,8 @@ std::string distributedSummary(const DistributedStats& stats) {
     char rest[192];
     std::snprintf(
         rest, sizeof rest,
-        " of %d tiles; scene shared in %.1f ms, slowest BVH %.1f ms, gather %.1f "
-        "MB in %.1f ms",
+        " of %d tiles; scene's bytes shared in %.1f ms, slowest BVH %.1f ms, gather "
+        "%.1f MB in %.1f ms",
         stats.tiles,
         1e3 * *std::max_element(stats.shareSeconds.begin(), stats.shareSeconds.end()),
         1e3 * *std::max_element(stats.buildSeconds.begin(), stats.buildSeconds.end()),

@@ -19,7 +19,7 @@ struct DistributedStats {
     int ranks = 1;
     int tiles = 0;
     std::vector<int> tilesPerRank;
-    std::vector<double> shareSeconds;  // per rank: waiting for, and passing on, the scene
+    std::vector<double> shareSeconds;  // per rank: the scene's bytes, first to last
     std::vector<double> buildSeconds;  // per rank: its BVH
     uint64_t gatheredBytes = 0;        // other ranks' tiles
     double gatherSeconds = 0.0;        // rank 0, copying them in
@@ -29,7 +29,8 @@ struct DistributedStats {
 // from the same bytes): rank 0's is called at once, the others' on their work thread, so
 // that a rank's parse error is reported by rank 0 like its render's. Rank 0 returns the
 // whole image with every rank's counters summed and fills `stats`; the others return an
-// empty result. `shareSeconds` is this rank's time in shareBytes. Ray-cast path only.
+// empty result. `shareSeconds` is this rank's time receiving the shared bytes, or rank
+// 0's sending them. Ray-cast path only.
 // Throws as runJobs does.
 RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& scene,
                                const RenderOptions& options, double shareSeconds,

@@ -129,7 +129,7 @@ JobRun dealJobs(Link& link, const JobPlan& plan,
         if (queue.closed()) return;
         if (nextJob == plan.count) {
             queue.close();
-        } else if (queue.inHand() < plan.inHand) {
+        } else if (queue.inHand() <= plan.inHand / 2) {
             queue.add(deal(0, plan.inHand - queue.inHand()));
         }
     };
@@ -246,7 +246,7 @@ JobRun takeJobs(Link& link, const JobPlan& plan,
                     throw RunStopped();
             }
         }
-        if (!asked && !queue.closed() && queue.inHand() < plan.inHand) {
+        if (!asked && !queue.closed() && queue.inHand() <= plan.inHand / 2) {
             link.send(
                 0, Tag::Request,
                 requestBytes(queue.takeResults(), plan.inHand - queue.inHand(), nullptr));
@@ -278,7 +278,9 @@ JobRun takeJobs(Link& link, const JobPlan& plan,
 
 }  // namespace
 
-std::string shareBytes(Link& link, std::optional<std::string> bytes) {
+std::string shareBytes(Link& link, std::optional<std::string> bytes,
+                       double* receiveSeconds) {
+    if (receiveSeconds) *receiveSeconds = 0.0;
     std::vector<int> children = treeChildren(link.rank(), link.size());
     auto forward = [&](const std::string& piece) {
         for (int child : children) link.send(child, Tag::Bytes, piece);
@@ -304,6 +306,7 @@ std::string shareBytes(Link& link, std::optional<std::string> bytes) {
         }
     };
     std::string header = nextPiece();
+    auto start = Clock::now();
     forward(header);
     ByteReader reader(header);
     bool ok = reader.get<uint8_t>() != 0;
@@ -316,6 +319,8 @@ std::string shareBytes(Link& link, std::optional<std::string> bytes) {
         forward(piece);
         shared += piece;
     }
+    if (receiveSeconds)
+        *receiveSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return shared;
 }
 

@@ -25,8 +25,10 @@ class RunStopped : public ClusterError {
 
 // Rank 0's `bytes` to every rank, along a binomial tree, in pieces of at most 256 MiB.
 // Rank 0 passes nullopt when it could not read them (it reports its own error); the other
-// ranks then throw RunStopped. Returns the bytes on every rank.
-std::string shareBytes(Link& link, std::optional<std::string> bytes);
+// ranks then throw RunStopped. Returns the bytes on every rank; `receiveSeconds`, if
+// given, gets the time from their first piece's arrival to their last (0 on rank 0).
+std::string shareBytes(Link& link, std::optional<std::string> bytes,
+                       double* receiveSeconds = nullptr);
 
 // The jobs one rank has been dealt. Its work takes them with next() and hands in each
 // result with finish().
@@ -57,7 +59,7 @@ class JobQueue {
 struct JobPlan {
     int count = 0;            // jobs 0 .. count-1
     int mostPerHandout = 16;  // jobs in one answer at most
-    int inHand = 2;           // a rank asks for more when it holds fewer
+    int inHand = 2;           // a rank holding half as many or fewer asks for the rest
     // A rank that holds jobs and hands none in for this long is lost (LostRank): its
     // work hangs. 0: no limit (jobs that may take long, such as whole renders).
     double jobTimeoutSeconds = 0.0;
