@@ -27,7 +27,7 @@ The model (docs/scaling-model.md states it with its results):
   render     an event simulation of the dealing: P ranks of --threads workers; a worker
              takes its rank's next tile and is busy for the tile's measured cost (the
              same per thread as measured on 1 thread). A rank holding (queued + running)
-             fewer than --in-hand x threads tiles asks rank 0 for the difference, one
+             half of --in-hand x threads tiles or fewer asks rank 0 for the rest, one
              request at a time, carrying the pixels of the tiles finished since its last
              request (--pixel-bytes each). A request reaches rank 0 after the latency,
              its bytes through rank 0's one incoming link, first come first served;
@@ -143,7 +143,7 @@ def simulate(costs, job_bytes, ranks, workers, in_hand, most, latency, bandwidth
             running[rank] += 1
             push(time + costs[job], DONE, rank, job)
         held = running[rank] + len(queued[rank])
-        if not closed[rank] and not asking[rank] and held < in_hand:
+        if not closed[rank] and not asking[rank] and held <= in_hand // 2:
             asking[rank] = True
             push(send(rank, time, pending[rank]), ARRIVE, rank, in_hand - held)
             pending[rank] = 0
@@ -303,8 +303,9 @@ def main(argv=None):
     parser.add_argument("--service", type=float, default=20e-6,
                         help="rank 0's seconds per request")
     parser.add_argument("--threads", type=int, default=2, help="per rank")
-    parser.add_argument("--in-hand", type=int, default=2,
-                        help="a rank asks when it holds fewer than this x threads tiles")
+    parser.add_argument("--in-hand", type=int, default=4,
+                        help="a rank holding half this x threads tiles or fewer asks "
+                             "for the rest (engine/cluster/distributed_render.cpp)")
     parser.add_argument("--most", type=int, default=16,
                         help="tiles in one answer at most")
     parser.add_argument("--ranks", default=",".join(str(2 ** k) for k in range(11)))

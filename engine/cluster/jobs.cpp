@@ -50,6 +50,7 @@ class WorkThread {
                   error_ = "unknown error";
               }
               done_.store(true, std::memory_order_release);
+              queue.workEnded();
           }) {}
     // A work that does not end soon after its queue is stopped hangs: it is left behind,
     // as the run is ending (LostRank).
@@ -254,7 +255,11 @@ JobRun takeJobs(Link& link, const JobPlan& plan,
         }
         std::optional<Message> message;
         try {
-            message = link.receive(200us);
+            // While an answer is due, poll for it; else sleep until the hand is half
+            // empty (after the last jobs: until the work ends), a millisecond at most,
+            // then look once.
+            if (!asked) queue.waitForRoom(queue.closed() ? -1 : plan.inHand / 2, 1ms);
+            message = link.receive(asked ? 200us : 0us);
         } catch (...) {
             stopWork();
             throw;
@@ -335,9 +340,26 @@ int JobQueue::next() {
 }
 
 void JobQueue::finish(int job, std::string result) {
-    std::lock_guard lock(mutex_);
-    --running_;
-    results_.emplace_back(job, std::move(result));
+    {
+        std::lock_guard lock(mutex_);
+        --running_;
+        results_.emplace_back(job, std::move(result));
+    }
+    room_.notify_all();
+}
+
+void JobQueue::waitForRoom(int most, std::chrono::microseconds timeout) {
+    std::unique_lock lock(mutex_);
+    room_.wait_for(lock, timeout,
+                   [&] { return workEnded_ || int(jobs_.size()) + running_ <= most; });
+}
+
+void JobQueue::workEnded() {
+    {
+        std::lock_guard lock(mutex_);
+        workEnded_ = true;
+    }
+    room_.notify_all();
 }
 
 void JobQueue::add(const std::vector<int>& jobs) {

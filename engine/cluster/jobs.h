@@ -4,6 +4,7 @@
 // rank 0 as the ranks ask for them, so that a rank with cheap jobs takes more. A job's
 // result does not depend on which rank ran it.
 
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -44,12 +45,16 @@ class JobQueue {
     void stop();
     bool closed() const;
     int inHand() const;  // dealt and not finished
+    // Waits until inHand() <= `most`, or the work ends, at most `timeout`.
+    void waitForRoom(int most, std::chrono::microseconds timeout);
+    void workEnded();  // wakes waitForRoom
     // The results handed in since the last call: (job, bytes) in the order finished.
     std::vector<std::pair<int, std::string>> takeResults();
 
   private:
     mutable std::mutex mutex_;
-    std::condition_variable ready_;
+    std::condition_variable ready_, room_;
+    bool workEnded_ = false;
     std::deque<int> jobs_;
     int running_ = 0;
     bool closed_ = false, stopped_ = false;
