@@ -44,7 +44,7 @@ set_target_properties(illum_bench_strips PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 # Each tile's cost, the BVH build and the gather size, for the distributed render's
-# scaling model (bench/mpi_model.py, docs/scaling-model.md).
+# scaling model (bench/mpi_model.py, docs/scaling.md).
 add_executable(illum_tile_costs tile_costs.cpp)
 target_link_libraries(illum_tile_costs PRIVATE illum::engine benchmark::benchmark TBB::tbb
     illum_warnings)

@@ -16,7 +16,7 @@ against P = 1 and the efficiency (speed-up / P), and what limits it most. With
 --frames F, a second table: F frames, each rendered whole by one rank, dealt one at a
 time. With --svg, the speed-ups against P on log axes.
 
-The model (docs/scaling-model.md states it with its results):
+The model (docs/scaling.md states it with its results):
   broadcast  rank 0's scene bytes along a binomial tree: ceil(log2 P) levels, each
              costing (latency per piece of <= --piece-bytes + bytes / bandwidth). Pieces
              are not pipelined through the tree: in a binomial tree rank 0 itself sends

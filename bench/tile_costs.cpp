@@ -1,5 +1,5 @@
 // What each tile of a render costs, for the distributed render's scaling model
-// (bench/mpi_model.py, docs/scaling-model.md): the scene is read and its BVH built once,
+// (bench/mpi_model.py, docs/scaling.md): the scene is read and its BVH built once,
 // as every rank of `mpirun illum render` does, then rendered --runs times through a
 // TileSource that hands out every tile once, in index order (row-major, as rank 0 deals
 // them). A tile's time runs from next() handing it out to finished() on the thread that

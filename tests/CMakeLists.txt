@@ -50,7 +50,7 @@ if(Python3_Interpreter_FOUND)
     target_compile_definitions(illum_tests PRIVATE ILLUM_PYTHON3="${Python3_EXECUTABLE}")
 endif()
 # bench/mpi_model.py's closed forms: equal tiles scale by P, one expensive tile caps the
-# speed-up, an empty broadcast costs its tree levels' latency (docs/scaling-model.md).
+# speed-up, an empty broadcast costs its tree levels' latency (docs/scaling.md).
 if(Python3_Interpreter_FOUND)
     add_test(NAME mpi_model
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/mpi_model_test.py)

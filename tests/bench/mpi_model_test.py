@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Closed forms of bench/mpi_model.py's model (docs/scaling-model.md): without latency,
+"""Closed forms of bench/mpi_model.py's model (docs/scaling.md): without latency,
 service time or a bandwidth limit, equal tiles that divide evenly give speed-up P; one
 expensive tile caps it; a broadcast of no bytes costs its tree levels' latency."""
 
