@@ -35,8 +35,9 @@ class ByteWriter {
     void putVector(const std::vector<T>& values) {
         static_assert(std::is_trivially_copyable_v<T>);
         put(uint64_t(values.size()));
-        bytes_.append(reinterpret_cast<const char*>(values.data()),
-                      values.size() * sizeof(T));
+        if (!values.empty())
+            bytes_.append(reinterpret_cast<const char*>(values.data()),
+                          values.size() * sizeof(T));
     }
     void append(const void* data, size_t size) {
         bytes_.append(static_cast<const char*>(data), size);
@@ -66,7 +67,8 @@ class ByteReader {
         uint64_t count = get<uint64_t>();
         if (count > remaining() / sizeof(T)) fail();
         std::vector<T> values(static_cast<size_t>(count));
-        std::memcpy(values.data(), take(count * sizeof(T)), count * sizeof(T));
+        if (count > 0)  // an empty vector's data() may be null, which memcpy may not see
+            std::memcpy(values.data(), take(count * sizeof(T)), count * sizeof(T));
         return values;
     }
     const char* take(uint64_t size) {
