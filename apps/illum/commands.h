@@ -16,6 +16,14 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command);
 int runRender(const SceneCommand& command, ClusterSession* cluster = nullptr,
               double mpiTimeout = 60.0);
 
+// `illum render --frames SPEC...` or `illum render SCENE --camera-path PATH.json`: one
+// image per frame, one frame after another; under mpirun, whole frames dealt to the ranks
+// (frames_command.cpp).
+int runFrames(const SceneCommand& command, ClusterSession* cluster, double mpiTimeout);
+
+// What `illum render` warns about on the raster path, for `scene`.
+std::vector<std::string> rasterWarnings(const Scene& scene);
+
 // Under mpirun, rank 0: reads the scene and shares its files' bytes with every rank
 // (telling them to stop if it cannot); then renders across the ranks, ending every rank
 // at once if one is lost.

@@ -148,7 +148,61 @@ class ProgressBar {
 
 }  // namespace
 
+std::vector<std::string> rasterWarnings(const Scene& scene) {
+    std::vector<std::string> warnings;
+    if (scene.settings.transparency == TransparencyModel::Refract &&
+        std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.transparency > 0.0f; })) {
+        warnings.push_back(
+            "the raster path draws transparency with the basic blend; refraction is the "
+            "ray-cast path's");
+    }
+    if (std::any_of(scene.materials.begin(), scene.materials.end(),
+                    [](const Material& m) { return m.reflectance != Color(0.0f); })) {
+        warnings.push_back(
+            "the raster path draws no mirror reflection (reflectance); it is the "
+            "ray-cast path's");
+    }
+    return warnings;
+}
+
+namespace {
+
+// A scene file, or --frames; --camera-path with a scene; no --ids or --diagnostics with
+// frames. The command line alone decides, so every rank finds the same.
+void checkSceneArguments(const SceneCommand& command) {
+    bool frames = !command.frames.empty(), path = !command.cameraPath.empty();
+    if (frames && path) {
+        throw Error(
+            "--camera-path: not with --frames (the camera path takes the scene file as "
+            "the argument)");
+    }
+    if (frames && !command.scenePath.empty()) {
+        throw Error("give either a scene file or --frames, not both (got '" +
+                    command.scenePath + "' and --frames)");
+    }
+    if (path && command.scenePath.empty())
+        throw Error("--camera-path: needs the scene file as the argument");
+    if (!frames && command.scenePath.empty())
+        throw Error("render: give a scene file, or --frames SPEC...");
+    if (frames || path) {
+        const char* form = frames ? "--frames" : "--camera-path";
+        if (!command.idsPath.empty())
+            throw Error(std::string("--ids: not with ") + form +
+                        " (one image per frame)");
+        if (!command.diagnosticsPath.empty()) {
+            throw Error(std::string("--diagnostics: not with ") + form +
+                        " (one image per frame)");
+        }
+    }
+}
+
+}  // namespace
+
 int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTimeout) {
+    checkSceneArguments(command);  // every rank: each returns, rank 0 reports
+    if (!command.frames.empty() || !command.cameraPath.empty())
+        return runFrames(command, cluster, mpiTimeout);
     if (cluster && cluster->rank() != 0)
         return renderAsRank(command, *cluster, mpiTimeout);
     std::optional<Link> link;
@@ -179,17 +233,9 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     options.diagnostics = !command.diagnosticsPath.empty() && !raster;
     options.ids = !command.idsPath.empty();
     options.progress = [&](int done, int total) { progressBar.update(done, total); };
-    if (raster && scene.settings.transparency == TransparencyModel::Refract &&
-        std::any_of(scene.materials.begin(), scene.materials.end(),
-                    [](const Material& m) { return m.transparency > 0.0f; })) {
-        std::cerr << "illum: warning: the raster path draws transparency with the basic "
-                     "blend; refraction is the ray-cast path's\n";
-    }
-    if (raster &&
-        std::any_of(scene.materials.begin(), scene.materials.end(),
-                    [](const Material& m) { return m.reflectance != Color(0.0f); })) {
-        std::cerr << "illum: warning: the raster path draws no mirror reflection "
-                     "(reflectance); it is the ray-cast path's\n";
+    if (raster) {
+        for (const std::string& warning : rasterWarnings(scene))
+            std::cerr << "illum: warning: " << warning << "\n";
     }
     DistributedStats distributed;
     RenderResult result;
@@ -208,9 +254,7 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
 
     WriteOptions writeOptions = outputWriteOptions(
         command, imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
-                                                      raster ? "raster interpolation=" +
-                                                                   command.interpolation
-                                                             : "raycast")));
+                                                      rendererSettings(command))));
     auto writeStart = std::chrono::steady_clock::now();
     writeImage(command.outputPath, result.image, writeOptions);
     double writeSeconds = secondsSince(writeStart);
@@ -245,7 +289,9 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
         "transmission rays, Lecture 07 lighting, transparency and fog).");
     addSceneOptions(render, command,
                     "Output image: .png .tif .tiff .jpg (sRGB-encoded) or .exr "
-                    "(linear float); written to a temporary, then renamed");
+                    "(linear float); written to a temporary, then renamed. With --frames "
+                    "or --camera-path, a pattern with the frame number as %d or %0Nd "
+                    "(out/f%04d.png; %% for a literal %)");
     render
         ->add_option("--transparency", command.transparency,
                      "Transparency model: refract (Snell's law through T, total internal "
@@ -263,6 +309,19 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
                      "Raster path only: perspective (perspective-correct) or screen (the "
                      "chapter's linear interpolation in screen space)")
         ->check(CLI::IsMember({"perspective", "screen"}));
+    render->get_option("scene")->required(false)->description(
+        "Scene file (JSON; docs/scene-format.md); not with --frames");
+    render->add_option(
+        "--frames", command.frames,
+        "Render several frames instead of the scene argument: each SPEC a scene file "
+        "(frame number: its place in the list) or a numbered pattern of scene files, "
+        "shots/f%04d.json:1..48 (%d or %0Nd, FIRST..LAST inclusive); -o is then a "
+        "pattern such as out/f%04d.png. Under mpirun, ranks render whole frames");
+    render->add_option(
+        "--camera-path", command.cameraPath,
+        "Render frames of the scene seen along a camera path, PATH.json: {\"frames\": N, "
+        "\"keys\": [{\"eye\", \"lookAt\", \"up\", \"fovY\"}, ...]}, keys spaced evenly "
+        "and interpolated linearly (docs/scene-format.md, Frames); -o is a pattern");
     render->add_option(
         "--ids", command.idsPath,
         "Also write an .exr with, per pixel centre, the visible triangle's id "

@@ -10,7 +10,6 @@
 #include "engine/scene/settings.h"
 
 namespace illum {
-namespace {
 
 // Command-line values replace the scene's, and are checked once all are set.
 void applyOverrides(const SceneCommand& command, Scene& scene) {
@@ -42,7 +41,11 @@ void applyOverrides(const SceneCommand& command, Scene& scene) {
     }
 }
 
-}  // namespace
+std::string rendererSettings(const SceneCommand& command) {
+    if (command.renderer == "raster")
+        return "raster interpolation=" + command.interpolation;
+    return "raycast";
+}
 
 Scene loadScene(const SceneCommand& command, const SceneFiles& files,
                 bool printSceneWarnings) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/image/image_io.h"
 #include "engine/scene/scene.h"
@@ -16,8 +17,10 @@ class App;
 namespace illum {
 
 struct SceneCommand {
-    std::string scenePath;
-    std::string outputPath;
+    std::string scenePath;            // empty with --frames
+    std::string outputPath;           // with --frames or --camera-path, a pattern
+    std::vector<std::string> frames;  // render --frames SPEC...
+    std::string cameraPath;           // render --camera-path PATH.json
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 0;  // 0: the output format's default
@@ -38,6 +41,13 @@ struct SceneCommand {
 // The files come from `files` (scene_files.h): the disk, or bytes shared by MPI rank 0.
 Scene loadScene(const SceneCommand& command, const SceneFiles& files = SceneFiles(),
                 bool printSceneWarnings = true);
+
+// The command line's overrides of the scene's settings (--width, --spp, ...), checked.
+void applyOverrides(const SceneCommand& command, Scene& scene);
+
+// "raycast", or "raster interpolation=perspective": the renderer as the image's
+// metadata names it.
+std::string rendererSettings(const SceneCommand& command);
 
 // Prints "illum: warning: ..." for each of the scene's warnings.
 void printWarnings(const Scene& scene);

@@ -1,7 +1,8 @@
 #pragma once
 // Faults for the tests of distributed runs, set by ILLUM_TEST_FAULT=KIND@RANK: one rank
-// cannot read the shared scene (unreadable-scene), cannot build its BVH (no-bvh), is
-// killed (kill) after its first tile, or its render hangs there (stall). Unset: none.
+// cannot read the shared scene (unreadable-scene; with --frames too), cannot build its
+// BVH (no-bvh), is killed (kill) after its first tile, or its render hangs there (stall).
+// Unset: none.
 
 #include <string>
 

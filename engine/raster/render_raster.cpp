@@ -452,7 +452,7 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
 
 }  // namespace
 
-RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
+void checkRasterScene(const Scene& scene) {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         if (castsShadows(scene.lights[i], scene.settings.shadows)) {
             throw Error("lights[" + std::to_string(i) +
@@ -467,6 +467,10 @@ RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
                     "depend on each shaded point, and its tube is a curve); render it "
                     "with the ray-cast path");
     }
+}
+
+RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
+    checkRasterScene(scene);
     RenderResult result;
     result.image = Image(scene.camera.width, scene.camera.height);
     result.stats.width = scene.camera.width;

@@ -65,4 +65,8 @@ struct RasterOptions {
 // blend only) and scene.camera.
 RenderResult renderRaster(const Scene& scene, const RasterOptions& options = {});
 
+// Throws the Error renderRaster throws for a scene it does not draw (a light casting
+// shadows, a strip light), without rendering anything.
+void checkRasterScene(const Scene& scene);
+
 }  // namespace illum

@@ -294,6 +294,80 @@ check "unknown ILLUM_ISA explained" grep -q "ILLUM_ISA=sse42: unknown instructio
 ILLUM_ISA=sse42 "$illum" --isa sse4 render "$scene" -o "$work/sse42.png" --width 8 --height 8 -q
 check "--isa overrides a bad ILLUM_ISA" test $? -eq 0
 
+# Frames: --frames over a pattern and a list, --camera-path; each frame the same bytes as
+# its scene rendered alone. Bad input exits 1, with a message, before any frame is written.
+frames="$work/frames"
+mkdir -p "$frames/shots" "$frames/out" "$frames/hand" "$frames/none"
+case $illum in /*) illum_path=$illum ;; *) illum_path=$PWD/$illum ;; esac
+# A scene on one line, as a camera path's frames are written (compact JSON, the camera's
+# eye, lookAt, up and fovY as floats), so that a frame's scene can be written by hand:
+# scene_line EYE FOVY.
+scene_line() {
+    printf '{"camera":{"eye":[%s],"lookAt":[0.0,0.5,0.0],"width":96,"height":54,"up":[0.0,1.0,0.0],"fovY":%s},"ambient":0.3,"lights":[{"type":"point","position":[2,4,3]}],"materials":{"red":{"diffuse":[0.7,0.1,0.1],"specular":0.5,"shininess":20}},"objects":[{"type":"checkerboard","size":[8,8],"materials":["red","default"]},{"type":"sphere","center":[0,0.5,0],"radius":0.5,"material":"red"}]}\n' "$1" "$2"
+}
+scene_line "0.0,1.0,5.0" 45.0 > "$frames/shots/f01.json"
+scene_line "1.5,1.0,4.0" 45.0 > "$frames/shots/f02.json"
+scene_line "-2.0,2.0,4.0" 60.0 > "$frames/shots/f03.json"
+"$illum" render --frames "$frames/shots/f%02d.json:1..3" -o "$frames/out/p%d.png" --spp 4 \
+    2> "$frames/pattern.log"
+check "frames over a pattern exit 0" test $? -eq 0
+check "a line per frame" test "$(grep -c '^illum: frame [1-3]/3 -> .*/out/p[1-3].png, [0-9.]* ms$' "$frames/pattern.log")" -eq 3
+check "frames summary" grep -qE "^illum: 3 frames in [0-9.]+ s" "$frames/pattern.log"
+for n in 1 2 3; do
+    "$illum" render "$frames/shots/f0$n.json" -o "$frames/single$n.png" --spp 4 -q
+    check "pattern frame $n: the same bytes as its scene alone" cmp -s "$frames/single$n.png" "$frames/out/p$n.png"
+done
+"$illum" render --frames "$frames/shots/f03.json" "$frames/shots/f01.json" --spp 4 \
+    -o "$frames/out/l%03d.png" -q 2> "$frames/list.log"
+check "frames over a list exit 0" test $? -eq 0
+check "-q prints no frame lines" test ! -s "$frames/list.log"
+check "list frame 1: the first file" cmp -s "$frames/single3.png" "$frames/out/l001.png"
+check "list frame 2: the second file" cmp -s "$frames/single1.png" "$frames/out/l002.png"
+# A camera path of 3 frames: the middle one halfway between the keys, fovY from the
+# scene at the first key; each as its camera written by hand into the scene.
+scene_line "0.0,0.0,9.0" 40.0 > "$frames/scene.json"
+echo '{"frames": 3, "keys": [{"eye": [0, 1, 5], "lookAt": [0, 0.5, 0]},
+                             {"eye": [2, 1, 5], "lookAt": [0, 0.5, 0], "fovY": 50}]}' > "$frames/path.json"
+(cd "$frames" && "$illum_path" render scene.json --camera-path path.json -o out/c%d.png -q)
+check "camera path exits 0" test $? -eq 0
+n=1
+for camera in "0.0,1.0,5.0 40.0" "1.0,1.0,5.0 45.0" "2.0,1.0,5.0 50.0"; do
+    scene_line $camera > "$frames/hand/scene.json"
+    (cd "$frames/hand" && "$illum_path" render scene.json -o "../single-c$n.png" -q)
+    check "camera path frame $n: the same bytes as its camera written by hand" \
+        cmp -s "$frames/single-c$n.png" "$frames/out/c$n.png"
+    n=$((n + 1))
+done
+check "camera path frames differ" sh -c "! cmp -s '$frames/out/c1.png' '$frames/out/c2.png'"
+expect_refusal() {  # expect_refusal NAME TEXT ARGS...: exit 1, TEXT in the message, no file
+    local name=$1 text=$2; shift 2
+    "$illum" render "$@" 2> "$frames/refused.log"
+    check "$name exits 1" test $? -eq 1
+    check "$name explained" grep -qF -- "$text" "$frames/refused.log"
+    check "$name writes nothing" test -z "$(ls -A "$frames/none")"
+}
+shots="$frames/shots"
+expect_refusal "several frames to one file" "needs a %d or %0Nd for the frame number: 2 frames" \
+    --frames "$shots/f01.json" "$shots/f02.json" -o "$frames/none/x.png"
+expect_refusal "two frames to the same file" "frames 1 and 2 (of 3) would both write $frames/none/d1.png" \
+    --frames "$shots/f01.json" "$shots/f%02d.json:1..2" -o "$frames/none/d%d.png"
+expect_refusal "a scene and --frames" "give either a scene file or --frames, not both" \
+    "$shots/f01.json" --frames "$shots/f02.json" -o "$frames/none/x%d.png"
+expect_refusal "neither a scene nor --frames" "render: give a scene file, or --frames SPEC..." \
+    -o "$frames/none/x.png"
+expect_refusal "a pattern without its range" "has a frame number (%d) but no range" \
+    --frames "$shots/f%02d.json" -o "$frames/none/x%d.png"
+expect_refusal "--ids with frames" "--ids: not with --frames" \
+    --frames "$shots/f01.json" -o "$frames/none/x%d.png" --ids "$frames/none/ids.exr"
+expect_refusal "a bad frame among good ones" "negative_shininess.json: materials" \
+    --frames "$shots/f01.json" "$bad" -o "$frames/none/x%d.png"
+expect_refusal "a raster frame it cannot draw" "strip-soft-shadow.json: lights[0] is a strip light" \
+    --frames "$shots/f01.json" "$strips" -o "$frames/none/x%d.png" --renderer raster
+echo '{"frames": 3, "keys": [{"eye": [0, 1, 5], "lookAt": [0, 0.5, 0]},
+                             {"eye": [2, 1], "lookAt": [0, 0.5, 0]}]}' > "$frames/bad-path.json"
+expect_refusal "a bad camera path field" "bad-path.json: keys[1].eye: expected [x, y, z] of finite numbers, got [2,1]" \
+    "$frames/scene.json" --camera-path "$frames/bad-path.json" -o "$frames/none/x%d.png"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
@@ -306,7 +380,7 @@ for flag in --references --update --report --junit --fail --failpercent --hardfa
 done
 for flag in --width --height --spp --threads --shading --specular --transparency \
             --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
-            --output; do
+            --output --frames --camera-path; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 

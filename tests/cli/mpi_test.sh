@@ -68,6 +68,56 @@ check "sweep on 2 ranks: same rows but the times" \
     cmp -s <(rows "$work/sweep-1/sweep.csv") <(rows "$work/sweep-2/sweep.csv")
 check "sweep report says 2 ranks ran side by side" grep -q "Rendered by 2 MPI ranks side by side" "$work/sweep-2/sweep.md"
 
+# --- Frames over ranks: whole frames dealt one at a time, each the same bytes as the one
+# process's; the summary gives each rank's count. A bad frame is reported once.
+frames="$work/frames"
+mkdir -p "$frames/one" "$frames/none" "$frames/fault"
+for n in 1 2 3 4; do
+    cat > "$frames/f$n.json" <<JSON
+{"camera": {"eye": [$n, 1.5, 5], "lookAt": [0, 0.5, 0], "width": 96, "height": 54},
+ "ambient": 0.3, "lights": [{"type": "point", "position": [2, 4, 3]}],
+ "materials": {"glass": {"transparency": 0.8, "refractiveIndex": 1.5}},
+ "objects": [{"type": "checkerboard", "size": [8, 8], "materials": ["default", "glass"]},
+             {"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5, "material": "glass"}]}
+JSON
+done
+echo '{"frames": 3, "keys": [{"eye": [0, 1, 5], "lookAt": [0, 0.5, 0]},
+                             {"eye": [3, 2, 4], "lookAt": [0, 0.5, 0], "fovY": 60}]}' > "$frames/path.json"
+frame_specs=(--frames "$frames/f%d.json:1..4" "$frames/f2.json")
+"$illum" render "${frame_specs[@]}" -o "$frames/one/f%d.exr" -q
+"$illum" render "$frames/f1.json" --camera-path "$frames/path.json" -o "$frames/one/c%d.png" -q
+for np in 2 3; do
+    mkdir -p "$frames/$np"
+    mpi 120 $np "$illum" render "${frame_specs[@]}" -o "$frames/$np/f%d.exr" --threads 1 \
+        2> "$frames/$np.log"
+    check "frames on $np ranks exit 0" test $? -eq 0
+    for n in 1 2 3 4 5; do
+        check "frames on $np ranks: frame $n the same bytes" cmp -s "$frames/one/f$n.exr" "$frames/$np/f$n.exr"
+    done
+    check "frames on $np ranks: a line per frame, naming its rank" \
+        test "$(grep -c '^illum: frame [1-5]/5 -> .*, rank [0-9]$' "$frames/$np.log")" -eq 5
+    check "summary names $np ranks and their frames" \
+        grep -Eq "^illum: 5 frames in .*; $np ranks: [0-9]+(/[0-9]+){$((np - 1))} frames$" "$frames/$np.log"
+    mpi 120 $np "$illum" render "$frames/f1.json" --camera-path "$frames/path.json" \
+        -o "$frames/$np/c%d.png" -q
+    check "camera path on $np ranks exits 0" test $? -eq 0
+    for n in 1 2 3; do
+        check "camera path on $np ranks: frame $n the same bytes" cmp -s "$frames/one/c$n.png" "$frames/$np/c$n.png"
+    done
+done
+mpi 60 3 "$illum" render --frames "$frames/f1.json" "$source/tests/bad_scenes/negative_shininess.json" \
+    -o "$frames/none/x%d.png" > "$frames/bad.log" 2>&1
+check "a bad frame on 3 ranks: exits non-zero" test $? -ne 0
+check "a bad frame on 3 ranks: one message" test "$(errors "$frames/bad.log")" -eq 1
+check "a bad frame on 3 ranks: names the file and field" grep -q "negative_shininess.json.*shininess" "$frames/bad.log"
+check "a bad frame on 3 ranks: leaves no file" test -z "$(ls -A "$frames/none")"
+mpi 60 2 -x ILLUM_TEST_FAULT=unreadable-scene@1 "$illum" render "${frame_specs[@]}" \
+    -o "$frames/fault/x%d.png" > "$frames/unreadable.log" 2>&1
+check "frames, rank 1 cannot read: exits non-zero" test $? -ne 0
+check "frames, rank 1 cannot read: one message naming it" \
+    test "$(grep -c "^illum: error: rank 1: cannot read the frames' scenes" "$frames/unreadable.log")" -eq 1
+check "frames, rank 1 cannot read: at most one illum error" test "$(errors "$frames/unreadable.log")" -eq 1
+
 # --- Faults: non-zero within the bound, one message naming the rank, no output file.
 fault() {  # fault NAME FAULT EXPECTED_MESSAGE [ARGS...]
     local name=$1 kind=$2 expected=$3; shift 3
