@@ -303,7 +303,7 @@ def main(argv=None):
     parser.add_argument("--service", type=float, default=20e-6,
                         help="rank 0's seconds per request")
     parser.add_argument("--threads", type=int, default=2, help="per rank")
-    parser.add_argument("--in-hand", type=int, default=4,
+    parser.add_argument("--in-hand", type=int, default=8,
                         help="a rank holding half this x threads tiles or fewer asks "
                              "for the rest (engine/cluster/distributed_render.cpp)")
     parser.add_argument("--most", type=int, default=16,

@@ -144,7 +144,7 @@ RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& 
     int threads =
         options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
     // Tiles take milliseconds: one that takes the whole timeout means a hung render.
-    JobPlan plan{tiles, 16, 4 * std::max(threads, 1), link.timeoutSeconds(), "tiles"};
+    JobPlan plan{tiles, 16, 8 * std::max(threads, 1), link.timeoutSeconds(), "tiles"};
     auto start = std::chrono::steady_clock::now();
     JobRun run = runJobs(link, plan, work, [&](int job, std::string_view bytes) {
         if (!bytes.empty()) unpackTile(tileAt(width, height, job), bytes, gathered);

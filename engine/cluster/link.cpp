@@ -46,19 +46,20 @@ void Link::checkHeard(Clock::time_point now) const {
 
 std::optional<Message> Link::receive(std::chrono::microseconds wait) {
     auto start = Clock::now();
-    auto pause = std::chrono::microseconds(20);
     for (;;) {
         auto now = Clock::now();
         beat(now);
         while (std::optional<Message> message = transport_.poll()) {
             lastHeard_[size_t(message->from)] = Clock::now();
+            pause_ = kShortestPause;
             if (message->tag != int(Tag::Heartbeat)) return message;
         }
         checkHeard(now);
         if (now - start >= wait) return std::nullopt;
-        // Waiting costs a poll every millisecond at most: no core is spun.
-        std::this_thread::sleep_for(std::min(pause, wait));
-        pause = std::min(pause * 2, std::chrono::microseconds(1000));
+        // The pause between polls doubles while nothing comes, from call to call, up to
+        // a millisecond: a quiet link costs few wake-ups and no core is spun.
+        std::this_thread::sleep_for(std::min(pause_, wait));
+        pause_ = std::min(pause_ * 2, std::chrono::microseconds(1000));
     }
 }
 

@@ -61,8 +61,11 @@ class Link {
         return other != rank() && (rank() == 0 || other == 0);
     }
 
+    static constexpr std::chrono::microseconds kShortestPause{20};
+
     Transport& transport_;
     double timeout_;
+    std::chrono::microseconds pause_ = kShortestPause;
     std::vector<Clock::time_point> lastHeard_, lastSent_;
     std::vector<bool> released_;
 };
