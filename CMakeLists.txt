@@ -63,6 +63,9 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(ZLIB REQUIRED)
+# glTF 2.0 (engine/scene/gltf_file.cpp): Debian's libtinygltf-dev, its header only; the
+# one implementation file is compiled with the engine.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 # Distributed renders under mpirun (engine/cluster/, docs/scaling.md): on when Open MPI is
 # installed (libopenmpi-dev); without it everything else builds and runs alike.
 find_package(MPI COMPONENTS CXX QUIET)

@@ -4,9 +4,12 @@ file(GLOB_RECURSE ILLUM_ENGINE_SOURCES CONFIGURE_DEPENDS
 list(FILTER ILLUM_ENGINE_SOURCES EXCLUDE REGEX "/cluster/mpi/")
 
 add_library(illum STATIC ${ILLUM_ENGINE_SOURCES})
+# tinygltf's own code: its warnings are not ours.
+set_source_files_properties(scene/tinygltf_implementation.cpp PROPERTIES COMPILE_OPTIONS -w)
 add_library(illum::engine ALIAS illum)
 add_library(illum::illum ALIAS illum)
 target_include_directories(illum PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(illum SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Neither of the first two changes a result: no errno from sqrt, and no FP traps
 # assumed, so that the shading loops (shading/phong_lanes.cpp) can be if-converted and
 # vectorized. No contraction of a * b + c into an FMA: GCC does it by default in C++ where

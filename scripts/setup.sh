@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make binutils pkg-config
           libembree-dev libglm-dev libtbb-dev nlohmann-json3-dev libtinyobjloader-dev
-          libcli11-dev zlib1g-dev
+          libcli11-dev zlib1g-dev libtinygltf-dev  # command line; .obj.gz; glTF (its header)
           libpng-dev libopenexr-dev libtiff-dev libjpeg-dev  # engine/image, one per format
           libfreetype-dev libfontconfig-dev fonts-dejavu-core  # contact sheets' labels
           libopenimageio-dev openimageio-tools  # the tests' independent image reader

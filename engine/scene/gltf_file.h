@@ -1,0 +1,43 @@
+#pragma once
+// glTF 2.0 files (.gltf with its buffers, or .glb) through tinygltf: triangle meshes
+// placed by the node hierarchy, perspective cameras, KHR_lights_punctual lights, and
+// metallic-roughness materials with KHR_materials_ior, _transmission, _volume,
+// _specular and _emissive_strength, mapped onto the chapter's terms (gltf_mapping.h;
+// docs/scene-format.md, "glTF"). Every error is a SceneError naming the file and the
+// glTF JSON path ("nodes[3].mesh"). Every byte is read through `files`.
+
+#include <optional>
+#include <string>
+
+#include "engine/math/types.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
+
+namespace illum {
+
+// Whether `path` names a glTF file by its extension (.gltf, .glb; any case).
+bool isGltfPath(const std::string& path);
+
+// What a glTF file brought besides its meshes.
+struct GltfContents {
+    bool camera = false;  // the scene's camera is the file's
+    size_t lights = 0;    // lights added from KHR_lights_punctual
+};
+
+struct GltfSceneOptions {
+    // Which of the file's perspective cameras: "" the first, else its name or its index
+    // in `cameras` (as a decimal number).
+    std::string camera;
+};
+
+// The file's default scene (`scene`, else scenes[0]; with no scenes, every node that
+// is no other node's child) as a whole illum Scene: its meshes and materials, its lights
+// and, when it has one, its camera (placed by its node; image 640 wide and
+// 640 / aspectRatio high, or 640 x 480 without aspectRatio). Without a camera, the
+// scene's camera is the default CameraSettings with worldOrigin 0 and `contents->camera`
+// false: the caller frames one (quick_look.h). Ambient and background are black.
+Scene parseGltfScene(const std::string& path, const SceneFiles& files = SceneFiles(),
+                     const GltfSceneOptions& options = {},
+                     GltfContents* contents = nullptr);
+
+}  // namespace illum
