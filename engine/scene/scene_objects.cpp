@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/scene/detail/gltf_object.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/obj_file.h"
 
 namespace illum::detail {
@@ -143,6 +145,29 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
     scene.meshes.back().thin = common.thin;       // loadObjMesh adds one mesh
     checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
+}
+
+// A glTF file's default scene: its meshes (one per node), materials and, with
+// "lights": true, its lights; its cameras are not used.
+void readGltfObject(const Value& value, const SceneContext& context, Scene& scene) {
+    ObjectCommon common(value, context, {"file", "lights"});
+    Value file = common.object.require("file");
+    std::string name = readString(file);
+    if (!isGltfPath(name)) file.fail("expected a .gltf or .glb file, got '" + name + "'");
+    fs::path path =
+        fs::path(name).is_absolute() ? fs::path(name) : context.directory / name;
+    if (std::string problem = context.files.problem(path.string()); !problem.empty())
+        file.fail("cannot open glTF file '" + path.string() + "': " + problem);
+    bool lights = false;
+    if (auto v = common.object.find("lights")) lights = readBool(*v);
+    size_t meshesBefore = scene.meshes.size();
+    loadGltfObject({path.string(), fs::path(name).filename().string(), context.files},
+                   common.sceneFromObject, common.materialId, common.name, common.thin,
+                   lights, scene);
+    if (scene.meshes.size() == meshesBefore)
+        scene.warnings.push_back(value.path() + ": the glTF file '" + name +
+                                 "' has no triangles");
+    checkTriangleBudget(common.value, scene, 0);
 }
 
 struct SphereShape {
@@ -282,6 +307,7 @@ void readObject(const Value& value, const SceneContext& context, Scene& scene) {
     Reader reader =
         readChoice(value.member("type"), "object type",
                    {std::pair{std::string_view("mesh"), Reader(readMeshObject)},
+                    {"gltf", Reader(readGltfObject)},
                     {"sphere", Reader(readSphereObject)},
                     {"tessellatedSphere", Reader(readTessellatedSphereObject)},
                     {"quad", Reader(readQuadObject)},
