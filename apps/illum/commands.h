@@ -50,4 +50,11 @@ struct CheckCommand {
 CLI::App* addCheckCommand(CLI::App& app, CheckCommand& command);
 int runCheckCommand(CheckCommand command);
 
+// `illum export SCENE -o OUT.gltf` (export_command.cpp).
+struct ExportCommand {
+    std::string scenePath, outputPath;
+};
+CLI::App* addExportCommand(CLI::App& app, ExportCommand& command);
+int runExport(const ExportCommand& command);
+
 }  // namespace illum

@@ -69,11 +69,13 @@ int main(int argc, char** argv) {
     SceneCommand renderCommand, compareCommand, infoCommand;
     SweepCommand sweepCommand;
     CheckCommand checkCommand;
+    ExportCommand exportCommand;
     CLI::App* render = addRenderCommand(app, renderCommand);
     CLI::App* compare = addCompareCommand(app, compareCommand);
     CLI::App* info = addInfoCommand(app, infoCommand);
     CLI::App* sweep = addSweepCommand(app, sweepCommand);
     CLI::App* check = addCheckCommand(app, checkCommand);
+    CLI::App* exporter = addExportCommand(app, exportCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
         if (info->parsed()) return runInfo(infoCommand);
         if (sweep->parsed()) return runSweep(sweepCommand);
         if (check->parsed()) return runCheckCommand(checkCommand);
+        if (exporter->parsed()) return runExport(exportCommand);
     } catch (const std::exception& e) {
         if (speaks) std::cerr << "illum: error: " << e.what() << "\n";
         return 1;

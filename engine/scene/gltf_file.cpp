@@ -15,6 +15,8 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/detail/gltf_object.h"
+#include "engine/scene/detail/json_value.h"
+#include "engine/scene/detail/scene_sections.h"
 #include "engine/scene/detail/text.h"
 #include "engine/scene/detail/tinygltf.h"
 #include "engine/scene/gltf_mapping.h"
@@ -92,6 +94,30 @@ std::string tinygltfMessage(std::string text) {
     return text;
 }
 
+// The `illum` member of an object's extras (illum's own values, as `illum export` writes
+// them), read by the scene file's readers at `key` + ".extras.illum".
+class IllumExtras {
+  public:
+    IllumExtras(const std::string& extrasJson, std::string key, const std::string& file)
+        : key_(std::move(key) + ".extras.illum"), file_(file) {
+        if (extrasJson.empty()) return;
+        detail::Json extras = detail::Json::parse(extrasJson, nullptr, false);
+        if (extras.is_object() && extras.contains("illum")) json_ = extras["illum"];
+    }
+
+    bool present() const { return !json_.is_null(); }
+    detail::Value value() const { return {json_, key_, file_}; }
+    std::optional<detail::Value> find(const char* member) const {
+        if (!json_.is_object() || !json_.contains(member)) return std::nullopt;
+        return value().member(member);
+    }
+
+  private:
+    detail::Json json_;
+    std::string key_;
+    const std::string& file_;
+};
+
 // ---------------------------------------------------------------------------------------
 // the model
 
@@ -133,6 +159,19 @@ class GltfReader {
         const std::vector<NodeInstance>& instances, const std::string& selector) const;
     CameraSettings cameraSettings(size_t camera, const glm::dmat4& worldFromNode,
                                   glm::dvec3& eye) const;
+
+    // The file's extras.illum: ambient, background, render settings and fog.
+    void applySceneExtras(Scene& scene) const {
+        IllumExtras extras(model_.extras_json_string, "", path_);
+        if (!extras.present()) return;
+        detail::ObjectReader object(extras.value(),
+                                    {"ambient", "background", "render", "fog"});
+        if (auto v = object.find("ambient"))
+            scene.ambientIntensity = detail::readColor(*v);
+        if (auto v = object.find("background")) scene.background = detail::readColor(*v);
+        if (auto v = object.find("render")) scene.settings = detail::readRender(*v);
+        if (auto v = object.find("fog")) scene.fog = detail::readFog(*v);
+    }
 
     void addWarnings(Scene& scene) const {
         for (const std::string& warning : warnings_) scene.warnings.push_back(warning);
@@ -193,6 +232,7 @@ void GltfReader::load() {
     loader.SetFsCallbacks(
         {&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
     loader.SetImageLoader(&skipImage, nullptr);
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
     std::string error, warning;
     const std::string directory = fs::path(path_).parent_path().string();
     bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -704,6 +744,13 @@ bool hasTexture(const tinygltf::Material& m) {
 // clamped into them, as a viewer would.
 Material GltfReader::mapMaterial(size_t m) const {
     const tinygltf::Material& source = model_.materials[m];
+    IllumExtras extras(source.extras_json_string, index("materials", m), path_);
+    if (extras.present()) {
+        return detail::readMaterial(
+            extras.value(),
+            fileName_ + ":" +
+                (source.name.empty() ? index("materials", m) : source.name));
+    }
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     auto unit = [](double x) {
         return std::isfinite(x) ? float(std::clamp(x, 0.0, 1.0)) : 0.0f;
@@ -770,7 +817,8 @@ uint32_t GltfReader::materialId(int material, Scene& scene) {
     if (found != materialIds_.end()) return found->second;
     Material mapped;
     if (material < 0) {
-        mapped.name = fileName_ + ":default";  // illum's grey, not glTF's rough metal
+        if (!scene.materials.empty()) return materialIds_[material] = 0;  // the scene's
+        mapped.name = "default";  // illum's grey, not glTF's rough metal
     } else {
         mapped = mapMaterial(size_t(material));
         if (!warnedTextures_ && hasTexture(model_.materials[size_t(material)])) {
@@ -803,6 +851,8 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                                : !glTFName.empty() ? glTFName
                                                    : index("nodes", instance.node)));
         mesh.thin = thin;
+        IllumExtras extras(node.extras_json_string, index("nodes", instance.node), path_);
+        if (auto v = extras.find("thin"); v && !thin) mesh.thin = detail::readBool(*v);
         bool computeNormals = false;
         for (const MeshPart& part : parts) {
             triangles += part.triangles.size();
@@ -870,6 +920,13 @@ void GltfReader::addLights(const std::vector<NodeInstance>& instances,
             fail(key + ".color", "expected three finite numbers >= 0");
         }
         Color intensity = color * float(light.intensity);
+        IllumExtras extras(light.extras_json_string, key, path_);
+        std::optional<bool> castShadows;
+        if (auto v = extras.find("castShadows")) castShadows = detail::readBool(*v);
+        auto attenuation = [&](std::optional<double> range) {
+            if (auto v = extras.find("attenuation")) return detail::readAttenuation(*v);
+            return attenuationForRange(range);
+        };
         glm::dmat4 sceneFromNode = sceneFromFile * instance.worldFromNode;
         glm::dvec3 position(sceneFromNode * glm::dvec4(0.0, 0.0, 0.0, 1.0));
         glm::dvec3 axis = glm::dmat3(sceneFromNode) * glm::dvec3(0.0, 0.0, -1.0);
@@ -881,10 +938,10 @@ void GltfReader::addLights(const std::vector<NodeInstance>& instances,
         if (light.range > 0.0 && std::isfinite(light.range))
             range = light.range;  // not scaled by the node, as KHR_lights_punctual says
         if (light.type == "directional") {
-            scene.lights.push_back(DirectionalLight{intensity, direction, std::nullopt});
+            scene.lights.push_back(DirectionalLight{intensity, direction, castShadows});
         } else if (light.type == "point") {
-            scene.lights.push_back(PointLight{intensity, Vec3(position),
-                                              attenuationForRange(range), std::nullopt});
+            scene.lights.push_back(
+                PointLight{intensity, Vec3(position), attenuation(range), castShadows});
         } else if (light.type == "spot") {
             double inner = light.spot.innerConeAngle, outer = light.spot.outerConeAngle;
             constexpr double kHalfPi = 1.57079632679489661923;
@@ -900,7 +957,15 @@ void GltfReader::addLights(const std::vector<NodeInstance>& instances,
             spot.axis = direction;
             spot.cosCutoff = fit.cosCutoff;
             spot.angularExponent = fit.angularExponent;
-            spot.attenuation = attenuationForRange(range);
+            spot.attenuation = attenuation(range);
+            spot.castShadows = castShadows;
+            if (auto v = extras.find("cutoff")) {
+                constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+                spot.cosCutoff = float(std::cos(
+                    detail::readNumber(*v, detail::Interval{0.0, 180.0}) * kDegrees));
+            }
+            if (auto v = extras.find("exponent"))
+                spot.angularExponent = detail::readNumber(*v, detail::kNonNegative);
             scene.lights.push_back(spot);
         } else {
             fail(key + ".type",
@@ -967,6 +1032,11 @@ CameraSettings GltfReader::cameraSettings(size_t c, const glm::dmat4& worldFromN
         camera.height = std::max(1, int(std::lround(kDefaultWidth / aspect)));
         if (camera.height > kMaxImageSide) camera.height = kMaxImageSide;
     }
+    IllumExtras extras(model_.cameras[c].extras_json_string, index("cameras", c), path_);
+    if (auto v = extras.find("width"))
+        camera.width = detail::readInteger(*v, 1, kMaxImageSide);
+    if (auto v = extras.find("height"))
+        camera.height = detail::readInteger(*v, 1, kMaxImageSide);
     eye = glm::dvec3(worldFromNode * glm::dvec4(0.0, 0.0, 0.0, 1.0));
     glm::dvec3 forward = glm::dmat3(worldFromNode) * glm::dvec3(0.0, 0.0, -1.0);
     glm::dvec3 up = glm::dmat3(worldFromNode) * glm::dvec3(0.0, 1.0, 0.0);
@@ -996,6 +1066,8 @@ Scene parseGltfScene(const std::string& path, const SceneFiles& files,
     std::vector<NodeInstance> instances = reader.instances();
     Scene scene;
     scene.sourcePath = path;
+    scene.materials = {Material{"default"}};  // as a scene file's materials[0]
+    reader.applySceneExtras(scene);
     GltfContents found;
     if (auto camera = reader.camera(instances, options.camera)) {
         scene.camera =

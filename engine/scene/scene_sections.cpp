@@ -109,8 +109,6 @@ Fog readFog(const Value& value) {
 // ---------------------------------------------------------------------------------------
 // lights (Lecture 07 §II)
 
-namespace {
-
 // Lecture 07 §II.D: f_rad(d) = 1 / (a0 + a1 d + a2 d^2).
 Attenuation readAttenuation(const Value& value) {
     const Json& json = value.json();
@@ -123,6 +121,8 @@ Attenuation readAttenuation(const Value& value) {
     Vec3 a = toVec3(json);
     return Attenuation{a.x, a.y, a.z};
 }
+
+namespace {
 
 Color readIntensity(const ObjectReader& object) {
     auto intensity = object.find("intensity");
@@ -339,8 +339,6 @@ void readLights(const Value& value, const fs::path& directory, const SceneFiles&
 // ---------------------------------------------------------------------------------------
 // materials (Lecture 07 §IV-V)
 
-namespace {
-
 Material readMaterial(const Value& value, const std::string& name) {
     ObjectReader object(value, {"ambient", "diffuse", "specular", "shininess", "emission",
                                 "specularForm", "transparency", "refractiveIndex",
@@ -368,8 +366,6 @@ Material readMaterial(const Value& value, const std::string& name) {
     if (auto v = object.find("fresnel")) material.fresnel = readNamed<FresnelMode>(*v);
     return material;
 }
-
-}  // namespace
 
 std::vector<Material> readMaterials(const std::optional<Value>& value) {
     std::vector<Material> materials{Material{"default"}};

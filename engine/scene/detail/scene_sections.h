@@ -25,5 +25,8 @@ void readLights(const Value& value, const std::filesystem::path& directory,
                 std::vector<Light>& lights, std::vector<StripLight>& strips);
 // materials[0] is the built-in "default"; a file's "default" replaces its values.
 std::vector<Material> readMaterials(const std::optional<Value>& value);
+// One entry of "materials", named `name`; one light's "attenuation".
+Material readMaterial(const Value& value, const std::string& name);
+Attenuation readAttenuation(const Value& value);
 
 }  // namespace illum::detail

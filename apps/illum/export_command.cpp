@@ -1,0 +1,59 @@
+// `illum export SCENE -o OUT.gltf`: the scene as one self-contained glTF 2.0 file.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/illum/commands.h"
+#include "engine/core/error.h"
+#include "engine/scene/gltf_export.h"
+
+namespace illum {
+
+CLI::App* addExportCommand(CLI::App& app, ExportCommand& command) {
+    CLI::App* exporter = app.add_subcommand(
+        "export",
+        "Write a scene as one self-contained glTF 2.0 file (.gltf, its buffer embedded): "
+        "meshes, camera, lights and materials, and illum's own values in extras.illum so "
+        "that `illum render OUT.gltf` renders it as the scene renders "
+        "(docs/scene-format.md, glTF)");
+    exporter->add_option("scene", command.scenePath, "Scene file (JSON), .obj or .gltf")
+        ->required();
+    exporter->add_option("-o,--output", command.outputPath, "Output .gltf file")
+        ->required();
+    return exporter;
+}
+
+int runExport(const ExportCommand& command) {
+    if (std::filesystem::path(command.outputPath).extension() != ".gltf")
+        throw Error(command.outputPath + ": expected a .gltf output file");
+    SceneCommand sceneCommand;
+    sceneCommand.scenePath = command.scenePath;
+    Scene scene = loadScene(sceneCommand);
+    GltfExport exported = exportGltf(scene);
+    for (const std::string& warning : exported.warnings)
+        std::cerr << "illum: warning: " << warning << "\n";
+    // Written beside the output, then renamed: never a truncated file.
+    std::string temporary = command.outputPath + ".part";
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out << exported.text;
+        out.close();
+        if (!out) {
+            std::remove(temporary.c_str());
+            throw Error(command.outputPath + ": cannot write the file");
+        }
+    }
+    if (std::rename(temporary.c_str(), command.outputPath.c_str()) != 0) {
+        std::remove(temporary.c_str());
+        throw Error(command.outputPath + ": cannot write the file");
+    }
+    std::fprintf(stderr, "illum: %zu meshes, %zu lights, %zu materials -> %s\n",
+                 scene.meshes.size() + scene.spheres.size(), scene.lights.size(),
+                 scene.materials.size(), command.outputPath.c_str());
+    return 0;
+}
+
+}  // namespace illum

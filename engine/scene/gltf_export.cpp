@@ -1,0 +1,336 @@
+#include "engine/scene/gltf_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/quaternion.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+
+#include "engine/core/overloaded.h"
+#include "engine/scene/gltf_mapping.h"
+#include "engine/scene/settings.h"
+
+namespace illum {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kFloat = 5126, kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+std::string base64(const std::string& bytes) {
+    static const char* kDigits =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string text;
+    text.reserve((bytes.size() + 2) / 3 * 4);
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        uint32_t chunk = uint32_t(uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) chunk |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size()) chunk |= uint32_t(uint8_t(bytes[i + 2]));
+        text += kDigits[(chunk >> 18) & 63];
+        text += kDigits[(chunk >> 12) & 63];
+        text += i + 1 < bytes.size() ? kDigits[(chunk >> 6) & 63] : '=';
+        text += i + 2 < bytes.size() ? kDigits[chunk & 63] : '=';
+    }
+    return text;
+}
+
+Json array(Vec3 v) { return Json::array({v.x, v.y, v.z}); }
+Json array(glm::dvec3 v) { return Json::array({v.x, v.y, v.z}); }
+
+// The rotation that turns -z onto `forward` and +y towards `up`, as glTF's [x, y, z, w].
+Json rotationLookingAlong(glm::dvec3 forward, glm::dvec3 up) {
+    glm::dvec3 back = -glm::normalize(forward);
+    if (glm::length(glm::cross(up, back)) < 1e-9) {
+        up = std::abs(back.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    }
+    glm::dvec3 right = glm::normalize(glm::cross(up, back));
+    glm::dvec3 trueUp = glm::cross(back, right);
+    glm::dquat q = glm::quat_cast(glm::dmat3(right, trueUp, back));
+    q = glm::normalize(q);
+    return Json::array({q.x, q.y, q.z, q.w});
+}
+
+// The material as a scene file's "materials" entry writes it.
+Json illumMaterial(const Material& m) {
+    Json json = {{"ambient", array(m.ambient)},
+                 {"diffuse", array(m.diffuse)},
+                 {"specular", array(m.specular)},
+                 {"shininess", m.shininess},
+                 {"emission", array(m.emission)},
+                 {"specularForm", name(m.specularForm)},
+                 {"transparency", m.transparency},
+                 {"refractiveIndex", m.refractiveIndex},
+                 {"transmissionFilter", array(m.transmissionFilter)},
+                 {"reflectance", array(m.reflectance)},
+                 {"fresnel", name(m.fresnel)}};
+    if (m.thin) json["thin"] = *m.thin;
+    return json;
+}
+
+// The inverse of the import mapping, for other glTF readers; illum reads extras.illum.
+Json gltfMaterial(const Material& m) {
+    constexpr float kDielectricF0 = 0.04f;  // ior 1.5
+    float shininess = std::max(m.shininess, 1.0f);
+    Json material = {{"name", m.name},
+                     {"pbrMetallicRoughness",
+                      {{"baseColorFactor", {m.diffuse.r, m.diffuse.g, m.diffuse.b, 1.0f}},
+                       {"metallicFactor", 0.0f},
+                       {"roughnessFactor", roughnessFromShininess(shininess)}}}};
+    Json extensions = Json::object();
+    extensions["KHR_materials_specular"] = {
+        {"specularColorFactor", array(m.specular / kDielectricF0)}};
+    float brightest = std::max({m.emission.r, m.emission.g, m.emission.b});
+    if (brightest > 0.0f) {
+        float strength = std::max(brightest, 1.0f);
+        material["emissiveFactor"] = array(m.emission / strength);
+        if (strength > 1.0f)
+            extensions["KHR_materials_emissive_strength"] = {
+                {"emissiveStrength", strength}};
+    }
+    if (m.transparency > 0.0f) {
+        extensions["KHR_materials_transmission"] = {
+            {"transmissionFactor", m.transparency}};
+        if (m.refractiveIndex >= 1.0f)
+            extensions["KHR_materials_ior"] = {{"ior", m.refractiveIndex}};
+    }
+    material["extensions"] = extensions;
+    material["extras"] = {{"illum", illumMaterial(m)}};
+    return material;
+}
+
+Json illumAttenuation(const Attenuation& a) { return Json::array({a.a0, a.a1, a.a2}); }
+
+// Colour and intensity as KHR_lights_punctual writes them: the colour's largest
+// component becomes the intensity.
+void setIntensity(Json& light, Color intensity) {
+    float largest = std::max({intensity.r, intensity.g, intensity.b});
+    light["color"] = array(largest > 0.0f ? intensity / largest : Color(1.0f));
+    light["intensity"] = largest;
+}
+
+class Writer {
+  public:
+    explicit Writer(const Scene& scene) : scene_(scene) {}
+
+    // Appends `data` (4-byte aligned) as a buffer view; returns its index.
+    size_t addView(const void* data, size_t bytes, int target) {
+        size_t offset = buffer_.size();
+        buffer_.append(static_cast<const char*>(data), bytes);
+        buffer_.resize((buffer_.size() + 3) / 4 * 4, '\0');
+        views_.push_back({{"buffer", 0},
+                          {"byteOffset", offset},
+                          {"byteLength", bytes},
+                          {"target", target}});
+        return views_.size() - 1;
+    }
+
+    size_t addVec3Accessor(const std::vector<Vec3>& values, bool bounds) {
+        size_t view = addView(values.data(), values.size() * sizeof(Vec3), kArrayBuffer);
+        Json accessor = {{"bufferView", view},
+                         {"componentType", kFloat},
+                         {"count", values.size()},
+                         {"type", "VEC3"}};
+        if (bounds && !values.empty()) {
+            Vec3 low = values[0], high = values[0];
+            for (Vec3 v : values) low = glm::min(low, v), high = glm::max(high, v);
+            accessor["min"] = array(low);
+            accessor["max"] = array(high);
+        }
+        accessors_.push_back(accessor);
+        return accessors_.size() - 1;
+    }
+
+    size_t addIndexAccessor(const std::vector<uint32_t>& indices) {
+        size_t view = addView(indices.data(), indices.size() * 4, kElementArrayBuffer);
+        accessors_.push_back({{"bufferView", view},
+                              {"componentType", kUnsignedInt},
+                              {"count", indices.size()},
+                              {"type", "SCALAR"}});
+        return accessors_.size() - 1;
+    }
+
+    // One glTF mesh, a primitive per material it uses, placed at the world origin.
+    void addMesh(const TriangleMesh& mesh) {
+        size_t positions = addVec3Accessor(mesh.positions, true);
+        size_t normals = addVec3Accessor(mesh.normals, false);
+        std::map<uint32_t, std::vector<uint32_t>> byMaterial;
+        for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+            std::vector<uint32_t>& indices = byMaterial[mesh.materialIds[t]];
+            for (int corner = 0; corner < 3; ++corner)
+                indices.push_back(mesh.triangles[t][corner]);
+        }
+        Json primitives = Json::array();
+        for (const auto& [material, indices] : byMaterial) {
+            primitives.push_back(
+                {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}},
+                 {"indices", addIndexAccessor(indices)},
+                 {"material", material},
+                 {"mode", 4}});
+        }
+        meshes_.push_back({{"name", mesh.name}, {"primitives", primitives}});
+        Json node = {{"name", mesh.name}, {"mesh", meshes_.size() - 1}};
+        if (mesh.thin) node["extras"] = {{"illum", {{"thin", *mesh.thin}}}};
+        addNode(node);
+    }
+
+    void addNode(Json node) {
+        // Scene space is world space less the eye: every node puts it back.
+        if (!node.contains("translation"))
+            node["translation"] = array(scene_.worldOrigin);
+        nodes_.push_back(std::move(node));
+    }
+
+    void addLight(const Light& light) {
+        Json gltf, illum = Json::object();
+        Json node = Json::object();
+        std::visit(
+            Overloaded{[&](const PointLight& point) {
+                           gltf["type"] = "point";
+                           setIntensity(gltf, point.intensity);
+                           illum["attenuation"] = illumAttenuation(point.attenuation);
+                           if (point.castShadows)
+                               illum["castShadows"] = *point.castShadows;
+                           node["translation"] =
+                               array(scene_.worldOrigin + glm::dvec3(point.position));
+                       },
+                       [&](const DirectionalLight& directional) {
+                           gltf["type"] = "directional";
+                           setIntensity(gltf, directional.intensity);
+                           if (directional.castShadows)
+                               illum["castShadows"] = *directional.castShadows;
+                           node["rotation"] = rotationLookingAlong(
+                               glm::dvec3(directional.direction), glm::dvec3(0, 1, 0));
+                       },
+                       [&](const SpotLight& spot) {
+                           gltf["type"] = "spot";
+                           setIntensity(gltf, spot.intensity);
+                           double outer =
+                               std::acos(std::clamp(double(spot.cosCutoff), 0.0, 1.0));
+                           gltf["spot"] = {{"innerConeAngle", 0.0},
+                                           {"outerConeAngle", std::max(outer, 1e-6)}};
+                           illum["attenuation"] = illumAttenuation(spot.attenuation);
+                           illum["cutoff"] =
+                               std::acos(std::clamp(double(spot.cosCutoff), -1.0, 1.0)) *
+                               180.0 / 3.14159265358979323846;
+                           illum["exponent"] = spot.angularExponent;
+                           if (spot.castShadows) illum["castShadows"] = *spot.castShadows;
+                           node["translation"] =
+                               array(scene_.worldOrigin + glm::dvec3(spot.position));
+                           node["rotation"] = rotationLookingAlong(glm::dvec3(spot.axis),
+                                                                   glm::dvec3(0, 1, 0));
+                       }},
+            light);
+        gltf["extras"] = {{"illum", illum}};
+        lights_.push_back(gltf);
+        node["extensions"] = {{"KHR_lights_punctual", {{"light", lights_.size() - 1}}}};
+        addNode(node);
+    }
+
+    void addCamera() {
+        const CameraSettings& camera = scene_.camera;
+        constexpr double kPi = 3.14159265358979323846;
+        cameras_.push_back(
+            {{"type", "perspective"},
+             {"perspective",
+              {{"yfov", camera.fovYDegrees * kPi / 180.0},
+               {"aspectRatio", double(camera.width) / camera.height},
+               {"znear", 1e-3}}},
+             {"extras",
+              {{"illum", {{"width", camera.width}, {"height", camera.height}}}}}});
+        Json node = {{"name", "camera"}, {"camera", 0}};
+        node["translation"] = array(scene_.worldOrigin + glm::dvec3(camera.eye));
+        node["rotation"] = rotationLookingAlong(glm::dvec3(camera.lookAt - camera.eye),
+                                                glm::dvec3(camera.up));
+        addNode(node);
+    }
+
+    Json finish(const Json& extras) const {
+        Json scene = {{"nodes", Json::array()}};
+        for (size_t i = 0; i < nodes_.size(); ++i) scene["nodes"].push_back(i);
+        Json materials = Json::array();
+        for (const Material& m : scene_.materials) materials.push_back(gltfMaterial(m));
+        Json root = {
+            {"asset", {{"version", "2.0"}, {"generator", "illum export"}}},
+            {"extensionsUsed",
+             {"KHR_lights_punctual", "KHR_materials_specular",
+              "KHR_materials_emissive_strength", "KHR_materials_transmission",
+              "KHR_materials_ior"}},
+            {"scene", 0},
+            {"scenes", {scene}},
+            {"nodes", nodes_},
+            {"cameras", cameras_},
+            {"meshes", meshes_},
+            {"materials", materials},
+            {"accessors", accessors_},
+            {"bufferViews", views_},
+            {"buffers",
+             {{{"byteLength", buffer_.size()},
+               {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}}},
+            {"extensions", {{"KHR_lights_punctual", {{"lights", lights_}}}}},
+            {"extras", {{"illum", extras}}}};
+        return root;
+    }
+
+  private:
+    const Scene& scene_;
+    std::string buffer_;
+    Json views_ = Json::array(), accessors_ = Json::array(), meshes_ = Json::array(),
+         nodes_ = Json::array(), cameras_ = Json::array(), lights_ = Json::array();
+};
+
+// What the scene file's "render" and "fog" say, and the ambient light and background.
+Json sceneExtras(const Scene& scene) {
+    const RenderSettings& s = scene.settings;
+    Json render = {{"spp", s.samplesPerPixel},
+                   {"shading", name(s.shading)},
+                   {"transparency", name(s.transparency)},
+                   {"maxDepth", s.maxDepth},
+                   {"bvh", name(s.bvh)},
+                   {"shadows", s.shadows},
+                   {"adcBailout", s.adcBailout}};
+    if (s.overrideSpecular) render["specular"] = name(s.specular);
+    if (s.fresnel) render["fresnel"] = name(*s.fresnel);
+    Json extras = {{"ambient", array(scene.ambientIntensity)},
+                   {"background", array(scene.background)},
+                   {"render", render}};
+    if (scene.fog.enabled()) {
+        extras["fog"] = {{"density", scene.fog.density},
+                         {"color", array(scene.fog.color)},
+                         {"background", scene.fog.background}};
+    }
+    return extras;
+}
+
+}  // namespace
+
+GltfExport exportGltf(const Scene& scene, int sphereSegments) {
+    GltfExport result;
+    Writer writer(scene);
+    writer.addCamera();
+    for (const TriangleMesh& mesh : scene.meshes) writer.addMesh(mesh);
+    for (const AnalyticSphere& sphere : scene.spheres) {
+        TriangleMesh mesh = tessellateSphere(sphere.center, sphere.radius, sphereSegments,
+                                             sphere.materialId);
+        mesh.name = sphere.name;
+        mesh.thin = sphere.thin;
+        writer.addMesh(mesh);
+    }
+    if (!scene.spheres.empty()) {
+        result.warnings.push_back(std::to_string(scene.spheres.size()) +
+                                  " analytic spheres written as UV spheres of " +
+                                  std::to_string(sphereSegments) + " segments");
+    }
+    for (const Light& light : scene.lights) writer.addLight(light);
+    if (!scene.strips.empty()) {
+        result.warnings.push_back(std::to_string(scene.strips.size()) +
+                                  " strip lights left out: glTF has no such light");
+    }
+    result.text = writer.finish(sceneExtras(scene)).dump(1) + "\n";
+    return result;
+}
+
+}  // namespace illum

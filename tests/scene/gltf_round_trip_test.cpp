@@ -1,0 +1,117 @@
+// A scene file to glTF (illum export) and back (the glTF importer): the same scene, and
+// the same image within the last bits of the camera's rotation.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <variant>
+
+#include "engine/raycast/render_raycast.h"
+#include "engine/scene/gltf_export.h"
+#include "engine/scene/gltf_file.h"
+#include "engine/scene/scene_file.h"
+#include "tests/test_support.h"
+
+namespace illum {
+namespace {
+
+Scene roundTrip(const Scene& scene, const std::string& name) {
+    GltfExport exported = exportGltf(scene);
+    std::string path = testing::freshOutputPath(name);
+    std::ofstream(path, std::ios::binary) << exported.text;
+    GltfContents contents;
+    Scene back = parseGltfScene(path, SceneFiles(), {}, &contents);
+    EXPECT_TRUE(contents.camera);
+    EXPECT_EQ(contents.lights, scene.lights.size());
+    return back;
+}
+
+// The largest difference of any channel of any pixel, and the mean one.
+std::pair<float, double> difference(const Image& a, const Image& b) {
+    float largest = 0.0f;
+    double sum = 0.0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            Color d = glm::abs(a.at(x, y) - b.at(x, y));
+            largest = std::max({largest, d.r, d.g, d.b});
+            sum += d.r + d.g + d.b;
+        }
+    }
+    return {largest, sum / (3.0 * a.width() * a.height())};
+}
+
+class GltfRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GltfRoundTrip, RendersAsTheSceneFile) {
+    Scene scene =
+        parseSceneFile(testing::sourcePath(std::string("scenes/") + GetParam()));
+    scene.camera.width = 160;
+    scene.camera.height = 120;
+    Scene back = roundTrip(scene, std::string(GetParam()) + ".gltf");
+
+    EXPECT_EQ(back.triangleCount(), scene.triangleCount());
+    EXPECT_EQ(back.camera.width, scene.camera.width);
+    EXPECT_EQ(back.camera.height, scene.camera.height);
+    EXPECT_FLOAT_EQ(back.camera.fovYDegrees, scene.camera.fovYDegrees);
+    EXPECT_EQ(back.ambientIntensity, scene.ambientIntensity);
+    EXPECT_EQ(back.settings.maxDepth, scene.settings.maxDepth);
+    EXPECT_EQ(back.fog.density, scene.fog.density);
+    EXPECT_NEAR(glm::distance(back.worldOrigin, scene.worldOrigin), 0.0, 1e-12);
+    ASSERT_EQ(back.lights.size(), scene.lights.size());
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        EXPECT_EQ(back.lights[i].index(), scene.lights[i].index()) << "light " << i;
+
+    RenderOptions options;
+    Image original = renderRaycast(scene, options).image;
+    Image imported = renderRaycast(back, options).image;
+    auto [largest, mean] = difference(original, imported);
+    // The camera's rotation goes through a quaternion in double and the normals are
+    // renormalized: a last bit here and there (measured: 0, 0 and 1.4e-6 at most).
+    std::printf("%s: largest difference %g, mean %g\n", GetParam(), largest, mean);
+    EXPECT_LT(largest, 1e-4f);
+    EXPECT_LT(mean, 1e-7);
+}
+
+// Glass boxes refracting (closed media), quads, a directional and a point light; an OBJ
+// mesh with its MTL; water in a Cornell box. Scenes with analytic spheres are left out:
+// the export makes them UV spheres.
+INSTANTIATE_TEST_SUITE_P(Scenes, GltfRoundTrip,
+                         ::testing::Values("glass-slab.json", "cornell-box.json",
+                                           "cornell-water.json"));
+
+TEST(GltfRoundTrip, KeepsEveryMaterialAndLightValue) {
+    Scene scene = parseSceneFile(testing::sourcePath("scenes/default.json"));
+    Scene back = roundTrip(scene, "default.gltf");
+    // The importer adds materials as primitives use them, after its own default.
+    for (const Material& original : scene.materials) {
+        auto found = std::find_if(
+            back.materials.begin(), back.materials.end(),
+            [&](const Material& m) { return m.name.ends_with(":" + original.name); });
+        if (found == back.materials.end()) continue;  // no primitive uses it
+        EXPECT_EQ(found->diffuse, original.diffuse) << original.name;
+        EXPECT_EQ(found->ambient, original.ambient) << original.name;
+        EXPECT_EQ(found->specular, original.specular) << original.name;
+        EXPECT_EQ(found->shininess, original.shininess) << original.name;
+        EXPECT_EQ(found->transparency, original.transparency) << original.name;
+        EXPECT_EQ(found->refractiveIndex, original.refractiveIndex) << original.name;
+        EXPECT_EQ(found->specularForm, original.specularForm) << original.name;
+        EXPECT_EQ(found->reflectance, original.reflectance) << original.name;
+    }
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        if (auto* spot = std::get_if<SpotLight>(&scene.lights[i])) {
+            const auto& other = std::get<SpotLight>(back.lights[i]);
+            EXPECT_NEAR(other.cosCutoff, spot->cosCutoff, 1e-6f);
+            EXPECT_EQ(other.angularExponent, spot->angularExponent);
+            EXPECT_EQ(other.attenuation.a2, spot->attenuation.a2);
+            EXPECT_LT(glm::distance(other.axis, spot->axis), 1e-6f);
+            EXPECT_LT(glm::distance(other.position, spot->position), 1e-5f);
+            EXPECT_LT(glm::distance(other.intensity, spot->intensity), 1e-6f);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace illum
