@@ -60,19 +60,28 @@ double gltfSpotFalloff(double angle, double innerConeAngle, double outerConeAngl
 }
 
 SpotConeFit fitSpotCone(double innerConeAngle, double outerConeAngle) {
+    // The chapter's curve: (cos a)^a_e within theta_e, 0 beyond.
+    auto chapter = [](double angle, double cutoff, double exponent) {
+        return angle <= cutoff ? std::pow(std::cos(angle), exponent) : 0.0;
+    };
     // The squared difference integrated over the cone's solid angle (sin a da), by the
-    // midpoint rule in the angle.
-    constexpr int kSteps = 512;
-    auto difference = [&](double exponent, double angle) {
-        return std::pow(std::cos(angle), exponent) -
+    // midpoint rule in the angle, over [0, inner] and over [inner, outer] apart: glTF's
+    // falloff lies in the second, however narrow.
+    constexpr int kSteps = 64;
+    auto difference = [&](double angle, double cutoff, double exponent) {
+        return chapter(angle, cutoff, exponent) -
                gltfSpotFalloff(angle, innerConeAngle, outerConeAngle);
     };
-    auto error = [&](double exponent) {
+    auto error = [&](double cutoff, double exponent) {
         double sum = 0.0;
-        for (int i = 0; i < kSteps; ++i) {
-            double angle = (i + 0.5) * outerConeAngle / kSteps;
-            double e = difference(exponent, angle);
-            sum += e * e * std::sin(angle);
+        for (auto [from, to] : {std::pair{0.0, innerConeAngle},
+                                std::pair{innerConeAngle, outerConeAngle}}) {
+            double step = (to - from) / kSteps;
+            for (int i = 0; i < kSteps && step > 0.0; ++i) {
+                double angle = from + (i + 0.5) * step;
+                double e = difference(angle, cutoff, exponent);
+                sum += e * e * std::sin(angle) * step;
+            }
         }
         return sum;
     };
@@ -80,15 +89,26 @@ SpotConeFit fitSpotCone(double innerConeAngle, double outerConeAngle) {
     // the cone: far narrower than any glTF cone.
     double cosTwentieth = std::cos(outerConeAngle / 20.0);
     double largest = cosTwentieth < 1.0 ? std::log(1e-4) / std::log(cosTwentieth) : 1e6;
-    double exponent = minimize(error, 0.0, std::min(largest, 1e6));
+    largest = std::min(largest, 1e6);
+    auto bestExponent = [&](double cutoff) {
+        return minimize([&](double e) { return error(cutoff, e); }, 0.0, largest, 50);
+    };
+    // theta_e between the inner and the outer angle, a_e for each.
+    double cutoff = minimize([&](double c) { return error(c, bestExponent(c)); },
+                             innerConeAngle, outerConeAngle, 40);
+    double exponent = bestExponent(cutoff);
     SpotConeFit fit;
-    fit.cosCutoff = float(std::cos(outerConeAngle));
+    fit.cosCutoff = float(std::cos(cutoff));
     fit.angularExponent = float(exponent);
-    for (int i = 0; i <= 4 * kSteps; ++i) {
-        double angle = i * outerConeAngle / (4 * kSteps);
-        fit.largestDifference =
-            std::max(fit.largestDifference, float(std::abs(difference(exponent, angle))));
-    }
+    // The largest difference: on a fine grid, and on both sides of theta_e's edge.
+    auto consider = [&](double angle) {
+        angle = std::clamp(angle, 0.0, outerConeAngle);
+        fit.largestDifference = std::max(
+            fit.largestDifference, float(std::abs(difference(angle, cutoff, exponent))));
+    };
+    for (int i = 0; i <= 16 * kSteps; ++i) consider(i * outerConeAngle / (16 * kSteps));
+    consider(cutoff);
+    consider(std::nextafter(cutoff, outerConeAngle + 1.0));
     return fit;
 }
 
