@@ -15,7 +15,7 @@ namespace illum {
 CLI::App* addExportCommand(CLI::App& app, ExportCommand& command) {
     CLI::App* exporter = app.add_subcommand(
         "export",
-        "Write a scene as one self-contained glTF 2.0 file (.gltf, its buffer embedded): "
+        "Write a scene as one self-contained glTF 2.0 file (.gltf or .glb): "
         "meshes, camera, lights and materials, and illum's own values in extras.illum so "
         "that `illum render OUT.gltf` renders it as the scene renders "
         "(docs/scene-format.md, glTF)");
@@ -27,19 +27,22 @@ CLI::App* addExportCommand(CLI::App& app, ExportCommand& command) {
 }
 
 int runExport(const ExportCommand& command) {
-    if (std::filesystem::path(command.outputPath).extension() != ".gltf")
-        throw Error(command.outputPath + ": expected a .gltf output file");
+    std::string extension =
+        std::filesystem::path(command.outputPath).extension().string();
+    if (extension != ".gltf" && extension != ".glb")
+        throw Error(command.outputPath + ": expected a .gltf or .glb output file");
     SceneCommand sceneCommand;
     sceneCommand.scenePath = command.scenePath;
     Scene scene = loadScene(sceneCommand);
-    GltfExport exported = exportGltf(scene);
+    GltfExport exported = exportGltf(
+        scene, extension == ".glb" ? GltfContainer::Binary : GltfContainer::Text);
     for (const std::string& warning : exported.warnings)
         std::cerr << "illum: warning: " << warning << "\n";
     // Written beside the output, then renamed: never a truncated file.
     std::string temporary = command.outputPath + ".part";
     {
         std::ofstream out(temporary, std::ios::binary);
-        out << exported.text;
+        out << exported.bytes;
         out.close();
         if (!out) {
             std::remove(temporary.c_str());

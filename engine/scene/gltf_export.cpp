@@ -248,7 +248,10 @@ class Writer {
         addNode(node);
     }
 
-    Json finish(const Json& extras) const {
+    // The binary chunk's bytes (the .glb container), padded to 4 bytes.
+    const std::string& buffer() const { return buffer_; }
+
+    Json finish(const Json& extras, GltfContainer container) const {
         Json scene = {{"nodes", Json::array()}};
         for (size_t i = 0; i < nodes_.size(); ++i) scene["nodes"].push_back(i);
         Json materials = Json::array();
@@ -305,9 +308,29 @@ Json sceneExtras(const Scene& scene) {
     return extras;
 }
 
+void appendWord(std::string& bytes, uint32_t word) {
+    for (int i = 0; i < 4; ++i) bytes += char((word >> (8 * i)) & 0xff);  // little-endian
+}
+
+// glTF's binary container: a 12-byte header, then the JSON chunk (padded with spaces)
+// and the BIN chunk (padded with zeros), each with its length and type.
+std::string glb(std::string json, const std::string& binary) {
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    std::string bytes = "glTF";
+    appendWord(bytes, 2);
+    appendWord(bytes, uint32_t(12 + 8 + json.size() + 8 + binary.size()));
+    appendWord(bytes, uint32_t(json.size()));
+    bytes += "JSON";
+    bytes += json;
+    appendWord(bytes, uint32_t(binary.size()));
+    bytes += std::string("BIN\0", 4);
+    bytes += binary;
+    return bytes;
+}
+
 }  // namespace
 
-GltfExport exportGltf(const Scene& scene, int sphereSegments) {
+GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSegments) {
     GltfExport result;
     Writer writer(scene);
     writer.addCamera();
@@ -329,7 +352,9 @@ GltfExport exportGltf(const Scene& scene, int sphereSegments) {
         result.warnings.push_back(std::to_string(scene.strips.size()) +
                                   " strip lights left out: glTF has no such light");
     }
-    result.text = writer.finish(sceneExtras(scene)).dump(1) + "\n";
+    Json root = writer.finish(sceneExtras(scene), container);
+    result.bytes = container == GltfContainer::Text ? root.dump(1) + "\n"
+                                                    : glb(root.dump(), writer.buffer());
     return result;
 }
 

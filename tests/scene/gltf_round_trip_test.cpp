@@ -19,9 +19,10 @@ namespace illum {
 namespace {
 
 Scene roundTrip(const Scene& scene, const std::string& name) {
-    GltfExport exported = exportGltf(scene);
+    GltfExport exported = exportGltf(
+        scene, name.ends_with(".glb") ? GltfContainer::Binary : GltfContainer::Text);
     std::string path = testing::freshOutputPath(name);
-    std::ofstream(path, std::ios::binary) << exported.text;
+    std::ofstream(path, std::ios::binary) << exported.bytes;
     GltfContents contents;
     Scene back = parseGltfScene(path, SceneFiles(), {}, &contents);
     EXPECT_TRUE(contents.camera);
@@ -50,7 +51,14 @@ TEST_P(GltfRoundTrip, RendersAsTheSceneFile) {
         parseSceneFile(testing::sourcePath(std::string("scenes/") + GetParam()));
     scene.camera.width = 160;
     scene.camera.height = 120;
+    // The .gltf, its buffer in base64, and the .glb must read back alike.
     Scene back = roundTrip(scene, std::string(GetParam()) + ".gltf");
+    Scene binary = roundTrip(scene, std::string(GetParam()) + ".glb");
+    ASSERT_EQ(binary.meshes.size(), back.meshes.size());
+    for (size_t i = 0; i < back.meshes.size(); ++i) {
+        EXPECT_EQ(binary.meshes[i].positions, back.meshes[i].positions);
+        EXPECT_EQ(binary.meshes[i].normals, back.meshes[i].normals);
+    }
 
     EXPECT_EQ(back.triangleCount(), scene.triangleCount());
     EXPECT_EQ(back.camera.width, scene.camera.width);
