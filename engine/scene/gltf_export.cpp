@@ -256,25 +256,26 @@ class Writer {
         for (size_t i = 0; i < nodes_.size(); ++i) scene["nodes"].push_back(i);
         Json materials = Json::array();
         for (const Material& m : scene_.materials) materials.push_back(gltfMaterial(m));
-        Json root = {
-            {"asset", {{"version", "2.0"}, {"generator", "illum export"}}},
-            {"extensionsUsed",
-             {"KHR_lights_punctual", "KHR_materials_specular",
-              "KHR_materials_emissive_strength", "KHR_materials_transmission",
-              "KHR_materials_ior"}},
-            {"scene", 0},
-            {"scenes", {scene}},
-            {"nodes", nodes_},
-            {"cameras", cameras_},
-            {"meshes", meshes_},
-            {"materials", materials},
-            {"accessors", accessors_},
-            {"bufferViews", views_},
-            {"buffers",
-             {{{"byteLength", buffer_.size()},
-               {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}}},
-            {"extensions", {{"KHR_lights_punctual", {{"lights", lights_}}}}},
-            {"extras", {{"illum", extras}}}};
+        Json root = {{"asset", {{"version", "2.0"}, {"generator", "illum export"}}},
+                     {"extensionsUsed",
+                      {"KHR_lights_punctual", "KHR_materials_specular",
+                       "KHR_materials_emissive_strength", "KHR_materials_transmission",
+                       "KHR_materials_ior"}},
+                     {"scene", 0},
+                     {"scenes", {scene}},
+                     {"nodes", nodes_},
+                     {"cameras", cameras_},
+                     {"meshes", meshes_},
+                     {"materials", materials},
+                     {"accessors", accessors_},
+                     {"bufferViews", views_},
+                     {"buffers", {{{"byteLength", buffer_.size()}}}},
+                     {"extensions", {{"KHR_lights_punctual", {{"lights", lights_}}}}},
+                     {"extras", {{"illum", extras}}}};
+        if (container == GltfContainer::Text) {
+            root["buffers"][0]["uri"] =
+                "data:application/octet-stream;base64," + base64(buffer_);
+        }
         return root;
     }
 
