@@ -65,6 +65,26 @@ void unpackTile(const Tile& tile, std::string_view bytes, RenderResult& result) 
         throw ClusterError("a tile's bytes do not fit the image");
 }
 
+// Rank 0's own tile, from its render into the gathered image: row by row, no bytes.
+template <typename T>
+void copyTileRows(const Tile& tile, int width, const T* from, T* to) {
+    for (int y = tile.y0; y < tile.y1; ++y) {
+        size_t start = size_t(y) * size_t(width) + size_t(tile.x0);
+        std::copy(from + start, from + start + size_t(tile.x1 - tile.x0), to + start);
+    }
+}
+
+void copyTile(const Tile& tile, const RenderResult& from, RenderResult& to) {
+    int width = from.image.width();
+    copyTileRows(tile, width, &from.image.at(0, 0), &to.image.at(0, 0));
+    if (!to.diagnostics.empty())
+        copyTileRows(tile, width, from.diagnostics.data(), to.diagnostics.data());
+    if (!to.primitiveIds.empty()) {
+        copyTileRows(tile, width, from.primitiveIds.data(), to.primitiveIds.data());
+        copyTileRows(tile, width, from.depth.data(), to.depth.data());
+    }
+}
+
 // A rank's tiles, as its JobQueue deals them. Other ranks hand in each tile's pixels;
 // rank 0 copies its own into the gathered image at once.
 class DealtTiles : public TileSource {
@@ -76,7 +96,7 @@ class DealtTiles : public TileSource {
 
     void finished(const Tile& tile, const RenderResult& result) override {
         if (gathered_) {
-            unpackTile(tile, packTile(tile, result), *gathered_);
+            copyTile(tile, result, *gathered_);
             queue_.finish(tile.index, {});
         } else {
             queue_.finish(tile.index, packTile(tile, result));

@@ -42,7 +42,6 @@ class Link {
     int rank() const { return transport_.rank(); }
     int size() const { return transport_.size(); }
     double timeoutSeconds() const { return timeout_; }
-    Transport& transport() { return transport_; }
 
     void send(int to, Tag tag, std::string bytes = {});
 

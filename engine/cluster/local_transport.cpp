@@ -20,7 +20,6 @@ class LocalNetwork::Endpoint : public Transport {
         box.pop_front();
         return message;
     }
-    bool sent() override { return true; }
     [[noreturn]] void abort(int exitCode) override {
         throw ClusterError("aborted with exit code " + std::to_string(exitCode));
     }

@@ -26,8 +26,6 @@ class Transport {
     virtual void send(int to, int tag, std::string bytes) = 0;
     // A message that has arrived for this rank, if any; never waits.
     virtual std::optional<Message> poll() = 0;
-    // Whether every message this rank sent has left it (its buffers may be reused).
-    virtual bool sent() = 0;
     // Ends the whole run at once, every rank, with `exitCode` (MPI_Abort).
     [[noreturn]] virtual void abort(int exitCode) = 0;
 };

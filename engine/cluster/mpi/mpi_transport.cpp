@@ -57,7 +57,14 @@ class MpiTransport : public Transport {
         return message;
     }
 
-    bool sent() override {
+    [[noreturn]] void abort(int exitCode) override {
+        MPI_Abort(MPI_COMM_WORLD, exitCode);
+        std::_Exit(exitCode);
+    }
+
+  private:
+    // Whether every message this rank sent has left it, forgetting those that have.
+    bool sent() {
         for (auto it = pending_.begin(); it != pending_.end();) {
             int done = 0;
             MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
@@ -66,12 +73,6 @@ class MpiTransport : public Transport {
         return pending_.empty();
     }
 
-    [[noreturn]] void abort(int exitCode) override {
-        MPI_Abort(MPI_COMM_WORLD, exitCode);
-        std::_Exit(exitCode);
-    }
-
-  private:
     struct Pending {
         std::string bytes;
         MPI_Request request;
