@@ -212,6 +212,7 @@ class GltfReader {
     std::map<int, uint32_t> materialIds_;  // glTF material (-1: default) -> scene's
     mutable std::vector<std::string> warnings_;
     bool warnedTextures_ = false;
+    bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
 };
 
 void GltfReader::load() {
@@ -251,6 +252,8 @@ void GltfReader::load() {
     }
     if (!warning.empty()) warn(tinygltfMessage(warning));
     checkExtensions();
+    for (const std::string& name : model_.extensionsUsed)
+        quantized_ = quantized_ || name == "KHR_mesh_quantization";
     checkBufferViews();
     checkNodes();
 }
@@ -260,7 +263,7 @@ const std::set<std::string>& supportedExtensions() {
         "KHR_lights_punctual",        "KHR_materials_ior",
         "KHR_materials_transmission", "KHR_materials_volume",
         "KHR_materials_specular",     "KHR_materials_emissive_strength",
-        "KHR_texture_transform",      "KHR_materials_pbrSpecularGlossiness_ignored"};
+        "KHR_texture_transform",      "KHR_mesh_quantization"};
     return kSupported;
 }
 
@@ -272,7 +275,7 @@ void GltfReader::checkExtensions() const {
                  "the file requires " + name +
                      ", which illum does not read (it reads KHR_lights_punctual, "
                      "KHR_materials_ior, _transmission, _volume, _specular and "
-                     "_emissive_strength)");
+                     "_emissive_strength, and KHR_mesh_quantization)");
         }
     }
 }
@@ -551,19 +554,59 @@ GltfReader::AccessorView GltfReader::accessor(
     return view;
 }
 
+// One component: a float, or with KHR_mesh_quantization an integer, normalized (to
+// [-1, 1] or [0, 1], as glTF says) when the accessor says so.
+float readComponent(const unsigned char* p, int componentType, bool normalized) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            int8_t v;
+            std::memcpy(&v, p, 1);
+            return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalized ? float(*p) / 255.0f : float(*p);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? float(v) / 65535.0f : float(v);
+        }
+        default: {
+            float v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+    }
+}
+
 std::vector<Vec3> GltfReader::readVec3(int a, const std::string& use) const {
+    const bool quantized = quantized_;
     AccessorView view =
-        accessor(a, use, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+        quantized
+            ? accessor(
+                  a, use, {TINYGLTF_TYPE_VEC3},
+                  {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT})
+            : accessor(a, use, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT});
     std::vector<Vec3> values(view.count, Vec3(0.0f));
     if (!view.data) return values;
+    const bool normalized = model_.accessors[size_t(a)].normalized;
+    const size_t size = componentSize(view.componentType);
     for (size_t i = 0; i < view.count; ++i) {
-        float xyz[3];
-        std::memcpy(xyz, view.data + i * view.stride, sizeof xyz);
-        if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+        const unsigned char* element = view.data + i * view.stride;
+        Vec3 v(readComponent(element, view.componentType, normalized),
+               readComponent(element + size, view.componentType, normalized),
+               readComponent(element + 2 * size, view.componentType, normalized));
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
             fail(index("accessors", size_t(a)),
                  "element " + std::to_string(i) + " is not finite (" + use + ")");
         }
-        values[i] = Vec3(xyz[0], xyz[1], xyz[2]);
+        values[i] = v;
     }
     return values;
 }
