@@ -35,6 +35,8 @@ constexpr uintmax_t kMaxGltfBytes = uintmax_t(2) << 30;  // 2 GiB, each file
 // All the triangles of one glTF file, instances counted: as the scene file's limit.
 constexpr uint64_t kMaxGltfTriangles = uint64_t(1) << 25;
 constexpr int kDefaultWidth = 640;
+// An accessor without a bufferView holds zeros: its count is bounded by no buffer.
+constexpr size_t kMaxZeroElements = size_t(1) << 25;
 
 std::string index(const char* array, size_t i) {
     return std::string(array) + "[" + std::to_string(i) + "]";
@@ -43,12 +45,21 @@ std::string index(const char* array, size_t i) {
 // ---------------------------------------------------------------------------------------
 // reading the files through SceneFiles
 
+// The files tinygltf asks for, and the first it could not have with the reason.
 struct FileAccess {
     const SceneFiles& files;
+    std::string missing, problem;
+
+    void note(const std::string& path, const std::string& why) {
+        if (missing.empty()) missing = path, problem = why;
+    }
 };
 
 bool fileExists(const std::string& path, void* user) {
-    return static_cast<FileAccess*>(user)->files.problem(path).empty();
+    auto* access = static_cast<FileAccess*>(user);
+    std::string problem = access->files.problem(path);
+    if (!problem.empty()) access->note(path, problem);
+    return problem.empty();
 }
 
 std::string expandFilePath(const std::string& path, void*) { return path; }
@@ -62,6 +73,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* error,
     std::optional<FileBytes> bytes;
     if (problem.empty()) bytes = files.read(path, problem);
     if (!bytes) {
+        static_cast<FileAccess*>(user)->note(path, problem);
         if (error) *error += "cannot read '" + path + "': " + problem + "\n";
         return false;
     }
@@ -185,6 +197,8 @@ class GltfReader {
         warnings_.push_back(fileName_ + ": " + message);
     }
 
+    void failMissingFile(const std::string& bytes, bool binary,
+                         const FileAccess& access) const;
     void checkExtensions() const;
     void checkBufferViews() const;
     void checkNodes();
@@ -214,6 +228,31 @@ class GltfReader {
     bool warnedTextures_ = false;
     bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
 };
+
+// A buffer's file that could not be read, named at the buffer whose uri it is.
+void GltfReader::failMissingFile(const std::string& bytes, bool binary,
+                                 const FileAccess& access) const {
+    std::string key = "buffers";
+    if (!binary) {
+        detail::Json json = detail::Json::parse(bytes, nullptr, false);
+        const std::string directory = fs::path(path_).parent_path().string();
+        if (json.is_object() && json.contains("buffers") && json["buffers"].is_array()) {
+            for (size_t i = 0; i < json["buffers"].size(); ++i) {
+                const detail::Json& buffer = json["buffers"][i];
+                if (!buffer.is_object() || !buffer.contains("uri") ||
+                    !buffer["uri"].is_string())
+                    continue;
+                std::string uri = buffer["uri"].get<std::string>();
+                if (access.missing == uri ||
+                    access.missing == (fs::path(directory) / uri).string()) {
+                    key = index("buffers", i) + ".uri";
+                    break;
+                }
+            }
+        }
+    }
+    fail(key, "cannot read '" + access.missing + "': " + access.problem);
+}
 
 void GltfReader::load() {
     if (std::string problem = files_.problem(path_); !problem.empty())
@@ -246,6 +285,7 @@ void GltfReader::load() {
                          : loader.LoadASCIIFromString(
                                &model_, &error, &warning, bytes.data(),
                                static_cast<unsigned int>(bytes.size()), directory);
+    if (!loaded && !access.missing.empty()) failMissingFile(bytes, binary, access);
     if (!loaded) {
         fail("", std::string(binary ? "not a valid .glb: " : "not a valid glTF file: ") +
                      tinygltfMessage(error.empty() ? warning : error));
@@ -512,7 +552,14 @@ GltfReader::AccessorView GltfReader::accessor(
     const size_t element =
         componentSize(accessor.componentType) * componentCount(accessor.type);
     view.stride = element;
-    if (accessor.bufferView < 0) return view;  // all zeros, as glTF says
+    if (accessor.bufferView < 0) {  // all zeros, as glTF says, but not without end
+        if (view.count > kMaxZeroElements) {
+            fail(key + ".count", std::to_string(view.count) +
+                                     " elements without a bufferView; at most " +
+                                     std::to_string(kMaxZeroElements) + " are read");
+        }
+        return view;
+    }
     if (size_t(accessor.bufferView) >= model_.bufferViews.size()) {
         fail(key + ".bufferView", "expected an index into bufferViews (" +
                                       std::to_string(model_.bufferViews.size()) +
@@ -722,6 +769,11 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
         } else {
             for (size_t i = 1; i + 1 < corners.size(); ++i)
                 add(corners[0], corners[i], corners[i + 1]);
+        }
+        if (part.triangles.size() > kMaxGltfTriangles) {
+            fail(key, std::to_string(part.triangles.size()) +
+                          " triangles; a scene holds at most " +
+                          std::to_string(kMaxGltfTriangles));
         }
         if (primitive.material >= 0 &&
             size_t(primitive.material) >= model_.materials.size()) {
