@@ -17,7 +17,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
 
 add_executable(illum_tests ${ILLUM_TEST_SOURCES} test_main.cpp)
 target_link_libraries(illum_tests PRIVATE illum::engine illum::tools GTest::gtest
-    OpenImageIO::OpenImageIO illum_warnings)
+    OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json illum_warnings)
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ILLUM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -48,6 +48,13 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
     # tests/tools/check_report_test.cpp reads its JUnit XML back with junit_check.py.
     target_compile_definitions(illum_tests PRIVATE ILLUM_PYTHON3="${Python3_EXECUTABLE}")
+endif()
+# The glTF importer's test files (tests/data/gltf) and the gltf fuzzer's seeds
+# (tests/fuzz/corpus/gltf) are what tests/tools/make_gltf.py writes, byte for byte.
+if(Python3_Interpreter_FOUND)
+    add_test(NAME gltf_data_reproducible
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_gltf.py --check
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/gltf)
 endif()
 # bench/mpi_model.py's closed forms: equal tiles scale by P, one expensive tile caps the
 # speed-up, an empty broadcast costs its tree levels' latency (docs/scaling.md).
