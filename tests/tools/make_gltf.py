@@ -450,6 +450,27 @@ def indices_of(component):
     return make
 
 
+def interleaved():
+    # Positions and normals interleaved in one bufferView (byteStride 24), the quad's
+    # normals -z this time (its indices turned round to face -z).
+    doc = Doc()
+    data = b"".join(struct.pack("<6f", *(p + (0.0, 0.0, -1.0))) for p in QUAD)
+    view = doc.view(data, ARRAY_BUFFER, stride=24)
+    stored = [struct.unpack("<3f", struct.pack("<3f", *p)) for p in QUAD]
+    position = doc.add("accessors", {
+        "bufferView": view, "componentType": FLOAT, "count": 4, "type": "VEC3",
+        "min": [min(p[i] for p in stored) for i in range(3)],
+        "max": [max(p[i] for p in stored) for i in range(3)]})
+    normal = doc.add("accessors", {"bufferView": view, "byteOffset": 12,
+                                   "componentType": FLOAT, "count": 4, "type": "VEC3"})
+    indices = doc.indices([0, 2, 1, 0, 3, 2])
+    doc.add("meshes", {"primitives": [{"attributes": {"POSITION": position,
+                                                      "NORMAL": normal},
+                                       "indices": indices}]})
+    doc.scene([doc.node(mesh=0)])
+    return doc, "bin"
+
+
 def no_scenes():
     # No "scenes": every node that is no other node's child is drawn. nodes[1] (a child
     # of nodes[0], moved by (0, 0, 1) more) and nodes[0] at x = 3 each hold the quad.
@@ -489,6 +510,7 @@ GOOD = {
     "indices_u16": indices_of(USHORT),
     "indices_u32": indices_of(UINT),
     "no_scenes": no_scenes,
+    "interleaved": interleaved,
 }
 
 
@@ -680,6 +702,29 @@ def bad_scene_index():
     return doc, "embedded", "scene", "scene 2 of 1"
 
 
+def bad_shared_child():
+    # nodes[0] and nodes[1], both roots, each list nodes[2] as their child.
+    doc = Doc()
+    doc.mesh(QUAD, QUAD_INDICES, QUAD_NORMALS)
+    doc.node(children=[2])
+    doc.node(children=[2])
+    doc.node(mesh=0)
+    doc.scene([0, 1])
+    return doc, "embedded", "nodes[1].children", "nodes[2] has two parents"
+
+
+def bad_dag_explosion():
+    # 40 nodes, each listing the next twice: 2^40 paths to the quad if it were a tree.
+    doc = Doc()
+    doc.mesh(QUAD, QUAD_INDICES, QUAD_NORMALS)
+    depth = 40
+    for i in range(depth):
+        doc.node(children=[i + 1, i + 1])
+    doc.node(mesh=0)
+    doc.scene([0])
+    return doc, "embedded", "nodes[0].children", "nodes[1] listed twice, and so on 40 deep"
+
+
 BAD = {
     "accessor_past_bufferview.gltf": bad_accessor_past_view,
     "bufferview_past_buffer.gltf": bad_view_past_buffer,
@@ -708,6 +753,94 @@ BAD = {
     "float_indices.gltf": bad_index_float,
     "stride_too_small.gltf": bad_stride_too_small,
     "json_syntax.gltf": bad_json_syntax,
+    "node_shared_child.gltf": bad_shared_child,
+    "node_dag_explosion.gltf": bad_dag_explosion,
+}
+
+
+# Seeds for the fuzzer alone: input the importer may accept or refuse, but must survive.
+
+
+def seed_sparse():
+    # A sparse POSITION accessor: vertex 2 moved to (0.5, 0.75, 0).
+    doc = plain_quad()
+    indices = doc.view(struct.pack("<H", 2) + b"\0\0")
+    values = doc.view(struct.pack("<3f", 0.5, 0.75, 0.0))
+    doc.gltf["accessors"][0]["sparse"] = {
+        "count": 1, "indices": {"bufferView": indices, "componentType": USHORT},
+        "values": {"bufferView": values}}
+    doc.gltf["accessors"][0]["max"][1] = 0.75
+    return doc
+
+
+def seed_no_buffer_view():
+    # An accessor without a bufferView: all zeros, by the spec.
+    doc = plain_quad()
+    del doc.gltf["accessors"][1]["bufferView"]
+    return doc
+
+
+def seed_png_texture():
+    # A baseColorTexture whose image is a 1x1 PNG in a data URI.
+    import zlib
+    def chunk(kind, body):
+        return (struct.pack(">I", len(body)) + kind + body +
+                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
+    png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0))
+           + chunk(b"IDAT", zlib.compress(b"\0\xff\x80\x00", 9)) + chunk(b"IEND", b""))
+    doc = quad_doc(material("textured"))
+    doc.gltf["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
+    doc.gltf["textures"] = [{"source": 0, "sampler": 0}]
+    doc.gltf["samplers"] = [{"magFilter": 9729}]
+    doc.gltf["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()}]
+    return doc
+
+
+def seed_negative_indices():
+    doc = plain_quad()
+    doc.gltf["nodes"][0]["mesh"] = -2
+    doc.gltf["nodes"].append({"camera": -3, "children": [-1]})
+    doc.gltf["scenes"][0]["nodes"].append(1)
+    return doc
+
+
+def seed_offset_overflow():
+    doc = plain_quad()
+    doc.gltf["accessors"][0]["byteOffset"] = (1 << 64) - 4
+    doc.gltf["bufferViews"][1]["byteOffset"] = (1 << 63)
+    doc.gltf["accessors"][2]["count"] = (1 << 62) + 1
+    return doc
+
+
+def seed_deep_chain():
+    # 100 nodes, each the next one's parent, the quad at the end.
+    doc = Doc()
+    doc.mesh(QUAD, QUAD_INDICES, QUAD_NORMALS)
+    for i in range(100):
+        doc.node(children=[i + 1], translation=[0.001, 0.0, 0.0])
+    doc.node(mesh=0)
+    doc.scene([0])
+    return doc
+
+
+def seed_deep_extras():
+    # "extras" nested 400 arrays deep (tinygltf copies extras recursively).
+    doc = plain_quad()
+    value = []
+    for _ in range(400):
+        value = [value]
+    doc.gltf["nodes"][0]["extras"] = value
+    return doc
+
+
+SEEDS = {
+    "seed_sparse.gltf": seed_sparse,
+    "seed_no_buffer_view.gltf": seed_no_buffer_view,
+    "seed_png_texture.gltf": seed_png_texture,
+    "seed_negative_indices.gltf": seed_negative_indices,
+    "seed_offset_overflow.gltf": seed_offset_overflow,
+    "seed_deep_chain.gltf": seed_deep_chain,
+    "seed_deep_extras.gltf": seed_deep_extras,
 }
 
 
@@ -720,8 +853,9 @@ MODEL_BIN = (b"".join(struct.pack("<3f", *p) for p in QUAD) +
              struct.pack("<6H", *QUAD_INDICES))
 
 
-def json_text(gltf):
-    return (json.dumps(gltf, indent=1, allow_nan=False) + "\n").encode()
+def json_text(gltf, compact=False):
+    layout = {"separators": (",", ":")} if compact else {"indent": 1}
+    return (json.dumps(gltf, allow_nan=False, **layout) + "\n").encode()
 
 
 def with_buffer(doc, uri):
@@ -746,7 +880,7 @@ def to_glb(doc):
     return struct.pack("<4sII", b"glTF", 2, 12 + len(body)) + body
 
 
-def outputs(name, doc, form):
+def outputs(name, doc, form, compact=False):
     """The files (name -> bytes) for the data directory and for the corpus."""
     if form == "raw":
         return {name: doc}, {name: doc}
@@ -754,7 +888,7 @@ def outputs(name, doc, form):
     if form == "glb":
         data = to_glb(doc)
         return {stem + ".glb": data}, {stem + ".glb": data}
-    embedded = json_text(with_buffer(doc, data_uri(doc.bin)))
+    embedded = json_text(with_buffer(doc, data_uri(doc.bin)), compact)
     corpus = {stem + ".gltf": embedded}
     if form == "embedded":
         return {stem + ".gltf": embedded}, corpus
@@ -780,6 +914,8 @@ def all_files():
         corpus.update({"bad_" + k: v for k, v in seeds.items()})
         manifest[name] = {"path": path, "defect": defect}
     data["bad/manifest.json"] = (json.dumps(manifest, indent=1) + "\n").encode()
+    for name, make in SEEDS.items():
+        corpus.update(outputs(name, make(), "embedded", compact=True)[1])
     # Seeds that name the fuzzer's fixed model.bin.
     doc = plain_quad()
     doc.bin = bytearray(MODEL_BIN)
