@@ -397,15 +397,47 @@ def material_thin():
         ["KHR_materials_ior", "KHR_materials_transmission"]), "bin"
 
 
-def material_textured():
-    # A baseColorTexture whose image does not exist: textures are ignored, with one
-    # warning.
-    doc = quad_doc(material("textured", base=(0.7, 0.7, 0.7, 1.0),
-                            roughness=0.5))
+def tiny_png():
+    """A 1x1 RGB PNG."""
+    import zlib
+
+    def chunk(kind, body):
+        return (struct.pack(">I", len(body)) + kind + body +
+                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
+    header = struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
+            chunk(b"IDAT", zlib.compress(b"\0\xff\x80\x00", 9)) + chunk(b"IEND", b""))
+
+
+def texture_doc(name, image):
+    """The quad with a baseColorTexture whose image is `image`: "missing" (a uri that
+    does not exist), "data_uri" (a PNG in a data URI) or "buffer_view" (a PNG in the
+    buffer, as .glb files keep them)."""
+    doc = quad_doc(material(name, base=(0.7, 0.7, 0.7, 1.0), roughness=0.5))
     doc.gltf["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
     doc.gltf["textures"] = [{"source": 0}]
-    doc.gltf["images"] = [{"uri": "no_such_texture.png"}]
-    return doc, "bin"
+    if image == "missing":
+        doc.gltf["images"] = [{"uri": "no_such_texture.png"}]
+    elif image == "data_uri":
+        doc.gltf["images"] = [{"uri": "data:image/png;base64," +
+                               base64.b64encode(tiny_png()).decode()}]
+    else:
+        doc.gltf["images"] = [{"bufferView": doc.view(tiny_png()), "mimeType": "image/png"}]
+    return doc
+
+
+def material_textured():
+    # Textures are ignored, with one warning: an image by a uri that does not exist, a
+    # PNG in a data URI, a PNG in the .glb's buffer.
+    return texture_doc("textured", "missing"), "bin"
+
+
+def material_texture_data_uri():
+    return texture_doc("textured", "data_uri"), "embedded"
+
+
+def material_texture_glb():
+    return texture_doc("textured", "buffer_view"), "glb"
 
 
 def strip():
@@ -503,6 +535,8 @@ GOOD = {
     "material_glass": material_glass,
     "material_thin": material_thin,
     "material_textured": material_textured,
+    "material_texture_data_uri": material_texture_data_uri,
+    "material_texture_glb": material_texture_glb,
     "strip": strip,
     "fan": fan,
     "triangles_unindexed": triangles_unindexed,
@@ -781,18 +815,10 @@ def seed_no_buffer_view():
 
 
 def seed_png_texture():
-    # A baseColorTexture whose image is a 1x1 PNG in a data URI.
-    import zlib
-    def chunk(kind, body):
-        return (struct.pack(">I", len(body)) + kind + body +
-                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
-    png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0))
-           + chunk(b"IDAT", zlib.compress(b"\0\xff\x80\x00", 9)) + chunk(b"IEND", b""))
-    doc = quad_doc(material("textured"))
-    doc.gltf["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
-    doc.gltf["textures"] = [{"source": 0, "sampler": 0}]
+    # A baseColorTexture whose image is a 1x1 PNG in a data URI, with a sampler.
+    doc = texture_doc("png", "data_uri")
+    doc.gltf["textures"][0]["sampler"] = 0
     doc.gltf["samplers"] = [{"magFilter": 9729}]
-    doc.gltf["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()}]
     return doc
 
 
