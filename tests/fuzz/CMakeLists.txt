@@ -3,7 +3,10 @@
 # is instrumented too; these executables add libFuzzer's main (-fsanitize=fuzzer).
 # Run one: build-fuzz/tests/fuzz/scene_fuzzer -max_total_time=60 CORPUS_DIR
 # (.ci/run does this over a copy of tests/fuzz/corpus/*).
-foreach(fuzzer scene_fuzzer obj_fuzzer)
+# scene_fuzzer: scene text (parseSceneText); obj_fuzzer: OBJ and MTL (loadObjMesh);
+# gltf_fuzzer: a .gltf or .glb (parseGltfScene) with a fixed model.bin beside it, its
+# seeds written by tests/tools/make_gltf.py.
+foreach(fuzzer scene_fuzzer obj_fuzzer gltf_fuzzer)
     add_executable(${fuzzer} ${fuzzer}.cpp)
     target_link_libraries(${fuzzer} PRIVATE illum::engine nlohmann_json::nlohmann_json
                           ZLIB::ZLIB illum_warnings)
