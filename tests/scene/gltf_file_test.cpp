@@ -235,17 +235,25 @@ TEST(GltfFile, CubeWithNormals) {
     }
 }
 
-TEST(GltfFile, CubeWithoutNormalsGetsComputedOnes) {
+TEST(GltfFile, CubeWithoutNormalsGetsFlatOnes) {
+    // glTF: without NORMAL, flat normals; every triangle's corners get its own.
     Scene scene = load("cube_no_normals.gltf");
     ASSERT_EQ(scene.meshes.size(), 1u);
     const TriangleMesh& mesh = scene.meshes[0];
     EXPECT_EQ(mesh.triangles.size(), 12u);
     expectUnitNormals(scene);
-    // Computed from the outward-wound faces: every corner's normal points outward, into
-    // its own octant.
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        Vec3 n = mesh.normals[i], p = world(scene, mesh.positions[i]);
-        for (int axis = 0; axis < 3; ++axis) EXPECT_GT(n[axis] * p[axis], 0.0f);
+    for (const glm::uvec3& t : mesh.triangles) {
+        Vec3 face = glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                              mesh.positions[t.z] - mesh.positions[t.x]));
+        // Outward (the file winds every face so), along one axis.
+        Vec3 centre = world(
+            scene,
+            (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.0f);
+        EXPECT_GT(glm::dot(face, centre), 0.0f);
+        EXPECT_NEAR(std::abs(face.x) + std::abs(face.y) + std::abs(face.z), 1.0f,
+                    kTolerance);
+        for (int corner = 0; corner < 3; ++corner)
+            expectNear(mesh.normals[t[corner]], face);
     }
 }
 
@@ -455,9 +463,10 @@ TEST(GltfFile, GlassWithVolumeIsAMedium) {
         EXPECT_GT(m.transmissionFilter[i], 0.0f);
         EXPECT_LE(m.transmissionFilter[i], 1.0f);
     }
-    // Tinted by the attenuation colour (0.9, 0.8, 0.7): red passes most.
-    EXPECT_GT(m.transmissionFilter.r, m.transmissionFilter.g);
-    EXPECT_GT(m.transmissionFilter.g, m.transmissionFilter.b);
+    // Tinted by the attenuation colour (0.9, 0.8, 0.7), what white light becomes over
+    // attenuationDistance 2: the thickness 1 is crossed at two surfaces, each filtering
+    // with half of it, (0.9, 0.8, 0.7)^(1 / 4) (the base colour is white).
+    expectNear(m.transmissionFilter, glm::pow(Color(0.9f, 0.8f, 0.7f), Color(0.25f)));
 }
 
 TEST(GltfFile, TransmissionWithoutVolumeIsThin) {
@@ -466,6 +475,8 @@ TEST(GltfFile, TransmissionWithoutVolumeIsThin) {
     EXPECT_FLOAT_EQ(m.refractiveIndex, 1.4f);
     ASSERT_TRUE(m.thin.has_value());
     EXPECT_TRUE(*m.thin);
+    // A thin wall tints by its base colour.
+    expectNear(m.transmissionFilter, Color(0.9f, 0.9f, 1.0f));
 }
 
 // A baseColorTexture whose image is a uri that does not exist, a PNG in a data URI, or a
@@ -637,8 +648,8 @@ TEST(GltfFile, BadFilesAreRefusedNamingTheirPath) {
             EXPECT_EQ(error.file(), path);
             EXPECT_NE(std::string(error.what()).find(path), std::string::npos)
                 << error.what();
-            EXPECT_NE(error.key().find(bad.path), std::string::npos)
-                << "expected a path with '" << bad.path << "': " << error.what();
+            EXPECT_NE(std::string(error.what()).find(bad.path), std::string::npos)
+                << "expected '" << bad.path << "' in: " << error.what();
             EXPECT_FALSE(error.message().empty());
         } catch (const std::exception& error) {
             ADD_FAILURE() << "not a SceneError: " << error.what();

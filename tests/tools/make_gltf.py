@@ -606,7 +606,7 @@ def bad_index_out_of_range():
     doc = plain_quad()
     view = doc.gltf["bufferViews"][2]
     struct.pack_into("<H", doc.bin, view["byteOffset"] + 2, 4)  # vertex 4 of 0..3
-    return doc, "embedded", "meshes[0].primitives[0].indices", "index 4 of 4 vertices"
+    return doc, "embedded", "accessors[2]", "index 4 of 4 vertices"
 
 
 def bad_node_cycle():
@@ -615,7 +615,7 @@ def bad_node_cycle():
     doc.node(mesh=0, children=[1])
     doc.node(children=[0])
     doc.scene([0])
-    return doc, "embedded", "nodes[1].children", "nodes[0] and nodes[1] each other's child"
+    return doc, "embedded", "nodes[0].children", "nodes[0] and nodes[1] each other's child"
 
 
 def bad_node_self_child():
@@ -666,7 +666,16 @@ def bad_points_only():
 def bad_huge_count():
     doc = plain_quad()
     doc.gltf["accessors"][0]["count"] = 1 << 31
-    return doc, "embedded", "accessors[0].count", "a POSITION accessor of 2^31 vertices"
+    return doc, "embedded", "accessors[0]", "a POSITION accessor of 2^31 vertices"
+
+
+def bad_huge_count_no_view():
+    # An accessor without a bufferView is all zeros: its count must still be bounded.
+    doc = plain_quad()
+    del doc.gltf["accessors"][0]["bufferView"], doc.gltf["accessors"][0]["min"]
+    del doc.gltf["accessors"][0]["max"]
+    doc.gltf["accessors"][0]["count"] = 1 << 40
+    return doc, "embedded", "accessors[0]", "2^40 zero positions without a bufferView"
 
 
 def bad_huge_index_count():
@@ -777,6 +786,7 @@ BAD = {
     "points_only.gltf": bad_points_only,
     "huge_count.gltf": bad_huge_count,
     "huge_index_count.gltf": bad_huge_index_count,
+    "huge_count_no_bufferview.gltf": bad_huge_count_no_view,
     "child_index_out_of_range.gltf": bad_child_index,
     "scene_node_out_of_range.gltf": bad_scene_node_index,
     "scene_out_of_range.gltf": bad_scene_index,
