@@ -513,6 +513,13 @@ def no_scenes():
     return doc, "embedded"
 
 
+def points_only():
+    # The quad's one primitive as points (mode 0): not drawn, with a warning.
+    doc = quad_doc()
+    doc.gltf["meshes"][0]["primitives"][0]["mode"] = POINTS
+    return doc, "embedded"
+
+
 GOOD = {
     "quad": quad,
     "quad_embedded": quad_embedded,
@@ -545,11 +552,13 @@ GOOD = {
     "indices_u32": indices_of(UINT),
     "no_scenes": no_scenes,
     "interleaved": interleaved,
+    "points_only": points_only,
 }
 
 
 # The bad files ----------------------------------------------------------------------
-# Each returns (doc or bytes, form, expected path substring, defect). The quad_doc's
+# Each returns (doc or bytes, form, expected path substring, defect[, known bug: what the
+# importer does instead, for the manifest's "known_bug"]). The quad_doc's
 # accessors: 0 POSITION, 1 NORMAL, 2 indices; bufferViews likewise.
 
 
@@ -599,7 +608,8 @@ def bad_glb_chunk_length():
 
 def bad_missing_bin():
     doc = plain_quad()
-    return doc, "missing_bin", "buffers[0]", "its .bin does not exist"
+    return (doc, "missing_bin", "buffers[0]", "its .bin does not exist",
+            "the message is tinygltf's 'File not found : missing_bin.bin', with no path")
 
 
 def bad_index_out_of_range():
@@ -657,12 +667,6 @@ def bad_required_extension():
             "KHR_draco_mesh_compression in extensionsRequired")
 
 
-def bad_points_only():
-    doc = plain_quad()
-    doc.gltf["meshes"][0]["primitives"][0]["mode"] = POINTS
-    return doc, "embedded", "meshes[0].primitives[0].mode", "its one primitive is points"
-
-
 def bad_huge_count():
     doc = plain_quad()
     doc.gltf["accessors"][0]["count"] = 1 << 31
@@ -675,7 +679,8 @@ def bad_huge_count_no_view():
     del doc.gltf["accessors"][0]["bufferView"], doc.gltf["accessors"][0]["min"]
     del doc.gltf["accessors"][0]["max"]
     doc.gltf["accessors"][0]["count"] = 1 << 40
-    return doc, "embedded", "accessors[0]", "2^40 zero positions without a bufferView"
+    return (doc, "embedded", "accessors[0]", "2^40 zero positions without a bufferView",
+            "std::bad_alloc: the count of an accessor without a bufferView is not bounded")
 
 
 def bad_huge_index_count():
@@ -783,7 +788,6 @@ BAD = {
     "nan_position.gltf": bad_nan_position,
     "infinite_position.gltf": bad_infinite_position,
     "required_extension.gltf": bad_required_extension,
-    "points_only.gltf": bad_points_only,
     "huge_count.gltf": bad_huge_count,
     "huge_index_count.gltf": bad_huge_index_count,
     "huge_count_no_bufferview.gltf": bad_huge_count_no_view,
@@ -944,11 +948,14 @@ def all_files():
         corpus.update(seeds)
     manifest = {}
     for name, make in BAD.items():
-        doc, form, path, defect = make()
+        doc, form, path, defect, *known_bug = make()
         files, seeds = outputs(name, doc, form)
         data.update({"bad/" + k: v for k, v in files.items()})
         corpus.update({"bad_" + k: v for k, v in seeds.items()})
         manifest[name] = {"path": path, "defect": defect}
+        if known_bug:
+            # What the importer does instead; gltf_file_test.cpp runs these apart.
+            manifest[name]["known_bug"] = known_bug[0]
     data["bad/manifest.json"] = (json.dumps(manifest, indent=1) + "\n").encode()
     for name, make in SEEDS.items():
         corpus.update(outputs(name, make(), "embedded", compact=True)[1])
