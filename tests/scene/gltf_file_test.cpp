@@ -383,7 +383,9 @@ TEST(GltfFile, SpotLightCone) {
     expectNear(spot.axis, Vec3(0, -1, 0));
     SpotConeFit fit = fitSpotCone(0.2, 0.6);
     EXPECT_FLOAT_EQ(spot.cosCutoff, fit.cosCutoff);
-    EXPECT_NEAR(spot.cosCutoff, std::cos(0.6f), 1e-6f);
+    // theta_e between the inner and the outer angle.
+    EXPECT_GE(spot.cosCutoff, std::cos(0.6f));
+    EXPECT_LE(spot.cosCutoff, std::cos(0.2f));
     EXPECT_FLOAT_EQ(spot.angularExponent, fit.angularExponent);
     expectAttenuation(spot.attenuation, attenuationForRange(20.0));
 }
@@ -628,9 +630,8 @@ TEST(GltfFile, GlassAndLightsRenderFinite) {
 }
 
 // The bad files: each a SceneError naming the file and the manifest's glTF JSON path.
-// An entry with "known_bug" is what the importer does not yet refuse as it should; it is
-// not parsed here (a 2^40-element allocation would stop a sanitizer build), but in
-// DISABLED_KnownBugs (run it with --gtest_also_run_disabled_tests).
+// (make_gltf.py can mark an entry "known_bug": what the importer does not yet refuse as
+// it should. There are none; such an entry fails here.)
 struct BadFile {
     std::string file, path, defect, knownBug;
 };
@@ -679,13 +680,8 @@ TEST(GltfFile, ManifestListsEveryBadFile) {
 
 TEST(GltfFile, BadFilesAreRefusedNamingTheirPath) {
     for (const BadFile& bad : badFiles()) {
-        if (bad.knownBug.empty()) expectRefused(bad);
-    }
-}
-
-TEST(GltfFile, DISABLED_KnownBugs) {
-    for (const BadFile& bad : badFiles()) {
-        if (!bad.knownBug.empty()) expectRefused(bad);
+        EXPECT_TRUE(bad.knownBug.empty()) << bad.file << ": known bug: " << bad.knownBug;
+        expectRefused(bad);
     }
 }
 

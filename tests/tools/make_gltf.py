@@ -608,8 +608,7 @@ def bad_glb_chunk_length():
 
 def bad_missing_bin():
     doc = plain_quad()
-    return (doc, "missing_bin", "buffers[0]", "its .bin does not exist",
-            "the message is tinygltf's 'File not found : missing_bin.bin', with no path")
+    return doc, "missing_bin", "buffers[0].uri", "its .bin does not exist"
 
 
 def bad_index_out_of_range():
@@ -679,8 +678,7 @@ def bad_huge_count_no_view():
     del doc.gltf["accessors"][0]["bufferView"], doc.gltf["accessors"][0]["min"]
     del doc.gltf["accessors"][0]["max"]
     doc.gltf["accessors"][0]["count"] = 1 << 40
-    return (doc, "embedded", "accessors[0]", "2^40 zero positions without a bufferView",
-            "std::bad_alloc: the count of an accessor without a bufferView is not bounded")
+    return doc, "embedded", "accessors[0].count", "2^40 zero positions without a bufferView"
 
 
 def bad_huge_index_count():
