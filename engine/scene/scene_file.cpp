@@ -22,14 +22,6 @@ namespace {
 using detail::Json;
 using detail::Value;
 
-std::string fnv1a64(std::string_view bytes) {
-    uint64_t hash = 14695981039346656037ull;
-    for (unsigned char byte : bytes) hash = (hash ^ byte) * 1099511628211ull;
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)hash);
-    return std::string("fnv1a64:") + hex;
-}
-
 std::map<std::string, uint32_t> materialIdsByName(
     const std::vector<Material>& materials) {
     std::map<std::string, uint32_t> ids;
@@ -58,6 +50,14 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
 
 }  // namespace
 
+std::string sourceHashOf(std::string_view bytes) {
+    uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+    for (unsigned char byte : bytes) hash = (hash ^ byte) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)hash);
+    return std::string("fnv1a64:") + hex;
+}
+
 Scene parseSceneText(const std::string& text, const std::string& path,
                      const SceneFiles& files) {
     Json json = detail::parseJson(text, path);
@@ -65,7 +65,7 @@ Scene parseSceneText(const std::string& text, const std::string& path,
         Scene scene =
             readScene(Value(json, "", path), fs::path(path).parent_path(), files);
         scene.sourcePath = path;
-        scene.sourceHash = fnv1a64(text);
+        scene.sourceHash = sourceHashOf(text);
         return scene;
     } catch (const Json::exception& error) {
         // Only if a check above missed a case: still a SceneError, never a crash.

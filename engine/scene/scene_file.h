@@ -5,6 +5,7 @@
 // (scene_files.h): by default the file system.
 
 #include <string>
+#include <string_view>
 
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
@@ -17,6 +18,10 @@ Scene parseSceneFile(const std::string& path, const SceneFiles& files = SceneFil
 // text itself is not read through `files`; the files it names are.
 Scene parseSceneText(const std::string& text, const std::string& path,
                      const SceneFiles& files = SceneFiles());
+
+// Scene::sourceHash of a file's bytes: "fnv1a64:" and the 16 lowercase hex digits of
+// their FNV-1a 64-bit hash.
+std::string sourceHashOf(std::string_view bytes);
 
 // Appends the OBJ's triangles as one mesh (world space after `worldFromObject`) and its
 // MTL materials to `scene`. `.obj.gz` files are read through zlib. `key` names the JSON
