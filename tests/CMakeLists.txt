@@ -28,6 +28,10 @@ gtest_discover_tests(illum_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
 if(TARGET illum_cli)
     add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
+    # The quick look of every model in ../shared/models, skipped (77) without the folder.
+    add_test(NAME quick_look_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/models_test.sh
+             $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/models-output)
+    set_tests_properties(quick_look_models PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
     add_test(NAME installed_copy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed_test.sh
              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()

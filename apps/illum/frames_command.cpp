@@ -1,10 +1,12 @@
-// `illum render --frames SPEC... -o PATTERN` and `illum render SCENE --camera-path
-// PATH.json -o PATTERN`: one image per frame, each the same bytes as `illum render` of
+// `illum render --frames SPEC... -o PATTERN`, `illum render SCENE --camera-path
+// PATH.json -o PATTERN` and `illum render MODEL --turntable N -o PATTERN` (with its
+// contact sheet): one image per frame, each the same bytes as `illum render` of
 // that frame's scene alone. The one process, or rank 0 under mpirun, reads and checks
 // every frame's scene through one SceneFiles before any frame renders; under mpirun it
 // shares the files' bytes, the ranks render whole frames dealt one at a time and send
 // each image back, and rank 0 writes it.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -26,7 +28,9 @@
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/camera_path.h"
+#include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
+#include "tools/compose.h"
 
 namespace illum {
 namespace {
@@ -117,11 +121,19 @@ struct Frame {
     std::string outputPath;
 };
 
-// Every frame of the run, in order. With a camera path, the frames are of one scene.
+// Every frame of the run, in order. With a camera path or a turntable, the frames are
+// of one scene.
 struct FramePlan {
     std::vector<Frame> frames;
     std::optional<CameraPath> cameraPath;
+    std::optional<int> turntable;  // its frame count
+    std::string contactSheetPath;  // with a turntable
 };
+
+// A turntable frame's turn from the first: 360 / N degrees a frame.
+double turntableDegrees(const FramePlan& plan, const Frame& frame) {
+    return 360.0 * double(frame.number - 1) / double(*plan.turntable);
+}
 
 void addFrame(std::vector<Frame>& frames, int number, std::string scenePath) {
     if (frames.size() == size_t(kMaxFrames)) {
@@ -204,10 +216,32 @@ FramePlan planFrames(const SceneCommand& command, const SceneFiles& files) {
             readText(command.cameraPath, files, "camera path file"), command.cameraPath);
         for (int number = 1; number <= plan.cameraPath->frames; ++number)
             plan.frames.push_back({number, command.scenePath, ""});
+    } else if (command.turntable) {
+        plan.turntable = *command.turntable;
+        for (int number = 1; number <= *plan.turntable; ++number)
+            plan.frames.push_back({number, command.scenePath, ""});
     } else {
         for (const std::string& spec : command.frames) addFrames(spec, plan.frames);
     }
     assignOutputs(plan.frames, command.outputPath);
+    if (plan.turntable) {
+        plan.contactSheetPath =
+            !command.contactSheetPath.empty()
+                ? command.contactSheetPath
+                : (std::filesystem::path(plan.frames[0].outputPath).parent_path() /
+                   "contact-sheet.png")
+                      .string();
+        auto normal = [](const std::string& path) {
+            return std::filesystem::path(path).lexically_normal();
+        };
+        for (const Frame& frame : plan.frames) {
+            if (normal(frame.outputPath) == normal(plan.contactSheetPath)) {
+                throw Error("--contact-sheet: " + plan.contactSheetPath + " is frame " +
+                            std::to_string(frame.number) +
+                            "'s output too; name another with --contact-sheet");
+            }
+        }
+    }
     return plan;
 }
 
@@ -217,8 +251,10 @@ Scene loadFrame(const FramePlan& plan, size_t index, const SceneCommand& command
                 const SceneFiles& files) {
     const Frame& frame = plan.frames[index];
     Scene scene;
-    if (!plan.cameraPath) {
-        scene = parseSceneFile(frame.scenePath, files);
+    if (plan.turntable) {
+        scene = readScene(frame.scenePath, command, files, turntableDegrees(plan, frame));
+    } else if (!plan.cameraPath) {
+        scene = readScene(frame.scenePath, command, files);
     } else {
         std::string text = readText(frame.scenePath, files, "scene file");
         try {
@@ -242,12 +278,16 @@ FramePlan checkFrames(const SceneCommand& command, const SceneFiles& files) {
     FramePlan plan = planFrames(command, files);
     for (const Frame& frame : plan.frames)
         checkOutputPath(frame.outputPath, command.bitDepth);
+    if (plan.turntable) checkOutputPath(plan.contactSheetPath, 0);
     if (plan.cameraPath) {  // the scene as written first, reported as its render would
         Scene scene = parseSceneFile(command.scenePath, files);
         applyOverrides(command, scene);
     }
     std::set<std::string> printed;
-    for (size_t i = 0; i < plan.frames.size(); ++i) {
+    // A turntable's frames differ only in the camera, framed alike from the same bounds:
+    // the first stands for all.
+    size_t checked = plan.turntable ? 1 : plan.frames.size();
+    for (size_t i = 0; i < checked; ++i) {
         Scene scene = loadFrame(plan, i, command, files);
         std::vector<std::string> warnings = scene.warnings;
         if (command.renderer == "raster") {
@@ -364,6 +404,44 @@ void reportFrame(const FramePlan& plan, size_t index, const FrameImage& image,
     }
 }
 
+// A turntable's frames, shrunk, for its contact sheet.
+class ContactSheet {
+  public:
+    explicit ContactSheet(const FramePlan& plan) : plan_(plan) {
+        if (plan.turntable) panels_.resize(plan.frames.size());
+    }
+
+    void add(size_t index, const FrameImage& frame) {
+        if (!plan_.turntable) return;
+        if (metadata_.empty()) metadata_ = frame.metadata;
+        char label[64];
+        std::snprintf(label, sizeof label, "%d: %g deg", plan_.frames[index].number,
+                      turntableDegrees(plan_, plan_.frames[index]));
+        int width = std::min(kThumbnailWidth, frame.image.width());
+        panels_[index] = {thumbnail(frame.image, width), label};
+    }
+
+    // The panels in frame order, ceil(sqrt(N)) to a row; "illum: contact sheet -> ...".
+    void write(const SceneCommand& command) const {
+        if (!plan_.turntable) return;
+        int columns = 1;
+        while (columns * columns < int(panels_.size())) ++columns;
+        WriteOptions options;
+        options.metadata = metadata_;
+        writeImage(plan_.contactSheetPath, composeGrid(panels_, columns, 8, nullptr, 12),
+                   options);
+        if (!command.quiet)
+            std::fprintf(stderr, "illum: contact sheet -> %s\n",
+                         plan_.contactSheetPath.c_str());
+    }
+
+  private:
+    static constexpr int kThumbnailWidth = 160;
+    const FramePlan& plan_;
+    std::vector<LabelledPanel> panels_;
+    ImageMetadata metadata_;
+};
+
 // "illum: 48 frames in 2.31 s (reading and checking the scenes 0.12 s)", then under
 // mpirun "; 2 ranks: 25/23 frames".
 void reportRun(const FramePlan& plan, double seconds, double checkSeconds,
@@ -408,12 +486,15 @@ int runFrames(const SceneCommand& command, ClusterSession* cluster, double mpiTi
         checkSeconds = secondsSince(start);
         if (link) shareBytes(*link, SceneFiles::pack(files.copies()));
     }
+    ContactSheet sheet(plan);
     if (!link) {
         for (size_t i = 0; i < plan.frames.size(); ++i) {
             FrameImage image = renderFrame(plan, i, command, files);
             writeFrame(plan.frames[i], image, command);
             reportFrame(plan, i, image, command, false);
+            sheet.add(i, image);
         }
+        sheet.write(command);
         reportRun(plan, secondsSince(start), checkSeconds, {}, command);
         return 0;
     }
@@ -455,6 +536,7 @@ int runFrames(const SceneCommand& command, ClusterSession* cluster, double mpiTi
                 FrameImage image = frameFromBytes(bytes);
                 writeFrame(plan.frames[size_t(job)], image, command);
                 reportFrame(plan, size_t(job), image, command, true);
+                sheet.add(size_t(job), image);
             } catch (const std::exception& e) {
                 writeError = e.what();
             }
@@ -470,6 +552,7 @@ int runFrames(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     }
     if (link->rank() != 0) return 0;
     if (writeError) throw Error(*writeError);
+    sheet.write(command);
     reportRun(plan, secondsSince(start), checkSeconds, run.jobsPerRank, command);
     return 0;
 }

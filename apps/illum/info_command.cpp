@@ -22,8 +22,10 @@ CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command) {
         "chosen settings will cost: rays per pixel and time, measured on a small "
         "probe render.");
     info->add_option("scene", command.scenePath,
-                     "Scene file (JSON; docs/scene-format.md)")
+                     "Scene file (JSON; docs/scene-format.md), or a model file (.obj, "
+                     ".obj.gz, .gltf, .glb) for its quick look")
         ->required();
+    addModelOptions(info, command);
     info->add_option("--width", command.width,
                      "Image width in pixels (overrides camera.width)");
     info->add_option("--height", command.height,

@@ -18,6 +18,7 @@
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/scene/quick_look.h"
 #include "engine/scene/settings.h"
 
 namespace illum {
@@ -185,8 +186,33 @@ void checkSceneArguments(const SceneCommand& command) {
         throw Error("--camera-path: needs the scene file as the argument");
     if (!frames && command.scenePath.empty())
         throw Error("render: give a scene file, or --frames SPEC...");
-    if (frames || path) {
-        const char* form = frames ? "--frames" : "--camera-path";
+    bool turntable = command.turntable.has_value();
+    if (turntable) {
+        if (*command.turntable < 1 || *command.turntable > kMaxTurntableFrames) {
+            throw Error("--turntable: expected a frame count in 1.." +
+                        std::to_string(kMaxTurntableFrames) + ", got " +
+                        std::to_string(*command.turntable));
+        }
+        if (frames || path) {
+            throw Error(std::string("--turntable: not with ") +
+                        (frames ? "--frames" : "--camera-path") +
+                        " (the turntable's frames are its own)");
+        }
+        if (!isModelPath(command.scenePath)) {
+            throw Error(
+                "--turntable: needs a model file (.obj, .obj.gz, .gltf, .glb); '" +
+                command.scenePath + "' is a scene file");
+        }
+    } else if (!command.contactSheetPath.empty()) {
+        throw Error("--contact-sheet: only with --turntable");
+    }
+    if (path && isModelPath(command.scenePath)) {
+        throw Error(
+            "--camera-path: needs a scene file (JSON); for a model file use "
+            "--turntable N");
+    }
+    if (frames || path || turntable) {
+        const char* form = frames ? "--frames" : path ? "--camera-path" : "--turntable";
         if (!command.idsPath.empty())
             throw Error(std::string("--ids: not with ") + form +
                         " (one image per frame)");
@@ -201,7 +227,7 @@ void checkSceneArguments(const SceneCommand& command) {
 
 int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTimeout) {
     checkSceneArguments(command);  // every rank: each returns, rank 0 reports
-    if (!command.frames.empty() || !command.cameraPath.empty())
+    if (!command.frames.empty() || !command.cameraPath.empty() || command.turntable)
         return runFrames(command, cluster, mpiTimeout);
     if (cluster && cluster->rank() != 0)
         return renderAsRank(command, *cluster, mpiTimeout);
@@ -310,7 +336,20 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
                      "chapter's linear interpolation in screen space)")
         ->check(CLI::IsMember({"perspective", "screen"}));
     render->get_option("scene")->required(false)->description(
-        "Scene file (JSON; docs/scene-format.md); not with --frames");
+        "Scene file (JSON; docs/scene-format.md), or a model file (.obj, .obj.gz, .gltf, "
+        ".glb) for its quick look: a camera framing it, three lights and a floor "
+        "(docs/scene-format.md, Quick look); not with --frames");
+    addModelOptions(render, command);
+    render->add_option(
+        "--turntable", command.turntable,
+        "Render N frames (1..360) of a model file's quick look, the camera and its "
+        "lights turned 360/N degrees about the model's vertical axis from one to the "
+        "next; -o is a pattern (turn/t%03d.png), and a contact sheet of the frames is "
+        "written too");
+    render->add_option(
+        "--contact-sheet", command.contactSheetPath,
+        "With --turntable: the contact sheet's image (default: contact-sheet.png beside "
+        "the first frame)");
     render->add_option(
         "--frames", command.frames,
         "Render several frames instead of the scene argument: each SPEC a scene file "

@@ -1,11 +1,15 @@
 #include "apps/illum/scene_command.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
 #include "engine/core/error.h"
 #include "engine/core/isa.h"
+#include "engine/scene/gltf_file.h"
+#include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
 
@@ -47,9 +51,45 @@ std::string rendererSettings(const SceneCommand& command) {
     return "raycast";
 }
 
+Scene readScene(const std::string& path, const SceneCommand& command,
+                const SceneFiles& files, std::optional<double> turntableDegrees) {
+    if (!isModelPath(path)) {
+        if (command.gltfCamera) {
+            throw Error("--camera: chooses a glTF file's camera; '" + path +
+                        "' is a scene file, whose camera is its own");
+        }
+        if (command.quickLook)
+            throw Error("--quick-look: for a model file (.obj, .obj.gz, .gltf, .glb); '" +
+                        path + "' is a scene file");
+        return parseSceneFile(path, files);
+    }
+    if (command.gltfCamera && !isGltfPath(path)) {
+        throw Error("--camera: chooses a glTF file's camera; '" + path +
+                    "' is an OBJ, which has none (its quick look frames one)");
+    }
+    QuickLookOptions options;
+    options.gltfCamera = command.gltfCamera.value_or("");
+    options.force = command.quickLook;
+    options.turntableDegrees = turntableDegrees;
+    // One of --width and --height alone keeps the default 4:3 shape.
+    if (command.width) options.width = *command.width;
+    if (command.height) options.height = *command.height;
+    if (command.width && !command.height)
+        options.height = std::max(1, int(std::lround(*command.width * 0.75)));
+    if (command.height && !command.width)
+        options.width = std::max(1, int(std::lround(*command.height / 0.75)));
+    QuickLookContents contents;
+    Scene scene = loadQuickLook(path, files, options, &contents);
+    if (contents.framed) {  // as framed; applyOverrides sets the side given
+        scene.camera.width = options.width;
+        scene.camera.height = options.height;
+    }
+    return scene;
+}
+
 Scene loadScene(const SceneCommand& command, const SceneFiles& files,
                 bool printSceneWarnings) {
-    Scene scene = parseSceneFile(command.scenePath, files);
+    Scene scene = readScene(command.scenePath, command, files);
     applyOverrides(command, scene);
     if (printSceneWarnings) printWarnings(scene);
     return scene;
@@ -111,9 +151,23 @@ void addShadowsOption(CLI::App* command, SceneCommand& values) {
         ->check(CLI::IsMember({"on", "off"}));
 }
 
+void addModelOptions(CLI::App* command, SceneCommand& values) {
+    command->add_option(
+        "--camera", values.gltfCamera,
+        "A glTF model's camera, by name or index (default: its first); not for an OBJ "
+        "or a scene file");
+    command->add_flag(
+        "--quick-look", values.quickLook,
+        "For a glTF model with its own camera or lights: frame it with the quick look's "
+        "camera and light it with its rig and floor instead (docs/scene-format.md, Quick "
+        "look); an OBJ always gets them");
+}
+
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp) {
     command
-        ->add_option("scene", values.scenePath, "Scene file (JSON; docs/scene-format.md)")
+        ->add_option("scene", values.scenePath,
+                     "Scene file (JSON; docs/scene-format.md), or a model file (.obj, "
+                     ".obj.gz, .gltf, .glb) for its quick look")
         ->required();
     command->add_option("-o,--output", values.outputPath, outputHelp)->required();
     command->add_option("--width", values.width,

@@ -21,6 +21,12 @@ struct SceneCommand {
     std::string outputPath;           // with --frames or --camera-path, a pattern
     std::vector<std::string> frames;  // render --frames SPEC...
     std::string cameraPath;           // render --camera-path PATH.json
+    // A model file's quick look (engine/scene/quick_look.h): --camera NAME|INDEX (glTF),
+    // --quick-look, and render --turntable N with its --contact-sheet.
+    std::optional<std::string> gltfCamera;
+    bool quickLook = false;
+    std::optional<int> turntable;
+    std::string contactSheetPath;  // empty: contact-sheet.png beside the first frame
     std::optional<int> width, height, samplesPerPixel;
     int threads = 0;
     int bitDepth = 0;  // 0: the output format's default
@@ -36,9 +42,20 @@ struct SceneCommand {
     bool quiet = false;
 };
 
-// Reads the scene file, applies the command line's overrides and prints the scene's
-// warnings. Overrides are checked like the scene's own values (settings.h's validate()).
-// The files come from `files` (scene_files.h): the disk, or bytes shared by MPI rank 0.
+// The most frames --turntable may ask for.
+inline constexpr int kMaxTurntableFrames = 360;
+
+// The scene at `path`: a scene file (JSON), or a model file's quick look with the
+// command's --camera, --quick-look and image size, turned by `turntableDegrees` for a
+// turntable frame. --camera and --quick-look are refused where they do not apply.
+Scene readScene(const std::string& path, const SceneCommand& command,
+                const SceneFiles& files,
+                std::optional<double> turntableDegrees = std::nullopt);
+
+// Reads the scene file (or model), applies the command line's overrides and prints the
+// scene's warnings. Overrides are checked like the scene's own values (settings.h's
+// validate()). The files come from `files` (scene_files.h): the disk, or bytes shared by
+// MPI rank 0.
 Scene loadScene(const SceneCommand& command, const SceneFiles& files = SceneFiles(),
                 bool printSceneWarnings = true);
 
@@ -72,5 +89,8 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
 
 // --shadows on|off (render.shadows), which `illum info` takes too.
 void addShadowsOption(CLI::App* command, SceneCommand& values);
+
+// --camera NAME|INDEX and --quick-look, for model files (render and info).
+void addModelOptions(CLI::App* command, SceneCommand& values);
 
 }  // namespace illum

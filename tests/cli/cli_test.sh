@@ -368,6 +368,97 @@ echo '{"frames": 3, "keys": [{"eye": [0, 1, 5], "lookAt": [0, 0.5, 0]},
 expect_refusal "a bad camera path field" "bad-path.json: keys[1].eye: expected [x, y, z] of finite numbers, got [2,1]" \
     "$frames/scene.json" --camera-path "$frames/bad-path.json" -o "$frames/none/x%d.png"
 
+# Quick look: a model file with no scene file (docs/scene-format.md, Quick look). Every
+# model in scenes/meshes renders with finite pixels and the model, not the background,
+# at the centre; a turntable writes its frames and a contact sheet, the same bytes at any
+# thread count, frame 1 the same as the quick look alone; bad uses are refused before
+# any output.
+quick="$work/quick"
+mkdir -p "$quick/none" "$quick/t1" "$quick/t2"
+# The sum of the channels' means over a patch WxH+X+Y of an image.
+patch_sum() { oiiotool "$1" --cut "$2" --printstats 2> /dev/null | awk '/Stats Avg:/ {print $3 + $4 + $5}'; }
+models=$(cd "$source/scenes/meshes" && find . -name '*.obj' -o -name '*.obj.gz' | sort)
+check "scenes/meshes has models" test -n "$models"
+for model in $models; do
+    name=$(echo "$model" | tr '/.' '__')
+    "$illum" render "$source/scenes/meshes/$model" -o "$quick/$name.exr" --width 160 --height 120 \
+        2> "$quick/$name.log"
+    check "quick look of $model exits 0" test $? -eq 0
+    check "quick look of $model: no non-finite pixels" sh -c "! grep -q non-finite '$quick/$name.log'"
+    if command -v oiiotool > /dev/null; then
+        check "quick look of $model: finite floats" sh -c \
+            "oiiotool '$quick/$name.exr' --printstats | grep -q 'NanCount: 0 0 0' && oiiotool '$quick/$name.exr' --printstats | grep -q 'InfCount: 0 0 0'"
+        centre=$(patch_sum "$quick/$name.exr" 4x4+78+58) corner=$(patch_sum "$quick/$name.exr" 4x4+0+0)
+        check "quick look of $model: the model at the centre, not the background" \
+            awk -v a="$centre" -v b="$corner" 'BEGIN { d = a - b; exit !(a != "" && (d > 0.01 || d < -0.01)) }'
+    fi
+done
+teapot="$source/scenes/meshes/teapot/teapot.obj"
+"$illum" render "$teapot" -o "$quick/teapot.png" 2> "$quick/teapot.log"
+check "quick look at its default size" grep -q "640x480" "$quick/teapot.log"
+"$illum" render "$teapot" -o "$quick/teapot-w.png" --width 200 2> "$quick/teapot-w.log"
+check "quick look: --width alone keeps 4:3" grep -q "200x150" "$quick/teapot-w.log"
+"$illum" render "$teapot" -o "$quick/teapot-1.png" --width 80 --height 60 --threads 1 -q
+"$illum" render "$teapot" -o "$quick/teapot-2.png" --width 80 --height 60 --threads 2 -q
+check "quick look: same bytes at 1 and 2 threads" cmp -s "$quick/teapot-1.png" "$quick/teapot-2.png"
+"$illum" info "$source/scenes/meshes/bunny/stanford-bunny.obj.gz" > "$quick/info.txt" 2>&1
+check "info of a model exits 0" test $? -eq 0
+check "info of a model counts its triangles and the floor's" grep -q "geometry: .* triangles in 2 meshes" "$quick/info.txt"
+for threads in 1 2; do
+    "$illum" render "$teapot" --turntable 5 -o "$quick/t$threads/t%02d.png" --width 80 --height 60 \
+        --threads $threads 2> "$quick/turn$threads.log"
+    check "turntable at $threads threads exits 0" test $? -eq 0
+done
+check "turntable writes its 5 frames and a contact sheet" \
+    test "$(ls "$quick/t1" | tr '\n' ' ')" = "contact-sheet.png t01.png t02.png t03.png t04.png t05.png "
+check "a line per turntable frame" test "$(grep -c '^illum: frame [1-5]/5 -> .*/t1/t0[1-5].png' "$quick/turn1.log")" -eq 5
+check "turntable names its contact sheet" grep -q "^illum: contact sheet -> .*/t1/contact-sheet.png" "$quick/turn1.log"
+for f in t01 t02 t03 t04 t05 contact-sheet; do
+    check "turntable $f: the same bytes at 1 and 2 threads" cmp -s "$quick/t1/$f.png" "$quick/t2/$f.png"
+done
+check "turntable frame 1 is the quick look alone" cmp -s "$quick/teapot-1.png" "$quick/t1/t01.png"
+check "turntable frames differ" sh -c "! cmp -s '$quick/t1/t01.png' '$quick/t1/t02.png'"
+if command -v oiiotool > /dev/null; then
+    check "contact sheet wider than a frame" sh -c "oiiotool --info '$quick/t1/contact-sheet.png' | grep -Eq ' ([2-9][0-9][0-9]|[0-9]{4,}) x '"
+fi
+"$illum" render "$teapot" --turntable 1 -o "$quick/one.png" --contact-sheet "$quick/sheet.jpg" \
+    --width 40 --height 30 -q
+check "turntable of one frame, contact sheet named" test -s "$quick/one.png" -a -s "$quick/sheet.jpg"
+expect_quick_refusal() {  # NAME TEXT ARGS...: exit 1, TEXT on stderr, nothing written
+    local name=$1 text=$2; shift 2
+    "$illum" "$@" 2> "$quick/refused.log"
+    check "$name exits 1" test $? -eq 1
+    check "$name explained" grep -qF -- "$text" "$quick/refused.log"
+    check "$name writes nothing" test -z "$(ls -A "$quick/none")"
+}
+none="$quick/none"
+expect_quick_refusal "--turntable 0" "--turntable: expected a frame count in 1..360, got 0" \
+    render "$teapot" --turntable 0 -o "$none/t%d.png"
+expect_quick_refusal "--turntable 361" "--turntable: expected a frame count in 1..360, got 361" \
+    render "$teapot" --turntable 361 -o "$none/t%d.png"
+expect_quick_refusal "--camera on an OBJ" "--camera: chooses a glTF file's camera; '$teapot' is an OBJ" \
+    render "$teapot" --camera 0 -o "$none/x.png"
+expect_quick_refusal "info --camera on an OBJ" "is an OBJ, which has none" \
+    info "$teapot" --camera main
+expect_quick_refusal "--camera on a scene file" "--camera: chooses a glTF file's camera; '$scene' is a scene file" \
+    render "$scene" --camera 0 -o "$none/x.png"
+expect_quick_refusal "--quick-look on a scene file" "--quick-look: for a model file" \
+    render "$scene" --quick-look -o "$none/x.png"
+expect_quick_refusal "--turntable on a scene file" "--turntable: needs a model file" \
+    render "$scene" --turntable 3 -o "$none/t%d.png"
+expect_quick_refusal "--turntable with --camera-path" "--turntable: not with --camera-path" \
+    render "$teapot" --turntable 3 --camera-path "$frames/path.json" -o "$none/t%d.png"
+expect_quick_refusal "--camera-path on a model" "--camera-path: needs a scene file (JSON)" \
+    render "$teapot" --camera-path "$frames/path.json" -o "$none/t%d.png"
+expect_quick_refusal "--contact-sheet without --turntable" "--contact-sheet: only with --turntable" \
+    render "$teapot" --contact-sheet "$none/c.png" -o "$none/x.png"
+expect_quick_refusal "a turntable's frames to one file" "needs a %d or %0Nd for the frame number: 3 frames" \
+    render "$teapot" --turntable 3 -o "$none/x.png"
+expect_quick_refusal "a contact sheet over a frame" "is frame 2's output too" \
+    render "$teapot" --turntable 3 -o "$none/t%d.png" --contact-sheet "$none/t2.png"
+expect_quick_refusal "a missing model" "no/such/model.obj: cannot open the model file" \
+    render "$source/no/such/model.obj" -o "$none/x.png"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
@@ -380,7 +471,7 @@ for flag in --references --update --report --junit --fail --failpercent --hardfa
 done
 for flag in --width --height --spp --threads --shading --specular --transparency \
             --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
-            --output --frames --camera-path; do
+            --output --frames --camera-path --turntable --contact-sheet --camera --quick-look; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 

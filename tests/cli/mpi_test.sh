@@ -86,6 +86,10 @@ echo '{"frames": 3, "keys": [{"eye": [0, 1, 5], "lookAt": [0, 0.5, 0]},
 frame_specs=(--frames "$frames/f%d.json:1..4" "$frames/f2.json")
 "$illum" render "${frame_specs[@]}" -o "$frames/one/f%d.exr" -q
 "$illum" render "$frames/f1.json" --camera-path "$frames/path.json" -o "$frames/one/c%d.png" -q
+# A model's quick-look turntable (its frames and contact sheet), and one quick look.
+teapot="$source/scenes/meshes/teapot/teapot.obj"
+"$illum" render "$teapot" --turntable 4 -o "$frames/one/t%d.png" --width 80 --height 60 -q
+"$illum" render "$teapot" -o "$frames/one/teapot.exr" --width 80 --height 60 -q
 for np in 2 3; do
     mkdir -p "$frames/$np"
     mpi 120 $np "$illum" render "${frame_specs[@]}" -o "$frames/$np/f%d.exr" --threads 1 \
@@ -104,6 +108,14 @@ for np in 2 3; do
     for n in 1 2 3; do
         check "camera path on $np ranks: frame $n the same bytes" cmp -s "$frames/one/c$n.png" "$frames/$np/c$n.png"
     done
+    mpi 120 $np "$illum" render "$teapot" --turntable 4 -o "$frames/$np/t%d.png" --width 80 \
+        --height 60 --threads 1 -q
+    check "turntable on $np ranks exits 0" test $? -eq 0
+    for f in t1 t2 t3 t4 contact-sheet; do
+        check "turntable on $np ranks: $f the same bytes" cmp -s "$frames/one/$f.png" "$frames/$np/$f.png"
+    done
+    mpi 120 $np "$illum" render "$teapot" -o "$frames/$np/teapot.exr" --width 80 --height 60 -q
+    check "a quick look on $np ranks: the same bytes" cmp -s "$frames/one/teapot.exr" "$frames/$np/teapot.exr"
 done
 mpi 60 3 "$illum" render --frames "$frames/f1.json" "$source/tests/bad_scenes/negative_shininess.json" \
     -o "$frames/none/x%d.png" > "$frames/bad.log" 2>&1
