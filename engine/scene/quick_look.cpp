@@ -12,6 +12,8 @@
 namespace illum {
 namespace {
 
+constexpr double kMaxLookAtDistance = 1e15;
+
 double toRadians(double degrees) { return degrees * (3.14159265358979323846 / 180.0); }
 
 // The unit vector at `azimuth` and `elevation` (degrees; quick_look.h's convention).
@@ -130,7 +132,12 @@ void placeCamera(Scene& scene, const WorldCamera& camera) {
     }
     scene.worldOrigin = camera.eye;
     scene.camera.eye = Vec3(0.0f);
-    scene.camera.lookAt = storedPosition(camera.lookAt - camera.eye, scene.sourcePath);
+    // lookAt gives the direction only: kept within kMaxLookAtDistance, so that the
+    // camera's float arithmetic (the square of its length) stays finite for huge models.
+    glm::dvec3 forward = camera.lookAt - camera.eye;
+    const double length = glm::length(forward);
+    if (length > kMaxLookAtDistance) forward *= kMaxLookAtDistance / length;
+    scene.camera.lookAt = storedPosition(forward, scene.sourcePath);
     scene.camera.up = Vec3(camera.up);
 }
 

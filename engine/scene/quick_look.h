@@ -114,7 +114,9 @@ WorldCamera framingCamera(const Bounds& bounds, double azimuthOffset, int width,
 
 // Moves `scene` (its meshes, spheres, point and spot lights and strips) so that
 // `camera`'s eye becomes its worldOrigin, and makes `camera` its camera; width, height
-// and fovY are kept.
+// and fovY are kept. The stored lookAt is brought within 1e15 of the eye along its
+// direction when it is further (a huge model's centre), for the camera's float
+// arithmetic.
 void placeCamera(Scene& scene, const WorldCamera& camera);
 
 // Adds the three rig lights (placed by the camera's azimuth), the ambient, the

@@ -127,10 +127,11 @@ TEST(QuickLookCamera, SeesEveryCornerOfTheBounds) {
                 minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
                 minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
             }
-            // Framed, not lost in the middle: the model spans a good part of the image
-            // along one side at least.
+            // Framed, not lost in the middle: its longer projected extent is a good part
+            // of the image's narrower side (the bounding sphere fits that side).
             if (!c.degenerate) {
-                EXPECT_GT(std::max((maxX - minX) / size.x, (maxY - minY) / size.y), 0.3);
+                EXPECT_GT(std::max(maxX - minX, maxY - minY) / std::min(size.x, size.y),
+                          0.3);
             }
             // The mesh, stored relative to the eye, is where the bounds say.
             const Bounds moved = worldBounds(scene);
