@@ -21,6 +21,7 @@
 #include "engine/scene/detail/tinygltf.h"
 #include "engine/scene/gltf_mapping.h"
 #include "engine/scene/obj_file.h"
+#include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
 
 // glTF 2.0 through tinygltf, which parses the JSON, the .glb container and the buffers
@@ -185,6 +186,8 @@ class GltfReader {
         if (auto v = object.find("fog")) scene.fog = detail::readFog(*v);
     }
 
+    const std::string& hash() const { return hash_; }
+
     void addWarnings(Scene& scene) const {
         for (const std::string& warning : warnings_) scene.warnings.push_back(warning);
     }
@@ -226,7 +229,9 @@ class GltfReader {
     std::map<int, uint32_t> materialIds_;  // glTF material (-1: default) -> scene's
     mutable std::vector<std::string> warnings_;
     bool warnedTextures_ = false;
-    bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
+    bool quantized_ = false;
+    std::string hash_;  // of the file's bytes (Scene::sourceHash)  //
+                        // KHR_mesh_quantization: integer positions and normals
 };
 
 // A buffer's file that could not be read, named at the buffer whose uri it is.
@@ -266,6 +271,7 @@ void GltfReader::load() {
     std::optional<FileBytes> file = files_.read(path_, problem);
     if (!file) fail("", "cannot read the glTF file: " + problem);
     const std::string& bytes = file->bytes();
+    hash_ = sourceHashOf(bytes);
 
     FileAccess access{files_};
     tinygltf::TinyGLTF loader;
@@ -1161,6 +1167,7 @@ Scene parseGltfScene(const std::string& path, const SceneFiles& files,
     std::vector<NodeInstance> instances = reader.instances();
     Scene scene;
     scene.sourcePath = path;
+    scene.sourceHash = reader.hash();
     scene.materials = {Material{"default"}};  // as a scene file's materials[0]
     reader.applySceneExtras(scene);
     GltfContents found;
