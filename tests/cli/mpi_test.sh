@@ -90,6 +90,9 @@ frame_specs=(--frames "$frames/f%d.json:1..4" "$frames/f2.json")
 teapot="$source/scenes/meshes/teapot/teapot.obj"
 "$illum" render "$teapot" --turntable 4 -o "$frames/one/t%d.png" --width 80 --height 60 -q
 "$illum" render "$teapot" -o "$frames/one/teapot.exr" --width 80 --height 60 -q
+# A glTF whose buffer is a separate .bin: the ranks parse the .bin rank 0 shares.
+gltf="$source/tests/data/gltf/instancing.gltf"
+"$illum" render "$gltf" -o "$frames/one/gltf.exr" --width 80 --height 60 -q
 for np in 2 3; do
     mkdir -p "$frames/$np"
     mpi 120 $np "$illum" render "${frame_specs[@]}" -o "$frames/$np/f%d.exr" --threads 1 \
@@ -116,6 +119,8 @@ for np in 2 3; do
     done
     mpi 120 $np "$illum" render "$teapot" -o "$frames/$np/teapot.exr" --width 80 --height 60 -q
     check "a quick look on $np ranks: the same bytes" cmp -s "$frames/one/teapot.exr" "$frames/$np/teapot.exr"
+    mpi 120 $np "$illum" render "$gltf" -o "$frames/$np/gltf.exr" --width 80 --height 60 -q
+    check "a glTF with its .bin on $np ranks: the same bytes" cmp -s "$frames/one/gltf.exr" "$frames/$np/gltf.exr"
 done
 mpi 60 3 "$illum" render --frames "$frames/f1.json" "$source/tests/bad_scenes/negative_shininess.json" \
     -o "$frames/none/x%d.png" > "$frames/bad.log" 2>&1
