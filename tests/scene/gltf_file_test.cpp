@@ -22,6 +22,7 @@
 #include "engine/core/error.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/scene_file.h"
 #include "tests/test_support.h"
 
 namespace illum {
@@ -683,6 +684,75 @@ TEST(GltfFile, BadFilesAreRefusedNamingTheirPath) {
         EXPECT_TRUE(bad.knownBug.empty()) << bad.file << ": known bug: " << bad.knownBug;
         expectRefused(bad);
     }
+}
+
+// {"type": "gltf"} in a scene file: the quad placed by the object's transform, with its
+// own materials or the scene's, and its lights only when asked.
+Scene sceneWithGltfObject(const std::string& object) {
+    std::string text = R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]},
+        "materials": {"blue": {"diffuse": [0, 0, 1]}},
+        "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+        "objects": [)" +
+                       object + "]}";
+    return parseSceneText(text, gltfPath("scene.json"));
+}
+
+TEST(GltfObject, PlacedByItsTransform) {
+    Scene scene = sceneWithGltfObject(
+        R"({"type": "gltf", "file": "quad.gltf", "name": "sign",
+            "transform": {"translate": [1, 2, 3], "scale": 2, "rotate": [0, 0, 90]}})");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    EXPECT_EQ(scene.meshes[0].name, "sign");
+    std::vector<Vec3> vertices = worldVertices(scene);
+    // (x, y) -> (-y, x), doubled, then moved by (1, 2, 3).
+    for (Vec3 corner : {Vec3(-0.5f, -0.5f, 0), Vec3(0.5f, 0.5f, 0)}) {
+        Vec3 placed = Vec3(-corner.y, corner.x, 0.0f) * 2.0f + Vec3(1, 2, 3);
+        EXPECT_TRUE(hasVertex(vertices, placed)) << placed.x << " " << placed.y;
+    }
+    EXPECT_EQ(scene.lights.size(), 1u);  // the scene's; the file's only when asked
+    EXPECT_EQ(scene.camera.fovYDegrees, 45.0f);  // the scene's camera, not the file's
+    const Material& red = scene.materials[scene.meshes[0].materialIds[0]];
+    EXPECT_EQ(red.name, "quad.gltf:red");
+}
+
+TEST(GltfObject, MaterialOverrideLightsAndThin) {
+    Scene scene = sceneWithGltfObject(
+        R"({"type": "gltf", "file": "quad_glb.glb", "material": "blue", "lights": true,
+            "thin": true})");
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    for (uint32_t id : scene.meshes[0].materialIds)
+        EXPECT_EQ(scene.materials[id].name, "blue");
+    EXPECT_EQ(scene.materials.size(), 2u);  // default, blue: the file's are not added
+    EXPECT_EQ(scene.meshes[0].thin, std::optional<bool>(true));
+    ASSERT_EQ(scene.lights.size(), 2u);
+    auto points = lightsOf<PointLight>(scene);
+    ASSERT_EQ(points.size(), 1u);
+    expectNear(world(scene, points[0].position), Vec3(0.5f, 0.5f, 2));
+}
+
+TEST(GltfObject, BadFileNamedAtItsKey) {
+    auto message = [](const std::string& object) {
+        try {
+            sceneWithGltfObject(object);
+        } catch (const SceneError& error) {
+            return std::string(error.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message(R"({"type": "gltf", "file": "quad.obj"})").find("objects[0].file"),
+              std::string::npos);
+    EXPECT_NE(
+        message(R"({"type": "gltf", "file": "none.glb"})").find("cannot open glTF file"),
+        std::string::npos);
+    EXPECT_NE(message(R"({"type": "gltf", "file": "quad.gltf", "lights": 1})")
+                  .find("objects[0].lights"),
+              std::string::npos);
+    // An error inside the glTF names the glTF file and its path.
+    std::string inside =
+        message(R"({"type": "gltf", "file": "bad/mesh_index_out_of_range.gltf"})");
+    EXPECT_NE(inside.find("mesh_index_out_of_range.gltf: nodes[0].mesh"),
+              std::string::npos)
+        << inside;
 }
 
 }  // namespace
