@@ -140,6 +140,10 @@ struct MeshPart {
     std::vector<Vec3> normals;  // empty: computed flat, as glTF asks
     std::vector<glm::uvec3> triangles;
     int material = -1;  // into the file's materials; -1 for the default
+    // Primitives of one mesh often share their POSITION and NORMAL accessors (one per
+    // material): a later one indexes the vertices of the first, part `sharedWith`, and
+    // holds none of its own.
+    int sharedWith = -1;
 };
 
 struct NodeInstance {
@@ -708,6 +712,7 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
     auto found = parts_.find(m);
     if (found != parts_.end()) return found->second;
     std::vector<MeshPart> parts;
+    std::map<std::pair<int, int>, size_t> firstParts;  // (POSITION, NORMAL) -> its part
     const tinygltf::Mesh& mesh = model_.meshes[m];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
         const tinygltf::Primitive& primitive = mesh.primitives[p];
@@ -723,10 +728,17 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
         if (position == primitive.attributes.end())
             fail(key + ".attributes", "a triangle primitive needs POSITION");
         MeshPart part;
-        part.positions = readVec3(position->second, key + ".attributes.POSITION");
-        const size_t vertices = part.positions.size();
-        if (auto normal = primitive.attributes.find("NORMAL");
-            normal != primitive.attributes.end()) {
+        auto normal = primitive.attributes.find("NORMAL");
+        const std::pair<int, int> accessors{
+            position->second, normal != primitive.attributes.end() ? normal->second : -1};
+        auto first = firstParts.find(accessors);
+        if (first != firstParts.end()) part.sharedWith = int(first->second);
+        if (part.sharedWith < 0)
+            part.positions = readVec3(position->second, key + ".attributes.POSITION");
+        const size_t vertices = part.sharedWith >= 0
+                                    ? parts[size_t(part.sharedWith)].positions.size()
+                                    : part.positions.size();
+        if (part.sharedWith < 0 && normal != primitive.attributes.end()) {
             part.normals = readVec3(normal->second, key + ".attributes.NORMAL");
             if (part.normals.size() != vertices) {
                 fail(index("accessors", size_t(normal->second)) + ".count",
@@ -789,7 +801,9 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
                                         std::to_string(primitive.material));
         }
         part.material = primitive.material;
-        if (part.normals.empty()) {
+        if (part.sharedWith < 0 && !part.normals.empty())
+            firstParts.emplace(accessors, parts.size());
+        if (part.sharedWith < 0 && part.normals.empty()) {
             // glTF: without normals, flat ones. Each triangle gets its own corners.
             MeshPart flat;
             flat.material = part.material;
@@ -955,25 +969,32 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
         IllumExtras extras(node.extras_json_string, index("nodes", instance.node), path_);
         if (auto v = extras.find("thin"); v && !thin) mesh.thin = detail::readBool(*v);
         bool computeNormals = false;
-        for (const MeshPart& part : parts) {
+        std::vector<uint32_t> bases(parts.size(), 0);  // each part's first vertex
+        for (size_t p = 0; p < parts.size(); ++p) {
+            const MeshPart& part = parts[p];
             triangles += part.triangles.size();
             if (triangles + scene.triangleCount() > kMaxGltfTriangles) {
                 fail(index("nodes", instance.node) + ".mesh",
                      "the scene would have more than " +
                          std::to_string(kMaxGltfTriangles) + " triangles");
             }
-            uint32_t base = uint32_t(mesh.positions.size());
             uint32_t id =
                 overrideMaterial ? *overrideMaterial : materialId(part.material, scene);
-            mesh.positions.insert(mesh.positions.end(), part.positions.begin(),
-                                  part.positions.end());
-            if (part.normals.empty()) {
-                computeNormals = true;
-                mesh.normals.resize(mesh.positions.size(), Vec3(0, 0, 1));
+            if (part.sharedWith >= 0) {
+                bases[p] = bases[size_t(part.sharedWith)];
             } else {
-                mesh.normals.insert(mesh.normals.end(), part.normals.begin(),
-                                    part.normals.end());
+                bases[p] = uint32_t(mesh.positions.size());
+                mesh.positions.insert(mesh.positions.end(), part.positions.begin(),
+                                      part.positions.end());
+                if (part.normals.empty()) {
+                    computeNormals = true;
+                    mesh.normals.resize(mesh.positions.size(), Vec3(0, 0, 1));
+                } else {
+                    mesh.normals.insert(mesh.normals.end(), part.normals.begin(),
+                                        part.normals.end());
+                }
             }
+            const uint32_t base = bases[p];
             for (const glm::uvec3& t : part.triangles) {
                 mesh.triangles.push_back(t + glm::uvec3(base));
                 mesh.materialIds.push_back(id);

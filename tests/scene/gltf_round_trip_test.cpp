@@ -61,6 +61,11 @@ TEST_P(GltfRoundTrip, RendersAsTheSceneFile) {
     }
 
     EXPECT_EQ(back.triangleCount(), scene.triangleCount());
+    // A mesh of several materials is written as primitives sharing one POSITION and one
+    // NORMAL accessor; read back, they share the vertices again.
+    ASSERT_EQ(back.meshes.size(), scene.meshes.size());
+    for (size_t i = 0; i < scene.meshes.size(); ++i)
+        EXPECT_EQ(back.meshes[i].positions.size(), scene.meshes[i].positions.size()) << i;
     EXPECT_EQ(back.camera.width, scene.camera.width);
     EXPECT_EQ(back.camera.height, scene.camera.height);
     EXPECT_FLOAT_EQ(back.camera.fovYDegrees, scene.camera.fovYDegrees);
