@@ -16,14 +16,7 @@
 
 namespace illum {
 
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-        .count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds) {
     SceneFiles files = SceneFiles::keepingCopies();

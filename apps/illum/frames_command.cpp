@@ -35,11 +35,6 @@
 namespace illum {
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-        .count();
-}
-
 // A file name with at most one frame number in it, printf's way: %d, or %0Nd for at
 // least N digits (N in 1..9), zero-padded; %% is a literal %.
 class NumberPattern {

@@ -103,11 +103,6 @@ std::string summaryLine(const RenderStats& stats, bool raster) {
     return line + "), " + rate;
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-        .count();
-}
-
 // The rest of the process's work, for the summary: reading the scene and its meshes,
 // and writing the image.
 std::string wholeProcessPart(double loadSeconds, double writeSeconds) {

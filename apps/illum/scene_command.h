@@ -2,6 +2,7 @@
 // What the commands that take one scene (render, info, compare-transparency) share: their
 // options, the overrides of the scene's settings, and the scene's warnings.
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,12 @@ void applyOverrides(const SceneCommand& command, Scene& scene);
 // "raycast", or "raster interpolation=perspective": the renderer as the image's
 // metadata names it.
 std::string rendererSettings(const SceneCommand& command);
+
+// Seconds since `start`, for the commands' summaries.
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
+}
 
 // Prints "illum: warning: ..." for each of the scene's warnings.
 void printWarnings(const Scene& scene);
