@@ -112,7 +112,7 @@ std::string tinygltfMessage(std::string text) {
 class IllumExtras {
   public:
     IllumExtras(const std::string& extrasJson, std::string key, const std::string& file)
-        : key_(std::move(key) + ".extras.illum"), file_(file) {
+        : key_(key.empty() ? "extras.illum" : key + ".extras.illum"), file_(file) {
         if (extrasJson.empty()) return;
         detail::Json extras = detail::Json::parse(extrasJson, nullptr, false);
         if (extras.is_object() && extras.contains("illum")) json_ = extras["illum"];
@@ -233,9 +233,8 @@ class GltfReader {
     std::map<int, uint32_t> materialIds_;  // glTF material (-1: default) -> scene's
     mutable std::vector<std::string> warnings_;
     bool warnedTextures_ = false;
-    bool quantized_ = false;
-    std::string hash_;  // of the file's bytes (Scene::sourceHash)  //
-                        // KHR_mesh_quantization: integer positions and normals
+    bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
+    std::string hash_;        // of the file's bytes (Scene::sourceHash)
 };
 
 // A buffer's file that could not be read, named at the buffer whose uri it is.
