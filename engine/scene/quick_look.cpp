@@ -161,7 +161,6 @@ void addLightRig(Scene& scene, const Bounds& bounds) {
 
 Scene loadQuickLook(const std::string& path, const SceneFiles& files,
                     const QuickLookOptions& options, QuickLookContents* contents) {
-    const std::string hash = modelHash(path, files);
     const bool gltf = isGltfPath(path);
     Scene scene;
     bool ownCamera = false, ownLights = false;
@@ -178,11 +177,12 @@ Scene loadQuickLook(const std::string& path, const SceneFiles& files,
                              "camera '" +
                                  options.gltfCamera + "')");
         }
+        const std::string hash = modelHash(path, files);  // glTF's parser sets it
         scene.materials.push_back(Material{"default"});
         loadObjMesh(path, Mat4(1.0f), "", scene, files);
+        scene.sourceHash = hash;
     }
     scene.sourcePath = path;
-    scene.sourceHash = hash;
 
     QuickLookContents added;
     added.framed = !ownCamera || options.force || options.turntableDegrees.has_value();
