@@ -56,6 +56,7 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         f.emissiveMaterials += m.emission != Color(0.0f);
         f.transparentMaterials += m.transparency > 0.0f;
         f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
+        f.birefringentMaterials += m.transparency > 0.0f && m.birefringent();
         bool mirror = m.reflectance != Color(0.0f);
         f.mirrorMaterials += mirror;
         FresnelMode fresnel = scene.settings.fresnel.value_or(m.fresnel);
@@ -132,6 +133,10 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back(transparentMaterials
                         ? "transparency: " + count(transparentMaterials, "materials") +
                               " (" + std::to_string(refractiveMaterials) + " refracting" +
+                              (birefringentMaterials > 0
+                                   ? ", " + std::to_string(birefringentMaterials) +
+                                         " birefringent: two rays into each"
+                                   : std::string()) +
                               "); transmission rays only from these"
                         : "transparency: none; no secondary ray is traced");
     if (transparentMaterials > 0) {

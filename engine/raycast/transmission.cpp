@@ -11,12 +11,24 @@
 
 namespace illum {
 
-void MediumStack::enter(uint32_t objectId, float index) {
+MediumStack& MediumStack::operator=(const MediumStack& other) {
+    std::copy(other.entries_, other.entries_ + other.size_, entries_);
+    size_ = other.size_;
+    extraordinary_ = other.extraordinary_;
+    waveVector_ = other.waveVector_;
+    return *this;
+}
+
+void MediumStack::enter(uint32_t objectId, float index,
+                        const std::optional<UniaxialCrystal>& crystal) {
     if (size_ == kCapacity) {  // keep the innermost
         std::copy(entries_ + 1, entries_ + kCapacity, entries_);
         --size_;
     }
-    entries_[size_++] = Entry{objectId, index};
+    entries_[size_++] =
+        crystal ? Entry{objectId, index, crystal->nExtraordinary, crystal->opticAxis}
+                : Entry{objectId, index, 0.0f, Vec3(0.0f)};
+    extraordinary_ = false;
 }
 
 void MediumStack::leave(uint32_t objectId) {
@@ -24,9 +36,16 @@ void MediumStack::leave(uint32_t objectId) {
         if (entries_[i].objectId == objectId) {
             std::copy(entries_ + i + 1, entries_ + size_, entries_ + i);
             --size_;
+            extraordinary_ = false;
             return;
         }
     }
+}
+
+std::optional<UniaxialCrystal> MediumStack::crystal() const {
+    if (!size_ || !(entries_[size_ - 1].nExtraordinary > 0.0f)) return std::nullopt;
+    const Entry& top = entries_[size_ - 1];
+    return UniaxialCrystal{top.opticAxis, top.index, top.nExtraordinary};
 }
 
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
@@ -40,6 +59,9 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
     context.mirrors =
         std::any_of(scene.materials.begin(), scene.materials.end(),
                     [](const Material& m) { return m.reflectance != Color(0.0f); });
+    context.birefringence = std::any_of(
+        scene.materials.begin(), scene.materials.end(),
+        [](const Material& m) { return m.transparency > 0.0f && m.birefringent(); });
     context.fresnel = scene.settings.fresnel;
     context.adcBailout = scene.settings.adcBailout;
     if (context.anyWork()) {
@@ -60,7 +82,15 @@ struct HitFacts {
     const Material* material;
     uint32_t objectId;  // meshes: geometry id; spheres: mesh count + sphere index
     bool thin;          // a transparent thin sheet: no medium
+    std::optional<UniaxialCrystal> crystal{};  // a birefringent material, as turned
 };
+
+std::optional<UniaxialCrystal> crystalOf(const Material& material,
+                                         const Mat3& orientation) {
+    if (!material.birefringent()) return std::nullopt;
+    return UniaxialCrystal{sceneOpticAxis(material, orientation),
+                           material.refractiveIndex, material.extraordinaryIndex};
+}
 
 // A strip light's tube: opaque, no mirror, no medium (it only emits: tubeEmission).
 const Material kTubeSurface{.ambient = Color(0.0f), .diffuse = Color(0.0f)};
@@ -71,13 +101,16 @@ HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
     if (surface.isStripTube(hit.geometryId)) return {&kTubeSurface, hit.geometryId, true};
     if (hit.geometryId == surface.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
-        return {&scene.materials[sphere.materialId],
-                uint32_t(scene.meshes.size()) + hit.primitiveId,
-                isThinSheet(sphere, scene.materials)};
+        const Material& material = scene.materials[sphere.materialId];
+        return {&material, uint32_t(scene.meshes.size()) + hit.primitiveId,
+                isThinSheet(sphere, scene.materials),
+                crystalOf(material, sphere.orientation)};
     }
-    const TriangleRecord& record =
-        surface.meshes[hit.geometryId].records[hit.primitiveId];
-    return {&scene.materials[record.materialId], hit.geometryId, record.thinSheet != 0};
+    const ShadingMesh& mesh = surface.meshes[hit.geometryId];
+    const TriangleRecord& record = mesh.records[hit.primitiveId];
+    const Material& material = scene.materials[record.materialId];
+    return {&material, hit.geometryId, record.thinSheet != 0,
+            crystalOf(material, mesh.mesh->orientation)};
 }
 
 // N on the incoming side, as the surface is shaded: the interpolated normal for Phong
@@ -126,9 +159,12 @@ Interface interfaceAt(const TransmissionContext& context, const Ray& ray,
     } else if (entering) {
         side.nIncident = media.refractiveIndex();
         side.nRefracted = facts.material->refractiveIndex;
-        side.next.enter(facts.objectId, side.nRefracted);
+        side.next.enter(facts.objectId, side.nRefracted, facts.crystal);
     } else {
-        side.nIncident = facts.material->refractiveIndex;
+        // An extraordinary wave leaves its crystal with its own index |k|.
+        side.nIncident = media.extraordinary() && media.innermostIs(facts.objectId)
+                             ? media.refractiveIndex()
+                             : facts.material->refractiveIndex;
         side.next.leave(facts.objectId);
         side.nRefracted = side.next.refractiveIndex();
     }
@@ -162,6 +198,32 @@ template <uint32_t Features>
         path, counters);
 }
 
+// Where a ray goes on: a direction and the media it travels in.
+struct Continuation {
+    Vec3 direction;
+    MediumStack media;
+};
+
+// A ray's reflection back into `media`, the medium it came through: R = 2 (N.L) N - L,
+// or, for a crystal's extraordinary wave, the extraordinary wave that keeps the
+// incident wave vector's part along the face (polarization is not followed: the
+// ordinary wave the reflection also makes is left out).
+Continuation reflectedWave(const Ray& ray, const Interface& side,
+                           const MediumStack& media) {
+    if (media.extraordinary()) {
+        if (std::optional<UniaxialCrystal> crystal = media.crystal()) {
+            if (std::optional<ExtraordinaryWave> wave =
+                    extraordinaryWave(tangentialPart(media.waveVector(), side.normal),
+                                      side.normal, *crystal)) {
+                Continuation reflected{wave->direction, media};
+                reflected.media.travelExtraordinary(wave->waveVector);
+                return reflected;
+            }
+        }
+    }
+    return {glm::normalize(mirrorDirection(-ray.direction, side.normal)), media};
+}
+
 // What the mirror ray R = 2 (N.L) N - L sees (Lecture 07 §IV.C-iv, L = -direction),
 // in the medium the ray came through. Where an interpolated normal would send R under
 // the face, the face normal reflects it.
@@ -169,14 +231,21 @@ template <uint32_t Features>
 Color mirrored(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                const Interface& side, const MediumStack& media, PathState path,
                PathCounters& counters) {
+    ++counters.secondaryRays;
+    ++counters.mirrorRays;
+    if (media.extraordinary()) {  // inside a birefringent crystal
+        Continuation reflected = reflectedWave(ray, side, media);
+        return traceRay<Features>(
+            context,
+            spawnRay(ray.at(hit.t), side.geometric, reflected.direction, ray.origin),
+            reflected.media, path, counters);
+    }
     Vec3 toIncident = -ray.direction;
     Vec3 direction = glm::normalize(mirrorDirection(toIncident, side.normal));
     Vec3 facing =
         glm::dot(side.geometric, toIncident) < 0.0f ? -side.geometric : side.geometric;
     if (!(glm::dot(direction, facing) > 0.0f))
         direction = glm::normalize(mirrorDirection(toIncident, facing));
-    ++counters.secondaryRays;
-    ++counters.mirrorRays;
     return traceRay<Features>(
         context, spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), media,
         path, counters);
@@ -190,6 +259,11 @@ float fresnelAt(FresnelMode mode, float cosine, const Interface& side) {
 }
 
 float largest(const Color& c) { return std::max({c.r, c.g, c.b}); }
+
+template <uint32_t Features>
+struct SecondaryRays;
+template <uint32_t Features>
+Color throughCrystalFace(const SecondaryRays<Features>& rays, float factor);
 
 // The rays a hit spawns, the transmitted and the mirror ray, each at most once, within
 // the depth budget and render.adcBailout.
@@ -214,8 +288,26 @@ struct SecondaryRays {
         return ends || below;
     }
 
+    // Whether the transmitted ray meets a birefringent crystal's face: it enters one
+    // (or returns into one from an object inside it), or it is an extraordinary wave.
+    bool atCrystalFace() const {
+        return context.birefringence && !facts.thin &&
+               context.model == TransparencyModel::Refract &&
+               (media.extraordinary() || side.next.crystal());
+    }
+
+    // What a ray along `next` sees, `factor` its weight relative to this ray's.
+    Color follow(const Continuation& next, float factor) const {
+        if (cutOff(factor)) return missColor(context, media);
+        ++counters.secondaryRays;
+        return traceRay<Features>(
+            context, spawnRay(ray.at(hit.t), side.geometric, next.direction, ray.origin),
+            next.media, path.next(factor), counters);
+    }
+
     // What the transmitted ray sees; `factor`: its weight relative to this ray's.
     Color throughSurface(float factor) const {
+        if (atCrystalFace()) return throughCrystalFace(*this, factor);
         if (cutOff(factor)) return missColor(context, media);
         return transmitted<Features>(context, ray, hit, facts, side, media,
                                      path.next(factor), counters);
@@ -229,6 +321,45 @@ struct SecondaryRays {
                                   counters);
     }
 };
+
+// Beyond the chapter (§V.B-iv-a's aside): the transmitted ray at a birefringent
+// crystal's face. Into the crystal it splits into the ordinary wave (Snell's law with
+// n_o) and the extraordinary wave (extraordinaryWave), each with half the weight, as
+// unpolarized light does; polarization is not followed past the split. An extraordinary
+// wave leaving the crystal refracts by its wave vector, not its ray. A wave without a
+// transmitted partner is totally reflected back.
+template <uint32_t Features>
+[[gnu::noinline]] Color throughCrystalFace(const SecondaryRays<Features>& rays,
+                                           float factor) {
+    const Interface& side = rays.side;
+    const MediumStack& media = rays.media;
+    PathCounters& counters = rays.counters;
+    // The incident wave vector k_i, |k_i| = n_i: along the ray unless extraordinary.
+    Vec3 incident =
+        media.extraordinary() ? media.waveVector() : side.nIncident * rays.ray.direction;
+    Vec3 waveNormal = glm::normalize(incident);
+    auto reflected = [&] {
+        ++counters.totalInternalReflections;
+        return reflectedWave(rays.ray, side, media);
+    };
+    auto ordinary = [&] {
+        std::optional<Vec3> refracted =
+            refract(-waveNormal, side.normal, side.nIncident, side.nRefracted);
+        return refracted ? Continuation{*refracted, side.next} : reflected();
+    };
+    std::optional<UniaxialCrystal> ahead = side.next.crystal();
+    if (!ahead) return rays.follow(ordinary(), factor);  // out into an isotropic medium
+    auto extraordinary = [&] {
+        std::optional<ExtraordinaryWave> wave = extraordinaryWave(
+            tangentialPart(incident, side.normal), -side.normal, *ahead);
+        if (!wave) return reflected();
+        Continuation inside{wave->direction, side.next};
+        inside.media.travelExtraordinary(wave->waveVector);
+        return inside;
+    };
+    return 0.5f * (rays.follow(ordinary(), 0.5f * factor) +
+                   rays.follow(extraordinary(), 0.5f * factor));
+}
 
 // Beyond the chapter: mirror reflection I += k_r I_mirror (with Fresnel, Schlick's curve
 // from F0 = k_r), and a transparent surface's K_t split by Fresnel. Apart from the

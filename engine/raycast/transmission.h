@@ -22,26 +22,57 @@
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/render.h"
+#include "engine/shading/optics.h"
 
 namespace illum {
 
-// The objects a ray is inside, innermost last.
+// The objects a ray is inside, innermost last, and, in a birefringent crystal, which of
+// its two waves the ray is.
 class MediumStack {
   public:
     static constexpr int kCapacity = 16;  // deeper nesting: the innermost are kept
 
+    MediumStack() = default;
+    MediumStack(const MediumStack& other) { *this = other; }
+    MediumStack& operator=(const MediumStack& other);  // copies the entries in use only
+
     bool inAir() const { return size_ == 0; }
-    float refractiveIndex() const { return size_ ? entries_[size_ - 1].index : 1.0f; }
-    void enter(uint32_t objectId, float index);
+    // The index the ray travels with: the innermost object's, or its extraordinary
+    // wave's |k|.
+    float refractiveIndex() const {
+        if (extraordinary_) return glm::length(waveVector_);
+        return size_ ? entries_[size_ - 1].index : 1.0f;
+    }
+    // `crystal`: the object is birefringent (its index is then n_o). Entering or leaving
+    // makes the ray an ordinary wave until travelExtraordinary().
+    void enter(uint32_t objectId, float index,
+               const std::optional<UniaxialCrystal>& crystal = std::nullopt);
     void leave(uint32_t objectId);  // removes its innermost entry, if any
+
+    // The innermost object, when it is a birefringent crystal.
+    std::optional<UniaxialCrystal> crystal() const;
+    bool innermostIs(uint32_t objectId) const {
+        return size_ && entries_[size_ - 1].objectId == objectId;
+    }
+    // The ray is the innermost crystal's extraordinary wave, of wave vector k.
+    void travelExtraordinary(const Vec3& waveVector) {
+        extraordinary_ = true;
+        waveVector_ = waveVector;
+    }
+    bool extraordinary() const { return extraordinary_; }
+    const Vec3& waveVector() const { return waveVector_; }  // when extraordinary()
 
   private:
     struct Entry {
         uint32_t objectId;
         float index;
+        float nExtraordinary;  // 0: isotropic
+        Vec3 opticAxis;
     };
     Entry entries_[kCapacity];
     int size_ = 0;
+    bool extraordinary_ = false;
+    Vec3 waveVector_{0.0f};
 };
 
 class EmbreeScene;
@@ -68,6 +99,7 @@ struct TransmissionContext {
     // Whether any of it applies: some material has K_t > 0 or k_r > 0, or fog.
     bool transparency = false;
     bool mirrors = false;
+    bool birefringence = false;  // some transparent material is a uniaxial crystal
     bool anyWork() const { return transparency || mirrors || fog.enabled(); }
     std::optional<FresnelMode> fresnel;  // render.fresnel: every material's, when set
     float adcBailout = 0.0f;  // render.adcBailout: rays whose path weight is below it end

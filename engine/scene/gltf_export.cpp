@@ -68,6 +68,12 @@ Json illumMaterial(const Material& m) {
                  {"reflectance", array(m.reflectance)},
                  {"fresnel", name(m.fresnel)}};
     if (m.thin) json["thin"] = *m.thin;
+    if (m.birefringent()) {  // the scene file takes ordinaryIndex in place of the index
+        json.erase("refractiveIndex");
+        json["ordinaryIndex"] = m.refractiveIndex;
+        json["extraordinaryIndex"] = m.extraordinaryIndex;
+        json["opticAxis"] = array(m.opticAxis);
+    }
     return json;
 }
 
@@ -329,6 +335,24 @@ std::string glb(std::string json, const std::string& binary) {
     return bytes;
 }
 
+// The meshes and spheres with a birefringent material whose transform turns its axis.
+size_t turnedCrystals(const Scene& scene) {
+    auto turns = [&](uint32_t materialId, const Mat3& orientation) {
+        const Material& material = scene.materials[materialId];
+        return material.birefringent() &&
+               glm::length(sceneOpticAxis(material, orientation) - material.opticAxis) >
+                   1e-6f;
+    };
+    size_t count = 0;
+    for (const TriangleMesh& mesh : scene.meshes) {
+        count += std::any_of(mesh.materialIds.begin(), mesh.materialIds.end(),
+                             [&](uint32_t id) { return turns(id, mesh.orientation); });
+    }
+    for (const AnalyticSphere& sphere : scene.spheres)
+        count += turns(sphere.materialId, sphere.orientation);
+    return count;
+}
+
 }  // namespace
 
 GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSegments) {
@@ -352,6 +376,12 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
     if (!scene.strips.empty()) {
         result.warnings.push_back(std::to_string(scene.strips.size()) +
                                   " strip lights left out: glTF has no such light");
+    }
+    if (size_t turned = turnedCrystals(scene); turned > 0) {
+        result.warnings.push_back(
+            std::to_string(turned) + (turned == 1 ? " object turns" : " objects turn") +
+            " a birefringent material's optic axis; the glTF file's meshes are in world "
+            "space and keep the material's own axis");
     }
     Json root = writer.finish(sceneExtras(scene), container);
     result.bytes = container == GltfContainer::Text ? root.dump(1) + "\n"

@@ -28,6 +28,14 @@ struct Material {
     float transparency = 0.0f;       // K_t in [0, 1]; 0 is opaque
     Color transmissionFilter{1.0f};  // MTL Tf: tints light passing through, in [0, 1]
     float refractiveIndex = 1.0f;    // n of the material's inside; > 0
+    // Beyond the chapter (its §V.B-iv-a aside): a uniaxial crystal such as calcite splits
+    // the transmitted ray in two. Its ordinary index n_o is refractiveIndex; a positive
+    // extraordinaryIndex n_e makes it birefringent, the extraordinary wave's index going
+    // from n_o along opticAxis to n_e across it. 0 is isotropic.
+    float extraordinaryIndex = 0.0f;
+    Vec3 opticAxis{0.0f, 1.0f, 0.0f};  // unit, object space: each object turns it
+
+    bool birefringent() const { return extraordinaryIndex > 0.0f; }
     // Transparent surfaces: true makes them thin sheets (blend and tint, no medium, no
     // bending), false media; unset: decided by the surface's shape (closedSurfaces()).
     // An object's own "thin" comes first.

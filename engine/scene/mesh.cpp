@@ -277,4 +277,11 @@ bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& mate
            sphere.thin.value_or(material.thin.value_or(false));
 }
 
+Vec3 sceneOpticAxis(const Material& material, const Mat3& orientation) {
+    glm::dvec3 axis = glm::dmat3(orientation) * glm::dvec3(material.opticAxis);
+    double length = glm::length(axis);
+    if (!(length > 0.0) || !std::isfinite(length)) return {0.0f, 1.0f, 0.0f};
+    return Vec3(axis / length);
+}
+
 }  // namespace illum

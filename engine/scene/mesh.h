@@ -23,6 +23,9 @@ struct TriangleMesh {
     // tints but is no medium (docs/scene-format.md, Thin sheets). Unset: decided per
     // triangle by its material's "thin", else by closedSurfaces().
     std::optional<bool> thin{};
+    // The linear part of the object's transform: turns its materials' optic axes
+    // (Material::opticAxis) from object space into scene space.
+    Mat3 orientation{1.0f};
 
     size_t triangleCount() const { return triangles.size(); }
     // What its arrays hold in memory.
@@ -39,6 +42,7 @@ struct AnalyticSphere {
     float radius = 1.0f;
     uint32_t materialId = 0;
     std::optional<bool> thin{};  // as TriangleMesh::thin; unset: closed, a medium
+    Mat3 orientation{1.0f};      // as TriangleMesh::orientation
 };
 
 // Per triangle, 1 where the triangle's surface is closed: the triangles joined to it
@@ -56,6 +60,10 @@ std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
                                         const std::vector<Material>& materials);
 // The same for an analytic sphere, which is closed: thin only when told.
 bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& materials);
+
+// A birefringent material's optic axis in scene space, on an object turned by
+// `orientation`: unit, (0, 1, 0) where the transform collapses it.
+Vec3 sceneOpticAxis(const Material& material, const Mat3& orientation);
 
 // Builders for the built-in primitives, in object space (the caller transforms).
 // A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.

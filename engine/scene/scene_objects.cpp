@@ -110,6 +110,9 @@ struct ObjectCommon {
     std::optional<bool> thin;  // TriangleMesh::thin, AnalyticSphere::thin
     // Object space to scene space (world space minus Scene::worldOrigin), in double.
     glm::dmat4 sceneFromObject{1.0};
+
+    // TriangleMesh::orientation: what turns the object's optic axes.
+    Mat3 orientation() const { return Mat3(glm::dmat3(sceneFromObject)); }
 };
 
 // Refuses, before they are made, `adding` more triangles than the scene has room for.
@@ -127,6 +130,7 @@ void addMesh(TriangleMesh mesh, const ObjectCommon& common,
              const glm::dmat4& objectFromMesh = glm::dmat4(1.0)) {
     mesh.name = common.name.value_or(defaultName);
     mesh.thin = common.thin;
+    mesh.orientation = common.orientation();
     checkTriangleBudget(common.value, scene, mesh.triangleCount());
     if (!transformMesh(mesh, common.sceneFromObject * objectFromMesh)) {
         common.value.fail(
@@ -143,7 +147,8 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
                      fs::path(file.json().get<std::string>()).filename().string(),
                      context.files};
     loadObjMesh(source, common.sceneFromObject, common.materialId, common.name, scene);
-    scene.meshes.back().thin = common.thin;       // loadObjMesh adds one mesh
+    scene.meshes.back().thin = common.thin;  // loadObjMesh adds one mesh
+    scene.meshes.back().orientation = common.orientation();
     checkTriangleBudget(common.value, scene, 0);  // the OBJ itself is bounded by its size
 }
 
@@ -164,6 +169,8 @@ void readGltfObject(const Value& value, const SceneContext& context, Scene& scen
     loadGltfObject({path.string(), fs::path(name).filename().string(), context.files},
                    common.sceneFromObject, common.materialId, common.name, common.thin,
                    lights, scene);
+    for (size_t i = meshesBefore; i < scene.meshes.size(); ++i)
+        scene.meshes[i].orientation = common.orientation();  // the nodes' own turns aside
     if (scene.meshes.size() == meshesBefore)
         scene.warnings.push_back(value.path() + ": the glTF file '" + name +
                                  "' has no triangles");
@@ -206,6 +213,7 @@ void readSphereObject(const Value& value, const SceneContext& context, Scene& sc
     sphere.radius = float(shape.radius * scale.x);
     sphere.materialId = common.materialId.value_or(0);
     sphere.thin = common.thin;
+    sphere.orientation = common.orientation();
     scene.spheres.push_back(sphere);
 }
 

@@ -339,10 +339,35 @@ void readLights(const Value& value, const fs::path& directory, const SceneFiles&
 // ---------------------------------------------------------------------------------------
 // materials (Lecture 07 §IV-V)
 
+// A uniaxial crystal's three keys, which come together: ordinaryIndex (instead of
+// refractiveIndex), extraordinaryIndex and opticAxis.
+void readBirefringence(const Value& value, const ObjectReader& object,
+                       Material& material) {
+    const char* keys[] = {"ordinaryIndex", "extraordinaryIndex", "opticAxis"};
+    std::optional<Value> values[3];
+    for (int i = 0; i < 3; ++i) values[i] = object.find(keys[i]);
+    if (!values[0] && !values[1] && !values[2]) return;
+    for (int i = 0; i < 3; ++i) {
+        if (values[i]) continue;
+        throw SceneError(value.file(), childPath(value.path(), keys[i]),
+                         "missing: a birefringent material needs ordinaryIndex, "
+                         "extraordinaryIndex and opticAxis together");
+    }
+    if (auto index = object.find("refractiveIndex")) {
+        index->fail(
+            "a birefringent material's index is its ordinaryIndex; give one, not both");
+    }
+    const Interval kIndex{0.0, 100.0, true, false};
+    material.refractiveIndex = readNumber(*values[0], kIndex);
+    material.extraordinaryIndex = readNumber(*values[1], kIndex);
+    material.opticAxis = readDirection(*values[2]);
+}
+
 Material readMaterial(const Value& value, const std::string& name) {
     ObjectReader object(value, {"ambient", "diffuse", "specular", "shininess", "emission",
                                 "specularForm", "transparency", "refractiveIndex",
-                                "transmissionFilter", "thin", "reflectance", "fresnel"});
+                                "transmissionFilter", "thin", "reflectance", "fresnel",
+                                "ordinaryIndex", "extraordinaryIndex", "opticAxis"});
     Material material;
     material.name = name;
     if (auto v = object.find("ambient")) material.ambient = readColor(*v);
@@ -358,6 +383,7 @@ Material readMaterial(const Value& value, const std::string& name) {
     if (auto v = object.find("refractiveIndex")) {
         material.refractiveIndex = readNumber(*v, Interval{0.0, 100.0, true, false});
     }
+    readBirefringence(value, object, material);
     if (auto v = object.find("transmissionFilter")) {
         material.transmissionFilter = readColor(*v, kUnit);
     }

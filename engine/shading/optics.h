@@ -53,6 +53,57 @@ inline std::optional<Vec3> refract(const Vec3& toIncident, const Vec3& normal,
     return Vec3(glm::normalize(transmitted));  // unit already up to rounding
 }
 
+// Beyond the chapter (its §V.B-iv-a aside): a uniaxial crystal such as calcite. Its
+// ordinary wave has the index n_o in every direction; its extraordinary wave, whose
+// normal makes the angle theta with the optic axis a, has n(theta) with 1 / n^2 =
+// cos^2(theta) / n_o^2 + sin^2(theta) / n_e^2. So the extraordinary wave vectors k (along
+// the wave normal, |k| = n) lie on the ellipsoid k^T M k = 1, M = I / n_e^2 + (1 / n_o^2
+// - 1 / n_e^2) a a^T, and the wave's energy, the ray, travels along M k, the ellipsoid's
+// normal: off k by the walk-off angle, unless k is along a or across it.
+struct UniaxialCrystal {
+    Vec3 opticAxis;  // unit, scene space
+    float nOrdinary, nExtraordinary;
+
+    // M v.
+    glm::dvec3 inverseSquareIndex(const glm::dvec3& v) const {
+        double no2 = double(nOrdinary) * nOrdinary,
+               ne2 = double(nExtraordinary) * nExtraordinary;
+        glm::dvec3 a(opticAxis);
+        return v / ne2 + (1.0 / no2 - 1.0 / ne2) * glm::dot(a, v) * a;
+    }
+};
+
+struct ExtraordinaryWave {
+    Vec3 waveVector;  // k, |k| = n(theta)
+    Vec3 direction;   // the ray, unit, along M k
+};
+
+// The extraordinary wave that an interface with unit normal `into` (pointing to the side
+// the wave goes to, in the crystal) makes from an incident wave whose wave vector's
+// component along the interface is `tangential` (every wave at an interface keeps it:
+// |tangential| = n_i sin(theta_i), Snell's law). k = tangential + s into, with s the root
+// of k^T M k = 1 whose ray M k leaves the interface (M k . into = sqrt of the
+// discriminant). Empty when there is none: total internal reflection of this wave.
+// In double, as refract().
+inline std::optional<ExtraordinaryWave> extraordinaryWave(
+    const Vec3& tangential, const Vec3& into, const UniaxialCrystal& crystal) {
+    glm::dvec3 t(tangential), n(into);
+    glm::dvec3 mn = crystal.inverseSquareIndex(n), mt = crystal.inverseSquareIndex(t);
+    double a = glm::dot(n, mn), b = glm::dot(t, mn), c = glm::dot(t, mt) - 1.0;
+    double discriminant = b * b - a * c;
+    if (!(discriminant >= 0.0)) return std::nullopt;
+    double s = (std::sqrt(discriminant) - b) / a;
+    glm::dvec3 k = t + s * n;
+    return ExtraordinaryWave{Vec3(k),
+                             Vec3(glm::normalize(crystal.inverseSquareIndex(k)))};
+}
+
+// The part of a wave vector along the interface whose unit normal is `normal`.
+inline Vec3 tangentialPart(const Vec3& waveVector, const Vec3& normal) {
+    glm::dvec3 k(waveVector), n(normal);
+    return Vec3(k - glm::dot(k, n) * n);
+}
+
 // Fresnel reflectance of an unpolarized wave at a smooth dielectric interface (Lecture
 // 07 §IV.C-iii names Fresnel's law as the source of w(phi)): the mean of the s and p
 // reflectances, from cos(theta_i) = N.L and the two indices; 1 under total internal

@@ -459,6 +459,22 @@ expect_quick_refusal "a contact sheet over a frame" "is frame 2's output too" \
 expect_quick_refusal "a missing model" "no/such/model.obj: cannot open the model file" \
     render "$source/no/such/model.obj" -o "$none/x.png"
 
+# A birefringent crystal: the same bytes at any thread count, named in the feature
+# report, its three keys checked, and export's warning about a turned axis.
+calcite="$source/scenes/calcite.json"
+"$illum" render "$calcite" -o "$work/calcite1.png" --width 120 --height 90 --threads 1 -q
+"$illum" render "$calcite" -o "$work/calcite2.png" --width 120 --height 90 --threads 2 -q
+check "calcite: same bytes at 1 and 2 threads" cmp -s "$work/calcite1.png" "$work/calcite2.png"
+"$illum" info "$calcite" > "$work/calcite-info.txt"
+check "info counts the birefringent material" grep -q "1 birefringent: two rays into each" "$work/calcite-info.txt"
+"$illum" render "$source/tests/bad_scenes/crystal_missing_axis.json" -o "$work/crystal.png" 2> "$work/crystal.log"
+check "a crystal without its axis exits 1" test $? -eq 1
+check "a crystal without its axis names the field" grep -q "materials.calcite.opticAxis" "$work/crystal.log"
+check "a crystal without its axis writes nothing" test ! -e "$work/crystal.png"
+"$illum" export "$calcite" -o "$work/calcite.gltf" 2> "$work/calcite-export.log"
+check "export of a turned crystal exits 0" test $? -eq 0
+check "export warns about the turned axis" grep -q "1 object turns a birefringent material's optic axis" "$work/calcite-export.log"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"

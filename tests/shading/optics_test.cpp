@@ -174,5 +174,134 @@ TEST(Fresnel, SchlickStaysCloseToTheExactCurve) {
     }
 }
 
+// Birefringence (the chapter's §V.B-iv-a aside): the extraordinary wave against the
+// uniaxial crystal's closed forms.
+
+constexpr float kCalciteOrdinary = 1.658f, kCalciteExtraordinary = 1.486f;
+
+// tan(rho) = (n_o^2 - n_e^2) sin(theta) cos(theta) / (n_e^2 cos^2 + n_o^2 sin^2), theta
+// the wave normal's angle to the optic axis.
+double walkOffTangent(double theta, double no, double ne) {
+    double s = std::sin(theta), c = std::cos(theta);
+    return (no * no - ne * ne) * s * c / (ne * ne * c * c + no * no * s * s);
+}
+
+TEST(Birefringence, NormalIncidenceWalksOffByTheClosedFormAngle) {
+    const Vec3 into(0.0f, 0.0f, -1.0f);
+    for (double degrees : {5.0, 20.0, 45.0, 60.0, 85.0}) {
+        double theta = degrees * M_PI / 180.0;
+        // The axis in the xz-plane at theta from the wave normal.
+        Vec3 axis(float(std::sin(theta)), 0.0f, -float(std::cos(theta)));
+        UniaxialCrystal calcite{axis, kCalciteOrdinary, kCalciteExtraordinary};
+        std::optional<ExtraordinaryWave> wave =
+            extraordinaryWave(Vec3(0.0f), into, calcite);
+        ASSERT_TRUE(wave);
+        // The wave vector stays along the normal, with the index n(theta).
+        double c = std::cos(theta), s = std::sin(theta);
+        double index =
+            1.0 / std::sqrt(c * c / (kCalciteOrdinary * kCalciteOrdinary) +
+                            s * s / (kCalciteExtraordinary * kCalciteExtraordinary));
+        EXPECT_NEAR(glm::length(wave->waveVector), index, 1e-6) << degrees;
+        EXPECT_NEAR(glm::dot(glm::normalize(wave->waveVector), into), 1.0, 1e-7);
+        // The ray leaves the normal by rho, in the plane of the axis, away from the axis
+        // (calcite is a negative crystal: n_e < n_o).
+        double tangent = walkOffTangent(theta, kCalciteOrdinary, kCalciteExtraordinary);
+        Vec3 ray = wave->direction;
+        EXPECT_NEAR(ray.y, 0.0, 1e-7);
+        EXPECT_NEAR(-ray.x / -ray.z, tangent, 2e-6) << degrees;
+        if (degrees == 45.0) {
+            EXPECT_NEAR(std::atan(tangent) * 180.0 / M_PI, 6.23, 0.01);
+        }
+    }
+}
+
+TEST(Birefringence, NoWalkOffAlongOrAcrossTheAxis) {
+    const Vec3 into(0.0f, -1.0f, 0.0f);
+    for (Vec3 axis : {Vec3(0, 1, 0), Vec3(1, 0, 0), Vec3(0, 0, 1)}) {
+        UniaxialCrystal calcite{axis, kCalciteOrdinary, kCalciteExtraordinary};
+        std::optional<ExtraordinaryWave> wave =
+            extraordinaryWave(Vec3(0.0f), into, calcite);
+        ASSERT_TRUE(wave);
+        EXPECT_NEAR(glm::distance(wave->direction, into), 0.0, 1e-7);
+        // Along the axis both waves have n_o; across it the extraordinary one has n_e.
+        float expected = axis.y != 0.0f ? kCalciteOrdinary : kCalciteExtraordinary;
+        EXPECT_NEAR(glm::length(wave->waveVector), expected, 1e-6);
+    }
+}
+
+TEST(Birefringence, ObliqueWavesKeepTheTangentAndLieOnTheIndexEllipsoid) {
+    std::mt19937 random(18);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    int transmitted = 0, reflected = 0;
+    for (int i = 0; i < 20000; ++i) {
+        Vec3 normal = randomUnit(random);  // on the incident side
+        Vec3 axis = randomUnit(random);
+        Vec3 toIncident = randomUnit(random);
+        if (glm::dot(normal, toIncident) < 0.0f) toIncident = -toIncident;
+        float nIncident = 1.0f + 1.5f * unit(random);  // 1 .. 2.5: some reflect totally
+        float no = 1.3f + 0.5f * unit(random), ne = 1.3f + 0.5f * unit(random);
+        UniaxialCrystal crystal{axis, no, ne};
+        Vec3 tangential = tangentialPart(-nIncident * toIncident, normal);
+        std::optional<ExtraordinaryWave> wave =
+            extraordinaryWave(tangential, -normal, crystal);
+        if (!wave) {
+            // No extraordinary wave only where even the smaller index is passed.
+            EXPECT_GT(glm::length(tangential), std::min(no, ne) - 1e-4f);
+            ++reflected;
+            continue;
+        }
+        ++transmitted;
+        glm::dvec3 k(wave->waveVector);
+        EXPECT_NEAR(glm::dot(k, crystal.inverseSquareIndex(k)), 1.0, 1e-5);  // k^T M k
+        EXPECT_NEAR(glm::distance(tangentialPart(wave->waveVector, normal), tangential),
+                    0.0, 1e-5);
+        EXPECT_LT(glm::dot(wave->direction, normal), 0.0f);  // the ray goes in
+        // The ray is the ellipsoid's normal: along M k.
+        glm::dvec3 mk = glm::normalize(crystal.inverseSquareIndex(k));
+        EXPECT_NEAR(glm::distance(glm::dvec3(wave->direction), mk), 0.0, 1e-6);
+        // Its index lies between n_o and n_e.
+        double index = glm::length(k);
+        EXPECT_GE(index, std::min(no, ne) - 1e-5);
+        EXPECT_LE(index, std::max(no, ne) + 1e-5);
+    }
+    EXPECT_GT(transmitted, 10000);
+    EXPECT_GT(reflected, 100);
+}
+
+TEST(Birefringence, EqualIndicesRefractAsSnellsLaw) {
+    std::mt19937 random(19);
+    for (int i = 0; i < 10000; ++i) {
+        Vec3 normal = randomUnit(random), axis = randomUnit(random);
+        Vec3 toIncident = randomUnit(random);
+        if (glm::dot(normal, toIncident) < 0.0f) toIncident = -toIncident;
+        UniaxialCrystal isotropic{axis, 1.5f, 1.5f};
+        std::optional<ExtraordinaryWave> wave =
+            extraordinaryWave(tangentialPart(-toIncident, normal), -normal, isotropic);
+        std::optional<Vec3> snell = refract(toIncident, normal, 1.0f, 1.5f);
+        ASSERT_TRUE(wave && snell);
+        EXPECT_NEAR(glm::distance(wave->direction, *snell), 0.0, 1e-6);
+        EXPECT_NEAR(glm::length(wave->waveVector), 1.5, 1e-6);
+    }
+}
+
+TEST(Birefringence, ReflectionInsideKeepsTheTangentAndTurnsBack) {
+    // An extraordinary wave meeting a face from inside, reflected into the crystal: the
+    // other root of the same quadratic, its ray pointing back in.
+    UniaxialCrystal calcite{glm::normalize(Vec3(1, 1, 0)), kCalciteOrdinary,
+                            kCalciteExtraordinary};
+    const Vec3 face(0.0f, 1.0f, 0.0f);  // the crystal below, the wave going up
+    std::optional<ExtraordinaryWave> down = extraordinaryWave(
+        Vec3(1.2f, 0.0f, 0.3f), -face, calcite);  // a steep wave going down
+    ASSERT_TRUE(down);
+    Vec3 up = -down->waveVector;  // the same wave travelling up, to the face
+    std::optional<ExtraordinaryWave> back =
+        extraordinaryWave(tangentialPart(up, face), -face, calcite);
+    ASSERT_TRUE(back);
+    EXPECT_LT(back->direction.y, 0.0f);
+    EXPECT_NEAR(
+        glm::distance(tangentialPart(back->waveVector, face), tangentialPart(up, face)),
+        0.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace illum
