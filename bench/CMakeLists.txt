@@ -52,3 +52,13 @@ target_compile_definitions(illum_tile_costs PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_tile_costs PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Birefringence's contact sheet, walk-off plot and cost (docs/scene-format.md,
+# docs/performance.md); no models.
+add_executable(illum_birefringence_figures birefringence_figures.cpp)
+target_link_libraries(illum_birefringence_figures PRIVATE illum::engine illum::tools
+    illum_warnings)
+target_compile_definitions(illum_birefringence_figures PRIVATE
+    ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(illum_birefringence_figures PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
