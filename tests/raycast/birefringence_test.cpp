@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
+#include <utility>
 #include <vector>
 
 #include "engine/raycast/render_raycast.h"
@@ -234,6 +235,23 @@ TEST(Birefringence, TheBlendModelIgnoresIt) {
     EXPECT_EQ(0,
               std::memcmp(crystal.image.pixels().data(), isotropic.image.pixels().data(),
                           crystal.image.pixels().size() * sizeof(Color)));
+}
+
+TEST(Birefringence, ExtremeIndicesStayFinite) {
+    // Indices 1000 times apart, either way, and an axis almost along the face: waves
+    // near grazing, total internal reflection at most faces.
+    for (auto [ordinary, extraordinary] : {std::pair{0.05f, 50.0f}, {50.0f, 0.05f}}) {
+        Scene scene =
+            plateOverLine(calcite(Vec3(1, 1e-3f, 0.3f), ordinary, extraordinary));
+        scene.camera =
+            CameraSettings{Vec3(3, 5, 6), Vec3(0.0f), Vec3(0, 1, 0), 40, 64, 48};
+        scene.settings.maxDepth = 12;
+        RenderResult result = renderRaycast(scene);
+        EXPECT_EQ(result.stats.nonFinitePixels, 0u);
+        for (const Color& c : result.image.pixels())
+            ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+        EXPECT_GT(result.stats.totalInternalReflections, 0u);
+    }
 }
 
 }  // namespace
