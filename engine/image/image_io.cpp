@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "engine/core/error.h"
@@ -291,12 +292,21 @@ void writeImage(const std::string& path, const Image& image,
     checkOutputPath(path, options.bitsPerChannel);
     FileKind kind = fileKind(path);
     int bits = bitsPerChannelFor(path, options.bitsPerChannel);
+    const HalftoneSettings& halftone = options.halftone;
+    bool halftoned = halftone.method != HalftoneMethod::Off;
+    if (halftoned) {
+        if (std::optional<HalftoneProblem> problem = validate(halftone))
+            throw Error(path + ": halftone: " + problem->message);
+    }
     writeAtomically(path, [&](const std::string& file) {
         if (kind == FileKind::Exr) {
-            FloatChannels channels{image.width(),
-                                   image.height(),
+            Image tones;
+            if (halftoned) tones = halftoneLinear(image, halftone, options.threads);
+            const Image& stored = halftoned ? tones : image;
+            FloatChannels channels{stored.width(),
+                                   stored.height(),
                                    {"R", "G", "B"},
-                                   &image.pixels().data()->r};
+                                   &stored.pixels().data()->r};
             writeExr(file, channels, options.metadata,
                      ExrSettings{options.exrCompression, bits == 16, options.threads});
             return;
@@ -306,9 +316,15 @@ void writeImage(const std::string& path, const Image& image,
         QuantizedPixels pixels{image.width(), image.height(), 3, bits, nullptr};
         if (bits == 16) {
             codes16 = quantize<uint16_t>(image, options.threads);
+            if (halftoned)
+                halftoneCodes(codes16.data(), image.width(), image.height(), halftone,
+                              options.threads);
             pixels.codes = codes16.data();
         } else {
             codes8 = quantize<uint8_t>(image, options.threads);
+            if (halftoned)
+                halftoneCodes(codes8.data(), image.width(), image.height(), halftone,
+                              options.threads);
             pixels.codes = codes8.data();
         }
         if (kind == FileKind::Png)

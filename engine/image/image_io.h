@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/image/halftone.h"
 #include "engine/image/image.h"
 
 namespace illum {
@@ -23,6 +24,9 @@ struct WriteOptions {
     ExrCompression exrCompression = ExrCompression::None;
     int pngLevel = 2;  // zlib's level, 0 (stored) to 9
     int threads = 0;   // for quantizing and EXR compression; 0: every core
+    // Off by default. On, the codes are halftoned before they are stored (halftone.h);
+    // an EXR stores the tones of a 16-bit halftone, decoded to linear.
+    HalftoneSettings halftone;
 };
 
 // `requested` (0 for the default) resolved for `path`'s format: 8, 16 or 32.

@@ -77,6 +77,13 @@ struct EnumNames<ExrCompression> {
          {"dwab", ExrCompression::Dwab}}};
 };
 
+// halftone.h's table: off, dots, bayer, floyd-steinberg, blue-noise.
+template <>
+struct EnumNames<HalftoneMethod> {
+    static constexpr std::string_view kWhat = "halftone method";
+    static constexpr auto kTable = kHalftoneMethodNames;
+};
+
 template <typename Enum>
 constexpr std::string_view name(Enum value) {
     for (const auto& [spelling, entry] : EnumNames<Enum>::kTable) {
