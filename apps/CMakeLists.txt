@@ -1,7 +1,7 @@
 add_executable(illum_cli illum/main.cpp illum/scene_command.cpp illum/render_command.cpp illum/check_command.cpp
     illum/info_command.cpp illum/compare_command.cpp illum/sweep_command.cpp
     illum/large_allocations.cpp illum/cluster_session.cpp illum/distributed_command.cpp
-    illum/frames_command.cpp illum/export_command.cpp)
+    illum/frames_command.cpp illum/export_command.cpp illum/halftone_command.cpp)
 set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_include_directories(illum_cli PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,8 @@
 #pragma once
 // The illum command's subcommands: each adds its options to the app, and runs once
 // parsed. One file per command: render_command.cpp, info_command.cpp,
-// compare_command.cpp, sweep_command.cpp, check_command.cpp.
+// compare_command.cpp, sweep_command.cpp, check_command.cpp, export_command.cpp,
+// halftone_command.cpp.
 
 #include "apps/illum/cluster_session.h"
 #include "apps/illum/scene_command.h"
@@ -56,5 +57,17 @@ struct ExportCommand {
 };
 CLI::App* addExportCommand(CLI::App& app, ExportCommand& command);
 int runExport(const ExportCommand& command);
+
+// `illum halftone IN OUT --halftone METHOD ...`: any image halftoned as `illum render
+// --halftone` would write it (halftone_command.cpp).
+struct HalftoneCommand {
+    std::string inputPath, outputPath;
+    HalftoneOptions halftone;
+    int bitDepth = 0;  // 0: the output format's default
+    int threads = 0;
+    bool quiet = false;
+};
+CLI::App* addHalftoneCommand(CLI::App& app, HalftoneCommand& command);
+int runHalftone(const HalftoneCommand& command);
 
 }  // namespace illum

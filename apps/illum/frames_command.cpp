@@ -329,7 +329,8 @@ FrameImage renderFrame(const FramePlan& plan, size_t index, const SceneCommand& 
     FrameImage frame;
     int bitDepth = bitsPerChannelFor(plan.frames[index].outputPath, command.bitDepth);
     frame.metadata =
-        imageMetadata(scene, settingsSummary(scene, bitDepth, rendererSettings(command)));
+        imageMetadata(scene, settingsSummary(scene, bitDepth, rendererSettings(command),
+                                             halftoneSettings(command.halftone)));
     frame.image = std::move(result.image);
     frame.nonFinitePixels = result.stats.nonFinitePixels;
     frame.seconds = secondsSince(start);

@@ -1,6 +1,7 @@
 // illum: render a scene file to an image (`illum render --help`), describe it (`illum
-// info`), compare its two transparency models (`illum compare-transparency`), or sweep
-// its settings (`illum sweep`), or check renders against references (`illum check`). Each
+// info`), compare its two transparency models (`illum compare-transparency`), sweep
+// its settings (`illum sweep`), check renders against references (`illum check`), or
+// halftone an image (`illum halftone`). Each
 // command is in its own *_command.cpp.
 
 #include <CLI/CLI.hpp>
@@ -70,12 +71,14 @@ int main(int argc, char** argv) {
     SweepCommand sweepCommand;
     CheckCommand checkCommand;
     ExportCommand exportCommand;
+    HalftoneCommand halftoneCommand;
     CLI::App* render = addRenderCommand(app, renderCommand);
     CLI::App* compare = addCompareCommand(app, compareCommand);
     CLI::App* info = addInfoCommand(app, infoCommand);
     CLI::App* sweep = addSweepCommand(app, sweepCommand);
     CLI::App* check = addCheckCommand(app, checkCommand);
     CLI::App* exporter = addExportCommand(app, exportCommand);
+    CLI::App* halftone = addHalftoneCommand(app, halftoneCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
         if (sweep->parsed()) return runSweep(sweepCommand);
         if (check->parsed()) return runCheckCommand(checkCommand);
         if (exporter->parsed()) return runExport(exportCommand);
+        if (halftone->parsed()) return runHalftone(halftoneCommand);
     } catch (const std::exception& e) {
         if (speaks) std::cerr << "illum: error: " << e.what() << "\n";
         return 1;

@@ -221,7 +221,8 @@ void checkSceneArguments(const SceneCommand& command) {
 }  // namespace
 
 int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTimeout) {
-    checkSceneArguments(command);  // every rank: each returns, rank 0 reports
+    checkSceneArguments(command);        // every rank: each returns, rank 0 reports
+    halftoneSettings(command.halftone);  // checked before any work
     if (!command.frames.empty() || !command.cameraPath.empty() || command.turntable)
         return runFrames(command, cluster, mpiTimeout);
     if (cluster && cluster->rank() != 0)
@@ -274,8 +275,10 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     progressBar.finish();
 
     WriteOptions writeOptions = outputWriteOptions(
-        command, imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
-                                                      rendererSettings(command))));
+        command,
+        imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
+                                             rendererSettings(command),
+                                             halftoneSettings(command.halftone))));
     auto writeStart = std::chrono::steady_clock::now();
     writeImage(command.outputPath, result.image, writeOptions);
     double writeSeconds = secondsSince(writeStart);
@@ -335,6 +338,7 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
         ".glb) for its quick look: a camera framing it, three lights and a floor "
         "(docs/scene-format.md, Quick look); not with --frames");
     addModelOptions(render, command);
+    addHalftoneOptions(render, command.halftone);
     render->add_option(
         "--turntable", command.turntable,
         "Render N frames (1..360) of a model file's quick look, the camera and its "

@@ -118,11 +118,12 @@ WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metad
     options.exrCompression = *parseName<ExrCompression>(command.exrCompression);
     options.pngLevel = command.pngLevel;
     options.threads = command.threads;
+    options.halftone = halftoneSettings(command.halftone);
     return options;
 }
 
-std::string settingsSummary(const Scene& scene, int bitDepth,
-                            const std::string& renderer) {
+std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer,
+                            const HalftoneSettings& halftone) {
     std::ostringstream text;
     text << "renderer=" << renderer << " width=" << scene.camera.width
          << " height=" << scene.camera.height << " spp=" << scene.settings.samplesPerPixel
@@ -139,6 +140,7 @@ std::string settingsSummary(const Scene& scene, int bitDepth,
     if (scene.settings.fresnel) text << " fresnel=" << name(*scene.settings.fresnel);
     if (scene.settings.adcBailout > 0.0f)
         text << " adcBailout=" << scene.settings.adcBailout;
+    if (halftone.method != HalftoneMethod::Off) text << " " << halftoneSummary(halftone);
     return text.str();
 }
 

@@ -17,6 +17,13 @@ class App;
 
 namespace illum {
 
+// --halftone METHOD and its options as typed (render and halftone; halftone_command.cpp).
+struct HalftoneOptions {
+    std::string method;  // empty: off
+    std::optional<std::string> levels, cell, angle, matrix;
+    bool grey = false;
+};
+
 struct SceneCommand {
     std::string scenePath;            // empty with --frames
     std::string outputPath;           // with --frames or --camera-path, a pattern
@@ -40,8 +47,17 @@ struct SceneCommand {
     std::string idsPath;
     std::string renderer = "raycast";
     std::string interpolation = "perspective";
+    HalftoneOptions halftone;
     bool quiet = false;
 };
+
+// --halftone, --levels, --halftone-cell, --halftone-angle, --halftone-matrix and
+// --halftone-grey (halftone_command.cpp).
+void addHalftoneOptions(CLI::App* command, HalftoneOptions& values);
+
+// The options as engine settings (engine/image/halftone.h), checked: an Error names the
+// option and what it expects.
+HalftoneSettings halftoneSettings(const HalftoneOptions& options);
 
 // The most frames --turntable may ask for.
 inline constexpr int kMaxTurntableFrames = 360;
@@ -77,8 +93,8 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 void printWarnings(const Scene& scene);
 
 // The settings a render used, for the image's metadata and `illum info`.
-std::string settingsSummary(const Scene& scene, int bitDepth,
-                            const std::string& renderer);
+std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer,
+                            const HalftoneSettings& halftone = {});
 
 // What every image illum writes carries: the scene's path and hash, and `settings`.
 ImageMetadata imageMetadata(const Scene& scene, const std::string& settings);
@@ -86,8 +102,8 @@ ImageMetadata imageMetadata(const Scene& scene, const std::string& settings);
 // The bits per channel the output gets (the format's default when none was asked for).
 int outputBitDepth(const SceneCommand& command);
 
-// How to write the command's output image: its bit depth, compression and threads,
-// with `metadata`.
+// How to write the command's output image: its bit depth, compression, threads and
+// halftone, with `metadata`.
 WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata);
 
 // Options both render and compare-transparency take: the scene, the output and the

@@ -36,16 +36,31 @@ struct Configuration {
     bool raster = false;
     Interpolation interpolation = Interpolation::Perspective;
     int sphereSegments = 0;  // 0: analytic spheres (ray-cast), 256 tessellated (raster)
+    HalftoneSettings halftone;  // applied to the render as an 8-bit PNG's codes
 };
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {
-    "renderer",      "shading",           "interpolation",
-    "specular",      "transparency",      "spp",
-    "max-depth",     "sphere-segments",   "bvh",
-    "shadows",       "fresnel",           "adc-bailout",
-    "strip-samples", "strip-error-target"};
+const std::vector<std::string> kKeys = {"renderer",
+                                        "shading",
+                                        "interpolation",
+                                        "specular",
+                                        "transparency",
+                                        "spp",
+                                        "max-depth",
+                                        "sphere-segments",
+                                        "bvh",
+                                        "shadows",
+                                        "fresnel",
+                                        "adc-bailout",
+                                        "strip-samples",
+                                        "strip-error-target",
+                                        "halftone",
+                                        "levels",
+                                        "halftone-cell",
+                                        "halftone-angle",
+                                        "halftone-matrix",
+                                        "halftone-grey"};
 
 int integer(const std::string& key, const std::string& value, int low, int high) {
     size_t used = 0;
@@ -131,6 +146,21 @@ void applySetting(Configuration& c, const Setting& setting) {
     } else if (key == "strip-error-target") {
         float target = fraction(key, value, "(0, 1)", [](float f) { return f > 0.0f; });
         for (StripLight& strip : c.scene.strips) strip.errorTarget = target;
+    } else if (key == "halftone") {
+        c.halftone.method = choice<HalftoneMethod>(key, value);
+    } else if (key == "levels" || key == "halftone-cell" || key == "halftone-angle" ||
+               key == "halftone-matrix") {
+        HalftoneField field = key == "levels"           ? HalftoneField::Levels
+                              : key == "halftone-cell"  ? HalftoneField::Cell
+                              : key == "halftone-angle" ? HalftoneField::Angle
+                                                        : HalftoneField::Matrix;
+        if (std::optional<std::string> problem =
+                setHalftoneField(c.halftone, field, value))
+            throw Error(key + ": " + *problem);
+    } else if (key == "halftone-grey") {
+        if (value != "on" && value != "off")
+            throw Error("halftone-grey: unknown value '" + value + "'; expected on, off");
+        c.halftone.grey = value == "on";
     } else if (key == "sphere-segments") {
         c.sphereSegments = integer(key, value, 0, 4096);
     } else {
@@ -230,7 +260,9 @@ Row measure(const Configuration& c, const std::string& name, int runs, int threa
     row.milliseconds = times[times.size() / 2] * 1e3;
     double rays = double(result.stats.primaryRays + result.stats.secondaryRays);
     row.megaRays = row.milliseconds > 0 ? rays / (row.milliseconds * 1e-3) * 1e-6 : 0.0;
-    row.image = encodeSrgb(result.image);
+    row.image = c.halftone.method == HalftoneMethod::Off
+                    ? encodeSrgb(result.image)
+                    : halftoneEncoded(result.image, c.halftone, 8, threads);
     return row;
 }
 
@@ -391,7 +423,11 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
             "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
             "specular, transparency, spp, max-depth, sphere-segments, bvh, shadows (on, "
             "off), fresnel (off, schlick, exact), adc-bailout (in [0, 1)), strip-samples "
-            "(1..4096 or auto, every strip light), strip-error-target (in (0, 1))")
+            "(1..4096 or auto, every strip light), strip-error-target (in (0, 1)), "
+            "halftone (off, dots, bayer, floyd-steinberg, blue-noise: the render "
+            "halftoned as an 8-bit PNG's codes), levels (2..65536), halftone-cell "
+            "(2..32), halftone-angle (degrees), halftone-matrix (2, 4, 8, 16), "
+            "halftone-grey (on, off)")
         ->required();
     sweep
         ->add_option(
