@@ -459,6 +459,80 @@ expect_quick_refusal "a contact sheet over a frame" "is frame 2's output too" \
 expect_quick_refusal "a missing model" "no/such/model.obj: cannot open the model file" \
     render "$source/no/such/model.obj" -o "$none/x.png"
 
+# Halftone and dithering (docs/scene-format.md, Halftone): only the levels, the same bytes at
+# any thread count, 256 levels the ordinary image, the settings in the metadata, bad
+# options named; `illum halftone` on files; the sweep keys.
+ht="$work/halftone" && mkdir -p "$ht"
+"$illum" render "$scene" -o "$ht/plain.png" --width 96 --height 54 -q
+for method in dots bayer floyd-steinberg blue-noise; do
+    "$illum" render "$scene" -o "$ht/$method-1.png" --width 96 --height 54 --threads 1 -q \
+        --halftone "$method"
+    check "halftone $method exits 0" test $? -eq 0
+    "$illum" render "$scene" -o "$ht/$method-2.png" --width 96 --height 54 --threads 2 -q \
+        --halftone "$method"
+    check "halftone $method: same bytes at 1 and 2 threads" cmp -s "$ht/$method-1.png" "$ht/$method-2.png"
+    # Black and white are tones: halftoning the output again changes no pixel.
+    "$illum" halftone "$ht/$method-1.png" "$ht/$method-again.png" --halftone "$method" -q
+    check "illum halftone $method exits 0" test $? -eq 0
+    "$illum" render "$scene" -o "$ht/$method-256.png" --width 96 --height 54 -q \
+        --halftone "$method" --levels 256
+    if command -v idiff > /dev/null; then
+        check "halftone $method holds only black and white" \
+            idiff -q -fail 0 -warn 0 "$ht/$method-1.png" "$ht/$method-again.png"
+        check "halftone $method differs from the render" \
+            sh -c "! idiff -q -fail 0 -warn 0 '$ht/plain.png' '$ht/$method-1.png' > /dev/null"
+        check "halftone $method with 256 levels is the ordinary image" \
+            idiff -q -fail 0 -warn 0 "$ht/plain.png" "$ht/$method-256.png"
+    fi
+done
+if command -v oiiotool > /dev/null; then
+    "$illum" render "$scene" -o "$ht/meta.png" --width 32 --height 18 -q --halftone bayer \
+        --levels 4 --halftone-matrix 4 --halftone-grey
+    check "halftone in the metadata" sh -c "oiiotool --info -v '$ht/meta.png' | grep -q 'halftone=bayer levels=4 matrix=4 channels=grey'"
+    "$illum" halftone "$ht/plain.png" "$ht/meta2.png" --halftone dots --halftone-cell 8 -q
+    check "illum halftone keeps the render's metadata" sh -c "oiiotool --info -v '$ht/meta2.png' | grep -q 'illum:sceneHash'"
+    check "illum halftone adds its settings" sh -c "oiiotool --info -v '$ht/meta2.png' | grep -q 'halftone=dots levels=2 cell=8 angle=45 channels=rgb'"
+fi
+"$illum" render "$scene" -o "$ht/tones.exr" --width 32 --height 18 -q --halftone floyd-steinberg
+check "halftone to EXR exits 0" test $? -eq 0
+"$illum" halftone "$ht/tones.exr" "$ht/tones-again.exr" --halftone floyd-steinberg -q
+if command -v idiff > /dev/null; then
+    check "an EXR's tones are tones" idiff -q -fail 0 -warn 0 "$ht/tones.exr" "$ht/tones-again.exr"
+fi
+expect_halftone_refusal() {  # NAME MESSAGE ARGS...
+    local name=$1 message=$2; shift 2
+    rm -f "$ht/bad.png"
+    "$illum" render "$scene" -o "$ht/bad.png" --width 16 --height 16 "$@" 2> "$ht/bad.log"
+    check "$name refused" test $? -eq 1
+    check "$name explained" grep -qF -- "$message" "$ht/bad.log"
+    check "$name writes nothing" test ! -e "$ht/bad.png"
+}
+expect_halftone_refusal "one level" "--levels: expected an integer from 2 to 65536, got '1'" \
+    --halftone bayer --levels 1
+expect_halftone_refusal "levels not a number" "--levels: expected an integer from 2 to 65536, got 'two'" \
+    --halftone bayer --levels two
+expect_halftone_refusal "an unknown method" "--halftone: unknown method 'stipple'; expected off, dots, bayer, floyd-steinberg, blue-noise" \
+    --halftone stipple
+expect_halftone_refusal "levels without a method" "--levels: needs --halftone METHOD" --levels 4
+expect_halftone_refusal "a cell for bayer" "--halftone-cell: only with --halftone dots, not bayer" \
+    --halftone bayer --halftone-cell 4
+expect_halftone_refusal "a large cell" "--halftone-cell: expected an integer from 2 to 32, got '64'" \
+    --halftone dots --halftone-cell 64
+expect_halftone_refusal "a matrix of 6" "--halftone-matrix: expected 2, 4, 8 or 16, got '6'" \
+    --halftone bayer --halftone-matrix 6
+expect_halftone_refusal "an angle out of range" "--halftone-angle: expected degrees in [-360, 360], got '720'" \
+    --halftone dots --halftone-angle 720
+"$illum" halftone "$source/no/such.png" "$ht/x.png" --halftone dots 2> "$ht/missing.log"
+check "illum halftone of a missing file refused" test $? -eq 1
+check "illum halftone names the missing file" grep -q "no/such.png" "$ht/missing.log"
+"$illum" halftone "$ht/plain.png" "$ht/x.png" 2> /dev/null
+check "illum halftone needs --halftone" test $? -ne 0
+"$illum" sweep "$scene" --vary halftone=off,bayer,blue-noise --vary levels=2,4 --reference spp=1 \
+    --width 32 --height 18 --runs 1 -o "$ht/sweep" 2> /dev/null > /dev/null
+check "sweep over halftone keys" grep -q "halftone=blue-noise levels=4" "$ht/sweep/sweep.md"
+"$illum" sweep "$scene" --vary halftone-matrix=3 --reference spp=1 -o "$ht/sweep-bad" 2> "$ht/sweep-bad.log"
+check "sweep halftone key checked" grep -q "halftone-matrix: expected 2, 4, 8 or 16, got '3'" "$ht/sweep-bad.log"
+
 # Help explains every flag.
 "$illum" --help > "$work/help.txt"
 check "illum --help" grep -q "render" "$work/help.txt"
@@ -471,7 +545,8 @@ for flag in --references --update --report --junit --fail --failpercent --hardfa
 done
 for flag in --width --height --spp --threads --shading --specular --transparency \
             --max-depth --diagnostics --renderer --interpolation --ids --bit-depth --bvh \
-            --output --frames --camera-path --turntable --contact-sheet --camera --quick-look; do
+            --output --frames --camera-path --turntable --contact-sheet --camera --quick-look \
+            --halftone --levels --halftone-cell --halftone-angle --halftone-matrix --halftone-grey; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
 
