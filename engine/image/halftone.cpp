@@ -35,20 +35,15 @@ void forRows(int height, int threads, Body body) {
     }
 }
 
-// One channel's thresholds in (0, 1): a tile of side `period` repeated over the image,
-// shifted by (dx, dy).
+// One channel's thresholds: ranks 0..n-1 in a tile of side `period` repeated over the
+// image, shifted by (dx, dy); rank k stands for the threshold (k + 1/2) / n, the middle
+// of its step, so that over a tile a fraction f of the pixels rises within 1/(2n).
 struct ScreenTile {
-    std::vector<float> thresholds;
+    std::vector<uint32_t> ranks;
+    uint32_t n = 1;
     int period = 1;
     int dx = 0, dy = 0;
-
-    const float* row(int y) const {
-        return &thresholds[size_t((y + dy) % period) * size_t(period)];
-    }
 };
-
-// Rank r of n (0 first) as a threshold in (0, 1): the middle of its 1/n step.
-float rankThreshold(long rank, long n) { return float((double(rank) + 0.5) / double(n)); }
 
 long positiveMod(long value, long modulus) {
     long r = value % modulus;
@@ -98,19 +93,20 @@ ScreenTile dotScreen(int cell, double angleDegrees) {
                std::tie(r.distance2, r.angle, r.key);
     });
     long classes = long(ranked.size());  // n
-    std::vector<float> byClass(ranked.size());
+    std::vector<uint32_t> byClass(ranked.size());
     for (long rank = 0; rank < classes; ++rank) {
         auto at =
             std::lower_bound(places.begin(), places.end(), ranked[size_t(rank)], byKey);
-        byClass[size_t(at - places.begin())] = rankThreshold(classes - 1 - rank, classes);
+        byClass[size_t(at - places.begin())] = uint32_t(classes - 1 - rank);
     }
     ScreenTile tile;
+    tile.n = uint32_t(classes);
     tile.period = int(period);
-    tile.thresholds.resize(keys.size());
+    tile.ranks.resize(keys.size());
     for (size_t i = 0; i < keys.size(); ++i) {
         auto at =
             std::lower_bound(places.begin(), places.end(), Place{keys[i], 0, 0.0}, byKey);
-        tile.thresholds[i] = byClass[size_t(at - places.begin())];
+        tile.ranks[i] = byClass[size_t(at - places.begin())];
     }
     return tile;
 }
@@ -131,8 +127,9 @@ ScreenTile bayerScreen(int n) {
         matrix = std::move(larger);
     }
     ScreenTile tile;
+    tile.n = uint32_t(n * n);
     tile.period = n;
-    for (int value : matrix) tile.thresholds.push_back(rankThreshold(value, long(n) * n));
+    for (int value : matrix) tile.ranks.push_back(uint32_t(value));
     return tile;
 }
 
@@ -232,11 +229,10 @@ class VoidAndCluster {
 
 ScreenTile blueNoiseScreen() {
     ScreenTile tile;
+    tile.n = kBlueNoiseSide * kBlueNoiseSide;
     tile.period = kBlueNoiseSide;
     const uint16_t* ranks = blueNoiseRanks();
-    for (int i = 0; i < kBlueNoiseSide * kBlueNoiseSide; ++i)
-        tile.thresholds.push_back(
-            rankThreshold(ranks[i], kBlueNoiseSide * kBlueNoiseSide));
+    tile.ranks.assign(ranks, ranks + tile.n);
     return tile;
 }
 
@@ -273,13 +269,39 @@ struct Tones {
 
     // The tone nearest `tone`'s share of the codes, as a code: round(k M / L).
     uint64_t code(uint64_t tone) const { return (2 * tone * maxCode + top) / (2 * top); }
+};
 
-    // The upper of the two tones around c L / M when its fraction exceeds `threshold`.
-    uint64_t dither(uint64_t c, float threshold) const {
-        uint64_t scaled = c * top;
-        uint64_t tone = scaled / maxCode;
-        if (double(scaled % maxCode) > double(threshold) * double(maxCode)) ++tone;
-        return code(tone);
+// One channel's ordered dither: code c lies a fraction r / M of the way from tone
+// floor(c L / M) (r = c L mod M) to the next, and rises where r / M > (k + 1/2) / n, in
+// integers 2 n r > (2k + 1) M (never equal: M is odd). Both sides are kept per code and
+// per tile pixel, below 2^32.
+template <typename Code>
+struct ChannelDither {
+    std::vector<Code> lower, upper;
+    std::vector<uint32_t> rise;  // 2 n r, per code
+    std::vector<uint32_t> bar;   // (2k + 1) M, per tile pixel
+    const ScreenTile* tile = nullptr;
+
+    ChannelDither(const ScreenTile& screen, const Tones& tones) : tile(&screen) {
+        size_t codes = size_t(tones.maxCode) + 1;
+        lower.resize(codes);
+        upper.resize(codes);
+        rise.resize(codes);
+        for (uint64_t c = 0; c < codes; ++c) {
+            uint64_t scaled = c * tones.top, tone = scaled / tones.maxCode;
+            lower[c] = Code(tones.code(tone));
+            upper[c] = Code(tones.code(std::min(tone + 1, tones.top)));
+            rise[c] = uint32_t(2 * uint64_t(screen.n) * (scaled % tones.maxCode));
+        }
+        for (uint32_t rank : screen.ranks)
+            bar.push_back(uint32_t((2 * uint64_t(rank) + 1) * tones.maxCode));
+    }
+
+    const uint32_t* row(int y) const {
+        return &bar[size_t((y + tile->dy) % tile->period) * size_t(tile->period)];
+    }
+    Code at(uint64_t c, uint32_t threshold) const {
+        return rise[c] > threshold ? upper[c] : lower[c];
     }
 };
 
@@ -295,23 +317,24 @@ template <typename Code>
 void orderedDither(Code* codes, int width, int height, const HalftoneSettings& settings,
                    const Tones& tones, int threads) {
     std::array<ScreenTile, 3> tiles = screens(settings);
+    int channels = settings.grey ? 1 : 3;
+    std::vector<ChannelDither<Code>> dithers;
+    for (int c = 0; c < channels; ++c) dithers.emplace_back(tiles[size_t(c)], tones);
     forRows(height, threads, [&](int firstRow, int endRow) {
         for (int y = firstRow; y < endRow; ++y) {
             Code* pixel = codes + size_t(y) * size_t(width) * 3;
-            std::array<const float*, 3> rows{tiles[0].row(y), tiles[1].row(y),
-                                             tiles[2].row(y)};
-            for (int x = 0; x < width; ++x, pixel += 3) {
-                if (settings.grey) {
-                    const ScreenTile& t = tiles[0];
-                    Code tone = Code(
-                        tones.dither(lumaCode(pixel), rows[0][(x + t.dx) % t.period]));
-                    pixel[0] = pixel[1] = pixel[2] = tone;
-                    continue;
-                }
-                for (int c = 0; c < 3; ++c) {
-                    const ScreenTile& t = tiles[size_t(c)];
-                    pixel[c] = Code(
-                        tones.dither(pixel[c], rows[size_t(c)][(x + t.dx) % t.period]));
+            for (int c = 0; c < channels; ++c) {
+                const ChannelDither<Code>& dither = dithers[size_t(c)];
+                const uint32_t* bars = dither.row(y);
+                int period = dither.tile->period, column = dither.tile->dx % period;
+                for (int x = 0; x < width; ++x) {
+                    Code* p = pixel + size_t(x) * 3;
+                    if (settings.grey) {
+                        p[0] = p[1] = p[2] = dither.at(lumaCode(p), bars[column]);
+                    } else {
+                        p[c] = dither.at(p[c], bars[column]);
+                    }
+                    if (++column == period) column = 0;
                 }
             }
         }
