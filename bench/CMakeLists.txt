@@ -52,3 +52,10 @@ target_compile_definitions(illum_tile_costs PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_tile_costs PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Halftoning's cost per megapixel and PSNR after a blur, and docs/halftone's contact sheet
+# (docs/performance.md, "Halftone and dithering"); no models.
+add_executable(illum_bench_halftone bench_halftone.cpp)
+target_link_libraries(illum_bench_halftone PRIVATE illum::engine illum::tools illum_warnings)
+set_target_properties(illum_bench_halftone PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
