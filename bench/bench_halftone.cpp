@@ -1,12 +1,12 @@
 // Halftoning's cost and quality (docs/performance.md, "Halftone and dithering"): a scene
-// rendered once, its 8-bit sRGB codes (what writeImage stores) halftoned by each method at
-// levels 2, 4 and 8. Cost: halftoneCodes alone on a fresh copy of the codes, median of
+// rendered once, its 8-bit sRGB codes (what writeImage stores) halftoned by each method
+// at levels 2, 4 and 8. Cost: halftoneCodes alone on a fresh copy of the codes, median of
 // --repetitions runs, in ms per megapixel. Quality: the PSNR of the halftone against the
 // continuous codes after both are blurred by the same Gaussian, sigma = half the default
 // dot cell (3 pixels), roughly what the eye integrates at a distance where the cells
-// vanish; on sRGB-encoded values in [0, 1] (grey methods against the luma image). With --out DIR it also writes
-// DIR/contact-sheet.png: 1:1 crops of the render and of each method (tools/compose.h).
-// Usage:
+// vanish; on sRGB-encoded values in [0, 1] (grey methods against the luma image). With
+// --out DIR it also writes DIR/contact-sheet.png: 1:1 crops of the render and of each
+// method (tools/compose.h). Usage:
 //   illum_bench_halftone [SCENE.json] [--width W --height H] [--repetitions R]
 //                        [--threads N] [--out DIR]
 // Defaults: scenes/default.json at 1280x720, 5 repetitions, every core.
@@ -51,12 +51,13 @@ HalftoneSettings settingsOf(HalftoneMethod method, int levels, bool grey = false
 }
 
 std::vector<Method> methods(int levels) {
-    return {{"dots (cell 6, 15/75/0 deg)", settingsOf(HalftoneMethod::Dots, levels)},
-            {"dots grey (cell 6, 45 deg)", settingsOf(HalftoneMethod::Dots, levels, true)},
-            {"bayer 8x8", settingsOf(HalftoneMethod::Bayer, levels)},
-            {"bayer 4x4", settingsOf(HalftoneMethod::Bayer, levels, false, 4)},
-            {"floyd-steinberg", settingsOf(HalftoneMethod::FloydSteinberg, levels)},
-            {"blue-noise 64x64", settingsOf(HalftoneMethod::BlueNoise, levels)}};
+    return {
+        {"dots (cell 6, 15/75/0 deg)", settingsOf(HalftoneMethod::Dots, levels)},
+        {"dots grey (cell 6, 45 deg)", settingsOf(HalftoneMethod::Dots, levels, true)},
+        {"bayer 8x8", settingsOf(HalftoneMethod::Bayer, levels)},
+        {"bayer 4x4", settingsOf(HalftoneMethod::Bayer, levels, false, 4)},
+        {"floyd-steinberg", settingsOf(HalftoneMethod::FloydSteinberg, levels)},
+        {"blue-noise 64x64", settingsOf(HalftoneMethod::BlueNoise, levels)}};
 }
 
 // Codes as encoded values in [0, 1], one float per channel.
@@ -98,8 +99,9 @@ std::vector<float> blurred(const std::vector<float>& values, int width, int heig
                     for (int d = -reach; d <= reach; ++d) {
                         int sx = across ? std::clamp(x + d, 0, width - 1) : x;
                         int sy = across ? y : std::clamp(y + d, 0, height - 1);
-                        sum += weights[size_t(d + reach)] *
-                               in[(size_t(sy) * size_t(width) + size_t(sx)) * 3 + size_t(c)];
+                        sum +=
+                            weights[size_t(d + reach)] *
+                            in[(size_t(sy) * size_t(width) + size_t(sx)) * 3 + size_t(c)];
                     }
                     out[(size_t(y) * size_t(width) + size_t(x)) * 3 + size_t(c)] = sum;
                 }
@@ -112,7 +114,8 @@ std::vector<float> blurred(const std::vector<float>& values, int width, int heig
 
 double psnr(const std::vector<float>& a, const std::vector<float>& b) {
     double sum = 0.0;
-    for (size_t i = 0; i < a.size(); ++i) sum += double(a[i] - b[i]) * double(a[i] - b[i]);
+    for (size_t i = 0; i < a.size(); ++i)
+        sum += double(a[i] - b[i]) * double(a[i] - b[i]);
     double mse = sum / double(a.size());
     return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : 99.0;
 }
@@ -122,9 +125,11 @@ Image panel(const Codes& codes, int width, int x0, int y0, int w, int h) {
     Image image(w, h);
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
-            const uint8_t* c = &codes[(size_t(y0 + y) * size_t(width) + size_t(x0 + x)) * 3];
-            image.at(x, y) = Color(srgbToLinear(c[0] / 255.0f), srgbToLinear(c[1] / 255.0f),
-                                   srgbToLinear(c[2] / 255.0f));
+            const uint8_t* c =
+                &codes[(size_t(y0 + y) * size_t(width) + size_t(x0 + x)) * 3];
+            image.at(x, y) =
+                Color(srgbToLinear(c[0] / 255.0f), srgbToLinear(c[1] / 255.0f),
+                      srgbToLinear(c[2] / 255.0f));
         }
     }
     return image;
@@ -141,7 +146,8 @@ int run(int argc, char** argv) {
             continue;
         }
         if (!value) {
-            std::fprintf(stderr, "illum_bench_halftone: %s needs a value\n", flag.c_str());
+            std::fprintf(stderr, "illum_bench_halftone: %s needs a value\n",
+                         flag.c_str());
             return 1;
         }
         ++i;
@@ -177,10 +183,11 @@ int run(int argc, char** argv) {
     double maskMilliseconds =
         std::chrono::duration<double>(Clock::now() - maskStart).count() * 1e3;
 
-    std::printf("%s at %dx%d, %d threads (0: all), median of %d; PSNR after a Gaussian of "
-                "sigma %.1f px; the blue-noise mask made in %.1f ms\n\n",
-                scenePath.c_str(), width, height, threads, repetitions, kBlurSigma,
-                maskMilliseconds);
+    std::printf(
+        "%s at %dx%d, %d threads (0: all), median of %d; PSNR after a Gaussian of "
+        "sigma %.1f px; the blue-noise mask made in %.1f ms\n\n",
+        scenePath.c_str(), width, height, threads, repetitions, kBlurSigma,
+        maskMilliseconds);
     std::printf("| method | levels | ms per MP | PSNR dB |\n|---|---|---|---|\n");
     for (int levels : {2, 4, 8}) {
         for (const Method& method : methods(levels)) {
@@ -190,7 +197,8 @@ int run(int argc, char** argv) {
                 result = codes;
                 auto start = Clock::now();
                 halftoneCodes(result.data(), width, height, method.settings, threads);
-                times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+                times.push_back(
+                    std::chrono::duration<double>(Clock::now() - start).count());
             }
             std::sort(times.begin(), times.end());
             double milliseconds = times[times.size() / 2] * 1e3;
