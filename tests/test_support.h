@@ -1,11 +1,13 @@
 #pragma once
 // Helpers shared by the tests.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "engine/core/isa.h"
+#include "engine/image/image.h"
 
 namespace illum::testing {
 
@@ -13,6 +15,14 @@ namespace illum::testing {
 inline bool& updateReferences() {
     static bool update = false;
     return update;
+}
+
+// Every channel of every pixel finite.
+inline bool allFinite(const Image& image) {
+    for (const Color& c : image.pixels())
+        if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)))
+            return false;
+    return true;
 }
 
 inline std::string sourcePath(const std::string& relative) {

@@ -12,6 +12,7 @@
 
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "tests/test_support.h"
 
 namespace illum {
 namespace {
@@ -248,8 +249,7 @@ TEST(Birefringence, ExtremeIndicesStayFinite) {
         scene.settings.maxDepth = 12;
         RenderResult result = renderRaycast(scene);
         EXPECT_EQ(result.stats.nonFinitePixels, 0u);
-        for (const Color& c : result.image.pixels())
-            ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+        EXPECT_TRUE(testing::allFinite(result.image));
         EXPECT_GT(result.stats.totalInternalReflections, 0u);
     }
 }

@@ -12,6 +12,7 @@
 
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "tests/test_support.h"
 
 namespace illum {
 namespace {
@@ -178,8 +179,7 @@ TEST(StripRender, ExtremeStripsLeaveEveryPixelFinite) {
     EXPECT_EQ(scene.strips[0].path->chordCount(), 100000u);
     RenderResult result = renderRaycast(scene);
     EXPECT_EQ(result.stats.nonFinitePixels, 0u);
-    for (const Color& c : result.image.pixels())
-        ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+    EXPECT_TRUE(testing::allFinite(result.image));
     EXPECT_GT(result.stats.stripSamples, 0u);
 }
 
