@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -144,6 +145,7 @@ int run(int argc, char** argv) {
         panels.push_back({result.image, variant.label});
     }
     if (!out.empty()) {
+        std::filesystem::create_directories(out);
         WriteOptions options;
         writeImage(out + "/contact-sheet.png", composeGrid(panels, 3, 8, nullptr, 14),
                    options);
