@@ -92,11 +92,7 @@ CLI::App* addHalftoneCommand(CLI::App& app, HalftoneCommand& command) {
     halftone->add_option("output", command.outputPath, "Image to write")->required();
     addHalftoneOptions(halftone, command.halftone);
     halftone->get_option("--halftone")->required();
-    halftone
-        ->add_option("--bit-depth", command.bitDepth,
-                     "Bits per channel: 8 (default) or 16 for PNG and TIFF, 8 for JPEG; "
-                     "32 (float, default) or 16 (half) for EXR")
-        ->check(CLI::IsMember({8, 16, 32}));
+    addBitDepthOption(halftone, command.bitDepth);
     halftone
         ->add_option(
             "--threads", command.threads,

@@ -144,6 +144,14 @@ std::string settingsSummary(const Scene& scene, int bitDepth, const std::string&
     return text.str();
 }
 
+void addBitDepthOption(CLI::App* command, int& bitDepth) {
+    command
+        ->add_option("--bit-depth", bitDepth,
+                     "Bits per channel: 8 (default) or 16 for PNG and TIFF, 8 for JPEG; "
+                     "32 (float, default) or 16 (half) for EXR")
+        ->check(CLI::IsMember({8, 16, 32}));
+}
+
 void addShadowsOption(CLI::App* command, SceneCommand& values) {
     command
         ->add_option("--shadows", values.shadows,
@@ -222,11 +230,7 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
                      "in [0, 1) (POV-Ray's adc_bailout; 0 traces all up to the depth "
                      "limit); overrides render.adcBailout")
         ->check(CLI::Range(0.0f, 0.999999f));
-    command
-        ->add_option("--bit-depth", values.bitDepth,
-                     "Bits per channel: 8 (default) or 16 for PNG and TIFF, 8 for JPEG; "
-                     "32 (float, default) or 16 (half) for EXR")
-        ->check(CLI::IsMember({8, 16, 32}));
+    addBitDepthOption(command, values.bitDepth);
     command
         ->add_option("--exr-compression", values.exrCompression,
                      "EXR compression: none (default: the fastest to write), rle, zips, "

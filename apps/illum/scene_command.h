@@ -113,6 +113,9 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
 // --shadows on|off (render.shadows), which `illum info` takes too.
 void addShadowsOption(CLI::App* command, SceneCommand& values);
 
+// --bit-depth 8|16|32, the output's bits per channel (render and halftone).
+void addBitDepthOption(CLI::App* command, int& bitDepth);
+
 // --camera NAME|INDEX and --quick-look, for model files (render and info).
 void addModelOptions(CLI::App* command, SceneCommand& values);
 
