@@ -25,12 +25,13 @@
 #include <vector>
 
 #include "engine/math/types.h"
+#include "engine/scene/scene.h"  // Interpolation
 
 namespace illum {
 
-// Lecture 07 §IX.B: linear in screen space as the chapter draws it, or perspective-
-// correct (attribute / w and 1 / w linear in screen space, divided per pixel).
-enum class Interpolation { Screen, Perspective };
+// Interpolation (scene.h), Lecture 07 §IX.B: linear in screen space as the chapter draws
+// it, or perspective-correct (attribute / w and 1 / w linear in screen space, divided per
+// pixel).
 
 // Camera-space coordinates of a point: film position times w, and w (see above).
 struct Homogeneous {

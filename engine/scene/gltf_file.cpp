@@ -186,7 +186,7 @@ class GltfReader {
         if (auto v = object.find("ambient"))
             scene.ambientIntensity = detail::readColor(*v);
         if (auto v = object.find("background")) scene.background = detail::readColor(*v);
-        if (auto v = object.find("render")) scene.settings = detail::readRender(*v);
+        if (auto v = object.find("render")) detail::readRender(*v, scene);
         if (auto v = object.find("fog")) scene.fog = detail::readFog(*v);
     }
 

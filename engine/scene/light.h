@@ -54,6 +54,8 @@ using Light = std::variant<PointLight, DirectionalLight, SpotLight>;
 // of `radius` along the path through `points` (scene/strip_path.h), emitting
 // `intensity` per unit length equally in all directions from its length. Radial
 // attenuation applies to the distance from each point of the strip.
+inline constexpr int kMaxStripSamples = 4096;  // a strip light's samples per point
+
 struct StripLight {
     std::vector<Vec3> points;  // at least 2, not all equal
     StripCurve curve = StripCurve::Polyline;

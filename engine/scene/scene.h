@@ -26,6 +26,13 @@ enum class TransparencyModel { Refract, Blend };
 // less per triangle for a slower trace (docs/performance.md, Memory).
 enum class BvhLayout { Fast, Compact };
 
+// Which path renders: Embree's rays, or the scanline rasterizer (Lecture 07 §IX).
+enum class Renderer { Raycast, Raster };
+
+// How the raster path interpolates along edges and spans: linearly in screen space (the
+// chapter's §IX.B) or perspective-correct.
+enum class Interpolation { Screen, Perspective };
+
 // Lecture 07 §VI: f = exp(-density * d), I = f I_obj + (1 - f) I_atmo. density 0 is no
 // fog.
 struct Fog {
@@ -55,6 +62,15 @@ struct RenderSettings {
     // factors along its path) is below this is not traced: POV-Ray's adc_bailout. 0
     // traces every ray up to maxDepth.
     float adcBailout = 0.0f;
+    Renderer renderer = Renderer::Raycast;
+    Interpolation interpolation = Interpolation::Perspective;  // the raster path's
+    // Each analytic sphere as a mesh of this many segments (tessellateSphere); 0: the
+    // ray-cast path keeps them analytic, the raster path takes 256.
+    int sphereSegments = 0;
+    // The command line's values for every strip light's samples (0: auto) and error
+    // target, as applied to Scene::strips; empty: each light's own.
+    std::optional<int> stripSamples;
+    std::optional<float> stripErrorTarget;
 };
 
 struct Scene {

@@ -33,10 +33,10 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
     Scene scene;
-    scene.camera = detail::readCamera(top.require("camera"), scene.worldOrigin);
+    detail::readCamera(top.require("camera"), scene);
     if (auto v = top.find("ambient")) scene.ambientIntensity = detail::readColor(*v);
     if (auto v = top.find("background")) scene.background = detail::readColor(*v);
-    if (auto v = top.find("render")) scene.settings = detail::readRender(*v);
+    if (auto v = top.find("render")) detail::readRender(*v, scene);
     if (auto v = top.find("lights"))
         detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
                            scene.strips);

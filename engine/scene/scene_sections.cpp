@@ -15,16 +15,66 @@ namespace illum::detail {
 
 namespace {
 
-// settings.h's validate() on what was read, failing at the field it names.
+// settings.h's validate() on what was read, failing at the key of the setting it names
+// in the object at `value`, or at the object as a whole (the pixel count).
 void failIfInvalid(const Value& value, const CameraSettings& camera,
                    const RenderSettings& settings) {
     std::optional<SettingsProblem> problem = validate(camera, settings);
     if (!problem) return;
-    // The key in the object at `value`; the camera as a whole for the pixel count.
-    constexpr SettingsFieldNames kKeys{"width", "height", "", "spp", "maxDepth"};
-    const char* key = fieldName(problem->field, kKeys);
-    if (*key && value.json().contains(key)) value.member(key).fail(problem->message);
+    for (const SettingDefinition& setting : settingsTable()) {
+        if (setting.limits != problem->field) continue;
+        std::string key(setting.jsonKey);
+        if (value.json().contains(key)) value.member(key).fail(problem->message);
+    }
     value.fail(problem->message);
+}
+
+// One setting as the scene file writes it, checked as every value of the file is.
+SettingValue readSetting(const SettingDefinition& setting, const Value& value) {
+    switch (setting.type) {
+        case SettingType::Integer:
+            if (setting.takesAuto && value.json().is_string()) {
+                if (value.json() != "auto")
+                    value.fail("expected " + expectedValue(setting) + ", got " +
+                               shortText(value.json()));
+                return 0;
+            }
+            return readInteger(value, int(setting.min), int(setting.max));
+        case SettingType::Number:
+            return double(readNumber(value, Interval{setting.min, setting.max,
+                                                     setting.minOpen, setting.maxOpen}));
+        case SettingType::Choice: {
+            std::string text = readString(value);
+            std::string list;
+            for (const std::string& spelling : setting.choices) {
+                if (spelling == text) return text;
+                list += (list.empty() ? "" : ", ") + spelling;
+            }
+            value.fail("unknown " + std::string(setting.what) + " '" + text +
+                       "'; expected one of: " + list);
+        }
+        case SettingType::Switch:
+            return readBool(value);
+    }
+    value.fail("expected " + expectedValue(setting));
+}
+
+// The table's keys of `section`, then `others`.
+std::vector<std::string_view> sectionKeys(std::string_view section,
+                                          std::vector<std::string_view> others) {
+    for (const SettingDefinition& setting : settingsTable()) {
+        if (setting.section == section) others.push_back(setting.jsonKey);
+    }
+    return others;
+}
+
+// Every setting of `section` that the object gives, applied to `scene`.
+void readSettings(const ObjectReader& object, std::string_view section, Scene& scene) {
+    for (const SettingDefinition& setting : settingsTable()) {
+        if (setting.section != section) continue;
+        if (auto value = object.find(std::string(setting.jsonKey)))
+            setting.apply(scene, readSetting(setting, *value));
+    }
 }
 
 void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
@@ -47,52 +97,25 @@ void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
 
 }  // namespace
 
-CameraSettings readCamera(const Value& value, glm::dvec3& worldEye) {
-    ObjectReader object(value, {"eye", "lookAt", "up", "fovY", "width", "height"});
-    CameraSettings camera;
-    worldEye = readDVec3(object.require("eye"));
+void readCamera(const Value& value, Scene& scene) {
+    ObjectReader object(value, sectionKeys("camera", {"eye", "lookAt", "up", "fovY"}));
+    CameraSettings& camera = scene.camera;
+    scene.worldOrigin = readDVec3(object.require("eye"));
     camera.eye = Vec3(0.0f);
-    camera.lookAt = readPosition(object.require("lookAt"), worldEye);
+    camera.lookAt = readPosition(object.require("lookAt"), scene.worldOrigin);
     if (auto up = object.find("up")) camera.up = readVec3(*up);
     if (auto fovY = object.find("fovY")) {
         camera.fovYDegrees = readNumber(*fovY, Interval{0.0, 180.0, true, true});
     }
-    if (auto width = object.find("width"))
-        camera.width = readInteger(*width, 1, kMaxImageSide);
-    if (auto height = object.find("height")) {
-        camera.height = readInteger(*height, 1, kMaxImageSide);
-    }
+    readSettings(object, "camera", scene);
     failIfInvalid(value, camera, RenderSettings{});
     checkCameraGeometry(value, camera);
-    return camera;
 }
 
-RenderSettings readRender(const Value& value) {
-    ObjectReader object(value, {"spp", "shading", "specular", "transparency", "maxDepth",
-                                "bvh", "shadows", "fresnel", "adcBailout"});
-    RenderSettings settings;
-    if (auto spp = object.find("spp")) {
-        settings.samplesPerPixel = readInteger(*spp, 1, kMaxSamplesPerPixel);
-    }
-    if (auto shading = object.find("shading"))
-        settings.shading = readNamed<ShadingMode>(*shading);
-    if (auto specular = object.find("specular")) {
-        settings.overrideSpecular = true;
-        settings.specular = readNamed<SpecularForm>(*specular);
-    }
-    if (auto transparency = object.find("transparency")) {
-        settings.transparency = readNamed<TransparencyModel>(*transparency);
-    }
-    if (auto maxDepth = object.find("maxDepth"))
-        settings.maxDepth = readInteger(*maxDepth, 0, kMaxDepthLimit);
-    if (auto bvh = object.find("bvh")) settings.bvh = readNamed<BvhLayout>(*bvh);
-    if (auto shadows = object.find("shadows")) settings.shadows = readBool(*shadows);
-    if (auto fresnel = object.find("fresnel"))
-        settings.fresnel = readNamed<FresnelMode>(*fresnel);
-    if (auto bailout = object.find("adcBailout"))
-        settings.adcBailout = readNumber(*bailout, Interval{0.0, 1.0, false, true});
-    failIfInvalid(value, CameraSettings{}, settings);
-    return settings;
+void readRender(const Value& value, Scene& scene) {
+    ObjectReader object(value, sectionKeys("render", {}));
+    readSettings(object, "render", scene);
+    failIfInvalid(value, CameraSettings{}, scene.settings);
 }
 
 Fog readFog(const Value& value) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "engine/image/image_io.h"
@@ -62,6 +63,20 @@ struct EnumNames<BvhLayout> {
     static constexpr std::string_view kWhat = "BVH layout";
     static constexpr std::array<std::pair<std::string_view, BvhLayout>, 2> kTable{
         {{"fast", BvhLayout::Fast}, {"compact", BvhLayout::Compact}}};
+};
+
+template <>
+struct EnumNames<Renderer> {
+    static constexpr std::string_view kWhat = "renderer";
+    static constexpr std::array<std::pair<std::string_view, Renderer>, 2> kTable{
+        {{"raycast", Renderer::Raycast}, {"raster", Renderer::Raster}}};
+};
+
+template <>
+struct EnumNames<Interpolation> {
+    static constexpr std::string_view kWhat = "interpolation";
+    static constexpr std::array<std::pair<std::string_view, Interpolation>, 2> kTable{
+        {{"perspective", Interpolation::Perspective}, {"screen", Interpolation::Screen}}};
 };
 
 template <>
@@ -128,17 +143,97 @@ struct SettingsProblem {
     std::string message;  // "expected ..., got ..."
 };
 
-// How one caller spells the fields, in SettingsField's order.
-using SettingsFieldNames = std::array<const char*, 5>;
-
-inline const char* fieldName(SettingsField field, const SettingsFieldNames& names) {
-    return names[static_cast<size_t>(field)];
-}
-
 // The first value out of its limits, if any: image sides 1..kMaxImageSide and at most
 // kMaxImagePixels in all; spp a square n*n in 1..kMaxSamplesPerPixel; maxDepth in
 // 0..kMaxDepthLimit.
 std::optional<SettingsProblem> validate(const CameraSettings& camera,
                                         const RenderSettings& settings);
+
+// ---------------------------------------------------------------------------------------
+// The settings table: every setting a person can set, once. The scene file's reader
+// (its "camera" and "render" keys), every rendering command's override flags, the sweep's
+// keys and the settings summary in each image's metadata are all made from it, so adding
+// a setting is adding one entry to settingsTable() in settings.cpp.
+
+enum class SettingType {
+    Integer,  // whole numbers in [min, max]; with takesAuto, "auto" too (stored as 0)
+    Number,   // finite numbers in the interval [min, max], either end open
+    Choice,   // one of `choices`
+    Switch,   // on or off (true or false in the scene file)
+};
+
+// A parsed value: int for Integer, double for Number, the spelling for Choice, bool for
+// Switch.
+using SettingValue = std::variant<int, double, std::string, bool>;
+
+struct SettingDefinition {
+    std::string_view name;     // "max-depth": the flag --max-depth and the sweep's key
+    std::string_view section;  // "camera" or "render" in the scene file; "": no key there
+    std::string_view jsonKey;  // "maxDepth", in `section`
+    std::string_view help;     // for --help; the scene file's key is added to it
+    SettingType type = SettingType::Integer;
+    double min = 0.0, max = 0.0;            // Integer and Number
+    bool minOpen = false, maxOpen = false;  // Number
+    std::vector<std::string> choices;       // Choice
+    std::string_view what;                  // Choice: "shading mode", for messages
+    bool takesAuto = false;                 // Integer
+    std::optional<SettingsField> limits;    // the field validate() reports it as
+    void (*apply)(Scene& scene, const SettingValue& value) = nullptr;
+    // The value as the scene has it; empty where the scene leaves it to each material
+    // or light (specular, fresnel, strip samples).
+    std::optional<SettingValue> (*current)(const Scene& scene) = nullptr;
+    // In the summary whatever its value; otherwise only when it differs from the default.
+    bool alwaysSummarized = false;
+
+    bool inSceneFile() const { return !section.empty(); }
+    std::string flag() const { return "--" + std::string(name); }
+    // "maxDepth" (the summary's name): the scene file's key, or the name in camelCase.
+    std::string key() const;
+};
+
+const std::vector<SettingDefinition>& settingsTable();
+// The definition of `name` ("max-depth"), if any.
+const SettingDefinition* findSetting(std::string_view name);
+// The table's names, "width, height, spp, ..." for messages.
+std::string settingNames();
+
+// "an integer in 1..1024", "a number in [0, 1)", "one of: flat, gouraud", "on or off".
+std::string expectedValue(const SettingDefinition& setting);
+// The value typed as text (a flag's or a sweep's); a message "expected ..., got 'x'" when
+// the text is not one.
+std::optional<SettingValue> parseSettingText(const SettingDefinition& setting,
+                                             std::string_view text, std::string& problem);
+// The value as text, as parseSettingText reads it back ("8", "0.05", "on").
+std::string settingText(const SettingValue& value);
+
+// Values given on a command line or by a sweep, applied over a scene's in table order.
+class SettingOverrides {
+  public:
+    void set(const SettingDefinition& setting, SettingValue value);
+    const SettingValue* find(std::string_view name) const;
+    bool empty() const { return values_.empty(); }
+    // This and `later`'s values, `later`'s winning.
+    SettingOverrides merged(const SettingOverrides& later) const;
+
+    // How an Error names a setting: its flag (--max-depth) or its name (max-depth, a
+    // sweep's key).
+    enum class Spelling { Flag, Name };
+
+    // Sets every value on `scene`. Only one of width and height keeps the scene's aspect
+    // ratio (keptAspectSide). Then checks the result with validate(): a problem is thrown
+    // as an Error naming the setting.
+    void applyTo(Scene& scene, Spelling spelling = Spelling::Flag) const;
+
+  private:
+    std::vector<std::pair<const SettingDefinition*, SettingValue>> values_;
+};
+
+// With only one side given, the other keeps the aspect ratio `width`:`height`, rounded to
+// the nearest integer (halves up), at least 1.
+int keptAspectSide(int givenSide, int sceneGivenSide, int sceneOtherSide);
+
+// "renderer=raycast width=960 ... maxDepth=8": every setting that is always summarized,
+// and the others that differ from their defaults, as key=value in table order.
+std::string settingsSummaryOf(const Scene& scene);
 
 }  // namespace illum

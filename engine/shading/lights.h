@@ -209,8 +209,6 @@ inline StripSample stripSample(const StripLight& strip, int k, int count,
     return {at.position, at.intensity * float(stratum)};
 }
 
-inline constexpr int kMaxStripSamples = 4096;
-
 // "auto": the angle one stratum of the strip may subtend from the point for a relative
 // error of at most about `errorTarget`, Delta(e) = 0.02 (e / 0.01)^(2/3) radians. The
 // worst error falls as Delta^1.5 (0.095, 0.033, 0.012, 0.0034 at Delta = 0.16, 0.08,

@@ -5,6 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "engine/core/error.h"
+#include "engine/scene/scene_file.h"
+
 namespace illum {
 namespace {
 
@@ -52,6 +59,174 @@ TEST(SettingsValidate, TheLimitsHoldWhoeverSetsTheValues) {
     EXPECT_EQ(problemWith(640, 480, 33 * 33, 8), SettingsField::SamplesPerPixel);
     EXPECT_EQ(problemWith(640, 480, 1, -1), SettingsField::MaxDepth);
     EXPECT_EQ(problemWith(640, 480, 1, kMaxDepthLimit + 1), SettingsField::MaxDepth);
+}
+
+// ---------------------------------------------------------------------------------------
+// The settings table: one entry per setting, from which the scene file's reader, the
+// flags, the sweep's keys and the summary are made.
+
+// A value of each entry that is not its default, as text: the table's own bounds.
+std::string otherValue(const SettingDefinition& setting, const Scene& defaults) {
+    std::optional<SettingValue> current = setting.current(defaults);
+    switch (setting.type) {
+        case SettingType::Integer:
+            return std::to_string(int(setting.max));
+        case SettingType::Number:
+            return setting.maxOpen ? "0.5" : std::to_string(setting.max);
+        case SettingType::Choice:
+            for (const std::string& c : setting.choices) {
+                if (!current || settingText(*current) != c) return c;
+            }
+            return setting.choices.front();
+        case SettingType::Switch:
+            return current && std::get<bool>(*current) ? "off" : "on";
+    }
+    return "";
+}
+
+TEST(SettingsTable, NamesAndKeysAreUnique) {
+    std::set<std::string> names, keys;
+    for (const SettingDefinition& setting : settingsTable()) {
+        EXPECT_TRUE(names.insert(std::string(setting.name)).second) << setting.name;
+        EXPECT_TRUE(
+            keys.insert(std::string(setting.section) + "." + setting.key()).second)
+            << setting.name;
+        EXPECT_EQ(findSetting(setting.name), &setting);
+        EXPECT_EQ(setting.inSceneFile(), !setting.jsonKey.empty()) << setting.name;
+        EXPECT_NE(setting.apply, nullptr);
+        EXPECT_NE(setting.current, nullptr);
+    }
+    EXPECT_EQ(findSetting("no-such-setting"), nullptr);
+}
+
+// The text a flag takes and the value the scene file takes set the same thing, and the
+// scene reads back what was set.
+TEST(SettingsTable, EveryEntryReadsAlikeFromTextAndFromTheSceneFile) {
+    const Scene defaults;
+    for (const SettingDefinition& setting : settingsTable()) {
+        std::string text = otherValue(setting, defaults);
+        std::string problem;
+        std::optional<SettingValue> value = parseSettingText(setting, text, problem);
+        ASSERT_TRUE(value) << setting.name << ": " << problem;
+        Scene fromText;
+        SettingOverrides overrides;
+        overrides.set(setting, *value);
+        if (setting.name == "width" || setting.name == "height") {  // both: as given
+            overrides.set(*findSetting(setting.name == "width" ? "height" : "width"),
+                          SettingValue(16));
+        }
+        overrides.applyTo(fromText);
+        ASSERT_TRUE(setting.current(fromText)) << setting.name;
+        EXPECT_EQ(settingText(*setting.current(fromText)), text) << setting.name;
+        EXPECT_NE(setting.current(fromText), setting.current(defaults)) << setting.name;
+        EXPECT_NE(settingsSummaryOf(fromText).find(setting.key() + "=" + text),
+                  std::string::npos)
+            << settingsSummaryOf(fromText);
+        if (!setting.inSceneFile()) continue;
+        nlohmann::json json = nlohmann::json::object();
+        std::visit([&](const auto& v) { json = v; }, *value);
+        nlohmann::json file = {{"camera", {{"eye", {0, 0, 5}}, {"lookAt", {0, 0, 0}}}}};
+        if (setting.section == "camera") {
+            file["camera"][std::string(setting.jsonKey)] = json;
+            file["camera"][setting.name == "width" ? "height" : "width"] = 16;
+        } else {
+            file[std::string(setting.section)][std::string(setting.jsonKey)] = json;
+        }
+        Scene fromFile = parseSceneText(file.dump(), "table.json");
+        EXPECT_EQ(setting.current(fromFile), setting.current(fromText)) << file.dump();
+    }
+}
+
+TEST(SettingsTable, BadTextNamesWhatWasExpected) {
+    std::string problem;
+    EXPECT_FALSE(parseSettingText(*findSetting("width"), "abc", problem));
+    EXPECT_EQ(problem, "expected an integer in 1..16384, got 'abc'");
+    EXPECT_FALSE(parseSettingText(*findSetting("width"), "0", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("width"), "12x", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("shading"), "smooth", problem));
+    EXPECT_EQ(problem, "expected one of: flat, gouraud, fast-phong, phong, got 'smooth'");
+    EXPECT_FALSE(parseSettingText(*findSetting("adc-bailout"), "1", problem));
+    EXPECT_EQ(problem, "expected a number in [0, 1), got '1'");
+    EXPECT_FALSE(parseSettingText(*findSetting("adc-bailout"), "nan", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("shadows"), "yes", problem));
+    EXPECT_EQ(problem, "expected on or off, got 'yes'");
+    EXPECT_TRUE(parseSettingText(*findSetting("strip-samples"), "auto", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("strip-samples"), "0", problem));
+}
+
+Scene sized(int width, int height) {
+    Scene scene;
+    scene.camera.width = width;
+    scene.camera.height = height;
+    return scene;
+}
+
+SettingOverrides sides(std::optional<int> width, std::optional<int> height) {
+    SettingOverrides overrides;
+    if (width) overrides.set(*findSetting("width"), *width);
+    if (height) overrides.set(*findSetting("height"), *height);
+    return overrides;
+}
+
+TEST(SettingsTable, OneSideAloneKeepsTheAspectRatio) {
+    Scene scene = sized(960, 540);
+    sides(480, std::nullopt).applyTo(scene);
+    EXPECT_EQ(scene.camera.width, 480);
+    EXPECT_EQ(scene.camera.height, 270);
+    scene = sized(960, 540);
+    sides(std::nullopt, 100).applyTo(scene);
+    EXPECT_EQ(scene.camera.width, 178);  // 177.78 rounded
+    EXPECT_EQ(scene.camera.height, 100);
+    scene = sized(960, 540);
+    sides(480, 480).applyTo(scene);  // both: as given
+    EXPECT_EQ(scene.camera.height, 480);
+    scene = sized(640, 480);
+    sides(2, std::nullopt).applyTo(scene);  // 1.5 rounds half up
+    EXPECT_EQ(scene.camera.height, 2);
+    scene = sized(16384, 1);
+    sides(1, std::nullopt).applyTo(scene);  // never below one pixel
+    EXPECT_EQ(scene.camera.height, 1);
+    for (int side = 1; side < 3000; side += 7) {  // the ratio within half a pixel
+        Scene s = sized(1920, 1080);
+        sides(side, std::nullopt).applyTo(s);
+        EXPECT_LE(std::abs(s.camera.height - side * 1080.0 / 1920.0), 0.5) << side;
+    }
+}
+
+TEST(SettingsTable, ProblemsNameTheFlagOrTheSweepKey) {
+    Scene scene = sized(960, 540);
+    SettingOverrides overrides = sides(16384, 16384);
+    try {
+        overrides.applyTo(scene);
+        FAIL() << "the pixel count was not checked";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("--width/--height: width * height"),
+                  std::string::npos)
+            << e.what();
+    }
+    SettingOverrides spp;
+    spp.set(*findSetting("spp"), 3);
+    try {
+        Scene fresh = sized(960, 540);
+        spp.applyTo(fresh, SettingOverrides::Spelling::Name);
+        FAIL() << "spp was not checked";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("spp: expected", 0), 0u) << e.what();
+    }
+}
+
+TEST(SettingsTable, StripOverridesReachEveryStripLight) {
+    Scene scene;
+    scene.strips.resize(2);
+    SettingOverrides overrides;
+    overrides.set(*findSetting("strip-samples"), 0);
+    overrides.set(*findSetting("strip-error-target"), 0.05);
+    overrides.applyTo(scene);
+    for (const StripLight& strip : scene.strips) {
+        EXPECT_EQ(strip.samples, 0);
+        EXPECT_FLOAT_EQ(strip.errorTarget, 0.05f);
+    }
+    EXPECT_NE(settingsSummaryOf(scene).find("stripSamples=auto"), std::string::npos);
 }
 
 }  // namespace

@@ -12,9 +12,10 @@
 
 namespace illum::detail {
 
-// The camera in scene space (eye at the origin); `worldEye` gets the eye as written.
-CameraSettings readCamera(const Value& value, glm::dvec3& worldEye);
-RenderSettings readRender(const Value& value);
+// The scene file's "camera" (the eye becomes the scene's worldOrigin) and "render"
+// objects, read into `scene` by the settings table (settings.h) and checked.
+void readCamera(const Value& value, Scene& scene);
+void readRender(const Value& value, Scene& scene);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
 // The file's lights: point, directional and spot lights into `lights`, strips into
