@@ -51,9 +51,9 @@ int runCompareTransparency(const SceneCommand& command) {
                       "|refract - blend| x8"});
     bool labelled = true;
     WriteOptions writeOptions = outputWriteOptions(
-        command, imageMetadata(scene, "compare-transparency " +
-                                          settingsSummary(scene, outputBitDepth(command),
-                                                          "raycast")));
+        command,
+        imageMetadata(scene, "compare-transparency " +
+                                 settingsSummary(scene, outputBitDepth(command))));
     writeImage(command.outputPath, composePanels(panels, 8, &labelled), writeOptions);
     if (!labelled)
         std::cerr << "illum: warning: no font found; the panels are unlabelled\n";

@@ -285,7 +285,7 @@ FramePlan checkFrames(const SceneCommand& command, const SceneFiles& files) {
     for (size_t i = 0; i < checked; ++i) {
         Scene scene = loadFrame(plan, i, command, files);
         std::vector<std::string> warnings = scene.warnings;
-        if (command.renderer == "raster") {
+        if (scene.settings.renderer == Renderer::Raster) {
             try {
                 checkRasterScene(scene);
             } catch (const Error& e) {
@@ -317,20 +317,11 @@ FrameImage renderFrame(const FramePlan& plan, size_t index, const SceneCommand& 
     Scene scene = loadFrame(plan, index, command, files);
     RenderOptions options;
     options.threads = command.threads;
-    RenderResult result;
-    if (command.renderer == "raster") {
-        result =
-            renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
-                                                           ? Interpolation::Screen
-                                                           : Interpolation::Perspective});
-    } else {
-        result = renderRaycast(scene, options);
-    }
+    RenderResult result = renderScene(scene, options);
     FrameImage frame;
     int bitDepth = bitsPerChannelFor(plan.frames[index].outputPath, command.bitDepth);
-    frame.metadata =
-        imageMetadata(scene, settingsSummary(scene, bitDepth, rendererSettings(command),
-                                             halftoneSettings(command.halftone)));
+    frame.metadata = imageMetadata(
+        scene, settingsSummary(scene, bitDepth, halftoneSettings(command.halftone)));
     frame.image = std::move(result.image);
     frame.nonFinitePixels = result.stats.nonFinitePixels;
     frame.seconds = secondsSince(start);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "apps/illum/commands.h"
 #include "engine/raster/render_raster.h"
@@ -26,22 +27,21 @@ CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command) {
                      ".obj.gz, .gltf, .glb) for its quick look")
         ->required();
     addModelOptions(info, command);
-    info->add_option("--width", command.width,
-                     "Image width in pixels (overrides camera.width)");
-    info->add_option("--height", command.height,
-                     "Image height (overrides camera.height)");
-    info->add_option("--spp", command.samplesPerPixel,
-                     "Samples per pixel (overrides render.spp)");
-    info->add_option("--shading", command.shading, nameList<ShadingMode>())
-        ->check(CLI::IsMember(names<ShadingMode>()));
-    info->add_option("--max-depth", command.maxDepth, "Transmission depth limit, 0..100");
-    info->add_option("--bvh", command.bvh, "fast or compact (ray-cast BVH layout)")
-        ->check(CLI::IsMember(names<BvhLayout>()));
-    addShadowsOption(info, command);
-    info->add_option("--renderer", command.renderer, "raycast or raster")
-        ->check(CLI::IsMember({"raycast", "raster"}));
+    addSettingOptions(info, command.overrides);
+    addThreadsOption(info, command.threads);
     return info;
 }
+
+namespace {
+
+// "2 threads (every core)" or "1 thread": what the probes ran on.
+std::string threadsText(int threads) {
+    int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+    std::string text = std::to_string(count) + (count == 1 ? " thread" : " threads");
+    return threads > 0 ? text : text + " (every core)";
+}
+
+}  // namespace
 
 // Two probe renders, a quarter and half the width (at most 160 and 320 pixels wide),
 // give the secondary rays per sample and a time of the form a + b * samples (a: per
@@ -49,14 +49,13 @@ CLI::App* addInfoCommand(CLI::App& app, SceneCommand& command) {
 int runInfo(const SceneCommand& command) {
     Scene scene = loadScene(command);
     SceneFeatures features = sceneFeatures(scene);
-    bool raster = command.renderer == "raster";
+    bool raster = scene.settings.renderer == Renderer::Raster;
     std::printf("scene: %s (%s)\n", scene.sourcePath.c_str(), scene.sourceHash.c_str());
     std::printf(
         "geometry: %zu triangles in %zu meshes, %zu analytic spheres, %zu materials\n",
         features.triangles, features.meshes, features.spheres, features.materials);
     for (const std::string& line : features.describe()) std::printf("%s\n", line.c_str());
-    std::printf("settings: %s\n",
-                settingsSummary(scene, 8, raster ? "raster" : "raycast").c_str());
+    std::printf("settings: %s\n", settingsSummary(scene, 8).c_str());
 
     std::unique_ptr<EmbreeScene> embree;  // one BVH for the probes and the figures below
     if (!raster) embree = std::make_unique<EmbreeScene>(scene);
@@ -66,8 +65,10 @@ int runInfo(const SceneCommand& command) {
         small.camera.height =
             std::max(1, scene.camera.height * small.camera.width / scene.camera.width);
         RenderOptions options;
-        return raster ? renderRaster(small, RasterOptions{options}).stats
-                      : renderRaycast(small, *embree, options).stats;
+        options.threads = command.threads;
+        if (raster || small.settings.sphereSegments > 0)
+            return renderScene(small, options).stats;
+        return renderRaycast(small, *embree, options).stats;
     };
     int quarter = std::max(1, std::min(160, scene.camera.width / 4));
     RenderStats first = probe(quarter), second = probe(2 * quarter);
@@ -97,8 +98,9 @@ int runInfo(const SceneCommand& command) {
         std::printf("strip samples per pixel: %.2f (measured on the same probe)\n",
                     perPixel);
     }
-    std::printf("expected cost at %dx%d: about %.0f ms for %.3g rays%s\n",
+    std::printf("expected cost at %dx%d on %s: about %.0f ms for %.3g rays%s\n",
                 scene.camera.width, scene.camera.height,
+                threadsText(command.threads).c_str(),
                 (fixed + perSample * fullSamples) * 1e3,
                 fullSamples * (1.0 + secondaryPerSample + shadowPerSample),
                 raster ? "" : ", plus the BVH build");

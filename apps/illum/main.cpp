@@ -9,7 +9,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "apps/illum/cluster_session.h"
@@ -81,10 +80,16 @@ int main(int argc, char** argv) {
     CLI::App* halftone = addHalftoneCommand(app, halftoneCommand);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         if (speaks) return app.exit(e);
-        std::ostringstream quiet;
-        return app.exit(e, quiet, quiet);
+        return 0;
+    } catch (const CLI::CallForAllHelp& e) {
+        if (speaks) return app.exit(e);
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        // The command line's own errors read as every other error: one line, status 1.
+        if (speaks) std::cerr << "illum: error: " << e.what() << "\n";
+        return 1;
     }
     try {
         applyIsa(isa);
@@ -93,7 +98,6 @@ int main(int argc, char** argv) {
         if (!speaks) return 0;  // the other commands run on rank 0 alone
         if (compare->parsed()) return runCompareTransparency(compareCommand);
         if (info->parsed()) return runInfo(infoCommand);
-        if (sweep->parsed()) return runSweep(sweepCommand);
         if (check->parsed()) return runCheckCommand(checkCommand);
         if (exporter->parsed()) return runExport(exportCommand);
         if (halftone->parsed()) return runHalftone(halftoneCommand);

@@ -229,7 +229,7 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
         return renderAsRank(command, *cluster, mpiTimeout);
     std::optional<Link> link;
     if (cluster) link.emplace(cluster->link(mpiTimeout));
-    bool raster = command.renderer == "raster";
+    bool raster = rasterRequested(command);
     auto loadStart = std::chrono::steady_clock::now();
     Scene scene;
     double shareSeconds = 0.0;
@@ -261,23 +261,17 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     }
     DistributedStats distributed;
     RenderResult result;
-    if (raster) {
-        result =
-            renderRaster(scene, RasterOptions{options, command.interpolation == "screen"
-                                                           ? Interpolation::Screen
-                                                           : Interpolation::Perspective});
-    } else if (link) {
+    if (link) {
         result =
             renderAcrossRanks(*link, scene, options, shareSeconds, distributed, *cluster);
     } else {
-        result = renderRaycast(scene, options);
+        result = renderScene(scene, options);
     }
     progressBar.finish();
 
     WriteOptions writeOptions = outputWriteOptions(
         command,
         imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
-                                             rendererSettings(command),
                                              halftoneSettings(command.halftone))));
     auto writeStart = std::chrono::steady_clock::now();
     writeImage(command.outputPath, result.image, writeOptions);
@@ -316,23 +310,6 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
                     "(linear float); written to a temporary, then renamed. With --frames "
                     "or --camera-path, a pattern with the frame number as %d or %0Nd "
                     "(out/f%04d.png; %% for a literal %)");
-    render
-        ->add_option("--transparency", command.transparency,
-                     "Transparency model: refract (Snell's law through T, total internal "
-                     "reflection) or blend (the basic K_t blend, rays straight on); "
-                     "overrides render.transparency")
-        ->check(CLI::IsMember(names<TransparencyModel>()));
-    render
-        ->add_option("--renderer", command.renderer,
-                     "raycast (Embree rays: refraction, fog per segment) or raster (the "
-                     "scanline rasterizer of Lecture 07 section IX, same shading core; "
-                     "transparency as the basic blend)")
-        ->check(CLI::IsMember({"raycast", "raster"}));
-    render
-        ->add_option("--interpolation", command.interpolation,
-                     "Raster path only: perspective (perspective-correct) or screen (the "
-                     "chapter's linear interpolation in screen space)")
-        ->check(CLI::IsMember({"perspective", "screen"}));
     render->get_option("scene")->required(false)->description(
         "Scene file (JSON; docs/scene-format.md), or a model file (.obj, .obj.gz, .gltf, "
         ".glb) for its quick look: a camera framing it, three lights and a floor "

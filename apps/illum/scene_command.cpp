@@ -8,6 +8,8 @@
 
 #include "engine/core/error.h"
 #include "engine/core/isa.h"
+#include "engine/raster/render_raster.h"
+#include "engine/raycast/render_raycast.h"
 #include "engine/scene/gltf_file.h"
 #include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
@@ -17,38 +19,29 @@ namespace illum {
 
 // Command-line values replace the scene's, and are checked once all are set.
 void applyOverrides(const SceneCommand& command, Scene& scene) {
-    if (command.width) scene.camera.width = *command.width;
-    if (command.height) scene.camera.height = *command.height;
-    if (command.samplesPerPixel)
-        scene.settings.samplesPerPixel = *command.samplesPerPixel;
-    if (command.shading)
-        scene.settings.shading = *parseName<ShadingMode>(*command.shading);
-    if (command.specular) {
-        scene.settings.overrideSpecular = true;
-        scene.settings.specular = *parseName<SpecularForm>(*command.specular);
-    }
-    if (command.transparency) {
-        scene.settings.transparency =
-            *parseName<TransparencyModel>(*command.transparency);
-    }
-    if (command.maxDepth) scene.settings.maxDepth = *command.maxDepth;
-    if (command.bvh) scene.settings.bvh = *parseName<BvhLayout>(*command.bvh);
-    if (command.shadows) scene.settings.shadows = *command.shadows == "on";
-    if (command.fresnel)
-        scene.settings.fresnel = *parseName<FresnelMode>(*command.fresnel);
-    if (command.adcBailout) scene.settings.adcBailout = *command.adcBailout;
-    if (std::optional<SettingsProblem> problem = validate(scene.camera, scene.settings)) {
-        constexpr SettingsFieldNames kFlags{"--width", "--height", "--width/--height",
-                                            "--spp", "--max-depth"};
-        throw Error(std::string(fieldName(problem->field, kFlags)) + ": " +
-                    problem->message);
-    }
+    command.overrides.applyTo(scene);
 }
 
-std::string rendererSettings(const SceneCommand& command) {
-    if (command.renderer == "raster")
-        return "raster interpolation=" + command.interpolation;
-    return "raycast";
+bool rasterRequested(const SceneCommand& command) {
+    const SettingValue* renderer = command.overrides.find("renderer");
+    return renderer && std::get<std::string>(*renderer) == "raster";
+}
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    const RenderSettings& settings = scene.settings;
+    if (settings.renderer == Renderer::Raster) {
+        RasterOptions raster{options, settings.interpolation};
+        if (settings.sphereSegments > 0) raster.sphereSegments = settings.sphereSegments;
+        return renderRaster(scene, raster);
+    }
+    if (settings.sphereSegments == 0) return renderRaycast(scene, options);
+    Scene tessellated = scene;  // the analytic spheres as meshes of that many segments
+    for (const AnalyticSphere& s : tessellated.spheres) {
+        tessellated.meshes.push_back(
+            tessellateSphere(s.center, s.radius, settings.sphereSegments, s.materialId));
+    }
+    tessellated.spheres.clear();
+    return renderRaycast(tessellated, options);
 }
 
 Scene readScene(const std::string& path, const SceneCommand& command,
@@ -71,16 +64,17 @@ Scene readScene(const std::string& path, const SceneCommand& command,
     options.gltfCamera = command.gltfCamera.value_or("");
     options.force = command.quickLook;
     options.turntableDegrees = turntableDegrees;
-    // One of --width and --height alone keeps the default 4:3 shape.
-    if (command.width) options.width = *command.width;
-    if (command.height) options.height = *command.height;
-    if (command.width && !command.height)
-        options.height = std::max(1, int(std::lround(*command.width * 0.75)));
-    if (command.height && !command.width)
-        options.width = std::max(1, int(std::lround(*command.height / 0.75)));
+    // The quick look frames its camera for the image's shape: the size as applyOverrides
+    // will make it from the default (one side alone keeps the default's aspect).
+    Scene sized;
+    sized.camera.width = options.width;
+    sized.camera.height = options.height;
+    command.overrides.applyTo(sized);
+    options.width = sized.camera.width;
+    options.height = sized.camera.height;
     QuickLookContents contents;
     Scene scene = loadQuickLook(path, files, options, &contents);
-    if (contents.framed) {  // as framed; applyOverrides sets the side given
+    if (contents.framed) {  // as framed; applyOverrides then keeps the size
         scene.camera.width = options.width;
         scene.camera.height = options.height;
     }
@@ -122,24 +116,13 @@ WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metad
     return options;
 }
 
-std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer,
+std::string settingsSummary(const Scene& scene, int bitDepth,
                             const HalftoneSettings& halftone) {
     std::ostringstream text;
-    text << "renderer=" << renderer << " width=" << scene.camera.width
-         << " height=" << scene.camera.height << " spp=" << scene.settings.samplesPerPixel
-         << " shading=" << name(scene.settings.shading) << " specular="
-         << (scene.settings.overrideSpecular ? name(scene.settings.specular)
-                                             : "per-material")
-         << " transparency=" << name(scene.settings.transparency)
-         << " maxDepth=" << scene.settings.maxDepth << " fogDensity=" << scene.fog.density
+    text << settingsSummaryOf(scene) << " fogDensity=" << scene.fog.density
          << " bitDepth=" << bitDepth;
-    if (renderer == "raycast") {
-        text << " bvh=" << name(scene.settings.bvh) << " isa=" << name(activeIsa());
-    }
-    if (scene.settings.shadows) text << " shadows=on";  // absent before shadows existed
-    if (scene.settings.fresnel) text << " fresnel=" << name(*scene.settings.fresnel);
-    if (scene.settings.adcBailout > 0.0f)
-        text << " adcBailout=" << scene.settings.adcBailout;
+    if (scene.settings.renderer == Renderer::Raycast)
+        text << " isa=" << name(activeIsa());
     if (halftone.method != HalftoneMethod::Off) text << " " << halftoneSummary(halftone);
     return text.str();
 }
@@ -152,13 +135,60 @@ void addBitDepthOption(CLI::App* command, int& bitDepth) {
         ->check(CLI::IsMember({8, 16, 32}));
 }
 
-void addShadowsOption(CLI::App* command, SceneCommand& values) {
+namespace {
+
+// What --help shows after the flag: {flat,gouraud,...}, {on,off}, INT or NUMBER.
+std::string typeName(const SettingDefinition& setting) {
+    switch (setting.type) {
+        case SettingType::Choice: {
+            std::string list;
+            for (const std::string& c : setting.choices)
+                list += (list.empty() ? "" : ",") + c;
+            return "{" + list + "}";
+        }
+        case SettingType::Switch:
+            return "{on,off}";
+        case SettingType::Integer:
+            return setting.takesAuto ? "INT|auto" : "INT";
+        case SettingType::Number:
+            return "NUMBER";
+    }
+    return "";
+}
+
+}  // namespace
+
+void addSettingOptions(CLI::App* command, SettingOverrides& overrides) {
+    for (const SettingDefinition& setting : settingsTable()) {
+        std::string help(setting.help);
+        if (setting.inSceneFile())
+            help += " (overrides " + std::string(setting.section) + "." +
+                    std::string(setting.jsonKey) + ")";
+        command
+            ->add_option_function<std::string>(
+                setting.flag(),
+                [&overrides, &setting](const std::string& text) {
+                    std::string problem;
+                    overrides.set(setting, *parseSettingText(setting, text, problem));
+                },
+                help)
+            ->check(CLI::Validator(
+                [&setting](std::string& text) {
+                    std::string problem;
+                    return parseSettingText(setting, text, problem) ? std::string()
+                                                                    : problem;
+                },
+                "", ""))
+            ->type_name(typeName(setting));
+    }
+}
+
+void addThreadsOption(CLI::App* command, int& threads) {
     command
-        ->add_option("--shadows", values.shadows,
-                     "Ray-cast path: trace shadow rays to every light (on) or to none "
-                     "(off); overrides render.shadows, and each light's castShadows "
-                     "still decides for that light")
-        ->check(CLI::IsMember({"on", "off"}));
+        ->add_option(
+            "--threads", threads,
+            "Worker threads; 0 uses every core. The image is the same for any count")
+        ->check(CLI::Range(0, 1024));
 }
 
 void addModelOptions(CLI::App* command, SceneCommand& values) {
@@ -180,56 +210,8 @@ void addSceneOptions(CLI::App* command, SceneCommand& values, const char* output
                      ".obj.gz, .gltf, .glb) for its quick look")
         ->required();
     command->add_option("-o,--output", values.outputPath, outputHelp)->required();
-    command->add_option("--width", values.width,
-                        "Image width in pixels (overrides camera.width)");
-    command->add_option("--height", values.height,
-                        "Image height in pixels (overrides camera.height)");
-    command->add_option(
-        "--spp", values.samplesPerPixel,
-        "Samples per pixel, a square n*n for n x n stratified supersampling "
-        "(overrides render.spp)");
-    command
-        ->add_option(
-            "--threads", values.threads,
-            "Worker threads; 0 uses every core. The image is the same for any count")
-        ->check(CLI::Range(0, 1024));
-    command
-        ->add_option("--shading", values.shading,
-                     "Surface rendering method for meshes: flat (face normal), gouraud "
-                     "(vertex intensities interpolated), fast-phong (N, V and each "
-                     "light's L interpolated from the vertices), phong (normals and "
-                     "positions interpolated, the model per pixel)")
-        ->check(CLI::IsMember(names<ShadingMode>()));
-    command
-        ->add_option("--specular", values.specular,
-                     "Specular form for every material: phong (V.R)^n_s or halfway "
-                     "(N.H)^n_s (default: each material's own)")
-        ->check(CLI::IsMember(names<SpecularForm>()));
-    command->add_option("--max-depth", values.maxDepth,
-                        "Most transmission rays along one path, 0..100; at the limit a "
-                        "transparent surface blends with what a ray leaving the scene "
-                        "sees, the background or the fog (overrides render.maxDepth)");
-    command
-        ->add_option("--bvh", values.bvh,
-                     "Ray-cast path: fast (Embree's BVH with vertices in its leaves) or "
-                     "compact (indices only: about 35 bytes less per triangle, a slower "
-                     "trace); overrides render.bvh")
-        ->check(CLI::IsMember(names<BvhLayout>()));
-    addShadowsOption(command, values);
-    command
-        ->add_option("--fresnel", values.fresnel,
-                     "Ray-cast path, for every material: off (the chapter's constant "
-                     "K_t and k_r), schlick or exact (Fresnel's reflectance splits K_t "
-                     "between the mirror and the transmitted ray; k_r follows Schlick's "
-                     "curve); overrides each material's fresnel")
-        ->check(CLI::IsMember(names<FresnelMode>()));
-    command
-        ->add_option("--adc-bailout", values.adcBailout,
-                     "Ray-cast path: leave out secondary rays whose weight in the pixel "
-                     "(the product of K_t, Tf, F and k_r along the path) is below this, "
-                     "in [0, 1) (POV-Ray's adc_bailout; 0 traces all up to the depth "
-                     "limit); overrides render.adcBailout")
-        ->check(CLI::Range(0.0f, 0.999999f));
+    addSettingOptions(command, values.overrides);
+    addThreadsOption(command, values.threads);
     addBitDepthOption(command, values.bitDepth);
     command
         ->add_option("--exr-compression", values.exrCompression,

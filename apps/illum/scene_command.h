@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "engine/image/image_io.h"
+#include "engine/render/render.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
+#include "engine/scene/settings.h"
 
 namespace CLI {
 class App;
@@ -35,18 +37,14 @@ struct SceneCommand {
     bool quickLook = false;
     std::optional<int> turntable;
     std::string contactSheetPath;  // empty: contact-sheet.png beside the first frame
-    std::optional<int> width, height, samplesPerPixel;
+    // The settings table's flags (--width, --spp, --shading, ...; settings.h) as given.
+    SettingOverrides overrides;
     int threads = 0;
     int bitDepth = 0;  // 0: the output format's default
     std::string exrCompression = "none";
     int pngLevel = 2;
-    std::optional<std::string> shading, specular, transparency, bvh, shadows, fresnel;
-    std::optional<int> maxDepth;
-    std::optional<float> adcBailout;
     std::string diagnosticsPath;
     std::string idsPath;
-    std::string renderer = "raycast";
-    std::string interpolation = "perspective";
     HalftoneOptions halftone;
     bool quiet = false;
 };
@@ -76,12 +74,17 @@ Scene readScene(const std::string& path, const SceneCommand& command,
 Scene loadScene(const SceneCommand& command, const SceneFiles& files = SceneFiles(),
                 bool printSceneWarnings = true);
 
-// The command line's overrides of the scene's settings (--width, --spp, ...), checked.
+// The command line's overrides of the scene's settings (--width, --spp, ...), checked;
+// an Error names the flag.
 void applyOverrides(const SceneCommand& command, Scene& scene);
 
-// "raycast", or "raster interpolation=perspective": the renderer as the image's
-// metadata names it.
-std::string rendererSettings(const SceneCommand& command);
+// The renderer the command line asks for, before any scene is read: every rank of a run
+// decides alike from it.
+bool rasterRequested(const SceneCommand& command);
+
+// Renders `scene` as its settings say: the ray-cast or the raster path, the raster path's
+// interpolation, and analytic spheres as meshes of render.sphereSegments.
+RenderResult renderScene(const Scene& scene, const RenderOptions& options);
 
 // Seconds since `start`, for the commands' summaries.
 inline double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -92,8 +95,10 @@ inline double secondsSince(std::chrono::steady_clock::time_point start) {
 // Prints "illum: warning: ..." for each of the scene's warnings.
 void printWarnings(const Scene& scene);
 
-// The settings a render used, for the image's metadata and `illum info`.
-std::string settingsSummary(const Scene& scene, int bitDepth, const std::string& renderer,
+// The settings a render used, for the image's metadata and `illum info`: the settings
+// table's (settings.h), the fog's density, the bits per channel, the instruction set and
+// the halftone.
+std::string settingsSummary(const Scene& scene, int bitDepth,
                             const HalftoneSettings& halftone = {});
 
 // What every image illum writes carries: the scene's path and hash, and `settings`.
@@ -106,12 +111,16 @@ int outputBitDepth(const SceneCommand& command);
 // halftone, with `metadata`.
 WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata);
 
-// Options both render and compare-transparency take: the scene, the output and the
-// overrides of render.*.
+// Options both render and compare-transparency take: the scene, the output, the
+// settings' overrides, threads and the output's format options.
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp);
 
-// --shadows on|off (render.shadows), which `illum info` takes too.
-void addShadowsOption(CLI::App* command, SceneCommand& values);
+// One flag per entry of the settings table (settings.h): --width, --spp, --shading, ...,
+// each checked as it is parsed, into `overrides`. Every command that renders takes them.
+void addSettingOptions(CLI::App* command, SettingOverrides& overrides);
+
+// --threads N (0: every core), which every command that renders takes.
+void addThreadsOption(CLI::App* command, int& threads);
 
 // --bit-depth 8|16|32, the output's bits per channel (render and halftone).
 void addBitDepthOption(CLI::App* command, int& bitDepth);

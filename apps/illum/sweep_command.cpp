@@ -30,154 +30,78 @@ namespace illum {
 
 namespace {
 
-// One point of the sweep: a scene with its settings, and how to render it.
+// One point of the sweep: a scene with its settings (renderer, spheres' segments and
+// all: renderScene), and the halftone its 8-bit codes get.
 struct Configuration {
     Scene scene;
-    bool raster = false;
-    Interpolation interpolation = Interpolation::Perspective;
-    int sphereSegments = 0;  // 0: analytic spheres (ray-cast), 256 tessellated (raster)
-    HalftoneSettings halftone;  // applied to the render as an 8-bit PNG's codes
+    HalftoneSettings halftone;
 };
 
 using Setting = std::pair<std::string, std::string>;
 
-const std::vector<std::string> kKeys = {"renderer",
-                                        "shading",
-                                        "interpolation",
-                                        "specular",
-                                        "transparency",
-                                        "spp",
-                                        "max-depth",
-                                        "sphere-segments",
-                                        "bvh",
-                                        "shadows",
-                                        "fresnel",
-                                        "adc-bailout",
-                                        "strip-samples",
-                                        "strip-error-target",
-                                        "halftone",
-                                        "levels",
-                                        "halftone-cell",
-                                        "halftone-angle",
-                                        "halftone-matrix",
-                                        "halftone-grey"};
+// The sweep's keys beyond the settings table's: the halftone of the PNG codes compared.
+const std::vector<std::pair<std::string, HalftoneField>> kHalftoneFields = {
+    {"levels", HalftoneField::Levels},
+    {"halftone-cell", HalftoneField::Cell},
+    {"halftone-angle", HalftoneField::Angle},
+    {"halftone-matrix", HalftoneField::Matrix}};
 
-int integer(const std::string& key, const std::string& value, int low, int high) {
-    size_t used = 0;
-    int parsed = 0;
-    try {
-        parsed = std::stoi(value, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != value.size() || parsed < low || parsed > high) {
-        throw Error(key + ": expected an integer in " + std::to_string(low) + ".." +
-                    std::to_string(high) + ", got '" + value + "'");
-    }
-    return parsed;
-}
-
-// A number below 1 that `low` accepts (its lower end), written as the whole value;
-// `range` names the interval in the message.
-template <typename Low>
-float fraction(const std::string& key, const std::string& value, const char* range,
-               Low low) {
-    size_t used = 0;
-    float parsed = -1.0f;
-    try {
-        parsed = std::stof(value, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != value.size() || !(low(parsed) && parsed < 1.0f))
-        throw Error(key + ": expected a number in " + range + ", got '" + value + "'");
-    return parsed;
-}
-
-template <typename Enum>
-Enum choice(const std::string& key, const std::string& value) {
-    std::optional<Enum> parsed = parseName<Enum>(value);
-    if (!parsed) {
-        throw Error(key + ": unknown value '" + value + "'; expected " +
-                    nameList<Enum>());
-    }
-    return *parsed;
-}
-
-void applySetting(Configuration& c, const Setting& setting) {
+// A halftone key's value onto `halftone`; false if `key` is none of them.
+bool setHalftoneKey(HalftoneSettings& halftone, const Setting& setting) {
     const auto& [key, value] = setting;
-    RenderSettings& s = c.scene.settings;
-    if (key == "renderer") {
-        if (value != "raycast" && value != "raster")
-            throw Error("renderer: unknown value '" + value +
-                        "'; expected raycast, raster");
-        c.raster = value == "raster";
-    } else if (key == "shading") {
-        s.shading = choice<ShadingMode>(key, value);
-    } else if (key == "interpolation") {
-        if (value != "perspective" && value != "screen")
-            throw Error("interpolation: unknown value '" + value +
-                        "'; expected perspective, screen");
-        c.interpolation =
-            value == "screen" ? Interpolation::Screen : Interpolation::Perspective;
-    } else if (key == "specular") {
-        s.overrideSpecular = true;
-        s.specular = choice<SpecularForm>(key, value);
-    } else if (key == "transparency") {
-        s.transparency = choice<TransparencyModel>(key, value);
-    } else if (key == "spp") {
-        s.samplesPerPixel = integer(key, value, 1, kMaxSamplesPerPixel);
-    } else if (key == "max-depth") {
-        s.maxDepth = integer(key, value, 0, kMaxDepthLimit);
-    } else if (key == "bvh") {
-        s.bvh = choice<BvhLayout>(key, value);
-    } else if (key == "adc-bailout") {
-        s.adcBailout = fraction(key, value, "[0, 1)", [](float f) { return f >= 0.0f; });
-    } else if (key == "fresnel") {
-        s.fresnel = choice<FresnelMode>(key, value);
-    } else if (key == "shadows") {
-        if (value != "on" && value != "off")
-            throw Error("shadows: unknown value '" + value + "'; expected on, off");
-        s.shadows = value == "on";
-    } else if (key == "strip-samples" || key == "stripSamples") {
-        // Every strip light's samples per shaded point, or "auto" (0).
-        int samples = value == "auto" ? 0 : integer(key, value, 1, kMaxStripSamples);
-        for (StripLight& strip : c.scene.strips) strip.samples = samples;
-    } else if (key == "strip-error-target") {
-        float target = fraction(key, value, "(0, 1)", [](float f) { return f > 0.0f; });
-        for (StripLight& strip : c.scene.strips) strip.errorTarget = target;
-    } else if (key == "halftone") {
-        c.halftone.method = choice<HalftoneMethod>(key, value);
-    } else if (key == "levels" || key == "halftone-cell" || key == "halftone-angle" ||
-               key == "halftone-matrix") {
-        HalftoneField field = key == "levels"           ? HalftoneField::Levels
-                              : key == "halftone-cell"  ? HalftoneField::Cell
-                              : key == "halftone-angle" ? HalftoneField::Angle
-                                                        : HalftoneField::Matrix;
-        if (std::optional<std::string> problem =
-                setHalftoneField(c.halftone, field, value))
-            throw Error(key + ": " + *problem);
-    } else if (key == "halftone-grey") {
+    if (key == "halftone") {
+        std::optional<HalftoneMethod> method = parseName<HalftoneMethod>(value);
+        if (!method)
+            throw Error("halftone: unknown value '" + value + "'; expected " +
+                        nameList<HalftoneMethod>());
+        halftone.method = *method;
+        return true;
+    }
+    if (key == "halftone-grey") {
         if (value != "on" && value != "off")
             throw Error("halftone-grey: unknown value '" + value + "'; expected on, off");
-        c.halftone.grey = value == "on";
-    } else if (key == "sphere-segments") {
-        c.sphereSegments = integer(key, value, 0, 4096);
-    } else {
-        std::string known;
-        for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
-        throw Error("unknown sweep key '" + key + "'; expected one of: " + known);
+        halftone.grey = value == "on";
+        return true;
     }
+    for (const auto& [name, field] : kHalftoneFields) {
+        if (key != name) continue;
+        if (std::optional<std::string> problem = setHalftoneField(halftone, field, value))
+            throw Error(key + ": " + *problem);
+        return true;
+    }
+    return false;
 }
 
-// settings.h's validate() on a configuration, in the sweep's own terms.
-void checkConfiguration(const Configuration& c, const std::string& label) {
-    std::optional<SettingsProblem> problem = validate(c.scene.camera, c.scene.settings);
-    if (!problem) return;
-    constexpr SettingsFieldNames kSpellings{"--width", "--height", "--width/--height",
-                                            "spp", "max-depth"};
-    throw Error(std::string(fieldName(problem->field, kSpellings)) + " (" +
-                (label.empty() ? "the scene's" : label) + "): " + problem->message);
+// `base` with `settings` applied: the settings table's keys (settings.h) and the halftone
+// keys, checked as the command line's are; `label` names the combination in messages.
+Configuration configure(const Scene& base, const std::vector<Setting>& settings,
+                        const std::string& label) {
+    Configuration c{base, {}};
+    SettingOverrides overrides;
+    for (const Setting& setting : settings) {
+        if (setHalftoneKey(c.halftone, setting)) continue;
+        const SettingDefinition* definition = findSetting(setting.first);
+        if (!definition) {
+            throw Error("unknown sweep key '" + setting.first +
+                        "'; expected one of: " + settingNames() +
+                        ", halftone, levels, halftone-cell, "
+                        "halftone-angle, halftone-matrix, halftone-grey");
+        }
+        std::string problem;
+        std::optional<SettingValue> value =
+            parseSettingText(*definition, setting.second, problem);
+        if (!value) throw Error(setting.first + ": " + problem);
+        overrides.set(*definition, *value);
+    }
+    try {
+        overrides.applyTo(c.scene, SettingOverrides::Spelling::Name);
+    } catch (const Error& e) {
+        std::string message = e.what();
+        size_t colon = message.find(": ");
+        throw Error(message.substr(0, colon) + " (" + label + ")" +
+                    message.substr(colon));
+    }
+    return c;
 }
 
 Setting parseSetting(const std::string& text) {
@@ -219,26 +143,6 @@ std::string label(const std::vector<Setting>& settings) {
     return text.empty() ? "scene settings" : text;
 }
 
-RenderResult render(const Configuration& c, int threads) {
-    if (c.raster) {
-        RasterOptions options;
-        options.render.threads = threads;
-        options.interpolation = c.interpolation;
-        if (c.sphereSegments > 0) options.sphereSegments = c.sphereSegments;
-        return renderRaster(c.scene, options);
-    }
-    RenderOptions options;
-    options.threads = threads;
-    if (c.sphereSegments == 0) return renderRaycast(c.scene, options);
-    Scene tessellated = c.scene;  // the built-in spheres as meshes of that many segments
-    for (const AnalyticSphere& s : tessellated.spheres) {
-        tessellated.meshes.push_back(
-            tessellateSphere(s.center, s.radius, c.sphereSegments, s.materialId));
-    }
-    tessellated.spheres.clear();
-    return renderRaycast(tessellated, options);
-}
-
 struct Row {
     std::string label;
     double milliseconds = 0, megaRays = 0, rmse = 0, psnr = 0, maxError = 0;
@@ -250,8 +154,10 @@ struct Row {
 Row measure(const Configuration& c, const std::string& name, int runs, int threads) {
     std::vector<double> times;
     RenderResult result;
+    RenderOptions options;
+    options.threads = threads;
     for (int run = 0; run < runs; ++run) {
-        result = render(c, threads);
+        result = renderScene(c.scene, options);
         times.push_back(result.stats.renderSeconds);
     }
     std::sort(times.begin(), times.end());
@@ -317,28 +223,19 @@ SweepPlan planSweep(const SweepCommand& command, const SceneFiles& files,
                     bool printSceneWarnings) {
     Scene scene = parseSceneFile(command.scenePath, files);
     if (printSceneWarnings) printWarnings(scene);
-    if (command.width > 0) scene.camera.width = command.width;
-    if (command.height > 0) scene.camera.height = command.height;
-    Configuration base{scene};
+    command.overrides.applyTo(scene);  // the sweep's own flags, as render's
     SweepPlan plan;
-    Configuration referenceConfiguration = base;
     std::vector<Setting> referenceSettings;
-    for (const std::string& item : split(command.reference, ',')) {
+    for (const std::string& item : split(command.reference, ','))
         referenceSettings.push_back(parseSetting(item));
-        applySetting(referenceConfiguration, referenceSettings.back());
-    }
-    std::vector<std::vector<Setting>> all = combinations(command.vary);
-    for (const auto& settings : all) {  // all checked before anything renders
-        Configuration c = base;
-        for (const Setting& s : settings) applySetting(c, s);
-        checkConfiguration(c, label(settings));
-        plan.configurations.push_back(std::move(c));
+    Configuration reference =
+        configure(scene, referenceSettings, label(referenceSettings));
+    plan.configurations.push_back(std::move(reference));
+    plan.labels.push_back(label(referenceSettings));
+    for (const auto& settings : combinations(command.vary)) {  // all checked first
+        plan.configurations.push_back(configure(scene, settings, label(settings)));
         plan.labels.push_back(label(settings));
     }
-    checkConfiguration(referenceConfiguration, label(referenceSettings));
-    plan.configurations.insert(plan.configurations.begin(),
-                               std::move(referenceConfiguration));
-    plan.labels.insert(plan.labels.begin(), label(referenceSettings));
     return plan;
 }
 
@@ -420,14 +317,14 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
     sweep
         ->add_option(
             "--vary", command.vary,
-            "KEY=V1,V2,... (repeatable); keys: renderer, shading, interpolation, "
-            "specular, transparency, spp, max-depth, sphere-segments, bvh, shadows (on, "
-            "off), fresnel (off, schlick, exact), adc-bailout (in [0, 1)), strip-samples "
-            "(1..4096 or auto, every strip light), strip-error-target (in (0, 1)), "
-            "halftone (off, dots, bayer, floyd-steinberg, blue-noise: the render "
-            "halftoned as an 8-bit PNG's codes), levels (2..65536), halftone-cell "
-            "(2..32), halftone-angle (degrees), halftone-matrix (2, 4, 8, 16), "
-            "halftone-grey (on, off)")
+            "KEY=V1,V2,... (repeatable); keys: every setting flag's name without "
+            "its dashes (" +
+                settingNames() +
+                "; the values as the flags take them), and halftone (off, dots, "
+                "bayer, floyd-steinberg, blue-noise: the render halftoned as an "
+                "8-bit PNG's codes), levels (2..65536), halftone-cell (2..32), "
+                "halftone-angle (degrees), halftone-matrix (2, 4, 8, 16), "
+                "halftone-grey (on, off)")
         ->required();
     sweep
         ->add_option(
@@ -439,9 +336,8 @@ CLI::App* addSweepCommand(CLI::App& app, SweepCommand& command) {
     sweep
         ->add_option("--runs", command.runs, "Timed renders per combination, median kept")
         ->check(CLI::Range(1, 100));
-    sweep->add_option("--width", command.width, "Image width (0: the scene's)");
-    sweep->add_option("--height", command.height, "Image height (0: the scene's)");
-    sweep->add_option("--threads", command.threads, "Worker threads; 0 uses every core");
+    addSettingOptions(sweep, command.overrides);
+    addThreadsOption(sweep, command.threads);
     return sweep;
 }
 

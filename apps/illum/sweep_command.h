@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/scene/settings.h"
+
 namespace CLI {
 class App;
 }
@@ -17,7 +19,7 @@ struct SweepCommand {
     std::vector<std::string> vary;  // "KEY=V1,V2,..."
     std::string reference;          // "KEY=V,KEY=V,..."
     int runs = 3;                   // timed renders per combination; the median is kept
-    int width = 0, height = 0;      // 0: the scene's
+    SettingOverrides overrides;     // the settings table's flags, over the scene's
     int threads = 0;
 };
 

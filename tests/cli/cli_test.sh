@@ -192,7 +192,7 @@ check "raster warns that it blends" grep -q "basic blend" "$work/raster-glass.lo
 check "info exits 0" test $? -eq 0
 check "info lists transparency" grep -q "^transparency: 1 material (1 refracting)" "$work/info.txt"
 check "info lists fog" grep -q "^fog: on" "$work/info.txt"
-check "info estimates the cost" grep -q "^expected cost at 64x48: about .* ms" "$work/info.txt"
+check "info estimates the cost" grep -qE "^expected cost at 64x48 on [0-9]+ threads? \(every core\): about .* ms" "$work/info.txt"
 check "info measures the BVH build" grep -q "^BVH build: [0-9]* ms" "$work/info.txt"
 check "info estimates the memory" grep -q "^memory: about [0-9.]* MB" "$work/info.txt"
 check "info says the glass ball is a medium" grep -q "^thin sheets: none" "$work/info.txt"
@@ -565,6 +565,56 @@ for flag in --width --height --spp --threads --shading --specular --transparency
             --halftone --levels --halftone-cell --halftone-angle --halftone-matrix --halftone-grey; do
     check "render --help lists $flag" grep -q -- "$flag" "$work/render-help.txt"
 done
+
+# One settings table: every command that renders takes every override, with the same
+# errors; the command line's own errors are "illum: error: ..." with exit status 1.
+for command in render info compare-transparency sweep; do
+    case $command in
+        sweep) args=("$scene" --vary spp=1 --reference spp=1 -o "$work/table-sweep") ;;
+        check) args=("$scene" --references "$work/table-refs") ;;
+        info) args=("$scene") ;;
+        *) args=("$scene" -o "$work/table-$command.png") ;;
+    esac
+    "$illum" "$command" --help > "$work/table-help.txt"
+    for flag in --width --height --spp --shading --specular --transparency --max-depth --bvh \
+                --shadows --fresnel --adc-bailout --renderer --interpolation \
+                --sphere-segments --strip-samples --strip-error-target --threads; do
+        check "$command --help lists $flag" grep -q -- "$flag" "$work/table-help.txt"
+    done
+    "$illum" "$command" "${args[@]}" --width abc > "$work/table.out" 2> "$work/table.log"
+    check "$command --width abc exits 1" test $? -eq 1
+    check "$command --width abc explained" grep -q "^illum: error: --width: expected an integer in 1..16384, got 'abc'" "$work/table.log"
+    "$illum" "$command" "${args[@]}" --shading smooth 2> "$work/table.log" > /dev/null
+    check "$command --shading smooth exits 1" test $? -eq 1
+    check "$command --shading smooth explained" grep -q "^illum: error: --shading: expected one of: flat, gouraud, fast-phong, phong, got 'smooth'" "$work/table.log"
+    "$illum" "$command" "${args[@]}" --no-such-flag 2> "$work/table.log" > /dev/null
+    check "$command unknown flag exits 1" test $? -eq 1
+    check "$command unknown flag explained" grep -q "^illum: error: .*--no-such-flag" "$work/table.log"
+done
+"$illum" render "$scene" 2> "$work/no-output.log"
+check "a missing -o exits 1" test $? -eq 1
+check "a missing -o explained" grep -q "^illum: error: --output is required" "$work/no-output.log"
+"$illum" 2> "$work/no-command.log"
+check "no subcommand exits 1" test $? -eq 1
+check "no subcommand explained" grep -q "^illum: error: " "$work/no-command.log"
+"$illum" render --help > /dev/null
+check "--help exits 0" test $? -eq 0
+"$illum" info "$scene" --threads 1 --width 64 --transparency blend --fresnel exact > "$work/info-one.txt"
+check "info takes --threads, --transparency and --fresnel" test $? -eq 0
+check "info says how many threads its estimate is for" grep -q "^expected cost at 64x36 on 1 thread: about" "$work/info-one.txt"
+check "info's settings carry the overrides" grep -q "^settings: .*transparency=blend .*fresnel=exact" "$work/info-one.txt"
+
+# --width or --height alone keeps the scene's aspect ratio (960x540 for the default).
+"$illum" render "$scene" -o "$work/aspect.png" --width 480 --spp 1 2> "$work/aspect.log"
+check "--width alone keeps the aspect" grep -q "480x270" "$work/aspect.log"
+"$illum" render "$scene" -o "$work/aspect.png" --height 100 --spp 1 2> "$work/aspect.log"
+check "--height alone keeps the aspect" grep -q "178x100" "$work/aspect.log"
+"$illum" render "$scene" -o "$work/aspect.png" --width 64 --height 64 --spp 1 2> "$work/aspect.log"
+check "both sides as given" grep -q "64x64" "$work/aspect.log"
+"$illum" sweep "$scene" --vary width=48,96 --reference width=96 --runs 1 -o "$work/aspect-sweep" > /dev/null 2>&1
+check "the sweep takes a width alone" grep -q "width=48" "$work/aspect-sweep/sweep.md"
+"$illum" sweep "$scene" --vary no-such-key=1 --reference spp=1 -o "$work/bad-key" 2> "$work/bad-key.log"
+check "an unknown sweep key lists the table's" grep -q "unknown sweep key 'no-such-key'; expected one of: renderer, interpolation, width, height, spp" "$work/bad-key.log"
 
 echo "cli: $passes passed, $failures failed"
 test "$failures" -eq 0
