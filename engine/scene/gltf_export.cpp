@@ -294,16 +294,14 @@ class Writer {
 
 // What the scene file's "render" and "fog" say, and the ambient light and background.
 Json sceneExtras(const Scene& scene) {
-    const RenderSettings& s = scene.settings;
-    Json render = {{"spp", s.samplesPerPixel},
-                   {"shading", name(s.shading)},
-                   {"transparency", name(s.transparency)},
-                   {"maxDepth", s.maxDepth},
-                   {"bvh", name(s.bvh)},
-                   {"shadows", s.shadows},
-                   {"adcBailout", s.adcBailout}};
-    if (s.overrideSpecular) render["specular"] = name(s.specular);
-    if (s.fresnel) render["fresnel"] = name(*s.fresnel);
+    Json render = Json::object();
+    for (const SettingDefinition& setting :
+         settingsTable()) {  // as the reader reads them
+        if (setting.section != "render") continue;
+        if (std::optional<SettingValue> value = setting.current(scene))
+            std::visit([&](const auto& v) { render[std::string(setting.jsonKey)] = v; },
+                       *value);
+    }
     Json extras = {{"ambient", array(scene.ambientIntensity)},
                    {"background", array(scene.background)},
                    {"render", render}};
