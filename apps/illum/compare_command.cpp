@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/illum/commands.h"
+#include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
 #include "engine/raycast/render_raycast.h"
@@ -29,6 +30,12 @@ CLI::App* addCompareCommand(CLI::App& app, SceneCommand& command) {
 
 int runCompareTransparency(const SceneCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
+    if (command.overrides.find("transparency"))
+        throw Error("--transparency: compare-transparency renders both models");
+    if (rasterRequested(command))
+        throw Error(
+            "--renderer raster: compare-transparency compares the ray-cast path's "
+            "refraction with its blend; the raster path only blends");
     Scene scene = loadScene(command);
     RenderOptions options;
     options.threads = command.threads;
@@ -37,7 +44,7 @@ int runCompareTransparency(const SceneCommand& command) {
     for (TransparencyModel model :
          {TransparencyModel::Refract, TransparencyModel::Blend}) {
         scene.settings.transparency = model;
-        RenderResult result = renderRaycast(scene, options);
+        RenderResult result = renderScene(scene, options);
         stats.push_back(result.stats);
         panels.push_back({std::move(result.image), std::string(name(model))});
     }

@@ -604,6 +604,11 @@ check "info takes --threads, --transparency and --fresnel" test $? -eq 0
 check "info says how many threads its estimate is for" grep -q "^expected cost at 64x36 on 1 thread: about" "$work/info-one.txt"
 check "info's settings carry the overrides" grep -q "^settings: .*transparency=blend .*fresnel=exact" "$work/info-one.txt"
 
+"$illum" compare-transparency "$scene" -o "$work/ct.png" --transparency blend 2> "$work/ct.log"
+check "compare-transparency refuses --transparency" grep -q "^illum: error: --transparency: compare-transparency renders both models" "$work/ct.log"
+"$illum" compare-transparency "$scene" -o "$work/ct.png" --renderer raster 2> "$work/ct.log"
+check "compare-transparency refuses the raster path" grep -q "^illum: error: --renderer raster: compare-transparency" "$work/ct.log"
+
 # --width or --height alone keeps the scene's aspect ratio (960x540 for the default).
 "$illum" render "$scene" -o "$work/aspect.png" --width 480 --spp 1 2> "$work/aspect.log"
 check "--width alone keeps the aspect" grep -q "480x270" "$work/aspect.log"
