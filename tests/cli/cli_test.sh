@@ -591,6 +591,16 @@ for command in render info compare-transparency sweep; do
     check "$command unknown flag exits 1" test $? -eq 1
     check "$command unknown flag explained" grep -q "^illum: error: .*--no-such-flag" "$work/table.log"
 done
+# The commands that render nothing: their own errors too.
+"$illum" export "$scene" -o "$work/x.glb" --no-such-flag 2> "$work/own.log" > /dev/null
+check "export unknown flag exits 1" test $? -eq 1
+check "export unknown flag explained" grep -q "^illum: error: .*--no-such-flag" "$work/own.log"
+"$illum" halftone "$work/one.png" "$work/x.png" --halftone bayer --no-such-flag 2> "$work/own.log"
+check "halftone unknown flag exits 1" test $? -eq 1
+check "halftone unknown flag explained" grep -q "^illum: error: .*--no-such-flag" "$work/own.log"
+"$illum" halftone "$work/one.png" "$work/ht.png" --halftone bayer --levels x 2> "$work/own.log"
+check "halftone --levels x exits 1" test $? -eq 1
+check "halftone --levels x explained" grep -q "^illum: error: --levels" "$work/own.log"
 "$illum" render "$scene" 2> "$work/no-output.log"
 check "a missing -o exits 1" test $? -eq 1
 check "a missing -o explained" grep -q "^illum: error: --output is required" "$work/no-output.log"
