@@ -23,6 +23,7 @@
 
 #include "engine/image/halftone.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 #include "tools/compose.h"

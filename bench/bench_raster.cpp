@@ -19,6 +19,7 @@
 #include "bench/bench_support.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"

@@ -23,6 +23,7 @@
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "tools/regression_check.h"
 
 namespace illum {

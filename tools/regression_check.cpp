@@ -15,6 +15,7 @@
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 

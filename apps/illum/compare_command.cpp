@@ -9,6 +9,7 @@
 #include "apps/illum/commands.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/settings.h"
 #include "tools/compose.h"

@@ -11,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/image/halftone.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/scene/settings.h"
 
 namespace illum {

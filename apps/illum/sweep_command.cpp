@@ -17,6 +17,7 @@
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"

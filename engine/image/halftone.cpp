@@ -13,7 +13,7 @@
 #include <tuple>
 #include <vector>
 
-#include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 
 namespace illum {
 

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +17,7 @@
 
 #include "engine/core/error.h"
 #include "engine/image/image_files.h"
+#include "engine/image/srgb.h"
 
 namespace illum {
 
@@ -111,55 +111,6 @@ void forRows(int height, int threads, Body body) {
 template <typename Code>
 using Codes = std::vector<Code, HugePageAllocator<Code>>;
 
-// The 8-bit sRGB codes by table: code k starts at the linear value kStarts[k], the
-// smallest float whose formula code is k (found by bisection over float bit patterns);
-// kBuckets[b] holds the code at the bottom of the bucket of floats whose bits >> 16
-// are b. Within a bucket (1/128 of an octave) the code rises by at most one, so one
-// comparison finishes the lookup; the loop keeps it exact regardless.
-struct Srgb8Table {
-    static constexpr uint32_t kOne = 0x3F800000u;  // the bits of 1.0f
-    std::array<float, 257> starts{};
-    std::vector<uint8_t> buckets;
-
-    static int formulaCode(float linear) {
-        return int(std::lround(linearToSrgb(linear) * 255.0f));
-    }
-
-    Srgb8Table() {
-        starts[0] = 0.0f;
-        for (int code = 1; code <= 255; ++code) {
-            uint32_t low = 0,
-                     high = kOne;  // formulaCode(low) < code <= formulaCode(high)
-            while (high - low > 1) {
-                uint32_t middle = low + (high - low) / 2;
-                (formulaCode(std::bit_cast<float>(middle)) >= code ? high : low) = middle;
-            }
-            starts[size_t(code)] = std::bit_cast<float>(high);
-        }
-        starts[256] = 2.0f;  // above every clamped value
-        buckets.resize((kOne >> 16) + 1);
-        int code = 0;
-        for (uint32_t bucket = 0; bucket < buckets.size(); ++bucket) {
-            float bottom = std::bit_cast<float>(bucket << 16);
-            while (bottom >= starts[size_t(code) + 1]) ++code;
-            buckets[bucket] = uint8_t(code);
-        }
-    }
-
-    uint8_t code(float linear) const {
-        float v = std::clamp(linear, 0.0f, 1.0f);
-        if (!(v == v)) v = 0.0f;  // NaN never reaches a file
-        int code = buckets[std::bit_cast<uint32_t>(v) >> 16];
-        while (v >= starts[size_t(code) + 1]) ++code;
-        return uint8_t(code);
-    }
-};
-
-const Srgb8Table& srgb8Table() {
-    static const Srgb8Table table;
-    return table;
-}
-
 template <typename Code>
 Codes<Code> quantize(const Image& image, int threads) {
     Codes<Code> codes(image.pixels().size() * 3);
@@ -182,38 +133,6 @@ Codes<Code> quantize(const Image& image, int threads) {
 }
 
 }  // namespace
-
-uint8_t srgbCode8(float linear) { return srgb8Table().code(linear); }
-
-float linearToSrgb(float linear) {
-    float v = std::clamp(linear, 0.0f, 1.0f);
-    if (!(v == v)) v = 0.0f;  // NaN never reaches a file
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgbToLinear(float encoded) {
-    float v = std::clamp(encoded, 0.0f, 1.0f);
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
-namespace {
-
-template <typename Transfer>
-Image mapChannels(const Image& image, Transfer transfer) {
-    Image out(image.width(), image.height());
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            const Color& c = image.at(x, y);
-            out.at(x, y) = Color(transfer(c.r), transfer(c.g), transfer(c.b));
-        }
-    }
-    return out;
-}
-
-}  // namespace
-
-Image encodeSrgb(const Image& linear) { return mapChannels(linear, linearToSrgb); }
-Image decodeSrgb(const Image& encoded) { return mapChannels(encoded, srgbToLinear); }
 
 namespace {
 

@@ -4,7 +4,6 @@
 // (JPEG: 8 only); .exr keeps linear float, 32-bit or half. Files are written to a
 // temporary beside the target, then renamed, so an output is never left truncated.
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -63,17 +62,5 @@ void checkNamedChannelsPath(const std::string& path);
 // Checks that `folder` exists as a writable folder or can be created (its nearest
 // existing ancestor is a writable folder).
 void checkOutputFolder(const std::string& folder);
-
-// Display values: every channel clamped to [0, 1] and sRGB-encoded, as a PNG stores
-// them (before quantizing); and back.
-Image encodeSrgb(const Image& linear);
-Image decodeSrgb(const Image& encoded);
-
-// sRGB transfer function (IEC 61966-2-1) for a linear value clamped to [0, 1].
-float linearToSrgb(float linear);
-float srgbToLinear(float encoded);
-
-// The 8-bit code of a linear value, lround(255 linearToSrgb(v)), read from a table.
-uint8_t srgbCode8(float linear);
 
 }  // namespace illum

@@ -13,6 +13,7 @@
 
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "tests/extremes/extremes_support.h"
 #include "tests/test_support.h"
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "tests/test_support.h"
 
 namespace illum {

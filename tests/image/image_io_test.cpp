@@ -10,6 +10,7 @@
 
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
+#include "engine/image/srgb.h"
 #include "tests/test_support.h"
 
 namespace illum {

@@ -10,6 +10,7 @@
 
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 

@@ -18,6 +18,7 @@
 #include "engine/core/error.h"
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
+#include "engine/image/srgb.h"
 #include "tests/test_support.h"
 #include "tools/regression_check.h"
 
