@@ -3,11 +3,8 @@
 // beside the target, then renamed.
 #include "tools/check_report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -21,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
@@ -158,33 +156,6 @@ std::string size(const Image& image) {
 }
 
 // ---- Files ----
-
-// `text` into `path` through a temporary beside it, renamed into place; throws Error
-// naming `path`, the temporary removed.
-void writeTextAtomically(const std::string& path, const std::string& text) {
-    std::filesystem::path target(path);
-    std::string temporaryName = ".";
-    temporaryName += target.filename().string();
-    temporaryName += ".partial-" + std::to_string(::getpid());
-    std::filesystem::path temporary = target.parent_path() / temporaryName;
-    auto fail = [&](const std::string& reason) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(path + ": cannot write: " + reason);
-    };
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) fail(std::strerror(errno));
-    bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-    int error = errno;
-    if (std::fclose(file) != 0 && written) {
-        written = false;
-        error = errno;
-    }
-    if (!written) fail(std::strerror(error));
-    std::error_code renameError;
-    std::filesystem::rename(temporary, target, renameError);
-    if (renameError) fail(renameError.message());
-}
 
 // Makes `folder` and its parents; throws Error naming it.
 void makeFolder(const std::string& folder) {
@@ -662,7 +633,7 @@ void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& chec
     page.summary(ordered, info);
     for (size_t i = 0; i < ordered.size(); ++i) page.scene(i + 1, *ordered[i]);
     page.html += "</body>\n</html>\n";
-    writeTextAtomically(dir + "/index.html", page.html);
+    writeFileAtomically(dir + "/index.html", page.html);
     removeStaleImages(dir, page.written);
 }
 
@@ -720,7 +691,7 @@ void writeJunitReport(const std::string& path, const std::vector<SceneCheck>& ch
         xml += "    </testcase>\n";
     }
     xml += "  </testsuite>\n</testsuites>\n";
-    writeTextAtomically(path, xml);
+    writeFileAtomically(path, xml);
 }
 
 }  // namespace illum

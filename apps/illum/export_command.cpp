@@ -3,10 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "apps/illum/commands.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "engine/scene/gltf_export.h"
 
@@ -38,21 +38,7 @@ int runExport(const ExportCommand& command) {
         scene, extension == ".glb" ? GltfContainer::Binary : GltfContainer::Text);
     for (const std::string& warning : exported.warnings)
         std::cerr << "illum: warning: " << warning << "\n";
-    // Written beside the output, then renamed: never a truncated file.
-    std::string temporary = command.outputPath + ".part";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << exported.bytes;
-        out.close();
-        if (!out) {
-            std::remove(temporary.c_str());
-            throw Error(command.outputPath + ": cannot write the file");
-        }
-    }
-    if (std::rename(temporary.c_str(), command.outputPath.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        throw Error(command.outputPath + ": cannot write the file");
-    }
+    writeFileAtomically(command.outputPath, exported.bytes);
     std::fprintf(stderr, "illum: %zu meshes, %zu lights, %zu materials -> %s\n",
                  scene.meshes.size() + scene.spheres.size(), scene.lights.size(),
                  scene.materials.size(), command.outputPath.c_str());

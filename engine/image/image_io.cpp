@@ -15,6 +15,7 @@
 #include <optional>
 #include <system_error>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "engine/image/image_files.h"
 #include "engine/image/srgb.h"
@@ -44,53 +45,6 @@ FileKind fileKind(const std::string& path) {
     if (extension == ".exr") return FileKind::Exr;
     throw Error(path + ": unknown output format '" + extension +
                 "'; expected .png, .tif, .tiff, .jpg, .jpeg or .exr");
-}
-
-// A sibling of `path` with the same extension.
-std::filesystem::path temporarySibling(const std::string& path) {
-    std::filesystem::path target(path);
-    std::string name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
-    name += target.stem().string();
-    name += ".partial-" + std::to_string(::getpid());
-    name += target.extension().string();
-    return target.parent_path() / name;
-}
-
-// A message with the temporary's name replaced by the path the user gave.
-std::string withShownPath(std::string message, const std::string& temporary,
-                          const std::string& shownPath) {
-    for (size_t at = message.find(temporary); at != std::string::npos;
-         at = message.find(temporary, at + shownPath.size())) {
-        message.replace(at, temporary.size(), shownPath);
-    }
-    return message.empty() ? "the image writer failed" : message;
-}
-
-// The finished temporary becomes `path`; a failure names `path`.
-void renameInto(const std::filesystem::path& temporary, const std::string& path) {
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) throw Error("cannot rename into place: " + error.message());
-}
-
-// Writes into a temporary beside `path` with `write(temporaryName)`, then renames it
-// into place; on failure removes the temporary and throws naming `path`.
-template <typename Write>
-void writeAtomically(const std::string& path, Write write) {
-    std::filesystem::path temporary = temporarySibling(path);
-    std::string name = temporary.string();
-    try {
-        try {
-            write(name);
-        } catch (const std::exception& e) {
-            throw Error(withShownPath(e.what(), name, path));
-        }
-        renameInto(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(std::string("writing ") + path + " failed: " + e.what());
-    }
 }
 
 // Runs body(rows) over the image's rows on at most `threads` threads (0: all).
@@ -217,7 +171,7 @@ void writeImage(const std::string& path, const Image& image,
         if (std::optional<HalftoneProblem> problem = validate(halftone))
             throw Error(path + ": halftone: " + problem->message);
     }
-    writeAtomically(path, [&](const std::string& file) {
+    writeFileAtomically(path, [&](const std::string& file) {
         if (kind == FileKind::Exr) {
             Image tones;
             if (halftoned) tones = halftoneLinear(image, halftone, options.threads);
@@ -258,7 +212,7 @@ void writeNamedChannels(const std::string& path, int width, int height,
                         const std::vector<std::string>& names,
                         const std::vector<float>& values, const ImageMetadata& metadata) {
     checkNamedChannelsPath(path);
-    writeAtomically(path, [&](const std::string& file) {
+    writeFileAtomically(path, [&](const std::string& file) {
         writeExr(file, FloatChannels{width, height, names, values.data()}, metadata,
                  ExrSettings{ExrCompression::Zip, false, 0});
     });
