@@ -1,7 +1,6 @@
 #include "engine/scene/obj_file.h"
 
 #include <tiny_obj_loader.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
@@ -74,87 +73,24 @@ void checkFileSize(const ObjSource& source) {
     checkSize(source, *size);
 }
 
-// Whether `bytes` start a gzip member: its two magic bytes, as zlib's gzread decides.
-bool startsGzipMember(std::string_view bytes) {
-    return bytes.size() > 1 && (unsigned char)bytes[0] == 0x1f &&
-           (unsigned char)bytes[1] == 0x8b;
-}
-
-// The uncompressed size a gzip file states in its last four bytes (modulo 2^32; only a
-// hint for reserving).
-size_t statedGzipSize(std::string_view compressed) {
-    if (compressed.size() < 18) return 0;
-    const auto* trailer =
-        reinterpret_cast<const unsigned char*>(compressed.data() + compressed.size() - 4);
-    return size_t(trailer[0]) | size_t(trailer[1]) << 8 | size_t(trailer[2]) << 16 |
-           size_t(trailer[3]) << 24;
-}
-
-// The gzip file's text, inflated in memory as zlib's gzread reads the file: member after
-// member, ignoring bytes after a member that start no other one; zlib's messages, after
-// the path as gzerror names it.
-std::string gunzip(const ObjSource& source, std::string_view compressed) {
-    auto fail = [&](const char* message) {
-        source.fail("cannot decompress mesh file: " + source.path + ": " + message);
-    };
-    z_stream stream{};
-    if (inflateInit2(&stream, 16 + MAX_WBITS) != Z_OK) fail("out of memory");
-    struct End {
-        z_stream& stream;
-        ~End() { inflateEnd(&stream); }
-    } end{stream};
-    // zlib reads its input through a non-const pointer but does not write it.
-    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
-    stream.avail_in = uInt(compressed.size());  // at most 2 GiB, checked
-    std::string text;
-    // Inflate in place, into room reserved for the stated size and one chunk more: no
-    // copies. The trailer is the file's word only: the room is capped at 64 times the
-    // compressed size (OBJ text compresses 4-10 times); beyond, the string grows.
-    constexpr size_t kChunk = size_t(1) << 20;
-    constexpr uintmax_t kMostReserved = 64;
-    size_t stated = std::min<uintmax_t>(statedGzipSize(compressed),
-                                        kMostReserved * compressed.size());
-    text.reserve(std::min<size_t>(stated + kChunk, size_t(kMaxObjBytes)));
-    for (;;) {
-        size_t used = text.size();
-        text.resize(used + kChunk);
-        stream.next_out = reinterpret_cast<Bytef*>(text.data() + used);
-        stream.avail_out = uInt(kChunk);
-        int status = inflate(&stream, Z_NO_FLUSH);
-        text.resize(used + kChunk - stream.avail_out);
-        if (text.size() > kMaxObjBytes)
-            source.fail("mesh file decompresses to more than 2 GiB");
-        if (status == Z_STREAM_END) {
-            std::string_view rest(reinterpret_cast<const char*>(stream.next_in),
-                                  stream.avail_in);
-            if (!startsGzipMember(rest)) break;
-            inflateReset(&stream);
-        } else if (status == Z_BUF_ERROR) {
-            fail("unexpected end of file");  // the input ended inside a member
-        } else if (status == Z_DATA_ERROR) {
-            fail(stream.msg ? stream.msg : "compressed data error");
-        } else if (status == Z_MEM_ERROR) {
-            fail("out of memory");
-        } else if (status != Z_OK) {
-            fail("internal error: inflate stream corrupt");
-        }
-    }
-    return text;
-}
-
-// The OBJ's text: its bytes, inflated when it is a .gz. A .gz whose bytes do not start as
-// gzip is read as it is, as gzread reads it.
+// The OBJ's text: its bytes, inflated by SceneFiles when it is a .gz.
 FileBytes readObjText(const ObjSource& source) {
     checkFileSize(source);
     std::string problem;
-    std::optional<FileBytes> file = source.files.read(source.path, problem);
+    std::optional<FileBytes> file;
+    try {
+        file = source.files.readInflated(source.path, kMaxObjBytes, problem);
+    } catch (const GzipError& e) {
+        source.fail(e.tooLarge()
+                        ? std::string("mesh file decompresses to more than 2 GiB")
+                        : "cannot decompress mesh file: " + std::string(e.what()));
+    }
     if (!file) {
         source.fail(std::string(isGzip(source.path) ? "cannot open" : "cannot read") +
                     " mesh file '" + source.path + "'");
     }
     checkSize(source, file->bytes().size());  // in case the file grew
-    if (!isGzip(source.path) || !startsGzipMember(file->bytes())) return std::move(*file);
-    return FileBytes(gunzip(source, file->bytes()));
+    return std::move(*file);
 }
 
 // A read-only stream over text held elsewhere (std::istringstream would copy it).

@@ -1,6 +1,10 @@
 #include "engine/scene/scene_files.h"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -9,11 +13,10 @@
 #include <system_error>
 
 #include "engine/core/error.h"
+#include "engine/scene/detail/text.h"
 
 namespace illum {
 namespace {
-
-namespace fs = std::filesystem;
 
 const char* const kNoSuchFile = "no such file";
 
@@ -51,6 +54,80 @@ std::optional<std::string> readFromDisk(const std::string& path, std::string& pr
         return std::nullopt;
     }
     return bytes;
+}
+
+// Whether `bytes` start a gzip member: its two magic bytes, as zlib's gzread decides.
+bool startsGzipMember(std::string_view bytes) {
+    return bytes.size() > 1 && (unsigned char)bytes[0] == 0x1f &&
+           (unsigned char)bytes[1] == 0x8b;
+}
+
+// The uncompressed size a gzip file states in its last four bytes (modulo 2^32; only a
+// hint for reserving).
+size_t statedGzipSize(std::string_view compressed) {
+    if (compressed.size() < 18) return 0;
+    const auto* trailer =
+        reinterpret_cast<const unsigned char*>(compressed.data() + compressed.size() - 4);
+    return size_t(trailer[0]) | size_t(trailer[1]) << 8 | size_t(trailer[2]) << 16 |
+           size_t(trailer[3]) << 24;
+}
+
+// The gzip file's text, inflated in memory as zlib's gzread reads the file: member after
+// member, ignoring bytes after a member that start no other one; zlib's messages, after
+// the path as gzerror names it.
+std::string gunzip(const std::string& path, std::string_view compressed,
+                   uintmax_t maxBytes) {
+    auto fail = [&](const char* message) {
+        throw GzipError(path + ": " + message, false);
+    };
+    if (compressed.size() > maxBytes || compressed.size() > UINT32_MAX)
+        throw GzipError(path + ": more than " + std::to_string(maxBytes) + " bytes",
+                        true);
+    z_stream stream{};
+    if (inflateInit2(&stream, 16 + MAX_WBITS) != Z_OK) fail("out of memory");
+    struct End {
+        z_stream& stream;
+        ~End() { inflateEnd(&stream); }
+    } end{stream};
+    // zlib reads its input through a non-const pointer but does not write it.
+    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+    stream.avail_in = uInt(compressed.size());  // checked above
+    std::string text;
+    // Inflate in place, into room reserved for the stated size and one chunk more: no
+    // copies. The trailer is the file's word only: the room is capped at 64 times the
+    // compressed size (OBJ text compresses 4-10 times); beyond, the string grows.
+    constexpr size_t kChunk = size_t(1) << 20;
+    constexpr uintmax_t kMostReserved = 64;
+    size_t stated = std::min<uintmax_t>(statedGzipSize(compressed),
+                                        kMostReserved * compressed.size());
+    text.reserve(size_t(std::min<uintmax_t>(stated + kChunk, maxBytes)));
+    for (;;) {
+        size_t used = text.size();
+        text.resize(used + kChunk);
+        stream.next_out = reinterpret_cast<Bytef*>(text.data() + used);
+        stream.avail_out = uInt(kChunk);
+        int status = inflate(&stream, Z_NO_FLUSH);
+        text.resize(used + kChunk - stream.avail_out);
+        if (text.size() > maxBytes)
+            throw GzipError(path + ": decompresses to more than " +
+                                std::to_string(maxBytes) + " bytes",
+                            true);
+        if (status == Z_STREAM_END) {
+            std::string_view rest(reinterpret_cast<const char*>(stream.next_in),
+                                  stream.avail_in);
+            if (!startsGzipMember(rest)) break;
+            inflateReset(&stream);
+        } else if (status == Z_BUF_ERROR) {
+            fail("unexpected end of file");  // the input ended inside a member
+        } else if (status == Z_DATA_ERROR) {
+            fail(stream.msg ? stream.msg : "compressed data error");
+        } else if (status == Z_MEM_ERROR) {
+            fail("out of memory");
+        } else if (status != Z_OK) {
+            fail("internal error: inflate stream corrupt");
+        }
+    }
+    return text;
 }
 
 void appendLength(std::string& packed, uint64_t length) {
@@ -132,6 +209,15 @@ std::optional<FileBytes> SceneFiles::read(const std::string& path,
     if (!bytes) return std::nullopt;
     if (source_ == Source::Disk) return FileBytes(std::move(*bytes));
     return FileBytes(&files_.emplace(path, std::move(*bytes)).first->second);
+}
+
+std::optional<FileBytes> SceneFiles::readInflated(const std::string& path,
+                                                  uintmax_t maxBytes,
+                                                  std::string& problem) const {
+    std::optional<FileBytes> file = read(path, problem);
+    if (!file || !endsWith(lowerCase(path), ".gz") || !startsGzipMember(file->bytes()))
+        return file;
+    return FileBytes(gunzip(path, file->bytes(), maxBytes));
 }
 
 std::string SceneFiles::pack(const std::map<std::string, std::string>& files) {

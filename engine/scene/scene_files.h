@@ -1,6 +1,7 @@
 #pragma once
 // The files a scene is read from: the scene file, its OBJ meshes (.obj, .obj.gz) and
-// their MTL files, and the OBJ files of strip light paths. The parser asks one
+// their MTL files, and the OBJ files of strip light paths; a .gz is inflated here
+// (readInflated), whichever way its bytes came. The parser asks one
 // SceneFiles for every byte it reads and whether each file can be read, so that a scene
 // can be parsed from the file system, or from bytes read elsewhere (an MPI rank that read
 // the files and sent their copies()). Paths are as the parser names them: the scene
@@ -12,6 +13,8 @@
 #include <optional>
 #include <string>
 #include <utility>
+
+#include "engine/core/error.h"
 
 namespace illum {
 
@@ -27,6 +30,19 @@ class FileBytes {
   private:
     std::string own_;
     const std::string* held_ = nullptr;
+};
+
+// What SceneFiles::readInflated found wrong in a gzip file: what() is the path and zlib's
+// message ("mesh.obj.gz: unexpected end of file"), as gzerror names them; or the text
+// passed the limit (tooLarge()).
+class GzipError : public Error {
+  public:
+    GzipError(const std::string& message, bool tooLarge)
+        : Error(message), tooLarge_(tooLarge) {}
+    bool tooLarge() const { return tooLarge_; }
+
+  private:
+    bool tooLarge_;
 };
 
 class SceneFiles {
@@ -48,6 +64,15 @@ class SceneFiles {
     // The bytes of `path`; or nullopt, `problem` saying why: problem(path), or the
     // system's message when reading fails.
     std::optional<FileBytes> read(const std::string& path, std::string& problem) const;
+    // The text of `path` as its readers take it: read(), inflated when the name ends in
+    // .gz (any case) and the bytes start a gzip member, member after member as zlib's
+    // gzread reads the file (bytes after a member that start no other one are ignored;
+    // a .gz that does not start as gzip is taken as it is). Whether the bytes came from
+    // the disk or were given (copies sent to an MPI rank), they are inflated here alike.
+    // Throws GzipError when the gzip data is damaged, or when the compressed bytes or
+    // the text pass `maxBytes`.
+    std::optional<FileBytes> readInflated(const std::string& path, uintmax_t maxBytes,
+                                          std::string& problem) const;
 
     // The files held: what keepingCopies() kept so far, keyed by the path the parser
     // used, or the bytes given; empty for the plain file system.

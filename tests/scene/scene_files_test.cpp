@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,49 @@ class TempDir {
   private:
     fs::path path_;
 };
+
+// A gzip member holding `text` in stored (uncompressed) deflate blocks, made by hand from
+// RFC 1952 and RFC 1951 §3.2.4, so that the test does not trust zlib to make what zlib
+// reads.
+std::string storedGzip(const std::string& text) {
+    auto appendLittleEndian = [](std::string& out, uint32_t value, int bytes) {
+        for (int i = 0; i < bytes; ++i) out += char(uint8_t(value >> (8 * i)));
+    };
+    uint32_t crc = 0xFFFFFFFFu;  // CRC-32, reflected polynomial 0xEDB88320
+    for (unsigned char c : text) {
+        crc ^= c;
+        for (int bit = 0; bit < 8; ++bit)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1)));
+    }
+    crc = ~crc;
+    std::string gzip("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\xff", 10);
+    size_t at = 0;
+    do {
+        size_t length = std::min<size_t>(text.size() - at, 65535);
+        bool last = at + length == text.size();
+        gzip += char(last ? 1 : 0);  // BFINAL, BTYPE 00: stored
+        appendLittleEndian(gzip, uint32_t(length), 2);
+        appendLittleEndian(gzip, uint32_t(~length & 0xFFFF), 2);
+        gzip += text.substr(at, length);
+        at += length;
+    } while (at < text.size());
+    appendLittleEndian(gzip, crc, 4);
+    appendLittleEndian(gzip, uint32_t(text.size()), 4);
+    return gzip;
+}
+
+// readInflated's text of `path` from `files`, or "problem: ..." / "GzipError: ...".
+std::string inflated(const SceneFiles& files, const std::string& path,
+                     uintmax_t maxBytes = uintmax_t(1) << 30) {
+    std::string problem;
+    try {
+        std::optional<FileBytes> bytes = files.readInflated(path, maxBytes, problem);
+        return bytes ? bytes->bytes() : "problem: " + problem;
+    } catch (const GzipError& e) {
+        return std::string(e.tooLarge() ? "GzipError (too large): " : "GzipError: ") +
+               e.what();
+    }
+}
 
 // tests/scene/data/scene_files.json: materials.obj with materials.mtl, tetra.obj.gz and
 // the strip's strip_curves.obj.
@@ -382,6 +426,78 @@ TEST(SceneFiles, DamagedGzipCopiesFailAsOnDisk) {
             << fromCopies;
     }
     writeBytes(gzPath, good);
+}
+
+// --- gzip files ---
+
+// A .gz is inflated alike from the disk and from given copies (the bytes an MPI rank
+// receives): one member, several members, a long text over several stored blocks.
+TEST(SceneFilesGzip, InflatesAlikeFromDiskAndFromCopies) {
+    TempDir dir;
+    const std::string one = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::string longText;
+    for (int i = 0; i < 20000; ++i) longText += "v " + std::to_string(i) + " 0 0\n";
+    const std::map<std::string, std::pair<std::string, std::string>> cases = {
+        {"one.obj.gz", {storedGzip(one), one}},
+        {"two.obj.GZ", {storedGzip(one) + storedGzip("f 3 2 1\n"), one + "f 3 2 1\n"}},
+        {"long.obj.gz", {storedGzip(longText), longText}},
+        // bytes after a member that start no other one are ignored, as gzread does
+        {"tail.obj.gz", {storedGzip(one) + "trailing", one}},
+    };
+    std::map<std::string, std::string> copies;
+    for (const auto& [name, gzipAndText] : cases) {
+        writeBytes(dir.path(name), gzipAndText.first);
+        copies[dir.path(name)] = gzipAndText.first;
+    }
+    ASSERT_GT(longText.size(), 65535u);
+    for (const auto& [name, gzipAndText] : cases) {
+        SCOPED_TRACE(name);
+        EXPECT_EQ(inflated(SceneFiles(), dir.path(name)), gzipAndText.second);
+        EXPECT_EQ(inflated(SceneFiles(copies), dir.path(name)), gzipAndText.second);
+        // read() stays the bytes as stored
+        std::string problem;
+        EXPECT_EQ(SceneFiles(copies).read(dir.path(name), problem)->bytes(),
+                  gzipAndText.first);
+    }
+}
+
+// Only a .gz that starts as gzip is inflated; other files are as read.
+TEST(SceneFilesGzip, OnlyGzipBytesNamedGzAreInflated) {
+    const std::string gzip = storedGzip("f 1 2 3\n");
+    SceneFiles files({{"a.obj", gzip}, {"b.obj.gz", "v 0 0 0\n"}});
+    EXPECT_EQ(inflated(files, "a.obj"), gzip);
+    EXPECT_EQ(inflated(files, "b.obj.gz"), "v 0 0 0\n");
+    EXPECT_EQ(inflated(files, "c.obj.gz"), "problem: no such file");
+}
+
+// Damage is a GzipError naming the path with zlib's message; a text past the limit is
+// one that says so.
+TEST(SceneFilesGzip, DamageAndTheLimitAreGzipErrors) {
+    const std::string text(1000, 'v');
+    std::string badCrc = storedGzip(text);
+    badCrc[badCrc.size() - 8] = char(badCrc[badCrc.size() - 8] ^ 1);
+    const std::string cut = storedGzip(text).substr(0, 500);
+    SceneFiles files(
+        {{"crc.obj.gz", badCrc}, {"cut.obj.gz", cut}, {"ok.obj.gz", storedGzip(text)}});
+    EXPECT_EQ(inflated(files, "crc.obj.gz"),
+              "GzipError: crc.obj.gz: incorrect data check");
+    EXPECT_EQ(inflated(files, "cut.obj.gz"),
+              "GzipError: cut.obj.gz: unexpected end of file");
+    // The limit holds for the compressed bytes (here 1023: stored blocks grow the text)
+    // and for the text (tetra.obj.gz's compresses).
+    const std::string ok = storedGzip(text);
+    ASSERT_EQ(ok.size(), 1023u);
+    EXPECT_EQ(inflated(files, "ok.obj.gz", 1023), text);
+    EXPECT_EQ(
+        inflated(files, "ok.obj.gz", 1022).rfind("GzipError (too large): ok.obj.gz: ", 0),
+        0u);
+    const std::string tetra = dataPath("tetra.obj.gz");
+    const size_t textSize = inflated(SceneFiles(), tetra).size();
+    ASSERT_GT(textSize - 1, fileBytes(tetra).size());
+    EXPECT_EQ(inflated(SceneFiles(), tetra, textSize).size(), textSize);
+    EXPECT_EQ(inflated(SceneFiles(), tetra, textSize - 1)
+                  .rfind("GzipError (too large): " + tetra + ": decompresses to more", 0),
+              0u);
 }
 
 // --- pack and unpack ---
