@@ -8,8 +8,6 @@
 
 #if !defined(__SANITIZE_ADDRESS__)
 
-#include <sys/mman.h>
-
 #include <cstdlib>
 #include <new>
 
@@ -23,12 +21,7 @@ void* allocate(std::size_t bytes) {
         if (void* memory = std::malloc(bytes ? bytes : 1)) return memory;
         throw std::bad_alloc();
     }
-    std::size_t rounded = (bytes + illum::kHugePageBytes - 1) / illum::kHugePageBytes *
-                          illum::kHugePageBytes;
-    void* memory = std::aligned_alloc(illum::kHugePageBytes, rounded);
-    if (!memory) throw std::bad_alloc();
-    ::madvise(memory, rounded, MADV_HUGEPAGE);
-    return memory;
+    return illum::allocateHugePages(bytes);
 }
 
 }  // namespace

@@ -17,6 +17,16 @@ namespace illum {
 
 inline constexpr size_t kHugePageBytes = size_t(2) << 20;
 
+// `bytes` rounded up to whole 2 MB pages, 2 MB aligned and advised onto transparent huge
+// pages; freed by std::free. Throws std::bad_alloc when there is no memory.
+inline void* allocateHugePages(size_t bytes) {
+    size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* memory = std::aligned_alloc(kHugePageBytes, rounded);
+    if (!memory) throw std::bad_alloc();
+    ::madvise(memory, rounded, MADV_HUGEPAGE);
+    return memory;
+}
+
 template <typename T>
 struct HugePageAllocator {
     using value_type = T;
@@ -29,12 +39,7 @@ struct HugePageAllocator {
 
     T* allocate(size_t count) {
         if (!isLarge(count)) return std::allocator<T>().allocate(count);
-        size_t bytes =
-            (count * sizeof(T) + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-        void* memory = std::aligned_alloc(kHugePageBytes, bytes);
-        if (!memory) throw std::bad_alloc();
-        ::madvise(memory, bytes, MADV_HUGEPAGE);
-        return static_cast<T*>(memory);
+        return static_cast<T*>(allocateHugePages(count * sizeof(T)));
     }
 
     void deallocate(T* memory, size_t count) noexcept {
