@@ -30,11 +30,6 @@ struct LightingEnvironment {
     }
 };
 
-// Lecture 07 §IV.C-iv: R = 2 (N.L) N - L, the mirror direction of L about N.
-inline Vec3 reflect(const Vec3& toLight, const Vec3& normal) {
-    return 2.0f * glm::dot(normal, toLight) * normal - toLight;
-}
-
 // Lecture 07 §IV.B: Lambert's cosine, N.L where positive, else 0.
 inline float lambert(const Vec3& normal, const Vec3& toLight) {
     return std::max(glm::dot(normal, toLight), 0.0f);
