@@ -251,11 +251,10 @@ Color mirrored(const TransmissionContext& context, const Ray& ray, const Surface
         path, counters);
 }
 
-// The Fresnel reflectance at the interface for `mode` (not Off), `cosine` = N.L.
-float fresnelAt(FresnelMode mode, float cosine, const Interface& side) {
-    return mode == FresnelMode::Exact
-               ? fresnelExact(cosine, side.nIncident, side.nRefracted)
-               : fresnelSchlick(cosine, side.nIncident, side.nRefracted);
+// Fresnel's split at the interface for `mode` (not Off), `cosine` = N.L.
+FresnelSplit fresnelAt(FresnelMode mode, float cosine, const Interface& side) {
+    return fresnelSplit(mode == FresnelMode::Exact, cosine, side.nIncident,
+                        side.nRefracted);
 }
 
 float largest(const Color& c) { return std::max({c.r, c.g, c.b}); }
@@ -375,12 +374,11 @@ template <uint32_t Features>
     if (kt > 0.0f && fresnel != FresnelMode::Off) {
         // I = (1 - K_t) I_local + K_t [F I_mirror + (1 - F) Tf I_trans]; total internal
         // reflection is F = 1.
-        float f = rays.facts.thin ? 0.0f : fresnelAt(fresnel, cosine, side);
+        FresnelSplit split = rays.facts.thin ? FresnelSplit{0.0f, double(cosine), false}
+                                             : fresnelAt(fresnel, cosine, side);
+        float f = split.reflectance;
         Color inner(0.0f);
-        if (f > 0.0f) {
-            bool total = totalInternalReflection(cosine, side.nIncident, side.nRefracted);
-            inner += f * rays.inMirror(kt * f, total);
-        }
+        if (f > 0.0f) inner += f * rays.inMirror(kt * f, split.totalInternalReflection);
         if (f < 1.0f) {
             Color filter = (1.0f - f) * material.transmissionFilter;
             inner += filter * rays.throughSurface(kt * largest(filter));

@@ -24,12 +24,6 @@ inline double cos2Refracted(double cosIncident, double eta) {
     return std::fma(eta * cosIncident, eta * cosIncident, (1.0 - eta) * (1.0 + eta));
 }
 
-inline bool totalInternalReflection(float cosIncident, float nIncident,
-                                    float nRefracted) {
-    double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
-    return cos2Refracted(cosI, double(nIncident) / double(nRefracted)) < 0.0;
-}
-
 // Lecture 07 §V.B-v: T = (eta cos(theta_i) - cos(theta_r)) N - eta L, eta = n_i / n_r,
 // cos(theta_r) = sqrt(1 - eta^2 (1 - cos^2(theta_i))). Empty when the radicand is
 // negative: total internal reflection, and the caller reflects.
@@ -113,23 +107,25 @@ struct FresnelTerms {
     double unpolarized() const { return 0.5 * (s + p); }
 };
 
-inline FresnelTerms fresnelDielectric(float cosIncident, float nIncident,
-                                      float nRefracted) {
-    if (nIncident == nRefracted) return {0.0, 0.0};  // no interface
-    double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
-    double eta = double(nIncident) / double(nRefracted);
-    double cos2T = cos2Refracted(cosI, eta);
-    if (cos2T < 0.0) return {1.0, 1.0};  // total internal reflection
-    double cosT = std::sqrt(cos2T);
-    double ni = nIncident, nt = nRefracted;
+// What Fresnel's split at an interface gives: F with cos(theta_t), computed together
+// from one cos^2(theta_t) (cos2Refracted, in double), as Mitsuba's fresnel() returns
+// them. Under total internal reflection F = 1 and there is no cos(theta_t).
+struct FresnelSplit {
+    float reflectance;    // F, in [0, 1]
+    double cosRefracted;  // cos(theta_t) in [0, 1]; 0 under total internal reflection
+    bool totalInternalReflection;
+};
+
+namespace detail {
+
+// The s and p reflectances from both cosines (cos(theta_t) >= 0, no total reflection).
+inline FresnelTerms fresnelTerms(double cosI, double cosT, double ni, double nt) {
     double rs = (ni * cosI - nt * cosT) / (ni * cosI + nt * cosT);
     double rp = (nt * cosI - ni * cosT) / (nt * cosI + ni * cosT);
     return {rs * rs, rp * rp};
 }
 
-inline float fresnelExact(float cosIncident, float nIncident, float nRefracted) {
-    return float(fresnelDielectric(cosIncident, nIncident, nRefracted).unpolarized());
-}
+}  // namespace detail
 
 // Schlick's approximation F0 + (1 - F0)(1 - cos)^5, with F0 the reflectance at normal
 // incidence: ((n_i - n_r) / (n_i + n_r))^2 for an interface, or a metal's colour k_r.
@@ -141,17 +137,41 @@ inline float schlick(float f0, float cosine) {
     return f0 + (1.0f - f0) * m2 * m2 * m;
 }
 
-inline float fresnelSchlick(float cosIncident, float nIncident, float nRefracted) {
-    if (nIncident == nRefracted) return 0.0f;  // no interface, not even at grazing
-    float r = (nIncident - nRefracted) / (nIncident + nRefracted);
-    float cosine = std::clamp(cosIncident, 0.0f, 1.0f);
-    if (nIncident > nRefracted) {
-        float eta = nIncident / nRefracted;
-        float cos2T = 1.0f - eta * eta * (1.0f - cosine * cosine);
-        if (cos2T <= 0.0f) return 1.0f;
-        cosine = std::sqrt(cos2T);
+// `exact` (the Fresnel equations) or Schlick's approximation of them (above). With equal
+// indices there is no interface: F = 0, cos(theta_t) = cos(theta_i).
+inline FresnelSplit fresnelSplit(bool exact, float cosIncident, float nIncident,
+                                 float nRefracted) {
+    double cosI = std::clamp(double(cosIncident), 0.0, 1.0);
+    if (nIncident == nRefracted) return {0.0f, cosI, false};
+    double cos2T = cos2Refracted(cosI, double(nIncident) / double(nRefracted));
+    if (cos2T < 0.0) return {1.0f, 0.0, true};
+    double cosT = std::sqrt(cos2T);
+    if (exact) {
+        FresnelTerms terms = detail::fresnelTerms(cosI, cosT, nIncident, nRefracted);
+        return {float(terms.unpolarized()), cosT, false};
     }
-    return schlick(r * r, cosine);
+    float r = (nIncident - nRefracted) / (nIncident + nRefracted);
+    // Leaving a denser medium Schlick's curve takes the transmitted angle's cosine.
+    float cosine =
+        nIncident > nRefracted ? float(cosT) : std::clamp(cosIncident, 0.0f, 1.0f);
+    return {schlick(r * r, cosine), cosT, false};
+}
+
+inline FresnelTerms fresnelDielectric(float cosIncident, float nIncident,
+                                      float nRefracted) {
+    if (nIncident == nRefracted) return {0.0, 0.0};  // no interface
+    FresnelSplit split = fresnelSplit(true, cosIncident, nIncident, nRefracted);
+    if (split.totalInternalReflection) return {1.0, 1.0};
+    return detail::fresnelTerms(std::clamp(double(cosIncident), 0.0, 1.0),
+                                split.cosRefracted, nIncident, nRefracted);
+}
+
+inline float fresnelExact(float cosIncident, float nIncident, float nRefracted) {
+    return fresnelSplit(true, cosIncident, nIncident, nRefracted).reflectance;
+}
+
+inline float fresnelSchlick(float cosIncident, float nIncident, float nRefracted) {
+    return fresnelSplit(false, cosIncident, nIncident, nRefracted).reflectance;
 }
 
 }  // namespace illum

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "engine/shading/fog.h"
 #include "tests/test_scenes.h"
@@ -162,6 +163,42 @@ TEST(Fresnel, TheTransmittedShareCarriesTheTransmittedFlux) {
         FresnelTerms terms = fresnelDielectric(float(cosI), ni, nt);
         EXPECT_NEAR(terms.s + transmitted, 1.0, 1e-6) << degrees;
     }
+}
+
+// fresnelSplit returns cos(theta_t) with F: Snell's law n_i sin(theta_i) = n_t
+// sin(theta_t) holds for it, it agrees with refract()'s direction, and it is 0 under
+// total internal reflection, which it flags exactly where refract() finds none.
+TEST(Fresnel, TheSplitCarriesSnellsCosineAndTotalReflection) {
+    const Vec3 normal(0, 0, 1);
+    for (auto [ni, nt] :
+         {std::pair{1.0f, 1.5f}, {1.5f, 1.0f}, {1.33f, 2.42f}, {2.0f, 1.2f}}) {
+        for (float degrees = 0.0f; degrees <= 89.5f; degrees += 0.5f) {
+            SCOPED_TRACE(::testing::Message() << ni << " -> " << nt << " at " << degrees);
+            float cosine = float(std::cos(radians(degrees)));
+            Vec3 toIncident(std::sqrt(std::max(0.0f, 1.0f - cosine * cosine)), 0.0f,
+                            cosine);
+            for (bool exact : {true, false}) {
+                FresnelSplit split = fresnelSplit(exact, cosine, ni, nt);
+                EXPECT_EQ(split.reflectance, exact ? fresnelExact(cosine, ni, nt)
+                                                   : fresnelSchlick(cosine, ni, nt));
+                std::optional<Vec3> t = refract(toIncident, normal, ni, nt);
+                ASSERT_EQ(split.totalInternalReflection, !t.has_value());
+                if (split.totalInternalReflection) {
+                    EXPECT_EQ(split.reflectance, 1.0f);
+                    EXPECT_EQ(split.cosRefracted, 0.0);
+                    continue;
+                }
+                double sinI = std::sqrt(1.0 - double(cosine) * cosine);
+                double sinT = std::sqrt(1.0 - split.cosRefracted * split.cosRefracted);
+                EXPECT_NEAR(ni * sinI, nt * sinT, 1e-5);
+                EXPECT_NEAR(split.cosRefracted, -t->z, 1e-5);
+            }
+        }
+    }
+    FresnelSplit same = fresnelSplit(true, 0.3f, 1.5f, 1.5f);  // no interface
+    EXPECT_EQ(same.reflectance, 0.0f);
+    EXPECT_DOUBLE_EQ(same.cosRefracted, double(0.3f));
+    EXPECT_FALSE(same.totalInternalReflection);
 }
 
 // Schlick's largest error for n = 1.5 is about 0.036, near 85 degrees.
