@@ -29,6 +29,24 @@ std::map<std::string, uint32_t> materialIdsByName(
     return ids;
 }
 
+// With Fresnel on, a transparent material's mirror ray is weighted by its interface's
+// Fresnel reflectance F (0 for a thin sheet), not by k_r: a reflectance given there is
+// not used (docs/scene-format.md, Mirror reflection and Fresnel), and the file is told
+// so.
+void warnUnusedReflectance(Scene& scene) {
+    for (const Material& material : scene.materials) {
+        FresnelMode fresnel = scene.settings.fresnel.value_or(material.fresnel);
+        if (material.transparency > 0.0f && material.reflectance != Color(0.0f) &&
+            fresnel != FresnelMode::Off) {
+            scene.warnings.push_back(
+                "material '" + material.name +
+                "': its reflectance is not used: with Fresnel on, a transparent "
+                "material's mirror ray is weighted by the Fresnel reflectance of its "
+                "interface");
+        }
+    }
+}
+
 Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& files) {
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
@@ -45,6 +63,7 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     detail::SceneContext context{directory, files, materialIdsByName(scene.materials),
                                  scene.worldOrigin};
     if (auto v = top.find("objects")) detail::readObjects(*v, context, scene);
+    warnUnusedReflectance(scene);
     return scene;
 }
 

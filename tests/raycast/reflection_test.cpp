@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/raycast/render_raycast.h"
@@ -152,6 +154,46 @@ TEST(Reflection, MaterialsAndRenderSpellReflectanceAndFresnel) {
         "materials": {"bad": {"reflectance": 1.5}}})",
                                 "bad.json"),
                  SceneError);
+}
+
+// With Fresnel on, a transparent material's mirror weight is F: its reflectance k_r is
+// not used (docs/scene-format.md), in the image, and the parser warns about it.
+TEST(Fresnel, ATransparentMaterialsReflectanceIsNotUsedAndTheParserSaysSo) {
+    for (FresnelMode mode : {FresnelMode::Exact, FresnelMode::Schlick}) {
+        Scene plain = slabScene(mode, Color(0.0f));
+        Scene withReflectance = plain;
+        withReflectance.materials[0].reflectance = Color(0.8f, 0.5f, 0.2f);
+        EXPECT_EQ(renderRaycast(withReflectance).image.pixels(),
+                  renderRaycast(plain).image.pixels())
+            << int(mode);
+    }
+    // Fresnel off, k_r adds the mirror ray: the reflectance shows.
+    Scene off = slabScene(FresnelMode::Off, Color(0.0f));
+    Scene offWithReflectance = off;
+    offWithReflectance.materials[0].reflectance = Color(0.5f);
+    EXPECT_NE(renderRaycast(offWithReflectance).image.pixels(),
+              renderRaycast(off).image.pixels());
+
+    auto warnings = [](const std::string& render, const std::string& material) {
+        Scene scene =
+            parseSceneText(R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]},
+            "render": {)" + render +
+                               R"(}, "materials": {"glass": {)" + material + "}}}",
+                           "glass.json");
+        return scene.warnings;
+    };
+    const std::vector<std::string> unused{
+        "material 'glass': its reflectance is not used: with Fresnel on, a transparent "
+        "material's mirror ray is weighted by the Fresnel reflectance of its interface"};
+    const std::string glass = R"("transparency": 0.9, "reflectance": [0.5, 0.5, 0.5])";
+    EXPECT_EQ(warnings("", glass + R"(, "fresnel": "schlick")"), unused);
+    EXPECT_EQ(warnings(R"("fresnel": "exact")", glass), unused);  // render.fresnel
+    EXPECT_TRUE(warnings("", glass).empty());                     // Fresnel off
+    EXPECT_TRUE(
+        warnings(R"("fresnel": "off")", glass + R"(, "fresnel": "exact")").empty());
+    EXPECT_TRUE(warnings("", R"("reflectance": [0.5, 0.5, 0.5], "fresnel": "exact")")
+                    .empty());  // opaque: Schlick's curve from F0 = k_r
+    EXPECT_TRUE(warnings("", R"("transparency": 0.9, "fresnel": "exact")").empty());
 }
 
 }  // namespace
