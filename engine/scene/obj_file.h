@@ -1,7 +1,7 @@
 #pragma once
-// Wavefront OBJ/MTL meshes, and strip light paths from OBJ line elements (obj_file.cpp):
-// what the scene file reader needs. The public loadObjMesh(objPath, worldFromObject, key,
-// scene, files) is declared in scene_file.h.
+// Wavefront OBJ/MTL meshes (obj_file.cpp, mtl_file.cpp), and strip light paths from OBJ
+// line elements (obj_line_path.cpp): what the scene file reader needs. The public
+// loadObjMesh(objPath, worldFromObject, key, scene, files) is declared in scene_file.h.
 
 #include <cstdint>
 #include <optional>
