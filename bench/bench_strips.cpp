@@ -1,5 +1,5 @@
 // Strip lights' speed-accuracy trade (docs/strip-lights.md): a straight uniform strip
-// under f_rad = 1/d^2 over a Lambert floor, where the closed form (tools/
+// under f_rad = 1/d^2 over a Lambert floor, where the closed form (tests/
 // strip_reference.h) gives every pixel's exact intensity. For 1 to 256 samples and for
 // "auto" at several error targets: the relative error against the closed form (mean
 // and worst over the floor's pixels) and the render time (median of --repetitions).
@@ -16,8 +16,8 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/camera.h"
 #include "engine/scene/scene_file.h"
+#include "tests/strip_reference.h"
 #include "tools/plot.h"
-#include "tools/strip_reference.h"
 
 namespace illum {
 namespace {

@@ -1,7 +1,9 @@
 #pragma once
-// References for strip lights, for the tests and bench/strip_convergence.cpp: adaptive
+// References for strip lights, for the tests and bench/bench_strips.cpp: adaptive
 // Simpson quadrature in double, and the closed form of a straight uniform strip's
-// irradiance.
+// irradiance. Header-only and beside the tests' other support headers: an oracle that
+// only checks the engine, never part of it or of the command (the benchmarks include it
+// from here, as they include the engine from the source root).
 
 #include <cmath>
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "tools/strip_reference.h"
+#include "tests/strip_reference.h"
 
 namespace illum {
 namespace {
@@ -120,7 +120,7 @@ TEST(StripPath, TheBucketedSearchFindsTheBisectedChord) {
     }
 }
 
-// The closed form (tools/strip_reference.h) against quadrature of its integrand, for a
+// The closed form (tests/strip_reference.h) against quadrature of its integrand, for a
 // point beside the segment, one below its end and one far away.
 TEST(StripReference, TheClosedFormMatchesQuadrature) {
     glm::dvec3 a(0, 1, 0), b(2, 1, 0), up(0, 1, 0);

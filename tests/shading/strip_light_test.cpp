@@ -1,6 +1,6 @@
 // Strip lights through the scalar core (shading/lights.h, phong.cpp): a straight uniform
 // strip under 1/d^2 over a Lambert receiver converges to the closed form
-// (tools/strip_reference.h) as the sample count grows.
+// (tests/strip_reference.h) as the sample count grows.
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/shading/phong.h"
-#include "tools/strip_reference.h"
+#include "tests/strip_reference.h"
 
 namespace illum {
 namespace {
