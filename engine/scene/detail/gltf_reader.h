@@ -1,0 +1,179 @@
+#pragma once
+// Private to engine/scene/: the glTF reader that gltf_file.cpp (the file, its checks, the
+// node graph), gltf_accessors.cpp (accessors and mesh primitives), gltf_materials.cpp
+// (materials) and gltf_nodes.cpp (meshes, lights and cameras placed by their nodes)
+// share.
+
+#include <cstdint>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/math/types.h"
+#include "engine/scene/detail/json_value.h"
+#include "engine/scene/detail/scene_sections.h"
+#include "engine/scene/detail/tinygltf.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
+
+namespace illum::detail {
+
+constexpr uintmax_t kMaxGltfBytes = uintmax_t(2) << 30;  // 2 GiB, each file
+// All the triangles of one glTF file, instances counted: as the scene file's limit.
+constexpr uint64_t kMaxGltfTriangles = uint64_t(1) << 25;
+constexpr int kDefaultWidth = 640;
+// An accessor without a bufferView holds zeros: its count is bounded by no buffer.
+constexpr size_t kMaxZeroElements = size_t(1) << 25;
+
+inline std::string index(const char* array, size_t i) {
+    return std::string(array) + "[" + std::to_string(i) + "]";
+}
+
+// A glTF colour (the first three numbers), or `fallback` when there are fewer.
+inline Color colorOf(const std::vector<double>& values, Color fallback) {
+    if (values.size() < 3) return fallback;
+    return Color(float(values[0]), float(values[1]), float(values[2]));
+}
+
+// The files tinygltf asks for, and the first it could not have with the reason.
+struct FileAccess {
+    const SceneFiles& files;
+    std::string missing, problem;
+
+    void note(const std::string& path, const std::string& why) {
+        if (missing.empty()) missing = path, problem = why;
+    }
+};
+
+// them), read by the scene file's readers at `key` + ".extras.illum".
+class IllumExtras {
+  public:
+    IllumExtras(const std::string& extrasJson, std::string key, const std::string& file)
+        : key_(key.empty() ? "extras.illum" : key + ".extras.illum"), file_(file) {
+        if (extrasJson.empty()) return;
+        Json extras = Json::parse(extrasJson, nullptr, false);
+        if (extras.is_object() && extras.contains("illum")) json_ = extras["illum"];
+    }
+
+    bool present() const { return !json_.is_null(); }
+    Value value() const { return {json_, key_, file_}; }
+    std::optional<Value> find(const char* member) const {
+        if (!json_.is_object() || !json_.contains(member)) return std::nullopt;
+        return value().member(member);
+    }
+
+  private:
+    Json json_;
+    std::string key_;
+    const std::string& file_;
+};
+
+// ---------------------------------------------------------------------------------------
+// the model
+
+// One primitive of a mesh, in the mesh's space, triangles already made.
+struct MeshPart {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;  // empty: computed flat, as glTF asks
+    std::vector<glm::uvec3> triangles;
+    int material = -1;  // into the file's materials; -1 for the default
+    // Primitives of one mesh often share their POSITION and NORMAL accessors (one per
+    // material): a later one indexes the vertices of the first, part `sharedWith`, and
+    // holds none of its own.
+    int sharedWith = -1;
+};
+
+struct NodeInstance {
+    size_t node = 0;
+    glm::dmat4 worldFromNode{1.0};
+};
+
+class GltfReader {
+  public:
+    GltfReader(std::string path, std::string fileName, const SceneFiles& files)
+        : path_(std::move(path)), fileName_(std::move(fileName)), files_(files) {}
+
+    void load();
+    // The default scene's nodes, each with its world transform (file space; the caller
+    // places the file), in depth-first order.
+    std::vector<NodeInstance> instances() const;
+
+    // Appends the meshes of `instances`, placed by sceneFromFile, to `scene`; each
+    // primitive's material is `overrideMaterial` or its own, mapped once.
+    void addMeshes(const std::vector<NodeInstance>& instances,
+                   const glm::dmat4& sceneFromFile,
+                   std::optional<uint32_t> overrideMaterial,
+                   const std::optional<std::string>& meshName, std::optional<bool> thin,
+                   Scene& scene);
+    void addLights(const std::vector<NodeInstance>& instances,
+                   const glm::dmat4& sceneFromFile, Scene& scene) const;
+    // The perspective camera chosen by `selector` ("" the first), with its node's world
+    // transform; nullopt when the file has none.
+    std::optional<std::pair<size_t, glm::dmat4>> camera(
+        const std::vector<NodeInstance>& instances, const std::string& selector) const;
+    CameraSettings cameraSettings(size_t camera, const glm::dmat4& worldFromNode,
+                                  glm::dvec3& eye) const;
+
+    // The file's extras.illum: ambient, background, render settings and fog.
+    void applySceneExtras(Scene& scene) const {
+        IllumExtras extras(model_.extras_json_string, "", path_);
+        if (!extras.present()) return;
+        ObjectReader object(extras.value(), {"ambient", "background", "render", "fog"});
+        if (auto v = object.find("ambient")) scene.ambientIntensity = readColor(*v);
+        if (auto v = object.find("background")) scene.background = readColor(*v);
+        if (auto v = object.find("render")) scene.settings = readRender(*v);
+        if (auto v = object.find("fog")) scene.fog = readFog(*v);
+    }
+
+    const std::string& hash() const { return hash_; }
+
+    void addWarnings(Scene& scene) const {
+        for (const std::string& warning : warnings_) scene.warnings.push_back(warning);
+    }
+
+  private:
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+        throw SceneError(path_, key, message);
+    }
+    void warn(const std::string& message) const {
+        warnings_.push_back(fileName_ + ": " + message);
+    }
+
+    void failMissingFile(const std::string& bytes, bool binary,
+                         const FileAccess& access) const;
+    void checkExtensions() const;
+    void checkBufferViews() const;
+    void checkNodes();
+    glm::dmat4 localTransform(size_t node) const;
+
+    // The bytes of accessor `a`'s elements, checked against what `use` needs.
+    struct AccessorView {
+        const unsigned char* data = nullptr;  // nullptr: no bufferView, all zeros
+        size_t count = 0, stride = 0;
+        int componentType = 0;
+    };
+    AccessorView accessor(int a, const std::string& use, std::initializer_list<int> types,
+                          std::initializer_list<int> componentTypes) const;
+    std::vector<Vec3> readVec3(int a, const std::string& use) const;
+    std::vector<uint32_t> readIndices(int a, const std::string& use) const;
+    const std::vector<MeshPart>& meshParts(size_t mesh);
+    uint32_t materialId(int material, Scene& scene);
+    Material mapMaterial(size_t m) const;
+
+    std::string path_, fileName_;
+    const SceneFiles& files_;
+    tinygltf::Model model_;
+    std::vector<int> parent_;  // per node, -1 for none
+    std::map<size_t, std::vector<MeshPart>> parts_;
+    std::map<int, uint32_t> materialIds_;  // glTF material (-1: default) -> scene's
+    mutable std::vector<std::string> warnings_;
+    bool warnedTextures_ = false;
+    bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
+    std::string hash_;        // of the file's bytes (Scene::sourceHash)
+};
+
+}  // namespace illum::detail

@@ -1,0 +1,150 @@
+// glTF materials mapped onto the chapter's terms (gltf_mapping.h), each once
+// (detail/gltf_reader.h).
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "engine/scene/detail/gltf_reader.h"
+#include "engine/scene/detail/text.h"
+#include "engine/scene/gltf_mapping.h"
+#include "engine/scene/settings.h"
+
+namespace illum::detail {
+
+namespace {
+
+// A number in an extension's object, or `fallback`.
+double extensionNumber(const tinygltf::ExtensionMap& extensions, const char* extension,
+                       const char* key, double fallback) {
+    auto found = extensions.find(extension);
+    if (found == extensions.end() || !found->second.Has(key)) return fallback;
+    const tinygltf::Value& value = found->second.Get(key);
+    return value.IsNumber() ? value.GetNumberAsDouble() : fallback;
+}
+
+Color extensionColor(const tinygltf::ExtensionMap& extensions, const char* extension,
+                     const char* key, Color fallback) {
+    auto found = extensions.find(extension);
+    if (found == extensions.end() || !found->second.Has(key)) return fallback;
+    const tinygltf::Value& value = found->second.Get(key);
+    if (!value.IsArray() || value.ArrayLen() < 3) return fallback;
+    Color color;
+    for (int i = 0; i < 3; ++i) {
+        if (!value.Get(i).IsNumber()) return fallback;
+        color[i] = float(value.Get(i).GetNumberAsDouble());
+    }
+    return color;
+}
+
+bool hasTexture(const tinygltf::Material& m) {
+    return m.pbrMetallicRoughness.baseColorTexture.index >= 0 ||
+           m.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0 ||
+           m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
+           m.emissiveTexture.index >= 0;
+}
+
+}  // namespace
+
+// The mapping of docs/scene-format.md's glTF table; values outside their ranges are
+// clamped into them, as a viewer would.
+Material GltfReader::mapMaterial(size_t m) const {
+    const tinygltf::Material& source = model_.materials[m];
+    IllumExtras extras(source.extras_json_string, index("materials", m), path_);
+    if (extras.present()) {
+        return detail::readMaterial(
+            extras.value(),
+            fileName_ + ":" +
+                (source.name.empty() ? index("materials", m) : source.name));
+    }
+    const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+    auto unit = [](double x) {
+        return std::isfinite(x) ? float(std::clamp(x, 0.0, 1.0)) : 0.0f;
+    };
+    auto unitColor = [&](Color c) { return Color(unit(c.r), unit(c.g), unit(c.b)); };
+    Material material;
+    material.name =
+        fileName_ + ":" + (source.name.empty() ? index("materials", m) : source.name);
+    Color base = unitColor(colorOf(pbr.baseColorFactor, Color(1.0f)));
+    float alpha = pbr.baseColorFactor.size() == 4 ? unit(pbr.baseColorFactor[3]) : 1.0f;
+    double ior = extensionNumber(source.extensions, "KHR_materials_ior", "ior", 1.5);
+    if (!(ior >= 1.0 && ior <= 10.0)) ior = 1.5;
+    float specular = unit(extensionNumber(source.extensions, "KHR_materials_specular",
+                                          "specularFactor", 1.0));
+    Color specularColor = extensionColor(source.extensions, "KHR_materials_specular",
+                                         "specularColorFactor", Color(1.0f));
+    specularColor = glm::clamp(specularColor, Color(0.0f), Color(1e6f));
+    GltfSurface surface = surfaceFromMetallicRoughness(
+        base, unit(pbr.metallicFactor), float(ior), specular, specularColor);
+    material.diffuse = surface.diffuse;
+    material.ambient = surface.diffuse;  // ambient light reflects as diffuse light does
+    material.specular = surface.specular;
+    material.specularForm = SpecularForm::Halfway;
+    material.shininess = shininessFromRoughness(unit(pbr.roughnessFactor));
+    double strength = extensionNumber(
+        source.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
+    if (!(strength >= 0.0 && strength < 1e30)) strength = 1.0;
+    material.emission =
+        unitColor(colorOf(source.emissiveFactor, Color(0.0f))) * float(strength);
+    material.refractiveIndex = float(ior);
+    float transmission = unit(extensionNumber(
+        source.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0));
+    float blend = source.alphaMode == "BLEND" ? 1.0f - alpha : 0.0f;
+    material.transparency = std::max(transmission, blend);
+    if (material.transparency > 0.0f) {
+        double thickness = extensionNumber(source.extensions, "KHR_materials_volume",
+                                           "thicknessFactor", 0.0);
+        bool volume = transmission > 0.0f && std::isfinite(thickness) && thickness > 0.0;
+        // glTF: transmission without a volume is a thin wall; so is an alpha blend.
+        material.thin = !volume;
+        Color filter = base;
+        if (volume) {
+            Color attenuation =
+                unitColor(extensionColor(source.extensions, "KHR_materials_volume",
+                                         "attenuationColor", Color(1.0f)));
+            double distance = extensionNumber(source.extensions, "KHR_materials_volume",
+                                              "attenuationDistance",
+                                              std::numeric_limits<double>::infinity());
+            if (std::isfinite(distance) && distance > 0.0) {
+                // attenuationColor is what white light becomes over attenuationDistance;
+                // the thickness is crossed at two surfaces, each filtering half of it.
+                double exponent = thickness / (2.0 * distance);
+                for (int c = 0; c < 3; ++c)
+                    filter[c] *= float(std::pow(double(attenuation[c]), exponent));
+            }
+        }
+        material.transmissionFilter = unitColor(filter);
+    }
+    return material;
+}
+
+uint32_t GltfReader::materialId(int material, Scene& scene) {
+    auto found = materialIds_.find(material);
+    if (found != materialIds_.end()) return found->second;
+    Material mapped;
+    if (material < 0) {
+        if (!scene.materials.empty()) return materialIds_[material] = 0;  // the scene's
+        mapped.name = "default";  // illum's grey, not glTF's rough metal
+    } else {
+        mapped = mapMaterial(size_t(material));
+        if (!warnedTextures_ && hasTexture(model_.materials[size_t(material)])) {
+            warnedTextures_ = true;
+            warn("textures are ignored; each material uses its factors alone (first: " +
+                 index("materials", size_t(material)) + ")");
+        }
+    }
+    uint32_t id = uint32_t(scene.materials.size());
+    scene.materials.push_back(std::move(mapped));
+    materialIds_[material] = id;
+    return id;
+}
+
+}  // namespace illum::detail
