@@ -1,7 +1,8 @@
 #pragma once
 // The sRGB transfer function (IEC 61966-2-1) and the 8-bit codes it gives, for the image
 // writers (image_io.h), halftoning (halftone.h) and whoever shows or compares images.
-// Linear values are clamped to [0, 1] first; NaN counts as 0, so it never reaches a file.
+// Linear values are clamped to [0, 1] first; NaN and -0 count as 0, so NaN never reaches
+// a file.
 
 #include <algorithm>
 #include <array>
@@ -34,7 +35,8 @@ class Srgb8Table {
 
     uint8_t code(float linear) const {
         float v = std::clamp(linear, 0.0f, 1.0f);
-        if (!(v == v)) v = 0.0f;  // NaN never reaches a file
+        // NaN never reaches a file; -0 (its sign bit would index past the buckets) is 0.
+        if (!(v > 0.0f)) v = 0.0f;
         int code = buckets_[std::bit_cast<uint32_t>(v) >> 16];
         while (v >= starts_[size_t(code) + 1]) ++code;
         return uint8_t(code);

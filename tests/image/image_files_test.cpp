@@ -86,6 +86,11 @@ TEST(Srgb8Table, EqualsTheFormulaEverywhere) {
     EXPECT_EQ(srgbCode8(2.0f), 255);
     EXPECT_EQ(srgbCode8(std::numeric_limits<float>::infinity()), 255);
     EXPECT_EQ(srgbCode8(std::numeric_limits<float>::quiet_NaN()), 0);
+    // -0 (a product with a zero, say) clamps to itself: its sign bit must not pick a
+    // bucket.
+    EXPECT_EQ(srgbCode8(-0.0f), 0);
+    EXPECT_EQ(srgbCode8(-std::numeric_limits<float>::denorm_min()), 0);
+    EXPECT_EQ(srgbCode8(std::numeric_limits<float>::denorm_min()), 0);
 }
 
 // Each quantized format, read back by illum and by OpenImageIO: the same codes, and
