@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -16,8 +15,10 @@
 #include <optional>
 #include <system_error>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "engine/image/image_files.h"
+#include "engine/image/srgb.h"
 
 namespace illum {
 
@@ -46,53 +47,6 @@ FileKind fileKind(const std::string& path) {
                 "'; expected .png, .tif, .tiff, .jpg, .jpeg or .exr");
 }
 
-// A sibling of `path` with the same extension.
-std::filesystem::path temporarySibling(const std::string& path) {
-    std::filesystem::path target(path);
-    std::string name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
-    name += target.stem().string();
-    name += ".partial-" + std::to_string(::getpid());
-    name += target.extension().string();
-    return target.parent_path() / name;
-}
-
-// A message with the temporary's name replaced by the path the user gave.
-std::string withShownPath(std::string message, const std::string& temporary,
-                          const std::string& shownPath) {
-    for (size_t at = message.find(temporary); at != std::string::npos;
-         at = message.find(temporary, at + shownPath.size())) {
-        message.replace(at, temporary.size(), shownPath);
-    }
-    return message.empty() ? "the image writer failed" : message;
-}
-
-// The finished temporary becomes `path`; a failure names `path`.
-void renameInto(const std::filesystem::path& temporary, const std::string& path) {
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) throw Error("cannot rename into place: " + error.message());
-}
-
-// Writes into a temporary beside `path` with `write(temporaryName)`, then renames it
-// into place; on failure removes the temporary and throws naming `path`.
-template <typename Write>
-void writeAtomically(const std::string& path, Write write) {
-    std::filesystem::path temporary = temporarySibling(path);
-    std::string name = temporary.string();
-    try {
-        try {
-            write(name);
-        } catch (const std::exception& e) {
-            throw Error(withShownPath(e.what(), name, path));
-        }
-        renameInto(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(std::string("writing ") + path + " failed: " + e.what());
-    }
-}
-
 // Runs body(rows) over the image's rows on at most `threads` threads (0: all).
 template <typename Body>
 void forRows(int height, int threads, Body body) {
@@ -110,55 +64,6 @@ void forRows(int height, int threads, Body body) {
 
 template <typename Code>
 using Codes = std::vector<Code, HugePageAllocator<Code>>;
-
-// The 8-bit sRGB codes by table: code k starts at the linear value kStarts[k], the
-// smallest float whose formula code is k (found by bisection over float bit patterns);
-// kBuckets[b] holds the code at the bottom of the bucket of floats whose bits >> 16
-// are b. Within a bucket (1/128 of an octave) the code rises by at most one, so one
-// comparison finishes the lookup; the loop keeps it exact regardless.
-struct Srgb8Table {
-    static constexpr uint32_t kOne = 0x3F800000u;  // the bits of 1.0f
-    std::array<float, 257> starts{};
-    std::vector<uint8_t> buckets;
-
-    static int formulaCode(float linear) {
-        return int(std::lround(linearToSrgb(linear) * 255.0f));
-    }
-
-    Srgb8Table() {
-        starts[0] = 0.0f;
-        for (int code = 1; code <= 255; ++code) {
-            uint32_t low = 0,
-                     high = kOne;  // formulaCode(low) < code <= formulaCode(high)
-            while (high - low > 1) {
-                uint32_t middle = low + (high - low) / 2;
-                (formulaCode(std::bit_cast<float>(middle)) >= code ? high : low) = middle;
-            }
-            starts[size_t(code)] = std::bit_cast<float>(high);
-        }
-        starts[256] = 2.0f;  // above every clamped value
-        buckets.resize((kOne >> 16) + 1);
-        int code = 0;
-        for (uint32_t bucket = 0; bucket < buckets.size(); ++bucket) {
-            float bottom = std::bit_cast<float>(bucket << 16);
-            while (bottom >= starts[size_t(code) + 1]) ++code;
-            buckets[bucket] = uint8_t(code);
-        }
-    }
-
-    uint8_t code(float linear) const {
-        float v = std::clamp(linear, 0.0f, 1.0f);
-        if (!(v == v)) v = 0.0f;  // NaN never reaches a file
-        int code = buckets[std::bit_cast<uint32_t>(v) >> 16];
-        while (v >= starts[size_t(code) + 1]) ++code;
-        return uint8_t(code);
-    }
-};
-
-const Srgb8Table& srgb8Table() {
-    static const Srgb8Table table;
-    return table;
-}
 
 template <typename Code>
 Codes<Code> quantize(const Image& image, int threads) {
@@ -182,38 +87,6 @@ Codes<Code> quantize(const Image& image, int threads) {
 }
 
 }  // namespace
-
-uint8_t srgbCode8(float linear) { return srgb8Table().code(linear); }
-
-float linearToSrgb(float linear) {
-    float v = std::clamp(linear, 0.0f, 1.0f);
-    if (!(v == v)) v = 0.0f;  // NaN never reaches a file
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgbToLinear(float encoded) {
-    float v = std::clamp(encoded, 0.0f, 1.0f);
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
-namespace {
-
-template <typename Transfer>
-Image mapChannels(const Image& image, Transfer transfer) {
-    Image out(image.width(), image.height());
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            const Color& c = image.at(x, y);
-            out.at(x, y) = Color(transfer(c.r), transfer(c.g), transfer(c.b));
-        }
-    }
-    return out;
-}
-
-}  // namespace
-
-Image encodeSrgb(const Image& linear) { return mapChannels(linear, linearToSrgb); }
-Image decodeSrgb(const Image& encoded) { return mapChannels(encoded, srgbToLinear); }
 
 namespace {
 
@@ -298,7 +171,7 @@ void writeImage(const std::string& path, const Image& image,
         if (std::optional<HalftoneProblem> problem = validate(halftone))
             throw Error(path + ": halftone: " + problem->message);
     }
-    writeAtomically(path, [&](const std::string& file) {
+    writeFileAtomically(path, [&](const std::string& file) {
         if (kind == FileKind::Exr) {
             Image tones;
             if (halftoned) tones = halftoneLinear(image, halftone, options.threads);
@@ -339,7 +212,7 @@ void writeNamedChannels(const std::string& path, int width, int height,
                         const std::vector<std::string>& names,
                         const std::vector<float>& values, const ImageMetadata& metadata) {
     checkNamedChannelsPath(path);
-    writeAtomically(path, [&](const std::string& file) {
+    writeFileAtomically(path, [&](const std::string& file) {
         writeExr(file, FloatChannels{width, height, names, values.data()}, metadata,
                  ExrSettings{ExrCompression::Zip, false, 0});
     });
