@@ -266,14 +266,32 @@ Scene loadFrame(const FramePlan& plan, size_t index, const SceneCommand& command
     return scene;
 }
 
+// The folders the frames (and a turntable's contact sheet) are written into, as the
+// pattern names them: out/ for out/f%03d.png; none for files in the working folder.
+std::set<std::string> outputFolders(const FramePlan& plan) {
+    std::set<std::string> folders;
+    auto add = [&](const std::string& path) {
+        std::string folder = std::filesystem::path(path).parent_path().string();
+        if (!folder.empty()) folders.insert(folder);
+    };
+    for (const Frame& frame : plan.frames) add(frame.outputPath);
+    if (plan.turntable) add(plan.contactSheetPath);
+    return folders;
+}
+
+void createOutputFolder(const std::string& folder) {
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) throw Error(folder + ": cannot create the folder: " + error.message());
+}
+
 // Everything a run needs, checked before any frame renders, as `illum render` checks one
 // scene: the frames, every output, and every frame's scene, whose warnings are printed
 // once each. Every file is read through `files`.
 FramePlan checkFrames(const SceneCommand& command, const SceneFiles& files) {
     FramePlan plan = planFrames(command, files);
-    for (const Frame& frame : plan.frames)
-        checkOutputPath(frame.outputPath, command.bitDepth);
-    if (plan.turntable) checkOutputPath(plan.contactSheetPath, 0);
+    std::set<std::string> folders = outputFolders(plan);
+    for (const std::string& folder : folders) checkOutputFolder(folder);
     if (plan.cameraPath) {  // the scene as written first, reported as its render would
         Scene scene = parseSceneFile(command.scenePath, files);
         applyOverrides(command, scene);
@@ -299,6 +317,10 @@ FramePlan checkFrames(const SceneCommand& command, const SceneFiles& files) {
                 std::cerr << "illum: warning: " << warning << "\n";
         }
     }
+    for (const std::string& folder : folders) createOutputFolder(folder);
+    for (const Frame& frame : plan.frames)
+        checkOutputPath(frame.outputPath, command.bitDepth);
+    if (plan.turntable) checkOutputPath(plan.contactSheetPath, 0);
     return plan;
 }
 

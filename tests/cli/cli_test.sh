@@ -339,6 +339,17 @@ for camera in "0.0,1.0,5.0 40.0" "1.0,1.0,5.0 45.0" "2.0,1.0,5.0 50.0"; do
     n=$((n + 1))
 done
 check "camera path frames differ" sh -c "! cmp -s '$frames/out/c1.png' '$frames/out/c2.png'"
+# The pattern's folders are made, once everything is checked; one that cannot be is
+# refused before any work, naming it.
+(cd "$frames" && "$illum_path" render scene.json --camera-path path.json -o new/sub/c%d.png -q)
+check "frames make their folder" cmp -s "$frames/out/c3.png" "$frames/new/sub/c3.png"
+echo "a file" > "$frames/blocked"
+"$illum" render "$frames/scene.json" --camera-path "$frames/path.json" \
+    -o "$frames/blocked/sub/c%d.png" -q 2> "$frames/blocked.log"
+check "a folder that cannot be made exits 1" test $? -eq 1
+check "a folder that cannot be made is named" grep -qF "$frames/blocked/sub: cannot write: '$frames/blocked' is not a folder" "$frames/blocked.log"
+(cd "$frames" && "$illum_path" render "$bad" --camera-path path.json -o later/c%d.png -q 2> /dev/null)
+check "a bad scene makes no folder" test ! -e "$frames/later"
 expect_refusal() {  # expect_refusal NAME TEXT ARGS...: exit 1, TEXT in the message, no file
     local name=$1 text=$2; shift 2
     "$illum" render "$@" 2> "$frames/refused.log"
@@ -374,7 +385,7 @@ expect_refusal "a bad camera path field" "bad-path.json: keys[1].eye: expected [
 # thread count, frame 1 the same as the quick look alone; bad uses are refused before
 # any output.
 quick="$work/quick"
-mkdir -p "$quick/none" "$quick/t1" "$quick/t2"
+mkdir -p "$quick/none"  # t1/ and t2/ the turntables make
 # The sum of the channels' means over a patch WxH+X+Y of an image.
 patch_sum() { oiiotool "$1" --cut "$2" --printstats 2> /dev/null | awk '/Stats Avg:/ {print $3 + $4 + $5}'; }
 models=$(cd "$source/scenes/meshes" && find . -name '*.obj' -o -name '*.obj.gz' | sort)
