@@ -39,6 +39,24 @@ endif()
 # Distributed runs under mpirun (engine/cluster/, docs/scaling.md): byte identity, sweeps,
 # frames and faults, when the MPI plugin is built and mpirun is installed.
 find_program(ILLUM_MPIRUN mpirun)
+# The README's "Using it" lines, as written, small (ILLUM_MAX_WIDTH); its mpirun line
+# when the MPI plugin is built and mpirun is installed.
+if(TARGET illum_cli)
+    if(TARGET illum_mpi AND ILLUM_MPIRUN)
+        set(ILLUM_README_MPI on)
+    else()
+        set(ILLUM_README_MPI off)
+    endif()
+    add_test(NAME readme_lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_lines.sh
+             $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/readme-lines ${ILLUM_README_MPI})
+    set_tests_properties(readme_lines PROPERTIES TIMEOUT 120)
+    # scenes/model.glb is illum export of its source scene, byte for byte.
+    add_test(NAME model_glb_reproducible COMMAND bash -c
+             "\"$1\" export \"$2/tests/tools/model-source.json\" -o \"$3\" && cmp \"$3\" \"$2/scenes/model.glb\""
+             model_glb_reproducible $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/model.glb)
+endif()
 if(TARGET illum_cli AND TARGET illum_mpi AND ILLUM_MPIRUN)
     add_test(NAME mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi-output)

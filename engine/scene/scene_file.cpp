@@ -1,7 +1,9 @@
 #include "engine/scene/scene_file.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -48,6 +50,22 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     return scene;
 }
 
+// ILLUM_MAX_WIDTH=N (docs/scene-format.md, Limits): a camera wider than N pixels
+// becomes N wide, its height scaled to keep the aspect. Unset or empty: no change.
+void capImageWidth(CameraSettings& camera) {
+    const char* text = std::getenv("ILLUM_MAX_WIDTH");
+    if (text == nullptr || *text == '\0') return;
+    char* end = nullptr;
+    long maxWidth = std::strtol(text, &end, 10);
+    if (*end != '\0' || maxWidth < 1 || maxWidth > kMaxImageSide) {
+        throw Error("ILLUM_MAX_WIDTH: expected an integer in 1.." +
+                    std::to_string(kMaxImageSide) + ", got '" + text + "'");
+    }
+    if (camera.width <= maxWidth) return;
+    camera.height = std::max(1, int(int64_t(camera.height) * maxWidth / camera.width));
+    camera.width = int(maxWidth);
+}
+
 }  // namespace
 
 std::string sourceHashOf(std::string_view bytes) {
@@ -66,6 +84,7 @@ Scene parseSceneText(const std::string& text, const std::string& path,
             readScene(Value(json, "", path), fs::path(path).parent_path(), files);
         scene.sourcePath = path;
         scene.sourceHash = sourceHashOf(text);
+        capImageWidth(scene.camera);
         return scene;
     } catch (const Json::exception& error) {
         // Only if a check above missed a case: still a SceneError, never a crash.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -902,6 +903,35 @@ TEST(SceneFile, MissingSceneFile) {
         EXPECT_EQ(error.key(), "");
         EXPECT_NE(error.message().find("cannot open the scene file"), std::string::npos);
     }
+}
+
+// ILLUM_MAX_WIDTH caps a scene file's image, keeping its aspect; unset, the file's size
+// stands; a bad value names the variable.
+TEST(SceneFile, MaxWidthFromTheEnvironment) {
+    const std::string text = R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0],
+                                             "width": 960, "height": 540}})";
+    ASSERT_EQ(std::getenv("ILLUM_MAX_WIDTH"), nullptr) << "the suite runs without it";
+    EXPECT_EQ(parse(text).camera.width, 960);
+    ::setenv("ILLUM_MAX_WIDTH", "100", 1);
+    Scene capped = parse(text);
+    Scene narrow = parse(R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0],
+                                        "width": 80, "height": 600}})");
+    ::setenv("ILLUM_MAX_WIDTH", "", 1);
+    Scene empty = parse(text);
+    ::setenv("ILLUM_MAX_WIDTH", "wide", 1);
+    std::string problem;
+    try {
+        parse(text);
+    } catch (const Error& error) {
+        problem = error.what();
+    }
+    ::unsetenv("ILLUM_MAX_WIDTH");
+    EXPECT_EQ(capped.camera.width, 100);
+    EXPECT_EQ(capped.camera.height, 56);  // 540 * 100 / 960 = 56.25, rounded down
+    EXPECT_EQ(narrow.camera.width, 80);   // narrower already: as written
+    EXPECT_EQ(narrow.camera.height, 600);
+    EXPECT_EQ(empty.camera.width, 960);
+    EXPECT_EQ(problem, "ILLUM_MAX_WIDTH: expected an integer in 1..16384, got 'wide'");
 }
 
 struct BadScene {
