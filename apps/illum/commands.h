@@ -4,6 +4,9 @@
 // compare_command.cpp, sweep_command.cpp, check_command.cpp, export_command.cpp,
 // halftone_command.cpp.
 
+#include <string>
+#include <string_view>
+
 #include "apps/illum/cluster_session.h"
 #include "apps/illum/scene_command.h"
 #include "apps/illum/sweep_command.h"  // addSweepCommand, runSweep
@@ -11,6 +14,11 @@
 #include "tools/regression_check.h"
 
 namespace illum {
+
+// "1 sphere", "0 spheres", "554 triangles": a count with its noun in number.
+inline std::string countOf(size_t n, std::string_view singular, std::string_view plural) {
+    return std::to_string(n) + " " + std::string(n == 1 ? singular : plural);
+}
 
 CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command);
 // With `cluster`, one rank of a run under mpirun (distributed_command.cpp).

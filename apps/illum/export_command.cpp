@@ -53,9 +53,11 @@ int runExport(const ExportCommand& command) {
         std::remove(temporary.c_str());
         throw Error(command.outputPath + ": cannot write the file");
     }
-    std::fprintf(stderr, "illum: %zu meshes, %zu lights, %zu materials -> %s\n",
-                 scene.meshes.size() + scene.spheres.size(), scene.lights.size(),
-                 scene.materials.size(), command.outputPath.c_str());
+    std::string counts =
+        countOf(scene.meshes.size() + scene.spheres.size(), "mesh", "meshes") + ", " +
+        countOf(scene.lights.size(), "light", "lights") + ", " +
+        countOf(scene.materials.size(), "material", "materials");
+    std::fprintf(stderr, "illum: %s -> %s\n", counts.c_str(), command.outputPath.c_str());
     return 0;
 }
 

@@ -73,17 +73,21 @@ std::string count(uint64_t n) {
     return text;
 }
 
-// The render's one summary line. Ray-cast: every ray traced, primary and secondary
-// apart, and their rate over the render; raster: the pixel samples shaded.
+// The render's one summary line. Ray-cast: the BVH's build, every ray traced, primary
+// and secondary apart, and their rate over the render; raster (no BVH): the pixel
+// samples shaded.
 std::string summaryLine(const RenderStats& stats, bool raster) {
-    char head[256];
-    std::snprintf(
-        head, sizeof head,
-        "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
-        raster ? "raster" : "raycast", stats.width, stats.height, stats.samplesPerPixel,
-        stats.triangles, stats.spheres, stats.buildSeconds * 1e3,
-        stats.renderSeconds * 1e3);
-    std::string line = head;
+    char size[96], times[96];
+    std::snprintf(size, sizeof size, "%s, %dx%d, %d spp, ", raster ? "raster" : "raycast",
+                  stats.width, stats.height, stats.samplesPerPixel);
+    if (raster) {
+        std::snprintf(times, sizeof times, ", render %.1f ms", stats.renderSeconds * 1e3);
+    } else {
+        std::snprintf(times, sizeof times, ", BVH %.1f ms, render %.1f ms",
+                      stats.buildSeconds * 1e3, stats.renderSeconds * 1e3);
+    }
+    std::string line = size + countOf(stats.triangles, "triangle", "triangles") + ", " +
+                       countOf(stats.spheres, "sphere", "spheres") + times;
     if (raster) return line + ", " + count(stats.primaryRays) + " samples";
     char rate[64];
     std::snprintf(rate, sizeof rate, "%.1f Mrays/s", stats.megaRaysPerSecond());

@@ -21,6 +21,19 @@ check "same bytes at 1 and 2 threads" cmp -s "$work/one.png" "$work/two.png"
 if command -v oiiotool > /dev/null; then
     check "metadata names the scene" sh -c "oiiotool --info -v '$work/one.png' | grep -q 'illum:sceneHash: \"fnv1a64:'"
 fi
+# The summary's counts in number ("1 sphere"); the raster path, which builds no BVH,
+# gives no BVH time.
+echo '{"camera": {"eye": [0, 1, 4], "lookAt": [0, 0, 0], "width": 16, "height": 12},
+       "lights": [{"type": "directional", "direction": [0, -1, -1]}],
+       "objects": [{"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5},
+                   {"type": "quad", "size": [4, 4]}]}' > "$work/one-sphere.json"
+"$illum" render "$work/one-sphere.json" -o "$work/one-sphere.png" 2> "$work/one-sphere.log"
+check "summary: 1 sphere, 2 triangles" grep -q ", 2 triangles, 1 sphere, BVH [0-9.]* ms, render" "$work/one-sphere.log"
+"$illum" render "$work/one-sphere.json" -o "$work/one-sphere-raster.png" --renderer raster \
+    2> "$work/one-sphere-raster.log"
+check "raster summary: no BVH" sh -c "grep -q ', 1 sphere, render [0-9.]* ms, ' '$work/one-sphere-raster.log' && ! grep -q BVH '$work/one-sphere-raster.log'"
+"$illum" export "$work/one-sphere.json" -o "$work/one-sphere.glb" 2> "$work/one-sphere-export.log"
+check "export's counts in number" grep -q "^illum: 2 meshes, 1 light, 1 material -> " "$work/one-sphere-export.log"
 "$illum" render "$scene" -o "$work/out.exr" --width 8 --height 8 -q
 check "exr written" test -s "$work/out.exr"
 "$illum" render "$scene" -o "$work/out16.tif" --width 8 --height 8 --bit-depth 16 -q
