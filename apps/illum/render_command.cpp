@@ -39,12 +39,20 @@ void writeIds(const std::string& path, const RenderResult& result,
                        {"primitiveId", "depth"}, values, metadata);
 }
 
+// The --diagnostics image's channels, in writeDiagnostics' order (docs/scene-format.md,
+// Diagnostics, says what each counts).
+const std::vector<std::string> kDiagnosticsChannels = {
+    "secondaryRays", "totalInternalReflections",
+    "depthCutoffs",  "mirrorRays",
+    "shadowRays",    "bailouts",
+    "stripSamples"};
+
 // Per pixel: secondary rays, total internal reflections, depth cut-offs, mirror rays,
-// shadow rays and adc bailouts (see docs/scene-format.md), summed over its samples.
+// shadow rays, adc bailouts and strip-light samples, summed over its samples.
 void writeDiagnostics(const std::string& path, const RenderResult& result,
                       const ImageMetadata& metadata) {
     std::vector<float> values;
-    values.reserve(result.diagnostics.size() * 7);
+    values.reserve(result.diagnostics.size() * kDiagnosticsChannels.size());
     for (const PathCounters& counters : result.diagnostics) {
         values.push_back(float(counters.secondaryRays));
         values.push_back(float(counters.totalInternalReflections));
@@ -55,9 +63,7 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
         values.push_back(float(counters.stripSamples));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
-                       {"secondaryRays", "totalInternalReflections", "depthCutoffs",
-                        "mirrorRays", "shadowRays", "bailouts", "stripSamples"},
-                       values, metadata);
+                       kDiagnosticsChannels, values, metadata);
 }
 
 // A count for people: 950, 12.3 k, 4.12 M.
@@ -368,10 +374,13 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
         "--ids", command.idsPath,
         "Also write an .exr with, per pixel centre, the visible triangle's id "
         "(primitiveId, -1 for none) and its eye distance (depth)");
-    render->add_option(
-        "--diagnostics", command.diagnosticsPath,
-        "Also write an .exr whose channels count, per pixel, secondary rays, "
-        "total internal reflections and depth cut-offs");
+    std::string channels;
+    for (const std::string& channel : kDiagnosticsChannels)
+        channels += (channels.empty() ? "" : ", ") + channel;
+    render->add_option("--diagnostics", command.diagnosticsPath,
+                       "Also write an .exr whose channels count, per pixel and summed "
+                       "over its samples: " +
+                           channels + " (docs/scene-format.md, Diagnostics)");
     return render;
 }
 

@@ -149,12 +149,20 @@ check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primar
 check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s; " "$work/small.log"
 check "summary times the scene and the image" \
     grep -qE "Mrays/s; scene [0-9.]+ ms, image [0-9.]+ ms -> " "$work/small.log"
+diagnostics_channels="secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
-    for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples; do
+    for channel in $diagnostics_channels; do
         check "diagnostics channel $channel" grep -q "channel list: .*$channel" "$work/paths.info"
     done
 fi
+# --diagnostics' own help, up to the next option.
+"$illum" render --help | awk '/^ *--diagnostics/ {on = 1; print; next}
+    on && /^ *-/ {exit} on {print}' | tr -s ' \n' ' ' > "$work/diagnostics-help.txt"
+for channel in $diagnostics_channels; do
+    check "render --help names diagnostics channel $channel" \
+        grep -qF "$channel" "$work/diagnostics-help.txt"
+done
 # Strip lights: info counts them and their samples; the raster path refuses them; the
 # sweep varies their samples.
 strips="$source/scenes/strip-soft-shadow.json"
