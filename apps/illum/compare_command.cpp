@@ -1,6 +1,7 @@
 // `illum compare-transparency`: refraction and the basic K_t blend side by side.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -30,6 +31,12 @@ CLI::App* addCompareCommand(CLI::App& app, SceneCommand& command) {
 int runCompareTransparency(const SceneCommand& command) {
     checkOutputPath(command.outputPath, command.bitDepth);
     Scene scene = loadScene(command);
+    if (std::none_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& m) { return m.transparency > 0.0f; })) {
+        std::cerr << "illum: warning: " << command.scenePath
+                  << " has no transparent material (transparency > 0): refraction and "
+                     "the blend render the same image\n";
+    }
     RenderOptions options;
     options.threads = command.threads;
     std::vector<LabelledPanel> panels;

@@ -188,11 +188,19 @@ check "compact BVH render written" test -s "$work/compact.exr"
 "$illum" render "$glass" -o "$work/x.png" --bvh small 2> "$work/bvh.log"
 check "unknown --bvh exits non-zero" test $? -ne 0
 check "unknown --bvh explained" grep -q "bvh" "$work/bvh.log"
-"$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log"
+"$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log" \
+    2> "$work/compare.err"
 check "compare-transparency exits 0" test $? -eq 0
 check "compare prints both times" sh -c "grep -q '^refract: .* ms' '$work/compare.log' && grep -q '^blend: .* ms' '$work/compare.log'"
 check "compare prints RMSE and PSNR" grep -q "RMSE .* PSNR .* dB" "$work/compare.log"
 check "compare image written" test -s "$work/compare.png"
+check "compare of a glass scene gives no such warning" sh -c "! grep -q 'no transparent material' '$work/compare.err'"
+"$illum" compare-transparency "$work/one-sphere.json" -o "$work/compare-opaque.png" \
+    > "$work/compare-opaque.log" 2> "$work/compare-opaque.err"
+check "compare of an opaque scene exits 0" test $? -eq 0
+check "compare of an opaque scene says why both are the same" grep -qF \
+    "illum: warning: $work/one-sphere.json has no transparent material (transparency > 0): refraction and the blend render the same image" \
+    "$work/compare-opaque.err"
 
 # The raster path, and the id/depth images of both paths.
 for renderer in raycast raster; do
