@@ -934,6 +934,33 @@ TEST(SceneFile, MaxWidthFromTheEnvironment) {
     EXPECT_EQ(problem, "ILLUM_MAX_WIDTH: expected an integer in 1..16384, got 'wide'");
 }
 
+// A reflection coefficient written 0-255 renders near white: a warning names the field
+// and gives the colour divided by 255. Lights above 1 and a glass's k_s of a few are
+// meant, and not warned of.
+TEST(Materials, ColorWrittenAs0To255IsAWarning) {
+    Scene scene = parseWith(R"("materials": {"red": {"diffuse": [178, 25, 25]},
+                                             "dim": {"ambient": 2}})");
+    ASSERT_EQ(scene.warnings.size(), 2u);
+    EXPECT_TRUE(hasWarningContaining(
+        scene,
+        "inline.json: materials.red.diffuse: [178, 25, 25] has a component above 1, "
+        "but k_d is the fraction of the light reflected, in [0, 1] (Lecture 07): "
+        "written as 0-255? divide by 255, [0.698, 0.09804, 0.09804]"));
+    EXPECT_TRUE(hasWarningContaining(scene, "materials.dim.ambient: [2, 2, 2]"));
+    EXPECT_TRUE(hasWarningContaining(scene, "but k_a is"));
+
+    Scene meant = parseWith(R"("ambient": 3,
+        "lights": [{"type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
+        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 6,
+                                "transparency": 0.9}})");
+    EXPECT_TRUE(meant.warnings.empty());
+    Scene bytes = parseWith(R"("materials": {"shiny": {"specular": [255, 255, 255]}})");
+    ASSERT_EQ(bytes.warnings.size(), 1u);
+    EXPECT_TRUE(hasWarningContaining(bytes,
+                                     "materials.shiny.specular: [255, 255, 255] "
+                                     "has a component above 10, but k_s is"));
+}
+
 struct BadScene {
     const char* name;     // tests/bad_scenes/<name>.json
     const char* file;     // the file the error names, relative to tests/
