@@ -143,6 +143,16 @@ void addMesh(TriangleMesh mesh, const ObjectCommon& common,
 void readMeshObject(const Value& value, const SceneContext& context, Scene& scene) {
     ObjectCommon common(value, context, {"file"});
     Value file = common.object.require("file");
+    if (file.json().is_string()) {
+        std::string name = file.json().get<std::string>();
+        std::string lower = lowerCase(name);
+        if (endsWith(lower, ".gltf") || endsWith(lower, ".glb")) {
+            file.fail(
+                "a \"mesh\" reads a .obj or .obj.gz file; '" + name +
+                "' is glTF, an object of its own: {\"type\": \"gltf\", \"file\": \"" +
+                name + "\"}");
+        }
+    }
     ObjSource source{resolveObjPath(file, context.directory, context.files), file.path(),
                      fs::path(file.json().get<std::string>()).filename().string(),
                      context.files};

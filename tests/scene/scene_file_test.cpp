@@ -1075,6 +1075,9 @@ const BadScene kBadScenes[] = {
     {"object_thin_not_bool", "", "objects[1].thin", "expected a boolean, got a number"},
     {"missing_obj", "", "objects[0].file", "cannot open mesh file"},
     {"obj_wrong_extension", "", "objects[0].file", "expected a .obj or .obj.gz file"},
+    {"mesh_is_gltf", "", "objects[0].file",
+     "a \"mesh\" reads a .obj or .obj.gz file; '../../scenes/model.glb' is glTF, an "
+     "object of its own: {\"type\": \"gltf\", \"file\": \"../../scenes/model.glb\"}"},
     {"obj_missing_file_key", "", "objects[0].file", "missing required field"},
     {"obj_bad_index", "scene/data/bad_index.obj", "objects[1].file",
      "face 3 refers to vertex 99 but the file has 4 vertices"},
