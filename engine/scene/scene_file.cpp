@@ -107,6 +107,25 @@ void capImageWidth(CameraSettings& camera) {
     camera.width = int(maxWidth);
 }
 
+// The scene's JSON. A file that does not even start as JSON (a .ply, an image given as
+// the scene) is told what illum reads instead.
+Json parseSceneJson(const std::string& text, const std::string& path) {
+    try {
+        return detail::parseJson(text, path);
+    } catch (const SceneError& error) {
+        std::string_view start = text;
+        if (start.starts_with("\xEF\xBB\xBF")) start.remove_prefix(3);  // a UTF-8 BOM
+        size_t first = start.find_first_not_of(" \t\r\n");
+        if (first == std::string_view::npos || start[first] == '{' || start[first] == '[')
+            throw;
+        throw SceneError(
+            path, "",
+            "not a scene file (JSON): " + error.message() +
+                "; illum reads a scene file (JSON, docs/scene-format.md) or a "
+                "model file (.obj, .obj.gz, .gltf, .glb)");
+    }
+}
+
 }  // namespace
 
 std::string sourceHashOf(std::string_view bytes) {
@@ -119,7 +138,7 @@ std::string sourceHashOf(std::string_view bytes) {
 
 Scene parseSceneText(const std::string& text, const std::string& path,
                      const SceneFiles& files) {
-    Json json = detail::parseJson(text, path);
+    Json json = parseSceneJson(text, path);
     try {
         Scene scene =
             readScene(Value(json, "", path), fs::path(path).parent_path(), files);

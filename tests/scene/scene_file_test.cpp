@@ -961,6 +961,34 @@ TEST(Materials, ColorWrittenAs0To255IsAWarning) {
                                      "has a component above 10, but k_s is"));
 }
 
+// A file that is not JSON at all (a PLY, an image) is told what illum reads; a JSON
+// file with a syntax error keeps the plain parse error.
+TEST(SceneFile, NotJsonSaysWhatIllumReads) {
+    const std::string reads =
+        "; illum reads a scene file (JSON, docs/scene-format.md) or a model file (.obj, "
+        ".obj.gz, .gltf, .glb)";
+    for (const std::string& text :
+         {std::string("ply\nformat ascii 1.0\nelement vertex 3\n"),
+          std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)}) {
+        SceneError error = parseError(text);
+        EXPECT_EQ(error.message().rfind("not a scene file (JSON): ", 0), 0u)
+            << error.message();
+        EXPECT_NE(error.message().find("parse error at line 1, column 1"),
+                  std::string::npos)
+            << error.message();
+        EXPECT_TRUE(error.message().ends_with(reads)) << error.message();
+    }
+    try {
+        parseSceneFile(dataPath("not_obj.ply"));
+        ADD_FAILURE() << "no error for a .ply scene";
+    } catch (const SceneError& error) {
+        EXPECT_TRUE(error.message().ends_with(reads)) << error.message();
+    }
+    SceneError syntax = parseError(R"({"camera": [0, 1,]})");
+    EXPECT_EQ(syntax.message().find("not a scene file"), std::string::npos);
+    EXPECT_EQ(parseError(" \n\t").message().find("not a scene file"), std::string::npos);
+}
+
 struct BadScene {
     const char* name;     // tests/bad_scenes/<name>.json
     const char* file;     // the file the error names, relative to tests/
