@@ -83,6 +83,44 @@ class DuplicateKeyCheck {
     std::vector<Frame> frames_;
 };
 
+// Where nlohmann stopped: its SAX parser is told the place of every error, where the
+// exception of a number overflow (406) carries none. Accepts everything else.
+class ErrorPlace : public nlohmann::json_sax<Json> {
+  public:
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string& token,
+                     const nlohmann::detail::exception&) override {
+        end = position;
+        lastToken = token;
+        return false;
+    }
+
+    std::size_t end = 0;    // bytes read when the error was found
+    std::string lastToken;  // the token read last, ending there
+};
+
+// "line 3, column 69": where the token ending `end` bytes into `text` starts, counted
+// from 1 as nlohmann's parse errors count.
+std::string linePlace(const std::string& text, std::size_t end, std::size_t tokenSize) {
+    std::size_t start = std::min(text.size(), end >= tokenSize ? end - tokenSize : 0);
+    std::size_t line = 1 + std::count(text.begin(), text.begin() + long(start), '\n');
+    std::size_t lineStart = text.rfind('\n', start == 0 ? 0 : start - 1);
+    std::size_t column =
+        start - (lineStart == std::string::npos || start == 0 ? 0 : lineStart + 1) + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
 
 std::string shortText(const Json& json) {
@@ -240,7 +278,14 @@ Color readColor(const Value& value, const Interval& interval) {
 Json parseJson(const std::string& text, const std::string& file) {
     try {
         return Json::parse(text, DuplicateKeyCheck(file));
-    } catch (const Json::exception& error) {  // syntax errors, and number overflow (406)
+    } catch (const Json::out_of_range& error) {  // a number overflow (406), placed
+        ErrorPlace place;
+        Json::sax_parse(text, &place);
+        throw SceneError(file, "",
+                         "parse error at " +
+                             linePlace(text, place.end, place.lastToken.size()) + ": " +
+                             error.what() + " (a number must be at most about 1.8e308)");
+    } catch (const Json::exception& error) {  // syntax errors, with their place
         throw SceneError(file, "", error.what());
     }
 }

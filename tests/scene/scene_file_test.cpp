@@ -1134,7 +1134,9 @@ const BadScene kBadScenes[] = {
     {"json_syntax_error", "", "", "parse error at line 3, column 38"},
     {"duplicate_key", "", "camera.fovY", "duplicate key 'fovY'"},
     {"duplicate_key_in_array", "", "objects[1].radius", "duplicate key 'radius'"},
-    {"number_overflow", "", "", "number overflow parsing '1e400'"},
+    {"number_overflow", "", "",
+     "parse error at line 3, column 61: [json.exception.out_of_range.406] number "
+     "overflow parsing '1e400'"},
     {"empty_file", "", "", "unexpected end of input"},
     {"top_level_array", "", "", "expected an object, got an array"},
 };
