@@ -102,7 +102,7 @@ TEST(CameraPath, BadFieldsNameTheFileAndField) {
     EXPECT_EQ(
         message(R"({"frames": 2, "keys": [{"eye": [0, 0, 1], "lookat": [0, 0, 0]}]})"),
         "path.json: keys[0].lookat: unknown key 'lookat'; expected one of: eye, lookAt, "
-        "up, fovY, comment");
+        "up, fovY, comment; did you mean 'lookAt'?");
 }
 
 TEST(CameraPath, SceneTextKeepsAllButTheCamerasPose) {

@@ -18,6 +18,7 @@
 
 #include "engine/core/error.h"
 #include "engine/math/transform.h"
+#include "engine/scene/detail/json_value.h"
 
 namespace illum {
 namespace {
@@ -989,6 +990,41 @@ TEST(SceneFile, NotJsonSaysWhatIllumReads) {
     EXPECT_EQ(parseError(" \n\t").message().find("not a scene file"), std::string::npos);
 }
 
+// Levenshtein's distance against cases worked by hand.
+TEST(SceneFile, EditDistance) {
+    EXPECT_EQ(detail::editDistance("kitten", "sitting"),
+              3u);  // 2 substitutions, 1 insertion
+    EXPECT_EQ(detail::editDistance("", "abc"), 3u);
+    EXPECT_EQ(detail::editDistance("abc", ""), 3u);
+    EXPECT_EQ(detail::editDistance("fov", "fovY"), 1u);
+    EXPECT_EQ(detail::editDistance("materails", "materials"), 2u);  // a swap is 2 edits
+    EXPECT_EQ(detail::editDistance("same", "same"), 0u);
+}
+
+// A misspelt key is asked about its nearest allowed key, only when close.
+TEST(SceneFile, UnknownKeySuggestsTheNearest) {
+    EXPECT_TRUE(parseError(withCamera(R"("materails": {})"))
+                    .message()
+                    .ends_with("; did you mean 'materials'?"));
+    EXPECT_TRUE(parseError(R"({"camera": {"eye": [0, 0, 5], "lookat": [0, 0, 0]}})")
+                    .message()
+                    .ends_with("; did you mean 'lookAt'?"));  // case does not count
+    EXPECT_TRUE(
+        parseError(withCamera(R"("lights": [{"type": "point", "positon": [0, 1, 0]}])"))
+            .message()
+            .ends_with("; did you mean 'position'?"));
+    for (const char* far : {R"("xyzzy": 1)", R"("qqq": 1)"}) {
+        std::string message = parseError(withCamera(far)).message();
+        EXPECT_EQ(message.find("did you mean"), std::string::npos) << message;
+    }
+    // Short keys take one edit only: "fox" is one from "fog", "fxx" two.
+    EXPECT_TRUE(parseError(withCamera(R"("fox": 1)"))
+                    .message()
+                    .ends_with("; did you mean 'fog'?"));
+    EXPECT_EQ(parseError(withCamera(R"("fxx": 1)")).message().find("did you mean"),
+              std::string::npos);
+}
+
 struct BadScene {
     const char* name;     // tests/bad_scenes/<name>.json
     const char* file;     // the file the error names, relative to tests/
@@ -1015,7 +1051,8 @@ const BadScene kBadScenes[] = {
      "expected [x, y, z] of finite numbers, got [1,2]"},
     {"unknown_top_key", "", "foo", "unknown key 'foo'; expected one of: camera, ambient"},
     {"unknown_camera_key", "", "camera.fov",
-     "unknown key 'fov'; expected one of: eye, lookAt"},
+     "unknown key 'fov'; expected one of: eye, lookAt, up, fovY, width, height, "
+     "comment; did you mean 'fovY'?"},
     {"comment_not_string", "", "camera.comment", "expected a string, got a number"},
     {"negative_ambient", "", "ambient", "each >= 0; got [-1,0,0]"},
     {"background_two_numbers", "", "background",
