@@ -20,6 +20,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/quick_look.h"
 #include "engine/scene/settings.h"
+#include "tools/progress.h"
 
 namespace illum {
 namespace {
@@ -122,7 +123,8 @@ std::string wholeProcessPart(double loadSeconds, double writeSeconds) {
     return text;
 }
 
-// A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
+// A progress bar on stderr, drawn only on a terminal and once the render passes 1 s,
+// with the time elapsed and an estimate of the time left.
 class ProgressBar {
   public:
     ProgressBar() : enabled_(::isatty(STDERR_FILENO)), start_(Clock::now()) {}
@@ -134,20 +136,22 @@ class ProgressBar {
         if (now - start_ < std::chrono::seconds(1) || now - lastDrawn_ < kInterval)
             return;
         lastDrawn_ = now;
-        drawn_ = true;
-        int filled = 40 * done / total;
-        std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(filled, '#').c_str(),
-                     std::string(40 - filled, ' ').c_str(), 100 * done / total);
+        std::string line = progressLine(
+            done, total, std::chrono::duration<double>(now - start_).count());
+        // Padded to the longest line drawn, so that a shorter one leaves nothing behind.
+        width_ = std::max(width_, line.size());
+        std::fprintf(stderr, "\r%-*s", int(width_), line.c_str());
     }
 
     void finish() {
-        if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+        if (width_ > 0) std::fprintf(stderr, "\r%*s\r", int(width_), "");
     }
 
   private:
     using Clock = std::chrono::steady_clock;
     static constexpr auto kInterval = std::chrono::milliseconds(100);
-    bool enabled_, drawn_ = false;
+    bool enabled_;
+    size_t width_ = 0;  // of the longest line drawn; 0: none drawn
     Clock::time_point start_, lastDrawn_{};
     std::mutex mutex_;
 };
