@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "engine/core/threads.h"
 #include "engine/image/image_io.h"
 
 namespace illum {
@@ -30,7 +31,7 @@ void forRows(int height, int threads, Body body) {
     if (threads <= 0) {
         run();
     } else {
-        tbb::task_arena arena(threads);
+        tbb::task_arena arena(arenaThreads(threads));
         arena.execute(run);
     }
 }

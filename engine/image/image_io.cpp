@@ -17,6 +17,7 @@
 #include <system_error>
 
 #include "engine/core/error.h"
+#include "engine/core/threads.h"
 #include "engine/image/image_files.h"
 
 namespace illum {
@@ -103,7 +104,7 @@ void forRows(int height, int threads, Body body) {
     if (threads <= 0) {
         run();
     } else {
-        tbb::task_arena arena(threads);
+        tbb::task_arena arena(arenaThreads(threads));
         arena.execute(run);
     }
 }

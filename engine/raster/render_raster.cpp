@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "engine/core/error.h"
+#include "engine/core/threads.h"
 #include "engine/render/tiles.h"
 #include "engine/shading/fog.h"
 #include "engine/shading/lights.h"
@@ -479,7 +480,8 @@ RenderResult renderRaster(const Scene& scene, const RasterOptions& options) {
     if (scene.camera.width <= 0 || scene.camera.height <= 0) return result;
     auto start = std::chrono::steady_clock::now();
     int threads = options.render.threads;
-    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    tbb::task_arena arena(threads > 0 ? arenaThreads(threads)
+                                      : tbb::task_arena::automatic);
     arena.execute([&] { render(scene, options, result); });
     result.stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

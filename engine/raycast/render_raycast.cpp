@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/threads.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/detail/shadows.h"
@@ -446,7 +447,8 @@ RenderResult emptyResult(const Scene& scene) {
 }
 
 tbb::task_arena makeArena(int threads) {
-    return tbb::task_arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    return tbb::task_arena(threads > 0 ? arenaThreads(threads)
+                                       : tbb::task_arena::automatic);
 }
 
 }  // namespace

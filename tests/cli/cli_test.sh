@@ -18,6 +18,11 @@ check "good render exits 0" test $? -eq 0
 check "summary line" grep -q "96x54, 4 spp, .* triangles, .* Mrays/s" "$work/one.log"
 "$illum" render "$scene" -o "$work/two.png" --width 96 --height 54 --spp 4 --threads 2 -q
 check "same bytes at 1 and 2 threads" cmp -s "$work/one.png" "$work/two.png"
+# More threads than cores: the same bytes, and no word from TBB about its limit.
+"$illum" render "$scene" -o "$work/many.png" --width 96 --height 54 --spp 4 --threads 1024 \
+    -q 2> "$work/many.log"
+check "same bytes at 1 and 1024 threads" cmp -s "$work/one.png" "$work/many.png"
+check "--threads above the cores prints nothing" test ! -s "$work/many.log"
 if command -v oiiotool > /dev/null; then
     check "metadata names the scene" sh -c "oiiotool --info -v '$work/one.png' | grep -q 'illum:sceneHash: \"fnv1a64:'"
 fi
