@@ -1,6 +1,7 @@
 // `illum compare-transparency`: refraction and the basic K_t blend side by side.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -38,6 +39,12 @@ int runCompareTransparency(const SceneCommand& command) {
             "--renderer raster: compare-transparency compares the ray-cast path's "
             "refraction with its blend; the raster path only blends");
     Scene scene = loadScene(command);
+    if (std::none_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& m) { return m.transparency > 0.0f; })) {
+        std::cerr << "illum: warning: " << command.scenePath
+                  << " has no transparent material (transparency > 0): refraction and "
+                     "the blend render the same image\n";
+    }
     RenderOptions options;
     options.threads = command.threads;
     std::vector<LabelledPanel> panels;

@@ -20,6 +20,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/quick_look.h"
 #include "engine/scene/settings.h"
+#include "tools/progress.h"
 
 namespace illum {
 namespace {
@@ -39,12 +40,20 @@ void writeIds(const std::string& path, const RenderResult& result,
                        {"primitiveId", "depth"}, values, metadata);
 }
 
+// The --diagnostics image's channels, in writeDiagnostics' order (docs/scene-format.md,
+// Diagnostics, says what each counts).
+const std::vector<std::string> kDiagnosticsChannels = {
+    "secondaryRays", "totalInternalReflections",
+    "depthCutoffs",  "mirrorRays",
+    "shadowRays",    "bailouts",
+    "stripSamples"};
+
 // Per pixel: secondary rays, total internal reflections, depth cut-offs, mirror rays,
-// shadow rays and adc bailouts (see docs/scene-format.md), summed over its samples.
+// shadow rays, adc bailouts and strip-light samples, summed over its samples.
 void writeDiagnostics(const std::string& path, const RenderResult& result,
                       const ImageMetadata& metadata) {
     std::vector<float> values;
-    values.reserve(result.diagnostics.size() * 7);
+    values.reserve(result.diagnostics.size() * kDiagnosticsChannels.size());
     for (const PathCounters& counters : result.diagnostics) {
         values.push_back(float(counters.secondaryRays));
         values.push_back(float(counters.totalInternalReflections));
@@ -55,9 +64,7 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
         values.push_back(float(counters.stripSamples));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
-                       {"secondaryRays", "totalInternalReflections", "depthCutoffs",
-                        "mirrorRays", "shadowRays", "bailouts", "stripSamples"},
-                       values, metadata);
+                       kDiagnosticsChannels, values, metadata);
 }
 
 // A count for people: 950, 12.3 k, 4.12 M.
@@ -73,17 +80,21 @@ std::string count(uint64_t n) {
     return text;
 }
 
-// The render's one summary line. Ray-cast: every ray traced, primary and secondary
-// apart, and their rate over the render; raster: the pixel samples shaded.
+// The render's one summary line. Ray-cast: the BVH's build, every ray traced, primary
+// and secondary apart, and their rate over the render; raster (no BVH): the pixel
+// samples shaded.
 std::string summaryLine(const RenderStats& stats, bool raster) {
-    char head[256];
-    std::snprintf(
-        head, sizeof head,
-        "%s, %dx%d, %d spp, %zu triangles, %zu spheres, BVH %.1f ms, render %.1f ms",
-        raster ? "raster" : "raycast", stats.width, stats.height, stats.samplesPerPixel,
-        stats.triangles, stats.spheres, stats.buildSeconds * 1e3,
-        stats.renderSeconds * 1e3);
-    std::string line = head;
+    char size[96], times[96];
+    std::snprintf(size, sizeof size, "%s, %dx%d, %d spp, ", raster ? "raster" : "raycast",
+                  stats.width, stats.height, stats.samplesPerPixel);
+    if (raster) {
+        std::snprintf(times, sizeof times, ", render %.1f ms", stats.renderSeconds * 1e3);
+    } else {
+        std::snprintf(times, sizeof times, ", BVH %.1f ms, render %.1f ms",
+                      stats.buildSeconds * 1e3, stats.renderSeconds * 1e3);
+    }
+    std::string line = size + countOf(stats.triangles, "triangle", "triangles") + ", " +
+                       countOf(stats.spheres, "sphere", "spheres") + times;
     if (raster) return line + ", " + count(stats.primaryRays) + " samples";
     char rate[64];
     std::snprintf(rate, sizeof rate, "%.1f Mrays/s", stats.megaRaysPerSecond());
@@ -112,7 +123,8 @@ std::string wholeProcessPart(double loadSeconds, double writeSeconds) {
     return text;
 }
 
-// A progress bar on stderr, drawn only on a terminal and once the render passes 1 s.
+// A progress bar on stderr, drawn only on a terminal and once the render passes 1 s,
+// with the time elapsed and an estimate of the time left.
 class ProgressBar {
   public:
     ProgressBar() : enabled_(::isatty(STDERR_FILENO)), start_(Clock::now()) {}
@@ -124,20 +136,22 @@ class ProgressBar {
         if (now - start_ < std::chrono::seconds(1) || now - lastDrawn_ < kInterval)
             return;
         lastDrawn_ = now;
-        drawn_ = true;
-        int filled = 40 * done / total;
-        std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(filled, '#').c_str(),
-                     std::string(40 - filled, ' ').c_str(), 100 * done / total);
+        std::string line = progressLine(
+            done, total, std::chrono::duration<double>(now - start_).count());
+        // Padded to the longest line drawn, so that a shorter one leaves nothing behind.
+        width_ = std::max(width_, line.size());
+        std::fprintf(stderr, "\r%-*s", int(width_), line.c_str());
     }
 
     void finish() {
-        if (drawn_) std::fprintf(stderr, "\r%60s\r", "");
+        if (width_ > 0) std::fprintf(stderr, "\r%*s\r", int(width_), "");
     }
 
   private:
     using Clock = std::chrono::steady_clock;
     static constexpr auto kInterval = std::chrono::milliseconds(100);
-    bool enabled_, drawn_ = false;
+    bool enabled_;
+    size_t width_ = 0;  // of the longest line drawn; 0: none drawn
     Clock::time_point start_, lastDrawn_{};
     std::mutex mutex_;
 };
@@ -341,10 +355,13 @@ CLI::App* addRenderCommand(CLI::App& app, SceneCommand& command) {
         "--ids", command.idsPath,
         "Also write an .exr with, per pixel centre, the visible triangle's id "
         "(primitiveId, -1 for none) and its eye distance (depth)");
-    render->add_option(
-        "--diagnostics", command.diagnosticsPath,
-        "Also write an .exr whose channels count, per pixel, secondary rays, "
-        "total internal reflections and depth cut-offs");
+    std::string channels;
+    for (const std::string& channel : kDiagnosticsChannels)
+        channels += (channels.empty() ? "" : ", ") + channel;
+    render->add_option("--diagnostics", command.diagnosticsPath,
+                       "Also write an .exr whose channels count, per pixel and summed "
+                       "over its samples: " +
+                           channels + " (docs/scene-format.md, Diagnostics)");
     return render;
 }
 

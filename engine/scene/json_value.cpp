@@ -83,6 +83,44 @@ class DuplicateKeyCheck {
     std::vector<Frame> frames_;
 };
 
+// Where nlohmann stopped: its SAX parser is told the place of every error, where the
+// exception of a number overflow (406) carries none. Accepts everything else.
+class ErrorPlace : public nlohmann::json_sax<Json> {
+  public:
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string& token,
+                     const nlohmann::detail::exception&) override {
+        end = position;
+        lastToken = token;
+        return false;
+    }
+
+    std::size_t end = 0;    // bytes read when the error was found
+    std::string lastToken;  // the token read last, ending there
+};
+
+// "line 3, column 69": where the token ending `end` bytes into `text` starts, counted
+// from 1 as nlohmann's parse errors count.
+std::string linePlace(const std::string& text, std::size_t end, std::size_t tokenSize) {
+    std::size_t start = std::min(text.size(), end >= tokenSize ? end - tokenSize : 0);
+    std::size_t line = 1 + std::count(text.begin(), text.begin() + long(start), '\n');
+    std::size_t lineStart = text.rfind('\n', start == 0 ? 0 : start - 1);
+    std::size_t column =
+        start - (lineStart == std::string::npos || start == 0 ? 0 : lineStart + 1) + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
 
 std::string shortText(const Json& json) {
@@ -99,6 +137,39 @@ std::string joinNames(const std::vector<std::string_view>& names) {
     for (std::string_view name : names)
         text += (text.empty() ? "" : ", ") + std::string(name);
     return text;
+}
+
+size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);  // distances from a's prefix to b's prefixes
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t above = row[j];
+            row[j] = std::min(
+                {row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string_view nearestName(const std::string& name,
+                             const std::vector<std::string_view>& names) {
+    // Case does not count: "fovy" is one edit from nothing but "fovY".
+    const std::string lower = lowerCase(name);
+    const size_t most = lower.size() <= 4 ? 1 : 2;
+    std::string_view nearest;
+    size_t best = most + 1;
+    for (std::string_view candidate : names) {
+        size_t distance = editDistance(lower, lowerCase(std::string(candidate)));
+        if (distance < best) {
+            best = distance;
+            nearest = candidate;
+        }
+    }
+    return nearest;
 }
 
 ObjectReader::ObjectReader(const Value& value, std::vector<std::string_view> keys)
@@ -128,7 +199,9 @@ void ObjectReader::checkKey(const std::string& key) const {
         return;
     }
     if (std::find(keys_.begin(), keys_.end(), key) == keys_.end()) {
-        member.fail("unknown key '" + key + "'; expected one of: " + joinNames(keys_));
+        std::string_view near = nearestName(key, keys_);
+        member.fail("unknown key '" + key + "'; expected one of: " + joinNames(keys_) +
+                    (near.empty() ? "" : "; did you mean '" + std::string(near) + "'?"));
     }
 }
 
@@ -240,7 +313,14 @@ Color readColor(const Value& value, const Interval& interval) {
 Json parseJson(const std::string& text, const std::string& file) {
     try {
         return Json::parse(text, DuplicateKeyCheck(file));
-    } catch (const Json::exception& error) {  // syntax errors, and number overflow (406)
+    } catch (const Json::out_of_range& error) {  // a number overflow (406), placed
+        ErrorPlace place;
+        Json::sax_parse(text, &place);
+        throw SceneError(file, "",
+                         "parse error at " +
+                             linePlace(text, place.end, place.lastToken.size()) + ": " +
+                             error.what() + " (a number must be at most about 1.8e308)");
+    } catch (const Json::exception& error) {  // syntax errors, with their place
         throw SceneError(file, "", error.what());
     }
 }

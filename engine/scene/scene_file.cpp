@@ -1,7 +1,9 @@
 #include "engine/scene/scene_file.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -47,6 +49,46 @@ void warnUnusedReflectance(Scene& scene) {
     }
 }
 
+// "[178, 25, 25]", the colour times `scale`.
+std::string colorText(const Color& color, float scale = 1.0f) {
+    char text[96];
+    std::snprintf(text, sizeof text, "[%.4g, %.4g, %.4g]", color.r * scale,
+                  color.g * scale, color.b * scale);
+    return text;
+}
+
+// A reflection coefficient far above its range reads as a colour written 0-255: k_a or
+// k_d above 1 (Lecture 07: k_d "in [0, 1]"), k_s above 10 (the chapter's k_s is "between
+// 0 and 1", but a glass highlight is often brightened a few times over, as in
+// scenes/glass-slab.json). Warned of, not refused; lights' intensities may exceed 1.
+void warnOfByteColors(const std::vector<Material>& materials, const std::string& path,
+                      std::vector<std::string>& warnings) {
+    struct Coefficient {
+        const char* key;
+        const char* symbol;
+        Color Material::*color;
+        float most;
+    };
+    const Coefficient kCoefficients[] = {{"ambient", "k_a", &Material::ambient, 1.0f},
+                                         {"diffuse", "k_d", &Material::diffuse, 1.0f},
+                                         {"specular", "k_s", &Material::specular, 10.0f}};
+    for (const Material& material : materials) {
+        for (const Coefficient& c : kCoefficients) {
+            const Color& color = material.*c.color;
+            if (std::max({color.r, color.g, color.b}) <= c.most) continue;
+            char most[16];
+            std::snprintf(most, sizeof most, "%g", c.most);
+            warnings.push_back(
+                path + ": " + childPath(childPath("materials", material.name), c.key) +
+                ": " + colorText(color) + " has a component above " + most + ", but " +
+                c.symbol +
+                " is the fraction of the light reflected, in [0, 1] (Lecture " +
+                "07): written as 0-255? divide by 255, " +
+                colorText(color, 1.0f / 255.0f));
+        }
+    }
+}
+
 Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& files) {
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
@@ -59,12 +101,48 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
         detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
                            scene.strips);
     scene.materials = detail::readMaterials(top.find("materials"));
+    warnOfByteColors(scene.materials, root.file(), scene.warnings);
     if (auto v = top.find("fog")) scene.fog = detail::readFog(*v);
     detail::SceneContext context{directory, files, materialIdsByName(scene.materials),
                                  scene.worldOrigin};
     if (auto v = top.find("objects")) detail::readObjects(*v, context, scene);
     warnUnusedReflectance(scene);
     return scene;
+}
+
+// ILLUM_MAX_WIDTH=N (docs/scene-format.md, Limits): a camera wider than N pixels
+// becomes N wide, its height scaled to keep the aspect. Unset or empty: no change.
+void capImageWidth(CameraSettings& camera) {
+    const char* text = std::getenv("ILLUM_MAX_WIDTH");
+    if (text == nullptr || *text == '\0') return;
+    char* end = nullptr;
+    long maxWidth = std::strtol(text, &end, 10);
+    if (*end != '\0' || maxWidth < 1 || maxWidth > kMaxImageSide) {
+        throw Error("ILLUM_MAX_WIDTH: expected an integer in 1.." +
+                    std::to_string(kMaxImageSide) + ", got '" + text + "'");
+    }
+    if (camera.width <= maxWidth) return;
+    camera.height = std::max(1, int(int64_t(camera.height) * maxWidth / camera.width));
+    camera.width = int(maxWidth);
+}
+
+// The scene's JSON. A file that does not even start as JSON (a .ply, an image given as
+// the scene) is told what illum reads instead.
+Json parseSceneJson(const std::string& text, const std::string& path) {
+    try {
+        return detail::parseJson(text, path);
+    } catch (const SceneError& error) {
+        std::string_view start = text;
+        if (start.starts_with("\xEF\xBB\xBF")) start.remove_prefix(3);  // a UTF-8 BOM
+        size_t first = start.find_first_not_of(" \t\r\n");
+        if (first == std::string_view::npos || start[first] == '{' || start[first] == '[')
+            throw;
+        throw SceneError(
+            path, "",
+            "not a scene file (JSON): " + error.message() +
+                "; illum reads a scene file (JSON, docs/scene-format.md) or a "
+                "model file (.obj, .obj.gz, .gltf, .glb)");
+    }
 }
 
 }  // namespace
@@ -79,12 +157,13 @@ std::string sourceHashOf(std::string_view bytes) {
 
 Scene parseSceneText(const std::string& text, const std::string& path,
                      const SceneFiles& files) {
-    Json json = detail::parseJson(text, path);
+    Json json = parseSceneJson(text, path);
     try {
         Scene scene =
             readScene(Value(json, "", path), fs::path(path).parent_path(), files);
         scene.sourcePath = path;
         scene.sourceHash = sourceHashOf(text);
+        capImageWidth(scene.camera);
         return scene;
     } catch (const Json::exception& error) {
         // Only if a check above missed a case: still a SceneError, never a crash.

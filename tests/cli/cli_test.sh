@@ -18,9 +18,27 @@ check "good render exits 0" test $? -eq 0
 check "summary line" grep -q "96x54, 4 spp, .* triangles, .* Mrays/s" "$work/one.log"
 "$illum" render "$scene" -o "$work/two.png" --width 96 --height 54 --spp 4 --threads 2 -q
 check "same bytes at 1 and 2 threads" cmp -s "$work/one.png" "$work/two.png"
+# More threads than cores: the same bytes, and no word from TBB about its limit.
+"$illum" render "$scene" -o "$work/many.png" --width 96 --height 54 --spp 4 --threads 1024 \
+    -q 2> "$work/many.log"
+check "same bytes at 1 and 1024 threads" cmp -s "$work/one.png" "$work/many.png"
+check "--threads above the cores prints nothing" test ! -s "$work/many.log"
 if command -v oiiotool > /dev/null; then
     check "metadata names the scene" sh -c "oiiotool --info -v '$work/one.png' | grep -q 'illum:sceneHash: \"fnv1a64:'"
 fi
+# The summary's counts in number ("1 sphere"); the raster path, which builds no BVH,
+# gives no BVH time.
+echo '{"camera": {"eye": [0, 1, 4], "lookAt": [0, 0, 0], "width": 16, "height": 12},
+       "lights": [{"type": "directional", "direction": [0, -1, -1]}],
+       "objects": [{"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5},
+                   {"type": "quad", "size": [4, 4]}]}' > "$work/one-sphere.json"
+"$illum" render "$work/one-sphere.json" -o "$work/one-sphere.png" 2> "$work/one-sphere.log"
+check "summary: 1 sphere, 2 triangles" grep -q ", 2 triangles, 1 sphere, BVH [0-9.]* ms, render" "$work/one-sphere.log"
+"$illum" render "$work/one-sphere.json" -o "$work/one-sphere-raster.png" --renderer raster \
+    2> "$work/one-sphere-raster.log"
+check "raster summary: no BVH" sh -c "grep -q ', 1 sphere, render [0-9.]* ms, ' '$work/one-sphere-raster.log' && ! grep -q BVH '$work/one-sphere-raster.log'"
+"$illum" export "$work/one-sphere.json" -o "$work/one-sphere.glb" 2> "$work/one-sphere-export.log"
+check "export's counts in number" grep -q "^illum: 2 meshes, 1 light, 1 material -> " "$work/one-sphere-export.log"
 "$illum" render "$scene" -o "$work/out.exr" --width 8 --height 8 -q
 check "exr written" test -s "$work/out.exr"
 "$illum" render "$scene" -o "$work/out16.tif" --width 8 --height 8 --bit-depth 16 -q
@@ -136,12 +154,20 @@ check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primar
 check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s; " "$work/small.log"
 check "summary times the scene and the image" \
     grep -qE "Mrays/s; scene [0-9.]+ ms, image [0-9.]+ ms -> " "$work/small.log"
+diagnostics_channels="secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
-    for channel in secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples; do
+    for channel in $diagnostics_channels; do
         check "diagnostics channel $channel" grep -q "channel list: .*$channel" "$work/paths.info"
     done
 fi
+# --diagnostics' own help, up to the next option.
+"$illum" render --help | awk '/^ *--diagnostics/ {on = 1; print; next}
+    on && /^ *-/ {exit} on {print}' | tr -s ' \n' ' ' > "$work/diagnostics-help.txt"
+for channel in $diagnostics_channels; do
+    check "render --help names diagnostics channel $channel" \
+        grep -qF "$channel" "$work/diagnostics-help.txt"
+done
 # Strip lights: info counts them and their samples; the raster path refuses them; the
 # sweep varies their samples.
 strips="$source/scenes/strip-soft-shadow.json"
@@ -167,11 +193,19 @@ check "compact BVH render written" test -s "$work/compact.exr"
 "$illum" render "$glass" -o "$work/x.png" --bvh small 2> "$work/bvh.log"
 check "unknown --bvh exits non-zero" test $? -ne 0
 check "unknown --bvh explained" grep -q "bvh" "$work/bvh.log"
-"$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log"
+"$illum" compare-transparency "$glass" -o "$work/compare.png" > "$work/compare.log" \
+    2> "$work/compare.err"
 check "compare-transparency exits 0" test $? -eq 0
 check "compare prints both times" sh -c "grep -q '^refract: .* ms' '$work/compare.log' && grep -q '^blend: .* ms' '$work/compare.log'"
 check "compare prints RMSE and PSNR" grep -q "RMSE .* PSNR .* dB" "$work/compare.log"
 check "compare image written" test -s "$work/compare.png"
+check "compare of a glass scene gives no such warning" sh -c "! grep -q 'no transparent material' '$work/compare.err'"
+"$illum" compare-transparency "$work/one-sphere.json" -o "$work/compare-opaque.png" \
+    > "$work/compare-opaque.log" 2> "$work/compare-opaque.err"
+check "compare of an opaque scene exits 0" test $? -eq 0
+check "compare of an opaque scene says why both are the same" grep -qF \
+    "illum: warning: $work/one-sphere.json has no transparent material (transparency > 0): refraction and the blend render the same image" \
+    "$work/compare-opaque.err"
 
 # The raster path, and the id/depth images of both paths.
 for renderer in raycast raster; do
@@ -339,6 +373,17 @@ for camera in "0.0,1.0,5.0 40.0" "1.0,1.0,5.0 45.0" "2.0,1.0,5.0 50.0"; do
     n=$((n + 1))
 done
 check "camera path frames differ" sh -c "! cmp -s '$frames/out/c1.png' '$frames/out/c2.png'"
+# The pattern's folders are made, once everything is checked; one that cannot be is
+# refused before any work, naming it.
+(cd "$frames" && "$illum_path" render scene.json --camera-path path.json -o new/sub/c%d.png -q)
+check "frames make their folder" cmp -s "$frames/out/c3.png" "$frames/new/sub/c3.png"
+echo "a file" > "$frames/blocked"
+"$illum" render "$frames/scene.json" --camera-path "$frames/path.json" \
+    -o "$frames/blocked/sub/c%d.png" -q 2> "$frames/blocked.log"
+check "a folder that cannot be made exits 1" test $? -eq 1
+check "a folder that cannot be made is named" grep -qF "$frames/blocked/sub: cannot write: '$frames/blocked' is not a folder" "$frames/blocked.log"
+(cd "$frames" && "$illum_path" render "$bad" --camera-path path.json -o later/c%d.png -q 2> /dev/null)
+check "a bad scene makes no folder" test ! -e "$frames/later"
 expect_refusal() {  # expect_refusal NAME TEXT ARGS...: exit 1, TEXT in the message, no file
     local name=$1 text=$2; shift 2
     "$illum" render "$@" 2> "$frames/refused.log"
@@ -374,7 +419,7 @@ expect_refusal "a bad camera path field" "bad-path.json: keys[1].eye: expected [
 # thread count, frame 1 the same as the quick look alone; bad uses are refused before
 # any output.
 quick="$work/quick"
-mkdir -p "$quick/none" "$quick/t1" "$quick/t2"
+mkdir -p "$quick/none"  # t1/ and t2/ the turntables make
 # The sum of the channels' means over a patch WxH+X+Y of an image.
 patch_sum() { oiiotool "$1" --cut "$2" --printstats 2> /dev/null | awk '/Stats Avg:/ {print $3 + $4 + $5}'; }
 models=$(cd "$source/scenes/meshes" && find . -name '*.obj' -o -name '*.obj.gz' | sort)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,6 +18,7 @@
 
 #include "engine/core/error.h"
 #include "engine/math/transform.h"
+#include "engine/scene/detail/json_value.h"
 
 namespace illum {
 namespace {
@@ -904,6 +906,125 @@ TEST(SceneFile, MissingSceneFile) {
     }
 }
 
+// ILLUM_MAX_WIDTH caps a scene file's image, keeping its aspect; unset, the file's size
+// stands; a bad value names the variable.
+TEST(SceneFile, MaxWidthFromTheEnvironment) {
+    const std::string text = R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0],
+                                             "width": 960, "height": 540}})";
+    ASSERT_EQ(std::getenv("ILLUM_MAX_WIDTH"), nullptr) << "the suite runs without it";
+    EXPECT_EQ(parse(text).camera.width, 960);
+    ::setenv("ILLUM_MAX_WIDTH", "100", 1);
+    Scene capped = parse(text);
+    Scene narrow = parse(R"({"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0],
+                                        "width": 80, "height": 600}})");
+    ::setenv("ILLUM_MAX_WIDTH", "", 1);
+    Scene empty = parse(text);
+    ::setenv("ILLUM_MAX_WIDTH", "wide", 1);
+    std::string problem;
+    try {
+        parse(text);
+    } catch (const Error& error) {
+        problem = error.what();
+    }
+    ::unsetenv("ILLUM_MAX_WIDTH");
+    EXPECT_EQ(capped.camera.width, 100);
+    EXPECT_EQ(capped.camera.height, 56);  // 540 * 100 / 960 = 56.25, rounded down
+    EXPECT_EQ(narrow.camera.width, 80);   // narrower already: as written
+    EXPECT_EQ(narrow.camera.height, 600);
+    EXPECT_EQ(empty.camera.width, 960);
+    EXPECT_EQ(problem, "ILLUM_MAX_WIDTH: expected an integer in 1..16384, got 'wide'");
+}
+
+// A reflection coefficient written 0-255 renders near white: a warning names the field
+// and gives the colour divided by 255. Lights above 1 and a glass's k_s of a few are
+// meant, and not warned of.
+TEST(Materials, ColorWrittenAs0To255IsAWarning) {
+    Scene scene = parseWith(R"("materials": {"red": {"diffuse": [178, 25, 25]},
+                                             "dim": {"ambient": 2}})");
+    ASSERT_EQ(scene.warnings.size(), 2u);
+    EXPECT_TRUE(hasWarningContaining(
+        scene,
+        "inline.json: materials.red.diffuse: [178, 25, 25] has a component above 1, "
+        "but k_d is the fraction of the light reflected, in [0, 1] (Lecture 07): "
+        "written as 0-255? divide by 255, [0.698, 0.09804, 0.09804]"));
+    EXPECT_TRUE(hasWarningContaining(scene, "materials.dim.ambient: [2, 2, 2]"));
+    EXPECT_TRUE(hasWarningContaining(scene, "but k_a is"));
+
+    Scene meant = parseWith(R"("ambient": 3,
+        "lights": [{"type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
+        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 6,
+                                "transparency": 0.9}})");
+    EXPECT_TRUE(meant.warnings.empty());
+    Scene bytes = parseWith(R"("materials": {"shiny": {"specular": [255, 255, 255]}})");
+    ASSERT_EQ(bytes.warnings.size(), 1u);
+    EXPECT_TRUE(hasWarningContaining(bytes,
+                                     "materials.shiny.specular: [255, 255, 255] "
+                                     "has a component above 10, but k_s is"));
+}
+
+// A file that is not JSON at all (a PLY, an image) is told what illum reads; a JSON
+// file with a syntax error keeps the plain parse error.
+TEST(SceneFile, NotJsonSaysWhatIllumReads) {
+    const std::string reads =
+        "; illum reads a scene file (JSON, docs/scene-format.md) or a model file (.obj, "
+        ".obj.gz, .gltf, .glb)";
+    for (const std::string& text :
+         {std::string("ply\nformat ascii 1.0\nelement vertex 3\n"),
+          std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)}) {
+        SceneError error = parseError(text);
+        EXPECT_EQ(error.message().rfind("not a scene file (JSON): ", 0), 0u)
+            << error.message();
+        EXPECT_NE(error.message().find("parse error at line 1, column 1"),
+                  std::string::npos)
+            << error.message();
+        EXPECT_TRUE(error.message().ends_with(reads)) << error.message();
+    }
+    try {
+        parseSceneFile(dataPath("not_obj.ply"));
+        ADD_FAILURE() << "no error for a .ply scene";
+    } catch (const SceneError& error) {
+        EXPECT_TRUE(error.message().ends_with(reads)) << error.message();
+    }
+    SceneError syntax = parseError(R"({"camera": [0, 1,]})");
+    EXPECT_EQ(syntax.message().find("not a scene file"), std::string::npos);
+    EXPECT_EQ(parseError(" \n\t").message().find("not a scene file"), std::string::npos);
+}
+
+// Levenshtein's distance against cases worked by hand.
+TEST(SceneFile, EditDistance) {
+    EXPECT_EQ(detail::editDistance("kitten", "sitting"),
+              3u);  // 2 substitutions, 1 insertion
+    EXPECT_EQ(detail::editDistance("", "abc"), 3u);
+    EXPECT_EQ(detail::editDistance("abc", ""), 3u);
+    EXPECT_EQ(detail::editDistance("fov", "fovY"), 1u);
+    EXPECT_EQ(detail::editDistance("materails", "materials"), 2u);  // a swap is 2 edits
+    EXPECT_EQ(detail::editDistance("same", "same"), 0u);
+}
+
+// A misspelt key is asked about its nearest allowed key, only when close.
+TEST(SceneFile, UnknownKeySuggestsTheNearest) {
+    EXPECT_TRUE(parseError(withCamera(R"("materails": {})"))
+                    .message()
+                    .ends_with("; did you mean 'materials'?"));
+    EXPECT_TRUE(parseError(R"({"camera": {"eye": [0, 0, 5], "lookat": [0, 0, 0]}})")
+                    .message()
+                    .ends_with("; did you mean 'lookAt'?"));  // case does not count
+    EXPECT_TRUE(
+        parseError(withCamera(R"("lights": [{"type": "point", "positon": [0, 1, 0]}])"))
+            .message()
+            .ends_with("; did you mean 'position'?"));
+    for (const char* far : {R"("xyzzy": 1)", R"("qqq": 1)"}) {
+        std::string message = parseError(withCamera(far)).message();
+        EXPECT_EQ(message.find("did you mean"), std::string::npos) << message;
+    }
+    // Short keys take one edit only: "fox" is one from "fog", "fxx" two.
+    EXPECT_TRUE(parseError(withCamera(R"("fox": 1)"))
+                    .message()
+                    .ends_with("; did you mean 'fog'?"));
+    EXPECT_EQ(parseError(withCamera(R"("fxx": 1)")).message().find("did you mean"),
+              std::string::npos);
+}
+
 struct BadScene {
     const char* name;     // tests/bad_scenes/<name>.json
     const char* file;     // the file the error names, relative to tests/
@@ -930,7 +1051,8 @@ const BadScene kBadScenes[] = {
      "expected [x, y, z] of finite numbers, got [1,2]"},
     {"unknown_top_key", "", "foo", "unknown key 'foo'; expected one of: camera, ambient"},
     {"unknown_camera_key", "", "camera.fov",
-     "unknown key 'fov'; expected one of: eye, lookAt"},
+     "unknown key 'fov'; expected one of: eye, lookAt, up, fovY, width, height, "
+     "comment; did you mean 'fovY'?"},
     {"comment_not_string", "", "camera.comment", "expected a string, got a number"},
     {"negative_ambient", "", "ambient", "each >= 0; got [-1,0,0]"},
     {"background_two_numbers", "", "background",
@@ -1018,6 +1140,9 @@ const BadScene kBadScenes[] = {
     {"object_thin_not_bool", "", "objects[1].thin", "expected a boolean, got a number"},
     {"missing_obj", "", "objects[0].file", "cannot open mesh file"},
     {"obj_wrong_extension", "", "objects[0].file", "expected a .obj or .obj.gz file"},
+    {"mesh_is_gltf", "", "objects[0].file",
+     "a \"mesh\" reads a .obj or .obj.gz file; '../../scenes/model.glb' is glTF, an "
+     "object of its own: {\"type\": \"gltf\", \"file\": \"../../scenes/model.glb\"}"},
     {"obj_missing_file_key", "", "objects[0].file", "missing required field"},
     {"obj_bad_index", "scene/data/bad_index.obj", "objects[1].file",
      "face 3 refers to vertex 99 but the file has 4 vertices"},
@@ -1046,7 +1171,9 @@ const BadScene kBadScenes[] = {
     {"json_syntax_error", "", "", "parse error at line 3, column 38"},
     {"duplicate_key", "", "camera.fovY", "duplicate key 'fovY'"},
     {"duplicate_key_in_array", "", "objects[1].radius", "duplicate key 'radius'"},
-    {"number_overflow", "", "", "number overflow parsing '1e400'"},
+    {"number_overflow", "", "",
+     "parse error at line 3, column 61: [json.exception.out_of_range.406] number "
+     "overflow parsing '1e400'"},
     {"empty_file", "", "", "unexpected end of input"},
     {"top_level_array", "", "", "expected an object, got an array"},
 };
