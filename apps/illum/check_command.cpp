@@ -1,5 +1,6 @@
 // `illum check`: regression renders of scene files against a folder of references
-// (tools/regression_check.h), with idiff's thresholds, an HTML report and JUnit XML.
+// (tools/check/regression_check.h), with idiff's thresholds, an HTML report and JUnit
+// XML.
 
 #include <CLI/CLI.hpp>
 #include <chrono>

@@ -8,7 +8,7 @@
 #include "apps/illum/scene_command.h"
 #include "apps/illum/sweep_command.h"  // addSweepCommand, runSweep
 #include "engine/cluster/distributed_render.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 namespace illum {
 

@@ -1,6 +1,6 @@
 // Regression renders: every scenes/*.json against tests/reference/<name>.png through
-// illum check's library (tools/regression_check.h), with the thresholds and widths of
-// tests/reference/check.json; the same check CI runs with `illum check scenes
+// illum check's library (tools/check/regression_check.h), with the thresholds and widths
+// of tests/reference/check.json; the same check CI runs with `illum check scenes
 // --references tests/reference`. `illum_tests --update-references` rewrites the
 // references that changed.
 
@@ -11,7 +11,7 @@
 
 #include "engine/core/isa.h"
 #include "tests/test_support.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 namespace illum {
 namespace {

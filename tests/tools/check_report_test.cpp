@@ -1,4 +1,4 @@
-#include "tools/check_report.h"
+#include "tools/check/check_report.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
 #include "tests/test_support.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 namespace illum {
 namespace {

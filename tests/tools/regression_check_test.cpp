@@ -2,7 +2,7 @@
 // as the thresholds say; a missing, corrupt or wrongly sized reference and a bad scene
 // each get their own status without stopping the others; --update is idempotent.
 
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// `illum check`'s reports (tools/regression_check.h): a self-contained HTML page with
-// each scene's images and heat map, and JUnit XML for CI. Both written to a temporary
-// beside the target, then renamed.
-#include "tools/check_report.h"
+// `illum check`'s reports (tools/check/regression_check.h): a self-contained HTML page
+// with each scene's images and heat map, and JUnit XML for CI. Both written to a
+// temporary beside the target, then renamed.
+#include "tools/check/check_report.h"
 
 #include <unistd.h>
 
@@ -23,7 +23,7 @@
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 namespace illum {
 

@@ -1,4 +1,4 @@
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,6 +1,6 @@
 #pragma once
 // The heat map of `illum check`'s HTML report (writeHtmlReport,
-// tools/regression_check.h): each pixel's largest channel difference |render -
+// tools/check/regression_check.h): each pixel's largest channel difference |render -
 // reference|, over R, G and B, drawn through one colour map on a scale from 0 to
 // heatMapScaleTop. Declared here for the tests; the report is its only user.
 
