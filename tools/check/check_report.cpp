@@ -1,203 +1,36 @@
-// `illum check`'s reports (tools/check/regression_check.h): a self-contained HTML page
-// with each scene's images and heat map, and JUnit XML for CI. Both written to a
-// temporary beside the target, then renamed.
+// `illum check`'s HTML report (writeHtmlReport, tools/check/regression_check.h): a
+// self-contained page with each scene's images and heat map, written to a temporary
+// beside the target, then renamed.
 #include "tools/check/check_report.h"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <set>
 #include <string>
-#include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
-#include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "tools/check/regression_check.h"
+#include "tools/check/report_text.h"
 
 namespace illum {
 
 namespace {
 
-// ---- Text: UTF-8 checked, escaped for HTML and XML alike ----
-
-void appendUtf8(std::string& out, uint32_t point) {
-    if (point < 0x80) {
-        out += char(point);
-    } else if (point < 0x800) {
-        out += char(0xC0 | (point >> 6));
-        out += char(0x80 | (point & 0x3F));
-    } else if (point < 0x10000) {
-        out += char(0xE0 | (point >> 12));
-        out += char(0x80 | ((point >> 6) & 0x3F));
-        out += char(0x80 | (point & 0x3F));
-    } else {
-        out += char(0xF0 | (point >> 18));
-        out += char(0x80 | ((point >> 12) & 0x3F));
-        out += char(0x80 | ((point >> 6) & 0x3F));
-        out += char(0x80 | (point & 0x3F));
-    }
-}
-
-constexpr uint32_t kReplacement = 0xFFFD;
-
-// The code point starting at text[at], advancing `at`; a byte that starts no valid
-// sequence (stray continuation, overlong, surrogate, above U+10FFFF, cut short) is
-// U+FFFD and one byte long.
-uint32_t nextCodePoint(std::string_view text, size_t& at) {
-    auto byte = [&](size_t i) { return uint32_t(uint8_t(text[i])); };
-    uint32_t lead = byte(at);
-    if (lead < 0x80) {
-        ++at;
-        return lead;
-    }
-    int length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
-    constexpr uint32_t kSmallest[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (length == 0 || lead >= 0xF8 || at + size_t(length) > text.size()) {
-        ++at;
-        return kReplacement;
-    }
-    uint32_t point = lead & (0x7F >> length);
-    for (int i = 1; i < length; ++i) {
-        uint32_t next = byte(at + size_t(i));
-        if ((next & 0xC0) != 0x80) {
-            ++at;
-            return kReplacement;
-        }
-        point = (point << 6) | (next & 0x3F);
-    }
-    if (point < kSmallest[length] || point > 0x10FFFF ||
-        (point >= 0xD800 && point <= 0xDFFF)) {
-        ++at;
-        return kReplacement;
-    }
-    at += size_t(length);
-    return point;
-}
-
-// Characters no report shows: the C0 controls but tab, LF and CR (XML 1.0 forbids
-// them), DEL and the C1 controls, and the non-characters U+FFFE and U+FFFF (forbidden
-// too).
-bool unshowable(uint32_t point) {
-    if (point < 0x20) return point != '\t' && point != '\n' && point != '\r';
-    return (point >= 0x7F && point <= 0x9F) || point == 0xFFFE || point == 0xFFFF;
-}
-
-// The reference that stands for `point` in HTML and XML, or null where it stands for
-// itself. CR always (parsers would turn it into LF), tab and LF in attributes (they
-// would become spaces).
-const char* reference(uint32_t point, bool attribute) {
-    switch (point) {
-        case '&':
-            return "&amp;";
-        case '<':
-            return "&lt;";
-        case '>':
-            return "&gt;";
-        case '"':
-            return "&quot;";
-        case '\'':
-            return "&#39;";
-        case '\r':
-            return "&#13;";
-        case '\t':
-            return attribute ? "&#9;" : nullptr;
-        case '\n':
-            return attribute ? "&#10;" : nullptr;
-        default:
-            return nullptr;
-    }
-}
-
-// `text` for HTML or XML content or a quoted attribute: markup characters as
-// references, invalid UTF-8 and unshowable characters as U+FFFD.
-std::string escaped(std::string_view text, bool attribute = false) {
-    std::string out;
-    out.reserve(text.size());
-    for (size_t at = 0; at < text.size();) {
-        uint32_t point = nextCodePoint(text, at);
-        if (unshowable(point)) point = kReplacement;
-        if (const char* entity = reference(point, attribute))
-            out += entity;
-        else
-            appendUtf8(out, point);
-    }
-    return out;
-}
-
-std::string printed(const char* format, double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
-
-// A threshold or measure: 4 significant digits, "none" for an unset (infinite) limit.
-std::string number(double value) {
-    if (std::isinf(value) && value > 0) return "none";
-    if (std::isnan(value)) return "not a number";
-    return printed("%.4g", value);
-}
-
-std::string percent(double fraction) { return printed("%.3f", fraction * 100.0) + "%"; }
-std::string seconds(double value) { return printed("%.3f", value) + " s"; }
-
-std::string size(const Image& image) {
-    if (image.width() == 0 || image.height() == 0) return "none";
-    return std::to_string(image.width()) + " x " + std::to_string(image.height());
-}
-
-// ---- Files ----
-
-// `text` into `path` through a temporary beside it, renamed into place; throws Error
-// naming `path`, the temporary removed.
-void writeTextAtomically(const std::string& path, const std::string& text) {
-    std::filesystem::path target(path);
-    std::string temporaryName = ".";
-    temporaryName += target.filename().string();
-    temporaryName += ".partial-" + std::to_string(::getpid());
-    std::filesystem::path temporary = target.parent_path() / temporaryName;
-    auto fail = [&](const std::string& reason) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error(path + ": cannot write: " + reason);
-    };
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) fail(std::strerror(errno));
-    bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-    int error = errno;
-    if (std::fclose(file) != 0 && written) {
-        written = false;
-        error = errno;
-    }
-    if (!written) fail(std::strerror(error));
-    std::error_code renameError;
-    std::filesystem::rename(temporary, target, renameError);
-    if (renameError) fail(renameError.message());
-}
-
-// Makes `folder` and its parents; throws Error naming it.
-void makeFolder(const std::string& folder) {
-    std::error_code error;
-    std::filesystem::create_directories(folder, error);
-    if (error || !std::filesystem::is_directory(folder, error)) {
-        throw Error(folder + ": cannot create the folder: " +
-                    (error ? error.message() : std::string("not a folder")));
-    }
-}
+using report::escaped;
+using report::isEmpty;
+using report::number;
+using report::printed;
+using report::seconds;
+using report::size;
 
 // ---- Images ----
-
-bool isEmpty(const Image& image) { return image.width() <= 0 || image.height() <= 0; }
 
 // What writeImage must be given for the PNG to hold `values`' display codes: linear
 // values as they are (writeImage encodes and clips them); encoded values each rounded
@@ -298,74 +131,12 @@ HeatMap heatMap(const Image& render, const Image& reference, double fail) {
     return map;
 }
 
-// ---- The numbers, shared by both reports ----
+// ---- The HTML page ----
 
 bool isUpdate(CheckStatus status) {
     return status == CheckStatus::Added || status == CheckStatus::Replaced ||
            status == CheckStatus::Unchanged;
 }
-
-// The comparison's numbers mean something: it ran (or, for an update, could have).
-bool compared(const SceneCheck& check) {
-    bool statusCompares =
-        check.status == CheckStatus::Pass || check.status == CheckStatus::Warn ||
-        check.status == CheckStatus::Fail || check.status == CheckStatus::Replaced ||
-        check.status == CheckStatus::Unchanged;
-    return statusCompares && check.comparison.sameSize && !isEmpty(check.render) &&
-           !isEmpty(check.reference) && check.render.width() == check.reference.width() &&
-           check.render.height() == check.reference.height();
-}
-
-using Lines = std::vector<std::pair<std::string, std::string>>;
-
-Lines comparisonLines(const SceneCheck& check) {
-    const CompareResult& r = check.comparison;
-    const CompareThresholds& t = check.thresholds;
-    std::string psnr = std::isinf(r.psnr) ? std::string("infinite (identical)")
-                                          : printed("%.2f", r.psnr) + " dB";
-    return {
-        {"RMSE", number(r.rmse) + " (fails above " + number(t.failRmse) +
-                     ", warns above " + number(t.warnRmse) + ")"},
-        {"PSNR", psnr},
-        {"max error", number(r.maxError) + " at (" + std::to_string(r.maxErrorX) + ", " +
-                          std::to_string(r.maxErrorY) + ") (hard fail above " +
-                          number(t.hardFail) + ", hard warn above " + number(t.hardWarn) +
-                          ")"},
-        {"over fail", percent(r.fractionOverFail) +
-                          " of the values differ by more than " + number(t.fail) +
-                          " (fails above " + number(t.failPercent) + "%)"},
-        {"over warn", percent(r.fractionOverWarn) +
-                          " of the values differ by more than " + number(t.warn) +
-                          " (warns above " + number(t.warnPercent) + "%)"},
-    };
-}
-
-std::string thresholdsLine(const CompareThresholds& t) {
-    return "fail " + number(t.fail) + ", failpercent " + number(t.failPercent) +
-           ", hardfail " + number(t.hardFail) + ", failrmse " + number(t.failRmse) +
-           "; warn " + number(t.warn) + ", warnpercent " + number(t.warnPercent) +
-           ", hardwarn " + number(t.hardWarn) + ", warnrmse " + number(t.warnRmse);
-}
-
-Lines numberLines(const SceneCheck& check) {
-    Lines lines = {{"status", std::string(name(check.status))}};
-    if (!check.message.empty()) lines.push_back({"message", check.message});
-    if (compared(check)) {
-        Lines comparison = comparisonLines(check);
-        lines.insert(lines.end(), comparison.begin(), comparison.end());
-    }
-    lines.push_back({"thresholds", thresholdsLine(check.thresholds)});
-    lines.push_back({"render time", seconds(check.renderSeconds)});
-    lines.push_back({"render size", size(check.render)});
-    lines.push_back({"reference size", size(check.reference)});
-    lines.push_back({"values", check.linear ? "linear (EXR reference)"
-                                            : "sRGB-encoded (8-bit codes / 255)"});
-    lines.push_back({"scene", check.scenePath});
-    lines.push_back({"reference", check.referencePath});
-    return lines;
-}
-
-// ---- The HTML page ----
 
 // Failures, then warnings, then the rest, each in the order given.
 std::vector<const SceneCheck*> reportOrder(const std::vector<SceneCheck>& checks) {
@@ -547,7 +318,7 @@ struct PageWriter {
                 "values.</p>\n";
         }
         html += "<table>\n";
-        for (const auto& [label, value] : numberLines(check)) {
+        for (const auto& [label, value] : report::numberLines(check)) {
             if (label != "status" && label != "message") html += row(label, value);
         }
         html += "</table>\n</section>\n";
@@ -606,28 +377,6 @@ void removeStaleImages(const std::string& dir, const std::set<std::string>& writ
     }
 }
 
-// ---- JUnit ----
-
-// The XML element for a failing status: failure for what compared badly, error for
-// what could not be compared; none otherwise.
-const char* junitElement(CheckStatus status) {
-    switch (status) {
-        case CheckStatus::Fail:
-        case CheckStatus::SizeMismatch:
-            return "failure";
-        case CheckStatus::MissingReference:
-        case CheckStatus::BadReference:
-        case CheckStatus::BadScene:
-            return "error";
-        default:
-            return nullptr;
-    }
-}
-
-std::string attribute(const std::string& key, std::string_view value) {
-    return " " + key + "=\"" + escaped(value, true) + "\"";
-}
-
 }  // namespace
 
 Color heatMapColor(double fraction) {
@@ -649,7 +398,7 @@ double heatMapScaleTop(double fail, double maxError) {
 
 void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& checks,
                      const CheckReportInfo& info) {
-    makeFolder(dir);
+    report::makeFolder(dir);
     std::vector<const SceneCheck*> ordered = reportOrder(checks);
     PageWriter page{dir, "", {}};
     page.html =
@@ -661,65 +410,8 @@ void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& chec
     page.summary(ordered, info);
     for (size_t i = 0; i < ordered.size(); ++i) page.scene(i + 1, *ordered[i]);
     page.html += "</body>\n</html>\n";
-    writeTextAtomically(dir + "/index.html", page.html);
+    report::writeTextAtomically(dir + "/index.html", page.html);
     removeStaleImages(dir, page.written);
-}
-
-void writeJunitReport(const std::string& path, const std::vector<SceneCheck>& checks,
-                      const CheckReportInfo& info) {
-    std::filesystem::path parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) makeFolder(parent.string());
-    size_t failures = 0, errors = 0;
-    for (const SceneCheck& check : checks) {
-        const char* element = junitElement(check.status);
-        if (element && std::string_view(element) == "failure") ++failures;
-        if (element && std::string_view(element) == "error") ++errors;
-    }
-    std::string totals = attribute("tests", std::to_string(checks.size())) +
-                         attribute("failures", std::to_string(failures)) +
-                         attribute("errors", std::to_string(errors)) +
-                         attribute("skipped", "0") +
-                         attribute("time", printed("%.3f", info.seconds));
-    std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" +
-                      attribute("name", info.title) + totals + ">\n";
-    xml += "  <testsuite" + attribute("name", "illum check") + totals + ">\n";
-    xml += "    <properties>\n      <property" + attribute("name", "referenceDir") +
-           attribute("value", info.referenceDir) + "/>\n      <property" +
-           attribute("name", "isa") + attribute("value", info.isa) +
-           "/>\n    </properties>\n";
-    for (const SceneCheck& check : checks) {
-        xml += "    <testcase" + attribute("classname", "illum.check") +
-               attribute("name", check.name) +
-               attribute("time", printed("%.3f", check.renderSeconds)) + ">\n";
-        // The failure's text, which GitLab shows, holds the message and the comparison;
-        // system-out has every number.
-        std::string numbers, failure;
-        for (const auto& [label, value] : numberLines(check)) {
-            numbers += label + ": " + value + "\n";
-            if (label != "status" && label != "thresholds" && label != "render time" &&
-                label != "values" && label != "scene" && label != "reference")
-                failure += label + ": " + value + "\n";
-        }
-        if (const char* element = junitElement(check.status)) {
-            std::string message =
-                check.message.empty() ? std::string(name(check.status)) : check.message;
-            xml += "      <" + std::string(element) + attribute("message", message) +
-                   attribute("type", name(check.status)) + ">" + escaped(failure) + "</" +
-                   element + ">\n";
-        }
-        std::string out =
-            check.status == CheckStatus::Warn
-                ? "warn: " +
-                      (check.message.empty()
-                           ? std::string("over a warn limit, within the fail limits")
-                           : check.message) +
-                      "\n"
-                : std::string();
-        xml += "      <system-out>" + escaped(out + numbers) + "</system-out>\n";
-        xml += "    </testcase>\n";
-    }
-    xml += "  </testsuite>\n</testsuites>\n";
-    writeTextAtomically(path, xml);
 }
 
 }  // namespace illum
