@@ -20,7 +20,8 @@
 namespace illum {
 namespace {
 
-// One line per scene: status, name, then the numbers or the reason.
+// One line per scene: status, name, then the numbers and the limits exceeded, or the
+// reason.
 void printCheck(const SceneCheck& check, size_t nameWidth) {
     std::string status(name(check.status));
     std::printf("%-17s %-*s", status.c_str(), int(nameWidth), check.name.c_str());
@@ -32,9 +33,11 @@ void printCheck(const SceneCheck& check, size_t nameWidth) {
                     c.rmse, c.psnr, c.maxError, 100.0 * c.fractionOverFail,
                     check.renderSeconds);
     }
-    if (!check.message.empty() &&
-        (check.status != CheckStatus::Fail && check.status != CheckStatus::Warn))
-        std::printf("  %s", check.message.c_str());
+    // FAIL and warn name the limits they went over after the numbers; the rest say why.
+    bool overLimits =
+        check.status == CheckStatus::Fail || check.status == CheckStatus::Warn;
+    if (!check.message.empty())
+        std::printf(overLimits ? "  (%s)" : "  %s", check.message.c_str());
     std::printf("\n");
 }
 

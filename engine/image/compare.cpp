@@ -5,6 +5,25 @@
 
 namespace illum {
 
+std::vector<ExceededLimit> exceededLimits(const CompareResult& result,
+                                          const CompareThresholds& thresholds,
+                                          CompareVerdict level) {
+    std::vector<ExceededLimit> exceeded;
+    if (level == CompareVerdict::Pass) return exceeded;
+    bool fail = level == CompareVerdict::Fail;
+    auto test = [&](std::string_view name, double measured, float limit) {
+        if (measured > limit) exceeded.push_back({name, measured, double(limit)});
+    };
+    test(fail ? "failpercent" : "warnpercent",
+         100.0 * (fail ? result.fractionOverFail : result.fractionOverWarn),
+         fail ? thresholds.failPercent : thresholds.warnPercent);
+    test(fail ? "hardfail" : "hardwarn", result.maxError,
+         fail ? thresholds.hardFail : thresholds.hardWarn);
+    test(fail ? "failrmse" : "warnrmse", result.rmse,
+         fail ? thresholds.failRmse : thresholds.warnRmse);
+    return exceeded;
+}
+
 CompareResult compareImages(const Image& actual, const Image& expected,
                             const CompareThresholds& thresholds) {
     CompareResult result;
@@ -38,18 +57,12 @@ CompareResult compareImages(const Image& actual, const Image& expected,
                                     : std::numeric_limits<double>::infinity();
     result.fractionOverFail = count ? double(overFail) / double(count) : 0.0;
     result.fractionOverWarn = count ? double(overWarn) / double(count) : 0.0;
-    auto exceeds = [&](double fraction, float percent, float hard, float rmse) {
-        return 100.0 * fraction > percent || result.maxError > hard || result.rmse > rmse;
-    };
-    if (exceeds(result.fractionOverFail, thresholds.failPercent, thresholds.hardFail,
-                thresholds.failRmse)) {
+    if (!exceededLimits(result, thresholds, CompareVerdict::Fail).empty())
         result.verdict = CompareVerdict::Fail;
-    } else if (exceeds(result.fractionOverWarn, thresholds.warnPercent,
-                       thresholds.hardWarn, thresholds.warnRmse)) {
+    else if (!exceededLimits(result, thresholds, CompareVerdict::Warn).empty())
         result.verdict = CompareVerdict::Warn;
-    } else {
+    else
         result.verdict = CompareVerdict::Pass;
-    }
     return result;
 }
 

@@ -6,6 +6,8 @@
 // these count channel values, as the project's regression renders always have.
 
 #include <limits>
+#include <string_view>
+#include <vector>
 
 #include "engine/image/image.h"
 
@@ -37,6 +39,22 @@ struct CompareResult {
 
     bool passed() const { return verdict != CompareVerdict::Fail; }
 };
+
+// A limit a comparison went over: its name as the flags spell it ("failpercent",
+// "hardfail", "failrmse", or the warn ones), what was measured, and the limit. For the
+// percentages, the percentage of channel values over `fail` (or `warn`) against
+// failPercent (warnPercent); for the hard limits the largest difference; else the RMSE.
+struct ExceededLimit {
+    std::string_view name;
+    double measured = 0.0, limit = 0.0;
+};
+
+// The limits of `level` (Fail: the fail ones; Warn: the warn ones) that `result`
+// exceeds, in the order percent, hard, RMSE; empty for Pass. The verdict is Fail when
+// the fail list is not empty, else Warn when the warn list is not.
+std::vector<ExceededLimit> exceededLimits(const CompareResult& result,
+                                          const CompareThresholds& thresholds,
+                                          CompareVerdict level);
 
 // Compares two images channel by channel (values as stored: encoded for PNG). A size
 // mismatch fails with sameSize false; a non-finite difference counts as the largest.

@@ -248,6 +248,15 @@ check "check writes the report" test -s "$checkdir/report/index.html"
 check "check of another picture exits 1" test $? -eq 1
 check "check says FAIL" grep -q "^FAIL *default" "$checkdir/fail.log"
 check "check still checks the other scene" grep -q "^pass *cornell-box" "$checkdir/fail.log"
+check "FAIL names a fail limit it went over" grep -Eq "^FAIL *default .*  \((failpercent|hardfail|failrmse): " "$checkdir/fail.log"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --failpercent 100 --failrmse 1e9 \
+    --hardfail 0.1 --junit "$checkdir/hard.xml" > "$checkdir/hard.log"
+check "FAIL over hardfail alone names it" grep -Eq "^FAIL *default .*  \(hardfail: max [0-9.]+ > 0\.1\)$" "$checkdir/hard.log"
+check "JUnit's failure message names the limit" grep -Eq "<failure message=\"hardfail: max [0-9.]+ &gt; 0\.1\"" "$checkdir/hard.xml"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --failpercent 100 --failrmse 1e9 \
+    --warnpercent 100 --hardwarn 0.1 > "$checkdir/warn.log"
+check "a warning alone exits 0" test $? -eq 0
+check "warn names the warn limit" grep -Eq "^warn *default .*  \(hardwarn: max [0-9.]+ > 0\.1\)$" "$checkdir/warn.log"
 if command -v python3 > /dev/null; then
     junit_counts() {  # tests failures errors, then the test case names
         python3 -c 'import sys, xml.etree.ElementTree as E

@@ -59,7 +59,7 @@ SceneCheck compared(const std::string& name, const Image& reference, const Image
     check.status = check.comparison.verdict == CompareVerdict::Fail   ? CheckStatus::Fail
                    : check.comparison.verdict == CompareVerdict::Warn ? CheckStatus::Warn
                                                                       : CheckStatus::Pass;
-    if (check.status != CheckStatus::Pass) check.message = "differs";
+    check.message = exceededText(check.comparison, thresholds, check.comparison.verdict);
     check.renderSeconds = 0.25;
     return check;
 }
@@ -251,6 +251,50 @@ TEST(HtmlReport, UncomparedStatusesShowWhatExistsWithTheirMessages) {
     writeJunitReport(dir + "/junit.xml", checks, reportInfo());
 }
 
+// The limit that tripped, as the command's line names it, in both reports.
+TEST(CheckReports, NameTheLimitThatTripped) {
+#ifndef ILLUM_PYTHON3
+    GTEST_SKIP() << "CMake found no python3 to read the XML back with";
+#else
+    std::string dir = freshDir("check-report-limits");
+    Image grey(4, 4, Color(0.5f)), dark(4, 4, Color(0.25f));
+    CompareThresholds hard;  // every value 0.25 off: over hardfail 0.2 alone
+    hard.failPercent = 100.0f;
+    hard.failRmse = CompareThresholds::kNone;
+    hard.hardFail = 0.2f;
+    SceneCheck failing = compared("hard", grey, dark, hard);
+    ASSERT_EQ(failing.message, "hardfail: max 0.25 > 0.2");
+    CompareThresholds rmse;  // RMSE 0.25 over 0.1
+    rmse.failPercent = 100.0f;
+    rmse.failRmse = 0.1f;
+    SceneCheck overRmse = compared("rmse", grey, dark, rmse);
+    ASSERT_EQ(overRmse.message, "failrmse: RMSE 0.25 > 0.1");
+    std::vector<SceneCheck> checks = {failing, overRmse};
+    writeHtmlReport(dir, checks, reportInfo());
+    std::string html = readText(dir + "/index.html");
+    for (const SceneCheck& check : checks) {
+        std::string shown = std::regex_replace(check.message, std::regex(">"), "&gt;");
+        EXPECT_NE(html.find("<p class=\"message\">" + shown + "</p>"), std::string::npos)
+            << shown;
+    }
+    std::string xml = dir + "/junit.xml", out = dir + "/parsed.txt";
+    writeJunitReport(xml, checks, reportInfo());
+    std::string command = shellQuoted(ILLUM_PYTHON3) + " " +
+                          shellQuoted(testing::sourcePath("tests/tools/junit_check.py")) +
+                          " " + shellQuoted(xml) + " > " + shellQuoted(out) + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << readText(out);
+    std::string parsed = readText(out);
+    EXPECT_NE(
+        parsed.find("result=failure type=\"FAIL\" message=\"hardfail: max 0.25 > 0.2\""),
+        std::string::npos)
+        << parsed;
+    EXPECT_NE(
+        parsed.find("result=failure type=\"FAIL\" message=\"failrmse: RMSE 0.25 > 0.1\""),
+        std::string::npos)
+        << parsed;
+#endif
+}
+
 TEST(HtmlReport, NamesAreEscapedAndFilesSafe) {
     std::string dir = freshDir("check-report-names");
     Image image(2, 2, Color(0.5f));
@@ -350,7 +394,7 @@ TEST(JunitReport, ParsesBackWithItsCountsAndNames) {
               "time=0.250 result=failure type=\"FAIL\" message=\"over <fail>\\ufffd & "
               "more\" out=\"status: FAIL\"\n"
               "case classname=\"illum.check\" name=\"close\" time=0.250 result=pass "
-              "out=\"warn: differs\"\n"
+              "out=\"warn: warnpercent: 100% of values over warn 0.004 > 0%\"\n"
               "case classname=\"illum.check\" name=\"lost\" time=0.000 result=error "
               "type=\"missing reference\" message=\"no refs/lost\" "
               "out=\"status: missing reference\"\n"

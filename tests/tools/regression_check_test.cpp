@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "engine/core/error.h"
@@ -29,6 +32,14 @@ std::string readBytes(const fs::path& path) {
 
 void writeText(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
+}
+
+// 100 `fraction` as exceededText prints a measure: 3 significant digits (against a
+// limit that differs in them).
+std::string percentText(double fraction) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", 100.0 * fraction);
+    return text;
 }
 
 // A folder of two scenes (copies of scenes/default.json and glass-slab.json, their
@@ -143,6 +154,13 @@ TEST_F(Check, KnownDifferencesPassWarnOrFail) {
     EXPECT_NEAR(warned.comparison.fractionOverFail, 0.01, 1e-3);
     EXPECT_NEAR(warned.comparison.maxError, 3.0 / 255.0, 1e-5);
 
+    // The line names the warn limit, with the share of values over warn 0.004 as
+    // measured.
+    EXPECT_EQ(warned.message,
+              "warnpercent: " + percentText(warned.comparison.fractionOverWarn) +
+                  "% of values over warn 0.004 > 0%");
+    EXPECT_NEAR(warned.comparison.fractionOverWarn, 0.01, 1e-3);
+
     CheckOptions lenient = options_;
     lenient.thresholds.warnPercent = 1.5f;
     lenient.thresholdsSet.warnPercent = true;
@@ -159,7 +177,10 @@ TEST_F(Check, KnownDifferencesPassWarnOrFail) {
     SceneCheck failed = checkDefault(options_);
     EXPECT_EQ(failed.status, CheckStatus::Fail);
     EXPECT_NEAR(failed.comparison.fractionOverFail, 0.05, 1e-3);
-    EXPECT_FALSE(failed.message.empty());
+    // Only failpercent tripped: the RMSE, sqrt(0.05) 3/255 = 0.0026, is under 0.01.
+    EXPECT_EQ(failed.message,
+              "failpercent: " + percentText(failed.comparison.fractionOverFail) +
+                  "% of values over fail 0.004 > 2%");
 }
 
 TEST_F(Check, HardFailAndRmseLimits) {
@@ -169,10 +190,30 @@ TEST_F(Check, HardFailAndRmseLimits) {
     EXPECT_EQ(one.status, CheckStatus::Warn);  // no hard limit by default
     EXPECT_EQ(one.comparison.maxErrorX, 0);
     EXPECT_EQ(one.comparison.maxErrorY, 0);
+    // One value in 3 48 27 over warn 0.004.
+    EXPECT_EQ(one.message, "warnpercent: " + percentText(1.0 / (3 * 48 * 27)) +
+                               "% of values over warn 0.004 > 0%");
     CheckOptions hard = options_;
     hard.thresholds.hardFail = 0.2f;
     hard.thresholdsSet.hardFail = true;
-    EXPECT_EQ(checkDefault(hard).status, CheckStatus::Fail);
+    SceneCheck overHard = checkDefault(hard);
+    EXPECT_EQ(overHard.status, CheckStatus::Fail);
+    EXPECT_EQ(overHard.message, "hardfail: max 0.392 > 0.2");  // 100 / 255
+    // The hard warn limit, the percentage allowed.
+    CheckOptions hardWarn = options_;
+    hardWarn.thresholds.warnPercent = 50.0f;
+    hardWarn.thresholdsSet.warnPercent = true;
+    hardWarn.thresholds.hardWarn = 0.3f;
+    hardWarn.thresholdsSet.hardWarn = true;
+    SceneCheck warnedHard = checkDefault(hardWarn);
+    EXPECT_EQ(warnedHard.status, CheckStatus::Warn);
+    EXPECT_EQ(warnedHard.message, "hardwarn: max 0.392 > 0.3");
+    // Two limits at once, in the order percent, hard, RMSE.
+    hard.thresholds.failPercent = 0.0f;
+    hard.thresholdsSet.failPercent = true;
+    EXPECT_EQ(checkDefault(hard).message,
+              "failpercent: " + percentText(1.0 / (3 * 48 * 27)) +
+                  "% of values over fail 0.004 > 0%; hardfail: max 0.392 > 0.2");
 
     // Every value off by 2 steps: RMSE 2/255 = 0.0078.
     update();
@@ -185,8 +226,11 @@ TEST_F(Check, HardFailAndRmseLimits) {
     SceneCheck overRmse = checkDefault(rmse);
     EXPECT_NEAR(overRmse.comparison.rmse, 2.0 / 255.0, 1e-5);
     EXPECT_EQ(overRmse.status, CheckStatus::Fail);
+    EXPECT_EQ(overRmse.message, "failrmse: RMSE 0.00784 > 0.007");
     rmse.thresholds.failRmse = 0.008f;
-    EXPECT_EQ(checkDefault(rmse).status, CheckStatus::Warn);
+    SceneCheck underRmse = checkDefault(rmse);
+    EXPECT_EQ(underRmse.status, CheckStatus::Warn);
+    EXPECT_EQ(underRmse.message, "warnpercent: 100% of values over warn 0.004 > 0%");
 }
 
 TEST_F(Check, ManifestPerSceneThresholdsOverrideTheCommandLine) {
@@ -291,6 +335,76 @@ TEST_F(Check, BadManifestAndFoldersAreErrorsNamingThem) {
     fs::copy_file(root_ / "scenes" / "default.json", root_ / "other" / "default.json");
     EXPECT_THROW(collectScenes({(root_ / "scenes").string(), (root_ / "other").string()}),
                  Error);
+}
+
+// exceededText on measures made by hand: each kind of limit, at both levels, with the
+// digits that tell a measure from its limit.
+TEST(ExceededText, NamesEachLimitWithItsMeasureAndBound) {
+    CompareThresholds t;
+    t.fail = 0.004f;
+    t.failPercent = 2.0f;
+    t.hardFail = 0.2f;
+    t.failRmse = 0.01f;
+    t.warn = 0.002f;
+    t.warnPercent = 1.0f;
+    t.hardWarn = 0.1f;
+    t.warnRmse = 0.005f;
+    CompareResult r;
+    r.rmse = 0.0123;
+    r.maxError = 0.31;
+    r.fractionOverFail = 0.031;
+    r.fractionOverWarn = 0.05;
+    EXPECT_EQ(
+        exceededText(r, t, CompareVerdict::Fail),
+        "failpercent: 3.1% of values over fail 0.004 > 2%; hardfail: max 0.31 > 0.2; "
+        "failrmse: RMSE 0.0123 > 0.01");
+    EXPECT_EQ(exceededText(r, t, CompareVerdict::Warn),
+              "warnpercent: 5% of values over warn 0.002 > 1%; hardwarn: max 0.31 > 0.1; "
+              "warnrmse: RMSE 0.0123 > 0.005");
+    EXPECT_EQ(exceededText(r, t, CompareVerdict::Pass), "");
+
+    // Within every limit: nothing to name. At a limit is within it.
+    CompareResult within;
+    within.rmse = double(t.failRmse);
+    within.maxError = double(t.hardFail);
+    within.fractionOverFail = 0.02;
+    EXPECT_EQ(exceededText(within, t, CompareVerdict::Fail), "");
+
+    // Just over: as many digits as tell them apart.
+    CompareResult close;
+    close.rmse = 0.0100001;
+    EXPECT_EQ(exceededText(close, t, CompareVerdict::Fail),
+              "failrmse: RMSE 0.0100001 > 0.01");
+    // A non-finite difference (compareImages counts it as the largest double).
+    CompareResult nonFinite;
+    nonFinite.maxError = std::numeric_limits<double>::max();
+    EXPECT_EQ(exceededText(nonFinite, t, CompareVerdict::Fail),
+              "hardfail: max non-finite > 0.2");
+}
+
+// The verdict and the limits named agree, on images compared for real.
+TEST(ExceededText, AgreesWithTheVerdict) {
+    Image reference(10, 10, Color(0.5f));
+    std::set<CompareVerdict> seen;
+    for (int changed = 0; changed <= 100; changed += 5) {
+        Image render = reference;
+        for (int i = 0; i < changed; ++i)
+            render.at(i % 10, i / 10).g += 0.01f * float(i % 7);
+        for (float hardFail : {0.03f, CompareThresholds::kNone}) {
+            CompareThresholds t;
+            t.hardFail = hardFail;
+            t.hardWarn = 0.02f;
+            CompareResult r = compareImages(render, reference, t);
+            bool fails = !exceededText(r, t, CompareVerdict::Fail).empty();
+            bool warns = !exceededText(r, t, CompareVerdict::Warn).empty();
+            EXPECT_EQ(r.verdict, fails   ? CompareVerdict::Fail
+                                 : warns ? CompareVerdict::Warn
+                                         : CompareVerdict::Pass)
+                << changed << " changed, hardfail " << hardFail;
+            seen.insert(r.verdict);
+        }
+    }
+    EXPECT_EQ(seen.size(), 3u);  // pass, warn and fail all met
 }
 
 }  // namespace

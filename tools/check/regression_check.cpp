@@ -6,12 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
@@ -235,6 +237,24 @@ std::string numbersText(const CompareResult& c) {
     return text;
 }
 
+std::string significant(double value, int digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    return text;
+}
+
+// `measured` and `limit` (measured > limit) with the fewest significant digits, 3 at
+// least, that tell them apart; a non-finite measure (compareImages counts one as the
+// largest double) as "non-finite".
+std::pair<std::string, std::string> distinctNumbers(double measured, double limit) {
+    if (!std::isfinite(measured) || measured == std::numeric_limits<double>::max())
+        return {"non-finite", significant(limit, 3)};
+    int digits = 3;
+    while (digits < 17 && significant(measured, digits) == significant(limit, digits))
+        ++digits;
+    return {significant(measured, digits), significant(limit, digits)};
+}
+
 // The reference of `name` in `dir`: the .exr or the .png there, "" if neither; both is
 // an error (which one would be meant?).
 std::string findReference(const std::string& dir, const std::string& name,
@@ -355,13 +375,34 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
                 check.status = CheckStatus::Fail;
                 break;
         }
-        if (check.status != CheckStatus::Pass)
-            check.message = numbersText(check.comparison);
+        check.message =
+            exceededText(check.comparison, check.thresholds, check.comparison.verdict);
     }
     return check;
 }
 
 }  // namespace
+
+std::string exceededText(const CompareResult& result, const CompareThresholds& thresholds,
+                         CompareVerdict level) {
+    std::string text;
+    for (const ExceededLimit& limit : exceededLimits(result, thresholds, level)) {
+        auto [measured, limitText] = distinctNumbers(limit.measured, limit.limit);
+        std::string part = std::string(limit.name) + ": ";
+        if (limit.name == "failpercent" || limit.name == "warnpercent") {
+            bool fail = limit.name == "failpercent";
+            double over = fail ? thresholds.fail : thresholds.warn;
+            part += measured + "% of values over " + (fail ? "fail " : "warn ") +
+                    significant(over, 6) + " > " + limitText + "%";
+        } else if (limit.name == "hardfail" || limit.name == "hardwarn") {
+            part += "max " + measured + " > " + limitText;
+        } else {
+            part += "RMSE " + measured + " > " + limitText;
+        }
+        text += (text.empty() ? "" : "; ") + part;
+    }
+    return text;
+}
 
 std::vector<std::string> collectScenes(const std::vector<std::string>& paths) {
     std::vector<std::string> scenes;

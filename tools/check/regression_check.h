@@ -38,7 +38,8 @@ struct SceneCheck {
     std::string scenePath;      // as given
     std::string referencePath;  // the reference found, or the one --update writes
     CheckStatus status = CheckStatus::Fail;
-    std::string message;           // why, for every status but pass and unchanged
+    // Why, for every status but pass and unchanged; for FAIL and warn, exceededText.
+    std::string message;
     CompareThresholds thresholds;  // as applied to this scene, after the manifest
     CompareResult comparison;      // when both images were there and the same size
     // Values as compared: as the reference's format stores them (8-bit sRGB codes / 255
@@ -62,6 +63,13 @@ struct CheckOptions {
     int jobs = 1;                                // scenes checked at once
     int threads = 0;  // in all, shared between the jobs; 0: every core
 };
+
+// Why a comparison failed (`level` Fail) or warned (Warn), each limit of that level it
+// went over named as its flag is: "failpercent: 3.1% of values over fail 0.004 > 2%",
+// "hardfail: max 0.31 > 0.2", "failrmse: RMSE 0.0123 > 0.01", joined by "; ". Each pair
+// is printed with enough digits to differ. Empty when no limit of `level` is exceeded.
+std::string exceededText(const CompareResult& result, const CompareThresholds& thresholds,
+                         CompareVerdict level);
 
 // The scene files named: a file as given, a folder's *.json sorted by name. Throws
 // Error for a path that does not exist or two scenes with the same stem.
