@@ -16,6 +16,7 @@
 #include "apps/illum/commands.h"
 #include "engine/core/isa.h"
 #include "engine/image/image_io.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
 namespace {
@@ -25,9 +26,10 @@ namespace {
 void printCheck(const SceneCheck& check, size_t nameWidth) {
     std::string status(name(check.status));
     std::printf("%-17s %-*s", status.c_str(), int(nameWidth), check.name.c_str());
-    bool compared = check.comparison.sameSize && !check.reference.pixels().empty() &&
-                    check.status != CheckStatus::Added;
-    if (compared && check.status != CheckStatus::Replaced) {
+    bool compared =
+        check.status == CheckStatus::Pass || check.status == CheckStatus::Warn ||
+        check.status == CheckStatus::Fail || check.status == CheckStatus::Unchanged;
+    if (compared) {
         const CompareResult& c = check.comparison;
         std::printf("  RMSE %.5f  PSNR %6.2f dB  max %.4f  over fail %.3f%%  (%.2f s)",
                     c.rmse, c.psnr, c.maxError, 100.0 * c.fractionOverFail,
@@ -48,7 +50,9 @@ CLI::App* addCheckCommand(CLI::App& app, CheckCommand& command) {
         "check",
         "Render scenes and compare each with its reference (<references>/<name>.exr or "
         ".png), with idiff's thresholds; exit 0 only if none fails. A folder means its "
-        "*.json. <references>/check.json may set thresholds and widths per scene.");
+        "*.json. <references>/check.json may set thresholds and widths per scene; "
+        "--width and "
+        "--scale win over its widths.");
     check->add_option("scenes", command.scenes, "Scene files or folders of them")
         ->required();
     check
@@ -108,6 +112,29 @@ CLI::App* addCheckCommand(CLI::App& app, CheckCommand& command) {
               "Warn if more than this percent of values exceed --warn (default 0)", true);
     threshold("--hardwarn", t.hardWarn, set.hardWarn,
               "Warn if any value differs by more (default: no limit)", false);
+    CheckOptions& options = command.options;
+    CLI::Option* width =
+        check
+            ->add_option_function<int>(
+                "--width", [&options](int w) { options.width = w; },
+                "Render every scene this many pixels across, the height keeping its "
+                "aspect (over check.json's widths)")
+            ->check(CLI::Range(1, kMaxImageSide));
+    check
+        ->add_option_function<double>(
+            "--scale", [&options](double s) { options.scale = s; },
+            "Render every scene at its own size times this, both sides rounded (over "
+            "check.json's widths)")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                char* end = nullptr;
+                double v = std::strtod(text.c_str(), &end);
+                if (end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0.0)
+                    return "";
+                return "expected a finite number > 0, got " + text;
+            },
+            "NUMBER>0"))
+        ->excludes(width);
     check->add_option("--jobs,-j", command.options.jobs, "Scenes checked at once")
         ->check(CLI::Range(1, 256));
     check

@@ -270,8 +270,28 @@ fi
 printf 'not an image' > "$checkdir/refs/default.png"
 "$illum" check "$checkdir/scenes" --references "$checkdir/refs" > "$checkdir/bad.log"
 check "size mismatch and corrupt reference exit 1" test $? -eq 1
-check "size mismatch has its line" grep -q "^size mismatch *cornell-box .*32x32, reference 20x20" "$checkdir/bad.log"
+check "size mismatch has its line" grep -q "^size mismatch *cornell-box *render is 32x32 (check.json's width 32), reference 20x20$" "$checkdir/bad.log"
 check "corrupt reference has its line" grep -q "^bad reference *default .*default.png" "$checkdir/bad.log"
+# --width and --scale over check.json's widths: default's 48 again (the reference is
+# good), cornell-box's 32 no longer; both sizes named, and where the render's came from.
+"$illum" render "$checkdir/scenes/default.json" --width 48 --height 27 -q -o "$checkdir/refs/default.png"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --width 48 > "$checkdir/width.log"
+check "--width: a size mismatch exits 1" test $? -eq 1
+check "--width over check.json's width" grep -q "^pass *default " "$checkdir/width.log"
+check "--width mismatch names both sizes" grep -q "^size mismatch *cornell-box *render is 48x48 (--width 48), reference 20x20$" "$checkdir/width.log"
+"$illum" check "$checkdir/scenes/default.json" --references "$checkdir/refs" --scale 0.05 > "$checkdir/scale.log"
+check "--scale 0.05 of 960x540 is check.json's 48x27" grep -q "^pass *default *RMSE 0.00000" "$checkdir/scale.log"
+"$illum" check "$checkdir/scenes/default.json" --references "$checkdir/refs" --scale 0.1 > "$checkdir/scale2.log"
+check "--scale mismatch names both sizes" grep -q "^size mismatch *default *render is 96x54 (--scale 0.1), reference 48x27$" "$checkdir/scale2.log"
+for refusal in "--width 0|--width: Value 0 not in range" "--width 16385|--width: Value 16385 not in range" \
+        "--scale 0|--scale: expected a finite number > 0, got 0" "--scale -1|--scale: expected a finite number > 0, got -1" \
+        "--scale nan|--scale: expected a finite number > 0, got nan" "--width 40 --scale 2|--width excludes --scale"; do
+    flags=${refusal%%|*} text=${refusal#*|}
+    # shellcheck disable=SC2086
+    "$illum" check "$checkdir/scenes" --references "$checkdir/refs" $flags > /dev/null 2> "$checkdir/refused.log"
+    check "check $flags refused" test $? -ne 0  # CLI11's own exit status (main.cpp)
+    check "check $flags explained" grep -qF -- "$text" "$checkdir/refused.log"
+done
 "$illum" check "$checkdir/nothing.json" --references "$checkdir/refs" 2> "$checkdir/nothing.log"
 check "check of a missing scene file exits 1" test $? -eq 1
 check "check names the missing scene file" grep -q "nothing.json: no such scene file" "$checkdir/nothing.log"

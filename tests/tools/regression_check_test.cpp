@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -312,6 +313,149 @@ TEST_F(Check, JobsDoNotChangeResults) {
         EXPECT_EQ(a[i].status, b[i].status);
         EXPECT_EQ(a[i].comparison.rmse, b[i].comparison.rmse);
     }
+}
+
+TEST(CheckImageSize, WidthKeepsTheAspectAndScaleBothSidesRoundedToTheNearest) {
+    // 540 * 100 / 960 = 56.25; 480 * 101 / 640 = 75.75; 3 * 2 / 4 = 1.5 rounds up.
+    EXPECT_EQ(checkImageSize({960, 540}, 100, {}).height, 56);
+    EXPECT_EQ(checkImageSize({640, 480}, 101, {}).height, 76);
+    EXPECT_EQ(checkImageSize({4, 3}, 2, {}).height, 2);
+    EXPECT_EQ(checkImageSize({4, 3}, 1, {}).height, 1);      // 0.75
+    EXPECT_EQ(checkImageSize({1000, 1}, 10, {}).height, 1);  // 0.01: at least 1
+    EXPECT_EQ(checkImageSize({960, 540}, 100, {}).width, 100);
+    // Every width the project's check.json gives divides exactly: floor and nearest
+    // agree, so its references keep their size.
+    EXPECT_EQ(checkImageSize({960, 540}, 240, {}).height, 135);
+    EXPECT_EQ(checkImageSize({640, 480}, 200, {}).height, 150);
+    // --scale: both sides, rounded the same way.
+    ImageSize scaled = checkImageSize({960, 540}, {}, 0.1);
+    EXPECT_EQ(scaled.width, 96);
+    EXPECT_EQ(scaled.height, 54);
+    scaled = checkImageSize({5, 3}, {}, 0.5);  // 2.5 and 1.5, both up
+    EXPECT_EQ(scaled.width, 3);
+    EXPECT_EQ(scaled.height, 2);
+    scaled = checkImageSize({960, 540}, {}, 1e-4);
+    EXPECT_EQ(scaled.width, 1);
+    EXPECT_EQ(scaled.height, 1);
+    scaled = checkImageSize({960, 540}, {}, 1e12);  // past every limit, without wrapping
+    EXPECT_GT(scaled.width, 16384);
+    EXPECT_GT(scaled.height, 16384);
+    ImageSize same = checkImageSize({960, 540}, {}, {});
+    EXPECT_EQ(same.width, 960);
+    EXPECT_EQ(same.height, 540);
+}
+
+TEST_F(Check, WidthAndScaleWinOverTheManifest) {
+    // --width 40: 540 * 40 / 960 = 22.5, so 40 x 23; glass-slab 640 x 480 gives 40 x 30.
+    CheckOptions narrow = options_;
+    narrow.width = 40;
+    narrow.update = true;
+    std::vector<SceneCheck> made = runCheck(scenes(), narrow);
+    ASSERT_EQ(made.size(), 2u);
+    for (const SceneCheck& check : made) {
+        EXPECT_EQ(check.status, CheckStatus::Added) << check.name;
+        EXPECT_EQ(check.sizeFrom, "--width 40");
+    }
+    Image stored = readImage((root_ / "refs" / "default.png").string());
+    EXPECT_EQ(stored.width(), 40);
+    EXPECT_EQ(stored.height(), 23);
+    narrow.update = false;
+    for (const SceneCheck& check : runCheck(scenes(), narrow))
+        EXPECT_EQ(check.status, CheckStatus::Pass) << check.name;
+
+    // Without it, the manifest's 48 and 40: default no longer matches, naming both sizes
+    // and where the render's came from; glass-slab's 40 still does.
+    std::vector<SceneCheck> manifest = runCheck(scenes(), options_);
+    EXPECT_EQ(manifest[0].status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(manifest[0].message,
+              "render is 48x27 (check.json's width 48), reference 40x23");
+    EXPECT_EQ(manifest[1].status, CheckStatus::Pass);
+
+    // --scale 0.05: default at 48 x 27, the manifest's size, so the same bytes as a
+    // reference the manifest made; glass-slab at 32 x 24.
+    update();
+    CheckOptions scaled = options_;
+    scaled.scale = 0.05;
+    std::vector<SceneCheck> checks = runCheck(scenes(), scaled);
+    EXPECT_EQ(checks[0].status, CheckStatus::Pass);
+    EXPECT_EQ(checks[0].comparison.maxError, 0.0);
+    EXPECT_EQ(checks[0].sizeFrom, "--scale 0.05");
+    EXPECT_EQ(checks[1].status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(checks[1].message, "render is 32x24 (--scale 0.05), reference 40x30");
+
+    // Without a manifest width, the scene's own size.
+    writeText(root_ / "refs" / "check.json", "{}");
+    CheckOptions tiny = options_;
+    tiny.scale = 0.01;  // 9.6 x 5.4: 10 x 5
+    tiny.update = true;
+    runCheck(scenes(), tiny);
+    EXPECT_EQ(readImage((root_ / "refs" / "default.png").string()).width(), 10);
+    EXPECT_EQ(readImage((root_ / "refs" / "default.png").string()).height(), 5);
+    SceneCheck own = checkDefault(options_);
+    EXPECT_EQ(own.status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(own.message, "render is 960x540 (the scene's camera), reference 10x5");
+}
+
+TEST_F(Check, SizesPastTheLimitsAndBadFlagsAreRefused) {
+    update();
+    CheckOptions huge = options_;
+    huge.scale = 100.0;  // 96000 x 54000
+    SceneCheck check = checkDefault(huge);
+    EXPECT_EQ(check.status, CheckStatus::BadScene);
+    EXPECT_NE(check.message.find("--scale 100 makes 96000x54000, over the limits"),
+              std::string::npos)
+        << check.message;
+    CheckOptions both = options_;
+    both.width = 40;
+    both.scale = 0.5;
+    EXPECT_THROW(runCheck(scenes(), both), Error);
+    for (int width : {0, -3, 16385}) {
+        CheckOptions bad = options_;
+        bad.width = width;
+        EXPECT_THROW(runCheck(scenes(), bad), Error) << width;
+    }
+    for (double scale : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+        CheckOptions bad = options_;
+        bad.scale = scale;
+        EXPECT_THROW(runCheck(scenes(), bad), Error) << scale;
+    }
+    writeManifest("", 16385);
+    try {
+        runCheck(scenes(), options_);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("scenes.default.width: expected an integer in "
+                                       "[1, 16384], got 16385"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
+// adjustScene sees each scene as parsed, once, before the size is set: doubling the
+// camera's height makes the manifest's 48 across 54 high, not 27.
+TEST_F(Check, AdjustSceneIsAppliedToEachSceneBeforeItsSize) {
+    std::atomic<int> calls{0};
+    CheckOptions adjusted = options_;
+    adjusted.jobs = 2;
+    adjusted.threads = 2;
+    adjusted.adjustScene = [&calls](Scene& scene) {
+        ++calls;
+        scene.camera.height *= 2;
+    };
+    adjusted.update = true;
+    std::vector<SceneCheck> checks = runCheck(scenes(), adjusted);
+    EXPECT_EQ(calls.load(), 2);
+    EXPECT_EQ(checks[0].render.width(), 48);
+    EXPECT_EQ(checks[0].render.height(), 54);
+    EXPECT_EQ(checks[1].render.height(), 60);  // 40 across a 640 x 960 camera
+
+    // A change of the picture itself fails against references made without it.
+    update();
+    CheckOptions dark = options_;
+    dark.adjustScene = [](Scene& scene) { scene.lights.clear(); };
+    for (const SceneCheck& check : runCheck(scenes(), dark))
+        EXPECT_EQ(check.status, CheckStatus::Fail) << check.name;
 }
 
 TEST_F(Check, BadManifestAndFoldersAreErrorsNamingThem) {

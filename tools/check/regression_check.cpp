@@ -19,6 +19,7 @@
 #include "engine/image/image_io.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
 
@@ -169,10 +170,11 @@ Manifest readManifest(const std::string& referenceDir) {
             if (entryJson.contains("width")) {
                 const Json& width = entryJson["width"];
                 if (!width.is_number_integer() || width.get<long long>() < 1 ||
-                    width.get<long long>() > 65536)
-                    throw SceneError(
-                        file, entryPath + ".width",
-                        "expected an integer in [1, 65536], got " + width.dump());
+                    width.get<long long>() > kMaxImageSide)
+                    throw SceneError(file, entryPath + ".width",
+                                     "expected an integer in [1, " +
+                                         std::to_string(kMaxImageSide) + "], got " +
+                                         width.dump());
                 entry.width = width.get<int>();
             }
             if (entryJson.contains("thresholds"))
@@ -225,8 +227,19 @@ bool identical(const Image& a, const Image& b) {
            std::equal(a.pixels().begin(), a.pixels().end(), b.pixels().begin());
 }
 
+std::string sizeText(ImageSize size) {
+    return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
 std::string sizeText(const Image& image) {
-    return std::to_string(image.width()) + "x" + std::to_string(image.height());
+    return sizeText(ImageSize{image.width(), image.height()});
+}
+
+// A side computed in real numbers: the nearest integer, halves up, at least 1. One past
+// every limit (and refused) stays so, capped where an int still holds it.
+int roundedSide(double side) {
+    constexpr int kLargest = 1000000000;
+    if (!(side < kLargest)) return kLargest;
+    return std::max(1, int(std::lround(side)));
 }
 
 std::string numbersText(const CompareResult& c) {
@@ -287,13 +300,30 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
     Image linear;
     try {
         Scene scene = parseSceneFile(scenePath);
-        if (auto it = manifest.scenes.find(check.name);
-            it != manifest.scenes.end() && it->second.width) {
-            int width = *it->second.width;
-            scene.camera.height = std::max(
-                1, int(int64_t(scene.camera.height) * width / scene.camera.width));
-            scene.camera.width = width;
+        if (options.adjustScene) options.adjustScene(scene);
+        // The command line's size over the manifest's width over the scene's own.
+        std::optional<int> width = options.width;
+        std::string sizeFrom = options.width ? "--width " + std::to_string(*width)
+                               : options.scale
+                                   ? "--scale " + significant(*options.scale, 6)
+                                   : "the scene's camera";
+        auto entry = manifest.scenes.find(check.name);
+        if (!options.width && !options.scale && entry != manifest.scenes.end() &&
+            entry->second.width) {
+            width = entry->second.width;
+            sizeFrom = "check.json's width " + std::to_string(*width);
         }
+        ImageSize size = checkImageSize({scene.camera.width, scene.camera.height}, width,
+                                        options.scale);
+        if (size.width > kMaxImageSide || size.height > kMaxImageSide ||
+            int64_t(size.width) * size.height > kMaxImagePixels)
+            throw Error(scenePath + ": " + sizeFrom + " makes " + sizeText(size) +
+                        ", over the limits (sides at most " +
+                        std::to_string(kMaxImageSide) + ", at most " +
+                        std::to_string(kMaxImagePixels) + " pixels)");
+        scene.camera.width = size.width;
+        scene.camera.height = size.height;
+        check.sizeFrom = sizeFrom;
         RenderOptions renderOptions;
         renderOptions.threads = threads;
         linear = renderRaycast(scene, renderOptions).image;
@@ -361,8 +391,8 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
         check.message = readProblem;
     } else if (!sameSize) {
         check.status = CheckStatus::SizeMismatch;
-        check.message = "render is " + sizeText(check.render) + ", reference " +
-                        sizeText(check.reference);
+        check.message = "render is " + sizeText(check.render) + " (" + check.sizeFrom +
+                        "), reference " + sizeText(check.reference);
     } else {
         switch (check.comparison.verdict) {
             case CompareVerdict::Pass:
@@ -382,6 +412,15 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
 }
 
 }  // namespace
+
+ImageSize checkImageSize(ImageSize camera, std::optional<int> width,
+                         std::optional<double> scale) {
+    if (width)
+        return {*width, roundedSide(double(camera.height) * *width / camera.width)};
+    if (scale)
+        return {roundedSide(camera.width * *scale), roundedSide(camera.height * *scale)};
+    return camera;
+}
 
 std::string exceededText(const CompareResult& result, const CompareThresholds& thresholds,
                          CompareVerdict level) {
@@ -448,6 +487,15 @@ std::vector<SceneCheck> runCheck(const std::vector<std::string>& scenePaths,
         throw Error(options.referenceDir +
                     ": no such reference folder (make one with --update)");
     }
+    if (options.width && options.scale)
+        throw Error("--width and --scale: give one, not both");
+    if (options.width && (*options.width < 1 || *options.width > kMaxImageSide))
+        throw Error("--width: expected an integer in [1, " +
+                    std::to_string(kMaxImageSide) + "], got " +
+                    std::to_string(*options.width));
+    if (options.scale && !(std::isfinite(*options.scale) && *options.scale > 0.0))
+        throw Error("--scale: expected a finite number > 0, got " +
+                    significant(*options.scale, 6));
     Manifest manifest = readManifest(options.referenceDir);
 
     int cores = int(std::max(1u, std::thread::hardware_concurrency()));

@@ -5,12 +5,15 @@
 // `<dir>/check.json`, sets thresholds and render widths for all scenes or per scene.
 // The project's own regression tests go through runCheck (tests/reference/).
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/image/compare.h"
 #include "engine/image/image.h"
+#include "engine/scene/scene.h"
 
 namespace illum {
 
@@ -41,7 +44,10 @@ struct SceneCheck {
     // Why, for every status but pass and unchanged; for FAIL and warn, exceededText.
     std::string message;
     CompareThresholds thresholds;  // as applied to this scene, after the manifest
-    CompareResult comparison;      // when both images were there and the same size
+    // What set the render's size: "--width 96", "--scale 0.25", "check.json's width 240"
+    // or "the scene's camera".
+    std::string sizeFrom;
+    CompareResult comparison;  // when both images were there and the same size
     // Values as compared: as the reference's format stores them (8-bit sRGB codes / 255
     // for PNG, linear float for EXR). Empty when absent.
     Image render, reference;
@@ -58,11 +64,29 @@ struct CheckOptions {
         bool fail = false, failPercent = false, hardFail = false, failRmse = false,
              warn = false, warnPercent = false, hardWarn = false;
     } thresholdsSet;
+    // The render size, over check.json's per-scene width: `width` pixels across, or the
+    // scene's own size times `scale`; at most one of them (checkImageSize).
+    std::optional<int> width;
+    std::optional<double> scale;
+    // Applied to each scene as parsed, before the size above is set and it renders: the
+    // command line's render overrides.
+    std::function<void(Scene&)> adjustScene;
     bool update = false;
     std::string newReferenceExtension = ".png";  // for --update where there is none
     int jobs = 1;                                // scenes checked at once
     int threads = 0;  // in all, shared between the jobs; 0: every core
 };
+
+struct ImageSize {
+    int width = 0, height = 0;
+};
+
+// The size a check renders a `camera`-sized image at: `width` across with the height
+// keeping the camera's aspect, or each side times `scale`, or (neither given) the
+// camera's. A computed side is rounded to the nearest integer, halves up, and is at
+// least 1. check.json's width, --width and --scale all go through here.
+ImageSize checkImageSize(ImageSize camera, std::optional<int> width,
+                         std::optional<double> scale);
 
 // Why a comparison failed (`level` Fail) or warned (Warn), each limit of that level it
 // went over named as its flag is: "failpercent: 3.1% of values over fail 0.004 > 2%",
