@@ -306,7 +306,13 @@ TEST(HtmlReport, NamesAreEscapedAndFilesSafe) {
     EXPECT_NE(html.find("a &amp; &lt;b&gt; &quot;c&quot;/..\xEF\xBF\xBD"),
               std::string::npos);
     EXPECT_EQ(html.find("<b>"), std::string::npos);
-    EXPECT_EQ(html.find("<script>"), std::string::npos);
+    EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+    EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+    // The report's own script, once, and nothing it loads.
+    EXPECT_EQ(std::regex_search(html, std::regex("<script[^>]*src")), false);
+    size_t first = html.find("<script>");
+    EXPECT_NE(first, std::string::npos);
+    EXPECT_EQ(html.find("<script>", first + 1), std::string::npos);
     EXPECT_EQ(html.find('\x01'), std::string::npos);
     for (const std::string& source : imageSources(html)) {
         EXPECT_TRUE(std::regex_match(source, std::regex("[A-Za-z0-9._-]+"))) << source;
@@ -441,30 +447,11 @@ void expectAbout(const ColourArea& area, long expected, const std::string& what)
     EXPECT_LE(area.count, expected * 105 / 100 + 150) << what;
 }
 
-// The report as a browser draws it: headless Chromium's screenshot, its pixels counted.
-TEST(HtmlReport, BrowserShowsTheImagesAndHeatMapFailuresFirst) {
-    std::string chromium = onPath("chromium");
-    if (chromium.empty()) {
-        GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it): the "
-                        "HTML report is not opened in a browser";
-    }
-    const Codes passColour = {60, 180, 170}, referenceColour = {40, 90, 200},
-                renderColour = {120, 150, 140}, squareColour = {230, 30, 140};
-    Image passing(100, 60, fromCodes(passColour));
-    Image reference(120, 80, fromCodes(referenceColour));
-    Image render(120, 80, fromCodes(renderColour));
-    for (int y = 25; y < 55; ++y)
-        for (int x = 40; x < 70; ++x) render.at(x, y) = fromCodes(squareColour);
-    CompareThresholds thresholds;
-    thresholds.fail = 0.3f;  // the scale's top: the square's 190/255
-    SceneCheck failing = compared("failing & <odd>", reference, render, thresholds);
-    ASSERT_EQ(failing.status, CheckStatus::Fail);
-    // Given after the passing scene, drawn before it.
-    std::string dir = freshDir("check-report-browser");
-    writeHtmlReport(dir, {compared("passing", passing, passing), failing}, reportInfo());
-
+// Headless Chromium on `page`: `mode` is "--screenshot=FILE" or "--dump-dom" (the DOM
+// after the page's scripts ran, into `out`). The exit status; the log in `log`.
+int runChromium(const std::string& chromium, const std::string& page,
+                const std::string& mode, const std::string& out, const std::string& log) {
     std::string profile = freshDir("check-report-browser-profile");
-    std::string screenshot = dir + "/screenshot.png", log = dir + "/chromium.log";
     std::string command =
         "timeout --kill-after=10 120 " + shellQuoted(chromium) +
         " --headless --no-sandbox --disable-gpu --force-color-profile=srgb"
@@ -474,18 +461,46 @@ TEST(HtmlReport, BrowserShowsTheImagesAndHeatMapFailuresFirst) {
         " --no-first-run --no-default-browser-check --disable-extensions"
         " --disable-background-networking --disable-component-update --disable-sync"
         " --disable-default-apps --disable-breakpad --disable-dev-shm-usage"
-        " --no-proxy-server --mute-audio --screenshot=" +
-        shellQuoted(screenshot) + " " +
-        shellQuoted("file://" + fs::absolute(dir).string() + "/index.html") + " > " +
-        shellQuoted(log) + " 2>&1";
+        " --no-proxy-server --mute-audio " +
+        mode + " " + shellQuoted("file://" + fs::absolute(page).string()) + " > " +
+        shellQuoted(out) + " 2> " + shellQuoted(log);
     auto start = std::chrono::steady_clock::now();
     int status = std::system(command.c_str());
     double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fs::remove_all(profile);
     std::printf("chromium took %.2f s\n", seconds);
-    RecordProperty("chromium_seconds", std::to_string(seconds));
-    ASSERT_EQ(status, 0) << command << "\n" << readText(log);
+    return status;
+}
+
+// The report as a browser draws it: headless Chromium's screenshot, its pixels counted.
+// A failing scene of 1920 x 1080 images still shows reference, render and heat map side
+// by side, each scaled to a third of the page, the heat map in the right third.
+TEST(HtmlReport, BrowserShowsTheThreeImagesSideBySideFailuresFirst) {
+    std::string chromium = onPath("chromium");
+    if (chromium.empty()) {
+        GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it): the "
+                        "HTML report is not opened in a browser";
+    }
+    const Codes passColour = {60, 180, 170}, referenceColour = {40, 90, 200},
+                renderColour = {120, 150, 140}, squareColour = {230, 30, 140};
+    Image passing(100, 60, fromCodes(passColour));
+    Image reference(1920, 1080, fromCodes(referenceColour));
+    Image render(1920, 1080, fromCodes(renderColour));
+    for (int y = 300; y < 780; ++y)
+        for (int x = 640; x < 1280; ++x) render.at(x, y) = fromCodes(squareColour);
+    CompareThresholds thresholds;
+    thresholds.fail = 0.3f;  // the scale's top: the square's 190/255
+    SceneCheck failing = compared("failing & <odd>", reference, render, thresholds);
+    ASSERT_EQ(failing.status, CheckStatus::Fail);
+    // Given after the passing scene, drawn before it.
+    std::string dir = freshDir("check-report-browser");
+    writeHtmlReport(dir, {compared("passing", passing, passing), failing}, reportInfo());
+
+    std::string screenshot = dir + "/screenshot.png", log = dir + "/chromium.log";
+    int status = runChromium(chromium, dir + "/index.html", "--screenshot=" + screenshot,
+                             "/dev/null", log);
+    ASSERT_EQ(status, 0) << readText(log);
     Image shot = readImage(screenshot);
     ASSERT_EQ(shot.width(), 1280);
     ASSERT_EQ(shot.height(), 1600);
@@ -494,20 +509,112 @@ TEST(HtmlReport, BrowserShowsTheImagesAndHeatMapFailuresFirst) {
     // the brightest; the passing scene's all black.
     double top = heatMapScaleTop(0.3, 190.0 / 255.0);
     Codes flatHeat = toCodes(heatMapColor((80.0 / 255.0) / top));
-    ColourArea referenceArea = findColour(shot, referenceColour);
-    expectAbout(referenceArea, 120 * 80, "reference");
-    EXPECT_EQ(referenceArea.right - referenceArea.left + 1, 120);  // native size
-    EXPECT_EQ(referenceArea.bottom - referenceArea.top + 1, 80);
-    expectAbout(findColour(shot, renderColour), 120 * 80 - 30 * 30, "render");
+    ColourArea ref = findColour(shot, referenceColour);
+    ColourArea ren = findColour(shot, renderColour);
+    ColourArea heat = findColour(shot, flatHeat);
     ColourArea square = findColour(shot, squareColour);
-    expectAbout(square, 30 * 30, "square");
-    EXPECT_EQ(square.right - square.left + 1, 30);
-    expectAbout(findColour(shot, flatHeat), 120 * 80 - 30 * 30, "heat map");
-    expectAbout(findColour(shot, {255, 255, 255}), 30 * 30, "heat map's square");
-    expectAbout(findColour(shot, {0, 0, 0}), 100 * 60, "passing heat map");
+    ColourArea white = findColour(shot, {255, 255, 255});
+    int panel = ref.right - ref.left + 1;
+    // Three panels of one width across the page, scaled down from 1920, in order.
+    EXPECT_GT(panel, 1280 / 4);
+    EXPECT_LT(panel, 1280 / 3);
+    for (const ColourArea* area : {&ren, &heat}) {
+        EXPECT_NEAR(area->right - area->left + 1, panel, 2);
+        EXPECT_NEAR(area->top, ref.top, 1);
+    }
+    EXPECT_LT(ref.right, ren.left);
+    EXPECT_LT(ren.right, heat.left);
+    EXPECT_LT(heat.right, 1280);
+    EXPECT_GT((heat.left + heat.right) / 2, 2 * 1280 / 3);  // the right third
+    EXPECT_LT((ref.left + ref.right) / 2, 1280 / 3);
+    // Each keeps its aspect: 1080 / 1920 of its width high.
+    EXPECT_NEAR(ref.bottom - ref.top + 1, panel * 1080.0 / 1920.0, 2);
+    // Colours and areas as drawn: the square a third of the width, a quarter of the area
+    // of its panel less the square's ninth... counted against the scaled panel.
+    double scale = panel / 1920.0;
+    long panelArea = long(std::lround(1920 * scale) * std::lround(1080 * scale));
+    long squareArea = long(std::lround(640 * scale) * std::lround(480 * scale));
+    expectAbout(ref, panelArea, "reference");
+    expectAbout(ren, panelArea - squareArea, "render");
+    expectAbout(square, squareArea, "square");
+    expectAbout(heat, panelArea - squareArea, "heat map");
+    expectAbout(white, squareArea, "heat map's square");
+    EXPECT_GT(white.left, heat.left);
+    EXPECT_LT(white.right, heat.right);
+    EXPECT_GT(square.left, ren.left);
+    EXPECT_LT(square.right, ren.right);
+    // The passing scene below: 100 x 60 scaled up to the same panel width.
     ColourArea passArea = findColour(shot, passColour);
-    expectAbout(passArea, 2 * 100 * 60, "passing scene");
-    EXPECT_LT(referenceArea.bottom, passArea.top) << "the failing scene is drawn first";
+    EXPECT_LT(ref.bottom, passArea.top) << "the failing scene is drawn first";
+    EXPECT_NEAR(passArea.right - passArea.left + 1, 2 * panel + 12, 3);  // two panels
+}
+
+// A click on the reference shows the render in its place, caption too; a second click
+// the reference again; the heat map does not flip. A copy of the report whose last
+// script clicks, read back as Chromium's DOM after it ran.
+TEST(HtmlReport, ClickFlipsBetweenReferenceAndRenderInPlace) {
+    std::string chromium = onPath("chromium");
+    if (chromium.empty()) {
+        GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it): the "
+                        "HTML report is not opened in a browser";
+    }
+    std::string dir = freshDir("check-report-flip");
+    Image grey(8, 6, Color(0.5f)), dark(8, 6, Color(0.25f));
+    writeHtmlReport(dir,
+                    {compared("flip", grey, dark),
+                     uncompared("resized", CheckStatus::SizeMismatch, Image(6, 4),
+                                Image(3, 2), "render 6 x 4, reference 3 x 2")},
+                    reportInfo());
+    std::string html = readText(dir + "/index.html");
+    // Only the same-sized pair flips.
+    std::regex flips("class=\"flips\"");
+    EXPECT_EQ(std::distance(std::sregex_iterator(html.begin(), html.end(), flips),
+                            std::sregex_iterator()),
+              2);
+    auto page = [&](const std::string& name, const std::string& clicks) {
+        std::string copy = html;
+        size_t end = copy.rfind("</body>");
+        copy.insert(end, "<script>var shown = document.querySelectorAll('img.flips');" +
+                             clicks + "</script>\n");
+        std::ofstream(dir + "/" + name) << copy;
+        std::string dom = dir + "/" + name + ".dom", log = dir + "/" + name + ".log";
+        EXPECT_EQ(runChromium(chromium, dir + "/" + name, "--dump-dom", dom, log), 0)
+            << readText(log);
+        return readText(dom);
+    };
+    std::string once = page("once.html", "shown[0].click();");
+    std::string twice = page("twice.html", "shown[0].click(); shown[0].click();");
+    std::string renderClicked = page("render.html", "shown[1].click();");
+    // The figure of the first flipping image: its src and caption.
+    auto firstFlip = [](const std::string& dom) {
+        std::smatch m;
+        std::regex figure(
+            "<figure( class=\"[^\"]*\")?><img src=\"([^\"]*)\"[^>]*class=\"flips\"[^>]*>"
+            "<figcaption>([^<]*)</figcaption>");
+        EXPECT_TRUE(std::regex_search(dom, m, figure)) << dom;
+        return std::array<std::string, 3>{m[1], m[2], m[3]};
+    };
+    auto before = firstFlip(html);
+    EXPECT_EQ(before[1], "001-flip-reference.png");
+    EXPECT_EQ(before[2], "reference, 8 x 6 (click: render)");
+    auto after = firstFlip(once);
+    EXPECT_EQ(after[0], " class=\"flipped\"");
+    EXPECT_EQ(after[1], "001-flip-render.png");
+    EXPECT_EQ(after[2],
+              "render, 8 x 6, shown in place of the reference (click: reference)");
+    auto back = firstFlip(twice);
+    EXPECT_EQ(back[0].find("flipped"), std::string::npos);
+    EXPECT_EQ(back[1], "001-flip-reference.png");
+    EXPECT_EQ(back[2], before[2]);
+    // The render flips to the reference; the reference stays.
+    EXPECT_NE(renderClicked.find("<img src=\"001-flip-reference.png\" width=\"8\" "
+                                 "height=\"6\" alt=\"render\""),
+              std::string::npos)
+        << renderClicked;
+    EXPECT_EQ(firstFlip(renderClicked)[1], "001-flip-reference.png");
+    // The heat map is where it was, in every one.
+    for (const std::string* dom : {&once, &twice, &renderClicked})
+        EXPECT_NE(dom->find("<img src=\"001-flip-difference.png\""), std::string::npos);
 }
 
 }  // namespace

@@ -199,15 +199,20 @@ h2 { font-size: 17px; margin: 0 0 8px; overflow-wrap: anywhere; }
 .counts .badge { margin-bottom: 4px; }
 .message { white-space: pre-wrap; overflow-wrap: anywhere; background: #f3e9e7;
            border: 1px solid #d9b8b2; padding: 6px 10px; margin: 0 0 10px; }
-.images { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
-figure { margin: 0; max-width: 100%; }
-figcaption { font-size: 12px; color: #4a4740; margin-top: 4px; }
-figure img { display: block; max-width: min(100%, 1280px); height: auto;
+.images { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 12px;
+          align-items: start; }
+figure { margin: 0; min-width: 0; }
+figcaption { font-size: 12px; color: #4a4740; margin-top: 4px; overflow-wrap: anywhere; }
+figure img { display: block; width: 100%; height: auto;
              image-rendering: crisp-edges; image-rendering: pixelated; }
-.absent { display: flex; align-items: center; justify-content: center; width: 160px;
-          height: 90px; border: 1px dashed #8c877d; color: #4a4740; font-size: 12px; }
-.legend { width: 256px; margin-top: 8px; font-size: 11px; color: #4a4740; }
-.legend img { display: block; width: 256px; height: 14px; image-rendering: pixelated; }
+figure img.flips { cursor: pointer; }
+figure.flipped figcaption { font-weight: bold; }
+.absent { display: flex; align-items: center; justify-content: center; width: 100%;
+          aspect-ratio: 16 / 9; border: 1px dashed #8c877d; color: #4a4740;
+          font-size: 12px; box-sizing: border-box; }
+.legend { width: 100%; max-width: 256px; margin-top: 8px; font-size: 11px;
+          color: #4a4740; }
+.legend img { display: block; width: 100%; height: 14px; image-rendering: pixelated; }
 .ticks { position: relative; height: 36px; }
 .tick { position: absolute; top: 0; width: 1px; background: #1a1a1a; }
 .tick.row0 { height: 5px; } .tick.row1 { height: 19px; }
@@ -222,6 +227,25 @@ ol.contents { margin: 8px 0 0; padding-left: 24px; columns: 3 240px; }
 a { color: #24487a; }
 )";
 
+// A click on a reference or a render (img.flips) swaps it with the other of the two, in
+// place, and its caption with it; a second click swaps back. Inline: the page stays one
+// file of its own, without network.
+const char* kFlipScript = R"(
+function flipImage(img) {
+  var caption = img.parentNode.querySelector('figcaption');
+  var src = img.getAttribute('src');
+  img.setAttribute('src', img.dataset.other);
+  img.dataset.other = src;
+  var text = caption.textContent;
+  caption.textContent = img.dataset.otherCaption;
+  img.dataset.otherCaption = text;
+  img.parentNode.classList.toggle('flipped');
+}
+document.querySelectorAll('img.flips').forEach(function (img) {
+  img.addEventListener('click', function () { flipImage(img); });
+});
+)";
+
 std::string row(const std::string& label, const std::string& value) {
     return "<tr><th>" + escaped(label) + "</th><td>" + escaped(value) + "</td></tr>\n";
 }
@@ -233,14 +257,14 @@ std::string figure(const std::string& content, const std::string& caption,
 }
 
 // A tick under the legend strip at `value` on a scale to `top`, its label centred
-// under it (kept inside the strip at the ends) on row 0 or 1.
+// under it (kept inside the strip at the ends) on row 0 or 1; placed in percent of the
+// strip, which takes the width it is given.
 std::string tick(double value, double top, const std::string& label, int labelRow) {
-    double at = std::clamp(value / top, 0.0, 1.0) * kLegendWidth;
-    std::string left = printed("%.1f", std::min(at, kLegendWidth - 1.0)) + "px";
-    std::string place = at < 30 ? "left:0"
-                        : at > kLegendWidth - 30
-                            ? "right:0"
-                            : "left:" + left + ";transform:translateX(-50%)";
+    double at = std::clamp(value / top, 0.0, 1.0) * 100.0;
+    std::string left = printed("%.2f", std::min(at, 99.6)) + "%";
+    std::string place = at < 12   ? "left:0"
+                        : at > 88 ? "right:0"
+                                  : "left:" + left + ";transform:translateX(-50%)";
     return "<span class=\"tick row" + std::to_string(labelRow) +
            "\" style=\"left:" + left + "\"></span><span class=\"label row" +
            std::to_string(labelRow) + "\" style=\"" + place + "\">" + escaped(label) +
@@ -265,22 +289,37 @@ struct PageWriter {
     std::string html;
     std::set<std::string> written;  // the images' file names
 
-    // Writes `values` as dir/file; returns an <img> for it.
+    // Writes `values` as dir/file; returns an <img> for it, with `extra` attributes.
     std::string image(const std::string& file, const Image& values, bool linear,
-                      const std::string& alt) {
+                      const std::string& alt, const std::string& extra = "") {
         writeImage(dir + "/" + file, forPng(values, linear), WriteOptions{});
         written.insert(file);
         return "<img src=\"" + escaped(file, true) + "\" width=\"" +
                std::to_string(values.width()) + "\" height=\"" +
-               std::to_string(values.height()) + "\" alt=\"" + escaped(alt, true) + "\">";
+               std::to_string(values.height()) + "\" alt=\"" + escaped(alt, true) + "\"" +
+               extra + ">";
     }
 
+    // The reference or the render (`what`), as dir/<stem>-<what>.png. With `other` (the
+    // other one's what), a click shows the other in its place (kFlipScript).
     std::string shown(const std::string& stem, const std::string& what,
-                      const Image& values, bool linear) {
+                      const Image& values, bool linear, const std::string& other = "") {
         if (isEmpty(values))
             return figure("<div class=\"absent\">no " + what + "</div>", what);
-        return figure(image(stem + "-" + what + ".png", values, linear, what),
-                      what + ", " + size(values));
+        std::string caption = what + ", " + size(values);
+        std::string flip;
+        if (!other.empty()) {
+            caption += " (click: " + other + ")";
+            flip = " class=\"flips\" data-other=\"" +
+                   escaped(stem + "-" + other + ".png", true) +
+                   "\" data-other-caption=\"" +
+                   escaped(other + ", " + size(values) + ", shown in place of the " +
+                               what + " (click: " + what + ")",
+                           true) +
+                   "\" title=\"click: " + other + "\"";
+        }
+        return figure(image(stem + "-" + what + ".png", values, linear, what, flip),
+                      caption);
     }
 
     void scene(size_t position, const SceneCheck& check) {
@@ -293,10 +332,14 @@ struct PageWriter {
         if (!check.message.empty())
             html += "<p class=\"message\">" + escaped(check.message) + "</p>\n";
         html += "<div class=\"images\">\n";
-        html += shown(stem, "reference", check.reference, check.linear);
-        html += shown(stem, "render", check.render, check.linear);
-        if (!isEmpty(check.render) && check.render.width() == check.reference.width() &&
-            check.render.height() == check.reference.height()) {
+        bool sameSize = !isEmpty(check.render) &&
+                        check.render.width() == check.reference.width() &&
+                        check.render.height() == check.reference.height();
+        html += shown(stem, "reference", check.reference, check.linear,
+                      sameSize ? "render" : "");
+        html += shown(stem, "render", check.render, check.linear,
+                      sameSize ? "reference" : "");
+        if (sameSize) {
             HeatMap map = heatMap(check.render, check.reference, check.thresholds.fail);
             if (!written.count(kLegendFile)) {
                 writeImage(dir + "/" + kLegendFile, forPng(legendStrip(), false),
@@ -353,8 +396,10 @@ struct PageWriter {
             "white, its stops placed at their lightness (CIE L*) so that brightness "
             "rises evenly with the difference. Each scene's scale runs from 0 to the "
             "larger of twice its fail threshold and its largest difference, so that its "
-            "worst pixel is the brightest; the fail threshold is marked under it. Images "
-            "are shown at their size in pixels.</p>\n";
+            "worst pixel is the brightest; the fail threshold is marked under it. The "
+            "three "
+            "images of a scene share the page's width, each scaled to a third of it; a "
+            "click on the reference or the render shows the other in its place.</p>\n";
         html += "<ol class=\"contents\">\n";
         for (size_t i = 0; i < ordered.size(); ++i) {
             html += "<li><a href=\"#scene-" + std::to_string(i + 1) + "\">" +
@@ -409,7 +454,7 @@ void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& chec
         "</style>\n</head>\n<body>\n";
     page.summary(ordered, info);
     for (size_t i = 0; i < ordered.size(); ++i) page.scene(i + 1, *ordered[i]);
-    page.html += "</body>\n</html>\n";
+    page.html += "<script>" + std::string(kFlipScript) + "</script>\n</body>\n</html>\n";
     report::writeTextAtomically(dir + "/index.html", page.html);
     removeStaleImages(dir, page.written);
 }
