@@ -2,8 +2,9 @@
 // `illum check`: renders scenes and compares each with a stored reference image, with
 // idiff's thresholds (engine/image/compare.h). References are `<dir>/<name>.exr` or
 // `<dir>/<name>.png`, <name> the scene file's stem; an optional manifest,
-// `<dir>/check.json`, sets thresholds and render widths for all scenes or per scene.
-// The project's own regression tests go through runCheck (tests/reference/).
+// `<dir>/check.json`, sets thresholds and render widths for all scenes or per scene;
+// CheckOptions' width or scale win over those widths. The project's own regression tests
+// go through runCheck (tests/reference/).
 
 #include <functional>
 #include <optional>
@@ -69,7 +70,7 @@ struct CheckOptions {
     std::optional<int> width;
     std::optional<double> scale;
     // Applied to each scene as parsed, before the size above is set and it renders: the
-    // command line's render overrides.
+    // command line's render overrides. Called from `jobs` threads at once.
     std::function<void(Scene&)> adjustScene;
     bool update = false;
     std::string newReferenceExtension = ".png";  // for --update where there is none
@@ -101,7 +102,8 @@ std::vector<std::string> collectScenes(const std::vector<std::string>& paths);
 
 // Checks (or with `update`, updates) every scene; one scene's failure never stops the
 // others. Results are in the order of `scenePaths`. Throws Error only for a bad
-// manifest or reference folder.
+// manifest, reference folder, width or scale (both given, or out of range). A scene
+// whose size would pass the image limits (engine/scene/settings.h) is a bad scene.
 std::vector<SceneCheck> runCheck(const std::vector<std::string>& scenePaths,
                                  const CheckOptions& options);
 
