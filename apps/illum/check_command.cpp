@@ -1,5 +1,6 @@
 // `illum check`: regression renders of scene files against a folder of references
-// (tools/regression_check.h), with idiff's thresholds, an HTML report and JUnit XML.
+// (tools/check/regression_check.h), with idiff's thresholds, an HTML report and JUnit
+// XML.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -15,25 +16,30 @@
 #include "apps/illum/commands.h"
 #include "engine/core/isa.h"
 #include "engine/image/image_io.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
 namespace {
 
-// One line per scene: status, name, then the numbers or the reason.
+// One line per scene: status, name, then the numbers and the limits exceeded, or the
+// reason.
 void printCheck(const SceneCheck& check, size_t nameWidth) {
     std::string status(name(check.status));
     std::printf("%-17s %-*s", status.c_str(), int(nameWidth), check.name.c_str());
-    bool compared = check.comparison.sameSize && !check.reference.pixels().empty() &&
-                    check.status != CheckStatus::Added;
-    if (compared && check.status != CheckStatus::Replaced) {
+    bool compared =
+        check.status == CheckStatus::Pass || check.status == CheckStatus::Warn ||
+        check.status == CheckStatus::Fail || check.status == CheckStatus::Unchanged;
+    if (compared) {
         const CompareResult& c = check.comparison;
         std::printf("  RMSE %.5f  PSNR %6.2f dB  max %.4f  over fail %.3f%%  (%.2f s)",
                     c.rmse, c.psnr, c.maxError, 100.0 * c.fractionOverFail,
                     check.renderSeconds);
     }
-    if (!check.message.empty() &&
-        (check.status != CheckStatus::Fail && check.status != CheckStatus::Warn))
-        std::printf("  %s", check.message.c_str());
+    // FAIL and warn name the limits they went over after the numbers; the rest say why.
+    bool overLimits =
+        check.status == CheckStatus::Fail || check.status == CheckStatus::Warn;
+    if (!check.message.empty())
+        std::printf(overLimits ? "  (%s)" : "  %s", check.message.c_str());
     std::printf("\n");
 }
 
@@ -44,7 +50,9 @@ CLI::App* addCheckCommand(CLI::App& app, CheckCommand& command) {
         "check",
         "Render scenes and compare each with its reference (<references>/<name>.exr or "
         ".png), with idiff's thresholds; exit 0 only if none fails. A folder means its "
-        "*.json. <references>/check.json may set thresholds and widths per scene.");
+        "*.json. <references>/check.json may set thresholds and widths per scene; "
+        "--width and "
+        "--scale win over its widths.");
     check->add_option("scenes", command.scenes, "Scene files or folders of them")
         ->required();
     check
@@ -104,12 +112,37 @@ CLI::App* addCheckCommand(CLI::App& app, CheckCommand& command) {
               "Warn if more than this percent of values exceed --warn (default 0)", true);
     threshold("--hardwarn", t.hardWarn, set.hardWarn,
               "Warn if any value differs by more (default: no limit)", false);
+    CheckOptions& options = command.options;
+    CLI::Option* width =
+        check
+            ->add_option_function<int>(
+                "--width", [&options](int w) { options.width = w; },
+                "Render every scene this many pixels across, the height keeping its "
+                "aspect (over check.json's widths)")
+            ->check(settingValidator(*findSetting("width")));
+    check
+        ->add_option_function<double>(
+            "--scale", [&options](double s) { options.scale = s; },
+            "Render every scene at its own size times this, both sides rounded (over "
+            "check.json's widths)")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                char* end = nullptr;
+                double v = std::strtod(text.c_str(), &end);
+                if (end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0.0)
+                    return "";
+                return "expected a finite number > 0, got " + text;
+            },
+            "NUMBER>0"))
+        ->excludes(width);
     check->add_option("--jobs,-j", command.options.jobs, "Scenes checked at once")
         ->check(CLI::Range(1, 256));
     check
         ->add_option("--threads", command.options.threads,
                      "Threads in all, shared by the jobs (0: every core)")
         ->check(CLI::Range(0, 4096));
+    // The render overrides; check sizes its renders with its own --width and --scale.
+    addSettingOptions(check, command.overrides, {"width", "height"});
     return check;
 }
 
@@ -122,6 +155,12 @@ int runCheckCommand(CheckCommand command) {
             std::filesystem::path(command.junitPath).parent_path().string();
         checkOutputFolder(folder.empty() ? "." : folder);
     }
+    if (!command.overrides.empty()) {
+        command.options.adjustScene = [&overrides = command.overrides](Scene& scene) {
+            overrides.applyTo(scene);
+        };
+    }
+    command.options.render = renderScene;
     std::vector<std::string> scenes = collectScenes(command.scenes);
     std::vector<SceneCheck> checks = runCheck(scenes, command.options);
     double seconds =

@@ -11,7 +11,7 @@
 #include "apps/illum/scene_command.h"
 #include "apps/illum/sweep_command.h"  // addSweepCommand, runSweep
 #include "engine/cluster/distributed_render.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 namespace illum {
 
@@ -53,6 +53,7 @@ int runCompareTransparency(const SceneCommand& command);
 struct CheckCommand {
     std::vector<std::string> scenes;
     CheckOptions options;
+    SettingOverrides overrides;  // the settings table's flags but --width and --height
     std::string referenceFormat = "png";
     std::string reportDir, junitPath;
 };

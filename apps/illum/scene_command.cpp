@@ -158,8 +158,20 @@ std::string typeName(const SettingDefinition& setting) {
 
 }  // namespace
 
-void addSettingOptions(CLI::App* command, SettingOverrides& overrides) {
+CLI::Validator settingValidator(const SettingDefinition& setting) {
+    return CLI::Validator(
+        [&setting](std::string& text) {
+            std::string problem;
+            return parseSettingText(setting, text, problem) ? std::string() : problem;
+        },
+        "", "");
+}
+
+void addSettingOptions(CLI::App* command, SettingOverrides& overrides,
+                       std::initializer_list<std::string_view> except) {
     for (const SettingDefinition& setting : settingsTable()) {
+        if (std::find(except.begin(), except.end(), setting.name) != except.end())
+            continue;
         std::string help(setting.help);
         if (setting.inSceneFile())
             help += " (overrides " + std::string(setting.section) + "." +
@@ -172,13 +184,7 @@ void addSettingOptions(CLI::App* command, SettingOverrides& overrides) {
                     overrides.set(setting, *parseSettingText(setting, text, problem));
                 },
                 help)
-            ->check(CLI::Validator(
-                [&setting](std::string& text) {
-                    std::string problem;
-                    return parseSettingText(setting, text, problem) ? std::string()
-                                                                    : problem;
-                },
-                "", ""))
+            ->check(settingValidator(setting))
             ->type_name(typeName(setting));
     }
 }

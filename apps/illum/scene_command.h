@@ -3,8 +3,10 @@
 // options, the overrides of the scene's settings, and the scene's warnings.
 
 #include <chrono>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/image/image_io.h"
@@ -15,7 +17,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace illum {
 
@@ -116,8 +119,14 @@ WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metad
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp);
 
 // One flag per entry of the settings table (settings.h): --width, --spp, --shading, ...,
-// each checked as it is parsed, into `overrides`. Every command that renders takes them.
-void addSettingOptions(CLI::App* command, SettingOverrides& overrides);
+// each checked as it is parsed, into `overrides`. Every command that renders takes them,
+// but those in `except`, which it spells its own way (illum check's --width).
+void addSettingOptions(CLI::App* command, SettingOverrides& overrides,
+                       std::initializer_list<std::string_view> except = {});
+
+// Checks a flag's text as the settings table's entry reads it; its message is
+// parseSettingText's ("expected an integer in 1..16384, got 'abc'").
+CLI::Validator settingValidator(const SettingDefinition& setting);
 
 // --threads N (0: every core), which every command that renders takes.
 void addThreadsOption(CLI::App* command, int& threads);

@@ -440,9 +440,15 @@ SettingOverrides SettingOverrides::merged(const SettingOverrides& later) const {
     return all;
 }
 
+int roundedImageSide(double side) {
+    constexpr double kLargest = 1e9;
+    if (!(side < kLargest)) return int(kLargest);
+    return std::max(1, int(std::floor(side + 0.5)));
+}
+
 int keptAspectSide(int givenSide, int sceneGivenSide, int sceneOtherSide) {
-    double other = double(givenSide) * double(sceneOtherSide) / double(sceneGivenSide);
-    return int(std::clamp(std::floor(other + 0.5), 1.0, double(kMaxImageSide) + 1.0));
+    return roundedImageSide(double(givenSide) * double(sceneOtherSide) /
+                            double(sceneGivenSide));
 }
 
 void SettingOverrides::applyTo(Scene& scene, Spelling spelling) const {

@@ -228,8 +228,12 @@ class SettingOverrides {
     std::vector<std::pair<const SettingDefinition*, SettingValue>> values_;
 };
 
-// With only one side given, the other keeps the aspect ratio `width`:`height`, rounded to
-// the nearest integer (halves up), at least 1.
+// An image side computed in real numbers: the nearest integer, halves up, at least 1. A
+// side past kMaxImageSide stays past it (to be refused), capped where an int holds it.
+int roundedImageSide(double side);
+
+// With only one side given, the other keeps the scene's aspect ratio: givenSide *
+// sceneOtherSide / sceneGivenSide, rounded by roundedImageSide.
 int keptAspectSide(int givenSide, int sceneGivenSide, int sceneOtherSide);
 
 // "renderer=raycast width=960 ... maxDepth=8": every setting that is always summarized,

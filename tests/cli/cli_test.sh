@@ -282,6 +282,15 @@ check "check writes the report" test -s "$checkdir/report/index.html"
 check "check of another picture exits 1" test $? -eq 1
 check "check says FAIL" grep -q "^FAIL *default" "$checkdir/fail.log"
 check "check still checks the other scene" grep -q "^pass *cornell-box" "$checkdir/fail.log"
+check "FAIL names a fail limit it went over" grep -Eq "^FAIL *default .*  \((failpercent|hardfail|failrmse): " "$checkdir/fail.log"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --failpercent 100 --failrmse 1e9 \
+    --hardfail 0.1 --junit "$checkdir/hard.xml" > "$checkdir/hard.log"
+check "FAIL over hardfail alone names it" grep -Eq "^FAIL *default .*  \(hardfail: max [0-9.]+ > 0\.1\)$" "$checkdir/hard.log"
+check "JUnit's failure message names the limit" grep -Eq "<failure message=\"hardfail: max [0-9.]+ &gt; 0\.1\"" "$checkdir/hard.xml"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --failpercent 100 --failrmse 1e9 \
+    --warnpercent 100 --hardwarn 0.1 > "$checkdir/warn.log"
+check "a warning alone exits 0" test $? -eq 0
+check "warn names the warn limit" grep -Eq "^warn *default .*  \(hardwarn: max [0-9.]+ > 0\.1\)$" "$checkdir/warn.log"
 if command -v python3 > /dev/null; then
     junit_counts() {  # tests failures errors, then the test case names
         python3 -c 'import sys, xml.etree.ElementTree as E
@@ -295,8 +304,28 @@ fi
 printf 'not an image' > "$checkdir/refs/default.png"
 "$illum" check "$checkdir/scenes" --references "$checkdir/refs" > "$checkdir/bad.log"
 check "size mismatch and corrupt reference exit 1" test $? -eq 1
-check "size mismatch has its line" grep -q "^size mismatch *cornell-box .*32x32, reference 20x20" "$checkdir/bad.log"
+check "size mismatch has its line" grep -q "^size mismatch *cornell-box *render is 32x32 (check.json's width 32), reference 20x20$" "$checkdir/bad.log"
 check "corrupt reference has its line" grep -q "^bad reference *default .*default.png" "$checkdir/bad.log"
+# --width and --scale over check.json's widths: default's 48 again (the reference is
+# good), cornell-box's 32 no longer; both sizes named, and where the render's came from.
+"$illum" render "$checkdir/scenes/default.json" --width 48 --height 27 -q -o "$checkdir/refs/default.png"
+"$illum" check "$checkdir/scenes" --references "$checkdir/refs" --width 48 > "$checkdir/width.log"
+check "--width: a size mismatch exits 1" test $? -eq 1
+check "--width over check.json's width" grep -q "^pass *default " "$checkdir/width.log"
+check "--width mismatch names both sizes" grep -q "^size mismatch *cornell-box *render is 48x48 (--width 48), reference 20x20$" "$checkdir/width.log"
+"$illum" check "$checkdir/scenes/default.json" --references "$checkdir/refs" --scale 0.05 > "$checkdir/scale.log"
+check "--scale 0.05 of 960x540 is check.json's 48x27" grep -q "^pass *default *RMSE 0.00000" "$checkdir/scale.log"
+"$illum" check "$checkdir/scenes/default.json" --references "$checkdir/refs" --scale 0.1 > "$checkdir/scale2.log"
+check "--scale mismatch names both sizes" grep -q "^size mismatch *default *render is 96x54 (--scale 0.1), reference 48x27$" "$checkdir/scale2.log"
+for refusal in "--width 0|--width: expected an integer in 1..16384, got '0'" "--width 16385|--width: expected an integer in 1..16384, got '16385'" \
+        "--scale 0|--scale: expected a finite number > 0, got 0" "--scale -1|--scale: expected a finite number > 0, got -1" \
+        "--scale nan|--scale: expected a finite number > 0, got nan" "--width 40 --scale 2|--width excludes --scale"; do
+    flags=${refusal%%|*} text=${refusal#*|}
+    # shellcheck disable=SC2086
+    "$illum" check "$checkdir/scenes" --references "$checkdir/refs" $flags > /dev/null 2> "$checkdir/refused.log"
+    check "check $flags refused" test $? -eq 1
+    check "check $flags explained" grep -qF -- "$text" "$checkdir/refused.log"
+done
 "$illum" check "$checkdir/nothing.json" --references "$checkdir/refs" 2> "$checkdir/nothing.log"
 check "check of a missing scene file exits 1" test $? -eq 1
 check "check names the missing scene file" grep -q "nothing.json: no such scene file" "$checkdir/nothing.log"
@@ -613,7 +642,7 @@ done
 
 # One settings table: every command that renders takes every override, with the same
 # errors; the command line's own errors are "illum: error: ..." with exit status 1.
-for command in render info compare-transparency sweep; do
+for command in render info compare-transparency sweep check; do
     case $command in
         sweep) args=("$scene" --vary spp=1 --reference spp=1 -o "$work/table-sweep") ;;
         check) args=("$scene" --references "$work/table-refs") ;;
@@ -621,11 +650,14 @@ for command in render info compare-transparency sweep; do
         *) args=("$scene" -o "$work/table-$command.png") ;;
     esac
     "$illum" "$command" --help > "$work/table-help.txt"
-    for flag in --width --height --spp --shading --specular --transparency --max-depth --bvh \
+    for flag in --width --spp --shading --specular --transparency --max-depth --bvh \
                 --shadows --fresnel --adc-bailout --renderer --interpolation \
                 --sphere-segments --strip-samples --strip-error-target --threads; do
         check "$command --help lists $flag" grep -q -- "$flag" "$work/table-help.txt"
     done
+    if [ "$command" != check ]; then  # check's own --width and --scale size its renders
+        check "$command --help lists --height" grep -q -- "--height" "$work/table-help.txt"
+    fi
     "$illum" "$command" "${args[@]}" --width abc > "$work/table.out" 2> "$work/table.log"
     check "$command --width abc exits 1" test $? -eq 1
     check "$command --width abc explained" grep -q "^illum: error: --width: expected an integer in 1..16384, got 'abc'" "$work/table.log"
@@ -658,6 +690,16 @@ check "--help exits 0" test $? -eq 0
 check "info takes --threads, --transparency and --fresnel" test $? -eq 0
 check "info says how many threads its estimate is for" grep -q "^expected cost at 64x36 on 1 thread: about" "$work/info-one.txt"
 check "info's settings carry the overrides" grep -q "^settings: .*transparency=blend .*fresnel=exact" "$work/info-one.txt"
+# illum check takes the render overrides: a reference made with one renders alike with it,
+# and fails without it.
+mkdir -p "$work/override-refs"
+"$illum" check "$scene" --references "$work/override-refs" --update --width 48 --shading flat > /dev/null
+"$illum" check "$scene" --references "$work/override-refs" --width 48 --shading flat > "$work/override-check.log"
+check "check with the same override passes" test $? -eq 0
+"$illum" check "$scene" --references "$work/override-refs" --width 48 > "$work/override-check.log"
+check "check without the override fails" test $? -eq 1
+"$illum" check "$scene" --references "$work/override-refs" --width 48 --shadows on --renderer raster > "$work/override-check.log"
+check "check renders through the raster path when asked" grep -q "bad scene .*the raster path draws none" "$work/override-check.log"
 
 "$illum" compare-transparency "$scene" -o "$work/ct.png" --transparency blend 2> "$work/ct.log"
 check "compare-transparency refuses --transparency" grep -q "^illum: error: --transparency: compare-transparency renders both models" "$work/ct.log"

@@ -2,13 +2,17 @@
 // as the thresholds say; a missing, corrupt or wrongly sized reference and a bad scene
 // each get their own status without stopping the others; --update is idempotent.
 
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "engine/core/error.h"
@@ -30,6 +34,14 @@ std::string readBytes(const fs::path& path) {
 
 void writeText(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
+}
+
+// 100 `fraction` as exceededText prints a measure: 3 significant digits (against a
+// limit that differs in them).
+std::string percentText(double fraction) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", 100.0 * fraction);
+    return text;
 }
 
 // A folder of two scenes (copies of scenes/default.json and glass-slab.json, their
@@ -144,6 +156,13 @@ TEST_F(Check, KnownDifferencesPassWarnOrFail) {
     EXPECT_NEAR(warned.comparison.fractionOverFail, 0.01, 1e-3);
     EXPECT_NEAR(warned.comparison.maxError, 3.0 / 255.0, 1e-5);
 
+    // The line names the warn limit, with the share of values over warn 0.004 as
+    // measured.
+    EXPECT_EQ(warned.message,
+              "warnpercent: " + percentText(warned.comparison.fractionOverWarn) +
+                  "% of values over warn 0.004 > 0%");
+    EXPECT_NEAR(warned.comparison.fractionOverWarn, 0.01, 1e-3);
+
     CheckOptions lenient = options_;
     lenient.thresholds.warnPercent = 1.5f;
     lenient.thresholdsSet.warnPercent = true;
@@ -160,7 +179,10 @@ TEST_F(Check, KnownDifferencesPassWarnOrFail) {
     SceneCheck failed = checkDefault(options_);
     EXPECT_EQ(failed.status, CheckStatus::Fail);
     EXPECT_NEAR(failed.comparison.fractionOverFail, 0.05, 1e-3);
-    EXPECT_FALSE(failed.message.empty());
+    // Only failpercent tripped: the RMSE, sqrt(0.05) 3/255 = 0.0026, is under 0.01.
+    EXPECT_EQ(failed.message,
+              "failpercent: " + percentText(failed.comparison.fractionOverFail) +
+                  "% of values over fail 0.004 > 2%");
 }
 
 TEST_F(Check, HardFailAndRmseLimits) {
@@ -170,10 +192,30 @@ TEST_F(Check, HardFailAndRmseLimits) {
     EXPECT_EQ(one.status, CheckStatus::Warn);  // no hard limit by default
     EXPECT_EQ(one.comparison.maxErrorX, 0);
     EXPECT_EQ(one.comparison.maxErrorY, 0);
+    // One value in 3 48 27 over warn 0.004.
+    EXPECT_EQ(one.message, "warnpercent: " + percentText(1.0 / (3 * 48 * 27)) +
+                               "% of values over warn 0.004 > 0%");
     CheckOptions hard = options_;
     hard.thresholds.hardFail = 0.2f;
     hard.thresholdsSet.hardFail = true;
-    EXPECT_EQ(checkDefault(hard).status, CheckStatus::Fail);
+    SceneCheck overHard = checkDefault(hard);
+    EXPECT_EQ(overHard.status, CheckStatus::Fail);
+    EXPECT_EQ(overHard.message, "hardfail: max 0.392 > 0.2");  // 100 / 255
+    // The hard warn limit, the percentage allowed.
+    CheckOptions hardWarn = options_;
+    hardWarn.thresholds.warnPercent = 50.0f;
+    hardWarn.thresholdsSet.warnPercent = true;
+    hardWarn.thresholds.hardWarn = 0.3f;
+    hardWarn.thresholdsSet.hardWarn = true;
+    SceneCheck warnedHard = checkDefault(hardWarn);
+    EXPECT_EQ(warnedHard.status, CheckStatus::Warn);
+    EXPECT_EQ(warnedHard.message, "hardwarn: max 0.392 > 0.3");
+    // Two limits at once, in the order percent, hard, RMSE.
+    hard.thresholds.failPercent = 0.0f;
+    hard.thresholdsSet.failPercent = true;
+    EXPECT_EQ(checkDefault(hard).message,
+              "failpercent: " + percentText(1.0 / (3 * 48 * 27)) +
+                  "% of values over fail 0.004 > 0%; hardfail: max 0.392 > 0.2");
 
     // Every value off by 2 steps: RMSE 2/255 = 0.0078.
     update();
@@ -186,8 +228,11 @@ TEST_F(Check, HardFailAndRmseLimits) {
     SceneCheck overRmse = checkDefault(rmse);
     EXPECT_NEAR(overRmse.comparison.rmse, 2.0 / 255.0, 1e-5);
     EXPECT_EQ(overRmse.status, CheckStatus::Fail);
+    EXPECT_EQ(overRmse.message, "failrmse: RMSE 0.00784 > 0.007");
     rmse.thresholds.failRmse = 0.008f;
-    EXPECT_EQ(checkDefault(rmse).status, CheckStatus::Warn);
+    SceneCheck underRmse = checkDefault(rmse);
+    EXPECT_EQ(underRmse.status, CheckStatus::Warn);
+    EXPECT_EQ(underRmse.message, "warnpercent: 100% of values over warn 0.004 > 0%");
 }
 
 TEST_F(Check, ManifestPerSceneThresholdsOverrideTheCommandLine) {
@@ -271,6 +316,149 @@ TEST_F(Check, JobsDoNotChangeResults) {
     }
 }
 
+TEST(CheckImageSize, WidthKeepsTheAspectAndScaleBothSidesRoundedToTheNearest) {
+    // 540 * 100 / 960 = 56.25; 480 * 101 / 640 = 75.75; 3 * 2 / 4 = 1.5 rounds up.
+    EXPECT_EQ(checkImageSize({960, 540}, 100, {}).height, 56);
+    EXPECT_EQ(checkImageSize({640, 480}, 101, {}).height, 76);
+    EXPECT_EQ(checkImageSize({4, 3}, 2, {}).height, 2);
+    EXPECT_EQ(checkImageSize({4, 3}, 1, {}).height, 1);      // 0.75
+    EXPECT_EQ(checkImageSize({1000, 1}, 10, {}).height, 1);  // 0.01: at least 1
+    EXPECT_EQ(checkImageSize({960, 540}, 100, {}).width, 100);
+    // Every width the project's check.json gives divides exactly: floor and nearest
+    // agree, so its references keep their size.
+    EXPECT_EQ(checkImageSize({960, 540}, 240, {}).height, 135);
+    EXPECT_EQ(checkImageSize({640, 480}, 200, {}).height, 150);
+    // --scale: both sides, rounded the same way.
+    ImageSize scaled = checkImageSize({960, 540}, {}, 0.1);
+    EXPECT_EQ(scaled.width, 96);
+    EXPECT_EQ(scaled.height, 54);
+    scaled = checkImageSize({5, 3}, {}, 0.5);  // 2.5 and 1.5, both up
+    EXPECT_EQ(scaled.width, 3);
+    EXPECT_EQ(scaled.height, 2);
+    scaled = checkImageSize({960, 540}, {}, 1e-4);
+    EXPECT_EQ(scaled.width, 1);
+    EXPECT_EQ(scaled.height, 1);
+    scaled = checkImageSize({960, 540}, {}, 1e12);  // past every limit, without wrapping
+    EXPECT_GT(scaled.width, 16384);
+    EXPECT_GT(scaled.height, 16384);
+    ImageSize same = checkImageSize({960, 540}, {}, {});
+    EXPECT_EQ(same.width, 960);
+    EXPECT_EQ(same.height, 540);
+}
+
+TEST_F(Check, WidthAndScaleWinOverTheManifest) {
+    // --width 40: 540 * 40 / 960 = 22.5, so 40 x 23; glass-slab 640 x 480 gives 40 x 30.
+    CheckOptions narrow = options_;
+    narrow.width = 40;
+    narrow.update = true;
+    std::vector<SceneCheck> made = runCheck(scenes(), narrow);
+    ASSERT_EQ(made.size(), 2u);
+    for (const SceneCheck& check : made) {
+        EXPECT_EQ(check.status, CheckStatus::Added) << check.name;
+        EXPECT_EQ(check.sizeFrom, "--width 40");
+    }
+    Image stored = readImage((root_ / "refs" / "default.png").string());
+    EXPECT_EQ(stored.width(), 40);
+    EXPECT_EQ(stored.height(), 23);
+    narrow.update = false;
+    for (const SceneCheck& check : runCheck(scenes(), narrow))
+        EXPECT_EQ(check.status, CheckStatus::Pass) << check.name;
+
+    // Without it, the manifest's 48 and 40: default no longer matches, naming both sizes
+    // and where the render's came from; glass-slab's 40 still does.
+    std::vector<SceneCheck> manifest = runCheck(scenes(), options_);
+    EXPECT_EQ(manifest[0].status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(manifest[0].message,
+              "render is 48x27 (check.json's width 48), reference 40x23");
+    EXPECT_EQ(manifest[1].status, CheckStatus::Pass);
+
+    // --scale 0.05: default at 48 x 27, the manifest's size, so the same bytes as a
+    // reference the manifest made; glass-slab at 32 x 24.
+    update();
+    CheckOptions scaled = options_;
+    scaled.scale = 0.05;
+    std::vector<SceneCheck> checks = runCheck(scenes(), scaled);
+    EXPECT_EQ(checks[0].status, CheckStatus::Pass);
+    EXPECT_EQ(checks[0].comparison.maxError, 0.0);
+    EXPECT_EQ(checks[0].sizeFrom, "--scale 0.05");
+    EXPECT_EQ(checks[1].status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(checks[1].message, "render is 32x24 (--scale 0.05), reference 40x30");
+
+    // Without a manifest width, the scene's own size.
+    writeText(root_ / "refs" / "check.json", "{}");
+    CheckOptions tiny = options_;
+    tiny.scale = 0.01;  // 9.6 x 5.4: 10 x 5
+    tiny.update = true;
+    runCheck(scenes(), tiny);
+    EXPECT_EQ(readImage((root_ / "refs" / "default.png").string()).width(), 10);
+    EXPECT_EQ(readImage((root_ / "refs" / "default.png").string()).height(), 5);
+    SceneCheck own = checkDefault(options_);
+    EXPECT_EQ(own.status, CheckStatus::SizeMismatch);
+    EXPECT_EQ(own.message, "render is 960x540 (the scene's camera), reference 10x5");
+}
+
+TEST_F(Check, SizesPastTheLimitsAndBadFlagsAreRefused) {
+    update();
+    CheckOptions huge = options_;
+    huge.scale = 100.0;  // 96000 x 54000
+    SceneCheck check = checkDefault(huge);
+    EXPECT_EQ(check.status, CheckStatus::BadScene);
+    EXPECT_NE(check.message.find("--scale 100 makes 96000x54000, over the limits"),
+              std::string::npos)
+        << check.message;
+    CheckOptions both = options_;
+    both.width = 40;
+    both.scale = 0.5;
+    EXPECT_THROW(runCheck(scenes(), both), Error);
+    for (int width : {0, -3, 16385}) {
+        CheckOptions bad = options_;
+        bad.width = width;
+        EXPECT_THROW(runCheck(scenes(), bad), Error) << width;
+    }
+    for (double scale : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+        CheckOptions bad = options_;
+        bad.scale = scale;
+        EXPECT_THROW(runCheck(scenes(), bad), Error) << scale;
+    }
+    writeManifest("", 16385);
+    try {
+        runCheck(scenes(), options_);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("scenes.default.width: expected an integer in "
+                                       "[1, 16384], got 16385"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
+// adjustScene sees each scene as parsed, once, before the size is set: doubling the
+// camera's height makes the manifest's 48 across 54 high, not 27.
+TEST_F(Check, AdjustSceneIsAppliedToEachSceneBeforeItsSize) {
+    std::atomic<int> calls{0};
+    CheckOptions adjusted = options_;
+    adjusted.jobs = 2;
+    adjusted.threads = 2;
+    adjusted.adjustScene = [&calls](Scene& scene) {
+        ++calls;
+        scene.camera.height *= 2;
+    };
+    adjusted.update = true;
+    std::vector<SceneCheck> checks = runCheck(scenes(), adjusted);
+    EXPECT_EQ(calls.load(), 2);
+    EXPECT_EQ(checks[0].render.width(), 48);
+    EXPECT_EQ(checks[0].render.height(), 54);
+    EXPECT_EQ(checks[1].render.height(), 60);  // 40 across a 640 x 960 camera
+
+    // A change of the picture itself fails against references made without it.
+    update();
+    CheckOptions dark = options_;
+    dark.adjustScene = [](Scene& scene) { scene.lights.clear(); };
+    for (const SceneCheck& check : runCheck(scenes(), dark))
+        EXPECT_EQ(check.status, CheckStatus::Fail) << check.name;
+}
+
 TEST_F(Check, BadManifestAndFoldersAreErrorsNamingThem) {
     writeText(root_ / "refs" / "check.json", R"({"scenes": {"default": {"widht": 4}}})");
     try {
@@ -292,6 +480,76 @@ TEST_F(Check, BadManifestAndFoldersAreErrorsNamingThem) {
     fs::copy_file(root_ / "scenes" / "default.json", root_ / "other" / "default.json");
     EXPECT_THROW(collectScenes({(root_ / "scenes").string(), (root_ / "other").string()}),
                  Error);
+}
+
+// exceededText on measures made by hand: each kind of limit, at both levels, with the
+// digits that tell a measure from its limit.
+TEST(ExceededText, NamesEachLimitWithItsMeasureAndBound) {
+    CompareThresholds t;
+    t.fail = 0.004f;
+    t.failPercent = 2.0f;
+    t.hardFail = 0.2f;
+    t.failRmse = 0.01f;
+    t.warn = 0.002f;
+    t.warnPercent = 1.0f;
+    t.hardWarn = 0.1f;
+    t.warnRmse = 0.005f;
+    CompareResult r;
+    r.rmse = 0.0123;
+    r.maxError = 0.31;
+    r.fractionOverFail = 0.031;
+    r.fractionOverWarn = 0.05;
+    EXPECT_EQ(
+        exceededText(r, t, CompareVerdict::Fail),
+        "failpercent: 3.1% of values over fail 0.004 > 2%; hardfail: max 0.31 > 0.2; "
+        "failrmse: RMSE 0.0123 > 0.01");
+    EXPECT_EQ(exceededText(r, t, CompareVerdict::Warn),
+              "warnpercent: 5% of values over warn 0.002 > 1%; hardwarn: max 0.31 > 0.1; "
+              "warnrmse: RMSE 0.0123 > 0.005");
+    EXPECT_EQ(exceededText(r, t, CompareVerdict::Pass), "");
+
+    // Within every limit: nothing to name. At a limit is within it.
+    CompareResult within;
+    within.rmse = double(t.failRmse);
+    within.maxError = double(t.hardFail);
+    within.fractionOverFail = 0.02;
+    EXPECT_EQ(exceededText(within, t, CompareVerdict::Fail), "");
+
+    // Just over: as many digits as tell them apart.
+    CompareResult close;
+    close.rmse = 0.0100001;
+    EXPECT_EQ(exceededText(close, t, CompareVerdict::Fail),
+              "failrmse: RMSE 0.0100001 > 0.01");
+    // A non-finite difference (compareImages counts it as the largest double).
+    CompareResult nonFinite;
+    nonFinite.maxError = std::numeric_limits<double>::max();
+    EXPECT_EQ(exceededText(nonFinite, t, CompareVerdict::Fail),
+              "hardfail: max non-finite > 0.2");
+}
+
+// The verdict and the limits named agree, on images compared for real.
+TEST(ExceededText, AgreesWithTheVerdict) {
+    Image reference(10, 10, Color(0.5f));
+    std::set<CompareVerdict> seen;
+    for (int changed = 0; changed <= 100; changed += 5) {
+        Image render = reference;
+        for (int i = 0; i < changed; ++i)
+            render.at(i % 10, i / 10).g += 0.01f * float(i % 7);
+        for (float hardFail : {0.03f, CompareThresholds::kNone}) {
+            CompareThresholds t;
+            t.hardFail = hardFail;
+            t.hardWarn = 0.02f;
+            CompareResult r = compareImages(render, reference, t);
+            bool fails = !exceededText(r, t, CompareVerdict::Fail).empty();
+            bool warns = !exceededText(r, t, CompareVerdict::Warn).empty();
+            EXPECT_EQ(r.verdict, fails   ? CompareVerdict::Fail
+                                 : warns ? CompareVerdict::Warn
+                                         : CompareVerdict::Pass)
+                << changed << " changed, hardfail " << hardFail;
+            seen.insert(r.verdict);
+        }
+    }
+    EXPECT_EQ(seen.size(), 3u);  // pass, warn and fail all met
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
 
 #include <algorithm>
 #include <atomic>
@@ -6,18 +6,21 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
 
@@ -168,10 +171,11 @@ Manifest readManifest(const std::string& referenceDir) {
             if (entryJson.contains("width")) {
                 const Json& width = entryJson["width"];
                 if (!width.is_number_integer() || width.get<long long>() < 1 ||
-                    width.get<long long>() > 65536)
-                    throw SceneError(
-                        file, entryPath + ".width",
-                        "expected an integer in [1, 65536], got " + width.dump());
+                    width.get<long long>() > kMaxImageSide)
+                    throw SceneError(file, entryPath + ".width",
+                                     "expected an integer in [1, " +
+                                         std::to_string(kMaxImageSide) + "], got " +
+                                         width.dump());
                 entry.width = width.get<int>();
             }
             if (entryJson.contains("thresholds"))
@@ -224,8 +228,11 @@ bool identical(const Image& a, const Image& b) {
            std::equal(a.pixels().begin(), a.pixels().end(), b.pixels().begin());
 }
 
+std::string sizeText(ImageSize size) {
+    return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
 std::string sizeText(const Image& image) {
-    return std::to_string(image.width()) + "x" + std::to_string(image.height());
+    return sizeText(ImageSize{image.width(), image.height()});
 }
 
 std::string numbersText(const CompareResult& c) {
@@ -234,6 +241,24 @@ std::string numbersText(const CompareResult& c) {
                   c.rmse, c.maxError, c.maxErrorX, c.maxErrorY,
                   100.0 * c.fractionOverFail);
     return text;
+}
+
+std::string significant(double value, int digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    return text;
+}
+
+// `measured` and `limit` (measured > limit) with the fewest significant digits, 3 at
+// least, that tell them apart; a non-finite measure (compareImages counts one as the
+// largest double) as "non-finite".
+std::pair<std::string, std::string> distinctNumbers(double measured, double limit) {
+    if (!std::isfinite(measured) || measured == std::numeric_limits<double>::max())
+        return {"non-finite", significant(limit, 3)};
+    int digits = 3;
+    while (digits < 17 && significant(measured, digits) == significant(limit, digits))
+        ++digits;
+    return {significant(measured, digits), significant(limit, digits)};
 }
 
 // The reference of `name` in `dir`: the .exr or the .png there, "" if neither; both is
@@ -268,16 +293,34 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
     Image linear;
     try {
         Scene scene = parseSceneFile(scenePath);
-        if (auto it = manifest.scenes.find(check.name);
-            it != manifest.scenes.end() && it->second.width) {
-            int width = *it->second.width;
-            scene.camera.height = std::max(
-                1, int(int64_t(scene.camera.height) * width / scene.camera.width));
-            scene.camera.width = width;
+        if (options.adjustScene) options.adjustScene(scene);
+        // The command line's size over the manifest's width over the scene's own.
+        std::optional<int> width = options.width;
+        std::string sizeFrom = options.width ? "--width " + std::to_string(*width)
+                               : options.scale
+                                   ? "--scale " + significant(*options.scale, 6)
+                                   : "the scene's camera";
+        auto entry = manifest.scenes.find(check.name);
+        if (!options.width && !options.scale && entry != manifest.scenes.end() &&
+            entry->second.width) {
+            width = entry->second.width;
+            sizeFrom = "check.json's width " + std::to_string(*width);
         }
+        ImageSize size = checkImageSize({scene.camera.width, scene.camera.height}, width,
+                                        options.scale);
+        if (size.width > kMaxImageSide || size.height > kMaxImageSide ||
+            int64_t(size.width) * size.height > kMaxImagePixels)
+            throw Error(scenePath + ": " + sizeFrom + " makes " + sizeText(size) +
+                        ", over the limits (sides at most " +
+                        std::to_string(kMaxImageSide) + ", at most " +
+                        std::to_string(kMaxImagePixels) + " pixels)");
+        scene.camera.width = size.width;
+        scene.camera.height = size.height;
+        check.sizeFrom = sizeFrom;
         RenderOptions renderOptions;
         renderOptions.threads = threads;
-        linear = renderRaycast(scene, renderOptions).image;
+        linear = options.render ? options.render(scene, renderOptions).image
+                                : renderRaycast(scene, renderOptions).image;
     } catch (const std::exception& e) {
         check.status = CheckStatus::BadScene;
         check.message = e.what();
@@ -342,8 +385,8 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
         check.message = readProblem;
     } else if (!sameSize) {
         check.status = CheckStatus::SizeMismatch;
-        check.message = "render is " + sizeText(check.render) + ", reference " +
-                        sizeText(check.reference);
+        check.message = "render is " + sizeText(check.render) + " (" + check.sizeFrom +
+                        "), reference " + sizeText(check.reference);
     } else {
         switch (check.comparison.verdict) {
             case CompareVerdict::Pass:
@@ -356,13 +399,43 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
                 check.status = CheckStatus::Fail;
                 break;
         }
-        if (check.status != CheckStatus::Pass)
-            check.message = numbersText(check.comparison);
+        check.message =
+            exceededText(check.comparison, check.thresholds, check.comparison.verdict);
     }
     return check;
 }
 
 }  // namespace
+
+ImageSize checkImageSize(ImageSize camera, std::optional<int> width,
+                         std::optional<double> scale) {
+    if (width) return {*width, keptAspectSide(*width, camera.width, camera.height)};
+    if (scale)
+        return {roundedImageSide(camera.width * *scale),
+                roundedImageSide(camera.height * *scale)};
+    return camera;
+}
+
+std::string exceededText(const CompareResult& result, const CompareThresholds& thresholds,
+                         CompareVerdict level) {
+    std::string text;
+    for (const ExceededLimit& limit : exceededLimits(result, thresholds, level)) {
+        auto [measured, limitText] = distinctNumbers(limit.measured, limit.limit);
+        std::string part = std::string(limit.name) + ": ";
+        if (limit.name == "failpercent" || limit.name == "warnpercent") {
+            bool fail = limit.name == "failpercent";
+            double over = fail ? thresholds.fail : thresholds.warn;
+            part += measured + "% of values over " + (fail ? "fail " : "warn ") +
+                    significant(over, 6) + " > " + limitText + "%";
+        } else if (limit.name == "hardfail" || limit.name == "hardwarn") {
+            part += "max " + measured + " > " + limitText;
+        } else {
+            part += "RMSE " + measured + " > " + limitText;
+        }
+        text += (text.empty() ? "" : "; ") + part;
+    }
+    return text;
+}
 
 std::vector<std::string> collectScenes(const std::vector<std::string>& paths) {
     std::vector<std::string> scenes;
@@ -408,6 +481,15 @@ std::vector<SceneCheck> runCheck(const std::vector<std::string>& scenePaths,
         throw Error(options.referenceDir +
                     ": no such reference folder (make one with --update)");
     }
+    if (options.width && options.scale)
+        throw Error("--width and --scale: give one, not both");
+    if (options.width && (*options.width < 1 || *options.width > kMaxImageSide))
+        throw Error("--width: expected an integer in [1, " +
+                    std::to_string(kMaxImageSide) + "], got " +
+                    std::to_string(*options.width));
+    if (options.scale && !(std::isfinite(*options.scale) && *options.scale > 0.0))
+        throw Error("--scale: expected a finite number > 0, got " +
+                    significant(*options.scale, 6));
     Manifest manifest = readManifest(options.referenceDir);
 
     int cores = int(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,175 +1,38 @@
-// `illum check`'s reports (tools/regression_check.h): a self-contained HTML page with
-// each scene's images and heat map, and JUnit XML for CI. Both written to a temporary
+// `illum check`'s HTML report (writeHtmlReport, tools/check/regression_check.h): a
+// self-contained page with each scene's images and heat map, written to a temporary
 // beside the target, then renamed.
-#include "tools/check_report.h"
+#include "tools/check/check_report.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <set>
 #include <string>
-#include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
 #include "engine/core/atomic_file.h"
-#include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
-#include "tools/regression_check.h"
+#include "tools/check/regression_check.h"
+#include "tools/check/report_text.h"
 
 namespace illum {
 
 namespace {
 
-// ---- Text: UTF-8 checked, escaped for HTML and XML alike ----
-
-void appendUtf8(std::string& out, uint32_t point) {
-    if (point < 0x80) {
-        out += char(point);
-    } else if (point < 0x800) {
-        out += char(0xC0 | (point >> 6));
-        out += char(0x80 | (point & 0x3F));
-    } else if (point < 0x10000) {
-        out += char(0xE0 | (point >> 12));
-        out += char(0x80 | ((point >> 6) & 0x3F));
-        out += char(0x80 | (point & 0x3F));
-    } else {
-        out += char(0xF0 | (point >> 18));
-        out += char(0x80 | ((point >> 12) & 0x3F));
-        out += char(0x80 | ((point >> 6) & 0x3F));
-        out += char(0x80 | (point & 0x3F));
-    }
-}
-
-constexpr uint32_t kReplacement = 0xFFFD;
-
-// The code point starting at text[at], advancing `at`; a byte that starts no valid
-// sequence (stray continuation, overlong, surrogate, above U+10FFFF, cut short) is
-// U+FFFD and one byte long.
-uint32_t nextCodePoint(std::string_view text, size_t& at) {
-    auto byte = [&](size_t i) { return uint32_t(uint8_t(text[i])); };
-    uint32_t lead = byte(at);
-    if (lead < 0x80) {
-        ++at;
-        return lead;
-    }
-    int length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
-    constexpr uint32_t kSmallest[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (length == 0 || lead >= 0xF8 || at + size_t(length) > text.size()) {
-        ++at;
-        return kReplacement;
-    }
-    uint32_t point = lead & (0x7F >> length);
-    for (int i = 1; i < length; ++i) {
-        uint32_t next = byte(at + size_t(i));
-        if ((next & 0xC0) != 0x80) {
-            ++at;
-            return kReplacement;
-        }
-        point = (point << 6) | (next & 0x3F);
-    }
-    if (point < kSmallest[length] || point > 0x10FFFF ||
-        (point >= 0xD800 && point <= 0xDFFF)) {
-        ++at;
-        return kReplacement;
-    }
-    at += size_t(length);
-    return point;
-}
-
-// Characters no report shows: the C0 controls but tab, LF and CR (XML 1.0 forbids
-// them), DEL and the C1 controls, and the non-characters U+FFFE and U+FFFF (forbidden
-// too).
-bool unshowable(uint32_t point) {
-    if (point < 0x20) return point != '\t' && point != '\n' && point != '\r';
-    return (point >= 0x7F && point <= 0x9F) || point == 0xFFFE || point == 0xFFFF;
-}
-
-// The reference that stands for `point` in HTML and XML, or null where it stands for
-// itself. CR always (parsers would turn it into LF), tab and LF in attributes (they
-// would become spaces).
-const char* reference(uint32_t point, bool attribute) {
-    switch (point) {
-        case '&':
-            return "&amp;";
-        case '<':
-            return "&lt;";
-        case '>':
-            return "&gt;";
-        case '"':
-            return "&quot;";
-        case '\'':
-            return "&#39;";
-        case '\r':
-            return "&#13;";
-        case '\t':
-            return attribute ? "&#9;" : nullptr;
-        case '\n':
-            return attribute ? "&#10;" : nullptr;
-        default:
-            return nullptr;
-    }
-}
-
-// `text` for HTML or XML content or a quoted attribute: markup characters as
-// references, invalid UTF-8 and unshowable characters as U+FFFD.
-std::string escaped(std::string_view text, bool attribute = false) {
-    std::string out;
-    out.reserve(text.size());
-    for (size_t at = 0; at < text.size();) {
-        uint32_t point = nextCodePoint(text, at);
-        if (unshowable(point)) point = kReplacement;
-        if (const char* entity = reference(point, attribute))
-            out += entity;
-        else
-            appendUtf8(out, point);
-    }
-    return out;
-}
-
-std::string printed(const char* format, double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
-
-// A threshold or measure: 4 significant digits, "none" for an unset (infinite) limit.
-std::string number(double value) {
-    if (std::isinf(value) && value > 0) return "none";
-    if (std::isnan(value)) return "not a number";
-    return printed("%.4g", value);
-}
-
-std::string percent(double fraction) { return printed("%.3f", fraction * 100.0) + "%"; }
-std::string seconds(double value) { return printed("%.3f", value) + " s"; }
-
-std::string size(const Image& image) {
-    if (image.width() == 0 || image.height() == 0) return "none";
-    return std::to_string(image.width()) + " x " + std::to_string(image.height());
-}
-
-// ---- Files ----
-
-// Makes `folder` and its parents; throws Error naming it.
-void makeFolder(const std::string& folder) {
-    std::error_code error;
-    std::filesystem::create_directories(folder, error);
-    if (error || !std::filesystem::is_directory(folder, error)) {
-        throw Error(folder + ": cannot create the folder: " +
-                    (error ? error.message() : std::string("not a folder")));
-    }
-}
+using report::escaped;
+using report::isEmpty;
+using report::number;
+using report::printed;
+using report::seconds;
+using report::size;
 
 // ---- Images ----
-
-bool isEmpty(const Image& image) { return image.width() <= 0 || image.height() <= 0; }
 
 // What writeImage must be given for the PNG to hold `values`' display codes: linear
 // values as they are (writeImage encodes and clips them); encoded values each rounded
@@ -270,74 +133,12 @@ HeatMap heatMap(const Image& render, const Image& reference, double fail) {
     return map;
 }
 
-// ---- The numbers, shared by both reports ----
+// ---- The HTML page ----
 
 bool isUpdate(CheckStatus status) {
     return status == CheckStatus::Added || status == CheckStatus::Replaced ||
            status == CheckStatus::Unchanged;
 }
-
-// The comparison's numbers mean something: it ran (or, for an update, could have).
-bool compared(const SceneCheck& check) {
-    bool statusCompares =
-        check.status == CheckStatus::Pass || check.status == CheckStatus::Warn ||
-        check.status == CheckStatus::Fail || check.status == CheckStatus::Replaced ||
-        check.status == CheckStatus::Unchanged;
-    return statusCompares && check.comparison.sameSize && !isEmpty(check.render) &&
-           !isEmpty(check.reference) && check.render.width() == check.reference.width() &&
-           check.render.height() == check.reference.height();
-}
-
-using Lines = std::vector<std::pair<std::string, std::string>>;
-
-Lines comparisonLines(const SceneCheck& check) {
-    const CompareResult& r = check.comparison;
-    const CompareThresholds& t = check.thresholds;
-    std::string psnr = std::isinf(r.psnr) ? std::string("infinite (identical)")
-                                          : printed("%.2f", r.psnr) + " dB";
-    return {
-        {"RMSE", number(r.rmse) + " (fails above " + number(t.failRmse) +
-                     ", warns above " + number(t.warnRmse) + ")"},
-        {"PSNR", psnr},
-        {"max error", number(r.maxError) + " at (" + std::to_string(r.maxErrorX) + ", " +
-                          std::to_string(r.maxErrorY) + ") (hard fail above " +
-                          number(t.hardFail) + ", hard warn above " + number(t.hardWarn) +
-                          ")"},
-        {"over fail", percent(r.fractionOverFail) +
-                          " of the values differ by more than " + number(t.fail) +
-                          " (fails above " + number(t.failPercent) + "%)"},
-        {"over warn", percent(r.fractionOverWarn) +
-                          " of the values differ by more than " + number(t.warn) +
-                          " (warns above " + number(t.warnPercent) + "%)"},
-    };
-}
-
-std::string thresholdsLine(const CompareThresholds& t) {
-    return "fail " + number(t.fail) + ", failpercent " + number(t.failPercent) +
-           ", hardfail " + number(t.hardFail) + ", failrmse " + number(t.failRmse) +
-           "; warn " + number(t.warn) + ", warnpercent " + number(t.warnPercent) +
-           ", hardwarn " + number(t.hardWarn) + ", warnrmse " + number(t.warnRmse);
-}
-
-Lines numberLines(const SceneCheck& check) {
-    Lines lines = {{"status", std::string(name(check.status))}};
-    if (!check.message.empty()) lines.push_back({"message", check.message});
-    if (compared(check)) {
-        Lines comparison = comparisonLines(check);
-        lines.insert(lines.end(), comparison.begin(), comparison.end());
-    }
-    lines.push_back({"thresholds", thresholdsLine(check.thresholds)});
-    lines.push_back({"render time", seconds(check.renderSeconds)});
-    lines.push_back({"render size", size(check.render)});
-    lines.push_back({"reference size", size(check.reference)});
-    lines.push_back({"values", check.linear ? "linear (EXR reference)"
-                                            : "sRGB-encoded (8-bit codes / 255)"});
-    lines.push_back({"scene", check.scenePath});
-    lines.push_back({"reference", check.referencePath});
-    return lines;
-}
-
-// ---- The HTML page ----
 
 // Failures, then warnings, then the rest, each in the order given.
 std::vector<const SceneCheck*> reportOrder(const std::vector<SceneCheck>& checks) {
@@ -400,15 +201,20 @@ h2 { font-size: 17px; margin: 0 0 8px; overflow-wrap: anywhere; }
 .counts .badge { margin-bottom: 4px; }
 .message { white-space: pre-wrap; overflow-wrap: anywhere; background: #f3e9e7;
            border: 1px solid #d9b8b2; padding: 6px 10px; margin: 0 0 10px; }
-.images { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
-figure { margin: 0; max-width: 100%; }
-figcaption { font-size: 12px; color: #4a4740; margin-top: 4px; }
-figure img { display: block; max-width: min(100%, 1280px); height: auto;
+.images { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 12px;
+          align-items: start; }
+figure { margin: 0; min-width: 0; }
+figcaption { font-size: 12px; color: #4a4740; margin-top: 4px; overflow-wrap: anywhere; }
+figure img { display: block; width: 100%; height: auto;
              image-rendering: crisp-edges; image-rendering: pixelated; }
-.absent { display: flex; align-items: center; justify-content: center; width: 160px;
-          height: 90px; border: 1px dashed #8c877d; color: #4a4740; font-size: 12px; }
-.legend { width: 256px; margin-top: 8px; font-size: 11px; color: #4a4740; }
-.legend img { display: block; width: 256px; height: 14px; image-rendering: pixelated; }
+figure img.flips { cursor: pointer; }
+figure.flipped figcaption { font-weight: bold; }
+.absent { display: flex; align-items: center; justify-content: center; width: 100%;
+          aspect-ratio: 16 / 9; border: 1px dashed #8c877d; color: #4a4740;
+          font-size: 12px; box-sizing: border-box; }
+.legend { width: 100%; max-width: 256px; margin-top: 8px; font-size: 11px;
+          color: #4a4740; }
+.legend img { display: block; width: 100%; height: 14px; image-rendering: pixelated; }
 .ticks { position: relative; height: 36px; }
 .tick { position: absolute; top: 0; width: 1px; background: #1a1a1a; }
 .tick.row0 { height: 5px; } .tick.row1 { height: 19px; }
@@ -423,6 +229,25 @@ ol.contents { margin: 8px 0 0; padding-left: 24px; columns: 3 240px; }
 a { color: #24487a; }
 )";
 
+// A click on a reference or a render (img.flips) swaps it with the other of the two, in
+// place, and its caption with it; a second click swaps back. Inline: the page stays one
+// file of its own, without network.
+const char* kFlipScript = R"(
+function flipImage(img) {
+  var caption = img.parentNode.querySelector('figcaption');
+  var src = img.getAttribute('src');
+  img.setAttribute('src', img.dataset.other);
+  img.dataset.other = src;
+  var text = caption.textContent;
+  caption.textContent = img.dataset.otherCaption;
+  img.dataset.otherCaption = text;
+  img.parentNode.classList.toggle('flipped');
+}
+document.querySelectorAll('img.flips').forEach(function (img) {
+  img.addEventListener('click', function () { flipImage(img); });
+});
+)";
+
 std::string row(const std::string& label, const std::string& value) {
     return "<tr><th>" + escaped(label) + "</th><td>" + escaped(value) + "</td></tr>\n";
 }
@@ -434,14 +259,14 @@ std::string figure(const std::string& content, const std::string& caption,
 }
 
 // A tick under the legend strip at `value` on a scale to `top`, its label centred
-// under it (kept inside the strip at the ends) on row 0 or 1.
+// under it (kept inside the strip at the ends) on row 0 or 1; placed in percent of the
+// strip, which takes the width it is given.
 std::string tick(double value, double top, const std::string& label, int labelRow) {
-    double at = std::clamp(value / top, 0.0, 1.0) * kLegendWidth;
-    std::string left = printed("%.1f", std::min(at, kLegendWidth - 1.0)) + "px";
-    std::string place = at < 30 ? "left:0"
-                        : at > kLegendWidth - 30
-                            ? "right:0"
-                            : "left:" + left + ";transform:translateX(-50%)";
+    double at = std::clamp(value / top, 0.0, 1.0) * 100.0;
+    std::string left = printed("%.2f", std::min(at, 99.6)) + "%";
+    std::string place = at < 12   ? "left:0"
+                        : at > 88 ? "right:0"
+                                  : "left:" + left + ";transform:translateX(-50%)";
     return "<span class=\"tick row" + std::to_string(labelRow) +
            "\" style=\"left:" + left + "\"></span><span class=\"label row" +
            std::to_string(labelRow) + "\" style=\"" + place + "\">" + escaped(label) +
@@ -466,22 +291,37 @@ struct PageWriter {
     std::string html;
     std::set<std::string> written;  // the images' file names
 
-    // Writes `values` as dir/file; returns an <img> for it.
+    // Writes `values` as dir/file; returns an <img> for it, with `extra` attributes.
     std::string image(const std::string& file, const Image& values, bool linear,
-                      const std::string& alt) {
+                      const std::string& alt, const std::string& extra = "") {
         writeImage(dir + "/" + file, forPng(values, linear), WriteOptions{});
         written.insert(file);
         return "<img src=\"" + escaped(file, true) + "\" width=\"" +
                std::to_string(values.width()) + "\" height=\"" +
-               std::to_string(values.height()) + "\" alt=\"" + escaped(alt, true) + "\">";
+               std::to_string(values.height()) + "\" alt=\"" + escaped(alt, true) + "\"" +
+               extra + ">";
     }
 
+    // The reference or the render (`what`), as dir/<stem>-<what>.png. With `other` (the
+    // other one's what), a click shows the other in its place (kFlipScript).
     std::string shown(const std::string& stem, const std::string& what,
-                      const Image& values, bool linear) {
+                      const Image& values, bool linear, const std::string& other = "") {
         if (isEmpty(values))
             return figure("<div class=\"absent\">no " + what + "</div>", what);
-        return figure(image(stem + "-" + what + ".png", values, linear, what),
-                      what + ", " + size(values));
+        std::string caption = what + ", " + size(values);
+        std::string flip;
+        if (!other.empty()) {
+            caption += " (click: " + other + ")";
+            flip = " class=\"flips\" data-other=\"" +
+                   escaped(stem + "-" + other + ".png", true) +
+                   "\" data-other-caption=\"" +
+                   escaped(other + ", " + size(values) + ", shown in place of the " +
+                               what + " (click: " + what + ")",
+                           true) +
+                   "\" title=\"click: " + other + "\"";
+        }
+        return figure(image(stem + "-" + what + ".png", values, linear, what, flip),
+                      caption);
     }
 
     void scene(size_t position, const SceneCheck& check) {
@@ -494,10 +334,14 @@ struct PageWriter {
         if (!check.message.empty())
             html += "<p class=\"message\">" + escaped(check.message) + "</p>\n";
         html += "<div class=\"images\">\n";
-        html += shown(stem, "reference", check.reference, check.linear);
-        html += shown(stem, "render", check.render, check.linear);
-        if (!isEmpty(check.render) && check.render.width() == check.reference.width() &&
-            check.render.height() == check.reference.height()) {
+        bool sameSize = !isEmpty(check.render) &&
+                        check.render.width() == check.reference.width() &&
+                        check.render.height() == check.reference.height();
+        html += shown(stem, "reference", check.reference, check.linear,
+                      sameSize ? "render" : "");
+        html += shown(stem, "render", check.render, check.linear,
+                      sameSize ? "reference" : "");
+        if (sameSize) {
             HeatMap map = heatMap(check.render, check.reference, check.thresholds.fail);
             if (!written.count(kLegendFile)) {
                 writeImage(dir + "/" + kLegendFile, forPng(legendStrip(), false),
@@ -519,7 +363,7 @@ struct PageWriter {
                 "values.</p>\n";
         }
         html += "<table>\n";
-        for (const auto& [label, value] : numberLines(check)) {
+        for (const auto& [label, value] : report::numberLines(check)) {
             if (label != "status" && label != "message") html += row(label, value);
         }
         html += "</table>\n</section>\n";
@@ -554,8 +398,10 @@ struct PageWriter {
             "white, its stops placed at their lightness (CIE L*) so that brightness "
             "rises evenly with the difference. Each scene's scale runs from 0 to the "
             "larger of twice its fail threshold and its largest difference, so that its "
-            "worst pixel is the brightest; the fail threshold is marked under it. Images "
-            "are shown at their size in pixels.</p>\n";
+            "worst pixel is the brightest; the fail threshold is marked under it. The "
+            "three "
+            "images of a scene share the page's width, each scaled to a third of it; a "
+            "click on the reference or the render shows the other in its place.</p>\n";
         html += "<ol class=\"contents\">\n";
         for (size_t i = 0; i < ordered.size(); ++i) {
             html += "<li><a href=\"#scene-" + std::to_string(i + 1) + "\">" +
@@ -576,28 +422,6 @@ void removeStaleImages(const std::string& dir, const std::set<std::string>& writ
             std::filesystem::remove(entry.path(), error);
         }
     }
-}
-
-// ---- JUnit ----
-
-// The XML element for a failing status: failure for what compared badly, error for
-// what could not be compared; none otherwise.
-const char* junitElement(CheckStatus status) {
-    switch (status) {
-        case CheckStatus::Fail:
-        case CheckStatus::SizeMismatch:
-            return "failure";
-        case CheckStatus::MissingReference:
-        case CheckStatus::BadReference:
-        case CheckStatus::BadScene:
-            return "error";
-        default:
-            return nullptr;
-    }
-}
-
-std::string attribute(const std::string& key, std::string_view value) {
-    return " " + key + "=\"" + escaped(value, true) + "\"";
 }
 
 }  // namespace
@@ -621,7 +445,7 @@ double heatMapScaleTop(double fail, double maxError) {
 
 void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& checks,
                      const CheckReportInfo& info) {
-    makeFolder(dir);
+    report::makeFolder(dir);
     std::vector<const SceneCheck*> ordered = reportOrder(checks);
     PageWriter page{dir, "", {}};
     page.html =
@@ -632,66 +456,9 @@ void writeHtmlReport(const std::string& dir, const std::vector<SceneCheck>& chec
         "</style>\n</head>\n<body>\n";
     page.summary(ordered, info);
     for (size_t i = 0; i < ordered.size(); ++i) page.scene(i + 1, *ordered[i]);
-    page.html += "</body>\n</html>\n";
+    page.html += "<script>" + std::string(kFlipScript) + "</script>\n</body>\n</html>\n";
     writeFileAtomically(dir + "/index.html", page.html);
     removeStaleImages(dir, page.written);
-}
-
-void writeJunitReport(const std::string& path, const std::vector<SceneCheck>& checks,
-                      const CheckReportInfo& info) {
-    std::filesystem::path parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) makeFolder(parent.string());
-    size_t failures = 0, errors = 0;
-    for (const SceneCheck& check : checks) {
-        const char* element = junitElement(check.status);
-        if (element && std::string_view(element) == "failure") ++failures;
-        if (element && std::string_view(element) == "error") ++errors;
-    }
-    std::string totals = attribute("tests", std::to_string(checks.size())) +
-                         attribute("failures", std::to_string(failures)) +
-                         attribute("errors", std::to_string(errors)) +
-                         attribute("skipped", "0") +
-                         attribute("time", printed("%.3f", info.seconds));
-    std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" +
-                      attribute("name", info.title) + totals + ">\n";
-    xml += "  <testsuite" + attribute("name", "illum check") + totals + ">\n";
-    xml += "    <properties>\n      <property" + attribute("name", "referenceDir") +
-           attribute("value", info.referenceDir) + "/>\n      <property" +
-           attribute("name", "isa") + attribute("value", info.isa) +
-           "/>\n    </properties>\n";
-    for (const SceneCheck& check : checks) {
-        xml += "    <testcase" + attribute("classname", "illum.check") +
-               attribute("name", check.name) +
-               attribute("time", printed("%.3f", check.renderSeconds)) + ">\n";
-        // The failure's text, which GitLab shows, holds the message and the comparison;
-        // system-out has every number.
-        std::string numbers, failure;
-        for (const auto& [label, value] : numberLines(check)) {
-            numbers += label + ": " + value + "\n";
-            if (label != "status" && label != "thresholds" && label != "render time" &&
-                label != "values" && label != "scene" && label != "reference")
-                failure += label + ": " + value + "\n";
-        }
-        if (const char* element = junitElement(check.status)) {
-            std::string message =
-                check.message.empty() ? std::string(name(check.status)) : check.message;
-            xml += "      <" + std::string(element) + attribute("message", message) +
-                   attribute("type", name(check.status)) + ">" + escaped(failure) + "</" +
-                   element + ">\n";
-        }
-        std::string out =
-            check.status == CheckStatus::Warn
-                ? "warn: " +
-                      (check.message.empty()
-                           ? std::string("over a warn limit, within the fail limits")
-                           : check.message) +
-                      "\n"
-                : std::string();
-        xml += "      <system-out>" + escaped(out + numbers) + "</system-out>\n";
-        xml += "    </testcase>\n";
-    }
-    xml += "  </testsuite>\n</testsuites>\n";
-    writeFileAtomically(path, xml);
 }
 
 }  // namespace illum

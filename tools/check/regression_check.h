@@ -2,15 +2,20 @@
 // `illum check`: renders scenes and compares each with a stored reference image, with
 // idiff's thresholds (engine/image/compare.h). References are `<dir>/<name>.exr` or
 // `<dir>/<name>.png`, <name> the scene file's stem; an optional manifest,
-// `<dir>/check.json`, sets thresholds and render widths for all scenes or per scene.
-// The project's own regression tests go through runCheck (tests/reference/).
+// `<dir>/check.json`, sets thresholds and render widths for all scenes or per scene;
+// CheckOptions' width or scale win over those widths. The project's own regression tests
+// go through runCheck (tests/reference/).
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/image/compare.h"
 #include "engine/image/image.h"
+#include "engine/render/render.h"
+#include "engine/scene/scene.h"
 
 namespace illum {
 
@@ -38,9 +43,13 @@ struct SceneCheck {
     std::string scenePath;      // as given
     std::string referencePath;  // the reference found, or the one --update writes
     CheckStatus status = CheckStatus::Fail;
-    std::string message;           // why, for every status but pass and unchanged
+    // Why, for every status but pass and unchanged; for FAIL and warn, exceededText.
+    std::string message;
     CompareThresholds thresholds;  // as applied to this scene, after the manifest
-    CompareResult comparison;      // when both images were there and the same size
+    // What set the render's size: "--width 96", "--scale 0.25", "check.json's width 240"
+    // or "the scene's camera".
+    std::string sizeFrom;
+    CompareResult comparison;  // when both images were there and the same size
     // Values as compared: as the reference's format stores them (8-bit sRGB codes / 255
     // for PNG, linear float for EXR). Empty when absent.
     Image render, reference;
@@ -57,11 +66,39 @@ struct CheckOptions {
         bool fail = false, failPercent = false, hardFail = false, failRmse = false,
              warn = false, warnPercent = false, hardWarn = false;
     } thresholdsSet;
+    // The render size, over check.json's per-scene width: `width` pixels across, or the
+    // scene's own size times `scale`; at most one of them (checkImageSize).
+    std::optional<int> width;
+    std::optional<double> scale;
+    // Applied to each scene as parsed, before the size above is set and it renders: the
+    // command line's render overrides. Called from `jobs` threads at once.
+    std::function<void(Scene&)> adjustScene;
+    // How a scene renders (the command's renderScene: either path, as its settings say);
+    // empty: the ray-cast path.
+    std::function<RenderResult(const Scene&, const RenderOptions&)> render;
     bool update = false;
     std::string newReferenceExtension = ".png";  // for --update where there is none
     int jobs = 1;                                // scenes checked at once
     int threads = 0;  // in all, shared between the jobs; 0: every core
 };
+
+struct ImageSize {
+    int width = 0, height = 0;
+};
+
+// The size a check renders a `camera`-sized image at: `width` across with the height
+// keeping the camera's aspect, or each side times `scale`, or (neither given) the
+// camera's. A computed side is rounded to the nearest integer, halves up, and is at
+// least 1. check.json's width, --width and --scale all go through here.
+ImageSize checkImageSize(ImageSize camera, std::optional<int> width,
+                         std::optional<double> scale);
+
+// Why a comparison failed (`level` Fail) or warned (Warn), each limit of that level it
+// went over named as its flag is: "failpercent: 3.1% of values over fail 0.004 > 2%",
+// "hardfail: max 0.31 > 0.2", "failrmse: RMSE 0.0123 > 0.01", joined by "; ". Each pair
+// is printed with enough digits to differ. Empty when no limit of `level` is exceeded.
+std::string exceededText(const CompareResult& result, const CompareThresholds& thresholds,
+                         CompareVerdict level);
 
 // The scene files named: a file as given, a folder's *.json sorted by name. Throws
 // Error for a path that does not exist or two scenes with the same stem.
@@ -69,7 +106,8 @@ std::vector<std::string> collectScenes(const std::vector<std::string>& paths);
 
 // Checks (or with `update`, updates) every scene; one scene's failure never stops the
 // others. Results are in the order of `scenePaths`. Throws Error only for a bad
-// manifest or reference folder.
+// manifest, reference folder, width or scale (both given, or out of range). A scene
+// whose size would pass the image limits (engine/scene/settings.h) is a bad scene.
 std::vector<SceneCheck> runCheck(const std::vector<std::string>& scenePaths,
                                  const CheckOptions& options);
 
