@@ -45,7 +45,7 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
         for (int px = x0; px < x1; px += 4) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[16];
-            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet,
+            setPrimaryRays(camera, px, py, x1, y1, 0, SampleGrid{}, packet,
                            valid);  // as the renderer
             intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (int lane = 0; lane < 16; ++lane) {
@@ -98,7 +98,7 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
         for (int px = x0; px < x1; px += 4) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[16];
-            setPrimaryRays(camera, px, py, x1, y1, 0, 1, packet, valid);
+            setPrimaryRays(camera, px, py, x1, y1, 0, SampleGrid{}, packet, valid);
             intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (const Light& light : lights) {
                 std::optional<Vec3> target = lightPosition(light);

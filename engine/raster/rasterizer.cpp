@@ -70,8 +70,8 @@ int firstSampleAtOrAfter(double coordinate, int count) {
 
 void ScanConverter::scan(const ScanVertex (&corners)[3],
                          const float* const (&attributes)[3], size_t attributeCount,
-                         Interpolation interpolation, double scale, int rowBegin,
-                         int rowEnd, int width,
+                         Interpolation interpolation, double columns, double rows,
+                         int rowBegin, int rowEnd, int width,
                          const std::function<void(const Span&)>& emit) {
     // Corners sorted top to bottom: v0 (smallest y), v1, v2; v0 -> v2 is the long edge.
     int order[3] = {0, 1, 2};
@@ -81,8 +81,8 @@ void ScanConverter::scan(const ScanVertex (&corners)[3],
     bool perspective = interpolation == Interpolation::Perspective;
     for (int c = 0; c < 3; ++c) {
         const ScanVertex& corner = corners[order[c]];
-        x_[c] = corner.x * scale;
-        y_[c] = corner.y * scale;
+        x_[c] = corner.x * columns;
+        y_[c] = corner.y * rows;
         std::vector<double>& values = cornerValues_[c];
         values.resize(1 + attributeCount);
         values[0] = corner.inverseW;

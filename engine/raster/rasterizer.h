@@ -11,9 +11,9 @@
 //   passes through P. w > 0 in front of the eye; since filmOrigin's forward component is
 //   1 and filmRight, filmDown have none, w is P's depth along the viewing axis, and
 //   |P - eye| = w |filmOrigin + x filmRight + y filmDown|.
-// - Scan conversion samples a grid `scale` times finer than the film: sample (i, j) is
-//   at film position ((i + 0.5) / scale, (j + 0.5) / scale); scale 1 is the pixel
-//   centres.
+// - Scan conversion samples a grid `columns` times finer than the film across and `rows`
+//   times down: sample (i, j) is at film position ((i + 0.5) / columns,
+//   (j + 0.5) / rows); one column and one row are the pixel centres.
 // - Fill rule: top-left. A sample centre is covered when it lies inside, on a left edge
 //   or on a horizontal top edge; not on a right or bottom edge. Each edge is walked from
 //   its upper end with the same arithmetic in every triangle using it, so two triangles
@@ -119,8 +119,8 @@ class SpanWalker {
 class ScanConverter {
   public:
     void scan(const ScanVertex (&corners)[3], const float* const (&attributes)[3],
-              size_t attributeCount, Interpolation interpolation, double scale,
-              int rowBegin, int rowEnd, int width,
+              size_t attributeCount, Interpolation interpolation, double columns,
+              double rows, int rowBegin, int rowEnd, int width,
               const std::function<void(const Span&)>& emit);
 
   private:

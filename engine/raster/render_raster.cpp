@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "engine/core/error.h"
+#include "engine/render/sampling.h"
 #include "engine/render/tiles.h"
 #include "engine/shading/fog.h"
 #include "engine/shading/lights.h"
@@ -50,8 +51,9 @@ struct RasterContext {
     const FilmProjection& projection;
     LightingEnvironment lighting;
     Interpolation interpolation;
-    int width, height, perAxis;
-    size_t stride;  // floats per corner in cornerAttributes
+    int width, height;
+    SampleGrid grid;  // each pixel's samples
+    size_t stride;    // floats per corner in cornerAttributes
     std::vector<PreparedTriangle> triangles;
     std::vector<float> cornerAttributes;  // [triangle][corner][stride]
     std::vector<std::vector<uint32_t>> opaqueBins, transparentBins;  // per band
@@ -190,8 +192,8 @@ class BandRenderer {
     BandRenderer(const RasterContext& context, int band)
         : context_(context),
           band_(band),
-          scale_(context.perAxis),
-          sampleWidth_(context.width * context.perAxis),
+          grid_(context.grid),
+          sampleWidth_(context.width * context.grid.columns),
           pixelRow0_(band * kTileSize),
           pixelRow1_(std::min(pixelRow0_ + kTileSize, context.height)),
           interpolated_(std::max(
@@ -199,13 +201,13 @@ class BandRenderer {
               cornerValueCount(ShadingMode::Phong, 0))) {}
 
     void render(RenderResult& result, std::atomic<uint64_t>& nonFinite) {
-        int rows = (pixelRow1_ - pixelRow0_) * scale_;
+        int rows = (pixelRow1_ - pixelRow0_) * grid_.rows;
         size_t samples = size_t(rows) * size_t(sampleWidth_);
         depth_.assign(samples, kInfinity);
         ids_.assign(samples, kNoPrimitive);
         const auto& opaque = context_.opaqueBins[size_t(band_)];
         const auto& transparent = context_.transparentBins[size_t(band_)];
-        visibility(opaque, scale_, depth_, ids_);
+        visibility(opaque, grid_, depth_, ids_);
         color_.assign(samples, context_.scene.background);
         distance_.assign(samples, kInfinity);
         for (uint32_t id : opaque) shadeOpaque(id);
@@ -218,14 +220,14 @@ class BandRenderer {
     // Calls fragment(sample index, film x, film y, walker) for each covered sample of
     // triangle `id` in this band, with its attributes when `attributes` is set.
     template <typename Fragment>
-    void rasterize(uint32_t id, int scale, bool attributes, Fragment&& fragment) {
+    void rasterize(uint32_t id, SampleGrid grid, bool attributes, Fragment&& fragment) {
         const PreparedTriangle& t = context_.triangles[id];
         size_t count =
             attributes ? cornerValueCount(t.shading, context_.lighting.lights.size()) : 0;
         const float* source =
             context_.cornerAttributes.data() + size_t(id) * 3 * context_.stride;
-        int rowBegin = pixelRow0_ * scale, rowEnd = pixelRow1_ * scale;
-        int width = context_.width * scale;
+        int rowBegin = pixelRow0_ * grid.rows, rowEnd = pixelRow1_ * grid.rows;
+        int width = context_.width * grid.columns;
         for (int part = 0; part < t.parts; ++part) {
             const float* corners[3];
             for (int c = 0; c < 3; ++c) {
@@ -237,25 +239,26 @@ class BandRenderer {
                 }
                 corners[c] = mixed_[c].data();
             }
-            converter_.scan(
-                t.corners[part], corners, count, context_.interpolation, double(scale),
-                rowBegin, rowEnd, width, [&](const Span& span) {
-                    SpanWalker walker(span);
-                    size_t row = size_t(span.y - rowBegin) * size_t(width);
-                    double filmY = (span.y + 0.5) / scale;
-                    for (int x = span.xBegin; x < span.xEnd; ++x) {
-                        fragment(row + size_t(x), (x + 0.5) / scale, filmY, walker);
-                        walker.advance();
-                    }
-                });
+            converter_.scan(t.corners[part], corners, count, context_.interpolation,
+                            double(grid.columns), double(grid.rows), rowBegin, rowEnd,
+                            width, [&](const Span& span) {
+                                SpanWalker walker(span);
+                                size_t row = size_t(span.y - rowBegin) * size_t(width);
+                                double filmY = (span.y + 0.5) / grid.rows;
+                                for (int x = span.xBegin; x < span.xEnd; ++x) {
+                                    fragment(row + size_t(x), (x + 0.5) / grid.columns,
+                                             filmY, walker);
+                                    walker.advance();
+                                }
+                            });
         }
     }
 
     // The z-buffer pass: nearest (w, id) per sample.
-    void visibility(const std::vector<uint32_t>& bin, int scale,
+    void visibility(const std::vector<uint32_t>& bin, SampleGrid grid,
                     std::vector<float>& depth, std::vector<uint32_t>& ids) {
         for (uint32_t id : bin) {
-            rasterize(id, scale, false,
+            rasterize(id, grid, false,
                       [&](size_t s, double, double, const SpanWalker& walker) {
                           float w = float(walker.w());
                           if (w < depth[s] || (w == depth[s] && id < ids[s])) {
@@ -273,20 +276,19 @@ class BandRenderer {
     // Each sample the z-buffer gave to triangle `id`: its intensity and eye distance.
     void shadeOpaque(uint32_t id) {
         const PreparedTriangle& t = context_.triangles[id];
-        rasterize(id, scale_, true,
-                  [&](size_t s, double x, double y, const SpanWalker& walker) {
-                      if (ids_[s] != id) return;
-                      color_[s] = shadeFragment(t, walker);
-                      distance_[s] =
-                          float(context_.projection.eyeDistance(x, y, walker.w()));
-                  });
+        rasterize(
+            id, grid_, true, [&](size_t s, double x, double y, const SpanWalker& walker) {
+                if (ids_[s] != id) return;
+                color_[s] = shadeFragment(t, walker);
+                distance_[s] = float(context_.projection.eyeDistance(x, y, walker.w()));
+            });
     }
 
     // Lecture 07 §V.B-vi, the basic model: I = (1 - K_t) I_refl + K_t Tf I_behind.
     void blendTransparent(uint32_t id) {
         const PreparedTriangle& t = context_.triangles[id];
         const Material& m = *t.material;
-        rasterize(id, scale_, true,
+        rasterize(id, grid_, true,
                   [&](size_t s, double x, double y, const SpanWalker& walker) {
                       if (!inFront(s, float(walker.w()), id)) return;
                       float d = float(context_.projection.eyeDistance(x, y, walker.w()));
@@ -319,15 +321,15 @@ class BandRenderer {
 
     // Fog over the stretch from the eye, then the average of each pixel's samples.
     void resolve(RenderResult& result, std::atomic<uint64_t>& nonFinite) const {
-        float weight = 1.0f / float(scale_ * scale_);
+        float weight = 1.0f / float(grid_.samples());
         for (int y = pixelRow0_; y < pixelRow1_; ++y) {
             for (int x = 0; x < context_.width; ++x) {
                 Color sum(0.0f);
-                for (int j = 0; j < scale_; ++j) {
+                for (int j = 0; j < grid_.rows; ++j) {
                     size_t row =
-                        size_t((y - pixelRow0_) * scale_ + j) * size_t(sampleWidth_);
-                    for (int i = 0; i < scale_; ++i) {
-                        size_t s = row + size_t(x * scale_ + i);
+                        size_t((y - pixelRow0_) * grid_.rows + j) * size_t(sampleWidth_);
+                    for (int i = 0; i < grid_.columns; ++i) {
+                        size_t s = row + size_t(x * grid_.columns + i);
                         sum += fogSegment(context_.scene.fog, color_[s], distance_[s]);
                     }
                 }
@@ -347,8 +349,8 @@ class BandRenderer {
         size_t pixels = size_t(pixelRow1_ - pixelRow0_) * size_t(context_.width);
         std::vector<float> depth(pixels, kInfinity);
         std::vector<uint32_t> ids(pixels, kNoPrimitive);
-        visibility(opaque, 1, depth, ids);
-        visibility(transparent, 1, depth, ids);
+        visibility(opaque, SampleGrid{}, depth, ids);
+        visibility(transparent, SampleGrid{}, depth, ids);
         size_t first = size_t(pixelRow0_) * size_t(context_.width);
         for (size_t i = 0; i < pixels; ++i) {
             result.primitiveIds[first + i] = context_.publicId(ids[i]);
@@ -361,7 +363,9 @@ class BandRenderer {
     }
 
     const RasterContext& context_;
-    int band_, scale_, sampleWidth_, pixelRow0_, pixelRow1_;
+    int band_;
+    SampleGrid grid_;
+    int sampleWidth_, pixelRow0_, pixelRow1_;
     std::vector<float> interpolated_;
     ScanConverter converter_;
     std::vector<float> mixed_[3];
@@ -370,11 +374,6 @@ class BandRenderer {
     std::vector<Color> color_;     // intensity arriving at distance_ from behind
     std::vector<float> distance_;  // eye distance it is seen at (+inf: background)
 };
-
-int samplesPerAxis(int samplesPerPixel) {
-    int n = int(std::lround(std::sqrt(double(samplesPerPixel))));
-    return std::max(n, 1);
-}
 
 // Mesh triangles in Scene::meshes order, then the tessellated spheres.
 std::vector<TriangleRef> gatherTriangles(const Scene& scene,
@@ -430,7 +429,7 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
     binTriangles(context);
 
     RenderStats& stats = result.stats;
-    stats.samplesPerPixel = context.perAxis * context.perAxis;
+    stats.samplesPerPixel = context.grid.samples();
     stats.triangles = refs.size();
     size_t pixels = size_t(width) * size_t(height);
     if (renderOptions.ids) {

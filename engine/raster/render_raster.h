@@ -7,9 +7,10 @@
 // - Near plane: triangles are clipped to camera-space depth w >= 1e-5 x the scene's
 //   radius around the eye (the largest |vertex - eye|, or |centre - eye| + radius of an
 //   analytic sphere), giving up to 2 triangles; all behind it is dropped; no far plane.
-// - Samples: spp = n * n (n = round(sqrt(spp))) samples on the regular n x n grid
-//   ((i + 0.5) / n, (j + 0.5) / n) of each pixel, averaged; spp = 1 is the pixel centre.
-//   (The ray-cast path jitters within the same strata.)
+// - Samples: spp samples on the regular n x m grid of samplesPerAxis(spp)
+//   (render/sampling.h: 16 = 4 x 4, 8 = 4 x 2), at ((i + 0.5) / n, (j + 0.5) / m) in
+//   each pixel, averaged; spp = 1 is the pixel centre. (The ray-cast path jitters within
+//   the same strata.)
 // - Fill rule: top-left, so triangles sharing an edge cover each sample once.
 // - Visibility: a z-buffer of camera-space depth w (1 / (interpolated 1 / w), exact in
 //   either Interpolation); equal depths go to the lower triangle id. Horizontal bands of

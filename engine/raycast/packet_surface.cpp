@@ -13,13 +13,13 @@ namespace illum {
 namespace {
 
 ILLUM_VECTOR_BODY void primaryRays(const Camera& camera, int x0, int y0, int x1, int y1,
-                                   int sample, int samplesPerAxis,
+                                   int sample, SampleGrid grid,
                                    RTCRayHit16& __restrict packet,
                                    int* __restrict valid) {
     const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(),
                down = camera.filmDown();
     const Vec3 eye = camera.eye();
-    const Stratum stratum(sample, samplesPerAxis);
+    const Stratum stratum(sample, grid);
     for (int i = 0; i < kShadingLanes; ++i) {
         int x = x0 + (i & 3), y = y0 + (i >> 2);
         valid[i] = x < x1 && y < y1 ? -1 : 0;
@@ -183,9 +183,8 @@ void recomputePacketHits(const HitGeometry& geometry, const int* valid,
 }
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
-                    int samplesPerAxis, RTCRayHit16& packet, int* valid) {
-    vectorized<&primaryRays>(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet,
-                             valid);
+                    SampleGrid grid, RTCRayHit16& packet, int* valid) {
+    vectorized<&primaryRays>(camera, x0, y0, x1, y1, sample, grid, packet, valid);
 }
 
 void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,

@@ -56,7 +56,7 @@ struct TileRenderer {
     SurfaceContext surface;
     MaterialTable materials;
     TransmissionContext transmission;
-    int samplesPerAxis;
+    SampleGrid grid;
     std::atomic<uint64_t>& nonFinitePixels;
     // Decided once per render: whether meshes are shaded per hit point (Phong), and
     // whether any transmission or fog pass runs.
@@ -91,21 +91,21 @@ struct TileRenderer {
     void renderPacket(int x0, int y0, int x1, int y1, PathCounters* counters,
                       RenderResult& result) const {
         ColorLanes sums{};
-        int samples = samplesPerAxis * samplesPerAxis;
+        int samples = grid.samples();
         for (int sample = 0; sample < samples; ++sample) {
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
-            setPrimaryRays(camera, x0, y0, x1, y1, sample, samplesPerAxis, packet, valid);
+            setPrimaryRays(camera, x0, y0, x1, y1, sample, grid, packet, valid);
             intersectPacket(seen, valid, packet);
             shadePacket(packet, valid, sums, counters);
-            if (sample == 0 && samplesPerAxis == 1 && !result.primitiveIds.empty()) {
+            if (samples == 1 && !result.primitiveIds.empty()) {
                 recordIds(packet, valid, x0, y0, result);
             }
         }
-        if (samplesPerAxis > 1 && !result.primitiveIds.empty()) {  // the centres, apart
+        if (samples > 1 && !result.primitiveIds.empty()) {  // the centres, apart
             alignas(64) RTCRayHit16 packet;
             alignas(64) int valid[kPacketSize];
-            setPrimaryRays(camera, x0, y0, x1, y1, 0, 1, packet, valid);
+            setPrimaryRays(camera, x0, y0, x1, y1, 0, SampleGrid{}, packet, valid);
             intersectPacket(seen, valid, packet);
             recordIds(packet, valid, x0, y0, result);
         }
@@ -319,11 +319,6 @@ struct TileRenderer {
     }
 };
 
-int samplesPerAxis(int samplesPerPixel) {
-    int n = int(std::lround(std::sqrt(double(samplesPerPixel))));
-    return std::max(n, 1);
-}
-
 template <uint32_t Features>
 void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                  const RenderOptions& options, RenderResult& result) {
@@ -331,8 +326,8 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     RenderStats& stats = result.stats;
     Camera camera(scene.camera, width, height);
     std::atomic<uint64_t> nonFinite{0};
-    int perAxis = samplesPerAxis(scene.settings.samplesPerPixel);
-    stats.samplesPerPixel = perAxis * perAxis;
+    SampleGrid grid = samplesPerAxis(scene.settings.samplesPerPixel);
+    stats.samplesPerPixel = grid.samples();
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId(),
                                                 embreeScene.firstStripGeometryId());
@@ -346,7 +341,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                                     surface,
                                     MaterialTable(scene.materials, surface.lighting),
                                     makeTransmissionContext(scene, embreeScene, surface),
-                                    perAxis,
+                                    grid,
                                     nonFinite};
 
     size_t pixels = size_t(width) * size_t(height);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "engine/scene/camera.h"
@@ -22,10 +23,10 @@ struct CoverageGrid {
 
     CoverageGrid(int w, int h) : width(w), height(h), count(size_t(w) * size_t(h), 0) {}
 
-    void add(const ScanVertex (&corners)[3], double scale = 1.0) {
+    void add(const ScanVertex (&corners)[3], double columns = 1.0, double rows = 1.0) {
         const float* none[3] = {nullptr, nullptr, nullptr};
-        converter.scan(corners, none, 0, Interpolation::Perspective, scale, 0, height,
-                       width, [&](const Span& span) {
+        converter.scan(corners, none, 0, Interpolation::Perspective, columns, rows, 0,
+                       height, width, [&](const Span& span) {
                            for (int x = span.xBegin; x < span.xEnd; ++x) {
                                ++count[size_t(span.y) * size_t(width) + size_t(x)];
                            }
@@ -137,9 +138,11 @@ TEST(Rasterizer, TrianglesSharingEdgesCoverEachSampleOnce) {
             vertex[j][i][1] = 1.5 + 40.0 * j / kCells + (borderY ? 0.0 : jitter(random));
         }
     }
-    for (double scale : {1.0, 3.0}) {
-        int size = int(44 * scale);
-        CoverageGrid grid(size, size);
+    // Pixel centres, a 3 x 3 grid per pixel, and a 4 x 2 one (samples per pixel not a
+    // square).
+    for (auto [columns, rows] : {std::pair{1.0, 1.0}, {3.0, 3.0}, {4.0, 2.0}}) {
+        int width = int(44 * columns), height = int(44 * rows);
+        CoverageGrid grid(width, height);
         for (int j = 0; j < kCells; ++j) {
             for (int i = 0; i < kCells; ++i) {
                 auto v = [&](int di, int dj) {
@@ -147,20 +150,20 @@ TEST(Rasterizer, TrianglesSharingEdgesCoverEachSampleOnce) {
                                       vertex[j + dj][i + di][1], 1.0};
                 };
                 if ((i + j) % 2 == 0) {
-                    grid.add({v(0, 0), v(1, 0), v(1, 1)}, scale);
-                    grid.add({v(0, 0), v(1, 1), v(0, 1)}, scale);
+                    grid.add({v(0, 0), v(1, 0), v(1, 1)}, columns, rows);
+                    grid.add({v(0, 0), v(1, 1), v(0, 1)}, columns, rows);
                 } else {
-                    grid.add({v(0, 0), v(1, 0), v(0, 1)}, scale);
-                    grid.add({v(1, 0), v(1, 1), v(0, 1)}, scale);
+                    grid.add({v(0, 0), v(1, 0), v(0, 1)}, columns, rows);
+                    grid.add({v(1, 0), v(1, 1), v(0, 1)}, columns, rows);
                 }
             }
         }
-        for (int y = 0; y < size; ++y) {
-            for (int x = 0; x < size; ++x) {
-                double cx = (x + 0.5) / scale, cy = (y + 0.5) / scale;
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                double cx = (x + 0.5) / columns, cy = (y + 0.5) / rows;
                 bool inside = cx >= 1.5 && cx < 41.5 && cy >= 1.5 && cy < 41.5;
                 ASSERT_EQ(grid.at(x, y), inside ? 1 : 0)
-                    << x << "," << y << " scale " << scale;
+                    << x << "," << y << " grid " << columns << " x " << rows;
             }
         }
     }
@@ -180,7 +183,7 @@ TEST(Rasterizer, IncrementalInterpolationReproducesLinearAttributes) {
     const float* pointers[3] = {attributes[0], attributes[1], attributes[2]};
     ScanConverter converter;
     int samples = 0;
-    converter.scan(corners, pointers, 3, Interpolation::Screen, 1.0, 0, 64, 64,
+    converter.scan(corners, pointers, 3, Interpolation::Screen, 1.0, 1.0, 0, 64, 64,
                    [&](const Span& span) {
                        SpanWalker walker(span);
                        for (int x = span.xBegin; x < span.xEnd; ++x, walker.advance()) {
@@ -190,7 +193,7 @@ TEST(Rasterizer, IncrementalInterpolationReproducesLinearAttributes) {
                        }
                    });
     EXPECT_GT(samples, 1000);
-    converter.scan(corners, pointers, 3, Interpolation::Perspective, 1.0, 0, 64, 64,
+    converter.scan(corners, pointers, 3, Interpolation::Perspective, 1.0, 1.0, 0, 64, 64,
                    [&](const Span& span) {
                        SpanWalker walker(span);
                        for (int x = span.xBegin; x < span.xEnd; ++x, walker.advance()) {
@@ -207,8 +210,8 @@ TEST(Rasterizer, BandsSeeTheRowsOfTheWholeTriangle) {
     ScanConverter converter;
     std::vector<int> whole(64 * 64, 0), banded(64 * 64, 0);
     auto fill = [&](std::vector<int>& grid, int rowBegin, int rowEnd) {
-        converter.scan(corners, none, 0, Interpolation::Screen, 1.0, rowBegin, rowEnd, 64,
-                       [&](const Span& span) {
+        converter.scan(corners, none, 0, Interpolation::Screen, 1.0, 1.0, rowBegin,
+                       rowEnd, 64, [&](const Span& span) {
                            ASSERT_GE(span.y, rowBegin);
                            ASSERT_LT(span.y, rowEnd);
                            for (int x = span.xBegin; x < span.xEnd; ++x)

@@ -446,23 +446,26 @@ TEST(RasterRender, FogOverTheEyeDistance) {
 }
 
 TEST(RasterRender, SupersamplingAveragesARegularGrid) {
-    // n = 3: each pixel is k / 9 covered by a triangle of constant intensity.
+    // 3 x 3, 4 x 2, 4 x 3: each pixel is k / spp covered by a triangle of constant
+    // intensity.
     Scene scene = emptyScene();
     scene.materials = {glowing(Color(1.0f))};
     scene.background = Color(0.0f);
     scene.meshes = {triangleMesh(Vec3(-1.3f, -1.1f, 0), Vec3(1.2f, -0.6f, 0),
                                  Vec3(0.1f, 1.3f, 0), 0)};
-    scene.settings.samplesPerPixel = 9;
-    RenderResult result = render(scene);
-    EXPECT_EQ(result.stats.samplesPerPixel, 9);
-    EXPECT_EQ(result.stats.primaryRays, uint64_t(kSize * kSize * 9));
-    int partial = 0;
-    for (const Color& c : result.image.pixels()) {
-        float ninths = c.r * 9.0f;
-        EXPECT_NEAR(ninths, std::round(ninths), 1e-4f);
-        if (c.r > 0.0f && c.r < 1.0f) ++partial;
+    for (int spp : {9, 8, 12}) {
+        scene.settings.samplesPerPixel = spp;
+        RenderResult result = render(scene);
+        EXPECT_EQ(result.stats.samplesPerPixel, spp);
+        EXPECT_EQ(result.stats.primaryRays, uint64_t(kSize * kSize * spp));
+        int partial = 0;
+        for (const Color& c : result.image.pixels()) {
+            float covered = c.r * float(spp);
+            EXPECT_NEAR(covered, std::round(covered), 1e-4f) << spp;
+            if (c.r > 0.0f && c.r < 1.0f) ++partial;
+        }
+        EXPECT_GT(partial, 20) << spp;  // the edges
     }
-    EXPECT_GT(partial, 20);  // the edges
 }
 
 TEST(RasterRender, AnalyticSpheresAreTessellatedPhongMeshes) {

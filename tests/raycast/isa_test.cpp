@@ -74,7 +74,7 @@ TEST(IsaRender, InvalidLanesOfAPacketAreNotTracedOnAnyDevice) {
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[16];
         int cx = scene.camera.width / 2, cy = scene.camera.height / 2;
-        setPrimaryRays(camera, cx, cy, cx + 4, cy + 4, 0, 1, packet, valid);
+        setPrimaryRays(camera, cx, cy, cx + 4, cy + 4, 0, SampleGrid{}, packet, valid);
         for (int lane = 0; lane < 16; lane += 2) valid[lane] = 0;
         intersectPacket(embree.impl().seen(), valid, packet);
         for (int lane = 0; lane < 16; ++lane) {
@@ -160,7 +160,7 @@ TEST(IsaRender, PrimaryRaysAndShadingPointsAreTheSameBitsOnEveryInstructionSet) 
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     alignas(64) RTCRayHit16 hits;
     alignas(64) int hitValid[16];
-    setPrimaryRays(camera, 30, 17, 64, 36, 0, 1, hits, hitValid);
+    setPrimaryRays(camera, 30, 17, 64, 36, 0, SampleGrid{}, hits, hitValid);
     PacketCorners corners;
     for (int lane = 0; lane < 16; ++lane) {
         hits.ray.tfar[lane] = 1.0f + 10.0f * unit(random);
@@ -180,7 +180,7 @@ TEST(IsaRender, PrimaryRaysAndShadingPointsAreTheSameBitsOnEveryInstructionSet) 
         setIsa(isa);
         alignas(64) RTCRayHit16 packet;
         alignas(64) int valid[16];
-        setPrimaryRays(camera, 60, 32, 64, 36, 3, 3, packet, valid);
+        setPrimaryRays(camera, 60, 32, 64, 36, 3, SampleGrid{3, 3}, packet, valid);
         rays.push_back(packet);
         ShadingLanes lanes{};
         setShadingPoints(hits, corners, lanes);

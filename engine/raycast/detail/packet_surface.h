@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "engine/raycast/triangle_records.h"
+#include "engine/render/sampling.h"
 #include "engine/scene/camera.h"
 #include "engine/scene/mesh.h"
 #include "engine/shading/phong_lanes.h"
@@ -46,11 +47,11 @@ struct alignas(64) PacketCorners {
     }
 };
 
-// Primary rays for the 4x4 pixel block at (x0, y0), sample `sample` of n x n (as
+// Primary rays for the 4x4 pixel block at (x0, y0), sample `sample` of `grid` (as
 // stratifiedOffset), one vectorized pass; valid[lane] is -1 for pixels inside
 // [x0, x1) x [y0, y1), else 0.
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
-                    int samplesPerAxis, RTCRayHit16& packet, int* valid);
+                    SampleGrid grid, RTCRayHit16& packet, int* valid);
 
 // Position, N and V of every active lane: N interpolated from the corners and
 // normalized, turned to the side of the face the ray comes from (the face normal where
