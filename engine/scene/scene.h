@@ -38,7 +38,7 @@ struct Fog {
 
 // Settings a scene file chooses and the command line may override.
 struct RenderSettings {
-    int samplesPerPixel = 1;  // n * n stratified samples
+    int samplesPerPixel = 1;  // stratified, on samplesPerAxis(spp) (render/sampling.h)
     ShadingMode shading = ShadingMode::Phong;
     // When set, every material uses this specular form instead of its own.
     bool overrideSpecular = false;

@@ -29,14 +29,9 @@ std::optional<SettingsProblem> validate(const CameraSettings& camera,
                                    std::to_string(camera.width) + " x " +
                                    std::to_string(camera.height)};
     }
-    int spp = settings.samplesPerPixel;
-    int root = int(std::lround(std::sqrt(double(std::max(spp, 0)))));
-    if (spp < 1 || spp > kMaxSamplesPerPixel || root * root != spp) {
-        return SettingsProblem{SettingsField::SamplesPerPixel,
-                               "expected a perfect square n*n in 1.." +
-                                   std::to_string(kMaxSamplesPerPixel) +
-                                   " (1, 4, 9, 16, ...), got " + std::to_string(spp)};
-    }
+    if (auto p = outOfRange(SettingsField::SamplesPerPixel, settings.samplesPerPixel, 1,
+                            kMaxSamplesPerPixel))
+        return p;
     return outOfRange(SettingsField::MaxDepth, settings.maxDepth, 0, kMaxDepthLimit);
 }
 

@@ -136,7 +136,7 @@ inline const char* fieldName(SettingsField field, const SettingsFieldNames& name
 }
 
 // The first value out of its limits, if any: image sides 1..kMaxImageSide and at most
-// kMaxImagePixels in all; spp a square n*n in 1..kMaxSamplesPerPixel; maxDepth in
+// kMaxImagePixels in all; spp in 1..kMaxSamplesPerPixel; maxDepth in
 // 0..kMaxDepthLimit.
 std::optional<SettingsProblem> validate(const CameraSettings& camera,
                                         const RenderSettings& settings);

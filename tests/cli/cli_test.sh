@@ -64,15 +64,15 @@ check "missing scene exits 1" test $? -eq 1
 "$illum" render "$scene" -o "$work/x.bmpx" 2> "$work/ext.log"
 check "unknown extension exits 1" test $? -eq 1
 check "unknown extension explained" grep -q "unknown output format" "$work/ext.log"
-"$illum" render "$scene" -o "$work/x.png" --spp 3 2> "$work/spp.log"
-check "non-square spp exits 1" test $? -eq 1
-check "non-square spp explained" grep -q "square" "$work/spp.log"
+"$illum" render "$scene" -o "$work/x.png" --spp 1025 2> "$work/spp.log"
+check "spp above 1024 exits 1" test $? -eq 1
+check "spp above 1024 explained" grep -q "expected an integer in 1..1024, got 1025" "$work/spp.log"
 "$illum" render "$scene" -o "$work/x.png" --width 16384 --height 16384 2> "$work/pixels.log"
 check "--width and --height within the pixel limit" test $? -eq 1
 check "pixel limit explained" grep -q "width \* height must be at most 67108864 pixels" "$work/pixels.log"
-"$illum" sweep "$scene" --vary spp=1,3 --reference spp=1 -o "$work/sweep-bad" 2> "$work/sweep-spp.log"
-check "sweep checks its settings like the scene's" test $? -eq 1
-check "sweep spp explained" grep -q "spp (spp=3): expected a perfect square" "$work/sweep-spp.log"
+"$illum" sweep "$scene" --vary spp=1,1025 --reference spp=1 -o "$work/sweep-bad" 2> "$work/sweep-spp.log"
+check "sweep checks its spp like the scene's" test $? -eq 1
+check "sweep spp explained" grep -q "spp.*expected an integer in 1..1024" "$work/sweep-spp.log"
 "$illum" render "$scene" -o "$work/x.png" --shading smooth 2> /dev/null
 check "unknown shading rejected" test $? -ne 0
 check "no partial files left" sh -c "! ls -A '$work' | grep -q partial"

@@ -935,7 +935,7 @@ const BadScene kBadScenes[] = {
     {"negative_ambient", "", "ambient", "each >= 0; got [-1,0,0]"},
     {"background_two_numbers", "", "background",
      "expected a colour: [r, g, b] or one number"},
-    {"spp_not_square", "", "render.spp", "expected a perfect square n*n in 1..1024"},
+    {"spp_out_of_range", "", "render.spp", "expected an integer in 1..1024, got 1025"},
     {"unknown_shading", "", "render.shading",
      "unknown shading mode 'smooth'; expected one of: flat, gouraud, fast-phong, phong"},
     {"unknown_bvh", "", "render.bvh",

@@ -47,11 +47,21 @@ TEST(SettingsValidate, TheLimitsHoldWhoeverSetsTheValues) {
     EXPECT_EQ(problemWith(640, -1, 1, 8), SettingsField::Height);
     // Each side allowed, the two together too many: what --width --height once bypassed.
     EXPECT_EQ(problemWith(kMaxImageSide, kMaxImageSide, 1, 8), SettingsField::Pixels);
-    EXPECT_EQ(problemWith(640, 480, 3, 8), SettingsField::SamplesPerPixel);
+    for (int spp : {2, 3, 7, 8, 12, 1023})  // any count, square or not
+        EXPECT_EQ(problemWith(640, 480, spp, 8), std::nullopt) << spp;
     EXPECT_EQ(problemWith(640, 480, 0, 8), SettingsField::SamplesPerPixel);
-    EXPECT_EQ(problemWith(640, 480, 33 * 33, 8), SettingsField::SamplesPerPixel);
+    EXPECT_EQ(problemWith(640, 480, kMaxSamplesPerPixel + 1, 8),
+              SettingsField::SamplesPerPixel);
     EXPECT_EQ(problemWith(640, 480, 1, -1), SettingsField::MaxDepth);
     EXPECT_EQ(problemWith(640, 480, 1, kMaxDepthLimit + 1), SettingsField::MaxDepth);
+}
+
+TEST(SettingsValidate, SamplesPerPixelOutOfRangeSaysWhatIsExpected) {
+    RenderSettings settings;
+    settings.samplesPerPixel = 0;
+    std::optional<SettingsProblem> problem = validate(CameraSettings{}, settings);
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->message, "expected an integer in 1..1024, got 0");
 }
 
 }  // namespace
