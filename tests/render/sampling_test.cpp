@@ -48,7 +48,8 @@ Vec2 squareGridOffset(int x, int y, int index, int n) {
     float jitterY = float(seed >> 16) * (1.0f / 65536.0f);
     float scale = 1.0f / float(n);
     if (n == 1) return Vec2(0.5f);
-    return Vec2((float(index % n) + jitterX) * scale, (float(index / n) + jitterY) * scale);
+    return Vec2((float(index % n) + jitterX) * scale,
+                (float(index / n) + jitterY) * scale);
 }
 
 TEST(SampleGrid, SquareCountsKeepTheirOffsetsBitForBit) {
@@ -82,7 +83,8 @@ TEST(SampleGrid, EverySampleInACellOfItsOwn) {
                 ASSERT_LT(offset.x, 1.0f);
                 ASSERT_GE(offset.y, 0.0f);
                 ASSERT_LT(offset.y, 1.0f);
-                double u = double(offset.x) * grid.columns, v = double(offset.y) * grid.rows;
+                double u = double(offset.x) * grid.columns,
+                       v = double(offset.y) * grid.rows;
                 double slack = 1e-6 * grid.columns;
                 ASSERT_GE(u, stratum.column - slack) << spp << " sample " << index;
                 ASSERT_LT(u, stratum.column + 1) << spp << " sample " << index;
@@ -104,7 +106,8 @@ TEST(SampleGrid, OneSampleIsThePixelCentre) {
 // samples to resolve. Both renderers draw it (no shadows).
 Scene sphereBeforeAWall() {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 0, 5), Vec3(0.0f), Vec3(0, 1, 0), 30.0f, 64, 48};
+    scene.camera =
+        CameraSettings{Vec3(0, 0, 5), Vec3(0.0f), Vec3(0, 1, 0), 30.0f, 64, 48};
     scene.ambientIntensity = Color(0.2f);
     scene.background = Color(0.05f, 0.1f, 0.15f);
     Material plastic;
@@ -121,7 +124,8 @@ Scene sphereBeforeAWall() {
     wall.triangles = {glm::uvec3(0, 1, 2), glm::uvec3(0, 2, 3)};
     wall.materialIds = {0, 0};
     scene.meshes = {wall};
-    scene.lights = {DirectionalLight{Color(1.0f), glm::normalize(Vec3(-0.3f, -0.5f, -1))}};
+    scene.lights = {
+        DirectionalLight{Color(1.0f), glm::normalize(Vec3(-0.3f, -0.5f, -1))}};
     return scene;
 }
 
@@ -149,9 +153,9 @@ TEST(SamplesPerPixel, AnyCountIsCountedAndFinite) {
 }
 
 TEST(SamplesPerPixel, AConstantSceneAveragesToItsValue) {
-    // Ambient light only, k_a I_a = 0.5 * 0.5 = the background: every sample 0.25 (Lecture
-    // 07 §IV.A, I = k_a I_a), so the mean of spp samples is 0.25: exactly when 1 / spp
-    // is exact, else within the rounding of 1 / spp (one step of 2^-26 below 0.25).
+    // Ambient light only, k_a I_a = 0.5 * 0.5 = the background: every sample 0.25
+    // (Lecture 07 §IV.A, I = k_a I_a), so the mean of spp samples is 0.25: exactly when 1
+    // / spp is exact, else within the rounding of 1 / spp (one step of 2^-26 below 0.25).
     Scene scene = sphereBeforeAWall();
     scene.lights.clear();
     scene.materials[0].ambient = Color(0.5f);
