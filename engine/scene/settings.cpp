@@ -36,14 +36,9 @@ std::optional<SettingsProblem> validate(const CameraSettings& camera,
                                    std::to_string(camera.width) + " x " +
                                    std::to_string(camera.height)};
     }
-    int spp = settings.samplesPerPixel;
-    int root = int(std::lround(std::sqrt(double(std::max(spp, 0)))));
-    if (spp < 1 || spp > kMaxSamplesPerPixel || root * root != spp) {
-        return SettingsProblem{SettingsField::SamplesPerPixel,
-                               "expected a perfect square n*n in 1.." +
-                                   std::to_string(kMaxSamplesPerPixel) +
-                                   " (1, 4, 9, 16, ...), got " + std::to_string(spp)};
-    }
+    if (auto p = outOfRange(SettingsField::SamplesPerPixel, settings.samplesPerPixel, 1,
+                            kMaxSamplesPerPixel))
+        return p;
     return outOfRange(SettingsField::MaxDepth, settings.maxDepth, 0, kMaxDepthLimit);
 }
 
@@ -158,8 +153,10 @@ std::vector<SettingDefinition> makeTable() {
     };
     d->alwaysSummarized = true;
 
-    d = &add(named(integer(1, kMaxSamplesPerPixel), "spp", "render", "spp",
-                   "Samples per pixel, a square n*n for n x n stratified supersampling"));
+    d = &add(
+        named(integer(1, kMaxSamplesPerPixel), "spp", "render", "spp",
+              "Samples per pixel, 1..1024, one in each cell of the stratified n x m grid "
+              "closest to square (8 = 4 x 2)"));
     d->limits = SettingsField::SamplesPerPixel;
     d->apply = [](Scene& s, const SettingValue& v) {
         s.settings.samplesPerPixel = std::get<int>(v);

@@ -54,9 +54,11 @@ TEST(SettingsValidate, TheLimitsHoldWhoeverSetsTheValues) {
     EXPECT_EQ(problemWith(640, -1, 1, 8), SettingsField::Height);
     // Each side allowed, the two together too many: what --width --height once bypassed.
     EXPECT_EQ(problemWith(kMaxImageSide, kMaxImageSide, 1, 8), SettingsField::Pixels);
-    EXPECT_EQ(problemWith(640, 480, 3, 8), SettingsField::SamplesPerPixel);
+    for (int spp : {2, 3, 7, 8, 12, 1023})  // any count, square or not
+        EXPECT_EQ(problemWith(640, 480, spp, 8), std::nullopt) << spp;
     EXPECT_EQ(problemWith(640, 480, 0, 8), SettingsField::SamplesPerPixel);
-    EXPECT_EQ(problemWith(640, 480, 33 * 33, 8), SettingsField::SamplesPerPixel);
+    EXPECT_EQ(problemWith(640, 480, kMaxSamplesPerPixel + 1, 8),
+              SettingsField::SamplesPerPixel);
     EXPECT_EQ(problemWith(640, 480, 1, -1), SettingsField::MaxDepth);
     EXPECT_EQ(problemWith(640, 480, 1, kMaxDepthLimit + 1), SettingsField::MaxDepth);
 }
@@ -205,7 +207,7 @@ TEST(SettingsTable, ProblemsNameTheFlagOrTheSweepKey) {
             << e.what();
     }
     SettingOverrides spp;
-    spp.set(*findSetting("spp"), 3);
+    spp.set(*findSetting("spp"), 0);  // past the parser: validate() still says so
     try {
         Scene fresh = sized(960, 540);
         spp.applyTo(fresh, SettingOverrides::Spelling::Name);
@@ -227,6 +229,14 @@ TEST(SettingsTable, StripOverridesReachEveryStripLight) {
         EXPECT_FLOAT_EQ(strip.errorTarget, 0.05f);
     }
     EXPECT_NE(settingsSummaryOf(scene).find("stripSamples=auto"), std::string::npos);
+}
+
+TEST(SettingsValidate, SamplesPerPixelOutOfRangeSaysWhatIsExpected) {
+    RenderSettings settings;
+    settings.samplesPerPixel = 0;
+    std::optional<SettingsProblem> problem = validate(CameraSettings{}, settings);
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->message, "expected an integer in 1..1024, got 0");
 }
 
 }  // namespace
