@@ -452,7 +452,11 @@ void expectAbout(const ColourArea& area, long expected, const std::string& what)
 // after the page's scripts ran, into `out`). The exit status; the log in `log`.
 int runChromium(const std::string& chromium, const std::string& page,
                 const std::string& mode, const std::string& out, const std::string& log) {
-    std::string profile = freshDir("check-report-browser-profile");
+    // A profile of this test's own: ctest runs the browser tests side by side, and two
+    // Chromiums refuse to share one (its SingletonLock).
+    std::string profile =
+        freshDir(std::string("check-report-browser-profile-") +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::string command =
         "timeout --kill-after=10 120 " + shellQuoted(chromium) +
         " --headless --no-sandbox --disable-gpu --force-color-profile=srgb"
