@@ -477,17 +477,21 @@ void SettingOverrides::applyTo(Scene& scene, Spelling spelling) const {
 
 std::string settingsSummaryOf(const Scene& scene) {
     static const Scene defaults;
-    std::string text;
+    std::ostringstream text;
+    const char* separator = "";
     for (const SettingDefinition& setting : settingsTable()) {
         std::optional<SettingValue> value = setting.current(scene);
         if (!setting.alwaysSummarized && value == setting.current(defaults)) continue;
-        std::string shown = !value ? "per-material"
-                            : setting.takesAuto && *value == SettingValue(0)
-                                ? "auto"
-                                : settingText(*value);
-        text += (text.empty() ? "" : " ") + setting.key() + "=" + shown;
+        text << separator << setting.key() << "=";
+        if (!value)
+            text << "per-material";
+        else if (setting.takesAuto && *value == SettingValue(0))
+            text << "auto";
+        else
+            text << settingText(*value);
+        separator = " ";
     }
-    return text;
+    return text.str();
 }
 
 }  // namespace illum
