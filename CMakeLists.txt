@@ -18,9 +18,17 @@ option(ILLUM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(ILLUM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ILLUM_SANITIZE "Build every target with AddressSanitizer + UBSan" OFF)
 option(ILLUM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
-# Render paths compiled with parts of the model left out, for illum_bench_features and its
-# tests only (engine/raycast/feature_paths.h); on with the benchmarks.
-option(ILLUM_FEATURE_PATHS "Compile the feature benchmark's render paths" ${ILLUM_BUILD_BENCHMARKS})
+# A bench-only build: the render path compiled without these model features (names as
+# in bench/feature_cost.py: spot-cones, radial-attenuation, fog, transmission,
+# vertex-shading, shadows, mirror-reflection, strip-lights, or all), for the feature
+# benchmark only (engine/core/compiled_features.h). Empty for every other build.
+set(ILLUM_BENCH_LEAVE_OUT "" CACHE STRING
+    "Bench-only build: model features left out of the render path")
+if(ILLUM_BENCH_LEAVE_OUT AND (ILLUM_BUILD_TESTS OR ILLUM_BUILD_APPS))
+    message(FATAL_ERROR "ILLUM_BENCH_LEAVE_OUT makes a bench-only build, whose renders of "
+            "scenes that use a left-out feature are wrong: configure it with "
+            "-DILLUM_BUILD_TESTS=OFF -DILLUM_BUILD_APPS=OFF (bench/feature_cost.py does)")
+endif()
 
 # Sanitizers apply to every target of the project (engine, apps, tests, benchmarks);
 # system libraries (Embree, TBB, OpenImageIO) stay uninstrumented.

@@ -19,9 +19,10 @@ target_compile_definitions(illum_bench_raster PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(illum_bench_raster PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+# Run by bench/feature_cost.py in its builds, the full one and the bench-only ones.
 add_executable(illum_bench_features bench_features.cpp)
 target_link_libraries(illum_bench_features PRIVATE illum::engine illum::tools
-    benchmark::benchmark TBB::tbb illum_warnings)
+    benchmark::benchmark illum_warnings)
 target_compile_definitions(illum_bench_features PRIVATE
     ILLUM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
 set_target_properties(illum_bench_features PROPERTIES

@@ -1,26 +1,32 @@
-// Rendering only what a scene uses (engine/core/model_features.h), measured: for each
-// feature, a scene without it rendered by illum's renderer (which has the feature's code
-// and skips it at run time) against the same scene rendered by a path compiled without
-// the feature at all; and, for scale, the scene with the feature. All renders of a run
-// are interleaved, round after round, and each figure is the median over the rounds.
+// Rendering only what a scene uses (engine/core/model_features.h): the renders that
+// bench/feature_cost.py times in each of its builds, the full one and the bench-only
+// ones compiled without a feature (engine/core/compiled_features.h). Prints one line per
+// render: its name, its render times in ms, and a hash of its pixels.
 // Usage:
 //   illum_bench_features [--models DIR] [--width W --height H] [--threads N]
-//                        [--repetitions R]
-// The scene is the conference room of illum_bench (docs/performance.md): 331,179
-// triangles, two point lights without attenuation, opaque, no fog, no shadows or
-// mirrors, Phong shading.
+//                        [--repetitions R] [--scenes NAME,NAME,...]
+//   illum_bench_features --example-scenes DIR
+// The first renders variants of the conference room of illum_bench
+// (docs/performance.md): 331,179 triangles, two point lights without attenuation,
+// opaque, no fog, no shadows or mirrors, Phong shading; each variant adds a feature.
+// The second renders the example scenes in DIR small, in Phong and Gouraud shading, with
+// the model features each uses (for feature_cost.py's check that leaving out a feature
+// changes exactly the images of the scenes that use it).
 
-#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bench/bench_scenes.h"
 #include "bench/bench_support.h"
 #include "engine/raycast/embree_scene.h"
-#include "engine/raycast/feature_paths.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/scene/scene_file.h"
 #include "engine/shading/lights.h"
 #include "tools/scene_features.h"
 
@@ -28,31 +34,13 @@ namespace {
 
 using namespace illum;
 
-// One render to time: a scene through a path compiled with `features`.
-struct Measurement {
-    const Scene* scene;
-    uint32_t features;
-    std::vector<double> milliseconds;
-    Image image;  // from the first round
-};
-
-struct Row {
-    std::string feature;
-    std::string without;                   // what the scene without the feature is
-    std::string with;                      // and the scene with it
-    size_t skipped, leftOut, withFeature;  // indices into the measurements
-};
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-bool sameBytes(const Image& a, const Image& b) {
-    return a.pixels().size() == b.pixels().size() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(),
-                       a.pixels().size() * sizeof(Color)) == 0;
+// FNV-1a over the pixels' bytes: two renders are the same image when their hashes are.
+uint64_t pixelHash(const Image& image) {
+    uint64_t hash = 1469598103934665603ull;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(image.pixels().data());
+    size_t size = image.pixels().size() * sizeof(Color);
+    for (size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+    return hash;
 }
 
 // The variants of the base scene that add one feature (or two).
@@ -122,16 +110,48 @@ Scene withGouraud(Scene scene) {
     return scene;
 }
 
+// The example scenes (tests/reference's): they use every feature and leave out every
+// feature between them.
+int renderExampleScenes(const std::string& scenesDir) {
+    for (const char* name : {"bunny", "attenuation-row", "spotlight-stage",
+                             "glass-sphere-fog", "fog-density-0.2", "water-tank",
+                             "default", "cornell-sphere", "strip-soft-shadow"}) {
+        for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::Gouraud}) {
+            Scene scene = parseSceneFile(scenesDir + "/" + name + ".json");
+            scene.camera.width = 96;
+            scene.camera.height = 64;
+            scene.settings.samplesPerPixel = 1;
+            scene.settings.shading = shading;
+            bool laneShaded = shading == ShadingMode::Phong || !scene.spheres.empty();
+            std::printf("%s/%s %u %d %016llx\n", name,
+                        shading == ShadingMode::Phong ? "phong" : "gouraud",
+                        sceneFeatures(scene).usedModelFeatures(), laneShaded ? 1 : 0,
+                        (unsigned long long)pixelHash(renderRaycast(scene).image));
+        }
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     bench::CommonOptions options{ILLUM_DEFAULT_MODELS_DIR, 1920, 1080, 0, 5};
-    bench::parseCommonOptions(
-        argc, argv, options,
-        [](const std::string&, const std::string&) { return false; });
+    std::string names, examplesDir;
+    bench::parseCommonOptions(argc, argv, options,
+                              [&](const std::string& flag, const std::string& value) {
+                                  if (flag == "--scenes") names = value;
+                                  if (flag == "--example-scenes") examplesDir = value;
+                                  return flag == "--scenes" || flag == "--example-scenes";
+                              });
     if (argc > 1) {
         std::fprintf(stderr, "illum_bench_features: unknown argument '%s'\n", argv[1]);
         return 2;
+    }
+    try {
+        if (!examplesDir.empty()) return renderExampleScenes(examplesDir);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "illum_bench_features: %s\n", e.what());
+        return 1;
     }
     const char* conference = "/conference/conference.obj.gz";
     if (!bench::modelsPresent("illum_bench_features", options, {conference})) return 1;
@@ -145,109 +165,59 @@ int main(int argc, char** argv) {
         return 1;
     }
     const Scene& opaque = base.scene;
-    const Scene spots = withSpotLights(opaque), attenuated = withAttenuation(opaque),
-                fogged = withFog(opaque), transparent = withTransparency(opaque),
-                gouraud = withGouraud(opaque), transparentFogged = withFog(transparent),
-                shadowed = withShadows(opaque), mirrored = withMirrors(opaque),
-                stripped = withStrip(opaque),
-                transparentFresnel = withFresnel(transparent),
-                everything = withStrip(withFresnel(withMirrors(withShadows(
-                    withGouraud(withSpotLights(withAttenuation(transparentFogged)))))));
-
-    std::vector<Measurement> measurements;
-    auto measure = [&](const Scene& scene, uint32_t features, bool again = false) {
-        for (size_t i = 0; i < measurements.size() && !again; ++i) {
-            if (measurements[i].scene == &scene && measurements[i].features == features)
-                return i;
+    Scene transparent = withTransparency(opaque);
+    const std::map<std::string, std::function<Scene()>> variants = {
+        {"opaque", [&] { return opaque; }},
+        {"spots", [&] { return withSpotLights(opaque); }},
+        {"attenuated", [&] { return withAttenuation(opaque); }},
+        {"fogged", [&] { return withFog(opaque); }},
+        {"transparent", [&] { return transparent; }},
+        {"transparent-fogged", [&] { return withFog(transparent); }},
+        {"gouraud", [&] { return withGouraud(opaque); }},
+        {"shadowed", [&] { return withShadows(opaque); }},
+        {"mirrored", [&] { return withMirrors(opaque); }},
+        {"transparent-fresnel", [&] { return withFresnel(transparent); }},
+        {"stripped", [&] { return withStrip(opaque); }},
+        {"everything",
+         [&] {
+             return withStrip(withFresnel(withMirrors(withShadows(
+                 withGouraud(withSpotLights(withAttenuation(withFog(transparent))))))));
+         }},
+    };
+    std::vector<std::string> chosen;
+    std::stringstream list(names);
+    for (std::string name; std::getline(list, name, ',');) chosen.push_back(name);
+    if (names.empty())
+        for (const auto& [name, make] : variants) chosen.push_back(name);
+    std::vector<Scene> scenes;
+    for (const std::string& name : chosen) {
+        auto found = variants.find(name);
+        if (found == variants.end()) {
+            std::fprintf(stderr, "illum_bench_features: no scene '%s' in --scenes\n",
+                         name.c_str());
+            return 2;
         }
-        measurements.push_back({&scene, features, {}, {}});
-        return measurements.size() - 1;
-    };
-    const uint32_t all = kAllModelFeatures;
-    const char* kTransparent = "K_t 0.3 everywhere, maxDepth 1";
-    std::vector<Row> rows = {
-        {"spot cones", "point lights", "spot lights, 70 deg, a_e 4", measure(opaque, all),
-         measure(opaque, all & ~kSpotCones), measure(spots, all)},
-        {"radial attenuation", "a0 = 1, a1 = a2 = 0", "a = (1, 1e-4, 1e-7)",
-         measure(opaque, all), measure(opaque, all & ~kRadialAttenuation),
-         measure(attenuated, all)},
-        {"fog", "opaque, no fog", "fog 1e-4", measure(opaque, all),
-         measure(opaque, all & ~kFog), measure(fogged, all)},
-        {"fog", "transparent, no fog", "transparent, fog 1e-4", measure(transparent, all),
-         measure(transparent, all & ~kFog), measure(transparentFogged, all)},
-        {"transmission (K_t blend, secondary rays, media)", "opaque, no fog",
-         kTransparent, measure(opaque, all), measure(opaque, all & ~kTransmission),
-         measure(transparent, all)},
-        {"transmission (K_t blend, secondary rays, media)", "opaque, fog",
-         "transparent, fog 1e-4", measure(fogged, all),
-         measure(fogged, all & ~kTransmission), measure(transparentFogged, all)},
-        {"vertex shading (flat, Gouraud, fast Phong)", "Phong shading", "Gouraud shading",
-         measure(opaque, all), measure(opaque, all & ~kVertexShading),
-         measure(gouraud, all)},
-        {"shadows", "no shadows", "shadows from both lights", measure(opaque, all),
-         measure(opaque, all & ~kShadows), measure(shadowed, all)},
-        {"mirror reflection and Fresnel", "opaque, no fog",
-         "k_r 0.2 everywhere, maxDepth 1", measure(opaque, all),
-         measure(opaque, all & ~kMirrorReflection), measure(mirrored, all)},
-        {"mirror reflection and Fresnel", "transparent, Fresnel off",
-         "transparent, exact Fresnel", measure(transparent, all),
-         measure(transparent, all & ~kMirrorReflection),
-         measure(transparentFresnel, all)},
-        {"strip lights", "no strips", "a strip between the lights, 16 samples",
-         measure(opaque, all), measure(opaque, all & ~kStripLights),
-         measure(stripped, all)},
-        {"all eight", "none of them", "all eight", measure(opaque, all),
-         measure(opaque, 0), measure(everything, all)},
-        // The noise floor: the same path timed as two separate series.
-        {"(control: the full path against itself)", "none of them", "all eight",
-         measure(opaque, all), measure(opaque, all, true), measure(everything, all)},
-    };
-
+        scenes.push_back(found->second());
+    }
     RenderOptions renderOptions;
     renderOptions.threads = options.threads;
-    for (Measurement& m :
-         measurements) {  // a warm-up render each, kept for the byte check
-        m.image =
-            renderRaycastWithFeatures(*m.scene, *base.embree, renderOptions, m.features)
-                .image;
-    }
+    std::vector<uint64_t> hashes;  // from a warm-up render each
+    for (const Scene& scene : scenes)
+        hashes.push_back(
+            pixelHash(renderRaycast(scene, *base.embree, renderOptions).image));
+    std::vector<std::vector<double>> milliseconds(scenes.size());
     for (int round = 0; round < options.repetitions; ++round) {
-        for (size_t k = 0; k < measurements.size();
-             ++k) {  // a new starting point each round
-            Measurement& m = measurements[(k + size_t(round)) % measurements.size()];
-            RenderStats stats = renderRaycastWithFeatures(*m.scene, *base.embree,
-                                                          renderOptions, m.features)
-                                    .stats;
-            m.milliseconds.push_back(stats.renderSeconds * 1e3);
+        for (size_t k = 0; k < scenes.size(); ++k) {  // a new starting point each round
+            size_t i = (k + size_t(round)) % scenes.size();
+            RenderStats stats =
+                renderRaycast(scenes[i], *base.embree, renderOptions).stats;
+            milliseconds[i].push_back(stats.renderSeconds * 1e3);
         }
     }
-
-    std::printf(
-        "Model features: conference room, %zu triangles, %dx%d, 1 spp, %s threads; "
-        "render time in ms, median of %d interleaved rounds\n\n",
-        opaque.triangleCount(), options.width, options.height,
-        options.threads > 0 ? std::to_string(options.threads).c_str() : "all",
-        options.repetitions);
-    std::printf(
-        "| feature | scene without it | illum (skips it) ms | path compiled without it "
-        "ms | illum / compiled without | within 3%% | same bytes | scene with it | "
-        "with it ms |\n|---|---|---|---|---|---|---|---|---|\n");
-    bool allWithin = true;
-    for (const Row& row : rows) {
-        double skipped = median(measurements[row.skipped].milliseconds);
-        double leftOut = median(measurements[row.leftOut].milliseconds);
-        double with = median(measurements[row.withFeature].milliseconds);
-        double ratio = skipped / leftOut;
-        bool within = ratio <= 1.03;
-        allWithin = allWithin && within;
-        bool same =
-            sameBytes(measurements[row.skipped].image, measurements[row.leftOut].image);
-        std::printf("| %s | %s | %.1f | %.1f | %.3f | %s | %s | %s | %.1f |\n",
-                    row.feature.c_str(), row.without.c_str(), skipped, leftOut, ratio,
-                    within ? "yes" : "no", same ? "yes" : "NO", row.with.c_str(), with);
+    for (size_t i = 0; i < scenes.size(); ++i) {
+        std::printf("%s %016llx", chosen[i].c_str(), (unsigned long long)hashes[i]);
+        for (double ms : milliseconds[i]) std::printf(" %.3f", ms);
+        std::printf("\n");
     }
-    std::printf("\n%s; the base scene uses model features %u (model_features.h bits)\n",
-                allWithin ? "every ratio is within 3%" : "some ratio is NOT within 3%",
-                sceneFeatures(opaque).usedModelFeatures());
     return 0;
 }

@@ -19,7 +19,29 @@ target_include_directories(illum SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_options(illum PRIVATE -fno-math-errno -fno-trapping-math)
 # PUBLIC: the inline shading functions of the headers round alike wherever they are used.
 target_compile_options(illum PUBLIC -ffp-contract=off)
-target_compile_definitions(illum PUBLIC ILLUM_FEATURE_PATHS=$<BOOL:${ILLUM_FEATURE_PATHS}>)
+# A bench-only build (ILLUM_BENCH_LEAVE_OUT, the root CMakeLists.txt): the render path's
+# files, and only they, see the features left out (core/compiled_features.h).
+if(ILLUM_BENCH_LEAVE_OUT)
+    set(ILLUM_FEATURE_ENUMERATORS spot-cones kSpotCones radial-attenuation kRadialAttenuation
+        fog kFog transmission kTransmission vertex-shading kVertexShading shadows kShadows
+        mirror-reflection kMirrorReflection strip-lights kStripLights all kAllModelFeatures)
+    set(ILLUM_LEFT_OUT 0u)
+    foreach(feature IN LISTS ILLUM_BENCH_LEAVE_OUT)
+        list(FIND ILLUM_FEATURE_ENUMERATORS ${feature} index)
+        math(EXPR odd "${index} % 2")
+        if(index LESS 0 OR odd)
+            message(FATAL_ERROR "ILLUM_BENCH_LEAVE_OUT: no model feature '${feature}'")
+        endif()
+        math(EXPR index "${index} + 1")
+        list(GET ILLUM_FEATURE_ENUMERATORS ${index} enumerator)
+        string(APPEND ILLUM_LEFT_OUT "|${enumerator}")
+    endforeach()
+    set_source_files_properties(raycast/render_raycast.cpp raycast/transmission.cpp
+        shading/phong_lanes.cpp PROPERTIES COMPILE_DEFINITIONS
+        "ILLUM_COMPILED_FEATURES=(kAllModelFeatures&~(${ILLUM_LEFT_OUT}))")
+    message(WARNING "A bench-only build without ${ILLUM_BENCH_LEAVE_OUT}: it renders "
+            "scenes that use them wrongly")
+endif()
 target_link_libraries(illum
     PUBLIC glm::glm
     PRIVATE embree PNG::PNG OpenEXR::OpenEXR TIFF::TIFF JPEG::JPEG TBB::tbb nlohmann_json::nlohmann_json

@@ -4,10 +4,9 @@
 // The renderer is compiled with all of them and skips at run time, per light or per
 // render, what the scene does not use (a point light with a0 = 1, a1 = a2 = 0 takes the
 // loop without the attenuation arithmetic; an opaque scene without fog never calls the
-// transmission pass). Paths compiled with some of them left out exist for the feature
-// benchmark (bench/bench_features.cpp), which checks that skipping at run time costs
-// nothing measurable against not having the code at all. A path left without a feature
-// renders a scene that uses it wrongly: it is not for users.
+// transmission pass). Bench-only builds compiled with some of them left out
+// (compiled_features.h) measure that skipping at run time costs nothing against not
+// having the code at all (bench/feature_cost.py).
 
 #include <cstdint>
 
@@ -28,9 +27,5 @@ enum ModelFeature : uint32_t {
 inline constexpr uint32_t kAllModelFeatures = kSpotCones | kRadialAttenuation | kFog |
                                               kTransmission | kVertexShading | kShadows |
                                               kMirrorReflection | kStripLights;
-
-constexpr bool compiledWith(uint32_t features, ModelFeature feature) {
-    return (features & feature) != 0;
-}
 
 }  // namespace illum

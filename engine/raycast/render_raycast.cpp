@@ -7,17 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
+#include "engine/core/compiled_features.h"
 #include "engine/core/threads.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/packet_surface.h"
 #include "engine/raycast/detail/shadows.h"
 #include "engine/raycast/detail/trace.h"
 #include "engine/raycast/embree_scene.h"
-#include "engine/raycast/feature_paths.h"
 #include "engine/raycast/surface.h"
 #include "engine/raycast/transmission.h"
 #include "engine/render/sampling.h"
@@ -49,7 +47,6 @@ Color laneColor(const ColorLanes& lanes, int lane) {
     return Color(lanes.r[lane], lanes.g[lane], lanes.b[lane]);
 }
 
-template <uint32_t Features>
 struct TileRenderer {
     const Scene& scene;
     const Camera& camera;
@@ -154,8 +151,8 @@ struct TileRenderer {
                 corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
                 anyPerPoint = true;
             } else if (surface.isStripTube(geometry)) {
-                // Black in a path compiled without strips (the feature benchmark's).
-                if constexpr (compiledWith(Features, kStripLights))
+                // Black in a bench-only build without strips (compiled_features.h).
+                if constexpr (compiledWith(kStripLights))
                     setLane(reflected, lane,
                             tubeEmission(surface, surfaceHit(packet, lane)));
             } else if constexpr (VertexShaded) {
@@ -218,7 +215,7 @@ struct TileRenderer {
             lanes.setMaterials(materials, materialIds);
         } else {
             alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
-            if constexpr (compiledWith(Features, kVertexShading)) {
+            if constexpr (compiledWith(kVertexShading)) {
                 if (!phongMeshes) {
                     anyPerPoint =
                         classifyLanes<true>(packet, valid, corners, reflected, counters);
@@ -239,22 +236,20 @@ struct TileRenderer {
         if (anyPerPoint) {
             ColorLanes intensity;
             LaneVisibility visibility, stripVisibility;
-            if (compiledWith(Features, kShadows) && surface.shadows) {
+            if (compiledWith(kShadows) && surface.shadows) {
                 thread_local std::vector<ColorLanes> seen,
                     stripSeen;  // per light, sample
                 seen.resize(scene.lights.size());
                 laneVisibility(*surface.shadows, packet, lanes, active, seen, counters);
                 visibility = seen;
-                if (compiledWith(Features, kStripLights) && surface.shadows->anyStrip) {
+                if (compiledWith(kStripLights) && surface.shadows->anyStrip) {
                     laneStripVisibility(*surface.shadows, packet, lanes, active,
                                         stripSeen, counters);
                     stripVisibility = stripSeen;
                 }
             }
-            shadeLanes<Features & kLightModelFeatures>(lanes, surface.lighting, intensity,
-                                                       visibility, stripVisibility);
-            if (compiledWith(Features, kStripLights))
-                countStripSamples(lanes, active, counters);
+            shadeLanes(lanes, surface.lighting, intensity, visibility, stripVisibility);
+            if (compiledWith(kStripLights)) countStripSamples(lanes, active, counters);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 bool shaded = active[lane] != 0;
                 reflected.r[lane] = shaded ? intensity.r[lane] : reflected.r[lane];
@@ -262,8 +257,10 @@ struct TileRenderer {
                 reflected.b[lane] = shaded ? intensity.b[lane] : reflected.b[lane];
             }
         }
-        constexpr uint32_t kPasses = Features & kTransmissionModelFeatures;
-        if (kPasses == 0 || !transmissionPasses) {
+        constexpr bool kPassesCompiled = compiledWith(kFog) ||
+                                         compiledWith(kTransmission) ||
+                                         compiledWith(kMirrorReflection);
+        if (!kPassesCompiled || !transmissionPasses) {
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 bool inside = valid[lane] != 0;
                 sums.r[lane] += inside ? reflected.r[lane] : 0.0f;
@@ -278,10 +275,9 @@ struct TileRenderer {
                 addLane(sums, lane, missColor(transmission, transmission.eyeMedia));
             } else {
                 addLane(sums, lane,
-                        finishHit<kPasses>(
-                            transmission, packetLaneRay(packet, lane),
-                            surfaceHit(packet, lane), laneColor(reflected, lane),
-                            transmission.eyeMedia, PathState{}, counters[lane]));
+                        finishHit(transmission, packetLaneRay(packet, lane),
+                                  surfaceHit(packet, lane), laneColor(reflected, lane),
+                                  transmission.eyeMedia, PathState{}, counters[lane]));
             }
         }
     }
@@ -320,7 +316,6 @@ struct TileRenderer {
     }
 };
 
-template <uint32_t Features>
 void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                  const RenderOptions& options, RenderResult& result) {
     int width = scene.camera.width, height = scene.camera.height;
@@ -335,15 +330,15 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
     shadows.geometry = &embreeScene.impl().hitGeometry;
-    if (compiledWith(Features, kShadows) && shadows.any) surface.shadows = &shadows;
-    TileRenderer<Features> renderer{scene,
-                                    camera,
-                                    embreeScene.impl().seen(),
-                                    surface,
-                                    MaterialTable(scene.materials, surface.lighting),
-                                    makeTransmissionContext(scene, embreeScene, surface),
-                                    grid,
-                                    nonFinite};
+    if (compiledWith(kShadows) && shadows.any) surface.shadows = &shadows;
+    TileRenderer renderer{scene,
+                          camera,
+                          embreeScene.impl().seen(),
+                          surface,
+                          MaterialTable(scene.materials, surface.lighting),
+                          makeTransmissionContext(scene, embreeScene, surface),
+                          grid,
+                          nonFinite};
 
     size_t pixels = size_t(width) * size_t(height);
     if (options.diagnostics) result.diagnostics.assign(pixels, {});
@@ -391,46 +386,6 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.nonFinitePixels = nonFinite.load();
 }
 
-// The paths compiled: all features and, with ILLUM_FEATURE_PATHS (for the feature
-// benchmark, model_features.h), each with one left out, and none.
-void renderTilesWith(const Scene& scene, const EmbreeScene& embreeScene,
-                     const RenderOptions& options, uint32_t features,
-                     RenderResult& result) {
-    constexpr uint32_t kAll = kAllModelFeatures;
-    switch (features) {
-        case kAll:
-            return renderTiles<kAll>(scene, embreeScene, options, result);
-#if ILLUM_FEATURE_PATHS
-        case kAll & ~kSpotCones:
-            return renderTiles<kAll & ~kSpotCones>(scene, embreeScene, options, result);
-        case kAll & ~kRadialAttenuation:
-            return renderTiles<kAll & ~kRadialAttenuation>(scene, embreeScene, options,
-                                                           result);
-        case kAll & ~kFog:
-            return renderTiles<kAll & ~kFog>(scene, embreeScene, options, result);
-        case kAll & ~kTransmission:
-            return renderTiles<kAll & ~kTransmission>(scene, embreeScene, options,
-                                                      result);
-        case kAll & ~kVertexShading:
-            return renderTiles<kAll & ~kVertexShading>(scene, embreeScene, options,
-                                                       result);
-        case kAll & ~kShadows:
-            return renderTiles<kAll & ~kShadows>(scene, embreeScene, options, result);
-        case kAll & ~kMirrorReflection:
-            return renderTiles<kAll & ~kMirrorReflection>(scene, embreeScene, options,
-                                                          result);
-        case kAll & ~kStripLights:
-            return renderTiles<kAll & ~kStripLights>(scene, embreeScene, options, result);
-        case 0:
-            return renderTiles<0>(scene, embreeScene, options, result);
-#endif
-        default:
-            throw std::invalid_argument(
-                "no render path is compiled with model features " +
-                std::to_string(features));
-    }
-}
-
 RenderResult emptyResult(const Scene& scene) {
     RenderResult result;
     result.image = Image(scene.camera.width, scene.camera.height);
@@ -453,7 +408,7 @@ RenderResult renderRaycast(const Scene& scene, const RenderOptions& options) {
     makeArena(options.threads).execute([&] {
         EmbreeScene embreeScene(scene);
         result.stats.buildSeconds = embreeScene.buildSeconds();
-        renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result);
+        renderTiles(scene, embreeScene, options, result);
     });
     return result;
 }
@@ -463,21 +418,9 @@ RenderResult renderRaycast(const Scene& scene, const EmbreeScene& embreeScene,
     RenderResult result = emptyResult(scene);
     result.stats.buildSeconds = embreeScene.buildSeconds();
     makeArena(options.threads).execute([&] {
-        renderTilesWith(scene, embreeScene, options, kAllModelFeatures, result);
+        renderTiles(scene, embreeScene, options, result);
     });
     return result;
 }
-
-#if ILLUM_FEATURE_PATHS
-RenderResult renderRaycastWithFeatures(const Scene& scene, const EmbreeScene& embreeScene,
-                                       const RenderOptions& options, uint32_t features) {
-    RenderResult result = emptyResult(scene);
-    result.stats.buildSeconds = embreeScene.buildSeconds();
-    makeArena(options.threads).execute([&] {
-        renderTilesWith(scene, embreeScene, options, features, result);
-    });
-    return result;
-}
-#endif
 
 }  // namespace illum

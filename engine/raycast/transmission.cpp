@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "engine/core/compiled_features.h"
 #include "engine/math/robust.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
 #include "engine/raycast/detail/trace.h"
@@ -124,8 +125,7 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
 
 // Inlined, with transmitted(), into the K_t blend: called from two places, GCC kept them
 // apart and a transparent scene ran 6-9% slower than without mirror code
-// (illum_bench_features).
-template <uint32_t Features>
+// (bench/feature_cost.py).
 [[gnu::always_inline]] inline Color traceRay(const TransmissionContext& context,
                                              const Ray& ray, const MediumStack& media,
                                              PathState path, PathCounters& counters) {
@@ -133,7 +133,7 @@ template <uint32_t Features>
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface, counters);
-    return finishHit<Features>(context, ray, hit, reflected, media, path, counters);
+    return finishHit(context, ray, hit, reflected, media, path, counters);
 }
 
 // The interface a ray meets at a hit: the media on both sides and the normals.
@@ -172,7 +172,6 @@ Interface interfaceAt(const TransmissionContext& context, const Ray& ray,
 }
 
 // The transmitted intensity I_trans at a transparent hit.
-template <uint32_t Features>
 [[gnu::always_inline]] inline Color transmitted(const TransmissionContext& context,
                                                 const Ray& ray, const SurfaceHit& hit,
                                                 const HitFacts& facts,
@@ -193,9 +192,9 @@ template <uint32_t Features>
         }
     }
     ++counters.secondaryRays;
-    return traceRay<Features>(
-        context, spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), next,
-        path, counters);
+    return traceRay(context,
+                    spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), next,
+                    path, counters);
 }
 
 // Where a ray goes on: a direction and the media it travels in.
@@ -227,7 +226,6 @@ Continuation reflectedWave(const Ray& ray, const Interface& side,
 // What the mirror ray R = 2 (N.L) N - L sees (Lecture 07 §IV.C-iv, L = -direction),
 // in the medium the ray came through. Where an interpolated normal would send R under
 // the face, the face normal reflects it.
-template <uint32_t Features>
 Color mirrored(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                const Interface& side, const MediumStack& media, PathState path,
                PathCounters& counters) {
@@ -235,7 +233,7 @@ Color mirrored(const TransmissionContext& context, const Ray& ray, const Surface
     ++counters.mirrorRays;
     if (media.extraordinary()) {  // inside a birefringent crystal
         Continuation reflected = reflectedWave(ray, side, media);
-        return traceRay<Features>(
+        return traceRay(
             context,
             spawnRay(ray.at(hit.t), side.geometric, reflected.direction, ray.origin),
             reflected.media, path, counters);
@@ -246,9 +244,9 @@ Color mirrored(const TransmissionContext& context, const Ray& ray, const Surface
         glm::dot(side.geometric, toIncident) < 0.0f ? -side.geometric : side.geometric;
     if (!(glm::dot(direction, facing) > 0.0f))
         direction = glm::normalize(mirrorDirection(toIncident, facing));
-    return traceRay<Features>(
-        context, spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), media,
-        path, counters);
+    return traceRay(context,
+                    spawnRay(ray.at(hit.t), side.geometric, direction, ray.origin), media,
+                    path, counters);
 }
 
 // Fresnel's split at the interface for `mode` (not Off), `cosine` = N.L.
@@ -259,14 +257,11 @@ FresnelSplit fresnelAt(FresnelMode mode, float cosine, const Interface& side) {
 
 float largest(const Color& c) { return std::max({c.r, c.g, c.b}); }
 
-template <uint32_t Features>
 struct SecondaryRays;
-template <uint32_t Features>
-Color throughCrystalFace(const SecondaryRays<Features>& rays, float factor);
+Color throughCrystalFace(const SecondaryRays& rays, float factor);
 
 // The rays a hit spawns, the transmitted and the mirror ray, each at most once, within
 // the depth budget and render.adcBailout.
-template <uint32_t Features>
 struct SecondaryRays {
     const TransmissionContext& context;
     const Ray& ray;
@@ -299,7 +294,7 @@ struct SecondaryRays {
     Color follow(const Continuation& next, float factor) const {
         if (cutOff(factor)) return missColor(context, media);
         ++counters.secondaryRays;
-        return traceRay<Features>(
+        return traceRay(
             context, spawnRay(ray.at(hit.t), side.geometric, next.direction, ray.origin),
             next.media, path.next(factor), counters);
     }
@@ -308,16 +303,15 @@ struct SecondaryRays {
     Color throughSurface(float factor) const {
         if (atCrystalFace()) return throughCrystalFace(*this, factor);
         if (cutOff(factor)) return missColor(context, media);
-        return transmitted<Features>(context, ray, hit, facts, side, media,
-                                     path.next(factor), counters);
+        return transmitted(context, ray, hit, facts, side, media, path.next(factor),
+                           counters);
     }
 
     // What the mirror ray sees; `totallyReflected`: counted as total internal reflection.
     Color inMirror(float factor, bool totallyReflected) const {
         if (cutOff(factor)) return missColor(context, media);
         if (totallyReflected) ++counters.totalInternalReflections;
-        return mirrored<Features>(context, ray, hit, side, media, path.next(factor),
-                                  counters);
+        return mirrored(context, ray, hit, side, media, path.next(factor), counters);
     }
 };
 
@@ -327,9 +321,7 @@ struct SecondaryRays {
 // unpolarized light does; polarization is not followed past the split. An extraordinary
 // wave leaving the crystal refracts by its wave vector, not its ray. A wave without a
 // transmitted partner is totally reflected back.
-template <uint32_t Features>
-[[gnu::noinline]] Color throughCrystalFace(const SecondaryRays<Features>& rays,
-                                           float factor) {
+[[gnu::noinline]] Color throughCrystalFace(const SecondaryRays& rays, float factor) {
     const Interface& side = rays.side;
     const MediumStack& media = rays.media;
     PathCounters& counters = rays.counters;
@@ -364,10 +356,9 @@ template <uint32_t Features>
 // from F0 = k_r), and a transparent surface's K_t split by Fresnel. Apart from the
 // chapter's K_t blend and not inlined, so that a scene without mirrors or Fresnel runs
 // the code a path compiled without them runs.
-template <uint32_t Features>
-[[gnu::noinline]] Color withMirrorRay(const SecondaryRays<Features>& rays,
-                                      const Material& material, float kt, bool mirror,
-                                      FresnelMode fresnel, const Color& local) {
+[[gnu::noinline]] Color withMirrorRay(const SecondaryRays& rays, const Material& material,
+                                      float kt, bool mirror, FresnelMode fresnel,
+                                      const Color& local) {
     const Ray& ray = rays.ray;
     const Interface& side = rays.side;
     float cosine = std::max(glm::dot(side.normal, -ray.direction), 0.0f);
@@ -405,25 +396,21 @@ template <uint32_t Features>
 // The K_t blend and the mirror reflection at a hit (Lecture 07 §V.B-vi, and k_r and
 // Fresnel beyond it): the surface's own shading `local` with what the transmitted and
 // mirror rays see.
-template <uint32_t Features>
 Color withSecondaryRays(const TransmissionContext& context, const Ray& ray,
                         const SurfaceHit& hit, const Color& local,
                         const MediumStack& media, PathState path,
                         PathCounters& counters) {
     HitFacts facts = hitFacts(context, hit);
     const Material& material = *facts.material;
-    float kt =
-        compiledWith(Features, kTransmission) ? material.transparency : 0.0f;  // K_t
-    bool mirror =
-        compiledWith(Features, kMirrorReflection) && material.reflectance != Color(0.0f);
-    FresnelMode fresnel = compiledWith(Features, kMirrorReflection)
+    float kt = compiledWith(kTransmission) ? material.transparency : 0.0f;  // K_t
+    bool mirror = compiledWith(kMirrorReflection) && material.reflectance != Color(0.0f);
+    FresnelMode fresnel = compiledWith(kMirrorReflection)
                               ? context.fresnel.value_or(material.fresnel)
                               : FresnelMode::Off;
     if (!(kt > 0.0f || mirror)) return local;
     bool refracts = context.model == TransparencyModel::Refract && !facts.thin;
     bool shadedNormal = mirror || fresnel != FresnelMode::Off || (kt > 0.0f && refracts);
-    SecondaryRays<Features> rays{context, ray,  hit,      facts,
-                                 media,   path, counters, shadedNormal};
+    SecondaryRays rays{context, ray, hit, facts, media, path, counters, shadedNormal};
     if (rays.ends) ++counters.depthCutoffs;
     if (mirror || fresnel != FresnelMode::Off)
         return withMirrorRay(rays, material, kt, mirror, fresnel, local);
@@ -462,34 +449,20 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
     return media;
 }
 
-template <uint32_t Features>
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters) {
     Color intensity = reflected;
-    if ((compiledWith(Features, kTransmission) && context.transparency) ||
-        (compiledWith(Features, kMirrorReflection) && context.mirrors))
-        intensity = withSecondaryRays<Features>(context, ray, hit, reflected, media, path,
-                                                counters);
-    if (compiledWith(Features, kFog) && context.fog.enabled() && media.inAir()) {
+    if ((compiledWith(kTransmission) && context.transparency) ||
+        (compiledWith(kMirrorReflection) && context.mirrors))
+        intensity =
+            withSecondaryRays(context, ray, hit, reflected, media, path, counters);
+    if (compiledWith(kFog) && context.fog.enabled() && media.inAir()) {
         // Lecture 07 §VI: I = f I_obj + (1 - f) I_atmo over this segment.
         intensity =
             applyFog(intensity, fogFactor(context.fog.density, hit.t), context.fog.color);
     }
     return intensity;
 }
-
-// The renderer's combination, and those of the paths that leave one out or all
-// (feature_paths.h).
-#define ILLUM_FINISH_HIT(features)                                             \
-    template Color finishHit<features>(const TransmissionContext&, const Ray&, \
-                                       const SurfaceHit&, const Color&,        \
-                                       const MediumStack&, PathState, PathCounters&);
-ILLUM_FINISH_HIT(kTransmissionModelFeatures)
-ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kFog)
-ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kTransmission)
-ILLUM_FINISH_HIT(kTransmissionModelFeatures & ~kMirrorReflection)
-ILLUM_FINISH_HIT(0)
-#undef ILLUM_FINISH_HIT
 
 }  // namespace illum

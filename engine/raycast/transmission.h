@@ -18,7 +18,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/core/model_features.h"
 #include "engine/math/ray.h"
 #include "engine/raycast/surface.h"
 #include "engine/render/render.h"
@@ -122,22 +121,10 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye);
 // reflection, then fog over the segment if it ran through air. At maxDepth no further
 // ray is traced: I_trans is what a ray leaving the scene would see (missColor: the
 // background, or I_atmo in fog), so a path cut off is never black unless the background
-// is. `Features`: which of kFog, kTransmission and kMirrorReflection the code has at all
-// (model_features.h; left out only by the feature benchmark).
-inline constexpr uint32_t kTransmissionModelFeatures =
-    kFog | kTransmission | kMirrorReflection;
-
-template <uint32_t Features>
+// is.
 Color finishHit(const TransmissionContext& context, const Ray& ray, const SurfaceHit& hit,
                 const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters);
-
-inline Color finishHit(const TransmissionContext& context, const Ray& ray,
-                       const SurfaceHit& hit, const Color& reflected,
-                       const MediumStack& media, PathState path, PathCounters& counters) {
-    return finishHit<kTransmissionModelFeatures>(context, ray, hit, reflected, media,
-                                                 path, counters);
-}
 
 // What a ray that hits nothing sees: the background, or I_atmo through fog when
 // fog.background is set and the ray is in air.

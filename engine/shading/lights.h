@@ -133,8 +133,9 @@ inline float angularAttenuation(const SpotLight& spot, const Vec3& fromLight) {
 // Calls visitor(source, attenuated) with the light's source and, as a
 // std::bool_constant, whether it has radial attenuation to compute (a point or spot
 // light with a0 = 1, a1 = a2 = 0 has none: the loops leave the arithmetic out, and give
-// the same bytes). `Radial` false leaves it out for every light (the feature benchmark).
-// One overload per kind, no generic case: a new kind is a compile error here.
+// the same bytes). `Radial` false leaves it out for every light (a bench-only build,
+// compiled_features.h). One overload per kind, no generic case: a new kind is a compile
+// error here.
 template <bool Radial = true, typename Visitor>
 void forEachSource(const Light& light, Visitor&& visitor) {
     auto positioned = [&](const auto& source, const Attenuation& attenuation) {

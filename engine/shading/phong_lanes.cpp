@@ -4,6 +4,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "engine/core/compiled_features.h"
 #include "engine/core/vectorize.h"
 #include "engine/math/fast_pow.h"
 
@@ -167,7 +168,6 @@ void addLightVisible(const Source& source, const Color& intensity,
 
 }  // namespace
 
-template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
                 ColorLanes& intensity, LaneVisibility visibility,
                 LaneVisibility stripVisibility) {
@@ -180,13 +180,13 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
         const Light& light = environment.lights[index];
         Color arriving = lightIntensity(light);
         const ColorLanes* seen = visibility.empty() ? nullptr : &visibility[index];
-        forEachSource<compiledWith(Features, kRadialAttenuation)>(
+        forEachSource<compiledWith(kRadialAttenuation)>(
             light, [&](const auto& source, auto attenuated) {
                 using Source = std::decay_t<decltype(source)>;
                 constexpr bool kAttenuated = decltype(attenuated)::value;
                 if constexpr (std::is_same_v<Source, SpotSource> &&
-                              !compiledWith(Features, kSpotCones)) {
-                    // The cone left out (the feature benchmark): lit as a point light.
+                              !compiledWith(kSpotCones)) {
+                    // The cone left out (a bench-only build): lit as a point light.
                     addLightVisible<PointSource, kAttenuated>(
                         PointSource{source.position, source.attenuation}, arriving, seen,
                         lanes, intensity);
@@ -198,7 +198,7 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
     }
     // Beyond the chapter: each strip's samples (lights.h), one lane at a time: a
     // sample's place depends on the lane's point, and finding it on the path is a search.
-    if constexpr (!compiledWith(Features, kStripLights)) return;
+    if constexpr (!compiledWith(kStripLights)) return;
     size_t block = 0;
     for (const StripLight& strip : environment.strips) {
         int counts[kShadingLanes];
@@ -237,15 +237,5 @@ int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
     }
     return most;
 }
-
-#define ILLUM_SHADE_LANES(features)                                                     \
-    template void shadeLanes<features>(const ShadingLanes&, const LightingEnvironment&, \
-                                       ColorLanes&, LaneVisibility, LaneVisibility);
-ILLUM_SHADE_LANES(kLightModelFeatures)
-ILLUM_SHADE_LANES(kLightModelFeatures & ~kSpotCones)
-ILLUM_SHADE_LANES(kLightModelFeatures & ~kRadialAttenuation)
-ILLUM_SHADE_LANES(kLightModelFeatures & ~kStripLights)
-ILLUM_SHADE_LANES(0)
-#undef ILLUM_SHADE_LANES
 
 }  // namespace illum

@@ -9,7 +9,6 @@
 #include <span>
 #include <vector>
 
-#include "engine/core/model_features.h"
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
 #include "engine/shading/phong.h"
@@ -55,12 +54,7 @@ struct ColorLanes {
 // Lecture 07 §IV.F, per lane:
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
 // A point or spot light with a0 = 1, a1 = a2 = 0 takes a loop without f_rad; spot cones
-// are only in spot lights' loop. `Features`: which of kSpotCones and kRadialAttenuation
-// the code has at all, and kStripLights whether strips' samples are added
-// (model_features.h; only the feature benchmark leaves them out).
-inline constexpr uint32_t kLightModelFeatures =
-    kSpotCones | kRadialAttenuation | kStripLights;
-
+// are only in spot lights' loop.
 //
 // Per light, in environment.lights order, the weight its arrival at each lane is
 // multiplied by (shadows, later); empty: every light fully visible, at no cost.
@@ -70,17 +64,9 @@ using LaneVisibility = std::span<const ColorLanes>;
 // point): strip j's samples take a block of stripLaneSamples(strip, lanes) entries of
 // `stripVisibility`, after the blocks of strips 0..j-1; lane i reads its first
 // stripSampleCount(strip, point i) of them. Empty: every sample fully visible.
-template <uint32_t Features>
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
                 ColorLanes& intensity, LaneVisibility visibility = {},
                 LaneVisibility stripVisibility = {});
-
-inline void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                       ColorLanes& intensity, LaneVisibility visibility = {},
-                       LaneVisibility stripVisibility = {}) {
-    shadeLanes<kLightModelFeatures>(lanes, environment, intensity, visibility,
-                                    stripVisibility);
-}
 
 // The most samples any of the 16 lanes' points takes of `strip` (stripSampleCount),
 // with each lane's count in counts[lane].
