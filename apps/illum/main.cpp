@@ -5,16 +5,20 @@
 // command is in its own *_command.cpp.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "apps/illum/cluster_session.h"
 #include "apps/illum/commands.h"
 #include "engine/core/error.h"
 #include "engine/core/isa.h"
+#include "engine/scene/nearest_name.h"
 
 namespace {
 
@@ -32,6 +36,46 @@ void applyIsa(const std::optional<std::string>& isa) {
     } catch (const Error& e) {
         throw Error(std::string("--isa: ") + e.what());
     }
+}
+
+// " (did you mean 'render'?)" for a misspelt command, or for the first flag that neither
+// the command nor the program knows; else "".
+std::string didYouMean(const CLI::App& app, int argc, char** argv) {
+    const CLI::App* command = nullptr;
+    std::vector<std::string> names;  // the command's flags and the program's
+    auto addFlags = [&](const CLI::App& from) {
+        for (const CLI::Option* option : from.get_options())
+            for (const std::string& name : option->get_lnames())
+                names.push_back("--" + name);
+    };
+    addFlags(app);
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        commands.push_back(sub->get_name());
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (!command && !arg.empty() && arg[0] != '-') {
+            for (const CLI::App* sub :
+                 app.get_subcommands([](const CLI::App*) { return true; })) {
+                if (sub->get_name() == arg) command = sub;
+            }
+            if (command) {
+                addFlags(*command);
+                continue;
+            }
+            std::vector<std::string_view> candidates(commands.begin(), commands.end());
+            std::string_view near = illum::nearestName(arg, candidates);
+            if (!near.empty()) return " (did you mean '" + std::string(near) + "'?)";
+            continue;
+        }
+        if (arg.rfind("--", 0) != 0 || arg == "--") continue;
+        std::string flag = arg.substr(0, arg.find('='));
+        if (std::find(names.begin(), names.end(), flag) != names.end()) continue;
+        std::vector<std::string_view> candidates(names.begin(), names.end());
+        std::string_view near = illum::nearestName(flag, candidates);
+        if (!near.empty()) return " (did you mean '" + std::string(near) + "'?)";
+    }
+    return "";
 }
 
 }  // namespace
@@ -88,7 +132,9 @@ int main(int argc, char** argv) {
         return 0;
     } catch (const CLI::ParseError& e) {
         // The command line's own errors read as every other error: one line, status 1.
-        if (speaks) std::cerr << "illum: error: " << e.what() << "\n";
+        if (speaks)
+            std::cerr << "illum: error: " << e.what() << didYouMean(app, argc, argv)
+                      << "\n";
         return 1;
     }
     try {

@@ -684,6 +684,17 @@ check "a missing -o explained" grep -q "^illum: error: --output is required" "$w
 "$illum" 2> "$work/no-command.log"
 check "no subcommand exits 1" test $? -eq 1
 check "no subcommand explained" grep -q "^illum: error: " "$work/no-command.log"
+# A misspelt flag or command: the nearest one suggested, the program's flags too.
+"$illum" render "$scene" --widht 64 -o "$work/typo.png" 2> "$work/typo.log"
+check "a misspelt flag exits 1" test $? -eq 1
+check "a misspelt flag gets its suggestion" grep -q "^illum: error: .*--widht (did you mean '--width'?)$" "$work/typo.log"
+check "a misspelt flag writes nothing" test ! -e "$work/typo.png"
+"$illum" info "$scene" --treads 1 2> "$work/typo.log"
+check "info's misspelt flag gets its suggestion" grep -q "(did you mean '--threads'?)$" "$work/typo.log"
+"$illum" rendr "$scene" 2> "$work/typo.log"
+check "a misspelt command gets its suggestion" grep -q "^illum: error: .*(did you mean 'render'?)$" "$work/typo.log"
+"$illum" render "$scene" --zzzzzz -o "$work/typo.png" 2> "$work/typo.log"
+check "a flag like no other gets no suggestion" sh -c "! grep -q 'did you mean' '$work/typo.log'"
 "$illum" render --help > /dev/null
 check "--help exits 0" test $? -eq 0
 "$illum" info "$scene" --threads 1 --width 64 --transparency blend --fresnel exact > "$work/info-one.txt"

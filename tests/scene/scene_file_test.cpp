@@ -19,6 +19,7 @@
 #include "engine/core/error.h"
 #include "engine/math/transform.h"
 #include "engine/scene/detail/json_value.h"
+#include "engine/scene/nearest_name.h"
 
 namespace illum {
 namespace {
@@ -992,13 +993,13 @@ TEST(SceneFile, NotJsonSaysWhatIllumReads) {
 
 // Levenshtein's distance against cases worked by hand.
 TEST(SceneFile, EditDistance) {
-    EXPECT_EQ(detail::editDistance("kitten", "sitting"),
+    EXPECT_EQ(editDistance("kitten", "sitting"),
               3u);  // 2 substitutions, 1 insertion
-    EXPECT_EQ(detail::editDistance("", "abc"), 3u);
-    EXPECT_EQ(detail::editDistance("abc", ""), 3u);
-    EXPECT_EQ(detail::editDistance("fov", "fovY"), 1u);
-    EXPECT_EQ(detail::editDistance("materails", "materials"), 2u);  // a swap is 2 edits
-    EXPECT_EQ(detail::editDistance("same", "same"), 0u);
+    EXPECT_EQ(editDistance("", "abc"), 3u);
+    EXPECT_EQ(editDistance("abc", ""), 3u);
+    EXPECT_EQ(editDistance("fov", "fovY"), 1u);
+    EXPECT_EQ(editDistance("materails", "materials"), 2u);  // a swap is 2 edits
+    EXPECT_EQ(editDistance("same", "same"), 0u);
 }
 
 // A misspelt key is asked about its nearest allowed key, only when close.

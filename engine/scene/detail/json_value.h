@@ -53,12 +53,6 @@ std::string shortText(const Json& json);
 // "expected <expected>, got an array".
 [[noreturn]] void failType(const Value& value, const std::string& expected);
 std::string joinNames(const std::vector<std::string_view>& names);
-// Levenshtein's distance: the fewest insertions, deletions and substitutions.
-size_t editDistance(std::string_view a, std::string_view b);
-// Of `names`, the one nearest `name` ignoring case, if close enough to be a misspelling
-// of it (at most 1 edit for a name of up to 4 letters, else 2); empty if none is.
-std::string_view nearestName(const std::string& name,
-                             const std::vector<std::string_view>& names);
 
 // A JSON object whose keys are checked against the allowed ones ("comment" always
 // allowed).
