@@ -111,11 +111,12 @@ Json gltfMaterial(const Material& m) {
 Json illumAttenuation(const Attenuation& a) { return Json::array({a.a0, a.a1, a.a2}); }
 
 // Colour and intensity as KHR_lights_punctual writes them: the colour's largest
-// component becomes the intensity.
+// component becomes the intensity, in candela or lux (gltf_mapping.h; in double, so
+// that the importer's inverse gives the float back).
 void setIntensity(Json& light, Color intensity) {
     float largest = std::max({intensity.r, intensity.g, intensity.b});
     light["color"] = array(largest > 0.0f ? intensity / largest : Color(1.0f));
-    light["intensity"] = largest;
+    light["intensity"] = photometricFromIntensity(double(largest));
 }
 
 class Writer {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace illum {
 namespace {
@@ -26,6 +27,14 @@ double minimize(F f, double low, double high, int steps = 200) {
 }
 
 }  // namespace
+
+double intensityFromPhotometric(double candelaOrLux) {
+    return candelaOrLux / (kLumensPerWatt * std::numbers::pi);
+}
+
+double photometricFromIntensity(double intensity) {
+    return intensity * (kLumensPerWatt * std::numbers::pi);
+}
 
 double rangeLinearFactor() {
     // k ln(1 + 1/k) rises from 0 (k -> 0) to 1 (k -> inf): bisect for 1/5.

@@ -10,6 +10,22 @@
 
 namespace illum {
 
+// KHR_lights_punctual's intensities are photometric: candela (lm/sr) for point and spot
+// lights, lux (lm/m^2) for the sun. The chapter's I_i is taken so that a Lambert
+// surface under its diffuse term k_d I_i (N.L) f_rad (§IV.B, f_rad = 1 / d^2 from §II.D
+// for glTF's inverse square, 1 for the sun) gives the radiance a physically based
+// renderer gives, k_d being the albedo rho (glTF's base colour):
+//   lumens to watts at 683 lm/W: a sun of v lux is E = v / 683 W/m^2, a point of v cd
+//   a radiant intensity I = v / 683 W/sr;
+//   a sun: radiance rho E (N.L) / pi; a point at distance d: rho I (N.L) / (pi d^2);
+//   so I_i = E / pi and I_i = I / pi: for both, I_i = v / (683 pi).
+// Spots as points (the cone only masks; Blender writes its spot's watts as a point's).
+// The image is then radiance in W/(m^2 sr), as Cycles' with the view transform Standard.
+inline constexpr double kLumensPerWatt = 683.0;
+double intensityFromPhotometric(double candelaOrLux);
+// The inverse, for the exporter: v = I_i 683 pi.
+double photometricFromIntensity(double intensity);
+
 // KHR_lights_punctual's point and spot falloff is the inverse square windowed by the
 // range r: w(d / r) / d^2, w(x) = clamp(1 - x^4, 0, 1). The chapter's (§II.D) is
 // 1 / (a0 + a1 d + a2 d^2). The mapping keeps the inverse square (a0 = 0, a2 = 1) and

@@ -113,7 +113,8 @@ void GltfReader::addLights(const std::vector<NodeInstance>& instances,
               glm::all(glm::lessThan(color, Color(1e30f))))) {
             fail(key + ".color", "expected three finite numbers >= 0");
         }
-        Color intensity = color * float(light.intensity);
+        // Candela or lux to I_i (gltf_mapping.h): the same factor for every kind.
+        Color intensity = color * float(intensityFromPhotometric(light.intensity));
         IllumExtras extras(light.extras_json_string, key, path_);
         std::optional<bool> castShadows;
         if (auto v = extras.find("castShadows")) castShadows = detail::readBool(*v);

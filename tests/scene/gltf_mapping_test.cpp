@@ -29,6 +29,34 @@ double lightWithin(double range, F falloff) {
     return sum;
 }
 
+// A Lambert surface of albedo rho lit by the chapter's k_d I_i (N.L) f_rad, with
+// k_d = rho and I_i from the photometric intensity, has a physically based renderer's
+// radiance: rho E (N.L) / pi under a sun of E W/m^2 (683 E lux), rho I (N.L) / (pi d^2)
+// at distance d from a point light of I W/sr (683 I cd).
+TEST(GltfMapping, PhotometricIntensityGivesLambertRadiance) {
+    const double rho = 0.8, cosine = 0.6;
+    for (double watts : {0.5, 2.0, 3.0, 1000.0}) {
+        double sun = rho * intensityFromPhotometric(683.0 * watts) * cosine;
+        EXPECT_NEAR(sun, rho * watts * cosine / kPi, 1e-12 * watts);
+        for (double d : {0.5, 3.0, 40.0}) {
+            Attenuation inverseSquare = attenuationForRange(std::nullopt);
+            double point = rho * intensityFromPhotometric(683.0 * watts) * cosine *
+                           chapterFalloff(inverseSquare, d);
+            EXPECT_NEAR(point, rho * watts * cosine / (kPi * d * d), 1e-12 * watts);
+        }
+    }
+    // Blender's exporter: a 300 W point light is 300 / (4 pi) W/sr, 16305.4 cd; a
+    // 2 W/m^2 sun is 1366 lux.
+    EXPECT_NEAR(intensityFromPhotometric(300.0 / (4.0 * kPi) * 683.0),
+                300.0 / (4.0 * kPi * kPi), 1e-12);
+    EXPECT_NEAR(intensityFromPhotometric(1366.0), 2.0 / kPi, 1e-12);
+    // The exporter's inverse gives every float back.
+    for (float i : {1.0f, 0.3f, 7.599f, 1e-20f, 3e20f, 0.15f}) {
+        EXPECT_EQ(float(intensityFromPhotometric(photometricFromIntensity(double(i)))),
+                  i);
+    }
+}
+
 TEST(GltfMapping, RangeDeliversTheSameLightWithinIt) {
     for (double range : {0.5, 1.0, 10.0, 250.0}) {
         Attenuation a = attenuationForRange(range);

@@ -7,12 +7,15 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <variant>
 
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/gltf_export.h"
 #include "engine/scene/gltf_file.h"
+#include "engine/scene/gltf_mapping.h"
 #include "engine/scene/scene_file.h"
+#include "engine/shading/lights.h"
 #include "tests/test_support.h"
 
 namespace illum {
@@ -124,6 +127,78 @@ TEST(GltfRoundTrip, KeepsEveryMaterialAndLightValue) {
             EXPECT_LT(glm::distance(other.intensity, spot->intensity), 1e-6f);
         }
     }
+}
+
+// Every kind of glTF light, coloured, with illum's intensities, and emission below and
+// above 1: written in candela and lux (I_i 683 pi) and read back to the same floats, and
+// the same image.
+TEST(GltfRoundTrip, KeepsLightIntensitiesAndEmission) {
+    const std::string text = R"({
+      "camera": { "eye": [0, 2, 5], "lookAt": [0, 0.5, 0], "fovY": 45,
+                  "width": 96, "height": 72 },
+      "lights": [
+        { "type": "point", "intensity": [2.7, 1.3, 0.41], "position": [1, 3, 2] },
+        { "type": "directional", "intensity": [0.3, 0.35, 0.5],
+          "direction": [0.3, -1, -0.4] },
+        { "type": "spot", "intensity": [4.1, 4.1, 3.3], "position": [-1.5, 3, 1],
+          "axis": [0.4, -1, -0.3], "cutoff": 35, "exponent": 6 }
+      ],
+      "materials": {
+        "floor": { "diffuse": [0.6, 0.6, 0.6], "specular": 0 },
+        "glow": { "diffuse": [0.1, 0.1, 0.1], "emission": [0.7, 0.4, 0.2] },
+        "lamp": { "diffuse": [0, 0, 0], "emission": [3.5, 2.25, 1] }
+      },
+      "objects": [
+        { "type": "quad", "size": [8, 8], "material": "floor" },
+        { "type": "box", "size": [1, 1, 1], "material": "glow",
+          "transform": { "translate": [-0.8, 0.5, 0] } },
+        { "type": "tessellatedSphere", "center": [0.9, 0.5, 0.3], "radius": 0.5,
+          "segments": 24, "material": "lamp" }
+      ]
+    })";
+    Scene scene = parseSceneText(text, "lights.json");
+    GltfExport exported = exportGltf(scene, GltfContainer::Text);
+    // The file's numbers are photometric: the largest component times 683 pi.
+    nlohmann::json gltf = nlohmann::json::parse(exported.bytes);
+    const auto& lights = gltf["extensions"]["KHR_lights_punctual"]["lights"];
+    ASSERT_EQ(lights.size(), 3u);
+    EXPECT_NEAR(double(lights[0]["intensity"]), 2.7f * kLumensPerWatt * 3.14159265358979,
+                1e-9);
+    EXPECT_EQ(lights[1]["type"], "directional");
+    EXPECT_NEAR(double(lights[1]["intensity"]), 0.5 * kLumensPerWatt * 3.14159265358979,
+                1e-9);
+
+    Scene back = roundTrip(scene, "lights.glb");
+    ASSERT_EQ(back.lights.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        Color original = lightIntensity(scene.lights[i]);
+        Color read = lightIntensity(back.lights[i]);
+        float largest = std::max({original.r, original.g, original.b});
+        EXPECT_EQ(std::max({read.r, read.g, read.b}), largest) << "light " << i;
+        EXPECT_LT(glm::distance(read, original), 1e-6f * largest) << "light " << i;
+    }
+    // Without illum's extras the emission is read from emissiveFactor and the strength.
+    for (auto& material : gltf["materials"]) material.erase("extras");
+    std::string path = testing::freshOutputPath("lights-plain.gltf");
+    std::ofstream(path, std::ios::binary) << gltf.dump();
+    Scene plain = parseGltfScene(path);
+    auto emission = [](const Scene& s, const std::string& name) {
+        for (const Material& m : s.materials)
+            if (m.name.ends_with(name)) return m.emission;
+        ADD_FAILURE() << "no material " << name;
+        return Color(0.0f);
+    };
+    EXPECT_LT(glm::distance(emission(plain, ":glow"), Color(0.7f, 0.4f, 0.2f)), 1e-6f);
+    EXPECT_LT(glm::distance(emission(plain, ":lamp"), Color(3.5f, 2.25f, 1.0f)), 1e-6f);
+
+    RenderOptions options;
+    auto [largest, mean] = difference(renderRaycast(scene, options).image,
+                                      renderRaycast(back, options).image);
+    // The camera's rotation, and each light's colour normalized and scaled back: a last
+    // bit here and there (measured: 2.4e-6 at most, 8.6e-8 on average).
+    std::printf("lights and emission: largest difference %g, mean %g\n", largest, mean);
+    EXPECT_LT(largest, 1e-4f);
+    EXPECT_LT(mean, 1e-6);
 }
 
 }  // namespace

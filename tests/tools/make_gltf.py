@@ -31,6 +31,12 @@ POINTS, TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN = 0, 4, 5, 6
 GENERATOR = "illum tests/tools/make_gltf.py"
 
 
+def photometric(intensity):
+    """KHR_lights_punctual's candela or lux for the chapter's I_i = intensity: illum reads
+    v as I_i = v / (683 pi) (engine/scene/gltf_mapping.h). The files name I_i."""
+    return intensity * 683.0 * math.pi
+
+
 def rotation(axis, degrees):
     """The unit quaternion (x, y, z, w) rotating `degrees` about the unit `axis`."""
     half = math.radians(degrees) / 2.0
@@ -183,11 +189,12 @@ def quad_doc(material_fields=None, extensions=()):
 
 def quad_camera_doc():
     # The unit quad facing a camera 2 units away on +z (yfov 0.8 rad, aspect 1.6: 640 x
-    # 400), lit by a white point light of intensity 3 beside the camera.
+    # 400), lit by a white point light of I_i 3 (photometric) beside the camera.
     doc = quad_doc(material("red", base=(0.8, 0.1, 0.1, 1.0), roughness=0.6))
     doc.gltf["cameras"] = [{"name": "front", "type": "perspective", "perspective": {
         "yfov": 0.8, "aspectRatio": 1.6, "znear": 0.1, "zfar": 100.0}}]
-    light = doc.light({"type": "point", "color": [1.0, 1.0, 1.0], "intensity": 3.0})
+    light = doc.light({"type": "point", "color": [1.0, 1.0, 1.0],
+                       "intensity": photometric(3.0)})
     doc.gltf["scenes"][0]["nodes"] += [
         doc.node(name="camera", camera=0, translation=[0.0, 0.0, 2.0]),
         doc.node(name="light", translation=[0.5, 0.5, 2.0],
@@ -301,8 +308,9 @@ def lights_point():
     # x 2 at (-1, 0, 0), no range.
     doc = quad_doc()
     ranged = doc.light({"type": "point", "name": "ranged", "color": [1.0, 0.5, 0.25],
-                        "intensity": 4.0, "range": 10.0})
-    unranged = doc.light({"type": "point", "name": "unranged", "intensity": 2.0})
+                        "intensity": photometric(4.0), "range": 10.0})
+    unranged = doc.light({"type": "point", "name": "unranged",
+                          "intensity": photometric(2.0)})
     doc.gltf["scenes"][0]["nodes"] += [
         doc.node(translation=[1.0, 2.0, 3.0],
                  extensions={"KHR_lights_punctual": {"light": ranged}}),
@@ -315,8 +323,8 @@ def light_spot():
     # A spot, colour (0.5, 1, 0.5) x 10, inner 0.2, outer 0.6 rad, range 20, at (0, 4, 0)
     # turned -90 degrees about x: its -z axis points down (0, -1, 0).
     doc = quad_doc()
-    spot = doc.light({"type": "spot", "color": [0.5, 1.0, 0.5], "intensity": 10.0,
-                      "range": 20.0,
+    spot = doc.light({"type": "spot", "color": [0.5, 1.0, 0.5],
+                      "intensity": photometric(10.0), "range": 20.0,
                       "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}})
     doc.gltf["scenes"][0]["nodes"].append(
         doc.node(translation=[0.0, 4.0, 0.0], rotation=rotation((1.0, 0.0, 0.0), -90.0),
@@ -329,7 +337,8 @@ def light_directional():
     # (-z becomes (0, -1, -1)/sqrt 2) under a parent turned 90 degrees about y: it
     # travels along (-1, -1, 0)/sqrt 2.
     doc = quad_doc()
-    sun = doc.light({"type": "directional", "color": [1.0, 1.0, 0.8], "intensity": 3.0})
+    sun = doc.light({"type": "directional", "color": [1.0, 1.0, 0.8],
+                     "intensity": photometric(3.0)})
     child = doc.node(rotation=rotation((1.0, 0.0, 0.0), -45.0),
                      extensions={"KHR_lights_punctual": {"light": sun}})
     doc.gltf["scenes"][0]["nodes"].append(
