@@ -26,6 +26,11 @@ gtest_discover_tests(illum_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
 
 if(TARGET illum_cli)
+    # tests/scene/cycles_reference_test.cpp renders Blender's exports through the CLI.
+    # The definition is that file's alone, so that the others keep their compiler cache.
+    set_source_files_properties(scene/cycles_reference_test.cpp PROPERTIES
+        COMPILE_DEFINITIONS "ILLUM_CLI=\"$<TARGET_FILE:illum_cli>\"")
+    add_dependencies(illum_tests illum_cli)
     add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli-output)
     # The quick look of every model in ../shared/models, skipped (77) without the folder.
