@@ -92,6 +92,9 @@ Material GltfReader::mapMaterial(size_t m) const {
     double strength = extensionNumber(
         source.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1.0);
     if (!(strength >= 0.0 && strength < 1e30)) strength = 1.0;
+    // I_emiss as it is: radiance in W/(m^2 sr), the lights' scale (gltf_mapping.h).
+    // Blender writes an emission of colour c and strength S as c S, which Cycles renders
+    // as c S.
     material.emission =
         unitColor(colorOf(source.emissiveFactor, Color(0.0f))) * float(strength);
     material.refractiveIndex = float(ior);
