@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,7 +56,8 @@ double luminance(const Color& c) {
 
 // Cell (column, row) of a columns x rows grid: its pixels' mean luminance.
 double cellMean(const Image& image, int column, int row, int columns, int rows) {
-    int x0 = column * image.width() / columns, x1 = (column + 1) * image.width() / columns;
+    int x0 = column * image.width() / columns,
+        x1 = (column + 1) * image.width() / columns;
     int y0 = row * image.height() / rows, y1 = (row + 1) * image.height() / rows;
     double sum = 0.0;
     for (int y = y0; y < y1; ++y)
@@ -123,8 +125,8 @@ std::string caseName(const ::testing::TestParamInfo<std::string>& info) {
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Blender, CyclesReference, ::testing::ValuesIn(referenceFolders()),
-                         caseName);
+INSTANTIATE_TEST_SUITE_P(Blender, CyclesReference,
+                         ::testing::ValuesIn(referenceFolders()), caseName);
 
 }  // namespace
 }  // namespace illum
