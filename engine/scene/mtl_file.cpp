@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include "engine/scene/detail/obj_data.h"
+#include "engine/scene/detail/scene_sections.h"
 #include "engine/scene/detail/text.h"
 
 namespace illum::detail {
@@ -162,6 +164,20 @@ int illumOf(const ObjData& obj, const tinyobj::material_t& mtl, const ObjSource&
     return illum;
 }
 
+// Ka, Kd and Ks as written (before the illum model moves them), one warning per key with
+// a component above 1 (reflectanceAboveOne()).
+void warnOfMtlReflectancesAboveOne(const tinyobj::material_t& mtl,
+                                   const ObjSource& source, ObjResult& result) {
+    for (auto [key, rgb] : {std::pair{"Ka", mtl.ambient}, std::pair{"Kd", mtl.diffuse},
+                            std::pair{"Ks", mtl.specular}}) {
+        std::string problem = reflectanceAboveOne(mtlColor(rgb));
+        if (!problem.empty()) {
+            result.warnings.push_back(source.fileName + ": material '" + mtl.name +
+                                      "': " + key + ": " + problem);
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& source,
@@ -172,6 +188,7 @@ std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& sour
         const tinyobj::material_t& mtl = obj.materials[i];
         if (mtl.name.empty()) continue;
         int illum = illumOf(obj, mtl, source, result);
+        warnOfMtlReflectancesAboveOne(mtl, source, result);
         result.materials.push_back(
             materialFromMtl(mtl, illum, source.fileName + ":" + mtl.name));
         sceneIds[i] = firstId + uint32_t(result.materials.size() - 1);

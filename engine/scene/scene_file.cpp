@@ -49,46 +49,6 @@ void warnUnusedReflectance(Scene& scene) {
     }
 }
 
-// "[178, 25, 25]", the colour times `scale`.
-std::string colorText(const Color& color, float scale = 1.0f) {
-    char text[96];
-    std::snprintf(text, sizeof text, "[%.4g, %.4g, %.4g]", color.r * scale,
-                  color.g * scale, color.b * scale);
-    return text;
-}
-
-// A reflection coefficient far above its range reads as a colour written 0-255: k_a or
-// k_d above 1 (Lecture 07: k_d "in [0, 1]"), k_s above 10 (the chapter's k_s is "between
-// 0 and 1", but a glass highlight is often brightened a few times over, as in
-// scenes/glass-slab.json). Warned of, not refused; lights' intensities may exceed 1.
-void warnOfByteColors(const std::vector<Material>& materials, const std::string& path,
-                      std::vector<std::string>& warnings) {
-    struct Coefficient {
-        const char* key;
-        const char* symbol;
-        Color Material::*color;
-        float most;
-    };
-    const Coefficient kCoefficients[] = {{"ambient", "k_a", &Material::ambient, 1.0f},
-                                         {"diffuse", "k_d", &Material::diffuse, 1.0f},
-                                         {"specular", "k_s", &Material::specular, 10.0f}};
-    for (const Material& material : materials) {
-        for (const Coefficient& c : kCoefficients) {
-            const Color& color = material.*c.color;
-            if (std::max({color.r, color.g, color.b}) <= c.most) continue;
-            char most[16];
-            std::snprintf(most, sizeof most, "%g", c.most);
-            warnings.push_back(
-                path + ": " + childPath(childPath("materials", material.name), c.key) +
-                ": " + colorText(color) + " has a component above " + most + ", but " +
-                c.symbol +
-                " is the fraction of the light reflected, in [0, 1] (Lecture " +
-                "07): written as 0-255? divide by 255, " +
-                colorText(color, 1.0f / 255.0f));
-        }
-    }
-}
-
 Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& files) {
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
@@ -101,7 +61,11 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
         detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
                            scene.strips);
     scene.materials = detail::readMaterials(top.find("materials"));
-    warnOfByteColors(scene.materials, root.file(), scene.warnings);
+    for (const Material& material : scene.materials) {
+        detail::warnOfReflectancesAboveOne(
+            material, root.file() + ": " + childPath("materials", material.name),
+            scene.warnings);
+    }
     if (auto v = top.find("fog")) scene.fog = detail::readFog(*v);
     detail::SceneContext context{directory, files, materialIdsByName(scene.materials),
                                  scene.worldOrigin};

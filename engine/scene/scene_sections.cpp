@@ -1,8 +1,11 @@
 #include "engine/scene/detail/scene_sections.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/scene/detail/scene_objects.h"
@@ -435,6 +438,25 @@ std::vector<Material> readMaterials(const std::optional<Value>& value) {
         }
     }
     return materials;
+}
+
+std::string reflectanceAboveOne(const Color& color) {
+    float largest = std::max({color.r, color.g, color.b});
+    if (!(largest > 1.0f)) return "";
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(largest));
+    return std::string("a component above 1 (") + text +
+           "); reflectances are 0..1, not 0..255";
+}
+
+void warnOfReflectancesAboveOne(const Material& material, const std::string& where,
+                                std::vector<std::string>& warnings) {
+    for (auto [key, color] :
+         {std::pair{"ambient", material.ambient}, std::pair{"diffuse", material.diffuse},
+          std::pair{"specular", material.specular}}) {
+        std::string problem = reflectanceAboveOne(color);
+        if (!problem.empty()) warnings.push_back(where + "." + key + ": " + problem);
+    }
 }
 
 }  // namespace illum::detail

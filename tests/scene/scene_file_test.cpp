@@ -818,7 +818,8 @@ TEST(ObjMesh, MtlMissingIllumTexturesAndUndefinedNames) {
     EXPECT_TRUE(
         hasWarningContaining(scene, "texture maps are ignored: wood.png, wood_bump.png"));
     EXPECT_TRUE(hasWarningContaining(scene, "usemtl 'not_in_the_mtl' is not defined"));
-    EXPECT_EQ(scene.warnings.size(), 4u);
+    EXPECT_TRUE(hasWarningContaining(scene, "'clamped': Ka: a component above 1 (2)"));
+    EXPECT_EQ(scene.warnings.size(), 5u);
 }
 
 TEST(ObjMesh, MaterialOverrideReplacesTheMtl) {
@@ -935,31 +936,42 @@ TEST(SceneFile, MaxWidthFromTheEnvironment) {
     EXPECT_EQ(problem, "ILLUM_MAX_WIDTH: expected an integer in 1..16384, got 'wide'");
 }
 
-// A reflection coefficient written 0-255 renders near white: a warning names the field
-// and gives the colour divided by 255. Lights above 1 and a glass's k_s of a few are
-// meant, and not warned of.
-TEST(Materials, ColorWrittenAs0To255IsAWarning) {
+// A reflection coefficient written 0-255 renders near white: any component of k_a, k_d
+// or k_s above 1 (Lecture 07: "in [0, 1]") gets one warning naming the key, however many
+// of its components are. Lights and the ambient intensity may be any size.
+TEST(Materials, ReflectanceAboveOneIsOneWarningPerKey) {
     Scene scene = parseWith(R"("materials": {"red": {"diffuse": [178, 25, 25]},
-                                             "dim": {"ambient": 2}})");
-    ASSERT_EQ(scene.warnings.size(), 2u);
-    EXPECT_TRUE(hasWarningContaining(
-        scene,
-        "inline.json: materials.red.diffuse: [178, 25, 25] has a component above 1, "
-        "but k_d is the fraction of the light reflected, in [0, 1] (Lecture 07): "
-        "written as 0-255? divide by 255, [0.698, 0.09804, 0.09804]"));
-    EXPECT_TRUE(hasWarningContaining(scene, "materials.dim.ambient: [2, 2, 2]"));
-    EXPECT_TRUE(hasWarningContaining(scene, "but k_a is"));
+                                             "dim": {"ambient": 2, "specular": 1.5},
+                                             "white": {"diffuse": 1, "specular": 1}})");
+    ASSERT_EQ(scene.warnings.size(), 3u);
+    EXPECT_EQ(scene.warnings[0],
+              dataPath("inline.json") +
+                  ": materials.red.diffuse: a component above 1 (178); reflectances are "
+                  "0..1, not 0..255");
+    EXPECT_TRUE(
+        hasWarningContaining(scene, "materials.dim.ambient: a component above 1 (2)"));
+    EXPECT_TRUE(
+        hasWarningContaining(scene, "materials.dim.specular: a component above 1 (1.5)"));
 
     Scene meant = parseWith(R"("ambient": 3,
         "lights": [{"type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
-        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 6,
+        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 1,
                                 "transparency": 0.9}})");
     EXPECT_TRUE(meant.warnings.empty());
-    Scene bytes = parseWith(R"("materials": {"shiny": {"specular": [255, 255, 255]}})");
-    ASSERT_EQ(bytes.warnings.size(), 1u);
-    EXPECT_TRUE(hasWarningContaining(bytes,
-                                     "materials.shiny.specular: [255, 255, 255] "
-                                     "has a component above 10, but k_s is"));
+}
+
+// The MTL's Ka, Kd and Ks as written: one warning per key above 1, naming the OBJ, the
+// material and the key.
+TEST(ObjMesh, MtlReflectanceAboveOneIsOneWarningPerKey) {
+    Scene scene =
+        parseWith(R"("objects": [{"type": "mesh", "file": "byte_colors.obj"}])");
+    ASSERT_EQ(scene.warnings.size(), 2u);
+    EXPECT_EQ(scene.warnings[0],
+              "byte_colors.obj: material 'red': Kd: a component above 1 (178); "
+              "reflectances are 0..1, not 0..255");
+    EXPECT_EQ(scene.warnings[1],
+              "byte_colors.obj: material 'red': Ks: a component above 1 (255); "
+              "reflectances are 0..1, not 0..255");
 }
 
 // A file that is not JSON at all (a PLY, an image) is told what illum reads; a JSON

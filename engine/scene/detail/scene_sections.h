@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/scene/detail/json_value.h"
@@ -29,5 +30,16 @@ std::vector<Material> readMaterials(const std::optional<Value>& value);
 // One entry of "materials", named `name`; one light's "attenuation".
 Material readMaterial(const Value& value, const std::string& name);
 Attenuation readAttenuation(const Value& value);
+
+// Lecture 07's reflection coefficients k_a, k_d and k_s are "in [0, 1]"; a component
+// above 1 is most often a colour written 0..255 (178 for 0.7). The problem with `color`,
+// "a component above 1 (178); reflectances are 0..1, not 0..255" (the largest
+// component), or "" when no component is above 1.
+std::string reflectanceAboveOne(const Color& color);
+// One warning "<where>.<key>: <the problem>" for each of `material`'s ambient, diffuse
+// and specular with a component above 1 (`where` names the material: "scene.json:
+// materials.red"). Warned of, not refused.
+void warnOfReflectancesAboveOne(const Material& material, const std::string& where,
+                                std::vector<std::string>& warnings);
 
 }  // namespace illum::detail
