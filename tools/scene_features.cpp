@@ -1,5 +1,6 @@
 #include "tools/scene_features.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <variant>
@@ -10,6 +11,16 @@
 namespace illum {
 
 namespace {
+
+// "glass, water and 3 more".
+std::string namesWithLimit(const std::vector<std::string>& names, size_t limit = 4) {
+    std::string text;
+    for (size_t i = 0; i < std::min(names.size(), limit); ++i)
+        text += (i ? ", " : "") + names[i];
+    if (names.size() > limit)
+        text += " and " + std::to_string(names.size() - limit) + " more";
+    return text;
+}
 
 // "1 light", "2 lights": `what` is the plural; its final s goes for one.
 std::string count(size_t n, const std::string& what) {
@@ -55,7 +66,6 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         f.halfwayMaterials += specular && form == SpecularForm::Halfway;
         f.emissiveMaterials += m.emission != Color(0.0f);
         f.transparentMaterials += m.transparency > 0.0f;
-        f.refractiveMaterials += m.transparency > 0.0f && m.refractiveIndex != 1.0f;
         f.birefringentMaterials += m.transparency > 0.0f && m.birefringent();
         bool mirror = m.reflectance != Color(0.0f);
         f.mirrorMaterials += mirror;
@@ -64,13 +74,31 @@ SceneFeatures sceneFeatures(const Scene& scene) {
             fresnel != FresnelMode::Off && (mirror || m.transparency > 0.0f);
     }
     if (f.transparentMaterials > 0) {
+        // Per material: on a medium somewhere, on a thin sheet somewhere.
+        std::vector<uint8_t> medium(scene.materials.size(), 0),
+            thin(scene.materials.size(), 0);
+        auto use = [&](uint32_t materialId, bool thinSheet) {
+            if (scene.materials[materialId].transparency <= 0.0f) return;
+            (thinSheet ? thin : medium)[materialId] = 1;
+        };
         for (const TriangleMesh& mesh : scene.meshes) {
-            for (uint8_t thin : thinSheetTriangles(mesh, scene.materials)) {
-                f.thinSheetTriangles += thin;
+            std::vector<uint8_t> thinTriangles =
+                thinSheetTriangles(mesh, scene.materials);
+            for (size_t t = 0; t < thinTriangles.size(); ++t) {
+                f.thinSheetTriangles += thinTriangles[t];
+                use(mesh.materialIds[t], thinTriangles[t]);
             }
         }
         for (const AnalyticSphere& sphere : scene.spheres) {
-            f.thinSpheres += isThinSheet(sphere, scene.materials);
+            bool thinSheet = isThinSheet(sphere, scene.materials);
+            f.thinSpheres += thinSheet;
+            use(sphere.materialId, thinSheet);
+        }
+        for (size_t m = 0; m < scene.materials.size(); ++m) {
+            const Material& material = scene.materials[m];
+            if (medium[m] && material.refractiveIndex != 1.0f)
+                f.refractingMaterials.push_back(material.name);
+            if (thin[m]) f.thinMaterials.push_back(material.name);
         }
     }
     f.fog = scene.fog.enabled();
@@ -130,15 +158,23 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back("specular: " + count(specularMaterials, "materials") + " (" +
                     std::to_string(halfwayMaterials) + " halfway" + ")");
     lines.push_back("emission: " + count(emissiveMaterials, "materials"));
-    lines.push_back(transparentMaterials
-                        ? "transparency: " + count(transparentMaterials, "materials") +
-                              " (" + std::to_string(refractiveMaterials) + " refracting" +
-                              (birefringentMaterials > 0
-                                   ? ", " + std::to_string(birefringentMaterials) +
-                                         " birefringent: two rays into each"
-                                   : std::string()) +
-                              "); transmission rays only from these"
-                        : "transparency: none; no secondary ray is traced");
+    auto named = [](const std::vector<std::string>& names, const std::string& what) {
+        return std::to_string(names.size()) + " " + what +
+               (names.empty() ? "" : ": " + namesWithLimit(names));
+    };
+    lines.push_back(
+        transparentMaterials
+            ? "transparency: " + count(transparentMaterials, "materials") + " (" +
+                  named(refractingMaterials, "refracting") +
+                  (thinMaterials.empty()
+                       ? std::string()
+                       : "; " + named(thinMaterials, "thin, bending nothing")) +
+                  (birefringentMaterials > 0
+                       ? ", " + std::to_string(birefringentMaterials) +
+                             " birefringent: two rays into each"
+                       : std::string()) +
+                  "); transmission rays only from these"
+            : "transparency: none; no secondary ray is traced");
     if (transparentMaterials > 0) {
         lines.push_back(thinSheetTriangles + thinSpheres > 0
                             ? "thin sheets: " + count(thinSheetTriangles, "triangles") +

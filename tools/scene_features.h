@@ -18,8 +18,11 @@ struct SceneFeatures {
     size_t specularMaterials = 0;  // k_s > 0
     size_t halfwayMaterials = 0;   // (N.H)^n_s, after the render's override
     size_t emissiveMaterials = 0;
-    size_t transparentMaterials = 0;   // K_t > 0: transmission rays from these only
-    size_t refractiveMaterials = 0;    // K_t > 0 and n != 1
+    size_t transparentMaterials = 0;  // K_t > 0: transmission rays from these only
+    // K_t > 0 and n != 1 on some surface that is a medium (not a thin sheet); their
+    // names, and those of the transparent materials on some thin sheet (which bend
+    // nothing). A material on both kinds of surface is in both.
+    std::vector<std::string> refractingMaterials, thinMaterials;
     size_t birefringentMaterials = 0;  // K_t > 0 and n_e set: two transmitted rays
     size_t thinSheetTriangles = 0;  // transparent, and no medium (thinSheetTriangles())
     size_t thinSpheres = 0;

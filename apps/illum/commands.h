@@ -62,7 +62,8 @@ int runCheckCommand(CheckCommand command);
 
 // `illum export SCENE -o OUT.gltf` (export_command.cpp).
 struct ExportCommand {
-    std::string scenePath, outputPath;
+    SceneCommand scene;  // the scene and how a model file is loaded (addModelOptions)
+    std::string outputPath;
 };
 CLI::App* addExportCommand(CLI::App& app, ExportCommand& command);
 int runExport(const ExportCommand& command);

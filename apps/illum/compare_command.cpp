@@ -27,6 +27,7 @@ CLI::App* addCompareCommand(CLI::App& app, SceneCommand& command) {
     addSceneOptions(
         compare, command,
         "Output image (.png .tif .jpg .exr): refract | blend | difference x8");
+    addModelOptions(compare, command);
     return compare;
 }
 

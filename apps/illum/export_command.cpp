@@ -19,8 +19,10 @@ CLI::App* addExportCommand(CLI::App& app, ExportCommand& command) {
         "meshes, camera, lights and materials, and illum's own values in extras.illum so "
         "that `illum render OUT.gltf` renders it as the scene renders "
         "(docs/scene-format.md, glTF)");
-    exporter->add_option("scene", command.scenePath, "Scene file (JSON), .obj or .gltf")
+    exporter
+        ->add_option("scene", command.scene.scenePath, "Scene file (JSON), .obj or .gltf")
         ->required();
+    addModelOptions(exporter, command.scene);
     exporter->add_option("-o,--output", command.outputPath, "Output .gltf file")
         ->required();
     return exporter;
@@ -31,9 +33,7 @@ int runExport(const ExportCommand& command) {
         std::filesystem::path(command.outputPath).extension().string();
     if (extension != ".gltf" && extension != ".glb")
         throw Error(command.outputPath + ": expected a .gltf or .glb output file");
-    SceneCommand sceneCommand;
-    sceneCommand.scenePath = command.scenePath;
-    Scene scene = loadScene(sceneCommand);
+    Scene scene = loadScene(command.scene);
     GltfExport exported = exportGltf(
         scene, extension == ".glb" ? GltfContainer::Binary : GltfContainer::Text);
     for (const std::string& warning : exported.warnings)

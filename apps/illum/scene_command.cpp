@@ -54,14 +54,21 @@ Scene readScene(const std::string& path, const SceneCommand& command,
         if (command.quickLook)
             throw Error("--quick-look: for a model file (.obj, .obj.gz, .gltf, .glb); '" +
                         path + "' is a scene file");
+        if (command.gltfVolume)
+            throw Error("--gltf-volume: for a glTF file given as the scene; in '" + path +
+                        "', a {\"type\": \"gltf\"} object's \"volume\" says it");
         return parseSceneFile(path, files);
     }
+    if (command.gltfVolume && !isGltfPath(path))
+        throw Error("--gltf-volume: for a glTF file (.gltf, .glb); '" + path +
+                    "' is an OBJ");
     if (command.gltfCamera && !isGltfPath(path)) {
         throw Error("--camera: chooses a glTF file's camera; '" + path +
                     "' is an OBJ, which has none (its quick look frames one)");
     }
     QuickLookOptions options;
     options.gltfCamera = command.gltfCamera.value_or("");
+    options.gltfVolume = command.gltfVolume.value_or(GltfVolume::Spec);
     options.force = command.quickLook;
     options.turntableDegrees = turntableDegrees;
     // The quick look frames its camera for the image's shape: the size as applyOverrides
@@ -207,6 +214,27 @@ void addModelOptions(CLI::App* command, SceneCommand& values) {
         "For a glTF model with its own camera or lights: frame it with the quick look's "
         "camera and light it with its rig and floor instead (docs/scene-format.md, Quick "
         "look); an OBJ always gets them");
+    command
+        ->add_option_function<std::string>(
+            "--gltf-volume",
+            [&values](const std::string& text) {
+                values.gltfVolume = parseName<GltfVolume>(text);
+            },
+            "A glTF file's transmission without KHR_materials_volume: spec (default) "
+            "reads it as glTF says, a thin sheet; closed reads every closed mesh of it "
+            "as "
+            "a medium of its ior, as Cycles renders Blender's glass "
+            "(docs/scene-format.md, "
+            "glTF)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return parseName<GltfVolume>(text)
+                           ? std::string()
+                           : "expected " + nameList<GltfVolume>(" or ") + ", got '" +
+                                 text + "'";
+            },
+            "", ""))
+        ->type_name("{" + nameList<GltfVolume>(",") + "}");
 }
 
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp) {

@@ -11,6 +11,7 @@
 
 #include "engine/image/image_io.h"
 #include "engine/render/render.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 #include "engine/scene/settings.h"
@@ -38,6 +39,7 @@ struct SceneCommand {
     // --quick-look, and render --turntable N with its --contact-sheet.
     std::optional<std::string> gltfCamera;
     bool quickLook = false;
+    std::optional<GltfVolume> gltfVolume;  // --gltf-volume spec|closed (gltf_file.h)
     std::optional<int> turntable;
     std::string contactSheetPath;  // empty: contact-sheet.png beside the first frame
     // The settings table's flags (--width, --spp, --shading, ...; settings.h) as given.
@@ -134,7 +136,8 @@ void addThreadsOption(CLI::App* command, int& threads);
 // --bit-depth 8|16|32, the output's bits per channel (render and halftone).
 void addBitDepthOption(CLI::App* command, int& bitDepth);
 
-// --camera NAME|INDEX and --quick-look, for model files (render and info).
+// The options that say how a model file is loaded: --camera NAME|INDEX, --quick-look and
+// --gltf-volume spec|closed (every command that loads a scene).
 void addModelOptions(CLI::App* command, SceneCommand& values);
 
 }  // namespace illum

@@ -370,12 +370,14 @@ bool isGltfPath(const std::string& path) {
 Scene parseGltfScene(const std::string& path, const SceneFiles& files,
                      const GltfSceneOptions& options, GltfContents* contents) {
     GltfReader reader(path, fs::path(path).filename().string(), files);
+    reader.readVolumes(options.volume, "--gltf-volume closed");
     reader.load();
     std::vector<NodeInstance> instances = reader.instances();
     Scene scene;
     scene.sourcePath = path;
     scene.sourceHash = reader.hash();
     scene.materials = {Material{"default"}};  // as a scene file's materials[0]
+    scene.settings.shadows = true;            // as glTF's lights cast them elsewhere
     reader.applySceneExtras(scene);
     GltfContents found;
     if (auto camera = reader.camera(instances, options.camera)) {
@@ -400,6 +402,7 @@ void loadGltfObject(const GltfObjectSource& source, const glm::dmat4& sceneFromO
                     const std::optional<std::string>& meshName, std::optional<bool> thin,
                     bool lights, Scene& scene) {
     GltfReader reader(source.path, source.fileName, source.files);
+    reader.readVolumes(source.volume, source.closedOption);
     reader.load();
     std::vector<NodeInstance> instances = reader.instances();
     reader.addMeshes(instances, sceneFromObject, overrideMaterial, meshName, thin, scene);

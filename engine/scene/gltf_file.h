@@ -12,8 +12,23 @@
 #include "engine/math/types.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
+#include "engine/scene/settings.h"
 
 namespace illum {
+
+// How KHR_materials_transmission without KHR_materials_volume is read
+// (docs/scene-format.md, glTF, Glass). Spec: as glTF says, a thin wall that blends and
+// tints but bends nothing. Closed: a medium of its KHR_materials_ior (default 1.5)
+// wherever the mesh is closed (closedSurfaces(), mesh.h), as Cycles renders Blender's
+// glass; open surfaces stay thin. KHR_materials_volume makes a medium under both.
+enum class GltfVolume { Spec, Closed };
+
+template <>
+struct EnumNames<GltfVolume> {
+    static constexpr std::string_view kWhat = "glTF volume rule";
+    static constexpr std::array<std::pair<std::string_view, GltfVolume>, 2> kTable{
+        {{"spec", GltfVolume::Spec}, {"closed", GltfVolume::Closed}}};
+};
 
 // Whether `path` names a glTF file by its extension (.gltf, .glb; any case).
 bool isGltfPath(const std::string& path);
@@ -28,6 +43,7 @@ struct GltfSceneOptions {
     // Which of the file's perspective cameras: "" the first, else its name or its index
     // in `cameras` (as a decimal number).
     std::string camera;
+    GltfVolume volume = GltfVolume::Spec;
 };
 
 // The file's default scene (`scene`, else scenes[0]; with no scenes, every node that
@@ -35,7 +51,11 @@ struct GltfSceneOptions {
 // and, when it has one, its camera (placed by its node; image 640 wide and
 // 640 / aspectRatio high, or 640 x 480 without aspectRatio). Without a camera, the
 // scene's camera is the default CameraSettings with worldOrigin 0 and `contents->camera`
-// false: the caller frames one (quick_look.h). Ambient and background are black.
+// false: the caller frames one (quick_look.h). Ambient and background are black, and
+// shadows are on (render.shadows), as glTF's lights cast them in every other viewer; the
+// file's extras.illum.render and the command line's --shadows come after. With
+// GltfVolume::Spec, a closed mesh read as a thin sheet is warned of, naming
+// --gltf-volume closed.
 Scene parseGltfScene(const std::string& path, const SceneFiles& files = SceneFiles(),
                      const GltfSceneOptions& options = {},
                      GltfContents* contents = nullptr);

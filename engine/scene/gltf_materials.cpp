@@ -16,6 +16,7 @@
 #include "engine/scene/detail/gltf_reader.h"
 #include "engine/scene/detail/text.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/mesh.h"
 #include "engine/scene/settings.h"
 
 namespace illum::detail {
@@ -60,10 +61,14 @@ Material GltfReader::mapMaterial(size_t m) const {
     const tinygltf::Material& source = model_.materials[m];
     IllumExtras extras(source.extras_json_string, index("materials", m), path_);
     if (extras.present()) {
-        return detail::readMaterial(
+        Material material = detail::readMaterial(
             extras.value(),
             fileName_ + ":" +
                 (source.name.empty() ? index("materials", m) : source.name));
+        warnOfReflectancesAboveOne(
+            material, fileName_ + ": " + index("materials", m) + ".extras.illum",
+            warnings_);
+        return material;
     }
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     auto unit = [](double x) {
@@ -73,7 +78,12 @@ Material GltfReader::mapMaterial(size_t m) const {
     Material material;
     material.name =
         fileName_ + ":" + (source.name.empty() ? index("materials", m) : source.name);
-    Color base = unitColor(colorOf(pbr.baseColorFactor, Color(1.0f)));
+    Color base = colorOf(pbr.baseColorFactor, Color(1.0f));
+    if (std::string problem = reflectanceAboveOne(base); !problem.empty()) {
+        warn(index("materials", m) + ".pbrMetallicRoughness.baseColorFactor: " + problem +
+             "; such components are read as 1");
+    }
+    base = unitColor(base);
     float alpha = pbr.baseColorFactor.size() == 4 ? unit(pbr.baseColorFactor[3]) : 1.0f;
     double ior = extensionNumber(source.extensions, "KHR_materials_ior", "ior", 1.5);
     if (!(ior >= 1.0 && ior <= 10.0)) ior = 1.5;
@@ -103,8 +113,11 @@ Material GltfReader::mapMaterial(size_t m) const {
         double thickness = extensionNumber(source.extensions, "KHR_materials_volume",
                                            "thicknessFactor", 0.0);
         bool volume = transmission > 0.0f && std::isfinite(thickness) && thickness > 0.0;
-        // glTF: transmission without a volume is a thin wall; so is an alpha blend.
+        // glTF: transmission without a volume is a thin wall; so is an alpha blend. Read
+        // with GltfVolume::Closed, the mesh's shape decides (closedSurfaces()).
         material.thin = !volume;
+        if (transmitsWithoutVolume(m) && volume_ == GltfVolume::Closed)
+            material.thin = std::nullopt;
         Color filter = base;
         if (volume) {
             Color attenuation =
@@ -126,6 +139,27 @@ Material GltfReader::mapMaterial(size_t m) const {
     return material;
 }
 
+bool GltfReader::transmitsWithoutVolume(size_t m) const {
+    const tinygltf::ExtensionMap& extensions = model_.materials[m].extensions;
+    double transmission = extensionNumber(extensions, "KHR_materials_transmission",
+                                          "transmissionFactor", 0.0);
+    double thickness =
+        extensionNumber(extensions, "KHR_materials_volume", "thicknessFactor", 0.0);
+    return transmission > 0.0 && !(std::isfinite(thickness) && thickness > 0.0);
+}
+
+bool GltfReader::closedThinGlass(const TriangleMesh& mesh) const {
+    if (volume_ != GltfVolume::Spec || mesh.thin || thinGlassIds_.empty()) return false;
+    auto glass = [&](uint32_t id) { return thinGlassIds_.count(id) > 0; };
+    if (std::none_of(mesh.materialIds.begin(), mesh.materialIds.end(), glass))
+        return false;
+    std::vector<uint8_t> closed = closedSurfaces(mesh);
+    for (size_t t = 0; t < closed.size(); ++t) {
+        if (closed[t] && glass(mesh.materialIds[t])) return true;
+    }
+    return false;
+}
+
 uint32_t GltfReader::materialId(int material, Scene& scene) {
     auto found = materialIds_.find(material);
     if (found != materialIds_.end()) return found->second;
@@ -142,6 +176,12 @@ uint32_t GltfReader::materialId(int material, Scene& scene) {
         }
     }
     uint32_t id = uint32_t(scene.materials.size());
+    if (material >= 0 && mapped.thin == true &&
+        transmitsWithoutVolume(size_t(material)) &&
+        !IllumExtras(model_.materials[size_t(material)].extras_json_string, "", path_)
+             .present()) {
+        thinGlassIds_.insert(id);  // not illum's own "thin", which says what it means
+    }
     scene.materials.push_back(std::move(mapped));
     materialIds_[material] = id;
     return id;

@@ -26,6 +26,7 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                            const std::optional<std::string>& meshName,
                            std::optional<bool> thin, Scene& scene) {
     uint64_t triangles = 0;
+    std::vector<std::string> closedThin;  // the meshes closedThinGlass() finds
     for (const NodeInstance& instance : instances) {
         const tinygltf::Node& node = model_.nodes[instance.node];
         if (node.mesh < 0) continue;
@@ -92,7 +93,17 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                 v += part.positions.size();
             }
         }
+        if (closedThinGlass(mesh)) closedThin.push_back(index("nodes", instance.node));
         scene.meshes.push_back(std::move(mesh));
+    }
+    if (!closedThin.empty()) {
+        warn(
+            listWithLimit(closedThin, 3) +
+            ": closed, with KHR_materials_transmission but no KHR_materials_volume, so a "
+            "thin sheet as glTF says (it bends nothing); " +
+            closedOption_ +
+            " reads closed meshes as media of their ior, as Cycles renders Blender's "
+            "glass");
     }
 }
 

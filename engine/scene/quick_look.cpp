@@ -166,7 +166,8 @@ Scene loadQuickLook(const std::string& path, const SceneFiles& files,
     bool ownCamera = false, ownLights = false;
     if (gltf) {
         GltfContents gltfContents;
-        scene = parseGltfScene(path, files, GltfSceneOptions{options.gltfCamera},
+        scene = parseGltfScene(path, files,
+                               GltfSceneOptions{options.gltfCamera, options.gltfVolume},
                                &gltfContents);
         ownCamera = gltfContents.camera;
         ownLights = gltfContents.lights > 0;

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "engine/math/types.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 
@@ -65,7 +66,8 @@ bool isModelPath(const std::string& path);
 
 struct QuickLookOptions {
     std::string gltfCamera;  // GltfSceneOptions::camera: "" the first, a name or index
-    bool force = false;      // the framing camera and the rig even on a glTF with its own
+    GltfVolume gltfVolume = GltfVolume::Spec;  // GltfSceneOptions::volume
+    bool force = false;  // the framing camera and the rig even on a glTF with its own
     // A turntable frame: the framing camera (and the rig with it) turned by this many
     // degrees of azimuth about the bounds' vertical axis.
     std::optional<double> turntableDegrees;

@@ -163,9 +163,10 @@ void readMeshObject(const Value& value, const SceneContext& context, Scene& scen
 }
 
 // A glTF file's default scene: its meshes (one per node), materials and, with
-// "lights": true, its lights; its cameras are not used.
+// "lights": true, its lights; its cameras are not used, and the scene's render.shadows
+// stands. "volume" reads transmission without a volume (GltfVolume, gltf_file.h).
 void readGltfObject(const Value& value, const SceneContext& context, Scene& scene) {
-    ObjectCommon common(value, context, {"file", "lights"});
+    ObjectCommon common(value, context, {"file", "lights", "volume"});
     Value file = common.object.require("file");
     std::string name = readString(file);
     if (!isGltfPath(name)) file.fail("expected a .gltf or .glb file, got '" + name + "'");
@@ -175,8 +176,11 @@ void readGltfObject(const Value& value, const SceneContext& context, Scene& scen
         file.fail("cannot open glTF file '" + path.string() + "': " + problem);
     bool lights = false;
     if (auto v = common.object.find("lights")) lights = readBool(*v);
+    GltfVolume volume = GltfVolume::Spec;
+    if (auto v = common.object.find("volume")) volume = readNamed<GltfVolume>(*v);
     size_t meshesBefore = scene.meshes.size();
-    loadGltfObject({path.string(), fs::path(name).filename().string(), context.files},
+    loadGltfObject({path.string(), fs::path(name).filename().string(), context.files,
+                    volume, "\"volume\": \"closed\" on " + value.path()},
                    common.sceneFromObject, common.materialId, common.name, common.thin,
                    lights, scene);
     for (size_t i = meshesBefore; i < scene.meshes.size(); ++i)

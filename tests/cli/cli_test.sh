@@ -224,7 +224,7 @@ check "raster warns that it blends" grep -q "basic blend" "$work/raster-glass.lo
 # What a scene needs and what it will cost.
 "$illum" info "$glass" > "$work/info.txt"
 check "info exits 0" test $? -eq 0
-check "info lists transparency" grep -q "^transparency: 1 material (1 refracting)" "$work/info.txt"
+check "info lists transparency" grep -q "^transparency: 1 material (1 refracting: " "$work/info.txt"
 check "info lists fog" grep -q "^fog: on" "$work/info.txt"
 check "info estimates the cost" grep -qE "^expected cost at 64x48 on [0-9]+ threads? \(every core\): about .* ms" "$work/info.txt"
 check "info measures the BVH build" grep -q "^BVH build: [0-9]* ms" "$work/info.txt"
@@ -532,6 +532,40 @@ expect_quick_refusal "a contact sheet over a frame" "is frame 2's output too" \
     render "$teapot" --turntable 3 -o "$none/t%d.png" --contact-sheet "$none/t2.png"
 expect_quick_refusal "a missing model" "no/such/model.obj: cannot open the model file" \
     render "$source/no/such/model.obj" -o "$none/x.png"
+
+# Blender's glass: a closed ball of transmission without a volume is a thin sheet, with
+# a warning naming --gltf-volume closed, which makes it a medium that refracts.
+ball="$source/tests/data/gltf/glass_ball.gltf"
+"$illum" info "$ball" > "$quick/ball-info.txt" 2> "$quick/ball-info.log"
+check "glass ball: thin by default, warned of" grep -q "nodes\[0\]: closed, with KHR_materials_transmission.*--gltf-volume closed reads closed meshes as media" "$quick/ball-info.log"
+check "glass ball: info calls it thin, not refracting" grep -q "^transparency: 1 material (0 refracting; 1 thin, bending nothing: glass_ball.gltf:glass)" "$quick/ball-info.txt"
+"$illum" info "$ball" --gltf-volume closed > "$quick/ball-closed.txt" 2> "$quick/ball-closed.log"
+check "glass ball closed: no warning" test ! -s "$quick/ball-closed.log"
+check "glass ball closed: info says it refracts" grep -q "^transparency: 1 material (1 refracting: glass_ball.gltf:glass)" "$quick/ball-closed.txt"
+"$illum" render "$ball" -o "$quick/ball-spec.png" --width 80 --height 60 -q 2> /dev/null
+"$illum" render "$ball" -o "$quick/ball-closed.png" --width 80 --height 60 -q --gltf-volume closed
+check "glass ball: the medium changes the image" sh -c "! cmp -s '$quick/ball-spec.png' '$quick/ball-closed.png'"
+"$illum" render "$ball" -o "$quick/ball-explicit.png" --width 80 --height 60 -q --gltf-volume spec 2> /dev/null
+check "glass ball: spec is the default" cmp -s "$quick/ball-spec.png" "$quick/ball-explicit.png"
+"$illum" export "$ball" --gltf-volume closed -o "$quick/ball.glb" 2> /dev/null
+check "export takes --gltf-volume" test -s "$quick/ball.glb"
+"$illum" compare-transparency "$ball" --gltf-volume closed -o "$quick/ball-ct.png" --width 40 --height 30 -q
+check "compare-transparency takes --gltf-volume" test -s "$quick/ball-ct.png"
+expect_quick_refusal "--gltf-volume foo" "--gltf-volume: expected spec or closed, got 'foo'" \
+    render "$ball" --gltf-volume foo -o "$none/x.png"
+expect_quick_refusal "--gltf-volume on a scene file" "--gltf-volume: for a glTF file given as the scene" \
+    render "$scene" --gltf-volume closed -o "$none/x.png"
+expect_quick_refusal "--gltf-volume on an OBJ" "--gltf-volume: for a glTF file (.gltf, .glb); '$teapot' is an OBJ" \
+    info "$teapot" --gltf-volume closed
+echo '{"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]},
+       "objects": [{"type": "gltf", "file": "'"$ball"'", "volume": "solid"}]}' > "$quick/solid.json"
+expect_quick_refusal "volume solid" "objects[0].volume: unknown glTF volume rule 'solid'; expected one of: spec, closed" \
+    info "$quick/solid.json"
+# A whole-scene glTF has shadows on (its own lights here); --shadows off wins.
+"$illum" info "$source/tests/data/gltf/quad.gltf" > "$quick/quad-info.txt"
+check "a whole-scene glTF casts shadows" grep -q "^shadows: 1 light casts them" "$quick/quad-info.txt"
+"$illum" info "$source/tests/data/gltf/quad.gltf" --shadows off > "$quick/quad-off.txt"
+check "--shadows off turns a glTF's shadows off" grep -q "^shadows: none" "$quick/quad-off.txt"
 
 # A birefringent crystal: the same bytes at any thread count, named in the feature
 # report, its three keys checked, and export's warning about a turned axis.

@@ -397,6 +397,65 @@ def material_thin():
         ["KHR_materials_ior", "KHR_materials_transmission"]), "bin"
 
 
+def uv_sphere_with_seams(segments, rings, radius):
+    """A UV sphere as Blender's glTF exporter writes one: a vertex per (ring, segment)
+    corner, the seam (segment 0 and `segments`) and each pole repeated for their texture
+    coordinates, at the same positions, so that only welding by position closes it.
+    Counter-clockwise seen from outside."""
+    positions, normals = [], []
+    for i in range(rings + 1):
+        theta = math.pi * i / rings
+        for j in range(segments + 1):
+            phi = 2.0 * math.pi * (j % segments) / segments  # the seam repeats j = 0
+            if i in (0, rings):
+                n = (0.0, 1.0 if i == 0 else -1.0, 0.0)  # the poles exactly
+            else:
+                n = (math.sin(theta) * math.sin(phi), math.cos(theta),
+                     math.sin(theta) * math.cos(phi))
+            positions.append(tuple(radius * c for c in n))
+            normals.append(n)
+    indices = []
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * (segments + 1) + j, (i + 1) * (segments + 1) + j
+            if i > 0:
+                indices += [a, b, a + 1]
+            if i < rings - 1:
+                indices += [a + 1, b, b + 1]
+    return positions, normals, indices
+
+
+def glass_ball():
+    # Blender's glass as its exporter writes it: a UV sphere (16 segments, 8 rings,
+    # radius 1, seams repeated) of transmission 1 and ior 1.45, no KHR_materials_volume.
+    doc = Doc()
+    doc.add("materials", material(
+        "glass", base=(1.0, 1.0, 1.0, 1.0), roughness=0.0, extensions={
+            "KHR_materials_ior": {"ior": 1.45},
+            "KHR_materials_transmission": {"transmissionFactor": 1.0}}))
+    for name in ("KHR_materials_ior", "KHR_materials_transmission"):
+        doc.extension(name)
+    positions, normals, indices = uv_sphere_with_seams(16, 8, 1.0)
+    doc.mesh(positions, indices, normals, material=0, name="ball")
+    doc.scene([doc.node(name="ball", mesh=0)])
+    return doc, "bin"
+
+
+def material_byte_colors():
+    # Colours written 0-255: a baseColorFactor (178, 25, 25), and illum's own diffuse
+    # (178, 25, 25) and specular (255, 255, 255) in a material's extras.illum; one quad
+    # each.
+    doc = Doc()
+    doc.add("materials", material("bytes", base=(178.0, 25.0, 25.0, 1.0)))
+    doc.add("materials", {"name": "illum bytes", "extras": {"illum": {
+        "diffuse": [178, 25, 25], "specular": [255, 255, 255], "ambient": 0.1}}})
+    doc.mesh(QUAD, QUAD_INDICES, QUAD_NORMALS, material=0, name="bytes")
+    doc.mesh(QUAD, QUAD_INDICES, QUAD_NORMALS, material=1, name="illum bytes")
+    doc.scene([doc.node(name="bytes", mesh=0),
+               doc.node(name="illum bytes", mesh=1, translation=[0.0, 1.0, 0.0])])
+    return doc, "embedded"
+
+
 def tiny_png():
     """A 1x1 RGB PNG."""
     import zlib
@@ -541,6 +600,8 @@ GOOD = {
     "material_specular": material_specular,
     "material_glass": material_glass,
     "material_thin": material_thin,
+    "material_byte_colors": material_byte_colors,
+    "glass_ball": glass_ball,
     "material_textured": material_textured,
     "material_texture_data_uri": material_texture_data_uri,
     "material_texture_glb": material_texture_glb,

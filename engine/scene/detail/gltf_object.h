@@ -5,17 +5,21 @@
 #include <string>
 
 #include "engine/math/types.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 
 namespace illum::detail {
 
 // The glTF file, read through `files`; `fileName` starts its warnings and names its
-// meshes and materials.
+// meshes and materials. `volume` is the object's "volume"; `closedOption` names what
+// would read closed meshes as media, for the warning GltfVolume::Spec gives.
 struct GltfObjectSource {
     std::string path;
     std::string fileName;
     const SceneFiles& files;
+    GltfVolume volume = GltfVolume::Spec;
+    std::string closedOption;
 };
 
 // Appends the file's default scene to `scene`, placed by `sceneFromObject` (object space

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "engine/scene/detail/json_value.h"
 #include "engine/scene/detail/scene_sections.h"
 #include "engine/scene/detail/tinygltf.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 
@@ -98,6 +100,13 @@ class GltfReader {
         : path_(std::move(path)), fileName_(std::move(fileName)), files_(files) {}
 
     void load();
+    // How transmission without a volume is read (GltfVolume); under Spec, a closed mesh
+    // read as thin is warned of, naming `closedOption`, what reads it as a medium
+    // ("--gltf-volume closed").
+    void readVolumes(GltfVolume volume, std::string closedOption) {
+        volume_ = volume;
+        closedOption_ = std::move(closedOption);
+    }
     // The default scene's nodes, each with its world transform (file space; the caller
     // places the file), in depth-first order.
     std::vector<NodeInstance> instances() const;
@@ -163,6 +172,12 @@ class GltfReader {
     const std::vector<MeshPart>& meshParts(size_t mesh);
     uint32_t materialId(int material, Scene& scene);
     Material mapMaterial(size_t m) const;
+    // Whether material m has KHR_materials_transmission (factor > 0) but no
+    // KHR_materials_volume (thickness > 0): glTF's thin wall.
+    bool transmitsWithoutVolume(size_t m) const;
+    // Under GltfVolume::Spec, whether `mesh` (no "thin" of its own) has a closed surface
+    // of such a material, read as a thin sheet.
+    bool closedThinGlass(const TriangleMesh& mesh) const;
 
     std::string path_, fileName_;
     const SceneFiles& files_;
@@ -170,6 +185,9 @@ class GltfReader {
     std::vector<int> parent_;  // per node, -1 for none
     std::map<size_t, std::vector<MeshPart>> parts_;
     std::map<int, uint32_t> materialIds_;  // glTF material (-1: default) -> scene's
+    std::set<uint32_t> thinGlassIds_;      // scene's, of transmitsWithoutVolume() ones
+    GltfVolume volume_ = GltfVolume::Spec;
+    std::string closedOption_ = "--gltf-volume closed";
     mutable std::vector<std::string> warnings_;
     bool warnedTextures_ = false;
     bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
