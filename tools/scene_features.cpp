@@ -170,7 +170,7 @@ std::vector<std::string> SceneFeatures::describe() const {
                        ? std::string()
                        : "; " + named(thinMaterials, "thin, bending nothing")) +
                   (birefringentMaterials > 0
-                       ? ", " + std::to_string(birefringentMaterials) +
+                       ? "; " + std::to_string(birefringentMaterials) +
                              " birefringent: two rays into each"
                        : std::string()) +
                   "); transmission rays only from these"

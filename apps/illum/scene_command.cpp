@@ -222,10 +222,8 @@ void addModelOptions(CLI::App* command, SceneCommand& values) {
             },
             "A glTF file's transmission without KHR_materials_volume: spec (default) "
             "reads it as glTF says, a thin sheet; closed reads every closed mesh of it "
-            "as "
-            "a medium of its ior, as Cycles renders Blender's glass "
-            "(docs/scene-format.md, "
-            "glTF)")
+            "as a medium of its ior, as Cycles renders Blender's glass "
+            "(docs/scene-format.md, glTF)")
         ->check(CLI::Validator(
             [](std::string& text) {
                 return parseName<GltfVolume>(text)

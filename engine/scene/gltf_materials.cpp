@@ -116,7 +116,7 @@ Material GltfReader::mapMaterial(size_t m) const {
         // glTF: transmission without a volume is a thin wall; so is an alpha blend. Read
         // with GltfVolume::Closed, the mesh's shape decides (closedSurfaces()).
         material.thin = !volume;
-        if (transmitsWithoutVolume(m) && volume_ == GltfVolume::Closed)
+        if (transmission > 0.0f && !volume && volume_ == GltfVolume::Closed)
             material.thin = std::nullopt;
         Color filter = base;
         if (volume) {
@@ -145,7 +145,8 @@ bool GltfReader::transmitsWithoutVolume(size_t m) const {
                                           "transmissionFactor", 0.0);
     double thickness =
         extensionNumber(extensions, "KHR_materials_volume", "thicknessFactor", 0.0);
-    return transmission > 0.0 && !(std::isfinite(thickness) && thickness > 0.0);
+    return std::isfinite(transmission) && transmission > 0.0 &&
+           !(std::isfinite(thickness) && thickness > 0.0);
 }
 
 bool GltfReader::closedThinGlass(const TriangleMesh& mesh) const {

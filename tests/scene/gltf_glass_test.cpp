@@ -80,7 +80,8 @@ TEST(GltfGlass, ClosedTransmissiveMeshIsThinByDefaultWithOneWarning) {
     EXPECT_FLOAT_EQ(glass.refractiveIndex, 1.45f);
     EXPECT_EQ(glass.thin, std::optional<bool>(true));
     const TriangleMesh& ball = scene.meshes[0];
-    EXPECT_EQ(countOf(thinSheetTriangles(ball, scene.materials), 1), ball.triangleCount());
+    EXPECT_EQ(countOf(thinSheetTriangles(ball, scene.materials), 1),
+              ball.triangleCount());
     ASSERT_EQ(scene.warnings.size(), 1u) << allWarnings(scene);
     EXPECT_EQ(scene.warnings[0],
               "glass_ball.gltf: nodes[0]: closed, with KHR_materials_transmission but no "
@@ -124,7 +125,8 @@ TEST(GltfGlass, OpenTransmissiveMeshStaysThinAndIsNotWarnedOf) {
 // The ball (radius 1) before a backdrop, red at x < 0 and green at x > 0, 6 units behind
 // it. A thin sheet bends nothing: left of the centre the backdrop's left half shows
 // through. A medium of n 1.45 is a ball lens (focal length n D / (4 (n - 1)) = 1.61 from
-// its centre): the backdrop far behind it is seen upside down, its right half on the left.
+// its centre): the backdrop far behind it is seen upside down, its right half on the
+// left.
 TEST(GltfGlass, ThroughTheMediumTheBackdropIsSeenInverted) {
     const std::string backdrop =
         R"({"type": "quad", "material": "red", "size": [10, 10],
