@@ -161,10 +161,17 @@ int bitsPerChannelFor(const std::string& path, int requested) {
     return fileKind(path) == FileKind::Exr ? 32 : 8;
 }
 
-void writeImage(const std::string& path, const Image& image,
+void writeImage(const std::string& path, const Image& linear,
                 const WriteOptions& options) {
     checkOutputPath(path, options.bitsPerChannel);
     FileKind kind = fileKind(path);
+    // The exposure (and for a display format the tone curve); `linear` itself when
+    // there is nothing to do.
+    Image toned;
+    const Image& image =
+        forOutput(linear, options.tone,
+                  kind == FileKind::Exr ? OutputKind::Linear : OutputKind::Display, toned,
+                  options.threads);
     int bits = bitsPerChannelFor(path, options.bitsPerChannel);
     const HalftoneSettings& halftone = options.halftone;
     bool halftoned = halftone.method != HalftoneMethod::Off;

@@ -1,7 +1,8 @@
 #pragma once
 // Image files by extension, each through its format's own library (image_files.h):
 // .png .tif .tiff .jpg .jpeg are sRGB-encoded from linear and quantized to 8 or 16 bits
-// (JPEG: 8 only); .exr keeps linear float, 32-bit or half. Files are written to a
+// (JPEG: 8 only); .exr keeps linear float, 32-bit or half. The exposure and tone curve
+// (WriteOptions::tone) are applied here, once for every command. Files are written to a
 // temporary beside the target, then renamed, so an output is never left truncated.
 
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "engine/image/halftone.h"
 #include "engine/image/image.h"
+#include "engine/image/tone_map.h"
 
 namespace illum {
 
@@ -26,6 +28,9 @@ struct WriteOptions {
     // Off by default. On, the codes are halftoned before they are stored (halftone.h);
     // an EXR stores the tones of a 16-bit halftone, decoded to linear.
     HalftoneSettings halftone;
+    // Exposure for every format, the tone curve for PNG, TIFF and JPEG only (tone_map.h);
+    // by default neither, and no pass over the image.
+    ToneSettings tone;
 };
 
 // `requested` (0 for the default) resolved for `path`'s format: 8, 16 or 32.
