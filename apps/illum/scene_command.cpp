@@ -151,7 +151,7 @@ std::string typeName(const SettingDefinition& setting) {
         case SettingType::Integer:
             return setting.takesAuto ? "INT|auto" : "INT";
         case SettingType::Number:
-            return "NUMBER";
+            return setting.takesAuto ? "NUMBER|auto" : "NUMBER";
     }
     return "";
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/image/tone_map.h"
 #include "engine/math/types.h"
 #include "engine/scene/camera.h"
 #include "engine/scene/light.h"
@@ -71,6 +72,11 @@ struct RenderSettings {
     // target, as applied to Scene::strips; empty: each light's own.
     std::optional<int> stripSamples;
     std::optional<float> stripErrorTarget;
+    // How the render becomes its outputs (image/tone_map.h): exposure for every output,
+    // the tone curve for display outputs only; the render itself is not changed. With
+    // render.exposure "auto", a command resolves the exposure from the image it rendered
+    // before it writes it.
+    ToneSettings tone;
 };
 
 struct Scene {

@@ -41,6 +41,12 @@ SettingValue readSetting(const SettingDefinition& setting, const Value& value) {
             }
             return readInteger(value, int(setting.min), int(setting.max));
         case SettingType::Number:
+            if (setting.takesAuto && value.json().is_string()) {
+                if (value.json() != "auto")
+                    value.fail("expected " + expectedValue(setting) + ", got " +
+                               shortText(value.json()));
+                return std::string("auto");
+            }
             return double(readNumber(value, Interval{setting.min, setting.max,
                                                      setting.minOpen, setting.maxOpen}));
         case SettingType::Choice: {

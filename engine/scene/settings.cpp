@@ -297,6 +297,45 @@ std::vector<SettingDefinition> makeTable() {
         if (!s.settings.stripErrorTarget) return std::nullopt;
         return double(*s.settings.stripErrorTarget);
     };
+
+    d = &add(named(number(-kMaxExposureStops, kMaxExposureStops, false, false),
+                   "exposure", "render", "exposure",
+                   "Exposure in stops: every output's values times 2^exposure, EXR's "
+                   "too; auto: the stops that take the image's log-average luminance to "
+                   "0.18 (Reinhard et al. 2002), printed so that they can be fixed"));
+    d->takesAuto = true;
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.tone.autoExposure = std::holds_alternative<std::string>(v);
+        s.settings.tone.exposure =
+            s.settings.tone.autoExposure ? 0.0f : float(std::get<double>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        if (s.settings.tone.autoExposure) return std::string("auto");
+        return double(s.settings.tone.exposure);
+    };
+
+    d = &add(
+        named(choice<ToneCurve>(), "tone-map", "render", "toneMap",
+              "Tone curve for PNG, TIFF and JPEG (an EXR stays linear): clip (values "
+              "over 1 clipped), reinhard (extended, with render.whitePoint), aces "
+              "(Narkowicz's fit) or pbr-neutral (Khronos PBR Neutral)"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.tone.curve = chosen<ToneCurve>(v);
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return spelled(s.settings.tone.curve);
+    };
+
+    d = &add(named(number(0.0, kMaxWhitePoint, true, false), "white-point", "render",
+                   "whitePoint",
+                   "Tone map reinhard: the smallest luminance, after exposure, that "
+                   "becomes white (default 4)"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.tone.whitePoint = float(std::get<double>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return double(s.settings.tone.whitePoint);
+    };
     return table;
 }
 
@@ -350,7 +389,7 @@ std::string expectedValue(const SettingDefinition& setting) {
         case SettingType::Number:
             return std::string("a number in ") + (setting.minOpen ? "(" : "[") +
                    formatNumber(setting.min) + ", " + formatNumber(setting.max) +
-                   (setting.maxOpen ? ")" : "]");
+                   (setting.maxOpen ? ")" : "]") + (setting.takesAuto ? " or auto" : "");
         case SettingType::Choice: {
             std::string list;
             for (const std::string& c : setting.choices)
@@ -380,6 +419,7 @@ std::optional<SettingValue> parseSettingText(const SettingDefinition& setting,
             return SettingValue(int(value));
         }
         case SettingType::Number: {
+            if (setting.takesAuto && given == "auto") return SettingValue(given);
             char* end = nullptr;
             double value = std::strtod(given.c_str(), &end);
             bool inside =

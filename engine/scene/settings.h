@@ -99,6 +99,13 @@ struct EnumNames<HalftoneMethod> {
     static constexpr auto kTable = kHalftoneMethodNames;
 };
 
+// tone_map.h's table: clip, reinhard, aces, pbr-neutral.
+template <>
+struct EnumNames<ToneCurve> {
+    static constexpr std::string_view kWhat = "tone map";
+    static constexpr auto kTable = kToneCurveNames;
+};
+
 template <typename Enum>
 constexpr std::string_view name(Enum value) {
     for (const auto& [spelling, entry] : EnumNames<Enum>::kTable) {
@@ -157,7 +164,8 @@ std::optional<SettingsProblem> validate(const CameraSettings& camera,
 
 enum class SettingType {
     Integer,  // whole numbers in [min, max]; with takesAuto, "auto" too (stored as 0)
-    Number,   // finite numbers in the interval [min, max], either end open
+    Number,   // finite numbers in the interval [min, max], either end open; with
+              // takesAuto, "auto" too (stored as the text "auto")
     Choice,   // one of `choices`
     Switch,   // on or off (true or false in the scene file)
 };
@@ -176,7 +184,7 @@ struct SettingDefinition {
     bool minOpen = false, maxOpen = false;  // Number
     std::vector<std::string> choices;       // Choice
     std::string_view what;                  // Choice: "shading mode", for messages
-    bool takesAuto = false;                 // Integer
+    bool takesAuto = false;                 // Integer and Number
     std::optional<SettingsField> limits;    // the field validate() reports it as
     void (*apply)(Scene& scene, const SettingValue& value) = nullptr;
     // The value as the scene has it; empty where the scene leaves it to each material

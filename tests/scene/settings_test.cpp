@@ -74,7 +74,7 @@ std::string otherValue(const SettingDefinition& setting, const Scene& defaults) 
         case SettingType::Integer:
             return std::to_string(int(setting.max));
         case SettingType::Number:
-            return setting.maxOpen ? "0.5" : std::to_string(setting.max);
+            return setting.maxOpen ? "0.5" : settingText(SettingValue(setting.max));
         case SettingType::Choice:
             for (const std::string& c : setting.choices) {
                 if (!current || settingText(*current) != c) return c;
@@ -229,6 +229,68 @@ TEST(SettingsTable, StripOverridesReachEveryStripLight) {
         EXPECT_FLOAT_EQ(strip.errorTarget, 0.05f);
     }
     EXPECT_NE(settingsSummaryOf(scene).find("stripSamples=auto"), std::string::npos);
+}
+
+// render.exposure, render.toneMap and render.whitePoint (image/tone_map.h), from the
+// scene file as from the flags, and their bad values.
+Scene withRender(const nlohmann::json& render) {
+    nlohmann::json file = {{"camera", {{"eye", {0, 0, 5}}, {"lookAt", {0, 0, 0}}}},
+                           {"render", render}};
+    return parseSceneText(file.dump(), "tone.json");
+}
+
+std::string renderError(const nlohmann::json& render) {
+    try {
+        withRender(render);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(SettingsTable, ExposureAndToneMapComeFromTheSceneFile) {
+    Scene scene =
+        withRender({{"exposure", -1.5}, {"toneMap", "reinhard"}, {"whitePoint", 8}});
+    EXPECT_EQ(scene.settings.tone.exposure, -1.5f);
+    EXPECT_FALSE(scene.settings.tone.autoExposure);
+    EXPECT_EQ(scene.settings.tone.curve, ToneCurve::Reinhard);
+    EXPECT_EQ(scene.settings.tone.whitePoint, 8.0f);
+    EXPECT_NE(
+        settingsSummaryOf(scene).find("exposure=-1.5 toneMap=reinhard whitePoint=8"),
+        std::string::npos)
+        << settingsSummaryOf(scene);
+    Scene automatic = withRender({{"exposure", "auto"}, {"toneMap", "pbr-neutral"}});
+    EXPECT_TRUE(automatic.settings.tone.autoExposure);
+    EXPECT_NE(settingsSummaryOf(automatic).find("exposure=auto toneMap=pbr-neutral"),
+              std::string::npos);
+    // The defaults are not summarized: the metadata of an untouched scene is as before.
+    EXPECT_EQ(settingsSummaryOf(withRender(nlohmann::json::object())).find("exposure"),
+              std::string::npos);
+    std::string problem;
+    EXPECT_TRUE(parseSettingText(*findSetting("exposure"), "auto", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("exposure"), "20.5", problem));
+    EXPECT_EQ(problem, "expected a number in [-20, 20] or auto, got '20.5'");
+    EXPECT_FALSE(parseSettingText(*findSetting("tone-map"), "foo", problem));
+    EXPECT_EQ(problem, "expected one of: clip, reinhard, aces, pbr-neutral, got 'foo'");
+    EXPECT_FALSE(parseSettingText(*findSetting("white-point"), "0", problem));
+}
+
+TEST(SettingsTable, BadToneValuesInTheSceneFileNameTheKey) {
+    EXPECT_NE(renderError({{"toneMap", 3}}).find("render.toneMap"), std::string::npos)
+        << renderError({{"toneMap", 3}});
+    EXPECT_NE(renderError({{"toneMap", "foo"}})
+                  .find("render.toneMap: unknown tone map 'foo'; expected one of: clip, "
+                        "reinhard, aces, pbr-neutral"),
+              std::string::npos)
+        << renderError({{"toneMap", "foo"}});
+    for (const nlohmann::json& bad :
+         {nlohmann::json(21), nlohmann::json(-20.5), nlohmann::json("bright")}) {
+        std::string message = renderError({{"exposure", bad}});
+        EXPECT_NE(message.find("render.exposure"), std::string::npos) << message;
+        EXPECT_NE(message.find("[-20, 20]"), std::string::npos) << message;
+    }
+    EXPECT_NE(renderError({{"whitePoint", 0}}).find("render.whitePoint"),
+              std::string::npos);
 }
 
 TEST(SettingsValidate, SamplesPerPixelOutOfRangeSaysWhatIsExpected) {
