@@ -25,6 +25,7 @@
 #include "engine/cluster/test_fault.h"
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
+#include "engine/image/tone_map.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/camera_path.h"
@@ -328,6 +329,7 @@ FramePlan checkFrames(const SceneCommand& command, const SceneFiles& files) {
 struct FrameImage {
     Image image;
     ImageMetadata metadata;  // as `illum render` of its scene writes
+    ToneSettings tone;       // its scene's exposure (resolved) and tone curve
     double seconds = 0.0;    // on its rank: reading its scene, the BVH and the render
     uint64_t nonFinitePixels = 0;
     int rank = 0;
@@ -340,7 +342,9 @@ FrameImage renderFrame(const FramePlan& plan, size_t index, const SceneCommand& 
     RenderOptions options;
     options.threads = command.threads;
     RenderResult result = renderScene(scene, options);
+    chooseExposure(scene, result.image, plan.frames[index].outputPath, command.quiet);
     FrameImage frame;
+    frame.tone = scene.settings.tone;
     int bitDepth = bitsPerChannelFor(plan.frames[index].outputPath, command.bitDepth);
     frame.metadata = imageMetadata(
         scene, settingsSummary(scene, bitDepth, halftoneSettings(command.halftone)));
@@ -361,6 +365,9 @@ std::string frameBytes(const FrameImage& frame) {
         writer.putString(key);
         writer.putString(value);
     }
+    writer.put(frame.tone.exposure);
+    writer.put(int32_t(frame.tone.curve));
+    writer.put(frame.tone.whitePoint);
     writer.put(int32_t(frame.image.width()));
     writer.put(int32_t(frame.image.height()));
     writer.append(frame.image.pixels().data(),
@@ -378,6 +385,9 @@ FrameImage frameFromBytes(std::string_view bytes) {
         std::string key = reader.getString();
         frame.metadata.emplace_back(std::move(key), reader.getString());
     }
+    frame.tone.exposure = reader.get<float>();
+    frame.tone.curve = ToneCurve(reader.get<int32_t>());
+    frame.tone.whitePoint = reader.get<float>();
     int width = reader.get<int32_t>(), height = reader.get<int32_t>();
     if (width <= 0 || height <= 0) throw ClusterError("a frame with no image");
     frame.image = Image(width, height);
@@ -391,7 +401,7 @@ FrameImage frameFromBytes(std::string_view bytes) {
 void writeFrame(const Frame& frame, const FrameImage& image,
                 const SceneCommand& command) {
     writeImage(frame.outputPath, image.image,
-               outputWriteOptions(command, image.metadata));
+               outputWriteOptions(command, image.metadata, image.tone));
 }
 
 // "illum: frame 3/48 -> out/f0003.png, 41.2 ms" (", rank 1" under mpirun).
@@ -427,7 +437,10 @@ class ContactSheet {
         std::snprintf(label, sizeof label, "%d: %g deg", plan_.frames[index].number,
                       turntableDegrees(plan_, plan_.frames[index]));
         int width = std::min(kThumbnailWidth, frame.image.width());
-        panels_[index] = {thumbnail(frame.image, width), label};
+        Image toned;  // as the frame's own file shows it
+        const Image& shown =
+            forOutput(frame.image, frame.tone, OutputKind::Display, toned);
+        panels_[index] = {thumbnail(shown, width), label};
     }
 
     // The panels in frame order, ceil(sqrt(N)) to a row; "illum: contact sheet -> ...".

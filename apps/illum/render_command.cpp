@@ -283,10 +283,12 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     }
     progressBar.finish();
 
+    chooseExposure(scene, result.image, command.outputPath, command.quiet);
     WriteOptions writeOptions = outputWriteOptions(
         command,
         imageMetadata(scene, settingsSummary(scene, outputBitDepth(command),
-                                             halftoneSettings(command.halftone))));
+                                             halftoneSettings(command.halftone))),
+        scene.settings.tone);
     auto writeStart = std::chrono::steady_clock::now();
     writeImage(command.outputPath, result.image, writeOptions);
     double writeSeconds = secondsSince(writeStart);

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -105,8 +106,10 @@ int outputBitDepth(const SceneCommand& command) {
     return bitsPerChannelFor(command.outputPath, command.bitDepth);
 }
 
-WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata) {
+WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata,
+                                const ToneSettings& tone) {
     WriteOptions options;
+    options.tone = tone;
     options.bitsPerChannel = command.bitDepth;
     options.metadata = std::move(metadata);
     options.exrCompression = *parseName<ExrCompression>(command.exrCompression);
@@ -114,6 +117,17 @@ WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metad
     options.threads = command.threads;
     options.halftone = halftoneSettings(command.halftone);
     return options;
+}
+
+void chooseExposure(Scene& scene, const Image& image, const std::string& output,
+                    bool quiet) {
+    ToneSettings& tone = scene.settings.tone;
+    if (!tone.autoExposure) return;
+    tone = tone.resolved(image);
+    if (!quiet)
+        std::fprintf(stderr,
+                     "illum: %s: auto exposure %.3f stops (--exposure %.3f fixes it)\n",
+                     output.c_str(), tone.exposure, tone.exposure);
 }
 
 std::string settingsSummary(const Scene& scene, int bitDepth,

@@ -110,9 +110,18 @@ ImageMetadata imageMetadata(const Scene& scene, const std::string& settings);
 // The bits per channel the output gets (the format's default when none was asked for).
 int outputBitDepth(const SceneCommand& command);
 
-// How to write the command's output image: its bit depth, compression, threads and
-// halftone, with `metadata`.
-WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata);
+// How to write the command's output image: its bit depth, compression, threads,
+// halftone and exposure and tone curve (`tone`, resolved: chooseExposure), with
+// `metadata`.
+WriteOptions outputWriteOptions(const SceneCommand& command, ImageMetadata metadata,
+                                const ToneSettings& tone = {});
+
+// render.exposure auto (--exposure auto): the exposure chosen from the rendered `image`
+// set on the scene's settings (so that the metadata records it) and printed, "illum:
+// OUTPUT: auto exposure 1.234 stops (--exposure 1.234 fixes it)", unless `quiet`.
+// Nothing otherwise.
+void chooseExposure(Scene& scene, const Image& image, const std::string& output,
+                    bool quiet);
 
 // Options both render and compare-transparency take: the scene, the output, the
 // settings' overrides, threads and the output's format options.

@@ -18,6 +18,7 @@
 #include "engine/image/compare.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
+#include "engine/image/tone_map.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
@@ -167,9 +168,12 @@ Row measure(const Configuration& c, const std::string& name, int runs, int threa
     row.milliseconds = times[times.size() / 2] * 1e3;
     double rays = double(result.stats.primaryRays + result.stats.secondaryRays);
     row.megaRays = row.milliseconds > 0 ? rays / (row.milliseconds * 1e-3) * 1e-6 : 0.0;
+    Image toned;  // as a PNG of the render shows it: exposure and tone curve
+    const Image& shown = forOutput(result.image, c.scene.settings.tone,
+                                   OutputKind::Display, toned, threads);
     row.image = c.halftone.method == HalftoneMethod::Off
-                    ? encodeSrgb(result.image)
-                    : halftoneEncoded(result.image, c.halftone, 8, threads);
+                    ? encodeSrgb(shown)
+                    : halftoneEncoded(shown, c.halftone, 8, threads);
     return row;
 }
 

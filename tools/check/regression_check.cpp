@@ -18,6 +18,7 @@
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
+#include "engine/image/tone_map.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
@@ -321,6 +322,14 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
         renderOptions.threads = threads;
         linear = options.render ? options.render(scene, renderOptions).image
                                 : renderRaycast(scene, renderOptions).image;
+        // As `illum render` would write it: the scene's exposure, and for a PNG its tone
+        // curve; nothing (no pass) at exposure 0 and clip.
+        Image toned;
+        OutputKind kind =
+            isExr(check.referencePath) ? OutputKind::Linear : OutputKind::Display;
+        const Image& output =
+            forOutput(linear, scene.settings.tone, kind, toned, threads);
+        if (&output != &linear) linear = std::move(toned);
     } catch (const std::exception& e) {
         check.status = CheckStatus::BadScene;
         check.message = e.what();
