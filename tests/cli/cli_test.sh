@@ -718,5 +718,54 @@ check "the sweep takes a width alone" grep -q "width=48" "$work/aspect-sweep/swe
 "$illum" sweep "$scene" --vary no-such-key=1 --reference spp=1 -o "$work/bad-key" 2> "$work/bad-key.log"
 check "an unknown sweep key lists the table's" grep -q "unknown sweep key 'no-such-key'; expected one of: renderer, interpolation, width, height, spp" "$work/bad-key.log"
 
+# Exposure and tone mapping (docs/scene-format.md, "Exposure and tone mapping"): clip at
+# exposure 0 is the default's bytes; a curve changes a PNG and leaves an EXR's pixels;
+# each stop doubles an EXR; auto prints a value that, given back, gives the same bytes,
+# in a render and in frames alike; bad values exit 1 naming the flag, key or sweep key.
+tone="$work/tone"
+mkdir -p "$tone"
+small=(--width 48 --spp 1)
+"$illum" render "$scene" -o "$tone/plain.png" "${small[@]}" -q
+"$illum" render "$scene" -o "$tone/clip.png" "${small[@]}" --tone-map clip --exposure 0 -q
+check "clip at exposure 0 is the default's bytes" cmp -s "$tone/plain.png" "$tone/clip.png"
+"$illum" render "$scene" -o "$tone/aces.png" "${small[@]}" --tone-map aces -q
+check "aces changes the PNG" sh -c "! cmp -s '$tone/plain.png' '$tone/aces.png'"
+if command -v oiiotool > /dev/null; then
+    check "the metadata names the curve" sh -c "oiiotool --info -v '$tone/aces.png' | grep -q 'toneMap=aces'"
+    "$illum" render "$scene" -o "$tone/plain.exr" "${small[@]}" -q
+    "$illum" render "$scene" -o "$tone/aces.exr" "${small[@]}" --tone-map pbr-neutral -q
+    check "a tone curve leaves the EXR's pixels" sh -c "oiiotool '$tone/plain.exr' '$tone/aces.exr' --diff --fail 0 > /dev/null"
+    "$illum" render "$scene" -o "$tone/up2.exr" "${small[@]}" --exposure 2 -q
+    check "two stops multiply the EXR by 4" sh -c "oiiotool '$tone/plain.exr' --mulc 4 '$tone/up2.exr' --diff --fail 0 > /dev/null"
+fi
+"$illum" render "$scene" -o "$tone/auto.png" "${small[@]}" --exposure auto 2> "$tone/auto.log"
+check "auto exposure exits 0" test $? -eq 0
+stops=$(sed -n 's/^illum: .*auto.png: auto exposure \(-\{0,1\}[0-9.]*\) stops (--exposure .* fixes it)$/\1/p' "$tone/auto.log")
+check "auto exposure prints its stops" test -n "$stops"
+"$illum" render "$scene" -o "$tone/fixed.png" "${small[@]}" --exposure "$stops" -q
+check "the printed exposure gives the same bytes" cmp -s "$tone/auto.png" "$tone/fixed.png"
+"$illum" render --frames "$frames/shots/f01.json" "$frames/shots/f02.json" -o "$tone/f%d.png" \
+    --exposure auto --tone-map reinhard 2> "$tone/frames.log"
+check "auto exposure per frame, printed" test "$(grep -c 'f[12].png: auto exposure' "$tone/frames.log")" -eq 2
+"$illum" render "$frames/shots/f02.json" -o "$tone/single2.png" --exposure auto --tone-map reinhard -q
+check "a frame's auto exposure is its scene's alone" cmp -s "$tone/single2.png" "$tone/f2.png"
+"$illum" render "$scene" -o "$tone/x.png" --tone-map foo 2> "$tone/bad.log"
+check "--tone-map foo exits 1" test $? -eq 1
+check "--tone-map foo explained" grep -q "^illum: error: --tone-map: expected one of: clip, reinhard, aces, pbr-neutral, got 'foo'" "$tone/bad.log"
+"$illum" render "$scene" -o "$tone/x.png" --exposure 21 2> "$tone/bad.log"
+check "--exposure 21 exits 1" test $? -eq 1
+check "--exposure 21 explained" grep -q "^illum: error: --exposure: expected a number in \[-20, 20\] or auto, got '21'" "$tone/bad.log"
+printf '{"camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0]}, "render": {"toneMap": 3}}' > "$tone/bad.json"
+"$illum" render "$tone/bad.json" -o "$tone/x.png" 2> "$tone/bad.log"
+check "render.toneMap: 3 exits 1" test $? -eq 1
+check "render.toneMap: 3 explained" grep -q "bad.json: render.toneMap: expected a string, got a number" "$tone/bad.log"
+check "no image from a bad tone value" test ! -e "$tone/x.png"
+"$illum" sweep "$scene" --vary tone-map=clip,aces,pbr-neutral exposure=0,1 --reference tone-map=clip \
+    --runs 1 "${small[@]}" -o "$tone/sweep" > /dev/null 2>&1
+check "the sweep varies tone-map and exposure" grep -q "tone-map=pbr-neutral exposure=1" "$tone/sweep/sweep.md"
+"$illum" sweep "$scene" --vary tone-map=foo --reference spp=1 -o "$tone/bad-sweep" 2> "$tone/bad.log"
+check "a bad sweep tone-map exits 1" test $? -eq 1
+check "a bad sweep tone-map explained" grep -q "tone-map: expected one of: clip, reinhard, aces, pbr-neutral, got 'foo'" "$tone/bad.log"
+
 echo "cli: $passes passed, $failures failed"
 test "$failures" -eq 0
