@@ -97,8 +97,8 @@ ToneSettings ToneSettings::resolved(const Image& linear) const {
     return fixed;
 }
 
-const Image& forOutput(const Image& linear, const ToneSettings& settings,
-                       OutputKind kind, Image& storage, int threads) {
+const Image& forOutput(const Image& linear, const ToneSettings& settings, OutputKind kind,
+                       Image& storage, int threads) {
     bool display = kind == OutputKind::Display;
     if (!settings.autoExposure && settings.exposure == 0.0f &&
         (!display || settings.curve == ToneCurve::Clip))
@@ -144,7 +144,8 @@ float autoExposure(const Image& linear) {
     double average = logAverageLuminance(linear);
     if (!(average > 0.0)) return 0.0f;
     double stops = std::round(std::log2(kAutoExposureKey / average) * 1000.0) / 1000.0;
-    return float(std::clamp(stops, -double(kMaxExposureStops), double(kMaxExposureStops)));
+    return float(
+        std::clamp(stops, -double(kMaxExposureStops), double(kMaxExposureStops)));
 }
 
 }  // namespace illum

@@ -5,16 +5,16 @@
 //   the tone curve: display outputs only (PNG, TIFF, JPEG, halftones), applied to the
 //   exposed linear values before the sRGB encoding; an EXR stays scene-linear.
 // Curves (linear Rec. 709 in, linear out; values over 1 are clipped when stored):
-//   clip:        identity (the chapter's clipping, today's bytes);
+//   clip:        identity: the chapter's clipping, the default;
 //   reinhard:    Reinhard et al. 2002, "Photographic Tone Reproduction for Digital
 //                Images", eq. 4, on the luminance L: L_d = L (1 + L / L_w^2) / (1 + L),
 //                the colour scaled by L_d / L; L_w, the white point, is the smallest
 //                luminance that becomes 1;
 //   aces:        Narkowicz 2016, "ACES Filmic Tone Mapping Curve" (a fit of ACES' RRT +
-//                ODT, pre-exposed so that 1 gives about 0.8), per channel:
-//                f(x) = x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14), clamped to [0, 1];
+//                ODT, pre-exposed so that 1 gives about 0.8), per channel, clamped to
+//                [0, 1]: f(x) = x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14);
 //   pbr-neutral: Khronos PBR Neutral (KhronosGroup/ToneMapping, PBR_Neutral/README.md),
-//                as its specification gives it: F_90 = 0.04, K_s = 0.8 - F_90, K_d = 0.15.
+//                as its specification gives it: F_90 0.04, K_s = 0.8 - F_90, K_d 0.15.
 // Luminance is Rec. 709's: Y = 0.2126 R + 0.7152 G + 0.0722 B.
 
 #include <array>

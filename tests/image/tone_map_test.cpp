@@ -34,7 +34,9 @@ std::vector<double> pbrNeutralSpec(double r, double g, double b) {
     return out;
 }
 
-double reinhardSpec(double l, double white) { return l * (1 + l / (white * white)) / (1 + l); }
+double reinhardSpec(double l, double white) {
+    return l * (1 + l / (white * white)) / (1 + l);
+}
 
 double acesSpec(double x) {
     return std::clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
@@ -84,8 +86,8 @@ TEST(ToneCurves, AcesIsNarkowiczsFit) {
 }
 
 TEST(ToneCurves, MonotoneFromZeroAndClipIsTheIdentity) {
-    for (ToneCurve curve : {ToneCurve::Clip, ToneCurve::Reinhard, ToneCurve::Aces,
-                            ToneCurve::PbrNeutral}) {
+    for (ToneCurve curve :
+         {ToneCurve::Clip, ToneCurve::Reinhard, ToneCurve::Aces, ToneCurve::PbrNeutral}) {
         ToneSettings tone;
         tone.curve = curve;
         EXPECT_EQ(toneMapped(Color(0.0f), tone), Color(0.0f)) << int(curve);
@@ -173,7 +175,8 @@ TEST(AutoExposure, TakesTheLogAverageToTheKey) {
     Image image(4, 4);  // two luminances, and black pixels that do not count
     for (int i = 0; i < 16; ++i)
         image.at(i % 4, i / 4) = Color(i < 4 ? 0.0f : i < 10 ? 0.5f : 2.0f);
-    double expected = std::exp((6 * std::log(1e-4 + 0.5) + 6 * std::log(1e-4 + 2.0)) / 12);
+    double expected =
+        std::exp((6 * std::log(1e-4 + 0.5) + 6 * std::log(1e-4 + 2.0)) / 12);
     EXPECT_NEAR(logAverageLuminance(image), expected, 1e-6);
     EXPECT_NEAR(autoExposure(image), std::log2(0.18 / expected), 0.0005);
     EXPECT_EQ(autoExposure(Image(4, 4)), 0.0f);  // nothing lit: nothing to expose
