@@ -763,6 +763,17 @@ check "no image from a bad tone value" test ! -e "$tone/x.png"
 "$illum" sweep "$scene" --vary tone-map=clip,aces,pbr-neutral exposure=0,1 --reference tone-map=clip \
     --runs 1 "${small[@]}" -o "$tone/sweep" > /dev/null 2>&1
 check "the sweep varies tone-map and exposure" grep -q "tone-map=pbr-neutral exposure=1" "$tone/sweep/sweep.md"
+# illum check compares what render writes: a reference made with a curve holds render's
+# pixels, passes with the curve and fails without it.
+"$illum" check "$scene" --references "$tone/refs" --update --width 48 --tone-map aces --exposure 1 > /dev/null
+"$illum" check "$scene" --references "$tone/refs" --width 48 --tone-map aces --exposure 1 > "$tone/check.log"
+check "check with the same curve passes" test $? -eq 0
+"$illum" check "$scene" --references "$tone/refs" --width 48 > "$tone/check.log"
+check "check without the curve fails" test $? -eq 1
+if command -v oiiotool > /dev/null; then
+    "$illum" render "$scene" -o "$tone/check-render.png" --width 48 --tone-map aces --exposure 1 -q
+    check "check's reference is render's image" sh -c "oiiotool '$tone/refs/default.png' '$tone/check-render.png' --diff --fail 0 > /dev/null"
+fi
 "$illum" sweep "$scene" --vary tone-map=foo --reference spp=1 -o "$tone/bad-sweep" 2> "$tone/bad.log"
 check "a bad sweep tone-map exits 1" test $? -eq 1
 check "a bad sweep tone-map explained" grep -q "tone-map: expected one of: clip, reinhard, aces, pbr-neutral, got 'foo'" "$tone/bad.log"
