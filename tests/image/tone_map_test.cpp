@@ -169,6 +169,21 @@ TEST(ToneOutput, ExrStaysLinearPngIsToneMapped) {
         }
     }
     EXPECT_TRUE(differs);
+
+    // TIFF and the halftoned codes get the same curve: a TIFF holds the PNG's pixels, and
+    // 256 levels (a tone per 8-bit code) leave the toned codes as they are.
+    std::string tiff = testing::freshOutputPath("tone-aces.tif");
+    writeImage(tiff, image, options);
+    Image tiffStored = readImage(tiff);
+    EXPECT_TRUE(std::equal(tiffStored.pixels().begin(), tiffStored.pixels().end(),
+                           mapped.pixels().begin()));
+    options.halftone.method = HalftoneMethod::Bayer;
+    options.halftone.levels = 256;
+    std::string halftoned = testing::freshOutputPath("tone-aces-bayer.png");
+    writeImage(halftoned, image, options);
+    Image halftoneStored = readImage(halftoned);
+    EXPECT_TRUE(std::equal(halftoneStored.pixels().begin(), halftoneStored.pixels().end(),
+                           mapped.pixels().begin()));
 }
 
 TEST(AutoExposure, TakesTheLogAverageToTheKey) {
