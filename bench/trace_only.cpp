@@ -23,6 +23,9 @@ namespace illum {
 
 namespace {
 
+// Single and Stream measure Embree itself, so they fill and read Embree's own structs
+// here (as trace.h does, nowhere else in illum); Packet16 and the shadow rays go through
+// trace.h's packets as the renderer does, their copies in and out included.
 uint64_t traceTileSingle(RTCScene scene, const Camera& camera, int x0, int y0, int x1,
                          int y1) {
     uint64_t hits = 0;
@@ -43,13 +46,13 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
     uint64_t hits = 0;
     for (int py = y0; py < y1; py += 4) {
         for (int px = x0; px < x1; px += 4) {
-            alignas(64) RTCRayHit16 packet;
+            PrimaryPacket packet;
             alignas(64) int valid[16];
             setPrimaryRays(camera, px, py, x1, y1, 0, SampleGrid{}, packet,
                            valid);  // as the renderer
             intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (int lane = 0; lane < 16; ++lane) {
-                hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+                hits += valid[lane] && packet.hits.geometryId[lane] != kNoGeometry;
             }
         }
     }
@@ -61,25 +64,26 @@ uint64_t traceTilePackets(RTCScene scene, const Camera& camera, int x0, int y0, 
 // compiler vectorizes.
 template <bool Attenuated, bool ToTarget, typename Source>
 ILLUM_VECTOR_BODY void setShadowRaysFromHits(const Source& sourceIn, Vec3 target,
-                                             const RTCRayHit16& __restrict packet,
+                                             const PrimaryPacket& __restrict packet,
                                              const int* __restrict valid,
-                                             RTCRay16& __restrict rays,
+                                             ShadowPacket& __restrict rays,
                                              int* __restrict shadowValid) {
     const Source source = sourceIn;
+    const RayLanes& primary = packet.rays;
+    const HitLanes& hits = packet.hits;
     for (int lane = 0; lane < 16; ++lane) {
-        Vec3 origin(packet.ray.org_x[lane], packet.ray.org_y[lane],
-                    packet.ray.org_z[lane]);
-        Vec3 direction(packet.ray.dir_x[lane], packet.ray.dir_y[lane],
-                       packet.ray.dir_z[lane]);
-        Vec3 point = origin + packet.ray.tfar[lane] * direction;
-        Vec3 face = normalizeOr(
-            Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane]),
-            -direction);
+        Vec3 origin(primary.originX[lane], primary.originY[lane], primary.originZ[lane]);
+        Vec3 direction(primary.directionX[lane], primary.directionY[lane],
+                       primary.directionZ[lane]);
+        Vec3 point = origin + hits.t[lane] * direction;
+        Vec3 face =
+            normalizeOr(Vec3(hits.geometricNormalX[lane], hits.geometricNormalY[lane],
+                             hits.geometricNormalZ[lane]),
+                        -direction);
         face *= glm::dot(face, direction) > 0.0f ? -1.0f : 1.0f;  // towards the eye
         LightSample sample = sampleLight<Attenuated>(source, point.x, point.y, point.z);
         Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
-        bool cast = (valid[lane] != 0) &
-                    (packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) &
+        bool cast = (valid[lane] != 0) & (hits.geometryId[lane] != kNoGeometry) &
                     (sample.attenuation > 0.0f) & (glm::dot(face, toLight) > 0.0f);
         Vec3 start = spawnRay(point, face, toLight, origin).origin;
         float tMax = std::numeric_limits<float>::infinity();
@@ -96,13 +100,13 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
     uint64_t shadowRays = 0;
     for (int py = y0; py < y1; py += 4) {
         for (int px = x0; px < x1; px += 4) {
-            alignas(64) RTCRayHit16 packet;
+            PrimaryPacket packet;
             alignas(64) int valid[16];
             setPrimaryRays(camera, px, py, x1, y1, 0, SampleGrid{}, packet, valid);
             intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (const Light& light : lights) {
                 std::optional<Vec3> target = lightPosition(light);
-                alignas(64) RTCRay16 shadows;
+                ShadowPacket shadows;
                 alignas(64) int shadowValid[16];
                 forEachSource(light, [&](const auto& source, auto attenuated) {
                     constexpr bool kAttenuated = decltype(attenuated)::value;
@@ -121,7 +125,7 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                 occludedPacket(scene, shadowValid, shadows);
             }
             for (int lane = 0; lane < 16; ++lane)
-                hits += valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+                hits += valid[lane] && packet.hits.geometryId[lane] != kNoGeometry;
         }
     }
     return shadowRays;

@@ -14,8 +14,9 @@ namespace {
 
 ILLUM_VECTOR_BODY void primaryRays(const Camera& camera, int x0, int y0, int x1, int y1,
                                    int sample, SampleGrid grid,
-                                   RTCRayHit16& __restrict packet,
+                                   PrimaryPacket& __restrict packet,
                                    int* __restrict valid) {
+    RayLanes& rays = packet.rays;
     const Vec3 origin = camera.filmOrigin(), right = camera.filmRight(),
                down = camera.filmDown();
     const Vec3 eye = camera.eye();
@@ -29,40 +30,36 @@ ILLUM_VECTOR_BODY void primaryRays(const Camera& camera, int x0, int y0, int x1,
         float dy = origin.y + filmX * right.y + filmY * down.y;
         float dz = origin.z + filmX * right.z + filmY * down.z;
         float inverseLength = 1.0f / std::sqrt(dx * dx + dy * dy + dz * dz);
-        packet.ray.org_x[i] = eye.x;
-        packet.ray.org_y[i] = eye.y;
-        packet.ray.org_z[i] = eye.z;
-        packet.ray.dir_x[i] = dx * inverseLength;
-        packet.ray.dir_y[i] = dy * inverseLength;
-        packet.ray.dir_z[i] = dz * inverseLength;
-        packet.ray.tnear[i] = 0.0f;
-        packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
-        packet.ray.time[i] = 0.0f;
-        packet.ray.mask[i] = ~0u;
-        packet.ray.id[i] = unsigned(i);
-        packet.ray.flags[i] = 0;
-        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rays.originX[i] = eye.x;
+        rays.originY[i] = eye.y;
+        rays.originZ[i] = eye.z;
+        rays.directionX[i] = dx * inverseLength;
+        rays.directionY[i] = dy * inverseLength;
+        rays.directionZ[i] = dz * inverseLength;
+        rays.tMax[i] = std::numeric_limits<float>::infinity();
     }
 }
 
 // Lane i's position, N and V from the packet, its barycentrics and corner normals (c, a
 // at n[3 c + a]); inactive lanes get harmless values. Inline, for the vectorized loops.
-inline void setShadingPoint(const RTCRayHit16& packet, int i, bool active, float u,
+inline void setShadingPoint(const PrimaryPacket& packet, int i, bool active, float u,
                             float v, const float (&n)[9], ShadingLanes& lanes) {
     constexpr float kTiny = 1e-30f;
-    float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
-    float t = active ? packet.ray.tfar[i] : 0.0f;
-    lanes.positionX[i] = packet.ray.org_x[i] + t * dx;
-    lanes.positionY[i] = packet.ray.org_y[i] + t * dy;
-    lanes.positionZ[i] = packet.ray.org_z[i] + t * dz;
+    const RayLanes& rays = packet.rays;
+    const HitLanes& hits = packet.hits;
+    float dx = rays.directionX[i], dy = rays.directionY[i], dz = rays.directionZ[i];
+    float t = active ? hits.t[i] : 0.0f;
+    lanes.positionX[i] = rays.originX[i] + t * dx;
+    lanes.positionY[i] = rays.originY[i] + t * dy;
+    lanes.positionZ[i] = rays.originZ[i] + t * dz;
     lanes.toViewerX[i] = -dx;
     lanes.toViewerY[i] = -dy;
     lanes.toViewerZ[i] = -dz;
 
     // The face normal, towards the ray's origin.
-    float gx = active ? packet.hit.Ng_x[i] : 0.0f;
-    float gy = active ? packet.hit.Ng_y[i] : 0.0f;
-    float gz = active ? packet.hit.Ng_z[i] : 0.0f;
+    float gx = active ? hits.geometricNormalX[i] : 0.0f;
+    float gy = active ? hits.geometricNormalY[i] : 0.0f;
+    float gz = active ? hits.geometricNormalZ[i] : 0.0f;
     float faceLength = std::sqrt(gx * gx + gy * gy + gz * gz);
     float faceScale =
         (gx * dx + gy * dy + gz * dz > 0.0f ? -1.0f : 1.0f) / std::max(faceLength, kTiny);
@@ -87,7 +84,7 @@ inline void setShadingPoint(const RTCRayHit16& packet, int i, bool active, float
     lanes.normalZ[i] = active ? side * nz : 0.0f;
 }
 
-ILLUM_VECTOR_BODY void shadingPoints(const RTCRayHit16& __restrict packet,
+ILLUM_VECTOR_BODY void shadingPoints(const PrimaryPacket& __restrict packet,
                                      const PacketCorners& __restrict corners,
                                      ShadingLanes& __restrict lanes) {
     for (int i = 0; i < kShadingLanes; ++i) {
@@ -100,7 +97,7 @@ ILLUM_VECTOR_BODY void shadingPoints(const RTCRayHit16& __restrict packet,
     }
 }
 
-ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
+ILLUM_VECTOR_BODY void meshShadingPoints(const PrimaryPacket& __restrict packet,
                                          const int* __restrict valid, uint32_t geometry,
                                          uint32_t standIn,
                                          const TriangleRecord* __restrict records,
@@ -111,8 +108,9 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
     // from the main loop, so that its record loads stay unmasked.
     alignas(64) uint32_t index[kShadingLanes];
     for (int i = 0; i < kShadingLanes; ++i) {
-        active[i] = (valid[i] != 0) & (packet.hit.geomID[i] == geometry);  // no branch
-        index[i] = active[i] ? packet.hit.primID[i] : standIn;
+        active[i] =
+            (valid[i] != 0) & (packet.hits.geometryId[i] == geometry);  // no branch
+        index[i] = active[i] ? packet.hits.primitiveId[i] : standIn;
     }
     for (int i = 0; i < kShadingLanes; ++i) {
         bool hit = active[i] != 0;
@@ -121,15 +119,16 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const RTCRayHit16& __restrict packet,
             record.normals[0].x, record.normals[0].y, record.normals[0].z,
             record.normals[1].x, record.normals[1].y, record.normals[1].z,
             record.normals[2].x, record.normals[2].y, record.normals[2].z};
-        setShadingPoint(packet, i, hit, hit ? packet.hit.u[i] : 0.0f,
-                        hit ? packet.hit.v[i] : 0.0f, n, lanes);
+        setShadingPoint(packet, i, hit, hit ? packet.hits.u[i] : 0.0f,
+                        hit ? packet.hits.v[i] : 0.0f, n, lanes);
         materialIds[i] = record.materialId;
     }
 }
 
 // Each valid lane's triangle hit recomputed as recomputeHit does, in one pass; other
 // lanes read the first triangle's edges (edges[0]) and keep their values.
-ILLUM_VECTOR_BODY void triangleHits(RTCRayHit16& __restrict packet,
+ILLUM_VECTOR_BODY void triangleHits(const RayLanes& __restrict rays,
+                                    HitLanes& __restrict hits,
                                     const int* __restrict valid,
                                     const float* __restrict edges,
                                     const uint32_t* __restrict firstEdges,
@@ -137,64 +136,64 @@ ILLUM_VECTOR_BODY void triangleHits(RTCRayHit16& __restrict packet,
     alignas(64) uint32_t index[kShadingLanes];  // apart: the loads below stay unmasked
     alignas(64) int triangle[kShadingLanes];
     for (int i = 0; i < kShadingLanes; ++i) {
-        uint32_t geometry = packet.hit.geomID[i];
+        uint32_t geometry = hits.geometryId[i];
         triangle[i] = (valid[i] != 0) & (geometry < meshCount);
         uint32_t mesh = triangle[i] ? geometry : 0u;  // an unmasked load
-        index[i] = triangle[i] ? firstEdges[mesh] + packet.hit.primID[i] : 0u;
+        index[i] = triangle[i] ? firstEdges[mesh] + hits.primitiveId[i] : 0u;
     }
     for (int i = 0; i < kShadingLanes; ++i) {
         // TriangleEdges as 9 floats: gathers by 9 * index, in 32 bits (at most 2^25
         // triangles) so that they vectorize.
         uint32_t at = 9 * index[i];
-        Vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
-        Vec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
+        Vec3 origin(rays.originX[i], rays.originY[i], rays.originZ[i]);
+        Vec3 direction(rays.directionX[i], rays.directionY[i], rays.directionZ[i]);
         TriangleCrossing c = crossTriangle(
             origin, direction, Vec3(edges[at], edges[at + 1], edges[at + 2]),
             Vec3(edges[at + 3], edges[at + 4], edges[at + 5]),
             Vec3(edges[at + 6], edges[at + 7], edges[at + 8]));
         bool use = (triangle[i] != 0) & finiteCrossing(c);
-        packet.ray.tfar[i] = use ? c.t : packet.ray.tfar[i];
-        packet.hit.u[i] = use ? c.u : packet.hit.u[i];
-        packet.hit.v[i] = use ? c.v : packet.hit.v[i];
-        packet.hit.Ng_x[i] = use ? c.normal.x : packet.hit.Ng_x[i];
-        packet.hit.Ng_y[i] = use ? c.normal.y : packet.hit.Ng_y[i];
-        packet.hit.Ng_z[i] = use ? c.normal.z : packet.hit.Ng_z[i];
+        hits.t[i] = use ? c.t : hits.t[i];
+        hits.u[i] = use ? c.u : hits.u[i];
+        hits.v[i] = use ? c.v : hits.v[i];
+        hits.geometricNormalX[i] = use ? c.normal.x : hits.geometricNormalX[i];
+        hits.geometricNormalY[i] = use ? c.normal.y : hits.geometricNormalY[i];
+        hits.geometricNormalZ[i] = use ? c.normal.z : hits.geometricNormalZ[i];
     }
 }
 
 }  // namespace
 
 void recomputePacketHits(const HitGeometry& geometry, const int* valid,
-                         RTCRayHit16& packet) {
+                         const RayLanes& rays, HitLanes& hits) {
     if (geometry.meshCount > 0) {
-        vectorized<&triangleHits>(packet, valid, &geometry.edges->p0.x,
+        vectorized<&triangleHits>(rays, hits, valid, &geometry.edges->p0.x,
                                   geometry.firstEdges, geometry.meshCount);
     }
-    if (geometry.sphereGeometryId == RTC_INVALID_GEOMETRY_ID) return;
-    for (int i = 0; i < kShadingLanes; ++i) {
-        if (!valid[i] || packet.hit.geomID[i] != geometry.sphereGeometryId) continue;
-        recomputeHit(geometry,
-                     Vec3(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]),
-                     Vec3(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]),
-                     packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
-                     packet.hit.u[i], packet.hit.v[i], packet.hit.Ng_x[i],
-                     packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
+    if (geometry.sphereGeometryId == kNoGeometry) return;
+    for (int i = 0; i < kPacketLanes; ++i) {
+        if (!valid[i] || hits.geometryId[i] != geometry.sphereGeometryId) continue;
+        SurfaceHit hit = surfaceHit(hits, i);
+        recomputeHit(geometry, Vec3(rays.originX[i], rays.originY[i], rays.originZ[i]),
+                     Vec3(rays.directionX[i], rays.directionY[i], rays.directionZ[i]),
+                     hit);
+        setHitLane(hits, i, hit);
     }
 }
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
-                    SampleGrid grid, RTCRayHit16& packet, int* valid) {
+                    SampleGrid grid, PrimaryPacket& packet, int* valid) {
     vectorized<&primaryRays>(camera, x0, y0, x1, y1, sample, grid, packet, valid);
 }
 
-void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
+void setShadingPoints(const PrimaryPacket& packet, const PacketCorners& corners,
                       ShadingLanes& lanes) {
     vectorized<&shadingPoints>(packet, corners, lanes);
 }
 
-void setMeshShadingPoints(const RTCRayHit16& packet, const int* valid, uint32_t geometry,
-                          uint32_t standIn, const TriangleRecord* records,
-                          ShadingLanes& lanes, uint32_t* materialIds, int* active) {
+void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
+                          uint32_t geometry, uint32_t standIn,
+                          const TriangleRecord* records, ShadingLanes& lanes,
+                          uint32_t* materialIds, int* active) {
     vectorized<&meshShadingPoints>(packet, valid, geometry, standIn, records, lanes,
                                    materialIds, active);
 }

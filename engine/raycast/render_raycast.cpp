@@ -28,7 +28,7 @@ namespace illum {
 
 namespace {
 
-constexpr int kPacketSide = 4;  // 4x4 pixels: one RTCRayHit16
+constexpr int kPacketSide = 4;  // 4x4 pixels: one PrimaryPacket
 constexpr int kPacketSize = kPacketSide * kPacketSide;
 
 // Colours per lane as structure of arrays: a Color written as three floats and read
@@ -94,7 +94,7 @@ struct TileRenderer {
         ColorLanes sums{};
         int samples = grid.samples();
         for (int sample = 0; sample < samples; ++sample) {
-            alignas(64) RTCRayHit16 packet;
+            PrimaryPacket packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, sample, grid, packet, valid);
             intersectPacket(seen, valid, packet);
@@ -104,7 +104,7 @@ struct TileRenderer {
             }
         }
         if (samples > 1 && !result.primitiveIds.empty()) {  // the centres, apart
-            alignas(64) RTCRayHit16 packet;
+            PrimaryPacket packet;
             alignas(64) int valid[kPacketSize];
             setPrimaryRays(camera, x0, y0, x1, y1, 0, SampleGrid{}, packet, valid);
             intersectPacket(seen, valid, packet);
@@ -140,18 +140,19 @@ struct TileRenderer {
     // mesh case is a template parameter so that a Phong render's loop holds no call to
     // the per-vertex code.
     template <bool VertexShaded>
-    bool classifyLanes(const RTCRayHit16& packet, const int* valid,
+    bool classifyLanes(const PrimaryPacket& packet, const int* valid,
                        PacketCorners& corners, ColorLanes& reflected,
                        PathCounters* counters) const {
         bool anyPerPoint = false;
         reflected = ColorLanes{};
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
-            uint32_t geometry = packet.hit.geomID[lane];
-            if (geometry == RTC_INVALID_GEOMETRY_ID) {
+            uint32_t geometry = packet.hits.geometryId[lane];
+            if (geometry == kNoGeometry) {
                 setLane(reflected, lane, scene.background);
             } else if (geometry == surface.sphereGeometryId) {
-                corners.setSphere(lane, packet, scene.spheres[packet.hit.primID[lane]]);
+                corners.setSphere(lane, packet,
+                                  scene.spheres[packet.hits.primitiveId[lane]]);
                 anyPerPoint = true;
             } else if (surface.isStripTube(geometry)) {
                 // Black in a path compiled without strips (the feature benchmark's).
@@ -166,7 +167,7 @@ struct TileRenderer {
             } else {
                 corners.setTriangle(
                     lane, packet,
-                    surface.meshes[geometry].records[packet.hit.primID[lane]]);
+                    surface.meshes[geometry].records[packet.hits.primitiveId[lane]]);
                 anyPerPoint = true;
             }
         }
@@ -175,40 +176,39 @@ struct TileRenderer {
 
     // The mesh that every valid lane either hits or misses, if some lane hits one, so
     // that the packet takes the fused pass (setMeshShadingPoints), with one of its
-    // primIDs hit in `standIn`; else RTC_INVALID_GEOMETRY_ID.
-    uint32_t soleMesh(const RTCRayHit16& packet, const int* valid,
+    // primIDs hit in `standIn`; else kNoGeometry.
+    uint32_t soleMesh(const PrimaryPacket& packet, const int* valid,
                       uint32_t& standIn) const {
-        uint32_t mesh = RTC_INVALID_GEOMETRY_ID;
+        uint32_t mesh = kNoGeometry;
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            uint32_t geometry = packet.hit.geomID[lane];
-            if (!valid[lane] || geometry == RTC_INVALID_GEOMETRY_ID) continue;
-            if (mesh == RTC_INVALID_GEOMETRY_ID) {
+            uint32_t geometry = packet.hits.geometryId[lane];
+            if (!valid[lane] || geometry == kNoGeometry) continue;
+            if (mesh == kNoGeometry) {
                 mesh = geometry;
-                standIn = packet.hit.primID[lane];
+                standIn = packet.hits.primitiveId[lane];
             } else if (geometry != mesh) {
-                return RTC_INVALID_GEOMETRY_ID;
+                return kNoGeometry;
             }
         }
-        return mesh < surface.meshCount ? mesh : RTC_INVALID_GEOMETRY_ID;
+        return mesh < surface.meshCount ? mesh : kNoGeometry;
     }
 
     // Adds each valid lane's intensity to sums. Hits shaded at the hit point (Phong
     // meshes, spheres) gather their record into lanes and go through the vectorized
     // core together; flat and Gouraud hits are shaded one by one. Then, only where the
     // scene has transparent materials or fog, the transmission and fog passes.
-    void shadePacket(const RTCRayHit16& packet, const int* valid, ColorLanes& sums,
+    void shadePacket(const PrimaryPacket& packet, const int* valid, ColorLanes& sums,
                      PathCounters* counters) const {
         ColorLanes reflected;
         ShadingLanes lanes;
         alignas(64) int active[kPacketSize];  // per-point hits
         uint32_t standIn = 0;                 // a primID hit in the packet
-        uint32_t mesh =
-            phongMeshes ? soleMesh(packet, valid, standIn) : RTC_INVALID_GEOMETRY_ID;
-        bool anyPerPoint = mesh != RTC_INVALID_GEOMETRY_ID;
+        uint32_t mesh = phongMeshes ? soleMesh(packet, valid, standIn) : kNoGeometry;
+        bool anyPerPoint = mesh != kNoGeometry;
         if (anyPerPoint) {  // the common case: one mesh's hits, and misses
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                bool background = valid[lane] != 0 &&
-                                  packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID;
+                bool background =
+                    valid[lane] != 0 && packet.hits.geometryId[lane] == kNoGeometry;
                 setLane(reflected, lane, background ? scene.background : Color(0.0f));
             }
             alignas(64) uint32_t materialIds[kPacketSize];
@@ -274,7 +274,7 @@ struct TileRenderer {
         }
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
-            if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+            if (packet.hits.geometryId[lane] == kNoGeometry) {
                 addLane(sums, lane, missColor(transmission, transmission.eyeMedia));
             } else {
                 addLane(sums, lane,
@@ -299,23 +299,23 @@ struct TileRenderer {
     }
 
     // Each valid lane's visible triangle id and eye distance (unit directions: t).
-    void recordIds(const RTCRayHit16& packet, const int* valid, int x0, int y0,
+    void recordIds(const PrimaryPacket& packet, const int* valid, int x0, int y0,
                    RenderResult& result) const {
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
             size_t pixel =
                 size_t(y0 + lane / kPacketSide) * size_t(result.image.width()) +
                 size_t(x0 + lane % kPacketSide);
-            uint32_t geometry = packet.hit.geomID[lane],
-                     primitive = packet.hit.primID[lane];
-            bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
+            uint32_t geometry = packet.hits.geometryId[lane],
+                     primitive = packet.hits.primitiveId[lane];
+            bool hit = geometry != kNoGeometry;
             result.primitiveIds[pixel] =
                 !hit || surface.isStripTube(geometry) ? kNoPrimitive
                 : geometry == surface.sphereGeometryId
                     ? uint32_t(scene.triangleCount()) + primitive
                     : surface.meshes[geometry].records[primitive].triangleId;
             result.depth[pixel] =
-                hit ? packet.ray.tfar[lane] : std::numeric_limits<float>::infinity();
+                hit ? packet.hits.t[lane] : std::numeric_limits<float>::infinity();
         }
     }
 };

@@ -88,11 +88,13 @@ struct LaneTargets {
 // L, ending at the target or without end, and valid[lane] -1; elsewhere valid[lane] 0.
 // The same numbers as spawnRay() and towards() per lane.
 template <typename Target>
-ILLUM_VECTOR_BODY void setShadowRays(const RTCRayHit16& __restrict packet,
+ILLUM_VECTOR_BODY void setShadowRays(const PrimaryPacket& __restrict packet,
                                      const ShadingLanes& __restrict lanes,
                                      const LaneSamples& __restrict samples,
                                      const int* __restrict active, const Target& target,
-                                     RTCRay16& __restrict rays, int* __restrict valid) {
+                                     ShadowPacket& __restrict rays,
+                                     int* __restrict valid) {
+    const HitLanes& hits = packet.hits;
     for (int i = 0; i < kShadingLanes; ++i) {
         Vec3 toLight(samples.toLightX[i], samples.toLightY[i], samples.toLightZ[i]);
         Vec3 normal(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i]);
@@ -100,9 +102,11 @@ ILLUM_VECTOR_BODY void setShadowRays(const RTCRayHit16& __restrict packet,
                     (glm::dot(normal, toLight) > 0.0f);
         Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
         Vec3 toViewer(lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i]);
-        Vec3 geometric = normalizeOr(
-            Vec3(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]), toViewer);
-        Vec3 eye(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
+        Vec3 geometric =
+            normalizeOr(Vec3(hits.geometricNormalX[i], hits.geometricNormalY[i],
+                             hits.geometricNormalZ[i]),
+                        toViewer);
+        Vec3 eye(packet.rays.originX[i], packet.rays.originY[i], packet.rays.originZ[i]);
         Vec3 origin = spawnRay(point, geometric, toLight, eye).origin;
         float tMax = std::numeric_limits<float>::infinity();
         if constexpr (!std::is_same_v<Target, NoTarget>)
@@ -186,7 +190,7 @@ namespace {
 // Traces the valid lanes of `rays` into `seen`: one rtcOccluded16, or with transparent
 // occluders each lane's ray followed through them (to target.at(lane), if any).
 template <typename Target>
-void traceShadowLanes(const ShadowContext& context, RTCRay16& rays, int* valid,
+void traceShadowLanes(const ShadowContext& context, ShadowPacket& rays, int* valid,
                       const Target& target, ColorLanes& seen,
                       PathCounters* laneCounters) {
     bool anyRay = false;
@@ -224,7 +228,7 @@ void fillOnes(ColorLanes& seen) {
 
 }  // namespace
 
-void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+void laneVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                     const ShadingLanes& lanes, const int* active,
                     std::span<ColorLanes> out, PathCounters* laneCounters) {
     const std::vector<Light>& lights = context.scene->lights;
@@ -233,7 +237,7 @@ void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
         fillOnes(seen);
         if (!context.casting[i]) continue;
         std::optional<Vec3> target = lightPosition(lights[i]);
-        alignas(64) RTCRay16 shadows;
+        ShadowPacket shadows;
         alignas(64) int valid[kShadingLanes];
         LaneSamples samples;
         forEachSource(lights[i], [&](const auto& source, auto attenuated) {
@@ -277,7 +281,7 @@ void stripVisibility(const ShadowContext& context, const Vec3& point,
     }
 }
 
-void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+void laneStripVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                          const ShadingLanes& lanes, const int* active,
                          std::vector<ColorLanes>& out, PathCounters* laneCounters) {
     out.clear();
@@ -309,7 +313,7 @@ void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet
                 samples.toLightZ[i] = s.toLightZ;
                 samples.attenuation[i] = s.attenuation;
             }
-            alignas(64) RTCRay16 shadows;
+            ShadowPacket shadows;
             alignas(64) int valid[kShadingLanes];
             vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled,
                                                     targets, shadows, valid);

@@ -71,7 +71,7 @@ TEST(IsaRender, InvalidLanesOfAPacketAreNotTracedOnAnyDevice) {
         setIsa(isa);
         EmbreeScene embree(scene);
         // The block at the image's centre, every ray a hit, half the lanes invalid.
-        alignas(64) RTCRayHit16 packet;
+        PrimaryPacket packet;
         alignas(64) int valid[16];
         int cx = scene.camera.width / 2, cy = scene.camera.height / 2;
         setPrimaryRays(camera, cx, cy, cx + 4, cy + 4, 0, SampleGrid{}, packet, valid);
@@ -79,9 +79,9 @@ TEST(IsaRender, InvalidLanesOfAPacketAreNotTracedOnAnyDevice) {
         intersectPacket(embree.impl().seen(), valid, packet);
         for (int lane = 0; lane < 16; ++lane) {
             if (valid[lane]) {
-                EXPECT_NE(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID) << lane;
+                EXPECT_NE(packet.hits.geometryId[lane], kNoGeometry) << lane;
             } else {
-                EXPECT_EQ(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID)
+                EXPECT_EQ(packet.hits.geometryId[lane], kNoGeometry)
                     << name(isa) << " lane " << lane << " was traced";
             }
         }
@@ -158,38 +158,37 @@ TEST(IsaRender, PrimaryRaysAndShadingPointsAreTheSameBitsOnEveryInstructionSet) 
     Camera camera(scene.camera, scene.camera.width, scene.camera.height);
     std::mt19937 random(5);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    alignas(64) RTCRayHit16 hits;
+    PrimaryPacket hits;
     alignas(64) int hitValid[16];
     setPrimaryRays(camera, 30, 17, 64, 36, 0, SampleGrid{}, hits, hitValid);
     PacketCorners corners;
     for (int lane = 0; lane < 16; ++lane) {
-        hits.ray.tfar[lane] = 1.0f + 10.0f * unit(random);
-        hits.hit.Ng_x[lane] = unit(random) - 0.5f;
-        hits.hit.Ng_y[lane] = unit(random) - 0.5f;
-        hits.hit.Ng_z[lane] = unit(random) - 0.5f;
-        hits.hit.geomID[lane] = 0;
-        hits.hit.primID[lane] = 0;
+        hits.hits.t[lane] = 1.0f + 10.0f * unit(random);
+        hits.hits.geometricNormalX[lane] = unit(random) - 0.5f;
+        hits.hits.geometricNormalY[lane] = unit(random) - 0.5f;
+        hits.hits.geometricNormalZ[lane] = unit(random) - 0.5f;
+        hits.hits.geometryId[lane] = 0;
+        hits.hits.primitiveId[lane] = 0;
         corners.active[lane] = lane % 5 != 0;
         corners.u[lane] = unit(random) * 0.5f;
         corners.v[lane] = unit(random) * 0.5f;
         for (float* normal : corners.normal) normal[lane] = unit(random) - 0.5f;
     }
     std::vector<ShadingLanes> points;
-    std::vector<RTCRayHit16> rays;
+    std::vector<RayLanes> rays;
     for (Isa isa : testing::supportedIsas()) {
         setIsa(isa);
-        alignas(64) RTCRayHit16 packet;
+        PrimaryPacket packet;
         alignas(64) int valid[16];
         setPrimaryRays(camera, 60, 32, 64, 36, 3, SampleGrid{3, 3}, packet, valid);
-        rays.push_back(packet);
+        rays.push_back(packet.rays);
         ShadingLanes lanes{};
         setShadingPoints(hits, corners, lanes);
         points.push_back(lanes);
     }
     for (size_t i = 1; i < points.size(); ++i) {
         Isa isa = testing::supportedIsas()[i];
-        EXPECT_EQ(std::memcmp(&rays[i].ray, &rays[0].ray, sizeof(RTCRay16)), 0)
-            << name(isa);
+        EXPECT_EQ(std::memcmp(&rays[i], &rays[0], sizeof(RayLanes)), 0) << name(isa);
         EXPECT_EQ(std::memcmp(&points[i], &points[0], sizeof(ShadingLanes)), 0)
             << name(isa);
     }

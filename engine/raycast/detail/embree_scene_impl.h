@@ -40,8 +40,8 @@ struct EmbreeScene::Impl {
     RTCScene scene = nullptr;  // meshes and spheres: what every ray, shadows too, meets
     RTCScene tubes = nullptr;  // strip lights' tubes, if any: seen, never in a shadow
     Isa isa = Isa::Sse4;       // the device's kernels
-    uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
-    uint32_t firstStripGeometryId = RTC_INVALID_GEOMETRY_ID;
+    uint32_t sphereGeometryId = kNoGeometry;
+    uint32_t firstStripGeometryId = kNoGeometry;
     double buildSeconds = 0.0;
     double prepareSeconds = 0.0;
     std::vector<ShadingMesh> shadingMeshes;

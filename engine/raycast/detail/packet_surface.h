@@ -2,10 +2,9 @@
 // Private to raycast/*.cpp: filling 16-ray packets, and turning their per-point hits
 // into ShadingLanes, each with one vectorized pass over the packet's own arrays.
 
-#include <embree3/rtcore.h>
-
 #include <cstdint>
 
+#include "engine/raycast/detail/packets.h"
 #include "engine/raycast/triangle_records.h"
 #include "engine/render/sampling.h"
 #include "engine/scene/camera.h"
@@ -22,24 +21,27 @@ struct alignas(64) PacketCorners {
     uint32_t materialId[kShadingLanes];
     int active[kShadingLanes];
 
-    void setTriangle(int lane, const RTCRayHit16& packet, const TriangleRecord& record) {
+    void setTriangle(int lane, const PrimaryPacket& packet,
+                     const TriangleRecord& record) {
         for (int corner = 0; corner < 3; ++corner) {
             for (int axis = 0; axis < 3; ++axis) {
                 normal[3 * corner + axis][lane] = record.normals[corner][axis];
             }
         }
-        u[lane] = packet.hit.u[lane];
-        v[lane] = packet.hit.v[lane];
+        u[lane] = packet.hits.u[lane];
+        v[lane] = packet.hits.v[lane];
         materialId[lane] = record.materialId;
         active[lane] = 1;
     }
 
-    // Embree's Ng for a sphere is the outward radius: the exact normal, unnormalized.
-    void setSphere(int lane, const RTCRayHit16& packet, const AnalyticSphere& sphere) {
+    // A sphere's face normal is the outward radius (trace.h): the exact normal,
+    // unnormalized.
+    void setSphere(int lane, const PrimaryPacket& packet, const AnalyticSphere& sphere) {
+        const HitLanes& hits = packet.hits;
         for (int corner = 0; corner < 3; ++corner) {
-            normal[3 * corner + 0][lane] = packet.hit.Ng_x[lane];
-            normal[3 * corner + 1][lane] = packet.hit.Ng_y[lane];
-            normal[3 * corner + 2][lane] = packet.hit.Ng_z[lane];
+            normal[3 * corner + 0][lane] = hits.geometricNormalX[lane];
+            normal[3 * corner + 1][lane] = hits.geometricNormalY[lane];
+            normal[3 * corner + 2][lane] = hits.geometricNormalZ[lane];
         }
         u[lane] = v[lane] = 0.0f;
         materialId[lane] = sphere.materialId;
@@ -51,12 +53,12 @@ struct alignas(64) PacketCorners {
 // stratifiedOffset), one vectorized pass; valid[lane] is -1 for pixels inside
 // [x0, x1) x [y0, y1), else 0.
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
-                    SampleGrid grid, RTCRayHit16& packet, int* valid);
+                    SampleGrid grid, PrimaryPacket& packet, int* valid);
 
 // Position, N and V of every active lane: N interpolated from the corners and
 // normalized, turned to the side of the face the ray comes from (the face normal where
 // the interpolated one vanishes); V = -direction. Inactive lanes get harmless values.
-void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
+void setShadingPoints(const PrimaryPacket& packet, const PacketCorners& corners,
                       ShadingLanes& lanes);
 
 // For a packet whose valid lanes all miss or hit the one triangle mesh `geometry`: each
@@ -64,8 +66,9 @@ void setShadingPoints(const RTCRayHit16& packet, const PacketCorners& corners,
 // setShadingPoints sets it, in one vectorized pass without PacketCorners.
 // materialIds[lane] gets the hit's material (the misses that of `standIn`, a primID hit
 // in the packet), active[lane] 1 for the hits, else 0.
-void setMeshShadingPoints(const RTCRayHit16& packet, const int* valid, uint32_t geometry,
-                          uint32_t standIn, const TriangleRecord* records,
-                          ShadingLanes& lanes, uint32_t* materialIds, int* active);
+void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
+                          uint32_t geometry, uint32_t standIn,
+                          const TriangleRecord* records, ShadingLanes& lanes,
+                          uint32_t* materialIds, int* active);
 
 }  // namespace illum

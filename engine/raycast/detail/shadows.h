@@ -8,12 +8,13 @@
 // point's normal (N.L <= 0) or attenuated to 0 casts no ray: its term is 0 anyway. A
 // strip light casts one ray per sample, to the sample's point on its axis: soft shadows.
 
-#include <embree3/rtcore.h>
+#include <embree3/rtcore.h>  // RTCScene
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "engine/raycast/detail/packets.h"
 #include "engine/raycast/surface.h"
 #include "engine/shading/phong_lanes.h"
 
@@ -48,7 +49,7 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
 
 // The same for the active lanes of a primary packet's per-point hits: one rtcOccluded16
 // per light, or (with transparent occluders) each lane's ray followed through them.
-void laneVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+void laneVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                     const ShadingLanes& lanes, const int* active,
                     std::span<ColorLanes> out, PathCounters* laneCounters);
 
@@ -61,7 +62,7 @@ void stripVisibility(const ShadowContext& context, const Vec3& point,
 
 // The same per lane (shadeLanes' strip layout, stripLaneSamples): one rtcOccluded16 per
 // sample index k, each lane's ray to its own k-th sample.
-void laneStripVisibility(const ShadowContext& context, const RTCRayHit16& packet,
+void laneStripVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                          const ShadingLanes& lanes, const int* active,
                          std::vector<ColorLanes>& out, PathCounters* laneCounters);
 

@@ -1,20 +1,26 @@
 #pragma once
-// Private to raycast/*.cpp: the one seam between Ray / SurfaceHit and Embree's structs.
-// A ray or a packet is filled here, traced here, and its hit turned into a SurfaceHit
+// Private to raycast/*.cpp: the one seam between illum's rays, packets and hits (Ray,
+// SurfaceHit; detail/packets.h) and Embree's structs. A ray or a packet is copied into
+// Embree's RTCRayHit / RTCRayHit16 / RTCRay16 here, traced here, and its hits copied out
 // here; no other file writes an RTCRay's fields or reads an RTCHit's.
 
 #include <embree3/rtcore.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 
 #include "engine/math/ray.h"
+#include "engine/raycast/detail/packets.h"
 #include "engine/raycast/surface.h"
 #include "engine/raycast/triangle_records.h"
 #include "engine/scene/mesh.h"
 
 namespace illum {
+
+static_assert(kNoGeometry == RTC_INVALID_GEOMETRY_ID);
+static_assert(kPacketLanes == 16);  // RTCRayHit16, RTCRay16
 
 // What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
 // geometries 0..meshCount-1 are meshes, triangle primID of mesh g at
@@ -24,7 +30,7 @@ struct HitGeometry {
     const TriangleEdges* edges = nullptr;
     const uint32_t* firstEdges = nullptr;
     const AnalyticSphere* spheres = nullptr;
-    uint32_t sphereGeometryId = RTC_INVALID_GEOMETRY_ID;
+    uint32_t sphereGeometryId = kNoGeometry;
 };
 
 // Moller-Trumbore: where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0,
@@ -61,22 +67,19 @@ inline bool finiteCrossing(const TriangleCrossing& c) {
 // radius, as Embree's). Where that fails (a degenerate triangle), Embree's values stay.
 // Strip lights' tubes keep Embree's.
 inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
-                         const Vec3& direction, uint32_t geomID, uint32_t primID,
-                         float& t, float& u, float& v, float& ngX, float& ngY,
-                         float& ngZ) {
-    if (geomID < geometry.meshCount) {
-        const TriangleEdges& edges = geometry.edges[geometry.firstEdges[geomID] + primID];
+                         const Vec3& direction, SurfaceHit& hit) {
+    if (hit.geometryId < geometry.meshCount) {
+        const TriangleEdges& edges =
+            geometry.edges[geometry.firstEdges[hit.geometryId] + hit.primitiveId];
         TriangleCrossing c =
             crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
         if (!finiteCrossing(c)) return;
-        t = c.t;
-        u = c.u;
-        v = c.v;
-        ngX = c.normal.x;
-        ngY = c.normal.y;
-        ngZ = c.normal.z;
-    } else if (geomID == geometry.sphereGeometryId) {
-        const AnalyticSphere& sphere = geometry.spheres[primID];
+        hit.t = c.t;
+        hit.u = c.u;
+        hit.v = c.v;
+        hit.geometricNormal = c.normal;
+    } else if (hit.geometryId == geometry.sphereGeometryId) {
+        const AnalyticSphere& sphere = geometry.spheres[hit.primitiveId];
         glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
         double a = glm::dot(d, d), b = glm::dot(offset, d);
         double c = glm::dot(offset, offset) - double(sphere.radius) * sphere.radius;
@@ -86,20 +89,17 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         double q = -(b + std::copysign(std::sqrt(discriminant), b));
         double near = q / a, far = q != 0.0 ? c / q : near;
         double hitT =
-            std::abs(near - double(t)) <= std::abs(far - double(t)) ? near : far;
+            std::abs(near - double(hit.t)) <= std::abs(far - double(hit.t)) ? near : far;
         if (!std::isfinite(hitT)) return;
-        t = float(hitT);
-        Vec3 normal = origin + t * direction - sphere.center;
-        ngX = normal.x;
-        ngY = normal.y;
-        ngZ = normal.z;
+        hit.t = float(hitT);
+        hit.geometricNormal = origin + hit.t * direction - sphere.center;
     }
 }
 
 // recomputeHit for every valid lane with a hit: the triangles' in one vectorized pass
 // (packet_surface.cpp), the same numbers, the spheres' one by one.
 void recomputePacketHits(const HitGeometry& geometry, const int* valid,
-                         RTCRayHit16& packet);
+                         const RayLanes& rays, HitLanes& hits);
 
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
 inline RTCRayHit embreeRayHit(const Ray& ray) {
@@ -127,7 +127,7 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
 // What camera, mirror and glass rays see: the surfaces, then strip lights' tubes (null
 // without strips), kept apart so that shadow rays, which trace `surfaces` only, never
 // meet a tube. Their geometry ids do not overlap (EmbreeScene).
-// `geometry`: what hits are recomputed from (null: Embree's stay; benchmarks only).
+// `geometry`: what hits are recomputed from (null: Embree's stay; tests only).
 struct SeenScenes {
     RTCScene surfaces;
     RTCScene tubes;
@@ -142,12 +142,9 @@ inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray&
     rtcIntersect1(scenes.surfaces, &context, &rayHit);
     if (scenes.tubes) rtcIntersect1(scenes.tubes, &context, &rayHit);  // only nearer
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    if (scenes.geometry) {
-        recomputeHit(*scenes.geometry, ray.origin, ray.direction, rayHit.hit.geomID,
-                     rayHit.hit.primID, rayHit.ray.tfar, rayHit.hit.u, rayHit.hit.v,
-                     rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z);
-    }
-    return surfaceHit(rayHit);
+    SurfaceHit hit = surfaceHit(rayHit);
+    if (scenes.geometry) recomputeHit(*scenes.geometry, ray.origin, ray.direction, hit);
+    return hit;
 }
 
 // Whether anything lies along `ray` before its tMax (a shadow ray; any hit, not the
@@ -158,25 +155,6 @@ inline bool occluded(RTCScene scene, const Ray& ray) {
     RTCRay embreeRay = embreeRayHit(ray).ray;
     rtcOccluded1(scene, &context, &embreeRay);
     return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
-}
-
-// Lane `lane` of a shadow packet: the ray from `origin` along `direction` to `tMax`
-// (tnear 0: spawnRay has moved the origin off the surface). Plain stores, so that a loop
-// over the lanes vectorizes.
-inline void setShadowLane(RTCRay16& packet, int lane, const Vec3& origin,
-                          const Vec3& direction, float tMax) {
-    packet.org_x[lane] = origin.x;
-    packet.org_y[lane] = origin.y;
-    packet.org_z[lane] = origin.z;
-    packet.dir_x[lane] = direction.x;
-    packet.dir_y[lane] = direction.y;
-    packet.dir_z[lane] = direction.z;
-    packet.tnear[lane] = 0.0f;
-    packet.tfar[lane] = tMax;
-    packet.time[lane] = 0.0f;
-    packet.mask[lane] = ~0u;
-    packet.id[lane] = 0;
-    packet.flags[lane] = 0;
 }
 
 // For packets of coherent rays: primary rays through neighbouring pixels, or their
@@ -203,50 +181,65 @@ inline void deactivateInvalidLanes(const int* __restrict valid, float* __restric
     }
 }
 
-// Traces a shadow packet; afterwards occludedLane(packet, lane) says which lanes hit.
-inline void occludedPacket(RTCScene scene, const int* valid, RTCRay16& packet) {
-    RTCIntersectContext context = coherentContext();
-    deactivateInvalidLanes(valid, packet.tnear, packet.tfar);
-    rtcOccluded16(valid, scene, &context, &packet);
+// `rays` as Embree's packet: tnear 0 (on the film, or moved off the surface by
+// spawnRay), tfar their tMax, every lane then deactivated where `valid` is 0.
+inline void setEmbreeRays(const RayLanes& rays, const int* valid,
+                          RTCRay16& __restrict embree) {
+    constexpr size_t kBytes = sizeof(float) * kPacketLanes;
+    std::memcpy(embree.org_x, rays.originX, kBytes);
+    std::memcpy(embree.org_y, rays.originY, kBytes);
+    std::memcpy(embree.org_z, rays.originZ, kBytes);
+    std::memcpy(embree.dir_x, rays.directionX, kBytes);
+    std::memcpy(embree.dir_y, rays.directionY, kBytes);
+    std::memcpy(embree.dir_z, rays.directionZ, kBytes);
+    std::memcpy(embree.tfar, rays.tMax, kBytes);
+    for (int i = 0; i < kPacketLanes; ++i) {
+        embree.tnear[i] = 0.0f;
+        embree.time[i] = 0.0f;
+        embree.mask[i] = ~0u;
+        embree.id[i] = unsigned(i);
+        embree.flags[i] = 0;
+    }
+    deactivateInvalidLanes(valid, embree.tnear, embree.tfar);
 }
 
-inline bool occludedLane(const RTCRay16& packet, int lane) {
-    return packet.tfar[lane] < 0.0f;
+// Traces a shadow packet's valid lanes; afterwards packet.occluded says which hit.
+inline void occludedPacket(RTCScene scene, const int* valid, ShadowPacket& packet) {
+    alignas(64) RTCRay16 embree;
+    setEmbreeRays(packet.rays, valid, embree);
+    RTCIntersectContext context = coherentContext();
+    rtcOccluded16(valid, scene, &context, &embree);
+    for (int i = 0; i < kPacketLanes; ++i) {  // Embree sets tfar -inf on a hit
+        packet.occluded[i] = (valid[i] != 0) & (embree.tfar[i] < 0.0f);
+    }
 }
 
 // A packet of primary rays through neighbouring pixels: the surfaces, then any tube
-// nearer than their hits.
+// nearer than their hits; the hits copied into packet.hits (kNoGeometry for misses and
+// invalid lanes) and recomputed.
 inline void intersectPacket(const SeenScenes& scenes, const int* valid,
-                            RTCRayHit16& packet) {
+                            PrimaryPacket& packet) {
+    alignas(64) RTCRayHit16 embree;
+    setEmbreeRays(packet.rays, valid, embree.ray);
+    for (int i = 0; i < kPacketLanes; ++i) embree.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     RTCIntersectContext context = coherentContext();
-    deactivateInvalidLanes(valid, packet.ray.tnear, packet.ray.tfar);
-    rtcIntersect16(valid, scenes.surfaces, &context, &packet);
-    if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &packet);
-    if (scenes.geometry) recomputePacketHits(*scenes.geometry, valid, packet);
+    rtcIntersect16(valid, scenes.surfaces, &context, &embree);
+    if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &embree);
+    HitLanes& hits = packet.hits;
+    constexpr size_t kBytes = sizeof(float) * kPacketLanes;
+    std::memcpy(hits.geometryId, embree.hit.geomID, kBytes);
+    std::memcpy(hits.primitiveId, embree.hit.primID, kBytes);
+    std::memcpy(hits.u, embree.hit.u, kBytes);
+    std::memcpy(hits.v, embree.hit.v, kBytes);
+    std::memcpy(hits.t, embree.ray.tfar, kBytes);
+    std::memcpy(hits.geometricNormalX, embree.hit.Ng_x, kBytes);
+    std::memcpy(hits.geometricNormalY, embree.hit.Ng_y, kBytes);
+    std::memcpy(hits.geometricNormalZ, embree.hit.Ng_z, kBytes);
+    if (scenes.geometry) recomputePacketHits(*scenes.geometry, valid, packet.rays, hits);
 }
 
-inline SurfaceHit surfaceHit(const RTCRayHit16& packet, int lane) {
-    return SurfaceHit{
-        packet.hit.geomID[lane],
-        packet.hit.primID[lane],
-        packet.hit.u[lane],
-        packet.hit.v[lane],
-        packet.ray.tfar[lane],
-        Vec3(packet.hit.Ng_x[lane], packet.hit.Ng_y[lane], packet.hit.Ng_z[lane])};
-}
-
-inline Ray packetLaneRay(const RTCRayHit16& packet, int lane) {
-    return Ray{
-        Vec3(packet.ray.org_x[lane], packet.ray.org_y[lane], packet.ray.org_z[lane]),
-        Vec3(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane])};
-}
-
-// Lane `lane` of a shadow packet as a Ray, with its tfar.
-inline Ray shadowLaneRay(const RTCRay16& packet, int lane) {
-    Ray ray{Vec3(packet.org_x[lane], packet.org_y[lane], packet.org_z[lane]),
-            Vec3(packet.dir_x[lane], packet.dir_y[lane], packet.dir_z[lane])};
-    ray.tMax = packet.tfar[lane];
-    return ray;
+inline SurfaceHit surfaceHit(const PrimaryPacket& packet, int lane) {
+    return surfaceHit(packet.hits, lane);
 }
 
 }  // namespace illum
