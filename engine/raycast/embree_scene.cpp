@@ -92,11 +92,21 @@ uint32_t attachSpheres(RTCDevice device, RTCScene scene,
     return id;
 }
 
+// A strip light's tube in single precision, as Embree and recomputeTubeHit (trace.h)
+// both take it.
+TubeGeometry tubeGeometry(const StripLight& strip) {
+    TubeGeometry tube;
+    for (const glm::dvec3& point : strip.path->vertices())
+        tube.points.push_back(Vec3(point));
+    tube.radius = strip.radius;
+    return tube;
+}
+
 // A strip light's tube: Embree's round linear curve along its path's chords (each a cone
 // with round ends, here of one radius), as geometry `id` of the tubes' own scene.
-void attachStripTube(RTCDevice device, RTCScene scene, const StripLight& strip,
+void attachStripTube(RTCDevice device, RTCScene scene, const TubeGeometry& tube,
                      uint32_t id) {
-    std::span<const glm::dvec3> centre = strip.path->vertices();
+    const std::vector<Vec3>& centre = tube.points;
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     auto* points = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
@@ -106,10 +116,10 @@ void attachStripTube(RTCDevice device, RTCScene scene, const StripLight& strip,
                                 sizeof(uint32_t), centre.size() - 1));
     if (points && segments) {
         for (size_t i = 0; i < centre.size(); ++i) {
-            points[4 * i + 0] = float(centre[i].x);
-            points[4 * i + 1] = float(centre[i].y);
-            points[4 * i + 2] = float(centre[i].z);
-            points[4 * i + 3] = strip.radius;
+            points[4 * i + 0] = centre[i].x;
+            points[4 * i + 1] = centre[i].y;
+            points[4 * i + 2] = centre[i].z;
+            points[4 * i + 3] = tube.radius;
         }
         for (size_t i = 0; i + 1 < centre.size(); ++i) segments[i] = uint32_t(i);
     }
@@ -161,7 +171,8 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         impl_->firstStripGeometryId =
             uint32_t(scene.meshes.size()) + (scene.spheres.empty() ? 0u : 1u);
         for (size_t k = 0; k < scene.strips.size(); ++k) {
-            attachStripTube(impl_->device, impl_->tubes, scene.strips[k],
+            impl_->tubeGeometry.push_back(tubeGeometry(scene.strips[k]));
+            attachStripTube(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
                             impl_->firstStripGeometryId + uint32_t(k));
         }
     }
@@ -171,8 +182,12 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         appendTriangleEdges(mesh, impl_->edges);
     }
     impl_->hitGeometry = HitGeometry{uint32_t(impl_->shadingMeshes.size()),
-                                     impl_->edges.data(), impl_->firstEdges.data(),
-                                     scene.spheres.data(), impl_->sphereGeometryId};
+                                     impl_->edges.data(),
+                                     impl_->firstEdges.data(),
+                                     scene.spheres.data(),
+                                     impl_->sphereGeometryId,
+                                     impl_->tubeGeometry.data(),
+                                     impl_->firstStripGeometryId};
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     if (impl_->tubes) rtcCommitScene(impl_->tubes);

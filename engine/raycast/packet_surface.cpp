@@ -169,9 +169,12 @@ void recomputePacketHits(const HitGeometry& geometry, const int* valid,
         vectorized<&triangleHits>(rays, hits, valid, &geometry.edges->p0.x,
                                   geometry.firstEdges, geometry.meshCount);
     }
-    if (geometry.sphereGeometryId == kNoGeometry) return;
+    if (geometry.sphereGeometryId == kNoGeometry &&
+        geometry.firstTubeGeometryId == kNoGeometry)
+        return;
     for (int i = 0; i < kPacketLanes; ++i) {
-        if (!valid[i] || hits.geometryId[i] != geometry.sphereGeometryId) continue;
+        uint32_t id = hits.geometryId[i];
+        if (!valid[i] || id < geometry.meshCount || id == kNoGeometry) continue;
         SurfaceHit hit = surfaceHit(hits, i);
         recomputeHit(geometry, Vec3(rays.originX[i], rays.originY[i], rays.originZ[i]),
                      Vec3(rays.directionX[i], rays.directionY[i], rays.directionZ[i]),

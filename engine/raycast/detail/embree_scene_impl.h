@@ -51,7 +51,8 @@ struct EmbreeScene::Impl {
 
     EdgeArray edges;                   // every mesh's, in geomID and then primID order
     std::vector<uint32_t> firstEdges;  // per mesh, its first in `edges`
-    HitGeometry hitGeometry;           // what hits are recomputed from (trace.h)
+    std::vector<TubeGeometry> tubeGeometry;  // per strip light, its tube as Embree's
+    HitGeometry hitGeometry;                 // what hits are recomputed from (trace.h)
 
     SeenScenes seen() const { return {scene, tubes, &hitGeometry}; }
     SeenScenes surfaces() const { return {scene, nullptr, &hitGeometry}; }

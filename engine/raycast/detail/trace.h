@@ -6,10 +6,12 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "engine/math/ray.h"
 #include "engine/raycast/detail/packets.h"
@@ -22,15 +24,26 @@ namespace illum {
 static_assert(kNoGeometry == RTC_INVALID_GEOMETRY_ID);
 static_assert(kPacketLanes == 16);  // RTCRayHit16, RTCRay16
 
+// A strip light's tube as Embree has it (embree_scene.cpp's attachStripTube): chord k a
+// round linear curve from points[k] to points[k + 1], all of one radius, that is a
+// cylinder with a ball at each end.
+struct TubeGeometry {
+    std::vector<Vec3> points;
+    float radius = 0.0f;
+};
+
 // What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
 // geometries 0..meshCount-1 are meshes, triangle primID of mesh g at
-// edges[firstEdges[g] + primID]; `sphereGeometryId` the analytic spheres.
+// edges[firstEdges[g] + primID]; `sphereGeometryId` the analytic spheres; geometry
+// firstTubeGeometryId + k strip k's tube, tubes[k].
 struct HitGeometry {
     uint32_t meshCount = 0;
     const TriangleEdges* edges = nullptr;
     const uint32_t* firstEdges = nullptr;
     const AnalyticSphere* spheres = nullptr;
     uint32_t sphereGeometryId = kNoGeometry;
+    const TubeGeometry* tubes = nullptr;
+    uint32_t firstTubeGeometryId = kNoGeometry;
 };
 
 // Moller-Trumbore: where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0,
@@ -56,6 +69,72 @@ inline bool finiteCrossing(const TriangleCrossing& c) {
     return std::abs(c.t + c.u + c.v) <= std::numeric_limits<float>::max();  // NaN: no
 }
 
+// The roots of a t^2 + 2 b t + c = 0, if real (a > 0), without cancellation:
+// q = -(b + sign(b) sqrt(b^2 - a c)), t = q / a and c / q.
+struct QuadraticRoots {
+    bool real = false;
+    double t[2] = {0.0, 0.0};
+};
+
+inline QuadraticRoots quadraticRoots(double a, double b, double c) {
+    double discriminant = b * b - a * c;
+    if (!(discriminant >= 0.0) || !(a > 0.0)) return {};
+    double q = -(b + std::copysign(std::sqrt(discriminant), b));
+    double first = q / a;
+    return {true, {first, q != 0.0 ? c / q : first}};
+}
+
+// A tube's hit on chord hit.primitiveId: of the ray's crossings with the chord's
+// cylinder (between its ends) and with the balls at its ends (beyond them), the one
+// nearest Embree's t, in double. u is the hit's place along the chord, its projection
+// on the axis clamped to [0, 1], as Embree's; v 0, as Embree's; Ng from the axis out.
+inline void recomputeTubeHit(const TubeGeometry& tube, const Vec3& origin,
+                             const Vec3& direction, SurfaceHit& hit) {
+    if (size_t(hit.primitiveId) + 1 >= tube.points.size()) return;
+    glm::dvec3 start(tube.points[hit.primitiveId]);
+    glm::dvec3 axis = glm::dvec3(tube.points[hit.primitiveId + 1]) - start;
+    glm::dvec3 o(origin), d(direction);
+    double axisLength2 = glm::dot(axis, axis);
+    double radius2 = double(tube.radius) * tube.radius;
+    if (!(axisLength2 > 0.0)) return;
+    auto along = [&](double t) {
+        return glm::dot(o + t * d - start, axis) / axisLength2;
+    };
+    bool found = false;
+    double nearest = 0.0;
+    auto consider = [&](const QuadraticRoots& roots, double from, double to) {
+        if (!roots.real) return;
+        for (double t : roots.t) {
+            double s = along(t);
+            if (!(s >= from && s <= to)) continue;
+            if (!found ||
+                std::abs(t - double(hit.t)) < std::abs(nearest - double(hit.t))) {
+                nearest = t;
+                found = true;
+            }
+        }
+    };
+    // The cylinder: the ray's part across the axis, |w + t e|^2 = r^2.
+    glm::dvec3 offset = o - start;
+    glm::dvec3 w = offset - (glm::dot(offset, axis) / axisLength2) * axis;
+    glm::dvec3 e = d - (glm::dot(d, axis) / axisLength2) * axis;
+    consider(quadraticRoots(glm::dot(e, e), glm::dot(w, e), glm::dot(w, w) - radius2),
+             0.0, 1.0);
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    for (int end = 0; end < 2; ++end) {
+        glm::dvec3 fromCentre = o - (end ? start + axis : start);
+        QuadraticRoots ball = quadraticRoots(glm::dot(d, d), glm::dot(fromCentre, d),
+                                             glm::dot(fromCentre, fromCentre) - radius2);
+        consider(ball, end ? 1.0 : -kInfinity, end ? kInfinity : 0.0);
+    }
+    if (!found || !std::isfinite(nearest)) return;
+    double s = std::clamp(along(nearest), 0.0, 1.0);
+    hit.t = float(nearest);
+    hit.u = float(s);
+    hit.v = 0.0f;
+    hit.geometricNormal = Vec3(o + nearest * d - (start + s * axis));
+}
+
 // Embree computes a hit's t, u, v and Ng in kernels of its ISA (core/isa.h): its avx2
 // and avx512 kernels with FMA, its sse4.2 ones without, and each in its own order. They
 // agree to a few ulps, but a few ulps of a hit point can change a strip light's sample
@@ -64,8 +143,8 @@ inline bool finiteCrossing(const TriangleCrossing& c) {
 // are then recomputed here, the same on every ISA: a triangle's by crossTriangle from its
 // TriangleEdges (u, v of vertices 1 and 2, Ng = (p1 - p0) x (p2 - p0), as Embree's), a
 // sphere's from the quadratic in double (the root nearer Embree's t; Ng = the outward
-// radius, as Embree's). Where that fails (a degenerate triangle), Embree's values stay.
-// Strip lights' tubes keep Embree's.
+// radius, as Embree's), a strip light's tube's by recomputeTubeHit. Where that fails (a
+// degenerate triangle), Embree's values stay.
 inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
                          const Vec3& direction, SurfaceHit& hit) {
     if (hit.geometryId < geometry.meshCount) {
@@ -81,23 +160,26 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
     } else if (hit.geometryId == geometry.sphereGeometryId) {
         const AnalyticSphere& sphere = geometry.spheres[hit.primitiveId];
         glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
-        double a = glm::dot(d, d), b = glm::dot(offset, d);
-        double c = glm::dot(offset, offset) - double(sphere.radius) * sphere.radius;
-        double discriminant = b * b - a * c;
-        if (!(discriminant >= 0.0) || !(a > 0.0)) return;
-        // The roots without cancellation: q = -(b + sign(b) sqrt), t = q / a, c / q.
-        double q = -(b + std::copysign(std::sqrt(discriminant), b));
-        double near = q / a, far = q != 0.0 ? c / q : near;
+        QuadraticRoots roots = quadraticRoots(
+            glm::dot(d, d), glm::dot(offset, d),
+            glm::dot(offset, offset) - double(sphere.radius) * sphere.radius);
+        if (!roots.real) return;
         double hitT =
-            std::abs(near - double(hit.t)) <= std::abs(far - double(hit.t)) ? near : far;
+            std::abs(roots.t[0] - double(hit.t)) <= std::abs(roots.t[1] - double(hit.t))
+                ? roots.t[0]
+                : roots.t[1];
         if (!std::isfinite(hitT)) return;
         hit.t = float(hitT);
         hit.geometricNormal = origin + hit.t * direction - sphere.center;
+    } else if (hit.geometryId >= geometry.firstTubeGeometryId &&
+               hit.geometryId != kNoGeometry) {
+        recomputeTubeHit(geometry.tubes[hit.geometryId - geometry.firstTubeGeometryId],
+                         origin, direction, hit);
     }
 }
 
 // recomputeHit for every valid lane with a hit: the triangles' in one vectorized pass
-// (packet_surface.cpp), the same numbers, the spheres' one by one.
+// (packet_surface.cpp), the same numbers, the spheres' and tubes' one by one.
 void recomputePacketHits(const HitGeometry& geometry, const int* valid,
                          const RayLanes& rays, HitLanes& hits);
 
