@@ -8,11 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include "engine/core/vectorize.h"
 #include "engine/math/ray.h"
 #include "engine/raycast/detail/packets.h"
 #include "engine/raycast/surface.h"
@@ -88,6 +88,8 @@ inline QuadraticRoots quadraticRoots(double a, double b, double c) {
 // cylinder (between its ends) and with the balls at its ends (beyond them), the one
 // nearest Embree's t, in double. u is the hit's place along the chord, its projection
 // on the axis clamped to [0, 1], as Embree's; v 0, as Embree's; Ng from the axis out.
+// Embree's own hit, in float, lies within about 1e-6 of the tube, and a smooth strip's
+// chords are shorter than its radius: its u was up to 6e-4 off, and apart per ISA.
 inline void recomputeTubeHit(const TubeGeometry& tube, const Vec3& origin,
                              const Vec3& direction, SurfaceHit& hit) {
     if (size_t(hit.primitiveId) + 1 >= tube.points.size()) return;
@@ -254,8 +256,9 @@ inline RTCIntersectContext coherentContext() {
 // (rtcIntersectNp(3)): it would trace the invalid lanes too (pixels outside the image,
 // points that cast no shadow ray) and write their hits. So invalid lanes get
 // tnear > tfar, on every device alike; no one reads an invalid lane's ray or hit.
-inline void deactivateInvalidLanes(const int* __restrict valid, float* __restrict tnear,
-                                   float* __restrict tfar) {
+ILLUM_VECTOR_BODY void deactivateInvalidLanes(const int* __restrict valid,
+                                              float* __restrict tnear,
+                                              float* __restrict tfar) {
     constexpr float kInfinity = std::numeric_limits<float>::infinity();
     for (int i = 0; i < 16; ++i) {
         tnear[i] = valid[i] ? tnear[i] : kInfinity;
@@ -263,20 +266,23 @@ inline void deactivateInvalidLanes(const int* __restrict valid, float* __restric
     }
 }
 
+// The copies in and out below are vectorized bodies (core/vectorize.h), so that each
+// moves whole vectors of the active ISA: a few dozen instructions a packet.
+
 // `rays` as Embree's packet: tnear 0 (on the film, or moved off the surface by
-// spawnRay), tfar their tMax, every lane then deactivated where `valid` is 0.
-inline void setEmbreeRays(const RayLanes& rays, const int* valid,
-                          RTCRay16& __restrict embree) {
-    constexpr size_t kBytes = sizeof(float) * kPacketLanes;
-    std::memcpy(embree.org_x, rays.originX, kBytes);
-    std::memcpy(embree.org_y, rays.originY, kBytes);
-    std::memcpy(embree.org_z, rays.originZ, kBytes);
-    std::memcpy(embree.dir_x, rays.directionX, kBytes);
-    std::memcpy(embree.dir_y, rays.directionY, kBytes);
-    std::memcpy(embree.dir_z, rays.directionZ, kBytes);
-    std::memcpy(embree.tfar, rays.tMax, kBytes);
+// spawnRay), tfar their tMax, and every lane deactivated where `valid` is 0.
+ILLUM_VECTOR_BODY void setEmbreeRays(const RayLanes& __restrict rays,
+                                     const int* __restrict valid,
+                                     RTCRay16& __restrict embree) {
     for (int i = 0; i < kPacketLanes; ++i) {
+        embree.org_x[i] = rays.originX[i];
+        embree.org_y[i] = rays.originY[i];
+        embree.org_z[i] = rays.originZ[i];
+        embree.dir_x[i] = rays.directionX[i];
+        embree.dir_y[i] = rays.directionY[i];
+        embree.dir_z[i] = rays.directionZ[i];
         embree.tnear[i] = 0.0f;
+        embree.tfar[i] = rays.tMax[i];
         embree.time[i] = 0.0f;
         embree.mask[i] = ~0u;
         embree.id[i] = unsigned(i);
@@ -285,15 +291,44 @@ inline void setEmbreeRays(const RayLanes& rays, const int* valid,
     deactivateInvalidLanes(valid, embree.tnear, embree.tfar);
 }
 
+ILLUM_VECTOR_BODY void setEmbreePrimaryRays(const RayLanes& __restrict rays,
+                                            const int* __restrict valid,
+                                            RTCRayHit16& __restrict embree) {
+    setEmbreeRays(rays, valid, embree.ray);
+    for (int i = 0; i < kPacketLanes; ++i) embree.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// Embree's hits as illum's: kNoGeometry where it found none.
+ILLUM_VECTOR_BODY void copyHits(const RTCRayHit16& __restrict embree,
+                                HitLanes& __restrict hits) {
+    for (int i = 0; i < kPacketLanes; ++i) {
+        hits.geometryId[i] = embree.hit.geomID[i];
+        hits.primitiveId[i] = embree.hit.primID[i];
+        hits.u[i] = embree.hit.u[i];
+        hits.v[i] = embree.hit.v[i];
+        hits.t[i] = embree.ray.tfar[i];
+        hits.geometricNormalX[i] = embree.hit.Ng_x[i];
+        hits.geometricNormalY[i] = embree.hit.Ng_y[i];
+        hits.geometricNormalZ[i] = embree.hit.Ng_z[i];
+    }
+}
+
+// Embree's shadow verdicts as illum's: it sets a lane's tfar to -inf on a hit.
+ILLUM_VECTOR_BODY void copyOccluded(const RTCRay16& __restrict embree,
+                                    const int* __restrict valid,
+                                    int* __restrict occluded) {
+    for (int i = 0; i < kPacketLanes; ++i) {
+        occluded[i] = (valid[i] != 0) & (embree.tfar[i] < 0.0f);
+    }
+}
+
 // Traces a shadow packet's valid lanes; afterwards packet.occluded says which hit.
 inline void occludedPacket(RTCScene scene, const int* valid, ShadowPacket& packet) {
     alignas(64) RTCRay16 embree;
-    setEmbreeRays(packet.rays, valid, embree);
+    vectorized<&setEmbreeRays>(packet.rays, valid, embree);
     RTCIntersectContext context = coherentContext();
     rtcOccluded16(valid, scene, &context, &embree);
-    for (int i = 0; i < kPacketLanes; ++i) {  // Embree sets tfar -inf on a hit
-        packet.occluded[i] = (valid[i] != 0) & (embree.tfar[i] < 0.0f);
-    }
+    vectorized<&copyOccluded>(embree, valid, packet.occluded);
 }
 
 // A packet of primary rays through neighbouring pixels: the surfaces, then any tube
@@ -302,22 +337,14 @@ inline void occludedPacket(RTCScene scene, const int* valid, ShadowPacket& packe
 inline void intersectPacket(const SeenScenes& scenes, const int* valid,
                             PrimaryPacket& packet) {
     alignas(64) RTCRayHit16 embree;
-    setEmbreeRays(packet.rays, valid, embree.ray);
-    for (int i = 0; i < kPacketLanes; ++i) embree.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    vectorized<&setEmbreePrimaryRays>(packet.rays, valid, embree);
     RTCIntersectContext context = coherentContext();
     rtcIntersect16(valid, scenes.surfaces, &context, &embree);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &embree);
-    HitLanes& hits = packet.hits;
-    constexpr size_t kBytes = sizeof(float) * kPacketLanes;
-    std::memcpy(hits.geometryId, embree.hit.geomID, kBytes);
-    std::memcpy(hits.primitiveId, embree.hit.primID, kBytes);
-    std::memcpy(hits.u, embree.hit.u, kBytes);
-    std::memcpy(hits.v, embree.hit.v, kBytes);
-    std::memcpy(hits.t, embree.ray.tfar, kBytes);
-    std::memcpy(hits.geometricNormalX, embree.hit.Ng_x, kBytes);
-    std::memcpy(hits.geometricNormalY, embree.hit.Ng_y, kBytes);
-    std::memcpy(hits.geometricNormalZ, embree.hit.Ng_z, kBytes);
-    if (scenes.geometry) recomputePacketHits(*scenes.geometry, valid, packet.rays, hits);
+    vectorized<&copyHits>(embree, packet.hits);
+    if (scenes.geometry) {
+        recomputePacketHits(*scenes.geometry, valid, packet.rays, packet.hits);
+    }
 }
 
 inline SurfaceHit surfaceHit(const PrimaryPacket& packet, int lane) {
