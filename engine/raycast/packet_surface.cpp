@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "engine/core/vectorize.h"
-#include "engine/raycast/detail/trace.h"
 #include "engine/render/sampling.h"
 
 namespace illum {
@@ -125,63 +124,7 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const PrimaryPacket& __restrict packet,
     }
 }
 
-// Each valid lane's triangle hit recomputed as recomputeHit does, in one pass; other
-// lanes read the first triangle's edges (edges[0]) and keep their values.
-ILLUM_VECTOR_BODY void triangleHits(const RayLanes& __restrict rays,
-                                    HitLanes& __restrict hits,
-                                    const int* __restrict valid,
-                                    const float* __restrict edges,
-                                    const uint32_t* __restrict firstEdges,
-                                    uint32_t meshCount) {
-    alignas(64) uint32_t index[kShadingLanes];  // apart: the loads below stay unmasked
-    alignas(64) int triangle[kShadingLanes];
-    for (int i = 0; i < kShadingLanes; ++i) {
-        uint32_t geometry = hits.geometryId[i];
-        triangle[i] = (valid[i] != 0) & (geometry < meshCount);
-        uint32_t mesh = triangle[i] ? geometry : 0u;  // an unmasked load
-        index[i] = triangle[i] ? firstEdges[mesh] + hits.primitiveId[i] : 0u;
-    }
-    for (int i = 0; i < kShadingLanes; ++i) {
-        // TriangleEdges as 9 floats: gathers by 9 * index, in 32 bits (at most 2^25
-        // triangles) so that they vectorize.
-        uint32_t at = 9 * index[i];
-        Vec3 origin(rays.originX[i], rays.originY[i], rays.originZ[i]);
-        Vec3 direction(rays.directionX[i], rays.directionY[i], rays.directionZ[i]);
-        TriangleCrossing c = crossTriangle(
-            origin, direction, Vec3(edges[at], edges[at + 1], edges[at + 2]),
-            Vec3(edges[at + 3], edges[at + 4], edges[at + 5]),
-            Vec3(edges[at + 6], edges[at + 7], edges[at + 8]));
-        bool use = (triangle[i] != 0) & finiteCrossing(c);
-        hits.t[i] = use ? c.t : hits.t[i];
-        hits.u[i] = use ? c.u : hits.u[i];
-        hits.v[i] = use ? c.v : hits.v[i];
-        hits.geometricNormalX[i] = use ? c.normal.x : hits.geometricNormalX[i];
-        hits.geometricNormalY[i] = use ? c.normal.y : hits.geometricNormalY[i];
-        hits.geometricNormalZ[i] = use ? c.normal.z : hits.geometricNormalZ[i];
-    }
-}
-
 }  // namespace
-
-void recomputePacketHits(const HitGeometry& geometry, const int* valid,
-                         const RayLanes& rays, HitLanes& hits) {
-    if (geometry.meshCount > 0) {
-        vectorized<&triangleHits>(rays, hits, valid, &geometry.edges->p0.x,
-                                  geometry.firstEdges, geometry.meshCount);
-    }
-    if (geometry.sphereGeometryId == kNoGeometry &&
-        geometry.firstTubeGeometryId == kNoGeometry)
-        return;
-    for (int i = 0; i < kPacketLanes; ++i) {
-        uint32_t id = hits.geometryId[i];
-        if (!valid[i] || id < geometry.meshCount || id == kNoGeometry) continue;
-        SurfaceHit hit = surfaceHit(hits, i);
-        recomputeHit(geometry, Vec3(rays.originX[i], rays.originY[i], rays.originZ[i]),
-                     Vec3(rays.directionX[i], rays.directionY[i], rays.directionZ[i]),
-                     hit);
-        setHitLane(hits, i, hit);
-    }
-}
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
                     SampleGrid grid, PrimaryPacket& packet, int* valid) {

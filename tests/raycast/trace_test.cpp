@@ -92,7 +92,8 @@ TEST(TraceSeam, PacketHitsAreTheSingleRaysHitsLaneByLane) {
                     ++parted;
                     continue;
                 }
-                EXPECT_TRUE(sameBits(hit, *single)) << x0 << ", " << y0 << " lane " << lane;
+                EXPECT_TRUE(sameBits(hit, *single))
+                    << x0 << ", " << y0 << " lane " << lane;
                 if (hit.geometryId < embree.shadingMeshes().size()) ++triangles;
                 if (hit.geometryId == embree.sphereGeometryId()) ++spheres;
                 if (hit.geometryId >= embree.firstStripGeometryId()) ++tubes;
@@ -176,8 +177,10 @@ TEST(TraceSeam, RecomputedTubeHitsAgreeWithEmbreesOwn) {
                     .tubeGeometry[ours->geometryId - embree.firstStripGeometryId()];
             glm::dvec3 start(tube.points[ours->primitiveId]);
             glm::dvec3 axis = glm::dvec3(tube.points[ours->primitiveId + 1]) - start;
-            glm::dvec3 at = glm::dvec3(ray.origin) + double(ours->t) * glm::dvec3(ray.direction);
-            double s = std::clamp(glm::dot(at - start, axis) / glm::dot(axis, axis), 0.0, 1.0);
+            glm::dvec3 at =
+                glm::dvec3(ray.origin) + double(ours->t) * glm::dvec3(ray.direction);
+            double s =
+                std::clamp(glm::dot(at - start, axis) / glm::dot(axis, axis), 0.0, 1.0);
             EXPECT_NEAR(glm::length(at - (start + s * axis)), tube.radius, 4e-6 * ours->t)
                 << x << ", " << y;
             double chord = glm::length(axis);
@@ -209,7 +212,8 @@ TEST(TraceSeam, RecomputedHitsAreTheSameBitsOnEveryInstructionSet) {
         size_t parted = 0, differing = 0;
         for (size_t pixel = 0; pixel < hits[0].size(); ++pixel) {
             const SurfaceHit &first = hits[0][pixel], &other = hits[i][pixel];
-            if (first.geometryId == kNoGeometry && other.geometryId == kNoGeometry) continue;
+            if (first.geometryId == kNoGeometry && other.geometryId == kNoGeometry)
+                continue;
             if (first.geometryId != other.geometryId ||
                 first.primitiveId != other.primitiveId) {
                 ++parted;

@@ -6,7 +6,8 @@
 # the engine's object files, that the avx512 and avx2 variants of the big loops (every
 # addLight of engine/shading/phong_lanes.cpp, the shadow rays, primary rays, shading
 # points and recomputed hits) work on zmm and ymm registers (64 instructions at least),
-# that every other variant in phong_lanes, shadows and packet_surface names its width,
+# that every other variant in phong_lanes, shadows, packet_surface and render_raycast
+# (trace.h's packet copies, inlined there) names its width,
 # and that no baseline variant names ymm or zmm (it must run on any x86-64 CPU).
 # Usage: check_vectorized.sh OBJECT...  (the engine's objects)
 set -u
@@ -15,12 +16,13 @@ for argument in "$@"; do  # CMake may pass the list as one ;-separated argument
     IFS=';' read -ra candidates <<< "$argument"
     for candidate in "${candidates[@]}"; do
         case "$candidate" in
-            *phong_lanes.cpp.o | *shadows.cpp.o | *packet_surface.cpp.o) objects+=("$candidate") ;;
+            *phong_lanes.cpp.o | *shadows.cpp.o | *packet_surface.cpp.o | *render_raycast.cpp.o)
+                objects+=("$candidate") ;;
         esac
     done
 done
-if [ "${#objects[@]}" -ne 3 ]; then
-    echo "check_vectorized: phong_lanes, shadows and packet_surface .cpp.o are not all among the objects given" >&2
+if [ "${#objects[@]}" -ne 4 ]; then
+    echo "check_vectorized: phong_lanes, shadows, packet_surface and render_raycast .cpp.o are not all among the objects given" >&2
     exit 1
 fi
 failures=0

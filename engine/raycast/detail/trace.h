@@ -180,11 +180,6 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
     }
 }
 
-// recomputeHit for every valid lane with a hit: the triangles' in one vectorized pass
-// (packet_surface.cpp), the same numbers, the spheres' and tubes' one by one.
-void recomputePacketHits(const HitGeometry& geometry, const int* valid,
-                         const RayLanes& rays, HitLanes& hits);
-
 // `ray` as Embree's, tnear 0 (spawnRay has moved the origin off the surface), no hit.
 inline RTCRayHit embreeRayHit(const Ray& ray) {
     RTCRayHit rayHit{};
@@ -256,14 +251,11 @@ inline RTCIntersectContext coherentContext() {
 // (rtcIntersectNp(3)): it would trace the invalid lanes too (pixels outside the image,
 // points that cast no shadow ray) and write their hits. So invalid lanes get
 // tnear > tfar, on every device alike; no one reads an invalid lane's ray or hit.
-ILLUM_VECTOR_BODY void deactivateInvalidLanes(const int* __restrict valid,
-                                              float* __restrict tnear,
-                                              float* __restrict tfar) {
+// Per lane, in the copy into Embree's packet (setEmbreeRays).
+ILLUM_VECTOR_BODY void deactivateInvalidLane(int valid, float& tnear, float& tfar) {
     constexpr float kInfinity = std::numeric_limits<float>::infinity();
-    for (int i = 0; i < 16; ++i) {
-        tnear[i] = valid[i] ? tnear[i] : kInfinity;
-        tfar[i] = valid[i] ? tfar[i] : -kInfinity;
-    }
+    tnear = valid ? tnear : kInfinity;
+    tfar = valid ? tfar : -kInfinity;
 }
 
 // The copies in and out below are vectorized bodies (core/vectorize.h), so that each
@@ -287,8 +279,8 @@ ILLUM_VECTOR_BODY void setEmbreeRays(const RayLanes& __restrict rays,
         embree.mask[i] = ~0u;
         embree.id[i] = unsigned(i);
         embree.flags[i] = 0;
+        deactivateInvalidLane(valid[i], embree.tnear[i], embree.tfar[i]);
     }
-    deactivateInvalidLanes(valid, embree.tnear, embree.tfar);
 }
 
 ILLUM_VECTOR_BODY void setEmbreePrimaryRays(const RayLanes& __restrict rays,
@@ -298,9 +290,9 @@ ILLUM_VECTOR_BODY void setEmbreePrimaryRays(const RayLanes& __restrict rays,
     for (int i = 0; i < kPacketLanes; ++i) embree.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
 }
 
-// Embree's hits as illum's: kNoGeometry where it found none.
-ILLUM_VECTOR_BODY void copyHits(const RTCRayHit16& __restrict embree,
-                                HitLanes& __restrict hits) {
+// Embree's hits as illum's: kNoGeometry where it found none, other values Embree's.
+// Without triangles to recompute only (no meshes; tests): a plain copy.
+inline void copyHits(const RTCRayHit16& __restrict embree, HitLanes& __restrict hits) {
     for (int i = 0; i < kPacketLanes; ++i) {
         hits.geometryId[i] = embree.hit.geomID[i];
         hits.primitiveId[i] = embree.hit.primID[i];
@@ -310,6 +302,62 @@ ILLUM_VECTOR_BODY void copyHits(const RTCRayHit16& __restrict embree,
         hits.geometricNormalX[i] = embree.hit.Ng_x[i];
         hits.geometricNormalY[i] = embree.hit.Ng_y[i];
         hits.geometricNormalZ[i] = embree.hit.Ng_z[i];
+    }
+}
+
+// copyHits with each valid lane's triangle hit recomputed as recomputeHit does, in the
+// same pass (no copy apart); other lanes read the first triangle's edges (edges[0]) and
+// keep Embree's values, for recomputeCurvedHits. TriangleEdges as 9 floats.
+ILLUM_VECTOR_BODY void triangleHits(const RTCRayHit16& __restrict embree,
+                                    const RayLanes& __restrict rays,
+                                    const int* __restrict valid,
+                                    const float* __restrict edges,
+                                    const uint32_t* __restrict firstEdges,
+                                    uint32_t meshCount, HitLanes& __restrict hits) {
+    alignas(64) uint32_t index[kPacketLanes];  // apart: the loads below stay unmasked
+    alignas(64) int triangle[kPacketLanes];
+    for (int i = 0; i < kPacketLanes; ++i) {
+        uint32_t geometry = embree.hit.geomID[i], primitive = embree.hit.primID[i];
+        hits.geometryId[i] = geometry;
+        hits.primitiveId[i] = primitive;
+        triangle[i] = (valid[i] != 0) & (geometry < meshCount);
+        uint32_t mesh = triangle[i] ? geometry : 0u;  // an unmasked load
+        index[i] = triangle[i] ? firstEdges[mesh] + primitive : 0u;
+    }
+    for (int i = 0; i < kPacketLanes; ++i) {
+        // Gathers by 9 * index, in 32 bits (at most 2^25 triangles) so that they
+        // vectorize.
+        uint32_t at = 9 * index[i];
+        Vec3 origin(rays.originX[i], rays.originY[i], rays.originZ[i]);
+        Vec3 direction(rays.directionX[i], rays.directionY[i], rays.directionZ[i]);
+        TriangleCrossing c = crossTriangle(
+            origin, direction, Vec3(edges[at], edges[at + 1], edges[at + 2]),
+            Vec3(edges[at + 3], edges[at + 4], edges[at + 5]),
+            Vec3(edges[at + 6], edges[at + 7], edges[at + 8]));
+        bool use = (triangle[i] != 0) & finiteCrossing(c);
+        hits.t[i] = use ? c.t : embree.ray.tfar[i];
+        hits.u[i] = use ? c.u : embree.hit.u[i];
+        hits.v[i] = use ? c.v : embree.hit.v[i];
+        hits.geometricNormalX[i] = use ? c.normal.x : embree.hit.Ng_x[i];
+        hits.geometricNormalY[i] = use ? c.normal.y : embree.hit.Ng_y[i];
+        hits.geometricNormalZ[i] = use ? c.normal.z : embree.hit.Ng_z[i];
+    }
+}
+
+// recomputeHit for every valid lane that hit a sphere or a tube, one by one.
+inline void recomputeCurvedHits(const HitGeometry& geometry, const int* valid,
+                                const RayLanes& rays, HitLanes& hits) {
+    if (geometry.sphereGeometryId == kNoGeometry &&
+        geometry.firstTubeGeometryId == kNoGeometry)
+        return;
+    for (int i = 0; i < kPacketLanes; ++i) {
+        uint32_t id = hits.geometryId[i];
+        if (!valid[i] || id < geometry.meshCount || id == kNoGeometry) continue;
+        SurfaceHit hit = surfaceHit(hits, i);
+        recomputeHit(geometry, Vec3(rays.originX[i], rays.originY[i], rays.originZ[i]),
+                     Vec3(rays.directionX[i], rays.directionY[i], rays.directionZ[i]),
+                     hit);
+        setHitLane(hits, i, hit);
     }
 }
 
@@ -341,10 +389,14 @@ inline void intersectPacket(const SeenScenes& scenes, const int* valid,
     RTCIntersectContext context = coherentContext();
     rtcIntersect16(valid, scenes.surfaces, &context, &embree);
     if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &embree);
-    vectorized<&copyHits>(embree, packet.hits);
-    if (scenes.geometry) {
-        recomputePacketHits(*scenes.geometry, valid, packet.rays, packet.hits);
+    const HitGeometry* geometry = scenes.geometry;
+    if (geometry && geometry->meshCount > 0) {
+        vectorized<&triangleHits>(embree, packet.rays, valid, &geometry->edges->p0.x,
+                                  geometry->firstEdges, geometry->meshCount, packet.hits);
+    } else {
+        copyHits(embree, packet.hits);
     }
+    if (geometry) recomputeCurvedHits(*geometry, valid, packet.rays, packet.hits);
 }
 
 inline SurfaceHit surfaceHit(const PrimaryPacket& packet, int lane) {
