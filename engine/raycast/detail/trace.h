@@ -49,7 +49,7 @@ struct HitGeometry {
 // Moller-Trumbore: where the ray crosses the plane of p0 p1 p2 (edges e1 = p1 - p0,
 // e2 = p2 - p0, TriangleEdges), its barycentrics and the plane's normal; not finite for a
 // degenerate triangle or a parallel ray. Inline, for recomputeHit and the vectorized
-// packet pass (packet_surface.cpp): the same bits.
+// packet pass (triangleHits, below): the same bits.
 struct TriangleCrossing {
     float t, u, v;
     Vec3 normal;  // (p1 - p0) x (p2 - p0), unnormalized
