@@ -69,3 +69,11 @@ add_executable(illum_bench_halftone bench_halftone.cpp)
 target_link_libraries(illum_bench_halftone PRIVATE illum::engine illum::tools illum_warnings)
 set_target_properties(illum_bench_halftone PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# docs/quick-look/contact-sheet.png: every model's quick look in a folder, labelled with
+# the probe's decision, and the probe's cost (docs/scene-format.md, "Quick look").
+add_executable(illum_quick_look_sheet quick_look_sheet.cpp)
+target_link_libraries(illum_quick_look_sheet PRIVATE illum::engine illum::tools
+    illum_warnings)
+set_target_properties(illum_quick_look_sheet PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -51,9 +51,19 @@ Scene readScene(const std::string& path, const SceneCommand& command,
             throw Error("--camera: chooses a glTF file's camera; '" + path +
                         "' is a scene file, whose camera is its own");
         }
-        if (command.quickLook)
-            throw Error("--quick-look: for a model file (.obj, .obj.gz, .gltf, .glb); '" +
-                        path + "' is a scene file");
+        for (const auto& [flag, given] :
+             {std::pair<const char*, bool>{"--quick-look", command.quickLook},
+              {"--azimuth", command.azimuth.has_value()},
+              {"--elevation", command.elevation.has_value()},
+              {"--distance", command.distance.has_value()}}) {
+            if (given)
+                throw Error(std::string(flag) +
+                            ": for a model file's quick look (.obj, .obj.gz, .gltf, "
+                            ".glb); '" +
+                            path +
+                            "' is a scene file (--eye, --look-at and --fov set "
+                            "any camera)");
+        }
         return parseSceneFile(path, files);
     }
     if (command.gltfCamera && !isGltfPath(path)) {
@@ -64,14 +74,28 @@ Scene readScene(const std::string& path, const SceneCommand& command,
     options.gltfCamera = command.gltfCamera.value_or("");
     options.force = command.quickLook;
     options.turntableDegrees = turntableDegrees;
-    // The quick look frames its camera for the image's shape: the size as applyOverrides
-    // will make it from the default (one side alone keeps the default's aspect).
+    options.azimuth = command.azimuth;
+    options.elevation = command.elevation;
+    options.distance = command.distance;
+    // The quick look frames its camera for the image's shape and field of view, and
+    // lights it from its eye: as applyOverrides will make them from the defaults (one
+    // side alone keeps the default's aspect).
     Scene sized;
     sized.camera.width = options.width;
     sized.camera.height = options.height;
-    command.overrides.applyTo(sized);
+    SettingOverrides shape;
+    for (const char* name : {"width", "height", "fov"}) {
+        if (const SettingValue* value = command.overrides.find(name))
+            shape.set(*findSetting(name), *value);
+    }
+    shape.applyTo(sized);
     options.width = sized.camera.width;
     options.height = sized.camera.height;
+    if (command.overrides.find("fov")) options.fovYDegrees = sized.camera.fovYDegrees;
+    if (const SettingValue* eye = command.overrides.find("eye"))
+        options.eye = std::get<glm::dvec3>(*eye);
+    if (const SettingValue* lookAt = command.overrides.find("look-at"))
+        options.lookAt = std::get<glm::dvec3>(*lookAt);
     QuickLookContents contents;
     Scene scene = loadQuickLook(path, files, options, &contents);
     if (contents.framed) {  // as framed; applyOverrides then keeps the size
@@ -152,6 +176,8 @@ std::string typeName(const SettingDefinition& setting) {
             return setting.takesAuto ? "INT|auto" : "INT";
         case SettingType::Number:
             return "NUMBER";
+        case SettingType::Vector:
+            return "X,Y,Z";
     }
     return "";
 }
@@ -207,6 +233,23 @@ void addModelOptions(CLI::App* command, SceneCommand& values) {
         "For a glTF model with its own camera or lights: frame it with the quick look's "
         "camera and light it with its rig and floor instead (docs/scene-format.md, Quick "
         "look); an OBJ always gets them");
+    command
+        ->add_option(
+            "--azimuth", values.azimuth,
+            "Quick look: the orbit camera's azimuth in degrees, about +y from +z "
+            "towards +x (default: the probe's choice of 35, 80, ..., 350); "
+            "frames an interior from outside too")
+        ->check(CLI::Range(-3600.0, 3600.0));
+    command
+        ->add_option("--elevation", values.elevation,
+                     "Quick look: the orbit camera's elevation in degrees above the "
+                     "horizon, in -89..89 (default 20)")
+        ->check(CLI::Range(-89.0, 89.0));
+    command
+        ->add_option("--distance", values.distance,
+                     "Quick look: the orbit camera's distance from the model's centre as "
+                     "a multiple of the framing distance, in 0.01..1000 (default 1)")
+        ->check(CLI::Range(0.01, 1000.0));
 }
 
 void addSceneOptions(CLI::App* command, SceneCommand& values, const char* outputHelp) {

@@ -38,6 +38,9 @@ struct SceneCommand {
     // --quick-look, and render --turntable N with its --contact-sheet.
     std::optional<std::string> gltfCamera;
     bool quickLook = false;
+    // --azimuth, --elevation, --distance: the quick look's orbit camera
+    // (QuickLookOptions).
+    std::optional<double> azimuth, elevation, distance;
     std::optional<int> turntable;
     std::string contactSheetPath;  // empty: contact-sheet.png beside the first frame
     // The settings table's flags (--width, --spp, --shading, ...; settings.h) as given.
@@ -134,7 +137,8 @@ void addThreadsOption(CLI::App* command, int& threads);
 // --bit-depth 8|16|32, the output's bits per channel (render and halftone).
 void addBitDepthOption(CLI::App* command, int& bitDepth);
 
-// --camera NAME|INDEX and --quick-look, for model files (render and info).
+// --camera NAME|INDEX, --quick-look, --azimuth, --elevation and --distance, for model
+// files (render and info).
 void addModelOptions(CLI::App* command, SceneCommand& values);
 
 }  // namespace illum

@@ -126,7 +126,10 @@ std::vector<std::vector<Setting>> combinations(const std::vector<std::string>& v
         Setting setting = parseSetting(item);
         std::vector<std::vector<Setting>> next;
         for (const auto& partial : all) {
-            for (const std::string& value : split(setting.second, ',')) {
+            // A vector's values (eye=0,1,5;0,2,5) are apart by ';', its numbers by ','.
+            const SettingDefinition* definition = findSetting(setting.first);
+            const bool vector = definition && definition->type == SettingType::Vector;
+            for (const std::string& value : split(setting.second, vector ? ';' : ',')) {
                 auto extended = partial;
                 extended.emplace_back(setting.first, value);
                 next.push_back(extended);
@@ -227,8 +230,12 @@ SweepPlan planSweep(const SweepCommand& command, const SceneFiles& files,
     command.overrides.applyTo(scene);  // the sweep's own flags, as render's
     SweepPlan plan;
     std::vector<Setting> referenceSettings;
-    for (const std::string& item : split(command.reference, ','))
-        referenceSettings.push_back(parseSetting(item));
+    for (const std::string& item : split(command.reference, ',')) {
+        if (!referenceSettings.empty() && item.find('=') == std::string::npos)
+            referenceSettings.back().second += "," + item;  // a vector's next number
+        else
+            referenceSettings.push_back(parseSetting(item));
+    }
     Configuration reference =
         configure(scene, referenceSettings, label(referenceSettings));
     plan.configurations.push_back(std::move(reference));

@@ -299,8 +299,14 @@ Json sceneExtras(const Scene& scene) {
          settingsTable()) {  // as the reader reads them
         if (setting.section != "render") continue;
         if (std::optional<SettingValue> value = setting.current(scene))
-            std::visit([&](const auto& v) { render[std::string(setting.jsonKey)] = v; },
-                       *value);
+            std::visit(
+                [&](const auto& v) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, glm::dvec3>)
+                        render[std::string(setting.jsonKey)] = {v.x, v.y, v.z};
+                    else
+                        render[std::string(setting.jsonKey)] = v;
+                },
+                *value);
     }
     Json extras = {{"ambient", array(scene.ambientIntensity)},
                    {"background", array(scene.background)},

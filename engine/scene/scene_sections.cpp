@@ -55,6 +55,8 @@ SettingValue readSetting(const SettingDefinition& setting, const Value& value) {
         }
         case SettingType::Switch:
             return readBool(value);
+        case SettingType::Vector:
+            return readDVec3(value);
     }
     value.fail("expected " + expectedValue(setting));
 }
@@ -98,15 +100,11 @@ void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
 }  // namespace
 
 void readCamera(const Value& value, Scene& scene) {
-    ObjectReader object(value, sectionKeys("camera", {"eye", "lookAt", "up", "fovY"}));
+    ObjectReader object(value, sectionKeys("camera", {"up"}));
     CameraSettings& camera = scene.camera;
-    scene.worldOrigin = readDVec3(object.require("eye"));
-    camera.eye = Vec3(0.0f);
-    camera.lookAt = readPosition(object.require("lookAt"), scene.worldOrigin);
+    // eye, lookAt and fovY are the settings table's; eye and lookAt are required here.
+    readPosition(object.require("lookAt"), readDVec3(object.require("eye")));
     if (auto up = object.find("up")) camera.up = readVec3(*up);
-    if (auto fovY = object.find("fovY")) {
-        camera.fovYDegrees = readNumber(*fovY, Interval{0.0, 180.0, true, true});
-    }
     readSettings(object, "camera", scene);
     failIfInvalid(value, camera, RenderSettings{});
     checkCameraGeometry(value, camera);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/scene/quick_look.h"
 
 namespace illum {
 
@@ -81,6 +82,34 @@ SettingDefinition onOff() {
     return d;
 }
 
+SettingDefinition vector() {
+    SettingDefinition d;
+    d.type = SettingType::Vector;
+    return d;
+}
+
+// A world-space point as the scene stores it, relative to its worldOrigin.
+Vec3 scenePoint(const Scene& s, const glm::dvec3& world) {
+    Vec3 stored(world - s.worldOrigin);
+    if (!std::isfinite(stored.x) || !std::isfinite(stored.y) || !std::isfinite(stored.z))
+        throw Error("expected a position within about 3.4e38 of the camera eye");
+    return stored;
+}
+
+// What readCamera's checks ask of the camera: lookAt away from the eye, up not along
+// the view. An Error names the flags.
+void checkView(const CameraSettings& camera, const std::string& eye,
+               const std::string& lookAt) {
+    const Vec3 forward = camera.lookAt - camera.eye;
+    if (!(glm::length(forward) > 0.0f))
+        throw Error(lookAt + ": must differ from the eye (" + eye + ")");
+    const float upLength = glm::length(camera.up);
+    if (!(upLength > 0.0f) ||
+        !(glm::length(glm::cross(glm::normalize(forward), camera.up)) / upLength > 1e-6f))
+        throw Error(eye + "/" + lookAt +
+                    ": the view direction must not be parallel to the camera's up");
+}
+
 SettingDefinition named(SettingDefinition d, std::string_view name,
                         std::string_view section, std::string_view jsonKey,
                         std::string_view help) {
@@ -152,6 +181,37 @@ std::vector<SettingDefinition> makeTable() {
         return s.camera.height;
     };
     d->alwaysSummarized = true;
+
+    d = &add(named(vector(), "eye", "camera", "eye",
+                   "Camera position X,Y,Z (world space); with it alone the camera still "
+                   "looks at the same point"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        WorldCamera camera{std::get<glm::dvec3>(v),
+                           s.worldOrigin + glm::dvec3(s.camera.lookAt),
+                           glm::dvec3(s.camera.up)};
+        placeCamera(s, camera);  // everything stored relative to the new eye
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.worldOrigin + glm::dvec3(s.camera.eye);
+    };
+
+    d = &add(named(vector(), "look-at", "camera", "lookAt",
+                   "The point X,Y,Z (world space) the camera looks at"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.camera.lookAt = scenePoint(s, std::get<glm::dvec3>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.worldOrigin + glm::dvec3(s.camera.lookAt);
+    };
+
+    d = &add(named(number(0.0, 180.0, true, true), "fov", "camera", "fovY",
+                   "Vertical field of view in degrees, in (0, 180)"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.camera.fovYDegrees = float(std::get<double>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return double(s.camera.fovYDegrees);
+    };
 
     d = &add(
         named(integer(1, kMaxSamplesPerPixel), "spp", "render", "spp",
@@ -359,6 +419,8 @@ std::string expectedValue(const SettingDefinition& setting) {
         }
         case SettingType::Switch:
             return "on or off";
+        case SettingType::Vector:
+            return "three numbers X,Y,Z";
     }
     return "";
 }
@@ -398,6 +460,19 @@ std::optional<SettingValue> parseSettingText(const SettingDefinition& setting,
             if (given == "on") return SettingValue(true);
             if (given == "off") return SettingValue(false);
             return std::nullopt;
+        case SettingType::Vector: {
+            glm::dvec3 point;
+            const char* at = given.c_str();
+            for (int i = 0; i < 3; ++i) {
+                char* end = nullptr;
+                point[i] = std::strtod(at, &end);
+                if (end == at || !std::isfinite(point[i]) || std::isspace(*at))
+                    return std::nullopt;
+                if (*end != (i < 2 ? ',' : '\0')) return std::nullopt;
+                at = end + 1;
+            }
+            return SettingValue(point);
+        }
     }
     return std::nullopt;
 }
@@ -410,6 +485,10 @@ std::string settingText(const SettingValue& value) {
             if constexpr (std::is_same_v<T, std::string>) return v;
             if constexpr (std::is_same_v<T, double>) return formatNumber(v);
             if constexpr (std::is_same_v<T, int>) return std::to_string(v);
+            if constexpr (std::is_same_v<T, glm::dvec3>) {
+                return formatNumber(v.x) + "," + formatNumber(v.y) + "," +
+                       formatNumber(v.z);
+            }
         },
         value);
 }
@@ -454,8 +533,17 @@ void SettingOverrides::applyTo(Scene& scene, Spelling spelling) const {
     };
     CameraSettings before = scene.camera;
     for (const SettingDefinition& setting : settingsTable()) {  // in table order
-        if (const SettingValue* value = find(setting.name)) setting.apply(scene, *value);
+        const SettingValue* value = find(setting.name);
+        if (!value) continue;
+        try {
+            setting.apply(scene, *value);
+        } catch (const Error& e) {
+            throw Error(spell(setting) + ": " + e.what());
+        }
     }
+    if (find("eye") || find("look-at"))
+        checkView(scene.camera, spell(*findSetting("eye")),
+                  spell(*findSetting("look-at")));
     bool width = find("width") != nullptr, height = find("height") != nullptr;
     if (width && !height)
         scene.camera.height =

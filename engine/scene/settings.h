@@ -160,11 +160,12 @@ enum class SettingType {
     Number,   // finite numbers in the interval [min, max], either end open
     Choice,   // one of `choices`
     Switch,   // on or off (true or false in the scene file)
+    Vector,   // three finite numbers: X,Y,Z as text, [x, y, z] in the scene file
 };
 
 // A parsed value: int for Integer, double for Number, the spelling for Choice, bool for
-// Switch.
-using SettingValue = std::variant<int, double, std::string, bool>;
+// Switch, a world-space point for Vector.
+using SettingValue = std::variant<int, double, std::string, bool, glm::dvec3>;
 
 struct SettingDefinition {
     std::string_view name;     // "max-depth": the flag --max-depth and the sweep's key
@@ -197,13 +198,15 @@ const SettingDefinition* findSetting(std::string_view name);
 // The table's names, "width, height, spp, ..." for messages.
 std::string settingNames();
 
-// "an integer in 1..1024", "a number in [0, 1)", "one of: flat, gouraud", "on or off".
+// "an integer in 1..1024", "a number in [0, 1)", "one of: flat, gouraud", "on or off",
+// "three numbers X,Y,Z".
 std::string expectedValue(const SettingDefinition& setting);
 // The value typed as text (a flag's or a sweep's); a message "expected ..., got 'x'" when
 // the text is not one.
 std::optional<SettingValue> parseSettingText(const SettingDefinition& setting,
                                              std::string_view text, std::string& problem);
-// The value as text, as parseSettingText reads it back ("8", "0.05", "on").
+// The value as text, as parseSettingText reads it back ("8", "0.05", "on", "0,1.5,-2");
+// numbers to 6 significant digits.
 std::string settingText(const SettingValue& value);
 
 // Values given on a command line or by a sweep, applied over a scene's in table order.
