@@ -32,8 +32,7 @@ FaceCounts FaceProbe::count(const std::vector<Ray>& rays,
         else if (hit->front) {
             ++counts.front;
             if (frontFaces) frontFaces->push_back(hit->face);
-        }
-        else
+        } else
             ++counts.back;
     }
     return counts;

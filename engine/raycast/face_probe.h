@@ -33,8 +33,8 @@ class FaceProbe {
     FaceProbe& operator=(const FaceProbe&) = delete;
 
     struct Hit {
-        float t;     // along the unit direction
-        bool front;  // the side the winding normal faces
+        float t;        // along the unit direction
+        bool front;     // the side the winding normal faces
         uint64_t face;  // which triangle or sphere: geometry id << 32 | primitive id
     };
     // The first hit along `ray` (its direction need not be unit length; it is made so).

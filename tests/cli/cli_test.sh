@@ -528,6 +528,29 @@ expect_quick_refusal "--contact-sheet without --turntable" "--contact-sheet: onl
     render "$teapot" --contact-sheet "$none/c.png" -o "$none/x.png"
 expect_quick_refusal "a turntable's frames to one file" "needs a %d or %0Nd for the frame number: 3 frames" \
     render "$teapot" --turntable 3 -o "$none/x.png"
+# The camera flags (settings-table entries --eye, --look-at, --fov; the quick look's
+# --azimuth, --elevation, --distance): they move the camera, and bad values are refused.
+"$illum" render "$teapot" -o "$quick/az0.png" --width 80 --height 60 --azimuth 0 -q
+"$illum" render "$teapot" -o "$quick/az90.png" --width 80 --height 60 --azimuth 90 -q
+check "--azimuth turns the quick look's camera" sh -c "! cmp -s '$quick/az0.png' '$quick/az90.png'"
+"$illum" render "$scene" -o "$quick/eye.png" --width 80 --eye 0,3,9 --fov 30 -q
+check "--eye and --fov on a scene file render" test -s "$quick/eye.png"
+"$illum" info "$scene" --eye 0,3,9 --look-at 0,1,0 --fov 30 > "$quick/eye-info.txt" 2>&1
+check "the summary carries --eye, --look-at, --fov" grep -q "eye=0,3,9 lookAt=0,1,0 fovY=30" "$quick/eye-info.txt"
+expect_quick_refusal "--eye with two numbers" "--eye: expected three numbers X,Y,Z, got '1,2'" \
+    render "$teapot" --eye 1,2 -o "$none/x.png"
+expect_quick_refusal "--look-at not a number" "--look-at: expected three numbers X,Y,Z, got '1,a,2'" \
+    render "$scene" --look-at 1,a,2 -o "$none/x.png"
+expect_quick_refusal "--fov 180" "--fov: expected a number in (0, 180), got '180'" \
+    render "$teapot" --fov 180 -o "$none/x.png"
+expect_quick_refusal "--look-at at the eye" "--look-at: must differ from the eye" \
+    render "$scene" --eye 1,2,3 --look-at 1,2,3 -o "$none/x.png"
+expect_quick_refusal "--azimuth on a scene file" "--azimuth: for a model file's quick look" \
+    render "$scene" --azimuth 10 -o "$none/x.png"
+expect_quick_refusal "--elevation 90" "--elevation" \
+    render "$teapot" --elevation 90 -o "$none/x.png"
+expect_quick_refusal "--distance 0" "--distance" \
+    render "$teapot" --distance 0 -o "$none/x.png"
 expect_quick_refusal "a contact sheet over a frame" "is frame 2's output too" \
     render "$teapot" --turntable 3 -o "$none/t%d.png" --contact-sheet "$none/t2.png"
 expect_quick_refusal "a missing model" "no/such/model.obj: cannot open the model file" \

@@ -82,6 +82,8 @@ std::string otherValue(const SettingDefinition& setting, const Scene& defaults) 
             return setting.choices.front();
         case SettingType::Switch:
             return current && std::get<bool>(*current) ? "off" : "on";
+        case SettingType::Vector:
+            return "1,2,3";
     }
     return "";
 }
@@ -126,7 +128,14 @@ TEST(SettingsTable, EveryEntryReadsAlikeFromTextAndFromTheSceneFile) {
             << settingsSummaryOf(fromText);
         if (!setting.inSceneFile()) continue;
         nlohmann::json json = nlohmann::json::object();
-        std::visit([&](const auto& v) { json = v; }, *value);
+        std::visit(
+            [&](const auto& v) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(v)>, glm::dvec3>)
+                    json = {v.x, v.y, v.z};
+                else
+                    json = v;
+            },
+            *value);
         nlohmann::json file = {{"camera", {{"eye", {0, 0, 5}}, {"lookAt", {0, 0, 0}}}}};
         if (setting.section == "camera") {
             file["camera"][std::string(setting.jsonKey)] = json;
