@@ -182,37 +182,6 @@ std::vector<SettingDefinition> makeTable() {
     };
     d->alwaysSummarized = true;
 
-    d = &add(named(vector(), "eye", "camera", "eye",
-                   "Camera position X,Y,Z (world space); with it alone the camera still "
-                   "looks at the same point"));
-    d->apply = [](Scene& s, const SettingValue& v) {
-        WorldCamera camera{std::get<glm::dvec3>(v),
-                           s.worldOrigin + glm::dvec3(s.camera.lookAt),
-                           glm::dvec3(s.camera.up)};
-        placeCamera(s, camera);  // everything stored relative to the new eye
-    };
-    d->current = [](const Scene& s) -> std::optional<SettingValue> {
-        return s.worldOrigin + glm::dvec3(s.camera.eye);
-    };
-
-    d = &add(named(vector(), "look-at", "camera", "lookAt",
-                   "The point X,Y,Z (world space) the camera looks at"));
-    d->apply = [](Scene& s, const SettingValue& v) {
-        s.camera.lookAt = scenePoint(s, std::get<glm::dvec3>(v));
-    };
-    d->current = [](const Scene& s) -> std::optional<SettingValue> {
-        return s.worldOrigin + glm::dvec3(s.camera.lookAt);
-    };
-
-    d = &add(named(number(0.0, 180.0, true, true), "fov", "camera", "fovY",
-                   "Vertical field of view in degrees, in (0, 180)"));
-    d->apply = [](Scene& s, const SettingValue& v) {
-        s.camera.fovYDegrees = float(std::get<double>(v));
-    };
-    d->current = [](const Scene& s) -> std::optional<SettingValue> {
-        return double(s.camera.fovYDegrees);
-    };
-
     d = &add(
         named(integer(1, kMaxSamplesPerPixel), "spp", "render", "spp",
               "Samples per pixel, 1..1024, one in each cell of the stratified n x m grid "
@@ -357,6 +326,38 @@ std::vector<SettingDefinition> makeTable() {
         if (!s.settings.stripErrorTarget) return std::nullopt;
         return double(*s.settings.stripErrorTarget);
     };
+    // The camera: eye before look-at, which is stored relative to it.
+    d = &add(named(vector(), "eye", "camera", "eye",
+                   "Camera position X,Y,Z (world space); with it alone the camera still "
+                   "looks at the same point"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        WorldCamera camera{std::get<glm::dvec3>(v),
+                           s.worldOrigin + glm::dvec3(s.camera.lookAt),
+                           glm::dvec3(s.camera.up)};
+        placeCamera(s, camera);  // everything stored relative to the new eye
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.worldOrigin + glm::dvec3(s.camera.eye);
+    };
+
+    d = &add(named(vector(), "look-at", "camera", "lookAt",
+                   "The point X,Y,Z (world space) the camera looks at"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.camera.lookAt = scenePoint(s, std::get<glm::dvec3>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.worldOrigin + glm::dvec3(s.camera.lookAt);
+    };
+
+    d = &add(named(number(0.0, 180.0, true, true), "fov", "camera", "fovY",
+                   "Vertical field of view in degrees, in (0, 180)"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.camera.fovYDegrees = float(std::get<double>(v));
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return double(s.camera.fovYDegrees);
+    };
+
     return table;
 }
 

@@ -29,7 +29,8 @@ Scene boxRoom(const glm::dvec3& lower, const glm::dvec3& upper, bool inward) {
     Scene scene;
     scene.materials.push_back(Material{"default"});
     TriangleMesh box = makeBox(Vec3(1.0f), 0);
-    for (Vec3& p : box.positions) p = Vec3(lower + (glm::dvec3(p) + 0.5) * (upper - lower));
+    for (Vec3& p : box.positions)
+        p = Vec3(lower + (glm::dvec3(p) + 0.5) * (upper - lower));
     if (inward) {
         for (glm::uvec3& t : box.triangles) std::swap(t.y, t.z);
     }
@@ -100,8 +101,8 @@ TEST(QuickLookInterior, CameraStandsInsideAtEyeHeightAlongTheLongerAxis) {
 }
 
 TEST(QuickLookInterior, LoadedRoomGetsTheInteriorRigAndNoFloor) {
-    const fs::path obj = fs::temp_directory_path() /
-                         ("illum-room-" + std::to_string(::getpid()) + ".obj");
+    const fs::path obj =
+        fs::temp_directory_path() / ("illum-room-" + std::to_string(::getpid()) + ".obj");
     {
         std::ofstream out(obj);
         // The box (-5, 0, -3)..(5, 3, 3) with every face wound towards its inside.
@@ -143,8 +144,9 @@ TEST(QuickLookAzimuth, FacesTheBackdropsOpenSide) {
     // The open box without the wall: alike from everywhere, the default azimuth.
     Scene alone = boxRoom({-0.5, 0, -0.5}, {0.5, 1, 0.5}, false);
     FaceProbe aloneProbe(alone);
-    EXPECT_EQ(chooseFraming(aloneProbe, alone, worldBounds(alone), 640, 480, 45.0).azimuth,
-              kQuickLookAzimuth);
+    EXPECT_EQ(
+        chooseFraming(aloneProbe, alone, worldBounds(alone), 640, 480, 45.0).azimuth,
+        kQuickLookAzimuth);
 }
 
 class QuickLookCameraFlags : public ::testing::Test {
@@ -172,9 +174,10 @@ TEST_F(QuickLookCameraFlags, AzimuthElevationDistanceByTheClosedForm) {
     bounds.lower = {1, 0, 0};
     bounds.upper = {3, 2, 0};
     const double d = framingDistance(bounds, 320, 180, 45.0);
-    EXPECT_NEAR(d, kQuickLookMargin * std::sqrt(2.0) /
-                       std::sin(std::min(glm::radians(22.5),
-                                         std::atan(std::tan(glm::radians(22.5)) * 16 / 9))),
+    EXPECT_NEAR(d,
+                kQuickLookMargin * std::sqrt(2.0) /
+                    std::sin(std::min(glm::radians(22.5),
+                                      std::atan(std::tan(glm::radians(22.5)) * 16 / 9))),
                 1e-12);
     const glm::dvec3 expected = bounds.center() + 2.5 * d * toward(100.0, -10.0);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(scene.worldOrigin[i], expected[i], 1e-9);
@@ -196,18 +199,22 @@ TEST_F(QuickLookCameraFlags, EyeLookAtFovOverrideTheQuickLook) {
     Scene framed = loadQuickLook(obj_);
     SettingOverrides overrides;
     std::string problem;
-    overrides.set(*findSetting("eye"), *parseSettingText(*findSetting("eye"), "2,1,7", problem));
+    overrides.set(*findSetting("eye"),
+                  *parseSettingText(*findSetting("eye"), "2,1,7", problem));
     overrides.set(*findSetting("look-at"),
                   *parseSettingText(*findSetting("look-at"), "2,0.5,0", problem));
-    overrides.set(*findSetting("fov"), *parseSettingText(*findSetting("fov"), "30", problem));
-    const glm::dvec3 vertex = framed.worldOrigin + glm::dvec3(framed.meshes[0].positions[2]);
+    overrides.set(*findSetting("fov"),
+                  *parseSettingText(*findSetting("fov"), "30", problem));
+    const glm::dvec3 vertex =
+        framed.worldOrigin + glm::dvec3(framed.meshes[0].positions[2]);
     overrides.applyTo(framed);
     EXPECT_EQ(framed.worldOrigin, scene.worldOrigin);
     EXPECT_EQ(framed.camera.lookAt, scene.camera.lookAt);
     EXPECT_EQ(framed.camera.fovYDegrees, 30.0f);
     EXPECT_EQ(framed.camera.eye, Vec3(0.0f));
     // The model stays where it is in the world.
-    const glm::dvec3 moved = framed.worldOrigin + glm::dvec3(framed.meshes[0].positions[2]);
+    const glm::dvec3 moved =
+        framed.worldOrigin + glm::dvec3(framed.meshes[0].positions[2]);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(moved[i], vertex[i], 1e-5);
 }
 
@@ -238,7 +245,8 @@ TEST(CameraFlags, BadValuesNameTheFlag) {
     std::string problem;
     for (const char* bad : {"1,2", "1,2,3,4", "1,,3", "a,b,c", "1,2,inf", "", " 1,2,3"}) {
         EXPECT_FALSE(parseSettingText(eye, bad, problem)) << bad;
-        EXPECT_EQ(problem, "expected three numbers X,Y,Z, got '" + std::string(bad) + "'");
+        EXPECT_EQ(problem,
+                  "expected three numbers X,Y,Z, got '" + std::string(bad) + "'");
     }
     ASSERT_TRUE(parseSettingText(eye, "-1.5,2e3,0", problem));
     EXPECT_EQ(*parseSettingText(eye, "-1.5,2e3,0", problem),
@@ -254,7 +262,8 @@ TEST(CameraFlags, BadValuesNameTheFlag) {
         same.applyTo(scene);
         FAIL() << "eye = lookAt accepted";
     } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()).rfind("--look-at: must differ from the eye", 0), 0u)
+        EXPECT_EQ(std::string(e.what()).rfind("--look-at: must differ from the eye", 0),
+                  0u)
             << e.what();
     }
     Scene above;
