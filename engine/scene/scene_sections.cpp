@@ -1,5 +1,6 @@
 #include "engine/scene/detail/scene_sections.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -61,11 +62,13 @@ SettingValue readSetting(const SettingDefinition& setting, const Value& value) {
     value.fail("expected " + expectedValue(setting));
 }
 
-// The table's keys of `section`, then `others`.
+// `others`, then the table's other keys of `section`, in the order messages list them.
 std::vector<std::string_view> sectionKeys(std::string_view section,
                                           std::vector<std::string_view> others) {
     for (const SettingDefinition& setting : settingsTable()) {
-        if (setting.section == section) others.push_back(setting.jsonKey);
+        if (setting.section == section &&
+            std::find(others.begin(), others.end(), setting.jsonKey) == others.end())
+            others.push_back(setting.jsonKey);
     }
     return others;
 }
@@ -100,7 +103,7 @@ void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
 }  // namespace
 
 void readCamera(const Value& value, Scene& scene) {
-    ObjectReader object(value, sectionKeys("camera", {"up"}));
+    ObjectReader object(value, sectionKeys("camera", {"eye", "lookAt", "up", "fovY"}));
     CameraSettings& camera = scene.camera;
     // eye, lookAt and fovY are the settings table's; eye and lookAt are required here.
     readPosition(object.require("lookAt"), readDVec3(object.require("eye")));
