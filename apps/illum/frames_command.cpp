@@ -422,7 +422,9 @@ class ContactSheet {
 
     void add(size_t index, const FrameImage& frame) {
         if (!plan_.turntable) return;
-        if (metadata_.empty()) metadata_ = frame.metadata;
+        // Frame 1's, whichever rank's frame arrives first: the frames' summaries
+        // differ by their camera (eye=, lookAt=).
+        if (index == 0) metadata_ = frame.metadata;
         char label[64];
         std::snprintf(label, sizeof label, "%d: %g deg", plan_.frames[index].number,
                       turntableDegrees(plan_, plan_.frames[index]));
