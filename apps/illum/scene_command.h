@@ -40,6 +40,9 @@ struct SceneCommand {
     std::optional<std::string> gltfCamera;
     bool quickLook = false;
     std::optional<GltfVolume> gltfVolume;  // --gltf-volume spec|closed (gltf_file.h)
+    // --azimuth, --elevation, --distance: the quick look's orbit camera
+    // (QuickLookOptions).
+    std::optional<double> azimuth, elevation, distance;
     std::optional<int> turntable;
     std::string contactSheetPath;  // empty: contact-sheet.png beside the first frame
     // The settings table's flags (--width, --spp, --shading, ...; settings.h) as given.
@@ -145,8 +148,9 @@ void addThreadsOption(CLI::App* command, int& threads);
 // --bit-depth 8|16|32, the output's bits per channel (render and halftone).
 void addBitDepthOption(CLI::App* command, int& bitDepth);
 
-// The options that say how a model file is loaded: --camera NAME|INDEX, --quick-look and
-// --gltf-volume spec|closed (every command that loads a scene).
+// The options that say how a model file is loaded: --camera NAME|INDEX, --quick-look,
+// --gltf-volume spec|closed, and the quick look's --azimuth, --elevation and --distance
+// (every command that loads a scene).
 void addModelOptions(CLI::App* command, SceneCommand& values);
 
 }  // namespace illum

@@ -64,15 +64,19 @@ SettingValue readSetting(const SettingDefinition& setting, const Value& value) {
         }
         case SettingType::Switch:
             return readBool(value);
+        case SettingType::Vector:
+            return readDVec3(value);
     }
     value.fail("expected " + expectedValue(setting));
 }
 
-// The table's keys of `section`, then `others`.
+// `others`, then the table's other keys of `section`, in the order messages list them.
 std::vector<std::string_view> sectionKeys(std::string_view section,
                                           std::vector<std::string_view> others) {
     for (const SettingDefinition& setting : settingsTable()) {
-        if (setting.section == section) others.push_back(setting.jsonKey);
+        if (setting.section == section &&
+            std::find(others.begin(), others.end(), setting.jsonKey) == others.end())
+            others.push_back(setting.jsonKey);
     }
     return others;
 }
@@ -109,13 +113,9 @@ void checkCameraGeometry(const Value& value, const CameraSettings& camera) {
 void readCamera(const Value& value, Scene& scene) {
     ObjectReader object(value, sectionKeys("camera", {"eye", "lookAt", "up", "fovY"}));
     CameraSettings& camera = scene.camera;
-    scene.worldOrigin = readDVec3(object.require("eye"));
-    camera.eye = Vec3(0.0f);
-    camera.lookAt = readPosition(object.require("lookAt"), scene.worldOrigin);
+    // eye, lookAt and fovY are the settings table's; eye and lookAt are required here.
+    readPosition(object.require("lookAt"), readDVec3(object.require("eye")));
     if (auto up = object.find("up")) camera.up = readVec3(*up);
-    if (auto fovY = object.find("fovY")) {
-        camera.fovYDegrees = readNumber(*fovY, Interval{0.0, 180.0, true, true});
-    }
     readSettings(object, "camera", scene);
     failIfInvalid(value, camera, RenderSettings{});
     checkCameraGeometry(value, camera);
