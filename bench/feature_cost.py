@@ -5,7 +5,7 @@ Usage (from the repository root):
 
     python3 bench/feature_cost.py [--models ../shared/models] [--rounds 5]
                                   [--build-root build-features] [--threads N]
-                                  [--only check|time]
+                                  [--only check|time] [--no-build]
 
 The renderer is compiled with every feature (engine/core/model_features.h) and skips at
 run time what a scene does not use. This script builds illum_bench_features ten times in
@@ -151,11 +151,16 @@ def time_rows(binaries, args):
                 times[key].setdefault(name, []).extend(float(m) for m in ms)
                 hashes[key][name] = digest
         print(f"round {round_index + 1} of {args.rounds} done", file=sys.stderr)
+        print_table(times, hashes, round_index + 1, args.repetitions)
+
+
+def print_table(times, hashes, rounds, repetitions):
+    """The table over the rounds so far (each round's, so that a stopped run keeps it)."""
     median = {key: {name: statistics.median(v) for name, v in scenes.items()}
               for key, scenes in times.items()}
     labels = {name: label for name, _, label in FEATURES}
     labels["all"] = "all eight"
-    print(f"Median of {args.rounds} rounds x {args.repetitions} renders, ms\n")
+    print(f"\nMedian of {rounds} rounds x {repetitions} renders, ms\n")
     print("| feature | scene without it | illum (skips it) ms | compiled without it ms | "
           "illum / compiled without | same bytes | scene with it | with it ms |")
     print("|---|---|---|---|---|---|---|---|")
@@ -167,7 +172,7 @@ def time_rows(binaries, args):
                  else labels[leave_out])
         print(f"| {label} | {without_label} | {skipped:.1f} | {left:.1f} | "
               f"{skipped / left:.3f} | {'yes' if same else 'NO'} | {with_label} | "
-              f"{median[''][with_scene]:.1f} |")
+              f"{median[''][with_scene]:.1f} |", flush=True)
 
 
 def main():
@@ -179,9 +184,15 @@ def main():
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--only", choices=["check", "time"])
+    parser.add_argument("--no-build", action="store_true",
+                        help="run the builds already in --build-root as they are")
     args = parser.parse_args()
     binaries = {}
     for leave_out in [""] + [name for name, _, _ in FEATURES] + ["all"]:
+        if args.no_build:
+            binaries[leave_out] = os.path.join(args.build_root, leave_out or "full", "bin",
+                                               "illum_bench_features")
+            continue
         print(f"building {leave_out or 'the full build'}", file=sys.stderr)
         binaries[leave_out] = build(args.build_root, leave_out, args.jobs)
     failures = 0
