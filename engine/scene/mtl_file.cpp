@@ -165,12 +165,12 @@ int illumOf(const ObjData& obj, const tinyobj::material_t& mtl, const ObjSource&
 }
 
 // Ka, Kd and Ks as written (before the illum model moves them), one warning per key with
-// a component above 1 (reflectanceAboveOne()).
-void warnOfMtlReflectancesAboveOne(const tinyobj::material_t& mtl,
+// a component above 1 once weighted by the material's 1 - K_t (reflectanceAboveOne()).
+void warnOfMtlReflectancesAboveOne(const tinyobj::material_t& mtl, float transparency,
                                    const ObjSource& source, ObjResult& result) {
     for (auto [key, rgb] : {std::pair{"Ka", mtl.ambient}, std::pair{"Kd", mtl.diffuse},
                             std::pair{"Ks", mtl.specular}}) {
-        std::string problem = reflectanceAboveOne(mtlColor(rgb));
+        std::string problem = reflectanceAboveOne(mtlColor(rgb), transparency);
         if (!problem.empty()) {
             result.warnings.push_back(source.fileName + ": material '" + mtl.name +
                                       "': " + key + ": " + problem);
@@ -188,9 +188,10 @@ std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& sour
         const tinyobj::material_t& mtl = obj.materials[i];
         if (mtl.name.empty()) continue;
         int illum = illumOf(obj, mtl, source, result);
-        warnOfMtlReflectancesAboveOne(mtl, source, result);
         result.materials.push_back(
             materialFromMtl(mtl, illum, source.fileName + ":" + mtl.name));
+        warnOfMtlReflectancesAboveOne(mtl, result.materials.back().transparency, source,
+                                      result);
         sceneIds[i] = firstId + uint32_t(result.materials.size() - 1);
         for (std::string& name : textureNames(mtl)) {
             if (std::find(textures.begin(), textures.end(), name) == textures.end()) {

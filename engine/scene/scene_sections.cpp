@@ -446,13 +446,19 @@ std::vector<Material> readMaterials(const std::optional<Value>& value) {
     return materials;
 }
 
-std::string reflectanceAboveOne(const Color& color) {
+std::string reflectanceAboveOne(const Color& color, float transparency) {
     float largest = std::max({color.r, color.g, color.b});
-    if (!(largest > 1.0f)) return "";
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", double(largest));
-    return std::string("a component above 1 (") + text +
-           "); reflectances are 0..1, not 0..255";
+    float weight = 1.0f - std::clamp(transparency, 0.0f, 1.0f);
+    if (!(largest * weight > 1.0f)) return "";
+    char text[96];
+    if (weight < 1.0f) {
+        std::snprintf(text, sizeof text, "once weighted by 1 - K_t (%g x %g = %g)",
+                      double(largest), double(weight), double(largest * weight));
+    } else {
+        std::snprintf(text, sizeof text, "(%g)", double(largest));
+    }
+    return std::string("a component above 1 ") + text +
+           "; reflectances are 0..1, not 0..255";
 }
 
 void warnOfReflectancesAboveOne(const Material& material, const std::string& where,
@@ -460,7 +466,7 @@ void warnOfReflectancesAboveOne(const Material& material, const std::string& whe
     for (auto [key, color] :
          {std::pair{"ambient", material.ambient}, std::pair{"diffuse", material.diffuse},
           std::pair{"specular", material.specular}}) {
-        std::string problem = reflectanceAboveOne(color);
+        std::string problem = reflectanceAboveOne(color, material.transparency);
         if (!problem.empty()) warnings.push_back(where + "." + key + ": " + problem);
     }
 }

@@ -819,8 +819,9 @@ TEST(ObjMesh, MtlMissingIllumTexturesAndUndefinedNames) {
     EXPECT_TRUE(
         hasWarningContaining(scene, "texture maps are ignored: wood.png, wood_bump.png"));
     EXPECT_TRUE(hasWarningContaining(scene, "usemtl 'not_in_the_mtl' is not defined"));
-    EXPECT_TRUE(hasWarningContaining(scene, "'clamped': Ka: a component above 1 (2)"));
-    EXPECT_EQ(scene.warnings.size(), 5u);
+    // Ka 2 at K_t 0.5 returns at most 1: not above 1 once weighted by 1 - K_t.
+    EXPECT_FALSE(hasWarningContaining(scene, "'clamped': Ka"));
+    EXPECT_EQ(scene.warnings.size(), 4u);
 }
 
 TEST(ObjMesh, MaterialOverrideReplacesTheMtl) {
@@ -956,9 +957,20 @@ TEST(Materials, ReflectanceAboveOneIsOneWarningPerKey) {
 
     Scene meant = parseWith(R"("ambient": 3,
         "lights": [{"type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
-        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 1,
+        "materials": {"glass": {"ambient": 1, "diffuse": [1, 0, 1], "specular": 6,
                                 "transparency": 0.9}})");
-    EXPECT_TRUE(meant.warnings.empty());
+    EXPECT_TRUE(meant.warnings.empty()) << meant.warnings.front();
+
+    // A transparent surface's own terms are weighted by 1 - K_t (§V.B-vi): k_s 6 at
+    // K_t 0.9 returns 0.6, while a 0..255 colour still returns more than 1.
+    Scene glass = parseWith(R"("materials": {"glass": {"specular": 255,
+                                                        "transparency": 0.75}})");
+    ASSERT_EQ(glass.warnings.size(), 1u);
+    EXPECT_TRUE(hasWarningContaining(
+        glass,
+        "materials.glass.specular: a component above 1 once weighted by 1 - K_t "
+        "(255 x 0.25 = 63.75)"))
+        << glass.warnings.front();
 }
 
 // The MTL's Ka, Kd and Ks as written: one warning per key above 1, naming the OBJ, the

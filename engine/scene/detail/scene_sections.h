@@ -32,10 +32,12 @@ Material readMaterial(const Value& value, const std::string& name);
 Attenuation readAttenuation(const Value& value);
 
 // Lecture 07's reflection coefficients k_a, k_d and k_s are "in [0, 1]"; a component
-// above 1 is most often a colour written 0..255 (178 for 0.7). The problem with `color`,
-// "a component above 1 (178); reflectances are 0..1, not 0..255" (the largest
-// component), or "" when no component is above 1.
-std::string reflectanceAboveOne(const Color& color);
+// above 1 is most often a colour written 0..255 (178 for 0.7). A transparent surface's
+// own terms are weighted by 1 - K_t in the blend I = (1 - K_t) I_refl + K_t I_trans
+// (§V.B-vi), so glass may carry k_s 6 at K_t 0.9 and still return 0.6: what is checked
+// is (1 - K_t) k. The problem with `color`, "a component above 1 (178); reflectances
+// are 0..1, not 0..255" (the largest component), or "" when none is above 1.
+std::string reflectanceAboveOne(const Color& color, float transparency = 0.0f);
 // One warning "<where>.<key>: <the problem>" for each of `material`'s ambient, diffuse
 // and specular with a component above 1 (`where` names the material: "scene.json:
 // materials.red"). Warned of, not refused.
