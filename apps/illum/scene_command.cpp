@@ -223,16 +223,29 @@ void addSettingOptions(CLI::App* command, SettingOverrides& overrides,
         if (setting.inSceneFile())
             help += " (overrides " + std::string(setting.section) + "." +
                     std::string(setting.jsonKey) + ")";
-        command
-            ->add_option_function<std::string>(
-                setting.flag(),
-                [&overrides, &setting](const std::string& text) {
-                    std::string problem;
-                    overrides.set(setting, *parseSettingText(setting, text, problem));
-                },
-                help)
-            ->check(settingValidator(setting))
-            ->type_name(typeName(setting));
+        CLI::Option* option =
+            command
+                ->add_option_function<std::string>(
+                    setting.flag(),
+                    [&overrides, &setting](const std::string& text) {
+                        std::string problem;
+                        overrides.set(setting, *parseSettingText(setting, text, problem));
+                    },
+                    help)
+                ->check(settingValidator(setting))
+                ->type_name(typeName(setting));
+        if (!setting.autoFlag.empty()) {
+            command
+                ->add_flag_callback(
+                    "--" + std::string(setting.autoFlag),
+                    [&overrides, &setting] {
+                        std::string problem;
+                        overrides.set(setting,
+                                      *parseSettingText(setting, "auto", problem));
+                    },
+                    setting.flag() + " auto")
+                ->excludes(option);
+        }
     }
 }
 

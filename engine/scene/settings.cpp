@@ -333,6 +333,7 @@ std::vector<SettingDefinition> makeTable() {
                    "too; auto: the stops that take the image's log-average luminance to "
                    "0.18 (Reinhard et al. 2002), printed so that they can be fixed"));
     d->takesAuto = true;
+    d->autoFlag = "auto-exposure";
     d->apply = [](Scene& s, const SettingValue& v) {
         s.settings.tone.autoExposure = std::holds_alternative<std::string>(v);
         s.settings.tone.exposure =

@@ -186,7 +186,10 @@ struct SettingDefinition {
     std::vector<std::string> choices;       // Choice
     std::string_view what;                  // Choice: "shading mode", for messages
     bool takesAuto = false;                 // Integer and Number
-    std::optional<SettingsField> limits;    // the field validate() reports it as
+    // With takesAuto: a flag that means the value "auto" ("auto-exposure":
+    // --auto-exposure is --exposure auto); "": none.
+    std::string_view autoFlag;
+    std::optional<SettingsField> limits;  // the field validate() reports it as
     void (*apply)(Scene& scene, const SettingValue& value) = nullptr;
     // The value as the scene has it; empty where the scene leaves it to each material
     // or light (specular, fresnel, strip samples).

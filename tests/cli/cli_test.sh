@@ -812,6 +812,11 @@ stops=$(sed -n 's/^illum: .*auto.png: auto exposure \(-\{0,1\}[0-9.]*\) stops (-
 check "auto exposure prints its stops" test -n "$stops"
 "$illum" render "$scene" -o "$tone/fixed.png" "${small[@]}" --exposure "$stops" -q
 check "the printed exposure gives the same bytes" cmp -s "$tone/auto.png" "$tone/fixed.png"
+"$illum" render "$scene" -o "$tone/auto-flag.png" "${small[@]}" --auto-exposure -q
+check "--auto-exposure is --exposure auto" cmp -s "$tone/auto.png" "$tone/auto-flag.png"
+"$illum" render "$scene" -o "$tone/x.png" "${small[@]}" --auto-exposure --exposure 1 2> "$tone/bad.log"
+check "--auto-exposure with --exposure exits 1" test $? -eq 1
+check "--auto-exposure with --exposure explained" grep -q "^illum: error: --exposure excludes --auto-exposure" "$tone/bad.log"
 "$illum" render --frames "$frames/shots/f01.json" "$frames/shots/f02.json" -o "$tone/f%d.png" \
     --exposure auto --tone-map reinhard 2> "$tone/frames.log"
 check "auto exposure per frame, printed" test "$(grep -c 'f[12].png: auto exposure' "$tone/frames.log")" -eq 2
