@@ -153,9 +153,11 @@ void GltfReader::addLights(const std::vector<NodeInstance>& instances,
             constexpr double kHalfPi = 1.57079632679489661923;
             if (!(outer > 0.0 && outer <= kHalfPi))
                 fail(key + ".spot.outerConeAngle", "expected an angle in (0, pi/2]");
-            if (!(inner >= 0.0 && inner < outer))
+            // The spec asks inner < outer; Blender writes a spot of blend 0 as inner ==
+            // outer, a hard edge, which the spec's falloff formula handles.
+            if (!(inner >= 0.0 && inner <= outer))
                 fail(key + ".spot.innerConeAngle",
-                     "expected an angle in [0, outerConeAngle)");
+                     "expected an angle in [0, outerConeAngle]");
             SpotConeFit fit = fitSpotCone(inner, outer);
             SpotLight spot;
             spot.intensity = intensity;

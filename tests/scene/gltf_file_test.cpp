@@ -391,6 +391,48 @@ TEST(GltfFile, SpotLightCone) {
     expectAttenuation(spot.attenuation, attenuationForRange(20.0));
 }
 
+// Blender writes a spot of blend 0 with innerConeAngle equal to outerConeAngle (the spec
+// asks for less): read as a hard edge at the outer angle, the chapter's cone with a_e
+// near 0; an inner angle beyond the outer is still refused, naming the key.
+TEST(GltfFile, SpotOfBlendZeroIsAHardEdge) {
+    std::ifstream in(gltfPath("light_spot.gltf"));
+    std::stringstream text;
+    text << in.rdbuf();
+    auto withInner = [&](const std::string& inner) {
+        std::string edited = text.str();
+        size_t at = edited.find("\"innerConeAngle\": 0.2");
+        EXPECT_NE(at, std::string::npos);
+        edited.replace(at, std::string("\"innerConeAngle\": 0.2").size(),
+                       "\"innerConeAngle\": " + inner);
+        // Beside a copy of its buffer, light_spot.bin.
+        std::filesystem::path folder =
+            std::filesystem::path(::testing::TempDir()) / ("spot_inner_" + inner);
+        std::filesystem::create_directories(folder);
+        std::filesystem::copy_file(gltfPath("light_spot.bin"), folder / "light_spot.bin",
+                                   std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::path path = folder / "light_spot.gltf";
+        std::ofstream(path) << edited;
+        return path.string();
+    };
+    Scene scene = parseGltfScene(withInner("0.6"), SceneFiles(), {});
+    auto spots = lightsOf<SpotLight>(scene);
+    ASSERT_EQ(spots.size(), 1u);
+    EXPECT_FLOAT_EQ(spots[0].cosCutoff, std::cos(0.6f));
+    EXPECT_LT(spots[0].angularExponent, 1.0f);
+    SpotConeFit fit = fitSpotCone(0.6, 0.6);
+    EXPECT_LT(fit.largestDifference,
+              1.0f);  // only the spec's 1e-3 ramp in cos at the edge
+
+    try {
+        parseGltfScene(withInner("0.7"), SceneFiles(), {});
+        ADD_FAILURE() << "no error for innerConeAngle > outerConeAngle";
+    } catch (const SceneError& error) {
+        EXPECT_EQ(error.key(),
+                  "extensions.KHR_lights_punctual.lights[0].spot.innerConeAngle");
+        EXPECT_EQ(error.message(), "expected an angle in [0, outerConeAngle]");
+    }
+}
+
 TEST(GltfFile, DirectionalLightTurnedByItsNodes) {
     Scene scene = load("light_directional.gltf");
     auto suns = lightsOf<DirectionalLight>(scene);
