@@ -44,6 +44,11 @@ struct Material {
     // with the transmission rays' depth budget. 0 is none.
     Color reflectance{0.0f};  // k_r in [0, 1]
     FresnelMode fresnel = FresnelMode::Off;
+    // Its textured terms: an index into Scene::materialTextures, or kNoTextures.
+    uint32_t textures = kNoTextures;
+    static constexpr uint32_t kNoTextures = 0xffffffffu;
+
+    bool textured() const { return textures != kNoTextures; }
 };
 
 }  // namespace illum

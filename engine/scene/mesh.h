@@ -19,6 +19,11 @@ struct TriangleMesh {
     std::vector<Vec3> normals;          // unit, one per position (computed if missing)
     std::vector<glm::uvec3> triangles;  // indices into positions/normals
     std::vector<uint32_t> materialIds;  // one per triangle, into Scene::materials
+    // Texture coordinates (u, v), v up the image: set k is empty or one per position
+    // (OBJ's vt is set 0, glTF's TEXCOORD_k set k; built-in primitives get canonical
+    // ones, docs/scene-format.md, Textures). Empty when no material of the mesh is
+    // textured.
+    std::vector<std::vector<Vec2>> uvSets;
     // The scene file's "thin" for this object: a transparent surface that blends and
     // tints but is no medium (docs/scene-format.md, Thin sheets). Unset: decided per
     // triangle by its material's "thin", else by closedSurfaces().
@@ -32,7 +37,13 @@ struct TriangleMesh {
     size_t bytes() const {
         return positions.capacity() * sizeof(Vec3) + normals.capacity() * sizeof(Vec3) +
                triangles.capacity() * sizeof(glm::uvec3) +
-               materialIds.capacity() * sizeof(uint32_t);
+               materialIds.capacity() * sizeof(uint32_t) + uvBytes();
+    }
+    size_t uvBytes() const {
+        size_t bytes = 0;
+        for (const std::vector<Vec2>& set : uvSets)
+            bytes += set.capacity() * sizeof(Vec2);
+        return bytes;
     }
 };
 

@@ -11,6 +11,7 @@
 #include "engine/scene/light.h"
 #include "engine/scene/material.h"
 #include "engine/scene/mesh.h"
+#include "engine/scene/texture.h"
 
 namespace illum {
 
@@ -91,6 +92,10 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<StripLight> strips;  // the "strip" entries of the file's lights, in order
     std::vector<Material> materials;
+    // The images textured materials read (engine/scene/texture.h), and each textured
+    // material's bindings (Material::textures indexes them).
+    std::vector<TextureImage> textures;
+    std::vector<MaterialTextures> materialTextures;
     std::vector<TriangleMesh> meshes;
     std::vector<AnalyticSphere> spheres;
     Fog fog;

@@ -1,0 +1,86 @@
+#pragma once
+// Textures (Lecture 07 §I.C names texture among what photorealism needs): which image a
+// material term reads, and how a surface point's texture coordinates reach its texels.
+// Plain data, filled by the readers (MTL maps, glTF textures, the JSON scene's
+// {"texture": ...}); the images themselves are read and filtered by the texture plugin
+// (engine/texture/), loaded only when Scene::textures is not empty.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/math/types.h"
+
+namespace illum {
+
+// What lies outside [0, 1] in s or t: OIIO's periodic, clamp, mirror and black.
+enum class TextureWrap { Repeat, Clamp, Mirror, Black };
+
+// How an image's codes become values: colour maps (k_d, k_a, k_s, emission, glTF's base
+// colour and emissive) are sRGB-encoded, data maps (normal, bump, roughness, opacity) are
+// linear, as each format says; the JSON scene may say either.
+enum class TextureColorSpace { Srgb, Linear };
+
+// One image file the scene's materials use, once however many terms read it.
+struct TextureImage {
+    std::string path;   // as SceneFiles opens it (absolute, or the scene's own name)
+    std::string where;  // what named it first: "room.json: materials.floor.diffuse",
+                        // "chair.mtl:12: map_Kd", "model.glb: images[3]"
+    TextureColorSpace colorSpace = TextureColorSpace::Srgb;
+};
+
+// A material term read from an image: the term's value at a point is `factor` times the
+// texel at (s, t, 1) = uvTransform (u, v, 1), with (u, v) the point's coordinates in set
+// `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after its
+// flip (the readers store glTF's v as 1 - v).
+struct TextureBinding {
+    uint32_t image = 0;  // into Scene::textures
+    uint32_t uvSet = 0;  // glTF's texCoord; 0 for OBJ and for built-in primitives
+    // -o/-s of an MTL map, KHR_texture_transform, the JSON's scale and offset.
+    Mat3 uvTransform{1.0f};
+    TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
+    Color factor{1.0f};
+    // For a one-number term: the image channel it reads (glTF's roughness is G, its
+    // metallic B, its occlusion R; an MTL map_Ns or map_d reads channel 0).
+    int channel = 0;
+};
+
+// A material's textured terms. Unset terms keep the material's constant. How each is
+// applied at a point is the renderers' (engine/texture/surface_terms.h).
+struct MaterialTextures {
+    // The chapter's terms, as the MTL's maps and the JSON scene give them.
+    std::optional<TextureBinding> ambient;      // k_a (map_Ka; glTF occlusion: R x k_a)
+    std::optional<TextureBinding> diffuse;      // k_d (map_Kd)
+    std::optional<TextureBinding> specular;     // k_s (map_Ks)
+    std::optional<TextureBinding> shininess;    // n_s (map_Ns)
+    std::optional<TextureBinding> emission;     // I_emiss (map_Ke, glTF emissive)
+    std::optional<TextureBinding> transparency; // K_t (1 - map_d; glTF transmission)
+    // glTF's metallic-roughness model: base colour and metallic/roughness decide k_d,
+    // k_s and n_s at each point (gltf_mapping.h's surfaceFromMetallicRoughness).
+    std::optional<TextureBinding> baseColor;
+    std::optional<TextureBinding> metallicRoughness;
+    // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
+    // MTL map_d); BLEND reads coverage as K_t.
+    std::optional<TextureBinding> coverage;
+    float alphaCutoff = 0.5f;
+    // Shading normals: a tangent-space normal map (MTL norm, glTF normalTexture, with its
+    // scale) or a height map (MTL bump / map_Bump, -bm its multiplier).
+    std::optional<TextureBinding> normal;
+    float normalScale = 1.0f;
+    std::optional<TextureBinding> bump;
+    float bumpMultiplier = 1.0f;
+
+    bool empty() const {
+        return !ambient && !diffuse && !specular && !shininess && !emission &&
+               !transparency && !baseColor && !metallicRoughness && !coverage &&
+               !normal && !bump;
+    }
+};
+
+// How a lookup filters texels over the point's footprint (render.textureFilter), OIIO's
+// modes: the nearest texel, 2x2 texels of the finest level, bilinear between two mip
+// levels, or an anisotropic footprint across several.
+enum class TextureFilter { Closest, Bilinear, Trilinear, Anisotropic };
+
+}  // namespace illum
