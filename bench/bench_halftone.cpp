@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/figure_support.h"
 #include "engine/image/halftone.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
@@ -228,11 +229,8 @@ int run(int argc, char** argv) {
     add("blue-noise, 2 levels", settingsOf(HalftoneMethod::BlueNoise, 2));
     add("bayer 8x8, 4 levels", settingsOf(HalftoneMethod::Bayer, 4));
     add("floyd-steinberg grey, 2", settingsOf(HalftoneMethod::FloydSteinberg, 2, true));
-    std::filesystem::create_directories(out);
     std::string sheet = out + "/contact-sheet.png";
-    WriteOptions write;
-    write.pngLevel = 9;
-    writeImage(sheet, composeGrid(panels, 4, 8, nullptr, 14), write);
+    bench::writeContactSheet(sheet, panels, 4, 8, 14, 9);
     std::printf("\nwrote %s\n", sheet.c_str());
     return 0;
 }
@@ -241,10 +239,5 @@ int run(int argc, char** argv) {
 }  // namespace illum
 
 int main(int argc, char** argv) {
-    try {
-        return illum::run(argc, argv);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_bench_halftone: %s\n", e.what());
-        return 1;
-    }
+    return illum::bench::runMain("illum_bench_halftone", illum::run, argc, argv);
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/figure_support.h"
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/raycast/render_raycast.h"
@@ -145,10 +146,7 @@ int run(int argc, char** argv) {
         panels.push_back({result.image, variant.label});
     }
     if (!out.empty()) {
-        std::filesystem::create_directories(out);
-        WriteOptions options;
-        writeImage(out + "/contact-sheet.png", composeGrid(panels, 3, 8, nullptr, 14),
-                   options);
+        bench::writeContactSheet(out + "/contact-sheet.png", panels, 3, 8, 14);
         writeWalkOffPlot(out + "/walk-off.svg");
         std::printf("\n%s/contact-sheet.png, %s/walk-off.svg\n", out.c_str(),
                     out.c_str());
@@ -160,10 +158,5 @@ int run(int argc, char** argv) {
 }  // namespace illum
 
 int main(int argc, char** argv) {
-    try {
-        return illum::run(argc, argv);
-    } catch (const std::exception& error) {
-        std::fprintf(stderr, "illum_birefringence_figures: %s\n", error.what());
-        return 1;
-    }
+    return illum::bench::runMain("illum_birefringence_figures", illum::run, argc, argv);
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/figure_support.h"
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
 #include "engine/raycast/face_probe.h"
@@ -94,10 +95,7 @@ int run(int argc, char** argv) {
         std::printf("%-48s %-22s probe %7.1f ms\n", name.c_str(), what, probe);
         panels.push_back({renderRaycast(scene).image, name + "\n" + what});
     }
-    const Image sheet = composeGrid(panels, 4, 6, nullptr, 13);
-    fs::create_directories(fs::path(out).parent_path());
-    WriteOptions options;
-    writeImage(out, sheet, options);
+    bench::writeContactSheet(out, panels, 4, 6, 13);
     std::printf("wrote %s\n", out.c_str());
     return 0;
 }
@@ -106,10 +104,5 @@ int run(int argc, char** argv) {
 }  // namespace illum
 
 int main(int argc, char** argv) {
-    try {
-        return illum::run(argc, argv);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "illum_quick_look_sheet: %s\n", e.what());
-        return 1;
-    }
+    return illum::bench::runMain("illum_quick_look_sheet", illum::run, argc, argv);
 }
