@@ -108,9 +108,23 @@ def light(kind, location, energy, color=(1, 1, 1), target=None, **settings):
     return obj
 
 
-def finish(folder):
+def glass(name, ior):
+    """A Principled BSDF of clear glass: transmission 1, roughness 0. The exporter writes
+    KHR_materials_transmission and the ior, and no KHR_materials_volume."""
+    material = bpy.data.materials.new(name)
+    material.use_nodes = True
+    bsdf = material.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (1, 1, 1, 1)
+    bsdf.inputs["Transmission"].default_value = 1.0
+    bsdf.inputs["IOR"].default_value = ior
+    bsdf.inputs["Roughness"].default_value = 0.0
+    return material
+
+
+def finish(folder, transmission_bounces=0):
     """Exports folder/scene.glb (after the render size, which sets the camera's aspect
-    ratio) and renders folder/cycles.exr."""
+    ratio) and renders folder/cycles.exr: direct light only, through up to
+    `transmission_bounces` glass surfaces."""
     scene = bpy.context.scene
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
@@ -120,12 +134,12 @@ def finish(folder):
     scene.cycles.seed = 1
     scene.cycles.pixel_filter_type = "BOX"  # as illum's samples: each pixel's own area
     scene.cycles.filter_width = 1.0
-    scene.cycles.max_bounces = 1
+    scene.cycles.max_bounces = max(1, transmission_bounces)
     scene.cycles.diffuse_bounces = 0
     scene.cycles.glossy_bounces = 0
-    scene.cycles.transmission_bounces = 0
+    scene.cycles.transmission_bounces = transmission_bounces
     scene.cycles.volume_bounces = 0
-    scene.cycles.transparent_max_bounces = 0
+    scene.cycles.transparent_max_bounces = transmission_bounces
     scene.cycles.caustics_reflective = False
     scene.cycles.caustics_refractive = False
     scene.render.resolution_x = WIDTH
@@ -161,8 +175,8 @@ def lambert_for_cycles():
             continue
         nodes, links = material.node_tree.nodes, material.node_tree.links
         bsdf = nodes.get("Principled BSDF")
-        if bsdf is None:
-            continue
+        if bsdf is None or bsdf.inputs["Transmission"].default_value > 0.0:
+            continue  # glass stays Cycles' own
         lambert = nodes.new("ShaderNodeBsdfDiffuse")
         lambert.inputs["Color"].default_value = bsdf.inputs["Base Color"].default_value
         lambert.inputs["Roughness"].default_value = 0.0
