@@ -97,8 +97,18 @@ StoredImage readExr(const std::string& file) {
         const Imf::Header& header = input.header();
         Imath::Box2i window = header.dataWindow();
         StoredImage image;
-        image.width = window.max.x - window.min.x + 1;
-        image.height = window.max.y - window.min.y + 1;
+        long long width = (long long)window.max.x - window.min.x + 1;
+        long long height = (long long)window.max.y - window.min.y + 1;
+        long long channels = 0;
+        for (auto channel = header.channels().begin(); channel != header.channels().end();
+             ++channel) {
+            ++channels;
+        }
+        if (std::string problem = imageSizeProblem(width, height, channels);
+            !problem.empty())
+            throw Error(problem);
+        image.width = int(width);
+        image.height = int(height);
         for (auto channel = header.channels().begin(); channel != header.channels().end();
              ++channel) {
             image.channelNames.emplace_back(channel.name());

@@ -23,6 +23,22 @@
 
 namespace illum {
 
+std::string imageSizeProblem(long long width, long long height, long long channels) {
+    std::string size =
+        "a " + std::to_string(width) + " x " + std::to_string(height) + " image";
+    if (width < 1 || height < 1) return size + " is empty";
+    if (width > kMaxReadSide || height > kMaxReadSide)
+        return size + " is past the " + std::to_string(kMaxReadSide) +
+               "-pixel side illum reads";
+    if (width * height > kMaxReadPixels)
+        return size + " is past the " + std::to_string(kMaxReadPixels) +
+               " pixels illum reads";
+    if (channels < 1 || channels > kMaxReadChannels)
+        return size + " of " + std::to_string(channels) + " channels is past the " +
+               std::to_string(kMaxReadChannels) + " channels illum reads";
+    return "";
+}
+
 // Pixels are read as packed floats, three per pixel.
 static_assert(sizeof(Color) == 3 * sizeof(float));
 

@@ -94,6 +94,12 @@ bool readJpegStream(const JpegRead& read, JpegErrors& errors) {
     jpeg_stdio_src(&info, read.file);
     jpeg_save_markers(&info, JPEG_COM, 0xFFFF);
     jpeg_read_header(&info, TRUE);
+    if (std::string problem = imageSizeProblem(info.image_width, info.image_height, 3);
+        !problem.empty()) {
+        std::snprintf(errors.message, sizeof errors.message, "%s", problem.c_str());
+        jpeg_destroy_decompress(&info);
+        return false;
+    }
     info.out_color_space = JCS_RGB;
     jpeg_start_decompress(&info);
     *read.width = int(info.output_width);

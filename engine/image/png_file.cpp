@@ -92,6 +92,10 @@ bool readPngStream(const PngRead& read, char* message) {
     int width = int(png_get_image_width(png, info));
     int height = int(png_get_image_height(png, info));
     int channels = png_get_channels(png, info);
+    char sizeProblem[192] = "";  // png_error longjmps: no std::string may be alive
+    std::snprintf(sizeProblem, sizeof sizeProblem, "%s",
+                  imageSizeProblem(width, height, channels).c_str());
+    if (*sizeProblem) png_error(png, sizeProblem);
     *read.bits = png_get_bit_depth(png, info);
     size_t rowBytes = png_get_rowbytes(png, info);
     read.bytes->resize(rowBytes * size_t(height));

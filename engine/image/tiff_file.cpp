@@ -91,6 +91,8 @@ StoredImage readTiff(const std::string& file) {
         planar != PLANARCONFIG_CONTIG || TIFFIsTiled(t) || width == 0 || height == 0) {
         throw Error(file + ": reads TIFFs of 8- or 16-bit RGB or RGBA scanlines only");
     }
+    if (std::string problem = imageSizeProblem(width, height, channels); !problem.empty())
+        throw Error(file + ": " + problem);
     StoredImage image;
     image.width = int(width);
     image.height = int(height);

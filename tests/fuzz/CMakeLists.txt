@@ -5,8 +5,9 @@
 # (.ci/run does this over a copy of tests/fuzz/corpus/*).
 # scene_fuzzer: scene text (parseSceneText); obj_fuzzer: OBJ and MTL (loadObjMesh);
 # gltf_fuzzer: a .gltf or .glb (parseGltfScene) with a fixed model.bin beside it, its
-# seeds written by tests/tools/make_gltf.py.
-foreach(fuzzer scene_fuzzer obj_fuzzer gltf_fuzzer)
+# seeds written by tests/tools/make_gltf.py; image_fuzzer: a PNG, EXR, TIFF or JPEG file
+# (readImage, readImageMetadata), its seeds tiny files of each format.
+foreach(fuzzer scene_fuzzer obj_fuzzer gltf_fuzzer image_fuzzer)
     add_executable(${fuzzer} ${fuzzer}.cpp)
     target_link_libraries(${fuzzer} PRIVATE illum::engine nlohmann_json::nlohmann_json
                           ZLIB::ZLIB illum_warnings)

@@ -1,6 +1,8 @@
 // illum's own image writers and readers (one library per format) against OpenImageIO
 // as an independent reader and writer, and the formats' edge cases.
 
+#include "engine/image/image_files.h"
+
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -233,6 +235,38 @@ TEST(ImageFiles, HalfExrIsWithinHalfPrecisionAndFinite) {
     EXPECT_EQ(input->spec().format, OIIO::TypeDesc::HALF);
     EXPECT_LT(std::filesystem::file_size(path),
               size_t(16 * 8 * 3 * 4));  // half the float payload, plus a header
+}
+
+// A header past what illum reads is refused before anything is allocated for it (a
+// hostile file cannot make a reader allocate gigabytes): by side, pixels, channels.
+TEST(ImageFiles, RefusesSizesPastWhatIllumReads) {
+    EXPECT_EQ(imageSizeProblem(16384, 4096, 3), "");
+    EXPECT_EQ(imageSizeProblem(16385, 1, 3),
+              "a 16385 x 1 image is past the 16384-pixel side illum reads");
+    EXPECT_EQ(imageSizeProblem(9000, 9000, 3),
+              "a 9000 x 9000 image is past the 67108864 pixels illum reads");
+    EXPECT_EQ(imageSizeProblem(2, 2, 65),
+              "a 2 x 2 image of 65 channels is past the 64 channels illum reads");
+    EXPECT_EQ(imageSizeProblem(0, 2, 3), "a 0 x 2 image is empty");
+    // Files of every format, 20000 pixels wide, written by another program.
+    std::vector<float> row(20000 * 3, 0.5f);
+    for (const char* extension : {".png", ".tif", ".exr", ".jpg"}) {
+        std::string path = testing::freshOutputPath(std::string("wide") + extension);
+        auto output = OIIO::ImageOutput::create(path);
+        ASSERT_TRUE(output);
+        OIIO::ImageSpec spec(20000, 1, 3, OIIO::TypeDesc::UINT8);
+        ASSERT_TRUE(output->open(path, spec)) << path;
+        ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, row.data()));
+        output->close();
+        try {
+            readImage(path);
+            ADD_FAILURE() << "no error for " << path;
+        } catch (const Error& error) {
+            std::string message = error.what();
+            EXPECT_NE(message.find(path), std::string::npos) << message;
+            EXPECT_NE(message.find("20000"), std::string::npos) << message;
+        }
+    }
 }
 
 // Files written by another program: grey, alpha, palette PNGs and an EXR with extra
