@@ -78,3 +78,10 @@ target_link_libraries(illum_quick_look_sheet PRIVATE illum::engine illum::tools
     illum_warnings)
 set_target_properties(illum_quick_look_sheet PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Procedural images for the maps a model's MTL names (the shared models ship without
+# theirs): the textured benchmarks' data.
+add_executable(illum_make_textures make_textures.cpp)
+target_link_libraries(illum_make_textures PRIVATE illum::engine illum_warnings)
+set_target_properties(illum_make_textures PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
