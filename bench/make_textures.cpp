@@ -139,7 +139,8 @@ int run(int argc, char** argv) {
     fs::path obj = argv[1], out = argv[2];
     int size = 512;
     for (int i = 3; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--size") == 0) size = std::clamp(std::atoi(argv[i + 1]), 8, 8192);
+        if (std::strcmp(argv[i], "--size") == 0)
+            size = std::clamp(std::atoi(argv[i + 1]), 8, 8192);
     fs::create_directories(out);
     link(obj, out / obj.filename());
     int written = 0;
@@ -150,7 +151,8 @@ int run(int argc, char** argv) {
             std::string extension = path.extension().string();
             std::transform(extension.begin(), extension.end(), extension.begin(),
                            [](unsigned char c) { return char(std::tolower(c)); });
-            // The writers pick the format by a lower-case extension; the MTL's name stays.
+            // The writers pick the format by a lower-case extension; the MTL's name
+            // stays.
             fs::path writtenAs = path;
             writtenAs.replace_extension(extension);
             fs::create_directories(path.parent_path());
