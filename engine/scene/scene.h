@@ -78,6 +78,10 @@ struct RenderSettings {
     // render.exposure "auto", a command resolves the exposure from the image it rendered
     // before it writes it.
     ToneSettings tone;
+    // Textured scenes (texture/texture_lookup.h): how lookups filter over a point's
+    // footprint, and the bound of the texture cache, in megabytes.
+    TextureFilter textureFilter = TextureFilter::Trilinear;
+    int textureCacheMegabytes = 256;
 };
 
 struct Scene {

@@ -367,6 +367,29 @@ std::vector<SettingDefinition> makeTable() {
         return double(s.settings.tone.whitePoint);
     };
 
+    d = &add(named(choice<TextureFilter>(), "texture-filter", "render", "textureFilter",
+                   "Textured scenes: closest (the nearest texel), bilinear (2 x 2 texels "
+                   "of the finest level), trilinear (bilinear between two MIP levels by "
+                   "the footprint) or anisotropic (the footprint's ellipse across "
+                   "levels), OpenImageIO's modes"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.textureFilter = chosen<TextureFilter>(v);
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return spelled(s.settings.textureFilter);
+    };
+
+    d = &add(named(integer(1, kMaxTextureCacheMegabytes), "texture-cache-mb", "render",
+                   "textureCacheMB",
+                   "Textured scenes: the most memory the texture cache holds, in "
+                   "megabytes (1..65536)"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.textureCacheMegabytes = std::get<int>(v);
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.settings.textureCacheMegabytes;
+    };
+
     // The camera: eye before look-at, which is stored relative to it.
     d = &add(named(vector(), "eye", "camera", "eye",
                    "Camera position X,Y,Z (world space); with it alone the camera still "

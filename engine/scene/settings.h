@@ -20,6 +20,7 @@ inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 67108864;  // 8192 x 8192
 inline constexpr int kMaxSamplesPerPixel = 1024;        // 32 x 32
 inline constexpr int kMaxDepthLimit = 100;
+inline constexpr int kMaxTextureCacheMegabytes = 65536;  // render.textureCacheMB
 
 // Each enumeration's spellings, in the order messages list them.
 template <typename Enum>
@@ -56,6 +57,16 @@ struct EnumNames<FresnelMode> {
         {{"off", FresnelMode::Off},
          {"schlick", FresnelMode::Schlick},
          {"exact", FresnelMode::Exact}}};
+};
+
+template <>
+struct EnumNames<TextureFilter> {
+    static constexpr std::string_view kWhat = "texture filter";
+    static constexpr std::array<std::pair<std::string_view, TextureFilter>, 4> kTable{
+        {{"closest", TextureFilter::Closest},
+         {"bilinear", TextureFilter::Bilinear},
+         {"trilinear", TextureFilter::Trilinear},
+         {"anisotropic", TextureFilter::Anisotropic}}};
 };
 
 template <>
