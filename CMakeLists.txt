@@ -83,6 +83,33 @@ if(ILLUM_MPI AND NOT MPI_CXX_FOUND)
             "libopenmpi-dev openmpi-bin)")
 endif()
 
+# Textures (engine/texture/): OpenImageIO's TextureSystem in a plugin of its own,
+# libillum_textures.so, loaded only for a scene with textures. Also the tests' independent
+# reader of illum's own images.
+find_package(OpenImageIO QUIET)
+if(TARGET OpenImageIO::OpenImageIO)
+    # Debian bookworm's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
+    # headers are not installed; drop include paths that do not exist.
+    get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+    set(_oiio_existing_includes "")
+    foreach(_dir IN LISTS _oiio_includes)
+        if(EXISTS "${_dir}")
+            list(APPEND _oiio_existing_includes "${_dir}")
+        endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+        INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing_includes}")
+endif()
+option(ILLUM_TEXTURES "Build the texture plugin (OpenImageIO)" ${OpenImageIO_FOUND})
+if(ILLUM_TEXTURES AND NOT OpenImageIO_FOUND)
+    message(FATAL_ERROR "ILLUM_TEXTURES is on but OpenImageIO was not found (apt-get "
+            "install libopenimageio-dev)")
+endif()
+# The plugins (MPI, textures) go to lib/illum/ beside the command's bin/, in the build
+# tree as installed: ILLUM_PLUGIN_DIR is that folder relative to bin/.
+include(GNUInstallDirs)
+file(RELATIVE_PATH ILLUM_PLUGIN_DIR /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/illum)
+
 add_subdirectory(engine)
 if(ILLUM_BUILD_APPS OR ILLUM_BUILD_TESTS OR ILLUM_BUILD_BENCHMARKS)
     add_subdirectory(tools)

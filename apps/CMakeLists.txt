@@ -7,12 +7,14 @@ set_target_properties(illum_cli PROPERTIES OUTPUT_NAME illum
 target_include_directories(illum_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(illum_cli PRIVATE illum::engine illum::tools CLI11::CLI11 TBB::tbb illum_warnings
     ${CMAKE_DL_LIBS})
-# Where cluster_session.cpp looks for the MPI plugin, relative to the command.
-include(GNUInstallDirs)
-file(RELATIVE_PATH ILLUM_PLUGIN_DIR /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/illum)
+# Where cluster_session.cpp looks for the MPI plugin, relative to the command (the root
+# CMakeLists.txt's ILLUM_PLUGIN_DIR).
 target_compile_definitions(illum_cli PRIVATE ILLUM_PLUGIN_DIR="${ILLUM_PLUGIN_DIR}")
 if(TARGET illum_mpi)
     add_dependencies(illum_cli illum_mpi)
+endif()
+if(TARGET illum_textures)
+    add_dependencies(illum_cli illum_textures)
 endif()
 # `cmake --install build --prefix DIR` puts the command in DIR/bin; it needs nothing from
 # the build tree (tests/cli/installed_test.sh checks).

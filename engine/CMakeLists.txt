@@ -1,7 +1,8 @@
 file(GLOB_RECURSE ILLUM_ENGINE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# cluster/mpi/ is the MPI plugin, a library of its own (below).
-list(FILTER ILLUM_ENGINE_SOURCES EXCLUDE REGEX "/cluster/mpi/")
+# cluster/mpi/ and texture/oiio/ are the MPI and texture plugins, libraries of their own
+# (below).
+list(FILTER ILLUM_ENGINE_SOURCES EXCLUDE REGEX "/cluster/mpi/|/texture/oiio/")
 
 add_library(illum STATIC ${ILLUM_ENGINE_SOURCES})
 # tinygltf's own code: its warnings are not ours.
@@ -45,17 +46,36 @@ endif()
 target_link_libraries(illum
     PUBLIC glm::glm
     PRIVATE embree PNG::PNG OpenEXR::OpenEXR TIFF::TIFF JPEG::JPEG TBB::tbb nlohmann_json::nlohmann_json
-            tinyobjloader::tinyobjloader ZLIB::ZLIB illum_warnings)
+            tinyobjloader::tinyobjloader ZLIB::ZLIB illum_warnings ${CMAKE_DL_LIBS})
 
 # The MPI transport (cluster/mpi/), a plugin the illum command loads only under mpirun, so
 # that no other run links or loads MPI. It goes where the command finds it: the build
 # tree mirrors the install's bin/ and lib/illum/.
 if(ILLUM_MPI)
-    include(GNUInstallDirs)
     add_library(illum_mpi MODULE cluster/mpi/mpi_transport.cpp)
     target_include_directories(illum_mpi PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(illum_mpi PRIVATE MPI::MPI_CXX illum_warnings)
     set_target_properties(illum_mpi PROPERTIES
         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/illum)
     install(TARGETS illum_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/illum)
+endif()
+
+# The texture plugin (texture/oiio/), OpenImageIO's TextureSystem behind
+# texture_lookup.h, which openTextures loads only for a scene with textures
+# (texture_lookup.cpp: ILLUM_TEXTURE_PLUGIN, then lib/illum/ beside the running program,
+# then this build tree's copy).
+set_property(SOURCE texture/texture_lookup.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    ILLUM_PLUGIN_DIR="${ILLUM_PLUGIN_DIR}")
+if(ILLUM_TEXTURES)
+    add_library(illum_textures MODULE texture/oiio/oiio_textures.cpp
+        texture/oiio/memory_input.cpp)
+    target_include_directories(illum_textures PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(illum_textures PRIVATE OpenImageIO::OpenImageIO glm::glm
+        illum_warnings)
+    target_compile_options(illum_textures PRIVATE -ffp-contract=off)
+    set_target_properties(illum_textures PROPERTIES
+        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/illum)
+    install(TARGETS illum_textures LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/illum)
+    set_property(SOURCE texture/texture_lookup.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+        ILLUM_TEXTURE_PLUGIN_BUILT="$<TARGET_FILE:illum_textures>")
 endif()

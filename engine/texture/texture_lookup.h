@@ -11,6 +11,7 @@
 namespace illum {
 
 struct Scene;
+struct RenderSettings;
 class SceneFiles;
 
 // Where a lookup reads, and its footprint: the derivatives of (s, t) along the image's x
@@ -41,6 +42,9 @@ class TextureLookup {
     virtual void lookup16(const TextureBinding& binding, const TextureQuery* queries,
                           uint16_t active, int channels, float* values) const = 0;
 };
+
+// The options render.textureFilter and render.textureCacheMB give.
+TextureOptions textureOptions(const RenderSettings& settings);
 
 // The scene's images opened through the plugin, their bytes read through `files` (so a
 // scene packed for MPI reads them alike on every rank). Null when the scene has no

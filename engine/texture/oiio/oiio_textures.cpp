@@ -1,0 +1,250 @@
+// The texture plugin, libillum_textures.so: TextureLookup over OpenImageIO's
+// TextureSystem (MIP-mapping, filtering by the footprint's derivatives, a bounded tile
+// cache, wrap modes). The only code that includes OpenImageIO's texture headers; the
+// engine loads it (texture_lookup.cpp) only for a scene with textures.
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagecache.h>
+#include <OpenImageIO/texture.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/texture/oiio/memory_input.h"
+#include "engine/texture/texture_plugin.h"
+
+namespace illum {
+namespace {
+
+using OIIO::TextureOpt;
+using OIIO::TextureSystem;
+using OIIO::ustring;
+
+TextureOpt::Wrap singleWrap(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::Repeat:
+            return TextureOpt::WrapPeriodic;
+        case TextureWrap::Clamp:
+            return TextureOpt::WrapClamp;
+        case TextureWrap::Mirror:
+            return TextureOpt::WrapMirror;
+        case TextureWrap::Black:
+            return TextureOpt::WrapBlack;
+    }
+    return TextureOpt::WrapPeriodic;
+}
+
+// render.textureFilter as OpenImageIO's pair: how texels within a level are
+// interpolated, and how MIP levels are chosen. Closest and bilinear read the finest
+// level.
+struct FilterModes {
+    TextureOpt::InterpMode interp;
+    TextureOpt::MipMode mip;
+};
+
+FilterModes filterModes(TextureFilter filter) {
+    switch (filter) {
+        case TextureFilter::Closest:
+            return {TextureOpt::InterpClosest, TextureOpt::MipModeNoMIP};
+        case TextureFilter::Bilinear:
+            return {TextureOpt::InterpBilinear, TextureOpt::MipModeNoMIP};
+        case TextureFilter::Trilinear:
+            return {TextureOpt::InterpBilinear, TextureOpt::MipModeTrilinear};
+        case TextureFilter::Anisotropic:
+            return {TextureOpt::InterpBilinear, TextureOpt::MipModeAniso};
+    }
+    return {TextureOpt::InterpBilinear, TextureOpt::MipModeTrilinear};
+}
+
+// The one place t turns over: TextureBinding's t runs up the image (OBJ's vt, glTF's
+// after the readers' flip), OpenImageIO's t runs down from the top row. Its derivatives
+// change sign with it.
+float oiioT(float t) { return 1.0f - t; }
+
+// A channel the image lacks reads 1: an RGB image's alpha is opaque. A grey image's
+// channels 0 to 2 are its grey (OpenImageIO's gray_to_rgb).
+constexpr float kMissingChannel = 1.0f;
+
+class OiioTextures final : public TextureLookup {
+  public:
+    explicit OiioTextures(TexturePluginInput& input)
+        : images_(std::move(input.images)),
+          modes_(filterModes(input.options.filter)),
+          system_(TextureSystem::create(/*shared=*/false)) {
+        system_->attribute("max_memory_MB", float(input.options.cacheMegabytes));
+        system_->attribute("automip", 1);            // MIP levels for images without
+        system_->attribute("gray_to_rgb", 1);        // a grey image read as RGB
+        system_->attribute("unassociatedalpha", 1);  // colours as stored, not times alpha
+        system_->attribute("max_errors_per_file", 1);
+        for (TexturePluginImage& image : images_) {
+            proxies_.push_back(std::make_unique<OIIO::Filesystem::IOMemReader>(
+                image.bytes.data(), image.bytes.size()));
+        }
+        srgbToLinear_ = input.srgbToLinear;
+    }
+
+    ~OiioTextures() override { TextureSystem::destroy(system_); }
+
+    size_t imageCount() const { return images_.size(); }
+
+    // Each image added to the cache from its bytes, opened and read now, so that a bad
+    // one is named before the render; "" or the reason.
+    std::string open(size_t index) {
+        // The cache's name for the image: unique per entry, and no UDIM pattern.
+        ustring name(std::to_string(index) + ":" + images_[index].name);
+        OIIO::ImageSpec config =
+            memoryInputConfig(proxies_[index].get(), images_[index].srgb, srgbToLinear_);
+        const bool added =
+            system_->imagecache()->add_file(name, createMemoryInput, &config);
+        TextureSystem::TextureHandle* handle = system_->get_texture_handle(name);
+        const OIIO::ImageSpec* spec =
+            handle ? system_->imagespec(handle, nullptr) : nullptr;
+        if (!added || !spec || spec->nchannels < 1) {
+            std::string reason = system_->geterror();
+            if (reason.empty()) reason = system_->imagecache()->geterror();
+            return described(reason, name, "not an image OpenImageIO can read");
+        }
+        // Its last pixel read now: an untiled image (PNG, JPEG) is one tile, read whole,
+        // so a file cut short fails here and not in the render; a tiled one's last tile
+        // is the end of its file.
+        std::vector<float> pixel(size_t(spec->nchannels));
+        const int x = spec->x + spec->width - 1, y = spec->y + spec->height - 1;
+        if (!system_->imagecache()->get_pixels(name, 0, 0, x, x + 1, y, y + 1, spec->z,
+                                               spec->z + 1, OIIO::TypeFloat,
+                                               pixel.data())) {
+            return described(system_->imagecache()->geterror(), name,
+                             "its pixels cannot be read");
+        }
+        handles_.push_back(handle);
+        channelCounts_.push_back(spec->nchannels);
+        return "";
+    }
+
+    void lookup(const TextureBinding& binding, const TextureQuery& q, int channels,
+                float* values) const override {
+        int first = firstChannel(binding);
+        if (first < 0) return std::fill(values, values + channels, kMissingChannel);
+        TextureOpt options;
+        options.firstchannel = first;
+        options.swrap = singleWrap(binding.wrapS);
+        options.twrap = singleWrap(binding.wrapT);
+        options.interpmode = modes_.interp;
+        options.mipmode = modes_.mip;
+        options.fill = kMissingChannel;
+        if (!system_->texture(handles_[binding.image], nullptr, options, q.s, oiioT(q.t),
+                              q.dsdx, -q.dtdx, q.dsdy, -q.dtdy, channels, values))
+            std::fill(values, values + channels, 0.0f);
+    }
+
+    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
+                  uint16_t active, int channels, float* values) const override {
+        if constexpr (OIIO::Tex::BatchWidth == 16) {
+            lookupBatch(binding, queries, active, channels, values);
+        } else {
+            float one[4];
+            for (int lane = 0; lane < 16; ++lane) {
+                if (!(active >> lane & 1)) continue;
+                lookup(binding, queries[lane], channels, one);
+                for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
+            }
+        }
+    }
+
+  private:
+    // OpenImageIO's message without the cache's name for the image (the caller names
+    // the path), or `otherwise` when there is none.
+    static std::string described(std::string reason, ustring name,
+                                 const char* otherwise) {
+        for (const std::string& quoted :
+             {"\"" + name.string() + "\" ", name.string() + ": "})
+            for (size_t at; (at = reason.find(quoted)) != std::string::npos;)
+                reason.erase(at, quoted.size());
+        while (!reason.empty() && reason.back() == '\n') reason.pop_back();
+        if (reason.rfind("is ", 0) == 0) reason.erase(0, 3);  // "is not a JPEG file"
+        return reason.empty() ? otherwise : reason;
+    }
+
+    // The channel OpenImageIO starts at for `binding`, or -1 when the image has none of
+    // the channels asked for (OpenImageIO asserts a first channel within the image).
+    int firstChannel(const TextureBinding& binding) const {
+        const int count = channelCounts_[binding.image];
+        if (count == 1 && binding.channel < 3) return 0;  // grey
+        return binding.channel < count ? binding.channel : -1;
+    }
+
+    // OpenImageIO's batched lookup: the same texture and options for every lane, the
+    // results laid out [channel][lane] as lookup16's.
+    void lookupBatch(const TextureBinding& binding, const TextureQuery* queries,
+                     uint16_t active, int channels, float* values) const {
+        constexpr int kWidth = OIIO::Tex::BatchWidth;
+        const int first = firstChannel(binding);
+        if (first < 0) {
+            for (int c = 0; c < channels; ++c)
+                for (int lane = 0; lane < 16; ++lane)
+                    if (active >> lane & 1) values[c * 16 + lane] = kMissingChannel;
+            return;
+        }
+        OIIO::TextureOptBatch options;
+        alignas(OIIO::Tex::BatchAlign) float s[kWidth], t[kWidth], dsdx[kWidth],
+            dtdx[kWidth], dsdy[kWidth], dtdy[kWidth];
+        for (int lane = 0; lane < kWidth; ++lane) {
+            options.sblur[lane] = options.tblur[lane] = options.rblur[lane] = 0.0f;
+            options.swidth[lane] = options.twidth[lane] = options.rwidth[lane] = 1.0f;
+            const TextureQuery& q = queries[lane];
+            const bool on = active >> lane & 1;  // inactive lanes may be uninitialized
+            s[lane] = on ? q.s : 0.0f;
+            t[lane] = on ? oiioT(q.t) : 0.0f;
+            dsdx[lane] = on ? q.dsdx : 0.0f;
+            dtdx[lane] = on ? -q.dtdx : 0.0f;
+            dsdy[lane] = on ? q.dsdy : 0.0f;
+            dtdy[lane] = on ? -q.dtdy : 0.0f;
+        }
+        options.firstchannel = first;
+        options.swrap = OIIO::Tex::Wrap(singleWrap(binding.wrapS));
+        options.twrap = OIIO::Tex::Wrap(singleWrap(binding.wrapT));
+        options.interpmode = OIIO::Tex::InterpMode(modes_.interp);
+        options.mipmode = OIIO::Tex::MipMode(modes_.mip);
+        options.fill = kMissingChannel;
+        if (!system_->texture(handles_[binding.image], nullptr, options,
+                              OIIO::Tex::RunMask(active), s, t, dsdx, dtdx, dsdy, dtdy,
+                              channels, values)) {
+            for (int c = 0; c < channels; ++c)
+                for (int lane = 0; lane < 16; ++lane)
+                    if (active >> lane & 1) values[c * 16 + lane] = 0.0f;
+        }
+    }
+
+    std::vector<TexturePluginImage> images_;  // the bytes the proxies read
+    std::vector<std::unique_ptr<OIIO::Filesystem::IOMemReader>> proxies_;
+    std::vector<TextureSystem::TextureHandle*> handles_;
+    std::vector<int> channelCounts_;
+    FilterModes modes_;
+    float (*srgbToLinear_)(float) = nullptr;
+    TextureSystem* system_;
+};
+
+}  // namespace
+}  // namespace illum
+
+// The plugin's one entry point (engine/texture/texture_plugin.h).
+extern "C" illum::TextureLookup* illumOpenTextures(illum::TexturePluginInput& input,
+                                                   illum::TexturePluginFailure& failure) {
+    try {
+        auto lookup = std::make_unique<illum::OiioTextures>(input);
+        for (size_t i = 0; i < lookup->imageCount(); ++i) {
+            std::string problem = lookup->open(i);
+            if (!problem.empty()) {
+                failure.image = int(i);
+                failure.message = problem;
+                return nullptr;
+            }
+        }
+        return lookup.release();
+    } catch (const std::exception& e) {
+        failure.image = -1;
+        failure.message = e.what();
+        return nullptr;
+    }
+}
