@@ -1,19 +1,11 @@
 file(GLOB_RECURSE ILLUM_TEST_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 
-# OpenImageIO only here: an independent reader of what illum's own writers store.
-find_package(OpenImageIO REQUIRED)
-# Debian bookworm's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
-# headers are not installed; drop include paths that do not exist.
-get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_existing_includes "")
-foreach(_dir IN LISTS _oiio_includes)
-    if(EXISTS "${_dir}")
-        list(APPEND _oiio_existing_includes "${_dir}")
-    endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing_includes}")
+# OpenImageIO (found in the root CMakeLists.txt): an independent reader of what illum's
+# own writers store.
+if(NOT TARGET OpenImageIO::OpenImageIO)
+    message(FATAL_ERROR "the tests need OpenImageIO (apt-get install libopenimageio-dev)")
+endif()
 
 add_executable(illum_tests ${ILLUM_TEST_SOURCES} test_main.cpp)
 target_link_libraries(illum_tests PRIVATE illum::engine illum::tools GTest::gtest
@@ -21,6 +13,10 @@ target_link_libraries(illum_tests PRIVATE illum::engine illum::tools GTest::gtes
 target_compile_definitions(illum_tests PRIVATE
     ILLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ILLUM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+# tests/texture/ loads the texture plugin from the build tree.
+if(TARGET illum_textures)
+    add_dependencies(illum_tests illum_textures)
+endif()
 include(GoogleTest)
 gtest_discover_tests(illum_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60)
@@ -37,6 +33,11 @@ if(TARGET illum_cli)
     add_test(NAME quick_look_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/models_test.sh
              $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/models-output)
     set_tests_properties(quick_look_models PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # A render without textures loads neither the texture plugin nor OpenImageIO.
+    add_test(NAME untextured_libraries COMMAND bash
+             ${CMAKE_CURRENT_SOURCE_DIR}/cli/untextured_libraries_test.sh
+             $<TARGET_FILE:illum_cli> ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/untextured-libraries)
     add_test(NAME installed_copy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed_test.sh
              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/scene/scene_file.h"
+#include "engine/texture/texture_lookup.h"
 
 namespace illum {
 namespace {
@@ -299,6 +300,37 @@ TEST(SettingsTable, BadToneValuesInTheSceneFileNameTheKey) {
         EXPECT_NE(message.find("[-20, 20]"), std::string::npos) << message;
     }
     EXPECT_NE(renderError({{"whitePoint", 0}}).find("render.whitePoint"),
+              std::string::npos);
+}
+
+// render.textureFilter and render.textureCacheMB (texture/texture_lookup.h), from the
+// scene file and the flags alike, into the options openTextures takes.
+TEST(SettingsTable, TextureFilterAndCacheComeFromTheSceneFile) {
+    Scene defaults = withRender(nlohmann::json::object());
+    EXPECT_EQ(textureOptions(defaults.settings).filter, TextureFilter::Trilinear);
+    EXPECT_EQ(textureOptions(defaults.settings).cacheMegabytes, 256);
+    EXPECT_EQ(settingsSummaryOf(defaults).find("texture"), std::string::npos);
+    Scene scene = withRender({{"textureFilter", "anisotropic"}, {"textureCacheMB", 64}});
+    EXPECT_EQ(textureOptions(scene.settings).filter, TextureFilter::Anisotropic);
+    EXPECT_EQ(textureOptions(scene.settings).cacheMegabytes, 64);
+    EXPECT_NE(
+        settingsSummaryOf(scene).find("textureFilter=anisotropic textureCacheMB=64"),
+        std::string::npos)
+        << settingsSummaryOf(scene);
+    SettingOverrides overrides;
+    overrides.set(*findSetting("texture-filter"), std::string("closest"));
+    overrides.set(*findSetting("texture-cache-mb"), 1024);
+    overrides.applyTo(scene);
+    EXPECT_EQ(scene.settings.textureFilter, TextureFilter::Closest);
+    EXPECT_EQ(scene.settings.textureCacheMegabytes, 1024);
+    std::string problem;
+    EXPECT_FALSE(parseSettingText(*findSetting("texture-filter"), "cubic", problem));
+    EXPECT_EQ(problem,
+              "expected one of: closest, bilinear, trilinear, anisotropic, got 'cubic'");
+    EXPECT_FALSE(parseSettingText(*findSetting("texture-cache-mb"), "0", problem));
+    EXPECT_NE(renderError({{"textureCacheMB", 70000}}).find("render.textureCacheMB"),
+              std::string::npos);
+    EXPECT_NE(renderError({{"textureFilter", "cubic"}}).find("render.textureFilter"),
               std::string::npos);
 }
 
