@@ -85,7 +85,10 @@ class OiioTextures final : public TextureLookup {
         srgbToLinear_ = input.srgbToLinear;
     }
 
-    ~OiioTextures() override { TextureSystem::destroy(system_); }
+    // The cache, this system's own, goes with it (before the bytes its files read).
+    ~OiioTextures() override {
+        TextureSystem::destroy(system_, /*teardown_imagecache=*/true);
+    }
 
     size_t imageCount() const { return images_.size(); }
 
