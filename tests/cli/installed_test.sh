@@ -19,4 +19,11 @@ for extension in png exr; do
     cmp -s "installed.$extension" "built.$extension" ||
         { echo "FAILED: the installed copy's $extension differs"; exit 1; }
 done
-echo "installed copy: renders PNG and EXR, the same bytes as the build's"
+# The plugins go where the installed command looks for them: lib/illum/ beside its bin/,
+# as in the build tree.
+for plugin in "$build"/lib/illum/*.so; do
+    [ -e "$plugin" ] || continue
+    test -f "$work/prefix/lib/illum/$(basename "$plugin")" ||
+        { echo "FAILED: $(basename "$plugin") is not installed in lib/illum/"; exit 1; }
+done
+echo "installed copy: renders PNG and EXR, the same bytes as the build's; plugins beside it"

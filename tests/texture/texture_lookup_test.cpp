@@ -15,6 +15,7 @@
 #include <iterator>
 #include <map>
 #include <random>
+#include <thread>
 
 #include "engine/core/error.h"
 #include "engine/image/image_io.h"
@@ -354,6 +355,38 @@ TEST_F(TexelsTest, OneChannelFromTheBindingsChannel) {
     binding.channel = 3;
     lookup_->lookup(binding, centre(3, 1), 1, &v);
     EXPECT_EQ(v, 1.0f);
+}
+
+// Every render thread looks up at once: the same values as one thread's.
+TEST(TextureLookup, ThreadsReadWhatOneThreadReads) {
+    Image image(32, 32);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            image.at(x, y) = Color(float(x ^ y) / 32, 0.5f, 0.25f);
+    const std::string path = freshOutputPath("threads.png");
+    writeImage(path, image, WriteOptions{});
+    auto lookup = open(sceneWith({{path, "threads"}}), TextureFilter::Trilinear);
+    constexpr int kThreads = 4, kLookups = 2000;
+    auto query = [](int i) {
+        float f = float(i);
+        return TextureQuery{0.37f * f, 0.11f * f, 0.001f * (i % 17),
+                            0.0f,      0.0f,      0.002f * (i % 5)};
+    };
+    std::vector<float> serial(kLookups), parallel(kThreads * kLookups);
+    for (int i = 0; i < kLookups; ++i)
+        lookup->lookup(TextureBinding{}, query(i), 1, &serial[size_t(i)]);
+    std::vector<std::thread> threads;
+    for (int k = 0; k < kThreads; ++k)
+        threads.emplace_back([&, k] {
+            for (int i = 0; i < kLookups; ++i)
+                lookup->lookup(TextureBinding{}, query(i), 1,
+                               &parallel[size_t(k * kLookups + i)]);
+        });
+    for (std::thread& thread : threads) thread.join();
+    for (int k = 0; k < kThreads; ++k)
+        for (int i = 0; i < kLookups; ++i)
+            ASSERT_EQ(parallel[size_t(k * kLookups + i)], serial[size_t(i)])
+                << k << " " << i;
 }
 
 }  // namespace
