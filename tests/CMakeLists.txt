@@ -82,6 +82,10 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME gltf_data_reproducible
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_gltf.py --check
                      ${CMAKE_CURRENT_SOURCE_DIR}/data/gltf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/gltf)
+    # tests/data/textures: the checker of known texels and its quad are the script's.
+    add_test(NAME texture_data_reproducible
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_textures.py
+                     --check ${CMAKE_CURRENT_SOURCE_DIR}/data/textures)
 endif()
 # bench/mpi_model.py's closed forms: equal tiles scale by P, one expensive tile caps the
 # speed-up, an empty broadcast costs its tree levels' latency (docs/scaling.md).
