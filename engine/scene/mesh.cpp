@@ -30,43 +30,96 @@ Vec3 sphereDirection(float theta, float phi) {
             std::sin(theta) * std::sin(phi)};
 }
 
-// One face of a box: corners center +- u +- v with u x v along the outward normal.
-void addBoxFace(TriangleMesh& mesh, Vec3 center, Vec3 u, Vec3 v, uint32_t materialId) {
+// One face of a box: corners center +- u +- v with u x v along the outward normal. With
+// UVs, the whole image upright seen from outside (mesh.h): up +y, or -z / +z on a face
+// looking up / down; right = up x normal.
+void addBoxFace(TriangleMesh& mesh, Vec3 center, Vec3 u, Vec3 v, uint32_t materialId,
+                bool withUvs) {
     Vec3 normal = glm::normalize(glm::cross(u, v));
-    uint32_t first = addVertex(mesh, center - u - v, normal);
-    addVertex(mesh, center + u - v, normal);
-    addVertex(mesh, center + u + v, normal);
-    addVertex(mesh, center - u + v, normal);
+    uint32_t first = uint32_t(mesh.positions.size());
+    for (Vec3 corner : {-u - v, u - v, u + v, -u + v}) {
+        addVertex(mesh, center + corner, normal);
+        if (!withUvs) continue;
+        Vec3 up =
+            std::abs(normal.y) > 0.5f ? Vec3(0, 0, normal.y > 0 ? -1 : 1) : Vec3(0, 1, 0);
+        Vec3 right = glm::cross(up, normal);
+        auto along = [&](Vec3 axis) {
+            float half = std::abs(glm::dot(u, axis)) + std::abs(glm::dot(v, axis));
+            return glm::dot(corner, axis) / (2.0f * half) + 0.5f;
+        };
+        mesh.uvSets[0].push_back(Vec2(along(right), along(up)));
+    }
     addTriangle(mesh, first, first + 1, first + 2, materialId);
     addTriangle(mesh, first, first + 2, first + 3, materialId);
 }
 
+// A mesh to be built with (one, empty) or without UV sets.
+TriangleMesh namedMesh(const char* name, bool withUvs) {
+    TriangleMesh mesh;
+    mesh.name = name;
+    if (withUvs) mesh.uvSets.resize(1);
+    return mesh;
+}
+
 }  // namespace
 
+Vec2 sphereUvOfDirection(Vec3 d) {
+    constexpr double kPiDouble = 3.14159265358979323846;
+    double phi = std::atan2(double(d.z), double(d.x));
+    if (phi < 0.0) phi += 2.0 * kPiDouble;
+    double theta = std::acos(std::clamp(double(d.y), -1.0, 1.0));
+    return Vec2(float(1.0 - phi / (2.0 * kPiDouble)), float(1.0 - theta / kPiDouble));
+}
+
+Vec2 sphereUv(const AnalyticSphere& sphere, Vec3 point) {
+    glm::dvec3 d = glm::inverse(glm::dmat3(sphere.orientation)) *
+                   (glm::dvec3(point) - glm::dvec3(sphere.center));
+    double length = glm::length(d);
+    return sphereUvOfDirection(length > 0.0 ? Vec3(d / length) : Vec3(0, 1, 0));
+}
+
 // A UV sphere with one vertex at each pole (no degenerate triangles, no NaN normals) and
-// `rings - 1` rings of `segments` vertices between them.
+// `rings - 1` rings of `segments` vertices between them. With UVs, a ring has a vertex
+// more (the seam's u 0 beside its u 1) and a pole one per segment.
 TriangleMesh tessellateSphere(Vec3 center, float radius, int segments,
-                              uint32_t materialId) {
+                              uint32_t materialId, bool withUvs) {
     segments = std::max(segments, 3);
     const int rings = std::max(segments / 2, 2);
     const uint32_t around = uint32_t(segments);
-    TriangleMesh mesh;
-    mesh.name = "sphere";
-    addVertex(mesh, center + Vec3(0, radius, 0), Vec3(0, 1, 0));  // north pole, index 0
+    const uint32_t perRing = withUvs ? around + 1 : around;
+    TriangleMesh mesh = namedMesh("sphere", withUvs);
+    auto addPole = [&](float y, float v) {
+        uint32_t first = uint32_t(mesh.positions.size());
+        for (uint32_t s = 0; s < (withUvs ? around : 1); ++s) {
+            addVertex(mesh, center + Vec3(0, y * radius, 0), Vec3(0, y, 0));
+            if (withUvs)
+                mesh.uvSets[0].push_back(
+                    Vec2(1.0f - (float(s) + 0.5f) / float(around), v));
+        }
+        return first;
+    };
+    const uint32_t north = addPole(1.0f, 1.0f);  // index 0
+    const uint32_t firstRing = uint32_t(mesh.positions.size());
     for (int ring = 1; ring < rings; ++ring) {
         float theta = kPi * float(ring) / float(rings);
-        for (int s = 0; s < segments; ++s) {
+        for (uint32_t s = 0; s < perRing; ++s) {
             Vec3 direction =
-                sphereDirection(theta, 2.0f * kPi * float(s) / float(segments));
+                sphereDirection(theta, 2.0f * kPi * float(s % around) / float(segments));
             addVertex(mesh, center + radius * direction, direction);
+            if (withUvs) {
+                mesh.uvSets[0].push_back(Vec2(1.0f - float(s) / float(around),
+                                              1.0f - float(ring) / float(rings)));
+            }
         }
     }
-    const uint32_t south = addVertex(mesh, center - Vec3(0, radius, 0), Vec3(0, -1, 0));
-    auto ringVertex = [around](int ring, uint32_t s) {
-        return 1 + uint32_t(ring - 1) * around + s % around;
+    const uint32_t south = addPole(-1.0f, 0.0f);
+    auto ringVertex = [&](int ring, uint32_t s) {
+        return firstRing + uint32_t(ring - 1) * perRing + (withUvs ? s : s % around);
     };
+    auto pole = [&](uint32_t first, uint32_t s) { return withUvs ? first + s : first; };
     for (uint32_t s = 0; s < around; ++s) {
-        addTriangle(mesh, 0, ringVertex(1, s + 1), ringVertex(1, s), materialId);
+        addTriangle(mesh, pole(north, s), ringVertex(1, s + 1), ringVertex(1, s),
+                    materialId);
         for (int ring = 1; ring + 1 < rings; ++ring) {
             uint32_t upper = ringVertex(ring, s), upperEast = ringVertex(ring, s + 1);
             uint32_t lower = ringVertex(ring + 1, s),
@@ -74,39 +127,36 @@ TriangleMesh tessellateSphere(Vec3 center, float radius, int segments,
             addTriangle(mesh, upper, upperEast, lower, materialId);
             addTriangle(mesh, upperEast, lowerEast, lower, materialId);
         }
-        addTriangle(mesh, south, ringVertex(rings - 1, s), ringVertex(rings - 1, s + 1),
-                    materialId);
+        addTriangle(mesh, pole(south, s), ringVertex(rings - 1, s),
+                    ringVertex(rings - 1, s + 1), materialId);
     }
     return mesh;
 }
 
-TriangleMesh makeQuad(Vec2 size, uint32_t materialId) {
-    TriangleMesh mesh;
-    mesh.name = "quad";
+TriangleMesh makeQuad(Vec2 size, uint32_t materialId, bool withUvs) {
+    TriangleMesh mesh = namedMesh("quad", withUvs);
     // u = +z, v = +x: u x v = +y.
     addBoxFace(mesh, Vec3(0.0f), Vec3(0, 0, 0.5f * size.y), Vec3(0.5f * size.x, 0, 0),
-               materialId);
+               materialId, withUvs);
     return mesh;
 }
 
-TriangleMesh makeBox(Vec3 size, uint32_t materialId) {
-    TriangleMesh mesh;
-    mesh.name = "box";
+TriangleMesh makeBox(Vec3 size, uint32_t materialId, bool withUvs) {
+    TriangleMesh mesh = namedMesh("box", withUvs);
     const Vec3 half = 0.5f * size;
     const Vec3 x(half.x, 0, 0), y(0, half.y, 0), z(0, 0, half.z);
-    addBoxFace(mesh, x, y, z, materialId);   // +x: y x z = +x
-    addBoxFace(mesh, -x, z, y, materialId);  // -x: z x y = -x
-    addBoxFace(mesh, y, z, x, materialId);   // +y: z x x = +y
-    addBoxFace(mesh, -y, x, z, materialId);  // -y: x x z = -y
-    addBoxFace(mesh, z, x, y, materialId);   // +z: x x y = +z
-    addBoxFace(mesh, -z, y, x, materialId);  // -z: y x x = -z
+    addBoxFace(mesh, x, y, z, materialId, withUvs);   // +x: y x z = +x
+    addBoxFace(mesh, -x, z, y, materialId, withUvs);  // -x: z x y = -x
+    addBoxFace(mesh, y, z, x, materialId, withUvs);   // +y: z x x = +y
+    addBoxFace(mesh, -y, x, z, materialId, withUvs);  // -y: x x z = -y
+    addBoxFace(mesh, z, x, y, materialId, withUvs);   // +z: x x y = +z
+    addBoxFace(mesh, -z, y, x, materialId, withUvs);  // -z: y x x = -z
     return mesh;
 }
 
 TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t materialA,
-                              uint32_t materialB) {
-    TriangleMesh mesh;
-    mesh.name = "checkerboard";
+                              uint32_t materialB, bool withUvs) {
+    TriangleMesh mesh = namedMesh("checkerboard", withUvs);
     const int nx = std::max(divisions.x, 1), nz = std::max(divisions.y, 1);
     // Cell edge j of n; neighbours compute their shared edge identically, so no cracks.
     auto edge = [](float side, int j, int n) {
@@ -118,6 +168,7 @@ TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t material
     mesh.normals.reserve(4 * cells);
     mesh.triangles.reserve(2 * cells);
     mesh.materialIds.reserve(2 * cells);
+    if (withUvs) mesh.uvSets[0].reserve(4 * cells);
     for (int k = 0; k < nz; ++k) {
         const float z0 = edge(size.y, k, nz), z1 = edge(size.y, k + 1, nz);
         for (int i = 0; i < nx; ++i) {
@@ -130,6 +181,14 @@ TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t material
             addVertex(mesh, Vec3(x1, 0, z0), up);
             addTriangle(mesh, first, first + 1, first + 2, material);
             addTriangle(mesh, first, first + 2, first + 3, material);
+            if (!withUvs) continue;
+            // The quad's u = x / size.x + 1/2, v = 1/2 - z / size.y, from the cell's
+            // edges.
+            const float u0 = float(i) / float(nx), u1 = float(i + 1) / float(nx);
+            const float v0 = 1.0f - float(k) / float(nz),
+                        v1 = 1.0f - float(k + 1) / float(nz);
+            for (Vec2 uv : {Vec2(u0, v0), Vec2(u0, v1), Vec2(u1, v1), Vec2(u1, v0)})
+                mesh.uvSets[0].push_back(uv);
         }
     }
     return mesh;

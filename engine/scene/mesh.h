@@ -76,19 +76,36 @@ bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& mate
 // `orientation`: unit, (0, 1, 0) where the transform collapses it.
 Vec3 sceneOpticAxis(const Material& material, const Mat3& orientation);
 
-// Builders for the built-in primitives, in object space (the caller transforms).
-// A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.
+// A sphere's canonical texture coordinates (docs/scene-format.md, Textures) at unit
+// direction `d` from its centre, in object space: longitude and latitude, u = 1 -
+// phi / 2 pi with phi = atan2(d.z, d.x) in [0, 2 pi) (the seam on +x, u increasing
+// eastward seen from outside), v = 1 - theta / pi with theta = acos(d.y) (1 at the north
+// pole +y, 0 at the south pole, 0.5 on the equator).
+Vec2 sphereUvOfDirection(Vec3 d);
+// The same at scene-space `point` on an analytic sphere, turned back by its orientation.
+Vec2 sphereUv(const AnalyticSphere& sphere, Vec3 point);
+
+// Builders for the built-in primitives, in object space (the caller transforms). With
+// `withUvs` each gets its canonical texture coordinates as uvSets[0]
+// (docs/scene-format.md, Textures); without, no uvSets and the very mesh built before
+// textures. A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex
+// normals. With UVs its seam column is doubled (u 1 and 0) and each pole is one vertex
+// per segment, at the segment's middle u.
 TriangleMesh tessellateSphere(Vec3 center, float radius, int segments,
-                              uint32_t materialId);
+                              uint32_t materialId, bool withUvs = false);
 // A unit square in the xz-plane, normal +y, centered at the origin, side `size`.
-TriangleMesh makeQuad(Vec2 size, uint32_t materialId);
+// UVs: u = x / size.x + 1/2, v = 1/2 - z / size.y (seen from above, +x right, -z up).
+TriangleMesh makeQuad(Vec2 size, uint32_t materialId, bool withUvs = false);
 // An axis-aligned box centered at the origin with the given full extents; flat faces.
-TriangleMesh makeBox(Vec3 size, uint32_t materialId);
+// UVs: the whole image on each face, seen from outside upright: up +y on the four sides,
+// -z on the top, +z on the bottom (right = up x the outward normal).
+TriangleMesh makeBox(Vec3 size, uint32_t materialId, bool withUvs = false);
 // makeQuad's rectangle cut into divisions.x * divisions.y cells (along x, along z), each
 // with its own 4 vertices and 2 triangles. Cell (i, k) counts from the -x, -z corner and
-// uses materialA when i + k is even, else materialB.
+// uses materialA when i + k is even, else materialB. UVs: the quad's, over the whole
+// board.
 TriangleMesh makeCheckerboard(Vec2 size, glm::ivec2 divisions, uint32_t materialA,
-                              uint32_t materialB);
+                              uint32_t materialB, bool withUvs = false);
 
 // Replaces the normals by area-weighted vertex normals of the triangles; a vertex used by
 // only degenerate triangles gets (0, 0, 1).

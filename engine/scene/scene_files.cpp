@@ -211,6 +211,12 @@ std::optional<FileBytes> SceneFiles::read(const std::string& path,
     return FileBytes(&files_.emplace(path, std::move(*bytes)).first->second);
 }
 
+std::string SceneFiles::keep(const std::string& path) const {
+    if (source_ != Source::DiskKeepingCopies) return problem(path);
+    std::string problem;
+    return read(path, problem) ? "" : problem;
+}
+
 std::optional<FileBytes> SceneFiles::readInflated(const std::string& path,
                                                   uintmax_t maxBytes,
                                                   std::string& problem) const {

@@ -1,7 +1,7 @@
 #pragma once
 // The files a scene is read from: the scene file, its OBJ meshes (.obj, .obj.gz) and
-// their MTL files, and the OBJ files of strip light paths; a .gz is inflated here
-// (readInflated), whichever way its bytes came. The parser asks one
+// their MTL files, the OBJ files of strip light paths, and texture images (keep()); a .gz
+// is inflated here (readInflated), whichever way its bytes came. The parser asks one
 // SceneFiles for every byte it reads and whether each file can be read, so that a scene
 // can be parsed from the file system, or from bytes read elsewhere (an MPI rank that read
 // the files and sent their copies()). Paths are as the parser names them: the scene
@@ -64,6 +64,11 @@ class SceneFiles {
     // The bytes of `path`; or nullopt, `problem` saying why: problem(path), or the
     // system's message when reading fails.
     std::optional<FileBytes> read(const std::string& path, std::string& problem) const;
+    // Whether `path` can be read, as problem() says, for a file read later through this
+    // SceneFiles (a texture image, which the texture plugin reads): when keeping copies,
+    // it is read now, so that copies() carries it to other ranks; otherwise only checked.
+    // "" when it can, or why not.
+    std::string keep(const std::string& path) const;
     // The text of `path` as its readers take it: read(), inflated when the name ends in
     // .gz (any case) and the bytes start a gzip member, member after member as zlib's
     // gzread reads the file (bytes after a member that start no other one are ignored;

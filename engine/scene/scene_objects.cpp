@@ -115,6 +115,11 @@ struct ObjectCommon {
     Mat3 orientation() const { return Mat3(glm::dmat3(sceneFromObject)); }
 };
 
+// Whether a primitive of material `id` gets its canonical texture coordinates.
+bool textured(const Scene& scene, uint32_t id) {
+    return id < scene.materials.size() && scene.materials[id].textured();
+}
+
 // Refuses, before they are made, `adding` more triangles than the scene has room for.
 void checkTriangleBudget(const Value& value, const Scene& scene, uint64_t adding) {
     const uint64_t total = uint64_t(scene.triangleCount()) + adding;
@@ -241,8 +246,9 @@ void readTessellatedSphereObject(const Value& value, const SceneContext& context
     const uint64_t rings = uint64_t(std::max(segments / 2, 2));  // as tessellateSphere
     checkTriangleBudget(value, scene, 2 * uint64_t(segments) * (rings - 1));
     // Tessellated around the object's origin; the centre goes into the double transform.
-    addMesh(tessellateSphere(Vec3(0.0f), shape.radius, segments,
-                             common.materialId.value_or(0)),
+    const uint32_t material = common.materialId.value_or(0);
+    addMesh(tessellateSphere(Vec3(0.0f), shape.radius, segments, material,
+                             textured(scene, material)),
             common, "tessellatedSphere " + value.path(), scene,
             glm::translate(glm::dmat4(1.0), shape.center));
 }
@@ -259,8 +265,9 @@ void readQuadObject(const Value& value, const SceneContext& context, Scene& scen
     ObjectCommon common(value, context, {"size"});
     Vec2 size(1.0f);
     if (auto v = common.object.find("size")) size = readSize2(*v);
-    addMesh(makeQuad(size, common.materialId.value_or(0)), common, "quad " + value.path(),
-            scene);
+    const uint32_t material = common.materialId.value_or(0);
+    addMesh(makeQuad(size, material, textured(scene, material)), common,
+            "quad " + value.path(), scene);
 }
 
 void readBoxObject(const Value& value, const SceneContext& context, Scene& scene) {
@@ -272,8 +279,9 @@ void readBoxObject(const Value& value, const SceneContext& context, Scene& scene
         }
         size = toVec3(v->json());
     }
-    addMesh(makeBox(size, common.materialId.value_or(0)), common, "box " + value.path(),
-            scene);
+    const uint32_t material = common.materialId.value_or(0);
+    addMesh(makeBox(size, material, textured(scene, material)), common,
+            "box " + value.path(), scene);
 }
 
 glm::ivec2 readDivisions(const Value& value) {
@@ -315,7 +323,8 @@ void readCheckerboardObject(const Value& value, const SceneContext& context,
     checkTriangleBudget(value, scene, 2 * uint64_t(divisions.x) * uint64_t(divisions.y));
     auto [materialA, materialB] =
         readMaterialPair(common.object.require("materials"), context);
-    addMesh(makeCheckerboard(size, divisions, materialA, materialB), common,
+    const bool withUvs = textured(scene, materialA) || textured(scene, materialB);
+    addMesh(makeCheckerboard(size, divisions, materialA, materialB, withUvs), common,
             "checkerboard " + value.path(), scene);
 }
 

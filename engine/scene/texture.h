@@ -6,6 +6,7 @@
 // (engine/texture/), loaded only when Scene::textures is not empty.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,12 +29,15 @@ struct TextureImage {
     std::string where;  // what named it first: "room.json: materials.floor.diffuse",
                         // "chair.mtl:12: map_Kd", "model.glb: images[3]"
     TextureColorSpace colorSpace = TextureColorSpace::Srgb;
+    // An image inside its model (a .glb's buffer view, a data URI): its encoded bytes (a
+    // PNG, a JPEG), and `path` only names it ("model.glb#images[3]"). Null: read `path`.
+    std::shared_ptr<const std::vector<uint8_t>> bytes;
 };
 
 // A material term read from an image: the term's value at a point is `factor` times the
 // texel at (s, t, 1) = uvTransform (u, v, 1), with (u, v) the point's coordinates in set
-// `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after its
-// flip (the readers store glTF's v as 1 - v).
+// `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after
+// its flip (the readers store glTF's v as 1 - v).
 struct TextureBinding {
     uint32_t image = 0;  // into Scene::textures
     uint32_t uvSet = 0;  // glTF's texCoord; 0 for OBJ and for built-in primitives
@@ -50,20 +54,22 @@ struct TextureBinding {
 // applied at a point is the renderers' (engine/texture/surface_terms.h).
 struct MaterialTextures {
     // The chapter's terms, as the MTL's maps and the JSON scene give them.
-    std::optional<TextureBinding> ambient;      // k_a (map_Ka; glTF occlusion: R x k_a)
-    std::optional<TextureBinding> diffuse;      // k_d (map_Kd)
-    std::optional<TextureBinding> specular;     // k_s (map_Ks)
-    std::optional<TextureBinding> shininess;    // n_s (map_Ns)
-    std::optional<TextureBinding> emission;     // I_emiss (map_Ke, glTF emissive)
-    std::optional<TextureBinding> transparency; // K_t (1 - map_d; glTF transmission)
+    std::optional<TextureBinding> ambient;       // k_a (map_Ka; glTF occlusion: R x k_a)
+    std::optional<TextureBinding> diffuse;       // k_d (map_Kd)
+    std::optional<TextureBinding> specular;      // k_s (map_Ks)
+    std::optional<TextureBinding> shininess;     // n_s (map_Ns)
+    std::optional<TextureBinding> emission;      // I_emiss (map_Ke, glTF emissive)
+    std::optional<TextureBinding> transparency;  // K_t (1 - map_d; glTF transmission)
     // glTF's metallic-roughness model: base colour and metallic/roughness decide k_d,
     // k_s and n_s at each point (gltf_mapping.h's surfaceFromMetallicRoughness).
     std::optional<TextureBinding> baseColor;
     std::optional<TextureBinding> metallicRoughness;
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
-    // MTL map_d); BLEND reads coverage as K_t.
+    // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity,
+    // K_t = 1 - coverage.
     std::optional<TextureBinding> coverage;
     float alphaCutoff = 0.5f;
+    bool blend = false;
     // Shading normals: a tangent-space normal map (MTL norm, glTF normalTexture, with its
     // scale) or a height map (MTL bump / map_Bump, -bm its multiplier).
     std::optional<TextureBinding> normal;

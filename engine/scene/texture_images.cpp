@@ -1,0 +1,83 @@
+#include "engine/scene/detail/texture_images.h"
+
+#include <utility>
+
+#include "engine/core/error.h"
+#include "engine/scene/detail/text.h"
+
+namespace illum::detail {
+namespace {
+
+Vec2 readPair(const Value& value) {
+    if (!isNumberArray(value.json(), 2, kAnyFinite)) {
+        value.fail("expected [u, v] of two finite numbers, got " +
+                   shortText(value.json()));
+    }
+    return {value.json()[0].get<float>(), value.json()[1].get<float>()};
+}
+
+}  // namespace
+
+TextureBinding readTextureObject(const ObjectReader& object, const Value& value,
+                                 TextureColorSpace colorSpace, TextureSink& sink) {
+    Value file = object.require("texture");
+    std::string name = readString(file);
+    if (name.empty()) file.fail("expected the path of an image file, got \"\"");
+    fs::path path = fs::path(name).is_absolute() ? fs::path(name) : sink.directory / name;
+    if (std::string problem = sink.files.keep(path.string()); !problem.empty())
+        file.fail("cannot open texture file '" + path.string() + "': " + problem);
+    if (auto v = object.find("colorSpace")) {
+        colorSpace =
+            readChoice(*v, "colour space",
+                       {std::pair{std::string_view("srgb"), TextureColorSpace::Srgb},
+                        {"linear", TextureColorSpace::Linear}});
+    }
+    TextureBinding binding;
+    binding.image = addTextureImage(
+        sink.images, {path.string(), value.file() + ": " + value.path(), colorSpace, {}});
+    Vec2 scale(1.0f), offset(0.0f);
+    if (auto v = object.find("scale")) scale = readPair(*v);
+    if (auto v = object.find("offset")) offset = readPair(*v);
+    binding.uvTransform = uvScaleOffset(scale, offset);
+    if (auto v = object.find("wrap")) {
+        binding.wrapS = binding.wrapT =
+            readChoice(*v, "wrap mode",
+                       {std::pair{std::string_view("repeat"), TextureWrap::Repeat},
+                        {"clamp", TextureWrap::Clamp},
+                        {"mirror", TextureWrap::Mirror},
+                        {"black", TextureWrap::Black}});
+    }
+    return binding;
+}
+
+uint32_t addTextureImage(std::vector<TextureImage>& images, TextureImage image) {
+    for (size_t i = 0; i < images.size(); ++i) {
+        if (images[i].path == image.path && images[i].colorSpace == image.colorSpace)
+            return uint32_t(i);
+    }
+    images.push_back(std::move(image));
+    return uint32_t(images.size() - 1);
+}
+
+std::vector<std::optional<TextureBinding>*> bindingsOf(MaterialTextures& t) {
+    return {&t.ambient,  &t.diffuse,      &t.specular,  &t.shininess,
+            &t.emission, &t.transparency, &t.baseColor, &t.metallicRoughness,
+            &t.coverage, &t.normal,       &t.bump};
+}
+
+void attachTextures(Material& material, MaterialTextures textures,
+                    std::vector<MaterialTextures>& all) {
+    if (textures.empty()) return;
+    material.textures = uint32_t(all.size());
+    all.push_back(std::move(textures));
+}
+
+Mat3 uvScaleOffset(Vec2 scale, Vec2 offset) {
+    Mat3 m(1.0f);
+    m[0][0] = scale.x;
+    m[1][1] = scale.y;
+    m[2] = Vec3(offset, 1.0f);
+    return m;
+}
+
+}  // namespace illum::detail
