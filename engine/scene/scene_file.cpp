@@ -60,7 +60,9 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     if (auto v = top.find("lights"))
         detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
                            scene.strips);
-    scene.materials = detail::readMaterials(top.find("materials"));
+    detail::TextureSink textures{directory, files, scene.textures,
+                                 scene.materialTextures};
+    scene.materials = detail::readMaterials(top.find("materials"), &textures);
     for (const Material& material : scene.materials) {
         detail::warnOfReflectancesAboveOne(
             material, root.file() + ": " + childPath("materials", material.name),

@@ -395,23 +395,53 @@ void readBirefringence(const Value& value, const ObjectReader& object,
     material.opticAxis = readDirection(*values[2]);
 }
 
-Material readMaterial(const Value& value, const std::string& name) {
+namespace {
+
+// A colour term of a material, or {"texture": ...} (its factor the material's constant).
+Color readColorTerm(const Value& value, TextureSink* sink,
+                    std::optional<TextureBinding>& binding) {
+    if (!value.json().is_object()) return readColor(value);
+    if (!sink) value.fail("textures are read in a scene file's materials only");
+    auto factor = [](const Value& v) { return readColor(v); };
+    binding = readTextureTerm(value, TextureColorSpace::Srgb, factor, *sink);
+    return binding->factor;
+}
+
+// The same for a number: its texture's channel 0, linear unless told.
+float readNumberTerm(const Value& value, const Interval& interval, TextureSink* sink,
+                     std::optional<TextureBinding>& binding) {
+    if (!value.json().is_object()) return readNumber(value, interval);
+    if (!sink) value.fail("textures are read in a scene file's materials only");
+    auto factor = [&](const Value& v) { return readNumber(v, interval); };
+    binding = readTextureTerm(value, TextureColorSpace::Linear, factor, *sink);
+    return binding->factor.r;
+}
+
+}  // namespace
+
+Material readMaterial(const Value& value, const std::string& name, TextureSink* sink) {
     ObjectReader object(value, {"ambient", "diffuse", "specular", "shininess", "emission",
                                 "specularForm", "transparency", "refractiveIndex",
                                 "transmissionFilter", "thin", "reflectance", "fresnel",
                                 "ordinaryIndex", "extraordinaryIndex", "opticAxis"});
     Material material;
     material.name = name;
-    if (auto v = object.find("ambient")) material.ambient = readColor(*v);
-    if (auto v = object.find("diffuse")) material.diffuse = readColor(*v);
-    if (auto v = object.find("specular")) material.specular = readColor(*v);
+    MaterialTextures textures;
+    if (auto v = object.find("ambient"))
+        material.ambient = readColorTerm(*v, sink, textures.ambient);
+    if (auto v = object.find("diffuse"))
+        material.diffuse = readColorTerm(*v, sink, textures.diffuse);
+    if (auto v = object.find("specular"))
+        material.specular = readColorTerm(*v, sink, textures.specular);
     if (auto v = object.find("shininess"))
-        material.shininess = readNumber(*v, Interval{1.0});
-    if (auto v = object.find("emission")) material.emission = readColor(*v);
+        material.shininess = readNumberTerm(*v, Interval{1.0}, sink, textures.shininess);
+    if (auto v = object.find("emission"))
+        material.emission = readColorTerm(*v, sink, textures.emission);
     if (auto v = object.find("specularForm"))
         material.specularForm = readNamed<SpecularForm>(*v);
     if (auto v = object.find("transparency"))
-        material.transparency = readNumber(*v, kUnit);
+        material.transparency = readNumberTerm(*v, kUnit, sink, textures.transparency);
+    if (sink) attachTextures(material, std::move(textures), sink->materialTextures);
     if (auto v = object.find("refractiveIndex")) {
         material.refractiveIndex = readNumber(*v, Interval{0.0, 100.0, true, false});
     }
@@ -425,7 +455,8 @@ Material readMaterial(const Value& value, const std::string& name) {
     return material;
 }
 
-std::vector<Material> readMaterials(const std::optional<Value>& value) {
+std::vector<Material> readMaterials(const std::optional<Value>& value,
+                                    TextureSink* sink) {
     std::vector<Material> materials{Material{"default"}};
     if (!value) return materials;
     if (!value->json().is_object())
@@ -438,9 +469,9 @@ std::vector<Material> readMaterials(const std::optional<Value>& value) {
         } else if (name.empty()) {
             value->fail("a material name must not be empty, got \"\"");
         } else if (name == "default") {
-            materials[0] = readMaterial(member, name);
+            materials[0] = readMaterial(member, name, sink);
         } else {
-            materials.push_back(readMaterial(member, name));
+            materials.push_back(readMaterial(member, name, sink));
         }
     }
     return materials;

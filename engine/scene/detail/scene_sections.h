@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/scene/detail/json_value.h"
+#include "engine/scene/detail/texture_images.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 
@@ -25,10 +26,14 @@ Fog readFog(const Value& value);
 void readLights(const Value& value, const std::filesystem::path& directory,
                 const SceneFiles& files, const glm::dvec3& worldOrigin,
                 std::vector<Light>& lights, std::vector<StripLight>& strips);
-// materials[0] is the built-in "default"; a file's "default" replaces its values.
-std::vector<Material> readMaterials(const std::optional<Value>& value);
+// materials[0] is the built-in "default"; a file's "default" replaces its values. A
+// colour or number may be a texture ({"texture": ...}) when `sink` is given, otherwise
+// it is refused.
+std::vector<Material> readMaterials(const std::optional<Value>& value,
+                                    TextureSink* sink = nullptr);
 // One entry of "materials", named `name`; one light's "attenuation".
-Material readMaterial(const Value& value, const std::string& name);
+Material readMaterial(const Value& value, const std::string& name,
+                      TextureSink* sink = nullptr);
 Attenuation readAttenuation(const Value& value);
 
 // Lecture 07's reflection coefficients k_a, k_d and k_s are "in [0, 1]"; a component
