@@ -8,12 +8,14 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <utility>
 
 #include "engine/scene/detail/obj_data.h"
 #include "engine/scene/detail/scene_sections.h"
 #include "engine/scene/detail/text.h"
+#include "engine/scene/detail/texture_images.h"
 
 namespace illum::detail {
 
@@ -34,16 +36,19 @@ bool MtlReader::operator()(const std::string& mtlName,
     TextViewBuffer buffer(file->bytes());
     std::istream stream(&buffer);
     tinyobj::LoadMtl(nameToIndex, materials, &stream, warning, error);
-    scanIllum(file->bytes());
+    scanLines(file->bytes(), directory_ + "/" + mtlName);
     return true;
 }
 
 // Reads the lines as tinyobj's LoadMtl does: trailing blanks, then '\r', are dropped.
-void MtlReader::scanIllum(const std::string& text) {
+void MtlReader::scanLines(const std::string& text, const std::string& path) {
+    static const std::set<std::string_view> kMapKeys = {
+        "map_Ka", "map_Kd", "map_Ks",   "map_Ns",   "map_d",
+        "map_Ke", "bump",   "map_Bump", "map_bump", "norm"};
     TextViewBuffer buffer(text);
     std::istream in(&buffer);
     std::string line, name;
-    while (std::getline(in, line)) {
+    for (int number = 1; std::getline(in, line); ++number) {
         line.erase(line.find_last_not_of(" \t") + 1);
         if (!line.empty() && line.back() == '\r') line.pop_back();
         size_t start = std::min(line.find_first_not_of(" \t"), line.size());
@@ -52,8 +57,13 @@ void MtlReader::scanIllum(const std::string& text) {
             return token.size() > key.size() && token.substr(0, key.size()) == key &&
                    (token[key.size()] == ' ' || token[key.size()] == '\t');
         };
-        if (startsWithKey("newmtl")) name = std::string(token.substr(7));
+        if (startsWithKey("newmtl")) {
+            name = std::string(token.substr(7));
+            mapLines[name].file = path;
+        }
         if (startsWithKey("illum")) namesWithIllum.insert(name);
+        std::string_view key = token.substr(0, token.find_first_of(" \t"));
+        if (kMapKeys.count(key)) mapLines[name].lines.emplace(std::string(key), number);
     }
 }
 
@@ -133,17 +143,99 @@ Material materialFromMtl(const tinyobj::material_t& mtl, int illum,
     return material;
 }
 
-std::vector<std::string> textureNames(const tinyobj::material_t& mtl) {
-    std::vector<std::string> names;
-    for (const std::string* name :
-         {&mtl.ambient_texname, &mtl.diffuse_texname, &mtl.specular_texname,
-          &mtl.specular_highlight_texname, &mtl.bump_texname, &mtl.displacement_texname,
-          &mtl.alpha_texname, &mtl.reflection_texname, &mtl.roughness_texname,
-          &mtl.metallic_texname, &mtl.sheen_texname, &mtl.emissive_texname,
-          &mtl.normal_texname}) {
-        if (!name->empty()) names.push_back(*name);
+// An MTL map's file as SceneFiles reads it: relative to its MTL's folder, with a
+// Windows exporter's '\\' read as '/'.
+std::string mapPath(std::string name, const MtlMapLines& lines, const ObjSource& source) {
+    std::replace(name.begin(), name.end(), '\\', '/');
+    if (fs::path(name).is_absolute()) return name;
+    fs::path mtl(lines.file.empty() ? source.path : lines.file);
+    fs::path directory = mtl.parent_path();
+    return (directory.empty() ? fs::path(name) : directory / name).string();
+}
+
+// "chair.mtl:12: map_Kd": the first of `keys` the material's MTL lines hold.
+std::string mapWhere(const MtlMapLines& lines, std::initializer_list<const char*> keys,
+                     const ObjSource& source) {
+    std::string file =
+        fs::path(lines.file.empty() ? source.path : lines.file).filename().string();
+    for (const char* key : keys) {
+        auto found = lines.lines.find(key);
+        if (found != lines.lines.end())
+            return file + ":" + std::to_string(found->second) + ": " + key;
     }
-    return names;
+    return file + ": " + *keys.begin();
+}
+
+// One map of an MTL material (docs/scene-format.md, Textures): -o and -s into its
+// uvTransform, -clamp its wraps, -colorspace its colour space; the term's constant is
+// its factor, as the MTL multiplies a map by its K. A map whose file cannot be read is
+// warned of and left out: the term keeps its constant, as before textures were read.
+std::optional<TextureBinding> readMtlMap(const std::string& name,
+                                         const tinyobj::texture_option_t& option,
+                                         std::initializer_list<const char*> keys,
+                                         TextureColorSpace colorSpace, Color factor,
+                                         const MtlMapLines& lines,
+                                         const ObjSource& source, ObjResult& result) {
+    if (name.empty()) return std::nullopt;
+    const std::string path = mapPath(name, lines, source);
+    const std::string where = mapWhere(lines, keys, source);
+    if (std::string problem = source.files.keep(path); !problem.empty()) {
+        result.warnings.push_back(where + ": cannot open texture file '" + path +
+                                  "': " + problem + "; the term uses its constant alone");
+        return std::nullopt;
+    }
+    std::string space = lowerCase(option.colorspace);
+    if (space == "linear") colorSpace = TextureColorSpace::Linear;
+    if (space == "srgb") colorSpace = TextureColorSpace::Srgb;
+    TextureBinding binding;
+    binding.image = addTextureImage(result.textures, {path, where, colorSpace, {}});
+    binding.uvTransform = uvScaleOffset(
+        Vec2(float(option.scale[0]), float(option.scale[1])),
+        Vec2(float(option.origin_offset[0]), float(option.origin_offset[1])));
+    binding.wrapS = binding.wrapT =
+        option.clamp ? TextureWrap::Clamp : TextureWrap::Repeat;
+    binding.factor = factor;
+    binding.channel = option.imfchan == 'g' ? 1 : option.imfchan == 'b' ? 2 : 0;
+    return binding;
+}
+
+// The material's maps onto the chapter's terms, after its illum model moved them: illum
+// 0's diffuse is its emission, illum 1 has no specular.
+MaterialTextures readMtlMaps(const tinyobj::material_t& mtl, const Material& material,
+                             int illum, const MtlMapLines& lines, const ObjSource& source,
+                             ObjResult& result) {
+    const auto srgb = TextureColorSpace::Srgb, linear = TextureColorSpace::Linear;
+    auto map = [&](const std::string& name, const tinyobj::texture_option_t& option,
+                   std::initializer_list<const char*> keys, TextureColorSpace space,
+                   Color factor) {
+        return readMtlMap(name, option, keys, space, factor, lines, source, result);
+    };
+    MaterialTextures maps;
+    maps.ambient =
+        map(mtl.ambient_texname, mtl.ambient_texopt, {"map_Ka"}, srgb, material.ambient);
+    maps.diffuse = map(mtl.diffuse_texname, mtl.diffuse_texopt, {"map_Kd"}, srgb,
+                       illum == 0 ? material.emission : material.diffuse);
+    maps.specular = map(mtl.specular_texname, mtl.specular_texopt, {"map_Ks"}, srgb,
+                        material.specular);
+    maps.shininess = map(mtl.specular_highlight_texname, mtl.specular_highlight_texopt,
+                         {"map_Ns"}, linear, Color(material.shininess));
+    maps.emission = map(mtl.emissive_texname, mtl.emissive_texopt, {"map_Ke"}, srgb,
+                        material.emission);
+    // map_d: the cut-out's coverage; K_t stays 1 - d.
+    maps.coverage =
+        map(mtl.alpha_texname, mtl.alpha_texopt, {"map_d"}, linear, Color(1.0f));
+    maps.bump = map(mtl.bump_texname, mtl.bump_texopt, {"bump", "map_Bump", "map_bump"},
+                    linear, Color(1.0f));
+    maps.bumpMultiplier = float(mtl.bump_texopt.bump_multiplier);
+    maps.normal =
+        map(mtl.normal_texname, mtl.normal_texopt, {"norm"}, linear, Color(1.0f));
+    maps.normalScale = float(mtl.normal_texopt.bump_multiplier);
+    if (illum == 0) {
+        if (!maps.emission) maps.emission = maps.diffuse;
+        maps.ambient.reset(), maps.diffuse.reset(), maps.specular.reset();
+    }
+    if (illum == 1) maps.specular.reset();
+    return maps;
 }
 
 // The material's illum model: 2 (Phong) when the MTL gives none or one outside 0..10.
@@ -183,7 +275,6 @@ void warnOfMtlReflectancesAboveOne(const tinyobj::material_t& mtl, float transpa
 std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& source,
                                        uint32_t firstId, ObjResult& result) {
     std::vector<uint32_t> sceneIds(obj.materials.size(), 0);
-    std::vector<std::string> textures;
     for (size_t i = 0; i < obj.materials.size(); ++i) {
         const tinyobj::material_t& mtl = obj.materials[i];
         if (mtl.name.empty()) continue;
@@ -193,15 +284,11 @@ std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& sour
         warnOfMtlReflectancesAboveOne(mtl, result.materials.back().transparency, source,
                                       result);
         sceneIds[i] = firstId + uint32_t(result.materials.size() - 1);
-        for (std::string& name : textureNames(mtl)) {
-            if (std::find(textures.begin(), textures.end(), name) == textures.end()) {
-                textures.push_back(std::move(name));
-            }
-        }
-    }
-    if (!textures.empty()) {
-        result.warnings.push_back(source.fileName + ": texture maps are ignored: " +
-                                  listWithLimit(textures, 8));
+        auto lines = obj.mapLines.find(mtl.name);
+        MaterialTextures maps = readMtlMaps(
+            mtl, result.materials.back(), illum,
+            lines == obj.mapLines.end() ? MtlMapLines{} : lines->second, source, result);
+        attachTextures(result.materials.back(), std::move(maps), result.materialTextures);
     }
     return sceneIds;
 }

@@ -16,6 +16,7 @@
 #include "engine/core/error.h"
 #include "engine/scene/detail/obj_data.h"
 #include "engine/scene/detail/text.h"
+#include "engine/scene/detail/texture_images.h"
 #include "engine/scene/scene_file.h"
 
 namespace illum {
@@ -134,6 +135,7 @@ ObjData readObj(const ObjSource& source) {
     detail::parseObjText(source, text.bytes(), &mtlReader, obj);
     obj.missingMtlFiles = std::move(mtlReader.missingFiles);
     obj.namesWithIllum = std::move(mtlReader.namesWithIllum);
+    obj.mapLines = std::move(mtlReader.mapLines);
     return obj;
 }
 
@@ -229,12 +231,22 @@ bool hasSomeNormals(const ObjData& obj) {
     return false;
 }
 
-// Merges corners with equal (position, normal) indices into one vertex each.
+// Merges corners with equal (position, normal) indices into one vertex each; with UVs,
+// equal (position, texture coordinate, normal) indices, the vt into uvSets[0] (a corner
+// without one reads (0, 0)).
 class VertexMerger {
   public:
-    VertexMerger(const tinyobj::attrib_t& attrib, bool withNormals, TriangleMesh& mesh)
-        : attrib_(attrib), withNormals_(withNormals), mesh_(mesh) {
-        if (withNormals) {
+    VertexMerger(const tinyobj::attrib_t& attrib, bool withNormals, bool withUvs,
+                 TriangleMesh& mesh, const ObjSource& source)
+        : attrib_(attrib),
+          withNormals_(withNormals),
+          withUvs_(withUvs),
+          mesh_(mesh),
+          source_(source) {
+        if (withUvs) {
+            mesh.uvSets.resize(1);
+            byTriple_.reserve(attrib.vertices.size() / 3);
+        } else if (withNormals) {
             byPair_.reserve(attrib.vertices.size() / 3);
         } else {
             byPosition_.assign(attrib.vertices.size() / 3, kNone);
@@ -242,15 +254,11 @@ class VertexMerger {
     }
 
     uint32_t vertex(const tinyobj::index_t& corner) {
+        if (withUvs_) return vertexWithUv(corner);
         uint32_t& slot = withNormals_
                              ? byPair_.try_emplace(key(corner), kNone).first->second
                              : byPosition_[size_t(corner.vertex_index)];
-        if (slot == kNone) {
-            slot = uint32_t(mesh_.positions.size());
-            mesh_.positions.push_back(attribute(attrib_.vertices, corner.vertex_index));
-            if (withNormals_)
-                mesh_.normals.push_back(attribute(attrib_.normals, corner.normal_index));
-        }
+        if (slot == kNone) slot = addVertex(corner);
         return slot;
     }
 
@@ -261,11 +269,56 @@ class VertexMerger {
                uint32_t(corner.normal_index);
     }
 
+    uint32_t addVertex(const tinyobj::index_t& corner) {
+        uint32_t slot = uint32_t(mesh_.positions.size());
+        mesh_.positions.push_back(attribute(attrib_.vertices, corner.vertex_index));
+        if (withNormals_)
+            mesh_.normals.push_back(attribute(attrib_.normals, corner.normal_index));
+        return slot;
+    }
+
+    uint32_t vertexWithUv(const tinyobj::index_t& corner) {
+        const int vt = corner.texcoord_index;
+        const size_t uvCount = attrib_.texcoords.size() / 2;
+        if (vt < -1 || (vt >= 0 && size_t(vt) >= uvCount)) {
+            source_.fail(
+                "a face refers to texture coordinate " +
+                (vt < 0 ? std::string("before the first one") : std::to_string(vt + 1)) +
+                " but the file has " + std::to_string(uvCount));
+        }
+        const int normal = withNormals_ ? corner.normal_index : -1;
+        uint32_t& slot =
+            byTriple_.try_emplace(Triple{corner.vertex_index, vt, normal}, kNone)
+                .first->second;
+        if (slot == kNone) {
+            slot = addVertex(corner);
+            mesh_.uvSets[0].push_back(
+                vt < 0 ? Vec2(0.0f)
+                       : Vec2(float(attrib_.texcoords[2 * size_t(vt)]),
+                              float(attrib_.texcoords[2 * size_t(vt) + 1])));
+        }
+        return slot;
+    }
+
+    struct Triple {
+        int v, vt, vn;
+        bool operator==(const Triple&) const = default;
+    };
+    struct TripleHash {
+        size_t operator()(const Triple& k) const {
+            return size_t(uint32_t(k.v)) * 0x9E3779B97F4A7C15ull ^
+                   size_t(uint32_t(k.vt)) * 0xC2B2AE3D27D4EB4Full ^
+                   size_t(uint32_t(k.vn)) * 0x165667B19E3779F9ull;
+        }
+    };
+
     const tinyobj::attrib_t& attrib_;
-    bool withNormals_;
+    bool withNormals_, withUvs_;
     TriangleMesh& mesh_;
+    const ObjSource& source_;
     std::vector<uint32_t> byPosition_;
     std::unordered_map<uint64_t, uint32_t> byPair_;
+    std::unordered_map<Triple, uint32_t, TripleHash> byTriple_;
 };
 
 uint32_t faceMaterial(int mtlIndex, const std::vector<uint32_t>& sceneIds,
@@ -276,11 +329,12 @@ uint32_t faceMaterial(int mtlIndex, const std::vector<uint32_t>& sceneIds,
                : 0;
 }
 
-TriangleMesh buildMesh(const ObjData& obj, bool withNormals,
+TriangleMesh buildMesh(const ObjData& obj, bool withNormals, bool withUvs,
                        const std::vector<uint32_t>& sceneIds,
-                       std::optional<uint32_t> overrideMaterial) {
+                       std::optional<uint32_t> overrideMaterial,
+                       const ObjSource& source) {
     TriangleMesh mesh;
-    VertexMerger merger(obj.attrib, withNormals, mesh);
+    VertexMerger merger(obj.attrib, withNormals, withUvs, mesh, source);
     for (const tinyobj::shape_t& shape : obj.shapes) {
         const std::vector<tinyobj::index_t>& corners = shape.mesh.indices;
         for (size_t face = 0; face < corners.size() / 3; ++face) {
@@ -315,8 +369,29 @@ bool normalsUsable(const TriangleMesh& mesh) {
     });
 }
 
+// Whether the mesh gets texture coordinates: a material of its faces is textured (its
+// own, or the override when `overrideTextured`) and the file has vt. Without vt, a
+// warning: its textures read (0, 0).
+bool readsUvs(const ObjData& obj, const ObjSource& source, bool overrideTextured,
+              std::optional<uint32_t> overrideMaterial, ObjResult& result) {
+    bool textured =
+        overrideMaterial
+            ? overrideTextured
+            : std::any_of(result.materials.begin(), result.materials.end(),
+                          [](const Material& material) { return material.textured(); });
+    if (!textured) return false;
+    if (obj.attrib.texcoords.empty()) {
+        result.warnings.push_back(source.fileName +
+                                  ": its material has textures but the file has no "
+                                  "texture coordinates (vt); they read (0, 0)");
+        return false;
+    }
+    return true;
+}
+
 ObjResult loadObj(const ObjSource& source, const glm::dmat4& sceneFromObject,
-                  uint32_t firstMaterialId, std::optional<uint32_t> overrideMaterial) {
+                  uint32_t firstMaterialId, std::optional<uint32_t> overrideMaterial,
+                  bool overrideTextured) {
     ObjData obj = readObj(source);
     bool withNormals = checkIndices(obj, source);
     ObjResult result;
@@ -330,7 +405,9 @@ ObjResult loadObj(const ObjSource& source, const glm::dmat4& sceneFromObject,
     if (!overrideMaterial)
         sceneIds = detail::convertMaterials(obj, source, firstMaterialId, result);
     handleTinyobjWarnings(obj, source, overrideMaterial.has_value(), result);
-    result.mesh = buildMesh(obj, withNormals, sceneIds, overrideMaterial);
+    bool withUvs = readsUvs(obj, source, overrideTextured, overrideMaterial, result);
+    result.mesh =
+        buildMesh(obj, withNormals, withUvs, sceneIds, overrideMaterial, source);
     result.mesh.name = source.fileName;
     checkPositions(result.mesh, source);
     if (withNormals && !normalsUsable(result.mesh)) {
@@ -349,10 +426,24 @@ ObjResult loadObj(const ObjSource& source, const glm::dmat4& sceneFromObject,
     return result;
 }
 
+// The result's own image and binding numbers become the scene's; an image the scene
+// already has (another OBJ's, the same file) is shared.
 void appendObj(ObjResult&& result, Scene& scene) {
     scene.meshes.push_back(std::move(result.mesh));
-    for (Material& material : result.materials)
+    std::vector<uint32_t> imageIds;
+    for (TextureImage& image : result.textures)
+        imageIds.push_back(detail::addTextureImage(scene.textures, std::move(image)));
+    for (Material& material : result.materials) {
+        if (material.textured()) {
+            MaterialTextures textures = result.materialTextures[material.textures];
+            for (std::optional<TextureBinding>* binding : detail::bindingsOf(textures)) {
+                if (*binding) (*binding)->image = imageIds[(*binding)->image];
+            }
+            material.textures = Material::kNoTextures;
+            detail::attachTextures(material, std::move(textures), scene.materialTextures);
+        }
         scene.materials.push_back(std::move(material));
+    }
     for (std::string& warning : result.warnings)
         scene.warnings.push_back(std::move(warning));
 }
@@ -362,8 +453,11 @@ void appendObj(ObjResult&& result, Scene& scene) {
 void loadObjMesh(const ObjSource& source, const glm::dmat4& sceneFromObject,
                  std::optional<uint32_t> overrideMaterial,
                  const std::optional<std::string>& meshName, Scene& scene) {
+    bool overrideTextured = overrideMaterial &&
+                            *overrideMaterial < scene.materials.size() &&
+                            scene.materials[*overrideMaterial].textured();
     ObjResult result = loadObj(source, sceneFromObject, uint32_t(scene.materials.size()),
-                               overrideMaterial);
+                               overrideMaterial, overrideTextured);
     if (meshName) result.mesh.name = *meshName;
     appendObj(std::move(result), scene);
 }

@@ -28,6 +28,13 @@ class TextViewBuffer : public std::streambuf {
     }
 };
 
+// Where an MTL material and its maps were written: its MTL file (as SceneFiles reads it)
+// and the line of each map's key (as written: "map_Kd", "bump").
+struct MtlMapLines {
+    std::string file;
+    std::map<std::string, int> lines;
+};
+
 struct ObjData {
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -35,12 +42,17 @@ struct ObjData {
     std::string warnings;
     std::vector<std::string> missingMtlFiles;
     std::set<std::string> namesWithIllum;
+    std::map<std::string, MtlMapLines> mapLines;  // by material name
 };
 
 // What loading one OBJ adds to the scene; appended only once everything is read.
+// Its materials' textures are numbered among its own `textures` and `materialTextures`
+// until appended to the scene's.
 struct ObjResult {
     TriangleMesh mesh;
     std::vector<Material> materials;
+    std::vector<TextureImage> textures;
+    std::vector<MaterialTextures> materialTextures;
     std::vector<std::string> warnings;
 };
 
@@ -60,9 +72,10 @@ class MtlReader : public tinyobj::MaterialReader {
 
     std::vector<std::string> missingFiles;
     std::set<std::string> namesWithIllum;
+    std::map<std::string, MtlMapLines> mapLines;
 
   private:
-    void scanIllum(const std::string& text);
+    void scanLines(const std::string& text, const std::string& path);
 
     const SceneFiles& files_;
     std::string directory_;
@@ -83,8 +96,10 @@ std::string trimmed(std::string text);
 Vec3 attribute(const std::vector<tinyobj::real_t>& values, int index);
 
 // Scene materials for the OBJ's MTL materials, added to `result` and numbered from
-// `firstId`; the scene material id for each of tinyobj's material indices (unnamed
-// entries stay "default", 0). In mtl_file.cpp.
+// `firstId`, with their texture maps (docs/scene-format.md, Textures; a map whose file
+// is missing is warned of, and the term keeps its constant); the scene material id for
+// each of tinyobj's material indices (unnamed entries stay "default", 0). In
+// mtl_file.cpp.
 std::vector<uint32_t> convertMaterials(const ObjData& obj, const ObjSource& source,
                                        uint32_t firstId, ObjResult& result);
 
