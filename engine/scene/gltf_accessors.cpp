@@ -190,6 +190,41 @@ std::vector<Vec3> GltfReader::readVec3(int a, const std::string& use) const {
     return values;
 }
 
+std::vector<Vec2> GltfReader::readUvs(int a, const std::string& use) const {
+    AccessorView view =
+        accessor(a, use, {TINYGLTF_TYPE_VEC2},
+                 {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+    std::vector<Vec2> values(view.count, Vec2(0.0f, 1.0f));
+    if (!view.data) return values;
+    const bool normalized = model_.accessors[size_t(a)].normalized;
+    const size_t size = componentSize(view.componentType);
+    for (size_t i = 0; i < view.count; ++i) {
+        const unsigned char* element = view.data + i * view.stride;
+        Vec2 uv(readComponent(element, view.componentType, normalized),
+                readComponent(element + size, view.componentType, normalized));
+        if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+            fail(index("accessors", size_t(a)),
+                 "element " + std::to_string(i) + " is not finite (" + use + ")");
+        }
+        values[i] = Vec2(uv.x, 1.0f - uv.y);
+    }
+    return values;
+}
+
+bool GltfReader::wantsUvs(int material) const {
+    if (uvsForAll_) return true;
+    if (material < 0 || size_t(material) >= model_.materials.size()) return false;
+    const tinygltf::Material& m = model_.materials[size_t(material)];
+    const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    return pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
+           m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
+           m.emissiveTexture.index >= 0 ||
+           (m.extensions.count("KHR_materials_transmission") &&
+            m.extensions.at("KHR_materials_transmission").Has("transmissionTexture"));
+}
+
 std::vector<uint32_t> GltfReader::readIndices(int a, const std::string& use) const {
     AccessorView view = accessor(
         a, use, {TINYGLTF_TYPE_SCALAR},
@@ -235,7 +270,8 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
     auto found = parts_.find(m);
     if (found != parts_.end()) return found->second;
     std::vector<MeshPart> parts;
-    std::map<std::pair<int, int>, size_t> firstParts;  // (POSITION, NORMAL) -> its part
+    // (POSITION, NORMAL, the TEXCOORDs read) -> its part
+    std::map<std::vector<int>, size_t> firstParts;
     const tinygltf::Mesh& mesh = model_.meshes[m];
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
         const tinygltf::Primitive& primitive = mesh.primitives[p];
@@ -252,8 +288,17 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
             fail(key + ".attributes", "a triangle primitive needs POSITION");
         MeshPart part;
         auto normal = primitive.attributes.find("NORMAL");
-        const std::pair<int, int> accessors{
+        std::vector<int> accessors{
             position->second, normal != primitive.attributes.end() ? normal->second : -1};
+        std::vector<int> uvAccessors;
+        if (wantsUvs(primitive.material)) {
+            for (int k = 0;; ++k) {
+                auto uv = primitive.attributes.find("TEXCOORD_" + std::to_string(k));
+                if (uv == primitive.attributes.end()) break;
+                uvAccessors.push_back(uv->second);
+            }
+        }
+        accessors.insert(accessors.end(), uvAccessors.begin(), uvAccessors.end());
         auto first = firstParts.find(accessors);
         if (first != firstParts.end()) part.sharedWith = int(first->second);
         if (part.sharedWith < 0)
@@ -275,6 +320,16 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
                 part.normals.clear();
             }
             for (Vec3& n : part.normals) n = glm::normalize(n);
+        }
+        for (size_t k = 0; part.sharedWith < 0 && k < uvAccessors.size(); ++k) {
+            const std::string use = key + ".attributes.TEXCOORD_" + std::to_string(k);
+            part.uvSets.push_back(readUvs(uvAccessors[k], use));
+            if (part.uvSets.back().size() != vertices) {
+                fail(index("accessors", size_t(uvAccessors[k])) + ".count",
+                     "TEXCOORD_" + std::to_string(k) + " has " +
+                         std::to_string(part.uvSets.back().size()) +
+                         " elements, POSITION " + std::to_string(vertices));
+            }
         }
         std::vector<uint32_t> corners;
         if (primitive.indices >= 0) {
@@ -330,10 +385,14 @@ const std::vector<MeshPart>& GltfReader::meshParts(size_t m) {
             // glTF: without normals, flat ones. Each triangle gets its own corners.
             MeshPart flat;
             flat.material = part.material;
+            flat.uvSets.resize(part.uvSets.size());
             for (const glm::uvec3& t : part.triangles) {
                 uint32_t base = uint32_t(flat.positions.size());
-                for (int corner = 0; corner < 3; ++corner)
+                for (int corner = 0; corner < 3; ++corner) {
                     flat.positions.push_back(part.positions[t[corner]]);
+                    for (size_t k = 0; k < part.uvSets.size(); ++k)
+                        flat.uvSets[k].push_back(part.uvSets[k][t[corner]]);
+                }
                 flat.triangles.push_back({base, base + 1, base + 2});
             }
             part = std::move(flat);

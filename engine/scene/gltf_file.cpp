@@ -71,12 +71,6 @@ bool writeWholeFile(std::string* error, const std::string&,
     return false;
 }
 
-// Textures are not read (the file's images are left undecoded).
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
-    return true;
-}
-
 // tinygltf's message, its "buffer[0]"-style names in the glTF file's own terms.
 std::string tinygltfMessage(std::string text) {
     static const std::regex kNamed(
@@ -138,7 +132,7 @@ void GltfReader::load() {
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(
         {&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access});
-    loader.SetImageLoader(&skipImage, nullptr);
+    loader.SetImageLoader(&GltfReader::keepImage, this);  // images stay undecoded
     loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
     std::string error, warning;
     const std::string directory = fs::path(path_).parent_path().string();

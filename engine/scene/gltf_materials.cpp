@@ -15,6 +15,7 @@
 
 #include "engine/scene/detail/gltf_reader.h"
 #include "engine/scene/detail/text.h"
+#include "engine/scene/detail/texture_images.h"
 #include "engine/scene/gltf_mapping.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/settings.h"
@@ -44,13 +45,6 @@ Color extensionColor(const tinygltf::ExtensionMap& extensions, const char* exten
         color[i] = float(value.Get(i).GetNumberAsDouble());
     }
     return color;
-}
-
-bool hasTexture(const tinygltf::Material& m) {
-    return m.pbrMetallicRoughness.baseColorTexture.index >= 0 ||
-           m.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0 ||
-           m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
-           m.emissiveTexture.index >= 0;
 }
 
 }  // namespace
@@ -173,10 +167,10 @@ uint32_t GltfReader::materialId(int material, Scene& scene) {
         mapped.name = "default";  // illum's grey, not glTF's rough metal
     } else {
         mapped = mapMaterial(size_t(material));
-        if (!warnedTextures_ && hasTexture(model_.materials[size_t(material)])) {
-            warnedTextures_ = true;
-            warn("textures are ignored; each material uses its factors alone (first: " +
-                 index("materials", size_t(material)) + ")");
+        if (!IllumExtras(model_.materials[size_t(material)].extras_json_string, "", path_)
+                 .present()) {
+            attachTextures(mapped, mapTextures(size_t(material), mapped, scene),
+                           scene.materialTextures);
         }
     }
     uint32_t id = uint32_t(scene.materials.size());

@@ -20,6 +20,35 @@
 
 namespace illum::detail {
 
+namespace {
+
+// The parts' TEXCOORD sets, concatenated as their positions are, when a triangle's
+// material is textured; a part without set k reads (0, 0) there.
+void addUvSets(const std::vector<MeshPart>& parts, TriangleMesh& mesh,
+               const Scene& scene) {
+    bool textured =
+        std::any_of(mesh.materialIds.begin(), mesh.materialIds.end(),
+                    [&](uint32_t id) { return scene.materials[id].textured(); });
+    size_t sets = 0;
+    for (const MeshPart& part : parts) sets = std::max(sets, part.uvSets.size());
+    if (!textured || sets == 0) return;
+    mesh.uvSets.assign(sets, {});
+    for (std::vector<Vec2>& set : mesh.uvSets) set.reserve(mesh.positions.size());
+    for (const MeshPart& part : parts) {
+        if (part.sharedWith >= 0) continue;
+        for (size_t k = 0; k < sets; ++k) {
+            std::vector<Vec2>& set = mesh.uvSets[k];
+            if (k < part.uvSets.size()) {
+                set.insert(set.end(), part.uvSets[k].begin(), part.uvSets[k].end());
+            } else {
+                set.resize(set.size() + part.positions.size(), Vec2(0.0f));
+            }
+        }
+    }
+}
+
+}  // namespace
+
 void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                            const glm::dmat4& sceneFromFile,
                            std::optional<uint32_t> overrideMaterial,
@@ -27,6 +56,8 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                            std::optional<bool> thin, Scene& scene) {
     uint64_t triangles = 0;
     std::vector<std::string> closedThin;  // the meshes closedThinGlass() finds
+    uvsForAll_ = overrideMaterial && *overrideMaterial < scene.materials.size() &&
+                 scene.materials[*overrideMaterial].textured();
     for (const NodeInstance& instance : instances) {
         const tinygltf::Node& node = model_.nodes[instance.node];
         if (node.mesh < 0) continue;
@@ -74,6 +105,7 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
             }
         }
         if (mesh.triangles.empty()) continue;
+        addUvSets(parts, mesh, scene);
         if (!transformMesh(mesh, sceneFromFile * instance.worldFromNode)) {
             fail(index("nodes", instance.node),
                  "a transformed vertex position does not fit in a float (about 3.4e38), "

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -82,11 +83,25 @@ struct MeshPart {
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;  // empty: computed flat, as glTF asks
     std::vector<glm::uvec3> triangles;
+    // TEXCOORD_0, _1, ..., v stored as 1 - v; read only for a textured material.
+    std::vector<std::vector<Vec2>> uvSets;
     int material = -1;  // into the file's materials; -1 for the default
     // Primitives of one mesh often share their POSITION and NORMAL accessors (one per
     // material): a later one indexes the vertices of the first, part `sharedWith`, and
     // holds none of its own.
     int sharedWith = -1;
+};
+
+// A textureInfo as a material, or an extension of one, writes it (gltf_textures.cpp).
+struct TextureRef {
+    int index = -1;
+    int texCoord = 0;
+    const tinygltf::ExtensionMap* extensions = nullptr;  // the textureInfo's own
+    tinygltf::ExtensionMap ownExtensions;                // or parsed from an extension
+
+    const tinygltf::ExtensionMap& extensionsOf() const {
+        return extensions ? *extensions : ownExtensions;
+    }
 };
 
 struct NodeInstance {
@@ -168,10 +183,32 @@ class GltfReader {
     AccessorView accessor(int a, const std::string& use, std::initializer_list<int> types,
                           std::initializer_list<int> componentTypes) const;
     std::vector<Vec3> readVec3(int a, const std::string& use) const;
+    // A TEXCOORD_n accessor, as stored: (u, 1 - v).
+    std::vector<Vec2> readUvs(int a, const std::string& use) const;
+    // Whether a primitive of glTF material `material` gets its TEXCOORD sets: the
+    // material has a texture, or every primitive does when uvsForAll_.
+    bool wantsUvs(int material) const;
     std::vector<uint32_t> readIndices(int a, const std::string& use) const;
     const std::vector<MeshPart>& meshParts(size_t mesh);
     uint32_t materialId(int material, Scene& scene);
     Material mapMaterial(size_t m) const;
+    // Material m's textures (gltf_textures.cpp), `material` its mapped constants.
+    MaterialTextures mapTextures(size_t m, const Material& material, Scene& scene);
+    std::optional<TextureBinding> textureBinding(const TextureRef& ref,
+                                                 const std::string& key,
+                                                 TextureColorSpace colorSpace,
+                                                 Color factor, Scene& scene);
+    // Image i in scene.textures; a file's is checked through files_ (and kept for MPI).
+    uint32_t imageId(int i, TextureColorSpace colorSpace, const std::string& key,
+                     Scene& scene);
+
+  public:
+    // tinygltf's image loader: keeps a data URI's decoded bytes (dataUriImages_).
+    static bool keepImage(tinygltf::Image* image, const int imageIndex, std::string*,
+                          std::string*, int, int, const unsigned char* bytes, int size,
+                          void* reader);
+
+  private:
     // Whether material m has KHR_materials_transmission (factor > 0) but no
     // KHR_materials_volume (thickness > 0): glTF's thin wall.
     bool transmitsWithoutVolume(size_t m) const;
@@ -189,7 +226,8 @@ class GltfReader {
     GltfVolume volume_ = GltfVolume::Spec;
     std::string closedOption_ = "--gltf-volume closed";
     mutable std::vector<std::string> warnings_;
-    bool warnedTextures_ = false;
+    std::map<int, std::shared_ptr<const std::vector<uint8_t>>> dataUriImages_;
+    bool uvsForAll_ = false;  // the override material is textured
     bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
     std::string hash_;        // of the file's bytes (Scene::sourceHash)
 };

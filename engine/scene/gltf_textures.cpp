@@ -1,0 +1,246 @@
+// glTF textures onto a material's bindings (engine/scene/texture.h): its images, in
+// files, in a .glb's buffer views or as data URIs; samplers' wraps; KHR_texture_transform
+// (docs/scene-format.md, Textures).
+
+#include <cctype>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/scene/detail/gltf_reader.h"
+#include "engine/scene/detail/text.h"
+#include "engine/scene/detail/texture_images.h"
+
+namespace illum::detail {
+namespace {
+
+TextureRef refOf(const tinygltf::TextureInfo& info) {
+    return {info.index, info.texCoord, &info.extensions, {}};
+}
+TextureRef refOf(const tinygltf::NormalTextureInfo& info) {
+    return {info.index, info.texCoord, &info.extensions, {}};
+}
+TextureRef refOf(const tinygltf::OcclusionTextureInfo& info) {
+    return {info.index, info.texCoord, &info.extensions, {}};
+}
+
+double numberOr(const tinygltf::Value& object, const char* key, double fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& value = object.Get(key);
+    return value.IsNumber() ? value.GetNumberAsDouble() : fallback;
+}
+
+// A textureInfo inside an extension (KHR_materials_transmission's
+// transmissionTexture), or none.
+TextureRef extensionRef(const tinygltf::ExtensionMap& extensions, const char* extension,
+                        const char* key) {
+    TextureRef ref;
+    auto found = extensions.find(extension);
+    if (found == extensions.end() || !found->second.Has(key)) return ref;
+    const tinygltf::Value& info = found->second.Get(key);
+    ref.index = int(numberOr(info, "index", -1.0));
+    ref.texCoord = int(numberOr(info, "texCoord", 0.0));
+    if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+        const tinygltf::Value& nested = info.Get("extensions");
+        for (const std::string& name : nested.Keys())
+            ref.ownExtensions[name] = nested.Get(name);
+    }
+    return ref;
+}
+
+double extensionNumberOf(const tinygltf::ExtensionMap& extensions, const char* extension,
+                         const char* key, double fallback) {
+    auto found = extensions.find(extension);
+    return found == extensions.end() ? fallback : numberOr(found->second, key, fallback);
+}
+
+// A uri's %XX escapes decoded (glTF's uris are URI references: "my%20wood.png").
+std::string percentDecoded(const std::string& uri) {
+    std::string text;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() &&
+            std::isxdigit((unsigned char)uri[i + 1]) &&
+            std::isxdigit((unsigned char)uri[i + 2])) {
+            text += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            text += uri[i];
+        }
+    }
+    return text;
+}
+
+TextureWrap wrapOf(int mode) {
+    switch (mode) {
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+            return TextureWrap::Clamp;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+            return TextureWrap::Mirror;
+        default:
+            return TextureWrap::Repeat;
+    }
+}
+
+// KHR_texture_transform's T R S, in glTF's (u, v) with v down the image, turned into the
+// stored coordinates' (v = 1 - v_glTF, t up the image): F K F with F (u, v) = (u, 1 - v).
+Mat3 textureTransform(const tinygltf::Value& transform) {
+    auto pair = [&](const char* key, Vec2 fallback) {
+        if (!transform.Has(key)) return fallback;
+        const tinygltf::Value& v = transform.Get(key);
+        if (!v.IsArray() || v.ArrayLen() < 2 || !v.Get(0).IsNumber() ||
+            !v.Get(1).IsNumber())
+            return fallback;
+        return Vec2(float(v.Get(0).GetNumberAsDouble()),
+                    float(v.Get(1).GetNumberAsDouble()));
+    };
+    Vec2 offset = pair("offset", Vec2(0.0f)), scale = pair("scale", Vec2(1.0f));
+    float rotation = float(numberOr(transform, "rotation", 0.0));
+    float c = std::cos(rotation), s = std::sin(rotation);
+    // Column-major: u' = c u + s v, v' = -s u + c v (the extension's matrix).
+    Mat3 rotate(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+    Mat3 k =
+        uvScaleOffset(Vec2(1.0f), offset) * rotate * uvScaleOffset(scale, Vec2(0.0f));
+    Mat3 flip = uvScaleOffset(Vec2(1.0f, -1.0f), Vec2(0.0f, 1.0f));
+    return flip * k * flip;
+}
+
+}  // namespace
+
+// Data URIs, decoded by tinygltf, are kept by image index; buffer-view images are read
+// from their buffer once it is checked.
+bool GltfReader::keepImage(tinygltf::Image* image, const int imageIndex, std::string*,
+                           std::string*, int, int, const unsigned char* bytes, int size,
+                           void* reader) {
+    if (image->bufferView >= 0 || size <= 0) return true;
+    static_cast<GltfReader*>(reader)->dataUriImages_[imageIndex] =
+        std::make_shared<const std::vector<uint8_t>>(bytes, bytes + size);
+    return true;
+}
+
+uint32_t GltfReader::imageId(int i, TextureColorSpace colorSpace, const std::string& key,
+                             Scene& scene) {
+    if (i < 0 || size_t(i) >= model_.images.size()) {
+        fail(key + ".source", "expected an index into images (" +
+                                  std::to_string(model_.images.size()) +
+                                  " of them), got " + std::to_string(i));
+    }
+    const tinygltf::Image& image = model_.images[size_t(i)];
+    const std::string imageKey = index("images", size_t(i));
+    TextureImage texture;
+    texture.where = fileName_ + ": " + imageKey;
+    texture.colorSpace = colorSpace;
+    if (image.bufferView >= 0) {
+        const tinygltf::BufferView& view = model_.bufferViews[size_t(image.bufferView)];
+        const std::vector<unsigned char>& data = model_.buffers[size_t(view.buffer)].data;
+        if (view.byteOffset > data.size() ||
+            view.byteLength > data.size() - view.byteOffset)
+            fail(imageKey + ".bufferView", "the image does not fit in its buffer");
+        const unsigned char* start = data.data() + view.byteOffset;
+        texture.bytes =
+            std::make_shared<const std::vector<uint8_t>>(start, start + view.byteLength);
+        texture.path = path_ + "#" + imageKey;
+    } else if (auto found = dataUriImages_.find(i); found != dataUriImages_.end()) {
+        texture.bytes = found->second;
+        texture.path = path_ + "#" + imageKey;
+    } else {
+        if (image.uri.empty()) fail(imageKey, "an image needs a uri or a bufferView");
+        std::string uri = percentDecoded(image.uri);
+        fs::path path = fs::path(uri).is_absolute() ? fs::path(uri)
+                                                    : fs::path(path_).parent_path() / uri;
+        texture.path = path.string();
+        if (std::string problem = files_.keep(texture.path); !problem.empty())
+            fail(imageKey + ".uri",
+                 "cannot open texture file '" + texture.path + "': " + problem);
+    }
+    return addTextureImage(scene.textures, std::move(texture));
+}
+
+std::optional<TextureBinding> GltfReader::textureBinding(const TextureRef& ref,
+                                                         const std::string& key,
+                                                         TextureColorSpace colorSpace,
+                                                         Color factor, Scene& scene) {
+    if (ref.index < 0) return std::nullopt;
+    if (size_t(ref.index) >= model_.textures.size()) {
+        fail(key + ".index", "expected an index into textures (" +
+                                 std::to_string(model_.textures.size()) +
+                                 " of them), got " + std::to_string(ref.index));
+    }
+    const tinygltf::Texture& texture = model_.textures[size_t(ref.index)];
+    const std::string textureKey = index("textures", size_t(ref.index));
+    TextureBinding binding;
+    binding.image = imageId(texture.source, colorSpace, textureKey, scene);
+    binding.factor = factor;
+    int texCoord = ref.texCoord;
+    const tinygltf::ExtensionMap& extensions = ref.extensionsOf();
+    if (auto found = extensions.find("KHR_texture_transform");
+        found != extensions.end()) {
+        binding.uvTransform = textureTransform(found->second);
+        texCoord = int(numberOr(found->second, "texCoord", double(texCoord)));
+    }
+    if (texCoord < 0 || texCoord > 15)
+        fail(key + ".texCoord",
+             "expected a TEXCOORD set 0..15, got " + std::to_string(texCoord));
+    binding.uvSet = uint32_t(texCoord);
+    if (texture.sampler >= 0) {
+        if (size_t(texture.sampler) >= model_.samplers.size()) {
+            fail(textureKey + ".sampler", "expected an index into samplers (" +
+                                              std::to_string(model_.samplers.size()) +
+                                              " of them), got " +
+                                              std::to_string(texture.sampler));
+        }
+        const tinygltf::Sampler& sampler = model_.samplers[size_t(texture.sampler)];
+        binding.wrapS = wrapOf(sampler.wrapS);
+        binding.wrapT = wrapOf(sampler.wrapT);
+    }
+    return binding;
+}
+
+MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
+                                         Scene& scene) {
+    const tinygltf::Material& source = model_.materials[m];
+    const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+    const std::string key = index("materials", m);
+    const auto srgb = TextureColorSpace::Srgb, linear = TextureColorSpace::Linear;
+    MaterialTextures textures;
+    const std::string pbrKey = key + ".pbrMetallicRoughness";
+    Color base = colorOf(pbr.baseColorFactor, Color(1.0f));
+    textures.baseColor = textureBinding(refOf(pbr.baseColorTexture),
+                                        pbrKey + ".baseColorTexture", srgb, base, scene);
+    // factor * texel: G the roughness, B the metallic, as glTF's factors scale them.
+    textures.metallicRoughness = textureBinding(
+        refOf(pbr.metallicRoughnessTexture), pbrKey + ".metallicRoughnessTexture", linear,
+        Color(1.0f, float(pbr.roughnessFactor), float(pbr.metallicFactor)), scene);
+    textures.normal = textureBinding(refOf(source.normalTexture), key + ".normalTexture",
+                                     linear, Color(1.0f), scene);
+    textures.normalScale = float(source.normalTexture.scale);
+    textures.emission =
+        textureBinding(refOf(source.emissiveTexture), key + ".emissiveTexture", srgb,
+                       material.emission, scene);
+    // Occlusion (R) onto the ambient term: k_a R.
+    textures.ambient =
+        textureBinding(refOf(source.occlusionTexture), key + ".occlusionTexture", linear,
+                       material.ambient, scene);
+    const char* transmission = "KHR_materials_transmission";
+    textures.transparency = textureBinding(
+        extensionRef(source.extensions, transmission, "transmissionTexture"),
+        key + ".extensions." + transmission + ".transmissionTexture", linear,
+        Color(float(extensionNumberOf(source.extensions, transmission,
+                                      "transmissionFactor", 0.0))),
+        scene);
+    // Alpha: the base colour texture's A times the factor's; MASK cuts below the cutoff,
+    // BLEND reads it as opacity.
+    if (textures.baseColor &&
+        (source.alphaMode == "MASK" || source.alphaMode == "BLEND")) {
+        textures.coverage = textures.baseColor;
+        textures.coverage->channel = 3;
+        textures.coverage->factor =
+            Color(pbr.baseColorFactor.size() == 4 ? float(pbr.baseColorFactor[3]) : 1.0f);
+        textures.alphaCutoff = float(source.alphaCutoff);
+        textures.blend = source.alphaMode == "BLEND";
+    }
+    return textures;
+}
+
+}  // namespace illum::detail
