@@ -526,24 +526,33 @@ TEST(GltfFile, TransmissionWithoutVolumeIsThin) {
     expectNear(m.transmissionFilter, Color(0.9f, 0.9f, 1.0f));
 }
 
-// A baseColorTexture whose image is a uri that does not exist, a PNG in a data URI, or a
-// PNG in a .glb's buffer: ignored, with one warning, never an error.
+// A baseColorTexture whose image is a PNG in a data URI or in a .glb's buffer: bound,
+// its bytes carried by the TextureImage, the material's constants its factors as before
+// (a uri that does not exist is bad/missing_texture.gltf).
 class GltfTexture : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(GltfTexture, IgnoredWithOneWarning) {
+TEST_P(GltfTexture, EmbeddedImagesCarryTheirBytes) {
     Scene scene = load(GetParam());
-    EXPECT_EQ(scene.warnings.size(), 1u) << allWarnings(scene);
-    EXPECT_EQ(countWarnings(scene, "textur"), 1u) << allWarnings(scene);
+    EXPECT_TRUE(scene.warnings.empty()) << allWarnings(scene);
     EXPECT_EQ(scene.triangleCount(), 2u);
     const Material m = firstMaterial(scene);
     GltfSurface surface =
         surfaceFromMetallicRoughness(Color(0.7f), 0.0f, 1.5f, 1.0f, Color(1.0f));
     expectNear(m.diffuse, surface.diffuse);
+    ASSERT_TRUE(m.textured());
+    const MaterialTextures& t = scene.materialTextures.at(m.textures);
+    ASSERT_TRUE(t.baseColor.has_value());
+    ASSERT_EQ(scene.textures.size(), 1u);
+    const TextureImage& image = scene.textures[t.baseColor->image];
+    ASSERT_TRUE(image.bytes);
+    ASSERT_GE(image.bytes->size(), 8u);
+    EXPECT_EQ(std::string(image.bytes->begin(), image.bytes->begin() + 4), "\x89PNG");
+    EXPECT_NE(image.path.find("#images[0]"), std::string::npos);
+    EXPECT_EQ(image.colorSpace, TextureColorSpace::Srgb);
 }
 
 INSTANTIATE_TEST_SUITE_P(Images, GltfTexture,
-                         ::testing::Values("material_textured.gltf",
-                                           "material_texture_data_uri.gltf",
+                         ::testing::Values("material_texture_data_uri.gltf",
                                            "material_texture_glb.glb"));
 
 // Strips, fans and unindexed lists: every triangle wound counter-clockwise seen from +z.

@@ -816,12 +816,18 @@ TEST(ObjMesh, MtlMissingIllumTexturesAndUndefinedNames) {
     const Material& badIllum = materialNamed(scene, "materials.obj:bad_illum");
     expectNear(badIllum.diffuse, Color(0.3f));
     EXPECT_TRUE(hasWarningContaining(scene, "'bad_illum' has illum 12"));
-    EXPECT_TRUE(
-        hasWarningContaining(scene, "texture maps are ignored: wood.png, wood_bump.png"));
+    // Its maps' files are missing: warned of, one each, the constants kept.
+    EXPECT_TRUE(hasWarningContaining(scene,
+                                     "materials.mtl:60: map_Kd: cannot open "
+                                     "texture file"));
+    EXPECT_TRUE(hasWarningContaining(scene,
+                                     "materials.mtl:61: map_bump: cannot open "
+                                     "texture file"));
+    EXPECT_FALSE(textured.textured());
     EXPECT_TRUE(hasWarningContaining(scene, "usemtl 'not_in_the_mtl' is not defined"));
     // Ka 2 at K_t 0.5 returns at most 1: not above 1 once weighted by 1 - K_t.
     EXPECT_FALSE(hasWarningContaining(scene, "'clamped': Ka"));
-    EXPECT_EQ(scene.warnings.size(), 4u);
+    EXPECT_EQ(scene.warnings.size(), 5u);
 }
 
 TEST(ObjMesh, MaterialOverrideReplacesTheMtl) {

@@ -494,10 +494,62 @@ def texture_doc(name, image):
     return doc
 
 
-def material_textured():
-    # Textures are ignored, with one warning: an image by a uri that does not exist, a
-    # PNG in a data URI, a PNG in the .glb's buffer.
-    return texture_doc("textured", "missing"), "bin"
+def png_2x2():
+    """A 2x2 RGBA PNG: texel (i, j), column i from the left, row j from the top, is
+    (255 i, 255 j, 0, 255 if i == j else 0)."""
+    import zlib
+
+    def chunk(kind, body):
+        return (struct.pack(">I", len(body)) + kind + body +
+                struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
+    rows = b"".join(b"\0" + bytes(c for i in range(2)
+                                   for c in (255 * i, 255 * j, 0, 255 if i == j else 0))
+                    for j in range(2))
+    header = struct.pack(">IIBBBBB", 2, 2, 8, 6, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
+            chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
+
+
+TEXTURE_FILE = "texture_2x2.png"  # written beside the files, as png_2x2()
+
+
+def material_textures_all():
+    # Every texture a material may have, on the quad with two TEXCOORD sets (set 1 is set
+    # 0 mirrored in u): images in a file (TEXTURE_FILE), in a data URI and in the buffer;
+    # samplers clamp / mirror; KHR_texture_transform with a texCoord override; alpha
+    # MASK at 0.3.
+    doc = quad_doc(material("all", base=(0.5, 0.6, 0.7, 0.8), metallic=0.25,
+                            roughness=0.75),
+                   extensions=("KHR_texture_transform", "KHR_materials_transmission"))
+    uv0 = [(0.0, 1.0), (1.0, 1.0), (1.0, 0.0), (0.0, 0.0)]  # glTF v down the image
+    uv1 = [(1.0 - u, v) for u, v in uv0]
+    attributes = doc.gltf["meshes"][0]["primitives"][0]["attributes"]
+    for k, uvs in enumerate((uv0, uv1)):
+        data = b"".join(struct.pack("<2f", *uv) for uv in uvs)
+        attributes["TEXCOORD_%d" % k] = doc.add("accessors", {
+            "bufferView": doc.view(data, ARRAY_BUFFER), "componentType": FLOAT,
+            "count": 4, "type": "VEC2"})
+    doc.gltf["images"] = [
+        {"uri": TEXTURE_FILE},
+        {"uri": "data:image/png;base64," + base64.b64encode(png_2x2()).decode()},
+        {"bufferView": doc.view(png_2x2()), "mimeType": "image/png"}]
+    doc.gltf["samplers"] = [{"wrapS": 33071, "wrapT": 33648}, {}]
+    doc.gltf["textures"] = [{"source": 0, "sampler": 0}, {"source": 1, "sampler": 1},
+                            {"source": 2}]
+    m = doc.gltf["materials"][0]
+    m["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
+    m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {"index": 1, "texCoord": 1}
+    m["normalTexture"] = {"index": 2, "scale": 0.5}
+    m["occlusionTexture"] = {"index": 2}
+    m["emissiveTexture"] = {"index": 0, "extensions": {"KHR_texture_transform": {
+        "offset": [0.25, 0.5], "rotation": math.pi / 2, "scale": [2.0, 3.0],
+        "texCoord": 1}}}
+    m["emissiveFactor"] = [1.0, 0.5, 0.25]
+    m["extensions"] = {"KHR_materials_transmission": {
+        "transmissionFactor": 0.4, "transmissionTexture": {"index": 1}}}
+    m["alphaMode"] = "MASK"
+    m["alphaCutoff"] = 0.3
+    return doc, "bin"
 
 
 def material_texture_data_uri():
@@ -611,7 +663,7 @@ GOOD = {
     "material_thin": material_thin,
     "material_byte_colors": material_byte_colors,
     "glass_ball": glass_ball,
-    "material_textured": material_textured,
+    "material_textures_all": material_textures_all,
     "material_texture_data_uri": material_texture_data_uri,
     "material_texture_glb": material_texture_glb,
     "strip": strip,
@@ -841,7 +893,14 @@ def bad_dag_explosion():
     return doc, "embedded", "nodes[0].children", "nodes[1] listed twice, and so on 40 deep"
 
 
+def bad_missing_texture():
+    # A baseColorTexture's image by a uri that does not exist.
+    return (texture_doc("textured", "missing"), "bin", "images[0].uri",
+            "an image file that does not exist")
+
+
 BAD = {
+    "missing_texture.gltf": bad_missing_texture,
     "accessor_past_bufferview.gltf": bad_accessor_past_view,
     "bufferview_past_buffer.gltf": bad_view_past_buffer,
     "truncated.glb": bad_truncated_glb,
@@ -1025,6 +1084,7 @@ def all_files():
             # What the importer does instead; gltf_file_test.cpp runs these apart.
             manifest[name]["known_bug"] = known_bug[0]
     data["bad/manifest.json"] = (json.dumps(manifest, indent=1) + "\n").encode()
+    data[TEXTURE_FILE] = png_2x2()
     for name, make in SEEDS.items():
         corpus.update(outputs(name, make(), "embedded", compact=True)[1])
     # Seeds that name the fuzzer's fixed model.bin.
