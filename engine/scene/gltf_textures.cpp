@@ -2,6 +2,7 @@
 // files, in a .glb's buffer views or as data URIs; samplers' wraps; KHR_texture_transform
 // (docs/scene-format.md, Textures).
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <memory>
@@ -26,10 +27,18 @@ TextureRef refOf(const tinygltf::OcclusionTextureInfo& info) {
     return {info.index, info.texCoord, &info.extensions, {}};
 }
 
+// A finite number of an object, or `fallback`.
 double numberOr(const tinygltf::Value& object, const char* key, double fallback) {
     if (!object.IsObject() || !object.Has(key)) return fallback;
     const tinygltf::Value& value = object.Get(key);
-    return value.IsNumber() ? value.GetNumberAsDouble() : fallback;
+    double x = value.IsNumber() ? value.GetNumberAsDouble() : fallback;
+    return std::isfinite(x) ? x : fallback;
+}
+
+// An index as written, or -1 when it is none (not an integer in int's range).
+int indexOr(const tinygltf::Value& object, const char* key, int fallback) {
+    double x = numberOr(object, key, double(fallback));
+    return x >= -1.0 && x <= 1e9 && x == std::floor(x) ? int(x) : -1;
 }
 
 // A textureInfo inside an extension (KHR_materials_transmission's
@@ -40,8 +49,8 @@ TextureRef extensionRef(const tinygltf::ExtensionMap& extensions, const char* ex
     auto found = extensions.find(extension);
     if (found == extensions.end() || !found->second.Has(key)) return ref;
     const tinygltf::Value& info = found->second.Get(key);
-    ref.index = int(numberOr(info, "index", -1.0));
-    ref.texCoord = int(numberOr(info, "texCoord", 0.0));
+    ref.index = indexOr(info, "index", -1);
+    ref.texCoord = indexOr(info, "texCoord", 0);
     if (info.Has("extensions") && info.Get("extensions").IsObject()) {
         const tinygltf::Value& nested = info.Get("extensions");
         for (const std::string& name : nested.Keys())
@@ -92,8 +101,9 @@ Mat3 textureTransform(const tinygltf::Value& transform) {
         if (!v.IsArray() || v.ArrayLen() < 2 || !v.Get(0).IsNumber() ||
             !v.Get(1).IsNumber())
             return fallback;
-        return Vec2(float(v.Get(0).GetNumberAsDouble()),
-                    float(v.Get(1).GetNumberAsDouble()));
+        Vec2 pair(float(v.Get(0).GetNumberAsDouble()),
+                  float(v.Get(1).GetNumberAsDouble()));
+        return std::isfinite(pair.x) && std::isfinite(pair.y) ? pair : fallback;
     };
     Vec2 offset = pair("offset", Vec2(0.0f)), scale = pair("scale", Vec2(1.0f));
     float rotation = float(numberOr(transform, "rotation", 0.0));
@@ -177,7 +187,7 @@ std::optional<TextureBinding> GltfReader::textureBinding(const TextureRef& ref,
     if (auto found = extensions.find("KHR_texture_transform");
         found != extensions.end()) {
         binding.uvTransform = textureTransform(found->second);
-        texCoord = int(numberOr(found->second, "texCoord", double(texCoord)));
+        texCoord = indexOr(found->second, "texCoord", texCoord);
     }
     if (texCoord < 0 || texCoord > 15)
         fail(key + ".texCoord",
@@ -203,18 +213,25 @@ MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     const std::string key = index("materials", m);
     const auto srgb = TextureColorSpace::Srgb, linear = TextureColorSpace::Linear;
+    // Factors as the material's mapping reads them: clamped to [0, 1], 0 if not finite.
+    auto unit = [](double x) {
+        return std::isfinite(x) ? float(std::clamp(x, 0.0, 1.0)) : 0.0f;
+    };
     MaterialTextures textures;
     const std::string pbrKey = key + ".pbrMetallicRoughness";
-    Color base = colorOf(pbr.baseColorFactor, Color(1.0f));
+    Color base(1.0f);
+    for (int c = 0; c < 3 && pbr.baseColorFactor.size() >= 3; ++c)
+        base[c] = unit(pbr.baseColorFactor[size_t(c)]);
     textures.baseColor = textureBinding(refOf(pbr.baseColorTexture),
                                         pbrKey + ".baseColorTexture", srgb, base, scene);
     // factor * texel: G the roughness, B the metallic, as glTF's factors scale them.
     textures.metallicRoughness = textureBinding(
         refOf(pbr.metallicRoughnessTexture), pbrKey + ".metallicRoughnessTexture", linear,
-        Color(1.0f, float(pbr.roughnessFactor), float(pbr.metallicFactor)), scene);
+        Color(1.0f, unit(pbr.roughnessFactor), unit(pbr.metallicFactor)), scene);
     textures.normal = textureBinding(refOf(source.normalTexture), key + ".normalTexture",
                                      linear, Color(1.0f), scene);
-    textures.normalScale = float(source.normalTexture.scale);
+    if (std::isfinite(source.normalTexture.scale))
+        textures.normalScale = float(source.normalTexture.scale);
     textures.emission =
         textureBinding(refOf(source.emissiveTexture), key + ".emissiveTexture", srgb,
                        material.emission, scene);
@@ -226,8 +243,8 @@ MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
     textures.transparency = textureBinding(
         extensionRef(source.extensions, transmission, "transmissionTexture"),
         key + ".extensions." + transmission + ".transmissionTexture", linear,
-        Color(float(extensionNumberOf(source.extensions, transmission,
-                                      "transmissionFactor", 0.0))),
+        Color(unit(extensionNumberOf(source.extensions, transmission,
+                                     "transmissionFactor", 0.0))),
         scene);
     // Alpha: the base colour texture's A times the factor's; MASK cuts below the cutoff,
     // BLEND reads it as opacity.
@@ -236,8 +253,8 @@ MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
         textures.coverage = textures.baseColor;
         textures.coverage->channel = 3;
         textures.coverage->factor =
-            Color(pbr.baseColorFactor.size() == 4 ? float(pbr.baseColorFactor[3]) : 1.0f);
-        textures.alphaCutoff = float(source.alphaCutoff);
+            Color(pbr.baseColorFactor.size() == 4 ? unit(pbr.baseColorFactor[3]) : 1.0f);
+        textures.alphaCutoff = unit(source.alphaCutoff);
         textures.blend = source.alphaMode == "BLEND";
     }
     return textures;

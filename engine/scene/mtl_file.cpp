@@ -189,9 +189,11 @@ std::optional<TextureBinding> readMtlMap(const std::string& name,
     if (space == "srgb") colorSpace = TextureColorSpace::Srgb;
     TextureBinding binding;
     binding.image = addTextureImage(result.textures, {path, where, colorSpace, {}});
-    binding.uvTransform = uvScaleOffset(
-        Vec2(float(option.scale[0]), float(option.scale[1])),
-        Vec2(float(option.origin_offset[0]), float(option.origin_offset[1])));
+    binding.uvTransform =
+        uvScaleOffset(Vec2(finiteOr(float(option.scale[0]), 1.0f),
+                           finiteOr(float(option.scale[1]), 1.0f)),
+                      Vec2(finiteOr(float(option.origin_offset[0]), 0.0f),
+                           finiteOr(float(option.origin_offset[1]), 0.0f)));
     binding.wrapS = binding.wrapT =
         option.clamp ? TextureWrap::Clamp : TextureWrap::Repeat;
     binding.factor = factor;
@@ -226,10 +228,10 @@ MaterialTextures readMtlMaps(const tinyobj::material_t& mtl, const Material& mat
         map(mtl.alpha_texname, mtl.alpha_texopt, {"map_d"}, linear, Color(1.0f));
     maps.bump = map(mtl.bump_texname, mtl.bump_texopt, {"bump", "map_Bump", "map_bump"},
                     linear, Color(1.0f));
-    maps.bumpMultiplier = float(mtl.bump_texopt.bump_multiplier);
+    maps.bumpMultiplier = finiteOr(float(mtl.bump_texopt.bump_multiplier), 1.0f);
     maps.normal =
         map(mtl.normal_texname, mtl.normal_texopt, {"norm"}, linear, Color(1.0f));
-    maps.normalScale = float(mtl.normal_texopt.bump_multiplier);
+    maps.normalScale = finiteOr(float(mtl.normal_texopt.bump_multiplier), 1.0f);
     if (illum == 0) {
         if (!maps.emission) maps.emission = maps.diffuse;
         maps.ambient.reset(), maps.diffuse.reset(), maps.specular.reset();
