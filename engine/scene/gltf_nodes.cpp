@@ -23,15 +23,17 @@ namespace illum::detail {
 namespace {
 
 // The parts' TEXCOORD sets, concatenated as their positions are, when a triangle's
-// material is textured; a part without set k reads (0, 0) there.
-void addUvSets(const std::vector<MeshPart>& parts, TriangleMesh& mesh,
+// material is textured; a part without set k reads (0, 0) there. False when a material
+// is textured but no part has a set.
+bool addUvSets(const std::vector<MeshPart>& parts, TriangleMesh& mesh,
                const Scene& scene) {
     bool textured =
         std::any_of(mesh.materialIds.begin(), mesh.materialIds.end(),
                     [&](uint32_t id) { return scene.materials[id].textured(); });
     size_t sets = 0;
     for (const MeshPart& part : parts) sets = std::max(sets, part.uvSets.size());
-    if (!textured || sets == 0) return;
+    if (!textured) return true;
+    if (sets == 0) return false;
     mesh.uvSets.assign(sets, {});
     for (std::vector<Vec2>& set : mesh.uvSets) set.reserve(mesh.positions.size());
     for (const MeshPart& part : parts) {
@@ -45,6 +47,7 @@ void addUvSets(const std::vector<MeshPart>& parts, TriangleMesh& mesh,
             }
         }
     }
+    return true;
 }
 
 }  // namespace
@@ -56,6 +59,7 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                            std::optional<bool> thin, Scene& scene) {
     uint64_t triangles = 0;
     std::vector<std::string> closedThin;  // the meshes closedThinGlass() finds
+    bool warnedNoUvs = false;
     uvsForAll_ = overrideMaterial && *overrideMaterial < scene.materials.size() &&
                  scene.materials[*overrideMaterial].textured();
     for (const NodeInstance& instance : instances) {
@@ -105,7 +109,12 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
             }
         }
         if (mesh.triangles.empty()) continue;
-        addUvSets(parts, mesh, scene);
+        if (!addUvSets(parts, mesh, scene) && !warnedNoUvs) {
+            warnedNoUvs = true;
+            warn(index("nodes", instance.node) +
+                 ": its mesh has a textured material but no TEXCOORD; its textures read "
+                 "(0, 0)");
+        }
         if (!transformMesh(mesh, sceneFromFile * instance.worldFromNode)) {
             fail(index("nodes", instance.node),
                  "a transformed vertex position does not fit in a float (about 3.4e38), "

@@ -533,7 +533,9 @@ class GltfTexture : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(GltfTexture, EmbeddedImagesCarryTheirBytes) {
     Scene scene = load(GetParam());
-    EXPECT_TRUE(scene.warnings.empty()) << allWarnings(scene);
+    // The quad has no TEXCOORD_0: warned of once.
+    EXPECT_EQ(scene.warnings.size(), 1u) << allWarnings(scene);
+    EXPECT_EQ(countWarnings(scene, "no TEXCOORD"), 1u) << allWarnings(scene);
     EXPECT_EQ(scene.triangleCount(), 2u);
     const Material m = firstMaterial(scene);
     GltfSurface surface =
