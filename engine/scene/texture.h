@@ -6,6 +6,7 @@
 // (engine/texture/), loaded only when Scene::textures is not empty.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct TextureImage {
     std::string where;  // what named it first: "room.json: materials.floor.diffuse",
                         // "chair.mtl:12: map_Kd", "model.glb: images[3]"
     TextureColorSpace colorSpace = TextureColorSpace::Srgb;
+    // An image inside its model (a .glb's buffer view, a data URI): its encoded bytes (a
+    // PNG, a JPEG), and `path` only names it ("model.glb#images[3]"). Null: read `path`.
+    std::shared_ptr<const std::vector<uint8_t>> bytes;
 };
 
 // A material term read from an image: the term's value at a point is `factor` times the
@@ -61,9 +65,11 @@ struct MaterialTextures {
     std::optional<TextureBinding> baseColor;
     std::optional<TextureBinding> metallicRoughness;
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
-    // MTL map_d); BLEND reads coverage as K_t.
+    // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity,
+    // K_t = 1 - coverage.
     std::optional<TextureBinding> coverage;
     float alphaCutoff = 0.5f;
+    bool blend = false;
     // Shading normals: a tangent-space normal map (MTL norm, glTF normalTexture, with its
     // scale) or a height map (MTL bump / map_Bump, -bm its multiplier).
     std::optional<TextureBinding> normal;
