@@ -86,11 +86,16 @@ std::unique_ptr<TextureLookup> openTextures(const Scene& scene, const SceneFiles
     input.options = options;
     input.srgbToLinear = &srgbToLinear;
     for (const TextureImage& image : scene.textures) {
+        const bool srgb = image.colorSpace == TextureColorSpace::Srgb;
+        if (image.bytes) {  // inside its model (a .glb's buffer view, a data URI)
+            input.images.push_back(
+                {image.path, std::string(image.bytes->begin(), image.bytes->end()), srgb});
+            continue;
+        }
         std::string problem;
         std::optional<FileBytes> bytes = files.read(image.path, problem);
         if (!bytes) throw imageError(image, problem);
-        input.images.push_back(
-            {image.path, bytes->bytes(), image.colorSpace == TextureColorSpace::Srgb});
+        input.images.push_back({image.path, bytes->bytes(), srgb});
     }
     OpenTexturesEntry open = loadPlugin(scene);
     TexturePluginFailure failure;
