@@ -88,8 +88,9 @@ std::unique_ptr<TextureLookup> openTextures(const Scene& scene, const SceneFiles
     for (const TextureImage& image : scene.textures) {
         const bool srgb = image.colorSpace == TextureColorSpace::Srgb;
         if (image.bytes) {  // inside its model (a .glb's buffer view, a data URI)
-            input.images.push_back(
-                {image.path, std::string(image.bytes->begin(), image.bytes->end()), srgb});
+            input.images.push_back({image.path,
+                                    std::string(image.bytes->begin(), image.bytes->end()),
+                                    srgb});
             continue;
         }
         std::string problem;
