@@ -160,7 +160,9 @@ int runCheckCommand(CheckCommand command) {
             overrides.applyTo(scene);
         };
     }
-    command.options.render = renderScene;
+    command.options.render = [](const Scene& scene, const RenderOptions& options) {
+        return renderScene(scene, options);
+    };
     std::vector<std::string> scenes = collectScenes(command.scenes);
     std::vector<SceneCheck> checks = runCheck(scenes, command.options);
     double seconds =

@@ -15,6 +15,7 @@
 #include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
+#include "engine/texture/texture_lookup.h"
 
 namespace illum {
 
@@ -28,7 +29,14 @@ bool rasterRequested(const SceneCommand& command) {
     return renderer && std::get<std::string>(*renderer) == "raster";
 }
 
-RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+RenderResult renderScene(const Scene& scene, const RenderOptions& given,
+                         const SceneFiles& files) {
+    RenderOptions options = given;
+    std::unique_ptr<TextureLookup> textures;
+    if (!options.textures && !scene.textures.empty()) {  // untextured: nothing loaded
+        textures = openTextures(scene, files, TextureOptions{});
+        options.textures = textures.get();
+    }
     const RenderSettings& settings = scene.settings;
     if (settings.renderer == Renderer::Raster) {
         RasterOptions raster{options, settings.interpolation};
@@ -43,6 +51,10 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     }
     tessellated.spheres.clear();
     return renderRaycast(tessellated, options);
+}
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    return renderScene(scene, options, SceneFiles());
 }
 
 Scene readScene(const std::string& path, const SceneCommand& command,

@@ -91,7 +91,12 @@ void applyOverrides(const SceneCommand& command, Scene& scene);
 bool rasterRequested(const SceneCommand& command);
 
 // Renders `scene` as its settings say: the ray-cast or the raster path, the raster path's
-// interpolation, and analytic spheres as meshes of render.sphereSegments.
+// interpolation, and analytic spheres as meshes of render.sphereSegments. A scene with
+// textures gets them opened through `files` (openTextures, once per call) unless
+// options.textures is given; a scene without opens nothing.
+RenderResult renderScene(const Scene& scene, const RenderOptions& options,
+                         const SceneFiles& files);
+// The same with the scene's own files read from disk.
 RenderResult renderScene(const Scene& scene, const RenderOptions& options);
 
 // Seconds since `start`, for the commands' summaries.

@@ -17,6 +17,7 @@
 #include "engine/shading/lights.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/surface_methods.h"
+#include "engine/texture/surface_terms.h"
 
 namespace illum {
 
@@ -28,8 +29,9 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // A triangle of the scene: mesh triangles, then the tessellated analytic spheres.
 struct TriangleRef {
     const TriangleMesh* mesh;
-    uint32_t index;       // in mesh->triangles
-    ShadingMode shading;  // the scene's method; Phong for the spheres
+    uint32_t index;                          // in mesh->triangles
+    ShadingMode shading;                     // the scene's method; Phong for the spheres
+    const AnalyticSphere* sphere = nullptr;  // the analytic sphere it tessellates
 };
 
 // A triangle ready to scan: its part in front of the near plane as 0-2 triangles.
@@ -38,6 +40,9 @@ struct PreparedTriangle {
     ScanVertex corners[2][3];
     Vec3 weights[2][3];  // each part corner's barycentric weights on the source corners
     const Material* material = nullptr;
+    // Textured: its source triangle (UVs) or analytic sphere (sphereUv); its corners
+    // carry the barycentrics b1, b2 after the method's values.
+    const TriangleRef* textured = nullptr;
     ShadingMode shading = ShadingMode::Phong;
     Vec3 faceNormal{0.0f};  // unit, on the eye's side
     bool leaving = false;   // the winding normal points away from the eye
@@ -58,8 +63,10 @@ struct RasterContext {
     std::vector<PreparedTriangle> triangles;
     std::vector<float> cornerAttributes;  // [triangle][corner][stride]
     std::vector<std::vector<uint32_t>> opaqueBins, transparentBins;  // per band
-    uint32_t meshTriangles = 0;    // ids below this are mesh triangles
-    uint32_t sphereTriangles = 1;  // triangles per tessellated analytic sphere
+    const TextureLookup* textures = nullptr;  // set when some material is textured
+    Vec3 filmRight{0.0f}, filmDown{0.0f};     // the Camera's, for footprints
+    uint32_t meshTriangles = 0;               // ids below this are mesh triangles
+    uint32_t sphereTriangles = 1;             // triangles per tessellated analytic sphere
 
     // RenderResult::primitiveIds numbering: mesh triangles as they are, analytic sphere
     // k (whatever its triangle) meshTriangles + k, as the ray-cast path reports it.
@@ -72,10 +79,57 @@ struct RasterContext {
 // Lecture 07 §IX: what each method computes once per face or per vertex
 // (shading/surface_methods.h), before clipping; the clipper and the scan converter
 // interpolate it.
+// Texture coordinates, with their footprint, at barycentrics (b1, b2) of the textured
+// triangle, at depth w on the primary ray of film direction `direction` (unnormalized):
+// the point moves by footprintOffset(filmRight, direction, w, N) per pixel, the analytic
+// derivative of the perspective-correct interpolation.
+SurfaceUv rasterUv(const RasterContext& context, const PreparedTriangle& t, float b1,
+                   float b2, const Vec3& direction, float w) {
+    const TriangleRef& ref = *t.textured;
+    Vec3 dPdx = footprintOffset(context.filmRight, direction, w, t.faceNormal);
+    Vec3 dPdy = footprintOffset(context.filmDown, direction, w, t.faceNormal);
+    if (ref.sphere) {
+        Vec3 position = context.scene.camera.eye + w * direction;
+        Vec3 normal = normalizeOr(position - ref.sphere->center, t.faceNormal);
+        return sphereSurfaceUv(normal, ref.sphere->orientation, ref.sphere->radius, dPdx,
+                               dPdy);
+    }
+    return triangleUv(*ref.mesh, ref.mesh->triangles[ref.index], b1, b2, dPdx, dPdy);
+}
+
+// The textured material's terms at barycentrics (b1, b2) of the point p.
+const Material& texturedAt(const RasterContext& context, const PreparedTriangle& t,
+                           float b1, float b2, const Vec3& p, Material& scratch) {
+    Homogeneous h = context.projection.project(p);
+    bool inFront = h.w > 0.0;  // else no footprint (a clipped corner)
+    Vec3 direction = (p - context.scene.camera.eye) / float(inFront ? h.w : 1.0);
+    if (!inFront) h.w = 0.0;
+    return texturedMaterial(*t.material, context.scene, context.textures,
+                            rasterUv(context, t, b1, b2, direction, float(h.w)), scratch);
+}
+
 void shadeCorners(const RasterContext& context, const Vec3 (&p)[3], const Vec3 (&n)[3],
                   PreparedTriangle& t, float* attributes) {
     TriangleCorners triangle{
         {p[0], p[1], p[2]}, {n[0], n[1], n[2]}, t.faceNormal, t.material};
+    if (t.textured) {  // flat's terms at the centroid, Gouraud's at the vertices
+        thread_local Material atCentroid, atCorner[3];
+        if (t.shading == ShadingMode::Flat) {
+            triangle.material = &texturedAt(context, t, 1.0f / 3.0f, 1.0f / 3.0f,
+                                            (p[0] + p[1] + p[2]) / 3.0f, atCentroid);
+        } else if (t.shading == ShadingMode::Gouraud) {
+            for (int c = 0; c < 3; ++c) {
+                triangle.cornerMaterial[c] =
+                    &texturedAt(context, t, c == 1 ? 1.0f : 0.0f, c == 2 ? 1.0f : 0.0f,
+                                p[c], atCorner[c]);
+            }
+        }
+        size_t count = cornerValueCount(t.shading, context.lighting.lights.size());
+        for (int c = 0; c < 3; ++c) {
+            attributes[size_t(c) * context.stride + count] = c == 1 ? 1.0f : 0.0f;
+            attributes[size_t(c) * context.stride + count + 1] = c == 2 ? 1.0f : 0.0f;
+        }
+    }
     t.flat = illum::shadeCorners(t.shading, triangle, context.lighting,
                                  context.scene.camera.eye, attributes, context.stride);
 }
@@ -121,6 +175,7 @@ void prepareTriangle(RasterContext& context, const TriangleRef& ref, size_t id,
     }
     PreparedTriangle& t = context.triangles[id];
     t.material = &context.scene.materials[mesh.materialIds[ref.index]];
+    if (context.textures && t.material->textured()) t.textured = &ref;
     t.shading = ref.shading;
     const Vec3& eye = context.scene.camera.eye;
     Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
@@ -165,7 +220,10 @@ void binTriangles(RasterContext& context) {
         }
     };
     for (uint32_t id = 0; id < context.triangles.size(); ++id) {
-        if (context.triangles[id].material->transparency > 0.0f) {
+        const Material& material = *context.triangles[id].material;
+        bool texturedKt = context.textures && material.textured() &&
+                          context.scene.materialTextures[material.textures].transparency;
+        if (material.transparency > 0.0f || texturedKt) {
             transparent.push_back(id);
         } else {
             addTo(context.opaqueBins, id);
@@ -223,8 +281,7 @@ class BandRenderer {
     template <typename Fragment>
     void rasterize(uint32_t id, SampleGrid grid, bool attributes, Fragment&& fragment) {
         const PreparedTriangle& t = context_.triangles[id];
-        size_t count =
-            attributes ? cornerValueCount(t.shading, context_.lighting.lights.size()) : 0;
+        size_t count = attributes ? attributeCount(t) : 0;
         const float* source =
             context_.cornerAttributes.data() + size_t(id) * 3 * context_.stride;
         int rowBegin = pixelRow0_ * grid.rows, rowEnd = pixelRow1_ * grid.rows;
@@ -255,6 +312,27 @@ class BandRenderer {
         }
     }
 
+    // The method's values per corner, then a textured triangle's barycentrics.
+    size_t attributeCount(const PreparedTriangle& t) const {
+        return cornerValueCount(t.shading, context_.lighting.lights.size()) +
+               (t.textured ? 2 : 0);
+    }
+
+    // The material at the fragment: a textured one's terms there.
+    const Material& fragmentMaterial(const PreparedTriangle& t, double x, double y,
+                                     const SpanWalker& walker) {
+        if (!t.textured || t.shading == ShadingMode::Flat ||
+            t.shading == ShadingMode::Gouraud)
+            return *t.material;  // flat's and Gouraud's are in their corners
+        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        Vec3 direction(context_.projection.rayDirection(x, y));
+        return texturedMaterial(
+            *t.material, context_.scene, context_.textures,
+            rasterUv(context_, t, walker.attribute(count), walker.attribute(count + 1),
+                     direction, float(walker.w())),
+            textured_);
+    }
+
     // The z-buffer pass: nearest (w, id) per sample.
     void visibility(const std::vector<uint32_t>& bin, SampleGrid grid,
                     std::vector<float>& depth, std::vector<uint32_t>& ids) {
@@ -280,7 +358,7 @@ class BandRenderer {
         rasterize(
             id, grid_, true, [&](size_t s, double x, double y, const SpanWalker& walker) {
                 if (ids_[s] != id) return;
-                color_[s] = shadeFragment(t, walker);
+                color_[s] = shadeFragment(t, walker, fragmentMaterial(t, x, y, walker));
                 distance_[s] = float(context_.projection.eyeDistance(x, y, walker.w()));
             });
     }
@@ -288,35 +366,38 @@ class BandRenderer {
     // Lecture 07 §V.B-vi, the basic model: I = (1 - K_t) I_refl + K_t Tf I_behind.
     void blendTransparent(uint32_t id) {
         const PreparedTriangle& t = context_.triangles[id];
-        const Material& m = *t.material;
-        rasterize(id, grid_, true,
-                  [&](size_t s, double x, double y, const SpanWalker& walker) {
-                      if (!inFront(s, float(walker.w()), id)) return;
-                      float d = float(context_.projection.eyeDistance(x, y, walker.w()));
-                      Color behind = color_[s];
-                      if (t.leaving) {  // the stretch behind runs through air
-                          behind = fogSegment(context_.scene.fog, behind,
-                                              std::max(distance_[s] - d, 0.0f));
-                      }
-                      color_[s] = blendTransmitted(m, shadeFragment(t, walker), behind);
-                      distance_[s] = d;
-                  });
+        rasterize(
+            id, grid_, true, [&](size_t s, double x, double y, const SpanWalker& walker) {
+                if (!inFront(s, float(walker.w()), id)) return;
+                const Material& m = t.textured && t.shading == ShadingMode::Flat
+                                        ? *t.material
+                                        : fragmentMaterial(t, x, y, walker);
+                float d = float(context_.projection.eyeDistance(x, y, walker.w()));
+                Color behind = color_[s];
+                if (t.leaving) {  // the stretch behind runs through air
+                    behind = fogSegment(context_.scene.fog, behind,
+                                        std::max(distance_[s] - d, 0.0f));
+                }
+                color_[s] = blendTransmitted(m, shadeFragment(t, walker, m), behind);
+                distance_[s] = d;
+            });
     }
 
     // Lecture 07 §IX: the method's intensity from the interpolated attributes.
-    Color shadeFragment(const PreparedTriangle& t, const SpanWalker& walker) {
+    Color shadeFragment(const PreparedTriangle& t, const SpanWalker& walker,
+                        const Material& material) {
         if (t.shading == ShadingMode::Flat) return t.flat;
         // At most the scratch's size (the constructor's).
         size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
         for (size_t k = 0; k < count; ++k) interpolated_[k] = walker.attribute(k);
         if (t.shading != ShadingMode::Phong) {
             return shadeInterpolated(t.shading, interpolated_.data(), t.faceNormal,
-                                     *t.material, context_.lighting);
+                                     material, context_.lighting);
         }
         Vec3 normal(interpolated_[0], interpolated_[1], interpolated_[2]);
         Vec3 position(interpolated_[3], interpolated_[4], interpolated_[5]);
         Vec3 toViewer = normalizeOr(context_.scene.camera.eye - position, t.faceNormal);
-        return shade(phongPoint(normal, t.faceNormal, position, toViewer, *t.material),
+        return shade(phongPoint(normal, t.faceNormal, position, toViewer, material),
                      context_.lighting);
     }
 
@@ -368,6 +449,7 @@ class BandRenderer {
     SampleGrid grid_;
     int sampleWidth_, pixelRow0_, pixelRow1_;
     std::vector<float> interpolated_;
+    Material textured_;  // a textured material's terms at the fragment being shaded
     ScanConverter converter_;
     std::vector<float> mixed_[3];
     std::vector<float> depth_;     // w of the nearest opaque surface
@@ -381,12 +463,15 @@ std::vector<TriangleRef> gatherTriangles(const Scene& scene,
                                          const std::vector<TriangleMesh>& spheres) {
     std::vector<TriangleRef> refs;
     refs.reserve(scene.triangleCount());
-    auto add = [&](const TriangleMesh& mesh, ShadingMode shading) {
+    auto add = [&](const TriangleMesh& mesh, ShadingMode shading,
+                   const AnalyticSphere* sphere) {
         for (uint32_t i = 0; i < mesh.triangleCount(); ++i)
-            refs.push_back({&mesh, i, shading});
+            refs.push_back({&mesh, i, shading, sphere});
     };
-    for (const TriangleMesh& mesh : scene.meshes) add(mesh, scene.settings.shading);
-    for (const TriangleMesh& mesh : spheres) add(mesh, ShadingMode::Phong);
+    for (const TriangleMesh& mesh : scene.meshes)
+        add(mesh, scene.settings.shading, nullptr);
+    for (size_t k = 0; k < spheres.size(); ++k)
+        add(spheres[k], ShadingMode::Phong, &scene.spheres[k]);
     return refs;
 }
 
@@ -416,9 +501,14 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
                           {}};
     context.meshTriangles = uint32_t(scene.triangleCount());
     if (!spheres.empty()) context.sphereTriangles = uint32_t(spheres[0].triangleCount());
-    for (const TriangleRef& ref : refs) {
+    context.filmRight = camera.filmRight();
+    context.filmDown = camera.filmDown();
+    context.textures =
+        rendersTextures(scene, renderOptions.textures) ? renderOptions.textures : nullptr;
+    for (const TriangleRef& ref : refs) {  // + 2: a textured triangle's barycentrics
         context.stride =
-            std::max(context.stride, cornerValueCount(ref.shading, scene.lights.size()));
+            std::max(context.stride, cornerValueCount(ref.shading, scene.lights.size()) +
+                                         (context.textures ? 2 : 0));
     }
     context.triangles.resize(refs.size());
     context.cornerAttributes.resize(refs.size() * 3 * context.stride);

@@ -213,6 +213,7 @@ struct TileRenderer {
                                  surface.meshes[mesh].records.data(), lanes, materialIds,
                                  active);
             lanes.setMaterials(materials, materialIds);
+            if (surface.textures) textureLanes(packet, active, materialIds, lanes);
         } else {
             alignas(64) PacketCorners corners{};  // all lanes inactive, material 0
             if constexpr (compiledWith(kVertexShading)) {
@@ -230,6 +231,8 @@ struct TileRenderer {
             if (anyPerPoint) {
                 setShadingPoints(packet, corners, lanes);
                 lanes.setMaterials(materials, corners.materialId);
+                if (surface.textures)
+                    textureLanes(packet, corners.active, corners.materialId, lanes);
             }
             std::copy(corners.active, corners.active + kPacketSize, active);
         }
@@ -282,6 +285,23 @@ struct TileRenderer {
         }
     }
 
+    // Per-point lanes on a textured material get its terms at their hits, with their
+    // pixels' footprints (primary rays).
+    void textureLanes(const PrimaryPacket& packet, const int* active,
+                      const uint32_t* materialIds, ShadingLanes& lanes) const {
+        thread_local Material textured;
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            const Material& material = scene.materials[materialIds[lane]];
+            if (!active[lane] || !material.textured()) continue;
+            SurfaceHit hit = surfaceHit(packet, lane);
+            Ray ray = packetLaneRay(packet, lane);
+            lanes.setMaterial(lane,
+                              texturedMaterial(material, scene, surface.textures,
+                                               surfaceUvAt(hit, ray, surface), textured),
+                              surface.lighting);
+        }
+    }
+
     // Each active lane's strip samples, into its counters (illum info).
     void countStripSamples(const ShadingLanes& lanes, const int* active,
                            PathCounters* counters) const {
@@ -327,6 +347,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId(),
                                                 embreeScene.firstStripGeometryId());
+    setSurfaceTextures(surface, options.textures, camera);
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
     shadows.geometry = &embreeScene.impl().hitGeometry;

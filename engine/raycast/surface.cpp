@@ -13,9 +13,44 @@ Vec3 vec3Of(const float* values) { return Vec3(values[0], values[1], values[2]);
 
 // Flat, Gouraud and fast Phong (§IX): the method's corner values, weighted with the hit's
 // barycentrics. Per thread, reused from hit to hit: no allocation per pixel.
+// A textured material's terms where the method evaluates them: flat at the centroid,
+// Gouraud at each vertex, fast Phong at the hit; all with the hit's footprint.
+void textureCorners(const ShadingMesh& shading, const SurfaceHit& hit, const Ray& ray,
+                    const SurfaceContext& context, RayPath path,
+                    TriangleCorners& triangle) {
+    thread_local Material atPoint, atCorner[3];
+    const Scene& scene = *context.scene;
+    const TriangleRecord& record = shading.records[hit.primitiveId];
+    SurfaceUv uv = surfaceUvAt(hit, ray, context, path);
+    auto at = [&](float b1, float b2) {
+        SurfaceUv there = triangleUv(*shading.mesh, record.vertices, b1, b2);
+        std::copy(uv.perPixelX, uv.perPixelX + kMaxUvSets, there.perPixelX);
+        std::copy(uv.perPixelY, uv.perPixelY + kMaxUvSets, there.perPixelY);
+        return there;
+    };
+    const Material& material = *triangle.material;
+    switch (context.shading) {
+        case ShadingMode::Flat:
+            triangle.material = &texturedMaterial(material, scene, context.textures,
+                                                  at(1.0f / 3.0f, 1.0f / 3.0f), atPoint);
+            break;
+        case ShadingMode::Gouraud:
+            for (int c = 0; c < 3; ++c) {
+                triangle.cornerMaterial[c] = &texturedMaterial(
+                    material, scene, context.textures,
+                    at(c == 1 ? 1.0f : 0.0f, c == 2 ? 1.0f : 0.0f), atCorner[c]);
+            }
+            break;
+        default:
+            triangle.material =
+                &texturedMaterial(material, scene, context.textures, uv, atPoint);
+    }
+}
+
 Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hit,
                                 const Ray& ray, const Vec3& faceNormal,
-                                const SurfaceContext& context, PathCounters& counters) {
+                                const SurfaceContext& context, PathCounters& counters,
+                                RayPath path) {
     const TriangleMesh& mesh = *shading.mesh;
     const TriangleRecord& record = shading.records[hit.primitiveId];
     TriangleCorners triangle{
@@ -24,6 +59,8 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
         triangle.position[c] = mesh.positions[record.vertices[c]];
         triangle.normal[c] = record.normals[c];
     }
+    if (context.textures && triangle.material->textured())
+        textureCorners(shading, hit, ray, context, path, triangle);
     size_t count = cornerValueCount(context.shading, context.lighting.lights.size());
     thread_local std::vector<float> corners, interpolated;
     corners.resize(3 * count);
@@ -91,11 +128,56 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
     return context;
 }
 
+void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
+                        const Camera& camera) {
+    context.textures = rendersTextures(*context.scene, textures) ? textures : nullptr;
+    context.filmRight = camera.filmRight();
+    context.filmDown = camera.filmDown();
+    // The viewing axis, scaled so that filmOrigin . filmForward = 1 (camera.h: the
+    // film's vectors have no component along it).
+    Vec3 forward = normalizeOr(glm::cross(camera.filmDown(), camera.filmRight()),
+                               Vec3(0.0f, 0.0f, -1.0f));
+    float along = glm::dot(camera.filmOrigin(), forward);
+    if (along < 0.0f) forward = -forward, along = -along;
+    context.filmForward = along > 0.0f ? forward / along : forward;
+    context.pixelAngle = along > 0.0f ? glm::length(camera.filmRight()) / along : 0.0f;
+}
+
+SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
+                      const SurfaceContext& context, RayPath path) {
+    PixelSpread spread = path.secondary
+                             ? secondarySpread(ray.direction, context.pixelAngle)
+                             : primarySpread(ray.direction, context.filmForward,
+                                             context.filmRight, context.filmDown);
+    float distance = path.travelled + hit.t;
+    auto offsets = [&](const Vec3& normal, Vec3& dPdx, Vec3& dPdy) {
+        dPdx = footprintOffset(spread.x, ray.direction, distance, normal);
+        dPdy = footprintOffset(spread.y, ray.direction, distance, normal);
+    };
+    Vec3 dPdx, dPdy;
+    if (hit.geometryId == context.sphereGeometryId) {
+        const AnalyticSphere& sphere = context.scene->spheres[hit.primitiveId];
+        Vec3 normal = normalizeOr(ray.at(hit.t) - sphere.center, -ray.direction);
+        offsets(normal, dPdx, dPdy);
+        return sphereSurfaceUv(normal, sphere.orientation, sphere.radius, dPdx, dPdy);
+    }
+    const ShadingMesh& shading = context.meshes[hit.geometryId];
+    offsets(normalizeOr(hit.geometricNormal, -ray.direction), dPdx, dPdy);
+    return triangleUv(*shading.mesh, shading.records[hit.primitiveId].vertices, hit.u,
+                      hit.v, dPdx, dPdy);
+}
+
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
-                   PathCounters& counters) {
+                   PathCounters& counters, RayPath path) {
     if (context.isStripTube(hit.geometryId)) return tubeEmission(context, hit);
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
+        if (context.textures && point.material->textured()) {
+            thread_local Material textured;
+            point.material =
+                &texturedMaterial(*point.material, *context.scene, context.textures,
+                                  surfaceUvAt(hit, ray, context, path), textured);
+        }
         for (const StripLight& strip : context.lighting.strips)
             counters.stripSamples += uint32_t(stripSampleCount(strip, point.position));
         if (!context.shadows) return shade(point, context.lighting);
@@ -110,7 +192,7 @@ Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& 
         return shade(point, context.lighting, seen, stripSeen);
     }
     return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit, ray,
-                                     facingNormal(hit, ray), context, counters);
+                                     facingNormal(hit, ray), context, counters, path);
 }
 
 }  // namespace illum

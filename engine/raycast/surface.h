@@ -11,9 +11,11 @@
 #include "engine/math/ray.h"
 #include "engine/raycast/triangle_records.h"
 #include "engine/render/render.h"
+#include "engine/scene/camera.h"
 #include "engine/scene/scene.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/surface_methods.h"
+#include "engine/texture/surface_terms.h"
 
 namespace illum {
 
@@ -26,6 +28,15 @@ struct SurfaceHit {
 };
 
 struct ShadowContext;  // raycast/detail/shadows.h
+
+// Where a ray is on its path from the eye, for its texture footprint
+// (texture/surface_terms.h): a primary ray gets its pixel's ray differentials; a
+// secondary ray (mirror, refraction, straight on) the cone rule at the whole path's
+// length, `travelled` before its origin plus its own segment.
+struct RayPath {
+    bool secondary = false;
+    float travelled = 0.0f;
+};
 
 // Everything per render that shading a hit reads.
 struct SurfaceContext {
@@ -40,6 +51,13 @@ struct SurfaceContext {
     // Strip k's tube is geometry firstStripGeometryId + k (EmbreeScene); all ids from
     // here up are tubes, so 0xffffffff (no strips) matches no valid hit.
     uint32_t firstStripGeometryId = 0xffffffffu;
+    // The textures' lookup, set only when some material is textured (rendersTextures):
+    // null, every texture test fails at once and nothing else runs.
+    const TextureLookup* textures = nullptr;
+    // The camera's film vectors, for primary rays' differentials (primarySpread), and
+    // the pixel's spread angle for secondary rays (secondarySpread).
+    Vec3 filmForward{0.0f, 0.0f, -1.0f}, filmRight{0.0f}, filmDown{0.0f};
+    float pixelAngle = 0.0f;
 
     bool isStripTube(uint32_t geometryId) const {
         return geometryId >= firstStripGeometryId;
@@ -50,6 +68,17 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId,
                                   uint32_t firstStripGeometryId = 0xffffffffu);
+
+// Sets the context's lookup (when the scene has a textured material) and the camera's
+// film vectors its footprints need.
+void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
+                        const Camera& camera);
+
+// The texture coordinates at a mesh or sphere hit and their footprint: the triangle's
+// vertices' uvSets at the hit's barycentrics, or sphereUv; the change per pixel from the
+// ray's footprint (RayPath) through the triangle's UV Jacobian.
+SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
+                      const SurfaceContext& context, RayPath path = {});
 
 // What a strip light's tube shows where `hit` meets it: emission in the strip's colour
 // there, I(s) / (the largest component of I along the strip), lit by nothing. Fog,
@@ -103,7 +132,9 @@ inline bool shadingPointAtHit(const SurfaceHit& hit, const Ray& ray,
 // method tests the lights where it evaluates them: the centroid (flat), the vertices
 // (Gouraud), the hit (fast Phong, Phong, spheres).
 // Shadow rays it traces are counted in `counters`.
+// Textured materials are shaded with their terms at the hit (flat: at the centroid;
+// Gouraud: at the vertices), with the footprint of `path`.
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
-                   PathCounters& counters);
+                   PathCounters& counters, RayPath path = {});
 
 }  // namespace illum

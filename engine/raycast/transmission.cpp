@@ -132,7 +132,7 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
     std::optional<SurfaceHit> found = closestHit(context.embree->impl().seen(), ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
-    Color reflected = shadeSurface(hit, ray, *context.surface, counters);
+    Color reflected = shadeSurface(hit, ray, *context.surface, counters, path.rayPath());
     return finishHit(context, ray, hit, reflected, media, path, counters);
 }
 
@@ -296,22 +296,23 @@ struct SecondaryRays {
         ++counters.secondaryRays;
         return traceRay(
             context, spawnRay(ray.at(hit.t), side.geometric, next.direction, ray.origin),
-            next.media, path.next(factor), counters);
+            next.media, path.next(factor, hit.t), counters);
     }
 
     // What the transmitted ray sees; `factor`: its weight relative to this ray's.
     Color throughSurface(float factor) const {
         if (atCrystalFace()) return throughCrystalFace(*this, factor);
         if (cutOff(factor)) return missColor(context, media);
-        return transmitted(context, ray, hit, facts, side, media, path.next(factor),
-                           counters);
+        return transmitted(context, ray, hit, facts, side, media,
+                           path.next(factor, hit.t), counters);
     }
 
     // What the mirror ray sees; `totallyReflected`: counted as total internal reflection.
     Color inMirror(float factor, bool totallyReflected) const {
         if (cutOff(factor)) return missColor(context, media);
         if (totallyReflected) ++counters.totalInternalReflections;
-        return mirrored(context, ray, hit, side, media, path.next(factor), counters);
+        return mirrored(context, ray, hit, side, media, path.next(factor, hit.t),
+                        counters);
     }
 };
 
@@ -401,6 +402,12 @@ Color withSecondaryRays(const TransmissionContext& context, const Ray& ray,
                         const MediumStack& media, PathState path,
                         PathCounters& counters) {
     HitFacts facts = hitFacts(context, hit);
+    std::optional<Material> textured;  // K_t and the rest at the hit, where textured
+    if (context.surface->textures && facts.material->textured()) {
+        facts.material = &texturedMaterial(
+            *facts.material, *context.surface->scene, context.surface->textures,
+            surfaceUvAt(hit, ray, *context.surface, path.rayPath()), textured.emplace());
+    }
     const Material& material = *facts.material;
     float kt = compiledWith(kTransmission) ? material.transparency : 0.0f;  // K_t
     bool mirror = compiledWith(kMirrorReflection) && material.reflectance != Color(0.0f);

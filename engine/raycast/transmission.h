@@ -78,12 +78,18 @@ class EmbreeScene;
 
 // Where a ray is on its path: how many secondary rays led to it, and the weight its
 // intensity gets in the pixel (the product of the K_t, Tf, F and k_r factors on the way),
-// which render.adcBailout compares with.
+// which render.adcBailout compares with; and the distance the path travelled before the
+// ray's origin (texture footprints' cone rule, texture/surface_terms.h).
 struct PathState {
     int depth = 0;
     float weight = 1.0f;
+    float travelled = 0.0f;
 
-    PathState next(float factor) const { return {depth + 1, weight * factor}; }
+    // The path after a ray's hit at distance `segment` along it.
+    PathState next(float factor, float segment) const {
+        return {depth + 1, weight * factor, travelled + segment};
+    }
+    RayPath rayPath() const { return RayPath{depth > 0, travelled}; }
 };
 
 // What the passes after the first hit read, per render.

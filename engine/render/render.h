@@ -12,6 +12,8 @@
 
 namespace illum {
 
+class TextureLookup;
+
 // Per pixel: where the transmission budget went, summed over the pixel's samples.
 struct PathCounters {
     uint32_t secondaryRays = 0;
@@ -43,6 +45,9 @@ struct RenderOptions {
     // Only the tiles it hands out (tiles.h), the rest of the image left black: a rank's
     // share of a distributed render. nullptr: every tile. Ray-cast path only.
     TileSource* tiles = nullptr;
+    // The scene's textures (openTextures' result; texture/texture_lookup.h), read by both
+    // paths. Null: every material renders with its constants, as without textures.
+    const TextureLookup* textures = nullptr;
 };
 
 struct RenderStats {

@@ -3,6 +3,8 @@
 // built-in primitives. Analytic spheres stay analytic for the ray-cast path. Scene space
 // is world space shifted so that Scene::worldOrigin (the camera eye) is at (0, 0, 0).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -75,6 +77,16 @@ bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& mate
 // A birefringent material's optic axis in scene space, on an object turned by
 // `orientation`: unit, (0, 1, 0) where the transform collapses it.
 Vec3 sceneOpticAxis(const Material& material, const Mat3& orientation);
+
+// An analytic sphere's texture coordinates at unit normal n in its object space (y up,
+// before AnalyticSphere::orientation turns it): longitude and latitude,
+//   u = 0.5 + atan2(n.x, n.z) / (2 pi),  v = 0.5 + asin(n.y) / pi,
+// so u = 0.5 faces +z and grows towards +x (the seam, u = 0 and 1, faces -z), v = 0 at
+// the south pole and 1 at the north (t up the image, as TextureBinding's).
+inline Vec2 sphereUv(const Vec3& n) {
+    return Vec2(0.5f + std::atan2(n.x, n.z) / (2.0f * kPi),
+                0.5f + std::asin(std::clamp(n.y, -1.0f, 1.0f)) / kPi);
+}
 
 // Builders for the built-in primitives, in object space (the caller transforms).
 // A UV sphere: `segments` around the axis, segments / 2 rings, smooth vertex normals.

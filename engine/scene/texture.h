@@ -32,8 +32,8 @@ struct TextureImage {
 
 // A material term read from an image: the term's value at a point is `factor` times the
 // texel at (s, t, 1) = uvTransform (u, v, 1), with (u, v) the point's coordinates in set
-// `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after its
-// flip (the readers store glTF's v as 1 - v).
+// `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after
+// its flip (the readers store glTF's v as 1 - v).
 struct TextureBinding {
     uint32_t image = 0;  // into Scene::textures
     uint32_t uvSet = 0;  // glTF's texCoord; 0 for OBJ and for built-in primitives
@@ -50,16 +50,23 @@ struct TextureBinding {
 // applied at a point is the renderers' (engine/texture/surface_terms.h).
 struct MaterialTextures {
     // The chapter's terms, as the MTL's maps and the JSON scene give them.
-    std::optional<TextureBinding> ambient;      // k_a (map_Ka; glTF occlusion: R x k_a)
-    std::optional<TextureBinding> diffuse;      // k_d (map_Kd)
-    std::optional<TextureBinding> specular;     // k_s (map_Ks)
-    std::optional<TextureBinding> shininess;    // n_s (map_Ns)
-    std::optional<TextureBinding> emission;     // I_emiss (map_Ke, glTF emissive)
-    std::optional<TextureBinding> transparency; // K_t (1 - map_d; glTF transmission)
+    std::optional<TextureBinding> ambient;       // k_a (map_Ka; glTF occlusion: R x k_a)
+    std::optional<TextureBinding> diffuse;       // k_d (map_Kd)
+    std::optional<TextureBinding> specular;      // k_s (map_Ks)
+    std::optional<TextureBinding> shininess;     // n_s (map_Ns)
+    std::optional<TextureBinding> emission;      // I_emiss (map_Ke, glTF emissive)
+    std::optional<TextureBinding> transparency;  // K_t (1 - map_d; glTF transmission)
     // glTF's metallic-roughness model: base colour and metallic/roughness decide k_d,
     // k_s and n_s at each point (gltf_mapping.h's surfaceFromMetallicRoughness).
     std::optional<TextureBinding> baseColor;
-    std::optional<TextureBinding> metallicRoughness;
+    std::optional<TextureBinding> metallicRoughness;  // roughness G, metallic B
+    // The model's constants where either is bound (glTF's factors; the bindings' own
+    // factors multiply too): base = baseColorFactor x texel, roughness and metallic
+    // factor x texel, then k_d, k_s, n_s as the reader maps them.
+    Color baseColorFactor{1.0f};
+    float metallicFactor = 1.0f, roughnessFactor = 1.0f, ior = 1.5f;
+    float specularWeight = 1.0f;  // KHR_materials_specular's factor and colour
+    Color specularColor{1.0f};
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
     // MTL map_d); BLEND reads coverage as K_t.
     std::optional<TextureBinding> coverage;

@@ -12,7 +12,6 @@ namespace illum {
 
 void ShadingLanes::set(int lane, const ShadingPoint& point,
                        const LightingEnvironment& environment) {
-    const Material& m = *point.material;
     positionX[lane] = point.position.x;
     positionY[lane] = point.position.y;
     positionZ[lane] = point.position.z;
@@ -22,6 +21,11 @@ void ShadingLanes::set(int lane, const ShadingPoint& point,
     toViewerX[lane] = point.toViewer.x;
     toViewerY[lane] = point.toViewer.y;
     toViewerZ[lane] = point.toViewer.z;
+    setMaterial(lane, *point.material, environment);
+}
+
+void ShadingLanes::setMaterial(int lane, const Material& m,
+                               const LightingEnvironment& environment) {
     ambientR[lane] = m.ambient.r * environment.ambientIntensity.r + m.emission.r;
     ambientG[lane] = m.ambient.g * environment.ambientIntensity.g + m.emission.g;
     ambientB[lane] = m.ambient.b * environment.ambientIntensity.b + m.emission.b;

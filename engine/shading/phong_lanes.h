@@ -41,6 +41,9 @@ struct ShadingLanes {
 
     // Lane `lane` gets `point`; the environment's specular override applies here.
     void set(int lane, const ShadingPoint& point, const LightingEnvironment& environment);
+    // Lane `lane`'s coefficients alone, from `material` (a textured one's at the point).
+    void setMaterial(int lane, const Material& material,
+                     const LightingEnvironment& environment);
     // Every lane's material coefficients from the table; points are set separately.
     void setMaterials(const MaterialTable& table, const uint32_t* materialIds);
     // An inactive lane: shadeLanes gives it 0.

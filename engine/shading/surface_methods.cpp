@@ -48,7 +48,9 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
         Vec3 turned = glm::dot(t.normal[c], face) < 0.0f ? -t.normal[c] : t.normal[c];
         switch (mode) {
             case ShadingMode::Gouraud: {  // §IX.B: the intensity at each vertex
-                ShadingPoint point{p, turned, normalizeOr(eye - p, turned), t.material};
+                const Material* material =
+                    t.cornerMaterial[c] ? t.cornerMaterial[c] : t.material;
+                ShadingPoint point{p, turned, normalizeOr(eye - p, turned), material};
                 setVec3(out, shadeVisible(point));
                 break;
             }

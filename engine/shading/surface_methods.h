@@ -37,6 +37,9 @@ struct TriangleCorners {
     Vec3 normal[3];   // vertex normals as stored (on either side of the face)
     Vec3 faceNormal;  // unit, on the side the viewer sees
     const Material* material;
+    // Gouraud's material at each vertex where it is textured (texture/surface_terms.h);
+    // null: `material`.
+    const Material* cornerMaterial[3] = {nullptr, nullptr, nullptr};
 };
 
 // Floats per corner that `mode` carries to the points inside: flat none (one intensity

@@ -1,0 +1,171 @@
+#include "engine/texture/surface_terms.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/scene/gltf_mapping.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene.h"
+
+namespace illum {
+
+namespace {
+
+// The (s, t) change for a (u, v) change: the transform's linear part (glm: m[column][row]).
+Vec2 transformed(const Mat3& m, const Vec2& d) {
+    return Vec2(m[0][0] * d.x + m[1][0] * d.y, m[0][1] * d.x + m[1][1] * d.y);
+}
+
+int setOf(const TextureBinding& binding) {
+    return binding.uvSet < uint32_t(kMaxUvSets) ? int(binding.uvSet) : 0;
+}
+
+}  // namespace
+
+TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv) {
+    int set = setOf(binding);
+    Vec3 st = binding.uvTransform * Vec3(uv.uv[set], 1.0f);
+    Vec2 x = transformed(binding.uvTransform, uv.perPixelX[set]);
+    Vec2 y = transformed(binding.uvTransform, uv.perPixelY[set]);
+    return TextureQuery{st.x, st.y, x.x, x.y, y.x, y.y};
+}
+
+SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv) {
+    SurfaceTerms terms{material.ambient,   material.diffuse,  material.specular,
+                       material.shininess, material.emission, material.transparency};
+    auto texel = [&](const TextureBinding& binding, int channels, float* values) {
+        lookup.lookup(binding, textureQuery(binding, uv), channels, values);
+    };
+    auto colour = [&](const std::optional<TextureBinding>& binding, Color& term) {
+        if (!binding) return;
+        float v[3];
+        texel(*binding, 3, v);
+        term = binding->factor * Color(v[0], v[1], v[2]);
+    };
+    auto number = [&](const std::optional<TextureBinding>& binding, float& term) {
+        if (!binding) return;
+        float v = 0.0f;
+        texel(*binding, 1, &v);
+        term = binding->factor.r * v;
+    };
+    if (textures.baseColor || textures.metallicRoughness) {  // glTF's model
+        Color base = textures.baseColorFactor;
+        if (textures.baseColor) {
+            float v[3];
+            texel(*textures.baseColor, 3, v);
+            base *= textures.baseColor->factor * Color(v[0], v[1], v[2]);
+        }
+        float metallic = textures.metallicFactor;
+        if (textures.metallicRoughness) {
+            const TextureBinding& binding = *textures.metallicRoughness;
+            float v[2];  // roughness (G), metallic (B) from binding.channel (1)
+            texel(binding, 2, v);
+            terms.shininess = shininessFromRoughness(
+                std::clamp(textures.roughnessFactor * binding.factor.g * v[0], 0.0f, 1.0f));
+            metallic *= binding.factor.b * v[1];
+        }
+        GltfSurface surface = surfaceFromMetallicRoughness(
+            base, std::clamp(metallic, 0.0f, 1.0f), textures.ior, textures.specularWeight,
+            textures.specularColor);
+        terms.diffuse = surface.diffuse;
+        terms.specular = surface.specular;
+    }
+    colour(textures.ambient, terms.ambient);
+    colour(textures.diffuse, terms.diffuse);
+    colour(textures.specular, terms.specular);
+    colour(textures.emission, terms.emission);
+    number(textures.shininess, terms.shininess);
+    number(textures.transparency, terms.transparency);
+    terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
+    terms.transparency = std::clamp(terms.transparency, 0.0f, 1.0f);
+    return terms;
+}
+
+const Material& texturedMaterial(const Material& material, const Scene& scene,
+                                 const TextureLookup* lookup, const SurfaceUv& uv,
+                                 Material& scratch) {
+    if (!lookup || !material.textured()) return material;
+    SurfaceTerms terms =
+        texturedTerms(material, scene.materialTextures[material.textures], *lookup, uv);
+    scratch = material;
+    scratch.ambient = terms.ambient;
+    scratch.diffuse = terms.diffuse;
+    scratch.specular = terms.specular;
+    scratch.shininess = terms.shininess;
+    scratch.emission = terms.emission;
+    scratch.transparency = terms.transparency;
+    return scratch;
+}
+
+bool rendersTextures(const Scene& scene, const TextureLookup* lookup) {
+    return lookup && std::any_of(scene.materials.begin(), scene.materials.end(),
+                                 [](const Material& m) { return m.textured(); });
+}
+
+SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float b1,
+                     float b2, const Vec3& dPdx, const Vec3& dPdy) {
+    SurfaceUv out;
+    const Vec3& p0 = mesh.positions[vertices[0]];
+    Vec3 e1 = mesh.positions[vertices[1]] - p0, e2 = mesh.positions[vertices[2]] - p0;
+    // The barycentric change (of b1, b2) for an offset in the plane: the dual basis of
+    // the edges, through their Gram matrix.
+    double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
+    double det = a * c - b * b;
+    auto weights = [&](const Vec3& d) {
+        if (!(det > 0.0)) return Vec2(0.0f);
+        double x = glm::dot(e1, d), y = glm::dot(e2, d);
+        return Vec2(float((c * x - b * y) / det), float((a * y - b * x) / det));
+    };
+    Vec2 wx = weights(dPdx), wy = weights(dPdy);
+    float b0 = 1.0f - b1 - b2;
+    int sets = std::min(int(mesh.uvSets.size()), kMaxUvSets);
+    for (int k = 0; k < sets; ++k) {
+        const std::vector<Vec2>& set = mesh.uvSets[size_t(k)];
+        if (set.empty()) continue;
+        const Vec2 &uv0 = set[vertices[0]], &uv1 = set[vertices[1]],
+                   &uv2 = set[vertices[2]];
+        out.uv[k] = b0 * uv0 + b1 * uv1 + b2 * uv2;
+        Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
+        out.perPixelX[k] = wx.x * d1 + wx.y * d2;
+        out.perPixelY[k] = wy.x * d1 + wy.y * d2;
+    }
+    return out;
+}
+
+SurfaceUv sphereSurfaceUv(const Vec3& sceneNormal, const Mat3& orientation, float radius,
+                          const Vec3& dPdx, const Vec3& dPdy) {
+    SurfaceUv out;
+    Mat3 toObject = glm::inverse(orientation);
+    Vec3 n = glm::normalize(toObject * sceneNormal);
+    out.uv[0] = sphereUv(n);
+    // d(u, v) of sphereUv for the normal's change dn = (dP - (dP.N) N) / r:
+    // du = (z dx - x dz) / (2 pi (x^2 + z^2)), dv = dy / (pi sqrt(1 - y^2)).
+    float around = n.x * n.x + n.z * n.z;
+    auto change = [&](const Vec3& dP) {
+        if (!(around > 1e-12f) || !(radius > 0.0f)) return Vec2(0.0f);
+        Vec3 dn = toObject * ((dP - glm::dot(dP, sceneNormal) * sceneNormal) / radius);
+        return Vec2((n.z * dn.x - n.x * dn.z) / (2.0f * kPi * around),
+                    dn.y / (kPi * std::sqrt(around)));
+    };
+    out.perPixelX[0] = change(dPdx);
+    out.perPixelY[0] = change(dPdy);
+    return out;
+}
+
+Vec3 footprintOffset(const Vec3& spread, const Vec3& direction, float distance,
+                     const Vec3& normal) {
+    constexpr float kGrazing = 1e-4f;  // |N.d| below it: taken as this (a long footprint)
+    float cosine = glm::dot(normal, direction);
+    if (!(std::abs(cosine) >= kGrazing)) cosine = cosine < 0.0f ? -kGrazing : kGrazing;
+    return distance * (spread - (glm::dot(normal, spread) / cosine) * direction);
+}
+
+PixelSpread secondarySpread(const Vec3& direction, float pixelAngle) {
+    Vec3 helper = std::abs(direction.x) < 0.9f ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    Vec3 a = glm::normalize(glm::cross(direction, helper));
+    Vec3 b = glm::cross(direction, a);
+    return {pixelAngle * a, pixelAngle * b};
+}
+
+}  // namespace illum

@@ -1,0 +1,100 @@
+#pragma once
+// Textured terms at a surface point (issue 31), in one place for every surface method of
+// both renderers: flat at the centroid, Gouraud at the vertices, fast Phong and Phong at
+// the point, and the transmission path's K_t. Each bound term is factor x texel at
+// (s, t) = uvTransform (u, v, 1); glTF's metallic-roughness model goes through
+// gltf_mapping.h. Untextured materials never come here.
+
+#include <cstdint>
+
+#include "engine/math/types.h"
+#include "engine/scene/material.h"
+#include "engine/scene/texture.h"
+#include "engine/texture/texture_lookup.h"
+
+namespace illum {
+
+struct Scene;
+struct TriangleMesh;
+
+// UV sets a surface point carries; a binding's uvSet beyond them reads set 0.
+inline constexpr int kMaxUvSets = 4;
+
+// A point's coordinates (u, v) in each of its mesh's UV sets and their change per pixel
+// along the image's x and y (its footprint; all zero: the texel under (u, v) alone).
+struct SurfaceUv {
+    Vec2 uv[kMaxUvSets]{};
+    Vec2 perPixelX[kMaxUvSets]{}, perPixelY[kMaxUvSets]{};
+};
+
+// The terms a texture can replace.
+struct SurfaceTerms {
+    Color ambient, diffuse, specular;  // k_a, k_d, k_s
+    float shininess;                   // n_s
+    Color emission;                    // I_emiss
+    float transparency;                // K_t
+};
+
+// The binding's query at `uv`: (s, t) = uvTransform (u, v, 1), its derivatives by the
+// transform's linear part.
+TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
+
+// The material's terms at the point: each bound one factor x texel (colour terms read 3
+// channels from binding.channel, n_s and K_t one), glTF's base colour and
+// metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness;
+// unbound terms are the material's constants.
+SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv);
+
+// `material` with its textured terms at `uv`, written into `scratch` (one per thread,
+// reused: assigning keeps its name's buffer). Returns `material` itself when it is not
+// textured or the render has no lookup: untextured materials cost a test.
+const Material& texturedMaterial(const Material& material, const Scene& scene,
+                                 const TextureLookup* lookup, const SurfaceUv& uv,
+                                 Material& scratch);
+
+// Whether the render reads any texture: a lookup, and a textured material.
+bool rendersTextures(const Scene& scene, const TextureLookup* lookup);
+
+// A triangle's UV Jacobian: the (u, v) of corner c of `mesh`'s triangle `vertices` in
+// every set, at barycentrics (b1, b2), with the change of (u, v) for the in-plane
+// offsets dPdx, dPdy of the point (the footprint) through the triangle's edges.
+// Sets the mesh lacks stay 0.
+SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float b1,
+                     float b2, const Vec3& dPdx = Vec3(0.0f), const Vec3& dPdy = Vec3(0.0f));
+
+// An analytic sphere's (u, v) (mesh.h's sphereUv) at unit object-space normal `n`, with
+// its change for the offsets dPdx, dPdy on a sphere of radius `radius` whose object
+// space is turned by `orientation` (AnalyticSphere::orientation): set 0 only.
+SurfaceUv sphereSurfaceUv(const Vec3& sceneNormal, const Mat3& orientation, float radius,
+                          const Vec3& dPdx = Vec3(0.0f), const Vec3& dPdy = Vec3(0.0f));
+
+// Footprints. A ray of unit direction d hitting a surface of normal N at distance
+// `distance` moves its hit point, per pixel along x, by
+//   distance (spread - (N.spread) / (N.d) d),
+// `spread` being the change of direction per pixel: for primary rays the exact ray
+// differential (Igehy 1999) of a pinhole camera, spread = (d.filmForward) filmRight;
+// for mirror and refraction rays the cone rule (secondaryFootprint).
+Vec3 footprintOffset(const Vec3& spread, const Vec3& direction, float distance,
+                     const Vec3& normal);
+
+// A primary ray's spreads per pixel in x and y, for film vectors right and down and the
+// camera's forward axis scaled so that filmOrigin . filmForward = 1.
+struct PixelSpread {
+    Vec3 x{0.0f}, y{0.0f};
+};
+inline PixelSpread primarySpread(const Vec3& direction, const Vec3& filmForward,
+                                 const Vec3& filmRight, const Vec3& filmDown) {
+    float scale = glm::dot(direction, filmForward);
+    return {scale * filmRight, scale * filmDown};
+}
+
+// The cone rule for secondary rays (mirror, refraction, straight on): the ray is given
+// the pixel's spread angle `pixelAngle` (|filmRight| at the film's centre) around its
+// own direction, isotropic, and its hit is taken at the whole path's length from the eye
+// (footprintOffset's distance): the footprint grows with the distance travelled, as a
+// flat mirror's ray differentials do exactly. Curved mirrors and lenses, which widen or
+// narrow a real pencil, are not followed.
+PixelSpread secondarySpread(const Vec3& direction, float pixelAngle);
+
+}  // namespace illum

@@ -1,0 +1,281 @@
+// Textured terms at the surface points of both renderers (issue 31): texture coordinates
+// at hits, their footprints, and the terms factor x texel, with test lookups of known
+// values standing in for the texture plugin (TextureLookup is the renderers' only view
+// of it). A head-on quad under a known camera gives every pixel's (s, t) and footprint in
+// closed form.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/raster/render_raster.h"
+#include "engine/raycast/render_raycast.h"
+#include "engine/texture/surface_terms.h"
+
+namespace illum {
+namespace {
+
+// What a lookup returns: the query itself, or a grid of known texels.
+enum class Probe { Coordinates, Footprint, Texels };
+
+constexpr int kTexels = 4;  // kTexels x kTexels grid, texel (i, j) from the bottom left
+
+Color texelColor(int i, int j) {
+    return Color(0.1f + 0.2f * float(i), 0.1f + 0.2f * float(j), 0.5f);
+}
+
+class TestLookup final : public TextureLookup {
+  public:
+    explicit TestLookup(Probe probe) : probe_(probe) {}
+    void lookup(const TextureBinding&, const TextureQuery& q, int channels,
+                float* values) const override {
+        float rgb[3];
+        switch (probe_) {
+            case Probe::Coordinates:
+                rgb[0] = q.s, rgb[1] = q.t, rgb[2] = 0.0f;
+                break;
+            case Probe::Footprint:
+                rgb[0] = q.dsdx, rgb[1] = q.dtdy, rgb[2] = std::abs(q.dtdx) + std::abs(q.dsdy);
+                break;
+            case Probe::Texels: {  // the nearest texel, repeating
+                auto cell = [](float x) {
+                    int k = int(std::floor(x * kTexels)) % kTexels;
+                    return k < 0 ? k + kTexels : k;
+                };
+                Color c = texelColor(cell(q.s), cell(q.t));
+                rgb[0] = c.r, rgb[1] = c.g, rgb[2] = c.b;
+                break;
+            }
+        }
+        for (int k = 0; k < channels; ++k) values[k] = rgb[k < 3 ? k : 2];
+    }
+    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
+                  uint16_t active, int channels, float* values) const override {
+        for (int lane = 0; lane < 16; ++lane) {
+            if (!(active >> lane & 1)) continue;
+            float v[4];
+            lookup(binding, queries[lane], channels, v);
+            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = v[c];
+        }
+    }
+
+  private:
+    Probe probe_;
+};
+
+constexpr float kDistance = 3.0f;
+constexpr int kSide = 64;
+constexpr float kFov = 60.0f;
+
+// The square x, y in [-1, 1] at z = 0, (u, v) = ((x + 1) / 2, (y + 1) / 2), seen
+// head-on from (0, 0, kDistance): its emission, unlit, is the bound texture.
+Scene texturedQuad(ShadingMode shading) {
+    Scene scene;
+    scene.camera = CameraSettings{Vec3(0, 0, kDistance), Vec3(0.0f), Vec3(0, 1, 0), kFov,
+                                  kSide, kSide};
+    scene.settings.shading = shading;
+    scene.background = Color(-1.0f);
+    Material m;
+    m.ambient = m.diffuse = m.specular = Color(0.0f);
+    m.textures = 0;
+    scene.materials = {m};
+    MaterialTextures textures;
+    textures.emission = TextureBinding{};
+    scene.materialTextures = {textures};
+    scene.textures = {TextureImage{"test", "test", TextureColorSpace::Linear}};
+    TriangleMesh quad;
+    quad.name = "quad";
+    quad.positions = {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)};
+    quad.normals.assign(4, Vec3(0, 0, 1));
+    quad.triangles = {glm::uvec3(0, 1, 2), glm::uvec3(0, 2, 3)};
+    quad.materialIds = {0, 0};
+    quad.uvSets = {{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}};
+    scene.meshes = {quad};
+    return scene;
+}
+
+// Where pixel (x, y)'s centre ray meets z = 0: the quad's (u, v) there.
+float halfHeight() { return kDistance * std::tan(radians(kFov) / 2.0f); }
+Vec2 uvAtPixel(int x, int y) {
+    float px = halfHeight() * (2.0f * (float(x) + 0.5f) / kSide - 1.0f);
+    float py = halfHeight() * (1.0f - 2.0f * (float(y) + 0.5f) / kSide);
+    return Vec2((px + 1.0f) / 2.0f, (py + 1.0f) / 2.0f);
+}
+// The pixel a point of the plane z = 0 projects into.
+glm::ivec2 pixelOf(Vec2 point) {
+    return glm::ivec2(int(std::floor((point.x / halfHeight() + 1.0f) / 2.0f * kSide)),
+                      int(std::floor((1.0f - point.y / halfHeight()) / 2.0f * kSide)));
+}
+
+RenderResult render(const Scene& scene, const TextureLookup& lookup, bool raster,
+                    int threads = 0) {
+    RenderOptions options;
+    options.textures = &lookup;
+    options.threads = threads;
+    if (raster) return renderRaster(scene, RasterOptions{options});
+    return renderRaycast(scene, options);
+}
+
+// Pixels whose centre lies on the quad, a margin from its edges.
+bool onQuad(Vec2 uv, float margin = 0.01f) {
+    return uv.x > margin && uv.x < 1 - margin && uv.y > margin && uv.y < 1 - margin;
+}
+
+class TexturedQuad : public ::testing::TestWithParam<std::tuple<bool, ShadingMode>> {};
+
+TEST_P(TexturedQuad, EachPixelReadsTheCoordinatesItsCentreMapsTo) {
+    auto [raster, shading] = GetParam();
+    Scene scene = texturedQuad(shading);
+    TestLookup lookup(Probe::Coordinates);
+    RenderResult result = render(scene, lookup, raster);
+    int checked = 0;
+    for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+            Vec2 uv = uvAtPixel(x, y);
+            if (!onQuad(uv)) continue;
+            Color c = result.image.at(x, y);
+            if (shading == ShadingMode::Flat) {  // the seen triangle's centroid
+                if (std::abs(uv.x - uv.y) < 0.01f) continue;  // on the diagonal
+                bool lower = uv.x > uv.y;        // triangle (0, 1, 2)
+                Vec2 centroid = lower ? Vec2(2.0f / 3, 1.0f / 3) : Vec2(1.0f / 3, 2.0f / 3);
+                EXPECT_NEAR(c.r, centroid.x, 1e-5f) << x << "," << y;
+                EXPECT_NEAR(c.g, centroid.y, 1e-5f) << x << "," << y;
+            } else {  // Gouraud: linear in (s, t), so its vertices' values interpolate
+                EXPECT_NEAR(c.r, uv.x, 2e-4f) << x << "," << y;
+                EXPECT_NEAR(c.g, uv.y, 2e-4f) << x << "," << y;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, kSide * kSide / 4);  // the quad covers a third of the image
+}
+
+TEST_P(TexturedQuad, EachTexelsColourAppearsAtThePixelItsCentreProjectsTo) {
+    auto [raster, shading] = GetParam();
+    if (shading == ShadingMode::Flat || shading == ShadingMode::Gouraud) return;
+    TestLookup lookup(Probe::Texels);
+    RenderResult result = render(texturedQuad(shading), lookup, raster);
+    for (int j = 0; j < kTexels; ++j) {
+        for (int i = 0; i < kTexels; ++i) {
+            Vec2 centre((float(i) + 0.5f) / kTexels, (float(j) + 0.5f) / kTexels);
+            glm::ivec2 pixel = pixelOf(2.0f * centre - 1.0f);
+            Color c = result.image.at(pixel.x, pixel.y), expected = texelColor(i, j);
+            EXPECT_EQ(c, expected) << "texel " << i << "," << j;
+        }
+    }
+}
+
+// A plane seen head-on at distance d moves by the pixel's size 2 d tan(fov / 2) / H per
+// pixel, everywhere: (s, t) by that over the quad's size 2, t falling as y grows.
+TEST_P(TexturedQuad, FootprintOfAPixelIsThePixelsSizeOverTheQuads) {
+    auto [raster, shading] = GetParam();
+    if (shading == ShadingMode::Flat || shading == ShadingMode::Gouraud) return;
+    TestLookup lookup(Probe::Footprint);
+    RenderResult result = render(texturedQuad(shading), lookup, raster);
+    float expected = 2.0f * halfHeight() / kSide / 2.0f;
+    for (int y = 0; y < kSide; y += 3) {
+        for (int x = 0; x < kSide; x += 3) {
+            if (!onQuad(uvAtPixel(x, y))) continue;
+            Color c = result.image.at(x, y);
+            EXPECT_NEAR(c.r, expected, 1e-5f) << x << "," << y;   // ds/dx
+            EXPECT_NEAR(c.g, -expected, 1e-5f) << x << "," << y;  // dt/dy
+            EXPECT_NEAR(c.b, 0.0f, 1e-5f) << x << "," << y;       // dt/dx, ds/dy
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BothRenderers, TexturedQuad,
+    ::testing::Combine(::testing::Bool(),
+                       ::testing::Values(ShadingMode::Flat, ShadingMode::Gouraud,
+                                         ShadingMode::FastPhong, ShadingMode::Phong)));
+
+// The project's cross-check: a lit, diffuse-textured quad from both paths.
+TEST(TexturedShading, RaycastAndRasterAgreeOnALitTexturedQuad) {
+    Scene scene = texturedQuad(ShadingMode::Phong);
+    scene.camera.eye = Vec3(0.4f, 0.3f, kDistance);  // at an angle: perspective matters
+    Material& m = scene.materials[0];
+    m.ambient = Color(0.1f);
+    m.specular = Color(0.3f);
+    m.shininess = 20.0f;
+    MaterialTextures& textures = scene.materialTextures[0];
+    textures.emission.reset();
+    textures.diffuse = TextureBinding{};
+    scene.ambientIntensity = Color(0.2f);
+    scene.lights = {PointLight{Color(1.0f), Vec3(1, 2, 3), Attenuation{}}};
+    TestLookup lookup(Probe::Texels);
+    Image a = render(scene, lookup, false).image, b = render(scene, lookup, true).image;
+    int same = 0, covered = 0;
+    for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+            if (a.at(x, y).r < 0.0f && b.at(x, y).r < 0.0f) continue;
+            ++covered;
+            Color d = a.at(x, y) - b.at(x, y);
+            same += std::abs(d.r) + std::abs(d.g) + std::abs(d.b) < 1e-3f;
+        }
+    }
+    // Pixels on a texel's edge may read either neighbour; nearly all others agree.
+    EXPECT_GT(covered, kSide * kSide / 4);
+    EXPECT_GT(double(same) / covered, 0.97);
+}
+
+TEST(TexturedShading, SameBytesAtAnyThreadCount) {
+    for (bool raster : {false, true}) {
+        Scene scene = texturedQuad(ShadingMode::Phong);
+        TestLookup lookup(Probe::Texels);
+        Image one = render(scene, lookup, raster, 1).image;
+        Image two = render(scene, lookup, raster, 2).image;
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x) ASSERT_EQ(one.at(x, y), two.at(x, y));
+    }
+}
+
+// Without a lookup a textured scene renders its constants (the emission 0 here): the
+// same image as with no texture at all.
+TEST(TexturedShading, NoLookupRendersTheConstants) {
+    Scene scene = texturedQuad(ShadingMode::Phong);
+    Scene plain = scene;
+    plain.materials[0].textures = Material::kNoTextures;
+    Image a = renderRaycast(scene).image, b = renderRaycast(plain).image;
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y));
+}
+
+// sphereUv's convention: u = 0.5 + atan2(x, z) / 2 pi, v = 0.5 + asin(y) / pi.
+TEST(TexturedShading, SphereUvIsLongitudeAndLatitude) {
+    EXPECT_NEAR(sphereUv(Vec3(0, 0, 1)).x, 0.5f, 1e-6f);
+    EXPECT_NEAR(sphereUv(Vec3(1, 0, 0)).x, 0.75f, 1e-6f);
+    EXPECT_NEAR(sphereUv(Vec3(-1, 0, 0)).x, 0.25f, 1e-6f);
+    EXPECT_NEAR(sphereUv(Vec3(0, 1, 0)).y, 1.0f, 1e-6f);
+    EXPECT_NEAR(sphereUv(Vec3(0, -1, 0)).y, 0.0f, 1e-6f);
+    EXPECT_NEAR(sphereUv(glm::normalize(Vec3(0, 1, 1))).y, 0.75f, 1e-6f);
+}
+
+// An analytic sphere seen from +z: the pixel at its centre reads (0.5, 0.5); both paths
+// see the same coordinates (the raster path's tessellated sphere by its analytic one).
+TEST(TexturedShading, AnalyticSphereCoordinatesInBothPaths) {
+    Scene scene = texturedQuad(ShadingMode::Phong);
+    scene.meshes.clear();
+    scene.spheres = {AnalyticSphere{"ball", Vec3(0.0f), 1.0f, 0}};
+    TestLookup lookup(Probe::Coordinates);
+    Image a = render(scene, lookup, false).image, b = render(scene, lookup, true).image;
+    int c = kSide / 2;
+    Vec2 expected = sphereUv(glm::normalize(Vec3(uvAtPixel(c, c) * 2.0f - 1.0f, 1.0f)));
+    (void)expected;
+    EXPECT_NEAR(a.at(c, c).r, 0.5f, 0.01f);
+    EXPECT_NEAR(a.at(c, c).g, 0.5f, 0.01f);
+    int agree = 0, covered = 0;
+    for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+            if (a.at(x, y).r < 0.0f || b.at(x, y).r < 0.0f) continue;
+            ++covered;
+            Color d = a.at(x, y) - b.at(x, y);
+            agree += std::abs(d.r) < 2e-3f && std::abs(d.g) < 2e-3f;
+        }
+    }
+    EXPECT_GT(covered, 100);
+    EXPECT_GT(double(agree) / covered, 0.95);  // less the seam's column
+}
+
+}  // namespace
+}  // namespace illum
