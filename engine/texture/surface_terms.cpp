@@ -11,7 +11,8 @@ namespace illum {
 
 namespace {
 
-// The (s, t) change for a (u, v) change: the transform's linear part (glm: m[column][row]).
+// The (s, t) change for a (u, v) change: the transform's linear part (glm:
+// m[column][row]).
 Vec2 transformed(const Mat3& m, const Vec2& d) {
     return Vec2(m[0][0] * d.x + m[1][0] * d.y, m[0][1] * d.x + m[1][1] * d.y);
 }
@@ -61,8 +62,8 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
             const TextureBinding& binding = *textures.metallicRoughness;
             float v[2];  // roughness (G), metallic (B) from binding.channel (1)
             texel(binding, 2, v);
-            terms.shininess = shininessFromRoughness(
-                std::clamp(textures.roughnessFactor * binding.factor.g * v[0], 0.0f, 1.0f));
+            terms.shininess = shininessFromRoughness(std::clamp(
+                textures.roughnessFactor * binding.factor.g * v[0], 0.0f, 1.0f));
             metallic *= binding.factor.b * v[1];
         }
         GltfSurface surface = surfaceFromMetallicRoughness(

@@ -61,7 +61,8 @@ bool rendersTextures(const Scene& scene, const TextureLookup* lookup);
 // offsets dPdx, dPdy of the point (the footprint) through the triangle's edges.
 // Sets the mesh lacks stay 0.
 SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float b1,
-                     float b2, const Vec3& dPdx = Vec3(0.0f), const Vec3& dPdy = Vec3(0.0f));
+                     float b2, const Vec3& dPdx = Vec3(0.0f),
+                     const Vec3& dPdy = Vec3(0.0f));
 
 // An analytic sphere's (u, v) (mesh.h's sphereUv) at unit object-space normal `n`, with
 // its change for the offsets dPdx, dPdy on a sphere of radius `radius` whose object

@@ -10,13 +10,16 @@
 
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/scene/gltf_mapping.h"
 #include "engine/texture/surface_terms.h"
 
 namespace illum {
 namespace {
 
 // What a lookup returns: the query itself, or a grid of known texels.
-enum class Probe { Coordinates, Footprint, Texels };
+// (Invariants: |d(s,t)/dx|^2, |d(s,t)/dy|^2 and the Jacobian's determinant, whatever
+// axes the footprint has.)
+enum class Probe { Coordinates, Footprint, Invariants, Texels };
 
 constexpr int kTexels = 4;  // kTexels x kTexels grid, texel (i, j) from the bottom left
 
@@ -35,7 +38,13 @@ class TestLookup final : public TextureLookup {
                 rgb[0] = q.s, rgb[1] = q.t, rgb[2] = 0.0f;
                 break;
             case Probe::Footprint:
-                rgb[0] = q.dsdx, rgb[1] = q.dtdy, rgb[2] = std::abs(q.dtdx) + std::abs(q.dsdy);
+                rgb[0] = q.dsdx, rgb[1] = q.dtdy,
+                rgb[2] = std::abs(q.dtdx) + std::abs(q.dsdy);
+                break;
+            case Probe::Invariants:
+                rgb[0] = q.dsdx * q.dsdx + q.dtdx * q.dtdx;
+                rgb[1] = q.dsdy * q.dsdy + q.dtdy * q.dtdy;
+                rgb[2] = q.dsdx * q.dtdy - q.dtdx * q.dsdy;
                 break;
             case Probe::Texels: {  // the nearest texel, repeating
                 auto cell = [](float x) {
@@ -71,8 +80,8 @@ constexpr float kFov = 60.0f;
 // head-on from (0, 0, kDistance): its emission, unlit, is the bound texture.
 Scene texturedQuad(ShadingMode shading) {
     Scene scene;
-    scene.camera = CameraSettings{Vec3(0, 0, kDistance), Vec3(0.0f), Vec3(0, 1, 0), kFov,
-                                  kSide, kSide};
+    scene.camera = CameraSettings{
+        Vec3(0, 0, kDistance), Vec3(0.0f), Vec3(0, 1, 0), kFov, kSide, kSide};
     scene.settings.shading = shading;
     scene.background = Color(-1.0f);
     Material m;
@@ -136,8 +145,9 @@ TEST_P(TexturedQuad, EachPixelReadsTheCoordinatesItsCentreMapsTo) {
             Color c = result.image.at(x, y);
             if (shading == ShadingMode::Flat) {  // the seen triangle's centroid
                 if (std::abs(uv.x - uv.y) < 0.01f) continue;  // on the diagonal
-                bool lower = uv.x > uv.y;        // triangle (0, 1, 2)
-                Vec2 centroid = lower ? Vec2(2.0f / 3, 1.0f / 3) : Vec2(1.0f / 3, 2.0f / 3);
+                bool lower = uv.x > uv.y;                     // triangle (0, 1, 2)
+                Vec2 centroid =
+                    lower ? Vec2(2.0f / 3, 1.0f / 3) : Vec2(1.0f / 3, 2.0f / 3);
                 EXPECT_NEAR(c.r, centroid.x, 1e-5f) << x << "," << y;
                 EXPECT_NEAR(c.g, centroid.y, 1e-5f) << x << "," << y;
             } else {  // Gouraud: linear in (s, t), so its vertices' values interpolate
@@ -241,6 +251,101 @@ TEST(TexturedShading, NoLookupRendersTheConstants) {
         for (int x = 0; x < kSide; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y));
 }
 
+// The cone rule: a ray straight on through a clear thin sheet keeps the pixel's spread
+// angle 2 tan(fov / 2) / H, and its footprint on the quad is that angle times the whole
+// path's length, kDistance at the image's centre: there the same footprint as the quad
+// seen directly, up to the footprint's axes (the cone is isotropic).
+TEST(TexturedShading, SecondaryRaysFootprintGrowsWithThePathsLength) {
+    Scene scene = texturedQuad(ShadingMode::Phong);
+    Material sheet;
+    sheet.ambient = sheet.diffuse = Color(0.0f);
+    sheet.transparency = 1.0f;
+    sheet.thin = true;
+    scene.materials.push_back(sheet);
+    TriangleMesh front;
+    front.name = "sheet";
+    front.positions = {Vec3(-3, -3, 1), Vec3(3, -3, 1), Vec3(3, 3, 1), Vec3(-3, 3, 1)};
+    front.normals.assign(4, Vec3(0, 0, 1));
+    front.triangles = {glm::uvec3(0, 1, 2), glm::uvec3(0, 2, 3)};
+    front.materialIds = {1, 1};
+    scene.meshes.push_back(front);
+    TestLookup lookup(Probe::Invariants);
+    float footprint = halfHeight() / kSide;  // pixel size over the quad's size
+    float expected = footprint * footprint;
+    Color direct = render(texturedQuad(ShadingMode::Phong), lookup, false)
+                       .image.at(kSide / 2, kSide / 2);
+    EXPECT_NEAR(direct.r, expected, 1e-4f * expected);
+    EXPECT_NEAR(direct.g, expected, 1e-4f * expected);
+    EXPECT_NEAR(direct.b, -expected, 1e-4f * expected);  // t up, y down
+    Color through = render(scene, lookup, false).image.at(kSide / 2, kSide / 2);
+    EXPECT_NEAR(through.r, expected, 1e-3f * expected);
+    EXPECT_NEAR(through.g, expected, 1e-3f * expected);
+    EXPECT_NEAR(std::abs(through.b), expected, 1e-3f * expected);
+}
+
+// One place for the terms: factor x texel at uvTransform (u, v, 1), derivatives by the
+// transform's linear part; glTF's model through gltf_mapping.h.
+class ConstantLookup final : public TextureLookup {
+  public:
+    void lookup(const TextureBinding&, const TextureQuery&, int channels,
+                float* values) const override {
+        const float texel[4] = {0.5f, 0.25f, 0.8f, 1.0f};
+        for (int k = 0; k < channels; ++k) values[k] = texel[k];
+    }
+    void lookup16(const TextureBinding&, const TextureQuery*, uint16_t, int,
+                  float*) const override {}
+};
+
+TEST(TexturedShading, QueryAppliesTheUvTransform) {
+    TextureBinding binding;
+    binding.uvTransform = Mat3(Vec3(2, 0, 0), Vec3(0, 3, 0), Vec3(0.25f, 0.5f, 1));
+    SurfaceUv uv;
+    uv.uv[0] = Vec2(0.1f, 0.2f);
+    uv.perPixelX[0] = Vec2(0.01f, 0.0f);
+    uv.perPixelY[0] = Vec2(0.0f, -0.02f);
+    TextureQuery q = textureQuery(binding, uv);
+    EXPECT_NEAR(q.s, 2 * 0.1f + 0.25f, 1e-6f);
+    EXPECT_NEAR(q.t, 3 * 0.2f + 0.5f, 1e-6f);
+    EXPECT_NEAR(q.dsdx, 0.02f, 1e-7f);
+    EXPECT_NEAR(q.dtdy, -0.06f, 1e-7f);
+    EXPECT_EQ(q.dtdx, 0.0f);
+    EXPECT_EQ(q.dsdy, 0.0f);
+}
+
+TEST(TexturedShading, TermsAreFactorTimesTexel) {
+    Material m;
+    m.shininess = 7.0f;
+    MaterialTextures textures;
+    TextureBinding binding;
+    binding.factor = Color(2.0f, 1.0f, 0.5f);
+    textures.diffuse = binding;
+    textures.emission = binding;
+    textures.shininess = binding;
+    ConstantLookup lookup;
+    SurfaceTerms terms = texturedTerms(m, textures, lookup, SurfaceUv{});
+    EXPECT_EQ(terms.diffuse, Color(1.0f, 0.25f, 0.4f));
+    EXPECT_EQ(terms.emission, Color(1.0f, 0.25f, 0.4f));
+    EXPECT_EQ(terms.ambient, m.ambient);  // unbound: the constant
+    EXPECT_EQ(terms.shininess, 1.0f);     // 2 x 0.5, n_s >= 1
+}
+
+TEST(TexturedShading, MetallicRoughnessGoesThroughTheGltfMapping) {
+    Material m;
+    MaterialTextures textures;
+    textures.baseColor = TextureBinding{};
+    textures.metallicRoughness = TextureBinding{};
+    textures.metallicRoughness->channel = 1;
+    textures.baseColorFactor = Color(1.0f, 0.5f, 1.0f);
+    textures.metallicFactor = 0.5f;
+    ConstantLookup lookup;  // roughness reads 0.5, metallic 0.25 (its first two values)
+    SurfaceTerms terms = texturedTerms(m, textures, lookup, SurfaceUv{});
+    GltfSurface expected = surfaceFromMetallicRoughness(
+        Color(0.5f, 0.125f, 0.8f), 0.5f * 0.25f, 1.5f, 1.0f, Color(1.0f));
+    EXPECT_EQ(terms.diffuse, expected.diffuse);
+    EXPECT_EQ(terms.specular, expected.specular);
+    EXPECT_EQ(terms.shininess, shininessFromRoughness(0.5f));
+}
+
 // sphereUv's convention: u = 0.5 + atan2(x, z) / 2 pi, v = 0.5 + asin(y) / pi.
 TEST(TexturedShading, SphereUvIsLongitudeAndLatitude) {
     EXPECT_NEAR(sphereUv(Vec3(0, 0, 1)).x, 0.5f, 1e-6f);
@@ -259,9 +364,7 @@ TEST(TexturedShading, AnalyticSphereCoordinatesInBothPaths) {
     scene.spheres = {AnalyticSphere{"ball", Vec3(0.0f), 1.0f, 0}};
     TestLookup lookup(Probe::Coordinates);
     Image a = render(scene, lookup, false).image, b = render(scene, lookup, true).image;
-    int c = kSide / 2;
-    Vec2 expected = sphereUv(glm::normalize(Vec3(uvAtPixel(c, c) * 2.0f - 1.0f, 1.0f)));
-    (void)expected;
+    int c = kSide / 2;  // (0.5 px off the centre)
     EXPECT_NEAR(a.at(c, c).r, 0.5f, 0.01f);
     EXPECT_NEAR(a.at(c, c).g, 0.5f, 0.01f);
     int agree = 0, covered = 0;
