@@ -326,11 +326,18 @@ class BandRenderer {
             return *t.material;  // flat's and Gouraud's are in their corners
         size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
         Vec3 direction(context_.projection.rayDirection(x, y));
-        return texturedMaterial(
-            *t.material, context_.scene, context_.textures,
-            rasterUv(context_, t, walker.attribute(count), walker.attribute(count + 1),
-                     direction, float(walker.w())),
-            textured_);
+        fragmentUv_ = rasterUv(context_, t, walker.attribute(count),
+                               walker.attribute(count + 1), direction, float(walker.w()));
+        return texturedMaterial(*t.material, context_.scene, context_.textures,
+                                fragmentUv_, textured_);
+    }
+
+    // N at the fragment: a normal map's, from what fragmentMaterial last read (Phong and
+    // fast Phong), else `normal`.
+    Vec3 fragmentNormal(const PreparedTriangle& t, const Vec3& normal) const {
+        if (!t.textured) return normal;
+        return mappedNormal(*t.material, context_.scene, context_.textures, fragmentUv_,
+                            normal);
     }
 
     // The z-buffer pass: nearest (w, id) per sample.
@@ -390,6 +397,12 @@ class BandRenderer {
         // At most the scratch's size (the constructor's).
         size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
         for (size_t k = 0; k < count; ++k) interpolated_[k] = walker.attribute(k);
+        if (t.textured && t.shading == ShadingMode::FastPhong) {
+            Vec3 normal = fragmentNormal(
+                t, normalizeOr(Vec3(interpolated_[0], interpolated_[1], interpolated_[2]),
+                               t.faceNormal));
+            std::copy(&normal.x, &normal.x + 3, interpolated_.data());
+        }
         if (t.shading != ShadingMode::Phong) {
             return shadeInterpolated(t.shading, interpolated_.data(), t.faceNormal,
                                      material, context_.lighting);
@@ -397,8 +410,10 @@ class BandRenderer {
         Vec3 normal(interpolated_[0], interpolated_[1], interpolated_[2]);
         Vec3 position(interpolated_[3], interpolated_[4], interpolated_[5]);
         Vec3 toViewer = normalizeOr(context_.scene.camera.eye - position, t.faceNormal);
-        return shade(phongPoint(normal, t.faceNormal, position, toViewer, material),
-                     context_.lighting);
+        ShadingPoint point =
+            phongPoint(normal, t.faceNormal, position, toViewer, material);
+        point.normal = fragmentNormal(t, point.normal);
+        return shade(point, context_.lighting);
     }
 
     // Fog over the stretch from the eye, then the average of each pixel's samples.
@@ -449,7 +464,8 @@ class BandRenderer {
     SampleGrid grid_;
     int sampleWidth_, pixelRow0_, pixelRow1_;
     std::vector<float> interpolated_;
-    Material textured_;  // a textured material's terms at the fragment being shaded
+    Material textured_;     // a textured material's terms at the fragment being shaded
+    SurfaceUv fragmentUv_;  // and its coordinates
     ScanConverter converter_;
     std::vector<float> mixed_[3];
     std::vector<float> depth_;     // w of the nearest opaque surface

@@ -293,12 +293,16 @@ struct TileRenderer {
         for (int lane = 0; lane < kPacketSize; ++lane) {
             const Material& material = scene.materials[materialIds[lane]];
             if (!active[lane] || !material.textured()) continue;
-            SurfaceHit hit = surfaceHit(packet, lane);
-            Ray ray = packetLaneRay(packet, lane);
-            lanes.setMaterial(lane,
-                              texturedMaterial(material, scene, surface.textures,
-                                               surfaceUvAt(hit, ray, surface), textured),
-                              surface.lighting);
+            SurfaceUv uv = surfaceUvAt(surfaceHit(packet, lane),
+                                       packetLaneRay(packet, lane), surface);
+            lanes.setMaterial(
+                lane, texturedMaterial(material, scene, surface.textures, uv, textured),
+                surface.lighting);
+            Vec3 normal(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
+            normal = mappedNormal(material, scene, surface.textures, uv, normal);
+            lanes.normalX[lane] = normal.x;
+            lanes.normalY[lane] = normal.y;
+            lanes.normalZ[lane] = normal.z;
         }
     }
 

@@ -11,13 +11,12 @@ namespace {
 
 Vec3 vec3Of(const float* values) { return Vec3(values[0], values[1], values[2]); }
 
-// Flat, Gouraud and fast Phong (§IX): the method's corner values, weighted with the hit's
-// barycentrics. Per thread, reused from hit to hit: no allocation per pixel.
 // A textured material's terms where the method evaluates them: flat at the centroid,
 // Gouraud at each vertex, fast Phong at the hit; all with the hit's footprint.
-void textureCorners(const ShadingMesh& shading, const SurfaceHit& hit, const Ray& ray,
-                    const SurfaceContext& context, RayPath path,
-                    TriangleCorners& triangle) {
+// Returns the hit's coordinates.
+SurfaceUv textureCorners(const ShadingMesh& shading, const SurfaceHit& hit,
+                         const Ray& ray, const SurfaceContext& context, RayPath path,
+                         TriangleCorners& triangle) {
     thread_local Material atPoint, atCorner[3];
     const Scene& scene = *context.scene;
     const TriangleRecord& record = shading.records[hit.primitiveId];
@@ -45,8 +44,11 @@ void textureCorners(const ShadingMesh& shading, const SurfaceHit& hit, const Ray
             triangle.material =
                 &texturedMaterial(material, scene, context.textures, uv, atPoint);
     }
+    return uv;
 }
 
+// Flat, Gouraud and fast Phong (§IX): the method's corner values, weighted with the hit's
+// barycentrics. Per thread, reused from hit to hit: no allocation per pixel.
 Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hit,
                                 const Ray& ray, const Vec3& faceNormal,
                                 const SurfaceContext& context, PathCounters& counters,
@@ -59,8 +61,10 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
         triangle.position[c] = mesh.positions[record.vertices[c]];
         triangle.normal[c] = record.normals[c];
     }
-    if (context.textures && triangle.material->textured())
-        textureCorners(shading, hit, ray, context, path, triangle);
+    const Material& base = *triangle.material;
+    bool textured = context.textures && base.textured();
+    SurfaceUv uv;
+    if (textured) uv = textureCorners(shading, hit, ray, context, path, triangle);
     size_t count = cornerValueCount(context.shading, context.lighting.lights.size());
     thread_local std::vector<float> corners, interpolated;
     corners.resize(3 * count);
@@ -83,6 +87,11 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     if (context.shading == ShadingMode::Flat) return flat;
     float weights[3] = {1.0f - hit.u - hit.v, hit.u, hit.v};
     interpolateCorners(corners.data(), count, weights, interpolated.data());
+    if (textured && context.shading == ShadingMode::FastPhong) {  // a normal map's N
+        Vec3 normal = mappedNormal(base, *context.scene, context.textures, uv,
+                                   normalizeOr(vec3Of(interpolated.data()), faceNormal));
+        std::copy(&normal.x, &normal.x + 3, interpolated.data());
+    }
     LightVisibility atHit;  // fast Phong evaluates the lights at the hit
     if (context.shadows && context.shading == ShadingMode::FastPhong) {
         thread_local std::vector<Color> seen;
@@ -174,9 +183,12 @@ Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& 
     if (shadingPointAtHit(hit, ray, context, point)) {
         if (context.textures && point.material->textured()) {
             thread_local Material textured;
-            point.material =
-                &texturedMaterial(*point.material, *context.scene, context.textures,
-                                  surfaceUvAt(hit, ray, context, path), textured);
+            SurfaceUv uv = surfaceUvAt(hit, ray, context, path);
+            const Material& material = *point.material;
+            point.normal = mappedNormal(material, *context.scene, context.textures, uv,
+                                        point.normal);
+            point.material = &texturedMaterial(material, *context.scene, context.textures,
+                                               uv, textured);
         }
         for (const StripLight& strip : context.lighting.strips)
             counters.stripSamples += uint32_t(stripSampleCount(strip, point.position));

@@ -99,6 +99,33 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
     return scratch;
 }
 
+Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal) {
+    if (!textures.normal) return normal;
+    const TextureBinding& binding = *textures.normal;
+    int set = setOf(binding);
+    Vec3 tangent = uv.dPdu[set] - glm::dot(uv.dPdu[set], normal) * normal;
+    float length = glm::length(tangent);
+    if (!(length > 0.0f) || !std::isfinite(length)) return normal;
+    tangent /= length;
+    Vec3 bitangent = glm::cross(normal, tangent);
+    if (glm::dot(bitangent, uv.dPdv[set]) < 0.0f) bitangent = -bitangent;
+    float v[3];
+    lookup.lookup(binding, textureQuery(binding, uv), 3, v);
+    Vec3 n(textures.normalScale * (2.0f * v[0] - 1.0f),
+           textures.normalScale * (2.0f * v[1] - 1.0f), 2.0f * v[2] - 1.0f);
+    Vec3 mapped = n.x * tangent + n.y * bitangent + n.z * normal;
+    float mappedLength = glm::length(mapped);
+    return mappedLength > 0.0f && std::isfinite(mappedLength) ? mapped / mappedLength
+                                                              : normal;
+}
+
+Vec3 mappedNormal(const Material& material, const Scene& scene,
+                  const TextureLookup* lookup, const SurfaceUv& uv, const Vec3& normal) {
+    if (!lookup || !material.textured()) return normal;
+    return mappedNormal(scene.materialTextures[material.textures], *lookup, uv, normal);
+}
+
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup) {
     return lookup && std::any_of(scene.materials.begin(), scene.materials.end(),
                                  [](const Material& m) { return m.textured(); });
@@ -130,6 +157,12 @@ SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float
         Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
         out.perPixelX[k] = wx.x * d1 + wx.y * d2;
         out.perPixelY[k] = wy.x * d1 + wy.y * d2;
+        // dP/du, dP/dv: e1 = d1.u dP/du + d1.v dP/dv, e2 likewise, solved.
+        float uvDet = d1.x * d2.y - d2.x * d1.y;
+        if (uvDet != 0.0f) {
+            out.dPdu[k] = (d2.y * e1 - d1.y * e2) / uvDet;
+            out.dPdv[k] = (d1.x * e2 - d2.x * e1) / uvDet;
+        }
     }
     return out;
 }
@@ -151,6 +184,13 @@ SurfaceUv sphereSurfaceUv(const Vec3& sceneNormal, const Mat3& orientation, floa
     };
     out.perPixelX[0] = change(dPdx);
     out.perPixelY[0] = change(dPdy);
+    // dP/du = 2 pi r dn/dphi, dP/dv = pi r dn/dlambda (longitude phi, latitude lambda).
+    float c = std::sqrt(around);
+    if (c > 1e-6f) {
+        out.dPdu[0] = orientation * (2.0f * kPi * radius * Vec3(n.z, 0.0f, -n.x));
+        out.dPdv[0] =
+            orientation * (kPi * radius * Vec3(-n.x * n.y / c, c, -n.z * n.y / c));
+    }
     return out;
 }
 

@@ -22,9 +22,11 @@ inline constexpr int kMaxUvSets = 4;
 
 // A point's coordinates (u, v) in each of its mesh's UV sets and their change per pixel
 // along the image's x and y (its footprint; all zero: the texel under (u, v) alone).
+// With each set's tangent frame, the surface's dP/du and dP/dv (normal maps' T and B).
 struct SurfaceUv {
     Vec2 uv[kMaxUvSets]{};
     Vec2 perPixelX[kMaxUvSets]{}, perPixelY[kMaxUvSets]{};
+    Vec3 dPdu[kMaxUvSets]{}, dPdv[kMaxUvSets]{};
 };
 
 // The terms a texture can replace.
@@ -52,6 +54,18 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
 const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch);
+
+// A tangent-space normal map (MaterialTextures::normal) at the point: the texel's
+// n = 2 texel - 1, its x and y scaled by normalScale, in the frame T (dP/du made
+// orthogonal to N), B = +-N x T (the sign of dP/dv), N; `normal` itself where the
+// material has none or the frame degenerates. `normal`: unit, the shading normal.
+Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal);
+
+// The same from a material: `normal` unless it is textured with a normal map and the
+// render has a lookup.
+Vec3 mappedNormal(const Material& material, const Scene& scene,
+                  const TextureLookup* lookup, const SurfaceUv& uv, const Vec3& normal);
 
 // Whether the render reads any texture: a lookup, and a textured material.
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup);

@@ -19,13 +19,17 @@ namespace {
 // What a lookup returns: the query itself, or a grid of known texels.
 // (Invariants: |d(s,t)/dx|^2, |d(s,t)/dy|^2 and the Jacobian's determinant, whatever
 // axes the footprint has.)
-enum class Probe { Coordinates, Footprint, Invariants, Texels };
+enum class Probe { Coordinates, Footprint, Invariants, Texels, NormalMap };
 
 constexpr int kTexels = 4;  // kTexels x kTexels grid, texel (i, j) from the bottom left
 
 Color texelColor(int i, int j) {
     return Color(0.1f + 0.2f * float(i), 0.1f + 0.2f * float(j), 0.5f);
 }
+
+// A plane bumped along s, of height h(s) = -(0.8 / 2 pi) cos(2 pi s) in texture units:
+// its normal leans along +s by the slope h'(s) = 0.8 sin(2 pi s), which the map stores.
+float bumpSlope(float s) { return 0.8f * std::sin(2.0f * kPi * s); }
 
 class TestLookup final : public TextureLookup {
   public:
@@ -45,6 +49,10 @@ class TestLookup final : public TextureLookup {
                 rgb[0] = q.dsdx * q.dsdx + q.dtdx * q.dtdx;
                 rgb[1] = q.dsdy * q.dsdy + q.dtdy * q.dtdy;
                 rgb[2] = q.dsdx * q.dtdy - q.dtdx * q.dsdy;
+                break;
+            case Probe::NormalMap:  // tangent-space n = (bump(s), 0, 1), stored as (n +
+                                    // 1) / 2
+                rgb[0] = (bumpSlope(q.s) + 1.0f) / 2.0f, rgb[1] = 0.5f, rgb[2] = 1.0f;
                 break;
             case Probe::Texels: {  // the nearest texel, repeating
                 auto cell = [](float x) {
@@ -344,6 +352,39 @@ TEST(TexturedShading, MetallicRoughnessGoesThroughTheGltfMapping) {
     EXPECT_EQ(terms.diffuse, expected.diffuse);
     EXPECT_EQ(terms.specular, expected.specular);
     EXPECT_EQ(terms.shininess, shininessFromRoughness(0.5f));
+}
+
+// Normal maps: the quad's tangent is +x (dP/du), so the map's n = (a, 0, 1), x scaled by
+// normalScale, gives N = normalize(scale a, 0, 1); lit by a distant light from
+// L = normalize(1, 0, 1), a diffuse surface shows max(N.L, 0) at each pixel, in both
+// paths, Phong and fast Phong.
+TEST(TexturedShading, NormalMapTiltsTheShadingNormalInClosedForm) {
+    for (bool raster : {false, true}) {
+        for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::FastPhong}) {
+            Scene scene = texturedQuad(shading);
+            scene.materials[0].diffuse = Color(1.0f);
+            MaterialTextures& textures = scene.materialTextures[0];
+            textures.emission.reset();
+            textures.normal = TextureBinding{};
+            textures.normalScale = 0.5f;
+            Vec3 toLight = glm::normalize(Vec3(1, 0, 1));
+            scene.lights = {DirectionalLight{Color(1.0f), -toLight}};
+            TestLookup lookup(Probe::NormalMap);
+            Image image = render(scene, lookup, raster).image;
+            for (int y = 0; y < kSide; y += 2) {
+                for (int x = 0; x < kSide; ++x) {
+                    Vec2 uv = uvAtPixel(x, y);
+                    if (!onQuad(uv)) continue;
+                    Vec3 normal =
+                        glm::normalize(Vec3(0.5f * bumpSlope(uv.x), 0.0f, 1.0f));
+                    float expected = std::max(glm::dot(normal, toLight), 0.0f);
+                    ASSERT_NEAR(image.at(x, y).r, expected, 2e-4f)
+                        << (raster ? "raster " : "ray cast ") << int(shading) << " at "
+                        << x << "," << y;
+                }
+            }
+        }
+    }
 }
 
 // sphereUv's convention: u = 0.5 + atan2(x, z) / 2 pi, v = 0.5 + asin(y) / pi.
