@@ -120,10 +120,44 @@ Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
                                                               : normal;
 }
 
+Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal) {
+    if (!textures.bump) return normal;
+    const TextureBinding& binding = *textures.bump;
+    int set = setOf(binding);
+    const Vec3 &pu = uv.dPdu[set], &pv = uv.dPdv[set];
+    auto height = [&](Vec2 offset) {
+        SurfaceUv there = uv;
+        there.uv[set] += offset;
+        float v = 0.0f;
+        lookup.lookup(binding, textureQuery(binding, there), 1, &v);
+        return textures.bumpMultiplier * binding.factor.r * v;
+    };
+    auto step = [](float a, float b) {
+        return std::max(0.5f * std::max(std::abs(a), std::abs(b)), 1e-4f);
+    };
+    float du = step(uv.perPixelX[set].x, uv.perPixelY[set].x);
+    float dv = step(uv.perPixelX[set].y, uv.perPixelY[set].y);
+    float hu = (height(Vec2(du, 0.0f)) - height(Vec2(-du, 0.0f))) / (2.0f * du);
+    float hv = (height(Vec2(0.0f, dv)) - height(Vec2(0.0f, -dv))) / (2.0f * dv);
+    Vec3 across = glm::cross(pu, pv);
+    float area = glm::length(across);
+    if (!(area > 0.0f) || !std::isfinite(area)) return normal;
+    // The frame's own orientation against N (a mirrored UV layout, or N turned to the
+    // viewer's side) flips the offsets with it.
+    float side = glm::dot(across, normal) < 0.0f ? -1.0f : 1.0f;
+    Vec3 bumped = area * normal +
+                  side * (hu * glm::cross(normal, pv) + hv * glm::cross(pu, normal));
+    float length = glm::length(bumped);
+    return length > 0.0f && std::isfinite(length) ? bumped / length : normal;
+}
+
 Vec3 mappedNormal(const Material& material, const Scene& scene,
                   const TextureLookup* lookup, const SurfaceUv& uv, const Vec3& normal) {
     if (!lookup || !material.textured()) return normal;
-    return mappedNormal(scene.materialTextures[material.textures], *lookup, uv, normal);
+    const MaterialTextures& textures = scene.materialTextures[material.textures];
+    return bumpedNormal(textures, *lookup, uv,
+                        mappedNormal(textures, *lookup, uv, normal));
 }
 
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup) {

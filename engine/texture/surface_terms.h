@@ -62,8 +62,15 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
 Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
                   const SurfaceUv& uv, const Vec3& normal);
 
-// The same from a material: `normal` unless it is textured with a normal map and the
-// render has a lookup.
+// A height map (MaterialTextures::bump: h = bumpMultiplier x texel) at the point, as
+// Blinn's bump mapping: N' ~ |P_u x P_v| N + h_u (N x P_v) + h_v (P_u x N), with P_u, P_v
+// the surface's dP/du, dP/dv and h_u, h_v central differences over half the point's
+// footprint (at least 1e-4 in u and v); `normal` where there is none.
+Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal);
+
+// The shading normal from a material: its normal map's, then its bump map's; `normal`
+// unless it is textured with either and the render has a lookup.
 Vec3 mappedNormal(const Material& material, const Scene& scene,
                   const TextureLookup* lookup, const SurfaceUv& uv, const Vec3& normal);
 

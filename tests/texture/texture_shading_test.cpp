@@ -19,7 +19,7 @@ namespace {
 // What a lookup returns: the query itself, or a grid of known texels.
 // (Invariants: |d(s,t)/dx|^2, |d(s,t)/dy|^2 and the Jacobian's determinant, whatever
 // axes the footprint has.)
-enum class Probe { Coordinates, Footprint, Invariants, Texels, NormalMap };
+enum class Probe { Coordinates, Footprint, Invariants, Texels, NormalMap, Height };
 
 constexpr int kTexels = 4;  // kTexels x kTexels grid, texel (i, j) from the bottom left
 
@@ -53,6 +53,9 @@ class TestLookup final : public TextureLookup {
             case Probe::NormalMap:  // tangent-space n = (bump(s), 0, 1), stored as (n +
                                     // 1) / 2
                 rgb[0] = (bumpSlope(q.s) + 1.0f) / 2.0f, rgb[1] = 0.5f, rgb[2] = 1.0f;
+                break;
+            case Probe::Height:  // a height map h(s) = 0.1 cos(2 pi s)
+                rgb[0] = rgb[1] = rgb[2] = 0.1f * std::cos(2.0f * kPi * q.s);
                 break;
             case Probe::Texels: {  // the nearest texel, repeating
                 auto cell = [](float x) {
@@ -379,6 +382,39 @@ TEST(TexturedShading, NormalMapTiltsTheShadingNormalInClosedForm) {
                         glm::normalize(Vec3(0.5f * bumpSlope(uv.x), 0.0f, 1.0f));
                     float expected = std::max(glm::dot(normal, toLight), 0.0f);
                     ASSERT_NEAR(image.at(x, y).r, expected, 2e-4f)
+                        << (raster ? "raster " : "ray cast ") << int(shading) << " at "
+                        << x << "," << y;
+                }
+            }
+        }
+    }
+}
+
+// Bump maps: the quad (dP/du = (2, 0, 0)) raised by bumpMultiplier h(s) along N, with
+// h(s) = 0.1 cos(2 pi s) and bumpMultiplier 2, slopes by dH/dx = 2 h'(s) / 2 =
+// -0.2 pi sin(2 pi s): N = normalize(0.2 pi sin(2 pi s), 0, 1), as the normal map's test
+// (up to the central differences' error).
+TEST(TexturedShading, BumpMapTiltsTheShadingNormalInClosedForm) {
+    for (bool raster : {false, true}) {
+        for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::FastPhong}) {
+            Scene scene = texturedQuad(shading);
+            scene.materials[0].diffuse = Color(1.0f);
+            MaterialTextures& textures = scene.materialTextures[0];
+            textures.emission.reset();
+            textures.bump = TextureBinding{};
+            textures.bumpMultiplier = 2.0f;
+            Vec3 toLight = glm::normalize(Vec3(1, 0, 1));
+            scene.lights = {DirectionalLight{Color(1.0f), -toLight}};
+            TestLookup lookup(Probe::Height);
+            Image image = render(scene, lookup, raster).image;
+            for (int y = 0; y < kSide; y += 2) {
+                for (int x = 0; x < kSide; ++x) {
+                    Vec2 uv = uvAtPixel(x, y);
+                    if (!onQuad(uv)) continue;
+                    Vec3 normal = glm::normalize(
+                        Vec3(0.2f * kPi * std::sin(2.0f * kPi * uv.x), 0.0f, 1.0f));
+                    float expected = std::max(glm::dot(normal, toLight), 0.0f);
+                    ASSERT_NEAR(image.at(x, y).r, expected, 2e-3f)
                         << (raster ? "raster " : "ray cast ") << int(shading) << " at "
                         << x << "," << y;
                 }
