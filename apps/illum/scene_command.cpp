@@ -15,6 +15,7 @@
 #include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
+#include "engine/texture/texture_lookup.h"
 
 namespace illum {
 
@@ -28,7 +29,14 @@ bool rasterRequested(const SceneCommand& command) {
     return renderer && std::get<std::string>(*renderer) == "raster";
 }
 
-RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+RenderResult renderScene(const Scene& scene, const RenderOptions& given,
+                         const SceneFiles& files) {
+    RenderOptions options = given;
+    std::unique_ptr<TextureLookup> textures;
+    if (!options.textures && !scene.textures.empty()) {  // untextured: nothing loaded
+        textures = openTextures(scene, files, textureOptions(scene.settings));
+        options.textures = textures.get();
+    }
     const RenderSettings& settings = scene.settings;
     if (settings.renderer == Renderer::Raster) {
         RasterOptions raster{options, settings.interpolation};
@@ -39,10 +47,15 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     Scene tessellated = scene;  // the analytic spheres as meshes of that many segments
     for (const AnalyticSphere& s : tessellated.spheres) {
         tessellated.meshes.push_back(
-            tessellateSphere(s.center, s.radius, settings.sphereSegments, s.materialId));
+            tessellateSphere(s.center, s.radius, settings.sphereSegments, s.materialId,
+                             scene.materials[s.materialId].textured()));
     }
     tessellated.spheres.clear();
     return renderRaycast(tessellated, options);
+}
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    return renderScene(scene, options, SceneFiles());
 }
 
 Scene readScene(const std::string& path, const SceneCommand& command,

@@ -3,6 +3,8 @@
 // built-in primitives. Analytic spheres stay analytic for the ray-cast path. Scene space
 // is world space shifted so that Scene::worldOrigin (the camera eye) is at (0, 0, 0).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -63,7 +63,14 @@ struct MaterialTextures {
     // glTF's metallic-roughness model: base colour and metallic/roughness decide k_d,
     // k_s and n_s at each point (gltf_mapping.h's surfaceFromMetallicRoughness).
     std::optional<TextureBinding> baseColor;
-    std::optional<TextureBinding> metallicRoughness;
+    std::optional<TextureBinding> metallicRoughness;  // roughness G, metallic B
+    // The model's constants where either is bound (glTF's factors; the bindings' own
+    // factors multiply too): base = baseColorFactor x texel, roughness and metallic
+    // factor x texel, then k_d, k_s, n_s as the reader maps them.
+    Color baseColorFactor{1.0f};
+    float metallicFactor = 1.0f, roughnessFactor = 1.0f, ior = 1.5f;
+    float specularWeight = 1.0f;  // KHR_materials_specular's factor and colour
+    Color specularColor{1.0f};
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
     // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity,
     // K_t = 1 - coverage.
