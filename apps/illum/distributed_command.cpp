@@ -23,6 +23,13 @@ Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds) 
     Scene scene;
     try {
         scene = loadScene(command, files);
+        // The images travel with the scene's bytes; opening them on every rank is
+        // still to come (issue 31).
+        if (!scene.textures.empty())
+            throw Error(command.scenePath + ": a scene with textures (" +
+                        std::to_string(scene.textures.size()) +
+                        " images) cannot be rendered across MPI ranks yet; run it "
+                        "without mpirun");
     } catch (...) {
         shareBytes(link, std::nullopt);  // the other ranks stop; this one reports
         throw;

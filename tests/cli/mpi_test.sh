@@ -166,6 +166,14 @@ check "wrong scene: exits non-zero" test $? -ne 0
 check "wrong scene: one message" test "$(errors "$work/fault-wrong.log")" -eq 1
 check "wrong scene: names the file and field" grep -q "negative_shininess.json.*shininess" "$work/fault-wrong.log"
 check "wrong scene: leaves no file" test -z "$(ls -A "$work/fault-wrong")"
+# Textures are not yet opened on every rank: refused once, by rank 0, before any render.
+mkdir -p "$work/textured"
+mpi 60 2 "$illum" render "$source/tests/data/textures/checker_quad.obj" \
+    -o "$work/textured/image.png" > "$work/textured.log" 2>&1
+check "textures across ranks: exits non-zero" test $? -ne 0
+check "textures across ranks: one message" test "$(errors "$work/textured.log")" -eq 1
+check "textures across ranks: says so" grep -q "cannot be rendered across MPI ranks yet" "$work/textured.log"
+check "textures across ranks: leaves no file" test -z "$(ls -A "$work/textured")"
 
 echo "mpi_test: $passes passed, $failures failed"
 test $failures -eq 0
