@@ -357,31 +357,30 @@ TEST(TexturedShading, MetallicRoughnessGoesThroughTheGltfMapping) {
     EXPECT_EQ(terms.shininess, shininessFromRoughness(0.5f));
 }
 
-// Normal maps: the quad's tangent is +x (dP/du), so the map's n = (a, 0, 1), x scaled by
-// normalScale, gives N = normalize(scale a, 0, 1); lit by a distant light from
-// L = normalize(1, 0, 1), a diffuse surface shows max(N.L, 0) at each pixel, in both
-// paths, Phong and fast Phong.
-TEST(TexturedShading, NormalMapTiltsTheShadingNormalInClosedForm) {
+// A diffuse white quad lit by a distant light from L = normalize(1, 0, 1), its shading
+// normal changed by `bind` (a normal or a bump map read from `probe`): each pixel shows
+// max(N.L, 0) with N = normalize(slope(s), 0, 1), within `tolerance`, in both paths,
+// Phong and fast Phong.
+template <typename Bind, typename Slope>
+void expectTiltedNormal(Bind bind, Probe probe, Slope slope, float tolerance) {
     for (bool raster : {false, true}) {
         for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::FastPhong}) {
             Scene scene = texturedQuad(shading);
             scene.materials[0].diffuse = Color(1.0f);
             MaterialTextures& textures = scene.materialTextures[0];
             textures.emission.reset();
-            textures.normal = TextureBinding{};
-            textures.normalScale = 0.5f;
+            bind(textures);
             Vec3 toLight = glm::normalize(Vec3(1, 0, 1));
             scene.lights = {DirectionalLight{Color(1.0f), -toLight}};
-            TestLookup lookup(Probe::NormalMap);
+            TestLookup lookup(probe);
             Image image = render(scene, lookup, raster).image;
             for (int y = 0; y < kSide; y += 2) {
                 for (int x = 0; x < kSide; ++x) {
                     Vec2 uv = uvAtPixel(x, y);
                     if (!onQuad(uv)) continue;
-                    Vec3 normal =
-                        glm::normalize(Vec3(0.5f * bumpSlope(uv.x), 0.0f, 1.0f));
+                    Vec3 normal = glm::normalize(Vec3(slope(uv.x), 0.0f, 1.0f));
                     float expected = std::max(glm::dot(normal, toLight), 0.0f);
-                    ASSERT_NEAR(image.at(x, y).r, expected, 2e-4f)
+                    ASSERT_NEAR(image.at(x, y).r, expected, tolerance)
                         << (raster ? "raster " : "ray cast ") << int(shading) << " at "
                         << x << "," << y;
                 }
@@ -390,37 +389,29 @@ TEST(TexturedShading, NormalMapTiltsTheShadingNormalInClosedForm) {
     }
 }
 
+// Normal maps: the quad's tangent is +x (dP/du), so the map's n = (a, 0, 1), x scaled by
+// normalScale 0.5, gives N = normalize(0.5 a, 0, 1).
+TEST(TexturedShading, NormalMapTiltsTheShadingNormalInClosedForm) {
+    expectTiltedNormal(
+        [](MaterialTextures& textures) {
+            textures.normal = TextureBinding{};
+            textures.normalScale = 0.5f;
+        },
+        Probe::NormalMap, [](float s) { return 0.5f * bumpSlope(s); }, 2e-4f);
+}
+
 // Bump maps: the quad (dP/du = (2, 0, 0)) raised by bumpMultiplier h(s) along N, with
 // h(s) = 0.1 cos(2 pi s) and bumpMultiplier 2, slopes by dH/dx = 2 h'(s) / 2 =
 // -0.2 pi sin(2 pi s): N = normalize(0.2 pi sin(2 pi s), 0, 1), as the normal map's test
 // (up to the central differences' error).
 TEST(TexturedShading, BumpMapTiltsTheShadingNormalInClosedForm) {
-    for (bool raster : {false, true}) {
-        for (ShadingMode shading : {ShadingMode::Phong, ShadingMode::FastPhong}) {
-            Scene scene = texturedQuad(shading);
-            scene.materials[0].diffuse = Color(1.0f);
-            MaterialTextures& textures = scene.materialTextures[0];
-            textures.emission.reset();
+    expectTiltedNormal(
+        [](MaterialTextures& textures) {
             textures.bump = TextureBinding{};
             textures.bumpMultiplier = 2.0f;
-            Vec3 toLight = glm::normalize(Vec3(1, 0, 1));
-            scene.lights = {DirectionalLight{Color(1.0f), -toLight}};
-            TestLookup lookup(Probe::Height);
-            Image image = render(scene, lookup, raster).image;
-            for (int y = 0; y < kSide; y += 2) {
-                for (int x = 0; x < kSide; ++x) {
-                    Vec2 uv = uvAtPixel(x, y);
-                    if (!onQuad(uv)) continue;
-                    Vec3 normal = glm::normalize(
-                        Vec3(0.2f * kPi * std::sin(2.0f * kPi * uv.x), 0.0f, 1.0f));
-                    float expected = std::max(glm::dot(normal, toLight), 0.0f);
-                    ASSERT_NEAR(image.at(x, y).r, expected, 2e-3f)
-                        << (raster ? "raster " : "ray cast ") << int(shading) << " at "
-                        << x << "," << y;
-                }
-            }
-        }
-    }
+        },
+        Probe::Height, [](float s) { return 0.2f * kPi * std::sin(2.0f * kPi * s); },
+        2e-3f);
 }
 
 // sphereUvOfDirection's convention: u = 1 - phi / 2 pi, phi = atan2(z, x) in [0, 2 pi),
