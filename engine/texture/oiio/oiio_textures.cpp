@@ -8,6 +8,8 @@
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,12 +69,23 @@ float oiioT(float t) { return 1.0f - t; }
 // channels 0 to 2 are its grey (OpenImageIO's gray_to_rgb).
 constexpr float kMissingChannel = 1.0f;
 
+// A number no other OiioTextures of this process has had.
+uint64_t nextGeneration() {
+    static std::atomic<uint64_t> counter{0};
+    return counter.fetch_add(1);
+}
+
 class OiioTextures final : public TextureLookup {
   public:
     explicit OiioTextures(TexturePluginInput& input)
         : images_(std::move(input.images)),
           modes_(filterModes(input.options.filter)),
-          system_(TextureSystem::create(/*shared=*/false)) {
+          // The process's shared system: OpenImageIO 2.4's TextureSystem::destroy of a
+          // system of its own deletes it through the wrong type (AddressSanitizer's
+          // new-delete-type-mismatch), so none is made or destroyed. Each instance's
+          // images get names of their own and are invalidated when it goes.
+          system_(TextureSystem::create(/*shared=*/true)),
+          generation_(nextGeneration()) {
         system_->attribute("max_memory_MB", float(input.options.cacheMegabytes));
         system_->attribute("automip", 1);            // MIP levels for images without
         system_->attribute("gray_to_rgb", 1);        // a grey image read as RGB
@@ -85,9 +98,9 @@ class OiioTextures final : public TextureLookup {
         srgbToLinear_ = input.srgbToLinear;
     }
 
-    // The cache, this system's own, goes with it (before the bytes its files read).
+    // Its images leave the shared cache with it (before the bytes its files read).
     ~OiioTextures() override {
-        TextureSystem::destroy(system_, /*teardown_imagecache=*/true);
+        for (const ustring& name : names_) system_->imagecache()->invalidate(name, true);
     }
 
     size_t imageCount() const { return images_.size(); }
@@ -95,8 +108,10 @@ class OiioTextures final : public TextureLookup {
     // Each image added to the cache from its bytes, opened and read now, so that a bad
     // one is named before the render; "" or the reason.
     std::string open(size_t index) {
-        // The cache's name for the image: unique per entry, and no UDIM pattern.
-        ustring name(std::to_string(index) + ":" + images_[index].name);
+        // The cache's name for the image: unique per instance and entry, no UDIM pattern.
+        ustring name(std::to_string(generation_) + "/" + std::to_string(index) + ":" +
+                     images_[index].name);
+        names_.push_back(name);
         OIIO::ImageSpec config =
             memoryInputConfig(proxies_[index].get(), images_[index].srgb, srgbToLinear_);
         const bool added =
@@ -222,10 +237,12 @@ class OiioTextures final : public TextureLookup {
     std::vector<TexturePluginImage> images_;  // the bytes the proxies read
     std::vector<std::unique_ptr<OIIO::Filesystem::IOMemReader>> proxies_;
     std::vector<TextureSystem::TextureHandle*> handles_;
+    std::vector<ustring> names_;  // in the shared cache, invalidated when this goes
     std::vector<int> channelCounts_;
     FilterModes modes_;
     float (*srgbToLinear_)(float) = nullptr;
     TextureSystem* system_;
+    uint64_t generation_;
 };
 
 }  // namespace
