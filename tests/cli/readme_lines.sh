@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every line of the README's "Using it" block, read from README.md now, runs as written
-# from the repository's layout: in a scratch folder holding scenes/ (a link to the
+# from the repository's layout: in a scratch folder holding scenes/ and tests/ (links to the
 # source's) and build/bin/illum (a link to the built binary), top to bottom, each line
 # exiting 0 and writing something (a file, or text on stdout). ILLUM_MAX_WIDTH keeps
 # the renders small (docs/scene-format.md, Limits); mpirun may run as root and put more
@@ -10,6 +10,7 @@ set -u
 illum=$1 source=$2 work=$3 mpi=$4
 rm -rf "$work" && mkdir -p "$work/build/bin"
 ln -s "$source/scenes" "$work/scenes"
+ln -s "$source/tests" "$work/tests"  # a clone has it too (its example data)
 ln -s "$illum" "$work/build/bin/illum"
 
 # The lines between the first ```sh after "## Using it" and its closing ```.
