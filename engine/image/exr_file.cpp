@@ -10,7 +10,9 @@
 #include <OpenEXR/ImfThreading.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
+#include <fstream>
 #include <thread>
 
 #include "engine/core/error.h"
@@ -53,6 +55,54 @@ Imath::half toHalf(float value) {
     return Imath::half(std::clamp(value, -65504.0f, 65504.0f));
 }
 
+// The header's attribute sizes against the file's own size. OpenEXR 3.1 allocates what
+// an attribute says it holds before reading it, so a header that claims a 2 GB string
+// in a file of 1 KB would otherwise cost 2 GB. Returns "" when each attribute fits.
+std::string exrHeaderProblem(const std::string& file) {
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    if (!in) return "cannot be opened";
+    const long long fileSize = (long long)in.tellg();
+    in.seekg(0);
+    char start[8];
+    if (!in.read(start, 8)) return "ends before its header";
+    const uint32_t version =
+        uint32_t(uint8_t(start[4])) | uint32_t(uint8_t(start[5])) << 8 |
+        uint32_t(uint8_t(start[6])) << 16 | uint32_t(uint8_t(start[7])) << 24;
+    const bool multipart = (version & 0x1000u) != 0;
+    auto readName = [&](std::string& name) {
+        name.clear();
+        for (char c; in.get(c);) {
+            if (c == '\0') return true;
+            if (name.size() >= 255) return false;
+            name.push_back(c);
+        }
+        return false;
+    };
+    for (int part = 0;; ++part) {
+        int attributes = 0;
+        for (std::string name, type;; ++attributes) {
+            if (!readName(name))
+                return "has a header attribute name past 255 bytes or the file's end";
+            if (name.empty()) break;
+            if (!readName(type))
+                return "header attribute '" + name + "' has no type name";
+            unsigned char size[4];
+            if (!in.read(reinterpret_cast<char*>(size), 4))
+                return "header attribute '" + name + "' has no size";
+            const long long bytes =
+                (long long)(int32_t(uint32_t(size[0]) | uint32_t(size[1]) << 8 |
+                                    uint32_t(size[2]) << 16 | uint32_t(size[3]) << 24));
+            const long long left = fileSize - (long long)in.tellg();
+            if (bytes < 0 || bytes > left)
+                return "header attribute '" + name + "' claims " + std::to_string(bytes) +
+                       " bytes, with " + std::to_string(left) + " left in the file";
+            in.seekg(bytes, std::ios::cur);
+        }
+        // A multi-part file's headers end with an empty one.
+        if (!multipart || attributes == 0) return "";
+    }
+}
+
 }  // namespace
 
 void writeExr(const std::string& file, const FloatChannels& channels,
@@ -92,6 +142,8 @@ void writeExr(const std::string& file, const FloatChannels& channels,
 }
 
 StoredImage readExr(const std::string& file) {
+    if (std::string problem = exrHeaderProblem(file); !problem.empty())
+        throw Error(file + ": not a readable OpenEXR file: " + problem);
     try {
         Imf::InputFile input(file.c_str());
         const Imf::Header& header = input.header();

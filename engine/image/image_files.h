@@ -46,11 +46,14 @@ struct ExrSettings {
 
 // Every reader checks a file's size before it allocates, so that a hostile header cannot
 // make it allocate gigabytes: at most kMaxReadSide a side and kMaxReadPixels in all (what
-// illum writes, settings.h), with at most kMaxReadChannels channels. The problem, "a
-// 70000 x 2 image is past the 16384-pixel side illum reads", or "" for a size it reads.
+// illum writes, settings.h), with at most kMaxReadChannels channels and kMaxReadValues
+// values (1 GiB of floats: 8192 x 8192 RGBA, or 4096 x 4096 of 16 channels). The problem,
+// "a 70000 x 2 image is past the 16384-pixel side illum reads", or "" for a size it
+// reads.
 inline constexpr long long kMaxReadSide = 16384;
 inline constexpr long long kMaxReadPixels = 67108864;  // 8192 x 8192
 inline constexpr long long kMaxReadChannels = 64;
+inline constexpr long long kMaxReadValues = 268435456;  // 8192 x 8192 x 4
 std::string imageSizeProblem(long long width, long long height, long long channels);
 
 // PNG: 8 or 16 bits, an sRGB chunk, metadata as tEXt chunks; `zlibLevel` 0..9.

@@ -36,6 +36,9 @@ std::string imageSizeProblem(long long width, long long height, long long channe
     if (channels < 1 || channels > kMaxReadChannels)
         return size + " of " + std::to_string(channels) + " channels is past the " +
                std::to_string(kMaxReadChannels) + " channels illum reads";
+    if (width * height * channels > kMaxReadValues)
+        return size + " of " + std::to_string(channels) + " channels is past the " +
+               std::to_string(kMaxReadValues) + " values illum reads";
     return "";
 }
 

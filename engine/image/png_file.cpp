@@ -4,11 +4,13 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/image/image_files.h"
@@ -62,6 +64,35 @@ bool writePngStream(const PngWrite& write, char* message) {
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     return true;
+}
+
+// Each chunk's length against the bytes left in the file. libpng allocates what a chunk
+// claims before reading it (image_fuzzer: 738 MB for the tEXt chunk of a 229-byte file),
+// so a length the file cannot hold is refused first. "" when every chunk fits; the file
+// is left at its start.
+std::string pngChunkProblem(std::FILE* file) {
+    if (std::fseek(file, 0, SEEK_END) != 0) return "";
+    const long long size = std::ftell(file);
+    long long at = 8;  // past the signature
+    unsigned char header[8];
+    std::string problem;
+    while (at + 8 <= size && std::fseek(file, long(at), SEEK_SET) == 0 &&
+           std::fread(header, 1, 8, file) == 8) {
+        const long long length =
+            (long long)header[0] << 24 | header[1] << 16 | header[2] << 8 | header[3];
+        const std::string name(reinterpret_cast<const char*>(header + 4), 4);
+        const long long left = size - at - 12;  // after its length, name and CRC
+        if (length > left) {
+            problem = "chunk '" + name + "' claims " + std::to_string(length) +
+                      " bytes, with " + std::to_string(std::max(left, 0LL)) +
+                      " left in the file";
+            break;
+        }
+        if (name == "IEND") break;
+        at += 12 + length;
+    }
+    std::rewind(file);
+    return problem;
 }
 
 struct PngRead {
@@ -157,6 +188,8 @@ void writePng(const std::string& file, const QuantizedPixels& pixels,
 
 StoredImage readPng(const std::string& file) {
     FilePointer handle = openFile(file, "rb");
+    if (std::string problem = pngChunkProblem(handle.get()); !problem.empty())
+        throw Error(file + ": not a readable PNG: " + problem);
     StoredImage image;
     std::vector<png_bytep> rows;
     std::vector<unsigned char> bytes;

@@ -248,6 +248,10 @@ TEST(ImageFiles, RefusesSizesPastWhatIllumReads) {
     EXPECT_EQ(imageSizeProblem(2, 2, 65),
               "a 2 x 2 image of 65 channels is past the 64 channels illum reads");
     EXPECT_EQ(imageSizeProblem(0, 2, 3), "a 0 x 2 image is empty");
+    EXPECT_EQ(imageSizeProblem(8192, 8192, 4), "");
+    EXPECT_EQ(
+        imageSizeProblem(8192, 8192, 5),
+        "a 8192 x 8192 image of 5 channels is past the 268435456 values illum reads");
     // Files of every format, 20000 pixels wide, written by another program.
     std::vector<float> row(20000 * 3, 0.5f);
     for (const char* extension : {".png", ".tif", ".exr", ".jpg"}) {
@@ -265,6 +269,46 @@ TEST(ImageFiles, RefusesSizesPastWhatIllumReads) {
             std::string message = error.what();
             EXPECT_NE(message.find(path), std::string::npos) << message;
             EXPECT_NE(message.find("20000"), std::string::npos) << message;
+        }
+    }
+}
+
+// A length in a file's header that claims more bytes than the file holds (found by
+// image_fuzzer: a 1 KB EXR whose string attribute claimed 2 GB, a 229-byte PNG whose
+// tEXt chunk claimed 738 MB, each of which its library allocates before reading).
+TEST(ImageFiles, RefusesLengthsPastTheFileEnd) {
+    struct Case {
+        const char* name;
+        std::string field;  // the bytes before the length, written big- or little-endian
+        const char* length;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {"claims.exr", std::string("illum:settings") + '\0' + "string" + '\0',
+         "\xff\xff\xff\x7f", "'illum:settings' claims 2147483647 bytes"},
+        {"claims.png", "", "\x2c\x00\x00\x0f", "chunk 'tEXt' claims 738197519 bytes"},
+    };
+    for (const Case& c : cases) {
+        std::string path = testing::freshOutputPath(c.name);
+        writeImage(path, testImage(4, 4), WriteOptions{0, {{"illum:settings", "spp=4"}}});
+        std::string bytes;
+        {
+            std::ifstream in(path, std::ios::binary);
+            bytes.assign(std::istreambuf_iterator<char>(in), {});
+        }
+        // The file reads as it is, and not with the length made far past its end.
+        EXPECT_EQ(readImage(path).width(), 4) << path;
+        size_t at = c.field.empty() ? bytes.find("tEXt") - 4 : bytes.find(c.field);
+        ASSERT_LT(at, bytes.size()) << path;
+        bytes.replace(at + c.field.size(), 4, std::string(c.length, 4));
+        std::ofstream(path, std::ios::binary) << bytes;
+        try {
+            readImage(path);
+            ADD_FAILURE() << "no error for " << path;
+        } catch (const Error& error) {
+            std::string message = error.what();
+            EXPECT_NE(message.find(path), std::string::npos) << message;
+            EXPECT_NE(message.find(c.expected), std::string::npos) << message;
         }
     }
 }
