@@ -24,7 +24,9 @@ struct TextureQuery {
 
 struct TextureOptions {
     TextureFilter filter = TextureFilter::Trilinear;  // render.textureFilter
-    int cacheMegabytes = 256;                         // render.textureCacheMB
+    // render.textureCacheMB: OpenImageIO's cache, or for closest and bilinear the
+    // images held whole (TexelGrid) while they fit it together.
+    int cacheMegabytes = 256;
 };
 
 // Thread-safe: every render thread calls it at once. The values are linear: colour maps

@@ -344,6 +344,46 @@ TEST(TextureLookup, Lookup16IsSixteenSingleLookups) {
     }
 }
 
+// Closest and bilinear read an image held whole (TexelGrid) while the images fit
+// render.textureCacheMB, and through OpenImageIO's cache when they do not: the same
+// values either way, for every wrap, at points inside and outside the unit square.
+TEST(TextureLookup, HeldImagesReadAsTheCacheReadsThem) {
+    constexpr int kImageWidth = 400, kImageHeight = 300;  // 1.4 MB as floats: past 1 MB
+    const std::string path = freshOutputPath("held.png");
+    Image image(kImageWidth, kImageHeight);
+    std::mt19937 random(31);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int y = 0; y < kImageHeight; ++y)
+        for (int x = 0; x < kImageWidth; ++x)
+            image.at(x, y) = Color(unit(random), unit(random), unit(random));
+    writeImage(path, image, WriteOptions{});
+    Scene scene = sceneWith({{path, "held", TextureColorSpace::Srgb}});
+    std::uniform_real_distribution<float> coordinate(-1.5f, 2.5f);
+    for (TextureFilter filter : {TextureFilter::Closest, TextureFilter::Bilinear}) {
+        auto held = openTextures(scene, SceneFiles(), TextureOptions{filter, 64});
+        auto cached = openTextures(scene, SceneFiles(), TextureOptions{filter, 1});
+        for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp,
+                                 TextureWrap::Mirror, TextureWrap::Black}) {
+            TextureBinding binding;
+            binding.wrapS = binding.wrapT = wrap;
+            for (int i = 0; i < 2000; ++i) {
+                TextureQuery q{coordinate(random), coordinate(random)};
+                std::array<float, 3> a = read(*held, binding, q),
+                                     b = read(*cached, binding, q);
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(a[c], b[c], 2e-6f)
+                        << "filter " << int(filter) << " wrap " << int(wrap) << " at "
+                        << q.s << "," << q.t << " channel " << c;
+            }
+            // A channel past the image's three reads 1, as the cache's fill.
+            binding.channel = 3;
+            float alpha = 0.0f;
+            held->lookup(binding, {0.3f, 0.6f}, 1, &alpha);
+            EXPECT_EQ(alpha, 1.0f);
+        }
+    }
+}
+
 // A single channel from binding.channel on.
 TEST_F(TexelsTest, OneChannelFromTheBindingsChannel) {
     TextureBinding binding;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/texture/oiio/memory_input.h"
+#include "engine/texture/texel_grid.h"
 #include "engine/texture/texture_plugin.h"
 
 namespace illum {
@@ -80,6 +81,8 @@ class OiioTextures final : public TextureLookup {
     explicit OiioTextures(TexturePluginInput& input)
         : images_(std::move(input.images)),
           modes_(filterModes(input.options.filter)),
+          filter_(input.options.filter),
+          cacheBytes_(size_t(input.options.cacheMegabytes) << 20),
           // The process's shared system: OpenImageIO 2.4's TextureSystem::destroy of a
           // system of its own deletes it through the wrong type (AddressSanitizer's
           // new-delete-type-mismatch), so none is made or destroyed. Each instance's
@@ -140,10 +143,45 @@ class OiioTextures final : public TextureLookup {
         return "";
     }
 
+    // The closest and bilinear filters' images held whole (TexelGrid), while they fit
+    // the cache bound together, in the order opened; the others stay in the cache alone.
+    void holdFinestLevels() {
+        if (filter_ != TextureFilter::Closest && filter_ != TextureFilter::Bilinear)
+            return;
+        grids_.resize(names_.size());
+        size_t held = 0;
+        for (size_t i = 0; i < names_.size(); ++i) {
+            const OIIO::ImageSpec* spec = system_->imagespec(handles_[i], nullptr);
+            if (!spec || spec->x != 0 || spec->y != 0 || spec->depth != 1) continue;
+            const size_t count =
+                size_t(spec->width) * size_t(spec->height) * size_t(spec->nchannels);
+            if (held + count * sizeof(float) > cacheBytes_) continue;
+            TexelGrid grid{spec->width, spec->height, spec->nchannels,
+                           std::vector<float>(count)};
+            if (!system_->imagecache()->get_pixels(names_[i], 0, 0, 0, spec->width, 0,
+                                                   spec->height, spec->z, spec->z + 1,
+                                                   OIIO::TypeFloat, grid.texels.data()))
+                continue;
+            held += count * sizeof(float);
+            grids_[i] = std::make_unique<TexelGrid>(std::move(grid));
+            // Read from the grid alone from now on: its tiles leave the cache.
+            system_->imagecache()->invalidate(names_[i], true);
+        }
+    }
+
     void lookup(const TextureBinding& binding, const TextureQuery& q, int channels,
                 float* values) const override {
         int first = firstChannel(binding);
         if (first < 0) return std::fill(values, values + channels, kMissingChannel);
+        if (const TexelGrid* grid = gridOf(binding.image)) {
+            if (filter_ == TextureFilter::Closest)
+                grid->closest(q.s, oiioT(q.t), binding.wrapS, binding.wrapT, first,
+                              channels, kMissingChannel, values);
+            else
+                grid->bilinear(q.s, oiioT(q.t), binding.wrapS, binding.wrapT, first,
+                               channels, kMissingChannel, values);
+            return;
+        }
         TextureOpt options;
         options.firstchannel = first;
         options.swrap = singleWrap(binding.wrapS);
@@ -158,7 +196,7 @@ class OiioTextures final : public TextureLookup {
 
     void lookup16(const TextureBinding& binding, const TextureQuery* queries,
                   uint16_t active, int channels, float* values) const override {
-        if constexpr (OIIO::Tex::BatchWidth == 16) {
+        if (gridOf(binding.image) == nullptr && OIIO::Tex::BatchWidth == 16) {
             lookupBatch(binding, queries, active, channels, values);
         } else {
             float one[4];
@@ -171,6 +209,10 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
+    const TexelGrid* gridOf(uint32_t image) const {
+        return image < grids_.size() ? grids_[image].get() : nullptr;
+    }
+
     // OpenImageIO's message without the cache's name for the image (the caller names
     // the path), or `otherwise` when there is none.
     static std::string described(std::string reason, ustring name,
@@ -240,6 +282,9 @@ class OiioTextures final : public TextureLookup {
     std::vector<ustring> names_;  // in the shared cache, invalidated when this goes
     std::vector<int> channelCounts_;
     FilterModes modes_;
+    TextureFilter filter_;
+    size_t cacheBytes_;
+    std::vector<std::unique_ptr<TexelGrid>> grids_;  // per image, or null
     float (*srgbToLinear_)(float) = nullptr;
     TextureSystem* system_;
     uint64_t generation_;
@@ -261,6 +306,7 @@ extern "C" illum::TextureLookup* illumOpenTextures(illum::TexturePluginInput& in
                 return nullptr;
             }
         }
+        lookup->holdFinestLevels();
         return lookup.release();
     } catch (const std::exception& e) {
         failure.image = -1;

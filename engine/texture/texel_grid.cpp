@@ -1,0 +1,100 @@
+#include "engine/texture/texel_grid.h"
+
+#include <cmath>
+
+namespace illum {
+
+namespace {
+
+// Texel index `i` of a row or column of `size` under `wrap`; false when it is outside
+// and the wrap is Black.
+bool wrapIndex(int& i, int size, TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::Repeat:
+            i %= size;
+            if (i < 0) i += size;
+            return true;
+        case TextureWrap::Clamp:
+            i = i < 0 ? 0 : (i >= size ? size - 1 : i);
+            return true;
+        case TextureWrap::Mirror: {
+            if (i < 0) i = -i - 1;
+            int period = i / size;
+            i -= period * size;
+            if (period & 1) i = size - 1 - i;
+            return true;
+        }
+        case TextureWrap::Black:
+            return i >= 0 && i < size;
+    }
+    return true;
+}
+
+// The position in texels of (s, t) less half a texel: its texel below and the fraction
+// past it.
+void texelPosition(float coordinate, int size, int& index, float& fraction) {
+    float position = coordinate * float(size) - 0.5f;
+    // Past int's range (or NaN): texel 0, as any far-off texel of a periodic image.
+    if (!(std::abs(position) < 1e9f)) position = 0.0f;
+    float below = std::floor(position);
+    index = int(below);
+    fraction = position - below;
+}
+
+}  // namespace
+
+void TexelGrid::closest(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
+                        int count, float missing, float* values) const {
+    int x, y;
+    float fx, fy;
+    texelPosition(s, width, x, fx);
+    texelPosition(t, height, y, fy);
+    if (fx > 0.5f) ++x;
+    if (fy > 0.5f) ++y;
+    const bool inside = wrapIndex(x, width, wrapS) & wrapIndex(y, height, wrapT);
+    if (!inside) x = y = 0;  // read as 0 below
+    const float* texel =
+        texels.data() + (size_t(y) * size_t(width) + size_t(x)) * channels;
+    for (int k = 0; k < count; ++k) {
+        int c = first + k;
+        if (channels == 1 && c < 3) c = 0;
+        values[k] = c >= channels ? missing : (inside ? texel[c] : 0.0f);
+    }
+}
+
+void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
+                         int first, int count, float missing, float* values) const {
+    int x, y;
+    float fx, fy;
+    texelPosition(s, width, x, fx);
+    texelPosition(t, height, y, fy);
+    int xs[2] = {x, x + 1}, ys[2] = {y, y + 1};
+    bool insideX[2], insideY[2];
+    for (int i = 0; i < 2; ++i) {
+        insideX[i] = wrapIndex(xs[i], width, wrapS);
+        insideY[i] = wrapIndex(ys[i], height, wrapT);
+        if (!insideX[i]) xs[i] = 0;  // read as 0 below
+        if (!insideY[i]) ys[i] = 0;
+    }
+    const float weightX[2] = {1.0f - fx, fx}, weightY[2] = {1.0f - fy, fy};
+    for (int k = 0; k < count; ++k) {
+        int c = first + k;
+        if (channels == 1 && c < 3) c = 0;
+        if (c >= channels) {
+            values[k] = missing;
+            continue;
+        }
+        float rows[2];
+        for (int j = 0; j < 2; ++j) {
+            const float* row = texels.data() + size_t(ys[j]) * size_t(width) * channels;
+            float left =
+                insideX[0] && insideY[j] ? row[size_t(xs[0]) * channels + c] : 0.0f;
+            float right =
+                insideX[1] && insideY[j] ? row[size_t(xs[1]) * channels + c] : 0.0f;
+            rows[j] = weightX[0] * left + weightX[1] * right;
+        }
+        values[k] = weightY[0] * rows[0] + weightY[1] * rows[1];
+    }
+}
+
+}  // namespace illum
