@@ -21,6 +21,13 @@ int setOf(const TextureBinding& binding) {
     return binding.uvSet < uint32_t(kMaxUvSets) ? int(binding.uvSet) : 0;
 }
 
+// Whether two bindings read the same texels: one image, UV set, transform and wraps from
+// the same channel (their factors may differ). MTL's map_Ka and map_Kd are often one.
+bool readsSameTexels(const TextureBinding& a, const TextureBinding& b) {
+    return a.image == b.image && a.uvSet == b.uvSet && a.uvTransform == b.uvTransform &&
+           a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel;
+}
+
 }  // namespace
 
 TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv) {
@@ -35,8 +42,25 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
                            const TextureLookup& lookup, const SurfaceUv& uv) {
     SurfaceTerms terms{material.ambient,   material.diffuse,  material.specular,
                        material.shininess, material.emission, material.transparency};
+    // The point's texels so far: a binding that reads the same ones reuses them.
+    struct Read {
+        const TextureBinding* binding;
+        int channels;
+        float values[3];
+    };
+    Read reads[8];
+    int readCount = 0;
     auto texel = [&](const TextureBinding& binding, int channels, float* values) {
+        for (int i = 0; i < readCount; ++i) {
+            if (reads[i].channels == channels &&
+                readsSameTexels(*reads[i].binding, binding))
+                return (void)std::copy_n(reads[i].values, channels, values);
+        }
         lookup.lookup(binding, textureQuery(binding, uv), channels, values);
+        if (readCount < 8) {
+            reads[readCount] = {&binding, channels, {}};
+            std::copy_n(values, channels, reads[readCount++].values);
+        }
     };
     auto colour = [&](const std::optional<TextureBinding>& binding, Color& term) {
         if (!binding) return;

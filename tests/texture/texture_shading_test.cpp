@@ -340,6 +340,57 @@ TEST(TexturedShading, TermsAreFactorTimesTexel) {
     EXPECT_EQ(terms.shininess, 1.0f);     // 2 x 0.5, n_s >= 1
 }
 
+// A lookup whose texel is its image and channel, counting the calls.
+class CountingLookup final : public TextureLookup {
+  public:
+    void lookup(const TextureBinding& binding, const TextureQuery&, int channels,
+                float* values) const override {
+        ++calls;
+        for (int k = 0; k < channels; ++k)
+            values[k] = texel(binding.image, binding.channel + k);
+    }
+    static float texel(uint32_t image, int channel) {
+        return 0.1f * float(image + 1) + 0.01f * float(channel);
+    }
+    void lookup16(const TextureBinding&, const TextureQuery*, uint16_t, int,
+                  float*) const override {}
+    mutable int calls = 0;
+};
+
+// Terms that read the same texels (MTL's map_Ka and map_Kd of one file) share one read,
+// each with its own factor; another image, channel or transform is a read of its own.
+TEST(TexturedShading, TermsOfOneImageShareItsRead) {
+    Material m;
+    MaterialTextures textures;
+    TextureBinding shared;
+    textures.diffuse = shared;
+    shared.factor = Color(0.5f);
+    textures.ambient = shared;
+    CountingLookup lookup;
+    SurfaceTerms terms = texturedTerms(m, textures, lookup, SurfaceUv{});
+    EXPECT_EQ(lookup.calls, 1);
+    EXPECT_EQ(terms.ambient, 0.5f * terms.diffuse);
+    TextureBinding other;
+    other.image = 1;
+    textures.specular = other;
+    other.image = 0;
+    other.uvTransform[2][0] = 0.5f;  // an offset
+    textures.emission = other;
+    TextureBinding channel;
+    channel.channel = 2;
+    textures.shininess = channel;  // one number, channel 2 of image 0
+    lookup.calls = 0;
+    terms = texturedTerms(m, textures, lookup, SurfaceUv{});
+    EXPECT_EQ(lookup.calls, 4);
+    auto texels = [](uint32_t image) {
+        return Color(CountingLookup::texel(image, 0), CountingLookup::texel(image, 1),
+                     CountingLookup::texel(image, 2));
+    };
+    EXPECT_EQ(terms.specular, texels(1));
+    EXPECT_EQ(terms.diffuse, texels(0));
+    EXPECT_EQ(terms.shininess, 1.0f);  // n_s >= 1
+}
+
 TEST(TexturedShading, MetallicRoughnessGoesThroughTheGltfMapping) {
     Material m;
     MaterialTextures textures;
