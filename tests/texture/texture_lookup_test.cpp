@@ -213,8 +213,13 @@ void expectSceneError(const Scene& scene, const std::string& where,
         open(scene, TextureFilter::Trilinear);
         ADD_FAILURE() << "no error for " << path;
     } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        const std::string message = e.what();
+        EXPECT_NE(message.find(where), std::string::npos) << message;
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        // One line, naming the path once (not again under the cache's name for it).
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        EXPECT_EQ(message.find(path, message.find(path) + 1), std::string::npos)
+            << message;
     }
 }
 

@@ -217,13 +217,29 @@ class OiioTextures final : public TextureLookup {
     // the path), or `otherwise` when there is none.
     static std::string described(std::string reason, ustring name,
                                  const char* otherwise) {
-        for (const std::string& quoted :
-             {"\"" + name.string() + "\" ", name.string() + ": "})
-            for (size_t at; (at = reason.find(quoted)) != std::string::npos;)
-                reason.erase(at, quoted.size());
-        while (!reason.empty() && reason.back() == '\n') reason.pop_back();
-        if (reason.rfind("is ", 0) == 0) reason.erase(0, 3);  // "is not a JPEG file"
-        return reason.empty() ? otherwise : reason;
+        // Each of its lines once: OpenImageIO repeats a reason under the cache's name
+        // ("Invalid image file \"NAME\": Not a PNG file").
+        std::vector<std::string> lines;
+        for (size_t start = 0; start <= reason.size();) {
+            size_t end = std::min(reason.find('\n', start), reason.size());
+            std::string line = reason.substr(start, end - start);
+            start = end + 1;
+            for (const std::string& quoted :
+                 {"\"" + name.string() + "\" ", "\"" + name.string() + "\"",
+                  name.string() + ": ", name.string()})
+                for (size_t at; (at = line.find(quoted)) != std::string::npos;)
+                    line.erase(at, quoted.size());
+            if (line.rfind("is ", 0) == 0) line.erase(0, 3);  // "is not a JPEG file"
+            if (line.empty()) continue;
+            bool repeated = false;
+            for (const std::string& kept : lines)
+                repeated |= line.find(kept) != std::string::npos;
+            if (!repeated) lines.push_back(line);
+        }
+        std::string described;
+        for (const std::string& line : lines)
+            described += (described.empty() ? "" : "; ") + line;
+        return described.empty() ? otherwise : described;
     }
 
     // The channel OpenImageIO starts at for `binding`, or -1 when the image has none of
