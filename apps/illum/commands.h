@@ -4,6 +4,7 @@
 // compare_command.cpp, sweep_command.cpp, check_command.cpp, export_command.cpp,
 // halftone_command.cpp.
 
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,7 @@
 #include "apps/illum/scene_command.h"
 #include "apps/illum/sweep_command.h"  // addSweepCommand, runSweep
 #include "engine/cluster/distributed_render.h"
+#include "engine/texture/texture_lookup.h"
 #include "tools/check/regression_check.h"
 
 namespace illum {
@@ -36,7 +38,8 @@ std::vector<std::string> rasterWarnings(const Scene& scene);
 // Under mpirun, rank 0: reads the scene and shares its files' bytes with every rank
 // (telling them to stop if it cannot); then renders across the ranks, ending every rank
 // at once if one is lost.
-Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds);
+Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds,
+                 std::unique_ptr<TextureLookup>& textures);
 RenderResult renderAcrossRanks(Link& link, const Scene& scene,
                                const RenderOptions& options, double shareSeconds,
                                DistributedStats& stats, ClusterSession& session);

@@ -13,23 +13,21 @@
 #include "engine/core/error.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/scene_files.h"
+#include "engine/texture/texture_lookup.h"
 
 namespace illum {
 
 namespace {}  // namespace
 
-Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds) {
+Scene shareScene(const SceneCommand& command, Link& link, double& shareSeconds,
+                 std::unique_ptr<TextureLookup>& textures) {
     SceneFiles files = SceneFiles::keepingCopies();
     Scene scene;
     try {
         scene = loadScene(command, files);
-        // The images travel with the scene's bytes; opening them on every rank is
-        // still to come (issue 31).
-        if (!scene.textures.empty())
-            throw Error(command.scenePath + ": a scene with textures (" +
-                        std::to_string(scene.textures.size()) +
-                        " images) cannot be rendered across MPI ranks yet; run it "
-                        "without mpirun");
+        // Opened here first, so that an image no rank can read is reported once; the
+        // images' bytes travel with the scene's, and every rank opens the same.
+        textures = openTextures(scene, files, textureOptions(scene.settings));
     } catch (...) {
         shareBytes(link, std::nullopt);  // the other ranks stop; this one reports
         throw;
@@ -62,15 +60,18 @@ int renderAsRank(const SceneCommand& command, ClusterSession& session, double ti
         double shareSeconds = 0.0;  // from the first piece's arrival to the last
         std::string bytes = shareBytes(link, std::nullopt, &shareSeconds);
         Scene scene;
+        RenderOptions options;
+        std::unique_ptr<TextureLookup> textures;
         auto load = [&]() -> const Scene& {
             if (TestFault::fromEnvironment().is("unreadable-scene", link.rank()))
                 throw Error(command.scenePath +
                             ": cannot read the scene (simulated by ILLUM_TEST_FAULT)");
             SceneFiles files(SceneFiles::unpack(bytes));
             scene = loadScene(command, files, /*printSceneWarnings=*/false);
+            textures = openTextures(scene, files, textureOptions(scene.settings));
+            options.textures = textures.get();  // renderDistributed reads it after load
             return scene;
         };
-        RenderOptions options;
         options.threads = command.threads;
         options.diagnostics = !command.diagnosticsPath.empty();
         options.ids = !command.idsPath.empty();

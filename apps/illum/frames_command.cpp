@@ -341,7 +341,8 @@ FrameImage renderFrame(const FramePlan& plan, size_t index, const SceneCommand& 
     Scene scene = loadFrame(plan, index, command, files);
     RenderOptions options;
     options.threads = command.threads;
-    RenderResult result = renderScene(scene, options);
+    RenderResult result =
+        renderScene(scene, options, files);  // textures from `files` too
     chooseExposure(scene, result.image, plan.frames[index].outputPath, command.quiet);
     FrameImage frame;
     frame.tone = scene.settings.tone;

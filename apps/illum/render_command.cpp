@@ -20,6 +20,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/quick_look.h"
 #include "engine/scene/settings.h"
+#include "engine/texture/texture_lookup.h"
 #include "tools/progress.h"
 
 namespace illum {
@@ -260,7 +261,9 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
             shareBytes(*link, std::nullopt);  // the other ranks stop; rank 0 reports
         throw;
     }
-    scene = link ? shareScene(command, *link, shareSeconds) : loadScene(command);
+    std::unique_ptr<TextureLookup> textures;  // under MPI: opened by shareScene
+    scene =
+        link ? shareScene(command, *link, shareSeconds, textures) : loadScene(command);
     double loadSeconds = secondsSince(loadStart);
 
     ProgressBar progressBar;
@@ -268,6 +271,7 @@ int runRender(const SceneCommand& command, ClusterSession* cluster, double mpiTi
     options.threads = command.threads;
     options.diagnostics = !command.diagnosticsPath.empty() && !raster;
     options.ids = !command.idsPath.empty();
+    options.textures = textures.get();
     options.progress = [&](int done, int total) { progressBar.update(done, total); };
     if (raster) {
         for (const std::string& warning : rasterWarnings(scene))

@@ -154,10 +154,12 @@ RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& 
             throw Error("cannot build its BVH (simulated by ILLUM_TEST_FAULT)");
         DealtTiles tiles(queue, link.rank() == 0 ? &gathered : nullptr, fault,
                          link.rank());
+        const Scene& rankScene =
+            scene();  // first: a rank's loader may set options.textures
         RenderOptions rankOptions = options;
         rankOptions.tiles = &tiles;
         rankOptions.progress = nullptr;
-        RenderResult own = renderRaycast(scene(), rankOptions);
+        RenderResult own = renderRaycast(rankScene, rankOptions);
         return reportBytes(own.stats, shareSeconds);
     };
     int tiles = tileCount(width, height, kTileSize);

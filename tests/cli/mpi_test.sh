@@ -166,14 +166,28 @@ check "wrong scene: exits non-zero" test $? -ne 0
 check "wrong scene: one message" test "$(errors "$work/fault-wrong.log")" -eq 1
 check "wrong scene: names the file and field" grep -q "negative_shininess.json.*shininess" "$work/fault-wrong.log"
 check "wrong scene: leaves no file" test -z "$(ls -A "$work/fault-wrong")"
-# Textures are not yet opened on every rank: refused once, by rank 0, before any render.
-mkdir -p "$work/textured"
-mpi 60 2 "$illum" render "$source/tests/data/textures/checker_quad.obj" \
-    -o "$work/textured/image.png" > "$work/textured.log" 2>&1
-check "textures across ranks: exits non-zero" test $? -ne 0
-check "textures across ranks: one message" test "$(errors "$work/textured.log")" -eq 1
-check "textures across ranks: says so" grep -q "cannot be rendered across MPI ranks yet" "$work/textured.log"
-check "textures across ranks: leaves no file" test -z "$(ls -A "$work/textured")"
+# A textured scene: every rank opens the images it was sent, the same bytes as one
+# process; an image no rank can read is reported once, by rank 0, before any render.
+textured="$source/tests/data/textures/checker_quad.obj"
+"$illum" render "$textured" --width 160 --height 120 -o "$work/textured-1.exr" -q
+for np in 2 3; do
+    mpi 120 $np "$illum" render "$textured" --width 160 --height 120 \
+        -o "$work/textured-$np.exr" -q 2> "$work/textured-$np.log"
+    check "textures on $np ranks exits 0" test $? -eq 0
+    check "textures on $np ranks: same bytes" cmp -s "$work/textured-1.exr" "$work/textured-$np.exr"
+done
+mkdir -p "$work/bad-texture/scene" "$work/bad-texture/out"
+cp "$source/tests/data/textures/checker_quad.obj" "$source/tests/data/textures/checker_quad.mtl" \
+    "$work/bad-texture/scene/"
+for image in $(grep -o '[^ ]*\.png' "$work/bad-texture/scene/checker_quad.mtl"); do
+    echo "not a PNG" > "$work/bad-texture/scene/$image"
+done
+mpi 60 2 "$illum" render "$work/bad-texture/scene/checker_quad.obj" \
+    -o "$work/bad-texture/out/image.png" > "$work/bad-texture.log" 2>&1
+check "corrupt texture across ranks: exits non-zero" test $? -ne 0
+check "corrupt texture across ranks: one message" test "$(errors "$work/bad-texture.log")" -eq 1
+check "corrupt texture across ranks: names the image" grep -q "png" "$work/bad-texture.log"
+check "corrupt texture across ranks: leaves no file" test -z "$(ls -A "$work/bad-texture/out")"
 
 echo "mpi_test: $passes passed, $failures failed"
 test $failures -eq 0
