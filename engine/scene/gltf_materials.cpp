@@ -51,6 +51,20 @@ Color extensionColor(const tinygltf::ExtensionMap& extensions, const char* exten
 
 // The mapping of docs/scene-format.md's glTF table; values outside their ranges are
 // clamped into them, as a viewer would.
+GltfReader::Specular GltfReader::specularOf(const tinygltf::Material& source) {
+    Specular specular;
+    double ior = extensionNumber(source.extensions, "KHR_materials_ior", "ior", 1.5);
+    specular.ior = ior >= 1.0 && ior <= 10.0 ? float(ior) : 1.5f;
+    double weight = extensionNumber(source.extensions, "KHR_materials_specular",
+                                    "specularFactor", 1.0);
+    specular.weight = std::isfinite(weight) ? float(std::clamp(weight, 0.0, 1.0)) : 0.0f;
+    specular.color =
+        glm::clamp(extensionColor(source.extensions, "KHR_materials_specular",
+                                  "specularColorFactor", Color(1.0f)),
+                   Color(0.0f), Color(1e6f));
+    return specular;
+}
+
 Material GltfReader::mapMaterial(size_t m) const {
     const tinygltf::Material& source = model_.materials[m];
     IllumExtras extras(source.extras_json_string, index("materials", m), path_);
@@ -79,15 +93,9 @@ Material GltfReader::mapMaterial(size_t m) const {
     }
     base = unitColor(base);
     float alpha = pbr.baseColorFactor.size() == 4 ? unit(pbr.baseColorFactor[3]) : 1.0f;
-    double ior = extensionNumber(source.extensions, "KHR_materials_ior", "ior", 1.5);
-    if (!(ior >= 1.0 && ior <= 10.0)) ior = 1.5;
-    float specular = unit(extensionNumber(source.extensions, "KHR_materials_specular",
-                                          "specularFactor", 1.0));
-    Color specularColor = extensionColor(source.extensions, "KHR_materials_specular",
-                                         "specularColorFactor", Color(1.0f));
-    specularColor = glm::clamp(specularColor, Color(0.0f), Color(1e6f));
+    const Specular specular = specularOf(source);
     GltfSurface surface = surfaceFromMetallicRoughness(
-        base, unit(pbr.metallicFactor), float(ior), specular, specularColor);
+        base, unit(pbr.metallicFactor), specular.ior, specular.weight, specular.color);
     material.diffuse = surface.diffuse;
     material.ambient = surface.diffuse;  // ambient light reflects as diffuse light does
     material.specular = surface.specular;
@@ -101,7 +109,7 @@ Material GltfReader::mapMaterial(size_t m) const {
     // as c S.
     material.emission =
         unitColor(colorOf(source.emissiveFactor, Color(0.0f))) * float(strength);
-    material.refractiveIndex = float(ior);
+    material.refractiveIndex = specular.ior;
     float transmission = unit(extensionNumber(
         source.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0));
     float blend = source.alphaMode == "BLEND" ? 1.0f - alpha : 0.0f;

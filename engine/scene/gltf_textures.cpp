@@ -246,6 +246,15 @@ MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
         Color(unit(extensionNumberOf(source.extensions, transmission,
                                      "transmissionFactor", 0.0))),
         scene);
+    // The model's constants (texture.h): a bound texture's factor is its binding's, so
+    // metallic is the material's factor only where no texture gives it; the dielectric
+    // specular is the material's own, as its untextured constants have it.
+    textures.metallicFactor =
+        textures.metallicRoughness ? 1.0f : unit(pbr.metallicFactor);
+    const Specular specular = specularOf(source);
+    textures.ior = specular.ior;
+    textures.specularWeight = specular.weight;
+    textures.specularColor = specular.color;
     // Alpha: the base colour texture's A times the factor's; MASK cuts below the cutoff,
     // BLEND reads it as opacity.
     if (textures.baseColor &&

@@ -557,6 +557,25 @@ INSTANTIATE_TEST_SUITE_P(Images, GltfTexture,
                          ::testing::Values("material_texture_data_uri.gltf",
                                            "material_texture_glb.glb"));
 
+// A textured material's model constants are its own (Blender's export: metallic 0,
+// KHR_materials_ior 1.45, KHR_materials_specular colour 0), as its untextured mapping
+// reads them; not MaterialTextures' defaults, which made a textured floor a metal.
+TEST(GltfFile, TexturedMaterialsKeepTheirMetallicAndSpecular) {
+    Scene scene = parseGltfScene(
+        testing::sourcePath("tests/data/blender/textured/scene.glb"), SceneFiles(), {});
+    const Material* floor = nullptr;
+    for (const Material& m : scene.materials)
+        if (m.name.find(":floor") != std::string::npos) floor = &m;
+    ASSERT_TRUE(floor && floor->textured());
+    const MaterialTextures& t = scene.materialTextures.at(floor->textures);
+    ASSERT_TRUE(t.baseColor);
+    EXPECT_FALSE(t.metallicRoughness);
+    EXPECT_EQ(t.metallicFactor, 0.0f);
+    EXPECT_NEAR(t.ior, 1.45f, 1e-6f);
+    expectNear(t.specularColor, Color(0.0f));
+    EXPECT_NEAR(t.ior, floor->refractiveIndex, 1e-6f);
+}
+
 // Strips, fans and unindexed lists: every triangle wound counter-clockwise seen from +z.
 struct PrimitiveCase {
     const char* file;

@@ -192,6 +192,13 @@ class GltfReader {
     const std::vector<MeshPart>& meshParts(size_t mesh);
     uint32_t materialId(int material, Scene& scene);
     Material mapMaterial(size_t m) const;
+    // Material m's dielectric specular (KHR_materials_ior, KHR_materials_specular), for
+    // its constants (mapMaterial) and its textured terms (mapTextures) alike.
+    struct Specular {
+        float ior = 1.5f, weight = 1.0f;
+        Color color{1.0f};
+    };
+    static Specular specularOf(const tinygltf::Material& source);
     // Material m's textures (gltf_textures.cpp), `material` its mapped constants.
     MaterialTextures mapTextures(size_t m, const Material& material, Scene& scene);
     std::optional<TextureBinding> textureBinding(const TextureRef& ref,

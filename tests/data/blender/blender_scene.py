@@ -39,6 +39,44 @@ def diffuse(name, color, emission=(0, 0, 0), strength=0.0):
     return material
 
 
+def checker_image(folder, name, size, cells, dark, light):
+    """A size x size PNG of cells x cells squares of two sRGB colours, saved in `folder`
+    (the OBJ exporter's map paths and the glTF exporter's embedded copy are this file)."""
+    image = bpy.data.images.new(name, size, size, alpha=False)
+    pixels = []
+    for y in range(size):
+        for x in range(size):
+            colour = light if (x * cells // size + y * cells // size) % 2 == 0 else dark
+            pixels.extend((*colour, 1.0))
+    image.pixels = pixels
+    image.filepath_raw = os.path.join(folder, name + ".png")
+    image.file_format = "PNG"
+    image.save()
+    return image
+
+
+def textured(name, base=None, color=(0.8, 0.8, 0.8), emission=None, strength=0.0):
+    """diffuse() with an image on its base colour and/or emission (Image Texture nodes,
+    linear interpolation, the mesh's UVs)."""
+    material = diffuse(name, color, (1, 1, 1) if emission else (0, 0, 0), strength)
+    nodes, links = material.node_tree.nodes, material.node_tree.links
+    bsdf = nodes["Principled BSDF"]
+    for image, socket in ((base, "Base Color"), (emission, "Emission")):
+        if image is None:
+            continue
+        node = nodes.new("ShaderNodeTexImage")
+        node.image = image
+        node.interpolation = "Linear"
+        links.new(node.outputs["Color"], bsdf.inputs[socket])
+    return material
+
+
+def panel(location, size, rotation, material):
+    """A size x size plane (its UVs 0..1), turned by `rotation` (Euler, radians)."""
+    bpy.ops.mesh.primitive_plane_add(size=size, location=location, rotation=rotation)
+    return place(bpy.context.object, material)
+
+
 def place(obj, material):
     obj.data.materials.append(material)
     return obj
@@ -121,10 +159,11 @@ def glass(name, ior):
     return material
 
 
-def finish(folder, transmission_bounces=0):
+def finish(folder, transmission_bounces=0, texcoords=False, obj=False):
     """Exports folder/scene.glb (after the render size, which sets the camera's aspect
-    ratio) and renders folder/cycles.exr: direct light only, through up to
-    `transmission_bounces` glass surfaces."""
+    ratio; with UVs when `texcoords`), with `obj` folder/scene.obj and its MTL too (Blender's
+    OBJ exporter, its maps' paths relative), and renders folder/cycles.exr: direct light
+    only, through up to `transmission_bounces` glass surfaces."""
     scene = bpy.context.scene
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
@@ -158,8 +197,13 @@ def finish(folder, transmission_bounces=0):
     scene.render.filepath = os.path.join(folder, "cycles.exr")
     bpy.ops.export_scene.gltf(filepath=os.path.join(folder, "scene.glb"),
                               export_format="GLB", export_lights=True,
-                              export_cameras=True, export_texcoords=False,
+                              export_cameras=True, export_texcoords=texcoords,
                               export_normals=True, export_apply=True)
+    if obj:
+        bpy.ops.wm.obj_export(filepath=os.path.join(folder, "scene.obj"),
+                              export_materials=True, export_uv=True,
+                              export_normals=True, apply_modifiers=True,
+                              path_mode="RELATIVE")
     lambert_for_cycles()
     bpy.ops.render.render(write_still=True)
 
@@ -180,12 +224,17 @@ def lambert_for_cycles():
         lambert = nodes.new("ShaderNodeBsdfDiffuse")
         lambert.inputs["Color"].default_value = bsdf.inputs["Base Color"].default_value
         lambert.inputs["Roughness"].default_value = 0.0
+        # A textured input keeps its image.
+        for link in list(bsdf.inputs["Base Color"].links):
+            links.new(link.from_socket, lambert.inputs["Color"])
         surface = lambert.outputs["BSDF"]
         strength = bsdf.inputs["Emission Strength"].default_value
         if strength > 0.0:
             emission = nodes.new("ShaderNodeEmission")
             emission.inputs["Color"].default_value = bsdf.inputs["Emission"].default_value
             emission.inputs["Strength"].default_value = strength
+            for link in list(bsdf.inputs["Emission"].links):
+                links.new(link.from_socket, emission.inputs["Color"])
             add = nodes.new("ShaderNodeAddShader")
             links.new(surface, add.inputs[0])
             links.new(emission.outputs["Emission"], add.inputs[1])
