@@ -42,9 +42,10 @@ bool MtlReader::operator()(const std::string& mtlName,
 
 // Reads the lines as tinyobj's LoadMtl does: trailing blanks, then '\r', are dropped.
 void MtlReader::scanLines(const std::string& text, const std::string& path) {
+    // The maps' keys, and the colours' a map multiplies (whether they were written).
     static const std::set<std::string_view> kMapKeys = {
-        "map_Ka", "map_Kd", "map_Ks",   "map_Ns",   "map_d",
-        "map_Ke", "bump",   "map_Bump", "map_bump", "norm"};
+        "map_Ka",   "map_Kd",   "map_Ks", "map_Ns", "map_d", "map_Ke", "bump",
+        "map_Bump", "map_bump", "norm",   "Ka",     "Kd",    "Ks",     "Ke"};
     TextViewBuffer buffer(text);
     std::istream in(&buffer);
     std::string line, name;
@@ -212,17 +213,23 @@ MaterialTextures readMtlMaps(const tinyobj::material_t& mtl, const Material& mat
                    Color factor) {
         return readMtlMap(name, option, keys, space, factor, lines, source, result);
     };
+    // A map whose colour is not written is the image alone, as Blender's OBJ exporter
+    // means it (it writes map_Kd without Kd, map_Ke without Ke) and its importer reads
+    // it; not tinyobj's Kd 0.6 or Ke 0.
+    auto written = [&](const char* key, const Color& colour) {
+        return lines.lines.count(key) ? colour : Color(1.0f);
+    };
     MaterialTextures maps;
-    maps.ambient =
-        map(mtl.ambient_texname, mtl.ambient_texopt, {"map_Ka"}, srgb, material.ambient);
+    maps.ambient = map(mtl.ambient_texname, mtl.ambient_texopt, {"map_Ka"}, srgb,
+                       written("Ka", material.ambient));
     maps.diffuse = map(mtl.diffuse_texname, mtl.diffuse_texopt, {"map_Kd"}, srgb,
-                       illum == 0 ? material.emission : material.diffuse);
+                       illum == 0 ? material.emission : written("Kd", material.diffuse));
     maps.specular = map(mtl.specular_texname, mtl.specular_texopt, {"map_Ks"}, srgb,
-                        material.specular);
+                        written("Ks", material.specular));
     maps.shininess = map(mtl.specular_highlight_texname, mtl.specular_highlight_texopt,
                          {"map_Ns"}, linear, Color(material.shininess));
     maps.emission = map(mtl.emissive_texname, mtl.emissive_texopt, {"map_Ke"}, srgb,
-                        material.emission);
+                        written("Ke", material.emission));
     // map_d: the cut-out's coverage; K_t stays 1 - d.
     maps.coverage =
         map(mtl.alpha_texname, mtl.alpha_texopt, {"map_d"}, linear, Color(1.0f));

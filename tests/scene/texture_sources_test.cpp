@@ -293,6 +293,25 @@ TEST(MtlTextures, MapsAndOptions) {
               std::filesystem::path(texturesPath("checker_8x8.png")));
 }
 
+// Blender's OBJ exporter writes a textured base colour as map_Kd without Kd and a
+// textured emission as map_Ke without Ke: the image alone, as Blender reads it back.
+TEST(MtlTextures, AMapWithoutItsConstantIsTheImageAlone) {
+    Scene scene =
+        parseSceneFile(testing::sourcePath("tests/data/blender/textured/obj.json"));
+    const MaterialTextures& floor =
+        texturesOf(scene, materialNamed(scene, "scene.obj:floor"));
+    ASSERT_TRUE(floor.diffuse);
+    expectNear(floor.diffuse->factor, Color(1.0f));  // not tinyobj's Kd 0.6
+    const MaterialTextures& glow =
+        texturesOf(scene, materialNamed(scene, "scene.obj:glow"));
+    ASSERT_TRUE(glow.emission);
+    expectNear(glow.emission->factor, Color(1.0f));  // not tinyobj's Ke 0
+    // A written constant is still the factor (maps.mtl's Kd 0.5 0.6 0.7).
+    Scene maps = parseIn(R"("objects": [{"type": "mesh", "file": "maps.obj"}])");
+    expectNear(texturesOf(maps, materialNamed(maps, "maps.obj:mapped")).diffuse->factor,
+               Color(0.5f, 0.6f, 0.7f));
+}
+
 TEST(MtlTextures, MissingMapWarnsAndKeepsTheConstant) {
     Scene scene = parseIn(R"("objects": [{"type": "mesh", "file": "maps.obj"}])");
     const Material& m = materialNamed(scene, "maps.obj:missing");

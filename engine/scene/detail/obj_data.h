@@ -29,7 +29,8 @@ class TextViewBuffer : public std::streambuf {
 };
 
 // Where an MTL material and its maps were written: its MTL file (as SceneFiles reads it)
-// and the line of each map's key (as written: "map_Kd", "bump").
+// and the line of each map's key (as written: "map_Kd", "bump") and of each colour a map
+// multiplies (Ka, Kd, Ks, Ke), if written.
 struct MtlMapLines {
     std::string file;
     std::map<std::string, int> lines;
