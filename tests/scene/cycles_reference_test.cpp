@@ -78,43 +78,53 @@ TEST_P(CyclesReference, CellsWithinToleranceOfCycles) {
         skipped.emplace_back(cell.at(0), cell.at(1));
 
     Image cycles = readImage(folder + "/cycles.exr");
-    const std::string output = testing::freshOutputPath("cycles-" + GetParam() + ".exr");
-    std::string command = quoted(ILLUM_CLI) + " render " + quoted(folder + "/scene.glb") +
-                          " --width " + std::to_string(cycles.width()) + " --height " +
-                          std::to_string(cycles.height());
-    for (const auto& option : compare.value("options", nlohmann::json::array()))
-        command += " " + quoted(option.get<std::string>());
-    command += " -o " + quoted(output) + " > /dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    Image illum = readImage(output);
-    ASSERT_EQ(illum.width(), cycles.width());
-    ASSERT_EQ(illum.height(), cycles.height());
+    // The folder's scene.glb, or compare.json's "scenes": each against the same render.
+    std::vector<std::string> scenes;
+    for (const auto& scene :
+         compare.value("scenes", nlohmann::json::array({"scene.glb"})))
+        scenes.push_back(scene.get<std::string>());
+    for (const std::string& scene : scenes) {
+        const std::string output =
+            testing::freshOutputPath("cycles-" + GetParam() + "-" + scene + ".exr");
+        std::string command = quoted(ILLUM_CLI) + " render " +
+                              quoted(folder + "/" + scene) + " --width " +
+                              std::to_string(cycles.width()) + " --height " +
+                              std::to_string(cycles.height());
+        for (const auto& option : compare.value("options", nlohmann::json::array()))
+            command += " " + quoted(option.get<std::string>());
+        command += " -o " + quoted(output) + " > /dev/null";
+        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        Image illum = readImage(output);
+        ASSERT_EQ(illum.width(), cycles.width());
+        ASSERT_EQ(illum.height(), cycles.height());
 
-    double worst = 0.0;
-    int compared = 0;
-    std::printf("%s: illum / Cycles, mean luminance per cell (row 0 at the top)\n",
-                GetParam().c_str());
-    for (int row = 0; row < rows; ++row) {
-        for (int column = 0; column < columns; ++column) {
-            double reference = cellMean(cycles, column, row, columns, rows);
-            double ours = cellMean(illum, column, row, columns, rows);
-            bool skip = reference < kDarkCell ||
-                        std::find(skipped.begin(), skipped.end(),
-                                  std::pair{column, row}) != skipped.end();
-            std::printf("  %7.4f/%7.4f%s", ours, reference, skip ? "-" : " ");
-            if (skip) continue;
-            double error = std::abs(ours - reference) / reference;
-            worst = std::max(worst, error);
-            ++compared;
-            EXPECT_LE(error, tolerance)
-                << GetParam() << ": cell (" << column << ", " << row << "): illum "
-                << ours << ", Cycles " << reference;
+        double worst = 0.0;
+        int compared = 0;
+        std::printf("%s/%s: illum / Cycles, mean luminance per cell (row 0 at the top)\n",
+                    GetParam().c_str(), scene.c_str());
+        for (int row = 0; row < rows; ++row) {
+            for (int column = 0; column < columns; ++column) {
+                double reference = cellMean(cycles, column, row, columns, rows);
+                double ours = cellMean(illum, column, row, columns, rows);
+                bool skip = reference < kDarkCell ||
+                            std::find(skipped.begin(), skipped.end(),
+                                      std::pair{column, row}) != skipped.end();
+                std::printf("  %7.4f/%7.4f%s", ours, reference, skip ? "-" : " ");
+                if (skip) continue;
+                double error = std::abs(ours - reference) / reference;
+                worst = std::max(worst, error);
+                ++compared;
+                EXPECT_LE(error, tolerance)
+                    << GetParam() << "/" << scene << ": cell (" << column << ", " << row
+                    << "): illum " << ours << ", Cycles " << reference;
+            }
+            std::printf("\n");
         }
-        std::printf("\n");
+        std::printf("%s/%s: worst cell %.1f%% over %d cells (tolerance %.0f%%)\n",
+                    GetParam().c_str(), scene.c_str(), 100.0 * worst, compared,
+                    100.0 * tolerance);
+        EXPECT_GE(compared, columns * rows / 2) << "most cells must be compared";
     }
-    std::printf("%s: worst cell %.1f%% over %d cells (tolerance %.0f%%)\n",
-                GetParam().c_str(), 100.0 * worst, compared, 100.0 * tolerance);
-    EXPECT_GE(compared, columns * rows / 2) << "most cells must be compared";
 }
 
 std::string caseName(const ::testing::TestParamInfo<std::string>& info) {
