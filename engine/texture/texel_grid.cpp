@@ -1,5 +1,6 @@
 #include "engine/texture/texel_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace illum {
@@ -94,6 +95,44 @@ void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
             rows[j] = weightX[0] * left + weightX[1] * right;
         }
         values[k] = weightY[0] * rows[0] + weightY[1] * rows[1];
+    }
+}
+
+void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,
+                             TextureWrap wrapT, int first, int count, float missing,
+                             float* values) const {
+    const int last = int(levels.size()) - 1;
+    int coarse = -1;
+    float blend = 0.0f;  // towards `coarse`
+    for (int m = 0; m <= last; ++m) {
+        float texels = footprint * float(std::min(levels[m].width, levels[m].height));
+        if (texels <= 1.0f) {
+            coarse = m;
+            blend = std::clamp(2.0f * texels - 1.0f, 0.0f, 1.0f);
+            break;
+        }
+    }
+    if (coarse <= 0) {  // under a texel of the finest level, or past the coarsest
+        levels[coarse == 0 ? 0 : last].bilinear(s, t, wrapS, wrapT, first, count, missing,
+                                                values);
+        return;
+    }
+    float fine[4] = {}, coarser[4] = {};
+    if (blend < 1.0f)
+        levels[coarse - 1].bilinear(s, t, wrapS, wrapT, first, count, missing, fine);
+    if (blend > 0.0f)
+        levels[coarse].bilinear(s, t, wrapS, wrapT, first, count, missing, coarser);
+    for (int k = 0; k < count; ++k) {
+        float sum = 0.0f;  // each level's weighted value, a level of weight 0 left out
+        if (blend < 1.0f) sum += (1.0f - blend) * fine[k];
+        if (blend > 0.0f) sum += blend * coarser[k];
+        values[k] = sum;
+    }
+    // A channel past the image's is `missing` whatever the weights sum to.
+    const int channels = levels[0].channels;
+    for (int k = 0; k < count; ++k) {
+        int c = first + k;
+        if (!(channels == 1 && c < 3) && c >= channels) values[k] = missing;
     }
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// An image's finest level held whole in memory, as linear floats: closest and bilinear
-// lookups without a cache's tile search (the texture plugin's fast path for images that
-// fit render.textureCacheMB). Its texels, wraps and interpolation are OpenImageIO's, so
-// that a lookup gives the TextureSystem's value (tests/texture/texel_grid_test.cpp):
-// texel (x, y) covers s in [x, x + 1) / width, rows run down from t = 0 at the top.
+// An image's levels held whole in memory, as linear floats: closest, bilinear and
+// trilinear lookups without a cache's tile search (the texture plugin's fast path for
+// images that fit render.textureCacheMB). Texels, wraps, interpolation and the choice of
+// MIP levels are OpenImageIO's, so that a lookup gives the TextureSystem's value
+// (tests/texture/texture_lookup_test.cpp, HeldImagesReadAsTheCacheReadsThem): texel
+// (x, y) covers s in [x, x + 1) / width, rows run down from t = 0 at the top.
 
 #include <vector>
 
@@ -23,6 +24,20 @@ struct TexelGrid {
                  int count, float missing, float* values) const;
     void bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
                   int count, float missing, float* values) const;
+};
+
+// An image's MIP levels, level 0 the finest (each as OpenImageIO made it).
+struct TexelPyramid {
+    std::vector<TexelGrid> levels;
+
+    // Trilinear, as OpenImageIO's: `footprint` is the largest |derivative| of s and t
+    // (along x and y); the first level m where footprint x min(width, height) <= 1 and
+    // the one before it are each read bilinearly and blended by w = 2 footprint x
+    // min(width, height) - 1 (clamped to [0, 1]) towards level m; the finest level alone
+    // for a footprint under a texel, the coarsest for one past every level.
+    void trilinear(float s, float t, float footprint, TextureWrap wrapS,
+                   TextureWrap wrapT, int first, int count, float missing,
+                   float* values) const;
 };
 
 }  // namespace illum

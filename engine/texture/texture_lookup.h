@@ -24,8 +24,8 @@ struct TextureQuery {
 
 struct TextureOptions {
     TextureFilter filter = TextureFilter::Trilinear;  // render.textureFilter
-    // render.textureCacheMB: OpenImageIO's cache, or for closest and bilinear the
-    // images held whole (TexelGrid) while they fit it together.
+    // render.textureCacheMB: OpenImageIO's cache, or for closest, bilinear and trilinear
+    // the images held whole (TexelPyramid) while they fit it together.
     int cacheMegabytes = 256;
 };
 

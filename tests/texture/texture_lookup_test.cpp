@@ -349,9 +349,10 @@ TEST(TextureLookup, Lookup16IsSixteenSingleLookups) {
     }
 }
 
-// Closest and bilinear read an image held whole (TexelGrid) while the images fit
-// render.textureCacheMB, and through OpenImageIO's cache when they do not: the same
-// values either way, for every wrap, at points inside and outside the unit square.
+// Closest, bilinear and trilinear read an image held whole (TexelPyramid) while the
+// images fit render.textureCacheMB, and through OpenImageIO's cache when they do not:
+// the same values either way, for every wrap, at points inside and outside the unit
+// square, and for trilinear at footprints from under a texel to past the image.
 TEST(TextureLookup, HeldImagesReadAsTheCacheReadsThem) {
     constexpr int kImageWidth = 400, kImageHeight = 300;  // 1.4 MB as floats: past 1 MB
     const std::string path = freshOutputPath("held.png");
@@ -363,8 +364,13 @@ TEST(TextureLookup, HeldImagesReadAsTheCacheReadsThem) {
             image.at(x, y) = Color(unit(random), unit(random), unit(random));
     writeImage(path, image, WriteOptions{});
     Scene scene = sceneWith({{path, "held", TextureColorSpace::Srgb}});
-    std::uniform_real_distribution<float> coordinate(-1.5f, 2.5f);
-    for (TextureFilter filter : {TextureFilter::Closest, TextureFilter::Bilinear}) {
+    std::uniform_real_distribution<float> coordinate(-1.5f, 2.5f), exponent(-12.0f, 1.0f);
+    auto derivative = [&] {  // 2^-12 to 2 in size, either sign
+        float size = std::exp2(exponent(random));
+        return unit(random) < 0.5f ? -size : size;
+    };
+    for (TextureFilter filter :
+         {TextureFilter::Closest, TextureFilter::Bilinear, TextureFilter::Trilinear}) {
         auto held = openTextures(scene, SceneFiles(), TextureOptions{filter, 64});
         auto cached = openTextures(scene, SceneFiles(), TextureOptions{filter, 1});
         for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp,
@@ -373,12 +379,16 @@ TEST(TextureLookup, HeldImagesReadAsTheCacheReadsThem) {
             binding.wrapS = binding.wrapT = wrap;
             for (int i = 0; i < 2000; ++i) {
                 TextureQuery q{coordinate(random), coordinate(random)};
+                if (filter == TextureFilter::Trilinear && i % 4 != 0)
+                    q = {q.s,          q.t,          derivative(),
+                         derivative(), derivative(), derivative()};
                 std::array<float, 3> a = read(*held, binding, q),
                                      b = read(*cached, binding, q);
                 for (int c = 0; c < 3; ++c)
                     ASSERT_NEAR(a[c], b[c], 2e-6f)
                         << "filter " << int(filter) << " wrap " << int(wrap) << " at "
-                        << q.s << "," << q.t << " channel " << c;
+                        << q.s << "," << q.t << " derivatives " << q.dsdx << "," << q.dtdx
+                        << "," << q.dsdy << "," << q.dtdy << " channel " << c;
             }
             // A channel past the image's three reads 1, as the cache's fill.
             binding.channel = 3;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -143,28 +144,44 @@ class OiioTextures final : public TextureLookup {
         return "";
     }
 
-    // The closest and bilinear filters' images held whole (TexelGrid), while they fit
-    // the cache bound together, in the order opened; the others stay in the cache alone.
-    void holdFinestLevels() {
-        if (filter_ != TextureFilter::Closest && filter_ != TextureFilter::Bilinear)
-            return;
-        grids_.resize(names_.size());
+    // The images held whole (TexelPyramid: the finest level for closest and bilinear,
+    // every MIP level for trilinear), while they fit the cache bound together, in the
+    // order opened; the others, and every image under the anisotropic filter, stay in
+    // the cache alone.
+    void holdLevels() {
+        if (filter_ == TextureFilter::Anisotropic) return;
+        held_.resize(names_.size());
         size_t held = 0;
         for (size_t i = 0; i < names_.size(); ++i) {
-            const OIIO::ImageSpec* spec = system_->imagespec(handles_[i], nullptr);
-            if (!spec || spec->x != 0 || spec->y != 0 || spec->depth != 1) continue;
-            const size_t count =
-                size_t(spec->width) * size_t(spec->height) * size_t(spec->nchannels);
-            if (held + count * sizeof(float) > cacheBytes_) continue;
-            TexelGrid grid{spec->width, spec->height, spec->nchannels,
-                           std::vector<float>(count)};
-            if (!system_->imagecache()->get_pixels(names_[i], 0, 0, 0, spec->width, 0,
-                                                   spec->height, spec->z, spec->z + 1,
-                                                   OIIO::TypeFloat, grid.texels.data()))
-                continue;
-            held += count * sizeof(float);
-            grids_[i] = std::make_unique<TexelGrid>(std::move(grid));
-            // Read from the grid alone from now on: its tiles leave the cache.
+            auto pyramid = std::make_unique<TexelPyramid>();
+            size_t bytes = 0;
+            OIIO::ImageSpec spec;
+            for (int m = 0; system_->imagecache()->get_imagespec(names_[i], spec, 0, m);
+                 ++m) {
+                if (spec.x != 0 || spec.y != 0 || spec.depth != 1) break;
+                const size_t count =
+                    size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
+                bytes += count * sizeof(float);
+                if (held + bytes > cacheBytes_) break;
+                TexelGrid level{spec.width, spec.height, spec.nchannels,
+                                std::vector<float>(count)};
+                if (!system_->imagecache()->get_pixels(
+                        names_[i], 0, m, 0, spec.width, 0, spec.height, spec.z,
+                        spec.z + 1, OIIO::TypeFloat, level.texels.data()))
+                    break;
+                pyramid->levels.push_back(std::move(level));
+                if (filter_ != TextureFilter::Trilinear) break;  // the finest alone
+            }
+            int levels = 0;  // what the filter reads: OpenImageIO's count for trilinear
+            system_->get_texture_info(names_[i], 0, ustring("miplevels"), OIIO::TypeInt,
+                                      &levels);
+            const bool whole = filter_ == TextureFilter::Trilinear
+                                   ? levels > 0 && int(pyramid->levels.size()) == levels
+                                   : pyramid->levels.size() == 1;
+            if (!whole) continue;
+            held += bytes;
+            held_[i] = std::move(pyramid);
+            // Read from the levels alone from now on: its tiles leave the cache.
             system_->imagecache()->invalidate(names_[i], true);
         }
     }
@@ -173,13 +190,22 @@ class OiioTextures final : public TextureLookup {
                 float* values) const override {
         int first = firstChannel(binding);
         if (first < 0) return std::fill(values, values + channels, kMissingChannel);
-        if (const TexelGrid* grid = gridOf(binding.image)) {
-            if (filter_ == TextureFilter::Closest)
-                grid->closest(q.s, oiioT(q.t), binding.wrapS, binding.wrapT, first,
-                              channels, kMissingChannel, values);
-            else
-                grid->bilinear(q.s, oiioT(q.t), binding.wrapS, binding.wrapT, first,
-                               channels, kMissingChannel, values);
+        if (const TexelPyramid* pyramid = heldOf(binding.image)) {
+            const TexelGrid& finest = pyramid->levels[0];
+            const float t = oiioT(q.t);
+            if (filter_ == TextureFilter::Closest) {
+                finest.closest(q.s, t, binding.wrapS, binding.wrapT, first, channels,
+                               kMissingChannel, values);
+            } else if (filter_ == TextureFilter::Bilinear) {
+                finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
+                                kMissingChannel, values);
+            } else {
+                const float footprint =
+                    std::max(std::max(std::abs(q.dsdx), std::abs(q.dsdy)),
+                             std::max(std::abs(q.dtdx), std::abs(q.dtdy)));
+                pyramid->trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
+                                   channels, kMissingChannel, values);
+            }
             return;
         }
         TextureOpt options;
@@ -196,7 +222,7 @@ class OiioTextures final : public TextureLookup {
 
     void lookup16(const TextureBinding& binding, const TextureQuery* queries,
                   uint16_t active, int channels, float* values) const override {
-        if (gridOf(binding.image) == nullptr && OIIO::Tex::BatchWidth == 16) {
+        if (heldOf(binding.image) == nullptr && OIIO::Tex::BatchWidth == 16) {
             lookupBatch(binding, queries, active, channels, values);
         } else {
             float one[4];
@@ -209,8 +235,8 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
-    const TexelGrid* gridOf(uint32_t image) const {
-        return image < grids_.size() ? grids_[image].get() : nullptr;
+    const TexelPyramid* heldOf(uint32_t image) const {
+        return image < held_.size() ? held_[image].get() : nullptr;
     }
 
     // OpenImageIO's message without the cache's name for the image (the caller names
@@ -300,7 +326,7 @@ class OiioTextures final : public TextureLookup {
     FilterModes modes_;
     TextureFilter filter_;
     size_t cacheBytes_;
-    std::vector<std::unique_ptr<TexelGrid>> grids_;  // per image, or null
+    std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
     float (*srgbToLinear_)(float) = nullptr;
     TextureSystem* system_;
     uint64_t generation_;
@@ -322,7 +348,7 @@ extern "C" illum::TextureLookup* illumOpenTextures(illum::TexturePluginInput& in
                 return nullptr;
             }
         }
-        lookup->holdFinestLevels();
+        lookup->holdLevels();
         return lookup.release();
     } catch (const std::exception& e) {
         failure.image = -1;
