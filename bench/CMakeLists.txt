@@ -85,3 +85,14 @@ add_executable(illum_make_textures make_textures.cpp)
 target_link_libraries(illum_make_textures PRIVATE illum::engine illum_warnings)
 set_target_properties(illum_make_textures PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# render.textureFilter's speed-accuracy trade on a checker floor to the horizon, and
+# docs/texture-filters.png (docs/performance.md, "Texture filters"); no models.
+add_executable(illum_texture_filters texture_filters.cpp)
+target_link_libraries(illum_texture_filters PRIVATE illum::engine illum::tools
+    illum_warnings)
+set_target_properties(illum_texture_filters PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(TARGET illum_textures)
+    add_dependencies(illum_texture_filters illum_textures)
+endif()
