@@ -4,17 +4,19 @@
 // stratified samples per pixel read with closest filtering (the pixel's box average of
 // the texels its samples hit). The error is the RMSE and the mean absolute difference of
 // the linear values over the whole image, and the RMSE over the floor's far and near
-// halves of rows. With --out DIR it also writes the scene and its checker image there
-// and DIR/contact-sheet.png: the reference, each mode and each mode's error.
+// halves of rows. The scene and its checker image are written to --out DIR (without it,
+// a temporary folder), then read as any scene file; the contact sheet (the reference,
+// each mode and each mode's error) to --sheet PATH, or with --out to
+// DIR/contact-sheet.png.
 //
 //   illum_texture_filters [--width 480] [--runs 5] [--reference-spp 1024] [--threads N]
 //                         [--out DIR] [--sheet PATH]
 //
 // The floor: a quad of kFloorSize x kFloorSize with a 1024² image of 32 x 32 squares
 // repeated every kRepeat units (squares of kRepeat / 32, texels of kRepeat / 1024), lit
-// by one directional light from above, the camera kEyeHeight over it looking down
-// kPitchDegrees: the squares go from many pixels wide at the bottom to many per pixel at
-// the horizon.
+// by one directional light from above, the camera kEyeHeight over it looking at the
+// floor kLookAtDistance ahead: the squares go from many pixels wide at the bottom to many
+// per pixel at the horizon.
 
 #include <algorithm>
 #include <cmath>

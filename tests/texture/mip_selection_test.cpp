@@ -41,12 +41,13 @@ float texel(int x, int y) {
     return (bright ? kBright : kDark) + fine;
 }
 
-// The texels as an sRGB PNG (illum's writer encodes linear values; the plugin decodes).
-std::string writeTexture() {
+// The texels as an sRGB PNG (illum's writer encodes linear values; the plugin decodes),
+// a file of each test's own: ctest runs them in processes side by side.
+std::string writeTexture(const std::string& name) {
     Image image(kTexels, kTexels);
     for (int y = 0; y < kTexels; ++y)
         for (int x = 0; x < kTexels; ++x) image.at(x, y) = Color(texel(x, y));
-    std::string path = testing::freshOutputPath("mip_selection.png");
+    std::string path = testing::freshOutputPath(name);
     writeImage(path, image, WriteOptions{});
     return path;
 }
@@ -157,7 +158,8 @@ class MipSelection : public ::testing::TestWithParam<float> {};
 TEST_P(MipSelection, TrilinearAtOneSampleIsCloseToTheSupersampledReference) {
     const float texels = GetParam();  // the footprint, in texels of the finest level
     const float distance = texels / texelsPerPixel(1.0f);
-    static const std::string texture = writeTexture();
+    const std::string texture =
+        writeTexture("mip_selection_" + std::to_string(int(texels)) + ".png");
     Image reference =
         render(planeAt(texture, distance, kReferenceSpp), TextureFilter::Closest);
     Image trilinear = render(planeAt(texture, distance, 1), TextureFilter::Trilinear);
