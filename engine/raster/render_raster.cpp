@@ -64,7 +64,7 @@ struct RasterContext {
     std::vector<float> cornerAttributes;  // [triangle][corner][stride]
     std::vector<std::vector<uint32_t>> opaqueBins, transparentBins;  // per band
     const TextureLookup* textures = nullptr;  // set when some material is textured
-    Vec3 filmRight{0.0f}, filmDown{0.0f};     // the Camera's, for footprints
+    Vec3 filmRight{0.0f}, filmDown{0.0f};     // per sample cell (sampleFilm)
     uint32_t meshTriangles = 0;               // ids below this are mesh triangles
     uint32_t sphereTriangles = 1;             // triangles per tessellated analytic sphere
 
@@ -517,8 +517,10 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
                           {}};
     context.meshTriangles = uint32_t(scene.triangleCount());
     if (!spheres.empty()) context.sphereTriangles = uint32_t(spheres[0].triangleCount());
-    context.filmRight = camera.filmRight();
-    context.filmDown = camera.filmDown();
+    SampleFilm film = sampleFilm(camera.filmRight(), camera.filmDown(),
+                                 context.grid.columns, context.grid.rows);
+    context.filmRight = film.right;
+    context.filmDown = film.down;
     context.textures =
         rendersTextures(scene, renderOptions.textures) ? renderOptions.textures : nullptr;
     for (const TriangleRef& ref : refs) {  // + 2: a textured triangle's barycentrics

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/raycast/detail/shadows.h"
+#include "engine/render/sampling.h"
 
 namespace illum {
 
@@ -140,8 +141,11 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
 void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
                         const Camera& camera) {
     context.textures = rendersTextures(*context.scene, textures) ? textures : nullptr;
-    context.filmRight = camera.filmRight();
-    context.filmDown = camera.filmDown();
+    SampleGrid grid = samplesPerAxis(context.scene->settings.samplesPerPixel);
+    SampleFilm film =
+        sampleFilm(camera.filmRight(), camera.filmDown(), grid.columns, grid.rows);
+    context.filmRight = film.right;
+    context.filmDown = film.down;
     // The viewing axis, scaled so that filmOrigin . filmForward = 1 (camera.h: the
     // film's vectors have no component along it).
     Vec3 forward = normalizeOr(glm::cross(camera.filmDown(), camera.filmRight()),
@@ -149,7 +153,10 @@ void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
     float along = glm::dot(camera.filmOrigin(), forward);
     if (along < 0.0f) forward = -forward, along = -along;
     context.filmForward = along > 0.0f ? forward / along : forward;
-    context.pixelAngle = along > 0.0f ? glm::length(camera.filmRight()) / along : 0.0f;
+    // The cone rule's angle per sample: the cell's, its side the pixel's / sqrt(spp).
+    context.pixelAngle = along > 0.0f ? glm::length(camera.filmRight()) / along /
+                                            std::sqrt(float(grid.samples()))
+                                      : 0.0f;
 }
 
 SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,

@@ -30,9 +30,10 @@ struct SurfaceHit {
 struct ShadowContext;  // raycast/detail/shadows.h
 
 // Where a ray is on its path from the eye, for its texture footprint
-// (texture/surface_terms.h): a primary ray gets its pixel's ray differentials; a
-// secondary ray (mirror, refraction, straight on) the cone rule at the whole path's
-// length, `travelled` before its origin plus its own segment.
+// (texture/surface_terms.h): a primary ray gets its sample's ray differentials (its
+// cell of the pixel, sampleFilm); a secondary ray (mirror, refraction, straight on) the
+// cone rule at the whole path's length, `travelled` before its origin plus its own
+// segment.
 struct RayPath {
     bool secondary = false;
     float travelled = 0.0f;

@@ -111,6 +111,18 @@ inline PixelSpread primarySpread(const Vec3& direction, const Vec3& filmForward,
     return {scale * filmRight, scale * filmDown};
 }
 
+// What one sample of a pixel's columns x rows grid (render.spp) filters over: its own
+// cell, 1 / columns of the pixel across and 1 / rows down, so that the pixel's samples
+// together cover the pixel once (more samples, finer footprints; Igehy 1999 scales the
+// differentials alike). The film vectors per pixel become per cell; 1 x 1: unchanged.
+struct SampleFilm {
+    Vec3 right, down;
+};
+inline SampleFilm sampleFilm(const Vec3& filmRight, const Vec3& filmDown, int columns,
+                             int rows) {
+    return {filmRight / float(columns), filmDown / float(rows)};
+}
+
 // The cone rule for secondary rays (mirror, refraction, straight on): the ray is given
 // the pixel's spread angle `pixelAngle` (|filmRight| at the film's centre) around its
 // own direction, isotropic, and its hit is taken at the whole path's length from the eye

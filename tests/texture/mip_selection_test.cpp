@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -179,6 +180,25 @@ TEST_P(MipSelection, TrilinearAtOneSampleIsCloseToTheSupersampledReference) {
                  reference),
             kTolerance)
             << "footprints " << scale << " x theirs pass too";
+}
+
+// More samples per pixel, finer footprints: each sample filters its own cell of the
+// pixel's grid. At 4 texels per pixel and 64 spp (8 x 8) a cell is half a texel, finer
+// than the finest level, so trilinear reads level 0 alone, as bilinear does: the same
+// image. Were each sample to filter the whole pixel (4 texels, level 2), the two would
+// differ by about the 1-spp error.
+TEST(MipSelection, SupersampledFootprintsAreTheSamplesCells) {
+    const float distance = 4.0f / texelsPerPixel(1.0f);
+    const std::string texture = writeTexture("mip_selection_supersampled.png");
+    Scene scene = planeAt(texture, distance, kReferenceSpp);
+    Image trilinear = render(scene, TextureFilter::Trilinear);
+    Image bilinear = render(scene, TextureFilter::Bilinear);
+    float largest = 0.0f;
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x)
+            largest =
+                std::max(largest, std::abs(trilinear.at(x, y).r - bilinear.at(x, y).r));
+    EXPECT_LT(largest, 1e-4f);
 }
 
 // From the footprint of 2 texels (level 1) to 8 (level 3), where a block is 2 pixels.

@@ -205,6 +205,28 @@ TEST_P(TexturedQuad, FootprintOfAPixelIsThePixelsSizeOverTheQuads) {
     }
 }
 
+// With render.spp 8, a 4 x 2 grid, each sample filters its own cell of the pixel: a
+// quarter of the pixel across and half of it down; the pixel averages its samples' equal
+// footprints.
+TEST_P(TexturedQuad, FootprintOfASampleIsItsCellOfThePixel) {
+    auto [raster, shading] = GetParam();
+    if (shading == ShadingMode::Flat || shading == ShadingMode::Gouraud) return;
+    Scene scene = texturedQuad(shading);
+    scene.settings.samplesPerPixel = 8;
+    TestLookup lookup(Probe::Footprint);
+    RenderResult result = render(scene, lookup, raster);
+    float pixel = 2.0f * halfHeight() / kSide / 2.0f;
+    for (int y = 0; y < kSide; y += 3) {
+        for (int x = 0; x < kSide; x += 3) {
+            if (!onQuad(uvAtPixel(x, y), 0.05f)) continue;  // every sample on the quad
+            Color c = result.image.at(x, y);
+            EXPECT_NEAR(c.r, pixel / 4.0f, 1e-5f) << x << "," << y;   // ds/dx
+            EXPECT_NEAR(c.g, -pixel / 2.0f, 1e-5f) << x << "," << y;  // dt/dy
+            EXPECT_NEAR(c.b, 0.0f, 1e-5f) << x << "," << y;
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     BothRenderers, TexturedQuad,
     ::testing::Combine(::testing::Bool(),
@@ -292,6 +314,13 @@ TEST(TexturedShading, SecondaryRaysFootprintGrowsWithThePathsLength) {
     EXPECT_NEAR(through.r, expected, 1e-3f * expected);
     EXPECT_NEAR(through.g, expected, 1e-3f * expected);
     EXPECT_NEAR(std::abs(through.b), expected, 1e-3f * expected);
+    // At 4 spp each sample's cone is a quarter of the pixel's (the angle over 2): every
+    // invariant a quarter.
+    scene.settings.samplesPerPixel = 4;
+    Color sampled = render(scene, lookup, false).image.at(kSide / 2, kSide / 2);
+    EXPECT_NEAR(sampled.r, expected / 4, 2e-3f * expected);
+    EXPECT_NEAR(sampled.g, expected / 4, 2e-3f * expected);
+    EXPECT_NEAR(std::abs(sampled.b), expected / 4, 2e-3f * expected);
 }
 
 // One place for the terms: factor x texel at uvTransform (u, v, 1), derivatives by the
