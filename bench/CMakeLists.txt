@@ -85,3 +85,11 @@ add_executable(illum_make_textures make_textures.cpp)
 target_link_libraries(illum_make_textures PRIVATE illum::engine illum_warnings)
 set_target_properties(illum_make_textures PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# What cut-outs cost: Embree's filter functions against the same picture made of
+# triangles and against opaque leaves (docs/performance.md, "Cut-outs"); no models.
+add_executable(illum_bench_cutouts bench_cutouts.cpp)
+target_link_libraries(illum_bench_cutouts PRIVATE illum::engine benchmark::benchmark embree
+    illum_warnings)
+set_target_properties(illum_bench_cutouts PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -122,7 +122,7 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
                 });
                 for (int lane = 0; lane < 16; ++lane)
                     shadowRays += shadowValid[lane] != 0;
-                occludedPacket(scene, shadowValid, shadows);
+                occludedPacket(scene, nullptr, shadowValid, shadows);
             }
             for (int lane = 0; lane < 16; ++lane)
                 hits += valid[lane] && packet.hits.geometryId[lane] != kNoGeometry;

@@ -43,6 +43,7 @@ struct PreparedTriangle {
     // Textured: its source triangle (UVs) or analytic sphere (sphereUv); its corners
     // carry the barycentrics b1, b2 after the method's values.
     const TriangleRef* textured = nullptr;
+    bool cutout = false;  // textured with a cut-out (surface_terms.h's cutsOut)
     ShadingMode shading = ShadingMode::Phong;
     Vec3 faceNormal{0.0f};  // unit, on the eye's side
     bool leaving = false;   // the winding normal points away from the eye
@@ -176,6 +177,7 @@ void prepareTriangle(RasterContext& context, const TriangleRef& ref, size_t id,
     PreparedTriangle& t = context.triangles[id];
     t.material = &context.scene.materials[mesh.materialIds[ref.index]];
     if (context.textures && t.material->textured()) t.textured = &ref;
+    t.cutout = t.textured && !ref.sphere && cutsOut(*t.material, context.scene);
     t.shading = ref.shading;
     const Vec3& eye = context.scene.camera.eye;
     Vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
@@ -340,14 +342,28 @@ class BandRenderer {
                             normal);
     }
 
-    // The z-buffer pass: nearest (w, id) per sample.
+    // Whether a cut-out triangle is cut away at the fragment: its coverage at the
+    // interpolated barycentrics, as the ray-cast path's filter reads it.
+    bool cutAwayAt(const PreparedTriangle& t, const SpanWalker& walker) const {
+        if (!t.cutout) return false;
+        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        const TriangleRef& ref = *t.textured;
+        const Material& material = *t.material;
+        return cutAway(context_.scene.materialTextures[material.textures],
+                       *context_.textures, *ref.mesh, ref.mesh->triangles[ref.index],
+                       walker.attribute(count), walker.attribute(count + 1));
+    }
+
+    // The z-buffer pass: nearest (w, id) per sample; cut-away fragments are not there.
     void visibility(const std::vector<uint32_t>& bin, SampleGrid grid,
                     std::vector<float>& depth, std::vector<uint32_t>& ids) {
         for (uint32_t id : bin) {
-            rasterize(id, grid, false,
+            const PreparedTriangle& t = context_.triangles[id];
+            rasterize(id, grid, t.cutout,
                       [&](size_t s, double, double, const SpanWalker& walker) {
                           float w = float(walker.w());
                           if (w < depth[s] || (w == depth[s] && id < ids[s])) {
+                              if (cutAwayAt(t, walker)) return;
                               depth[s] = w;
                               ids[s] = id;
                           }
@@ -375,7 +391,7 @@ class BandRenderer {
         const PreparedTriangle& t = context_.triangles[id];
         rasterize(
             id, grid_, true, [&](size_t s, double x, double y, const SpanWalker& walker) {
-                if (!inFront(s, float(walker.w()), id)) return;
+                if (!inFront(s, float(walker.w()), id) || cutAwayAt(t, walker)) return;
                 const Material& m = t.textured && t.shading == ShadingMode::Flat
                                         ? *t.material
                                         : fragmentMaterial(t, x, y, walker);

@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/texture/surface_terms.h"
 
 namespace illum {
 
@@ -50,8 +51,44 @@ RTCBuildQuality embreeQuality(BuildQuality quality) {
     return RTC_BUILD_QUALITY_MEDIUM;
 }
 
+// A cut-out mesh's filter, for closest-hit and shadow rays alike: each candidate hit
+// on a triangle whose material's coverage there is below its cutoff is rejected, and
+// Embree goes on to the next surface along the ray. The hit's barycentrics are
+// recomputed from the triangle's edges (as recomputeHit does), so that the verdict is
+// the same on every ISA. Without textures in the trace's context, nothing is cut.
+void cutAwayHits(const RTCFilterFunctionNArguments* args) {
+    const auto* context = reinterpret_cast<const TraceContext*>(args->context);
+    if (!context->textures) return;
+    const auto& cutout = *static_cast<const CutoutMesh*>(args->geometryUserPtr);
+    const Scene& scene = *cutout.scene;
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] == 0) continue;
+        const TriangleRecord& record =
+            cutout.shading->records[RTCHitN_primID(args->hit, args->N, i)];
+        const Material& material = scene.materials[record.materialId];
+        if (!material.textured()) continue;
+        const MaterialTextures& textures = scene.materialTextures[material.textures];
+        if (!cutsOut(textures)) continue;
+        const TriangleEdges& edges =
+            (*cutout.edges)[cutout.firstEdge + RTCHitN_primID(args->hit, args->N, i)];
+        Vec3 origin(RTCRayN_org_x(args->ray, args->N, i),
+                    RTCRayN_org_y(args->ray, args->N, i),
+                    RTCRayN_org_z(args->ray, args->N, i));
+        Vec3 direction(RTCRayN_dir_x(args->ray, args->N, i),
+                       RTCRayN_dir_y(args->ray, args->N, i),
+                       RTCRayN_dir_z(args->ray, args->N, i));
+        TriangleCrossing c =
+            crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
+        float u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
+        if (finiteCrossing(c)) u = c.u, v = c.v;
+        if (cutAway(textures, *context->textures, *cutout.shading->mesh, record.vertices,
+                    u, v))
+            args->valid[i] = 0;
+    }
+}
+
 void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
-                const ShadingMesh& shading) {
+                const ShadingMesh& shading, const CutoutMesh* cutout) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // A new vertex buffer: Embree allocates it with the padding its SIMD loads need.
     auto* vertices = static_cast<float*>(
@@ -67,6 +104,11 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                shading.records.data(), 0, sizeof(TriangleRecord),
                                shading.records.size());
+    if (cutout) {  // only meshes with cut-outs pay for a filter
+        rtcSetGeometryUserData(geometry, const_cast<CutoutMesh*>(cutout));
+        rtcSetGeometryIntersectFilterFunction(geometry, cutAwayHits);
+        rtcSetGeometryOccludedFilterFunction(geometry, cutAwayHits);
+    }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -128,6 +170,29 @@ void attachStripTube(RTCDevice device, RTCScene scene, const TubeGeometry& tube,
     rtcReleaseGeometry(geometry);
 }
 
+// Per material, whether it cuts out; empty when none does (the usual scene: then no
+// mesh is looked at).
+std::vector<uint8_t> cutoutMaterials(const Scene& scene) {
+    std::vector<uint8_t> cuts(scene.materials.size(), 0);
+    bool any = false;
+    for (size_t m = 0; m < scene.materials.size(); ++m)
+        any |= (cuts[m] = cutsOut(scene.materials[m], scene) ? 1 : 0) != 0;
+    if (!any) cuts.clear();
+    return cuts;
+}
+
+// Whether any of the mesh's triangles has a material that cuts out.
+bool meshCutsOut(const std::vector<uint8_t>& cutoutMaterials,
+                 const ShadingMesh& shading) {
+    if (cutoutMaterials.empty()) return false;
+    for (const TriangleRecord& record : shading.records) {
+        if (record.materialId < cutoutMaterials.size() &&
+            cutoutMaterials[record.materialId])
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene)
@@ -156,9 +221,23 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     if (options.layout == BvhLayout::Compact) {
         rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_COMPACT);
     }
+    std::vector<uint8_t> cuts = cutoutMaterials(scene);
+    uint32_t firstEdge = 0;
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
-        attachMesh(impl_->device, impl_->scene, scene.meshes[i], impl_->shadingMeshes[i]);
+        const ShadingMesh& shading = impl_->shadingMeshes[i];
+        const CutoutMesh* cutout = nullptr;
+        if (meshCutsOut(cuts, shading)) {
+            impl_->cutoutMeshes.push_back(std::make_unique<CutoutMesh>(
+                CutoutMesh{&scene, &shading, &impl_->edges, firstEdge}));
+            cutout = impl_->cutoutMeshes.back().get();
+        }
+        attachMesh(impl_->device, impl_->scene, scene.meshes[i], shading, cutout);
+        firstEdge += uint32_t(shading.records.size());
     }
+    if (!impl_->cutoutMeshes.empty() &&
+        !rtcGetDeviceProperty(impl_->device,
+                              RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED))
+        throw Error("Embree: this build has no filter functions, which cut-outs need");
     if (!scene.spheres.empty()) {
         impl_->sphereGeometryId =
             attachSpheres(impl_->device, impl_->scene, scene.spheres);

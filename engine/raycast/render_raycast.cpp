@@ -355,10 +355,11 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
     shadows.geometry = &embreeScene.impl().hitGeometry;
+    shadows.textures = surface.textures;
     if (compiledWith(kShadows) && shadows.any) surface.shadows = &shadows;
     TileRenderer renderer{scene,
                           camera,
-                          embreeScene.impl().seen(),
+                          embreeScene.impl().seen(surface.textures),
                           surface,
                           MaterialTable(scene.materials, surface.lighting),
                           makeTransmissionContext(scene, embreeScene, surface),

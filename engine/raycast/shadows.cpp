@@ -122,8 +122,9 @@ Color transmittance(const ShadowContext& context, Ray ray,
                     const std::optional<Vec3>& target) {
     Color weight(1.0f);
     for (int crossing = 0; crossing < kMaxShadowCrossings; ++crossing) {
-        std::optional<SurfaceHit> hit =
-            closestHit(SeenScenes{context.rtcScene, nullptr, context.geometry}, ray);
+        std::optional<SurfaceHit> hit = closestHit(
+            SeenScenes{context.rtcScene, nullptr, context.geometry, context.textures},
+            ray);
         if (!hit) return weight;
         const Material& material = materialAt(context, *hit);
         if (!(material.transparency > 0.0f)) return Color(0.0f);
@@ -139,7 +140,7 @@ Color transmittance(const ShadowContext& context, Ray ray,
 Color visibilityAlong(const ShadowContext& context, const Ray& ray,
                       const std::optional<Vec3>& target) {
     if (context.transparentOccluders) return transmittance(context, ray, target);
-    return occluded(context.rtcScene, ray) ? Color(0.0f) : Color(1.0f);
+    return occluded(context.rtcScene, context.textures, ray) ? Color(0.0f) : Color(1.0f);
 }
 
 }  // namespace
@@ -211,7 +212,7 @@ void traceShadowLanes(const ShadowContext& context, ShadowPacket& rays, int* val
         valid[lane] = 0;
     }
     if (!anyRay) return;
-    occludedPacket(context.rtcScene, valid, rays);
+    occludedPacket(context.rtcScene, context.textures, valid, rays);
     for (int lane = 0; lane < kShadingLanes; ++lane) {
         if (!valid[lane]) continue;
         ++laneCounters[lane].shadowRays;

@@ -129,7 +129,8 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
 [[gnu::always_inline]] inline Color traceRay(const TransmissionContext& context,
                                              const Ray& ray, const MediumStack& media,
                                              PathState path, PathCounters& counters) {
-    std::optional<SurfaceHit> found = closestHit(context.embree->impl().seen(), ray);
+    std::optional<SurfaceHit> found =
+        closestHit(context.embree->impl().seen(context.surface->textures), ray);
     if (!found) return missColor(context, media);
     const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface, counters, path.rayPath());
@@ -435,7 +436,7 @@ MediumStack mediaAroundEye(const TransmissionContext& context, const Vec3& eye) 
     std::vector<float> indices;
     for (int crossing = 0; crossing < 1024; ++crossing) {
         std::optional<SurfaceHit> found =
-            closestHit(context.embree->impl().surfaces(), ray);
+            closestHit(context.embree->impl().surfaces(context.surface->textures), ray);
         if (!found) break;
         const SurfaceHit& hit = *found;
         HitFacts facts = hitFacts(context, hit);

@@ -165,6 +165,26 @@ bool rendersTextures(const Scene& scene, const TextureLookup* lookup) {
                                  [](const Material& m) { return m.textured(); });
 }
 
+bool cutsOut(const Material& material, const Scene& scene) {
+    return material.textured() && cutsOut(scene.materialTextures[material.textures]);
+}
+
+bool cutAway(const MaterialTextures& textures, const TextureLookup& lookup,
+             const TriangleMesh& mesh, const glm::uvec3& vertices, float b1, float b2) {
+    if (!cutsOut(textures)) return false;
+    const TextureBinding& binding = *textures.coverage;
+    SurfaceUv uv;  // only the binding's set, as triangleUv has it; no footprint
+    int set = setOf(binding);
+    if (size_t(set) < mesh.uvSets.size() && !mesh.uvSets[size_t(set)].empty()) {
+        const std::vector<Vec2>& uvs = mesh.uvSets[size_t(set)];
+        uv.uv[set] = (1.0f - b1 - b2) * uvs[vertices[0]] + b1 * uvs[vertices[1]] +
+                     b2 * uvs[vertices[2]];
+    }
+    float texel = 1.0f;
+    lookup.lookup(binding, textureQuery(binding, uv), 1, &texel);
+    return binding.factor.r * texel < textures.alphaCutoff;
+}
+
 SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float b1,
                      float b2, const Vec3& dPdx, const Vec3& dPdy) {
     SurfaceUv out;

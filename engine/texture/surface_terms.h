@@ -74,6 +74,21 @@ Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
 Vec3 mappedNormal(const Material& material, const Scene& scene,
                   const TextureLookup* lookup, const SurfaceUv& uv, const Vec3& normal);
 
+// Cut-outs (glTF alpha MASK, MTL map_d): a material whose coverage is bound and not
+// read as opacity (glTF BLEND) hides its surface from every ray, and from the raster
+// path's z-buffer, wherever coverage = factor x texel < alphaCutoff.
+inline bool cutsOut(const MaterialTextures& textures) {
+    return textures.coverage.has_value() && !textures.blend;
+}
+bool cutsOut(const Material& material, const Scene& scene);
+
+// Whether the surface is cut away at barycentrics (b1, b2) of `mesh`'s triangle
+// `vertices` (as triangleUv interpolates the binding's UV set). The coverage is read
+// with no footprint (the finest level, under render.textureFilter), so that every ray
+// and the raster path decide alike. False unless cutsOut(textures).
+bool cutAway(const MaterialTextures& textures, const TextureLookup& lookup,
+             const TriangleMesh& mesh, const glm::uvec3& vertices, float b1, float b2);
+
 // Whether the render reads any texture: a lookup, and a textured material.
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup);
 

@@ -132,14 +132,15 @@ TEST(TraceSeam, ShadowPacketsAreTheSingleShadowRaysLaneByLane) {
                               glm::length(target - origin));
                 shadowValid[lane] = hit ? -1 : 0;
             }
-            occludedPacket(embree.impl().scene, shadowValid, shadows);
+            occludedPacket(embree.impl().scene, nullptr, shadowValid, shadows);
             for (int lane = 0; lane < kPacketLanes; ++lane) {
                 if (!shadowValid[lane]) {
                     EXPECT_FALSE(occludedLane(shadows, lane));
                     continue;
                 }
                 ++rays;
-                bool single = occluded(embree.impl().scene, shadowLaneRay(shadows, lane));
+                bool single =
+                    occluded(embree.impl().scene, nullptr, shadowLaneRay(shadows, lane));
                 parted += single != occludedLane(shadows, lane);
                 occludedRays += single;
             }

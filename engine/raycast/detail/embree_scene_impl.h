@@ -4,6 +4,7 @@
 #include <embree3/rtcore.h>
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,16 @@ inline std::string embreeDeviceConfig(Isa isa) {
 #endif
 }
 
+// A mesh some of whose materials cut out (surface_terms.h's cutsOut): its triangles'
+// records and edges (whose crossings, recomputed as recomputeHit does, give the hit's
+// barycentrics the same on every ISA) for its filter functions.
+struct CutoutMesh {
+    const Scene* scene = nullptr;
+    const ShadingMesh* shading = nullptr;
+    const EdgeArray* edges = nullptr;  // every mesh's; this one's from firstEdge
+    uint32_t firstEdge = 0;
+};
+
 struct EmbreeScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;  // meshes and spheres: what every ray, shadows too, meets
@@ -54,8 +65,17 @@ struct EmbreeScene::Impl {
     std::vector<TubeGeometry> tubeGeometry;  // per strip light, its tube as Embree's
     HitGeometry hitGeometry;                 // what hits are recomputed from (trace.h)
 
-    SeenScenes seen() const { return {scene, tubes, &hitGeometry}; }
-    SeenScenes surfaces() const { return {scene, nullptr, &hitGeometry}; }
+    // Per mesh with a cut-out material, what its filter functions read (its geometry's
+    // user data; embree_scene.cpp).
+    std::vector<std::unique_ptr<CutoutMesh>> cutoutMeshes;
+
+    // What rays see; `textures`: what cut-outs read (null: none is cut away).
+    SeenScenes seen(const TextureLookup* textures = nullptr) const {
+        return {scene, tubes, &hitGeometry, textures};
+    }
+    SeenScenes surfaces(const TextureLookup* textures = nullptr) const {
+        return {scene, nullptr, &hitGeometry, textures};
+    }
 
     ~Impl() {
         if (tubes) rtcReleaseScene(tubes);

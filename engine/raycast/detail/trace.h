@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -20,6 +21,8 @@
 #include "engine/scene/mesh.h"
 
 namespace illum {
+
+class TextureLookup;
 
 static_assert(kNoGeometry == RTC_INVALID_GEOMETRY_ID);
 static_assert(kPacketLanes == 16);  // RTCRayHit16, RTCRay16
@@ -203,23 +206,43 @@ inline SurfaceHit surfaceHit(const RTCRayHit& rayHit) {
         rayHit.ray.tfar,   Vec3(rayHit.hit.Ng_x, rayHit.hit.Ng_y, rayHit.hit.Ng_z)};
 }
 
+// Every trace's context: Embree's, then what the cut-outs' filter functions
+// (embree_scene.cpp) read. Embree hands the filters the pointer it was given, so the
+// filters cast it back; every trace here passes one. `textures` null: nothing is cut.
+struct TraceContext {
+    RTCIntersectContext embree;
+    const TextureLookup* textures = nullptr;
+};
+static_assert(offsetof(TraceContext, embree) == 0);
+
+inline TraceContext traceContext(const TextureLookup* textures, bool coherent = false) {
+    TraceContext context;
+    rtcInitIntersectContext(&context.embree);
+    // For packets of coherent rays: primary rays through neighbouring pixels, or their
+    // shadow rays towards one light.
+    if (coherent) context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    context.textures = textures;
+    return context;
+}
+
 // What camera, mirror and glass rays see: the surfaces, then strip lights' tubes (null
 // without strips), kept apart so that shadow rays, which trace `surfaces` only, never
 // meet a tube. Their geometry ids do not overlap (EmbreeScene).
 // `geometry`: what hits are recomputed from (null: Embree's stay; tests only).
+// `textures`: what cut-outs read (null: nothing is cut away).
 struct SeenScenes {
     RTCScene surfaces;
     RTCScene tubes;
     const HitGeometry* geometry = nullptr;
+    const TextureLookup* textures = nullptr;
 };
 
 // The closest hit along `ray`, if any (one ray at a time: secondary rays).
 inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray& ray) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    TraceContext context = traceContext(scenes.textures);
     RTCRayHit rayHit = embreeRayHit(ray);
-    rtcIntersect1(scenes.surfaces, &context, &rayHit);
-    if (scenes.tubes) rtcIntersect1(scenes.tubes, &context, &rayHit);  // only nearer
+    rtcIntersect1(scenes.surfaces, &context.embree, &rayHit);
+    if (scenes.tubes) rtcIntersect1(scenes.tubes, &context.embree, &rayHit);  // nearer
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     SurfaceHit hit = surfaceHit(rayHit);
     if (scenes.geometry) recomputeHit(*scenes.geometry, ray.origin, ray.direction, hit);
@@ -227,22 +250,12 @@ inline std::optional<SurfaceHit> closestHit(const SeenScenes& scenes, const Ray&
 }
 
 // Whether anything lies along `ray` before its tMax (a shadow ray; any hit, not the
-// closest).
-inline bool occluded(RTCScene scene, const Ray& ray) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+// closest), cut-outs read through `textures`.
+inline bool occluded(RTCScene scene, const TextureLookup* textures, const Ray& ray) {
+    TraceContext context = traceContext(textures);
     RTCRay embreeRay = embreeRayHit(ray).ray;
-    rtcOccluded1(scene, &context, &embreeRay);
+    rtcOccluded1(scene, &context.embree, &embreeRay);
     return embreeRay.tfar < 0.0f;  // Embree sets -inf on a hit
-}
-
-// For packets of coherent rays: primary rays through neighbouring pixels, or their
-// shadow rays towards one light.
-inline RTCIntersectContext coherentContext() {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    return context;
 }
 
 // Embree traces a 16-ray packet natively only with its AVX-512 kernels. On a device
@@ -371,11 +384,12 @@ ILLUM_VECTOR_BODY void copyOccluded(const RTCRay16& __restrict embree,
 }
 
 // Traces a shadow packet's valid lanes; afterwards packet.occluded says which hit.
-inline void occludedPacket(RTCScene scene, const int* valid, ShadowPacket& packet) {
+inline void occludedPacket(RTCScene scene, const TextureLookup* textures,
+                           const int* valid, ShadowPacket& packet) {
     alignas(64) RTCRay16 embree;
     vectorized<&setEmbreeRays>(packet.rays, valid, embree);
-    RTCIntersectContext context = coherentContext();
-    rtcOccluded16(valid, scene, &context, &embree);
+    TraceContext context = traceContext(textures, true);
+    rtcOccluded16(valid, scene, &context.embree, &embree);
     vectorized<&copyOccluded>(embree, valid, packet.occluded);
 }
 
@@ -386,9 +400,9 @@ inline void intersectPacket(const SeenScenes& scenes, const int* valid,
                             PrimaryPacket& packet) {
     alignas(64) RTCRayHit16 embree;
     vectorized<&setEmbreePrimaryRays>(packet.rays, valid, embree);
-    RTCIntersectContext context = coherentContext();
-    rtcIntersect16(valid, scenes.surfaces, &context, &embree);
-    if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context, &embree);
+    TraceContext context = traceContext(scenes.textures, true);
+    rtcIntersect16(valid, scenes.surfaces, &context.embree, &embree);
+    if (scenes.tubes) rtcIntersect16(valid, scenes.tubes, &context.embree, &embree);
     const HitGeometry* geometry = scenes.geometry;
     if (geometry && geometry->meshCount > 0) {
         vectorized<&triangleHits>(embree, packet.rays, valid, &geometry->edges->p0.x,
