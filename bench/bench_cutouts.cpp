@@ -16,7 +16,8 @@
 // through each pixel centre in 4 x 4 packets, then one shadow ray from each hit): the
 // filter functions, against a re-trace, which traces the scene without filters and, where
 // a hit is cut away, traces again from just past it (spawnRay), one ray at a time; a
-// re-traced shadow ray must find closest hits, as an any-hit query cannot say what it hit.
+// re-traced shadow ray must find closest hits, as an any-hit query cannot say what it
+// hit.
 
 #include <algorithm>
 #include <chrono>
@@ -112,9 +113,8 @@ TriangleMesh leaves(bool asGeometry) {
 Scene leafScene(bool cutouts, bool asGeometry, const std::string& coverageImage,
                 int width, int height) {
     Scene scene;
-    scene.camera =
-        CameraSettings{Vec3(0.3f, 1.6f, 4.0f), Vec3(0, 0.6f, -3), Vec3(0, 1, 0), 55.0f,
-                       width, height};
+    scene.camera = CameraSettings{
+        Vec3(0.3f, 1.6f, 4.0f), Vec3(0, 0.6f, -3), Vec3(0, 1, 0), 55.0f, width, height};
     scene.settings.shading = ShadingMode::Phong;
     scene.settings.shadows = true;
     scene.background = Color(0.3f, 0.4f, 0.6f);
@@ -209,8 +209,8 @@ Traced traceOnly(const Scene& scene, const EmbreeScene& embree,
             PrimaryPacket packet;
             alignas(64) int valid[16];
             setPrimaryRays(camera, px, py, std::min(px + 4, scene.camera.width),
-                           std::min(py + 4, scene.camera.height), 0, SampleGrid{},
-                           packet, valid);
+                           std::min(py + 4, scene.camera.height), 0, SampleGrid{}, packet,
+                           valid);
             intersectPacket(embree.impl().seen(filterLookup), valid, packet);
             ShadowPacket shadows;
             alignas(64) int shadowValid[16];
@@ -262,8 +262,9 @@ struct Variant {
 int main(int argc, char** argv) {
     using namespace illum;
     bench::CommonOptions options{"", 1280, 720, 2, 5};
-    bench::parseCommonOptions(argc, argv, options,
-                              [](const std::string&, const std::string&) { return false; });
+    bench::parseCommonOptions(
+        argc, argv, options,
+        [](const std::string&, const std::string&) { return false; });
     std::filesystem::path dir =
         std::filesystem::temp_directory_path() / "illum-bench-cutouts";
     std::filesystem::create_directories(dir);
@@ -272,10 +273,10 @@ int main(int argc, char** argv) {
 
     CheckerCoverage checker;
     std::vector<Variant> variants;
-    variants.push_back({"opaque", leafScene(false, false, png, options.width,
-                                            options.height)});
-    variants.push_back({"geometry", leafScene(false, true, png, options.width,
-                                              options.height)});
+    variants.push_back(
+        {"opaque", leafScene(false, false, png, options.width, options.height)});
+    variants.push_back(
+        {"geometry", leafScene(false, true, png, options.width, options.height)});
     variants.push_back(
         {"filter", leafScene(true, false, png, options.width, options.height)});
     variants.back().textures = &checker;
@@ -323,7 +324,8 @@ int main(int argc, char** argv) {
         "%dx%d, 1 spp, %d threads; render ms, median of %d, variants interleaved\n\n",
         kLeavesAcross, kRows, kCells, kCells, options.width, options.height,
         options.threads, options.repetitions);
-    std::printf("| variant | triangles | render (ms) | against opaque |\n|---|---|---|---|\n");
+    std::printf(
+        "| variant | triangles | render (ms) | against opaque |\n|---|---|---|---|\n");
     std::printf("(geometry and filter differ at %zu of %d pixels)\n\n", differ,
                 geometry.width() * geometry.height());
     double opaque = median(variants.front().milliseconds);
@@ -346,8 +348,9 @@ int main(int argc, char** argv) {
         std::vector<double> milliseconds;
         Traced traced;
     };
-    std::vector<Way> ways = {{"filter functions", &withFilter, illum::Way::Filter, {}, {}},
-                             {"re-trace", &withoutFilter, illum::Way::Retrace, {}, {}}};
+    std::vector<Way> ways = {
+        {"filter functions", &withFilter, illum::Way::Filter, {}, {}},
+        {"re-trace", &withoutFilter, illum::Way::Retrace, {}, {}}};
     for (const TextureLookup* lookup : {static_cast<const TextureLookup*>(&checker),
                                         static_cast<const TextureLookup*>(oiio.get())}) {
         for (Way& w : ways) w.milliseconds.clear();
@@ -361,10 +364,11 @@ int main(int argc, char** argv) {
                 if (round > 0) w.milliseconds.push_back(ms);  // round 0 warms up
             }
         }
-        std::printf("\nTrace only, 1 thread, coverage from %s: camera rays and one shadow "
-                    "ray per hit\n\n| way | hits | occluded | ms | against filter |\n"
-                    "|---|---|---|---|---|\n",
-                    lookup == &checker ? "the procedural checker" : "OIIO (closest)");
+        std::printf(
+            "\nTrace only, 1 thread, coverage from %s: camera rays and one shadow "
+            "ray per hit\n\n| way | hits | occluded | ms | against filter |\n"
+            "|---|---|---|---|---|\n",
+            lookup == &checker ? "the procedural checker" : "OIIO (closest)");
         double first = median(ways.front().milliseconds);
         for (const Way& w : ways) {
             double ms = median(w.milliseconds);

@@ -7,11 +7,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 
+#include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/scene/scene_file.h"
+#include "engine/scene/scene_files.h"
 #include "engine/texture/surface_terms.h"
+#include "tests/test_support.h"
 
 namespace illum {
 namespace {
@@ -158,8 +164,7 @@ TEST_P(Cutouts, EveryShadingMethodCutsAlike) {
          {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::FastPhong}) {
         Scene scene = cutoutScene();
         scene.settings.shading = shading;
-        expectCheckerPattern(render(scene, GetParam()).image, kDistance,
-                             kBackdropColour);
+        expectCheckerPattern(render(scene, GetParam()).image, kDistance, kBackdropColour);
     }
 }
 
@@ -193,10 +198,9 @@ TEST(Cutouts, NoLookupCutsNothing) {
         for (int x = 0; x < kSide; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y));
 }
 
-INSTANTIATE_TEST_SUITE_P(BothPaths, Cutouts, ::testing::Bool(),
-                         [](const auto& info) {
-                             return std::string(info.param ? "Raster" : "Raycast");
-                         });
+INSTANTIATE_TEST_SUITE_P(BothPaths, Cutouts, ::testing::Bool(), [](const auto& info) {
+    return std::string(info.param ? "Raster" : "Raycast");
+});
 
 // The two paths agree on the pattern pixel by pixel, edges included but for a few.
 TEST(Cutouts, RasterAgreesWithRaycast) {
@@ -288,6 +292,45 @@ TEST(Cutouts, CutAwayComparesFactorTimesTexelWithTheCutoff) {
     textures.blend = true;
     EXPECT_FALSE(cutsOut(textures));
     EXPECT_FALSE(cutAway(textures, checker, quad, corners, 0.3f, 0.05f));
+}
+
+// From the files to the pixels: an OBJ square whose MTL cuts it by a `map_d` PNG (the
+// checker as 8 x 8 texels, written by illum's own PNG writer), read through the texture
+// plugin with closest filtering, in front of a backdrop, in both paths.
+TEST(Cutouts, MtlMapDThroughThePluginInBothPaths) {
+    std::string folder = testing::outputPath("cutouts") + "/";
+    std::filesystem::create_directories(folder);
+    Image coverage(8, 8);
+    for (int y = 0; y < 8; ++y)  // row 0 at the top: t = 1
+        for (int x = 0; x < 8; ++x)
+            coverage.at(x, y) = Color(checkerAlpha((x + 0.5f) / 8, 1 - (y + 0.5f) / 8));
+    writeImage(folder + "coverage.png", coverage, WriteOptions{});
+    auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(folder + name) << text;
+    };
+    write("leaf.mtl", "newmtl leaf\nillum 0\nKd 0.1 0.9 0.2\nmap_d coverage.png\n");
+    write("leaf.obj",
+          "mtllib leaf.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\n"
+          "vt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    write("backdrop.obj",
+          "v -10 -10 -1\nv 10 -10 -1\nv 10 10 -1\nv -10 10 -1\nf 1 2 3\nf 1 3 4\n");
+    write("scene.json", R"({
+        "camera": {"eye": [0, 0, 3], "lookAt": [0, 0, 0], "up": [0, 1, 0], "fovY": 60,
+                   "width": 64, "height": 64},
+        "materials": {"backdrop": {"ambient": 0, "diffuse": 0, "specular": 0,
+                                   "emission": [0.8, 0.1, 0.1]}},
+        "objects": [{"type": "mesh", "file": "leaf.obj"},
+                    {"type": "mesh", "file": "backdrop.obj", "material": "backdrop"}]})");
+    Scene scene = parseSceneFile(folder + "scene.json");
+    ASSERT_EQ(scene.textures.size(), 1u);
+    std::unique_ptr<TextureLookup> lookup =
+        openTextures(scene, SceneFiles(), TextureOptions{TextureFilter::Closest, 16});
+    ASSERT_TRUE(lookup);
+    for (bool raster : {false, true}) {
+        SCOPED_TRACE(raster ? "raster" : "ray cast");
+        expectCheckerPattern(render(scene, raster, 0, lookup.get()).image, kDistance,
+                             kBackdropColour);
+    }
 }
 
 }  // namespace
