@@ -324,10 +324,10 @@ int main(int argc, char** argv) {
         "%dx%d, 1 spp, %d threads; render ms, median of %d, variants interleaved\n\n",
         kLeavesAcross, kRows, kCells, kCells, options.width, options.height,
         options.threads, options.repetitions);
+    std::printf("geometry and filter differ at %zu of %d pixels\n\n", differ,
+                geometry.width() * geometry.height());
     std::printf(
         "| variant | triangles | render (ms) | against opaque |\n|---|---|---|---|\n");
-    std::printf("(geometry and filter differ at %zu of %d pixels)\n\n", differ,
-                geometry.width() * geometry.height());
     double opaque = median(variants.front().milliseconds);
     for (const Variant& v : variants) {
         double ms = median(v.milliseconds);
@@ -350,7 +350,8 @@ int main(int argc, char** argv) {
     };
     std::vector<Way> ways = {
         {"filter functions", &withFilter, illum::Way::Filter, {}, {}},
-        {"re-trace", &withoutFilter, illum::Way::Retrace, {}, {}}};
+        {"re-trace", &withoutFilter, illum::Way::Retrace, {}, {}},
+        {"nothing cut (no filter)", &withoutFilter, illum::Way::Filter, {}, {}}};
     for (const TextureLookup* lookup : {static_cast<const TextureLookup*>(&checker),
                                         static_cast<const TextureLookup*>(oiio.get())}) {
         for (Way& w : ways) w.milliseconds.clear();

@@ -84,11 +84,13 @@ struct MaterialTextures {
     std::optional<TextureBinding> bump;
     float bumpMultiplier = 1.0f;
 
-    bool empty() const {
-        return !ambient && !diffuse && !specular && !shininess && !emission &&
-               !transparency && !baseColor && !metallicRoughness && !coverage &&
-               !normal && !bump;
+    // Whether a binding changes what a point is shaded with (all but the coverage,
+    // which only decides whether the surface is there).
+    bool shades() const {
+        return ambient || diffuse || specular || shininess || emission || transparency ||
+               baseColor || metallicRoughness || normal || bump;
     }
+    bool empty() const { return !shades() && !coverage; }
 };
 
 // How a lookup filters texels over the point's footprint (render.textureFilter), OIIO's

@@ -87,8 +87,9 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch) {
     if (!lookup || !material.textured()) return material;
-    SurfaceTerms terms =
-        texturedTerms(material, scene.materialTextures[material.textures], *lookup, uv);
+    const MaterialTextures& textures = scene.materialTextures[material.textures];
+    if (!textures.shades()) return material;  // a cut-out alone
+    SurfaceTerms terms = texturedTerms(material, textures, *lookup, uv);
     scratch = material;
     scratch.ambient = terms.ambient;
     scratch.diffuse = terms.diffuse;
