@@ -11,6 +11,7 @@
 #include <fstream>
 #include <optional>
 
+#include "engine/core/isa.h"
 #include "engine/image/image_io.h"
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
@@ -201,6 +202,33 @@ TEST(Cutouts, NoLookupCutsNothing) {
 INSTANTIATE_TEST_SUITE_P(BothPaths, Cutouts, ::testing::Bool(), [](const auto& info) {
     return std::string(info.param ? "Raster" : "Raycast");
 });
+
+// Under every instruction set this CPU has (Embree's kernels, 16-ray packets natively or
+// through its ray streams), the same bytes: the filter decides from barycentrics
+// recomputed the same on every ISA. At an angle, with shadows, so that edges matter.
+TEST(Cutouts, SameBytesUnderEveryInstructionSet) {
+    Scene scene = cutoutScene();
+    scene.camera.eye = Vec3(0.4f, 0.3f, kDistance);
+    Material floor;
+    floor.diffuse = Color(1.0f);
+    scene.materials[1] = floor;
+    scene.settings.shadows = true;
+    scene.lights = {DirectionalLight{Color(1.0f), glm::normalize(Vec3(0.3f, 0.2f, -1)),
+                                     std::nullopt}};
+    testing::ActiveIsa restore;
+    std::optional<Image> first;
+    for (Isa isa : testing::supportedIsas()) {
+        setIsa(isa);
+        Image image = render(scene, false).image;
+        if (!first) {
+            first = image;
+            continue;
+        }
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x)
+                ASSERT_EQ(image.at(x, y), first->at(x, y)) << name(isa);
+    }
+}
 
 // The two paths agree on the pattern pixel by pixel, edges included but for a few.
 TEST(Cutouts, RasterAgreesWithRaycast) {
