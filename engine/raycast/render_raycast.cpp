@@ -292,7 +292,9 @@ struct TileRenderer {
         thread_local Material textured;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             const Material& material = scene.materials[materialIds[lane]];
-            if (!active[lane] || !material.textured()) continue;
+            if (!active[lane] || !material.textured() ||
+                !scene.materialTextures[material.textures].shades())
+                continue;  // untextured, or a cut-out alone
             SurfaceUv uv = surfaceUvAt(surfaceHit(packet, lane),
                                        packetLaneRay(packet, lane), surface);
             lanes.setMaterial(
@@ -355,10 +357,11 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
                           surface.sphereGeometryId);
     shadows.geometry = &embreeScene.impl().hitGeometry;
+    shadows.textures = surface.textures;
     if (compiledWith(kShadows) && shadows.any) surface.shadows = &shadows;
     TileRenderer renderer{scene,
                           camera,
-                          embreeScene.impl().seen(),
+                          embreeScene.impl().seen(surface.textures),
                           surface,
                           MaterialTable(scene.materials, surface.lighting),
                           makeTransmissionContext(scene, embreeScene, surface),
