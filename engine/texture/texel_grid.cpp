@@ -10,6 +10,7 @@ namespace {
 // Texel index `i` of a row or column of `size` under `wrap`; false when it is outside
 // and the wrap is Black.
 bool wrapIndex(int& i, int size, TextureWrap wrap) {
+    if (unsigned(i) < unsigned(size)) return true;  // inside: every wrap keeps it
     switch (wrap) {
         case TextureWrap::Repeat:
             i %= size;
@@ -78,6 +79,15 @@ void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
         if (!insideY[i]) ys[i] = 0;
     }
     const float weightX[2] = {1.0f - fx, fx}, weightY[2] = {1.0f - fy, fy};
+    // The four texels' first values, or null for one outside under Black.
+    const float* corner[2][2];
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i)
+            corner[j][i] =
+                insideX[i] && insideY[j]
+                    ? texels.data() + (size_t(ys[j]) * size_t(width) + size_t(xs[i])) *
+                                          size_t(channels)
+                    : nullptr;
     for (int k = 0; k < count; ++k) {
         int c = first + k;
         if (channels == 1 && c < 3) c = 0;
@@ -87,11 +97,8 @@ void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
         }
         float rows[2];
         for (int j = 0; j < 2; ++j) {
-            const float* row = texels.data() + size_t(ys[j]) * size_t(width) * channels;
-            float left =
-                insideX[0] && insideY[j] ? row[size_t(xs[0]) * channels + c] : 0.0f;
-            float right =
-                insideX[1] && insideY[j] ? row[size_t(xs[1]) * channels + c] : 0.0f;
+            float left = corner[j][0] ? corner[j][0][c] : 0.0f;
+            float right = corner[j][1] ? corner[j][1][c] : 0.0f;
             rows[j] = weightX[0] * left + weightX[1] * right;
         }
         values[k] = weightY[0] * rows[0] + weightY[1] * rows[1];
