@@ -57,15 +57,6 @@ class CheckerCoverage final : public TextureLookup {
         int i = int(std::floor(q.s * kCells)), j = int(std::floor(q.t * kCells));
         for (int k = 0; k < channels; ++k) values[k] = keptCell(i, j) ? 1.0f : 0.0f;
     }
-    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
-                  uint16_t active, int channels, float* values) const override {
-        for (int lane = 0; lane < 16; ++lane) {
-            if (!(active >> lane & 1)) continue;
-            float v[4];
-            lookup(binding, queries[lane], channels, v);
-            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = v[c];
-        }
-    }
 };
 
 // An upright square x in [x0, x0 + w], y in [y0, y0 + h] at depth z, with (u, v) over

@@ -40,9 +40,17 @@ class TextureLookup {
     virtual void lookup(const TextureBinding& binding, const TextureQuery& query,
                         int channels, float* values) const = 0;
     // The same for up to 16 points at once (a packet's lanes where `active` is set):
-    // values[c * 16 + lane].
+    // values[c * 16 + lane]. By default each active lane's own lookup (inline: the
+    // plugin, which links no engine code, has this class's vtable of its own).
     virtual void lookup16(const TextureBinding& binding, const TextureQuery* queries,
-                          uint16_t active, int channels, float* values) const = 0;
+                          uint16_t active, int channels, float* values) const {
+        float one[4];
+        for (int lane = 0; lane < 16; ++lane) {
+            if (!(active >> lane & 1)) continue;
+            lookup(binding, queries[lane], channels, one);
+            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
+        }
+    }
 };
 
 // The options render.textureFilter and render.textureCacheMB give.

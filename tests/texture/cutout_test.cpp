@@ -48,15 +48,6 @@ class CheckerAlpha final : public TextureLookup {
                 float* values) const override {
         for (int k = 0; k < channels; ++k) values[k] = checkerAlpha(q.s, q.t);
     }
-    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
-                  uint16_t active, int channels, float* values) const override {
-        for (int lane = 0; lane < 16; ++lane) {
-            if (!(active >> lane & 1)) continue;
-            float v[4];
-            lookup(binding, queries[lane], channels, v);
-            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = v[c];
-        }
-    }
 };
 
 constexpr float kDistance = 3.0f;  // the eye's from the plane z = 0

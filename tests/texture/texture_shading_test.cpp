@@ -69,15 +69,6 @@ class TestLookup final : public TextureLookup {
         }
         for (int k = 0; k < channels; ++k) values[k] = rgb[k < 3 ? k : 2];
     }
-    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
-                  uint16_t active, int channels, float* values) const override {
-        for (int lane = 0; lane < 16; ++lane) {
-            if (!(active >> lane & 1)) continue;
-            float v[4];
-            lookup(binding, queries[lane], channels, v);
-            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = v[c];
-        }
-    }
 
   private:
     Probe probe_;
@@ -332,8 +323,6 @@ class ConstantLookup final : public TextureLookup {
         const float texel[4] = {0.5f, 0.25f, 0.8f, 1.0f};
         for (int k = 0; k < channels; ++k) values[k] = texel[k];
     }
-    void lookup16(const TextureBinding&, const TextureQuery*, uint16_t, int,
-                  float*) const override {}
 };
 
 TEST(TexturedShading, QueryAppliesTheUvTransform) {
@@ -381,8 +370,6 @@ class CountingLookup final : public TextureLookup {
     static float texel(uint32_t image, int channel) {
         return 0.1f * float(image + 1) + 0.01f * float(channel);
     }
-    void lookup16(const TextureBinding&, const TextureQuery*, uint16_t, int,
-                  float*) const override {}
     mutable int calls = 0;
 };
 

@@ -225,12 +225,7 @@ class OiioTextures final : public TextureLookup {
         if (heldOf(binding.image) == nullptr && OIIO::Tex::BatchWidth == 16) {
             lookupBatch(binding, queries, active, channels, values);
         } else {
-            float one[4];
-            for (int lane = 0; lane < 16; ++lane) {
-                if (!(active >> lane & 1)) continue;
-                lookup(binding, queries[lane], channels, one);
-                for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
-            }
+            TextureLookup::lookup16(binding, queries, active, channels, values);
         }
     }
 
