@@ -292,8 +292,7 @@ struct TileRenderer {
         thread_local Material textured;
         for (int lane = 0; lane < kPacketSize; ++lane) {
             const Material& material = scene.materials[materialIds[lane]];
-            if (!active[lane] || !material.textured() ||
-                !scene.materialTextures[material.textures].shades())
+            if (!active[lane] || !shadesWithTextures(material, scene))
                 continue;  // untextured, or a cut-out alone
             SurfaceUv uv = surfaceUvAt(surfaceHit(packet, lane),
                                        packetLaneRay(packet, lane), surface);

@@ -107,13 +107,16 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
     return terms;
 }
 
+bool shadesWithTextures(const Material& material, const Scene& scene) {
+    return material.textured() && scene.materialTextures[material.textures].shades();
+}
+
 const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch) {
-    if (!lookup || !material.textured()) return material;
-    const MaterialTextures& textures = scene.materialTextures[material.textures];
-    if (!textures.shades()) return material;  // a cut-out alone
-    SurfaceTerms terms = texturedTerms(material, textures, *lookup, uv);
+    if (!lookup || !shadesWithTextures(material, scene)) return material;
+    SurfaceTerms terms =
+        texturedTerms(material, scene.materialTextures[material.textures], *lookup, uv);
     scratch = material;
     scratch.ambient = terms.ambient;
     scratch.diffuse = terms.diffuse;

@@ -48,9 +48,13 @@ TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
 SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
                            const TextureLookup& lookup, const SurfaceUv& uv);
 
+// Whether `material`'s textures change how a point is shaded: textured, and not only
+// with a coverage (a cut-out alone shades with its constants).
+bool shadesWithTextures(const Material& material, const Scene& scene);
+
 // `material` with its textured terms at `uv`, written into `scratch` (one per thread,
-// reused: assigning keeps its name's buffer). Returns `material` itself when it is not
-// textured or the render has no lookup: untextured materials cost a test.
+// reused: assigning keeps its name's buffer). Returns `material` itself unless
+// shadesWithTextures and the render has a lookup: untextured materials cost a test.
 const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch);

@@ -239,6 +239,18 @@ TEST(ImageFiles, HalfExrIsWithinHalfPrecisionAndFinite) {
 
 // A header past what illum reads is refused before anything is allocated for it (a
 // hostile file cannot make a reader allocate gigabytes): by side, pixels, channels.
+// readImage(path) refuses the file with an Error naming it and saying `reason`.
+void expectReadErrorNaming(const std::string& path, const std::string& reason) {
+    try {
+        readImage(path);
+        ADD_FAILURE() << "no error for " << path;
+    } catch (const Error& error) {
+        std::string message = error.what();
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find(reason), std::string::npos) << message;
+    }
+}
+
 TEST(ImageFiles, RefusesSizesPastWhatIllumReads) {
     EXPECT_EQ(imageSizeProblem(16384, 4096, 3), "");
     EXPECT_EQ(imageSizeProblem(16385, 1, 3),
@@ -262,14 +274,7 @@ TEST(ImageFiles, RefusesSizesPastWhatIllumReads) {
         ASSERT_TRUE(output->open(path, spec)) << path;
         ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, row.data()));
         output->close();
-        try {
-            readImage(path);
-            ADD_FAILURE() << "no error for " << path;
-        } catch (const Error& error) {
-            std::string message = error.what();
-            EXPECT_NE(message.find(path), std::string::npos) << message;
-            EXPECT_NE(message.find("20000"), std::string::npos) << message;
-        }
+        expectReadErrorNaming(path, "20000");
     }
 }
 
@@ -302,14 +307,7 @@ TEST(ImageFiles, RefusesLengthsPastTheFileEnd) {
         ASSERT_LT(at, bytes.size()) << path;
         bytes.replace(at + c.field.size(), 4, std::string(c.length, 4));
         std::ofstream(path, std::ios::binary) << bytes;
-        try {
-            readImage(path);
-            ADD_FAILURE() << "no error for " << path;
-        } catch (const Error& error) {
-            std::string message = error.what();
-            EXPECT_NE(message.find(path), std::string::npos) << message;
-            EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-        }
+        expectReadErrorNaming(path, c.expected);
     }
 }
 
