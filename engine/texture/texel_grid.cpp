@@ -1,7 +1,9 @@
 #include "engine/texture/texel_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 namespace illum {
 
@@ -43,66 +45,156 @@ void texelPosition(float coordinate, int size, int& index, float& fraction) {
     fraction = position - below;
 }
 
-}  // namespace
+// Value c of texel `texel` (its index times the channel count), from floats or codes.
+struct FloatValues {
+    const float* values;
+    float operator()(size_t texel, int c) const { return values[texel + size_t(c)]; }
+};
+struct CodedValues {
+    const uint8_t* codes;
+    const float* palette;
+    float operator()(size_t texel, int c) const {
+        return palette[256 * size_t(c) + codes[texel + size_t(c)]];
+    }
+};
 
-void TexelGrid::closest(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
-                        int count, float missing, float* values) const {
+template <typename Values>
+void readClosest(const TexelGrid& grid, const Values& value, float s, float t,
+                 TextureWrap wrapS, TextureWrap wrapT, int first, int count,
+                 float missing, float* values) {
     int x, y;
     float fx, fy;
-    texelPosition(s, width, x, fx);
-    texelPosition(t, height, y, fy);
+    texelPosition(s, grid.width, x, fx);
+    texelPosition(t, grid.height, y, fy);
     if (fx > 0.5f) ++x;
     if (fy > 0.5f) ++y;
-    const bool inside = wrapIndex(x, width, wrapS) & wrapIndex(y, height, wrapT);
+    const bool inside =
+        wrapIndex(x, grid.width, wrapS) & wrapIndex(y, grid.height, wrapT);
     if (!inside) x = y = 0;  // read as 0 below
-    const float* texel =
-        texels.data() + (size_t(y) * size_t(width) + size_t(x)) * channels;
+    const size_t texel =
+        (size_t(y) * size_t(grid.width) + size_t(x)) * size_t(grid.channels);
     for (int k = 0; k < count; ++k) {
         int c = first + k;
-        if (channels == 1 && c < 3) c = 0;
-        values[k] = c >= channels ? missing : (inside ? texel[c] : 0.0f);
+        if (grid.channels == 1 && c < 3) c = 0;
+        values[k] = c >= grid.channels ? missing : (inside ? value(texel, c) : 0.0f);
     }
 }
 
-void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
-                         int first, int count, float missing, float* values) const {
+template <typename Values>
+void readBilinear(const TexelGrid& grid, const Values& value, float s, float t,
+                  TextureWrap wrapS, TextureWrap wrapT, int first, int count,
+                  float missing, float* values) {
     int x, y;
     float fx, fy;
-    texelPosition(s, width, x, fx);
-    texelPosition(t, height, y, fy);
+    texelPosition(s, grid.width, x, fx);
+    texelPosition(t, grid.height, y, fy);
     int xs[2] = {x, x + 1}, ys[2] = {y, y + 1};
     bool insideX[2], insideY[2];
     for (int i = 0; i < 2; ++i) {
-        insideX[i] = wrapIndex(xs[i], width, wrapS);
-        insideY[i] = wrapIndex(ys[i], height, wrapT);
-        if (!insideX[i]) xs[i] = 0;  // read as 0 below
-        if (!insideY[i]) ys[i] = 0;
+        insideX[i] = wrapIndex(xs[i], grid.width, wrapS);
+        insideY[i] = wrapIndex(ys[i], grid.height, wrapT);
     }
     const float weightX[2] = {1.0f - fx, fx}, weightY[2] = {1.0f - fy, fy};
-    // The four texels' first values, or null for one outside under Black.
-    const float* corner[2][2];
+    // The four texels' indices; a texel outside under Black reads 0.
+    size_t corner[2][2];
+    bool inside[2][2];
     for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i)
-            corner[j][i] =
-                insideX[i] && insideY[j]
-                    ? texels.data() + (size_t(ys[j]) * size_t(width) + size_t(xs[i])) *
-                                          size_t(channels)
-                    : nullptr;
+        for (int i = 0; i < 2; ++i) {
+            inside[j][i] = insideX[i] && insideY[j];
+            corner[j][i] = inside[j][i]
+                               ? (size_t(ys[j]) * size_t(grid.width) + size_t(xs[i])) *
+                                     size_t(grid.channels)
+                               : 0;
+        }
     for (int k = 0; k < count; ++k) {
         int c = first + k;
-        if (channels == 1 && c < 3) c = 0;
-        if (c >= channels) {
+        if (grid.channels == 1 && c < 3) c = 0;
+        if (c >= grid.channels) {
             values[k] = missing;
             continue;
         }
         float rows[2];
         for (int j = 0; j < 2; ++j) {
-            float left = corner[j][0] ? corner[j][0][c] : 0.0f;
-            float right = corner[j][1] ? corner[j][1][c] : 0.0f;
+            float left = inside[j][0] ? value(corner[j][0], c) : 0.0f;
+            float right = inside[j][1] ? value(corner[j][1], c) : 0.0f;
             rows[j] = weightX[0] * left + weightX[1] * right;
         }
         values[k] = weightY[0] * rows[0] + weightY[1] * rows[1];
     }
+}
+
+uint32_t bitsOf(float v) {
+    uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return bits;
+}
+
+// Channel c's values as codes into `palette`, each code the nearest entry of `guide`
+// (increasing): false when two different values would share a code. The codes are
+// only names; the palette holds the values themselves, bit for bit.
+bool packChannel(const TexelGrid& grid, int c, const std::array<float, 256>& guide,
+                 float* palette, uint8_t* codes) {
+    std::array<bool, 256> taken{};
+    const size_t stride = size_t(grid.channels), count = grid.texels.size() / stride;
+    for (size_t i = 0; i < count; ++i) {
+        const float v = grid.texels[i * stride + size_t(c)];
+        size_t code =
+            size_t(std::lower_bound(guide.begin(), guide.end(), v) - guide.begin());
+        if (code == guide.size() || (code > 0 && v - guide[code - 1] < guide[code] - v))
+            --code;
+        if (taken[code] && bitsOf(palette[code]) != bitsOf(v)) return false;
+        taken[code] = true;
+        palette[code] = v;
+        codes[i * stride + size_t(c)] = uint8_t(code);
+    }
+    return true;
+}
+
+}  // namespace
+
+bool TexelGrid::pack() {
+    if (texels.empty() || channels <= 0 || !codes.empty()) return false;
+    // The values an 8-bit code becomes, roughly: linear, or decoded from sRGB.
+    std::array<float, 256> linear, decoded;
+    for (int k = 0; k < 256; ++k) {
+        float encoded = float(k) / 255.0f;
+        linear[size_t(k)] = encoded;
+        decoded[size_t(k)] = encoded <= 0.04045f
+                                 ? encoded / 12.92f
+                                 : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+    }
+    std::vector<float> table(size_t(channels) * 256, 0.0f);
+    std::vector<uint8_t> packed(texels.size());
+    for (int c = 0; c < channels; ++c) {
+        float* channelPalette = table.data() + 256 * size_t(c);
+        if (!packChannel(*this, c, linear, channelPalette, packed.data()) &&
+            !packChannel(*this, c, decoded, channelPalette, packed.data()))
+            return false;
+    }
+    codes = std::move(packed);
+    palette = std::move(table);
+    std::vector<float>().swap(texels);
+    return true;
+}
+
+void TexelGrid::closest(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
+                        int count, float missing, float* values) const {
+    if (codes.empty())
+        readClosest(*this, FloatValues{texels.data()}, s, t, wrapS, wrapT, first, count,
+                    missing, values);
+    else
+        readClosest(*this, CodedValues{codes.data(), palette.data()}, s, t, wrapS, wrapT,
+                    first, count, missing, values);
+}
+
+void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
+                         int first, int count, float missing, float* values) const {
+    if (codes.empty())
+        readBilinear(*this, FloatValues{texels.data()}, s, t, wrapS, wrapT, first, count,
+                     missing, values);
+    else
+        readBilinear(*this, CodedValues{codes.data(), palette.data()}, s, t, wrapS, wrapT,
+                     first, count, missing, values);
 }
 
 void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,

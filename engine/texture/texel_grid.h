@@ -6,6 +6,7 @@
 // (tests/texture/texture_lookup_test.cpp, HeldImagesReadAsTheCacheReadsThem): texel
 // (x, y) covers s in [x, x + 1) / width, rows run down from t = 0 at the top.
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/scene/texture.h"
@@ -15,6 +16,18 @@ namespace illum {
 struct TexelGrid {
     int width = 0, height = 0, channels = 0;
     std::vector<float> texels;  // row-major from the top row, `channels` per texel
+    // Or, once packed: each value as a byte code into its channel's 256-value palette.
+    std::vector<uint8_t> codes;
+    std::vector<float> palette;  // channel c's values at [256 c, 256 c + 256)
+
+    // Holds the texels as codes when every channel takes at most 256 values, as an 8-bit
+    // image's do (linear, or decoded from sRGB: then as halves): the same values in a
+    // quarter of the memory. Otherwise they stay floats. Returns whether it packed.
+    bool pack();
+    size_t bytes() const {
+        return texels.size() * sizeof(float) + codes.size() +
+               palette.size() * sizeof(float);
+    }
 
     // `count` values from channel `first` at (s, t) (t down from the top), the texel
     // under it (closest) or the four around it weighted by distance (bilinear). A channel

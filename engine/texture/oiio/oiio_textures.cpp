@@ -161,14 +161,17 @@ class OiioTextures final : public TextureLookup {
                 if (spec.x != 0 || spec.y != 0 || spec.depth != 1) break;
                 const size_t count =
                     size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
-                bytes += count * sizeof(float);
-                if (held + bytes > cacheBytes_) break;
+                // Read as floats only where they fit, then held as codes if they pack:
+                // the bound is never passed, even while a level is read.
+                if (held + bytes + count * sizeof(float) > cacheBytes_) break;
                 TexelGrid level{spec.width, spec.height, spec.nchannels,
                                 std::vector<float>(count)};
                 if (!system_->imagecache()->get_pixels(
                         names_[i], 0, m, 0, spec.width, 0, spec.height, spec.z,
                         spec.z + 1, OIIO::TypeFloat, level.texels.data()))
                     break;
+                level.pack();
+                bytes += level.bytes();
                 pyramid->levels.push_back(std::move(level));
                 if (filter_ != TextureFilter::Trilinear) break;  // the finest alone
             }

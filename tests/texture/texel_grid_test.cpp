@@ -1,0 +1,90 @@
+// Images held whole (engine/texture/texel_grid.h): levels packed as byte codes read the
+// values their floats held, bit for bit, and levels that do not pack stay floats.
+
+#include "engine/texture/texel_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "engine/image/srgb.h"
+
+namespace illum {
+namespace {
+
+// A width x height grid whose channel c at each texel is value(c, code), the codes
+// random: 8-bit data as an image reader gives it.
+template <typename Value>
+TexelGrid gridOfCodes(int width, int height, int channels, Value value, unsigned seed) {
+    TexelGrid grid{width, height, channels, {}};
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int> code(0, 255);
+    for (int i = 0; i < width * height; ++i)
+        for (int c = 0; c < channels; ++c) grid.texels.push_back(value(c, code(random)));
+    return grid;
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Every read of `packed` equals the same read of `floats`, bit for bit: both filters,
+// every wrap, points in and out of the unit square, every channel count from each first.
+void expectSameReads(const TexelGrid& floats, const TexelGrid& packed) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> coordinate(-1.5f, 2.5f);
+    for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror,
+                             TextureWrap::Black}) {
+        for (int i = 0; i < 3000; ++i) {
+            float s = coordinate(random), t = coordinate(random);
+            int first = i % 4, count = 1 + i % 3;
+            float a[3], b[3], c[3], d[3];
+            floats.closest(s, t, wrap, wrap, first, count, 1.0f, a);
+            packed.closest(s, t, wrap, wrap, first, count, 1.0f, b);
+            floats.bilinear(s, t, wrap, wrap, first, count, 1.0f, c);
+            packed.bilinear(s, t, wrap, wrap, first, count, 1.0f, d);
+            for (int k = 0; k < count; ++k) {
+                ASSERT_TRUE(sameBits(a[k], b[k]))
+                    << "closest at " << s << "," << t << ": " << a[k] << " " << b[k];
+                ASSERT_TRUE(sameBits(c[k], d[k]))
+                    << "bilinear at " << s << "," << t << ": " << c[k] << " " << d[k];
+            }
+        }
+    }
+}
+
+TEST(TexelGrid, EightBitLevelsPackToTheSameValues) {
+    // Linear codes (a data map), sRGB-decoded colours with a linear alpha (a colour map).
+    auto linear = [](int, int code) { return float(code) * (1.0f / 255.0f); };
+    auto decoded = [](int c, int code) {
+        float encoded = float(code) / 255.0f;
+        return c == 3 ? encoded : srgbToLinear(encoded);
+    };
+    for (int channels : {1, 3, 4}) {
+        for (bool srgb : {false, true}) {
+            TexelGrid floats = srgb ? gridOfCodes(37, 23, channels, decoded, 3)
+                                    : gridOfCodes(37, 23, channels, linear, 3);
+            TexelGrid packed = floats;
+            ASSERT_TRUE(packed.pack()) << channels << " channels, srgb " << srgb;
+            EXPECT_TRUE(packed.texels.empty());
+            EXPECT_EQ(packed.codes.size(), floats.texels.size());
+            EXPECT_LT(packed.bytes(), floats.bytes() / 3 + 256 * 4 * size_t(channels));
+            expectSameReads(floats, packed);
+        }
+    }
+}
+
+TEST(TexelGrid, LevelsOfMoreThan256ValuesStayFloats) {
+    // A channel of 257 values (a MIP level's averages, a float image) cannot be codes.
+    TexelGrid grid = gridOfCodes(
+        40, 40, 3, [](int c, int code) { return c == 1 ? float(code) / 255.0f : 0.5f; },
+        5);
+    grid.texels[1] = 0.5f / 255.0f;  // between two codes' values: a 257th in channel 1
+    TexelGrid before = grid;
+    EXPECT_FALSE(grid.pack());
+    EXPECT_EQ(grid.texels, before.texels);
+    EXPECT_TRUE(grid.codes.empty());
+    EXPECT_TRUE(grid.palette.empty());
+}
+
+}  // namespace
+}  // namespace illum
