@@ -129,23 +129,29 @@ uint32_t bitsOf(float v) {
     return bits;
 }
 
-// Channel c's values as codes into `palette`, each code the nearest entry of `guide`
-// (increasing): false when two different values would share a code. The codes are
-// only names; the palette holds the values themselves, bit for bit.
-bool packChannel(const TexelGrid& grid, int c, const std::array<float, 256>& guide,
-                 float* palette, uint8_t* codes) {
-    std::array<bool, 256> taken{};
+// Channel c's values as codes into `palette`, numbered as they first appear (a
+// hash of their bits): false past 256 different values. The palette holds the values
+// themselves, bit for bit.
+bool packChannel(const TexelGrid& grid, int c, float* palette, uint8_t* codes) {
+    constexpr uint32_t kSlots = 1024;  // a power of two, four times the codes
+    std::array<uint32_t, kSlots> keys;
+    std::array<int16_t, kSlots> slotCode;
+    slotCode.fill(-1);
+    int distinct = 0;
     const size_t stride = size_t(grid.channels), count = grid.texels.size() / stride;
     for (size_t i = 0; i < count; ++i) {
         const float v = grid.texels[i * stride + size_t(c)];
-        size_t code =
-            size_t(std::lower_bound(guide.begin(), guide.end(), v) - guide.begin());
-        if (code == guide.size() || (code > 0 && v - guide[code - 1] < guide[code] - v))
-            --code;
-        if (taken[code] && bitsOf(palette[code]) != bitsOf(v)) return false;
-        taken[code] = true;
-        palette[code] = v;
-        codes[i * stride + size_t(c)] = uint8_t(code);
+        const uint32_t bits = bitsOf(v);
+        uint32_t slot = (bits * 2654435761u) >> 22;  // the top 10 bits
+        while (slotCode[slot] >= 0 && keys[slot] != bits)
+            slot = (slot + 1) & (kSlots - 1);
+        if (slotCode[slot] < 0) {
+            if (distinct == 256) return false;
+            keys[slot] = bits;
+            slotCode[slot] = int16_t(distinct);
+            palette[distinct++] = v;
+        }
+        codes[i * stride + size_t(c)] = uint8_t(slotCode[slot]);
     }
     return true;
 }
@@ -154,21 +160,10 @@ bool packChannel(const TexelGrid& grid, int c, const std::array<float, 256>& gui
 
 bool TexelGrid::pack() {
     if (texels.empty() || channels <= 0 || !codes.empty()) return false;
-    // The values an 8-bit code becomes, roughly: linear, or decoded from sRGB.
-    std::array<float, 256> linear, decoded;
-    for (int k = 0; k < 256; ++k) {
-        float encoded = float(k) / 255.0f;
-        linear[size_t(k)] = encoded;
-        decoded[size_t(k)] = encoded <= 0.04045f
-                                 ? encoded / 12.92f
-                                 : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-    }
     std::vector<float> table(size_t(channels) * 256, 0.0f);
     std::vector<uint8_t> packed(texels.size());
     for (int c = 0; c < channels; ++c) {
-        float* channelPalette = table.data() + 256 * size_t(c);
-        if (!packChannel(*this, c, linear, channelPalette, packed.data()) &&
-            !packChannel(*this, c, decoded, channelPalette, packed.data()))
+        if (!packChannel(*this, c, table.data() + 256 * size_t(c), packed.data()))
             return false;
     }
     codes = std::move(packed);
