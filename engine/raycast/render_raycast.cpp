@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -286,24 +287,45 @@ struct TileRenderer {
     }
 
     // Per-point lanes on a textured material get its terms at their hits, with their
-    // pixels' footprints (primary rays).
+    // pixels' footprints (primary rays): the lanes of each material at once.
     void textureLanes(const PrimaryPacket& packet, const int* active,
                       const uint32_t* materialIds, ShadingLanes& lanes) const {
-        thread_local Material textured;
+        uint16_t pending = 0;  // active lanes whose material's textures shade
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            const Material& material = scene.materials[materialIds[lane]];
-            if (!active[lane] || !shadesWithTextures(material, scene))
-                continue;  // untextured, or a cut-out alone
-            SurfaceUv uv = surfaceUvAt(surfaceHit(packet, lane),
-                                       packetLaneRay(packet, lane), surface);
-            lanes.setMaterial(
-                lane, texturedMaterial(material, scene, surface.textures, uv, textured),
-                surface.lighting);
-            Vec3 normal(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
-            normal = mappedNormal(material, scene, surface.textures, uv, normal);
-            lanes.normalX[lane] = normal.x;
-            lanes.normalY[lane] = normal.y;
-            lanes.normalZ[lane] = normal.z;
+            if (active[lane] &&
+                shadesWithTextures(scene.materials[materialIds[lane]], scene))
+                pending |= uint16_t(1u << lane);
+        }
+        if (!pending) return;
+        thread_local Material textured;
+        SurfaceUv uv[kPacketSize];
+        SurfaceTerms terms[kPacketSize];
+        Vec3 normals[kPacketSize];
+        for (int lane = 0; lane < kPacketSize; ++lane) {
+            if (!(pending >> lane & 1)) continue;
+            uv[lane] = surfaceUvAt(surfaceHit(packet, lane), packetLaneRay(packet, lane),
+                                   surface);
+            normals[lane] =
+                Vec3(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
+        }
+        while (pending) {
+            const uint32_t id = materialIds[std::countr_zero(pending)];
+            uint16_t group = 0;  // the pending lanes of material `id`
+            for (int lane = 0; lane < kPacketSize; ++lane)
+                if ((pending >> lane & 1) && materialIds[lane] == id)
+                    group |= uint16_t(1u << lane);
+            pending &= uint16_t(~group);
+            const Material& material = scene.materials[id];
+            texturedLanes(material, scene.materialTextures[material.textures],
+                          *surface.textures, uv, group, terms, normals);
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if (!(group >> lane & 1)) continue;
+                lanes.setMaterial(lane, withTerms(material, terms[lane], textured),
+                                  surface.lighting);
+                lanes.normalX[lane] = normals[lane].x;
+                lanes.normalY[lane] = normals[lane].y;
+                lanes.normalZ[lane] = normals[lane].z;
+            }
         }
     }
 

@@ -38,54 +38,54 @@ TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv) {
     return TextureQuery{st.x, st.y, x.x, x.y, y.x, y.y};
 }
 
-SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
-                           const TextureLookup& lookup, const SurfaceUv& uv) {
+TermReads termReadsOf(const MaterialTextures& textures) {
+    TermReads reads;
+    auto add = [&](const std::optional<TextureBinding>& binding, int channels) -> int8_t {
+        if (!binding) return -1;
+        for (int r = 0; r < reads.count; ++r) {
+            if (reads.channels[r] == channels &&
+                readsSameTexels(*reads.bindings[r], *binding))
+                return int8_t(r);
+        }
+        reads.bindings[reads.count] = &*binding;
+        reads.channels[reads.count] = channels;
+        return int8_t(reads.count++);
+    };
+    reads.baseColor = add(textures.baseColor, 3);
+    reads.metallicRoughness = add(textures.metallicRoughness, 2);  // G, B from channel 1
+    reads.ambient = add(textures.ambient, 3);
+    reads.diffuse = add(textures.diffuse, 3);
+    reads.specular = add(textures.specular, 3);
+    reads.emission = add(textures.emission, 3);
+    reads.shininess = add(textures.shininess, 1);
+    reads.transparency = add(textures.transparency, 1);
+    return reads;
+}
+
+SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& textures,
+                            const TermReads& reads, const float (*values)[4]) {
     SurfaceTerms terms{material.ambient,   material.diffuse,  material.specular,
                        material.shininess, material.emission, material.transparency};
-    // The point's texels so far: a binding that reads the same ones reuses them.
-    struct Read {
-        const TextureBinding* binding;
-        int channels;
-        float values[3];
-    };
-    Read reads[8];
-    int readCount = 0;
-    auto texel = [&](const TextureBinding& binding, int channels, float* values) {
-        for (int i = 0; i < readCount; ++i) {
-            if (reads[i].channels == channels &&
-                readsSameTexels(*reads[i].binding, binding))
-                return (void)std::copy_n(reads[i].values, channels, values);
-        }
-        lookup.lookup(binding, textureQuery(binding, uv), channels, values);
-        if (readCount < 8) {
-            reads[readCount] = {&binding, channels, {}};
-            std::copy_n(values, channels, reads[readCount++].values);
-        }
-    };
-    auto colour = [&](const std::optional<TextureBinding>& binding, Color& term) {
-        if (!binding) return;
-        float v[3];
-        texel(*binding, 3, v);
+    auto colour = [&](const std::optional<TextureBinding>& binding, int read,
+                      Color& term) {
+        if (read < 0) return;
+        const float* v = values[read];
         term = binding->factor * Color(v[0], v[1], v[2]);
     };
-    auto number = [&](const std::optional<TextureBinding>& binding, float& term) {
-        if (!binding) return;
-        float v = 0.0f;
-        texel(*binding, 1, &v);
-        term = binding->factor.r * v;
+    auto number = [&](const std::optional<TextureBinding>& binding, int read,
+                      float& term) {
+        if (read >= 0) term = binding->factor.r * values[read][0];
     };
     if (textures.baseColor || textures.metallicRoughness) {  // glTF's model
         Color base = textures.baseColorFactor;
-        if (textures.baseColor) {
-            float v[3];
-            texel(*textures.baseColor, 3, v);
+        if (reads.baseColor >= 0) {
+            const float* v = values[reads.baseColor];
             base *= textures.baseColor->factor * Color(v[0], v[1], v[2]);
         }
         float metallic = textures.metallicFactor;
-        if (textures.metallicRoughness) {
+        if (reads.metallicRoughness >= 0) {
             const TextureBinding& binding = *textures.metallicRoughness;
-            float v[2];  // roughness (G), metallic (B) from binding.channel (1)
-            texel(binding, 2, v);
+            const float* v = values[reads.metallicRoughness];  // roughness, metallic
             terms.shininess = shininessFromRoughness(std::clamp(
                 textures.roughnessFactor * binding.factor.g * v[0], 0.0f, 1.0f));
             metallic *= binding.factor.b * v[1];
@@ -96,15 +96,26 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
         terms.diffuse = surface.diffuse;
         terms.specular = surface.specular;
     }
-    colour(textures.ambient, terms.ambient);
-    colour(textures.diffuse, terms.diffuse);
-    colour(textures.specular, terms.specular);
-    colour(textures.emission, terms.emission);
-    number(textures.shininess, terms.shininess);
-    number(textures.transparency, terms.transparency);
+    colour(textures.ambient, reads.ambient, terms.ambient);
+    colour(textures.diffuse, reads.diffuse, terms.diffuse);
+    colour(textures.specular, reads.specular, terms.specular);
+    colour(textures.emission, reads.emission, terms.emission);
+    number(textures.shininess, reads.shininess, terms.shininess);
+    number(textures.transparency, reads.transparency, terms.transparency);
     terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
     terms.transparency = std::clamp(terms.transparency, 0.0f, 1.0f);
     return terms;
+}
+
+SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv) {
+    const TermReads reads = termReadsOf(textures);
+    float values[TermReads::kMax][4];
+    for (int r = 0; r < reads.count; ++r) {
+        const TextureBinding& binding = *reads.bindings[r];
+        lookup.lookup(binding, textureQuery(binding, uv), reads.channels[r], values[r]);
+    }
+    return termsFromReads(material, textures, reads, values);
 }
 
 bool shadesWithTextures(const Material& material, const Scene& scene) {
@@ -115,8 +126,14 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch) {
     if (!lookup || !shadesWithTextures(material, scene)) return material;
-    SurfaceTerms terms =
-        texturedTerms(material, scene.materialTextures[material.textures], *lookup, uv);
+    return withTerms(
+        material,
+        texturedTerms(material, scene.materialTextures[material.textures], *lookup, uv),
+        scratch);
+}
+
+const Material& withTerms(const Material& material, const SurfaceTerms& terms,
+                          Material& scratch) {
     scratch = material;
     scratch.ambient = terms.ambient;
     scratch.diffuse = terms.diffuse;
@@ -127,19 +144,28 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
     return scratch;
 }
 
-Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
-                  const SurfaceUv& uv, const Vec3& normal) {
-    if (!textures.normal) return normal;
-    const TextureBinding& binding = *textures.normal;
+namespace {
+
+// textureQuery at (u, v) moved by `offset` in the binding's set.
+TextureQuery queryAt(const TextureBinding& binding, const SurfaceUv& uv, Vec2 offset) {
     int set = setOf(binding);
+    Vec3 st = binding.uvTransform * Vec3(uv.uv[set] + offset, 1.0f);
+    Vec2 x = transformed(binding.uvTransform, uv.perPixelX[set]);
+    Vec2 y = transformed(binding.uvTransform, uv.perPixelY[set]);
+    return TextureQuery{st.x, st.y, x.x, x.y, y.x, y.y};
+}
+
+// A normal map's texel v (3 channels) in the point's frame: T is dP/du made orthogonal
+// to N, B = +-N x T (the sign of dP/dv); `normal` where the frame degenerates.
+Vec3 normalFromTexel(const MaterialTextures& textures, const SurfaceUv& uv,
+                     const Vec3& normal, const float* v) {
+    int set = setOf(*textures.normal);
     Vec3 tangent = uv.dPdu[set] - glm::dot(uv.dPdu[set], normal) * normal;
     float length = glm::length(tangent);
     if (!(length > 0.0f) || !std::isfinite(length)) return normal;
     tangent /= length;
     Vec3 bitangent = glm::cross(normal, tangent);
     if (glm::dot(bitangent, uv.dPdv[set]) < 0.0f) bitangent = -bitangent;
-    float v[3];
-    lookup.lookup(binding, textureQuery(binding, uv), 3, v);
     Vec3 n(textures.normalScale * (2.0f * v[0] - 1.0f),
            textures.normalScale * (2.0f * v[1] - 1.0f), 2.0f * v[2] - 1.0f);
     Vec3 mapped = n.x * tangent + n.y * bitangent + n.z * normal;
@@ -148,26 +174,38 @@ Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
                                                               : normal;
 }
 
-Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
-                  const SurfaceUv& uv, const Vec3& normal) {
-    if (!textures.bump) return normal;
-    const TextureBinding& binding = *textures.bump;
+// A height map's central differences: its four points (u + du, u - du, v + dv, v - dv),
+// du and dv half the footprint (at least 1e-4).
+struct BumpQueries {
+    TextureQuery at[4];
+    float du, dv;
+};
+BumpQueries bumpQueries(const TextureBinding& binding, const SurfaceUv& uv) {
     int set = setOf(binding);
-    const Vec3 &pu = uv.dPdu[set], &pv = uv.dPdv[set];
-    auto height = [&](Vec2 offset) {
-        SurfaceUv there = uv;
-        there.uv[set] += offset;
-        float v = 0.0f;
-        lookup.lookup(binding, textureQuery(binding, there), 1, &v);
-        return textures.bumpMultiplier * binding.factor.r * v;
-    };
     auto step = [](float a, float b) {
         return std::max(0.5f * std::max(std::abs(a), std::abs(b)), 1e-4f);
     };
-    float du = step(uv.perPixelX[set].x, uv.perPixelY[set].x);
-    float dv = step(uv.perPixelX[set].y, uv.perPixelY[set].y);
-    float hu = (height(Vec2(du, 0.0f)) - height(Vec2(-du, 0.0f))) / (2.0f * du);
-    float hv = (height(Vec2(0.0f, dv)) - height(Vec2(0.0f, -dv))) / (2.0f * dv);
+    BumpQueries q;
+    q.du = step(uv.perPixelX[set].x, uv.perPixelY[set].x);
+    q.dv = step(uv.perPixelX[set].y, uv.perPixelY[set].y);
+    q.at[0] = queryAt(binding, uv, Vec2(q.du, 0.0f));
+    q.at[1] = queryAt(binding, uv, Vec2(-q.du, 0.0f));
+    q.at[2] = queryAt(binding, uv, Vec2(0.0f, q.dv));
+    q.at[3] = queryAt(binding, uv, Vec2(0.0f, -q.dv));
+    return q;
+}
+
+// Blinn's bumped normal from the four texels at bumpQueries' points.
+Vec3 bumpFromTexels(const MaterialTextures& textures, const SurfaceUv& uv,
+                    const Vec3& normal, const BumpQueries& q, const float* texels) {
+    const TextureBinding& binding = *textures.bump;
+    int set = setOf(binding);
+    const Vec3 &pu = uv.dPdu[set], &pv = uv.dPdv[set];
+    float h[4];
+    for (int k = 0; k < 4; ++k)
+        h[k] = textures.bumpMultiplier * binding.factor.r * texels[k];
+    float hu = (h[0] - h[1]) / (2.0f * q.du);
+    float hv = (h[2] - h[3]) / (2.0f * q.dv);
     Vec3 across = glm::cross(pu, pv);
     float area = glm::length(across);
     if (!(area > 0.0f) || !std::isfinite(area)) return normal;
@@ -178,6 +216,79 @@ Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
                   side * (hu * glm::cross(normal, pv) + hv * glm::cross(pu, normal));
     float length = glm::length(bumped);
     return length > 0.0f && std::isfinite(length) ? bumped / length : normal;
+}
+
+}  // namespace
+
+Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal) {
+    if (!textures.normal) return normal;
+    const TextureBinding& binding = *textures.normal;
+    float v[3];
+    lookup.lookup(binding, textureQuery(binding, uv), 3, v);
+    return normalFromTexel(textures, uv, normal, v);
+}
+
+Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
+                  const SurfaceUv& uv, const Vec3& normal) {
+    if (!textures.bump) return normal;
+    const BumpQueries q = bumpQueries(*textures.bump, uv);
+    float texels[4];
+    for (int k = 0; k < 4; ++k) lookup.lookup(*textures.bump, q.at[k], 1, &texels[k]);
+    return bumpFromTexels(textures, uv, normal, q, texels);
+}
+
+void texturedLanes(const Material& material, const MaterialTextures& textures,
+                   const TextureLookup& lookup, const SurfaceUv* uv, uint16_t lanes,
+                   SurfaceTerms* terms, Vec3* normals) {
+    constexpr int kLanes = 16;
+    TextureQuery queries[kLanes];
+    auto forLanes = [&](auto&& body) {
+        for (int lane = 0; lane < kLanes; ++lane)
+            if (lanes >> lane & 1) body(lane);
+    };
+    // Each read once for every lane: values [channel x 16 + lane].
+    const TermReads reads = termReadsOf(textures);
+    float read[TermReads::kMax][4 * kLanes];
+    for (int r = 0; r < reads.count; ++r) {
+        const TextureBinding& binding = *reads.bindings[r];
+        forLanes([&](int lane) { queries[lane] = textureQuery(binding, uv[lane]); });
+        lookup.lookup16(binding, queries, lanes, reads.channels[r], read[r]);
+    }
+    forLanes([&](int lane) {
+        float values[TermReads::kMax][4];
+        for (int r = 0; r < reads.count; ++r)
+            for (int c = 0; c < reads.channels[r]; ++c)
+                values[r][c] = read[r][c * kLanes + lane];
+        terms[lane] = termsFromReads(material, textures, reads, values);
+    });
+    // The shading normal: the normal map's, then the bump map's (mappedNormal's order).
+    if (textures.normal) {
+        const TextureBinding& binding = *textures.normal;
+        float texels[3 * kLanes];
+        forLanes([&](int lane) { queries[lane] = textureQuery(binding, uv[lane]); });
+        lookup.lookup16(binding, queries, lanes, 3, texels);
+        forLanes([&](int lane) {
+            const float v[3] = {texels[lane], texels[kLanes + lane],
+                                texels[2 * kLanes + lane]};
+            normals[lane] = normalFromTexel(textures, uv[lane], normals[lane], v);
+        });
+    }
+    if (textures.bump) {
+        BumpQueries bump[kLanes];
+        forLanes([&](int lane) { bump[lane] = bumpQueries(*textures.bump, uv[lane]); });
+        float texels[4][kLanes];
+        for (int k = 0; k < 4; ++k) {
+            forLanes([&](int lane) { queries[lane] = bump[lane].at[k]; });
+            lookup.lookup16(*textures.bump, queries, lanes, 1, texels[k]);
+        }
+        forLanes([&](int lane) {
+            const float v[4] = {texels[0][lane], texels[1][lane], texels[2][lane],
+                                texels[3][lane]};
+            normals[lane] =
+                bumpFromTexels(textures, uv[lane], normals[lane], bump[lane], v);
+        });
+    }
 }
 
 Vec3 mappedNormal(const Material& material, const Scene& scene,

@@ -41,6 +41,23 @@ struct SurfaceTerms {
 // transform's linear part.
 TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
 
+// The texel reads a material's textured terms take, each once (terms that read the
+// same texels of one image, as MTL's map_Ka and map_Kd often do, share it), in a fixed
+// order, and which read each term takes (-1: none).
+struct TermReads {
+    static constexpr int kMax = 8;
+    const TextureBinding* bindings[kMax]{};
+    int channels[kMax]{};
+    int count = 0;
+    int8_t baseColor = -1, metallicRoughness = -1, ambient = -1, diffuse = -1,
+           specular = -1, emission = -1, shininess = -1, transparency = -1;
+};
+TermReads termReadsOf(const MaterialTextures& textures);
+
+// The terms from each read's values at the point (values[r][c]: read r's channel c).
+SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& textures,
+                            const TermReads& reads, const float (*values)[4]);
+
 // The material's terms at the point: each bound one factor x texel (colour terms read 3
 // channels from binding.channel, n_s and K_t one), glTF's base colour and
 // metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness;
@@ -58,6 +75,18 @@ bool shadesWithTextures(const Material& material, const Scene& scene);
 const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch);
+
+// `material` with `terms` in place of its own, written into `scratch`.
+const Material& withTerms(const Material& material, const SurfaceTerms& terms,
+                          Material& scratch);
+
+// A packet's lanes at once (bit l of `lanes`: lane l), all of one material whose
+// textures shade: each lane's texturedTerms into terms[l], and its shading normal
+// normals[l] (in: the interpolated one) as mappedNormal gives it, the same values, each
+// read looked up for every lane by one lookup16.
+void texturedLanes(const Material& material, const MaterialTextures& textures,
+                   const TextureLookup& lookup, const SurfaceUv* uv, uint16_t lanes,
+                   SurfaceTerms* terms, Vec3* normals);
 
 // A tangent-space normal map (MaterialTextures::normal) at the point: the texel's
 // n = 2 texel - 1, its x and y scaled by normalScale, in the frame T (dP/du made

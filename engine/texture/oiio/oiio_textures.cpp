@@ -193,24 +193,8 @@ class OiioTextures final : public TextureLookup {
                 float* values) const override {
         int first = firstChannel(binding);
         if (first < 0) return std::fill(values, values + channels, kMissingChannel);
-        if (const TexelPyramid* pyramid = heldOf(binding.image)) {
-            const TexelGrid& finest = pyramid->levels[0];
-            const float t = oiioT(q.t);
-            if (filter_ == TextureFilter::Closest) {
-                finest.closest(q.s, t, binding.wrapS, binding.wrapT, first, channels,
-                               kMissingChannel, values);
-            } else if (filter_ == TextureFilter::Bilinear) {
-                finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
-                                kMissingChannel, values);
-            } else {
-                const float footprint =
-                    std::max(std::max(std::abs(q.dsdx), std::abs(q.dsdy)),
-                             std::max(std::abs(q.dtdx), std::abs(q.dtdy)));
-                pyramid->trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
-                                   channels, kMissingChannel, values);
-            }
-            return;
-        }
+        if (const TexelPyramid* pyramid = heldOf(binding.image))
+            return readHeld(*pyramid, binding, first, q, channels, values);
         TextureOpt options;
         options.firstchannel = first;
         options.swrap = singleWrap(binding.wrapS);
@@ -225,7 +209,16 @@ class OiioTextures final : public TextureLookup {
 
     void lookup16(const TextureBinding& binding, const TextureQuery* queries,
                   uint16_t active, int channels, float* values) const override {
-        if (heldOf(binding.image) == nullptr && OIIO::Tex::BatchWidth == 16) {
+        const int first = firstChannel(binding);
+        const TexelPyramid* pyramid = heldOf(binding.image);
+        if (pyramid && first >= 0) {  // the lanes' reads in one loop, their loads at once
+            float one[4];
+            for (int lane = 0; lane < 16; ++lane) {
+                if (!(active >> lane & 1)) continue;
+                readHeld(*pyramid, binding, first, queries[lane], channels, one);
+                for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
+            }
+        } else if (!pyramid && OIIO::Tex::BatchWidth == 16) {
             lookupBatch(binding, queries, active, channels, values);
         } else {
             TextureLookup::lookup16(binding, queries, active, channels, values);
@@ -233,6 +226,26 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
+    // An image held whole read as the cache would read it (texel_grid.h).
+    void readHeld(const TexelPyramid& pyramid, const TextureBinding& binding, int first,
+                  const TextureQuery& q, int channels, float* values) const {
+        const TexelGrid& finest = pyramid.levels[0];
+        const float t = oiioT(q.t);
+        if (filter_ == TextureFilter::Closest) {
+            finest.closest(q.s, t, binding.wrapS, binding.wrapT, first, channels,
+                           kMissingChannel, values);
+        } else if (filter_ == TextureFilter::Bilinear) {
+            finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
+                            kMissingChannel, values);
+        } else {
+            const float footprint =
+                std::max(std::max(std::abs(q.dsdx), std::abs(q.dsdy)),
+                         std::max(std::abs(q.dtdx), std::abs(q.dtdy)));
+            pyramid.trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
+                              channels, kMissingChannel, values);
+        }
+    }
+
     const TexelPyramid* heldOf(uint32_t image) const {
         return image < held_.size() ? held_[image].get() : nullptr;
     }
