@@ -297,7 +297,6 @@ struct TileRenderer {
                 pending |= uint16_t(1u << lane);
         }
         if (!pending) return;
-        thread_local Material textured;
         SurfaceUv uv[kPacketSize];
         SurfaceTerms terms[kPacketSize];
         Vec3 normals[kPacketSize];
@@ -320,8 +319,9 @@ struct TileRenderer {
                           *surface.textures, uv, group, terms, normals);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!(group >> lane & 1)) continue;
-                lanes.setMaterial(lane, withTerms(material, terms[lane], textured),
-                                  surface.lighting);
+                const SurfaceTerms& t = terms[lane];
+                lanes.setMaterial(lane, material, t.ambient, t.diffuse, t.specular,
+                                  t.shininess, t.emission, surface.lighting);
                 lanes.normalX[lane] = normals[lane].x;
                 lanes.normalY[lane] = normals[lane].y;
                 lanes.normalZ[lane] = normals[lane].z;

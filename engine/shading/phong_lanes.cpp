@@ -21,21 +21,25 @@ void ShadingLanes::set(int lane, const ShadingPoint& point,
     toViewerX[lane] = point.toViewer.x;
     toViewerY[lane] = point.toViewer.y;
     toViewerZ[lane] = point.toViewer.z;
-    setMaterial(lane, *point.material, environment);
+    const Material& m = *point.material;
+    setMaterial(lane, m, m.ambient, m.diffuse, m.specular, m.shininess, m.emission,
+                environment);
 }
 
-void ShadingLanes::setMaterial(int lane, const Material& m,
+void ShadingLanes::setMaterial(int lane, const Material& m, const Color& ambient,
+                               const Color& diffuse, const Color& specular,
+                               float shininess, const Color& emission,
                                const LightingEnvironment& environment) {
-    ambientR[lane] = m.ambient.r * environment.ambientIntensity.r + m.emission.r;
-    ambientG[lane] = m.ambient.g * environment.ambientIntensity.g + m.emission.g;
-    ambientB[lane] = m.ambient.b * environment.ambientIntensity.b + m.emission.b;
-    diffuseR[lane] = m.diffuse.r;
-    diffuseG[lane] = m.diffuse.g;
-    diffuseB[lane] = m.diffuse.b;
-    specularR[lane] = m.specular.r;
-    specularG[lane] = m.specular.g;
-    specularB[lane] = m.specular.b;
-    shininess[lane] = m.shininess;
+    ambientR[lane] = ambient.r * environment.ambientIntensity.r + emission.r;
+    ambientG[lane] = ambient.g * environment.ambientIntensity.g + emission.g;
+    ambientB[lane] = ambient.b * environment.ambientIntensity.b + emission.b;
+    diffuseR[lane] = diffuse.r;
+    diffuseG[lane] = diffuse.g;
+    diffuseB[lane] = diffuse.b;
+    specularR[lane] = specular.r;
+    specularG[lane] = specular.g;
+    specularB[lane] = specular.b;
+    this->shininess[lane] = shininess;
     SpecularForm form =
         environment.overrideSpecular ? environment.specular : m.specularForm;
     halfway[lane] = form == SpecularForm::Halfway;

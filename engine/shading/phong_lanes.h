@@ -41,9 +41,11 @@ struct ShadingLanes {
 
     // Lane `lane` gets `point`; the environment's specular override applies here.
     void set(int lane, const ShadingPoint& point, const LightingEnvironment& environment);
-    // Lane `lane`'s coefficients alone, from `material` (a textured one's at the point).
-    void setMaterial(int lane, const Material& material,
-                     const LightingEnvironment& environment);
+    // Lane `lane`'s coefficients alone: k_a, k_d, k_s, n_s and I_emiss at the point (a
+    // textured material's), with `material`'s specular form.
+    void setMaterial(int lane, const Material& material, const Color& ambient,
+                     const Color& diffuse, const Color& specular, float shininess,
+                     const Color& emission, const LightingEnvironment& environment);
     // Every lane's material coefficients from the table; points are set separately.
     void setMaterials(const MaterialTable& table, const uint32_t* materialIds);
     // An inactive lane: shadeLanes gives it 0.

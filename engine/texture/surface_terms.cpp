@@ -28,6 +28,19 @@ bool readsSameTexels(const TextureBinding& a, const TextureBinding& b) {
            a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel;
 }
 
+// `material` with `terms` in place of its own, written into `scratch`.
+const Material& withTerms(const Material& material, const SurfaceTerms& terms,
+                          Material& scratch) {
+    scratch = material;
+    scratch.ambient = terms.ambient;
+    scratch.diffuse = terms.diffuse;
+    scratch.specular = terms.specular;
+    scratch.shininess = terms.shininess;
+    scratch.emission = terms.emission;
+    scratch.transparency = terms.transparency;
+    return scratch;
+}
+
 }  // namespace
 
 TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv) {
@@ -132,28 +145,7 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
         scratch);
 }
 
-const Material& withTerms(const Material& material, const SurfaceTerms& terms,
-                          Material& scratch) {
-    scratch = material;
-    scratch.ambient = terms.ambient;
-    scratch.diffuse = terms.diffuse;
-    scratch.specular = terms.specular;
-    scratch.shininess = terms.shininess;
-    scratch.emission = terms.emission;
-    scratch.transparency = terms.transparency;
-    return scratch;
-}
-
 namespace {
-
-// textureQuery at (u, v) moved by `offset` in the binding's set.
-TextureQuery queryAt(const TextureBinding& binding, const SurfaceUv& uv, Vec2 offset) {
-    int set = setOf(binding);
-    Vec3 st = binding.uvTransform * Vec3(uv.uv[set] + offset, 1.0f);
-    Vec2 x = transformed(binding.uvTransform, uv.perPixelX[set]);
-    Vec2 y = transformed(binding.uvTransform, uv.perPixelY[set]);
-    return TextureQuery{st.x, st.y, x.x, x.y, y.x, y.y};
-}
 
 // A normal map's texel v (3 channels) in the point's frame: T is dP/du made orthogonal
 // to N, B = +-N x T (the sign of dP/dv); `normal` where the frame degenerates.
@@ -188,10 +180,16 @@ BumpQueries bumpQueries(const TextureBinding& binding, const SurfaceUv& uv) {
     BumpQueries q;
     q.du = step(uv.perPixelX[set].x, uv.perPixelY[set].x);
     q.dv = step(uv.perPixelX[set].y, uv.perPixelY[set].y);
-    q.at[0] = queryAt(binding, uv, Vec2(q.du, 0.0f));
-    q.at[1] = queryAt(binding, uv, Vec2(-q.du, 0.0f));
-    q.at[2] = queryAt(binding, uv, Vec2(0.0f, q.dv));
-    q.at[3] = queryAt(binding, uv, Vec2(0.0f, -q.dv));
+    // textureQuery at (u, v) moved by each offset: the same footprint at every point.
+    const TextureQuery centre = textureQuery(binding, uv);
+    const Vec2 offsets[4] = {Vec2(q.du, 0.0f), Vec2(-q.du, 0.0f), Vec2(0.0f, q.dv),
+                             Vec2(0.0f, -q.dv)};
+    for (int k = 0; k < 4; ++k) {
+        Vec3 st = binding.uvTransform * Vec3(uv.uv[set] + offsets[k], 1.0f);
+        q.at[k] = centre;
+        q.at[k].s = st.x;
+        q.at[k].t = st.y;
+    }
     return q;
 }
 

@@ -76,10 +76,6 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  const TextureLookup* lookup, const SurfaceUv& uv,
                                  Material& scratch);
 
-// `material` with `terms` in place of its own, written into `scratch`.
-const Material& withTerms(const Material& material, const SurfaceTerms& terms,
-                          Material& scratch);
-
 // A packet's lanes at once (bit l of `lanes`: lane l), all of one material whose
 // textures shade: each lane's texturedTerms into terms[l], and its shading normal
 // normals[l] (in: the interpolated one) as mappedNormal gives it, the same values, each
