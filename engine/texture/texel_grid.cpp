@@ -11,8 +11,7 @@ namespace {
 
 // Texel index `i` of a row or column of `size` under `wrap`; false when it is outside
 // and the wrap is Black.
-bool wrapIndex(int& i, int size, TextureWrap wrap) {
-    if (unsigned(i) < unsigned(size)) return true;  // inside: every wrap keeps it
+bool wrapOutside(int& i, int size, TextureWrap wrap) {
     switch (wrap) {
         case TextureWrap::Repeat:
             i %= size;
@@ -32,6 +31,10 @@ bool wrapIndex(int& i, int size, TextureWrap wrap) {
             return i >= 0 && i < size;
     }
     return true;
+}
+
+inline bool wrapIndex(int& i, int size, TextureWrap wrap) {
+    return unsigned(i) < unsigned(size) || wrapOutside(i, size, wrap);  // inside: kept
 }
 
 // The position in texels of (s, t) less half a texel: its texel below and the fraction
@@ -84,28 +87,26 @@ template <typename Values>
 void readBilinear(const TexelGrid& grid, const Values& value, float s, float t,
                   TextureWrap wrapS, TextureWrap wrapT, int first, int count,
                   float missing, float* values) {
-    int x, y;
+    int x0, y0;
     float fx, fy;
-    texelPosition(s, grid.width, x, fx);
-    texelPosition(t, grid.height, y, fy);
-    int xs[2] = {x, x + 1}, ys[2] = {y, y + 1};
-    bool insideX[2], insideY[2];
-    for (int i = 0; i < 2; ++i) {
-        insideX[i] = wrapIndex(xs[i], grid.width, wrapS);
-        insideY[i] = wrapIndex(ys[i], grid.height, wrapT);
-    }
-    const float weightX[2] = {1.0f - fx, fx}, weightY[2] = {1.0f - fy, fy};
-    // The four texels' indices; a texel outside under Black reads 0.
-    size_t corner[2][2];
-    bool inside[2][2];
-    for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i) {
-            inside[j][i] = insideX[i] && insideY[j];
-            corner[j][i] = inside[j][i]
-                               ? (size_t(ys[j]) * size_t(grid.width) + size_t(xs[i])) *
-                                     size_t(grid.channels)
-                               : 0;
-        }
+    texelPosition(s, grid.width, x0, fx);
+    texelPosition(t, grid.height, y0, fy);
+    int x1 = x0 + 1, y1 = y0 + 1;
+    const bool inX0 = wrapIndex(x0, grid.width, wrapS),
+               inX1 = wrapIndex(x1, grid.width, wrapS);
+    const bool inY0 = wrapIndex(y0, grid.height, wrapT),
+               inY1 = wrapIndex(y1, grid.height, wrapT);
+    // The four texels' indices; one outside under Black reads 0 (and is index 0).
+    const size_t stride = size_t(grid.channels), width = size_t(grid.width);
+    auto index = [&](bool inside, int x, int y) {
+        return inside ? (size_t(y) * width + size_t(x)) * stride : 0;
+    };
+    const bool in00 = inY0 && inX0, in01 = inY0 && inX1, in10 = inY1 && inX0,
+               in11 = inY1 && inX1;
+    const size_t i00 = index(in00, x0, y0), i01 = index(in01, x1, y0),
+                 i10 = index(in10, x0, y1), i11 = index(in11, x1, y1);
+    const bool inside = in00 && in01 && in10 && in11;
+    const float weightX0 = 1.0f - fx, weightY0 = 1.0f - fy;
     for (int k = 0; k < count; ++k) {
         int c = first + k;
         if (grid.channels == 1 && c < 3) c = 0;
@@ -113,13 +114,18 @@ void readBilinear(const TexelGrid& grid, const Values& value, float s, float t,
             values[k] = missing;
             continue;
         }
-        float rows[2];
-        for (int j = 0; j < 2; ++j) {
-            float left = inside[j][0] ? value(corner[j][0], c) : 0.0f;
-            float right = inside[j][1] ? value(corner[j][1], c) : 0.0f;
-            rows[j] = weightX[0] * left + weightX[1] * right;
+        float v00, v01, v10, v11;
+        if (inside) {
+            v00 = value(i00, c), v01 = value(i01, c), v10 = value(i10, c),
+            v11 = value(i11, c);
+        } else {
+            v00 = in00 ? value(i00, c) : 0.0f;
+            v01 = in01 ? value(i01, c) : 0.0f;
+            v10 = in10 ? value(i10, c) : 0.0f;
+            v11 = in11 ? value(i11, c) : 0.0f;
         }
-        values[k] = weightY[0] * rows[0] + weightY[1] * rows[1];
+        const float row0 = weightX0 * v00 + fx * v01, row1 = weightX0 * v10 + fx * v11;
+        values[k] = weightY0 * row0 + fy * row1;
     }
 }
 
