@@ -6,6 +6,7 @@
 
 #include "engine/core/vectorize.h"
 #include "engine/render/sampling.h"
+#include "engine/shading/surface_methods.h"
 
 namespace illum {
 
@@ -124,6 +125,62 @@ ILLUM_VECTOR_BODY void meshShadingPoints(const PrimaryPacket& __restrict packet,
     }
 }
 
+// Each lane's barycentric change per pixel (barycentricChange) for its primary ray's
+// footprint on its triangle (surfaceUvAt's: the ray differential, at the hit's
+// distance, in the plane of its face normal).
+ILLUM_VECTOR_BODY void packetBarycentricChange(const PrimaryPacket& __restrict packet,
+                                               const PacketUvCorners& __restrict corners,
+                                               const Vec3& filmForward,
+                                               const Vec3& filmRight,
+                                               const Vec3& filmDown,
+                                               float* __restrict change) {
+    const RayLanes& rays = packet.rays;
+    const HitLanes& hits = packet.hits;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        Vec3 direction(rays.directionX[i], rays.directionY[i], rays.directionZ[i]);
+        PixelSpread spread = primarySpread(direction, filmForward, filmRight, filmDown);
+        Vec3 face(hits.geometricNormalX[i], hits.geometricNormalY[i],
+                  hits.geometricNormalZ[i]);
+        Vec3 normal = normalizeOr(face, -direction);
+        float distance = 0.0f + hits.t[i];  // a primary ray has travelled nothing before
+        Vec3 dPdx = footprintOffset(spread.x, direction, distance, normal);
+        Vec3 dPdy = footprintOffset(spread.y, direction, distance, normal);
+        Vec3 e1(corners.e1[0][i], corners.e1[1][i], corners.e1[2][i]);
+        Vec3 e2(corners.e2[0][i], corners.e2[1][i], corners.e2[2][i]);
+        Vec2 wx, wy;
+        barycentricChange(e1, e2, dPdx, dPdy, wx, wy);
+        change[0 * kShadingLanes + i] = wx.x;
+        change[1 * kShadingLanes + i] = wx.y;
+        change[2 * kShadingLanes + i] = wy.x;
+        change[3 * kShadingLanes + i] = wy.y;
+    }
+}
+
+// Each lane's UV set from its corners' UVs (uvSetAt), into out[quantity][lane]: u, v,
+// the change per pixel along x (2) and y (2), dP/du (3) and dP/dv (3).
+ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
+                                   const PacketUvCorners& __restrict corners,
+                                   const float* __restrict change,
+                                   float (*__restrict out)[kShadingLanes]) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        Vec3 e1(corners.e1[0][i], corners.e1[1][i], corners.e1[2][i]);
+        Vec3 e2(corners.e2[0][i], corners.e2[1][i], corners.e2[2][i]);
+        Vec2 uv0(corners.uv[0][i], corners.uv[1][i]),
+            uv1(corners.uv[2][i], corners.uv[3][i]),
+            uv2(corners.uv[4][i], corners.uv[5][i]);
+        Vec2 wx(change[0 * kShadingLanes + i], change[1 * kShadingLanes + i]);
+        Vec2 wy(change[2 * kShadingLanes + i], change[3 * kShadingLanes + i]);
+        Vec2 uv, perPixelX, perPixelY;
+        Vec3 dPdu, dPdv;
+        uvSetAt(uv0, uv1, uv2, packet.hits.u[i], packet.hits.v[i], e1, e2, wx, wy, uv,
+                perPixelX, perPixelY, dPdu, dPdv);
+        const float values[12] = {uv.x,        uv.y,        perPixelX.x, perPixelX.y,
+                                  perPixelY.x, perPixelY.y, dPdu.x,      dPdu.y,
+                                  dPdu.z,      dPdv.x,      dPdv.y,      dPdv.z};
+        for (int q = 0; q < 12; ++q) out[q][i] = values[q];
+    }
+}
+
 }  // namespace
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
@@ -142,6 +199,59 @@ void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
                           uint32_t* materialIds, int* active) {
     vectorized<&meshShadingPoints>(packet, valid, geometry, standIn, records, lanes,
                                    materialIds, active);
+}
+
+void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
+                         const ShadingMesh* meshes, const Vec3& filmForward,
+                         const Vec3& filmRight, const Vec3& filmDown, SurfaceUv* uv) {
+    PacketUvCorners corners{};
+    const TriangleMesh* mesh[kShadingLanes] = {};
+    const glm::uvec3* vertices[kShadingLanes] = {};
+    int sets = 0;
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        if (!(lanes >> lane & 1)) continue;
+        const ShadingMesh& shading = meshes[packet.hits.geometryId[lane]];
+        mesh[lane] = shading.mesh;
+        vertices[lane] = &shading.records[packet.hits.primitiveId[lane]].vertices;
+        const std::vector<Vec3>& positions = mesh[lane]->positions;
+        const Vec3& p0 = positions[(*vertices[lane])[0]];
+        Vec3 e1 = positions[(*vertices[lane])[1]] - p0,
+             e2 = positions[(*vertices[lane])[2]] - p0;
+        for (int a = 0; a < 3; ++a)
+            corners.e1[a][lane] = e1[a], corners.e2[a][lane] = e2[a];
+        sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
+        uv[lane] = SurfaceUv{};
+    }
+    alignas(64) float change[4 * kShadingLanes];
+    vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
+                                         filmDown, change);
+    for (int k = 0; k < sets; ++k) {
+        uint16_t inSet = 0;  // the lanes whose mesh has set k
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            if (!(lanes >> lane & 1)) continue;
+            const auto& sets = mesh[lane]->uvSets;
+            if (size_t(k) >= sets.size() || sets[size_t(k)].empty()) continue;
+            const std::vector<Vec2>& set = sets[size_t(k)];
+            for (int c = 0; c < 3; ++c) {
+                const Vec2& corner = set[(*vertices[lane])[c]];
+                corners.uv[2 * c][lane] = corner.x;
+                corners.uv[2 * c + 1][lane] = corner.y;
+            }
+            inSet |= uint16_t(1u << lane);
+        }
+        if (!inSet) continue;
+        alignas(64) float out[12][kShadingLanes];
+        vectorized<&packetUvSet>(packet, corners, change, out);
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            if (!(inSet >> lane & 1)) continue;
+            SurfaceUv& at = uv[lane];
+            at.uv[k] = Vec2(out[0][lane], out[1][lane]);
+            at.perPixelX[k] = Vec2(out[2][lane], out[3][lane]);
+            at.perPixelY[k] = Vec2(out[4][lane], out[5][lane]);
+            at.dPdu[k] = Vec3(out[6][lane], out[7][lane], out[8][lane]);
+            at.dPdv[k] = Vec3(out[9][lane], out[10][lane], out[11][lane]);
+        }
+    }
 }
 
 }  // namespace illum

@@ -300,13 +300,23 @@ struct TileRenderer {
         SurfaceUv uv[kPacketSize];
         SurfaceTerms terms[kPacketSize];
         Vec3 normals[kPacketSize];
+        uint16_t onMeshes = 0;  // the lanes whose UVs come from triangles
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!(pending >> lane & 1)) continue;
-            uv[lane] = surfaceUvAt(surfaceHit(packet, lane), packetLaneRay(packet, lane),
-                                   surface);
             normals[lane] =
                 Vec3(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
+            uint32_t geometry = packet.hits.geometryId[lane];
+            if (geometry < surface.meshCount && geometry != surface.sphereGeometryId &&
+                !surface.isStripTube(geometry)) {
+                onMeshes |= uint16_t(1u << lane);
+            } else {
+                uv[lane] = surfaceUvAt(surfaceHit(packet, lane),
+                                       packetLaneRay(packet, lane), surface);
+            }
         }
+        if (onMeshes)
+            setPacketSurfaceUvs(packet, onMeshes, surface.meshes, surface.filmForward,
+                                surface.filmRight, surface.filmDown, uv);
         while (pending) {
             const uint32_t id = materialIds[std::countr_zero(pending)];
             uint16_t group = 0;  // the pending lanes of material `id`

@@ -327,33 +327,15 @@ SurfaceUv triangleUv(const TriangleMesh& mesh, const glm::uvec3& vertices, float
     SurfaceUv out;
     const Vec3& p0 = mesh.positions[vertices[0]];
     Vec3 e1 = mesh.positions[vertices[1]] - p0, e2 = mesh.positions[vertices[2]] - p0;
-    // The barycentric change (of b1, b2) for an offset in the plane: the dual basis of
-    // the edges, through their Gram matrix.
-    double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
-    double det = a * c - b * b;
-    auto weights = [&](const Vec3& d) {
-        if (!(det > 0.0)) return Vec2(0.0f);
-        double x = glm::dot(e1, d), y = glm::dot(e2, d);
-        return Vec2(float((c * x - b * y) / det), float((a * y - b * x) / det));
-    };
-    Vec2 wx = weights(dPdx), wy = weights(dPdy);
-    float b0 = 1.0f - b1 - b2;
+    Vec2 wx, wy;
+    barycentricChange(e1, e2, dPdx, dPdy, wx, wy);
     int sets = std::min(int(mesh.uvSets.size()), kMaxUvSets);
     for (int k = 0; k < sets; ++k) {
         const std::vector<Vec2>& set = mesh.uvSets[size_t(k)];
         if (set.empty()) continue;
-        const Vec2 &uv0 = set[vertices[0]], &uv1 = set[vertices[1]],
-                   &uv2 = set[vertices[2]];
-        out.uv[k] = b0 * uv0 + b1 * uv1 + b2 * uv2;
-        Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
-        out.perPixelX[k] = wx.x * d1 + wx.y * d2;
-        out.perPixelY[k] = wy.x * d1 + wy.y * d2;
-        // dP/du, dP/dv: e1 = d1.u dP/du + d1.v dP/dv, e2 likewise, solved.
-        float uvDet = d1.x * d2.y - d2.x * d1.y;
-        if (uvDet != 0.0f) {
-            out.dPdu[k] = (d2.y * e1 - d1.y * e2) / uvDet;
-            out.dPdv[k] = (d1.x * e2 - d2.x * e1) / uvDet;
-        }
+        uvSetAt(set[vertices[0]], set[vertices[1]], set[vertices[2]], b1, b2, e1, e2, wx,
+                wy, out.uv[k], out.perPixelX[k], out.perPixelY[k], out.dPdu[k],
+                out.dPdv[k]);
     }
     return out;
 }
@@ -383,14 +365,6 @@ SurfaceUv sphereSurfaceUv(const Vec3& sceneNormal, const Mat3& orientation, floa
             orientation * (kPi * radius * Vec3(-n.x * n.y / c, c, -n.z * n.y / c));
     }
     return out;
-}
-
-Vec3 footprintOffset(const Vec3& spread, const Vec3& direction, float distance,
-                     const Vec3& normal) {
-    constexpr float kGrazing = 1e-4f;  // |N.d| below it: taken as this (a long footprint)
-    float cosine = glm::dot(normal, direction);
-    if (!(std::abs(cosine) >= kGrazing)) cosine = cosine < 0.0f ? -kGrazing : kGrazing;
-    return distance * (spread - (glm::dot(normal, spread) / cosine) * direction);
 }
 
 PixelSpread secondarySpread(const Vec3& direction, float pixelAngle) {

@@ -5,6 +5,7 @@
 // (s, t) = uvTransform (u, v, 1); glTF's metallic-roughness model goes through
 // gltf_mapping.h. Untextured materials never come here.
 
+#include <cmath>
 #include <cstdint>
 
 #include "engine/math/types.h"
@@ -121,6 +122,42 @@ bool cutAway(const MaterialTextures& textures, const TextureLookup& lookup,
 // Whether the render reads any texture: a lookup, and a textured material.
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup);
 
+// The change of barycentrics (b1, b2) for in-plane offsets dPdx and dPdy of a point on
+// a triangle of edges e1, e2: the edges' dual basis, through their Gram matrix (0 for a
+// degenerate triangle). Inline, as uvSetAt: triangleUv and the packet's vectorized
+// lanes compute them alike.
+inline void barycentricChange(const Vec3& e1, const Vec3& e2, const Vec3& dPdx,
+                              const Vec3& dPdy, Vec2& wx, Vec2& wy) {
+    double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
+    double det = a * c - b * b;
+    auto weights = [&](const Vec3& d) {
+        double x = glm::dot(e1, d), y = glm::dot(e2, d);
+        return det > 0.0
+                   ? Vec2(float((c * x - b * y) / det), float((a * y - b * x) / det))
+                   : Vec2(0.0f);
+    };
+    wx = weights(dPdx);
+    wy = weights(dPdy);
+}
+
+// One UV set at barycentrics (b1, b2) of corners with UVs uv0, uv1, uv2 and edges e1,
+// e2: (u, v), its change per pixel for barycentric changes wx, wy, and dP/du, dP/dv
+// (e1 = d1.u dP/du + d1.v dP/dv, e2 likewise, solved; 0 where the UVs are degenerate).
+inline void uvSetAt(const Vec2& uv0, const Vec2& uv1, const Vec2& uv2, float b1, float b2,
+                    const Vec3& e1, const Vec3& e2, const Vec2& wx, const Vec2& wy,
+                    Vec2& uv, Vec2& perPixelX, Vec2& perPixelY, Vec3& dPdu, Vec3& dPdv) {
+    float b0 = 1.0f - b1 - b2;
+    uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+    Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
+    perPixelX = wx.x * d1 + wx.y * d2;
+    perPixelY = wy.x * d1 + wy.y * d2;
+    float uvDet = d1.x * d2.y - d2.x * d1.y;
+    bool solvable = uvDet != 0.0f;
+    float divisor = solvable ? uvDet : 1.0f;
+    dPdu = solvable ? (d2.y * e1 - d1.y * e2) / divisor : Vec3(0.0f);
+    dPdv = solvable ? (d1.x * e2 - d2.x * e1) / divisor : Vec3(0.0f);
+}
+
 // A triangle's UV Jacobian: the (u, v) of corner c of `mesh`'s triangle `vertices` in
 // every set, at barycentrics (b1, b2), with the change of (u, v) for the in-plane
 // offsets dPdx, dPdy of the point (the footprint) through the triangle's edges.
@@ -141,8 +178,13 @@ SurfaceUv sphereSurfaceUv(const Vec3& sceneNormal, const Mat3& orientation, floa
 // `spread` being the change of direction per pixel: for primary rays the exact ray
 // differential (Igehy 1999) of a pinhole camera, spread = (d.filmForward) filmRight;
 // for mirror and refraction rays the cone rule (secondaryFootprint).
-Vec3 footprintOffset(const Vec3& spread, const Vec3& direction, float distance,
-                     const Vec3& normal);
+inline Vec3 footprintOffset(const Vec3& spread, const Vec3& direction, float distance,
+                            const Vec3& normal) {
+    constexpr float kGrazing = 1e-4f;  // |N.d| below it: taken as this (a long footprint)
+    float cosine = glm::dot(normal, direction);
+    if (!(std::abs(cosine) >= kGrazing)) cosine = cosine < 0.0f ? -kGrazing : kGrazing;
+    return distance * (spread - (glm::dot(normal, spread) / cosine) * direction);
+}
 
 // A primary ray's spreads per pixel in x and y, for film vectors right and down and the
 // camera's forward axis scaled so that filmOrigin . filmForward = 1.

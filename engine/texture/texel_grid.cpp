@@ -14,6 +14,7 @@ namespace {
 bool wrapOutside(int& i, int size, TextureWrap wrap) {
     switch (wrap) {
         case TextureWrap::Repeat:
+            if ((size & (size - 1)) == 0) return i &= size - 1, true;  // a power of two
             i %= size;
             if (i < 0) i += size;
             return true;

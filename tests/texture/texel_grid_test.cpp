@@ -86,5 +86,26 @@ TEST(TexelGrid, LevelsOfMoreThan256ValuesStayFloats) {
     EXPECT_TRUE(grid.palette.empty());
 }
 
+// Under Repeat, a texel's centre moved by whole periods reads that texel, above and
+// below the unit square, for power-of-two sizes (a mask) and others (a remainder).
+TEST(TexelGrid, RepeatIsPeriodicAtEveryImageSize) {
+    for (auto [width, height] : {std::pair{16, 8}, std::pair{15, 7}}) {
+        TexelGrid grid{width, height, 1, {}};
+        for (int i = 0; i < width * height; ++i) grid.texels.push_back(float(i));
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x)
+                for (int period = -3; period <= 3; ++period) {
+                    float s = (float(x) + 0.5f) / float(width) + float(period);
+                    float t = (float(y) + 0.5f) / float(height) - float(period);
+                    float v = -1.0f;
+                    grid.closest(s, t, TextureWrap::Repeat, TextureWrap::Repeat, 0, 1,
+                                 1.0f, &v);
+                    ASSERT_EQ(v, float(y * width + x))
+                        << width << "x" << height << " texel " << x << "," << y
+                        << " moved by " << period;
+                }
+    }
+}
+
 }  // namespace
 }  // namespace illum

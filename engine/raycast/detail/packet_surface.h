@@ -10,6 +10,7 @@
 #include "engine/scene/camera.h"
 #include "engine/scene/mesh.h"
 #include "engine/shading/phong_lanes.h"
+#include "engine/texture/surface_terms.h"
 
 namespace illum {
 
@@ -70,5 +71,19 @@ void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
                           uint32_t geometry, uint32_t standIn,
                           const TriangleRecord* records, ShadingLanes& lanes,
                           uint32_t* materialIds, int* active);
+
+// A packet's triangle corners for its lanes' UVs: edges e1, e2 (axis a at [a]) and one
+// set's corner UVs (corner c's u, v at [2 c], [2 c + 1]).
+struct alignas(64) PacketUvCorners {
+    float e1[3][kShadingLanes], e2[3][kShadingLanes];
+    float uv[6][kShadingLanes];
+};
+
+// The SurfaceUv of each lane of `lanes` (bit l: lane l), each a primary ray's hit on a
+// triangle mesh (`meshes` by geometry id), as surfaceUvAt gives it, the same values:
+// the footprints and each UV set's Jacobian in vectorized passes over the packet.
+void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
+                         const ShadingMesh* meshes, const Vec3& filmForward,
+                         const Vec3& filmRight, const Vec3& filmDown, SurfaceUv* uv);
 
 }  // namespace illum
