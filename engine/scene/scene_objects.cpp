@@ -231,6 +231,13 @@ void readSphereObject(const Value& value, const SceneContext& context, Scene& sc
     sphere.center = Vec3(center);
     sphere.radius = float(shape.radius * scale.x);
     sphere.materialId = common.materialId.value_or(0);
+    const Material& material = scene.materials[sphere.materialId];
+    if (material.textured() && scene.materialTextures[material.textures].coverage) {
+        scene.warnings.push_back(value.path() + ": material '" + material.name +
+                                 "' has a coverageMap, which cuts triangle meshes only; "
+                                 "this analytic sphere is drawn whole (a "
+                                 "tessellatedSphere, or render.sphereSegments, cuts it)");
+    }
     sphere.thin = common.thin;
     sphere.orientation = common.orientation();
     scene.spheres.push_back(sphere);

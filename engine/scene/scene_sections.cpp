@@ -420,10 +420,12 @@ float readNumberTerm(const Value& value, const Interval& interval, TextureSink* 
 }  // namespace
 
 Material readMaterial(const Value& value, const std::string& name, TextureSink* sink) {
-    ObjectReader object(value, {"ambient", "diffuse", "specular", "shininess", "emission",
-                                "specularForm", "transparency", "refractiveIndex",
-                                "transmissionFilter", "thin", "reflectance", "fresnel",
-                                "ordinaryIndex", "extraordinaryIndex", "opticAxis"});
+    ObjectReader object(
+        value,
+        withSurfaceMapKeys({"ambient", "diffuse", "specular", "shininess", "emission",
+                            "specularForm", "transparency", "refractiveIndex",
+                            "transmissionFilter", "thin", "reflectance", "fresnel",
+                            "ordinaryIndex", "extraordinaryIndex", "opticAxis"}));
     Material material;
     material.name = name;
     MaterialTextures textures;
@@ -441,6 +443,7 @@ Material readMaterial(const Value& value, const std::string& name, TextureSink* 
         material.specularForm = readNamed<SpecularForm>(*v);
     if (auto v = object.find("transparency"))
         material.transparency = readNumberTerm(*v, kUnit, sink, textures.transparency);
+    readSurfaceMaps(object, sink, textures);
     if (sink) attachTextures(material, std::move(textures), sink->materialTextures);
     if (auto v = object.find("refractiveIndex")) {
         material.refractiveIndex = readNumber(*v, Interval{0.0, 100.0, true, false});

@@ -72,13 +72,14 @@ struct MaterialTextures {
     float specularWeight = 1.0f;  // KHR_materials_specular's factor and colour
     Color specularColor{1.0f};
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
-    // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity,
-    // K_t = 1 - coverage.
+    // MTL map_d, the scene file's coverageMap and alphaCutoff); with `blend` (glTF BLEND)
+    // nothing is cut and coverage is opacity, K_t = 1 - coverage.
     std::optional<TextureBinding> coverage;
     float alphaCutoff = 0.5f;
     bool blend = false;
     // Shading normals: a tangent-space normal map (MTL norm, glTF normalTexture, with its
-    // scale) or a height map (MTL bump / map_Bump, -bm its multiplier).
+    // scale; the scene file's normalMap, normalScale) or a height map (MTL bump /
+    // map_Bump, -bm its multiplier; the scene file's bumpMap, bumpMultiplier).
     std::optional<TextureBinding> normal;
     float normalScale = 1.0f;
     std::optional<TextureBinding> bump;

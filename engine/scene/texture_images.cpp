@@ -1,6 +1,10 @@
 #include "engine/scene/detail/texture_images.h"
 
+#include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/scene/detail/text.h"
@@ -16,7 +20,63 @@ Vec2 readPair(const Value& value) {
     return {value.json()[0].get<float>(), value.json()[1].get<float>()};
 }
 
+// One of readSurfaceMaps' maps: the texture object, its strength left to `strength`'s
+// own key (a "factor" here is refused, saying so), and for a coverage its channel.
+TextureBinding readMap(const Value& value, const std::string& strength, bool withChannel,
+                       TextureSink& sink) {
+    if (!value.json().is_object())
+        failType(value, "an image, {\"texture\": \"file\", ...}");
+    if (value.json().contains("factor")) {
+        value.member("factor").fail("not read for this map; the material's " + strength +
+                                    " sets its strength");
+    }
+    std::vector<std::string_view> keys{"texture", "scale", "offset", "wrap",
+                                       "colorSpace"};
+    if (withChannel) keys.push_back("channel");
+    ObjectReader object(value, keys);
+    TextureBinding binding =
+        readTextureObject(object, value, TextureColorSpace::Linear, sink);
+    if (auto v = object.find("channel")) binding.channel = readInteger(*v, 0, 3);
+    return binding;
+}
+
 }  // namespace
+
+void readSurfaceMaps(const ObjectReader& object, TextureSink* sink,
+                     MaterialTextures& textures) {
+    struct SurfaceMap {
+        const char *key, *strengthKey;
+        std::optional<TextureBinding>& binding;
+        float& strength;
+        Interval interval;
+        bool withChannel;
+    };
+    // normalScale as glTF's scale and bumpMultiplier as MTL's -bm, either sign (a
+    // negative one turns the relief over); alphaCutoff as glTF's, in [0, 1].
+    for (const SurfaceMap& map :
+         {SurfaceMap{"normalMap", "normalScale", textures.normal, textures.normalScale,
+                     kAnyFinite, false},
+          SurfaceMap{"bumpMap", "bumpMultiplier", textures.bump, textures.bumpMultiplier,
+                     kAnyFinite, false},
+          SurfaceMap{"coverageMap", "alphaCutoff", textures.coverage,
+                     textures.alphaCutoff, kUnit, true}}) {
+        std::optional<Value> image = object.find(map.key);
+        if (image) {
+            if (!sink) image->fail("textures are read in a scene file's materials only");
+            map.binding = readMap(*image, map.strengthKey, map.withChannel, *sink);
+        }
+        if (std::optional<Value> strength = object.find(map.strengthKey)) {
+            if (!image) strength->fail(std::string("given without a ") + map.key);
+            map.strength = readNumber(*strength, map.interval);
+        }
+    }
+}
+
+std::vector<std::string_view> withSurfaceMapKeys(std::vector<std::string_view> keys) {
+    keys.insert(keys.end(), {"normalMap", "normalScale", "bumpMap", "bumpMultiplier",
+                             "coverageMap", "alphaCutoff"});
+    return keys;
+}
 
 TextureBinding readTextureObject(const ObjectReader& object, const Value& value,
                                  TextureColorSpace colorSpace, TextureSink& sink) {

@@ -196,6 +196,67 @@ TEST(JsonTextures, TermsBoundWithFactorAsConstant) {
     EXPECT_FALSE(materialNamed(scene, "plain").textured());
 }
 
+// normalMap, bumpMap and coverageMap: images only, linear unless told, each with its
+// strength (normalScale, bumpMultiplier, alphaCutoff) beside it, or the MTL's and glTF's
+// defaults without.
+TEST(JsonTextures, SurfaceMapsWithTheirStrengths) {
+    Scene scene = parseIn(R"("materials": {
+        "relief": {"normalMap": {"texture": "checker_8x8.png", "scale": [2, 3]},
+                   "normalScale": 0.5,
+                   "bumpMap": {"texture": "checker_8x8.png", "wrap": "clamp"},
+                   "bumpMultiplier": -2,
+                   "coverageMap": {"texture": "checker_8x8.png", "channel": 2},
+                   "alphaCutoff": 0.25},
+        "plain": {"normalMap": {"texture": "checker_8x8.png", "colorSpace": "srgb"},
+                  "bumpMap": {"texture": "checker_8x8.png"}},
+        "leaf": {"coverageMap": {"texture": "checker_8x8.png"}}},
+        "objects": [{"type": "quad", "material": "relief"},
+                    {"type": "quad", "material": "leaf"}])");
+    const MaterialTextures& t = texturesOf(scene, materialNamed(scene, "relief"));
+    ASSERT_TRUE(t.normal && t.bump && t.coverage);
+    EXPECT_FALSE(t.ambient || t.diffuse || t.specular || t.shininess || t.emission ||
+                 t.transparency || t.baseColor || t.metallicRoughness);
+    EXPECT_FLOAT_EQ(t.normalScale, 0.5f);
+    EXPECT_FLOAT_EQ(t.bumpMultiplier, -2.0f);
+    EXPECT_FLOAT_EQ(t.alphaCutoff, 0.25f);
+    EXPECT_FALSE(t.blend);
+    expectNear(st(*t.normal, Vec2(1, 1)), Vec2(2, 3));
+    EXPECT_EQ(t.bump->wrapS, TextureWrap::Clamp);
+    EXPECT_EQ(t.coverage->channel, 2);
+    EXPECT_EQ(t.normal->channel, 0);
+    for (const auto* b : {&t.normal, &t.bump, &t.coverage}) {
+        expectNear((*b)->factor, Color(1.0f));
+        EXPECT_EQ(scene.textures[(*b)->image].colorSpace, TextureColorSpace::Linear);
+    }
+    EXPECT_NE(scene.textures[t.normal->image].where.find("materials.relief.normalMap"),
+              std::string::npos);
+    const MaterialTextures& plain = texturesOf(scene, materialNamed(scene, "plain"));
+    EXPECT_FLOAT_EQ(plain.normalScale, 1.0f);
+    EXPECT_FLOAT_EQ(plain.bumpMultiplier, 1.0f);
+    EXPECT_EQ(scene.textures[plain.normal->image].colorSpace, TextureColorSpace::Srgb);
+    EXPECT_FALSE(plain.coverage);
+    // A cut-out alone makes a material textured: its quad gets coordinates.
+    const MaterialTextures& leaf = texturesOf(scene, materialNamed(scene, "leaf"));
+    ASSERT_TRUE(leaf.coverage);
+    EXPECT_FALSE(leaf.shades());
+    EXPECT_FLOAT_EQ(leaf.alphaCutoff, 0.5f);
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    EXPECT_EQ(scene.meshes[1].uvSets.size(), 1u);
+}
+
+// Cut-outs are Embree's and the raster path's triangle filters: an analytic sphere is
+// not cut, and is warned of; a tessellated one is not.
+TEST(JsonTextures, CoverageOnAnAnalyticSphereIsWarnedOf) {
+    Scene scene = parseIn(R"("materials": {"leaf": {
+        "coverageMap": {"texture": "checker_8x8.png"}}},
+        "objects": [{"type": "sphere", "material": "leaf"},
+                    {"type": "tessellatedSphere", "material": "leaf"}])");
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_TRUE(hasWarning(scene,
+                           "objects[0]: material 'leaf' has a coverageMap, which "
+                           "cuts triangle meshes only"));
+}
+
 struct BadTexture {
     const char* material;
     const char* key;
@@ -234,7 +295,35 @@ INSTANTIATE_TEST_SUITE_P(
         BadTexture{R"({"diffuse": {"texture": "checker_8x8.png", "tiling": 2}})",
                    "materials.floor.diffuse.tiling", "unknown"},
         BadTexture{R"({"reflectance": {"texture": "checker_8x8.png"}})",
-                   "materials.floor.reflectance", "expected"}));
+                   "materials.floor.reflectance", "expected"},
+        BadTexture{R"({"normalMap": 0.5})", "materials.floor.normalMap",
+                   "expected an image, {\"texture\": \"file\", ...}, got a number"},
+        BadTexture{R"({"normalMap": {"texture": "checker_8x8.png", "scale": 2}})",
+                   "materials.floor.normalMap.scale", "expected [u, v]"},
+        BadTexture{R"({"normalMap": {"texture": "checker_8x8.png", "factor": 2}})",
+                   "materials.floor.normalMap.factor", "the material's normalScale"},
+        BadTexture{R"({"normalScale": 0.5})", "materials.floor.normalScale",
+                   "given without a normalMap"},
+        BadTexture{R"({"normalMap": {"texture": "checker_8x8.png"}, "normalScale": "x"})",
+                   "materials.floor.normalScale", "expected a number"},
+        BadTexture{R"({"bumpMap": {"texture": "nothing_here.png"}})",
+                   "materials.floor.bumpMap.texture", "nothing_here.png"},
+        BadTexture{R"({"bumpMap": {"texture": "checker_8x8.png", "channel": 1}})",
+                   "materials.floor.bumpMap.channel", "unknown key 'channel'"},
+        BadTexture{R"({"bumpMap": {"texture": "checker_8x8.png", "factor": 2}})",
+                   "materials.floor.bumpMap.factor", "the material's bumpMultiplier"},
+        BadTexture{R"({"bumpMultiplier": 2})", "materials.floor.bumpMultiplier",
+                   "given without a bumpMap"},
+        BadTexture{R"({"coverageMap": {"texture": "checker_8x8.png", "channel": 4}})",
+                   "materials.floor.coverageMap.channel", "expected an integer in 0..3"},
+        BadTexture{R"({"coverageMap": {"texture": "checker_8x8.png", "wrap": "tile"}})",
+                   "materials.floor.coverageMap.wrap", "expected one of: repeat"},
+        BadTexture{R"({"coverageMap": {"texture": "checker_8x8.png"}, "alphaCutoff": 2})",
+                   "materials.floor.alphaCutoff", "in [0, 1]"},
+        BadTexture{R"({"alphaCutoff": 0.5})", "materials.floor.alphaCutoff",
+                   "given without a coverageMap"},
+        BadTexture{R"({"normalmap": {"texture": "checker_8x8.png"}})",
+                   "materials.floor.normalmap", "did you mean 'normalMap'?"}));
 
 TEST(JsonTextures, ImagesAreKeptForOtherRanks) {
     SceneFiles kept = SceneFiles::keepingCopies();

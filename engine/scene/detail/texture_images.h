@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/math/types.h"
@@ -51,6 +53,16 @@ TextureBinding readTextureTerm(const Value& value, TextureColorSpace colorSpace,
 // The parts of readTextureTerm that do not depend on the term's type.
 TextureBinding readTextureObject(const ObjectReader& object, const Value& value,
                                  TextureColorSpace colorSpace, TextureSink& sink);
+
+// The material keys that are only ever an image, never a constant (docs/scene-format.md,
+// Textures): "normalMap" with "normalScale", "bumpMap" with "bumpMultiplier" and
+// "coverageMap" (which may name its "channel") with "alphaCutoff", onto `textures`. Each
+// map is the texture object without a factor, linear unless told; each strength is
+// refused without its map. `object` is the material's, allowing withSurfaceMapKeys.
+void readSurfaceMaps(const ObjectReader& object, TextureSink* sink,
+                     MaterialTextures& textures);
+// `keys` and readSurfaceMaps' keys.
+std::vector<std::string_view> withSurfaceMapKeys(std::vector<std::string_view> keys);
 
 template <typename ReadFactor>
 TextureBinding readTextureTerm(const Value& value, TextureColorSpace colorSpace,
