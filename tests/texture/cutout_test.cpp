@@ -9,7 +9,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "engine/core/isa.h"
 #include "engine/image/image_io.h"
@@ -18,6 +20,7 @@
 #include "engine/scene/scene_file.h"
 #include "engine/scene/scene_files.h"
 #include "engine/texture/surface_terms.h"
+#include "engine/texture/texture_lookup.h"
 #include "tests/test_support.h"
 
 namespace illum {
@@ -313,11 +316,10 @@ TEST(Cutouts, CutAwayComparesFactorTimesTexelWithTheCutoff) {
     EXPECT_FALSE(cutAway(textures, checker, quad, corners, 0.3f, 0.05f));
 }
 
-// From the files to the pixels: an OBJ square whose MTL cuts it by a `map_d` PNG (the
-// checker as 8 x 8 texels, written by illum's own PNG writer), read through the texture
-// plugin with closest filtering, in front of a backdrop, in both paths.
-TEST(Cutouts, MtlMapDThroughThePluginInBothPaths) {
-    std::string folder = testing::outputPath("cutouts") + "/";
+// The files of a cut-out square in `folder`: the checker as an 8 x 8 coverage image
+// (written by illum's own PNG writer); leaf.obj, the square with its MTL material cut by
+// `map_d`; square.obj, the same square without a material; backdrop.obj behind it.
+void writeCutoutFiles(const std::string& folder) {
     std::filesystem::create_directories(folder);
     Image coverage(8, 8);
     for (int y = 0; y < 8; ++y)  // row 0 at the top: t = 1
@@ -327,28 +329,76 @@ TEST(Cutouts, MtlMapDThroughThePluginInBothPaths) {
     auto write = [&](const std::string& name, const std::string& text) {
         std::ofstream(folder + name) << text;
     };
+    const std::string square =
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\n"
+        "vt 1 0\nvt 1 1\nvt 0 1\n";
     write("leaf.mtl", "newmtl leaf\nillum 0\nKd 0.1 0.9 0.2\nmap_d coverage.png\n");
     write("leaf.obj",
-          "mtllib leaf.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\n"
-          "vt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+          "mtllib leaf.mtl\n" + square + "usemtl leaf\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    write("square.obj", square + "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
     write("backdrop.obj",
           "v -10 -10 -1\nv 10 -10 -1\nv 10 10 -1\nv -10 10 -1\nf 1 2 3\nf 1 3 4\n");
-    write("scene.json", R"({
+}
+
+// A scene of writeCutoutFiles' folder: `leaf`, the square's object, and `materials`
+// besides the backdrop's.
+Scene cutoutFileScene(const std::string& folder, const std::string& leaf,
+                      const std::string& materials = "") {
+    std::ofstream(folder + "scene.json") << R"({
         "camera": {"eye": [0, 0, 3], "lookAt": [0, 0, 0], "up": [0, 1, 0], "fovY": 60,
                    "width": 64, "height": 64},
-        "materials": {"backdrop": {"ambient": 0, "diffuse": 0, "specular": 0,
-                                   "emission": [0.8, 0.1, 0.1]}},
-        "objects": [{"type": "mesh", "file": "leaf.obj"},
-                    {"type": "mesh", "file": "backdrop.obj", "material": "backdrop"}]})");
-    Scene scene = parseSceneFile(folder + "scene.json");
+        "materials": {)" + materials + R"("backdrop": {"ambient": 0, "diffuse": 0,
+                      "specular": 0, "emission": [0.8, 0.1, 0.1]}},
+        "objects": [)" + leaf + R"(,
+                    {"type": "mesh", "file": "backdrop.obj", "material": "backdrop"}]})";
+    return parseSceneFile(folder + "scene.json");
+}
+
+std::unique_ptr<TextureLookup> closestLookup(const Scene& scene) {
+    return openTextures(scene, SceneFiles(), TextureOptions{TextureFilter::Closest, 16});
+}
+
+// From the files to the pixels: an OBJ square whose MTL cuts it by a `map_d` PNG, read
+// through the texture plugin with closest filtering, in front of a backdrop, in both
+// paths.
+TEST(Cutouts, MtlMapDThroughThePluginInBothPaths) {
+    std::string folder = testing::outputPath("cutouts") + "/";
+    writeCutoutFiles(folder);
+    Scene scene = cutoutFileScene(folder, R"({"type": "mesh", "file": "leaf.obj"})");
     ASSERT_EQ(scene.textures.size(), 1u);
-    std::unique_ptr<TextureLookup> lookup =
-        openTextures(scene, SceneFiles(), TextureOptions{TextureFilter::Closest, 16});
+    std::unique_ptr<TextureLookup> lookup = closestLookup(scene);
     ASSERT_TRUE(lookup);
     for (bool raster : {false, true}) {
         SCOPED_TRACE(raster ? "raster" : "ray cast");
         expectCheckerPattern(render(scene, raster, 0, lookup.get()).image, kDistance,
                              kBackdropColour);
+    }
+}
+
+// The scene file's coverageMap cuts as map_d does: the square without its MTL, given a
+// JSON material of the MTL's constants (illum 0: Kd is the emission) and the same image,
+// shows the checker and the same bytes as the MTL's, in both paths.
+TEST(Cutouts, JsonCoverageMapCutsAsMapD) {
+    std::string folder = testing::outputPath("cutouts-json") + "/";
+    writeCutoutFiles(folder);
+    Scene mtl = cutoutFileScene(folder, R"({"type": "mesh", "file": "leaf.obj"})");
+    Scene json = cutoutFileScene(
+        folder, R"({"type": "mesh", "file": "square.obj", "material": "leaf"})",
+        R"("leaf": {"ambient": 0, "diffuse": 0, "specular": 0,
+                    "emission": [0.1, 0.9, 0.2],
+                    "coverageMap": {"texture": "coverage.png"}}, )");
+    ASSERT_EQ(json.textures.size(), 1u);
+    std::unique_ptr<TextureLookup> mtlLookup = closestLookup(mtl);
+    std::unique_ptr<TextureLookup> jsonLookup = closestLookup(json);
+    ASSERT_TRUE(mtlLookup && jsonLookup);
+    for (bool raster : {false, true}) {
+        SCOPED_TRACE(raster ? "raster" : "ray cast");
+        Image fromJson = render(json, raster, 0, jsonLookup.get()).image;
+        expectCheckerPattern(fromJson, kDistance, kBackdropColour);
+        Image fromMtl = render(mtl, raster, 0, mtlLookup.get()).image;
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x)
+                ASSERT_EQ(fromJson.at(x, y), fromMtl.at(x, y)) << x << ", " << y;
     }
 }
 
