@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "apps/illum/cluster_session.h"
 #include "apps/illum/scene_command.h"
@@ -25,6 +26,7 @@
 #include "engine/scene/scene_files.h"
 #include "engine/scene/settings.h"
 #include "engine/shading/lights.h"
+#include "engine/texture/texture_lookup.h"
 #include "tools/compose.h"
 #include "tools/plot.h"
 
@@ -155,14 +157,16 @@ struct Row {
 };
 
 // The timing of one configuration (median of `runs` renders) and its image; the errors
-// are measured once every row is in.
-Row measure(const Configuration& c, const std::string& name, int runs, int threads) {
+// are measured once every row is in. Each render opens the scene's images through
+// `files`, as one render of `illum render` does.
+Row measure(const Configuration& c, const std::string& name, int runs, int threads,
+            const SceneFiles& files) {
     std::vector<double> times;
     RenderResult result;
     RenderOptions options;
     options.threads = threads;
     for (int run = 0; run < runs; ++run) {
-        result = renderScene(c.scene, options);
+        result = renderScene(c.scene, options, files);
         times.push_back(result.stats.renderSeconds);
     }
     std::sort(times.begin(), times.end());
@@ -219,20 +223,24 @@ Row rowFromBytes(std::string_view bytes) {
 struct SweepPlan {
     std::vector<Configuration> configurations;
     std::vector<std::string> labels;
+    // What the scene was read through, and its renders read its images through: the
+    // disk for one process; under MPI, rank 0's copies, the bytes every rank was sent.
+    SceneFiles files;
 
     int jobs() const { return int(configurations.size()); }
     Row run(int job, const SweepCommand& command) const {
         return measure(configurations[size_t(job)], labels[size_t(job)],
-                       job == 0 ? 1 : command.runs, command.threads);
+                       job == 0 ? 1 : command.runs, command.threads, files);
     }
 };
 
-SweepPlan planSweep(const SweepCommand& command, const SceneFiles& files,
+SweepPlan planSweep(const SweepCommand& command, SceneFiles files,
                     bool printSceneWarnings) {
-    Scene scene = parseSceneFile(command.scenePath, files);
+    SweepPlan plan;
+    plan.files = std::move(files);
+    Scene scene = parseSceneFile(command.scenePath, plan.files);
     if (printSceneWarnings) printWarnings(scene);
     command.overrides.applyTo(scene);  // the sweep's own flags, as render's
-    SweepPlan plan;
     std::vector<Setting> referenceSettings;
     for (const std::string& item : split(command.reference, ',')) {
         if (!referenceSettings.empty() && item.find('=') == std::string::npos)
@@ -359,16 +367,22 @@ int runSweep(const SweepCommand& command, ClusterSession* cluster, double mpiTim
     SweepPlan plan;
     std::string shared;
     if (!link || link->rank() == 0) {
-        SceneFiles files = link ? SceneFiles::keepingCopies() : SceneFiles();
         try {
             checkOutputFolder(command.outputDir);
-            plan = planSweep(command, files, true);
+            plan = planSweep(command, link ? SceneFiles::keepingCopies() : SceneFiles(),
+                             true);
+            // Under MPI the images are opened here first, as render's shareScene does,
+            // so that one no rank can read is reported once, before any render.
+            if (link) {
+                const Scene& scene = plan.configurations.front().scene;
+                openTextures(scene, plan.files, textureOptions(scene.settings));
+            }
             std::filesystem::create_directories(command.outputDir);
         } catch (...) {
             if (link) shareBytes(*link, std::nullopt);  // the other ranks stop
             throw;
         }
-        if (link) shareBytes(*link, SceneFiles::pack(files.copies()));
+        if (link) shareBytes(*link, SceneFiles::pack(plan.files.copies()));
     }
     std::vector<Row> rows;
     if (!link) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Distributed runs under mpirun (docs/scaling.md): the same bytes as one process on 2 and
-# 3 ranks, the summary's shares, a sweep over ranks, frames, and faults that end the run
-# non-zero within a bound, with one message and no output file.
+# 3 ranks, the summary's shares, sweeps over ranks (one textured), frames, and faults
+# that end the run non-zero within a bound, with one message and no output file.
 # Usage: mpi_test.sh ILLUM SOURCE_DIR WORK_DIR [MODELS_DIR]
 set -u
 illum=$1 source=$2 work=$3 models=${4:-$source/../shared/models}
@@ -176,6 +176,39 @@ for np in 2 3; do
     check "textures on $np ranks exits 0" test $? -eq 0
     check "textures on $np ranks: same bytes" cmp -s "$work/textured-1.exr" "$work/textured-$np.exr"
 done
+# A textured sweep: each frame's images come from rank 0's bytes, as render's do. The
+# other ranks run in an empty folder, the scene named relative to the folder each rank
+# starts in, so that any file one reads from its own disk is missing there.
+tsweep="$work/textured-sweep"
+mkdir -p "$tsweep/scene" "$tsweep/empty"
+cp "$source/tests/data/textures/checker_8x8.png" "$tsweep/scene/"
+cat > "$tsweep/scene/floor.json" <<JSON
+{"camera": {"eye": [0, 1.5, 2.5], "lookAt": [0, 0, 0]},
+ "ambient": 0.2, "lights": [{"type": "point", "position": [1, 3, 2]}],
+ "materials": {"floor": {"diffuse": {"texture": "checker_8x8.png", "scale": [2, 2]},
+                         "bumpMap": {"texture": "checker_8x8.png", "scale": [2, 2]},
+                         "bumpMultiplier": 0.02}},
+ "objects": [{"type": "quad", "size": [4, 4], "material": "floor"}]}
+JSON
+tsweep_args=(sweep floor.json --width 96 --height 54 --runs 1 --threads 1
+             --vary texture-filter=closest,bilinear,trilinear --reference texture-filter=anisotropic)
+(cd "$tsweep/scene" && "$illum" "${tsweep_args[@]}" -o "$tsweep/out-1" > /dev/null 2>&1)
+check "textured sweep in one process exits 0" test -f "$tsweep/out-1/sweep.csv"
+(cd "$tsweep/scene" && "$illum" render floor.json --width 96 --height 54 \
+    -o "$tsweep/render-1.exr" -q)
+for np in 2 3; do
+    mpi 180 1 -wdir "$tsweep/scene" "$illum" "${tsweep_args[@]}" -o "$tsweep/out-$np" : \
+        -np $((np - 1)) -wdir "$tsweep/empty" "$illum" "${tsweep_args[@]}" \
+        -o "$tsweep/out-$np" > /dev/null 2> "$tsweep/sweep-$np.log"
+    check "textured sweep on $np ranks, others with no files, exits 0" test $? -eq 0
+    check "textured sweep on $np ranks: same rows but the times" \
+        cmp -s <(rows "$tsweep/out-1/sweep.csv") <(rows "$tsweep/out-$np/sweep.csv")
+    mpi 120 1 -wdir "$tsweep/scene" "$illum" render floor.json --width 96 --height 54 \
+        -o "$tsweep/render-$np.exr" -q : -np $((np - 1)) -wdir "$tsweep/empty" \
+        "$illum" render floor.json --width 96 --height 54 -o "$tsweep/render-$np.exr" -q
+    check "textured render on $np ranks, others with no files: same bytes" \
+        cmp -s "$tsweep/render-1.exr" "$tsweep/render-$np.exr"
+done
 mkdir -p "$work/bad-texture/scene" "$work/bad-texture/out"
 cp "$source/tests/data/textures/checker_quad.obj" "$source/tests/data/textures/checker_quad.mtl" \
     "$work/bad-texture/scene/"
@@ -188,6 +221,16 @@ check "corrupt texture across ranks: exits non-zero" test $? -ne 0
 check "corrupt texture across ranks: one message" test "$(errors "$work/bad-texture.log")" -eq 1
 check "corrupt texture across ranks: names the image" grep -q "png" "$work/bad-texture.log"
 check "corrupt texture across ranks: leaves no file" test -z "$(ls -A "$work/bad-texture/out")"
+cp "$tsweep/scene/floor.json" "$work/bad-texture/scene/"
+mpi 60 2 "$illum" "${tsweep_args[@]/floor.json/$work/bad-texture/scene/floor.json}" \
+    -o "$work/bad-texture/out/sweep" > "$work/bad-texture-sweep.log" 2>&1
+check "corrupt texture in a sweep across ranks: exits non-zero" test $? -ne 0
+check "corrupt texture in a sweep across ranks: one message" \
+    test "$(errors "$work/bad-texture-sweep.log")" -eq 1
+check "corrupt texture in a sweep across ranks: names the image" \
+    grep -q "checker_8x8.png" "$work/bad-texture-sweep.log"
+check "corrupt texture in a sweep across ranks: leaves no folder" \
+    test -z "$(ls -A "$work/bad-texture/out")"
 
 echo "mpi_test: $passes passed, $failures failed"
 test $failures -eq 0
