@@ -65,7 +65,7 @@ SceneFeatures sceneFeatures(const Scene& scene) {
             scene.settings.overrideSpecular ? scene.settings.specular : m.specularForm;
         f.halfwayMaterials += specular && form == SpecularForm::Halfway;
         f.emissiveMaterials += m.emission != Color(0.0f);
-        f.transparentMaterials += m.transparency > 0.0f;
+        f.transparentMaterials += mayTransmit(m, scene.materialTextures);
         f.birefringentMaterials += m.transparency > 0.0f && m.birefringent();
         bool mirror = m.reflectance != Color(0.0f);
         f.mirrorMaterials += mirror;
@@ -78,12 +78,12 @@ SceneFeatures sceneFeatures(const Scene& scene) {
         std::vector<uint8_t> medium(scene.materials.size(), 0),
             thin(scene.materials.size(), 0);
         auto use = [&](uint32_t materialId, bool thinSheet) {
-            if (scene.materials[materialId].transparency <= 0.0f) return;
+            if (!mayTransmit(scene.materials[materialId], scene.materialTextures)) return;
             (thinSheet ? thin : medium)[materialId] = 1;
         };
         for (const TriangleMesh& mesh : scene.meshes) {
             std::vector<uint8_t> thinTriangles =
-                thinSheetTriangles(mesh, scene.materials);
+                thinSheetTriangles(mesh, scene.materials, scene.materialTextures);
             for (size_t t = 0; t < thinTriangles.size(); ++t) {
                 f.thinSheetTriangles += thinTriangles[t];
                 use(mesh.materialIds[t], thinTriangles[t]);

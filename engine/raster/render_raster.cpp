@@ -223,9 +223,7 @@ void binTriangles(RasterContext& context) {
     };
     for (uint32_t id = 0; id < context.triangles.size(); ++id) {
         const Material& material = *context.triangles[id].material;
-        bool texturedKt = context.textures && material.textured() &&
-                          context.scene.materialTextures[material.textures].transparency;
-        if (material.transparency > 0.0f || texturedKt) {
+        if (mayTransmit(material, context.scene.materialTextures)) {
             transparent.push_back(id);
         } else {
             addTo(context.opaqueBins, id);
@@ -386,6 +384,26 @@ class BandRenderer {
             });
     }
 
+    // `m` with K_t at the fragment, where a texture gives it (a K_t map, glTF BLEND's
+    // alpha) and `m` is not the fragment's already: flat and Gouraud shade with their
+    // centroid's or corners' terms, but let light through as the point does.
+    const Material& fragmentTransparency(const PreparedTriangle& t, double x, double y,
+                                         const SpanWalker& walker, const Material& m) {
+        if (!t.textured || &m != t.material) return m;
+        const MaterialTextures& textures =
+            context_.scene.materialTextures[t.material->textures];
+        if (!textures.transmits()) return m;
+        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        Vec3 direction(context_.projection.rayDirection(x, y));
+        SurfaceUv uv =
+            rasterUv(context_, t, walker.attribute(count), walker.attribute(count + 1),
+                     direction, float(walker.w()));
+        transparent_ = m;
+        transparent_.transparency =
+            texturedTransparency(m, textures, *context_.textures, uv);
+        return transparent_;
+    }
+
     // Lecture 07 §V.B-vi, the basic model: I = (1 - K_t) I_refl + K_t Tf I_behind.
     void blendTransparent(uint32_t id) {
         const PreparedTriangle& t = context_.triangles[id];
@@ -395,13 +413,14 @@ class BandRenderer {
                 const Material& m = t.textured && t.shading == ShadingMode::Flat
                                         ? *t.material
                                         : fragmentMaterial(t, x, y, walker);
+                const Material& seen = fragmentTransparency(t, x, y, walker, m);
                 float d = float(context_.projection.eyeDistance(x, y, walker.w()));
                 Color behind = color_[s];
                 if (t.leaving) {  // the stretch behind runs through air
                     behind = fogSegment(context_.scene.fog, behind,
                                         std::max(distance_[s] - d, 0.0f));
                 }
-                color_[s] = blendTransmitted(m, shadeFragment(t, walker, m), behind);
+                color_[s] = blendTransmitted(seen, shadeFragment(t, walker, m), behind);
                 distance_[s] = d;
             });
     }
@@ -482,6 +501,7 @@ class BandRenderer {
     std::vector<float> interpolated_;
     Material textured_;     // a textured material's terms at the fragment being shaded
     SurfaceUv fragmentUv_;  // and its coordinates
+    Material transparent_;  // a flat or Gouraud fragment's material with its own K_t
     ScanConverter converter_;
     std::vector<float> mixed_[3];
     std::vector<float> depth_;     // w of the nearest opaque surface

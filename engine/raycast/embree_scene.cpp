@@ -211,9 +211,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     auto start = Clock::now();
     uint32_t firstTriangleId = 0;
     for (const TriangleMesh& mesh : scene.meshes) {
-        impl_->shadingMeshes.push_back(
-            makeShadingMesh(mesh, mortonOrder(mesh), firstTriangleId,
-                            thinSheetTriangles(mesh, scene.materials)));
+        impl_->shadingMeshes.push_back(makeShadingMesh(
+            mesh, mortonOrder(mesh), firstTriangleId,
+            thinSheetTriangles(mesh, scene.materials, scene.materialTextures)));
         firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);

@@ -116,6 +116,29 @@ ILLUM_VECTOR_BODY void setShadowRays(const PrimaryPacket& __restrict packet,
     }
 }
 
+// K_t where a shadow ray crosses `material`: its constant, or where a texture gives K_t
+// (MaterialTextures::transmits: a K_t map, glTF BLEND's alpha) its value at the
+// crossing, read with no footprint (the finest level, as cut-outs are).
+float transparencyAt(const ShadowContext& context, const SurfaceHit& hit, const Ray& ray,
+                     const Material& material) {
+    const Scene& scene = *context.scene;
+    if (!context.textures || !material.textured() ||
+        !scene.materialTextures[material.textures].transmits())
+        return material.transparency;
+    SurfaceUv uv;
+    if (hit.geometryId == context.sphereGeometryId) {
+        const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
+        Vec3 normal = normalizeOr(ray.at(hit.t) - sphere.center, -ray.direction);
+        uv = sphereSurfaceUv(normal, sphere.orientation, sphere.radius);
+    } else {
+        const ShadingMesh& shading = context.meshes[hit.geometryId];
+        uv = triangleUv(*shading.mesh, shading.records[hit.primitiveId].vertices, hit.u,
+                        hit.v);
+    }
+    return texturedTransparency(material, scene.materialTextures[material.textures],
+                                *context.textures, uv);
+}
+
 // What of the light gets through along `ray`: K_t Tf at each transparent crossing, 0 at
 // an opaque one.
 Color transmittance(const ShadowContext& context, Ray ray,
@@ -127,8 +150,9 @@ Color transmittance(const ShadowContext& context, Ray ray,
             ray);
         if (!hit) return weight;
         const Material& material = materialAt(context, *hit);
-        if (!(material.transparency > 0.0f)) return Color(0.0f);
-        weight *= material.transparency * material.transmissionFilter;
+        float kt = transparencyAt(context, *hit, ray, material);
+        if (!(kt > 0.0f)) return Color(0.0f);
+        weight *= kt * material.transmissionFilter;
         Vec3 at = ray.at(hit->t);
         Vec3 geometric = normalizeOr(hit->geometricNormal, -ray.direction);
         ray = towards(spawnRay(at, geometric, ray.direction, ray.origin).origin,
@@ -161,9 +185,9 @@ ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
         anyStrip = anyStrip || stripCasting.back();
     }
     any = any || anyStrip;
-    transparentOccluders =
-        std::any_of(scene.materials.begin(), scene.materials.end(),
-                    [](const Material& m) { return m.transparency > 0.0f; });
+    transparentOccluders = std::any_of(
+        scene.materials.begin(), scene.materials.end(),
+        [&](const Material& m) { return mayTransmit(m, scene.materialTextures); });
 }
 
 void lightVisibility(const ShadowContext& context, const Vec3& point,

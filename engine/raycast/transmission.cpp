@@ -54,9 +54,9 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
     TransmissionContext context{
         &embree,   &surface,        scene.settings.transparency, scene.settings.maxDepth,
         scene.fog, scene.background};
-    context.transparency =
-        std::any_of(scene.materials.begin(), scene.materials.end(),
-                    [](const Material& m) { return m.transparency > 0.0f; });
+    context.transparency = std::any_of(
+        scene.materials.begin(), scene.materials.end(),
+        [&](const Material& m) { return mayTransmit(m, scene.materialTextures); });
     context.mirrors =
         std::any_of(scene.materials.begin(), scene.materials.end(),
                     [](const Material& m) { return m.reflectance != Color(0.0f); });

@@ -112,9 +112,12 @@ Material GltfReader::mapMaterial(size_t m) const {
     material.refractiveIndex = specular.ior;
     float transmission = unit(extensionNumber(
         source.extensions, "KHR_materials_transmission", "transmissionFactor", 0.0));
-    float blend = source.alphaMode == "BLEND" ? 1.0f - alpha : 0.0f;
-    material.transparency = std::max(transmission, blend);
-    if (material.transparency > 0.0f) {
+    const bool blends = source.alphaMode == "BLEND";
+    material.transparency = std::max(transmission, blends ? 1.0f - alpha : 0.0f);
+    // A textured BLEND has K_t = max(transmission, 1 - alpha x texel) at each point
+    // (mapTextures), so it is a transparent thin wall even where alpha is 1.
+    const bool textureBlends = blends && pbr.baseColorTexture.index >= 0;
+    if (material.transparency > 0.0f || textureBlends) {
         double thickness = extensionNumber(source.extensions, "KHR_materials_volume",
                                            "thicknessFactor", 0.0);
         bool volume = transmission > 0.0f && std::isfinite(thickness) && thickness > 0.0;
@@ -142,6 +145,23 @@ Material GltfReader::mapMaterial(size_t m) const {
         material.transmissionFilter = unitColor(filter);
     }
     return material;
+}
+
+bool GltfReader::maskedOut(int material) const {
+    if (material < 0) return false;
+    const tinygltf::Material& source = model_.materials[size_t(material)];
+    if (source.alphaMode != "MASK" ||
+        source.pbrMetallicRoughness.baseColorTexture.index >= 0 ||
+        IllumExtras(source.extras_json_string, "", path_).present())
+        return false;
+    // As mapTextures reads the two for a textured MASK: clamped to [0, 1], 0 if not
+    // finite.
+    auto unit = [](double x) {
+        return std::isfinite(x) ? float(std::clamp(x, 0.0, 1.0)) : 0.0f;
+    };
+    const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
+    float alpha = factor.size() == 4 ? unit(factor[3]) : 1.0f;
+    return alpha < unit(source.alphaCutoff);
 }
 
 bool GltfReader::transmitsWithoutVolume(size_t m) const {

@@ -103,6 +103,9 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
                 }
             }
             const uint32_t base = bases[p];
+            // A MASK whose one alpha is below its cutoff is nowhere: its triangles are
+            // left out (their vertices stay, for the parts that share them).
+            if (!overrideMaterial && maskedOut(part.material)) continue;
             for (const glm::uvec3& t : part.triangles) {
                 mesh.triangles.push_back(t + glm::uvec3(base));
                 mesh.materialIds.push_back(id);

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -203,6 +204,11 @@ std::optional<TextureBinding> GltfReader::textureBinding(const TextureRef& ref,
         const tinygltf::Sampler& sampler = model_.samplers[size_t(texture.sampler)];
         binding.wrapS = wrapOf(sampler.wrapS);
         binding.wrapT = wrapOf(sampler.wrapT);
+        // A NEAREST magFilter asks for the texels' own squares (pixel art, masks, ID
+        // maps): closest, as Blender's importer makes it "Closest". Its minFilter, and a
+        // LINEAR magFilter, leave the render's filter (render.textureFilter) to decide.
+        if (sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
+            binding.filter = TextureFilter::Closest;
     }
     return binding;
 }
@@ -235,10 +241,19 @@ MaterialTextures GltfReader::mapTextures(size_t m, const Material& material,
     textures.emission =
         textureBinding(refOf(source.emissiveTexture), key + ".emissiveTexture", srgb,
                        material.emission, scene);
-    // Occlusion (R) onto the ambient term: k_a R.
-    textures.ambient =
+    // Occlusion (R) onto the ambient term: k_a (1 + strength (R - 1)).
+    textures.occlusion =
         textureBinding(refOf(source.occlusionTexture), key + ".occlusionTexture", linear,
-                       material.ambient, scene);
+                       Color(1.0f), scene);
+    if (textures.occlusion) {
+        const double strength = source.occlusionTexture.strength;
+        if (!(std::isfinite(strength) && strength >= 0.0 && strength <= 1.0)) {
+            std::ostringstream text;
+            text << "expected a number in [0, 1], got " << strength;
+            fail(key + ".occlusionTexture.strength", text.str());
+        }
+        textures.occlusionStrength = float(strength);
+    }
     const char* transmission = "KHR_materials_transmission";
     textures.transparency = textureBinding(
         extensionRef(source.extensions, transmission, "transmissionTexture"),

@@ -307,10 +307,18 @@ std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh) {
     return closed;
 }
 
-std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
-                                        const std::vector<Material>& materials) {
+bool mayTransmit(const Material& material,
+                 const std::vector<MaterialTextures>& textures) {
+    return material.transparency > 0.0f ||
+           (material.textured() && material.textures < textures.size() &&
+            textures[material.textures].transmits());
+}
+
+std::vector<uint8_t> thinSheetTriangles(
+    const TriangleMesh& mesh, const std::vector<Material>& materials,
+    const std::vector<MaterialTextures>& materialTextures) {
     auto transparent = [&](uint32_t materialId) {
-        return materials[materialId].transparency > 0.0f;
+        return mayTransmit(materials[materialId], materialTextures);
     };
     if (std::none_of(mesh.materialIds.begin(), mesh.materialIds.end(), transparent)) {
         return {};

@@ -12,6 +12,7 @@
 
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
+#include "engine/scene/texture.h"
 
 namespace illum {
 
@@ -66,11 +67,17 @@ struct AnalyticSphere {
 // sheet modelled with two sides, back to back).
 std::vector<uint8_t> closedSurfaces(const TriangleMesh& mesh);
 
-// Per triangle, 1 where it is transparent and a thin sheet: by the mesh's "thin", else
-// its material's, else by closedSurfaces() (computed only when needed). Empty when the
-// mesh has no transparent triangle.
-std::vector<uint8_t> thinSheetTriangles(const TriangleMesh& mesh,
-                                        const std::vector<Material>& materials);
+// Whether light may pass through `material` somewhere: a constant K_t > 0, or a
+// texture giving K_t at each point (MaterialTextures::transmits; `textures` is
+// Scene::materialTextures). Such a material takes the renderers' transparent path.
+bool mayTransmit(const Material& material, const std::vector<MaterialTextures>& textures);
+
+// Per triangle, 1 where it may transmit (mayTransmit) and is a thin sheet: by the mesh's
+// "thin", else its material's, else by closedSurfaces() (computed only when needed).
+// Empty when the mesh has no such triangle.
+std::vector<uint8_t> thinSheetTriangles(
+    const TriangleMesh& mesh, const std::vector<Material>& materials,
+    const std::vector<MaterialTextures>& materialTextures = {});
 // The same for an analytic sphere, which is closed: thin only when told.
 bool isThinSheet(const AnalyticSphere& sphere, const std::vector<Material>& materials);
 

@@ -34,6 +34,11 @@ struct TextureImage {
     std::shared_ptr<const std::vector<uint8_t>> bytes;
 };
 
+// How a lookup filters texels over the point's footprint (render.textureFilter), OIIO's
+// modes: the nearest texel, 2x2 texels of the finest level, bilinear between two mip
+// levels, or an anisotropic footprint across several.
+enum class TextureFilter { Closest, Bilinear, Trilinear, Anisotropic };
+
 // A material term read from an image: the term's value at a point is `factor` times the
 // texel at (s, t, 1) = uvTransform (u, v, 1), with (u, v) the point's coordinates in set
 // `uvSet` (TriangleMesh::uvSets). t runs up the image, as OBJ's vt and as glTF's after
@@ -48,18 +53,24 @@ struct TextureBinding {
     // For a one-number term: the image channel it reads (glTF's roughness is G, its
     // metallic B, its occlusion R; an MTL map_Ns or map_d reads channel 0).
     int channel = 0;
+    // The image's own filter (a glTF sampler's NEAREST magFilter: Closest), whatever
+    // render.textureFilter says; none: the render's.
+    std::optional<TextureFilter> filter;
 };
 
 // A material's textured terms. Unset terms keep the material's constant. How each is
 // applied at a point is the renderers' (engine/texture/surface_terms.h).
 struct MaterialTextures {
     // The chapter's terms, as the MTL's maps and the JSON scene give them.
-    std::optional<TextureBinding> ambient;       // k_a (map_Ka; glTF occlusion: R x k_a)
+    std::optional<TextureBinding> ambient;       // k_a (map_Ka)
     std::optional<TextureBinding> diffuse;       // k_d (map_Kd)
     std::optional<TextureBinding> specular;      // k_s (map_Ks)
     std::optional<TextureBinding> shininess;     // n_s (map_Ns)
     std::optional<TextureBinding> emission;      // I_emiss (map_Ke, glTF emissive)
     std::optional<TextureBinding> transparency;  // K_t (1 - map_d; glTF transmission)
+    // glTF's occlusionTexture (R), onto the ambient term: k_a x (1 + strength (R - 1)).
+    std::optional<TextureBinding> occlusion;
+    float occlusionStrength = 1.0f;
     // glTF's metallic-roughness model: base colour and metallic/roughness decide k_d,
     // k_s and n_s at each point (gltf_mapping.h's surfaceFromMetallicRoughness).
     std::optional<TextureBinding> baseColor;
@@ -72,8 +83,8 @@ struct MaterialTextures {
     float specularWeight = 1.0f;  // KHR_materials_specular's factor and colour
     Color specularColor{1.0f};
     // Cut-outs: coverage below alphaCutoff hides the surface from every ray (glTF MASK,
-    // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity,
-    // K_t = 1 - coverage.
+    // MTL map_d); with `blend` (glTF BLEND) nothing is cut and coverage is opacity:
+    // K_t = max(the K_t term, 1 - coverage) at each point.
     std::optional<TextureBinding> coverage;
     float alphaCutoff = 0.5f;
     bool blend = false;
@@ -84,18 +95,16 @@ struct MaterialTextures {
     std::optional<TextureBinding> bump;
     float bumpMultiplier = 1.0f;
 
-    // Whether a binding changes what a point is shaded with (all but the coverage,
-    // which only decides whether the surface is there).
+    // Whether a binding changes what a point is shaded with (all but a cut-out's
+    // coverage, which only decides whether the surface is there).
     bool shades() const {
-        return ambient || diffuse || specular || shininess || emission || transparency ||
-               baseColor || metallicRoughness || normal || bump;
+        return ambient || diffuse || specular || shininess || emission || transmits() ||
+               occlusion || baseColor || metallicRoughness || normal || bump;
     }
+    // Whether a binding gives K_t at each point (a material K_t 0 may still let light
+    // through: the renderers' transparent path must take it).
+    bool transmits() const { return transparency || (coverage && blend); }
     bool empty() const { return !shades() && !coverage; }
 };
-
-// How a lookup filters texels over the point's footprint (render.textureFilter), OIIO's
-// modes: the nearest texel, 2x2 texels of the finest level, bilinear between two mip
-// levels, or an anisotropic footprint across several.
-enum class TextureFilter { Closest, Bilinear, Trilinear, Anisotropic };
 
 }  // namespace illum

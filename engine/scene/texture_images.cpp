@@ -60,9 +60,9 @@ uint32_t addTextureImage(std::vector<TextureImage>& images, TextureImage image) 
 }
 
 std::vector<std::optional<TextureBinding>*> bindingsOf(MaterialTextures& t) {
-    return {&t.ambient,  &t.diffuse,      &t.specular,  &t.shininess,
-            &t.emission, &t.transparency, &t.baseColor, &t.metallicRoughness,
-            &t.coverage, &t.normal,       &t.bump};
+    return {&t.ambient,           &t.diffuse,      &t.specular,  &t.shininess,
+            &t.emission,          &t.transparency, &t.occlusion, &t.baseColor,
+            &t.metallicRoughness, &t.coverage,     &t.normal,    &t.bump};
 }
 
 void attachTextures(Material& material, MaterialTextures textures,

@@ -25,7 +25,28 @@ int setOf(const TextureBinding& binding) {
 // the same channel (their factors may differ). MTL's map_Ka and map_Kd are often one.
 bool readsSameTexels(const TextureBinding& a, const TextureBinding& b) {
     return a.image == b.image && a.uvSet == b.uvSet && a.uvTransform == b.uvTransform &&
-           a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel;
+           a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel &&
+           a.filter == b.filter;
+}
+
+// K_t at a point, `read(binding, value)` giving one channel of a binding there: the K_t
+// term (factor x texel, or the material's constant), and for glTF BLEND the opacity's
+// complement 1 - factor x alpha, the larger (as the reader's max(transmission,
+// 1 - alpha) for an untextured alpha).
+template <typename Read>
+float transparencyWith(const Material& material, const MaterialTextures& textures,
+                       const Read& read) {
+    float kt = material.transparency;
+    float texel = 0.0f;
+    if (textures.transparency) {
+        read(*textures.transparency, texel);
+        kt = textures.transparency->factor.r * texel;
+    }
+    if (textures.coverage && textures.blend) {
+        read(*textures.coverage, texel);
+        kt = std::max(kt, 1.0f - textures.coverage->factor.r * texel);
+    }
+    return std::clamp(kt, 0.0f, 1.0f);
 }
 
 }  // namespace
@@ -100,11 +121,24 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
     colour(textures.diffuse, terms.diffuse);
     colour(textures.specular, terms.specular);
     colour(textures.emission, terms.emission);
+    if (textures.occlusion) {  // glTF: occlusion = 1 + strength (texel - 1)
+        float r = 1.0f;
+        texel(*textures.occlusion, 1, &r);
+        terms.ambient *=
+            1.0f + textures.occlusionStrength * (textures.occlusion->factor.r * r - 1.0f);
+    }
     number(textures.shininess, terms.shininess);
-    number(textures.transparency, terms.transparency);
     terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
-    terms.transparency = std::clamp(terms.transparency, 0.0f, 1.0f);
+    terms.transparency = transparencyWith(
+        material, textures, [&](const TextureBinding& b, float& v) { texel(b, 1, &v); });
     return terms;
+}
+
+float texturedTransparency(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv) {
+    return transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
+        lookup.lookup(b, textureQuery(b, uv), 1, &v);
+    });
 }
 
 bool shadesWithTextures(const Material& material, const Scene& scene) {

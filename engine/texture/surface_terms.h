@@ -43,9 +43,16 @@ TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
 
 // The material's terms at the point: each bound one factor x texel (colour terms read 3
 // channels from binding.channel, n_s and K_t one), glTF's base colour and
-// metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness;
-// unbound terms are the material's constants.
+// metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness,
+// its occlusion onto k_a and its BLEND alpha into K_t (texturedTransparency); unbound
+// terms are the material's constants.
 SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv);
+
+// K_t alone at the point, as texturedTerms gives it: the K_t term, and for glTF BLEND
+// max(it, 1 - coverage). Shadow rays read it at their crossings (with no footprint), the
+// raster path's flat and Gouraud fragments at theirs.
+float texturedTransparency(const Material& material, const MaterialTextures& textures,
                            const TextureLookup& lookup, const SurfaceUv& uv);
 
 // Whether `material`'s textures change how a point is shaded: textured, and not only

@@ -35,7 +35,8 @@ class TextureLookup {
   public:
     virtual ~TextureLookup() = default;
     // `channels` (1 to 4) values of `binding`'s image at `query`, starting at
-    // binding.channel, wrapped by its wrap modes and filtered by the options' filter.
+    // binding.channel, wrapped by its wrap modes and filtered by its own filter (a
+    // glTF sampler's), else the options' filter.
     // uvTransform and factor are the caller's: `query` is already (s, t).
     virtual void lookup(const TextureBinding& binding, const TextureQuery& query,
                         int channels, float* values) const = 0;

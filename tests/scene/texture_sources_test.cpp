@@ -6,7 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/core/error.h"
 #include "engine/scene/mesh.h"
@@ -395,9 +399,9 @@ TEST(GltfTextures, EveryTextureOfAMaterial) {
     }
     const Material& m = scene.materials.at(quad.materialIds[0]);
     const MaterialTextures& t = texturesOf(scene, m);
-    ASSERT_TRUE(t.baseColor && t.metallicRoughness && t.normal && t.ambient &&
+    ASSERT_TRUE(t.baseColor && t.metallicRoughness && t.normal && t.occlusion &&
                 t.emission && t.transparency && t.coverage);
-    EXPECT_FALSE(t.diffuse || t.specular || t.shininess || t.bump);
+    EXPECT_FALSE(t.ambient || t.diffuse || t.specular || t.shininess || t.bump);
     // Images: the file (sRGB), the data URI and the buffer view (both linear).
     ASSERT_EQ(scene.textures.size(), 3u);
     const TextureImage& file = scene.textures[t.baseColor->image];
@@ -408,7 +412,7 @@ TEST(GltfTextures, EveryTextureOfAMaterial) {
     EXPECT_EQ(kept.copies().count(file.path), 1u);  // carried to other ranks
     EXPECT_EQ(t.emission->image, t.baseColor->image);
     EXPECT_EQ(t.transparency->image, t.metallicRoughness->image);
-    EXPECT_EQ(t.ambient->image, t.normal->image);
+    EXPECT_EQ(t.occlusion->image, t.normal->image);
     for (const auto* b : {&t.metallicRoughness, &t.normal}) {
         const TextureImage& image = scene.textures[(*b)->image];
         EXPECT_TRUE(image.bytes);
@@ -425,7 +429,9 @@ TEST(GltfTextures, EveryTextureOfAMaterial) {
     EXPECT_FLOAT_EQ(t.normalScale, 0.5f);
     expectNear(t.emission->factor, m.emission);
     expectNear(m.emission, Color(1.0f, 0.5f, 0.25f));
-    expectNear(t.ambient->factor, m.ambient);
+    expectNear(t.occlusion->factor, Color(1.0f));  // k_a x (1 + strength (R - 1))
+    EXPECT_EQ(t.occlusion->channel, 0);
+    EXPECT_FLOAT_EQ(t.occlusionStrength, 1.0f);  // glTF's default
     expectNear(t.transparency->factor, Color(0.4f));
     // KHR_texture_transform (offset (1/4, 1/2), rotation pi / 2, scale (2, 3), texCoord
     // 1), in the stored coordinates: (0.1, 0.2) is glTF's (0.1, 0.8) -> scaled (0.2,
@@ -439,6 +445,139 @@ TEST(GltfTextures, EveryTextureOfAMaterial) {
     expectNear(t.coverage->factor, Color(0.8f));
     EXPECT_FLOAT_EQ(t.alphaCutoff, 0.3f);
     EXPECT_FALSE(t.blend);
+}
+
+// tests/data/gltf/material_textures_all.gltf with each edit (text, replacement) made,
+// written with its files into a folder of its own; the scene of it.
+using Edits = std::vector<std::pair<std::string, std::string>>;
+Scene editedTexturesAll(const std::string& name, const Edits& edits) {
+    const std::string from = sourcePath("tests/data/gltf/");
+    std::ifstream in(from + "material_textures_all.gltf");
+    std::string text((std::istreambuf_iterator<char>(in)),
+                     std::istreambuf_iterator<char>());
+    for (const auto& [was, becomes] : edits) {
+        size_t at = text.find(was);
+        EXPECT_NE(at, std::string::npos) << was;
+        if (at != std::string::npos) text.replace(at, was.size(), becomes);
+    }
+    const std::string folder = testing::outputPath("gltf_" + name) + "/";
+    std::filesystem::create_directories(folder);
+    for (const char* file : {"material_textures_all.bin", "texture_2x2.png"})
+        std::filesystem::copy_file(from + file, folder + file,
+                                   std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(folder + name + ".gltf") << text;
+    return parseIn(R"("objects": [{"type": "gltf", "file": ")" + folder + name +
+                   R"(.gltf"}])");
+}
+
+const char* const kMask = R"("alphaMode": "MASK")";
+const char* const kBaseColorTexture =
+    "\"baseColorTexture\": {\n     \"index\": 0\n    },\n";
+const char* const kTransmission =
+    "\"transmissionFactor\": 0.4,\n     \"transmissionTexture\": {\n      \"index\": 1\n"
+    "     }";
+const char* const kAlpha = "0.7,\n     0.8\n";  // baseColorFactor's B, A
+
+// BLEND with a base colour texture: K_t = max(transmission, 1 - alpha x texel A) at each
+// point, a thin wall that takes the transparent path though its alpha factor is 1 and
+// it transmits nothing (its constant K_t 0).
+TEST(GltfTextures, BlendWithATextureTransmitsWhereItsAlphaSays) {
+    Scene scene =
+        editedTexturesAll("blend", {{kMask, R"("alphaMode": "BLEND")"},
+                                    {kTransmission, "\"transmissionFactor\": 0.0"},
+                                    {kAlpha, "0.7,\n     1.0\n"}});
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const Material& m = scene.materials.at(scene.meshes[0].materialIds[0]);
+    const MaterialTextures& t = texturesOf(scene, m);
+    EXPECT_EQ(m.transparency, 0.0f);
+    EXPECT_EQ(m.thin, std::optional<bool>(true));
+    ASSERT_TRUE(t.coverage && t.baseColor);
+    EXPECT_FALSE(t.transparency);
+    EXPECT_TRUE(t.blend);
+    EXPECT_EQ(t.coverage->image, t.baseColor->image);
+    EXPECT_EQ(t.coverage->channel, 3);
+    expectNear(t.coverage->factor, Color(1.0f));
+    EXPECT_TRUE(t.transmits());
+    EXPECT_TRUE(mayTransmit(m, scene.materialTextures));
+    std::vector<uint8_t> thin =
+        thinSheetTriangles(scene.meshes[0], scene.materials, scene.materialTextures);
+    EXPECT_EQ(thin, std::vector<uint8_t>(2, 1));
+    // As written (transmission 0.4 and its texture, alpha 0.8): K_t's constant the larger
+    // of 0.4 and 1 - 0.8.
+    Scene both =
+        editedTexturesAll("blend_transmission", {{kMask, R"("alphaMode": "BLEND")"}});
+    const Material& b = both.materials.at(both.meshes.at(0).materialIds[0]);
+    EXPECT_FLOAT_EQ(b.transparency, 0.4f);
+    expectNear(texturesOf(both, b).coverage->factor, Color(0.8f));
+}
+
+// MASK without a base colour texture: the factor's alpha alone, against the cutoff: the
+// surface is there, opaque, or (alpha < cutoff) nowhere, its triangles left out.
+TEST(GltfTextures, MaskWithoutATextureIsThereOrNowhere) {
+    for (const char* cutoff : {"0.3", "0.8", "0.81"}) {
+        SCOPED_TRACE(cutoff);
+        Scene scene = editedTexturesAll(
+            std::string("mask_") + cutoff,
+            {{kBaseColorTexture, ""},
+             {R"("alphaCutoff": 0.3)", "\"alphaCutoff\": " + std::string(cutoff)}});
+        bool there = std::string(cutoff) != "0.81";  // alpha 0.8
+        EXPECT_EQ(scene.triangleCount(), there ? 2u : 0u);
+        int mapped = 0;  // the glTF's one material (the scene's default besides it)
+        for (const Material& m : scene.materials) {
+            if (!m.textured()) continue;
+            ++mapped;
+            EXPECT_FLOAT_EQ(m.transparency, 0.4f);  // the transmission, not the alpha
+            EXPECT_FALSE(scene.materialTextures[m.textures].coverage);
+        }
+        EXPECT_EQ(mapped, 1);
+    }
+}
+
+// occlusionTexture's strength: occlusion = 1 + strength (R - 1), a number in [0, 1].
+TEST(GltfTextures, OcclusionStrengthInZeroToOne) {
+    const std::string occlusion = "\"occlusionTexture\": {\n    \"index\": 2\n   }";
+    auto withStrength = [&](const std::string& name, const std::string& strength) {
+        return editedTexturesAll(
+            name, {{occlusion, "\"occlusionTexture\": {\"index\": 2, \"strength\": " +
+                                   strength + "}"}});
+    };
+    Scene scene = withStrength("occlusion", "0.25");
+    const MaterialTextures& t =
+        texturesOf(scene, scene.materials.at(scene.meshes.at(0).materialIds[0]));
+    ASSERT_TRUE(t.occlusion);
+    EXPECT_FLOAT_EQ(t.occlusionStrength, 0.25f);
+    for (const char* bad : {"1.5", "-0.1"}) {
+        try {
+            withStrength(
+                std::string("occlusion_bad") + (bad[0] == '-' ? "_negative" : ""), bad);
+            ADD_FAILURE() << "expected a SceneError for strength " << bad;
+        } catch (const SceneError& error) {
+            std::string what = error.what();
+            EXPECT_NE(what.find("materials[0].occlusionTexture.strength"),
+                      std::string::npos)
+                << what;
+            EXPECT_NE(what.find("expected a number in [0, 1], got " + std::string(bad)),
+                      std::string::npos)
+                << what;
+        }
+    }
+}
+
+// A sampler's NEAREST magFilter reads the texels' own squares (closest) whatever
+// render.textureFilter says; LINEAR, and any minFilter, leave it to the render.
+TEST(GltfTextures, NearestMagFilterReadsClosest) {
+    Scene scene = editedTexturesAll(
+        "filters",
+        {{R"("wrapS": 33071,)", "\"magFilter\": 9728,\n   \"wrapS\": 33071,"},
+         {"  {}\n ],\n \"textures\"",
+          "  {\"magFilter\": 9729, \"minFilter\": 9728}\n ],\n \"textures\""}});
+    const MaterialTextures& t =
+        texturesOf(scene, scene.materials.at(scene.meshes.at(0).materialIds[0]));
+    ASSERT_TRUE(t.baseColor && t.emission && t.metallicRoughness && t.normal);
+    EXPECT_EQ(t.baseColor->filter, std::optional<TextureFilter>(TextureFilter::Closest));
+    EXPECT_EQ(t.emission->filter, std::optional<TextureFilter>(TextureFilter::Closest));
+    EXPECT_FALSE(t.metallicRoughness->filter);  // sampler 1: LINEAR
+    EXPECT_FALSE(t.normal->filter);             // no sampler
 }
 
 TEST(GltfTextures, UntexturedFilesHaveNoUvs) {

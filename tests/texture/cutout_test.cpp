@@ -168,16 +168,38 @@ TEST_P(Cutouts, SameBytesAtOneAndTwoThreads) {
         for (int x = 0; x < kSide; ++x) ASSERT_EQ(one.at(x, y), two.at(x, y));
 }
 
-// glTF BLEND reads coverage as opacity (its constant alpha is K_t already): nothing is
-// cut, and the square renders as without a coverage binding.
-TEST_P(Cutouts, BlendCutsNothing) {
+// glTF BLEND reads coverage as opacity: nothing is cut, K_t = 1 - factor x alpha at each
+// point, though the material's own K_t is 0. A thin sheet: where alpha is 1 the square
+// is there, where it is 0 the backdrop shows through whole (the same pattern as a
+// cut-out's), and with a factor of 1/2 the two halve where alpha is 1.
+Scene blendScene(float alphaFactor) {
     Scene scene = cutoutScene();
     scene.materialTextures[0].blend = true;
-    Scene plain = cutoutScene();
-    plain.materials[0].textures = Material::kNoTextures;
-    Image a = render(scene, GetParam()).image, b = render(plain, GetParam()).image;
-    for (int y = 0; y < kSide; ++y)
-        for (int x = 0; x < kSide; ++x) ASSERT_EQ(a.at(x, y), b.at(x, y));
+    scene.materialTextures[0].coverage->factor = Color(alphaFactor);
+    scene.materials[0].thin = true;
+    return scene;
+}
+
+TEST_P(Cutouts, BlendLetsTheBackdropThroughAsAlphaSays) {
+    for (ShadingMode shading : {ShadingMode::Flat, ShadingMode::Gouraud,
+                                ShadingMode::FastPhong, ShadingMode::Phong}) {
+        SCOPED_TRACE(int(shading));
+        Scene scene = blendScene(1.0f);
+        scene.settings.shading = shading;
+        expectCheckerPattern(render(scene, GetParam()).image, kDistance, kBackdropColour);
+    }
+    Image half = render(blendScene(0.5f), GetParam()).image;
+    int seen = 0;
+    for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+            Vec2 uv = squareUv(crossing(x, y, kDistance));
+            if (!insideCell(uv) || checkerAlpha(uv.x, uv.y) < 0.5f) continue;
+            ++seen;
+            ASSERT_TRUE(near(half.at(x, y), 0.5f * (kQuadColour + kBackdropColour)))
+                << "pixel " << x << ", " << y;
+        }
+    }
+    EXPECT_GT(seen, kSide * kSide / 16);
 }
 
 // Without a lookup nothing is cut: every material renders with its constants.
@@ -235,9 +257,8 @@ TEST(Cutouts, RasterAgreesWithRaycast) {
 // A shadow has holes where alpha is 0: a white Lambert floor at z = -1 lit straight
 // down -z by a directional light, behind the cut-out square. A floor point seen past
 // the square (through a hole or beside it) is lit, k_d I (N.L = 1), unless the square
-// is there straight above it, and 0 (no ambient) in its shadow.
-TEST(Cutouts, ShadowsHaveHolesWhereAlphaIsZero) {
-    Scene scene = cutoutScene();
+// is there straight above it, and `shadow` (no ambient) in its shadow.
+void expectShadowHoles(Scene scene, float shadow) {
     Material floor;
     floor.ambient = floor.specular = Color(0.0f);
     floor.diffuse = Color(1.0f);
@@ -254,12 +275,23 @@ TEST(Cutouts, ShadowsHaveHolesWhereAlphaIsZero) {
             if (checkerAlpha(atSquare.x, atSquare.y) >= 0.5f) continue;  // square seen
             bool inShadow = checkerAlpha(atFloor.x, atFloor.y) >= 0.5f;
             (inShadow ? shadowed : lit) += 1;
-            ASSERT_TRUE(near(image.at(x, y), Color(inShadow ? 0.0f : 1.0f)))
+            ASSERT_TRUE(near(image.at(x, y), Color(inShadow ? shadow : 1.0f)))
                 << "pixel " << x << ", " << y;
         }
     }
     EXPECT_GT(lit, 20);
     EXPECT_GT(shadowed, 20);
+}
+
+TEST(Cutouts, ShadowsHaveHolesWhereAlphaIsZero) {
+    expectShadowHoles(cutoutScene(), 0.0f);
+}
+
+// BLEND's shadows filter the light by K_t = 1 - factor x alpha at each crossing, as a
+// constant K_t's do: whole through alpha 0, 1 - factor through alpha 1.
+TEST(Cutouts, BlendShadowsLetThroughWhatAlphaLeaves) {
+    expectShadowHoles(blendScene(1.0f), 0.0f);
+    expectShadowHoles(blendScene(0.25f), 0.75f);
 }
 
 // A mirror's rays pass through the cut-outs too: the camera sees, in a mirror at z = -1,

@@ -412,6 +412,45 @@ TEST_F(TexelsTest, OneChannelFromTheBindingsChannel) {
     EXPECT_EQ(v, 1.0f);
 }
 
+// A binding's own filter (a glTF sampler's NEAREST magFilter) wins over the render's:
+// Closest reads the texel under (s, t) itself under every render filter, the images held
+// or in the cache alone; without one, bilinear there blends neighbours. A binding's own
+// trilinear, under a render filter that holds only the finest level, reads as the
+// trilinear render does.
+TEST(TextureLookup, ABindingsOwnFilterWinsOverTheRenders) {
+    const std::string path = writeTexels("own_filter.png");
+    Scene scene = sceneWith({{path, "own filter", TextureColorSpace::Linear}});
+    TextureBinding own;
+    own.filter = TextureFilter::Closest;
+    const TextureQuery offCentre{(1 + 0.8f) / kWidth, 1.0f - (0 + 0.3f) / kHeight};
+    for (TextureFilter filter : {TextureFilter::Closest, TextureFilter::Bilinear,
+                                 TextureFilter::Trilinear, TextureFilter::Anisotropic}) {
+        for (int megabytes : {16, 0}) {  // held, and (0) through the cache alone
+            auto lookup =
+                openTextures(scene, SceneFiles(), TextureOptions{filter, megabytes});
+            ASSERT_TRUE(lookup);
+            std::array<float, 3> v = read(*lookup, own, offCentre);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(v[c], code(1, 0, c) / 255.0f, 1e-6f)
+                    << "filter " << int(filter) << ", " << megabytes << " MB";
+            if (filter != TextureFilter::Bilinear) continue;
+            std::array<float, 3> blended = read(*lookup, TextureBinding{}, offCentre);
+            EXPECT_GT(std::abs(blended[0] - v[0]), 1e-3f);
+        }
+    }
+    TextureBinding trilinear;
+    trilinear.filter = TextureFilter::Trilinear;
+    const TextureQuery wide{0.4f, 0.6f, 0.3f, 0.0f, 0.0f, 0.3f};
+    std::array<float, 3> expected =
+        read(*open(scene, TextureFilter::Trilinear), TextureBinding{}, wide);
+    std::array<float, 3> got =
+        read(*open(scene, TextureFilter::Closest), trilinear, wide);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 1e-6f);
+    std::array<float, 3> closest =
+        read(*open(scene, TextureFilter::Closest), TextureBinding{}, wide);
+    EXPECT_GT(std::abs(closest[0] - expected[0]), 1e-3f);
+}
+
 // Every render thread looks up at once: the same values as one thread's.
 TEST(TextureLookup, ThreadsReadWhatOneThreadReads) {
     Image image(32, 32);

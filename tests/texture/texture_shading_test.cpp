@@ -11,6 +11,7 @@
 #include "engine/raster/render_raster.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/mesh.h"
 #include "engine/texture/surface_terms.h"
 
 namespace illum {
@@ -405,6 +406,79 @@ TEST(TexturedShading, TermsOfOneImageShareItsRead) {
     EXPECT_EQ(terms.specular, texels(1));
     EXPECT_EQ(terms.diffuse, texels(0));
     EXPECT_EQ(terms.shininess, 1.0f);  // n_s >= 1
+}
+
+// The same texels under another filter (a glTF sampler's NEAREST) are another read.
+TEST(TexturedShading, AnotherFilterIsAReadOfItsOwn) {
+    Material m;
+    MaterialTextures textures;
+    TextureBinding binding;
+    textures.diffuse = binding;
+    binding.filter = TextureFilter::Closest;
+    textures.ambient = binding;
+    CountingLookup lookup;
+    texturedTerms(m, textures, lookup, SurfaceUv{});
+    EXPECT_EQ(lookup.calls, 2);
+    textures.diffuse->filter = TextureFilter::Closest;  // now the same read again
+    lookup.calls = 0;
+    texturedTerms(m, textures, lookup, SurfaceUv{});
+    EXPECT_EQ(lookup.calls, 1);
+}
+
+// glTF BLEND: K_t = max(the K_t term, 1 - factor x alpha) at the point; the lookup's
+// one-channel texel is 0.5. A cut-out's coverage (no blend) leaves K_t alone.
+TEST(TexturedShading, BlendAlphaGivesKtAtThePoint) {
+    Material m;
+    m.transparency = 0.1f;
+    MaterialTextures textures;
+    textures.coverage = TextureBinding{};
+    textures.coverage->channel = 3;
+    textures.coverage->factor = Color(0.8f);
+    EXPECT_FALSE(textures.shades());  // a cut-out alone
+    EXPECT_FALSE(textures.transmits());
+    ConstantLookup lookup;
+    EXPECT_FLOAT_EQ(texturedTerms(m, textures, lookup, SurfaceUv{}).transparency, 0.1f);
+    textures.blend = true;
+    EXPECT_TRUE(textures.shades());
+    EXPECT_TRUE(textures.transmits());
+    auto kt = [&] {
+        float terms = texturedTerms(m, textures, lookup, SurfaceUv{}).transparency;
+        EXPECT_EQ(terms, texturedTransparency(m, textures, lookup, SurfaceUv{}));
+        return terms;
+    };
+    EXPECT_FLOAT_EQ(kt(), 1.0f - 0.8f * 0.5f);
+    m.transparency = 0.7f;  // the larger: the constant (glTF's transmission)
+    EXPECT_FLOAT_EQ(kt(), 0.7f);
+    textures.transparency = TextureBinding{};  // a K_t map: 0.9 x 0.5 < 0.6
+    textures.transparency->factor = Color(0.9f);
+    EXPECT_FLOAT_EQ(kt(), 0.6f);
+    textures.transparency->factor = Color(1.8f);  // 0.9 > 0.6
+    EXPECT_FLOAT_EQ(kt(), 0.9f);
+    // The transparent path takes it though its constant K_t is 0.
+    m.transparency = 0.0f;
+    m.textures = 0;
+    textures.transparency.reset();
+    EXPECT_TRUE(mayTransmit(m, {textures}));
+    textures.blend = false;
+    EXPECT_FALSE(mayTransmit(m, {textures}));
+}
+
+// glTF's occlusion = 1 + strength (R - 1) scales k_a (R alone: the lookup's texel is
+// (0.5, 0.25, 0.8), and an ORM texture's G and B are roughness and metallic).
+TEST(TexturedShading, OcclusionScalesTheAmbientTermByItsStrength) {
+    Material m;
+    m.ambient = Color(0.2f, 0.4f, 0.6f);
+    MaterialTextures textures;
+    textures.occlusion = TextureBinding{};
+    EXPECT_TRUE(textures.shades());
+    ConstantLookup lookup;
+    for (float strength : {1.0f, 0.25f, 0.0f}) {
+        textures.occlusionStrength = strength;
+        SurfaceTerms terms = texturedTerms(m, textures, lookup, SurfaceUv{});
+        Color expected = m.ambient * (1.0f + strength * (0.5f - 1.0f));
+        for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(terms.ambient[c], expected[c]);
+        EXPECT_EQ(terms.diffuse, m.diffuse);
+    }
 }
 
 TEST(TexturedShading, MetallicRoughnessGoesThroughTheGltfMapping) {

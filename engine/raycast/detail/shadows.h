@@ -31,12 +31,12 @@ struct ShadowContext {
     const ShadingMesh* meshes;
     uint32_t sphereGeometryId;
     const HitGeometry* geometry = nullptr;    // what crossings are recomputed from
-    const TextureLookup* textures = nullptr;  // what cut-outs read (null: none cut)
+    const TextureLookup* textures = nullptr;  // cut-outs, textured K_t (null: none)
     std::vector<uint8_t> casting;             // per light: castsShadows()
     std::vector<uint8_t> stripCasting;        // per strip light: castsShadows()
     bool any = false;                         // some light or strip casts
     bool anyStrip = false;                    // some strip casts
-    bool transparentOccluders = false;        // some material has K_t > 0
+    bool transparentOccluders = false;        // some material mayTransmit
 };
 
 // Per light, the RGB fraction of its light that reaches `point` (1: nothing in the way,

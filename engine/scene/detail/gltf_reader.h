@@ -192,6 +192,9 @@ class GltfReader {
     const std::vector<MeshPart>& meshParts(size_t mesh);
     uint32_t materialId(int material, Scene& scene);
     Material mapMaterial(size_t m) const;
+    // Whether glTF material `material` hides its surface from every ray: alpha MASK with
+    // no base colour texture, the factor's alpha below alphaCutoff.
+    bool maskedOut(int material) const;
     // Material m's dielectric specular (KHR_materials_ior, KHR_materials_specular), for
     // its constants (mapMaterial) and its textured terms (mapTextures) alike.
     struct Specular {

@@ -190,13 +190,18 @@ class OiioTextures final : public TextureLookup {
                 float* values) const override {
         int first = firstChannel(binding);
         if (first < 0) return std::fill(values, values + channels, kMissingChannel);
-        if (const TexelPyramid* pyramid = heldOf(binding.image)) {
+        const TextureFilter filter = binding.filter.value_or(filter_);
+        const TexelPyramid* pyramid = heldOf(binding.image);
+        // Held levels serve closest and bilinear, and the render's own filter; a
+        // binding's own trilinear or anisotropic reads through the cache.
+        if (pyramid && (filter == TextureFilter::Closest ||
+                        filter == TextureFilter::Bilinear || filter == filter_)) {
             const TexelGrid& finest = pyramid->levels[0];
             const float t = oiioT(q.t);
-            if (filter_ == TextureFilter::Closest) {
+            if (filter == TextureFilter::Closest) {
                 finest.closest(q.s, t, binding.wrapS, binding.wrapT, first, channels,
                                kMissingChannel, values);
-            } else if (filter_ == TextureFilter::Bilinear) {
+            } else if (filter == TextureFilter::Bilinear) {
                 finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
                                 kMissingChannel, values);
             } else {
@@ -212,8 +217,9 @@ class OiioTextures final : public TextureLookup {
         options.firstchannel = first;
         options.swrap = singleWrap(binding.wrapS);
         options.twrap = singleWrap(binding.wrapT);
-        options.interpmode = modes_.interp;
-        options.mipmode = modes_.mip;
+        const FilterModes modes = modesOf(binding);
+        options.interpmode = modes.interp;
+        options.mipmode = modes.mip;
         options.fill = kMissingChannel;
         if (!system_->texture(handles_[binding.image], nullptr, options, q.s, oiioT(q.t),
                               q.dsdx, -q.dtdx, q.dsdy, -q.dtdy, channels, values))
@@ -230,6 +236,11 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
+    // The binding's own filter's modes (TextureBinding::filter), else the render's.
+    FilterModes modesOf(const TextureBinding& binding) const {
+        return binding.filter ? filterModes(*binding.filter) : modes_;
+    }
+
     const TexelPyramid* heldOf(uint32_t image) const {
         return image < held_.size() ? held_[image].get() : nullptr;
     }
@@ -301,8 +312,9 @@ class OiioTextures final : public TextureLookup {
         options.firstchannel = first;
         options.swrap = OIIO::Tex::Wrap(singleWrap(binding.wrapS));
         options.twrap = OIIO::Tex::Wrap(singleWrap(binding.wrapT));
-        options.interpmode = OIIO::Tex::InterpMode(modes_.interp);
-        options.mipmode = OIIO::Tex::MipMode(modes_.mip);
+        const FilterModes modes = modesOf(binding);
+        options.interpmode = OIIO::Tex::InterpMode(modes.interp);
+        options.mipmode = OIIO::Tex::MipMode(modes.mip);
         options.fill = kMissingChannel;
         if (!system_->texture(handles_[binding.image], nullptr, options,
                               OIIO::Tex::RunMask(active), s, t, dsdx, dtdx, dsdy, dtdy,
