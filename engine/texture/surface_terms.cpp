@@ -25,7 +25,28 @@ int setOf(const TextureBinding& binding) {
 // the same channel (their factors may differ). MTL's map_Ka and map_Kd are often one.
 bool readsSameTexels(const TextureBinding& a, const TextureBinding& b) {
     return a.image == b.image && a.uvSet == b.uvSet && a.uvTransform == b.uvTransform &&
-           a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel;
+           a.wrapS == b.wrapS && a.wrapT == b.wrapT && a.channel == b.channel &&
+           a.filter == b.filter;
+}
+
+// K_t at a point, `read(binding, value)` giving one channel of a binding there: the K_t
+// term (factor x texel, or the material's constant), and for glTF BLEND the opacity's
+// complement 1 - factor x alpha, the larger (as the reader's max(transmission,
+// 1 - alpha) for an untextured alpha).
+template <typename Read>
+float transparencyWith(const Material& material, const MaterialTextures& textures,
+                       const Read& read) {
+    float kt = material.transparency;
+    float texel = 0.0f;
+    if (textures.transparency) {
+        read(*textures.transparency, texel);
+        kt = textures.transparency->factor.r * texel;
+    }
+    if (textures.coverage && textures.blend) {
+        read(*textures.coverage, texel);
+        kt = std::max(kt, 1.0f - textures.coverage->factor.r * texel);
+    }
+    return std::clamp(kt, 0.0f, 1.0f);
 }
 
 // `material` with `terms` in place of its own, written into `scratch`.
@@ -72,6 +93,8 @@ TermReads termReadsOf(const MaterialTextures& textures) {
     reads.emission = add(textures.emission, 3);
     reads.shininess = add(textures.shininess, 1);
     reads.transparency = add(textures.transparency, 1);
+    reads.occlusion = add(textures.occlusion, 1);
+    if (textures.blend) reads.coverage = add(textures.coverage, 1);
     return reads;
 }
 
@@ -113,10 +136,18 @@ SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& te
     colour(textures.diffuse, reads.diffuse, terms.diffuse);
     colour(textures.specular, reads.specular, terms.specular);
     colour(textures.emission, reads.emission, terms.emission);
+    if (reads.occlusion >= 0) {  // glTF: occlusion = 1 + strength (texel - 1)
+        const float r = values[reads.occlusion][0];
+        terms.ambient *=
+            1.0f + textures.occlusionStrength * (textures.occlusion->factor.r * r - 1.0f);
+    }
     number(textures.shininess, reads.shininess, terms.shininess);
-    number(textures.transparency, reads.transparency, terms.transparency);
     terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
-    terms.transparency = std::clamp(terms.transparency, 0.0f, 1.0f);
+    terms.transparency =
+        transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
+            v = values[&b == &*textures.transparency ? reads.transparency
+                                                     : reads.coverage][0];
+        });
     return terms;
 }
 
@@ -129,6 +160,13 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
         lookup.lookup(binding, textureQuery(binding, uv), reads.channels[r], values[r]);
     }
     return termsFromReads(material, textures, reads, values);
+}
+
+float texturedTransparency(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv) {
+    return transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
+        lookup.lookup(b, textureQuery(b, uv), 1, &v);
+    });
 }
 
 bool shadesWithTextures(const Material& material, const Scene& scene) {

@@ -46,12 +46,14 @@ TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
 // same texels of one image, as MTL's map_Ka and map_Kd often do, share it), in a fixed
 // order, and which read each term takes (-1: none).
 struct TermReads {
-    static constexpr int kMax = 8;
+    static constexpr int kMax = 10;
     const TextureBinding* bindings[kMax]{};
     int channels[kMax]{};
     int count = 0;
     int8_t baseColor = -1, metallicRoughness = -1, ambient = -1, diffuse = -1,
-           specular = -1, emission = -1, shininess = -1, transparency = -1;
+           specular = -1, emission = -1, shininess = -1, transparency = -1,
+           occlusion = -1,
+           coverage = -1;  // coverage: glTF BLEND's, read as opacity
 };
 TermReads termReadsOf(const MaterialTextures& textures);
 
@@ -61,9 +63,16 @@ SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& te
 
 // The material's terms at the point: each bound one factor x texel (colour terms read 3
 // channels from binding.channel, n_s and K_t one), glTF's base colour and
-// metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness;
-// unbound terms are the material's constants.
+// metallic-roughness through surfaceFromMetallicRoughness and shininessFromRoughness,
+// its occlusion onto k_a and its BLEND alpha into K_t (texturedTransparency); unbound
+// terms are the material's constants.
 SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
+                           const TextureLookup& lookup, const SurfaceUv& uv);
+
+// K_t alone at the point, as texturedTerms gives it: the K_t term, and for glTF BLEND
+// max(it, 1 - coverage). Shadow rays read it at their crossings (with no footprint), the
+// raster path's flat and Gouraud fragments at theirs.
+float texturedTransparency(const Material& material, const MaterialTextures& textures,
                            const TextureLookup& lookup, const SurfaceUv& uv);
 
 // Whether `material`'s textures change how a point is shaded: textured, and not only

@@ -193,14 +193,15 @@ class OiioTextures final : public TextureLookup {
                 float* values) const override {
         int first = firstChannel(binding);
         if (first < 0) return std::fill(values, values + channels, kMissingChannel);
-        if (const TexelPyramid* pyramid = heldOf(binding.image))
+        if (const TexelPyramid* pyramid = heldFor(binding))
             return readHeld(*pyramid, binding, first, q, channels, values);
         TextureOpt options;
         options.firstchannel = first;
         options.swrap = singleWrap(binding.wrapS);
         options.twrap = singleWrap(binding.wrapT);
-        options.interpmode = modes_.interp;
-        options.mipmode = modes_.mip;
+        const FilterModes modes = modesOf(binding);
+        options.interpmode = modes.interp;
+        options.mipmode = modes.mip;
         options.fill = kMissingChannel;
         if (!system_->texture(handles_[binding.image], nullptr, options, q.s, oiioT(q.t),
                               q.dsdx, -q.dtdx, q.dsdy, -q.dtdy, channels, values))
@@ -210,7 +211,7 @@ class OiioTextures final : public TextureLookup {
     void lookup16(const TextureBinding& binding, const TextureQuery* queries,
                   uint16_t active, int channels, float* values) const override {
         const int first = firstChannel(binding);
-        const TexelPyramid* pyramid = heldOf(binding.image);
+        const TexelPyramid* pyramid = heldFor(binding);
         if (pyramid && first >= 0) {  // the lanes' reads in one loop, their loads at once
             float one[4];
             for (int lane = 0; lane < 16; ++lane) {
@@ -226,15 +227,17 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
-    // An image held whole read as the cache would read it (texel_grid.h).
+    // An image held whole read as the cache would read it (texel_grid.h), under the
+    // binding's filter.
     void readHeld(const TexelPyramid& pyramid, const TextureBinding& binding, int first,
                   const TextureQuery& q, int channels, float* values) const {
+        const TextureFilter filter = binding.filter.value_or(filter_);
         const TexelGrid& finest = pyramid.levels[0];
         const float t = oiioT(q.t);
-        if (filter_ == TextureFilter::Closest) {
+        if (filter == TextureFilter::Closest) {
             finest.closest(q.s, t, binding.wrapS, binding.wrapT, first, channels,
                            kMissingChannel, values);
-        } else if (filter_ == TextureFilter::Bilinear) {
+        } else if (filter == TextureFilter::Bilinear) {
             finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
                             kMissingChannel, values);
         } else {
@@ -244,6 +247,23 @@ class OiioTextures final : public TextureLookup {
             pyramid.trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
                               channels, kMissingChannel, values);
         }
+    }
+
+    // The binding's image held whole where its levels serve the binding's filter:
+    // closest and bilinear, and the render's own filter; a binding's own trilinear or
+    // anisotropic reads through the cache. Null otherwise.
+    const TexelPyramid* heldFor(const TextureBinding& binding) const {
+        const TextureFilter filter = binding.filter.value_or(filter_);
+        const TexelPyramid* pyramid = heldOf(binding.image);
+        return pyramid && (filter == TextureFilter::Closest ||
+                           filter == TextureFilter::Bilinear || filter == filter_)
+                   ? pyramid
+                   : nullptr;
+    }
+
+    // The binding's own filter's modes (TextureBinding::filter), else the render's.
+    FilterModes modesOf(const TextureBinding& binding) const {
+        return binding.filter ? filterModes(*binding.filter) : modes_;
     }
 
     const TexelPyramid* heldOf(uint32_t image) const {
@@ -317,8 +337,9 @@ class OiioTextures final : public TextureLookup {
         options.firstchannel = first;
         options.swrap = OIIO::Tex::Wrap(singleWrap(binding.wrapS));
         options.twrap = OIIO::Tex::Wrap(singleWrap(binding.wrapT));
-        options.interpmode = OIIO::Tex::InterpMode(modes_.interp);
-        options.mipmode = OIIO::Tex::MipMode(modes_.mip);
+        const FilterModes modes = modesOf(binding);
+        options.interpmode = OIIO::Tex::InterpMode(modes.interp);
+        options.mipmode = OIIO::Tex::MipMode(modes.mip);
         options.fill = kMissingChannel;
         if (!system_->texture(handles_[binding.image], nullptr, options,
                               OIIO::Tex::RunMask(active), s, t, dsdx, dtdx, dsdy, dtdy,
