@@ -287,9 +287,13 @@ struct TileRenderer {
     }
 
     // Per-point lanes on a textured material get its terms at their hits, with their
-    // pixels' footprints (primary rays): the lanes of each material at once.
-    void textureLanes(const PrimaryPacket& packet, const int* active,
-                      const uint32_t* materialIds, ShadingLanes& lanes) const {
+    // pixels' footprints (primary rays): the lanes of each material at once. Not
+    // inlined: in the packet loop its arrays and code made the untextured render 8-11%
+    // slower (performance.md).
+    __attribute__((noinline)) void textureLanes(const PrimaryPacket& packet,
+                                                const int* active,
+                                                const uint32_t* materialIds,
+                                                ShadingLanes& lanes) const {
         uint16_t pending = 0;  // active lanes whose material's textures shade
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (active[lane] &&
