@@ -167,4 +167,14 @@ OIIO::ImageSpec memoryInputConfig(OIIO::Filesystem::IOProxy* proxy, bool srgb,
     return config;
 }
 
+bool storesMipLevels(const std::string& name, const std::string& bytes) {
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    std::unique_ptr<OIIO::ImageInput> input =
+        OIIO::ImageInput::open(name, nullptr, &proxy);
+    OIIO::ImageSpec second;
+    const bool stores = input && input->seek_subimage(0, 1, second);
+    OIIO::geterror();  // a probe's failure is no one's error
+    return stores;
+}
+
 }  // namespace illum

@@ -9,6 +9,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <string>
+
 namespace illum {
 
 // The ImageInput::Creator the plugin passes to add_file.
@@ -17,5 +19,10 @@ OIIO::ImageInput* createMemoryInput();
 // The configuration createMemoryInput's input opens with: `proxy` must outlive the cache.
 OIIO::ImageSpec memoryInputConfig(OIIO::Filesystem::IOProxy* proxy, bool srgb,
                                   float (*srgbToLinear)(float));
+
+// Whether the image in `bytes` stores MIP levels of its own (a tiled TIFF or OpenEXR
+// made for textures does; a PNG or JPEG never): without them OpenImageIO makes them
+// (automip) through its cache. `name` is the first guess of its format.
+bool storesMipLevels(const std::string& name, const std::string& bytes);
 
 }  // namespace illum

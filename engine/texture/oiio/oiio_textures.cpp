@@ -71,6 +71,18 @@ float oiioT(float t) { return 1.0f - t; }
 // channels 0 to 2 are its grey (OpenImageIO's gray_to_rgb).
 constexpr float kMissingChannel = 1.0f;
 
+// Untiled images (PNG, JPEG, scanline TIFF and OpenEXR) are cached as tiles of this many
+// texels a side, read a band of rows at a time, instead of as one tile the size of the
+// image (OpenImageIO's default): a cache smaller than the image then keeps the tiles in
+// use instead of reading the whole image again at nearly every lookup.
+constexpr int kAutotile = 64;
+
+// OpenImageIO 2.4 keeps at least this much in its tile cache, whatever max_memory_MB
+// says.
+constexpr size_t kLeastCacheBytes = size_t(10) << 20;
+
+constexpr size_t kMegabyte = size_t(1) << 20;
+
 // A number no other OiioTextures of this process has had.
 uint64_t nextGeneration() {
     static std::atomic<uint64_t> counter{0};
@@ -91,6 +103,7 @@ class OiioTextures final : public TextureLookup {
           system_(TextureSystem::create(/*shared=*/true)),
           generation_(nextGeneration()) {
         system_->attribute("max_memory_MB", float(input.options.cacheMegabytes));
+        system_->attribute("autotile", kAutotile);
         system_->attribute("automip", 1);            // MIP levels for images without
         system_->attribute("gray_to_rgb", 1);        // a grey image read as RGB
         system_->attribute("unassociatedalpha", 1);  // colours as stored, not times alpha
@@ -147,43 +160,47 @@ class OiioTextures final : public TextureLookup {
     // The images held whole (TexelPyramid: the finest level for closest and bilinear,
     // every MIP level for trilinear), while they fit the cache bound together, in the
     // order opened; the others, and every image under the anisotropic filter, stay in
-    // the cache alone.
+    // the cache alone, which gets what the held levels leave of the bound (but never
+    // less than OpenImageIO's least). While the levels are copied out, the cache keeps
+    // its least.
     void holdLevels() {
-        if (filter_ == TextureFilter::Anisotropic) return;
         held_.resize(names_.size());
-        size_t held = 0;
-        for (size_t i = 0; i < names_.size(); ++i) {
-            auto pyramid = std::make_unique<TexelPyramid>();
-            size_t bytes = 0;
-            OIIO::ImageSpec spec;
-            for (int m = 0; system_->imagecache()->get_imagespec(names_[i], spec, 0, m);
-                 ++m) {
-                if (spec.x != 0 || spec.y != 0 || spec.depth != 1) break;
-                const size_t count =
-                    size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
-                bytes += count * sizeof(float);
-                if (held + bytes > cacheBytes_) break;
-                TexelGrid level{spec.width, spec.height, spec.nchannels,
-                                std::vector<float>(count)};
-                if (!system_->imagecache()->get_pixels(
-                        names_[i], 0, m, 0, spec.width, 0, spec.height, spec.z,
-                        spec.z + 1, OIIO::TypeFloat, level.texels.data()))
-                    break;
-                pyramid->levels.push_back(std::move(level));
-                if (filter_ != TextureFilter::Trilinear) break;  // the finest alone
-            }
-            int levels = 0;  // what the filter reads: OpenImageIO's count for trilinear
-            system_->get_texture_info(names_[i], 0, ustring("miplevels"), OIIO::TypeInt,
-                                      &levels);
-            const bool whole = filter_ == TextureFilter::Trilinear
-                                   ? levels > 0 && int(pyramid->levels.size()) == levels
-                                   : pyramid->levels.size() == 1;
-            if (!whole) continue;
-            held += bytes;
-            held_[i] = std::move(pyramid);
-            // Read from the levels alone from now on: its tiles leave the cache.
-            system_->imagecache()->invalidate(names_[i], true);
+        if (filter_ != TextureFilter::Anisotropic) {
+            setCacheBytes(0);
+            for (size_t i = 0; i < names_.size(); ++i)
+                heldBytes_ += hold(i, cacheBytes_ - heldBytes_);
         }
+        setCacheBytes(cacheBytes_ - heldBytes_);
+    }
+
+    // Why image `index` cannot stay within the cache's bound, or "". OpenImageIO makes
+    // the MIP levels of an image stored without them (automip) from its finest level, in
+    // a cache it grows to twice that level's size whatever max_memory_MB says; so under
+    // trilinear and anisotropic filtering, an image the cache reads must store its own
+    // levels or be small enough for that.
+    std::string boundProblem(size_t index) const {
+        if (heldOf(uint32_t(index)) != nullptr) return "";
+        if (modes_.mip == TextureOpt::MipModeNoMIP) return "";
+        OIIO::ImageSpec finest;
+        if (!system_->imagecache()->get_imagespec(names_[index], finest, 0, 0)) return "";
+        const size_t needed = 2 * size_t(finest.image_bytes());
+        if (needed <= cacheBytesNow_) return "";
+        if (storesMipLevels(images_[index].name, images_[index].bytes)) return "";
+        auto megabytes = [](size_t bytes) {
+            return std::to_string((bytes + kMegabyte - 1) / kMegabyte) + " MB";
+        };
+        return std::to_string(finest.width) + " x " + std::to_string(finest.height) +
+               ", stored without MIP levels: the " +
+               (filter_ == TextureFilter::Trilinear ? "trilinear" : "anisotropic") +
+               " filter needs them, and OpenImageIO makes them in a cache of twice the "
+               "image (" +
+               megabytes(needed) + "), more than render.textureCacheMB (" +
+               megabytes(cacheBytes_) + ") leaves the cache (" +
+               megabytes(cacheBytesNow_) + "); raise it to " +
+               megabytes(heldBytes_ + needed) +
+               ", choose the closest or bilinear filter, or store the image with MIP "
+               "levels (a tiled, MIP-mapped TIFF or OpenEXR, as OpenImageIO's maketx "
+               "writes)";
     }
 
     void lookup(const TextureBinding& binding, const TextureQuery& q, int channels,
@@ -230,6 +247,47 @@ class OiioTextures final : public TextureLookup {
     }
 
   private:
+    // OpenImageIO's bound on its tiles (the process's one system: the last opened sets
+    // it), at least its least.
+    void setCacheBytes(size_t bytes) {
+        cacheBytesNow_ = std::max(bytes, kLeastCacheBytes);
+        system_->attribute("max_memory_MB", float(double(cacheBytesNow_) / kMegabyte));
+    }
+
+    // Image i's levels held, if they fit in `room` bytes: the bytes held, or 0.
+    size_t hold(size_t i, size_t room) {
+        auto pyramid = std::make_unique<TexelPyramid>();
+        size_t bytes = 0;
+        OIIO::ImageSpec spec;
+        for (int m = 0; system_->imagecache()->get_imagespec(names_[i], spec, 0, m);
+             ++m) {
+            if (spec.x != 0 || spec.y != 0 || spec.depth != 1) break;
+            const size_t count =
+                size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
+            bytes += count * sizeof(float);
+            if (bytes > room) break;
+            TexelGrid level{spec.width, spec.height, spec.nchannels,
+                            std::vector<float>(count)};
+            if (!system_->imagecache()->get_pixels(names_[i], 0, m, 0, spec.width, 0,
+                                                   spec.height, spec.z, spec.z + 1,
+                                                   OIIO::TypeFloat, level.texels.data()))
+                break;
+            pyramid->levels.push_back(std::move(level));
+            if (filter_ != TextureFilter::Trilinear) break;  // the finest alone
+        }
+        int levels = 0;  // what the filter reads: OpenImageIO's count for trilinear
+        system_->get_texture_info(names_[i], 0, ustring("miplevels"), OIIO::TypeInt,
+                                  &levels);
+        const bool whole = filter_ == TextureFilter::Trilinear
+                               ? levels > 0 && int(pyramid->levels.size()) == levels
+                               : pyramid->levels.size() == 1;
+        if (!whole) return 0;
+        held_[i] = std::move(pyramid);
+        // Read from the levels alone from now on: its tiles leave the cache.
+        system_->imagecache()->invalidate(names_[i], true);
+        return bytes;
+    }
+
     const TexelPyramid* heldOf(uint32_t image) const {
         return image < held_.size() ? held_[image].get() : nullptr;
     }
@@ -320,7 +378,9 @@ class OiioTextures final : public TextureLookup {
     std::vector<int> channelCounts_;
     FilterModes modes_;
     TextureFilter filter_;
-    size_t cacheBytes_;
+    size_t cacheBytes_;         // render.textureCacheMB
+    size_t cacheBytesNow_ = 0;  // what OpenImageIO's cache may hold now
+    size_t heldBytes_ = 0;      // the held levels' floats
     std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
     float (*srgbToLinear_)(float) = nullptr;
     TextureSystem* system_;
@@ -344,6 +404,14 @@ extern "C" illum::TextureLookup* illumOpenTextures(illum::TexturePluginInput& in
             }
         }
         lookup->holdLevels();
+        for (size_t i = 0; i < lookup->imageCount(); ++i) {
+            std::string problem = lookup->boundProblem(i);
+            if (!problem.empty()) {
+                failure.image = int(i);
+                failure.message = problem;
+                return nullptr;
+            }
+        }
         return lookup.release();
     } catch (const std::exception& e) {
         failure.image = -1;
