@@ -381,8 +381,9 @@ std::vector<SettingDefinition> makeTable() {
 
     d = &add(named(integer(1, kMaxTextureCacheMegabytes), "texture-cache-mb", "render",
                    "textureCacheMB",
-                   "Textured scenes: the most memory the texture cache holds, in "
-                   "megabytes (1..65536)"));
+                   "Textured scenes: the most memory decoded texels take (images held "
+                   "whole and OpenImageIO's tile cache, at least 10 MB), in megabytes "
+                   "(1..65536)"));
     d->apply = [](Scene& s, const SettingValue& v) {
         s.settings.textureCacheMegabytes = std::get<int>(v);
     };

@@ -24,8 +24,8 @@ struct TextureQuery {
 
 struct TextureOptions {
     TextureFilter filter = TextureFilter::Trilinear;  // render.textureFilter
-    // render.textureCacheMB: OpenImageIO's cache, or for closest, bilinear and trilinear
-    // the images held whole (TexelPyramid) while they fit it together.
+    // render.textureCacheMB: for closest, bilinear and trilinear the images held whole
+    // (TexelPyramid) while they fit, and OpenImageIO's tile cache the rest of it.
     int cacheMegabytes = 256;
 };
 
