@@ -62,6 +62,16 @@ struct CodedValues {
     }
 };
 
+// read(values) with the grid's values as they are held: floats or codes.
+template <typename Read>
+void withValues(const TexelGrid& grid, const Read& read) {
+    if (grid.codes.empty()) {
+        read(FloatValues{grid.texels.data()});
+    } else {
+        read(CodedValues{grid.codes.data(), grid.palette.data()});
+    }
+}
+
 template <typename Values>
 void readClosest(const TexelGrid& grid, const Values& value, float s, float t,
                  TextureWrap wrapS, TextureWrap wrapT, int first, int count,
@@ -181,22 +191,16 @@ bool TexelGrid::pack() {
 
 void TexelGrid::closest(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
                         int count, float missing, float* values) const {
-    if (codes.empty())
-        readClosest(*this, FloatValues{texels.data()}, s, t, wrapS, wrapT, first, count,
-                    missing, values);
-    else
-        readClosest(*this, CodedValues{codes.data(), palette.data()}, s, t, wrapS, wrapT,
-                    first, count, missing, values);
+    withValues(*this, [&](const auto& value) {
+        readClosest(*this, value, s, t, wrapS, wrapT, first, count, missing, values);
+    });
 }
 
 void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
                          int first, int count, float missing, float* values) const {
-    if (codes.empty())
-        readBilinear(*this, FloatValues{texels.data()}, s, t, wrapS, wrapT, first, count,
-                     missing, values);
-    else
-        readBilinear(*this, CodedValues{codes.data(), palette.data()}, s, t, wrapS, wrapT,
-                     first, count, missing, values);
+    withValues(*this, [&](const auto& value) {
+        readBilinear(*this, value, s, t, wrapS, wrapT, first, count, missing, values);
+    });
 }
 
 void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,
