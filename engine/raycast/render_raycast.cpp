@@ -288,7 +288,7 @@ struct TileRenderer {
 
     // Per-point lanes on a textured material get its terms at their hits, with their
     // pixels' footprints (primary rays): the lanes of each material at once. Not
-    // inlined: in the packet loop its arrays and code made the untextured render 8-11%
+    // inlined: in the packet loop its arrays and code made the untextured render 6-11%
     // slower (performance.md).
     __attribute__((noinline)) void textureLanes(const PrimaryPacket& packet,
                                                 const int* active,
