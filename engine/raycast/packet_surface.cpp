@@ -229,9 +229,9 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
         uint16_t inSet = 0;  // the lanes whose mesh has set k
         for (int lane = 0; lane < kShadingLanes; ++lane) {
             if (!(lanes >> lane & 1)) continue;
-            const auto& sets = mesh[lane]->uvSets;
-            if (size_t(k) >= sets.size() || sets[size_t(k)].empty()) continue;
-            const std::vector<Vec2>& set = sets[size_t(k)];
+            const auto& laneSets = mesh[lane]->uvSets;
+            if (size_t(k) >= laneSets.size() || laneSets[size_t(k)].empty()) continue;
+            const std::vector<Vec2>& set = laneSets[size_t(k)];
             for (int c = 0; c < 3; ++c) {
                 const Vec2& corner = set[(*vertices[lane])[c]];
                 corners.uv[2 * c][lane] = corner.x;

@@ -145,8 +145,8 @@ SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& te
     terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
     terms.transparency =
         transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
-            v = values[&b == &*textures.transparency ? reads.transparency
-                                                     : reads.coverage][0];
+            const bool term = textures.transparency && &b == &*textures.transparency;
+            v = values[term ? reads.transparency : reads.coverage][0];
         });
     return terms;
 }
