@@ -156,12 +156,11 @@ ILLUM_VECTOR_BODY void packetBarycentricChange(const PrimaryPacket& __restrict p
     }
 }
 
-// Each lane's UV set from its corners' UVs (uvSetAt), into out[quantity][lane]: u, v,
-// the change per pixel along x (2) and y (2), dP/du (3) and dP/dv (3).
+// Each lane's UV set from its corners' UVs (uvSetAt), into `out`.
 ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
                                    const PacketUvCorners& __restrict corners,
                                    const float* __restrict change,
-                                   float (*__restrict out)[kShadingLanes]) {
+                                   UvSetLanes& __restrict out) {
     for (int i = 0; i < kShadingLanes; ++i) {
         Vec3 e1(corners.e1[0][i], corners.e1[1][i], corners.e1[2][i]);
         Vec3 e2(corners.e2[0][i], corners.e2[1][i], corners.e2[2][i]);
@@ -174,10 +173,10 @@ ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
         Vec3 dPdu, dPdv;
         uvSetAt(uv0, uv1, uv2, packet.hits.u[i], packet.hits.v[i], e1, e2, wx, wy, uv,
                 perPixelX, perPixelY, dPdu, dPdv);
-        const float values[12] = {uv.x,        uv.y,        perPixelX.x, perPixelX.y,
-                                  perPixelY.x, perPixelY.y, dPdu.x,      dPdu.y,
-                                  dPdu.z,      dPdv.x,      dPdv.y,      dPdv.z};
-        for (int q = 0; q < 12; ++q) out[q][i] = values[q];
+        out.u[i] = uv.x, out.v[i] = uv.y;
+        out.perPixelX[0][i] = perPixelX.x, out.perPixelX[1][i] = perPixelX.y;
+        out.perPixelY[0][i] = perPixelY.x, out.perPixelY[1][i] = perPixelY.y;
+        for (int a = 0; a < 3; ++a) out.dPdu[a][i] = dPdu[a], out.dPdv[a][i] = dPdv[a];
     }
 }
 
@@ -202,14 +201,19 @@ void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
 }
 
 void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
-                         const ShadingMesh* meshes, const Vec3& filmForward,
-                         const Vec3& filmRight, const Vec3& filmDown, SurfaceUv* uv) {
-    PacketUvCorners corners{};
-    const TriangleMesh* mesh[kShadingLanes] = {};
-    const glm::uvec3* vertices[kShadingLanes] = {};
+                         const ShadingMesh* meshes, bool footprints,
+                         const Vec3& filmForward, const Vec3& filmRight,
+                         const Vec3& filmDown, SurfaceUvLanes& uv) {
+    PacketUvCorners corners;  // inactive lanes: zero edges and UVs (set below)
+    const TriangleMesh* mesh[kShadingLanes];
+    const glm::uvec3* vertices[kShadingLanes];
     int sets = 0;
     for (int lane = 0; lane < kShadingLanes; ++lane) {
-        if (!(lanes >> lane & 1)) continue;
+        if (!(lanes >> lane & 1)) {
+            for (int a = 0; a < 3; ++a) corners.e1[a][lane] = corners.e2[a][lane] = 0.0f;
+            for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
+            continue;
+        }
         const ShadingMesh& shading = meshes[packet.hits.geometryId[lane]];
         mesh[lane] = shading.mesh;
         vertices[lane] = &shading.records[packet.hits.primitiveId[lane]].vertices;
@@ -220,17 +224,21 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
         for (int a = 0; a < 3; ++a)
             corners.e1[a][lane] = e1[a], corners.e2[a][lane] = e2[a];
         sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
-        uv[lane] = SurfaceUv{};
     }
-    alignas(64) float change[4 * kShadingLanes];
-    vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
-                                         filmDown, change);
+    uv.count = sets;
+    alignas(64) float change[4 * kShadingLanes] = {};  // no footprint: the texel alone
+    if (footprints)
+        vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
+                                             filmDown, change);
     for (int k = 0; k < sets; ++k) {
         uint16_t inSet = 0;  // the lanes whose mesh has set k
         for (int lane = 0; lane < kShadingLanes; ++lane) {
             if (!(lanes >> lane & 1)) continue;
             const auto& laneSets = mesh[lane]->uvSets;
-            if (size_t(k) >= laneSets.size() || laneSets[size_t(k)].empty()) continue;
+            if (size_t(k) >= laneSets.size() || laneSets[size_t(k)].empty()) {
+                for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
+                continue;
+            }
             const std::vector<Vec2>& set = laneSets[size_t(k)];
             for (int c = 0; c < 3; ++c) {
                 const Vec2& corner = set[(*vertices[lane])[c]];
@@ -239,17 +247,17 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
             }
             inSet |= uint16_t(1u << lane);
         }
-        if (!inSet) continue;
-        alignas(64) float out[12][kShadingLanes];
+        UvSetLanes& out = uv.sets[k];
         vectorized<&packetUvSet>(packet, corners, change, out);
+        if (inSet == 0xffff) continue;
+        // The other lanes (inactive, or on a mesh without set k) read 0, as a
+        // SurfaceUv's sets past its mesh's.
         for (int lane = 0; lane < kShadingLanes; ++lane) {
-            if (!(inSet >> lane & 1)) continue;
-            SurfaceUv& at = uv[lane];
-            at.uv[k] = Vec2(out[0][lane], out[1][lane]);
-            at.perPixelX[k] = Vec2(out[2][lane], out[3][lane]);
-            at.perPixelY[k] = Vec2(out[4][lane], out[5][lane]);
-            at.dPdu[k] = Vec3(out[6][lane], out[7][lane], out[8][lane]);
-            at.dPdv[k] = Vec3(out[9][lane], out[10][lane], out[11][lane]);
+            if (inSet >> lane & 1) continue;
+            out.u[lane] = out.v[lane] = 0.0f;
+            for (int c = 0; c < 2; ++c)
+                out.perPixelX[c][lane] = out.perPixelY[c][lane] = 0.0f;
+            for (int a = 0; a < 3; ++a) out.dPdu[a][lane] = out.dPdv[a][lane] = 0.0f;
         }
     }
 }

@@ -65,6 +65,9 @@ struct TileRenderer {
     // transmission passes. Else the lanes' counters stay 0 and are not reset per packet.
     bool countsPaths = !phongMeshes || surface.shadows != nullptr ||
                        !scene.strips.empty() || transmissionPasses;
+    // How the packets' lanes read each material's textures (none without a lookup).
+    std::vector<LaneTexturePlan> texturePlans =
+        laneTexturePlans(scene, surface.textures, scene.settings.textureFilter);
 
     // Renders the tile; returns its path counters' totals.
     PathCounters renderTile(const Tile& tile, RenderResult& result) const {
@@ -294,33 +297,38 @@ struct TileRenderer {
                                                 const int* active,
                                                 const uint32_t* materialIds,
                                                 ShadingLanes& lanes) const {
-        uint16_t pending = 0;  // active lanes whose material's textures shade
+        uint16_t pending = 0;     // active lanes whose material's textures shade
+        bool footprints = false;  // whether some lane's lookups filter over one
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            if (active[lane] &&
-                shadesWithTextures(scene.materials[materialIds[lane]], scene))
-                pending |= uint16_t(1u << lane);
+            if (!active[lane]) continue;
+            const LaneTexturePlan& plan = texturePlans[materialIds[lane]];
+            if (!plan.shades) continue;
+            pending |= uint16_t(1u << lane);
+            footprints |= plan.footprints;
         }
         if (!pending) return;
-        SurfaceUv uv[kPacketSize];
-        SurfaceTerms terms[kPacketSize];
-        Vec3 normals[kPacketSize];
+        SurfaceUvLanes uv;
         uint16_t onMeshes = 0;  // the lanes whose UVs come from triangles
         for (int lane = 0; lane < kPacketSize; ++lane) {
-            if (!(pending >> lane & 1)) continue;
-            normals[lane] =
-                Vec3(lanes.normalX[lane], lanes.normalY[lane], lanes.normalZ[lane]);
             uint32_t geometry = packet.hits.geometryId[lane];
-            if (geometry < surface.meshCount && geometry != surface.sphereGeometryId &&
-                !surface.isStripTube(geometry)) {
+            if ((pending >> lane & 1) && geometry < surface.meshCount &&
+                geometry != surface.sphereGeometryId && !surface.isStripTube(geometry))
                 onMeshes |= uint16_t(1u << lane);
-            } else {
-                uv[lane] = surfaceUvAt(surfaceHit(packet, lane),
-                                       packetLaneRay(packet, lane), surface);
+        }
+        if (onMeshes) {
+            setPacketSurfaceUvs(packet, onMeshes, surface.meshes, footprints,
+                                surface.filmForward, surface.filmRight, surface.filmDown,
+                                uv);
+        }
+        if (pending & ~onMeshes) {  // spheres: one point at a time
+            if (uv.count == 0) uv.clear(1);
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if ((pending & ~onMeshes) >> lane & 1)
+                    uv.set(lane, surfaceUvAt(surfaceHit(packet, lane),
+                                             packetLaneRay(packet, lane), surface));
             }
         }
-        if (onMeshes)
-            setPacketSurfaceUvs(packet, onMeshes, surface.meshes, surface.filmForward,
-                                surface.filmRight, surface.filmDown, uv);
+        TermsAt<kPacketSize> terms;
         while (pending) {
             const uint32_t id = materialIds[std::countr_zero(pending)];
             uint16_t group = 0;  // the pending lanes of material `id`
@@ -330,15 +338,17 @@ struct TileRenderer {
             pending &= uint16_t(~group);
             const Material& material = scene.materials[id];
             texturedLanes(material, scene.materialTextures[material.textures],
-                          *surface.textures, uv, group, terms, normals);
+                          texturePlans[id].reads, *surface.textures, uv, group, terms,
+                          lanes.normalX, lanes.normalY, lanes.normalZ);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 if (!(group >> lane & 1)) continue;
-                const SurfaceTerms& t = terms[lane];
-                lanes.setMaterial(lane, material, t.ambient, t.diffuse, t.specular,
-                                  t.shininess, t.emission, surface.lighting);
-                lanes.normalX[lane] = normals[lane].x;
-                lanes.normalY[lane] = normals[lane].y;
-                lanes.normalZ[lane] = normals[lane].z;
+                auto colour = [&](const float(&term)[3][kPacketSize]) {
+                    return Color(term[0][lane], term[1][lane], term[2][lane]);
+                };
+                lanes.setMaterial(lane, material, colour(terms.ambient),
+                                  colour(terms.diffuse), colour(terms.specular),
+                                  terms.shininess[lane], colour(terms.emission),
+                                  surface.lighting);
             }
         }
     }

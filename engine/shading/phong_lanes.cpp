@@ -26,25 +26,6 @@ void ShadingLanes::set(int lane, const ShadingPoint& point,
                 environment);
 }
 
-void ShadingLanes::setMaterial(int lane, const Material& m, const Color& ambient,
-                               const Color& diffuse, const Color& specular,
-                               float shininess, const Color& emission,
-                               const LightingEnvironment& environment) {
-    ambientR[lane] = ambient.r * environment.ambientIntensity.r + emission.r;
-    ambientG[lane] = ambient.g * environment.ambientIntensity.g + emission.g;
-    ambientB[lane] = ambient.b * environment.ambientIntensity.b + emission.b;
-    diffuseR[lane] = diffuse.r;
-    diffuseG[lane] = diffuse.g;
-    diffuseB[lane] = diffuse.b;
-    specularR[lane] = specular.r;
-    specularG[lane] = specular.g;
-    specularB[lane] = specular.b;
-    this->shininess[lane] = shininess;
-    SpecularForm form =
-        environment.overrideSpecular ? environment.specular : m.specularForm;
-    halfway[lane] = form == SpecularForm::Halfway;
-}
-
 MaterialTable::MaterialTable(const std::vector<Material>& materials,
                              const LightingEnvironment& environment) {
     std::vector<Material> placeholder(materials.empty() ? 1 : 0);  // id 0 always exists

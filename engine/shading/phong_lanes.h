@@ -52,6 +52,26 @@ struct ShadingLanes {
     void clear(int lane);
 };
 
+// Inline: a textured packet sets it lane by lane.
+inline void ShadingLanes::setMaterial(int lane, const Material& m, const Color& ambient,
+                                      const Color& diffuse, const Color& specular,
+                                      float shininess, const Color& emission,
+                                      const LightingEnvironment& environment) {
+    ambientR[lane] = ambient.r * environment.ambientIntensity.r + emission.r;
+    ambientG[lane] = ambient.g * environment.ambientIntensity.g + emission.g;
+    ambientB[lane] = ambient.b * environment.ambientIntensity.b + emission.b;
+    diffuseR[lane] = diffuse.r;
+    diffuseG[lane] = diffuse.g;
+    diffuseB[lane] = diffuse.b;
+    specularR[lane] = specular.r;
+    specularG[lane] = specular.g;
+    specularB[lane] = specular.b;
+    this->shininess[lane] = shininess;
+    SpecularForm form =
+        environment.overrideSpecular ? environment.specular : m.specularForm;
+    halfway[lane] = form == SpecularForm::Halfway;
+}
+
 struct ColorLanes {
     alignas(64) float r[kShadingLanes], g[kShadingLanes], b[kShadingLanes];
 };

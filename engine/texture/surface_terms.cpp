@@ -11,12 +11,6 @@ namespace illum {
 
 namespace {
 
-// The (s, t) change for a (u, v) change: the transform's linear part (glm:
-// m[column][row]).
-Vec2 transformed(const Mat3& m, const Vec2& d) {
-    return Vec2(m[0][0] * d.x + m[1][0] * d.y, m[0][1] * d.x + m[1][1] * d.y);
-}
-
 int setOf(const TextureBinding& binding) {
     return binding.uvSet < uint32_t(kMaxUvSets) ? int(binding.uvSet) : 0;
 }
@@ -66,10 +60,33 @@ const Material& withTerms(const Material& material, const SurfaceTerms& terms,
 
 TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv) {
     int set = setOf(binding);
-    Vec3 st = binding.uvTransform * Vec3(uv.uv[set], 1.0f);
-    Vec2 x = transformed(binding.uvTransform, uv.perPixelX[set]);
-    Vec2 y = transformed(binding.uvTransform, uv.perPixelY[set]);
-    return TextureQuery{st.x, st.y, x.x, x.y, y.x, y.y};
+    return queryAt(binding.uvTransform, uv.uv[set].x, uv.uv[set].y, uv.perPixelX[set].x,
+                   uv.perPixelX[set].y, uv.perPixelY[set].x, uv.perPixelY[set].y);
+}
+
+void SurfaceUvLanes::clear(int sets) {
+    count = sets;
+    for (int k = 0; k < sets; ++k) this->sets[k] = UvSetLanes{};
+}
+
+void SurfaceUvLanes::set(int lane, const SurfaceUv& uv) {
+    for (int k = 0; k < count; ++k) {
+        UvSetLanes& to = sets[k];
+        to.u[lane] = uv.uv[k].x, to.v[lane] = uv.uv[k].y;
+        for (int c = 0; c < 2; ++c) {
+            to.perPixelX[c][lane] = uv.perPixelX[k][c];
+            to.perPixelY[c][lane] = uv.perPixelY[k][c];
+        }
+        for (int a = 0; a < 3; ++a) {
+            to.dPdu[a][lane] = uv.dPdu[k][a];
+            to.dPdv[a][lane] = uv.dPdv[k][a];
+        }
+    }
+}
+
+const UvSetLanes& SurfaceUvLanes::at(int set) const {
+    static const UvSetLanes zero{};
+    return set < count ? sets[set] : zero;
 }
 
 TermReads termReadsOf(const MaterialTextures& textures) {
@@ -98,58 +115,91 @@ TermReads termReadsOf(const MaterialTextures& textures) {
     return reads;
 }
 
-SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& textures,
-                            const TermReads& reads, const float (*values)[4]) {
-    SurfaceTerms terms{material.ambient,   material.diffuse,  material.specular,
-                       material.shininess, material.emission, material.transparency};
-    auto colour = [&](const std::optional<TextureBinding>& binding, int read,
-                      Color& term) {
-        if (read < 0) return;
-        const float* v = values[read];
-        term = binding->factor * Color(v[0], v[1], v[2]);
+template <int Width>
+void termsFromReads(const Material& material, const MaterialTextures& textures,
+                    const TermReads& reads, const float (*read)[4 * Width],
+                    TermsAt<Width>& terms) {
+    auto fill = [](float(&term)[3][Width], const Color& value) {
+        for (int c = 0; c < 3; ++c)
+            for (int l = 0; l < Width; ++l) term[c][l] = value[c];
     };
-    auto number = [&](const std::optional<TextureBinding>& binding, int read,
-                      float& term) {
-        if (read >= 0) term = binding->factor.r * values[read][0];
+    fill(terms.ambient, material.ambient);
+    fill(terms.diffuse, material.diffuse);
+    fill(terms.specular, material.specular);
+    fill(terms.emission, material.emission);
+    for (int l = 0; l < Width; ++l) terms.shininess[l] = material.shininess;
+    // A colour term: factor x the read's texel, channel by channel.
+    auto colour = [&](const std::optional<TextureBinding>& binding, int r,
+                      float(&term)[3][Width]) {
+        if (r < 0) return;
+        for (int c = 0; c < 3; ++c) {
+            const float factor = binding->factor[c];
+            for (int l = 0; l < Width; ++l) term[c][l] = factor * read[r][c * Width + l];
+        }
     };
     if (textures.baseColor || textures.metallicRoughness) {  // glTF's model
-        Color base = textures.baseColorFactor;
-        if (reads.baseColor >= 0) {
-            const float* v = values[reads.baseColor];
-            base *= textures.baseColor->factor * Color(v[0], v[1], v[2]);
+        for (int l = 0; l < Width; ++l) {
+            Color base = textures.baseColorFactor;
+            if (reads.baseColor >= 0) {
+                const float* v = read[reads.baseColor];
+                base *= textures.baseColor->factor *
+                        Color(v[l], v[Width + l], v[2 * Width + l]);
+            }
+            float metallic = textures.metallicFactor;
+            if (reads.metallicRoughness >= 0) {
+                const TextureBinding& binding = *textures.metallicRoughness;
+                const float* v = read[reads.metallicRoughness];  // roughness, metallic
+                terms.shininess[l] = shininessFromRoughness(std::clamp(
+                    textures.roughnessFactor * binding.factor.g * v[l], 0.0f, 1.0f));
+                metallic *= binding.factor.b * v[Width + l];
+            }
+            GltfSurface surface = surfaceFromMetallicRoughness(
+                base, std::clamp(metallic, 0.0f, 1.0f), textures.ior,
+                textures.specularWeight, textures.specularColor);
+            for (int c = 0; c < 3; ++c) {
+                terms.diffuse[c][l] = surface.diffuse[c];
+                terms.specular[c][l] = surface.specular[c];
+            }
         }
-        float metallic = textures.metallicFactor;
-        if (reads.metallicRoughness >= 0) {
-            const TextureBinding& binding = *textures.metallicRoughness;
-            const float* v = values[reads.metallicRoughness];  // roughness, metallic
-            terms.shininess = shininessFromRoughness(std::clamp(
-                textures.roughnessFactor * binding.factor.g * v[0], 0.0f, 1.0f));
-            metallic *= binding.factor.b * v[1];
-        }
-        GltfSurface surface = surfaceFromMetallicRoughness(
-            base, std::clamp(metallic, 0.0f, 1.0f), textures.ior, textures.specularWeight,
-            textures.specularColor);
-        terms.diffuse = surface.diffuse;
-        terms.specular = surface.specular;
     }
     colour(textures.ambient, reads.ambient, terms.ambient);
     colour(textures.diffuse, reads.diffuse, terms.diffuse);
     colour(textures.specular, reads.specular, terms.specular);
     colour(textures.emission, reads.emission, terms.emission);
     if (reads.occlusion >= 0) {  // glTF: occlusion = 1 + strength (texel - 1)
-        const float r = values[reads.occlusion][0];
-        terms.ambient *=
-            1.0f + textures.occlusionStrength * (textures.occlusion->factor.r * r - 1.0f);
+        const float factor = textures.occlusion->factor.r;
+        for (int l = 0; l < Width; ++l) {
+            const float occlusion = 1.0f + textures.occlusionStrength *
+                                               (factor * read[reads.occlusion][l] - 1.0f);
+            for (int c = 0; c < 3; ++c) terms.ambient[c][l] *= occlusion;
+        }
     }
-    number(textures.shininess, reads.shininess, terms.shininess);
-    terms.shininess = std::max(terms.shininess, 1.0f);  // n_s >= 1, as the readers check
-    terms.transparency =
-        transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
-            const bool term = textures.transparency && &b == &*textures.transparency;
-            v = values[term ? reads.transparency : reads.coverage][0];
-        });
-    return terms;
+    if (reads.shininess >= 0) {
+        const float factor = textures.shininess->factor.r;
+        for (int l = 0; l < Width; ++l)
+            terms.shininess[l] = factor * read[reads.shininess][l];
+    }
+    // n_s >= 1, as the readers check.
+    for (int l = 0; l < Width; ++l)
+        terms.shininess[l] = std::max(terms.shininess[l], 1.0f);
+    if (!textures.transparency && !(textures.coverage && textures.blend)) {
+        const float kt = std::clamp(material.transparency, 0.0f, 1.0f);  // as below
+        for (int l = 0; l < Width; ++l) terms.transparency[l] = kt;
+        return;
+    }
+    for (int l = 0; l < Width; ++l) {
+        terms.transparency[l] =
+            transparencyWith(material, textures, [&](const TextureBinding& b, float& v) {
+                const bool term = textures.transparency && &b == &*textures.transparency;
+                v = read[term ? reads.transparency : reads.coverage][l];
+            });
+    }
 }
+
+template void termsFromReads<1>(const Material&, const MaterialTextures&,
+                                const TermReads&, const float (*)[4], TermsAt<1>&);
+template void termsFromReads<16>(const Material&, const MaterialTextures&,
+                                 const TermReads&, const float (*)[64], TermsAt<16>&);
 
 SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& textures,
                            const TextureLookup& lookup, const SurfaceUv& uv) {
@@ -159,7 +209,13 @@ SurfaceTerms texturedTerms(const Material& material, const MaterialTextures& tex
         const TextureBinding& binding = *reads.bindings[r];
         lookup.lookup(binding, textureQuery(binding, uv), reads.channels[r], values[r]);
     }
-    return termsFromReads(material, textures, reads, values);
+    TermsAt<1> at;
+    termsFromReads<1>(material, textures, reads, values, at);
+    auto colour = [](const float(&term)[3][1]) {
+        return Color(term[0][0], term[1][0], term[2][0]);
+    };
+    return {colour(at.ambient), colour(at.diffuse),  colour(at.specular),
+            at.shininess[0],    colour(at.emission), at.transparency[0]};
 }
 
 float texturedTransparency(const Material& material, const MaterialTextures& textures,
@@ -186,16 +242,16 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
 namespace {
 
 // A normal map's texel v (3 channels) in the point's frame: T is dP/du made orthogonal
-// to N, B = +-N x T (the sign of dP/dv); `normal` where the frame degenerates.
-Vec3 normalFromTexel(const MaterialTextures& textures, const SurfaceUv& uv,
+// to N, B = +-N x T (the sign of dP/dv); `normal` where the frame degenerates. dPdu,
+// dPdv: the map's UV set's.
+Vec3 normalFromTexel(const MaterialTextures& textures, const Vec3& dPdu, const Vec3& dPdv,
                      const Vec3& normal, const float* v) {
-    int set = setOf(*textures.normal);
-    Vec3 tangent = uv.dPdu[set] - glm::dot(uv.dPdu[set], normal) * normal;
+    Vec3 tangent = dPdu - glm::dot(dPdu, normal) * normal;
     float length = glm::length(tangent);
     if (!(length > 0.0f) || !std::isfinite(length)) return normal;
     tangent /= length;
     Vec3 bitangent = glm::cross(normal, tangent);
-    if (glm::dot(bitangent, uv.dPdv[set]) < 0.0f) bitangent = -bitangent;
+    if (glm::dot(bitangent, dPdv) < 0.0f) bitangent = -bitangent;
     Vec3 n(textures.normalScale * (2.0f * v[0] - 1.0f),
            textures.normalScale * (2.0f * v[1] - 1.0f), 2.0f * v[2] - 1.0f);
     Vec3 mapped = n.x * tangent + n.y * bitangent + n.z * normal;
@@ -205,25 +261,27 @@ Vec3 normalFromTexel(const MaterialTextures& textures, const SurfaceUv& uv,
 }
 
 // A height map's central differences: its four points (u + du, u - du, v + dv, v - dv),
-// du and dv half the footprint (at least 1e-4).
+// du and dv half the footprint (at least 1e-4), at (u, v) of change perPixelX and
+// perPixelY per pixel in the map's UV set.
 struct BumpQueries {
     TextureQuery at[4];
     float du, dv;
 };
-BumpQueries bumpQueries(const TextureBinding& binding, const SurfaceUv& uv) {
-    int set = setOf(binding);
+BumpQueries bumpQueries(const TextureBinding& binding, const Vec2& uv,
+                        const Vec2& perPixelX, const Vec2& perPixelY) {
     auto step = [](float a, float b) {
         return std::max(0.5f * std::max(std::abs(a), std::abs(b)), 1e-4f);
     };
     BumpQueries q;
-    q.du = step(uv.perPixelX[set].x, uv.perPixelY[set].x);
-    q.dv = step(uv.perPixelX[set].y, uv.perPixelY[set].y);
-    // textureQuery at (u, v) moved by each offset: the same footprint at every point.
-    const TextureQuery centre = textureQuery(binding, uv);
+    q.du = step(perPixelX.x, perPixelY.x);
+    q.dv = step(perPixelX.y, perPixelY.y);
+    // The query at (u, v) moved by each offset: the same footprint at every point.
+    const TextureQuery centre = queryAt(binding.uvTransform, uv.x, uv.y, perPixelX.x,
+                                        perPixelX.y, perPixelY.x, perPixelY.y);
     const Vec2 offsets[4] = {Vec2(q.du, 0.0f), Vec2(-q.du, 0.0f), Vec2(0.0f, q.dv),
                              Vec2(0.0f, -q.dv)};
     for (int k = 0; k < 4; ++k) {
-        Vec3 st = binding.uvTransform * Vec3(uv.uv[set] + offsets[k], 1.0f);
+        Vec3 st = binding.uvTransform * Vec3(uv + offsets[k], 1.0f);
         q.at[k] = centre;
         q.at[k].s = st.x;
         q.at[k].t = st.y;
@@ -231,12 +289,11 @@ BumpQueries bumpQueries(const TextureBinding& binding, const SurfaceUv& uv) {
     return q;
 }
 
-// Blinn's bumped normal from the four texels at bumpQueries' points.
-Vec3 bumpFromTexels(const MaterialTextures& textures, const SurfaceUv& uv,
+// Blinn's bumped normal from the four texels at bumpQueries' points; pu, pv: dP/du and
+// dP/dv in the map's UV set.
+Vec3 bumpFromTexels(const MaterialTextures& textures, const Vec3& pu, const Vec3& pv,
                     const Vec3& normal, const BumpQueries& q, const float* texels) {
     const TextureBinding& binding = *textures.bump;
-    int set = setOf(binding);
-    const Vec3 &pu = uv.dPdu[set], &pv = uv.dPdv[set];
     float h[4];
     for (int k = 0; k < 4; ++k)
         h[k] = textures.bumpMultiplier * binding.factor.r * texels[k];
@@ -254,6 +311,32 @@ Vec3 bumpFromTexels(const MaterialTextures& textures, const SurfaceUv& uv,
     return length > 0.0f && std::isfinite(length) ? bumped / length : normal;
 }
 
+// Lane l of a packet's UV set: (u, v), its change per pixel, dP/du and dP/dv.
+Vec2 uvOf(const UvSetLanes& set, int l) { return Vec2(set.u[l], set.v[l]); }
+Vec2 perPixelXOf(const UvSetLanes& set, int l) {
+    return Vec2(set.perPixelX[0][l], set.perPixelX[1][l]);
+}
+Vec2 perPixelYOf(const UvSetLanes& set, int l) {
+    return Vec2(set.perPixelY[0][l], set.perPixelY[1][l]);
+}
+Vec3 dPduOf(const UvSetLanes& set, int l) {
+    return Vec3(set.dPdu[0][l], set.dPdu[1][l], set.dPdu[2][l]);
+}
+Vec3 dPdvOf(const UvSetLanes& set, int l) {
+    return Vec3(set.dPdv[0][l], set.dPdv[1][l], set.dPdv[2][l]);
+}
+
+// Every lane's query of `binding` (queryAt), in one loop.
+void queryLanes(const TextureBinding& binding, const SurfaceUvLanes& uv,
+                QueryLanes& queries) {
+    const UvSetLanes& set = uv.at(setOf(binding));
+    for (int l = 0; l < 16; ++l) {
+        queries.set(
+            l, queryAt(binding.uvTransform, set.u[l], set.v[l], set.perPixelX[0][l],
+                       set.perPixelX[1][l], set.perPixelY[0][l], set.perPixelY[1][l]));
+    }
+}
+
 }  // namespace
 
 Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
@@ -262,69 +345,105 @@ Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
     const TextureBinding& binding = *textures.normal;
     float v[3];
     lookup.lookup(binding, textureQuery(binding, uv), 3, v);
-    return normalFromTexel(textures, uv, normal, v);
+    const int set = setOf(binding);
+    return normalFromTexel(textures, uv.dPdu[set], uv.dPdv[set], normal, v);
 }
 
 Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
                   const SurfaceUv& uv, const Vec3& normal) {
     if (!textures.bump) return normal;
-    const BumpQueries q = bumpQueries(*textures.bump, uv);
+    const int set = setOf(*textures.bump);
+    const BumpQueries q =
+        bumpQueries(*textures.bump, uv.uv[set], uv.perPixelX[set], uv.perPixelY[set]);
     float texels[4];
     for (int k = 0; k < 4; ++k) lookup.lookup(*textures.bump, q.at[k], 1, &texels[k]);
-    return bumpFromTexels(textures, uv, normal, q, texels);
+    return bumpFromTexels(textures, uv.dPdu[set], uv.dPdv[set], normal, q, texels);
 }
 
 void texturedLanes(const Material& material, const MaterialTextures& textures,
-                   const TextureLookup& lookup, const SurfaceUv* uv, uint16_t lanes,
-                   SurfaceTerms* terms, Vec3* normals) {
+                   const TermReads& reads, const TextureLookup& lookup,
+                   const SurfaceUvLanes& uv, uint16_t lanes, TermsAt<16>& terms,
+                   float* normalX, float* normalY, float* normalZ) {
     constexpr int kLanes = 16;
-    TextureQuery queries[kLanes];
+    QueryLanes queries;
     auto forLanes = [&](auto&& body) {
         for (int lane = 0; lane < kLanes; ++lane)
             if (lanes >> lane & 1) body(lane);
     };
-    // Each read once for every lane: values [channel x 16 + lane].
-    const TermReads reads = termReadsOf(textures);
-    float read[TermReads::kMax][4 * kLanes];
+    // Each read once for every lane: read[r][channel x 16 + lane] (0 where inactive).
+    alignas(64) float read[TermReads::kMax][4 * kLanes];
     for (int r = 0; r < reads.count; ++r) {
         const TextureBinding& binding = *reads.bindings[r];
-        forLanes([&](int lane) { queries[lane] = textureQuery(binding, uv[lane]); });
+        std::fill(read[r], read[r] + reads.channels[r] * kLanes, 0.0f);
+        queryLanes(binding, uv, queries);
         lookup.lookup16(binding, queries, lanes, reads.channels[r], read[r]);
     }
-    forLanes([&](int lane) {
-        float values[TermReads::kMax][4];
-        for (int r = 0; r < reads.count; ++r)
-            for (int c = 0; c < reads.channels[r]; ++c)
-                values[r][c] = read[r][c * kLanes + lane];
-        terms[lane] = termsFromReads(material, textures, reads, values);
-    });
+    termsFromReads<kLanes>(material, textures, reads, read, terms);
+    auto normalAt = [&](int lane) {
+        return Vec3(normalX[lane], normalY[lane], normalZ[lane]);
+    };
+    auto setNormal = [&](int lane, const Vec3& n) {
+        normalX[lane] = n.x, normalY[lane] = n.y, normalZ[lane] = n.z;
+    };
     // The shading normal: the normal map's, then the bump map's (mappedNormal's order).
     if (textures.normal) {
         const TextureBinding& binding = *textures.normal;
-        float texels[3 * kLanes];
-        forLanes([&](int lane) { queries[lane] = textureQuery(binding, uv[lane]); });
+        const UvSetLanes& set = uv.at(setOf(binding));
+        alignas(64) float texels[3 * kLanes];
+        queryLanes(binding, uv, queries);
         lookup.lookup16(binding, queries, lanes, 3, texels);
         forLanes([&](int lane) {
             const float v[3] = {texels[lane], texels[kLanes + lane],
                                 texels[2 * kLanes + lane]};
-            normals[lane] = normalFromTexel(textures, uv[lane], normals[lane], v);
+            setNormal(lane, normalFromTexel(textures, dPduOf(set, lane),
+                                            dPdvOf(set, lane), normalAt(lane), v));
         });
     }
     if (textures.bump) {
+        const TextureBinding& binding = *textures.bump;
+        const UvSetLanes& set = uv.at(setOf(binding));
         BumpQueries bump[kLanes];
-        forLanes([&](int lane) { bump[lane] = bumpQueries(*textures.bump, uv[lane]); });
-        float texels[4][kLanes];
+        forLanes([&](int lane) {
+            bump[lane] = bumpQueries(binding, uvOf(set, lane), perPixelXOf(set, lane),
+                                     perPixelYOf(set, lane));
+        });
+        alignas(64) float texels[4][kLanes];
         for (int k = 0; k < 4; ++k) {
-            forLanes([&](int lane) { queries[lane] = bump[lane].at[k]; });
-            lookup.lookup16(*textures.bump, queries, lanes, 1, texels[k]);
+            forLanes([&](int lane) { queries.set(lane, bump[lane].at[k]); });
+            lookup.lookup16(binding, queries, lanes, 1, texels[k]);
         }
         forLanes([&](int lane) {
             const float v[4] = {texels[0][lane], texels[1][lane], texels[2][lane],
                                 texels[3][lane]};
-            normals[lane] =
-                bumpFromTexels(textures, uv[lane], normals[lane], bump[lane], v);
+            setNormal(lane, bumpFromTexels(textures, dPduOf(set, lane), dPdvOf(set, lane),
+                                           normalAt(lane), bump[lane], v));
         });
     }
+}
+
+std::vector<LaneTexturePlan> laneTexturePlans(const Scene& scene,
+                                              const TextureLookup* lookup,
+                                              TextureFilter filter) {
+    std::vector<LaneTexturePlan> plans;
+    if (!lookup) return plans;
+    for (const Material& material : scene.materials) {
+        LaneTexturePlan& plan = plans.emplace_back();
+        plan.shades = shadesWithTextures(material, scene);
+        if (!plan.shades) continue;
+        const MaterialTextures& textures = scene.materialTextures[material.textures];
+        plan.reads = termReadsOf(textures);
+        auto filters = [&](const std::optional<TextureBinding>& binding) {
+            if (!binding) return false;
+            TextureFilter f = binding->filter.value_or(filter);
+            return f == TextureFilter::Trilinear || f == TextureFilter::Anisotropic;
+        };
+        plan.footprints = textures.bump.has_value() || filters(textures.normal);
+        for (int r = 0; r < plan.reads.count; ++r) {
+            const TextureBinding& binding = *plan.reads.bindings[r];
+            plan.footprints |= filters(binding);
+        }
+    }
+    return plans;
 }
 
 Vec3 mappedNormal(const Material& material, const Scene& scene,

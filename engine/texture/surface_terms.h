@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "engine/math/types.h"
 #include "engine/scene/material.h"
@@ -30,6 +31,28 @@ struct SurfaceUv {
     Vec3 dPdu[kMaxUvSets]{}, dPdv[kMaxUvSets]{};
 };
 
+// A packet's coordinates in one UV set, SurfaceUv's fields at 16 lanes (lane l at [l]):
+// u, v, their change per pixel along x and y ([0] u, [1] v), dP/du and dP/dv (axis a
+// at [a]).
+struct alignas(64) UvSetLanes {
+    float u[16], v[16];
+    float perPixelX[2][16], perPixelY[2][16];
+    float dPdu[3][16], dPdv[3][16];
+};
+
+// A packet's UV sets: sets [0, count) are written at every lane, the others read as 0
+// (as a SurfaceUv's sets past its mesh's).
+struct SurfaceUvLanes {
+    UvSetLanes sets[kMaxUvSets];
+    int count = 0;
+    // Sets [0, count) zero at every lane.
+    void clear(int count);
+    // Lane `lane`'s sets [0, count) from one point's.
+    void set(int lane, const SurfaceUv& uv);
+    // Set `set`, or a set of zeros past count.
+    const UvSetLanes& at(int set) const;
+};
+
 // The terms a texture can replace.
 struct SurfaceTerms {
     Color ambient, diffuse, specular;  // k_a, k_d, k_s
@@ -38,8 +61,17 @@ struct SurfaceTerms {
     float transparency;                // K_t
 };
 
-// The binding's query at `uv`: (s, t) = uvTransform (u, v, 1), its derivatives by the
-// transform's linear part.
+// The binding's query at (u, v) with its change per pixel along x and y: (s, t) =
+// uvTransform (u, v, 1), its derivatives by the transform's linear part (glm:
+// m[column][row]). Inline: a packet's lanes compute it in one loop.
+inline TextureQuery queryAt(const Mat3& m, float u, float v, float dudx, float dvdx,
+                            float dudy, float dvdy) {
+    return {m[0][0] * u + m[1][0] * v + m[2][0], m[0][1] * u + m[1][1] * v + m[2][1],
+            m[0][0] * dudx + m[1][0] * dvdx,     m[0][1] * dudx + m[1][1] * dvdx,
+            m[0][0] * dudy + m[1][0] * dvdy,     m[0][1] * dudy + m[1][1] * dvdy};
+}
+
+// The binding's query at `uv`, in the binding's UV set (queryAt).
 TextureQuery textureQuery(const TextureBinding& binding, const SurfaceUv& uv);
 
 // The texel reads a material's textured terms take, each once (terms that read the
@@ -57,9 +89,35 @@ struct TermReads {
 };
 TermReads termReadsOf(const MaterialTextures& textures);
 
-// The terms from each read's values at the point (values[r][c]: read r's channel c).
-SurfaceTerms termsFromReads(const Material& material, const MaterialTextures& textures,
-                            const TermReads& reads, const float (*values)[4]);
+// SurfaceTerms at `Width` points at once, point l at [l] (colours: channel c at [c]).
+template <int Width>
+struct TermsAt {
+    float ambient[3][Width], diffuse[3][Width], specular[3][Width];
+    float shininess[Width];
+    float emission[3][Width];
+    float transparency[Width];
+};
+
+// The terms from each read's values at `Width` points (read[r][c * Width + l]: read r's
+// channel c at point l), every point computed alike: Width 1 for one point, 16 for a
+// packet's lanes.
+template <int Width>
+void termsFromReads(const Material& material, const MaterialTextures& textures,
+                    const TermReads& reads, const float (*read)[4 * Width],
+                    TermsAt<Width>& terms);
+
+// How a packet's lanes read a material's textures, decided once per render.
+struct LaneTexturePlan {
+    bool shades = false;      // shadesWithTextures
+    bool footprints = false;  // a read's filter uses the footprint, or a bump map's step
+    TermReads reads;
+};
+
+// Each material's plan, by material id, for lookups under `filter`
+// (render.textureFilter); empty without a lookup.
+std::vector<LaneTexturePlan> laneTexturePlans(const Scene& scene,
+                                              const TextureLookup* lookup,
+                                              TextureFilter filter);
 
 // The material's terms at the point: each bound one factor x texel (colour terms read 3
 // channels from binding.channel, n_s and K_t one), glTF's base colour and
@@ -87,12 +145,14 @@ const Material& texturedMaterial(const Material& material, const Scene& scene,
                                  Material& scratch);
 
 // A packet's lanes at once (bit l of `lanes`: lane l), all of one material whose
-// textures shade: each lane's texturedTerms into terms[l], and its shading normal
-// normals[l] (in: the interpolated one) as mappedNormal gives it, the same values, each
-// read looked up for every lane by one lookup16.
+// textures shade, read as `reads` says: each lane's texturedTerms at [l] of `terms`, and
+// its shading normal (normalX/Y/Z[l], in: the interpolated one) as mappedNormal gives
+// it, the same values; each read looked up for every lane by one lookup16. Lanes outside
+// `lanes` keep their normals, and their terms are not to be read.
 void texturedLanes(const Material& material, const MaterialTextures& textures,
-                   const TextureLookup& lookup, const SurfaceUv* uv, uint16_t lanes,
-                   SurfaceTerms* terms, Vec3* normals);
+                   const TermReads& reads, const TextureLookup& lookup,
+                   const SurfaceUvLanes& uv, uint16_t lanes, TermsAt<16>& terms,
+                   float* normalX, float* normalY, float* normalZ);
 
 // A tangent-space normal map (MaterialTextures::normal) at the point: the texel's
 // n = 2 texel - 1, its x and y scaled by normalScale, in the frame T (dP/du made

@@ -72,16 +72,17 @@ void withValues(const TexelGrid& grid, const Read& read) {
     }
 }
 
+// Inline: closest16's loop over the lanes keeps the grid's layout in registers.
 template <typename Values>
-void readClosest(const TexelGrid& grid, const Values& value, float s, float t,
-                 TextureWrap wrapS, TextureWrap wrapT, int first, int count,
-                 float missing, float* values) {
+__attribute__((always_inline)) inline void readClosest(
+    const TexelGrid& grid, const Values& value, float s, float t, TextureWrap wrapS,
+    TextureWrap wrapT, int first, int count, float missing, float* values) {
     int x, y;
     float fx, fy;
     texelPosition(s, grid.width, x, fx);
     texelPosition(t, grid.height, y, fy);
-    if (fx > 0.5f) ++x;
-    if (fy > 0.5f) ++y;
+    x += int(fx > 0.5f);  // the nearer texel, without a branch on the data
+    y += int(fy > 0.5f);
     const bool inside =
         wrapIndex(x, grid.width, wrapS) & wrapIndex(y, grid.height, wrapT);
     if (!inside) x = y = 0;  // read as 0 below
@@ -200,6 +201,42 @@ void TexelGrid::bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT,
                          int first, int count, float missing, float* values) const {
     withValues(*this, [&](const auto& value) {
         readBilinear(*this, value, s, t, wrapS, wrapT, first, count, missing, values);
+    });
+}
+
+namespace {
+
+// read(s, t, one) at each active lane, scattered into values[k * 16 + lane].
+template <typename Read>
+void forLanes16(const float* s, const float* t, uint16_t active, int count, float* values,
+                const Read& read) {
+    float one[4];
+    for (int lane = 0; lane < 16; ++lane) {
+        if (!(active >> lane & 1)) continue;
+        read(s[lane], t[lane], one);
+        for (int k = 0; k < count; ++k) values[k * 16 + lane] = one[k];
+    }
+}
+
+}  // namespace
+
+void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
+                          TextureWrap wrapS, TextureWrap wrapT, int first, int count,
+                          float missing, float* values) const {
+    withValues(*this, [&](const auto& value) {
+        forLanes16(s, t, active, count, values, [&](float si, float ti, float* one) {
+            readClosest(*this, value, si, ti, wrapS, wrapT, first, count, missing, one);
+        });
+    });
+}
+
+void TexelGrid::bilinear16(const float* s, const float* t, uint16_t active,
+                           TextureWrap wrapS, TextureWrap wrapT, int first, int count,
+                           float missing, float* values) const {
+    withValues(*this, [&](const auto& value) {
+        forLanes16(s, t, active, count, values, [&](float si, float ti, float* one) {
+            readBilinear(*this, value, si, ti, wrapS, wrapT, first, count, missing, one);
+        });
     });
 }
 

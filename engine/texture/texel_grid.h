@@ -37,6 +37,14 @@ struct TexelGrid {
                  int count, float missing, float* values) const;
     void bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
                   int count, float missing, float* values) const;
+    // The same at each of 16 lanes where `active` is set, lane l at (s[l], t[l]), into
+    // values[k * 16 + l]: the image's layout and wraps resolved once for the lanes.
+    void closest16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
+                   TextureWrap wrapT, int first, int count, float missing,
+                   float* values) const;
+    void bilinear16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
+                    TextureWrap wrapT, int first, int count, float missing,
+                    float* values) const;
 };
 
 // An image's MIP levels, level 0 the finest (each as OpenImageIO made it).

@@ -22,6 +22,18 @@ struct TextureQuery {
     float dsdx = 0.0f, dtdx = 0.0f, dsdy = 0.0f, dtdy = 0.0f;
 };
 
+// A packet's 16 queries, lane l at [l] of each field.
+struct alignas(64) QueryLanes {
+    float s[16], t[16], dsdx[16], dtdx[16], dsdy[16], dtdy[16];
+    TextureQuery at(int lane) const {
+        return {s[lane], t[lane], dsdx[lane], dtdx[lane], dsdy[lane], dtdy[lane]};
+    }
+    void set(int lane, const TextureQuery& q) {
+        s[lane] = q.s, t[lane] = q.t, dsdx[lane] = q.dsdx, dtdx[lane] = q.dtdx;
+        dsdy[lane] = q.dsdy, dtdy[lane] = q.dtdy;
+    }
+};
+
 struct TextureOptions {
     TextureFilter filter = TextureFilter::Trilinear;  // render.textureFilter
     // render.textureCacheMB: for closest, bilinear and trilinear the images held whole
@@ -41,14 +53,15 @@ class TextureLookup {
     virtual void lookup(const TextureBinding& binding, const TextureQuery& query,
                         int channels, float* values) const = 0;
     // The same for up to 16 points at once (a packet's lanes where `active` is set):
-    // values[c * 16 + lane]. By default each active lane's own lookup (inline: the
-    // plugin, which links no engine code, has this class's vtable of its own).
-    virtual void lookup16(const TextureBinding& binding, const TextureQuery* queries,
+    // values[c * 16 + lane]; inactive lanes' values are left as they are. By default
+    // each active lane's own lookup (inline: the plugin, which links no engine code, has
+    // this class's vtable of its own).
+    virtual void lookup16(const TextureBinding& binding, const QueryLanes& queries,
                           uint16_t active, int channels, float* values) const {
         float one[4];
         for (int lane = 0; lane < 16; ++lane) {
             if (!(active >> lane & 1)) continue;
-            lookup(binding, queries[lane], channels, one);
+            lookup(binding, queries.at(lane), channels, one);
             for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
         }
     }

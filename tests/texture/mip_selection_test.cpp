@@ -101,10 +101,10 @@ class ScaledFootprint final : public TextureLookup {
                 float* values) const override {
         inner_.lookup(binding, scaled(q), channels, values);
     }
-    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
+    void lookup16(const TextureBinding& binding, const QueryLanes& queries,
                   uint16_t active, int channels, float* values) const override {
-        TextureQuery copies[16];
-        for (int lane = 0; lane < 16; ++lane) copies[lane] = scaled(queries[lane]);
+        QueryLanes copies;
+        for (int lane = 0; lane < 16; ++lane) copies.set(lane, scaled(queries.at(lane)));
         inner_.lookup16(binding, copies, active, channels, values);
     }
 

@@ -326,16 +326,17 @@ TEST(TextureLookup, Lookup16IsSixteenSingleLookups) {
             TextureBinding binding;
             binding.wrapS = wrap;
             binding.wrapT = wrap == TextureWrap::Black ? TextureWrap::Repeat : wrap;
-            TextureQuery queries[16];
-            for (TextureQuery& q : queries)
-                q = {coordinate(random), coordinate(random), derivative(random),
-                     derivative(random), derivative(random), derivative(random)};
+            QueryLanes queries;
+            for (int lane = 0; lane < 16; ++lane)
+                queries.set(lane,
+                            {coordinate(random), coordinate(random), derivative(random),
+                             derivative(random), derivative(random), derivative(random)});
             const uint16_t active = 0xb7ed;
             float packet[3 * 16];
             std::fill(std::begin(packet), std::end(packet), -7.0f);
             lookup->lookup16(binding, queries, active, 3, packet);
             for (int lane = 0; lane < 16; ++lane) {
-                std::array<float, 3> single = read(*lookup, binding, queries[lane]);
+                std::array<float, 3> single = read(*lookup, binding, queries.at(lane));
                 for (int c = 0; c < 3; ++c) {
                     if (active >> lane & 1)
                         EXPECT_NEAR(packet[c * 16 + lane], single[c], 1e-6f)

@@ -79,11 +79,14 @@ struct alignas(64) PacketUvCorners {
     float uv[6][kShadingLanes];
 };
 
-// The SurfaceUv of each lane of `lanes` (bit l: lane l), each a primary ray's hit on a
-// triangle mesh (`meshes` by geometry id), as surfaceUvAt gives it, the same values:
+// The UV sets of each lane of `lanes` (bit l: lane l), each a primary ray's hit on a
+// triangle mesh (`meshes` by geometry id), as surfaceUvAt gives them, the same values:
 // the footprints and each UV set's Jacobian in vectorized passes over the packet.
+// uv.count becomes the most sets a lane's mesh has; other lanes read 0. Without
+// `footprints` (no lookup of the lanes filters over one) the change per pixel is 0.
 void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
-                         const ShadingMesh* meshes, const Vec3& filmForward,
-                         const Vec3& filmRight, const Vec3& filmDown, SurfaceUv* uv);
+                         const ShadingMesh* meshes, bool footprints,
+                         const Vec3& filmForward, const Vec3& filmRight,
+                         const Vec3& filmDown, SurfaceUvLanes& uv);
 
 }  // namespace illum

@@ -222,17 +222,12 @@ class OiioTextures final : public TextureLookup {
             std::fill(values, values + channels, 0.0f);
     }
 
-    void lookup16(const TextureBinding& binding, const TextureQuery* queries,
+    void lookup16(const TextureBinding& binding, const QueryLanes& queries,
                   uint16_t active, int channels, float* values) const override {
         const int first = firstChannel(binding);
         const TexelPyramid* pyramid = heldFor(binding);
         if (pyramid && first >= 0) {  // the lanes' reads in one loop, their loads at once
-            float one[4];
-            for (int lane = 0; lane < 16; ++lane) {
-                if (!(active >> lane & 1)) continue;
-                readHeld(*pyramid, binding, first, queries[lane], channels, one);
-                for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
-            }
+            readHeld16(*pyramid, binding, first, queries, active, channels, values);
         } else if (!pyramid && OIIO::Tex::BatchWidth == 16) {
             lookupBatch(binding, queries, active, channels, values);
         } else {
@@ -260,6 +255,32 @@ class OiioTextures final : public TextureLookup {
                          std::max(std::abs(q.dtdx), std::abs(q.dtdy)));
             pyramid.trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
                               channels, kMissingChannel, values);
+        }
+    }
+
+    // readHeld at each active lane: closest and bilinear with the finest level's layout
+    // resolved once for the lanes.
+    void readHeld16(const TexelPyramid& pyramid, const TextureBinding& binding, int first,
+                    const QueryLanes& q, uint16_t active, int channels,
+                    float* values) const {
+        const TextureFilter filter = binding.filter.value_or(filter_);
+        if (filter == TextureFilter::Closest || filter == TextureFilter::Bilinear) {
+            alignas(64) float t[16];
+            for (int lane = 0; lane < 16; ++lane) t[lane] = oiioT(q.t[lane]);
+            const TexelGrid& finest = pyramid.levels[0];
+            if (filter == TextureFilter::Closest)
+                finest.closest16(q.s, t, active, binding.wrapS, binding.wrapT, first,
+                                 channels, kMissingChannel, values);
+            else
+                finest.bilinear16(q.s, t, active, binding.wrapS, binding.wrapT, first,
+                                  channels, kMissingChannel, values);
+            return;
+        }
+        float one[4];
+        for (int lane = 0; lane < 16; ++lane) {
+            if (!(active >> lane & 1)) continue;
+            readHeld(pyramid, binding, first, q.at(lane), channels, one);
+            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
         }
     }
 
@@ -367,8 +388,8 @@ class OiioTextures final : public TextureLookup {
 
     // OpenImageIO's batched lookup: the same texture and options for every lane, the
     // results laid out [channel][lane] as lookup16's.
-    void lookupBatch(const TextureBinding& binding, const TextureQuery* queries,
-                     uint16_t active, int channels, float* values) const {
+    void lookupBatch(const TextureBinding& binding, const QueryLanes& q, uint16_t active,
+                     int channels, float* values) const {
         constexpr int kWidth = OIIO::Tex::BatchWidth;
         const int first = firstChannel(binding);
         if (first < 0) {
@@ -383,14 +404,13 @@ class OiioTextures final : public TextureLookup {
         for (int lane = 0; lane < kWidth; ++lane) {
             options.sblur[lane] = options.tblur[lane] = options.rblur[lane] = 0.0f;
             options.swidth[lane] = options.twidth[lane] = options.rwidth[lane] = 1.0f;
-            const TextureQuery& q = queries[lane];
             const bool on = active >> lane & 1;  // inactive lanes may be uninitialized
-            s[lane] = on ? q.s : 0.0f;
-            t[lane] = on ? oiioT(q.t) : 0.0f;
-            dsdx[lane] = on ? q.dsdx : 0.0f;
-            dtdx[lane] = on ? -q.dtdx : 0.0f;
-            dsdy[lane] = on ? q.dsdy : 0.0f;
-            dtdy[lane] = on ? -q.dtdy : 0.0f;
+            s[lane] = on ? q.s[lane] : 0.0f;
+            t[lane] = on ? oiioT(q.t[lane]) : 0.0f;
+            dsdx[lane] = on ? q.dsdx[lane] : 0.0f;
+            dtdx[lane] = on ? -q.dtdx[lane] : 0.0f;
+            dsdy[lane] = on ? q.dsdy[lane] : 0.0f;
+            dtdy[lane] = on ? -q.dtdy[lane] : 0.0f;
         }
         options.firstchannel = first;
         options.swrap = OIIO::Tex::Wrap(singleWrap(binding.wrapS));
