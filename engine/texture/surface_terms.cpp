@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "engine/core/vectorize.h"
 #include "engine/scene/gltf_mapping.h"
 #include "engine/scene/mesh.h"
 #include "engine/scene/scene.h"
@@ -289,26 +291,57 @@ BumpQueries bumpQueries(const TextureBinding& binding, const Vec2& uv,
     return q;
 }
 
-// Blinn's bumped normal from the four texels at bumpQueries' points; pu, pv: dP/du and
-// dP/dv in the map's UV set.
-Vec3 bumpFromTexels(const MaterialTextures& textures, const Vec3& pu, const Vec3& pv,
-                    const Vec3& normal, const BumpQueries& q, const float* texels) {
-    const TextureBinding& binding = *textures.bump;
-    float h[4];
-    for (int k = 0; k < 4; ++k)
-        h[k] = textures.bumpMultiplier * binding.factor.r * texels[k];
-    float hu = (h[0] - h[1]) / (2.0f * q.du);
-    float hv = (h[2] - h[3]) / (2.0f * q.dv);
+// Blinn's bumped normal for the height's slopes hu = dh/du, hv = dh/dv on a surface of
+// dP/du = pu, dP/dv = pv; `normal` where the frame or the result degenerates. Without a
+// branch, so that a packet's lanes run it as one vector loop (bumpLanes).
+inline Vec3 blinnNormal(const Vec3& normal, const Vec3& pu, const Vec3& pv, float hu,
+                        float hv) {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
     Vec3 across = glm::cross(pu, pv);
     float area = glm::length(across);
-    if (!(area > 0.0f) || !std::isfinite(area)) return normal;
     // The frame's own orientation against N (a mirrored UV layout, or N turned to the
     // viewer's side) flips the offsets with it.
     float side = glm::dot(across, normal) < 0.0f ? -1.0f : 1.0f;
     Vec3 bumped = area * normal +
                   side * (hu * glm::cross(normal, pv) + hv * glm::cross(pu, normal));
     float length = glm::length(bumped);
-    return length > 0.0f && std::isfinite(length) ? bumped / length : normal;
+    bool kept = area > 0.0f && area < kInfinity && length > 0.0f && length < kInfinity;
+    return kept ? bumped / length : normal;
+}
+
+// The slope of the height over bumpQueries' central differences: texels a and b at
+// +-step.
+inline float heightSlope(float scale, float a, float b, float step) {
+    return (scale * a - scale * b) / (2.0f * step);
+}
+
+// Blinn's bumped normal from the four texels at bumpQueries' points; pu, pv: dP/du and
+// dP/dv in the map's UV set.
+Vec3 bumpFromTexels(const MaterialTextures& textures, const Vec3& pu, const Vec3& pv,
+                    const Vec3& normal, const BumpQueries& q, const float* texels) {
+    const float scale = textures.bumpMultiplier * textures.bump->factor.r;
+    return blinnNormal(normal, pu, pv, heightSlope(scale, texels[0], texels[1], q.du),
+                       heightSlope(scale, texels[2], texels[3], q.dv));
+}
+
+// bumpFromTexels at every lane (texels[k][lane], steps du[lane] and dv[lane]), into the
+// normals of the lanes of `lanes`; the others are kept.
+ILLUM_VECTOR_BODY void bumpLanes(float scale, const float (&texels)[4][16],
+                                 const float* du, const float* dv, const UvSetLanes& set,
+                                 uint16_t lanes, float* normalX, float* normalY,
+                                 float* normalZ) {
+    for (int l = 0; l < 16; ++l) {
+        const Vec3 normal(normalX[l], normalY[l], normalZ[l]);
+        const Vec3 pu(set.dPdu[0][l], set.dPdu[1][l], set.dPdu[2][l]);
+        const Vec3 pv(set.dPdv[0][l], set.dPdv[1][l], set.dPdv[2][l]);
+        const Vec3 bumped = blinnNormal(
+            normal, pu, pv, heightSlope(scale, texels[0][l], texels[1][l], du[l]),
+            heightSlope(scale, texels[2][l], texels[3][l], dv[l]));
+        const bool in = lanes >> l & 1;
+        normalX[l] = in ? bumped.x : normal.x;
+        normalY[l] = in ? bumped.y : normal.y;
+        normalZ[l] = in ? bumped.z : normal.z;
+    }
 }
 
 // Lane l of a packet's UV set: (u, v), its change per pixel, dP/du and dP/dv.
@@ -403,21 +436,21 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
         const TextureBinding& binding = *textures.bump;
         const UvSetLanes& set = uv.at(setOf(binding));
         BumpQueries bump[kLanes];
-        forLanes([&](int lane) {
+        alignas(64) float du[kLanes], dv[kLanes];
+        for (int lane = 0; lane < kLanes; ++lane) {
+            du[lane] = dv[lane] = 1.0f;  // inactive lanes: any finite step
+            if (!(lanes >> lane & 1)) continue;
             bump[lane] = bumpQueries(binding, uvOf(set, lane), perPixelXOf(set, lane),
                                      perPixelYOf(set, lane));
-        });
-        alignas(64) float texels[4][kLanes];
+            du[lane] = bump[lane].du, dv[lane] = bump[lane].dv;
+        }
+        alignas(64) float texels[4][kLanes] = {};
         for (int k = 0; k < 4; ++k) {
             forLanes([&](int lane) { queries.set(lane, bump[lane].at[k]); });
             lookup.lookup16(binding, queries, lanes, 1, texels[k]);
         }
-        forLanes([&](int lane) {
-            const float v[4] = {texels[0][lane], texels[1][lane], texels[2][lane],
-                                texels[3][lane]};
-            setNormal(lane, bumpFromTexels(textures, dPduOf(set, lane), dPdvOf(set, lane),
-                                           normalAt(lane), bump[lane], v));
-        });
+        vectorized<&bumpLanes>(textures.bumpMultiplier * binding.factor.r, texels, du, dv,
+                               set, lanes, normalX, normalY, normalZ);
     }
 }
 

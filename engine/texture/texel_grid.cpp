@@ -96,9 +96,9 @@ __attribute__((always_inline)) inline void readClosest(
 }
 
 template <typename Values>
-void readBilinear(const TexelGrid& grid, const Values& value, float s, float t,
-                  TextureWrap wrapS, TextureWrap wrapT, int first, int count,
-                  float missing, float* values) {
+__attribute__((always_inline)) inline void readBilinear(
+    const TexelGrid& grid, const Values& value, float s, float t, TextureWrap wrapS,
+    TextureWrap wrapT, int first, int count, float missing, float* values) {
     int x0, y0;
     float fx, fy;
     texelPosition(s, grid.width, x0, fx);
@@ -240,9 +240,17 @@ void TexelGrid::bilinear16(const float* s, const float* t, uint16_t active,
     });
 }
 
-void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,
-                             TextureWrap wrapT, int first, int count, float missing,
-                             float* values) const {
+namespace {
+
+// Trilinear at one point, each level read by bilinear(level, values) (see
+// TexelPyramid::trilinear).
+template <typename Bilinear>
+__attribute__((always_inline)) inline void readTrilinear(const TexelPyramid& pyramid,
+                                                         float footprint, int first,
+                                                         int count, float missing,
+                                                         float* values,
+                                                         const Bilinear& bilinear) {
+    const std::vector<TexelGrid>& levels = pyramid.levels;
     const int last = int(levels.size()) - 1;
     int coarse = -1;
     float blend = 0.0f;  // towards `coarse`
@@ -255,15 +263,12 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
         }
     }
     if (coarse <= 0) {  // under a texel of the finest level, or past the coarsest
-        levels[coarse == 0 ? 0 : last].bilinear(s, t, wrapS, wrapT, first, count, missing,
-                                                values);
+        bilinear(levels[coarse == 0 ? 0 : last], values);
         return;
     }
     float fine[4] = {}, coarser[4] = {};
-    if (blend < 1.0f)
-        levels[coarse - 1].bilinear(s, t, wrapS, wrapT, first, count, missing, fine);
-    if (blend > 0.0f)
-        levels[coarse].bilinear(s, t, wrapS, wrapT, first, count, missing, coarser);
+    if (blend < 1.0f) bilinear(levels[coarse - 1], fine);
+    if (blend > 0.0f) bilinear(levels[coarse], coarser);
     for (int k = 0; k < count; ++k) {
         float sum = 0.0f;  // each level's weighted value, a level of weight 0 left out
         if (blend < 1.0f) sum += (1.0f - blend) * fine[k];
@@ -275,6 +280,34 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
     for (int k = 0; k < count; ++k) {
         int c = first + k;
         if (!(channels == 1 && c < 3) && c >= channels) values[k] = missing;
+    }
+}
+
+}  // namespace
+
+void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,
+                             TextureWrap wrapT, int first, int count, float missing,
+                             float* values) const {
+    readTrilinear(*this, footprint, first, count, missing, values,
+                  [&](const TexelGrid& level, float* out) {
+                      level.bilinear(s, t, wrapS, wrapT, first, count, missing, out);
+                  });
+}
+
+void TexelPyramid::trilinear16(const float* s, const float* t, const float* footprint,
+                               uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                               int first, int count, float missing, float* values) const {
+    float one[4];
+    for (int lane = 0; lane < 16; ++lane) {
+        if (!(active >> lane & 1)) continue;
+        readTrilinear(*this, footprint[lane], first, count, missing, one,
+                      [&](const TexelGrid& level, float* out) {
+                          withValues(level, [&](const auto& value) {
+                              readBilinear(level, value, s[lane], t[lane], wrapS, wrapT,
+                                           first, count, missing, out);
+                          });
+                      });
+        for (int k = 0; k < count; ++k) values[k * 16 + lane] = one[k];
     }
 }
 

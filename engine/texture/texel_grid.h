@@ -59,6 +59,11 @@ struct TexelPyramid {
     void trilinear(float s, float t, float footprint, TextureWrap wrapS,
                    TextureWrap wrapT, int first, int count, float missing,
                    float* values) const;
+    // The same at each of 16 lanes where `active` is set (TexelGrid::closest16's layout),
+    // lane l's footprint at footprint[l].
+    void trilinear16(const float* s, const float* t, const float* footprint,
+                     uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
+                     int count, float missing, float* values) const;
 };
 
 }  // namespace illum

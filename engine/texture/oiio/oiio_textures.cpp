@@ -276,12 +276,15 @@ class OiioTextures final : public TextureLookup {
                                   channels, kMissingChannel, values);
             return;
         }
-        float one[4];
+        alignas(64) float t[16], footprint[16];
         for (int lane = 0; lane < 16; ++lane) {
-            if (!(active >> lane & 1)) continue;
-            readHeld(pyramid, binding, first, q.at(lane), channels, one);
-            for (int c = 0; c < channels; ++c) values[c * 16 + lane] = one[c];
+            t[lane] = oiioT(q.t[lane]);
+            footprint[lane] =
+                std::max(std::max(std::abs(q.dsdx[lane]), std::abs(q.dsdy[lane])),
+                         std::max(std::abs(q.dtdx[lane]), std::abs(q.dtdy[lane])));
         }
+        pyramid.trilinear16(q.s, t, footprint, active, binding.wrapS, binding.wrapT,
+                            first, channels, kMissingChannel, values);
     }
 
     // The binding's image held whole where its levels serve the binding's filter:
