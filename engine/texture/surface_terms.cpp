@@ -125,10 +125,12 @@ void termsFromReads(const Material& material, const MaterialTextures& textures,
         for (int c = 0; c < 3; ++c)
             for (int l = 0; l < Width; ++l) term[c][l] = value[c];
     };
-    fill(terms.ambient, material.ambient);
-    fill(terms.diffuse, material.diffuse);
-    fill(terms.specular, material.specular);
-    fill(terms.emission, material.emission);
+    // The constants of the terms no read replaces.
+    const bool gltf = textures.baseColor || textures.metallicRoughness;
+    if (reads.ambient < 0) fill(terms.ambient, material.ambient);
+    if (reads.diffuse < 0 && !gltf) fill(terms.diffuse, material.diffuse);
+    if (reads.specular < 0 && !gltf) fill(terms.specular, material.specular);
+    if (reads.emission < 0) fill(terms.emission, material.emission);
     for (int l = 0; l < Width; ++l) terms.shininess[l] = material.shininess;
     // A colour term: factor x the read's texel, channel by channel.
     auto colour = [&](const std::optional<TextureBinding>& binding, int r,
@@ -139,7 +141,7 @@ void termsFromReads(const Material& material, const MaterialTextures& textures,
             for (int l = 0; l < Width; ++l) term[c][l] = factor * read[r][c * Width + l];
         }
     };
-    if (textures.baseColor || textures.metallicRoughness) {  // glTF's model
+    if (gltf) {  // glTF's model
         for (int l = 0; l < Width; ++l) {
             Color base = textures.baseColorFactor;
             if (reads.baseColor >= 0) {
@@ -359,15 +361,20 @@ Vec3 dPdvOf(const UvSetLanes& set, int l) {
     return Vec3(set.dPdv[0][l], set.dPdv[1][l], set.dPdv[2][l]);
 }
 
-// Every lane's query of `binding` (queryAt), in one loop.
-void queryLanes(const TextureBinding& binding, const SurfaceUvLanes& uv,
-                QueryLanes& queries) {
-    const UvSetLanes& set = uv.at(setOf(binding));
+// Every lane's query under transform m (queryAt), in one vector loop.
+ILLUM_VECTOR_BODY void queryLoop(const Mat3& m, const UvSetLanes& set,
+                                 QueryLanes& queries) {
     for (int l = 0; l < 16; ++l) {
         queries.set(
-            l, queryAt(binding.uvTransform, set.u[l], set.v[l], set.perPixelX[0][l],
-                       set.perPixelX[1][l], set.perPixelY[0][l], set.perPixelY[1][l]));
+            l, queryAt(m, set.u[l], set.v[l], set.perPixelX[0][l], set.perPixelX[1][l],
+                       set.perPixelY[0][l], set.perPixelY[1][l]));
     }
+}
+
+// Every lane's query of `binding`.
+void queryLanes(const TextureBinding& binding, const SurfaceUvLanes& uv,
+                QueryLanes& queries) {
+    vectorized<&queryLoop>(binding.uvTransform, uv.at(setOf(binding)), queries);
 }
 
 }  // namespace

@@ -43,10 +43,12 @@ inline bool wrapIndex(int& i, int size, TextureWrap wrap) {
 void texelPosition(float coordinate, int size, int& index, float& fraction) {
     float position = coordinate * float(size) - 0.5f;
     // Past int's range (or NaN): texel 0, as any far-off texel of a periodic image.
-    if (!(std::abs(position) < 1e9f)) position = 0.0f;
-    float below = std::floor(position);
-    index = int(below);
-    fraction = position - below;
+    position = std::abs(position) < 1e9f ? position : 0.0f;
+    // floor(position), exactly, without a call: truncated, less 1 below a negative
+    // fraction (a position past 2^23 is whole, and converts back to itself).
+    const int truncated = int(position);
+    index = truncated - int(position < float(truncated));
+    fraction = position - float(index);
 }
 
 // Value c of texel `texel` (its index times the channel count), from floats or codes.
@@ -72,17 +74,23 @@ void withValues(const TexelGrid& grid, const Read& read) {
     }
 }
 
-// Inline: closest16's loop over the lanes keeps the grid's layout in registers.
-template <typename Values>
-__attribute__((always_inline)) inline void readClosest(
-    const TexelGrid& grid, const Values& value, float s, float t, TextureWrap wrapS,
-    TextureWrap wrapT, int first, int count, float missing, float* values) {
-    int x, y;
+// The texel nearest (s, t), before wrapping.
+inline void nearestTexel(const TexelGrid& grid, float s, float t, int& x, int& y) {
     float fx, fy;
     texelPosition(s, grid.width, x, fx);
     texelPosition(t, grid.height, y, fy);
     x += int(fx > 0.5f);  // the nearer texel, without a branch on the data
     y += int(fy > 0.5f);
+}
+
+// `count` values from channel `first` of texel (x, y) under the wraps. Inline:
+// closest16's loop over the lanes keeps the grid's layout in registers.
+template <typename Values>
+__attribute__((always_inline)) inline void readTexel(const TexelGrid& grid,
+                                                     const Values& value, int x, int y,
+                                                     TextureWrap wrapS, TextureWrap wrapT,
+                                                     int first, int count, float missing,
+                                                     float* values) {
     const bool inside =
         wrapIndex(x, grid.width, wrapS) & wrapIndex(y, grid.height, wrapT);
     if (!inside) x = y = 0;  // read as 0 below
@@ -93,6 +101,15 @@ __attribute__((always_inline)) inline void readClosest(
         if (grid.channels == 1 && c < 3) c = 0;
         values[k] = c >= grid.channels ? missing : (inside ? value(texel, c) : 0.0f);
     }
+}
+
+template <typename Values>
+void readClosest(const TexelGrid& grid, const Values& value, float s, float t,
+                 TextureWrap wrapS, TextureWrap wrapT, int first, int count,
+                 float missing, float* values) {
+    int x, y;
+    nearestTexel(grid, s, t, x, y);
+    readTexel(grid, value, x, y, wrapS, wrapT, first, count, missing, values);
 }
 
 template <typename Values>
@@ -223,10 +240,17 @@ void forLanes16(const float* s, const float* t, uint16_t active, int count, floa
 void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
                           TextureWrap wrapS, TextureWrap wrapT, int first, int count,
                           float missing, float* values) const {
+    alignas(64) int x[16], y[16];  // every lane's texel in one vector loop, then reads
+    for (int lane = 0; lane < 16; ++lane)
+        nearestTexel(*this, s[lane], t[lane], x[lane], y[lane]);
     withValues(*this, [&](const auto& value) {
-        forLanes16(s, t, active, count, values, [&](float si, float ti, float* one) {
-            readClosest(*this, value, si, ti, wrapS, wrapT, first, count, missing, one);
-        });
+        float one[4];
+        for (int lane = 0; lane < 16; ++lane) {
+            if (!(active >> lane & 1)) continue;
+            readTexel(*this, value, x[lane], y[lane], wrapS, wrapT, first, count, missing,
+                      one);
+            for (int k = 0; k < count; ++k) values[k * 16 + lane] = one[k];
+        }
     });
 }
 
