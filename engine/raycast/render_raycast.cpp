@@ -340,16 +340,9 @@ struct TileRenderer {
             texturedLanes(material, scene.materialTextures[material.textures],
                           texturePlans[id].reads, *surface.textures, uv, group, terms,
                           lanes.normalX, lanes.normalY, lanes.normalZ);
-            for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (!(group >> lane & 1)) continue;
-                auto colour = [&](const float(&term)[3][kPacketSize]) {
-                    return Color(term[0][lane], term[1][lane], term[2][lane]);
-                };
-                lanes.setMaterial(lane, material, colour(terms.ambient),
-                                  colour(terms.diffuse), colour(terms.specular),
-                                  terms.shininess[lane], colour(terms.emission),
-                                  surface.lighting);
-            }
+            lanes.setMaterials(group, material, terms.ambient, terms.diffuse,
+                               terms.specular, terms.shininess, terms.emission,
+                               surface.lighting);
         }
     }
 

@@ -41,9 +41,7 @@ MaterialTable::MaterialTable(const std::vector<Material>& materials,
         specularG.push_back(m.specular.g);
         specularB.push_back(m.specular.b);
         shininess.push_back(m.shininess);
-        SpecularForm form =
-            environment.overrideSpecular ? environment.specular : m.specularForm;
-        halfway.push_back(form == SpecularForm::Halfway);
+        halfway.push_back(usesHalfway(m, environment));
     }
 }
 
@@ -94,6 +92,52 @@ ILLUM_VECTOR_BODY void setMaterialsLoop(ShadingLanes& lanes, const MaterialTable
 }
 
 }  // namespace
+
+namespace {
+
+ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, uint16_t active,
+                                          const float (&ambient)[3][kShadingLanes],
+                                          const float (&diffuse)[3][kShadingLanes],
+                                          const float (&specular)[3][kShadingLanes],
+                                          const float* shininess,
+                                          const float (&emission)[3][kShadingLanes],
+                                          const Color& ambientIntensity, int halfway) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        const bool in = active >> i & 1;
+        auto pick = [&](float mine, float kept) { return in ? mine : kept; };
+        lanes.ambientR[i] =
+            pick(ambientTerm(ambient[0][i], ambientIntensity.r, emission[0][i]),
+                 lanes.ambientR[i]);
+        lanes.ambientG[i] =
+            pick(ambientTerm(ambient[1][i], ambientIntensity.g, emission[1][i]),
+                 lanes.ambientG[i]);
+        lanes.ambientB[i] =
+            pick(ambientTerm(ambient[2][i], ambientIntensity.b, emission[2][i]),
+                 lanes.ambientB[i]);
+        lanes.diffuseR[i] = pick(diffuse[0][i], lanes.diffuseR[i]);
+        lanes.diffuseG[i] = pick(diffuse[1][i], lanes.diffuseG[i]);
+        lanes.diffuseB[i] = pick(diffuse[2][i], lanes.diffuseB[i]);
+        lanes.specularR[i] = pick(specular[0][i], lanes.specularR[i]);
+        lanes.specularG[i] = pick(specular[1][i], lanes.specularG[i]);
+        lanes.specularB[i] = pick(specular[2][i], lanes.specularB[i]);
+        lanes.shininess[i] = pick(shininess[i], lanes.shininess[i]);
+        lanes.halfway[i] = in ? halfway : lanes.halfway[i];
+    }
+}
+
+}  // namespace
+
+void ShadingLanes::setMaterials(uint16_t lanes, const Material& material,
+                                const float (&ambient)[3][kShadingLanes],
+                                const float (&diffuse)[3][kShadingLanes],
+                                const float (&specular)[3][kShadingLanes],
+                                const float* shininess,
+                                const float (&emission)[3][kShadingLanes],
+                                const LightingEnvironment& environment) {
+    vectorized<&setCoefficientLoop>(*this, lanes, ambient, diffuse, specular, shininess,
+                                    emission, environment.ambientIntensity,
+                                    int(usesHalfway(material, environment)));
+}
 
 void ShadingLanes::setMaterials(const MaterialTable& table, const uint32_t* materialIds) {
     vectorized<&setMaterialsLoop>(*this, table, materialIds);

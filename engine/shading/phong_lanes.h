@@ -46,20 +46,39 @@ struct ShadingLanes {
     void setMaterial(int lane, const Material& material, const Color& ambient,
                      const Color& diffuse, const Color& specular, float shininess,
                      const Color& emission, const LightingEnvironment& environment);
+    // The same for the lanes of `lanes` (bit l: lane l) at once, each term's channel c of
+    // lane l at [c][l]; the other lanes keep theirs.
+    void setMaterials(uint16_t lanes, const Material& material,
+                      const float (&ambient)[3][kShadingLanes],
+                      const float (&diffuse)[3][kShadingLanes],
+                      const float (&specular)[3][kShadingLanes], const float* shininess,
+                      const float (&emission)[3][kShadingLanes],
+                      const LightingEnvironment& environment);
     // Every lane's material coefficients from the table; points are set separately.
     void setMaterials(const MaterialTable& table, const uint32_t* materialIds);
     // An inactive lane: shadeLanes gives it 0.
     void clear(int lane);
 };
 
-// Inline: a textured packet sets it lane by lane.
+// A lane's ambient coefficient: k_a I_a + I_emiss (Lecture 07 §IV.F's constant terms).
+inline float ambientTerm(float ka, float ia, float emission) {
+    return ka * ia + emission;
+}
+
+// Whether a material's specular term is (N.H)^n_s, under the environment's override.
+inline bool usesHalfway(const Material& m, const LightingEnvironment& environment) {
+    SpecularForm form =
+        environment.overrideSpecular ? environment.specular : m.specularForm;
+    return form == SpecularForm::Halfway;
+}
+
 inline void ShadingLanes::setMaterial(int lane, const Material& m, const Color& ambient,
                                       const Color& diffuse, const Color& specular,
                                       float shininess, const Color& emission,
                                       const LightingEnvironment& environment) {
-    ambientR[lane] = ambient.r * environment.ambientIntensity.r + emission.r;
-    ambientG[lane] = ambient.g * environment.ambientIntensity.g + emission.g;
-    ambientB[lane] = ambient.b * environment.ambientIntensity.b + emission.b;
+    ambientR[lane] = ambientTerm(ambient.r, environment.ambientIntensity.r, emission.r);
+    ambientG[lane] = ambientTerm(ambient.g, environment.ambientIntensity.g, emission.g);
+    ambientB[lane] = ambientTerm(ambient.b, environment.ambientIntensity.b, emission.b);
     diffuseR[lane] = diffuse.r;
     diffuseG[lane] = diffuse.g;
     diffuseB[lane] = diffuse.b;
@@ -67,9 +86,7 @@ inline void ShadingLanes::setMaterial(int lane, const Material& m, const Color& 
     specularG[lane] = specular.g;
     specularB[lane] = specular.b;
     this->shininess[lane] = shininess;
-    SpecularForm form =
-        environment.overrideSpecular ? environment.specular : m.specularForm;
-    halfway[lane] = form == SpecularForm::Halfway;
+    halfway[lane] = usesHalfway(m, environment);
 }
 
 struct ColorLanes {
