@@ -266,26 +266,38 @@ void TexelGrid::bilinear16(const float* s, const float* t, uint16_t active,
 
 namespace {
 
-// Trilinear at one point, each level read by bilinear(level, values) (see
-// TexelPyramid::trilinear).
+// The shorter side of each of the pyramid's levels (at most kMostLevels), as floats.
+constexpr int kMostLevels = 32;  // a 2^31-texel side has 32 levels
+int levelSides(const TexelPyramid& pyramid, float* sides) {
+    const int levels = std::min(int(pyramid.levels.size()), kMostLevels);
+    for (int m = 0; m < levels; ++m)
+        sides[m] = float(std::min(pyramid.levels[m].width, pyramid.levels[m].height));
+    return levels;
+}
+
+// The level pair trilinear reads at `footprint` (TexelPyramid::trilinear): `coarse`, the
+// first level m where footprint x sides[m] <= 1 (-1 past every level), and the weight
+// towards it. The sides shrink with m, so m is the count of levels before it: no
+// branch, and NaN is past every level, as the first-level search finds.
+inline void trilinearLevels(const float* sides, int levels, float footprint, int& coarse,
+                            float& blend) {
+    int before = 0;
+    for (int m = 0; m < levels; ++m) before += int(!(footprint * sides[m] <= 1.0f));
+    coarse = before < levels ? before : -1;
+    const float texels = footprint * sides[coarse < 0 ? 0 : coarse];
+    blend = coarse < 0 ? 0.0f : std::clamp(2.0f * texels - 1.0f, 0.0f, 1.0f);
+}
+
+// Trilinear at one point between levels `coarse` and the one before it (trilinearLevels),
+// each level read by bilinear(level, values).
 template <typename Bilinear>
 __attribute__((always_inline)) inline void readTrilinear(const TexelPyramid& pyramid,
-                                                         float footprint, int first,
-                                                         int count, float missing,
-                                                         float* values,
+                                                         int coarse, float blend,
+                                                         int first, int count,
+                                                         float missing, float* values,
                                                          const Bilinear& bilinear) {
     const std::vector<TexelGrid>& levels = pyramid.levels;
     const int last = int(levels.size()) - 1;
-    int coarse = -1;
-    float blend = 0.0f;  // towards `coarse`
-    for (int m = 0; m <= last; ++m) {
-        float texels = footprint * float(std::min(levels[m].width, levels[m].height));
-        if (texels <= 1.0f) {
-            coarse = m;
-            blend = std::clamp(2.0f * texels - 1.0f, 0.0f, 1.0f);
-            break;
-        }
-    }
     if (coarse <= 0) {  // under a texel of the finest level, or past the coarsest
         bilinear(levels[coarse == 0 ? 0 : last], values);
         return;
@@ -312,7 +324,12 @@ __attribute__((always_inline)) inline void readTrilinear(const TexelPyramid& pyr
 void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrapS,
                              TextureWrap wrapT, int first, int count, float missing,
                              float* values) const {
-    readTrilinear(*this, footprint, first, count, missing, values,
+    float sides[kMostLevels];
+    const int levels = levelSides(*this, sides);
+    int coarse;
+    float blend;
+    trilinearLevels(sides, levels, footprint, coarse, blend);
+    readTrilinear(*this, coarse, blend, first, count, missing, values,
                   [&](const TexelGrid& level, float* out) {
                       level.bilinear(s, t, wrapS, wrapT, first, count, missing, out);
                   });
@@ -321,10 +338,16 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
 void TexelPyramid::trilinear16(const float* s, const float* t, const float* footprint,
                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
                                int first, int count, float missing, float* values) const {
+    float sides[kMostLevels];
+    const int levels = levelSides(*this, sides);
+    alignas(64) int coarse[16];
+    alignas(64) float blend[16];
+    for (int lane = 0; lane < 16; ++lane)
+        trilinearLevels(sides, levels, footprint[lane], coarse[lane], blend[lane]);
     float one[4];
     for (int lane = 0; lane < 16; ++lane) {
         if (!(active >> lane & 1)) continue;
-        readTrilinear(*this, footprint[lane], first, count, missing, one,
+        readTrilinear(*this, coarse[lane], blend[lane], first, count, missing, one,
                       [&](const TexelGrid& level, float* out) {
                           withValues(level, [&](const auto& value) {
                               readBilinear(level, value, s[lane], t[lane], wrapS, wrapT,
