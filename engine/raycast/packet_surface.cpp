@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/core/vectorize.h"
+#include "engine/raycast/detail/trace.h"
 #include "engine/render/sampling.h"
 #include "engine/shading/surface_methods.h"
 
@@ -201,8 +202,8 @@ void setMeshShadingPoints(const PrimaryPacket& packet, const int* valid,
 }
 
 void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
-                         const ShadingMesh* meshes, bool footprints,
-                         const Vec3& filmForward, const Vec3& filmRight,
+                         const ShadingMesh* meshes, const HitGeometry& geometry,
+                         bool footprints, const Vec3& filmForward, const Vec3& filmRight,
                          const Vec3& filmDown, SurfaceUvLanes& uv) {
     PacketUvCorners corners;  // inactive lanes: zero edges and UVs (set below)
     const TriangleMesh* mesh[kShadingLanes];
@@ -214,15 +215,15 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
             for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
             continue;
         }
-        const ShadingMesh& shading = meshes[packet.hits.geometryId[lane]];
+        const uint32_t id = packet.hits.geometryId[lane];
+        const uint32_t primitive = packet.hits.primitiveId[lane];
+        const ShadingMesh& shading = meshes[id];
         mesh[lane] = shading.mesh;
-        vertices[lane] = &shading.records[packet.hits.primitiveId[lane]].vertices;
-        const std::vector<Vec3>& positions = mesh[lane]->positions;
-        const Vec3& p0 = positions[(*vertices[lane])[0]];
-        Vec3 e1 = positions[(*vertices[lane])[1]] - p0,
-             e2 = positions[(*vertices[lane])[2]] - p0;
+        vertices[lane] = &shading.records[primitive].vertices;
+        // The edges the hit was recomputed from: p1 - p0 and p2 - p0, one record.
+        const TriangleEdges& edges = geometry.edges[geometry.firstEdges[id] + primitive];
         for (int a = 0; a < 3; ++a)
-            corners.e1[a][lane] = e1[a], corners.e2[a][lane] = e2[a];
+            corners.e1[a][lane] = edges.e1[a], corners.e2[a][lane] = edges.e2[a];
         sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
     }
     uv.count = sets;

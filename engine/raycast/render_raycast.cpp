@@ -316,9 +316,9 @@ struct TileRenderer {
                 onMeshes |= uint16_t(1u << lane);
         }
         if (onMeshes) {
-            setPacketSurfaceUvs(packet, onMeshes, surface.meshes, footprints,
-                                surface.filmForward, surface.filmRight, surface.filmDown,
-                                uv);
+            setPacketSurfaceUvs(packet, onMeshes, surface.meshes, *seen.geometry,
+                                footprints, surface.filmForward, surface.filmRight,
+                                surface.filmDown, uv);
         }
         if (pending & ~onMeshes) {  // spheres: one point at a time
             if (uv.count == 0) uv.clear(1);

@@ -14,6 +14,8 @@
 
 namespace illum {
 
+struct HitGeometry;  // detail/trace.h
+
 // What each lane's hit contributes besides the packet: its three corner normals (the
 // same normal thrice for a sphere), barycentrics and material.
 struct alignas(64) PacketCorners {
@@ -81,12 +83,13 @@ struct alignas(64) PacketUvCorners {
 
 // The UV sets of each lane of `lanes` (bit l: lane l), each a primary ray's hit on a
 // triangle mesh (`meshes` by geometry id), as surfaceUvAt gives them, the same values:
-// the footprints and each UV set's Jacobian in vectorized passes over the packet.
+// the footprints and each UV set's Jacobian in vectorized passes over the packet, the
+// triangles' edges read from `geometry` (as their hits were recomputed).
 // uv.count becomes the most sets a lane's mesh has; other lanes read 0. Without
 // `footprints` (no lookup of the lanes filters over one) the change per pixel is 0.
 void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
-                         const ShadingMesh* meshes, bool footprints,
-                         const Vec3& filmForward, const Vec3& filmRight,
+                         const ShadingMesh* meshes, const HitGeometry& geometry,
+                         bool footprints, const Vec3& filmForward, const Vec3& filmRight,
                          const Vec3& filmDown, SurfaceUvLanes& uv);
 
 }  // namespace illum
