@@ -95,7 +95,7 @@ ILLUM_VECTOR_BODY void setMaterialsLoop(ShadingLanes& lanes, const MaterialTable
 
 namespace {
 
-ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, uint16_t active,
+ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, const int* active,
                                           const float (&ambient)[3][kShadingLanes],
                                           const float (&diffuse)[3][kShadingLanes],
                                           const float (&specular)[3][kShadingLanes],
@@ -103,7 +103,7 @@ ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, uint16_t active,
                                           const float (&emission)[3][kShadingLanes],
                                           const Color& ambientIntensity, int halfway) {
     for (int i = 0; i < kShadingLanes; ++i) {
-        const bool in = active >> i & 1;
+        const bool in = active[i] != 0;
         auto pick = [&](float mine, float kept) { return in ? mine : kept; };
         lanes.ambientR[i] =
             pick(ambientTerm(ambient[0][i], ambientIntensity.r, emission[0][i]),
@@ -134,7 +134,9 @@ void ShadingLanes::setMaterials(uint16_t lanes, const Material& material,
                                 const float* shininess,
                                 const float (&emission)[3][kShadingLanes],
                                 const LightingEnvironment& environment) {
-    vectorized<&setCoefficientLoop>(*this, lanes, ambient, diffuse, specular, shininess,
+    alignas(64) int active[kShadingLanes];  // the mask as ints: the loop vectorizes
+    for (int i = 0; i < kShadingLanes; ++i) active[i] = lanes >> i & 1;
+    vectorized<&setCoefficientLoop>(*this, active, ambient, diffuse, specular, shininess,
                                     emission, environment.ambientIntensity,
                                     int(usesHalfway(material, environment)));
 }

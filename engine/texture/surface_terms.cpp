@@ -121,9 +121,12 @@ template <int Width>
 void termsFromReads(const Material& material, const MaterialTextures& textures,
                     const TermReads& reads, const float (*read)[4 * Width],
                     TermsAt<Width>& terms) {
+    // Through __restrict pointers, so that the loops over the points vectorize.
     auto fill = [](float(&term)[3][Width], const Color& value) {
-        for (int c = 0; c < 3; ++c)
-            for (int l = 0; l < Width; ++l) term[c][l] = value[c];
+        for (int c = 0; c < 3; ++c) {
+            float* __restrict to = term[c];
+            for (int l = 0; l < Width; ++l) to[l] = value[c];
+        }
     };
     // The constants of the terms no read replaces.
     const bool gltf = textures.baseColor || textures.metallicRoughness;
@@ -138,7 +141,9 @@ void termsFromReads(const Material& material, const MaterialTextures& textures,
         if (r < 0) return;
         for (int c = 0; c < 3; ++c) {
             const float factor = binding->factor[c];
-            for (int l = 0; l < Width; ++l) term[c][l] = factor * read[r][c * Width + l];
+            float* __restrict to = term[c];
+            const float* __restrict from = read[r] + c * Width;
+            for (int l = 0; l < Width; ++l) to[l] = factor * from[l];
         }
     };
     if (gltf) {  // glTF's model
@@ -330,7 +335,7 @@ Vec3 bumpFromTexels(const MaterialTextures& textures, const Vec3& pu, const Vec3
 // normals of the lanes of `lanes`; the others are kept.
 ILLUM_VECTOR_BODY void bumpLanes(float scale, const float (&texels)[4][16],
                                  const float* du, const float* dv, const UvSetLanes& set,
-                                 uint16_t lanes, float* normalX, float* normalY,
+                                 const int* lanes, float* normalX, float* normalY,
                                  float* normalZ) {
     for (int l = 0; l < 16; ++l) {
         const Vec3 normal(normalX[l], normalY[l], normalZ[l]);
@@ -339,7 +344,7 @@ ILLUM_VECTOR_BODY void bumpLanes(float scale, const float (&texels)[4][16],
         const Vec3 bumped = blinnNormal(
             normal, pu, pv, heightSlope(scale, texels[0][l], texels[1][l], du[l]),
             heightSlope(scale, texels[2][l], texels[3][l], dv[l]));
-        const bool in = lanes >> l & 1;
+        const bool in = lanes[l] != 0;
         normalX[l] = in ? bumped.x : normal.x;
         normalY[l] = in ? bumped.y : normal.y;
         normalZ[l] = in ? bumped.z : normal.z;
@@ -456,8 +461,10 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
             forLanes([&](int lane) { queries.set(lane, bump[lane].at[k]); });
             lookup.lookup16(binding, queries, lanes, 1, texels[k]);
         }
+        alignas(64) int in[kLanes];  // the mask as ints: the loop vectorizes
+        for (int lane = 0; lane < kLanes; ++lane) in[lane] = lanes >> lane & 1;
         vectorized<&bumpLanes>(textures.bumpMultiplier * binding.factor.r, texels, du, dv,
-                               set, lanes, normalX, normalY, normalZ);
+                               set, in, normalX, normalY, normalZ);
     }
 }
 
