@@ -12,10 +12,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/image/image_io.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
 #include "engine/texture/texture_lookup.h"
@@ -71,15 +73,16 @@ int64_t cacheBytesUsed() {
     return used;
 }
 
-// Every band of rows read, top to bottom (the order a PNG decodes in), and the cache
-// never past the bound by more than the few tiles a thread's lookups still point at.
+// Every band of rows read, top to bottom, and the cache never past the bound by more
+// than the few tiles a thread's lookups still point at.
 TEST(TextureCache, A16kImageStaysWithinTheBound) {
     auto lookup = openTextures(sceneWithBigImage(), SceneFiles(),
                                TextureOptions{TextureFilter::Closest, kBoundMegabytes});
     int64_t most = 0;
     TextureBinding binding;
+    // 20 tiles of every band: 20 MB of tiles in all, more than the bound holds.
     for (int y = 7; y < kSide; y += 64) {
-        for (int x : {3, kSide / 3, kSide / 2 + 1, kSide - 2}) {
+        for (int x = 3; x < kSide; x += kSide / 20 + 1) {
             const TextureQuery q{(x + 0.5f) / kSide, 1.0f - (y + 0.5f) / kSide};
             float value = -1.0f;
             lookup->lookup(binding, q, 1, &value);
@@ -94,6 +97,81 @@ TEST(TextureCache, A16kImageStaysWithinTheBound) {
     OIIO::ImageCache::create(true)->getattribute("max_memory_MB", OIIO::TypeDesc::FLOAT,
                                                  &boundSet);
     EXPECT_EQ(boundSet, float(kBoundMegabytes));
+}
+
+// The files of this process's tiled copies (tiled_copy.h) in the temporary folder.
+std::vector<std::string> tiledCopies() {
+    std::vector<std::string> found;
+    const std::string prefix = "illum-texture-" + std::to_string(getpid()) + "-";
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+        const std::string file = entry.path().filename().string();
+        if (file.rfind(prefix, 0) == 0) found.push_back(entry.path().string());
+    }
+    return found;
+}
+
+// Read from the bottom row up, the order in which an untiled PNG's evicted bands would
+// each be decoded again from its top: the image is read from a tiled copy instead, made
+// once at open and removed with the lookup, every texel as before, within the bound.
+TEST(TextureCache, AnUntiledImagePastTheBoundIsReadFromATiledCopy) {
+    ASSERT_TRUE(tiledCopies().empty());
+    auto lookup = openTextures(sceneWithBigImage(), SceneFiles(),
+                               TextureOptions{TextureFilter::Closest, kBoundMegabytes});
+    const std::vector<std::string> copies = tiledCopies();
+    ASSERT_EQ(copies.size(), 1u);
+    EXPECT_EQ(std::filesystem::path(copies[0]).extension(), ".tif");  // 8-bit codes
+    int64_t most = 0;
+    TextureBinding binding;
+    for (int y = kSide - 9; y >= 0; y -= 64) {
+        for (int x : {kSide - 2, kSide / 2 + 1, 5}) {
+            const TextureQuery q{(x + 0.5f) / kSide, 1.0f - (y + 0.5f) / kSide};
+            float value = -1.0f;
+            lookup->lookup(binding, q, 1, &value);
+            ASSERT_NEAR(value, codeAt(x, y) / 255.0f, 1e-6f) << "texel " << x << "," << y;
+            most = std::max(most, cacheBytesUsed());
+        }
+    }
+    EXPECT_LE(most, (int64_t(kBoundMegabytes) << 20) + int64_t(4 * (kTile + 64)));
+    lookup.reset();
+    EXPECT_TRUE(tiledCopies().empty());
+}
+
+// A colour map's copy holds its texels decoded from sRGB (half floats, in an OpenEXR):
+// closest and bilinear reads of the copy, under a bound the image is past, are the
+// reads of the same image held whole under a bound it fits, bit for bit.
+TEST(TextureCache, ATiledCopyOfAColourMapReadsAsTheImageHeldWhole) {
+    constexpr int kColourSide = 2048;  // 48 MB as floats: past 16 MB, within 256 MB
+    const std::string path = testing::outputPath("cache-colour-2k.png");
+    Image image(kColourSide, kColourSide);
+    for (int y = 0; y < kColourSide; ++y)
+        for (int x = 0; x < kColourSide; ++x)
+            image.at(x, y) =
+                Color(float((x * 7 + y) & 255) / 255.0f, float((x ^ y) & 255) / 255.0f,
+                      float((x * y) & 255) / 255.0f);
+    writeImage(path, image, WriteOptions{});
+    Scene scene;
+    scene.textures.push_back(
+        {path, "colour.json: materials.m.diffuse", TextureColorSpace::Srgb});
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> coordinate(-0.5f, 1.5f);
+    for (TextureFilter filter : {TextureFilter::Closest, TextureFilter::Bilinear}) {
+        auto copied = openTextures(scene, SceneFiles(), TextureOptions{filter, 16});
+        const std::vector<std::string> copies = tiledCopies();
+        ASSERT_EQ(copies.size(), 1u);
+        EXPECT_EQ(std::filesystem::path(copies[0]).extension(), ".exr");  // halves
+        auto held = openTextures(scene, SceneFiles(), TextureOptions{filter, 256});
+        EXPECT_EQ(tiledCopies().size(), 1u);  // held whole: no copy of its own
+        TextureBinding binding;
+        for (int i = 0; i < 2000; ++i) {
+            const TextureQuery q{coordinate(random), coordinate(random)};
+            float a[3], b[3];
+            copied->lookup(binding, q, 3, a);
+            held->lookup(binding, q, 3, b);
+            for (int c = 0; c < 3; ++c)
+                ASSERT_EQ(a[c], b[c]) << "at " << q.s << "," << q.t << " channel " << c;
+        }
+    }
 }
 
 // Trilinear needs MIP levels the image does not store; OpenImageIO would make them in a

@@ -6,16 +6,19 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/texture.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/texture/oiio/memory_input.h"
+#include "engine/texture/oiio/tiled_copy.h"
 #include "engine/texture/texel_grid.h"
 #include "engine/texture/texture_plugin.h"
 
@@ -118,6 +121,11 @@ class OiioTextures final : public TextureLookup {
     // Its images leave the shared cache with it (before the bytes its files read).
     ~OiioTextures() override {
         for (const ustring& name : names_) system_->imagecache()->invalidate(name, true);
+        for (const std::string& path : tiledCopies_) {
+            system_->imagecache()->close(ustring(path));
+            std::error_code ignored;
+            std::filesystem::remove(path, ignored);
+        }
     }
 
     size_t imageCount() const { return images_.size(); }
@@ -171,6 +179,39 @@ class OiioTextures final : public TextureLookup {
                 heldBytes_ += hold(i, cacheBytes_ - heldBytes_);
         }
         setCacheBytes(cacheBytes_ - heldBytes_);
+        if (modes_.mip == TextureOpt::MipModeNoMIP) {  // (MIP levels: boundProblem)
+            for (size_t i = 0; i < names_.size(); ++i)
+                if (!heldOf(uint32_t(i))) readTiledIfUntiled(i);
+        }
+    }
+
+    // Image i, untiled and more than half what the cache may hold, read from now on from
+    // a tiled copy in the temporary folder (tiled_copy.h), removed with this lookup. If
+    // the copy cannot be written, the original is read as before.
+    void readTiledIfUntiled(size_t i) {
+        OIIO::ImageSpec native;
+        if (!system_->imagecache()->get_imagespec(names_[i], native, 0, 0, true)) return;
+        if (native.tile_width > 0 || size_t(native.image_bytes()) <= cacheBytesNow_ / 2)
+            return;
+        std::error_code error;
+        const std::filesystem::path folder = std::filesystem::temp_directory_path(error);
+        if (error) return;
+        const std::string stem =
+            (folder / ("illum-texture-" + std::to_string(getpid()) + "-" +
+                       std::to_string(generation_) + "-" + std::to_string(i)))
+                .string();
+        std::string path;
+        const std::string problem =
+            writeTiledCopy(images_[i].bytes, images_[i].name, images_[i].srgb,
+                           srgbToLinear_, stem, kAutotile, path);
+        if (!problem.empty()) return;
+        tiledCopies_.push_back(path);
+        const ustring copy(path);
+        TextureSystem::TextureHandle* handle = system_->get_texture_handle(copy);
+        if (!handle) return;
+        system_->imagecache()->invalidate(names_[i], true);
+        names_[i] = copy;
+        handles_[i] = handle;
     }
 
     // Why image `index` cannot stay within the cache's bound, or "". OpenImageIO makes
@@ -442,6 +483,7 @@ class OiioTextures final : public TextureLookup {
     size_t cacheBytesNow_ = 0;  // what OpenImageIO's cache may hold now
     size_t heldBytes_ = 0;      // the held levels' floats
     std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
+    std::vector<std::string> tiledCopies_;             // readTiledIfUntiled's files
     float (*srgbToLinear_)(float) = nullptr;
     TextureSystem* system_;
     uint64_t generation_;
