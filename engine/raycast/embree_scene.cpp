@@ -2,6 +2,8 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+
+#include <algorithm>
 #endif
 
 #include <chrono>
@@ -214,6 +216,11 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
         impl_->shadingMeshes.push_back(makeShadingMesh(
             mesh, mortonOrder(mesh), firstTriangleId,
             thinSheetTriangles(mesh, scene.materials, scene.materialTextures)));
+        if (std::any_of(
+                mesh.materialIds.begin(), mesh.materialIds.end(), [&](uint32_t id) {
+                    return id < scene.materials.size() && scene.materials[id].textured();
+                }))
+            setTriangleUvs(impl_->shadingMeshes.back());
         firstTriangleId += uint32_t(mesh.triangleCount());
     }
     impl_->scene = rtcNewScene(impl_->device);

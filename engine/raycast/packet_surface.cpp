@@ -206,6 +206,7 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                          bool footprints, const Vec3& filmForward, const Vec3& filmRight,
                          const Vec3& filmDown, SurfaceUvLanes& uv) {
     PacketUvCorners corners;  // inactive lanes: zero edges and UVs (set below)
+    const ShadingMesh* shadingOf[kShadingLanes];
     const TriangleMesh* mesh[kShadingLanes];
     const glm::uvec3* vertices[kShadingLanes];
     int sets = 0;
@@ -218,6 +219,7 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
         const uint32_t id = packet.hits.geometryId[lane];
         const uint32_t primitive = packet.hits.primitiveId[lane];
         const ShadingMesh& shading = meshes[id];
+        shadingOf[lane] = &shading;
         mesh[lane] = shading.mesh;
         vertices[lane] = &shading.records[primitive].vertices;
         // The edges the hit was recomputed from: p1 - p0 and p2 - p0, one record.
@@ -240,11 +242,20 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                 for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
                 continue;
             }
-            const std::vector<Vec2>& set = laneSets[size_t(k)];
-            for (int c = 0; c < 3; ++c) {
-                const Vec2& corner = set[(*vertices[lane])[c]];
-                corners.uv[2 * c][lane] = corner.x;
-                corners.uv[2 * c + 1][lane] = corner.y;
+            const std::vector<TriangleUvs>& uvs = shadingOf[lane]->uvs;
+            if (k == 0 && !uvs.empty()) {  // set 0 in one record
+                const TriangleUvs& triangle = uvs[packet.hits.primitiveId[lane]];
+                for (int c = 0; c < 3; ++c) {
+                    corners.uv[2 * c][lane] = triangle.corners[c].x;
+                    corners.uv[2 * c + 1][lane] = triangle.corners[c].y;
+                }
+            } else {
+                const std::vector<Vec2>& set = laneSets[size_t(k)];
+                for (int c = 0; c < 3; ++c) {
+                    const Vec2& corner = set[(*vertices[lane])[c]];
+                    corners.uv[2 * c][lane] = corner.x;
+                    corners.uv[2 * c + 1][lane] = corner.y;
+                }
             }
             inSet |= uint16_t(1u << lane);
         }

@@ -64,6 +64,17 @@ ShadingMesh makeShadingMesh(const TriangleMesh& mesh, const std::vector<uint32_t
     return shading;
 }
 
+void setTriangleUvs(ShadingMesh& shading) {
+    const TriangleMesh& mesh = *shading.mesh;
+    if (mesh.uvSets.empty() || mesh.uvSets[0].empty()) return;
+    const std::vector<Vec2>& set = mesh.uvSets[0];
+    shading.uvs.resize(shading.records.size());
+    tbb::parallel_for(size_t(0), shading.records.size(), [&](size_t i) {
+        const glm::uvec3& t = shading.records[i].vertices;
+        shading.uvs[i] = TriangleUvs{{set[t[0]], set[t[1]], set[t[2]]}};
+    });
+}
+
 void appendTriangleEdges(const ShadingMesh& shading, EdgeArray& edges) {
     size_t first = edges.size();
     edges.resize(first + shading.records.size());

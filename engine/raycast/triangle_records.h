@@ -24,11 +24,23 @@ struct alignas(64) TriangleRecord {
 };
 static_assert(sizeof(TriangleRecord) == 64, "one cache line per triangle");
 
+// A triangle's corners' coordinates in its mesh's first UV set: what a textured hit's
+// (u, v) is interpolated from, read in one place instead of three scattered vertices.
+struct TriangleUvs {
+    Vec2 corners[3];
+};
+
 struct ShadingMesh {
     const TriangleMesh* mesh = nullptr;
     // Indexed by Embree's primID; 22 MB for the conference room, hence huge pages.
     std::vector<TriangleRecord, HugePageAllocator<TriangleRecord>> records;
+    // The same order's UV set 0 (setTriangleUvs): 24 bytes per triangle, only for a
+    // mesh with a textured material; else empty.
+    std::vector<TriangleUvs> uvs;
 };
+
+// `shading`'s uvs from its mesh's UV set 0 (none if the mesh has none).
+void setTriangleUvs(ShadingMesh& shading);
 
 // A triangle's corner p0 and edges p1 - p0, p2 - p0: what its hits are recomputed from
 // (raycast/detail/trace.h's recomputeHit), read in one place instead of three scattered

@@ -1,6 +1,7 @@
 #include "engine/shading/phong_lanes.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <type_traits>
 
@@ -95,6 +96,14 @@ ILLUM_VECTOR_BODY void setMaterialsLoop(ShadingLanes& lanes, const MaterialTable
 
 namespace {
 
+// `mine` where `in`, else `kept`, chosen by their bits: GCC vectorizes this, where it
+// turns `in ? mine : kept` stored back in kept's place into a store it does not.
+inline float chosen(bool in, float mine, float kept) {
+    const uint32_t mask = 0u - uint32_t(in);
+    return std::bit_cast<float>((std::bit_cast<uint32_t>(mine) & mask) |
+                                (std::bit_cast<uint32_t>(kept) & ~mask));
+}
+
 ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, const int* active,
                                           const float (&ambient)[3][kShadingLanes],
                                           const float (&diffuse)[3][kShadingLanes],
@@ -104,7 +113,7 @@ ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, const int* active
                                           const Color& ambientIntensity, int halfway) {
     for (int i = 0; i < kShadingLanes; ++i) {
         const bool in = active[i] != 0;
-        auto pick = [&](float mine, float kept) { return in ? mine : kept; };
+        auto pick = [&](float mine, float kept) { return chosen(in, mine, kept); };
         lanes.ambientR[i] =
             pick(ambientTerm(ambient[0][i], ambientIntensity.r, emission[0][i]),
                  lanes.ambientR[i]);
@@ -121,7 +130,8 @@ ILLUM_VECTOR_BODY void setCoefficientLoop(ShadingLanes& lanes, const int* active
         lanes.specularG[i] = pick(specular[1][i], lanes.specularG[i]);
         lanes.specularB[i] = pick(specular[2][i], lanes.specularB[i]);
         lanes.shininess[i] = pick(shininess[i], lanes.shininess[i]);
-        lanes.halfway[i] = in ? halfway : lanes.halfway[i];
+        const int mask = -int(in);
+        lanes.halfway[i] = (halfway & mask) | (lanes.halfway[i] & ~mask);
     }
 }
 
