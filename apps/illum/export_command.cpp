@@ -16,7 +16,8 @@ CLI::App* addExportCommand(CLI::App& app, ExportCommand& command) {
     CLI::App* exporter = app.add_subcommand(
         "export",
         "Write a scene as one self-contained glTF 2.0 file (.gltf or .glb): "
-        "meshes, camera, lights and materials, and illum's own values in extras.illum so "
+        "meshes, camera, lights, materials and their textures (the images' bytes inside "
+        "the file), and illum's own values in extras.illum so "
         "that `illum render OUT.gltf` renders it as the scene renders "
         "(docs/scene-format.md, glTF)");
     exporter
@@ -33,9 +34,11 @@ int runExport(const ExportCommand& command) {
         std::filesystem::path(command.outputPath).extension().string();
     if (extension != ".gltf" && extension != ".glb")
         throw Error(command.outputPath + ": expected a .gltf or .glb output file");
-    Scene scene = loadScene(command.scene);
+    SceneFiles files;  // the textures' images are read as the scene's files were
+    Scene scene = loadScene(command.scene, files);
     GltfExport exported = exportGltf(
-        scene, extension == ".glb" ? GltfContainer::Binary : GltfContainer::Text);
+        scene, extension == ".glb" ? GltfContainer::Binary : GltfContainer::Text,
+        kExportSphereSegments, files);
     for (const std::string& warning : exported.warnings)
         std::cerr << "illum: warning: " << warning << "\n";
     writeFileAtomically(command.outputPath, exported.bytes);
@@ -43,6 +46,9 @@ int runExport(const ExportCommand& command) {
         countOf(scene.meshes.size() + scene.spheres.size(), "mesh", "meshes") + ", " +
         countOf(scene.lights.size(), "light", "lights") + ", " +
         countOf(scene.materials.size(), "material", "materials");
+    if (!scene.textures.empty())
+        counts +=
+            ", " + countOf(scene.textures.size(), "texture image", "texture images");
     std::fprintf(stderr, "illum: %s -> %s\n", counts.c_str(), command.outputPath.c_str());
     return 0;
 }

@@ -218,6 +218,8 @@ bool GltfReader::wantsUvs(int material) const {
     if (material < 0 || size_t(material) >= model_.materials.size()) return false;
     const tinygltf::Material& m = model_.materials[size_t(material)];
     const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    if (IllumExtras extras(m.extras_json_string, "", path_); extras.present())
+        return extras.find("textures").has_value();
     return pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
            m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 ||
            m.emissiveTexture.index >= 0 ||

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "engine/core/overloaded.h"
+#include "engine/scene/detail/gltf_texture_writer.h"
 #include "engine/scene/gltf_mapping.h"
 #include "engine/scene/settings.h"
 
@@ -20,23 +21,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kFloat = 5126, kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-std::string base64(const std::string& bytes) {
-    static const char* kDigits =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string text;
-    text.reserve((bytes.size() + 2) / 3 * 4);
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        uint32_t chunk = uint32_t(uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) chunk |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size()) chunk |= uint32_t(uint8_t(bytes[i + 2]));
-        text += kDigits[(chunk >> 18) & 63];
-        text += kDigits[(chunk >> 12) & 63];
-        text += i + 1 < bytes.size() ? kDigits[(chunk >> 6) & 63] : '=';
-        text += i + 2 < bytes.size() ? kDigits[chunk & 63] : '=';
-    }
-    return text;
-}
 
 Json array(Vec3 v) { return Json::array({v.x, v.y, v.z}); }
 Json array(glm::dvec3 v) { return Json::array({v.x, v.y, v.z}); }
@@ -123,16 +107,30 @@ class Writer {
   public:
     explicit Writer(const Scene& scene) : scene_(scene) {}
 
-    // Appends `data` (4-byte aligned) as a buffer view; returns its index.
+    // Appends `data` (4-byte aligned) as a buffer view; returns its index. Target 0: none
+    // (an image's).
     size_t addView(const void* data, size_t bytes, int target) {
         size_t offset = buffer_.size();
         buffer_.append(static_cast<const char*>(data), bytes);
         buffer_.resize((buffer_.size() + 3) / 4 * 4, '\0');
-        views_.push_back({{"buffer", 0},
-                          {"byteOffset", offset},
-                          {"byteLength", bytes},
-                          {"target", target}});
+        views_.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
+        if (target != 0) views_.back()["target"] = target;
         return views_.size() - 1;
+    }
+
+    // Texture coordinates in glTF's (u, v), v down the image: the reader's (u, 1 - v)
+    // inverted (exact for v in [0, 1] that came from a glTF file; an OBJ's v below 1/2
+    // may move by a float's last bit).
+    size_t addUvAccessor(const std::vector<Vec2>& uvs, size_t count) {
+        std::vector<Vec2> gltf(count, Vec2(0.0f));
+        for (size_t i = 0; i < uvs.size() && i < count; ++i)
+            gltf[i] = Vec2(uvs[i].x, 1.0f - uvs[i].y);
+        size_t view = addView(gltf.data(), gltf.size() * sizeof(Vec2), kArrayBuffer);
+        accessors_.push_back({{"bufferView", view},
+                              {"componentType", kFloat},
+                              {"count", gltf.size()},
+                              {"type", "VEC2"}});
+        return accessors_.size() - 1;
     }
 
     size_t addVec3Accessor(const std::vector<Vec3>& values, bool bounds) {
@@ -164,6 +162,14 @@ class Writer {
     void addMesh(const TriangleMesh& mesh) {
         size_t positions = addVec3Accessor(mesh.positions, true);
         size_t normals = addVec3Accessor(mesh.normals, false);
+        Json attributes = {{"POSITION", positions}, {"NORMAL", normals}};
+        // TEXCOORD_0.. without gaps, as glTF asks: an empty set below a filled one is
+        // zeros.
+        size_t sets = mesh.uvSets.size();
+        while (sets > 0 && mesh.uvSets[sets - 1].empty()) --sets;
+        for (size_t k = 0; k < sets; ++k)
+            attributes["TEXCOORD_" + std::to_string(k)] =
+                addUvAccessor(mesh.uvSets[k], mesh.positions.size());
         std::map<uint32_t, std::vector<uint32_t>> byMaterial;
         for (size_t t = 0; t < mesh.triangles.size(); ++t) {
             std::vector<uint32_t>& indices = byMaterial[mesh.materialIds[t]];
@@ -172,11 +178,10 @@ class Writer {
         }
         Json primitives = Json::array();
         for (const auto& [material, indices] : byMaterial) {
-            primitives.push_back(
-                {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}},
-                 {"indices", addIndexAccessor(indices)},
-                 {"material", material},
-                 {"mode", 4}});
+            primitives.push_back({{"attributes", attributes},
+                                  {"indices", addIndexAccessor(indices)},
+                                  {"material", material},
+                                  {"mode", 4}});
         }
         meshes_.push_back({{"name", mesh.name}, {"primitives", primitives}});
         Json node = {{"name", mesh.name}, {"mesh", meshes_.size() - 1}};
@@ -258,30 +263,49 @@ class Writer {
     // The binary chunk's bytes (the .glb container), padded to 4 bytes.
     const std::string& buffer() const { return buffer_; }
 
-    Json finish(const Json& extras, GltfContainer container) const {
+    // The materials, their textures' images appended to the buffer.
+    Json addMaterials(detail::GltfTextureWriter& textures,
+                      std::vector<std::string>& warnings) {
+        Json materials = Json::array();
+        for (const Material& m : scene_.materials) {
+            Json material = gltfMaterial(m);
+            Json illum = material["extras"]["illum"];  // ordered_json moves its members
+            textures.addMaterial(m, material, illum, warnings);
+            material["extras"]["illum"] = illum;
+            materials.push_back(material);
+        }
+        return materials;
+    }
+
+    Json finish(const Json& materials, const detail::GltfTextureWriter& textures,
+                const Json& extras, GltfContainer container) const {
         Json scene = {{"nodes", Json::array()}};
         for (size_t i = 0; i < nodes_.size(); ++i) scene["nodes"].push_back(i);
-        Json materials = Json::array();
-        for (const Material& m : scene_.materials) materials.push_back(gltfMaterial(m));
+        Json used = {"KHR_lights_punctual", "KHR_materials_specular",
+                     "KHR_materials_emissive_strength", "KHR_materials_transmission",
+                     "KHR_materials_ior"};
+        if (textures.transformed()) used.push_back("KHR_texture_transform");
         Json root = {{"asset", {{"version", "2.0"}, {"generator", "illum export"}}},
-                     {"extensionsUsed",
-                      {"KHR_lights_punctual", "KHR_materials_specular",
-                       "KHR_materials_emissive_strength", "KHR_materials_transmission",
-                       "KHR_materials_ior"}},
+                     {"extensionsUsed", used},
                      {"scene", 0},
                      {"scenes", {scene}},
                      {"nodes", nodes_},
                      {"cameras", cameras_},
                      {"meshes", meshes_},
-                     {"materials", materials},
-                     {"accessors", accessors_},
-                     {"bufferViews", views_},
-                     {"buffers", {{{"byteLength", buffer_.size()}}}},
-                     {"extensions", {{"KHR_lights_punctual", {{"lights", lights_}}}}},
-                     {"extras", {{"illum", extras}}}};
+                     {"materials", materials}};
+        if (!textures.empty()) {
+            root["textures"] = textures.textures();
+            root["samplers"] = textures.samplers();
+            root["images"] = textures.images();
+        }
+        root["accessors"] = accessors_;
+        root["bufferViews"] = views_;
+        root["buffers"] = {{{"byteLength", buffer_.size()}}};
+        root["extensions"] = {{"KHR_lights_punctual", {{"lights", lights_}}}};
+        root["extras"] = {{"illum", extras}};
         if (container == GltfContainer::Text) {
             root["buffers"][0]["uri"] =
-                "data:application/octet-stream;base64," + base64(buffer_);
+                "data:application/octet-stream;base64," + detail::base64(buffer_);
         }
         return root;
     }
@@ -360,14 +384,23 @@ size_t turnedCrystals(const Scene& scene) {
 
 }  // namespace
 
-GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSegments) {
+GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSegments,
+                      const SceneFiles& files) {
     GltfExport result;
     Writer writer(scene);
+    // Images go in the buffer after the meshes' data (a .glb's binary chunk); a .gltf's
+    // are data URIs of their own.
+    detail::GltfTextureWriter textures(
+        scene, files, container, [&](const std::string& bytes) {
+            return writer.addView(bytes.data(), bytes.size(), 0);
+        });
     writer.addCamera();
     for (const TriangleMesh& mesh : scene.meshes) writer.addMesh(mesh);
     for (const AnalyticSphere& sphere : scene.spheres) {
+        const bool textured = sphere.materialId < scene.materials.size() &&
+                              scene.materials[sphere.materialId].textured();
         TriangleMesh mesh = tessellateSphere(sphere.center, sphere.radius, sphereSegments,
-                                             sphere.materialId);
+                                             sphere.materialId, textured);
         mesh.name = sphere.name;
         mesh.thin = sphere.thin;
         writer.addMesh(mesh);
@@ -388,7 +421,8 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
             " a birefringent material's optic axis; the glTF file's meshes are in world "
             "space and keep the material's own axis");
     }
-    Json root = writer.finish(sceneExtras(scene), container);
+    Json materials = writer.addMaterials(textures, result.warnings);
+    Json root = writer.finish(materials, textures, sceneExtras(scene), container);
     result.bytes = container == GltfContainer::Text ? root.dump(1) + "\n"
                                                     : glb(root.dump(), writer.buffer());
     return result;

@@ -10,18 +10,26 @@
 #include <vector>
 
 #include "engine/scene/scene.h"
+#include "engine/scene/scene_files.h"
 
 namespace illum {
 
 struct GltfExport {
-    std::string bytes;                  // the file: .gltf JSON text, or a .glb
-    std::vector<std::string> warnings;  // what the file leaves out (strip lights)
+    std::string bytes;  // the file: .gltf JSON text, or a .glb
+    // What the file leaves out (strip lights), or says only in extras.illum (a texture
+    // map glTF has no slot for), naming the material and the map.
+    std::vector<std::string> warnings;
 };
 
 enum class GltfContainer { Text, Binary };  // .gltf, .glb
 
-// Analytic spheres become UV spheres of `sphereSegments` around the axis.
+inline constexpr int kExportSphereSegments = 96;
+
+// Analytic spheres become UV spheres of `sphereSegments` around the axis. The
+// textures' images are copied into the file as their bytes are, read through `files`
+// as the renderer reads them (PNG or JPEG, as glTF's textures take).
 GltfExport exportGltf(const Scene& scene, GltfContainer container = GltfContainer::Text,
-                      int sphereSegments = 96);
+                      int sphereSegments = kExportSphereSegments,
+                      const SceneFiles& files = SceneFiles());
 
 }  // namespace illum

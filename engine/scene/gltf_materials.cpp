@@ -68,6 +68,7 @@ GltfReader::Specular GltfReader::specularOf(const tinygltf::Material& source) {
 Material GltfReader::mapMaterial(size_t m) const {
     const tinygltf::Material& source = model_.materials[m];
     IllumExtras extras(source.extras_json_string, index("materials", m), path_);
+    extras.take("textures");  // read by materialId
     if (extras.present()) {
         Material material = detail::readMaterial(
             extras.value(),
@@ -195,9 +196,17 @@ uint32_t GltfReader::materialId(int material, Scene& scene) {
         mapped.name = "default";  // illum's grey, not glTF's rough metal
     } else {
         mapped = mapMaterial(size_t(material));
-        if (!IllumExtras(model_.materials[size_t(material)].extras_json_string, "", path_)
-                 .present()) {
+        const std::string key = index("materials", size_t(material));
+        IllumExtras extras(model_.materials[size_t(material)].extras_json_string, key,
+                           path_);
+        // illum's own file: its extras.illum.textures, exactly as exported (what glTF's
+        // slots say of them too, and what they have no slot for).
+        if (!extras.present()) {
             attachTextures(mapped, mapTextures(size_t(material), mapped, scene),
+                           scene.materialTextures);
+        } else if (Json textures = extras.take("textures"); !textures.is_null()) {
+            attachTextures(mapped,
+                           illumTextures(textures, key + ".extras.illum.textures", scene),
                            scene.materialTextures);
         }
     }

@@ -3,6 +3,7 @@
 // (docs/scene-format.md, Textures).
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <memory>
@@ -11,9 +12,11 @@
 #include <utility>
 #include <vector>
 
+#include "engine/scene/detail/gltf_illum_textures.h"
 #include "engine/scene/detail/gltf_reader.h"
 #include "engine/scene/detail/text.h"
 #include "engine/scene/detail/texture_images.h"
+#include "engine/scene/settings.h"
 
 namespace illum::detail {
 namespace {
@@ -117,7 +120,85 @@ Mat3 textureTransform(const tinygltf::Value& transform) {
     return flip * k * flip;
 }
 
+// One of `names` by name; `what` names the list in the message.
+template <typename Enum, size_t N>
+Enum readNameIn(const Value& value, const char* what,
+                const std::array<std::pair<std::string_view, Enum>, N>& names) {
+    std::string text = readString(value);
+    std::vector<std::string_view> all;
+    for (const auto& [name, named] : names) {
+        if (name == text) return named;
+        all.push_back(name);
+    }
+    value.fail("unknown " + std::string(what) + " '" + text +
+               "'; expected one of: " + joinNames(all));
+}
+
 }  // namespace
+
+MaterialTextures GltfReader::illumTextures(const Json& json, const std::string& key,
+                                           Scene& scene) {
+    Value value(json, key, path_);
+    std::vector<std::string_view> keys = {"occlusionStrength",
+                                          "baseColorFactor",
+                                          "metallicFactor",
+                                          "roughnessFactor",
+                                          "ior",
+                                          "specularWeight",
+                                          "specularColor",
+                                          "alphaCutoff",
+                                          "blend",
+                                          "normalScale",
+                                          "bumpMultiplier"};
+    for (const TextureSlot& slot : kTextureSlots) keys.push_back(slot.name);
+    ObjectReader object(value, keys);
+    MaterialTextures textures;
+    for (const TextureSlot& slot : kTextureSlots) {
+        std::optional<Value> v = object.find(std::string(slot.name));
+        if (!v) continue;
+        ObjectReader binding(*v, {"image", "colorSpace", "uvSet", "uvTransform", "wrapS",
+                                  "wrapT", "factor", "channel", "filter"});
+        TextureBinding read;
+        Value image = binding.require("image");
+        const int images = int(model_.images.size());
+        if (images == 0) image.fail("expected an index into images, but there are none");
+        const TextureColorSpace colorSpace =
+            readNameIn(binding.require("colorSpace"), "colour space", kColorSpaceNames);
+        read.image =
+            imageId(readInteger(image, 0, images - 1), colorSpace, v->path(), scene);
+        if (auto u = binding.find("uvSet")) read.uvSet = uint32_t(readInteger(*u, 0, 15));
+        if (auto u = binding.find("uvTransform")) {
+            if (!isNumberArray(u->json(), 9, kAnyFinite))
+                u->fail("expected 9 finite numbers (a 3x3 matrix, column by column)");
+            for (int i = 0; i < 9; ++i)
+                read.uvTransform[i / 3][i % 3] = u->json()[size_t(i)].get<float>();
+        }
+        if (auto u = binding.find("wrapS"))
+            read.wrapS = readNameIn(*u, "wrap mode", kWrapNames);
+        if (auto u = binding.find("wrapT"))
+            read.wrapT = readNameIn(*u, "wrap mode", kWrapNames);
+        if (auto u = binding.find("factor")) read.factor = readColor(*u);
+        if (auto u = binding.find("channel")) read.channel = readInteger(*u, 0, 3);
+        if (auto u = binding.find("filter")) read.filter = readNamed<TextureFilter>(*u);
+        textures.*slot.binding = read;
+    }
+    if (auto v = object.find("occlusionStrength"))
+        textures.occlusionStrength = readNumber(*v, kUnit);
+    if (auto v = object.find("baseColorFactor")) textures.baseColorFactor = readColor(*v);
+    if (auto v = object.find("metallicFactor"))
+        textures.metallicFactor = readNumber(*v, kUnit);
+    if (auto v = object.find("roughnessFactor"))
+        textures.roughnessFactor = readNumber(*v, kUnit);
+    if (auto v = object.find("ior")) textures.ior = readNumber(*v, kPositive);
+    if (auto v = object.find("specularWeight"))
+        textures.specularWeight = readNumber(*v, kUnit);
+    if (auto v = object.find("specularColor")) textures.specularColor = readColor(*v);
+    if (auto v = object.find("alphaCutoff")) textures.alphaCutoff = readNumber(*v, kUnit);
+    if (auto v = object.find("blend")) textures.blend = readBool(*v);
+    if (auto v = object.find("normalScale")) textures.normalScale = readNumber(*v);
+    if (auto v = object.find("bumpMultiplier")) textures.bumpMultiplier = readNumber(*v);
+    return textures;
+}
 
 // Data URIs, decoded by tinygltf, are kept by image index; buffer-view images are read
 // from their buffer once it is checked.

@@ -63,6 +63,14 @@ class IllumExtras {
     }
 
     bool present() const { return !json_.is_null(); }
+    // Takes `member` out (the exporter's "textures", which the material reader does not
+    // read), giving it as it was, or null.
+    Json take(const char* member) {
+        if (!json_.is_object() || !json_.contains(member)) return nullptr;
+        Json taken = std::move(json_[member]);
+        json_.erase(member);
+        return taken;
+    }
     Value value() const { return {json_, key_, file_}; }
     std::optional<Value> find(const char* member) const {
         if (!json_.is_object() || !json_.contains(member)) return std::nullopt;
@@ -208,6 +216,10 @@ class GltfReader {
                                                  const std::string& key,
                                                  TextureColorSpace colorSpace,
                                                  Color factor, Scene& scene);
+    // Material m's extras.illum.textures, as `illum export` writes them
+    // (detail/gltf_illum_textures.h); `textures` is their JSON, `key` its path.
+    MaterialTextures illumTextures(const Json& textures, const std::string& key,
+                                   Scene& scene);
     // Image i in scene.textures; a file's is checked through files_ (and kept for MPI).
     uint32_t imageId(int i, TextureColorSpace colorSpace, const std::string& key,
                      Scene& scene);
