@@ -61,11 +61,11 @@ std::optional<UvTransform> gltfTransform(const Mat3& stored) {
     const float c = std::cos(t.rotation), s = std::sin(t.rotation);
     t.scale.y = k[1].x * s + k[1].y * c;
     const Vec2 rebuilt0 = t.scale.x * Vec2(c, -s), rebuilt1 = t.scale.y * Vec2(s, c);
-    const float scale = 1e-5f * std::max({1.0f, glm::length(Vec2(k[0])),
-                                          glm::length(Vec2(k[1]))});
+    const float scale =
+        1e-5f * std::max({1.0f, glm::length(Vec2(k[0])), glm::length(Vec2(k[1]))});
     if (glm::length(rebuilt0 - Vec2(k[0])) > scale ||
-        glm::length(rebuilt1 - Vec2(k[1])) > scale || k[0].z != 0.0f ||
-        k[1].z != 0.0f || k[2].z != 1.0f)
+        glm::length(rebuilt1 - Vec2(k[1])) > scale || k[0].z != 0.0f || k[1].z != 0.0f ||
+        k[2].z != 1.0f)
         return std::nullopt;
     return t;
 }
@@ -121,8 +121,9 @@ size_t GltfTextureWriter::imageIndex(uint32_t sceneImage) {
         json["bufferView"] = addView_(bytes);
         json["mimeType"] = mimeType.empty() ? "application/octet-stream" : mimeType;
     } else {
-        json["uri"] = "data:" + (mimeType.empty() ? "application/octet-stream" : mimeType) +
-                      ";base64," + base64(bytes);
+        json["uri"] =
+            "data:" + (mimeType.empty() ? "application/octet-stream" : mimeType) +
+            ";base64," + base64(bytes);
     }
     images_.push_back(json);
     imageProblems_.push_back(
@@ -144,7 +145,8 @@ Json GltfTextureWriter::textureInfo(const TextureBinding& binding,
         std::tuple(wrapCode(binding.wrapS), wrapCode(binding.wrapT), nearest ? 1 : 0);
     auto [sampler, newSampler] = samplerOf_.try_emplace(samplerKey, samplers_.size());
     if (newSampler) {
-        Json json = {{"wrapS", std::get<0>(samplerKey)}, {"wrapT", std::get<1>(samplerKey)}};
+        Json json = {{"wrapS", std::get<0>(samplerKey)},
+                     {"wrapT", std::get<1>(samplerKey)}};
         if (nearest) json["magFilter"] = kNearest;  // the reader's TextureFilter::Closest
         samplers_.push_back(json);
     }
@@ -163,7 +165,8 @@ Json GltfTextureWriter::textureInfo(const TextureBinding& binding,
             info["extensions"] = {{"KHR_texture_transform", extension}};
             transformed_ = true;
         } else {
-            problems.push_back("its UV transform shears, which KHR_texture_transform cannot");
+            problems.push_back(
+                "its UV transform shears, which KHR_texture_transform cannot");
         }
     }
     return info;
@@ -172,16 +175,17 @@ Json GltfTextureWriter::textureInfo(const TextureBinding& binding,
 Json GltfTextureWriter::illumBinding(const TextureBinding& binding) {
     Json transform = Json::array();
     for (int column = 0; column < 3; ++column)
-        for (int row = 0; row < 3; ++row) transform.push_back(binding.uvTransform[column][row]);
-    Json json = {
-        {"image", imageIndex(binding.image)},
-        {"colorSpace", nameIn(kColorSpaceNames, scene_.textures[binding.image].colorSpace)},
-        {"uvSet", binding.uvSet},
-        {"uvTransform", transform},
-        {"wrapS", nameIn(kWrapNames, binding.wrapS)},
-        {"wrapT", nameIn(kWrapNames, binding.wrapT)},
-        {"factor", array(binding.factor)},
-        {"channel", binding.channel}};
+        for (int row = 0; row < 3; ++row)
+            transform.push_back(binding.uvTransform[column][row]);
+    Json json = {{"image", imageIndex(binding.image)},
+                 {"colorSpace",
+                  nameIn(kColorSpaceNames, scene_.textures[binding.image].colorSpace)},
+                 {"uvSet", binding.uvSet},
+                 {"uvTransform", transform},
+                 {"wrapS", nameIn(kWrapNames, binding.wrapS)},
+                 {"wrapT", nameIn(kWrapNames, binding.wrapT)},
+                 {"factor", array(binding.factor)},
+                 {"channel", binding.channel}};
     if (binding.filter) json["filter"] = name(*binding.filter);
     return json;
 }
@@ -208,7 +212,8 @@ void GltfTextureWriter::addMaterial(const Material& m, Json& material, Json& ill
     // takes a glTF base colour with metallic 0 for k_d = base.
     const std::optional<TextureBinding>& base = t.baseColor ? t.baseColor : t.diffuse;
     if (base) {
-        pbr["baseColorTexture"] = slot(*base, t.baseColor ? "base colour" : "diffuse", kSrgb);
+        pbr["baseColorTexture"] =
+            slot(*base, t.baseColor ? "base colour" : "diffuse", kSrgb);
         pbr["baseColorFactor"] = {base->factor.r, base->factor.g, base->factor.b, 1.0f};
     }
     if (t.baseColor && t.diffuse)
@@ -242,7 +247,8 @@ void GltfTextureWriter::addMaterial(const Material& m, Json& material, Json& ill
         material["emissiveFactor"] = array(factor / strength);
         extensions.erase("KHR_materials_emissive_strength");
         if (strength > 1.0f)
-            extensions["KHR_materials_emissive_strength"] = {{"emissiveStrength", strength}};
+            extensions["KHR_materials_emissive_strength"] = {
+                {"emissiveStrength", strength}};
     }
     if (t.occlusion) {
         material["occlusionTexture"] = slot(*t.occlusion, "occlusion", kLinear);
@@ -256,13 +262,13 @@ void GltfTextureWriter::addMaterial(const Material& m, Json& material, Json& ill
             slot(*t.transparency, "transparency (K_t)", kLinear);
         transmission["transmissionFactor"] = t.transparency->factor.r;
         if (t.transparency->channel != 0)
-            left.emplace_back("transparency (K_t)", "glTF's transmission is the R channel");
+            left.emplace_back("transparency (K_t)",
+                              "glTF's transmission is the R channel");
     }
-    for (const auto& [binding, map] :
-         {std::pair{&t.ambient, "ambient (k_a, MTL map_Ka)"},
-          {&t.specular, "specular (k_s, MTL map_Ks)"},
-          {&t.shininess, "shininess (n_s, MTL map_Ns)"},
-          {&t.bump, "bump (height map)"}}) {
+    for (const auto& [binding, map] : {std::pair{&t.ambient, "ambient (k_a, MTL map_Ka)"},
+                                       {&t.specular, "specular (k_s, MTL map_Ks)"},
+                                       {&t.shininess, "shininess (n_s, MTL map_Ns)"},
+                                       {&t.bump, "bump (height map)"}}) {
         if (*binding) {
             imageIndex((*binding)->image);
             left.emplace_back(map, "glTF has no slot for it");

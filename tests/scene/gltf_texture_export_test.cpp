@@ -33,7 +33,8 @@ void writeTestImage(const std::string& path, int side, Vec3 seed) {
     Image image(side, side);
     for (int y = 0; y < side; ++y)
         for (int x = 0; x < side; ++x)
-            image.at(x, y) = glm::fract(seed * Vec3(float(x + 1), float(y + 2), float(x + y + 3)));
+            image.at(x, y) =
+                glm::fract(seed * Vec3(float(x + 1), float(y + 2), float(x + y + 3)));
     writeImage(path, image, WriteOptions{});
 }
 
@@ -49,7 +50,8 @@ std::string imageBytes(const Scene& scene, uint32_t i) {
     return fileBytes(image.path);
 }
 
-const std::vector<std::pair<const char*, std::optional<TextureBinding> MaterialTextures::*>>
+const std::vector<
+    std::pair<const char*, std::optional<TextureBinding> MaterialTextures::*>>
     kSlots = {{"ambient", &MaterialTextures::ambient},
               {"diffuse", &MaterialTextures::diffuse},
               {"specular", &MaterialTextures::specular},
@@ -109,7 +111,8 @@ void expectSameTextures(const Scene& a, const Scene& b, bool allSlots,
         for (const auto& [name, slot] : kSlots) {
             SCOPED_TRACE(name);
             ASSERT_EQ(bool(x.*slot), bool(y.*slot));
-            if (x.*slot) expectSameBinding(a, *(x.*slot), b, *(y.*slot), transformTolerance);
+            if (x.*slot)
+                expectSameBinding(a, *(x.*slot), b, *(y.*slot), transformTolerance);
         }
         EXPECT_EQ(x.occlusionStrength, y.occlusionStrength);
         EXPECT_EQ(x.normalScale, y.normalScale);
@@ -165,8 +168,8 @@ struct Exported {
 
 Exported exportAndRead(const Scene& scene, const std::string& name) {
     Exported result;
-    result.file = exportGltf(scene, name.ends_with(".glb") ? GltfContainer::Binary
-                                                            : GltfContainer::Text);
+    result.file = exportGltf(
+        scene, name.ends_with(".glb") ? GltfContainer::Binary : GltfContainer::Text);
     result.path = testing::freshOutputPath(name);
     std::ofstream(result.path, std::ios::binary) << result.file.bytes;
     result.scene = parseGltfScene(result.path);
@@ -197,8 +200,9 @@ void expectSameRenders(const Scene& scene, const std::string& name) {
                 EXPECT_TRUE(image.contains("bufferView"));
                 EXPECT_EQ(image["mimeType"], "image/png");
             } else {
-                EXPECT_EQ(image["uri"].get<std::string>().rfind("data:image/png;base64,", 0),
-                          0u);
+                EXPECT_EQ(
+                    image["uri"].get<std::string>().rfind("data:image/png;base64,", 0),
+                    0u);
             }
         }
         expectSameTextures(scene, back.scene, true, 0.0f);
@@ -215,10 +219,11 @@ Scene texturedObjScene(const std::string& folder) {
     writeTestImage(folder + "ke.png", 4, Vec3(0.13f, 0.29f, 0.71f));
     writeTestImage(folder + "normal.png", 8, Vec3(0.11f, 0.17f, 0.05f));
     writeTestImage(folder + "ks.png", 4, Vec3(0.53f, 0.41f, 0.67f));
-    std::ofstream(folder + "square.mtl") << "newmtl painted\nKa 0.1 0.1 0.1\nKd 0.9 0.8 0.7\n"
-                                            "Ks 0.5 0.5 0.5\nNs 40\nKe 0.3 0.2 0.1\n"
-                                            "map_Kd -s 2 2 1 kd.png\nmap_Ke ke.png\n"
-                                            "norm normal.png\nmap_Ks ks.png\n";
+    std::ofstream(folder + "square.mtl")
+        << "newmtl painted\nKa 0.1 0.1 0.1\nKd 0.9 0.8 0.7\n"
+           "Ks 0.5 0.5 0.5\nNs 40\nKe 0.3 0.2 0.1\n"
+           "map_Kd -s 2 2 1 kd.png\nmap_Ke ke.png\n"
+           "norm normal.png\nmap_Ks ks.png\n";
     std::ofstream(folder + "square.obj")
         << "mtllib square.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
            "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
@@ -260,25 +265,31 @@ TEST(GltfTextureExport, ObjMapsInTheirGltfSlotsAndMapKsWarned) {
     EXPECT_NE(json["extensionsUsed"].dump().find("KHR_texture_transform"),
               std::string::npos);
     ASSERT_EQ(exported.warnings.size(), 1u);
-    EXPECT_NE(exported.warnings[0].find("painted"), std::string::npos) << exported.warnings[0];
-    EXPECT_NE(exported.warnings[0].find("map_Ks"), std::string::npos) << exported.warnings[0];
+    EXPECT_NE(exported.warnings[0].find("painted"), std::string::npos)
+        << exported.warnings[0];
+    EXPECT_NE(exported.warnings[0].find("map_Ks"), std::string::npos)
+        << exported.warnings[0];
     EXPECT_NE(exported.warnings[0].find("extras.illum"), std::string::npos);
 }
 
 // A glTF square in `folder`, its images files beside it: base colour through a NEAREST
 // sampler and a KHR_texture_transform, metallic-roughness, normal (scale 0.7), emissive
-// on TEXCOORD_1, occlusion (strength 0.6), alpha MASK.
-std::string writeTexturedGltf(const std::string& folder) {
+// on TEXCOORD_1, occlusion (strength 0.6), alpha MASK; or, `blendAndTransmission`, alpha
+// BLEND and KHR_materials_transmission's texture.
+std::string writeTexturedGltf(const std::string& folder,
+                              bool blendAndTransmission = false) {
     std::filesystem::create_directories(folder);
     const char* images[] = {"base.png", "mr.png", "normal.png", "emissive.png",
                             "occlusion.png"};
     for (int i = 0; i < 5; ++i)
-        writeTestImage(folder + images[i], 4 + 2 * i, Vec3(0.31f + 0.1f * i, 0.57f, 0.19f));
+        writeTestImage(folder + images[i], 4 + 2 * i,
+                       Vec3(0.31f + 0.1f * i, 0.57f, 0.19f));
     // Positions, normals, two UV sets (glTF's v down the image), indices.
-    std::vector<float> floats = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0,  // POSITION
-                                 0,  0,  1, 0, 0,  1, 0, 0, 1, 0,  0, 1,  // NORMAL
-                                 0,  1,  1, 1, 1,  0, 0, 0,               // TEXCOORD_0
-                                 0.25, 0.75, 0.75, 0.75, 0.75, 0.25, 0.25, 0.25};
+    std::vector<float> floats = {
+        -1,   -1,   0,    1,    -1,   0,    1,    1,   0, -1, 1, 0,  // POSITION
+        0,    0,    1,    0,    0,    1,    0,    0,   1, 0,  0, 1,  // NORMAL
+        0,    1,    1,    1,    1,    0,    0,    0,                 // TEXCOORD_0
+        0.25, 0.75, 0.75, 0.75, 0.75, 0.25, 0.25, 0.25};
     std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3};
     std::string bin(reinterpret_cast<const char*>(floats.data()), floats.size() * 4);
     bin.append(reinterpret_cast<const char*>(indices.data()), indices.size() * 4);
@@ -287,7 +298,9 @@ std::string writeTexturedGltf(const std::string& folder) {
         return Json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
     };
     auto accessor = [](int v, int count, const char* type, int component) {
-        return Json{{"bufferView", v}, {"count", count}, {"type", type},
+        return Json{{"bufferView", v},
+                    {"count", count},
+                    {"type", type},
                     {"componentType", component}};
     };
     Json gltf = {
@@ -339,7 +352,8 @@ std::string writeTexturedGltf(const std::string& folder) {
               {{"index", 0},
                {"extensions",
                 {{"KHR_texture_transform",
-                  {{"offset", {0.25, -0.5}}, {"scale", {2.0, 3.0}},
+                  {{"offset", {0.25, -0.5}},
+                   {"scale", {2.0, 3.0}},
                    {"rotation", 0.3}}}}}}},
              {"baseColorFactor", {0.9, 0.8, 0.6, 0.75}},
              {"metallicRoughnessTexture", {{"index", 1}}},
@@ -350,43 +364,122 @@ std::string writeTexturedGltf(const std::string& folder) {
            {"emissiveFactor", {0.5, 0.4, 0.3}},
            {"occlusionTexture", {{"index", 4}, {"strength", 0.6}}}}}}};
     for (const char* image : images) gltf["images"].push_back({{"uri", image}});
+    if (blendAndTransmission) {
+        Json& material = gltf["materials"][0];
+        material["alphaMode"] = "BLEND";
+        material.erase("alphaCutoff");
+        material["extensions"]["KHR_materials_transmission"] = {
+            {"transmissionFactor", 0.6}, {"transmissionTexture", {{"index", 1}}}};
+        gltf["extensionsUsed"].push_back("KHR_materials_transmission");
+    }
     std::ofstream(folder + "square.gltf") << gltf.dump(1);
     return folder + "square.gltf";
 }
 
 TEST(GltfTextureExport, GltfTexturesRenderTheSameBytes) {
-    Scene scene = parseGltfScene(writeTexturedGltf(testing::outputPath("texture-export-gltf") + "/"));
-    ASSERT_EQ(scene.textures.size(), 5u);
-    ASSERT_EQ(scene.materialTextures.size(), 1u);
-    const MaterialTextures& t = scene.materialTextures[0];
-    ASSERT_TRUE(t.baseColor && t.metallicRoughness && t.normal && t.emission &&
-                t.occlusion && t.coverage);
-    ASSERT_EQ(t.baseColor->filter, TextureFilter::Closest);
-    ASSERT_EQ(t.emission->uvSet, 1u);
-    scene.settings.textureFilter = TextureFilter::Bilinear;
-    expectSameRenders(scene, "texture-export-gltf");
-    EXPECT_TRUE(exportGltf(scene).warnings.empty());
+    for (bool blend : {false, true}) {
+        SCOPED_TRACE(blend ? "BLEND and transmission" : "MASK");
+        const std::string name =
+            std::string("texture-export-gltf") + (blend ? "-blend" : "");
+        Scene scene =
+            parseGltfScene(writeTexturedGltf(testing::outputPath(name) + "/", blend));
+        ASSERT_EQ(scene.textures.size(), 5u);
+        ASSERT_EQ(scene.materialTextures.size(), 1u);
+        const MaterialTextures& t = scene.materialTextures[0];
+        ASSERT_TRUE(t.baseColor && t.metallicRoughness && t.normal && t.emission &&
+                    t.occlusion && t.coverage);
+        ASSERT_EQ(t.baseColor->filter, TextureFilter::Closest);
+        ASSERT_EQ(t.emission->uvSet, 1u);
+        ASSERT_EQ(t.blend, blend);
+        ASSERT_EQ(bool(t.transparency), blend);
+        scene.settings.textureFilter = TextureFilter::Bilinear;
+        expectSameRenders(scene, name);
+        EXPECT_TRUE(exportGltf(scene).warnings.empty());
+    }
+}
+
+// `glb` with its JSON chunk replaced by `json`, its binary chunk kept.
+std::string withJson(const std::string& glb, const Json& json) {
+    uint32_t length = 0;
+    for (int i = 0; i < 4; ++i) length |= uint32_t(uint8_t(glb[12 + i])) << (8 * i);
+    std::string text = json.dump();
+    text.resize((text.size() + 3) / 4 * 4, ' ');
+    std::string binary = glb.substr(20 + length);  // its length, type and bytes
+    auto word = [](uint32_t w) {
+        std::string bytes;
+        for (int i = 0; i < 4; ++i) bytes += char((w >> (8 * i)) & 0xff);
+        return bytes;
+    };
+    return "glTF" + word(2) + word(uint32_t(12 + 8 + text.size() + binary.size())) +
+           word(uint32_t(text.size())) + "JSON" + text + binary;
 }
 
 // What any other glTF reader sees: the slots alone (extras.illum taken out of every
 // material) read back as the glTF file's own bindings, KHR_texture_transform to a
 // float's rounding.
 TEST(GltfTextureExport, GltfSlotsAloneGiveTheGltfBindings) {
-    Scene scene = parseGltfScene(writeTexturedGltf(testing::outputPath("texture-export-plain") + "/"));
-    for (GltfContainer container : {GltfContainer::Text, GltfContainer::Binary}) {
-        SCOPED_TRACE(container == GltfContainer::Text ? ".gltf" : ".glb");
-        Json json = gltfJson(exportGltf(scene, container).bytes);
-        for (Json& material : json["materials"]) material.erase("extras");
-        const Json& sampler = json["samplers"][json["textures"][0]["sampler"].get<int>()];
-        EXPECT_EQ(sampler["magFilter"], 9728);
-        EXPECT_EQ(sampler["wrapT"], 33648);
-        // Text only: a .glb's images are views of its binary chunk, left behind here.
-        if (container == GltfContainer::Binary) continue;
-        std::string path = testing::freshOutputPath("texture-export-plain.gltf");
-        std::ofstream(path) << json.dump();
-        Scene plain = parseGltfScene(path);
-        expectSameTextures(scene, plain, false, 1e-6f);
+    for (bool blend : {false, true}) {
+        Scene scene = parseGltfScene(
+            writeTexturedGltf(testing::outputPath(blend ? "texture-export-plain-blend"
+                                                        : "texture-export-plain") +
+                                  "/",
+                              blend));
+        for (GltfContainer container : {GltfContainer::Text, GltfContainer::Binary}) {
+            const bool text = container == GltfContainer::Text;
+            SCOPED_TRACE(std::string(text ? ".gltf" : ".glb") + (blend ? ", BLEND" : ""));
+            const std::string bytes = exportGltf(scene, container).bytes;
+            Json json = gltfJson(bytes);
+            for (Json& material : json["materials"]) material.erase("extras");
+            const Json& sampler =
+                json["samplers"][json["textures"][0]["sampler"].get<int>()];
+            EXPECT_EQ(sampler["magFilter"], 9728);
+            EXPECT_EQ(sampler["wrapT"], 33648);
+            std::string path = testing::freshOutputPath(
+                std::string("texture-export-plain") + (blend ? "-blend" : "") +
+                (text ? ".gltf" : ".glb"));
+            std::ofstream(path, std::ios::binary)
+                << (text ? json.dump() : withJson(bytes, json));
+            Scene plain = parseGltfScene(path);
+            expectSameTextures(scene, plain, false, 1e-6f);
+        }
     }
+}
+
+// A broken extras.illum.textures is an error naming its key.
+TEST(GltfTextureExport, BadIllumTexturesNameTheirKey) {
+    Scene scene = parseGltfScene(
+        writeTexturedGltf(testing::outputPath("texture-export-bad") + "/"));
+    Json json = gltfJson(exportGltf(scene).bytes);
+    size_t m = 0;
+    while (m < json["materials"].size() &&
+           !json["materials"][m]["extras"]["illum"].contains("textures"))
+        ++m;
+    ASSERT_LT(m, json["materials"].size());
+    ASSERT_TRUE(
+        json["materials"][m]["extras"]["illum"]["textures"].contains("baseColor"));
+    const std::string key = "materials[" + std::to_string(m) + "].extras.illum.textures";
+    auto message = [&](const Json& changed) {
+        std::string path = testing::freshOutputPath("texture-export-bad.gltf");
+        std::ofstream(path) << changed.dump();
+        try {
+            parseGltfScene(path);
+        } catch (const SceneError& error) {
+            return std::string(error.what());
+        }
+        return std::string("no error");
+    };
+    Json badImage = json;
+    badImage["materials"][m]["extras"]["illum"]["textures"]["baseColor"]["image"] = 99;
+    EXPECT_NE(message(badImage).find(key + ".baseColor.image"), std::string::npos)
+        << message(badImage);
+    Json badWrap = json;
+    badWrap["materials"][m]["extras"]["illum"]["textures"]["normal"]["wrapS"] = "wobble";
+    EXPECT_NE(message(badWrap).find("unknown wrap mode 'wobble'"), std::string::npos)
+        << message(badWrap);
+    Json unknownSlot = json;
+    unknownSlot["materials"][m]["extras"]["illum"]["textures"]["glow"] = Json::object();
+    EXPECT_NE(message(unknownSlot).find("glow"), std::string::npos)
+        << message(unknownSlot);
 }
 
 }  // namespace

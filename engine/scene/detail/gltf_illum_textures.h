@@ -42,8 +42,8 @@ inline constexpr std::array<std::pair<std::string_view, TextureWrap>, 4> kWrapNa
 }};
 
 inline constexpr std::array<std::pair<std::string_view, TextureColorSpace>, 2>
-    kColorSpaceNames{{{"srgb", TextureColorSpace::Srgb},
-                      {"linear", TextureColorSpace::Linear}}};
+    kColorSpaceNames{
+        {{"srgb", TextureColorSpace::Srgb}, {"linear", TextureColorSpace::Linear}}};
 
 template <typename Enum, size_t N>
 std::string_view nameIn(const std::array<std::pair<std::string_view, Enum>, N>& names,
