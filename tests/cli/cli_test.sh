@@ -39,6 +39,16 @@ check "summary: 1 sphere, 2 triangles" grep -q ", 2 triangles, 1 sphere, BVH [0-
 check "raster summary: no BVH" sh -c "grep -q ', 1 sphere, render [0-9.]* ms, ' '$work/one-sphere-raster.log' && ! grep -q BVH '$work/one-sphere-raster.log'"
 "$illum" export "$work/one-sphere.json" -o "$work/one-sphere.glb" 2> "$work/one-sphere-export.log"
 check "export's counts in number" grep -q "^illum: 2 meshes, 1 light, 1 material -> " "$work/one-sphere-export.log"
+# A textured OBJ's export: its images counted, and a map glTF has no slot for (map_Ka)
+# warned of by material and map.
+mkdir -p "$work/textured-export"
+cp "$source/tests/data/blender/textured/"{scene.obj,checker.png,stripes.png} "$work/textured-export/"
+sed 's/^map_Kd checker.png$/map_Kd checker.png\nmap_Ka stripes.png/' \
+    "$source/tests/data/blender/textured/scene.mtl" > "$work/textured-export/scene.mtl"
+"$illum" export "$work/textured-export/scene.obj" -o "$work/textured-export/out.glb" \
+    2> "$work/textured-export.log"
+check "export counts texture images" grep -q "^illum: .*, 2 texture images -> " "$work/textured-export.log"
+check "export warns of map_Ka" grep -q "^illum: warning: material 'scene.obj:floor': ambient (k_a, MTL map_Ka) map: glTF has no slot" "$work/textured-export.log"
 "$illum" render "$scene" -o "$work/out.exr" --width 8 --height 8 -q
 check "exr written" test -s "$work/out.exr"
 "$illum" render "$scene" -o "$work/out16.tif" --width 8 --height 8 --bit-depth 16 -q
