@@ -68,7 +68,7 @@ set_property(SOURCE texture/texture_lookup.cpp APPEND PROPERTY COMPILE_DEFINITIO
     ILLUM_PLUGIN_DIR="${ILLUM_PLUGIN_DIR}")
 if(ILLUM_TEXTURES)
     add_library(illum_textures MODULE texture/oiio/oiio_textures.cpp texture/texel_grid.cpp
-        texture/oiio/memory_input.cpp texture/oiio/tiled_copy.cpp)
+        texture/texel_grid_wide.cpp texture/oiio/memory_input.cpp texture/oiio/tiled_copy.cpp)
     target_include_directories(illum_textures PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(illum_textures PRIVATE OpenImageIO::OpenImageIO glm::glm
         illum_warnings)

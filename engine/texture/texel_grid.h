@@ -17,7 +17,7 @@ struct TexelGrid {
     int width = 0, height = 0, channels = 0;
     std::vector<float> texels;  // row-major from the top row, `channels` per texel
     // Or, once packed: each value as a byte code into its channel's 256-value palette.
-    std::vector<uint8_t> codes;
+    std::vector<uint8_t> codes;  // and kCodePadding bytes past the last
     std::vector<float> palette;  // channel c's values at [256 c, 256 c + 256)
 
     // Holds the texels as codes when every channel takes at most 256 values, as an 8-bit
@@ -38,13 +38,19 @@ struct TexelGrid {
     void bilinear(float s, float t, TextureWrap wrapS, TextureWrap wrapT, int first,
                   int count, float missing, float* values) const;
     // The same at each of 16 lanes where `active` is set, lane l at (s[l], t[l]), into
-    // values[k * 16 + l]: the image's layout and wraps resolved once for the lanes.
+    // values[k * 16 + l]: the image's layout and wraps resolved once for the lanes. With
+    // `wide` (the render's ISA is AVX-512), in vector registers where the wraps allow
+    // (texel_grid_wide.h): the same values.
     void closest16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
-                   TextureWrap wrapT, int first, int count, float missing,
-                   float* values) const;
+                   TextureWrap wrapT, int first, int count, float missing, float* values,
+                   bool wide = false) const;
     void bilinear16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
-                    TextureWrap wrapT, int first, int count, float missing,
-                    float* values) const;
+                    TextureWrap wrapT, int first, int count, float missing, float* values,
+                    bool wide = false) const;
+
+    // Bytes held past the last code, so that a code can be gathered as the 32 bits at
+    // its byte.
+    static constexpr size_t kCodePadding = 3;
 };
 
 // An image's MIP levels, level 0 the finest (each as OpenImageIO made it).
@@ -63,7 +69,15 @@ struct TexelPyramid {
     // lane l's footprint at footprint[l].
     void trilinear16(const float* s, const float* t, const float* footprint,
                      uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
-                     int count, float missing, float* values) const;
+                     int count, float missing, float* values, bool wide = false) const;
+
+  private:
+    // trilinear16's reads level by level, each level's lanes at once in vector
+    // registers (texel_grid_wide.h), for the level pairs chosen (coarse, blend).
+    void trilinearByLevel(const float* s, const float* t, const int* coarse,
+                          const float* blend, uint16_t active, TextureWrap wrapS,
+                          TextureWrap wrapT, int first, int count, float missing,
+                          float* values) const;
 };
 
 }  // namespace illum

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/isa.h"
 #include "engine/image/srgb.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_files.h"
@@ -85,6 +86,7 @@ std::unique_ptr<TextureLookup> openTextures(const Scene& scene, const SceneFiles
     TexturePluginInput input;
     input.options = options;
     input.srgbToLinear = &srgbToLinear;
+    input.activeIsa = &activeIsa;
     for (const TextureImage& image : scene.textures) {
         const bool srgb = image.colorSpace == TextureColorSpace::Srgb;
         if (image.bytes) {  // inside its model (a .glb's buffer view, a data URI)

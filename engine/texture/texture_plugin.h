@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/isa.h"
 #include "engine/texture/texture_lookup.h"
 
 namespace illum {
@@ -24,6 +25,9 @@ struct TexturePluginInput {
     TextureOptions options;
     // The engine's sRGB decoder (image/srgb.h), so that the plugin has no copy of it.
     float (*srgbToLinear)(float) = nullptr;
+    // The engine's instruction set now (core/isa.h, --isa), which the held images'
+    // 16-lane reads follow as the engine's loops do.
+    Isa (*activeIsa)() = nullptr;
 };
 
 // Why the plugin gave no lookup: an image it cannot read (its index into

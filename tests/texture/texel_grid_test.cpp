@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 
+#include "engine/core/isa.h"
 #include "engine/image/srgb.h"
 
 namespace illum {
@@ -66,7 +69,8 @@ TEST(TexelGrid, EightBitLevelsPackToTheSameValues) {
             TexelGrid packed = floats;
             ASSERT_TRUE(packed.pack()) << channels << " channels, srgb " << srgb;
             EXPECT_TRUE(packed.texels.empty());
-            EXPECT_EQ(packed.codes.size(), floats.texels.size());
+            EXPECT_EQ(packed.codes.size(),
+                      floats.texels.size() + TexelGrid::kCodePadding);
             EXPECT_LT(packed.bytes(), floats.bytes() / 3 + 256 * 4 * size_t(channels));
             expectSameReads(floats, packed);
         }
@@ -84,6 +88,75 @@ TEST(TexelGrid, LevelsOfMoreThan256ValuesStayFloats) {
     EXPECT_EQ(grid.texels, before.texels);
     EXPECT_TRUE(grid.codes.empty());
     EXPECT_TRUE(grid.palette.empty());
+}
+
+// The 16-lane reads in vector registers (texel_grid_wide.h) give the scalar reads' bits:
+// closest, bilinear and trilinear, codes and floats, every channel count and first
+// channel, power-of-two and other sizes (which the wide reads leave to the scalar ones
+// under Repeat), every wrap, coordinates far outside and NaN, random lane masks.
+TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
+    if (!supported(Isa::Avx512)) GTEST_SKIP() << "no AVX-512 here";
+    std::mt19937 random(23);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 4.0f), footprint(0.0f, 0.6f);
+    std::uniform_int_distribution<int> mask(1, 0xffff);
+    auto linear = [](int, int code) { return float(code) * (1.0f / 255.0f); };
+    auto averaged = [](int c, int code) {
+        return float(code) * 0.0037f + float(c) * 1e-5f;
+    };
+    for (auto [width, height] : {std::pair{64, 32}, std::pair{37, 16}}) {
+        for (int channels : {1, 3, 4}) {
+            for (bool coded : {true, false}) {
+                TexelPyramid pyramid;
+                for (int w = width, h = height, level = 0; level < 4;
+                     ++level, w = std::max(w / 2, 1), h = std::max(h / 2, 1)) {
+                    TexelGrid grid =
+                        coded ? gridOfCodes(w, h, channels, linear, 9 + level)
+                              : gridOfCodes(w, h, channels, averaged, 9 + level);
+                    if (coded) ASSERT_TRUE(grid.pack());
+                    pyramid.levels.push_back(std::move(grid));
+                }
+                const TexelGrid& finest = pyramid.levels[0];
+                for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp,
+                                         TextureWrap::Mirror, TextureWrap::Black}) {
+                    for (int round = 0; round < 200; ++round) {
+                        alignas(64) float s[16], t[16], f[16];
+                        for (int l = 0; l < 16; ++l)
+                            s[l] = coordinate(random), t[l] = coordinate(random),
+                            f[l] = footprint(random);
+                        if (round == 0) s[3] = NAN, t[5] = 3e9f, s[7] = -5e9f;
+                        const uint16_t active = uint16_t(mask(random));
+                        const int first = round % 4, count = 1 + round % 3;
+                        SCOPED_TRACE(
+                            std::to_string(width) + "x" + std::to_string(height) +
+                            " channels " + std::to_string(channels) + " coded " +
+                            std::to_string(coded) + " round " + std::to_string(round));
+                        auto expectSame = [&](auto read) {
+                            float a[64], b[64];
+                            std::fill(a, a + 64, -7.0f), std::fill(b, b + 64, -7.0f);
+                            read(a, false);
+                            read(b, true);
+                            for (int i = 0; i < 64; ++i)
+                                ASSERT_TRUE(sameBits(a[i], b[i]))
+                                    << "value " << i / 16 << " lane " << i % 16 << ": "
+                                    << a[i] << " " << b[i];
+                        };
+                        expectSame([&](float* v, bool wide) {
+                            finest.closest16(s, t, active, wrap, wrap, first, count, 1.0f,
+                                             v, wide);
+                        });
+                        expectSame([&](float* v, bool wide) {
+                            finest.bilinear16(s, t, active, wrap, wrap, first, count,
+                                              1.0f, v, wide);
+                        });
+                        expectSame([&](float* v, bool wide) {
+                            pyramid.trilinear16(s, t, f, active, wrap, wrap, first, count,
+                                                1.0f, v, wide);
+                        });
+                    }
+                }
+            }
+        }
+    }
 }
 
 // Under Repeat, a texel's centre moved by whole periods reads that texel, above and

@@ -116,6 +116,7 @@ class OiioTextures final : public TextureLookup {
                 image.bytes.data(), image.bytes.size()));
         }
         srgbToLinear_ = input.srgbToLinear;
+        activeIsa_ = input.activeIsa;
     }
 
     // Its images leave the shared cache with it (before the bytes its files read).
@@ -305,16 +306,17 @@ class OiioTextures final : public TextureLookup {
                     const QueryLanes& q, uint16_t active, int channels,
                     float* values) const {
         const TextureFilter filter = binding.filter.value_or(filter_);
+        const bool wide = activeIsa_ && activeIsa_() == Isa::Avx512;
         if (filter == TextureFilter::Closest || filter == TextureFilter::Bilinear) {
             alignas(64) float t[16];
             for (int lane = 0; lane < 16; ++lane) t[lane] = oiioT(q.t[lane]);
             const TexelGrid& finest = pyramid.levels[0];
             if (filter == TextureFilter::Closest)
                 finest.closest16(q.s, t, active, binding.wrapS, binding.wrapT, first,
-                                 channels, kMissingChannel, values);
+                                 channels, kMissingChannel, values, wide);
             else
                 finest.bilinear16(q.s, t, active, binding.wrapS, binding.wrapT, first,
-                                  channels, kMissingChannel, values);
+                                  channels, kMissingChannel, values, wide);
             return;
         }
         alignas(64) float t[16], footprint[16];
@@ -325,7 +327,7 @@ class OiioTextures final : public TextureLookup {
                          std::max(std::abs(q.dtdx[lane]), std::abs(q.dtdy[lane])));
         }
         pyramid.trilinear16(q.s, t, footprint, active, binding.wrapS, binding.wrapT,
-                            first, channels, kMissingChannel, values);
+                            first, channels, kMissingChannel, values, wide);
     }
 
     // The binding's image held whole where its levels serve the binding's filter:
@@ -485,6 +487,7 @@ class OiioTextures final : public TextureLookup {
     std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
     std::vector<std::string> tiledCopies_;             // readTiledIfUntiled's files
     float (*srgbToLinear_)(float) = nullptr;
+    Isa (*activeIsa_)() = nullptr;
     TextureSystem* system_;
     uint64_t generation_;
 };

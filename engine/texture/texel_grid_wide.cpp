@@ -1,0 +1,156 @@
+#include "engine/texture/texel_grid_wide.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define ILLUM_WIDE_TEXELS 1
+#define ILLUM_AVX512 __attribute__((target("avx512f")))
+// GCC 12's AVX-512 intrinsics start many results from an undefined register, which its
+// -Wuninitialized then reports in the header (GCC bug 105593, fixed in GCC 13).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#endif
+
+namespace illum {
+
+#ifdef ILLUM_WIDE_TEXELS
+
+namespace {
+
+bool powerOfTwo(int size) { return size > 0 && (size & (size - 1)) == 0; }
+
+bool wrapsWithoutTests(TextureWrap wrap, int size) {
+    return wrap == TextureWrap::Clamp ||
+           (wrap == TextureWrap::Repeat && powerOfTwo(size));
+}
+
+// texelPosition at 16 lanes: the texel below (s, t) less half a texel, the fraction past.
+ILLUM_AVX512 inline void positions(__m512 coordinate, int size, __m512i& index,
+                                   __m512& fraction) {
+    __m512 position = _mm512_sub_ps(
+        _mm512_mul_ps(coordinate, _mm512_set1_ps(float(size))), _mm512_set1_ps(0.5f));
+    const __mmask16 inRange =
+        _mm512_cmp_ps_mask(_mm512_abs_ps(position), _mm512_set1_ps(1e9f), _CMP_LT_OQ);
+    position = _mm512_maskz_mov_ps(inRange, position);
+    const __m512i truncated = _mm512_cvttps_epi32(position);
+    const __mmask16 below =
+        _mm512_cmp_ps_mask(position, _mm512_cvtepi32_ps(truncated), _CMP_LT_OQ);
+    index = _mm512_mask_sub_epi32(truncated, below, truncated, _mm512_set1_epi32(1));
+    fraction = _mm512_sub_ps(position, _mm512_cvtepi32_ps(index));
+}
+
+// wrapIndex for Repeat of a power-of-two size or Clamp (wrapsWithoutTests).
+ILLUM_AVX512 inline __m512i wrapped(__m512i i, int size, TextureWrap wrap) {
+    if (wrap == TextureWrap::Repeat)
+        return _mm512_and_si512(i, _mm512_set1_epi32(size - 1));
+    return _mm512_min_epi32(_mm512_max_epi32(i, _mm512_setzero_si512()),
+                            _mm512_set1_epi32(size - 1));
+}
+
+// The first value index of texel (x, y): (y width + x) channels.
+ILLUM_AVX512 inline __m512i texelIndex(const TexelGrid& grid, __m512i x, __m512i y) {
+    const __m512i row = _mm512_mullo_epi32(y, _mm512_set1_epi32(grid.width));
+    return _mm512_mullo_epi32(_mm512_add_epi32(row, x), _mm512_set1_epi32(grid.channels));
+}
+
+// Channel c of the texels at `texel`, as held: a code's palette value, or the float.
+// A code is gathered as the 32 bits at its byte (TexelGrid::kCodePadding past the last).
+ILLUM_AVX512 inline __m512 gathered(const TexelGrid& grid, __mmask16 active,
+                                    __m512i texel, int c) {
+    const __m512i at = _mm512_add_epi32(texel, _mm512_set1_epi32(c));
+    if (grid.codes.empty())
+        return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), active, at,
+                                        grid.texels.data(), 4);
+    __m512i code = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), active, at,
+                                               grid.codes.data(), 1);
+    code = _mm512_add_epi32(_mm512_and_si512(code, _mm512_set1_epi32(0xff)),
+                            _mm512_set1_epi32(256 * c));
+    return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), active, code,
+                                    grid.palette.data(), 4);
+}
+
+// The channel that value k reads (a grey image's 0 for 0 to 2), or -1: past the image's.
+inline int channelOf(const TexelGrid& grid, int first, int k) {
+    int c = first + k;
+    if (grid.channels == 1 && c < 3) c = 0;
+    return c >= grid.channels ? -1 : c;
+}
+
+}  // namespace
+
+bool wideReads(const TexelGrid& grid, TextureWrap wrapS, TextureWrap wrapT) {
+    const int64_t values = int64_t(grid.width) * grid.height * grid.channels;
+    const bool padded = grid.codes.empty() ||
+                        grid.codes.size() >= size_t(values) + TexelGrid::kCodePadding;
+    return padded && values > 0 && values < (int64_t(1) << 31) - 1024 &&
+           wrapsWithoutTests(wrapS, grid.width) &&
+           wrapsWithoutTests(wrapT, grid.height) && __builtin_cpu_supports("avx512f");
+}
+
+ILLUM_AVX512 void closestWide(const TexelGrid& grid, const float* s, const float* t,
+                              uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                              int first, int count, float missing, float* values) {
+    __m512i x, y;
+    __m512 fx, fy;
+    positions(_mm512_loadu_ps(s), grid.width, x, fx);
+    positions(_mm512_loadu_ps(t), grid.height, y, fy);
+    const __m512 half = _mm512_set1_ps(0.5f);
+    const __m512i one = _mm512_set1_epi32(1);
+    x = _mm512_mask_add_epi32(x, _mm512_cmp_ps_mask(fx, half, _CMP_GT_OQ), x, one);
+    y = _mm512_mask_add_epi32(y, _mm512_cmp_ps_mask(fy, half, _CMP_GT_OQ), y, one);
+    const __m512i texel =
+        texelIndex(grid, wrapped(x, grid.width, wrapS), wrapped(y, grid.height, wrapT));
+    for (int k = 0; k < count; ++k) {
+        const int c = channelOf(grid, first, k);
+        const __m512 v =
+            c < 0 ? _mm512_set1_ps(missing) : gathered(grid, active, texel, c);
+        _mm512_mask_storeu_ps(values + 16 * k, active, v);
+    }
+}
+
+ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const float* t,
+                               uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                               int first, int count, float missing, float* values) {
+    __m512i x0, y0;
+    __m512 fx, fy;
+    positions(_mm512_loadu_ps(s), grid.width, x0, fx);
+    positions(_mm512_loadu_ps(t), grid.height, y0, fy);
+    const __m512i one = _mm512_set1_epi32(1);
+    const __m512i x1 = wrapped(_mm512_add_epi32(x0, one), grid.width, wrapS);
+    const __m512i y1 = wrapped(_mm512_add_epi32(y0, one), grid.height, wrapT);
+    x0 = wrapped(x0, grid.width, wrapS);
+    y0 = wrapped(y0, grid.height, wrapT);
+    const __m512i i00 = texelIndex(grid, x0, y0), i01 = texelIndex(grid, x1, y0),
+                  i10 = texelIndex(grid, x0, y1), i11 = texelIndex(grid, x1, y1);
+    const __m512 weightX0 = _mm512_sub_ps(_mm512_set1_ps(1.0f), fx),
+                 weightY0 = _mm512_sub_ps(_mm512_set1_ps(1.0f), fy);
+    for (int k = 0; k < count; ++k) {
+        const int c = channelOf(grid, first, k);
+        __m512 v = _mm512_set1_ps(missing);
+        if (c >= 0) {
+            const __m512 v00 = gathered(grid, active, i00, c),
+                         v01 = gathered(grid, active, i01, c),
+                         v10 = gathered(grid, active, i10, c),
+                         v11 = gathered(grid, active, i11, c);
+            const __m512 row0 =
+                _mm512_add_ps(_mm512_mul_ps(weightX0, v00), _mm512_mul_ps(fx, v01));
+            const __m512 row1 =
+                _mm512_add_ps(_mm512_mul_ps(weightX0, v10), _mm512_mul_ps(fx, v11));
+            v = _mm512_add_ps(_mm512_mul_ps(weightY0, row0), _mm512_mul_ps(fy, row1));
+        }
+        _mm512_mask_storeu_ps(values + 16 * k, active, v);
+    }
+}
+
+#else
+
+bool wideReads(const TexelGrid&, TextureWrap, TextureWrap) { return false; }
+void closestWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+                 TextureWrap, int, int, float, float*) {}
+void bilinearWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+                  TextureWrap, int, int, float, float*) {}
+
+#endif
+
+}  // namespace illum
