@@ -343,53 +343,6 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
                   });
 }
 
-void TexelPyramid::trilinearByLevel(const float* s, const float* t, const int* coarse,
-                                    const float* blend, uint16_t active,
-                                    TextureWrap wrapS, TextureWrap wrapT, int first,
-                                    int count, float missing, float* values) const {
-    const int last = int(levels.size()) - 1;
-    alignas(64) float fine[4][16] = {}, coarser[4][16] = {};
-    for (int m = 0; m <= last; ++m) {
-        uint16_t alone = 0, asFine = 0, asCoarse = 0;  // the lanes that read level m
-        for (int lane = 0; lane < 16; ++lane) {
-            if (!(active >> lane & 1)) continue;
-            const uint16_t bit = uint16_t(1u << lane);
-            const int c = coarse[lane];
-            if (c <= 0) {  // one level (readTrilinear's first case)
-                if ((c == 0 ? 0 : last) == m) alone |= bit;
-                continue;
-            }
-            if (blend[lane] < 1.0f && c - 1 == m) asFine |= bit;
-            if (blend[lane] > 0.0f && c == m) asCoarse |= bit;
-        }
-        const uint16_t reading = alone | asFine | asCoarse;
-        if (!reading) continue;
-        alignas(64) float read[4 * 16];
-        bilinearWide(levels[m], s, t, reading, wrapS, wrapT, first, count, missing, read);
-        for (int lane = 0; lane < 16; ++lane) {
-            for (int k = 0; k < count; ++k) {
-                const float v = read[k * 16 + lane];
-                if (alone >> lane & 1) values[k * 16 + lane] = v;
-                if (asFine >> lane & 1) fine[k][lane] = v;
-                if (asCoarse >> lane & 1) coarser[k][lane] = v;
-            }
-        }
-    }
-    const int channels = levels[0].channels;
-    for (int lane = 0; lane < 16; ++lane) {  // readTrilinear's blend of the two
-        if (!(active >> lane & 1) || coarse[lane] <= 0) continue;
-        const float w = blend[lane];
-        for (int k = 0; k < count; ++k) {
-            float sum = 0.0f;
-            if (w < 1.0f) sum += (1.0f - w) * fine[k][lane];
-            if (w > 0.0f) sum += w * coarser[k][lane];
-            const int c = first + k;
-            values[k * 16 + lane] =
-                !(channels == 1 && c < 3) && c >= channels ? missing : sum;
-        }
-    }
-}
-
 void TexelPyramid::trilinear16(const float* s, const float* t, const float* footprint,
                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
                                int first, int count, float missing, float* values,
@@ -404,8 +357,8 @@ void TexelPyramid::trilinear16(const float* s, const float* t, const float* foot
                             [&](const TexelGrid& level) {
                                 return wideReads(level, wrapS, wrapT);
                             }))
-        return trilinearByLevel(s, t, coarse, blend, active, wrapS, wrapT, first, count,
-                                missing, values);
+        return trilinearWide(*this, s, t, coarse, blend, active, wrapS, wrapT, first,
+                             count, missing, values);
     float one[4];
     for (int lane = 0; lane < 16; ++lane) {
         if (!(active >> lane & 1)) continue;

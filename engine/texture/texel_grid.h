@@ -70,14 +70,6 @@ struct TexelPyramid {
     void trilinear16(const float* s, const float* t, const float* footprint,
                      uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
                      int count, float missing, float* values, bool wide = false) const;
-
-  private:
-    // trilinear16's reads level by level, each level's lanes at once in vector
-    // registers (texel_grid_wide.h), for the level pairs chosen (coarse, blend).
-    void trilinearByLevel(const float* s, const float* t, const int* coarse,
-                          const float* blend, uint16_t active, TextureWrap wrapS,
-                          TextureWrap wrapT, int first, int count, float missing,
-                          float* values) const;
 };
 
 }  // namespace illum

@@ -109,13 +109,15 @@ ILLUM_AVX512 void closestWide(const TexelGrid& grid, const float* s, const float
     }
 }
 
-ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const float* t,
-                               uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
-                               int first, int count, float missing, float* values) {
+// Bilinear at 16 lanes (readBilinear's operations), value k into out[k].
+ILLUM_AVX512 inline void bilinearLanes(const TexelGrid& grid, __m512 s, __m512 t,
+                                       __mmask16 active, TextureWrap wrapS,
+                                       TextureWrap wrapT, int first, int count,
+                                       float missing, __m512* out) {
     __m512i x0, y0;
     __m512 fx, fy;
-    positions(_mm512_loadu_ps(s), grid.width, x0, fx);
-    positions(_mm512_loadu_ps(t), grid.height, y0, fy);
+    positions(s, grid.width, x0, fx);
+    positions(t, grid.height, y0, fy);
     const __m512i one = _mm512_set1_epi32(1);
     const __m512i x1 = wrapped(_mm512_add_epi32(x0, one), grid.width, wrapS);
     const __m512i y1 = wrapped(_mm512_add_epi32(y0, one), grid.height, wrapT);
@@ -127,19 +129,79 @@ ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const floa
                  weightY0 = _mm512_sub_ps(_mm512_set1_ps(1.0f), fy);
     for (int k = 0; k < count; ++k) {
         const int c = channelOf(grid, first, k);
-        __m512 v = _mm512_set1_ps(missing);
-        if (c >= 0) {
-            const __m512 v00 = gathered(grid, active, i00, c),
-                         v01 = gathered(grid, active, i01, c),
-                         v10 = gathered(grid, active, i10, c),
-                         v11 = gathered(grid, active, i11, c);
-            const __m512 row0 =
-                _mm512_add_ps(_mm512_mul_ps(weightX0, v00), _mm512_mul_ps(fx, v01));
-            const __m512 row1 =
-                _mm512_add_ps(_mm512_mul_ps(weightX0, v10), _mm512_mul_ps(fx, v11));
-            v = _mm512_add_ps(_mm512_mul_ps(weightY0, row0), _mm512_mul_ps(fy, row1));
+        out[k] = _mm512_set1_ps(missing);
+        if (c < 0) continue;
+        const __m512 v00 = gathered(grid, active, i00, c),
+                     v01 = gathered(grid, active, i01, c),
+                     v10 = gathered(grid, active, i10, c),
+                     v11 = gathered(grid, active, i11, c);
+        const __m512 row0 =
+            _mm512_add_ps(_mm512_mul_ps(weightX0, v00), _mm512_mul_ps(fx, v01));
+        const __m512 row1 =
+            _mm512_add_ps(_mm512_mul_ps(weightX0, v10), _mm512_mul_ps(fx, v11));
+        out[k] = _mm512_add_ps(_mm512_mul_ps(weightY0, row0), _mm512_mul_ps(fy, row1));
+    }
+}
+
+ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const float* t,
+                               uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                               int first, int count, float missing, float* values) {
+    __m512 out[4];
+    bilinearLanes(grid, _mm512_loadu_ps(s), _mm512_loadu_ps(t), active, wrapS, wrapT,
+                  first, count, missing, out);
+    for (int k = 0; k < count; ++k)
+        _mm512_mask_storeu_ps(values + 16 * k, active, out[k]);
+}
+
+ILLUM_AVX512 void trilinearWide(const TexelPyramid& pyramid, const float* s,
+                                const float* t, const int* coarse, const float* blend,
+                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                                int first, int count, float missing, float* values) {
+    const int last = int(pyramid.levels.size()) - 1;
+    const __m512 ss = _mm512_loadu_ps(s), ts = _mm512_loadu_ps(t);
+    const __m512i level = _mm512_loadu_si512(coarse);
+    const __m512 weight = _mm512_loadu_ps(blend);
+    const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
+    // readTrilinear's cases: one level (coarse <= 0: the finest, or past the coarsest the
+    // last), or the level before `coarse` (weight under 1) and `coarse` (weight over 0).
+    const __mmask16 alone =
+        _mm512_mask_cmp_epi32_mask(active, level, _mm512_setzero_si512(), _MM_CMPINT_LE);
+    const __mmask16 pair = __mmask16(active & ~alone);
+    const __mmask16 useFine = _mm512_mask_cmp_ps_mask(pair, weight, one, _CMP_LT_OQ);
+    const __mmask16 useCoarse = _mm512_mask_cmp_ps_mask(pair, weight, zero, _CMP_GT_OQ);
+    const __m512i aloneLevel =
+        _mm512_mask_blend_epi32(_mm512_cmpeq_epi32_mask(level, _mm512_setzero_si512()),
+                                _mm512_set1_epi32(last), _mm512_setzero_si512());
+    const __m512i fineLevel = _mm512_sub_epi32(level, _mm512_set1_epi32(1));
+    __m512 single[4], fine[4], coarser[4];
+    for (int k = 0; k < count; ++k) single[k] = fine[k] = coarser[k] = zero;
+    for (int m = 0; m <= last; ++m) {
+        const __m512i mm = _mm512_set1_epi32(m);
+        const __mmask16 aloneHere = _mm512_mask_cmpeq_epi32_mask(alone, aloneLevel, mm);
+        const __mmask16 fineHere = _mm512_mask_cmpeq_epi32_mask(useFine, fineLevel, mm);
+        const __mmask16 coarseHere = _mm512_mask_cmpeq_epi32_mask(useCoarse, level, mm);
+        const __mmask16 reading = __mmask16(aloneHere | fineHere | coarseHere);
+        if (!reading) continue;
+        __m512 read[4];
+        bilinearLanes(pyramid.levels[m], ss, ts, reading, wrapS, wrapT, first, count,
+                      missing, read);
+        for (int k = 0; k < count; ++k) {
+            single[k] = _mm512_mask_mov_ps(single[k], aloneHere, read[k]);
+            fine[k] = _mm512_mask_mov_ps(fine[k], fineHere, read[k]);
+            coarser[k] = _mm512_mask_mov_ps(coarser[k], coarseHere, read[k]);
         }
-        _mm512_mask_storeu_ps(values + 16 * k, active, v);
+    }
+    const int channels = pyramid.levels[0].channels;
+    for (int k = 0; k < count; ++k) {
+        // Each level's weighted value from 0, a level of weight 0 left out.
+        __m512 sum = zero;
+        sum = _mm512_mask_add_ps(sum, useFine, sum,
+                                 _mm512_mul_ps(_mm512_sub_ps(one, weight), fine[k]));
+        sum = _mm512_mask_add_ps(sum, useCoarse, sum, _mm512_mul_ps(weight, coarser[k]));
+        const int c = first + k;
+        if (!(channels == 1 && c < 3) && c >= channels) sum = _mm512_set1_ps(missing);
+        _mm512_mask_storeu_ps(values + 16 * k, pair, sum);
+        _mm512_mask_storeu_ps(values + 16 * k, alone, single[k]);
     }
 }
 
@@ -150,6 +212,9 @@ void closestWide(const TexelGrid&, const float*, const float*, uint16_t, Texture
                  TextureWrap, int, int, float, float*) {}
 void bilinearWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
                   TextureWrap, int, int, float, float*) {}
+void trilinearWide(const TexelPyramid&, const float*, const float*, const int*,
+                   const float*, uint16_t, TextureWrap, TextureWrap, int, int, float,
+                   float*) {}
 
 #endif
 

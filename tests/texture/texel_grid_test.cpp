@@ -112,7 +112,9 @@ TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
                     TexelGrid grid =
                         coded ? gridOfCodes(w, h, channels, linear, 9 + level)
                               : gridOfCodes(w, h, channels, averaged, 9 + level);
-                    if (coded) ASSERT_TRUE(grid.pack());
+                    if (coded) {
+                        ASSERT_TRUE(grid.pack());
+                    }
                     pyramid.levels.push_back(std::move(grid));
                 }
                 const TexelGrid& finest = pyramid.levels[0];
