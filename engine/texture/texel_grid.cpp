@@ -349,16 +349,16 @@ void TexelPyramid::trilinear16(const float* s, const float* t, const float* foot
                                bool wide) const {
     float sides[kMostLevels];
     const int levels = levelSides(*this, sides);
-    alignas(64) int coarse[16];
-    alignas(64) float blend[16];
-    for (int lane = 0; lane < 16; ++lane)
-        trilinearLevels(sides, levels, footprint[lane], coarse[lane], blend[lane]);
     if (wide && std::all_of(this->levels.begin(), this->levels.end(),
                             [&](const TexelGrid& level) {
                                 return wideReads(level, wrapS, wrapT);
                             }))
-        return trilinearWide(*this, s, t, coarse, blend, active, wrapS, wrapT, first,
-                             count, missing, values);
+        return trilinearWide(*this, sides, levels, s, t, footprint, active, wrapS, wrapT,
+                             first, count, missing, values);
+    alignas(64) int coarse[16];
+    alignas(64) float blend[16];
+    for (int lane = 0; lane < 16; ++lane)
+        trilinearLevels(sides, levels, footprint[lane], coarse[lane], blend[lane]);
     float one[4];
     for (int lane = 0; lane < 16; ++lane) {
         if (!(active >> lane & 1)) continue;

@@ -153,15 +153,32 @@ ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const floa
         _mm512_mask_storeu_ps(values + 16 * k, active, out[k]);
 }
 
-ILLUM_AVX512 void trilinearWide(const TexelPyramid& pyramid, const float* s,
-                                const float* t, const int* coarse, const float* blend,
-                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
-                                int first, int count, float missing, float* values) {
+ILLUM_AVX512 void trilinearWide(const TexelPyramid& pyramid, const float* sides,
+                                int levels, const float* s, const float* t,
+                                const float* footprint, uint16_t active,
+                                TextureWrap wrapS, TextureWrap wrapT, int first,
+                                int count, float missing, float* values) {
     const int last = int(pyramid.levels.size()) - 1;
     const __m512 ss = _mm512_loadu_ps(s), ts = _mm512_loadu_ps(t);
-    const __m512i level = _mm512_loadu_si512(coarse);
-    const __m512 weight = _mm512_loadu_ps(blend);
     const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
+    // trilinearLevels: `coarse` is the count of levels before the first whose side times
+    // the footprint is at most 1 (-1 past every level), its weight 2 texels - 1 clamped
+    // to [0, 1] (texels finite there, and 2 texels - 1 never -0: min and max clamp
+    // alike).
+    const __m512 spread = _mm512_loadu_ps(footprint);
+    __m512i before = _mm512_setzero_si512();
+    for (int m = 0; m < levels; ++m) {
+        const __mmask16 past = _mm512_cmp_ps_mask(
+            _mm512_mul_ps(spread, _mm512_set1_ps(sides[m])), one, _CMP_NLE_UQ);
+        before = _mm512_mask_add_epi32(before, past, before, _mm512_set1_epi32(1));
+    }
+    const __mmask16 within = _mm512_cmplt_epi32_mask(before, _mm512_set1_epi32(levels));
+    const __m512i level = _mm512_mask_mov_epi32(_mm512_set1_epi32(-1), within, before);
+    const __m512 side =
+        _mm512_mask_i32gather_ps(_mm512_set1_ps(sides[0]), within, before, sides, 4);
+    const __m512 twice = _mm512_mul_ps(_mm512_set1_ps(2.0f), _mm512_mul_ps(spread, side));
+    const __m512 weight = _mm512_maskz_mov_ps(
+        within, _mm512_min_ps(_mm512_max_ps(_mm512_sub_ps(twice, one), zero), one));
     // readTrilinear's cases: one level (coarse <= 0: the finest, or past the coarsest the
     // last), or the level before `coarse` (weight under 1) and `coarse` (weight over 0).
     const __mmask16 alone =
@@ -212,7 +229,7 @@ void closestWide(const TexelGrid&, const float*, const float*, uint16_t, Texture
                  TextureWrap, int, int, float, float*) {}
 void bilinearWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
                   TextureWrap, int, int, float, float*) {}
-void trilinearWide(const TexelPyramid&, const float*, const float*, const int*,
+void trilinearWide(const TexelPyramid&, const float*, int, const float*, const float*,
                    const float*, uint16_t, TextureWrap, TextureWrap, int, int, float,
                    float*) {}
 

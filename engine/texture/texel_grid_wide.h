@@ -20,12 +20,13 @@ void closestWide(const TexelGrid& grid, const float* s, const float* t, uint16_t
 void bilinearWide(const TexelGrid& grid, const float* s, const float* t, uint16_t active,
                   TextureWrap wrapS, TextureWrap wrapT, int first, int count,
                   float missing, float* values);
-// Trilinear at 16 lanes between the level pairs chosen (TexelPyramid::trilinear16's
-// coarse and blend per lane), each level read for its lanes at once; every level must
-// qualify (wideReads).
-void trilinearWide(const TexelPyramid& pyramid, const float* s, const float* t,
-                   const int* coarse, const float* blend, uint16_t active,
-                   TextureWrap wrapS, TextureWrap wrapT, int first, int count,
-                   float missing, float* values);
+// Trilinear at 16 lanes (TexelPyramid::trilinear16): each lane's level pair chosen from
+// its footprint and the levels' shorter sides (sides[m], m < levels) as trilinearLevels
+// chooses it, then each level read for its lanes at once; every level must qualify
+// (wideReads).
+void trilinearWide(const TexelPyramid& pyramid, const float* sides, int levels,
+                   const float* s, const float* t, const float* footprint,
+                   uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
+                   int count, float missing, float* values);
 
 }  // namespace illum

@@ -125,7 +125,10 @@ TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
                         for (int l = 0; l < 16; ++l)
                             s[l] = coordinate(random), t[l] = coordinate(random),
                             f[l] = footprint(random);
-                        if (round == 0) s[3] = NAN, t[5] = 3e9f, s[7] = -5e9f;
+                        if (round == 0) {  // past int's range, NaN; no footprint, NaN
+                            s[3] = NAN, t[5] = 3e9f, s[7] = -5e9f;
+                            f[2] = 0.0f, f[9] = NAN, f[11] = INFINITY;
+                        }
                         const uint16_t active = uint16_t(mask(random));
                         const int first = round % 4, count = 1 + round % 3;
                         SCOPED_TRACE(
