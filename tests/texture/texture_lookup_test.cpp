@@ -11,13 +11,16 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <random>
 #include <thread>
 
 #include "engine/core/error.h"
+#include "engine/core/isa.h"
 #include "engine/image/image_io.h"
 #include "engine/image/srgb.h"
 #include "engine/scene/scene.h"
@@ -304,6 +307,52 @@ TEST(TextureLookup, APluginThatCannotBeLoadedIsOneClearError) {
         EXPECT_NE(text.find("/nowhere/libillum_textures.so"), std::string::npos) << text;
     }
     unsetenv(kTexturePluginVariable);
+}
+
+// A packet's lookups of held images are the same bits under every instruction set (the
+// AVX-512 reads, texel_grid_wide.h, against the scalar ones), at every filter and wrap.
+TEST(TextureLookup, Lookup16IsTheSameBitsUnderEveryInstructionSet) {
+    const std::string path = freshOutputPath("packet-isa.png");
+    Image image(32, 16);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x)
+            image.at(x, y) = Color(float(x) / 32, float(y) / 16, float((x * y) % 7) / 7);
+    writeImage(path, image, WriteOptions{});
+    Scene scene = sceneWith({{path, "packet", TextureColorSpace::Srgb}});
+    testing::ActiveIsa restore;
+    for (TextureFilter filter :
+         {TextureFilter::Closest, TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+        auto lookup = open(scene, filter);
+        for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp,
+                                 TextureWrap::Mirror, TextureWrap::Black}) {
+            TextureBinding binding;
+            binding.wrapS = binding.wrapT = wrap;
+            std::mt19937 random(17);
+            std::uniform_real_distribution<float> coordinate(-1.5f, 2.5f),
+                derivative(-0.1f, 0.1f);
+            for (int round = 0; round < 50; ++round) {
+                QueryLanes queries;
+                for (int lane = 0; lane < 16; ++lane)
+                    queries.set(lane, {coordinate(random), coordinate(random),
+                                       derivative(random), derivative(random),
+                                       derivative(random), derivative(random)});
+                std::optional<std::array<float, 48>> first;
+                for (Isa isa : testing::supportedIsas()) {
+                    setIsa(isa);
+                    std::array<float, 48> values{};
+                    lookup->lookup16(binding, queries, 0xffff, 3, values.data());
+                    if (!first) {
+                        first = values;
+                        continue;
+                    }
+                    for (int i = 0; i < 48; ++i)
+                        ASSERT_EQ(std::memcmp(&values[i], &(*first)[i], sizeof(float)), 0)
+                            << name(isa) << " value " << i << ": " << values[i] << " "
+                            << (*first)[i];
+                }
+            }
+        }
+    }
 }
 
 // A packet's lookups are its lanes' single lookups, inactive lanes untouched.
