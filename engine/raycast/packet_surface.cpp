@@ -1,6 +1,7 @@
 #include "engine/raycast/detail/packet_surface.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -181,6 +182,27 @@ ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
     }
 }
 
+// A packet's lanes on one mesh: each lane's edges (from the records its hit was
+// recomputed from) and UV set 0 (ShadingMesh::uvs), read by its primID without a test
+// per lane; lanes not `active` read triangle 0's, which nothing reads after. (GCC does
+// not gather these: a plain loop, not a vector body.)
+void soleMeshCorners(const uint32_t* __restrict primitive, const int* __restrict active,
+                     const TriangleEdges* __restrict edges,
+                     const TriangleUvs* __restrict uvs,
+                     PacketUvCorners& __restrict corners) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        const uint32_t p = active[i] ? primitive[i] : 0u;
+        const TriangleEdges& e = edges[p];
+        const TriangleUvs& t = uvs[p];
+        for (int a = 0; a < 3; ++a)
+            corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
+        for (int c = 0; c < 3; ++c) {
+            corners.uv[2 * c][i] = t.corners[c].x;
+            corners.uv[2 * c + 1][i] = t.corners[c].y;
+        }
+    }
+}
+
 }  // namespace
 
 void setPrimaryRays(const Camera& camera, int x0, int y0, int x1, int y1, int sample,
@@ -210,7 +232,27 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
     const TriangleMesh* mesh[kShadingLanes];
     const glm::uvec3* vertices[kShadingLanes];
     int sets = 0;
-    for (int lane = 0; lane < kShadingLanes; ++lane) {
+    // The common packet: every lane on one textured mesh with its UV set 0 in records.
+    const uint32_t first = packet.hits.geometryId[std::countr_zero(lanes)];
+    bool sole = !meshes[first].uvs.empty();
+    for (int lane = 0; lane < kShadingLanes && sole; ++lane)
+        sole = !(lanes >> lane & 1) || packet.hits.geometryId[lane] == first;
+    if (sole) {
+        const ShadingMesh& shading = meshes[first];
+        alignas(64) int active[kShadingLanes];
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            active[lane] = lanes >> lane & 1;
+            shadingOf[lane] = &shading;
+            mesh[lane] = shading.mesh;
+            vertices[lane] =
+                &shading.records[packet.hits.primitiveId[lane] * active[lane]].vertices;
+        }
+        soleMeshCorners(packet.hits.primitiveId, active,
+                        geometry.edges + geometry.firstEdges[first], shading.uvs.data(),
+                        corners);
+        sets = std::min(int(shading.mesh->uvSets.size()), kMaxUvSets);
+    }
+    for (int lane = 0; lane < kShadingLanes && !sole; ++lane) {
         if (!(lanes >> lane & 1)) {
             for (int a = 0; a < 3; ++a) corners.e1[a][lane] = corners.e2[a][lane] = 0.0f;
             for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
@@ -243,7 +285,8 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                 continue;
             }
             const std::vector<TriangleUvs>& uvs = shadingOf[lane]->uvs;
-            if (k == 0 && !uvs.empty()) {  // set 0 in one record
+            if (k == 0 && sole) {                 // soleMeshCorners has them
+            } else if (k == 0 && !uvs.empty()) {  // set 0 in one record
                 const TriangleUvs& triangle = uvs[packet.hits.primitiveId[lane]];
                 for (int c = 0; c < 3; ++c) {
                     corners.uv[2 * c][lane] = triangle.corners[c].x;
