@@ -276,8 +276,9 @@ struct BumpQueries {
     TextureQuery at[4];
     float du, dv;
 };
-BumpQueries bumpQueries(const TextureBinding& binding, const Vec2& uv,
-                        const Vec2& perPixelX, const Vec2& perPixelY) {
+__attribute__((always_inline)) inline BumpQueries bumpQueries(
+    const TextureBinding& binding, const Vec2& uv, const Vec2& perPixelX,
+    const Vec2& perPixelY) {
     auto step = [](float a, float b) {
         return std::max(0.5f * std::max(std::abs(a), std::abs(b)), 1e-4f);
     };
@@ -296,6 +297,27 @@ BumpQueries bumpQueries(const TextureBinding& binding, const Vec2& uv,
         q.at[k].t = st.y;
     }
     return q;
+}
+
+// Lane l of a packet's UV set: (u, v) and its change per pixel.
+Vec2 uvOf(const UvSetLanes& set, int l) { return Vec2(set.u[l], set.v[l]); }
+Vec2 perPixelXOf(const UvSetLanes& set, int l) {
+    return Vec2(set.perPixelX[0][l], set.perPixelX[1][l]);
+}
+Vec2 perPixelYOf(const UvSetLanes& set, int l) {
+    return Vec2(set.perPixelY[0][l], set.perPixelY[1][l]);
+}
+
+// bumpQueries at every lane of `set`, in one loop: point k of lane l at points[k], its
+// steps at du[l], dv[l].
+ILLUM_VECTOR_BODY void bumpQueryLoop(const TextureBinding& binding, const UvSetLanes& set,
+                                     QueryLanes (&points)[4], float* du, float* dv) {
+    for (int l = 0; l < 16; ++l) {
+        const BumpQueries q =
+            bumpQueries(binding, uvOf(set, l), perPixelXOf(set, l), perPixelYOf(set, l));
+        for (int k = 0; k < 4; ++k) points[k].set(l, q.at[k]);
+        du[l] = q.du, dv[l] = q.dv;
+    }
 }
 
 // Blinn's bumped normal for the height's slopes hu = dh/du, hv = dh/dv on a surface of
@@ -351,14 +373,7 @@ ILLUM_VECTOR_BODY void bumpLanes(float scale, const float (&texels)[4][16],
     }
 }
 
-// Lane l of a packet's UV set: (u, v), its change per pixel, dP/du and dP/dv.
-Vec2 uvOf(const UvSetLanes& set, int l) { return Vec2(set.u[l], set.v[l]); }
-Vec2 perPixelXOf(const UvSetLanes& set, int l) {
-    return Vec2(set.perPixelX[0][l], set.perPixelX[1][l]);
-}
-Vec2 perPixelYOf(const UvSetLanes& set, int l) {
-    return Vec2(set.perPixelY[0][l], set.perPixelY[1][l]);
-}
+// Lane l of a packet's UV set: dP/du and dP/dv.
 Vec3 dPduOf(const UvSetLanes& set, int l) {
     return Vec3(set.dPdu[0][l], set.dPdu[1][l], set.dPdu[2][l]);
 }
@@ -447,20 +462,12 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
     if (textures.bump) {
         const TextureBinding& binding = *textures.bump;
         const UvSetLanes& set = uv.at(setOf(binding));
-        BumpQueries bump[kLanes];
+        QueryLanes points[4];  // the four points of every lane (inactive lanes' too)
         alignas(64) float du[kLanes], dv[kLanes];
-        for (int lane = 0; lane < kLanes; ++lane) {
-            du[lane] = dv[lane] = 1.0f;  // inactive lanes: any finite step
-            if (!(lanes >> lane & 1)) continue;
-            bump[lane] = bumpQueries(binding, uvOf(set, lane), perPixelXOf(set, lane),
-                                     perPixelYOf(set, lane));
-            du[lane] = bump[lane].du, dv[lane] = bump[lane].dv;
-        }
+        vectorized<&bumpQueryLoop>(binding, set, points, du, dv);
         alignas(64) float texels[4][kLanes] = {};
-        for (int k = 0; k < 4; ++k) {
-            forLanes([&](int lane) { queries.set(lane, bump[lane].at[k]); });
-            lookup.lookup16(binding, queries, lanes, 1, texels[k]);
-        }
+        for (int k = 0; k < 4; ++k)
+            lookup.lookup16(binding, points[k], lanes, 1, texels[k]);
         alignas(64) int in[kLanes];  // the mask as ints: the loop vectorizes
         for (int lane = 0; lane < kLanes; ++lane) in[lane] = lanes >> lane & 1;
         vectorized<&bumpLanes>(textures.bumpMultiplier * binding.factor.r, texels, du, dv,
