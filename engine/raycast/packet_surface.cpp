@@ -158,7 +158,9 @@ ILLUM_VECTOR_BODY void packetBarycentricChange(const PrimaryPacket& __restrict p
     }
 }
 
-// Each lane's UV set from its corners' UVs (uvSetAt), into `out`.
+// Each lane's UV set from its corners' UVs (uvSetAt), into `out`. Without `Footprints`
+// the barycentric change is 0 at every lane, `change` unread.
+template <bool Footprints>
 ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
                                    const PacketUvCorners& __restrict corners,
                                    const float* __restrict change,
@@ -169,8 +171,11 @@ ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
         Vec2 uv0(corners.uv[0][i], corners.uv[1][i]),
             uv1(corners.uv[2][i], corners.uv[3][i]),
             uv2(corners.uv[4][i], corners.uv[5][i]);
-        Vec2 wx(change[0 * kShadingLanes + i], change[1 * kShadingLanes + i]);
-        Vec2 wy(change[2 * kShadingLanes + i], change[3 * kShadingLanes + i]);
+        Vec2 wx(0.0f), wy(0.0f);
+        if constexpr (Footprints) {
+            wx = Vec2(change[0 * kShadingLanes + i], change[1 * kShadingLanes + i]);
+            wy = Vec2(change[2 * kShadingLanes + i], change[3 * kShadingLanes + i]);
+        }
         Vec2 uv, perPixelX, perPixelY;
         Vec3 dPdu, dPdv;
         uvSetAt(uv0, uv1, uv2, packet.hits.u[i], packet.hits.v[i], e1, e2, wx, wy, uv,
@@ -184,14 +189,32 @@ ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
 
 // A packet's lanes on one mesh: each lane's edges (from the records its hit was
 // recomputed from) and UV set 0 (ShadingMesh::uvs), read by its primID without a test
-// per lane; lanes not `active` read triangle 0's, which nothing reads after. (GCC does
-// not gather these: a plain loop, not a vector body.)
-void soleMeshCorners(const uint32_t* __restrict primitive, const int* __restrict active,
+// per lane; lanes not `lanes` read the first lane's triangle, which nothing reads after.
+// Most packets lie on one triangle: its records are then read once for every lane.
+// (GCC does not gather these: plain loops, not vector bodies.)
+void soleMeshCorners(const uint32_t* __restrict primitive, uint16_t lanes,
                      const TriangleEdges* __restrict edges,
                      const TriangleUvs* __restrict uvs,
                      PacketUvCorners& __restrict corners) {
+    const uint32_t first = primitive[std::countr_zero(lanes)];
+    bool oneTriangle = true;
+    for (int i = 0; i < kShadingLanes; ++i)
+        oneTriangle &= !(lanes >> i & 1) | (primitive[i] == first);
+    if (oneTriangle) {
+        const TriangleEdges& e = edges[first];
+        const TriangleUvs& t = uvs[first];
+        for (int a = 0; a < 3; ++a) {
+            std::fill_n(corners.e1[a], kShadingLanes, e.e1[a]);
+            std::fill_n(corners.e2[a], kShadingLanes, e.e2[a]);
+        }
+        for (int c = 0; c < 3; ++c) {
+            std::fill_n(corners.uv[2 * c], kShadingLanes, t.corners[c].x);
+            std::fill_n(corners.uv[2 * c + 1], kShadingLanes, t.corners[c].y);
+        }
+        return;
+    }
     for (int i = 0; i < kShadingLanes; ++i) {
-        const uint32_t p = active[i] ? primitive[i] : 0u;
+        const uint32_t p = lanes >> i & 1 ? primitive[i] : first;
         const TriangleEdges& e = edges[p];
         const TriangleUvs& t = uvs[p];
         for (int a = 0; a < 3; ++a)
@@ -201,6 +224,27 @@ void soleMeshCorners(const uint32_t* __restrict primitive, const int* __restrict
             corners.uv[2 * c + 1][i] = t.corners[c].y;
         }
     }
+}
+
+// Zero at the lanes outside `inSet`: a SurfaceUv's sets past its mesh's.
+void zeroOutside(uint16_t inSet, UvSetLanes& out) {
+    if (inSet == 0xffff) return;
+    for (int lane = 0; lane < kShadingLanes; ++lane) {
+        if (inSet >> lane & 1) continue;
+        out.u[lane] = out.v[lane] = 0.0f;
+        for (int c = 0; c < 2; ++c)
+            out.perPixelX[c][lane] = out.perPixelY[c][lane] = 0.0f;
+        for (int a = 0; a < 3; ++a) out.dPdu[a][lane] = out.dPdv[a][lane] = 0.0f;
+    }
+}
+
+// Set `out` from `corners`, with or without footprints (packetUvSet).
+void uvSetLanes(const PrimaryPacket& packet, const PacketUvCorners& corners,
+                const float* change, bool footprints, UvSetLanes& out) {
+    if (footprints)
+        vectorized<&packetUvSet<true>>(packet, corners, change, out);
+    else
+        vectorized<&packetUvSet<false>>(packet, corners, change, out);
 }
 
 }  // namespace
@@ -239,18 +283,22 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
         sole = !(lanes >> lane & 1) || packet.hits.geometryId[lane] == first;
     if (sole) {
         const ShadingMesh& shading = meshes[first];
-        alignas(64) int active[kShadingLanes];
-        for (int lane = 0; lane < kShadingLanes; ++lane) {
-            active[lane] = lanes >> lane & 1;
-            shadingOf[lane] = &shading;
-            mesh[lane] = shading.mesh;
-            vertices[lane] =
-                &shading.records[packet.hits.primitiveId[lane] * active[lane]].vertices;
-        }
-        soleMeshCorners(packet.hits.primitiveId, active,
+        soleMeshCorners(packet.hits.primitiveId, lanes,
                         geometry.edges + geometry.firstEdges[first], shading.uvs.data(),
                         corners);
         sets = std::min(int(shading.mesh->uvSets.size()), kMaxUvSets);
+        if (sets > 1) {  // the other sets are read through the lanes' vertices
+            const uint32_t stand = packet.hits.primitiveId[std::countr_zero(lanes)];
+            for (int lane = 0; lane < kShadingLanes; ++lane) {
+                shadingOf[lane] = &shading;
+                mesh[lane] = shading.mesh;
+                vertices[lane] =
+                    &shading
+                         .records[lanes >> lane & 1 ? packet.hits.primitiveId[lane]
+                                                    : stand]
+                         .vertices;
+            }
+        }
     }
     for (int lane = 0; lane < kShadingLanes && !sole; ++lane) {
         if (!(lanes >> lane & 1)) {
@@ -271,11 +319,17 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
         sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
     }
     uv.count = sets;
-    alignas(64) float change[4 * kShadingLanes] = {};  // no footprint: the texel alone
+    alignas(64) float change[4 * kShadingLanes];  // read only with footprints
     if (footprints)
         vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
                                              filmDown, change);
     for (int k = 0; k < sets; ++k) {
+        UvSetLanes& out = uv.sets[k];
+        if (k == 0 && sole) {  // soleMeshCorners read set 0 for every lane
+            uvSetLanes(packet, corners, change, footprints, out);
+            zeroOutside(lanes, out);
+            continue;
+        }
         uint16_t inSet = 0;  // the lanes whose mesh has set k
         for (int lane = 0; lane < kShadingLanes; ++lane) {
             if (!(lanes >> lane & 1)) continue;
@@ -285,8 +339,7 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                 continue;
             }
             const std::vector<TriangleUvs>& uvs = shadingOf[lane]->uvs;
-            if (k == 0 && sole) {                 // soleMeshCorners has them
-            } else if (k == 0 && !uvs.empty()) {  // set 0 in one record
+            if (k == 0 && !uvs.empty()) {  // set 0 in one record
                 const TriangleUvs& triangle = uvs[packet.hits.primitiveId[lane]];
                 for (int c = 0; c < 3; ++c) {
                     corners.uv[2 * c][lane] = triangle.corners[c].x;
@@ -302,18 +355,8 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
             }
             inSet |= uint16_t(1u << lane);
         }
-        UvSetLanes& out = uv.sets[k];
-        vectorized<&packetUvSet>(packet, corners, change, out);
-        if (inSet == 0xffff) continue;
-        // The other lanes (inactive, or on a mesh without set k) read 0, as a
-        // SurfaceUv's sets past its mesh's.
-        for (int lane = 0; lane < kShadingLanes; ++lane) {
-            if (inSet >> lane & 1) continue;
-            out.u[lane] = out.v[lane] = 0.0f;
-            for (int c = 0; c < 2; ++c)
-                out.perPixelX[c][lane] = out.perPixelY[c][lane] = 0.0f;
-            for (int a = 0; a < 3; ++a) out.dPdu[a][lane] = out.dPdv[a][lane] = 0.0f;
-        }
+        uvSetLanes(packet, corners, change, footprints, out);
+        zeroOutside(inSet, out);
     }
 }
 

@@ -309,12 +309,14 @@ struct TileRenderer {
         if (!pending) return;
         SurfaceUvLanes uv;
         uint16_t onMeshes = 0;  // the lanes whose UVs come from triangles
-        for (int lane = 0; lane < kPacketSize; ++lane) {
+        for (int lane = 0; lane < kPacketSize; ++lane) {  // without branches
             uint32_t geometry = packet.hits.geometryId[lane];
-            if ((pending >> lane & 1) && geometry < surface.meshCount &&
-                geometry != surface.sphereGeometryId && !surface.isStripTube(geometry))
-                onMeshes |= uint16_t(1u << lane);
+            const bool mesh = (geometry < surface.meshCount) &
+                              (geometry != surface.sphereGeometryId) &
+                              !surface.isStripTube(geometry);
+            onMeshes |= uint16_t(unsigned(mesh) << lane);
         }
+        onMeshes &= pending;
         if (onMeshes) {
             setPacketSurfaceUvs(packet, onMeshes, surface.meshes, *seen.geometry,
                                 footprints, surface.filmForward, surface.filmRight,
