@@ -54,27 +54,47 @@ ILLUM_AVX512 inline __m512i texelIndex(const TexelGrid& grid, __m512i x, __m512i
     return _mm512_mullo_epi32(_mm512_add_epi32(row, x), _mm512_set1_epi32(grid.channels));
 }
 
-// Channel c of the texels at `texel`, as held: a code's palette value, or the float.
-// A code is gathered as the 32 bits at its byte (TexelGrid::kCodePadding past the last).
-ILLUM_AVX512 inline __m512 gathered(const TexelGrid& grid, __mmask16 active,
-                                    __m512i texel, int c) {
-    const __m512i at = _mm512_add_epi32(texel, _mm512_set1_epi32(c));
-    if (grid.codes.empty())
-        return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), active, at,
-                                        grid.texels.data(), 4);
-    __m512i code = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), active, at,
-                                               grid.codes.data(), 1);
-    code = _mm512_add_epi32(_mm512_and_si512(code, _mm512_set1_epi32(0xff)),
-                            _mm512_set1_epi32(256 * c));
-    return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), active, code,
-                                    grid.palette.data(), 4);
-}
-
 // The channel that value k reads (a grey image's 0 for 0 to 2), or -1: past the image's.
 inline int channelOf(const TexelGrid& grid, int first, int k) {
     int c = first + k;
     if (grid.channels == 1 && c < 3) c = 0;
     return c >= grid.channels ? -1 : c;
+}
+
+// Values k in [0, count) of the texels at `texel`, as held (channelOf's channels,
+// `missing` past the image's): a code's palette value, or the float. A texel's codes are
+// gathered once, as the 32 bits from its first channel read (every channel read lies
+// within them: at most 4 from it, TexelGrid::kCodePadding past the last).
+ILLUM_AVX512 inline void gathered(const TexelGrid& grid, __mmask16 active, __m512i texel,
+                                  int first, int count, float missing, __m512* out) {
+    const int firstRead = channelOf(grid, first, 0);  // channels only grow with k
+    if (grid.codes.empty() || firstRead < 0) {
+        for (int k = 0; k < count; ++k) {
+            const int c = channelOf(grid, first, k);
+            out[k] = c < 0 ? _mm512_set1_ps(missing)
+                           : _mm512_mask_i32gather_ps(
+                                 _mm512_setzero_ps(), active,
+                                 _mm512_add_epi32(texel, _mm512_set1_epi32(c)),
+                                 grid.texels.data(), 4);
+        }
+        return;
+    }
+    const __m512i word = _mm512_mask_i32gather_epi32(
+        _mm512_setzero_si512(), active,
+        _mm512_add_epi32(texel, _mm512_set1_epi32(firstRead)), grid.codes.data(), 1);
+    for (int k = 0; k < count; ++k) {
+        const int c = channelOf(grid, first, k);
+        if (c < 0) {
+            out[k] = _mm512_set1_ps(missing);
+            continue;
+        }
+        const __m512i code = _mm512_add_epi32(
+            _mm512_and_si512(_mm512_srli_epi32(word, unsigned(8 * (c - firstRead))),
+                             _mm512_set1_epi32(0xff)),
+            _mm512_set1_epi32(256 * c));
+        out[k] = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), active, code,
+                                          grid.palette.data(), 4);
+    }
 }
 
 }  // namespace
@@ -101,12 +121,10 @@ ILLUM_AVX512 void closestWide(const TexelGrid& grid, const float* s, const float
     y = _mm512_mask_add_epi32(y, _mm512_cmp_ps_mask(fy, half, _CMP_GT_OQ), y, one);
     const __m512i texel =
         texelIndex(grid, wrapped(x, grid.width, wrapS), wrapped(y, grid.height, wrapT));
-    for (int k = 0; k < count; ++k) {
-        const int c = channelOf(grid, first, k);
-        const __m512 v =
-            c < 0 ? _mm512_set1_ps(missing) : gathered(grid, active, texel, c);
-        _mm512_mask_storeu_ps(values + 16 * k, active, v);
-    }
+    __m512 read[4];
+    gathered(grid, active, texel, first, count, missing, read);
+    for (int k = 0; k < count; ++k)
+        _mm512_mask_storeu_ps(values + 16 * k, active, read[k]);
 }
 
 // Bilinear at 16 lanes (readBilinear's operations), value k into out[k].
@@ -127,14 +145,15 @@ ILLUM_AVX512 inline void bilinearLanes(const TexelGrid& grid, __m512 s, __m512 t
                   i10 = texelIndex(grid, x0, y1), i11 = texelIndex(grid, x1, y1);
     const __m512 weightX0 = _mm512_sub_ps(_mm512_set1_ps(1.0f), fx),
                  weightY0 = _mm512_sub_ps(_mm512_set1_ps(1.0f), fy);
+    __m512 t00[4], t01[4], t10[4], t11[4];
+    gathered(grid, active, i00, first, count, missing, t00);
+    gathered(grid, active, i01, first, count, missing, t01);
+    gathered(grid, active, i10, first, count, missing, t10);
+    gathered(grid, active, i11, first, count, missing, t11);
     for (int k = 0; k < count; ++k) {
-        const int c = channelOf(grid, first, k);
         out[k] = _mm512_set1_ps(missing);
-        if (c < 0) continue;
-        const __m512 v00 = gathered(grid, active, i00, c),
-                     v01 = gathered(grid, active, i01, c),
-                     v10 = gathered(grid, active, i10, c),
-                     v11 = gathered(grid, active, i11, c);
+        if (channelOf(grid, first, k) < 0) continue;
+        const __m512 v00 = t00[k], v01 = t01[k], v10 = t10[k], v11 = t11[k];
         const __m512 row0 =
             _mm512_add_ps(_mm512_mul_ps(weightX0, v00), _mm512_mul_ps(fx, v01));
         const __m512 row1 =
