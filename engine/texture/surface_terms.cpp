@@ -117,10 +117,13 @@ TermReads termReadsOf(const MaterialTextures& textures) {
     return reads;
 }
 
+namespace {
+
+// termsFromReads' body, inlined into each instruction set's variant for a packet.
 template <int Width>
-void termsFromReads(const Material& material, const MaterialTextures& textures,
-                    const TermReads& reads, const float (*read)[4 * Width],
-                    TermsAt<Width>& terms) {
+ILLUM_VECTOR_BODY void termsLoop(const Material& material,
+                                 const MaterialTextures& textures, const TermReads& reads,
+                                 const float (*read)[4 * Width], TermsAt<Width>& terms) {
     // Through __restrict pointers, so that the loops over the points vectorize.
     auto fill = [](float(&term)[3][Width], const Color& value) {
         for (int c = 0; c < 3; ++c) {
@@ -203,6 +206,18 @@ void termsFromReads(const Material& material, const MaterialTextures& textures,
                 v = read[term ? reads.transparency : reads.coverage][l];
             });
     }
+}
+
+}  // namespace
+
+template <int Width>
+void termsFromReads(const Material& material, const MaterialTextures& textures,
+                    const TermReads& reads, const float (*read)[4 * Width],
+                    TermsAt<Width>& terms) {
+    if constexpr (Width == 1)
+        termsLoop<1>(material, textures, reads, read, terms);
+    else
+        vectorized<&termsLoop<Width>>(material, textures, reads, read, terms);
 }
 
 template void termsFromReads<1>(const Material&, const MaterialTextures&,
