@@ -48,9 +48,6 @@ bool hasF16cAndLzcnt() {
 }
 #endif
 
-constexpr int kUnset = -1;
-std::atomic<int> active{kUnset};
-
 }  // namespace
 
 std::string_view name(Isa isa) {
@@ -110,19 +107,22 @@ Isa isaFromEnvironment(const char* value) {
     return isa;
 }
 
-Isa activeIsa() {
-    int value = active.load(std::memory_order_relaxed);
-    if (value != kUnset) [[likely]]
-        return Isa(value);
+namespace detail {
+
+std::atomic<int> activeIsaValue{kUnsetIsa};
+
+Isa firstActiveIsa() {
     Isa isa = isaFromEnvironment(std::getenv("ILLUM_ISA"));  // throws: stays unset
-    int expected = kUnset;                                   // a setIsa() meanwhile wins
-    active.compare_exchange_strong(expected, int(isa), std::memory_order_relaxed);
-    return Isa(active.load(std::memory_order_relaxed));
+    int expected = kUnsetIsa;                                // a setIsa() meanwhile wins
+    activeIsaValue.compare_exchange_strong(expected, int(isa), std::memory_order_relaxed);
+    return Isa(activeIsaValue.load(std::memory_order_relaxed));
 }
+
+}  // namespace detail
 
 void setIsa(Isa isa) {
     requireSupported(isa, "instruction set " + std::string(name(isa)));
-    active.store(int(isa), std::memory_order_relaxed);
+    detail::activeIsaValue.store(int(isa), std::memory_order_relaxed);
 }
 
 }  // namespace illum

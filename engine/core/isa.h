@@ -4,6 +4,7 @@
 // chosen per call). One per process; the same image on every x86-64 CPU that has it.
 // Names as on the command line: "avx512", "avx2", "sse4".
 
+#include <atomic>
 #include <string_view>
 
 namespace illum {
@@ -31,8 +32,21 @@ Isa isaFromEnvironment(const char* value);
 
 // The ISA in use: set by setIsa(), else, from the first call on, isaFromEnvironment of
 // ILLUM_ISA (which throws then, and at every call until setIsa(), if the value is bad).
-// A relaxed atomic read after that: cheap enough to call per packet.
+// A relaxed atomic read after that, inline: cheap enough to call per loop.
 Isa activeIsa();
+
+namespace detail {
+inline constexpr int kUnsetIsa = -1;
+extern std::atomic<int> activeIsaValue;  // an Isa, or kUnsetIsa before the first call
+Isa firstActiveIsa();                    // activeIsa's first call: ILLUM_ISA's
+}  // namespace detail
+
+inline Isa activeIsa() {
+    const int value = detail::activeIsaValue.load(std::memory_order_relaxed);
+    if (value != detail::kUnsetIsa) [[likely]]
+        return Isa(value);
+    return detail::firstActiveIsa();
+}
 // Makes `isa` the active one (overriding ILLUM_ISA); throws Error if this CPU lacks it.
 // Call it before building an EmbreeScene and rendering: a scene keeps the Embree kernels
 // it was built with.
