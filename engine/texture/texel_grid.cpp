@@ -242,7 +242,7 @@ void forLanes16(const float* s, const float* t, uint16_t active, int count, floa
 void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
                           TextureWrap wrapS, TextureWrap wrapT, int first, int count,
                           float missing, float* values, bool wide) const {
-    if (wide && wideReads(*this, wrapS, wrapT))
+    if (wide)
         return closestWide(*this, s, t, active, wrapS, wrapT, first, count, missing,
                            values);
     alignas(64) int x[16], y[16];  // every lane's texel in one vector loop, then reads
@@ -262,7 +262,7 @@ void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
 void TexelGrid::bilinear16(const float* s, const float* t, uint16_t active,
                            TextureWrap wrapS, TextureWrap wrapT, int first, int count,
                            float missing, float* values, bool wide) const {
-    if (wide && wideReads(*this, wrapS, wrapT))
+    if (wide)
         return bilinearWide(*this, s, t, active, wrapS, wrapT, first, count, missing,
                             values);
     withValues(*this, [&](const auto& value) {
@@ -343,16 +343,20 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
                   });
 }
 
+bool TexelPyramid::readsWide(TextureWrap wrapS, TextureWrap wrapT) const {
+    return !levels.empty() &&
+           std::all_of(levels.begin(), levels.end(), [&](const TexelGrid& level) {
+               return wideReads(level, wrapS, wrapT);
+           });
+}
+
 void TexelPyramid::trilinear16(const float* s, const float* t, const float* footprint,
                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
                                int first, int count, float missing, float* values,
                                bool wide) const {
     float sides[kMostLevels];
     const int levels = levelSides(*this, sides);
-    if (wide && std::all_of(this->levels.begin(), this->levels.end(),
-                            [&](const TexelGrid& level) {
-                                return wideReads(level, wrapS, wrapT);
-                            }))
+    if (wide)
         return trilinearWide(*this, sides, levels, s, t, footprint, active, wrapS, wrapT,
                              first, count, missing, values);
     alignas(64) int coarse[16];

@@ -39,8 +39,9 @@ struct TexelGrid {
                   int count, float missing, float* values) const;
     // The same at each of 16 lanes where `active` is set, lane l at (s[l], t[l]), into
     // values[k * 16 + l]: the image's layout and wraps resolved once for the lanes. With
-    // `wide` (the render's ISA is AVX-512), in vector registers where the wraps allow
-    // (texel_grid_wide.h): the same values.
+    // `wide` (the render's ISA is AVX-512, and wideReads holds for the grid and wraps:
+    // callers decide it once per image), in vector registers (texel_grid_wide.h): the
+    // same values.
     void closest16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
                    TextureWrap wrapT, int first, int count, float missing, float* values,
                    bool wide = false) const;
@@ -66,10 +67,12 @@ struct TexelPyramid {
                    TextureWrap wrapT, int first, int count, float missing,
                    float* values) const;
     // The same at each of 16 lanes where `active` is set (TexelGrid::closest16's layout),
-    // lane l's footprint at footprint[l].
+    // lane l's footprint at footprint[l]; `wide` as closest16's, readsWide holding.
     void trilinear16(const float* s, const float* t, const float* footprint,
                      uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
                      int count, float missing, float* values, bool wide = false) const;
+    // Whether the wide reads serve every level under these wraps (wideReads).
+    bool readsWide(TextureWrap wrapS, TextureWrap wrapT) const;
 };
 
 }  // namespace illum

@@ -12,6 +12,7 @@
 
 #include "engine/core/isa.h"
 #include "engine/image/srgb.h"
+#include "engine/texture/texel_grid_wide.h"
 
 namespace illum {
 namespace {
@@ -147,15 +148,17 @@ TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
                         };
                         expectSame([&](float* v, bool wide) {
                             finest.closest16(s, t, active, wrap, wrap, first, count, 1.0f,
-                                             v, wide);
+                                             v, wide && wideReads(finest, wrap, wrap));
                         });
                         expectSame([&](float* v, bool wide) {
                             finest.bilinear16(s, t, active, wrap, wrap, first, count,
-                                              1.0f, v, wide);
+                                              1.0f, v,
+                                              wide && wideReads(finest, wrap, wrap));
                         });
                         expectSame([&](float* v, bool wide) {
                             pyramid.trilinear16(s, t, f, active, wrap, wrap, first, count,
-                                                1.0f, v, wide);
+                                                1.0f, v,
+                                                wide && pyramid.readsWide(wrap, wrap));
                         });
                     }
                 }

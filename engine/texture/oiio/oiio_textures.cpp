@@ -20,6 +20,7 @@
 #include "engine/texture/oiio/memory_input.h"
 #include "engine/texture/oiio/tiled_copy.h"
 #include "engine/texture/texel_grid.h"
+#include "engine/texture/texel_grid_wide.h"
 #include "engine/texture/texture_plugin.h"
 
 namespace illum {
@@ -85,6 +86,12 @@ constexpr int kAutotile = 64;
 constexpr size_t kLeastCacheBytes = size_t(10) << 20;
 
 constexpr size_t kMegabyte = size_t(1) << 20;
+
+constexpr TextureWrap kWraps[] = {TextureWrap::Repeat, TextureWrap::Clamp,
+                                  TextureWrap::Mirror, TextureWrap::Black};
+
+// A pair of wraps' bit in a 16-bit set of them.
+inline int wrapBit(TextureWrap s, TextureWrap t) { return 4 * int(s) + int(t); }
 
 // A number no other OiioTextures of this process has had.
 uint64_t nextGeneration() {
@@ -174,6 +181,7 @@ class OiioTextures final : public TextureLookup {
     // its least.
     void holdLevels() {
         held_.resize(names_.size());
+        wideWraps_.resize(names_.size(), 0);
         if (filter_ != TextureFilter::Anisotropic) {
             setCacheBytes(0);
             for (size_t i = 0; i < names_.size(); ++i)
@@ -306,8 +314,11 @@ class OiioTextures final : public TextureLookup {
                     const QueryLanes& q, uint16_t active, int channels,
                     float* values) const {
         const TextureFilter filter = binding.filter.value_or(filter_);
-        const bool wide = activeIsa_ && activeIsa_() == Isa::Avx512;
+        const bool avx512 = activeIsa_ && activeIsa_() == Isa::Avx512;
+        const uint32_t wraps =
+            wideWraps_[binding.image] >> wrapBit(binding.wrapS, binding.wrapT);
         if (filter == TextureFilter::Closest || filter == TextureFilter::Bilinear) {
+            const bool wide = avx512 && (wraps & 1);
             alignas(64) float t[16];
             for (int lane = 0; lane < 16; ++lane) t[lane] = oiioT(q.t[lane]);
             const TexelGrid& finest = pyramid.levels[0];
@@ -326,6 +337,7 @@ class OiioTextures final : public TextureLookup {
                 std::max(std::max(std::abs(q.dsdx[lane]), std::abs(q.dsdy[lane])),
                          std::max(std::abs(q.dtdx[lane]), std::abs(q.dtdy[lane])));
         }
+        const bool wide = avx512 && (wraps >> 16 & 1);
         pyramid.trilinear16(q.s, t, footprint, active, binding.wrapS, binding.wrapT,
                             first, channels, kMissingChannel, values, wide);
     }
@@ -385,6 +397,13 @@ class OiioTextures final : public TextureLookup {
                                ? levels > 0 && int(pyramid->levels.size()) == levels
                                : pyramid->levels.size() == 1;
         if (!whole) return 0;
+        // Which wraps the wide reads serve, decided here once for every lookup.
+        for (TextureWrap s : kWraps)
+            for (TextureWrap t : kWraps) {
+                const uint32_t bit = 1u << wrapBit(s, t);
+                if (wideReads(pyramid->levels[0], s, t)) wideWraps_[i] |= bit;
+                if (pyramid->readsWide(s, t)) wideWraps_[i] |= bit << 16;
+            }
         held_[i] = std::move(pyramid);
         // Read from the levels alone from now on: its tiles leave the cache.
         system_->imagecache()->invalidate(names_[i], true);
@@ -485,7 +504,10 @@ class OiioTextures final : public TextureLookup {
     size_t cacheBytesNow_ = 0;  // what OpenImageIO's cache may hold now
     size_t heldBytes_ = 0;      // the held levels' floats
     std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
-    std::vector<std::string> tiledCopies_;             // readTiledIfUntiled's files
+    // Per held image, bit wrapBit(s, t): the wide reads serve its finest level (bits 0
+    // to 15) or every level (16 to 31) under those wraps.
+    std::vector<uint32_t> wideWraps_;
+    std::vector<std::string> tiledCopies_;  // readTiledIfUntiled's files
     float (*srgbToLinear_)(float) = nullptr;
     Isa (*activeIsa_)() = nullptr;
     TextureSystem* system_;
