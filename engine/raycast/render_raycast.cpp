@@ -297,14 +297,28 @@ struct TileRenderer {
                                                 const int* active,
                                                 const uint32_t* materialIds,
                                                 ShadingLanes& lanes) const {
+        uint16_t activeLanes = 0;
+        for (int lane = 0; lane < kPacketSize; ++lane)
+            activeLanes |= uint16_t(unsigned(active[lane] != 0) << lane);
+        if (!activeLanes) return;
+        // Most packets are of one material: its plan is then read once.
+        const uint32_t firstId = materialIds[std::countr_zero(activeLanes)];
+        bool oneMaterial = true;
+        for (int lane = 0; lane < kPacketSize; ++lane)
+            oneMaterial &= !(activeLanes >> lane & 1) | (materialIds[lane] == firstId);
         uint16_t pending = 0;     // active lanes whose material's textures shade
         bool footprints = false;  // whether some lane's lookups filter over one
-        for (int lane = 0; lane < kPacketSize; ++lane) {
-            if (!active[lane]) continue;
-            const LaneTexturePlan& plan = texturePlans[materialIds[lane]];
-            if (!plan.shades) continue;
-            pending |= uint16_t(1u << lane);
-            footprints |= plan.footprints;
+        if (oneMaterial) {
+            const LaneTexturePlan& plan = texturePlans[firstId];
+            if (plan.shades) pending = activeLanes, footprints = plan.footprints;
+        } else {
+            for (int lane = 0; lane < kPacketSize; ++lane) {
+                if (!(activeLanes >> lane & 1)) continue;
+                const LaneTexturePlan& plan = texturePlans[materialIds[lane]];
+                if (!plan.shades) continue;
+                pending |= uint16_t(1u << lane);
+                footprints |= plan.footprints;
+            }
         }
         if (!pending) return;
         SurfaceUvLanes uv;
@@ -333,8 +347,8 @@ struct TileRenderer {
         TermsAt<kPacketSize> terms;
         while (pending) {
             const uint32_t id = materialIds[std::countr_zero(pending)];
-            uint16_t group = 0;  // the pending lanes of material `id`
-            for (int lane = 0; lane < kPacketSize; ++lane)
+            uint16_t group = oneMaterial ? pending : 0;  // the pending lanes of `id`
+            for (int lane = 0; lane < kPacketSize && !oneMaterial; ++lane)
                 if ((pending >> lane & 1) && materialIds[lane] == id)
                     group |= uint16_t(1u << lane);
             pending &= uint16_t(~group);
