@@ -192,18 +192,19 @@ bool cutAway(const MaterialTextures& textures, const TextureLookup& lookup,
 bool rendersTextures(const Scene& scene, const TextureLookup* lookup);
 
 // The change of barycentrics (b1, b2) for in-plane offsets dPdx and dPdy of a point on
-// a triangle of edges e1, e2: the edges' dual basis, through their Gram matrix (0 for a
-// degenerate triangle). Inline, as uvSetAt: triangleUv and the packet's vectorized
-// lanes compute them alike.
+// a triangle of edges e1, e2: the edges' dual basis, through their Gram matrix in double
+// (a sliver's determinant cancels), divided once (0 for a degenerate triangle). Inline,
+// as uvSetAt: triangleUv and the packet's vectorized lanes compute them alike.
 inline void barycentricChange(const Vec3& e1, const Vec3& e2, const Vec3& dPdx,
                               const Vec3& dPdy, Vec2& wx, Vec2& wy) {
     double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
     double det = a * c - b * b;
+    const double inverse = 1.0 / (det > 0.0 ? det : 1.0);
     auto weights = [&](const Vec3& d) {
         double x = glm::dot(e1, d), y = glm::dot(e2, d);
-        return det > 0.0
-                   ? Vec2(float((c * x - b * y) / det), float((a * y - b * x) / det))
-                   : Vec2(0.0f);
+        return det > 0.0 ? Vec2(float((c * x - b * y) * inverse),
+                                float((a * y - b * x) * inverse))
+                         : Vec2(0.0f);
     };
     wx = weights(dPdx);
     wy = weights(dPdy);
