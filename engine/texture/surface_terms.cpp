@@ -291,47 +291,55 @@ struct BumpQueries {
     TextureQuery at[4];
     float du, dv;
 };
+
+// A central difference's step along u or v: half the larger change per pixel along it,
+// at least 1e-4.
+inline float bumpStep(float perPixelX, float perPixelY) {
+    return std::max(0.5f * std::max(std::abs(perPixelX), std::abs(perPixelY)), 1e-4f);
+}
+
+// Point k of bumpQueries, (s, t) = m (u, v, 1) at (u + du, v), (u - du, v), (u, v + dv)
+// and (u, v - dv) for k = 0 to 3, rounded as glm's Mat3 x Vec3 is.
+inline void bumpPoint(const Mat3& m, int k, float u, float v, float du, float dv,
+                      float& s, float& t) {
+    const float pu = u + (k == 0 ? du : k == 1 ? -du : 0.0f);
+    const float pv = v + (k == 2 ? dv : k == 3 ? -dv : 0.0f);
+    s = m[0][0] * pu + m[1][0] * pv + m[2][0] * 1.0f;
+    t = m[0][1] * pu + m[1][1] * pv + m[2][1] * 1.0f;
+}
 __attribute__((always_inline)) inline BumpQueries bumpQueries(
     const TextureBinding& binding, const Vec2& uv, const Vec2& perPixelX,
     const Vec2& perPixelY) {
-    auto step = [](float a, float b) {
-        return std::max(0.5f * std::max(std::abs(a), std::abs(b)), 1e-4f);
-    };
     BumpQueries q;
-    q.du = step(perPixelX.x, perPixelY.x);
-    q.dv = step(perPixelX.y, perPixelY.y);
+    q.du = bumpStep(perPixelX.x, perPixelY.x);
+    q.dv = bumpStep(perPixelX.y, perPixelY.y);
     // The query at (u, v) moved by each offset: the same footprint at every point.
     const TextureQuery centre = queryAt(binding.uvTransform, uv.x, uv.y, perPixelX.x,
                                         perPixelX.y, perPixelY.x, perPixelY.y);
-    const Vec2 offsets[4] = {Vec2(q.du, 0.0f), Vec2(-q.du, 0.0f), Vec2(0.0f, q.dv),
-                             Vec2(0.0f, -q.dv)};
     for (int k = 0; k < 4; ++k) {
-        Vec3 st = binding.uvTransform * Vec3(uv + offsets[k], 1.0f);
         q.at[k] = centre;
-        q.at[k].s = st.x;
-        q.at[k].t = st.y;
+        bumpPoint(binding.uvTransform, k, uv.x, uv.y, q.du, q.dv, q.at[k].s, q.at[k].t);
     }
     return q;
-}
-
-// Lane l of a packet's UV set: (u, v) and its change per pixel.
-Vec2 uvOf(const UvSetLanes& set, int l) { return Vec2(set.u[l], set.v[l]); }
-Vec2 perPixelXOf(const UvSetLanes& set, int l) {
-    return Vec2(set.perPixelX[0][l], set.perPixelX[1][l]);
-}
-Vec2 perPixelYOf(const UvSetLanes& set, int l) {
-    return Vec2(set.perPixelY[0][l], set.perPixelY[1][l]);
 }
 
 // bumpQueries at every lane of `set`, in one loop: point k of lane l at points[k], its
 // steps at du[l], dv[l].
 ILLUM_VECTOR_BODY void bumpQueryLoop(const TextureBinding& binding, const UvSetLanes& set,
                                      QueryLanes (&points)[4], float* du, float* dv) {
-    for (int l = 0; l < 16; ++l) {
-        const BumpQueries q =
-            bumpQueries(binding, uvOf(set, l), perPixelXOf(set, l), perPixelYOf(set, l));
-        for (int k = 0; k < 4; ++k) points[k].set(l, q.at[k]);
-        du[l] = q.du, dv[l] = q.dv;
+    const Mat3 m = binding.uvTransform;
+    for (int l = 0; l < 16; ++l) {  // bumpQueries, field by field
+        const float u = set.u[l], v = set.v[l];
+        const float dudx = set.perPixelX[0][l], dvdx = set.perPixelX[1][l];
+        const float dudy = set.perPixelY[0][l], dvdy = set.perPixelY[1][l];
+        const float stepU = bumpStep(dudx, dudy), stepV = bumpStep(dvdx, dvdy);
+        const TextureQuery centre = queryAt(m, u, v, dudx, dvdx, dudy, dvdy);
+        for (int k = 0; k < 4; ++k) {
+            bumpPoint(m, k, u, v, stepU, stepV, points[k].s[l], points[k].t[l]);
+            points[k].dsdx[l] = centre.dsdx, points[k].dtdx[l] = centre.dtdx;
+            points[k].dsdy[l] = centre.dsdy, points[k].dtdy[l] = centre.dtdy;
+        }
+        du[l] = stepU, dv[l] = stepV;
     }
 }
 

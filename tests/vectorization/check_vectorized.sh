@@ -5,9 +5,11 @@
 # (engine/core/vectorize.h: VectorVariants<&body>::avx512, ::avx2, ::baseline). Checks, in
 # the engine's object files, that the avx512 and avx2 variants of the big loops (every
 # addLight of engine/shading/phong_lanes.cpp, the shadow rays, primary rays, shading
-# points and recomputed hits) work on zmm and ymm registers (64 instructions at least),
-# that every other variant in phong_lanes, shadows, packet_surface and render_raycast
-# (trace.h's packet copies, inlined there) names its width,
+# points, recomputed hits and bump maps' lanes) work on zmm and ymm registers (64
+# instructions at least; bumpQueryLoop once compiled to scalar code with 4),
+# that every other variant in phong_lanes, shadows, packet_surface, render_raycast
+# (trace.h's packet copies, inlined there) and surface_terms (the textured lanes) names
+# its width,
 # and that no baseline variant names ymm or zmm (it must run on any x86-64 CPU).
 # Usage: check_vectorized.sh OBJECT...  (the engine's objects)
 set -u
@@ -16,13 +18,14 @@ for argument in "$@"; do  # CMake may pass the list as one ;-separated argument
     IFS=';' read -ra candidates <<< "$argument"
     for candidate in "${candidates[@]}"; do
         case "$candidate" in
-            *phong_lanes.cpp.o | *shadows.cpp.o | *packet_surface.cpp.o | *render_raycast.cpp.o)
+            *phong_lanes.cpp.o | *shadows.cpp.o | *packet_surface.cpp.o | *render_raycast.cpp.o | \
+            *surface_terms.cpp.o)
                 objects+=("$candidate") ;;
         esac
     done
 done
-if [ "${#objects[@]}" -ne 4 ]; then
-    echo "check_vectorized: phong_lanes, shadows, packet_surface and render_raycast .cpp.o are not all among the objects given" >&2
+if [ "${#objects[@]}" -ne 5 ]; then
+    echo "check_vectorized: phong_lanes, shadows, packet_surface, render_raycast and surface_terms .cpp.o are not all among the objects given" >&2
     exit 1
 fi
 failures=0
@@ -58,7 +61,8 @@ for object in "${objects[@]}"; do
         esac
         least=1  # the small loops (sampleLanes, setMaterialsLoop)
         case "$body" in
-            addLight* | triangleHits | meshShadingPoints | shadingPoints | primaryRays | setShadowRays*)
+            addLight* | triangleHits | meshShadingPoints | shadingPoints | primaryRays | setShadowRays* | \
+            bumpQueryLoop | bumpLanes)
                 least=64 ;;
         esac
         if [ "$variant" = baseline ]; then
