@@ -90,6 +90,12 @@ constexpr size_t kMegabyte = size_t(1) << 20;
 constexpr TextureWrap kWraps[] = {TextureWrap::Repeat, TextureWrap::Clamp,
                                   TextureWrap::Mirror, TextureWrap::Black};
 
+// A query's footprint for TexelPyramid::trilinear: its largest |derivative|.
+inline float footprintOf(float dsdx, float dtdx, float dsdy, float dtdy) {
+    return std::max(std::max(std::abs(dsdx), std::abs(dsdy)),
+                    std::max(std::abs(dtdx), std::abs(dtdy)));
+}
+
 // A pair of wraps' bit in a 16-bit set of them.
 inline int wrapBit(TextureWrap s, TextureWrap t) { return 4 * int(s) + int(t); }
 
@@ -300,11 +306,9 @@ class OiioTextures final : public TextureLookup {
             finest.bilinear(q.s, t, binding.wrapS, binding.wrapT, first, channels,
                             kMissingChannel, values);
         } else {
-            const float footprint =
-                std::max(std::max(std::abs(q.dsdx), std::abs(q.dsdy)),
-                         std::max(std::abs(q.dtdx), std::abs(q.dtdy)));
-            pyramid.trilinear(q.s, t, footprint, binding.wrapS, binding.wrapT, first,
-                              channels, kMissingChannel, values);
+            pyramid.trilinear(q.s, t, footprintOf(q.dsdx, q.dtdx, q.dsdy, q.dtdy),
+                              binding.wrapS, binding.wrapT, first, channels,
+                              kMissingChannel, values);
         }
     }
 
@@ -334,8 +338,7 @@ class OiioTextures final : public TextureLookup {
         for (int lane = 0; lane < 16; ++lane) {
             t[lane] = oiioT(q.t[lane]);
             footprint[lane] =
-                std::max(std::max(std::abs(q.dsdx[lane]), std::abs(q.dsdy[lane])),
-                         std::max(std::abs(q.dtdx[lane]), std::abs(q.dtdy[lane])));
+                footprintOf(q.dsdx[lane], q.dtdx[lane], q.dsdy[lane], q.dtdy[lane]);
         }
         const bool wide = avx512 && (wraps >> 16 & 1);
         pyramid.trilinear16(q.s, t, footprint, active, binding.wrapS, binding.wrapT,
