@@ -158,12 +158,14 @@ ILLUM_VECTOR_BODY void packetBarycentricChange(const PrimaryPacket& __restrict p
     }
 }
 
-// Each lane's UV set from its corners' UVs (uvSetAt), into `out`. Without `Footprints`
-// the barycentric change is 0 at every lane, `change` unread.
+// Each lane's UV set from its corners' UVs (uvSetAt), into `out`; lanes whose inSet is
+// 0 read 0 (a SurfaceUv's sets past its mesh's). Without `Footprints` the barycentric
+// change is 0 at every lane, `change` unread.
 template <bool Footprints>
 ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
                                    const PacketUvCorners& __restrict corners,
                                    const float* __restrict change,
+                                   const int* __restrict inSet,
                                    UvSetLanes& __restrict out) {
     for (int i = 0; i < kShadingLanes; ++i) {
         Vec3 e1(corners.e1[0][i], corners.e1[1][i], corners.e1[2][i]);
@@ -180,71 +182,74 @@ ILLUM_VECTOR_BODY void packetUvSet(const PrimaryPacket& __restrict packet,
         Vec3 dPdu, dPdv;
         uvSetAt(uv0, uv1, uv2, packet.hits.u[i], packet.hits.v[i], e1, e2, wx, wy, uv,
                 perPixelX, perPixelY, dPdu, dPdv);
-        out.u[i] = uv.x, out.v[i] = uv.y;
-        out.perPixelX[0][i] = perPixelX.x, out.perPixelX[1][i] = perPixelX.y;
-        out.perPixelY[0][i] = perPixelY.x, out.perPixelY[1][i] = perPixelY.y;
-        for (int a = 0; a < 3; ++a) out.dPdu[a][i] = dPdu[a], out.dPdv[a][i] = dPdv[a];
+        const bool in = inSet[i] != 0;
+        auto kept = [in](float value) { return in ? value : 0.0f; };
+        out.u[i] = kept(uv.x), out.v[i] = kept(uv.y);
+        out.perPixelX[0][i] = kept(perPixelX.x), out.perPixelX[1][i] = kept(perPixelX.y);
+        out.perPixelY[0][i] = kept(perPixelY.x), out.perPixelY[1][i] = kept(perPixelY.y);
+        for (int a = 0; a < 3; ++a)
+            out.dPdu[a][i] = kept(dPdu[a]), out.dPdv[a][i] = kept(dPdv[a]);
     }
 }
 
-// A packet's lanes on one mesh: each lane's edges (from the records its hit was
-// recomputed from) and UV set 0 (ShadingMesh::uvs), read by its primID without a test
-// per lane; lanes not `lanes` read the first lane's triangle, which nothing reads after.
-// Most packets lie on one triangle: its records are then read once for every lane.
-// (GCC does not gather these: plain loops, not vector bodies.)
-void soleMeshCorners(const uint32_t* __restrict primitive, uint16_t lanes,
-                     const TriangleEdges* __restrict edges,
-                     const TriangleUvs* __restrict uvs,
-                     PacketUvCorners& __restrict corners) {
+// Set 0 of a packet whose lanes `lanes` all hit one mesh with ShadingMesh::uvs, in one
+// pass: each lane's edges (from the records its hit was recomputed from) and UVs read
+// by its primID (once for every lane when the lanes share a triangle, as most do;
+// other lanes read the first lane's), with `Footprints` the barycentric change
+// (packetBarycentricChange), then packetUvSet (0 outside `lanes`). `corners` and
+// `change` are kept for the mesh's other sets.
+template <bool Footprints>
+ILLUM_VECTOR_BODY void soleMeshUvSet(
+    const PrimaryPacket& __restrict packet, uint16_t lanes,
+    const TriangleEdges* __restrict edges, const TriangleUvs* __restrict uvs,
+    const Vec3& filmForward, const Vec3& filmRight, const Vec3& filmDown,
+    PacketUvCorners& __restrict corners, float* __restrict change,
+    UvSetLanes& __restrict out) {
+    const uint32_t* primitive = packet.hits.primitiveId;
     const uint32_t first = primitive[std::countr_zero(lanes)];
-    bool oneTriangle = true;
-    for (int i = 0; i < kShadingLanes; ++i)
-        oneTriangle &= !(lanes >> i & 1) | (primitive[i] == first);
-    if (oneTriangle) {
+    alignas(64) int active[kShadingLanes];
+    int otherTriangles = 0;
+    for (int i = 0; i < kShadingLanes; ++i) {
+        active[i] = lanes >> i & 1;
+        otherTriangles |= active[i] & int(primitive[i] != first);
+    }
+    if (!otherTriangles) {
         const TriangleEdges& e = edges[first];
         const TriangleUvs& t = uvs[first];
-        for (int a = 0; a < 3; ++a) {
-            std::fill_n(corners.e1[a], kShadingLanes, e.e1[a]);
-            std::fill_n(corners.e2[a], kShadingLanes, e.e2[a]);
+        for (int i = 0; i < kShadingLanes; ++i) {
+            for (int a = 0; a < 3; ++a)
+                corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
+            for (int c = 0; c < 3; ++c) {
+                corners.uv[2 * c][i] = t.corners[c].x;
+                corners.uv[2 * c + 1][i] = t.corners[c].y;
+            }
         }
-        for (int c = 0; c < 3; ++c) {
-            std::fill_n(corners.uv[2 * c], kShadingLanes, t.corners[c].x);
-            std::fill_n(corners.uv[2 * c + 1], kShadingLanes, t.corners[c].y);
-        }
-        return;
-    }
-    for (int i = 0; i < kShadingLanes; ++i) {
-        const uint32_t p = lanes >> i & 1 ? primitive[i] : first;
-        const TriangleEdges& e = edges[p];
-        const TriangleUvs& t = uvs[p];
-        for (int a = 0; a < 3; ++a)
-            corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
-        for (int c = 0; c < 3; ++c) {
-            corners.uv[2 * c][i] = t.corners[c].x;
-            corners.uv[2 * c + 1][i] = t.corners[c].y;
+    } else {
+        for (int i = 0; i < kShadingLanes; ++i) {
+            const uint32_t p = active[i] ? primitive[i] : first;
+            const TriangleEdges& e = edges[p];
+            const TriangleUvs& t = uvs[p];
+            for (int a = 0; a < 3; ++a)
+                corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
+            for (int c = 0; c < 3; ++c) {
+                corners.uv[2 * c][i] = t.corners[c].x;
+                corners.uv[2 * c + 1][i] = t.corners[c].y;
+            }
         }
     }
-}
-
-// Zero at the lanes outside `inSet`: a SurfaceUv's sets past its mesh's.
-void zeroOutside(uint16_t inSet, UvSetLanes& out) {
-    if (inSet == 0xffff) return;
-    for (int lane = 0; lane < kShadingLanes; ++lane) {
-        if (inSet >> lane & 1) continue;
-        out.u[lane] = out.v[lane] = 0.0f;
-        for (int c = 0; c < 2; ++c)
-            out.perPixelX[c][lane] = out.perPixelY[c][lane] = 0.0f;
-        for (int a = 0; a < 3; ++a) out.dPdu[a][lane] = out.dPdv[a][lane] = 0.0f;
-    }
+    if constexpr (Footprints)
+        packetBarycentricChange(packet, corners, filmForward, filmRight, filmDown,
+                                change);
+    packetUvSet<Footprints>(packet, corners, change, active, out);
 }
 
 // Set `out` from `corners`, with or without footprints (packetUvSet).
 void uvSetLanes(const PrimaryPacket& packet, const PacketUvCorners& corners,
-                const float* change, bool footprints, UvSetLanes& out) {
+                const float* change, bool footprints, const int* inSet, UvSetLanes& out) {
     if (footprints)
-        vectorized<&packetUvSet<true>>(packet, corners, change, out);
+        vectorized<&packetUvSet<true>>(packet, corners, change, inSet, out);
     else
-        vectorized<&packetUvSet<false>>(packet, corners, change, out);
+        vectorized<&packetUvSet<false>>(packet, corners, change, inSet, out);
 }
 
 }  // namespace
@@ -271,22 +276,30 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                          const ShadingMesh* meshes, const HitGeometry& geometry,
                          bool footprints, const Vec3& filmForward, const Vec3& filmRight,
                          const Vec3& filmDown, SurfaceUvLanes& uv) {
-    PacketUvCorners corners;  // inactive lanes: zero edges and UVs (set below)
+    PacketUvCorners corners;
+    alignas(64) float change[4 * kShadingLanes];  // read only with footprints
     const ShadingMesh* shadingOf[kShadingLanes];
     const TriangleMesh* mesh[kShadingLanes];
     const glm::uvec3* vertices[kShadingLanes];
-    int sets = 0;
+    int sets = 0, firstSet = 0;
     // The common packet: every lane on one textured mesh with its UV set 0 in records.
     const uint32_t first = packet.hits.geometryId[std::countr_zero(lanes)];
     bool sole = !meshes[first].uvs.empty();
-    for (int lane = 0; lane < kShadingLanes && sole; ++lane)
-        sole = !(lanes >> lane & 1) || packet.hits.geometryId[lane] == first;
+    for (int lane = 0; lane < kShadingLanes; ++lane)  // without branches
+        sole &= !(lanes >> lane & 1) | (packet.hits.geometryId[lane] == first);
     if (sole) {
         const ShadingMesh& shading = meshes[first];
-        soleMeshCorners(packet.hits.primitiveId, lanes,
-                        geometry.edges + geometry.firstEdges[first], shading.uvs.data(),
-                        corners);
+        const TriangleEdges* edges = geometry.edges + geometry.firstEdges[first];
+        if (footprints)
+            vectorized<&soleMeshUvSet<true>>(packet, lanes, edges, shading.uvs.data(),
+                                             filmForward, filmRight, filmDown, corners,
+                                             change, uv.sets[0]);
+        else
+            vectorized<&soleMeshUvSet<false>>(packet, lanes, edges, shading.uvs.data(),
+                                              filmForward, filmRight, filmDown, corners,
+                                              change, uv.sets[0]);
         sets = std::min(int(shading.mesh->uvSets.size()), kMaxUvSets);
+        firstSet = 1;
         if (sets > 1) {  // the other sets are read through the lanes' vertices
             const uint32_t stand = packet.hits.primitiveId[std::countr_zero(lanes)];
             for (int lane = 0; lane < kShadingLanes; ++lane) {
@@ -299,39 +312,36 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                          .vertices;
             }
         }
-    }
-    for (int lane = 0; lane < kShadingLanes && !sole; ++lane) {
-        if (!(lanes >> lane & 1)) {
-            for (int a = 0; a < 3; ++a) corners.e1[a][lane] = corners.e2[a][lane] = 0.0f;
-            for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
-            continue;
+    } else {
+        for (int lane = 0; lane < kShadingLanes; ++lane) {
+            if (!(lanes >> lane & 1)) {  // zero edges and UVs
+                for (int a = 0; a < 3; ++a)
+                    corners.e1[a][lane] = corners.e2[a][lane] = 0.0f;
+                for (float(&row)[kShadingLanes] : corners.uv) row[lane] = 0.0f;
+                continue;
+            }
+            const uint32_t id = packet.hits.geometryId[lane];
+            const uint32_t primitive = packet.hits.primitiveId[lane];
+            const ShadingMesh& shading = meshes[id];
+            shadingOf[lane] = &shading;
+            mesh[lane] = shading.mesh;
+            vertices[lane] = &shading.records[primitive].vertices;
+            // The edges the hit was recomputed from: p1 - p0 and p2 - p0, one record.
+            const TriangleEdges& edges =
+                geometry.edges[geometry.firstEdges[id] + primitive];
+            for (int a = 0; a < 3; ++a)
+                corners.e1[a][lane] = edges.e1[a], corners.e2[a][lane] = edges.e2[a];
+            sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
         }
-        const uint32_t id = packet.hits.geometryId[lane];
-        const uint32_t primitive = packet.hits.primitiveId[lane];
-        const ShadingMesh& shading = meshes[id];
-        shadingOf[lane] = &shading;
-        mesh[lane] = shading.mesh;
-        vertices[lane] = &shading.records[primitive].vertices;
-        // The edges the hit was recomputed from: p1 - p0 and p2 - p0, one record.
-        const TriangleEdges& edges = geometry.edges[geometry.firstEdges[id] + primitive];
-        for (int a = 0; a < 3; ++a)
-            corners.e1[a][lane] = edges.e1[a], corners.e2[a][lane] = edges.e2[a];
-        sets = std::max(sets, std::min(int(mesh[lane]->uvSets.size()), kMaxUvSets));
+        if (footprints)
+            vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
+                                                 filmDown, change);
     }
     uv.count = sets;
-    alignas(64) float change[4 * kShadingLanes];  // read only with footprints
-    if (footprints)
-        vectorized<&packetBarycentricChange>(packet, corners, filmForward, filmRight,
-                                             filmDown, change);
-    for (int k = 0; k < sets; ++k) {
-        UvSetLanes& out = uv.sets[k];
-        if (k == 0 && sole) {  // soleMeshCorners read set 0 for every lane
-            uvSetLanes(packet, corners, change, footprints, out);
-            zeroOutside(lanes, out);
-            continue;
-        }
-        uint16_t inSet = 0;  // the lanes whose mesh has set k
+    for (int k = firstSet; k < sets; ++k) {
+        alignas(64) int inSet[kShadingLanes];  // the lanes whose mesh has set k
         for (int lane = 0; lane < kShadingLanes; ++lane) {
+            inSet[lane] = 0;
             if (!(lanes >> lane & 1)) continue;
             const auto& laneSets = mesh[lane]->uvSets;
             if (size_t(k) >= laneSets.size() || laneSets[size_t(k)].empty()) {
@@ -353,10 +363,9 @@ void setPacketSurfaceUvs(const PrimaryPacket& packet, uint16_t lanes,
                     corners.uv[2 * c + 1][lane] = corner.y;
                 }
             }
-            inSet |= uint16_t(1u << lane);
+            inSet[lane] = 1;
         }
-        uvSetLanes(packet, corners, change, footprints, out);
-        zeroOutside(inSet, out);
+        uvSetLanes(packet, corners, change, footprints, inSet, uv.sets[k]);
     }
 }
 

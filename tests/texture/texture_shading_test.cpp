@@ -265,6 +265,59 @@ TEST(TexturedShading, SameBytesAtAnyThreadCount) {
     }
 }
 
+// A binding on UV set 1 reads each point's set 1, both ways a packet's lanes get their
+// coordinates: lanes on one mesh, and packets across two meshes (a seam off the packets'
+// 4-pixel grid), the second without set 1 (its points read (0, 0) there, as a
+// SurfaceUv's sets past its mesh's).
+TEST(TexturedShading, EachPointReadsItsBindingsUvSetOnEveryMesh) {
+    Scene scene = texturedQuad(ShadingMode::Phong);
+    scene.materialTextures[0].emission->uvSet = 1;
+    constexpr float kSeam = 0.1f;
+    // The quad's part x0 <= x <= x1: set 0 its (u, v), set 1 (1 - u, v) if `second`.
+    auto part = [](float x0, float x1, bool second) {
+        TriangleMesh mesh;
+        mesh.name = second ? "left" : "right";
+        mesh.positions = {Vec3(x0, -1, 0), Vec3(x1, -1, 0), Vec3(x1, 1, 0),
+                          Vec3(x0, 1, 0)};
+        mesh.normals.assign(4, Vec3(0, 0, 1));
+        mesh.triangles = {glm::uvec3(0, 1, 2), glm::uvec3(0, 2, 3)};
+        mesh.materialIds = {0, 0};
+        std::vector<Vec2> set0, set1;
+        for (const Vec3& p : mesh.positions) {
+            const Vec2 uv((p.x + 1.0f) / 2.0f, (p.y + 1.0f) / 2.0f);
+            set0.push_back(uv);
+            set1.push_back(Vec2(1.0f - uv.x, uv.y));
+        }
+        mesh.uvSets = {set0};
+        if (second) mesh.uvSets.push_back(set1);
+        return mesh;
+    };
+    scene.meshes = {part(-1.0f, kSeam, true), part(kSeam, 1.0f, false)};
+    ASSERT_EQ(pixelOf(Vec2(kSeam, 0.0f)).x % 4, 1);  // packets of 4 x 4 straddle it
+    TestLookup lookup(Probe::Coordinates);
+    Image image = render(scene, lookup, false).image;
+    int left = 0, right = 0;
+    for (int y = 0; y < kSide; ++y) {
+        for (int x = 0; x < kSide; ++x) {
+            const Vec2 uv = uvAtPixel(x, y);
+            const float across = 2.0f * uv.x - 1.0f;
+            if (!onQuad(uv) || std::abs(across - kSeam) < 0.02f) continue;
+            const Color c = image.at(x, y);
+            if (across < kSeam) {
+                EXPECT_NEAR(c.r, 1.0f - uv.x, 2e-4f) << x << "," << y;
+                EXPECT_NEAR(c.g, uv.y, 2e-4f) << x << "," << y;
+                ++left;
+            } else {
+                EXPECT_EQ(c.r, 0.0f) << x << "," << y;
+                EXPECT_EQ(c.g, 0.0f) << x << "," << y;
+                ++right;
+            }
+        }
+    }
+    EXPECT_GT(left, kSide * kSide / 8);
+    EXPECT_GT(right, kSide * kSide / 16);
+}
+
 // Without a lookup a textured scene renders its constants (the emission 0 here): the
 // same image as with no texture at all.
 TEST(TexturedShading, NoLookupRendersTheConstants) {
