@@ -414,12 +414,6 @@ ILLUM_VECTOR_BODY void queryLoop(const Mat3& m, const UvSetLanes& set,
     }
 }
 
-// Every lane's query of `binding`.
-void queryLanes(const TextureBinding& binding, const SurfaceUvLanes& uv,
-                QueryLanes& queries) {
-    vectorized<&queryLoop>(binding.uvTransform, uv.at(setOf(binding)), queries);
-}
-
 }  // namespace
 
 Vec3 mappedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
@@ -443,10 +437,14 @@ Vec3 bumpedNormal(const MaterialTextures& textures, const TextureLookup& lookup,
     return bumpFromTexels(textures, uv.dPdu[set], uv.dPdv[set], normal, q, texels);
 }
 
-void texturedLanes(const Material& material, const MaterialTextures& textures,
-                   const TermReads& reads, const TextureLookup& lookup,
-                   const SurfaceUvLanes& uv, uint16_t lanes, TermsAt<16>& terms,
-                   float* normalX, float* normalY, float* normalZ) {
+namespace {
+
+// texturedLanes' body: the queries, terms and normals of its lanes in one variant, the
+// lookups called from it.
+ILLUM_VECTOR_BODY void texturedLanesLoop(
+    const Material& material, const MaterialTextures& textures, const TermReads& reads,
+    const TextureLookup& lookup, const SurfaceUvLanes& uv, uint16_t lanes,
+    TermsAt<16>& terms, float* normalX, float* normalY, float* normalZ) {
     constexpr int kLanes = 16;
     QueryLanes queries;
     auto forLanes = [&](auto&& body) {
@@ -458,10 +456,10 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
     for (int r = 0; r < reads.count; ++r) {
         const TextureBinding& binding = *reads.bindings[r];
         std::fill(read[r], read[r] + reads.channels[r] * kLanes, 0.0f);
-        queryLanes(binding, uv, queries);
+        queryLoop(binding.uvTransform, uv.at(setOf(binding)), queries);
         lookup.lookup16(binding, queries, lanes, reads.channels[r], read[r]);
     }
-    termsFromReads<kLanes>(material, textures, reads, read, terms);
+    termsLoop<kLanes>(material, textures, reads, read, terms);
     auto normalAt = [&](int lane) {
         return Vec3(normalX[lane], normalY[lane], normalZ[lane]);
     };
@@ -473,7 +471,7 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
         const TextureBinding& binding = *textures.normal;
         const UvSetLanes& set = uv.at(setOf(binding));
         alignas(64) float texels[3 * kLanes];
-        queryLanes(binding, uv, queries);
+        queryLoop(binding.uvTransform, set, queries);
         lookup.lookup16(binding, queries, lanes, 3, texels);
         forLanes([&](int lane) {
             const float v[3] = {texels[lane], texels[kLanes + lane],
@@ -487,15 +485,25 @@ void texturedLanes(const Material& material, const MaterialTextures& textures,
         const UvSetLanes& set = uv.at(setOf(binding));
         QueryLanes points[4];  // the four points of every lane (inactive lanes' too)
         alignas(64) float du[kLanes], dv[kLanes];
-        vectorized<&bumpQueryLoop>(binding, set, points, du, dv);
+        bumpQueryLoop(binding, set, points, du, dv);
         alignas(64) float texels[4][kLanes] = {};
         for (int k = 0; k < 4; ++k)
             lookup.lookup16(binding, points[k], lanes, 1, texels[k]);
         alignas(64) int in[kLanes];  // the mask as ints: the loop vectorizes
         for (int lane = 0; lane < kLanes; ++lane) in[lane] = lanes >> lane & 1;
-        vectorized<&bumpLanes>(textures.bumpMultiplier * binding.factor.r, texels, du, dv,
-                               set, in, normalX, normalY, normalZ);
+        bumpLanes(textures.bumpMultiplier * binding.factor.r, texels, du, dv, set, in,
+                  normalX, normalY, normalZ);
     }
+}
+
+}  // namespace
+
+void texturedLanes(const Material& material, const MaterialTextures& textures,
+                   const TermReads& reads, const TextureLookup& lookup,
+                   const SurfaceUvLanes& uv, uint16_t lanes, TermsAt<16>& terms,
+                   float* normalX, float* normalY, float* normalZ) {
+    vectorized<&texturedLanesLoop>(material, textures, reads, lookup, uv, lanes, terms,
+                                   normalX, normalY, normalZ);
 }
 
 std::vector<LaneTexturePlan> laneTexturePlans(const Scene& scene,
