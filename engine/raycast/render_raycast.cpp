@@ -48,6 +48,36 @@ Color laneColor(const ColorLanes& lanes, int lane) {
     return Color(lanes.r[lane], lanes.g[lane], lanes.b[lane]);
 }
 
+// What textureLanes asks of a packet's lanes, as bits (lane l: bit l): the active
+// ones; those on a triangle mesh (geometry ids below `meshCount`, not the analytic
+// spheres' nor a strip's tube); and whether every active lane has the material of the
+// first.
+struct TexturedLaneClasses {
+    unsigned active = 0, onMeshes = 0;
+    bool oneMaterial = false;
+};
+ILLUM_VECTOR_BODY void classifyTexturedLanes(
+    const int* active, const uint32_t* materialIds, const uint32_t* geometryIds,
+    uint32_t meshCount, uint32_t sphereGeometryId, uint32_t firstStripGeometryId,
+    TexturedLaneClasses& out) {
+    unsigned on = 0, onMeshes = 0;  // without branches: vector compares
+    for (int lane = 0; lane < kPacketSize; ++lane) {
+        const uint32_t geometry = geometryIds[lane];
+        on |= unsigned(active[lane] != 0) << lane;
+        onMeshes |= unsigned((geometry < meshCount) & (geometry != sphereGeometryId) &
+                             (geometry < firstStripGeometryId))
+                    << lane;
+    }
+    out.active = on;
+    out.onMeshes = onMeshes & on;
+    if (!on) return;
+    const uint32_t first = materialIds[std::countr_zero(on)];
+    int others = 0;
+    for (int lane = 0; lane < kPacketSize; ++lane)
+        others |= (active[lane] != 0) & (materialIds[lane] != first);
+    out.oneMaterial = others == 0;
+}
+
 struct TileRenderer {
     const Scene& scene;
     const Camera& camera;
@@ -297,15 +327,15 @@ struct TileRenderer {
                                                 const int* active,
                                                 const uint32_t* materialIds,
                                                 ShadingLanes& lanes) const {
-        uint16_t activeLanes = 0;
-        for (int lane = 0; lane < kPacketSize; ++lane)
-            activeLanes |= uint16_t(unsigned(active[lane] != 0) << lane);
+        TexturedLaneClasses classes;
+        vectorized<&classifyTexturedLanes>(active, materialIds, packet.hits.geometryId,
+                                           surface.meshCount, surface.sphereGeometryId,
+                                           surface.firstStripGeometryId, classes);
+        const uint16_t activeLanes = uint16_t(classes.active);
         if (!activeLanes) return;
         // Most packets are of one material: its plan is then read once.
+        const bool oneMaterial = classes.oneMaterial;
         const uint32_t firstId = materialIds[std::countr_zero(activeLanes)];
-        bool oneMaterial = true;
-        for (int lane = 0; lane < kPacketSize; ++lane)
-            oneMaterial &= !(activeLanes >> lane & 1) | (materialIds[lane] == firstId);
         uint16_t pending = 0;     // active lanes whose material's textures shade
         bool footprints = false;  // whether some lane's lookups filter over one
         if (oneMaterial) {
@@ -322,15 +352,8 @@ struct TileRenderer {
         }
         if (!pending) return;
         SurfaceUvLanes uv;
-        uint16_t onMeshes = 0;  // the lanes whose UVs come from triangles
-        for (int lane = 0; lane < kPacketSize; ++lane) {  // without branches
-            uint32_t geometry = packet.hits.geometryId[lane];
-            const bool mesh = (geometry < surface.meshCount) &
-                              (geometry != surface.sphereGeometryId) &
-                              !surface.isStripTube(geometry);
-            onMeshes |= uint16_t(unsigned(mesh) << lane);
-        }
-        onMeshes &= pending;
+        const uint16_t onMeshes =  // the lanes whose UVs come from triangles
+            uint16_t(classes.onMeshes & pending);
         if (onMeshes) {
             setPacketSurfaceUvs(packet, onMeshes, surface.meshes, *seen.geometry,
                                 footprints, surface.filmForward, surface.filmRight,
