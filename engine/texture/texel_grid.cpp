@@ -241,9 +241,12 @@ void forLanes16(const float* s, const float* t, uint16_t active, int count, floa
 
 void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
                           TextureWrap wrapS, TextureWrap wrapT, int first, int count,
-                          float missing, float* values, bool wide) const {
-    if (wide)
-        return closestWide(*this, s, t, active, wrapS, wrapT, first, count, missing,
+                          float missing, float* values, WideReads wide) const {
+    if (wide == WideReads::Avx512)
+        return closestAvx512(*this, s, t, active, wrapS, wrapT, first, count, missing,
+                             values);
+    if (wide == WideReads::Avx2)
+        return closestAvx2(*this, s, t, active, wrapS, wrapT, first, count, missing,
                            values);
     alignas(64) int x[16], y[16];  // every lane's texel in one vector loop, then reads
     for (int lane = 0; lane < 16; ++lane)
@@ -261,9 +264,12 @@ void TexelGrid::closest16(const float* s, const float* t, uint16_t active,
 
 void TexelGrid::bilinear16(const float* s, const float* t, uint16_t active,
                            TextureWrap wrapS, TextureWrap wrapT, int first, int count,
-                           float missing, float* values, bool wide) const {
-    if (wide)
-        return bilinearWide(*this, s, t, active, wrapS, wrapT, first, count, missing,
+                           float missing, float* values, WideReads wide) const {
+    if (wide == WideReads::Avx512)
+        return bilinearAvx512(*this, s, t, active, wrapS, wrapT, first, count, missing,
+                              values);
+    if (wide == WideReads::Avx2)
+        return bilinearAvx2(*this, s, t, active, wrapS, wrapT, first, count, missing,
                             values);
     withValues(*this, [&](const auto& value) {
         forLanes16(s, t, active, count, values, [&](float si, float ti, float* one) {
@@ -343,21 +349,25 @@ void TexelPyramid::trilinear(float s, float t, float footprint, TextureWrap wrap
                   });
 }
 
-bool TexelPyramid::readsWide(TextureWrap wrapS, TextureWrap wrapT) const {
+bool TexelPyramid::readsWide(TextureWrap wrapS, TextureWrap wrapT,
+                             WideReads reads) const {
     return !levels.empty() &&
            std::all_of(levels.begin(), levels.end(), [&](const TexelGrid& level) {
-               return wideReads(level, wrapS, wrapT);
+               return wideReads(level, wrapS, wrapT, reads);
            });
 }
 
 void TexelPyramid::trilinear16(const float* s, const float* t, const float* footprint,
                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
                                int first, int count, float missing, float* values,
-                               bool wide) const {
+                               WideReads wide) const {
     float sides[kMostLevels];
     const int levels = levelSides(*this, sides);
-    if (wide)
-        return trilinearWide(*this, sides, levels, s, t, footprint, active, wrapS, wrapT,
+    if (wide == WideReads::Avx512)
+        return trilinearAvx512(*this, sides, levels, s, t, footprint, active, wrapS,
+                               wrapT, first, count, missing, values);
+    if (wide == WideReads::Avx2)
+        return trilinearAvx2(*this, sides, levels, s, t, footprint, active, wrapS, wrapT,
                              first, count, missing, values);
     alignas(64) int coarse[16];
     alignas(64) float blend[16];

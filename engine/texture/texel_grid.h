@@ -13,6 +13,10 @@
 
 namespace illum {
 
+// Which vector reads a 16-lane read takes (texel_grid_wide.h): none (the scalar loop over
+// the lanes), AVX2's or AVX-512's. Every choice gives the same bits.
+enum class WideReads { None, Avx2, Avx512 };
+
 struct TexelGrid {
     int width = 0, height = 0, channels = 0;
     std::vector<float> texels;  // row-major from the top row, `channels` per texel
@@ -39,15 +43,15 @@ struct TexelGrid {
                   int count, float missing, float* values) const;
     // The same at each of 16 lanes where `active` is set, lane l at (s[l], t[l]), into
     // values[k * 16 + l]: the image's layout and wraps resolved once for the lanes. With
-    // `wide` (the render's ISA is AVX-512, and wideReads holds for the grid and wraps:
-    // callers decide it once per image), in vector registers (texel_grid_wide.h): the
-    // same values.
+    // `wide` other than None (the render's ISA's reads, wideReads holding for them, the
+    // grid and wraps: callers decide it once per image), in vector registers
+    // (texel_grid_wide.h): the same values.
     void closest16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
                    TextureWrap wrapT, int first, int count, float missing, float* values,
-                   bool wide = false) const;
+                   WideReads wide = WideReads::None) const;
     void bilinear16(const float* s, const float* t, uint16_t active, TextureWrap wrapS,
                     TextureWrap wrapT, int first, int count, float missing, float* values,
-                    bool wide = false) const;
+                    WideReads wide = WideReads::None) const;
 
     // Bytes held past the last code, so that a code can be gathered as the 32 bits at
     // its byte.
@@ -70,9 +74,10 @@ struct TexelPyramid {
     // lane l's footprint at footprint[l]; `wide` as closest16's, readsWide holding.
     void trilinear16(const float* s, const float* t, const float* footprint,
                      uint16_t active, TextureWrap wrapS, TextureWrap wrapT, int first,
-                     int count, float missing, float* values, bool wide = false) const;
-    // Whether the wide reads serve every level under these wraps (wideReads).
-    bool readsWide(TextureWrap wrapS, TextureWrap wrapT) const;
+                     int count, float missing, float* values,
+                     WideReads wide = WideReads::None) const;
+    // Whether `reads` serve every level under these wraps (wideReads).
+    bool readsWide(TextureWrap wrapS, TextureWrap wrapT, WideReads reads) const;
 };
 
 }  // namespace illum

@@ -4,6 +4,7 @@
 #include <immintrin.h>
 #define ILLUM_WIDE_TEXELS 1
 #define ILLUM_AVX512 __attribute__((target("avx512f")))
+#define ILLUM_AVX2 __attribute__((target("avx2")))
 // GCC 12's AVX-512 intrinsics start many results from an undefined register, which its
 // -Wuninitialized then reports in the header (GCC bug 105593, fixed in GCC 13).
 #if defined(__GNUC__) && !defined(__clang__)
@@ -99,18 +100,22 @@ ILLUM_AVX512 inline void gathered(const TexelGrid& grid, __mmask16 active, __m51
 
 }  // namespace
 
-bool wideReads(const TexelGrid& grid, TextureWrap wrapS, TextureWrap wrapT) {
+bool wideReads(const TexelGrid& grid, TextureWrap wrapS, TextureWrap wrapT,
+               WideReads reads) {
     const int64_t values = int64_t(grid.width) * grid.height * grid.channels;
     const bool padded = grid.codes.empty() ||
                         grid.codes.size() >= size_t(values) + TexelGrid::kCodePadding;
+    const bool cpuRuns =
+        (reads == WideReads::Avx512 && __builtin_cpu_supports("avx512f")) ||
+        (reads == WideReads::Avx2 && __builtin_cpu_supports("avx2"));
     return padded && values > 0 && values < (int64_t(1) << 31) - 1024 &&
            wrapsWithoutTests(wrapS, grid.width) &&
-           wrapsWithoutTests(wrapT, grid.height) && __builtin_cpu_supports("avx512f");
+           wrapsWithoutTests(wrapT, grid.height) && cpuRuns;
 }
 
-ILLUM_AVX512 void closestWide(const TexelGrid& grid, const float* s, const float* t,
-                              uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
-                              int first, int count, float missing, float* values) {
+ILLUM_AVX512 void closestAvx512(const TexelGrid& grid, const float* s, const float* t,
+                                uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                                int first, int count, float missing, float* values) {
     __m512i x, y;
     __m512 fx, fy;
     positions(_mm512_loadu_ps(s), grid.width, x, fx);
@@ -162,9 +167,9 @@ ILLUM_AVX512 inline void bilinearLanes(const TexelGrid& grid, __m512 s, __m512 t
     }
 }
 
-ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const float* t,
-                               uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
-                               int first, int count, float missing, float* values) {
+ILLUM_AVX512 void bilinearAvx512(const TexelGrid& grid, const float* s, const float* t,
+                                 uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                                 int first, int count, float missing, float* values) {
     __m512 out[4];
     bilinearLanes(grid, _mm512_loadu_ps(s), _mm512_loadu_ps(t), active, wrapS, wrapT,
                   first, count, missing, out);
@@ -172,11 +177,11 @@ ILLUM_AVX512 void bilinearWide(const TexelGrid& grid, const float* s, const floa
         _mm512_mask_storeu_ps(values + 16 * k, active, out[k]);
 }
 
-ILLUM_AVX512 void trilinearWide(const TexelPyramid& pyramid, const float* sides,
-                                int levels, const float* s, const float* t,
-                                const float* footprint, uint16_t active,
-                                TextureWrap wrapS, TextureWrap wrapT, int first,
-                                int count, float missing, float* values) {
+ILLUM_AVX512 void trilinearAvx512(const TexelPyramid& pyramid, const float* sides,
+                                  int levels, const float* s, const float* t,
+                                  const float* footprint, uint16_t active,
+                                  TextureWrap wrapS, TextureWrap wrapT, int first,
+                                  int count, float missing, float* values) {
     const int last = int(pyramid.levels.size()) - 1;
     const __m512 ss = _mm512_loadu_ps(s), ts = _mm512_loadu_ps(t);
     const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
@@ -241,14 +246,247 @@ ILLUM_AVX512 void trilinearWide(const TexelPyramid& pyramid, const float* sides,
     }
 }
 
+// The AVX2 reads: each 16-lane read as two halves of 8 lanes, a lane's mask all ones
+// where it is active, the AVX-512 reads' operations one for one.
+namespace {
+
+// Lanes 0 to 7's masks from `bits`' low 8.
+ILLUM_AVX2 inline __m256i laneMask(unsigned bits) {
+    const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    return _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int(bits)), bit), bit);
+}
+
+ILLUM_AVX2 inline bool anyLane(__m256i mask) { return !_mm256_testz_si256(mask, mask); }
+
+// positions, wrapped, texelIndex, gathered and bilinearLanes at 8 lanes.
+ILLUM_AVX2 inline void positions(__m256 coordinate, int size, __m256i& index,
+                                 __m256& fraction) {
+    __m256 position = _mm256_sub_ps(
+        _mm256_mul_ps(coordinate, _mm256_set1_ps(float(size))), _mm256_set1_ps(0.5f));
+    const __m256 magnitude =
+        _mm256_and_ps(position, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)));
+    const __m256 inRange = _mm256_cmp_ps(magnitude, _mm256_set1_ps(1e9f), _CMP_LT_OQ);
+    position = _mm256_and_ps(position, inRange);  // +0 outside, as the k-mask's zeroing
+    const __m256i truncated = _mm256_cvttps_epi32(position);
+    const __m256 below =
+        _mm256_cmp_ps(position, _mm256_cvtepi32_ps(truncated), _CMP_LT_OQ);
+    index = _mm256_add_epi32(truncated, _mm256_castps_si256(below));  // -1 below
+    fraction = _mm256_sub_ps(position, _mm256_cvtepi32_ps(index));
+}
+
+ILLUM_AVX2 inline __m256i wrapped(__m256i i, int size, TextureWrap wrap) {
+    if (wrap == TextureWrap::Repeat)
+        return _mm256_and_si256(i, _mm256_set1_epi32(size - 1));
+    return _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()),
+                            _mm256_set1_epi32(size - 1));
+}
+
+ILLUM_AVX2 inline __m256i texelIndex(const TexelGrid& grid, __m256i x, __m256i y) {
+    const __m256i row = _mm256_mullo_epi32(y, _mm256_set1_epi32(grid.width));
+    return _mm256_mullo_epi32(_mm256_add_epi32(row, x), _mm256_set1_epi32(grid.channels));
+}
+
+ILLUM_AVX2 inline void gathered(const TexelGrid& grid, __m256i active, __m256i texel,
+                                int first, int count, float missing, __m256* out) {
+    const int firstRead = channelOf(grid, first, 0);
+    if (grid.codes.empty() || firstRead < 0) {
+        for (int k = 0; k < count; ++k) {
+            const int c = channelOf(grid, first, k);
+            out[k] = c < 0 ? _mm256_set1_ps(missing)
+                           : _mm256_mask_i32gather_ps(
+                                 _mm256_setzero_ps(), grid.texels.data(),
+                                 _mm256_add_epi32(texel, _mm256_set1_epi32(c)),
+                                 _mm256_castsi256_ps(active), 4);
+        }
+        return;
+    }
+    // Inactive lanes load nothing (the gathers' masks), and read 0.
+    const __m256i word = _mm256_mask_i32gather_epi32(
+        _mm256_setzero_si256(), reinterpret_cast<const int*>(grid.codes.data()),
+        _mm256_add_epi32(texel, _mm256_set1_epi32(firstRead)), active, 1);
+    for (int k = 0; k < count; ++k) {
+        const int c = channelOf(grid, first, k);
+        if (c < 0) {
+            out[k] = _mm256_set1_ps(missing);
+            continue;
+        }
+        const __m256i code = _mm256_add_epi32(
+            _mm256_and_si256(_mm256_srli_epi32(word, int(8 * (c - firstRead))),
+                             _mm256_set1_epi32(0xff)),
+            _mm256_set1_epi32(256 * c));
+        out[k] = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), grid.palette.data(), code,
+                                          _mm256_castsi256_ps(active), 4);
+    }
+}
+
+ILLUM_AVX2 inline void bilinearLanes(const TexelGrid& grid, __m256 s, __m256 t,
+                                     __m256i active, TextureWrap wrapS, TextureWrap wrapT,
+                                     int first, int count, float missing, __m256* out) {
+    __m256i x0, y0;
+    __m256 fx, fy;
+    positions(s, grid.width, x0, fx);
+    positions(t, grid.height, y0, fy);
+    const __m256i one = _mm256_set1_epi32(1);
+    const __m256i x1 = wrapped(_mm256_add_epi32(x0, one), grid.width, wrapS);
+    const __m256i y1 = wrapped(_mm256_add_epi32(y0, one), grid.height, wrapT);
+    x0 = wrapped(x0, grid.width, wrapS);
+    y0 = wrapped(y0, grid.height, wrapT);
+    const __m256i i00 = texelIndex(grid, x0, y0), i01 = texelIndex(grid, x1, y0),
+                  i10 = texelIndex(grid, x0, y1), i11 = texelIndex(grid, x1, y1);
+    const __m256 weightX0 = _mm256_sub_ps(_mm256_set1_ps(1.0f), fx),
+                 weightY0 = _mm256_sub_ps(_mm256_set1_ps(1.0f), fy);
+    __m256 t00[4], t01[4], t10[4], t11[4];
+    gathered(grid, active, i00, first, count, missing, t00);
+    gathered(grid, active, i01, first, count, missing, t01);
+    gathered(grid, active, i10, first, count, missing, t10);
+    gathered(grid, active, i11, first, count, missing, t11);
+    for (int k = 0; k < count; ++k) {
+        out[k] = _mm256_set1_ps(missing);
+        if (channelOf(grid, first, k) < 0) continue;
+        const __m256 row0 =
+            _mm256_add_ps(_mm256_mul_ps(weightX0, t00[k]), _mm256_mul_ps(fx, t01[k]));
+        const __m256 row1 =
+            _mm256_add_ps(_mm256_mul_ps(weightX0, t10[k]), _mm256_mul_ps(fx, t11[k]));
+        out[k] = _mm256_add_ps(_mm256_mul_ps(weightY0, row0), _mm256_mul_ps(fy, row1));
+    }
+}
+
+}  // namespace
+
+ILLUM_AVX2 void closestAvx2(const TexelGrid& grid, const float* s, const float* t,
+                            uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                            int first, int count, float missing, float* values) {
+    for (int half = 0; half < 16; half += 8) {
+        const __m256i on = laneMask(unsigned(active) >> half);
+        if (!anyLane(on)) continue;
+        __m256i x, y;
+        __m256 fx, fy;
+        positions(_mm256_loadu_ps(s + half), grid.width, x, fx);
+        positions(_mm256_loadu_ps(t + half), grid.height, y, fy);
+        const __m256 halfTexel = _mm256_set1_ps(0.5f);  // the nearer: +1 past a half
+        x = _mm256_sub_epi32(
+            x, _mm256_castps_si256(_mm256_cmp_ps(fx, halfTexel, _CMP_GT_OQ)));
+        y = _mm256_sub_epi32(
+            y, _mm256_castps_si256(_mm256_cmp_ps(fy, halfTexel, _CMP_GT_OQ)));
+        const __m256i texel = texelIndex(grid, wrapped(x, grid.width, wrapS),
+                                         wrapped(y, grid.height, wrapT));
+        __m256 read[4];
+        gathered(grid, on, texel, first, count, missing, read);
+        for (int k = 0; k < count; ++k)
+            _mm256_maskstore_ps(values + 16 * k + half, on, read[k]);
+    }
+}
+
+ILLUM_AVX2 void bilinearAvx2(const TexelGrid& grid, const float* s, const float* t,
+                             uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                             int first, int count, float missing, float* values) {
+    for (int half = 0; half < 16; half += 8) {
+        const __m256i on = laneMask(unsigned(active) >> half);
+        if (!anyLane(on)) continue;
+        __m256 out[4];
+        bilinearLanes(grid, _mm256_loadu_ps(s + half), _mm256_loadu_ps(t + half), on,
+                      wrapS, wrapT, first, count, missing, out);
+        for (int k = 0; k < count; ++k)
+            _mm256_maskstore_ps(values + 16 * k + half, on, out[k]);
+    }
+}
+
+ILLUM_AVX2 void trilinearAvx2(const TexelPyramid& pyramid, const float* sides, int levels,
+                              const float* s, const float* t, const float* footprint,
+                              uint16_t active, TextureWrap wrapS, TextureWrap wrapT,
+                              int first, int count, float missing, float* values) {
+    const int last = int(pyramid.levels.size()) - 1;
+    const int channels = pyramid.levels[0].channels;
+    const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+    const __m256i zeroes = _mm256_setzero_si256();
+    for (int half = 0; half < 16; half += 8) {
+        const __m256i on = laneMask(unsigned(active) >> half);
+        if (!anyLane(on)) continue;
+        const __m256 ss = _mm256_loadu_ps(s + half), ts = _mm256_loadu_ps(t + half);
+        // trilinearAvx512's level pair and weight.
+        const __m256 spread = _mm256_loadu_ps(footprint + half);
+        __m256i before = zeroes;
+        for (int m = 0; m < levels; ++m) {
+            const __m256 past = _mm256_cmp_ps(
+                _mm256_mul_ps(spread, _mm256_set1_ps(sides[m])), one, _CMP_NLE_UQ);
+            before = _mm256_sub_epi32(before, _mm256_castps_si256(past));  // +1 past
+        }
+        const __m256i within = _mm256_cmpgt_epi32(_mm256_set1_epi32(levels), before);
+        const __m256i level = _mm256_blendv_epi8(_mm256_set1_epi32(-1), before, within);
+        const __m256 side = _mm256_mask_i32gather_ps(
+            _mm256_set1_ps(sides[0]), sides, before, _mm256_castsi256_ps(within), 4);
+        const __m256 twice =
+            _mm256_mul_ps(_mm256_set1_ps(2.0f), _mm256_mul_ps(spread, side));
+        const __m256 weight = _mm256_and_ps(
+            _mm256_castsi256_ps(within),
+            _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(twice, one), zero), one));
+        // readTrilinear's cases, as trilinearAvx512's.
+        const __m256i alone = _mm256_andnot_si256(_mm256_cmpgt_epi32(level, zeroes), on);
+        const __m256i pair = _mm256_andnot_si256(alone, on);
+        const __m256i useFine = _mm256_and_si256(
+            pair, _mm256_castps_si256(_mm256_cmp_ps(weight, one, _CMP_LT_OQ)));
+        const __m256i useCoarse = _mm256_and_si256(
+            pair, _mm256_castps_si256(_mm256_cmp_ps(weight, zero, _CMP_GT_OQ)));
+        const __m256i aloneLevel = _mm256_blendv_epi8(_mm256_set1_epi32(last), zeroes,
+                                                      _mm256_cmpeq_epi32(level, zeroes));
+        const __m256i fineLevel = _mm256_sub_epi32(level, _mm256_set1_epi32(1));
+        __m256 single[4], fine[4], coarser[4];
+        for (int k = 0; k < count; ++k) single[k] = fine[k] = coarser[k] = zero;
+        for (int m = 0; m <= last; ++m) {
+            const __m256i mm = _mm256_set1_epi32(m);
+            const __m256i aloneHere =
+                _mm256_and_si256(alone, _mm256_cmpeq_epi32(aloneLevel, mm));
+            const __m256i fineHere =
+                _mm256_and_si256(useFine, _mm256_cmpeq_epi32(fineLevel, mm));
+            const __m256i coarseHere =
+                _mm256_and_si256(useCoarse, _mm256_cmpeq_epi32(level, mm));
+            const __m256i reading =
+                _mm256_or_si256(aloneHere, _mm256_or_si256(fineHere, coarseHere));
+            if (!anyLane(reading)) continue;
+            __m256 read[4];
+            bilinearLanes(pyramid.levels[m], ss, ts, reading, wrapS, wrapT, first, count,
+                          missing, read);
+            for (int k = 0; k < count; ++k) {
+                single[k] =
+                    _mm256_blendv_ps(single[k], read[k], _mm256_castsi256_ps(aloneHere));
+                fine[k] =
+                    _mm256_blendv_ps(fine[k], read[k], _mm256_castsi256_ps(fineHere));
+                coarser[k] = _mm256_blendv_ps(coarser[k], read[k],
+                                              _mm256_castsi256_ps(coarseHere));
+            }
+        }
+        for (int k = 0; k < count; ++k) {
+            __m256 sum = zero;  // each level's weighted value from 0, weight 0 left out
+            sum = _mm256_blendv_ps(
+                sum,
+                _mm256_add_ps(sum, _mm256_mul_ps(_mm256_sub_ps(one, weight), fine[k])),
+                _mm256_castsi256_ps(useFine));
+            sum = _mm256_blendv_ps(sum,
+                                   _mm256_add_ps(sum, _mm256_mul_ps(weight, coarser[k])),
+                                   _mm256_castsi256_ps(useCoarse));
+            const int c = first + k;
+            if (!(channels == 1 && c < 3) && c >= channels) sum = _mm256_set1_ps(missing);
+            _mm256_maskstore_ps(values + 16 * k + half, pair, sum);
+            _mm256_maskstore_ps(values + 16 * k + half, alone, single[k]);
+        }
+    }
+}
+
 #else
 
-bool wideReads(const TexelGrid&, TextureWrap, TextureWrap) { return false; }
-void closestWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+bool wideReads(const TexelGrid&, TextureWrap, TextureWrap, WideReads) { return false; }
+void closestAvx512(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+                   TextureWrap, int, int, float, float*) {}
+void bilinearAvx512(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+                    TextureWrap, int, int, float, float*) {}
+void trilinearAvx512(const TexelPyramid&, const float*, int, const float*, const float*,
+                     const float*, uint16_t, TextureWrap, TextureWrap, int, int, float,
+                     float*) {}
+void closestAvx2(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
                  TextureWrap, int, int, float, float*) {}
-void bilinearWide(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
+void bilinearAvx2(const TexelGrid&, const float*, const float*, uint16_t, TextureWrap,
                   TextureWrap, int, int, float, float*) {}
-void trilinearWide(const TexelPyramid&, const float*, int, const float*, const float*,
+void trilinearAvx2(const TexelPyramid&, const float*, int, const float*, const float*,
                    const float*, uint16_t, TextureWrap, TextureWrap, int, int, float,
                    float*) {}
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "engine/core/isa.h"
 #include "engine/image/srgb.h"
@@ -91,12 +92,16 @@ TEST(TexelGrid, LevelsOfMoreThan256ValuesStayFloats) {
     EXPECT_TRUE(grid.palette.empty());
 }
 
-// The 16-lane reads in vector registers (texel_grid_wide.h) give the scalar reads' bits:
-// closest, bilinear and trilinear, codes and floats, every channel count and first
-// channel, power-of-two and other sizes (which the wide reads leave to the scalar ones
-// under Repeat), every wrap, coordinates far outside and NaN, random lane masks.
+// The 16-lane reads in vector registers (texel_grid_wide.h), AVX2's and AVX-512's, give
+// the scalar reads' bits: closest, bilinear and trilinear, codes and floats, every
+// channel count and first channel, power-of-two and other sizes (which the wide reads
+// leave to the scalar ones under Repeat), every wrap, coordinates far outside and NaN,
+// random lane masks. Each ISA this CPU lacks is left out.
 TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
-    if (!supported(Isa::Avx512)) GTEST_SKIP() << "no AVX-512 here";
+    std::vector<WideReads> kinds;
+    if (supported(Isa::Avx2)) kinds.push_back(WideReads::Avx2);
+    if (supported(Isa::Avx512)) kinds.push_back(WideReads::Avx512);
+    if (kinds.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 here";
     std::mt19937 random(23);
     std::uniform_real_distribution<float> coordinate(-3.0f, 4.0f), footprint(0.0f, 0.6f);
     std::uniform_int_distribution<int> mask(1, 0xffff);
@@ -136,29 +141,39 @@ TEST(TexelGrid, WideReadsAreTheScalarReadsBits) {
                             std::to_string(width) + "x" + std::to_string(height) +
                             " channels " + std::to_string(channels) + " coded " +
                             std::to_string(coded) + " round " + std::to_string(round));
+                        // read(values, kind) as the scalar read(values, None), each kind.
                         auto expectSame = [&](auto read) {
-                            float a[64], b[64];
-                            std::fill(a, a + 64, -7.0f), std::fill(b, b + 64, -7.0f);
-                            read(a, false);
-                            read(b, true);
-                            for (int i = 0; i < 64; ++i)
-                                ASSERT_TRUE(sameBits(a[i], b[i]))
-                                    << "value " << i / 16 << " lane " << i % 16 << ": "
-                                    << a[i] << " " << b[i];
+                            float a[64];
+                            std::fill(a, a + 64, -7.0f);
+                            read(a, WideReads::None);
+                            for (WideReads kind : kinds) {
+                                float b[64];
+                                std::fill(b, b + 64, -7.0f);
+                                read(b, kind);
+                                for (int i = 0; i < 64; ++i)
+                                    ASSERT_TRUE(sameBits(a[i], b[i]))
+                                        << (kind == WideReads::Avx2 ? "AVX2" : "AVX-512")
+                                        << " value " << i / 16 << " lane " << i % 16
+                                        << ": " << a[i] << " " << b[i];
+                            }
                         };
-                        expectSame([&](float* v, bool wide) {
+                        auto finestReads = [&](WideReads kind) {
+                            return wideReads(finest, wrap, wrap, kind) ? kind
+                                                                       : WideReads::None;
+                        };
+                        expectSame([&](float* v, WideReads kind) {
                             finest.closest16(s, t, active, wrap, wrap, first, count, 1.0f,
-                                             v, wide && wideReads(finest, wrap, wrap));
+                                             v, finestReads(kind));
                         });
-                        expectSame([&](float* v, bool wide) {
+                        expectSame([&](float* v, WideReads kind) {
                             finest.bilinear16(s, t, active, wrap, wrap, first, count,
-                                              1.0f, v,
-                                              wide && wideReads(finest, wrap, wrap));
+                                              1.0f, v, finestReads(kind));
                         });
-                        expectSame([&](float* v, bool wide) {
-                            pyramid.trilinear16(s, t, f, active, wrap, wrap, first, count,
-                                                1.0f, v,
-                                                wide && pyramid.readsWide(wrap, wrap));
+                        expectSame([&](float* v, WideReads kind) {
+                            pyramid.trilinear16(
+                                s, t, f, active, wrap, wrap, first, count, 1.0f, v,
+                                pyramid.readsWide(wrap, wrap, kind) ? kind
+                                                                    : WideReads::None);
                         });
                     }
                 }

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -187,7 +188,7 @@ class OiioTextures final : public TextureLookup {
     // its least.
     void holdLevels() {
         held_.resize(names_.size());
-        wideWraps_.resize(names_.size(), 0);
+        wideWraps_.resize(names_.size(), {});
         if (filter_ != TextureFilter::Anisotropic) {
             setCacheBytes(0);
             for (size_t i = 0; i < names_.size(); ++i)
@@ -318,11 +319,8 @@ class OiioTextures final : public TextureLookup {
                     const QueryLanes& q, uint16_t active, int channels,
                     float* values) const {
         const TextureFilter filter = binding.filter.value_or(filter_);
-        const bool avx512 = activeIsa_ && activeIsa_() == Isa::Avx512;
-        const uint32_t wraps =
-            wideWraps_[binding.image] >> wrapBit(binding.wrapS, binding.wrapT);
         if (filter == TextureFilter::Closest || filter == TextureFilter::Bilinear) {
-            const bool wide = avx512 && (wraps & 1);
+            const WideReads wide = wideReadsFor(binding, /*everyLevel=*/false);
             alignas(64) float t[16];
             for (int lane = 0; lane < 16; ++lane) t[lane] = oiioT(q.t[lane]);
             const TexelGrid& finest = pyramid.levels[0];
@@ -340,9 +338,23 @@ class OiioTextures final : public TextureLookup {
             footprint[lane] =
                 footprintOf(q.dsdx[lane], q.dtdx[lane], q.dsdy[lane], q.dtdy[lane]);
         }
-        const bool wide = avx512 && (wraps >> 16 & 1);
+        const WideReads wide = wideReadsFor(binding, /*everyLevel=*/true);
         pyramid.trilinear16(q.s, t, footprint, active, binding.wrapS, binding.wrapT,
                             first, channels, kMissingChannel, values, wide);
+    }
+
+    // The vector reads (texel_grid_wide.h) a held image's 16-lane read takes under the
+    // binding's wraps: the render's ISA's (none under Sse4), where they serve the image's
+    // finest level (or with `everyLevel`, each of its levels); else none, the scalar
+    // reads. The one place that decides it.
+    WideReads wideReadsFor(const TextureBinding& binding, bool everyLevel) const {
+        const Isa isa = activeIsa_ ? activeIsa_() : Isa::Sse4;
+        const WideReads reads = isa == Isa::Avx512 ? WideReads::Avx512
+                                : isa == Isa::Avx2 ? WideReads::Avx2
+                                                   : WideReads::None;
+        const uint32_t wraps = wideWraps_[binding.image][size_t(reads)] >>
+                               wrapBit(binding.wrapS, binding.wrapT);
+        return (wraps >> (everyLevel ? 16 : 0) & 1) ? reads : WideReads::None;
     }
 
     // The binding's image held whole where its levels serve the binding's filter:
@@ -400,13 +412,15 @@ class OiioTextures final : public TextureLookup {
                                ? levels > 0 && int(pyramid->levels.size()) == levels
                                : pyramid->levels.size() == 1;
         if (!whole) return 0;
-        // Which wraps the wide reads serve, decided here once for every lookup.
-        for (TextureWrap s : kWraps)
-            for (TextureWrap t : kWraps) {
-                const uint32_t bit = 1u << wrapBit(s, t);
-                if (wideReads(pyramid->levels[0], s, t)) wideWraps_[i] |= bit;
-                if (pyramid->readsWide(s, t)) wideWraps_[i] |= bit << 16;
-            }
+        // Which wraps each ISA's wide reads serve, found here once for every lookup.
+        for (WideReads reads : {WideReads::Avx2, WideReads::Avx512})
+            for (TextureWrap s : kWraps)
+                for (TextureWrap t : kWraps) {
+                    uint32_t& wraps = wideWraps_[i][size_t(reads)];
+                    const uint32_t bit = 1u << wrapBit(s, t);
+                    if (wideReads(pyramid->levels[0], s, t, reads)) wraps |= bit;
+                    if (pyramid->readsWide(s, t, reads)) wraps |= bit << 16;
+                }
         held_[i] = std::move(pyramid);
         // Read from the levels alone from now on: its tiles leave the cache.
         system_->imagecache()->invalidate(names_[i], true);
@@ -507,9 +521,9 @@ class OiioTextures final : public TextureLookup {
     size_t cacheBytesNow_ = 0;  // what OpenImageIO's cache may hold now
     size_t heldBytes_ = 0;      // the held levels' floats
     std::vector<std::unique_ptr<TexelPyramid>> held_;  // per image, or null
-    // Per held image, bit wrapBit(s, t): the wide reads serve its finest level (bits 0
-    // to 15) or every level (16 to 31) under those wraps.
-    std::vector<uint32_t> wideWraps_;
+    // Per held image and WideReads, bit wrapBit(s, t): those reads serve its finest level
+    // (bits 0 to 15) or every level (16 to 31) under those wraps (none for None).
+    std::vector<std::array<uint32_t, 3>> wideWraps_;
     std::vector<std::string> tiledCopies_;  // readTiledIfUntiled's files
     float (*srgbToLinear_)(float) = nullptr;
     Isa (*activeIsa_)() = nullptr;
