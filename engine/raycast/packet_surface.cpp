@@ -213,29 +213,21 @@ ILLUM_VECTOR_BODY void soleMeshUvSet(
         active[i] = lanes >> i & 1;
         otherTriangles |= active[i] & int(primitive[i] != first);
     }
-    if (!otherTriangles) {
-        const TriangleEdges& e = edges[first];
-        const TriangleUvs& t = uvs[first];
-        for (int i = 0; i < kShadingLanes; ++i) {
-            for (int a = 0; a < 3; ++a)
-                corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
-            for (int c = 0; c < 3; ++c) {
-                corners.uv[2 * c][i] = t.corners[c].x;
-                corners.uv[2 * c + 1][i] = t.corners[c].y;
-            }
+    auto setCorners = [&](int i, uint32_t p) {  // lane i from triangle p's records
+        const TriangleEdges& e = edges[p];
+        const TriangleUvs& t = uvs[p];
+        for (int a = 0; a < 3; ++a)
+            corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
+        for (int c = 0; c < 3; ++c) {
+            corners.uv[2 * c][i] = t.corners[c].x;
+            corners.uv[2 * c + 1][i] = t.corners[c].y;
         }
+    };
+    if (!otherTriangles) {  // one triangle: a loop GCC turns into broadcasts
+        for (int i = 0; i < kShadingLanes; ++i) setCorners(i, first);
     } else {
-        for (int i = 0; i < kShadingLanes; ++i) {
-            const uint32_t p = active[i] ? primitive[i] : first;
-            const TriangleEdges& e = edges[p];
-            const TriangleUvs& t = uvs[p];
-            for (int a = 0; a < 3; ++a)
-                corners.e1[a][i] = e.e1[a], corners.e2[a][i] = e.e2[a];
-            for (int c = 0; c < 3; ++c) {
-                corners.uv[2 * c][i] = t.corners[c].x;
-                corners.uv[2 * c + 1][i] = t.corners[c].y;
-            }
-        }
+        for (int i = 0; i < kShadingLanes; ++i)
+            setCorners(i, active[i] ? primitive[i] : first);
     }
     if constexpr (Footprints)
         packetBarycentricChange(packet, corners, filmForward, filmRight, filmDown,

@@ -49,23 +49,24 @@ Color laneColor(const ColorLanes& lanes, int lane) {
 }
 
 // What textureLanes asks of a packet's lanes, as bits (lane l: bit l): the active
-// ones; those on a triangle mesh (geometry ids below `meshCount`, not the analytic
-// spheres' nor a strip's tube); and whether every active lane has the material of the
-// first.
+// ones; those on a triangle mesh (not the analytic spheres nor a strip's tube); and
+// whether every active lane has the material of the first.
 struct TexturedLaneClasses {
     unsigned active = 0, onMeshes = 0;
     bool oneMaterial = false;
 };
-ILLUM_VECTOR_BODY void classifyTexturedLanes(
-    const int* active, const uint32_t* materialIds, const uint32_t* geometryIds,
-    uint32_t meshCount, uint32_t sphereGeometryId, uint32_t firstStripGeometryId,
-    TexturedLaneClasses& out) {
+ILLUM_VECTOR_BODY void classifyTexturedLanes(const int* active,
+                                             const uint32_t* materialIds,
+                                             const uint32_t* geometryIds,
+                                             const SurfaceContext& surface,
+                                             TexturedLaneClasses& out) {
     unsigned on = 0, onMeshes = 0;  // without branches: vector compares
     for (int lane = 0; lane < kPacketSize; ++lane) {
         const uint32_t geometry = geometryIds[lane];
         on |= unsigned(active[lane] != 0) << lane;
-        onMeshes |= unsigned((geometry < meshCount) & (geometry != sphereGeometryId) &
-                             (geometry < firstStripGeometryId))
+        onMeshes |= unsigned((geometry < surface.meshCount) &
+                             (geometry != surface.sphereGeometryId) &
+                             !surface.isStripTube(geometry))
                     << lane;
     }
     out.active = on;
@@ -329,8 +330,7 @@ struct TileRenderer {
                                                 ShadingLanes& lanes) const {
         TexturedLaneClasses classes;
         vectorized<&classifyTexturedLanes>(active, materialIds, packet.hits.geometryId,
-                                           surface.meshCount, surface.sphereGeometryId,
-                                           surface.firstStripGeometryId, classes);
+                                           surface, classes);
         const uint16_t activeLanes = uint16_t(classes.active);
         if (!activeLanes) return;
         // Most packets are of one material: its plan is then read once.
