@@ -30,11 +30,11 @@ double kernel(const dvec3& x, const dvec3& emitter, const dvec3& point,
     return std::pow(cosEmitter, exponent) * cosReceiver / squared;
 }
 
-// The irradiance of the parallelogram corner + s edge1 + t edge2 (s, t in [0, 1]),
-// emitting on the side of edge1 x edge2, by quadrature.
-double parallelogramByQuadrature(const dvec3& corner, const dvec3& edge1,
-                                 const dvec3& edge2, const dvec3& point,
-                                 const dvec3& normal) {
+// The irradiance of the patch corner + s edge1 + t edge2, emitting on the side of edge1 x
+// edge2, by quadrature: the parallelogram s, t in [0, 1], or the triangle s + t <= 1.
+enum class Patch { Parallelogram, Triangle };
+double patchByQuadrature(Patch patch, const dvec3& corner, const dvec3& edge1,
+                         const dvec3& edge2, const dvec3& point, const dvec3& normal) {
     const dvec3 cross = glm::cross(edge1, edge2);
     const double area = glm::length(cross);
     const dvec3 emitter = cross / area;
@@ -44,24 +44,7 @@ double parallelogramByQuadrature(const dvec3& corner, const dvec3& edge1,
                 return kernel(corner + s * edge1 + t * edge2, emitter, point, normal,
                               1.0);
             },
-            0.0, 1.0, 1e-11);
-    };
-    return area * references::adaptiveSimpson(row, 0.0, 1.0, 1e-10);
-}
-
-// The same for the triangle corner + s edge1 + t edge2 (s, t >= 0, s + t <= 1).
-double triangleByQuadrature(const dvec3& corner, const dvec3& edge1, const dvec3& edge2,
-                            const dvec3& point, const dvec3& normal) {
-    const dvec3 cross = glm::cross(edge1, edge2);
-    const double area = glm::length(cross);
-    const dvec3 emitter = cross / area;
-    auto row = [&](double s) {
-        return references::adaptiveSimpson(
-            [&](double t) {
-                return kernel(corner + s * edge1 + t * edge2, emitter, point, normal,
-                              1.0);
-            },
-            0.0, 1.0 - s, 1e-11);
+            0.0, patch == Patch::Triangle ? 1.0 - s : 1.0, 1e-11);
     };
     return area * references::adaptiveSimpson(row, 0.0, 1.0, 1e-10);
 }
@@ -85,8 +68,8 @@ TEST(SurfaceLightReference, PolygonsMatchQuadrature) {
                                           << r.point.y << ", " << r.point.z);
         const double quadExact =
             references::polygonIrradiance(quad, r.point, r.normal, 2.5);
-        const double quadSum =
-            2.5 * parallelogramByQuadrature(corner, edge1, edge2, r.point, r.normal);
+        const double quadSum = 2.5 * patchByQuadrature(Patch::Parallelogram, corner,
+                                                       edge1, edge2, r.point, r.normal);
         EXPECT_GT(quadExact, 0.0);
         EXPECT_NEAR(quadExact / quadSum, 1.0, 1e-8);
         // Either order of the vertices gives it.
@@ -96,7 +79,7 @@ TEST(SurfaceLightReference, PolygonsMatchQuadrature) {
         const double triangleExact =
             references::polygonIrradiance(triangle, r.point, r.normal, 1.0);
         const double triangleSum =
-            triangleByQuadrature(corner, edge1, edge2, r.point, r.normal);
+            patchByQuadrature(Patch::Triangle, corner, edge1, edge2, r.point, r.normal);
         EXPECT_NEAR(triangleExact / triangleSum, 1.0, 1e-8);
         EXPECT_LT(triangleExact, quadExact / 2.5);  // a part of the quad
     }
