@@ -96,12 +96,13 @@ Scene withFresnel(Scene scene) {
 // metres-as-centimetres (a2 = 1e-4).
 Scene withStrip(Scene scene) {
     StripLight strip;
-    strip.points = {*lightPosition(scene.lights[0]), *lightPosition(scene.lights[1])};
+    strip.points = {std::get<PointLight>(scene.lights[0]).position,
+                    std::get<PointLight>(scene.lights[1]).position};
     strip.radius = 2.0f;
     strip.intensity = {Color(0.01f)};
     strip.attenuation = Attenuation{1.0f, 0.0f, 1e-4f};
     strip.path = makeStripPath(strip);
-    scene.strips.push_back(strip);
+    scene.lights.push_back(strip);
     return scene;
 }
 

@@ -49,14 +49,14 @@ double median(std::vector<double> values) {
 // y = 0 (scene coordinates are relative to the eye), k_d = 1.
 Result measure(Scene scene, const EmbreeScene& embree, const Case& c, int repetitions,
                int threads) {
-    scene.strips[0].samples = c.samples;
-    scene.strips[0].errorTarget = c.errorTarget;
+    std::get<StripLight>(scene.lights[0]).samples = c.samples;
+    std::get<StripLight>(scene.lights[0]).errorTarget = c.errorTarget;
     RenderOptions options;
     options.threads = threads;
     options.ids = true;
     RenderResult first = renderRaycast(scene, embree, options);
     Result r;
-    const StripLight& strip = scene.strips[0];
+    const StripLight& strip = std::get<StripLight>(scene.lights[0]);
     Camera camera(scene.camera, scene.camera.width, scene.camera.height);
     glm::dvec3 floorPoint(scene.meshes[0].positions[0]);
     size_t pixels = 0;
@@ -82,7 +82,7 @@ Result measure(Scene scene, const EmbreeScene& embree, const Case& c, int repeti
     }
     r.meanError /= double(std::max<size_t>(pixels, 1));
     r.samplesPerPixel =
-        double(first.stats.stripSamples) / double(std::max<size_t>(pixels, 1));
+        double(first.stats.lightSamples) / double(std::max<size_t>(pixels, 1));
     std::vector<double> times;
     options.ids = false;
     for (int k = 0; k < repetitions; ++k)

@@ -105,19 +105,21 @@ uint64_t traceTileShadows(RTCScene scene, const Camera& camera,
             setPrimaryRays(camera, px, py, x1, y1, 0, SampleGrid{}, packet, valid);
             intersectPacket(SeenScenes{scene, nullptr}, valid, packet);
             for (const Light& light : lights) {
-                std::optional<Vec3> target = lightPosition(light);
                 ShadowPacket shadows;
-                alignas(64) int shadowValid[16];
+                alignas(64) int shadowValid[16] = {};
                 forEachSource(light, [&](const auto& source, auto attenuated) {
                     constexpr bool kAttenuated = decltype(attenuated)::value;
-                    if (target) {
-                        using Source = std::decay_t<decltype(source)>;
-                        vectorized<&setShadowRaysFromHits<kAttenuated, true, Source>>(
-                            source, *target, packet, valid, shadows, shadowValid);
-                    } else {
-                        using Source = std::decay_t<decltype(source)>;
-                        vectorized<&setShadowRaysFromHits<kAttenuated, false, Source>>(
-                            source, Vec3(0.0f), packet, valid, shadows, shadowValid);
+                    using Source = std::decay_t<decltype(source)>;
+                    // One ray per lane: the benchmarks' lights have one sample.
+                    if constexpr (Source::kOneSample) {
+                        if (std::optional<Vec3> target = shadowEnd(source)) {
+                            vectorized<&setShadowRaysFromHits<kAttenuated, true, Source>>(
+                                source, *target, packet, valid, shadows, shadowValid);
+                        } else {
+                            vectorized<
+                                &setShadowRaysFromHits<kAttenuated, false, Source>>(
+                                source, Vec3(0.0f), packet, valid, shadows, shadowValid);
+                        }
                     }
                 });
                 for (int lane = 0; lane < 16; ++lane)

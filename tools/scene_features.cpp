@@ -32,31 +32,37 @@ std::string count(size_t n, const std::string& what) {
 
 SceneFeatures sceneFeatures(const Scene& scene) {
     SceneFeatures f;
-    for (const Light& light :
-         scene.lights) {  // one case per kind: a new kind must come here
+    bool shadows = scene.settings.shadows;
+    for (const Light& light : scene.lights) {  // one case per kind: a new kind comes here
         std::visit(Overloaded{[&](const PointLight& point) {
                                   ++f.pointLights;
                                   f.attenuatedLights += !point.attenuation.isNone();
+                                  f.shadowCastingLights += castsShadows(light, shadows);
                               },
-                              [&](const DirectionalLight&) { ++f.directionalLights; },
+                              [&](const DirectionalLight&) {
+                                  ++f.directionalLights;
+                                  f.shadowCastingLights += castsShadows(light, shadows);
+                              },
                               [&](const SpotLight& spot) {
                                   ++f.spotLights;
                                   f.attenuatedLights += !spot.attenuation.isNone();
                                   f.angularExponents += spot.angularExponent > 0.0f;
+                                  f.shadowCastingLights += castsShadows(light, shadows);
+                              },
+                              [&](const StripLight& strip) {
+                                  ++f.stripLights;
+                                  f.shadowCastingStrips += castsShadows(light, shadows);
+                                  if (!f.stripSamples.empty()) f.stripSamples += ", ";
+                                  char target[32];
+                                  std::snprintf(target, sizeof target, "%g",
+                                                double(strip.errorTarget));
+                                  f.stripSamples +=
+                                      strip.samples > 0
+                                          ? std::to_string(strip.samples)
+                                          : std::string("auto (error target ") + target +
+                                                ")";
                               }},
                    light);
-    }
-    for (const Light& light : scene.lights)
-        f.shadowCastingLights += castsShadows(light, scene.settings.shadows);
-    for (const StripLight& strip : scene.strips) {
-        ++f.stripLights;
-        f.shadowCastingStrips += strip.castShadows.value_or(scene.settings.shadows);
-        if (!f.stripSamples.empty()) f.stripSamples += ", ";
-        char target[32];
-        std::snprintf(target, sizeof target, "%g", double(strip.errorTarget));
-        f.stripSamples += strip.samples > 0
-                              ? std::to_string(strip.samples)
-                              : std::string("auto (error target ") + target + ")";
     }
     for (const Material& m : scene.materials) {
         bool specular = m.specular != Color(0.0f);

@@ -12,6 +12,7 @@
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/settings.h"
+#include "engine/shading/lights.h"
 #include "tools/scene_features.h"
 
 namespace illum {
@@ -92,11 +93,14 @@ int runInfo(const SceneCommand& command) {
         "rays per pixel: %d primary, %.2f secondary%s (measured on a %d-wide probe)\n",
         second.samplesPerPixel, secondaryPerSample * second.samplesPerPixel,
         shadowRays.c_str(), 2 * quarter);
-    if (!scene.strips.empty()) {
+    if (!std::all_of(scene.lights.begin(), scene.lights.end(),
+                     [](const Light& light) { return hasOneSample(light); })) {
         double perPixel =
-            s2 > 0 ? double(second.stripSamples) / s2 * second.samplesPerPixel : 0.0;
-        std::printf("strip samples per pixel: %.2f (measured on the same probe)\n",
-                    perPixel);
+            s2 > 0 ? double(second.lightSamples) / s2 * second.samplesPerPixel : 0.0;
+        std::printf(
+            "light samples per pixel: %.2f (of lights with a shape, measured on "
+            "the same probe)\n",
+            perPixel);
     }
     std::printf("expected cost at %dx%d on %s: about %.0f ms for %.3g rays%s\n",
                 scene.camera.width, scene.camera.height,

@@ -47,10 +47,11 @@ const std::vector<std::string> kDiagnosticsChannels = {
     "secondaryRays", "totalInternalReflections",
     "depthCutoffs",  "mirrorRays",
     "shadowRays",    "bailouts",
-    "stripSamples"};
+    "lightSamples"};
 
 // Per pixel: secondary rays, total internal reflections, depth cut-offs, mirror rays,
-// shadow rays, adc bailouts and strip-light samples, summed over its samples.
+// shadow rays, adc bailouts and samples of lights with a shape, summed over its
+// samples.
 void writeDiagnostics(const std::string& path, const RenderResult& result,
                       const ImageMetadata& metadata) {
     std::vector<float> values;
@@ -62,7 +63,7 @@ void writeDiagnostics(const std::string& path, const RenderResult& result,
         values.push_back(float(counters.mirrorRays));
         values.push_back(float(counters.shadowRays));
         values.push_back(float(counters.bailouts));
-        values.push_back(float(counters.stripSamples));
+        values.push_back(float(counters.lightSamples));
     }
     writeNamedChannels(path, result.image.width(), result.image.height(),
                        kDiagnosticsChannels, values, metadata);

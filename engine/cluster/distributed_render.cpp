@@ -198,7 +198,7 @@ RenderResult renderDistributed(Link& link, const std::function<const Scene&()>& 
         total.bailouts += part.bailouts;
         total.depthCutoffs += part.depthCutoffs;
         total.shadowRays += part.shadowRays;
-        total.stripSamples += part.stripSamples;
+        total.lightSamples += part.lightSamples;
         total.nonFinitePixels += part.nonFinitePixels;
     }
     // The render's time is rank 0's, from dealing the first tile to the last tile in,

@@ -75,6 +75,9 @@ struct RasterContext {
         if (id == kNoPrimitive || id < meshTriangles) return id;
         return meshTriangles + (id - meshTriangles) / sphereTriangles;
     }
+    // Fast Phong's light vectors per corner: every light's, as checkRasterScene refuses
+    // lights with a shape (lightVectorCount).
+    size_t lightVectors = lighting.lightVectorCount();
 };
 
 // Lecture 07 §IX: what each method computes once per face or per vertex
@@ -125,7 +128,7 @@ void shadeCorners(const RasterContext& context, const Vec3 (&p)[3], const Vec3 (
                                 p[c], atCorner[c]);
             }
         }
-        size_t count = cornerValueCount(t.shading, context.lighting.lights.size());
+        size_t count = cornerValueCount(t.shading, context.lightVectors);
         for (int c = 0; c < 3; ++c) {
             attributes[size_t(c) * context.stride + count] = c == 1 ? 1.0f : 0.0f;
             attributes[size_t(c) * context.stride + count + 1] = c == 2 ? 1.0f : 0.0f;
@@ -255,9 +258,9 @@ class BandRenderer {
           sampleWidth_(context.width * context.grid.columns),
           pixelRow0_(band * kTileSize),
           pixelRow1_(std::min(pixelRow0_ + kTileSize, context.height)),
-          interpolated_(std::max(
-              cornerValueCount(ShadingMode::FastPhong, context.lighting.lights.size()),
-              cornerValueCount(ShadingMode::Phong, 0))) {}
+          interpolated_(
+              std::max(cornerValueCount(ShadingMode::FastPhong, context.lightVectors),
+                       cornerValueCount(ShadingMode::Phong, 0))) {}
 
     void render(RenderResult& result, std::atomic<uint64_t>& nonFinite) {
         int rows = (pixelRow1_ - pixelRow0_) * grid_.rows;
@@ -314,8 +317,7 @@ class BandRenderer {
 
     // The method's values per corner, then a textured triangle's barycentrics.
     size_t attributeCount(const PreparedTriangle& t) const {
-        return cornerValueCount(t.shading, context_.lighting.lights.size()) +
-               (t.textured ? 2 : 0);
+        return cornerValueCount(t.shading, context_.lightVectors) + (t.textured ? 2 : 0);
     }
 
     // The material at the fragment: a textured one's terms there.
@@ -324,7 +326,7 @@ class BandRenderer {
         if (!t.textured || t.shading == ShadingMode::Flat ||
             t.shading == ShadingMode::Gouraud)
             return *t.material;  // flat's and Gouraud's are in their corners
-        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        size_t count = cornerValueCount(t.shading, context_.lightVectors);
         Vec3 direction(context_.projection.rayDirection(x, y));
         fragmentUv_ = rasterUv(context_, t, walker.attribute(count),
                                walker.attribute(count + 1), direction, float(walker.w()));
@@ -344,7 +346,7 @@ class BandRenderer {
     // interpolated barycentrics, as the ray-cast path's filter reads it.
     bool cutAwayAt(const PreparedTriangle& t, const SpanWalker& walker) const {
         if (!t.cutout) return false;
-        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        size_t count = cornerValueCount(t.shading, context_.lightVectors);
         const TriangleRef& ref = *t.textured;
         const Material& material = *t.material;
         return cutAway(context_.scene.materialTextures[material.textures],
@@ -393,7 +395,7 @@ class BandRenderer {
         const MaterialTextures& textures =
             context_.scene.materialTextures[t.material->textures];
         if (!textures.transmits()) return m;
-        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        size_t count = cornerValueCount(t.shading, context_.lightVectors);
         Vec3 direction(context_.projection.rayDirection(x, y));
         SurfaceUv uv =
             rasterUv(context_, t, walker.attribute(count), walker.attribute(count + 1),
@@ -430,7 +432,7 @@ class BandRenderer {
                         const Material& material) {
         if (t.shading == ShadingMode::Flat) return t.flat;
         // At most the scratch's size (the constructor's).
-        size_t count = cornerValueCount(t.shading, context_.lighting.lights.size());
+        size_t count = cornerValueCount(t.shading, context_.lightVectors);
         for (size_t k = 0; k < count; ++k) interpolated_[k] = walker.attribute(k);
         if (t.textured && t.shading == ShadingMode::FastPhong) {
             Vec3 normal = fragmentNormal(
@@ -439,8 +441,9 @@ class BandRenderer {
             std::copy(&normal.x, &normal.x + 3, interpolated_.data());
         }
         if (t.shading != ShadingMode::Phong) {
+            // No light here has a shape (checkRasterScene): none is sampled at a point.
             return shadeInterpolated(t.shading, interpolated_.data(), t.faceNormal,
-                                     material, context_.lighting);
+                                     PointOnSurface{}, material, context_.lighting);
         }
         Vec3 normal(interpolated_[0], interpolated_[1], interpolated_[2]);
         Vec3 position(interpolated_[3], interpolated_[4], interpolated_[5]);
@@ -561,7 +564,7 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
         rendersTextures(scene, renderOptions.textures) ? renderOptions.textures : nullptr;
     for (const TriangleRef& ref : refs) {  // + 2: a textured triangle's barycentrics
         context.stride =
-            std::max(context.stride, cornerValueCount(ref.shading, scene.lights.size()) +
+            std::max(context.stride, cornerValueCount(ref.shading, context.lightVectors) +
                                          (context.textures ? 2 : 0));
     }
     context.triangles.resize(refs.size());
@@ -598,18 +601,21 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
 
 void checkRasterScene(const Scene& scene) {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
+        if (!hasOneSample(scene.lights[i])) {
+            throw Error(
+                "lights[" + std::to_string(i) +
+                "] is a strip light, and the raster path draws none (its samples "
+                "depend on each shaded point, and its tube is a curve); render it "
+                "with the ray-cast path");
+        }
+    }
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
         if (castsShadows(scene.lights[i], scene.settings.shadows)) {
             throw Error("lights[" + std::to_string(i) +
                         "] casts shadows (render.shadows or its castShadows), and the "
                         "raster path draws none; render it with the ray-cast path, or "
                         "turn shadows off (--shadows off)");
         }
-    }
-    if (!scene.strips.empty()) {
-        throw Error("lights[" + std::to_string(scene.strips[0].fileIndex) +
-                    "] is a strip light, and the raster path draws none (its samples "
-                    "depend on each shaded point, and its tube is a curve); render it "
-                    "with the ray-cast path");
     }
 }
 

@@ -251,13 +251,14 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     }
     // Strip lights' tubes in a scene of their own, with the ids after the surfaces': only
     // rays that see (camera, mirror, glass) trace it, so no shadow ray meets a tube.
-    if (!scene.strips.empty()) {
+    std::vector<const StripLight*> strips = stripLightsOf(scene.lights);
+    if (!strips.empty()) {
         impl_->tubes = rtcNewScene(impl_->device);
         rtcSetSceneBuildQuality(impl_->tubes, embreeQuality(options.quality));
         impl_->firstStripGeometryId =
             uint32_t(scene.meshes.size()) + (scene.spheres.empty() ? 0u : 1u);
-        for (size_t k = 0; k < scene.strips.size(); ++k) {
-            impl_->tubeGeometry.push_back(tubeGeometry(scene.strips[k]));
+        for (size_t k = 0; k < strips.size(); ++k) {
+            impl_->tubeGeometry.push_back(tubeGeometry(*strips[k]));
             attachStripTube(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
                             impl_->firstStripGeometryId + uint32_t(k));
         }

@@ -92,10 +92,13 @@ struct TileRenderer {
     // whether any transmission or fog pass runs.
     bool phongMeshes = surface.shading == ShadingMode::Phong;
     bool transmissionPasses = transmission.anyWork();
-    // Whether anything counts per lane: flat or Gouraud hits, shadow rays, strip samples,
-    // transmission passes. Else the lanes' counters stay 0 and are not reset per packet.
-    bool countsPaths = !phongMeshes || surface.shadows != nullptr ||
-                       !scene.strips.empty() || transmissionPasses;
+    // Whether anything counts per lane: flat or Gouraud hits, shadow rays, samples of
+    // lights with a shape, transmission passes. Else the lanes' counters stay 0 and are
+    // not reset per packet.
+    bool countsPaths =
+        !phongMeshes || surface.shadows != nullptr ||
+        surface.lighting.lightVectorCount() < surface.lighting.lights.size() ||
+        transmissionPasses;
     // How the packets' lanes read each material's textures (none without a lookup).
     std::vector<LaneTexturePlan> texturePlans =
         laneTexturePlans(scene, surface.textures, scene.settings.textureFilter);
@@ -273,21 +276,14 @@ struct TileRenderer {
         }
         if (anyPerPoint) {
             ColorLanes intensity;
-            LaneVisibility visibility, stripVisibility;
+            LaneVisibility visibility;
             if (compiledWith(kShadows) && surface.shadows) {
-                thread_local std::vector<ColorLanes> seen,
-                    stripSeen;  // per light, sample
-                seen.resize(scene.lights.size());
+                thread_local std::vector<ColorLanes> seen;  // per light sample
                 laneVisibility(*surface.shadows, packet, lanes, active, seen, counters);
                 visibility = seen;
-                if (compiledWith(kStripLights) && surface.shadows->anyStrip) {
-                    laneStripVisibility(*surface.shadows, packet, lanes, active,
-                                        stripSeen, counters);
-                    stripVisibility = stripSeen;
-                }
             }
-            shadeLanes(lanes, surface.lighting, intensity, visibility, stripVisibility);
-            if (compiledWith(kStripLights)) countStripSamples(lanes, active, counters);
+            shadeLanes(lanes, surface.lighting, intensity, visibility);
+            if (compiledWith(kStripLights)) countLightSamples(lanes, active, counters);
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 bool shaded = active[lane] != 0;
                 reflected.r[lane] = shaded ? intensity.r[lane] : reflected.r[lane];
@@ -385,14 +381,15 @@ struct TileRenderer {
         }
     }
 
-    // Each active lane's strip samples, into its counters (illum info).
-    void countStripSamples(const ShadingLanes& lanes, const int* active,
+    // Each active lane's samples of lights with a shape, into its counters (illum info).
+    void countLightSamples(const ShadingLanes& lanes, const int* active,
                            PathCounters* counters) const {
-        for (const StripLight& strip : scene.strips) {
+        for (const Light& light : surface.lighting.lights) {
+            if (hasOneSample(light)) continue;
             int counts[kShadingLanes];
-            stripLaneSamples(strip, lanes, counts);
+            laneSampleCounts(light, lanes, counts);
             for (int lane = 0; lane < kPacketSize; ++lane) {
-                if (active[lane]) counters[lane].stripSamples += uint32_t(counts[lane]);
+                if (active[lane]) counters[lane].lightSamples += uint32_t(counts[lane]);
             }
         }
     }
@@ -431,8 +428,8 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
                                                 embreeScene.sphereGeometryId(),
                                                 embreeScene.firstStripGeometryId());
     setSurfaceTextures(surface, options.textures, camera);
-    ShadowContext shadows(scene, embreeScene.impl().scene, surface.meshes,
-                          surface.sphereGeometryId);
+    ShadowContext shadows(scene, surface.lighting.lights, embreeScene.impl().scene,
+                          surface.meshes, surface.sphereGeometryId);
     shadows.geometry = &embreeScene.impl().hitGeometry;
     shadows.textures = surface.textures;
     if (compiledWith(kShadows) && shadows.any) surface.shadows = &shadows;
@@ -478,7 +475,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
         stats.mirrorRays += counters.mirrorRays;
         stats.bailouts += counters.bailouts;
         stats.shadowRays += counters.shadowRays;
-        stats.stripSamples += counters.stripSamples;
+        stats.lightSamples += counters.lightSamples;
     }
     stats.renderSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

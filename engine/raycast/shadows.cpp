@@ -34,18 +34,17 @@ Ray towards(const Vec3& origin, const Vec3& toLight, const std::optional<Vec3>& 
     return ray;
 }
 
-// The shadow ray from `point` to a light (its source, lights.h, and position), if it
-// casts one: none where the light is attenuated to 0 or behind N.
-template <bool Attenuated, typename Source>
-std::optional<Ray> shadowRay(const Source& source, const std::optional<Vec3>& target,
-                             const Vec3& point, const Vec3& geometricNormal,
-                             const Vec3& normal, const Vec3& previousOrigin) {
-    LightSample sample = sampleLight<Attenuated>(source, point.x, point.y, point.z);
+// The shadow ray from `point` towards a light sample (lights.h), if it casts one: none
+// where the sample is attenuated to 0 or behind N.
+std::optional<Ray> shadowRay(const IncidentLight& incident, const Vec3& point,
+                             const Vec3& geometricNormal, const Vec3& normal,
+                             const Vec3& previousOrigin) {
+    const LightSample& sample = incident.sample;
     Vec3 toLight(sample.toLightX, sample.toLightY, sample.toLightZ);
     if (!(sample.attenuation > 0.0f) || !(glm::dot(normal, toLight) > 0.0f))
         return std::nullopt;
     Ray spawned = spawnRay(point, geometricNormal, toLight, previousOrigin);
-    return towards(spawned.origin, toLight, target);
+    return towards(spawned.origin, toLight, incident.end);
 }
 
 // L and f_rad f_ang for every lane of a packet at once: lights.h's sample in a loop the
@@ -71,8 +70,8 @@ ILLUM_VECTOR_BODY void sampleLanes(const Source& sourceIn,
 }
 
 // Where shadow rays end: without end (a directional light), at one point (a point or
-// spot light's position) or at each lane's own (its strip sample). A type, not a
-// select, so that the loop below vectorizes.
+// spot light's position) or at each lane's own (its sample of a light with a shape). A
+// type, not a select, so that the loop below vectorizes.
 struct NoTarget {};
 struct OneTarget {
     Vec3 position;
@@ -169,22 +168,18 @@ Color visibilityAlong(const ShadowContext& context, const Ray& ray,
 
 }  // namespace
 
-ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
-                             const ShadingMesh* meshes, uint32_t sphereGeometryId)
+ShadowContext::ShadowContext(const Scene& scene, std::span<const Light> lights,
+                             RTCScene rtcScene, const ShadingMesh* meshes,
+                             uint32_t sphereGeometryId)
     : scene(&scene),
+      lights(lights),
       rtcScene(rtcScene),
       meshes(meshes),
       sphereGeometryId(sphereGeometryId) {
-    for (const Light& light : scene.lights) {
+    for (const Light& light : lights) {
         casting.push_back(castsShadows(light, scene.settings.shadows) ? 1 : 0);
         any = any || casting.back();
     }
-    for (const StripLight& strip : scene.strips) {
-        stripCasting.push_back(strip.castShadows.value_or(scene.settings.shadows) ? 1
-                                                                                  : 0);
-        anyStrip = anyStrip || stripCasting.back();
-    }
-    any = any || anyStrip;
     transparentOccluders = std::any_of(
         scene.materials.begin(), scene.materials.end(),
         [&](const Material& m) { return mayTransmit(m, scene.materialTextures); });
@@ -192,21 +187,24 @@ ShadowContext::ShadowContext(const Scene& scene, RTCScene rtcScene,
 
 void lightVisibility(const ShadowContext& context, const Vec3& point,
                      const Vec3& geometricNormal, const Vec3& normal,
-                     const Vec3& previousOrigin, std::span<Color> out,
+                     const Vec3& previousOrigin, std::vector<Color>& out,
                      PathCounters& counters) {
-    const std::vector<Light>& lights = context.scene->lights;
-    for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
-        out[i] = Color(1.0f);
-        if (!context.casting[i]) continue;
-        std::optional<Vec3> target = lightPosition(lights[i]);
-        std::optional<Ray> ray;
-        forEachSource(lights[i], [&](const auto& source, auto attenuated) {
-            ray = shadowRay<decltype(attenuated)::value>(
-                source, target, point, geometricNormal, normal, previousOrigin);
-        });
-        if (!ray) continue;
-        out[i] = visibilityAlong(context, *ray, target);
-        ++counters.shadowRays;
+    out.clear();
+    for (size_t i = 0; i < context.lights.size(); ++i) {
+        const Light& light = context.lights[i];
+        int count = lightSampleCount(light, point);
+        if (!context.casting[i]) {
+            out.insert(out.end(), size_t(count), Color(1.0f));
+            continue;
+        }
+        for (int k = 0; k < count; ++k) {
+            IncidentLight incident = incidentLight(light, k, count, point);
+            std::optional<Ray> ray =
+                shadowRay(incident, point, geometricNormal, normal, previousOrigin);
+            out.push_back(ray ? visibilityAlong(context, *ray, incident.end)
+                              : Color(1.0f));
+            if (ray) ++counters.shadowRays;
+        }
     }
 }
 
@@ -253,97 +251,88 @@ void fillOnes(ColorLanes& seen) {
 
 }  // namespace
 
+namespace {
+
+// A one-sample light's shadow rays for every lane: its L and f by the vectorized
+// sampleLanes, one rtcOccluded16.
+template <bool Attenuated, typename Source>
+void oneSampleVisibility(const ShadowContext& context, const Source& source,
+                         const PrimaryPacket& packet, const ShadingLanes& lanes,
+                         const int* active, ColorLanes& seen,
+                         PathCounters* laneCounters) {
+    ShadowPacket shadows;
+    alignas(64) int valid[kShadingLanes];
+    LaneSamples samples;
+    vectorized<&sampleLanes<Attenuated, Source>>(source, lanes, samples);
+    if (std::optional<Vec3> end = shadowEnd(source)) {
+        OneTarget at{*end};
+        vectorized<&setShadowRays<OneTarget>>(packet, lanes, samples, active, at, shadows,
+                                              valid);
+        traceShadowLanes(context, shadows, valid, at, seen, laneCounters);
+    } else {
+        vectorized<&setShadowRays<NoTarget>>(packet, lanes, samples, active, NoTarget{},
+                                             shadows, valid);
+        traceShadowLanes(context, shadows, valid, NoTarget{}, seen, laneCounters);
+    }
+}
+
+// A light with a shape's sample k for every lane that takes one (counts), each lane's
+// ray to its own sample: one rtcOccluded16.
+template <typename Source>
+void sampleVisibility(const ShadowContext& context, const Source& source, int k,
+                      const int (&counts)[kShadingLanes], const PrimaryPacket& packet,
+                      const ShadingLanes& lanes, const int* active, ColorLanes& seen,
+                      PathCounters* laneCounters) {
+    LaneTargets targets;
+    LaneSamples samples;
+    alignas(64) int sampled[kShadingLanes];
+    for (int i = 0; i < kShadingLanes; ++i) {
+        Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
+        sampled[i] = active[i] != 0 && k < counts[i];
+        IncidentLight incident{{0.0f, 1.0f, 0.0f, 0.0f}, Color(0.0f), std::nullopt};
+        if (sampled[i]) incident = incidentLight<true>(source, k, counts[i], point);
+        Vec3 at = incident.end.value_or(point + Vec3(0.0f, 1.0f, 0.0f));
+        targets.x[i] = at.x;
+        targets.y[i] = at.y;
+        targets.z[i] = at.z;
+        samples.toLightX[i] = incident.sample.toLightX;
+        samples.toLightY[i] = incident.sample.toLightY;
+        samples.toLightZ[i] = incident.sample.toLightZ;
+        samples.attenuation[i] = incident.sample.attenuation;
+    }
+    ShadowPacket shadows;
+    alignas(64) int valid[kShadingLanes];
+    vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled, targets,
+                                            shadows, valid);
+    traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
+}
+
+}  // namespace
+
 void laneVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                     const ShadingLanes& lanes, const int* active,
-                    std::span<ColorLanes> out, PathCounters* laneCounters) {
-    const std::vector<Light>& lights = context.scene->lights;
-    for (size_t i = 0; i < lights.size() && i < out.size(); ++i) {
-        ColorLanes& seen = out[i];
-        fillOnes(seen);
-        if (!context.casting[i]) continue;
-        std::optional<Vec3> target = lightPosition(lights[i]);
-        ShadowPacket shadows;
-        alignas(64) int valid[kShadingLanes];
-        LaneSamples samples;
-        forEachSource(lights[i], [&](const auto& source, auto attenuated) {
-            using Source = std::decay_t<decltype(source)>;
-            vectorized<&sampleLanes<decltype(attenuated)::value, Source>>(source, lanes,
-                                                                          samples);
-        });
-        if (target) {
-            OneTarget at{*target};
-            vectorized<&setShadowRays<OneTarget>>(packet, lanes, samples, active, at,
-                                                  shadows, valid);
-            traceShadowLanes(context, shadows, valid, at, seen, laneCounters);
-        } else {
-            vectorized<&setShadowRays<NoTarget>>(packet, lanes, samples, active,
-                                                 NoTarget{}, shadows, valid);
-            traceShadowLanes(context, shadows, valid, NoTarget{}, seen, laneCounters);
-        }
-    }
-}
-
-void stripVisibility(const ShadowContext& context, const Vec3& point,
-                     const Vec3& geometricNormal, const Vec3& normal,
-                     const Vec3& previousOrigin, std::vector<Color>& out,
-                     PathCounters& counters) {
+                    std::vector<ColorLanes>& out, PathCounters* laneCounters) {
     out.clear();
-    const std::vector<StripLight>& strips = context.scene->strips;
-    for (size_t j = 0; j < strips.size(); ++j) {
-        int count = stripSampleCount(strips[j], point);
-        for (int k = 0; k < count; ++k) {
-            if (!context.stripCasting[j]) {
-                out.push_back(Color(1.0f));
-                continue;
-            }
-            Vec3 target = stripSample(strips[j], k, count, point).position;
-            std::optional<Ray> ray =
-                shadowRay<false>(PointSource{target, Attenuation{}}, target, point,
-                                 geometricNormal, normal, previousOrigin);
-            out.push_back(ray ? visibilityAlong(context, *ray, target) : Color(1.0f));
-            if (ray) ++counters.shadowRays;
-        }
-    }
-}
-
-void laneStripVisibility(const ShadowContext& context, const PrimaryPacket& packet,
-                         const ShadingLanes& lanes, const int* active,
-                         std::vector<ColorLanes>& out, PathCounters* laneCounters) {
-    out.clear();
-    for (size_t j = 0; j < context.scene->strips.size(); ++j) {
-        const StripLight& strip = context.scene->strips[j];
+    for (size_t i = 0; i < context.lights.size(); ++i) {
+        const Light& light = context.lights[i];
         int counts[kShadingLanes];
-        int most = stripLaneSamples(strip, lanes, counts);
+        int most = laneSampleCounts(light, lanes, counts);
         size_t block = out.size();
         out.resize(block + size_t(most));
-        for (int k = 0; k < most; ++k) {
-            ColorLanes& seen = out[block + size_t(k)];
-            fillOnes(seen);
-            if (!context.stripCasting[j]) continue;
-            LaneTargets targets;
-            LaneSamples samples;
-            alignas(64) int sampled[kShadingLanes];
-            for (int i = 0; i < kShadingLanes; ++i) {
-                Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
-                sampled[i] = active[i] != 0 && k < counts[i];
-                Vec3 at = sampled[i] ? stripSample(strip, k, counts[i], point).position
-                                     : point + Vec3(0.0f, 1.0f, 0.0f);
-                targets.x[i] = at.x;
-                targets.y[i] = at.y;
-                targets.z[i] = at.z;
-                LightSample s =
-                    sampleFrom<false>(at, Attenuation{}, point.x, point.y, point.z);
-                samples.toLightX[i] = s.toLightX;
-                samples.toLightY[i] = s.toLightY;
-                samples.toLightZ[i] = s.toLightZ;
-                samples.attenuation[i] = s.attenuation;
+        for (size_t k = 0; k < size_t(most); ++k) fillOnes(out[block + k]);
+        if (!context.casting[i]) continue;
+        forEachSource(light, [&](const auto& source, auto attenuated) {
+            using Source = std::decay_t<decltype(source)>;
+            if constexpr (Source::kOneSample) {
+                oneSampleVisibility<decltype(attenuated)::value>(
+                    context, source, packet, lanes, active, out[block], laneCounters);
+            } else {
+                for (int k = 0; k < most; ++k) {
+                    sampleVisibility(context, source, k, counts, packet, lanes, active,
+                                     out[block + size_t(k)], laneCounters);
+                }
             }
-            ShadowPacket shadows;
-            alignas(64) int valid[kShadingLanes];
-            vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled,
-                                                    targets, shadows, valid);
-            traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
-        }
+        });
     }
 }
 

@@ -10,6 +10,14 @@ namespace illum {
 
 namespace {
 
+// The samples of the lights with a shape at `point`, into counters (illum info).
+void countLightSamples(const LightingEnvironment& lighting, const Vec3& point,
+                       PathCounters& counters) {
+    for (const Light& light : lighting.lights)
+        if (!hasOneSample(light))
+            counters.lightSamples += uint32_t(lightSampleCount(light, point));
+}
+
 Vec3 vec3Of(const float* values) { return Vec3(values[0], values[1], values[2]); }
 
 // A textured material's terms where the method evaluates them: flat at the centroid,
@@ -66,21 +74,15 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
     bool textured = context.textures && base.textured();
     SurfaceUv uv;
     if (textured) uv = textureCorners(shading, hit, ray, context, path, triangle);
-    size_t count = cornerValueCount(context.shading, context.lighting.lights.size());
+    size_t count = cornerValueCount(context.shading, context.lighting.lightVectorCount());
     thread_local std::vector<float> corners, interpolated;
     corners.resize(3 * count);
     interpolated.resize(count);
     VisibilityAt visibility;  // flat and Gouraud: where they evaluate the lights
     if (context.shadows) {
-        visibility = [&](const Vec3& point, const Vec3& normal, std::span<Color> lights,
-                         std::vector<Color>& strips) {
-            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin,
-                            lights, counters);
-            strips.clear();
-            if (context.shadows->anyStrip) {
-                stripVisibility(*context.shadows, point, faceNormal, normal, ray.origin,
-                                strips, counters);
-            }
+        visibility = [&](const Vec3& point, const Vec3& normal, std::vector<Color>& out) {
+            lightVisibility(*context.shadows, point, faceNormal, normal, ray.origin, out,
+                            counters);
         };
     }
     Color flat = shadeCorners(context.shading, triangle, context.lighting, context.eye,
@@ -93,32 +95,18 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
                                    normalizeOr(vec3Of(interpolated.data()), faceNormal));
         std::copy(&normal.x, &normal.x + 3, interpolated.data());
     }
+    Vec3 hitPoint = ray.at(hit.t);
     LightVisibility atHit;  // fast Phong evaluates the lights at the hit
     if (context.shadows && context.shading == ShadingMode::FastPhong) {
         thread_local std::vector<Color> seen;
-        seen.resize(context.lighting.lights.size());
         Vec3 normal = normalizeOr(vec3Of(interpolated.data()), faceNormal);
-        lightVisibility(*context.shadows, ray.at(hit.t), faceNormal, normal, ray.origin,
-                        seen, counters);
+        lightVisibility(*context.shadows, hitPoint, faceNormal, normal, ray.origin, seen,
+                        counters);
         atHit = seen;
     }
-    Color shaded = shadeInterpolated(context.shading, interpolated.data(), faceNormal,
-                                     *triangle.material, context.lighting, atHit);
-    if (context.shading == ShadingMode::FastPhong && !context.lighting.strips.empty()) {
-        // Strips have no vertex vectors to interpolate: their samples at the hit itself.
-        ShadingPoint point{ray.at(hit.t),
-                           normalizeOr(vec3Of(interpolated.data()), faceNormal),
-                           -ray.direction, triangle.material};
-        thread_local std::vector<Color> stripSeen;
-        StripVisibility seen;
-        if (context.shadows && context.shadows->anyStrip) {
-            stripVisibility(*context.shadows, point.position, faceNormal, point.normal,
-                            ray.origin, stripSeen, counters);
-            seen = stripSeen;
-        }
-        addStripTerms(point, context.lighting, seen, shaded);
-    }
-    return shaded;
+    return shadeInterpolated(context.shading, interpolated.data(), faceNormal,
+                             PointOnSurface{hitPoint, -ray.direction}, *triangle.material,
+                             context.lighting, atHit);
 }
 
 }  // namespace
@@ -135,6 +123,7 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                            scene.camera.eye,
                            sphereGeometryId};
     context.firstStripGeometryId = firstStripGeometryId;
+    context.tubes = stripLightsOf(scene.lights);
     return context;
 }
 
@@ -197,18 +186,12 @@ Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& 
             point.material = &texturedMaterial(material, *context.scene, context.textures,
                                                uv, textured);
         }
-        for (const StripLight& strip : context.lighting.strips)
-            counters.stripSamples += uint32_t(stripSampleCount(strip, point.position));
+        countLightSamples(context.lighting, point.position, counters);
         if (!context.shadows) return shade(point, context.lighting);
-        thread_local std::vector<Color> seen, stripSeen;  // per light, per strip sample
-        seen.resize(context.lighting.lights.size());
-        Vec3 faceNormal = facingNormal(hit, ray);
-        lightVisibility(*context.shadows, point.position, faceNormal, point.normal,
-                        ray.origin, seen, counters);
-        if (!context.shadows->anyStrip) return shade(point, context.lighting, seen);
-        stripVisibility(*context.shadows, point.position, faceNormal, point.normal,
-                        ray.origin, stripSeen, counters);
-        return shade(point, context.lighting, seen, stripSeen);
+        thread_local std::vector<Color> seen;  // per light sample
+        lightVisibility(*context.shadows, point.position, facingNormal(hit, ray),
+                        point.normal, ray.origin, seen, counters);
+        return shade(point, context.lighting, seen);
     }
     return shadeTriangleFromVertices(context.meshes[hit.geometryId], hit, ray,
                                      facingNormal(hit, ray), context, counters, path);

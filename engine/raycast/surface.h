@@ -49,9 +49,11 @@ struct SurfaceContext {
     Vec3 eye;
     uint32_t sphereGeometryId;               // geometry id of Scene::spheres
     const ShadowContext* shadows = nullptr;  // none: every light fully visible
-    // Strip k's tube is geometry firstStripGeometryId + k (EmbreeScene); all ids from
-    // here up are tubes, so 0xffffffff (no strips) matches no valid hit.
+    // Strip k's tube is geometry firstStripGeometryId + k (EmbreeScene), of the light
+    // tubes[k] (stripLightsOf); all ids from here up are tubes, so 0xffffffff (no
+    // strips) matches no valid hit.
     uint32_t firstStripGeometryId = 0xffffffffu;
+    std::vector<const StripLight*> tubes;
     // The textures' lookup, set only when some material is textured (rendersTextures):
     // null, every texture test fails at once and nothing else runs.
     const TextureLookup* textures = nullptr;
@@ -86,7 +88,7 @@ SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
 // mirrors and glass treat it as any opaque surface.
 inline Color tubeEmission(const SurfaceContext& context, const SurfaceHit& hit) {
     const StripLight& strip =
-        context.scene->strips[hit.geometryId - context.firstStripGeometryId];
+        *context.tubes[hit.geometryId - context.firstStripGeometryId];
     float peak = strip.path->peakIntensity();
     if (!(peak > 0.0f)) return Color(0.0f);
     return strip.path->intensityOnChord(hit.primitiveId, std::clamp(hit.u, 0.0f, 1.0f)) /

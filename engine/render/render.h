@@ -22,7 +22,8 @@ struct PathCounters {
     uint32_t mirrorRays = 0;  // of the secondary rays, mirror reflections (k_r, Fresnel)
     uint32_t bailouts = 0;    // rays not traced: path weight below render.adcBailout
     uint32_t shadowRays = 0;  // towards lights (render.shadows), not secondary rays
-    uint32_t stripSamples = 0;  // strip lights' samples at shaded points (ray cast)
+    uint32_t lightSamples =
+        0;  // samples of lights with a shape at shaded points (ray cast)
 
     PathCounters& operator+=(const PathCounters& o) {
         secondaryRays += o.secondaryRays;
@@ -31,7 +32,7 @@ struct PathCounters {
         mirrorRays += o.mirrorRays;
         bailouts += o.bailouts;
         shadowRays += o.shadowRays;
-        stripSamples += o.stripSamples;
+        lightSamples += o.lightSamples;
         return *this;
     }
 };
@@ -66,8 +67,8 @@ struct RenderStats {
     uint64_t bailouts = 0;                  // rays left out by render.adcBailout
     uint64_t depthCutoffs = 0;              // transparent hits with no ray traced
     uint64_t shadowRays = 0;                // towards lights (render.shadows)
-    uint64_t stripSamples = 0;              // strip samples at per-point shaded hits
-    uint64_t nonFinitePixels = 0;           // replaced by 0; a test asserts none
+    uint64_t lightSamples = 0;  // samples of lights with a shape at per-point shaded hits
+    uint64_t nonFinitePixels = 0;  // replaced by 0; a test asserts none
 
     uint64_t totalRays() const { return primaryRays + secondaryRays + shadowRays; }
     // Every ray traced, primary, secondary and shadow, per second of render (without the

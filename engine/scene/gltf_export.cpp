@@ -196,9 +196,12 @@ class Writer {
         nodes_.push_back(std::move(node));
     }
 
-    void addLight(const Light& light) {
+    // Adds a KHR_lights_punctual light; false (nothing added) for a light glTF has no
+    // kind for.
+    bool addLight(const Light& light) {
         Json gltf, illum = Json::object();
         Json node = Json::object();
+        bool punctual = true;
         std::visit(
             Overloaded{[&](const PointLight& point) {
                            gltf["type"] = "point";
@@ -234,12 +237,15 @@ class Writer {
                                array(scene_.worldOrigin + glm::dvec3(spot.position));
                            node["rotation"] = rotationLookingAlong(glm::dvec3(spot.axis),
                                                                    glm::dvec3(0, 1, 0));
-                       }},
+                       },
+                       [&](const StripLight&) { punctual = false; }},
             light);
+        if (!punctual) return false;
         gltf["extras"] = {{"illum", illum}};
         lights_.push_back(gltf);
         node["extensions"] = {{"KHR_lights_punctual", {{"light", lights_.size() - 1}}}};
         addNode(node);
+        return true;
     }
 
     void addCamera() {
@@ -410,9 +416,10 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
                                   " analytic spheres written as UV spheres of " +
                                   std::to_string(sphereSegments) + " segments");
     }
-    for (const Light& light : scene.lights) writer.addLight(light);
-    if (!scene.strips.empty()) {
-        result.warnings.push_back(std::to_string(scene.strips.size()) +
+    size_t leftOut = 0;
+    for (const Light& light : scene.lights) leftOut += writer.addLight(light) ? 0 : 1;
+    if (leftOut > 0) {
+        result.warnings.push_back(std::to_string(leftOut) +
                                   " strip lights left out: glTF has no such light");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {

@@ -48,8 +48,6 @@ struct SpotLight {
     std::optional<bool> castShadows;
 };
 
-using Light = std::variant<PointLight, DirectionalLight, SpotLight>;
-
 // Beyond the chapter's three kinds, §II.A's open question: a strip (neon) light, a tube
 // of `radius` along the path through `points` (scene/strip_path.h), emitting
 // `intensity` per unit length equally in all directions from its length. Radial
@@ -65,7 +63,6 @@ struct StripLight {
     int samples = 16;           // per shading point, stratified by arc length; 0: auto
     float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
     std::optional<bool> castShadows;
-    size_t fileIndex = 0;  // its index in the scene file's lights[], for messages
     // Prepared from points, curve and intensity (makeStripPath): shared, immutable.
     std::shared_ptr<const StripPath> path;
 };
@@ -73,6 +70,19 @@ struct StripLight {
 // The strip's path, prepared for sampling.
 inline std::shared_ptr<const StripPath> makeStripPath(const StripLight& strip) {
     return std::make_shared<const StripPath>(strip.points, strip.curve, strip.intensity);
+}
+
+// Every kind of light, in one list (Scene::lights). A kind added here does not compile
+// until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
+using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight>;
+
+// The strip lights among `lights`, in their order: the tubes Embree is given
+// (raycast/embree_scene.cpp), geometry by geometry.
+inline std::vector<const StripLight*> stripLightsOf(const std::vector<Light>& lights) {
+    std::vector<const StripLight*> strips;
+    for (const Light& light : lights)
+        if (const auto* strip = std::get_if<StripLight>(&light)) strips.push_back(strip);
+    return strips;
 }
 
 }  // namespace illum

@@ -249,10 +249,10 @@ void placeCamera(Scene& scene, const WorldCamera& camera) {
             point->position = move(point->position);
         if (auto* spot = std::get_if<SpotLight>(&light))
             spot->position = move(spot->position);
-    }
-    for (StripLight& strip : scene.strips) {
-        for (Vec3& p : strip.points) p = move(p);
-        strip.path = makeStripPath(strip);
+        if (auto* strip = std::get_if<StripLight>(&light)) {
+            for (Vec3& p : strip->points) p = move(p);
+            strip->path = makeStripPath(*strip);
+        }
     }
     scene.worldOrigin = camera.eye;
     scene.camera.eye = Vec3(0.0f);
@@ -359,7 +359,6 @@ Scene loadQuickLook(const std::string& path, const SceneFiles& files,
     }
     if (added.rig) {
         scene.lights.clear();  // the file's own, when forced
-        scene.strips.clear();
         if (interior)
             addInteriorRig(scene, *interior);
         else

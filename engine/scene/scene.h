@@ -70,7 +70,7 @@ struct RenderSettings {
     // ray-cast path keeps them analytic, the raster path takes 256.
     int sphereSegments = 0;
     // The command line's values for every strip light's samples (0: auto) and error
-    // target, as applied to Scene::strips; empty: each light's own.
+    // target, as applied to its strip lights; empty: each light's own.
     std::optional<int> stripSamples;
     std::optional<float> stripErrorTarget;
     // How the render becomes its outputs (image/tone_map.h): exposure for every output,
@@ -93,8 +93,7 @@ struct Scene {
     CameraSettings camera;
     Color ambientIntensity{0.0f};  // I_a
     Color background{0.0f};
-    std::vector<Light> lights;
-    std::vector<StripLight> strips;  // the "strip" entries of the file's lights, in order
+    std::vector<Light> lights;  // in the file's order, strip lights among them
     std::vector<Material> materials;
     // The images textured materials read (engine/scene/texture.h), and each textured
     // material's bindings (Material::textures indexes them).

@@ -58,8 +58,7 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     if (auto v = top.find("background")) scene.background = detail::readColor(*v);
     if (auto v = top.find("render")) detail::readRender(*v, scene);
     if (auto v = top.find("lights"))
-        detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
-                           scene.strips);
+        detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights);
     detail::TextureSink textures{directory, files, scene.textures,
                                  scene.materialTextures};
     scene.materials = detail::readMaterials(top.find("materials"), &textures);

@@ -324,9 +324,8 @@ StripLight readStripLight(const Value& value, const fs::path& directory,
     return strip;
 }
 
-// `strip`: whether the entry is a strip light, read into `stripOut` instead.
 Light readLight(const Value& value, const fs::path& directory, const SceneFiles& files,
-                const glm::dvec3& worldOrigin, bool& strip, StripLight& stripOut) {
+                const glm::dvec3& worldOrigin) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
         ObjectReader(value, {"type", "intensity", "position", "direction", "axis",
@@ -340,32 +339,17 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                     {"directional", Reader(readDirectionalLight)},
                     {"spot", Reader(readSpotLight)},
                     {"strip", Reader(nullptr)}});
-    strip = reader == nullptr;
-    if (strip) {
-        stripOut = readStripLight(value, directory, files, worldOrigin);
-        return PointLight{};
-    }
+    if (reader == nullptr) return readStripLight(value, directory, files, worldOrigin);
     return reader(value, worldOrigin);
 }
 
 }  // namespace
 
 void readLights(const Value& value, const fs::path& directory, const SceneFiles& files,
-                const glm::dvec3& worldOrigin, std::vector<Light>& lights,
-                std::vector<StripLight>& strips) {
+                const glm::dvec3& worldOrigin, std::vector<Light>& lights) {
     if (!value.json().is_array()) failType(value, "an array of lights");
-    for (size_t i = 0; i < value.json().size(); ++i) {
-        bool strip = false;
-        StripLight stripLight;
-        Light light =
-            readLight(value.element(i), directory, files, worldOrigin, strip, stripLight);
-        if (strip) {
-            stripLight.fileIndex = i;
-            strips.push_back(std::move(stripLight));
-        } else {
-            lights.push_back(light);
-        }
-    }
+    for (size_t i = 0; i < value.json().size(); ++i)
+        lights.push_back(readLight(value.element(i), directory, files, worldOrigin));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -308,7 +308,9 @@ std::vector<SettingDefinition> makeTable() {
     d->takesAuto = true;
     d->apply = [](Scene& s, const SettingValue& v) {
         s.settings.stripSamples = std::get<int>(v);
-        for (StripLight& strip : s.strips) strip.samples = std::get<int>(v);
+        for (Light& light : s.lights)
+            if (auto* strip = std::get_if<StripLight>(&light))
+                strip->samples = std::get<int>(v);
     };
     d->current = [](const Scene& s) -> std::optional<SettingValue> {
         if (!s.settings.stripSamples) return std::nullopt;
@@ -320,7 +322,9 @@ std::vector<SettingDefinition> makeTable() {
                    "default: each light's own"));
     d->apply = [](Scene& s, const SettingValue& v) {
         s.settings.stripErrorTarget = float(std::get<double>(v));
-        for (StripLight& strip : s.strips) strip.errorTarget = float(std::get<double>(v));
+        for (Light& light : s.lights)
+            if (auto* strip = std::get_if<StripLight>(&light))
+                strip->errorTarget = float(std::get<double>(v));
     };
     d->current = [](const Scene& s) -> std::optional<SettingValue> {
         if (!s.settings.stripErrorTarget) return std::nullopt;

@@ -1,10 +1,13 @@
 #pragma once
-// Lecture 07 §II: what each kind of light gives a surface point, in one place: the unit
-// direction L towards the light and the attenuation f_rad f_ang. The scalar core
-// (phong.cpp) and the lane core (phong_lanes.cpp) call the same inline functions, the
-// lane core in loops the compiler vectorizes, so the two have the same numerics by
-// construction. A light kind added to the Light variant does not compile until
-// forEachSource() below, and so every evaluation, handles it.
+// Lecture 07 §II: what each kind of light gives a surface point, in one place. Every
+// light takes some number of samples at a point (lightSampleCount: 1 for point,
+// directional and spot lights, more for a light with a shape), and its k-th sample
+// (incidentLight) gives the unit direction L towards it, the attenuation f_rad f_ang,
+// the intensity it carries and where its shadow ray ends. The scalar core (phong.cpp),
+// the lane core (phong_lanes.cpp) and the shadows (raycast/shadows.cpp) call the same
+// inline functions, the lane core in loops the compiler vectorizes, so they have the
+// same numerics by construction. A light kind added to the Light variant does not
+// compile until forEachSource() below, and so every evaluation, handles it.
 
 #include <algorithm>
 #include <bit>
@@ -14,6 +17,7 @@
 #include <optional>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "engine/core/overloaded.h"
 #include "engine/math/fast_pow.h"
@@ -46,20 +50,34 @@ struct LightSample {
 };
 
 // Lights prepared for evaluation, one struct per kind, with what the loops read.
+// kOneSample: one sample per point, the same arithmetic for every point, so that the
+// lane core and the shadows evaluate it for 16 points in one vectorized loop; else the
+// light has a shape, sampled at each point over it (incidentLight), one point at a time.
 struct PointSource {
+    Color intensity;  // I_i
     Vec3 position;
     Attenuation attenuation;
+    static constexpr bool kOneSample = true;
 };
 
 struct DirectionalSource {
-    Vec3 toLight;  // -direction: the way to the light
+    Color intensity;  // I_i
+    Vec3 toLight;     // -direction: the way to the light
+    static constexpr bool kOneSample = true;
 };
 
 struct SpotSource {
+    Color intensity;  // I_i
     Vec3 position;
     Attenuation attenuation;
     Vec3 axis;  // V_light, unit
     float cosCutoff, angularExponent;
+    static constexpr bool kOneSample = true;
+};
+
+struct StripSource {
+    const StripLight* strip;
+    static constexpr bool kOneSample = false;
 };
 
 // The direction and distance to a light at `position` from (x, y, z), with f_rad
@@ -125,17 +143,17 @@ inline LightSample sampleLight(const SpotSource& light, float x, float y, float 
 
 // f_ang for V_obj = `fromLight` (unit, from the light to the point).
 inline float angularAttenuation(const SpotLight& spot, const Vec3& fromLight) {
-    SpotSource source{spot.position, spot.attenuation, spot.axis, spot.cosCutoff,
-                      spot.angularExponent};
+    SpotSource source{spot.intensity, spot.position,  spot.attenuation,
+                      spot.axis,      spot.cosCutoff, spot.angularExponent};
     return angularAttenuation(source, glm::dot(fromLight, spot.axis));
 }
 
 // Calls visitor(source, attenuated) with the light's source and, as a
 // std::bool_constant, whether it has radial attenuation to compute (a point or spot
 // light with a0 = 1, a1 = a2 = 0 has none: the loops leave the arithmetic out, and give
-// the same bytes). `Radial` false leaves it out for every light (a bench-only build,
-// compiled_features.h). One overload per kind, no generic case: a new kind is a compile
-// error here.
+// the same bytes; a light with a shape always computes it). `Radial` false leaves it
+// out for every one-sample light (a bench-only build, compiled_features.h). One
+// overload per kind, no generic case: a new kind is a compile error here.
 template <bool Radial = true, typename Visitor>
 void forEachSource(const Light& light, Visitor&& visitor) {
     auto positioned = [&](const auto& source, const Attenuation& attenuation) {
@@ -146,28 +164,21 @@ void forEachSource(const Light& light, Visitor&& visitor) {
         }
     };
     std::visit(
-        Overloaded{[&](const PointLight& l) {
-                       positioned(PointSource{l.position, l.attenuation}, l.attenuation);
-                   },
-                   [&](const DirectionalLight& l) {
-                       visitor(DirectionalSource{-l.direction}, std::false_type{});
-                   },
-                   [&](const SpotLight& l) {
-                       positioned(SpotSource{l.position, l.attenuation, l.axis,
-                                             l.cosCutoff, l.angularExponent},
-                                  l.attenuation);
-                   }},
+        Overloaded{
+            [&](const PointLight& l) {
+                positioned(PointSource{l.intensity, l.position, l.attenuation},
+                           l.attenuation);
+            },
+            [&](const DirectionalLight& l) {
+                visitor(DirectionalSource{l.intensity, -l.direction}, std::false_type{});
+            },
+            [&](const SpotLight& l) {
+                positioned(SpotSource{l.intensity, l.position, l.attenuation, l.axis,
+                                      l.cosCutoff, l.angularExponent},
+                           l.attenuation);
+            },
+            [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); }},
         light);
-}
-
-// What one light gives the point (x, y, z): the scalar form of the lane loops.
-inline LightSample sampleLight(const Light& light, const Vec3& point) {
-    LightSample sample{};
-    forEachSource(light, [&](const auto& source, auto attenuated) {
-        sample =
-            sampleLight<decltype(attenuated)::value>(source, point.x, point.y, point.z);
-    });
-    return sample;
 }
 
 // Beyond the chapter: a strip light (light.h) is integrated over its length, as the sum
@@ -233,14 +244,95 @@ inline int stripSampleCount(const StripLight& strip, const Vec3& point) {
     return std::max(1, int(std::ceil(count)));
 }
 
-// Where the light is, for a shadow ray's end: point and spot lights' position; none
-// for a directional light (infinitely far).
-inline std::optional<Vec3> lightPosition(const Light& light) {
-    return std::visit(
-        Overloaded{[](const PointLight& l) { return std::optional(l.position); },
-                   [](const DirectionalLight&) { return std::optional<Vec3>(); },
-                   [](const SpotLight& l) { return std::optional(l.position); }},
-        light);
+// The k-th of a light's `count` samples at a point (the light interface; count from
+// lightSampleCount): L and f_rad f_ang, the intensity it carries (I_i; a strip's
+// I(s) l / n) and where its shadow ray ends (none: without end, a directional light).
+struct IncidentLight {
+    LightSample sample;
+    Color intensity;
+    std::optional<Vec3> end;
+};
+
+// Where a one-sample light's shadow rays end: its position; none for a directional
+// light (infinitely far).
+inline std::optional<Vec3> shadowEnd(const PointSource& light) { return light.position; }
+inline std::optional<Vec3> shadowEnd(const DirectionalSource&) { return std::nullopt; }
+inline std::optional<Vec3> shadowEnd(const SpotSource& light) { return light.position; }
+
+template <typename Source>
+requires(Source::kOneSample) inline int sampleCount(const Source&, const Vec3&) {
+    return 1;
+}
+
+inline int sampleCount(const StripSource& light, const Vec3& point) {
+    return stripSampleCount(*light.strip, point);
+}
+
+template <bool Attenuated, typename Source>
+requires(Source::kOneSample) inline IncidentLight
+    incidentLight(const Source& light, int, int, const Vec3& point) {
+    return {sampleLight<Attenuated>(light, point.x, point.y, point.z), light.intensity,
+            shadowEnd(light)};
+}
+
+// A strip's sample k (stripSample): a point source there under the strip's attenuation.
+template <bool>
+inline IncidentLight incidentLight(const StripSource& light, int k, int count,
+                                   const Vec3& point) {
+    StripSample at = stripSample(*light.strip, k, count, point);
+    return {sampleFrom<true>(at.position, light.strip->attenuation, point.x, point.y,
+                             point.z),
+            at.weight, at.position};
+}
+
+// How many samples the light takes at `point`: 1 for the one-sample kinds.
+inline int lightSampleCount(const Light& light, const Vec3& point) {
+    int count = 1;
+    forEachSource(light,
+                  [&](const auto& source, auto) { count = sampleCount(source, point); });
+    return count;
+}
+
+// The light's k-th of `count` samples at `point`.
+inline IncidentLight incidentLight(const Light& light, int k, int count,
+                                   const Vec3& point) {
+    IncidentLight incident{};
+    forEachSource(light, [&](const auto& source, auto attenuated) {
+        incident = incidentLight<decltype(attenuated)::value>(source, k, count, point);
+    });
+    return incident;
+}
+
+// I_i of a one-sample light (0 for a light with a shape, whose samples carry theirs).
+inline Color oneSampleIntensity(const Light& light) {
+    Color intensity(0.0f);
+    forEachSource(light, [&](const auto& source, auto) {
+        if constexpr (std::decay_t<decltype(source)>::kOneSample)
+            intensity = source.intensity;
+    });
+    return intensity;
+}
+
+// Whether the light takes one sample at every point (point, directional and spot
+// lights), rather than samples over a shape.
+inline bool hasOneSample(const Light& light) {
+    bool one = true;
+    forEachSource(light, [&](const auto& source, auto) {
+        one = std::decay_t<decltype(source)>::kOneSample;
+    });
+    return one;
+}
+
+// The order in which both cores sum a scene's lights, and so the order of every
+// visibility layout: the one-sample kinds first, then the lights with a shape, each in
+// the scene's order. Fast Phong's interpolated light vectors are the first ones'.
+inline std::vector<Light> lightsInEvaluationOrder(const std::vector<Light>& lights) {
+    std::vector<Light> ordered;
+    for (const Light& light : lights)
+        if (hasOneSample(light)) ordered.push_back(light);
+    for (const Light& light : lights)
+        if (!hasOneSample(light)) ordered.push_back(light);
+    return ordered;
 }
 
 // Whether the light's shadow rays are traced: its castShadows, else `shadows`
@@ -248,11 +340,6 @@ inline std::optional<Vec3> lightPosition(const Light& light) {
 inline bool castsShadows(const Light& light, bool shadows) {
     return std::visit([&](const auto& l) { return l.castShadows.value_or(shadows); },
                       light);
-}
-
-// I_i, the light's intensity.
-inline Color lightIntensity(const Light& light) {
-    return std::visit([](const auto& l) { return l.intensity; }, light);
 }
 
 }  // namespace illum

@@ -15,13 +15,6 @@ float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
 
 namespace {
 
-// I_i times light i's visibility at the point.
-Color arrivingIntensity(const LightingEnvironment& environment,
-                        LightVisibility visibility, size_t i) {
-    Color intensity = lightIntensity(environment.lights[i]);
-    return visibility.empty() ? intensity : intensity * visibility[i];
-}
-
 // A light's term at a point with `material`, added to `intensity`; `arriving` is what
 // arrives of it (I_i times its visibility). An unlit light adds exactly 0 in
 // addLightTerm, so the scalar core skips it (and its pow) here.
@@ -39,69 +32,74 @@ Color arrivingIntensity(const LightingEnvironment& environment,
                  intensity.r, intensity.g, intensity.b, material.specular != Color(0.0f));
 }
 
-}  // namespace
+// What arrives of a light sample: its intensity times visibility[index], if any.
+Color arriving(const Color& intensity, LightVisibility visibility, size_t index) {
+    return visibility.empty() ? intensity : intensity * visibility[index];
+}
 
-void addStripTerms(const ShadingPoint& point, const LightingEnvironment& environment,
-                   StripVisibility visibility, Color& intensity) {
-    const Material& material = *point.material;
-    bool halfway = environment.formOf(material) == SpecularForm::Halfway;
-    const Vec3& p = point.position;
-    size_t seen = 0;
-    for (const StripLight& strip : environment.strips) {
-        int count = stripSampleCount(strip, p);
-        for (int k = 0; k < count; ++k, ++seen) {
-            StripSample s = stripSample(strip, k, count, p);
-            LightSample sample =
-                sampleFrom<true>(s.position, strip.attenuation, p.x, p.y, p.z);
-            Color arriving = visibility.empty() ? s.weight : s.weight * visibility[seen];
-            addTerm(material, halfway, point.normal, point.toViewer, sample, arriving,
-                    intensity);
-        }
+// Every sample of `light` at the point, from visibility[seen] on; advances `seen`.
+void addSamples(const Light& light, const Material& material, bool halfway,
+                const Vec3& position, const Vec3& normal, const Vec3& toViewer,
+                LightVisibility visibility, size_t& seen, Color& intensity) {
+    int count = lightSampleCount(light, position);
+    for (int k = 0; k < count; ++k, ++seen) {
+        IncidentLight incident = incidentLight(light, k, count, position);
+        addTerm(material, halfway, normal, toViewer, incident.sample,
+                arriving(incident.intensity, visibility, seen), intensity);
     }
 }
 
+}  // namespace
+
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
-            LightVisibility visibility, StripVisibility stripVisibility) {
+            LightVisibility visibility) {
     const Material& material = *point.material;
     bool halfway = environment.formOf(material) == SpecularForm::Halfway;
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
-    for (size_t i = 0; i < environment.lights.size(); ++i) {
-        LightSample sample = sampleLight(environment.lights[i], point.position);
-        addTerm(material, halfway, point.normal, point.toViewer, sample,
-                arrivingIntensity(environment, visibility, i), intensity);
+    size_t seen = 0;
+    for (const Light& light : environment.lights) {
+        addSamples(light, material, halfway, point.position, point.normal, point.toViewer,
+                   visibility, seen, intensity);
     }
-    if (!environment.strips.empty())
-        addStripTerms(point, environment, stripVisibility, intensity);
     return intensity;
 }
 
 void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
                     float* out) {
-    for (size_t i = 0; i < environment.lights.size(); ++i) {
-        LightSample sample = sampleLight(environment.lights[i], position);
-        float* light = out + kLightVectorFloats * i;
-        light[0] = sample.toLightX;
-        light[1] = sample.toLightY;
-        light[2] = sample.toLightZ;
-        light[3] = sample.attenuation;
+    for (const Light& light : environment.lights) {
+        if (!hasOneSample(light)) continue;
+        LightSample sample = incidentLight(light, 0, 1, position).sample;
+        out[0] = sample.toLightX;
+        out[1] = sample.toLightY;
+        out[2] = sample.toLightZ;
+        out[3] = sample.attenuation;
+        out += kLightVectorFloats;
     }
 }
 
 Color shadeWithLightVectors(const Material& material,
                             const LightingEnvironment& environment, const Vec3& normal,
                             const Vec3& toViewer, const float* lightVectors,
-                            LightVisibility visibility) {
+                            const PointOnSurface& at, LightVisibility visibility) {
     bool halfway = environment.formOf(material) == SpecularForm::Halfway;
     Color intensity = material.ambient * environment.ambientIntensity + material.emission;
-    for (size_t i = 0; i < environment.lights.size(); ++i) {
-        const float* light = lightVectors + kLightVectorFloats * i;
-        Vec3 interpolated(light[0], light[1], light[2]);
+    size_t seen = 0;
+    for (const Light& light : environment.lights) {
+        if (!hasOneSample(light)) {
+            addSamples(light, material, halfway, at.position, normal, at.toViewer,
+                       visibility, seen, intensity);
+            continue;
+        }
+        const float* vector = lightVectors;
+        lightVectors += kLightVectorFloats;
+        size_t index = seen++;
+        Vec3 interpolated(vector[0], vector[1], vector[2]);
         float length = glm::length(interpolated);
         if (!(length > 0.0f)) continue;
         Vec3 toLight = interpolated / length;
-        LightSample sample{toLight.x, toLight.y, toLight.z, light[3]};
+        LightSample sample{toLight.x, toLight.y, toLight.z, vector[3]};
         addTerm(material, halfway, normal, toViewer, sample,
-                arrivingIntensity(environment, visibility, i), intensity);
+                arriving(oneSampleIntensity(light), visibility, index), intensity);
     }
     return intensity;
 }

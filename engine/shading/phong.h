@@ -6,7 +6,9 @@
 // addLightTerm() below for what it adds, so they compute the same numbers.
 
 #include <algorithm>
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "engine/math/fast_pow.h"
 #include "engine/math/types.h"
@@ -19,14 +21,21 @@ namespace illum {
 
 // Scene-wide inputs to shade(): the lights and I_a, and an optional specular override.
 struct LightingEnvironment {
-    std::span<const Light> lights;
+    std::span<const Light> lights;  // in the order they are summed (lightingOf)
     Color ambientIntensity{0.0f};   // I_a
     bool overrideSpecular = false;  // use `specular` instead of each material's form
     SpecularForm specular = SpecularForm::Phong;
-    std::span<const StripLight> strips;  // beyond the chapter, evaluated after `lights`
+    // What `lights` points into where lightingOf ordered them, shared by every copy.
+    std::shared_ptr<const std::vector<Light>> ordered;
 
     SpecularForm formOf(const Material& material) const {
         return overrideSpecular ? specular : material.specularForm;
+    }
+    // The lights with one sample per point (hasOneSample): fast Phong's interpolated
+    // light vectors are theirs.
+    size_t lightVectorCount() const {
+        return size_t(std::count_if(lights.begin(), lights.end(),
+                                    [](const Light& l) { return hasOneSample(l); }));
     }
 };
 
@@ -79,27 +88,17 @@ inline void addLightTerm(float nx, float ny, float nz, float vx, float vy, float
 float specularFactor(SpecularForm form, const Vec3& normal, const Vec3& toLight,
                      const Vec3& toViewer, float shininess);
 
-// Per light, in LightingEnvironment::lights order, the weight its arrival at a point is
-// multiplied by: an RGB visibility (shadows, later). Empty: every light fully visible.
+// Per light sample at a point, the weight its arrival is multiplied by: an RGB
+// visibility (shadows). In LightingEnvironment::lights order, each light's
+// lightSampleCount(light, point) samples in order (one for a one-sample light). Empty:
+// every light fully visible.
 using LightVisibility = std::span<const Color>;
-
-// Per strip sample at a point, in LightingEnvironment::strips order and each strip's
-// stripSampleCount(strip, point) samples in order, the weight its arrival is
-// multiplied by (shadows: one ray per sample). Empty: every sample fully visible.
-using StripVisibility = std::span<const Color>;
 
 // Lecture 07 §IV.F with colour (§IV.G):
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s],
-// then every strip light's samples (addStripTerms).
+// where a light with a shape is the sum of its samples (lights.h's incidentLight).
 Color shade(const ShadingPoint& point, const LightingEnvironment& environment,
-            LightVisibility visibility = {}, StripVisibility stripVisibility = {});
-
-// Beyond the chapter: adds every strip's samples at the point (lights.h's stripSample),
-// each as a point source of intensity I(s) l / n under the strip's attenuation, times
-// its visibility. shade() calls it; so does fast Phong, whose strips have no vertex
-// vectors to interpolate (each sample's place depends on the point).
-void addStripTerms(const ShadingPoint& point, const LightingEnvironment& environment,
-                   StripVisibility visibility, Color& intensity);
+            LightVisibility visibility = {});
 
 // Fast Phong (Lecture 07 §IX.C-ii): what is computed at each vertex, per light, and
 // interpolated across the triangle instead of being recomputed per pixel: L_i (unit at
@@ -107,18 +106,24 @@ void addStripTerms(const ShadingPoint& point, const LightingEnvironment& environ
 // that they are interpolated with the other corner values and read where they lie.
 inline constexpr size_t kLightVectorFloats = 4;
 
-// L_i and f_rad,i f_ang,i at `position` for every light, in environment.lights order:
-// kLightVectorFloats floats per light at `out`.
+// L_i and f_rad,i f_ang,i at `position` for every one-sample light, in
+// environment.lights order: kLightVectorFloats floats per light at `out`.
 void lightVectorsAt(const LightingEnvironment& environment, const Vec3& position,
                     float* out);
 
 // The model of shade() from given vectors: N and V unit, `lightVectors` holding each
-// light's interpolated L_i (renormalized here) and attenuation, laid out as
+// one-sample light's interpolated L_i (renormalized here) and attenuation, laid out as
 // lightVectorsAt() writes them. H_i = (L_i + V) / |L_i + V| and R_i follow from them,
-// so interpolating L_i, V and N is interpolating H_i too.
+// so interpolating L_i, V and N is interpolating H_i too. A light with a shape has no
+// vector to interpolate (its samples' places depend on the point): it is sampled as
+// Phong samples it, at the point itself (`at`), with N and the point's own V.
+struct PointOnSurface {
+    Vec3 position;
+    Vec3 toViewer;  // V there, unit
+};
 Color shadeWithLightVectors(const Material& material,
                             const LightingEnvironment& environment, const Vec3& normal,
                             const Vec3& toViewer, const float* lightVectors,
-                            LightVisibility visibility = {});
+                            const PointOnSurface& at, LightVisibility visibility = {});
 
 }  // namespace illum

@@ -211,73 +211,81 @@ void addLightVisible(const Source& source, const Color& intensity,
     }
 }
 
+// A light with a shape over every lane: sample k of each lane's own count (counts),
+// from the light's block of visibility (null: fully visible), one lane at a time.
+template <typename Source>
+void addSampledLight(const Source& source, const int (&counts)[kShadingLanes], int most,
+                     const ColorLanes* visibility, const ShadingLanes& lanes,
+                     ColorLanes& intensity) {
+    for (int k = 0; k < most; ++k) {
+        for (int i = 0; i < kShadingLanes; ++i) {
+            if (k >= counts[i]) continue;
+            Vec3 position(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
+            IncidentLight incident = incidentLight<true>(source, k, counts[i], position);
+            if (visibility) {
+                const ColorLanes& seen = visibility[k];
+                incident.intensity *= Color(seen.r[i], seen.g[i], seen.b[i]);
+            }
+            addLightTerm(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i],
+                         lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i],
+                         incident.sample, lanes.diffuseR[i], lanes.diffuseG[i],
+                         lanes.diffuseB[i], lanes.specularR[i], lanes.specularG[i],
+                         lanes.specularB[i], lanes.shininess[i], lanes.halfway[i] != 0,
+                         incident.intensity.r, incident.intensity.g, incident.intensity.b,
+                         intensity.r[i], intensity.g[i], intensity.b[i]);
+        }
+    }
+}
+
 }  // namespace
 
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                ColorLanes& intensity, LaneVisibility visibility,
-                LaneVisibility stripVisibility) {
+                ColorLanes& intensity, LaneVisibility visibility) {
     for (int i = 0; i < kShadingLanes; ++i) {
         intensity.r[i] = lanes.ambientR[i];  // k_a I_a + I_emiss, folded in by set()
         intensity.g[i] = lanes.ambientG[i];
         intensity.b[i] = lanes.ambientB[i];
     }
-    for (size_t index = 0; index < environment.lights.size(); ++index) {
-        const Light& light = environment.lights[index];
-        Color arriving = lightIntensity(light);
-        const ColorLanes* seen = visibility.empty() ? nullptr : &visibility[index];
-        forEachSource<compiledWith(kRadialAttenuation)>(
-            light, [&](const auto& source, auto attenuated) {
-                using Source = std::decay_t<decltype(source)>;
-                constexpr bool kAttenuated = decltype(attenuated)::value;
-                if constexpr (std::is_same_v<Source, SpotSource> &&
-                              !compiledWith(kSpotCones)) {
-                    // The cone left out (a bench-only build): lit as a point light.
-                    addLightVisible<PointSource, kAttenuated>(
-                        PointSource{source.position, source.attenuation}, arriving, seen,
-                        lanes, intensity);
-                } else {
-                    addLightVisible<Source, kAttenuated>(source, arriving, seen, lanes,
-                                                         intensity);
-                }
-            });
-    }
-    // Beyond the chapter: each strip's samples (lights.h), one lane at a time: a
-    // sample's place depends on the lane's point, and finding it on the path is a search.
-    if constexpr (!compiledWith(kStripLights)) return;
-    size_t block = 0;
-    for (const StripLight& strip : environment.strips) {
-        int counts[kShadingLanes];
-        int most = stripLaneSamples(strip, lanes, counts);
-        for (int k = 0; k < most; ++k) {
-            for (int i = 0; i < kShadingLanes; ++i) {
-                if (k >= counts[i]) continue;
-                Vec3 position(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
-                StripSample sample = stripSample(strip, k, counts[i], position);
-                if (!stripVisibility.empty()) {
-                    const ColorLanes& seen = stripVisibility[block + size_t(k)];
-                    sample.weight *= Color(seen.r[i], seen.g[i], seen.b[i]);
-                }
-                LightSample l = sampleFrom<true>(sample.position, strip.attenuation,
-                                                 position.x, position.y, position.z);
-                addLightTerm(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i],
-                             lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i],
-                             l, lanes.diffuseR[i], lanes.diffuseG[i], lanes.diffuseB[i],
-                             lanes.specularR[i], lanes.specularG[i], lanes.specularB[i],
-                             lanes.shininess[i], lanes.halfway[i] != 0, sample.weight.r,
-                             sample.weight.g, sample.weight.b, intensity.r[i],
-                             intensity.g[i], intensity.b[i]);
+    size_t block = 0;  // the light's first entry of `visibility`
+    for (const Light& light : environment.lights) {
+        const ColorLanes* seen = visibility.empty() ? nullptr : &visibility[block];
+        forEachSource<compiledWith(kRadialAttenuation)>(light, [&](const auto& source,
+                                                                   auto attenuated) {
+            using Source = std::decay_t<decltype(source)>;
+            constexpr bool kAttenuated = decltype(attenuated)::value;
+            if constexpr (!Source::kOneSample) {
+                int counts[kShadingLanes];
+                int most = laneSampleCounts(light, lanes, counts);
+                block += size_t(most);
+                // Left out in a bench-only build without strips (compiled_features.h).
+                if constexpr (compiledWith(kStripLights))
+                    addSampledLight(source, counts, most, seen, lanes, intensity);
+            } else if constexpr (std::is_same_v<Source, SpotSource> &&
+                                 !compiledWith(kSpotCones)) {
+                // The cone left out (a bench-only build): lit as a point light.
+                ++block;
+                addLightVisible<PointSource, kAttenuated>(
+                    PointSource{source.intensity, source.position, source.attenuation},
+                    source.intensity, seen, lanes, intensity);
+            } else {
+                ++block;
+                addLightVisible<Source, kAttenuated>(source, source.intensity, seen,
+                                                     lanes, intensity);
             }
-        }
-        block += size_t(most);
+        });
     }
 }
 
-int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
+int laneSampleCounts(const Light& light, const ShadingLanes& lanes,
                      int (&counts)[kShadingLanes]) {
+    if (hasOneSample(light)) {
+        std::fill(counts, counts + kShadingLanes, 1);
+        return 1;
+    }
     int most = 0;
     for (int i = 0; i < kShadingLanes; ++i) {
-        counts[i] = stripSampleCount(
-            strip, Vec3(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]));
+        counts[i] = lightSampleCount(
+            light, Vec3(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]));
         most = std::max(most, counts[i]);
     }
     return most;

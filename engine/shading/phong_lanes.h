@@ -95,24 +95,23 @@ struct ColorLanes {
 
 // Lecture 07 §IV.F, per lane:
 // I = k_a I_a + I_emiss + sum_i f_rad,i f_ang,i I_i [k_d (N.L_i) + k_s spec_i^n_s].
-// A point or spot light with a0 = 1, a1 = a2 = 0 takes a loop without f_rad; spot cones
-// are only in spot lights' loop.
+// A one-sample light is one loop over the lanes, vectorized: a point or spot light with
+// a0 = 1, a1 = a2 = 0 takes a loop without f_rad; spot cones are only in spot lights'
+// loop. A light with a shape is sampled one lane at a time (a sample's place depends on
+// the lane's point).
 //
-// Per light, in environment.lights order, the weight its arrival at each lane is
-// multiplied by (shadows, later); empty: every light fully visible, at no cost.
+// Per light, in environment.lights order, a block of laneSampleCounts(light, lanes)
+// entries (one for a one-sample light): the weight the arrival of its k-th sample at
+// each lane is multiplied by (shadows); lane i reads the first of its own count of
+// them. Empty: every light fully visible, at no cost.
 using LaneVisibility = std::span<const ColorLanes>;
 
-// Strip lights' samples, one lane at a time (a sample's place depends on the lane's
-// point): strip j's samples take a block of stripLaneSamples(strip, lanes) entries of
-// `stripVisibility`, after the blocks of strips 0..j-1; lane i reads its first
-// stripSampleCount(strip, point i) of them. Empty: every sample fully visible.
 void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environment,
-                ColorLanes& intensity, LaneVisibility visibility = {},
-                LaneVisibility stripVisibility = {});
+                ColorLanes& intensity, LaneVisibility visibility = {});
 
-// The most samples any of the 16 lanes' points takes of `strip` (stripSampleCount),
+// The most samples any of the 16 lanes' points takes of `light` (lightSampleCount),
 // with each lane's count in counts[lane].
-int stripLaneSamples(const StripLight& strip, const ShadingLanes& lanes,
+int laneSampleCounts(const Light& light, const ShadingLanes& lanes,
                      int (&counts)[kShadingLanes]);
 
 }  // namespace illum

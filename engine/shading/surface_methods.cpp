@@ -19,21 +19,21 @@ Vec3 vec3At(const float* values, size_t k) {
 }  // namespace
 
 LightingEnvironment lightingOf(const Scene& scene) {
-    return LightingEnvironment{scene.lights, scene.ambientIntensity,
+    auto ordered =
+        std::make_shared<const std::vector<Light>>(lightsInEvaluationOrder(scene.lights));
+    return LightingEnvironment{*ordered, scene.ambientIntensity,
                                scene.settings.overrideSpecular, scene.settings.specular,
-                               scene.strips};
+                               ordered};
 }
 
 Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
                    const LightingEnvironment& lighting, const Vec3& eye, float* values,
                    size_t stride, const VisibilityAt& visibility) {
-    // Per light and per strip sample; reused: no allocation per call.
-    thread_local std::vector<Color> seen, stripSeen;
+    thread_local std::vector<Color> seen;  // per light sample; reused: no allocation
     auto shadeVisible = [&](const ShadingPoint& point) {
         if (!visibility) return shade(point, lighting);
-        seen.resize(lighting.lights.size());
-        visibility(point.position, point.normal, seen, stripSeen);
-        return shade(point, lighting, seen, stripSeen);
+        visibility(point.position, point.normal, seen);
+        return shade(point, lighting, seen);
     };
     const Vec3& face = t.faceNormal;
     if (mode == ShadingMode::Flat) {  // §IX.A: the centroid, with the face normal
@@ -41,7 +41,7 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& t,
         return shadeVisible(
             ShadingPoint{centroid, face, normalizeOr(eye - centroid, face), t.material});
     }
-    if (stride == 0) stride = cornerValueCount(mode, lighting.lights.size());
+    if (stride == 0) stride = cornerValueCount(mode, lighting.lightVectorCount());
     for (int c = 0; c < 3; ++c) {
         float* out = values + size_t(c) * stride;
         const Vec3& p = t.position[c];
@@ -79,11 +79,12 @@ void interpolateCorners(const float* values, size_t count, const float (&weights
 }
 
 Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
-                     const Material& material, const LightingEnvironment& lighting,
-                     LightVisibility visibility) {
-    return shadeWithLightVectors(
-        material, lighting, normalizeOr(vec3At(interpolated, 0), faceNormal),
-        normalizeOr(vec3At(interpolated, 3), faceNormal), interpolated + 6, visibility);
+                     const PointOnSurface& at, const Material& material,
+                     const LightingEnvironment& lighting, LightVisibility visibility) {
+    return shadeWithLightVectors(material, lighting,
+                                 normalizeOr(vec3At(interpolated, 0), faceNormal),
+                                 normalizeOr(vec3At(interpolated, 3), faceNormal),
+                                 interpolated + 6, at, visibility);
 }
 
 }  // namespace illum

@@ -43,8 +43,9 @@ struct TriangleCorners {
 };
 
 // Floats per corner that `mode` carries to the points inside: flat none (one intensity
-// for the face), Gouraud I, fast Phong N and V then L_i and f_i per light, Phong N and
-// the position. Inline: the raster path asks per pixel.
+// for the face), Gouraud I, fast Phong N and V then L_i and f_i per one-sample light
+// (`lights`: LightingEnvironment::lightVectorCount), Phong N and the position. Inline:
+// the raster path asks per pixel.
 inline size_t cornerValueCount(ShadingMode mode, size_t lights) {
     switch (mode) {
         case ShadingMode::Flat:
@@ -59,12 +60,10 @@ inline size_t cornerValueCount(ShadingMode mode, size_t lights) {
     return 0;
 }
 
-// Shadows: writes each light's visibility at `point` (N = `normal`, unit, on the lit
-// side) to lights[i], one per light, and each strip-light sample's to `strips`
-// (StripVisibility's order; left empty without strips). Unset: everything visible.
+// Shadows: writes each light sample's visibility at `point` (N = `normal`, unit, on the
+// lit side) to `out`, in LightVisibility's order (phong.h). Unset: everything visible.
 using VisibilityAt =
-    std::function<void(const Vec3& point, const Vec3& normal, std::span<Color> lights,
-                       std::vector<Color>& strips)>;
+    std::function<void(const Vec3& point, const Vec3& normal, std::vector<Color>& out)>;
 
 // What the method computes at the corners, written to `values`: cornerValueCount floats
 // per corner, corner c at values + c * stride (stride 0: the count itself); `eye` is
@@ -79,22 +78,26 @@ Color shadeCorners(ShadingMode mode, const TriangleCorners& triangle,
 void interpolateCorners(const float* values, size_t count, const float (&weights)[3],
                         float* out);
 
-// Lecture 07 §IX.C-ii: fast Phong at a point, from its interpolated corner values (N,
-// V, then L_i and f_i per light).
+// Lecture 07 §IX.C-ii: fast Phong at the point `at`, from its interpolated corner
+// values (N, V, then L_i and f_i per one-sample light); lights with a shape are sampled
+// at `at` (shadeWithLightVectors).
 Color shadeFastPhong(const float* interpolated, const Vec3& faceNormal,
-                     const Material& material, const LightingEnvironment& lighting,
+                     const PointOnSurface& at, const Material& material,
+                     const LightingEnvironment& lighting,
                      LightVisibility visibility = {});
 
 // Gouraud and fast Phong at a point, from its interpolated corner values. Inline: both
 // renderers call it per pixel (per hit), and Gouraud's intensity is the values.
-// `visibility`: fast Phong's per light at the point (Gouraud's is in its corners).
+// `visibility`: fast Phong's per light sample at the point (Gouraud's is in its
+// corners).
 inline Color shadeInterpolated(ShadingMode mode, const float* interpolated,
-                               const Vec3& faceNormal, const Material& material,
+                               const Vec3& faceNormal, const PointOnSurface& at,
+                               const Material& material,
                                const LightingEnvironment& lighting,
                                LightVisibility visibility = {}) {
     if (mode == ShadingMode::Gouraud)
         return Color(interpolated[0], interpolated[1], interpolated[2]);
-    return shadeFastPhong(interpolated, faceNormal, material, lighting, visibility);
+    return shadeFastPhong(interpolated, faceNormal, at, material, lighting, visibility);
 }
 
 // Lecture 07 §IX.C: Phong at a point: the interpolated normal, normalized and turned to

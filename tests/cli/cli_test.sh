@@ -164,7 +164,7 @@ check "summary total is primary + secondary" test "${total:-0}" -eq $(( ${primar
 check "summary rate is in Mrays/s" grep -qE "secondary.*\), [0-9.]+ Mrays/s; " "$work/small.log"
 check "summary times the scene and the image" \
     grep -qE "Mrays/s; scene [0-9.]+ ms, image [0-9.]+ ms -> " "$work/small.log"
-diagnostics_channels="secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts stripSamples"
+diagnostics_channels="secondaryRays totalInternalReflections depthCutoffs mirrorRays shadowRays bailouts lightSamples"
 if command -v oiiotool > /dev/null; then
     oiiotool --info -v "$work/paths.exr" > "$work/paths.info"
     for channel in $diagnostics_channels; do
@@ -183,7 +183,7 @@ done
 strips="$source/scenes/strip-soft-shadow.json"
 "$illum" info "$strips" --width 64 --height 36 > "$work/strips-info.log"
 check "info counts strips" grep -q "^strip lights: 1, samples per shaded point 32; 1 cast shadows" "$work/strips-info.log"
-check "info measures strip samples" grep -qE "^strip samples per pixel: [1-9]" "$work/strips-info.log"
+check "info measures light samples" grep -qE "^light samples per pixel: [1-9]" "$work/strips-info.log"
 check "info counts strip shadows" grep -q "^shadows: 1 strip casts them" "$work/strips-info.log"
 "$illum" render "$strips" -o "$work/x.png" --renderer raster 2> "$work/strips-raster.log"
 check "raster refuses strips" test $? -eq 1

@@ -129,13 +129,14 @@ Color lightThroughSheets(int sheets, float kt, Color filter) {
     scene.lights.push_back(PointLight{Color(1.0f), Vec3(0.1f, 10, 0.2f), Attenuation{}});
     scene.settings.shadows = true;
     EmbreeScene embree(scene);
-    ShadowContext context(scene, embree.impl().scene, embree.shadingMeshes().data(),
-                          embree.sphereGeometryId());
-    Color seen[1];
+    ShadowContext context(scene, scene.lights, embree.impl().scene,
+                          embree.shadingMeshes().data(), embree.sphereGeometryId());
+    std::vector<Color> seen;
     PathCounters counters;
     lightVisibility(context, Vec3(0.0f), Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(0, 5, 5),
                     seen, counters);
     EXPECT_EQ(counters.shadowRays, 1u);  // one ray, however many crossings
+    EXPECT_EQ(seen.size(), 1u);          // one light, one sample
     return seen[0];
 }
 

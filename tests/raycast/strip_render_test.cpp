@@ -125,7 +125,7 @@ TEST(StripRender, ItsSamplesCastSoftShadows) {
 
 TEST(StripRender, TheSameBytesAtAnyThreadCount) {
     Scene scene = floorUnderStrip(true, true);
-    scene.strips[0].samples = 0;  // auto: counts differ from point to point
+    std::get<StripLight>(scene.lights[0]).samples = 0;  // auto: counts vary by point
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
@@ -133,12 +133,31 @@ TEST(StripRender, TheSameBytesAtAnyThreadCount) {
         sameBytes(renderRaycast(scene, one).image, renderRaycast(scene, two).image));
 }
 
+// Strips are lights like the others, in the file's order in Scene::lights; the cores
+// sum them in one order (lightsInEvaluationOrder), so where a strip stands in the file
+// changes no byte, with shadows, in every surface method, through both cores.
+TEST(StripRender, WhereAStripStandsAmongTheLightsChangesNoByte) {
+    for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::FastPhong,
+                             ShadingMode::Gouraud, ShadingMode::Flat}) {
+        Scene after = floorUnderStrip(true, true);  // the strip, then a point light
+        after.settings.shading = mode;
+        after.lights.push_back(after.lights[0]);  // a second strip, last
+        Scene first = after;
+        std::rotate(first.lights.begin(), first.lights.begin() + 1, first.lights.end());
+        ASSERT_TRUE(std::holds_alternative<PointLight>(first.lights[0]));
+        RenderResult a = renderRaycast(after), b = renderRaycast(first);
+        EXPECT_TRUE(sameBytes(a.image, b.image)) << int(mode);
+        EXPECT_EQ(a.stats.shadowRays, b.stats.shadowRays) << int(mode);
+        EXPECT_EQ(a.stats.lightSamples, b.stats.lightSamples) << int(mode);
+    }
+}
+
 TEST(StripRender, FastPhongAddsStripsAtTheHitAsPhongDoes) {
     // A flat floor lit by the strip alone: fast Phong's interpolated N is the face's, and
     // strips are evaluated at the hit in both, so the two agree (only the lights'
     // interpolated vectors set them apart).
     Scene phong = floorUnderStrip(false, false);
-    phong.lights.clear();
+    phong.lights.pop_back();  // the strip alone
     Scene fast = phong;
     phong.settings.shading = ShadingMode::Phong;
     fast.settings.shading = ShadingMode::FastPhong;
@@ -176,11 +195,11 @@ TEST(StripRender, ExtremeStripsLeaveEveryPixelFinite) {
         "objects": [{"type": "quad", "size": [12, 12], "material": "matte"},
                     {"type": "sphere", "center": [1, 0.5, 0], "radius": 0.5,
                      "material": "glass"}]})");
-    EXPECT_EQ(scene.strips[0].path->chordCount(), 100000u);
+    EXPECT_EQ(std::get<StripLight>(scene.lights[0]).path->chordCount(), 100000u);
     RenderResult result = renderRaycast(scene);
     EXPECT_EQ(result.stats.nonFinitePixels, 0u);
     EXPECT_TRUE(testing::allFinite(result.image));
-    EXPECT_GT(result.stats.stripSamples, 0u);
+    EXPECT_GT(result.stats.lightSamples, 0u);
 }
 
 }  // namespace

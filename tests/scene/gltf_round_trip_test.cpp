@@ -171,8 +171,8 @@ TEST(GltfRoundTrip, KeepsLightIntensitiesAndEmission) {
     Scene back = roundTrip(scene, "lights.glb");
     ASSERT_EQ(back.lights.size(), 3u);
     for (size_t i = 0; i < 3; ++i) {
-        Color original = lightIntensity(scene.lights[i]);
-        Color read = lightIntensity(back.lights[i]);
+        Color original = oneSampleIntensity(scene.lights[i]);
+        Color read = oneSampleIntensity(back.lights[i]);
         float largest = std::max({original.r, original.g, original.b});
         EXPECT_EQ(std::max({read.r, read.g, read.b}), largest) << "light " << i;
         EXPECT_LT(glm::distance(read, original), 1e-6f * largest) << "light " << i;

@@ -185,7 +185,7 @@ TEST(SceneFile, PointLight) {
     EXPECT_FLOAT_EQ(attenuated.attenuation.a2, 2.0f);
 }
 
-// Beyond the chapter: strip lights go into Scene::strips, apart from the other lights.
+// Beyond the chapter: strip lights, among the other lights in the file's order.
 TEST(SceneFile, StripLight) {
     Scene scene = parseWith(R"("lights": [
         {"type": "point", "position": [1, 2, 3]},
@@ -194,9 +194,10 @@ TEST(SceneFile, StripLight) {
          "attenuation": [0, 0, 1], "samples": 32, "castShadows": true},
         {"type": "strip", "points": [[0, 0, 0], [0, 0, 1]], "samples": "auto",
          "errorTarget": 0.001}])");
-    ASSERT_EQ(scene.lights.size(), 1u);
-    ASSERT_EQ(scene.strips.size(), 2u);
-    const StripLight& sign = scene.strips[0];
+    ASSERT_EQ(scene.lights.size(), 3u);
+    EXPECT_TRUE(std::holds_alternative<PointLight>(scene.lights[0]));
+    ASSERT_EQ(stripLightsOf(scene.lights).size(), 2u);
+    const StripLight& sign = std::get<StripLight>(scene.lights[1]);
     ASSERT_EQ(sign.points.size(), 3u);
     EXPECT_EQ(sign.points[2], Vec3(1, 2, 0) - kEye);
     EXPECT_EQ(sign.curve, StripCurve::Smooth);
@@ -206,7 +207,7 @@ TEST(SceneFile, StripLight) {
     EXPECT_FLOAT_EQ(sign.attenuation.a2, 1.0f);
     EXPECT_EQ(sign.samples, 32);
     EXPECT_EQ(sign.castShadows, std::optional<bool>(true));
-    const StripLight& plain = scene.strips[1];
+    const StripLight& plain = std::get<StripLight>(scene.lights[2]);
     EXPECT_EQ(plain.curve, StripCurve::Polyline);
     EXPECT_EQ(plain.intensity, std::vector<Color>{Color(1.0f)});
     EXPECT_EQ(plain.samples, 0);  // auto

@@ -178,18 +178,13 @@ std::string lightText(const Light& light) {
         out << hexVector(spot->intensity) << hexVector(spot->position)
             << hexVector(spot->axis) << hex(spot->cosCutoff) << hex(spot->angularExponent)
             << attenuationText(spot->attenuation) << optionalText(spot->castShadows);
+    } else if (const auto* strip = std::get_if<StripLight>(&light)) {
+        for (const Vec3& p : strip->points) out << hexVector(p);
+        out << " curve " << int(strip->curve) << " radius " << hex(strip->radius);
+        for (const Color& c : strip->intensity) out << hexVector(c);
+        out << attenuationText(strip->attenuation) << " samples " << strip->samples << " "
+            << hex(strip->errorTarget) << optionalText(strip->castShadows);
     }
-    return out.str();
-}
-
-std::string stripText(const StripLight& strip) {
-    std::ostringstream out;
-    for (const Vec3& p : strip.points) out << hexVector(p);
-    out << " curve " << int(strip.curve) << " radius " << hex(strip.radius);
-    for (const Color& c : strip.intensity) out << hexVector(c);
-    out << attenuationText(strip.attenuation) << " samples " << strip.samples << " "
-        << hex(strip.errorTarget) << optionalText(strip.castShadows) << " index "
-        << strip.fileIndex;
     return out.str();
 }
 
@@ -215,8 +210,6 @@ std::string sceneText(const Scene& scene) {
     out << "ambient " << hexVector(scene.ambientIntensity) << " background "
         << hexVector(scene.background) << "\n";
     for (const Light& light : scene.lights) out << "light " << lightText(light) << "\n";
-    for (const StripLight& strip : scene.strips)
-        out << "strip " << stripText(strip) << "\n";
     for (const Material& m : scene.materials)
         out << "material " << materialText(m) << "\n";
     for (const TriangleMesh& mesh : scene.meshes) {
@@ -270,7 +263,7 @@ TEST(SceneFiles, KeepingCopiesKeepsExactlyTheFilesRead) {
     SceneFiles files = SceneFiles::keepingCopies();
     Scene scene = parseSceneFile(scenePath, files);
     EXPECT_EQ(scene.meshes.size(), 2u);
-    EXPECT_EQ(scene.strips.size(), 1u);
+    EXPECT_EQ(stripLightsOf(scene.lights).size(), 1u);
     EXPECT_EQ(keys(files.copies()), expectedPaths(sourcePath("tests/scene/data")));
     // The bytes as they are on disk: the .gz compressed.
     for (const auto& [path, bytes] : files.copies())

@@ -229,14 +229,15 @@ TEST(SettingsTable, ProblemsNameTheFlagOrTheSweepKey) {
 
 TEST(SettingsTable, StripOverridesReachEveryStripLight) {
     Scene scene;
-    scene.strips.resize(2);
+    scene.lights = {StripLight{}, PointLight{}, StripLight{}};
     SettingOverrides overrides;
     overrides.set(*findSetting("strip-samples"), 0);
     overrides.set(*findSetting("strip-error-target"), 0.05);
     overrides.applyTo(scene);
-    for (const StripLight& strip : scene.strips) {
-        EXPECT_EQ(strip.samples, 0);
-        EXPECT_FLOAT_EQ(strip.errorTarget, 0.05f);
+    ASSERT_EQ(stripLightsOf(scene.lights).size(), 2u);
+    for (const StripLight* strip : stripLightsOf(scene.lights)) {
+        EXPECT_EQ(strip->samples, 0);
+        EXPECT_FLOAT_EQ(strip->errorTarget, 0.05f);
     }
     EXPECT_NE(settingsSummaryOf(scene).find("stripSamples=auto"), std::string::npos);
 }

@@ -137,16 +137,17 @@ TEST_F(StripObjTest, TwoStripsShareOneFileAndEqualTheInlineForm) {
          "curve": "smooth"},
         {"type": "strip", "points": [[0, 0, 0], [0, 0.5, 0], [0, 1.25, 0]]},
         {"type": "strip", "points": [[1, 1, 0], [1, 0, 0], [1.75, 0, 0], [2.5, 0, 0.5]]})");
-    ASSERT_EQ(scene.strips.size(), 4u);
-    EXPECT_EQ(scene.lights.size(), 1u);
-    EXPECT_EQ(scene.strips[0].points, stored(kLetterI));
-    EXPECT_EQ(scene.strips[1].points, stored(kLetterL));
-    EXPECT_EQ(scene.strips[0].points, scene.strips[2].points);
-    EXPECT_EQ(scene.strips[1].points, scene.strips[3].points);
-    EXPECT_EQ(scene.strips[0].intensity.size(), 3u);  // one per chained point
-    EXPECT_EQ(scene.strips[1].curve, StripCurve::Smooth);
-    ASSERT_TRUE(scene.strips[0].path);
-    EXPECT_DOUBLE_EQ(scene.strips[0].path->length(), 1.25);
+    std::vector<const StripLight*> strips = stripLightsOf(scene.lights);
+    ASSERT_EQ(strips.size(), 4u);
+    EXPECT_EQ(scene.lights.size(), 5u);
+    EXPECT_EQ(strips[0]->points, stored(kLetterI));
+    EXPECT_EQ(strips[1]->points, stored(kLetterL));
+    EXPECT_EQ(strips[0]->points, strips[2]->points);
+    EXPECT_EQ(strips[1]->points, strips[3]->points);
+    EXPECT_EQ(strips[0]->intensity.size(), 3u);  // one per chained point
+    EXPECT_EQ(strips[1]->curve, StripCurve::Smooth);
+    ASSERT_TRUE(strips[0]->path);
+    EXPECT_DOUBLE_EQ(strips[0]->path->length(), 1.25);
     EXPECT_TRUE(scene.warnings.empty());
 }
 
@@ -155,9 +156,10 @@ TEST_F(StripObjTest, RelativeIndicesAndTexcoordsReadAsAbsoluteOnes) {
     Scene scene = parse(R"(
         {"type": "strip", "points": {"file": "relative.obj", "object": "letter-i"}},
         {"type": "strip", "points": {"file": "relative.obj", "object": "letter-l"}})");
-    ASSERT_EQ(scene.strips.size(), 2u);
-    EXPECT_EQ(scene.strips[0].points, stored(kLetterI));
-    EXPECT_EQ(scene.strips[1].points, stored(kLetterL));
+    std::vector<const StripLight*> strips = stripLightsOf(scene.lights);
+    ASSERT_EQ(strips.size(), 2u);
+    EXPECT_EQ(strips[0]->points, stored(kLetterI));
+    EXPECT_EQ(strips[1]->points, stored(kLetterL));
 }
 
 // tinyobj rc10 drops a group with lines but no faces unless it is the last; the path
@@ -180,9 +182,10 @@ l 3 1
     Scene scene = parse(R"(
         {"type": "strip", "points": {"file": "groups.obj", "object": "letter-i"}},
         {"type": "strip", "points": {"file": "groups.obj", "object": "tail"}})");
-    ASSERT_EQ(scene.strips.size(), 2u);
-    EXPECT_EQ(scene.strips[0].points, stored(kLetterI));
-    EXPECT_EQ(scene.strips[1].points, stored({kLetterI[2], kLetterI[0]}));
+    std::vector<const StripLight*> strips = stripLightsOf(scene.lights);
+    ASSERT_EQ(strips.size(), 2u);
+    EXPECT_EQ(strips[0]->points, stored(kLetterI));
+    EXPECT_EQ(strips[1]->points, stored({kLetterI[2], kLetterI[0]}));
 }
 
 // With faces and lines in one file, a mesh takes the faces and a strip the lines.
@@ -202,11 +205,12 @@ l 3 2 1
     Scene scene = parseSceneText(text, dir.path("scene.json"));
     ASSERT_EQ(scene.meshes.size(), 1u);
     EXPECT_EQ(scene.meshes[0].triangleCount(), 1u);
-    EXPECT_EQ(scene.strips.at(0).points, stored({{0, 1, 0}, {1, 0, 0}, {0, 0, 0}}));
+    EXPECT_EQ(stripLightsOf(scene.lights).at(0)->points,
+              stored({{0, 1, 0}, {1, 0, 0}, {0, 0, 0}}));
 
     dir.write("one.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\no floor\nf 1 2 3\no curve\nl 3 2\n");
     Scene one = parse(R"({"type": "strip", "points": {"file": "one.obj"}})");
-    EXPECT_EQ(one.strips.at(0).points, stored({{0, 1, 0}, {1, 0, 0}}));
+    EXPECT_EQ(stripLightsOf(one.lights).at(0)->points, stored({{0, 1, 0}, {1, 0, 0}}));
 }
 
 TEST_F(StripObjTest, UnorderedOrBranchingElementsAreRejected) {

@@ -77,9 +77,9 @@ TEST(ShadeLanes, AgreesWithScalarShadeForStripLights) {
     strip.attenuation = Attenuation{0.2f, 0.1f, 0.5f};
     strip.samples = 7;
     strip.path = makeStripPath(strip);
-    std::vector<Light> lights{PointLight{Color(0.5f), Vec3(1, 4, 2), Attenuation{}}};
+    std::vector<Light> lights{PointLight{Color(0.5f), Vec3(1, 4, 2), Attenuation{}},
+                              strip};
     LightingEnvironment environment{lights, Color(0.1f)};
-    environment.strips = std::span(&strip, 1);
     std::vector<Material> materials(kShadingLanes);
     ShadingLanes lanes;
     std::vector<ShadingPoint> points(kShadingLanes);
@@ -104,13 +104,15 @@ TEST(ShadeLanes, AgreesWithScalarShadeForStripLights) {
 
     // "auto" counts differ from lane to lane; each sample's visibility (shadows) reaches
     // the same sample in both cores.
-    strip.samples = 0;
-    strip.errorTarget = 0.05f;
+    // One layout: the point light's block of one entry, then the strip's of `most`.
+    StripLight& sampled = std::get<StripLight>(lights[1]);
+    sampled.samples = 0;
+    sampled.errorTarget = 0.05f;
     int counts[kShadingLanes];
-    int most = stripLaneSamples(strip, lanes, counts);
+    int most = laneSampleCounts(lights[1], lanes, counts);
     EXPECT_GT(*std::max_element(counts, counts + kShadingLanes),
               *std::min_element(counts, counts + kShadingLanes));
-    std::vector<ColorLanes> seen(static_cast<size_t>(most));
+    std::vector<ColorLanes> seen(1 + static_cast<size_t>(most));
     for (ColorLanes& s : seen) {
         for (int lane = 0; lane < kShadingLanes; ++lane) {
             s.r[lane] = unit(random);
@@ -118,22 +120,14 @@ TEST(ShadeLanes, AgreesWithScalarShadeForStripLights) {
             s.b[lane] = unit(random);
         }
     }
-    std::vector<Color> noLights(lights.size(), Color(1.0f));
-    std::vector<ColorLanes> allSeen(lights.size());
-    for (ColorLanes& s : allSeen) {
-        std::fill(s.r, s.r + kShadingLanes, 1.0f);
-        std::fill(s.g, s.g + kShadingLanes, 1.0f);
-        std::fill(s.b, s.b + kShadingLanes, 1.0f);
-    }
-    shadeLanes(lanes, environment, intensity, allSeen, seen);
+    shadeLanes(lanes, environment, intensity, seen);
     for (int lane = 0; lane < kShadingLanes; ++lane) {
         std::vector<Color> laneSeen;
-        for (int k = 0; k < counts[lane]; ++k)
+        for (int k = 0; k <= counts[lane]; ++k)  // the point light, then the strip's
             laneSeen.push_back(Color(seen[size_t(k)].r[lane], seen[size_t(k)].g[lane],
                                      seen[size_t(k)].b[lane]));
         Color actual(intensity.r[lane], intensity.g[lane], intensity.b[lane]);
-        EXPECT_EQ(actual, shade(points[lane], environment, noLights, laneSeen))
-            << "lane " << lane;
+        EXPECT_EQ(actual, shade(points[lane], environment, laneSeen)) << "lane " << lane;
         EXPECT_NE(actual, shade(points[lane], environment)) << "lane " << lane;
     }
 }

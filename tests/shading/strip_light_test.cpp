@@ -36,8 +36,8 @@ TEST(StripLight, AStraightStripConvergesToTheClosedForm) {
     double previous = 1.0;
     for (int samples : {1, 4, 16, 64, 256}) {
         StripLight strip = straightStrip(samples);
-        LightingEnvironment environment;
-        environment.strips = std::span(&strip, 1);
+        std::vector<Light> lights{strip};
+        LightingEnvironment environment{lights};
         double worst = 0.0;
         for (Vec3 position :
              {Vec3(0.0f), Vec3(0.3f, 0.0f, -0.2f), Vec3(-2.0f, 0.0f, 1.0f)}) {
@@ -74,8 +74,8 @@ std::vector<Vec3> receiverPoints() {
 
 double relativeError(const StripLight& strip, const Vec3& position) {
     Material material = lambertOnly();
-    LightingEnvironment environment;
-    environment.strips = std::span(&strip, 1);
+    std::vector<Light> lights{strip};
+    LightingEnvironment environment{lights};
     ShadingPoint point{position, Vec3(0, 1, 0), Vec3(0, 1, 0), &material};
     double exact = references::straightStripIrradiance(
         glm::dvec3(strip.points[0]), glm::dvec3(strip.points[1]), glm::dvec3(position),
@@ -148,12 +148,12 @@ TEST(StripLight, ACurvedStripConvergesToQuadrature) {
                        Color(0, 2.0f, 0)};
     strip.attenuation = Attenuation{0.1f, 0.3f, 1.0f};
     strip.path = makeStripPath(strip);
-    LightingEnvironment environment;
-    environment.strips = std::span(&strip, 1);
+    std::vector<Light> lights{strip};
+    LightingEnvironment environment{lights};
     glm::dvec3 normal = glm::normalize(glm::dvec3(0.1, 1.0, -0.2));
     double previous = 1.0;
     for (int samples : {16, 64, 256, 1024, 4096}) {
-        strip.samples = samples;
+        std::get<StripLight>(lights[0]).samples = samples;
         double worst = 0.0;
         for (Vec3 position : {Vec3(0.0f, -0.5f, 0.0f), Vec3(1.0f, 0.2f, 0.5f),
                               Vec3(-2.0f, -1.0f, -1.0f), Vec3(0.3f, 0.5f, -0.2f)}) {
@@ -176,8 +176,8 @@ TEST(StripLight, ACurvedStripConvergesToQuadrature) {
 TEST(StripLight, TheSamplePatternIsNoiseNotBands) {
     StripLight strip = straightStrip(2);
     Material material = lambertOnly();
-    LightingEnvironment environment;
-    environment.strips = std::span(&strip, 1);
+    std::vector<Light> lights{strip};
+    LightingEnvironment environment{lights};
     constexpr int kSide = 64;
     std::vector<double> errors;
     for (int y = 0; y < kSide; ++y) {
@@ -225,8 +225,8 @@ TEST(StripLight, ExtremesStayFinite) {
     strips[2].attenuation = Attenuation{0.0f, 0.0f, 1.0f};
     for (StripLight& s : strips) s.path = makeStripPath(s);
     EXPECT_EQ(strips[1].path->chordCount(), 100000u);
-    LightingEnvironment environment;
-    environment.strips = strips;
+    std::vector<Light> lights(strips.begin(), strips.end());
+    LightingEnvironment environment{lights};
     for (Vec3 position :
          {strips[0].points[0], strips[0].points[1],
           0.5f * (strips[0].points[0] + strips[0].points[1]),

@@ -20,12 +20,11 @@ void readCamera(const Value& value, Scene& scene);
 void readRender(const Value& value, Scene& scene);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
-// The file's lights: point, directional and spot lights into `lights`, strips into
-// `strips`. A strip's OBJ file is relative to `directory`, as a mesh's, and read through
-// `files`.
+// The file's lights, in its order, into `lights`. A strip's OBJ file is relative to
+// `directory`, as a mesh's, and read through `files`.
 void readLights(const Value& value, const std::filesystem::path& directory,
                 const SceneFiles& files, const glm::dvec3& worldOrigin,
-                std::vector<Light>& lights, std::vector<StripLight>& strips);
+                std::vector<Light>& lights);
 // materials[0] is the built-in "default"; a file's "default" replaces its values. A
 // colour or number may be a texture ({"texture": ...}) when `sink` is given, otherwise
 // it is refused.
