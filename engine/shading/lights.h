@@ -49,25 +49,23 @@ struct LightSample {
     float attenuation;
 };
 
-// Lights prepared for evaluation, one struct per kind, with what the loops read.
+// Lights prepared for evaluation, one struct per kind, with what the loops read (only
+// that: a larger struct, copied into each loop, measurably slows them).
 // kOneSample: one sample per point, the same arithmetic for every point, so that the
 // lane core and the shadows evaluate it for 16 points in one vectorized loop; else the
 // light has a shape, sampled at each point over it (incidentLight), one point at a time.
 struct PointSource {
-    Color intensity;  // I_i
     Vec3 position;
     Attenuation attenuation;
     static constexpr bool kOneSample = true;
 };
 
 struct DirectionalSource {
-    Color intensity;  // I_i
-    Vec3 toLight;     // -direction: the way to the light
+    Vec3 toLight;  // -direction: the way to the light
     static constexpr bool kOneSample = true;
 };
 
 struct SpotSource {
-    Color intensity;  // I_i
     Vec3 position;
     Attenuation attenuation;
     Vec3 axis;  // V_light, unit
@@ -143,8 +141,8 @@ inline LightSample sampleLight(const SpotSource& light, float x, float y, float 
 
 // f_ang for V_obj = `fromLight` (unit, from the light to the point).
 inline float angularAttenuation(const SpotLight& spot, const Vec3& fromLight) {
-    SpotSource source{spot.intensity, spot.position,  spot.attenuation,
-                      spot.axis,      spot.cosCutoff, spot.angularExponent};
+    SpotSource source{spot.position, spot.attenuation, spot.axis, spot.cosCutoff,
+                      spot.angularExponent};
     return angularAttenuation(source, glm::dot(fromLight, spot.axis));
 }
 
@@ -166,15 +164,14 @@ void forEachSource(const Light& light, Visitor&& visitor) {
     std::visit(
         Overloaded{
             [&](const PointLight& l) {
-                positioned(PointSource{l.intensity, l.position, l.attenuation},
-                           l.attenuation);
+                positioned(PointSource{l.position, l.attenuation}, l.attenuation);
             },
             [&](const DirectionalLight& l) {
-                visitor(DirectionalSource{l.intensity, -l.direction}, std::false_type{});
+                visitor(DirectionalSource{-l.direction}, std::false_type{});
             },
             [&](const SpotLight& l) {
-                positioned(SpotSource{l.intensity, l.position, l.attenuation, l.axis,
-                                      l.cosCutoff, l.angularExponent},
+                positioned(SpotSource{l.position, l.attenuation, l.axis, l.cosCutoff,
+                                      l.angularExponent},
                            l.attenuation);
             },
             [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); }},
@@ -259,20 +256,15 @@ inline std::optional<Vec3> shadowEnd(const PointSource& light) { return light.po
 inline std::optional<Vec3> shadowEnd(const DirectionalSource&) { return std::nullopt; }
 inline std::optional<Vec3> shadowEnd(const SpotSource& light) { return light.position; }
 
+// A one-sample light's count, 1; a light with a shape has an overload of its own.
 template <typename Source>
-requires(Source::kOneSample) inline int sampleCount(const Source&, const Vec3&) {
+inline int sampleCount(const Source&, const Vec3&) {
+    static_assert(Source::kOneSample, "a light with a shape counts its own samples");
     return 1;
 }
 
 inline int sampleCount(const StripSource& light, const Vec3& point) {
     return stripSampleCount(*light.strip, point);
-}
-
-template <bool Attenuated, typename Source>
-requires(Source::kOneSample) inline IncidentLight
-    incidentLight(const Source& light, int, int, const Vec3& point) {
-    return {sampleLight<Attenuated>(light, point.x, point.y, point.z), light.intensity,
-            shadowEnd(light)};
 }
 
 // A strip's sample k (stripSample): a point source there under the strip's attenuation.
@@ -293,24 +285,29 @@ inline int lightSampleCount(const Light& light, const Vec3& point) {
     return count;
 }
 
+// I_i of a one-sample light (0 for a light with a shape, whose samples carry theirs).
+inline Color oneSampleIntensity(const Light& light) {
+    return std::visit(Overloaded{[](const PointLight& l) { return l.intensity; },
+                                 [](const DirectionalLight& l) { return l.intensity; },
+                                 [](const SpotLight& l) { return l.intensity; },
+                                 [](const StripLight&) { return Color(0.0f); }},
+                      light);
+}
+
 // The light's k-th of `count` samples at `point`.
 inline IncidentLight incidentLight(const Light& light, int k, int count,
                                    const Vec3& point) {
     IncidentLight incident{};
     forEachSource(light, [&](const auto& source, auto attenuated) {
-        incident = incidentLight<decltype(attenuated)::value>(source, k, count, point);
+        constexpr bool kAttenuated = decltype(attenuated)::value;
+        if constexpr (std::decay_t<decltype(source)>::kOneSample) {
+            incident = {sampleLight<kAttenuated>(source, point.x, point.y, point.z),
+                        oneSampleIntensity(light), shadowEnd(source)};
+        } else {
+            incident = incidentLight<kAttenuated>(source, k, count, point);
+        }
     });
     return incident;
-}
-
-// I_i of a one-sample light (0 for a light with a shape, whose samples carry theirs).
-inline Color oneSampleIntensity(const Light& light) {
-    Color intensity(0.0f);
-    forEachSource(light, [&](const auto& source, auto) {
-        if constexpr (std::decay_t<decltype(source)>::kOneSample)
-            intensity = source.intensity;
-    });
-    return intensity;
 }
 
 // Whether the light takes one sample at every point (point, directional and spot

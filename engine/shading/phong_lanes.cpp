@@ -249,30 +249,32 @@ void shadeLanes(const ShadingLanes& lanes, const LightingEnvironment& environmen
     size_t block = 0;  // the light's first entry of `visibility`
     for (const Light& light : environment.lights) {
         const ColorLanes* seen = visibility.empty() ? nullptr : &visibility[block];
-        forEachSource<compiledWith(kRadialAttenuation)>(light, [&](const auto& source,
-                                                                   auto attenuated) {
-            using Source = std::decay_t<decltype(source)>;
-            constexpr bool kAttenuated = decltype(attenuated)::value;
-            if constexpr (!Source::kOneSample) {
-                int counts[kShadingLanes];
-                int most = laneSampleCounts(light, lanes, counts);
-                block += size_t(most);
-                // Left out in a bench-only build without strips (compiled_features.h).
-                if constexpr (compiledWith(kStripLights))
-                    addSampledLight(source, counts, most, seen, lanes, intensity);
-            } else if constexpr (std::is_same_v<Source, SpotSource> &&
-                                 !compiledWith(kSpotCones)) {
-                // The cone left out (a bench-only build): lit as a point light.
-                ++block;
-                addLightVisible<PointSource, kAttenuated>(
-                    PointSource{source.intensity, source.position, source.attenuation},
-                    source.intensity, seen, lanes, intensity);
-            } else {
-                ++block;
-                addLightVisible<Source, kAttenuated>(source, source.intensity, seen,
-                                                     lanes, intensity);
-            }
-        });
+        const Color arriving = oneSampleIntensity(light);  // I_i
+        forEachSource<compiledWith(kRadialAttenuation)>(
+            light, [&](const auto& source, auto attenuated) {
+                using Source = std::decay_t<decltype(source)>;
+                constexpr bool kAttenuated = decltype(attenuated)::value;
+                if constexpr (!Source::kOneSample) {
+                    int counts[kShadingLanes];
+                    int most = laneSampleCounts(light, lanes, counts);
+                    block += size_t(most);
+                    // Left out in a bench-only build without strips
+                    // (compiled_features.h).
+                    if constexpr (compiledWith(kStripLights))
+                        addSampledLight(source, counts, most, seen, lanes, intensity);
+                } else if constexpr (std::is_same_v<Source, SpotSource> &&
+                                     !compiledWith(kSpotCones)) {
+                    // The cone left out (a bench-only build): lit as a point light.
+                    ++block;
+                    addLightVisible<PointSource, kAttenuated>(
+                        PointSource{source.position, source.attenuation}, arriving, seen,
+                        lanes, intensity);
+                } else {
+                    ++block;
+                    addLightVisible<Source, kAttenuated>(source, arriving, seen, lanes,
+                                                         intensity);
+                }
+            });
     }
 }
 
