@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/core/overloaded.h"
 #include "engine/math/types.h"
 #include "engine/scene/strip_path.h"
 
@@ -75,6 +76,18 @@ inline std::shared_ptr<const StripPath> makeStripPath(const StripLight& strip) {
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile
 // until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight>;
+
+// Sets a light with a shape's samples per point (0: auto) and its error target for
+// auto, where given; a one-sample light has neither. One case per kind.
+inline void setShapeSampling(Light& light, std::optional<int> samples,
+                             std::optional<float> errorTarget) {
+    std::visit(Overloaded{[](PointLight&) {}, [](DirectionalLight&) {}, [](SpotLight&) {},
+                          [&](StripLight& strip) {
+                              if (samples) strip.samples = *samples;
+                              if (errorTarget) strip.errorTarget = *errorTarget;
+                          }},
+               light);
+}
 
 // The strip lights among `lights`, in their order: the tubes Embree is given
 // (raycast/embree_scene.cpp), geometry by geometry.

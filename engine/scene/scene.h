@@ -69,10 +69,11 @@ struct RenderSettings {
     // Each analytic sphere as a mesh of this many segments (tessellateSphere); 0: the
     // ray-cast path keeps them analytic, the raster path takes 256.
     int sphereSegments = 0;
-    // The command line's values for every strip light's samples (0: auto) and error
-    // target, as applied to its strip lights; empty: each light's own.
-    std::optional<int> stripSamples;
-    std::optional<float> stripErrorTarget;
+    // The command line's values for every light with a shape's samples (0: auto) and
+    // error target, as applied to those lights (setShapeSampling); empty: each light's
+    // own.
+    std::optional<int> lightSamples;
+    std::optional<float> lightErrorTarget;
     // How the render becomes its outputs (image/tone_map.h): exposure for every output,
     // the tone curve for display outputs only; the render itself is not changed. With
     // render.exposure "auto", a command resolves the exposure from the image it rendered

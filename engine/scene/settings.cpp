@@ -302,33 +302,30 @@ std::vector<SettingDefinition> makeTable() {
         return s.settings.sphereSegments;
     };
 
-    d = &add(named(integer(1, kMaxStripSamples), "strip-samples", "", "",
-                   "Every strip light's samples per shaded point, or auto (each within "
-                   "its errorTarget); default: each light's own"));
+    d = &add(named(integer(1, kMaxStripSamples), "light-samples", "", "",
+                   "Every light with a shape's (strip light's) samples per shaded point, "
+                   "or auto (each within its errorTarget); default: each light's own"));
     d->takesAuto = true;
     d->apply = [](Scene& s, const SettingValue& v) {
-        s.settings.stripSamples = std::get<int>(v);
-        for (Light& light : s.lights)
-            if (auto* strip = std::get_if<StripLight>(&light))
-                strip->samples = std::get<int>(v);
+        s.settings.lightSamples = std::get<int>(v);
+        for (Light& light : s.lights) setShapeSampling(light, std::get<int>(v), {});
     };
     d->current = [](const Scene& s) -> std::optional<SettingValue> {
-        if (!s.settings.stripSamples) return std::nullopt;
-        return *s.settings.stripSamples;
+        if (!s.settings.lightSamples) return std::nullopt;
+        return *s.settings.lightSamples;
     };
 
-    d = &add(named(number(0.0, 1.0, true, true), "strip-error-target", "", "",
-                   "Every strip light's relative error target for auto samples; "
+    d = &add(named(number(0.0, 1.0, true, true), "light-error-target", "", "",
+                   "Every light with a shape's relative error target for auto samples; "
                    "default: each light's own"));
     d->apply = [](Scene& s, const SettingValue& v) {
-        s.settings.stripErrorTarget = float(std::get<double>(v));
+        s.settings.lightErrorTarget = float(std::get<double>(v));
         for (Light& light : s.lights)
-            if (auto* strip = std::get_if<StripLight>(&light))
-                strip->errorTarget = float(std::get<double>(v));
+            setShapeSampling(light, {}, float(std::get<double>(v)));
     };
     d->current = [](const Scene& s) -> std::optional<SettingValue> {
-        if (!s.settings.stripErrorTarget) return std::nullopt;
-        return double(*s.settings.stripErrorTarget);
+        if (!s.settings.lightErrorTarget) return std::nullopt;
+        return double(*s.settings.lightErrorTarget);
     };
 
     d = &add(named(number(-kMaxExposureStops, kMaxExposureStops, false, false),

@@ -188,10 +188,10 @@ check "info counts strip shadows" grep -q "^shadows: 1 strip casts them" "$work/
 "$illum" render "$strips" -o "$work/x.png" --renderer raster 2> "$work/strips-raster.log"
 check "raster refuses strips" test $? -eq 1
 check "raster refusal names the light" grep -qF "lights[0] is a strip light, and the raster path draws none" "$work/strips-raster.log"
-"$illum" sweep "$strips" --vary strip-samples=1,auto --reference strip-samples=64 \
+"$illum" sweep "$strips" --vary light-samples=1,auto --reference light-samples=64 \
     --width 48 --height 27 --runs 1 -o "$work/strip-sweep" > /dev/null 2>&1
-check "strip-samples sweep exits 0" test $? -eq 0
-check "strip-samples sweep table" grep -q "strip-samples=auto" "$work/strip-sweep/sweep.md"
+check "light-samples sweep exits 0" test $? -eq 0
+check "light-samples sweep table" grep -q "light-samples=auto" "$work/strip-sweep/sweep.md"
 "$illum" render "$glass" -o "$work/blend.png" --transparency blend -q
 check "blend render written" test -s "$work/blend.png"
 check "blend differs from refract" sh -c "! cmp -s '$work/glass.png' '$work/blend.png'"
@@ -719,7 +719,7 @@ for command in render info compare-transparency sweep check; do
     "$illum" "$command" --help > "$work/table-help.txt"
     for flag in --width --spp --shading --specular --transparency --max-depth --bvh \
                 --shadows --fresnel --adc-bailout --renderer --interpolation \
-                --sphere-segments --strip-samples --strip-error-target --threads; do
+                --sphere-segments --light-samples --light-error-target --threads; do
         check "$command --help lists $flag" grep -q -- "$flag" "$work/table-help.txt"
     done
     if [ "$command" != check ]; then  # check's own --width and --scale size its renders

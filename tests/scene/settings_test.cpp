@@ -162,8 +162,8 @@ TEST(SettingsTable, BadTextNamesWhatWasExpected) {
     EXPECT_FALSE(parseSettingText(*findSetting("adc-bailout"), "nan", problem));
     EXPECT_FALSE(parseSettingText(*findSetting("shadows"), "yes", problem));
     EXPECT_EQ(problem, "expected on or off, got 'yes'");
-    EXPECT_TRUE(parseSettingText(*findSetting("strip-samples"), "auto", problem));
-    EXPECT_FALSE(parseSettingText(*findSetting("strip-samples"), "0", problem));
+    EXPECT_TRUE(parseSettingText(*findSetting("light-samples"), "auto", problem));
+    EXPECT_FALSE(parseSettingText(*findSetting("light-samples"), "0", problem));
 }
 
 Scene sized(int width, int height) {
@@ -231,15 +231,15 @@ TEST(SettingsTable, StripOverridesReachEveryStripLight) {
     Scene scene;
     scene.lights = {StripLight{}, PointLight{}, StripLight{}};
     SettingOverrides overrides;
-    overrides.set(*findSetting("strip-samples"), 0);
-    overrides.set(*findSetting("strip-error-target"), 0.05);
+    overrides.set(*findSetting("light-samples"), 0);
+    overrides.set(*findSetting("light-error-target"), 0.05);
     overrides.applyTo(scene);
     ASSERT_EQ(stripLightsOf(scene.lights).size(), 2u);
     for (const StripLight* strip : stripLightsOf(scene.lights)) {
         EXPECT_EQ(strip->samples, 0);
         EXPECT_FLOAT_EQ(strip->errorTarget, 0.05f);
     }
-    EXPECT_NE(settingsSummaryOf(scene).find("stripSamples=auto"), std::string::npos);
+    EXPECT_NE(settingsSummaryOf(scene).find("lightSamples=auto"), std::string::npos);
 }
 
 // render.exposure, render.toneMap and render.whitePoint (image/tone_map.h), from the
