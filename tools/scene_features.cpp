@@ -33,7 +33,16 @@ std::string count(size_t n, const std::string& what) {
 SceneFeatures sceneFeatures(const Scene& scene) {
     SceneFeatures f;
     bool shadows = scene.settings.shadows;
-    for (const Light& light : scene.lights) {  // one case per kind: a new kind comes here
+    for (const Light& light : scene.lights) {
+        auto shaped = [&](int samples, float errorTarget) {  // a light with a shape
+            f.shadowCastingShaped += castsShadows(light, shadows);
+            if (!f.shapeSamples.empty()) f.shapeSamples += ", ";
+            char target[32];
+            std::snprintf(target, sizeof target, "%g", double(errorTarget));
+            f.shapeSamples += samples > 0
+                                  ? std::to_string(samples)
+                                  : std::string("auto (error target ") + target + ")";
+        };  // one case per kind: a new kind comes here
         std::visit(Overloaded{[&](const PointLight& point) {
                                   ++f.pointLights;
                                   f.attenuatedLights += !point.attenuation.isNone();
@@ -51,16 +60,11 @@ SceneFeatures sceneFeatures(const Scene& scene) {
                               },
                               [&](const StripLight& strip) {
                                   ++f.stripLights;
-                                  f.shadowCastingStrips += castsShadows(light, shadows);
-                                  if (!f.stripSamples.empty()) f.stripSamples += ", ";
-                                  char target[32];
-                                  std::snprintf(target, sizeof target, "%g",
-                                                double(strip.errorTarget));
-                                  f.stripSamples +=
-                                      strip.samples > 0
-                                          ? std::to_string(strip.samples)
-                                          : std::string("auto (error target ") + target +
-                                                ")";
+                                  shaped(strip.samples, strip.errorTarget);
+                              },
+                              [&](const QuadLight& quad) {
+                                  ++f.quadLights;
+                                  shaped(quad.samples, quad.errorTarget);
                               }},
                    light);
     }
@@ -121,9 +125,9 @@ uint32_t SceneFeatures::usedModelFeatures() const {
     return (spotLights ? kSpotCones : 0u) | (attenuatedLights ? kRadialAttenuation : 0u) |
            (fog ? kFog : 0u) | (transparentMaterials ? kTransmission : 0u) |
            (vertexShading ? kVertexShading : 0u) |
-           (shadowCastingLights + shadowCastingStrips ? kShadows : 0u) |
+           (shadowCastingLights + shadowCastingShaped ? kShadows : 0u) |
            (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u) |
-           (stripLights ? kStripLights : 0u);
+           (stripLights + quadLights ? kStripLights : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {
@@ -131,13 +135,15 @@ std::vector<std::string> SceneFeatures::describe() const {
     lines.push_back("lights: " + std::to_string(pointLights) + " point, " +
                     std::to_string(directionalLights) + " directional, " +
                     std::to_string(spotLights) + " spot");
-    lines.push_back(stripLights
-                        ? "strip lights: " + std::to_string(stripLights) +
-                              ", samples per shaded "
-                              "point " +
-                              stripSamples + "; " + std::to_string(shadowCastingStrips) +
-                              " cast shadows (a ray per sample); tubes seen as emission"
-                        : "strip lights: none");
+    std::string kinds;
+    if (stripLights) kinds += std::to_string(stripLights) + " strip";
+    if (quadLights)
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(quadLights) + " quad";
+    lines.push_back(
+        kinds.empty() ? "lights with a shape: none"
+                      : "lights with a shape: " + kinds + "; samples per shaded point " +
+                            shapeSamples + "; " + std::to_string(shadowCastingShaped) +
+                            " cast shadows (a ray per sample); seen as emission");
     lines.push_back(
         attenuatedLights
             ? "radial attenuation: " + count(attenuatedLights, "lights")
@@ -147,16 +153,16 @@ std::vector<std::string> SceneFeatures::describe() const {
                                      std::to_string(angularExponents) + " with a_e > 0"
                                : "spot cones: none");
     if (shadowCastingLights > 0) {
-        lines.push_back(
-            "shadows: " + count(shadowCastingLights, "lights") +
-            (shadowCastingLights == 1 ? " casts" : " cast") +
-            " them (a shadow ray per lit point and light)" +
-            (shadowCastingStrips
-                 ? ", and " + count(shadowCastingStrips, "strips") + " (a ray per sample)"
-                 : ""));
-    } else if (shadowCastingStrips > 0) {
-        lines.push_back("shadows: " + count(shadowCastingStrips, "strips") +
-                        (shadowCastingStrips == 1 ? " casts" : " cast") +
+        lines.push_back("shadows: " + count(shadowCastingLights, "lights") +
+                        (shadowCastingLights == 1 ? " casts" : " cast") +
+                        " them (a shadow ray per lit point and light)" +
+                        (shadowCastingShaped
+                             ? ", and " + count(shadowCastingShaped, "shaped lights") +
+                                   " (a ray per sample)"
+                             : ""));
+    } else if (shadowCastingShaped > 0) {
+        lines.push_back("shadows: " + count(shadowCastingShaped, "shaped lights") +
+                        (shadowCastingShaped == 1 ? " casts" : " cast") +
                         " them (a ray per sample), no other light");
     } else {
         lines.push_back("shadows: none (render.shadows off, no light's castShadows)");

@@ -602,11 +602,11 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
 void checkRasterScene(const Scene& scene) {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         if (!hasOneSample(scene.lights[i])) {
-            throw Error(
-                "lights[" + std::to_string(i) +
-                "] is a strip light, and the raster path draws none (its samples "
-                "depend on each shaded point, and its tube is a curve); render it "
-                "with the ray-cast path");
+            throw Error("lights[" + std::to_string(i) + "] is a " +
+                        lightKindName(scene.lights[i]) +
+                        " light, and the raster path draws none (a light with a shape: "
+                        "its samples depend on each shaded point); render it with the "
+                        "ray-cast path");
         }
     }
     for (size_t i = 0; i < scene.lights.size(); ++i) {

@@ -172,6 +172,41 @@ void attachStripTube(RTCDevice device, RTCScene scene, const TubeGeometry& tube,
     rtcReleaseGeometry(geometry);
 }
 
+// A quad light's face: two triangles (corner, +edge1, +edge1+edge2) and (corner,
+// +edge1+edge2, +edge2), both of normal edge1 x edge2, as Embree and recomputeHit take
+// them.
+TubeGeometry quadFace(const QuadLight& quad) {
+    Vec3 opposite = quad.corner + quad.edge1 + quad.edge2;
+    TubeGeometry face;
+    face.points = {quad.corner, quad.corner + quad.edge1, opposite,
+                   quad.corner + quad.edge2};
+    face.triangles = {TriangleEdges{quad.corner, quad.edge1, opposite - quad.corner},
+                      TriangleEdges{quad.corner, opposite - quad.corner, quad.edge2}};
+    return face;
+}
+
+// A quad light's face as geometry `id` of the emitters' own scene.
+void attachQuadFace(RTCDevice device, RTCScene scene, const TubeGeometry& face,
+                    uint32_t id) {
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), 2));
+    if (vertices && indices) {
+        for (size_t i = 0; i < 4; ++i) {
+            vertices[3 * i + 0] = face.points[i].x;
+            vertices[3 * i + 1] = face.points[i].y;
+            vertices[3 * i + 2] = face.points[i].z;
+        }
+        const uint32_t triangles[6] = {0, 1, 2, 0, 2, 3};
+        std::copy(triangles, triangles + 6, indices);
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(scene, geometry, id);
+    rtcReleaseGeometry(geometry);
+}
+
 // Per material, whether it cuts out; empty when none does (the usual scene: then no
 // mesh is looked at).
 std::vector<uint8_t> cutoutMaterials(const Scene& scene) {
@@ -251,16 +286,24 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
     }
     // Strip lights' tubes in a scene of their own, with the ids after the surfaces': only
     // rays that see (camera, mirror, glass) trace it, so no shadow ray meets a tube.
-    std::vector<const StripLight*> strips = stripLightsOf(scene.lights);
-    if (!strips.empty()) {
+    std::vector<const Light*> emitters = visibleLightsOf(scene.lights);
+    if (!emitters.empty()) {
         impl_->tubes = rtcNewScene(impl_->device);
         rtcSetSceneBuildQuality(impl_->tubes, embreeQuality(options.quality));
-        impl_->firstStripGeometryId =
+        impl_->firstEmitterGeometryId =
             uint32_t(scene.meshes.size()) + (scene.spheres.empty() ? 0u : 1u);
-        for (size_t k = 0; k < strips.size(); ++k) {
-            impl_->tubeGeometry.push_back(tubeGeometry(*strips[k]));
-            attachStripTube(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
-                            impl_->firstStripGeometryId + uint32_t(k));
+        for (size_t k = 0; k < emitters.size(); ++k) {
+            uint32_t id = impl_->firstEmitterGeometryId + uint32_t(k);
+            if (const auto* quad = std::get_if<QuadLight>(emitters[k])) {
+                impl_->tubeGeometry.push_back(quadFace(*quad));
+                attachQuadFace(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
+                               id);
+            } else {
+                impl_->tubeGeometry.push_back(
+                    tubeGeometry(std::get<StripLight>(*emitters[k])));
+                attachStripTube(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
+                                id);
+            }
         }
     }
     impl_->edges.reserve(firstTriangleId);  // every mesh's triangles
@@ -274,7 +317,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
                                      scene.spheres.data(),
                                      impl_->sphereGeometryId,
                                      impl_->tubeGeometry.data(),
-                                     impl_->firstStripGeometryId};
+                                     impl_->firstEmitterGeometryId};
     auto attached = Clock::now();
     rtcCommitScene(impl_->scene);
     if (impl_->tubes) rtcCommitScene(impl_->tubes);
@@ -309,6 +352,8 @@ const std::vector<ShadingMesh>& EmbreeScene::shadingMeshes() const {
     return impl_->shadingMeshes;
 }
 uint32_t EmbreeScene::sphereGeometryId() const { return impl_->sphereGeometryId; }
-uint32_t EmbreeScene::firstStripGeometryId() const { return impl_->firstStripGeometryId; }
+uint32_t EmbreeScene::firstEmitterGeometryId() const {
+    return impl_->firstEmitterGeometryId;
+}
 
 }  // namespace illum

@@ -43,9 +43,9 @@ class EmbreeScene {
     size_t recordBytes() const;  // and their edges (triangle_records.h)
     const std::vector<ShadingMesh>& shadingMeshes() const;
     uint32_t sphereGeometryId() const;  // == meshes.size(); valid only with spheres
-    // Strip light k's tube is geometry firstStripGeometryId() + k, chord i of its path
+    // Strip light k's tube is geometry firstEmitterGeometryId() + k, chord i of its path
     // primitive i; 0xffffffff without strips.
-    uint32_t firstStripGeometryId() const;
+    uint32_t firstEmitterGeometryId() const;
 
     struct Impl;  // raycast/detail/embree_scene_impl.h
     const Impl& impl() const { return *impl_; }

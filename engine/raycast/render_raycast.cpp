@@ -66,7 +66,7 @@ ILLUM_VECTOR_BODY void classifyTexturedLanes(const int* active,
         on |= unsigned(active[lane] != 0) << lane;
         onMeshes |= unsigned((geometry < surface.meshCount) &
                              (geometry != surface.sphereGeometryId) &
-                             !surface.isStripTube(geometry))
+                             !surface.isEmitter(geometry))
                     << lane;
     }
     out.active = on;
@@ -189,11 +189,12 @@ struct TileRenderer {
                 corners.setSphere(lane, packet,
                                   scene.spheres[packet.hits.primitiveId[lane]]);
                 anyPerPoint = true;
-            } else if (surface.isStripTube(geometry)) {
+            } else if (surface.isEmitter(geometry)) {
                 // Black in a bench-only build without strips (compiled_features.h).
                 if constexpr (compiledWith(kStripLights))
                     setLane(reflected, lane,
-                            tubeEmission(surface, surfaceHit(packet, lane)));
+                            emitterEmission(surface, surfaceHit(packet, lane),
+                                            packetLaneRay(packet, lane).direction));
             } else if constexpr (VertexShaded) {
                 setLane(
                     reflected, lane,
@@ -406,7 +407,7 @@ struct TileRenderer {
                      primitive = packet.hits.primitiveId[lane];
             bool hit = geometry != kNoGeometry;
             result.primitiveIds[pixel] =
-                !hit || surface.isStripTube(geometry) ? kNoPrimitive
+                !hit || surface.isEmitter(geometry) ? kNoPrimitive
                 : geometry == surface.sphereGeometryId
                     ? uint32_t(scene.triangleCount()) + primitive
                     : surface.meshes[geometry].records[primitive].triangleId;
@@ -426,7 +427,7 @@ void renderTiles(const Scene& scene, const EmbreeScene& embreeScene,
     stats.samplesPerPixel = grid.samples();
     SurfaceContext surface = makeSurfaceContext(scene, embreeScene.shadingMeshes(),
                                                 embreeScene.sphereGeometryId(),
-                                                embreeScene.firstStripGeometryId());
+                                                embreeScene.firstEmitterGeometryId());
     setSurfaceTextures(surface, options.textures, camera);
     ShadowContext shadows(scene, surface.lighting.lights, embreeScene.impl().scene,
                           surface.meshes, surface.sphereGeometryId);

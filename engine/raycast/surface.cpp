@@ -114,7 +114,7 @@ Color shadeTriangleFromVertices(const ShadingMesh& shading, const SurfaceHit& hi
 SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId,
-                                  uint32_t firstStripGeometryId) {
+                                  uint32_t firstEmitterGeometryId) {
     SurfaceContext context{&scene,
                            meshes.data(),
                            uint32_t(meshes.size()),
@@ -122,8 +122,8 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                            scene.settings.shading,
                            scene.camera.eye,
                            sphereGeometryId};
-    context.firstStripGeometryId = firstStripGeometryId;
-    context.tubes = stripLightsOf(scene.lights);
+    context.firstEmitterGeometryId = firstEmitterGeometryId;
+    context.emitters = visibleLightsOf(scene.lights);
     return context;
 }
 
@@ -174,7 +174,8 @@ SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
 
 Color shadeSurface(const SurfaceHit& hit, const Ray& ray, const SurfaceContext& context,
                    PathCounters& counters, RayPath path) {
-    if (context.isStripTube(hit.geometryId)) return tubeEmission(context, hit);
+    if (context.isEmitter(hit.geometryId))
+        return emitterEmission(context, hit, ray.direction);
     ShadingPoint point;
     if (shadingPointAtHit(hit, ray, context, point)) {
         if (context.textures && point.material->textured()) {

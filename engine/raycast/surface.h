@@ -49,11 +49,11 @@ struct SurfaceContext {
     Vec3 eye;
     uint32_t sphereGeometryId;               // geometry id of Scene::spheres
     const ShadowContext* shadows = nullptr;  // none: every light fully visible
-    // Strip k's tube is geometry firstStripGeometryId + k (EmbreeScene), of the light
-    // tubes[k] (stripLightsOf); all ids from here up are tubes, so 0xffffffff (no
-    // strips) matches no valid hit.
-    uint32_t firstStripGeometryId = 0xffffffffu;
-    std::vector<const StripLight*> tubes;
+    // What camera rays see of light k of visibleLightsOf (a strip's tube, a quad's face)
+    // is geometry firstEmitterGeometryId + k (EmbreeScene), emitters[k]; all ids from
+    // here up are emitters, so 0xffffffff (none) matches no valid hit.
+    uint32_t firstEmitterGeometryId = 0xffffffffu;
+    std::vector<const Light*> emitters;
     // The textures' lookup, set only when some material is textured (rendersTextures):
     // null, every texture test fails at once and nothing else runs.
     const TextureLookup* textures = nullptr;
@@ -62,15 +62,15 @@ struct SurfaceContext {
     Vec3 filmForward{0.0f, 0.0f, -1.0f}, filmRight{0.0f}, filmDown{0.0f};
     float pixelAngle = 0.0f;
 
-    bool isStripTube(uint32_t geometryId) const {
-        return geometryId >= firstStripGeometryId;
+    bool isEmitter(uint32_t geometryId) const {
+        return geometryId >= firstEmitterGeometryId;
     }
 };
 
 SurfaceContext makeSurfaceContext(const Scene& scene,
                                   const std::vector<ShadingMesh>& meshes,
                                   uint32_t sphereGeometryId,
-                                  uint32_t firstStripGeometryId = 0xffffffffu);
+                                  uint32_t firstEmitterGeometryId = 0xffffffffu);
 
 // Sets the context's lookup (when the scene has a textured material) and the camera's
 // film vectors its footprints need.
@@ -83,12 +83,28 @@ void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
 SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
                       const SurfaceContext& context, RayPath path = {});
 
-// What a strip light's tube shows where `hit` meets it: emission in the strip's colour
-// there, I(s) / (the largest component of I along the strip), lit by nothing. Fog,
-// mirrors and glass treat it as any opaque surface.
-inline Color tubeEmission(const SurfaceContext& context, const SurfaceHit& hit) {
-    const StripLight& strip =
-        *context.tubes[hit.geometryId - context.firstStripGeometryId];
+// What a light's visible geometry shows where `hit`, of a ray along `direction`, meets
+// it, lit by nothing; fog, mirrors and glass treat it as any opaque surface. A strip's
+// tube: emission in the strip's colour there, I(s) / (the largest component of I along
+// the strip). A quad's face, on its emitting side: the radiance that matches its light,
+// pi I (N_e . w)^(a_e - 1) (pi I for a Lambertian emitter, docs/area-lights.md), w
+// towards the eye; black behind.
+inline Color emitterEmission(const SurfaceContext& context, const SurfaceHit& hit,
+                             const Vec3& direction) {
+    const Light& light =
+        *context.emitters[hit.geometryId - context.firstEmitterGeometryId];
+    if (const auto* quad = std::get_if<QuadLight>(&light)) {
+        Vec3 normal = normalizeOr(glm::cross(quad->edge1, quad->edge2), -direction);
+        float cosine = -glm::dot(normal, direction);
+        if (quad->twoSided) cosine = std::fabs(cosine);
+        if (!(cosine > 0.0f)) return Color(0.0f);
+        constexpr float kPi = 3.14159265358979f;
+        float shape = quad->exponent == 1.0f
+                          ? 1.0f
+                          : std::pow(std::max(cosine, 1e-6f), quad->exponent - 1.0f);
+        return kPi * shape * quad->intensity;
+    }
+    const StripLight& strip = std::get<StripLight>(light);
     float peak = strip.path->peakIntensity();
     if (!(peak > 0.0f)) return Color(0.0f);
     return strip.path->intensityOnChord(hit.primitiveId, std::clamp(hit.u, 0.0f, 1.0f)) /

@@ -93,13 +93,13 @@ std::optional<UniaxialCrystal> crystalOf(const Material& material,
                            material.refractiveIndex, material.extraordinaryIndex};
 }
 
-// A strip light's tube: opaque, no mirror, no medium (it only emits: tubeEmission).
+// A strip light's tube: opaque, no mirror, no medium (it only emits: emitterEmission).
 const Material kTubeSurface{.ambient = Color(0.0f), .diffuse = Color(0.0f)};
 
 HitFacts hitFacts(const TransmissionContext& context, const SurfaceHit& hit) {
     const SurfaceContext& surface = *context.surface;
     const Scene& scene = *surface.scene;
-    if (surface.isStripTube(hit.geometryId)) return {&kTubeSurface, hit.geometryId, true};
+    if (surface.isEmitter(hit.geometryId)) return {&kTubeSurface, hit.geometryId, true};
     if (hit.geometryId == surface.sphereGeometryId) {
         const AnalyticSphere& sphere = scene.spheres[hit.primitiveId];
         const Material& material = scene.materials[sphere.materialId];

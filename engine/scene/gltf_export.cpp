@@ -238,7 +238,8 @@ class Writer {
                            node["rotation"] = rotationLookingAlong(glm::dvec3(spot.axis),
                                                                    glm::dvec3(0, 1, 0));
                        },
-                       [&](const StripLight&) { punctual = false; }},
+                       [&](const StripLight&) { punctual = false; },
+                       [&](const QuadLight&) { punctual = false; }},
             light);
         if (!punctual) return false;
         gltf["extras"] = {{"illum", illum}};
@@ -420,7 +421,8 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
     for (const Light& light : scene.lights) leftOut += writer.addLight(light) ? 0 : 1;
     if (leftOut > 0) {
         result.warnings.push_back(std::to_string(leftOut) +
-                                  " strip lights left out: glTF has no such light");
+                                  " strip or quad lights left out: glTF has no such "
+                                  "light");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {
         result.warnings.push_back(

@@ -73,24 +73,67 @@ inline std::shared_ptr<const StripPath> makeStripPath(const StripLight& strip) {
     return std::make_shared<const StripPath>(strip.points, strip.curve, strip.intensity);
 }
 
+// Beyond the chapter, a light with a shape (§II.A: "position, color, direction,
+// shape"): a parallelogram from `corner` along `edge1` and `edge2`, emitting on the side
+// of edge1 x edge2 (both sides when `twoSided`). Each point of it is a source of
+// `intensity` per unit area along its normal N_e, scaled by (N_e . w)^exponent in
+// direction w: exponent 1 is a Lambertian emitter, of radiance `intensity`. A Lambert
+// receiver gets k_d (integral of I (N_e . w)^a_e f_rad(d) (N . L) dA)
+// (docs/area-lights.md). Radial attenuation applies to each point's distance; by default
+// the inverse square.
+struct QuadLight {
+    Vec3 corner{0.0f};
+    Vec3 edge1{1.0f, 0.0f, 0.0f}, edge2{0.0f, 0.0f, 1.0f};  // edge1 x edge2 != 0
+    Color intensity{1.0f};
+    bool twoSided = false;
+    Attenuation attenuation{0.0f, 0.0f, 1.0f};
+    float exponent = 1.0f;      // a_e >= 0, on the emitter's normal
+    int samples = 16;           // per shading point, stratified over the area; 0: auto
+    float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
+    std::optional<bool> castShadows;
+};
+
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile
 // until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
-using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight>;
+using Light =
+    std::variant<PointLight, DirectionalLight, SpotLight, StripLight, QuadLight>;
 
 // Sets a light with a shape's samples per point (0: auto) and its error target for
 // auto, where given; a one-sample light has neither. One case per kind.
 inline void setShapeSampling(Light& light, std::optional<int> samples,
                              std::optional<float> errorTarget) {
+    auto set = [&](auto& shaped) {
+        if (samples) shaped.samples = *samples;
+        if (errorTarget) shaped.errorTarget = *errorTarget;
+    };
     std::visit(Overloaded{[](PointLight&) {}, [](DirectionalLight&) {}, [](SpotLight&) {},
-                          [&](StripLight& strip) {
-                              if (samples) strip.samples = *samples;
-                              if (errorTarget) strip.errorTarget = *errorTarget;
-                          }},
+                          [&](StripLight& strip) { set(strip); },
+                          [&](QuadLight& quad) { set(quad); }},
                light);
 }
 
-// The strip lights among `lights`, in their order: the tubes Embree is given
-// (raycast/embree_scene.cpp), geometry by geometry.
+// The light's kind as the scene file names it ("point", "strip", ...), for messages.
+inline const char* lightKindName(const Light& light) {
+    return std::visit(Overloaded{[](const PointLight&) { return "point"; },
+                                 [](const DirectionalLight&) { return "directional"; },
+                                 [](const SpotLight&) { return "spot"; },
+                                 [](const StripLight&) { return "strip"; },
+                                 [](const QuadLight&) { return "quad"; }},
+                      light);
+}
+
+// The lights that camera rays see, in their order (a strip's tube, a quad's face): the
+// emitters Embree is given (raycast/embree_scene.cpp), geometry by geometry.
+inline std::vector<const Light*> visibleLightsOf(const std::vector<Light>& lights) {
+    std::vector<const Light*> seen;
+    for (const Light& light : lights)
+        if (std::holds_alternative<StripLight>(light) ||
+            std::holds_alternative<QuadLight>(light))
+            seen.push_back(&light);
+    return seen;
+}
+
+// The strip lights among `lights`, in their order.
 inline std::vector<const StripLight*> stripLightsOf(const std::vector<Light>& lights) {
     std::vector<const StripLight*> strips;
     for (const Light& light : lights)

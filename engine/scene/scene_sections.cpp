@@ -272,6 +272,48 @@ StripPoints readStripPoints(const Value& points, const fs::path& directory,
     return result;
 }
 
+// A light with a shape's `samples` (1..4096 or "auto", 0) and `errorTarget`, if given.
+void readShapeSampling(const ObjectReader& object, int& samples, float& errorTarget) {
+    if (auto value = object.find("samples")) {
+        if (value->json().is_string()) {
+            if (value->json() != "auto")
+                value->fail("expected a sample count in 1..4096 or \"auto\", got " +
+                            shortText(value->json()));
+            samples = 0;
+        } else {
+            samples = readInteger(*value, 1, kMaxStripSamples);
+        }
+    }
+    if (auto target = object.find("errorTarget"))
+        errorTarget = readNumber(*target, Interval{0.0, 1.0, true, true});
+}
+
+// Beyond the chapter: a quad light (light.h), a parallelogram that emits.
+Light readQuadLight(const Value& value, const glm::dvec3& worldOrigin) {
+    ObjectReader object(
+        value, {"type", "corner", "edge1", "edge2", "intensity", "twoSided",
+                "attenuation", "exponent", "samples", "errorTarget", "castShadows"});
+    QuadLight quad;
+    quad.corner = readPosition(object.require("corner"), worldOrigin);
+    quad.edge1 = readVec3(object.require("edge1"));
+    Value edge2 = object.require("edge2");
+    quad.edge2 = readVec3(edge2);
+    float area = glm::length(glm::cross(quad.edge1, quad.edge2));
+    if (!(area > 0.0f) || !std::isfinite(area))
+        edge2.fail("the quad has no area: edge1 x edge2 is " +
+                   std::string(area > 0.0f ? "not finite" : "0") +
+                   "; expected two edges that are not parallel");
+    quad.intensity = readIntensity(object);
+    if (auto twoSided = object.find("twoSided")) quad.twoSided = readBool(*twoSided);
+    if (auto attenuation = object.find("attenuation"))
+        quad.attenuation = readAttenuation(*attenuation);
+    if (auto exponent = object.find("exponent"))
+        quad.exponent = readNumber(*exponent, kNonNegative);
+    readShapeSampling(object, quad.samples, quad.errorTarget);
+    quad.castShadows = readCastShadows(object);
+    return quad;
+}
+
 // Beyond the chapter: a strip light (light.h). Its points are positions, inline or an
 // OBJ's line elements; its intensity one colour or one per point.
 StripLight readStripLight(const Value& value, const fs::path& directory,
@@ -306,19 +348,7 @@ StripLight readStripLight(const Value& value, const fs::path& directory,
         }
     }
     strip.attenuation = readOptionalAttenuation(object);
-    if (auto samples = object.find("samples")) {
-        if (samples->json().is_string()) {
-            if (samples->json() != "auto")
-                samples->fail("expected a sample count in 1..4096 or \"auto\", got " +
-                              shortText(samples->json()));
-            strip.samples = 0;
-        } else {
-            strip.samples = readInteger(*samples, 1, 4096);
-        }
-    }
-    if (auto target = object.find("errorTarget")) {
-        strip.errorTarget = readNumber(*target, Interval{0.0, 1.0, true, true});
-    }
+    readShapeSampling(object, strip.samples, strip.errorTarget);
     strip.castShadows = readCastShadows(object);
     strip.path = makeStripPath(strip);
     return strip;
@@ -328,9 +358,10 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                 const glm::dvec3& worldOrigin) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
-        ObjectReader(value, {"type", "intensity", "position", "direction", "axis",
-                             "cutoff", "exponent", "attenuation", "castShadows", "points",
-                             "curve", "radius", "samples", "errorTarget"})
+        ObjectReader(
+            value, {"type", "intensity", "position", "direction", "axis", "cutoff",
+                    "exponent", "attenuation", "castShadows", "points", "curve", "radius",
+                    "samples", "errorTarget", "corner", "edge1", "edge2", "twoSided"})
             .require("type");
     using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
@@ -338,7 +369,8 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                    {std::pair{std::string_view("point"), Reader(readPointLight)},
                     {"directional", Reader(readDirectionalLight)},
                     {"spot", Reader(readSpotLight)},
-                    {"strip", Reader(nullptr)}});
+                    {"strip", Reader(nullptr)},
+                    {"quad", Reader(readQuadLight)}});
     if (reader == nullptr) return readStripLight(value, directory, files, worldOrigin);
     return reader(value, worldOrigin);
 }

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <numeric>
 #include <optional>
 #include <type_traits>
 #include <variant>
@@ -75,6 +76,11 @@ struct SpotSource {
 
 struct StripSource {
     const StripLight* strip;
+    static constexpr bool kOneSample = false;
+};
+
+struct QuadSource {
+    const QuadLight* quad;
     static constexpr bool kOneSample = false;
 };
 
@@ -174,7 +180,8 @@ void forEachSource(const Light& light, Visitor&& visitor) {
                                       l.angularExponent},
                            l.attenuation);
             },
-            [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); }},
+            [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); },
+            [&](const QuadLight& l) { visitor(QuadSource{&l}, std::true_type{}); }},
         light);
 }
 
@@ -277,6 +284,73 @@ inline IncidentLight incidentLight(const StripSource& light, int k, int count,
             at.weight, at.position};
 }
 
+// Beyond the chapter: a quad light (light.h) is integrated over its area as the sum of
+// `count` point sources. Sample k lies at (u, v) = ({k / n + s}, {k g / n + t}) of the
+// parallelogram, a rank-1 lattice (g near n (1 - 1/phi), coprime to n: one sample in
+// each of n equal strips along either edge) shifted by (s, t), hashed from the shading
+// point's coordinates as a strip's offsets are. Each carries I (A / n) (N_e . w)^a_e,
+// w the unit direction from it to the point.
+inline uint32_t latticeGenerator(uint32_t count) {
+    if (count <= 2) return 1;
+    uint32_t g = std::max(1u, uint32_t(double(count) * 0.3819660112501051 + 0.5));
+    while (std::gcd(g, count) != 1) ++g;
+    return g;
+}
+
+// Sample k of `count` on the quad from `point`: its place and what it carries.
+template <bool>
+inline IncidentLight incidentLight(const QuadSource& light, int k, int count,
+                                   const Vec3& point) {
+    const QuadLight& quad = *light.quad;
+    uint32_t n = uint32_t(count);
+    double shiftU = stripOffset(point, 0x51A7F00Du),
+           shiftV = stripOffset(point, 0x0DDBA11u);
+    double u = double(uint32_t(k)) / n + shiftU;
+    double v = double((uint64_t(uint32_t(k)) * latticeGenerator(n)) % n) / n + shiftV;
+    u -= std::floor(u);
+    v -= std::floor(v);
+    Vec3 at = quad.corner + float(u) * quad.edge1 + float(v) * quad.edge2;
+    Vec3 normal = glm::cross(quad.edge1, quad.edge2);
+    float area = glm::length(normal);
+    LightSample sample =
+        sampleFrom<true>(at, quad.attenuation, point.x, point.y, point.z);
+    // N_e . w, w = -L from the sample to the point.
+    float cosEmitted = -(sample.toLightX * normal.x + sample.toLightY * normal.y +
+                         sample.toLightZ * normal.z) /
+                       std::max(area, 1e-30f);
+    if (quad.twoSided) cosEmitted = std::fabs(cosEmitted);
+    float emitted =
+        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), quad.exponent) : 0.0f;
+    return {sample, quad.intensity * (emitted * area / float(count)), at};
+}
+
+// "auto" for a quad: enough samples that a stratum subtends at most Delta(e)
+// (stripStratumAngle, the strip's) from the point, across and along: n = max(A /
+// (d Delta)^2, longest side / (d Delta)), d a lower bound on the distance to the quad (to
+// its plane, and to its bounding sphere); in [1, kMaxStripSamples]. Over
+// tests/shading/quad_light_test.cpp's receivers the worst error is then 3 to 6 times
+// below e (docs/area-lights.md); a larger angle, 0.14 (e / 0.1)^0.54, left it within
+// 5% of e at e = 0.03 and 0.01: too close.
+inline int quadSampleCount(const QuadLight& quad, const Vec3& point) {
+    if (quad.samples > 0) return quad.samples;
+    glm::dvec3 e1(quad.edge1), e2(quad.edge2), p(point), c(quad.corner);
+    glm::dvec3 normal = glm::cross(e1, e2);
+    double area = glm::length(normal);
+    double radius = 0.5 * std::max(glm::length(e1 + e2), glm::length(e1 - e2));
+    double toPlane = area > 0.0 ? std::abs(glm::dot(p - c, normal)) / area : 0.0;
+    double toSphere = glm::length(p - (c + 0.5 * (e1 + e2))) - radius;
+    double distance = std::max({toPlane, toSphere, 1e-30});
+    double angle = distance * stripStratumAngle(quad.errorTarget);
+    double longest = std::max(glm::length(e1), glm::length(e2));
+    double count = std::max(area / (angle * angle), longest / angle);
+    if (!(count < double(kMaxStripSamples))) return kMaxStripSamples;  // NaN too
+    return std::max(1, int(std::ceil(count)));
+}
+
+inline int sampleCount(const QuadSource& light, const Vec3& point) {
+    return quadSampleCount(*light.quad, point);
+}
+
 // How many samples the light takes at `point`: 1 for the one-sample kinds.
 inline int lightSampleCount(const Light& light, const Vec3& point) {
     int count = 1;
@@ -290,7 +364,8 @@ inline Color oneSampleIntensity(const Light& light) {
     return std::visit(Overloaded{[](const PointLight& l) { return l.intensity; },
                                  [](const DirectionalLight& l) { return l.intensity; },
                                  [](const SpotLight& l) { return l.intensity; },
-                                 [](const StripLight&) { return Color(0.0f); }},
+                                 [](const StripLight&) { return Color(0.0f); },
+                                 [](const QuadLight&) { return Color(0.0f); }},
                       light);
 }
 

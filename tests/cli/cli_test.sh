@@ -182,12 +182,12 @@ done
 # sweep varies their samples.
 strips="$source/scenes/strip-soft-shadow.json"
 "$illum" info "$strips" --width 64 --height 36 > "$work/strips-info.log"
-check "info counts strips" grep -q "^strip lights: 1, samples per shaded point 32; 1 cast shadows" "$work/strips-info.log"
+check "info counts strips" grep -q "^lights with a shape: 1 strip; samples per shaded point 32; 1 cast shadows" "$work/strips-info.log"
 check "info measures light samples" grep -qE "^light samples per pixel: [1-9]" "$work/strips-info.log"
-check "info counts strip shadows" grep -q "^shadows: 1 strip casts them" "$work/strips-info.log"
+check "info counts strip shadows" grep -q "^shadows: 1 shaped light casts them" "$work/strips-info.log"
 "$illum" render "$strips" -o "$work/x.png" --renderer raster 2> "$work/strips-raster.log"
 check "raster refuses strips" test $? -eq 1
-check "raster refusal names the light" grep -qF "lights[0] is a strip light, and the raster path draws none" "$work/strips-raster.log"
+check "raster refusal names the light" grep -qF "lights[0] is a strip light, and the raster path draws none (a light with a shape" "$work/strips-raster.log"
 "$illum" sweep "$strips" --vary light-samples=1,auto --reference light-samples=64 \
     --width 48 --height 27 --runs 1 -o "$work/strip-sweep" > /dev/null 2>&1
 check "light-samples sweep exits 0" test $? -eq 0

@@ -96,7 +96,7 @@ TEST(TraceSeam, PacketHitsAreTheSingleRaysHitsLaneByLane) {
                     << x0 << ", " << y0 << " lane " << lane;
                 if (hit.geometryId < embree.shadingMeshes().size()) ++triangles;
                 if (hit.geometryId == embree.sphereGeometryId()) ++spheres;
-                if (hit.geometryId >= embree.firstStripGeometryId()) ++tubes;
+                if (hit.geometryId >= embree.firstEmitterGeometryId()) ++tubes;
             }
         }
     }
@@ -155,7 +155,7 @@ TEST(TraceSeam, ShadowPacketsAreTheSingleShadowRaysLaneByLane) {
 // on the tube, at the radius from the chord (within t's float rounding); Embree's, in
 // float, within about 1e-6 of it. The chords of a smooth strip are shorter than its
 // radius (here 0.002 to 0.005 against 0.02), so u, the place along the chord that
-// tubeEmission reads, is compared as a length: to 1e-5. t agrees to 1e-5 relative, Ng
+// emitterEmission reads, is compared as a length: to 1e-5. t agrees to 1e-5 relative, Ng
 // in direction, and v is 0, as Embree's.
 TEST(TraceSeam, RecomputedTubeHitsAgreeWithEmbreesOwn) {
     Scene scene = stripScene(480);
@@ -167,7 +167,7 @@ TEST(TraceSeam, RecomputedTubeHitsAgreeWithEmbreesOwn) {
         for (int x = 0; x < scene.camera.width; ++x) {
             Ray ray = camera.primaryRay(float(x) + 0.5f, float(y) + 0.5f);
             std::optional<SurfaceHit> theirs = closestHit(embreeOnly, ray);
-            if (!theirs || theirs->geometryId < embree.firstStripGeometryId()) continue;
+            if (!theirs || theirs->geometryId < embree.firstEmitterGeometryId()) continue;
             std::optional<SurfaceHit> ours = closestHit(embree.impl().seen(), ray);
             ASSERT_TRUE(ours.has_value());
             ASSERT_EQ(ours->geometryId, theirs->geometryId);
@@ -175,7 +175,7 @@ TEST(TraceSeam, RecomputedTubeHitsAgreeWithEmbreesOwn) {
             ++tubes;
             const TubeGeometry& tube =
                 embree.impl()
-                    .tubeGeometry[ours->geometryId - embree.firstStripGeometryId()];
+                    .tubeGeometry[ours->geometryId - embree.firstEmitterGeometryId()];
             glm::dvec3 start(tube.points[ours->primitiveId]);
             glm::dvec3 axis = glm::dvec3(tube.points[ours->primitiveId + 1]) - start;
             glm::dvec3 at =

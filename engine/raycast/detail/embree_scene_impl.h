@@ -52,7 +52,7 @@ struct EmbreeScene::Impl {
     RTCScene tubes = nullptr;  // strip lights' tubes, if any: seen, never in a shadow
     Isa isa = Isa::Sse4;       // the device's kernels
     uint32_t sphereGeometryId = kNoGeometry;
-    uint32_t firstStripGeometryId = kNoGeometry;
+    uint32_t firstEmitterGeometryId = kNoGeometry;
     double buildSeconds = 0.0;
     double prepareSeconds = 0.0;
     std::vector<ShadingMesh> shadingMeshes;

@@ -27,12 +27,14 @@ class TextureLookup;
 static_assert(kNoGeometry == RTC_INVALID_GEOMETRY_ID);
 static_assert(kPacketLanes == 16);  // RTCRayHit16, RTCRay16
 
-// A strip light's tube as Embree has it (embree_scene.cpp's attachStripTube): chord k a
-// round linear curve from points[k] to points[k + 1], all of one radius, that is a
-// cylinder with a ball at each end.
+// A light's visible geometry as Embree has it (embree_scene.cpp): a strip light's tube
+// (attachStripTube), chord k a round linear curve from points[k] to points[k + 1], all
+// of one radius, that is a cylinder with a ball at each end; or a quad light's face
+// (attachQuadFace), its two triangles.
 struct TubeGeometry {
     std::vector<Vec3> points;
     float radius = 0.0f;
+    std::vector<TriangleEdges> triangles;  // a face's; empty for a tube
 };
 
 // What a hit's t, u, v and Ng are recomputed from (EmbreeScene::Impl::hitGeometry):
@@ -178,8 +180,20 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         hit.geometricNormal = origin + hit.t * direction - sphere.center;
     } else if (hit.geometryId >= geometry.firstTubeGeometryId &&
                hit.geometryId != kNoGeometry) {
-        recomputeTubeHit(geometry.tubes[hit.geometryId - geometry.firstTubeGeometryId],
-                         origin, direction, hit);
+        const TubeGeometry& tube =
+            geometry.tubes[hit.geometryId - geometry.firstTubeGeometryId];
+        if (tube.triangles.empty()) {
+            recomputeTubeHit(tube, origin, direction, hit);
+        } else if (hit.primitiveId < tube.triangles.size()) {
+            const TriangleEdges& edges = tube.triangles[hit.primitiveId];
+            TriangleCrossing c =
+                crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
+            if (!finiteCrossing(c)) return;
+            hit.t = c.t;
+            hit.u = c.u;
+            hit.v = c.v;
+            hit.geometricNormal = c.normal;
+        }
     }
 }
 
