@@ -65,6 +65,10 @@ SceneFeatures sceneFeatures(const Scene& scene) {
                               [&](const QuadLight& quad) {
                                   ++f.quadLights;
                                   shaped(quad.samples, quad.errorTarget);
+                              },
+                              [&](const DiscLight& disc) {
+                                  ++f.discLights;
+                                  shaped(disc.samples, disc.errorTarget);
                               }},
                    light);
     }
@@ -127,7 +131,7 @@ uint32_t SceneFeatures::usedModelFeatures() const {
            (vertexShading ? kVertexShading : 0u) |
            (shadowCastingLights + shadowCastingShaped ? kShadows : 0u) |
            (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u) |
-           (stripLights + quadLights ? kStripLights : 0u);
+           (stripLights + quadLights + discLights ? kStripLights : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {
@@ -139,6 +143,8 @@ std::vector<std::string> SceneFeatures::describe() const {
     if (stripLights) kinds += std::to_string(stripLights) + " strip";
     if (quadLights)
         kinds += (kinds.empty() ? "" : ", ") + std::to_string(quadLights) + " quad";
+    if (discLights)
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(discLights) + " disc";
     lines.push_back(
         kinds.empty() ? "lights with a shape: none"
                       : "lights with a shape: " + kinds + "; samples per shaded point " +

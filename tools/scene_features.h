@@ -26,9 +26,9 @@ struct SceneFeatures {
     size_t birefringentMaterials = 0;  // K_t > 0 and n_e set: two transmitted rays
     size_t thinSheetTriangles = 0;  // transparent, and no medium (thinSheetTriangles())
     size_t thinSpheres = 0;
-    size_t shadowCastingLights = 0;          // castsShadows() under render.shadows
-    size_t stripLights = 0, quadLights = 0;  // lights with a shape, by kind
-    size_t shadowCastingShaped = 0;          // of the lights with a shape
+    size_t shadowCastingLights = 0;  // castsShadows() under render.shadows
+    size_t stripLights = 0, quadLights = 0, discLights = 0;  // lights with a shape
+    size_t shadowCastingShaped = 0;                          // of the lights with a shape
     std::string shapeSamples;     // each one's samples: "16, auto (error target 0.02)"
     size_t mirrorMaterials = 0;   // k_r > 0
     size_t fresnelMaterials = 0;  // Fresnel on (after render.fresnel), K_t or k_r > 0

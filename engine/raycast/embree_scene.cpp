@@ -7,12 +7,14 @@
 #endif
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <string>
 
 #include "engine/core/error.h"
 #include "engine/raycast/detail/embree_scene_impl.h"
+#include "engine/shading/lights.h"
 #include "engine/texture/surface_terms.h"
 
 namespace illum {
@@ -185,22 +187,50 @@ TubeGeometry quadFace(const QuadLight& quad) {
     return face;
 }
 
-// A quad light's face as geometry `id` of the emitters' own scene.
-void attachQuadFace(RTCDevice device, RTCScene scene, const TubeGeometry& face,
-                    uint32_t id) {
+// A disc light's face: a fan of kDiscFaceSegments triangles about its centre, whose
+// outer vertices lie on the circle (the polygon's area is within 0.04% of the disc's).
+constexpr int kDiscFaceSegments = 128;
+TubeGeometry discFace(const DiscLight& disc) {
+    Vec3 tangent, bitangent;
+    discAxes(disc.normal, tangent, bitangent);
+    TubeGeometry face;
+    auto rim = [&](int k) {
+        double angle = 2.0 * 3.14159265358979323846 * k / kDiscFaceSegments;
+        return disc.center + disc.radius * (float(std::cos(angle)) * tangent +
+                                            float(std::sin(angle)) * bitangent);
+    };
+    for (int k = 0; k < kDiscFaceSegments; ++k) {
+        Vec3 a = rim(k), b = rim(k + 1);  // counter-clockwise about the normal
+        face.points.insert(face.points.end(), {disc.center, a, b});
+        face.triangles.push_back(
+            TriangleEdges{disc.center, a - disc.center, b - disc.center});
+    }
+    return face;
+}
+
+// A light's face (a quad's, a disc's: its triangles, three points each but the quad's,
+// whose two share four) as geometry `id` of the emitters' own scene.
+void attachFace(RTCDevice device, RTCScene scene, const TubeGeometry& face, uint32_t id) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
-    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), 2));
+    size_t corners = face.points.size(), triangles = face.triangles.size();
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), corners));
+    auto* indices = static_cast<uint32_t*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(uint32_t), triangles));
     if (vertices && indices) {
-        for (size_t i = 0; i < 4; ++i) {
+        for (size_t i = 0; i < corners; ++i) {
             vertices[3 * i + 0] = face.points[i].x;
             vertices[3 * i + 1] = face.points[i].y;
             vertices[3 * i + 2] = face.points[i].z;
         }
-        const uint32_t triangles[6] = {0, 1, 2, 0, 2, 3};
-        std::copy(triangles, triangles + 6, indices);
+        if (corners == 4) {  // a quad: (0, 1, 2) and (0, 2, 3)
+            const uint32_t quad[6] = {0, 1, 2, 0, 2, 3};
+            std::copy(quad, quad + 6, indices);
+        } else {
+            for (size_t i = 0; i < 3 * triangles; ++i) indices[i] = uint32_t(i);
+        }
     }
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(scene, geometry, id);
@@ -296,8 +326,10 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options)
             uint32_t id = impl_->firstEmitterGeometryId + uint32_t(k);
             if (const auto* quad = std::get_if<QuadLight>(emitters[k])) {
                 impl_->tubeGeometry.push_back(quadFace(*quad));
-                attachQuadFace(impl_->device, impl_->tubes, impl_->tubeGeometry.back(),
-                               id);
+                attachFace(impl_->device, impl_->tubes, impl_->tubeGeometry.back(), id);
+            } else if (const auto* disc = std::get_if<DiscLight>(emitters[k])) {
+                impl_->tubeGeometry.push_back(discFace(*disc));
+                attachFace(impl_->device, impl_->tubes, impl_->tubeGeometry.back(), id);
             } else {
                 impl_->tubeGeometry.push_back(
                     tubeGeometry(std::get<StripLight>(*emitters[k])));

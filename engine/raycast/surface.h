@@ -86,24 +86,28 @@ SurfaceUv surfaceUvAt(const SurfaceHit& hit, const Ray& ray,
 // What a light's visible geometry shows where `hit`, of a ray along `direction`, meets
 // it, lit by nothing; fog, mirrors and glass treat it as any opaque surface. A strip's
 // tube: emission in the strip's colour there, I(s) / (the largest component of I along
-// the strip). A quad's face, on its emitting side: the radiance that matches its light,
-// pi I (N_e . w)^(a_e - 1) (pi I for a Lambertian emitter, docs/area-lights.md), w
-// towards the eye; black behind.
+// the strip). A quad's or a disc's face, on its emitting side: the radiance that matches
+// its light, pi I (N_e . w)^(a_e - 1) (pi I for a Lambertian emitter,
+// docs/area-lights.md), w towards the eye; black behind.
 inline Color emitterEmission(const SurfaceContext& context, const SurfaceHit& hit,
                              const Vec3& direction) {
     const Light& light =
         *context.emitters[hit.geometryId - context.firstEmitterGeometryId];
-    if (const auto* quad = std::get_if<QuadLight>(&light)) {
-        Vec3 normal = normalizeOr(glm::cross(quad->edge1, quad->edge2), -direction);
+    auto face = [&](const auto& emitter, const Vec3& emitterNormal) {
+        Vec3 normal = normalizeOr(emitterNormal, -direction);
         float cosine = -glm::dot(normal, direction);
-        if (quad->twoSided) cosine = std::fabs(cosine);
+        if (emitter.twoSided) cosine = std::fabs(cosine);
         if (!(cosine > 0.0f)) return Color(0.0f);
         constexpr float kPi = 3.14159265358979f;
-        float shape = quad->exponent == 1.0f
+        float shape = emitter.exponent == 1.0f
                           ? 1.0f
-                          : std::pow(std::max(cosine, 1e-6f), quad->exponent - 1.0f);
-        return kPi * shape * quad->intensity;
-    }
+                          : std::pow(std::max(cosine, 1e-6f), emitter.exponent - 1.0f);
+        return kPi * shape * emitter.intensity;
+    };
+    if (const auto* quad = std::get_if<QuadLight>(&light))
+        return face(*quad, glm::cross(quad->edge1, quad->edge2));
+    if (const auto* disc = std::get_if<DiscLight>(&light))
+        return face(*disc, disc->normal);
     const StripLight& strip = std::get<StripLight>(light);
     float peak = strip.path->peakIntensity();
     if (!(peak > 0.0f)) return Color(0.0f);

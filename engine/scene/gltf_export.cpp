@@ -239,7 +239,8 @@ class Writer {
                                                                    glm::dvec3(0, 1, 0));
                        },
                        [&](const StripLight&) { punctual = false; },
-                       [&](const QuadLight&) { punctual = false; }},
+                       [&](const QuadLight&) { punctual = false; },
+                       [&](const DiscLight&) { punctual = false; }},
             light);
         if (!punctual) return false;
         gltf["extras"] = {{"illum", illum}};
@@ -421,8 +422,8 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
     for (const Light& light : scene.lights) leftOut += writer.addLight(light) ? 0 : 1;
     if (leftOut > 0) {
         result.warnings.push_back(std::to_string(leftOut) +
-                                  " strip or quad lights left out: glTF has no such "
-                                  "light");
+                                  " lights with a shape (strip, quad, disc) left out: "
+                                  "glTF has no such light");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {
         result.warnings.push_back(

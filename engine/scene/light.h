@@ -93,10 +93,25 @@ struct QuadLight {
     std::optional<bool> castShadows;
 };
 
+// A disc light: the disc of `radius` about `center` in the plane of unit `normal`,
+// emitting on the side of `normal` (both when `twoSided`), as a quad light does.
+struct DiscLight {
+    Vec3 center{0.0f};
+    Vec3 normal{0.0f, -1.0f, 0.0f};  // unit
+    float radius = 0.5f;             // > 0
+    Color intensity{1.0f};
+    bool twoSided = false;
+    Attenuation attenuation{0.0f, 0.0f, 1.0f};
+    float exponent = 1.0f;
+    int samples = 16;
+    float errorTarget = 0.01f;
+    std::optional<bool> castShadows;
+};
+
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile
 // until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
-using Light =
-    std::variant<PointLight, DirectionalLight, SpotLight, StripLight, QuadLight>;
+using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight, QuadLight,
+                           DiscLight>;
 
 // Sets a light with a shape's samples per point (0: auto) and its error target for
 // auto, where given; a one-sample light has neither. One case per kind.
@@ -108,7 +123,8 @@ inline void setShapeSampling(Light& light, std::optional<int> samples,
     };
     std::visit(Overloaded{[](PointLight&) {}, [](DirectionalLight&) {}, [](SpotLight&) {},
                           [&](StripLight& strip) { set(strip); },
-                          [&](QuadLight& quad) { set(quad); }},
+                          [&](QuadLight& quad) { set(quad); },
+                          [&](DiscLight& disc) { set(disc); }},
                light);
 }
 
@@ -118,7 +134,8 @@ inline const char* lightKindName(const Light& light) {
                                  [](const DirectionalLight&) { return "directional"; },
                                  [](const SpotLight&) { return "spot"; },
                                  [](const StripLight&) { return "strip"; },
-                                 [](const QuadLight&) { return "quad"; }},
+                                 [](const QuadLight&) { return "quad"; },
+                                 [](const DiscLight&) { return "disc"; }},
                       light);
 }
 
@@ -128,7 +145,8 @@ inline std::vector<const Light*> visibleLightsOf(const std::vector<Light>& light
     std::vector<const Light*> seen;
     for (const Light& light : lights)
         if (std::holds_alternative<StripLight>(light) ||
-            std::holds_alternative<QuadLight>(light))
+            std::holds_alternative<QuadLight>(light) ||
+            std::holds_alternative<DiscLight>(light))
             seen.push_back(&light);
     return seen;
 }

@@ -288,6 +288,21 @@ void readShapeSampling(const ObjectReader& object, int& samples, float& errorTar
         errorTarget = readNumber(*target, Interval{0.0, 1.0, true, true});
 }
 
+// What every emitting surface (a quad light, a disc light) reads alike: `intensity`,
+// `twoSided`, `attenuation` (by default the inverse square), `exponent`, the sampling
+// and `castShadows`.
+template <typename Emitter>
+void readSurfaceEmission(const ObjectReader& object, Emitter& emitter) {
+    emitter.intensity = readIntensity(object);
+    if (auto twoSided = object.find("twoSided")) emitter.twoSided = readBool(*twoSided);
+    if (auto attenuation = object.find("attenuation"))
+        emitter.attenuation = readAttenuation(*attenuation);
+    if (auto exponent = object.find("exponent"))
+        emitter.exponent = readNumber(*exponent, kNonNegative);
+    readShapeSampling(object, emitter.samples, emitter.errorTarget);
+    emitter.castShadows = readCastShadows(object);
+}
+
 // Beyond the chapter: a quad light (light.h), a parallelogram that emits.
 Light readQuadLight(const Value& value, const glm::dvec3& worldOrigin) {
     ObjectReader object(
@@ -303,15 +318,21 @@ Light readQuadLight(const Value& value, const glm::dvec3& worldOrigin) {
         edge2.fail("the quad has no area: edge1 x edge2 is " +
                    std::string(area > 0.0f ? "not finite" : "0") +
                    "; expected two edges that are not parallel");
-    quad.intensity = readIntensity(object);
-    if (auto twoSided = object.find("twoSided")) quad.twoSided = readBool(*twoSided);
-    if (auto attenuation = object.find("attenuation"))
-        quad.attenuation = readAttenuation(*attenuation);
-    if (auto exponent = object.find("exponent"))
-        quad.exponent = readNumber(*exponent, kNonNegative);
-    readShapeSampling(object, quad.samples, quad.errorTarget);
-    quad.castShadows = readCastShadows(object);
+    readSurfaceEmission(object, quad);
     return quad;
+}
+
+// Beyond the chapter: a disc light (light.h).
+Light readDiscLight(const Value& value, const glm::dvec3& worldOrigin) {
+    ObjectReader object(
+        value, {"type", "center", "normal", "radius", "intensity", "twoSided",
+                "attenuation", "exponent", "samples", "errorTarget", "castShadows"});
+    DiscLight disc;
+    disc.center = readPosition(object.require("center"), worldOrigin);
+    disc.normal = readDirection(object.require("normal"));
+    disc.radius = readNumber(object.require("radius"), kPositive);
+    readSurfaceEmission(object, disc);
+    return disc;
 }
 
 // Beyond the chapter: a strip light (light.h). Its points are positions, inline or an
@@ -358,10 +379,11 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                 const glm::dvec3& worldOrigin) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
-        ObjectReader(
-            value, {"type", "intensity", "position", "direction", "axis", "cutoff",
-                    "exponent", "attenuation", "castShadows", "points", "curve", "radius",
-                    "samples", "errorTarget", "corner", "edge1", "edge2", "twoSided"})
+        ObjectReader(value,
+                     {"type",   "intensity", "position",    "direction",   "axis",
+                      "cutoff", "exponent",  "attenuation", "castShadows", "points",
+                      "curve",  "radius",    "samples",     "errorTarget", "corner",
+                      "edge1",  "edge2",     "twoSided",    "center",      "normal"})
             .require("type");
     using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
@@ -370,7 +392,8 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                     {"directional", Reader(readDirectionalLight)},
                     {"spot", Reader(readSpotLight)},
                     {"strip", Reader(nullptr)},
-                    {"quad", Reader(readQuadLight)}});
+                    {"quad", Reader(readQuadLight)},
+                    {"disc", Reader(readDiscLight)}});
     if (reader == nullptr) return readStripLight(value, directory, files, worldOrigin);
     return reader(value, worldOrigin);
 }

@@ -84,6 +84,11 @@ struct QuadSource {
     static constexpr bool kOneSample = false;
 };
 
+struct DiscSource {
+    const DiscLight* disc;
+    static constexpr bool kOneSample = false;
+};
+
 // The direction and distance to a light at `position` from (x, y, z), with f_rad
 // (`Attenuated`; else 1 without arithmetic). The offset is first scaled by a power of
 // two (exact) that brings its largest component into [1, 4), so that |offset|^2 neither
@@ -181,7 +186,8 @@ void forEachSource(const Light& light, Visitor&& visitor) {
                            l.attenuation);
             },
             [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); },
-            [&](const QuadLight& l) { visitor(QuadSource{&l}, std::true_type{}); }},
+            [&](const QuadLight& l) { visitor(QuadSource{&l}, std::true_type{}); },
+            [&](const DiscLight& l) { visitor(DiscSource{&l}, std::true_type{}); }},
         light);
 }
 
@@ -297,31 +303,108 @@ inline uint32_t latticeGenerator(uint32_t count) {
     return g;
 }
 
-// Sample k of `count` on the quad from `point`: its place and what it carries.
+// Sample k of `count` of the lattice at `point`: (u, v) in [0, 1)^2.
+inline glm::dvec2 latticePoint(int k, int count, const Vec3& point) {
+    uint32_t n = uint32_t(count);
+    double u = double(uint32_t(k)) / n + stripOffset(point, 0x51A7F00Du);
+    double v = double((uint64_t(uint32_t(k)) * latticeGenerator(n)) % n) / n +
+               stripOffset(point, 0x0DDBA11u);
+    return {u - std::floor(u), v - std::floor(v)};
+}
+
+// A point `at` of an emitting surface (a quad's, a disc's: `emitter`, with intensity,
+// twoSided, exponent and attenuation) of normal N_e = normal / normalLength, as one of
+// `count` samples over its `area`, seen from `point`: a point source carrying
+// I (A / n) (N_e . w)^a_e.
+template <typename Emitter>
+inline IncidentLight surfaceSample(const Emitter& emitter, const Vec3& at,
+                                   const Vec3& normal, float normalLength, float area,
+                                   int count, const Vec3& point) {
+    LightSample sample =
+        sampleFrom<true>(at, emitter.attenuation, point.x, point.y, point.z);
+    // N_e . w, w = -L from the sample to the point.
+    float cosEmitted = -(sample.toLightX * normal.x + sample.toLightY * normal.y +
+                         sample.toLightZ * normal.z) /
+                       std::max(normalLength, 1e-30f);
+    if (emitter.twoSided) cosEmitted = std::fabs(cosEmitted);
+    float emitted =
+        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), emitter.exponent) : 0.0f;
+    return {sample, emitter.intensity * (emitted * area / float(count)), at};
+}
+
+// Sample k of `count` on the quad from `point`.
 template <bool>
 inline IncidentLight incidentLight(const QuadSource& light, int k, int count,
                                    const Vec3& point) {
     const QuadLight& quad = *light.quad;
-    uint32_t n = uint32_t(count);
-    double shiftU = stripOffset(point, 0x51A7F00Du),
-           shiftV = stripOffset(point, 0x0DDBA11u);
-    double u = double(uint32_t(k)) / n + shiftU;
-    double v = double((uint64_t(uint32_t(k)) * latticeGenerator(n)) % n) / n + shiftV;
-    u -= std::floor(u);
-    v -= std::floor(v);
-    Vec3 at = quad.corner + float(u) * quad.edge1 + float(v) * quad.edge2;
+    glm::dvec2 uv = latticePoint(k, count, point);
+    Vec3 at = quad.corner + float(uv.x) * quad.edge1 + float(uv.y) * quad.edge2;
     Vec3 normal = glm::cross(quad.edge1, quad.edge2);
     float area = glm::length(normal);
-    LightSample sample =
-        sampleFrom<true>(at, quad.attenuation, point.x, point.y, point.z);
-    // N_e . w, w = -L from the sample to the point.
-    float cosEmitted = -(sample.toLightX * normal.x + sample.toLightY * normal.y +
-                         sample.toLightZ * normal.z) /
-                       std::max(area, 1e-30f);
-    if (quad.twoSided) cosEmitted = std::fabs(cosEmitted);
-    float emitted =
-        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), quad.exponent) : 0.0f;
-    return {sample, quad.intensity * (emitted * area / float(count)), at};
+    return surfaceSample(quad, at, normal, area, area, count, point);
+}
+
+// A disc's (u, v) of the lattice mapped to the disc by Shirley and Chiu's concentric
+// map, which keeps the strata's areas equal: sample k at center + R (a T + b B), T and B
+// the disc's axes (discAxes).
+inline void discAxes(const Vec3& normal, Vec3& tangent, Vec3& bitangent) {
+    Vec3 other =
+        std::fabs(normal.x) < 0.9f ? Vec3(1.0f, 0.0f, 0.0f) : Vec3(0.0f, 1.0f, 0.0f);
+    tangent = glm::normalize(glm::cross(normal, other));
+    bitangent = glm::cross(normal, tangent);
+}
+
+inline glm::dvec2 concentricDisc(glm::dvec2 uv) {
+    double a = 2.0 * uv.x - 1.0, b = 2.0 * uv.y - 1.0;
+    if (a == 0.0 && b == 0.0) return {0.0, 0.0};
+    constexpr double kQuarterPi = 0.78539816339744831;
+    double r, phi;
+    if (std::abs(a) > std::abs(b)) {
+        r = a;
+        phi = kQuarterPi * (b / a);
+    } else {
+        r = b;
+        phi = 2.0 * kQuarterPi - kQuarterPi * (a / b);
+    }
+    return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+template <bool>
+inline IncidentLight incidentLight(const DiscSource& light, int k, int count,
+                                   const Vec3& point) {
+    const DiscLight& disc = *light.disc;
+    glm::dvec2 ab = concentricDisc(latticePoint(k, count, point));
+    Vec3 tangent, bitangent;
+    discAxes(disc.normal, tangent, bitangent);
+    Vec3 at =
+        disc.center + disc.radius * (float(ab.x) * tangent + float(ab.y) * bitangent);
+    float area = 3.14159265358979f * disc.radius * disc.radius;
+    return surfaceSample(disc, at, disc.normal, 1.0f, area, count, point);
+}
+
+// "auto" for a surface of `area` whose longest extent is `longest`, at least `distance`
+// from the point: enough samples that a stratum subtends at most Delta(e)
+// (stripStratumAngle, the strip's) from it, across and along, n = max(A / (d Delta)^2,
+// longest / (d Delta)), in [1, kMaxStripSamples].
+inline int surfaceSampleCount(double area, double longest, double distance,
+                              float errorTarget) {
+    double angle = std::max(distance, 1e-30) * stripStratumAngle(errorTarget);
+    double count = std::max(area / (angle * angle), longest / angle);
+    if (!(count < double(kMaxStripSamples))) return kMaxStripSamples;  // NaN too
+    return std::max(1, int(std::ceil(count)));
+}
+
+inline int discSampleCount(const DiscLight& disc, const Vec3& point) {
+    if (disc.samples > 0) return disc.samples;
+    glm::dvec3 p(point), c(disc.center), n(disc.normal);
+    double radius = disc.radius;
+    double distance = std::max(std::abs(glm::dot(p - c, n)), glm::length(p - c) - radius);
+    return surfaceSampleCount(3.14159265358979 * radius * radius, 2.0 * radius, distance,
+                              disc.errorTarget);
+}
+
+inline int sampleCount(const DiscSource& light, const Vec3& point) {
+    return discSampleCount(*light.disc, point);
 }
 
 // "auto" for a quad: enough samples that a stratum subtends at most Delta(e)
@@ -339,12 +422,8 @@ inline int quadSampleCount(const QuadLight& quad, const Vec3& point) {
     double radius = 0.5 * std::max(glm::length(e1 + e2), glm::length(e1 - e2));
     double toPlane = area > 0.0 ? std::abs(glm::dot(p - c, normal)) / area : 0.0;
     double toSphere = glm::length(p - (c + 0.5 * (e1 + e2))) - radius;
-    double distance = std::max({toPlane, toSphere, 1e-30});
-    double angle = distance * stripStratumAngle(quad.errorTarget);
-    double longest = std::max(glm::length(e1), glm::length(e2));
-    double count = std::max(area / (angle * angle), longest / angle);
-    if (!(count < double(kMaxStripSamples))) return kMaxStripSamples;  // NaN too
-    return std::max(1, int(std::ceil(count)));
+    return surfaceSampleCount(area, std::max(glm::length(e1), glm::length(e2)),
+                              std::max(toPlane, toSphere), quad.errorTarget);
 }
 
 inline int sampleCount(const QuadSource& light, const Vec3& point) {
@@ -365,7 +444,8 @@ inline Color oneSampleIntensity(const Light& light) {
                                  [](const DirectionalLight& l) { return l.intensity; },
                                  [](const SpotLight& l) { return l.intensity; },
                                  [](const StripLight&) { return Color(0.0f); },
-                                 [](const QuadLight&) { return Color(0.0f); }},
+                                 [](const QuadLight&) { return Color(0.0f); },
+                                 [](const DiscLight&) { return Color(0.0f); }},
                       light);
 }
 

@@ -58,6 +58,21 @@ TEST(QuadRender, CameraRaysSeePiTimesTheIntensityOnTheEmittingSide) {
     EXPECT_LT(lobed.at(14, 20).g, lobed.at(20, 20).g);  // off-axis: w leans away
 }
 
+TEST(QuadRender, CameraRaysSeeADiscLightAsTheyDoAQuad) {
+    Scene scene = sceneFrom(R"({
+        "camera": {"eye": [0, 0, 5], "lookAt": [0, 0, 0], "fovY": 30, "width": 41, "height": 41},
+        "lights": [{"type": "disc", "center": [0, 0, 0], "normal": [0, 0, 1], "radius": 0.5,
+                    "intensity": [0.5, 1, 2]}]})");
+    Image front = renderRaycast(scene).image;
+    constexpr float kPi = 3.14159265358979f;
+    EXPECT_FLOAT_EQ(front.at(20, 20).g, kPi);
+    EXPECT_EQ(front.at(0, 0), Color(0.0f));
+    // Beyond its rim (0.83 from the centre), the background.
+    EXPECT_EQ(front.at(20 + 9, 20 + 9), Color(0.0f));
+    std::get<DiscLight>(scene.lights[0]).normal = Vec3(0, 0, -1);
+    EXPECT_EQ(renderRaycast(scene).image.at(20, 20), Color(0.0f));  // the back: black
+}
+
 // A floor under a quad 2 up, emitting down, and a point light above both; a sphere
 // between the quad and the floor when `occluder`.
 Scene floorUnderQuad(bool shadows, bool occluder) {

@@ -1106,6 +1106,8 @@ const BadScene kBadScenes[] = {
     {"strip_zero_length", "", "lights[0].points", "the strip has zero length"},
     {"quad_zero_area", "", "lights[0].edge2", "the quad has no area: edge1 x edge2 is 0"},
     {"quad_missing_corner", "", "lights[0].corner", "missing required field"},
+    {"disc_zero_normal", "", "lights[0].normal", "expected a non-zero direction"},
+    {"disc_zero_radius", "", "lights[0].radius", "expected a number > 0, got 0"},
     {"quad_zero_samples", "", "lights[0].samples",
      "expected an integer in 1..4096, got 0"},
     {"strip_negative_radius", "", "lights[0].radius", "expected a number > 0, got -0.1"},
