@@ -12,19 +12,14 @@
 
 #include "engine/shading/phong.h"
 #include "engine/shading/phong_lanes.h"
+#include "tests/lambert_receiver.h"
 #include "tests/strip_reference.h"
 #include "tests/surface_light_reference.h"
 
 namespace illum {
 namespace {
 
-Material lambertOnly() {
-    Material m;
-    m.ambient = Color(0.0f);
-    m.diffuse = Color(1.0f);
-    m.specular = Color(0.0f);
-    return m;
-}
+using testing::irradianceFrom;
 
 // A disc of radius 0.5 at height 1, facing down, f = 1/d^2, I = 1.
 DiscLight ceilingDisc(int samples, float exponent = 1.0f) {
@@ -37,21 +32,13 @@ DiscLight ceilingDisc(int samples, float exponent = 1.0f) {
     return disc;
 }
 
-double engineIrradiance(const DiscLight& disc, const Vec3& position, const Vec3& normal) {
-    Material material = lambertOnly();
-    std::vector<Light> lights{disc};
-    LightingEnvironment environment{lights};
-    ShadingPoint point{position, normal, normal, &material};
-    return shade(point, environment).r;
-}
-
 // On the axis at heights h below the disc: 2 pi I / (a + 1) (1 - cos^(a+1)).
 double worstOnAxis(const DiscLight& disc) {
     double worst = 0.0;
     for (float below : {0.05f, 0.2f, 0.6f, 2.0f, 8.0f}) {
         Vec3 position(0.0f, 1.0f - below, 0.0f);
         double exact = references::discAxisIrradiance(0.5, below, disc.exponent, 1.0);
-        double engine = engineIrradiance(disc, position, Vec3(0, 1, 0));
+        double engine = irradianceFrom(disc, position, Vec3(0, 1, 0));
         worst = std::max(worst, std::abs(engine / exact - 1.0));
     }
     return worst;
@@ -92,8 +79,7 @@ TEST(DiscLight, OffItsAxisAgreesWithQuadrature) {
                            0.0, 2.0 * 3.14159265358979323846, 1e-11);
             },
             0.0, 0.5, 1e-10);
-        EXPECT_NEAR(engineIrradiance(disc, position, Vec3(0, 1, 0)) / reference, 1.0,
-                    2e-3)
+        EXPECT_NEAR(irradianceFrom(disc, position, Vec3(0, 1, 0)) / reference, 1.0, 2e-3)
             << position.x;
     }
 }

@@ -12,19 +12,14 @@
 
 #include "engine/shading/phong.h"
 #include "engine/shading/phong_lanes.h"
+#include "tests/lambert_receiver.h"
 #include "tests/strip_reference.h"
 #include "tests/surface_light_reference.h"
 
 namespace illum {
 namespace {
 
-Material lambertOnly() {
-    Material m;
-    m.ambient = Color(0.0f);
-    m.diffuse = Color(1.0f);
-    m.specular = Color(0.0f);
-    return m;
-}
+using testing::irradianceFrom;
 
 // A 1 x 0.6 quad at height 1, emitting downwards, f = 1/d^2, I = 1.
 QuadLight ceilingQuad(int samples) {
@@ -39,14 +34,6 @@ QuadLight ceilingQuad(int samples) {
 std::vector<glm::dvec3> corners(const QuadLight& quad) {
     glm::dvec3 c(quad.corner), e1(quad.edge1), e2(quad.edge2);
     return {c, c + e1, c + e1 + e2, c + e2};
-}
-
-double engineIrradiance(const QuadLight& quad, const Vec3& position, const Vec3& normal) {
-    Material material = lambertOnly();
-    std::vector<Light> lights{quad};
-    LightingEnvironment environment{lights};
-    ShadingPoint point{position, normal, normal, &material};
-    return shade(point, environment).r;
 }
 
 // Points below the quad, near and far, under it and beside it, facing up and tilted,
@@ -74,7 +61,7 @@ std::vector<Receiver> receivers() {
 double relativeError(const QuadLight& quad, const Receiver& r) {
     double exact = references::polygonIrradiance(corners(quad), glm::dvec3(r.position),
                                                  glm::dvec3(r.normal), 1.0);
-    return std::abs(engineIrradiance(quad, r.position, r.normal) / exact - 1.0);
+    return std::abs(irradianceFrom(quad, r.position, r.normal) / exact - 1.0);
 }
 
 TEST(QuadLight, ConvergesToLambertsFormulaAsTheSamplesGrow) {
@@ -134,7 +121,7 @@ TEST(QuadLight, TheEmitterExponentWeighsByTheEmittedCosine) {
                     },
                     0.0, 1.0, 1e-9) *
                 glm::length(glm::cross(e1, e2));
-            double engine = engineIrradiance(quad, position, Vec3(0, 1, 0));
+            double engine = irradianceFrom(quad, position, Vec3(0, 1, 0));
             // 4096 samples of a lobe as narrow as a_e = 20's: 1% (measured 1.0%).
             EXPECT_NEAR(engine / reference, 1.0, exponent > 3.0f ? 2e-2 : 5e-3)
                 << "a_e " << exponent << " at " << position.x;
@@ -145,13 +132,13 @@ TEST(QuadLight, TheEmitterExponentWeighsByTheEmittedCosine) {
 TEST(QuadLight, OneSidedLightsNothingBehindTwoSidedBoth) {
     QuadLight quad = ceilingQuad(64);
     Vec3 above(0.0f, 2.0f, 0.0f), down(0, -1, 0);
-    EXPECT_EQ(engineIrradiance(quad, above, down), 0.0);
-    EXPECT_GT(engineIrradiance(quad, Vec3(0.0f), Vec3(0, 1, 0)), 0.1);
+    EXPECT_EQ(irradianceFrom(quad, above, down), 0.0);
+    EXPECT_GT(irradianceFrom(quad, Vec3(0.0f), Vec3(0, 1, 0)), 0.1);
     quad.twoSided = true;
     // Mirrored through the quad's plane, the same irradiance, to the sampling noise
     // (each point hashes its own offsets).
-    double below = engineIrradiance(quad, Vec3(0.0f), Vec3(0, 1, 0));
-    EXPECT_NEAR(engineIrradiance(quad, above, down), below, 1e-3 * below);
+    double below = irradianceFrom(quad, Vec3(0.0f), Vec3(0, 1, 0));
+    EXPECT_NEAR(irradianceFrom(quad, above, down), below, 1e-3 * below);
 }
 
 TEST(QuadLight, TheLaneCoreAgreesWithTheScalarCore) {

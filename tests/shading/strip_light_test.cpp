@@ -9,18 +9,13 @@
 #include <vector>
 
 #include "engine/shading/phong.h"
+#include "tests/lambert_receiver.h"
 #include "tests/strip_reference.h"
 
 namespace illum {
 namespace {
 
-Material lambertOnly() {
-    Material m;
-    m.ambient = Color(0.0f);
-    m.diffuse = Color(1.0f);
-    m.specular = Color(0.0f);
-    return m;
-}
+using testing::lambertOnly;
 
 StripLight straightStrip(int samples) {
     StripLight strip;

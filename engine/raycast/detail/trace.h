@@ -154,9 +154,8 @@ inline void recomputeTubeHit(const TubeGeometry& tube, const Vec3& origin,
 // degenerate triangle), Embree's values stay.
 inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
                          const Vec3& direction, SurfaceHit& hit) {
-    if (hit.geometryId < geometry.meshCount) {
-        const TriangleEdges& edges =
-            geometry.edges[geometry.firstEdges[hit.geometryId] + hit.primitiveId];
+    // A triangle's: t, u, v and Ng from its edges, where they are finite.
+    auto onTriangle = [&](const TriangleEdges& edges) {
         TriangleCrossing c =
             crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
         if (!finiteCrossing(c)) return;
@@ -164,6 +163,9 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         hit.u = c.u;
         hit.v = c.v;
         hit.geometricNormal = c.normal;
+    };
+    if (hit.geometryId < geometry.meshCount) {
+        onTriangle(geometry.edges[geometry.firstEdges[hit.geometryId] + hit.primitiveId]);
     } else if (hit.geometryId == geometry.sphereGeometryId) {
         const AnalyticSphere& sphere = geometry.spheres[hit.primitiveId];
         glm::dvec3 d(direction), offset = glm::dvec3(origin) - glm::dvec3(sphere.center);
@@ -185,14 +187,7 @@ inline void recomputeHit(const HitGeometry& geometry, const Vec3& origin,
         if (tube.triangles.empty()) {
             recomputeTubeHit(tube, origin, direction, hit);
         } else if (hit.primitiveId < tube.triangles.size()) {
-            const TriangleEdges& edges = tube.triangles[hit.primitiveId];
-            TriangleCrossing c =
-                crossTriangle(origin, direction, edges.p0, edges.e1, edges.e2);
-            if (!finiteCrossing(c)) return;
-            hit.t = c.t;
-            hit.u = c.u;
-            hit.v = c.v;
-            hit.geometricNormal = c.normal;
+            onTriangle(tube.triangles[hit.primitiveId]);
         }
     }
 }
