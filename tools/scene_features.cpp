@@ -73,6 +73,10 @@ SceneFeatures sceneFeatures(const Scene& scene) {
                               [&](const SphereLight& sphere) {
                                   ++f.sphereLights;
                                   shaped(sphere.samples, sphere.errorTarget);
+                              },
+                              [&](const MeshLight& mesh) {
+                                  ++f.meshLights;
+                                  shaped(mesh.samples, mesh.errorTarget);
                               }},
                    light);
     }
@@ -135,7 +139,9 @@ uint32_t SceneFeatures::usedModelFeatures() const {
            (vertexShading ? kVertexShading : 0u) |
            (shadowCastingLights + shadowCastingShaped ? kShadows : 0u) |
            (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u) |
-           (stripLights + quadLights + discLights + sphereLights ? kStripLights : 0u);
+           (stripLights + quadLights + discLights + sphereLights + meshLights
+                ? kStripLights
+                : 0u);
 }
 
 std::vector<std::string> SceneFeatures::describe() const {
@@ -151,6 +157,8 @@ std::vector<std::string> SceneFeatures::describe() const {
         kinds += (kinds.empty() ? "" : ", ") + std::to_string(discLights) + " disc";
     if (sphereLights)
         kinds += (kinds.empty() ? "" : ", ") + std::to_string(sphereLights) + " sphere";
+    if (meshLights)
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(meshLights) + " mesh";
     lines.push_back(
         kinds.empty() ? "lights with a shape: none"
                       : "lights with a shape: " + kinds + "; samples per shaded point " +

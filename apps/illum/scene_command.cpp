@@ -98,6 +98,8 @@ Scene readScene(const std::string& path, const SceneCommand& command,
     options.azimuth = command.azimuth;
     options.elevation = command.elevation;
     options.distance = command.distance;
+    if (const SettingValue* lit = command.overrides.find("emissive-lights"))
+        options.emissiveLights = std::get<bool>(*lit);
     // The quick look frames its camera for the image's shape and field of view, and
     // lights it from its eye: as applyOverrides will make them from the defaults (one
     // side alone keeps the default's aspect).

@@ -601,6 +601,13 @@ void render(const Scene& scene, const RasterOptions& options, RenderResult& resu
 
 void checkRasterScene(const Scene& scene) {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
+        if (const auto* mesh = std::get_if<MeshLight>(&scene.lights[i])) {
+            throw Error("object '" + mesh->object +
+                        "' emits light (a mesh light: render.emissiveLights or its "
+                        "material's emitsLight), and the raster path draws none (its "
+                        "samples depend on each shaded point); render it with the "
+                        "ray-cast path");
+        }
         if (!hasOneSample(scene.lights[i])) {
             throw Error("lights[" + std::to_string(i) + "] is a " +
                         lightKindName(scene.lights[i]) +

@@ -269,7 +269,7 @@ void attachBall(RTCDevice device, RTCScene scene, const EmitterGeometry& ball,
 }
 
 // What camera rays see of a light that visibleLightsOf lists; one case per kind (the
-// one-sample kinds are never listed).
+// one-sample kinds and mesh lights, seen as their objects, are never listed).
 EmitterGeometry emitterGeometryOf(const Light& light) {
     return std::visit(
         Overloaded{[](const PointLight&) { return EmitterGeometry{}; },
@@ -278,7 +278,8 @@ EmitterGeometry emitterGeometryOf(const Light& light) {
                    [](const StripLight& strip) { return stripTube(strip); },
                    [](const QuadLight& quad) { return quadFace(quad); },
                    [](const DiscLight& disc) { return discFace(disc); },
-                   [](const SphereLight& sphere) { return sphereBall(sphere); }},
+                   [](const SphereLight& sphere) { return sphereBall(sphere); },
+                   [](const MeshLight&) { return EmitterGeometry{}; }},
         light);
 }
 

@@ -114,7 +114,7 @@ inline Color emitterEmission(const SurfaceContext& context, const SurfaceHit& hi
                                             std::clamp(hit.u, 0.0f, 1.0f)) /
                peak;
     };
-    return std::visit(  // one-sample lights are not in visibleLightsOf
+    return std::visit(  // one-sample and mesh lights are not in visibleLightsOf
         Overloaded{
             [](const PointLight&) { return Color(0.0f); },
             [](const DirectionalLight&) { return Color(0.0f); },
@@ -126,7 +126,8 @@ inline Color emitterEmission(const SurfaceContext& context, const SurfaceHit& hi
             [&](const DiscLight& disc) { return face(disc, disc.normal, disc.twoSided); },
             [&](const SphereLight& sphere) {  // Ng: the outward radius
                 return face(sphere, hit.geometricNormal, false);
-            }},
+            },
+            [](const MeshLight&) { return Color(0.0f); }},  // its object's emission
         light);
 }
 

@@ -241,7 +241,8 @@ class Writer {
                        [&](const StripLight&) { punctual = false; },
                        [&](const QuadLight&) { punctual = false; },
                        [&](const DiscLight&) { punctual = false; },
-                       [&](const SphereLight&) { punctual = false; }},
+                       [&](const SphereLight&) { punctual = false; },
+                       [&](const MeshLight&) { punctual = false; }},
             light);
         if (!punctual) return false;
         gltf["extras"] = {{"illum", illum}};

@@ -21,6 +21,7 @@
 #include "engine/scene/detail/text.h"
 #include "engine/scene/detail/tinygltf.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/mesh_lights.h"
 #include "engine/scene/obj_file.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
@@ -384,6 +385,7 @@ Scene parseGltfScene(const std::string& path, const SceneFiles& files,
                      scene);
     reader.addLights(instances, sceneFromFile, scene);
     found.lights = scene.lights.size();
+    syncMeshLights(scene);
     reader.addWarnings(scene);
     if (contents) *contents = found;
     return scene;

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -119,10 +120,32 @@ struct SphereLight : SurfaceEmission {
     float radius = 0.5f;  // > 0
 };
 
+// A mesh light's triangles, prepared for sampling by power (scene/mesh_lights.h):
+// shared, immutable.
+struct EmittingTriangles;
+
+// A mesh light: the triangles of one object whose material emits light
+// (Material::emitsLight, render.emissiveLights), each point a Lambertian emitter of the
+// radiance its material's emission gives, I = emission / pi per unit area, on both
+// sides, as Blender's emission shader. Made from the meshes, never read from the file's
+// lights (scene/mesh_lights.h's syncMeshLights); sampled by area in proportion to
+// power (shading/lights.h).
+struct MeshLight {
+    std::string object;  // the emitting object's name, for messages
+    Attenuation attenuation{0.0f, 0.0f, 1.0f};
+    float exponent = 1.0f;      // a_e on each triangle's normal: Lambertian
+    int samples = 16;           // per shading point, over all its triangles; 0: auto
+    float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
+    std::optional<bool> castShadows;
+    bool twoSided = true;
+    static constexpr bool kOneSample = false;  // sampled over its shape (lights.h)
+    std::shared_ptr<const EmittingTriangles> triangles;
+};
+
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile
 // until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight, QuadLight,
-                           DiscLight, SphereLight>;
+                           DiscLight, SphereLight, MeshLight>;
 
 // Sets a light with a shape's samples per point (0: auto) and its error target for
 // auto, where given; a one-sample light has neither. One case per kind.
@@ -136,7 +159,8 @@ inline void setShapeSampling(Light& light, std::optional<int> samples,
                           [&](StripLight& strip) { set(strip); },
                           [&](QuadLight& quad) { set(quad); },
                           [&](DiscLight& disc) { set(disc); },
-                          [&](SphereLight& sphere) { set(sphere); }},
+                          [&](SphereLight& sphere) { set(sphere); },
+                          [&](MeshLight& mesh) { set(mesh); }},
                light);
 }
 
@@ -148,12 +172,13 @@ inline const char* lightKindName(const Light& light) {
                                  [](const StripLight&) { return "strip"; },
                                  [](const QuadLight&) { return "quad"; },
                                  [](const DiscLight&) { return "disc"; },
-                                 [](const SphereLight&) { return "sphere"; }},
+                                 [](const SphereLight&) { return "sphere"; },
+                                 [](const MeshLight&) { return "mesh"; }},
                       light);
 }
 
-// Whether camera rays see the light (a strip's tube, a quad's face, a sphere's ball); one
-// case per kind.
+// Whether camera rays see the light (a strip's tube, a quad's face, a sphere's ball) as
+// geometry of its own; a mesh light is seen as its object's surfaces. One case per kind.
 inline bool isVisibleLight(const Light& light) {
     return std::visit(Overloaded{[](const PointLight&) { return false; },
                                  [](const DirectionalLight&) { return false; },
@@ -161,7 +186,8 @@ inline bool isVisibleLight(const Light& light) {
                                  [](const StripLight&) { return true; },
                                  [](const QuadLight&) { return true; },
                                  [](const DiscLight&) { return true; },
-                                 [](const SphereLight&) { return true; }},
+                                 [](const SphereLight&) { return true; },
+                                 [](const MeshLight&) { return false; }},
                       light);
 }
 

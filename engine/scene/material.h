@@ -24,6 +24,9 @@ struct Material {
     Color specular{0.0f};    // k_s
     float shininess = 1.0f;  // n_s >= 1
     Color emission{0.0f};    // I_emiss
+    // Beyond the chapter: whether its surfaces also light the scene, as a mesh light of
+    // radiance `emission` (light.h's MeshLight); unset: render.emissiveLights.
+    std::optional<bool> emitsLight{};
     SpecularForm specularForm = SpecularForm::Phong;
     float transparency = 0.0f;       // K_t in [0, 1]; 0 is opaque
     Color transmissionFilter{1.0f};  // MTL Tf: tints light passing through, in [0, 1]

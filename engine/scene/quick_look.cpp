@@ -8,6 +8,7 @@
 #include "engine/scene/camera.h"
 #include "engine/scene/detail/text.h"
 #include "engine/scene/gltf_file.h"
+#include "engine/scene/mesh_lights.h"
 #include "engine/scene/scene_file.h"
 
 namespace illum {
@@ -275,7 +276,7 @@ void addLightRig(Scene& scene, const Bounds& bounds) {
         light.intensity = Color(rig.intensity);
         light.direction = Vec3(-direction(cameraAzimuth + rig.azimuth, rig.elevation));
         if (!rig.castShadows) light.castShadows = false;
-        scene.lights.push_back(light);
+        scene.lights.emplace_back(std::in_place_type<DirectionalLight>, light);
     }
     scene.ambientIntensity = Color(kQuickLookAmbient);
     scene.background = Color(kQuickLookBackground);
@@ -287,12 +288,12 @@ void addInteriorRig(Scene& scene, const InteriorView& view) {
     PointLight key;
     key.intensity = Color(kQuickLookRoomKey);
     key.position = storedPosition(view.keyLight - scene.worldOrigin, scene.sourcePath);
-    scene.lights.push_back(key);
+    scene.lights.emplace_back(std::in_place_type<PointLight>, key);
     PointLight headlight;
     headlight.intensity = Color(kQuickLookHeadlight);
     headlight.position = scene.camera.eye;
     headlight.castShadows = false;
-    scene.lights.push_back(headlight);
+    scene.lights.emplace_back(std::in_place_type<PointLight>, headlight);
     scene.ambientIntensity = Color(kQuickLookAmbient);
     scene.background = Color(kQuickLookBackground);
     scene.settings.shadows = true;
@@ -324,6 +325,11 @@ Scene loadQuickLook(const std::string& path, const SceneFiles& files,
     }
     scene.sourcePath = path;
 
+    if (options.emissiveLights) {
+        scene.settings.emissiveLights = true;
+        syncMeshLights(scene);
+        ownLights = ownLights || !scene.lights.empty();
+    }
     QuickLookContents added;
     const bool orbit = options.azimuth || options.elevation || options.distance;
     added.framed =

@@ -137,6 +137,9 @@ struct QuickLookOptions {
     // the camera they make; the settings table then sets them as on any scene.
     std::optional<double> fovYDegrees;
     std::optional<glm::dvec3> eye, lookAt;
+    // --emissive-lights: the model's emitting materials light it (mesh lights), and so
+    // count as its own lights: a model that has some gets no rig.
+    bool emissiveLights = false;
 };
 
 // What the quick look added to the file's contents, and what it found.

@@ -83,6 +83,9 @@ struct RenderSettings {
     // footprint, and the bound of the texture cache, in megabytes.
     TextureFilter textureFilter = TextureFilter::Trilinear;
     int textureCacheMegabytes = 256;
+    // Whether emitting materials (MTL Ke, glTF emissive, a scene file's emission) light
+    // the scene as mesh lights, where a material does not say (Material::emitsLight).
+    bool emissiveLights = false;
 };
 
 struct Scene {

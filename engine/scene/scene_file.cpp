@@ -14,6 +14,7 @@
 #include "engine/scene/detail/scene_objects.h"
 #include "engine/scene/detail/scene_sections.h"
 #include "engine/scene/detail/text.h"
+#include "engine/scene/mesh_lights.h"
 
 // The scene file as a whole. The JSON reader is in json_value.cpp, the sections in
 // scene_sections.cpp and the objects in scene_objects.cpp.
@@ -71,6 +72,7 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     detail::SceneContext context{directory, files, materialIdsByName(scene.materials),
                                  scene.worldOrigin};
     if (auto v = top.find("objects")) detail::readObjects(*v, context, scene);
+    syncMeshLights(scene);
     warnUnusedReflectance(scene);
     return scene;
 }

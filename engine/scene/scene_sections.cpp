@@ -475,11 +475,11 @@ float readNumberTerm(const Value& value, const Interval& interval, TextureSink* 
 
 Material readMaterial(const Value& value, const std::string& name, TextureSink* sink) {
     ObjectReader object(
-        value,
-        withSurfaceMapKeys({"ambient", "diffuse", "specular", "shininess", "emission",
-                            "specularForm", "transparency", "refractiveIndex",
-                            "transmissionFilter", "thin", "reflectance", "fresnel",
-                            "ordinaryIndex", "extraordinaryIndex", "opticAxis"}));
+        value, withSurfaceMapKeys({"ambient", "diffuse", "specular", "shininess",
+                                   "emission", "specularForm", "transparency",
+                                   "refractiveIndex", "transmissionFilter", "thin",
+                                   "reflectance", "fresnel", "ordinaryIndex",
+                                   "extraordinaryIndex", "opticAxis", "emitsLight"}));
     Material material;
     material.name = name;
     MaterialTextures textures;
@@ -509,6 +509,14 @@ Material readMaterial(const Value& value, const std::string& name, TextureSink* 
     if (auto v = object.find("thin")) material.thin = readBool(*v);
     if (auto v = object.find("reflectance")) material.reflectance = readColor(*v, kUnit);
     if (auto v = object.find("fresnel")) material.fresnel = readNamed<FresnelMode>(*v);
+    if (auto v = object.find("emitsLight")) {
+        material.emitsLight = readBool(*v);
+        if (*material.emitsLight && !(std::max({material.emission.r, material.emission.g,
+                                                material.emission.b}) > 0.0f))
+            v->fail(
+                "a mesh light with no emitting triangles: emitsLight needs an "
+                "emission above 0");
+    }
     return material;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/scene/mesh_lights.h"
 #include "engine/scene/quick_look.h"
 
 namespace illum {
@@ -326,6 +327,18 @@ std::vector<SettingDefinition> makeTable() {
     d->current = [](const Scene& s) -> std::optional<SettingValue> {
         if (!s.settings.lightErrorTarget) return std::nullopt;
         return double(*s.settings.lightErrorTarget);
+    };
+
+    d = &add(named(onOff(), "emissive-lights", "render", "emissiveLights",
+                   "Ray-cast path: emitting materials (MTL Ke, glTF emissive, emission) "
+                   "also light the scene, as mesh lights of their radiance (on), or "
+                   "only glow (off); a material's emitsLight still decides for it"));
+    d->apply = [](Scene& s, const SettingValue& v) {
+        s.settings.emissiveLights = std::get<bool>(v);
+        syncMeshLights(s);
+    };
+    d->current = [](const Scene& s) -> std::optional<SettingValue> {
+        return s.settings.emissiveLights;
     };
 
     d = &add(named(number(-kMaxExposureStops, kMaxExposureStops, false, false),

@@ -22,8 +22,10 @@
 
 #include "engine/core/overloaded.h"
 #include "engine/math/fast_pow.h"
+#include "engine/math/robust.h"
 #include "engine/math/types.h"
 #include "engine/scene/light.h"
+#include "engine/scene/mesh_lights.h"
 
 namespace illum {
 
@@ -101,6 +103,11 @@ struct DiscSource {
 struct SphereSource {
     const SphereLight* sphere;
     static constexpr bool kOneSample = SphereLight::kOneSample;
+};
+
+struct MeshSource {
+    const MeshLight* mesh;
+    static constexpr bool kOneSample = MeshLight::kOneSample;
 };
 
 // The direction and distance to a light at `position` from (x, y, z), with f_rad
@@ -206,7 +213,8 @@ void forEachSource(const Light& light, Visitor&& visitor) {
                 discAxes(l.normal, source.tangent, source.bitangent);
                 visitor(source, std::true_type{});
             },
-            [&](const SphereLight& l) { visitor(SphereSource{&l}, std::true_type{}); }},
+            [&](const SphereLight& l) { visitor(SphereSource{&l}, std::true_type{}); },
+            [&](const MeshLight& l) { visitor(MeshSource{&l}, std::true_type{}); }},
         light);
 }
 
@@ -345,14 +353,14 @@ inline glm::dvec2 latticePoint(int k, int count, const Vec3& point) {
     return {u - std::floor(u), v - std::floor(v)};
 }
 
-// A point `at` of an emitting surface (a quad's, a disc's: `emitter`, with intensity,
-// twoSided, exponent and attenuation) of normal N_e = normal / normalLength, as one of
-// `count` samples over its `area`, seen from `point`: a point source carrying
-// I (A / n) (N_e . w)^a_e.
+// A point `at` of an emitting surface (a quad's, a disc's, a mesh light's triangle:
+// `emitter`, with twoSided, exponent and attenuation) of intensity I and normal
+// N_e = normal / normalLength, as one of `count` samples over its `area`, seen from
+// `point`: a point source carrying I (A / n) (N_e . w)^a_e.
 template <typename Emitter>
-inline IncidentLight surfaceSample(const Emitter& emitter, const Vec3& at,
-                                   const Vec3& normal, float normalLength, float area,
-                                   int count, const Vec3& point) {
+inline IncidentLight surfaceSample(const Emitter& emitter, const Color& intensity,
+                                   const Vec3& at, const Vec3& normal, float normalLength,
+                                   float area, int count, const Vec3& point) {
     LightSample sample =
         sampleFrom<true>(at, emitter.attenuation, point.x, point.y, point.z);
     // N_e . w, w = -L from the sample to the point.
@@ -362,7 +370,7 @@ inline IncidentLight surfaceSample(const Emitter& emitter, const Vec3& at,
     if (emitter.twoSided) cosEmitted = std::fabs(cosEmitted);
     float emitted =
         cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), emitter.exponent) : 0.0f;
-    return {sample, emitter.intensity * (emitted * area / float(count)), at};
+    return {sample, intensity * (emitted * area / float(count)), at};
 }
 
 // Sample k of `count` on the quad from `point`.
@@ -374,7 +382,7 @@ inline IncidentLight incidentLight(const QuadSource& light, int k, int count,
     Vec3 at = quad.corner + float(uv.x) * quad.edge1 + float(uv.y) * quad.edge2;
     Vec3 normal = glm::cross(quad.edge1, quad.edge2);
     float area = glm::length(normal);
-    return surfaceSample(quad, at, normal, area, area, count, point);
+    return surfaceSample(quad, quad.intensity, at, normal, area, area, count, point);
 }
 
 // A disc's (u, v) of the lattice mapped to the disc by Shirley and Chiu's concentric
@@ -403,7 +411,7 @@ inline IncidentLight incidentLight(const DiscSource& light, int k, int count,
     Vec3 at = disc.center +
               disc.radius * (float(ab.x) * light.tangent + float(ab.y) * light.bitangent);
     float area = 3.14159265358979f * disc.radius * disc.radius;
-    return surfaceSample(disc, at, disc.normal, 1.0f, area, count, point);
+    return surfaceSample(disc, disc.intensity, at, disc.normal, 1.0f, area, count, point);
 }
 
 // "auto" for a surface of `area` whose longest extent is `longest`, at least `distance`
@@ -550,6 +558,54 @@ inline int sampleCount(const SphereSource& light, const Vec3& point) {
     return sphereSampleCount(*light.sphere, point);
 }
 
+// Beyond the chapter: a mesh light (light.h) is integrated over its triangles' area as
+// the sum of `count` point sources. Sample k takes the quad's lattice point (u, v): u
+// picks triangle i through the distribution of their power (scene/mesh_lights.h), with
+// probability P_i, its share, and what is left of u, u', with v gives a point uniform
+// over that triangle (barycentrics 1 - sqrt(u'), sqrt(u') (1 - v), sqrt(u') v). It
+// carries I_i (N_e . w)^a_e A_i / (P_i n); the pick takes constant time, so a sample
+// costs the same for any number of triangles. The triangles are the scene's own
+// surfaces, which shadow rays meet, so the shadow ray ends just off the sampled one, on
+// the point's side (offsetRayOrigin, by rayEpsilon, as a ray leaving it would start).
+template <bool>
+inline IncidentLight incidentLight(const MeshSource& light, int k, int count,
+                                   const Vec3& point) {
+    const MeshLight& mesh = *light.mesh;
+    const EmittingTriangles& set = *mesh.triangles;
+    glm::dvec2 uv = latticePoint(k, count, point);
+    double u;
+    uint32_t index = set.pick(uv.x, u);
+    const EmittingTriangle& triangle = set.triangles[index];
+    double root = std::sqrt(u);
+    Vec3 at = triangle.corner + float(root * (1.0 - uv.y)) * triangle.edge1 +
+              float(root * uv.y) * triangle.edge2;
+    Vec3 normal = glm::cross(triangle.edge1, triangle.edge2);
+    float normalLength = std::max(glm::length(normal), 1e-30f);
+    float area = float(0.5 * double(normalLength) / set.chance(index));
+    IncidentLight incident = surfaceSample(mesh, triangle.intensity, at, normal,
+                                           normalLength, area, count, point);
+    const LightSample& sample = incident.sample;
+    Vec3 toPoint(-sample.toLightX, -sample.toLightY, -sample.toLightZ);
+    incident.end =
+        offsetRayOrigin(at, normal / normalLength, toPoint, rayEpsilon(at, point));
+    return incident;
+}
+
+// "auto" for a mesh light: as a surface of its total area whose extent is its bounds'
+// diagonal, at the point's distance from those bounds (surfaceSampleCount).
+inline int meshSampleCount(const MeshLight& mesh, const Vec3& point) {
+    if (mesh.samples > 0) return mesh.samples;
+    const EmittingTriangles& set = *mesh.triangles;
+    glm::dvec3 lower(set.lower), upper(set.upper), p(point);
+    double distance = glm::length(glm::max(glm::max(lower - p, p - upper), 0.0));
+    return surfaceSampleCount(set.area, glm::length(upper - lower), distance,
+                              mesh.errorTarget);
+}
+
+inline int sampleCount(const MeshSource& light, const Vec3& point) {
+    return meshSampleCount(*light.mesh, point);
+}
+
 // How many samples the light takes at `point`: 1 for the one-sample kinds.
 inline int lightSampleCount(const Light& light, const Vec3& point) {
     int count = 1;
@@ -566,7 +622,8 @@ inline Color oneSampleIntensity(const Light& light) {
                                  [](const StripLight&) { return Color(0.0f); },
                                  [](const QuadLight&) { return Color(0.0f); },
                                  [](const DiscLight&) { return Color(0.0f); },
-                                 [](const SphereLight&) { return Color(0.0f); }},
+                                 [](const SphereLight&) { return Color(0.0f); },
+                                 [](const MeshLight&) { return Color(0.0f); }},
                       light);
 }
 

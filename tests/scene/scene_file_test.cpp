@@ -1112,6 +1112,8 @@ const BadScene kBadScenes[] = {
     {"sphere_zero_radius", "", "lights[0].radius", "expected a number > 0, got 0"},
     {"sphere_two_sided", "", "lights[0].twoSided",
      "unknown key 'twoSided'; expected one of: type, center, radius"},
+    {"mesh_light_no_emission", "", "materials.lamp.emitsLight",
+     "a mesh light with no emitting triangles: emitsLight needs an emission above 0"},
     {"quad_zero_samples", "", "lights[0].samples",
      "expected an integer in 1..4096, got 0"},
     {"strip_negative_radius", "", "lights[0].radius", "expected a number > 0, got -0.1"},

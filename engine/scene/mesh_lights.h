@@ -1,0 +1,65 @@
+#pragma once
+// Mesh lights (light.h's MeshLight): the triangles of objects whose material emits light,
+// gathered from a scene's meshes and prepared for sampling in proportion to power.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "engine/math/types.h"
+#include "engine/scene/light.h"
+#include "engine/scene/material.h"
+
+namespace illum {
+
+struct Scene;
+struct RenderSettings;
+
+// One emitting triangle: corner p0 and edges e1 = p1 - p0, e2 = p2 - p0 (its normal
+// along e1 x e2), and I = emission / pi per unit area.
+struct EmittingTriangle {
+    Vec3 corner, edge1, edge2;
+    Color intensity;
+};
+
+// A mesh light's triangles in the order of a Morton curve through their centroids, and
+// the cumulative distribution of their power, A_i (I_i's mean over r, g, b): u in [0, 1)
+// picks triangle i where cumulative[i] <= u < cumulative[i + 1], so with probability
+// its share of the power, and neighbouring u pick neighbouring triangles: the
+// stratification of u survives the pick. guide[s] is the last i with cumulative[i] <=
+// s / n (Chen and Asau's guide table), from which the pick steps forward about once on
+// average: constant time, whatever the number of triangles.
+struct EmittingTriangles {
+    std::vector<EmittingTriangle> triangles;
+    std::vector<double> cumulative;  // n + 1: 0, ..., 1
+    std::vector<uint32_t> guide;     // n
+    double area = 0.0;               // their total area
+    Vec3 lower{0.0f}, upper{0.0f};   // their bounds
+
+    // The triangle u picks, and where u falls within its share, in [0, 1).
+    uint32_t pick(double u, double& within) const {
+        size_t n = triangles.size();
+        uint32_t i = guide[std::min(size_t(u * double(n)), n - 1)];
+        while (i + 1 < n && cumulative[i + 1] <= u) ++i;
+        double share = cumulative[i + 1] - cumulative[i];
+        within = std::clamp((u - cumulative[i]) / share, 0.0, 1.0);
+        return i;
+    }
+    // Triangle i's probability of being picked.
+    double chance(uint32_t i) const { return cumulative[i + 1] - cumulative[i]; }
+};
+
+// The triangles in Morton order, with their distribution (none with zero area or zero
+// emission).
+EmittingTriangles emittingTriangles(std::vector<EmittingTriangle> triangles);
+
+// Whether surfaces of `material` light the scene: its emitsLight, else
+// `settings.emissiveLights`, and only with an emission above 0.
+bool emitsLight(const Material& material, const RenderSettings& settings);
+
+// Replaces the scene's mesh lights by one per mesh with emitting triangles (emitsLight),
+// after its other lights, under the settings' light samples and error target. Every
+// reader calls it once the meshes are read, and so does render.emissiveLights when set.
+void syncMeshLights(Scene& scene);
+
+}  // namespace illum
