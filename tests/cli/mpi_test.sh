@@ -54,6 +54,13 @@ JSON
 mpi 120 2 "$illum" render "$work/shaped.json" -o "$work/shaped-2.exr" -q
 check "lights with a shape on 2 ranks: same bytes" cmp -s "$work/shaped-1.exr" "$work/shaped-2.exr"
 
+# Mesh lights: McGuire's Cornell box lit by its own lamp (MTL Ke, --emissive-lights on),
+# auto samples: the same bytes on 2 ranks.
+lamp="$source/scenes/cornell-lamp.json"
+"$illum" render "$lamp" --width 96 --light-samples auto -o "$work/lamp-1.exr" -q
+mpi 120 2 "$illum" render "$lamp" --width 96 --light-samples auto -o "$work/lamp-2.exr" -q
+check "mesh lights on 2 ranks: same bytes" cmp -s "$work/lamp-1.exr" "$work/lamp-2.exr"
+
 # The conference room (331,179 triangles, its MTL shared too), when the models are here.
 conference="$models/conference/conference.obj.gz"
 if [ -f "$conference" ]; then

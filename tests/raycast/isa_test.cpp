@@ -129,8 +129,9 @@ TEST(IsaRender, RecomputedHitsAgreeWithEmbreesOwn) {
 // sets"). A difference here means an edge or silhouette went another way.
 TEST(IsaRender, ImagesAreTheSameFloatsOnEveryInstructionSet) {
     testing::ActiveIsa restore;
-    for (const char* file : {"default-shadows.json", "glass-sphere-fog.json",
-                             "cornell-sphere.json", "water-tank.json"}) {
+    for (const char* file :
+         {"default-shadows.json", "glass-sphere-fog.json", "cornell-sphere.json",
+          "water-tank.json", "cornell-lamp.json"}) {
         Scene scene = smallScene(file, 120);
         std::vector<Image> images;
         for (Isa isa : testing::supportedIsas()) {
