@@ -18,6 +18,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "bench/bench_support.h"
 #include "engine/raycast/embree_scene.h"
 #include "engine/raycast/render_raycast.h"
+#include "engine/scene/mesh_lights.h"
 #include "engine/scene/scene_file.h"
 #include "engine/shading/lights.h"
 #include "tools/scene_features.h"
@@ -106,8 +108,9 @@ Scene withStrip(Scene scene) {
     return scene;
 }
 
-// A quad, a disc or a sphere light between the two point lights, 16 samples each and the
-// strip's attenuation: what one sample of each costs beside a strip's.
+// A quad, a disc, a sphere or a mesh light (the quad's shape in 10,000 triangles, or in
+// 2) between the two point lights, 16 samples each and the strip's attenuation: what one
+// sample of each costs beside a strip's.
 Scene withSurfaceLight(Scene scene, const std::string& kind) {
     Vec3 first = std::get<PointLight>(scene.lights[0]).position;
     Vec3 second = std::get<PointLight>(scene.lights[1]).position;
@@ -130,6 +133,32 @@ Scene withSurfaceLight(Scene scene, const std::string& kind) {
         disc.intensity = intensity;
         disc.attenuation = attenuation;
         scene.lights.push_back(disc);
+    } else if (kind == "mesh" || kind == "mesh2") {
+        // The quad's parallelogram as a mesh light: 100 x 50 cells of two triangles
+        // (10,000), or one cell (2), each emitting I (I = emission / pi) along
+        // edge1 x edge2 only, as the quad does.
+        int columns = kind == "mesh" ? 100 : 1, rows = kind == "mesh" ? 50 : 1;
+        Vec3 corner = first - 0.5f * across;
+        auto at = [&](int i, int k) {
+            return corner + (float(i) / float(columns)) * along +
+                   (float(k) / float(rows)) * across;
+        };
+        std::vector<EmittingTriangle> triangles;
+        for (int i = 0; i < columns; ++i) {
+            for (int k = 0; k < rows; ++k) {
+                Vec3 a = at(i, k), b = at(i + 1, k), c = at(i + 1, k + 1),
+                     d = at(i, k + 1);
+                triangles.push_back({a, b - a, c - a, intensity});
+                triangles.push_back({a, c - a, d - a, intensity});
+            }
+        }
+        MeshLight mesh;
+        mesh.object = kind;
+        mesh.attenuation = attenuation;
+        mesh.twoSided = false;
+        mesh.triangles = std::make_shared<const EmittingTriangles>(
+            emittingTriangles(std::move(triangles)));
+        scene.lights.push_back(mesh);
     } else {
         SphereLight sphere;
         sphere.center = 0.5f * (first + second);
@@ -217,6 +246,8 @@ int main(int argc, char** argv) {
         {"quad-lit", [&] { return withSurfaceLight(opaque, "quad"); }},
         {"disc-lit", [&] { return withSurfaceLight(opaque, "disc"); }},
         {"sphere-lit", [&] { return withSurfaceLight(opaque, "sphere"); }},
+        {"mesh-lit", [&] { return withSurfaceLight(opaque, "mesh"); }},
+        {"mesh2-lit", [&] { return withSurfaceLight(opaque, "mesh2"); }},
         {"everything",
          [&] {
              return withStrip(withFresnel(withMirrors(withShadows(

@@ -80,6 +80,15 @@ EmittingTriangles emittingTriangles(std::vector<EmittingTriangle> triangles) {
         sum += power[i];
     }
     out.cumulative[n] = 1.0;
+    out.inverseShare.resize(n);
+    for (size_t t = 0; t < n; ++t) {
+        out.inverseShare[t] = 1.0 / out.chance(uint32_t(t));
+        EmittingTriangle& triangle = out.triangles[t];
+        glm::dvec3 normal =
+            glm::cross(glm::dvec3(triangle.edge1), glm::dvec3(triangle.edge2));
+        triangle.normal = Vec3(glm::normalize(normal));
+        triangle.areaOverChance = float(areaOf(triangle) / out.chance(uint32_t(t)));
+    }
     out.guide.resize(n);
     uint32_t i = 0;
     for (size_t s = 0; s < n; ++s) {

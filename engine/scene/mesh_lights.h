@@ -16,10 +16,15 @@ struct Scene;
 struct RenderSettings;
 
 // One emitting triangle: corner p0 and edges e1 = p1 - p0, e2 = p2 - p0 (its normal
-// along e1 x e2), and I = emission / pi per unit area.
+// along e1 x e2), and I = emission / pi per unit area. `normal` (unit) and
+// `areaOverChance` (A_i / P_i, P_i its chance of being picked) are set by
+// emittingTriangles: a sample reads them instead of computing them (64 bytes, one cache
+// line).
 struct EmittingTriangle {
     Vec3 corner, edge1, edge2;
     Color intensity;
+    Vec3 normal{0.0f};
+    float areaOverChance = 0.0f;
 };
 
 // A mesh light's triangles in the order of a Morton curve through their centroids, and
@@ -31,18 +36,18 @@ struct EmittingTriangle {
 // average: constant time, whatever the number of triangles.
 struct EmittingTriangles {
     std::vector<EmittingTriangle> triangles;
-    std::vector<double> cumulative;  // n + 1: 0, ..., 1
-    std::vector<uint32_t> guide;     // n
-    double area = 0.0;               // their total area
-    Vec3 lower{0.0f}, upper{0.0f};   // their bounds
+    std::vector<double> cumulative;    // n + 1: 0, ..., 1
+    std::vector<double> inverseShare;  // n: 1 / (cumulative[i + 1] - cumulative[i])
+    std::vector<uint32_t> guide;       // n
+    double area = 0.0;                 // their total area
+    Vec3 lower{0.0f}, upper{0.0f};     // their bounds
 
-    // The triangle u picks, and where u falls within its share, in [0, 1).
-    uint32_t pick(double u, double& within) const {
+    // The triangle u picks, and where u falls within its share, in [0, 1].
+    uint32_t pick(double u, float& within) const {
         size_t n = triangles.size();
         uint32_t i = guide[std::min(size_t(u * double(n)), n - 1)];
         while (i + 1 < n && cumulative[i + 1] <= u) ++i;
-        double share = cumulative[i + 1] - cumulative[i];
-        within = std::clamp((u - cumulative[i]) / share, 0.0, 1.0);
+        within = std::clamp(float((u - cumulative[i]) * inverseShare[i]), 0.0f, 1.0f);
         return i;
     }
     // Triangle i's probability of being picked.

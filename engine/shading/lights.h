@@ -116,10 +116,12 @@ struct MeshSource {
 // overflows (a light 1e20 away: 1e40 > FLT_MAX) nor underflows for any float offset,
 // all in float so that the loop keeps its full vector width. L = offset / |offset| by
 // division: an axis-aligned offset gives exactly 1. A light on the point (offset 0)
-// gives L = 0: unlit.
+// gives L = 0: unlit. Always inlined: out of line (as GCC chose once a fifth kind with a
+// shape called it), the call was 17% of a quad light's render.
 template <bool Attenuated>
-inline LightSample sampleFrom(const Vec3& position, const Attenuation& attenuation,
-                              float x, float y, float z) {
+[[gnu::always_inline]] inline LightSample sampleFrom(const Vec3& position,
+                                                     const Attenuation& attenuation,
+                                                     float x, float y, float z) {
     float dx = position.x - x, dy = position.y - y, dz = position.z - z;
     float largest = std::max(std::max(std::fabs(dx), std::fabs(dy)), std::fabs(dz));
     // largest's biased exponent e in [0, 255); scale = 2^(127 - e), kept a normal float.
@@ -353,8 +355,8 @@ inline glm::dvec2 latticePoint(int k, int count, const Vec3& point) {
     return {u - std::floor(u), v - std::floor(v)};
 }
 
-// A point `at` of an emitting surface (a quad's, a disc's, a mesh light's triangle:
-// `emitter`, with twoSided, exponent and attenuation) of intensity I and normal
+// A point `at` of an emitting surface (a quad's, a disc's: `emitter`, with twoSided,
+// exponent and attenuation) of intensity I and normal
 // N_e = normal / normalLength, as one of `count` samples over its `area`, seen from
 // `point`: a point source carrying I (A / n) (N_e . w)^a_e.
 template <typename Emitter>
@@ -573,22 +575,22 @@ inline IncidentLight incidentLight(const MeshSource& light, int k, int count,
     const MeshLight& mesh = *light.mesh;
     const EmittingTriangles& set = *mesh.triangles;
     glm::dvec2 uv = latticePoint(k, count, point);
-    double u;
+    float u;
     uint32_t index = set.pick(uv.x, u);
     const EmittingTriangle& triangle = set.triangles[index];
-    double root = std::sqrt(u);
-    Vec3 at = triangle.corner + float(root * (1.0 - uv.y)) * triangle.edge1 +
-              float(root * uv.y) * triangle.edge2;
-    Vec3 normal = glm::cross(triangle.edge1, triangle.edge2);
-    float normalLength = std::max(glm::length(normal), 1e-30f);
-    float area = float(0.5 * double(normalLength) / set.chance(index));
-    IncidentLight incident = surfaceSample(mesh, triangle.intensity, at, normal,
-                                           normalLength, area, count, point);
-    const LightSample& sample = incident.sample;
+    float root = std::sqrt(u), v = float(uv.y);
+    Vec3 at = triangle.corner + (root * (1.0f - v)) * triangle.edge1 +
+              (root * v) * triangle.edge2;
+    LightSample sample =
+        sampleFrom<true>(at, mesh.attenuation, point.x, point.y, point.z);
     Vec3 toPoint(-sample.toLightX, -sample.toLightY, -sample.toLightZ);
-    incident.end =
-        offsetRayOrigin(at, normal / normalLength, toPoint, rayEpsilon(at, point));
-    return incident;
+    float cosEmitted = glm::dot(toPoint, triangle.normal);  // N_e . w
+    if (mesh.twoSided) cosEmitted = std::fabs(cosEmitted);
+    float emitted =
+        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), mesh.exponent) : 0.0f;
+    return {sample,
+            triangle.intensity * (emitted * triangle.areaOverChance / float(count)),
+            offsetRayOrigin(at, triangle.normal, toPoint, rayEpsilon(at, point))};
 }
 
 // "auto" for a mesh light: as a surface of its total area whose extent is its bounds'

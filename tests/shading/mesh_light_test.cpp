@@ -142,9 +142,10 @@ TEST(MeshLight, TheDistributionPicksEachTriangleByItsPower) {
         seen[original] = true;
         EXPECT_NEAR(set.chance(i), power[original] / total, 1e-9) << "triangle " << i;
         for (double at : {0.0, 0.3, 0.999}) {
-            double u = set.cumulative[i] + at * set.chance(i), within;
+            double u = set.cumulative[i] + at * set.chance(i);
+            float within;
             EXPECT_EQ(set.pick(u, within), i);
-            EXPECT_NEAR(within, at, 1e-6);
+            EXPECT_NEAR(within, at, 1e-5);
         }
     }
     EXPECT_EQ(std::count(seen.begin(), seen.end(), true), 1000);
