@@ -52,6 +52,7 @@ Json illumMaterial(const Material& m) {
                  {"reflectance", array(m.reflectance)},
                  {"fresnel", name(m.fresnel)}};
     if (m.thin) json["thin"] = *m.thin;
+    if (m.emitsLight) json["emitsLight"] = *m.emitsLight;
     if (m.birefringent()) {  // the scene file takes ordinaryIndex in place of the index
         json.erase("refractiveIndex");
         json["ordinaryIndex"] = m.refractiveIndex;

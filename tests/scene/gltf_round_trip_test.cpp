@@ -29,7 +29,11 @@ Scene roundTrip(const Scene& scene, const std::string& name) {
     GltfContents contents;
     Scene back = parseGltfScene(path, SceneFiles(), {}, &contents);
     EXPECT_TRUE(contents.camera);
-    EXPECT_EQ(contents.lights, scene.lights.size());
+    // glTF's punctual lights; mesh lights come back as emitting meshes.
+    EXPECT_EQ(contents.lights,
+              size_t(std::count_if(
+                  scene.lights.begin(), scene.lights.end(),
+                  [](const Light& l) { return !std::holds_alternative<MeshLight>(l); })));
     return back;
 }
 
@@ -86,20 +90,31 @@ TEST_P(GltfRoundTrip, RendersAsTheSceneFile) {
     auto [largest, mean] = difference(original, imported);
     // The camera's rotation goes through a quaternion in double and the normals are
     // renormalized: a last bit here and there (measured: 0, 0 and 1.4e-6 at most).
+    // With a light with a shape, a point moved by such a bit now and then hashes to other
+    // sample offsets (lights.h's stripOffset leaves out only the lowest 8 mantissa
+    // bits): that pixel's noise changes (cornell-lamp: 4.4e-4 in one pixel, mean
+    // 1.7e-7).
+    bool shaped = std::any_of(scene.lights.begin(), scene.lights.end(),
+                              [](const Light& light) { return !hasOneSample(light); });
     std::printf("%s: largest difference %g, mean %g\n", GetParam(), largest, mean);
-    EXPECT_LT(largest, 1e-4f);
-    EXPECT_LT(mean, 1e-7);
+    EXPECT_LT(largest, shaped ? 2e-3f : 1e-4f);
+    EXPECT_LT(mean, shaped ? 1e-6 : 1e-7);
 }
 
 // Glass boxes refracting (closed media), quads, a directional and a point light; an OBJ
-// mesh with its MTL; water in a Cornell box. Scenes with analytic spheres are left out:
-// the export makes them UV spheres.
+// mesh with its MTL; water in a Cornell box; a Cornell box lit by its lamp, a mesh light
+// (its emission and render.emissiveLights come back). Scenes with analytic spheres are
+// left out: the export makes them UV spheres.
 INSTANTIATE_TEST_SUITE_P(Scenes, GltfRoundTrip,
                          ::testing::Values("glass-slab.json", "cornell-box.json",
-                                           "cornell-water.json"));
+                                           "cornell-water.json", "cornell-lamp.json"));
 
 TEST(GltfRoundTrip, KeepsEveryMaterialAndLightValue) {
     Scene scene = parseSceneFile(testing::sourcePath("scenes/default.json"));
+    for (size_t m = 1; m < scene.materials.size(); ++m)
+        scene.materials[m].emitsLight = m % 2 == 0;  // emitting or not, when it says
+    for (Material& material : scene.materials)
+        if (material.emitsLight == true) material.emission = Color(0.25f);
     Scene back = roundTrip(scene, "default.gltf");
     // The importer adds materials as primitives use them, after its own default.
     for (const Material& original : scene.materials) {
@@ -115,6 +130,7 @@ TEST(GltfRoundTrip, KeepsEveryMaterialAndLightValue) {
         EXPECT_EQ(found->refractiveIndex, original.refractiveIndex) << original.name;
         EXPECT_EQ(found->specularForm, original.specularForm) << original.name;
         EXPECT_EQ(found->reflectance, original.reflectance) << original.name;
+        EXPECT_EQ(found->emitsLight, original.emitsLight) << original.name;
     }
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         if (auto* spot = std::get_if<SpotLight>(&scene.lights[i])) {
