@@ -311,8 +311,8 @@ inline int sampleCount(const StripSource& light, const Vec3& point) {
 
 // A strip's sample k (stripSample): a point source there under the strip's attenuation.
 template <bool>
-inline IncidentLight incidentLight(const StripSource& light, int k, int count,
-                                   const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const StripSource& light, int k,
+                                                          int count, const Vec3& point) {
     StripSample at = stripSample(*light.strip, k, count, point);
     return {sampleFrom<true>(at.position, light.strip->attenuation, point.x, point.y,
                              point.z),
@@ -344,7 +344,8 @@ inline uint32_t latticeGenerator(uint32_t count) {
 }
 
 // Sample k of `count` of the lattice at `point`: (u, v) in [0, 1)^2.
-inline glm::dvec2 latticePoint(int k, int count, const Vec3& point) {
+[[gnu::always_inline]] inline glm::dvec2 latticePoint(int k, int count,
+                                                      const Vec3& point) {
     uint32_t n = uint32_t(count);
     double u = double(uint32_t(k)) / n + stripOffset(point, 0x51A7F00Du);
     // k g < 2^24 up to kMaxStripSamples: a 32-bit remainder, cheaper than a 64-bit one.
@@ -360,9 +361,9 @@ inline glm::dvec2 latticePoint(int k, int count, const Vec3& point) {
 // N_e = normal / normalLength, as one of `count` samples over its `area`, seen from
 // `point`: a point source carrying I (A / n) (N_e . w)^a_e.
 template <typename Emitter>
-inline IncidentLight surfaceSample(const Emitter& emitter, const Color& intensity,
-                                   const Vec3& at, const Vec3& normal, float normalLength,
-                                   float area, int count, const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight surfaceSample(
+    const Emitter& emitter, const Color& intensity, const Vec3& at, const Vec3& normal,
+    float normalLength, float area, int count, const Vec3& point) {
     LightSample sample =
         sampleFrom<true>(at, emitter.attenuation, point.x, point.y, point.z);
     // N_e . w, w = -L from the sample to the point.
@@ -377,8 +378,8 @@ inline IncidentLight surfaceSample(const Emitter& emitter, const Color& intensit
 
 // Sample k of `count` on the quad from `point`.
 template <bool>
-inline IncidentLight incidentLight(const QuadSource& light, int k, int count,
-                                   const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const QuadSource& light, int k,
+                                                          int count, const Vec3& point) {
     const QuadLight& quad = *light.quad;
     glm::dvec2 uv = latticePoint(k, count, point);
     Vec3 at = quad.corner + float(uv.x) * quad.edge1 + float(uv.y) * quad.edge2;
@@ -406,8 +407,8 @@ inline glm::dvec2 concentricDisc(glm::dvec2 uv) {
 }
 
 template <bool>
-inline IncidentLight incidentLight(const DiscSource& light, int k, int count,
-                                   const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const DiscSource& light, int k,
+                                                          int count, const Vec3& point) {
     const DiscLight& disc = *light.disc;
     glm::dvec2 ab = concentricDisc(latticePoint(k, count, point));
     Vec3 at = disc.center +
@@ -493,8 +494,9 @@ inline std::optional<SphereCone> sphereCone(const SphereLight& sphere,
 }
 
 template <bool>
-inline IncidentLight incidentLight(const SphereSource& light, int k, int count,
-                                   const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const SphereSource& light,
+                                                          int k, int count,
+                                                          const Vec3& point) {
     const SphereLight& sphere = *light.sphere;
     std::optional<SphereCone> cone = sphereCone(sphere, point);
     if (!cone) return {LightSample{0.0f, 0.0f, 0.0f, 0.0f}, Color(0.0f), sphere.center};
@@ -570,8 +572,8 @@ inline int sampleCount(const SphereSource& light, const Vec3& point) {
 // surfaces, which shadow rays meet, so the shadow ray ends just off the sampled one, on
 // the point's side (offsetRayOrigin, by rayEpsilon, as a ray leaving it would start).
 template <bool>
-inline IncidentLight incidentLight(const MeshSource& light, int k, int count,
-                                   const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const MeshSource& light, int k,
+                                                          int count, const Vec3& point) {
     const MeshLight& mesh = *light.mesh;
     const EmittingTriangles& set = *mesh.triangles;
     glm::dvec2 uv = latticePoint(k, count, point);
