@@ -77,6 +77,10 @@ SceneFeatures sceneFeatures(const Scene& scene) {
                               [&](const MeshLight& mesh) {
                                   ++f.meshLights;
                                   shaped(mesh.samples, mesh.errorTarget);
+                              },
+                              [&](const EnvironmentLight& sky) {
+                                  ++f.environmentLights;
+                                  shaped(sky.samples, sky.errorTarget);
                               }},
                    light);
     }
@@ -139,7 +143,8 @@ uint32_t SceneFeatures::usedModelFeatures() const {
            (vertexShading ? kVertexShading : 0u) |
            (shadowCastingLights + shadowCastingShaped ? kShadows : 0u) |
            (mirrorMaterials || fresnelMaterials ? kMirrorReflection : 0u) |
-           (stripLights + quadLights + discLights + sphereLights + meshLights
+           (stripLights + quadLights + discLights + sphereLights + meshLights +
+                    environmentLights
                 ? kStripLights
                 : 0u);
 }
@@ -159,6 +164,9 @@ std::vector<std::string> SceneFeatures::describe() const {
         kinds += (kinds.empty() ? "" : ", ") + std::to_string(sphereLights) + " sphere";
     if (meshLights)
         kinds += (kinds.empty() ? "" : ", ") + std::to_string(meshLights) + " mesh";
+    if (environmentLights)
+        kinds += (kinds.empty() ? "" : ", ") + std::to_string(environmentLights) +
+                 " environment";
     lines.push_back(
         kinds.empty() ? "lights with a shape: none"
                       : "lights with a shape: " + kinds + "; samples per shaded point " +

@@ -28,7 +28,7 @@ struct SceneFeatures {
     size_t thinSpheres = 0;
     size_t shadowCastingLights = 0;  // castsShadows() under render.shadows
     size_t stripLights = 0, quadLights = 0, discLights = 0,  // lights with a shape
-        sphereLights = 0, meshLights = 0;
+        sphereLights = 0, meshLights = 0, environmentLights = 0;
     size_t shadowCastingShaped = 0;  // of the lights with a shape
     std::string shapeSamples;        // each one's samples: "16, auto (error target 0.02)"
     size_t mirrorMaterials = 0;      // k_r > 0

@@ -609,8 +609,9 @@ void checkRasterScene(const Scene& scene) {
                         "ray-cast path");
         }
         if (!hasOneSample(scene.lights[i])) {
-            throw Error("lights[" + std::to_string(i) + "] is a " +
-                        lightKindName(scene.lights[i]) +
+            std::string kind = lightKindName(scene.lights[i]);
+            throw Error("lights[" + std::to_string(i) + "] is " +
+                        (kind.starts_with("e") ? "an " : "a ") + kind +
                         " light, and the raster path draws none (a light with a shape: "
                         "its samples depend on each shaded point); render it with the "
                         "ray-cast path");

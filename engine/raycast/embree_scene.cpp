@@ -279,7 +279,8 @@ EmitterGeometry emitterGeometryOf(const Light& light) {
                    [](const QuadLight& quad) { return quadFace(quad); },
                    [](const DiscLight& disc) { return discFace(disc); },
                    [](const SphereLight& sphere) { return sphereBall(sphere); },
-                   [](const MeshLight&) { return EmitterGeometry{}; }},
+                   [](const MeshLight&) { return EmitterGeometry{}; },
+                   [](const EnvironmentLight&) { return EmitterGeometry{}; }},
         light);
 }
 

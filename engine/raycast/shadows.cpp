@@ -302,9 +302,15 @@ void sampleVisibility(const ShadowContext& context, const Source& source, int k,
     }
     ShadowPacket shadows;
     alignas(64) int valid[kShadingLanes];
-    vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled, targets,
-                                            shadows, valid);
-    traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
+    if constexpr (kEndlessSamples<Source>) {  // directions: rays without end
+        vectorized<&setShadowRays<NoTarget>>(packet, lanes, samples, sampled, NoTarget{},
+                                             shadows, valid);
+        traceShadowLanes(context, shadows, valid, NoTarget{}, seen, laneCounters);
+    } else {
+        vectorized<&setShadowRays<LaneTargets>>(packet, lanes, samples, sampled, targets,
+                                                shadows, valid);
+        traceShadowLanes(context, shadows, valid, targets, seen, laneCounters);
+    }
 }
 
 }  // namespace

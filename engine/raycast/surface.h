@@ -127,7 +127,8 @@ inline Color emitterEmission(const SurfaceContext& context, const SurfaceHit& hi
             [&](const SphereLight& sphere) {  // Ng: the outward radius
                 return face(sphere, hit.geometricNormal, false);
             },
-            [](const MeshLight&) { return Color(0.0f); }},  // its object's emission
+            [](const MeshLight&) { return Color(0.0f); },  // its object's emission
+            [](const EnvironmentLight&) { return Color(0.0f); }},  // the background
         light);
 }
 

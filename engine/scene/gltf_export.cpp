@@ -243,7 +243,8 @@ class Writer {
                        [&](const QuadLight&) { punctual = false; },
                        [&](const DiscLight&) { punctual = false; },
                        [&](const SphereLight&) { punctual = false; },
-                       [&](const MeshLight&) { punctual = false; }},
+                       [&](const MeshLight&) { punctual = false; },
+                       [&](const EnvironmentLight&) { punctual = false; }},
             light);
         if (!punctual) return false;
         gltf["extras"] = {{"illum", illum}};
@@ -422,12 +423,15 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
                                   std::to_string(sphereSegments) + " segments");
     }
     size_t leftOut = 0;
-    for (const Light& light : scene.lights) leftOut += writer.addLight(light) ? 0 : 1;
+    for (const Light& light : scene.lights) {
+        // A mesh light is its object's emitting material, written with the mesh.
+        if (!writer.addLight(light) && !std::holds_alternative<MeshLight>(light))
+            ++leftOut;
+    }
     if (leftOut > 0) {
         result.warnings.push_back(std::to_string(leftOut) +
-                                  " lights with a shape (strip, quad, disc, sphere) left "
-                                  "out: "
-                                  "glTF has no such light");
+                                  " lights with a shape (strip, quad, disc, sphere, "
+                                  "environment) left out: glTF has no such light");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {
         result.warnings.push_back(

@@ -142,10 +142,24 @@ struct MeshLight {
     std::shared_ptr<const EmittingTriangles> triangles;
 };
 
+// An environment light: a sky of constant radiance `intensity` all around, infinitely
+// far (no radial attenuation). Rays that miss everything see it (Scene::background
+// becomes it); it lights each point from every direction its shadow rays find open,
+// sampled over the sphere of directions (shading/lights.h): the visibility-weighted
+// form of the ambient term. A Lambert receiver open to the whole sky reflects k_d times
+// its radiance.
+struct EnvironmentLight {
+    Color intensity{1.0f};      // radiance, as seen
+    int samples = 16;           // per shading point, stratified over directions; 0: auto
+    float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
+    std::optional<bool> castShadows;
+    static constexpr bool kOneSample = false;  // sampled over its shape (lights.h)
+};
+
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile
 // until shading/lights.h's forEachSource, and so both cores and the shadows, handle it.
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, StripLight, QuadLight,
-                           DiscLight, SphereLight, MeshLight>;
+                           DiscLight, SphereLight, MeshLight, EnvironmentLight>;
 
 // Sets a light with a shape's samples per point (0: auto) and its error target for
 // auto, where given; a one-sample light has neither. One case per kind.
@@ -160,7 +174,8 @@ inline void setShapeSampling(Light& light, std::optional<int> samples,
                           [&](QuadLight& quad) { set(quad); },
                           [&](DiscLight& disc) { set(disc); },
                           [&](SphereLight& sphere) { set(sphere); },
-                          [&](MeshLight& mesh) { set(mesh); }},
+                          [&](MeshLight& mesh) { set(mesh); },
+                          [&](EnvironmentLight& sky) { set(sky); }},
                light);
 }
 
@@ -173,12 +188,14 @@ inline const char* lightKindName(const Light& light) {
                                  [](const QuadLight&) { return "quad"; },
                                  [](const DiscLight&) { return "disc"; },
                                  [](const SphereLight&) { return "sphere"; },
-                                 [](const MeshLight&) { return "mesh"; }},
+                                 [](const MeshLight&) { return "mesh"; },
+                                 [](const EnvironmentLight&) { return "environment"; }},
                       light);
 }
 
 // Whether camera rays see the light (a strip's tube, a quad's face, a sphere's ball) as
-// geometry of its own; a mesh light is seen as its object's surfaces. One case per kind.
+// geometry of its own; a mesh light is seen as its object's surfaces, an environment as
+// the background. One case per kind.
 inline bool isVisibleLight(const Light& light) {
     return std::visit(Overloaded{[](const PointLight&) { return false; },
                                  [](const DirectionalLight&) { return false; },
@@ -187,7 +204,8 @@ inline bool isVisibleLight(const Light& light) {
                                  [](const QuadLight&) { return true; },
                                  [](const DiscLight&) { return true; },
                                  [](const SphereLight&) { return true; },
-                                 [](const MeshLight&) { return false; }},
+                                 [](const MeshLight&) { return false; },
+                                 [](const EnvironmentLight&) { return false; }},
                       light);
 }
 

@@ -349,6 +349,17 @@ Light readSphereLight(const Value& value, const glm::dvec3& worldOrigin) {
     return sphere;
 }
 
+// Beyond the chapter: an environment light (light.h), a sky of constant radiance.
+Light readEnvironmentLight(const Value& value, const glm::dvec3&) {
+    ObjectReader object(value,
+                        {"type", "intensity", "samples", "errorTarget", "castShadows"});
+    EnvironmentLight sky;
+    sky.intensity = readIntensity(object);
+    readShapeSampling(object, sky.samples, sky.errorTarget);
+    sky.castShadows = readCastShadows(object);
+    return sky;
+}
+
 // Beyond the chapter: a strip light (light.h). Its points are positions, inline or an
 // OBJ's line elements; its intensity one colour or one per point.
 StripLight readStripLight(const Value& value, const fs::path& directory,
@@ -408,7 +419,8 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                     {"strip", Reader(nullptr)},
                     {"quad", Reader(readQuadLight)},
                     {"disc", Reader(readDiscLight)},
-                    {"sphere", Reader(readSphereLight)}});
+                    {"sphere", Reader(readSphereLight)},
+                    {"environment", Reader(readEnvironmentLight)}});
     if (reader == nullptr) return readStripLight(value, directory, files, worldOrigin);
     return reader(value, worldOrigin);
 }

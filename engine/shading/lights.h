@@ -110,6 +110,19 @@ struct MeshSource {
     static constexpr bool kOneSample = MeshLight::kOneSample;
 };
 
+struct EnvironmentSource {
+    const EnvironmentLight* sky;
+    static constexpr bool kOneSample = EnvironmentLight::kOneSample;
+    static constexpr bool kEndless = true;  // its samples are directions
+};
+
+// Whether a light with a shape's samples are directions, whose shadow rays have no end
+// (an environment's: IncidentLight::end is none), rather than points.
+template <typename Source>
+inline constexpr bool kEndlessSamples = requires {
+    Source::kEndless;
+};
+
 // The direction and distance to a light at `position` from (x, y, z), with f_rad
 // (`Attenuated`; else 1 without arithmetic). The offset is first scaled by a power of
 // two (exact) that brings its largest component into [1, 4), so that |offset|^2 neither
@@ -216,7 +229,10 @@ void forEachSource(const Light& light, Visitor&& visitor) {
                 visitor(source, std::true_type{});
             },
             [&](const SphereLight& l) { visitor(SphereSource{&l}, std::true_type{}); },
-            [&](const MeshLight& l) { visitor(MeshSource{&l}, std::true_type{}); }},
+            [&](const MeshLight& l) { visitor(MeshSource{&l}, std::true_type{}); },
+            [&](const EnvironmentLight& l) {
+                visitor(EnvironmentSource{&l}, std::true_type{});
+            }},
         light);
 }
 
@@ -610,6 +626,42 @@ inline int sampleCount(const MeshSource& light, const Vec3& point) {
     return meshSampleCount(*light.mesh, point);
 }
 
+// Beyond the chapter: an environment light (light.h) of radiance L is integrated over the
+// sphere of directions as `count` directional sources, sample k at the quad's lattice
+// point (u, v) mapped to the sphere by area (Archimedes: y = 1 - 2u, phi = 2 pi v), each
+// from 4 pi / n of solid angle. In the units of the other lights (I per unit area of a
+// surface of radiance pi I) each carries I = (L / pi)(4 pi / n) = 4 L / n, and f = 1: a
+// Lambert receiver open to the whole sky gets k_d L (the integral of N . w over the
+// hemisphere is pi). Its shadow rays have no end. Directions below the receiver's
+// horizon give nothing: the interface gives no normal to sample the hemisphere by.
+template <bool>
+[[gnu::always_inline]] inline IncidentLight incidentLight(const EnvironmentSource& light,
+                                                          int k, int count,
+                                                          const Vec3& point) {
+    glm::dvec2 uv = latticePoint(k, count, point);
+    double y = 1.0 - 2.0 * uv.x;
+    double radius = std::sqrt(std::max(0.0, 1.0 - y * y));
+    double phi = 2.0 * 3.14159265358979323846 * uv.y;
+    LightSample sample{float(radius * std::cos(phi)), float(y),
+                       float(radius * std::sin(phi)), 1.0f};
+    return {sample, light.sky->intensity * (4.0f / float(count)), std::nullopt};
+}
+
+// "auto": enough directions that each covers at most Delta(e)^2 of the hemisphere above
+// a receiver (stripStratumAngle, the strip's), n = 4 pi / Delta^2 over the sphere, in
+// [1, kMaxStripSamples]: the same at every point.
+inline int environmentSampleCount(const EnvironmentLight& sky) {
+    if (sky.samples > 0) return sky.samples;
+    double angle = stripStratumAngle(sky.errorTarget);
+    double count = 4.0 * 3.14159265358979323846 / (angle * angle);
+    if (!(count < double(kMaxStripSamples))) return kMaxStripSamples;
+    return std::max(1, int(std::ceil(count)));
+}
+
+inline int sampleCount(const EnvironmentSource& light, const Vec3&) {
+    return environmentSampleCount(*light.sky);
+}
+
 // How many samples the light takes at `point`: 1 for the one-sample kinds.
 inline int lightSampleCount(const Light& light, const Vec3& point) {
     int count = 1;
@@ -627,7 +679,8 @@ inline Color oneSampleIntensity(const Light& light) {
                                  [](const QuadLight&) { return Color(0.0f); },
                                  [](const DiscLight&) { return Color(0.0f); },
                                  [](const SphereLight&) { return Color(0.0f); },
-                                 [](const MeshLight&) { return Color(0.0f); }},
+                                 [](const MeshLight&) { return Color(0.0f); },
+                                 [](const EnvironmentLight&) { return Color(0.0f); }},
                       light);
 }
 

@@ -1099,7 +1099,7 @@ const BadScene kBadScenes[] = {
     {"lights_not_array", "", "lights", "expected an array of lights, got an object"},
     {"unknown_light_type", "", "lights[0].type",
      "unknown light type 'area'; expected one of: point, directional, spot, strip, quad, "
-     "disc, sphere"},
+     "disc, sphere, environment"},
     {"light_missing_type", "", "lights[0].type", "missing required field"},
     {"point_missing_position", "", "lights[0].position", "missing required field"},
     {"strip_one_point", "", "lights[0].points",
@@ -1112,6 +1112,9 @@ const BadScene kBadScenes[] = {
     {"sphere_zero_radius", "", "lights[0].radius", "expected a number > 0, got 0"},
     {"sphere_two_sided", "", "lights[0].twoSided",
      "unknown key 'twoSided'; expected one of: type, center, radius"},
+    {"environment_position", "", "lights[0].position",
+     "unknown key 'position'; expected one of: type, intensity, samples, errorTarget, "
+     "castShadows"},
     {"mesh_light_no_emission", "", "materials.lamp.emitsLight",
      "a mesh light with no emitting triangles: emitsLight needs an emission above 0"},
     {"quad_zero_samples", "", "lights[0].samples",
