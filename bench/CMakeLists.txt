@@ -44,6 +44,13 @@ target_link_libraries(illum_bench_strips PRIVATE illum::engine illum::tools benc
 set_target_properties(illum_bench_strips PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+# Each light with a shape's error against its closed form as the samples grow
+# (docs/area-lights.md's convergence plot); no models.
+add_executable(illum_light_convergence light_convergence.cpp)
+target_link_libraries(illum_light_convergence PRIVATE illum::engine illum::tools illum_warnings)
+set_target_properties(illum_light_convergence PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 # Each tile's cost, the BVH build and the gather size, for the distributed render's
 # scaling model (bench/mpi_model.py, docs/scaling.md).
 add_executable(illum_tile_costs tile_costs.cpp)

@@ -21,9 +21,11 @@ namespace {
 // ambient; seen from `eye` towards `lookAt`, 33 x 33 pixels, 1024 light samples.
 Scene ballUnderSky(const std::string& eye, const std::string& lookAt, bool shadows) {
     return parseSceneText(R"({
-        "camera": {"eye": )" + eye + R"(, "lookAt": )" + lookAt +
+        "camera": {"eye": )" + eye +
+                              R"(, "lookAt": )" + lookAt +
                               R"(, "fovY": 10, "width": 33, "height": 33},
-        "render": {"shadows": )" + (shadows ? "true" : "false") + R"(},
+        "render": {"shadows": )" +
+                              (shadows ? "true" : "false") + R"(},
         "lights": [{"type": "environment", "intensity": 0.5, "samples": 1024}],
         "materials": {"matte": {"ambient": 0, "diffuse": 0.8}},
         "objects": [{"type": "quad", "size": [2000, 2000], "material": "matte"},

@@ -31,7 +31,8 @@ std::vector<std::pair<Vec3, Vec3>> receivers() {
     std::normal_distribution<float> gauss(0.0f, 1.0f);
     std::vector<std::pair<Vec3, Vec3>> out;
     for (int i = 0; i < 40; ++i) {
-        Vec3 position(10.0f * gauss(random), 10.0f * gauss(random), 10.0f * gauss(random));
+        Vec3 position(10.0f * gauss(random), 10.0f * gauss(random),
+                      10.0f * gauss(random));
         Vec3 normal = glm::normalize(Vec3(gauss(random), gauss(random), gauss(random)));
         out.push_back({position, normal});
     }
@@ -78,7 +79,8 @@ TEST(EnvironmentLight, TheLaneCoreAgreesWithTheScalarCore) {
         LightingEnvironment{lights, Color(0.1f)},
         [](int, std::mt19937& random) {
             std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-            Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1, 4 * unit(random) - 2);
+            Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1,
+                          4 * unit(random) - 2);
             return std::pair{position, glm::normalize(Vec3(unit(random) - 0.5f, 1.0f,
                                                            unit(random) - 0.5f))};
         },
