@@ -35,7 +35,7 @@ done
 mpi 120 3 "$illum" render "$fog" --width 320 --height 180 -o "$work/fog-3.png" -q
 check "fog on 3 ranks: same PNG bytes" cmp -s "$work/fog-1.png" "$work/fog-3.png"
 
-# Lights with a shape (a quad, a disc, a sphere and a strip), shadows on, auto samples:
+# Lights with a shape (a quad, a disc, a sphere, a strip and the sky), shadows on, auto samples:
 # the same bytes on 2 ranks.
 cat > "$work/shaped.json" <<'JSON'
 {"camera": {"eye": [0, 3, 6], "lookAt": [0, 0.5, 0], "width": 160, "height": 100},
@@ -46,7 +46,8 @@ cat > "$work/shaped.json" <<'JSON'
   {"type": "disc", "center": [1.5, 2, 0], "normal": [0, -1, 0], "radius": 0.4},
   {"type": "sphere", "center": [-1.5, 1.5, 1], "radius": 0.3, "intensity": 2,
    "samples": "auto", "errorTarget": 0.05},
-  {"type": "strip", "points": [[-2, 0.2, -1], [2, 0.2, -1]], "intensity": 0.5}],
+  {"type": "strip", "points": [[-2, 0.2, -1], [2, 0.2, -1]], "intensity": 0.5},
+  {"type": "environment", "intensity": 0.2, "samples": 8}],
  "objects": [{"type": "quad", "size": [8, 8]},
              {"type": "sphere", "center": [0, 0.6, 0], "radius": 0.6}]}
 JSON
