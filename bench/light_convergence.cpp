@@ -64,7 +64,8 @@ struct Panel {
         for (int i = 0; i < columns; ++i)
             for (int k = 0; k < rows; ++k)
                 sum += references::polygonIrradiance(
-                    {corner(i, k), corner(i + 1, k), corner(i + 1, k + 1), corner(i, k + 1)},
+                    {corner(i, k), corner(i + 1, k), corner(i + 1, k + 1),
+                     corner(i, k + 1)},
                     glm::dvec3(p), glm::dvec3(n), intensity(i, k));
         return sum;
     }
@@ -114,16 +115,17 @@ std::vector<Kind> kinds() {
                            {-1, 1, 0}, {1, 1, 0}, glm::dvec3(p), glm::dvec3(n), 1.0);
                    })});
     Panel quadPanel{1, 1, false};
-    out.push_back({"quad",
-                   [](int samples) {
-                       QuadLight quad;
-                       quad.corner = Vec3(-0.5f, 1.0f, -0.3f);
-                       quad.edge1 = Vec3(1, 0, 0);
-                       quad.edge2 = Vec3(0, 0, 0.6f);
-                       quad.samples = samples;
-                       return Light(quad);
-                   },
-                   below([=](const Vec3& p, const Vec3& n) { return quadPanel.exact(p, n); })});
+    out.push_back(
+        {"quad",
+         [](int samples) {
+             QuadLight quad;
+             quad.corner = Vec3(-0.5f, 1.0f, -0.3f);
+             quad.edge1 = Vec3(1, 0, 0);
+             quad.edge2 = Vec3(0, 0, 0.6f);
+             quad.samples = samples;
+             return Light(quad);
+         },
+         below([=](const Vec3& p, const Vec3& n) { return quadPanel.exact(p, n); })});
     {
         std::vector<Receiver> axis;
         for (float depth : {0.05f, 0.1f, 0.2f, 0.4f, 0.8f, 1.6f, 3.2f, 8.0f})
@@ -145,8 +147,9 @@ std::vector<Kind> kinds() {
         for (float distance : {0.55f, 0.8f, 1.5f, 4.0f, 20.0f})
             for (float tilt : {0.0f, 0.6f, 1.2f, 1.5f}) {
                 Vec3 normal(std::sin(tilt), std::cos(tilt), 0.0f);
-                around.push_back({Vec3(0, -distance, 0), normal,
-                                  references::sphereIrradiance(0.5, distance, tilt, 1.0)});
+                around.push_back(
+                    {Vec3(0, -distance, 0), normal,
+                     references::sphereIrradiance(0.5, distance, tilt, 1.0)});
             }
         out.push_back({"sphere",
                        [](int samples) {
@@ -158,17 +161,18 @@ std::vector<Kind> kinds() {
                        around});
     }
     Panel checker{100, 50, true};
-    out.push_back({"mesh, 10k tris",
-                   [=](int samples) { return Light(checker.light(samples)); },
-                   below([=](const Vec3& p, const Vec3& n) { return checker.exact(p, n); })});
+    out.push_back(
+        {"mesh, 10k tris", [=](int samples) { return Light(checker.light(samples)); },
+         below([=](const Vec3& p, const Vec3& n) { return checker.exact(p, n); })});
     {
         std::vector<Receiver> open;
         for (int i = 0; i < 24; ++i) {
             double phi = 2.4 * i, y = 1.0 - 2.0 * (i + 0.5) / 24.0;
             double r = std::sqrt(1.0 - y * y);
-            open.push_back({Vec3(float(i), 0.0f, 0.0f),
-                            Vec3(float(r * std::cos(phi)), float(y), float(r * std::sin(phi))),
-                            1.0});
+            open.push_back(
+                {Vec3(float(i), 0.0f, 0.0f),
+                 Vec3(float(r * std::cos(phi)), float(y), float(r * std::sin(phi))),
+                 1.0});
         }
         out.push_back({"environment",
                        [](int samples) {
@@ -212,7 +216,8 @@ int run(int argc, char** argv) {
             Light light = kind.make(n);
             double worst = 0.0;
             for (const Receiver& r : kind.receivers)
-                worst = std::max(worst, std::abs(intensityFrom(light, r) / r.exact - 1.0));
+                worst =
+                    std::max(worst, std::abs(intensityFrom(light, r) / r.exact - 1.0));
             std::printf(" %9.2e", worst);
             points.push_back({double(n), std::max(worst, 1e-7), "", int(s), 0, false});
         }

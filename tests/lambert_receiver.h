@@ -32,6 +32,15 @@ inline double irradianceFrom(const Light& light, const Vec3& position,
     return shade(point, environment).r;
 }
 
+// A place for expectLanesMatchScalar: a point in [-2, 2] x [-1, 1] x [-2, 2] facing up,
+// tilted at random.
+inline std::pair<Vec3, Vec3> facingUpSomewhere(int, std::mt19937& random) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1, 4 * unit(random) - 2);
+    return {position,
+            glm::normalize(Vec3(unit(random) - 0.5f, 1.0f, unit(random) - 0.5f))};
+}
+
 // A packet of kShadingLanes points from `place` (lane, random) -> {position, normal},
 // each with a random diffuse, specular and shininess: the lane core's every lane must
 // equal the scalar core's, to the bit. Returns the lanes, for their sample counts.

@@ -2,6 +2,7 @@
 // Helpers shared by the tests.
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,13 @@ inline bool allFinite(const Image& image) {
         if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)))
             return false;
     return true;
+}
+
+// The same size and the same bytes in every channel of every pixel.
+inline bool sameBytes(const Image& a, const Image& b) {
+    return a.width() == b.width() && a.height() == b.height() &&
+           std::memcmp(a.pixels().data(), b.pixels().data(),
+                       a.pixels().size() * sizeof(a.pixels()[0])) == 0;
 }
 
 inline std::string sourcePath(const std::string& relative) {

@@ -10,7 +10,7 @@
 
 namespace illum {
 
-inline float log2Unit(float x) {  // x > 0, finite
+[[gnu::always_inline]] inline float log2Unit(float x) {  // x > 0, finite
     int32_t bits = std::bit_cast<int32_t>(x);
     int32_t exponent = ((bits >> 23) & 0xff) - 127;
     float mantissa = std::bit_cast<float>((bits & 0x007fffff) | 0x3f800000);  // [1, 2)
@@ -26,7 +26,7 @@ inline float log2Unit(float x) {  // x > 0, finite
     return e + series * 1.44269504f;  // / ln 2
 }
 
-inline float exp2NonPositive(float y) {  // y <= 0; 0 below 2^-126
+[[gnu::always_inline]] inline float exp2NonPositive(float y) {  // y <= 0; 0 below 2^-126
     float clamped = y < -126.0f ? -126.0f : y;
     float whole = std::floor(clamped + 0.5f);
     float f = clamped - whole;   // [-0.5, 0.5]
@@ -41,7 +41,7 @@ inline float exp2NonPositive(float y) {  // y <= 0; 0 below 2^-126
 }
 
 // x^y for x in [0, 1], y >= 1 (n_s) or y > 0 (a_e); 0^y = 0.
-inline float powUnit(float x, float y) {
+[[gnu::always_inline]] inline float powUnit(float x, float y) {
     float safe = x > 1.17549435e-38f ? x : 1.0f;
     float result = exp2NonPositive(y * log2Unit(safe));
     return x > 1.17549435e-38f ? result : 0.0f;

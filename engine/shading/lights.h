@@ -40,7 +40,8 @@ inline constexpr float kMaxRadialAttenuation = 0x1p100f;
 // form a0 + d (a1 + d a2) does not overflow d^2 when d a2 is small (d = 1e20 with
 // a2 = 1e-30); a denominator that overflows gives 0, below FLT_MIN anyway. Branch-free,
 // so that it vectorizes; a light without attenuation (a0 = 1, a1 = a2 = 0) gives 1.
-inline float radialAttenuation(const Attenuation& a, float distance) {
+[[gnu::always_inline]] inline float radialAttenuation(const Attenuation& a,
+                                                      float distance) {
     float denominator = a.a0 + distance * (a.a1 + distance * a.a2);
     return 1.0f / std::max(denominator, 1.0f / kMaxRadialAttenuation);
 }
@@ -129,8 +130,7 @@ inline constexpr bool kEndlessSamples = requires {
 // overflows (a light 1e20 away: 1e40 > FLT_MAX) nor underflows for any float offset,
 // all in float so that the loop keeps its full vector width. L = offset / |offset| by
 // division: an axis-aligned offset gives exactly 1. A light on the point (offset 0)
-// gives L = 0: unlit. Always inlined: out of line (as GCC chose once a fifth kind with a
-// shape called it), the call was 17% of a quad light's render.
+// gives L = 0: unlit.
 template <bool Attenuated>
 [[gnu::always_inline]] inline LightSample sampleFrom(const Vec3& position,
                                                      const Attenuation& attenuation,
@@ -156,19 +156,22 @@ template <bool Attenuated>
 }
 
 template <bool Attenuated>
-inline LightSample sampleLight(const PointSource& light, float x, float y, float z) {
+[[gnu::always_inline]] inline LightSample sampleLight(const PointSource& light, float x,
+                                                      float y, float z) {
     return sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
 }
 
 template <bool>
-inline LightSample sampleLight(const DirectionalSource& light, float, float, float) {
+[[gnu::always_inline]] inline LightSample sampleLight(const DirectionalSource& light,
+                                                      float, float, float) {
     return {light.toLight.x, light.toLight.y, light.toLight.z, 1.0f};
 }
 
 // Lecture 07 §II.E-F: lit where V_obj . V_light = cos(alpha) >= cos(theta_e), V_obj = -L
 // the direction from the light to the point; scaled by (V_obj . V_light)^a_e, which is 1
 // for a_e = 0 even where the cosine is 0.
-inline float angularAttenuation(const SpotSource& light, float cosAlpha) {
+[[gnu::always_inline]] inline float angularAttenuation(const SpotSource& light,
+                                                       float cosAlpha) {
     float angular = powUnit(std::clamp(cosAlpha, 0.0f, 1.0f), light.angularExponent);
     angular = std::max(angular, light.angularExponent == 0.0f ? 1.0f : 0.0f);
     // A product with 0 or 1, not a select: GCC does not vectorize `inside ? angular : 0`.
@@ -177,7 +180,8 @@ inline float angularAttenuation(const SpotSource& light, float cosAlpha) {
 }
 
 template <bool Attenuated>
-inline LightSample sampleLight(const SpotSource& light, float x, float y, float z) {
+[[gnu::always_inline]] inline LightSample sampleLight(const SpotSource& light, float x,
+                                                      float y, float z) {
     LightSample sample =
         sampleFrom<Attenuated>(light.position, light.attenuation, x, y, z);
     float cosAlpha = -(sample.toLightX * light.axis.x + sample.toLightY * light.axis.y +

@@ -46,8 +46,9 @@ inline float lambert(const Vec3& normal, const Vec3& toLight) {
 
 // Lecture 07 §IV.C: the cosine of the specular term, V.R with R = 2 (N.L) N - L (Phong),
 // or N.H with H = (L + V) / |L + V| (halfway; 0 where L = -V). Unit N, L, V.
-inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx,
-                            float ly, float lz, float vx, float vy, float vz) {
+[[gnu::always_inline]] inline float specularCosine(bool halfway, float nx, float ny,
+                                                   float nz, float lx, float ly, float lz,
+                                                   float vx, float vy, float vz) {
     if (halfway) {
         float hx = lx + vx, hy = ly + vy, hz = lz + vz;
         float halfLength = std::sqrt(hx * hx + hy * hy + hz * hz);
@@ -63,11 +64,11 @@ inline float specularCosine(bool halfway, float nx, float ny, float nz, float lx
 // light's arrival is scaled. `withSpecular` false (only where k_s = 0) leaves out the
 // specular cosine and its pow, which would add exactly 0. Plain floats, so that the
 // lane core's loops inline it.
-inline void addLightTerm(float nx, float ny, float nz, float vx, float vy, float vz,
-                         const LightSample& l, float kdR, float kdG, float kdB, float ksR,
-                         float ksG, float ksB, float shininess, bool halfway,
-                         float arrivingR, float arrivingG, float arrivingB, float& r,
-                         float& g, float& b, bool withSpecular = true) {
+[[gnu::always_inline]] inline void addLightTerm(
+    float nx, float ny, float nz, float vx, float vy, float vz, const LightSample& l,
+    float kdR, float kdG, float kdB, float ksR, float ksG, float ksB, float shininess,
+    bool halfway, float arrivingR, float arrivingG, float arrivingB, float& r, float& g,
+    float& b, bool withSpecular = true) {
     float cosIncidence = nx * l.toLightX + ny * l.toLightY + nz * l.toLightZ;  // N.L
     float specular = 0.0f;
     if (withSpecular) {

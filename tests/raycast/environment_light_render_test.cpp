@@ -55,10 +55,8 @@ TEST(EnvironmentLightRender, TheSameBytesAtAnyThreadCount) {
     RenderOptions one, two;
     one.threads = 1;
     two.threads = 2;
-    Image a = renderRaycast(scene, one).image, b = renderRaycast(scene, two).image;
-    EXPECT_EQ(std::memcmp(a.pixels().data(), b.pixels().data(),
-                          a.pixels().size() * sizeof(a.pixels()[0])),
-              0);
+    EXPECT_TRUE(testing::sameBytes(renderRaycast(scene, one).image,
+                                   renderRaycast(scene, two).image));
 }
 
 TEST(EnvironmentLightRender, TheRasterPathRefusesIt) {

@@ -15,16 +15,13 @@
 #include "engine/scene/mesh_lights.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
+#include "tests/raycast/floor_under_light.h"
 #include "tests/test_support.h"
 
 namespace illum {
 namespace {
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(),
-                       a.pixels().size() * sizeof(a.pixels()[0])) == 0;
-}
+using testing::sameBytes;
 
 // A matte floor under a 2 x 1 panel 2 up of emission [3, 2, 1] (material "lamp", with
 // `lamp` its extra keys), `render` the render section's keys, an occluding sphere when
@@ -115,17 +112,9 @@ TEST(MeshLightRender, AnOccluderCastsASoftShadow) {
     Image with = renderRaycast(floorUnderPanel(R"(, "emitsLight": true)",
                                                R"("shadows": true)", true))
                      .image;
-    int penumbra = 0, umbra = 0;
-    for (size_t i = 0; i < with.pixels().size(); ++i) {
-        float a = with.pixels()[i].r, b = without.pixels()[i].r;
-        EXPECT_LE(a, b * (1.0f + 1e-6f));
-        if (!(b > 1e-3f)) continue;
-        float ratio = a / b;
-        penumbra += ratio > 0.1f && ratio < 0.9f;
-        umbra += ratio < 0.1f;
-    }
-    EXPECT_GT(penumbra, 50);
-    EXPECT_GT(penumbra, umbra);
+    testing::ShadowRegions regions = testing::shadowRegions(with, without);
+    EXPECT_GT(regions.penumbra, 50);
+    EXPECT_GT(regions.penumbra, regions.umbra);
 }
 
 TEST(MeshLightRender, TheSameBytesAtAnyThreadCount) {

@@ -18,11 +18,7 @@
 namespace illum {
 namespace {
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(),
-                       a.pixels().size() * sizeof(a.pixels()[0])) == 0;
-}
+using testing::sameBytes;
 
 Scene smallScene(const std::string& name, ShadingMode shading) {
     Scene scene = parseSceneFile(testing::sourcePath("scenes/" + name + ".json"));

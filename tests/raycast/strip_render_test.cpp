@@ -20,13 +20,9 @@
 namespace illum {
 namespace {
 
-Scene sceneFrom(const std::string& text) { return parseSceneText(text, "strip.json"); }
+using testing::sameBytes;
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(),
-                       a.pixels().size() * sizeof(a.pixels()[0])) == 0;
-}
+Scene sceneFrom(const std::string& text) { return parseSceneText(text, "strip.json"); }
 
 // A horizontal tube across the view, red at its left end and blue at its right, seen
 // head-on from 5 away; nothing else.

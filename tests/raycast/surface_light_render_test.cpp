@@ -21,13 +21,9 @@
 namespace illum {
 namespace {
 
-Scene sceneFrom(const std::string& text) { return parseSceneText(text, "quad.json"); }
+using testing::sameBytes;
 
-bool sameBytes(const Image& a, const Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.pixels().data(), b.pixels().data(),
-                       a.pixels().size() * sizeof(a.pixels()[0])) == 0;
-}
+Scene sceneFrom(const std::string& text) { return parseSceneText(text, "quad.json"); }
 
 // A 1 x 1 quad facing the camera (edge1 x edge2 = +z), 5 away; nothing else.
 Scene quadFacing(const std::string& extra) {
@@ -123,20 +119,12 @@ TEST(SurfaceLightRender, ItsSamplesCastSoftShadows) {
               shadowed = floorUnder(light, true, true);
         open.lights.pop_back();  // the light with a shape alone
         shadowed.lights.pop_back();
-        Image without = renderRaycast(open).image, with = renderRaycast(shadowed).image;
-        int penumbra = 0, umbra = 0;
-        for (size_t i = 0; i < with.pixels().size(); ++i) {
-            float a = with.pixels()[i].r, b = without.pixels()[i].r;
-            EXPECT_LE(a, b * (1.0f + 1e-6f));
-            if (!(b > 1e-3f)) continue;
-            float ratio = a / b;
-            penumbra += ratio > 0.1f && ratio < 0.9f;
-            umbra += ratio < 0.1f;
-        }
+        testing::ShadowRegions regions = testing::shadowRegions(
+            renderRaycast(shadowed).image, renderRaycast(open).image);
         // The occluder, smaller than the strip and the quad, as large as the sphere:
         // wide penumbrae.
-        EXPECT_GT(penumbra, 50) << light;
-        EXPECT_GT(penumbra, umbra) << light;
+        EXPECT_GT(regions.penumbra, 50) << light;
+        EXPECT_GT(regions.penumbra, regions.umbra) << light;
     }
 }
 

@@ -75,16 +75,8 @@ TEST(EnvironmentLight, AutoMeetsItsErrorTarget) {
 
 TEST(EnvironmentLight, TheLaneCoreAgreesWithTheScalarCore) {
     std::vector<Light> lights{sky(24), PointLight{Color(0.5f), Vec3(0, 3, 0)}};
-    testing::expectLanesMatchScalar(
-        LightingEnvironment{lights, Color(0.1f)},
-        [](int, std::mt19937& random) {
-            std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-            Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1,
-                          4 * unit(random) - 2);
-            return std::pair{position, glm::normalize(Vec3(unit(random) - 0.5f, 1.0f,
-                                                           unit(random) - 0.5f))};
-        },
-        19);
+    testing::expectLanesMatchScalar(LightingEnvironment{lights, Color(0.1f)},
+                                    testing::facingUpSomewhere, 19);
 }
 
 }  // namespace

@@ -242,16 +242,8 @@ TEST(MeshLight, TheShadowRayEndsShortOfTheSampledTriangle) {
 TEST(MeshLight, TheLaneCoreAgreesWithTheScalarCore) {
     Panel panel{3, 2, kPi, 0.3f * kPi};
     std::vector<Light> lights{panel.light(24), PointLight{Color(0.5f), Vec3(0, 3, 0)}};
-    testing::expectLanesMatchScalar(
-        LightingEnvironment{lights, Color(0.1f)},
-        [](int, std::mt19937& random) {
-            std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-            Vec3 position(4 * unit(random) - 2, 2 * unit(random) - 1,
-                          4 * unit(random) - 2);
-            return std::pair{position, glm::normalize(Vec3(unit(random) - 0.5f, 1.0f,
-                                                           unit(random) - 0.5f))};
-        },
-        17);
+    testing::expectLanesMatchScalar(LightingEnvironment{lights, Color(0.1f)},
+                                    testing::facingUpSomewhere, 17);
 }
 
 }  // namespace
