@@ -190,21 +190,15 @@ EmitterGeometry quadFace(const QuadLight& quad) {
     return face;
 }
 
-// A disc light's face: a fan of kDiscFaceSegments triangles about its centre, whose
-// outer vertices lie on the circle (the polygon's area is within 0.04% of the disc's).
-constexpr int kDiscFaceSegments = 128;
+// A disc light's face: light.h's fan (discRimPoint).
 EmitterGeometry discFace(const DiscLight& disc) {
     Vec3 tangent, bitangent;
     discAxes(disc.normal, tangent, bitangent);
     EmitterGeometry face;
     face.shape = EmitterGeometry::Shape::Face;
-    auto rim = [&](int k) {
-        double angle = 2.0 * 3.14159265358979323846 * k / kDiscFaceSegments;
-        return disc.center + disc.radius * (float(std::cos(angle)) * tangent +
-                                            float(std::sin(angle)) * bitangent);
-    };
     for (int k = 0; k < kDiscFaceSegments; ++k) {
-        Vec3 a = rim(k), b = rim(k + 1);  // counter-clockwise about the normal
+        Vec3 a = discRimPoint(disc, tangent, bitangent, k),
+             b = discRimPoint(disc, tangent, bitangent, k + 1);
         face.points.insert(face.points.end(), {disc.center, a, b});
         face.triangles.push_back(
             TriangleEdges{disc.center, a - disc.center, b - disc.center});

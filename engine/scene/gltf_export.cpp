@@ -6,12 +6,14 @@
 #include <glm/gtc/quaternion.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <variant>
 
 #include "engine/core/overloaded.h"
 #include "engine/scene/detail/gltf_texture_writer.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/light.h"
 #include "engine/scene/settings.h"
 
 namespace illum {
@@ -95,6 +97,133 @@ Json gltfMaterial(const Material& m) {
 
 Json illumAttenuation(const Attenuation& a) { return Json::array({a.a0, a.a1, a.a2}); }
 
+// A light's samples as the scene file writes them: a count, or "auto" for 0.
+Json illumSamples(int samples) { return samples == 0 ? Json("auto") : Json(samples); }
+
+// A light glTF has no kind for (a strip, quad, disc, sphere or environment light) as a
+// scene file's "lights" entry writes it, positions in the file's world space (the scene's
+// plus `worldOrigin`); null for the punctual kinds and mesh lights (their object's
+// material). The glTF reader reads them back from extras.illum.lights.
+Json illumLight(const Light& light, glm::dvec3 worldOrigin) {
+    auto at = [&](Vec3 p) { return array(worldOrigin + glm::dvec3(p)); };
+    auto sampling = [](Json& json, const auto& shaped) {
+        json["samples"] = illumSamples(shaped.samples);
+        json["errorTarget"] = shaped.errorTarget;
+        if (shaped.castShadows) json["castShadows"] = *shaped.castShadows;
+    };
+    auto surface = [&](Json json, const SurfaceEmission& emitter) {
+        json["intensity"] = array(emitter.intensity);
+        json["attenuation"] = illumAttenuation(emitter.attenuation);
+        json["exponent"] = emitter.exponent;
+        sampling(json, emitter);
+        return json;
+    };
+    return std::visit(
+        Overloaded{
+            [](const PointLight&) { return Json(); },
+            [](const DirectionalLight&) { return Json(); },
+            [](const SpotLight&) { return Json(); },
+            [&](const StripLight& strip) {
+                Json points = Json::array(), intensity = Json::array();
+                for (Vec3 p : strip.points) points.push_back(at(p));
+                for (Color c : strip.intensity) intensity.push_back(array(c));
+                Json json = {
+                    {"type", "strip"},
+                    {"points", points},
+                    {"curve", strip.curve == StripCurve::Smooth ? "smooth" : "polyline"},
+                    {"radius", strip.radius},
+                    {"intensity", strip.intensity.size() == 1 ? intensity[0] : intensity},
+                    {"attenuation", illumAttenuation(strip.attenuation)}};
+                sampling(json, strip);
+                return json;
+            },
+            [&](const QuadLight& quad) {
+                return surface({{"type", "quad"},
+                                {"corner", at(quad.corner)},
+                                {"edge1", array(quad.edge1)},
+                                {"edge2", array(quad.edge2)},
+                                {"twoSided", quad.twoSided}},
+                               quad);
+            },
+            [&](const DiscLight& disc) {
+                return surface({{"type", "disc"},
+                                {"center", at(disc.center)},
+                                {"normal", array(disc.normal)},
+                                {"radius", disc.radius},
+                                {"twoSided", disc.twoSided}},
+                               disc);
+            },
+            [&](const SphereLight& sphere) {
+                return surface({{"type", "sphere"},
+                                {"center", at(sphere.center)},
+                                {"radius", sphere.radius}},
+                               sphere);
+            },
+            [](const MeshLight&) { return Json(); },
+            [&](const EnvironmentLight& sky) {
+                Json json = {{"type", "environment"},
+                             {"intensity", array(sky.intensity)}};
+                sampling(json, sky);
+                return json;
+            }},
+        light);
+}
+
+// A quad, disc or sphere light's surface, for glTF readers that know only meshes: a
+// mesh of `materialId` in scene space, front faces towards where it emits; nullopt for
+// the other kinds.
+std::optional<TriangleMesh> emitterSurface(const Light& light, int sphereSegments,
+                                           uint32_t materialId) {
+    TriangleMesh mesh;
+    auto flat = [&](Vec3 normal) {
+        mesh.normals.assign(mesh.positions.size(), glm::normalize(normal));
+        mesh.materialIds.assign(mesh.triangles.size(), materialId);
+        return mesh;
+    };
+    return std::visit(
+        Overloaded{[](const PointLight&) { return std::optional<TriangleMesh>(); },
+                   [](const DirectionalLight&) { return std::optional<TriangleMesh>(); },
+                   [](const SpotLight&) { return std::optional<TriangleMesh>(); },
+                   [](const StripLight&) { return std::optional<TriangleMesh>(); },
+                   [&](const QuadLight& quad) {
+                       mesh.positions = {quad.corner, quad.corner + quad.edge1,
+                                         quad.corner + quad.edge1 + quad.edge2,
+                                         quad.corner + quad.edge2};
+                       mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+                       return std::optional(flat(glm::cross(quad.edge1, quad.edge2)));
+                   },
+                   [&](const DiscLight& disc) {
+                       Vec3 tangent, bitangent;
+                       discAxes(disc.normal, tangent, bitangent);
+                       mesh.positions.push_back(disc.center);
+                       for (uint32_t k = 0; k < uint32_t(kDiscFaceSegments); ++k) {
+                           mesh.positions.push_back(
+                               discRimPoint(disc, tangent, bitangent, int(k)));
+                           mesh.triangles.push_back(
+                               {0, 1 + k, 1 + (k + 1) % uint32_t(kDiscFaceSegments)});
+                       }
+                       return std::optional(flat(disc.normal));
+                   },
+                   [&](const SphereLight& sphere) {
+                       return std::optional(tessellateSphere(sphere.center, sphere.radius,
+                                                             sphereSegments, materialId));
+                   },
+                   [](const MeshLight&) { return std::optional<TriangleMesh>(); },
+                   [](const EnvironmentLight&) { return std::optional<TriangleMesh>(); }},
+        light);
+}
+
+// The material of a quad, disc or sphere light's surface: black but for its emission,
+// the radiance camera rays see along its normal (pi I, raycast/surface.h's
+// emitterEmission).
+Material emitterMaterial(const SurfaceEmission& emitter, std::string name) {
+    constexpr float kPi = 3.14159265358979f;
+    Material m{std::move(name)};
+    m.ambient = m.diffuse = m.specular = Color(0.0f);
+    m.emission = kPi * emitter.intensity;
+    return m;
+}
+
 // Colour and intensity as KHR_lights_punctual writes them: the colour's largest
 // component becomes the intensity, in candela or lux (gltf_mapping.h; in double, so
 // that the importer's inverse gives the float back).
@@ -160,7 +289,7 @@ class Writer {
     }
 
     // One glTF mesh, a primitive per material it uses, placed at the world origin.
-    void addMesh(const TriangleMesh& mesh) {
+    void addMesh(const TriangleMesh& mesh, Json illumExtras = Json::object()) {
         size_t positions = addVec3Accessor(mesh.positions, true);
         size_t normals = addVec3Accessor(mesh.normals, false);
         Json attributes = {{"POSITION", positions}, {"NORMAL", normals}};
@@ -186,7 +315,8 @@ class Writer {
         }
         meshes_.push_back({{"name", mesh.name}, {"primitives", primitives}});
         Json node = {{"name", mesh.name}, {"mesh", meshes_.size() - 1}};
-        if (mesh.thin) node["extras"] = {{"illum", {{"thin", *mesh.thin}}}};
+        if (mesh.thin) illumExtras["thin"] = *mesh.thin;
+        if (!illumExtras.empty()) node["extras"] = {{"illum", illumExtras}};
         addNode(node);
     }
 
@@ -272,6 +402,28 @@ class Writer {
         addNode(node);
     }
 
+    // A quad, disc or sphere light's surface (emitterSurface) as an emitting mesh of a
+    // material of its own, after the scene's, its node marked extras.illum.lightSurface:
+    // the glTF reader skips it and reads the light from extras.illum.lights. False for
+    // the other kinds.
+    bool addLightSurface(const Light& light, size_t index, int sphereSegments) {
+        uint32_t materialId = uint32_t(scene_.materials.size() + lightMaterials_.size());
+        std::optional<TriangleMesh> surface =
+            emitterSurface(light, sphereSegments, materialId);
+        if (!surface) return false;
+        surface->name =
+            "light " + std::to_string(index) + " (" + lightKindName(light) + ")";
+        std::visit(
+            [&](const auto& kind) {
+                if constexpr (std::is_base_of_v<SurfaceEmission,
+                                                std::decay_t<decltype(kind)>>)
+                    lightMaterials_.push_back(emitterMaterial(kind, surface->name));
+            },
+            light);
+        addMesh(*surface, {{"lightSurface", true}});
+        return true;
+    }
+
     // The binary chunk's bytes (the .glb container), padded to 4 bytes.
     const std::string& buffer() const { return buffer_; }
 
@@ -286,6 +438,7 @@ class Writer {
             material["extras"]["illum"] = illum;
             materials.push_back(material);
         }
+        for (const Material& m : lightMaterials_) materials.push_back(gltfMaterial(m));
         return materials;
     }
 
@@ -327,6 +480,7 @@ class Writer {
     std::string buffer_;
     Json views_ = Json::array(), accessors_ = Json::array(), meshes_ = Json::array(),
          nodes_ = Json::array(), cameras_ = Json::array(), lights_ = Json::array();
+    std::vector<Material> lightMaterials_;  // the light surfaces', after the scene's
 };
 
 // What the scene file's "render" and "fog" say, and the ambient light and background.
@@ -348,6 +502,11 @@ Json sceneExtras(const Scene& scene) {
     Json extras = {{"ambient", array(scene.ambientIntensity)},
                    {"background", array(scene.background)},
                    {"render", render}};
+    Json lights = Json::array();
+    for (const Light& light : scene.lights)
+        if (Json json = illumLight(light, scene.worldOrigin); !json.is_null())
+            lights.push_back(json);
+    if (!lights.empty()) extras["lights"] = lights;
     if (scene.fog.enabled()) {
         extras["fog"] = {{"density", scene.fog.density},
                          {"color", array(scene.fog.color)},
@@ -422,16 +581,25 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
                                   " analytic spheres written as UV spheres of " +
                                   std::to_string(sphereSegments) + " segments");
     }
-    size_t leftOut = 0;
-    for (const Light& light : scene.lights) {
-        // A mesh light is its object's emitting material, written with the mesh.
-        if (!writer.addLight(light) && !std::holds_alternative<MeshLight>(light))
-            ++leftOut;
+    // Lights glTF has no kind for go in extras.illum.lights (sceneExtras); a quad, disc
+    // or sphere light is also written as an emitting mesh, which other readers light
+    // with. A mesh light is its object's emitting material, written with the mesh.
+    size_t unseen = 0;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!writer.addLight(light) &&
+            !writer.addLightSurface(light, i, sphereSegments) &&
+            !std::holds_alternative<MeshLight>(light))
+            ++unseen;
     }
-    if (leftOut > 0) {
-        result.warnings.push_back(std::to_string(leftOut) +
-                                  " lights with a shape (strip, quad, disc, sphere, "
-                                  "environment) left out: glTF has no such light");
+    if (unseen > 0) {
+        result.warnings.push_back(std::to_string(unseen) +
+                                  (unseen == 1
+                                       ? " light (a strip or environment light) is"
+                                       : " lights (strip or environment lights) are") +
+                                  " kept for illum in extras.illum.lights only: other "
+                                  "glTF readers have no such "
+                                  "light");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {
         result.warnings.push_back(

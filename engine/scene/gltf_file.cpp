@@ -381,10 +381,11 @@ Scene parseGltfScene(const std::string& path, const SceneFiles& files,
         found.camera = true;
     }
     glm::dmat4 sceneFromFile = glm::translate(glm::dmat4(1.0), -scene.worldOrigin);
+    reader.addLights(instances, sceneFromFile, scene);
+    reader.addExtrasLights(scene);
+    found.lights = scene.lights.size();
     reader.addMeshes(instances, sceneFromFile, std::nullopt, std::nullopt, std::nullopt,
                      scene);
-    reader.addLights(instances, sceneFromFile, scene);
-    found.lights = scene.lights.size();
     syncMeshLights(scene);
     reader.addWarnings(scene);
     if (contents) *contents = found;

@@ -36,7 +36,7 @@ bool isGltfPath(const std::string& path);
 // What a glTF file brought besides its meshes.
 struct GltfContents {
     bool camera = false;  // the scene's camera is the file's
-    size_t lights = 0;    // lights added from KHR_lights_punctual
+    size_t lights = 0;    // lights from KHR_lights_punctual and extras.illum.lights
 };
 
 struct GltfSceneOptions {

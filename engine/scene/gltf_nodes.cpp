@@ -76,6 +76,9 @@ void GltfReader::addMeshes(const std::vector<NodeInstance>& instances,
         mesh.thin = thin;
         IllumExtras extras(node.extras_json_string, index("nodes", instance.node), path_);
         if (auto v = extras.find("thin"); v && !thin) mesh.thin = detail::readBool(*v);
+        if (auto v = extras.find("lightSurface");
+            v && detail::readBool(*v) && lightSurfacesAreLights_)
+            continue;  // the light it shows is one of extras.illum.lights
         bool computeNormals = false;
         std::vector<uint32_t> bases(parts.size(), 0);  // each part's first vertex
         for (size_t p = 0; p < parts.size(); ++p) {

@@ -2,6 +2,7 @@
 // Lecture 07 §II: point, directional (infinitely distant) and spot lights.
 // Directions are unit vectors in world space; intensities are linear RGB.
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -111,6 +112,26 @@ struct DiscLight : SurfaceEmission {
     float radius = 0.5f;             // > 0
     bool twoSided = false;
 };
+
+// A disc's axes T and B (T x B = N), from its unit normal.
+inline void discAxes(const Vec3& normal, Vec3& tangent, Vec3& bitangent) {
+    Vec3 other =
+        std::fabs(normal.x) < 0.9f ? Vec3(1.0f, 0.0f, 0.0f) : Vec3(0.0f, 1.0f, 0.0f);
+    tangent = glm::normalize(glm::cross(normal, other));
+    bitangent = glm::cross(normal, tangent);
+}
+
+// What camera rays see of a disc light, and what glTF export writes of it: a fan of
+// kDiscFaceSegments triangles about its centre, whose outer vertices lie on the circle
+// (the polygon's area is within 0.04% of the disc's). Rim point k of the fan, counter-
+// clockwise about the normal from T (discAxes).
+inline constexpr int kDiscFaceSegments = 128;
+inline Vec3 discRimPoint(const DiscLight& disc, const Vec3& tangent,
+                         const Vec3& bitangent, int k) {
+    double angle = 2.0 * 3.14159265358979323846 * k / kDiscFaceSegments;
+    return disc.center + disc.radius * (float(std::cos(angle)) * tangent +
+                                        float(std::sin(angle)) * bitangent);
+}
 
 // A sphere light: the ball of `radius` about `center`, each point of its surface emitting
 // along its outward normal as a quad's does (no back side: a point inside is unlit).

@@ -50,22 +50,6 @@ void warnUnusedReflectance(Scene& scene) {
     }
 }
 
-// Rays that miss everything see the environment lights' sky (their radiance summed) in
-// place of the background; a file that gives both is warned.
-void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file) {
-    std::optional<Color> sky;
-    for (const Light& light : scene.lights) {
-        if (const auto* environment = std::get_if<EnvironmentLight>(&light))
-            sky = sky.value_or(Color(0.0f)) + environment->intensity;
-    }
-    if (!sky) return;
-    if (backgroundGiven)
-        scene.warnings.push_back(file +
-                                 ": background: not used: rays that miss everything see "
-                                 "the environment light's sky");
-    scene.background = *sky;
-}
-
 Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& files) {
     detail::ObjectReader top(root, {"camera", "ambient", "background", "render", "lights",
                                     "materials", "objects", "fog"});
@@ -76,7 +60,7 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     if (auto v = top.find("render")) detail::readRender(*v, scene);
     if (auto v = top.find("lights"))
         detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights);
-    seeTheSky(scene, top.find("background").has_value(), root.file());
+    detail::seeTheSky(scene, top.find("background").has_value(), root.file());
     detail::TextureSink textures{directory, files, scene.textures,
                                  scene.materialTextures};
     scene.materials = detail::readMaterials(top.find("materials"), &textures);

@@ -427,6 +427,22 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
 
 }  // namespace
 
+// Rays that miss everything see the environment lights' sky (their radiance summed) in
+// place of the background; a file that gives both is warned.
+void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file) {
+    std::optional<Color> sky;
+    for (const Light& light : scene.lights) {
+        if (const auto* environment = std::get_if<EnvironmentLight>(&light))
+            sky = sky.value_or(Color(0.0f)) + environment->intensity;
+    }
+    if (!sky) return;
+    if (backgroundGiven)
+        scene.warnings.push_back(file +
+                                 ": background: not used: rays that miss everything see "
+                                 "the environment light's sky");
+    scene.background = *sky;
+}
+
 void readLights(const Value& value, const fs::path& directory, const SceneFiles& files,
                 const glm::dvec3& worldOrigin, std::vector<Light>& lights) {
     if (!value.json().is_array()) failType(value, "an array of lights");

@@ -87,14 +87,6 @@ struct QuadSource {
     static constexpr bool kOneSample = QuadLight::kOneSample;
 };
 
-// A disc's axes T and B (T x B = N), from its unit normal.
-inline void discAxes(const Vec3& normal, Vec3& tangent, Vec3& bitangent) {
-    Vec3 other =
-        std::fabs(normal.x) < 0.9f ? Vec3(1.0f, 0.0f, 0.0f) : Vec3(0.0f, 1.0f, 0.0f);
-    tangent = glm::normalize(glm::cross(normal, other));
-    bitangent = glm::cross(normal, tangent);
-}
-
 struct DiscSource {
     const DiscLight* disc;
     Vec3 tangent, bitangent;  // discAxes of its normal, once per light

@@ -14,6 +14,8 @@
 #include "engine/scene/gltf_export.h"
 #include "engine/scene/gltf_file.h"
 #include "engine/scene/gltf_mapping.h"
+#include "engine/scene/mesh_lights.h"
+#include "engine/scene/quick_look.h"
 #include "engine/scene/scene_file.h"
 #include "engine/shading/lights.h"
 #include "tests/test_support.h"
@@ -29,7 +31,8 @@ Scene roundTrip(const Scene& scene, const std::string& name) {
     GltfContents contents;
     Scene back = parseGltfScene(path, SceneFiles(), {}, &contents);
     EXPECT_TRUE(contents.camera);
-    // glTF's punctual lights; mesh lights come back as emitting meshes.
+    // glTF's punctual lights and extras.illum.lights; mesh lights come back as emitting
+    // meshes.
     EXPECT_EQ(contents.lights,
               size_t(std::count_if(
                   scene.lights.begin(), scene.lights.end(),
@@ -215,6 +218,154 @@ TEST(GltfRoundTrip, KeepsLightIntensitiesAndEmission) {
     std::printf("lights and emission: largest difference %g, mean %g\n", largest, mean);
     EXPECT_LT(largest, 1e-4f);
     EXPECT_LT(mean, 1e-6);
+}
+
+// Every light with a shape, over meshes only (the export makes analytic spheres UV
+// spheres).
+const char* kShapedLightsScene = R"({
+  "camera": { "eye": [0, 2.2, 5], "lookAt": [0, 0.6, 0], "fovY": 50,
+              "width": 64, "height": 48 },
+  "render": { "shadows": true },
+  "lights": [
+    { "type": "point", "intensity": 0.4, "position": [2, 3, 2] },
+    { "type": "quad", "corner": [-2.5, 2.2, -0.5], "edge1": [0, 0, 1.2],
+      "edge2": [0.8, 0.2, 0], "intensity": [1.6, 1.5, 1.3], "samples": 64 },
+    { "type": "disc", "center": [2, 2, -0.5], "normal": [-0.6, -0.8, 0], "radius": 0.4,
+      "intensity": [1.2, 1.4, 2], "samples": 64, "exponent": 2 },
+    { "type": "sphere", "center": [0.3, 2.4, -1.2], "radius": 0.25,
+      "intensity": [3, 2, 1], "samples": "auto", "errorTarget": 0.05 },
+    { "type": "strip", "points": [[-1.5, 0.05, 1], [1.5, 0.05, 1]], "radius": 0.02,
+      "intensity": [[0.5, 0.2, 0.1], [0.1, 0.2, 0.5]], "samples": 8 },
+    { "type": "environment", "intensity": [0.05, 0.06, 0.08], "samples": 16,
+      "castShadows": false }
+  ],
+  "materials": {
+    "floor": { "diffuse": 0.7, "specular": 0.1, "shininess": 20 },
+    "box": { "diffuse": [0.6, 0.5, 0.4], "specular": 0.3, "shininess": 60 }
+  },
+  "objects": [
+    { "type": "quad", "size": [8, 8], "material": "floor" },
+    { "type": "box", "size": [0.8, 0.8, 0.8], "material": "box",
+      "transform": { "rotate": [0, 25, 0], "translate": [0, 0.4, 0] } }
+  ]
+})";
+
+// Strip, quad, disc, sphere and environment lights come back from extras.illum.lights
+// with every value, in the file's order among themselves, and render as before; the
+// emitting meshes written for other readers are left out.
+TEST(GltfRoundTrip, KeepsLightsWithAShape) {
+    Scene scene = parseSceneText(kShapedLightsScene, "shaped.json");
+    GltfExport exported = exportGltf(scene, GltfContainer::Text);
+    // One warning, for the strip and the sky, which only illum reads.
+    ASSERT_EQ(exported.warnings.size(), 1u);
+    EXPECT_NE(exported.warnings[0].find("2 lights (strip or environment"),
+              std::string::npos);
+    for (const char* name : {"shaped.gltf", "shaped.glb"}) {
+        Scene back = roundTrip(scene, name);
+        ASSERT_EQ(back.lights.size(), scene.lights.size()) << name;
+        for (size_t i = 0; i < scene.lights.size(); ++i)
+            EXPECT_EQ(back.lights[i].index(), scene.lights[i].index()) << "light " << i;
+        EXPECT_EQ(back.meshes.size(), scene.meshes.size());
+        EXPECT_EQ(back.background, scene.background);
+        const auto& quad = std::get<QuadLight>(scene.lights[1]);
+        const auto& quadBack = std::get<QuadLight>(back.lights[1]);
+        EXPECT_EQ(quadBack.corner, quad.corner);
+        EXPECT_EQ(quadBack.edge1, quad.edge1);
+        EXPECT_EQ(quadBack.edge2, quad.edge2);
+        EXPECT_EQ(quadBack.intensity, quad.intensity);
+        EXPECT_EQ(quadBack.samples, quad.samples);
+        const auto& disc = std::get<DiscLight>(back.lights[2]);
+        EXPECT_EQ(disc.exponent, 2.0f);
+        EXPECT_EQ(disc.radius, std::get<DiscLight>(scene.lights[2]).radius);
+        const auto& sphere = std::get<SphereLight>(back.lights[3]);
+        EXPECT_EQ(sphere.samples, 0);  // auto
+        EXPECT_EQ(sphere.errorTarget, 0.05f);
+        const auto& strip = std::get<StripLight>(back.lights[4]);
+        EXPECT_EQ(strip.intensity, std::get<StripLight>(scene.lights[4]).intensity);
+        EXPECT_EQ(strip.samples, 8);
+        const auto& sky = std::get<EnvironmentLight>(back.lights[5]);
+        EXPECT_EQ(sky.castShadows, std::optional<bool>(false));
+        // `illum render shaped.glb` lights it with them, not with the quick look's rig.
+        QuickLookContents looked;
+        Scene quickLook =
+            loadQuickLook(testing::outputPath(name), SceneFiles(), {}, &looked);
+        EXPECT_FALSE(looked.rig);
+        EXPECT_EQ(quickLook.lights.size(), scene.lights.size());
+
+        RenderOptions options;
+        Image original = renderRaycast(scene, options).image;
+        Image imported = renderRaycast(back, options).image;
+        auto [largest, mean] = difference(original, imported);
+        // The camera's rotation moves a hit point by a last bit now and then, and that
+        // pixel's samples hash to other offsets: its noise changes, and only its
+        // (measured: 13 of 3072 pixels, by 0.011 at most, at 8 to 64 samples).
+        int moved = 0;
+        for (int y = 0; y < original.height(); ++y) {
+            for (int x = 0; x < original.width(); ++x) {
+                Color d = glm::abs(original.at(x, y) - imported.at(x, y));
+                moved += std::max({d.r, d.g, d.b}) > 1e-5f;
+            }
+        }
+        std::printf("%s: %d pixels moved, largest difference %g, mean %g\n", name, moved,
+                    largest, mean);
+        EXPECT_LT(moved, original.width() * original.height() / 100);
+        EXPECT_LT(largest, 0.05f);
+        EXPECT_LT(mean, 5e-5);
+    }
+}
+
+// A glTF reader that knows nothing of illum's extras sees each quad, disc and sphere
+// light as an emitting mesh of radiance pi I, and lights with it as Cycles would (here,
+// illum's own mesh lights): the image matches the scene's with its lights.
+TEST(GltfRoundTrip, OtherReadersLightWithTheEmittingMeshes) {
+    Scene scene = parseSceneText(kShapedLightsScene, "shaped.json");
+    // The surfaces emit on both sides, as Blender's emission shader does, and as
+    // Lambertian emitters: keep the lights that match that (two-sided, exponent 1), and
+    // leave out the strip and the sky, which are no meshes.
+    std::get<QuadLight>(scene.lights[1]).twoSided = true;
+    std::get<DiscLight>(scene.lights[2]).twoSided = true;
+    std::get<DiscLight>(scene.lights[2]).exponent = 1.0f;
+    scene.lights.resize(4);
+    // Without extras a punctual light has glTF's inverse square; this one had none.
+    scene.lights.erase(scene.lights.begin());
+    scene.background = Color(0.0f);  // the sky's, which is left out
+    for (Light& light : scene.lights) setShapeSampling(light, 256, std::nullopt);
+    nlohmann::json gltf =
+        nlohmann::json::parse(exportGltf(scene, GltfContainer::Text).bytes);
+    // The lights and the surfaces' marks go; the materials' extras stay, so that only
+    // the lights are read otherwise.
+    gltf.erase("extras");
+    for (auto& node : gltf["nodes"]) node.erase("extras");
+    std::string path = testing::freshOutputPath("shaped-plain.gltf");
+    std::ofstream(path, std::ios::binary) << gltf.dump();
+    Scene plain = parseGltfScene(path);
+    plain.camera.width = scene.camera.width;
+    plain.camera.height = scene.camera.height;
+    plain.settings.emissiveLights = true;
+    syncMeshLights(plain);
+    ASSERT_EQ(plain.lights.size(), 3u);  // three mesh lights
+    for (size_t i = 0; i < 3; ++i) {
+        ASSERT_TRUE(std::holds_alternative<MeshLight>(plain.lights[i]));
+        setShapeSampling(plain.lights[i], 256, std::nullopt);
+    }
+    RenderOptions options;
+    Image original = renderRaycast(scene, options).image;
+    Image seen = renderRaycast(plain, options).image;
+    // Compared by 8 x 8 blocks: the two sample their lights differently.
+    double worst = 0.0;
+    for (int by = 0; by < original.height(); by += 8) {
+        for (int bx = 0; bx < original.width(); bx += 8) {
+            Color a(0.0f), b(0.0f);
+            for (int y = by; y < by + 8; ++y)
+                for (int x = bx; x < bx + 8; ++x)
+                    a += original.at(x, y), b += seen.at(x, y);
+            double lum = a.r + a.g + a.b, other = b.r + b.g + b.b;
+            if (lum > 0.0) worst = std::max(worst, std::abs(other / lum - 1.0));
+        }
+    }
+    // Measured: 0.6% (the fan's and the UV sphere's areas, and the noise).
+    std::printf("emitting meshes against lights: worst 8x8 block %.4f\n", worst);
+    EXPECT_LT(worst, 0.015);
 }
 
 }  // namespace

@@ -154,11 +154,27 @@ class GltfReader {
     void applySceneExtras(Scene& scene) const {
         IllumExtras extras(model_.extras_json_string, "", path_);
         if (!extras.present()) return;
-        ObjectReader object(extras.value(), {"ambient", "background", "render", "fog"});
+        ObjectReader object(extras.value(),
+                            {"ambient", "background", "render", "fog", "lights"});
         if (auto v = object.find("ambient")) scene.ambientIntensity = readColor(*v);
         if (auto v = object.find("background")) scene.background = readColor(*v);
         if (auto v = object.find("render")) readRender(*v, scene);
         if (auto v = object.find("fog")) scene.fog = readFog(*v);
+    }
+
+    // The file's extras.illum.lights (the lights glTF has no kind for, as `illum export`
+    // writes them in a scene file's form), after the punctual ones; rays that miss see an
+    // environment light's sky. When there are any, addMeshes then leaves out the nodes
+    // marked extras.illum.lightSurface: the emitting meshes the export wrote for other
+    // readers.
+    void addExtrasLights(Scene& scene) {
+        IllumExtras extras(model_.extras_json_string, "", path_);
+        if (std::optional<Value> lights = extras.find("lights")) {
+            readLights(*lights, std::filesystem::path(path_).parent_path(), files_,
+                       scene.worldOrigin, scene.lights);
+            seeTheSky(scene, false, fileName_);
+            lightSurfacesAreLights_ = true;
+        }
     }
 
     const std::string& hash() const { return hash_; }
@@ -249,7 +265,8 @@ class GltfReader {
     std::string closedOption_ = "--gltf-volume closed";
     mutable std::vector<std::string> warnings_;
     std::map<int, std::shared_ptr<const std::vector<uint8_t>>> dataUriImages_;
-    bool uvsForAll_ = false;  // the override material is textured
+    bool uvsForAll_ = false;               // the override material is textured
+    bool lightSurfacesAreLights_ = false;  // addExtrasLights read the lights
     bool quantized_ = false;  // KHR_mesh_quantization: integer positions and normals
     std::string hash_;        // of the file's bytes (Scene::sourceHash)
 };

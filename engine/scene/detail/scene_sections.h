@@ -25,6 +25,9 @@ Fog readFog(const Value& value);
 void readLights(const Value& value, const std::filesystem::path& directory,
                 const SceneFiles& files, const glm::dvec3& worldOrigin,
                 std::vector<Light>& lights);
+// Rays that miss everything see the environment lights' sky (their radiance summed) in
+// place of the background; a file that gives both (`backgroundGiven`) is warned.
+void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file);
 // materials[0] is the built-in "default"; a file's "default" replaces its values. A
 // colour or number may be a texture ({"texture": ...}) when `sink` is given, otherwise
 // it is refused.
