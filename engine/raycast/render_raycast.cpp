@@ -174,6 +174,14 @@ struct TileRenderer {
     // their vertices at once into `reflected`. Returns whether any lane is per-point. The
     // mesh case is a template parameter so that a Phong render's loop holds no call to
     // the per-vertex code.
+    // What lane `lane`'s primary ray, which met nothing, sees.
+    Color skySeen(const PrimaryPacket& packet, int lane) const {
+        const SkyView& sky = surface.sky;
+        if (!sky.varies()) return sky.background;
+        return sky.seen(Vec3(packet.rays.directionX[lane], packet.rays.directionY[lane],
+                             packet.rays.directionZ[lane]));
+    }
+
     template <bool VertexShaded>
     bool classifyLanes(const PrimaryPacket& packet, const int* valid,
                        PacketCorners& corners, ColorLanes& reflected,
@@ -184,7 +192,7 @@ struct TileRenderer {
             if (!valid[lane]) continue;
             uint32_t geometry = packet.hits.geometryId[lane];
             if (geometry == kNoGeometry) {
-                setLane(reflected, lane, scene.background);
+                setLane(reflected, lane, skySeen(packet, lane));
             } else if (geometry == surface.sphereGeometryId) {
                 corners.setSphere(lane, packet,
                                   scene.spheres[packet.hits.primitiveId[lane]]);
@@ -245,7 +253,8 @@ struct TileRenderer {
             for (int lane = 0; lane < kPacketSize; ++lane) {
                 bool background =
                     valid[lane] != 0 && packet.hits.geometryId[lane] == kNoGeometry;
-                setLane(reflected, lane, background ? scene.background : Color(0.0f));
+                setLane(reflected, lane,
+                        background ? skySeen(packet, lane) : Color(0.0f));
             }
             alignas(64) uint32_t materialIds[kPacketSize];
             setMeshShadingPoints(packet, valid, mesh, standIn,
@@ -307,7 +316,9 @@ struct TileRenderer {
         for (int lane = 0; lane < kPacketSize; ++lane) {
             if (!valid[lane]) continue;
             if (packet.hits.geometryId[lane] == kNoGeometry) {
-                addLane(sums, lane, missColor(transmission, transmission.eyeMedia));
+                addLane(sums, lane,
+                        missColor(transmission, transmission.eyeMedia,
+                                  packetLaneRay(packet, lane).direction));
             } else {
                 addLane(sums, lane,
                         finishHit(transmission, packetLaneRay(packet, lane),

@@ -5,6 +5,7 @@
 
 #include "engine/raycast/detail/shadows.h"
 #include "engine/render/sampling.h"
+#include "engine/texture/environment_bake.h"
 
 namespace illum {
 
@@ -119,6 +120,7 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                            meshes.data(),
                            uint32_t(meshes.size()),
                            lightingOf(scene),
+                           SkyView{scene.background, {}},
                            scene.settings.shading,
                            scene.camera.eye,
                            sphereGeometryId};
@@ -132,6 +134,13 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
 void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
                         const Camera& camera) {
     context.textures = rendersTextures(*context.scene, textures) ? textures : nullptr;
+    if (needsEnvironmentMaps(*context.lighting.ordered)) {
+        LightingEnvironment& lighting = context.lighting;
+        lighting.ordered = std::make_shared<const std::vector<Light>>(
+            withEnvironmentMaps(*lighting.ordered, textures));
+        lighting.lights = *lighting.ordered;
+    }
+    context.sky = skyView(context.lighting.lights, context.scene->background);
     SampleGrid grid = samplesPerAxis(context.scene->settings.samplesPerPixel);
     SampleFilm film =
         sampleFilm(camera.filmRight(), camera.filmDown(), grid.columns, grid.rows);

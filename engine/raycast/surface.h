@@ -13,6 +13,7 @@
 #include "engine/raycast/triangle_records.h"
 #include "engine/render/render.h"
 #include "engine/scene/camera.h"
+#include "engine/scene/environment_map.h"
 #include "engine/scene/scene.h"
 #include "engine/shading/phong.h"
 #include "engine/shading/surface_methods.h"
@@ -46,6 +47,7 @@ struct SurfaceContext {
     const ShadingMesh* meshes;  // by geometry id, from EmbreeScene::shadingMeshes()
     uint32_t meshCount;         // geometry ids below it are meshes
     LightingEnvironment lighting;
+    SkyView sky;  // what rays that meet nothing see, from lighting's lights
     ShadingMode shading;
     Vec3 eye;
     uint32_t sphereGeometryId;               // geometry id of Scene::spheres
@@ -76,7 +78,8 @@ SurfaceContext makeSurfaceContext(const Scene& scene,
                                   uint32_t firstEmitterGeometryId = 0xffffffffu);
 
 // Sets the context's lookup (when the scene has a textured material) and the camera's
-// film vectors its footprints need.
+// film vectors its footprints need; makes the environment images' maps
+// (texture/environment_bake.h) through `textures`, for the lights and the sky.
 void setSurfaceTextures(SurfaceContext& context, const TextureLookup* textures,
                         const Camera& camera);
 

@@ -52,8 +52,8 @@ std::optional<UniaxialCrystal> MediumStack::crystal() const {
 TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScene& embree,
                                             const SurfaceContext& surface) {
     TransmissionContext context{
-        &embree,   &surface,        scene.settings.transparency, scene.settings.maxDepth,
-        scene.fog, scene.background};
+        &embree,   &surface,    scene.settings.transparency, scene.settings.maxDepth,
+        scene.fog, &surface.sky};
     context.transparency = std::any_of(
         scene.materials.begin(), scene.materials.end(),
         [&](const Material& m) { return mayTransmit(m, scene.materialTextures); });
@@ -71,10 +71,11 @@ TransmissionContext makeTransmissionContext(const Scene& scene, const EmbreeScen
     return context;
 }
 
-Color missColor(const TransmissionContext& context, const MediumStack& media) {
+Color missColor(const TransmissionContext& context, const MediumStack& media,
+                const Vec3& direction) {
     if (context.fog.enabled() && context.fog.background && media.inAir())
         return context.fog.color;
-    return context.background;
+    return context.sky->varies() ? context.sky->seen(direction) : context.sky->background;
 }
 
 namespace {
@@ -131,7 +132,7 @@ Vec3 refractionNormal(const SurfaceHit& hit, const Ray& ray,
                                              PathState path, PathCounters& counters) {
     std::optional<SurfaceHit> found =
         closestHit(context.embree->impl().seen(context.surface->textures), ray);
-    if (!found) return missColor(context, media);
+    if (!found) return missColor(context, media, ray.direction);
     const SurfaceHit& hit = *found;
     Color reflected = shadeSurface(hit, ray, *context.surface, counters, path.rayPath());
     return finishHit(context, ray, hit, reflected, media, path, counters);
@@ -293,7 +294,7 @@ struct SecondaryRays {
 
     // What a ray along `next` sees, `factor` its weight relative to this ray's.
     Color follow(const Continuation& next, float factor) const {
-        if (cutOff(factor)) return missColor(context, media);
+        if (cutOff(factor)) return missColor(context, media, next.direction);
         ++counters.secondaryRays;
         return traceRay(
             context, spawnRay(ray.at(hit.t), side.geometric, next.direction, ray.origin),
@@ -303,14 +304,14 @@ struct SecondaryRays {
     // What the transmitted ray sees; `factor`: its weight relative to this ray's.
     Color throughSurface(float factor) const {
         if (atCrystalFace()) return throughCrystalFace(*this, factor);
-        if (cutOff(factor)) return missColor(context, media);
+        if (cutOff(factor)) return missColor(context, media, ray.direction);
         return transmitted(context, ray, hit, facts, side, media,
                            path.next(factor, hit.t), counters);
     }
 
     // What the mirror ray sees; `totallyReflected`: counted as total internal reflection.
     Color inMirror(float factor, bool totallyReflected) const {
-        if (cutOff(factor)) return missColor(context, media);
+        if (cutOff(factor)) return missColor(context, media, ray.direction);
         if (totallyReflected) ++counters.totalInternalReflections;
         return mirrored(context, ray, hit, side, media, path.next(factor, hit.t),
                         counters);

@@ -99,7 +99,7 @@ struct TransmissionContext {
     TransparencyModel model;
     int maxDepth;
     Fog fog;
-    Color background;
+    const SkyView* sky;  // what rays that meet nothing see (SurfaceContext::sky)
 
     // Whether any of it applies: some material has K_t > 0 or k_r > 0, or fog.
     bool transparency = false;
@@ -132,8 +132,10 @@ Color finishHit(const TransmissionContext& context, const Ray& ray, const Surfac
                 const Color& reflected, const MediumStack& media, PathState path,
                 PathCounters& counters);
 
-// What a ray that hits nothing sees: the background, or I_atmo through fog when
-// fog.background is set and the ray is in air.
-Color missColor(const TransmissionContext& context, const MediumStack& media);
+// What a ray along `direction` that hits nothing sees: the sky (the background, or an
+// environment image along it), or I_atmo through fog when fog.background is set and the
+// ray is in air. A path cut off sees it along the ray's last direction.
+Color missColor(const TransmissionContext& context, const MediumStack& media,
+                const Vec3& direction);
 
 }  // namespace illum

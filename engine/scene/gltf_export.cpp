@@ -161,6 +161,7 @@ Json illumLight(const Light& light, glm::dvec3 worldOrigin) {
             },
             [](const MeshLight&) { return Json(); },
             [&](const EnvironmentLight& sky) {
+                if (sky.image) return Json();  // an image: left out, warned
                 Json json = {{"type", "environment"},
                              {"intensity", array(sky.intensity)}};
                 sampling(json, sky);
@@ -584,9 +585,13 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
     // Lights glTF has no kind for go in extras.illum.lights (sceneExtras); a quad, disc
     // or sphere light is also written as an emitting mesh, which other readers light
     // with. A mesh light is its object's emitting material, written with the mesh.
-    size_t unseen = 0;
+    size_t unseen = 0, images = 0;
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
+        if (const auto* sky = std::get_if<EnvironmentLight>(&light); sky && sky->image) {
+            ++images;
+            continue;
+        }
         if (!writer.addLight(light) &&
             !writer.addLightSurface(light, i, sphereSegments) &&
             !std::holds_alternative<MeshLight>(light))
@@ -600,6 +605,11 @@ GltfExport exportGltf(const Scene& scene, GltfContainer container, int sphereSeg
                                   " kept for illum in extras.illum.lights only: other "
                                   "glTF readers have no such "
                                   "light");
+    }
+    if (images > 0) {
+        result.warnings.push_back(std::to_string(images) +
+                                  " environment light(s) with an image left out: the "
+                                  "export does not carry environment images");
     }
     if (size_t turned = turnedCrystals(scene); turned > 0) {
         result.warnings.push_back(

@@ -12,6 +12,7 @@
 #include "engine/core/overloaded.h"
 #include "engine/math/types.h"
 #include "engine/scene/strip_path.h"
+#include "engine/scene/texture.h"
 
 namespace illum {
 
@@ -169,12 +170,23 @@ struct MeshLight {
 // sampled over the sphere of directions (shading/lights.h): the visibility-weighted
 // form of the ambient term. A Lambert receiver open to the whole sky reflects k_d times
 // its radiance.
+//
+// With an `image` the radiance along w is `intensity` times the image at w's
+// equirectangular (s, t) (scene/environment_map.h): it is lit and seen through a grid
+// of `resolution` x resolution / 2 cells made from the image at render time
+// (texture/environment_bake.h), sampled in proportion to each cell's power.
+struct EnvironmentMap;
+inline constexpr int kMaxEnvironmentResolution = 8192;
+
 struct EnvironmentLight {
-    Color intensity{1.0f};      // radiance, as seen
+    Color intensity{1.0f};      // radiance, as seen; with an image, its factor
     int samples = 16;           // per shading point, stratified over directions; 0: auto
     float errorTarget = 0.01f;  // for samples 0 (auto), in (0, 1)
     std::optional<bool> castShadows;
-    static constexpr bool kOneSample = false;  // sampled over its shape (lights.h)
+    std::optional<TextureBinding> image;  // the sky's picture, equirectangular
+    int resolution = 1024;                // cells around, 16..kMaxEnvironmentResolution
+    std::shared_ptr<const EnvironmentMap> map;  // the image's grid, once baked
+    static constexpr bool kOneSample = false;   // sampled over its shape (lights.h)
 };
 
 // Every kind of light, in one list (Scene::lights). A kind added here does not compile

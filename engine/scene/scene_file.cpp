@@ -58,11 +58,12 @@ Scene readScene(const Value& root, const fs::path& directory, const SceneFiles& 
     if (auto v = top.find("ambient")) scene.ambientIntensity = detail::readColor(*v);
     if (auto v = top.find("background")) scene.background = detail::readColor(*v);
     if (auto v = top.find("render")) detail::readRender(*v, scene);
-    if (auto v = top.find("lights"))
-        detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights);
-    detail::seeTheSky(scene, top.find("background").has_value(), root.file());
     detail::TextureSink textures{directory, files, scene.textures,
                                  scene.materialTextures};
+    if (auto v = top.find("lights"))
+        detail::readLights(*v, directory, files, scene.worldOrigin, scene.lights,
+                           &textures);
+    detail::seeTheSky(scene, top.find("background").has_value(), root.file());
     scene.materials = detail::readMaterials(top.find("materials"), &textures);
     for (const Material& material : scene.materials) {
         detail::warnOfReflectancesAboveOne(

@@ -349,12 +349,39 @@ Light readSphereLight(const Value& value, const glm::dvec3& worldOrigin) {
     return sphere;
 }
 
-// Beyond the chapter: an environment light (light.h), a sky of constant radiance.
-Light readEnvironmentLight(const Value& value, const glm::dvec3&) {
-    ObjectReader object(value,
-                        {"type", "intensity", "samples", "errorTarget", "castShadows"});
+// Beyond the chapter: an environment light (light.h), a sky of constant radiance, or an
+// equirectangular image: "intensity": {"texture": ..., "factor": ...}, linear for an
+// .exr or .hdr and sRGB otherwise unless its colorSpace says, wrapping around and
+// clamped up.
+Light readEnvironmentLight(const Value& value, TextureSink* sink) {
+    ObjectReader object(value, {"type", "intensity", "samples", "errorTarget",
+                                "castShadows", "resolution"});
     EnvironmentLight sky;
-    sky.intensity = readIntensity(object);
+    std::optional<Value> intensity = object.find("intensity");
+    if (intensity && intensity->json().is_object()) {
+        if (!sink) intensity->fail("an environment image is read in a scene file only");
+        const Json& json = intensity->json();
+        std::string file = json.contains("texture") && json["texture"].is_string()
+                               ? json["texture"].get<std::string>()
+                               : std::string();
+        std::string extension = fs::path(file).extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
+        TextureColorSpace space = extension == ".exr" || extension == ".hdr"
+                                      ? TextureColorSpace::Linear
+                                      : TextureColorSpace::Srgb;
+        auto factor = [](const Value& v) { return readColor(v); };
+        sky.image = readTextureTerm(*intensity, space, factor, *sink);
+        if (!intensity->json().contains("wrap")) sky.image->wrapT = TextureWrap::Clamp;
+        sky.intensity = sky.image->factor;
+        sky.image->factor = Color(1.0f);  // the light's intensity carries it
+    } else {
+        sky.intensity = readIntensity(object);
+    }
+    if (auto resolution = object.find("resolution")) {
+        if (!sky.image) resolution->fail("a resolution is for an environment image only");
+        sky.resolution = readInteger(*resolution, 16, kMaxEnvironmentResolution);
+    }
     readShapeSampling(object, sky.samples, sky.errorTarget);
     sky.castShadows = readCastShadows(object);
     return sky;
@@ -401,14 +428,15 @@ StripLight readStripLight(const Value& value, const fs::path& directory,
 }
 
 Light readLight(const Value& value, const fs::path& directory, const SceneFiles& files,
-                const glm::dvec3& worldOrigin) {
+                const glm::dvec3& worldOrigin, TextureSink* sink) {
     if (!value.json().is_object()) failType(value, "an object");
     Value type =
-        ObjectReader(value,
-                     {"type",   "intensity", "position",    "direction",   "axis",
-                      "cutoff", "exponent",  "attenuation", "castShadows", "points",
-                      "curve",  "radius",    "samples",     "errorTarget", "corner",
-                      "edge1",  "edge2",     "twoSided",    "center",      "normal"})
+        ObjectReader(
+            value,
+            {"type",     "intensity",   "position",    "direction", "axis",  "cutoff",
+             "exponent", "attenuation", "castShadows", "points",    "curve", "radius",
+             "samples",  "errorTarget", "corner",      "edge1",     "edge2", "twoSided",
+             "center",   "normal",      "resolution"})
             .require("type");
     using Reader = Light (*)(const Value&, const glm::dvec3&);
     Reader reader =
@@ -420,8 +448,11 @@ Light readLight(const Value& value, const fs::path& directory, const SceneFiles&
                     {"quad", Reader(readQuadLight)},
                     {"disc", Reader(readDiscLight)},
                     {"sphere", Reader(readSphereLight)},
-                    {"environment", Reader(readEnvironmentLight)}});
-    if (reader == nullptr) return readStripLight(value, directory, files, worldOrigin);
+                    {"environment", Reader(nullptr)}});
+    if (reader == nullptr)
+        return type.json() == "strip"
+                   ? Light(readStripLight(value, directory, files, worldOrigin))
+                   : readEnvironmentLight(value, sink);
     return reader(value, worldOrigin);
 }
 
@@ -433,7 +464,8 @@ void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file) {
     std::optional<Color> sky;
     for (const Light& light : scene.lights) {
         if (const auto* environment = std::get_if<EnvironmentLight>(&light))
-            sky = sky.value_or(Color(0.0f)) + environment->intensity;
+            sky = sky.value_or(Color(0.0f)) +
+                  (environment->image ? Color(0.0f) : environment->intensity);
     }
     if (!sky) return;
     if (backgroundGiven)
@@ -444,10 +476,12 @@ void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file) {
 }
 
 void readLights(const Value& value, const fs::path& directory, const SceneFiles& files,
-                const glm::dvec3& worldOrigin, std::vector<Light>& lights) {
+                const glm::dvec3& worldOrigin, std::vector<Light>& lights,
+                TextureSink* sink) {
     if (!value.json().is_array()) failType(value, "an array of lights");
     for (size_t i = 0; i < value.json().size(); ++i)
-        lights.push_back(readLight(value.element(i), directory, files, worldOrigin));
+        lights.push_back(
+            readLight(value.element(i), directory, files, worldOrigin, sink));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 #include "engine/math/fast_pow.h"
 #include "engine/math/robust.h"
 #include "engine/math/types.h"
+#include "engine/scene/environment_map.h"
 #include "engine/scene/light.h"
 #include "engine/scene/mesh_lights.h"
 
@@ -635,6 +636,16 @@ template <bool>
                                                           int k, int count,
                                                           const Vec3& point) {
     glm::dvec2 uv = latticePoint(k, count, point);
+    if (const EnvironmentMap* map = light.sky->map.get()) {
+        // An image: the lattice point drawn through the map's tables, by power. The
+        // sample stands for 1 / (density n) of solid angle: I = L / (pi density n).
+        EnvironmentMap::Sample drawn = map->sample(uv.x, uv.y);
+        LightSample sample{drawn.direction.x, drawn.direction.y, drawn.direction.z, 1.0f};
+        if (!(drawn.density > 0.0)) return {sample, Color(0.0f), std::nullopt};
+        constexpr double kPi = 3.14159265358979323846;
+        return {sample, drawn.radiance * float(1.0 / (kPi * drawn.density * count)),
+                std::nullopt};
+    }
     double y = 1.0 - 2.0 * uv.x;
     double radius = std::sqrt(std::max(0.0, 1.0 - y * y));
     double phi = 2.0 * 3.14159265358979323846 * uv.y;

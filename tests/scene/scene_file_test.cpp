@@ -1114,7 +1114,11 @@ const BadScene kBadScenes[] = {
      "unknown key 'twoSided'; expected one of: type, center, radius"},
     {"environment_position", "", "lights[0].position",
      "unknown key 'position'; expected one of: type, intensity, samples, errorTarget, "
-     "castShadows"},
+     "castShadows, resolution"},
+    {"environment_image_missing", "", "lights[0].intensity.texture",
+     "cannot open texture file"},
+    {"environment_resolution_without_image", "", "lights[0].resolution",
+     "a resolution is for an environment image only"},
     {"mesh_light_no_emission", "", "materials.lamp.emitsLight",
      "a mesh light with no emitting triangles: emitsLight needs an emission above 0"},
     {"quad_zero_samples", "", "lights[0].samples",

@@ -22,6 +22,7 @@
 #include "engine/raycast/render_raycast.h"
 #include "engine/scene/scene_file.h"
 #include "engine/scene/settings.h"
+#include "engine/texture/texture_lookup.h"
 
 namespace illum {
 
@@ -320,6 +321,11 @@ SceneCheck checkOne(const std::string& scenePath, const Manifest& manifest,
         check.sizeFrom = sizeFrom;
         RenderOptions renderOptions;
         renderOptions.threads = threads;
+        std::unique_ptr<TextureLookup> textures;  // only for a scene with textures
+        if (!options.render && !scene.textures.empty()) {
+            textures = openTextures(scene, SceneFiles(), textureOptions(scene.settings));
+            renderOptions.textures = textures.get();
+        }
         linear = options.render ? options.render(scene, renderOptions).image
                                 : renderRaycast(scene, renderOptions).image;
         // As `illum render` would write it: the scene's exposure, and for a PNG its tone

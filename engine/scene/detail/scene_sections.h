@@ -21,12 +21,15 @@ void readRender(const Value& value, Scene& scene);
 Fog readFog(const Value& value);
 // Positions relative to `worldOrigin`; directions as written.
 // The file's lights, in its order, into `lights`. A strip's OBJ file is relative to
-// `directory`, as a mesh's, and read through `files`.
+// `directory`, as a mesh's, and read through `files`. An environment light's image
+// goes to `sink` (refused without one).
 void readLights(const Value& value, const std::filesystem::path& directory,
                 const SceneFiles& files, const glm::dvec3& worldOrigin,
-                std::vector<Light>& lights);
+                std::vector<Light>& lights, TextureSink* sink = nullptr);
 // Rays that miss everything see the environment lights' sky (their radiance summed) in
 // place of the background; a file that gives both (`backgroundGiven`) is warned.
+// An environment image is seen through its map (environment_map.h's SkyView), not the
+// background.
 void seeTheSky(Scene& scene, bool backgroundGiven, const std::string& file);
 // materials[0] is the built-in "default"; a file's "default" replaces its values. A
 // colour or number may be a texture ({"texture": ...}) when `sink` is given, otherwise
