@@ -15,12 +15,14 @@
 
 namespace illum {
 
-// The equirectangular mapping (Blender's, turned from its z up to illum's y up, as its
-// glTF exporter turns scenes): s = 1/2 + atan2(-z, -x) / 2 pi around, the image's middle
-// seen looking along -x; t = 1/2 + asin(y) / pi up, t = 1 straight up.
+// The equirectangular mapping (Cycles', turned from Blender's z up to illum's y up as its
+// glTF exporter turns scenes, (x, y, z) to (x, z, -y)): s = 1/2 + atan2(z, x) / 2 pi
+// around, the image's middle seen looking along +x and s = 3/4 along +z; t = 1/2 +
+// asin(y) / pi up, t = 1 straight up. Checked against Cycles with a four-coloured image
+// (docs/area-lights.md, Environment images).
 inline Vec2 equirectangularCoordinates(const Vec3& direction) {
     constexpr double kPi = 3.14159265358979323846;
-    double s = 0.5 + std::atan2(-double(direction.z), -double(direction.x)) / (2.0 * kPi);
+    double s = 0.5 + std::atan2(double(direction.z), double(direction.x)) / (2.0 * kPi);
     double t = 0.5 + std::asin(std::clamp(double(direction.y), -1.0, 1.0)) / kPi;
     return Vec2(float(s), float(t));
 }
@@ -31,7 +33,7 @@ inline Vec3 equirectangularDirection(double s, double t) {
     double y = -std::cos(kPi * t);
     double radius = std::sqrt(std::max(0.0, 1.0 - y * y));
     double phi = 2.0 * kPi * (s - 0.5);
-    return Vec3(float(-radius * std::cos(phi)), float(y), float(-radius * std::sin(phi)));
+    return Vec3(float(radius * std::cos(phi)), float(y), float(radius * std::sin(phi)));
 }
 
 struct EnvironmentMap {
@@ -89,8 +91,8 @@ struct EnvironmentMap {
         double y = -std::cos(kPi * t);
         double sinTheta = std::sqrt(std::max(0.0, 1.0 - y * y));
         double phi = 2.0 * kPi * (s - 0.5);
-        Vec3 direction(float(-sinTheta * std::cos(phi)), float(y),
-                       float(-sinTheta * std::sin(phi)));
+        Vec3 direction(float(sinTheta * std::cos(phi)), float(y),
+                       float(sinTheta * std::sin(phi)));
         // dw = 2 pi^2 sin(theta) ds dt, and (s, t) is uniform over the cell.
         double density = rowShare * cellShare * double(width) * double(height) /
                          (2.0 * kPi * kPi * std::max(sinTheta, 1e-12));

@@ -2,27 +2,27 @@
 """Writes sky.hdr, the equirectangular sky of scenes/sun-and-sky.json: a Radiance RGBE
 image of 256 x 128, linear radiance. Blue above, lighter towards the horizon, a brown
 ground below, and a sun of radiance 1000 and 2 degrees' radius at 35 degrees' elevation,
-seen along -x turned 40 degrees towards -z (illum's equirectangular mapping:
-docs/area-lights.md). Made by this script, so that the file is its output:
+seen along +x turned 220 degrees towards +z (in the -x, -z quarter) (illum's equirectangular mapping, Cycles':
+docs/scene-format.md). Made by this script, so that the file is its output:
 python3 make_sky.py."""
 
 import math
 import struct
 
 WIDTH, HEIGHT = 256, 128
-SUN_ELEVATION, SUN_AZIMUTH, SUN_RADIUS = math.radians(35), math.radians(40), math.radians(2)
+SUN_ELEVATION, SUN_AZIMUTH, SUN_RADIUS = math.radians(35), math.radians(220), math.radians(2)
 
 
 def direction(s, t):
-    """illum's equirectangular_direction: t up from -y to +y, s around from -x."""
+    """illum's equirectangularDirection: t up from -y to +y, s around from +x at 1/2."""
     y = -math.cos(math.pi * t)
     r = math.sqrt(max(0.0, 1.0 - y * y))
     phi = 2.0 * math.pi * (s - 0.5)
-    return (-r * math.cos(phi), y, -r * math.sin(phi))
+    return (r * math.cos(phi), y, r * math.sin(phi))
 
 
-SUN = (-math.cos(SUN_ELEVATION) * math.cos(SUN_AZIMUTH), math.sin(SUN_ELEVATION),
-       -math.cos(SUN_ELEVATION) * math.sin(SUN_AZIMUTH))
+SUN = (math.cos(SUN_ELEVATION) * math.cos(SUN_AZIMUTH), math.sin(SUN_ELEVATION),
+       math.cos(SUN_ELEVATION) * math.sin(SUN_AZIMUTH))
 
 
 def radiance(d):

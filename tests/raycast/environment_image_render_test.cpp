@@ -56,9 +56,10 @@ Image render(const Scene& scene, int threads = 0) {
 }
 
 TEST(EnvironmentImageRender, RaysThatMissSeeTheImage) {
-    // Along -z, s = 3/4: the cool half; along +z, s = 1/4: the warm one.
-    Image cool = render(underTheImage("[0, 1, 0]", "[0, 1.3, -1]"));
-    Image warm = render(underTheImage("[0, 1, 0]", "[0, 1.3, 1]"));
+    // Along +z, s = 3/4: the cool half; along -z, s = 1/4: the warm one (Cycles'
+    // mapping).
+    Image cool = render(underTheImage("[0, 1, 0]", "[0, 1.3, 1]"));
+    Image warm = render(underTheImage("[0, 1, 0]", "[0, 1.3, -1]"));
     EXPECT_LT(glm::distance(cool.at(8, 8), 2.0f * kCool), 1e-4f);
     EXPECT_LT(glm::distance(warm.at(8, 8), 2.0f * kWarm), 1e-4f);
 }

@@ -9,12 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
 
 #include "engine/shading/phong.h"
 #include "engine/shading/phong_lanes.h"
 #include "tests/lambert_receiver.h"
+#include "tests/test_support.h"
 
 namespace illum {
 namespace {
@@ -42,9 +45,10 @@ EnvironmentLight halfSky(Color upper, Color lower, int samples) {
 }
 
 TEST(EnvironmentMap, TheMappingAndItsInverseAgree) {
-    EXPECT_LT(glm::distance(equirectangularDirection(0.5, 0.5), Vec3(-1, 0, 0)), 1e-6f);
+    EXPECT_LT(glm::distance(equirectangularDirection(0.5, 0.5), Vec3(1, 0, 0)), 1e-6f);
     EXPECT_LT(glm::distance(equirectangularDirection(0.3, 1.0), Vec3(0, 1, 0)), 1e-6f);
-    EXPECT_LT(glm::distance(equirectangularDirection(0.75, 0.5), Vec3(0, 0, -1)), 1e-6f);
+    EXPECT_LT(glm::distance(equirectangularDirection(0.75, 0.5), Vec3(0, 0, 1)), 1e-6f);
+    EXPECT_LT(glm::distance(equirectangularDirection(0.0, 0.5), Vec3(-1, 0, 0)), 1e-6f);
     std::mt19937 random(5);
     std::normal_distribution<float> gauss(0.0f, 1.0f);
     for (int i = 0; i < 1000; ++i) {
@@ -53,6 +57,31 @@ TEST(EnvironmentMap, TheMappingAndItsInverseAgree) {
         EXPECT_GE(st.x, 0.0f);
         EXPECT_LE(st.x, 1.0f);
         EXPECT_LT(glm::distance(equirectangularDirection(st.x, st.y), d), 1e-5f) << i;
+    }
+}
+
+// Cycles' own lookups (tests/data/blender/environment-mapping, made by its make.py): a
+// four-quartered image seen along six directions of Blender's, each slightly to its
+// left (the probe's first pixel, about 1.9 degrees left and down). Turned to illum's axes
+// ((x, y, z) to (x, z, -y), as Blender's glTF exporter does), illum's mapping finds the
+// same quarter and the same half.
+TEST(EnvironmentMap, FindsWhatCyclesFindsAlongEachDirection) {
+    nlohmann::json cycles;
+    std::ifstream(
+        testing::sourcePath("tests/data/blender/environment-mapping/cycles.json")) >>
+        cycles;
+    ASSERT_EQ(cycles["seen"].size(), 6u);
+    const double left = 1.9 * kPi / 180.0, down = -1.9 * kPi / 180.0;
+    for (const auto& [name, seen] : cycles["seen"].items()) {
+        glm::dvec3 d(seen["direction"][0], seen["direction"][1], seen["direction"][2]);
+        double azimuth = std::atan2(d.y, d.x) + left;  // counter-clockwise from above
+        double elevation = std::atan2(d.z, std::hypot(d.x, d.y)) + down;
+        glm::dvec3 blender(std::cos(elevation) * std::cos(azimuth),
+                           std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+        Vec3 illum(float(blender.x), float(blender.z), float(-blender.y));
+        Vec2 st = equirectangularCoordinates(illum);
+        EXPECT_EQ(int(st.x * 4.0f) % 4, int(seen["quarter"])) << name;
+        EXPECT_EQ(st.y > 0.5f, bool(seen["above"])) << name;
     }
 }
 
