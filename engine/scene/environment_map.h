@@ -1,8 +1,9 @@
 #pragma once
 // An environment light's image (light.h), prepared for sampling by radiance: the
 // equirectangular grid it is lit and seen by, and the tables that pick a cell in
-// proportion to its power over the sphere. Plain data, made by texture/'s
-// bakeEnvironmentMaps from the image's texels; sampled by shading/lights.h.
+// proportion to its power over the sphere. Plain data, made by
+// texture/environment_bake.h's withEnvironmentMaps from the image's texels; sampled by
+// shading/lights.h.
 
 #include <algorithm>
 #include <cmath>
@@ -27,13 +28,19 @@ inline Vec2 equirectangularCoordinates(const Vec3& direction) {
     return Vec2(float(s), float(t));
 }
 
-// The unit direction at (s, t), the inverse of equirectangularCoordinates.
-inline Vec3 equirectangularDirection(double s, double t) {
+// The unit direction at (s, t), the inverse of equirectangularCoordinates, and its
+// sin(theta) (the radius about the y axis) in `sinTheta`.
+inline Vec3 equirectangularDirection(double s, double t, double& sinTheta) {
     constexpr double kPi = 3.14159265358979323846;
     double y = -std::cos(kPi * t);
-    double radius = std::sqrt(std::max(0.0, 1.0 - y * y));
+    sinTheta = std::sqrt(std::max(0.0, 1.0 - y * y));
     double phi = 2.0 * kPi * (s - 0.5);
-    return Vec3(float(radius * std::cos(phi)), float(y), float(radius * std::sin(phi)));
+    return Vec3(float(sinTheta * std::cos(phi)), float(y),
+                float(sinTheta * std::sin(phi)));
+}
+inline Vec3 equirectangularDirection(double s, double t) {
+    double sinTheta;
+    return equirectangularDirection(s, t, sinTheta);
 }
 
 struct EnvironmentMap {
@@ -86,14 +93,10 @@ struct EnvironmentMap {
                                 : 0.5;
         double s = (double(column) + withinCell) / width;
         double t = (double(row) + withinRow) / height;
-        // equirectangularDirection, keeping sin(theta) = the radius about the y axis.
-        constexpr double kPi = 3.14159265358979323846;
-        double y = -std::cos(kPi * t);
-        double sinTheta = std::sqrt(std::max(0.0, 1.0 - y * y));
-        double phi = 2.0 * kPi * (s - 0.5);
-        Vec3 direction(float(sinTheta * std::cos(phi)), float(y),
-                       float(sinTheta * std::sin(phi)));
+        double sinTheta;
+        Vec3 direction = equirectangularDirection(s, t, sinTheta);
         // dw = 2 pi^2 sin(theta) ds dt, and (s, t) is uniform over the cell.
+        constexpr double kPi = 3.14159265358979323846;
         double density = rowShare * cellShare * double(width) * double(height) /
                          (2.0 * kPi * kPi * std::max(sinTheta, 1e-12));
         return {direction, radiance[row * size_t(width) + column], density};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/scene/detail/scene_objects.h"
+#include "engine/scene/detail/text.h"
 #include "engine/scene/obj_file.h"
 
 namespace illum::detail {
@@ -364,9 +365,7 @@ Light readEnvironmentLight(const Value& value, TextureSink* sink) {
         std::string file = json.contains("texture") && json["texture"].is_string()
                                ? json["texture"].get<std::string>()
                                : std::string();
-        std::string extension = fs::path(file).extension().string();
-        std::transform(extension.begin(), extension.end(), extension.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
+        std::string extension = lowerCase(fs::path(file).extension().string());
         TextureColorSpace space = extension == ".exr" || extension == ".hdr"
                                       ? TextureColorSpace::Linear
                                       : TextureColorSpace::Srgb;
