@@ -197,14 +197,13 @@ void lightVisibility(const ShadowContext& context, const Vec3& point,
             out.insert(out.end(), size_t(count), Color(1.0f));
             continue;
         }
-        for (int k = 0; k < count; ++k) {
-            IncidentLight incident = incidentLight(light, k, count, point);
+        forEachSample(light, count, point, [&](int, const IncidentLight& incident) {
             std::optional<Ray> ray =
                 shadowRay(incident, point, geometricNormal, normal, previousOrigin);
             out.push_back(ray ? visibilityAlong(context, *ray, incident.end)
                               : Color(1.0f));
             if (ray) ++counters.shadowRays;
-        }
+        });
     }
 }
 
@@ -277,9 +276,10 @@ void oneSampleVisibility(const ShadowContext& context, const Source& source,
 }
 
 // A light with a shape's sample k for every lane that takes one (counts), each lane's
-// ray to its own sample: one rtcOccluded16.
-template <typename Source>
-void sampleVisibility(const ShadowContext& context, const Source& source, int k,
+// ray to its own sample: one rtcOccluded16. `from`: each lane's atPoint.
+template <typename Source, typename AtPoint>
+void sampleVisibility(const ShadowContext& context, const Source& source,
+                      const AtPoint (&from)[kShadingLanes], int k,
                       const int (&counts)[kShadingLanes], const PrimaryPacket& packet,
                       const ShadingLanes& lanes, const int* active, ColorLanes& seen,
                       PathCounters* laneCounters) {
@@ -290,7 +290,7 @@ void sampleVisibility(const ShadowContext& context, const Source& source, int k,
         Vec3 point(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
         sampled[i] = active[i] != 0 && k < counts[i];
         IncidentLight incident{{0.0f, 1.0f, 0.0f, 0.0f}, Color(0.0f), std::nullopt};
-        if (sampled[i]) incident = incidentLight<true>(source, k, counts[i], point);
+        if (sampled[i]) incident = incidentLight<true>(source, from[i], k, counts[i]);
         Vec3 at = incident.end.value_or(point + Vec3(0.0f, 1.0f, 0.0f));
         targets.x[i] = at.x;
         targets.y[i] = at.y;
@@ -333,9 +333,14 @@ void laneVisibility(const ShadowContext& context, const PrimaryPacket& packet,
                 oneSampleVisibility<decltype(attenuated)::value>(
                     context, source, packet, lanes, active, out[block], laneCounters);
             } else {
+                decltype(atPoint(source, Vec3())) from[kShadingLanes];
+                for (int lane = 0; lane < kShadingLanes; ++lane)
+                    from[lane] =
+                        atPoint(source, Vec3(lanes.positionX[lane], lanes.positionY[lane],
+                                             lanes.positionZ[lane]));
                 for (int k = 0; k < most; ++k) {
-                    sampleVisibility(context, source, k, counts, packet, lanes, active,
-                                     out[block + size_t(k)], laneCounters);
+                    sampleVisibility(context, source, from, k, counts, packet, lanes,
+                                     active, out[block + size_t(k)], laneCounters);
                 }
             }
         });

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/math/sin_cos.h"
 #include "engine/math/types.h"
 #include "engine/scene/light.h"
 
@@ -29,14 +30,13 @@ inline Vec2 equirectangularCoordinates(const Vec3& direction) {
 }
 
 // The unit direction at (s, t), the inverse of equirectangularCoordinates, and its
-// sin(theta) (the radius about the y axis) in `sinTheta`.
+// sin(theta) (the radius about the y axis) in `sinTheta`. Its angles by sinCosOfTurns:
+// the same bits on every CPU.
 inline Vec3 equirectangularDirection(double s, double t, double& sinTheta) {
-    constexpr double kPi = 3.14159265358979323846;
-    double y = -std::cos(kPi * t);
+    double y = -sinCosOfTurns(0.5 * t).cos;  // -cos(pi t)
     sinTheta = std::sqrt(std::max(0.0, 1.0 - y * y));
-    double phi = 2.0 * kPi * (s - 0.5);
-    return Vec3(float(sinTheta * std::cos(phi)), float(y),
-                float(sinTheta * std::sin(phi)));
+    SinCos around = sinCosOfTurns(s - 0.5);  // phi = 2 pi (s - 1/2)
+    return Vec3(float(sinTheta * around.cos), float(y), float(sinTheta * around.sin));
 }
 inline Vec3 equirectangularDirection(double s, double t) {
     double sinTheta;

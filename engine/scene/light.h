@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/overloaded.h"
+#include "engine/math/sin_cos.h"
 #include "engine/math/types.h"
 #include "engine/scene/strip_path.h"
 #include "engine/scene/texture.h"
@@ -129,9 +130,9 @@ inline void discAxes(const Vec3& normal, Vec3& tangent, Vec3& bitangent) {
 inline constexpr int kDiscFaceSegments = 128;
 inline Vec3 discRimPoint(const DiscLight& disc, const Vec3& tangent,
                          const Vec3& bitangent, int k) {
-    double angle = 2.0 * 3.14159265358979323846 * k / kDiscFaceSegments;
-    return disc.center + disc.radius * (float(std::cos(angle)) * tangent +
-                                        float(std::sin(angle)) * bitangent);
+    SinCos angle = sinCosOfTurns(double(k) / kDiscFaceSegments);
+    return disc.center +
+           disc.radius * (float(angle.cos) * tangent + float(angle.sin) * bitangent);
 }
 
 // A sphere light: the ball of `radius` about `center`, each point of its surface emitting

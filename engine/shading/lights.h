@@ -23,6 +23,7 @@
 #include "engine/core/overloaded.h"
 #include "engine/math/fast_pow.h"
 #include "engine/math/robust.h"
+#include "engine/math/sin_cos.h"
 #include "engine/math/types.h"
 #include "engine/scene/environment_map.h"
 #include "engine/scene/light.h"
@@ -85,6 +86,8 @@ struct StripSource {
 
 struct QuadSource {
     const QuadLight* quad;
+    Vec3 normal;  // edge1 x edge2, once per light
+    float area;   // |normal|
     static constexpr bool kOneSample = QuadLight::kOneSample;
 };
 
@@ -219,7 +222,10 @@ void forEachSource(const Light& light, Visitor&& visitor) {
                            l.attenuation);
             },
             [&](const StripLight& l) { visitor(StripSource{&l}, std::true_type{}); },
-            [&](const QuadLight& l) { visitor(QuadSource{&l}, std::true_type{}); },
+            [&](const QuadLight& l) {
+                Vec3 normal = glm::cross(l.edge1, l.edge2);
+                visitor(QuadSource{&l, normal, glm::length(normal)}, std::true_type{});
+            },
             [&](const DiscLight& l) {
                 DiscSource source{&l, {}, {}};
                 discAxes(l.normal, source.tangent, source.bitangent);
@@ -322,10 +328,17 @@ inline int sampleCount(const StripSource& light, const Vec3& point) {
     return stripSampleCount(*light.strip, point);
 }
 
+// What a light with a shape works out once at a shading point, before its samples
+// (atPoint), which each incidentLight takes: the point, and for the kinds sampled on a
+// lattice its shift there (latticeAt); a sphere adds its cone (SphereAtPoint). A strip's
+// is the point alone: its offsets are hashed per sample.
+inline Vec3 atPoint(const StripSource&, const Vec3& point) { return point; }
+
 // A strip's sample k (stripSample): a point source there under the strip's attenuation.
 template <bool>
-[[gnu::always_inline]] inline IncidentLight incidentLight(const StripSource& light, int k,
-                                                          int count, const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const StripSource& light,
+                                                          const Vec3& point, int k,
+                                                          int count) {
     StripSample at = stripSample(*light.strip, k, count, point);
     return {sampleFrom<true>(at.position, light.strip->attenuation, point.x, point.y,
                              point.z),
@@ -356,16 +369,26 @@ inline uint32_t latticeGenerator(uint32_t count) {
     return count < generators.size() ? generators[count] : findLatticeGenerator(count);
 }
 
-// Sample k of `count` of the lattice at `point`: (u, v) in [0, 1)^2.
+// A shading point and the lattice's shift (s, t) there.
+struct LatticeAtPoint {
+    Vec3 point;
+    glm::dvec2 shift;
+};
+
+inline LatticeAtPoint latticeAt(const Vec3& point) {
+    return {point, {stripOffset(point, 0x51A7F00Du), stripOffset(point, 0x0DDBA11u)}};
+}
+
+// Sample k of `count` of the lattice shifted at.shift: (u, v) in [0, 1)^2.
 [[gnu::always_inline]] inline glm::dvec2 latticePoint(int k, int count,
-                                                      const Vec3& point) {
+                                                      const LatticeAtPoint& at) {
     uint32_t n = uint32_t(count);
-    double u = double(uint32_t(k)) / n + stripOffset(point, 0x51A7F00Du);
+    double u = double(uint32_t(k)) / n + at.shift.x;
     // k g < 2^24 up to kMaxStripSamples: a 32-bit remainder, cheaper than a 64-bit one.
     uint32_t row = n <= uint32_t(kMaxStripSamples)
                        ? (uint32_t(k) * latticeGenerator(n)) % n
                        : uint32_t((uint64_t(uint32_t(k)) * latticeGenerator(n)) % n);
-    double v = double(row) / n + stripOffset(point, 0x0DDBA11u);
+    double v = double(row) / n + at.shift.y;
     return {u - std::floor(u), v - std::floor(v)};
 }
 
@@ -389,41 +412,47 @@ template <typename Emitter>
     return {sample, intensity * (emitted * area / float(count)), at};
 }
 
-// Sample k of `count` on the quad from `point`.
+inline LatticeAtPoint atPoint(const QuadSource&, const Vec3& point) {
+    return latticeAt(point);
+}
+
+// Sample k of `count` on the quad from the point.
 template <bool>
-[[gnu::always_inline]] inline IncidentLight incidentLight(const QuadSource& light, int k,
-                                                          int count, const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const QuadSource& light,
+                                                          const LatticeAtPoint& from,
+                                                          int k, int count) {
     const QuadLight& quad = *light.quad;
-    glm::dvec2 uv = latticePoint(k, count, point);
+    glm::dvec2 uv = latticePoint(k, count, from);
     Vec3 at = quad.corner + float(uv.x) * quad.edge1 + float(uv.y) * quad.edge2;
-    Vec3 normal = glm::cross(quad.edge1, quad.edge2);
-    float area = glm::length(normal);
-    return surfaceSample(quad, quad.intensity, at, normal, area, area, count, point);
+    return surfaceSample(quad, quad.intensity, at, light.normal, light.area, light.area,
+                         count, from.point);
 }
 
 // A disc's (u, v) of the lattice mapped to the disc by Shirley and Chiu's concentric
 // map, which keeps the strata's areas equal: sample k at center + R (a T + b B), T and B
-// the disc's axes (discAxes).
+// the disc's axes (discAxes). Its angle phi is pi/4 (b / a), or pi/2 - pi/4 (a / b),
+// whose cosine and sine are the sine and cosine of pi/4 (a / b): sinCosSmall's range.
 inline glm::dvec2 concentricDisc(glm::dvec2 uv) {
     double a = 2.0 * uv.x - 1.0, b = 2.0 * uv.y - 1.0;
     if (a == 0.0 && b == 0.0) return {0.0, 0.0};
     constexpr double kQuarterPi = 0.78539816339744831;
-    double r, phi;
-    if (std::abs(a) > std::abs(b)) {
-        r = a;
-        phi = kQuarterPi * (b / a);
-    } else {
-        r = b;
-        phi = 2.0 * kQuarterPi - kQuarterPi * (a / b);
-    }
-    return {r * std::cos(phi), r * std::sin(phi)};
+    bool alongA = std::abs(a) > std::abs(b);
+    double r = alongA ? a : b;
+    SinCos angle = sinCosSmall(kQuarterPi * ((alongA ? b : a) / r));
+    return {r * (alongA ? angle.cos : angle.sin), r * (alongA ? angle.sin : angle.cos)};
+}
+
+inline LatticeAtPoint atPoint(const DiscSource&, const Vec3& point) {
+    return latticeAt(point);
 }
 
 template <bool>
-[[gnu::always_inline]] inline IncidentLight incidentLight(const DiscSource& light, int k,
-                                                          int count, const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const DiscSource& light,
+                                                          const LatticeAtPoint& from,
+                                                          int k, int count) {
     const DiscLight& disc = *light.disc;
-    glm::dvec2 ab = concentricDisc(latticePoint(k, count, point));
+    const Vec3& point = from.point;
+    glm::dvec2 ab = concentricDisc(latticePoint(k, count, from));
     Vec3 at = disc.center +
               disc.radius * (float(ab.x) * light.tangent + float(ab.y) * light.bitangent);
     float area = 3.14159265358979f * disc.radius * disc.radius;
@@ -506,20 +535,36 @@ inline std::optional<SphereCone> sphereCone(const SphereLight& sphere,
                       sine2 / (1.0 + std::sqrt(std::max(0.0, 1.0 - sine2)))};
 }
 
+// The sphere at a shading point: the lattice's shift, its cone (none inside the ball)
+// and the cone's axes (discAxes of its axis), once for all its samples there.
+struct SphereAtPoint : LatticeAtPoint {
+    std::optional<SphereCone> cone;
+    glm::dvec3 tangent, bitangent;
+};
+
+inline SphereAtPoint atPoint(const SphereSource& light, const Vec3& point) {
+    SphereAtPoint at{latticeAt(point), sphereCone(*light.sphere, point), {}, {}};
+    if (at.cone) {
+        Vec3 tangent, bitangent;
+        discAxes(Vec3(at.cone->axis), tangent, bitangent);
+        at.tangent = glm::dvec3(tangent);
+        at.bitangent = glm::dvec3(bitangent);
+    }
+    return at;
+}
+
 template <bool>
 [[gnu::always_inline]] inline IncidentLight incidentLight(const SphereSource& light,
-                                                          int k, int count,
-                                                          const Vec3& point) {
+                                                          const SphereAtPoint& from,
+                                                          int k, int count) {
     const SphereLight& sphere = *light.sphere;
-    std::optional<SphereCone> cone = sphereCone(sphere, point);
+    const std::optional<SphereCone>& cone = from.cone;
     if (!cone) return {LightSample{0.0f, 0.0f, 0.0f, 0.0f}, Color(0.0f), sphere.center};
     constexpr double kPi = 3.14159265358979323846;
-    glm::dvec2 uv = latticePoint(k, count, point);
-    Vec3 tangent, bitangent;
-    discAxes(Vec3(cone->axis), tangent, bitangent);
-    double phi = 2.0 * kPi * uv.y;
-    glm::dvec3 around =
-        std::cos(phi) * glm::dvec3(tangent) + std::sin(phi) * glm::dvec3(bitangent);
+    const Vec3& point = from.point;
+    glm::dvec2 uv = latticePoint(k, count, from);
+    SinCos phi = sinCosOfTurns(uv.y);  // phi = 2 pi v
+    glm::dvec3 around = phi.cos * from.tangent + phi.sin * from.bitangent;
     double radius = sphere.radius, distance = cone->distance;
     if (sphere.exponent < 1.0f) {  // by area over the visible cap
         double capHeight = (distance - radius) / distance;  // 1 - R / D
@@ -584,12 +629,18 @@ inline int sampleCount(const SphereSource& light, const Vec3& point) {
 // costs the same for any number of triangles. The triangles are the scene's own
 // surfaces, which shadow rays meet, so the shadow ray ends just off the sampled one, on
 // the point's side (offsetRayOrigin, by rayEpsilon, as a ray leaving it would start).
+inline LatticeAtPoint atPoint(const MeshSource&, const Vec3& point) {
+    return latticeAt(point);
+}
+
 template <bool>
-[[gnu::always_inline]] inline IncidentLight incidentLight(const MeshSource& light, int k,
-                                                          int count, const Vec3& point) {
+[[gnu::always_inline]] inline IncidentLight incidentLight(const MeshSource& light,
+                                                          const LatticeAtPoint& from,
+                                                          int k, int count) {
     const MeshLight& mesh = *light.mesh;
     const EmittingTriangles& set = *mesh.triangles;
-    glm::dvec2 uv = latticePoint(k, count, point);
+    const Vec3& point = from.point;
+    glm::dvec2 uv = latticePoint(k, count, from);
     float u;
     uint32_t index = set.pick(uv.x, u);
     const EmittingTriangle& triangle = set.triangles[index];
@@ -631,11 +682,15 @@ inline int sampleCount(const MeshSource& light, const Vec3& point) {
 // Lambert receiver open to the whole sky gets k_d L (the integral of N . w over the
 // hemisphere is pi). Its shadow rays have no end. Directions below the receiver's
 // horizon give nothing: the interface gives no normal to sample the hemisphere by.
+inline LatticeAtPoint atPoint(const EnvironmentSource&, const Vec3& point) {
+    return latticeAt(point);
+}
+
 template <bool>
 [[gnu::always_inline]] inline IncidentLight incidentLight(const EnvironmentSource& light,
-                                                          int k, int count,
-                                                          const Vec3& point) {
-    glm::dvec2 uv = latticePoint(k, count, point);
+                                                          const LatticeAtPoint& from,
+                                                          int k, int count) {
+    glm::dvec2 uv = latticePoint(k, count, from);
     if (const EnvironmentMap* map = light.sky->map.get()) {
         // An image: the lattice point drawn through the map's tables, by power. The
         // sample stands for 1 / (density n) of solid angle: I = L / (pi density n).
@@ -648,9 +703,8 @@ template <bool>
     }
     double y = 1.0 - 2.0 * uv.x;
     double radius = std::sqrt(std::max(0.0, 1.0 - y * y));
-    double phi = 2.0 * 3.14159265358979323846 * uv.y;
-    LightSample sample{float(radius * std::cos(phi)), float(y),
-                       float(radius * std::sin(phi)), 1.0f};
+    SinCos phi = sinCosOfTurns(uv.y);  // phi = 2 pi v
+    LightSample sample{float(radius * phi.cos), float(y), float(radius * phi.sin), 1.0f};
     return {sample, light.sky->intensity * (4.0f / float(count)), std::nullopt};
 }
 
@@ -691,7 +745,25 @@ inline Color oneSampleIntensity(const Light& light) {
                       light);
 }
 
-// The light's k-th of `count` samples at `point`.
+// Calls visit(k, incident) for each of the light's `count` samples at `point` (count
+// from lightSampleCount), in order, its per-point work (atPoint) done once.
+template <typename Visit>
+void forEachSample(const Light& light, int count, const Vec3& point, Visit&& visit) {
+    forEachSource(light, [&](const auto& source, auto attenuated) {
+        constexpr bool kAttenuated = decltype(attenuated)::value;
+        if constexpr (std::decay_t<decltype(source)>::kOneSample) {
+            visit(0, IncidentLight{
+                         sampleLight<kAttenuated>(source, point.x, point.y, point.z),
+                         oneSampleIntensity(light), shadowEnd(source)});
+        } else {
+            auto at = atPoint(source, point);
+            for (int k = 0; k < count; ++k)
+                visit(k, incidentLight<kAttenuated>(source, at, k, count));
+        }
+    });
+}
+
+// The light's k-th of `count` samples at `point`, alone.
 inline IncidentLight incidentLight(const Light& light, int k, int count,
                                    const Vec3& point) {
     IncidentLight incident{};
@@ -701,7 +773,8 @@ inline IncidentLight incidentLight(const Light& light, int k, int count,
             incident = {sampleLight<kAttenuated>(source, point.x, point.y, point.z),
                         oneSampleIntensity(light), shadowEnd(source)};
         } else {
-            incident = incidentLight<kAttenuated>(source, k, count, point);
+            incident =
+                incidentLight<kAttenuated>(source, atPoint(source, point), k, count);
         }
     });
     return incident;

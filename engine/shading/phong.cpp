@@ -41,12 +41,12 @@ Color arriving(const Color& intensity, LightVisibility visibility, size_t index)
 void addSamples(const Light& light, const Material& material, bool halfway,
                 const Vec3& position, const Vec3& normal, const Vec3& toViewer,
                 LightVisibility visibility, size_t& seen, Color& intensity) {
-    int count = lightSampleCount(light, position);
-    for (int k = 0; k < count; ++k, ++seen) {
-        IncidentLight incident = incidentLight(light, k, count, position);
-        addTerm(material, halfway, normal, toViewer, incident.sample,
-                arriving(incident.intensity, visibility, seen), intensity);
-    }
+    forEachSample(light, lightSampleCount(light, position), position,
+                  [&](int, const IncidentLight& incident) {
+                      addTerm(material, halfway, normal, toViewer, incident.sample,
+                              arriving(incident.intensity, visibility, seen), intensity);
+                      ++seen;
+                  });
 }
 
 }  // namespace

@@ -211,29 +211,62 @@ void addLightVisible(const Source& source, const Color& intensity,
     }
 }
 
+// Sample k of a light with a shape at every lane: L and f_rad f_ang, and the intensity
+// it brings with its visibility folded in (0 in a lane that takes fewer samples).
+struct SampleLanes {
+    alignas(64) float toLightX[kShadingLanes], toLightY[kShadingLanes],
+        toLightZ[kShadingLanes], attenuation[kShadingLanes];
+    ColorLanes arriving;
+};
+
+// One sample per lane, shaded as a one-sample light's (addLight): vectorized.
+ILLUM_VECTOR_BODY void addLightSamples(const SampleLanes& __restrict samples,
+                                       const ShadingLanes& __restrict s,
+                                       ColorLanes& __restrict out) {
+    for (int i = 0; i < kShadingLanes; ++i) {
+        LightSample l{samples.toLightX[i], samples.toLightY[i], samples.toLightZ[i],
+                      samples.attenuation[i]};
+        addLightTerm(s.normalX[i], s.normalY[i], s.normalZ[i], s.toViewerX[i],
+                     s.toViewerY[i], s.toViewerZ[i], l, s.diffuseR[i], s.diffuseG[i],
+                     s.diffuseB[i], s.specularR[i], s.specularG[i], s.specularB[i],
+                     s.shininess[i], s.halfway[i] != 0, samples.arriving.r[i],
+                     samples.arriving.g[i], samples.arriving.b[i], out.r[i], out.g[i],
+                     out.b[i]);
+    }
+}
+
 // A light with a shape over every lane: sample k of each lane's own count (counts),
-// from the light's block of visibility (null: fully visible), one lane at a time.
+// from the light's block of visibility (null: fully visible). Each lane's per-point work
+// (atPoint) is done once; for each k the lanes are sampled one at a time, then shaded
+// in one vectorized loop.
 template <typename Source>
 void addSampledLight(const Source& source, const int (&counts)[kShadingLanes], int most,
                      const ColorLanes* visibility, const ShadingLanes& lanes,
                      ColorLanes& intensity) {
+    decltype(atPoint(source, Vec3())) at[kShadingLanes];
+    for (int i = 0; i < kShadingLanes; ++i)
+        at[i] = atPoint(source,
+                        Vec3(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]));
+    SampleLanes samples;
     for (int k = 0; k < most; ++k) {
         for (int i = 0; i < kShadingLanes; ++i) {
-            if (k >= counts[i]) continue;
-            Vec3 position(lanes.positionX[i], lanes.positionY[i], lanes.positionZ[i]);
-            IncidentLight incident = incidentLight<true>(source, k, counts[i], position);
-            if (visibility) {
-                const ColorLanes& seen = visibility[k];
-                incident.intensity *= Color(seen.r[i], seen.g[i], seen.b[i]);
+            IncidentLight incident{{0.0f, 1.0f, 0.0f, 0.0f}, Color(0.0f), std::nullopt};
+            if (k < counts[i]) {
+                incident = incidentLight<true>(source, at[i], k, counts[i]);
+                if (visibility) {
+                    const ColorLanes& seen = visibility[k];
+                    incident.intensity *= Color(seen.r[i], seen.g[i], seen.b[i]);
+                }
             }
-            addLightTerm(lanes.normalX[i], lanes.normalY[i], lanes.normalZ[i],
-                         lanes.toViewerX[i], lanes.toViewerY[i], lanes.toViewerZ[i],
-                         incident.sample, lanes.diffuseR[i], lanes.diffuseG[i],
-                         lanes.diffuseB[i], lanes.specularR[i], lanes.specularG[i],
-                         lanes.specularB[i], lanes.shininess[i], lanes.halfway[i] != 0,
-                         incident.intensity.r, incident.intensity.g, incident.intensity.b,
-                         intensity.r[i], intensity.g[i], intensity.b[i]);
+            samples.toLightX[i] = incident.sample.toLightX;
+            samples.toLightY[i] = incident.sample.toLightY;
+            samples.toLightZ[i] = incident.sample.toLightZ;
+            samples.attenuation[i] = incident.sample.attenuation;
+            samples.arriving.r[i] = incident.intensity.r;
+            samples.arriving.g[i] = incident.intensity.g;
+            samples.arriving.b[i] = incident.intensity.b;
         }
+        vectorized<&addLightSamples>(samples, lanes, intensity);
     }
 }
 

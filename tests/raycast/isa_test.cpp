@@ -126,12 +126,14 @@ TEST(IsaRender, RecomputedHitsAgreeWithEmbreesOwn) {
 // With the hits recomputed, what remains of Embree's per-ISA arithmetic is which
 // primitive a ray meets (and shadow rays' verdicts): scenes without strip lights' tubes
 // come out the same floats under every ISA (docs/stability.md, "Across instruction
-// sets"). A difference here means an edge or silhouette went another way.
+// sets"), lights with a shape among them (quads, a mesh light, a sky), whose samples
+// are shaded in a vectorized loop. A difference here means an edge or silhouette went
+// another way.
 TEST(IsaRender, ImagesAreTheSameFloatsOnEveryInstructionSet) {
     testing::ActiveIsa restore;
     for (const char* file :
          {"default-shadows.json", "glass-sphere-fog.json", "cornell-sphere.json",
-          "water-tank.json", "cornell-lamp.json"}) {
+          "water-tank.json", "cornell-lamp.json", "product-shot.json", "sky-room.json"}) {
         Scene scene = smallScene(file, 120);
         std::vector<Image> images;
         for (Isa isa : testing::supportedIsas()) {

@@ -4,7 +4,8 @@
 # (docs/performance.md). Each loop is one body compiled into three variants
 # (engine/core/vectorize.h: VectorVariants<&body>::avx512, ::avx2, ::baseline). Checks, in
 # the engine's object files, that the avx512 and avx2 variants of the big loops (every
-# addLight of engine/shading/phong_lanes.cpp, the shadow rays, primary rays, shading
+# addLight of engine/shading/phong_lanes.cpp, and addLightSamples, a light with a
+# shape's samples shaded over the lanes; the shadow rays, primary rays, shading
 # points, recomputed hits and bump maps' lanes) work on zmm and ymm registers (64
 # instructions at least; bumpQueryLoop once compiled to scalar code with 4),
 # that every other variant in phong_lanes, shadows, packet_surface, render_raycast
