@@ -6,21 +6,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "engine/math/morton.h"
+
 namespace illum {
-
-namespace {
-
-// Spreads the low 10 bits of v so that two zero bits separate each.
-uint32_t spreadBits(uint32_t v) {
-    v &= 0x3ff;
-    v = (v | (v << 16)) & 0x030000ff;
-    v = (v | (v << 8)) & 0x0300f00f;
-    v = (v | (v << 4)) & 0x030c30c3;
-    v = (v | (v << 2)) & 0x09249249;
-    return v;
-}
-
-}  // namespace
 
 std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
     Vec3 lower(std::numeric_limits<float>::max()),
@@ -36,10 +24,7 @@ std::vector<uint32_t> mortonOrder(const TriangleMesh& mesh) {
         const glm::uvec3& t = mesh.triangles[i];
         Vec3 centroid =
             (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
-        Vec3 cell = glm::clamp((centroid - lower) / extent, 0.0f, 1.0f) * 1023.0f;
-        uint64_t code = spreadBits(uint32_t(cell.x)) | spreadBits(uint32_t(cell.y)) << 1 |
-                        spreadBits(uint32_t(cell.z)) << 2;
-        keyed[i] = code << 32 | uint64_t(i);
+        keyed[i] = uint64_t(mortonCode(centroid, lower, extent)) << 32 | uint64_t(i);
     });
     tbb::parallel_sort(keyed.begin(), keyed.end());
     std::vector<uint32_t> order(keyed.size());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "engine/math/morton.h"
 #include "engine/scene/scene.h"
 
 namespace illum {
@@ -20,23 +21,6 @@ double areaOf(const EmittingTriangle& triangle) {
 double powerOf(const EmittingTriangle& triangle) {
     const Color& i = triangle.intensity;
     return areaOf(triangle) * (double(i.r) + double(i.g) + double(i.b)) / 3.0;
-}
-
-// A 30-bit Morton code of `p` in the box [lower, lower + extent].
-uint32_t mortonCode(const Vec3& p, const Vec3& lower, const Vec3& extent) {
-    auto spread = [](uint32_t x) {  // 10 bits to every third of 30
-        x = (x | (x << 16)) & 0x030000FFu;
-        x = (x | (x << 8)) & 0x0300F00Fu;
-        x = (x | (x << 4)) & 0x030C30C3u;
-        return (x | (x << 2)) & 0x09249249u;
-    };
-    auto cell = [](float offset, float size) {
-        float t = size > 0.0f ? offset / size : 0.0f;
-        return uint32_t(std::clamp(t * 1024.0f, 0.0f, 1023.0f));
-    };
-    return (spread(cell(p.x - lower.x, extent.x)) << 2) |
-           (spread(cell(p.y - lower.y, extent.y)) << 1) |
-           spread(cell(p.z - lower.z, extent.z));
 }
 
 }  // namespace
@@ -56,11 +40,12 @@ EmittingTriangles emittingTriangles(std::vector<EmittingTriangle> triangles) {
             out.upper = glm::max(out.upper, p);
         }
     }
-    std::vector<std::pair<uint32_t, uint32_t>> order(n);  // (code, index)
+    std::vector<std::pair<uint32_t, uint32_t>> order(n);          // (code, index)
+    Vec3 extent = glm::max(out.upper - out.lower, Vec3(1e-30f));  // a flat mesh: 0 across
     for (size_t i = 0; i < n; ++i) {
         const EmittingTriangle& t = triangles[i];
         Vec3 centroid = t.corner + (t.edge1 + t.edge2) / 3.0f;
-        order[i] = {mortonCode(centroid, out.lower, out.upper - out.lower), uint32_t(i)};
+        order[i] = {mortonCode(centroid, out.lower, extent), uint32_t(i)};
     }
     std::sort(order.begin(), order.end());  // by code, then index: deterministic
     out.triangles.reserve(n);
