@@ -392,6 +392,15 @@ inline LatticeAtPoint latticeAt(const Vec3& point) {
     return {u - std::floor(u), v - std::floor(v)};
 }
 
+// An emitting surface's (N_e . w)^a_e for cosEmitted = N_e . w (0 behind it). a_e = 1,
+// a Lambertian emitter and every light's default, is the cosine itself: exact, and
+// without powUnit's arithmetic (a branch on the light's constant, always predicted).
+[[gnu::always_inline]] inline float emitterFalloff(float cosEmitted, float exponent) {
+    if (!(cosEmitted > 0.0f)) return 0.0f;
+    float cosine = std::min(cosEmitted, 1.0f);
+    return exponent == 1.0f ? cosine : powUnit(cosine, exponent);
+}
+
 // A point `at` of an emitting surface (a quad's, a disc's: `emitter`, with twoSided,
 // exponent and attenuation) of intensity I and normal
 // N_e = normal / normalLength, as one of `count` samples over its `area`, seen from
@@ -407,8 +416,7 @@ template <typename Emitter>
                          sample.toLightZ * normal.z) /
                        std::max(normalLength, 1e-30f);
     if (emitter.twoSided) cosEmitted = std::fabs(cosEmitted);
-    float emitted =
-        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), emitter.exponent) : 0.0f;
+    float emitted = emitterFalloff(cosEmitted, emitter.exponent);
     return {sample, intensity * (emitted * area / float(count)), at};
 }
 
@@ -652,8 +660,7 @@ template <bool>
     Vec3 toPoint(-sample.toLightX, -sample.toLightY, -sample.toLightZ);
     float cosEmitted = glm::dot(toPoint, triangle.normal);  // N_e . w
     if (mesh.twoSided) cosEmitted = std::fabs(cosEmitted);
-    float emitted =
-        cosEmitted > 0.0f ? powUnit(std::min(cosEmitted, 1.0f), mesh.exponent) : 0.0f;
+    float emitted = emitterFalloff(cosEmitted, mesh.exponent);
     return {sample,
             triangle.intensity * (emitted * triangle.areaOverChance / float(count)),
             offsetRayOrigin(at, triangle.normal, toPoint, rayEpsilon(at, point))};
