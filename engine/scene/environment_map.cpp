@@ -3,27 +3,9 @@
 #include <variant>
 
 #include "engine/core/error.h"
+#include "engine/math/guide_table.h"
 
 namespace illum {
-
-namespace {
-
-// For n intervals of `cumulative` (n + 1 ascending values from 0): entry g of n + 1 is
-// the interval holding g / n, the last n - 1.
-template <typename Value>
-std::vector<uint32_t> guideTable(const Value* cumulative, size_t n) {
-    std::vector<uint32_t> guide(n + 1);
-    size_t k = 0;
-    for (size_t g = 0; g <= n; ++g) {
-        double u = double(g) / double(n);
-        while (k + 1 < n && !(double(cumulative[k + 1]) > u)) ++k;
-        guide[g] = uint32_t(k);
-    }
-    guide[n] = uint32_t(n - 1);
-    return guide;
-}
-
-}  // namespace
 
 std::shared_ptr<const EnvironmentMap> makeEnvironmentMap(int width, int height,
                                                          std::vector<Color> radiance) {

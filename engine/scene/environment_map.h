@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/math/guide_table.h"
 #include "engine/math/sin_cos.h"
 #include "engine/math/types.h"
 #include "engine/scene/light.h"
@@ -53,22 +54,11 @@ struct EnvironmentMap {
     std::vector<double> rowCumulative;
     // Within each row, its cells' shares summed: width + 1 values per row, 0 to 1.
     std::vector<float> cellCumulative;
-    // Guide tables, which start each search near its end: rowGuide[g] is the row
-    // holding u1 = g / height, and cellGuide[row * width + g] the cell of that row
-    // holding u2 = g / width (height + 1 and width + 1 entries each, the last the end).
+    // Guide tables (math/guide_table.h), which start each search near its end:
+    // rowGuide[g] is the row holding u1 = g / height, and cellGuide[row * width + g]
+    // the cell of that row holding u2 = g / width (height + 1 and width + 1 entries
+    // each, the last the end).
     std::vector<uint32_t> rowGuide, cellGuide;
-
-    // The interval k of the n intervals of `cumulative` (n + 1 ascending values from 0)
-    // holding u, searched between the guide's bounds for u's slot of `slots`.
-    template <typename Value>
-    static size_t interval(const Value* cumulative, size_t n, const uint32_t* guide,
-                           size_t slots, double u) {
-        size_t slot = std::min(slots - 1, size_t(u * double(slots)));
-        const Value* first = cumulative + guide[slot] + 1;
-        const Value* last = cumulative + std::min<size_t>(n, guide[slot + 1] + 1) + 1;
-        size_t k = size_t(std::upper_bound(first, last, Value(u)) - cumulative) - 1;
-        return std::min(k, n - 1);
-    }
 
     // A direction drawn from (u1, u2) in [0, 1)^2, the cell's radiance, and the
     // density per steradian it was drawn with (0: none; the map is black).
@@ -78,15 +68,14 @@ struct EnvironmentMap {
         double density;
     };
     Sample sample(double u1, double u2) const {
-        size_t row = interval(rowCumulative.data(), size_t(height), rowGuide.data(),
-                              size_t(height), u1);
+        size_t row =
+            findInterval(rowCumulative.data(), size_t(height), rowGuide.data(), u1);
         double rowShare = rowCumulative[row + 1] - rowCumulative[row];
         if (!(rowShare > 0.0)) return {Vec3(0.0f, 1.0f, 0.0f), Color(0.0f), 0.0};
         double withinRow = std::clamp((u1 - rowCumulative[row]) / rowShare, 0.0, 1.0);
         const float* cells = cellCumulative.data() + row * size_t(width + 1);
-        size_t column =
-            interval(cells, size_t(width), cellGuide.data() + row * size_t(width + 1),
-                     size_t(width), u2);
+        size_t column = findInterval(cells, size_t(width),
+                                     cellGuide.data() + row * size_t(width + 1), u2);
         double cellShare = double(cells[column + 1]) - double(cells[column]);
         double withinCell = cellShare > 0.0
                                 ? std::clamp((u2 - cells[column]) / cellShare, 0.0, 1.0)

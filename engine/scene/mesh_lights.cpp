@@ -74,13 +74,7 @@ EmittingTriangles emittingTriangles(std::vector<EmittingTriangle> triangles) {
         triangle.normal = Vec3(glm::normalize(normal));
         triangle.areaOverChance = float(areaOf(triangle) / out.chance(uint32_t(t)));
     }
-    out.guide.resize(n);
-    uint32_t i = 0;
-    for (size_t s = 0; s < n; ++s) {
-        double at = double(s) / double(n);
-        while (i + 1 < n && out.cumulative[i + 1] <= at) ++i;
-        out.guide[s] = i;
-    }
+    out.guide = guideTable(out.cumulative.data(), n);
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/math/guide_table.h"
 #include "engine/math/types.h"
 #include "engine/scene/light.h"
 #include "engine/scene/material.h"
@@ -31,22 +32,21 @@ struct EmittingTriangle {
 // the cumulative distribution of their power, A_i (I_i's mean over r, g, b): u in [0, 1)
 // picks triangle i where cumulative[i] <= u < cumulative[i + 1], so with probability
 // its share of the power, and neighbouring u pick neighbouring triangles: the
-// stratification of u survives the pick. guide[s] is the last i with cumulative[i] <=
-// s / n (Chen and Asau's guide table), from which the pick steps forward about once on
-// average: constant time, whatever the number of triangles.
+// stratification of u survives the pick, which searches only between two entries of
+// the guide table (math/guide_table.h): constant time, whatever the number of
+// triangles.
 struct EmittingTriangles {
     std::vector<EmittingTriangle> triangles;
     std::vector<double> cumulative;    // n + 1: 0, ..., 1
     std::vector<double> inverseShare;  // n: 1 / (cumulative[i + 1] - cumulative[i])
-    std::vector<uint32_t> guide;       // n
+    std::vector<uint32_t> guide;       // n + 1: guideTable
     double area = 0.0;                 // their total area
     Vec3 lower{0.0f}, upper{0.0f};     // their bounds
 
     // The triangle u picks, and where u falls within its share, in [0, 1].
     uint32_t pick(double u, float& within) const {
-        size_t n = triangles.size();
-        uint32_t i = guide[std::min(size_t(u * double(n)), n - 1)];
-        while (i + 1 < n && cumulative[i + 1] <= u) ++i;
+        uint32_t i =
+            uint32_t(findInterval(cumulative.data(), triangles.size(), guide.data(), u));
         within = std::clamp(float((u - cumulative[i]) * inverseShare[i]), 0.0f, 1.0f);
         return i;
     }
