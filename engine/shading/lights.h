@@ -3,7 +3,8 @@
 // light takes some number of samples at a point (lightSampleCount: 1 for point,
 // directional and spot lights, more for a light with a shape), and its k-th sample
 // (incidentLight) gives the unit direction L towards it, the attenuation f_rad f_ang,
-// the intensity it carries and where its shadow ray ends. The scalar core (phong.cpp),
+// the intensity it carries and where its shadow ray ends (for a light with a shape,
+// from what it works out once at the point, atPoint). The scalar core (phong.cpp),
 // the lane core (phong_lanes.cpp) and the shadows (raycast/shadows.cpp) call the same
 // inline functions, the lane core in loops the compiler vectorizes, so they have the
 // same numerics by construction. A light kind added to the Light variant does not
